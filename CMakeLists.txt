@@ -1,0 +1,97 @@
+cmake_minimum_required(VERSION 3.20)
+project(dipte VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Pitch stability of satellites in low eccentric orbits")
+
+# Options default to ON only when dipte is the top-level project, so that a parent
+# project embedding dipte through add_subdirectory does not build our tests.
+option(DIPTE_BUILD_TESTS  "Build the GoogleTest suite and the consumer test" ${PROJECT_IS_TOP_LEVEL})
+option(DIPTE_BUILD_APPS   "Build the dipte_sweep executable" ${PROJECT_IS_TOP_LEVEL})
+option(DIPTE_BUILD_PYTHON "Build the pybind11 extension dipte._core" OFF)
+option(DIPTE_NATIVE       "Compile for this machine's CPU (-march=native)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Dependencies, found once.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# The embedded density profiles: data/*.txt compiled into the library so that the C++
+# executable and embedding programs need no data files at run time.
+set(DIPTE_PROFILE_FILES
+    "${PROJECT_SOURCE_DIR}/data/density_nrlmsise00_f107_150.txt"
+    "${PROJECT_SOURCE_DIR}/data/density_nrlmsise00_f107_070.txt"
+    "${PROJECT_SOURCE_DIR}/data/density_nrlmsise00_f107_250.txt")
+set(DIPTE_PROFILE_NAMES mean low high)
+set(DIPTE_EMBEDDED_ENTRIES "")
+foreach(name file IN ZIP_LISTS DIPTE_PROFILE_NAMES DIPTE_PROFILE_FILES)
+  file(READ "${file}" contents)
+  get_filename_component(base "${file}" NAME)
+  string(APPEND DIPTE_EMBEDDED_ENTRIES
+         "    {\"${name}\", \"${base}\", R\"dipte_profile(${contents})dipte_profile\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
+endforeach()
+configure_file(cpp/src/embedded_profiles.cpp.in
+               "${PROJECT_BINARY_DIR}/generated/embedded_profiles.cpp" @ONLY)
+
+add_library(dipte_core STATIC
+  cpp/src/errors.cpp
+  cpp/src/orbit.cpp
+  cpp/src/atmosphere.cpp
+  "${PROJECT_BINARY_DIR}/generated/embedded_profiles.cpp")
+add_library(dipte::core ALIAS dipte_core)
+set_target_properties(dipte_core PROPERTIES
+  OUTPUT_NAME dipte_core
+  EXPORT_NAME core
+  POSITION_INDEPENDENT_CODE ON
+  CXX_EXTENSIONS OFF)
+target_compile_features(dipte_core PUBLIC cxx_std_17)
+target_include_directories(dipte_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(dipte_core PRIVATE cpp/src)
+# Parallelism is the outer grid loop; Eigen must not start threads of its own.
+target_compile_definitions(dipte_core PUBLIC EIGEN_DONT_PARALLELIZE)
+target_link_libraries(dipte_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense OpenMP::OpenMP_CXX)
+target_compile_options(dipte_core PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+if(DIPTE_NATIVE)
+  target_compile_options(dipte_core PRIVATE -march=native)
+endif()
+
+if(DIPTE_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 3 CONFIG REQUIRED)
+  add_subdirectory(cpp/bindings)
+endif()
+
+if(DIPTE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()
+
+# Installed CMake package: find_package(dipte CONFIG) -> dipte::core.
+if(NOT SKBUILD)
+  install(TARGETS dipte_core EXPORT dipteTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY cpp/include/dipte DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT dipteTargets NAMESPACE dipte::
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dipte)
+  configure_package_config_file(cmake/dipteConfig.cmake.in
+    "${PROJECT_BINARY_DIR}/dipteConfig.cmake"
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dipte)
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/dipteConfigVersion.cmake"
+    COMPATIBILITY SameMinorVersion)
+  install(FILES "${PROJECT_BINARY_DIR}/dipteConfig.cmake"
+                "${PROJECT_BINARY_DIR}/dipteConfigVersion.cmake"
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dipte)
+endif()

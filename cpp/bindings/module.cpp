@@ -1,0 +1,9 @@
+#include "register.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "dipte's C++ engine (private: use the dipte package)";
+  m.attr("__version__") = DIPTE_VERSION;
+  dipte::bindings::register_errors(m);
+  dipte::bindings::register_orbit(m);
+  dipte::bindings::register_atmosphere(m);
+}

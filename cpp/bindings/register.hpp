@@ -1,0 +1,9 @@
+#pragma once
+// One registration function per public header; module.cpp calls them in order.
+#include <pybind11/pybind11.h>
+
+namespace dipte::bindings {
+void register_errors(pybind11::module_& m);
+void register_orbit(pybind11::module_& m);
+void register_atmosphere(pybind11::module_& m);
+}  // namespace dipte::bindings

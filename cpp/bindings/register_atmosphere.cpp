@@ -1,0 +1,54 @@
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "dipte/atmosphere.hpp"
+#include "register.hpp"
+
+namespace py = pybind11;
+using namespace py::literals;
+
+void dipte::bindings::register_atmosphere(py::module_& m) {
+  py::class_<DensityProfile>(m, "DensityProfile",
+                             "Tabulated density rho(h); log(rho) interpolated in altitude.")
+      .def(py::init([](std::vector<double> altitude, std::vector<double> density,
+                       const std::string& interpolation, std::string source) {
+             return DensityProfile(std::move(altitude), std::move(density),
+                                   parse_interpolation(interpolation), std::move(source));
+           }),
+           "altitude"_a, "density"_a, "interpolation"_a = "pchip", "source"_a = "arrays",
+           "From arrays: altitude [m] strictly increasing, density [kg/m^3] > 0.")
+      .def_static("from_file",
+                  [](const std::string& path, const std::string& interpolation) {
+                    return DensityProfile::from_file(path, parse_interpolation(interpolation));
+                  },
+                  "path"_a, "interpolation"_a = "pchip",
+                  "From a two-column text file: altitude [km], density [kg/m^3].")
+      .def_static("from_text",
+                  [](const std::string& text, const std::string& source,
+                     const std::string& interpolation) {
+                    return DensityProfile::from_text(text, source,
+                                                     parse_interpolation(interpolation));
+                  },
+                  "text"_a, "source"_a, "interpolation"_a = "pchip")
+      .def_static("embedded",
+                  [](const std::string& name, const std::string& interpolation) {
+                    return DensityProfile::embedded(name, parse_interpolation(interpolation));
+                  },
+                  "name"_a = "mean", "interpolation"_a = "pchip",
+                  "Embedded NRLMSISE-00 profile: 'mean' (F10.7 150), 'low' (70), 'high' (250).")
+      .def_static("embedded_names", &DensityProfile::embedded_names)
+      .def("density", py::vectorize(&DensityProfile::density), "altitude"_a,
+           "rho [kg/m^3] at altitude [m] (scalar or array); InputError outside the table.")
+      .def("density_derivative", py::vectorize(&DensityProfile::density_derivative),
+           "altitude"_a, "d rho/dh [kg/m^4] at altitude [m] (scalar or array).")
+      .def("require_covers", &DensityProfile::require_covers, "low"_a, "high"_a, "what"_a)
+      .def_property_readonly("min_altitude", &DensityProfile::min_altitude, "[m]")
+      .def_property_readonly("max_altitude", &DensityProfile::max_altitude, "[m]")
+      .def_property_readonly("altitudes", &DensityProfile::altitudes, "table altitudes [m]")
+      .def_property_readonly("densities", &DensityProfile::densities, "table densities [kg/m^3]")
+      .def_property_readonly("interpolation",
+                             [](const DensityProfile& p) { return to_string(p.interpolation()); })
+      .def_property_readonly("source", &DensityProfile::source)
+      .def_property_readonly("provenance", &DensityProfile::provenance,
+                             "the file's '#' comment lines: model, inputs, version");
+}

@@ -1,0 +1,68 @@
+#pragma once
+/// Two-body Kepler orbit (SPEC §1). SI units throughout: m, s, rad.
+/// Time origin t = 0 at apogee: mean anomaly M(t) = pi + n t.
+#include <Eigen/Core>
+
+namespace dipte {
+
+/// Equatorial Earth radius [m] and Earth's gravitational parameter [m^3/s^2].
+inline constexpr double earth_radius = 6378.1363e3;
+inline constexpr double earth_mu = 3.986004415e14;
+inline constexpr double pi = 3.14159265358979323846;
+
+/// Solves Kepler's equation E - e sin E = M for the eccentric anomaly E [rad], to full
+/// double precision, for any M [rad] and 0 <= e < 1. The result lies within pi of M
+/// (E - M has the sign of sin M), so E is continuous in M across orbits.
+double solve_kepler(double mean_anomaly, double eccentricity);
+
+/// The orbit's state at one time. Angles are continuous in t (not reduced mod 2 pi):
+/// true_anomaly - mean_anomaly is the equation of centre, in (-pi, pi).
+struct OrbitState {
+  double mean_anomaly;       ///< M [rad]
+  double eccentric_anomaly;  ///< E [rad]
+  double true_anomaly;       ///< nu [rad]
+  double radius;             ///< r [m]
+  double altitude;           ///< r - earth_radius [m] (spherical Earth)
+  double speed;              ///< v [m/s], vis-viva
+  double radius_rate;        ///< dr/dt [m/s]
+  double speed_rate;         ///< dv/dt [m/s^2]
+  double true_anomaly_rate;  ///< dnu/dt [rad/s]
+  double true_anomaly_accel; ///< d^2nu/dt^2 [rad/s^2]
+};
+
+/// The same quantities for many times, one array per quantity (struct of arrays).
+struct OrbitStates {
+  Eigen::ArrayXd mean_anomaly, eccentric_anomaly, true_anomaly, radius, altitude, speed,
+      radius_rate, speed_rate, true_anomaly_rate, true_anomaly_accel;
+};
+
+/// A Keplerian orbit about a point-mass Earth.
+class Orbit {
+ public:
+  /// From apogee and perigee altitudes above the equatorial radius [km].
+  /// Requires 0 <= perigee_km <= apogee_km, both finite.
+  static Orbit from_altitudes_km(double apogee_km, double perigee_km);
+  /// From semi-major axis [m] (> 0) and eccentricity (0 <= e < 1).
+  static Orbit from_elements(double semi_major_axis, double eccentricity);
+
+  double semi_major_axis() const { return a_; }      ///< a [m]
+  double eccentricity() const { return e_; }         ///< e [-]
+  double semi_latus_rectum() const { return p_; }    ///< p = a (1 - e^2) [m]
+  double mean_motion() const { return n_; }          ///< n = sqrt(mu / a^3) [rad/s]
+  double period() const { return period_; }          ///< T = 2 pi / n [s]
+  double apogee_radius() const { return a_ * (1 + e_); }   ///< [m]
+  double perigee_radius() const { return a_ * (1 - e_); }  ///< [m]
+  double apogee_altitude() const { return apogee_radius() - earth_radius; }    ///< [m]
+  double perigee_altitude() const { return perigee_radius() - earth_radius; }  ///< [m]
+
+  /// State at time t [s] after apogee; t must be finite.
+  OrbitState state(double t) const;
+  /// States at many times [s]; every t must be finite.
+  OrbitStates states(const Eigen::Ref<const Eigen::ArrayXd>& t) const;
+
+ private:
+  Orbit(double a, double e);
+  double a_, e_, p_, n_, period_;
+};
+
+}  // namespace dipte

@@ -1,0 +1,234 @@
+#include "dipte/atmosphere.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "dipte/errors.hpp"
+#include "embedded_profiles.hpp"
+
+namespace dipte {
+namespace {
+
+// Label of data row i for messages: its line in a file, else its index in the arrays.
+std::string row_label(const std::vector<int>& lines, std::size_t i) {
+  return lines.empty() ? "row " + std::to_string(i) : "line " + std::to_string(lines[i]);
+}
+
+void validate(const std::vector<double>& altitude, const std::vector<double>& density,
+              const std::string& source, const std::vector<int>& lines) {
+  if (altitude.size() != density.size()) {
+    throw InputError(source + ": " + std::to_string(altitude.size()) + " altitudes but " +
+                     std::to_string(density.size()) + " densities");
+  }
+  if (altitude.size() < 2) {
+    throw InputError(source + ": a density profile needs at least 2 rows, got " +
+                     std::to_string(altitude.size()));
+  }
+  for (std::size_t i = 0; i < altitude.size(); ++i) {
+    const std::string where = source + ", " + row_label(lines, i);
+    if (!std::isfinite(altitude[i])) {
+      throw InputError(where + ": altitude must be finite, got " + format_value(altitude[i]));
+    }
+    if (!std::isfinite(density[i]) || !(density[i] > 0)) {
+      throw InputError(where + ": density must be finite and > 0 kg/m^3, got " +
+                       format_value(density[i]));
+    }
+    if (i > 0 && !(altitude[i] > altitude[i - 1])) {
+      throw InputError(where + ": altitudes must be strictly increasing, got " +
+                       format_value(altitude[i] / 1e3) + " km after " +
+                       format_value(altitude[i - 1] / 1e3) + " km");
+    }
+  }
+}
+
+// scipy.interpolate.PchipInterpolator's slopes: weighted harmonic mean inside,
+// a shape-preserving three-point formula at the ends.
+std::vector<double> pchip_slopes(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  std::vector<double> h(n - 1), delta(n - 1), d(n, 0.0);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    h[k] = x[k + 1] - x[k];
+    delta[k] = (y[k + 1] - y[k]) / h[k];
+  }
+  if (n == 2) return {delta[0], delta[0]};
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    if (delta[k - 1] * delta[k] <= 0) continue;
+    const double w1 = 2 * h[k] + h[k - 1], w2 = h[k] + 2 * h[k - 1];
+    d[k] = (w1 + w2) / (w1 / delta[k - 1] + w2 / delta[k]);
+  }
+  auto edge = [](double h0, double h1, double m0, double m1) {
+    double dd = ((2 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
+    if (std::signbit(dd) != std::signbit(m0) || dd == 0 || m0 == 0) return 0.0;
+    if (std::signbit(m0) != std::signbit(m1) && std::abs(dd) > 3 * std::abs(m0)) return 3 * m0;
+    return dd;
+  };
+  d[0] = edge(h[0], h[1], delta[0], delta[1]);
+  d[n - 1] = edge(h[n - 2], h[n - 3], delta[n - 2], delta[n - 3]);
+  return d;
+}
+
+bool parse_number(const std::string& cell, double& value) {
+  if (cell.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(cell.c_str(), &end);
+  return end == cell.c_str() + cell.size();
+}
+
+std::vector<std::string> split_cells(const std::string& line) {
+  std::string s = line;
+  std::replace(s.begin(), s.end(), ',', ' ');
+  std::istringstream in(s);
+  std::vector<std::string> cells;
+  for (std::string c; in >> c;) cells.push_back(c);
+  return cells;
+}
+
+}  // namespace
+
+Interpolation parse_interpolation(const std::string& name) {
+  if (name == "pchip") return Interpolation::pchip;
+  if (name == "linear") return Interpolation::linear;
+  throw InputError("interpolation must be 'pchip' or 'linear', got '" + name + "'");
+}
+
+std::string to_string(Interpolation interpolation) {
+  return interpolation == Interpolation::pchip ? "pchip" : "linear";
+}
+
+DensityProfile::DensityProfile(std::vector<double> altitude, std::vector<double> density,
+                               Interpolation interpolation, std::string source)
+    : altitude_(std::move(altitude)), density_(std::move(density)),
+      interpolation_(interpolation), source_(std::move(source)) {
+  validate(altitude_, density_, source_, {});
+  log_density_.resize(density_.size());
+  std::transform(density_.begin(), density_.end(), log_density_.begin(),
+                 [](double r) { return std::log(r); });
+  if (interpolation_ == Interpolation::pchip) slope_ = pchip_slopes(altitude_, log_density_);
+}
+
+DensityProfile DensityProfile::from_text(const std::string& text, const std::string& source,
+                                         Interpolation interpolation) {
+  std::vector<double> altitude, density;
+  std::vector<int> lines;
+  std::vector<std::string> provenance;
+  bool header_seen = false;
+  std::istringstream in(text);
+  int line_no = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    if (line[first] == '#') {
+      std::string comment = line.substr(first + 1);
+      const auto b = comment.find_first_not_of(' ');
+      const auto e = comment.find_last_not_of(" \r");
+      provenance.push_back(b == std::string::npos ? "" : comment.substr(b, e - b + 1));
+      continue;
+    }
+    const std::vector<std::string> cells = split_cells(line);
+    const std::string where = source + ", line " + std::to_string(line_no);
+    double h = 0, r = 0;
+    const bool h_ok = cells.size() >= 1 && parse_number(cells[0], h);
+    const bool r_ok = cells.size() >= 2 && parse_number(cells[1], r);
+    if (!h_ok && !r_ok && altitude.empty() && !header_seen && cells.size() == 2) {
+      header_seen = true;  // a header row such as "altitude_km density_kg_m3"
+      continue;
+    }
+    if (cells.size() != 2) {
+      throw InputError(where + ": expected 2 columns (altitude [km], density [kg/m^3]), got " +
+                       std::to_string(cells.size()) + ": '" + line + "'");
+    }
+    if (!h_ok) throw InputError(where + ": altitude '" + cells[0] + "' is not a number");
+    if (!r_ok) throw InputError(where + ": density '" + cells[1] + "' is not a number");
+    altitude.push_back(h * 1e3);
+    density.push_back(r);
+    lines.push_back(line_no);
+  }
+  if (altitude.empty()) throw InputError(source + ": no data rows (expected altitude [km], density [kg/m^3])");
+  validate(altitude, density, source, lines);
+  DensityProfile profile(std::move(altitude), std::move(density), interpolation, source);
+  profile.provenance_ = std::move(provenance);
+  return profile;
+}
+
+DensityProfile DensityProfile::from_file(const std::string& path, Interpolation interpolation) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open density profile '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_text(text.str(), path, interpolation);
+}
+
+DensityProfile DensityProfile::embedded(const std::string& name, Interpolation interpolation) {
+  for (const auto& p : detail::embedded_profiles()) {
+    if (name == p.name) {
+      DensityProfile profile = from_text(p.text, std::string("embedded:") + p.name, interpolation);
+      return profile;
+    }
+  }
+  std::string names;
+  for (const auto& n : embedded_names()) names += (names.empty() ? "" : ", ") + n;
+  throw InputError("no embedded density profile '" + name + "' (available: " + names + ")");
+}
+
+std::vector<std::string> DensityProfile::embedded_names() {
+  std::vector<std::string> names;
+  for (const auto& p : detail::embedded_profiles()) names.emplace_back(p.name);
+  return names;
+}
+
+void DensityProfile::evaluate(double h, double& rho, double& drho_dh) const {
+  if (!(h >= min_altitude() && h <= max_altitude())) {
+    throw InputError("altitude " + format_value(h / 1e3) + " km is outside the density table " +
+                     format_value(min_altitude() / 1e3) + "-" + format_value(max_altitude() / 1e3) +
+                     " km of '" + source_ + "' (no extrapolation)");
+  }
+  // Interval k with altitude_[k] <= h <= altitude_[k+1].
+  const auto it = std::upper_bound(altitude_.begin(), altitude_.end(), h);
+  const std::size_t k =
+      std::min<std::size_t>(std::max<std::ptrdiff_t>(it - altitude_.begin() - 1, 0), altitude_.size() - 2);
+  const double hk = altitude_[k + 1] - altitude_[k];
+  const double s = (h - altitude_[k]) / hk;
+  const double y0 = log_density_[k], y1 = log_density_[k + 1];
+  double y, dy;
+  if (interpolation_ == Interpolation::linear) {
+    dy = (y1 - y0) / hk;
+    y = y0 + (y1 - y0) * s;
+  } else {
+    // Cubic Hermite on [0, 1] in s with end slopes scaled by hk.
+    const double d0 = slope_[k] * hk, d1 = slope_[k + 1] * hk;
+    const double s2 = s * s, s3 = s2 * s;
+    y = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * d0 + (-2 * s3 + 3 * s2) * y1 +
+        (s3 - s2) * d1;
+    dy = ((6 * s2 - 6 * s) * y0 + (3 * s2 - 4 * s + 1) * d0 + (-6 * s2 + 6 * s) * y1 +
+          (3 * s2 - 2 * s) * d1) / hk;
+  }
+  rho = std::exp(y);
+  drho_dh = rho * dy;
+}
+
+double DensityProfile::density(double h) const {
+  double rho, drho;
+  evaluate(h, rho, drho);
+  return rho;
+}
+
+double DensityProfile::density_derivative(double h) const {
+  double rho, drho;
+  evaluate(h, rho, drho);
+  return drho;
+}
+
+void DensityProfile::require_covers(double low, double high, const std::string& what) const {
+  if (!(low >= min_altitude() && high <= max_altitude())) {
+    throw InputError(what + " spans altitudes " + format_value(low / 1e3) + "-" +
+                     format_value(high / 1e3) + " km, outside the density table " +
+                     format_value(min_altitude() / 1e3) + "-" + format_value(max_altitude() / 1e3) +
+                     " km of '" + source_ + "'");
+  }
+}
+
+}  // namespace dipte

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs everything dipte needs on a fresh Debian 12 machine, idempotently:
+#   Debian packages (compilers, CMake, SUNDIALS, Eigen, GoogleTest, toml++, Chromium),
+#   a virtual environment .venv with the Python dependencies, and dipte itself into it
+#   (editable, no build isolation, persistent build dir: reruns rebuild only what changed).
+# Usage: bash scripts/setup.sh        (run as root, or with sudo available)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+debs=(g++ cmake ninja-build pkg-config libsundials-dev libeigen3-dev libgtest-dev
+      libtomlplusplus-dev python3-venv)
+missing=()
+for p in "${debs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing Debian packages: ${missing[*]}" >&2
+  sudo=""; [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+py="${PYTHON:-python3}"
+if [ ! -x .venv/bin/python ]; then
+  echo "setup: creating .venv" >&2
+  "$py" -m venv .venv
+fi
+stamp=.venv/.dipte-requirements
+if [ ! -f "$stamp" ] || ! cmp -s requirements-dev.txt "$stamp"; then
+  echo "setup: installing Python packages from requirements-dev.txt" >&2
+  .venv/bin/python -m pip install -q --upgrade pip
+  .venv/bin/python -m pip install -q -r requirements-dev.txt
+  cp requirements-dev.txt "$stamp"
+fi
+
+# (Re)install dipte when any source changed since the last install.
+installed=.venv/.dipte-installed
+if [ ! -f "$installed" ] || [ -n "$(find CMakeLists.txt pyproject.toml cmake cpp python data \
+      -newer "$installed" -type f -print -quit)" ]; then
+  echo "setup: building and installing dipte into .venv" >&2
+  .venv/bin/python -m pip install -q --no-build-isolation --no-deps -e .
+  touch "$installed"
+fi

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(dipte_tests
+  test_orbit.cpp
+  test_atmosphere.cpp)
+target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
+# Golden values and fixtures shared with pytest live in tests/golden.
+target_compile_definitions(dipte_tests PRIVATE
+  DIPTE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  DIPTE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(dipte_tests DISCOVERY_TIMEOUT 60)
+
+# The installed CMake package: install this build into a scratch prefix, then configure,
+# build and run an outside project that uses find_package(dipte CONFIG).
+set(consumer_prefix "${PROJECT_BINARY_DIR}/consumer-prefix")
+set(consumer_build "${PROJECT_BINARY_DIR}/consumer-build")
+add_test(NAME consumer.install
+         COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_prefix})
+add_test(NAME consumer.configure
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${consumer_build}
+                 -G ${CMAKE_GENERATOR} -DCMAKE_PREFIX_PATH=${consumer_prefix}
+                 -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+add_test(NAME consumer.build COMMAND ${CMAKE_COMMAND} --build ${consumer_build})
+add_test(NAME consumer.run COMMAND ${consumer_build}/dipte_consumer)
+set_tests_properties(consumer.install PROPERTIES FIXTURES_SETUP consumer_installed)
+set_tests_properties(consumer.configure PROPERTIES FIXTURES_REQUIRED consumer_installed
+                                                   FIXTURES_SETUP consumer_configured)
+set_tests_properties(consumer.build PROPERTIES FIXTURES_REQUIRED consumer_configured
+                                               FIXTURES_SETUP consumer_built)
+set_tests_properties(consumer.run PROPERTIES FIXTURES_REQUIRED consumer_built
+                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s")
