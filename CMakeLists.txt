@@ -43,6 +43,11 @@ add_library(dipte_core STATIC
   cpp/src/errors.cpp
   cpp/src/orbit.cpp
   cpp/src/atmosphere.cpp
+  cpp/src/elliptic.cpp
+  cpp/src/fit_target.cpp
+  cpp/src/basis_fit.cpp
+  cpp/src/periodic_spline.cpp
+  cpp/src/coefficient_source.cpp
   "${PROJECT_BINARY_DIR}/generated/embedded_profiles.cpp")
 add_library(dipte::core ALIAS dipte_core)
 set_target_properties(dipte_core PROPERTIES

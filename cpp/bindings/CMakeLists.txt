@@ -2,7 +2,8 @@ pybind11_add_module(_core MODULE
   module.cpp
   register_errors.cpp
   register_orbit.cpp
-  register_atmosphere.cpp)
+  register_atmosphere.cpp
+  register_fit.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION dipte)

@@ -6,4 +6,5 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_errors(m);
   dipte::bindings::register_orbit(m);
   dipte::bindings::register_atmosphere(m);
+  dipte::bindings::register_fit(m);
 }

@@ -6,4 +6,5 @@ namespace dipte::bindings {
 void register_errors(pybind11::module_& m);
 void register_orbit(pybind11::module_& m);
 void register_atmosphere(pybind11::module_& m);
+void register_fit(pybind11::module_& m);
 }  // namespace dipte::bindings

@@ -1,0 +1,134 @@
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "dipte/basis_fit.hpp"
+#include "dipte/coefficient_source.hpp"
+#include "dipte/elliptic.hpp"
+#include "dipte/periodic_spline.hpp"
+#include "register.hpp"
+
+namespace py = pybind11;
+using namespace py::literals;
+
+namespace dipte::bindings {
+namespace {
+
+// Python passes enums as their names; the engine parses them (one place, one message).
+BasisOptions basis_options(const std::string& family, const std::string& scaling,
+                           const std::string& target, int harmonics, double m, bool search_m,
+                           double m_max) {
+  return BasisOptions{parse_basis_family(family), parse_argument_scaling(scaling),
+                      parse_fit_target(target), harmonics, m, search_m, m_max};
+}
+
+template <class C>
+void bind_evaluation(py::class_<C>& cls) {
+  cls.def("values", &C::values, "t"_a, "f at times t [s]")
+      .def("derivatives", &C::derivatives, "t"_a, "df/dt at times t [s]")
+      .def("second_derivatives", &C::second_derivatives, "t"_a, "d2f/dt2 at times t [s]")
+      .def("__call__", py::vectorize(&C::value), "t"_a)
+      .def_property_readonly("period", &C::period, "T [s]")
+      .def_property_readonly("target", [](const C& c) { return to_string(c.target()); });
+}
+
+}  // namespace
+
+void register_fit(py::module_& m) {
+  py::class_<Jacobi>(m, "Jacobi", "sn, cn, dn at one argument")
+      .def_readonly("sn", &Jacobi::sn)
+      .def_readonly("cn", &Jacobi::cn)
+      .def_readonly("dn", &Jacobi::dn);
+  m.def("ellipk", py::vectorize(&ellipk), "m"_a,
+        "Complete elliptic integral K(m), parameter m = k^2 in [0, 1).");
+  m.def("ellipj",
+        [](py::array_t<double> u, py::array_t<double> mm) {
+          auto sn = py::vectorize([](double x, double p) { return jacobi(x, p).sn; })(u, mm);
+          auto cn = py::vectorize([](double x, double p) { return jacobi(x, p).cn; })(u, mm);
+          auto dn = py::vectorize([](double x, double p) { return jacobi(x, p).dn; })(u, mm);
+          return py::make_tuple(sn, cn, dn);
+        },
+        "u"_a, "m"_a,
+        "(sn, cn, dn) at argument u and parameter m = k^2 in [0, 1), like scipy.special.ellipj.");
+
+  py::class_<ResidualStats>(m, "ResidualStats", "Residuals of an approximation (data space).")
+      .def_readonly("sum_squares", &ResidualStats::sum_squares, "S_r = sum (y - f)^2")
+      .def_readonly("rms", &ResidualStats::rms)
+      .def_readonly("max_abs", &ResidualStats::max_abs)
+      .def_readonly("max_rel", &ResidualStats::max_rel);
+  m.def("residual_stats", &residual_stats, "y"_a, "f"_a);
+
+  py::class_<BasisSeries> series(m, "BasisSeries", "A fitted elliptic or Fourier series.");
+  series
+      .def(py::init([](const std::string& family, const std::string& scaling,
+                       const std::string& target, int harmonics, double mm, double period,
+                       Eigen::VectorXd coefficients) {
+             return BasisSeries(parse_basis_family(family), parse_argument_scaling(scaling),
+                                parse_fit_target(target), harmonics, mm, period,
+                                std::move(coefficients));
+           }),
+           "family"_a, "scaling"_a, "target"_a, "harmonics"_a, "m"_a, "period"_a,
+           "coefficients"_a)
+      .def("basis_matrix",
+           [](const BasisSeries& s, const Eigen::Ref<const Eigen::ArrayXd>& t) {
+             Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Z(t.size(), s.columns());
+             for (Eigen::Index i = 0; i < t.size(); ++i) s.basis_row(t[i], Z.row(i).data());
+             return Z;
+           },
+           "t"_a, "The design matrix Z at times t [s] (column 0 is the constant).")
+      .def_property_readonly("family", [](const BasisSeries& s) { return to_string(s.family()); })
+      .def_property_readonly("scaling", [](const BasisSeries& s) { return to_string(s.scaling()); })
+      .def_property_readonly("harmonics", &BasisSeries::harmonics)
+      .def_property_readonly("m", &BasisSeries::m, "elliptic parameter m = k^2")
+      .def_property_readonly("quarter_period", &BasisSeries::quarter_period, "K(m)")
+      .def_property_readonly("columns", &BasisSeries::columns)
+      .def_property_readonly("coefficients", &BasisSeries::coefficients);
+  bind_evaluation(series);
+
+  py::class_<BasisFit>(m, "BasisFit", "A basis fit and its diagnostics.")
+      .def_readonly("series", &BasisFit::series)
+      .def_readonly("samples", &BasisFit::samples, "residuals at the fitting samples")
+      .def_readonly("target_sum_squares", &BasisFit::target_sum_squares)
+      .def_readonly("rank", &BasisFit::rank)
+      .def_readonly("condition_number", &BasisFit::condition_number, "cond_2(Z)")
+      .def_readonly("periodicity_defect", &BasisFit::periodicity_defect, "|f(T) - f(0)|")
+      .def_readonly("periodicity_defect_rate", &BasisFit::periodicity_defect_rate,
+                    "|f'(T) - f'(0)|")
+      .def_readonly("fits_evaluated", &BasisFit::fits_evaluated);
+
+  m.def("fit_basis",
+        [](const Eigen::Ref<const Eigen::ArrayXd>& t, const Eigen::Ref<const Eigen::ArrayXd>& y,
+           double period, const std::string& family, const std::string& scaling,
+           const std::string& target, int harmonics, double mm, bool search_m, double m_max) {
+          return fit_basis(t, y, period,
+                           basis_options(family, scaling, target, harmonics, mm, search_m, m_max));
+        },
+        "t"_a, "y"_a, "period"_a, "family"_a = "sncn", "scaling"_a = "periodic",
+        "target"_a = "log", "harmonics"_a = 20, "m"_a = 0.19404, "search_m"_a = true,
+        "m_max"_a = 0.99,
+        "Least-squares elliptic-basis fit of samples y(t) over one period T [s] (SPEC §4).");
+
+  py::class_<PeriodicSpline> spline(m, "PeriodicSpline", "Periodic cubic spline (baseline).");
+  spline.def(py::init([](const Eigen::Ref<const Eigen::ArrayXd>& t,
+                         const Eigen::Ref<const Eigen::ArrayXd>& y, double period,
+                         const std::string& target) {
+               return PeriodicSpline(t, y, period, parse_fit_target(target));
+             }),
+             "t"_a, "y"_a, "period"_a, "target"_a = "log");
+  bind_evaluation(spline);
+
+  py::class_<OrbitSamples>(m, "OrbitSamples", "Samples over one orbit (SI).")
+      .def_readonly("time", &OrbitSamples::time, "[s]")
+      .def_readonly("density", &OrbitSamples::density, "[kg/m^3]")
+      .def_readonly("speed", &OrbitSamples::speed, "[m/s]")
+      .def_readonly("equation_of_centre", &OrbitSamples::equation_of_centre, "nu - M [rad]");
+  m.def("sample_orbit",
+        [](const Orbit& o, const DensityProfile& p, int samples, const std::string& sampling) {
+          return sample_orbit(o, p, samples, parse_sampling(sampling));
+        },
+        "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform");
+  m.def("sample_exact", &sample_exact, "orbit"_a, "profile"_a, "times"_a);
+  m.def("held_out_times", &held_out_times, "period"_a, "samples"_a);
+}
+
+}  // namespace dipte::bindings

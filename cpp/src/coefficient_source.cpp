@@ -1,0 +1,130 @@
+#include "dipte/coefficient_source.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dipte/errors.hpp"
+
+namespace dipte {
+namespace {
+
+std::string orbit_label(const Orbit& o) {
+  return "the orbit " + format_value(std::round(o.apogee_altitude()) / 1e3) + " km x " +
+         format_value(std::round(o.perigee_altitude()) / 1e3) + " km";
+}
+
+}  // namespace
+
+Sampling parse_sampling(const std::string& name) {
+  if (name == "uniform") return Sampling::uniform;
+  if (name == "paper") return Sampling::paper;
+  throw InputError("sampling must be 'uniform' or 'paper', got '" + name + "'");
+}
+
+std::string to_string(Sampling sampling) {
+  return sampling == Sampling::uniform ? "uniform" : "paper";
+}
+
+ExactSource::ExactSource(Orbit orbit, DensityProfile profile)
+    : orbit_(orbit), profile_(std::move(profile)) {
+  profile_.require_covers(orbit_.perigee_altitude(), orbit_.apogee_altitude(), orbit_label(orbit_));
+}
+
+Environment ExactSource::at(double t) const {
+  const OrbitState s = orbit_.state(t);
+  Environment env;
+  double drho_dh;
+  profile_.evaluate(s.altitude, env.density, drho_dh);
+  env.density_rate = drho_dh * s.radius_rate;
+  env.speed = s.speed;
+  env.speed_rate = s.speed_rate;
+  env.true_anomaly = s.true_anomaly;
+  env.true_anomaly_rate = s.true_anomaly_rate;
+  env.true_anomaly_accel = s.true_anomaly_accel;
+  return env;
+}
+
+Eigen::ArrayXd held_out_times(double period, int samples) {
+  return (Eigen::ArrayXd::LinSpaced(samples, 0, samples - 1) + 0.5) * (period / samples);
+}
+
+OrbitSamples sample_exact(const Orbit& orbit, const DensityProfile& profile,
+                          const Eigen::Ref<const Eigen::ArrayXd>& times) {
+  const Eigen::Index n = times.size();
+  OrbitSamples out{times, Eigen::ArrayXd(n), Eigen::ArrayXd(n), Eigen::ArrayXd(n)};
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const OrbitState s = orbit.state(times[i]);
+    out.density[i] = profile.density(s.altitude);
+    out.speed[i] = s.speed;
+    out.equation_of_centre[i] = s.true_anomaly - s.mean_anomaly;
+  }
+  return out;
+}
+
+OrbitSamples sample_orbit(const Orbit& orbit, const DensityProfile& profile, int samples,
+                          Sampling sampling) {
+  if (samples < 4) throw InputError("samples per orbit N must be >= 4, got " + std::to_string(samples));
+  if (sampling == Sampling::paper && samples % 2 != 0) {
+    throw InputError("paper sampling mirrors N/2 altitudes: N must be even, got " + std::to_string(samples));
+  }
+  profile.require_covers(orbit.perigee_altitude(), orbit.apogee_altitude(), orbit_label(orbit));
+  const Eigen::ArrayXd times =
+      Eigen::ArrayXd::LinSpaced(samples, 0, samples - 1) * (orbit.period() / samples);
+  OrbitSamples out = sample_exact(orbit, profile, times);
+  if (sampling == Sampling::uniform) return out;
+  // The paper's handling: altitude linear in time from apogee to perigee and back.
+  const int half = samples / 2;
+  const double ha = orbit.apogee_altitude(), hp = orbit.perigee_altitude();
+  const double a = orbit.semi_major_axis();
+  for (int i = 0; i < samples; ++i) {
+    const int k = i < half ? i : samples - 1 - i;
+    const double h = ha - (ha - hp) * k / (half - 1);
+    const double r = earth_radius + h;
+    out.density[i] = profile.density(std::clamp(h, hp, ha));
+    out.speed[i] = std::sqrt(earth_mu * (2 / r - 1 / a));
+    const double nu = pi + i * (359.0 * pi / 180.0) / (samples - 1);
+    const double M = pi + 2 * pi * i / samples;
+    out.equation_of_centre[i] = nu - M;
+  }
+  return out;
+}
+
+namespace {
+
+// Fits one sampled quantity and scores it at the held-out midpoints.
+FittedQuantity fit_quantity(const Eigen::ArrayXd& t, const Eigen::ArrayXd& y,
+                            const Eigen::ArrayXd& t_mid, const Eigen::ArrayXd& exact_mid,
+                            double period, const BasisOptions& options) {
+  BasisFit fit = fit_basis(t, y, period, options);
+  const Eigen::ArrayXd predicted = fit.series.values(t_mid);
+  return FittedQuantity{std::move(fit), residual_stats(exact_mid, predicted)};
+}
+
+}  // namespace
+
+FitSource::FitSource(const Orbit& orbit, const DensityProfile& profile,
+                     const FitSourceOptions& options)
+    : orbit_(orbit), options_(options),
+      samples_(sample_orbit(orbit, profile, options.samples, options.sampling)),
+      held_out_(sample_exact(orbit, profile, held_out_times(orbit.period(), options.samples))),
+      density_(fit_quantity(samples_.time, samples_.density, held_out_.time, held_out_.density,
+                            orbit.period(), options.density)),
+      speed_(fit_quantity(samples_.time, samples_.speed, held_out_.time, held_out_.speed,
+                          orbit.period(), options.speed)),
+      eoc_(fit_quantity(samples_.time, samples_.equation_of_centre, held_out_.time,
+                        held_out_.equation_of_centre, orbit.period(), options.equation_of_centre)) {}
+
+Environment FitSource::at(double t) const {
+  Environment env;
+  double unused;
+  density_.fit.series.evaluate(t, env.density, env.density_rate, unused);
+  speed_.fit.series.evaluate(t, env.speed, env.speed_rate, unused);
+  double eoc, eoc_rate;
+  eoc_.fit.series.evaluate(t, eoc, eoc_rate, env.true_anomaly_accel);
+  const double n = orbit_.mean_motion();
+  env.true_anomaly = pi + n * t + eoc;
+  env.true_anomaly_rate = n + eoc_rate;
+  return env;
+}
+
+}  // namespace dipte

@@ -1,0 +1,92 @@
+"""Elliptic-basis fits over one orbit (SPEC §4): the comparison table and its inputs.
+
+The numbers come from the engine (dipte._core.fit_basis, PeriodicSpline); this module
+only arranges them. Times in s, density in kg/m^3.
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from . import _core
+
+#: The paper's choice: sn basis, k = 0.4405 (m = k^2 = 0.19404), zeta_j = j omega_0 t,
+#: fitted to rho itself (linear target).
+PAPER_CHOICE = dict(family="sn", scaling="paper", target="linear", m=0.19404, search_m=False)
+
+
+@dataclass(frozen=True)
+class FitRow:
+    """One row of the density-fit comparison table."""
+
+    method: str            # "paper choice", "best m", "fourier", "spline"
+    family: str            # sn, cn, dn, sncn, fourier, spline
+    harmonics: int         # H (0 for the spline)
+    scaling: str
+    target: str
+    m: float               # elliptic parameter m = k^2 (nan where none)
+    sum_squares: float     # S_r at the fitting samples [(kg/m^3)^2]
+    held_out_max_rel: float  # max relative error at the N held-out midpoints
+    held_out_rms: float    # [kg/m^3]
+    condition_number: float
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def _row(method, fit, mid_t, mid_rho) -> FitRow:
+    s = fit.series
+    held = _core.residual_stats(mid_rho, s.values(mid_t))
+    return FitRow(method, s.family, s.harmonics, s.scaling, s.target, float(s.m),
+                  fit.samples.sum_squares, held.max_rel, held.rms, fit.condition_number)
+
+
+def density_fit_table(orbit: _core.Orbit, profile: _core.DensityProfile,
+                      harmonics=(5, 10, 20), samples: int = 502,
+                      sampling: str = "uniform") -> list[FitRow]:
+    """S_r and held-out errors of every basis family for each H, plus the spline.
+
+    For each H and each elliptic family: the paper's setup (m = 0.19404, `paper`
+    scaling, linear target) and the best m (`periodic` scaling, log target, m searched);
+    the Fourier basis (log target); and the periodic cubic spline through the same samples.
+    Held-out errors are against the exact source at the midpoints t_i + T / (2N).
+    """
+    data = _core.sample_orbit(orbit, profile, samples, sampling)
+    mid_t = _core.held_out_times(orbit.period, samples)
+    mid_rho = _core.sample_exact(orbit, profile, mid_t).density
+    T = orbit.period
+    rows: list[FitRow] = []
+    for H in harmonics:
+        for family in ("sn", "cn", "dn", "sncn"):
+            paper = dict(PAPER_CHOICE, family=family)
+            rows.append(_row("paper choice", _core.fit_basis(data.time, data.density, T,
+                                                              harmonics=H, **paper), mid_t, mid_rho))
+            try:
+                best = _core.fit_basis(data.time, data.density, T, family=family, harmonics=H,
+                                       scaling="periodic", target="log", search_m=True)
+                rows.append(_row("best m", best, mid_t, mid_rho))
+            except _core.InputError:  # rank-deficient for every m: nothing to report
+                pass
+        rows.append(_row("fourier", _core.fit_basis(data.time, data.density, T, family="fourier",
+                                                    harmonics=H, target="log"), mid_t, mid_rho))
+    spline = _core.PeriodicSpline(data.time, data.density, T, "log")
+    held = _core.residual_stats(mid_rho, spline.values(mid_t))
+    rows.append(FitRow("spline", "spline", 0, "-", "log", float("nan"), 0.0, held.max_rel,
+                       held.rms, float("nan")))
+    return rows
+
+
+def format_fit_table(rows: list[FitRow]) -> str:
+    """The table as aligned text."""
+    head = (f"{'method':<13}{'family':<8}{'H':>3}  {'scaling':<9}{'target':<7}{'m':>9}"
+            f"{'S_r [(kg/m^3)^2]':>18}{'held-out max rel':>18}{'cond(Z)':>10}")
+    lines = [head, "-" * len(head)]
+    for r in rows:
+        m = "-" if np.isnan(r.m) else f"{r.m:.5f}"
+        cond = "-" if np.isnan(r.condition_number) else f"{r.condition_number:.1e}"
+        sr = "0 (interp.)" if r.family == "spline" else f"{r.sum_squares:.3e}"
+        h = "-" if r.harmonics == 0 else str(r.harmonics)
+        lines.append(f"{r.method:<13}{r.family:<8}{h:>3}  {r.scaling:<9}{r.target:<7}{m:>9}"
+                     f"{sr:>18}{r.held_out_max_rel:>18.3e}{cond:>10}")
+    return "\n".join(lines)
