@@ -48,6 +48,10 @@ add_library(dipte_core STATIC
   cpp/src/basis_fit.cpp
   cpp/src/periodic_spline.cpp
   cpp/src/coefficient_source.cpp
+  cpp/src/forcing.cpp
+  cpp/src/model.cpp
+  cpp/src/cvode.cpp
+  cpp/src/pitch.cpp
   "${PROJECT_BINARY_DIR}/generated/embedded_profiles.cpp")
 add_library(dipte::core ALIAS dipte_core)
 set_target_properties(dipte_core PROPERTIES

@@ -3,7 +3,8 @@ pybind11_add_module(_core MODULE
   register_errors.cpp
   register_orbit.cpp
   register_atmosphere.cpp
-  register_fit.cpp)
+  register_fit.cpp
+  register_model.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION dipte)

@@ -44,6 +44,70 @@ def _cmd_fit(args: argparse.Namespace) -> int:
     return 0
 
 
+def _vehicle_and_coefficients(args):
+    from . import AeroCoefficients, Vehicle
+    return (Vehicle(args.reference_area_m2, args.reference_length_m, args.inertia_kg_m2),
+            AeroCoefficients(args.cmq, args.cmadot, args.cma))
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    from . import IntegratorOptions
+    from .pitch import make_model, run_pitch
+    orbit = Orbit.from_altitudes_km(args.apogee_km, args.perigee_km)
+    profile = _profile(args.profile, args.interpolation)
+    vehicle, coefficients = _vehicle_and_coefficients(args)
+    options = IntegratorOptions(args.method, args.rtol, args.atol, args.max_steps)
+
+    def run(source, forcing, label):
+        model = make_model(orbit, profile, source, vehicle, coefficients, forcing, args.rate_coupling)
+        return run_pitch(model, args.alpha0_deg, args.alpha_rate0_deg_s, args.orbits,
+                         args.points_per_orbit, options, args.full_cone_deg, label=label)
+
+    main_run = run(args.source, args.forcing, f"{args.source}, {args.forcing} forcing")
+    runs = [main_run]
+    if args.compare:
+        other_source = "fit" if args.source == "exact" else "exact"
+        other_forcing = "paper" if args.forcing != "paper" else "kepler"
+        runs += [run(other_source, args.forcing, f"{other_source}, {args.forcing} forcing"),
+                 run(args.source, other_forcing, f"{args.source}, {other_forcing} forcing"),
+                 run(args.source, "none", f"{args.source}, homogeneous")]
+    if args.plot_dir:
+        from .plots import plot_phase_plane, plot_pitch_history
+        from pathlib import Path
+        out = Path(args.plot_dir)
+        for p in (plot_pitch_history(runs, out / "pitch_history.png"),
+                  plot_phase_plane(runs, out / "phase_plane.png")):
+            print(f"wrote {p}", file=sys.stderr)
+    if args.json:
+        print(json.dumps([dict(label=r.label, inputs=r.inputs, **r.figures()) for r in runs], indent=2))
+        return 0
+    for r in runs:
+        f = r.figures()
+        print(f"{r.label}: {args.orbits:g} orbits from alpha0 = {args.alpha0_deg:g} deg at apogee")
+        print(f"  final alpha {f['final_alpha_deg']:.4f} deg; max |alpha| over the last "
+              f"{r.inputs['settle_orbits']} orbits {f['steady_max_abs_alpha_deg']:.4f} deg")
+        verdict = "met" if f["pointing_met"] else "NOT met"
+        print(f"  pointing ({args.full_cone_deg:g} deg full cone, |alpha| <= "
+              f"{f['pointing_limit_deg']:g} deg): {verdict}, margin {f['pointing_margin_deg']:.4f} deg")
+        print(f"  CVODE {r.inputs['method']}: {f['cvode_steps']} steps, "
+              f"{f['cvode_rhs_evaluations']} right-hand sides")
+    return 0
+
+
+def _add_vehicle_options(p: argparse.ArgumentParser) -> None:
+    from . import AeroCoefficients, Vehicle
+    v, c = Vehicle(), AeroCoefficients()
+    p.add_argument("--reference-area-m2", type=float, default=v.reference_area,
+                   help=f"S_ref [m^2] (default {v.reference_area:g})")
+    p.add_argument("--reference-length-m", type=float, default=v.reference_length,
+                   help=f"l_ref [m] (default {v.reference_length:g})")
+    p.add_argument("--inertia-kg-m2", type=float, default=v.inertia,
+                   help=f"transverse moment of inertia J [kg m^2] (default {v.inertia:g})")
+    p.add_argument("--cmq", type=float, default=c.cmq, help=f"C_mq [-] (default {c.cmq:g})")
+    p.add_argument("--cmadot", type=float, default=c.cmadot, help=f"C_madot [-] (default {c.cmadot:g})")
+    p.add_argument("--cma", type=float, default=c.cma, help=f"C_ma [-] (default {c.cma:g})")
+
+
 def _add_orbit_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--apogee-km", type=float, default=700.0, help="apogee altitude [km] (default 700)")
     p.add_argument("--perigee-km", type=float, default=200.0, help="perigee altitude [km] (default 200)")
@@ -83,6 +147,33 @@ def build_parser() -> argparse.ArgumentParser:
                    help="uniform in time from Kepler (default) or the paper's altitude sampling")
     p.add_argument("--plot", metavar="PNG", help="also write the density-fit figure to this file")
     p.set_defaults(func=_cmd_fit)
+
+    p = sub.add_parser("simulate", help="pitch history with CVODE (SPEC §7)",
+                       description="Integrates alpha'' = d alpha' + k alpha + theta'' from apogee "
+                                   "and checks the pointing requirement.")
+    _add_orbit_options(p)
+    _add_vehicle_options(p)
+    p.add_argument("--source", choices=["exact", "fit"], default="exact",
+                   help="coefficient source (default exact)")
+    p.add_argument("--forcing", choices=["kepler", "paper", "none"], default="kepler",
+                   help="forcing theta'' (default kepler, the physical one)")
+    p.add_argument("--rate-coupling", action="store_true", help="add the M_q phi_v' forcing term")
+    p.add_argument("--orbits", type=float, default=50.0, help="orbits to integrate (default 50)")
+    p.add_argument("--alpha0-deg", type=float, default=2.0, help="initial alpha [deg] (default 2)")
+    p.add_argument("--alpha-rate0-deg-s", type=float, default=0.0,
+                   help="initial alpha' [deg/s] (default 0)")
+    p.add_argument("--points-per-orbit", type=int, default=400, help="output points per orbit (default 400)")
+    p.add_argument("--full-cone-deg", type=float, default=2.0,
+                   help="pointing requirement, full cone [deg] (default 2)")
+    p.add_argument("--method", choices=["adams", "bdf"], default="adams", help="CVODE method (default adams)")
+    p.add_argument("--rtol", type=float, default=1e-10, help="relative tolerance (default 1e-10)")
+    p.add_argument("--atol", type=float, default=1e-12, help="absolute tolerance [rad] (default 1e-12)")
+    p.add_argument("--max-steps", type=int, default=100000,
+                   help="CVODE step budget between output times (default 100000)")
+    p.add_argument("--compare", action="store_true",
+                   help="also run the other source, the other forcing and the homogeneous case")
+    p.add_argument("--plot-dir", metavar="DIR", help="write pitch_history.png and phase_plane.png here")
+    p.set_defaults(func=_cmd_simulate)
     return parser
 
 

@@ -73,3 +73,65 @@ def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path,
     bottom.grid(True, which="both", alpha=0.3)
     bottom.legend(fontsize=8)
     return save_figure(fig, path)
+
+
+def plot_pitch_history(runs, path, last_orbits: int = 5) -> Path:
+    """Pitch angle [deg] and rate [deg/s] over the whole run (left) and the last
+    `last_orbits` orbits (right), one line per run: the paper's pitch-history figures."""
+    fig, axes = plt.subplots(2, 2, figsize=(12, 6.5), sharex="col")
+    for run in runs:
+        x = run.orbits
+        tail = x >= x[-1] - last_orbits
+        for row, y in enumerate((run.alpha_deg, run.alpha_rate_deg_s)):
+            axes[row, 0].plot(x, y, lw=0.7, label=run.label)
+            axes[row, 1].plot(x[tail], y[tail], lw=0.9, label=run.label)
+    first = runs[0]
+    limit = np.degrees(first.summary.pointing_limit)
+    for col in (0, 1):
+        axes[0, col].axhline(limit, color="k", ls=":", lw=0.8)
+        axes[0, col].axhline(-limit, color="k", ls=":", lw=0.8)
+        axes[0, col].set_ylabel("angle of attack alpha [deg]")
+        axes[1, col].set_ylabel("pitch rate alpha' [deg/s]")
+        axes[1, col].set_xlabel("time since apogee [orbits]")
+        for row in (0, 1):
+            axes[row, col].grid(True, alpha=0.3)
+    axes[0, 0].set_title(f"Pitch history over {first.orbits[-1]:g} orbits "
+                         f"(dotted: pointing limit +-{limit:g} deg)")
+    axes[0, 1].set_title(f"Last {last_orbits} orbits (perigee at half orbits)")
+    if any(r.label for r in runs):
+        axes[0, 0].legend(fontsize=8)
+    return save_figure(fig, path)
+
+
+def plot_phase_plane(runs, path) -> Path:
+    """alpha' [deg/s] against alpha [deg]: the paper's phase-plane figure."""
+    fig, ax = plt.subplots(figsize=(6.5, 6))
+    for run in runs:
+        ax.plot(run.alpha_deg, run.alpha_rate_deg_s, lw=0.5, label=run.label)
+        ax.plot(run.alpha_deg[:1], run.alpha_rate_deg_s[:1], "o", ms=4)
+    ax.set_xlabel("angle of attack alpha [deg]")
+    ax.set_ylabel("pitch rate alpha' [deg/s]")
+    ax.set_title("Phase plane (dot: initial state at apogee)")
+    ax.grid(True, alpha=0.3)
+    if any(r.label for r in runs):
+        ax.legend(fontsize=8)
+    return save_figure(fig, path)
+
+
+def plot_moments(models, path, labels=None, points: int = 2001) -> Path:
+    """M_q, M_adot [1/s] and M_a [1/s^2] over one orbit for each model: the paper's
+    moments figure (e.g. the exact and fit coefficient sources side by side)."""
+    labels = labels or [m.source.name for m in models]
+    fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    for model, label in zip(models, labels):
+        t = np.linspace(0, model.period, points)
+        c = model.at_times(t)
+        for ax, y in zip(axes, (c.pitch_rate_moment, c.alpha_rate_moment, c.alpha_moment)):
+            ax.plot(t / 60, y, lw=1, label=label)
+    for ax, name in zip(axes, ("M_q [1/s]", "M_adot [1/s]", "M_alpha [1/s^2]")):
+        ax.set_ylabel(name)
+        ax.grid(True, alpha=0.3)
+    axes[0].set_title("Aerodynamic moment derivatives over one orbit (t = 0 at apogee)")
+    axes[0].legend(fontsize=8)
+    axes[-1].set_xlabel("time since apogee t [min]")
+    return save_figure(fig, path)

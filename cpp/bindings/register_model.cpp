@@ -1,0 +1,187 @@
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "dipte/model.hpp"
+#include "dipte/pitch.hpp"
+#include "register.hpp"
+
+namespace py = pybind11;
+using namespace py::literals;
+
+namespace dipte::bindings {
+
+void register_model(py::module_& m) {
+  py::class_<BasisOptions>(m, "BasisOptions", "Options of one basis fit (SPEC §4).")
+      .def(py::init([](const std::string& family, const std::string& scaling,
+                       const std::string& target, int harmonics, double mm, bool search_m,
+                       double m_max) {
+             return BasisOptions{parse_basis_family(family), parse_argument_scaling(scaling),
+                                 parse_fit_target(target), harmonics, mm, search_m, m_max};
+           }),
+           "family"_a = "sncn", "scaling"_a = "periodic", "target"_a = "log",
+           "harmonics"_a = 20, "m"_a = 0.19404, "search_m"_a = true, "m_max"_a = 0.99)
+      .def_property_readonly("family", [](const BasisOptions& o) { return to_string(o.family); })
+      .def_property_readonly("scaling", [](const BasisOptions& o) { return to_string(o.scaling); })
+      .def_property_readonly("target", [](const BasisOptions& o) { return to_string(o.target); })
+      .def_readonly("harmonics", &BasisOptions::harmonics)
+      .def_readonly("m", &BasisOptions::m)
+      .def_readonly("search_m", &BasisOptions::search_m)
+      .def_readonly("m_max", &BasisOptions::m_max);
+
+  py::class_<Environment>(m, "Environment", "rho, v, nu and their rates at one time (SI).")
+      .def_readonly("density", &Environment::density, "[kg/m^3]")
+      .def_readonly("density_rate", &Environment::density_rate, "[kg/m^3/s]")
+      .def_readonly("speed", &Environment::speed, "[m/s]")
+      .def_readonly("speed_rate", &Environment::speed_rate, "[m/s^2]")
+      .def_readonly("true_anomaly", &Environment::true_anomaly, "[rad]")
+      .def_readonly("true_anomaly_rate", &Environment::true_anomaly_rate, "[rad/s]")
+      .def_readonly("true_anomaly_accel", &Environment::true_anomaly_accel, "[rad/s^2]");
+
+  py::class_<CoefficientSource, std::shared_ptr<CoefficientSource>>(
+      m, "CoefficientSource", "Where rho(t), v(t), nu(t) come from: ExactSource or FitSource.")
+      .def("at", &CoefficientSource::at, "t"_a, "Environment at t [s] after apogee")
+      .def_property_readonly("orbit", &CoefficientSource::orbit)
+      .def_property_readonly("name", &CoefficientSource::name);
+  py::class_<ExactSource, CoefficientSource, std::shared_ptr<ExactSource>>(
+      m, "ExactSource", "Kepler's orbit plus the interpolated density profile.")
+      .def(py::init<Orbit, DensityProfile>(), "orbit"_a, "profile"_a)
+      .def_property_readonly("profile", &ExactSource::profile);
+
+  py::class_<FittedQuantity>(m, "FittedQuantity", "A fit and its held-out residuals.")
+      .def_readonly("fit", &FittedQuantity::fit)
+      .def_readonly("held_out", &FittedQuantity::held_out);
+  py::class_<FitSource, CoefficientSource, std::shared_ptr<FitSource>>(
+      m, "FitSource", "Elliptic-basis series of rho(t), v(t) and nu(t) - M(t).")
+      .def(py::init([](const Orbit& o, const DensityProfile& p, int samples,
+                       const std::string& sampling, const BasisOptions& density,
+                       const BasisOptions& speed, const BasisOptions& equation_of_centre) {
+             return std::make_shared<FitSource>(
+                 o, p, FitSourceOptions{density, speed, equation_of_centre, samples, parse_sampling(sampling)});
+           }),
+           "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform",
+           "density"_a = BasisOptions{},
+           "speed"_a = FitSourceOptions{}.speed,
+           "equation_of_centre"_a = FitSourceOptions{}.equation_of_centre)
+      .def_property_readonly("density", &FitSource::density)
+      .def_property_readonly("speed", &FitSource::speed)
+      .def_property_readonly("equation_of_centre", &FitSource::equation_of_centre)
+      .def_property_readonly("samples", &FitSource::samples)
+      .def_property_readonly("held_out", &FitSource::held_out);
+
+  py::class_<Vehicle>(m, "Vehicle", "S_ref [m^2], l_ref [m], J [kg m^2]; DiPTE defaults.")
+      .def(py::init([](double s, double l, double j) { return Vehicle{s, l, j}; }),
+           "reference_area"_a = Vehicle{}.reference_area,
+           "reference_length"_a = Vehicle{}.reference_length, "inertia"_a = Vehicle{}.inertia)
+      .def_readonly("reference_area", &Vehicle::reference_area, "S_ref [m^2]")
+      .def_readonly("reference_length", &Vehicle::reference_length, "l_ref [m]")
+      .def_readonly("inertia", &Vehicle::inertia, "J [kg m^2]");
+  py::class_<AeroCoefficients>(m, "AeroCoefficients", "C_mq, C_madot, C_ma [-]; DiPTE defaults.")
+      .def(py::init([](double q, double ad, double a) { return AeroCoefficients{q, ad, a}; }),
+           "cmq"_a = AeroCoefficients{}.cmq, "cmadot"_a = AeroCoefficients{}.cmadot,
+           "cma"_a = AeroCoefficients{}.cma)
+      .def_readonly("cmq", &AeroCoefficients::cmq)
+      .def_readonly("cmadot", &AeroCoefficients::cmadot)
+      .def_readonly("cma", &AeroCoefficients::cma)
+      .def_property_readonly("damping_sum", &AeroCoefficients::damping_sum, "w = C_mq + C_madot");
+
+  py::class_<PitchCoefficientArrays>(m, "PitchCoefficientArrays", "Pitch-equation coefficients at many times.")
+      .def_readonly("pitch_rate_moment", &PitchCoefficientArrays::pitch_rate_moment, "M_q [1/s]")
+      .def_readonly("alpha_rate_moment", &PitchCoefficientArrays::alpha_rate_moment, "M_adot [1/s]")
+      .def_readonly("alpha_moment", &PitchCoefficientArrays::alpha_moment, "M_a [1/s^2]")
+      .def_readonly("damping", &PitchCoefficientArrays::damping, "d [1/s]")
+      .def_readonly("damping_rate", &PitchCoefficientArrays::damping_rate, "d' [1/s^2]")
+      .def_readonly("stiffness", &PitchCoefficientArrays::stiffness, "k [1/s^2]")
+      .def_readonly("hill", &PitchCoefficientArrays::hill, "b [1/s^2]")
+      .def_readonly("forcing", &PitchCoefficientArrays::forcing, "theta'' [rad/s^2]");
+
+  py::class_<PitchModel>(m, "PitchModel", "d(t), k(t), b(t), theta''(t) of the pitch equation.")
+      .def(py::init([](std::shared_ptr<CoefficientSource> source, const Vehicle& v,
+                       const AeroCoefficients& c, const std::string& forcing, bool rate_coupling) {
+             return PitchModel(std::move(source), v, c, parse_forcing(forcing), rate_coupling);
+           }),
+           "source"_a, "vehicle"_a = Vehicle{}, "coefficients"_a = AeroCoefficients{},
+           "forcing"_a = "kepler", "rate_coupling"_a = false)
+      .def("at_times", &PitchModel::at_times, "t"_a, "coefficients at times t [s]")
+      .def_property_readonly("period", &PitchModel::period, "T [s]")
+      .def_property_readonly("area_factor", &PitchModel::area_factor, "A = S l^2 / (4 J) [m^2/kg]")
+      .def_property_readonly("vehicle", &PitchModel::vehicle)
+      .def_property_readonly("coefficients", &PitchModel::coefficients)
+      .def_property_readonly("forcing", [](const PitchModel& p) { return to_string(p.forcing()); })
+      .def_property_readonly("rate_coupling", &PitchModel::rate_coupling)
+      .def_property_readonly("source", &PitchModel::source_ptr);
+
+  m.def("forcing_acceleration",
+        [](const std::string& name, py::array_t<double> e, py::array_t<double> nu,
+           py::array_t<double> nu1, py::array_t<double> nu2) {
+          const Forcing f = parse_forcing(name);
+          return py::vectorize([f](double a, double b, double c, double d) {
+            return forcing_acceleration(f, a, b, c, d);
+          })(e, nu, nu1, nu2);
+        },
+        "forcing"_a, "eccentricity"_a, "true_anomaly"_a, "true_anomaly_rate"_a,
+        "true_anomaly_accel"_a, "theta'' [rad/s^2] of 'kepler', 'paper' or 'none'");
+  m.def("velocity_direction", py::vectorize(&velocity_direction), "eccentricity"_a, "true_anomaly"_a,
+        "phi_v = nu - gamma + pi/2 [rad]");
+  m.def("flight_path_angle", py::vectorize(&flight_path_angle), "eccentricity"_a, "true_anomaly"_a);
+
+  py::class_<IntegratorOptions>(m, "IntegratorOptions", "CVODE method, tolerances, step budget.")
+      .def(py::init([](const std::string& method, double rtol, double atol, long max_steps) {
+             IntegratorOptions o{parse_method(method), rtol, atol, max_steps};
+             validate(o);
+             return o;
+           }),
+           "method"_a = "adams", "rtol"_a = IntegratorOptions{}.rtol,
+           "atol"_a = IntegratorOptions{}.atol, "max_steps"_a = IntegratorOptions{}.max_steps)
+      .def_property_readonly("method", [](const IntegratorOptions& o) { return to_string(o.method); })
+      .def_readonly("rtol", &IntegratorOptions::rtol)
+      .def_readonly("atol", &IntegratorOptions::atol)
+      .def_readonly("max_steps", &IntegratorOptions::max_steps);
+  py::class_<IntegratorStats>(m, "IntegratorStats", "CVODE's counters.")
+      .def_readonly("steps", &IntegratorStats::steps)
+      .def_readonly("rhs_evaluations", &IntegratorStats::rhs_evaluations)
+      .def_readonly("error_test_failures", &IntegratorStats::error_test_failures)
+      .def_readonly("nonlinear_iterations", &IntegratorStats::nonlinear_iterations)
+      .def_readonly("nonlinear_convergence_failures", &IntegratorStats::nonlinear_convergence_failures);
+
+  py::class_<PitchHistory>(m, "PitchHistory", "alpha(t) [rad] and alpha'(t) [rad/s] on the time grid [s].")
+      .def_readonly("time", &PitchHistory::time)
+      .def_readonly("alpha", &PitchHistory::alpha)
+      .def_readonly("alpha_rate", &PitchHistory::alpha_rate)
+      .def_readonly("stats", &PitchHistory::stats);
+  m.def("simulate_pitch",
+        [](const PitchModel& model, double alpha0, double alpha_rate0,
+           const Eigen::Ref<const Eigen::ArrayXd>& times, const IntegratorOptions& options) {
+          py::gil_scoped_release release;
+          return simulate_pitch(model, alpha0, alpha_rate0, times, options);
+        },
+        "model"_a, "alpha0"_a, "alpha_rate0"_a, "times"_a, "options"_a = IntegratorOptions{},
+        "Integrates the pitch equation with CVODE from times[0] (alpha0 [rad], alpha_rate0 [rad/s]).");
+  m.def("simulate_linear",
+        [](const py::function& fn, double alpha0, double alpha_rate0,
+           const Eigen::Ref<const Eigen::ArrayXd>& times, const IntegratorOptions& options) {
+          const LinearCoefficients c = [&fn](double t, double& d, double& k, double& f) {
+            const py::tuple r = fn(t);
+            d = r[0].cast<double>(), k = r[1].cast<double>(), f = r[2].cast<double>();
+          };
+          return simulate_linear(c, alpha0, alpha_rate0, times, options);
+        },
+        "coefficients"_a, "alpha0"_a, "alpha_rate0"_a,
+        "times"_a, "options"_a = IntegratorOptions{},
+        "alpha'' = d alpha' + k alpha + f for a callable coefficients(t) -> (d, k, f) "
+        "(slow from Python: for tests and small studies).");
+  m.def("orbit_time_grid", &orbit_time_grid, "period"_a, "orbits"_a, "points_per_orbit"_a = 400);
+
+  py::class_<PitchSummary>(m, "PitchSummary", "Per-orbit maxima [rad] and the pointing check.")
+      .def_readonly("max_abs_alpha_per_orbit", &PitchSummary::max_abs_alpha_per_orbit)
+      .def_readonly("max_abs_alpha_at_perigee", &PitchSummary::max_abs_alpha_at_perigee)
+      .def_readonly("pointing_limit", &PitchSummary::pointing_limit)
+      .def_readonly("steady_max_abs_alpha", &PitchSummary::steady_max_abs_alpha)
+      .def_readonly("pointing_margin", &PitchSummary::pointing_margin)
+      .def_readonly("pointing_met", &PitchSummary::pointing_met)
+      .def_readonly("settling_time", &PitchSummary::settling_time);
+  m.def("summarize_pitch", &summarize_pitch, "history"_a, "period"_a, "full_cone"_a,
+        "settle_orbits"_a = 5, "perigee_window"_a = 0.1);
+}
+
+}  // namespace dipte::bindings

@@ -1,0 +1,105 @@
+"""Pitch histories (SPEC §5-7) from Python: build the model, run CVODE, summarise.
+
+Angles cross the API in rad; the helpers ending in _deg convert for people. The engine
+does the work (dipte._core.simulate_pitch, summarize_pitch); this module arranges it.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _core
+
+
+def make_source(orbit: _core.Orbit, profile: _core.DensityProfile, source: str = "exact",
+                samples: int = 502, sampling: str = "uniform") -> _core.CoefficientSource:
+    """The coefficient source: 'exact' (Kepler + profile) or 'fit' (elliptic-basis series)."""
+    if source == "exact":
+        return _core.ExactSource(orbit, profile)
+    if source == "fit":
+        return _core.FitSource(orbit, profile, samples=samples, sampling=sampling)
+    raise _core.InputError(f"coefficient source must be 'exact' or 'fit', got {source!r}")
+
+
+def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, coefficients=None,
+               forcing: str = "kepler", rate_coupling: bool = False, samples: int = 502,
+               sampling: str = "uniform") -> _core.PitchModel:
+    """A PitchModel with the DiPTE defaults for anything not given (SPEC §10-11)."""
+    orbit = orbit or _core.Orbit.from_altitudes_km(700, 200)
+    profile = profile or _core.DensityProfile.embedded()
+    return _core.PitchModel(make_source(orbit, profile, source, samples, sampling),
+                            vehicle or _core.Vehicle(), coefficients or _core.AeroCoefficients(),
+                            forcing, rate_coupling)
+
+
+@dataclass
+class PitchRun:
+    """A pitch history with its summary and the model and inputs that made it."""
+
+    history: _core.PitchHistory
+    summary: _core.PitchSummary
+    model: _core.PitchModel
+    label: str = ""
+    inputs: dict = field(default_factory=dict)
+
+    @property
+    def time(self) -> np.ndarray:
+        """t [s] since apogee."""
+        return self.history.time
+
+    @property
+    def alpha(self) -> np.ndarray:
+        """angle of attack [rad]"""
+        return self.history.alpha
+
+    @property
+    def alpha_deg(self) -> np.ndarray:
+        return np.degrees(self.history.alpha)
+
+    @property
+    def alpha_rate_deg_s(self) -> np.ndarray:
+        return np.degrees(self.history.alpha_rate)
+
+    @property
+    def orbits(self) -> np.ndarray:
+        """time in orbits (t / T)"""
+        return self.history.time / self.model.period
+
+    def figures(self) -> dict:
+        """The derived figures in degrees, for reports and JSON."""
+        s = self.summary
+        return {
+            "steady_max_abs_alpha_deg": float(np.degrees(s.steady_max_abs_alpha)),
+            "pointing_limit_deg": float(np.degrees(s.pointing_limit)),
+            "pointing_margin_deg": float(np.degrees(s.pointing_margin)),
+            "pointing_met": bool(s.pointing_met),
+            "settling_time_s": float(s.settling_time),
+            "max_abs_alpha_per_orbit_deg": np.degrees(s.max_abs_alpha_per_orbit).tolist(),
+            "max_abs_alpha_at_perigee_deg": np.degrees(s.max_abs_alpha_at_perigee).tolist(),
+            "final_alpha_deg": float(self.alpha_deg[-1]),
+            "cvode_steps": int(self.history.stats.steps),
+            "cvode_rhs_evaluations": int(self.history.stats.rhs_evaluations),
+            "cvode_error_test_failures": int(self.history.stats.error_test_failures),
+        }
+
+
+def run_pitch(model: _core.PitchModel, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
+              orbits: float = 50.0, points_per_orbit: int = 400, options=None,
+              full_cone_deg: float = 2.0, settle_orbits: int = 5, label: str = "") -> PitchRun:
+    """Integrates the pitch equation from apogee (t = 0) over `orbits` periods.
+
+    alpha0_deg [deg], alpha_rate0_deg_s [deg/s]: initial state (DiPTE: 2 deg, 0).
+    full_cone_deg: pointing requirement as a full cone (DiPTE: 2 deg, i.e. |alpha| <= 1 deg),
+    checked over the last `settle_orbits` orbits.
+    """
+    options = options or _core.IntegratorOptions()
+    times = _core.orbit_time_grid(model.period, orbits, points_per_orbit)
+    history = _core.simulate_pitch(model, np.radians(alpha0_deg), np.radians(alpha_rate0_deg_s),
+                                   times, options)
+    summary = _core.summarize_pitch(history, model.period, np.radians(full_cone_deg), settle_orbits)
+    inputs = dict(alpha0_deg=alpha0_deg, alpha_rate0_deg_s=alpha_rate0_deg_s, orbits=orbits,
+                  points_per_orbit=points_per_orbit, method=options.method, rtol=options.rtol,
+                  atol=options.atol, full_cone_deg=full_cone_deg, settle_orbits=settle_orbits,
+                  source=model.source.name, forcing=model.forcing)
+    return PitchRun(history, summary, model, label, inputs)

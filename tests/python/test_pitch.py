@@ -1,0 +1,158 @@
+"""Moments, forcing and the CVODE pitch simulation (SPEC §5-7) against closed forms,
+scipy's solve_ivp and finite differences; both layers against the shared golden values."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import dipte
+
+
+def tight():
+    return dipte.IntegratorOptions("adams", 1e-12, 1e-15)
+
+
+def test_damped_oscillator_closed_form():
+    d, k, a0 = -2e-3, -4e-4, 0.035
+    t = np.linspace(0, 5000, 201)
+    h = dipte.simulate_linear(lambda _t: (d, k, 0.0), a0, 0.0, t, tight())
+    sigma, omega = d / 2, math.sqrt(-k - d * d / 4)
+    ref = np.exp(sigma * t) * (a0 * np.cos(omega * t) - sigma * a0 / omega * np.sin(omega * t))
+    # CVODE's global error at rtol 1e-12: measured 6e-11 of the amplitude; allow 2e-9.
+    np.testing.assert_allclose(h.alpha, ref, atol=2e-9 * a0)
+
+
+def test_sinusoidally_forced_oscillator_closed_form():
+    d, k, F, W, a0, a1 = -1e-3, -3e-4, 2e-7, 2 * math.pi / 5615.19, 0.035, -1e-4
+    t = np.linspace(0, 20000, 401)
+    h = dipte.simulate_linear(lambda s: (d, k, F * math.cos(W * s)), a0, a1, t, tight())
+    X = F / complex(-W * W - k, -W * d)
+    p0, p1 = X.real, -W * X.imag
+    sigma, omega = d / 2, math.sqrt(-k - d * d / 4)
+    c0, c1 = a0 - p0, a1 - p1
+    ref = (np.exp(sigma * t) * (c0 * np.cos(omega * t) + (c1 - sigma * c0) / omega * np.sin(omega * t))
+           + (X * np.exp(1j * W * t)).real)
+    np.testing.assert_allclose(h.alpha, ref, atol=2e-9 * a0)
+
+
+def test_time_varying_case_against_scipy(dipte_orbit):
+    """The DiPTE model over 2 orbits: CVODE Adams at rtol 1e-12 against DOP853 at 1e-12.
+    Both have global errors ~1e-10 here; 1e-8 rad leaves room and still catches any
+    wrong coefficient (they change alpha at the 1e-3 level)."""
+    model = dipte.make_model(dipte_orbit)
+    T = model.period
+    t = np.linspace(0, 2 * T, 81)
+    ours = dipte.simulate_pitch(model, math.radians(2), 0.0, t, tight())
+
+    def rhs(s, y):
+        c = model.at_times(np.array([s]))
+        return [y[1], c.damping[0] * y[1] + c.stiffness[0] * y[0] + c.forcing[0]]
+
+    ref = solve_ivp(rhs, (0, 2 * T), [math.radians(2), 0.0], method="DOP853", t_eval=t,
+                    rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(ours.alpha, ref.y[0], atol=1e-8)
+    np.testing.assert_allclose(ours.alpha_rate, ref.y[1], atol=1e-10)
+
+
+def test_forcing_against_finite_differences(dipte_orbit):
+    """kepler: -(d^2/dt^2) phi_v, phi_v = nu - gamma + pi/2; paper: (d^2/dt^2) of the
+    paper's printed theta(nu) = arctan(-(cos nu + e cos 2nu) / (sin nu + e sin 2nu)),
+    unwrapped (it is nu + gamma - pi/2 modulo pi)."""
+    o, e, h = dipte_orbit, dipte_orbit.eccentricity, 2.0
+    t = np.linspace(50, 3 * o.period, 301)
+    grid = np.concatenate([t - 2 * h, t - h, t, t + h, t + 2 * h])
+    nu = o.states(grid).true_anomaly
+    phi = dipte.velocity_direction(e, nu).reshape(5, -1)
+    theta = np.unwrap(np.arctan(-(np.cos(nu) + e * np.cos(2 * nu)) / (np.sin(nu) + e * np.sin(2 * nu))),
+                      period=np.pi).reshape(5, -1)
+    second = lambda f: (-f[0] + 16 * f[1] - 30 * f[2] + 16 * f[3] - f[4]) / (12 * h * h)
+    s = o.states(t)
+    kepler = dipte.forcing_acceleration("kepler", e, s.true_anomaly, s.true_anomaly_rate, s.true_anomaly_accel)
+    paper = dipte.forcing_acceleration("paper", e, s.true_anomaly, s.true_anomaly_rate, s.true_anomaly_accel)
+    # Stencil rounding ~ 16 eps |angle| / h^2 ~ 1e-14 rad/s^2 for angles up to 20 rad.
+    np.testing.assert_allclose(-second(phi), kepler, atol=3e-14)
+    np.testing.assert_allclose(second(theta), paper, atol=3e-14)
+    assert np.max(np.abs(paper)) / np.max(np.abs(kepler)) == pytest.approx(3.0, abs=0.1)
+    assert np.dot(kepler, paper) / np.dot(kepler, kepler) == pytest.approx(-3.0, abs=0.1)
+
+
+def test_moments_follow_the_paper_equations(dipte_orbit):
+    v, c = dipte.Vehicle(0.01, 0.1, 0.042), dipte.AeroCoefficients(-7.0, -3.0, -1.635)
+    model = dipte.make_model(dipte_orbit, vehicle=v, coefficients=c)
+    t = np.linspace(0, model.period, 101)
+    m = model.at_times(t)
+    env = dipte.sample_exact(dipte_orbit, dipte.DensityProfile.embedded(), t)
+    Q = 0.5 * env.density * env.speed**2
+    np.testing.assert_allclose(m.pitch_rate_moment, Q * 0.01 * 0.1**2 * -7.0 / (2 * 0.042 * env.speed), rtol=1e-13)
+    np.testing.assert_allclose(m.alpha_rate_moment, Q * 0.01 * 0.1**2 * -3.0 / (2 * 0.042 * env.speed), rtol=1e-13)
+    np.testing.assert_allclose(m.alpha_moment, Q * 0.01 * 0.1 * -1.635 / 0.042, rtol=1e-13)
+    np.testing.assert_allclose(m.hill, -m.stiffness + m.damping_rate / 2 - m.damping**2 / 4, rtol=1e-12)
+
+
+def test_fit_and_exact_sources_agree_on_coefficients(dipte_orbit):
+    exact = dipte.make_model(dipte_orbit, source="exact")
+    fit = dipte.make_model(dipte_orbit, source="fit")
+    t = np.linspace(0, exact.period, 997)
+    a, b = exact.at_times(t), fit.at_times(t)
+    np.testing.assert_allclose(b.stiffness, a.stiffness, rtol=1e-4)
+    np.testing.assert_allclose(b.forcing, a.forcing, atol=1e-6 * np.abs(a.forcing).max())
+
+
+def test_golden_default_runs_same_as_cpp(golden):
+    for forcing, key in (("kepler", "pitch_kepler_final_alpha_rad"), ("none", "pitch_homogeneous_final_alpha_rad")):
+        run = dipte.run_pitch(dipte.make_model(forcing=forcing))
+        value, tol = golden(key)
+        assert abs(run.alpha[-1] - value) <= tol
+        assert run.history.stats.steps > 1000
+    fig = run.figures()
+    assert fig["pointing_limit_deg"] == pytest.approx(1.0)
+    assert len(fig["max_abs_alpha_per_orbit_deg"]) == 50
+
+
+def test_fit_source_run_is_fast_and_close_to_exact():
+    exact = dipte.run_pitch(dipte.make_model(forcing="none"), orbits=10)
+    fit = dipte.run_pitch(dipte.make_model(forcing="none", source="fit"), orbits=10)
+    # Density fit error 4e-5 relative moves alpha by a small fraction of its 2-deg scale.
+    assert np.max(np.abs(fit.alpha - exact.alpha)) < 1e-3 * math.radians(2) * 10
+
+
+def test_bad_pitch_input(dipte_orbit):
+    with pytest.raises(dipte.InputError, match=r"moment of inertia J \[kg m\^2\] must be > 0, got 0"):
+        dipte.make_model(vehicle=dipte.Vehicle(inertia=0.0))
+    with pytest.raises(dipte.InputError, match="C_ma must be finite"):
+        dipte.make_model(coefficients=dipte.AeroCoefficients(cma=float("nan")))
+    model = dipte.make_model()
+    with pytest.raises(dipte.InputError, match="strictly increasing"):
+        dipte.simulate_pitch(model, 0.03, 0.0, np.array([0.0, 10.0, 5.0]))
+    with pytest.raises(dipte.InputError, match="number of orbits must be > 0"):
+        dipte.run_pitch(model, orbits=0)
+    with pytest.raises(dipte.InputError, match="relative tolerance rtol must be > 0"):
+        dipte.IntegratorOptions(rtol=0.0)
+    with pytest.raises(dipte.InputError, match="forcing must be 'kepler', 'paper' or 'none'"):
+        dipte.make_model(forcing="gravity")
+    with pytest.raises(dipte.SolverError, match="CV_TOO_MUCH_WORK"):
+        dipte.run_pitch(model, orbits=1, points_per_orbit=4, options=dipte.IntegratorOptions(max_steps=10))
+    with pytest.raises(dipte.SolverError):
+        dipte.run_pitch(model, orbits=1, options=dipte.IntegratorOptions(rtol=1e-300, atol=1e-300))
+
+
+def test_python_exception_in_coefficients_propagates():
+    def bad(t):
+        if t > 10:
+            raise ZeroDivisionError("boom")
+        return (0.0, -1e-3, 0.0)
+    with pytest.raises(ZeroDivisionError, match="boom"):
+        dipte.simulate_linear(bad, 0.01, 0.0, np.linspace(0, 100, 11))
+
+
+def test_simulate_cli(tmp_path, capsys):
+    from dipte import cli
+    assert cli.main(["simulate", "--orbits", "2", "--compare", "--plot-dir", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "exact, kepler forcing" in out and "fit, kepler forcing" in out and "homogeneous" in out
+    assert (tmp_path / "pitch_history.png").stat().st_size > 10_000
+    assert (tmp_path / "phase_plane.png").stat().st_size > 10_000
+    assert cli.main(["simulate", "--orbits", "1", "--inertia-kg-m2", "-1"]) == 1
