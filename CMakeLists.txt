@@ -52,6 +52,9 @@ add_library(dipte_core STATIC
   cpp/src/model.cpp
   cpp/src/cvode.cpp
   cpp/src/pitch.cpp
+  cpp/src/magnus.cpp
+  cpp/src/floquet.cpp
+  cpp/src/sweep.cpp
   "${PROJECT_BINARY_DIR}/generated/embedded_profiles.cpp")
 add_library(dipte::core ALIAS dipte_core)
 set_target_properties(dipte_core PROPERTIES

@@ -8,4 +8,5 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_atmosphere(m);
   dipte::bindings::register_fit(m);
   dipte::bindings::register_model(m);
+  dipte::bindings::register_floquet(m);
 }

@@ -1,0 +1,84 @@
+#include <pybind11/complex.h>
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "dipte/floquet.hpp"
+#include "register.hpp"
+
+namespace py = pybind11;
+using namespace py::literals;
+
+namespace dipte::bindings {
+
+void register_floquet(py::module_& m) {
+  py::class_<PeriodicSystem, std::shared_ptr<PeriodicSystem>>(
+      m, "PeriodicSystem", "T-periodic d(t), d'(t), k(t) for Floquet analysis.")
+      .def_property_readonly("period", &PeriodicSystem::period)
+      .def_property_readonly("name", &PeriodicSystem::name)
+      .def("hill",
+           [](const PeriodicSystem& s, py::array_t<double> t) {
+             return py::vectorize([&s](double x) { return s.hill(x); })(t);
+           },
+           "t"_a, "b(t) = -k + d'/2 - d^2/4");
+  py::class_<ModelSystem, PeriodicSystem, std::shared_ptr<ModelSystem>>(m, "ModelSystem")
+      .def(py::init<PitchModel>(), "model"_a);
+  py::class_<MathieuSystem, PeriodicSystem, std::shared_ptr<MathieuSystem>>(
+      m, "MathieuSystem", "x'' + (a - 2 q cos 2t) x = 0, T = pi")
+      .def(py::init<double, double>(), "a"_a, "q"_a)
+      .def_property_readonly("a", &MathieuSystem::a)
+      .def_property_readonly("q", &MathieuSystem::q);
+  py::class_<TabulatedSystem, PeriodicSystem, std::shared_ptr<TabulatedSystem>>(
+      m, "TabulatedSystem", "d and k sampled over one period, periodic cubic splines")
+      .def(py::init<const Eigen::Ref<const Eigen::ArrayXd>&, const Eigen::Ref<const Eigen::ArrayXd>&,
+                    const Eigen::Ref<const Eigen::ArrayXd>&, double, double>(),
+           "t"_a, "damping"_a, "stiffness"_a, "period"_a, "periodicity_tolerance"_a = 0.5);
+  py::class_<SeriesSystem, PeriodicSystem, std::shared_ptr<SeriesSystem>>(m, "SeriesSystem")
+      .def(py::init<BasisSeries, BasisSeries>(), "damping"_a, "stiffness"_a);
+
+  py::class_<HillSpectrum>(m, "HillSpectrum")
+      .def_property_readonly("classification", [](const HillSpectrum& s) { return to_string(s.classification); })
+      .def_property_readonly("multipliers", [](const HillSpectrum& s) {
+        return std::vector<std::complex<double>>{s.multipliers[0], s.multipliers[1]};
+      })
+      .def_readonly("spectral_radius", &HillSpectrum::spectral_radius)
+      .def_readonly("rotation_number", &HillSpectrum::rotation_number, "per period (stable only)")
+      .def_readonly("exponent", &HillSpectrum::exponent, "arccosh(|phi|)/T (unstable only)");
+  m.def("hill_spectrum", &hill_spectrum, "phi"_a, "period"_a, "boundary_tolerance"_a = 1e-8);
+
+  py::class_<FloquetResult>(m, "FloquetResult", "Both monodromies and every check (SPEC §8).")
+      .def_readonly("hill_monodromy", &FloquetResult::hill_monodromy)
+      .def_readonly("damped_monodromy", &FloquetResult::damped_monodromy)
+      .def_readonly("phi", &FloquetResult::phi, "tr(Phi_H)/2")
+      .def_readonly("hill", &FloquetResult::hill)
+      .def_readonly("hill_det_error", &FloquetResult::hill_det_error)
+      .def_readonly("damping_integral", &FloquetResult::damping_integral)
+      .def_readonly("damped_det_error", &FloquetResult::damped_det_error)
+      .def_property_readonly("damped_multipliers", [](const FloquetResult& r) {
+        return std::vector<std::complex<double>>{r.damped_multipliers[0], r.damped_multipliers[1]};
+      })
+      .def_readonly("damped_spectral_radius", &FloquetResult::damped_spectral_radius)
+      .def_readonly("damped_multiplier_error", &FloquetResult::damped_multiplier_error)
+      .def_readonly("asymptotically_stable", &FloquetResult::asymptotically_stable)
+      .def_readonly("period", &FloquetResult::period)
+      .def_readonly("stats", &FloquetResult::stats)
+      .def_readonly("error_estimate", &FloquetResult::error_estimate);
+
+  py::class_<FastOptions>(m, "FastOptions", "Fast-path (Magnus) step grid options.")
+      .def(py::init([](double theta, int min_steps, bool error_estimate) {
+             return FastOptions{theta, min_steps, error_estimate};
+           }),
+           "theta"_a = FastOptions{}.theta, "min_steps"_a = FastOptions{}.min_steps,
+           "error_estimate"_a = FastOptions{}.error_estimate)
+      .def_readonly("theta", &FastOptions::theta)
+      .def_readonly("min_steps", &FastOptions::min_steps)
+      .def_readonly("error_estimate", &FastOptions::error_estimate);
+
+  m.def("floquet_cvode", &floquet_cvode, "system"_a, "options"_a = IntegratorOptions{},
+        "boundary_tolerance"_a = 1e-8, py::call_guard<py::gil_scoped_release>(),
+        "Reference path: CVODE integrates both monodromies over one period.");
+  m.def("floquet_fast", &floquet_fast, "system"_a, "options"_a = FastOptions{},
+        "boundary_tolerance"_a = 1e-8, py::call_guard<py::gil_scoped_release>(),
+        "Fast path: 4th-order Magnus on a fixed grid, with a Richardson error estimate.");
+}
+
+}  // namespace dipte::bindings

@@ -1,0 +1,146 @@
+#pragma once
+/// Floquet analysis of the periodic pitch equation (SPEC §8, §9b).
+/// Hill form beta'' + b(t) beta = 0, b = -k + d'/2 - d^2/4; the damped form
+/// alpha'' = d alpha' + k alpha. Periodic coefficients from the DiPTE model or from
+/// anything else T-periodic (tabulated samples, series, the Mathieu equation).
+#include <complex>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "dipte/basis_fit.hpp"
+#include "dipte/integrator.hpp"
+#include "dipte/model.hpp"
+#include "dipte/periodic_spline.hpp"
+
+namespace dipte {
+
+/// T-periodic coefficients d(t) [1/s], d'(t) [1/s^2], k(t) [1/s^2] (any consistent
+/// time unit: the Mathieu case is dimensionless).
+class PeriodicSystem {
+ public:
+  virtual ~PeriodicSystem() = default;
+  virtual double period() const = 0;
+  virtual void at(double t, double& d, double& d_rate, double& k) const = 0;
+  /// b(t) = -k + d'/2 - d^2/4.
+  double hill(double t) const;
+  /// A short description for reports ("DiPTE model (exact)", "Mathieu a=1 q=0.5", ...).
+  virtual std::string name() const = 0;
+};
+
+/// The DiPTE pitch model as a periodic system.
+class ModelSystem final : public PeriodicSystem {
+ public:
+  explicit ModelSystem(PitchModel model) : model_(std::move(model)) {}
+  double period() const override { return model_.period(); }
+  void at(double t, double& d, double& d_rate, double& k) const override;
+  std::string name() const override { return "DiPTE model (" + model_.source().name() + ")"; }
+  const PitchModel& model() const { return model_; }
+
+ private:
+  PitchModel model_;
+};
+
+/// x'' + (a - 2 q cos 2t) x = 0: b = a - 2 q cos 2t, d = 0, T = pi.
+class MathieuSystem final : public PeriodicSystem {
+ public:
+  MathieuSystem(double a, double q);
+  double period() const override;
+  void at(double t, double& d, double& d_rate, double& k) const override;
+  std::string name() const override;
+  double a() const { return a_; }
+  double q() const { return q_; }
+
+ private:
+  double a_, q_;
+};
+
+/// Coefficients tabulated over one period: t_i = i T / N (or any increasing nodes in
+/// [0, T)), interpolated by periodic cubic splines; d' from d's spline.
+class TabulatedSystem final : public PeriodicSystem {
+ public:
+  /// damping d(t_i) [1/s] and stiffness k(t_i) [1/s^2]. The samples must describe a
+  /// periodic function: a jump between the last sample and the first larger than
+  /// `periodicity_tolerance` times the data's range is rejected (InputError).
+  TabulatedSystem(const Eigen::Ref<const Eigen::ArrayXd>& t, const Eigen::Ref<const Eigen::ArrayXd>& damping,
+                  const Eigen::Ref<const Eigen::ArrayXd>& stiffness, double period,
+                  double periodicity_tolerance = 0.5);
+  double period() const override { return period_; }
+  void at(double t, double& d, double& d_rate, double& k) const override;
+  std::string name() const override { return "tabulated coefficients"; }
+
+ private:
+  double period_;
+  PeriodicSpline d_, k_;
+};
+
+/// d(t) and k(t) given as fitted series (SPEC §4).
+class SeriesSystem final : public PeriodicSystem {
+ public:
+  SeriesSystem(BasisSeries damping, BasisSeries stiffness);
+  double period() const override { return d_.period(); }
+  void at(double t, double& d, double& d_rate, double& k) const override;
+  std::string name() const override { return "series coefficients"; }
+
+ private:
+  BasisSeries d_, k_;
+};
+
+/// Hill class of the monodromy (SPEC §8).
+enum class StabilityClass {
+  stable,           ///< |phi| < 1: elliptic, bounded
+  unstable,         ///< phi > 1: hyperbolic
+  period_doubling,  ///< phi < -1: unstable, multipliers negative
+  boundary,         ///< | |phi| - 1 | <= boundary tolerance
+};
+std::string to_string(StabilityClass c);
+
+/// Classification and derived figures of phi = tr(Phi_H) / 2.
+struct HillSpectrum {
+  StabilityClass classification;
+  std::complex<double> multipliers[2];  ///< rho_1,2 = phi +- sqrt(phi^2 - 1)
+  double spectral_radius;               ///< max |rho| (1 when |phi| <= 1)
+  double rotation_number;               ///< arccos(phi) / pi per period (stable; else nan)
+  double exponent;                      ///< arccosh(|phi|) / T [1/time unit] (unstable; else 0)
+};
+HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance);
+
+/// A Floquet analysis: both monodromies and every check.
+struct FloquetResult {
+  Eigen::Matrix2d hill_monodromy;     ///< Phi_H
+  Eigen::Matrix2d damped_monodromy;   ///< Phi_D
+  double phi;                         ///< tr(Phi_H) / 2
+  HillSpectrum hill;
+  double hill_det_error;              ///< |det Phi_H - 1| (Liouville: 0)
+  double damping_integral;            ///< int_0^T d dt [-]
+  double damped_det_error;            ///< |det Phi_D / exp(int d) - 1|
+  std::complex<double> damped_multipliers[2];  ///< eigenvalues of Phi_D
+  double damped_spectral_radius;      ///< max |lambda_D|
+  double damped_multiplier_error;     ///< max_i | |lambda_i| - exp(int d / 2) |rho_i| | / max|lambda|
+  bool asymptotically_stable;         ///< max |lambda_D| < 1
+  double period;                      ///< T
+  IntegratorStats stats;              ///< CVODE's (reference path); zeros for the fast path
+  double error_estimate;              ///< fast path: Richardson estimate of |delta phi|; CVODE: nan
+};
+
+/// Reference path: CVODE integrates Phi_H' = [[0,1],[-b,0]] Phi_H, Phi_D' = [[0,1],[k,d]] Phi_D
+/// and int d over one period from the identity (one 9-state system).
+FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOptions& options = {},
+                            double boundary_tolerance = 1e-8);
+
+/// Fast path options: a fixed step grid for 4th-order Magnus steps (SPEC §8's engine
+/// for charts), with local step h chosen so that h sqrt(|b(t)|) <= theta, and never
+/// more than T / min_steps.
+struct FastOptions {
+  double theta = 0.05;       ///< max phase advance per step [rad] (accuracy knob)
+  int min_steps = 200;       ///< at least this many steps per period
+  bool error_estimate = true;  ///< also propagate on the 2h grid: Richardson estimate of |delta phi|
+};
+
+/// Fast path for one system (b tabulated at the Gauss nodes of the step grid).
+/// Phi_D follows from Phi_H exactly: Phi_D = exp(int d / 2) L Phi_H L^-1, L = [[1,0],[d(0)/2,1]].
+FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& options = {},
+                           double boundary_tolerance = 1e-8);
+
+}  // namespace dipte

@@ -1,0 +1,47 @@
+#pragma once
+// The fast path's kernel: fourth-order Magnus steps for the Hill system
+// X' = [[0, 1], [-b(t), 0]] X over one period, on a fixed step grid shared by every cell
+// of a chart, with b(t) = sum_j c_j f_j(t) a linear combination of basis functions
+// tabulated once at the two Gauss nodes of every step. Each step is
+//   Omega = (h/2)(A1 + A2) + (sqrt(3)/12) h^2 [A2, A1],   X <- exp(Omega) X,
+// and exp of the traceless 2x2 Omega is C(s) I + S(s) Omega with s = -det(Omega):
+// C = cosh(sqrt s), S = sinh(sqrt s)/sqrt s, evaluated by their (entire) Taylor series when
+// |s| is small, so the inner loop is polynomial and vectorises across cells. det exp = 1
+// exactly: the propagator is symplectic, like the true flow.
+#include <functional>
+#include <vector>
+
+namespace dipte::detail {
+
+struct MagnusTable {
+  double period = 0;
+  int functions = 0;        // J
+  std::vector<double> h;    // step sizes, summing to the period
+  std::vector<double> f;    // f[(2 i + g) J + j]: basis j at Gauss node g of step i
+};
+
+// Steps with h(t) sqrt(bound(t)) ~ theta (at most period / min_steps), placed by
+// equidistributing sqrt(bound)/theta + min_steps/period over [0, period].
+std::vector<double> design_steps(double period, const std::function<double(double)>& bound,
+                                 double theta, int min_steps);
+
+// The table of J basis functions, basis(t, out[J]), at the Gauss nodes of the steps h.
+MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
+                     const std::function<void(double, double*)>& basis);
+
+// Pairs of steps merged: the 2h grid for Richardson's error estimate.
+std::vector<double> coarsen(const std::vector<double>& h);
+
+// Cells per batch: the lanes of the vectorised loop. Results never depend on a cell's
+// batch (every lane runs the same IEEE operations), so charts are bit-identical for
+// any thread count and any batching.
+inline constexpr int kLanes = 8;
+
+// Propagates `cells` <= kLanes cells with b = sum_{j < functions} c[cell functions + j] f_j
+// (the table may hold more functions than b uses, e.g. for quadratures). Writes per cell
+// the monodromy (4 values, row major) and min over the Gauss nodes of b (for Lyapunov's
+// b >= 0). A cell whose propagator overflows double range gets +-inf or nan in its monodromy.
+void propagate(const MagnusTable& table, int functions, int cells, const double* c,
+               double* monodromy, double* min_b);
+
+}  // namespace dipte::detail

@@ -1,0 +1,241 @@
+#include "dipte/floquet.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
+
+#include "detail/cvode.hpp"
+#include "detail/magnus.hpp"
+#include "dipte/errors.hpp"
+
+namespace dipte {
+
+double PeriodicSystem::hill(double t) const {
+  double d, d1, k;
+  at(t, d, d1, k);
+  return -k + 0.5 * d1 - 0.25 * d * d;
+}
+
+void ModelSystem::at(double t, double& d, double& d_rate, double& k) const {
+  const PitchCoefficients c = model_.at(t);
+  d = c.damping, d_rate = c.damping_rate, k = c.stiffness;
+}
+
+MathieuSystem::MathieuSystem(double a, double q) : a_(a), q_(q) {
+  require_finite(a, "Mathieu a");
+  require_finite(q, "Mathieu q");
+}
+
+double MathieuSystem::period() const { return pi; }
+
+void MathieuSystem::at(double t, double& d, double& d_rate, double& k) const {
+  d = 0, d_rate = 0, k = -(a_ - 2 * q_ * std::cos(2 * t));
+}
+
+std::string MathieuSystem::name() const {
+  return "Mathieu a = " + format_value(a_) + ", q = " + format_value(q_);
+}
+
+namespace {
+
+void require_periodic_samples(const Eigen::ArrayXd& y, const std::string& what, double tolerance) {
+  const double range = y.maxCoeff() - y.minCoeff();
+  if (y.size() < 3) return;
+  // The wrap-around step compared with the largest step between neighbours inside.
+  double largest = 0;
+  for (Eigen::Index i = 1; i < y.size(); ++i) largest = std::max(largest, std::abs(y[i] - y[i - 1]));
+  const double wrap = std::abs(y[0] - y[y.size() - 1]);
+  if (range > 0 && wrap > largest * (1 + 1e-12) && wrap > tolerance * range) {
+    throw InputError("tabulated " + what + " is not periodic: the step from the last sample to the first (" +
+                     format_value(wrap) + ") exceeds " + format_value(tolerance) +
+                     " of the data's range (" + format_value(range) +
+                     ") and every step between neighbours; sample one period, without repeating t = T");
+  }
+}
+
+}  // namespace
+
+TabulatedSystem::TabulatedSystem(const Eigen::Ref<const Eigen::ArrayXd>& t,
+                                 const Eigen::Ref<const Eigen::ArrayXd>& damping,
+                                 const Eigen::Ref<const Eigen::ArrayXd>& stiffness, double period,
+                                 double periodicity_tolerance)
+    : period_(period),
+      d_(t, damping, period, FitTarget::linear),
+      k_(t, stiffness, period, FitTarget::linear) {
+  require_periodic_samples(damping, "damping d(t)", periodicity_tolerance);
+  require_periodic_samples(stiffness, "stiffness k(t)", periodicity_tolerance);
+}
+
+void TabulatedSystem::at(double t, double& d, double& d_rate, double& k) const {
+  double d2, k1, k2;
+  d_.evaluate(t, d, d_rate, d2);
+  k_.evaluate(t, k, k1, k2);
+}
+
+SeriesSystem::SeriesSystem(BasisSeries damping, BasisSeries stiffness)
+    : d_(std::move(damping)), k_(std::move(stiffness)) {
+  if (std::abs(d_.period() - k_.period()) > 1e-12 * d_.period()) {
+    throw InputError("series system: d has period " + format_value(d_.period()) + " but k has " +
+                     format_value(k_.period()));
+  }
+}
+
+void SeriesSystem::at(double t, double& d, double& d_rate, double& k) const {
+  double d2, k1, k2;
+  d_.evaluate(t, d, d_rate, d2);
+  k_.evaluate(t, k, k1, k2);
+}
+
+std::string to_string(StabilityClass c) {
+  switch (c) {
+    case StabilityClass::stable: return "stable";
+    case StabilityClass::unstable: return "unstable";
+    case StabilityClass::period_doubling: return "period_doubling";
+    case StabilityClass::boundary: return "boundary";
+  }
+  return "?";
+}
+
+HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance) {
+  HillSpectrum s;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double a = std::abs(phi);
+  if (std::isnan(phi)) throw SolverError("Floquet: phi = tr(Phi_H)/2 is nan");
+  if (std::abs(a - 1) <= boundary_tolerance) {
+    s.classification = StabilityClass::boundary;
+  } else if (a < 1) {
+    s.classification = StabilityClass::stable;
+  } else {
+    s.classification = phi > 0 ? StabilityClass::unstable : StabilityClass::period_doubling;
+  }
+  if (a <= 1) {
+    const double im = std::sqrt(1 - phi * phi);
+    s.multipliers[0] = {phi, im};
+    s.multipliers[1] = {phi, -im};
+    s.spectral_radius = 1;
+    s.rotation_number = std::acos(phi) / pi;
+    s.exponent = 0;
+  } else {
+    // phi +- sqrt(phi^2 - 1) without cancellation: the small root is 1 / the large one.
+    const double big = phi + std::copysign(std::sqrt((a - 1) * (a + 1)), phi);
+    s.multipliers[0] = big;
+    s.multipliers[1] = 1 / big;
+    s.spectral_radius = std::abs(big);
+    s.rotation_number = nan;
+    s.exponent = std::acosh(a) / period;
+  }
+  if (s.classification == StabilityClass::boundary) s.rotation_number = a <= 1 ? s.rotation_number : (phi > 0 ? 0.0 : 1.0);
+  return s;
+}
+
+namespace {
+
+// Fills every derived field from the two monodromies and int d.
+FloquetResult assemble(const Eigen::Matrix2d& hill, const Eigen::Matrix2d& damped,
+                       double damping_integral, double period, double boundary_tolerance) {
+  FloquetResult r;
+  r.hill_monodromy = hill;
+  r.damped_monodromy = damped;
+  r.period = period;
+  r.phi = 0.5 * hill.trace();
+  r.hill = hill_spectrum(r.phi, period, boundary_tolerance);
+  r.hill_det_error = std::abs(hill.determinant() - 1);
+  r.damping_integral = damping_integral;
+  r.damped_det_error = std::abs(damped.determinant() / std::exp(damping_integral) - 1);
+  const Eigen::EigenSolver<Eigen::Matrix2d> eig(damped);
+  const auto lambda = eig.eigenvalues();
+  r.damped_multipliers[0] = lambda[0];
+  r.damped_multipliers[1] = lambda[1];
+  r.damped_spectral_radius = std::max(std::abs(lambda[0]), std::abs(lambda[1]));
+  // |lambda_i| = exp(int d / 2) |rho_i| (sorted by modulus).
+  const double scale = std::exp(0.5 * damping_integral);
+  double l_lo = std::abs(lambda[0]), l_hi = std::abs(lambda[1]);
+  if (l_lo > l_hi) std::swap(l_lo, l_hi);
+  double r_lo = std::abs(r.hill.multipliers[0]), r_hi = std::abs(r.hill.multipliers[1]);
+  if (r_lo > r_hi) std::swap(r_lo, r_hi);
+  r.damped_multiplier_error =
+      std::max(std::abs(l_lo - scale * r_lo), std::abs(l_hi - scale * r_hi)) / r.damped_spectral_radius;
+  r.asymptotically_stable = r.damped_spectral_radius < 1;
+  r.error_estimate = std::numeric_limits<double>::quiet_NaN();
+  return r;
+}
+
+struct CvodeUser {
+  const PeriodicSystem* system;
+};
+
+void monodromy_rhs(double t, const double* y, double* ydot, void* user) {
+  const PeriodicSystem& s = *static_cast<CvodeUser*>(user)->system;
+  double d, d1, k;
+  s.at(t, d, d1, k);
+  const double b = -k + 0.5 * d1 - 0.25 * d * d;
+  for (int col = 0; col < 2; ++col) {
+    const double* x = y + 2 * col;  // Hill column: (x, x')
+    ydot[2 * col] = x[1];
+    ydot[2 * col + 1] = -b * x[0];
+    const double* z = y + 4 + 2 * col;  // damped column: (z, z')
+    ydot[4 + 2 * col] = z[1];
+    ydot[4 + 2 * col + 1] = k * z[0] + d * z[1];
+  }
+  ydot[8] = d;
+}
+
+}  // namespace
+
+FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOptions& options,
+                            double boundary_tolerance) {
+  const double T = system.period();
+  require_positive(T, "period T");
+  CvodeUser user{&system};
+  detail::Cvode cvode(9, options, &monodromy_rhs, &user);
+  double y[9] = {1, 0, 0, 1, 1, 0, 0, 1, 0};
+  cvode.reset(0, y);
+  cvode.advance(T, y);
+  Eigen::Matrix2d hill, damped;
+  hill << y[0], y[2], y[1], y[3];
+  damped << y[4], y[6], y[5], y[7];
+  FloquetResult r = assemble(hill, damped, y[8], T, boundary_tolerance);
+  r.stats = cvode.stats();
+  return r;
+}
+
+FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& options,
+                           double boundary_tolerance) {
+  const double T = system.period();
+  require_positive(T, "period T");
+  auto basis = [&](double t, double* f) {
+    double d, d1, k;
+    system.at(t, d, d1, k);
+    f[0] = -k + 0.5 * d1 - 0.25 * d * d;
+    f[1] = d;
+  };
+  const std::vector<double> h = detail::design_steps(
+      T, [&](double t) { return std::abs(system.hill(t)); }, options.theta, options.min_steps);
+  const detail::MagnusTable table = detail::tabulate(T, h, 2, basis);
+  const double c[1] = {1.0};
+  double m[4], min_b;
+  detail::propagate(table, 1, 1, c, m, &min_b);
+  // int d by the 2-point Gauss rule on the same steps (the d values are in the table).
+  double integral = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) integral += 0.5 * h[i] * (table.f[4 * i + 1] + table.f[4 * i + 3]);
+  double d0, d01, k0;
+  system.at(0, d0, d01, k0);
+  Eigen::Matrix2d hill;
+  hill << m[0], m[1], m[2], m[3];
+  Eigen::Matrix2d L, Linv;
+  L << 1, 0, 0.5 * d0, 1;
+  Linv << 1, 0, -0.5 * d0, 1;
+  const Eigen::Matrix2d damped = std::exp(0.5 * integral) * (L * hill * Linv);
+  FloquetResult r = assemble(hill, damped, integral, T, boundary_tolerance);
+  if (options.error_estimate) {
+    const detail::MagnusTable coarse = detail::tabulate(T, detail::coarsen(h), 2, basis);
+    double mc[4], unused;
+    detail::propagate(coarse, 1, 1, c, mc, &unused);
+    // Fourth order: phi_h - phi_exact ~ (phi_2h - phi_h) / 15.
+    r.error_estimate = std::abs(0.5 * (mc[0] + mc[3]) - r.phi) / 15;
+  }
+  return r;
+}
+
+}  // namespace dipte
