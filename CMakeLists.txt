@@ -55,6 +55,7 @@ add_library(dipte_core STATIC
   cpp/src/magnus.cpp
   cpp/src/floquet.cpp
   cpp/src/sweep.cpp
+  cpp/src/lyapunov.cpp
   "${PROJECT_BINARY_DIR}/generated/embedded_profiles.cpp")
 add_library(dipte::core ALIAS dipte_core)
 set_target_properties(dipte_core PROPERTIES

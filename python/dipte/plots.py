@@ -135,3 +135,42 @@ def plot_moments(models, path, labels=None, points: int = 2001) -> Path:
     axes[0].legend(fontsize=8)
     axes[-1].set_xlabel("time since apogee t [min]")
     return save_figure(fig, path)
+
+
+def plot_chart(chart, path, x: str = None, y: str = None, design_point=None, title: str = None) -> Path:
+    """A 2-D stability chart: log10 of the damped spectral radius max |lambda_D| per orbit
+    (< 0: asymptotically stable; colour), the Hill boundary |phi| = 1 (black), Lyapunov's
+    sufficient region (hatched, white outline) and the design point (star)."""
+    names = list(chart.axes)
+    if len(names) != 2:
+        raise ValueError(f"plot_chart needs a 2-D chart, got axes {names}")
+    x = x or names[0]
+    y = y or names[1]
+    Z = {k: getattr(chart, k) for k in ("phi", "damped_spectral_radius", "lyapunov")}
+    if names.index(x) == 0:  # arrays are [y, x] for pcolormesh
+        Z = {k: v.T for k, v in Z.items()}
+    X, Y = chart.axes[x], chart.axes[y]
+    measure = np.log10(np.maximum(Z["damped_spectral_radius"], 1e-300))
+    limit = max(1e-6, float(np.nanmax(np.abs(measure[np.isfinite(measure)]), initial=0)))
+    # Damping per orbit is tiny (1e-6) beside parametric growth (1e-1): a symmetric log
+    # scale shows both, blue for damped and red for growing.
+    norm = matplotlib.colors.SymLogNorm(linthresh=1e-8, vmin=-limit, vmax=limit, base=10)
+    fig, ax = plt.subplots(figsize=(8, 6))
+    mesh = ax.pcolormesh(X, Y, np.clip(measure, -limit, limit), cmap="RdBu_r", norm=norm, shading="nearest")
+    fig.colorbar(mesh, ax=ax, label="log10 max |lambda_D| per period (< 0: damped; symmetric log scale)")
+    absphi = np.abs(Z["phi"])
+    if np.nanmin(absphi) < 1 < np.nanmax(absphi):
+        ax.contour(X, Y, absphi, levels=[1.0], colors="k", linewidths=1.0)
+    if Z["lyapunov"].any():
+        ax.contourf(X, Y, Z["lyapunov"].astype(float), levels=[0.5, 1.5], colors="none", hatches=["//"])
+        ax.contour(X, Y, Z["lyapunov"].astype(float), levels=[0.5], colors="w", linewidths=1.2)
+    if design_point is not None:
+        ax.plot(design_point[0], design_point[1], "*", ms=14, mfc="gold", mec="k", label="design point")
+        ax.legend(loc="lower left", fontsize=8)
+    labels = {"cma": "pitch stiffness C_ma [-]", "damping_sum": "pitch damping w = C_mq + C_madot [-]",
+              "inertia": "moment of inertia J [kg m^2]", "density_scale": "density scale factor [-]",
+              "perigee_km": "perigee altitude [km]", "apogee_km": "apogee altitude [km]", "a": "a", "q": "q"}
+    ax.set_xlabel(labels.get(x, x))
+    ax.set_ylabel(labels.get(y, y))
+    ax.set_title(title or f"Stability chart ({chart.cells} cells; black: |phi| = 1, hatched: Lyapunov)")
+    return save_figure(fig, path)

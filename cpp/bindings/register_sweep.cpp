@@ -1,0 +1,165 @@
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "dipte/lyapunov.hpp"
+#include "dipte/sweep.hpp"
+#include "register.hpp"
+
+namespace py = pybind11;
+using namespace py::literals;
+
+namespace dipte::bindings {
+namespace {
+
+// Moves a vector into a NumPy array of the chart's shape without copying.
+template <class T>
+py::array_t<T> to_numpy(std::vector<T>&& v, const std::vector<std::size_t>& shape) {
+  auto* heap = new std::vector<T>(std::move(v));
+  py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  std::vector<py::ssize_t> dims(shape.begin(), shape.end());
+  return py::array_t<T>(dims, heap->data(), owner);
+}
+
+// Runs a sweep with the GIL released; progress and Ctrl-C are handled on the calling
+// thread, which takes the GIL only for the callback.
+template <class Spec, class Fn>
+py::dict run(const Spec& spec, const py::object& progress, Fn sweep) {
+  bool interrupted = false;
+  const SweepProgress callback = [&](std::size_t done, std::size_t total) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      interrupted = true;
+      return false;
+    }
+    if (!progress.is_none()) progress(done, total);
+    return true;
+  };
+  ChartResult r;
+  try {
+    py::gil_scoped_release release;
+    r = sweep(spec, callback);
+  } catch (const Cancelled&) {
+    if (interrupted) throw py::error_already_set();
+    throw;
+  }
+  py::dict out;
+  py::list axes;
+  for (const auto& a : r.axes) axes.append(py::make_tuple(a.name, py::array_t<double>(a.values.size(), a.values.data())));
+  out["axes"] = axes;
+  out["phi"] = to_numpy(std::move(r.phi), r.shape);
+  out["damped_spectral_radius"] = to_numpy(std::move(r.damped_spectral_radius), r.shape);
+  out["error_estimate"] = to_numpy(std::move(r.error_estimate), r.shape);
+  out["hill_class"] = to_numpy(std::move(r.hill_class), r.shape);
+  out["lyapunov"] = to_numpy(std::move(r.lyapunov), r.shape);
+  py::dict inputs;
+  for (const auto& [k, v] : r.inputs) inputs[py::str(k)] = v;
+  out["inputs"] = inputs;
+  out["steps_per_period"] = r.steps_per_period;
+  out["seconds"] = r.seconds;
+  out["threads"] = r.threads;
+  return out;
+}
+
+}  // namespace
+
+void register_sweep(py::module_& m) {
+  static py::exception<Cancelled> cancelled(m, "Cancelled", m.attr("Error"));
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Cancelled& e) {
+      py::set_error(cancelled, e.what());
+    }
+  });
+
+  py::class_<SweepAxis>(m, "SweepAxis", "A chart axis: parameter name and values.")
+      .def(py::init([](std::string name, std::vector<double> values) { return SweepAxis{std::move(name), std::move(values)}; }),
+           "name"_a, "values"_a)
+      .def_readonly("name", &SweepAxis::name)
+      .def_readonly("values", &SweepAxis::values);
+  m.def("linear_axis", &linear_axis, "name"_a, "start"_a, "stop"_a, "n"_a);
+  m.def("log_axis", &log_axis, "name"_a, "start"_a, "stop"_a, "n"_a);
+  m.def("chart_bytes", &chart_bytes, "cells"_a);
+
+  py::class_<DipteChartSpec>(m, "DipteChartSpec", "A DiPTE stability chart (SPEC §9).")
+      .def(py::init([](std::vector<SweepAxis> axes, double apogee_km, double perigee_km,
+                       const DensityProfile& profile, const std::string& source,
+                       const Vehicle& vehicle, const AeroCoefficients& coefficients,
+                       double density_scale, const std::string& path, const FastOptions& fast,
+                       const IntegratorOptions& cvode, double boundary_tolerance,
+                       std::size_t max_memory_bytes, int threads, int fit_samples,
+                       const std::string& fit_sampling) {
+             DipteChartSpec s;
+             s.axes = std::move(axes);
+             s.apogee_km = apogee_km, s.perigee_km = perigee_km;
+             s.profile = profile;
+             s.source = source;
+             s.fit.samples = fit_samples;
+             s.fit.sampling = parse_sampling(fit_sampling);
+             s.vehicle = vehicle, s.coefficients = coefficients, s.density_scale = density_scale;
+             s.path = parse_sweep_path(path);
+             s.fast = fast, s.cvode = cvode;
+             s.boundary_tolerance = boundary_tolerance;
+             s.max_memory_bytes = max_memory_bytes;
+             s.threads = threads;
+             return s;
+           }),
+           "axes"_a = DipteChartSpec{}.axes, "apogee_km"_a = 700.0, "perigee_km"_a = 200.0,
+           "profile"_a = DensityProfile::embedded(), "source"_a = "exact", "vehicle"_a = Vehicle{},
+           "coefficients"_a = AeroCoefficients{}, "density_scale"_a = 1.0, "path"_a = "fast",
+           "fast"_a = DipteChartSpec{}.fast, "cvode"_a = DipteChartSpec{}.cvode,
+           "boundary_tolerance"_a = 1e-8, "max_memory_bytes"_a = DipteChartSpec{}.max_memory_bytes,
+           "threads"_a = 0, "fit_samples"_a = 502, "fit_sampling"_a = "uniform")
+      .def_readonly("axes", &DipteChartSpec::axes)
+      .def_readonly("threads", &DipteChartSpec::threads);
+  m.def("sweep_dipte",
+        [](const DipteChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_dipte); },
+        "spec"_a, "progress"_a = py::none(),
+        "Floquet analysis at every cell of a DiPTE chart; progress(done, total) is called "
+        "about every 0.2 s; Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.");
+
+  py::class_<MathieuChartSpec>(m, "MathieuChartSpec", "A chart of x'' + (a - 2q cos 2t) x = 0.")
+      .def(py::init([](std::vector<SweepAxis> axes, const std::string& path, const FastOptions& fast,
+                       const IntegratorOptions& cvode, double boundary_tolerance, int threads) {
+             MathieuChartSpec s;
+             s.axes = std::move(axes);
+             s.path = parse_sweep_path(path);
+             s.fast = fast, s.cvode = cvode, s.boundary_tolerance = boundary_tolerance, s.threads = threads;
+             return s;
+           }),
+           "axes"_a = MathieuChartSpec{}.axes, "path"_a = "fast", "fast"_a = MathieuChartSpec{}.fast,
+           "cvode"_a = MathieuChartSpec{}.cvode, "boundary_tolerance"_a = 1e-8, "threads"_a = 0);
+  m.def("sweep_mathieu",
+        [](const MathieuChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_mathieu); },
+        "spec"_a, "progress"_a = py::none());
+
+  py::class_<LyapunovCoefficients>(m, "LyapunovCoefficients", "I1, I2, k1, k2, k3 by one quadrature.")
+      .def_readonly("I1", &LyapunovCoefficients::I1)
+      .def_readonly("I2", &LyapunovCoefficients::I2)
+      .def_readonly("k1", &LyapunovCoefficients::k1)
+      .def_readonly("k2", &LyapunovCoefficients::k2)
+      .def_readonly("k3", &LyapunovCoefficients::k3);
+  py::class_<LyapunovReduction>(m, "LyapunovReduction", "Lyapunov's criterion and the paper's reduction.")
+      .def_readonly("trapezoid", &LyapunovReduction::trapezoid)
+      .def_readonly("boole", &LyapunovReduction::boole)
+      .def_readonly("adaptive", &LyapunovReduction::adaptive)
+      .def_readonly("samples", &LyapunovReduction::samples)
+      .def_readonly("period", &LyapunovReduction::period)
+      .def_readonly("damping_sum", &LyapunovReduction::damping_sum)
+      .def_readonly("cma", &LyapunovReduction::cma)
+      .def_readonly("hill_integral", &LyapunovReduction::hill_integral)
+      .def_readonly("lyapunov_number", &LyapunovReduction::lyapunov_number)
+      .def_readonly("min_hill", &LyapunovReduction::min_hill)
+      .def_readonly("hypothesis_holds", &LyapunovReduction::hypothesis_holds)
+      .def_readonly("admissible", &LyapunovReduction::admissible)
+      .def_readonly("lyapunov_stable", &LyapunovReduction::lyapunov_stable)
+      .def_readonly("cma_low", &LyapunovReduction::cma_low)
+      .def_readonly("cma_high", &LyapunovReduction::cma_high)
+      .def_readonly("discriminant", &LyapunovReduction::discriminant)
+      .def_readonly("w1", &LyapunovReduction::w1)
+      .def_readonly("w2", &LyapunovReduction::w2);
+  m.def("lyapunov_reduction", &lyapunov_reduction, "model"_a, "samples"_a = 504);
+}
+
+}  // namespace dipte::bindings

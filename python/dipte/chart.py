@@ -1,0 +1,159 @@
+"""Stability charts (SPEC §9) from Python: run, save, load. The engine does the work
+(dipte._core.sweep_dipte / sweep_mathieu, GIL released, Ctrl-C stops it); this module
+records the inputs beside the arrays and writes files atomically."""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import _core
+
+CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
+
+#: Chart arrays, in the order files hold them.
+FIELDS = ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov")
+
+
+@dataclass
+class Chart:
+    """A chart: axes (name -> values, C order, last axis fastest) and one array per field."""
+
+    axes: dict
+    phi: np.ndarray
+    damped_spectral_radius: np.ndarray
+    error_estimate: np.ndarray
+    hill_class: np.ndarray
+    lyapunov: np.ndarray
+    inputs: dict = field(default_factory=dict)
+    seconds: float = float("nan")
+    steps_per_period: int = 0
+    threads: int = 0
+
+    @classmethod
+    def from_result(cls, result: dict) -> "Chart":
+        return cls(axes={name: np.asarray(values) for name, values in result["axes"]},
+                   **{k: result[k] for k in FIELDS}, inputs=dict(result["inputs"]),
+                   seconds=result["seconds"], steps_per_period=result["steps_per_period"],
+                   threads=result["threads"])
+
+    @property
+    def shape(self) -> tuple:
+        return self.phi.shape
+
+    @property
+    def cells(self) -> int:
+        return int(self.phi.size)
+
+    def fraction(self, name: str) -> float:
+        """Share of cells in Hill class `name` (stable, unstable, period_doubling, boundary)."""
+        return float(np.mean(self.hill_class == CLASS_NAMES.index(name)))
+
+    def save_npz(self, path) -> Path:
+        """NumPy .npz: every field, the axes as axis_<name>, inputs as JSON text."""
+        arrays = {k: getattr(self, k) for k in FIELDS}
+        arrays.update({f"axis_{n}": v for n, v in self.axes.items()})
+        arrays["axis_names"] = np.array(list(self.axes))
+        arrays["inputs_json"] = np.array(json.dumps(self.inputs))
+        buffer = io.BytesIO()
+        np.savez(buffer, **arrays)
+        return _atomic_write(path, buffer.getvalue())
+
+    def save_csv(self, path) -> Path:
+        """CSV: one row per cell, one column per axis and per field; inputs as # comments."""
+        text = io.StringIO()
+        for k, v in self.inputs.items():
+            text.write(f"# {k} = {v}\n")
+        writer = csv.writer(text, lineterminator="\n")
+        names = list(self.axes)
+        writer.writerow(names + ["phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov"])
+        grids = np.meshgrid(*[self.axes[n] for n in names], indexing="ij")
+        cols = [g.ravel() for g in grids] + [getattr(self, k).ravel() for k in FIELDS]
+        for row in zip(*cols):
+            writer.writerow([repr(float(x)) if isinstance(x, (float, np.floating)) else int(x) for x in row])
+        return _atomic_write(path, text.getvalue().encode())
+
+    @classmethod
+    def load_npz(cls, path) -> "Chart":
+        with np.load(path) as z:
+            names = [str(n) for n in z["axis_names"]]
+            return cls(axes={n: z[f"axis_{n}"] for n in names}, **{k: z[k] for k in FIELDS},
+                       inputs=json.loads(str(z["inputs_json"])))
+
+
+def _atomic_write(path, data: bytes) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+    return path
+
+
+class _Progress:
+    """A one-line progress report on stderr (silent when quiet or not a terminal)."""
+
+    def __init__(self, label: str, quiet: bool):
+        self.label, self.quiet, self.start = label, quiet, time.perf_counter()
+
+    def __call__(self, done: int, total: int) -> None:
+        if self.quiet:
+            return
+        elapsed = time.perf_counter() - self.start
+        rate = done / elapsed if elapsed > 0 else 0
+        eta = (total - done) / rate if rate > 0 else float("nan")
+        sys.stderr.write(f"\r{self.label}: {done}/{total} cells ({100 * done / total:5.1f} %), "
+                         f"{elapsed:6.1f} s, about {eta:5.1f} s left ")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if not self.quiet and time.perf_counter() - self.start > 1:
+            sys.stderr.write("\n")
+
+
+def axis(name: str, start: float, stop: float, n: int, scale: str = "linear") -> _core.SweepAxis:
+    """An axis of n values from start to stop, 'linear' or 'log' spaced."""
+    if scale == "linear":
+        return _core.linear_axis(name, start, stop, n)
+    if scale == "log":
+        return _core.log_axis(name, start, stop, n)
+    raise _core.InputError(f"axis '{name}': scale must be 'linear' or 'log', got {scale!r}")
+
+
+def stability_chart(axes=None, quiet: bool = True, **spec) -> Chart:
+    """A DiPTE chart. axes: SweepAxis list (default C_ma in [-10, 0] x w in [-50, 0],
+    101 x 101); spec: the keyword arguments of DipteChartSpec (apogee_km, perigee_km,
+    profile, source, vehicle, coefficients, density_scale, path, fast, cvode,
+    boundary_tolerance, max_memory_bytes, threads, fit_samples, fit_sampling)."""
+    if axes is not None:
+        spec["axes"] = list(axes)
+    progress = _Progress("stability chart", quiet)
+    try:
+        return Chart.from_result(_core.sweep_dipte(_core.DipteChartSpec(**spec), progress))
+    finally:
+        progress.close()
+
+
+def mathieu_chart(axes=None, quiet: bool = True, **spec) -> Chart:
+    """A Mathieu chart over axes 'a' and 'q' (default a in [0, 20] x q in [0, 10])."""
+    if axes is not None:
+        spec["axes"] = list(axes)
+    progress = _Progress("Mathieu chart", quiet)
+    try:
+        return Chart.from_result(_core.sweep_mathieu(_core.MathieuChartSpec(**spec), progress))
+    finally:
+        progress.close()
