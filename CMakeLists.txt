@@ -56,6 +56,8 @@ add_library(dipte_core STATIC
   cpp/src/floquet.cpp
   cpp/src/sweep.cpp
   cpp/src/lyapunov.cpp
+  cpp/src/config.cpp
+  cpp/src/chart_io.cpp
   "${PROJECT_BINARY_DIR}/generated/embedded_profiles.cpp")
 add_library(dipte::core ALIAS dipte_core)
 set_target_properties(dipte_core PROPERTIES
@@ -78,6 +80,10 @@ target_compile_options(dipte_core PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 if(DIPTE_NATIVE)
   target_compile_options(dipte_core PRIVATE -march=native)
+endif()
+
+if(DIPTE_BUILD_APPS)
+  add_subdirectory(cpp/apps)
 endif()
 
 if(DIPTE_BUILD_PYTHON)

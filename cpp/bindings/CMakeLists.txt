@@ -6,7 +6,8 @@ pybind11_add_module(_core MODULE
   register_fit.cpp
   register_model.cpp
   register_floquet.cpp
-  register_sweep.cpp)
+  register_sweep.cpp
+  register_config.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION dipte)

@@ -10,4 +10,5 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_model(m);
   dipte::bindings::register_floquet(m);
   dipte::bindings::register_sweep(m);
+  dipte::bindings::register_config(m);
 }

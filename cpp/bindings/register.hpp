@@ -10,4 +10,5 @@ void register_fit(pybind11::module_& m);
 void register_model(pybind11::module_& m);
 void register_floquet(pybind11::module_& m);
 void register_sweep(pybind11::module_& m);
+void register_config(pybind11::module_& m);
 }  // namespace dipte::bindings

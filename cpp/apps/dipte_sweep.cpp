@@ -1,0 +1,120 @@
+// dipte_sweep: a DiPTE stability chart from a TOML configuration, without Python.
+// Exit codes: 0 done, 1 error (including Ctrl-C), 2 usage.
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "dipte/chart_io.hpp"
+#include "dipte/config.hpp"
+#include "dipte/errors.hpp"
+#include "dipte/sweep.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t interrupted = 0;
+void on_signal(int) { interrupted = 1; }
+
+void usage(std::FILE* out) {
+  std::fprintf(out,
+      "usage: dipte_sweep [CONFIG.toml] [--set SECTION.KEY=VALUE]... [--csv PATH] [--npz PATH]\n"
+      "                   [--threads N] [--quiet] [--print-config] [--help]\n\n"
+      "Computes the Floquet stability chart of the DiPTE pitch equation over the axes of\n"
+      "[[sweep.axes]] (default: C_ma in [-10, 0] x w = C_mq + C_madot in [-50, 0], 101 x 101)\n"
+      "and writes it as CSV and NumPy .npz (atomically). Without CONFIG the DiPTE defaults apply.\n\n"
+      "options:\n"
+      "  --set K=V        override one key (V in TOML syntax; bare words are strings)\n"
+      "  --csv PATH       write the chart as CSV (same as --set output.csv=PATH)\n"
+      "  --npz PATH       write the chart as .npz (same as --set output.npz=PATH)\n"
+      "  --threads N      OpenMP threads, 0 for all (same as --set sweep.threads=N)\n"
+      "  --quiet          no progress on stderr\n"
+      "  --print-config   print the effective configuration as TOML and exit\n"
+      "  --help           this text\n\n"
+      "When no output is configured, dipte-chart.csv and dipte-chart.npz are written here.\n\n"
+      "configuration keys:\n");
+  for (const auto& [key, help] : dipte::config_keys()) std::fprintf(out, "  %-28s %s\n", key.c_str(), help.c_str());
+}
+
+// Fails early, before any computation, if `path` cannot be written.
+void require_writable(const std::string& path) {
+  dipte::write_file_atomically(path + ".probe", "");
+  std::remove((path + ".probe").c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::string config_path;
+  std::vector<std::string> overrides;
+  bool quiet = false, print_config = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "dipte_sweep: %s needs a value\n", name);
+        std::exit(2);
+      }
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      usage(stdout);
+      return 0;
+    } else if (a == "--set") {
+      overrides.push_back(value("--set"));
+    } else if (a == "--csv") {
+      overrides.push_back("output.csv=" + std::string("\"") + value("--csv") + "\"");
+    } else if (a == "--npz") {
+      overrides.push_back("output.npz=" + std::string("\"") + value("--npz") + "\"");
+    } else if (a == "--threads") {
+      overrides.push_back("sweep.threads=" + value("--threads"));
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (a == "--print-config") {
+      print_config = true;
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "dipte_sweep: unknown option '%s' (see --help)\n", a.c_str());
+      return 2;
+    } else if (config_path.empty()) {
+      config_path = a;
+    } else {
+      std::fprintf(stderr, "dipte_sweep: more than one configuration file ('%s', '%s')\n", config_path.c_str(), a.c_str());
+      return 2;
+    }
+  }
+  try {
+    dipte::Config config = config_path.empty() ? dipte::Config{} : dipte::load_config(config_path);
+    for (const auto& o : overrides) dipte::apply_override(config, o);
+    if (print_config) {
+      std::cout << dipte::to_toml(config);
+      return 0;
+    }
+    if (config.csv.empty() && config.npz.empty()) config.csv = "dipte-chart.csv", config.npz = "dipte-chart.npz";
+    const dipte::DipteChartSpec spec = dipte::chart_spec(config);
+    for (const auto& p : {config.csv, config.npz}) if (!p.empty()) require_writable(p);
+    std::signal(SIGINT, on_signal);
+    const dipte::SweepProgress progress = [&](std::size_t done, std::size_t total) {
+      if (!quiet) std::fprintf(stderr, "\rdipte_sweep: %zu / %zu cells (%.1f %%)", done, total, 100.0 * done / total);
+      return interrupted == 0;
+    };
+    const dipte::ChartResult chart = dipte::sweep_dipte(spec, progress);
+    if (!quiet) {
+      std::fprintf(stderr, "\rdipte_sweep: %zu cells in %.2f s (%.2f us per cell, %d threads, %ld steps per orbit)\n",
+                   chart.cells(), chart.seconds, 1e6 * chart.seconds / chart.cells(), chart.threads, chart.steps_per_period);
+    }
+    if (!config.csv.empty()) dipte::write_chart_csv(chart, config.csv);
+    if (!config.npz.empty()) dipte::write_chart_npz(chart, config.npz);
+    if (!quiet) {
+      for (const auto& p : {config.csv, config.npz}) if (!p.empty()) std::fprintf(stderr, "dipte_sweep: wrote %s\n", p.c_str());
+    }
+    return 0;
+  } catch (const dipte::Cancelled&) {
+    std::fprintf(stderr, "\ndipte_sweep: interrupted; no output written\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dipte_sweep: error: %s\n", e.what());
+    return 1;
+  }
+}

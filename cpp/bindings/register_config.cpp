@@ -1,0 +1,63 @@
+#include <pybind11/stl.h>
+
+#include "dipte/chart_io.hpp"
+#include "dipte/config.hpp"
+#include "register.hpp"
+
+namespace py = pybind11;
+using namespace py::literals;
+
+namespace dipte::bindings {
+
+void register_config(py::module_& m) {
+  py::class_<AxisConfig>(m, "AxisConfig", "One [[sweep.axes]] entry.")
+      .def_readonly("name", &AxisConfig::name)
+      .def_readonly("start", &AxisConfig::start)
+      .def_readonly("stop", &AxisConfig::stop)
+      .def_readonly("num", &AxisConfig::num)
+      .def_readonly("scale", &AxisConfig::scale);
+  py::class_<Config>(m, "Config", "A validated dipte configuration (the TOML schema of dipte_sweep).")
+      .def(py::init<>())
+      .def_readonly("apogee_km", &Config::apogee_km)
+      .def_readonly("perigee_km", &Config::perigee_km)
+      .def_readonly("profile", &Config::profile)
+      .def_readonly("interpolation", &Config::interpolation)
+      .def_readonly("density_scale", &Config::density_scale)
+      .def_readonly("vehicle", &Config::vehicle)
+      .def_readonly("coefficients", &Config::coefficients)
+      .def_readonly("source", &Config::source)
+      .def_readonly("fit_samples", &Config::fit_samples)
+      .def_readonly("fit_sampling", &Config::fit_sampling)
+      .def_readonly("forcing", &Config::forcing)
+      .def_readonly("rate_coupling", &Config::rate_coupling)
+      .def_readonly("alpha0_deg", &Config::alpha0_deg)
+      .def_readonly("alpha_rate0_deg_s", &Config::alpha_rate0_deg_s)
+      .def_readonly("orbits", &Config::orbits)
+      .def_readonly("points_per_orbit", &Config::points_per_orbit)
+      .def_readonly("full_cone_deg", &Config::full_cone_deg)
+      .def_readonly("method", &Config::method)
+      .def_readonly("rtol", &Config::rtol)
+      .def_readonly("atol", &Config::atol)
+      .def_readonly("axes", &Config::axes)
+      .def_readonly("path", &Config::path)
+      .def_readonly("fast", &Config::fast)
+      .def_readonly("cvode_rtol", &Config::cvode_rtol)
+      .def_readonly("cvode_atol", &Config::cvode_atol)
+      .def_readonly("boundary_tolerance", &Config::boundary_tolerance)
+      .def_readonly("max_memory_mb", &Config::max_memory_mb)
+      .def_readonly("threads", &Config::threads)
+      .def_readonly("csv", &Config::csv)
+      .def_readonly("npz", &Config::npz)
+      .def("override", [](Config c, const std::string& assignment) { apply_override(c, assignment); return c; },
+           "assignment"_a, "A copy with one 'section.key=value' override applied.")
+      .def("to_toml", [](const Config& c) { return to_toml(c); });
+  m.def("parse_config", &parse_config, "text"_a, "source"_a = "config");
+  m.def("load_config", &load_config, "path"_a);
+  m.def("default_config_toml", &default_config_toml);
+  m.def("config_keys", &config_keys);
+  m.def("chart_spec", &chart_spec, "config"_a);
+  m.def("config_profile", &config_profile, "config"_a);
+  m.def("integrator_options", &integrator_options, "config"_a);
+}
+
+}  // namespace dipte::bindings

@@ -1,0 +1,23 @@
+#pragma once
+/// Chart files: NumPy .npz (readable by numpy.load and dipte.Chart.load_npz) and CSV,
+/// both written atomically (a temporary file in the same folder, then a rename), so a
+/// failed or interrupted write never leaves a half-written file.
+#include <string>
+
+#include "dipte/sweep.hpp"
+
+namespace dipte {
+
+/// Arrays phi, damped_spectral_radius, error_estimate (float64), hill_class (int8),
+/// lyapunov (uint8) of the chart's shape; axis_<name> per axis; axis_names; inputs_json.
+void write_chart_npz(const ChartResult& chart, const std::string& path);
+
+/// One row per cell: the axes' values, then phi, damped_spectral_radius, error_estimate,
+/// hill_class, lyapunov; the inputs as leading '# key = value' lines. Doubles with 17
+/// significant digits (they read back exactly).
+void write_chart_csv(const ChartResult& chart, const std::string& path);
+
+/// Writes `data` to `path` atomically; throws InputError naming the path on failure.
+void write_file_atomically(const std::string& path, const std::string& data);
+
+}  // namespace dipte

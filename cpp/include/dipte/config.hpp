@@ -1,0 +1,75 @@
+#pragma once
+/// The TOML configuration shared by the Python package and dipte_sweep (one schema,
+/// validated here): orbit, atmosphere, vehicle, coefficients, model, pitch, sweep,
+/// output. Unknown keys are rejected with the nearest valid key suggested; every
+/// message names the key, the value and what was expected.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dipte/sweep.hpp"
+
+namespace dipte {
+
+struct AxisConfig {
+  std::string name;
+  double start = 0, stop = 0;
+  int num = 0;
+  std::string scale = "linear";  ///< "linear" or "log"
+};
+
+struct Config {
+  // [orbit]
+  double apogee_km = 700, perigee_km = 200;
+  // [atmosphere]
+  std::string profile = "mean";         ///< an embedded name (mean, low, high) or a file path
+  std::string interpolation = "pchip";  ///< "pchip" or "linear"
+  double density_scale = 1;
+  // [vehicle]
+  Vehicle vehicle{};
+  // [coefficients]
+  AeroCoefficients coefficients{};
+  // [model]
+  std::string source = "exact";     ///< "exact" or "fit"
+  int fit_samples = 502;
+  std::string fit_sampling = "uniform";
+  std::string forcing = "kepler";   ///< "kepler", "paper" or "none"
+  bool rate_coupling = false;
+  // [pitch]
+  double alpha0_deg = 2, alpha_rate0_deg_s = 0, orbits = 50, full_cone_deg = 2;
+  int points_per_orbit = 400;
+  std::string method = "adams";  ///< CVODE method: "adams" or "bdf"
+  double rtol = 1e-10, atol = 1e-12;
+  // [sweep]
+  std::vector<AxisConfig> axes{{"cma", -10, 0, 101, "linear"}, {"damping_sum", -50, 0, 101, "linear"}};
+  std::string path = "fast";
+  FastOptions fast{0.05, 1000, true};
+  double cvode_rtol = 1e-12, cvode_atol = 1e-14;
+  double boundary_tolerance = 1e-8;
+  double max_memory_mb = 4096;
+  int threads = 0;
+  // [output]
+  std::string csv, npz;  ///< chart files (empty: not written)
+};
+
+/// Parses and validates TOML text; `source` names it in messages ("config.toml").
+Config parse_config(const std::string& text, const std::string& source = "config");
+/// Reads and parses a file.
+Config load_config(const std::string& path);
+/// Applies one override "section.key=value" (value in TOML syntax; bare words are strings).
+void apply_override(Config& config, const std::string& assignment);
+/// The full default configuration as commented TOML (parses back to Config{}).
+std::string default_config_toml();
+/// The configuration as TOML (reproduces the run when passed back).
+std::string to_toml(const Config& config);
+/// Every valid key, "section.key", with its help text (unit and valid range).
+std::vector<std::pair<std::string, std::string>> config_keys();
+
+/// The chart the configuration describes (loads the profile).
+DipteChartSpec chart_spec(const Config& config);
+/// The density profile the configuration names.
+DensityProfile config_profile(const Config& config);
+/// The pitch integration options of [pitch].
+IntegratorOptions integrator_options(const Config& config);
+
+}  // namespace dipte

@@ -1,0 +1,389 @@
+#include "dipte/config.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#define TOML_HEADER_ONLY 1
+#include <toml++/toml.h>
+
+#include "dipte/errors.hpp"
+
+namespace dipte {
+namespace {
+
+// One scalar key of the schema.
+struct Field {
+  std::string section, key, help;  // help: unit and valid range, shown in --help and defaults
+  enum Kind { real, integer, boolean, text } kind;
+  std::function<void(Config&, const toml::node&, const std::string& where)> set;
+  std::function<std::string(const Config&)> get;  // as a TOML literal
+  std::string name() const { return section + "." + key; }
+};
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    default: return "a date or time";
+  }
+}
+
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string literal(double x) {
+  std::string s = format_value(x);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a float in TOML
+  return s;
+}
+
+using Check = std::function<bool(double)>;
+
+Field real_field(const char* section, const char* key, const char* help, double& (*ref)(Config&),
+                 Check ok = nullptr) {
+  Field f{section, key, help, Field::real, nullptr, nullptr};
+  const std::string name = f.name(), h = help;
+  f.set = [ref, ok, name, h](Config& c, const toml::node& n, const std::string& where) {
+    std::optional<double> v = n.value<double>();
+    if (!v || n.is_boolean() || n.is_string()) {
+      throw InputError(where + ": " + name + " must be a number (" + h + "), got " + type_name(n));
+    }
+    if (!std::isfinite(*v) || (ok && !ok(*v))) {
+      throw InputError(where + ": " + name + " = " + format_value(*v) + " is out of range (" + h + ")");
+    }
+    ref(c) = *v;
+  };
+  f.get = [ref](const Config& c) { return literal(ref(const_cast<Config&>(c))); };
+  return f;
+}
+
+Field int_field(const char* section, const char* key, const char* help, int& (*ref)(Config&), long lo, long hi) {
+  Field f{section, key, help, Field::integer, nullptr, nullptr};
+  const std::string name = f.name(), h = help;
+  f.set = [ref, lo, hi, name, h](Config& c, const toml::node& n, const std::string& where) {
+    if (!n.is_integer()) throw InputError(where + ": " + name + " must be an integer (" + h + "), got " + type_name(n));
+    const long v = static_cast<long>(*n.value<int64_t>());
+    if (v < lo || v > hi) {
+      throw InputError(where + ": " + name + " = " + std::to_string(v) + " is out of range (" + h + ")");
+    }
+    ref(c) = static_cast<int>(v);
+  };
+  f.get = [ref](const Config& c) { return std::to_string(ref(const_cast<Config&>(c))); };
+  return f;
+}
+
+Field bool_field(const char* section, const char* key, const char* help, bool& (*ref)(Config&)) {
+  Field f{section, key, help, Field::boolean, nullptr, nullptr};
+  const std::string name = f.name(), h = help;
+  f.set = [ref, name, h](Config& c, const toml::node& n, const std::string& where) {
+    if (!n.is_boolean()) throw InputError(where + ": " + name + " must be true or false (" + h + "), got " + type_name(n));
+    ref(c) = *n.value<bool>();
+  };
+  f.get = [ref](const Config& c) { return ref(const_cast<Config&>(c)) ? "true" : "false"; };
+  return f;
+}
+
+Field text_field(const char* section, const char* key, const char* help, std::string& (*ref)(Config&),
+                 std::vector<std::string> choices = {}) {
+  Field f{section, key, help, Field::text, nullptr, nullptr};
+  const std::string name = f.name(), h = help;
+  f.set = [ref, choices, name, h](Config& c, const toml::node& n, const std::string& where) {
+    if (!n.is_string()) throw InputError(where + ": " + name + " must be a string (" + h + "), got " + type_name(n));
+    const std::string v = *n.value<std::string>();
+    if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
+      std::string list;
+      for (const auto& s : choices) list += (list.empty() ? "" : ", ") + s;
+      throw InputError(where + ": " + name + " = '" + v + "' is not one of " + list);
+    }
+    ref(c) = v;
+  };
+  f.get = [ref](const Config& c) { return quote(ref(const_cast<Config&>(c))); };
+  return f;
+}
+
+bool positive(double x) { return x > 0; }
+bool non_negative(double x) { return x >= 0; }
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> all = {
+      real_field("orbit", "apogee_km", "apogee altitude [km], >= perigee_km", [](Config& c) -> double& { return c.apogee_km; }, non_negative),
+      real_field("orbit", "perigee_km", "perigee altitude [km], >= 0", [](Config& c) -> double& { return c.perigee_km; }, non_negative),
+      text_field("atmosphere", "profile", "density profile: embedded mean, low, high, or a file of altitude [km] and density [kg/m^3]",
+                 [](Config& c) -> std::string& { return c.profile; }),
+      text_field("atmosphere", "interpolation", "log-density interpolation: pchip or linear",
+                 [](Config& c) -> std::string& { return c.interpolation; }, {"pchip", "linear"}),
+      real_field("atmosphere", "density_scale", "density scale factor [-], > 0", [](Config& c) -> double& { return c.density_scale; }, positive),
+      real_field("vehicle", "reference_area_m2", "S_ref [m^2], > 0", [](Config& c) -> double& { return c.vehicle.reference_area; }, positive),
+      real_field("vehicle", "reference_length_m", "l_ref [m], > 0", [](Config& c) -> double& { return c.vehicle.reference_length; }, positive),
+      real_field("vehicle", "inertia_kg_m2", "transverse moment of inertia J [kg m^2], > 0", [](Config& c) -> double& { return c.vehicle.inertia; }, positive),
+      real_field("coefficients", "cmq", "C_mq [-]", [](Config& c) -> double& { return c.coefficients.cmq; }),
+      real_field("coefficients", "cmadot", "C_madot [-]", [](Config& c) -> double& { return c.coefficients.cmadot; }),
+      real_field("coefficients", "cma", "C_ma [-]", [](Config& c) -> double& { return c.coefficients.cma; }),
+      text_field("model", "source", "coefficient source: exact or fit", [](Config& c) -> std::string& { return c.source; }, {"exact", "fit"}),
+      int_field("model", "fit_samples", "samples per orbit for the fit source, 4..1000000", [](Config& c) -> int& { return c.fit_samples; }, 4, 1000000),
+      text_field("model", "fit_sampling", "fit sampling: uniform or paper", [](Config& c) -> std::string& { return c.fit_sampling; }, {"uniform", "paper"}),
+      text_field("model", "forcing", "forcing: kepler, paper or none", [](Config& c) -> std::string& { return c.forcing; }, {"kepler", "paper", "none"}),
+      bool_field("model", "rate_coupling", "add the M_q phi_v' forcing term", [](Config& c) -> bool& { return c.rate_coupling; }),
+      real_field("pitch", "alpha0_deg", "initial angle of attack at apogee [deg]", [](Config& c) -> double& { return c.alpha0_deg; }),
+      real_field("pitch", "alpha_rate0_deg_s", "initial rate [deg/s]", [](Config& c) -> double& { return c.alpha_rate0_deg_s; }),
+      real_field("pitch", "orbits", "orbits to integrate, > 0", [](Config& c) -> double& { return c.orbits; }, positive),
+      int_field("pitch", "points_per_orbit", "output points per orbit, 4..100000", [](Config& c) -> int& { return c.points_per_orbit; }, 4, 100000),
+      real_field("pitch", "full_cone_deg", "pointing requirement, full cone [deg], > 0", [](Config& c) -> double& { return c.full_cone_deg; }, positive),
+      text_field("pitch", "method", "CVODE method: adams or bdf", [](Config& c) -> std::string& { return c.method; }, {"adams", "bdf"}),
+      real_field("pitch", "rtol", "CVODE relative tolerance, > 0", [](Config& c) -> double& { return c.rtol; }, positive),
+      real_field("pitch", "atol", "CVODE absolute tolerance [rad], > 0", [](Config& c) -> double& { return c.atol; }, positive),
+      text_field("sweep", "path", "fast (Magnus) or cvode (reference)", [](Config& c) -> std::string& { return c.path; }, {"fast", "cvode"}),
+      real_field("sweep", "theta", "fast path: max phase advance per step [rad], > 0", [](Config& c) -> double& { return c.fast.theta; }, positive),
+      int_field("sweep", "min_steps", "fast path: minimum steps per orbit, 4..10000000", [](Config& c) -> int& { return c.fast.min_steps; }, 4, 10000000),
+      bool_field("sweep", "error_estimate", "fast path: Richardson error estimate (1.5x the work)", [](Config& c) -> bool& { return c.fast.error_estimate; }),
+      real_field("sweep", "cvode_rtol", "cvode path: relative tolerance, > 0", [](Config& c) -> double& { return c.cvode_rtol; }, positive),
+      real_field("sweep", "cvode_atol", "cvode path: absolute tolerance, > 0", [](Config& c) -> double& { return c.cvode_atol; }, positive),
+      real_field("sweep", "boundary_tolerance", "| |phi| - 1 | below this is class boundary, >= 0", [](Config& c) -> double& { return c.boundary_tolerance; }, non_negative),
+      real_field("sweep", "max_memory_mb", "refuse charts needing more memory [MiB], > 0", [](Config& c) -> double& { return c.max_memory_mb; }, positive),
+      int_field("sweep", "threads", "OpenMP threads, 0 for all", [](Config& c) -> int& { return c.threads; }, 0, 4096),
+      text_field("output", "csv", "chart as CSV (empty: none)", [](Config& c) -> std::string& { return c.csv; }),
+      text_field("output", "npz", "chart as NumPy .npz (empty: none)", [](Config& c) -> std::string& { return c.npz; }),
+  };
+  return all;
+}
+
+const std::vector<std::string> kAxisKeys = {"name", "start", "stop", "num", "scale"};
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string nearest(const std::string& key, const std::vector<std::string>& valid) {
+  std::string best;
+  std::size_t distance = std::string::npos;
+  for (const auto& v : valid) {
+    const std::size_t d = edit_distance(key, v);
+    if (d < distance) distance = d, best = v;
+  }
+  return best;
+}
+
+std::string where(const std::string& source, const toml::node& n) {
+  const auto line = n.source().begin.line;
+  return line > 0 ? source + ", line " + std::to_string(line) : source;
+}
+
+const Field* find_field(const std::string& section, const std::string& key) {
+  for (const auto& f : fields()) if (f.section == section && f.key == key) return &f;
+  return nullptr;
+}
+
+void parse_axes(Config& c, const toml::node& node, const std::string& source) {
+  const toml::array* array = node.as_array();
+  if (!array) throw InputError(where(source, node) + ": sweep.axes must be an array of tables ([[sweep.axes]])");
+  c.axes.clear();
+  for (const toml::node& item : *array) {
+    const toml::table* t = item.as_table();
+    const std::string at = where(source, item);
+    if (!t) throw InputError(at + ": each sweep.axes entry must be a table with name, start, stop, num, scale");
+    AxisConfig a;
+    bool has[5] = {false, false, false, false, false};
+    for (auto&& [k, v] : *t) {
+      const std::string key(k.str());
+      const std::string here = where(source, v);
+      const auto it = std::find(kAxisKeys.begin(), kAxisKeys.end(), key);
+      if (it == kAxisKeys.end()) {
+        throw InputError(here + ": unknown key 'sweep.axes." + key + "'; did you mean 'sweep.axes." + nearest(key, kAxisKeys) + "'?");
+      }
+      has[it - kAxisKeys.begin()] = true;
+      if (key == "name" || key == "scale") {
+        if (!v.is_string()) throw InputError(here + ": sweep.axes." + key + " must be a string, got " + type_name(v));
+        (key == "name" ? a.name : a.scale) = *v.value<std::string>();
+      } else if (key == "num") {
+        if (!v.is_integer() || *v.value<int64_t>() < 1 || *v.value<int64_t>() > 100000000) {
+          throw InputError(here + ": sweep.axes.num must be an integer from 1 to 1e8");
+        }
+        a.num = static_cast<int>(*v.value<int64_t>());
+      } else {
+        if (!(v.is_integer() || v.is_floating_point()) || !std::isfinite(*v.value<double>())) {
+          throw InputError(here + ": sweep.axes." + key + " must be a finite number, got " + type_name(v));
+        }
+        (key == "start" ? a.start : a.stop) = *v.value<double>();
+      }
+    }
+    for (int i = 0; i < 4; ++i) {
+      if (!has[i]) throw InputError(at + ": sweep.axes entry lacks '" + kAxisKeys[i] + "'");
+    }
+    if (a.scale != "linear" && a.scale != "log") {
+      throw InputError(at + ": sweep.axes.scale = '" + a.scale + "' is not one of linear, log");
+    }
+    c.axes.push_back(a);
+  }
+}
+
+void apply_table(Config& c, const toml::table& root, const std::string& source) {
+  std::vector<std::string> sections;
+  for (const auto& f : fields()) if (std::find(sections.begin(), sections.end(), f.section) == sections.end()) sections.push_back(f.section);
+  for (auto&& [sk, sv] : root) {
+    const std::string section(sk.str());
+    if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
+      throw InputError(where(source, sv) + ": unknown section '" + section + "'; did you mean '" + nearest(section, sections) + "'?");
+    }
+    const toml::table* t = sv.as_table();
+    if (!t) throw InputError(where(source, sv) + ": '" + section + "' must be a table ([" + section + "])");
+    for (auto&& [k, v] : *t) {
+      const std::string key(k.str());
+      if (section == "sweep" && key == "axes") {
+        parse_axes(c, v, source);
+        continue;
+      }
+      const Field* f = find_field(section, key);
+      if (!f) {
+        std::vector<std::string> keys;
+        for (const auto& g : fields()) keys.push_back(g.name());
+        if (section == "sweep") keys.push_back("sweep.axes");
+        throw InputError(where(source, v) + ": unknown key '" + section + "." + key + "'; did you mean '" +
+                         nearest(section + "." + key, keys) + "'?");
+      }
+      f->set(c, v, where(source, v));
+    }
+  }
+}
+
+}  // namespace
+
+Config parse_config(const std::string& text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source + ", line " + std::to_string(e.source().begin.line) + ", column " +
+                     std::to_string(e.source().begin.column) + ": malformed TOML: " + std::string(e.description()));
+  }
+  Config c;
+  apply_table(c, root, source);
+  return c;
+}
+
+Config load_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open configuration '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_config(text.str(), path);
+}
+
+void apply_override(Config& c, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  const auto dot = assignment.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
+    throw InputError("override '" + assignment + "' must look like section.key=value");
+  }
+  auto trim = [](std::string s) {
+    const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  };
+  const std::string section = trim(assignment.substr(0, dot)), key = trim(assignment.substr(dot + 1, eq - dot - 1));
+  std::string value = trim(assignment.substr(eq + 1));
+  toml::table t;
+  try {
+    t = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    t = toml::parse("v = " + quote(value));  // a bare word is a string
+  }
+  const std::string source = "override '" + assignment + "'";
+  toml::table root;
+  toml::table inner;
+  inner.insert(key, *t["v"].node());
+  root.insert(section, inner);
+  apply_table(c, root, source);
+}
+
+std::string to_toml(const Config& c) {
+  std::ostringstream out;
+  std::string section;
+  for (const auto& f : fields()) {
+    if (f.section != section) {
+      section = f.section;
+      out << (out.tellp() > 0 ? "\n" : "") << "[" << section << "]\n";
+    }
+    out << f.key << " = " << f.get(c) << "  # " << f.help << "\n";
+  }
+  for (const auto& a : c.axes) {
+    out << "\n[[sweep.axes]]  # name: cma, damping_sum, inertia, density_scale, perigee_km, apogee_km\n"
+        << "name = " << quote(a.name) << "\nstart = " << literal(a.start) << "\nstop = " << literal(a.stop)
+        << "\nnum = " << a.num << "\nscale = " << quote(a.scale) << "  # linear or log\n";
+  }
+  return out.str();
+}
+
+std::string default_config_toml() {
+  return "# dipte configuration: the DiPTE defaults (SPEC §10-11). Units in key names or comments.\n" +
+         to_toml(Config{});
+}
+
+std::vector<std::pair<std::string, std::string>> config_keys() {
+  std::vector<std::pair<std::string, std::string>> keys;
+  for (const auto& f : fields()) keys.emplace_back(f.name(), f.help);
+  keys.emplace_back("sweep.axes", "array of tables: name (cma, damping_sum, inertia, density_scale, perigee_km, "
+                                  "apogee_km), start, stop, num, scale (linear or log)");
+  return keys;
+}
+
+DensityProfile config_profile(const Config& c) {
+  const Interpolation interpolation = parse_interpolation(c.interpolation);
+  const auto names = DensityProfile::embedded_names();
+  if (std::find(names.begin(), names.end(), c.profile) != names.end()) return DensityProfile::embedded(c.profile, interpolation);
+  return DensityProfile::from_file(c.profile, interpolation);
+}
+
+IntegratorOptions integrator_options(const Config& c) {
+  IntegratorOptions o{parse_method(c.method), c.rtol, c.atol, IntegratorOptions{}.max_steps};
+  validate(o);
+  return o;
+}
+
+DipteChartSpec chart_spec(const Config& c) {
+  DipteChartSpec s;
+  s.apogee_km = c.apogee_km;
+  s.perigee_km = c.perigee_km;
+  s.profile = config_profile(c);
+  s.source = c.source;
+  s.fit.samples = c.fit_samples;
+  s.fit.sampling = parse_sampling(c.fit_sampling);
+  s.vehicle = c.vehicle;
+  s.coefficients = c.coefficients;
+  s.density_scale = c.density_scale;
+  s.axes.clear();
+  for (const auto& a : c.axes) {
+    s.axes.push_back(a.scale == "log" ? log_axis(a.name, a.start, a.stop, a.num) : linear_axis(a.name, a.start, a.stop, a.num));
+  }
+  s.path = parse_sweep_path(c.path);
+  s.fast = c.fast;
+  s.cvode.rtol = c.cvode_rtol;
+  s.cvode.atol = c.cvode_atol;
+  s.boundary_tolerance = c.boundary_tolerance;
+  s.max_memory_bytes = static_cast<std::size_t>(c.max_memory_mb * 1024.0 * 1024.0);
+  s.threads = c.threads;
+  return s;
+}
+
+}  // namespace dipte
