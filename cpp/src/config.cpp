@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 
 #define TOML_HEADER_ONLY 1
@@ -176,12 +177,16 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// The valid key closest to `key`: edit distance, with a bonus for a shared prefix of 3 or
+// more characters (so 'number' suggests 'num', not 'name').
 std::string nearest(const std::string& key, const std::vector<std::string>& valid) {
   std::string best;
-  std::size_t distance = std::string::npos;
+  long score = std::numeric_limits<long>::max();
   for (const auto& v : valid) {
-    const std::size_t d = edit_distance(key, v);
-    if (d < distance) distance = d, best = v;
+    std::size_t prefix = 0;
+    while (prefix < key.size() && prefix < v.size() && key[prefix] == v[prefix]) ++prefix;
+    const long s = static_cast<long>(edit_distance(key, v)) - (prefix >= 3 ? 2 : 0);
+    if (s < score) score = s, best = v;
   }
   return best;
 }

@@ -7,7 +7,9 @@ add_executable(dipte_tests
   test_elliptic.cpp
   test_basis_fit.cpp
   test_coefficient_source.cpp
-  test_pitch.cpp)
+  test_pitch.cpp
+  test_floquet.cpp
+  test_sweep.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
 # Golden values and fixtures shared with pytest live in tests/golden.
 target_compile_definitions(dipte_tests PRIVATE

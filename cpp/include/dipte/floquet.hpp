@@ -134,7 +134,7 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
 /// more than T / min_steps.
 struct FastOptions {
   double theta = 0.05;       ///< max phase advance per step [rad] (accuracy knob)
-  int min_steps = 200;       ///< at least this many steps per period
+  int min_steps = 1000;      ///< at least this many steps per period (resolves the perigee pass)
   bool error_estimate = true;  ///< also propagate on the 2h grid: Richardson estimate of |delta phi|
 };
 

@@ -1,0 +1,175 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <memory>
+
+#include "dipte/errors.hpp"
+#include "dipte/floquet.hpp"
+#include "dipte/lyapunov.hpp"
+#include "golden.hpp"
+
+using namespace dipte;
+
+namespace {
+
+IntegratorOptions reference() {
+  IntegratorOptions o;
+  o.rtol = 1e-12;
+  o.atol = 1e-14;
+  return o;
+}
+
+// Meissner's equation: b = b1 on [0, T/2), b2 on [T/2, T), d = 0.
+class Meissner final : public PeriodicSystem {
+ public:
+  Meissner(double b1, double b2, double T) : b1_(b1), b2_(b2), T_(T) {}
+  double period() const override { return T_; }
+  void at(double t, double& d, double& d1, double& k) const override {
+    const double tau = t - T_ * std::floor(t / T_);
+    d = 0, d1 = 0, k = -(tau < T_ / 2 ? b1_ : b2_);
+  }
+  std::string name() const override { return "Meissner"; }
+  // Exact propagator of x'' + b x = 0 over time tau.
+  static Eigen::Matrix2d propagator(double b, double tau) {
+    Eigen::Matrix2d P;
+    if (b > 0) {
+      const double w = std::sqrt(b);
+      P << std::cos(w * tau), std::sin(w * tau) / w, -w * std::sin(w * tau), std::cos(w * tau);
+    } else {
+      const double w = std::sqrt(-b);
+      P << std::cosh(w * tau), std::sinh(w * tau) / w, w * std::sinh(w * tau), std::cosh(w * tau);
+    }
+    return P;
+  }
+  Eigen::Matrix2d exact() const { return propagator(b2_, T_ / 2) * propagator(b1_, T_ / 2); }
+
+ private:
+  double b1_, b2_, T_;
+};
+
+}  // namespace
+
+// q = 0: phi = cos(pi sqrt(a)) (cosh(pi sqrt(-a)) for a < 0).
+TEST(Floquet, MathieuQZeroClosedForm) {
+  for (double a : {-0.7, 0.3, 2.5, 7.1}) {
+    const double phi = a >= 0 ? std::cos(pi * std::sqrt(a)) : std::cosh(pi * std::sqrt(-a));
+    const MathieuSystem s(a, 0);
+    // CVODE's global error at rtol 1e-12 is ~1e-10 here (measured); the fast path is exact
+    // for constant b (one Magnus step is the exact exponential) up to rounding.
+    EXPECT_NEAR(floquet_cvode(s, reference()).phi, phi, 1e-9) << a;
+    EXPECT_NEAR(floquet_fast(s).phi, phi, 1e-12) << a;
+  }
+}
+
+// |phi| = 1 at the characteristic values a_r(q), b_r(q) (scipy, via the golden file).
+TEST(Floquet, MathieuCharacteristicValues) {
+  for (const char* q : {"0.5", "1", "5"}) {
+    for (const char* key : {"a_0", "a_1", "a_2", "b_1", "b_2"}) {
+      const auto& g = golden(std::string("mathieu_") + key + "_q" + q);
+      const MathieuSystem s(g.value, std::stod(q));
+      // theta 0.003: at q = 5 the monodromy's entries reach ~1e2 while |phi| = 1, so phi
+      // needs 1e-10 relative accuracy per entry (measured: 2e-8 at theta 0.003, 3e-7 at 0.01).
+      const double fast = floquet_fast(s, FastOptions{0.003, 200, false}).phi;
+      const double ref = floquet_cvode(s, reference()).phi;
+      EXPECT_NEAR(std::abs(fast), 1.0, g.tolerance) << key << " q=" << q;
+      EXPECT_NEAR(std::abs(ref), 1.0, g.tolerance) << key << " q=" << q;
+    }
+  }
+}
+
+TEST(Floquet, MeissnerEqualsProductOfPropagators) {
+  for (auto [b1, b2] : {std::pair{4.0, 0.25}, std::pair{2.0, -0.5}, std::pair{9.0, 1.0}}) {
+    const Meissner m(b1, b2, 2.0);
+    const Eigen::Matrix2d exact = m.exact();
+    const FloquetResult r = floquet_cvode(m, reference());
+    EXPECT_LT((r.hill_monodromy - exact).cwiseAbs().maxCoeff(), 1e-8 * exact.cwiseAbs().maxCoeff());
+    // The fast path's fixed grid does not align with the jump at T/2: Magnus assumes smooth
+    // b, and the jump costs an O(h |b2 - b1|) error whose constant depends on where the
+    // jump falls in its step (measured: first order, erratic). So: below h |b2 - b1| |Phi|
+    // at h = T / 1000, and 16x the steps at least 3x more accurate. Use the CVODE path
+    // for discontinuous coefficients.
+    const double scale = exact.cwiseAbs().maxCoeff(), jump = std::abs(b2 - b1);
+    const double e1 = (floquet_fast(m, FastOptions{0.01, 1000, false}).hill_monodromy - exact).cwiseAbs().maxCoeff();
+    const double e16 = (floquet_fast(m, FastOptions{0.01, 16000, false}).hill_monodromy - exact).cwiseAbs().maxCoeff();
+    EXPECT_LT(e1, 2.0 / 1000 * jump * scale);
+    EXPECT_LT(e16, e1 / 3);
+  }
+}
+
+// Constant d, k: multipliers exp(T s) for the roots s of s^2 - d s - k = 0.
+TEST(Floquet, ConstantCoefficientMultipliers) {
+  const double T = 10.0, d = -0.03, k = -0.5;
+  Eigen::ArrayXd t = Eigen::ArrayXd::LinSpaced(40, 0, 39) * (T / 40);
+  const TabulatedSystem s(t, Eigen::ArrayXd::Constant(40, d), Eigen::ArrayXd::Constant(40, k), T);
+  const std::complex<double> root = std::sqrt(std::complex<double>(d * d + 4 * k));
+  const std::complex<double> s1 = (d + root) / 2.0;
+  const double expected = std::abs(std::exp(T * s1));
+  for (const FloquetResult& r : {floquet_cvode(s, reference()), floquet_fast(s)}) {
+    EXPECT_NEAR(r.damped_spectral_radius, expected, 1e-9);
+    EXPECT_NEAR(std::abs(r.damped_multipliers[0]), expected, 1e-9);
+    EXPECT_NEAR(std::arg(r.damped_multipliers[0]) * std::arg(r.damped_multipliers[0]),
+                std::pow(std::remainder(T * s1.imag(), 2 * pi), 2), 1e-8);
+    EXPECT_NEAR(r.damping_integral, d * T, 1e-12);
+  }
+}
+
+// Liouville: det Phi_H = 1, det Phi_D = exp(int d); |lambda_D| = exp(int d / 2) |rho_H|.
+TEST(Floquet, LiouvilleChecksOnTheDipteModel) {
+  const Orbit o = Orbit::from_altitudes_km(700, 200);
+  auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
+  for (double cma : {-1.635, -10.0, -0.1}) {
+    const ModelSystem s(PitchModel(src, Vehicle{}, AeroCoefficients{-10, 0, cma}, Forcing::none));
+    const FloquetResult r = floquet_cvode(s, reference());
+    EXPECT_LT(r.hill_det_error, 1e-9);
+    EXPECT_LT(r.damped_det_error, 1e-9);
+    EXPECT_LT(r.damped_multiplier_error, 1e-9);
+    const FloquetResult f = floquet_fast(s);
+    EXPECT_LT(f.hill_det_error, 1e-12);  // symplectic steps: rounding only
+    EXPECT_LT(f.damped_det_error, 1e-12);
+    // The fast path against the reference (issue 5 target: 1e-7).
+    EXPECT_NEAR(f.phi, r.phi, 1e-7) << cma;
+    EXPECT_LT(std::abs(f.phi - r.phi), 20 * f.error_estimate + 1e-9) << cma;
+  }
+}
+
+TEST(Floquet, ClassificationAndSpectrum) {
+  const auto s = hill_spectrum(0.5, 2.0, 1e-8);
+  EXPECT_EQ(s.classification, StabilityClass::stable);
+  EXPECT_NEAR(s.rotation_number, 1.0 / 3, 1e-15);
+  const auto u = hill_spectrum(1.5, 2.0, 1e-8);
+  EXPECT_EQ(u.classification, StabilityClass::unstable);
+  EXPECT_NEAR(std::abs(u.multipliers[0]) * std::abs(u.multipliers[1]), 1.0, 1e-15);
+  EXPECT_NEAR(u.exponent, std::acosh(1.5) / 2, 1e-15);
+  EXPECT_EQ(hill_spectrum(-3, 1, 1e-8).classification, StabilityClass::period_doubling);
+  EXPECT_EQ(hill_spectrum(1 + 1e-10, 1, 1e-8).classification, StabilityClass::boundary);
+  // Large phi: the small multiplier 1 / big has no cancellation.
+  EXPECT_NEAR(std::abs(hill_spectrum(1e8, 1, 1e-8).multipliers[1]) * 2e8, 1.0, 1e-12);
+}
+
+TEST(Floquet, NonPeriodicTabulationIsRejected) {
+  Eigen::ArrayXd t = Eigen::ArrayXd::LinSpaced(50, 0, 49) * 0.1;
+  const Eigen::ArrayXd ramp = t;  // jumps from 4.9 back to 0 at the wrap
+  EXPECT_THROW(TabulatedSystem(t, ramp, Eigen::ArrayXd::Constant(50, -1.0), 5.0), InputError);
+  EXPECT_NO_THROW(TabulatedSystem(t, (t * 2 * pi / 5).sin(), Eigen::ArrayXd::Constant(50, -1.0), 5.0));
+}
+
+// The paper's reduction: k2 = 0 for a periodic model; the rules agree; the interval ends
+// give int b = 4 / T and 0.
+TEST(Lyapunov, ReductionOfTheDipteModel) {
+  const Orbit o = Orbit::from_altitudes_km(700, 200);
+  auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
+  const PitchModel model(src);
+  const LyapunovReduction r = lyapunov_reduction(model);
+  EXPECT_EQ(r.adaptive.k2, 0.0);
+  EXPECT_NEAR(r.trapezoid.I1 / r.adaptive.I1, 1.0, 1e-6);
+  EXPECT_NEAR(r.boole.I1 / r.adaptive.I1, 1.0, 1e-6);
+  EXPECT_NEAR(r.boole.I2 / r.adaptive.I2, 1.0, 1e-6);
+  const auto& k = r.adaptive;
+  const double w = -10;
+  EXPECT_NEAR(k.k1 * r.cma_low + k.k3 * w * w, 4 / o.period(), 1e-12);
+  EXPECT_NEAR(k.k1 * r.cma_high + k.k3 * w * w, 0, 1e-15);
+  EXPECT_FALSE(r.admissible);  // T int b = 1542 at the design point: far outside
+  EXPECT_GT(r.lyapunov_number, 1000);
+  EXPECT_THROW(lyapunov_reduction(model, 502), InputError);
+}

@@ -1,0 +1,160 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "dipte/chart_io.hpp"
+#include "dipte/config.hpp"
+#include "dipte/errors.hpp"
+#include "dipte/sweep.hpp"
+
+using namespace dipte;
+
+namespace {
+
+DipteChartSpec small_chart(int n = 12) {
+  DipteChartSpec s;
+  s.axes = {linear_axis("cma", -6, -0.5, n), linear_axis("damping_sum", -40, -1, n / 2 + 1)};
+  return s;
+}
+
+}  // namespace
+
+TEST(Sweep, IdenticalForOneAndTwoThreads) {
+  DipteChartSpec s = small_chart(20);
+  s.threads = 1;
+  const ChartResult a = sweep_dipte(s);
+  s.threads = 2;
+  const ChartResult b = sweep_dipte(s);
+  EXPECT_EQ(a.phi, b.phi);  // bit for bit
+  EXPECT_EQ(a.damped_spectral_radius, b.damped_spectral_radius);
+  EXPECT_EQ(a.hill_class, b.hill_class);
+  EXPECT_EQ(b.threads, 2);
+}
+
+TEST(Sweep, FastPathAgreesWithCvodePath) {
+  DipteChartSpec s;
+  s.axes = {linear_axis("cma", -8, -0.2, 4), linear_axis("damping_sum", -30, -5, 2), linear_axis("inertia", 0.02, 0.06, 2)};
+  const ChartResult fast = sweep_dipte(s);
+  s.path = SweepPath::cvode;
+  const ChartResult ref = sweep_dipte(s);
+  for (std::size_t i = 0; i < fast.cells(); ++i) {
+    EXPECT_NEAR(fast.phi[i], ref.phi[i], 1e-7 * std::max(1.0, std::abs(ref.phi[i]))) << i;
+    EXPECT_NEAR(fast.damped_spectral_radius[i] / ref.damped_spectral_radius[i], 1.0, 1e-7) << i;
+    EXPECT_EQ(fast.lyapunov[i], ref.lyapunov[i]);
+  }
+}
+
+TEST(Sweep, ChartCellEqualsSingleFloquet) {
+  DipteChartSpec s = small_chart(4);
+  const ChartResult chart = sweep_dipte(s);
+  const Orbit o = Orbit::from_altitudes_km(700, 200);
+  auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
+  const std::size_t cell = 5;  // cma index 1, w index 2 (shape 4 x 3)
+  const double cma = s.axes[0].values[1], w = s.axes[1].values[2];
+  const FloquetResult one = floquet_fast(ModelSystem(PitchModel(src, Vehicle{}, AeroCoefficients{w, 0, cma}, Forcing::none)));
+  // Different grids (the chart's is designed for its whole range): each within ~1e-8 of
+  // CVODE (measured 6e-9 at most on 40 random cells), so within 2e-8 of each other.
+  EXPECT_NEAR(chart.phi[cell], one.phi, 2e-8);
+}
+
+TEST(Sweep, MathieuChartMatchesClosedForm) {
+  MathieuChartSpec s;
+  s.axes = {linear_axis("a", 0.1, 9, 7), linear_axis("q", 0, 0, 1)};
+  const ChartResult r = sweep_mathieu(s);
+  for (std::size_t i = 0; i < r.cells(); ++i) {
+    EXPECT_NEAR(r.phi[i], std::cos(pi * std::sqrt(s.axes[0].values[i])), 1e-12);
+  }
+}
+
+TEST(Sweep, BadChartsFailBeforeAllocating) {
+  DipteChartSpec s = small_chart();
+  s.axes[0].values.clear();
+  EXPECT_THROW(sweep_dipte(s), InputError);
+  EXPECT_THROW(linear_axis("cma", NAN, 0, 3), InputError);
+  EXPECT_THROW(log_axis("inertia", -1, 1, 3), InputError);
+  s = small_chart();
+  s.axes[1].name = "cmq";
+  try {
+    sweep_dipte(s);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown axis 'cmq'"), std::string::npos) << e.what();
+  }
+  s = small_chart();
+  s.axes = {linear_axis("cma", -5, 0, 100000), linear_axis("damping_sum", -5, 0, 100000)};
+  try {
+    sweep_dipte(s);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("above the limit max_memory_bytes"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Sweep, ProgressCanCancel) {
+  DipteChartSpec s = small_chart(120);
+  s.fast.min_steps = 40000;  // about 2 s on 2 threads: progress is reported every 0.2 s
+  std::size_t calls = 0, last_done = 0, total = 0;
+  EXPECT_THROW(sweep_dipte(s, [&](std::size_t done, std::size_t all) {
+                 last_done = done, total = all;
+                 return ++calls < 2;
+               }),
+               Cancelled);
+  EXPECT_EQ(calls, 2u);
+  EXPECT_LT(last_done, total);  // stopped before the end
+}
+
+TEST(Config, DefaultsRoundTripAndOverrides) {
+  const Config d = parse_config(default_config_toml());
+  EXPECT_EQ(to_toml(d), to_toml(Config{}));
+  Config c = d;
+  apply_override(c, "coefficients.cma=-2.5");
+  apply_override(c, "atmosphere.profile=low");
+  apply_override(c, "sweep.threads = 2");
+  EXPECT_EQ(c.coefficients.cma, -2.5);
+  EXPECT_EQ(c.profile, "low");
+  EXPECT_EQ(c.threads, 2);
+  const DipteChartSpec spec = chart_spec(parse_config(
+      "[sweep]\npath = \"cvode\"\n[[sweep.axes]]\nname = \"inertia\"\nstart = 0.01\nstop = 1.0\nnum = 3\nscale = \"log\"\n"));
+  ASSERT_EQ(spec.axes.size(), 1u);
+  EXPECT_NEAR(spec.axes[0].values[1], 0.1, 1e-15);
+  EXPECT_EQ(spec.path, SweepPath::cvode);
+}
+
+TEST(Config, ErrorsNameKeyLineAndSuggestion) {
+  auto message = [](const std::string& text) {
+    try {
+      parse_config(text, "c.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("[orbit]\napogee = 1.0\n"), "c.toml, line 2: unknown key 'orbit.apogee'; did you mean 'orbit.apogee_km'?");
+  EXPECT_NE(message("[vehicel]\ninertia_kg_m2 = 1.0\n").find("unknown section 'vehicel'; did you mean 'vehicle'?"), std::string::npos);
+  EXPECT_NE(message("[vehicle]\ninertia_kg_m2 = -1.0\n").find("line 2: vehicle.inertia_kg_m2 = -1 is out of range"), std::string::npos);
+  EXPECT_NE(message("[sweep]\nthreads = \"two\"\n").find("sweep.threads must be an integer"), std::string::npos);
+  EXPECT_NE(message("[orbit\n").find("c.toml, line 1, column"), std::string::npos);
+  EXPECT_NE(message("[model]\nsource = \"spline\"\n").find("model.source = 'spline' is not one of exact, fit"), std::string::npos);
+  EXPECT_NE(message("[[sweep.axes]]\nname = \"cma\"\nstart = 0\nstop = 1\nnumber = 3\n").find("did you mean 'sweep.axes.num'?"), std::string::npos);
+}
+
+TEST(ChartIo, NpzAndCsvAreWrittenAtomically) {
+  DipteChartSpec s = small_chart(4);
+  const ChartResult r = sweep_dipte(s);
+  const std::string dir = ::testing::TempDir();
+  write_chart_npz(r, dir + "/chart.npz");
+  write_chart_csv(r, dir + "/chart.csv");
+  std::ifstream npz(dir + "/chart.npz", std::ios::binary);
+  std::string head(4, '\0');
+  npz.read(head.data(), 4);
+  EXPECT_EQ(head, std::string("PK\x03\x04", 4));
+  std::ifstream csv(dir + "/chart.csv");
+  std::string line;
+  int rows = 0;
+  while (std::getline(csv, line)) rows += !line.empty() && line[0] != '#';
+  EXPECT_EQ(rows, 1 + 12);  // header + 4 x 3 cells
+  EXPECT_THROW(write_chart_csv(r, "/nonexistent-dir/chart.csv"), InputError);
+}
