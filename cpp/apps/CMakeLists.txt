@@ -1,3 +1,8 @@
 add_executable(dipte_sweep dipte_sweep.cpp)
 target_link_libraries(dipte_sweep PRIVATE dipte::core)
-install(TARGETS dipte_sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(SKBUILD)
+  # pip installs it beside the `dipte` console script (the environment's bin/).
+  install(TARGETS dipte_sweep RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
+else()
+  install(TARGETS dipte_sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -44,6 +44,106 @@ def _cmd_fit(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_floquet(args: argparse.Namespace) -> int:
+    from .floquet import analyze_point, stability_margin
+    from .pitch import make_model
+    orbit = Orbit.from_altitudes_km(args.apogee_km, args.perigee_km)
+    vehicle, coefficients = _vehicle_and_coefficients(args)
+    model = make_model(orbit, _profile(args.profile, args.interpolation), args.source, vehicle,
+                       coefficients, "none")
+    r = analyze_point(model, args.path)
+    out = {
+        "path": args.path, "phi": r.phi, "hill_class": r.hill.classification,
+        "hill_multipliers": [[m.real, m.imag] for m in r.hill.multipliers],
+        "rotation_number_per_orbit": r.hill.rotation_number, "exponent_per_s": r.hill.exponent,
+        "damped_spectral_radius_per_orbit": r.damped_spectral_radius,
+        "asymptotically_stable": r.asymptotically_stable,
+        "damping_integral": r.damping_integral, "hill_det_error": r.hill_det_error,
+        "damped_det_error": r.damped_det_error, "error_estimate": r.error_estimate,
+    }
+    if args.margins:
+        spans = {"cma": args.cma_span, "damping_sum": args.damping_span, "inertia": args.inertia_span}
+        for p, span in spans.items():
+            mg = stability_margin(model, p, span)
+            out[f"margin_{p}"] = {"below": mg.below, "above": mg.above, "distance": mg.distance}
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    print(f"Floquet analysis ({args.path} path), C_ma = {coefficients.cma:g}, "
+          f"w = {coefficients.damping_sum:g}, J = {vehicle.inertia:g} kg m^2")
+    print(f"  phi = tr(Phi_H)/2 = {r.phi:.12f}: {r.hill.classification}")
+    if r.hill.classification == "stable":
+        print(f"  rotation number {r.hill.rotation_number:.6f} per orbit")
+    else:
+        print(f"  growth exponent {r.hill.exponent:.4e} 1/s")
+    print(f"  damped spectral radius max|lambda_D| = {r.damped_spectral_radius:.10f} per orbit "
+          f"({'asymptotically stable' if r.asymptotically_stable else 'not asymptotically stable'})")
+    print(f"  checks: |det Phi_H - 1| = {r.hill_det_error:.1e}, det Phi_D vs exp(int d): "
+          f"{r.damped_det_error:.1e}, error estimate {r.error_estimate:.1e}")
+    for p in ("cma", "damping_sum", "inertia"):
+        if f"margin_{p}" in out:
+            m = out[f"margin_{p}"]
+            print(f"  margin in {p}: boundary below at {m['below']:.8g}, above at {m['above']:.8g} "
+                  f"(distance {m['distance']:.4g})")
+    return 0
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from . import _core
+    from .chart import Chart, _Progress
+    config = _core.load_config(args.config) if args.config else _core.Config()
+    for assignment in args.set or []:
+        config = config.override(assignment)
+    for path in filter(None, (args.csv, args.npz, args.plot)):
+        _check_writable(path)
+    progress = _Progress("dipte sweep", args.quiet)
+    try:
+        chart = Chart.from_result(_core.sweep_dipte(_core.chart_spec(config), progress))
+    finally:
+        progress.close()
+    if args.csv:
+        chart.save_csv(args.csv)
+    if args.npz:
+        chart.save_npz(args.npz)
+    if args.plot:
+        from .plots import plot_chart
+        dp = (config.coefficients.cma, config.coefficients.damping_sum) if list(chart.axes)[:2] == ["cma", "damping_sum"] else None
+        plot_chart(chart, args.plot, design_point=dp)
+    print(f"{chart.cells} cells in {chart.seconds:.2f} s ({1e6 * chart.seconds / chart.cells:.2f} us per cell, "
+          f"{chart.threads} threads); stable {100 * chart.fraction('stable'):.1f} %, "
+          f"Lyapunov region {100 * chart.lyapunov.mean():.2f} %")
+    return 0
+
+
+def _check_writable(path: str) -> None:
+    """Fails before any computation if `path` cannot be written."""
+    import os
+    import tempfile
+    folder = os.path.dirname(os.path.abspath(path))
+    try:
+        os.makedirs(folder, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=folder):
+            pass
+    except OSError as exc:
+        raise OSError(f"cannot write '{path}': {exc.strerror or exc}") from None
+
+
+def _cmd_config(args: argparse.Namespace) -> int:
+    from . import _core
+    if args.check:
+        config = _core.load_config(args.check)
+        print(f"{args.check}: valid")
+        if args.verbose:
+            print(config.to_toml())
+        return 0
+    if args.keys:
+        for key, help_text in _core.config_keys():
+            print(f"{key:30s} {help_text}")
+        return 0
+    print(_core.default_config_toml(), end="")
+    return 0
+
+
 def _vehicle_and_coefficients(args):
     from . import AeroCoefficients, Vehicle
     return (Vehicle(args.reference_area_m2, args.reference_length_m, args.inertia_kg_m2),
@@ -174,6 +274,42 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also run the other source, the other forcing and the homogeneous case")
     p.add_argument("--plot-dir", metavar="DIR", help="write pitch_history.png and phase_plane.png here")
     p.set_defaults(func=_cmd_simulate)
+
+    p = sub.add_parser("floquet", help="Floquet analysis at one design point (SPEC §8)",
+                       description="Hill and damped monodromies, class, multipliers and checks at "
+                                   "one design point; with --margins the distance in C_ma, w and J "
+                                   "to the nearest |phi| = 1 boundary, by root finding.")
+    _add_orbit_options(p)
+    _add_vehicle_options(p)
+    p.add_argument("--source", choices=["exact", "fit"], default="exact", help="coefficient source")
+    p.add_argument("--path", choices=["fast", "cvode"], default="fast",
+                   help="fast (Magnus, default) or cvode (reference, rtol 1e-12)")
+    p.add_argument("--margins", action="store_true", help="also find the stability margins")
+    p.add_argument("--cma-span", type=float, default=1.0, help="margin search range in C_ma (default +-1)")
+    p.add_argument("--damping-span", type=float, default=50.0, help="margin search range in w (default +-50)")
+    p.add_argument("--inertia-span", type=float, default=0.03,
+                   help="margin search range in J [kg m^2] (default +-0.03)")
+    p.set_defaults(func=_cmd_floquet)
+
+    p = sub.add_parser("sweep", help="stability chart from a TOML configuration (SPEC §9)",
+                       description="The same chart as dipte_sweep, from Python: the configuration's "
+                                   "[[sweep.axes]] (default C_ma x w, 101 x 101).")
+    p.add_argument("config", nargs="?", help="TOML configuration (default: the DiPTE defaults)")
+    p.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE", help="override one key")
+    p.add_argument("--csv", help="write the chart as CSV")
+    p.add_argument("--npz", help="write the chart as NumPy .npz")
+    p.add_argument("--plot", metavar="PNG", help="write the chart figure (2-D charts)")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.set_defaults(func=_cmd_sweep)
+
+    p = sub.add_parser("config", help="the TOML configuration schema",
+                       description="Prints the full default configuration with comments (units, "
+                                   "ranges); --keys lists every key; --check validates a file.")
+    p.add_argument("--default", action="store_true", help="print the default configuration (the default action)")
+    p.add_argument("--keys", action="store_true", help="list every key with its unit and range")
+    p.add_argument("--check", metavar="TOML", help="validate a configuration file")
+    p.add_argument("--verbose", action="store_true", help="with --check, print the effective configuration")
+    p.set_defaults(func=_cmd_config)
     return parser
 
 

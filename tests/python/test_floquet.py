@@ -1,0 +1,113 @@
+"""Floquet analysis (SPEC §8, §9b) against scipy's Mathieu characteristic values, closed
+forms and the CVODE reference; the Lyapunov reduction; the stability margins."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.special import mathieu_a, mathieu_b
+
+import dipte
+
+REF = dipte.IntegratorOptions("adams", 1e-12, 1e-14)
+
+
+@pytest.mark.parametrize("q", [0.5, 1.0, 5.0])
+def test_mathieu_boundaries_at_scipy_characteristic_values(q, golden):
+    """|phi| = 1 within 1e-7 at a_r(q), b_r(q) (scipy, computed here and in the golden file)."""
+    for r, a in [(0, mathieu_a(0, q)), (1, mathieu_a(1, q)), (2, mathieu_a(2, q)),
+                 (1, mathieu_b(1, q)), (2, mathieu_b(2, q))]:
+        s = dipte.MathieuSystem(float(a), q)
+        assert abs(abs(dipte.floquet_cvode(s, REF).phi) - 1) < 1e-7
+        assert abs(abs(dipte.floquet_fast(s, dipte.FastOptions(0.003, 200, False)).phi) - 1) < 1e-7
+    value, _ = golden(f"mathieu_a_1_q{q:g}")
+    assert value == pytest.approx(float(mathieu_a(1, q)), abs=1e-12)
+
+
+@pytest.mark.parametrize("a", [-0.7, 0.3, 2.5, 7.1])
+def test_mathieu_q_zero(a):
+    phi = math.cos(math.pi * math.sqrt(a)) if a >= 0 else math.cosh(math.pi * math.sqrt(-a))
+    s = dipte.MathieuSystem(a, 0.0)
+    assert dipte.floquet_fast(s).phi == pytest.approx(phi, abs=1e-12)
+    assert dipte.floquet_cvode(s, REF).phi == pytest.approx(phi, abs=1e-9)
+
+
+def test_constant_coefficients_give_exponential_multipliers():
+    T, d, k = 10.0, -0.03, -0.5
+    t = np.arange(40) * T / 40
+    s = dipte.TabulatedSystem(t, np.full(40, d), np.full(40, k), T)
+    roots = np.roots([1, -d, -k])
+    expected = np.sort(np.abs(np.exp(T * roots)))
+    for r in (dipte.floquet_fast(s), dipte.floquet_cvode(s, REF)):
+        np.testing.assert_allclose(np.sort(np.abs(r.damped_multipliers)), expected, rtol=1e-9)
+        assert r.damping_integral == pytest.approx(d * T, rel=1e-12)
+
+
+def test_liouville_and_paths_agree_on_the_dipte_model():
+    for cma in (-1.635, -10.0, -0.1):
+        model = dipte.make_model(coefficients=dipte.AeroCoefficients(cma=cma), forcing="none")
+        ref = dipte.analyze_point(model, "cvode")
+        fast = dipte.analyze_point(model, "fast")
+        assert ref.hill_det_error < 1e-9 and ref.damped_det_error < 1e-9
+        assert fast.hill_det_error < 1e-12
+        assert ref.damped_multiplier_error < 1e-9
+        assert abs(fast.phi - ref.phi) < 1e-7
+        np.testing.assert_allclose(fast.damped_spectral_radius, ref.damped_spectral_radius, rtol=1e-7)
+
+
+def test_exact_and_fit_sources_give_close_floquet_results():
+    exact = dipte.analyze_point(dipte.make_model(source="exact", forcing="none"))
+    fit = dipte.analyze_point(dipte.make_model(source="fit", forcing="none"))
+    # Density fit error 4e-5 relative (held out) moves phi by ~1e-5.
+    assert abs(exact.phi - fit.phi) < 1e-4
+    assert exact.hill.classification == fit.hill.classification == "stable"
+
+
+def test_series_and_tabulated_systems_reproduce_the_model():
+    """Any periodic coefficients (SPEC §9b): the DiPTE model's d, k tabulated on 4096 points
+    give the same phi as the model itself, to the spline's accuracy."""
+    model = dipte.make_model(forcing="none")
+    T = model.period
+    t = np.arange(4096) * T / 4096
+    c = model.at_times(t)
+    tab = dipte.TabulatedSystem(t, c.damping, c.stiffness, T)
+    assert abs(dipte.floquet_fast(tab).phi - dipte.analyze_point(model).phi) < 1e-4
+    with pytest.raises(dipte.InputError, match="is not periodic"):
+        dipte.TabulatedSystem(t[:2048], c.damping[:2048], c.stiffness[:2048], T / 2 + 1.0)
+
+
+def test_lyapunov_reduction():
+    r = dipte.lyapunov_reduction(dipte.make_model())
+    assert r.adaptive.k2 == 0.0  # periodic model
+    for rule in (r.trapezoid, r.boole):
+        assert rule.I1 == pytest.approx(r.adaptive.I1, rel=1e-6)
+        assert rule.I2 == pytest.approx(r.adaptive.I2, rel=1e-6)
+    assert r.hypothesis_holds and r.min_hill > 0
+    assert not r.admissible and r.lyapunov_number > 1000
+    k, w, T = r.adaptive, -10.0, r.period
+    assert k.k1 * r.cma_low + k.k3 * w * w == pytest.approx(4 / T, rel=1e-9)
+    assert r.cma_low < r.cma_high < 0
+    # A design point inside the interval is admissible and bounded by Lyapunov.
+    inside = dipte.lyapunov_reduction(dipte.make_model(
+        coefficients=dipte.AeroCoefficients(cma=0.5 * (r.cma_low + r.cma_high))))
+    assert inside.admissible
+    assert abs(dipte.analyze_point(dipte.make_model(coefficients=dipte.AeroCoefficients(
+        cma=0.5 * (r.cma_low + r.cma_high)), forcing="none")).phi) < 1
+
+
+def test_stability_margin_roots_are_on_the_boundary():
+    model = dipte.make_model(forcing="none")
+    m = dipte.stability_margin(model, "cma", 1.0, steps=40)
+    assert m.below < -1.635 < m.above
+    assert abs(m.phi_at_below - 1) < 1e-9 and abs(m.phi_at_above - 1) < 1e-9
+    assert m.distance == pytest.approx(min(abs(m.below + 1.635), abs(m.above + 1.635)))
+
+
+def test_bad_floquet_input():
+    with pytest.raises(dipte.InputError, match="Floquet path must be 'fast' or 'cvode'"):
+        dipte.analyze_point(dipte.make_model(), "rk4")
+    with pytest.raises(dipte.InputError, match="Mathieu a must be finite"):
+        dipte.MathieuSystem(float("nan"), 1.0)
+    with pytest.raises(dipte.InputError, match="theta"):
+        dipte.floquet_fast(dipte.MathieuSystem(1.0, 1.0), dipte.FastOptions(theta=0.0))

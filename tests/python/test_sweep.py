@@ -1,0 +1,178 @@
+"""Stability charts (SPEC §9): threads, paths, layers and executables agree; files; bad
+input; progress, the GIL and Ctrl-C."""
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import dipte
+from dipte import cli
+
+def read_csv(path):
+    """A chart CSV without its '# key = value' input lines, as a structured array."""
+    import io
+    text = "".join(l for l in Path(path).read_text().splitlines(True) if not l.startswith("#"))
+    return np.genfromtxt(io.StringIO(text), delimiter=",", names=True)
+
+
+SMALL = [dipte.axis("cma", -6, -0.5, 24), dipte.axis("damping_sum", -40, -1, 9)]
+
+
+def test_identical_for_one_and_two_threads():
+    a = dipte.stability_chart(SMALL, threads=1)
+    b = dipte.stability_chart(SMALL, threads=2)
+    for k in ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov"):
+        assert np.array_equal(getattr(a, k), getattr(b, k), equal_nan=True), k
+    assert a.shape == (24, 9) and b.threads == 2
+
+
+def test_fast_path_against_cvode_on_random_cells():
+    rng = np.random.default_rng(7)
+    cma = np.sort(rng.uniform(-10, 0, 4))
+    w = np.sort(rng.uniform(-50, 0, 3))
+    axes = [dipte.SweepAxis("cma", list(cma)), dipte.SweepAxis("damping_sum", list(w))]
+    fast = dipte.stability_chart(axes)
+    ref = dipte.stability_chart(axes, path="cvode")
+    assert np.max(np.abs(fast.phi - ref.phi) / np.maximum(1, np.abs(ref.phi))) < 1e-7
+    assert np.array_equal(fast.hill_class, ref.hill_class)
+    assert np.isnan(ref.error_estimate).all() and (fast.error_estimate < 1e-7).all()
+
+
+def test_mathieu_chart_classes_match_scipy():
+    from scipy.special import mathieu_a, mathieu_b
+    q = 1.0
+    a0, b1, a1 = mathieu_a(0, q), mathieu_b(1, q), mathieu_a(1, q)
+    axes = [dipte.SweepAxis("a", [a0 - 0.05, 0.5 * (a0 + b1), 0.5 * (b1 + a1), a1 + 0.5]), dipte.SweepAxis("q", [q])]
+    chart = dipte.mathieu_chart(axes)
+    # Below a_0 unstable; between a_0 and b_1 stable; between b_1 and a_1 unstable (period
+    # doubling: phi < -1); just above a_1 stable again.
+    assert [int(c) for c in chart.hill_class.ravel()] == [1, 0, 2, 0]
+
+
+def test_files_roundtrip_and_match_dipte_sweep(tmp_path):
+    exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent)) or shutil.which("dipte_sweep")
+    assert exe, "dipte_sweep is installed beside the Python package"
+    cfg = tmp_path / "chart.toml"
+    cfg.write_text('[coefficients]\ncma = -2.0\n[sweep]\nthreads = 2\n'
+                   '[[sweep.axes]]\nname = "cma"\nstart = -6.0\nstop = -0.5\nnum = 13\nscale = "linear"\n'
+                   '[[sweep.axes]]\nname = "inertia"\nstart = 0.02\nstop = 0.1\nnum = 5\nscale = "log"\n')
+    proc = subprocess.run([exe, str(cfg), "--npz", str(tmp_path / "c.npz"), "--csv", str(tmp_path / "c.csv"),
+                           "--quiet"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    ours = dipte.Chart.from_result(dipte._core.sweep_dipte(dipte.chart_spec(dipte.load_config(str(cfg)))))
+    theirs = dipte.Chart.load_npz(tmp_path / "c.npz")
+    for k in ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov"):
+        assert np.array_equal(getattr(ours, k), getattr(theirs, k), equal_nan=True), k  # bit for bit
+    assert theirs.axes["inertia"][2] == pytest.approx(np.sqrt(0.02 * 0.1), rel=1e-14)
+    csv = read_csv(tmp_path / "c.csv")
+    assert np.array_equal(csv["phi"], ours.phi.ravel())
+    # Python's own writers read back to the same arrays.
+    ours.save_npz(tmp_path / "p.npz")
+    again = dipte.Chart.load_npz(tmp_path / "p.npz")
+    assert np.array_equal(again.phi, ours.phi) and again.inputs == ours.inputs
+    ours.save_csv(tmp_path / "p.csv")
+    assert np.array_equal(read_csv(tmp_path / "p.csv")["phi"], ours.phi.ravel())
+
+
+def test_dipte_sweep_exit_codes(tmp_path):
+    exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))
+    run = lambda *a: subprocess.run([exe, *a], capture_output=True, text=True, cwd=tmp_path)
+    assert run("--help").returncode == 0 and "inertia_kg_m2" in run("--help").stdout
+    assert run("--bogus").returncode == 2
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[orbit]\napogee = 700\n")
+    p = run(str(bad))
+    assert p.returncode == 1 and "did you mean 'orbit.apogee_km'?" in p.stderr
+    p = run("--npz", "/nonexistent-dir/x.npz")
+    assert p.returncode == 1 and "cannot write" in p.stderr
+    assert not list(tmp_path.glob("dipte-chart.*"))
+
+
+def test_progress_and_gil_release():
+    calls = []
+    ticks = []
+    stop = threading.Event()
+
+    def ticker():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.01)
+
+    th = threading.Thread(target=ticker)
+    th.start()
+    axes = [dipte.axis("cma", -10, 0, 200), dipte.axis("damping_sum", -50, 0, 60)]
+    t0 = time.perf_counter()
+    spec = dipte.DipteChartSpec(axes=axes, fast=dipte.FastOptions(0.05, 20000, True))
+    dipte._core.sweep_dipte(spec, lambda done, total: calls.append((done, total)))
+    elapsed = time.perf_counter() - t0
+    stop.set()
+    th.join()
+    assert elapsed > 0.5, "the sweep must run long enough to report progress"
+    assert calls and all(t == 12000 for _, t in calls)
+    # The other Python thread kept running during the sweep (GIL released).
+    assert len([t for t in ticks if t0 < t < t0 + elapsed]) > 0.5 * elapsed / 0.01 * 0.5
+
+
+def test_ctrl_c_stops_a_sweep_within_a_second(tmp_path):
+    script = ("import dipte\n"
+              "axes=[dipte.axis('cma',-10,0,1000), dipte.axis('damping_sum',-50,0,1000)]\n"
+              "print('started', flush=True)\n"
+              "dipte.stability_chart(axes)\n")
+    proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    assert proc.stdout.readline().strip() == "started"
+    time.sleep(1.0)
+    t0 = time.perf_counter()
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=10)
+    stopped = time.perf_counter() - t0
+    assert proc.returncode != 0 and "KeyboardInterrupt" in err
+    assert stopped < 1.0, f"took {stopped:.2f} s to stop"
+
+
+def test_bad_charts():
+    with pytest.raises(dipte.InputError, match="axis 'cma' is empty"):
+        dipte.stability_chart([dipte.SweepAxis("cma", []), dipte.axis("damping_sum", -1, 0, 3)])
+    with pytest.raises(dipte.InputError, match="axis 'cma' start must be finite"):
+        dipte.axis("cma", float("inf"), 0, 3)
+    with pytest.raises(dipte.InputError, match="unknown axis 'cmq'"):
+        dipte.stability_chart([dipte.axis("cmq", -1, 0, 3)])
+    with pytest.raises(dipte.InputError, match="above the limit max_memory_bytes"):
+        dipte.stability_chart([dipte.axis("cma", -1, 0, 100000), dipte.axis("damping_sum", -1, 0, 100000)])
+    with pytest.raises(dipte.InputError, match="logarithmic axis 'inertia'"):
+        dipte.axis("inertia", 0.0, 1.0, 3, "log")
+
+
+def test_config_errors_and_default(tmp_path, capsys):
+    assert cli.main(["config"]) == 0
+    text = capsys.readouterr().out
+    assert dipte.parse_config(text).to_toml() == dipte.Config().to_toml()
+    f = tmp_path / "c.toml"
+    for body, message in [
+        ("[orbit]\napogee = 700\n", "line 2: unknown key 'orbit.apogee'; did you mean 'orbit.apogee_km'?"),
+        ("[vehicle]\ninertia_kg_m2 = \"heavy\"\n", "vehicle.inertia_kg_m2 must be a number"),
+        ("[sweep]\nthreads = -1\n", "sweep.threads = -1 is out of range"),
+        ("[orbit\n", "line 1, column"),
+    ]:
+        f.write_text(body)
+        assert cli.main(["config", "--check", str(f)]) == 1
+        assert message in capsys.readouterr().err
+
+
+def test_sweep_and_floquet_cli(tmp_path, capsys):
+    assert cli.main(["sweep", "--set", "sweep.axes=[{name='cma',start=-3.0,stop=-1.0,num=5,scale='linear'},"
+                     "{name='damping_sum',start=-20.0,stop=-1.0,num=4,scale='linear'}]",
+                     "--npz", str(tmp_path / "s.npz"), "--plot", str(tmp_path / "s.png"), "--quiet"]) == 0
+    assert "20 cells" in capsys.readouterr().out
+    assert (tmp_path / "s.png").stat().st_size > 10_000
+    assert cli.main(["floquet", "--json"]) == 0
+    assert '"hill_class": "stable"' in capsys.readouterr().out
