@@ -8,8 +8,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
+# chromium: the report test opens report.html in a headless browser.
 debs=(g++ cmake ninja-build pkg-config libsundials-dev libeigen3-dev libgtest-dev
-      libtomlplusplus-dev python3-venv)
+      libtomlplusplus-dev python3-venv chromium)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

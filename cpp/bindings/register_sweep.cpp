@@ -111,7 +111,7 @@ void register_sweep(py::module_& m) {
            "fast"_a = DipteChartSpec{}.fast, "cvode"_a = DipteChartSpec{}.cvode,
            "boundary_tolerance"_a = 1e-8, "max_memory_bytes"_a = DipteChartSpec{}.max_memory_bytes,
            "threads"_a = 0, "fit_samples"_a = 502, "fit_sampling"_a = "uniform")
-      .def_readonly("axes", &DipteChartSpec::axes)
+      .def_readwrite("axes", &DipteChartSpec::axes, "the chart's axes (a list of SweepAxis; assigning copies)")
       .def_readonly("threads", &DipteChartSpec::threads);
   m.def("sweep_dipte",
         [](const DipteChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_dipte); },

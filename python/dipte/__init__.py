@@ -81,11 +81,14 @@ from ._core import (
 from .chart import Chart, axis, mathieu_chart, stability_chart
 from .fit import density_fit_table, format_fit_table
 from .floquet import Margin, analyze_point, stability_margin
+from .report import Report, analyze
 from .pitch import PitchRun, make_model, make_source, run_pitch
 from .summary import orbit_summary
 
 __all__ = [
     "Cancelled",
+    "Report",
+    "analyze",
     "Chart",
     "Config",
     "DipteChartSpec",

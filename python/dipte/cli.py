@@ -144,6 +144,21 @@ def _cmd_config(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_analyze(args: argparse.Namespace) -> int:
+    from . import _core
+    from .report import analyze
+    config = _core.load_config(args.config) if args.config else _core.Config()
+    for assignment in args.set or []:
+        config = config.override(assignment)
+    report = analyze(config, args.output, quick=args.quick, quiet=args.quiet)
+    f = report.results["floquet"]
+    print(f"wrote {report.html} ({len(report.figures)} figures, results.json, inputs.toml) in {report.seconds:.1f} s")
+    print(f"design point: {f['hill_class']}, phi = {f['phi']['value']:.6f}, "
+          f"max |lambda_D| = {f['damped_spectral_radius']['value']:.7f} per orbit")
+    print(f"verdict: {report.results['sensitivity']['verdict']}")
+    return 0
+
+
 def _vehicle_and_coefficients(args):
     from . import AeroCoefficients, Vehicle
     return (Vehicle(args.reference_area_m2, args.reference_length_m, args.inertia_kg_m2),
@@ -302,6 +317,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p.set_defaults(func=_cmd_sweep)
 
+    p = sub.add_parser("analyze", help="the whole DiPTE stability report (the main job)",
+                       description="Orbit, fits, moments, pitch histories, Floquet result with margins, "
+                                   "charts, sensitivity and the paper-vs-dipte table, written to OUTDIR as "
+                                   "report.html (self-contained), PNG figures, results.json and inputs.toml.")
+    p.add_argument("config", nargs="?", help="TOML configuration (default: the embedded DiPTE default)")
+    p.add_argument("-o", "--output", default="dipte-report", metavar="OUTDIR",
+                   help="output folder (default ./dipte-report)")
+    p.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE", help="override one key")
+    p.add_argument("--quick", action="store_true", help="reduced resolution (seconds; for tests)")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.set_defaults(func=_cmd_analyze)
+
     p = sub.add_parser("config", help="the TOML configuration schema",
                        description="Prints the full default configuration with comments (units, "
                                    "ranges); --keys lists every key; --check validates a file.")
@@ -323,6 +350,9 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     except OSError as exc:
         print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"dipte {args.command}: interrupted; nothing written", file=sys.stderr)
         return 1
 
 

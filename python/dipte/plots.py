@@ -2,8 +2,6 @@
 figure atomically (temporary file, then rename) and returns the path. Axes say units."""
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import matplotlib
@@ -13,25 +11,18 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import _core  # noqa: E402
+from ._files import atomic_target  # noqa: E402
 from .fit import PAPER_CHOICE  # noqa: E402
 
 
 def save_figure(fig, path) -> Path:
     """Saves `fig` to `path` atomically and closes it."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=130, bbox_inches="tight")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
+        with atomic_target(path) as tmp:
+            fig.savefig(tmp, dpi=130, bbox_inches="tight")
     finally:
         plt.close(fig)
-    return path
+    return Path(path)
 
 
 def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path,
@@ -173,4 +164,40 @@ def plot_chart(chart, path, x: str = None, y: str = None, design_point=None, tit
     ax.set_xlabel(labels.get(x, x))
     ax.set_ylabel(labels.get(y, y))
     ax.set_title(title or f"Stability chart ({chart.cells} cells; black: |phi| = 1, hatched: Lyapunov)")
+    return save_figure(fig, path)
+
+
+def plot_density_profiles(profiles, path, orbit=None) -> Path:
+    """Density [kg/m^3] against altitude [km] for each profile, with the orbit's altitude
+    range shaded: the atmosphere the vehicle flies through."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for name, p in profiles.items():
+        h = np.asarray(p.altitudes) / 1e3
+        ax.semilogx(p.densities, h, lw=1.2, label=f"{name} ({p.source})")
+    if orbit is not None:
+        ax.axhspan(orbit.perigee_altitude / 1e3, orbit.apogee_altitude / 1e3, color="0.9", zorder=0,
+                   label="orbit altitudes")
+    ax.set_xlabel("density rho [kg/m^3]")
+    ax.set_ylabel("altitude [km]")
+    ax.set_title("Density profiles (NRLMSISE-00, log rho interpolated by PCHIP)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return save_figure(fig, path)
+
+
+def plot_sensitivity(curves, path) -> Path:
+    """phi against each parameter (one panel per curve: (label, x, phi, design x)), with
+    the stability boundaries |phi| = 1."""
+    fig, axes = plt.subplots(1, len(curves), figsize=(5 * len(curves), 4), squeeze=False)
+    for ax, (label, x, phi, design) in zip(axes[0], curves):
+        ax.plot(x, phi, lw=1.2)
+        ax.axhline(1, color="k", ls=":", lw=0.8)
+        ax.axhline(-1, color="k", ls=":", lw=0.8)
+        ax.axvline(design, color="goldenrod", lw=1.0, label="design point")
+        ax.set_xlabel(label)
+        ax.set_ylabel("phi = tr(Phi_H)/2 (stable: |phi| < 1)")
+        ax.set_ylim(max(-3, np.nanmin(phi) - 0.2), min(3, np.nanmax(phi) + 0.2))
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("Sensitivity of the design point")
     return save_figure(fig, path)

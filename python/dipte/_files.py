@@ -1,0 +1,27 @@
+"""Atomic output files: written under a temporary name in the target's folder, then
+renamed into place, so a reader never sees a half-written file (and an interrupted
+write leaves none)."""
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from pathlib import Path
+
+
+@contextlib.contextmanager
+def atomic_target(path):
+    """Yields a temporary path beside `path`; on success it becomes `path` (mode 0644,
+    like the C++ writer, since mkstemp makes 0600), on any exception it is removed."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix or ".tmp")
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise

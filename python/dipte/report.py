@@ -1,0 +1,519 @@
+"""`dipte analyze`: the DiPTE stability report (issue 6) — the paper's analysis reproduced,
+corrected and extended, from one configuration. Every number in report.html comes from
+results.json (value and unit), which this module fills from the engine's results."""
+from __future__ import annotations
+
+import base64
+import html
+import json
+import math
+import os
+import shutil
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import _core
+from .chart import Chart, _Progress
+from .fit import PAPER_CHOICE, density_fit_table
+from .floquet import analyze_point, stability_margin
+from .pitch import make_model, run_pitch
+from .summary import orbit_summary
+
+
+def q(value, unit: str, note: str = "") -> dict:
+    """A number with its unit (and what it is), as results.json holds every number."""
+    out = {"value": None if value is None or (isinstance(value, float) and math.isnan(value)) else value,
+           "unit": unit}
+    if note:
+        out["note"] = note
+    return out
+
+
+@dataclass
+class Report:
+    """What `analyze` made: the results (value + unit), figure files and the report."""
+
+    results: dict
+    figures: dict = field(default_factory=dict)   # name -> PNG path
+    outdir: Path = None
+    html: Path = None
+    seconds: float = 0.0
+
+    def value(self, *keys):
+        """results[k1][k2]...['value']"""
+        node = self.results
+        for k in keys:
+            node = node[k]
+        return node["value"]
+
+
+class _Stages:
+    def __init__(self, quiet: bool, total: int):
+        self.quiet, self.total, self.n, self.start = quiet, total, 0, time.perf_counter()
+
+    def __call__(self, what: str) -> None:
+        self.n += 1
+        if not self.quiet:
+            print(f"[{self.n}/{self.total}] {what} ({time.perf_counter() - self.start:.1f} s)", file=sys.stderr)
+
+
+def _with_coefficients(config, cma=None, w=None, inertia=None):
+    c, v = config.coefficients, config.vehicle
+    coefficients = _core.AeroCoefficients(c.cmq if w is None else w - c.cmadot, c.cmadot, c.cma if cma is None else cma)
+    vehicle = _core.Vehicle(v.reference_area, v.reference_length, v.inertia if inertia is None else inertia)
+    return coefficients, vehicle
+
+
+def _chart(config, axes, quiet, label):
+    """A chart of the configured model (every chart input from config) over other axes."""
+    spec = _core.chart_spec(config)
+    spec.axes = axes
+    progress = _Progress(label, quiet)
+    try:
+        return Chart.from_result(_core.sweep_dipte(spec, progress))
+    finally:
+        progress.close()
+
+
+def _first_stable_band(model_at, start: float = -1e-6, span: float = 3.0, steps: int = 600):
+    """The stable C_ma interval adjacent to C_ma = 0 from below: scan down from `start`."""
+    prev = start
+    if abs(model_at(prev)) >= 1:
+        return float("nan")
+    for i in range(1, steps + 1):
+        x = start - span * i / steps
+        if abs(model_at(x)) >= 1:
+            lo, hi = x, prev
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                if abs(model_at(mid)) >= 1:
+                    lo = mid
+                else:
+                    hi = mid
+            return 0.5 * (lo + hi)
+        prev = x
+    return float("nan")
+
+
+def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool = True) -> Report:
+    """Runs the whole analysis and writes OUTDIR/report.html, the figures as PNG,
+    results.json and inputs.toml. quick: reduced resolution (seconds, for tests).
+    Files appear only when everything succeeded; an interrupted run leaves none."""
+    from . import plots
+
+    config = config if config is not None else _core.Config()
+    if isinstance(config, (str, os.PathLike)):
+        config = _core.load_config(str(config))
+    outdir = Path(outdir)
+    try:
+        outdir.mkdir(parents=True, exist_ok=True)
+        staging = Path(tempfile.mkdtemp(prefix=".dipte-partial-", dir=outdir))
+    except OSError as exc:
+        raise OSError(f"cannot write the report to '{outdir}': {exc.strerror or exc}") from None
+    t_start = time.perf_counter()
+    try:
+        report = _analyze(config, staging, quick, quiet, plots)
+        # Publish: every file moved into place by rename, the page last.
+        for f in sorted(staging.iterdir(), key=lambda p: p.name == "report.html"):
+            os.replace(f, outdir / f.name)
+        report.figures = {k: outdir / Path(v).name for k, v in report.figures.items()}
+        report.outdir, report.html = outdir, outdir / "report.html"
+        report.seconds = time.perf_counter() - t_start
+        return report
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+
+
+def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
+    stage = _Stages(quiet, 9)
+    R: dict = {"meta": {"dipte_version": _core.__version__, "quick": quick},
+               "design_point": {"cma": q(config.coefficients.cma, "-"),
+                                "damping_sum": q(config.coefficients.damping_sum, "-", "w = C_mq + C_madot"),
+                                "inertia": q(config.vehicle.inertia, "kg m^2"),
+                                "reference_area": q(config.vehicle.reference_area, "m^2"),
+                                "reference_length": q(config.vehicle.reference_length, "m")}}
+    figs: dict = {}
+    orbit = _core.Orbit.from_altitudes_km(config.apogee_km, config.perigee_km)
+    profile = _core.config_profile(config)
+    vehicle, coefficients = config.vehicle, config.coefficients
+    w0, cma0, J0 = coefficients.damping_sum, coefficients.cma, vehicle.inertia
+
+    # 1. Orbit and atmosphere.
+    stage("orbit and atmosphere")
+    s = orbit_summary(orbit, profile)
+    R["orbit"] = {
+        "apogee_altitude": q(s.apogee_altitude_km, "km"), "perigee_altitude": q(s.perigee_altitude_km, "km"),
+        "semi_major_axis": q(s.semi_major_axis_km, "km"), "eccentricity": q(s.eccentricity, "-"),
+        "period": q(s.period_s, "s"), "apogee_speed": q(s.apogee_speed_m_s, "m/s"),
+        "perigee_speed": q(s.perigee_speed_m_s, "m/s"), "apogee_density": q(s.apogee_density_kg_m3, "kg/m^3"),
+        "perigee_density": q(s.perigee_density_kg_m3, "kg/m^3"),
+        "density_ratio": q(s.density_ratio_perigee_apogee, "-", "perigee / apogee"),
+    }
+    R["atmosphere"] = {"source": profile.source, "provenance": list(profile.provenance),
+                       "interpolation": profile.interpolation}
+    profiles = {n: _core.DensityProfile.embedded(n) for n in _core.DensityProfile.embedded_names()}
+    if profile.source not in {p.source for p in profiles.values()}:
+        profiles["configured"] = profile
+    figs["density_profiles"] = plots.plot_density_profiles(profiles, out / "density_profiles.png", orbit)
+
+    # 2. Fit quality.
+    stage("elliptic-basis fits")
+    harmonics = (5, 10) if quick else (5, 10, 20)
+    rows = density_fit_table(orbit, profile, harmonics=harmonics)
+    R["fit_table"] = [{"method": r.method, "family": r.family, "harmonics": r.harmonics, "scaling": r.scaling,
+                       "target": r.target, "m": q(r.m, "-", "elliptic parameter m = k^2"),
+                       "sum_squares": q(r.sum_squares, "(kg/m^3)^2"),
+                       "held_out_max_rel": q(r.held_out_max_rel, "-")} for r in rows]
+    figs["density_fit"] = plots.plot_density_fit(orbit, profile, out / "density_fit.png", harmonics=max(harmonics))
+
+    # 3. Moments from both sources.
+    stage("aerodynamic moments")
+    exact = make_model(orbit, profile, "exact", vehicle, coefficients, config.forcing, config.rate_coupling)
+    fit = make_model(orbit, profile, "fit", vehicle, coefficients, config.forcing, config.rate_coupling,
+                     samples=config.fit_samples, sampling=config.fit_sampling)
+    figs["moments"] = plots.plot_moments([exact, fit], out / "moments.png", labels=["exact", "fit"])
+    t = np.linspace(0, orbit.period, 4001)
+    ce, cf = exact.at_times(t), fit.at_times(t)
+    R["moments"] = {
+        "max_abs_alpha_moment": q(float(np.max(np.abs(ce.alpha_moment))), "1/s^2", "max |M_alpha| (at perigee)"),
+        "max_abs_pitch_rate_moment": q(float(np.max(np.abs(ce.pitch_rate_moment))), "1/s"),
+        "fit_vs_exact_max_rel_alpha_moment": q(float(np.max(np.abs(cf.alpha_moment - ce.alpha_moment))
+                                                     / np.max(np.abs(ce.alpha_moment))), "-"),
+        "area_factor": q(exact.area_factor, "m^2/kg", "A = S l^2 / (4 J)"),
+    }
+
+    # 4. Pitch histories.
+    stage("pitch histories (CVODE)")
+    orbits = min(config.orbits, 5.0) if quick else config.orbits
+    options = _core.integrator_options(config)
+    runs = {}
+    for key, source, forcing, label in [("exact_kepler", "exact", config.forcing, f"exact, {config.forcing} forcing"),
+                                        ("fit_kepler", "fit", config.forcing, f"fit, {config.forcing} forcing"),
+                                        ("exact_paper", "exact", "paper", "exact, paper forcing"),
+                                        ("exact_none", "exact", "none", "exact, homogeneous")]:
+        model = exact if (source, forcing) == ("exact", config.forcing) else make_model(
+            orbit, profile, source, vehicle, coefficients, forcing, config.rate_coupling,
+            samples=config.fit_samples, sampling=config.fit_sampling)
+        runs[key] = run_pitch(model, config.alpha0_deg, config.alpha_rate0_deg_s, orbits,
+                              config.points_per_orbit, options, config.full_cone_deg, label=label)
+    R["pitch"] = {}
+    for key, r in runs.items():
+        f = r.figures()
+        R["pitch"][key] = {
+            "label": r.label, "orbits": q(orbits, "orbits"),
+            "final_alpha": q(f["final_alpha_deg"], "deg"),
+            "steady_max_abs_alpha": q(f["steady_max_abs_alpha_deg"], "deg", "over the last 5 orbits"),
+            "pointing_limit": q(f["pointing_limit_deg"], "deg"),
+            "pointing_margin": q(f["pointing_margin_deg"], "deg"),
+            "pointing_met": f["pointing_met"],
+            "max_abs_alpha_first_orbit": q(f["max_abs_alpha_per_orbit_deg"][0], "deg"),
+            "cvode_steps": q(f["cvode_steps"], "steps"),
+        }
+    R["pitch"]["exact_vs_fit_max_abs_difference"] = q(
+        float(np.max(np.abs(runs["exact_kepler"].alpha_deg - runs["fit_kepler"].alpha_deg))), "deg")
+    figs["pitch_sources"] = plots.plot_pitch_history([runs["exact_kepler"], runs["fit_kepler"]], out / "pitch_sources.png")
+    figs["pitch_forcing"] = plots.plot_pitch_history([runs["exact_kepler"], runs["exact_paper"], runs["exact_none"]],
+                                                     out / "pitch_forcing.png")
+    figs["phase_plane"] = plots.plot_phase_plane([runs["exact_kepler"], runs["exact_none"]], out / "phase_plane.png")
+
+    # 5. Floquet at the design point, and margins by root finding.
+    stage("Floquet analysis and stability margins")
+    hom = make_model(orbit, profile, config.source, vehicle, coefficients, "none",
+                     samples=config.fit_samples, sampling=config.fit_sampling)
+    fast = analyze_point(hom, "fast", config.fast)
+    ref = analyze_point(hom, "cvode", cvode=_core.IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol))
+    steps = 40 if quick else 200
+    margins = {p: stability_margin(hom, p, span, steps=steps)
+               for p, span in (("cma", 1.0), ("damping_sum", 50.0), ("inertia", 0.3 * J0))}
+    R["floquet"] = {
+        "phi": q(fast.phi, "-", "tr(Phi_H)/2, fast path"), "phi_cvode": q(ref.phi, "-", "CVODE reference"),
+        "phi_difference": q(abs(fast.phi - ref.phi), "-"), "error_estimate": q(fast.error_estimate, "-"),
+        "hill_class": fast.hill.classification,
+        "hill_multipliers": [[m.real, m.imag] for m in fast.hill.multipliers],
+        "rotation_number": q(fast.hill.rotation_number, "per orbit"),
+        "exponent": q(fast.hill.exponent, "1/s"),
+        "damped_multipliers": [[m.real, m.imag] for m in fast.damped_multipliers],
+        "damped_spectral_radius": q(fast.damped_spectral_radius, "per orbit"),
+        "asymptotically_stable": fast.asymptotically_stable,
+        "damping_integral": q(fast.damping_integral, "-", "int_0^T d dt"),
+        "hill_det_error": q(ref.hill_det_error, "-", "|det Phi_H - 1|, CVODE"),
+        "damped_det_error": q(ref.damped_det_error, "-", "|det Phi_D / exp(int d) - 1|, CVODE"),
+        "margins": {p: {"below": q(m.below, unit), "above": q(m.above, unit), "distance": q(m.distance, unit),
+                        "phi_at_below": q(m.phi_at_below, "-"), "phi_at_above": q(m.phi_at_above, "-")}
+                    for (p, m), unit in zip(margins.items(), ("-", "-", "kg m^2"))},
+    }
+
+    # 6. Charts.
+    stage("stability charts")
+    n = 41 if quick else 201
+    ax_cma = next((a for a in config.axes if a.name == "cma"), None)
+    cma_axis = _core.linear_axis("cma", ax_cma.start, ax_cma.stop, n) if ax_cma else _core.linear_axis("cma", -10, 0, n)
+    chart_w = _chart(config, [cma_axis, _core.linear_axis("damping_sum", -50, 0, n)], quiet, "chart C_ma x w")
+    chart_J = _chart(config, [cma_axis, _core.log_axis("inertia", 0.25 * J0, 4 * J0, n)], quiet, "chart C_ma x J")
+    figs["chart_cma_w"] = plots.plot_chart(chart_w, out / "chart_cma_w.png", design_point=(cma0, w0),
+                                           title="Stability over C_ma x w (black: |phi| = 1; hatched: Lyapunov)")
+    figs["chart_cma_J"] = plots.plot_chart(chart_J, out / "chart_cma_J.png", design_point=(cma0, J0),
+                                           title="Stability over C_ma x J")
+    lyap_axes = [_core.linear_axis("cma", -0.01, 0.0, n), _core.linear_axis("damping_sum", -50, 0, n)]
+    chart_l = _chart(config, lyap_axes, quiet, "chart near C_ma = 0")
+    figs["chart_lyapunov"] = plots.plot_chart(chart_l, out / "chart_lyapunov.png",
+                                              title="Near C_ma = 0: Lyapunov's region (hatched) inside the stable band")
+    R["charts"] = {
+        "cma_w": {"cells": q(chart_w.cells, "cells"), "seconds": q(chart_w.seconds, "s"),
+                  "stable_fraction": q(chart_w.fraction("stable"), "-"),
+                  "lyapunov_fraction": q(float(chart_w.lyapunov.mean()), "-"),
+                  "max_error_estimate": q(float(np.nanmax(chart_w.error_estimate)), "-")},
+        "cma_J": {"cells": q(chart_J.cells, "cells"), "seconds": q(chart_J.seconds, "s"),
+                  "stable_fraction": q(chart_J.fraction("stable"), "-")},
+        "near_zero": {"lyapunov_fraction": q(float(chart_l.lyapunov.mean()), "-"),
+                      "stable_fraction": q(chart_l.fraction("stable"), "-")},
+    }
+
+    # 7. Sensitivity.
+    stage("sensitivity")
+    m = 31 if quick else 121
+    sens_J = _chart(config, [_core.SweepAxis("cma", [cma0]), _core.linear_axis("inertia", 0.7 * J0, 1.3 * J0, m)],
+                    True, "J")
+    sens_s = _chart(config, [_core.SweepAxis("cma", [cma0]), _core.log_axis("density_scale", 0.5, 2.0, m)],
+                    True, "scale")
+    solar = {}
+    for name in ("low", "mean", "high"):
+        p = _core.DensityProfile.embedded(name)
+        solar[name] = analyze_point(make_model(orbit, p, config.source, vehicle, coefficients, "none",
+                                               samples=config.fit_samples, sampling=config.fit_sampling))
+    figs["sensitivity"] = plots.plot_sensitivity(
+        [("moment of inertia J [kg m^2]", sens_J.axes["inertia"], sens_J.phi[0], J0),
+         ("density scale factor [-]", sens_s.axes["density_scale"], sens_s.phi[0], 1.0)], out / "sensitivity.png")
+    stable_J = float(np.mean(np.abs(sens_J.phi[0]) < 1))
+    stable_s = float(np.mean(np.abs(sens_s.phi[0]) < 1))
+    solar_stable = all(abs(r.phi) < 1 for r in solar.values())
+    nearest = min(x for x in (margins["cma"].distance / max(abs(cma0), 1e-12),
+                              margins["inertia"].distance / J0) if not math.isnan(x)) if any(
+        not math.isnan(x) for x in (margins["cma"].distance, margins["inertia"].distance)) else float("nan")
+    if stable_J == 1 and stable_s == 1 and solar_stable:
+        verdict = "robust: stable over J +-30 %, density x0.5-2 and low to high solar activity"
+    else:
+        verdict = (f"fragile: the nearest stability boundary is {100 * nearest:.3g} % away (relative to C_ma or J); "
+                   f"stable for {100 * stable_J:.0f} % of J in +-30 % and {100 * stable_s:.0f} % of density "
+                   f"scales 0.5-2; {'all' if solar_stable else 'not all'} solar-activity profiles stable")
+    R["sensitivity"] = {
+        "stable_fraction_inertia_pm30": q(stable_J, "-"), "stable_fraction_density_scale": q(stable_s, "-"),
+        "phi_solar": {k: q(r.phi, "-", f"{k} solar activity") for k, r in solar.items()},
+        "class_solar": {k: r.hill.classification for k, r in solar.items()},
+        "nearest_boundary_relative": q(nearest, "-"), "verdict": verdict,
+    }
+
+    # 8. Paper vs dipte (SPEC §12), every number computed here.
+    stage("paper vs dipte")
+    R["paper_vs_dipte"] = _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, margins)
+
+    # 9. The report.
+    stage("report")
+    (out / "inputs.toml").write_text("# The exact inputs of this run: `dipte analyze inputs.toml` reproduces it.\n"
+                                     + config.to_toml())
+    (out / "results.json").write_text(json.dumps(R, indent=2, default=float))
+    report = Report(R, {k: Path(v) for k, v in figs.items()})
+    (out / "report.html").write_text(_html(R, report.figures))
+    return report
+
+
+def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, margins) -> list:
+    e = orbit.eccentricity
+    T = orbit.period
+    t = np.linspace(0, T, 4001)
+    st = orbit.states(t)
+    nu, n1, n2 = st.true_anomaly, st.true_anomaly_rate, st.true_anomaly_accel
+    D = 1 + e * e + 2 * e * np.cos(nu)
+    gp = (1 + 2 * e * e + 3 * e * np.cos(nu)) / D
+    printed = gp * n2 + e * (e * e - 1) * np.sin(nu) / (1 + e + 2 * e * np.cos(nu)) ** 2 * n1**2
+    correct = _core.forcing_acceleration("paper", e, nu, n1, n2)
+    kepler = _core.forcing_acceleration("kepler", e, nu, n1, n2)
+    p_speed = np.sqrt(_core.earth_mu / st.radius * (1 + e * e) / (1 + e * np.cos(nu)))
+    rate = gp * n1
+    by = {(r.method, r.family, r.harmonics): r for r in rows}
+    H = max(r.harmonics for r in rows)
+    sn_paper, default = by[("paper choice", "sn", H)], by[("best m", "sncn", H)]
+    # k2 from the paper's (non-periodic) sn fit of density.
+    samples = _core.sample_orbit(orbit, profile)
+    sn_fit = _core.fit_basis(samples.time, samples.density, T, harmonics=H, **PAPER_CHOICE)
+    v0, vT = orbit.state(0.0).speed, orbit.state(T).speed
+    A = exact.area_factor
+    k2_paper = 0.5 * A * (sn_fit.series.values(np.array([T]))[0] * vT - sn_fit.series.values(np.array([0.0]))[0] * v0)
+    lyap = _core.lyapunov_reduction(exact)
+    phi_at = lambda cma: analyze_point(_core.PitchModel(hom.source, hom.vehicle, _core.AeroCoefficients(
+        hom.coefficients.cmq, hom.coefficients.cmadot, cma), "none")).phi
+    band = _first_stable_band(phi_at)
+    paper_s = _core.sample_orbit(orbit, profile, 502, "paper")
+    kepler_s = _core.sample_orbit(orbit, profile, 502, "uniform")
+    fit_paper = analyze_point(make_model(orbit, profile, "fit", hom.vehicle, hom.coefficients, "none",
+                                         sampling="paper"))
+    nu_direct = _core.fit_basis(kepler_s.time, kepler_s.equation_of_centre + np.pi + 2 * np.pi * kepler_s.time / T,
+                                T, harmonics=10, target="linear")
+    mid = _core.held_out_times(T, 502)
+    nu_mid = orbit.states(mid).true_anomaly
+    nu_direct_err = float(np.max(np.abs(nu_direct.series.values(mid) - nu_mid)))
+    eoc_fit = _core.FitSource(orbit, profile).equation_of_centre.held_out.max_abs
+    w = hom.coefficients.damping_sum
+    split = analyze_point(_core.PitchModel(hom.source, hom.vehicle, _core.AeroCoefficients(w / 2, w / 2,
+                                                                                          hom.coefficients.cma), "none")).phi
+    rho_H = fast.hill.spectral_radius
+    rows_out = [
+        ("theta' equation", "spurious arctan around the rate", "theta' = g_p nu'",
+         q(float(np.max(np.abs(np.arctan(-rate) + rate) / np.abs(rate))), "-",
+           "max relative change the arctan makes to theta' (negligible: nu' ~ 1e-3 rad/s)")),
+        ("theta'' (Eq. ddots)", "denominator (1 + e + 2e cos nu)^2", "(1 + e^2 + 2e cos nu)^2",
+         q(float(np.max(np.abs(printed - correct)) / np.max(np.abs(correct))), "-",
+           "max |printed - exact derivative| / max |theta''|")),
+        ("speed (Eq. sp)", "(1 + e^2)/(1 + e cos nu)", "vis-viva",
+         q(float(np.max(np.abs(p_speed - st.speed) / st.speed)), "-", "max relative speed error of the printed formula")),
+        ("Eq. trans", "exponent sign", "alpha = beta exp(+1/2 int d)",
+         q(float(math.exp(-0.5 * fast.damping_integral) * rho_H), "per orbit",
+           f"max |lambda_D| with the printed sign; correct {fast.damped_spectral_radius:.9g}")),
+        ("Eq. K, 'K = T/4'", "quarter period K(m) mixed with seconds", "periodic argument scaling",
+         q(float(sn_fit.periodicity_defect / np.max(samples.density)), "-",
+           "periodicity defect |f(T) - f(0)| / max rho of the paper-scaled sn fit (periodic: 0)")),
+        ("sn-only basis", "odd about apogee; rho(t) is even", "sncn default",
+         q(sn_paper.held_out_max_rel, "-", f"held-out max relative density error, sn (paper) at H = {H}; "
+           f"sncn default {default.held_out_max_rel:.3g}")),
+        ("theta(nu) (Eq. theta)", "nu + gamma - pi/2, not the velocity direction", "kepler forcing",
+         q(float(np.max(np.abs(correct)) / np.max(np.abs(kepler))), "-",
+           f"forcing amplitude paper / kepler; steady max |alpha| {runs['exact_paper'].figures()['steady_max_abs_alpha_deg']:.4g} "
+           f"deg vs {runs['exact_kepler'].figures()['steady_max_abs_alpha_deg']:.4g} deg")),
+        ("k_2", "zero for any periodic model", "computed and reported",
+         q(float(k2_paper), "1/s", f"k_2 from the paper's sn density fit; exact model {lyap.adaptive.k2:.3g}")),
+        ("Lyapunov Lemma", "missing b >= 0", "hypothesis checked",
+         q(float(lyap.min_hill), "1/s^2", f"min b(t) at the design point (hypothesis {'holds' if lyap.hypothesis_holds else 'fails'})")),
+        ("Lyapunov interval vs exact", "sufficient condition only", "Floquet charts",
+         q(float(lyap.cma_low), "-", f"Lyapunov C_ma interval at w = {w:g}: [{lyap.cma_low:.4g}, {lyap.cma_high:.3g}); "
+           f"exact first stable band: [{band:.5g}, 0)")),
+        ("density data on uniform anomaly", "not Kepler's mapping", "exact source default",
+         q(float(np.max(np.abs(paper_s.density - kepler_s.density) / kepler_s.density)), "-",
+           f"max relative density difference at the same times; phi {fit_paper.phi:.6g} (paper sampling) vs "
+           f"{fast.phi:.6g}")),
+        ("nu(t) by a periodic series", "nu grows 2 pi per orbit", "fit nu - M",
+         q(nu_direct_err, "rad", f"held-out max error fitting nu itself (sncn, H = 10); fitting nu - M: {eoc_fit:.2g} rad")),
+        ("3-D surfaces in C_mq, C_madot", "only the sum enters", "charts over w",
+         q(abs(split - fast.phi), "-", "|phi(C_mq = w/2, C_madot = w/2) - phi(C_mq = w, C_madot = 0)|")),
+    ]
+    return [{"item": a, "paper": b, "dipte": c, "number": d} for a, b, c, d in rows_out]
+
+
+def _fmt(node) -> str:
+    v, u = node["value"], node["unit"]
+    if v is None:
+        return "-"
+    if isinstance(v, bool):
+        return str(v)
+    if isinstance(v, int) and not isinstance(v, bool):
+        text = f"{v:,}"
+    else:
+        text = f"{v:.6g}"
+    return text + ("" if u in ("-", "") else f" {u}")
+
+
+def _img(path: Path, alt: str) -> str:
+    data = base64.b64encode(Path(path).read_bytes()).decode()
+    return f'<figure><img alt="{html.escape(alt)}" src="data:image/png;base64,{data}"><figcaption>{html.escape(alt)}</figcaption></figure>'
+
+
+def _table(rows, head) -> str:
+    out = ["<table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in head) + "</tr>"]
+    for r in rows:
+        out.append("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>")
+    return "".join(out) + "</table>"
+
+
+def _html(R: dict, figs: dict) -> str:
+    e = html.escape
+    o, f, p = R["orbit"], R["floquet"], R["pitch"]
+    mg = f["margins"]
+    sections = []
+    sections.append(f"""<section id="read"><h2>How to read this</h2>
+<p>The pitch angle of attack alpha obeys alpha'' = d(t) alpha' + k(t) alpha + theta''(t), with aerodynamic damping d
+and stiffness k strong at perigee and nearly absent at apogee. Its stability is a Floquet question:
+<b>Hill class</b> stable means |phi| &lt; 1 for phi = tr(Phi_H)/2 of Hill's equation beta'' + b beta = 0 (bounded
+motion); the <b>damped multipliers</b> lambda_D decide asymptotic stability (max |lambda_D| &lt; 1 per orbit).
+Units: SI, angles in degrees where marked, "per orbit" for multipliers. The inputs that matter most are the pitch
+stiffness C_ma, the moment of inertia J and the density; the damping sum w = C_mq + C_madot barely moves the
+boundaries. Every number here is in results.json with its unit; inputs.toml reproduces the run.</p></section>""")
+    verdict = R["sensitivity"]["verdict"]
+    sections.append(f"""<section id="headline"><h2>Headline</h2><ul>
+<li>Design point: C_ma = {_fmt(R['design_point']['cma'])}, w = {_fmt(R['design_point']['damping_sum'])},
+J = {_fmt(R['design_point']['inertia'])}; Hill class <b>{e(f['hill_class'])}</b>, phi = {_fmt(f['phi'])}
+(CVODE {_fmt(f['phi_cvode'])}), max |lambda_D| = {_fmt(f['damped_spectral_radius'])}.</li>
+<li>Stability margin: C_ma boundary {_fmt(mg['cma']['below'])} / {_fmt(mg['cma']['above'])} (distance {_fmt(mg['cma']['distance'])});
+J boundary {_fmt(mg['inertia']['below'])} / {_fmt(mg['inertia']['above'])} (distance {_fmt(mg['inertia']['distance'])});
+w: {_fmt(mg['damping_sum']['distance']) if mg['damping_sum']['distance']['value'] is not None
+     else 'no boundary within w +- 50'}.</li>
+<li>Pointing ({_fmt(p['exact_kepler']['pointing_limit'])} limit): {'met' if p['exact_kepler']['pointing_met'] else 'NOT met'},
+steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_fmt(p['exact_kepler']['pointing_margin'])}).</li>
+<li>Verdict: {e(verdict)}</li></ul></section>""")
+    orbit_rows = [(e(k.replace("_", " ")), _fmt(v)) for k, v in o.items()]
+    prov = "<br>".join(e(x) for x in R["atmosphere"]["provenance"] if x)
+    sections.append(f"""<section id="orbit"><h2>Orbit and atmosphere</h2>{_table(orbit_rows, ['quantity', 'value'])}
+<p>Density profile: {e(R['atmosphere']['source'])} ({e(R['atmosphere']['interpolation'])} in log rho).<br>{prov}</p>
+{_img(figs['density_profiles'], 'Density profiles and the orbit altitudes')}</section>""")
+    fit_rows = [(e(r["method"]), e(r["family"]), r["harmonics"] or "-", e(r["scaling"]), e(r["target"]),
+                 _fmt(r["m"]), _fmt(r["sum_squares"]), _fmt(r["held_out_max_rel"])) for r in R["fit_table"]]
+    sections.append(f"""<section id="fit"><h2>Fit quality</h2>
+{_table(fit_rows, ['method', 'family', 'H', 'scaling', 'target', 'm', 'S_r', 'held-out max rel. error'])}
+{_img(figs['density_fit'], 'Density samples, spline and elliptic fits with held-out errors')}</section>""")
+    mom = R["moments"]
+    sections.append(f"""<section id="moments"><h2>Aerodynamic moments</h2>
+<p>max |M_alpha| = {_fmt(mom['max_abs_alpha_moment'])}, max |M_q| = {_fmt(mom['max_abs_pitch_rate_moment'])};
+fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</p>
+{_img(figs['moments'], 'Moment derivatives over one orbit, exact and fit sources')}</section>""")
+    pitch_rows = [(e(v["label"]), _fmt(v["final_alpha"]), _fmt(v["steady_max_abs_alpha"]), _fmt(v["pointing_margin"]),
+                   "met" if v["pointing_met"] else "not met", _fmt(v["cvode_steps"]))
+                  for k, v in p.items() if isinstance(v, dict) and "label" in v]
+    sections.append(f"""<section id="pitch"><h2>Pitch histories</h2>
+{_table(pitch_rows, ['run', 'final alpha', 'steady max |alpha|', 'pointing margin', 'pointing', 'CVODE steps'])}
+<p>exact vs fit, largest difference: {_fmt(p['exact_vs_fit_max_abs_difference'])}.</p>
+{_img(figs['pitch_sources'], 'Pitch history: exact against fit coefficient source')}
+{_img(figs['pitch_forcing'], 'Pitch history: kepler against paper forcing and the homogeneous case')}
+{_img(figs['phase_plane'], 'Phase plane')}</section>""")
+    fl_rows = [(e(k.replace("_", " ")), _fmt(v)) for k, v in f.items() if isinstance(v, dict) and "unit" in v]
+    mg_rows = [(e(k), _fmt(v["below"]), _fmt(v["above"]), _fmt(v["distance"]), _fmt(v["phi_at_below"]),
+                _fmt(v["phi_at_above"])) for k, v in mg.items()]
+    sections.append(f"""<section id="floquet"><h2>Floquet result at the design point</h2>
+<p>Hill class {e(f['hill_class'])}; Hill multipliers {e(str(f['hill_multipliers']))}; damped multipliers
+{e(str(f['damped_multipliers']))}; asymptotically stable: {f['asymptotically_stable']}.</p>
+{_table(fl_rows, ['quantity', 'value'])}
+<h3>Stability margins (root finding on |phi| = 1)</h3>
+{_table(mg_rows, ['parameter', 'boundary below', 'boundary above', 'distance', '|phi| there', '|phi| there'])}</section>""")
+    ch = R["charts"]
+    sections.append(f"""<section id="charts"><h2>Stability charts</h2>
+<p>C_ma x w: {_fmt(ch['cma_w']['cells'])} in {_fmt(ch['cma_w']['seconds'])}; stable fraction {_fmt(ch['cma_w']['stable_fraction'])};
+Lyapunov region {_fmt(ch['cma_w']['lyapunov_fraction'])} of the chart (it lies within C_ma &gt; -0.005: see the zoom);
+max error estimate {_fmt(ch['cma_w']['max_error_estimate'])}.</p>
+{_img(figs['chart_cma_w'], 'Stability chart over C_ma and w with the Lyapunov region and the design point')}
+{_img(figs['chart_cma_J'], 'Stability chart over C_ma and J')}
+{_img(figs['chart_lyapunov'], 'Zoom near C_ma = 0: Lyapunov region inside the first stable band')}</section>""")
+    se = R["sensitivity"]
+    solar = ", ".join(f"{k}: phi {_fmt(v)} ({e(se['class_solar'][k])})" for k, v in se["phi_solar"].items())
+    sections.append(f"""<section id="sensitivity"><h2>Sensitivity</h2>
+<p>Stable for {_fmt(se['stable_fraction_inertia_pm30'])} of J within +-30 %, {_fmt(se['stable_fraction_density_scale'])}
+of density scale factors 0.5-2. Solar activity: {solar}.</p><p><b>Verdict:</b> {e(se['verdict'])}</p>
+{_img(figs['sensitivity'], 'phi against J and against a density scale factor')}</section>""")
+    pv = [(e(r["item"]), e(r["paper"]), e(r["dipte"]), _fmt(r["number"]), e(r["number"].get("note", "")))
+          for r in R["paper_vs_dipte"]]
+    sections.append(f"""<section id="paper"><h2>Paper vs dipte (SPEC §12)</h2>
+{_table(pv, ['item', 'paper', 'dipte', 'number', 'what the number is'])}</section>""")
+    style = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:1em 0;font-size:0.9em}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}
+th{background:#eee}figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}figcaption{font-size:0.85em;color:#555}
+section{margin-bottom:2em}"""
+    # The probe records what rendered (image sizes, resource loads) for the browser test.
+    probe = """<script>window.addEventListener('load',function(){var s=[];document.querySelectorAll('img').forEach(
+function(i){s.push(i.naturalWidth+'x'+i.naturalHeight+':'+i.width+'x'+i.height)});document.body.setAttribute(
+'data-images',s.join(' '));document.body.setAttribute('data-resources',String(performance.getEntriesByType(
+'resource').filter(function(r){return !r.name.startsWith('data:')}).length));});</script>"""
+    return (f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>dipte stability report</title>"
+            f"<style>{style}</style></head><body><h1>dipte stability report: DiPTE pitch stability</h1>"
+            f"<p>dipte {e(str(R['meta']['dipte_version']))}{' (quick, reduced resolution)' if R['meta']['quick'] else ''}</p>"
+            + "".join(sections) + probe + "</body></html>")

@@ -1,0 +1,149 @@
+"""`dipte analyze` (issue 6): the report from the installed package at reduced resolution;
+results.json traced to the engine; the page in headless Chromium; bad input and Ctrl-C."""
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import dipte
+from dipte import cli
+from dipte import report as report_module
+
+
+@pytest.fixture(scope="module")
+def quick_report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report")
+    rep = dipte.analyze(dipte.Config(), out, quick=True)
+    return rep, out
+
+
+def test_outputs_exist(quick_report):
+    rep, out = quick_report
+    assert (out / "report.html").stat().st_size > 100_000
+    for name, path in rep.figures.items():
+        assert path.parent == out and path.stat().st_size > 10_000, name
+        assert path.stat().st_mode & 0o777 == 0o644, name  # an ordinary file, not mkstemp's 0600
+    assert not list(out.glob(".dipte-partial-*"))
+    json.loads((out / "results.json").read_text())
+
+
+def test_results_trace_to_the_engine(quick_report, golden):
+    rep, out = quick_report
+    R = json.loads((out / "results.json").read_text())
+    value, tol = golden("dipte_period_s")
+    assert abs(R["orbit"]["period"]["value"] - value) <= tol and R["orbit"]["period"]["unit"] == "s"
+    model = dipte.make_model(forcing="none")
+    assert R["floquet"]["phi"]["value"] == dipte.analyze_point(model).phi
+    assert R["floquet"]["hill_class"] == "stable"
+    # The margins' roots lie on the boundary: |phi| = 1 to 1e-9.
+    for p in ("cma", "inertia"):
+        for side in ("phi_at_below", "phi_at_above"):
+            assert abs(R["floquet"]["margins"][p][side]["value"] - 1) < 1e-9, (p, side)
+    assert R["floquet"]["margins"]["cma"]["below"]["value"] < -1.635 < R["floquet"]["margins"]["cma"]["above"]["value"]
+    # The pitch run (quick: 5 orbits) equals a direct run.
+    direct = dipte.run_pitch(dipte.make_model(), orbits=5.0)
+    assert R["pitch"]["exact_kepler"]["final_alpha"]["value"] == pytest.approx(direct.alpha_deg[-1], abs=1e-12)
+    # The fit table equals the fit module's.
+    rows = dipte.density_fit_table(dipte.Orbit.from_altitudes_km(700, 200), dipte.DensityProfile.embedded(),
+                                   harmonics=(5, 10))
+    assert [r["held_out_max_rel"]["value"] for r in R["fit_table"]] == [r.held_out_max_rel for r in rows]
+    # Every number carries a unit.
+    def walk(node):
+        if isinstance(node, dict):
+            if "value" in node:
+                assert "unit" in node
+            for v in node.values():
+                walk(v)
+        elif isinstance(node, list):
+            for v in node:
+                walk(v)
+    walk(R)
+
+
+def test_paper_vs_dipte_rows(quick_report):
+    rep, _ = quick_report
+    rows = {r["item"]: r["number"]["value"] for r in rep.results["paper_vs_dipte"]}
+    assert len(rows) == 13
+    assert rows["theta(nu) (Eq. theta)"] == pytest.approx(3.0, abs=0.1)
+    assert rows["sn-only basis"] > 1
+    assert rows["3-D surfaces in C_mq, C_madot"] == 0.0
+    assert rows["k_2"] != 0.0  # the paper's non-periodic fit
+    assert rows["speed (Eq. sp)"] > 0.01
+
+
+def test_inputs_toml_reproduces_the_run(quick_report):
+    _, out = quick_report
+    config = dipte.load_config(str(out / "inputs.toml"))
+    assert config.to_toml() == dipte.Config().to_toml()
+
+
+def test_report_html_is_self_contained(quick_report):
+    rep, out = quick_report
+    page = (out / "report.html").read_text()
+    assert not re.search(r"""(src|href)\s*=\s*["']?(https?:|//)""", page)
+    assert page.count("<img ") == len(rep.figures)
+    assert page.count('src="data:image/png;base64,') == len(rep.figures)
+    # The numbers on the page come from results.json.
+    assert f"{rep.results['floquet']['phi']['value']:.6g}" in page
+
+
+def test_report_renders_in_headless_chromium(quick_report):
+    _, out = quick_report
+    browser = shutil.which("chromium") or shutil.which("chromium-browser")
+    assert browser, "chromium is installed by scripts/setup.sh"
+    proc = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                           "--virtual-time-budget=10000", "--dump-dom", (out / "report.html").as_uri()],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    images = re.search(r'data-images="([^"]*)"', proc.stdout)
+    resources = re.search(r'data-resources="([^"]*)"', proc.stdout)
+    assert images and resources, "the page's load probe ran"
+    sizes = images.group(1).split()
+    assert len(sizes) == len(quick_report[0].figures)
+    for s in sizes:
+        natural, shown = s.split(":")
+        assert all(int(x) > 0 for x in natural.split("x") + shown.split("x")), s
+    assert resources.group(1) == "0", "the page made network requests"
+
+
+def test_unwritable_outdir_fails_before_computing(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    t0 = time.perf_counter()
+    assert cli.main(["analyze", "--quick", "--quiet", "-o", str(blocker / "report")]) == 1
+    assert time.perf_counter() - t0 < 2.0
+    assert "cannot write the report" in capsys.readouterr().err
+
+
+def test_bad_config_names_the_key(tmp_path, capsys):
+    f = tmp_path / "bad.toml"
+    f.write_text("[pitch]\norbit = 50\n")
+    assert cli.main(["analyze", str(f), "-o", str(tmp_path / "r")]) == 1
+    assert "unknown key 'pitch.orbit'; did you mean 'pitch.orbits'?" in capsys.readouterr().err
+    f.write_text("[vehicle]\ninertia_kg_m2 = 0.0\n")
+    assert cli.main(["analyze", str(f), "-o", str(tmp_path / "r")]) == 1
+    assert "vehicle.inertia_kg_m2 = 0 is out of range" in capsys.readouterr().err
+    assert not (tmp_path / "r" / "report.html").exists()
+
+
+def test_interrupted_run_leaves_no_half_written_report(tmp_path, monkeypatch):
+    out = tmp_path / "r"
+    calls = []
+
+    def interrupt(*args, **kwargs):
+        calls.append(1)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(report_module, "_paper_vs_dipte", interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        dipte.analyze(dipte.Config(), out, quick=True)
+    assert calls
+    assert not (out / "report.html").exists() and not (out / "results.json").exists()
+    assert list(out.iterdir()) == []  # figures made before the interrupt were not published
