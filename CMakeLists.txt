@@ -53,6 +53,7 @@ add_library(dipte_core STATIC
   cpp/src/cvode.cpp
   cpp/src/pitch.cpp
   cpp/src/magnus.cpp
+  cpp/src/kernels/magnus_baseline.cpp
   cpp/src/floquet.cpp
   cpp/src/sweep.cpp
   cpp/src/lyapunov.cpp
@@ -80,6 +81,16 @@ target_compile_options(dipte_core PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 if(DIPTE_NATIVE)
   target_compile_options(dipte_core PRIVATE -march=native)
+endif()
+
+# The fast path's kernel, once per instruction set, picked at run time by the CPU
+# (cpp/src/detail/magnus.hpp). No FMA contraction: every variant must give the same bits.
+set_source_files_properties(cpp/src/kernels/magnus_baseline.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_sources(dipte_core PRIVATE cpp/src/kernels/magnus_avx2.cpp cpp/src/kernels/magnus_avx512.cpp)
+  set_source_files_properties(cpp/src/kernels/magnus_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+  set_source_files_properties(cpp/src/kernels/magnus_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off")
+  set_source_files_properties(cpp/src/magnus.cpp PROPERTIES COMPILE_DEFINITIONS DIPTE_HAVE_X86_KERNELS)
 endif()
 
 if(DIPTE_BUILD_APPS)

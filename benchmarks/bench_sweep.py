@@ -10,14 +10,17 @@
  (4) max |delta phi| <= 1e-7 against the CVODE path at rtol 1e-12 on random cells.
 Also the Mathieu chart's time per cell beside the DiPTE one.
 
-    .venv/bin/python benchmarks/bench_sweep.py [--n 1000] [--repeat 3] [--samples 50]
+    .venv/bin/python benchmarks/bench_sweep.py [--n 1000] [--repeat 5] [--samples 50]
 
 Medians of --repeat runs where a timing is repeated; every figure is printed with its target.
 """
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
+import subprocess
+import sys
 import time
 
 import numpy as np
@@ -32,6 +35,19 @@ def chart(n, threads, **kw):
     return dipte.stability_chart([dipte.axis("cma", *CMA, n), dipte.axis("damping_sum", *W, n)], threads=threads, **kw)
 
 
+def per_cell_with_isa(isa, n, repeat):
+    """Per-cell time (1 thread, with the error estimate) of the kernel built for `isa`, in a
+    fresh process with DIPTE_SIMD set (the choice is made once per process)."""
+    code = (f"import statistics, dipte; from bench_sweep import chart; "
+            f"print(dipte.fast_path_isa(), statistics.median(chart({n}, 1).seconds for _ in range({repeat})) / {n * n})")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**os.environ, "DIPTE_SIMD": isa}, cwd=os.path.dirname(os.path.abspath(__file__)))
+    if out.returncode != 0:
+        return None  # not supported by this CPU or build
+    name, seconds = out.stdout.split()
+    return float(seconds) if name == isa else None
+
+
 def scipy_phi(model, rtol):
     """The same Hill monodromy by DOP853; b(t) from the engine's coefficients."""
     def rhs(t, y):
@@ -44,7 +60,7 @@ def scipy_phi(model, rtol):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=1000, help="chart size n x n for target (2)")
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--samples", type=int, default=50, help="random cells for target (4)")
     args = ap.parse_args()
     rng = np.random.default_rng(2026)
@@ -81,25 +97,31 @@ def main():
             break
     scipy_rtol = rtol
 
-    # (3) threads, on a 300 x 300 chart (with the error estimate, as charts run by default).
-    t1 = statistics.median(chart(300, 1).seconds for _ in range(args.repeat))
-    t1_plain = statistics.median(chart(300, 1, fast=dipte.FastOptions(error_estimate=False)).seconds
+    # (3) threads, on a 500 x 500 chart (with the error estimate, as charts run by default);
+    # 1- and 2-thread runs alternate so that a slow spell of the machine hits both.
+    t1s, t2s = [], []
+    for _ in range(args.repeat):
+        t1s.append(chart(500, 1).seconds)
+        t2s.append(chart(500, 2).seconds)
+    t1, t2 = statistics.median(t1s), statistics.median(t2s)
+    t1_plain = statistics.median(chart(500, 1, fast=dipte.FastOptions(error_estimate=False)).seconds
                                  for _ in range(args.repeat))
-    t2 = statistics.median(chart(300, 2).seconds for _ in range(args.repeat))
 
     # (2) the big chart.
     big = chart(args.n, 2)
-    per_cell_1 = t1 / 300**2
-    per_cell_plain = t1_plain / 300**2
+    per_cell_1 = t1 / 500**2
+    per_cell_plain = t1_plain / 500**2
 
     mathieu = statistics.median(
         dipte.mathieu_chart([dipte.axis("a", 0, 20, 300), dipte.axis("q", 0, 10, 300)], threads=1).seconds
         for _ in range(args.repeat)) / 300**2
     m_est = np.nanmax(dipte.mathieu_chart([dipte.axis("a", 0, 20, 300), dipte.axis("q", 0, 10, 300)]).error_estimate)
 
+    isas = {isa: per_cell_with_isa(isa, 200, args.repeat) for isa in ("baseline", "avx2", "avx512")}
+
     s_cell = statistics.median(t_scipy)
     print(f"DiPTE chart, C_ma in {CMA} x w in {W}, fast path (theta 0.05, >= 1000 steps/orbit, "
-          f"{big.steps_per_period} steps/orbit, with Richardson estimate)")
+          f"{big.steps_per_period} steps/orbit, with Richardson estimate), kernel {dipte.fast_path_isa()}")
     print(f"(1) per cell, 1 thread: dipte {per_cell_plain * 1e6:.1f} us (|dphi| <= {max_err:.1e}; "
           f"{per_cell_1 * 1e6:.1f} us with the error estimate); scipy DOP853 rtol {scipy_rtol:g}: "
           f"{s_cell * 1e3:.0f} ms (|dphi| <= {max(err_scipy):.1e}); CVODE rtol 1e-12: "
@@ -108,10 +130,12 @@ def main():
           f"{s_cell / per_cell_1:,.0f} counting dipte's error estimate)")
     print(f"(2) {args.n} x {args.n} chart on 2 threads: {big.seconds:.1f} s   (target <= 30 s)"
           f"; max error estimate {np.nanmax(big.error_estimate):.1e}")
-    print(f"(3) 300 x 300 chart: 1 thread {t1:.3f} s, 2 threads {t2:.3f} s, speedup {t1 / t2:.2f}   (target >= 1.8)")
+    print(f"(3) 500 x 500 chart: 1 thread {t1:.3f} s, 2 threads {t2:.3f} s, speedup {t1 / t2:.2f}   (target >= 1.8)")
     print(f"(4) max |delta phi| vs CVODE rtol 1e-12 on {args.samples} random cells: {max_err:.1e}   (target <= 1e-7)")
     print(f"Mathieu chart (a in [0, 20] x q in [0, 10]): {mathieu * 1e6:.2f} us per cell on 1 thread "
           f"(DiPTE {per_cell_1 * 1e6:.1f} us); max error estimate {m_est:.1e}")
+    print("Kernel per instruction set (same bits; 1 thread, with the estimate, 200 x 200): " + ", ".join(
+        f"{isa} {t * 1e6:.2f} us" if t else f"{isa} not supported here" for isa, t in isas.items()))
 
 
 if __name__ == "__main__":

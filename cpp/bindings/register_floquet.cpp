@@ -79,6 +79,9 @@ void register_floquet(py::module_& m) {
   m.def("floquet_fast", &floquet_fast, "system"_a, "options"_a = FastOptions{},
         "boundary_tolerance"_a = 1e-8, py::call_guard<py::gil_scoped_release>(),
         "Fast path: 4th-order Magnus on a fixed grid, with a Richardson error estimate.");
+  m.def("fast_path_isa", &fast_path_isa,
+        "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
+        "forces one). Results are bit-identical for every variant.");
 }
 
 }  // namespace dipte::bindings

@@ -238,4 +238,6 @@ FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& opti
   return r;
 }
 
+std::string fast_path_isa() { return detail::simd_name(detail::simd_in_use()); }
+
 }  // namespace dipte

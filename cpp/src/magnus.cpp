@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
-#include <Eigen/Core>
+#include <cstdlib>
+#include <cstring>
+#include <string>
 
 #include "dipte/errors.hpp"
 
@@ -13,24 +13,6 @@ namespace {
 
 constexpr double kSqrt3 = 1.7320508075688772;
 constexpr double kNode1 = 0.5 - kSqrt3 / 6, kNode2 = 0.5 + kSqrt3 / 6;
-// Below this |s| the 6-term series of C and S are exact to rounding: the first omitted
-// terms are s^6 / 12! < 3e-21 and s^6 / 13! at |s| = 0.1. Step grids put s near theta^2
-// (0.0025 at the default theta): a batch with a larger s takes the transcendental branch.
-constexpr double kSeriesLimit = 0.1;
-
-// C(s) = cosh(sqrt s) = sum s^k / (2k)!, S(s) = sinh(sqrt s) / sqrt s = sum s^k / (2k+1)!:
-// the series in propagate_fixed below, the closed forms here.
-inline void exact(double s, double& C, double& S) {
-  if (s > 0) {
-    const double r = std::sqrt(s);
-    C = std::cosh(r), S = std::sinh(r) / r;
-  } else if (s < 0) {
-    const double r = std::sqrt(-s);
-    C = std::cos(r), S = std::sin(r) / r;
-  } else {
-    C = 1, S = 1;
-  }
-}
 
 }  // namespace
 
@@ -104,71 +86,65 @@ std::vector<double> coarsen(const std::vector<double>& h) {
 
 namespace {
 
-// The kernel for J basis functions (a compile-time constant). Lanes are Eigen fixed-size
-// arrays, so every operation below is explicit SIMD (SSE2, AVX or AVX-512 per the build).
-template <int J>
-void propagate_fixed(const MagnusTable& table, int cells, const double* c, double* monodromy,
-                     double* min_b) {
-  constexpr int L = kLanes;
-  using V = Eigen::Array<double, L, 1>;
-  const int stride = table.functions;
-  // Lanes past `cells` repeat the last cell; their results are discarded.
-  V coef[J];
-  for (int j = 0; j < J; ++j) {
-    for (int l = 0; l < L; ++l) coef[j][l] = c[std::min(l, cells - 1) * J + j];
-  }
-  V x00 = V::Ones(), x01 = V::Zero(), x10 = V::Zero(), x11 = V::Ones();
-  V lowest = V::Constant(std::numeric_limits<double>::infinity());
-  const std::size_t steps = table.h.size();
-  const double* f = table.f.data();
-  V C, S;
-  for (std::size_t i = 0; i < steps; ++i, f += 2 * stride) {
-    const double h = table.h[i], kappa = kSqrt3 / 12 * h * h;
-    V b1 = coef[0] * f[0], b2 = coef[0] * f[stride];
-    for (int j = 1; j < J; ++j) {
-      b1 += coef[j] * f[j];
-      b2 += coef[j] * f[stride + j];
+Simd choose_simd() {
+  const char* forced = std::getenv("DIPTE_SIMD");
+  if (forced != nullptr && *forced != '\0') {
+    for (Simd s : {Simd::baseline, Simd::avx2, Simd::avx512}) {
+      if (std::strcmp(forced, simd_name(s)) != 0) continue;
+      if (!simd_supported(s)) {
+        throw InputError(std::string("DIPTE_SIMD=") + forced + ": not supported by this CPU or build");
+      }
+      return s;
     }
-    // Omega = [[p, h], [r, -p]], Omega^2 = (p^2 + h r) I.
-    const V p = kappa * (b2 - b1);
-    const V r = (-0.5 * h) * (b1 + b2);
-    const V s = p * p + h * r;
-    lowest = lowest.min(b1.min(b2));
-    if (s.abs().maxCoeff() <= kSeriesLimit) {
-      C = 1 + s * (1.0 / 2 + s * (1.0 / 24 + s * (1.0 / 720 + s * (1.0 / 40320 + s * (1.0 / 3628800)))));
-      S = 1 + s * (1.0 / 6 + s * (1.0 / 120 + s * (1.0 / 5040 + s * (1.0 / 362880 + s * (1.0 / 39916800)))));
-    } else {
-      for (int l = 0; l < L; ++l) exact(s[l], C[l], S[l]);
-    }
-    // E = C I + S Omega; X <- E X.
-    const V e00 = C + S * p, e01 = S * h, e10 = S * r, e11 = C - S * p;
-    const V y00 = e00 * x00 + e01 * x10, y01 = e00 * x01 + e01 * x11;
-    const V y10 = e10 * x00 + e11 * x10, y11 = e10 * x01 + e11 * x11;
-    x00 = y00, x01 = y01, x10 = y10, x11 = y11;
+    throw InputError(std::string("DIPTE_SIMD=") + forced + ": expected baseline, avx2 or avx512");
   }
-  for (int l = 0; l < cells; ++l) {
-    monodromy[4 * l + 0] = x00[l];
-    monodromy[4 * l + 1] = x01[l];
-    monodromy[4 * l + 2] = x10[l];
-    monodromy[4 * l + 3] = x11[l];
-    min_b[l] = lowest[l];
+  for (Simd s : {Simd::avx512, Simd::avx2}) {
+    if (simd_supported(s)) return s;
   }
+  return Simd::baseline;
 }
 
 }  // namespace
 
+const char* simd_name(Simd simd) {
+  switch (simd) {
+    case Simd::avx2: return "avx2";
+    case Simd::avx512: return "avx512";
+    default: return "baseline";
+  }
+}
+
+bool simd_supported(Simd simd) {
+#if defined(DIPTE_HAVE_X86_KERNELS)
+  __builtin_cpu_init();
+  if (simd == Simd::avx2) return __builtin_cpu_supports("avx2");
+  if (simd == Simd::avx512) return __builtin_cpu_supports("avx512f");
+#endif
+  return simd == Simd::baseline;
+}
+
+Simd simd_in_use() {
+  static const Simd chosen = choose_simd();  // thread-safe; retried if it threw
+  return chosen;
+}
+
+void propagate_with(Simd simd, const MagnusTable& table, int functions, int cells, const double* c,
+                    double* monodromy, double* min_b) {
+  if (functions < 1 || functions > table.functions || functions > 4) {
+    throw InputError("fast path: b uses " + std::to_string(functions) + " of the table's " +
+                     std::to_string(table.functions) + " functions (at most 4)");
+  }
+  if (!simd_supported(simd)) throw InputError(std::string("fast path: ") + simd_name(simd) + " is not supported here");
+#if defined(DIPTE_HAVE_X86_KERNELS)
+  if (simd == Simd::avx512) return propagate_avx512(table, functions, cells, c, monodromy, min_b);
+  if (simd == Simd::avx2) return propagate_avx2(table, functions, cells, c, monodromy, min_b);
+#endif
+  propagate_baseline(table, functions, cells, c, monodromy, min_b);
+}
+
 void propagate(const MagnusTable& table, int functions, int cells, const double* c,
                double* monodromy, double* min_b) {
-  if (functions < 1 || functions > table.functions) {
-    throw InputError("fast path: b uses " + std::to_string(functions) + " of the table's " +
-                     std::to_string(table.functions) + " functions");
-  }
-  switch (functions) {
-    case 1: return propagate_fixed<1>(table, cells, c, monodromy, min_b);
-    case 2: return propagate_fixed<2>(table, cells, c, monodromy, min_b);
-    case 3: return propagate_fixed<3>(table, cells, c, monodromy, min_b);
-    default: return propagate_fixed<4>(table, cells, c, monodromy, min_b);
-  }
+  propagate_with(simd_in_use(), table, functions, cells, c, monodromy, min_b);
 }
 
 }  // namespace dipte::detail

@@ -131,7 +131,8 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
 
 def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     stage = _Stages(quiet, 9)
-    R: dict = {"meta": {"dipte_version": _core.__version__, "quick": quick},
+    R: dict = {"meta": {"dipte_version": _core.__version__, "quick": quick,
+                        "fast_path_isa": _core.fast_path_isa()},
                "design_point": {"cma": q(config.coefficients.cma, "-"),
                                 "damping_sum": q(config.coefficients.damping_sum, "-", "w = C_mq + C_madot"),
                                 "inertia": q(config.vehicle.inertia, "kg m^2"),
@@ -515,5 +516,6 @@ function(i){s.push(i.naturalWidth+'x'+i.naturalHeight+':'+i.width+'x'+i.height)}
 'resource').filter(function(r){return !r.name.startsWith('data:')}).length));});</script>"""
     return (f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>dipte stability report</title>"
             f"<style>{style}</style></head><body><h1>dipte stability report: DiPTE pitch stability</h1>"
-            f"<p>dipte {e(str(R['meta']['dipte_version']))}{' (quick, reduced resolution)' if R['meta']['quick'] else ''}</p>"
+            f"<p>dipte {e(str(R['meta']['dipte_version']))}{' (quick, reduced resolution)' if R['meta']['quick'] else ''}"
+            f"; fast-path kernel {e(R['meta']['fast_path_isa'])}</p>"
             + "".join(sections) + probe + "</body></html>")

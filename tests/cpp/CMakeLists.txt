@@ -9,8 +9,11 @@ add_executable(dipte_tests
   test_coefficient_source.cpp
   test_pitch.cpp
   test_floquet.cpp
-  test_sweep.cpp)
+  test_sweep.cpp
+  test_magnus_kernel.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
+# The kernel test reaches the engine's private detail/ headers.
+target_include_directories(dipte_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 # Golden values and fixtures shared with pytest live in tests/golden.
 target_compile_definitions(dipte_tests PRIVATE
   DIPTE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"

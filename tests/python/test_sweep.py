@@ -35,6 +35,29 @@ def test_identical_for_one_and_two_threads():
     assert a.shape == (24, 9) and b.threads == 2
 
 
+def test_every_kernel_instruction_set_gives_the_same_chart():
+    """DIPTE_SIMD forces the kernel's instruction set for a process: the chart's bits must
+    not depend on it (so they do not depend on the CPU either), and a bad value is an error."""
+    code = ("import sys, dipte; c = dipte.stability_chart([dipte.axis('cma', -6, -0.5, 24), "
+            "dipte.axis('damping_sum', -40, -1, 9)]); print(dipte.fast_path_isa()); "
+            "sys.stdout.buffer.write(c.phi.tobytes() + c.damped_spectral_radius.tobytes())")
+    outputs = {}
+    for isa in ("baseline", "avx2", "avx512"):
+        run = subprocess.run([sys.executable, "-c", code], capture_output=True, env={**os.environ, "DIPTE_SIMD": isa})
+        if run.returncode != 0:
+            assert b"not supported by this CPU or build" in run.stderr, run.stderr[-500:]
+            continue
+        name, data = run.stdout.split(b"\n", 1)
+        assert name.decode() == isa
+        outputs[isa] = data
+    assert "baseline" in outputs
+    here = dipte.stability_chart(SMALL)
+    assert all(v == here.phi.tobytes() + here.damped_spectral_radius.tobytes() for v in outputs.values()), list(outputs)
+    bad = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**os.environ, "DIPTE_SIMD": "sse9"})
+    assert bad.returncode != 0 and "DIPTE_SIMD=sse9: expected baseline, avx2 or avx512" in bad.stderr
+
+
 def test_fast_path_against_cvode_on_random_cells():
     rng = np.random.default_rng(7)
     cma = np.sort(rng.uniform(-10, 0, 4))
@@ -107,17 +130,24 @@ def test_progress_and_gil_release():
             ticks.append(time.perf_counter())
             time.sleep(0.01)
 
+    # A chart sized to take about 1.5 s on this machine (whatever its kernel's speed), so
+    # that progress (every 0.2 s) is reported several times.
+    fast = dipte.FastOptions(0.05, 20000, True)
+    probe = dipte._core.sweep_dipte(dipte.DipteChartSpec(axes=[dipte.axis("cma", -10, 0, 200),
+                                                               dipte.axis("damping_sum", -50, 0, 10)], fast=fast))
+    rows = max(10, int(10 * 1.5 / probe["seconds"]))
     th = threading.Thread(target=ticker)
     th.start()
-    axes = [dipte.axis("cma", -10, 0, 200), dipte.axis("damping_sum", -50, 0, 60)]
+    axes = [dipte.axis("cma", -10, 0, 200), dipte.axis("damping_sum", -50, 0, rows)]
     t0 = time.perf_counter()
-    spec = dipte.DipteChartSpec(axes=axes, fast=dipte.FastOptions(0.05, 20000, True))
+    spec = dipte.DipteChartSpec(axes=axes, fast=fast)
     dipte._core.sweep_dipte(spec, lambda done, total: calls.append((done, total)))
     elapsed = time.perf_counter() - t0
     stop.set()
     th.join()
     assert elapsed > 0.5, "the sweep must run long enough to report progress"
-    assert calls and all(t == 12000 for _, t in calls)
+    assert len(calls) >= 2 and all(t == 200 * rows for _, t in calls)
+    assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
     # The other Python thread kept running during the sweep (GIL released).
     assert len([t for t in ticks if t0 < t < t0 + elapsed]) > 0.5 * elapsed / 0.01 * 0.5
 

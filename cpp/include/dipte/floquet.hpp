@@ -143,4 +143,9 @@ struct FastOptions {
 FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& options = {},
                            double boundary_tolerance = 1e-8);
 
+/// The instruction set the fast path runs on: "avx512", "avx2" or "baseline", the fastest
+/// this CPU supports unless the environment variable DIPTE_SIMD names another. Every
+/// variant gives bit-identical results; only the speed differs.
+std::string fast_path_isa();
+
 }  // namespace dipte

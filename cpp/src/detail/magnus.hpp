@@ -37,11 +37,27 @@ std::vector<double> coarsen(const std::vector<double>& h);
 // any thread count and any batching.
 inline constexpr int kLanes = 8;
 
+// The instruction sets the kernel is compiled for (cpp/src/kernels/). Every variant gives
+// bit-identical results; the fastest one this CPU supports is used, unless the environment
+// variable DIPTE_SIMD (baseline, avx2 or avx512) names another, e.g. to measure the gain.
+enum class Simd { baseline, avx2, avx512 };
+const char* simd_name(Simd simd);
+bool simd_supported(Simd simd);  // compiled in and supported by this CPU
+Simd simd_in_use();              // throws when DIPTE_SIMD is unknown or unsupported
+
 // Propagates `cells` <= kLanes cells with b = sum_{j < functions} c[cell functions + j] f_j
 // (the table may hold more functions than b uses, e.g. for quadratures). Writes per cell
 // the monodromy (4 values, row major) and min over the Gauss nodes of b (for Lyapunov's
 // b >= 0). A cell whose propagator overflows double range gets +-inf or nan in its monodromy.
 void propagate(const MagnusTable& table, int functions, int cells, const double* c,
                double* monodromy, double* min_b);
+// The same with a given variant (which must be supported): for the tests of bit identity.
+void propagate_with(Simd simd, const MagnusTable& table, int functions, int cells, const double* c,
+                    double* monodromy, double* min_b);
+
+// The per-ISA kernels (internal; functions <= 4, already checked).
+void propagate_baseline(const MagnusTable&, int, int, const double*, double*, double*);
+void propagate_avx2(const MagnusTable&, int, int, const double*, double*, double*);
+void propagate_avx512(const MagnusTable&, int, int, const double*, double*, double*);
 
 }  // namespace dipte::detail
