@@ -229,8 +229,8 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     fast = analyze_point(hom, "fast", config.fast)
     ref = analyze_point(hom, "cvode", cvode=_core.IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol))
     steps = 40 if quick else 200
-    margins = {p: stability_margin(hom, p, span, steps=steps)
-               for p, span in (("cma", 1.0), ("damping_sum", 50.0), ("inertia", 0.3 * J0))}
+    spans = {"cma": 1.0, "damping_sum": 50.0, "inertia": 0.3 * J0}  # searched either side of the design point
+    margins = {p: stability_margin(hom, p, span, steps=steps) for p, span in spans.items()}
     R["floquet"] = {
         "phi": q(fast.phi, "-", "tr(Phi_H)/2, fast path"), "phi_cvode": q(ref.phi, "-", "CVODE reference"),
         "phi_difference": q(abs(fast.phi - ref.phi), "-"), "error_estimate": q(fast.error_estimate, "-"),
@@ -245,8 +245,31 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
         "hill_det_error": q(ref.hill_det_error, "-", "|det Phi_H - 1|, CVODE"),
         "damped_det_error": q(ref.damped_det_error, "-", "|det Phi_D / exp(int d) - 1|, CVODE"),
         "margins": {p: {"below": q(m.below, unit), "above": q(m.above, unit), "distance": q(m.distance, unit),
+                        "searched_span": q(spans[p], unit, "searched value +- span"),
                         "phi_at_below": q(m.phi_at_below, "-"), "phi_at_above": q(m.phi_at_above, "-")}
                     for (p, m), unit in zip(margins.items(), ("-", "-", "kg m^2"))},
+    }
+
+    # Lyapunov's sufficient condition (at the design point's w) against the exact first
+    # stable band of C_ma below 0 (scanned and bisected on |phi| = 1).
+    lyap = _core.lyapunov_reduction(exact)
+    phi_at = lambda cma: analyze_point(_core.PitchModel(hom.source, hom.vehicle, _core.AeroCoefficients(
+        hom.coefficients.cmq, hom.coefficients.cmadot, cma), "none")).phi
+    band = _first_stable_band(phi_at)
+    R["lyapunov"] = {
+        "I1": q(lyap.adaptive.I1, "kg/(m s)", "int rho v^2 dt, adaptive Simpson"),
+        "I2": q(lyap.adaptive.I2, "kg^2/(m^4 s)", "int rho^2 v^2 dt"),
+        "k1": q(lyap.adaptive.k1, "1/s"), "k2": q(lyap.adaptive.k2, "1/s"), "k3": q(lyap.adaptive.k3, "1/s"),
+        "k1_trapezoid_rel_error": q(abs(lyap.trapezoid.k1 / lyap.adaptive.k1 - 1), "-"),
+        "k1_boole_rel_error": q(abs(lyap.boole.k1 / lyap.adaptive.k1 - 1), "-"),
+        "lyapunov_number": q(lyap.lyapunov_number, "-", "T int b dt at the design point; Lyapunov needs <= 4"),
+        "min_hill": q(lyap.min_hill, "1/s^2", "min b(t); Lyapunov needs b >= 0"),
+        "hypothesis_holds": bool(lyap.hypothesis_holds), "lyapunov_stable": bool(lyap.lyapunov_stable),
+        "cma_low": q(lyap.cma_low, "-", "Lyapunov's admissible C_ma interval at the design w: lower end"),
+        "cma_high": q(lyap.cma_high, "-", "upper end (exclusive)"),
+        "discriminant": q(lyap.discriminant, "1/s^2", "Delta = k2^2 - 4 k3 (k1 C_ma - 4/T)"),
+        "w1": q(lyap.w1, "-"), "w2": q(lyap.w2, "-"),
+        "first_stable_band_low": q(band, "-", "exact (Floquet) first stable band of C_ma below 0: lower end"),
     }
 
     # 6. Charts.
@@ -260,7 +283,8 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
                                            title="Stability over C_ma x w (black: |phi| = 1; hatched: Lyapunov)")
     figs["chart_cma_J"] = plots.plot_chart(chart_J, out / "chart_cma_J.png", design_point=(cma0, J0),
                                            title="Stability over C_ma x J")
-    lyap_axes = [_core.linear_axis("cma", -0.01, 0.0, n), _core.linear_axis("damping_sum", -50, 0, n)]
+    zoom = 2 * min(x for x in (band, lyap.cma_low, -0.005) if np.isfinite(x))  # twice the wider of the two
+    lyap_axes = [_core.linear_axis("cma", zoom, 0.0, n), _core.linear_axis("damping_sum", -50, 0, n)]
     chart_l = _chart(config, lyap_axes, quiet, "chart near C_ma = 0")
     figs["chart_lyapunov"] = plots.plot_chart(chart_l, out / "chart_lyapunov.png",
                                               title="Near C_ma = 0: Lyapunov's region (hatched) inside the stable band")
@@ -311,7 +335,7 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
 
     # 8. Paper vs dipte (SPEC §12), every number computed here.
     stage("paper vs dipte")
-    R["paper_vs_dipte"] = _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, margins)
+    R["paper_vs_dipte"] = _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, lyap, band)
 
     # 9. The report.
     stage("report")
@@ -323,7 +347,7 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     return report
 
 
-def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, margins) -> list:
+def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, lyap, band) -> list:
     e = orbit.eccentricity
     T = orbit.period
     t = np.linspace(0, T, 4001)
@@ -345,10 +369,6 @@ def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, margin
     v0, vT = orbit.state(0.0).speed, orbit.state(T).speed
     A = exact.area_factor
     k2_paper = 0.5 * A * (sn_fit.series.values(np.array([T]))[0] * vT - sn_fit.series.values(np.array([0.0]))[0] * v0)
-    lyap = _core.lyapunov_reduction(exact)
-    phi_at = lambda cma: analyze_point(_core.PitchModel(hom.source, hom.vehicle, _core.AeroCoefficients(
-        hom.coefficients.cmq, hom.coefficients.cmadot, cma), "none")).phi
-    band = _first_stable_band(phi_at)
     paper_s = _core.sample_orbit(orbit, profile, 502, "paper")
     kepler_s = _core.sample_orbit(orbit, profile, 502, "uniform")
     fit_paper = analyze_point(make_model(orbit, profile, "fit", hom.vehicle, hom.coefficients, "none",
@@ -363,45 +383,53 @@ def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, margin
     split = analyze_point(_core.PitchModel(hom.source, hom.vehicle, _core.AeroCoefficients(w / 2, w / 2,
                                                                                           hom.coefficients.cma), "none")).phi
     rho_H = fast.hill.spectral_radius
+    steady = {k: runs[k].figures()["steady_max_abs_alpha_deg"] for k in ("exact_paper", "exact_kepler")}
+    # (item, the paper, dipte, the number it changes, the numbers it is compared with)
     rows_out = [
         ("theta' equation", "spurious arctan around the rate", "theta' = g_p nu'",
          q(float(np.max(np.abs(np.arctan(-rate) + rate) / np.abs(rate))), "-",
-           "max relative change the arctan makes to theta' (negligible: nu' ~ 1e-3 rad/s)")),
+           "max relative change the arctan makes to theta' (negligible: nu' is small)"), {}),
         ("theta'' (Eq. ddots)", "denominator (1 + e + 2e cos nu)^2", "(1 + e^2 + 2e cos nu)^2",
          q(float(np.max(np.abs(printed - correct)) / np.max(np.abs(correct))), "-",
-           "max |printed - exact derivative| / max |theta''|")),
+           "max |printed - exact derivative| / max |theta''|"), {}),
         ("speed (Eq. sp)", "(1 + e^2)/(1 + e cos nu)", "vis-viva",
-         q(float(np.max(np.abs(p_speed - st.speed) / st.speed)), "-", "max relative speed error of the printed formula")),
+         q(float(np.max(np.abs(p_speed - st.speed) / st.speed)), "-", "max relative speed error of the printed formula"),
+         {}),
         ("Eq. trans", "exponent sign", "alpha = beta exp(+1/2 int d)",
-         q(float(math.exp(-0.5 * fast.damping_integral) * rho_H), "per orbit",
-           f"max |lambda_D| with the printed sign; correct {fast.damped_spectral_radius:.9g}")),
+         q(float(math.exp(-0.5 * fast.damping_integral) * rho_H), "per orbit", "max |lambda_D| with the printed sign"),
+         {"correct sign": q(fast.damped_spectral_radius, "per orbit")}),
         ("Eq. K, 'K = T/4'", "quarter period K(m) mixed with seconds", "periodic argument scaling",
          q(float(sn_fit.periodicity_defect / np.max(samples.density)), "-",
-           "periodicity defect |f(T) - f(0)| / max rho of the paper-scaled sn fit (periodic: 0)")),
+           "periodicity defect |f(T) - f(0)| / max rho of the paper-scaled sn fit"),
+         {"periodic scaling": q(0.0, "-", "every basis function T-periodic")}),
         ("sn-only basis", "odd about apogee; rho(t) is even", "sncn default",
-         q(sn_paper.held_out_max_rel, "-", f"held-out max relative density error, sn (paper) at H = {H}; "
-           f"sncn default {default.held_out_max_rel:.3g}")),
+         q(sn_paper.held_out_max_rel, "-", f"held-out max relative density error, sn (paper's choice), H = {H}"),
+         {"sncn, best m": q(default.held_out_max_rel, "-")}),
         ("theta(nu) (Eq. theta)", "nu + gamma - pi/2, not the velocity direction", "kepler forcing",
-         q(float(np.max(np.abs(correct)) / np.max(np.abs(kepler))), "-",
-           f"forcing amplitude paper / kepler; steady max |alpha| {runs['exact_paper'].figures()['steady_max_abs_alpha_deg']:.4g} "
-           f"deg vs {runs['exact_kepler'].figures()['steady_max_abs_alpha_deg']:.4g} deg")),
+         q(float(np.max(np.abs(correct)) / np.max(np.abs(kepler))), "-", "forcing amplitude paper / kepler"),
+         {"steady max |alpha|, paper forcing": q(steady["exact_paper"], "deg"),
+          "steady max |alpha|, kepler forcing": q(steady["exact_kepler"], "deg")}),
         ("k_2", "zero for any periodic model", "computed and reported",
-         q(float(k2_paper), "1/s", f"k_2 from the paper's sn density fit; exact model {lyap.adaptive.k2:.3g}")),
+         q(float(k2_paper), "1/s", "k_2 from the paper's sn density fit"),
+         {"exact model": q(lyap.adaptive.k2, "1/s")}),
         ("Lyapunov Lemma", "missing b >= 0", "hypothesis checked",
-         q(float(lyap.min_hill), "1/s^2", f"min b(t) at the design point (hypothesis {'holds' if lyap.hypothesis_holds else 'fails'})")),
+         q(float(lyap.min_hill), "1/s^2",
+           f"min b(t) at the design point (hypothesis {'holds' if lyap.hypothesis_holds else 'fails'})"), {}),
         ("Lyapunov interval vs exact", "sufficient condition only", "Floquet charts",
-         q(float(lyap.cma_low), "-", f"Lyapunov C_ma interval at w = {w:g}: [{lyap.cma_low:.4g}, {lyap.cma_high:.3g}); "
-           f"exact first stable band: [{band:.5g}, 0)")),
+         q(float(lyap.cma_low), "-", f"lower end of Lyapunov's C_ma interval at w = {w:g}"),
+         {"Lyapunov upper end": q(lyap.cma_high, "-"), "exact first stable band, lower end": q(band, "-"),
+          "exact first stable band, upper end": q(0.0, "-")}),
         ("density data on uniform anomaly", "not Kepler's mapping", "exact source default",
          q(float(np.max(np.abs(paper_s.density - kepler_s.density) / kepler_s.density)), "-",
-           f"max relative density difference at the same times; phi {fit_paper.phi:.6g} (paper sampling) vs "
-           f"{fast.phi:.6g}")),
+           "max relative density difference at the same times"),
+         {"phi, paper's sampling": q(fit_paper.phi, "-"), "phi, dipte": q(fast.phi, "-")}),
         ("nu(t) by a periodic series", "nu grows 2 pi per orbit", "fit nu - M",
-         q(nu_direct_err, "rad", f"held-out max error fitting nu itself (sncn, H = 10); fitting nu - M: {eoc_fit:.2g} rad")),
+         q(nu_direct_err, "rad", "held-out max error fitting nu itself (sncn, H = 10)"),
+         {"fitting nu - M": q(eoc_fit, "rad")}),
         ("3-D surfaces in C_mq, C_madot", "only the sum enters", "charts over w",
-         q(abs(split - fast.phi), "-", "|phi(C_mq = w/2, C_madot = w/2) - phi(C_mq = w, C_madot = 0)|")),
+         q(abs(split - fast.phi), "-", "|phi(C_mq = w/2, C_madot = w/2) - phi(C_mq = w, C_madot = 0)|"), {}),
     ]
-    return [{"item": a, "paper": b, "dipte": c, "number": d} for a, b, c, d in rows_out]
+    return [{"item": a, "paper": b, "dipte": c, "number": d, "compared_with": e} for a, b, c, d, e in rows_out]
 
 
 def _fmt(node) -> str:
@@ -450,7 +478,7 @@ J = {_fmt(R['design_point']['inertia'])}; Hill class <b>{e(f['hill_class'])}</b>
 <li>Stability margin: C_ma boundary {_fmt(mg['cma']['below'])} / {_fmt(mg['cma']['above'])} (distance {_fmt(mg['cma']['distance'])});
 J boundary {_fmt(mg['inertia']['below'])} / {_fmt(mg['inertia']['above'])} (distance {_fmt(mg['inertia']['distance'])});
 w: {_fmt(mg['damping_sum']['distance']) if mg['damping_sum']['distance']['value'] is not None
-     else 'no boundary within w +- 50'}.</li>
+     else 'no boundary within w +- ' + _fmt(mg['damping_sum']['searched_span'])}.</li>
 <li>Pointing ({_fmt(p['exact_kepler']['pointing_limit'])} limit): {'met' if p['exact_kepler']['pointing_met'] else 'NOT met'},
 steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_fmt(p['exact_kepler']['pointing_margin'])}).</li>
 <li>Verdict: {e(verdict)}</li></ul></section>""")
@@ -481,16 +509,22 @@ fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</
     fl_rows = [(e(k.replace("_", " ")), _fmt(v)) for k, v in f.items() if isinstance(v, dict) and "unit" in v]
     mg_rows = [(e(k), _fmt(v["below"]), _fmt(v["above"]), _fmt(v["distance"]), _fmt(v["phi_at_below"]),
                 _fmt(v["phi_at_above"])) for k, v in mg.items()]
+    ly_rows = [(e(k), _fmt(v) if isinstance(v, dict) else e(str(v)), e(v.get("note", "")) if isinstance(v, dict) else "")
+               for k, v in R["lyapunov"].items()]
     sections.append(f"""<section id="floquet"><h2>Floquet result at the design point</h2>
 <p>Hill class {e(f['hill_class'])}; Hill multipliers {e(str(f['hill_multipliers']))}; damped multipliers
 {e(str(f['damped_multipliers']))}; asymptotically stable: {f['asymptotically_stable']}.</p>
 {_table(fl_rows, ['quantity', 'value'])}
 <h3>Stability margins (root finding on |phi| = 1)</h3>
-{_table(mg_rows, ['parameter', 'boundary below', 'boundary above', 'distance', '|phi| there', '|phi| there'])}</section>""")
+{_table(mg_rows, ['parameter', 'boundary below', 'boundary above', 'distance', '|phi| there', '|phi| there'])}
+<h3>Lyapunov's sufficient condition (the paper's criterion)</h3>
+{_table(ly_rows, ['quantity', 'value', 'what it is'])}</section>""")
     ch = R["charts"]
     sections.append(f"""<section id="charts"><h2>Stability charts</h2>
 <p>C_ma x w: {_fmt(ch['cma_w']['cells'])} in {_fmt(ch['cma_w']['seconds'])}; stable fraction {_fmt(ch['cma_w']['stable_fraction'])};
-Lyapunov region {_fmt(ch['cma_w']['lyapunov_fraction'])} of the chart (it lies within C_ma &gt; -0.005: see the zoom);
+Lyapunov region {_fmt(ch['cma_w']['lyapunov_fraction'])} of the chart (at w = {_fmt(R['design_point']['damping_sum'])}
+it is C_ma in [{_fmt(R['lyapunov']['cma_low'])}, {_fmt(R['lyapunov']['cma_high'])}), inside the exact first stable band
+[{_fmt(R['lyapunov']['first_stable_band_low'])}, 0): see the zoom);
 max error estimate {_fmt(ch['cma_w']['max_error_estimate'])}.</p>
 {_img(figs['chart_cma_w'], 'Stability chart over C_ma and w with the Lyapunov region and the design point')}
 {_img(figs['chart_cma_J'], 'Stability chart over C_ma and J')}
@@ -501,10 +535,11 @@ max error estimate {_fmt(ch['cma_w']['max_error_estimate'])}.</p>
 <p>Stable for {_fmt(se['stable_fraction_inertia_pm30'])} of J within +-30 %, {_fmt(se['stable_fraction_density_scale'])}
 of density scale factors 0.5-2. Solar activity: {solar}.</p><p><b>Verdict:</b> {e(se['verdict'])}</p>
 {_img(figs['sensitivity'], 'phi against J and against a density scale factor')}</section>""")
-    pv = [(e(r["item"]), e(r["paper"]), e(r["dipte"]), _fmt(r["number"]), e(r["number"].get("note", "")))
+    pv = [(e(r["item"]), e(r["paper"]), e(r["dipte"]), _fmt(r["number"]), e(r["number"].get("note", "")),
+           "<br>".join(f"{e(k)}: {_fmt(v)}" for k, v in r["compared_with"].items()))
           for r in R["paper_vs_dipte"]]
     sections.append(f"""<section id="paper"><h2>Paper vs dipte (SPEC §12)</h2>
-{_table(pv, ['item', 'paper', 'dipte', 'number', 'what the number is'])}</section>""")
+{_table(pv, ['item', 'paper', 'dipte', 'number', 'what the number is', 'compared with'])}</section>""")
     style = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:0.9em}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}
 th{background:#eee}figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}figcaption{font-size:0.85em;color:#555}

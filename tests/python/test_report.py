@@ -47,6 +47,13 @@ def test_results_trace_to_the_engine(quick_report, golden):
         for side in ("phi_at_below", "phi_at_above"):
             assert abs(R["floquet"]["margins"][p][side]["value"] - 1) < 1e-9, (p, side)
     assert R["floquet"]["margins"]["cma"]["below"]["value"] < -1.635 < R["floquet"]["margins"]["cma"]["above"]["value"]
+    # Lyapunov's interval at the design w equals the engine's and lies inside the exact
+    # first stable band (its condition is sufficient, not necessary).
+    ly = R["lyapunov"]
+    direct_ly = dipte.lyapunov_reduction(dipte.make_model())
+    assert ly["cma_low"]["value"] == direct_ly.cma_low and ly["cma_high"]["value"] == direct_ly.cma_high
+    assert ly["first_stable_band_low"]["value"] < ly["cma_low"]["value"] < ly["cma_high"]["value"] <= 0
+    assert ly["lyapunov_number"]["value"] > 4 and not ly["lyapunov_stable"]  # the design point is outside it
     # The pitch run (quick: 5 orbits) equals a direct run.
     direct = dipte.run_pitch(dipte.make_model(), orbits=5.0)
     assert R["pitch"]["exact_kepler"]["final_alpha"]["value"] == pytest.approx(direct.alpha_deg[-1], abs=1e-12)
@@ -147,3 +154,24 @@ def test_interrupted_run_leaves_no_half_written_report(tmp_path, monkeypatch):
     assert calls
     assert not (out / "report.html").exists() and not (out / "results.json").exists()
     assert list(out.iterdir()) == []  # figures made before the interrupt were not published
+
+
+def test_ctrl_c_during_a_real_run_leaves_no_report(tmp_path):
+    """SIGINT to `dipte analyze` mid-run: exit code 1, a message, and nothing published."""
+    import os
+    import signal
+    import sys
+    out = tmp_path / "r"
+    proc = subprocess.Popen([sys.executable, "-m", "dipte.cli", "analyze", "--quick", "-o", str(out)],
+                            stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    # Wait for the pitch stage (figures are already staged by then), then interrupt.
+    seen = ""
+    while "[4/9]" not in seen:
+        line = proc.stderr.readline()
+        assert line, f"analyze ended before the pitch stage: {seen}"
+        seen += line
+    os.kill(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 1, (proc.returncode, err)
+    assert "interrupted; nothing written" in err
+    assert out.is_dir() and list(out.iterdir()) == []
