@@ -55,6 +55,8 @@ void register_config(py::module_& m) {
   m.def("load_config", &load_config, "path"_a);
   m.def("default_config_toml", &default_config_toml);
   m.def("config_keys", &config_keys);
+  m.def("check_config", &check_config, "config"_a,
+        "The checks that span keys (apogee >= perigee, profile loadable, altitudes inside it).");
   m.def("chart_spec", &chart_spec, "config"_a);
   m.def("config_profile", &config_profile, "config"_a);
   m.def("integrator_options", &integrator_options, "config"_a);

@@ -357,7 +357,30 @@ DensityProfile config_profile(const Config& c) {
   const Interpolation interpolation = parse_interpolation(c.interpolation);
   const auto names = DensityProfile::embedded_names();
   if (std::find(names.begin(), names.end(), c.profile) != names.end()) return DensityProfile::embedded(c.profile, interpolation);
-  return DensityProfile::from_file(c.profile, interpolation);
+  try {
+    return DensityProfile::from_file(c.profile, interpolation);
+  } catch (const InputError& e) {
+    std::string embedded;
+    for (const auto& n : names) embedded += (embedded.empty() ? "" : ", ") + n;
+    throw InputError("atmosphere.profile = '" + c.profile + "' is not an embedded profile (" + embedded +
+                     ") and not a readable profile file: " + e.what());
+  }
+}
+
+void check_config(const Config& c) {
+  if (c.apogee_km < c.perigee_km) {
+    throw InputError("orbit.apogee_km = " + format_value(c.apogee_km) + " is below orbit.perigee_km = " +
+                     format_value(c.perigee_km) + " (apogee altitude must be >= perigee altitude)");
+  }
+  const DensityProfile profile = config_profile(c);
+  const double low = profile.min_altitude() / 1e3, high = profile.max_altitude() / 1e3;
+  for (const auto& [key, value] : {std::pair<const char*, double>{"orbit.perigee_km", c.perigee_km},
+                                   std::pair<const char*, double>{"orbit.apogee_km", c.apogee_km}}) {
+    if (value < low || value > high) {
+      throw InputError(std::string(key) + " = " + format_value(value) + " lies outside the density profile '" +
+                       c.profile + "' (altitudes " + format_value(low) + " to " + format_value(high) + " km)");
+    }
+  }
 }
 
 IntegratorOptions integrator_options(const Config& c) {
@@ -367,6 +390,7 @@ IntegratorOptions integrator_options(const Config& c) {
 }
 
 DipteChartSpec chart_spec(const Config& c) {
+  check_config(c);
   DipteChartSpec s;
   s.apogee_km = c.apogee_km;
   s.perigee_km = c.perigee_km;

@@ -132,6 +132,7 @@ def _cmd_config(args: argparse.Namespace) -> int:
     from . import _core
     if args.check:
         config = _core.load_config(args.check)
+        _core.check_config(config)
         print(f"{args.check}: valid")
         if args.verbose:
             print(config.to_toml())

@@ -109,6 +109,7 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
     config = config if config is not None else _core.Config()
     if isinstance(config, (str, os.PathLike)):
         config = _core.load_config(str(config))
+    _core.check_config(config)  # errors that span keys, before any file or computation
     outdir = Path(outdir)
     try:
         outdir.mkdir(parents=True, exist_ok=True)

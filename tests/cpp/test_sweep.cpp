@@ -141,6 +141,28 @@ TEST(Config, ErrorsNameKeyLineAndSuggestion) {
   EXPECT_NE(message("[[sweep.axes]]\nname = \"cma\"\nstart = 0\nstop = 1\nnumber = 3\n").find("did you mean 'sweep.axes.num'?"), std::string::npos);
 }
 
+TEST(Config, ChecksThatSpanKeys) {
+  auto message = [](const std::string& text) {
+    try {
+      check_config(parse_config(text, "c.toml"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("[orbit]\napogee_km = 150.0\n"),
+            "orbit.apogee_km = 150 is below orbit.perigee_km = 200 (apogee altitude must be >= perigee altitude)");
+  EXPECT_EQ(message("[orbit]\nperigee_km = 50.0\n"),
+            "orbit.perigee_km = 50 lies outside the density profile 'mean' (altitudes 100 to 1000 km)");
+  EXPECT_EQ(message("[atmosphere]\nprofile = \"nope.txt\"\n").rfind("atmosphere.profile = 'nope.txt' is not an embedded "
+                                                                   "profile (mean, low, high)", 0), 0u);
+  EXPECT_EQ(message(""), "no error");
+  // dipte_sweep's path: chart_spec makes the same checks before any computation.
+  Config c;
+  apply_override(c, "orbit.apogee_km=150");
+  EXPECT_THROW(chart_spec(c), InputError);
+}
+
 TEST(ChartIo, NpzAndCsvAreWrittenAtomically) {
   DipteChartSpec s = small_chart(4);
   const ChartResult r = sweep_dipte(s);

@@ -156,7 +156,7 @@ def test_ctrl_c_stops_a_sweep_within_a_second(tmp_path):
     script = ("import dipte\n"
               "axes=[dipte.axis('cma',-10,0,1000), dipte.axis('damping_sum',-50,0,1000)]\n"
               "print('started', flush=True)\n"
-              "dipte.stability_chart(axes)\n")
+              "dipte.stability_chart(axes, fast=dipte.FastOptions(0.05, 20000, True))\n")  # tens of seconds
     proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
     assert proc.stdout.readline().strip() == "started"

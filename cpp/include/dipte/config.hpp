@@ -65,6 +65,10 @@ std::string to_toml(const Config& config);
 /// Every valid key, "section.key", with its help text (unit and valid range).
 std::vector<std::pair<std::string, std::string>> config_keys();
 
+/// The checks that span keys, made before any computation (and by chart_spec): apogee not
+/// below perigee, the profile loadable, both altitudes inside its table. Each message names
+/// the keys. parse_config checks each key alone, so that overrides can follow.
+void check_config(const Config& config);
 /// The chart the configuration describes (loads the profile).
 DipteChartSpec chart_spec(const Config& config);
 /// The density profile the configuration names.
