@@ -55,6 +55,7 @@ add_library(dipte_core STATIC
   cpp/src/magnus.cpp
   cpp/src/kernels/magnus_baseline.cpp
   cpp/src/floquet.cpp
+  cpp/src/margin.cpp
   cpp/src/sweep.cpp
   cpp/src/lyapunov.cpp
   cpp/src/config.cpp

@@ -2,7 +2,9 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "dipte/errors.hpp"
 #include "dipte/floquet.hpp"
+#include "dipte/margin.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -79,6 +81,27 @@ void register_floquet(py::module_& m) {
   m.def("floquet_fast", &floquet_fast, "system"_a, "options"_a = FastOptions{},
         "boundary_tolerance"_a = 1e-8, py::call_guard<py::gil_scoped_release>(),
         "Fast path: 4th-order Magnus on a fixed grid, with a Richardson error estimate.");
+  py::class_<StabilityMargin>(m, "StabilityMargin",
+                               "The nearest Hill boundary |phi| = 1 below and above a design value "
+                               "(None where none lies within the searched span).")
+      .def_readonly("parameter", &StabilityMargin::parameter)
+      .def_readonly("value", &StabilityMargin::value)
+      .def_readonly("span", &StabilityMargin::span)
+      .def_readonly("below", &StabilityMargin::below)
+      .def_readonly("above", &StabilityMargin::above)
+      .def_readonly("phi_at_below", &StabilityMargin::phi_at_below)
+      .def_readonly("phi_at_above", &StabilityMargin::phi_at_above)
+      .def_property_readonly("distance", &StabilityMargin::distance)
+      .def("__repr__", [](const StabilityMargin& s) {
+        auto text = [](const std::optional<double>& x) { return x ? format_value(*x) : std::string("None"); };
+        return "StabilityMargin(" + s.parameter + " = " + format_value(s.value) + ": below " + text(s.below) +
+               ", above " + text(s.above) + ", within +- " + format_value(s.span) + ")";
+      });
+  m.def("with_parameter", &with_parameter, "model"_a, "parameter"_a, "value"_a);
+  m.def("stability_margin", &stability_margin, "model"_a, "parameter"_a, "span"_a, "steps"_a = 200,
+        "fast"_a = FastOptions{0.05, 1000, false}, "xtol"_a = 1e-12, py::call_guard<py::gil_scoped_release>(),
+        "Scans parameter (cma, damping_sum or inertia) over value +- span for the first sign change "
+        "of |phi| - 1 on each side and bisects it to xtol max(1, |value|).");
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
         "forces one). Results are bit-identical for every variant.");

@@ -65,6 +65,7 @@ from ._core import (
     ModelSystem,
     PeriodicSystem,
     SeriesSystem,
+    StabilityMargin,
     SweepAxis,
     TabulatedSystem,
     chart_spec,
@@ -80,10 +81,11 @@ from ._core import (
     log_axis,
     lyapunov_reduction,
     parse_config,
+    with_parameter,
 )
 from .chart import Chart, axis, mathieu_chart, stability_chart
 from .fit import density_fit_table, format_fit_table
-from .floquet import Margin, analyze_point, stability_margin
+from .floquet import analyze_point, stability_margin
 from .report import Report, analyze
 from .pitch import PitchRun, make_model, make_source, run_pitch
 from .summary import orbit_summary
@@ -99,7 +101,7 @@ __all__ = [
     "FloquetResult",
     "HillSpectrum",
     "LyapunovReduction",
-    "Margin",
+    "StabilityMargin",
     "MathieuChartSpec",
     "MathieuSystem",
     "ModelSystem",
@@ -125,6 +127,7 @@ __all__ = [
     "parse_config",
     "stability_chart",
     "stability_margin",
+    "with_parameter",
     "AeroCoefficients",
     "BasisOptions",
     "CoefficientSource",

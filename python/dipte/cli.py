@@ -65,7 +65,8 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
         spans = {"cma": args.cma_span, "damping_sum": args.damping_span, "inertia": args.inertia_span}
         for p, span in spans.items():
             mg = stability_margin(model, p, span)
-            out[f"margin_{p}"] = {"below": mg.below, "above": mg.above, "distance": mg.distance}
+            out[f"margin_{p}"] = {"below": mg.below, "above": mg.above, "distance": mg.distance,
+                                  "searched_span": span}
     if args.json:
         print(json.dumps(out, indent=2))
         return 0
@@ -83,8 +84,12 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
     for p in ("cma", "damping_sum", "inertia"):
         if f"margin_{p}" in out:
             m = out[f"margin_{p}"]
-            print(f"  margin in {p}: boundary below at {m['below']:.8g}, above at {m['above']:.8g} "
-                  f"(distance {m['distance']:.4g})")
+            side = lambda x: "none" if x is None else f"{x:.8g}"
+            if m["distance"] is None:
+                print(f"  margin in {p}: no boundary within +- {m['searched_span']:g} of the design value")
+            else:
+                print(f"  margin in {p}: boundary below at {side(m['below'])}, above at {side(m['above'])} "
+                      f"(distance {m['distance']:.4g}; searched +- {m['searched_span']:g})")
     return 0
 
 

@@ -318,17 +318,22 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     stable_J = float(np.mean(np.abs(sens_J.phi[0]) < 1))
     stable_s = float(np.mean(np.abs(sens_s.phi[0]) < 1))
     solar_stable = all(abs(r.phi) < 1 for r in solar.values())
-    nearest = min(x for x in (margins["cma"].distance / max(abs(cma0), 1e-12),
-                              margins["inertia"].distance / J0) if not math.isnan(x)) if any(
-        not math.isnan(x) for x in (margins["cma"].distance, margins["inertia"].distance)) else float("nan")
+    relative = [d / scale for d, scale in ((margins["cma"].distance, max(abs(cma0), 1e-12)),
+                                           (margins["inertia"].distance, J0)) if d is not None]
+    nearest = min(relative) if relative else None
     if stable_J == 1 and stable_s == 1 and solar_stable:
         verdict = "robust: stable over J +-30 %, density x0.5-2 and low to high solar activity"
     else:
-        verdict = (f"fragile: the nearest stability boundary is {100 * nearest:.3g} % away (relative to C_ma or J); "
+        where = (f"the nearest stability boundary is {100 * nearest:.3g} % away (relative to C_ma or J)"
+                 if nearest is not None else "no stability boundary within the searched C_ma and J spans")
+        verdict = (f"fragile: {where}; "
                    f"stable for {100 * stable_J:.0f} % of J in +-30 % and {100 * stable_s:.0f} % of density "
                    f"scales 0.5-2; {'all' if solar_stable else 'not all'} solar-activity profiles stable")
     R["sensitivity"] = {
         "stable_fraction_inertia_pm30": q(stable_J, "-"), "stable_fraction_density_scale": q(stable_s, "-"),
+        "inertia_range": [q(float(sens_J.axes["inertia"][0]), "kg m^2"), q(float(sens_J.axes["inertia"][-1]), "kg m^2")],
+        "density_scale_range": [q(float(sens_s.axes["density_scale"][0]), "-"),
+                                q(float(sens_s.axes["density_scale"][-1]), "-")],
         "phi_solar": {k: q(r.phi, "-", f"{k} solar activity") for k, r in solar.items()},
         "class_solar": {k: r.hill.classification for k, r in solar.items()},
         "nearest_boundary_relative": q(nearest, "-"), "verdict": verdict,

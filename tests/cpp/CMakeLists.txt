@@ -38,4 +38,4 @@ set_tests_properties(consumer.configure PROPERTIES FIXTURES_REQUIRED consumer_in
 set_tests_properties(consumer.build PROPERTIES FIXTURES_REQUIRED consumer_configured
                                                FIXTURES_SETUP consumer_built)
 set_tests_properties(consumer.run PROPERTIES FIXTURES_REQUIRED consumer_built
-                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s")
+                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s.*phi 0\\.98689, C_ma boundary below -1\\.63587")

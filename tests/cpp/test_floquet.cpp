@@ -7,6 +7,7 @@
 #include "dipte/errors.hpp"
 #include "dipte/floquet.hpp"
 #include "dipte/lyapunov.hpp"
+#include "dipte/margin.hpp"
 #include "golden.hpp"
 
 using namespace dipte;
@@ -131,6 +132,30 @@ TEST(Floquet, LiouvilleChecksOnTheDipteModel) {
     EXPECT_NEAR(f.phi, r.phi, 1e-7) << cma;
     EXPECT_LT(std::abs(f.phi - r.phi), 20 * f.error_estimate + 1e-9) << cma;
   }
+}
+
+TEST(Margin, RootsLieOnTheBoundaryAndBracketTheDesignPoint) {
+  const Orbit o = Orbit::from_altitudes_km(700, 200);
+  const PitchModel model(std::make_shared<ExactSource>(o, DensityProfile::embedded()), Vehicle{},
+                         AeroCoefficients{-10, 0, -1.635}, Forcing::none);
+  const StabilityMargin m = stability_margin(model, "cma", 1.0, 40);
+  ASSERT_TRUE(m.below && m.above);
+  EXPECT_LT(*m.below, -1.635);
+  EXPECT_GT(*m.above, -1.635);
+  // |phi| = 1 at the roots to the bisection tolerance times |d phi / d C_ma| (~10).
+  EXPECT_NEAR(*m.phi_at_below, 1.0, 1e-9);
+  EXPECT_NEAR(*m.phi_at_above, 1.0, 1e-9);
+  // The CVODE reference path puts the root in the same place: its phi there is 1 to
+  // the paths' difference (a few 1e-9).
+  const double ref = floquet_cvode(ModelSystem(with_parameter(model, "cma", *m.below)), reference()).phi;
+  EXPECT_NEAR(std::abs(ref), 1.0, 2e-8);
+  EXPECT_DOUBLE_EQ(*m.distance(), std::min(-1.635 - *m.below, *m.above + 1.635));
+  // No boundary in w within +- 50 here: none, not nan.
+  const StabilityMargin w = stability_margin(model, "damping_sum", 50.0, 10);
+  EXPECT_FALSE(w.below || w.above || w.distance());
+  EXPECT_THROW(stability_margin(model, "J", 1.0), InputError);
+  EXPECT_THROW(stability_margin(model, "cma", -1.0), InputError);
+  EXPECT_THROW(stability_margin(model, "cma", 1.0, 0), InputError);
 }
 
 TEST(Floquet, ClassificationAndSpectrum) {

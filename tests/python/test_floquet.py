@@ -102,6 +102,21 @@ def test_stability_margin_roots_are_on_the_boundary():
     assert m.below < -1.635 < m.above
     assert abs(m.phi_at_below - 1) < 1e-9 and abs(m.phi_at_above - 1) < 1e-9
     assert m.distance == pytest.approx(min(abs(m.below + 1.635), abs(m.above + 1.635)))
+    # An independent root finder (scipy's brentq on the CVODE path's |phi| - 1) agrees to the
+    # two paths' difference (~5e-9 in phi, over d|phi|/dC_ma ~ 10: ~1e-9 in C_ma) plus xtol.
+    from scipy.optimize import brentq
+    def g(cma):
+        return abs(dipte.analyze_point(dipte.with_parameter(model, "cma", cma), "cvode").phi) - 1
+    assert brentq(g, m.below - 1e-4, m.below + 1e-4, xtol=1e-13) == pytest.approx(m.below, abs=1e-8)
+    # J: the nearest side; w: no boundary within +- 50 at this design point (None, not nan).
+    j = dipte.stability_margin(model, "inertia", 0.3 * 0.042, steps=40)
+    assert j.below == pytest.approx(0.0419778, abs=1e-7) and j.distance == pytest.approx(0.042 - j.below)
+    w = dipte.stability_margin(model, "damping_sum", 50.0, steps=10)
+    assert w.below is None and w.above is None and w.distance is None and w.phi_at_below is None
+    with pytest.raises(dipte.InputError, match="margin parameter must be cma, damping_sum or inertia, got 'J'"):
+        dipte.stability_margin(model, "J", 1.0)
+    with pytest.raises(dipte.InputError, match="margin span"):
+        dipte.stability_margin(model, "cma", 0.0)
 
 
 def test_bad_floquet_input():
