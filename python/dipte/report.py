@@ -25,6 +25,9 @@ from .pitch import make_model, run_pitch
 from .summary import orbit_summary
 
 
+SMALL_ANGLE_DEG = 10.0  # [deg] where sin(alpha) ~ alpha is off by 0.5 %: the linear model's reach
+
+
 def q(value, unit: str, note: str = "") -> dict:
     """A number with its unit (and what it is), as results.json holds every number."""
     out = {"value": None if value is None or (isinstance(value, float) and math.isnan(value)) else value,
@@ -216,6 +219,12 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
             "max_abs_alpha_first_orbit": q(f["max_abs_alpha_per_orbit_deg"][0], "deg"),
             "cvode_steps": q(f["cvode_steps"], "steps"),
         }
+    # The pitch equation is linear in alpha (small angles): beyond about 10 deg its solutions
+    # are not the vehicle's motion, only evidence that the requirement fails and why.
+    R["pitch"]["full_cone"] = q(config.full_cone_deg, "deg", "pointing requirement, full cone")
+    R["pitch"]["small_angle_limit"] = q(SMALL_ANGLE_DEG, "deg", "validity of the linear pitch equation")
+    R["pitch"]["beyond_small_angles"] = [k for k, r in runs.items()
+                                         if float(np.max(np.abs(r.alpha_deg))) > SMALL_ANGLE_DEG]
     R["pitch"]["exact_vs_fit_max_abs_difference"] = q(
         float(np.max(np.abs(runs["exact_kepler"].alpha_deg - runs["fit_kepler"].alpha_deg))), "deg")
     figs["pitch_sources"] = plots.plot_pitch_history([runs["exact_kepler"], runs["fit_kepler"]], out / "pitch_sources.png")
@@ -447,8 +456,13 @@ def _fmt(node) -> str:
     if isinstance(v, int) and not isinstance(v, bool):
         text = f"{v:,}"
     else:
-        text = f"{v:.6g}"
+        text = f"{v:.7g}"
     return text + ("" if u in ("-", "") else f" {u}")
+
+
+def _complex(pairs) -> str:
+    """[[re, im], ...] as 're +- im i' text."""
+    return ", ".join(f"{re:.7g} {'+' if im >= 0 else '-'} {abs(im):.7g}i" for re, im in pairs)
 
 
 def _img(path: Path, alt: str) -> str:
@@ -485,7 +499,7 @@ J = {_fmt(R['design_point']['inertia'])}; Hill class <b>{e(f['hill_class'])}</b>
 J boundary {_fmt(mg['inertia']['below'])} / {_fmt(mg['inertia']['above'])} (distance {_fmt(mg['inertia']['distance'])});
 w: {_fmt(mg['damping_sum']['distance']) if mg['damping_sum']['distance']['value'] is not None
      else 'no boundary within w +- ' + _fmt(mg['damping_sum']['searched_span'])}.</li>
-<li>Pointing ({_fmt(p['exact_kepler']['pointing_limit'])} limit): {'met' if p['exact_kepler']['pointing_met'] else 'NOT met'},
+<li>Pointing (|alpha| &lt;= {_fmt(p['exact_kepler']['pointing_limit'])}, a {_fmt(p['full_cone'])} full cone): {'met' if p['exact_kepler']['pointing_met'] else 'NOT met'},
 steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_fmt(p['exact_kepler']['pointing_margin'])}).</li>
 <li>Verdict: {e(verdict)}</li></ul></section>""")
     orbit_rows = [(e(k.replace("_", " ")), _fmt(v)) for k, v in o.items()]
@@ -506,9 +520,14 @@ fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</
     pitch_rows = [(e(v["label"]), _fmt(v["final_alpha"]), _fmt(v["steady_max_abs_alpha"]), _fmt(v["pointing_margin"]),
                    "met" if v["pointing_met"] else "not met", _fmt(v["cvode_steps"]))
                   for k, v in p.items() if isinstance(v, dict) and "label" in v]
+    beyond = [p[k]["label"] for k in p["beyond_small_angles"]]
+    warning = (f"<p><b>Beyond small angles:</b> {e(', '.join(beyond))} exceed {_fmt(p['small_angle_limit'])}. The "
+               "pitch equation is linear in alpha, so these amplitudes are not the vehicle's motion; they show that "
+               "the pointing requirement fails and why (the response to the orbital forcing).</p>") if beyond else ""
     sections.append(f"""<section id="pitch"><h2>Pitch histories</h2>
 {_table(pitch_rows, ['run', 'final alpha', 'steady max |alpha|', 'pointing margin', 'pointing', 'CVODE steps'])}
 <p>exact vs fit, largest difference: {_fmt(p['exact_vs_fit_max_abs_difference'])}.</p>
+{warning}
 {_img(figs['pitch_sources'], 'Pitch history: exact against fit coefficient source')}
 {_img(figs['pitch_forcing'], 'Pitch history: kepler against paper forcing and the homogeneous case')}
 {_img(figs['phase_plane'], 'Phase plane')}</section>""")
@@ -518,8 +537,8 @@ fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</
     ly_rows = [(e(k), _fmt(v) if isinstance(v, dict) else e(str(v)), e(v.get("note", "")) if isinstance(v, dict) else "")
                for k, v in R["lyapunov"].items()]
     sections.append(f"""<section id="floquet"><h2>Floquet result at the design point</h2>
-<p>Hill class {e(f['hill_class'])}; Hill multipliers {e(str(f['hill_multipliers']))}; damped multipliers
-{e(str(f['damped_multipliers']))}; asymptotically stable: {f['asymptotically_stable']}.</p>
+<p>Hill class {e(f['hill_class'])}; Hill multipliers {_complex(f['hill_multipliers'])}; damped multipliers
+{_complex(f['damped_multipliers'])} (per orbit); asymptotically stable: {f['asymptotically_stable']}.</p>
 {_table(fl_rows, ['quantity', 'value'])}
 <h3>Stability margins (root finding on |phi| = 1)</h3>
 {_table(mg_rows, ['parameter', 'boundary below', 'boundary above', 'distance', '|phi| there', '|phi| there'])}

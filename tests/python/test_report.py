@@ -97,8 +97,11 @@ def test_report_html_is_self_contained(quick_report):
     assert not re.search(r"""(src|href)\s*=\s*["']?(https?:|//)""", page)
     assert page.count("<img ") == len(rep.figures)
     assert page.count('src="data:image/png;base64,') == len(rep.figures)
+    # The linear model's reach is flagged exactly when a run exceeds it.
+    beyond = rep.results["pitch"]["beyond_small_angles"]
+    assert ("Beyond small angles" in page) == bool(beyond)
     # The numbers on the page come from results.json.
-    assert f"{rep.results['floquet']['phi']['value']:.6g}" in page
+    assert f"{rep.results['floquet']['phi']['value']:.7g}" in page
 
 
 def test_report_renders_in_headless_chromium(quick_report):
