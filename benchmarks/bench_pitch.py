@@ -37,9 +37,9 @@ def main():
         c = model.at_times(np.array([t]))
         return [y[1], c.damping[0] * y[1] + c.stiffness[0] * y[0] + c.forcing[0]]
 
-    def scipy_run():
+    def scipy_run(rtol=1e-10, atol=1e-12):
         return solve_ivp(rhs, (times[0], times[-1]), y0, method="DOP853", t_eval=times,
-                         rtol=1e-10, atol=1e-12)
+                         rtol=rtol, atol=atol)
 
     t_ours, t_scipy = [], []
     for _ in range(args.repeat):
@@ -50,8 +50,12 @@ def main():
     print(f"dipte simulate_pitch (CVODE Adams): {a:8.3f} s  ({h.stats.steps} steps)")
     print(f"scipy solve_ivp DOP853:             {b:8.3f} s  ({r.nfev} evaluations)")
     print(f"ratio scipy / dipte:                {b / a:8.1f}")
+    # Accuracy at the same tolerances, against scipy at rtol 1e-13 (untimed): the forced
+    # near-resonant response amplifies local errors, so the final angle is a strict test.
+    ref = scipy_run(1e-13, 1e-15).y[0, -1]
     print(f"final alpha: dipte {h.alpha[-1]:.9f} rad, scipy {r.y[0, -1]:.9f} rad, "
-          f"difference {abs(h.alpha[-1] - r.y[0, -1]):.1e} rad")
+          f"reference (DOP853 rtol 1e-13) {ref:.9f} rad")
+    print(f"error of the final alpha: dipte {abs(h.alpha[-1] - ref):.1e} rad, scipy {abs(r.y[0, -1] - ref):.1e} rad")
 
 
 if __name__ == "__main__":
