@@ -330,14 +330,7 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     relative = [d / scale for d, scale in ((margins["cma"].distance, max(abs(cma0), 1e-12)),
                                            (margins["inertia"].distance, J0)) if d is not None]
     nearest = min(relative) if relative else None
-    if stable_J == 1 and stable_s == 1 and solar_stable:
-        verdict = "robust: stable over J +-30 %, density x0.5-2 and low to high solar activity"
-    else:
-        where = (f"the nearest stability boundary is {100 * nearest:.3g} % away (relative to C_ma or J)"
-                 if nearest is not None else "no stability boundary within the searched C_ma and J spans")
-        verdict = (f"fragile: {where}; "
-                   f"stable for {100 * stable_J:.0f} % of J in +-30 % and {100 * stable_s:.0f} % of density "
-                   f"scales 0.5-2; {'all' if solar_stable else 'not all'} solar-activity profiles stable")
+    verdict = _verdict(fast, stable_J, stable_s, solar_stable, nearest)
     R["sensitivity"] = {
         "stable_fraction_inertia_pm30": q(stable_J, "-"), "stable_fraction_density_scale": q(stable_s, "-"),
         "inertia_range": [q(float(sens_J.axes["inertia"][0]), "kg m^2"), q(float(sens_J.axes["inertia"][-1]), "kg m^2")],
@@ -360,6 +353,23 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     report = Report(R, {k: Path(v) for k, v in figs.items()})
     (out / "report.html").write_text(_html(R, report.figures))
     return report
+
+
+def _verdict(point, stable_J: float, stable_s: float, solar_stable: bool, nearest) -> str:
+    """One line on the design point: unstable, undamped, robust or fragile, with the numbers
+    behind it (fractions of the J +-30 % and density x0.5-2 scans, the nearest boundary)."""
+    where = (f"the nearest stability boundary is {100 * nearest:.3g} % away (relative to C_ma or J)"
+             if nearest is not None else "no stability boundary within the searched C_ma and J spans")
+    scans = (f"stable for {100 * stable_J:.0f} % of J in +-30 % and {100 * stable_s:.0f} % of density "
+             f"scales 0.5-2; {'all' if solar_stable else 'not all'} solar-activity profiles stable")
+    if point.hill.classification != "stable":
+        return f"unstable at the design point ({point.hill.classification}, phi = {point.phi:.6g}): {where}; {scans}"
+    if not point.asymptotically_stable:
+        return (f"bounded but not damped (max |lambda_D| = {point.damped_spectral_radius:.7g} per orbit): "
+                f"{where}; {scans}")
+    if stable_J == 1 and stable_s == 1 and solar_stable:
+        return "robust: stable over J +-30 %, density x0.5-2 and low to high solar activity"
+    return f"fragile: {where}; {scans}"
 
 
 def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, lyap, band) -> list:

@@ -178,3 +178,17 @@ def test_ctrl_c_during_a_real_run_leaves_no_report(tmp_path):
     assert proc.returncode == 1, (proc.returncode, err)
     assert "interrupted; nothing written" in err
     assert out.is_dir() and list(out.iterdir()) == []
+
+
+def test_verdict_names_an_unstable_or_undamped_design_point():
+    """The one-line verdict says what the design point is before how robust it is."""
+    class Point:
+        def __init__(self, cls, phi, radius):
+            self.hill = type("H", (), {"classification": cls})()
+            self.phi, self.damped_spectral_radius, self.asymptotically_stable = phi, radius, radius < 1
+    v = report_module._verdict
+    assert v(Point("period_doubling", -2.3, 4.4), 0.3, 0.3, False, 0.036).startswith(
+        "unstable at the design point (period_doubling, phi = -2.3): the nearest stability boundary is 3.6 % away")
+    assert v(Point("stable", 0.5, 1.01), 1, 1, True, None).startswith("bounded but not damped (max |lambda_D| = 1.01")
+    assert v(Point("stable", 0.5, 0.9), 1, 1, True, 0.2).startswith("robust")
+    assert v(Point("stable", 0.5, 0.9), 0.5, 1, True, 0.002).startswith("fragile: the nearest stability boundary is 0.2 %")
