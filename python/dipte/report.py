@@ -187,8 +187,9 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     R["moments"] = {
         "max_abs_alpha_moment": q(float(np.max(np.abs(ce.alpha_moment))), "1/s^2", "max |M_alpha| (at perigee)"),
         "max_abs_pitch_rate_moment": q(float(np.max(np.abs(ce.pitch_rate_moment))), "1/s"),
-        "fit_vs_exact_max_rel_alpha_moment": q(float(np.max(np.abs(cf.alpha_moment - ce.alpha_moment))
-                                                     / np.max(np.abs(ce.alpha_moment))), "-"),
+        "fit_vs_exact_max_rel_alpha_moment": q(_relative(np.max(np.abs(cf.alpha_moment - ce.alpha_moment)),
+                                                         np.max(np.abs(ce.alpha_moment))), "-",
+                                               "none when M_alpha is zero (C_ma = 0)"),
         "area_factor": q(exact.area_factor, "m^2/kg", "A = S l^2 / (4 J)"),
     }
 
@@ -327,8 +328,9 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     stable_J = float(np.mean(np.abs(sens_J.phi[0]) < 1))
     stable_s = float(np.mean(np.abs(sens_s.phi[0]) < 1))
     solar_stable = all(abs(r.phi) < 1 for r in solar.values())
-    relative = [d / scale for d, scale in ((margins["cma"].distance, max(abs(cma0), 1e-12)),
-                                           (margins["inertia"].distance, J0)) if d is not None]
+    # Relative to the design value (C_ma = 0 has no relative distance: left out).
+    relative = [d / abs(scale) for d, scale in ((margins["cma"].distance, cma0), (margins["inertia"].distance, J0))
+                if d is not None and scale != 0]
     nearest = min(relative) if relative else None
     verdict = _verdict(fast, stable_J, stable_s, solar_stable, nearest)
     R["sensitivity"] = {
@@ -355,6 +357,11 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     return report
 
 
+def _relative(difference, scale):
+    """difference / scale, or None when the scale is zero (nothing to be relative to)."""
+    return float(difference / scale) if scale != 0 else None
+
+
 def _verdict(point, stable_J: float, stable_s: float, solar_stable: bool, nearest) -> str:
     """One line on the design point: unstable, undamped, robust or fragile, with the numbers
     behind it (fractions of the J +-30 % and density x0.5-2 scans, the nearest boundary)."""
@@ -362,6 +369,8 @@ def _verdict(point, stable_J: float, stable_s: float, solar_stable: bool, neares
              if nearest is not None else "no stability boundary within the searched C_ma and J spans")
     scans = (f"stable for {100 * stable_J:.0f} % of J in +-30 % and {100 * stable_s:.0f} % of density "
              f"scales 0.5-2; {'all' if solar_stable else 'not all'} solar-activity profiles stable")
+    if point.hill.classification == "boundary":
+        return f"on the stability boundary (phi = {point.phi:.6g}): {scans}"
     if point.hill.classification != "stable":
         return f"unstable at the design point ({point.hill.classification}, phi = {point.phi:.6g}): {where}; {scans}"
     if not point.asymptotically_stable:

@@ -189,6 +189,7 @@ def test_verdict_names_an_unstable_or_undamped_design_point():
     v = report_module._verdict
     assert v(Point("period_doubling", -2.3, 4.4), 0.3, 0.3, False, 0.036).startswith(
         "unstable at the design point (period_doubling, phi = -2.3): the nearest stability boundary is 3.6 % away")
+    assert v(Point("boundary", 1.0, 1.0), 0, 0, False, None).startswith("on the stability boundary (phi = 1)")
     assert v(Point("stable", 0.5, 1.01), 1, 1, True, None).startswith("bounded but not damped (max |lambda_D| = 1.01")
     assert v(Point("stable", 0.5, 0.9), 1, 1, True, 0.2).startswith("robust")
     assert v(Point("stable", 0.5, 0.9), 0.5, 1, True, 0.002).startswith("fragile: the nearest stability boundary is 0.2 %")
