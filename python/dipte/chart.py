@@ -95,24 +95,40 @@ def _atomic_write(path, data: bytes) -> Path:
 
 
 class _Progress:
-    """A one-line progress report on stderr (silent when quiet or not a terminal)."""
+    """Progress of a chart on stderr: a bar redrawn in place on a terminal, a plain line
+    every 5 s otherwise (logs stay readable); nothing when quiet. Called by the engine
+    about every 0.2 s with (done, total) cells; returns None (never cancels)."""
 
-    def __init__(self, label: str, quiet: bool):
+    width = 30  # characters of the bar
+
+    def __init__(self, label: str, quiet: bool, stream=None):
         self.label, self.quiet, self.start = label, quiet, time.perf_counter()
+        self.stream = stream or sys.stderr
+        self.tty = getattr(self.stream, "isatty", lambda: False)()
+        self.last_line = self.start
+        self.drawn = False
 
     def __call__(self, done: int, total: int) -> None:
         if self.quiet:
             return
-        elapsed = time.perf_counter() - self.start
+        now = time.perf_counter()
+        if not self.tty and now - self.last_line < 5.0:
+            return
+        self.last_line = now
+        elapsed = now - self.start
         rate = done / elapsed if elapsed > 0 else 0
-        eta = (total - done) / rate if rate > 0 else float("nan")
-        sys.stderr.write(f"\r{self.label}: {done}/{total} cells ({100 * done / total:5.1f} %), "
-                         f"{elapsed:6.1f} s, about {eta:5.1f} s left ")
-        sys.stderr.flush()
+        left = f"about {(total - done) / rate:.0f} s left" if rate > 0 else "starting"
+        fill = int(self.width * done / total) if total else self.width
+        bar = "#" * fill + "-" * (self.width - fill)
+        text = f"{self.label} [{bar}] {100 * done / total:5.1f} % of {total:,} cells, {elapsed:.1f} s, {left}"
+        self.stream.write(("\r" + text + " ") if self.tty else (text + "\n"))
+        self.stream.flush()
+        self.drawn = True
 
     def close(self) -> None:
-        if not self.quiet and time.perf_counter() - self.start > 1:
-            sys.stderr.write("\n")
+        if self.drawn and self.tty:
+            self.stream.write("\n")
+            self.stream.flush()
 
 
 def axis(name: str, start: float, stop: float, n: int, scale: str = "linear") -> _core.SweepAxis:

@@ -206,3 +206,34 @@ def test_sweep_and_floquet_cli(tmp_path, capsys):
     assert (tmp_path / "s.png").stat().st_size > 10_000
     assert cli.main(["floquet", "--json"]) == 0
     assert '"hill_class": "stable"' in capsys.readouterr().out
+
+
+def test_progress_bar_on_a_terminal_and_lines_in_a_log():
+    import io
+    from dipte.chart import _Progress
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    tty = Terminal()
+    p = _Progress("chart", False, tty)
+    p(50, 100)
+    p(100, 100)
+    p.close()
+    text = tty.getvalue()
+    assert text.startswith("\rchart [" + "#" * 15 + "-" * 15 + "]  50.0 % of 100 cells") and text.endswith("\n")
+    assert "[" + "#" * 30 + "] 100.0 %" in text
+    log = io.StringIO()
+    p = _Progress("chart", False, log)
+    p(10, 100)                 # within 5 s of the start: nothing, so a short run writes no line
+    assert log.getvalue() == ""
+    p.last_line -= 5.0
+    p(20, 100)
+    assert log.getvalue().startswith("chart [######") and log.getvalue().endswith("left\n")
+    p.close()
+    quiet = Terminal()
+    q = _Progress("chart", True, quiet)
+    q(1, 2)
+    q.close()
+    assert quiet.getvalue() == ""
