@@ -1,5 +1,8 @@
 // dipte_sweep: a DiPTE stability chart from a TOML configuration, without Python.
 // Exit codes: 0 done, 1 error (including Ctrl-C), 2 usage.
+#include <unistd.h>
+
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -95,14 +98,26 @@ int main(int argc, char** argv) {
     const dipte::DipteChartSpec spec = dipte::chart_spec(config);
     for (const auto& p : {config.csv, config.npz}) if (!p.empty()) require_writable(p);
     std::signal(SIGINT, on_signal);
+    // As the Python layer: a bar redrawn in place on a terminal, a line every 5 s in a log.
+    const bool tty = ::isatty(::fileno(stderr)) != 0;
+    const auto start = std::chrono::steady_clock::now();
+    auto last_line = start;
     const dipte::SweepProgress progress = [&](std::size_t done, std::size_t total) {
-      if (!quiet) std::fprintf(stderr, "\rdipte_sweep: %zu / %zu cells (%.1f %%)", done, total, 100.0 * done / total);
+      const auto now = std::chrono::steady_clock::now();
+      if (quiet || (!tty && now - last_line < std::chrono::seconds(5))) return interrupted == 0;
+      last_line = now;
+      const double fraction = total ? static_cast<double>(done) / total : 1.0;
+      const std::string bar = std::string(static_cast<std::size_t>(30 * fraction), '#') +
+                              std::string(30 - static_cast<std::size_t>(30 * fraction), '-');
+      std::fprintf(stderr, "%sdipte_sweep [%s] %5.1f %% of %zu cells, %.1f s%s", tty ? "\r" : "", bar.c_str(),
+                   100 * fraction, total, std::chrono::duration<double>(now - start).count(), tty ? " " : "\n");
       return interrupted == 0;
     };
     const dipte::ChartResult chart = dipte::sweep_dipte(spec, progress);
     if (!quiet) {
-      std::fprintf(stderr, "\rdipte_sweep: %zu cells in %.2f s (%.2f us per cell, %d threads, %ld steps per orbit)\n",
-                   chart.cells(), chart.seconds, 1e6 * chart.seconds / chart.cells(), chart.threads, chart.steps_per_period);
+      std::fprintf(stderr, "%sdipte_sweep: %zu cells in %.2f s (%.2f us per cell, %d threads, %ld steps per orbit)\n",
+                   tty ? "\r" : "", chart.cells(), chart.seconds, 1e6 * chart.seconds / chart.cells(), chart.threads,
+                   chart.steps_per_period);
     }
     if (!config.csv.empty()) dipte::write_chart_csv(chart, config.csv);
     if (!config.npz.empty()) dipte::write_chart_npz(chart, config.npz);
