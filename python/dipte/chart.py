@@ -140,6 +140,16 @@ def axis(name: str, start: float, stop: float, n: int, scale: str = "linear") ->
     raise _core.InputError(f"axis '{name}': scale must be 'linear' or 'log', got {scale!r}")
 
 
+def run_sweep(sweep, spec, label: str = "chart", quiet: bool = True) -> Chart:
+    """Runs `sweep` (_core.sweep_dipte or _core.sweep_mathieu) on a spec with progress on
+    stderr unless quiet; Ctrl-C stops it (KeyboardInterrupt)."""
+    progress = _Progress(label, quiet)
+    try:
+        return Chart.from_result(sweep(spec, progress))
+    finally:
+        progress.close()
+
+
 def stability_chart(axes=None, quiet: bool = True, **spec) -> Chart:
     """A DiPTE chart. axes: SweepAxis list (default C_ma in [-10, 0] x w in [-50, 0],
     101 x 101); spec: the keyword arguments of DipteChartSpec (apogee_km, perigee_km,
@@ -147,19 +157,11 @@ def stability_chart(axes=None, quiet: bool = True, **spec) -> Chart:
     boundary_tolerance, max_memory_bytes, threads, fit_samples, fit_sampling)."""
     if axes is not None:
         spec["axes"] = list(axes)
-    progress = _Progress("stability chart", quiet)
-    try:
-        return Chart.from_result(_core.sweep_dipte(_core.DipteChartSpec(**spec), progress))
-    finally:
-        progress.close()
+    return run_sweep(_core.sweep_dipte, _core.DipteChartSpec(**spec), "stability chart", quiet)
 
 
 def mathieu_chart(axes=None, quiet: bool = True, **spec) -> Chart:
     """A Mathieu chart over axes 'a' and 'q' (default a in [0, 20] x q in [0, 10])."""
     if axes is not None:
         spec["axes"] = list(axes)
-    progress = _Progress("Mathieu chart", quiet)
-    try:
-        return Chart.from_result(_core.sweep_mathieu(_core.MathieuChartSpec(**spec), progress))
-    finally:
-        progress.close()
+    return run_sweep(_core.sweep_mathieu, _core.MathieuChartSpec(**spec), "Mathieu chart", quiet)

@@ -95,17 +95,11 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from . import _core
-    from .chart import Chart, _Progress
-    config = _core.load_config(args.config) if args.config else _core.Config()
-    for assignment in args.set or []:
-        config = config.override(assignment)
+    from .chart import run_sweep
+    config = _config_from_args(args)
     for path in filter(None, (args.csv, args.npz, args.plot)):
         _check_writable(path)
-    progress = _Progress("dipte sweep", args.quiet)
-    try:
-        chart = Chart.from_result(_core.sweep_dipte(_core.chart_spec(config), progress))
-    finally:
-        progress.close()
+    chart = run_sweep(_core.sweep_dipte, _core.chart_spec(config), "dipte sweep", args.quiet)
     if args.csv:
         chart.save_csv(args.csv)
     if args.npz:
@@ -150,12 +144,25 @@ def _cmd_config(args: argparse.Namespace) -> int:
     return 0
 
 
-def _cmd_analyze(args: argparse.Namespace) -> int:
+def _config_from_args(args: argparse.Namespace):
+    """The configuration file (or the defaults) with every --set override applied in order."""
     from . import _core
-    from .report import analyze
     config = _core.load_config(args.config) if args.config else _core.Config()
     for assignment in args.set or []:
         config = config.override(assignment)
+    return config
+
+
+def _add_config_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("config", nargs="?", help="TOML configuration (default: the embedded DiPTE defaults)")
+    p.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                   help="override one key (repeatable; see `dipte config --keys`)")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+
+def _cmd_analyze(args: argparse.Namespace) -> int:
+    from .report import analyze
+    config = _config_from_args(args)
     report = analyze(config, args.output, quick=args.quick, quiet=args.quiet)
     f = report.results["floquet"]
     print(f"wrote {report.html} ({len(report.figures)} figures, results.json, inputs.toml) in {report.seconds:.1f} s")
@@ -315,24 +322,20 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("sweep", help="stability chart from a TOML configuration (SPEC §9)",
                        description="The same chart as dipte_sweep, from Python: the configuration's "
                                    "[[sweep.axes]] (default C_ma x w, 101 x 101).")
-    p.add_argument("config", nargs="?", help="TOML configuration (default: the DiPTE defaults)")
-    p.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE", help="override one key")
+    _add_config_options(p)
     p.add_argument("--csv", help="write the chart as CSV")
     p.add_argument("--npz", help="write the chart as NumPy .npz")
     p.add_argument("--plot", metavar="PNG", help="write the chart figure (2-D charts)")
-    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p.set_defaults(func=_cmd_sweep)
 
     p = sub.add_parser("analyze", help="the whole DiPTE stability report (the main job)",
                        description="Orbit, fits, moments, pitch histories, Floquet result with margins, "
                                    "charts, sensitivity and the paper-vs-dipte table, written to OUTDIR as "
                                    "report.html (self-contained), PNG figures, results.json and inputs.toml.")
-    p.add_argument("config", nargs="?", help="TOML configuration (default: the embedded DiPTE default)")
+    _add_config_options(p)
     p.add_argument("-o", "--output", default="dipte-report", metavar="OUTDIR",
                    help="output folder (default ./dipte-report)")
-    p.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE", help="override one key")
     p.add_argument("--quick", action="store_true", help="reduced resolution (seconds; for tests)")
-    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p.set_defaults(func=_cmd_analyze)
 
     p = sub.add_parser("config", help="the TOML configuration schema",

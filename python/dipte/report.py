@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from .chart import Chart, _Progress
+from .chart import run_sweep
 from .fit import PAPER_CHOICE, density_fit_table
 from .floquet import analyze_point, stability_margin
 from .pitch import make_model, run_pitch
@@ -76,11 +76,7 @@ def _chart(config, axes, quiet, label):
     """A chart of the configured model (every chart input from config) over other axes."""
     spec = _core.chart_spec(config)
     spec.axes = axes
-    progress = _Progress(label, quiet)
-    try:
-        return Chart.from_result(_core.sweep_dipte(spec, progress))
-    finally:
-        progress.close()
+    return run_sweep(_core.sweep_dipte, spec, label, quiet)
 
 
 def _first_stable_band(model_at, start: float = -1e-6, span: float = 3.0, steps: int = 600):
