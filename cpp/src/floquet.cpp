@@ -229,11 +229,7 @@ FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& opti
   const Eigen::Matrix2d damped = std::exp(0.5 * integral) * (L * hill * Linv);
   FloquetResult r = assemble(hill, damped, integral, T, boundary_tolerance);
   if (options.error_estimate) {
-    const detail::MagnusTable coarse = detail::tabulate(T, detail::coarsen(h), 2, basis);
-    double mc[4], unused;
-    detail::propagate(coarse, 1, 1, c, mc, &unused);
-    // Fourth order: phi_h - phi_exact ~ (phi_2h - phi_h) / 15.
-    r.error_estimate = std::abs(0.5 * (mc[0] + mc[3]) - r.phi) / 15;
+    detail::estimate_errors(detail::error_grids(T, h, 2, basis), 1, 1, c, &r.phi, &r.error_estimate);
   }
   return r;
 }

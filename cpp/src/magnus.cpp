@@ -84,6 +84,26 @@ std::vector<double> coarsen(const std::vector<double>& h) {
   return out;
 }
 
+ErrorGrids error_grids(double period, const std::vector<double>& h, int functions,
+                       const std::function<void(double, double*)>& basis) {
+  const std::vector<double> h2 = coarsen(h);
+  return {tabulate(period, h2, functions, basis), tabulate(period, coarsen(h2), functions, basis)};
+}
+
+double richardson_estimate(double phi_h, double phi_2h, double phi_4h) {
+  return 2 * std::max(std::abs(phi_h - phi_2h), std::abs(phi_2h - phi_4h) / 16) / 15;
+}
+
+void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* phi,
+                     double* estimate) {
+  double m2[kLanes * 4], m4[kLanes * 4], unused[kLanes];
+  propagate(grids.coarse, functions, cells, c, m2, unused);
+  propagate(grids.coarser, functions, cells, c, m4, unused);
+  for (int k = 0; k < cells; ++k) {
+    estimate[k] = richardson_estimate(phi[k], 0.5 * (m2[4 * k] + m2[4 * k + 3]), 0.5 * (m4[4 * k] + m4[4 * k + 3]));
+  }
+}
+
 namespace {
 
 Simd choose_simd() {

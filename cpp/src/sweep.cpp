@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include "detail/magnus.hpp"
@@ -166,17 +167,34 @@ int thread_count(int requested) {
 }
 
 // The per-cell Floquet figures from a Hill monodromy phi.
-void store_fast(ChartResult& r, std::size_t cell, const double* m, double coarse_phi, bool estimate,
-                double period, double damping_integral, double min_b, double hill_integral,
-                double tolerance) {
-  double phi = 0.5 * (m[0] + m[3]);
-  if (!std::isfinite(phi)) phi = std::numeric_limits<double>::infinity();  // overflowed: hugely unstable
+// phi of a propagated monodromy (row major); an overflowed one is hugely unstable.
+double fast_phi(const double* m) {
+  const double phi = 0.5 * (m[0] + m[3]);
+  return std::isfinite(phi) ? phi : std::numeric_limits<double>::infinity();
+}
+
+// Writes one cell of a fast-path chart; estimate is nan when not computed.
+void store_fast(ChartResult& r, std::size_t cell, double phi, double estimate, double period,
+                double damping_integral, double min_b, double hill_integral, double tolerance) {
   const HillSpectrum s = hill_spectrum(phi, period, tolerance);
   r.phi[cell] = phi;
   r.hill_class[cell] = static_cast<std::int8_t>(s.classification);
   r.damped_spectral_radius[cell] = std::exp(0.5 * damping_integral) * s.spectral_radius;
-  if (estimate) r.error_estimate[cell] = std::abs(coarse_phi - phi) / 15;
+  r.error_estimate[cell] = estimate;
   r.lyapunov[cell] = min_b >= 0 && hill_integral > 0 && period * hill_integral <= 4;
+}
+
+// The fast path for one batch of cells: phi and, when asked, the error estimate.
+void propagate_batch(const detail::MagnusTable& table, const detail::ErrorGrids* grids, int functions, int n,
+                     const double* c, double* phi, double* estimate, double* min_b) {
+  double m[detail::kLanes * 4];
+  detail::propagate(table, functions, n, c, m, min_b);
+  for (int k = 0; k < n; ++k) phi[k] = fast_phi(m + 4 * k);
+  if (grids) {
+    detail::estimate_errors(*grids, functions, n, c, phi, estimate);
+  } else {
+    std::fill(estimate, estimate + n, std::numeric_limits<double>::quiet_NaN());
+  }
 }
 
 }  // namespace
@@ -260,23 +278,26 @@ ChartResult sweep_dipte(const DipteChartSpec& spec, const SweepProgress& progres
       for (int j = 0; j < 4; ++j) integral[j] += 0.5 * h[i] * (table.f[(2 * i) * 4 + j] + table.f[(2 * i + 1) * 4 + j]);
     }
     const bool fast = spec.path == SweepPath::fast;
-    const bool estimate = fast && spec.fast.error_estimate;
-    detail::MagnusTable coarse;
-    if (estimate) coarse = detail::tabulate(T, detail::coarsen(h), 4, basis);
+    std::optional<detail::ErrorGrids> grids;
+    if (fast && spec.fast.error_estimate) grids = detail::error_grids(T, h, 4, basis);
 
     parallel_blocks(cells.size(), threads, progress, done, ix.cells(), [&](std::size_t first, int n) {
       double c[detail::kLanes * 3] = {}, w_area[detail::kLanes] = {};
       for (int k = 0; k < n; ++k) coefficients(cells[first + k], c + 3 * k, w_area[k]);
-      double m[detail::kLanes * 4], min_b[detail::kLanes], mc[detail::kLanes * 4], unused[detail::kLanes];
-      detail::propagate(table, 3, n, c, m, min_b);
-      if (estimate) detail::propagate(coarse, 3, n, c, mc, unused);
+      double phi[detail::kLanes], estimate[detail::kLanes], min_b[detail::kLanes];
+      if (fast) {
+        propagate_batch(table, grids ? &*grids : nullptr, 3, n, c, phi, estimate, min_b);
+      } else {  // min b for Lyapunov's hypothesis, from the same tabulated grid
+        double unused[detail::kLanes * 4];
+        detail::propagate(table, 3, n, c, unused, min_b);
+      }
       for (int k = 0; k < n; ++k) {
         const std::size_t cell = cells[first + k];
         const double* ck = c + 3 * k;
         const double hill_integral = ck[0] * integral[0] + ck[1] * integral[1] + ck[2] * integral[2];
         if (fast) {
-          store_fast(r, cell, m + 4 * k, estimate ? 0.5 * (mc[4 * k] + mc[4 * k + 3]) : 0, estimate, T,
-                     w_area[k] * integral[3], min_b[k], hill_integral, spec.boundary_tolerance);
+          store_fast(r, cell, phi[k], estimate[k], T, w_area[k] * integral[3], min_b[k], hill_integral,
+                     spec.boundary_tolerance);
           continue;
         }
         // Reference path: the cell's own model through CVODE.
@@ -338,9 +359,9 @@ ChartResult sweep_mathieu(const MathieuChartSpec& spec, const SweepProgress& pro
       T, [&](double t) { return amax + 2 * qmax * std::abs(std::cos(2 * t)); }, spec.fast.theta, spec.fast.min_steps);
   const detail::MagnusTable table = detail::tabulate(T, h, 2, basis);
   r.steps_per_period = static_cast<long>(h.size());
-  const bool fast = spec.path == SweepPath::fast, estimate = fast && spec.fast.error_estimate;
-  detail::MagnusTable coarse;
-  if (estimate) coarse = detail::tabulate(T, detail::coarsen(h), 2, basis);
+  const bool fast = spec.path == SweepPath::fast;
+  std::optional<detail::ErrorGrids> grids;
+  if (fast && spec.fast.error_estimate) grids = detail::error_grids(T, h, 2, basis);
   std::size_t done = 0;
   parallel_blocks(ix.cells(), threads, progress, done, ix.cells(), [&](std::size_t first, int n) {
     double c[detail::kLanes * 2] = {};
@@ -348,19 +369,15 @@ ChartResult sweep_mathieu(const MathieuChartSpec& spec, const SweepProgress& pro
       c[2 * k] = spec.axes[a_axis].values[ix.index(first + k, a_axis)];
       c[2 * k + 1] = spec.axes[q_axis].values[ix.index(first + k, q_axis)];
     }
-    double m[detail::kLanes * 4], min_b[detail::kLanes], mc[detail::kLanes * 4], unused[detail::kLanes];
-    if (fast) {
-      detail::propagate(table, 2, n, c, m, min_b);
-      if (estimate) detail::propagate(coarse, 2, n, c, mc, unused);
-    }
+    double phi[detail::kLanes], estimate[detail::kLanes], min_b[detail::kLanes];
+    if (fast) propagate_batch(table, grids ? &*grids : nullptr, 2, n, c, phi, estimate, min_b);
     for (int k = 0; k < n; ++k) {
       const std::size_t cell = first + k;
       const double a = c[2 * k], q = c[2 * k + 1];
       // Lyapunov from the closed forms: min b = a - 2|q|, int_0^pi b dt = a pi.
       const double min_hill = a - 2 * std::abs(q), hill_integral = a * T;
       if (fast) {
-        store_fast(r, cell, m + 4 * k, estimate ? 0.5 * (mc[4 * k] + mc[4 * k + 3]) : 0, estimate, T, 0.0,
-                   min_hill, hill_integral, spec.boundary_tolerance);
+        store_fast(r, cell, phi[k], estimate[k], T, 0.0, min_hill, hill_integral, spec.boundary_tolerance);
       } else {
         const FloquetResult f = floquet_cvode(MathieuSystem(a, q), spec.cvode, spec.boundary_tolerance);
         r.phi[cell] = f.phi;

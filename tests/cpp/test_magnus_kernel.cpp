@@ -79,3 +79,17 @@ TEST(MagnusKernel, TooManyFunctionsIsAnError) {
   EXPECT_THROW(propagate_with(Simd::baseline, table, 0, 1, c, m, &min_b), InputError);
 }
 // DIPTE_SIMD (an unknown or forced variant) is tested from Python, in fresh processes.
+
+TEST(MagnusKernel, RichardsonEstimateOnExactPowerLaws) {
+  // phi_h = phi + C h^p. p = 4: |e1| / 15 is the error, e2 = 16 e1, the estimate is twice it.
+  const double phi = 0.3, C = 2e-3, h = 0.1;
+  auto at = [&](double p, double step) { return phi + C * std::pow(step, p); };
+  const double err4 = C * std::pow(h, 4);
+  EXPECT_NEAR(richardson_estimate(at(4, h), at(4, 2 * h), at(4, 4 * h)), 2 * err4, 1e-15);
+  // p = 2 (a C1 coefficient): |e1| / 15 underestimates 5x; the factor 2 leaves 2.5x.
+  const double err2 = C * h * h;
+  EXPECT_NEAR(richardson_estimate(at(2, h), at(2, 2 * h), at(2, 4 * h)), 2 * 3 * err2 / 15, 1e-15);
+  // e1 = 0 by coincidence (phi_h = phi_2h): the 4h grid still gives |e2| / 16 * 2 / 15.
+  // (1 + 2.4e-7 is represented to 1.1e-16 absolute: 1e-17 on the estimate is rounding.)
+  EXPECT_NEAR(richardson_estimate(1.0, 1.0, 1.0 + 16 * 15e-9), 2 * 15e-9 / 15, 1e-17);
+}

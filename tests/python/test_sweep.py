@@ -237,3 +237,24 @@ def test_progress_bar_on_a_terminal_and_lines_in_a_log():
     q(1, 2)
     q.close()
     assert quiet.getvalue() == ""
+
+
+def test_error_estimate_against_a_finer_grid():
+    """The chart's error estimate (2 max(|e1|, |e2|/16)/15, detail/magnus.hpp) against the
+    actual error, taken from the same chart on a 4x finer grid (whose own error is ~256x
+    smaller). Measured: DiPTE error/estimate at most 2.0 and above 1 in ~9 % of cells;
+    Mathieu (smooth) 0.50-0.54. The bounds below leave room for other grids, not more."""
+    finer = dipte.FastOptions(0.0125, 4000, False)
+    ax = [dipte.axis("cma", -10, -0.01, 80), dipte.axis("damping_sum", -50, 0, 2)]
+    chart, ref = dipte.stability_chart(ax), dipte.stability_chart(ax, fast=finer)
+    err, est = np.abs(chart.phi - ref.phi), chart.error_estimate
+    seen = err > 1e-11  # below this the reference's own error and rounding dominate
+    assert seen.sum() > 100
+    assert np.all(err[seen] <= 3 * est[seen]) and np.mean(err[seen] > est[seen]) < 0.2
+    ax = [dipte.axis("a", 0, 20, 30), dipte.axis("q", 0, 10, 30)]
+    chart, ref = dipte.mathieu_chart(ax), dipte.mathieu_chart(ax, fast=finer)
+    err, est = np.abs(chart.phi - ref.phi), chart.error_estimate
+    seen = err > 1e-11
+    assert seen.sum() > 100
+    ratio = err[seen] / est[seen]
+    assert ratio.max() <= 1 and ratio.min() >= 0.3  # an upper bound, and not a loose one

@@ -135,7 +135,7 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
 struct FastOptions {
   double theta = 0.05;       ///< max phase advance per step [rad] (accuracy knob)
   int min_steps = 1000;      ///< at least this many steps per period (resolves the perigee pass)
-  bool error_estimate = true;  ///< also propagate on the 2h grid: Richardson estimate of |delta phi|
+  bool error_estimate = true;  ///< also propagate on the 2h and 4h grids: Richardson estimate of |delta phi|
 };
 
 /// Fast path for one system (b tabulated at the Gauss nodes of the step grid).

@@ -32,6 +32,27 @@ MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
 // Pairs of steps merged: the 2h grid for Richardson's error estimate.
 std::vector<double> coarsen(const std::vector<double>& h);
 
+// The error estimate of phi: the same cells propagated on the 2h and 4h grids (pairs and
+// quadruples of the steps merged), tabulated once per chart.
+//   e1 = phi_h - phi_2h, e2 = phi_2h - phi_4h, estimate = 2 max(|e1|, |e2| / 16) / 15.
+// For 4th order, |e1| / 15 is the error and e2 = 16 e1. The |e2| / 16 term covers cells
+// where the leading error term changes sign with the parameters (e1 ~ 0 by coincidence);
+// the factor 2 covers the order reduction of coefficients that are only C1 (the PCHIP
+// density: effective orders down to ~2.2 measured). Measured on DiPTE charts (60 x 20 and
+// 200 x 3 cells) against a 4x finer grid: the estimate exceeds the error in 91 % of
+// cells and the error exceeds it by at most 2.0x (with |e1| / 15 alone: 79 % and 114x);
+// on smooth coefficients (Mathieu) it is 2x conservative (error / estimate 0.50-0.54).
+struct ErrorGrids {
+  MagnusTable coarse;   // 2h
+  MagnusTable coarser;  // 4h
+};
+ErrorGrids error_grids(double period, const std::vector<double>& h, int functions,
+                       const std::function<void(double, double*)>& basis);
+// Writes estimate[k] for the `cells` cells of c (as propagate), given phi on the h grid.
+void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* phi,
+                     double* estimate);
+double richardson_estimate(double phi_h, double phi_2h, double phi_4h);
+
 // Cells per batch: the lanes of the vectorised loop. Results never depend on a cell's
 // batch (every lane runs the same IEEE operations), so charts are bit-identical for
 // any thread count and any batching.
