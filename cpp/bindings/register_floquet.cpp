@@ -101,7 +101,9 @@ void register_floquet(py::module_& m) {
   m.def("stability_margin", &stability_margin, "model"_a, "parameter"_a, "span"_a, "steps"_a = 200,
         "fast"_a = FastOptions{0.05, 1000, false}, "xtol"_a = 1e-12, py::call_guard<py::gil_scoped_release>(),
         "Scans parameter (cma, damping_sum or inertia) over value +- span for the first sign change "
-        "of |phi| - 1 on each side and bisects it to xtol max(1, |value|).");
+        "of |phi| - 1 on each side and bisects it to xtol max(1, |value|), by the fast path "
+        "(default FastOptions(0.05, 1000, error_estimate=False)). below, above and distance are "
+        "None where no boundary lies within the span.");
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
         "forces one). Results are bit-identical for every variant.");

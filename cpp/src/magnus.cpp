@@ -11,7 +11,6 @@
 namespace dipte::detail {
 namespace {
 
-constexpr double kSqrt3 = 1.7320508075688772;
 constexpr double kNode1 = 0.5 - kSqrt3 / 6, kNode2 = 0.5 + kSqrt3 / 6;
 
 }  // namespace
@@ -148,23 +147,40 @@ Simd simd_in_use() {
   return chosen;
 }
 
-void propagate_with(Simd simd, const MagnusTable& table, int functions, int cells, const double* c,
-                    double* monodromy, double* min_b) {
+namespace {
+
+using Kernel = void (*)(const MagnusTable&, int, int, const double*, double*, double*);
+
+Kernel kernel_for(Simd simd) {
+#if defined(DIPTE_HAVE_X86_KERNELS)
+  if (simd == Simd::avx512) return &propagate_avx512;
+  if (simd == Simd::avx2) return &propagate_avx2;
+#endif
+  return &propagate_baseline;
+}
+
+void check_functions(const MagnusTable& table, int functions) {
   if (functions < 1 || functions > table.functions || functions > 4) {
     throw InputError("fast path: b uses " + std::to_string(functions) + " of the table's " +
                      std::to_string(table.functions) + " functions (at most 4)");
   }
+}
+
+}  // namespace
+
+void propagate_with(Simd simd, const MagnusTable& table, int functions, int cells, const double* c,
+                    double* monodromy, double* min_b) {
+  check_functions(table, functions);
   if (!simd_supported(simd)) throw InputError(std::string("fast path: ") + simd_name(simd) + " is not supported here");
-#if defined(DIPTE_HAVE_X86_KERNELS)
-  if (simd == Simd::avx512) return propagate_avx512(table, functions, cells, c, monodromy, min_b);
-  if (simd == Simd::avx2) return propagate_avx2(table, functions, cells, c, monodromy, min_b);
-#endif
-  propagate_baseline(table, functions, cells, c, monodromy, min_b);
+  kernel_for(simd)(table, functions, cells, c, monodromy, min_b);
 }
 
 void propagate(const MagnusTable& table, int functions, int cells, const double* c,
                double* monodromy, double* min_b) {
-  propagate_with(simd_in_use(), table, functions, cells, c, monodromy, min_b);
+  // The CPU check is made once per process (simd_in_use), not once per batch of cells.
+  static const Kernel kernel = kernel_for(simd_in_use());
+  check_functions(table, functions);
+  kernel(table, functions, cells, c, monodromy, min_b);
 }
 
 }  // namespace dipte::detail

@@ -15,6 +15,22 @@ std::optional<double> StabilityMargin::distance() const {
   return d;
 }
 
+namespace {
+
+[[noreturn]] void bad_parameter(const std::string& parameter) {
+  throw InputError("margin parameter must be cma, damping_sum or inertia, got '" + parameter + "'");
+}
+
+// The model's value of the parameter (validates the name).
+double parameter_value(const PitchModel& model, const std::string& parameter) {
+  if (parameter == "cma") return model.coefficients().cma;
+  if (parameter == "damping_sum") return model.coefficients().damping_sum();
+  if (parameter == "inertia") return model.vehicle().inertia;
+  bad_parameter(parameter);
+}
+
+}  // namespace
+
 PitchModel with_parameter(const PitchModel& model, const std::string& parameter, double value) {
   Vehicle v = model.vehicle();
   AeroCoefficients c = model.coefficients();
@@ -25,25 +41,21 @@ PitchModel with_parameter(const PitchModel& model, const std::string& parameter,
   } else if (parameter == "inertia") {
     v.inertia = value;
   } else {
-    throw InputError("margin parameter must be cma, damping_sum or inertia, got '" + parameter + "'");
+    bad_parameter(parameter);
   }
   return PitchModel(model.source_ptr(), v, c, Forcing::none, false);
 }
 
 StabilityMargin stability_margin(const PitchModel& model, const std::string& parameter, double span,
                                  int steps, const FastOptions& fast, double xtol) {
-  if (parameter != "cma" && parameter != "damping_sum" && parameter != "inertia") {
-    throw InputError("margin parameter must be cma, damping_sum or inertia, got '" + parameter + "'");
-  }
+  const double value = parameter_value(model, parameter);
   require_positive(span, "margin span");
   require_positive(xtol, "margin xtol");
   if (steps < 1) throw InputError("margin steps must be >= 1, got " + std::to_string(steps));
   StabilityMargin m;
   m.parameter = parameter;
   m.span = span;
-  m.value = parameter == "inertia" ? model.vehicle().inertia
-            : parameter == "cma"   ? model.coefficients().cma
-                                   : model.coefficients().damping_sum();
+  m.value = value;
   auto abs_phi = [&](double x) { return std::abs(floquet_fast(ModelSystem(with_parameter(model, parameter, x)), fast).phi); };
   const double g0 = abs_phi(m.value) - 1;
   const double tolerance = xtol * std::max(1.0, std::abs(m.value));

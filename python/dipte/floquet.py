@@ -17,12 +17,8 @@ def analyze_point(model: _core.PitchModel, path: str = "fast", fast=None, cvode=
     raise _core.InputError(f"Floquet path must be 'fast' or 'cvode', got {path!r}")
 
 
-def stability_margin(model: _core.PitchModel, parameter: str, span: float, steps: int = 200,
-                     fast=None, xtol: float = 1e-12) -> _core.StabilityMargin:
-    """The nearest Hill boundary |phi| = 1 below and above the model's value of `parameter`
-    ("cma", "damping_sum" or "inertia" [kg m^2]) within value +- span: the engine scans in
-    `steps` steps each way for a sign change of |phi| - 1 and bisects it to xtol relative,
-    so |phi| = 1 at the roots to the fast path's accuracy (~1e-8). `below`, `above` and
-    `distance` are None where no boundary lies within the span."""
-    return _core.stability_margin(model, parameter, span, steps,
-                                  fast or _core.FastOptions(error_estimate=False), xtol)
+# The nearest Hill boundary |phi| = 1 below and above the model's value of a parameter
+# ("cma", "damping_sum" or "inertia" [kg m^2]), by the engine (dipte/margin.hpp):
+# stability_margin(model, parameter, span, steps=200, fast=FastOptions(error_estimate=False),
+# xtol=1e-12); `below`, `above` and `distance` are None where no boundary lies within span.
+stability_margin = _core.stability_margin

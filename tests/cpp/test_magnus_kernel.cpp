@@ -45,8 +45,8 @@ TEST(MagnusKernel, EveryInstructionSetGivesTheSameBits) {
       EXPECT_EQ(std::memcmp(min_b, ref_min, sizeof(double) * cells), 0) << simd_name(simd);
       ++compared;
     }
-    // This machine kind has AVX-512; elsewhere the test still checks the baseline below.
-    RecordProperty("variants_compared", compared);
+    // This machine kind has AVX-512; a CPU without AVX2 has nothing to compare with.
+    if (compared == 0) GTEST_SKIP() << "no AVX2 or AVX-512 kernel runs on this CPU";
   }
 }
 

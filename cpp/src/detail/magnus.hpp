@@ -13,6 +13,8 @@
 
 namespace dipte::detail {
 
+inline constexpr double kSqrt3 = 1.7320508075688772;  // Gauss nodes and the Magnus commutator
+
 struct MagnusTable {
   double period = 0;
   int functions = 0;        // J

@@ -14,7 +14,6 @@
 namespace dipte::detail {
 namespace {
 
-constexpr double kSqrt3 = 1.7320508075688772;
 // Below this |s| the 6-term series of C and S are exact to rounding: the first omitted
 // terms are s^6 / 12! < 3e-21 and s^6 / 13! at |s| = 0.1. Step grids put s near theta^2
 // (0.0025 at the default theta): a batch with a larger s takes the transcendental branch.
