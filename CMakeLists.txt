@@ -49,7 +49,12 @@ add_library(dipte_core STATIC
   cpp/src/periodic_spline.cpp
   cpp/src/coefficient_source.cpp
   cpp/src/forcing.cpp
+  cpp/src/periodic_system.cpp
   cpp/src/model.cpp
+  cpp/src/model_spec.cpp
+  cpp/src/parameters.cpp
+  cpp/src/family.cpp
+  cpp/src/fast_grid.cpp
   cpp/src/cvode.cpp
   cpp/src/pitch.cpp
   cpp/src/magnus.cpp

@@ -5,6 +5,7 @@ pybind11_add_module(_core MODULE
   register_atmosphere.cpp
   register_fit.cpp
   register_model.cpp
+  register_parameters.cpp
   register_floquet.cpp
   register_sweep.cpp
   register_config.cpp)

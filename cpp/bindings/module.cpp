@@ -8,6 +8,7 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_atmosphere(m);
   dipte::bindings::register_fit(m);
   dipte::bindings::register_model(m);
+  dipte::bindings::register_parameters(m);
   dipte::bindings::register_floquet(m);
   dipte::bindings::register_sweep(m);
   dipte::bindings::register_config(m);

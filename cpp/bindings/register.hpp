@@ -8,6 +8,7 @@ void register_orbit(pybind11::module_& m);
 void register_atmosphere(pybind11::module_& m);
 void register_fit(pybind11::module_& m);
 void register_model(pybind11::module_& m);
+void register_parameters(pybind11::module_& m);
 void register_floquet(pybind11::module_& m);
 void register_sweep(pybind11::module_& m);
 void register_config(pybind11::module_& m);

@@ -18,13 +18,14 @@ void register_config(py::module_& m) {
       .def_readonly("scale", &AxisConfig::scale);
   py::class_<Config>(m, "Config", "A validated dipte configuration (the TOML schema of dipte_sweep).")
       .def(py::init<>())
-      .def_readonly("apogee_km", &Config::apogee_km)
-      .def_readonly("perigee_km", &Config::perigee_km)
+      .def_property_readonly("apogee_km", [](const Config& c) { return c.model.apogee_km; }, "[km]")
+      .def_property_readonly("perigee_km", [](const Config& c) { return c.model.perigee_km; }, "[km]")
       .def_readonly("profile", &Config::profile)
       .def_readonly("interpolation", &Config::interpolation)
-      .def_readonly("density_scale", &Config::density_scale)
-      .def_readonly("vehicle", &Config::vehicle)
-      .def_readonly("coefficients", &Config::coefficients)
+      .def_property_readonly("density_scale", [](const Config& c) { return c.model.options.density_scale; }, "[-]")
+      .def_property_readonly("vehicle", [](const Config& c) { return c.model.vehicle; })
+      .def_property_readonly("coefficients", [](const Config& c) { return c.model.coefficients; })
+      .def_property_readonly("gravity_gradient", [](const Config& c) { return c.model.options.gravity_gradient; })
       .def_readonly("source", &Config::source)
       .def_readonly("fit_samples", &Config::fit_samples)
       .def_readonly("fit_sampling", &Config::fit_sampling)
@@ -58,6 +59,9 @@ void register_config(py::module_& m) {
   m.def("check_config", &check_config, "config"_a,
         "The checks that span keys (apogee >= perigee, profile loadable, altitudes inside it).");
   m.def("chart_spec", &chart_spec, "config"_a);
+  m.def("model_from_config", &model_from_config, "config"_a,
+        "The ModelSpec the configuration describes (checked, profile loaded): the one way a configuration "
+        "becomes a model.");
   m.def("config_profile", &config_profile, "config"_a);
   m.def("integrator_options", &integrator_options, "config"_a);
 }

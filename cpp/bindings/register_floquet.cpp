@@ -5,6 +5,7 @@
 #include "dipte/errors.hpp"
 #include "dipte/floquet.hpp"
 #include "dipte/margin.hpp"
+#include "dipte/model_spec.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -12,18 +13,64 @@ using namespace py::literals;
 
 namespace dipte::bindings {
 
+namespace {
+
+// A Python subclass of PeriodicSystem: period, at(t) -> (d, d_rate, k) and name are its own.
+// Every call takes the GIL (the engine releases it around long work), so a Python system
+// is slow but works on every path, the charts included.
+class PyPeriodicSystem : public PeriodicSystem {
+ public:
+  double period() const override {
+    py::gil_scoped_acquire gil;
+    PYBIND11_OVERRIDE_PURE(double, PeriodicSystem, period, );
+  }
+  void at(double t, double& d, double& d_rate, double& k) const override {
+    py::gil_scoped_acquire gil;
+    const py::function f = py::get_override(static_cast<const PeriodicSystem*>(this), "at");
+    if (!f) throw InputError("PeriodicSystem subclass does not define at(t) -> (d, d_rate, k)");
+    const py::tuple r = f(t);
+    if (r.size() != 3) throw InputError("PeriodicSystem.at(t) must return (d, d_rate, k), got " + std::to_string(r.size()) + " values");
+    d = r[0].cast<double>(), d_rate = r[1].cast<double>(), k = r[2].cast<double>();
+  }
+  std::string name() const override {
+    py::gil_scoped_acquire gil;
+    PYBIND11_OVERRIDE_PURE(std::string, PeriodicSystem, name, );
+  }
+};
+
+}  // namespace
+
 void register_floquet(py::module_& m) {
-  py::class_<PeriodicSystem, std::shared_ptr<PeriodicSystem>>(
-      m, "PeriodicSystem", "T-periodic d(t), d'(t), k(t) for Floquet analysis.")
-      .def_property_readonly("period", &PeriodicSystem::period)
+  py::class_<PeriodicSystem, PyPeriodicSystem, std::shared_ptr<PeriodicSystem>>(
+      m, "PeriodicSystem",
+      "T-periodic d(t) [1/s], d'(t) [1/s^2], k(t) [1/s^2] for Floquet analysis. Subclass it in Python "
+      "with period (property), at(t) -> (d, d_rate, k) and name (property).")
+      .def(py::init<>())
+      .def_property_readonly("period", &PeriodicSystem::period, "T [s, or the system's time unit]")
       .def_property_readonly("name", &PeriodicSystem::name)
+      .def("at",
+           [](const PeriodicSystem& s, double t) {
+             double d, d1, k;
+             s.at(t, d, d1, k);
+             return py::make_tuple(d, d1, k);
+           },
+           "t"_a, "(d [1/s], d' [1/s^2], k [1/s^2]) at t")
       .def("hill",
            [](const PeriodicSystem& s, py::array_t<double> t) {
              return py::vectorize([&s](double x) { return s.hill(x); })(t);
            },
            "t"_a, "b(t) = -k + d'/2 - d^2/4");
-  py::class_<ModelSystem, PeriodicSystem, std::shared_ptr<ModelSystem>>(m, "ModelSystem")
-      .def(py::init<PitchModel>(), "model"_a);
+  py::class_<AffineSystem, PeriodicSystem, std::shared_ptr<AffineSystem>>(
+      m, "AffineSystem", "A system whose coefficients are weighted sums of basis functions of time (the DiPTE model).")
+      .def("forcing",
+           [](const AffineSystem& s, py::array_t<double> t) {
+             return py::vectorize([&s](double x) { return s.forcing(x); })(t);
+           },
+           "t"_a, "the forcing f(t) [rad/s^2]");
+  py::class_<ModelSystem, AffineSystem, std::shared_ptr<ModelSystem>>(
+      m, "ModelSystem", "The DiPTE pitch model's homogeneous equation as a periodic system.")
+      .def(py::init<const PitchModel&>(), "model"_a)
+      .def_property_readonly("model", &ModelSystem::model);
   py::class_<MathieuSystem, PeriodicSystem, std::shared_ptr<MathieuSystem>>(
       m, "MathieuSystem", "x'' + (a - 2 q cos 2t) x = 0, T = pi")
       .def(py::init<double, double>(), "a"_a, "q"_a)
@@ -97,13 +144,24 @@ void register_floquet(py::module_& m) {
         return "StabilityMargin(" + s.parameter + " = " + format_value(s.value) + ": below " + text(s.below) +
                ", above " + text(s.above) + ", within +- " + format_value(s.span) + ")";
       });
-  m.def("with_parameter", &with_parameter, "model"_a, "parameter"_a, "value"_a);
-  m.def("stability_margin", &stability_margin, "model"_a, "parameter"_a, "span"_a, "steps"_a = 200,
-        "fast"_a = FastOptions{0.05, 1000, false}, "xtol"_a = 1e-12, py::call_guard<py::gil_scoped_release>(),
-        "Scans parameter (cma, damping_sum or inertia) over value +- span for the first sign change "
-        "of |phi| - 1 on each side and bisects it to xtol max(1, |value|), by the fast path "
-        "(default FastOptions(0.05, 1000, error_estimate=False)). below, above and distance are "
-        "None where no boundary lies within the span.");
+  m.def("with_parameter", &with_parameter, "model"_a, "parameter"_a, "value"_a,
+        "The model with one registry parameter changed (not the orbit's), forcing none.");
+  const char* margin_doc =
+      "Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also "
+      "perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and "
+      "bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.05, 1000, "
+      "error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the "
+      "orbit. below, above and distance are None where no boundary lies within the span.";
+  m.def("stability_margin",
+        py::overload_cast<const PitchModel&, const std::string&, double, int, const FastOptions&, double>(
+            &stability_margin),
+        "model"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{0.05, 1000, false},
+        "xtol"_a = 1e-12, py::call_guard<py::gil_scoped_release>(), margin_doc);
+  m.def("stability_margin",
+        [](const ModelSpec& spec, const std::string& parameter, double span, int steps, const FastOptions& fast,
+           double xtol) { return stability_margin(DipteFamily(spec), parameter, span, steps, fast, xtol); },
+        "spec"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{0.05, 1000, false},
+        "xtol"_a = 1e-12, py::call_guard<py::gil_scoped_release>(), margin_doc);
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
         "forces one). Results are bit-identical for every variant.");

@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "dipte/errors.hpp"
 #include "dipte/model.hpp"
 #include "dipte/pitch.hpp"
 #include "register.hpp"
@@ -69,39 +70,63 @@ void register_model(py::module_& m) {
       .def_property_readonly("samples", &FitSource::samples)
       .def_property_readonly("held_out", &FitSource::held_out);
 
-  py::class_<Vehicle>(m, "Vehicle", "S_ref [m^2], l_ref [m], J [kg m^2]; DiPTE defaults.")
-      .def(py::init([](double s, double l, double j) { return Vehicle{s, l, j}; }),
-           "reference_area"_a = Vehicle{}.reference_area,
-           "reference_length"_a = Vehicle{}.reference_length, "inertia"_a = Vehicle{}.inertia)
+  py::class_<Vehicle>(m, "Vehicle",
+                      "S_ref [m^2], l_ref [m], J = I_yy [kg m^2] and the inertias I_xx, I_zz [kg m^2] "
+                      "(body x along the flow, y the pitch axis); DiPTE defaults.")
+      .def(py::init([](double s, double l, double j, double ixx, double izz) {
+             const Vehicle v{s, l, j, ixx, izz};
+             validate(v);
+             return v;
+           }),
+           "reference_area"_a = Vehicle{}.reference_area, "reference_length"_a = Vehicle{}.reference_length,
+           "inertia"_a = Vehicle{}.inertia, "inertia_xx"_a = Vehicle{}.inertia_xx,
+           "inertia_zz"_a = Vehicle{}.inertia_zz)
       .def_readonly("reference_area", &Vehicle::reference_area, "S_ref [m^2]")
       .def_readonly("reference_length", &Vehicle::reference_length, "l_ref [m]")
-      .def_readonly("inertia", &Vehicle::inertia, "J [kg m^2]");
+      .def_readonly("inertia", &Vehicle::inertia, "J = I_yy, pitch moment of inertia [kg m^2]")
+      .def_readonly("inertia_xx", &Vehicle::inertia_xx, "I_xx, about the flow axis [kg m^2]")
+      .def_readonly("inertia_zz", &Vehicle::inertia_zz, "I_zz [kg m^2]")
+      .def_property_readonly("sigma", &Vehicle::sigma, "(I_zz - I_xx) / J [-], the gravity-gradient ratio")
+      .def("__repr__", [](const Vehicle& v) {
+        return "Vehicle(S_ref=" + format_value(v.reference_area) + " m^2, l_ref=" + format_value(v.reference_length) +
+               " m, J=" + format_value(v.inertia) + ", I_xx=" + format_value(v.inertia_xx) +
+               ", I_zz=" + format_value(v.inertia_zz) + " kg m^2, sigma=" + format_value(v.sigma()) + ")";
+      });
   py::class_<AeroCoefficients>(m, "AeroCoefficients", "C_mq, C_madot, C_ma [-]; DiPTE defaults.")
       .def(py::init([](double q, double ad, double a) { return AeroCoefficients{q, ad, a}; }),
            "cmq"_a = AeroCoefficients{}.cmq, "cmadot"_a = AeroCoefficients{}.cmadot,
            "cma"_a = AeroCoefficients{}.cma)
-      .def_readonly("cmq", &AeroCoefficients::cmq)
-      .def_readonly("cmadot", &AeroCoefficients::cmadot)
-      .def_readonly("cma", &AeroCoefficients::cma)
-      .def_property_readonly("damping_sum", &AeroCoefficients::damping_sum, "w = C_mq + C_madot");
+      .def_readonly("cmq", &AeroCoefficients::cmq, "C_mq [-]")
+      .def_readonly("cmadot", &AeroCoefficients::cmadot, "C_madot [-]")
+      .def_readonly("cma", &AeroCoefficients::cma, "C_ma [-]")
+      .def_property_readonly("damping_sum", &AeroCoefficients::damping_sum, "w = C_mq + C_madot [-]")
+      .def("__repr__", [](const AeroCoefficients& c) {
+        return "AeroCoefficients(cmq=" + format_value(c.cmq) + ", cmadot=" + format_value(c.cmadot) +
+               ", cma=" + format_value(c.cma) + ")";
+      });
 
   py::class_<PitchCoefficientArrays>(m, "PitchCoefficientArrays", "Pitch-equation coefficients at many times.")
       .def_readonly("pitch_rate_moment", &PitchCoefficientArrays::pitch_rate_moment, "M_q [1/s]")
       .def_readonly("alpha_rate_moment", &PitchCoefficientArrays::alpha_rate_moment, "M_adot [1/s]")
-      .def_readonly("alpha_moment", &PitchCoefficientArrays::alpha_moment, "M_a [1/s^2]")
+      .def_readonly("alpha_moment", &PitchCoefficientArrays::alpha_moment, "M_a, aerodynamic stiffness [1/s^2]")
+      .def_readonly("gravity_stiffness", &PitchCoefficientArrays::gravity_stiffness,
+                    "k_g = 3 sigma (mu / r^3) cos 2 gamma [1/s^2]")
+      .def_readonly("gravity_forcing", &PitchCoefficientArrays::gravity_forcing,
+                    "f_g = -(3 sigma / 2)(mu / r^3) sin 2 gamma [rad/s^2]")
       .def_readonly("damping", &PitchCoefficientArrays::damping, "d [1/s]")
       .def_readonly("damping_rate", &PitchCoefficientArrays::damping_rate, "d' [1/s^2]")
-      .def_readonly("stiffness", &PitchCoefficientArrays::stiffness, "k [1/s^2]")
+      .def_readonly("stiffness", &PitchCoefficientArrays::stiffness, "k = M_a + k_g [1/s^2]")
       .def_readonly("hill", &PitchCoefficientArrays::hill, "b [1/s^2]")
-      .def_readonly("forcing", &PitchCoefficientArrays::forcing, "theta'' [rad/s^2]");
+      .def_readonly("forcing", &PitchCoefficientArrays::forcing, "theta'' + f_g [rad/s^2]");
 
-  py::class_<PitchModel>(m, "PitchModel", "d(t), k(t), b(t), theta''(t) of the pitch equation.")
-      .def(py::init([](std::shared_ptr<CoefficientSource> source, const Vehicle& v,
-                       const AeroCoefficients& c, const std::string& forcing, bool rate_coupling) {
-             return PitchModel(std::move(source), v, c, parse_forcing(forcing), rate_coupling);
+  py::class_<PitchModel>(m, "PitchModel", "d(t), k(t), b(t) and the forcing of the pitch equation.")
+      .def(py::init([](std::shared_ptr<CoefficientSource> source, const Vehicle& v, const AeroCoefficients& c,
+                       const std::string& forcing, bool rate_coupling, bool gravity_gradient, double density_scale) {
+             return PitchModel(std::move(source), v, c,
+                               ModelOptions{parse_forcing(forcing), rate_coupling, gravity_gradient, density_scale});
            }),
-           "source"_a, "vehicle"_a = Vehicle{}, "coefficients"_a = AeroCoefficients{},
-           "forcing"_a = "kepler", "rate_coupling"_a = false)
+           "source"_a, "vehicle"_a = Vehicle{}, "coefficients"_a = AeroCoefficients{}, "forcing"_a = "kepler",
+           "rate_coupling"_a = false, "gravity_gradient"_a = true, "density_scale"_a = 1.0)
       .def("at_times", &PitchModel::at_times, "t"_a, "coefficients at times t [s]")
       .def_property_readonly("period", &PitchModel::period, "T [s]")
       .def_property_readonly("area_factor", &PitchModel::area_factor, "A = S l^2 / (4 J) [m^2/kg]")
@@ -109,7 +134,16 @@ void register_model(py::module_& m) {
       .def_property_readonly("coefficients", &PitchModel::coefficients)
       .def_property_readonly("forcing", [](const PitchModel& p) { return to_string(p.forcing()); })
       .def_property_readonly("rate_coupling", &PitchModel::rate_coupling)
-      .def_property_readonly("source", &PitchModel::source_ptr);
+      .def_property_readonly("gravity_gradient", &PitchModel::gravity_gradient, "whether k_g and f_g are included")
+      .def_property_readonly("density_scale", &PitchModel::density_scale, "rho -> density_scale rho [-]")
+      .def_property_readonly("source", &PitchModel::source_ptr)
+      .def("__repr__", [](const PitchModel& p) {
+        return "PitchModel(" + p.source().name() + " source, T=" + format_value(p.period()) + " s, C_ma=" +
+               format_value(p.coefficients().cma) + ", w=" + format_value(p.coefficients().damping_sum()) +
+               ", J=" + format_value(p.vehicle().inertia) + " kg m^2, sigma=" + format_value(p.vehicle().sigma()) +
+               ", gravity_gradient=" + (p.gravity_gradient() ? "True" : "False") + ", forcing=" +
+               to_string(p.forcing()) + ")";
+      });
 
   m.def("forcing_acceleration",
         [](const std::string& name, py::array_t<double> e, py::array_t<double> nu,

@@ -2,6 +2,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "dipte/lyapunov.hpp"
 #include "dipte/sweep.hpp"
 #include "register.hpp"
@@ -82,37 +84,22 @@ void register_sweep(py::module_& m) {
   m.def("log_axis", &log_axis, "name"_a, "start"_a, "stop"_a, "n"_a);
   m.def("chart_bytes", &chart_bytes, "cells"_a);
 
-  py::class_<DipteChartSpec>(m, "DipteChartSpec", "A DiPTE stability chart (SPEC §9).")
-      .def(py::init([](std::vector<SweepAxis> axes, double apogee_km, double perigee_km,
-                       const DensityProfile& profile, const std::string& source,
-                       const Vehicle& vehicle, const AeroCoefficients& coefficients,
-                       double density_scale, const std::string& path, const FastOptions& fast,
-                       const IntegratorOptions& cvode, double boundary_tolerance,
-                       std::size_t max_memory_bytes, int threads, int fit_samples,
-                       const std::string& fit_sampling) {
+  py::class_<DipteChartSpec>(m, "DipteChartSpec", "A DiPTE stability chart: a ModelSpec, axes and the sweep options.")
+      .def(py::init([](std::vector<SweepAxis> axes, std::optional<ModelSpec> model, const std::string& path,
+                       const FastOptions& fast, const IntegratorOptions& cvode, double boundary_tolerance,
+                       std::size_t max_memory_bytes, int threads) {
              DipteChartSpec s;
+             if (model) s.model = *model;
              s.axes = std::move(axes);
-             s.apogee_km = apogee_km, s.perigee_km = perigee_km;
-             s.profile = profile;
-             s.source = source;
-             s.fit.samples = fit_samples;
-             s.fit.sampling = parse_sampling(fit_sampling);
-             s.vehicle = vehicle, s.coefficients = coefficients, s.density_scale = density_scale;
-             s.path = parse_sweep_path(path);
-             s.fast = fast, s.cvode = cvode;
-             s.boundary_tolerance = boundary_tolerance;
-             s.max_memory_bytes = max_memory_bytes;
-             s.threads = threads;
+             s.options = SweepOptions{parse_sweep_path(path), fast, cvode, boundary_tolerance, max_memory_bytes, threads};
              return s;
            }),
-           "axes"_a = DipteChartSpec{}.axes, "apogee_km"_a = 700.0, "perigee_km"_a = 200.0,
-           "profile"_a = DensityProfile::embedded(), "source"_a = "exact", "vehicle"_a = Vehicle{},
-           "coefficients"_a = AeroCoefficients{}, "density_scale"_a = 1.0, "path"_a = "fast",
-           "fast"_a = DipteChartSpec{}.fast, "cvode"_a = DipteChartSpec{}.cvode,
-           "boundary_tolerance"_a = 1e-8, "max_memory_bytes"_a = DipteChartSpec{}.max_memory_bytes,
-           "threads"_a = 0, "fit_samples"_a = 502, "fit_sampling"_a = "uniform")
+           "axes"_a = DipteChartSpec{}.axes, "model"_a = py::none(), "path"_a = "fast",
+           "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8,
+           "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = 0)
       .def_readwrite("axes", &DipteChartSpec::axes, "the chart's axes (a list of SweepAxis; assigning copies)")
-      .def_readonly("threads", &DipteChartSpec::threads);
+      .def_readwrite("model", &DipteChartSpec::model, "the ModelSpec (assigning copies)")
+      .def_property_readonly("threads", [](const DipteChartSpec& s) { return s.options.threads; });
   m.def("sweep_dipte",
         [](const DipteChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_dipte); },
         "spec"_a, "progress"_a = py::none(),
@@ -124,19 +111,42 @@ void register_sweep(py::module_& m) {
                        const IntegratorOptions& cvode, double boundary_tolerance, int threads) {
              MathieuChartSpec s;
              s.axes = std::move(axes);
-             s.path = parse_sweep_path(path);
-             s.fast = fast, s.cvode = cvode, s.boundary_tolerance = boundary_tolerance, s.threads = threads;
+             s.options.path = parse_sweep_path(path);
+             s.options.fast = fast, s.options.cvode = cvode, s.options.boundary_tolerance = boundary_tolerance;
+             s.options.threads = threads;
              return s;
            }),
-           "axes"_a = MathieuChartSpec{}.axes, "path"_a = "fast", "fast"_a = MathieuChartSpec{}.fast,
-           "cvode"_a = MathieuChartSpec{}.cvode, "boundary_tolerance"_a = 1e-8, "threads"_a = 0);
+           "axes"_a = MathieuChartSpec{}.axes, "path"_a = "fast", "fast"_a = MathieuChartSpec{}.options.fast,
+           "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8, "threads"_a = 0);
   m.def("sweep_mathieu",
         [](const MathieuChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_mathieu); },
         "spec"_a, "progress"_a = py::none());
 
+  struct SystemChart {
+    std::shared_ptr<const PeriodicSystem> system;
+    std::vector<SweepAxis> axes;
+    SweepOptions options;
+  };
+  m.def("sweep_system",
+        [](std::shared_ptr<PeriodicSystem> system, std::vector<SweepAxis> axes, const std::string& path,
+           const FastOptions& fast, const IntegratorOptions& cvode, double boundary_tolerance, int threads,
+           const py::object& progress) {
+          const SystemChart chart{system, std::move(axes),
+                                  SweepOptions{parse_sweep_path(path), fast, cvode, boundary_tolerance,
+                                               SweepOptions{}.max_memory_bytes, threads}};
+          return run(chart, progress, [](const SystemChart& c, const SweepProgress& p) {
+            return sweep(ScaledFamily(c.system), c.axes, c.options, p);
+          });
+        },
+        "system"_a, "axes"_a, "path"_a = "fast", "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode,
+        "boundary_tolerance"_a = 1e-8, "threads"_a = 0, "progress"_a = py::none(),
+        "A chart of any periodic system (tabulated, series, Meissner, a Python subclass) over "
+        "'stiffness_scale' (k -> s_k k) and 'damping_scale' (d -> s_d d); both 1 is the system itself.");
+
   py::class_<LyapunovCoefficients>(m, "LyapunovCoefficients", "I1, I2, k1, k2, k3 by one quadrature.")
       .def_readonly("I1", &LyapunovCoefficients::I1)
-      .def_readonly("I2", &LyapunovCoefficients::I2)
+      .def_readonly("I2", &LyapunovCoefficients::I2, "int s^2 rho^2 v^2 dt [kg^2/(m^4 s)]")
+      .def_readonly("k0", &LyapunovCoefficients::k0, "[1/s]: the gravity gradient's part of int b")
       .def_readonly("k1", &LyapunovCoefficients::k1)
       .def_readonly("k2", &LyapunovCoefficients::k2)
       .def_readonly("k3", &LyapunovCoefficients::k3);

@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "dipte/errors.hpp"
+#include "dipte/parameters.hpp"
 
 namespace dipte {
 namespace {
@@ -117,26 +118,46 @@ Field text_field(const char* section, const char* key, const char* help, std::st
 bool positive(double x) { return x > 0; }
 bool non_negative(double x) { return x >= 0; }
 
+// A registry parameter's key: help, range and assignment from the registry.
+Field parameter_field(const Parameter& p) {
+  const auto dot = p.config_key.find('.');
+  Field f{p.config_key.substr(0, dot), p.config_key.substr(dot + 1),
+          p.symbol + " [" + p.unit + "], " + p.range_text() + ": " + p.description, Field::real, nullptr, nullptr};
+  const std::string name = f.name();
+  const Parameter* q = &p;
+  f.set = [q, name](Config& c, const toml::node& n, const std::string& where) {
+    std::optional<double> v = n.value<double>();
+    if (!v || n.is_boolean() || n.is_string()) {
+      throw InputError(where + ": " + name + " must be a number (" + q->label() + ", " + q->range_text() + "), got " +
+                       type_name(n));
+    }
+    q->check(*v, where, name);
+    q->assign(c.model, *v);
+  };
+  f.get = [q](const Config& c) { return literal(q->get(c.model)); };
+  return f;
+}
+
+std::vector<Field> make_fields();
+
 const std::vector<Field>& fields() {
-  static const std::vector<Field> all = {
-      real_field("orbit", "apogee_km", "apogee altitude [km], >= perigee_km", [](Config& c) -> double& { return c.apogee_km; }, non_negative),
-      real_field("orbit", "perigee_km", "perigee altitude [km], >= 0", [](Config& c) -> double& { return c.perigee_km; }, non_negative),
+  static const std::vector<Field> all = make_fields();
+  return all;
+}
+
+std::vector<Field> make_fields() {
+  const std::vector<Field> hand = {
       text_field("atmosphere", "profile", "density profile: embedded mean, low, high, or a file of altitude [km] and density [kg/m^3]",
                  [](Config& c) -> std::string& { return c.profile; }),
       text_field("atmosphere", "interpolation", "log-density interpolation: pchip or linear",
                  [](Config& c) -> std::string& { return c.interpolation; }, {"pchip", "linear"}),
-      real_field("atmosphere", "density_scale", "density scale factor [-], > 0", [](Config& c) -> double& { return c.density_scale; }, positive),
-      real_field("vehicle", "reference_area_m2", "S_ref [m^2], > 0", [](Config& c) -> double& { return c.vehicle.reference_area; }, positive),
-      real_field("vehicle", "reference_length_m", "l_ref [m], > 0", [](Config& c) -> double& { return c.vehicle.reference_length; }, positive),
-      real_field("vehicle", "inertia_kg_m2", "transverse moment of inertia J [kg m^2], > 0", [](Config& c) -> double& { return c.vehicle.inertia; }, positive),
-      real_field("coefficients", "cmq", "C_mq [-]", [](Config& c) -> double& { return c.coefficients.cmq; }),
-      real_field("coefficients", "cmadot", "C_madot [-]", [](Config& c) -> double& { return c.coefficients.cmadot; }),
-      real_field("coefficients", "cma", "C_ma [-]", [](Config& c) -> double& { return c.coefficients.cma; }),
       text_field("model", "source", "coefficient source: exact or fit", [](Config& c) -> std::string& { return c.source; }, {"exact", "fit"}),
       int_field("model", "fit_samples", "samples per orbit for the fit source, 4..1000000", [](Config& c) -> int& { return c.fit_samples; }, 4, 1000000),
       text_field("model", "fit_sampling", "fit sampling: uniform or paper", [](Config& c) -> std::string& { return c.fit_sampling; }, {"uniform", "paper"}),
       text_field("model", "forcing", "forcing: kepler, paper or none", [](Config& c) -> std::string& { return c.forcing; }, {"kepler", "paper", "none"}),
       bool_field("model", "rate_coupling", "add the M_q phi_v' forcing term", [](Config& c) -> bool& { return c.rate_coupling; }),
+      bool_field("model", "gravity_gradient", "include the gravity-gradient torque (false: the paper's aerodynamics-only model)",
+                 [](Config& c) -> bool& { return c.model.options.gravity_gradient; }),
       real_field("pitch", "alpha0_deg", "initial angle of attack at apogee [deg]", [](Config& c) -> double& { return c.alpha0_deg; }),
       real_field("pitch", "alpha_rate0_deg_s", "initial rate [deg/s]", [](Config& c) -> double& { return c.alpha_rate0_deg_s; }),
       real_field("pitch", "orbits", "orbits to integrate, > 0", [](Config& c) -> double& { return c.orbits; }, positive),
@@ -157,39 +178,27 @@ const std::vector<Field>& fields() {
       text_field("output", "csv", "chart as CSV (empty: none)", [](Config& c) -> std::string& { return c.csv; }),
       text_field("output", "npz", "chart as NumPy .npz (empty: none)", [](Config& c) -> std::string& { return c.npz; }),
   };
+  // Section by section: the registry's keys first, then the others of that section.
+  std::vector<Field> all;
+  for (const char* section : {"orbit", "atmosphere", "vehicle", "coefficients", "model", "pitch", "sweep", "output"}) {
+    for (const auto& p : model_parameters()) {
+      if (p.config_key.rfind(std::string(section) + ".", 0) == 0) all.push_back(parameter_field(p));
+    }
+    for (const auto& f : hand) if (f.section == section) all.push_back(f);
+  }
   return all;
 }
 
 const std::vector<std::string> kAxisKeys = {"name", "start", "stop", "num", "scale"};
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
-      diag = up;
-    }
-  }
-  return row[b.size()];
+// The parameters a chart axis may sweep: the registry's.
+std::string axis_names() {
+  std::string names;
+  for (const auto& p : model_parameters()) names += (names.empty() ? "" : ", ") + p.name;
+  return names;
 }
 
-// The valid key closest to `key`: edit distance, with a bonus for a shared prefix of 3 or
-// more characters (so 'number' suggests 'num', not 'name').
-std::string nearest(const std::string& key, const std::vector<std::string>& valid) {
-  std::string best;
-  long score = std::numeric_limits<long>::max();
-  for (const auto& v : valid) {
-    std::size_t prefix = 0;
-    while (prefix < key.size() && prefix < v.size() && key[prefix] == v[prefix]) ++prefix;
-    const long s = static_cast<long>(edit_distance(key, v)) - (prefix >= 3 ? 2 : 0);
-    if (s < score) score = s, best = v;
-  }
-  return best;
-}
+std::string nearest(const std::string& key, const std::vector<std::string>& valid) { return nearest_name(key, valid); }
 
 std::string where(const std::string& source, const toml::node& n) {
   const auto line = n.source().begin.line;
@@ -333,7 +342,7 @@ std::string to_toml(const Config& c) {
     out << f.key << " = " << f.get(c) << "  # " << f.help << "\n";
   }
   for (const auto& a : c.axes) {
-    out << "\n[[sweep.axes]]  # name: cma, damping_sum, inertia, density_scale, perigee_km, apogee_km\n"
+    out << "\n[[sweep.axes]]  # name: " << axis_names() << "\n"
         << "name = " << quote(a.name) << "\nstart = " << literal(a.start) << "\nstop = " << literal(a.stop)
         << "\nnum = " << a.num << "\nscale = " << quote(a.scale) << "  # linear or log\n";
   }
@@ -341,15 +350,14 @@ std::string to_toml(const Config& c) {
 }
 
 std::string default_config_toml() {
-  return "# dipte configuration: the DiPTE defaults (SPEC §10-11). Units in key names or comments.\n" +
+  return "# dipte configuration: the DiPTE defaults (docs/model.md). Units in key names or comments.\n" +
          to_toml(Config{});
 }
 
 std::vector<std::pair<std::string, std::string>> config_keys() {
   std::vector<std::pair<std::string, std::string>> keys;
   for (const auto& f : fields()) keys.emplace_back(f.name(), f.help);
-  keys.emplace_back("sweep.axes", "array of tables: name (cma, damping_sum, inertia, density_scale, perigee_km, "
-                                  "apogee_km), start, stop, num, scale (linear or log)");
+  keys.emplace_back("sweep.axes", "array of tables: name (" + axis_names() + "), start, stop, num, scale (linear or log)");
   return keys;
 }
 
@@ -368,14 +376,19 @@ DensityProfile config_profile(const Config& c) {
 }
 
 void check_config(const Config& c) {
-  if (c.apogee_km < c.perigee_km) {
-    throw InputError("orbit.apogee_km = " + format_value(c.apogee_km) + " is below orbit.perigee_km = " +
-                     format_value(c.perigee_km) + " (apogee altitude must be >= perigee altitude)");
+  if (c.model.apogee_km < c.model.perigee_km) {
+    throw InputError("orbit.apogee_km = " + format_value(c.model.apogee_km) + " is below orbit.perigee_km = " +
+                     format_value(c.model.perigee_km) + " (apogee altitude must be >= perigee altitude)");
+  }
+  try {
+    validate(c.model.vehicle);
+  } catch (const InputError& e) {
+    throw InputError(std::string("[vehicle]: ") + e.what());
   }
   const DensityProfile profile = config_profile(c);
   const double low = profile.min_altitude() / 1e3, high = profile.max_altitude() / 1e3;
-  for (const auto& [key, value] : {std::pair<const char*, double>{"orbit.perigee_km", c.perigee_km},
-                                   std::pair<const char*, double>{"orbit.apogee_km", c.apogee_km}}) {
+  for (const auto& [key, value] : {std::pair<const char*, double>{"orbit.perigee_km", c.model.perigee_km},
+                                   std::pair<const char*, double>{"orbit.apogee_km", c.model.apogee_km}}) {
     if (value < low || value > high) {
       throw InputError(std::string(key) + " = " + format_value(value) + " lies outside the density profile '" +
                        c.profile + "' (altitudes " + format_value(low) + " to " + format_value(high) + " km)");
@@ -389,29 +402,41 @@ IntegratorOptions integrator_options(const Config& c) {
   return o;
 }
 
-DipteChartSpec chart_spec(const Config& c) {
+ModelSpec model_from_config(const Config& c) {
   check_config(c);
+  ModelSpec m;
+  static_cast<ModelParameters&>(m) = c.model;
+  m.options.forcing = parse_forcing(c.forcing);
+  m.options.rate_coupling = c.rate_coupling;
+  m.profile = config_profile(c);
+  m.source = c.source;
+  m.fit.samples = c.fit_samples;
+  m.fit.sampling = parse_sampling(c.fit_sampling);
+  return m;
+}
+
+SweepOptions sweep_options(const Config& c) {
+  SweepOptions o;
+  o.path = parse_sweep_path(c.path);
+  o.fast = c.fast;
+  o.cvode.rtol = c.cvode_rtol;
+  o.cvode.atol = c.cvode_atol;
+  o.boundary_tolerance = c.boundary_tolerance;
+  // A limit beyond what size_t can count is no limit: the largest count stands for it.
+  const double bytes = c.max_memory_mb * 1024.0 * 1024.0;
+  o.max_memory_bytes = bytes >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(bytes);
+  o.threads = c.threads;
+  return o;
+}
+
+DipteChartSpec chart_spec(const Config& c) {
   DipteChartSpec s;
-  s.apogee_km = c.apogee_km;
-  s.perigee_km = c.perigee_km;
-  s.profile = config_profile(c);
-  s.source = c.source;
-  s.fit.samples = c.fit_samples;
-  s.fit.sampling = parse_sampling(c.fit_sampling);
-  s.vehicle = c.vehicle;
-  s.coefficients = c.coefficients;
-  s.density_scale = c.density_scale;
+  s.model = model_from_config(c);
   s.axes.clear();
   for (const auto& a : c.axes) {
     s.axes.push_back(a.scale == "log" ? log_axis(a.name, a.start, a.stop, a.num) : linear_axis(a.name, a.start, a.stop, a.num));
   }
-  s.path = parse_sweep_path(c.path);
-  s.fast = c.fast;
-  s.cvode.rtol = c.cvode_rtol;
-  s.cvode.atol = c.cvode_atol;
-  s.boundary_tolerance = c.boundary_tolerance;
-  s.max_memory_bytes = static_cast<std::size_t>(c.max_memory_mb * 1024.0 * 1024.0);
-  s.threads = c.threads;
+  s.options = sweep_options(c);
   return s;
 }
 

@@ -2,25 +2,17 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Eigenvalues>
 
 #include "detail/cvode.hpp"
+#include "detail/fast_grid.hpp"
 #include "detail/magnus.hpp"
+#include "dipte/family.hpp"
 #include "dipte/errors.hpp"
 
 namespace dipte {
-
-double PeriodicSystem::hill(double t) const {
-  double d, d1, k;
-  at(t, d, d1, k);
-  return -k + 0.5 * d1 - 0.25 * d * d;
-}
-
-void ModelSystem::at(double t, double& d, double& d_rate, double& k) const {
-  const PitchCoefficients c = model_.at(t);
-  d = c.damping, d_rate = c.damping_rate, k = c.stiffness;
-}
 
 MathieuSystem::MathieuSystem(double a, double q) : a_(a), q_(q) {
   require_finite(a, "Mathieu a");
@@ -202,35 +194,29 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
 
 FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& options,
                            double boundary_tolerance) {
-  const double T = system.period();
-  require_positive(T, "period T");
-  auto basis = [&](double t, double* f) {
-    double d, d1, k;
-    system.at(t, d, d1, k);
-    f[0] = -k + 0.5 * d1 - 0.25 * d * d;
-    f[1] = d;
-  };
-  const std::vector<double> h = detail::design_steps(
-      T, [&](double t) { return std::abs(system.hill(t)); }, options.theta, options.min_steps);
-  const detail::MagnusTable table = detail::tabulate(T, h, 2, basis);
-  const double c[1] = {1.0};
-  double m[4], min_b;
-  detail::propagate(table, 1, 1, c, m, &min_b);
-  // int d by the 2-point Gauss rule on the same steps (the d values are in the table).
-  double integral = 0;
-  for (std::size_t i = 0; i < h.size(); ++i) integral += 0.5 * h[i] * (table.f[4 * i + 1] + table.f[4 * i + 3]);
+  const auto* affine = dynamic_cast<const AffineSystem*>(&system);
+  std::optional<AffineSystem> wrapped;
+  if (affine == nullptr) {  // the caller keeps the system alive for the call: no ownership
+    wrapped.emplace(system_basis(std::shared_ptr<const PeriodicSystem>(&system, [](const PeriodicSystem*) {})),
+                    unit_system_weights());
+    affine = &*wrapped;
+  }
+  const Weights& w = affine->weights();
+  FastOptions o = options;
+  const detail::FastGrid grid = detail::fast_grid(affine->basis(), w.hill, o);
+  const Weights* cells[1] = {&w};
+  detail::FastCell cell;
+  detail::fast_cells(grid, cells, 1, &cell);
   double d0, d01, k0;
-  system.at(0, d0, d01, k0);
+  affine->at(0, d0, d01, k0);
   Eigen::Matrix2d hill;
-  hill << m[0], m[1], m[2], m[3];
+  hill << cell.monodromy[0], cell.monodromy[1], cell.monodromy[2], cell.monodromy[3];
   Eigen::Matrix2d L, Linv;
   L << 1, 0, 0.5 * d0, 1;
   Linv << 1, 0, -0.5 * d0, 1;
-  const Eigen::Matrix2d damped = std::exp(0.5 * integral) * (L * hill * Linv);
-  FloquetResult r = assemble(hill, damped, integral, T, boundary_tolerance);
-  if (options.error_estimate) {
-    detail::estimate_errors(detail::error_grids(T, h, 2, basis), 1, 1, c, &r.phi, &r.error_estimate);
-  }
+  const Eigen::Matrix2d damped = std::exp(0.5 * cell.damping_integral) * (L * hill * Linv);
+  FloquetResult r = assemble(hill, damped, cell.damping_integral, affine->period(), boundary_tolerance);
+  r.error_estimate = cell.estimate;
   return r;
 }
 

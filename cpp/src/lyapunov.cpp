@@ -34,8 +34,20 @@ double adaptive_simpson(const std::function<double(double)>& f, double a, double
   return total;
 }
 
-LyapunovCoefficients coefficients(double I1, double I2, double rho_v_jump, double A, double l) {
-  return {I1, I2, -2 * (A / l) * I1, 0.5 * A * rho_v_jump, -0.25 * A * A * I2};
+// int b = k0 + k1 C_ma + k2 w + k3 w^2 from the model's own weights at (C_ma, w) =
+// (0, 0), (1, 0), (0, 1) and (0, -1), over the basis integrals `I`.
+LyapunovCoefficients coefficients(const PitchModel& model, const double* I) {
+  auto hill_integral = [&](double cma, double w) {
+    AeroCoefficients c = model.coefficients();
+    c.cma = cma;
+    c.cmq = w - c.cmadot;
+    const Weights::Row& row = model_weights(model.vehicle(), c, model.options()).system.hill;
+    return weighted_sum(row, I, model.basis().hill_size());
+  };
+  const double k0 = hill_integral(0, 0), plus = hill_integral(0, 1), minus = hill_integral(0, -1);
+  const double s = model.density_scale();
+  return {s * I[OrbitBasis::P], s * s * I[OrbitBasis::Q_squared], k0, hill_integral(1, 0) - k0,
+          0.5 * (plus - minus), 0.5 * (plus + minus) - k0};
 }
 
 }  // namespace
@@ -45,45 +57,51 @@ LyapunovReduction lyapunov_reduction(const PitchModel& model, int samples) {
     throw InputError("Lyapunov reduction: samples must be a positive multiple of 4 (Boole's rule), got " +
                      std::to_string(samples));
   }
-  const CoefficientSource& src = model.source();
-  const double T = model.period(), A = model.area_factor(), l = model.vehicle().reference_length;
-  auto rv2 = [&](double t) { const Environment e = src.at(t); return e.density * e.speed * e.speed; };
-  auto r2v2 = [&](double t) { const Environment e = src.at(t); const double q = e.density * e.speed; return q * q; };
-  const Environment e0 = src.at(0), eT = src.at(T);
-  const double jump = eT.density * eT.speed - e0.density * e0.speed;
+  const OrbitBasis& basis = model.basis();
+  const double T = model.period();
+  const int n = basis.hill_size();
+  auto f = [&](double t, int j) {
+    double v[kMaxBasis];
+    basis.evaluate(t, v);
+    return v[j];
+  };
 
   LyapunovReduction r;
   r.samples = samples;
   r.period = T;
   const double h = T / samples;
-  double t1 = 0, t2 = 0, b1 = 0, b2 = 0;
+  double trap[kMaxBasis] = {}, boo[kMaxBasis] = {}, adapt[kMaxBasis] = {};
   static const double boole[4] = {14, 32, 12, 32};  // interior weights, period 4; ends 7
   for (int i = 0; i <= samples; ++i) {
-    const double f1 = rv2(i * h), f2 = r2v2(i * h);
-    if (i < samples) t1 += f1, t2 += f2;
+    double v[kMaxBasis];
+    basis.evaluate(i * h, v);
     const double w = (i == 0 || i == samples) ? 7 : boole[i % 4];
-    b1 += w * f1, b2 += w * f2;
+    for (int j = 0; j < n; ++j) {
+      if (i < samples) trap[j] += h * v[j];
+      boo[j] += w * 2 * h / 45 * v[j];
+    }
   }
-  r.trapezoid = coefficients(t1 * h, t2 * h, jump, A, l);
-  r.boole = coefficients(b1 * 2 * h / 45, b2 * 2 * h / 45, jump, A, l);
-  r.adaptive = coefficients(adaptive_simpson(rv2, 0, T, 1e-12), adaptive_simpson(r2v2, 0, T, 1e-12), jump, A, l);
+  for (int j = 0; j < n; ++j) adapt[j] = adaptive_simpson([&](double t) { return f(t, j); }, 0, T, 1e-12);
+  r.trapezoid = coefficients(model, trap);
+  r.boole = coefficients(model, boo);
+  r.adaptive = coefficients(model, adapt);
 
   const LyapunovCoefficients& k = r.adaptive;
   r.damping_sum = model.coefficients().damping_sum();
   r.cma = model.coefficients().cma;
   const double w = r.damping_sum;
-  r.hill_integral = k.k1 * r.cma + k.k2 * w + k.k3 * w * w;
+  r.hill_integral = k.k0 + k.k1 * r.cma + k.k2 * w + k.k3 * w * w;
   r.lyapunov_number = T * r.hill_integral;
   r.min_hill = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 8 * samples; ++i) r.min_hill = std::min(r.min_hill, model.at(T * i / (8.0 * samples)).hill);
+  for (int i = 0; i < 8 * samples; ++i) r.min_hill = std::min(r.min_hill, model.system().hill(T * i / (8.0 * samples)));
   r.hypothesis_holds = r.min_hill >= 0;
   r.admissible = r.hill_integral > 0 && r.lyapunov_number <= 4;
   r.lyapunov_stable = r.admissible && r.hypothesis_holds;
-  // 0 < k1 C + k2 w + k3 w^2 <= 4 / T with k1 < 0.
-  const double rest = k.k2 * w + k.k3 * w * w;
+  // 0 < k0 + k1 C + k2 w + k3 w^2 <= 4 / T with k1 < 0.
+  const double rest = k.k0 + k.k2 * w + k.k3 * w * w;
   r.cma_low = (4 / T - rest) / k.k1;
   r.cma_high = -rest / k.k1;
-  r.discriminant = k.k2 * k.k2 - 4 * k.k3 * (k.k1 * r.cma - 4 / T);
+  r.discriminant = k.k2 * k.k2 - 4 * k.k3 * (k.k0 + k.k1 * r.cma - 4 / T);
   if (r.discriminant >= 0 && k.k3 != 0) {
     const double root = std::sqrt(r.discriminant);
     r.w1 = (-k.k2 + root) / (2 * k.k3);

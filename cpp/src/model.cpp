@@ -1,68 +1,131 @@
 #include "dipte/model.hpp"
 
+#include <cmath>
+
 #include "dipte/errors.hpp"
 
 namespace dipte {
 
-PitchModel::PitchModel(std::shared_ptr<const CoefficientSource> source, Vehicle vehicle,
-                       AeroCoefficients coefficients, Forcing forcing, bool rate_coupling)
-    : source_(std::move(source)), vehicle_(vehicle), coefficients_(coefficients),
-      forcing_(forcing), rate_coupling_(rate_coupling) {
+void validate(const Vehicle& v) {
+  require_positive(v.reference_area, "reference area S_ref [m^2]");
+  require_positive(v.reference_length, "reference length l_ref [m]");
+  require_positive(v.inertia, "pitch moment of inertia J [kg m^2]");
+  require_positive(v.inertia_xx, "moment of inertia I_xx [kg m^2]");
+  require_positive(v.inertia_zz, "moment of inertia I_zz [kg m^2]");
+  // A rigid body's principal moments obey the triangle inequalities; allow rounding.
+  const double slack = 1e-12 * (v.inertia + v.inertia_xx + v.inertia_zz);
+  if (std::abs(v.inertia_zz - v.inertia_xx) > v.inertia + slack || v.inertia > v.inertia_xx + v.inertia_zz + slack) {
+    throw InputError("inertias J = " + format_value(v.inertia) + ", I_xx = " + format_value(v.inertia_xx) +
+                     ", I_zz = " + format_value(v.inertia_zz) +
+                     " kg m^2 are not those of a rigid body (expected |I_zz - I_xx| <= J <= I_xx + I_zz)");
+  }
+}
+
+OrbitBasis::OrbitBasis(std::shared_ptr<const CoefficientSource> source) : source_(std::move(source)) {
   if (!source_) throw InputError("pitch model: no coefficient source");
-  require_positive(vehicle_.reference_area, "reference area S_ref [m^2]");
-  require_positive(vehicle_.reference_length, "reference length l_ref [m]");
-  require_positive(vehicle_.inertia, "moment of inertia J [kg m^2]");
-  require_finite(coefficients_.cmq, "C_mq");
-  require_finite(coefficients_.cmadot, "C_madot");
-  require_finite(coefficients_.cma, "C_ma");
-  area_factor_ = vehicle_.reference_area * vehicle_.reference_length *
-                 vehicle_.reference_length / (4 * vehicle_.inertia);
+}
+
+void OrbitBasis::evaluate(double t, double* f) const {
+  const Environment env = source_->at(t);
+  const Orbit& orbit = source_->orbit();
+  const double e = orbit.eccentricity(), p = orbit.semi_latus_rectum();
+  const double q = env.density * env.speed;
+  f[P] = q * env.speed;
+  f[Q_rate] = env.density_rate * env.speed + env.density * env.speed_rate;
+  f[Q_squared] = q * q;
+  // mu / r^3 with r = p / u, and 2 gamma from tan gamma = v / u (u = 1 + e cos nu,
+  // v = e sin nu): cos 2 gamma = (u^2 - v^2) / D, sin 2 gamma = 2 u v / D, D = u^2 + v^2.
+  const double u = 1 + e * std::cos(env.true_anomaly), v = e * std::sin(env.true_anomaly);
+  const double D = u * u + v * v;
+  const double mu_r3 = earth_mu * (u / p) * (u / p) * (u / p);
+  f[G] = mu_r3 * (u * u - v * v) / D;
+  f[Q] = q;
+  f[H] = mu_r3 * 2 * u * v / D;
+  f[theta_kepler] = forcing_acceleration(Forcing::kepler, e, env.true_anomaly, env.true_anomaly_rate,
+                                         env.true_anomaly_accel);
+  f[theta_paper] = forcing_acceleration(Forcing::paper, e, env.true_anomaly, env.true_anomaly_rate,
+                                        env.true_anomaly_accel);
+  f[Q_phi_rate] = q * velocity_direction_rate(e, env.true_anomaly, env.true_anomaly_rate);
+}
+
+ModelWeights model_weights(const Vehicle& vehicle, const AeroCoefficients& c, const ModelOptions& options) {
+  validate(vehicle);
+  require_finite(c.cmq, "C_mq");
+  require_finite(c.cmadot, "C_madot");
+  require_finite(c.cma, "C_ma");
+  require_positive(options.density_scale, "density scale");
+  const double l = vehicle.reference_length;
+  const double A = vehicle.reference_area * l * l / (4 * vehicle.inertia);
+  const double as = A * options.density_scale, w = c.damping_sum();
+  const double sigma = options.gravity_gradient ? vehicle.sigma() : 0.0;
+  using B = OrbitBasis;
+  ModelWeights m;
+  m.pitch_rate_moment[B::Q] = as * c.cmq;
+  m.alpha_rate_moment[B::Q] = as * c.cmadot;
+  m.alpha_moment[B::P] = 2 * as * c.cma / l;
+  m.gravity_stiffness[B::G] = 3 * sigma;
+  m.gravity_forcing[B::H] = -1.5 * sigma;
+  Weights& s = m.system;
+  s.damping[B::Q] = as * w;
+  s.damping_rate[B::Q_rate] = as * w;
+  s.stiffness[B::P] = m.alpha_moment[B::P];
+  s.stiffness[B::G] = m.gravity_stiffness[B::G];
+  // b = -k + d'/2 - d^2/4, term by term over the basis.
+  s.hill[B::P] = -s.stiffness[B::P];
+  s.hill[B::Q_rate] = 0.5 * as * w;
+  s.hill[B::Q_squared] = -0.25 * (as * w) * (as * w);
+  s.hill[B::G] = -s.stiffness[B::G];
+  if (options.forcing != Forcing::none) {
+    s.forcing[options.forcing == Forcing::kepler ? B::theta_kepler : B::theta_paper] = 1;
+    s.forcing[B::H] = m.gravity_forcing[B::H];
+    if (options.rate_coupling) s.forcing[B::Q_phi_rate] = m.pitch_rate_moment[B::Q];
+  }
+  return m;
+}
+
+PitchModel::PitchModel(std::shared_ptr<const CoefficientSource> source, Vehicle vehicle,
+                       AeroCoefficients coefficients, ModelOptions options)
+    : basis_(std::make_shared<OrbitBasis>(std::move(source))), vehicle_(vehicle), coefficients_(coefficients),
+      options_(options), weights_(model_weights(vehicle, coefficients, options)),
+      system_(std::make_shared<AffineSystem>(basis_, weights_.system)) {}
+
+double PitchModel::area_factor() const {
+  const double l = vehicle_.reference_length;
+  return vehicle_.reference_area * l * l / (4 * vehicle_.inertia);
 }
 
 PitchCoefficients PitchModel::at(double t) const {
-  const Environment env = source_->at(t);
-  const double A = area_factor_;
-  const double rho_v = env.density * env.speed;
-  const double rho_v_rate = env.density_rate * env.speed + env.density * env.speed_rate;
+  double f[OrbitBasis::count];
+  basis_->evaluate(t, f);
+  const int n = OrbitBasis::count;
+  const Weights& s = weights_.system;
   PitchCoefficients c;
-  c.pitch_rate_moment = A * coefficients_.cmq * rho_v;
-  c.alpha_rate_moment = A * coefficients_.cmadot * rho_v;
-  c.damping = c.pitch_rate_moment + c.alpha_rate_moment;
-  c.damping_rate = A * coefficients_.damping_sum() * rho_v_rate;
-  c.stiffness = 2 * A * coefficients_.cma / vehicle_.reference_length * rho_v * env.speed;
-  c.alpha_moment = c.stiffness;
-  c.hill = -c.stiffness + 0.5 * c.damping_rate - 0.25 * c.damping * c.damping;
-  const double e = source_->orbit().eccentricity();
-  c.forcing = forcing_acceleration(forcing_, e, env.true_anomaly, env.true_anomaly_rate,
-                                   env.true_anomaly_accel);
-  if (rate_coupling_ && forcing_ != Forcing::none) {
-    c.forcing += c.pitch_rate_moment *
-                 velocity_direction_rate(e, env.true_anomaly, env.true_anomaly_rate);
-  }
+  c.pitch_rate_moment = weighted_sum(weights_.pitch_rate_moment, f, n);
+  c.alpha_rate_moment = weighted_sum(weights_.alpha_rate_moment, f, n);
+  c.alpha_moment = weighted_sum(weights_.alpha_moment, f, n);
+  c.gravity_stiffness = weighted_sum(weights_.gravity_stiffness, f, n);
+  c.gravity_forcing = options_.forcing == Forcing::none ? 0.0 : weighted_sum(weights_.gravity_forcing, f, n);
+  c.damping = weighted_sum(s.damping, f, n);
+  c.damping_rate = weighted_sum(s.damping_rate, f, n);
+  c.stiffness = weighted_sum(s.stiffness, f, n);
+  c.hill = weighted_sum(s.hill, f, basis_->hill_size());
+  c.forcing = weighted_sum(s.forcing, f, n);
   return c;
 }
-
-}  // namespace dipte
-
-namespace dipte {
 
 PitchCoefficientArrays PitchModel::at_times(const Eigen::Ref<const Eigen::ArrayXd>& t) const {
   const Eigen::Index n = t.size();
   PitchCoefficientArrays a;
-  for (Eigen::ArrayXd* x : {&a.pitch_rate_moment, &a.alpha_rate_moment, &a.alpha_moment, &a.damping,
-                            &a.damping_rate, &a.stiffness, &a.hill, &a.forcing}) {
-    x->resize(n);
-  }
+  Eigen::ArrayXd* arrays[] = {&a.pitch_rate_moment, &a.alpha_rate_moment, &a.alpha_moment, &a.gravity_stiffness,
+                              &a.gravity_forcing,   &a.damping,           &a.damping_rate, &a.stiffness,
+                              &a.hill,              &a.forcing};
+  for (Eigen::ArrayXd* x : arrays) x->resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const PitchCoefficients c = at(t[i]);
-    a.pitch_rate_moment[i] = c.pitch_rate_moment;
-    a.alpha_rate_moment[i] = c.alpha_rate_moment;
-    a.alpha_moment[i] = c.alpha_moment;
-    a.damping[i] = c.damping;
-    a.damping_rate[i] = c.damping_rate;
-    a.stiffness[i] = c.stiffness;
-    a.hill[i] = c.hill;
-    a.forcing[i] = c.forcing;
+    const double values[] = {c.pitch_rate_moment, c.alpha_rate_moment, c.alpha_moment, c.gravity_stiffness,
+                             c.gravity_forcing,   c.damping,           c.damping_rate, c.stiffness,
+                             c.hill,              c.forcing};
+    for (int k = 0; k < 10; ++k) (*arrays[k])[i] = values[k];
   }
   return a;
 }

@@ -21,9 +21,14 @@ void linear_rhs(double t, const double* y, double* ydot, void* user) {
 PitchHistory simulate_pitch(const PitchModel& model, double alpha0, double alpha_rate0,
                             const Eigen::Ref<const Eigen::ArrayXd>& times,
                             const IntegratorOptions& options) {
-  const LinearCoefficients coefficients = [&model](double t, double& d, double& k, double& f) {
-    const PitchCoefficients c = model.at(t);
-    d = c.damping, k = c.stiffness, f = c.forcing;
+  // The model's own affine system: one evaluation of the basis per right-hand side.
+  const AffineSystem& system = model.system();
+  const LinearCoefficients coefficients = [&system](double t, double& d, double& k, double& f) {
+    double v[kMaxBasis];
+    system.basis().evaluate(t, v);
+    const Weights& w = system.weights();
+    const int n = system.basis().size();
+    d = weighted_sum(w.damping, v, n), k = weighted_sum(w.stiffness, v, n), f = weighted_sum(w.forcing, v, n);
   };
   return simulate_linear(coefficients, alpha0, alpha_rate0, times, options);
 }

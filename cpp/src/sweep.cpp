@@ -13,6 +13,7 @@
 #include <optional>
 #include <set>
 
+#include "detail/fast_grid.hpp"
 #include "detail/magnus.hpp"
 #include "dipte/errors.hpp"
 
@@ -61,25 +62,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Shape, validation and the memory check, before anything is allocated.
-std::vector<std::size_t> prepare_axes(const std::vector<SweepAxis>& axes,
-                                      const std::set<std::string>& allowed,
-                                      std::size_t max_memory, const std::string& kind) {
+// Shape, validation and the memory check, before anything is allocated. Returns each
+// axis's parameter index in the family.
+std::vector<std::size_t> prepare_axes(const SystemFamily& family, const std::vector<SweepAxis>& axes,
+                                      std::size_t max_memory, std::vector<int>& index) {
+  const std::string kind = family.kind();
   if (axes.empty()) throw InputError(kind + " chart: no axes");
   std::set<std::string> seen;
   std::vector<std::size_t> shape;
   long double cells = 1;
   for (const auto& a : axes) {
-    if (!allowed.count(a.name)) {
-      std::string names;
-      for (const auto& n : allowed) names += (names.empty() ? "" : ", ") + n;
-      throw InputError(kind + " chart: unknown axis '" + a.name + "' (valid: " + names + ")");
-    }
+    index.push_back(family.index(a.name));
     if (!seen.insert(a.name).second) throw InputError(kind + " chart: axis '" + a.name + "' given twice");
     if (a.values.empty()) throw InputError(kind + " chart: axis '" + a.name + "' is empty");
-    for (std::size_t i = 0; i < a.values.size(); ++i) {
-      require_finite(a.values[i], "axis '" + a.name + "' value " + std::to_string(i));
-    }
     shape.push_back(a.values.size());
     cells *= static_cast<long double>(a.values.size());
   }
@@ -88,6 +83,11 @@ std::vector<std::size_t> prepare_axes(const std::vector<SweepAxis>& axes,
     throw InputError(kind + " chart: " + format_value(static_cast<double>(cells)) + " cells need " +
                      format_value(static_cast<double>(bytes / (1 << 20))) + " MiB, above the limit max_memory_bytes = " +
                      format_value(static_cast<double>(max_memory) / (1 << 20)) + " MiB");
+  }
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    for (std::size_t i = 0; i < axes[k].values.size(); ++i) {
+      family.check(index[k], axes[k].values[i], "axis '" + axes[k].name + "' value " + std::to_string(i));
+    }
   }
   return shape;
 }
@@ -166,234 +166,120 @@ int thread_count(int requested) {
   return requested == 0 ? omp_get_max_threads() : requested;
 }
 
-// The per-cell Floquet figures from a Hill monodromy phi.
-// phi of a propagated monodromy (row major); an overflowed one is hugely unstable.
-double fast_phi(const double* m) {
-  const double phi = 0.5 * (m[0] + m[3]);
-  return std::isfinite(phi) ? phi : std::numeric_limits<double>::infinity();
-}
-
-// Writes one cell of a fast-path chart; estimate is nan when not computed.
-void store_fast(ChartResult& r, std::size_t cell, double phi, double estimate, double period,
-                double damping_integral, double min_b, double hill_integral, double tolerance) {
+// Writes one cell's figures.
+void store(ChartResult& r, std::size_t cell, double phi, double estimate, double damped_radius, double min_b,
+           double hill_integral, double period, double tolerance) {
   const HillSpectrum s = hill_spectrum(phi, period, tolerance);
   r.phi[cell] = phi;
   r.hill_class[cell] = static_cast<std::int8_t>(s.classification);
-  r.damped_spectral_radius[cell] = std::exp(0.5 * damping_integral) * s.spectral_radius;
+  r.damped_spectral_radius[cell] = damped_radius;
   r.error_estimate[cell] = estimate;
   r.lyapunov[cell] = min_b >= 0 && hill_integral > 0 && period * hill_integral <= 4;
 }
 
-// The fast path for one batch of cells: phi and, when asked, the error estimate.
-void propagate_batch(const detail::MagnusTable& table, const detail::ErrorGrids* grids, int functions, int n,
-                     const double* c, double* phi, double* estimate, double* min_b) {
-  double m[detail::kLanes * 4];
-  detail::propagate(table, functions, n, c, m, min_b);
-  for (int k = 0; k < n; ++k) phi[k] = fast_phi(m + 4 * k);
-  if (grids) {
-    detail::estimate_errors(*grids, functions, n, c, phi, estimate);
-  } else {
-    std::fill(estimate, estimate + n, std::numeric_limits<double>::quiet_NaN());
-  }
-}
-
 }  // namespace
 
-ChartResult sweep_dipte(const DipteChartSpec& spec, const SweepProgress& progress) {
+ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes, const SweepOptions& options,
+                  const SweepProgress& progress) {
   const auto start = Clock::now();
-  const std::vector<std::size_t> shape = prepare_axes(
-      spec.axes, {"cma", "damping_sum", "inertia", "density_scale", "perigee_km", "apogee_km"},
-      spec.max_memory_bytes, "DiPTE");
-  if (spec.source != "exact" && spec.source != "fit") {
-    throw InputError("coefficient source must be 'exact' or 'fit', got '" + spec.source + "'");
-  }
-  const int threads = thread_count(spec.threads);
-  // Validate the base model once (vehicle, coefficients) before any work.
-  require_positive(spec.density_scale, "density_scale");
+  std::vector<int> index;
+  const std::vector<std::size_t> shape = prepare_axes(family, axes, options.max_memory_bytes, index);
+  const int threads = thread_count(options.threads);
   const Indexer ix(shape);
-  auto axis_of = [&](const std::string& name) -> int {
-    for (std::size_t k = 0; k < spec.axes.size(); ++k) if (spec.axes[k].name == name) return static_cast<int>(k);
-    return -1;
+  const std::vector<double> base = family.base_values();
+  auto values_of = [&](std::size_t cell, std::vector<double>& v) {
+    v = base;
+    for (std::size_t k = 0; k < axes.size(); ++k) v[index[k]] = axes[k].values[ix.index(cell, k)];
   };
-  const int a_cma = axis_of("cma"), a_w = axis_of("damping_sum"), a_J = axis_of("inertia"),
-            a_s = axis_of("density_scale"), a_pe = axis_of("perigee_km"), a_ap = axis_of("apogee_km");
-  auto value = [&](int axis, std::size_t cell, double base) {
-    return axis < 0 ? base : spec.axes[axis].values[ix.index(cell, axis)];
-  };
-  for (int a : {a_J, a_s}) {
-    if (a >= 0) for (double v : spec.axes[a].values) require_positive(v, "axis '" + spec.axes[a].name + "' value");
-  }
-  ChartResult r = allocate(spec.axes, shape);
+  ChartResult r = allocate(axes, shape);
   r.threads = threads;
 
-  // Cells grouped by orbit (only perigee and apogee change the tabulated functions).
-  std::map<std::pair<double, double>, std::vector<std::size_t>> by_orbit;
-  for (std::size_t cell = 0; cell < ix.cells(); ++cell) {
-    by_orbit[{value(a_ap, cell, spec.apogee_km), value(a_pe, cell, spec.perigee_km)}].push_back(cell);
+  // Cells grouped by the values of the axes that re-tabulate (the orbit's altitudes).
+  std::vector<std::size_t> retab;
+  for (std::size_t k = 0; k < axes.size(); ++k) if (family.retabulates(index[k])) retab.push_back(k);
+  std::map<std::vector<double>, std::vector<std::size_t>> groups;
+  if (retab.empty()) {
+    std::vector<std::size_t>& all = groups[{}];
+    all.resize(ix.cells());
+    for (std::size_t cell = 0; cell < all.size(); ++cell) all[cell] = cell;
+  } else {
+    std::vector<double> key(retab.size());
+    for (std::size_t cell = 0; cell < ix.cells(); ++cell) {
+      for (std::size_t i = 0; i < retab.size(); ++i) key[i] = axes[retab[i]].values[ix.index(cell, retab[i])];
+      groups[key].push_back(cell);
+    }
   }
-  const double l = spec.vehicle.reference_length;
+  const bool fast = options.path == SweepPath::fast;
   std::size_t done = 0;
-  for (const auto& [altitudes, cells] : by_orbit) {
-    const Orbit orbit = Orbit::from_altitudes_km(altitudes.first, altitudes.second);
-    std::shared_ptr<CoefficientSource> source;
-    if (spec.source == "exact") source = std::make_shared<ExactSource>(orbit, spec.profile);
-    else source = std::make_shared<FitSource>(orbit, spec.profile, spec.fit);
-    const double T = orbit.period();
-    // b = c0 P + c1 Q' + c2 Q^2 with P = rho v^2, Q = rho v; f3 = Q for int d.
-    auto coefficients = [&](std::size_t cell, double* c, double& w_area) {
-      const double J = value(a_J, cell, spec.vehicle.inertia);
-      const double s = value(a_s, cell, spec.density_scale);
-      const double cma = value(a_cma, cell, spec.coefficients.cma);
-      const double w = value(a_w, cell, spec.coefficients.damping_sum());
-      const double A = spec.vehicle.reference_area * l * l / (4 * J);
-      c[0] = -2 * A * cma / l * s;
-      c[1] = 0.5 * A * w * s;
-      c[2] = -0.25 * (A * w * s) * (A * w * s);
-      w_area = A * w * s;  // d = w_area Q
-    };
-    double cmax[3] = {0, 0, 0};
-    for (std::size_t cell : cells) {
-      double c[3], unused;
-      coefficients(cell, c, unused);
-      for (int j = 0; j < 3; ++j) cmax[j] = std::max(cmax[j], std::abs(c[j]));
-    }
-    auto basis = [&](double t, double* f) {
-      const Environment e = source->at(t);
-      const double q = e.density * e.speed;
-      f[0] = q * e.speed;
-      f[1] = e.density_rate * e.speed + e.density * e.speed_rate;
-      f[2] = q * q;
-      f[3] = q;
-    };
-    auto bound = [&](double t) {
-      double f[4];
-      basis(t, f);
-      return cmax[0] * std::abs(f[0]) + cmax[1] * std::abs(f[1]) + cmax[2] * std::abs(f[2]);
-    };
-    const std::vector<double> h = detail::design_steps(T, bound, spec.fast.theta, spec.fast.min_steps);
-    const detail::MagnusTable table = detail::tabulate(T, h, 4, basis);
-    r.steps_per_period = std::max<long>(r.steps_per_period, static_cast<long>(h.size()));
-    double integral[4] = {0, 0, 0, 0};  // int f_j dt by 2-point Gauss on the grid
-    for (std::size_t i = 0; i < h.size(); ++i) {
-      for (int j = 0; j < 4; ++j) integral[j] += 0.5 * h[i] * (table.f[(2 * i) * 4 + j] + table.f[(2 * i + 1) * 4 + j]);
-    }
-    const bool fast = spec.path == SweepPath::fast;
-    std::optional<detail::ErrorGrids> grids;
-    if (fast && spec.fast.error_estimate) grids = detail::error_grids(T, h, 4, basis);
-
-    parallel_blocks(cells.size(), threads, progress, done, ix.cells(), [&](std::size_t first, int n) {
-      double c[detail::kLanes * 3] = {}, w_area[detail::kLanes] = {};
-      for (int k = 0; k < n; ++k) coefficients(cells[first + k], c + 3 * k, w_area[k]);
-      double phi[detail::kLanes], estimate[detail::kLanes], min_b[detail::kLanes];
-      if (fast) {
-        propagate_batch(table, grids ? &*grids : nullptr, 3, n, c, phi, estimate, min_b);
-      } else {  // min b for Lyapunov's hypothesis, from the same tabulated grid
-        double unused[detail::kLanes * 4];
-        detail::propagate(table, 3, n, c, unused, min_b);
+  for (const auto& [key, cells] : groups) {
+    std::vector<double> first;
+    values_of(cells.front(), first);
+    const std::shared_ptr<const BasisFunctions> basis = family.basis(first);
+    const double T = basis->period();
+    // The step grid serves every cell of the group: bound each b weight over them.
+    Weights::Row bound{};
+#pragma omp parallel num_threads(threads)
+    {
+      Weights::Row local{};
+      std::vector<double> v;
+#pragma omp for schedule(static)
+      for (long long i = 0; i < static_cast<long long>(cells.size()); ++i) {
+        values_of(cells[i], v);
+        const Weights w = family.weights(v);
+        for (int j = 0; j < kMaxBasis; ++j) local[j] = std::max(local[j], std::abs(w.hill[j]));
       }
+#pragma omp critical
+      for (int j = 0; j < kMaxBasis; ++j) bound[j] = std::max(bound[j], local[j]);
+    }
+    const detail::FastGrid grid = detail::fast_grid(*basis, bound, fast ? options.fast : FastOptions{
+        options.fast.theta, options.fast.min_steps, false});
+    r.steps_per_period = std::max<long>(r.steps_per_period, static_cast<long>(grid.table.h.size()));
+
+    parallel_blocks(cells.size(), threads, progress, done, ix.cells(), [&](std::size_t first_cell, int n) {
+      Weights w[detail::kLanes];
+      const Weights* pw[detail::kLanes];
+      std::vector<double> v;
       for (int k = 0; k < n; ++k) {
-        const std::size_t cell = cells[first + k];
-        const double* ck = c + 3 * k;
-        const double hill_integral = ck[0] * integral[0] + ck[1] * integral[1] + ck[2] * integral[2];
+        values_of(cells[first_cell + k], v);
+        w[k] = family.weights(v);
+        pw[k] = &w[k];
+      }
+      // The fast cells also give min b and int b for Lyapunov's flag on the CVODE path.
+      detail::FastCell out[detail::kLanes];
+      detail::fast_cells(grid, pw, n, out);
+      for (int k = 0; k < n; ++k) {
+        const std::size_t cell = cells[first_cell + k];
         if (fast) {
-          store_fast(r, cell, phi[k], estimate[k], T, w_area[k] * integral[3], min_b[k], hill_integral,
-                     spec.boundary_tolerance);
-          continue;
+          const double radius = std::exp(0.5 * out[k].damping_integral) *
+                                hill_spectrum(out[k].phi, T, options.boundary_tolerance).spectral_radius;
+          store(r, cell, out[k].phi, out[k].estimate, radius, out[k].min_hill, out[k].hill_integral, T,
+                options.boundary_tolerance);
+        } else {
+          const FloquetResult f = floquet_cvode(AffineSystem(basis, w[k]), options.cvode, options.boundary_tolerance);
+          store(r, cell, f.phi, std::numeric_limits<double>::quiet_NaN(), f.damped_spectral_radius, out[k].min_hill,
+                out[k].hill_integral, T, options.boundary_tolerance);
         }
-        // Reference path: the cell's own model through CVODE.
-        const double s = value(a_s, cell, spec.density_scale);
-        Vehicle v = spec.vehicle;
-        v.inertia = value(a_J, cell, spec.vehicle.inertia);
-        v.reference_area *= s;  // rho -> s rho scales every coefficient as S does
-        AeroCoefficients ac = spec.coefficients;
-        ac.cma = value(a_cma, cell, spec.coefficients.cma);
-        ac.cmq = value(a_w, cell, spec.coefficients.damping_sum()) - ac.cmadot;
-        const ModelSystem system(PitchModel(source, v, ac, Forcing::none));
-        const FloquetResult f = floquet_cvode(system, spec.cvode, spec.boundary_tolerance);
-        r.phi[cell] = f.phi;
-        r.hill_class[cell] = static_cast<std::int8_t>(f.hill.classification);
-        r.damped_spectral_radius[cell] = f.damped_spectral_radius;
-        r.lyapunov[cell] = min_b[k] >= 0 && hill_integral > 0 && T * hill_integral <= 4;
       }
     });
   }
-  r.inputs = {{"kind", "dipte"},
-              {"apogee_km", format_value(spec.apogee_km)},
-              {"perigee_km", format_value(spec.perigee_km)},
-              {"profile", spec.profile.source()},
-              {"interpolation", to_string(spec.profile.interpolation())},
-              {"source", spec.source},
-              {"reference_area_m2", format_value(spec.vehicle.reference_area)},
-              {"reference_length_m", format_value(spec.vehicle.reference_length)},
-              {"inertia_kg_m2", format_value(spec.vehicle.inertia)},
-              {"cmq", format_value(spec.coefficients.cmq)},
-              {"cmadot", format_value(spec.coefficients.cmadot)},
-              {"cma", format_value(spec.coefficients.cma)},
-              {"density_scale", format_value(spec.density_scale)},
-              {"path", to_string(spec.path)},
-              {"fast_theta", format_value(spec.fast.theta)},
-              {"fast_min_steps", std::to_string(spec.fast.min_steps)},
-              {"cvode_rtol", format_value(spec.cvode.rtol)},
-              {"cvode_atol", format_value(spec.cvode.atol)},
-              {"boundary_tolerance", format_value(spec.boundary_tolerance)}};
+  r.inputs = family.inputs();
+  r.inputs.insert(r.inputs.end(), {{"path", to_string(options.path)},
+                                   {"fast_theta", format_value(options.fast.theta)},
+                                   {"fast_min_steps", std::to_string(options.fast.min_steps)},
+                                   {"fast_error_estimate", options.fast.error_estimate ? "true" : "false"},
+                                   {"cvode_rtol", format_value(options.cvode.rtol)},
+                                   {"cvode_atol", format_value(options.cvode.atol)},
+                                   {"boundary_tolerance", format_value(options.boundary_tolerance)}});
   r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return r;
 }
 
+ChartResult sweep_dipte(const DipteChartSpec& spec, const SweepProgress& progress) {
+  return sweep(DipteFamily(spec.model), spec.axes, spec.options, progress);
+}
+
 ChartResult sweep_mathieu(const MathieuChartSpec& spec, const SweepProgress& progress) {
-  const auto start = Clock::now();
-  const std::vector<std::size_t> shape = prepare_axes(spec.axes, {"a", "q"}, spec.max_memory_bytes, "Mathieu");
-  if (spec.axes.size() != 2) throw InputError("Mathieu chart: needs both axes 'a' and 'q'");
-  const int threads = thread_count(spec.threads);
-  const Indexer ix(shape);
-  const int a_axis = spec.axes[0].name == "a" ? 0 : 1, q_axis = 1 - a_axis;
-  ChartResult r = allocate(spec.axes, shape);
-  r.threads = threads;
-  double amax = 0, qmax = 0;
-  for (double v : spec.axes[a_axis].values) amax = std::max(amax, std::abs(v));
-  for (double v : spec.axes[q_axis].values) qmax = std::max(qmax, std::abs(v));
-  // b = a * 1 + q * (-2 cos 2t).
-  auto basis = [](double t, double* f) { f[0] = 1, f[1] = -2 * std::cos(2 * t); };
-  const double T = pi;
-  const std::vector<double> h = detail::design_steps(
-      T, [&](double t) { return amax + 2 * qmax * std::abs(std::cos(2 * t)); }, spec.fast.theta, spec.fast.min_steps);
-  const detail::MagnusTable table = detail::tabulate(T, h, 2, basis);
-  r.steps_per_period = static_cast<long>(h.size());
-  const bool fast = spec.path == SweepPath::fast;
-  std::optional<detail::ErrorGrids> grids;
-  if (fast && spec.fast.error_estimate) grids = detail::error_grids(T, h, 2, basis);
-  std::size_t done = 0;
-  parallel_blocks(ix.cells(), threads, progress, done, ix.cells(), [&](std::size_t first, int n) {
-    double c[detail::kLanes * 2] = {};
-    for (int k = 0; k < n; ++k) {
-      c[2 * k] = spec.axes[a_axis].values[ix.index(first + k, a_axis)];
-      c[2 * k + 1] = spec.axes[q_axis].values[ix.index(first + k, q_axis)];
-    }
-    double phi[detail::kLanes], estimate[detail::kLanes], min_b[detail::kLanes];
-    if (fast) propagate_batch(table, grids ? &*grids : nullptr, 2, n, c, phi, estimate, min_b);
-    for (int k = 0; k < n; ++k) {
-      const std::size_t cell = first + k;
-      const double a = c[2 * k], q = c[2 * k + 1];
-      // Lyapunov from the closed forms: min b = a - 2|q|, int_0^pi b dt = a pi.
-      const double min_hill = a - 2 * std::abs(q), hill_integral = a * T;
-      if (fast) {
-        store_fast(r, cell, phi[k], estimate[k], T, 0.0, min_hill, hill_integral, spec.boundary_tolerance);
-      } else {
-        const FloquetResult f = floquet_cvode(MathieuSystem(a, q), spec.cvode, spec.boundary_tolerance);
-        r.phi[cell] = f.phi;
-        r.hill_class[cell] = static_cast<std::int8_t>(f.hill.classification);
-        r.damped_spectral_radius[cell] = f.damped_spectral_radius;
-        r.lyapunov[cell] = min_hill >= 0 && hill_integral > 0 && T * hill_integral <= 4;
-      }
-    }
-  });
-  r.inputs = {{"kind", "mathieu"},
-              {"path", to_string(spec.path)},
-              {"fast_theta", format_value(spec.fast.theta)},
-              {"fast_min_steps", std::to_string(spec.fast.min_steps)},
-              {"boundary_tolerance", format_value(spec.boundary_tolerance)}};
-  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return r;
+  return sweep(MathieuFamily(), spec.axes, spec.options, progress);
 }
 
 }  // namespace dipte

@@ -150,14 +150,25 @@ def run_sweep(sweep, spec, label: str = "chart", quiet: bool = True) -> Chart:
         progress.close()
 
 
-def stability_chart(axes=None, quiet: bool = True, **spec) -> Chart:
-    """A DiPTE chart. axes: SweepAxis list (default C_ma in [-10, 0] x w in [-50, 0],
-    101 x 101); spec: the keyword arguments of DipteChartSpec (apogee_km, perigee_km,
-    profile, source, vehicle, coefficients, density_scale, path, fast, cvode,
-    boundary_tolerance, max_memory_bytes, threads, fit_samples, fit_sampling)."""
+#: Keyword arguments of stability_chart that define the model (those of ModelSpec).
+MODEL_KEYS = ("apogee_km", "perigee_km", "profile", "source", "vehicle", "coefficients", "forcing",
+              "rate_coupling", "gravity_gradient", "density_scale", "fit_samples", "fit_sampling")
+
+
+def stability_chart(axes=None, quiet: bool = True, model=None, **options) -> Chart:
+    """A DiPTE chart. axes: SweepAxis list over any registry parameter (dipte.parameters();
+    default C_ma in [-10, 0] x w in [-50, 0], 101 x 101). The model: a ModelSpec, or the
+    keyword arguments of ModelSpec (apogee_km, perigee_km, profile, source, vehicle,
+    coefficients, gravity_gradient, density_scale, fit_samples, fit_sampling); the sweep:
+    path, fast, cvode, boundary_tolerance, max_memory_bytes, threads."""
+    model_options = {k: options.pop(k) for k in list(options) if k in MODEL_KEYS}
+    if model is not None and model_options:
+        raise _core.InputError(f"stability_chart: give the model as model= or as keywords, not both "
+                               f"(got model= and {sorted(model_options)})")
+    model = model if model is not None else _core.ModelSpec(**model_options)
     if axes is not None:
-        spec["axes"] = list(axes)
-    return run_sweep(_core.sweep_dipte, _core.DipteChartSpec(**spec), "stability chart", quiet)
+        options["axes"] = list(axes)
+    return run_sweep(_core.sweep_dipte, _core.DipteChartSpec(model=model, **options), "stability chart", quiet)
 
 
 def mathieu_chart(axes=None, quiet: bool = True, **spec) -> Chart:

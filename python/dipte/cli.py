@@ -50,7 +50,7 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
     orbit = Orbit.from_altitudes_km(args.apogee_km, args.perigee_km)
     vehicle, coefficients = _vehicle_and_coefficients(args)
     model = make_model(orbit, _profile(args.profile, args.interpolation), args.source, vehicle,
-                       coefficients, "none")
+                       coefficients, "none", gravity_gradient=args.gravity_gradient)
     r = analyze_point(model, args.path)
     out = {
         "path": args.path, "phi": r.phi, "hill_class": r.hill.classification,
@@ -174,7 +174,8 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
 
 def _vehicle_and_coefficients(args):
     from . import AeroCoefficients, Vehicle
-    return (Vehicle(args.reference_area_m2, args.reference_length_m, args.inertia_kg_m2),
+    return (Vehicle(args.reference_area_m2, args.reference_length_m, args.inertia_kg_m2,
+                    args.inertia_xx_kg_m2, args.inertia_zz_kg_m2),
             AeroCoefficients(args.cmq, args.cmadot, args.cma))
 
 
@@ -187,7 +188,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     options = IntegratorOptions(args.method, args.rtol, args.atol, args.max_steps)
 
     def run(source, forcing, label):
-        model = make_model(orbit, profile, source, vehicle, coefficients, forcing, args.rate_coupling)
+        model = make_model(orbit, profile, source, vehicle, coefficients, forcing, args.rate_coupling,
+                           gravity_gradient=args.gravity_gradient)
         return run_pitch(model, args.alpha0_deg, args.alpha_rate0_deg_s, args.orbits,
                          args.points_per_orbit, options, args.full_cone_deg, label=label)
 
@@ -223,17 +225,16 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _add_vehicle_options(p: argparse.ArgumentParser) -> None:
-    from . import AeroCoefficients, Vehicle
-    v, c = Vehicle(), AeroCoefficients()
-    p.add_argument("--reference-area-m2", type=float, default=v.reference_area,
-                   help=f"S_ref [m^2] (default {v.reference_area:g})")
-    p.add_argument("--reference-length-m", type=float, default=v.reference_length,
-                   help=f"l_ref [m] (default {v.reference_length:g})")
-    p.add_argument("--inertia-kg-m2", type=float, default=v.inertia,
-                   help=f"transverse moment of inertia J [kg m^2] (default {v.inertia:g})")
-    p.add_argument("--cmq", type=float, default=c.cmq, help=f"C_mq [-] (default {c.cmq:g})")
-    p.add_argument("--cmadot", type=float, default=c.cmadot, help=f"C_madot [-] (default {c.cmadot:g})")
-    p.add_argument("--cma", type=float, default=c.cma, help=f"C_ma [-] (default {c.cma:g})")
+    """--<key> for every registry parameter of [vehicle] and [coefficients] (names, units,
+    ranges and defaults from the registry), and the gravity-gradient switch."""
+    from ._core import parameters
+    for par in parameters():
+        section, _, key = par.config_key.partition(".")
+        if section in ("vehicle", "coefficients"):
+            p.add_argument("--" + key.replace("_", "-"), type=float, default=par.default,
+                           help=f"{par.label}, {par.range_text} (default {par.default:g}): {par.description}")
+    p.add_argument("--no-gravity-gradient", dest="gravity_gradient", action="store_false",
+                   help="leave out the gravity-gradient torque (the paper's aerodynamics-only model)")
 
 
 def _add_orbit_options(p: argparse.ArgumentParser) -> None:

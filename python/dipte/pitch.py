@@ -24,13 +24,16 @@ def make_source(orbit: _core.Orbit, profile: _core.DensityProfile, source: str =
 
 def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, coefficients=None,
                forcing: str = "kepler", rate_coupling: bool = False, samples: int = 502,
-               sampling: str = "uniform") -> _core.PitchModel:
-    """A PitchModel with the DiPTE defaults for anything not given (SPEC §10-11)."""
+               sampling: str = "uniform", gravity_gradient: bool = True,
+               density_scale: float = 1.0) -> _core.PitchModel:
+    """A PitchModel with the DiPTE defaults for anything not given (docs/model.md):
+    aerodynamics and, unless gravity_gradient=False (the paper's model), the
+    gravity-gradient torque; density_scale multiplies the profile's density [-]."""
     orbit = orbit or _core.Orbit.from_altitudes_km(700, 200)
     profile = profile or _core.DensityProfile.embedded()
     return _core.PitchModel(make_source(orbit, profile, source, samples, sampling),
                             vehicle or _core.Vehicle(), coefficients or _core.AeroCoefficients(),
-                            forcing, rate_coupling)
+                            forcing, rate_coupling, gravity_gradient, density_scale)
 
 
 @dataclass

@@ -1,5 +1,5 @@
-"""`dipte analyze`: the DiPTE stability report (issue 6) — the paper's analysis reproduced,
-corrected and extended, from one configuration. Every number in report.html comes from
+"""`dipte analyze`: the DiPTE stability report — the paper's analysis reproduced,
+corrected and extended, from one configuration (one model: _core.model_from_config). Every number in report.html comes from
 results.json (value and unit), which this module fills from the engine's results."""
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ from . import _core
 from .chart import run_sweep
 from .fit import PAPER_CHOICE, density_fit_table
 from .floquet import analyze_point, stability_margin
-from .pitch import make_model, run_pitch
+from .pitch import run_pitch
 from .summary import orbit_summary
 
 
@@ -65,18 +65,19 @@ class _Stages:
             print(f"[{self.n}/{self.total}] {what} ({time.perf_counter() - self.start:.1f} s)", file=sys.stderr)
 
 
-def _with_coefficients(config, cma=None, w=None, inertia=None):
-    c, v = config.coefficients, config.vehicle
-    coefficients = _core.AeroCoefficients(c.cmq if w is None else w - c.cmadot, c.cmadot, c.cma if cma is None else cma)
-    vehicle = _core.Vehicle(v.reference_area, v.reference_length, v.inertia if inertia is None else inertia)
-    return coefficients, vehicle
-
-
-def _chart(config, axes, quiet, label):
-    """A chart of the configured model (every chart input from config) over other axes."""
+def _chart(config, axes, quiet, label, model=None):
+    """A chart of the configured model (every chart input from config, or `model`, a
+    ModelSpec) over other axes."""
     spec = _core.chart_spec(config)
     spec.axes = axes
+    if model is not None:
+        spec.model = model
     return run_sweep(_core.sweep_dipte, spec, label, quiet)
+
+
+def _axis(a, num: int):
+    """The SweepAxis of a configured [[sweep.axes]] entry, with `num` values."""
+    return (_core.log_axis if a.scale == "log" else _core.linear_axis)(a.name, a.start, a.stop, num)
 
 
 def _first_stable_band(model_at, start: float = -1e-6, span: float = 3.0, steps: int = 600):
@@ -139,10 +140,18 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
                                 "reference_area": q(config.vehicle.reference_area, "m^2"),
                                 "reference_length": q(config.vehicle.reference_length, "m")}}
     figs: dict = {}
-    orbit = _core.Orbit.from_altitudes_km(config.apogee_km, config.perigee_km)
-    profile = _core.config_profile(config)
-    vehicle, coefficients = config.vehicle, config.coefficients
-    w0, cma0, J0 = coefficients.damping_sum, coefficients.cma, vehicle.inertia
+    # The one model: every point, chart, margin and pitch run below is built from `spec`.
+    spec = _core.model_from_config(config)
+    physical = spec.with_options(forcing="none")                          # Floquet: homogeneous
+    aero_only = spec.with_options(forcing="none", gravity_gradient=False)  # the paper's model
+    orbit = _core.spec_orbit(spec)
+    profile = spec.profile
+    vehicle, coefficients = spec.vehicle, spec.coefficients
+    w0, cma0, J0, sigma0 = coefficients.damping_sum, coefficients.cma, vehicle.inertia, vehicle.sigma
+    R["design_point"].update({"inertia_xx": q(vehicle.inertia_xx, "kg m^2"), "inertia_zz": q(vehicle.inertia_zz, "kg m^2"),
+                              "sigma": q(sigma0, "-", "(I_zz - I_xx) / J"),
+                              "density_scale": q(spec.density_scale, "-"),
+                              "gravity_gradient": bool(spec.gravity_gradient)})
 
     # 1. Orbit and atmosphere.
     stage("orbit and atmosphere")
@@ -174,9 +183,8 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
 
     # 3. Moments from both sources.
     stage("aerodynamic moments")
-    exact = make_model(orbit, profile, "exact", vehicle, coefficients, config.forcing, config.rate_coupling)
-    fit = make_model(orbit, profile, "fit", vehicle, coefficients, config.forcing, config.rate_coupling,
-                     samples=config.fit_samples, sampling=config.fit_sampling)
+    exact = _core.make_pitch_model(spec.with_options(source="exact"))
+    fit = _core.make_pitch_model(spec.with_options(source="fit"))
     figs["moments"] = plots.plot_moments([exact, fit], out / "moments.png", labels=["exact", "fit"])
     t = np.linspace(0, orbit.period, 4001)
     ce, cf = exact.at_times(t), fit.at_times(t)
@@ -198,9 +206,8 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
                                         ("fit_kepler", "fit", config.forcing, f"fit, {config.forcing} forcing"),
                                         ("exact_paper", "exact", "paper", "exact, paper forcing"),
                                         ("exact_none", "exact", "none", "exact, homogeneous")]:
-        model = exact if (source, forcing) == ("exact", config.forcing) else make_model(
-            orbit, profile, source, vehicle, coefficients, forcing, config.rate_coupling,
-            samples=config.fit_samples, sampling=config.fit_sampling)
+        model = exact if (source, forcing) == ("exact", config.forcing) else _core.make_pitch_model(
+            spec.with_options(source=source, forcing=forcing))
         runs[key] = run_pitch(model, config.alpha0_deg, config.alpha_rate0_deg_s, orbits,
                               config.points_per_orbit, options, config.full_cone_deg, label=label)
     R["pitch"] = {}
@@ -231,13 +238,20 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
 
     # 5. Floquet at the design point, and margins by root finding.
     stage("Floquet analysis and stability margins")
-    hom = make_model(orbit, profile, config.source, vehicle, coefficients, "none",
-                     samples=config.fit_samples, sampling=config.fit_sampling)
+    hom = _core.make_pitch_model(physical)
     fast = analyze_point(hom, "fast", config.fast)
     ref = analyze_point(hom, "cvode", cvode=_core.IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol))
+    hom_aero = _core.make_pitch_model(aero_only)
+    fast_aero = analyze_point(hom_aero, "fast", config.fast)
     steps = 40 if quick else 200
-    spans = {"cma": 1.0, "damping_sum": 50.0, "inertia": 0.3 * J0}  # searched either side of the design point
-    margins = {p: stability_margin(hom, p, span, steps=steps) for p, span in spans.items()}
+    # Searched either side of the design point (sigma within its range [-1, 1], the apogee
+    # above the perigee and inside the profile).
+    spans = {"cma": 1.0, "damping_sum": 50.0, "inertia": 0.3 * J0, "sigma": 0.5, "apogee_km": 300.0}
+    margins = {p: stability_margin(physical, p, span, steps=steps) for p, span in spans.items()}
+    units = {p: _core.parameter(p).unit for p in spans}
+    # The least |C_ma| beyond the design value that gives Hill stability (the engine's margin
+    # over a wide span of stiffer C_ma), when the design point is not stable itself.
+    stiff = stability_margin(physical, "cma", 100.0 * max(1.0, abs(cma0)), steps=20 * steps)
     R["floquet"] = {
         "phi": q(fast.phi, "-", "tr(Phi_H)/2, fast path"), "phi_cvode": q(ref.phi, "-", "CVODE reference"),
         "phi_difference": q(abs(fast.phi - ref.phi), "-"), "error_estimate": q(fast.error_estimate, "-"),
@@ -251,19 +265,29 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
         "damping_integral": q(fast.damping_integral, "-", "int_0^T d dt"),
         "hill_det_error": q(ref.hill_det_error, "-", "|det Phi_H - 1|, CVODE"),
         "damped_det_error": q(ref.damped_det_error, "-", "|det Phi_D / exp(int d) - 1|, CVODE"),
-        "margins": {p: {"below": q(m.below, unit), "above": q(m.above, unit), "distance": q(m.distance, unit),
-                        "searched_span": q(spans[p], unit, "searched value +- span"),
+        "margins": {p: {"below": q(m.below, units[p]), "above": q(m.above, units[p]),
+                        "distance": q(m.distance, units[p]),
+                        "searched_span": q(spans[p], units[p], "searched value +- span"),
                         "phi_at_below": q(m.phi_at_below, "-"), "phi_at_above": q(m.phi_at_above, "-")}
-                    for (p, m), unit in zip(margins.items(), ("-", "-", "kg m^2"))},
+                    for p, m in margins.items()},
+        "model": "aerodynamics and gravity gradient" if spec.gravity_gradient else "aerodynamics only",
+        "cma_for_hill_stability": q(cma0 if fast.hill.classification == "stable" else stiff.below, "-",
+                                    "the least |C_ma| at or beyond the design value with |phi| < 1 (none: not within "
+                                    f"{100 * max(1.0, abs(cma0)):g})"),
+        "aerodynamics_only": {"phi": q(fast_aero.phi, "-", "the paper's model: no gravity-gradient torque"),
+                              "hill_class": fast_aero.hill.classification,
+                              "damped_spectral_radius": q(fast_aero.damped_spectral_radius, "per orbit")},
     }
 
     # Lyapunov's sufficient condition (at the design point's w) against the exact first
     # stable band of C_ma below 0 (scanned and bisected on |phi| = 1).
-    lyap = _core.lyapunov_reduction(exact)
-    phi_at = lambda cma: analyze_point(_core.PitchModel(hom.source, hom.vehicle, _core.AeroCoefficients(
-        hom.coefficients.cmq, hom.coefficients.cmadot, cma), "none")).phi
+    # The paper's criterion on the paper's model (aerodynamics only): with the gravity gradient
+    # b < 0 between perigee passes and the hypothesis b >= 0 fails everywhere.
+    lyap = _core.lyapunov_reduction(_core.make_pitch_model(aero_only.with_options(source="exact")))
+    phi_at = lambda cma: analyze_point(_core.with_parameter(hom_aero, "cma", cma)).phi
     band = _first_stable_band(phi_at)
     R["lyapunov"] = {
+        "model": "aerodynamics only (the paper's)",
         "I1": q(lyap.adaptive.I1, "kg/(m s)", "int rho v^2 dt, adaptive Simpson"),
         "I2": q(lyap.adaptive.I2, "kg^2/(m^4 s)", "int rho^2 v^2 dt"),
         "k1": q(lyap.adaptive.k1, "1/s"), "k2": q(lyap.adaptive.k2, "1/s"), "k3": q(lyap.adaptive.k3, "1/s"),
@@ -282,20 +306,41 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     # 6. Charts.
     stage("stability charts")
     n = 41 if quick else 201
+    # The configured axes, as configured (quick: at most n values each).
+    configured = [_core.SweepAxis(a.name, list(_axis(a, min(a.num, n) if quick else a.num).values))
+                  for a in config.axes]
+    chart_w = _chart(config, configured, quiet, "chart (configured axes)")
     ax_cma = next((a for a in config.axes if a.name == "cma"), None)
     cma_axis = _core.linear_axis("cma", ax_cma.start, ax_cma.stop, n) if ax_cma else _core.linear_axis("cma", -10, 0, n)
-    chart_w = _chart(config, [cma_axis, _core.linear_axis("damping_sum", -50, 0, n)], quiet, "chart C_ma x w")
     chart_J = _chart(config, [cma_axis, _core.log_axis("inertia", 0.25 * J0, 4 * J0, n)], quiet, "chart C_ma x J")
-    figs["chart_cma_w"] = plots.plot_chart(chart_w, out / "chart_cma_w.png", design_point=(cma0, w0),
-                                           title="Stability over C_ma x w (black: |phi| = 1; hatched: Lyapunov)")
+    # Where aerodynamic stiffness beats the gravity gradient: C_ma over a wide range against
+    # the apogee altitude and against sigma.
+    wide = _core.linear_axis("cma", -100.0 * max(1.0, abs(cma0)) / 2, 0.0, n)
+    top = profile.max_altitude / 1e3  # [m] -> [km]
+    chart_ap = _chart(config, [wide, _core.linear_axis("apogee_km", spec.perigee_km, min(top, spec.perigee_km + 1000.0), n)],
+                      quiet, "chart C_ma x apogee")
+    chart_sg = _chart(config, [wide, _core.linear_axis("sigma", -1.0, 1.0, n)], quiet, "chart C_ma x sigma")
+    names = [a.name for a in configured]
+    if len(configured) == 2:
+        point = tuple(spec.get(nm) for nm in names)
+        figs["chart_cma_w"] = plots.plot_chart(chart_w, out / "chart_cma_w.png", design_point=point,
+                                               title=f"Stability over {names[0]} x {names[1]} (black: |phi| = 1; hatched: Lyapunov)")
     figs["chart_cma_J"] = plots.plot_chart(chart_J, out / "chart_cma_J.png", design_point=(cma0, J0),
                                            title="Stability over C_ma x J")
+    figs["chart_cma_apogee"] = plots.plot_chart(chart_ap, out / "chart_cma_apogee.png",
+                                                design_point=(cma0, spec.apogee_km),
+                                                title="C_ma x apogee altitude, with the gravity gradient")
+    figs["chart_cma_sigma"] = plots.plot_chart(chart_sg, out / "chart_cma_sigma.png", design_point=(cma0, sigma0),
+                                               title="C_ma x sigma = (I_zz - I_xx)/J, with the gravity gradient")
     zoom = 2 * min(x for x in (band, lyap.cma_low, -0.005) if np.isfinite(x))  # twice the wider of the two
     lyap_axes = [_core.linear_axis("cma", zoom, 0.0, n), _core.linear_axis("damping_sum", -50, 0, n)]
-    chart_l = _chart(config, lyap_axes, quiet, "chart near C_ma = 0")
+    chart_l = _chart(config, lyap_axes, quiet, "chart near C_ma = 0", model=aero_only)
     figs["chart_lyapunov"] = plots.plot_chart(chart_l, out / "chart_lyapunov.png",
                                               title="Near C_ma = 0: Lyapunov's region (hatched) inside the stable band")
     R["charts"] = {
+        "configured_axes": names,
+        "cma_apogee": {"stable_fraction": q(chart_ap.fraction("stable"), "-")},
+        "cma_sigma": {"stable_fraction": q(chart_sg.fraction("stable"), "-")},
         "cma_w": {"cells": q(chart_w.cells, "cells"), "seconds": q(chart_w.seconds, "s"),
                   "stable_fraction": q(chart_w.fraction("stable"), "-"),
                   "lyapunov_fraction": q(float(chart_w.lyapunov.mean()), "-"),
@@ -315,9 +360,8 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
                     True, "scale")
     solar = {}
     for name in ("low", "mean", "high"):
-        p = _core.DensityProfile.embedded(name)
-        solar[name] = analyze_point(make_model(orbit, p, config.source, vehicle, coefficients, "none",
-                                               samples=config.fit_samples, sampling=config.fit_sampling))
+        p = _core.DensityProfile.embedded(name, profile.interpolation)
+        solar[name] = analyze_point(_core.make_pitch_model(physical.with_options(profile=p)))
     figs["sensitivity"] = plots.plot_sensitivity(
         [("moment of inertia J [kg m^2]", sens_J.axes["inertia"], sens_J.phi[0], J0),
          ("density scale factor [-]", sens_s.axes["density_scale"], sens_s.phi[0], 1.0)], out / "sensitivity.png")
@@ -341,7 +385,7 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
 
     # 8. Paper vs dipte (SPEC §12), every number computed here.
     stage("paper vs dipte")
-    R["paper_vs_dipte"] = _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, lyap, band)
+    R["paper_vs_dipte"] = _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, band, fast_aero)
 
     # 9. The report.
     stage("report")
@@ -377,7 +421,7 @@ def _verdict(point, stable_J: float, stable_s: float, solar_stable: bool, neares
     return f"fragile: {where}; {scans}"
 
 
-def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, lyap, band) -> list:
+def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, band, fast_aero) -> list:
     e = orbit.eccentricity
     T = orbit.period
     t = np.linspace(0, T, 4001)
@@ -401,8 +445,8 @@ def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, lyap, 
     k2_paper = 0.5 * A * (sn_fit.series.values(np.array([T]))[0] * vT - sn_fit.series.values(np.array([0.0]))[0] * v0)
     paper_s = _core.sample_orbit(orbit, profile, 502, "paper")
     kepler_s = _core.sample_orbit(orbit, profile, 502, "uniform")
-    fit_paper = analyze_point(make_model(orbit, profile, "fit", hom.vehicle, hom.coefficients, "none",
-                                         sampling="paper"))
+    fit_paper = analyze_point(_core.make_pitch_model(spec.with_options(source="fit", forcing="none",
+                                                                       fit_sampling="paper")))
     nu_direct = _core.fit_basis(kepler_s.time, kepler_s.equation_of_centre + np.pi + 2 * np.pi * kepler_s.time / T,
                                 T, harmonics=10, target="linear")
     mid = _core.held_out_times(T, 502)
@@ -410,8 +454,7 @@ def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, lyap, 
     nu_direct_err = float(np.max(np.abs(nu_direct.series.values(mid) - nu_mid)))
     eoc_fit = _core.FitSource(orbit, profile).equation_of_centre.held_out.max_abs
     w = hom.coefficients.damping_sum
-    split = analyze_point(_core.PitchModel(hom.source, hom.vehicle, _core.AeroCoefficients(w / 2, w / 2,
-                                                                                          hom.coefficients.cma), "none")).phi
+    split = analyze_point(_core.with_parameter(_core.with_parameter(hom, "cmadot", w / 2), "cmq", w / 2)).phi
     rho_H = fast.hill.spectral_radius
     steady = {k: runs[k].figures()["steady_max_abs_alpha_deg"] for k in ("exact_paper", "exact_kepler")}
     # (item, the paper, dipte, the number it changes, the numbers it is compared with)
@@ -458,6 +501,13 @@ def _paper_vs_dipte(config, orbit, profile, exact, hom, fast, runs, rows, lyap, 
          {"fitting nu - M": q(eoc_fit, "rad")}),
         ("3-D surfaces in C_mq, C_madot", "only the sum enters", "charts over w",
          q(abs(split - fast.phi), "-", "|phi(C_mq = w/2, C_madot = w/2) - phi(C_mq = w, C_madot = 0)|"), {}),
+        ("the whole model", "no gravity-gradient torque, the largest torque away from perigee",
+         "gravity gradient on by default",
+         q(fast.phi, "-", f"phi with the gravity gradient ({fast.hill.classification})"),
+         {"phi, aerodynamics only": q(fast_aero.phi, "-"),
+          "class, aerodynamics only": q(fast_aero.hill.classification, "-"),
+          "max |lambda_D|, with": q(fast.damped_spectral_radius, "per orbit"),
+          "max |lambda_D|, aerodynamics only": q(fast_aero.damped_spectral_radius, "per orbit")}),
     ]
     return [{"item": a, "paper": b, "dipte": c, "number": d, "compared_with": e} for a, b, c, d, e in rows_out]
 
@@ -466,8 +516,8 @@ def _fmt(node) -> str:
     v, u = node["value"], node["unit"]
     if v is None:
         return "-"
-    if isinstance(v, bool):
-        return str(v)
+    if isinstance(v, (bool, str)):
+        return html.escape(str(v))
     if isinstance(v, int) and not isinstance(v, bool):
         text = f"{v:,}"
     else:
@@ -516,7 +566,11 @@ w: {_fmt(mg['damping_sum']['distance']) if mg['damping_sum']['distance']['value'
      else 'no boundary within w +- ' + _fmt(mg['damping_sum']['searched_span'])}.</li>
 <li>Pointing (|alpha| &lt;= {_fmt(p['exact_kepler']['pointing_limit'])}, a {_fmt(p['full_cone'])} full cone): {'met' if p['exact_kepler']['pointing_met'] else 'NOT met'},
 steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_fmt(p['exact_kepler']['pointing_margin'])}).</li>
-<li>Verdict: {e(verdict)}</li></ul></section>""")
+<li>Model: {e(f['model'])}. Without the gravity-gradient torque (the paper's model) the design point would be
+{e(f['aerodynamics_only']['hill_class'])}, phi = {_fmt(f['aerodynamics_only']['phi'])}, max |lambda_D| =
+{_fmt(f['aerodynamics_only']['damped_spectral_radius'])}. Least |C_ma| giving Hill stability at this orbit:
+{_fmt(f['cma_for_hill_stability'])}.</li>
+<li>Verdict ({e(f['model'])}): {e(verdict)}</li></ul></section>""")
     orbit_rows = [(e(k.replace("_", " ")), _fmt(v)) for k, v in o.items()]
     prov = "<br>".join(e(x) for x in R["atmosphere"]["provenance"] if x)
     sections.append(f"""<section id="orbit"><h2>Orbit and atmosphere</h2>{_table(orbit_rows, ['quantity', 'value'])}
@@ -566,7 +620,9 @@ Lyapunov region {_fmt(ch['cma_w']['lyapunov_fraction'])} of the chart (at w = {_
 it is C_ma in [{_fmt(R['lyapunov']['cma_low'])}, {_fmt(R['lyapunov']['cma_high'])}), inside the exact first stable band
 [{_fmt(R['lyapunov']['first_stable_band_low'])}, 0): see the zoom);
 max error estimate {_fmt(ch['cma_w']['max_error_estimate'])}.</p>
-{_img(figs['chart_cma_w'], 'Stability chart over C_ma and w with the Lyapunov region and the design point')}
+{_img(figs['chart_cma_w'], 'Stability chart over the configured axes with the Lyapunov region and the design point') if 'chart_cma_w' in figs else ''}
+{_img(figs['chart_cma_apogee'], 'C_ma against the apogee altitude with the gravity gradient: where aerodynamic stiffness beats it')}
+{_img(figs['chart_cma_sigma'], 'C_ma against sigma = (I_zz - I_xx)/J with the gravity gradient')}
 {_img(figs['chart_cma_J'], 'Stability chart over C_ma and J')}
 {_img(figs['chart_lyapunov'], 'Zoom near C_ma = 0: Lyapunov region inside the first stable band')}</section>""")
     se = R["sensitivity"]

@@ -10,6 +10,7 @@ add_executable(dipte_tests
   test_pitch.cpp
   test_floquet.cpp
   test_sweep.cpp
+  test_gravity_gradient.cpp
   test_magnus_kernel.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
 # The kernel test reaches the engine's private detail/ headers.
@@ -38,4 +39,4 @@ set_tests_properties(consumer.configure PROPERTIES FIXTURES_REQUIRED consumer_in
 set_tests_properties(consumer.build PROPERTIES FIXTURES_REQUIRED consumer_configured
                                                FIXTURES_SETUP consumer_built)
 set_tests_properties(consumer.run PROPERTIES FIXTURES_REQUIRED consumer_built
-                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s.*phi 0\\.98689, C_ma boundary below -1\\.63587")
+                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s.*with gravity gradient: phi -128\\.457[0-9]* \\(period_doubling\\).*phi 0\\.98689, C_ma boundary below -1\\.63587")

@@ -120,7 +120,7 @@ TEST(Floquet, LiouvilleChecksOnTheDipteModel) {
   const Orbit o = Orbit::from_altitudes_km(700, 200);
   auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
   for (double cma : {-1.635, -10.0, -0.1}) {
-    const ModelSystem s(PitchModel(src, Vehicle{}, AeroCoefficients{-10, 0, cma}, Forcing::none));
+    const ModelSystem s(PitchModel(src, Vehicle{}, AeroCoefficients{-10, 0, cma}, ModelOptions{Forcing::none, false, false}));
     const FloquetResult r = floquet_cvode(s, reference());
     EXPECT_LT(r.hill_det_error, 1e-9);
     EXPECT_LT(r.damped_det_error, 1e-9);
@@ -137,7 +137,7 @@ TEST(Floquet, LiouvilleChecksOnTheDipteModel) {
 TEST(Margin, RootsLieOnTheBoundaryAndBracketTheDesignPoint) {
   const Orbit o = Orbit::from_altitudes_km(700, 200);
   const PitchModel model(std::make_shared<ExactSource>(o, DensityProfile::embedded()), Vehicle{},
-                         AeroCoefficients{-10, 0, -1.635}, Forcing::none);
+                         AeroCoefficients{-10, 0, -1.635}, ModelOptions{Forcing::none, false, false});
   const StabilityMargin m = stability_margin(model, "cma", 1.0, 40);
   ASSERT_TRUE(m.below && m.above);
   EXPECT_LT(*m.below, -1.635);
@@ -186,14 +186,14 @@ TEST(Lyapunov, ReductionOfTheDipteModel) {
   auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
   const PitchModel model(src);
   const LyapunovReduction r = lyapunov_reduction(model);
-  EXPECT_EQ(r.adaptive.k2, 0.0);
   EXPECT_NEAR(r.trapezoid.I1 / r.adaptive.I1, 1.0, 1e-6);
   EXPECT_NEAR(r.boole.I1 / r.adaptive.I1, 1.0, 1e-6);
   EXPECT_NEAR(r.boole.I2 / r.adaptive.I2, 1.0, 1e-6);
   const auto& k = r.adaptive;
   const double w = -10;
-  EXPECT_NEAR(k.k1 * r.cma_low + k.k3 * w * w, 4 / o.period(), 1e-12);
-  EXPECT_NEAR(k.k1 * r.cma_high + k.k3 * w * w, 0, 1e-15);
+  // The interval's ends solve int b = 4 / T and int b = 0 (k2 w is rounding here: see below).
+  EXPECT_NEAR(k.k0 + k.k1 * r.cma_low + k.k2 * w + k.k3 * w * w, 4 / o.period(), 1e-12);
+  EXPECT_NEAR(k.k0 + k.k1 * r.cma_high + k.k2 * w + k.k3 * w * w, 0, 1e-15);
   EXPECT_FALSE(r.admissible);  // T int b = 1542 at the design point: far outside
   EXPECT_GT(r.lyapunov_number, 1000);
   EXPECT_THROW(lyapunov_reduction(model, 502), InputError);

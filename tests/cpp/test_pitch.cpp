@@ -189,10 +189,10 @@ TEST(Pitch, GoldenDefaultRuns) {
   const Orbit o = Orbit::from_altitudes_km(700, 200);
   auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
   const Eigen::ArrayXd t = orbit_time_grid(o.period(), 50, 400);
-  const PitchHistory forced = simulate_pitch(PitchModel(src), 2 * pi / 180, 0, t);
+  const PitchHistory forced = simulate_pitch(PitchModel(src, {}, {}, ModelOptions{Forcing::kepler, false, false}), 2 * pi / 180, 0, t);
   const auto& gf = golden("pitch_kepler_final_alpha_rad");
   EXPECT_NEAR(forced.alpha[t.size() - 1], gf.value, gf.tolerance);
-  const PitchHistory free = simulate_pitch(PitchModel(src, {}, {}, Forcing::none), 2 * pi / 180, 0, t);
+  const PitchHistory free = simulate_pitch(PitchModel(src, {}, {}, ModelOptions{Forcing::none, false, false}), 2 * pi / 180, 0, t);
   const auto& gh = golden("pitch_homogeneous_final_alpha_rad");
   EXPECT_NEAR(free.alpha[t.size() - 1], gh.value, gh.tolerance);
 }

@@ -24,9 +24,9 @@ DipteChartSpec small_chart(int n = 12) {
 
 TEST(Sweep, IdenticalForOneAndTwoThreads) {
   DipteChartSpec s = small_chart(20);
-  s.threads = 1;
+  s.options.threads = 1;
   const ChartResult a = sweep_dipte(s);
-  s.threads = 2;
+  s.options.threads = 2;
   const ChartResult b = sweep_dipte(s);
   EXPECT_EQ(a.phi, b.phi);  // bit for bit
   EXPECT_EQ(a.damped_spectral_radius, b.damped_spectral_radius);
@@ -38,7 +38,7 @@ TEST(Sweep, FastPathAgreesWithCvodePath) {
   DipteChartSpec s;
   s.axes = {linear_axis("cma", -8, -0.2, 4), linear_axis("damping_sum", -30, -5, 2), linear_axis("inertia", 0.02, 0.06, 2)};
   const ChartResult fast = sweep_dipte(s);
-  s.path = SweepPath::cvode;
+  s.options.path = SweepPath::cvode;
   const ChartResult ref = sweep_dipte(s);
   for (std::size_t i = 0; i < fast.cells(); ++i) {
     EXPECT_NEAR(fast.phi[i], ref.phi[i], 1e-7 * std::max(1.0, std::abs(ref.phi[i]))) << i;
@@ -54,10 +54,10 @@ TEST(Sweep, ChartCellEqualsSingleFloquet) {
   auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
   const std::size_t cell = 5;  // cma index 1, w index 2 (shape 4 x 3)
   const double cma = s.axes[0].values[1], w = s.axes[1].values[2];
-  const FloquetResult one = floquet_fast(ModelSystem(PitchModel(src, Vehicle{}, AeroCoefficients{w, 0, cma}, Forcing::none)));
+  const FloquetResult one = floquet_fast(ModelSystem(PitchModel(src, Vehicle{}, AeroCoefficients{w, 0, cma}, ModelOptions{Forcing::none})));
   // Different grids (the chart's is designed for its whole range): each within ~1e-8 of
-  // CVODE (measured 6e-9 at most on 40 random cells), so within 2e-8 of each other.
-  EXPECT_NEAR(chart.phi[cell], one.phi, 2e-8);
+  // CVODE relative to max(1, |phi|), so within 2e-8 of each other on that scale.
+  EXPECT_NEAR(chart.phi[cell], one.phi, 2e-8 * std::max(1.0, std::abs(one.phi)));
 }
 
 TEST(Sweep, MathieuChartMatchesClosedForm) {
@@ -76,12 +76,12 @@ TEST(Sweep, BadChartsFailBeforeAllocating) {
   EXPECT_THROW(linear_axis("cma", NAN, 0, 3), InputError);
   EXPECT_THROW(log_axis("inertia", -1, 1, 3), InputError);
   s = small_chart();
-  s.axes[1].name = "cmq";
+  s.axes[1].name = "cmx";
   try {
     sweep_dipte(s);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown axis 'cmq'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown parameter 'cmx'; did you mean 'cma'?"), std::string::npos) << e.what();
   }
   s = small_chart();
   s.axes = {linear_axis("cma", -5, 0, 100000), linear_axis("damping_sum", -5, 0, 100000)};
@@ -95,7 +95,7 @@ TEST(Sweep, BadChartsFailBeforeAllocating) {
 
 TEST(Sweep, ProgressCanCancel) {
   DipteChartSpec s = small_chart(120);
-  s.fast.min_steps = 40000;  // about 2 s on 2 threads: progress is reported every 0.2 s
+  s.options.fast.min_steps = 40000;  // about 2 s on 2 threads: progress is reported every 0.2 s
   std::size_t calls = 0, last_done = 0, total = 0;
   EXPECT_THROW(sweep_dipte(s, [&](std::size_t done, std::size_t all) {
                  last_done = done, total = all;
@@ -113,14 +113,14 @@ TEST(Config, DefaultsRoundTripAndOverrides) {
   apply_override(c, "coefficients.cma=-2.5");
   apply_override(c, "atmosphere.profile=low");
   apply_override(c, "sweep.threads = 2");
-  EXPECT_EQ(c.coefficients.cma, -2.5);
+  EXPECT_EQ(c.model.coefficients.cma, -2.5);
   EXPECT_EQ(c.profile, "low");
   EXPECT_EQ(c.threads, 2);
   const DipteChartSpec spec = chart_spec(parse_config(
       "[sweep]\npath = \"cvode\"\n[[sweep.axes]]\nname = \"inertia\"\nstart = 0.01\nstop = 1.0\nnum = 3\nscale = \"log\"\n"));
   ASSERT_EQ(spec.axes.size(), 1u);
   EXPECT_NEAR(spec.axes[0].values[1], 0.1, 1e-15);
-  EXPECT_EQ(spec.path, SweepPath::cvode);
+  EXPECT_EQ(spec.options.path, SweepPath::cvode);
 }
 
 TEST(Config, ErrorsNameKeyLineAndSuggestion) {

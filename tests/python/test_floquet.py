@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import itertools
+
 import numpy as np
 import pytest
 from scipy.special import mathieu_a, mathieu_b
@@ -45,20 +47,23 @@ def test_constant_coefficients_give_exponential_multipliers():
 
 
 def test_liouville_and_paths_agree_on_the_dipte_model():
-    for cma in (-1.635, -10.0, -0.1):
-        model = dipte.make_model(coefficients=dipte.AeroCoefficients(cma=cma), forcing="none")
+    for cma, gg in itertools.product((-1.635, -10.0, -0.1), (False, True)):
+        model = dipte.make_model(coefficients=dipte.AeroCoefficients(cma=cma), forcing="none", gravity_gradient=gg)
         ref = dipte.analyze_point(model, "cvode")
         fast = dipte.analyze_point(model, "fast")
         assert ref.hill_det_error < 1e-9 and ref.damped_det_error < 1e-9
-        assert fast.hill_det_error < 1e-12
+        # Magnus steps have det 1 exactly; what is left is the rounding of a d - b c, which
+        # grows with the square of the entries (|phi| reaches 10^2 with the gravity gradient).
+        assert fast.hill_det_error < 1e-12 * max(1.0, np.abs(fast.hill_monodromy).max()) ** 2
         assert ref.damped_multiplier_error < 1e-9
-        assert abs(fast.phi - ref.phi) < 1e-7
+        assert abs(fast.phi - ref.phi) < 1e-7 * max(1.0, abs(ref.phi))
         np.testing.assert_allclose(fast.damped_spectral_radius, ref.damped_spectral_radius, rtol=1e-7)
 
 
 def test_exact_and_fit_sources_give_close_floquet_results():
-    exact = dipte.analyze_point(dipte.make_model(source="exact", forcing="none"))
-    fit = dipte.analyze_point(dipte.make_model(source="fit", forcing="none"))
+    # The aerodynamics-only model (stable: phi near 1, where the comparison is sharpest).
+    exact = dipte.analyze_point(dipte.make_model(source="exact", forcing="none", gravity_gradient=False))
+    fit = dipte.analyze_point(dipte.make_model(source="fit", forcing="none", gravity_gradient=False))
     # Density fit error 4e-5 relative (held out) moves phi by ~1e-5.
     assert abs(exact.phi - fit.phi) < 1e-4
     assert exact.hill.classification == fit.hill.classification == "stable"
@@ -78,26 +83,48 @@ def test_series_and_tabulated_systems_reproduce_the_model():
 
 
 def test_lyapunov_reduction():
-    r = dipte.lyapunov_reduction(dipte.make_model())
-    assert r.adaptive.k2 == 0.0  # periodic model
+    model = dipte.make_model(gravity_gradient=False)
+    r = dipte.lyapunov_reduction(model)
+    # k2 = (A/2) int (rho v)' dt, a quadrature now (not set to 0): for the periodic exact
+    # model it vanishes to rounding, measured against the size of its terms (A/2) max rho v.
+    t = np.linspace(0, model.period, 2001)
+    scale = 0.5 * model.area_factor * np.max(model.at_times(t).damping / (model.area_factor * -10.0))
+    assert abs(r.adaptive.k2) < 1e-12 * scale and r.adaptive.k0 == 0.0
     for rule in (r.trapezoid, r.boole):
         assert rule.I1 == pytest.approx(r.adaptive.I1, rel=1e-6)
         assert rule.I2 == pytest.approx(r.adaptive.I2, rel=1e-6)
     assert r.hypothesis_holds and r.min_hill > 0
     assert not r.admissible and r.lyapunov_number > 1000
     k, w, T = r.adaptive, -10.0, r.period
-    assert k.k1 * r.cma_low + k.k3 * w * w == pytest.approx(4 / T, rel=1e-9)
+    assert k.k1 * r.cma_low + k.k2 * w + k.k3 * w * w == pytest.approx(4 / T, rel=1e-9)
     assert r.cma_low < r.cma_high < 0
     # A design point inside the interval is admissible and bounded by Lyapunov.
     inside = dipte.lyapunov_reduction(dipte.make_model(
-        coefficients=dipte.AeroCoefficients(cma=0.5 * (r.cma_low + r.cma_high))))
+        coefficients=dipte.AeroCoefficients(cma=0.5 * (r.cma_low + r.cma_high)), gravity_gradient=False))
     assert inside.admissible
     assert abs(dipte.analyze_point(dipte.make_model(coefficients=dipte.AeroCoefficients(
-        cma=0.5 * (r.cma_low + r.cma_high)), forcing="none")).phi) < 1
+        cma=0.5 * (r.cma_low + r.cma_high)), forcing="none", gravity_gradient=False)).phi) < 1
+
+
+def test_k2_of_a_non_periodic_fit_is_the_jump_of_rho_v():
+    """The paper's sn fit with its own argument scaling is not T-periodic: k2 = (A/2) int
+    (rho v)' dt, computed by quadrature of the fitted derivative, equals (A/2)[rho v]_0^T
+    from the fitted values themselves."""
+    orbit = dipte.Orbit.from_altitudes_km(700, 200)
+    paper = dipte.BasisOptions(family="sn", scaling="paper", target="linear", harmonics=20, search_m=False)
+    source = dipte.FitSource(orbit, dipte.DensityProfile.embedded(), density=paper)
+    model = dipte.PitchModel(source, forcing="none", gravity_gradient=False)
+    r = dipte.lyapunov_reduction(model, samples=4096)
+    e0, eT = source.at(0.0), source.at(orbit.period)
+    jump = 0.5 * model.area_factor * (eT.density * eT.speed - e0.density * e0.speed)
+    assert abs(jump) > 1e-12  # not zero: the fit is not periodic
+    assert r.adaptive.k2 == pytest.approx(jump, rel=1e-8)
+    # The fixed rules converge to it as well (smooth integrand, 4096 samples).
+    assert r.boole.k2 == pytest.approx(jump, rel=1e-6)
 
 
 def test_stability_margin_roots_are_on_the_boundary():
-    model = dipte.make_model(forcing="none")
+    model = dipte.make_model(forcing="none", gravity_gradient=False)
     m = dipte.stability_margin(model, "cma", 1.0, steps=40)
     assert m.below < -1.635 < m.above
     assert abs(m.phi_at_below - 1) < 1e-9 and abs(m.phi_at_above - 1) < 1e-9
@@ -113,7 +140,7 @@ def test_stability_margin_roots_are_on_the_boundary():
     assert j.below == pytest.approx(0.0419778, abs=1e-7) and j.distance == pytest.approx(0.042 - j.below)
     w = dipte.stability_margin(model, "damping_sum", 50.0, steps=10)
     assert w.below is None and w.above is None and w.distance is None and w.phi_at_below is None
-    with pytest.raises(dipte.InputError, match="margin parameter must be cma, damping_sum or inertia, got 'J'"):
+    with pytest.raises(dipte.InputError, match="unknown parameter 'J'; did you mean 'inertia'"):
         dipte.stability_margin(model, "J", 1.0)
     with pytest.raises(dipte.InputError, match="margin span"):
         dipte.stability_margin(model, "cma", 0.0)

@@ -93,8 +93,10 @@ def test_moments_follow_the_paper_equations(dipte_orbit):
 
 
 def test_fit_and_exact_sources_agree_on_coefficients(dipte_orbit):
-    exact = dipte.make_model(dipte_orbit, source="exact")
-    fit = dipte.make_model(dipte_orbit, source="fit")
+    # Aerodynamics only: with the gravity gradient k crosses zero and a relative test of k
+    # would measure the cancellation, not the fit.
+    exact = dipte.make_model(dipte_orbit, source="exact", gravity_gradient=False)
+    fit = dipte.make_model(dipte_orbit, source="fit", gravity_gradient=False)
     t = np.linspace(0, exact.period, 997)
     a, b = exact.at_times(t), fit.at_times(t)
     np.testing.assert_allclose(b.stiffness, a.stiffness, rtol=1e-4)
@@ -103,7 +105,7 @@ def test_fit_and_exact_sources_agree_on_coefficients(dipte_orbit):
 
 def test_golden_default_runs_same_as_cpp(golden):
     for forcing, key in (("kepler", "pitch_kepler_final_alpha_rad"), ("none", "pitch_homogeneous_final_alpha_rad")):
-        run = dipte.run_pitch(dipte.make_model(forcing=forcing))
+        run = dipte.run_pitch(dipte.make_model(forcing=forcing, gravity_gradient=False))
         value, tol = golden(key)
         assert abs(run.alpha[-1] - value) <= tol
         assert run.history.stats.steps > 1000
@@ -113,8 +115,8 @@ def test_golden_default_runs_same_as_cpp(golden):
 
 
 def test_fit_source_run_is_fast_and_close_to_exact():
-    exact = dipte.run_pitch(dipte.make_model(forcing="none"), orbits=10)
-    fit = dipte.run_pitch(dipte.make_model(forcing="none", source="fit"), orbits=10)
+    exact = dipte.run_pitch(dipte.make_model(forcing="none", gravity_gradient=False), orbits=10)
+    fit = dipte.run_pitch(dipte.make_model(forcing="none", source="fit", gravity_gradient=False), orbits=10)
     # Density fit error 4e-5 relative moves alpha by a small fraction of its 2-deg scale.
     assert np.max(np.abs(fit.alpha - exact.alpha)) < 1e-3 * math.radians(2) * 10
 

@@ -39,18 +39,29 @@ def test_results_trace_to_the_engine(quick_report, golden):
     R = json.loads((out / "results.json").read_text())
     value, tol = golden("dipte_period_s")
     assert abs(R["orbit"]["period"]["value"] - value) <= tol and R["orbit"]["period"]["unit"] == "s"
+    # The verdict's model: aerodynamics and gravity gradient (period doubling, |phi| ~ 10^2);
+    # the paper's aerodynamics-only model beside it (stable).
     model = dipte.make_model(forcing="none")
     assert R["floquet"]["phi"]["value"] == dipte.analyze_point(model).phi
-    assert R["floquet"]["hill_class"] == "stable"
-    # The margins' roots lie on the boundary: |phi| = 1 to 1e-9.
-    for p in ("cma", "inertia"):
+    assert R["floquet"]["hill_class"] == "period_doubling" and abs(R["floquet"]["phi"]["value"]) > 10
+    assert R["floquet"]["model"] == "aerodynamics and gravity gradient"
+    aero = dipte.analyze_point(dipte.make_model(forcing="none", gravity_gradient=False))
+    assert R["floquet"]["aerodynamics_only"]["phi"]["value"] == aero.phi
+    assert R["floquet"]["aerodynamics_only"]["hill_class"] == "stable"
+    # The margins' roots lie on the boundary: |phi| = 1 to 1e-9 (where there is one).
+    found = 0
+    for p, m in R["floquet"]["margins"].items():
         for side in ("phi_at_below", "phi_at_above"):
-            assert abs(R["floquet"]["margins"][p][side]["value"] - 1) < 1e-9, (p, side)
-    assert R["floquet"]["margins"]["cma"]["below"]["value"] < -1.635 < R["floquet"]["margins"]["cma"]["above"]["value"]
+            if m[side]["value"] is not None:
+                assert abs(m[side]["value"] - 1) < 1e-9, (p, side)
+                found += 1
+    assert found >= 3
+    assert R["floquet"]["margins"]["cma"]["above"]["value"] > -1.635
+    assert R["floquet"]["cma_for_hill_stability"]["value"] < -1.635
     # Lyapunov's interval at the design w equals the engine's and lies inside the exact
     # first stable band (its condition is sufficient, not necessary).
     ly = R["lyapunov"]
-    direct_ly = dipte.lyapunov_reduction(dipte.make_model())
+    direct_ly = dipte.lyapunov_reduction(dipte.make_model(gravity_gradient=False))
     assert ly["cma_low"]["value"] == direct_ly.cma_low and ly["cma_high"]["value"] == direct_ly.cma_high
     assert ly["first_stable_band_low"]["value"] < ly["cma_low"]["value"] < ly["cma_high"]["value"] <= 0
     assert ly["lyapunov_number"]["value"] > 4 and not ly["lyapunov_stable"]  # the design point is outside it
@@ -77,7 +88,8 @@ def test_results_trace_to_the_engine(quick_report, golden):
 def test_paper_vs_dipte_rows(quick_report):
     rep, _ = quick_report
     rows = {r["item"]: r["number"]["value"] for r in rep.results["paper_vs_dipte"]}
-    assert len(rows) == 13
+    assert len(rows) == 14
+    assert rows["the whole model"] < -1  # period doubling with the gravity gradient
     assert rows["theta(nu) (Eq. theta)"] == pytest.approx(3.0, abs=0.1)
     assert rows["sn-only basis"] > 1
     assert rows["3-D surfaces in C_mq, C_madot"] == 0.0

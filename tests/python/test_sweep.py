@@ -67,7 +67,7 @@ def test_fast_path_against_cvode_on_random_cells():
     ref = dipte.stability_chart(axes, path="cvode")
     assert np.max(np.abs(fast.phi - ref.phi) / np.maximum(1, np.abs(ref.phi))) < 1e-7
     assert np.array_equal(fast.hill_class, ref.hill_class)
-    assert np.isnan(ref.error_estimate).all() and (fast.error_estimate < 1e-7).all()
+    assert np.isnan(ref.error_estimate).all() and (fast.error_estimate < 1e-7 * np.maximum(1, np.abs(fast.phi))).all()
 
 
 def test_mathieu_chart_classes_match_scipy():
@@ -174,8 +174,8 @@ def test_bad_charts():
         dipte.stability_chart([dipte.SweepAxis("cma", []), dipte.axis("damping_sum", -1, 0, 3)])
     with pytest.raises(dipte.InputError, match="axis 'cma' start must be finite"):
         dipte.axis("cma", float("inf"), 0, 3)
-    with pytest.raises(dipte.InputError, match="unknown axis 'cmq'"):
-        dipte.stability_chart([dipte.axis("cmq", -1, 0, 3)])
+    with pytest.raises(dipte.InputError, match="unknown parameter 'cmx'; did you mean 'cma'"):
+        dipte.stability_chart([dipte.axis("cmx", -1, 0, 3)])
     with pytest.raises(dipte.InputError, match="above the limit max_memory_bytes"):
         dipte.stability_chart([dipte.axis("cma", -1, 0, 100000), dipte.axis("damping_sum", -1, 0, 100000)])
     with pytest.raises(dipte.InputError, match="logarithmic axis 'inertia'"):
@@ -205,6 +205,9 @@ def test_sweep_and_floquet_cli(tmp_path, capsys):
     assert "20 cells" in capsys.readouterr().out
     assert (tmp_path / "s.png").stat().st_size > 10_000
     assert cli.main(["floquet", "--json"]) == 0
+    # The default vehicle with the gravity gradient: period doubling, |phi| of order 10^2.
+    assert '"hill_class": "period_doubling"' in capsys.readouterr().out
+    assert cli.main(["floquet", "--json", "--no-gravity-gradient"]) == 0
     assert '"hill_class": "stable"' in capsys.readouterr().out
 
 

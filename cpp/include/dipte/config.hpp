@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "dipte/model_spec.hpp"
 #include "dipte/sweep.hpp"
 
 namespace dipte {
@@ -19,16 +20,12 @@ struct AxisConfig {
 };
 
 struct Config {
-  // [orbit]
-  double apogee_km = 700, perigee_km = 200;
+  /// Every registry parameter's value ([orbit], [vehicle], [coefficients],
+  /// atmosphere.density_scale) and model.gravity_gradient.
+  ModelParameters model{};
   // [atmosphere]
   std::string profile = "mean";         ///< an embedded name (mean, low, high) or a file path
   std::string interpolation = "pchip";  ///< "pchip" or "linear"
-  double density_scale = 1;
-  // [vehicle]
-  Vehicle vehicle{};
-  // [coefficients]
-  AeroCoefficients coefficients{};
   // [model]
   std::string source = "exact";     ///< "exact" or "fit"
   int fit_samples = 502;
@@ -69,7 +66,12 @@ std::vector<std::pair<std::string, std::string>> config_keys();
 /// below perigee, the profile loadable, both altitudes inside its table. Each message names
 /// the keys. parse_config checks each key alone, so that overrides can follow.
 void check_config(const Config& config);
-/// The chart the configuration describes (loads the profile).
+/// The model the configuration describes (checks it and loads the profile): the one way a
+/// configuration becomes a model, for dipte_sweep, the Python layer and the report alike.
+ModelSpec model_from_config(const Config& config);
+/// The chart options of [sweep].
+SweepOptions sweep_options(const Config& config);
+/// The chart the configuration describes: model_from_config, the axes and sweep_options.
 DipteChartSpec chart_spec(const Config& config);
 /// The density profile the configuration names.
 DensityProfile config_profile(const Config& config);

@@ -13,29 +13,14 @@
 #include "dipte/integrator.hpp"
 #include "dipte/model.hpp"
 #include "dipte/periodic_spline.hpp"
+#include "dipte/periodic_system.hpp"
 
 namespace dipte {
 
-/// T-periodic coefficients d(t) [1/s], d'(t) [1/s^2], k(t) [1/s^2] (any consistent
-/// time unit: the Mathieu case is dimensionless).
-class PeriodicSystem {
+/// The DiPTE pitch model's homogeneous equation as a periodic system (its affine form).
+class ModelSystem final : public AffineSystem {
  public:
-  virtual ~PeriodicSystem() = default;
-  virtual double period() const = 0;
-  virtual void at(double t, double& d, double& d_rate, double& k) const = 0;
-  /// b(t) = -k + d'/2 - d^2/4.
-  double hill(double t) const;
-  /// A short description for reports ("DiPTE model (exact)", "Mathieu a=1 q=0.5", ...).
-  virtual std::string name() const = 0;
-};
-
-/// The DiPTE pitch model as a periodic system.
-class ModelSystem final : public PeriodicSystem {
- public:
-  explicit ModelSystem(PitchModel model) : model_(std::move(model)) {}
-  double period() const override { return model_.period(); }
-  void at(double t, double& d, double& d_rate, double& k) const override;
-  std::string name() const override { return "DiPTE model (" + model_.source().name() + ")"; }
+  explicit ModelSystem(const PitchModel& model) : AffineSystem(model.system()), model_(model) {}
   const PitchModel& model() const { return model_; }
 
  private:
@@ -138,7 +123,9 @@ struct FastOptions {
   bool error_estimate = true;  ///< also propagate on the 2h and 4h grids: Richardson estimate of |delta phi|
 };
 
-/// Fast path for one system (b tabulated at the Gauss nodes of the step grid).
+/// Fast path for one system: an affine system's basis functions tabulated at the Gauss
+/// nodes of the step grid (any other system through the basis {k, d', d^2, d}), the steps
+/// following sqrt(sum_j |w_b[j] f_j(t)|) / theta, as a chart cell's do.
 /// Phi_D follows from Phi_H exactly: Phi_D = exp(int d / 2) L Phi_H L^-1, L = [[1,0],[d(0)/2,1]].
 FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& options = {},
                            double boundary_tolerance = 1e-8);

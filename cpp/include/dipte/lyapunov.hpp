@@ -1,11 +1,14 @@
 #pragma once
 /// Lyapunov's sufficient condition and the paper's reduction of it (SPEC §8):
 /// every solution of beta'' + b beta = 0 is bounded if b >= 0 on [0, T], b not
-/// identically 0, and T int_0^T b dt <= 4. With b = -k + d'/2 - d^2/4,
-///   int_0^T b dt = k1 C_ma + k2 w + k3 w^2,
-///   k1 = -2 (A / l) I1, k2 = (A / 2) [rho v]_0^T, k3 = -(A^2 / 4) I2,
-///   I1 = int rho v^2 dt, I2 = int rho^2 v^2 dt.
-/// k2 vanishes for any T-periodic model; the paper's non-periodic fits make it non-zero.
+/// identically 0, and T int_0^T b dt <= 4. With b = -k + d'/2 - d^2/4 (docs/model.md),
+///   int_0^T b dt = k0 + k1 C_ma + k2 w + k3 w^2,
+///   k1 = -2 (A s / l) I1, k2 = (A s / 2) int (rho v)' dt, k3 = -(A s)^2 / 4 I2,
+///   k0 = -3 sigma int (mu / r^3) cos 2 gamma dt (the gravity gradient; 0 without it),
+///   I1 = int s rho v^2 dt, I2 = int s^2 rho^2 v^2 dt (s the density scale).
+/// The integrals are those of the model's own basis functions, weighted by the model's own
+/// weights. k2 = (A s / 2) [rho v]_0^T vanishes for any T-periodic model; the paper's
+/// non-periodic fits make it non-zero.
 #include <string>
 
 #include "dipte/coefficient_source.hpp"
@@ -15,8 +18,9 @@ namespace dipte {
 
 /// The integrals and coefficients by one quadrature rule.
 struct LyapunovCoefficients {
-  double I1;  ///< int rho v^2 dt [kg/(m s)]
-  double I2;  ///< int rho^2 v^2 dt [kg^2/(m^4 s)]
+  double I1;  ///< int s rho v^2 dt [kg/(m s)]
+  double I2;  ///< int s^2 rho^2 v^2 dt [kg^2/(m^4 s)]
+  double k0;  ///< [1/s]: the part of int b that C_ma and w do not move (gravity gradient)
   double k1;  ///< [1/s]: per unit C_ma
   double k2;  ///< [1/s]: per unit w
   double k3;  ///< [1/s]: per unit w^2

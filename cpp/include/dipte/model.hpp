@@ -1,22 +1,34 @@
 #pragma once
-/// The pitch model (SPEC §5-8): aerodynamic moments, the damping d(t) and stiffness k(t)
-/// of alpha'' = d alpha' + k alpha + theta'', Hill's b(t) and the forcing, from any
-/// coefficient source. SI units; angles in rad.
+/// The DiPTE pitch model (docs/model.md): aerodynamic moments and the gravity-gradient
+/// torque as one affine system over functions of time tabulated from a coefficient source.
+/// This header is the only place the model's physics is written: every path (Floquet at a
+/// point, charts, margins, the Lyapunov reduction, pitch histories) takes its weights.
+/// SI units; angles in rad.
 #include <memory>
 
 #include <Eigen/Core>
 
 #include "dipte/coefficient_source.hpp"
 #include "dipte/forcing.hpp"
+#include "dipte/periodic_system.hpp"
 
 namespace dipte {
 
-/// The vehicle. Defaults: the DiPTE 3U CubeSat (SPEC §10-11).
+/// The vehicle. Defaults: the DiPTE 3U CubeSat, 4 kg as a uniform 0.1 x 0.1 x 0.3405 m box
+/// flown long axis first. Body axes: x along the flow at alpha = 0, y the pitch axis (orbit
+/// normal), z completing the triad.
 struct Vehicle {
-  double reference_area = 0.01;   ///< S_ref [m^2]
-  double reference_length = 0.1;  ///< l_ref [m]
-  double inertia = 0.042;         ///< J, transverse moment of inertia [kg m^2]
+  double reference_area = 0.01;       ///< S_ref [m^2]
+  double reference_length = 0.1;      ///< l_ref [m]
+  double inertia = 0.042;             ///< J = I_yy, pitch moment of inertia [kg m^2]
+  double inertia_xx = 0.02 / 3;       ///< I_xx, about the flow axis [kg m^2]: 4 (0.1^2 + 0.1^2) / 12
+  double inertia_zz = 0.042;          ///< I_zz [kg m^2]
+  /// sigma = (I_zz - I_xx) / J [-]: > 0 (a long body flown along track) destabilises.
+  double sigma() const { return (inertia_zz - inertia_xx) / inertia; }
 };
+/// Throws InputError unless S, l and the inertias are finite and > 0 and the inertias
+/// satisfy the triangle inequalities of a rigid body (|I_zz - I_xx| <= J <= I_xx + I_zz).
+void validate(const Vehicle& vehicle);
 
 /// Non-dimensional pitch coefficients [-]. Only the sum w = C_mq + C_madot enters d(t).
 struct AeroCoefficients {
@@ -26,51 +38,108 @@ struct AeroCoefficients {
   double damping_sum() const { return cmq + cmadot; }  ///< w
 };
 
+/// What the model includes besides the vehicle.
+struct ModelOptions {
+  Forcing forcing = Forcing::kepler;  ///< theta'' (none: the homogeneous equation, no f_g either)
+  bool rate_coupling = false;         ///< add M_q phi_v' to the forcing
+  bool gravity_gradient = true;       ///< the gravity-gradient torque (false: the paper's model)
+  double density_scale = 1;           ///< rho -> density_scale rho [-]
+};
+
+/// The DiPTE model's functions of time over one orbit, from a coefficient source
+/// (P = rho v^2, Q = rho v, mu / r^3 with r = p / (1 + e cos nu) and the flight-path angle
+/// gamma from the source's true anomaly):
+///   0 P [kg/(m s^2)], 1 Q' [kg/(m^2 s^2)], 2 Q^2 [kg^2/(m^4 s^2)], 3 G = (mu/r^3) cos 2 gamma [1/s^2]
+///   (b needs these four), 4 Q [kg/(m^2 s)] (d needs it), 5 (mu/r^3) sin 2 gamma [1/s^2],
+///   6 theta'' of the kepler forcing, 7 theta'' of the paper forcing [rad/s^2], 8 Q phi_v'.
+class OrbitBasis final : public BasisFunctions {
+ public:
+  enum Index { P, Q_rate, Q_squared, G, Q, H, theta_kepler, theta_paper, Q_phi_rate, count };
+  explicit OrbitBasis(std::shared_ptr<const CoefficientSource> source);
+  double period() const override { return source_->orbit().period(); }
+  int size() const override { return count; }
+  int hill_size() const override { return 4; }
+  int floquet_size() const override { return 5; }
+  void evaluate(double t, double* f) const override;
+  std::string name() const override { return "DiPTE model (" + source_->name() + ")"; }
+  const CoefficientSource& source() const { return *source_; }
+  std::shared_ptr<const CoefficientSource> source_ptr() const { return source_; }
+
+ private:
+  std::shared_ptr<const CoefficientSource> source_;
+};
+
+/// The model's weights over OrbitBasis: the system's (b, d, d', k, f) and the moments
+/// reported beside them. With A = S l^2 / (4 J), s the density scale:
+///   d = A s w Q, k = (2 A s C_ma / l) P + 3 sigma G, b = -k + d'/2 - d^2/4,
+///   f = theta'' - (3 sigma / 2) H (+ A s C_mq Q phi_v' with rate coupling).
+struct ModelWeights {
+  Weights system;
+  Weights::Row pitch_rate_moment{};   ///< M_q [1/s]
+  Weights::Row alpha_rate_moment{};   ///< M_adot [1/s]
+  Weights::Row alpha_moment{};        ///< M_a, the aerodynamic stiffness [1/s^2]
+  Weights::Row gravity_stiffness{};   ///< k_g [1/s^2]
+  Weights::Row gravity_forcing{};     ///< f_g [rad/s^2]
+};
+/// Throws InputError for an invalid vehicle, non-finite coefficients or a density scale <= 0.
+ModelWeights model_weights(const Vehicle& vehicle, const AeroCoefficients& coefficients,
+                           const ModelOptions& options);
+
 /// Everything the pitch equation needs at one time.
 struct PitchCoefficients {
-  double pitch_rate_moment;   ///< M_q = A C_mq rho v [1/s]
-  double alpha_rate_moment;   ///< M_adot = A C_madot rho v [1/s]
-  double alpha_moment;        ///< M_a = k [1/s^2]
-  double damping;             ///< d = M_q + M_adot = A w rho v [1/s]
-  double damping_rate;        ///< d' = A w (rho' v + rho v') [1/s^2]
-  double stiffness;           ///< k = (2 A C_ma / l) rho v^2 [1/s^2]
+  double pitch_rate_moment;   ///< M_q = A s C_mq rho v [1/s]
+  double alpha_rate_moment;   ///< M_adot = A s C_madot rho v [1/s]
+  double alpha_moment;        ///< M_a = (2 A s C_ma / l) rho v^2 [1/s^2]
+  double gravity_stiffness;   ///< k_g = 3 sigma (mu / r^3) cos 2 gamma [1/s^2] (0 when off)
+  double gravity_forcing;     ///< f_g = -(3 sigma / 2)(mu / r^3) sin 2 gamma [rad/s^2] (0 when off)
+  double damping;             ///< d = M_q + M_adot [1/s]
+  double damping_rate;        ///< d' [1/s^2]
+  double stiffness;           ///< k = M_a + k_g [1/s^2]
   double hill;                ///< b = -k + d'/2 - d^2/4 [1/s^2]
-  double forcing;             ///< theta'' [rad/s^2] (plus M_q phi_v' with rate coupling)
+  double forcing;             ///< theta'' + f_g [rad/s^2] (plus M_q phi_v' with rate coupling)
 };
 
 /// The same at many times, one array per quantity.
 struct PitchCoefficientArrays {
-  Eigen::ArrayXd pitch_rate_moment, alpha_rate_moment, alpha_moment, damping, damping_rate,
-      stiffness, hill, forcing;
+  Eigen::ArrayXd pitch_rate_moment, alpha_rate_moment, alpha_moment, gravity_stiffness, gravity_forcing,
+      damping, damping_rate, stiffness, hill, forcing;
 };
 
 class PitchModel {
  public:
-  /// Throws InputError for non-finite values or S, l, J <= 0.
+  /// Throws InputError for an invalid vehicle, non-finite coefficients or density scale <= 0.
   PitchModel(std::shared_ptr<const CoefficientSource> source, Vehicle vehicle = {},
-             AeroCoefficients coefficients = {}, Forcing forcing = Forcing::kepler,
-             bool rate_coupling = false);
+             AeroCoefficients coefficients = {}, ModelOptions options = {});
 
   PitchCoefficients at(double t) const;
   PitchCoefficientArrays at_times(const Eigen::Ref<const Eigen::ArrayXd>& t) const;
-  double period() const { return source_->orbit().period(); }  ///< T [s]
-  /// A = S l^2 / (4 J) [m^2/kg]: d = A w rho v.
-  double area_factor() const { return area_factor_; }
+  double period() const { return basis_->period(); }  ///< T [s]
+  /// A = S l^2 / (4 J) [m^2/kg]: d = A s w rho v.
+  double area_factor() const;
 
-  const CoefficientSource& source() const { return *source_; }
-  std::shared_ptr<const CoefficientSource> source_ptr() const { return source_; }
+  /// The pitch equation as an affine system (forcing included; Floquet ignores it).
+  const AffineSystem& system() const { return *system_; }
+  std::shared_ptr<const AffineSystem> system_ptr() const { return system_; }
+  const ModelWeights& weights() const { return weights_; }
+  const OrbitBasis& basis() const { return *basis_; }
+  std::shared_ptr<const OrbitBasis> basis_ptr() const { return basis_; }
+  const CoefficientSource& source() const { return basis_->source(); }
+  std::shared_ptr<const CoefficientSource> source_ptr() const { return basis_->source_ptr(); }
   const Vehicle& vehicle() const { return vehicle_; }
   const AeroCoefficients& coefficients() const { return coefficients_; }
-  Forcing forcing() const { return forcing_; }
-  bool rate_coupling() const { return rate_coupling_; }
+  const ModelOptions& options() const { return options_; }
+  Forcing forcing() const { return options_.forcing; }
+  bool rate_coupling() const { return options_.rate_coupling; }
+  bool gravity_gradient() const { return options_.gravity_gradient; }
+  double density_scale() const { return options_.density_scale; }
 
  private:
-  std::shared_ptr<const CoefficientSource> source_;
+  std::shared_ptr<const OrbitBasis> basis_;
   Vehicle vehicle_;
   AeroCoefficients coefficients_;
-  Forcing forcing_;
-  bool rate_coupling_;
-  double area_factor_;
+  ModelOptions options_;
+  ModelWeights weights_;
+  std::shared_ptr<const AffineSystem> system_;
 };
 
 }  // namespace dipte

@@ -11,14 +11,16 @@
 
 #include "dipte/coefficient_source.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/family.hpp"
 #include "dipte/floquet.hpp"
-#include "dipte/model.hpp"
+#include "dipte/model_spec.hpp"
 
 namespace dipte {
 
-/// One axis of a chart: a parameter name and its values (any order, finite).
-/// DiPTE charts: "cma" [-], "damping_sum" (w = C_mq + C_madot) [-], "inertia" [kg m^2],
-/// "density_scale" [-], "perigee_km" [km], "apogee_km" [km]. Mathieu charts: "a", "q".
+/// One axis of a chart: a parameter name and its values (any order, finite). DiPTE charts
+/// take any registry parameter (parameters.hpp: cma, damping_sum, inertia, sigma,
+/// density_scale, perigee_km, apogee_km, ...); Mathieu charts "a" and "q"; other systems
+/// "stiffness_scale" and "damping_scale".
 struct SweepAxis {
   std::string name;
   std::vector<double> values;
@@ -33,23 +35,22 @@ enum class SweepPath { fast, cvode };
 SweepPath parse_sweep_path(const std::string& name);  ///< "fast" or "cvode"
 std::string to_string(SweepPath path);
 
-/// A DiPTE chart: the model of SPEC §10 with some parameters swept. Parameters not on an
-/// axis take the base values below.
-struct DipteChartSpec {
-  double apogee_km = 700, perigee_km = 200;
-  DensityProfile profile = DensityProfile::embedded();
-  std::string source = "exact";            ///< "exact" or "fit"
-  FitSourceOptions fit{};                  ///< used when source == "fit"
-  Vehicle vehicle{};
-  AeroCoefficients coefficients{};         ///< base C_mq, C_madot, C_ma; w = C_mq + C_madot
-  double density_scale = 1;                ///< rho -> density_scale rho
-  std::vector<SweepAxis> axes{linear_axis("cma", -10, 0, 101), linear_axis("damping_sum", -50, 0, 101)};
+/// How a chart is computed (every family).
+struct SweepOptions {
   SweepPath path = SweepPath::fast;
   FastOptions fast{0.05, 1000, true};
   IntegratorOptions cvode{Method::adams, 1e-12, 1e-14, 1000000};
   double boundary_tolerance = 1e-8;        ///< | |phi| - 1 | below this: class boundary
   std::size_t max_memory_bytes = std::size_t(4) << 30;  ///< refuse larger charts before allocating
   int threads = 0;                         ///< 0: OpenMP's default
+};
+
+/// A DiPTE chart: the model with some registry parameters (parameters.hpp) on axes; the
+/// rest take the model's values.
+struct DipteChartSpec {
+  ModelSpec model{};
+  std::vector<SweepAxis> axes{linear_axis("cma", -10, 0, 101), linear_axis("damping_sum", -50, 0, 101)};
+  SweepOptions options{};
 };
 
 /// Every cell of a chart, C order over the axes (last axis fastest).
@@ -81,17 +82,18 @@ class Cancelled : public Error {
 /// Bytes a chart of `cells` cells needs (checked against max_memory_bytes first).
 std::size_t chart_bytes(std::size_t cells);
 
+/// The chart of any family over its parameters: cells grouped by the values of the
+/// re-tabulating parameters (one basis, step grid and table per group), then every cell of a
+/// group only a set of weights. Bit-identical for any thread count.
+ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes, const SweepOptions& options = {},
+                  const SweepProgress& progress = {});
+
 ChartResult sweep_dipte(const DipteChartSpec& spec, const SweepProgress& progress = {});
 
-/// A Mathieu chart over axes "a" and "q" (both required, in either order).
+/// A Mathieu chart over axes "a" and "q".
 struct MathieuChartSpec {
   std::vector<SweepAxis> axes{linear_axis("a", 0, 20, 201), linear_axis("q", 0, 10, 101)};
-  SweepPath path = SweepPath::fast;
-  FastOptions fast{0.05, 64, true};
-  IntegratorOptions cvode{Method::adams, 1e-12, 1e-14, 1000000};
-  double boundary_tolerance = 1e-8;
-  std::size_t max_memory_bytes = std::size_t(4) << 30;
-  int threads = 0;
+  SweepOptions options{SweepPath::fast, FastOptions{0.05, 64, true}};
 };
 ChartResult sweep_mathieu(const MathieuChartSpec& spec, const SweepProgress& progress = {});
 

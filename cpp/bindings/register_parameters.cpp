@@ -1,0 +1,110 @@
+#include <pybind11/stl.h>
+
+#include "dipte/errors.hpp"
+#include "dipte/model_spec.hpp"
+#include "dipte/parameters.hpp"
+#include "register.hpp"
+
+namespace py = pybind11;
+using namespace py::literals;
+
+namespace dipte::bindings {
+
+void register_parameters(py::module_& m) {
+  py::class_<ModelSpec>(m, "ModelSpec",
+                        "Everything that defines a DiPTE model: orbit altitudes [km], profile, coefficient source, "
+                        "vehicle, coefficients and the torques included. Read and change parameters by registry "
+                        "name with get/set.")
+      .def(py::init([](double apogee_km, double perigee_km, const DensityProfile& profile, const std::string& source,
+                       const Vehicle& vehicle, const AeroCoefficients& coefficients, const std::string& forcing,
+                       bool rate_coupling, bool gravity_gradient, double density_scale, int fit_samples,
+                       const std::string& fit_sampling) {
+             ModelSpec s;
+             s.apogee_km = apogee_km, s.perigee_km = perigee_km;
+             s.profile = profile, s.source = source;
+             s.vehicle = vehicle, s.coefficients = coefficients;
+             s.options = ModelOptions{parse_forcing(forcing), rate_coupling, gravity_gradient, density_scale};
+             s.fit.samples = fit_samples;
+             s.fit.sampling = parse_sampling(fit_sampling);
+             model_parameter("apogee_km").check(apogee_km, "ModelSpec");
+             model_parameter("perigee_km").check(perigee_km, "ModelSpec");
+             (void)model_weights(s.vehicle, s.coefficients, s.options);
+             return s;
+           }),
+           "apogee_km"_a = 700.0, "perigee_km"_a = 200.0, "profile"_a = DensityProfile::embedded(),
+           "source"_a = "exact", "vehicle"_a = Vehicle{}, "coefficients"_a = AeroCoefficients{},
+           "forcing"_a = "kepler", "rate_coupling"_a = false, "gravity_gradient"_a = true, "density_scale"_a = 1.0,
+           "fit_samples"_a = 502, "fit_sampling"_a = "uniform")
+      .def_readonly("apogee_km", &ModelSpec::apogee_km, "[km]")
+      .def_readonly("perigee_km", &ModelSpec::perigee_km, "[km]")
+      .def_readonly("profile", &ModelSpec::profile)
+      .def_readonly("source", &ModelSpec::source)
+      .def_readonly("vehicle", &ModelSpec::vehicle)
+      .def_readonly("coefficients", &ModelSpec::coefficients)
+      .def_property_readonly("forcing", [](const ModelSpec& s) { return to_string(s.options.forcing); })
+      .def_property_readonly("rate_coupling", [](const ModelSpec& s) { return s.options.rate_coupling; })
+      .def_property_readonly("gravity_gradient", [](const ModelSpec& s) { return s.options.gravity_gradient; })
+      .def_property_readonly("density_scale", [](const ModelSpec& s) { return s.options.density_scale; }, "[-]")
+      .def_property_readonly("fit_samples", [](const ModelSpec& s) { return s.fit.samples; })
+      .def_property_readonly("fit_sampling", [](const ModelSpec& s) { return to_string(s.fit.sampling); })
+      .def("get", [](const ModelSpec& s, const std::string& name) { return model_parameter(name).get(s); }, "name"_a,
+           "A registry parameter's value (in its unit: see parameters()).")
+      .def("with_values",
+           [](const ModelSpec& s, const py::kwargs& values) {
+             ModelSpec out = s;
+             for (const auto& [k, v] : values) {
+               const std::string name = py::str(k);
+               const Parameter& p = model_parameter(name);
+               const double x = v.cast<double>();
+               p.check(x, "ModelSpec.with_values");
+               p.set(out, x);
+             }
+             (void)model_weights(out.vehicle, out.coefficients, out.options);
+             return out;
+           },
+           "A copy with registry parameters set as a chart axis sets them (e.g. with_values(cma=-3, sigma=0)).")
+      .def("with_options",
+           [](const ModelSpec& s, std::optional<std::string> forcing, std::optional<bool> gravity_gradient,
+              std::optional<std::string> source, std::optional<DensityProfile> profile, std::optional<std::string> fit_sampling) {
+             ModelSpec out = s;
+             if (forcing) out.options.forcing = parse_forcing(*forcing);
+             if (gravity_gradient) out.options.gravity_gradient = *gravity_gradient;
+             if (source) out.source = *source;
+             if (profile) out.profile = *profile;
+             if (fit_sampling) out.fit.sampling = parse_sampling(*fit_sampling);
+             return out;
+           },
+           "forcing"_a = py::none(), "gravity_gradient"_a = py::none(), "source"_a = py::none(),
+           "profile"_a = py::none(), "fit_sampling"_a = py::none(),
+           "A copy with the forcing ('kepler', 'paper', 'none'), the gravity gradient, the source ('exact', "
+           "'fit'), the density profile or the fit's sampling ('uniform', 'paper') changed.")
+      .def("__repr__", [](const ModelSpec& s) {
+        std::string out = "ModelSpec(";
+        for (const auto& p : model_parameters()) out += p.name + "=" + format_value(p.get(s)) + ", ";
+        return out + "source=" + s.source + ", gravity_gradient=" + (s.options.gravity_gradient ? "True" : "False") +
+               ", forcing=" + to_string(s.options.forcing) + ")";
+      });
+  m.def("make_pitch_model", &make_pitch_model, "spec"_a, "The spec's PitchModel (its source built over its orbit).");
+  m.def("spec_orbit", &spec_orbit, "spec"_a);
+
+  py::class_<Parameter>(m, "Parameter", "One entry of the parameter registry.")
+      .def_readonly("name", &Parameter::name)
+      .def_readonly("symbol", &Parameter::symbol)
+      .def_readonly("unit", &Parameter::unit)
+      .def_readonly("description", &Parameter::description)
+      .def_readonly("config_key", &Parameter::config_key, "'section.key', or '' when derived")
+      .def_readonly("low", &Parameter::low)
+      .def_readonly("high", &Parameter::high)
+      .def_readonly("low_open", &Parameter::low_open)
+      .def_readonly("high_open", &Parameter::high_open)
+      .def_readonly("retabulates", &Parameter::retabulates)
+      .def_property_readonly("range_text", &Parameter::range_text)
+      .def_property_readonly("label", &Parameter::label, "'C_ma [-]' style plot label")
+      .def_property_readonly("default", [](const Parameter& p) { return p.get(ModelParameters{}); })
+      .def("__repr__", [](const Parameter& p) { return "Parameter(" + p.name + ", " + p.label() + ", " + p.range_text() + ")"; });
+  m.def("parameters", &model_parameters, py::return_value_policy::reference, "The parameter registry.");
+  m.def("parameter", &model_parameter, "name"_a, py::return_value_policy::reference);
+  m.def("parameters_markdown", &parameters_markdown, "The registry as a Markdown table (docs/parameters.md).");
+}
+
+}  // namespace dipte::bindings

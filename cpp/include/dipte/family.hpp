@@ -1,0 +1,106 @@
+#pragma once
+/// A family of affine periodic systems indexed by named parameters: what a chart sweeps and
+/// a stability margin searches. The DiPTE family takes its parameters from the registry
+/// (parameters.hpp); the Mathieu family has a and q; any other periodic system is charted
+/// over scale factors of its damping and stiffness.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dipte/model_spec.hpp"
+#include "dipte/periodic_system.hpp"
+
+namespace dipte {
+
+class SystemFamily {
+ public:
+  virtual ~SystemFamily() = default;
+  /// The parameters, in a fixed order, and their base values (the design point).
+  virtual std::vector<std::string> parameter_names() const = 0;
+  virtual std::vector<double> base_values() const = 0;
+  /// Throws InputError naming `where` unless `value` is valid for parameter i.
+  virtual void check(int i, double value, const std::string& where) const = 0;
+  /// Whether parameter i changes the basis functions (a new tabulation).
+  virtual bool retabulates(int i) const = 0;
+  /// The basis at these values (only the re-tabulating parameters matter) and the weights.
+  virtual std::shared_ptr<const BasisFunctions> basis(const std::vector<double>& values) const = 0;
+  virtual Weights weights(const std::vector<double>& values) const = 0;
+  /// Every input that defines the family, as text (chart metadata).
+  virtual std::vector<std::pair<std::string, std::string>> inputs() const = 0;
+  /// "dipte", "mathieu" or "system".
+  virtual std::string kind() const = 0;
+  /// Index of a parameter name; InputError listing the valid names otherwise.
+  int index(const std::string& name) const;
+  /// The system at these values.
+  AffineSystem system(const std::vector<double>& values) const;
+};
+
+/// The DiPTE model (every registry parameter), homogeneous (forcing plays no part in Floquet).
+class DipteFamily final : public SystemFamily {
+ public:
+  explicit DipteFamily(ModelSpec spec);
+  /// The family of one model's source: orbit parameters cannot vary (InputError if asked).
+  explicit DipteFamily(const PitchModel& model);
+  std::vector<std::string> parameter_names() const override;
+  std::vector<double> base_values() const override;
+  void check(int i, double value, const std::string& where) const override;
+  bool retabulates(int i) const override;
+  std::shared_ptr<const BasisFunctions> basis(const std::vector<double>& values) const override;
+  Weights weights(const std::vector<double>& values) const override;
+  std::vector<std::pair<std::string, std::string>> inputs() const override;
+  std::string kind() const override { return "dipte"; }
+  /// The parameters at these values.
+  ModelParameters parameters_at(const std::vector<double>& values) const;
+  const ModelSpec& spec() const { return spec_; }
+
+ private:
+  ModelSpec spec_;
+  std::vector<double> base_;                     // the registry's values at spec_
+  std::shared_ptr<const BasisFunctions> fixed_;  // set when built from a model
+};
+
+/// x'' + (a - 2 q cos 2t) x = 0: b = a f_0 + q f_1 with f_0 = 1, f_1 = -2 cos 2t; T = pi.
+class MathieuFamily final : public SystemFamily {
+ public:
+  MathieuFamily(double a = 0, double q = 0);
+  std::vector<std::string> parameter_names() const override { return {"a", "q"}; }
+  std::vector<double> base_values() const override { return {a_, q_}; }
+  void check(int i, double value, const std::string& where) const override;
+  bool retabulates(int) const override { return false; }
+  std::shared_ptr<const BasisFunctions> basis(const std::vector<double>&) const override { return basis_; }
+  Weights weights(const std::vector<double>& values) const override;
+  std::vector<std::pair<std::string, std::string>> inputs() const override;
+  std::string kind() const override { return "mathieu"; }
+
+ private:
+  double a_, q_;
+  std::shared_ptr<const BasisFunctions> basis_;
+};
+
+/// Any periodic system with its stiffness and damping scaled: k -> s_k k, d -> s_d d, so
+/// b = -s_k k + (s_d / 2) d' - (s_d^2 / 4) d^2 over the basis {k, d', d^2, d}. Parameters
+/// "stiffness_scale" and "damping_scale" (base 1 and 1: the system itself).
+class ScaledFamily final : public SystemFamily {
+ public:
+  explicit ScaledFamily(std::shared_ptr<const PeriodicSystem> system);
+  std::vector<std::string> parameter_names() const override { return {"stiffness_scale", "damping_scale"}; }
+  std::vector<double> base_values() const override { return {1, 1}; }
+  void check(int i, double value, const std::string& where) const override;
+  bool retabulates(int) const override { return false; }
+  std::shared_ptr<const BasisFunctions> basis(const std::vector<double>&) const override { return basis_; }
+  Weights weights(const std::vector<double>& values) const override;
+  std::vector<std::pair<std::string, std::string>> inputs() const override;
+  std::string kind() const override { return "system"; }
+
+ private:
+  std::shared_ptr<const BasisFunctions> basis_;
+};
+
+/// The basis {k, d', d^2, d} of any periodic system (hill_size 3, floquet_size 4), and
+/// the weights that give back the system itself: the fast path's view of a system that is
+/// not affine already.
+std::shared_ptr<const BasisFunctions> system_basis(std::shared_ptr<const PeriodicSystem> system);
+Weights unit_system_weights();
+
+}  // namespace dipte

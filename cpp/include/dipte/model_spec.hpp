@@ -1,0 +1,37 @@
+#pragma once
+/// Everything that defines a DiPTE model: orbit, atmosphere, coefficient source, vehicle,
+/// coefficients and the torques included. The configuration becomes one of these
+/// (model_from_config in config.hpp); charts, margins, reports and dipte_sweep build their
+/// models from it, so they cannot disagree.
+#include <memory>
+#include <string>
+
+#include "dipte/atmosphere.hpp"
+#include "dipte/coefficient_source.hpp"
+#include "dipte/model.hpp"
+
+namespace dipte {
+
+/// The values the parameter registry reads and writes (cheap to copy: no profile).
+struct ModelParameters {
+  double apogee_km = 700;    ///< apogee altitude [km]
+  double perigee_km = 200;   ///< perigee altitude [km]
+  Vehicle vehicle{};
+  AeroCoefficients coefficients{};
+  ModelOptions options{};
+};
+
+struct ModelSpec : ModelParameters {
+  DensityProfile profile = DensityProfile::embedded();
+  std::string source = "exact";  ///< coefficient source: "exact" or "fit"
+  FitSourceOptions fit{};        ///< used when source == "fit"
+};
+
+/// The orbit of the spec's altitudes.
+Orbit spec_orbit(const ModelSpec& spec);
+/// The coefficient source the spec names over its orbit (InputError for an unknown name).
+std::shared_ptr<const CoefficientSource> make_source(const ModelSpec& spec);
+/// The spec's pitch model (with its forcing); make_source and the spec's parameters.
+PitchModel make_pitch_model(const ModelSpec& spec);
+
+}  // namespace dipte

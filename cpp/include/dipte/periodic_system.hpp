@@ -1,0 +1,79 @@
+#pragma once
+/// T-periodic coefficients of the linear pitch equation alpha'' = d alpha' + k alpha + f
+/// (docs/model.md, "Hill's equation"): the interface every Floquet path and every chart
+/// takes, and the one representation of a model in dipte, an affine system: every
+/// coefficient a weighted sum of basis functions of time tabulated once,
+///   b(t) = sum_j w_b[j] f_j(t),  d(t) = sum_j w_d[j] f_j(t),  ...
+/// Parameters (C_ma, w, J, sigma, a density scale, Mathieu's a and q) only change the
+/// weights; a new torque is one more basis function and its weights.
+#include <array>
+#include <memory>
+#include <string>
+
+namespace dipte {
+
+/// Any T-periodic d(t) [1/s], d'(t) [1/s^2], k(t) [1/s^2] (any consistent time unit: the
+/// Mathieu case is dimensionless). Subclass it (also from Python) for other vehicles.
+class PeriodicSystem {
+ public:
+  virtual ~PeriodicSystem() = default;
+  virtual double period() const = 0;
+  virtual void at(double t, double& d, double& d_rate, double& k) const = 0;
+  /// b(t) = -k + d'/2 - d^2/4.
+  virtual double hill(double t) const;
+  /// A short description for reports ("DiPTE model (exact)", "Mathieu a=1 q=0.5", ...).
+  virtual std::string name() const = 0;
+};
+
+/// The largest number of basis functions of an affine system.
+inline constexpr int kMaxBasis = 10;
+
+/// T-periodic functions of time f_j(t), j < size(), evaluated together. Ordered so that
+/// Hill's b(t) needs only the first hill_size() of them and d(t) only the first
+/// floquet_size() (what a chart tabulates); the rest serve the forcing and diagnostics.
+class BasisFunctions {
+ public:
+  virtual ~BasisFunctions() = default;
+  virtual double period() const = 0;
+  virtual int size() const = 0;          ///< <= kMaxBasis
+  virtual int hill_size() const = 0;     ///< <= 4 (the fast path's kernel)
+  virtual int floquet_size() const = 0;  ///< >= hill_size(), <= 8
+  virtual void evaluate(double t, double* f) const = 0;  ///< f[0 .. size())
+  virtual std::string name() const = 0;
+};
+
+/// The weights of each coefficient over a basis: coefficient(t) = sum_j row[j] f_j(t).
+struct Weights {
+  using Row = std::array<double, kMaxBasis>;
+  Row hill{};          ///< b [1/s^2]
+  Row damping{};       ///< d [1/s]
+  Row damping_rate{};  ///< d' [1/s^2]
+  Row stiffness{};     ///< k [1/s^2]
+  Row forcing{};       ///< f [rad/s^2]
+};
+
+/// sum_{j < n} row[j] f[j], always in the order j = 0, 1, ... (the kernels' order too).
+double weighted_sum(const Weights::Row& row, const double* f, int n);
+
+/// A basis and its weights: the one model every path takes.
+class AffineSystem : public PeriodicSystem {
+ public:
+  /// Throws InputError when a weight is not finite, or b or d weights a function beyond
+  /// hill_size() or floquet_size().
+  AffineSystem(std::shared_ptr<const BasisFunctions> basis, Weights weights);
+  double period() const override { return basis_->period(); }
+  void at(double t, double& d, double& d_rate, double& k) const override;
+  double hill(double t) const override;
+  /// The forcing f(t) [rad/s^2] of alpha'' = d alpha' + k alpha + f.
+  double forcing(double t) const;
+  std::string name() const override { return basis_->name(); }
+  const BasisFunctions& basis() const { return *basis_; }
+  std::shared_ptr<const BasisFunctions> basis_ptr() const { return basis_; }
+  const Weights& weights() const { return weights_; }
+
+ private:
+  std::shared_ptr<const BasisFunctions> basis_;
+  Weights weights_;
+};
+
+}  // namespace dipte

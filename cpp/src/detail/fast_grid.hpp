@@ -1,0 +1,37 @@
+#pragma once
+// The fast path for affine systems, shared by floquet_fast, the charts and the stability
+// margins: one step grid and table per basis (designed from bounds on the weights), then
+// any number of cells, kLanes at a time, each cell only a set of weights.
+#include <optional>
+#include <vector>
+
+#include "detail/magnus.hpp"
+#include "dipte/floquet.hpp"
+#include "dipte/periodic_system.hpp"
+
+namespace dipte::detail {
+
+struct FastGrid {
+  MagnusTable table;                // the first floquet_size() basis functions at the Gauss nodes
+  std::optional<ErrorGrids> grids;  // the 2h and 4h grids, when the estimate is on
+  std::vector<double> integral;     // int_0^T f_j dt by 2-point Gauss on the grid, j < floquet_size()
+  int hill_size = 0;
+};
+
+// bound[j] >= |w_b[j]| for every cell the grid will serve: the steps follow
+// sqrt(sum_j bound[j] |f_j(t)|) / theta.
+FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const FastOptions& options);
+
+struct FastCell {
+  double phi;               // tr(Phi_H) / 2 (+inf when the propagator overflowed)
+  double estimate;          // error estimate of phi (nan when off)
+  double min_hill;          // min b over the Gauss nodes
+  double damping_integral;  // int_0^T d dt
+  double hill_integral;     // int_0^T b dt
+  double monodromy[4];      // Phi_H, row major
+};
+
+// n <= kLanes cells with the given weights.
+void fast_cells(const FastGrid& grid, const Weights* const* weights, int n, FastCell* out);
+
+}  // namespace dipte::detail

@@ -1,0 +1,209 @@
+#include "dipte/family.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dipte/errors.hpp"
+#include "dipte/parameters.hpp"
+
+namespace dipte {
+
+int SystemFamily::index(const std::string& name) const {
+  const std::vector<std::string> names = parameter_names();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  std::string list, suggestion = nearest_name(name, names);
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  for (const auto& p : model_parameters()) {  // a symbol ("J", "C_ma") names its parameter
+    if (p.symbol == name && std::find(names.begin(), names.end(), p.name) != names.end()) suggestion = p.name;
+  }
+  throw InputError(kind() + " model: unknown parameter '" + name + "'; did you mean '" + suggestion +
+                   "'? (valid: " + list + ")");
+}
+
+AffineSystem SystemFamily::system(const std::vector<double>& values) const {
+  return AffineSystem(basis(values), weights(values));
+}
+
+// --- DiPTE -------------------------------------------------------------------------------
+
+namespace {
+
+std::vector<double> registry_values(const ModelParameters& m) {
+  std::vector<double> v;
+  for (const auto& p : model_parameters()) v.push_back(p.get(m));
+  return v;
+}
+
+}  // namespace
+
+DipteFamily::DipteFamily(ModelSpec spec) : spec_(std::move(spec)), base_(registry_values(spec_)) {
+  (void)model_weights(spec_.vehicle, spec_.coefficients, spec_.options);  // validates the base point
+}
+
+DipteFamily::DipteFamily(const PitchModel& model) : fixed_(model.basis_ptr()) {
+  spec_.apogee_km = model.source().orbit().apogee_altitude() / 1e3;
+  spec_.perigee_km = model.source().orbit().perigee_altitude() / 1e3;
+  spec_.source = model.source().name();
+  spec_.vehicle = model.vehicle();
+  spec_.coefficients = model.coefficients();
+  spec_.options = model.options();
+  base_ = registry_values(spec_);
+}
+
+std::vector<std::string> DipteFamily::parameter_names() const {
+  std::vector<std::string> names;
+  for (const auto& p : model_parameters()) names.push_back(p.name);
+  return names;
+}
+
+std::vector<double> DipteFamily::base_values() const { return base_; }
+
+void DipteFamily::check(int i, double value, const std::string& where) const {
+  const Parameter& p = model_parameters().at(i);
+  p.check(value, where);
+  // The other altitude at its base value: a chart with both on axes meets the rest in basis().
+  if (p.name == "apogee_km" && value < spec_.perigee_km) {
+    throw InputError(where + ": apogee_km = " + format_value(value) + " is below perigee_km = " +
+                     format_value(spec_.perigee_km));
+  }
+  if (p.name == "perigee_km" && value > spec_.apogee_km) {
+    throw InputError(where + ": perigee_km = " + format_value(value) + " is above apogee_km = " +
+                     format_value(spec_.apogee_km));
+  }
+  if (fixed_ && p.retabulates) {
+    throw InputError(where + ": " + p.name + " changes the orbit, which a family built from one model's "
+                     "coefficient source cannot; build it from a ModelSpec");
+  }
+}
+
+bool DipteFamily::retabulates(int i) const { return model_parameters().at(i).retabulates; }
+
+ModelParameters DipteFamily::parameters_at(const std::vector<double>& values) const {
+  ModelParameters s = spec_;
+  const auto& registry = model_parameters();
+  // Only the values that differ from the base are set: a setter such as the inertia's
+  // (which scales I_xx and I_zz) then leaves the design point's vehicle bit for bit.
+  for (std::size_t i = 0; i < registry.size(); ++i) {
+    if (values[i] != base_[i]) registry[i].set(s, values[i]);
+  }
+  return s;
+}
+
+std::shared_ptr<const BasisFunctions> DipteFamily::basis(const std::vector<double>& values) const {
+  if (fixed_) return fixed_;
+  ModelSpec s = spec_;
+  static_cast<ModelParameters&>(s) = parameters_at(values);
+  if (s.apogee_km < s.perigee_km) {
+    throw InputError("apogee_km = " + format_value(s.apogee_km) + " is below perigee_km = " +
+                     format_value(s.perigee_km) + " (apogee altitude must be >= perigee altitude)");
+  }
+  return std::make_shared<OrbitBasis>(make_source(s));
+}
+
+Weights DipteFamily::weights(const std::vector<double>& values) const {
+  const ModelParameters s = parameters_at(values);
+  ModelOptions homogeneous = s.options;
+  homogeneous.forcing = Forcing::none;
+  return model_weights(s.vehicle, s.coefficients, homogeneous).system;
+}
+
+std::vector<std::pair<std::string, std::string>> DipteFamily::inputs() const {
+  std::vector<std::pair<std::string, std::string>> in = {{"kind", "dipte"}};
+  for (const auto& p : model_parameters()) in.emplace_back(p.name, format_value(p.get(spec_)));
+  in.emplace_back("profile", fixed_ ? std::string("(the model's source)") : spec_.profile.source());
+  if (!fixed_) in.emplace_back("interpolation", to_string(spec_.profile.interpolation()));
+  in.emplace_back("source", spec_.source);
+  if (spec_.source == "fit") {
+    in.emplace_back("fit_samples", std::to_string(spec_.fit.samples));
+    in.emplace_back("fit_sampling", to_string(spec_.fit.sampling));
+  }
+  in.emplace_back("gravity_gradient", spec_.options.gravity_gradient ? "true" : "false");
+  return in;
+}
+
+// --- Mathieu ------------------------------------------------------------------------------
+
+namespace {
+
+class MathieuBasis final : public BasisFunctions {
+ public:
+  double period() const override { return 3.14159265358979323846; }
+  int size() const override { return 2; }
+  int hill_size() const override { return 2; }
+  int floquet_size() const override { return 2; }
+  void evaluate(double t, double* f) const override { f[0] = 1, f[1] = -2 * std::cos(2 * t); }
+  std::string name() const override { return "Mathieu"; }
+};
+
+class SystemBasis final : public BasisFunctions {
+ public:
+  explicit SystemBasis(std::shared_ptr<const PeriodicSystem> s) : system_(std::move(s)) {
+    if (!system_) throw InputError("periodic system: none given");
+  }
+  double period() const override { return system_->period(); }
+  int size() const override { return 4; }
+  int hill_size() const override { return 3; }
+  int floquet_size() const override { return 4; }
+  void evaluate(double t, double* f) const override {
+    double d, d1, k;
+    system_->at(t, d, d1, k);
+    f[0] = k, f[1] = d1, f[2] = d * d, f[3] = d;
+  }
+  std::string name() const override { return system_->name(); }
+
+ private:
+  std::shared_ptr<const PeriodicSystem> system_;
+};
+
+Weights scaled_weights(double sk, double sd) {
+  Weights w;
+  w.hill[0] = -sk, w.hill[1] = 0.5 * sd, w.hill[2] = -0.25 * sd * sd;
+  w.stiffness[0] = sk;
+  w.damping_rate[1] = sd;
+  w.damping[3] = sd;
+  return w;
+}
+
+}  // namespace
+
+MathieuFamily::MathieuFamily(double a, double q) : a_(a), q_(q), basis_(std::make_shared<MathieuBasis>()) {
+  check(0, a, "Mathieu");
+  check(1, q, "Mathieu");
+}
+
+void MathieuFamily::check(int i, double value, const std::string& where) const {
+  require_finite(value, where + ": Mathieu " + (i == 0 ? "a" : "q"));
+}
+
+Weights MathieuFamily::weights(const std::vector<double>& v) const {
+  Weights w;
+  w.hill[0] = v[0], w.hill[1] = v[1];
+  w.stiffness[0] = -v[0], w.stiffness[1] = -v[1];
+  return w;
+}
+
+std::vector<std::pair<std::string, std::string>> MathieuFamily::inputs() const {
+  return {{"kind", "mathieu"}, {"a", format_value(a_)}, {"q", format_value(q_)}};
+}
+
+std::shared_ptr<const BasisFunctions> system_basis(std::shared_ptr<const PeriodicSystem> system) {
+  return std::make_shared<SystemBasis>(std::move(system));
+}
+
+Weights unit_system_weights() { return scaled_weights(1, 1); }
+
+ScaledFamily::ScaledFamily(std::shared_ptr<const PeriodicSystem> system) : basis_(system_basis(std::move(system))) {}
+
+void ScaledFamily::check(int i, double value, const std::string& where) const {
+  require_finite(value, where + ": " + parameter_names()[i]);
+}
+
+Weights ScaledFamily::weights(const std::vector<double>& v) const { return scaled_weights(v[0], v[1]); }
+
+std::vector<std::pair<std::string, std::string>> ScaledFamily::inputs() const {
+  return {{"kind", "system"}, {"system", basis_->name()}};
+}
+
+}  // namespace dipte

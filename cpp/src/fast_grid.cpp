@@ -1,0 +1,72 @@
+#include "detail/fast_grid.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "dipte/errors.hpp"
+
+namespace dipte::detail {
+
+FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const FastOptions& options) {
+  const double T = basis.period();
+  require_positive(T, "period T");
+  const int nb = basis.hill_size(), nf = basis.floquet_size(), n = basis.size();
+  auto tabulated = [&basis, nf, n](double t, double* f) {
+    double all[kMaxBasis];
+    basis.evaluate(t, all);
+    for (int j = 0; j < nf; ++j) f[j] = all[j];
+    (void)n;
+  };
+  const std::vector<double> h = design_steps(
+      T,
+      [&](double t) {
+        double f[kMaxBasis];
+        basis.evaluate(t, f);
+        double s = 0;
+        for (int j = 0; j < nb; ++j) s += std::abs(bound[j]) * std::abs(f[j]);
+        return s;
+      },
+      options.theta, options.min_steps);
+  FastGrid g;
+  g.hill_size = nb;
+  g.table = tabulate(T, h, nf, tabulated);
+  g.integral.assign(nf, 0.0);
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    for (int j = 0; j < nf; ++j) {
+      g.integral[j] += 0.5 * h[i] * (g.table.f[(2 * i) * nf + j] + g.table.f[(2 * i + 1) * nf + j]);
+    }
+  }
+  if (options.error_estimate) g.grids = error_grids(T, h, nf, tabulated);
+  return g;
+}
+
+void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCell* out) {
+  const int nb = g.hill_size, nf = static_cast<int>(g.integral.size());
+  double c[kLanes * 4];
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < nb; ++j) c[k * nb + j] = weights[k]->hill[j];
+  }
+  double m[kLanes * 4], min_b[kLanes];
+  propagate(g.table, nb, n, c, m, min_b);
+  double phi[kLanes], estimate[kLanes];
+  for (int k = 0; k < n; ++k) {
+    const double p = 0.5 * (m[4 * k] + m[4 * k + 3]);
+    phi[k] = std::isfinite(p) ? p : std::numeric_limits<double>::infinity();
+  }
+  if (g.grids) {
+    estimate_errors(*g.grids, nb, n, c, phi, estimate);
+  } else {
+    for (int k = 0; k < n; ++k) estimate[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+  for (int k = 0; k < n; ++k) {
+    FastCell& cell = out[k];
+    cell.phi = phi[k];
+    cell.estimate = estimate[k];
+    cell.min_hill = min_b[k];
+    cell.damping_integral = weighted_sum(weights[k]->damping, g.integral.data(), nf);
+    cell.hill_integral = weighted_sum(weights[k]->hill, g.integral.data(), nb);
+    for (int i = 0; i < 4; ++i) cell.monodromy[i] = m[4 * k + i];
+  }
+}
+
+}  // namespace dipte::detail

@@ -1,0 +1,166 @@
+#include "dipte/parameters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dipte/errors.hpp"
+
+namespace dipte {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Parameter positive(std::string name, std::string symbol, std::string unit, std::string description,
+                   std::string key, std::function<double(const ModelParameters&)> get,
+                   std::function<void(ModelParameters&, double)> set) {
+  return {std::move(name), std::move(symbol), std::move(unit), std::move(description), std::move(key), 0, kInf,
+          true, true, false, std::move(get), std::move(set)};
+}
+
+Parameter any(std::string name, std::string symbol, std::string description, std::string key,
+              std::function<double(const ModelParameters&)> get, std::function<void(ModelParameters&, double)> set) {
+  return {std::move(name), std::move(symbol), "-", std::move(description), std::move(key), -kInf, kInf,
+          true, true, false, std::move(get), std::move(set)};
+}
+
+std::vector<Parameter> make_registry() {
+  std::vector<Parameter> p;
+  p.push_back(any("cma", "C_ma", "pitch stiffness derivative; k = (2 A s C_ma / l) rho v^2 (< 0: statically stable)",
+                  "coefficients.cma", [](const ModelParameters& m) { return m.coefficients.cma; },
+                  [](ModelParameters& m, double x) { m.coefficients.cma = x; }));
+  p.push_back(any("damping_sum", "w", "damping sum C_mq + C_madot; d = A s w rho v (setting it moves C_mq, C_madot kept)",
+                  "", [](const ModelParameters& m) { return m.coefficients.damping_sum(); },
+                  [](ModelParameters& m, double x) { m.coefficients.cmq = x - m.coefficients.cmadot; }));
+  p.push_back(any("cmq", "C_mq", "pitch damping from the pitch rate; enters d through w and the rate-coupling forcing",
+                  "coefficients.cmq", [](const ModelParameters& m) { return m.coefficients.cmq; },
+                  [](ModelParameters& m, double x) { m.coefficients.cmq = x; }));
+  p.push_back(any("cmadot", "C_madot", "pitch damping from the angle-of-attack rate; enters d through w",
+                  "coefficients.cmadot", [](const ModelParameters& m) { return m.coefficients.cmadot; },
+                  [](ModelParameters& m, double x) { m.coefficients.cmadot = x; }));
+  p.push_back(positive(
+      "inertia", "J", "kg m^2",
+      "pitch moment of inertia I_yy; A = S l^2 / (4 J). In the configuration J alone; on an axis or in a margin "
+      "I_xx and I_zz scale with it (the body's shape kept, sigma fixed)",
+      "vehicle.inertia_kg_m2", [](const ModelParameters& m) { return m.vehicle.inertia; },
+      [](ModelParameters& m, double x) {
+        const double r = x / m.vehicle.inertia;
+        m.vehicle.inertia = x, m.vehicle.inertia_xx *= r, m.vehicle.inertia_zz *= r;
+      }));
+  // The configuration sets J, I_xx and I_zz each on its own.
+  p.back().assign = [](ModelParameters& m, double x) { m.vehicle.inertia = x; };
+  p.push_back(positive("inertia_xx", "I_xx", "kg m^2", "moment of inertia about the flow axis x; sigma = (I_zz - I_xx) / J",
+                       "vehicle.inertia_xx_kg_m2", [](const ModelParameters& m) { return m.vehicle.inertia_xx; },
+                       [](ModelParameters& m, double x) { m.vehicle.inertia_xx = x; }));
+  p.push_back(positive("inertia_zz", "I_zz", "kg m^2", "moment of inertia about z; sigma = (I_zz - I_xx) / J",
+                       "vehicle.inertia_zz_kg_m2", [](const ModelParameters& m) { return m.vehicle.inertia_zz; },
+                       [](ModelParameters& m, double x) { m.vehicle.inertia_zz = x; }));
+  p.push_back({"sigma", "sigma", "-",
+               "gravity-gradient inertia ratio (I_zz - I_xx) / J; k_g = 3 sigma (mu / r^3) cos 2 gamma. Setting it moves "
+               "I_xx and I_zz apart about their mean (J and I_xx + I_zz kept)",
+               "", -1, 1, false, false, false, [](const ModelParameters& m) { return m.vehicle.sigma(); },
+               [](ModelParameters& m, double x) {
+                 const double mean = 0.5 * (m.vehicle.inertia_xx + m.vehicle.inertia_zz);
+                 m.vehicle.inertia_zz = mean + 0.5 * x * m.vehicle.inertia;
+                 m.vehicle.inertia_xx = mean - 0.5 * x * m.vehicle.inertia;
+               }});
+  p.push_back(positive("density_scale", "s", "-", "density scale factor: rho -> s rho in every coefficient",
+                       "atmosphere.density_scale", [](const ModelParameters& m) { return m.options.density_scale; },
+                       [](ModelParameters& m, double x) { m.options.density_scale = x; }));
+  p.push_back(positive("reference_area", "S_ref", "m^2", "aerodynamic reference area; A = S l^2 / (4 J)",
+                       "vehicle.reference_area_m2", [](const ModelParameters& m) { return m.vehicle.reference_area; },
+                       [](ModelParameters& m, double x) { m.vehicle.reference_area = x; }));
+  p.push_back(positive("reference_length", "l_ref", "m", "aerodynamic reference length; A = S l^2 / (4 J)",
+                       "vehicle.reference_length_m", [](const ModelParameters& m) { return m.vehicle.reference_length; },
+                       [](ModelParameters& m, double x) { m.vehicle.reference_length = x; }));
+  p.push_back({"perigee_km", "h_p", "km", "perigee altitude (re-tabulates the orbit)", "orbit.perigee_km", 0, kInf,
+               false, true, true, [](const ModelParameters& m) { return m.perigee_km; },
+               [](ModelParameters& m, double x) { m.perigee_km = x; }});
+  p.push_back({"apogee_km", "h_a", "km", "apogee altitude, >= perigee (re-tabulates the orbit)", "orbit.apogee_km", 0,
+               kInf, false, true, true, [](const ModelParameters& m) { return m.apogee_km; },
+               [](ModelParameters& m, double x) { m.apogee_km = x; }});
+  for (auto& q : p) {
+    if (!q.assign) q.assign = q.set;
+  }
+  return p;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string nearest_name(const std::string& word, const std::vector<std::string>& valid) {
+  std::string best;
+  long score = std::numeric_limits<long>::max();
+  for (const auto& v : valid) {
+    std::size_t prefix = 0;
+    while (prefix < word.size() && prefix < v.size() && word[prefix] == v[prefix]) ++prefix;
+    const long s = static_cast<long>(edit_distance(word, v)) - (prefix >= 3 ? 2 : 0);
+    if (s < score) score = s, best = v;
+  }
+  return best;
+}
+
+std::string Parameter::range_text() const {
+  const bool lo = std::isfinite(low), hi = std::isfinite(high);
+  if (!lo && !hi) return "any finite value";
+  if (lo && !hi) return std::string(low_open ? "> " : ">= ") + format_value(low);
+  if (!lo) return std::string(high_open ? "< " : "<= ") + format_value(high);
+  return std::string("in ") + (low_open ? "(" : "[") + format_value(low) + ", " + format_value(high) +
+         (high_open ? ")" : "]");
+}
+
+std::string Parameter::label() const { return symbol + " [" + unit + "]"; }
+
+void Parameter::check(double x, const std::string& where, const std::string& shown) const {
+  const bool ok = std::isfinite(x) && (low_open ? x > low : x >= low) && (high_open ? x < high : x <= high);
+  if (!ok) {
+    throw InputError(where + ": " + (shown.empty() ? name : shown) + " = " + format_value(x) + " is out of range (" + symbol + " [" + unit +
+                     "], " + range_text() + ")");
+  }
+}
+
+const std::vector<Parameter>& model_parameters() {
+  static const std::vector<Parameter> registry = make_registry();
+  return registry;
+}
+
+const Parameter& model_parameter(const std::string& name) {
+  std::vector<std::string> names;
+  for (const auto& p : model_parameters()) {
+    if (p.name == name) return p;
+    names.push_back(p.name);
+  }
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw InputError("unknown model parameter '" + name + "'; did you mean '" + nearest_name(name, names) +
+                   "'? (valid: " + list + ")");
+}
+
+std::string parameters_markdown() {
+  const ModelParameters defaults;
+  std::string out =
+      "| name | symbol | unit | default | valid range | configuration key | re-tabulates | how it enters the model |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& p : model_parameters()) {
+    out += "| `" + p.name + "` | " + p.symbol + " | " + p.unit + " | " + format_value(p.get(defaults)) + " | " +
+           p.range_text() + " | " + (p.config_key.empty() ? "(derived)" : "`" + p.config_key + "`") + " | " +
+           (p.retabulates ? "yes" : "no") + " | " + p.description + " |\n";
+  }
+  return out;
+}
+
+}  // namespace dipte

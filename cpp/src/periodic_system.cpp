@@ -1,0 +1,74 @@
+#include "dipte/periodic_system.hpp"
+
+#include <cmath>
+
+#include "dipte/errors.hpp"
+
+namespace dipte {
+
+double PeriodicSystem::hill(double t) const {
+  double d, d1, k;
+  at(t, d, d1, k);
+  return -k + 0.5 * d1 - 0.25 * d * d;
+}
+
+double weighted_sum(const Weights::Row& row, const double* f, int n) {
+  double s = 0;
+  for (int j = 0; j < n; ++j) s += row[j] * f[j];
+  return s;
+}
+
+AffineSystem::AffineSystem(std::shared_ptr<const BasisFunctions> basis, Weights weights)
+    : basis_(std::move(basis)), weights_(weights) {
+  if (!basis_) throw InputError("affine system: no basis functions");
+  const int n = basis_->size(), nb = basis_->hill_size(), nf = basis_->floquet_size();
+  if (n < 1 || n > kMaxBasis || nb < 1 || nb > 4 || nf < nb || nf > 8 || nf > n) {
+    throw InputError("affine system: basis '" + basis_->name() + "' has " + std::to_string(n) + " functions, " +
+                     std::to_string(nb) + " for b and " + std::to_string(nf) +
+                     " for b and d (expected 1 <= b <= 4, b <= b and d <= 8, at most " + std::to_string(kMaxBasis) +
+                     " in all)");
+  }
+  const struct {
+    const Weights::Row* row;
+    const char* what;
+    int used;
+  } rows[] = {{&weights_.hill, "b", nb},           {&weights_.damping, "d", nf}, {&weights_.damping_rate, "d'", nf},
+              {&weights_.stiffness, "k", n},       {&weights_.forcing, "forcing", n}};
+  for (const auto& r : rows) {
+    for (int j = 0; j < kMaxBasis; ++j) {
+      const double w = (*r.row)[j];
+      if (!std::isfinite(w)) {
+        throw InputError(std::string("affine system: weight ") + std::to_string(j) + " of " + r.what + " is " +
+                         format_value(w) + " (expected finite)");
+      }
+      if (j >= r.used && w != 0) {
+        throw InputError(std::string("affine system: ") + r.what + " weights basis function " + std::to_string(j) +
+                         " of '" + basis_->name() + "', which only functions below " + std::to_string(r.used) +
+                         " may carry");
+      }
+    }
+  }
+}
+
+void AffineSystem::at(double t, double& d, double& d_rate, double& k) const {
+  double f[kMaxBasis];
+  basis_->evaluate(t, f);
+  const int n = basis_->size();
+  d = weighted_sum(weights_.damping, f, n);
+  d_rate = weighted_sum(weights_.damping_rate, f, n);
+  k = weighted_sum(weights_.stiffness, f, n);
+}
+
+double AffineSystem::hill(double t) const {
+  double f[kMaxBasis];
+  basis_->evaluate(t, f);
+  return weighted_sum(weights_.hill, f, basis_->hill_size());
+}
+
+double AffineSystem::forcing(double t) const {
+  double f[kMaxBasis];
+  basis_->evaluate(t, f);
+  return weighted_sum(weights_.forcing, f, basis_->size());
+}
+
+}  // namespace dipte
