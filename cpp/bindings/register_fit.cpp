@@ -106,7 +106,7 @@ void register_fit(py::module_& m) {
         "t"_a, "y"_a, "period"_a, "family"_a = "sncn", "scaling"_a = "periodic",
         "target"_a = "log", "harmonics"_a = 20, "m"_a = 0.19404, "search_m"_a = true,
         "m_max"_a = 0.99,
-        "Least-squares elliptic-basis fit of samples y(t) over one period T [s] (SPEC §4).");
+        "Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md).");
 
   py::class_<PeriodicSpline> spline(m, "PeriodicSpline", "Periodic cubic spline (baseline).");
   spline.def(py::init([](const Eigen::Ref<const Eigen::ArrayXd>& t,

@@ -94,7 +94,7 @@ void register_floquet(py::module_& m) {
       .def_readonly("exponent", &HillSpectrum::exponent, "arccosh(|phi|)/T (unstable only)");
   m.def("hill_spectrum", &hill_spectrum, "phi"_a, "period"_a, "boundary_tolerance"_a = 1e-8);
 
-  py::class_<FloquetResult>(m, "FloquetResult", "Both monodromies and every check (SPEC §8).")
+  py::class_<FloquetResult>(m, "FloquetResult", "Both monodromies and every check (docs/model.md).")
       .def_readonly("hill_monodromy", &FloquetResult::hill_monodromy)
       .def_readonly("damped_monodromy", &FloquetResult::damped_monodromy)
       .def_readonly("phi", &FloquetResult::phi, "tr(Phi_H)/2")

@@ -13,7 +13,7 @@ using namespace py::literals;
 namespace dipte::bindings {
 
 void register_model(py::module_& m) {
-  py::class_<BasisOptions>(m, "BasisOptions", "Options of one basis fit (SPEC §4).")
+  py::class_<BasisOptions>(m, "BasisOptions", "Options of one basis fit (docs/model.md).")
       .def(py::init([](const std::string& family, const std::string& scaling,
                        const std::string& target, int harmonics, double mm, bool search_m,
                        double m_max) {

@@ -2,7 +2,7 @@
 
 SI units throughout (m, s, kg, rad); kilometres and degrees only where a name says so
 (``Orbit.from_altitudes_km``) and in files, the command line and plots. Time t = 0 is
-at apogee. See SPEC.md for every equation and convention.
+at apogee. See docs/model.md for every equation and convention.
 """
 from __future__ import annotations
 
@@ -83,6 +83,17 @@ from ._core import (
     parse_config,
     with_parameter,
 )
+from ._core import (
+    AffineSystem,
+    ModelSpec,
+    Parameter,
+    make_pitch_model,
+    model_from_config,
+    parameter,
+    parameters,
+    spec_orbit,
+    sweep_system,
+)
 from .chart import Chart, axis, mathieu_chart, stability_chart
 from .fit import density_fit_table, format_fit_table
 from .floquet import analyze_point, stability_margin
@@ -91,6 +102,15 @@ from .pitch import PitchRun, make_model, make_source, run_pitch
 from .summary import orbit_summary
 
 __all__ = [
+    "AffineSystem",
+    "ModelSpec",
+    "Parameter",
+    "make_pitch_model",
+    "model_from_config",
+    "parameter",
+    "parameters",
+    "spec_orbit",
+    "sweep_system",
     "Cancelled",
     "Report",
     "analyze",

@@ -1,4 +1,4 @@
-"""Stability charts (SPEC §9) from Python: run, save, load. The engine does the work
+"""Stability charts (docs/model.md) from Python: run, save, load. The engine does the work
 (dipte._core.sweep_dipte / sweep_mathieu, GIL released, Ctrl-C stops it); this module
 records the inputs beside the arrays and writes files atomically."""
 from __future__ import annotations

@@ -263,7 +263,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_orbit)
 
     p = sub.add_parser("fit", help="elliptic-basis fits of the density over one orbit",
-                       description="Comparison table of density fits over one orbit (SPEC §4): "
+                       description="Comparison table of density fits over one orbit (docs/model.md): "
                                    "every basis family for each H, the paper's choice (sn, "
                                    "m = 0.19404, paper scaling), the best m, Fourier and the "
                                    "periodic spline; S_r at the samples and errors at held-out "
@@ -277,7 +277,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="PNG", help="also write the density-fit figure to this file")
     p.set_defaults(func=_cmd_fit)
 
-    p = sub.add_parser("simulate", help="pitch history with CVODE (SPEC §7)",
+    p = sub.add_parser("simulate", help="pitch history with CVODE (docs/model.md)",
                        description="Integrates alpha'' = d alpha' + k alpha + theta'' from apogee "
                                    "and checks the pointing requirement.")
     _add_orbit_options(p)
@@ -304,7 +304,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot-dir", metavar="DIR", help="write pitch_history.png and phase_plane.png here")
     p.set_defaults(func=_cmd_simulate)
 
-    p = sub.add_parser("floquet", help="Floquet analysis at one design point (SPEC §8)",
+    p = sub.add_parser("floquet", help="Floquet analysis at one design point (docs/model.md)",
                        description="Hill and damped monodromies, class, multipliers and checks at "
                                    "one design point; with --margins the distance in C_ma, w and J "
                                    "to the nearest |phi| = 1 boundary, by root finding.")
@@ -320,7 +320,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="margin search range in J [kg m^2] (default +-0.03)")
     p.set_defaults(func=_cmd_floquet)
 
-    p = sub.add_parser("sweep", help="stability chart from a TOML configuration (SPEC §9)",
+    p = sub.add_parser("sweep", help="stability chart from a TOML configuration (docs/model.md)",
                        description="The same chart as dipte_sweep, from Python: the configuration's "
                                    "[[sweep.axes]] (default C_ma x w, 101 x 101).")
     _add_config_options(p)

@@ -1,4 +1,4 @@
-"""Elliptic-basis fits over one orbit (SPEC §4): the comparison table and its inputs.
+"""Elliptic-basis fits over one orbit (docs/model.md): the comparison table and its inputs.
 
 The numbers come from the engine (dipte._core.fit_basis, PeriodicSpline); this module
 only arranges them. Times in s, density in kg/m^3.

@@ -1,4 +1,4 @@
-"""Floquet analysis at one design point (SPEC §8) and the stability margin: the distance
+"""Floquet analysis at one design point (docs/model.md) and the stability margin: the distance
 in C_ma, in w and in J to the nearest Hill boundary |phi| = 1, by root finding."""
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Pitch histories (SPEC §5-7) from Python: build the model, run CVODE, summarise.
+"""Pitch histories (docs/model.md) from Python: build the model, run CVODE, summarise.
 
 Angles cross the API in rad; the helpers ending in _deg convert for people. The engine
 does the work (dipte._core.simulate_pitch, summarize_pitch); this module arranges it.

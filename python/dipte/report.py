@@ -383,7 +383,7 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
         "nearest_boundary_relative": q(nearest, "-"), "verdict": verdict,
     }
 
-    # 8. Paper vs dipte (SPEC §12), every number computed here.
+    # 8. Paper vs dipte (docs/model.md), every number computed here.
     stage("paper vs dipte")
     R["paper_vs_dipte"] = _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, band, fast_aero)
 
@@ -634,7 +634,7 @@ of density scale factors 0.5-2. Solar activity: {solar}.</p><p><b>Verdict:</b> {
     pv = [(e(r["item"]), e(r["paper"]), e(r["dipte"]), _fmt(r["number"]), e(r["number"].get("note", "")),
            "<br>".join(f"{e(k)}: {_fmt(v)}" for k, v in r["compared_with"].items()))
           for r in R["paper_vs_dipte"]]
-    sections.append(f"""<section id="paper"><h2>Paper vs dipte (SPEC §12)</h2>
+    sections.append(f"""<section id="paper"><h2>Paper vs dipte</h2>
 {_table(pv, ['item', 'paper', 'dipte', 'number', 'what the number is', 'compared with'])}</section>""")
     style = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:0.9em}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}

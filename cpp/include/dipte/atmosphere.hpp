@@ -1,5 +1,5 @@
 #pragma once
-/// Tabulated atmospheric density profiles (SPEC §2). Altitudes are in metres in the
+/// Tabulated atmospheric density profiles (docs/model.md). Altitudes are in metres in the
 /// API (SI); files hold kilometres. log(rho) is interpolated in altitude, so rho is
 /// positive everywhere and d rho / dh exists (Hill's b(t) needs it).
 #include <string>

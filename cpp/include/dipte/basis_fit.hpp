@@ -1,5 +1,5 @@
 #pragma once
-/// Least-squares series of Jacobi elliptic functions over one period (SPEC §4):
+/// Least-squares series of Jacobi elliptic functions over one period (docs/model.md):
 /// y(t) ~ a_0 + sum_j a_j z_j(zeta_j(t)), j = 1..H, fitted by column-pivoted
 /// (rank-revealing) Householder QR of the design matrix Z, never by the normal equations.
 #include <string>
@@ -29,7 +29,7 @@ enum class ArgumentScaling {
 ArgumentScaling parse_argument_scaling(const std::string& name);
 std::string to_string(ArgumentScaling scaling);
 
-/// Options of a basis fit; the defaults are SPEC §10's.
+/// Options of a basis fit; the defaults are docs/model.md's.
 struct BasisOptions {
   BasisFamily family = BasisFamily::sncn;
   ArgumentScaling scaling = ArgumentScaling::periodic;

@@ -1,5 +1,5 @@
 #pragma once
-/// Where rho(t), v(t), nu(t) and their rates over one orbit come from (SPEC §3):
+/// Where rho(t), v(t), nu(t) and their rates over one orbit come from (docs/model.md):
 /// `exact` (Kepler plus the interpolated profile, at any t) or `fit` (elliptic-basis
 /// series through samples over one orbit). Both are T-periodic; SI units.
 #include <memory>

@@ -1,5 +1,5 @@
 #pragma once
-/// Floquet analysis of the periodic pitch equation (SPEC §8, §9b).
+/// Floquet analysis of the periodic pitch equation (docs/model.md).
 /// Hill form beta'' + b(t) beta = 0, b = -k + d'/2 - d^2/4; the damped form
 /// alpha'' = d alpha' + k alpha. Periodic coefficients from the DiPTE model or from
 /// anything else T-periodic (tabulated samples, series, the Mathieu equation).
@@ -60,7 +60,7 @@ class TabulatedSystem final : public PeriodicSystem {
   PeriodicSpline d_, k_;
 };
 
-/// d(t) and k(t) given as fitted series (SPEC §4).
+/// d(t) and k(t) given as fitted series (docs/model.md).
 class SeriesSystem final : public PeriodicSystem {
  public:
   SeriesSystem(BasisSeries damping, BasisSeries stiffness);
@@ -72,7 +72,7 @@ class SeriesSystem final : public PeriodicSystem {
   BasisSeries d_, k_;
 };
 
-/// Hill class of the monodromy (SPEC §8).
+/// Hill class of the monodromy (docs/model.md).
 enum class StabilityClass {
   stable,           ///< |phi| < 1: elliptic, bounded
   unstable,         ///< phi > 1: hyperbolic
@@ -114,7 +114,7 @@ struct FloquetResult {
 FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOptions& options = {},
                             double boundary_tolerance = 1e-8);
 
-/// Fast path options: a fixed step grid for 4th-order Magnus steps (SPEC §8's engine
+/// Fast path options: a fixed step grid for 4th-order Magnus steps (docs/model.md's engine
 /// for charts), with local step h chosen so that h sqrt(|b(t)|) <= theta, and never
 /// more than T / min_steps.
 struct FastOptions {

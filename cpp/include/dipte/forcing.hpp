@@ -1,5 +1,5 @@
 #pragma once
-/// The forcing theta''(t) of the pitch equation (SPEC §6), as functions of the
+/// The forcing theta''(t) of the pitch equation (docs/model.md), as functions of the
 /// eccentricity and the true anomaly nu with its rates. Angles in rad, rates in rad/s.
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Lyapunov's sufficient condition and the paper's reduction of it (SPEC §8):
+/// Lyapunov's sufficient condition and the paper's reduction of it (docs/model.md):
 /// every solution of beta'' + b beta = 0 is bounded if b >= 0 on [0, T], b not
 /// identically 0, and T int_0^T b dt <= 4. With b = -k + d'/2 - d^2/4 (docs/model.md),
 ///   int_0^T b dt = k0 + k1 C_ma + k2 w + k3 w^2,

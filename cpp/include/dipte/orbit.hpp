@@ -1,5 +1,5 @@
 #pragma once
-/// Two-body Kepler orbit (SPEC §1). SI units throughout: m, s, rad.
+/// Two-body Kepler orbit (docs/model.md). SI units throughout: m, s, rad.
 /// Time origin t = 0 at apogee: mean anomaly M(t) = pi + n t.
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Periodic cubic spline through samples over one period (SPEC §4's comparison baseline):
+/// Periodic cubic spline through samples over one period (docs/model.md's comparison baseline):
 /// C2, exact at its nodes, period T. Fits y or log y, like the basis fit.
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The forced pitch equation alpha'' = d alpha' + k alpha + theta'' (SPEC §7), integrated
+/// The forced pitch equation alpha'' = d alpha' + k alpha + theta'' (docs/model.md), integrated
 /// by SUNDIALS CVODE, and the figures derived from a pitch history. SI units; rad.
 #include <functional>
 #include <vector>

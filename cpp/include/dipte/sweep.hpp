@@ -1,5 +1,5 @@
 #pragma once
-/// Stability charts (SPEC §9): Floquet analysis at every cell of a parameter grid, in
+/// Stability charts (docs/model.md): Floquet analysis at every cell of a parameter grid, in
 /// parallel (OpenMP), by the fast path (fixed-grid Magnus, vectorised across cells) or
 /// the CVODE reference path. Results are identical for any thread count.
 #include <cstddef>

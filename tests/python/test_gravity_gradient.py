@@ -1,0 +1,139 @@
+"""The gravity-gradient torque (docs/model.md, "Gravity gradient") against references
+computed here, independently of the engine: Kepler by scipy's root finder, the pitch
+equation in the true anomaly and the variational equation of the exact inertial torque by
+scipy's DOP853."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+import dipte
+from dipte import _core
+
+MU = 3.986004415e14  # [m^3/s^2]
+RE = 6378.1363e3     # [m]
+
+
+def _no_aero(apogee_km=700.0, perigee_km=200.0, sigma=None):
+    spec = _core.ModelSpec(apogee_km=apogee_km, perigee_km=perigee_km,
+                           coefficients=dipte.AeroCoefficients(0.0, 0.0, 0.0), forcing="none")
+    return spec if sigma is None else spec.with_values(sigma=sigma)
+
+
+def _monodromy_trace(rhs, t_end):
+    cols = [solve_ivp(rhs, (0, t_end), y0, method="DOP853", rtol=1e-12, atol=1e-14).y[:, -1]
+            for y0 in ([1.0, 0.0], [0.0, 1.0])]
+    return 0.5 * (cols[0][0] + cols[1][1])
+
+
+@pytest.mark.parametrize("sigma", [0.841269841, 0.3, -0.5])
+def test_true_anomaly_form_without_aerodynamics(sigma):
+    """(1 + e cos nu) a'' - 2 e sin nu a' - 3 sigma cos(2 gamma) a = 0 over nu in [0, 2 pi]
+    has the same monodromy trace as the engine's equation in time (nu is a reparametrisation
+    of one orbit: the trace is invariant)."""
+    spec = _no_aero(sigma=sigma)
+    e = _core.spec_orbit(spec).eccentricity
+
+    def rhs(nu, y):
+        g = math.atan2(e * math.sin(nu), 1 + e * math.cos(nu))
+        return [y[1], (2 * e * math.sin(nu) * y[1] + 3 * sigma * math.cos(2 * g) * y[0]) / (1 + e * math.cos(nu))]
+
+    # Time starts at apogee (nu = pi); the trace does not depend on where the period starts.
+    expected = _monodromy_trace(rhs, 2 * math.pi)
+    model = _core.make_pitch_model(spec)
+    for result in (dipte.analyze_point(model, "fast"), dipte.analyze_point(model, "cvode")):
+        # Relative to max(1, |phi|): both sides' integration accuracy (rtol 1e-12 here).
+        assert result.phi == pytest.approx(expected, rel=1e-7, abs=1e-7)
+
+
+def test_variational_equation_of_the_exact_torque():
+    """J psi'' = (3 mu / (2 r^3)) (I_zz - I_xx) sin(2 (psi - phi_v - gamma)), linearised about
+    psi = phi_v (alpha = 0) by a central difference in psi, integrated over one period in
+    time with an independent Kepler solution: its monodromy is the engine's (no aerodynamics)."""
+    spec = _no_aero()
+    orbit = _core.spec_orbit(spec)
+    a, e, T = orbit.semi_major_axis, orbit.eccentricity, orbit.period
+    n = 2 * math.pi / T
+    sigma = spec.vehicle.sigma
+
+    def kepler(t):
+        M = math.pi + n * t
+        E = brentq(lambda E: E - e * math.sin(E) - M, M - 1.1, M + 1.1, xtol=1e-15)
+        nu = 2 * math.atan2(math.sqrt(1 + e) * math.sin(E / 2), math.sqrt(1 - e) * math.cos(E / 2))
+        return nu, a * (1 - e * math.cos(E))
+
+    def torque(psi, t):  # per unit J [1/s^2]
+        nu, r = kepler(t)
+        gamma = math.atan2(e * math.sin(nu), 1 + e * math.cos(nu))
+        phi_v = nu - gamma + math.pi / 2
+        return 1.5 * MU / r**3 * sigma * math.sin(2 * (psi - phi_v - gamma))
+
+    def rhs(t, y):
+        nu, r = kepler(t)
+        gamma = math.atan2(e * math.sin(nu), 1 + e * math.cos(nu))
+        psi0 = nu - gamma + math.pi / 2
+        h = 1e-5
+        k = (torque(psi0 + h, t) - torque(psi0 - h, t)) / (2 * h)  # d(torque)/d psi at alpha = 0
+        return [y[1], k * y[0]]
+
+    expected = _monodromy_trace(rhs, T)
+    phi = dipte.analyze_point(_core.make_pitch_model(spec), "cvode").phi
+    # The central difference's error is h^2/6 |f'''| ~ 2e-11 relative; the integrations 1e-10.
+    assert phi == pytest.approx(expected, rel=1e-7)
+
+
+def test_density_scale_is_honoured_on_every_path():
+    """The design-point phi at density_scale = 2 is the same from a chart cell, from the
+    point path and in the report's configuration path (one model)."""
+    config = dipte.Config().override("atmosphere.density_scale=2")
+    spec = _core.model_from_config(config)
+    point = dipte.analyze_point(_core.make_pitch_model(spec.with_options(forcing="none"))).phi
+    cell = dipte.stability_chart([dipte.SweepAxis("cma", [-1.635]), dipte.SweepAxis("damping_sum", [-10.0])],
+                                 model=spec).phi[0, 0]
+    scaled = dipte.analyze_point(dipte.make_model(forcing="none", density_scale=2.0)).phi
+    assert point == scaled
+    assert cell == pytest.approx(point, rel=2e-8)
+    unscaled = dipte.analyze_point(dipte.make_model(forcing="none")).phi
+    assert abs(point - unscaled) > 1e-3 * abs(unscaled)
+
+
+def test_fast_and_cvode_agree_on_every_axis():
+    axes = [dipte.axis("cma", -40, -1, 3), dipte.axis("sigma", -0.9, 0.9, 3), dipte.axis("perigee_km", 180, 260, 2),
+            dipte.axis("inertia", 0.03, 0.06, 2)]
+    fast = dipte.stability_chart(axes)
+    ref = dipte.stability_chart(axes, path="cvode")
+    assert np.max(np.abs(fast.phi - ref.phi) / np.maximum(1, np.abs(ref.phi))) < 1e-7
+
+
+def test_margins_in_sigma_and_apogee_lie_on_the_boundary():
+    spec = _core.ModelSpec(forcing="none").with_values(cma=-20.0)
+    for p, span in (("sigma", 0.9), ("apogee_km", 300.0), ("cma", 10.0)):
+        m = dipte.stability_margin(spec, p, span, steps=60)
+        roots = [(x, v) for x, v in ((m.below, m.phi_at_below), (m.above, m.phi_at_above)) if x is not None]
+        assert roots, p
+        for x, v in roots:
+            assert abs(v - 1) < 1e-8, (p, x)
+            # The CVODE path agrees that |phi| = 1 there, to the paths' difference.
+            ref = dipte.analyze_point(_core.make_pitch_model(spec.with_values(**{p: x})), "cvode").phi
+            assert abs(abs(ref) - 1) < 1e-6, (p, x, ref)
+
+
+def test_registry_is_the_one_list():
+    names = [p.name for p in dipte._core.parameters()]
+    assert {"cma", "damping_sum", "inertia", "sigma", "density_scale", "perigee_km", "apogee_km"} <= set(names)
+    keys = dict(dipte.config_keys())
+    for p in dipte._core.parameters():
+        if p.config_key:
+            assert p.config_key in keys and p.range_text in keys[p.config_key], p.name
+    with pytest.raises(dipte.InputError, match="sigma = 1.5 is out of range"):
+        dipte.stability_chart([dipte.axis("sigma", 0, 1.5, 3)])
+
+
+def test_parameter_reference_is_generated_from_the_registry():
+    from pathlib import Path
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "parameters.md").read_text()
+    assert dipte._core.parameters_markdown() in doc
