@@ -15,26 +15,39 @@ namespace dipte::bindings {
 
 namespace {
 
-// A Python subclass of PeriodicSystem: period, at(t) -> (d, d_rate, k) and name are its own.
-// Every call takes the GIL (the engine releases it around long work), so a Python system
-// is slow but works on every path, the charts included.
+// A Python subclass of PeriodicSystem: period and name (properties, or methods) and
+// at(t) -> (d, d_rate, k) are its own. Every call takes the GIL (the engine releases it
+// around long work), so a Python system is slow but works on every path, charts included.
 class PyPeriodicSystem : public PeriodicSystem {
  public:
   double period() const override {
-    py::gil_scoped_acquire gil;
-    PYBIND11_OVERRIDE_PURE(double, PeriodicSystem, period, );
+    py::gil_scoped_acquire gil;  // also for the cast and the object's release
+    return member("period").cast<double>();
   }
   void at(double t, double& d, double& d_rate, double& k) const override {
     py::gil_scoped_acquire gil;
-    const py::function f = py::get_override(static_cast<const PeriodicSystem*>(this), "at");
-    if (!f) throw InputError("PeriodicSystem subclass does not define at(t) -> (d, d_rate, k)");
-    const py::tuple r = f(t);
+    const py::tuple r = member("at", false)(t);
     if (r.size() != 3) throw InputError("PeriodicSystem.at(t) must return (d, d_rate, k), got " + std::to_string(r.size()) + " values");
     d = r[0].cast<double>(), d_rate = r[1].cast<double>(), k = r[2].cast<double>();
   }
   std::string name() const override {
     py::gil_scoped_acquire gil;
-    PYBIND11_OVERRIDE_PURE(std::string, PeriodicSystem, name, );
+    return member("name").cast<std::string>();
+  }
+
+ private:
+  // The subclass's attribute: a property's value, or a method (called when `call`), never the
+  // base class's own (which would call back here).
+  py::object member(const char* attribute, bool call = true) const {  // the caller holds the GIL
+    const py::handle self = py::detail::get_object_handle(static_cast<const PeriodicSystem*>(this),
+                                                          py::detail::get_type_info(typeid(PeriodicSystem)));
+    const py::object base = py::module_::import("dipte._core").attr("PeriodicSystem").attr("__dict__")[attribute];
+    const py::object mine = py::getattr(py::type::handle_of(self), attribute, py::none());
+    if (mine.is_none() || mine.is(base)) {
+      throw InputError(std::string("PeriodicSystem subclass does not define ") + attribute);
+    }
+    py::object value = py::getattr(self, attribute);
+    return call && PyCallable_Check(value.ptr()) ? value() : value;
   }
 };
 

@@ -153,3 +153,31 @@ def test_bad_floquet_input():
         dipte.MathieuSystem(float("nan"), 1.0)
     with pytest.raises(dipte.InputError, match="theta"):
         dipte.floquet_fast(dipte.MathieuSystem(1.0, 1.0), dipte.FastOptions(theta=0.0))
+
+
+def test_python_subclass_of_periodic_system_runs_on_every_path():
+    """A PeriodicSystem written in Python (a pybind11 trampoline): the Mathieu equation by
+    hand gives the built-in MathieuSystem's phi on both paths and through sweep_system."""
+    class Mathieu(dipte.PeriodicSystem):
+        def __init__(self, a, q):
+            super().__init__()
+            self.a, self.q = a, q
+
+        @property
+        def period(self):
+            return np.pi
+
+        def at(self, t):
+            return 0.0, 0.0, -(self.a - 2 * self.q * np.cos(2 * t))
+
+        @property
+        def name(self):
+            return "Mathieu in Python"
+
+    mine, builtin = Mathieu(1.0, 0.5), dipte.MathieuSystem(1.0, 0.5)
+    ref = dipte.floquet_cvode(builtin, REF).phi
+    assert dipte.floquet_cvode(mine, REF).phi == pytest.approx(ref, abs=1e-9)
+    # The fast path sees a general system through the basis {k, d', d^2, d}: same grid rule.
+    assert dipte.floquet_fast(mine).phi == pytest.approx(dipte.floquet_fast(builtin).phi, abs=1e-6)
+    chart = dipte.sweep_system(mine, [dipte.SweepAxis("stiffness_scale", [1.0]), dipte.SweepAxis("damping_scale", [1.0])])
+    assert chart["phi"][0, 0] == dipte.floquet_fast(mine).phi
