@@ -87,16 +87,18 @@ void register_sweep(py::module_& m) {
   py::class_<DipteChartSpec>(m, "DipteChartSpec", "A DiPTE stability chart: a ModelSpec, axes and the sweep options.")
       .def(py::init([](std::vector<SweepAxis> axes, std::optional<ModelSpec> model, const std::string& path,
                        const FastOptions& fast, const IntegratorOptions& cvode, double boundary_tolerance,
-                       std::size_t max_memory_bytes, int threads) {
+                       std::size_t max_memory_bytes, int threads, double progress_interval) {
              DipteChartSpec s;
              if (model) s.model = *model;
              s.axes = std::move(axes);
-             s.options = SweepOptions{parse_sweep_path(path), fast, cvode, boundary_tolerance, max_memory_bytes, threads};
+             s.options = SweepOptions{parse_sweep_path(path), fast, cvode, boundary_tolerance, max_memory_bytes, threads,
+                                      progress_interval};
              return s;
            }),
            "axes"_a = DipteChartSpec{}.axes, "model"_a = py::none(), "path"_a = "fast",
            "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8,
-           "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = 0)
+           "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = 0,
+           "progress_interval"_a = SweepOptions{}.progress_interval)
       .def_readwrite("axes", &DipteChartSpec::axes, "the chart's axes (a list of SweepAxis; assigning copies)")
       .def_readwrite("model", &DipteChartSpec::model, "the ModelSpec (assigning copies)")
       .def_property_readonly("threads", [](const DipteChartSpec& s) { return s.options.threads; });
@@ -104,7 +106,7 @@ void register_sweep(py::module_& m) {
         [](const DipteChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_dipte); },
         "spec"_a, "progress"_a = py::none(),
         "Floquet analysis at every cell of a DiPTE chart; progress(done, total) is called "
-        "about every 0.2 s; Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.");
+        "about every spec's progress_interval (0.2 s); Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.");
 
   py::class_<MathieuChartSpec>(m, "MathieuChartSpec", "A chart of x'' + (a - 2q cos 2t) x = 0.")
       .def(py::init([](std::vector<SweepAxis> axes, const std::string& path, const FastOptions& fast,

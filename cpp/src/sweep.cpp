@@ -118,7 +118,7 @@ ChartResult allocate(const std::vector<SweepAxis>& axes, const std::vector<std::
 
 // Runs `work(first, count)` over blocks of kLanes cells of `cells` in parallel, with
 // progress on the calling thread, cancellation, and exceptions carried out of the region.
-void parallel_blocks(std::size_t count, int threads, const SweepProgress& progress,
+void parallel_blocks(std::size_t count, int threads, const SweepProgress& progress, double interval,
                      std::size_t& done_before, std::size_t total,
                      const std::function<void(std::size_t, int)>& work) {
   const std::size_t blocks = (count + detail::kLanes - 1) / detail::kLanes;
@@ -143,7 +143,7 @@ void parallel_blocks(std::size_t count, int threads, const SweepProgress& progre
         stop = true;
       }
       done += n;
-      if (omp_get_thread_num() == 0 && progress && Clock::now() - last > std::chrono::milliseconds(200)) {
+      if (omp_get_thread_num() == 0 && progress && Clock::now() - last >= std::chrono::duration<double>(interval)) {
         last = Clock::now();
         try {
           if (!progress(done_before + done.load(), total)) cancelled = true, stop = true;
@@ -185,6 +185,9 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
   std::vector<int> index;
   const std::vector<std::size_t> shape = prepare_axes(family, axes, options.max_memory_bytes, index);
   const int threads = thread_count(options.threads);
+  if (!(options.progress_interval >= 0) || !std::isfinite(options.progress_interval)) {
+    throw InputError("sweep: progress_interval must be finite and >= 0 [s], got " + format_value(options.progress_interval));
+  }
   const Indexer ix(shape);
   const std::vector<double> base = family.base_values();
   auto values_of = [&](std::size_t cell, std::vector<double>& v) {
@@ -235,7 +238,7 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
         options.fast.theta, options.fast.min_steps, false});
     r.steps_per_period = std::max<long>(r.steps_per_period, static_cast<long>(grid.table.h.size()));
 
-    parallel_blocks(cells.size(), threads, progress, done, ix.cells(), [&](std::size_t first_cell, int n) {
+    parallel_blocks(cells.size(), threads, progress, options.progress_interval, done, ix.cells(), [&](std::size_t first_cell, int n) {
       Weights w[detail::kLanes];
       const Weights* pw[detail::kLanes];
       std::vector<double> v;

@@ -97,7 +97,7 @@ from ._core import (
 from .chart import Chart, axis, mathieu_chart, stability_chart
 from .fit import density_fit_table, format_fit_table
 from .floquet import analyze_point, stability_margin
-from .report import Report, analyze
+from .report import Report, Results, analyze, compute, render
 from .pitch import PitchRun, make_model, make_source, run_pitch
 from .summary import orbit_summary
 
@@ -113,6 +113,9 @@ __all__ = [
     "sweep_system",
     "Cancelled",
     "Report",
+    "Results",
+    "compute",
+    "render",
     "analyze",
     "Chart",
     "Config",

@@ -38,6 +38,30 @@ def q(value, unit: str, note: str = "") -> dict:
 
 
 @dataclass
+class Figure:
+    """A figure to draw: plots.<function>(*before, path, *after, **options)."""
+
+    function: str
+    before: tuple
+    after: tuple = ()
+    options: dict = field(default_factory=dict)
+
+
+def _figure(function: str, first, *after, **options) -> Figure:
+    return Figure(function, (first,), after, options)
+
+
+@dataclass
+class Results:
+    """What the analysis computed, everything the report shows: the numbers (value + unit,
+    as results.json holds them), the figures as data to draw, and the configuration."""
+
+    numbers: dict
+    figures: dict  # name -> Figure
+    config: object
+
+
+@dataclass
 class Report:
     """What `analyze` made: the results (value + unit), figure files and the report."""
 
@@ -103,9 +127,8 @@ def _first_stable_band(model_at, start: float = -1e-6, span: float = 3.0, steps:
 def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool = True) -> Report:
     """Runs the whole analysis and writes OUTDIR/report.html, the figures as PNG,
     results.json and inputs.toml. quick: reduced resolution (seconds, for tests).
-    Files appear only when everything succeeded; an interrupted run leaves none."""
-    from . import plots
-
+    Files appear only when everything succeeded; an interrupted run leaves none.
+    Two stages: compute (every number and figure's data) and render (files from them alone)."""
     config = config if config is not None else _core.Config()
     if isinstance(config, (str, os.PathLike)):
         config = _core.load_config(str(config))
@@ -118,7 +141,7 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         raise OSError(f"cannot write the report to '{outdir}': {exc.strerror or exc}") from None
     t_start = time.perf_counter()
     try:
-        report = _analyze(config, staging, quick, quiet, plots)
+        report = render(compute(config, quick, quiet), staging)
         # Publish: every file moved into place by rename, the page last.
         for f in sorted(staging.iterdir(), key=lambda p: p.name == "report.html"):
             os.replace(f, outdir / f.name)
@@ -130,7 +153,8 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         shutil.rmtree(staging, ignore_errors=True)
 
 
-def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
+def compute(config, quick: bool = False, quiet: bool = True) -> Results:
+    """The analysis: every number of the report and the data of every figure, nothing written."""
     stage = _Stages(quiet, 9)
     R: dict = {"meta": {"dipte_version": _core.__version__, "quick": quick,
                         "fast_path_isa": _core.fast_path_isa()},
@@ -169,7 +193,7 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     profiles = {n: _core.DensityProfile.embedded(n) for n in _core.DensityProfile.embedded_names()}
     if profile.source not in {p.source for p in profiles.values()}:
         profiles["configured"] = profile
-    figs["density_profiles"] = plots.plot_density_profiles(profiles, out / "density_profiles.png", orbit)
+    figs["density_profiles"] = _figure("plot_density_profiles", profiles, orbit)
 
     # 2. Fit quality.
     stage("elliptic-basis fits")
@@ -179,13 +203,13 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
                        "target": r.target, "m": q(r.m, "-", "elliptic parameter m = k^2"),
                        "sum_squares": q(r.sum_squares, "(kg/m^3)^2"),
                        "held_out_max_rel": q(r.held_out_max_rel, "-")} for r in rows]
-    figs["density_fit"] = plots.plot_density_fit(orbit, profile, out / "density_fit.png", harmonics=max(harmonics))
+    figs["density_fit"] = Figure("plot_density_fit", (orbit, profile), (), {"harmonics": max(harmonics)})
 
     # 3. Moments from both sources.
     stage("aerodynamic moments")
     exact = _core.make_pitch_model(spec.with_options(source="exact"))
     fit = _core.make_pitch_model(spec.with_options(source="fit"))
-    figs["moments"] = plots.plot_moments([exact, fit], out / "moments.png", labels=["exact", "fit"])
+    figs["moments"] = _figure("plot_moments", [exact, fit], labels=["exact", "fit"])
     t = np.linspace(0, orbit.period, 4001)
     ce, cf = exact.at_times(t), fit.at_times(t)
     R["moments"] = {
@@ -231,10 +255,9 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
                                          if float(np.max(np.abs(r.alpha_deg))) > SMALL_ANGLE_DEG]
     R["pitch"]["exact_vs_fit_max_abs_difference"] = q(
         float(np.max(np.abs(runs["exact_kepler"].alpha_deg - runs["fit_kepler"].alpha_deg))), "deg")
-    figs["pitch_sources"] = plots.plot_pitch_history([runs["exact_kepler"], runs["fit_kepler"]], out / "pitch_sources.png")
-    figs["pitch_forcing"] = plots.plot_pitch_history([runs["exact_kepler"], runs["exact_paper"], runs["exact_none"]],
-                                                     out / "pitch_forcing.png")
-    figs["phase_plane"] = plots.plot_phase_plane([runs["exact_kepler"], runs["exact_none"]], out / "phase_plane.png")
+    figs["pitch_sources"] = _figure("plot_pitch_history", [runs["exact_kepler"], runs["fit_kepler"]])
+    figs["pitch_forcing"] = _figure("plot_pitch_history", [runs["exact_kepler"], runs["exact_paper"], runs["exact_none"]])
+    figs["phase_plane"] = _figure("plot_phase_plane", [runs["exact_kepler"], runs["exact_none"]])
 
     # 5. Floquet at the design point, and margins by root finding.
     stage("Floquet analysis and stability margins")
@@ -323,19 +346,19 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     names = [a.name for a in configured]
     if len(configured) == 2:
         point = tuple(spec.get(nm) for nm in names)
-        figs["chart_cma_w"] = plots.plot_chart(chart_w, out / "chart_cma_w.png", design_point=point,
+        figs["chart_cma_w"] = _figure("plot_chart", chart_w, design_point=point,
                                                title=f"Stability over {names[0]} x {names[1]} (black: |phi| = 1; hatched: Lyapunov)")
-    figs["chart_cma_J"] = plots.plot_chart(chart_J, out / "chart_cma_J.png", design_point=(cma0, J0),
+    figs["chart_cma_J"] = _figure("plot_chart", chart_J, design_point=(cma0, J0),
                                            title="Stability over C_ma x J")
-    figs["chart_cma_apogee"] = plots.plot_chart(chart_ap, out / "chart_cma_apogee.png",
+    figs["chart_cma_apogee"] = _figure("plot_chart", chart_ap,
                                                 design_point=(cma0, spec.apogee_km),
                                                 title="C_ma x apogee altitude, with the gravity gradient")
-    figs["chart_cma_sigma"] = plots.plot_chart(chart_sg, out / "chart_cma_sigma.png", design_point=(cma0, sigma0),
+    figs["chart_cma_sigma"] = _figure("plot_chart", chart_sg, design_point=(cma0, sigma0),
                                                title="C_ma x sigma = (I_zz - I_xx)/J, with the gravity gradient")
     zoom = 2 * min(x for x in (band, lyap.cma_low, -0.005) if np.isfinite(x))  # twice the wider of the two
     lyap_axes = [_core.linear_axis("cma", zoom, 0.0, n), _core.linear_axis("damping_sum", -50, 0, n)]
     chart_l = _chart(config, lyap_axes, quiet, "chart near C_ma = 0", model=aero_only)
-    figs["chart_lyapunov"] = plots.plot_chart(chart_l, out / "chart_lyapunov.png",
+    figs["chart_lyapunov"] = _figure("plot_chart", chart_l,
                                               title="Near C_ma = 0: Lyapunov's region (hatched) inside the stable band")
     R["charts"] = {
         "configured_axes": names,
@@ -362,9 +385,9 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     for name in ("low", "mean", "high"):
         p = _core.DensityProfile.embedded(name, profile.interpolation)
         solar[name] = analyze_point(_core.make_pitch_model(physical.with_options(profile=p)))
-    figs["sensitivity"] = plots.plot_sensitivity(
+    figs["sensitivity"] = _figure("plot_sensitivity", 
         [("moment of inertia J [kg m^2]", sens_J.axes["inertia"], sens_J.phi[0], J0),
-         ("density scale factor [-]", sens_s.axes["density_scale"], sens_s.phi[0], 1.0)], out / "sensitivity.png")
+         ("density scale factor [-]", sens_s.axes["density_scale"], sens_s.phi[0], 1.0)])
     stable_J = float(np.mean(np.abs(sens_J.phi[0]) < 1))
     stable_s = float(np.mean(np.abs(sens_s.phi[0]) < 1))
     solar_stable = all(abs(r.phi) < 1 for r in solar.values())
@@ -387,14 +410,24 @@ def _analyze(config, out: Path, quick: bool, quiet: bool, plots) -> Report:
     stage("paper vs dipte")
     R["paper_vs_dipte"] = _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, band, fast_aero)
 
-    # 9. The report.
-    stage("report")
+    stage("results complete")
+    return Results(R, figs, config)
+
+
+def render(results: Results, out) -> Report:
+    """The report's files in folder `out` from `results` alone: the figures as PNG,
+    inputs.toml, results.json and report.html (self-contained)."""
+    from . import plots
+
+    out = Path(out)
+    paths = {}
+    for name, f in results.figures.items():
+        paths[name] = Path(getattr(plots, f.function)(*f.before, out / f"{name}.png", *f.after, **f.options))
     (out / "inputs.toml").write_text("# The exact inputs of this run: `dipte analyze inputs.toml` reproduces it.\n"
-                                     + config.to_toml())
-    (out / "results.json").write_text(json.dumps(R, indent=2, default=float))
-    report = Report(R, {k: Path(v) for k, v in figs.items()})
-    (out / "report.html").write_text(_html(R, report.figures))
-    return report
+                                     + results.config.to_toml())
+    (out / "results.json").write_text(json.dumps(results.numbers, indent=2, default=float))
+    (out / "report.html").write_text(_html(results.numbers, paths))
+    return Report(results.numbers, paths)
 
 
 def _relative(difference, scale):
@@ -440,6 +473,8 @@ def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, ba
     # k2 from the paper's (non-periodic) sn fit of density.
     samples = _core.sample_orbit(orbit, profile)
     sn_fit = _core.fit_basis(samples.time, samples.density, T, harmonics=H, **PAPER_CHOICE)
+    sn_periodic = _core.fit_basis(samples.time, samples.density, T, harmonics=H,
+                                  **{**PAPER_CHOICE, "scaling": "periodic"})
     v0, vT = orbit.state(0.0).speed, orbit.state(T).speed
     A = exact.area_factor
     k2_paper = 0.5 * A * (sn_fit.series.values(np.array([T]))[0] * vT - sn_fit.series.values(np.array([0.0]))[0] * v0)
@@ -454,7 +489,6 @@ def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, ba
     nu_direct_err = float(np.max(np.abs(nu_direct.series.values(mid) - nu_mid)))
     eoc_fit = _core.FitSource(orbit, profile).equation_of_centre.held_out.max_abs
     w = hom.coefficients.damping_sum
-    split = analyze_point(_core.with_parameter(_core.with_parameter(hom, "cmadot", w / 2), "cmq", w / 2)).phi
     rho_H = fast.hill.spectral_radius
     steady = {k: runs[k].figures()["steady_max_abs_alpha_deg"] for k in ("exact_paper", "exact_kepler")}
     # (item, the paper, dipte, the number it changes, the numbers it is compared with)
@@ -474,7 +508,8 @@ def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, ba
         ("Eq. K, 'K = T/4'", "quarter period K(m) mixed with seconds", "periodic argument scaling",
          q(float(sn_fit.periodicity_defect / np.max(samples.density)), "-",
            "periodicity defect |f(T) - f(0)| / max rho of the paper-scaled sn fit"),
-         {"periodic scaling": q(0.0, "-", "every basis function T-periodic")}),
+         {"periodic scaling (sn, same fit)": q(float(sn_periodic.periodicity_defect / np.max(samples.density)), "-",
+                                                "the same sn fit with periodic argument scaling")}),
         ("sn-only basis", "odd about apogee; rho(t) is even", "sncn default",
          q(sn_paper.held_out_max_rel, "-", f"held-out max relative density error, sn (paper's choice), H = {H}"),
          {"sncn, best m": q(default.held_out_max_rel, "-")}),
@@ -491,7 +526,7 @@ def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, ba
         ("Lyapunov interval vs exact", "sufficient condition only", "Floquet charts",
          q(float(lyap.cma_low), "-", f"lower end of Lyapunov's C_ma interval at w = {w:g}"),
          {"Lyapunov upper end": q(lyap.cma_high, "-"), "exact first stable band, lower end": q(band, "-"),
-          "exact first stable band, upper end": q(0.0, "-")}),
+          "exact first stable band, scanned down from": q(-1e-6, "-", "the band's upper end is at or above it")}),
         ("density data on uniform anomaly", "not Kepler's mapping", "exact source default",
          q(float(np.max(np.abs(paper_s.density - kepler_s.density) / kepler_s.density)), "-",
            "max relative density difference at the same times"),
@@ -500,7 +535,8 @@ def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, ba
          q(nu_direct_err, "rad", "held-out max error fitting nu itself (sncn, H = 10)"),
          {"fitting nu - M": q(eoc_fit, "rad")}),
         ("3-D surfaces in C_mq, C_madot", "only the sum enters", "charts over w",
-         q(abs(split - fast.phi), "-", "|phi(C_mq = w/2, C_madot = w/2) - phi(C_mq = w, C_madot = 0)|"), {}),
+         q(None, "-", "none: the model takes C_mq and C_madot only through w = C_mq + C_madot (docs/model.md), so "
+           "a surface over both is a chart over w drawn twice"), {}),
         ("the whole model", "no gravity-gradient torque, the largest torque away from perigee",
          "gravity gradient on by default",
          q(fast.phi, "-", f"phi with the gravity gradient ({fast.hill.classification})"),

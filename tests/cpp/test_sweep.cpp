@@ -8,6 +8,7 @@
 #include "dipte/chart_io.hpp"
 #include "dipte/config.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/lyapunov.hpp"
 #include "dipte/sweep.hpp"
 
 using namespace dipte;
@@ -43,8 +44,26 @@ TEST(Sweep, FastPathAgreesWithCvodePath) {
   for (std::size_t i = 0; i < fast.cells(); ++i) {
     EXPECT_NEAR(fast.phi[i], ref.phi[i], 1e-7 * std::max(1.0, std::abs(ref.phi[i]))) << i;
     EXPECT_NEAR(fast.damped_spectral_radius[i] / ref.damped_spectral_radius[i], 1.0, 1e-7) << i;
-    EXPECT_EQ(fast.lyapunov[i], ref.lyapunov[i]);
   }
+}
+
+TEST(Sweep, LyapunovFlagMatchesTheReduction) {
+  // The chart's flag (min b over the Gauss nodes, int b by Gauss on the step grid) against
+  // lyapunov_reduction (b on a fine uniform grid, adaptive Simpson), on the aerodynamics-only
+  // model near C_ma = 0 where Lyapunov's interval at w = -10 is about [-0.00424, 0).
+  DipteChartSpec s;
+  s.model.options.gravity_gradient = false;
+  s.axes = {SweepAxis{"cma", {-0.5, -0.006, -0.004, -0.002, -0.0005}}, SweepAxis{"damping_sum", {-10}}};
+  const ChartResult chart = sweep_dipte(s);
+  int inside = 0;
+  for (std::size_t i = 0; i < chart.cells(); ++i) {
+    ModelSpec m = s.model;
+    m.coefficients.cma = s.axes[0].values[i];
+    const LyapunovReduction r = lyapunov_reduction(make_pitch_model(m));
+    EXPECT_EQ(chart.lyapunov[i] != 0, r.lyapunov_stable) << s.axes[0].values[i];
+    inside += r.lyapunov_stable;
+  }
+  EXPECT_EQ(inside, 3);  // both answers occur: the comparison can fail
 }
 
 TEST(Sweep, ChartCellEqualsSingleFloquet) {
@@ -95,7 +114,7 @@ TEST(Sweep, BadChartsFailBeforeAllocating) {
 
 TEST(Sweep, ProgressCanCancel) {
   DipteChartSpec s = small_chart(120);
-  s.options.fast.min_steps = 40000;  // about 2 s on 2 threads: progress is reported every 0.2 s
+  s.options.progress_interval = 0;  // a call after every block of cells: no wall time involved
   std::size_t calls = 0, last_done = 0, total = 0;
   EXPECT_THROW(sweep_dipte(s, [&](std::size_t done, std::size_t all) {
                  last_done = done, total = all;

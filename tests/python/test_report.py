@@ -92,7 +92,7 @@ def test_paper_vs_dipte_rows(quick_report):
     assert rows["the whole model"] < -1  # period doubling with the gravity gradient
     assert rows["theta(nu) (Eq. theta)"] == pytest.approx(3.0, abs=0.1)
     assert rows["sn-only basis"] > 1
-    assert rows["3-D surfaces in C_mq, C_madot"] == 0.0
+    assert rows["3-D surfaces in C_mq, C_madot"] is None  # a statement of the model, not a measurement
     assert rows["k_2"] != 0.0  # the paper's non-periodic fit
     assert rows["speed (Eq. sp)"] > 0.01
 
@@ -205,3 +205,17 @@ def test_verdict_names_an_unstable_or_undamped_design_point():
     assert v(Point("stable", 0.5, 1.01), 1, 1, True, None).startswith("bounded but not damped (max |lambda_D| = 1.01")
     assert v(Point("stable", 0.5, 0.9), 1, 1, True, 0.2).startswith("robust")
     assert v(Point("stable", 0.5, 0.9), 0.5, 1, True, 0.002).startswith("fragile: the nearest stability boundary is 0.2 %")
+
+
+def test_report_honours_the_density_scale():
+    """At density_scale = 2 the report's design-point phi is the chart cell's (one model)."""
+    config = dipte.Config().override("atmosphere.density_scale=2")
+    results = dipte.compute(config, quick=True)
+    phi = results.numbers["floquet"]["phi"]["value"]
+    spec = dipte.model_from_config(config)
+    cell = dipte.stability_chart([dipte.SweepAxis("cma", [-1.635]), dipte.SweepAxis("damping_sum", [-10.0])],
+                                 model=spec).phi[0, 0]
+    assert phi == pytest.approx(cell, rel=2e-8)
+    assert results.numbers["design_point"]["density_scale"]["value"] == 2.0
+    unscaled = dipte.analyze_point(dipte.make_model(forcing="none")).phi
+    assert abs(phi - unscaled) > 1e-3 * abs(unscaled)

@@ -140,7 +140,7 @@ def test_progress_and_gil_release():
     th.start()
     axes = [dipte.axis("cma", -10, 0, 200), dipte.axis("damping_sum", -50, 0, rows)]
     t0 = time.perf_counter()
-    spec = dipte.DipteChartSpec(axes=axes, fast=fast)
+    spec = dipte.DipteChartSpec(axes=axes, fast=fast, progress_interval=0.0)  # a call per block: >= 2 calls
     dipte._core.sweep_dipte(spec, lambda done, total: calls.append((done, total)))
     elapsed = time.perf_counter() - t0
     stop.set()

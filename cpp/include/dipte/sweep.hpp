@@ -43,6 +43,7 @@ struct SweepOptions {
   double boundary_tolerance = 1e-8;        ///< | |phi| - 1 | below this: class boundary
   std::size_t max_memory_bytes = std::size_t(4) << 30;  ///< refuse larger charts before allocating
   int threads = 0;                         ///< 0: OpenMP's default
+  double progress_interval = 0.2;          ///< [s] between progress calls (0: after every block of cells)
 };
 
 /// A DiPTE chart: the model with some registry parameters (parameters.hpp) on axes; the
@@ -69,7 +70,7 @@ struct ChartResult {
   std::size_t cells() const { return phi.size(); }
 };
 
-/// Called about every 0.2 s from the calling thread with cells done and the total;
+/// Called about every SweepOptions::progress_interval (0.2 s) from the calling thread with cells done and the total;
 /// returning false cancels the sweep (it then throws Cancelled).
 using SweepProgress = std::function<bool(std::size_t done, std::size_t total)>;
 
