@@ -70,9 +70,10 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
       scan[side].push_back(x);
     }
   }
-  // |phi(x)| - 1. A parameter that keeps the basis shares one table for every evaluation:
-  // the grid is designed for the largest weights over the scanned interval.
-  std::function<double(double)> g;
+  // g(x) = |phi(x)| - 1 for several x at once. A parameter that keeps the basis shares one
+  // table for every evaluation, kLanes values per propagation; the grid is designed for the
+  // largest weights over the scanned interval. An orbit parameter re-tabulates each time.
+  std::function<std::vector<double>(const std::vector<double>&)> g;
   std::optional<detail::FastGrid> grid;
   if (!family.retabulates(i)) {
     Weights::Row bound{};
@@ -83,41 +84,68 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
     widen(m.value);
     for (const auto& side : scan) for (double x : side) widen(x);
     grid = detail::fast_grid(*family.basis(base), bound, fast);
-    g = [&](double x) {
-      const Weights w = family.weights(values(x));
-      const Weights* p[1] = {&w};
-      detail::FastCell cell;
-      detail::fast_cells(*grid, p, 1, &cell);
-      return std::abs(cell.phi) - 1;
+    g = [&](const std::vector<double>& xs) {
+      std::vector<double> out(xs.size());
+      for (std::size_t first = 0; first < xs.size(); first += detail::kLanes) {
+        const int n = static_cast<int>(std::min<std::size_t>(detail::kLanes, xs.size() - first));
+        Weights w[detail::kLanes];
+        const Weights* p[detail::kLanes];
+        for (int k = 0; k < n; ++k) w[k] = family.weights(values(xs[first + k])), p[k] = &w[k];
+        detail::FastCell cells[detail::kLanes];
+        detail::fast_cells(*grid, p, n, cells);
+        for (int k = 0; k < n; ++k) out[first + k] = std::abs(cells[k].phi) - 1;
+      }
+      return out;
     };
   } else {
-    g = [&](double x) { return std::abs(floquet_fast(family.system(values(x)), fast).phi) - 1; };
+    g = [&](const std::vector<double>& xs) {
+      std::vector<double> out;
+      for (double x : xs) out.push_back(std::abs(floquet_fast(family.system(values(x)), fast).phi) - 1);
+      return out;
+    };
   }
-  const double g0 = g(m.value);
+  const double g0 = g({m.value})[0];
   // Relative to the design value (absolute at 0): a small J or sigma needs a fine root,
   // since |phi| can change by 10^4 per unit of them near a boundary.
   const double tolerance = xtol * (m.value != 0 ? std::abs(m.value) : 1.0);
   for (int side = 0; side < 2; ++side) {
-    double prev_x = m.value, prev_g = g0;
-    for (double x : scan[side]) {
-      const double gx = g(x);
-      if ((gx > 0) != (prev_g > 0)) {
-        double lo = prev_x, hi = x, glo = prev_g;
-        while (std::abs(hi - lo) > tolerance) {
-          const double mid = 0.5 * (lo + hi), gm = g(mid);
-          if ((gm > 0) == (glo > 0)) {
-            lo = mid, glo = gm;
-          } else {
-            hi = mid;
-          }
+    // The scan in chunks of kLanes values, outwards, up to the first sign change.
+    double near = m.value, g_near = g0;
+    std::optional<double> far;
+    for (std::size_t first = 0; first < scan[side].size() && !far; first += detail::kLanes) {
+      const std::vector<double> xs(scan[side].begin() + first,
+                                   scan[side].begin() + std::min(scan[side].size(), first + detail::kLanes));
+      const std::vector<double> gs = g(xs);
+      for (std::size_t k = 0; k < xs.size(); ++k) {
+        if ((gs[k] > 0) != (g_near > 0)) {
+          far = xs[k];
+          break;
         }
-        const double root = 0.5 * (lo + hi);
-        (side == 0 ? m.below : m.above) = root;
-        (side == 0 ? m.phi_at_below : m.phi_at_above) = g(root) + 1;
-        break;
+        near = xs[k], g_near = gs[k];
       }
-      prev_x = x, prev_g = gx;
     }
+    if (!far) continue;
+    // Shrink [near, far] by kLanes + 1 per round: kLanes interior values in one propagation,
+    // keeping the first sign change from the design value's side.
+    double a = near, b = *far, ga = g_near;
+    while (std::abs(b - a) > tolerance) {
+      std::vector<double> xs(detail::kLanes);
+      for (int k = 0; k < detail::kLanes; ++k) xs[k] = a + (b - a) * (k + 1) / (detail::kLanes + 1);
+      const std::vector<double> gs = g(xs);
+      double next_a = a, next_ga = ga, next_b = b;
+      for (int k = 0; k < detail::kLanes; ++k) {
+        if ((gs[k] > 0) != (next_ga > 0)) {
+          next_b = xs[k];
+          break;
+        }
+        next_a = xs[k], next_ga = gs[k];
+      }
+      if (next_a == a && next_b == b) break;  // no progress left in double precision
+      a = next_a, ga = next_ga, b = next_b;
+    }
+    const double root = 0.5 * (a + b);
+    (side == 0 ? m.below : m.above) = root;
+    (side == 0 ? m.phi_at_below : m.phi_at_above) = g({root})[0] + 1;
   }
   return m;
 }

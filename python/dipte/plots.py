@@ -15,6 +15,16 @@ from ._files import atomic_target  # noqa: E402
 from .fit import PAPER_CHOICE  # noqa: E402
 
 
+def axis_label(name: str) -> str:
+    """'name: symbol [unit]' from the parameter registry; other axes (Mathieu's a and q, a
+    system's scale factors) by their name."""
+    try:
+        p = _core.parameter(name)
+    except _core.InputError:
+        return name
+    return f"{p.name}: {p.label}"
+
+
 def save_figure(fig, path) -> Path:
     """Saves `fig` to `path` atomically and closes it."""
     try:
@@ -158,11 +168,8 @@ def plot_chart(chart, path, x: str = None, y: str = None, design_point=None, tit
     if design_point is not None:
         ax.plot(design_point[0], design_point[1], "*", ms=14, mfc="gold", mec="k", label="design point")
         ax.legend(loc="lower left", fontsize=8)
-    labels = {"cma": "pitch stiffness C_ma [-]", "damping_sum": "pitch damping w = C_mq + C_madot [-]",
-              "inertia": "moment of inertia J [kg m^2]", "density_scale": "density scale factor [-]",
-              "perigee_km": "perigee altitude [km]", "apogee_km": "apogee altitude [km]", "a": "a", "q": "q"}
-    ax.set_xlabel(labels.get(x, x))
-    ax.set_ylabel(labels.get(y, y))
+    ax.set_xlabel(axis_label(x))
+    ax.set_ylabel(axis_label(y))
     ax.set_title(title or f"Stability chart ({chart.cells} cells; black: |phi| = 1, hatched: Lyapunov)")
     return save_figure(fig, path)
 

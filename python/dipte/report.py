@@ -386,8 +386,8 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         p = _core.DensityProfile.embedded(name, profile.interpolation)
         solar[name] = analyze_point(_core.make_pitch_model(physical.with_options(profile=p)))
     figs["sensitivity"] = _figure("plot_sensitivity", 
-        [("moment of inertia J [kg m^2]", sens_J.axes["inertia"], sens_J.phi[0], J0),
-         ("density scale factor [-]", sens_s.axes["density_scale"], sens_s.phi[0], 1.0)])
+        [(f"inertia: {_core.parameter('inertia').label}", sens_J.axes["inertia"], sens_J.phi[0], J0),
+         (f"density_scale: {_core.parameter('density_scale').label}", sens_s.axes["density_scale"], sens_s.phi[0], 1.0)])
     stable_J = float(np.mean(np.abs(sens_J.phi[0]) < 1))
     stable_s = float(np.mean(np.abs(sens_s.phi[0]) < 1))
     solar_stable = all(abs(r.phi) < 1 for r in solar.values())

@@ -40,4 +40,13 @@ void require_finite(double x, const std::string& what);
 /// Throws InputError unless x is finite and > 0.
 void require_positive(double x, const std::string& what);
 
+/// The same for a literal name: no string is built unless the check fails (hot paths,
+/// such as the weights of every chart cell).
+inline void require_finite(double x, const char* what) {
+  if (!(x - x == 0)) require_finite(x, std::string(what));
+}
+inline void require_positive(double x, const char* what) {
+  if (!(x > 0) || !(x - x == 0)) require_positive(x, std::string(what));
+}
+
 }  // namespace dipte
