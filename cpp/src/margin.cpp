@@ -110,7 +110,7 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
   const double tolerance = xtol * (m.value != 0 ? std::abs(m.value) : 1.0);
   for (int side = 0; side < 2; ++side) {
     // The scan in chunks of kLanes values, outwards, up to the first sign change.
-    double near = m.value, g_near = g0;
+    double near = m.value, g_near = g0, g_far = 0;
     std::optional<double> far;
     for (std::size_t first = 0; first < scan[side].size() && !far; first += detail::kLanes) {
       const std::vector<double> xs(scan[side].begin() + first,
@@ -118,7 +118,7 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
       const std::vector<double> gs = g(xs);
       for (std::size_t k = 0; k < xs.size(); ++k) {
         if ((gs[k] > 0) != (g_near > 0)) {
-          far = xs[k];
+          far = xs[k], g_far = gs[k];
           break;
         }
         near = xs[k], g_near = gs[k];
@@ -127,23 +127,26 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
     if (!far) continue;
     // Shrink [near, far] by kLanes + 1 per round: kLanes interior values in one propagation,
     // keeping the first sign change from the design value's side.
-    double a = near, b = *far, ga = g_near;
+    double a = near, b = *far, ga = g_near, gb = g_far;
     while (std::abs(b - a) > tolerance) {
       std::vector<double> xs(detail::kLanes);
       for (int k = 0; k < detail::kLanes; ++k) xs[k] = a + (b - a) * (k + 1) / (detail::kLanes + 1);
       const std::vector<double> gs = g(xs);
-      double next_a = a, next_ga = ga, next_b = b;
+      double next_a = a, next_ga = ga, next_b = b, next_gb = gb;
       for (int k = 0; k < detail::kLanes; ++k) {
         if ((gs[k] > 0) != (next_ga > 0)) {
-          next_b = xs[k];
+          next_b = xs[k], next_gb = gs[k];
           break;
         }
         next_a = xs[k], next_ga = gs[k];
       }
       if (next_a == a && next_b == b) break;  // no progress left in double precision
-      a = next_a, ga = next_ga, b = next_b;
+      a = next_a, ga = next_ga, b = next_b, gb = next_gb;
     }
-    const double root = 0.5 * (a + b);
+    // The zero of the secant through the bracket's ends: |phi| - 1 is smooth there, so this
+    // is second-order close to the boundary (|phi| = 1 to ~1e-12) while staying inside it.
+    const double t = ga / (ga - gb);
+    const double root = std::isfinite(t) && t >= 0 && t <= 1 ? a + (b - a) * t : 0.5 * (a + b);
     (side == 0 ? m.below : m.above) = root;
     (side == 0 ? m.phi_at_below : m.phi_at_above) = g({root})[0] + 1;
   }
