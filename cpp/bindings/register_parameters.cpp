@@ -51,18 +51,20 @@ void register_parameters(py::module_& m) {
            "A registry parameter's value (in its unit: see parameters()).")
       .def("with_values",
            [](const ModelSpec& s, const py::kwargs& values) {
-             ModelSpec out = s;
+             // In the registry's order, as a chart cell applies its axes' values.
              for (const auto& [k, v] : values) {
-               const std::string name = py::str(k);
-               const Parameter& p = model_parameter(name);
-               const double x = v.cast<double>();
-               p.check(x, "ModelSpec.with_values");
-               p.set(out, x);
+               const Parameter& p = model_parameter(py::str(k));
+               p.check(v.cast<double>(), "ModelSpec.with_values");
+             }
+             ModelSpec out = s;
+             for (const auto& p : model_parameters()) {
+               if (values.contains(p.name.c_str())) p.set(out, values[p.name.c_str()].cast<double>());
              }
              (void)model_weights(out.vehicle, out.coefficients, out.options);
              return out;
            },
-           "A copy with registry parameters set as a chart axis sets them (e.g. with_values(cma=-3, sigma=0)).")
+           "A copy with registry parameters set as chart axes set them, in the registry's order "
+           "(e.g. with_values(cma=-3, sigma=0)).")
       .def("with_options",
            [](const ModelSpec& s, std::optional<std::string> forcing, std::optional<bool> gravity_gradient,
               std::optional<std::string> source, std::optional<DensityProfile> profile, std::optional<std::string> fit_sampling) {

@@ -180,8 +180,15 @@ std::vector<std::string> DensityProfile::embedded_names() {
   return names;
 }
 
+namespace {
+// Altitudes computed from an orbit carry rounding (a (1 + e) - R_E at a table's top end
+// came out 9e-10 m above it): within this distance of an end the end interval is used.
+// A micrometre is rounding, not extrapolation.
+constexpr double kAltitudeRounding = 1e-6;  // [m]
+}  // namespace
+
 void DensityProfile::evaluate(double h, double& rho, double& drho_dh) const {
-  if (!(h >= min_altitude() && h <= max_altitude())) {
+  if (!(h >= min_altitude() - kAltitudeRounding && h <= max_altitude() + kAltitudeRounding)) {
     throw InputError("altitude " + format_value(h / 1e3) + " km is outside the density table " +
                      format_value(min_altitude() / 1e3) + "-" + format_value(max_altitude() / 1e3) +
                      " km of '" + source_ + "' (no extrapolation)");
@@ -223,7 +230,7 @@ double DensityProfile::density_derivative(double h) const {
 }
 
 void DensityProfile::require_covers(double low, double high, const std::string& what) const {
-  if (!(low >= min_altitude() && high <= max_altitude())) {
+  if (!(low >= min_altitude() - kAltitudeRounding && high <= max_altitude() + kAltitudeRounding)) {
     throw InputError(what + " spans altitudes " + format_value(low / 1e3) + "-" +
                      format_value(high / 1e3) + " km, outside the density table " +
                      format_value(min_altitude() / 1e3) + "-" + format_value(max_altitude() / 1e3) +

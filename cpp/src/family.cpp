@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dipte/errors.hpp"
 #include "dipte/parameters.hpp"
@@ -20,6 +21,10 @@ int SystemFamily::index(const std::string& name) const {
   }
   throw InputError(kind() + " model: unknown parameter '" + name + "'; did you mean '" + suggestion +
                    "'? (valid: " + list + ")");
+}
+
+std::vector<double> SystemFamily::unset() const {
+  return std::vector<double>(parameter_names().size(), std::numeric_limits<double>::quiet_NaN());
 }
 
 AffineSystem SystemFamily::system(const std::vector<double>& values) const {
@@ -63,15 +68,6 @@ std::vector<double> DipteFamily::base_values() const { return base_; }
 void DipteFamily::check(int i, double value, const std::string& where) const {
   const Parameter& p = model_parameters().at(i);
   p.check(value, where);
-  // The other altitude at its base value: a chart with both on axes meets the rest in basis().
-  if (p.name == "apogee_km" && value < spec_.perigee_km) {
-    throw InputError(where + ": apogee_km = " + format_value(value) + " is below perigee_km = " +
-                     format_value(spec_.perigee_km));
-  }
-  if (p.name == "perigee_km" && value > spec_.apogee_km) {
-    throw InputError(where + ": perigee_km = " + format_value(value) + " is above apogee_km = " +
-                     format_value(spec_.apogee_km));
-  }
   if (fixed_ && p.retabulates) {
     throw InputError(where + ": " + p.name + " changes the orbit, which a family built from one model's "
                      "coefficient source cannot; build it from a ModelSpec");
@@ -83,10 +79,8 @@ bool DipteFamily::retabulates(int i) const { return model_parameters().at(i).ret
 ModelParameters DipteFamily::parameters_at(const std::vector<double>& values) const {
   ModelParameters s = spec_;
   const auto& registry = model_parameters();
-  // Only the values that differ from the base are set: a setter such as the inertia's
-  // (which scales I_xx and I_zz) then leaves the design point's vehicle bit for bit.
   for (std::size_t i = 0; i < registry.size(); ++i) {
-    if (values[i] != base_[i]) registry[i].set(s, values[i]);
+    if (!std::isnan(values[i])) registry[i].set(s, values[i]);
   }
   return s;
 }
@@ -178,9 +172,10 @@ void MathieuFamily::check(int i, double value, const std::string& where) const {
 }
 
 Weights MathieuFamily::weights(const std::vector<double>& v) const {
+  const double a = std::isnan(v[0]) ? a_ : v[0], q = std::isnan(v[1]) ? q_ : v[1];
   Weights w;
-  w.hill[0] = v[0], w.hill[1] = v[1];
-  w.stiffness[0] = -v[0], w.stiffness[1] = -v[1];
+  w.hill[0] = a, w.hill[1] = q;
+  w.stiffness[0] = -a, w.stiffness[1] = -q;
   return w;
 }
 
@@ -200,7 +195,9 @@ void ScaledFamily::check(int i, double value, const std::string& where) const {
   require_finite(value, where + ": " + parameter_names()[i]);
 }
 
-Weights ScaledFamily::weights(const std::vector<double>& v) const { return scaled_weights(v[0], v[1]); }
+Weights ScaledFamily::weights(const std::vector<double>& v) const {
+  return scaled_weights(std::isnan(v[0]) ? 1.0 : v[0], std::isnan(v[1]) ? 1.0 : v[1]);
+}
 
 std::vector<std::pair<std::string, std::string>> ScaledFamily::inputs() const {
   return {{"kind", "system"}, {"system", basis_->name()}};

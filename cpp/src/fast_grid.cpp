@@ -28,7 +28,10 @@ FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const
       },
       options.theta, options.min_steps);
   FastGrid g;
-  g.hill_size = nb;
+  // Functions no cell weights (the gravity gradient's G when it is off or sigma = 0) are
+  // left out of the kernel's sum: the same bits (x + 0 f = x), less work.
+  g.hill_size = 1;
+  for (int j = 0; j < nb; ++j) if (bound[j] != 0) g.hill_size = j + 1;
   g.table = tabulate(T, h, nf, tabulated);
   g.integral.assign(nf, 0.0);
   for (std::size_t i = 0; i < h.size(); ++i) {
@@ -50,8 +53,10 @@ void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCel
   propagate(g.table, nb, n, c, m, min_b);
   double phi[kLanes], estimate[kLanes];
   for (int k = 0; k < n; ++k) {
+    // An overflowed propagator: +-inf keeps its sign (period doubling stays period
+    // doubling); inf - inf gives nan, reported as +inf (hugely unstable, sign unknown).
     const double p = 0.5 * (m[4 * k] + m[4 * k + 3]);
-    phi[k] = std::isfinite(p) ? p : std::numeric_limits<double>::infinity();
+    phi[k] = std::isnan(p) ? std::numeric_limits<double>::infinity() : p;
   }
   if (g.grids) {
     estimate_errors(*g.grids, nb, n, c, phi, estimate);

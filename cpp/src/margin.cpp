@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "detail/fast_grid.hpp"
 #include "dipte/errors.hpp"
@@ -45,16 +46,18 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
   m.parameter = parameter;
   m.span = span;
   m.value = base[i];
+  const std::vector<double> unset = family.unset();
   auto values = [&](double x) {
-    std::vector<double> v = base;
+    std::vector<double> v = unset;
     v[i] = x;
     return v;
   };
+  // Valid values: in range and giving a valid model (an orbit parameter's basis, e.g. an
+  // apogee above the perigee and inside the profile, is checked where it is built).
   auto valid = [&](double x) {
     try {
       family.check(i, x, "margin");
       (void)family.weights(values(x));
-      if (family.retabulates(i)) (void)family.basis(values(x));  // e.g. inside the profile's table
       return true;
     } catch (const InputError&) {
       return false;
@@ -83,7 +86,7 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
     };
     widen(m.value);
     for (const auto& side : scan) for (double x : side) widen(x);
-    grid = detail::fast_grid(*family.basis(base), bound, fast);
+    grid = detail::fast_grid(*family.basis(unset), bound, fast);
     g = [&](const std::vector<double>& xs) {
       std::vector<double> out(xs.size());
       for (std::size_t first = 0; first < xs.size(); first += detail::kLanes) {
@@ -98,9 +101,19 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
       return out;
     };
   } else {
+    // NaN marks a value whose orbit cannot be built (the scan ends there).
     g = [&](const std::vector<double>& xs) {
       std::vector<double> out;
-      for (double x : xs) out.push_back(std::abs(floquet_fast(family.system(values(x)), fast).phi) - 1);
+      for (double x : xs) {
+        std::shared_ptr<const BasisFunctions> basis;
+        try {
+          basis = family.basis(values(x));
+        } catch (const InputError&) {
+          out.push_back(std::numeric_limits<double>::quiet_NaN());
+          continue;
+        }
+        out.push_back(std::abs(floquet_fast(AffineSystem(basis, family.weights(values(x))), fast).phi) - 1);
+      }
       return out;
     };
   }
@@ -116,13 +129,19 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
       const std::vector<double> xs(scan[side].begin() + first,
                                    scan[side].begin() + std::min(scan[side].size(), first + detail::kLanes));
       const std::vector<double> gs = g(xs);
-      for (std::size_t k = 0; k < xs.size(); ++k) {
+      bool end = false;
+      for (std::size_t k = 0; k < xs.size() && !end; ++k) {
+        if (std::isnan(gs[k])) {
+          end = true;  // beyond what the orbit allows
+          break;
+        }
         if ((gs[k] > 0) != (g_near > 0)) {
           far = xs[k], g_far = gs[k];
           break;
         }
         near = xs[k], g_near = gs[k];
       }
+      if (end) break;
     }
     if (!far) continue;
     // Shrink [near, far] by kLanes + 1 per round: kLanes interior values in one propagation,

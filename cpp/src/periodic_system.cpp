@@ -23,10 +23,10 @@ AffineSystem::AffineSystem(std::shared_ptr<const BasisFunctions> basis, Weights 
   if (!basis_) throw InputError("affine system: no basis functions");
   const int n = basis_->size(), nb = basis_->hill_size(), nf = basis_->floquet_size();
   if (n < 1 || n > kMaxBasis || nb < 1 || nb > 4 || nf < nb || nf > 8 || nf > n) {
-    throw InputError("affine system: basis '" + basis_->name() + "' has " + std::to_string(n) + " functions, " +
-                     std::to_string(nb) + " for b and " + std::to_string(nf) +
-                     " for b and d (expected 1 <= b <= 4, b <= b and d <= 8, at most " + std::to_string(kMaxBasis) +
-                     " in all)");
+    throw InputError("affine system: basis '" + basis_->name() + "' has " + std::to_string(n) + " functions, the first " +
+                     std::to_string(nb) + " for b and the first " + std::to_string(nf) +
+                     " for b and d (expected 1 to 4 for b, that many up to 8 for b and d, and at most " +
+                     std::to_string(kMaxBasis) + " in all)");
   }
   const struct {
     const Weights::Row* row;

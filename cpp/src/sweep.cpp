@@ -189,9 +189,9 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
     throw InputError("sweep: progress_interval must be finite and >= 0 [s], got " + format_value(options.progress_interval));
   }
   const Indexer ix(shape);
-  const std::vector<double> base = family.base_values();
+  const std::vector<double> unset = family.unset();
   auto values_of = [&](std::size_t cell, std::vector<double>& v) {
-    v = base;
+    v = unset;
     for (std::size_t k = 0; k < axes.size(); ++k) v[index[k]] = axes[k].values[ix.index(cell, k)];
   };
   ChartResult r = allocate(axes, shape);
@@ -219,21 +219,29 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
     values_of(cells.front(), first);
     const std::shared_ptr<const BasisFunctions> basis = family.basis(first);
     const double T = basis->period();
-    // The step grid serves every cell of the group: bound each b weight over them.
+    // The step grid serves every cell of the group: bound each b weight over them. The
+    // weights can throw (a vehicle that is no rigid body): carried out of the region.
     Weights::Row bound{};
+    std::exception_ptr error;
 #pragma omp parallel num_threads(threads)
     {
       Weights::Row local{};
       std::vector<double> v;
 #pragma omp for schedule(static)
       for (long long i = 0; i < static_cast<long long>(cells.size()); ++i) {
-        values_of(cells[i], v);
-        const Weights w = family.weights(v);
-        for (int j = 0; j < kMaxBasis; ++j) local[j] = std::max(local[j], std::abs(w.hill[j]));
+        try {
+          values_of(cells[i], v);
+          const Weights w = family.weights(v);
+          for (int j = 0; j < kMaxBasis; ++j) local[j] = std::max(local[j], std::abs(w.hill[j]));
+        } catch (...) {
+#pragma omp critical
+          if (!error) error = std::current_exception();
+        }
       }
 #pragma omp critical
       for (int j = 0; j < kMaxBasis; ++j) bound[j] = std::max(bound[j], local[j]);
     }
+    if (error) std::rethrow_exception(error);
     const detail::FastGrid grid = detail::fast_grid(*basis, bound, fast ? options.fast : FastOptions{
         options.fast.theta, options.fast.min_steps, false});
     r.steps_per_period = std::max<long>(r.steps_per_period, static_cast<long>(grid.table.h.size()));

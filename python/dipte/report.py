@@ -104,24 +104,14 @@ def _axis(a, num: int):
     return (_core.log_axis if a.scale == "log" else _core.linear_axis)(a.name, a.start, a.stop, num)
 
 
-def _first_stable_band(model_at, start: float = -1e-6, span: float = 3.0, steps: int = 600):
-    """The stable C_ma interval adjacent to C_ma = 0 from below: scan down from `start`."""
-    prev = start
-    if abs(model_at(prev)) >= 1:
+def _first_stable_band(spec, start: float = -1e-6, span: float = 3.0, steps: int = 600) -> float:
+    """The lower end of the stable C_ma interval adjacent to C_ma = 0 from below (the
+    engine's margin search from `start`); nan when `start` itself is not stable."""
+    point = spec.with_values(cma=start)
+    if abs(analyze_point(_core.make_pitch_model(point)).phi) >= 1:
         return float("nan")
-    for i in range(1, steps + 1):
-        x = start - span * i / steps
-        if abs(model_at(x)) >= 1:
-            lo, hi = x, prev
-            for _ in range(60):
-                mid = 0.5 * (lo + hi)
-                if abs(model_at(mid)) >= 1:
-                    lo = mid
-                else:
-                    hi = mid
-            return 0.5 * (lo + hi)
-        prev = x
-    return float("nan")
+    below = stability_margin(point, "cma", span, steps=steps).below
+    return float("nan") if below is None else below
 
 
 def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool = True) -> Report:
@@ -307,8 +297,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     # The paper's criterion on the paper's model (aerodynamics only): with the gravity gradient
     # b < 0 between perigee passes and the hypothesis b >= 0 fails everywhere.
     lyap = _core.lyapunov_reduction(_core.make_pitch_model(aero_only.with_options(source="exact")))
-    phi_at = lambda cma: analyze_point(_core.with_parameter(hom_aero, "cma", cma)).phi
-    band = _first_stable_band(phi_at)
+    band = _first_stable_band(aero_only)
     R["lyapunov"] = {
         "model": "aerodynamics only (the paper's)",
         "I1": q(lyap.adaptive.I1, "kg/(m s)", "int rho v^2 dt, adaptive Simpson"),

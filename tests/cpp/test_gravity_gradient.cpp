@@ -6,6 +6,7 @@
 
 #include "dipte/floquet.hpp"
 #include "dipte/lyapunov.hpp"
+#include "dipte/margin.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/sweep.hpp"
 
@@ -47,16 +48,81 @@ TEST(GravityGradient, CircularOrbitClosedForms) {
   }
 }
 
-TEST(GravityGradient, EccentricMeanOfInverseCube) {
-  // The mean of (a / r)^3 over the mean anomaly is (1 - e^2)^(-3/2); with cos 2 gamma =
-  // 1 - O(e^2) the integral of k_g is 3 sigma n^2 T (1 - e^2)^(-3/2) to O(e^2).
+TEST(GravityGradient, EccentricIntegralOfTheStiffness) {
+  // k0 = -3 sigma int (mu / r^3) cos 2 gamma dt against the same integral from the orbit's
+  // own states (r, nu; gamma = atan2(e sin nu, 1 + e cos nu) here) by a 20000-point periodic
+  // trapezoid (spectrally accurate for a smooth periodic integrand).
   ModelSpec s;
   const PitchModel m = make_pitch_model(s);
-  const double e = m.source().orbit().eccentricity(), n = m.source().orbit().mean_motion(), T = m.period();
-  const double first_order = -3 * m.vehicle().sigma() * n * n * T * std::pow(1 - e * e, -1.5);
+  const Orbit& o = m.source().orbit();
+  const double e = o.eccentricity(), T = m.period(), sigma = m.vehicle().sigma();
+  const int N = 20000;
+  double sum = 0;
+  for (int i = 0; i < N; ++i) {
+    const OrbitState st = o.state(T * i / N);
+    const double gamma = std::atan2(e * std::sin(st.true_anomaly), 1 + e * std::cos(st.true_anomaly));
+    sum += earth_mu / (st.radius * st.radius * st.radius) * std::cos(2 * gamma);
+  }
+  const double expected = -3 * sigma * sum * T / N;
   const LyapunovReduction r = lyapunov_reduction(m);
-  EXPECT_NEAR(r.adaptive.k0 / first_order, 1.0, 4 * e * e);
-  EXPECT_NE(r.adaptive.k0, first_order);  // the exact gamma is kept
+  EXPECT_NEAR(r.adaptive.k0 / expected, 1.0, 1e-11);
+  // Dropping cos 2 gamma (2 gamma ~ 2 e at most) would move it by ~e^2 = 1.3e-3: far outside.
+  const double n = o.mean_motion();
+  EXPECT_GT(std::abs(r.adaptive.k0 / (-3 * sigma * n * n * T * std::pow(1 - e * e, -1.5)) - 1), 1e-4);
+}
+
+TEST(GravityGradient, DependentAxesComposeInEveryCell) {
+  // inertia scales I_xx and I_zz with J; sigma then moves them about their mean; inertia_xx
+  // overrides I_xx. Each cell against a model built from the vehicle computed by hand.
+  DipteChartSpec s;
+  s.options.fast.error_estimate = false;
+  s.axes = {SweepAxis{"inertia", {0.042, 0.063}}, SweepAxis{"sigma", {0.841269841269841, 0.3}}};
+  const ChartResult chart = sweep_dipte(s);
+  const Vehicle d{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t j = 0; j < 2; ++j) {
+      const double J = s.axes[0].values[i], sigma = s.axes[1].values[j], r = J / d.inertia;
+      const double mean = 0.5 * r * (d.inertia_xx + d.inertia_zz);
+      ModelSpec m;
+      m.options.forcing = Forcing::none;
+      m.vehicle.inertia = J;
+      m.vehicle.inertia_xx = mean - 0.5 * sigma * J;
+      m.vehicle.inertia_zz = mean + 0.5 * sigma * J;
+      const double phi = floquet_fast(ModelSystem(make_pitch_model(m)), FastOptions{0.05, 1000, false}).phi;
+      EXPECT_NEAR(chart.phi[2 * i + j], phi, 2e-8 * std::max(1.0, std::abs(phi))) << J << " " << sigma;
+    }
+  }
+  s.axes = {SweepAxis{"inertia", {0.042, 0.084}}, SweepAxis{"inertia_xx", {Vehicle{}.inertia_xx}}};
+  const ChartResult c2 = sweep_dipte(s);
+  ModelSpec m;
+  m.options.forcing = Forcing::none;
+  m.vehicle.inertia = 0.084, m.vehicle.inertia_zz = 2 * Vehicle{}.inertia_zz;  // I_xx as given
+  const double phi = floquet_fast(ModelSystem(make_pitch_model(m)), FastOptions{0.05, 1000, false}).phi;
+  EXPECT_NEAR(c2.phi[1], phi, 2e-8 * std::max(1.0, std::abs(phi)));
+}
+
+TEST(GravityGradient, BadCellsAndOrbitAxes) {
+  DipteChartSpec s;
+  s.axes = {linear_axis("inertia_xx", 0.001, 0.2, 5), linear_axis("cma", -2, -1, 2)};
+  EXPECT_THROW(sweep_dipte(s), InputError);  // I_xx = 0.2 is no rigid body with J = 0.042
+  // Both altitudes on axes: valid in every cell though the perigee exceeds the design apogee.
+  s.axes = {SweepAxis{"perigee_km", {200, 800}}, SweepAxis{"apogee_km", {900, 1000}}};
+  const ChartResult r = sweep_dipte(s);
+  EXPECT_EQ(r.cells(), 4u);
+  s.axes = {SweepAxis{"perigee_km", {200, 800}}, SweepAxis{"apogee_km", {700}}};
+  EXPECT_THROW(sweep_dipte(s), InputError);  // that cell: apogee below perigee
+}
+
+TEST(GravityGradient, MarginEndsForASmallDesignValue) {
+  // The root lies ~10^4 design values away: the search must end (it stops at double
+  // precision) and land on |phi| = 1.
+  ModelSpec s;
+  s.options.forcing = Forcing::none;
+  s.options.gravity_gradient = false;
+  s.coefficients.cma = -1e-7;
+  const StabilityMargin m = stability_margin(DipteFamily(s), "cma", 3.0, 200);
+  ASSERT_TRUE(m.below.has_value());
+  EXPECT_NEAR(*m.phi_at_below, 1.0, 1e-8);
 }
 
 TEST(GravityGradient, OffAndSigmaZeroAreTheSameBits) {

@@ -137,3 +137,57 @@ def test_parameter_reference_is_generated_from_the_registry():
     from pathlib import Path
     doc = (Path(__file__).resolve().parents[2] / "docs" / "parameters.md").read_text()
     assert dipte._core.parameters_markdown() in doc
+
+
+def _kepler_state(orbit, t):
+    """nu, r at t after apogee by scipy's root finder (independent of the engine's Kepler)."""
+    a, e, n = orbit.semi_major_axis, orbit.eccentricity, 2 * math.pi / orbit.period
+    M = math.pi + n * t
+    E = brentq(lambda E: E - e * math.sin(E) - M, M - 1.1, M + 1.1, xtol=1e-15)
+    nu = 2 * math.atan2(math.sqrt(1 + e) * math.sin(E / 2), math.sqrt(1 - e) * math.cos(E / 2))
+    return nu, a * (1 - e * math.cos(E))
+
+
+def test_gravity_gradient_coefficients_against_kepler():
+    """k_g = 3 sigma (mu / r^3) cos 2 gamma and f_g = -(3 sigma / 2)(mu / r^3) sin 2 gamma at
+    times across the orbit, from an independent Kepler solution; f_g vanishes at apogee and
+    perigee and changes sign between (gamma > 0 after perigee)."""
+    model = _core.make_pitch_model(_no_aero().with_options(forcing="kepler"))
+    orbit, sigma = model.source.orbit, model.vehicle.sigma
+    t = np.linspace(0, orbit.period, 41)
+    c = model.at_times(t)
+    for i, ti in enumerate(t):
+        nu, r = _kepler_state(orbit, ti)
+        gamma = math.atan2(orbit.eccentricity * math.sin(nu), 1 + orbit.eccentricity * math.cos(nu))
+        assert c.gravity_stiffness[i] == pytest.approx(3 * sigma * MU / r**3 * math.cos(2 * gamma), rel=1e-10)
+        assert c.gravity_forcing[i] == pytest.approx(-1.5 * sigma * MU / r**3 * math.sin(2 * gamma),
+                                                     rel=1e-9, abs=1e-18)
+    # forcing = theta''_kepler + f_g (no aerodynamics: nothing else)
+    theta = dipte.forcing_acceleration("kepler", orbit.eccentricity, orbit.states(t).true_anomaly,
+                                       orbit.states(t).true_anomaly_rate, orbit.states(t).true_anomaly_accel)
+    np.testing.assert_allclose(c.forcing, theta + c.gravity_forcing, rtol=1e-12, atol=1e-24)
+
+
+def test_forced_pitch_history_against_scipy():
+    """The forced pitch equation without aerodynamics, alpha'' = k_g alpha + theta'' + f_g,
+    integrated by DOP853 from an independent Kepler solution, over half an orbit."""
+    spec = _no_aero().with_options(forcing="kepler")
+    model = _core.make_pitch_model(spec)
+    orbit, sigma, e = model.source.orbit, model.vehicle.sigma, model.source.orbit.eccentricity
+    t_end = 0.5 * orbit.period
+    times = np.linspace(0, t_end, 11)
+    history = dipte.simulate_pitch(model, math.radians(2), 0.0, times,
+                                   dipte.IntegratorOptions("adams", 1e-12, 1e-15))
+
+    def rhs(t, y):
+        nu, r = _kepler_state(orbit, t)
+        st = orbit.states(np.array([t]))
+        gamma = math.atan2(e * math.sin(nu), 1 + e * math.cos(nu))
+        theta = dipte.forcing_acceleration("kepler", e, st.true_anomaly, st.true_anomaly_rate,
+                                           st.true_anomaly_accel)[0]
+        mu_r3 = MU / r**3
+        return [y[1], 3 * sigma * mu_r3 * math.cos(2 * gamma) * y[0] + theta - 1.5 * sigma * mu_r3 * math.sin(2 * gamma)]
+
+    ref = solve_ivp(rhs, (0, t_end), [math.radians(2), 0.0], method="DOP853", t_eval=times, rtol=1e-12, atol=1e-15)
+    # The motion grows like exp(sqrt(3 sigma) n t) (a factor ~100 over half an orbit): relative.
+    np.testing.assert_allclose(history.alpha, ref.y[0], rtol=1e-8, atol=1e-12)

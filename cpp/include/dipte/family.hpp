@@ -23,9 +23,14 @@ class SystemFamily {
   virtual void check(int i, double value, const std::string& where) const = 0;
   /// Whether parameter i changes the basis functions (a new tabulation).
   virtual bool retabulates(int i) const = 0;
-  /// The basis at these values (only the re-tabulating parameters matter) and the weights.
+  /// The basis and the weights at these values, one per parameter: NaN keeps the design
+  /// value (and whatever the values set imply, e.g. the inertias that scale with J). Values
+  /// are applied in the family's parameter order, so dependent ones compose the same way
+  /// in every cell. Only the re-tabulating values matter to the basis.
   virtual std::shared_ptr<const BasisFunctions> basis(const std::vector<double>& values) const = 0;
   virtual Weights weights(const std::vector<double>& values) const = 0;
+  /// All NaN: the design point.
+  std::vector<double> unset() const;
   /// Every input that defines the family, as text (chart metadata).
   virtual std::vector<std::pair<std::string, std::string>> inputs() const = 0;
   /// "dipte", "mathieu" or "system".

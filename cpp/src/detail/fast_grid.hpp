@@ -15,7 +15,7 @@ struct FastGrid {
   MagnusTable table;                // the first floquet_size() basis functions at the Gauss nodes
   std::optional<ErrorGrids> grids;  // the 2h and 4h grids, when the estimate is on
   std::vector<double> integral;     // int_0^T f_j dt by 2-point Gauss on the grid, j < floquet_size()
-  int hill_size = 0;
+  int hill_size = 0;                // basis functions b needs: the last one any cell weights, + 1
 };
 
 // bound[j] >= |w_b[j]| for every cell the grid will serve: the steps follow
