@@ -8,6 +8,8 @@ option(DIPTE_BUILD_TESTS  "Build the GoogleTest suite and the consumer test" ${P
 option(DIPTE_BUILD_APPS   "Build the dipte_sweep executable" ${PROJECT_IS_TOP_LEVEL})
 option(DIPTE_BUILD_PYTHON "Build the pybind11 extension dipte._core" OFF)
 option(DIPTE_NATIVE       "Compile for this machine's CPU (-march=native)" OFF)
+option(DIPTE_SANITIZE     "AddressSanitizer and UndefinedBehaviorSanitizer (tests and consumers inherit them)" OFF)
+option(DIPTE_FUZZ         "libFuzzer targets of the parsers (clang; implies the sanitizers)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -88,6 +90,16 @@ target_compile_options(dipte_core PRIVATE
 if(DIPTE_NATIVE)
   target_compile_options(dipte_core PRIVATE -march=native)
 endif()
+# Sanitizers are PUBLIC: whatever links dipte::core (tests, dipte_sweep, an installed
+# consumer) is compiled and linked with them too, so their runtime is always present.
+if(DIPTE_SANITIZE OR DIPTE_FUZZ)
+  set(DIPTE_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(DIPTE_FUZZ)
+    list(APPEND DIPTE_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  target_compile_options(dipte_core PUBLIC ${DIPTE_SANITIZER_FLAGS})
+  target_link_options(dipte_core PUBLIC -fsanitize=address,undefined)
+endif()
 
 # The fast path's kernel, once per instruction set, picked at run time by the CPU
 # (cpp/src/detail/magnus.hpp). No FMA contraction: every variant must give the same bits.
@@ -112,6 +124,10 @@ endif()
 if(DIPTE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+endif()
+
+if(DIPTE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installed CMake package: find_package(dipte CONFIG) -> dipte::core.

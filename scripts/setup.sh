@@ -8,9 +8,10 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
-# chromium: the report test opens report.html in a headless browser.
+# chromium: the report test opens report.html in a headless browser. clang-14,
+# libclang-rt-14-dev and libomp-14-dev: the libFuzzer targets (scripts/test_sanitizers.sh).
 debs=(g++ cmake ninja-build pkg-config libsundials-dev libeigen3-dev libgtest-dev
-      libtomlplusplus-dev python3-venv chromium)
+      libtomlplusplus-dev python3-venv chromium clang-14 libclang-rt-14-dev libomp-14-dev)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -91,7 +91,9 @@ std::string npy_strings(const std::vector<std::string>& items, bool scalar) {
 // An uncompressed ("stored") zip archive, as numpy.savez writes.
 std::string zip(const std::vector<std::pair<std::string, std::string>>& files) {
   std::string out, directory;
-  for (const auto& [name, data] : files) {
+  for (const auto& file : files) {
+    const std::string& name = file.first;  // references, not bindings: the lambda below uses them (C++17)
+    const std::string& data = file.second;
     if (data.size() >= 0xFFFFFFFFu) throw InputError("chart file entry '" + name + "' exceeds 4 GiB (no ZIP64 support)");
     const std::uint32_t crc = crc32(data), offset = static_cast<std::uint32_t>(out.size());
     auto common = [&](std::string& s) {

@@ -1,6 +1,8 @@
 #include "dipte/config.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -36,11 +38,50 @@ std::string type_name(const toml::node& n) {
   }
 }
 
-std::string quote(const std::string& s) {
+// Length of the well-formed UTF-8 sequence at text[i] and its code point (0: not one).
+std::size_t utf8_decode(const std::string& text, std::size_t i, std::uint32_t& code) {
+  const auto b = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
+  const unsigned c = b(i);
+  auto cont = [&](std::size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) { return b(k) >= lo && b(k) <= hi; };
+  std::size_t n = 0;
+  unsigned lo = 0x80, hi = 0xBF;
+  if (c < 0x80) n = 1;
+  else if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c == 0xE0) n = 3, lo = 0xA0;
+  else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) n = 3;
+  else if (c == 0xED) n = 3, hi = 0x9F;  // no surrogates
+  else if (c == 0xF0) n = 4, lo = 0x90;
+  else if (c >= 0xF1 && c <= 0xF3) n = 4;
+  else if (c == 0xF4) n = 4, hi = 0x8F;
+  if (n == 0) return 0;
+  if (n > 1 && !cont(i + 1, lo, hi)) return 0;
+  for (std::size_t k = 2; k < n; ++k) if (!cont(i + k)) return 0;
+  static const unsigned mask[5] = {0, 0x7F, 0x1F, 0x0F, 0x07};
+  code = c & mask[n];
+  for (std::size_t k = 1; k < n; ++k) code = (code << 6) | (b(i + k) & 0x3F);
+  return n;
+}
+
+// A TOML basic string in ASCII only: quotes and backslashes escaped, control and non-ASCII
+// characters as \uXXXX or \UXXXXXXXX, so that any text (a path with a newline or an
+// accent) writes back as TOML that parses to itself. InputError for invalid UTF-8.
+std::string quote(const std::string& s, const std::string& where = "string") {
   std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+  char buffer[16];
+  for (std::size_t i = 0; i < s.size();) {
+    std::uint32_t code = 0;
+    const std::size_t n = utf8_decode(s, i, code);
+    if (n == 0) throw InputError(where + ": invalid UTF-8 at byte " + std::to_string(i));
+    if (code == '"' || code == '\\') {
+      out += '\\';
+      out += static_cast<char>(code);
+    } else if (code < 0x20 || code == 0x7f || code >= 0x80) {
+      std::snprintf(buffer, sizeof buffer, code > 0xFFFF ? "\\U%08x" : "\\u%04x", static_cast<unsigned>(code));
+      out += buffer;
+    } else {
+      out += static_cast<char>(code);
+    }
+    i += n;
   }
   return out + "\"";
 }
@@ -284,7 +325,33 @@ void apply_table(Config& c, const toml::table& root, const std::string& source) 
 
 }  // namespace
 
+namespace {
+
+// toml++ 3.3 (Debian 12) reaches __builtin_unreachable in its whitespace tables for some
+// non-ASCII code points (found by fuzzing: U+0180 after a value, bytes of invalid UTF-8 in a
+// string, a code point after a stray quote): undefined behaviour. So toml++ only ever sees
+// ASCII: configuration text with other bytes is refused here (a string can still hold any
+// character as a \uXXXX escape), and quote() writes non-ASCII text with such escapes.
+void require_ascii(const std::string& text, const std::string& source) {
+  std::size_t line = 1, column = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    ++column;
+    if (c == '\n') ++line, column = 0;
+    if (c == 0 || c >= 0x80) {
+      static const char* hex = "0123456789abcdef";
+      throw InputError(source + ", line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
+                       (c == 0 ? std::string("a NUL byte")
+                               : std::string("byte 0x") + hex[c >> 4] + hex[c & 15] +
+                                     " is not ASCII; write non-ASCII characters inside strings as \\uXXXX escapes"));
+    }
+  }
+}
+
+}  // namespace
+
 Config parse_config(const std::string& text, const std::string& source) {
+  require_ascii(text, source);
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -309,7 +376,7 @@ void apply_override(Config& c, const std::string& assignment) {
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
-    throw InputError("override '" + assignment + "' must look like section.key=value");
+    throw InputError("override '" + printable(assignment) + "' must look like section.key=value");
   }
   auto trim = [](std::string s) {
     const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
@@ -317,13 +384,28 @@ void apply_override(Config& c, const std::string& assignment) {
   };
   const std::string section = trim(assignment.substr(0, dot)), key = trim(assignment.substr(dot + 1, eq - dot - 1));
   std::string value = trim(assignment.substr(eq + 1));
-  toml::table t;
-  try {
-    t = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
-    t = toml::parse("v = " + quote(value));  // a bare word is a string
+  const std::string source = "override '" + printable(assignment) + "'";
+  require_ascii(section + "." + key, source);
+  if (value.find('\0') != std::string::npos) {
+    throw InputError(source + ": the value contains a NUL byte (a path or name cannot)");
   }
-  const std::string source = "override '" + assignment + "'";
+  toml::table t;
+  bool parsed = false;
+  try {
+    require_ascii(value, source);  // what toml++ may safely see as a bare value
+    t = toml::parse("v = " + value);
+    parsed = true;
+  } catch (const InputError&) {
+  } catch (const toml::parse_error&) {
+  }
+  if (!parsed) {  // a bare word is a string
+    const std::string quoted = "v = " + quote(value, source);
+    try {
+      t = toml::parse(quoted);
+    } catch (const toml::parse_error& e) {  // not even as a string (invalid UTF-8)
+      throw InputError(source + ": the value is neither TOML nor a plain word: " + std::string(e.description()));
+    }
+  }
   toml::table root;
   toml::table inner;
   inner.insert(key, *t["v"].node());

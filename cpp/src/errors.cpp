@@ -18,6 +18,23 @@ std::string format_value(double x) {
   return buf;
 }
 
+std::string printable(const std::string& text, std::size_t max_length) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < max_length; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (text.size() > max_length) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
+
 void require_finite(double x, const std::string& what) {
   if (!std::isfinite(x)) throw InputError(what + " must be finite, got " + format_value(x));
 }

@@ -214,7 +214,8 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
   }
   const bool fast = options.path == SweepPath::fast;
   std::size_t done = 0;
-  for (const auto& [key, cells] : groups) {
+  for (const auto& group : groups) {
+    const std::vector<std::size_t>& cells = group.second;  // a reference, not a binding: OpenMP and lambdas use it
     std::vector<double> first;
     values_of(cells.front(), first);
     const std::shared_ptr<const BasisFunctions> basis = family.basis(first);

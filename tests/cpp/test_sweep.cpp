@@ -199,3 +199,31 @@ TEST(ChartIo, NpzAndCsvAreWrittenAtomically) {
   EXPECT_EQ(rows, 1 + 12);  // header + 4 x 3 cells
   EXPECT_THROW(write_chart_csv(r, "/nonexistent-dir/chart.csv"), InputError);
 }
+
+TEST(Config, OnlyAsciiReachesTheTomlParser) {
+  // toml++ 3.3 reaches undefined behaviour on some non-ASCII input (found by fuzzing): such
+  // text is refused with its position, and non-ASCII characters written back are escaped.
+  auto message = [](auto&& fn) {
+    try {
+      fn();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message([] { parse_config("[orbit]\napogee_km = 700.0\xc6\x80\n", "c.toml"); }),
+            "c.toml, line 2, column 18: byte 0xc6 is not ASCII; write non-ASCII characters inside strings as "
+            "\\uXXXX escapes");
+  EXPECT_NE(message([] { parse_config(std::string("[orbit]\n\0", 9), "c.toml"); }).find("line 2, column 1: a NUL byte"),
+            std::string::npos);
+  Config c;
+  EXPECT_NE(message([&] { apply_override(c, std::string("atmosphere.profile=a\0b", 22)); }).find("NUL byte"),
+            std::string::npos);
+  EXPECT_NE(message([&] { apply_override(c, "atmosphere.profile=\xff"); }).find("invalid UTF-8"), std::string::npos);
+  // A path with an accent and a newline: escaped in TOML, the same string parsed back.
+  apply_override(c, "atmosphere.profile=/tmp/caf\xc3\xa9\nx.txt");
+  EXPECT_EQ(c.profile, "/tmp/caf\xc3\xa9\nx.txt");
+  const std::string toml = to_toml(c);
+  EXPECT_NE(toml.find("\"/tmp/caf\\u00e9\\u000ax.txt\""), std::string::npos);
+  EXPECT_EQ(parse_config(toml).profile, c.profile);
+}

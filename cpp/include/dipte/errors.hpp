@@ -34,6 +34,10 @@ class ConvergenceError : public Error {
 /// Shortest round-trip text of a double, for error messages ("0.1", "1e-300", "nan").
 std::string format_value(double x);
 
+/// Outside text as it may appear in a message: control bytes (a NUL would end the
+/// message) as \xNN, and cut after max_length bytes with the full length said.
+std::string printable(const std::string& text, std::size_t max_length = 120);
+
 /// Throws InputError("<what> must be finite, got <x>") unless x is finite.
 void require_finite(double x, const std::string& what);
 
