@@ -27,6 +27,10 @@ py::array_t<T> to_numpy(std::vector<T>&& v, const std::vector<std::size_t>& shap
 // thread, which takes the GIL only for the callback.
 template <class Spec, class Fn>
 py::dict run(const Spec& spec, const py::object& progress, Fn sweep) {
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr())) {
+    throw InputError("progress must be a callable progress(done, total) or None, got a " +
+                     std::string(py::str(py::type::of(progress).attr("__name__"))));
+  }
   bool interrupted = false;
   const SweepProgress callback = [&](std::size_t done, std::size_t total) {
     py::gil_scoped_acquire gil;

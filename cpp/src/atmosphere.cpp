@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "detail/text_file.hpp"
 #include "dipte/errors.hpp"
 #include "embedded_profiles.hpp"
 
@@ -155,11 +156,8 @@ DensityProfile DensityProfile::from_text(const std::string& text, const std::str
 }
 
 DensityProfile DensityProfile::from_file(const std::string& path, Interpolation interpolation) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open density profile '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return from_text(text.str(), path, interpolation);
+  // 64 MiB: a profile of a million rows at 64 bytes a row.
+  return from_text(detail::read_text_file(path, std::size_t(64) << 20, "density profile"), path, interpolation);
 }
 
 DensityProfile DensityProfile::embedded(const std::string& name, Interpolation interpolation) {

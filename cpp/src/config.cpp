@@ -11,6 +11,7 @@
 #define TOML_HEADER_ONLY 1
 #include <toml++/toml.h>
 
+#include "detail/text_file.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/parameters.hpp"
 
@@ -365,11 +366,8 @@ Config parse_config(const std::string& text, const std::string& source) {
 }
 
 Config load_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open configuration '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_config(text.str(), path);
+  // 1 MiB: a configuration is a page of keys.
+  return parse_config(detail::read_text_file(path, std::size_t(1) << 20, "configuration"), path);
 }
 
 void apply_override(Config& c, const std::string& assignment) {

@@ -90,6 +90,10 @@ std::string to_string(StabilityClass c) {
 }
 
 HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance) {
+  require_positive(period, "period T");
+  if (!(boundary_tolerance >= 0)) {
+    throw InputError("boundary tolerance must be >= 0, got " + format_value(boundary_tolerance));
+  }
   HillSpectrum s;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double a = std::abs(phi);

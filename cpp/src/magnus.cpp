@@ -39,8 +39,13 @@ std::vector<double> design_steps(double period, const std::function<double(doubl
     cumulative[i] = cumulative[i - 1] + dt * std::max(previous, current);
     previous = current;
   }
-  const auto n = static_cast<long>(std::ceil(cumulative[samples]));
-  if (n > 50'000'000) throw InputError("fast path: the step grid would need " + std::to_string(n) + " steps per period");
+  // Checked as a double, before any integer conversion (theta = 1e-30 asks for 1e30 steps).
+  const double wanted = std::ceil(cumulative[samples]);
+  if (!(wanted <= 50'000'000)) {
+    throw InputError("fast path: the step grid would need " + format_value(wanted) +
+                     " steps per period (at most 5e7; raise theta or lower min_steps)");
+  }
+  const auto n = static_cast<long>(wanted);
   // Invert the cumulative step count: node k at cumulative = k * total / n.
   std::vector<double> nodes(n + 1);
   nodes[0] = 0;

@@ -75,7 +75,13 @@ Orbit Orbit::from_altitudes_km(double apogee_km, double perigee_km) {
                      " km is below the perigee altitude " + format_value(perigee_km) + " km");
   }
   const double ra = earth_radius + apogee_km * 1e3, rp = earth_radius + perigee_km * 1e3;
-  return Orbit(0.5 * (ra + rp), (ra - rp) / (ra + rp));
+  const double e = (ra - rp) / (ra + rp), a = 0.5 * (ra + rp);
+  // An apogee so far out that e rounds to 1 (or a overflows) is no bound orbit.
+  if (!(e < 1) || !std::isfinite(a) || !std::isfinite(std::sqrt(earth_mu / (a * a * a)))) {
+    throw InputError("apogee altitude " + format_value(apogee_km) + " km with perigee " + format_value(perigee_km) +
+                     " km gives eccentricity " + format_value(e) + " (a bound orbit needs e < 1 in double precision)");
+  }
+  return Orbit(a, e);
 }
 
 Orbit Orbit::from_elements(double semi_major_axis, double eccentricity) {

@@ -55,7 +55,11 @@ std::string to_string(SweepPath path) { return path == SweepPath::fast ? "fast" 
 std::size_t chart_bytes(std::size_t cells) {
   // phi, spectral radius, error estimate (8 bytes each), class and Lyapunov flag (1 each),
   // plus the per-orbit cell index list built while sweeping (8).
-  return cells * (3 * sizeof(double) + 2 + sizeof(std::size_t));
+  constexpr std::size_t per_cell = 3 * sizeof(double) + 2 + sizeof(std::size_t);
+  if (cells > std::numeric_limits<std::size_t>::max() / per_cell) {
+    throw InputError("a chart of " + std::to_string(cells) + " cells needs more bytes than a size_t counts");
+  }
+  return cells * per_cell;
 }
 
 namespace {

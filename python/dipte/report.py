@@ -188,12 +188,14 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     # 2. Fit quality.
     stage("elliptic-basis fits")
     harmonics = (5, 10) if quick else (5, 10, 20)
-    rows = density_fit_table(orbit, profile, harmonics=harmonics)
+    rows = density_fit_table(orbit, profile, harmonics=harmonics, samples=spec.fit_samples,
+                             sampling=spec.fit_sampling)
     R["fit_table"] = [{"method": r.method, "family": r.family, "harmonics": r.harmonics, "scaling": r.scaling,
                        "target": r.target, "m": q(r.m, "-", "elliptic parameter m = k^2"),
                        "sum_squares": q(r.sum_squares, "(kg/m^3)^2"),
                        "held_out_max_rel": q(r.held_out_max_rel, "-")} for r in rows]
-    figs["density_fit"] = Figure("plot_density_fit", (orbit, profile), (), {"harmonics": max(harmonics)})
+    figs["density_fit"] = Figure("plot_density_fit", (orbit, profile), (),
+                                 {"harmonics": max(harmonics), "samples": spec.fit_samples})
 
     # 3. Moments from both sources.
     stage("aerodynamic moments")

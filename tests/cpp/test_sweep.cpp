@@ -227,3 +227,20 @@ TEST(Config, OnlyAsciiReachesTheTomlParser) {
   EXPECT_NE(toml.find("\"/tmp/caf\\u00e9\\u000ax.txt\""), std::string::npos);
   EXPECT_EQ(parse_config(toml).profile, c.profile);
 }
+
+TEST(Config, FilesThatAreNotConfigurationsAreRefused) {
+  // A directory read by an ifstream is an empty file: it ran the defaults. A NUL in a path
+  // opened the part before it. /dev/zero grew without bound.
+  auto message = [](const std::string& path) {
+    try {
+      load_config(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("/tmp"), "configuration '/tmp' is a directory, not a file");
+  EXPECT_EQ(message(std::string("/etc/hostname\0.toml", 19)), "configuration path '/etc/hostname\\x00.toml' contains a NUL byte");
+  EXPECT_EQ(message("/dev/zero"), "configuration '/dev/zero' is larger than 1 MiB (the most dipte reads)");
+  EXPECT_THROW(DensityProfile::from_file("/tmp"), InputError);
+}

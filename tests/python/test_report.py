@@ -207,9 +207,10 @@ def test_verdict_names_an_unstable_or_undamped_design_point():
     assert v(Point("stable", 0.5, 0.9), 0.5, 1, True, 0.002).startswith("fragile: the nearest stability boundary is 0.2 %")
 
 
-def test_report_honours_the_density_scale():
-    """At density_scale = 2 the report's design-point phi is the chart cell's (one model)."""
-    config = dipte.Config().override("atmosphere.density_scale=2")
+def test_report_honours_the_density_scale_and_fit_samples():
+    """At density_scale = 2 the report's design-point phi is the chart cell's (one model), and
+    the fit table uses the configured samples."""
+    config = dipte.Config().override("atmosphere.density_scale=2").override("model.fit_samples=256")
     results = dipte.compute(config, quick=True)
     phi = results.numbers["floquet"]["phi"]["value"]
     spec = dipte.model_from_config(config)
@@ -219,3 +220,6 @@ def test_report_honours_the_density_scale():
     assert results.numbers["design_point"]["density_scale"]["value"] == 2.0
     unscaled = dipte.analyze_point(dipte.make_model(forcing="none")).phi
     assert abs(phi - unscaled) > 1e-3 * abs(unscaled)
+    rows = dipte.density_fit_table(dipte.Orbit.from_altitudes_km(700, 200), dipte.DensityProfile.embedded(),
+                                   harmonics=(5, 10), samples=256)
+    assert [r["held_out_max_rel"]["value"] for r in results.numbers["fit_table"]] == [r.held_out_max_rel for r in rows]
