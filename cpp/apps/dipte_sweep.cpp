@@ -1,5 +1,6 @@
 // dipte_sweep: a DiPTE stability chart from a TOML configuration, without Python.
-// Exit codes: 0 done, 1 error (including Ctrl-C), 2 usage.
+// Exit codes: 0 done, 1 error, 2 usage, 130 interrupted (SIGINT), 143 terminated (SIGTERM);
+// on a signal nothing is written.
 #include <unistd.h>
 
 #include <chrono>
@@ -17,8 +18,8 @@
 
 namespace {
 
-volatile std::sig_atomic_t interrupted = 0;
-void on_signal(int) { interrupted = 1; }
+volatile std::sig_atomic_t interrupted = 0;  // the signal number
+void on_signal(int signal) { interrupted = signal; }
 
 void usage(std::FILE* out) {
   std::fprintf(out,
@@ -98,6 +99,7 @@ int main(int argc, char** argv) {
     const dipte::DipteChartSpec spec = dipte::chart_spec(config);
     for (const auto& p : {config.csv, config.npz}) if (!p.empty()) require_writable(p);
     std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
     // As the Python layer: a bar redrawn in place on a terminal, a line every 5 s in a log.
     const bool tty = ::isatty(::fileno(stderr)) != 0;
     const auto start = std::chrono::steady_clock::now();
@@ -126,8 +128,9 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const dipte::Cancelled&) {
-    std::fprintf(stderr, "\ndipte_sweep: interrupted; no output written\n");
-    return 1;
+    const bool term = interrupted == SIGTERM;
+    std::fprintf(stderr, "\ndipte_sweep: %s; no output written\n", term ? "terminated" : "interrupted");
+    return term ? 143 : 130;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dipte_sweep: error: %s\n", e.what());
     return 1;

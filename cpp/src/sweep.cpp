@@ -120,17 +120,34 @@ ChartResult allocate(const std::vector<SweepAxis>& axes, const std::vector<std::
   return r;
 }
 
+// Progress over the whole sweep, on the calling thread: one clock for every group of cells,
+// so that many short groups (an orbit axis: one group per orbit) still report and can be
+// cancelled, also between groups (their tabulation, e.g. a fit source's fits).
+struct ProgressClock {
+  const SweepProgress& progress;
+  double interval;
+  std::size_t total;
+  Clock::time_point last = Clock::now();
+  // Calls progress when the interval has passed; false: cancelled.
+  bool tick(std::size_t done) {
+    if (!progress || Clock::now() - last < std::chrono::duration<double>(interval)) return true;
+    last = Clock::now();
+    return progress(done, total);
+  }
+  [[noreturn]] void cancel(std::size_t done) const {
+    throw Cancelled("sweep cancelled after " + std::to_string(done) + " of " + std::to_string(total) + " cells");
+  }
+};
+
 // Runs `work(first, count)` over blocks of kLanes cells of `cells` in parallel, with
 // progress on the calling thread, cancellation, and exceptions carried out of the region.
-void parallel_blocks(std::size_t count, int threads, const SweepProgress& progress, double interval,
-                     std::size_t& done_before, std::size_t total,
+void parallel_blocks(std::size_t count, int threads, ProgressClock& clock, std::size_t& done_before,
                      const std::function<void(std::size_t, int)>& work) {
   const std::size_t blocks = (count + detail::kLanes - 1) / detail::kLanes;
   std::atomic<std::size_t> done{0};
   std::atomic<bool> stop{false};
   std::exception_ptr error;
   std::mutex error_mutex;
-  auto last = Clock::now();
   bool cancelled = false;
 #pragma omp parallel num_threads(threads)
   {
@@ -147,10 +164,9 @@ void parallel_blocks(std::size_t count, int threads, const SweepProgress& progre
         stop = true;
       }
       done += n;
-      if (omp_get_thread_num() == 0 && progress && Clock::now() - last >= std::chrono::duration<double>(interval)) {
-        last = Clock::now();
+      if (omp_get_thread_num() == 0) {
         try {
-          if (!progress(done_before + done.load(), total)) cancelled = true, stop = true;
+          if (!clock.tick(done_before + done.load())) cancelled = true, stop = true;
         } catch (...) {
           std::lock_guard<std::mutex> lock(error_mutex);
           if (!error) error = std::current_exception();
@@ -160,8 +176,7 @@ void parallel_blocks(std::size_t count, int threads, const SweepProgress& progre
     }
   }
   if (error) std::rethrow_exception(error);
-  if (cancelled) throw Cancelled("sweep cancelled after " + std::to_string(done_before + done.load()) + " of " +
-                                 std::to_string(total) + " cells");
+  if (cancelled) clock.cancel(done_before + done.load());
   done_before += count;
 }
 
@@ -218,7 +233,9 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
   }
   const bool fast = options.path == SweepPath::fast;
   std::size_t done = 0;
+  ProgressClock clock{progress, options.progress_interval, ix.cells()};
   for (const auto& group : groups) {
+    if (!clock.tick(done)) clock.cancel(done);
     const std::vector<std::size_t>& cells = group.second;  // a reference, not a binding: OpenMP and lambdas use it
     std::vector<double> first;
     values_of(cells.front(), first);
@@ -251,7 +268,7 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
         options.fast.theta, options.fast.min_steps, false});
     r.steps_per_period = std::max<long>(r.steps_per_period, static_cast<long>(grid.table.h.size()));
 
-    parallel_blocks(cells.size(), threads, progress, options.progress_interval, done, ix.cells(), [&](std::size_t first_cell, int n) {
+    parallel_blocks(cells.size(), threads, clock, done, [&](std::size_t first_cell, int n) {
       Weights w[detail::kLanes];
       const Weights* pw[detail::kLanes];
       std::vector<double> v;

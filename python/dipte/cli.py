@@ -350,9 +350,21 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(BaseException):
+    """SIGTERM, raised where Python checks for signals (also inside the engine's long loops)."""
+
+
+def _on_sigterm(signum, frame):
+    raise Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Exit codes: 0 done, 1 error, 2 usage, 130 interrupted (SIGINT), 143 terminated
+    (SIGTERM); on a signal nothing is written and staged files are removed."""
+    import signal
     parser = build_parser()
     args = parser.parse_args(argv)  # exits with 2 on a usage error
+    previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         return args.func(args)
     except Error as exc:
@@ -363,7 +375,12 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     except KeyboardInterrupt:
         print(f"dipte {args.command}: interrupted; nothing written", file=sys.stderr)
-        return 1
+        return 130
+    except Terminated:
+        print(f"dipte {args.command}: terminated; nothing written", file=sys.stderr)
+        return 143
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

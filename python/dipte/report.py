@@ -124,6 +124,7 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         config = _core.load_config(str(config))
     _core.check_config(config)  # errors that span keys, before any file or computation
     outdir = Path(outdir)
+    created = not outdir.exists()  # removed again if the run fails and leaves it empty
     try:
         outdir.mkdir(parents=True, exist_ok=True)
         staging = Path(tempfile.mkdtemp(prefix=".dipte-partial-", dir=outdir))
@@ -141,6 +142,8 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         return report
     finally:
         shutil.rmtree(staging, ignore_errors=True)
+        if created and outdir.is_dir() and not any(outdir.iterdir()):
+            outdir.rmdir()
 
 
 def compute(config, quick: bool = False, quiet: bool = True) -> Results:

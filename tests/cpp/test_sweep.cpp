@@ -244,3 +244,14 @@ TEST(Config, FilesThatAreNotConfigurationsAreRefused) {
   EXPECT_EQ(message("/dev/zero"), "configuration '/dev/zero' is larger than 1 MiB (the most dipte reads)");
   EXPECT_THROW(DensityProfile::from_file("/tmp"), InputError);
 }
+
+TEST(Sweep, ProgressCancelsAChartOverOrbits) {
+  // One group per orbit, each shorter than a progress interval: the clock is the sweep's, not
+  // the group's, and is read between groups too (the old sweep never called back here).
+  DipteChartSpec s;
+  s.options.progress_interval = 0;
+  s.axes = {linear_axis("apogee_km", 400, 900, 40), linear_axis("cma", -3, -1, 2)};
+  std::size_t calls = 0;
+  EXPECT_THROW(sweep_dipte(s, [&](std::size_t, std::size_t) { return ++calls < 3; }), Cancelled);
+  EXPECT_EQ(calls, 3u);
+}

@@ -171,25 +171,27 @@ def test_interrupted_run_leaves_no_half_written_report(tmp_path, monkeypatch):
     assert list(out.iterdir()) == []  # figures made before the interrupt were not published
 
 
-def test_ctrl_c_during_a_real_run_leaves_no_report(tmp_path):
-    """SIGINT to `dipte analyze` mid-run: exit code 1, a message, and nothing published."""
+@pytest.mark.parametrize("signum, code, word", [("SIGINT", 130, "interrupted"), ("SIGTERM", 143, "terminated")])
+def test_a_signal_during_a_real_run_leaves_no_report(tmp_path, signum, code, word):
+    """SIGINT or SIGTERM to `dipte analyze` mid-run: exit 130 or 143, a message, nothing
+    published and nothing left behind (not even the output folder it made)."""
     import os
     import signal
     import sys
     out = tmp_path / "r"
     proc = subprocess.Popen([sys.executable, "-m", "dipte.cli", "analyze", "--quick", "-o", str(out)],
                             stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
-    # Wait for the pitch stage (figures are already staged by then), then interrupt.
+    # Wait for the pitch stage (figures are already staged by then), then signal.
     seen = ""
     while "[4/9]" not in seen:
         line = proc.stderr.readline()
         assert line, f"analyze ended before the pitch stage: {seen}"
         seen += line
-    os.kill(proc.pid, signal.SIGINT)
+    os.kill(proc.pid, getattr(signal, signum))
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 1, (proc.returncode, err)
-    assert "interrupted; nothing written" in err
-    assert out.is_dir() and list(out.iterdir()) == []
+    assert proc.returncode == code, (proc.returncode, err)
+    assert f"{word}; nothing written" in err
+    assert not out.exists() and not list(tmp_path.glob("**/.dipte-partial-*"))
 
 
 def test_verdict_names_an_unstable_or_undamped_design_point():

@@ -261,3 +261,25 @@ def test_error_estimate_against_a_finer_grid():
     assert seen.sum() > 100
     ratio = err[seen] / est[seen]
     assert ratio.max() <= 1 and ratio.min() >= 0.3  # an upper bound, and not a loose one
+
+
+@pytest.mark.parametrize("signum, code", [("SIGINT", 130), ("SIGTERM", 143)])
+def test_dipte_sweep_stops_on_signals_and_writes_nothing(tmp_path, signum, code):
+    """dipte_sweep on a chart over the apogee (one short group per orbit): a signal stops it
+    within a second, with the conventional exit code and no output files."""
+    exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))
+    assert exe, "dipte_sweep is installed beside the interpreter"
+    config = tmp_path / "c.toml"
+    config.write_text("[sweep]\nthreads = 1\nmin_steps = 20000\n[[sweep.axes]]\nname = 'apogee_km'\nstart = 300.0\n"
+                      "stop = 900.0\nnum = 2000\nscale = 'linear'\n[[sweep.axes]]\nname = 'cma'\nstart = -3.0\n"
+                      "stop = -1.0\nnum = 16\nscale = 'linear'\n")
+    proc = subprocess.Popen([exe, str(config), "--quiet", "--csv", str(tmp_path / "c.csv"), "--npz",
+                             str(tmp_path / "c.npz")], stderr=subprocess.PIPE, text=True)
+    time.sleep(1.0)  # running by then (the chart takes minutes)
+    assert proc.poll() is None
+    t0 = time.perf_counter()
+    proc.send_signal(getattr(signal, signum))
+    _, err = proc.communicate(timeout=10)
+    assert proc.returncode == code, (proc.returncode, err)
+    assert time.perf_counter() - t0 < 1.0
+    assert not (tmp_path / "c.csv").exists() and not (tmp_path / "c.npz").exists()
