@@ -167,8 +167,13 @@ def test_interrupted_run_leaves_no_half_written_report(tmp_path, monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         dipte.analyze(dipte.Config(), out, quick=True)
     assert calls
-    assert not (out / "report.html").exists() and not (out / "results.json").exists()
-    assert list(out.iterdir()) == []  # figures made before the interrupt were not published
+    assert not out.exists()  # nothing published, and the folder it made is gone
+    # Into a folder that already holds a report: the earlier files stay as they were.
+    out.mkdir()
+    (out / "report.html").write_text("earlier")
+    with pytest.raises(KeyboardInterrupt):
+        dipte.analyze(dipte.Config(), out, quick=True)
+    assert [p.name for p in out.iterdir()] == ["report.html"] and (out / "report.html").read_text() == "earlier"
 
 
 @pytest.mark.parametrize("signum, code, word", [("SIGINT", 130, "interrupted"), ("SIGTERM", 143, "terminated")])
