@@ -116,7 +116,8 @@ DensityProfile DensityProfile::from_text(const std::string& text, const std::str
   std::vector<int> lines;
   std::vector<std::string> provenance;
   bool header_seen = false;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark before the first line is no part of the data.
+  std::istringstream in(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text);
   int line_no = 0;
   for (std::string line; std::getline(in, line);) {
     ++line_no;
@@ -126,7 +127,8 @@ DensityProfile DensityProfile::from_text(const std::string& text, const std::str
       std::string comment = line.substr(first + 1);
       const auto b = comment.find_first_not_of(' ');
       const auto e = comment.find_last_not_of(" \r");
-      provenance.push_back(b == std::string::npos ? "" : comment.substr(b, e - b + 1));
+      // Comments are shown to people (reports, Python strings): valid UTF-8, readable length.
+      provenance.push_back(b == std::string::npos ? "" : printable(comment.substr(b, e - b + 1), 1000));
       continue;
     }
     const std::vector<std::string> cells = split_cells(line);
@@ -140,15 +142,18 @@ DensityProfile DensityProfile::from_text(const std::string& text, const std::str
     }
     if (cells.size() != 2) {
       throw InputError(where + ": expected 2 columns (altitude [km], density [kg/m^3]), got " +
-                       std::to_string(cells.size()) + ": '" + line + "'");
+                       std::to_string(cells.size()) + ": '" + printable(line) + "'");
     }
-    if (!h_ok) throw InputError(where + ": altitude '" + cells[0] + "' is not a number");
-    if (!r_ok) throw InputError(where + ": density '" + cells[1] + "' is not a number");
+    if (!h_ok) throw InputError(where + ": altitude '" + printable(cells[0]) + "' is not a number");
+    if (!r_ok) throw InputError(where + ": density '" + printable(cells[1]) + "' is not a number");
     altitude.push_back(h * 1e3);
     density.push_back(r);
     lines.push_back(line_no);
   }
-  if (altitude.empty()) throw InputError(source + ": no data rows (expected altitude [km], density [kg/m^3])");
+  if (altitude.empty()) {
+    throw InputError(source + ": no data rows in " + std::to_string(line_no) +
+                     " lines (expected rows of altitude [km] and density [kg/m^3])");
+  }
   validate(altitude, density, source, lines);
   DensityProfile profile(std::move(altitude), std::move(density), interpolation, source);
   profile.provenance_ = std::move(provenance);
@@ -157,7 +162,8 @@ DensityProfile DensityProfile::from_text(const std::string& text, const std::str
 
 DensityProfile DensityProfile::from_file(const std::string& path, Interpolation interpolation) {
   // 64 MiB: a profile of a million rows at 64 bytes a row.
-  return from_text(detail::read_text_file(path, std::size_t(64) << 20, "density profile"), path, interpolation);
+  return from_text(detail::read_text_file(path, std::size_t(64) << 20, "density profile"), printable(path, 4096),
+                   interpolation);
 }
 
 DensityProfile DensityProfile::embedded(const std::string& name, Interpolation interpolation) {

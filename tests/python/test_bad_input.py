@@ -47,3 +47,27 @@ def test_nul_bytes_in_paths_and_overrides():
         dipte.Config().override("atmosphere.profile=a\0b")
     with pytest.raises(dipte.InputError, match=r"contains a NUL byte"):
         dipte.DensityProfile.from_file("/etc/hostname\0x")
+
+
+def test_latin1_and_bom_profiles(tmp_path):
+    """A Latin-1 comment is kept readable (its byte as \\xNN), a Latin-1 cell is an error that
+    names it, and a UTF-8 byte-order mark before the first row is accepted."""
+    good = tmp_path / "latin1.txt"
+    good.write_bytes(b"# measured at M\xfcnchen\n200 2.5e-10\n700 6.2e-14\n")
+    p = dipte.DensityProfile.from_file(str(good))
+    assert p.provenance == ["measured at M\\xfcnchen"]
+    bad = tmp_path / "bad.txt"
+    bad.write_bytes(b"200 2.5e-10\n700 6.2e\xb014\n")
+    with pytest.raises(dipte.InputError, match=r"line 2: density '6.2e\\xb014' is not a number"):
+        dipte.DensityProfile.from_file(str(bad))
+    bom = tmp_path / "bom.txt"
+    bom.write_bytes(b"\xef\xbb\xbf200 2.5e-10\n700 6.2e-14\n")
+    assert dipte.DensityProfile.from_file(str(bom)).min_altitude == 200e3
+
+
+def test_long_lines_are_cut_in_messages(tmp_path):
+    f = tmp_path / "long.txt"
+    f.write_text("200 2.5e-10 " + "x" * 1_000_000 + "\n")
+    with pytest.raises(dipte.InputError) as info:
+        dipte.DensityProfile.from_file(str(f))
+    assert len(str(info.value)) < 500 and "bytes)" in str(info.value)

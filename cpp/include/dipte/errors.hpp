@@ -35,7 +35,8 @@ class ConvergenceError : public Error {
 std::string format_value(double x);
 
 /// Outside text as it may appear in a message: control bytes (a NUL would end the
-/// message) as \xNN, and cut after max_length bytes with the full length said.
+/// message) and bytes that are not UTF-8 (a Latin-1 file) as \xNN, so that the text is valid
+/// UTF-8 for Python; cut after max_length bytes with the full length said.
 std::string printable(const std::string& text, std::size_t max_length = 120);
 
 /// Throws InputError("<what> must be finite, got <x>") unless x is finite.
