@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -41,17 +42,24 @@ void usage(std::FILE* out) {
   for (const auto& [key, help] : dipte::config_keys()) std::fprintf(out, "  %-28s %s\n", key.c_str(), help.c_str());
 }
 
-// Fails early, before any computation, if `path` cannot be written.
+// Fails early, before any computation, if `path` cannot be written: not a directory, in a
+// folder that exists and is writable. (Nothing is created or removed to find out.)
 void require_writable(const std::string& path) {
-  dipte::write_file_atomically(path + ".probe", "");
-  std::remove((path + ".probe").c_str());
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw dipte::InputError("output '" + dipte::printable(path) + "' is a directory");
+  const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0) {
+    throw dipte::InputError("cannot write output '" + dipte::printable(path) + "': folder '" +
+                            dipte::printable(parent.string()) + "' does not exist or is not writable");
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  std::string config_path;
+  std::string config_path, csv_path, npz_path;  // --csv / --npz: paths as given, not TOML
   std::vector<std::string> overrides;
   bool quiet = false, print_config = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -69,9 +77,9 @@ int main(int argc, char** argv) {
     } else if (a == "--set") {
       overrides.push_back(value("--set"));
     } else if (a == "--csv") {
-      overrides.push_back("output.csv=" + std::string("\"") + value("--csv") + "\"");
+      csv_path = value("--csv");
     } else if (a == "--npz") {
-      overrides.push_back("output.npz=" + std::string("\"") + value("--npz") + "\"");
+      npz_path = value("--npz");
     } else if (a == "--threads") {
       overrides.push_back("sweep.threads=" + value("--threads"));
     } else if (a == "--quiet") {
@@ -91,6 +99,11 @@ int main(int argc, char** argv) {
   try {
     dipte::Config config = config_path.empty() ? dipte::Config{} : dipte::load_config(config_path);
     for (const auto& o : overrides) dipte::apply_override(config, o);
+    if (!csv_path.empty()) config.csv = csv_path;
+    if (!npz_path.empty()) config.npz = npz_path;
+    if (!config.csv.empty() && config.csv == config.npz) {
+      throw dipte::InputError("the CSV and the .npz output are the same file '" + dipte::printable(config.csv) + "'");
+    }
     if (print_config) {
       std::cout << dipte::to_toml(config);
       return 0;
