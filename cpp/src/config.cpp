@@ -512,11 +512,20 @@ SweepOptions sweep_options(const Config& c) {
 DipteChartSpec chart_spec(const Config& c) {
   DipteChartSpec s;
   s.model = model_from_config(c);
+  s.options = sweep_options(c);
+  // The chart's size before its axes exist (two axes of 1e8 values are 1.6 GB themselves).
+  long double cells = 1;
+  for (const auto& a : c.axes) cells *= a.num;
+  const long double bytes = cells * static_cast<long double>(chart_bytes(1));
+  if (bytes > static_cast<long double>(s.options.max_memory_bytes)) {
+    throw InputError("sweep.axes: " + format_value(static_cast<double>(cells)) + " cells need " +
+                     format_value(static_cast<double>(bytes / (1 << 20))) + " MiB, above sweep.max_memory_mb = " +
+                     format_value(c.max_memory_mb) + " MiB");
+  }
   s.axes.clear();
   for (const auto& a : c.axes) {
     s.axes.push_back(a.scale == "log" ? log_axis(a.name, a.start, a.stop, a.num) : linear_axis(a.name, a.start, a.stop, a.num));
   }
-  s.options = sweep_options(c);
   return s;
 }
 

@@ -7,7 +7,13 @@
 
 namespace dipte::detail {
 
-FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const FastOptions& options) {
+double fast_grid_bytes_per_step(const BasisFunctions& basis, bool error_estimate) {
+  const double per_grid = sizeof(double) * (1.0 + 2.0 * basis.floquet_size());
+  return per_grid * (error_estimate ? 1.75 : 1.0) + 2 * sizeof(double);  // + the design's nodes
+}
+
+FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const FastOptions& options,
+                   double max_bytes) {
   const double T = basis.period();
   require_positive(T, "period T");
   const int nb = basis.hill_size(), nf = basis.floquet_size(), n = basis.size();
@@ -26,7 +32,7 @@ FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const
         for (int j = 0; j < nb; ++j) s += std::abs(bound[j]) * std::abs(f[j]);
         return s;
       },
-      options.theta, options.min_steps);
+      options.theta, options.min_steps, max_bytes / fast_grid_bytes_per_step(basis, options.error_estimate));
   FastGrid g;
   // Functions no cell weights (the gravity gradient's G when it is off or sigma = 0) are
   // left out of the kernel's sum: the same bits (x + 0 f = x), less work.

@@ -16,7 +16,7 @@ constexpr double kNode1 = 0.5 - kSqrt3 / 6, kNode2 = 0.5 + kSqrt3 / 6;
 }  // namespace
 
 std::vector<double> design_steps(double period, const std::function<double(double)>& bound,
-                                 double theta, int min_steps) {
+                                 double theta, int min_steps, double max_steps) {
   require_positive(period, "period T");
   require_positive(theta, "fast-path theta [rad per step]");
   if (min_steps < 4) throw InputError("fast path: min_steps must be >= 4, got " + std::to_string(min_steps));
@@ -41,9 +41,11 @@ std::vector<double> design_steps(double period, const std::function<double(doubl
   }
   // Checked as a double, before any integer conversion (theta = 1e-30 asks for 1e30 steps).
   const double wanted = std::ceil(cumulative[samples]);
-  if (!(wanted <= 50'000'000)) {
-    throw InputError("fast path: the step grid would need " + format_value(wanted) +
-                     " steps per period (at most 5e7; raise theta or lower min_steps)");
+  const double limit = std::min(5e7, max_steps);
+  if (!(wanted <= limit)) {
+    throw InputError("fast path: the step grid would need " + format_value(wanted) + " steps per period (at most " +
+                     format_value(std::floor(limit)) +
+                     (limit < 5e7 ? " within the memory limit" : "") + "; raise theta or lower min_steps)");
   }
   const auto n = static_cast<long>(wanted);
   // Invert the cumulative step count: node k at cumulative = k * total / n.

@@ -264,8 +264,10 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
       for (int j = 0; j < kMaxBasis; ++j) bound[j] = std::max(bound[j], local[j]);
     }
     if (error) std::rethrow_exception(error);
+    // The tables share the memory limit with the chart's arrays.
+    const double budget = static_cast<double>(options.max_memory_bytes) - static_cast<double>(chart_bytes(ix.cells()));
     const detail::FastGrid grid = detail::fast_grid(*basis, bound, fast ? options.fast : FastOptions{
-        options.fast.theta, options.fast.min_steps, false});
+        options.fast.theta, options.fast.min_steps, false}, std::max(0.0, budget));
     r.steps_per_period = std::max<long>(r.steps_per_period, static_cast<long>(grid.table.h.size()));
 
     parallel_blocks(cells.size(), threads, clock, done, [&](std::size_t first_cell, int n) {

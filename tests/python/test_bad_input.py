@@ -71,3 +71,31 @@ def test_long_lines_are_cut_in_messages(tmp_path):
     with pytest.raises(dipte.InputError) as info:
         dipte.DensityProfile.from_file(str(f))
     assert len(str(info.value)) < 500 and "bytes)" in str(info.value)
+
+
+def test_memory_limits_hold_before_allocation():
+    """Axes of 1e8 values each are refused before they exist; the step tables count against
+    the limit too (one cell at theta 5e-7 asked for gigabytes)."""
+    import subprocess
+    import sys
+    code = (
+        "import resource, dipte\n"
+        "c = dipte.Config().override(\"sweep.axes=[{name='cma',start=-1.0,stop=0.0,num=100000000,scale='linear'},"
+        "{name='damping_sum',start=-1.0,stop=0.0,num=100000000,scale='linear'}]\")\n"
+        "try:\n"
+        "    dipte.chart_spec(c)\n"
+        "except dipte.InputError as e:\n"
+        "    print('refused:', e)\n"
+        "c = dipte.Config().override('sweep.max_memory_mb=1').override('sweep.theta=5.2e-7')\n"
+        "c = c.override(\"sweep.axes=[{name='cma',start=-1.0,stop=-1.0,num=1,scale='linear'}]\")\n"
+        "try:\n"
+        "    dipte._core.sweep_dipte(dipte.chart_spec(c))\n"
+        "except dipte.InputError as e:\n"
+        "    print('refused:', e)\n"
+        "print('peak', resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)\n")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    lines = run.stdout.splitlines()
+    assert run.returncode == 0, run.stderr
+    assert "above sweep.max_memory_mb" in lines[0]
+    assert "within the memory limit" in lines[1]
+    assert int(lines[2].split()[1]) < 300, lines  # MiB: the interpreter, numpy and the engine

@@ -20,7 +20,12 @@ struct FastGrid {
 
 // bound[j] >= |w_b[j]| for every cell the grid will serve: the steps follow
 // sqrt(sum_j bound[j] |f_j(t)|) / theta.
-FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const FastOptions& options);
+// max_bytes bounds the tables (all three grids): the step count is checked against it
+// before anything is allocated.
+FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const FastOptions& options,
+                   double max_bytes = 1e300);
+// Bytes of the tables per step: h and the Gauss-node values, on the h, 2h and 4h grids.
+double fast_grid_bytes_per_step(const BasisFunctions& basis, bool error_estimate);
 
 struct FastCell {
   double phi;               // tr(Phi_H) / 2 (+inf when the propagator overflowed)

@@ -24,8 +24,10 @@ struct MagnusTable {
 
 // Steps with h(t) sqrt(bound(t)) ~ theta (at most period / min_steps), placed by
 // equidistributing sqrt(bound)/theta + min_steps/period over [0, period].
+// At most max_steps steps (InputError naming the count otherwise), checked before the grid
+// is allocated: the memory a chart may use bounds it.
 std::vector<double> design_steps(double period, const std::function<double(double)>& bound,
-                                 double theta, int min_steps);
+                                 double theta, int min_steps, double max_steps = 5e7);
 
 // The table of J basis functions, basis(t, out[J]), at the Gauss nodes of the steps h.
 MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
