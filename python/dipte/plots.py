@@ -1,18 +1,17 @@
-"""Figures (matplotlib, Agg backend: no display needed). Every function writes its
-figure atomically (temporary file, then rename) and returns the path. Axes say units."""
+"""Figures (matplotlib Figure objects, no pyplot: importing this module leaves the user's
+backend alone, and no display is needed). Every function writes its figure atomically
+(temporary file, then rename) and returns the path. Axes say units."""
 from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import matplotlib.colors
+import numpy as np
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from . import _core  # noqa: E402
-from ._files import atomic_target  # noqa: E402
-from .fit import PAPER_CHOICE  # noqa: E402
+from . import _core
+from ._files import atomic_target
+from .fit import PAPER_CHOICE
 
 
 def axis_label(name: str) -> str:
@@ -27,12 +26,15 @@ def axis_label(name: str) -> str:
 
 def save_figure(fig, path) -> Path:
     """Saves `fig` to `path` atomically and closes it."""
-    try:
-        with atomic_target(path) as tmp:
-            fig.savefig(tmp, dpi=130, bbox_inches="tight")
-    finally:
-        plt.close(fig)
+    with atomic_target(path) as tmp:
+        fig.savefig(tmp, dpi=130, bbox_inches="tight")
     return Path(path)
+
+
+def _subplots(*grid, figsize, **options):
+    """Figure.subplots on a new Figure (not pyplot's: no global state, no backend)."""
+    fig = Figure(figsize=figsize)
+    return fig, fig.subplots(*grid, **options)
 
 
 def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path,
@@ -49,7 +51,7 @@ def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path,
     best = _core.fit_basis(data.time, data.density, T, harmonics=harmonics)
     paper = _core.fit_basis(data.time, data.density, T, harmonics=harmonics, **PAPER_CHOICE)
 
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 7), sharex=True,
+    fig, (top, bottom) = _subplots(2, 1, figsize=(8, 7), sharex=True,
                                       gridspec_kw=dict(height_ratios=[3, 2]))
     t_min = fine / 60
     top.semilogy(data.time / 60, data.density, ".", ms=3, color="0.3", label=f"samples (N = {samples})")
@@ -79,7 +81,7 @@ def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path,
 def plot_pitch_history(runs, path, last_orbits: int = 5) -> Path:
     """Pitch angle [deg] and rate [deg/s] over the whole run (left) and the last
     `last_orbits` orbits (right), one line per run: the paper's pitch-history figures."""
-    fig, axes = plt.subplots(2, 2, figsize=(12, 6.5), sharex="col")
+    fig, axes = _subplots(2, 2, figsize=(12, 6.5), sharex="col")
     for run in runs:
         x = run.orbits
         tail = x >= x[-1] - last_orbits
@@ -106,7 +108,7 @@ def plot_pitch_history(runs, path, last_orbits: int = 5) -> Path:
 
 def plot_phase_plane(runs, path) -> Path:
     """alpha' [deg/s] against alpha [deg]: the paper's phase-plane figure."""
-    fig, ax = plt.subplots(figsize=(6.5, 6))
+    fig, ax = _subplots(figsize=(6.5, 6))
     for run in runs:
         ax.plot(run.alpha_deg, run.alpha_rate_deg_s, lw=0.5, label=run.label)
         ax.plot(run.alpha_deg[:1], run.alpha_rate_deg_s[:1], "o", ms=4)
@@ -123,7 +125,7 @@ def plot_moments(models, path, labels=None, points: int = 2001) -> Path:
     """M_q, M_adot [1/s] and M_a [1/s^2] over one orbit for each model: the paper's
     moments figure (e.g. the exact and fit coefficient sources side by side)."""
     labels = labels or [m.source.name for m in models]
-    fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    fig, axes = _subplots(3, 1, figsize=(8, 8), sharex=True)
     for model, label in zip(models, labels):
         t = np.linspace(0, model.period, points)
         c = model.at_times(t)
@@ -156,7 +158,7 @@ def plot_chart(chart, path, x: str = None, y: str = None, design_point=None, tit
     # Damping per orbit is tiny (1e-6) beside parametric growth (1e-1): a symmetric log
     # scale shows both, blue for damped and red for growing.
     norm = matplotlib.colors.SymLogNorm(linthresh=1e-8, vmin=-limit, vmax=limit, base=10)
-    fig, ax = plt.subplots(figsize=(8, 6))
+    fig, ax = _subplots(figsize=(8, 6))
     mesh = ax.pcolormesh(X, Y, np.clip(measure, -limit, limit), cmap="RdBu_r", norm=norm, shading="nearest")
     fig.colorbar(mesh, ax=ax, label="log10 max |lambda_D| per period (< 0: damped; symmetric log scale)")
     absphi = np.abs(Z["phi"])
@@ -177,7 +179,7 @@ def plot_chart(chart, path, x: str = None, y: str = None, design_point=None, tit
 def plot_density_profiles(profiles, path, orbit=None) -> Path:
     """Density [kg/m^3] against altitude [km] for each profile, with the orbit's altitude
     range shaded: the atmosphere the vehicle flies through."""
-    fig, ax = plt.subplots(figsize=(7, 5))
+    fig, ax = _subplots(figsize=(7, 5))
     for name, p in profiles.items():
         h = np.asarray(p.altitudes) / 1e3
         ax.semilogx(p.densities, h, lw=1.2, label=f"{name} ({p.source})")
@@ -195,7 +197,7 @@ def plot_density_profiles(profiles, path, orbit=None) -> Path:
 def plot_sensitivity(curves, path) -> Path:
     """phi against each parameter (one panel per curve: (label, x, phi, design x)), with
     the stability boundaries |phi| = 1."""
-    fig, axes = plt.subplots(1, len(curves), figsize=(5 * len(curves), 4), squeeze=False)
+    fig, axes = _subplots(1, len(curves), figsize=(5 * len(curves), 4), squeeze=False)
     for ax, (label, x, phi, design) in zip(axes[0], curves):
         ax.plot(x, phi, lw=1.2)
         ax.axhline(1, color="k", ls=":", lw=0.8)

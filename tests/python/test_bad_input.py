@@ -99,3 +99,13 @@ def test_memory_limits_hold_before_allocation():
     assert "above sweep.max_memory_mb" in lines[0]
     assert "within the memory limit" in lines[1]
     assert int(lines[2].split()[1]) < 300, lines  # MiB: the interpreter, numpy and the engine
+
+
+def test_importing_plots_leaves_the_backend_alone():
+    import subprocess
+    import sys
+    code = ("import matplotlib; matplotlib.use('svg'); import dipte.plots, dipte.report; "
+            "print(matplotlib.get_backend())")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "svg"
