@@ -34,6 +34,14 @@ class PyPeriodicSystem : public PeriodicSystem {
     py::gil_scoped_acquire gil;
     return member("name").cast<std::string>();
   }
+  bool smooth() const override {  // optional in a subclass: unknown means no
+    py::gil_scoped_acquire gil;
+    try {
+      return member("smooth").cast<bool>();
+    } catch (const InputError&) {
+      return false;
+    }
+  }
 
  private:
   // The subclass's attribute: a property's value, or a method (called when `call`), never the
@@ -61,6 +69,9 @@ void register_floquet(py::module_& m) {
       .def(py::init<>())
       .def_property_readonly("period", &PeriodicSystem::period, "T [s, or the system's time unit]")
       .def_property_readonly("name", &PeriodicSystem::name)
+      .def_property_readonly("smooth", &PeriodicSystem::smooth,
+                             "whether d, d', k are smooth enough for the fast path's error estimate (a subclass "
+                             "may define it; unknown systems say False)")
       .def("at",
            [](const PeriodicSystem& s, double t) {
              double d, d1, k;
@@ -123,7 +134,11 @@ void register_floquet(py::module_& m) {
       .def_readonly("asymptotically_stable", &FloquetResult::asymptotically_stable)
       .def_readonly("period", &FloquetResult::period)
       .def_readonly("stats", &FloquetResult::stats)
-      .def_readonly("error_estimate", &FloquetResult::error_estimate);
+      .def_readonly("error_estimate", &FloquetResult::error_estimate,
+                    "fast path: estimate of |phi error| [-] (nan on the CVODE path)")
+      .def_readonly("error_estimate_trusted", &FloquetResult::error_estimate_trusted,
+                    "False where the coefficients are not known to be smooth (linear-in-log density, a "
+                    "piecewise system): the estimate may then be far too small");
 
   py::class_<FastOptions>(m, "FastOptions", "Fast-path (Magnus) step grid options.")
       .def(py::init([](double theta, int min_steps, bool error_estimate) {

@@ -62,6 +62,7 @@ py::dict run(const Spec& spec, const py::object& progress, Fn sweep) {
   for (const auto& [k, v] : r.inputs) inputs[py::str(k)] = v;
   out["inputs"] = inputs;
   out["steps_per_period"] = r.steps_per_period;
+  out["error_estimate_trusted"] = r.error_estimate_trusted;
   out["seconds"] = r.seconds;
   out["threads"] = r.threads;
   return out;

@@ -129,6 +129,7 @@ class MathieuBasis final : public BasisFunctions {
   int floquet_size() const override { return 2; }
   void evaluate(double t, double* f) const override { f[0] = 1, f[1] = -2 * std::cos(2 * t); }
   std::string name() const override { return "Mathieu"; }
+  bool smooth() const override { return true; }
 };
 
 class SystemBasis final : public BasisFunctions {
@@ -146,6 +147,7 @@ class SystemBasis final : public BasisFunctions {
     f[0] = k, f[1] = d1, f[2] = d * d, f[3] = d;
   }
   std::string name() const override { return system_->name(); }
+  bool smooth() const override { return system_->smooth(); }
 
  private:
   std::shared_ptr<const PeriodicSystem> system_;

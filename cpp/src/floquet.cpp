@@ -154,6 +154,7 @@ FloquetResult assemble(const Eigen::Matrix2d& hill, const Eigen::Matrix2d& dampe
       std::max(std::abs(l_lo - scale * r_lo), std::abs(l_hi - scale * r_hi)) / r.damped_spectral_radius;
   r.asymptotically_stable = r.damped_spectral_radius < 1;
   r.error_estimate = std::numeric_limits<double>::quiet_NaN();
+  r.error_estimate_trusted = false;
   return r;
 }
 
@@ -221,6 +222,7 @@ FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& opti
   const Eigen::Matrix2d damped = std::exp(0.5 * cell.damping_integral) * (L * hill * Linv);
   FloquetResult r = assemble(hill, damped, cell.damping_integral, affine->period(), boundary_tolerance);
   r.error_estimate = cell.estimate;
+  r.error_estimate_trusted = options.error_estimate && affine->smooth();
   return r;
 }
 

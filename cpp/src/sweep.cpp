@@ -232,6 +232,7 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
     }
   }
   const bool fast = options.path == SweepPath::fast;
+  r.error_estimate_trusted = fast && options.fast.error_estimate;
   std::size_t done = 0;
   ProgressClock clock{progress, options.progress_interval, ix.cells()};
   for (const auto& group : groups) {
@@ -240,6 +241,7 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
     std::vector<double> first;
     values_of(cells.front(), first);
     const std::shared_ptr<const BasisFunctions> basis = family.basis(first);
+    r.error_estimate_trusted = r.error_estimate_trusted && basis->smooth();
     const double T = basis->period();
     // The step grid serves every cell of the group: bound each b weight over them. The
     // weights can throw (a vehicle that is no rigid body): carried out of the region.
@@ -302,6 +304,7 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
                                    {"fast_theta", format_value(options.fast.theta)},
                                    {"fast_min_steps", std::to_string(options.fast.min_steps)},
                                    {"fast_error_estimate", options.fast.error_estimate ? "true" : "false"},
+                                   {"error_estimate_trusted", r.error_estimate_trusted ? "true" : "false"},
                                    {"cvode_rtol", format_value(options.cvode.rtol)},
                                    {"cvode_atol", format_value(options.cvode.atol)},
                                    {"boundary_tolerance", format_value(options.boundary_tolerance)}});

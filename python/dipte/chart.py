@@ -36,13 +36,16 @@ class Chart:
     seconds: float = float("nan")
     steps_per_period: int = 0
     threads: int = 0
+    #: False where the coefficients are not known to be smooth (linear-in-log density, a
+    #: piecewise system): error_estimate may then be far below the actual error.
+    error_estimate_trusted: bool = False
 
     @classmethod
     def from_result(cls, result: dict) -> "Chart":
         return cls(axes={name: np.asarray(values) for name, values in result["axes"]},
                    **{k: result[k] for k in FIELDS}, inputs=dict(result["inputs"]),
                    seconds=result["seconds"], steps_per_period=result["steps_per_period"],
-                   threads=result["threads"])
+                   threads=result["threads"], error_estimate_trusted=bool(result["error_estimate_trusted"]))
 
     @property
     def shape(self) -> tuple:
@@ -84,8 +87,9 @@ class Chart:
     def load_npz(cls, path) -> "Chart":
         with np.load(path) as z:
             names = [str(n) for n in z["axis_names"]]
-            return cls(axes={n: z[f"axis_{n}"] for n in names}, **{k: z[k] for k in FIELDS},
-                       inputs=json.loads(str(z["inputs_json"])))
+            inputs = json.loads(str(z["inputs_json"]))
+            return cls(axes={n: z[f"axis_{n}"] for n in names}, **{k: z[k] for k in FIELDS}, inputs=inputs,
+                       error_estimate_trusted=inputs.get("error_estimate_trusted") == "true")
 
 
 def _atomic_write(path, data: bytes) -> Path:

@@ -181,3 +181,25 @@ def test_python_subclass_of_periodic_system_runs_on_every_path():
     assert dipte.floquet_fast(mine).phi == pytest.approx(dipte.floquet_fast(builtin).phi, abs=1e-6)
     chart = dipte.sweep_system(mine, [dipte.SweepAxis("stiffness_scale", [1.0]), dipte.SweepAxis("damping_scale", [1.0])])
     assert chart["phi"][0, 0] == dipte.floquet_fast(mine).phi
+
+
+def test_error_estimate_says_when_it_cannot_be_trusted():
+    """Smooth coefficients (PCHIP density, Mathieu, splines): trusted. A linear-in-log density
+    (kinks at every node crossing) or a system that does not declare itself smooth: not."""
+    assert dipte.analyze_point(dipte.make_model(forcing="none")).error_estimate_trusted
+    assert dipte.floquet_fast(dipte.MathieuSystem(1.0, 0.5)).error_estimate_trusted
+    linear = dipte.make_model(profile=dipte.DensityProfile.embedded("mean", "linear"), forcing="none")
+    assert not dipte.analyze_point(linear).error_estimate_trusted
+    assert not dipte.analyze_point(linear, "cvode").error_estimate_trusted
+
+    class Meissner(dipte.PeriodicSystem):
+        period = property(lambda self: 2.0)
+        name = property(lambda self: "Meissner")
+
+        def at(self, t):
+            return 0.0, 0.0, -(1.0 if (t % 2.0) < 1.0 else 3.0)
+
+    assert not Meissner().smooth and not dipte.floquet_fast(Meissner()).error_estimate_trusted
+    chart = dipte.stability_chart([dipte.SweepAxis("cma", [-1.0])], profile=dipte.DensityProfile.embedded("mean", "linear"))
+    assert not chart.error_estimate_trusted
+    assert dipte.stability_chart([dipte.SweepAxis("cma", [-1.0])]).error_estimate_trusted

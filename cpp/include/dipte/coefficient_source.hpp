@@ -31,6 +31,9 @@ class CoefficientSource {
   virtual Environment at(double t) const = 0;
   virtual const Orbit& orbit() const = 0;
   virtual std::string name() const = 0;  ///< "exact" or "fit"
+  /// rho(t) and v(t) smooth enough for the fast path's error estimate: not so for a profile
+  /// interpolated linearly in log rho (kinks at every node crossing).
+  virtual bool smooth() const { return true; }
 };
 
 /// Kepler's orbit and the interpolated density: rho' = (d rho / dh) r'.
@@ -41,6 +44,7 @@ class ExactSource final : public CoefficientSource {
   Environment at(double t) const override;
   const Orbit& orbit() const override { return orbit_; }
   std::string name() const override { return "exact"; }
+  bool smooth() const override { return profile_.interpolation() != Interpolation::linear; }
   const DensityProfile& profile() const { return profile_; }
 
  private:

@@ -34,6 +34,7 @@ class MathieuSystem final : public PeriodicSystem {
   double period() const override;
   void at(double t, double& d, double& d_rate, double& k) const override;
   std::string name() const override;
+  bool smooth() const override { return true; }
   double a() const { return a_; }
   double q() const { return q_; }
 
@@ -54,6 +55,7 @@ class TabulatedSystem final : public PeriodicSystem {
   double period() const override { return period_; }
   void at(double t, double& d, double& d_rate, double& k) const override;
   std::string name() const override { return "tabulated coefficients"; }
+  bool smooth() const override { return true; }  ///< periodic cubic splines: C2
 
  private:
   double period_;
@@ -67,6 +69,7 @@ class SeriesSystem final : public PeriodicSystem {
   double period() const override { return d_.period(); }
   void at(double t, double& d, double& d_rate, double& k) const override;
   std::string name() const override { return "series coefficients"; }
+  bool smooth() const override { return true; }
 
  private:
   BasisSeries d_, k_;
@@ -107,6 +110,7 @@ struct FloquetResult {
   double period;                      ///< T
   IntegratorStats stats;              ///< CVODE's (reference path); zeros for the fast path
   double error_estimate;              ///< fast path: Richardson estimate of |delta phi|; CVODE: nan
+  bool error_estimate_trusted;        ///< fast path: the system is smooth (PeriodicSystem::smooth); else false
 };
 
 /// Reference path: CVODE integrates Phi_H' = [[0,1],[-b,0]] Phi_H, Phi_D' = [[0,1],[k,d]] Phi_D

@@ -62,6 +62,7 @@ class OrbitBasis final : public BasisFunctions {
   int floquet_size() const override { return 5; }
   void evaluate(double t, double* f) const override;
   std::string name() const override { return "DiPTE model (" + source_->name() + ")"; }
+  bool smooth() const override { return source_->smooth(); }
   const CoefficientSource& source() const { return *source_; }
   std::shared_ptr<const CoefficientSource> source_ptr() const { return source_; }
 

@@ -23,6 +23,10 @@ class PeriodicSystem {
   virtual double hill(double t) const;
   /// A short description for reports ("DiPTE model (exact)", "Mathieu a=1 q=0.5", ...).
   virtual std::string name() const = 0;
+  /// Whether d, d' and k are smooth (twice continuously differentiable or better) over the
+  /// period, which the fast path's error estimate assumes. Unknown systems say no: their
+  /// estimate is then reported as not to be trusted.
+  virtual bool smooth() const { return false; }
 };
 
 /// The largest number of basis functions of an affine system.
@@ -40,6 +44,8 @@ class BasisFunctions {
   virtual int floquet_size() const = 0;  ///< >= hill_size(), <= 8
   virtual void evaluate(double t, double* f) const = 0;  ///< f[0 .. size())
   virtual std::string name() const = 0;
+  /// Every f_j smooth enough for the fast path's error estimate (see PeriodicSystem::smooth).
+  virtual bool smooth() const = 0;
 };
 
 /// The weights of each coefficient over a basis: coefficient(t) = sum_j row[j] f_j(t).
@@ -67,6 +73,7 @@ class AffineSystem : public PeriodicSystem {
   /// The forcing f(t) [rad/s^2] of alpha'' = d alpha' + k alpha + f.
   double forcing(double t) const;
   std::string name() const override { return basis_->name(); }
+  bool smooth() const override { return basis_->smooth(); }
   const BasisFunctions& basis() const { return *basis_; }
   std::shared_ptr<const BasisFunctions> basis_ptr() const { return basis_; }
   const Weights& weights() const { return weights_; }

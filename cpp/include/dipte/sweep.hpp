@@ -65,6 +65,7 @@ struct ChartResult {
   std::vector<std::uint8_t> lyapunov;          ///< 1: b >= 0 at every node and 0 < T int b <= 4
   std::vector<std::pair<std::string, std::string>> inputs;  ///< every input, as text
   long steps_per_period = 0;                   ///< fast path's grid (largest over orbits)
+  bool error_estimate_trusted = false;         ///< the estimate was made on smooth coefficients everywhere
   double seconds = 0;                          ///< wall time of the sweep
   int threads = 0;                             ///< threads used
   std::size_t cells() const { return phi.size(); }
