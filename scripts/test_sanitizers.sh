@@ -4,6 +4,7 @@
 # bounded time on its corpus in tests/fuzz/corpus/ (new inputs go to a scratch folder; the
 # kept corpus is not changed). Exits non-zero on any report.
 #   DIPTE_FUZZ_SECONDS   seconds per fuzz target (default 60)
+#   DIPTE_FUZZ_SEED      libFuzzer's seed (default 1: the same exploration every run)
 # Longer runs for maintainers: see README, "Sanitizers and fuzzing".
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -28,7 +29,8 @@ seconds="${DIPTE_FUZZ_SECONDS:-60}"
 for target in profile config; do
   scratch="$(mktemp -d)"
   echo "fuzz_$target: ${seconds} s on tests/fuzz/corpus/$target" >&2
-  "build/fuzz/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -max_len=4096 -rss_limit_mb=2048 \
+  # A fixed seed: CI explores the same inputs each run (a finding reproduces); longer runs vary it.
+  "build/fuzz/tests/fuzz/fuzz_$target" -seed="${DIPTE_FUZZ_SEED:-1}" -max_total_time="$seconds" -max_len=4096 -rss_limit_mb=2048 \
       -print_final_stats=1 "$scratch" "tests/fuzz/corpus/$target" 2>"$scratch.log" || {
     tail -n 60 "$scratch.log" >&2
     echo "fuzz_$target found a failure; the input is in $root (crash-*, leak-* or timeout-*)" >&2

@@ -20,7 +20,15 @@
 namespace {
 
 volatile std::sig_atomic_t interrupted = 0;  // the signal number
-void on_signal(int signal) { interrupted = signal; }
+// The first signal asks the sweep to stop (it checks between blocks of cells); a second one
+// ends the process at once, as without a handler.
+void on_signal(int signal) {
+  if (interrupted != 0) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
+  interrupted = signal;
+}
 
 void usage(std::FILE* out) {
   std::fprintf(out,
@@ -49,7 +57,7 @@ void require_writable(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw dipte::InputError("output '" + dipte::printable(path) + "' is a directory");
   const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
-  if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0) {
+  if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK | X_OK) != 0) {
     throw dipte::InputError("cannot write output '" + dipte::printable(path) + "': folder '" +
                             dipte::printable(parent.string()) + "' does not exist or is not writable");
   }
@@ -58,6 +66,8 @@ void require_writable(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGINT, on_signal);  // before any work: a signal during set-up counts too
+  std::signal(SIGTERM, on_signal);
   std::vector<std::string> args(argv + 1, argv + argc);
   std::string config_path, csv_path, npz_path;  // --csv / --npz: paths as given, not TOML
   std::vector<std::string> overrides;
@@ -101,7 +111,8 @@ int main(int argc, char** argv) {
     for (const auto& o : overrides) dipte::apply_override(config, o);
     if (!csv_path.empty()) config.csv = csv_path;
     if (!npz_path.empty()) config.npz = npz_path;
-    if (!config.csv.empty() && config.csv == config.npz) {
+    if (!config.csv.empty() && !config.npz.empty() &&
+        std::filesystem::weakly_canonical(config.csv) == std::filesystem::weakly_canonical(config.npz)) {
       throw dipte::InputError("the CSV and the .npz output are the same file '" + dipte::printable(config.csv) + "'");
     }
     if (print_config) {
@@ -111,8 +122,6 @@ int main(int argc, char** argv) {
     if (config.csv.empty() && config.npz.empty()) config.csv = "dipte-chart.csv", config.npz = "dipte-chart.npz";
     const dipte::DipteChartSpec spec = dipte::chart_spec(config);
     for (const auto& p : {config.csv, config.npz}) if (!p.empty()) require_writable(p);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     // As the Python layer: a bar redrawn in place on a terminal, a line every 5 s in a log.
     const bool tty = ::isatty(::fileno(stderr)) != 0;
     const auto start = std::chrono::steady_clock::now();
@@ -134,6 +143,7 @@ int main(int argc, char** argv) {
                    tty ? "\r" : "", chart.cells(), chart.seconds, 1e6 * chart.seconds / chart.cells(), chart.threads,
                    chart.steps_per_period);
     }
+    if (interrupted != 0) throw dipte::Cancelled("signal after the sweep");  // nothing written
     if (!config.csv.empty()) dipte::write_chart_csv(chart, config.csv);
     if (!config.npz.empty()) dipte::write_chart_npz(chart, config.npz);
     if (!quiet) {

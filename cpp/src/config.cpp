@@ -146,10 +146,13 @@ Field text_field(const char* section, const char* key, const char* help, std::st
   f.set = [ref, choices, name, h](Config& c, const toml::node& n, const std::string& where) {
     if (!n.is_string()) throw InputError(where + ": " + name + " must be a string (" + h + "), got " + type_name(n));
     const std::string v = *n.value<std::string>();
+    if (v.find('\0') != std::string::npos) {
+      throw InputError(where + ": " + name + " contains a NUL character (\\u0000), which no name or path can hold");
+    }
     if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
       std::string list;
       for (const auto& s : choices) list += (list.empty() ? "" : ", ") + s;
-      throw InputError(where + ": " + name + " = '" + v + "' is not one of " + list);
+      throw InputError(where + ": " + name + " = '" + printable(v) + "' is not one of " + list);
     }
     ref(c) = v;
   };
@@ -255,6 +258,7 @@ const Field* find_field(const std::string& section, const std::string& key) {
 void parse_axes(Config& c, const toml::node& node, const std::string& source) {
   const toml::array* array = node.as_array();
   if (!array) throw InputError(where(source, node) + ": sweep.axes must be an array of tables ([[sweep.axes]])");
+  if (array->empty()) throw InputError(where(source, node) + ": sweep.axes is empty (a chart needs at least one axis)");
   c.axes.clear();
   for (const toml::node& item : *array) {
     const toml::table* t = item.as_table();
@@ -289,7 +293,7 @@ void parse_axes(Config& c, const toml::node& node, const std::string& source) {
       if (!has[i]) throw InputError(at + ": sweep.axes entry lacks '" + kAxisKeys[i] + "'");
     }
     if (a.scale != "linear" && a.scale != "log") {
-      throw InputError(at + ": sweep.axes.scale = '" + a.scale + "' is not one of linear, log");
+      throw InputError(at + ": sweep.axes.scale = '" + printable(a.scale) + "' is not one of linear, log");
     }
     c.axes.push_back(a);
   }
@@ -331,31 +335,88 @@ namespace {
 // toml++ 3.3 (Debian 12) reaches __builtin_unreachable in its whitespace tables for some
 // non-ASCII code points (found by fuzzing: U+0180 after a value, bytes of invalid UTF-8 in a
 // string, a code point after a stray quote): undefined behaviour. So toml++ only ever sees
-// ASCII: configuration text with other bytes is refused here (a string can still hold any
-// character as a \uXXXX escape), and quote() writes non-ASCII text with such escapes.
-void require_ascii(const std::string& text, const std::string& source) {
+// ASCII. This pass scans the text as TOML would (comments, basic and literal strings):
+// non-ASCII characters in a comment become spaces, in a basic string \uXXXX escapes (the
+// same string once parsed); anywhere else, in literal strings included, they are refused,
+// as are NUL bytes and invalid UTF-8. Where this scan and toml++ disagree (a stray quote),
+// toml++ still sees only ASCII and reports a syntax error.
+std::string ascii_for_toml(const std::string& text, const std::string& source) {
+  enum { plain, comment, basic, literal, basic3, literal3 } state = plain;
+  std::string out;
+  out.reserve(text.size());
   std::size_t line = 1, column = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
+  auto fail = [&](std::size_t i, const std::string& what) {
+    static const char* hex = "0123456789abcdef";
     const auto c = static_cast<unsigned char>(text[i]);
+    return InputError(source + ", line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + what +
+                      " (byte 0x" + hex[c >> 4] + hex[c & 15] + ")");
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
     ++column;
-    if (c == '\n') ++line, column = 0;
-    if (c == 0 || c >= 0x80) {
-      static const char* hex = "0123456789abcdef";
-      throw InputError(source + ", line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
-                       (c == 0 ? std::string("a NUL byte")
-                               : std::string("byte 0x") + hex[c >> 4] + hex[c & 15] +
-                                     " is not ASCII; write non-ASCII characters inside strings as \\uXXXX escapes"));
+    if (c == '\0') throw fail(i, "a NUL byte");
+    if (static_cast<unsigned char>(c) >= 0x80) {
+      std::uint32_t code = 0;
+      const std::size_t n = utf8_decode(text, i, code);
+      if (n == 0) throw fail(i, "invalid UTF-8");
+      if (state == comment) {
+        out.append(n, ' ');
+      } else if (state == basic || state == basic3) {
+        char buffer[16];
+        std::snprintf(buffer, sizeof buffer, code > 0xFFFF ? "\\U%08x" : "\\u%04x", static_cast<unsigned>(code));
+        out += buffer;
+      } else {
+        throw fail(i, state == plain ? "a non-ASCII character outside a string or comment"
+                                     : "a non-ASCII character in a literal ('...') string; use a \"...\" string");
+      }
+      i += n - 1;
+      continue;
+    }
+    out += c;
+    if (c == '\n') {
+      ++line, column = 0;
+      if (state == comment || state == basic || state == literal) state = plain;  // an unclosed string: toml++ says so
+      continue;
+    }
+    switch (state) {
+      case plain:
+        if (c == '#') state = comment;
+        else if (text.compare(i, 3, "\"\"\"") == 0) state = basic3, out += "\"\"", i += 2, column += 2;
+        else if (text.compare(i, 3, "'''") == 0) state = literal3, out += "''", i += 2, column += 2;
+        else if (c == '"') state = basic;
+        else if (c == '\'') state = literal;
+        break;
+      case comment: break;
+      case basic:
+      case basic3:
+        if (c == '\\' && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80) {
+          throw fail(i + 1, "an escape of a non-ASCII character");
+        } else if (c == '\\' && i + 1 < text.size() && text[i + 1] != '\n') {
+          out += text[++i], ++column;  // an escaped character (a quote, a backslash)
+        } else if (state == basic && c == '"') {
+          state = plain;
+        } else if (state == basic3 && text.compare(i, 3, "\"\"\"") == 0) {
+          state = plain, out += "\"\"", i += 2, column += 2;
+        }
+        break;
+      case literal:
+        if (c == '\'') state = plain;
+        break;
+      case literal3:
+        if (text.compare(i, 3, "'''") == 0) state = plain, out += "''", i += 2, column += 2;
+        break;
     }
   }
+  return out;
 }
 
 }  // namespace
 
 Config parse_config(const std::string& text, const std::string& source) {
-  require_ascii(text, source);
+  const std::string ascii = ascii_for_toml(text, source);
   toml::table root;
   try {
-    root = toml::parse(text, source);
+    root = toml::parse(ascii, source);
   } catch (const toml::parse_error& e) {
     throw InputError(source + ", line " + std::to_string(e.source().begin.line) + ", column " +
                      std::to_string(e.source().begin.column) + ": malformed TOML: " + std::string(e.description()));
@@ -383,15 +444,14 @@ void apply_override(Config& c, const std::string& assignment) {
   const std::string section = trim(assignment.substr(0, dot)), key = trim(assignment.substr(dot + 1, eq - dot - 1));
   std::string value = trim(assignment.substr(eq + 1));
   const std::string source = "override '" + printable(assignment) + "'";
-  require_ascii(section + "." + key, source);
+  (void)ascii_for_toml(section + "." + key, source);  // a key is plain ASCII
   if (value.find('\0') != std::string::npos) {
     throw InputError(source + ": the value contains a NUL byte (a path or name cannot)");
   }
   toml::table t;
   bool parsed = false;
   try {
-    require_ascii(value, source);  // what toml++ may safely see as a bare value
-    t = toml::parse("v = " + value);
+    t = toml::parse("v = " + ascii_for_toml(value, source));  // TOML as written: 2.5, "a b", [1, 2]
     parsed = true;
   } catch (const InputError&) {
   } catch (const toml::parse_error&) {
@@ -450,7 +510,7 @@ DensityProfile config_profile(const Config& c) {
   } catch (const InputError& e) {
     std::string embedded;
     for (const auto& n : names) embedded += (embedded.empty() ? "" : ", ") + n;
-    throw InputError("atmosphere.profile = '" + c.profile + "' is not an embedded profile (" + embedded +
+    throw InputError("atmosphere.profile = '" + printable(c.profile) + "' is not an embedded profile (" + embedded +
                      ") and not a readable profile file: " + e.what());
   }
 }
@@ -471,7 +531,7 @@ void check_config(const Config& c) {
                                    std::pair<const char*, double>{"orbit.apogee_km", c.model.apogee_km}}) {
     if (value < low || value > high) {
       throw InputError(std::string(key) + " = " + format_value(value) + " lies outside the density profile '" +
-                       c.profile + "' (altitudes " + format_value(low) + " to " + format_value(high) + " km)");
+                       printable(c.profile) + "' (altitudes " + format_value(low) + " to " + format_value(high) + " km)");
     }
   }
 }

@@ -358,6 +358,8 @@ class Terminated(BaseException):
 
 
 def _on_sigterm(signum, frame):
+    import signal
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)  # a second one must not interrupt the clean-up
     raise Terminated()
 
 
@@ -365,9 +367,12 @@ def main(argv: list[str] | None = None) -> int:
     """Exit codes: 0 done, 1 error, 2 usage, 130 interrupted (SIGINT), 143 terminated
     (SIGTERM); on a signal nothing is written and staged files are removed."""
     import signal
+    import threading
     parser = build_parser()
     args = parser.parse_args(argv)  # exits with 2 on a usage error
-    previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    # Signal handlers can only be set from the main thread (main() may run elsewhere, e.g. in tests).
+    main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _on_sigterm) if main_thread else None
     try:
         return args.func(args)
     except Error as exc:
@@ -383,7 +388,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"dipte {args.command}: terminated; nothing written", file=sys.stderr)
         return 143
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

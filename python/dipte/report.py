@@ -124,9 +124,13 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         config = _core.load_config(str(config))
     _core.check_config(config)  # errors that span keys, before any file or computation
     outdir = Path(outdir)
-    created = not outdir.exists()  # removed again if the run fails and leaves it empty
+    created = False  # a folder this run made is removed again if the run fails and leaves it empty
     try:
-        outdir.mkdir(parents=True, exist_ok=True)
+        try:
+            outdir.mkdir(parents=True)
+            created = True
+        except FileExistsError:
+            pass
         staging = Path(tempfile.mkdtemp(prefix=".dipte-partial-", dir=outdir))
     except OSError as exc:
         raise OSError(f"cannot write the report to '{outdir}': {exc.strerror or exc}") from None
@@ -142,8 +146,11 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         return report
     finally:
         shutil.rmtree(staging, ignore_errors=True)
-        if created and outdir.is_dir() and not any(outdir.iterdir()):
-            outdir.rmdir()
+        if created:
+            try:
+                outdir.rmdir()  # only if empty: a published report stays
+            except OSError:
+                pass
 
 
 def compute(config, quick: bool = False, quiet: bool = True) -> Results:

@@ -212,10 +212,20 @@ TEST(Config, OnlyAsciiReachesTheTomlParser) {
     return std::string("no error");
   };
   EXPECT_EQ(message([] { parse_config("[orbit]\napogee_km = 700.0\xc6\x80\n", "c.toml"); }),
-            "c.toml, line 2, column 18: byte 0xc6 is not ASCII; write non-ASCII characters inside strings as "
-            "\\uXXXX escapes");
+            "c.toml, line 2, column 18: a non-ASCII character outside a string or comment (byte 0xc6)");
+  // In comments and basic strings non-ASCII text is fine (toml++ sees spaces and escapes).
+  EXPECT_EQ(parse_config("# H\xc3\xb6he 700 km\n[atmosphere]\nprofile = \"/data/caf\xc3\xa9.txt\"\n").profile,
+            "/data/caf\xc3\xa9.txt");
+  EXPECT_NE(message([] { parse_config("[atmosphere]\nprofile = '/data/caf\xc3\xa9.txt'\n"); }).find("literal"),
+            std::string::npos);
+  EXPECT_NE(message([] { parse_config("[atmosphere]\nprofile = \"x\\u0000y\"\n"); }).find("NUL character"),
+            std::string::npos);
+  EXPECT_NE(message([] { parse_config("[sweep]\naxes = []\n"); }).find("sweep.axes is empty"), std::string::npos);
   EXPECT_NE(message([] { parse_config(std::string("[orbit]\n\0", 9), "c.toml"); }).find("line 2, column 1: a NUL byte"),
             std::string::npos);
+  Config q;  // a quoted override with non-ASCII text keeps no quotes
+  apply_override(q, "atmosphere.profile=\"/data/caf\xc3\xa9.txt\"");
+  EXPECT_EQ(q.profile, "/data/caf\xc3\xa9.txt");
   Config c;
   EXPECT_NE(message([&] { apply_override(c, std::string("atmosphere.profile=a\0b", 22)); }).find("NUL byte"),
             std::string::npos);

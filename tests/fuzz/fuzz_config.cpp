@@ -11,11 +11,18 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
+  dipte::Config c;
   try {
-    const dipte::Config c = dipte::parse_config(text, "fuzz.toml");
-    const std::string again = dipte::to_toml(c);
+    c = dipte::parse_config(text, "fuzz.toml");
+  } catch (const dipte::InputError&) {
+    c = dipte::Config{};  // refused: the round trip below runs on the defaults
+  }
+  // What to_toml writes must parse back to the same configuration: any error here is a bug.
+  const std::string again = dipte::to_toml(c);
+  try {
     if (dipte::to_toml(dipte::parse_config(again, "round trip")) != again) std::abort();
   } catch (const dipte::InputError&) {
+    std::abort();
   }
   try {
     dipte::Config c;

@@ -192,8 +192,11 @@ def test_a_signal_during_a_real_run_leaves_no_report(tmp_path, signum, code, wor
         line = proc.stderr.readline()
         assert line, f"analyze ended before the pitch stage: {seen}"
         seen += line
-    os.kill(proc.pid, getattr(signal, signum))
-    _, err = proc.communicate(timeout=60)
+    try:
+        os.kill(proc.pid, getattr(signal, signum))
+        _, err = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
     assert proc.returncode == code, (proc.returncode, err)
     assert f"{word}; nothing written" in err
     assert not out.exists() and not list(tmp_path.glob("**/.dipte-partial-*"))

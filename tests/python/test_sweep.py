@@ -278,9 +278,13 @@ def test_dipte_sweep_stops_on_signals_and_writes_nothing(tmp_path, signum, code)
     time.sleep(1.0)  # running by then (the chart takes minutes)
     assert proc.poll() is None
     t0 = time.perf_counter()
-    proc.send_signal(getattr(signal, signum))
-    _, err = proc.communicate(timeout=10)
+    try:
+        proc.send_signal(getattr(signal, signum))
+        _, err = proc.communicate(timeout=10)
+    finally:
+        proc.kill()  # a regression must not leave a sweep running for minutes
     assert proc.returncode == code, (proc.returncode, err)
+    # The sweep checks for the signal between blocks of 8 cells (~0.5 ms each): well within 1 s.
     assert time.perf_counter() - t0 < 1.0
     assert not (tmp_path / "c.csv").exists() and not (tmp_path / "c.npz").exists()
 
@@ -290,13 +294,13 @@ def test_dipte_sweep_takes_output_paths_as_paths(tmp_path):
     same file for both is refused; probing the folder creates and removes nothing."""
     exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))
     odd = tmp_path / 'a"b\\c.csv'
-    (tmp_path / "keep.csv.probe").write_text("the user's")
+    (odd.parent / (odd.name + ".probe")).write_text("the user's")  # what the old probe overwrote and removed
     axes = "sweep.axes=[{name='cma',start=-2.0,stop=-1.0,num=2,scale='linear'}]"
     run = subprocess.run([exe, "--set", axes, "--quiet", "--csv", str(odd), "--npz", str(tmp_path / "c.npz")],
                          capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
-    assert odd.exists() and (tmp_path / "keep.csv.probe").read_text() == "the user's"
-    same = subprocess.run([exe, "--quiet", "--csv", str(tmp_path / "keep.csv"), "--npz", str(tmp_path / "keep.csv")],
-                          capture_output=True, text=True)
+    assert odd.exists() and (odd.parent / (odd.name + ".probe")).read_text() == "the user's"
+    same = subprocess.run([exe, "--quiet", "--csv", str(tmp_path / "keep.csv"), "--npz",
+                           str(tmp_path / "." / "keep.csv")], capture_output=True, text=True)
     assert same.returncode == 1 and "are the same file" in same.stderr
     assert not (tmp_path / "keep.csv").exists()
