@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "detail/text_file.hpp"
+#include "detail/utf8.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/parameters.hpp"
 
@@ -39,30 +40,6 @@ std::string type_name(const toml::node& n) {
   }
 }
 
-// Length of the well-formed UTF-8 sequence at text[i] and its code point (0: not one).
-std::size_t utf8_decode(const std::string& text, std::size_t i, std::uint32_t& code) {
-  const auto b = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
-  const unsigned c = b(i);
-  auto cont = [&](std::size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) { return b(k) >= lo && b(k) <= hi; };
-  std::size_t n = 0;
-  unsigned lo = 0x80, hi = 0xBF;
-  if (c < 0x80) n = 1;
-  else if (c >= 0xC2 && c <= 0xDF) n = 2;
-  else if (c == 0xE0) n = 3, lo = 0xA0;
-  else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) n = 3;
-  else if (c == 0xED) n = 3, hi = 0x9F;  // no surrogates
-  else if (c == 0xF0) n = 4, lo = 0x90;
-  else if (c >= 0xF1 && c <= 0xF3) n = 4;
-  else if (c == 0xF4) n = 4, hi = 0x8F;
-  if (n == 0) return 0;
-  if (n > 1 && !cont(i + 1, lo, hi)) return 0;
-  for (std::size_t k = 2; k < n; ++k) if (!cont(i + k)) return 0;
-  static const unsigned mask[5] = {0, 0x7F, 0x1F, 0x0F, 0x07};
-  code = c & mask[n];
-  for (std::size_t k = 1; k < n; ++k) code = (code << 6) | (b(i + k) & 0x3F);
-  return n;
-}
-
 // A TOML basic string in ASCII only: quotes and backslashes escaped, control and non-ASCII
 // characters as \uXXXX or \UXXXXXXXX, so that any text (a path with a newline or an
 // accent) writes back as TOML that parses to itself. InputError for invalid UTF-8.
@@ -71,7 +48,7 @@ std::string quote(const std::string& s, const std::string& where = "string") {
   char buffer[16];
   for (std::size_t i = 0; i < s.size();) {
     std::uint32_t code = 0;
-    const std::size_t n = utf8_decode(s, i, code);
+    const std::size_t n = detail::utf8_decode(s, i, code);
     if (n == 0) throw InputError(where + ": invalid UTF-8 at byte " + std::to_string(i));
     if (code == '"' || code == '\\') {
       out += '\\';
@@ -357,7 +334,7 @@ std::string ascii_for_toml(const std::string& text, const std::string& source) {
     if (c == '\0') throw fail(i, "a NUL byte");
     if (static_cast<unsigned char>(c) >= 0x80) {
       std::uint32_t code = 0;
-      const std::size_t n = utf8_decode(text, i, code);
+      const std::size_t n = detail::utf8_decode(text, i, code);
       if (n == 0) throw fail(i, "invalid UTF-8");
       if (state == comment) {
         out.append(n, ' ');

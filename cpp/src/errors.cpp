@@ -1,5 +1,7 @@
 #include "dipte/errors.hpp"
 
+#include "detail/utf8.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,31 +20,40 @@ std::string format_value(double x) {
   return buf;
 }
 
-namespace {
+namespace detail {
 
-// Length of a well-formed multi-byte UTF-8 sequence at text[i] (0: not one).
-std::size_t utf8_sequence(const std::string& text, std::size_t i) {
+std::size_t utf8_decode(const std::string& text, std::size_t i, std::uint32_t& code) {
   const auto b = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
   const unsigned c = b(i);
   auto cont = [&](std::size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) { return b(k) >= lo && b(k) <= hi; };
-  if (c >= 0xC2 && c <= 0xDF) return cont(i + 1) ? 2 : 0;
-  if (c == 0xE0) return cont(i + 1, 0xA0) && cont(i + 2) ? 3 : 0;
-  if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) return cont(i + 1) && cont(i + 2) ? 3 : 0;
-  if (c == 0xED) return cont(i + 1, 0x80, 0x9F) && cont(i + 2) ? 3 : 0;
-  if (c == 0xF0) return cont(i + 1, 0x90) && cont(i + 2) && cont(i + 3) ? 4 : 0;
-  if (c >= 0xF1 && c <= 0xF3) return cont(i + 1) && cont(i + 2) && cont(i + 3) ? 4 : 0;
-  if (c == 0xF4) return cont(i + 1, 0x80, 0x8F) && cont(i + 2) && cont(i + 3) ? 4 : 0;
-  return 0;
+  std::size_t n = 0;
+  unsigned lo = 0x80, hi = 0xBF;
+  if (c < 0x80) n = 1;
+  else if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c == 0xE0) n = 3, lo = 0xA0;
+  else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) n = 3;
+  else if (c == 0xED) n = 3, hi = 0x9F;  // no surrogates
+  else if (c == 0xF0) n = 4, lo = 0x90;
+  else if (c >= 0xF1 && c <= 0xF3) n = 4;
+  else if (c == 0xF4) n = 4, hi = 0x8F;
+  if (n == 0) return 0;
+  if (n > 1 && !cont(i + 1, lo, hi)) return 0;
+  for (std::size_t k = 2; k < n; ++k) if (!cont(i + k)) return 0;
+  static const unsigned mask[5] = {0, 0x7F, 0x1F, 0x0F, 0x07};
+  code = c & mask[n];
+  for (std::size_t k = 1; k < n; ++k) code = (code << 6) | (b(i + k) & 0x3F);
+  return n;
 }
 
-}  // namespace
+}  // namespace detail
 
 std::string printable(const std::string& text, std::size_t max_length) {
   static const char* hex = "0123456789abcdef";
   std::string out;
   for (std::size_t i = 0; i < text.size() && i < max_length;) {
     const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t n = c >= 0x80 ? utf8_sequence(text, i) : 1;
+    std::uint32_t code;
+    const std::size_t n = detail::utf8_decode(text, i, code);
     if (c < 0x20 || c == 0x7f || n == 0) {  // control bytes and bytes of invalid UTF-8 (Latin-1, say)
       out += "\\x";
       out += hex[c >> 4];
