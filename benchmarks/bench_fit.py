@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Speed of the elliptic-basis fit (issue 3): a 502-sample, 20-harmonic sncn fit of log
+"""Speed of the elliptic-basis fit: a 502-sample, 20-harmonic sncn fit of log
 rho(t) with the m search, beside numpy.linalg.lstsq on the same design matrix.
 
     .venv/bin/python benchmarks/bench_fit.py [--repeat 7]

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Speed of the pitch simulation (issue 4): the DiPTE default run (exact source, kepler
+"""Speed of the pitch simulation: the DiPTE default run (exact source, kepler
 forcing, 50 orbits from 2 deg, rtol 1e-10, atol 1e-12, 400 outputs per orbit) by dipte
 (CVODE Adams in C++) beside scipy's solve_ivp DOP853 on the same equation (right-hand
 side from the same engine coefficients, one call per evaluation), same tolerances.

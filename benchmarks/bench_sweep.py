@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The stability-chart targets of issue 5, measured against peers in the same run:
+"""The stability-chart targets, measured against peers in the same run:
 
  (1) per cell >= 10,000x faster than scipy solve_ivp (DOP853) on the same DiPTE Hill
      monodromy at the same accuracy: scipy's rtol is the loosest of 1e-10, 1e-11, 1e-12

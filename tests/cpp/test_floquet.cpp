@@ -128,7 +128,7 @@ TEST(Floquet, LiouvilleChecksOnTheDipteModel) {
     const FloquetResult f = floquet_fast(s);
     EXPECT_LT(f.hill_det_error, 1e-12);  // symplectic steps: rounding only
     EXPECT_LT(f.damped_det_error, 1e-12);
-    // The fast path against the reference (issue 5 target: 1e-7).
+    // The fast path against the reference (target: 1e-7).
     EXPECT_NEAR(f.phi, r.phi, 1e-7) << cma;
     EXPECT_LT(std::abs(f.phi - r.phi), 20 * f.error_estimate + 1e-9) << cma;
   }

@@ -1,4 +1,4 @@
-"""Density profiles (SPEC §2): the embedded NRLMSISE-00 default, the interpolant against
+"""Density profiles (docs/model.md): the embedded NRLMSISE-00 default, the interpolant against
 scipy's PchipInterpolator, and every bad-input case with its message."""
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The TOML schema (issue 6): every key, with a wrong type, a value out of its range or a
+"""The TOML schema: every key, with a wrong type, a value out of its range or a
 misspelling, gives an error that names the key; checks that span keys name both keys.
 The keys and their defaults come from the schema itself, so a new key is covered too."""
 from __future__ import annotations

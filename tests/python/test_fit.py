@@ -1,4 +1,4 @@
-"""Elliptic functions and the basis fit (SPEC §4) against scipy and numpy references."""
+"""Elliptic functions and the basis fit (docs/model.md) against scipy and numpy references."""
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""Floquet analysis (SPEC §8, §9b) against scipy's Mathieu characteristic values, closed
+"""Floquet analysis (docs/model.md) against scipy's Mathieu characteristic values, closed
 forms and the CVODE reference; the Lyapunov reduction; the stability margins."""
 from __future__ import annotations
 
@@ -70,7 +70,7 @@ def test_exact_and_fit_sources_give_close_floquet_results():
 
 
 def test_series_and_tabulated_systems_reproduce_the_model():
-    """Any periodic coefficients (SPEC §9b): the DiPTE model's d, k tabulated on 4096 points
+    """Any periodic coefficients (docs/model.md): the DiPTE model's d, k tabulated on 4096 points
     give the same phi as the model itself, to the spline's accuracy."""
     model = dipte.make_model(forcing="none")
     T = model.period

@@ -1,4 +1,4 @@
-"""Orbit (SPEC §1) against independent references: scipy root solves, conservation laws,
+"""Orbit (docs/model.md) against independent references: scipy root solves, conservation laws,
 finite differences, and the golden values shared with the C++ tests."""
 from __future__ import annotations
 

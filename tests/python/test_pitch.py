@@ -1,4 +1,4 @@
-"""Moments, forcing and the CVODE pitch simulation (SPEC §5-7) against closed forms,
+"""Moments, forcing and the CVODE pitch simulation (docs/model.md) against closed forms,
 scipy's solve_ivp and finite differences; both layers against the shared golden values."""
 from __future__ import annotations
 

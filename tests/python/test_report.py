@@ -1,4 +1,4 @@
-"""`dipte analyze` (issue 6): the report from the installed package at reduced resolution;
+"""`dipte analyze`: the report from the installed package at reduced resolution;
 results.json traced to the engine; the page in headless Chromium; bad input and Ctrl-C."""
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Stability charts (SPEC §9): threads, paths, layers and executables agree; files; bad
+"""Stability charts (docs/model.md): threads, paths, layers and executables agree; files; bad
 input; progress, the GIL and Ctrl-C."""
 from __future__ import annotations
 
