@@ -421,6 +421,12 @@ void apply_override(Config& c, const std::string& assignment) {
   const std::string section = trim(assignment.substr(0, dot)), key = trim(assignment.substr(dot + 1, eq - dot - 1));
   std::string value = trim(assignment.substr(eq + 1));
   const std::string source = "override '" + printable(assignment) + "'";
+  // One value only: "x.y=1\n[z]" would parse with a table z beside it (ignored before).
+  auto single = [&](const toml::table& parsed) {
+    if (parsed.size() != 1 || !parsed.contains("v")) {
+      throw InputError(source + ": the value must be one TOML value, with nothing after it");
+    }
+  };
   (void)ascii_for_toml(section + "." + key, source);  // a key is plain ASCII
   if (value.find('\0') != std::string::npos) {
     throw InputError(source + ": the value contains a NUL byte (a path or name cannot)");
@@ -433,6 +439,7 @@ void apply_override(Config& c, const std::string& assignment) {
   } catch (const InputError&) {
   } catch (const toml::parse_error&) {
   }
+  if (parsed) single(t);  // valid TOML with more after the value: refused, not quoted
   if (!parsed) {  // a bare word is a string
     const std::string quoted = "v = " + quote(value, source);
     try {

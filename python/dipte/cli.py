@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 
 from . import DensityProfile, Error, Orbit, orbit_summary
@@ -97,13 +98,23 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     from . import _core
     from .chart import run_sweep
     config = _config_from_args(args)
-    for path in filter(None, (args.csv, args.npz, args.plot)):
+    # The command line's paths, else the configuration's [output] (as dipte_sweep).
+    csv_path, npz_path = args.csv or config.csv, args.npz or config.npz
+    if csv_path and npz_path and os.path.realpath(csv_path) == os.path.realpath(npz_path):
+        raise _core.InputError(f"the CSV and the .npz output are the same file '{csv_path}'")
+    spec = _core.chart_spec(config)
+    if args.plot:
+        if len(spec.axes) != 2:
+            raise _core.InputError(f"--plot draws a 2-D chart; this one has {len(spec.axes)} axes")
+        if os.path.splitext(args.plot)[1].lower() not in (".png", ".pdf", ".svg", ".jpg", ".jpeg"):
+            raise _core.InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
+    for path in filter(None, (csv_path, npz_path, args.plot)):
         _check_writable(path)
-    chart = run_sweep(_core.sweep_dipte, _core.chart_spec(config), "dipte sweep", args.quiet)
-    if args.csv:
-        chart.save_csv(args.csv)
-    if args.npz:
-        chart.save_npz(args.npz)
+    chart = run_sweep(_core.sweep_dipte, spec, "dipte sweep", args.quiet)
+    if csv_path:
+        chart.save_csv(csv_path)
+    if npz_path:
+        chart.save_npz(npz_path)
     if args.plot:
         from .plots import plot_chart
         dp = (config.coefficients.cma, config.coefficients.damping_sum) if list(chart.axes)[:2] == ["cma", "damping_sum"] else None
@@ -118,9 +129,10 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def _check_writable(path: str) -> None:
-    """Fails before any computation if `path` cannot be written."""
-    import os
+    """Fails before any computation if `path` cannot be written (a folder, say)."""
     import tempfile
+    if os.path.isdir(path):
+        raise OSError(f"cannot write '{path}': it is a directory")
     folder = os.path.dirname(os.path.abspath(path))
     try:
         os.makedirs(folder, exist_ok=True)
@@ -327,8 +339,8 @@ def build_parser() -> argparse.ArgumentParser:
                        description="The same chart as dipte_sweep, from Python: the configuration's "
                                    "[[sweep.axes]] (default C_ma x w, 101 x 101).")
     _add_config_options(p)
-    p.add_argument("--csv", help="write the chart as CSV")
-    p.add_argument("--npz", help="write the chart as NumPy .npz")
+    p.add_argument("--csv", help="write the chart as CSV (default: the configuration's output.csv)")
+    p.add_argument("--npz", help="write the chart as NumPy .npz (default: the configuration's output.npz)")
     p.add_argument("--plot", metavar="PNG", help="write the chart figure (2-D charts)")
     p.set_defaults(func=_cmd_sweep)
 

@@ -109,3 +109,21 @@ def test_importing_plots_leaves_the_backend_alone():
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     assert run.stdout.strip() == "svg"
+
+
+def test_override_takes_one_value():
+    with pytest.raises(dipte.InputError, match="one TOML value, with nothing after it"):
+        dipte.Config().override("orbit.apogee_km=800.0\n[z]")
+
+
+def test_dipte_sweep_command_honours_output_and_checks_plot(tmp_path):
+    from dipte import cli
+    axes = "sweep.axes=[{name='cma',start=-2.0,stop=-1.0,num=2,scale='linear'},{name='damping_sum',start=-2.0,stop=-1.0,num=2,scale='linear'}]"
+    out = tmp_path / "from_config.csv"
+    assert cli.main(["sweep", "--set", axes, "--set", f"output.csv={out}", "--quiet"]) == 0
+    assert out.exists()
+    same = tmp_path / "same"
+    assert cli.main(["sweep", "--set", axes, "--csv", str(same), "--npz", str(same), "--quiet"]) == 1
+    assert cli.main(["sweep", "--set", axes, "--plot", str(tmp_path / "chart"), "--quiet"]) == 1
+    assert cli.main(["sweep", "--set", axes, "--csv", str(tmp_path), "--quiet"]) == 1
+    assert not same.exists() and not (tmp_path / "chart").exists()
