@@ -4,6 +4,7 @@ write leaves none)."""
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 import tempfile
 from pathlib import Path
@@ -25,3 +26,15 @@ def atomic_target(path):
         if os.path.exists(tmp):
             os.remove(tmp)
         raise
+
+
+def finite_or_none(node):
+    """NaN and infinities as None (JSON null) through dicts, lists and tuples: JSON written
+    by dipte (results.json, --json) is standard JSON, which has no NaN."""
+    if isinstance(node, float):
+        return node if math.isfinite(node) else None
+    if isinstance(node, dict):
+        return {k: finite_or_none(v) for k, v in node.items()}
+    if isinstance(node, (list, tuple)):
+        return [finite_or_none(v) for v in node]
+    return node

@@ -7,7 +7,13 @@ import os
 import sys
 
 from . import DensityProfile, Error, Orbit, orbit_summary
+from ._files import finite_or_none
 from .fit import density_fit_table, format_fit_table
+
+
+def _json(node) -> str:
+    """Standard JSON (RFC 8259 has no NaN): what --json prints."""
+    return json.dumps(finite_or_none(node), indent=2, allow_nan=False, default=float)
 
 
 def _profile(spec: str, interpolation: str) -> DensityProfile:
@@ -20,7 +26,7 @@ def _cmd_orbit(args: argparse.Namespace) -> int:
     orbit = Orbit.from_altitudes_km(args.apogee_km, args.perigee_km)
     summary = orbit_summary(orbit, _profile(args.profile, args.interpolation))
     if args.json:
-        print(json.dumps(summary.as_dict(), indent=2))
+        print(_json(summary.as_dict()))
     else:
         print(summary.format())
     return 0
@@ -37,7 +43,7 @@ def _cmd_fit(args: argparse.Namespace) -> int:
     rows = density_fit_table(orbit, profile, harmonics=args.harmonics, samples=args.samples,
                              sampling=args.sampling)
     if args.json:
-        print(json.dumps([r.as_dict() for r in rows], indent=2))
+        print(_json([r.as_dict() for r in rows]))
     else:
         print(f"Density fits over one orbit: {args.samples} samples ({args.sampling}), "
               f"held-out errors at the {args.samples} midpoints against the exact source")
@@ -69,7 +75,7 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
             out[f"margin_{p}"] = {"below": mg.below, "above": mg.above, "distance": mg.distance,
                                   "searched_span": span}
     if args.json:
-        print(json.dumps(out, indent=2))
+        print(_json(out))
         return 0
     print(f"Floquet analysis ({args.path} path), C_ma = {coefficients.cma:g}, "
           f"w = {coefficients.damping_sum:g}, J = {vehicle.inertia:g} kg m^2")
@@ -224,7 +230,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
                   plot_phase_plane(runs, out / "phase_plane.png")):
             print(f"wrote {p}", file=sys.stderr)
     if args.json:
-        print(json.dumps([dict(label=r.label, inputs=r.inputs, **r.figures()) for r in runs], indent=2))
+        print(_json([dict(label=r.label, inputs=r.inputs, **r.figures()) for r in runs]))
         return 0
     for r in runs:
         f = r.figures()
@@ -404,5 +410,17 @@ def main(argv: list[str] | None = None) -> int:
             signal.signal(signal.SIGTERM, previous)
 
 
+def entry() -> None:
+    """The console script: main() with a closed pipe (`dipte ... | head`) ending quietly."""
+    try:
+        code = main()
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # Python would complain once more while flushing stdout at exit: point it at devnull.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        code = 141  # 128 + SIGPIPE, as a shell reports it
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

@@ -4,6 +4,7 @@ results.json (value and unit), which this module fills from the engine's results
 from __future__ import annotations
 
 import base64
+import contextlib
 import html
 import json
 import math
@@ -18,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
+from ._files import finite_or_none
 from .chart import run_sweep
 from .fit import PAPER_CHOICE, density_fit_table
 from .floquet import analyze_point, stability_margin
@@ -131,8 +133,11 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
             created = True
         except FileExistsError:
             pass
+        lock = _lock_folder(outdir)
         staging = Path(tempfile.mkdtemp(prefix=".dipte-partial-", dir=outdir))
     except OSError as exc:
+        if created:
+            shutil.rmtree(outdir, ignore_errors=True)
         raise OSError(f"cannot write the report to '{outdir}': {exc.strerror or exc}") from None
     t_start = time.perf_counter()
     try:
@@ -146,11 +151,28 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         return report
     finally:
         shutil.rmtree(staging, ignore_errors=True)
+        # Removed while still held: a run that opened it meanwhile fails its non-blocking lock.
+        with contextlib.suppress(OSError):
+            os.unlink(outdir / ".dipte-lock")
+        lock.close()
         if created:
             try:
                 outdir.rmdir()  # only if empty: a published report stays
             except OSError:
                 pass
+
+
+def _lock_folder(outdir: Path):
+    """An exclusive lock on OUTDIR/.dipte-lock for the run: a second `dipte analyze` into the
+    same folder fails at once instead of replacing the first one's files as they appear."""
+    import fcntl
+    handle = open(outdir / ".dipte-lock", "a")
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        handle.close()
+        raise OSError(f"another dipte analyze is writing to '{outdir}' (it holds {outdir / '.dipte-lock'})") from None
+    return handle
 
 
 def compute(config, quick: bool = False, quiet: bool = True) -> Results:
@@ -426,7 +448,7 @@ def render(results: Results, out) -> Report:
         paths[name] = Path(getattr(plots, f.function)(*f.before, out / f"{name}.png", *f.after, **f.options))
     (out / "inputs.toml").write_text("# The exact inputs of this run: `dipte analyze inputs.toml` reproduces it.\n"
                                      + results.config.to_toml())
-    (out / "results.json").write_text(json.dumps(results.numbers, indent=2, default=float))
+    (out / "results.json").write_text(json.dumps(finite_or_none(results.numbers), indent=2, default=float, allow_nan=False))
     (out / "report.html").write_text(_html(results.numbers, paths))
     return Report(results.numbers, paths)
 

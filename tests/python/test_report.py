@@ -233,3 +233,38 @@ def test_report_honours_the_density_scale_and_fit_samples():
     rows = dipte.density_fit_table(dipte.Orbit.from_altitudes_km(700, 200), dipte.DensityProfile.embedded(),
                                    harmonics=(5, 10), samples=256)
     assert [r["held_out_max_rel"]["value"] for r in results.numbers["fit_table"]] == [r.held_out_max_rel for r in rows]
+
+
+def test_a_second_analyze_into_the_same_folder_is_refused(tmp_path, monkeypatch):
+    """While one run holds the folder, another fails at once and touches nothing."""
+    out = tmp_path / "r"
+    out.mkdir()
+    lock = report_module._lock_folder(out)
+    try:
+        with pytest.raises(OSError, match="another dipte analyze is writing"):
+            dipte.analyze(dipte.Config(), out, quick=True)
+    finally:
+        lock.close()
+    assert [p.name for p in out.iterdir()] == [".dipte-lock"]
+
+
+def test_json_output_is_standard(capsys):
+    """--json prints null where a figure is not a number (RFC 8259 has no NaN)."""
+    import json as json_module
+    assert cli.main(["floquet", "--json"]) == 0
+    text = capsys.readouterr().out
+    assert "NaN" not in text
+    assert json_module.loads(text)["rotation_number_per_orbit"] is None  # unstable: no rotation number
+
+
+def test_a_closed_pipe_ends_quietly():
+    import subprocess
+    import sys
+    # 10 MB of output into `head -n 1`: far more than a pipe holds, so the writer meets the
+    # closed pipe (a main() that prints that much stands in for a long --json listing).
+    code = ("import dipte.cli as c; c.main = lambda argv=None: [print('x' * 99) for _ in range(100000)] and 0; "
+            "c.entry()")
+    run = subprocess.run(f'{sys.executable} -c "{code}" | head -n 1; echo "status ${{PIPESTATUS[0]}}"', shell=True,
+                         executable="/bin/bash", capture_output=True, text=True)
+    assert run.stderr == "", run.stderr
+    assert run.stdout.splitlines() == ["x" * 99, "status 141"]
