@@ -16,12 +16,11 @@ FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const
                    double max_bytes) {
   const double T = basis.period();
   require_positive(T, "period T");
-  const int nb = basis.hill_size(), nf = basis.floquet_size(), n = basis.size();
-  auto tabulated = [&basis, nf, n](double t, double* f) {
+  const int nb = basis.hill_size(), nf = basis.floquet_size();
+  auto tabulated = [&basis, nf](double t, double* f) {
     double all[kMaxBasis];
     basis.evaluate(t, all);
     for (int j = 0; j < nf; ++j) f[j] = all[j];
-    (void)n;
   };
   const std::vector<double> h = design_steps(
       T,

@@ -207,8 +207,7 @@ FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& opti
     affine = &*wrapped;
   }
   const Weights& w = affine->weights();
-  FastOptions o = options;
-  const detail::FastGrid grid = detail::fast_grid(affine->basis(), w.hill, o);
+  const detail::FastGrid grid = detail::fast_grid(affine->basis(), w.hill, options);
   const Weights* cells[1] = {&w};
   detail::FastCell cell;
   detail::fast_cells(grid, cells, 1, &cell);
