@@ -50,7 +50,7 @@ FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const
 
 void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCell* out) {
   const int nb = g.hill_size, nf = static_cast<int>(g.integral.size());
-  double c[kLanes * 4];
+  double c[kLanes * 4] = {};  // lanes past n are propagated too (whole vectors): zeros, not garbage
   for (int k = 0; k < n; ++k) {
     for (int j = 0; j < nb; ++j) c[k * nb + j] = weights[k]->hill[j];
   }
