@@ -42,6 +42,14 @@ class PyPeriodicSystem : public PeriodicSystem {
       return false;
     }
   }
+  std::vector<double> breakpoints() const override {  // optional in a subclass: none by default
+    py::gil_scoped_acquire gil;
+    try {
+      return member("breakpoints").cast<std::vector<double>>();
+    } catch (const InputError&) {
+      return {};
+    }
+  }
 
  private:
   // The subclass's attribute: a property's value, or a method (called when `call`), never the
@@ -71,7 +79,10 @@ void register_floquet(py::module_& m) {
       .def_property_readonly("name", &PeriodicSystem::name)
       .def_property_readonly("smooth", &PeriodicSystem::smooth,
                              "whether d, d', k are smooth enough for the fast path's error estimate (a subclass "
-                             "may define it; unknown systems say False)")
+                             "may define it; unknown systems say False). Smooth means: between the breakpoints")
+      .def_property_readonly("breakpoints", &PeriodicSystem::breakpoints,
+                             "times in [0, T) where d, d' or k may jump or lose smoothness (a subclass may define "
+                             "them as a property or method): the fast path puts a grid node at each")
       .def("at",
            [](const PeriodicSystem& s, double t) {
              double d, d1, k;
@@ -137,8 +148,8 @@ void register_floquet(py::module_& m) {
       .def_readonly("error_estimate", &FloquetResult::error_estimate,
                     "fast path: estimate of |phi error| [-] (nan on the CVODE path)")
       .def_readonly("error_estimate_trusted", &FloquetResult::error_estimate_trusted,
-                    "False where the coefficients are not known to be smooth (linear-in-log density, a "
-                    "piecewise system): the estimate may then be far too small");
+                    "False where the coefficients are not known to be smooth between listed breakpoints (a "
+                    "system without smooth = True): the estimate may then be far too small");
 
   py::class_<FastOptions>(m, "FastOptions", "Fast-path (Magnus) step grid options.")
       .def(py::init([](double theta, int min_steps, bool error_estimate) {
@@ -146,9 +157,9 @@ void register_floquet(py::module_& m) {
            }),
            "theta"_a = FastOptions{}.theta, "min_steps"_a = FastOptions{}.min_steps,
            "error_estimate"_a = FastOptions{}.error_estimate)
-      .def_readonly("theta", &FastOptions::theta)
-      .def_readonly("min_steps", &FastOptions::min_steps)
-      .def_readonly("error_estimate", &FastOptions::error_estimate);
+      .def_readonly("theta", &FastOptions::theta, "max phase advance per step [rad]")
+      .def_readonly("min_steps", &FastOptions::min_steps, "at least this many steps per period")
+      .def_readonly("error_estimate", &FastOptions::error_estimate, "Richardson estimate of |delta phi| on");
 
   m.def("floquet_cvode", &floquet_cvode, "system"_a, "options"_a = IntegratorOptions{},
         "boundary_tolerance"_a = 1e-8, py::call_guard<py::gil_scoped_release>(),

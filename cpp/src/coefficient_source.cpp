@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dipte/errors.hpp"
+#include "dipte/periodic_system.hpp"
 
 namespace dipte {
 namespace {
@@ -25,9 +26,41 @@ std::string to_string(Sampling sampling) {
   return sampling == Sampling::uniform ? "uniform" : "paper";
 }
 
+std::vector<double> altitude_crossings(const Orbit& orbit, const std::vector<double>& altitudes) {
+  const double a = orbit.semi_major_axis(), e = orbit.eccentricity(), n = orbit.mean_motion(), T = orbit.period();
+  const double low = orbit.perigee_altitude(), high = orbit.apogee_altitude();
+  std::vector<double> times;
+  for (double h : altitudes) {
+    if (!(h >= low && h <= high)) continue;
+    if (e == 0) {  // a circular orbit at a node's altitude: rho is constant, nothing to cross
+      continue;
+    }
+    // A node at perigee or apogee (to rounding: 1e-12 of a, i.e. micrometres) is touched once,
+    // at T/2 or 0; solving for E there would split the touch into two crossings microseconds apart.
+    const double r = earth_radius + h, touch = 1e-12 * a;
+    if (r - orbit.perigee_radius() <= touch) {
+      times.push_back(T / 2);
+      continue;
+    }
+    if (orbit.apogee_radius() - r <= touch) {
+      times.push_back(0);
+      continue;
+    }
+    const double E = std::acos((1 - r / a) / e);  // in (0, pi): on the way from perigee to apogee
+    const double M = E - e * std::sin(E);
+    // t = 0 at apogee (M = pi): the crossing before perigee at (pi - M) / n, the one after
+    // perigee at T minus that.
+    const double before = (pi - M) / n;
+    times.push_back(before);
+    times.push_back(T - before);
+  }
+  return checked_breakpoints(std::move(times), T, "the profile's node crossings");
+}
+
 ExactSource::ExactSource(Orbit orbit, DensityProfile profile)
     : orbit_(orbit), profile_(std::move(profile)) {
   profile_.require_covers(orbit_.perigee_altitude(), orbit_.apogee_altitude(), orbit_label(orbit_));
+  crossings_ = altitude_crossings(orbit_, profile_.altitudes());
 }
 
 Environment ExactSource::at(double t) const {

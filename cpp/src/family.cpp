@@ -148,6 +148,7 @@ class SystemBasis final : public BasisFunctions {
   }
   std::string name() const override { return system_->name(); }
   bool smooth() const override { return system_->smooth(); }
+  std::vector<double> breakpoints() const override { return system_->breakpoints(); }
 
  private:
   std::shared_ptr<const PeriodicSystem> system_;

@@ -22,21 +22,21 @@ FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const
     basis.evaluate(t, all);
     for (int j = 0; j < nf; ++j) f[j] = all[j];
   };
-  const std::vector<double> h = design_steps(
-      T,
-      [&](double t) {
-        double f[kMaxBasis];
-        basis.evaluate(t, f);
-        double s = 0;
-        for (int j = 0; j < nb; ++j) s += std::abs(bound[j]) * std::abs(f[j]);
-        return s;
-      },
-      options.theta, options.min_steps, max_bytes / fast_grid_bytes_per_step(basis, options.error_estimate));
+  auto hill_part = [&basis, nb](double t, double* f) {
+    double all[kMaxBasis];
+    basis.evaluate(t, all);
+    for (int j = 0; j < nb; ++j) f[j] = all[j];
+  };
+  const StepGrid steps = design_steps(T, nb, hill_part, bound.data(),
+                                      StepRule{options.theta, options.min_steps},
+                                      max_bytes / fast_grid_bytes_per_step(basis, options.error_estimate),
+                                      checked_breakpoints(basis.breakpoints(), T, "basis '" + basis.name() + "'"));
   FastGrid g;
   // Functions no cell weights (the gravity gradient's G when it is off or sigma = 0) are
   // left out of the kernel's sum: the same bits (x + 0 f = x), less work.
   g.hill_size = 1;
   for (int j = 0; j < nb; ++j) if (bound[j] != 0) g.hill_size = j + 1;
+  const std::vector<double>& h = steps.h;
   g.table = tabulate(T, h, nf, tabulated);
   g.integral.assign(nf, 0.0);
   for (std::size_t i = 0; i < h.size(); ++i) {
@@ -44,7 +44,7 @@ FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const
       g.integral[j] += 0.5 * h[i] * (g.table.f[(2 * i) * nf + j] + g.table.f[(2 * i + 1) * nf + j]);
     }
   }
-  if (options.error_estimate) g.grids = error_grids(T, h, nf, tabulated);
+  if (options.error_estimate) g.grids = error_grids(T, steps, nf, tabulated);
   return g;
 }
 

@@ -188,6 +188,10 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
   detail::Cvode cvode(9, options, &monodromy_rhs, &user);
   double y[9] = {1, 0, 0, 1, 1, 0, 0, 1, 0};
   cvode.reset(0, y);
+  // Straight through the breakpoints: stopping there, with or without a restart, cost more
+  // steps and gave no consistent gain in accuracy (measured on linear-in-log density with
+  // ~500 jumps of b per orbit: restarts 1.5-3.4x the steps, errors 0.4-4.8x; stops alone
+  // 1-1.5x the steps, errors 3-5x).
   cvode.advance(T, y);
   Eigen::Matrix2d hill, damped;
   hill << y[0], y[2], y[1], y[3];

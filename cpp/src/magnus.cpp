@@ -15,53 +15,96 @@ constexpr double kNode1 = 0.5 - kSqrt3 / 6, kNode2 = 0.5 + kSqrt3 / 6;
 
 }  // namespace
 
-std::vector<double> design_steps(double period, const std::function<double(double)>& bound,
-                                 double theta, int min_steps, double max_steps) {
+StepGrid design_steps(double period, int functions, const std::function<void(double, double*)>& basis,
+                      const double* bound, const StepRule& rule, double max_steps,
+                      const std::vector<double>& breakpoints) {
   require_positive(period, "period T");
-  require_positive(theta, "fast-path theta [rad per step]");
-  if (min_steps < 4) throw InputError("fast path: min_steps must be >= 4, got " + std::to_string(min_steps));
-  // Step density rho(t) = sqrt(bound(t)) / theta + min_steps / T, sampled finely enough to
-  // see the perigee pass (where bound changes by orders of magnitude within minutes).
+  require_positive(rule.theta, "fast-path theta [rad per step]");
+  if (rule.min_steps < 4) throw InputError("fast path: min_steps must be >= 4, got " + std::to_string(rule.min_steps));
+  // The basis at `samples` + 1 times t_i = i dt, finely enough to see the perigee pass (where
+  // the coefficients change by orders of magnitude within minutes).
   constexpr int samples = 8192;
-  std::vector<double> cumulative(samples + 1, 0.0);
-  auto density = [&](double t) {
-    const double b = bound(t);
-    if (!std::isfinite(b) || b < 0) {
-      throw InputError("fast path: the bound on |b(t)| is not finite and >= 0 at t = " + format_value(t));
-    }
-    return std::sqrt(b) / theta + min_steps / period;
-  };
-  double previous = density(0);
   const double dt = period / samples;
+  const int J = functions;
+  std::vector<double> f((samples + 1) * J);
+  for (int i = 0; i <= samples; ++i) basis(i * dt, &f[i * J]);
+  // Steps per unit time: the phase advance h sqrt(B) <= theta with B(t) = sum_j bound_j |f_j(t)|
+  // >= |b(t)|, and min_steps per period. (The local error of a step is h^5 |b''| / 360 to
+  // leading order, measured on the DiPTE model, but a grid that equidistributes it is less
+  // accurate for the same steps than this one: over a period int b'' dt = 0, and on a
+  // slowly varying grid the leading errors largely cancel.)
+  std::vector<double> B(samples + 1);
+  for (int i = 0; i <= samples; ++i) {
+    double b = 0;
+    for (int j = 0; j < J; ++j) b += std::abs(bound[j]) * std::abs(f[i * J + j]);
+    if (!std::isfinite(b)) {
+      throw InputError("fast path: the coefficients are not finite at t = " + format_value(i * dt));
+    }
+    B[i] = b;
+  }
+  std::vector<double> cumulative(samples + 1, 0.0);
+  auto density = [&](int i) { return std::sqrt(B[i]) / rule.theta + rule.min_steps / period; };
+  double previous = density(0);
   for (int i = 1; i <= samples; ++i) {
-    const double current = density(i * dt);
+    const double current = density(i);
     // The maximum of the two ends: a conservative (never too few steps) quadrature.
     cumulative[i] = cumulative[i - 1] + dt * std::max(previous, current);
     previous = current;
   }
-  // Checked as a double, before any integer conversion (theta = 1e-30 asks for 1e30 steps).
-  const double wanted = std::ceil(cumulative[samples]);
+  // The pieces between breakpoints (one piece, [0, T], without any), each with a whole
+  // number of steps, a multiple of 4 when there are breakpoints: then the 2h and 4h grids of
+  // the error estimate merge pairs and quadruples within pieces, and see every step. (With
+  // a piece's odd last step left alone, that step's error is the same on every grid and
+  // invisible to the estimate: measured, 9.5x underestimates on the DiPTE model, where
+  // many pieces between 2-km profile nodes get only one to three steps.)
+  std::vector<double> ends{0.0};
+  for (double t : breakpoints) {
+    if (t > 0) ends.push_back(t);
+  }
+  ends.push_back(period);
+  // The cumulative count at any time: linear between the samples, as it is inverted below.
+  auto count_at = [&](double t) {
+    if (t <= 0) return 0.0;
+    if (t >= period) return cumulative[samples];
+    const double x = std::min(t / dt, double(samples));
+    const int j = std::min(static_cast<int>(x), samples - 1);
+    return cumulative[j] + (x - j) * (cumulative[j + 1] - cumulative[j]);
+  };
+  const double quantum = breakpoints.empty() ? 1 : 4;
+  std::vector<double> steps(ends.size() - 1);
+  double wanted = 0;  // checked as a double, before any integer conversion (theta = 1e-30 asks for 1e30 steps)
+  for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
+    steps[k] = quantum * std::max(1.0, std::ceil((count_at(ends[k + 1]) - count_at(ends[k])) / quantum));
+    wanted += steps[k];
+  }
   const double limit = std::min(5e7, max_steps);
   if (!(wanted <= limit)) {
     throw InputError("fast path: the step grid would need " + format_value(wanted) + " steps per period (at most " +
                      format_value(std::floor(limit)) +
                      (limit < 5e7 ? " within the memory limit" : "") + "; raise theta or lower min_steps)");
   }
-  const auto n = static_cast<long>(wanted);
-  // Invert the cumulative step count: node k at cumulative = k * total / n.
-  std::vector<double> nodes(n + 1);
-  nodes[0] = 0;
-  nodes[n] = period;
+  // Invert the cumulative step count within each piece: node i of a piece of n steps at
+  // count(start) + i (count(end) - count(start)) / n.
+  std::vector<double> nodes{0.0};
+  nodes.reserve(static_cast<std::size_t>(wanted) + 1);
+  StepGrid grid;
+  grid.ends_piece.assign(static_cast<std::size_t>(wanted), 0);
   int j = 0;
-  for (long k = 1; k < n; ++k) {
-    const double target = cumulative[samples] * static_cast<double>(k) / static_cast<double>(n);
-    while (cumulative[j + 1] < target) ++j;
-    const double frac = (target - cumulative[j]) / (cumulative[j + 1] - cumulative[j]);
-    nodes[k] = (j + frac) * dt;
+  for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
+    const auto n = static_cast<long>(steps[k]);
+    const double c0 = count_at(ends[k]), c1 = count_at(ends[k + 1]);
+    for (long i = 1; i < n; ++i) {
+      const double target = c0 + (c1 - c0) * static_cast<double>(i) / static_cast<double>(n);
+      while (j + 1 < samples && cumulative[j + 1] < target) ++j;
+      const double frac = (target - cumulative[j]) / (cumulative[j + 1] - cumulative[j]);
+      nodes.push_back((j + frac) * dt);
+    }
+    nodes.push_back(ends[k + 1]);
+    grid.ends_piece[nodes.size() - 2] = 1;
   }
-  std::vector<double> h(n);
-  for (long k = 0; k < n; ++k) h[k] = nodes[k + 1] - nodes[k];
-  return h;
+  grid.h.resize(nodes.size() - 1);
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) grid.h[k] = nodes[k + 1] - nodes[k];
+  return grid;
 }
 
 MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
@@ -83,17 +126,27 @@ MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
   return table;
 }
 
-std::vector<double> coarsen(const std::vector<double>& h) {
-  std::vector<double> out;
-  out.reserve(h.size() / 2 + 1);
-  for (std::size_t i = 0; i < h.size(); i += 2) out.push_back(h[i] + (i + 1 < h.size() ? h[i + 1] : 0.0));
+StepGrid coarsen(const StepGrid& grid) {
+  const std::vector<double>& h = grid.h;
+  StepGrid out;
+  out.h.reserve(h.size() / 2 + 1);
+  out.ends_piece.reserve(h.size() / 2 + 1);
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (!grid.ends_piece[i] && i + 1 < h.size()) {  // a pair within one piece
+      out.h.push_back(h[i] + h[i + 1]);
+      ++i;
+    } else {  // the last step of a piece stays alone: merged steps never straddle a breakpoint
+      out.h.push_back(h[i]);
+    }
+    out.ends_piece.push_back(grid.ends_piece[i]);
+  }
   return out;
 }
 
-ErrorGrids error_grids(double period, const std::vector<double>& h, int functions,
+ErrorGrids error_grids(double period, const StepGrid& grid, int functions,
                        const std::function<void(double, double*)>& basis) {
-  const std::vector<double> h2 = coarsen(h);
-  return {tabulate(period, h2, functions, basis), tabulate(period, coarsen(h2), functions, basis)};
+  const StepGrid g2 = coarsen(grid);
+  return {tabulate(period, g2.h, functions, basis), tabulate(period, coarsen(g2).h, functions, basis)};
 }
 
 double richardson_estimate(double phi_h, double phi_2h, double phi_4h) {

@@ -1,5 +1,6 @@
 #include "dipte/periodic_system.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dipte/errors.hpp"
@@ -10,6 +11,17 @@ double PeriodicSystem::hill(double t) const {
   double d, d1, k;
   at(t, d, d1, k);
   return -k + 0.5 * d1 - 0.25 * d * d;
+}
+
+std::vector<double> checked_breakpoints(std::vector<double> times, double period, const std::string& what) {
+  for (double t : times) {
+    if (!(std::isfinite(t) && t >= 0 && t < period)) {
+      throw InputError(what + ": breakpoint " + format_value(t) + " is not in [0, T) with T = " + format_value(period));
+    }
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
 }
 
 double weighted_sum(const Weights::Row& row, const double* f, int n) {

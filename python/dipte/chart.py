@@ -36,8 +36,8 @@ class Chart:
     seconds: float = float("nan")
     steps_per_period: int = 0
     threads: int = 0
-    #: False where the coefficients are not known to be smooth (linear-in-log density, a
-    #: piecewise system): error_estimate may then be far below the actual error.
+    #: False where the coefficients are not known to be smooth between listed breakpoints (a
+    #: Python system without smooth = True): error_estimate may then be far below the actual error.
     error_estimate_trusted: bool = False
 
     @classmethod

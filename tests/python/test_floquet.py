@@ -184,22 +184,40 @@ def test_python_subclass_of_periodic_system_runs_on_every_path():
 
 
 def test_error_estimate_says_when_it_cannot_be_trusted():
-    """Smooth coefficients (PCHIP density, Mathieu, splines): trusted. A linear-in-log density
-    (kinks at every node crossing) or a system that does not declare itself smooth: not."""
+    """Smooth coefficients (Mathieu, splines) and piecewise-smooth ones whose breakpoints are
+    grid nodes (the density interpolated by PCHIP or linearly in log: the profile's node
+    crossings): trusted. A system that does not declare itself smooth: not."""
     assert dipte.analyze_point(dipte.make_model(forcing="none")).error_estimate_trusted
     assert dipte.floquet_fast(dipte.MathieuSystem(1.0, 0.5)).error_estimate_trusted
     linear = dipte.make_model(profile=dipte.DensityProfile.embedded("mean", "linear"), forcing="none")
-    assert not dipte.analyze_point(linear).error_estimate_trusted
-    assert not dipte.analyze_point(linear, "cvode").error_estimate_trusted
+    assert len(dipte.ModelSystem(linear).breakpoints) > 400  # two crossings per 2-km node
+    assert dipte.analyze_point(linear).error_estimate_trusted
+    assert not dipte.analyze_point(linear, "cvode").error_estimate_trusted  # CVODE makes no estimate
 
     class Meissner(dipte.PeriodicSystem):
+        """b = 1 on [0, 1), 3 on [1, 2): exact monodromy the product of two rotations."""
         period = property(lambda self: 2.0)
         name = property(lambda self: "Meissner")
 
         def at(self, t):
             return 0.0, 0.0, -(1.0 if (t % 2.0) < 1.0 else 3.0)
 
+    class DeclaredMeissner(Meissner):
+        smooth = property(lambda self: True)
+        breakpoints = property(lambda self: [1.0])
+
+    def rotation(b, tau):
+        w = np.sqrt(b)
+        return np.array([[np.cos(w * tau), np.sin(w * tau) / w], [-w * np.sin(w * tau), np.cos(w * tau)]])
+
+    exact = 0.5 * np.trace(rotation(3.0, 1.0) @ rotation(1.0, 1.0))
     assert not Meissner().smooth and not dipte.floquet_fast(Meissner()).error_estimate_trusted
+    hidden, declared = dipte.floquet_fast(Meissner()), dipte.floquet_fast(DeclaredMeissner())
+    assert declared.error_estimate_trusted and DeclaredMeissner().breakpoints == [1.0]
+    # With the jump a node, each step has a constant b (one step is the exact exponential):
+    # rounding only. Without, the jump falls inside a step: a first-order error.
+    assert declared.phi == pytest.approx(exact, abs=1e-12)
+    assert abs(hidden.phi - exact) > 1e-9
     chart = dipte.stability_chart([dipte.SweepAxis("cma", [-1.0])], profile=dipte.DensityProfile.embedded("mean", "linear"))
-    assert not chart.error_estimate_trusted
+    assert chart.error_estimate_trusted
     assert dipte.stability_chart([dipte.SweepAxis("cma", [-1.0])]).error_estimate_trusted

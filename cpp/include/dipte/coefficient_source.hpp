@@ -4,6 +4,7 @@
 /// series through samples over one orbit). Both are T-periodic; SI units.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -31,10 +32,18 @@ class CoefficientSource {
   virtual Environment at(double t) const = 0;
   virtual const Orbit& orbit() const = 0;
   virtual std::string name() const = 0;  ///< "exact" or "fit"
-  /// rho(t) and v(t) smooth enough for the fast path's error estimate: not so for a profile
-  /// interpolated linearly in log rho (kinks at every node crossing).
+  /// rho(t) and v(t) smooth between the breakpoints (see PeriodicSystem::smooth).
   virtual bool smooth() const { return true; }
+  /// Times in [0, T) [s] where rho(t) or a derivative may jump (see PeriodicSystem::breakpoints).
+  virtual std::vector<double> breakpoints() const { return {}; }
 };
+
+/// The times in [0, T) [s] where the orbit's altitude crosses one of `altitudes` [m]: the
+/// nodes of an interpolated profile, where rho(h) has a kink (linear in log rho) or a jump
+/// of its second derivative (PCHIP). From r = a (1 - e cos E) in closed form: cos E =
+/// (1 - r / a) / e, twice per orbit for a node strictly between perigee and apogee, once at
+/// perigee (T/2) or apogee (0) for a node at either.
+std::vector<double> altitude_crossings(const Orbit& orbit, const std::vector<double>& altitudes);
 
 /// Kepler's orbit and the interpolated density: rho' = (d rho / dh) r'.
 class ExactSource final : public CoefficientSource {
@@ -44,12 +53,15 @@ class ExactSource final : public CoefficientSource {
   Environment at(double t) const override;
   const Orbit& orbit() const override { return orbit_; }
   std::string name() const override { return "exact"; }
-  bool smooth() const override { return profile_.interpolation() != Interpolation::linear; }
+  /// Both interpolations are smooth between the profile's nodes, which are the breakpoints.
+  bool smooth() const override { return true; }
+  std::vector<double> breakpoints() const override { return crossings_; }
   const DensityProfile& profile() const { return profile_; }
 
  private:
   Orbit orbit_;
   DensityProfile profile_;
+  std::vector<double> crossings_;  // altitude_crossings of the profile's nodes
 };
 
 /// How samples over one orbit are taken.

@@ -63,6 +63,7 @@ class OrbitBasis final : public BasisFunctions {
   void evaluate(double t, double* f) const override;
   std::string name() const override { return "DiPTE model (" + source_->name() + ")"; }
   bool smooth() const override { return source_->smooth(); }
+  std::vector<double> breakpoints() const override { return source_->breakpoints(); }
   const CoefficientSource& source() const { return *source_; }
   std::shared_ptr<const CoefficientSource> source_ptr() const { return source_; }
 

@@ -9,6 +9,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace dipte {
 
@@ -23,11 +24,20 @@ class PeriodicSystem {
   virtual double hill(double t) const;
   /// A short description for reports ("DiPTE model (exact)", "Mathieu a=1 q=0.5", ...).
   virtual std::string name() const = 0;
-  /// Whether d, d' and k are smooth (twice continuously differentiable or better) over the
-  /// period, which the fast path's error estimate assumes. Unknown systems say no: their
-  /// estimate is then reported as not to be trusted.
+  /// Whether d, d' and k are smooth (four times continuously differentiable, as the fast
+  /// path's fourth-order steps and their error estimate assume) between the breakpoints.
+  /// Unknown systems say no: their estimate is then reported as not to be trusted.
   virtual bool smooth() const { return false; }
+  /// Times in [0, T) [time unit of the period] where d, d' or k or one of their first four
+  /// derivatives may jump: a profile node crossed, a piecewise-defined coefficient. The fast
+  /// path puts a grid node at each, so that every step integrates one smooth piece. Any
+  /// order; duplicates are ignored.
+  virtual std::vector<double> breakpoints() const { return {}; }
 };
+
+/// The breakpoints of a system of period T, sorted and without duplicates; InputError naming
+/// `what` for a value that is not finite or not in [0, T).
+std::vector<double> checked_breakpoints(std::vector<double> times, double period, const std::string& what);
 
 /// The largest number of basis functions of an affine system.
 inline constexpr int kMaxBasis = 10;
@@ -44,8 +54,10 @@ class BasisFunctions {
   virtual int floquet_size() const = 0;  ///< >= hill_size(), <= 8
   virtual void evaluate(double t, double* f) const = 0;  ///< f[0 .. size())
   virtual std::string name() const = 0;
-  /// Every f_j smooth enough for the fast path's error estimate (see PeriodicSystem::smooth).
+  /// Every f_j smooth between the breakpoints (see PeriodicSystem::smooth).
   virtual bool smooth() const = 0;
+  /// Where some f_j may be non-smooth (see PeriodicSystem::breakpoints).
+  virtual std::vector<double> breakpoints() const { return {}; }
 };
 
 /// The weights of each coefficient over a basis: coefficient(t) = sum_j row[j] f_j(t).
@@ -74,6 +86,7 @@ class AffineSystem : public PeriodicSystem {
   double forcing(double t) const;
   std::string name() const override { return basis_->name(); }
   bool smooth() const override { return basis_->smooth(); }
+  std::vector<double> breakpoints() const override { return basis_->breakpoints(); }
   const BasisFunctions& basis() const { return *basis_; }
   std::shared_ptr<const BasisFunctions> basis_ptr() const { return basis_; }
   const Weights& weights() const { return weights_; }

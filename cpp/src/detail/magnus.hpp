@@ -22,35 +22,51 @@ struct MagnusTable {
   std::vector<double> f;    // f[(2 i + g) J + j]: basis j at Gauss node g of step i
 };
 
-// Steps with h(t) sqrt(bound(t)) ~ theta (at most period / min_steps), placed by
-// equidistributing sqrt(bound)/theta + min_steps/period over [0, period].
+// A step grid over one period: step sizes h (summing to the period) and, per step,
+// whether it ends a piece (at a breakpoint or at the period's end).
+struct StepGrid {
+  std::vector<double> h;
+  std::vector<char> ends_piece;
+};
+
+// What the steps must satisfy (FastOptions' fields of the same names).
+struct StepRule {
+  double theta;   // max phase advance per step [rad]
+  int min_steps;  // at least this many steps per period
+};
+
+// Steps for b = sum_j w_j f_j with |w_j| <= bound[j], from the J basis functions
+// basis(t, f[J]) sampled over the period: h sqrt(B(t)) <= theta with B = sum_j bound_j |f_j|,
+// and at most T / min_steps; placed by equidistributing the density these imply, with a node at every
+// breakpoint (sorted, in [0, period): checked_breakpoints) and a multiple of 4 steps
+// between two of them (so that the 2h and 4h grids have every breakpoint as a node too).
 // At most max_steps steps (InputError naming the count otherwise), checked before the grid
 // is allocated: the memory a chart may use bounds it.
-std::vector<double> design_steps(double period, const std::function<double(double)>& bound,
-                                 double theta, int min_steps, double max_steps = 5e7);
+StepGrid design_steps(double period, int functions, const std::function<void(double, double*)>& basis,
+                      const double* bound, const StepRule& rule, double max_steps = 5e7,
+                      const std::vector<double>& breakpoints = {});
 
 // The table of J basis functions, basis(t, out[J]), at the Gauss nodes of the steps h.
 MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
                      const std::function<void(double, double*)>& basis);
 
-// Pairs of steps merged: the 2h grid for Richardson's error estimate.
-std::vector<double> coarsen(const std::vector<double>& h);
+// Pairs of steps within a piece merged (a piece's odd last step stays alone): the 2h grid
+// for Richardson's error estimate, with a node at every breakpoint still.
+StepGrid coarsen(const StepGrid& grid);
 
 // The error estimate of phi: the same cells propagated on the 2h and 4h grids (pairs and
 // quadruples of the steps merged), tabulated once per chart.
 //   e1 = phi_h - phi_2h, e2 = phi_2h - phi_4h, estimate = 2 max(|e1|, |e2| / 16) / 15.
 // For 4th order, |e1| / 15 is the error and e2 = 16 e1. The |e2| / 16 term covers cells
 // where the leading error term changes sign with the parameters (e1 ~ 0 by coincidence);
-// the factor 2 covers the order reduction of coefficients that are only C1 (the PCHIP
-// density: effective orders down to ~2.2 measured). Measured on DiPTE charts (60 x 20 and
-// 200 x 3 cells) against a 4x finer grid: the estimate exceeds the error in 91 % of
-// cells and the error exceeds it by at most 2.0x (with |e1| / 15 alone: 79 % and 114x);
-// on smooth coefficients (Mathieu) it is 2x conservative (error / estimate 0.50-0.54).
+// the factor 2 is a margin. With breakpoints as nodes of all three grids, measured on 100
+// random DiPTE cells (PCHIP and linear-in-log density, gravity gradient on) against a grid
+// 8x finer: error / estimate at most 0.57 (README, "Floquet analysis").
 struct ErrorGrids {
   MagnusTable coarse;   // 2h
   MagnusTable coarser;  // 4h
 };
-ErrorGrids error_grids(double period, const std::vector<double>& h, int functions,
+ErrorGrids error_grids(double period, const StepGrid& grid, int functions,
                        const std::function<void(double, double*)>& basis);
 // Writes estimate[k] for the `cells` cells of c (as propagate), given phi on the h grid.
 void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* phi,
