@@ -22,6 +22,9 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(DIPTE_BUILD_APPS)
+  find_package(CLI11 2 REQUIRED CONFIG)  # dipte_sweep's argument parser (header-only)
+endif()
 
 # The embedded density profiles: data/*.txt compiled into the library so that the C++
 # executable and embedding programs need no data files at run time.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs everything dipte needs on a fresh Debian 12 machine, idempotently:
-#   Debian packages (compilers, CMake, SUNDIALS, Eigen, GoogleTest, toml++, Chromium),
+#   Debian packages (compilers, CMake, SUNDIALS, Eigen, GoogleTest, toml++, CLI11, Chromium),
 #   a virtual environment .venv with the Python dependencies, and dipte itself into it
 #   (editable, no build isolation, persistent build dir: reruns rebuild only what changed).
 # Usage: bash scripts/setup.sh        (run as root, or with sudo available)
@@ -8,10 +8,10 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
-# chromium: the report test opens report.html in a headless browser. clang-14,
+# libcli11-dev: dipte_sweep's argument parser. chromium: the report test opens report.html in a headless browser. clang-14,
 # libclang-rt-14-dev and libomp-14-dev: the libFuzzer targets (scripts/test_sanitizers.sh).
 debs=(g++ cmake ninja-build pkg-config libsundials-dev libeigen3-dev libgtest-dev
-      libtomlplusplus-dev python3-venv chromium clang-14 libclang-rt-14-dev libomp-14-dev)
+      libtomlplusplus-dev libcli11-dev python3-venv chromium clang-14 libclang-rt-14-dev libomp-14-dev)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

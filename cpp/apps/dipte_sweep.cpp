@@ -3,6 +3,7 @@
 // on a signal nothing is written.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <csignal>
@@ -12,9 +13,12 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "dipte/chart_io.hpp"
 #include "dipte/config.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/parameters.hpp"
 #include "dipte/sweep.hpp"
 
 namespace {
@@ -30,24 +34,23 @@ void on_signal(int signal) {
   interrupted = signal;
 }
 
-void usage(std::FILE* out) {
-  std::fprintf(out,
-      "usage: dipte_sweep [CONFIG.toml] [--set SECTION.KEY=VALUE]... [--csv PATH] [--npz PATH]\n"
-      "                   [--threads N] [--quiet] [--print-config] [--help]\n\n"
+// What --help prints after CLI11's option list: what the program does and every key.
+std::string help_footer() {
+  std::string out =
       "Computes the Floquet stability chart of the DiPTE pitch equation over the axes of\n"
       "[[sweep.axes]] (default: C_ma in [-10, 0] x w = C_mq + C_madot in [-50, 0], 101 x 101)\n"
-      "and writes it as CSV and NumPy .npz (atomically). Without CONFIG the DiPTE defaults apply.\n\n"
-      "options:\n"
-      "  --set K=V        override one key (V in TOML syntax; bare words are strings)\n"
-      "  --csv PATH       write the chart as CSV (same as --set output.csv=PATH)\n"
-      "  --npz PATH       write the chart as .npz (same as --set output.npz=PATH)\n"
-      "  --threads N      OpenMP threads, 0 for all (same as --set sweep.threads=N)\n"
-      "  --quiet          no progress on stderr\n"
-      "  --print-config   print the effective configuration as TOML and exit\n"
-      "  --help           this text\n\n"
-      "When no output is configured, dipte-chart.csv and dipte-chart.npz are written here.\n\n"
-      "configuration keys:\n");
-  for (const auto& [key, help] : dipte::config_keys()) std::fprintf(out, "  %-28s %s\n", key.c_str(), help.c_str());
+      "and writes it as CSV and NumPy .npz (atomically). Without CONFIG the DiPTE defaults apply.\n"
+      "Options take their value as the next word or after '=' (--csv=out.csv). --set and\n"
+      "--threads apply after CONFIG in command-line order, then the last --csv and --npz.\n"
+      "When no output is configured, dipte-chart.csv and dipte-chart.npz are written here.\n"
+      "Exit codes: 0 done, 1 error, 2 usage, 130 interrupted (SIGINT), 143 terminated (SIGTERM).\n\n"
+      "configuration keys:\n";
+  for (const auto& key_help : dipte::config_keys()) {
+    char line[64];
+    std::snprintf(line, sizeof line, "  %-28s ", key_help.first.c_str());
+    out += line + key_help.second + "\n";
+  }
+  return out;
 }
 
 // Fails early, before any computation, if `path` cannot be written: not a directory, in a
@@ -68,49 +71,68 @@ void require_writable(const std::string& path) {
 int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);  // before any work: a signal during set-up counts too
   std::signal(SIGTERM, on_signal);
-  std::vector<std::string> args(argv + 1, argv + argc);
-  std::string config_path, csv_path, npz_path;  // --csv / --npz: paths as given, not TOML
-  std::vector<std::string> overrides;
+  CLI::App app{"dipte_sweep: a DiPTE stability chart from a TOML configuration, without Python.", "dipte_sweep"};
+  app.set_version_flag("--version", std::string("dipte_sweep ") + DIPTE_VERSION);
+  app.footer(help_footer());
+  std::string config_path;
+  std::vector<std::string> set_values, csv_values, npz_values, thread_values;
   bool quiet = false, print_config = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "dipte_sweep: %s needs a value\n", name);
-        std::exit(2);
+  app.add_option("CONFIG", config_path, "TOML configuration (default: the embedded DiPTE defaults)");
+  // Each occurrence takes exactly one value (no `--set a b`) and every occurrence is kept.
+  const auto one_each = [](CLI::Option* o) {
+    return o->allow_extra_args(false)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  };
+  CLI::Option* set_opt = one_each(app.add_option(
+      "--set", set_values, "override one key, SECTION.KEY=VALUE (VALUE in TOML syntax; bare words are strings)"));
+  CLI::Option* csv_opt = one_each(app.add_option(
+      "--csv", csv_values, "write the chart as CSV to PATH, taken as it is (same as output.csv)"));
+  CLI::Option* npz_opt = one_each(app.add_option(
+      "--npz", npz_values, "write the chart as .npz to PATH, taken as it is (same as output.npz)"));
+  CLI::Option* threads_opt = one_each(app.add_option(
+      "--threads", thread_values, "OpenMP threads, 0 for all (same as --set sweep.threads=N)"));
+  set_opt->type_name("SECTION.KEY=VALUE"), csv_opt->type_name("PATH"), npz_opt->type_name("PATH");
+  threads_opt->type_name("N");
+  // Flags take no value: `--quiet=no` is a usage error, not a switch.
+  app.add_flag("--quiet", quiet, "no progress on stderr")->disable_flag_override();
+  app.add_flag("--print-config", print_config, "print the effective configuration as TOML and exit")
+      ->disable_flag_override();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << app.version() << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    // An unknown option gets the nearest valid one, as unknown configuration keys do.
+    const std::vector<std::string> options{"--help", "--version", "--set", "--csv", "--npz", "--threads",
+                                           "--quiet", "--print-config"};
+    std::string hint;
+    for (int i = 1; i < argc && hint.empty(); ++i) {
+      const std::string word = std::string(argv[i]).substr(0, std::string(argv[i]).find('='));
+      if (word.rfind("--", 0) == 0 && std::find(options.begin(), options.end(), word) == options.end()) {
+        hint = "; did you mean '" + dipte::nearest_name(word, options) + "'?";
       }
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      usage(stdout);
-      return 0;
-    } else if (a == "--set") {
-      overrides.push_back(value("--set"));
-    } else if (a == "--csv") {
-      csv_path = value("--csv");
-    } else if (a == "--npz") {
-      npz_path = value("--npz");
-    } else if (a == "--threads") {
-      overrides.push_back("sweep.threads=" + value("--threads"));
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (a == "--print-config") {
-      print_config = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "dipte_sweep: unknown option '%s' (see --help)\n", a.c_str());
-      return 2;
-    } else if (config_path.empty()) {
-      config_path = a;
-    } else {
-      std::fprintf(stderr, "dipte_sweep: more than one configuration file ('%s', '%s')\n", config_path.c_str(), a.c_str());
-      return 2;
+    }
+    std::fprintf(stderr, "dipte_sweep: %s%s (see --help)\n", e.what(), hint.c_str());
+    return 2;
+  }
+  // --set and --threads apply in the order given (the last of `--threads 2 --set
+  // sweep.threads=1` wins), then the last --csv and --npz.
+  std::vector<std::string> overrides;
+  {
+    std::size_t n_set = 0, n_threads = 0;
+    for (const CLI::Option* o : app.parse_order()) {
+      if (o == set_opt) overrides.push_back(set_values.at(n_set++));
+      if (o == threads_opt) overrides.push_back("sweep.threads=" + thread_values.at(n_threads++));
     }
   }
   try {
     dipte::Config config = config_path.empty() ? dipte::Config{} : dipte::load_config(config_path);
     for (const auto& o : overrides) dipte::apply_override(config, o);
-    if (!csv_path.empty()) config.csv = csv_path;
-    if (!npz_path.empty()) config.npz = npz_path;
+    if (!csv_values.empty()) config.csv = csv_values.back();  // paths as given, not TOML
+    if (!npz_values.empty()) config.npz = npz_values.back();
     if (!config.csv.empty() && !config.npz.empty() &&
         std::filesystem::weakly_canonical(config.csv) == std::filesystem::weakly_canonical(config.npz)) {
       throw dipte::InputError("the CSV and the .npz output are the same file '" + dipte::printable(config.csv) + "'");

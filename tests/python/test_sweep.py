@@ -304,3 +304,26 @@ def test_dipte_sweep_takes_output_paths_as_paths(tmp_path):
                            str(tmp_path / "." / "keep.csv")], capture_output=True, text=True)
     assert same.returncode == 1 and "are the same file" in same.stderr
     assert not (tmp_path / "keep.csv").exists()
+
+
+def test_dipte_sweep_version_and_option_forms(tmp_path):
+    """CLI11: --version, --opt=value beside --opt value, --set and --threads in command-line
+    order, no abbreviations, usage errors exit 2."""
+    exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))
+    run = lambda *a: subprocess.run([exe, *a], capture_output=True, text=True, cwd=tmp_path)
+    p = run("--version")
+    assert p.returncode == 0 and p.stdout.strip() == f"dipte_sweep {dipte.__version__}"
+    threads = lambda p: [line for line in p.stdout.splitlines() if line.startswith("threads =")]
+    assert threads(run("--threads=3", "--set", "sweep.threads=1", "--print-config")) == ["threads = 1  # OpenMP threads, 0 for all"]
+    assert threads(run("--set=sweep.threads=1", "--threads", "3", "--print-config"))[0].startswith("threads = 3")
+    axes = "sweep.axes=[{name='cma',start=-2.0,stop=-1.0,num=2,scale='linear'}]"
+    p = run(f"--set={axes}", "--quiet", f"--csv={tmp_path / 'a.csv'}", "--npz", str(tmp_path / "a.npz"))
+    assert p.returncode == 0, p.stderr
+    assert np.array_equal(dipte.Chart.load_npz(tmp_path / "a.npz").axes["cma"], [-2.0, -1.0])
+    assert read_csv(tmp_path / "a.csv")["cma"].tolist() == [-2.0, -1.0]
+    for argv, message in [(["--thread", "2"], "--thread; did you mean '--threads'?"), (["--set"], "--set"),
+                          (["a.toml", "b.toml"], "b.toml"), (["--quiet=yes"], "quiet"),
+                          (["--print-conf"], "did you mean '--print-config'?")]:
+        p = run(*argv)
+        assert p.returncode == 2 and message in p.stderr and "(see --help)" in p.stderr, (argv, p.stderr)
+    assert not list(tmp_path.glob("dipte-chart.*"))
