@@ -106,6 +106,9 @@ void register_parameters(py::module_& m) {
       .def("__repr__", [](const Parameter& p) { return "Parameter(" + p.name + ", " + p.label() + ", " + p.range_text() + ")"; });
   m.def("parameters", &model_parameters, py::return_value_policy::reference, "The parameter registry.");
   m.def("parameter", &model_parameter, "name"_a, py::return_value_policy::reference);
+  m.def("nearest_name", &nearest_name, "word"_a, "valid"_a,
+        "The nearest of `valid` to `word` (edit distance with a bonus for a common prefix), as every "
+        "'did you mean' of the engine picks it.");
   m.def("parameters_markdown", &parameters_markdown, "The registry as a Markdown table (docs/parameters.md).");
 }
 

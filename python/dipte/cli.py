@@ -1,12 +1,22 @@
-"""The `dipte` command line. Exit codes: 0 done, 1 error, 2 usage."""
+"""The `dipte` command line. Exit codes: 0 done, 1 error, 2 usage.
+
+One convention for every subcommand (README, "From the shell"): an optional CONFIG (a TOML
+configuration; without it the embedded defaults), `--set SECTION.KEY=VALUE` overrides applied
+after it in command-line order, `--quiet` (nothing on stderr but errors and warnings), `--json`
+(standard JSON on stdout instead of text), no abbreviated options, and a "did you mean"
+for unknown options, choices, configuration keys and parameter names. A subcommand gets all
+of it from `add_command`; its own options that stand for a configuration key are declared
+with `add_config_option`, so that `--apogee-km 800` is `--set orbit.apogee_km=800.0`.
+"""
 from __future__ import annotations
 
 import argparse
 import json
 import os
+import re
 import sys
 
-from . import DensityProfile, Error, Orbit, orbit_summary
+from . import Error, Orbit, orbit_summary
 from ._files import finite_or_none
 from .fit import density_fit_table, format_fit_table
 
@@ -16,15 +26,134 @@ def _json(node) -> str:
     return json.dumps(finite_or_none(node), indent=2, allow_nan=False, default=float)
 
 
-def _profile(spec: str, interpolation: str) -> DensityProfile:
-    if spec in DensityProfile.embedded_names():
-        return DensityProfile.embedded(spec, interpolation)
-    return DensityProfile.from_file(spec, interpolation)
+# ---- the convention every subcommand follows -------------------------------------------
+
+def _did_you_mean(word: str, valid) -> str:
+    """'; did you mean 'x'?' with the engine's nearest name, or '' when there is nothing to offer."""
+    from ._core import nearest_name
+    valid = sorted(set(valid))
+    return f"; did you mean '{nearest_name(word, valid)}'?" if valid else ""
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with no abbreviated options (allow_abbrev=False: `--plot` never stands for
+    `--plot-dir`), whose usage errors suggest the nearest option or choice."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs["allow_abbrev"] = False
+        super().__init__(*args, **kwargs)
+
+    def parse_known_args(self, args=None, namespace=None):
+        # Unknown options are reported by the parser that knows the valid ones (the
+        # subcommand's), not by the top-level parser after it.
+        namespace, extras = super().parse_known_args(args, namespace)
+        if extras:
+            options = [o for o in self._option_string_actions if o.startswith("--")]
+            first = next((e for e in extras if e.startswith("-")), None)
+            hint = _did_you_mean(first.split("=", 1)[0], options) if first else ""
+            self.error(f"unrecognized arguments: {' '.join(extras)}{hint}")
+        return namespace, extras
+
+    def error(self, message):
+        choice = re.search(r"invalid choice: '([^']*)' \(choose from (.*)\)", message)
+        if choice:
+            message += _did_you_mean(choice.group(1), re.findall(r"'([^']*)'", choice.group(2)))
+        super().error(message)
+
+
+def _toml_value(value) -> str:
+    """A command-line value as the TOML text of an override."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)  # round-trips; 'inf' and 'nan' are TOML too (and refused by the checks)
+    if isinstance(value, int):
+        return str(value)
+    return json.dumps(str(value))  # a TOML basic string: JSON's escapes are TOML's
+
+
+class _ConfigOverride(argparse.Action):
+    """Appends 'key=value' to the --set list, so that the option applies in command-line order."""
+
+    def __init__(self, option_strings, dest, key, value=None, **kwargs):
+        self.key, self.value = key, value
+        super().__init__(option_strings, "set", **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        value = self.value if self.nargs == 0 else values
+        namespace.set = list(namespace.set or []) + [f"{self.key}={_toml_value(value)}"]
+
+
+def _config_default(key: str):
+    """The embedded default of configuration key 'section.key' (from the engine's Config)."""
+    from . import _core
+    for par in _core.parameters():
+        if par.config_key == key:
+            return par.default
+    return getattr(_core.Config(), key.partition(".")[2])
+
+
+def add_config_option(p: argparse.ArgumentParser, option: str, key: str, help: str, type=None,
+                      choices=None, flag=None, metavar=None) -> None:
+    """An option that stands for the configuration key `key` ('section.key'): it is appended
+    to the --set overrides in order and its default is the configuration's, shown in the help.
+    flag=True/False: an option without a value that sets the key to that value."""
+    if flag is not None:
+        p.add_argument(option, action=_ConfigOverride, key=key, value=flag, nargs=0,
+                       help=f"{help} (same as --set {key}={_toml_value(flag)})")
+        return
+    default = _config_default(key)
+    shown = f"{default:g}" if isinstance(default, float) else str(default)
+    metavar = metavar or (None if choices else option.lstrip("-").replace("-", "_").upper())
+    p.add_argument(option, action=_ConfigOverride, key=key, type=type, choices=choices, metavar=metavar,
+                   help=f"{help} (default {shown}; same as --set {key}=...)")
+
+
+def add_common_options(p: argparse.ArgumentParser) -> None:
+    """[CONFIG], --set, --quiet and --json: what every subcommand takes."""
+    p.add_argument("config", nargs="?", metavar="CONFIG",
+                   help="TOML configuration (default: the embedded DiPTE defaults; see `dipte config`)")
+    p.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                   help="override one configuration key, after CONFIG and in order (repeatable; "
+                        "VALUE in TOML syntax; see `dipte config --keys`)")
+    p.add_argument("--quiet", action="store_true", help="nothing on stderr but errors and warnings")
+    p.add_argument("--json", action="store_true", help="print standard JSON instead of text")
+
+
+def add_command(sub, name: str, func, help: str, description: str) -> argparse.ArgumentParser:
+    """A subcommand that follows the convention: its parser (a Parser) with the common options,
+    running func(args) -> exit code. The configuration is config_from_args(args)."""
+    p = sub.add_parser(name, help=help, description=description)
+    add_common_options(p)
+    p.set_defaults(func=func)
+    return p
+
+
+def config_from_args(args: argparse.Namespace):
+    """CONFIG (or the embedded defaults) with every --set override and configuration option
+    applied in command-line order."""
+    from . import _core
+    config = _core.load_config(args.config) if args.config else _core.Config()
+    for assignment in args.set or []:
+        config = config.override(assignment)
+    return config
+
+
+def note(args: argparse.Namespace, message: str) -> None:
+    """A message for people on stderr ("wrote x.png"), unless --quiet."""
+    if not args.quiet:
+        print(message, file=sys.stderr)
+
+
+# ---- the subcommands ----------------------------------------------------------------------
+
+def _orbit_and_profile(config):
+    from . import _core
+    return Orbit.from_altitudes_km(config.apogee_km, config.perigee_km), _core.config_profile(config)
 
 
 def _cmd_orbit(args: argparse.Namespace) -> int:
-    orbit = Orbit.from_altitudes_km(args.apogee_km, args.perigee_km)
-    summary = orbit_summary(orbit, _profile(args.profile, args.interpolation))
+    summary = orbit_summary(*_orbit_and_profile(config_from_args(args)))
     if args.json:
         print(_json(summary.as_dict()))
     else:
@@ -33,34 +162,35 @@ def _cmd_orbit(args: argparse.Namespace) -> int:
 
 
 def _cmd_fit(args: argparse.Namespace) -> int:
-    orbit = Orbit.from_altitudes_km(args.apogee_km, args.perigee_km)
-    profile = _profile(args.profile, args.interpolation)
+    config = config_from_args(args)
+    orbit, profile = _orbit_and_profile(config)
     if args.plot:
         from .plots import plot_density_fit  # matplotlib only when asked for
-        path = plot_density_fit(orbit, profile, args.plot, harmonics=max(args.harmonics),
-                                samples=args.samples)
-        print(f"wrote {path}", file=sys.stderr)
-    rows = density_fit_table(orbit, profile, harmonics=args.harmonics, samples=args.samples,
-                             sampling=args.sampling)
+        plot_density_fit(orbit, profile, args.plot, harmonics=max(args.harmonics), samples=config.fit_samples)
+        note(args, f"wrote {args.plot}")
+    rows = density_fit_table(orbit, profile, harmonics=args.harmonics, samples=config.fit_samples,
+                             sampling=config.fit_sampling)
     if args.json:
         print(_json([r.as_dict() for r in rows]))
     else:
-        print(f"Density fits over one orbit: {args.samples} samples ({args.sampling}), "
-              f"held-out errors at the {args.samples} midpoints against the exact source")
+        print(f"Density fits over one orbit: {config.fit_samples} samples ({config.fit_sampling}), "
+              f"held-out errors at the {config.fit_samples} midpoints against the exact source")
         print(format_fit_table(rows))
     return 0
 
 
 def _cmd_floquet(args: argparse.Namespace) -> int:
+    from . import IntegratorOptions, _core
     from .floquet import analyze_point, stability_margin
-    from .pitch import make_model
-    orbit = Orbit.from_altitudes_km(args.apogee_km, args.perigee_km)
-    vehicle, coefficients = _vehicle_and_coefficients(args)
-    model = make_model(orbit, _profile(args.profile, args.interpolation), args.source, vehicle,
-                       coefficients, "none", gravity_gradient=args.gravity_gradient)
-    r = analyze_point(model, args.path)
+    config = config_from_args(args)
+    spec = _core.model_from_config(config).with_options(forcing="none")  # Floquet: homogeneous
+    model = _core.make_pitch_model(spec)
+    vehicle, coefficients = spec.vehicle, spec.coefficients
+    r = analyze_point(model, config.path, fast=config.fast,
+                      cvode=IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol),
+                      boundary_tolerance=config.boundary_tolerance)
     out = {
-        "path": args.path, "phi": r.phi, "hill_class": r.hill.classification,
+        "path": config.path, "phi": r.phi, "hill_class": r.hill.classification,
         "hill_multipliers": [[m.real, m.imag] for m in r.hill.multipliers],
         "rotation_number_per_orbit": r.hill.rotation_number, "exponent_per_s": r.hill.exponent,
         "damped_spectral_radius_per_orbit": r.damped_spectral_radius,
@@ -77,7 +207,7 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
     if args.json:
         print(_json(out))
         return 0
-    print(f"Floquet analysis ({args.path} path), C_ma = {coefficients.cma:g}, "
+    print(f"Floquet analysis ({config.path} path), C_ma = {coefficients.cma:g}, "
           f"w = {coefficients.damping_sum:g}, J = {vehicle.inertia:g} kg m^2")
     print(f"  phi = tr(Phi_H)/2 = {r.phi:.12f}: {r.hill.classification}")
     if r.hill.classification == "stable":
@@ -102,8 +232,8 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from . import _core
-    from .chart import run_sweep
-    config = _config_from_args(args)
+    from .chart import CLASS_NAMES, run_sweep
+    config = config_from_args(args)
     # The command line's paths, else the configuration's [output] (as dipte_sweep).
     csv_path, npz_path = args.csv or config.csv, args.npz or config.npz
     if csv_path and npz_path and os.path.realpath(csv_path) == os.path.realpath(npz_path):
@@ -117,17 +247,26 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     for path in filter(None, (csv_path, npz_path, args.plot)):
         _check_writable(path)
     chart = run_sweep(_core.sweep_dipte, spec, "dipte sweep", args.quiet)
+    written = []
     if csv_path:
-        chart.save_csv(csv_path)
+        written.append(str(chart.save_csv(csv_path)))
     if npz_path:
-        chart.save_npz(npz_path)
+        written.append(str(chart.save_npz(npz_path)))
     if args.plot:
         from .plots import plot_chart
         dp = (config.coefficients.cma, config.coefficients.damping_sum) if list(chart.axes)[:2] == ["cma", "damping_sum"] else None
         plot_chart(chart, args.plot, design_point=dp)
-    print(f"{chart.cells} cells in {chart.seconds:.2f} s ({1e6 * chart.seconds / chart.cells:.2f} us per cell, "
-          f"{chart.threads} threads); stable {100 * chart.fraction('stable'):.1f} %, "
-          f"Lyapunov region {100 * chart.lyapunov.mean():.2f} %")
+        written.append(args.plot)
+    if args.json:
+        print(_json({"cells": chart.cells, "seconds": chart.seconds, "threads": chart.threads,
+                     "us_per_cell": 1e6 * chart.seconds / chart.cells,
+                     "fractions": {name: chart.fraction(name) for name in CLASS_NAMES},
+                     "lyapunov_fraction": float(chart.lyapunov.mean()),
+                     "error_estimate_trusted": chart.error_estimate_trusted, "written": written}))
+    else:
+        print(f"{chart.cells} cells in {chart.seconds:.2f} s ({1e6 * chart.seconds / chart.cells:.2f} us per cell, "
+              f"{chart.threads} threads); stable {100 * chart.fraction('stable'):.1f} %, "
+              f"Lyapunov region {100 * chart.lyapunov.mean():.2f} %")
     if not chart.error_estimate_trusted and chart.inputs.get("fast_error_estimate") == "true":
         print("warning: the coefficients are not known to be smooth (e.g. linear-in-log density): the error "
               "estimate may be far below the actual error; check with sweep.path = \"cvode\"", file=sys.stderr)
@@ -150,42 +289,49 @@ def _check_writable(path: str) -> None:
 
 def _cmd_config(args: argparse.Namespace) -> int:
     from . import _core
+    if args.keys:
+        keys = _core.config_keys()
+        if args.json:
+            print(_json({key: help_text for key, help_text in keys}))
+        else:
+            for key, help_text in keys:
+                print(f"{key:30s} {help_text}")
+        return 0
+    config = config_from_args(args)
     if args.check:
-        config = _core.load_config(args.check)
         _core.check_config(config)
-        print(f"{args.check}: valid")
-        if args.verbose:
+        if args.json:
+            print(_json({"config": args.config, "valid": True}))
+        else:
+            print(f"{args.config or 'the defaults'}{' with --set' if args.set else ''}: valid")
+        if args.verbose and not args.json:
             print(config.to_toml())
         return 0
-    if args.keys:
-        for key, help_text in _core.config_keys():
-            print(f"{key:30s} {help_text}")
-        return 0
-    print(_core.default_config_toml(), end="")
+    effective = (args.config or args.set) and not args.default
+    text = config.to_toml() if effective else _core.default_config_toml()
+    if args.json:
+        try:
+            import tomllib
+        except ImportError:  # Python < 3.11
+            raise OSError("dipte config --json needs Python 3.11 or later (tomllib)") from None
+        print(_json(tomllib.loads(text)))
+    else:
+        print(text, end="")
     return 0
-
-
-def _config_from_args(args: argparse.Namespace):
-    """The configuration file (or the defaults) with every --set override applied in order."""
-    from . import _core
-    config = _core.load_config(args.config) if args.config else _core.Config()
-    for assignment in args.set or []:
-        config = config.override(assignment)
-    return config
-
-
-def _add_config_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("config", nargs="?", help="TOML configuration (default: the embedded DiPTE defaults)")
-    p.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
-                   help="override one key (repeatable; see `dipte config --keys`)")
-    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
 def _cmd_analyze(args: argparse.Namespace) -> int:
     from .report import analyze
-    config = _config_from_args(args)
+    config = config_from_args(args)
     report = analyze(config, args.output, quick=args.quick, quiet=args.quiet)
     f = report.results["floquet"]
+    if args.json:
+        print(_json({"report": str(report.html), "outdir": str(report.outdir), "seconds": report.seconds,
+                     "figures": {k: str(v) for k, v in report.figures.items()},
+                     "hill_class": f["hill_class"], "phi": f["phi"]["value"],
+                     "damped_spectral_radius": f["damped_spectral_radius"]["value"],
+                     "verdict": report.results["sensitivity"]["verdict"]}))
+        return 0
     print(f"wrote {report.html} ({len(report.figures)} figures, results.json, inputs.toml) in {report.seconds:.1f} s")
     print(f"design point: {f['hill_class']}, phi = {f['phi']['value']:.6f}, "
           f"max |lambda_D| = {f['damped_spectral_radius']['value']:.7f} per orbit")
@@ -193,52 +339,45 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     return 0
 
 
-def _vehicle_and_coefficients(args):
-    from . import AeroCoefficients, Vehicle
-    return (Vehicle(args.reference_area_m2, args.reference_length_m, args.inertia_kg_m2,
-                    args.inertia_xx_kg_m2, args.inertia_zz_kg_m2),
-            AeroCoefficients(args.cmq, args.cmadot, args.cma))
-
-
 def _cmd_simulate(args: argparse.Namespace) -> int:
-    from . import IntegratorOptions
-    from .pitch import make_model, run_pitch
-    orbit = Orbit.from_altitudes_km(args.apogee_km, args.perigee_km)
-    profile = _profile(args.profile, args.interpolation)
-    vehicle, coefficients = _vehicle_and_coefficients(args)
-    options = IntegratorOptions(args.method, args.rtol, args.atol, args.max_steps)
+    from . import _core
+    from .pitch import run_pitch
+    config = config_from_args(args)
+    spec = _core.model_from_config(config)
+    options = _core.integrator_options(config)
+    if args.max_steps is not None:
+        options = _core.IntegratorOptions(options.method, options.rtol, options.atol, args.max_steps)
 
     def run(source, forcing, label):
-        model = make_model(orbit, profile, source, vehicle, coefficients, forcing, args.rate_coupling,
-                           gravity_gradient=args.gravity_gradient)
-        return run_pitch(model, args.alpha0_deg, args.alpha_rate0_deg_s, args.orbits,
-                         args.points_per_orbit, options, args.full_cone_deg, label=label)
+        model = _core.make_pitch_model(spec.with_options(source=source, forcing=forcing))
+        return run_pitch(model, config.alpha0_deg, config.alpha_rate0_deg_s, config.orbits,
+                         config.points_per_orbit, options, config.full_cone_deg, label=label)
 
-    main_run = run(args.source, args.forcing, f"{args.source}, {args.forcing} forcing")
-    runs = [main_run]
+    source, forcing = config.source, config.forcing
+    runs = [run(source, forcing, f"{source}, {forcing} forcing")]
     if args.compare:
-        other_source = "fit" if args.source == "exact" else "exact"
-        other_forcing = "paper" if args.forcing != "paper" else "kepler"
-        runs += [run(other_source, args.forcing, f"{other_source}, {args.forcing} forcing"),
-                 run(args.source, other_forcing, f"{args.source}, {other_forcing} forcing"),
-                 run(args.source, "none", f"{args.source}, homogeneous")]
+        other_source = "fit" if source == "exact" else "exact"
+        other_forcing = "paper" if forcing != "paper" else "kepler"
+        runs += [run(other_source, forcing, f"{other_source}, {forcing} forcing"),
+                 run(source, other_forcing, f"{source}, {other_forcing} forcing"),
+                 run(source, "none", f"{source}, homogeneous")]
     if args.plot_dir:
         from .plots import plot_phase_plane, plot_pitch_history
         from pathlib import Path
         out = Path(args.plot_dir)
-        for p in (plot_pitch_history(runs, out / "pitch_history.png"),
-                  plot_phase_plane(runs, out / "phase_plane.png")):
-            print(f"wrote {p}", file=sys.stderr)
+        for p in (out / "pitch_history.png", out / "phase_plane.png"):
+            (plot_pitch_history if p.stem == "pitch_history" else plot_phase_plane)(runs, p)
+            note(args, f"wrote {p}")
     if args.json:
         print(_json([dict(label=r.label, inputs=r.inputs, **r.figures()) for r in runs]))
         return 0
     for r in runs:
         f = r.figures()
-        print(f"{r.label}: {args.orbits:g} orbits from alpha0 = {args.alpha0_deg:g} deg at apogee")
+        print(f"{r.label}: {config.orbits:g} orbits from alpha0 = {config.alpha0_deg:g} deg at apogee")
         print(f"  final alpha {f['final_alpha_deg']:.4f} deg; max |alpha| over the last "
               f"{r.inputs['settle_orbits']} orbits {f['steady_max_abs_alpha_deg']:.4f} deg")
         verdict = "met" if f["pointing_met"] else "NOT met"
-        print(f"  pointing ({args.full_cone_deg:g} deg full cone, |alpha| <= "
+        print(f"  pointing ({config.full_cone_deg:g} deg full cone, |alpha| <= "
               f"{f['pointing_limit_deg']:g} deg): {verdict}, margin {f['pointing_margin_deg']:.4f} deg")
         print(f"  CVODE {r.inputs['method']}: {f['cvode_steps']} steps, "
               f"{f['cvode_rhs_evaluations']} right-hand sides")
@@ -247,127 +386,110 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 def _add_vehicle_options(p: argparse.ArgumentParser) -> None:
     """--<key> for every registry parameter of [vehicle] and [coefficients] (names, units,
-    ranges and defaults from the registry), and the gravity-gradient switch."""
+    ranges and defaults from the registry), the gravity-gradient switch and the source."""
     from ._core import parameters
     for par in parameters():
         section, _, key = par.config_key.partition(".")
         if section in ("vehicle", "coefficients"):
-            p.add_argument("--" + key.replace("_", "-"), type=float, default=par.default,
-                           help=f"{par.label}, {par.range_text} (default {par.default:g}): {par.description}")
-    p.add_argument("--no-gravity-gradient", dest="gravity_gradient", action="store_false",
-                   help="leave out the gravity-gradient torque (the paper's aerodynamics-only model)")
+            add_config_option(p, "--" + key.replace("_", "-"), par.config_key, type=float,
+                              help=f"{par.label}, {par.range_text}: {par.description}")
+    add_config_option(p, "--no-gravity-gradient", "model.gravity_gradient", flag=False,
+                      help="leave out the gravity-gradient torque (the paper's aerodynamics-only model)")
+    add_config_option(p, "--source", "model.source", choices=["exact", "fit"], help="coefficient source")
 
 
 def _add_orbit_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--apogee-km", type=float, default=700.0, help="apogee altitude [km] (default 700)")
-    p.add_argument("--perigee-km", type=float, default=200.0, help="perigee altitude [km] (default 200)")
-    p.add_argument("--profile", default="mean",
-                   help="density profile: an embedded name (mean, low, high) or a two-column "
-                        "file of altitude [km] and density [kg/m^3] (default mean)")
-    p.add_argument("--interpolation", choices=["pchip", "linear"], default="pchip",
-                   help="interpolation of log density in altitude (default pchip)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of text")
+    add_config_option(p, "--apogee-km", "orbit.apogee_km", type=float, help="apogee altitude [km]")
+    add_config_option(p, "--perigee-km", "orbit.perigee_km", type=float, help="perigee altitude [km]")
+    add_config_option(p, "--profile", "atmosphere.profile",
+                      help="density profile: an embedded name (mean, low, high) or a two-column "
+                           "file of altitude [km] and density [kg/m^3]")
+    add_config_option(p, "--interpolation", "atmosphere.interpolation", choices=["pchip", "linear"],
+                      help="interpolation of log density in altitude")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="dipte",
-        description="Pitch stability of satellites in low, eccentric Earth orbits.")
+    parser = Parser(prog="dipte", description="Pitch stability of satellites in low, eccentric Earth orbits.")
     parser.add_argument("--version", action="version", version=f"dipte {__import__('dipte').__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    p = sub.add_parser("orbit", help="orbit and atmosphere figures of one orbit",
-                       description="Orbit and atmosphere figures: period, eccentricity, "
-                                   "semi-major axis, speeds, altitudes and densities at "
-                                   "apogee and perigee.")
+    p = add_command(sub, "orbit", _cmd_orbit, "orbit and atmosphere figures of one orbit",
+                    "Orbit and atmosphere figures: period, eccentricity, semi-major axis, speeds, "
+                    "altitudes and densities at apogee and perigee.")
     _add_orbit_options(p)
-    p.set_defaults(func=_cmd_orbit)
 
-    p = sub.add_parser("fit", help="elliptic-basis fits of the density over one orbit",
-                       description="Comparison table of density fits over one orbit (docs/model.md): "
-                                   "every basis family for each H, the paper's choice (sn, "
-                                   "m = 0.19404, paper scaling), the best m, Fourier and the "
-                                   "periodic spline; S_r at the samples and errors at held-out "
-                                   "midpoints against the exact source.")
+    p = add_command(sub, "fit", _cmd_fit, "elliptic-basis fits of the density over one orbit",
+                    "Comparison table of density fits over one orbit (docs/model.md): every basis family "
+                    "for each H, the paper's choice (sn, m = 0.19404, paper scaling), the best m, Fourier "
+                    "and the periodic spline; S_r at the samples and errors at held-out midpoints against "
+                    "the exact source.")
     _add_orbit_options(p)
     p.add_argument("--harmonics", type=int, nargs="+", default=[5, 10, 20],
                    help="numbers of harmonics H (default 5 10 20)")
-    p.add_argument("--samples", type=int, default=502, help="samples per orbit N (default 502)")
-    p.add_argument("--sampling", choices=["uniform", "paper"], default="uniform",
-                   help="uniform in time from Kepler (default) or the paper's altitude sampling")
+    add_config_option(p, "--samples", "model.fit_samples", type=int, help="samples per orbit N")
+    add_config_option(p, "--sampling", "model.fit_sampling", choices=["uniform", "paper"],
+                      help="uniform in time from Kepler or the paper's altitude sampling")
     p.add_argument("--plot", metavar="PNG", help="also write the density-fit figure to this file")
-    p.set_defaults(func=_cmd_fit)
 
-    p = sub.add_parser("simulate", help="pitch history with CVODE (docs/model.md)",
-                       description="Integrates alpha'' = d alpha' + k alpha + theta'' from apogee "
-                                   "and checks the pointing requirement.")
+    p = add_command(sub, "simulate", _cmd_simulate, "pitch history with CVODE (docs/model.md)",
+                    "Integrates alpha'' = d alpha' + k alpha + theta'' from apogee and checks the "
+                    "pointing requirement.")
     _add_orbit_options(p)
     _add_vehicle_options(p)
-    p.add_argument("--source", choices=["exact", "fit"], default="exact",
-                   help="coefficient source (default exact)")
-    p.add_argument("--forcing", choices=["kepler", "paper", "none"], default="kepler",
-                   help="forcing theta'' (default kepler, the physical one)")
-    p.add_argument("--rate-coupling", action="store_true", help="add the M_q phi_v' forcing term")
-    p.add_argument("--orbits", type=float, default=50.0, help="orbits to integrate (default 50)")
-    p.add_argument("--alpha0-deg", type=float, default=2.0, help="initial alpha [deg] (default 2)")
-    p.add_argument("--alpha-rate0-deg-s", type=float, default=0.0,
-                   help="initial alpha' [deg/s] (default 0)")
-    p.add_argument("--points-per-orbit", type=int, default=400, help="output points per orbit (default 400)")
-    p.add_argument("--full-cone-deg", type=float, default=2.0,
-                   help="pointing requirement, full cone [deg] (default 2)")
-    p.add_argument("--method", choices=["adams", "bdf"], default="adams", help="CVODE method (default adams)")
-    p.add_argument("--rtol", type=float, default=1e-10, help="relative tolerance (default 1e-10)")
-    p.add_argument("--atol", type=float, default=1e-12, help="absolute tolerance [rad] (default 1e-12)")
-    p.add_argument("--max-steps", type=int, default=100000,
+    add_config_option(p, "--forcing", "model.forcing", choices=["kepler", "paper", "none"],
+                      help="forcing theta'' (kepler is the physical one)")
+    add_config_option(p, "--rate-coupling", "model.rate_coupling", flag=True, help="add the M_q phi_v' forcing term")
+    add_config_option(p, "--orbits", "pitch.orbits", type=float, help="orbits to integrate")
+    add_config_option(p, "--alpha0-deg", "pitch.alpha0_deg", type=float, help="initial alpha [deg]")
+    add_config_option(p, "--alpha-rate0-deg-s", "pitch.alpha_rate0_deg_s", type=float, help="initial alpha' [deg/s]")
+    add_config_option(p, "--points-per-orbit", "pitch.points_per_orbit", type=int, help="output points per orbit")
+    add_config_option(p, "--full-cone-deg", "pitch.full_cone_deg", type=float, help="pointing requirement, full cone [deg]")
+    add_config_option(p, "--method", "pitch.method", choices=["adams", "bdf"], help="CVODE method")
+    add_config_option(p, "--rtol", "pitch.rtol", type=float, help="relative tolerance")
+    add_config_option(p, "--atol", "pitch.atol", type=float, help="absolute tolerance [rad]")
+    p.add_argument("--max-steps", type=int, default=None,
                    help="CVODE step budget between output times (default 100000)")
     p.add_argument("--compare", action="store_true",
                    help="also run the other source, the other forcing and the homogeneous case")
     p.add_argument("--plot-dir", metavar="DIR", help="write pitch_history.png and phase_plane.png here")
-    p.set_defaults(func=_cmd_simulate)
 
-    p = sub.add_parser("floquet", help="Floquet analysis at one design point (docs/model.md)",
-                       description="Hill and damped monodromies, class, multipliers and checks at "
-                                   "one design point; with --margins the distance in C_ma, w and J "
-                                   "to the nearest |phi| = 1 boundary, by root finding.")
+    p = add_command(sub, "floquet", _cmd_floquet, "Floquet analysis at one design point (docs/model.md)",
+                    "Hill and damped monodromies, class, multipliers and checks at one design point; with "
+                    "--margins the distance in C_ma, w and J to the nearest |phi| = 1 boundary, by root finding.")
     _add_orbit_options(p)
     _add_vehicle_options(p)
-    p.add_argument("--source", choices=["exact", "fit"], default="exact", help="coefficient source")
-    p.add_argument("--path", choices=["fast", "cvode"], default="fast",
-                   help="fast (Magnus, default) or cvode (reference, rtol 1e-12)")
+    add_config_option(p, "--path", "sweep.path", choices=["fast", "cvode"],
+                      help="fast (Magnus) or cvode (the reference, at sweep.cvode_rtol)")
     p.add_argument("--margins", action="store_true", help="also find the stability margins")
     p.add_argument("--cma-span", type=float, default=1.0, help="margin search range in C_ma (default +-1)")
     p.add_argument("--damping-span", type=float, default=50.0, help="margin search range in w (default +-50)")
     p.add_argument("--inertia-span", type=float, default=0.03,
                    help="margin search range in J [kg m^2] (default +-0.03)")
-    p.set_defaults(func=_cmd_floquet)
 
-    p = sub.add_parser("sweep", help="stability chart from a TOML configuration (docs/model.md)",
-                       description="The same chart as dipte_sweep, from Python: the configuration's "
-                                   "[[sweep.axes]] (default C_ma x w, 101 x 101).")
-    _add_config_options(p)
+    p = add_command(sub, "sweep", _cmd_sweep, "stability chart from a TOML configuration (docs/model.md)",
+                    "The same chart as dipte_sweep, from Python: the configuration's [[sweep.axes]] "
+                    "(default C_ma x w, 101 x 101).")
     p.add_argument("--csv", help="write the chart as CSV (default: the configuration's output.csv)")
     p.add_argument("--npz", help="write the chart as NumPy .npz (default: the configuration's output.npz)")
     p.add_argument("--plot", metavar="PNG", help="write the chart figure (2-D charts)")
-    p.set_defaults(func=_cmd_sweep)
 
-    p = sub.add_parser("analyze", help="the whole DiPTE stability report (the main job)",
-                       description="Orbit, fits, moments, pitch histories, Floquet result with margins, "
-                                   "charts, sensitivity and the paper-vs-dipte table, written to OUTDIR as "
-                                   "report.html (self-contained), PNG figures, results.json and inputs.toml.")
-    _add_config_options(p)
+    p = add_command(sub, "analyze", _cmd_analyze, "the whole DiPTE stability report (the main job)",
+                    "Orbit, fits, moments, pitch histories, Floquet result with margins, charts, sensitivity "
+                    "and the paper-vs-dipte table, written to OUTDIR as report.html (self-contained), PNG "
+                    "figures, results.json and inputs.toml.")
     p.add_argument("-o", "--output", default="dipte-report", metavar="OUTDIR",
                    help="output folder (default ./dipte-report)")
     p.add_argument("--quick", action="store_true", help="reduced resolution (seconds; for tests)")
-    p.set_defaults(func=_cmd_analyze)
 
-    p = sub.add_parser("config", help="the TOML configuration schema",
-                       description="Prints the full default configuration with comments (units, "
-                                   "ranges); --keys lists every key; --check validates a file.")
-    p.add_argument("--default", action="store_true", help="print the default configuration (the default action)")
+    p = add_command(sub, "config", _cmd_config, "the TOML configuration schema",
+                    "Prints the full default configuration with comments (units, ranges), or the effective "
+                    "configuration of CONFIG and --set; --keys lists every key; --check validates.")
+    p.add_argument("--default", action="store_true",
+                   help="print the default configuration with comments (the action without CONFIG or --set)")
     p.add_argument("--keys", action="store_true", help="list every key with its unit and range")
-    p.add_argument("--check", metavar="TOML", help="validate a configuration file")
+    p.add_argument("--check", action="store_true",
+                   help="validate CONFIG with the --set overrides, as every command does before computing")
     p.add_argument("--verbose", action="store_true", help="with --check, print the effective configuration")
-    p.set_defaults(func=_cmd_config)
     return parser
 
 
@@ -396,6 +518,8 @@ def main(argv: list[str] | None = None) -> int:
     except Error as exc:
         print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
         return 1
+    except BrokenPipeError:
+        raise  # `dipte ... | head`: entry() ends quietly
     except OSError as exc:
         print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
         return 1
