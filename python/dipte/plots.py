@@ -1,6 +1,9 @@
 """Figures (matplotlib Figure objects, no pyplot: importing this module leaves the user's
-backend alone, and no display is needed). Every function writes its figure atomically
-(temporary file, then rename) and returns the path. Axes say units."""
+backend alone, and no display is needed). Axes say units.
+
+Every function draws into the caller's Axes when given `ax=` (one Axes, or as many as the
+figure has panels, in reading order) or else into a new Figure, returns the Figure, and,
+when given a path, also writes the figure there atomically (temporary file, then rename)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -25,23 +28,44 @@ def axis_label(name: str) -> str:
 
 
 def save_figure(fig, path) -> Path:
-    """Saves `fig` to `path` atomically and closes it."""
+    """Saves `fig` to `path` atomically (the format from the extension, 130 dpi)."""
     with atomic_target(path) as tmp:
-        fig.savefig(tmp, dpi=130, bbox_inches="tight")
+        fig.savefig(tmp, dpi=130, bbox_inches="tight", format=Path(path).suffix[1:] or None)
     return Path(path)
 
 
-def _subplots(*grid, figsize, **options):
-    """Figure.subplots on a new Figure (not pyplot's: no global state, no backend)."""
-    fig = Figure(figsize=figsize)
-    return fig, fig.subplots(*grid, **options)
+def _finish(fig, path):
+    """The figure, written to `path` first when one is given."""
+    if path is not None:
+        save_figure(fig, path)
+    return fig
 
 
-def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path,
-                     harmonics: int = 20, samples: int = 502) -> Path:
+def _axes(ax, function: str, grid=(1, 1), figsize=(8, 6), **options):
+    """(figure, Axes as an array of shape `grid`): the caller's `ax` (one Axes or a sequence of
+    as many as the grid has, in reading order, all on one figure), or a new Figure's subplots
+    (not pyplot's: no global state, no backend)."""
+    if ax is None:
+        fig = Figure(figsize=figsize)
+        return fig, np.asarray(fig.subplots(*grid, squeeze=False, **options))
+    axes = np.asarray(ax, dtype=object).ravel()
+    n = grid[0] * grid[1]
+    if axes.size != n or not all(hasattr(a, "figure") for a in axes):
+        raise _core.InputError(f"{function}: ax= must be {n} matplotlib Axes for this figure's panels "
+                               f"({grid[0]} x {grid[1]}), got {axes.size} object(s) of type "
+                               f"{sorted({type(a).__name__ for a in axes})}")
+    figures = {id(a.figure) for a in axes}
+    if len(figures) != 1:
+        raise _core.InputError(f"{function}: the {n} Axes given as ax= must belong to one figure, "
+                               f"they belong to {len(figures)}")
+    return axes[0].figure, axes.reshape(grid)
+
+
+def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path=None,
+                     harmonics: int = 20, samples: int = 502, *, ax=None) -> Figure:
     """The paper's density figure, done right: samples, periodic spline, the default
     elliptic fit (sncn, periodic, log, best m) and the paper's sn fit on a log axis,
-    with relative errors at the held-out midpoints below."""
+    with relative errors at the held-out midpoints below (ax: two Axes, top and bottom)."""
     T = orbit.period
     data = _core.sample_orbit(orbit, profile, samples)
     fine = np.linspace(0, T, 4001)
@@ -51,8 +75,9 @@ def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path,
     best = _core.fit_basis(data.time, data.density, T, harmonics=harmonics)
     paper = _core.fit_basis(data.time, data.density, T, harmonics=harmonics, **PAPER_CHOICE)
 
-    fig, (top, bottom) = _subplots(2, 1, figsize=(8, 7), sharex=True,
-                                      gridspec_kw=dict(height_ratios=[3, 2]))
+    fig, axes = _axes(ax, "plot_density_fit", (2, 1), figsize=(8, 7), sharex=True,
+                      gridspec_kw=dict(height_ratios=[3, 2]))
+    top, bottom = axes[:, 0]
     t_min = fine / 60
     top.semilogy(data.time / 60, data.density, ".", ms=3, color="0.3", label=f"samples (N = {samples})")
     top.semilogy(t_min, spline.values(fine), "-", lw=1, label="periodic cubic spline (log rho)")
@@ -75,13 +100,14 @@ def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path,
     bottom.set_ylabel("|relative error| at held-out midpoints")
     bottom.grid(True, which="both", alpha=0.3)
     bottom.legend(fontsize=8)
-    return save_figure(fig, path)
+    return _finish(fig, path)
 
 
-def plot_pitch_history(runs, path, last_orbits: int = 5) -> Path:
+def plot_pitch_history(runs, path=None, last_orbits: int = 5, *, ax=None) -> Figure:
     """Pitch angle [deg] and rate [deg/s] over the whole run (left) and the last
-    `last_orbits` orbits (right), one line per run: the paper's pitch-history figures."""
-    fig, axes = _subplots(2, 2, figsize=(12, 6.5), sharex="col")
+    `last_orbits` orbits (right), one line per run: the paper's pitch-history figures
+    (ax: four Axes, angle and rate rows, whole-run and tail columns)."""
+    fig, axes = _axes(ax, "plot_pitch_history", (2, 2), figsize=(12, 6.5), sharex="col")
     for run in runs:
         x = run.orbits
         tail = x >= x[-1] - last_orbits
@@ -103,12 +129,13 @@ def plot_pitch_history(runs, path, last_orbits: int = 5) -> Path:
     axes[0, 1].set_title(f"Last {last_orbits} orbits (perigee at half orbits)")
     if any(r.label for r in runs):
         axes[0, 0].legend(fontsize=8)
-    return save_figure(fig, path)
+    return _finish(fig, path)
 
 
-def plot_phase_plane(runs, path) -> Path:
+def plot_phase_plane(runs, path=None, *, ax=None) -> Figure:
     """alpha' [deg/s] against alpha [deg]: the paper's phase-plane figure."""
-    fig, ax = _subplots(figsize=(6.5, 6))
+    fig, axes = _axes(ax, "plot_phase_plane", figsize=(6.5, 6))
+    ax = axes[0, 0]
     for run in runs:
         ax.plot(run.alpha_deg, run.alpha_rate_deg_s, lw=0.5, label=run.label)
         ax.plot(run.alpha_deg[:1], run.alpha_rate_deg_s[:1], "o", ms=4)
@@ -118,14 +145,15 @@ def plot_phase_plane(runs, path) -> Path:
     ax.grid(True, alpha=0.3)
     if any(r.label for r in runs):
         ax.legend(fontsize=8)
-    return save_figure(fig, path)
+    return _finish(fig, path)
 
 
-def plot_moments(models, path, labels=None, points: int = 2001) -> Path:
+def plot_moments(models, path=None, labels=None, points: int = 2001, *, ax=None) -> Figure:
     """M_q, M_adot [1/s] and M_a [1/s^2] over one orbit for each model: the paper's
-    moments figure (e.g. the exact and fit coefficient sources side by side)."""
+    moments figure (e.g. the exact and fit coefficient sources side by side; ax: three Axes)."""
     labels = labels or [m.source.name for m in models]
-    fig, axes = _subplots(3, 1, figsize=(8, 8), sharex=True)
+    fig, axes = _axes(ax, "plot_moments", (3, 1), figsize=(8, 8), sharex=True)
+    axes = axes[:, 0]
     for model, label in zip(models, labels):
         t = np.linspace(0, model.period, points)
         c = model.at_times(t)
@@ -137,10 +165,11 @@ def plot_moments(models, path, labels=None, points: int = 2001) -> Path:
     axes[0].set_title("Aerodynamic moment derivatives over one orbit (t = 0 at apogee)")
     axes[0].legend(fontsize=8)
     axes[-1].set_xlabel("time since apogee t [min]")
-    return save_figure(fig, path)
+    return _finish(fig, path)
 
 
-def plot_chart(chart, path, x: str = None, y: str = None, design_point=None, title: str = None) -> Path:
+def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None, title: str = None,
+               *, ax=None) -> Figure:
     """A 2-D stability chart: log10 of the damped spectral radius max |lambda_D| per orbit
     (< 0: asymptotically stable; colour), the Hill boundary |phi| = 1 (black), Lyapunov's
     sufficient region (hatched, white outline) and the design point (star)."""
@@ -158,7 +187,8 @@ def plot_chart(chart, path, x: str = None, y: str = None, design_point=None, tit
     # Damping per orbit is tiny (1e-6) beside parametric growth (1e-1): a symmetric log
     # scale shows both, blue for damped and red for growing.
     norm = matplotlib.colors.SymLogNorm(linthresh=1e-8, vmin=-limit, vmax=limit, base=10)
-    fig, ax = _subplots(figsize=(8, 6))
+    fig, axes = _axes(ax, "plot_chart", figsize=(8, 6))
+    ax = axes[0, 0]
     mesh = ax.pcolormesh(X, Y, np.clip(measure, -limit, limit), cmap="RdBu_r", norm=norm, shading="nearest")
     fig.colorbar(mesh, ax=ax, label="log10 max |lambda_D| per period (< 0: damped; symmetric log scale)")
     absphi = np.abs(Z["phi"])
@@ -173,13 +203,14 @@ def plot_chart(chart, path, x: str = None, y: str = None, design_point=None, tit
     ax.set_xlabel(axis_label(x))
     ax.set_ylabel(axis_label(y))
     ax.set_title(title or f"Stability chart ({chart.cells} cells; black: |phi| = 1, hatched: Lyapunov)")
-    return save_figure(fig, path)
+    return _finish(fig, path)
 
 
-def plot_density_profiles(profiles, path, orbit=None) -> Path:
+def plot_density_profiles(profiles, path=None, orbit=None, *, ax=None) -> Figure:
     """Density [kg/m^3] against altitude [km] for each profile, with the orbit's altitude
     range shaded: the atmosphere the vehicle flies through."""
-    fig, ax = _subplots(figsize=(7, 5))
+    fig, axes = _axes(ax, "plot_density_profiles", figsize=(7, 5))
+    ax = axes[0, 0]
     for name, p in profiles.items():
         h = np.asarray(p.altitudes) / 1e3
         ax.semilogx(p.densities, h, lw=1.2, label=f"{name} ({p.source})")
@@ -191,13 +222,14 @@ def plot_density_profiles(profiles, path, orbit=None) -> Path:
     ax.set_title("Density profiles (NRLMSISE-00, log rho interpolated by PCHIP)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    return save_figure(fig, path)
+    return _finish(fig, path)
 
 
-def plot_sensitivity(curves, path) -> Path:
+def plot_sensitivity(curves, path=None, *, ax=None) -> Figure:
     """phi against each parameter (one panel per curve: (label, x, phi, design x)), with
-    the stability boundaries |phi| = 1."""
-    fig, axes = _subplots(1, len(curves), figsize=(5 * len(curves), 4), squeeze=False)
+    the stability boundaries |phi| = 1 (ax: one Axes per curve)."""
+    own = ax is None
+    fig, axes = _axes(ax, "plot_sensitivity", (1, len(curves)), figsize=(5 * len(curves), 4))
     for ax, (label, x, phi, design) in zip(axes[0], curves):
         ax.plot(x, phi, lw=1.2)
         ax.axhline(1, color="k", ls=":", lw=0.8)
@@ -208,5 +240,6 @@ def plot_sensitivity(curves, path) -> Path:
         ax.set_ylim(max(-3, np.nanmin(phi) - 0.2), min(3, np.nanmax(phi) + 0.2))
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle("Sensitivity of the design point")
-    return save_figure(fig, path)
+    if own:  # the caller's figure keeps its own title
+        fig.suptitle("Sensitivity of the design point")
+    return _finish(fig, path)

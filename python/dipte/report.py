@@ -41,7 +41,7 @@ def q(value, unit: str, note: str = "") -> dict:
 
 @dataclass
 class Figure:
-    """A figure to draw: plots.<function>(*before, path, *after, **options)."""
+    """A figure to draw: plots.<function>(*before, path, *after, **options) writes it."""
 
     function: str
     before: tuple
@@ -445,7 +445,8 @@ def render(results: Results, out) -> Report:
     out = Path(out)
     paths = {}
     for name, f in results.figures.items():
-        paths[name] = Path(getattr(plots, f.function)(*f.before, out / f"{name}.png", *f.after, **f.options))
+        paths[name] = out / f"{name}.png"
+        getattr(plots, f.function)(*f.before, paths[name], *f.after, **f.options)
     (out / "inputs.toml").write_text("# The exact inputs of this run: `dipte analyze inputs.toml` reproduces it.\n"
                                      + results.config.to_toml())
     (out / "results.json").write_text(json.dumps(finite_or_none(results.numbers), indent=2, default=float, allow_nan=False))
