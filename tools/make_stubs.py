@@ -19,9 +19,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 STUB = ROOT / "python" / "dipte" / "_core.pyi"
 # Defaults that are objects (FastOptions(), a DensityProfile, a list of SweepAxis) have reprs
-# that are not Python expressions (and some hold memory addresses): the stubs show them as
-# `= ...`, the stub convention. Any other invalid expression stops the generation.
-OBJECT_DEFAULTS = r"^(<|\[<|[A-Z][A-Za-z]*\().*"
+# that are not Python expressions (with units, say): the stubs show them as `= ...`, the stub
+# convention. Any other invalid expression stops the generation.
+OBJECT_DEFAULTS = r"^(<|\[|[A-Z][A-Za-z]*\().*"
 
 
 def generate() -> str:

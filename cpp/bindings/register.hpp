@@ -2,7 +2,16 @@
 // One registration function per public header; module.cpp calls them in order.
 #include <pybind11/pybind11.h>
 
+#include <string>
+
+#include "dipte/errors.hpp"
+
 namespace dipte::bindings {
+/// "0.042 kg m^2" for __repr__: the value as messages show it and its unit ("-" shows none).
+inline std::string with_unit(double value, const std::string& unit) {
+  return format_value(value) + (unit.empty() || unit == "-" ? "" : " " + unit);
+}
+
 void register_errors(pybind11::module_& m);
 void register_orbit(pybind11::module_& m);
 void register_atmosphere(pybind11::module_& m);

@@ -50,5 +50,10 @@ void dipte::bindings::register_atmosphere(py::module_& m) {
                              [](const DensityProfile& p) { return to_string(p.interpolation()); })
       .def_property_readonly("source", &DensityProfile::source)
       .def_property_readonly("provenance", &DensityProfile::provenance,
-                             "the file's '#' comment lines: model, inputs, version");
+                             "the file's '#' comment lines: model, inputs, version")
+      .def("__repr__", [](const DensityProfile& p) {
+        return "DensityProfile(" + p.source() + ", " + format_value(p.min_altitude() / 1e3) + " to " +
+               with_unit(p.max_altitude() / 1e3, "km") + ", " + std::to_string(p.altitudes().size()) +
+               " points, " + to_string(p.interpolation()) + " in log rho)";
+      });
 }

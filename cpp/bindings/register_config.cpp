@@ -51,7 +51,16 @@ void register_config(py::module_& m) {
       .def_readonly("npz", &Config::npz)
       .def("override", [](Config c, const std::string& assignment) { apply_override(c, assignment); return c; },
            "assignment"_a, "A copy with one 'section.key=value' override applied.")
-      .def("to_toml", [](const Config& c) { return to_toml(c); });
+      .def("to_toml", [](const Config& c) { return to_toml(c); })
+      .def("__repr__", [](const Config& c) {
+        std::string axes;
+        for (const auto& a : c.axes) axes += (axes.empty() ? "" : " x ") + a.name + " (" + std::to_string(a.num) + ")";
+        return "Config(orbit " + format_value(c.model.apogee_km) + " x " + format_value(c.model.perigee_km) +
+               " km, profile " + c.profile + ", source " + c.source + ", forcing " + c.forcing + ", C_ma=" +
+               format_value(c.model.coefficients.cma) + ", w=" + format_value(c.model.coefficients.damping_sum()) +
+               ", J=" + with_unit(c.model.vehicle.inertia, "kg m^2") + ", gravity_gradient=" +
+               (c.model.options.gravity_gradient ? "True" : "False") + ", axes " + axes + ", path " + c.path + ")";
+      });
   m.def("parse_config", &parse_config, "text"_a, "source"_a = "config");
   m.def("load_config", &load_config, "path"_a);
   m.def("default_config_toml", &default_config_toml);

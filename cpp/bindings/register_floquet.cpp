@@ -6,6 +6,7 @@
 #include "dipte/floquet.hpp"
 #include "dipte/margin.hpp"
 #include "dipte/model_spec.hpp"
+#include "dipte/parameters.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -115,7 +116,15 @@ void register_floquet(py::module_& m) {
       })
       .def_readonly("spectral_radius", &HillSpectrum::spectral_radius)
       .def_readonly("rotation_number", &HillSpectrum::rotation_number, "per period (stable only)")
-      .def_readonly("exponent", &HillSpectrum::exponent, "arccosh(|phi|)/T (unstable only)");
+      .def_readonly("exponent", &HillSpectrum::exponent, "arccosh(|phi|)/T (unstable only)")
+      .def("__repr__", [](const HillSpectrum& s) {
+        const std::string head = "HillSpectrum(" + to_string(s.classification) + ", spectral radius " +
+                                 format_value(s.spectral_radius) + " per period, ";
+        if (s.classification == StabilityClass::stable) {
+          return head + "rotation number " + format_value(s.rotation_number) + " per period)";
+        }
+        return head + "exponent " + format_value(s.exponent) + " per unit of T (1/s for a pitch model))";
+      });
   m.def("hill_spectrum", &hill_spectrum, "phi"_a, "period"_a, "boundary_tolerance"_a = 1e-8);
 
   py::class_<FloquetResult>(m, "FloquetResult", "Both monodromies and every check (docs/model.md).")
@@ -138,7 +147,14 @@ void register_floquet(py::module_& m) {
                     "fast path: estimate of |phi error| [-] (nan on the CVODE path)")
       .def_readonly("error_estimate_trusted", &FloquetResult::error_estimate_trusted,
                     "False where the coefficients are not known to be smooth (linear-in-log density, a "
-                    "piecewise system): the estimate may then be far too small");
+                    "piecewise system): the estimate may then be far too small")
+      .def("__repr__", [](const FloquetResult& r) {
+        return "FloquetResult(" + to_string(r.hill.classification) + ", phi = " + format_value(r.phi) +
+               ", max |lambda_D| = " + format_value(r.damped_spectral_radius) + " per period (" +
+               (r.asymptotically_stable ? "asymptotically stable" : "not asymptotically stable") +
+               "), error estimate " + format_value(r.error_estimate) +
+               (r.error_estimate_trusted ? "" : " (not trusted)") + ")";
+      });
 
   py::class_<FastOptions>(m, "FastOptions", "Fast-path (Magnus) step grid options.")
       .def(py::init([](double theta, int min_steps, bool error_estimate) {
@@ -148,7 +164,11 @@ void register_floquet(py::module_& m) {
            "error_estimate"_a = FastOptions{}.error_estimate)
       .def_readonly("theta", &FastOptions::theta)
       .def_readonly("min_steps", &FastOptions::min_steps)
-      .def_readonly("error_estimate", &FastOptions::error_estimate);
+      .def_readonly("error_estimate", &FastOptions::error_estimate)
+      .def("__repr__", [](const FastOptions& o) {
+        return "FastOptions(theta=" + format_value(o.theta) + ", min_steps=" + std::to_string(o.min_steps) +
+               ", error_estimate=" + (o.error_estimate ? "True" : "False") + ")";
+      });
 
   m.def("floquet_cvode", &floquet_cvode, "system"_a, "options"_a = IntegratorOptions{},
         "boundary_tolerance"_a = 1e-8, py::call_guard<py::gil_scoped_release>(),
@@ -168,9 +188,10 @@ void register_floquet(py::module_& m) {
       .def_readonly("phi_at_above", &StabilityMargin::phi_at_above)
       .def_property_readonly("distance", &StabilityMargin::distance)
       .def("__repr__", [](const StabilityMargin& s) {
-        auto text = [](const std::optional<double>& x) { return x ? format_value(*x) : std::string("None"); };
-        return "StabilityMargin(" + s.parameter + " = " + format_value(s.value) + ": below " + text(s.below) +
-               ", above " + text(s.above) + ", within +- " + format_value(s.span) + ")";
+        const std::string unit = model_parameter(s.parameter).unit;  // margins are of registry parameters
+        auto text = [&](const std::optional<double>& x) { return x ? with_unit(*x, unit) : std::string("None"); };
+        return "StabilityMargin(" + s.parameter + " = " + with_unit(s.value, unit) + ": below " + text(s.below) +
+               ", above " + text(s.above) + ", within +- " + with_unit(s.span, unit) + ")";
       });
   m.def("with_parameter", &with_parameter, "model"_a, "parameter"_a, "value"_a,
         "The model with one registry parameter changed (not the orbit's), forcing none.");

@@ -89,8 +89,8 @@ void register_model(py::module_& m) {
       .def_property_readonly("sigma", &Vehicle::sigma, "(I_zz - I_xx) / J [-], the gravity-gradient ratio")
       .def("__repr__", [](const Vehicle& v) {
         return "Vehicle(S_ref=" + format_value(v.reference_area) + " m^2, l_ref=" + format_value(v.reference_length) +
-               " m, J=" + format_value(v.inertia) + ", I_xx=" + format_value(v.inertia_xx) +
-               ", I_zz=" + format_value(v.inertia_zz) + " kg m^2, sigma=" + format_value(v.sigma()) + ")";
+               " m, J=" + with_unit(v.inertia, "kg m^2") + ", I_xx=" + with_unit(v.inertia_xx, "kg m^2") +
+               ", I_zz=" + with_unit(v.inertia_zz, "kg m^2") + ", sigma=" + format_value(v.sigma()) + ")";
       });
   py::class_<AeroCoefficients>(m, "AeroCoefficients", "C_mq, C_madot, C_ma [-]; DiPTE defaults.")
       .def(py::init([](double q, double ad, double a) { return AeroCoefficients{q, ad, a}; }),
@@ -170,7 +170,11 @@ void register_model(py::module_& m) {
       .def_property_readonly("method", [](const IntegratorOptions& o) { return to_string(o.method); })
       .def_readonly("rtol", &IntegratorOptions::rtol)
       .def_readonly("atol", &IntegratorOptions::atol)
-      .def_readonly("max_steps", &IntegratorOptions::max_steps);
+      .def_readonly("max_steps", &IntegratorOptions::max_steps)
+      .def("__repr__", [](const IntegratorOptions& o) {
+        return "IntegratorOptions(method='" + to_string(o.method) + "', rtol=" + format_value(o.rtol) +
+               ", atol=" + format_value(o.atol) + ", max_steps=" + std::to_string(o.max_steps) + ")";
+      });
   py::class_<IntegratorStats>(m, "IntegratorStats", "CVODE's counters.")
       .def_readonly("steps", &IntegratorStats::steps)
       .def_readonly("rhs_evaluations", &IntegratorStats::rhs_evaluations)

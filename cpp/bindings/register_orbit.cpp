@@ -54,8 +54,8 @@ void dipte::bindings::register_orbit(py::module_& m) {
       .def("states", &Orbit::states, "t"_a,
            "States at times t [s] (1-D float64 array, read without copying).")
       .def("__repr__", [](const Orbit& o) {
-        return "Orbit(apogee " + std::to_string(o.apogee_altitude() / 1e3) + " km, perigee " +
-               std::to_string(o.perigee_altitude() / 1e3) + " km, e = " +
-               std::to_string(o.eccentricity()) + ")";
+        return "Orbit(apogee " + with_unit(o.apogee_altitude() / 1e3, "km") + ", perigee " +
+               with_unit(o.perigee_altitude() / 1e3, "km") + ", e = " + format_value(o.eccentricity()) +
+               ", T = " + with_unit(o.period(), "s") + ")";
       });
 }

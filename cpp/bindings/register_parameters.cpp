@@ -81,10 +81,14 @@ void register_parameters(py::module_& m) {
            "A copy with the forcing ('kepler', 'paper', 'none'), the gravity gradient, the source ('exact', "
            "'fit'), the density profile or the fit's sampling ('uniform', 'paper') changed.")
       .def("__repr__", [](const ModelSpec& s) {
+        // A name that ends in its unit (perigee_km) shows the bare number.
         std::string out = "ModelSpec(";
-        for (const auto& p : model_parameters()) out += p.name + "=" + format_value(p.get(s)) + ", ";
-        return out + "source=" + s.source + ", gravity_gradient=" + (s.options.gravity_gradient ? "True" : "False") +
-               ", forcing=" + to_string(s.options.forcing) + ")";
+        for (const auto& p : model_parameters()) {
+          const bool named = p.name.size() > p.unit.size() && p.name.compare(p.name.size() - p.unit.size(), p.unit.size(), p.unit) == 0;
+          out += p.name + "=" + (named ? format_value(p.get(s)) : with_unit(p.get(s), p.unit)) + ", ";
+        }
+        return out + "profile=" + s.profile.source() + ", source=" + s.source + ", gravity_gradient=" +
+               (s.options.gravity_gradient ? "True" : "False") + ", forcing=" + to_string(s.options.forcing) + ")";
       });
   m.def("make_pitch_model", &make_pitch_model, "spec"_a, "The spec's PitchModel (its source built over its orbit).");
   m.def("spec_orbit", &spec_orbit, "spec"_a);
@@ -103,7 +107,10 @@ void register_parameters(py::module_& m) {
       .def_property_readonly("range_text", &Parameter::range_text)
       .def_property_readonly("label", &Parameter::label, "'C_ma [-]' style plot label")
       .def_property_readonly("default", [](const Parameter& p) { return p.get(ModelParameters{}); })
-      .def("__repr__", [](const Parameter& p) { return "Parameter(" + p.name + ", " + p.label() + ", " + p.range_text() + ")"; });
+      .def("__repr__", [](const Parameter& p) {
+        return "Parameter(" + p.name + ": " + p.label() + ", " + p.range_text() + ", default " +
+               with_unit(p.get(ModelParameters{}), p.unit) + ")";
+      });
   m.def("parameters", &model_parameters, py::return_value_policy::reference, "The parameter registry.");
   m.def("parameter", &model_parameter, "name"_a, py::return_value_policy::reference);
   m.def("nearest_name", &nearest_name, "word"_a, "valid"_a,

@@ -84,7 +84,12 @@ void register_sweep(py::module_& m) {
       .def(py::init([](std::string name, std::vector<double> values) { return SweepAxis{std::move(name), std::move(values)}; }),
            "name"_a, "values"_a)
       .def_readonly("name", &SweepAxis::name)
-      .def_readonly("values", &SweepAxis::values);
+      .def_readonly("values", &SweepAxis::values)
+      .def("__repr__", [](const SweepAxis& a) {
+        std::string out = "SweepAxis('" + a.name + "', " + std::to_string(a.values.size()) + " values";
+        if (!a.values.empty()) out += " from " + format_value(a.values.front()) + " to " + format_value(a.values.back());
+        return out + ")";
+      });
   m.def("linear_axis", &linear_axis, "name"_a, "start"_a, "stop"_a, "n"_a);
   m.def("log_axis", &log_axis, "name"_a, "start"_a, "stop"_a, "n"_a);
   m.def("chart_bytes", &chart_bytes, "cells"_a);

@@ -216,6 +216,8 @@ class DensityProfile:
         """
         From arrays: altitude [m] strictly increasing, density [kg/m^3] > 0.
         """
+    def __repr__(self) -> str:
+        ...
     def density(self, altitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
         """
         rho [kg/m^3] at altitude [m] (scalar or array); InputError outside the table.
@@ -726,6 +728,8 @@ class IntegratorOptions:
     """
     def __init__(self, method: str = 'adams', rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_steps: typing.SupportsInt | typing.SupportsIndex = 100000) -> None:
         ...
+    def __repr__(self) -> str:
+        ...
     @property
     def atol(self) -> float:
         ...
@@ -975,6 +979,8 @@ class SeriesSystem(PeriodicSystem):
     def __init__(self, damping: BasisSeries, stiffness: BasisSeries) -> None:
         ...
 class HillSpectrum:
+    def __repr__(self) -> str:
+        ...
     @property
     def classification(self) -> str:
         ...
@@ -998,6 +1004,8 @@ class FloquetResult:
     """
     Both monodromies and every check (docs/model.md).
     """
+    def __repr__(self) -> str:
+        ...
     @property
     def asymptotically_stable(self) -> bool:
         ...
@@ -1055,6 +1063,8 @@ class FastOptions:
     """
     def __init__(self, theta: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_steps: typing.SupportsInt | typing.SupportsIndex = 1000, error_estimate: bool = True) -> None:
         ...
+    def __repr__(self) -> str:
+        ...
     @property
     def error_estimate(self) -> bool:
         ...
@@ -1101,6 +1111,8 @@ class SweepAxis:
     A chart axis: parameter name and values.
     """
     def __init__(self, name: str, values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    def __repr__(self) -> str:
         ...
     @property
     def name(self) -> str:
@@ -1247,6 +1259,8 @@ class Config:
     A validated dipte configuration (the TOML schema of dipte_sweep).
     """
     def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
         ...
     def override(self, assignment: str) -> Config:
         """

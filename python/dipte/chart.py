@@ -51,6 +51,14 @@ class Chart:
     def shape(self) -> tuple:
         return self.phi.shape
 
+    def __repr__(self) -> str:
+        axes = " x ".join(f"{n} [{_axis_unit(n)}] {v[0]:g}..{v[-1]:g} ({len(v)})" if len(v) else f"{n} (0)"
+                          for n, v in self.axes.items())
+        shares = ", ".join(f"{name} {100 * self.fraction(name):.1f} %" for name in CLASS_NAMES
+                           if self.fraction(name) > 0)
+        timing = (f", {self.seconds:.2f} s on {self.threads} threads" if np.isfinite(self.seconds) else "")
+        return f"Chart({axes}: {self.cells} cells; {shares}{timing})"
+
     @property
     def cells(self) -> int:
         return int(self.phi.size)
@@ -90,6 +98,14 @@ class Chart:
             inputs = json.loads(str(z["inputs_json"]))
             return cls(axes={n: z[f"axis_{n}"] for n in names}, **{k: z[k] for k in FIELDS}, inputs=inputs,
                        error_estimate_trusted=inputs.get("error_estimate_trusted") == "true")
+
+
+def _axis_unit(name: str) -> str:
+    """The registry unit of a chart axis; '-' for the axes of other systems (Mathieu's a, q)."""
+    try:
+        return _core.parameter(name).unit
+    except _core.InputError:
+        return "-"
 
 
 def _atomic_write(path, data: bytes) -> Path:

@@ -46,6 +46,13 @@ class PitchRun:
     label: str = ""
     inputs: dict = field(default_factory=dict)
 
+    def __repr__(self) -> str:
+        f = self.figures()
+        label = f"{self.label!r}, " if self.label else ""
+        return (f"PitchRun({label}{self.orbits[-1]:g} orbits, final alpha {f['final_alpha_deg']:.4g} deg, max |alpha| "
+                f"{f['steady_max_abs_alpha_deg']:.4g} deg over the last orbits, pointing "
+                f"{'met' if f['pointing_met'] else 'NOT met'}, {f['cvode_steps']} CVODE steps)")
+
     @property
     def time(self) -> np.ndarray:
         """t [s] since apogee."""

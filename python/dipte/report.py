@@ -62,6 +62,9 @@ class Results:
     figures: dict  # name -> Figure
     config: object
 
+    def __repr__(self) -> str:
+        return f"Results({_headline(self.numbers)}; {len(self.figures)} figures to draw)"
+
 
 @dataclass
 class Report:
@@ -73,12 +76,25 @@ class Report:
     html: Path = None
     seconds: float = 0.0
 
+    def __repr__(self) -> str:
+        where = f"{self.html}, " if self.html else ""
+        return f"Report({where}{_headline(self.results)}; {len(self.figures)} figures, {self.seconds:.1f} s)"
+
     def value(self, *keys):
         """results[k1][k2]...['value']"""
         node = self.results
         for k in keys:
             node = node[k]
         return node["value"]
+
+
+def _headline(numbers: dict) -> str:
+    """The design point's class, phi and damped spectral radius, for the reprs."""
+    f = numbers.get("floquet")
+    if not f:
+        return "no Floquet result"
+    return (f"{f['hill_class']}, phi = {f['phi']['value']:.7g}, max |lambda_D| = "
+            f"{f['damped_spectral_radius']['value']:.7g} per orbit")
 
 
 class _Stages:
