@@ -16,6 +16,8 @@ import numpy as np
 from . import _core
 from ._files import atomic_target
 
+#: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
+#: 0 stable, 1 unstable, 2 period doubling, 3 boundary.
 CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
 
 #: Chart arrays, in the order files hold them.

@@ -327,3 +327,35 @@ def test_dipte_sweep_version_and_option_forms(tmp_path):
         p = run(*argv)
         assert p.returncode == 2 and message in p.stderr and "(see --help)" in p.stderr, (argv, p.stderr)
     assert not list(tmp_path.glob("dipte-chart.*"))
+
+
+def test_chart_files_as_docs_charts_md_reads_them(tmp_path):
+    """The documented hill_class codes are the engine's classes, and both writers' CSV reads
+    with numpy.genfromtxt(names=True) as docs/charts.md shows (and with pandas if installed)."""
+    chart = dipte.stability_chart([dipte.axis("cma", -3, -0.5, 24), dipte.axis("inertia", 0.02, 0.06, 4)],
+                                  gravity_gradient=False)
+    T = dipte.Orbit.from_altitudes_km(700, 200).period
+    codes = {"stable": 0, "unstable": 1, "period_doubling": 2, "boundary": 3}   # as documented
+    for phi, code in zip(chart.phi.ravel(), chart.hill_class.ravel()):
+        assert codes[dipte.hill_spectrum(phi, T).classification] == code
+    assert {0, 1, 2} <= set(chart.hill_class.ravel().tolist())  # the chart spans several classes
+    exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))
+    axes = "sweep.axes=[{name='cma',start=-3.0,stop=-0.5,num=24,scale='linear'},{name='inertia',start=0.02,stop=0.06,num=4,scale='linear'}]"
+    assert subprocess.run([exe, "--set", axes, "--set", "model.gravity_gradient=false", "--quiet", "--csv",
+                           str(tmp_path / "cpp.csv")]).returncode == 0
+    chart.save_csv(tmp_path / "py.csv")
+    for name in ("cpp.csv", "py.csv"):
+        path = tmp_path / name
+        lines = path.read_text().splitlines()
+        cells = np.genfromtxt(path, delimiter=",", names=True, skip_header=sum(l.startswith("#") for l in lines))
+        assert cells.dtype.names == ("cma", "inertia", "phi", "damped_spectral_radius", "error_estimate",
+                                     "hill_class", "lyapunov")
+        assert np.array_equal(cells["phi"], chart.phi.ravel()), name          # 17 digits: the same doubles
+        assert np.array_equal(cells["hill_class"], chart.hill_class.ravel()), name
+        assert np.array_equal(cells["inertia"], np.tile(chart.axes["inertia"], 24)), name  # last axis fastest
+        try:
+            import pandas
+        except ImportError:
+            continue
+        frame = pandas.read_csv(path, comment="#")
+        assert np.array_equal(frame["phi"].to_numpy(), chart.phi.ravel()), name
