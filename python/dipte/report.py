@@ -61,6 +61,10 @@ class Results:
     numbers: dict
     figures: dict  # name -> Figure
     config: object
+    quick: bool = False
+    #: The configuration's profile file as an absolute path (None for an embedded profile):
+    #: render copies it beside inputs.toml.
+    profile_file: str = None
 
     def __repr__(self) -> str:
         return f"Results({_headline(self.numbers)}; {len(self.figures)} figures to draw)"
@@ -157,7 +161,7 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         raise OSError(f"cannot write the report to '{outdir}': {exc.strerror or exc}") from None
     t_start = time.perf_counter()
     try:
-        report = render(compute(config, quick, quiet), staging)
+        report = render(compute(config, quick, quiet), staging, inputs_folder=outdir.resolve())
         # Publish: every file moved into place by rename, the page last.
         for f in sorted(staging.iterdir(), key=lambda p: p.name == "report.html"):
             os.replace(f, outdir / f.name)
@@ -450,12 +454,16 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     R["paper_vs_dipte"] = _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, band, fast_aero)
 
     stage("results complete")
-    return Results(R, figs, config)
+    custom = config.profile not in _core.DensityProfile.embedded_names()
+    return Results(R, figs, config, quick, os.path.abspath(config.profile) if custom else None)
 
 
-def render(results: Results, out) -> Report:
+def render(results: Results, out, inputs_folder=None) -> Report:
     """The report's files in folder `out` from `results` alone: the figures as PNG,
-    inputs.toml, results.json and report.html (self-contained)."""
+    inputs.toml, results.json and report.html (self-contained). A profile file of the
+    configuration is copied beside inputs.toml, which names that copy by its absolute path in
+    `inputs_folder` (where the files end up; default `out`), so that inputs.toml reproduces the
+    run from any working folder."""
     from . import plots
 
     out = Path(out)
@@ -463,11 +471,26 @@ def render(results: Results, out) -> Report:
     for name, f in results.figures.items():
         paths[name] = out / f"{name}.png"
         getattr(plots, f.function)(*f.before, paths[name], *f.after, **f.options)
-    (out / "inputs.toml").write_text("# The exact inputs of this run: `dipte analyze inputs.toml` reproduces it.\n"
-                                     + results.config.to_toml())
+    (out / "inputs.toml").write_text(_inputs_toml(results, out, Path(inputs_folder or out).resolve()))
     (out / "results.json").write_text(json.dumps(finite_or_none(results.numbers), indent=2, default=float, allow_nan=False))
     (out / "report.html").write_text(_html(results.numbers, paths))
     return Report(results.numbers, paths)
+
+
+def _inputs_toml(results: Results, out: Path, folder: Path) -> str:
+    """inputs.toml: the configuration, with a profile file replaced by its copy in `out` (named
+    by its path in `folder`: the configuration reads paths from the working folder), and the
+    command that reproduces the run."""
+    config, notes = results.config, []
+    if results.profile_file:
+        copy = f"profile-{Path(results.profile_file).name}"
+        shutil.copyfile(results.profile_file, out / copy)
+        config = config.override(f"atmosphere.profile={json.dumps(str(folder / copy))}")
+        notes.append(f"# atmosphere.profile: a copy of {results.profile_file}, made by this run.")
+    command = f"dipte analyze{' --quick' if results.quick else ''} {folder / 'inputs.toml'}"
+    quick = " (made with --quick: reduced resolution)" if results.quick else ""
+    return "\n".join([f"# The exact inputs of this run{quick}.", f"# `{command}` reproduces it.", *notes, ""]) \
+        + config.to_toml()
 
 
 def _relative(difference, scale):

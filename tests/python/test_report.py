@@ -268,3 +268,34 @@ def test_a_closed_pipe_ends_quietly():
                          executable="/bin/bash", capture_output=True, text=True)
     assert run.stderr == "", run.stderr
     assert run.stdout.splitlines() == ["x" * 99, "status 141"]
+
+
+def test_inputs_toml_reproduces_a_custom_profile_run_from_another_folder(tmp_path):
+    """A run on a profile file given by a relative path: inputs.toml names a copy beside it
+    and says quick mode; rerun from another working folder it gives the same numbers."""
+    import sys
+    here, elsewhere = tmp_path / "here", tmp_path / "elsewhere"
+    here.mkdir(), elsewhere.mkdir()
+    profile = dipte.DensityProfile.embedded("high")
+    rows = "\n".join(f"{h / 1e3:.1f} {r!r}" for h, r in zip(profile.altitudes, profile.densities))
+    (here / "my_profile.txt").write_text("# test profile: the embedded 'high' table\n" + rows + "\n")
+    run = lambda cwd, *argv: subprocess.run([sys.executable, "-m", "dipte.cli", "analyze", "--quick", "--quiet",
+                                             *argv], cwd=cwd, capture_output=True, text=True)
+    first = run(here, "--set", "atmosphere.profile=my_profile.txt", "-o", "out")
+    assert first.returncode == 0, first.stderr
+    out = here / "out"
+    inputs = (out / "inputs.toml").read_text()
+    assert "--quick" in inputs.splitlines()[1] and (out / "profile-my_profile.txt").exists()
+    assert (out / "profile-my_profile.txt").read_text() == (here / "my_profile.txt").read_text()
+    (here / "my_profile.txt").unlink()  # the copy alone must be enough
+    second = run(elsewhere, str(out / "inputs.toml"), "-o", "again")
+    assert second.returncode == 0, second.stderr
+    a = json.loads((out / "results.json").read_text())
+    b = json.loads((elsewhere / "again" / "results.json").read_text())
+    assert a["atmosphere"].pop("source") == "my_profile.txt"
+    assert b["atmosphere"].pop("source") == str((out / "profile-my_profile.txt").resolve())
+    assert b["meta"]["quick"] is True
+    # Everything but the run times is the same: the same inputs through the same engine.
+    drop = lambda node: ({k: drop(v) for k, v in node.items() if k != "seconds"} if isinstance(node, dict)
+                         else [drop(v) for v in node] if isinstance(node, list) else node)
+    assert drop(a) == drop(b)
