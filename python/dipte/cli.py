@@ -55,9 +55,11 @@ class Parser(argparse.ArgumentParser):
         return namespace, extras
 
     def error(self, message):
-        choice = re.search(r"invalid choice: '([^']*)' \(choose from (.*)\)", message)
+        # Python quotes the choices in this message up to 3.12.7 and not after: both parse.
+        choice = re.search(r"invalid choice: '(.*?)' \(choose from (.*)\)", message)
         if choice:
-            message += _did_you_mean(choice.group(1), re.findall(r"'([^']*)'", choice.group(2)))
+            valid = [c.strip().strip("'") for c in choice.group(2).split(",")]
+            message += _did_you_mean(choice.group(1), valid)
         super().error(message)
 
 
@@ -111,13 +113,19 @@ def add_config_option(p: argparse.ArgumentParser, option: str, key: str, help: s
 
 def add_common_options(p: argparse.ArgumentParser) -> None:
     """[CONFIG], --set, --quiet and --json: what every subcommand takes."""
+    _add_config_options(p)
+    p.add_argument("--json", action="store_true", help="print standard JSON instead of text")
+
+
+def _add_config_options(p: argparse.ArgumentParser) -> None:
+    """[CONFIG], --set and --quiet: the common options but --json (the name subcommands written
+    before the convention call; new ones get all four from add_command)."""
     p.add_argument("config", nargs="?", metavar="CONFIG",
                    help="TOML configuration (default: the embedded DiPTE defaults; see `dipte config`)")
     p.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
                    help="override one configuration key, after CONFIG and in order (repeatable; "
                         "VALUE in TOML syntax; see `dipte config --keys`)")
     p.add_argument("--quiet", action="store_true", help="nothing on stderr but errors and warnings")
-    p.add_argument("--json", action="store_true", help="print standard JSON instead of text")
 
 
 def add_command(sub, name: str, func, help: str, description: str) -> argparse.ArgumentParser:
@@ -137,6 +145,10 @@ def config_from_args(args: argparse.Namespace):
     for assignment in args.set or []:
         config = config.override(assignment)
     return config
+
+
+# The name before the convention, for subcommands written against it.
+_config_from_args = config_from_args
 
 
 def note(args: argparse.Namespace, message: str) -> None:
