@@ -304,3 +304,58 @@ def test_dipte_sweep_takes_output_paths_as_paths(tmp_path):
                            str(tmp_path / "." / "keep.csv")], capture_output=True, text=True)
     assert same.returncode == 1 and "are the same file" in same.stderr
     assert not (tmp_path / "keep.csv").exists()
+
+
+def test_dipte_sweep_version_and_option_forms(tmp_path):
+    """CLI11: --version, --opt=value beside --opt value, --set and --threads in command-line
+    order, no abbreviations, usage errors exit 2."""
+    exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))
+    run = lambda *a: subprocess.run([exe, *a], capture_output=True, text=True, cwd=tmp_path)
+    p = run("--version")
+    assert p.returncode == 0 and p.stdout.strip() == f"dipte_sweep {dipte.__version__}"
+    threads = lambda p: [line for line in p.stdout.splitlines() if line.startswith("threads =")]
+    assert threads(run("--threads=3", "--set", "sweep.threads=1", "--print-config")) == ["threads = 1  # OpenMP threads, 0 for all"]
+    assert threads(run("--set=sweep.threads=1", "--threads", "3", "--print-config"))[0].startswith("threads = 3")
+    axes = "sweep.axes=[{name='cma',start=-2.0,stop=-1.0,num=2,scale='linear'}]"
+    p = run(f"--set={axes}", "--quiet", f"--csv={tmp_path / 'a.csv'}", "--npz", str(tmp_path / "a.npz"))
+    assert p.returncode == 0, p.stderr
+    assert np.array_equal(dipte.Chart.load_npz(tmp_path / "a.npz").axes["cma"], [-2.0, -1.0])
+    assert read_csv(tmp_path / "a.csv")["cma"].tolist() == [-2.0, -1.0]
+    for argv, message in [(["--thread", "2"], "--thread; did you mean '--threads'?"), (["--set"], "--set"),
+                          (["a.toml", "b.toml"], "b.toml"), (["--quiet=yes"], "quiet"),
+                          (["--print-conf"], "did you mean '--print-config'?")]:
+        p = run(*argv)
+        assert p.returncode == 2 and message in p.stderr and "(see --help)" in p.stderr, (argv, p.stderr)
+    assert not list(tmp_path.glob("dipte-chart.*"))
+
+
+def test_chart_files_as_docs_charts_md_reads_them(tmp_path):
+    """The documented hill_class codes are the engine's classes, and both writers' CSV reads
+    with numpy.genfromtxt(names=True) as docs/charts.md shows (and with pandas if installed)."""
+    chart = dipte.stability_chart([dipte.axis("cma", -3, -0.5, 24), dipte.axis("inertia", 0.02, 0.06, 4)],
+                                  gravity_gradient=False)
+    T = dipte.Orbit.from_altitudes_km(700, 200).period
+    codes = {"stable": 0, "unstable": 1, "period_doubling": 2, "boundary": 3}   # as documented
+    for phi, code in zip(chart.phi.ravel(), chart.hill_class.ravel()):
+        assert codes[dipte.hill_spectrum(phi, T).classification] == code
+    assert {0, 1, 2} <= set(chart.hill_class.ravel().tolist())  # the chart spans several classes
+    exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))
+    axes = "sweep.axes=[{name='cma',start=-3.0,stop=-0.5,num=24,scale='linear'},{name='inertia',start=0.02,stop=0.06,num=4,scale='linear'}]"
+    assert subprocess.run([exe, "--set", axes, "--set", "model.gravity_gradient=false", "--quiet", "--csv",
+                           str(tmp_path / "cpp.csv")]).returncode == 0
+    chart.save_csv(tmp_path / "py.csv")
+    for name in ("cpp.csv", "py.csv"):
+        path = tmp_path / name
+        lines = path.read_text().splitlines()
+        cells = np.genfromtxt(path, delimiter=",", names=True, skip_header=sum(l.startswith("#") for l in lines))
+        assert cells.dtype.names == ("cma", "inertia", "phi", "damped_spectral_radius", "error_estimate",
+                                     "hill_class", "lyapunov")
+        assert np.array_equal(cells["phi"], chart.phi.ravel()), name          # 17 digits: the same doubles
+        assert np.array_equal(cells["hill_class"], chart.hill_class.ravel()), name
+        assert np.array_equal(cells["inertia"], np.tile(chart.axes["inertia"], 24)), name  # last axis fastest
+        try:
+            import pandas
+        except ImportError:
+            continue
+        frame = pandas.read_csv(path, comment="#")
+        assert np.array_equal(frame["phi"].to_numpy(), chart.phi.ravel()), name
