@@ -196,7 +196,7 @@ const char* simd_name(Simd simd) {
 bool simd_supported(Simd simd) {
 #if defined(DIPTE_HAVE_X86_KERNELS)
   __builtin_cpu_init();
-  if (simd == Simd::avx2) return __builtin_cpu_supports("avx2");
+  if (simd == Simd::avx2) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   if (simd == Simd::avx512) return __builtin_cpu_supports("avx512f");
 #endif
   return simd == Simd::baseline;

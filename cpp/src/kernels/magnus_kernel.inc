@@ -3,11 +3,16 @@
 // AVX2, AVX-512), which define DIPTE_KERNEL_NAME before including it. Everything here has
 // internal linkage, so the per-ISA copies can never be mixed up by the linker (no ODR
 // clash, unlike Eigen templates compiled with different flags). The kernel files are
-// built with -ffp-contract=off and use only +, -, * and comparisons in the same order, so
-// every variant gives bit-identical results: the choice of ISA changes speed, not numbers.
+// built with -ffp-contract=off and use only +, -, *, fused multiply-adds (explicit, one
+// rounding: the hardware's where the ISA has it, std::fma otherwise) and comparisons in
+// the same order, so every variant gives bit-identical results: the choice of ISA changes
+// speed, not numbers.
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#if defined(__AVX512F__) || defined(__FMA__)
+#include <immintrin.h>
+#endif
 
 #include "detail/magnus.hpp"
 
@@ -58,6 +63,22 @@ DIPTE_LANES_OP(-)
 DIPTE_LANES_OP(*)
 #undef DIPTE_LANES_OP
 inline Lanes& operator+=(Lanes& a, const Lanes& b) { return a = a + b; }
+// a * b + c with one rounding, per lane.
+inline Lanes fmadd(const Lanes& a, const Lanes& b, const Lanes& c) {
+  Lanes r;
+  for (int k = 0; k < kParts; ++k) {
+#if defined(__AVX512F__)
+    r.v[k] = (Native)_mm512_fmadd_pd((__m512d)a.v[k], (__m512d)b.v[k], (__m512d)c.v[k]);
+#elif defined(__AVX__) && defined(__FMA__)
+    r.v[k] = (Native)_mm256_fmadd_pd((__m256d)a.v[k], (__m256d)b.v[k], (__m256d)c.v[k]);
+#else
+    for (int l = 0; l < kWidth; ++l) r.v[k][l] = std::fma(a.v[k][l], b.v[k][l], c.v[k][l]);
+#endif
+  }
+  return r;
+}
+inline Lanes fmadd(const Lanes& a, double b, const Lanes& c) { return fmadd(a, splat(b), c); }
+inline Lanes fmadd(const Lanes& a, const Lanes& b, double c) { return fmadd(a, b, splat(c)); }
 // a < b ? a : b and a > b ? a : b per lane (the second operand when either is NaN).
 inline Lanes min_of(const Lanes& a, const Lanes& b) {
   Lanes r;
@@ -114,13 +135,13 @@ bool propagate_pass(const MagnusTable& table, int cells, const double* c, double
     const double h = table.h[i], kappa = kSqrt3 / 12 * h * h;
     Lanes b1 = coef[0] * f[0], b2 = coef[0] * f[stride];
     for (int j = 1; j < J; ++j) {
-      b1 += coef[j] * f[j];
-      b2 += coef[j] * f[stride + j];
+      b1 = fmadd(coef[j], f[j], b1);
+      b2 = fmadd(coef[j], f[stride + j], b2);
     }
     // Omega = [[p, h], [r, -p]], Omega^2 = (p^2 + h r) I.
     const Lanes p = kappa * (b2 - b1);
     const Lanes r = (-0.5 * h) * (b1 + b2);
-    const Lanes s = p * p + h * r;
+    const Lanes s = fmadd(p, p, h * r);
     lowest = min_of(min_of(b1, b2), lowest);
     bool series = true;
     if (Guarded) {
@@ -132,8 +153,9 @@ bool propagate_pass(const MagnusTable& table, int cells, const double* c, double
     }
     Lanes C, S;
     if (series) {
-      C = 1 + s * (1.0 / 2 + s * (1.0 / 24 + s * (1.0 / 720 + s * (1.0 / 40320 + s * (1.0 / 3628800)))));
-      S = 1 + s * (1.0 / 6 + s * (1.0 / 120 + s * (1.0 / 5040 + s * (1.0 / 362880 + s * (1.0 / 39916800)))));
+      // Horner's scheme, one fused multiply-add per term.
+      C = fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, splat(1.0 / 3628800), 1.0 / 40320), 1.0 / 720), 1.0 / 24), 1.0 / 2), 1.0);
+      S = fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, splat(1.0 / 39916800), 1.0 / 362880), 1.0 / 5040), 1.0 / 120), 1.0 / 6), 1.0);
     } else {
       for (int l = 0; l < kLanes; ++l) {
         double Cl, Sl;
@@ -142,9 +164,10 @@ bool propagate_pass(const MagnusTable& table, int cells, const double* c, double
       }
     }
     // E = C I + S Omega; X <- E X.
-    const Lanes e00 = C + S * p, e01 = S * h, e10 = S * r, e11 = C - S * p;
-    const Lanes y00 = e00 * x00 + e01 * x10, y01 = e00 * x01 + e01 * x11;
-    const Lanes y10 = e10 * x00 + e11 * x10, y11 = e10 * x01 + e11 * x11;
+    const Lanes Sp = S * p;  // e00 = C + S p and e11 = C - S p from one product: exact negation
+    const Lanes e00 = C + Sp, e01 = S * h, e10 = S * r, e11 = C - Sp;
+    const Lanes y00 = fmadd(e00, x00, e01 * x10), y01 = fmadd(e00, x01, e01 * x11);
+    const Lanes y10 = fmadd(e10, x00, e11 * x10), y11 = fmadd(e10, x01, e11 * x11);
     x00 = y00, x01 = y01, x10 = y10, x11 = y11;
   }
   if (!Guarded) {
