@@ -57,6 +57,8 @@ add_library(dipte_core STATIC
   cpp/src/model_spec.cpp
   cpp/src/parameters.cpp
   cpp/src/family.cpp
+  cpp/src/solar.cpp
+  cpp/src/uncertain.cpp
   cpp/src/fast_grid.cpp
   cpp/src/cvode.cpp
   cpp/src/pitch.cpp

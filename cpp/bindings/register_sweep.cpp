@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "dipte/lyapunov.hpp"
+#include "dipte/solar.hpp"
 #include "dipte/sweep.hpp"
 #include "register.hpp"
 
@@ -23,10 +24,10 @@ py::array_t<T> to_numpy(std::vector<T>&& v, const std::vector<std::size_t>& shap
   return py::array_t<T>(dims, heap->data(), owner);
 }
 
-// Runs a sweep with the GIL released; progress and Ctrl-C are handled on the calling
+// Runs a computation with the GIL released; progress and Ctrl-C are handled on the calling
 // thread, which takes the GIL only for the callback.
-template <class Spec, class Fn>
-py::dict run(const Spec& spec, const py::object& progress, Fn sweep) {
+template <class Fn>
+auto with_progress(const py::object& progress, Fn compute) {
   if (!progress.is_none() && !PyCallable_Check(progress.ptr())) {
     throw InputError("progress must be a callable progress(done, total) or None, got a " +
                      std::string(py::str(py::type::of(progress).attr("__name__"))));
@@ -41,31 +42,74 @@ py::dict run(const Spec& spec, const py::object& progress, Fn sweep) {
     if (!progress.is_none()) progress(done, total);
     return true;
   };
-  ChartResult r;
   try {
     py::gil_scoped_release release;
-    r = sweep(spec, callback);
+    return compute(callback);
   } catch (const Cancelled&) {
     if (interrupted) throw py::error_already_set();
     throw;
   }
+}
+
+// The per-point arrays (moved, not copied) and the summary of any evaluation.
+py::dict evaluations_dict(Evaluations&& r, const std::vector<std::size_t>& shape) {
   py::dict out;
-  py::list axes;
-  for (const auto& a : r.axes) axes.append(py::make_tuple(a.name, py::array_t<double>(a.values.size(), a.values.data())));
-  out["axes"] = axes;
-  out["phi"] = to_numpy(std::move(r.phi), r.shape);
-  out["damped_spectral_radius"] = to_numpy(std::move(r.damped_spectral_radius), r.shape);
-  out["error_estimate"] = to_numpy(std::move(r.error_estimate), r.shape);
-  out["hill_class"] = to_numpy(std::move(r.hill_class), r.shape);
-  out["lyapunov"] = to_numpy(std::move(r.lyapunov), r.shape);
+  out["phi"] = to_numpy(std::move(r.phi), shape);
+  out["damped_spectral_radius"] = to_numpy(std::move(r.damped_spectral_radius), shape);
+  out["error_estimate"] = to_numpy(std::move(r.error_estimate), shape);
+  out["hill_class"] = to_numpy(std::move(r.hill_class), shape);
+  out["lyapunov"] = to_numpy(std::move(r.lyapunov), shape);
   py::dict inputs;
   for (const auto& [k, v] : r.inputs) inputs[py::str(k)] = v;
   out["inputs"] = inputs;
   out["steps_per_period"] = r.steps_per_period;
   out["error_estimate_trusted"] = r.error_estimate_trusted;
+  out["tabulations"] = r.tabulations;
   out["seconds"] = r.seconds;
   out["threads"] = r.threads;
   return out;
+}
+
+template <class Spec, class Fn>
+py::dict run(const Spec& spec, const py::object& progress, Fn sweep) {
+  ChartResult r = with_progress(progress, [&](const SweepProgress& p) { return sweep(spec, p); });
+  py::list axes;
+  for (const auto& a : r.axes) axes.append(py::make_tuple(a.name, py::array_t<double>(a.values.size(), a.values.data())));
+  const std::vector<std::size_t> shape = r.shape;
+  py::dict out = evaluations_dict(std::move(r), shape);
+  out["axes"] = axes;
+  return out;
+}
+
+// Points from Python: names and a C-ordered (n, k) array of values (any float array is
+// converted; a 1-D array with one name is n points).
+template <class Fn>
+py::dict run_points(const std::vector<std::string>& names, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
+                    const py::object& progress, Fn evaluate) {
+  if (values.ndim() > 2 || (values.ndim() == 2 && static_cast<std::size_t>(values.shape(1)) != names.size()) ||
+      (values.ndim() < 2 && names.size() != 1)) {
+    std::string shape;
+    for (py::ssize_t d = 0; d < values.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(values.shape(d));
+    throw InputError("points: values must be an array of shape (n, " + std::to_string(names.size()) +
+                     ") (one column per name), got shape (" + shape + ")");
+  }
+  std::vector<double> flat(values.data(), values.data() + values.size());
+  PointsResult r = with_progress(progress, [&](const SweepProgress& p) { return evaluate(names, flat, p); });
+  const std::vector<std::size_t> shape{r.points()};
+  py::list columns;
+  for (const auto& n : r.names) columns.append(n);
+  auto* heap = new std::vector<double>(std::move(r.values));
+  py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  py::array_t<double> table({static_cast<py::ssize_t>(shape[0]), static_cast<py::ssize_t>(names.size())}, heap->data(), owner);
+  py::dict out = evaluations_dict(std::move(r), shape);
+  out["names"] = columns;
+  out["values"] = table;
+  return out;
+}
+
+SweepOptions make_options(const std::string& path, const FastOptions& fast, const IntegratorOptions& cvode,
+                          double boundary_tolerance, std::size_t max_memory_bytes, int threads, double progress_interval) {
+  return SweepOptions{parse_sweep_path(path), fast, cvode, boundary_tolerance, max_memory_bytes, threads, progress_interval};
 }
 
 }  // namespace
@@ -96,8 +140,7 @@ void register_sweep(py::module_& m) {
              DipteChartSpec s;
              if (model) s.model = *model;
              s.axes = std::move(axes);
-             s.options = SweepOptions{parse_sweep_path(path), fast, cvode, boundary_tolerance, max_memory_bytes, threads,
-                                      progress_interval};
+             s.options = make_options(path, fast, cvode, boundary_tolerance, max_memory_bytes, threads, progress_interval);
              return s;
            }),
            "axes"_a = DipteChartSpec{}.axes, "model"_a = py::none(), "path"_a = "fast",
@@ -112,6 +155,42 @@ void register_sweep(py::module_& m) {
         "spec"_a, "progress"_a = py::none(),
         "Floquet analysis at every cell of a DiPTE chart; progress(done, total) is called "
         "about every spec's progress_interval (0.2 s); Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.");
+
+  m.def("evaluate_points_dipte",
+        [](const ModelSpec& model, const std::vector<std::string>& names,
+           const py::array_t<double, py::array::c_style | py::array::forcecast>& values, const std::string& path,
+           const FastOptions& fast, const IntegratorOptions& cvode, double boundary_tolerance,
+           std::size_t max_memory_bytes, int threads, double progress_interval, const py::object& progress) {
+          const SweepOptions o = make_options(path, fast, cvode, boundary_tolerance, max_memory_bytes, threads, progress_interval);
+          return run_points(names, values, progress, [&](const auto& n, const auto& v, const SweepProgress& p) {
+            return evaluate_points_dipte(model, n, v, o, p);
+          });
+        },
+        "model"_a, "names"_a, "values"_a, "path"_a = "fast", "fast"_a = SweepOptions{}.fast,
+        "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8,
+        "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = 0,
+        "progress_interval"_a = SweepOptions{}.progress_interval, "progress"_a = py::none(),
+        "Floquet analysis of a DiPTE model at a list of points: values of shape (n, len(names)) over registry "
+        "parameters and 'f107' (solar activity [sfu], 70-250). Returns a dict of NumPy arrays of length n.");
+  m.def("evaluate_points_mathieu",
+        [](const std::vector<std::string>& names, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
+           const std::string& path, const FastOptions& fast, const IntegratorOptions& cvode, double boundary_tolerance,
+           std::size_t max_memory_bytes, int threads, double progress_interval, const py::object& progress) {
+          const SweepOptions o = make_options(path, fast, cvode, boundary_tolerance, max_memory_bytes, threads, progress_interval);
+          return run_points(names, values, progress, [&](const auto& n, const auto& v, const SweepProgress& p) {
+            return evaluate_points_mathieu(n, v, o, p);
+          });
+        },
+        "names"_a, "values"_a, "path"_a = "fast", "fast"_a = MathieuChartSpec{}.options.fast,
+        "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8,
+        "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = 0,
+        "progress_interval"_a = SweepOptions{}.progress_interval, "progress"_a = py::none(),
+        "Mathieu x'' + (a - 2q cos 2t) x = 0 at a list of points over 'a' and 'q' (one left out is 0).");
+  m.def("solar_profile",
+        [](double f107, const std::string& interpolation) { return solar_profile(f107, parse_interpolation(interpolation)); },
+        "f107"_a, "interpolation"_a = "pchip",
+        "The density profile at F10.7 = f107 [sfu] in [70, 250]: log density interpolated linearly in F10.7 "
+        "between the embedded low (70), mean (150) and high (250) profiles at their altitudes.");
 
   py::class_<MathieuChartSpec>(m, "MathieuChartSpec", "A chart of x'' + (a - 2q cos 2t) x = 0.")
       .def(py::init([](std::vector<SweepAxis> axes, const std::string& path, const FastOptions& fast,

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <exception>
 #include <limits>
-#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -16,6 +15,7 @@
 #include "detail/fast_grid.hpp"
 #include "detail/magnus.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/solar.hpp"
 
 namespace dipte {
 
@@ -62,9 +62,24 @@ std::size_t chart_bytes(std::size_t cells) {
   return cells * per_cell;
 }
 
+std::size_t points_bytes(std::size_t points, std::size_t parameters) {
+  const std::size_t per_point = chart_bytes(1) + parameters * sizeof(double);
+  if (parameters > (std::numeric_limits<std::size_t>::max() - chart_bytes(1)) / sizeof(double) ||
+      points > std::numeric_limits<std::size_t>::max() / per_point) {
+    throw InputError("a list of " + std::to_string(points) + " points needs more bytes than a size_t counts");
+  }
+  return points * per_point;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+[[noreturn]] void refuse_memory(const std::string& what, double count, double bytes, std::size_t max_memory) {
+  throw InputError(what + ": " + format_value(count) + " need " + format_value(bytes / (1 << 20)) +
+                   " MiB, above the limit max_memory_bytes = " + format_value(static_cast<double>(max_memory) / (1 << 20)) +
+                   " MiB");
+}
 
 // Shape, validation and the memory check, before anything is allocated. Returns each
 // axis's parameter index in the family.
@@ -84,9 +99,7 @@ std::vector<std::size_t> prepare_axes(const SystemFamily& family, const std::vec
   }
   const long double bytes = cells * static_cast<long double>(chart_bytes(1));
   if (bytes > static_cast<long double>(max_memory)) {
-    throw InputError(kind + " chart: " + format_value(static_cast<double>(cells)) + " cells need " +
-                     format_value(static_cast<double>(bytes / (1 << 20))) + " MiB, above the limit max_memory_bytes = " +
-                     format_value(static_cast<double>(max_memory) / (1 << 20)) + " MiB");
+    refuse_memory(kind + " chart", static_cast<double>(cells), static_cast<double>(bytes), max_memory);
   }
   for (std::size_t k = 0; k < axes.size(); ++k) {
     for (std::size_t i = 0; i < axes[k].values.size(); ++i) {
@@ -106,23 +119,17 @@ struct Indexer {
   std::size_t cells() const { return shape.empty() ? 0 : stride[0] * shape[0]; }
 };
 
-ChartResult allocate(const std::vector<SweepAxis>& axes, const std::vector<std::size_t>& shape) {
-  ChartResult r;
-  r.axes = axes;
-  r.shape = shape;
-  std::size_t n = 1;
-  for (auto s : shape) n *= s;
+void allocate(Evaluations& r, std::size_t n) {
   r.phi.assign(n, 0.0);
   r.damped_spectral_radius.assign(n, 0.0);
   r.error_estimate.assign(n, std::numeric_limits<double>::quiet_NaN());
   r.hill_class.assign(n, 0);
   r.lyapunov.assign(n, 0);
-  return r;
 }
 
-// Progress over the whole sweep, on the calling thread: one clock for every group of cells,
-// so that many short groups (an orbit axis: one group per orbit) still report and can be
-// cancelled, also between groups (their tabulation, e.g. a fit source's fits).
+// Progress over the whole evaluation, on the calling thread: one clock for every group of
+// points, so that many short groups (an orbit axis: one group per orbit) still report and
+// can be cancelled, also between groups (their tabulation, e.g. a fit source's fits).
 struct ProgressClock {
   const SweepProgress& progress;
   double interval;
@@ -135,49 +142,57 @@ struct ProgressClock {
     return progress(done, total);
   }
   [[noreturn]] void cancel(std::size_t done) const {
-    throw Cancelled("sweep cancelled after " + std::to_string(done) + " of " + std::to_string(total) + " cells");
+    throw Cancelled("evaluation cancelled after " + std::to_string(done) + " of " + std::to_string(total) + " points");
   }
 };
 
-// Runs `work(first, count)` over blocks of kLanes cells of `cells` in parallel, with
-// progress on the calling thread, cancellation, and exceptions carried out of the region.
-void parallel_blocks(std::size_t count, int threads, ProgressClock& clock, std::size_t& done_before,
+// The first exception thrown in a parallel region, carried out of it.
+struct ErrorBox {
+  std::exception_ptr error;
+  std::mutex mutex;
+  std::atomic<bool> stop{false};
+  void capture() {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!error) error = std::current_exception();
+    stop = true;
+  }
+  void rethrow() const {
+    if (error) std::rethrow_exception(error);
+  }
+};
+
+// Runs `work(first, count)` over blocks of kLanes points of `count` on `threads` threads
+// (1: on this thread only, e.g. inside a region that is already parallel), with progress
+// on the calling thread when a clock is given, cancellation, and exceptions carried out.
+void parallel_blocks(std::size_t count, int threads, ProgressClock* clock, std::atomic<std::size_t>& done,
                      const std::function<void(std::size_t, int)>& work) {
   const std::size_t blocks = (count + detail::kLanes - 1) / detail::kLanes;
-  std::atomic<std::size_t> done{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
+  ErrorBox box;
   bool cancelled = false;
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) if (threads > 1)
   {
 #pragma omp for schedule(dynamic, 4)
     for (long long b = 0; b < static_cast<long long>(blocks); ++b) {
-      if (stop.load(std::memory_order_relaxed)) continue;
+      if (box.stop.load(std::memory_order_relaxed)) continue;
       const std::size_t first = static_cast<std::size_t>(b) * detail::kLanes;
       const int n = static_cast<int>(std::min<std::size_t>(detail::kLanes, count - first));
       try {
         work(first, n);
       } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        stop = true;
+        box.capture();
       }
       done += n;
-      if (omp_get_thread_num() == 0) {
+      if (clock && omp_get_thread_num() == 0) {
         try {
-          if (!clock.tick(done_before + done.load())) cancelled = true, stop = true;
+          if (!clock->tick(done.load())) cancelled = true, box.stop = true;
         } catch (...) {
-          std::lock_guard<std::mutex> lock(error_mutex);
-          if (!error) error = std::current_exception();
-          stop = true;
+          box.capture();
         }
       }
     }
   }
-  if (error) std::rethrow_exception(error);
-  if (cancelled) clock.cancel(done_before + done.load());
-  done_before += count;
+  box.rethrow();
+  if (cancelled) clock->cancel(done.load());
 }
 
 int thread_count(int requested) {
@@ -185,130 +200,251 @@ int thread_count(int requested) {
   return requested == 0 ? omp_get_max_threads() : requested;
 }
 
-// Writes one cell's figures.
-void store(ChartResult& r, std::size_t cell, double phi, double estimate, double damped_radius, double min_b,
+// Writes one point's figures.
+void store(Evaluations& r, std::size_t point, double phi, double estimate, double damped_radius, double min_b,
            double hill_integral, double period, double tolerance) {
   const HillSpectrum s = hill_spectrum(phi, period, tolerance);
-  r.phi[cell] = phi;
-  r.hill_class[cell] = static_cast<std::int8_t>(s.classification);
-  r.damped_spectral_radius[cell] = damped_radius;
-  r.error_estimate[cell] = estimate;
-  r.lyapunov[cell] = min_b >= 0 && hill_integral > 0 && period * hill_integral <= 4;
+  r.phi[point] = phi;
+  r.hill_class[point] = static_cast<std::int8_t>(s.classification);
+  r.damped_spectral_radius[point] = damped_radius;
+  r.error_estimate[point] = estimate;
+  r.lyapunov[point] = min_b >= 0 && hill_integral > 0 && period * hill_integral <= 4;
 }
+
+// value(point, slot): the value of parameter index[slot] at a point.
+using PointValue = std::function<double(std::size_t, std::size_t)>;
+
+// The one evaluation behind charts and point lists: `count` points, each setting the
+// family's parameters index[slot] to value(point, slot). `reserved` bytes (the result's
+// arrays) count against the memory limit with the step tables.
+class Evaluator {
+ public:
+  Evaluator(const SystemFamily& family, const std::vector<int>& index, std::size_t count, PointValue value,
+            const SweepOptions& options, std::size_t reserved, Evaluations& r)
+      : family_(family), index_(index), count_(count), value_(std::move(value)), options_(options), r_(r),
+        unset_(family.unset()), fast_(options.path == SweepPath::fast),
+        budget_(std::max(0.0, static_cast<double>(options.max_memory_bytes) - static_cast<double>(reserved))) {}
+
+  void run(const SweepProgress& progress) {
+    const auto start = Clock::now();
+    const int threads = thread_count(options_.threads);
+    if (!(options_.progress_interval >= 0) || !std::isfinite(options_.progress_interval)) {
+      throw InputError("sweep: progress_interval must be finite and >= 0 [s], got " +
+                       format_value(options_.progress_interval));
+    }
+    allocate(r_, count_);
+    r_.threads = threads;
+    r_.error_estimate_trusted = fast_ && options_.fast.error_estimate;
+
+    // Points in groups of equal values of the re-tabulating parameters (e.g. the orbit's
+    // altitudes): contiguous runs of `order`, sorted by those values (a stable sort: the
+    // order within a group is the points' order, and the groups' order is the values').
+    std::vector<std::size_t> retab;
+    for (std::size_t k = 0; k < index_.size(); ++k) if (family_.retabulates(index_[k])) retab.push_back(k);
+    order_.resize(count_);
+    for (std::size_t i = 0; i < count_; ++i) order_[i] = i;
+    std::vector<std::pair<std::size_t, std::size_t>> groups;  // [begin, end) of order_
+    if (retab.empty()) {
+      groups.emplace_back(0, count_);
+    } else {
+      auto less = [this, &retab](std::size_t a, std::size_t b) {
+        for (std::size_t k : retab) {
+          const double x = value_(a, k), y = value_(b, k);
+          if (x < y) return true;
+          if (y < x) return false;
+        }
+        return false;
+      };
+      std::stable_sort(order_.begin(), order_.end(), less);
+      std::size_t begin = 0;
+      for (std::size_t i = 1; i <= count_; ++i) {
+        if (i == count_ || less(order_[begin], order_[i])) groups.emplace_back(begin, i), begin = i;
+      }
+    }
+    r_.tabulations = groups.size();
+
+    ProgressClock clock{progress, options_.progress_interval, count_};
+    std::atomic<std::size_t> done{0};
+    std::vector<std::pair<std::size_t, std::size_t>> small;
+    for (const auto& g : groups) {
+      if (g.second - g.first < kPointsPerParallelGroup && groups.size() >= static_cast<std::size_t>(threads)) {
+        small.push_back(g);
+        continue;
+      }
+      if (!clock.tick(done.load())) clock.cancel(done.load());
+      group(g.first, g.second, threads, &clock, done, budget_);
+    }
+    // Small groups one per thread, each with its share of the tables' memory.
+    ErrorBox box;
+    bool cancelled = false;
+    const double share = budget_ / threads;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (long long i = 0; i < static_cast<long long>(small.size()); ++i) {
+      if (box.stop.load(std::memory_order_relaxed)) continue;
+      try {
+        group(small[i].first, small[i].second, 1, nullptr, done, share);
+      } catch (...) {
+        box.capture();
+      }
+      if (omp_get_thread_num() == 0) {
+        try {
+          if (!clock.tick(done.load())) cancelled = true, box.stop = true;
+        } catch (...) {
+          box.capture();
+        }
+      }
+    }
+    box.rethrow();
+    if (cancelled) clock.cancel(done.load());
+
+    r_.inputs = family_.inputs();
+    r_.inputs.insert(r_.inputs.end(), {{"path", to_string(options_.path)},
+                                       {"fast_theta", format_value(options_.fast.theta)},
+                                       {"fast_min_steps", std::to_string(options_.fast.min_steps)},
+                                       {"fast_error_estimate", options_.fast.error_estimate ? "true" : "false"},
+                                       {"error_estimate_trusted", r_.error_estimate_trusted ? "true" : "false"},
+                                       {"cvode_rtol", format_value(options_.cvode.rtol)},
+                                       {"cvode_atol", format_value(options_.cvode.atol)},
+                                       {"boundary_tolerance", format_value(options_.boundary_tolerance)}});
+    r_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
+ private:
+  void values_of(std::size_t point, std::vector<double>& v) const {
+    v = unset_;
+    for (std::size_t k = 0; k < index_.size(); ++k) v[index_[k]] = value_(point, k);
+  }
+
+  // The points order_[begin, end) of one group on `threads` threads (1: this one).
+  void group(std::size_t begin, std::size_t end, int threads, ProgressClock* clock, std::atomic<std::size_t>& done,
+             double max_bytes) {
+    const std::size_t* points = order_.data() + begin;  // a pointer, not a binding: OpenMP and lambdas use it
+    const std::size_t n = end - begin;
+    std::vector<double> first;
+    values_of(points[0], first);
+    const std::shared_ptr<const BasisFunctions> basis = family_.basis(first);
+    const double T = basis->period();
+    // The step grid serves every point of the group: bound each b weight over them. The
+    // weights can throw (a vehicle that is no rigid body): carried out of the region.
+    Weights::Row bound{};
+    ErrorBox box;
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+      Weights::Row local{};
+      std::vector<double> v;
+#pragma omp for schedule(static)
+      for (long long i = 0; i < static_cast<long long>(n); ++i) {
+        try {
+          values_of(points[i], v);
+          const Weights w = family_.weights(v);
+          for (int j = 0; j < kMaxBasis; ++j) local[j] = std::max(local[j], std::abs(w.hill[j]));
+        } catch (...) {
+          box.capture();
+        }
+      }
+#pragma omp critical(dipte_sweep_bound)
+      for (int j = 0; j < kMaxBasis; ++j) bound[j] = std::max(bound[j], local[j]);
+    }
+    box.rethrow();
+    const detail::FastGrid grid = detail::fast_grid(
+        *basis, bound, fast_ ? options_.fast : FastOptions{options_.fast.theta, options_.fast.min_steps, false},
+        max_bytes);
+    {
+      std::lock_guard<std::mutex> lock(summary_mutex_);
+      r_.steps_per_period = std::max<long>(r_.steps_per_period, static_cast<long>(grid.table.h.size()));
+      r_.error_estimate_trusted = r_.error_estimate_trusted && basis->smooth();
+    }
+    const double tolerance = options_.boundary_tolerance;
+    parallel_blocks(n, threads, clock, done, [&](std::size_t first_point, int lanes) {
+      Weights w[detail::kLanes];
+      const Weights* pw[detail::kLanes];
+      std::vector<double> v;
+      for (int k = 0; k < lanes; ++k) {
+        values_of(points[first_point + k], v);
+        w[k] = family_.weights(v);
+        pw[k] = &w[k];
+      }
+      // The fast points also give min b and int b for Lyapunov's flag on the CVODE path.
+      detail::FastCell out[detail::kLanes];
+      detail::fast_cells(grid, pw, lanes, out);
+      for (int k = 0; k < lanes; ++k) {
+        const std::size_t point = points[first_point + k];
+        if (fast_) {
+          const double radius =
+              std::exp(0.5 * out[k].damping_integral) * hill_spectrum(out[k].phi, T, tolerance).spectral_radius;
+          store(r_, point, out[k].phi, out[k].estimate, radius, out[k].min_hill, out[k].hill_integral, T, tolerance);
+        } else {
+          const FloquetResult f = floquet_cvode(AffineSystem(basis, w[k]), options_.cvode, tolerance);
+          store(r_, point, f.phi, std::numeric_limits<double>::quiet_NaN(), f.damped_spectral_radius,
+                out[k].min_hill, out[k].hill_integral, T, tolerance);
+        }
+      }
+    });
+  }
+
+  const SystemFamily& family_;
+  const std::vector<int>& index_;
+  std::size_t count_;
+  PointValue value_;
+  const SweepOptions& options_;
+  Evaluations& r_;
+  std::vector<double> unset_;
+  bool fast_;
+  double budget_;
+  std::vector<std::size_t> order_;
+  std::mutex summary_mutex_;
+};
 
 }  // namespace
 
 ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes, const SweepOptions& options,
                   const SweepProgress& progress) {
-  const auto start = Clock::now();
   std::vector<int> index;
   const std::vector<std::size_t> shape = prepare_axes(family, axes, options.max_memory_bytes, index);
-  const int threads = thread_count(options.threads);
-  if (!(options.progress_interval >= 0) || !std::isfinite(options.progress_interval)) {
-    throw InputError("sweep: progress_interval must be finite and >= 0 [s], got " + format_value(options.progress_interval));
-  }
   const Indexer ix(shape);
-  const std::vector<double> unset = family.unset();
-  auto values_of = [&](std::size_t cell, std::vector<double>& v) {
-    v = unset;
-    for (std::size_t k = 0; k < axes.size(); ++k) v[index[k]] = axes[k].values[ix.index(cell, k)];
-  };
-  ChartResult r = allocate(axes, shape);
-  r.threads = threads;
+  ChartResult r;
+  r.axes = axes;
+  r.shape = shape;
+  Evaluator(family, index, ix.cells(),
+            [&axes, &ix](std::size_t cell, std::size_t k) { return axes[k].values[ix.index(cell, k)]; }, options,
+            chart_bytes(ix.cells()), r)
+      .run(progress);
+  return r;
+}
 
-  // Cells grouped by the values of the axes that re-tabulate (the orbit's altitudes).
-  std::vector<std::size_t> retab;
-  for (std::size_t k = 0; k < axes.size(); ++k) if (family.retabulates(index[k])) retab.push_back(k);
-  std::map<std::vector<double>, std::vector<std::size_t>> groups;
-  if (retab.empty()) {
-    std::vector<std::size_t>& all = groups[{}];
-    all.resize(ix.cells());
-    for (std::size_t cell = 0; cell < all.size(); ++cell) all[cell] = cell;
-  } else {
-    std::vector<double> key(retab.size());
-    for (std::size_t cell = 0; cell < ix.cells(); ++cell) {
-      for (std::size_t i = 0; i < retab.size(); ++i) key[i] = axes[retab[i]].values[ix.index(cell, retab[i])];
-      groups[key].push_back(cell);
+PointsResult evaluate_points(const SystemFamily& family, const std::vector<std::string>& names,
+                             const std::vector<double>& values, const SweepOptions& options,
+                             const SweepProgress& progress) {
+  const std::string kind = family.kind();
+  if (names.empty()) throw InputError(kind + " points: no parameter names (one column of values per name)");
+  std::vector<int> index;
+  std::set<std::string> seen;
+  for (const auto& name : names) {
+    index.push_back(family.index(name));
+    if (!seen.insert(name).second) throw InputError(kind + " points: parameter '" + name + "' given twice");
+  }
+  const std::size_t k = names.size();
+  if (values.empty() || values.size() % k != 0) {
+    throw InputError(kind + " points: " + std::to_string(values.size()) + " values do not make rows of " +
+                     std::to_string(k) + " (one per name); expected n x " + std::to_string(k) + " values, n >= 1");
+  }
+  const std::size_t n = values.size() / k;
+  const long double bytes = static_cast<long double>(n) * static_cast<long double>(points_bytes(1, k));
+  if (bytes > static_cast<long double>(options.max_memory_bytes)) {
+    refuse_memory(kind + " points", static_cast<double>(n), static_cast<double>(bytes), options.max_memory_bytes);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < k; ++j) {
+      family.check(index[j], values[i * k + j], "point " + std::to_string(i) + " parameter '" + names[j] + "'");
     }
   }
-  const bool fast = options.path == SweepPath::fast;
-  r.error_estimate_trusted = fast && options.fast.error_estimate;
-  std::size_t done = 0;
-  ProgressClock clock{progress, options.progress_interval, ix.cells()};
-  for (const auto& group : groups) {
-    if (!clock.tick(done)) clock.cancel(done);
-    const std::vector<std::size_t>& cells = group.second;  // a reference, not a binding: OpenMP and lambdas use it
-    std::vector<double> first;
-    values_of(cells.front(), first);
-    const std::shared_ptr<const BasisFunctions> basis = family.basis(first);
-    r.error_estimate_trusted = r.error_estimate_trusted && basis->smooth();
-    const double T = basis->period();
-    // The step grid serves every cell of the group: bound each b weight over them. The
-    // weights can throw (a vehicle that is no rigid body): carried out of the region.
-    Weights::Row bound{};
-    std::exception_ptr error;
-#pragma omp parallel num_threads(threads)
-    {
-      Weights::Row local{};
-      std::vector<double> v;
-#pragma omp for schedule(static)
-      for (long long i = 0; i < static_cast<long long>(cells.size()); ++i) {
-        try {
-          values_of(cells[i], v);
-          const Weights w = family.weights(v);
-          for (int j = 0; j < kMaxBasis; ++j) local[j] = std::max(local[j], std::abs(w.hill[j]));
-        } catch (...) {
-#pragma omp critical
-          if (!error) error = std::current_exception();
-        }
-      }
-#pragma omp critical
-      for (int j = 0; j < kMaxBasis; ++j) bound[j] = std::max(bound[j], local[j]);
-    }
-    if (error) std::rethrow_exception(error);
-    // The tables share the memory limit with the chart's arrays.
-    const double budget = static_cast<double>(options.max_memory_bytes) - static_cast<double>(chart_bytes(ix.cells()));
-    const detail::FastGrid grid = detail::fast_grid(*basis, bound, fast ? options.fast : FastOptions{
-        options.fast.theta, options.fast.min_steps, false}, std::max(0.0, budget));
-    r.steps_per_period = std::max<long>(r.steps_per_period, static_cast<long>(grid.table.h.size()));
-
-    parallel_blocks(cells.size(), threads, clock, done, [&](std::size_t first_cell, int n) {
-      Weights w[detail::kLanes];
-      const Weights* pw[detail::kLanes];
-      std::vector<double> v;
-      for (int k = 0; k < n; ++k) {
-        values_of(cells[first_cell + k], v);
-        w[k] = family.weights(v);
-        pw[k] = &w[k];
-      }
-      // The fast cells also give min b and int b for Lyapunov's flag on the CVODE path.
-      detail::FastCell out[detail::kLanes];
-      detail::fast_cells(grid, pw, n, out);
-      for (int k = 0; k < n; ++k) {
-        const std::size_t cell = cells[first_cell + k];
-        if (fast) {
-          const double radius = std::exp(0.5 * out[k].damping_integral) *
-                                hill_spectrum(out[k].phi, T, options.boundary_tolerance).spectral_radius;
-          store(r, cell, out[k].phi, out[k].estimate, radius, out[k].min_hill, out[k].hill_integral, T,
-                options.boundary_tolerance);
-        } else {
-          const FloquetResult f = floquet_cvode(AffineSystem(basis, w[k]), options.cvode, options.boundary_tolerance);
-          store(r, cell, f.phi, std::numeric_limits<double>::quiet_NaN(), f.damped_spectral_radius, out[k].min_hill,
-                out[k].hill_integral, T, options.boundary_tolerance);
-        }
-      }
-    });
-  }
-  r.inputs = family.inputs();
-  r.inputs.insert(r.inputs.end(), {{"path", to_string(options.path)},
-                                   {"fast_theta", format_value(options.fast.theta)},
-                                   {"fast_min_steps", std::to_string(options.fast.min_steps)},
-                                   {"fast_error_estimate", options.fast.error_estimate ? "true" : "false"},
-                                   {"error_estimate_trusted", r.error_estimate_trusted ? "true" : "false"},
-                                   {"cvode_rtol", format_value(options.cvode.rtol)},
-                                   {"cvode_atol", format_value(options.cvode.atol)},
-                                   {"boundary_tolerance", format_value(options.boundary_tolerance)}});
-  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  PointsResult r;
+  r.names = names;
+  r.values = values;
+  const double* data = r.values.data();
+  Evaluator(family, index, n, [data, k](std::size_t point, std::size_t j) { return data[point * k + j]; }, options,
+            points_bytes(n, k), r)
+      .run(progress);
   return r;
 }
 
@@ -318,6 +454,17 @@ ChartResult sweep_dipte(const DipteChartSpec& spec, const SweepProgress& progres
 
 ChartResult sweep_mathieu(const MathieuChartSpec& spec, const SweepProgress& progress) {
   return sweep(MathieuFamily(), spec.axes, spec.options, progress);
+}
+
+PointsResult evaluate_points_dipte(const ModelSpec& model, const std::vector<std::string>& names,
+                                   const std::vector<double>& values, const SweepOptions& options,
+                                   const SweepProgress& progress) {
+  return evaluate_points(SolarFamily(model), names, values, options, progress);
+}
+
+PointsResult evaluate_points_mathieu(const std::vector<std::string>& names, const std::vector<double>& values,
+                                     const SweepOptions& options, const SweepProgress& progress) {
+  return evaluate_points(MathieuFamily(), names, values, options, progress);
 }
 
 }  // namespace dipte

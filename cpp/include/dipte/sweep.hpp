@@ -54,10 +54,8 @@ struct DipteChartSpec {
   SweepOptions options{};
 };
 
-/// Every cell of a chart, C order over the axes (last axis fastest).
-struct ChartResult {
-  std::vector<SweepAxis> axes;
-  std::vector<std::size_t> shape;
+/// The Floquet analysis at each evaluated point: a chart's cells or a list of points.
+struct Evaluations {
   std::vector<double> phi;                     ///< tr(Phi_H) / 2 (+-inf if it overflowed)
   std::vector<double> damped_spectral_radius;  ///< max |lambda_D| per period
   std::vector<double> error_estimate;          ///< fast path: Richardson |delta phi|; else nan
@@ -66,9 +64,23 @@ struct ChartResult {
   std::vector<std::pair<std::string, std::string>> inputs;  ///< every input, as text
   long steps_per_period = 0;                   ///< fast path's grid (largest over orbits)
   bool error_estimate_trusted = false;         ///< the estimate was made on smooth coefficients everywhere
-  double seconds = 0;                          ///< wall time of the sweep
+  std::size_t tabulations = 0;                 ///< bases built: distinct values of the re-tabulating parameters
+  double seconds = 0;                          ///< wall time
   int threads = 0;                             ///< threads used
+};
+
+/// Every cell of a chart, C order over the axes (last axis fastest).
+struct ChartResult : Evaluations {
+  std::vector<SweepAxis> axes;
+  std::vector<std::size_t> shape;
   std::size_t cells() const { return phi.size(); }
+};
+
+/// Every point of a list, in the order given.
+struct PointsResult : Evaluations {
+  std::vector<std::string> names;  ///< the parameters, one column each
+  std::vector<double> values;      ///< points() x names.size(), row major (as given)
+  std::size_t points() const { return phi.size(); }
 };
 
 /// Called about every SweepOptions::progress_interval (0.2 s) from the calling thread with cells done and the total;
@@ -83,14 +95,41 @@ class Cancelled : public Error {
 
 /// Bytes a chart of `cells` cells needs (checked against max_memory_bytes first).
 std::size_t chart_bytes(std::size_t cells);
+/// Bytes a list of `points` points over `parameters` parameters needs (the same per-point
+/// arrays as a chart plus the points' values).
+std::size_t points_bytes(std::size_t points, std::size_t parameters);
 
-/// The chart of any family over its parameters: cells grouped by the values of the
-/// re-tabulating parameters (one basis, step grid and table per group), then every cell of a
-/// group only a set of weights. Bit-identical for any thread count.
+/// The chart of any family over its parameters: the cells of the grid evaluated as points
+/// (evaluate_points). Bit-identical for any thread count.
 ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes, const SweepOptions& options = {},
                   const SweepProgress& progress = {});
 
+/// Any family at a list of points: `values` holds n x k numbers, row major, one row per point
+/// and one column per name of `names` (parameters of the family, each once; the others keep
+/// the family's values). Points are grouped by the values of the re-tabulating parameters
+/// (one basis, step grid and table per group, designed for every point of the group), then
+/// every point of a group is only a set of weights. Groups of at least
+/// kPointsPerParallelGroup points (or all, when there are fewer groups than threads) are
+/// spread over the threads point by point, smaller groups (e.g. one tabulation per point)
+/// group by group, each then with a share 1 / threads of the tables' memory limit. A point's result depends only on the points of
+/// its group: bit-identical for any thread count and any order of the points, and equal
+/// bit for bit to a chart's cell when the group holds the same points as the chart's.
+PointsResult evaluate_points(const SystemFamily& family, const std::vector<std::string>& names,
+                             const std::vector<double>& values, const SweepOptions& options = {},
+                             const SweepProgress& progress = {});
+/// Groups this size or larger are evaluated with every thread on their points.
+inline constexpr std::size_t kPointsPerParallelGroup = 256;
+
 ChartResult sweep_dipte(const DipteChartSpec& spec, const SweepProgress& progress = {});
+
+/// DiPTE points over the registry's parameters and "f107", solar activity (SolarFamily,
+/// solar.hpp), the others at the model's values.
+PointsResult evaluate_points_dipte(const ModelSpec& model, const std::vector<std::string>& names,
+                                   const std::vector<double>& values, const SweepOptions& options = {},
+                                   const SweepProgress& progress = {});
+/// Mathieu points over "a" and "q" (a name left out is 0).
+PointsResult evaluate_points_mathieu(const std::vector<std::string>& names, const std::vector<double>& values,
+                                     const SweepOptions& options = {}, const SweepProgress& progress = {});
 
 /// A Mathieu chart over axes "a" and "q".
 struct MathieuChartSpec {

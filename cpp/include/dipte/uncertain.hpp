@@ -1,0 +1,74 @@
+#pragma once
+/// Uncertain inputs of a probability-of-stability run (docs/uq.md): a distribution for a
+/// model parameter (a registry name, parameters.hpp, or "f107", solar activity, solar.hpp),
+/// checked against the parameter's valid range, and the run's sampling options. Sampling
+/// itself is in the Python layer (dipte.uq); the same checks serve the configuration's
+/// [uq] section and the Python API.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "dipte/parameters.hpp"
+
+namespace dipte {
+
+enum class DistributionKind {
+  uniform,           ///< on [low, high]
+  normal,            ///< mean, std (support: every real number)
+  lognormal,         ///< ln x normal with median exp(mu) = median, standard deviation log_std (support: x > 0)
+  truncated_normal,  ///< mean, std, restricted to [low, high] (renormalised)
+};
+DistributionKind parse_distribution_kind(const std::string& name);  ///< the names below
+std::string to_string(DistributionKind kind);  ///< "uniform", "normal", "lognormal", "truncated_normal"
+
+/// One uncertain input. Fields a kind does not use are NaN.
+struct Distribution {
+  std::string name;  ///< the parameter: a registry name or "f107"
+  DistributionKind kind = DistributionKind::uniform;
+  double low = std::numeric_limits<double>::quiet_NaN();   ///< uniform, truncated_normal [parameter's unit]
+  double high = std::numeric_limits<double>::quiet_NaN();  ///< uniform, truncated_normal
+  double mean = std::numeric_limits<double>::quiet_NaN();  ///< normal, truncated_normal (before truncation)
+  double std_dev = std::numeric_limits<double>::quiet_NaN();  ///< "std": normal, truncated_normal (before truncation), > 0
+  double median = std::numeric_limits<double>::quiet_NaN();   ///< lognormal, > 0
+  double log_std = std::numeric_limits<double>::quiet_NaN();  ///< lognormal: standard deviation of ln x, > 0
+};
+
+/// The parameter an uncertain input may name: a registry parameter or F10.7; InputError
+/// with the nearest valid name otherwise.
+const Parameter& uncertain_parameter(const std::string& name);
+/// Names an uncertain input may take: the registry's and "f107".
+std::vector<std::string> uncertain_parameter_names();
+
+/// Throws InputError naming `where` unless the distribution's fields are those of its kind,
+/// finite, ordered (low < high, std > 0, ...) and its support lies inside the parameter's
+/// valid range: a normal distribution only for a parameter with no bounds, a lognormal one
+/// only for a parameter valid for every x > 0 (truncate explicitly otherwise: no silent
+/// clipping of samples).
+void check_distribution(const Distribution& d, const std::string& where);
+/// Checks each and that no parameter is named twice; at least one.
+void check_distributions(const std::vector<Distribution>& inputs, const std::string& where);
+
+enum class SamplingMethod {
+  sobol,        ///< scrambled Sobol quasi-Monte Carlo, independent scramblings for the interval
+  monte_carlo,  ///< plain (pseudo-random) Monte Carlo, the reference
+};
+SamplingMethod parse_sampling_method(const std::string& name);  ///< "sobol" or "mc"
+std::string to_string(SamplingMethod method);
+
+/// How a probability run samples. samples counts the base samples (Sobol: scramblings x a
+/// power of two); the Sobol indices cost (inputs + 1) more evaluations per base sample.
+struct UqOptions {
+  SamplingMethod method = SamplingMethod::sobol;
+  long samples = 4096;            ///< base samples, >= 2
+  int scramblings = 16;           ///< independent Sobol scramblings (>= 2), for the interval
+  std::uint64_t seed = 20261215;  ///< of every random number of the run
+  bool indices = true;            ///< first-order and total Sobol indices
+  double confidence = 0.95;       ///< of every interval, in (0, 1)
+  int nearest = 10;               ///< samples nearest the stability boundary kept in the summary
+};
+/// Throws InputError naming `where` for counts out of range or Sobol sample counts that
+/// are not scramblings x a power of two.
+void check_uq_options(const UqOptions& options, const std::string& where);
+
+}  // namespace dipte

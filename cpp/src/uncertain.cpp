@@ -1,0 +1,166 @@
+#include "dipte/uncertain.hpp"
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "dipte/errors.hpp"
+#include "dipte/solar.hpp"
+
+namespace dipte {
+
+DistributionKind parse_distribution_kind(const std::string& name) {
+  if (name == "uniform") return DistributionKind::uniform;
+  if (name == "normal") return DistributionKind::normal;
+  if (name == "lognormal") return DistributionKind::lognormal;
+  if (name == "truncated_normal") return DistributionKind::truncated_normal;
+  throw InputError("distribution must be 'uniform', 'normal', 'lognormal' or 'truncated_normal', got '" +
+                   printable(name) + "'; did you mean '" +
+                   nearest_name(name, {"uniform", "normal", "lognormal", "truncated_normal"}) + "'?");
+}
+
+std::string to_string(DistributionKind kind) {
+  switch (kind) {
+    case DistributionKind::uniform: return "uniform";
+    case DistributionKind::normal: return "normal";
+    case DistributionKind::lognormal: return "lognormal";
+    case DistributionKind::truncated_normal: return "truncated_normal";
+  }
+  return "?";
+}
+
+std::vector<std::string> uncertain_parameter_names() {
+  std::vector<std::string> names;
+  for (const auto& p : model_parameters()) names.push_back(p.name);
+  names.emplace_back(kSolarFluxName);
+  return names;
+}
+
+const Parameter& uncertain_parameter(const std::string& name) {
+  if (name == kSolarFluxName) return solar_flux_parameter();
+  for (const auto& p : model_parameters()) {
+    if (p.name == name) return p;
+  }
+  const std::vector<std::string> names = uncertain_parameter_names();
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw InputError("unknown uncertain parameter '" + printable(name) + "'; did you mean '" + nearest_name(name, names) +
+                   "'? (valid: " + list + ")");
+}
+
+namespace {
+
+// The fields a kind uses, in messages' order.
+std::vector<std::pair<const char*, double>> fields(const Distribution& d) {
+  return {{"low", d.low}, {"high", d.high}, {"mean", d.mean}, {"std", d.std_dev}, {"median", d.median}, {"log_std", d.log_std}};
+}
+
+std::set<std::string> used(DistributionKind kind) {
+  switch (kind) {
+    case DistributionKind::uniform: return {"low", "high"};
+    case DistributionKind::normal: return {"mean", "std"};
+    case DistributionKind::lognormal: return {"median", "log_std"};
+    case DistributionKind::truncated_normal: return {"mean", "std", "low", "high"};
+  }
+  return {};
+}
+
+std::string used_text(DistributionKind kind) {
+  std::string t;
+  for (const auto& f : fields(Distribution{})) {
+    if (used(kind).count(f.first)) t += (t.empty() ? "" : ", ") + std::string(f.first);
+  }
+  return t;
+}
+
+}  // namespace
+
+void check_distribution(const Distribution& d, const std::string& where) {
+  const Parameter& p = uncertain_parameter(d.name);
+  const std::string kind = to_string(d.kind);
+  const std::string at = where + ": " + kind + " distribution of '" + d.name + "'";
+  const std::set<std::string> needs = used(d.kind);
+  for (const auto& f : fields(d)) {
+    const bool wanted = needs.count(f.first) != 0;
+    if (wanted && !std::isfinite(f.second)) {
+      throw InputError(at + " needs " + f.first + " (a finite number), got " + format_value(f.second) +
+                       " (a " + kind + " distribution takes " + used_text(d.kind) + ")");
+    }
+    if (!wanted && !std::isnan(f.second)) {
+      throw InputError(at + " takes no " + f.first + " (a " + kind + " distribution takes " + used_text(d.kind) + ")");
+    }
+  }
+  const std::string range = "the valid range of " + d.name + " (" + p.label() + ", " + p.range_text() + ")";
+  auto inside = [&p](double x) {
+    return (p.low_open ? x > p.low : x >= p.low) && (p.high_open ? x < p.high : x <= p.high);
+  };
+  if (d.kind == DistributionKind::uniform || d.kind == DistributionKind::truncated_normal) {
+    if (!(d.low < d.high)) {
+      throw InputError(at + ": low = " + format_value(d.low) + " must be below high = " + format_value(d.high));
+    }
+    for (double x : {d.low, d.high}) {
+      if (!inside(x)) {
+        throw InputError(at + ": its support [" + format_value(d.low) + ", " + format_value(d.high) + "] leaves " +
+                         range + " at " + format_value(x));
+      }
+    }
+  }
+  if (d.kind == DistributionKind::normal || d.kind == DistributionKind::truncated_normal) {
+    if (!(d.std_dev > 0)) throw InputError(at + ": std = " + format_value(d.std_dev) + " must be > 0");
+  }
+  if (d.kind == DistributionKind::normal && (std::isfinite(p.low) || std::isfinite(p.high))) {
+    throw InputError(at + ": a normal distribution takes every real value, which leaves " + range +
+                     "; use truncated_normal with low and high inside it" +
+                     (std::isfinite(p.low) && !std::isfinite(p.high) && p.low <= 0 ? " or lognormal" : ""));
+  }
+  if (d.kind == DistributionKind::lognormal) {
+    if (!(d.median > 0)) throw InputError(at + ": median = " + format_value(d.median) + " must be > 0");
+    if (!(d.log_std > 0)) throw InputError(at + ": log_std = " + format_value(d.log_std) + " must be > 0");
+    if (std::isfinite(p.high) || p.low > 0) {
+      throw InputError(at + ": a lognormal distribution takes every value > 0, which leaves " + range +
+                       "; use truncated_normal or uniform inside it");
+    }
+  }
+}
+
+void check_distributions(const std::vector<Distribution>& inputs, const std::string& where) {
+  if (inputs.empty()) throw InputError(where + ": no uncertain inputs (give at least one distribution)");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    check_distribution(inputs[i], where + " input " + std::to_string(i));
+    if (!seen.insert(inputs[i].name).second) {
+      throw InputError(where + ": '" + inputs[i].name + "' has two distributions (give each parameter once)");
+    }
+  }
+}
+
+SamplingMethod parse_sampling_method(const std::string& name) {
+  if (name == "sobol") return SamplingMethod::sobol;
+  if (name == "mc") return SamplingMethod::monte_carlo;
+  throw InputError("sampling method must be 'sobol' (scrambled Sobol QMC) or 'mc' (plain Monte Carlo), got '" +
+                   printable(name) + "'");
+}
+
+std::string to_string(SamplingMethod method) { return method == SamplingMethod::sobol ? "sobol" : "mc"; }
+
+void check_uq_options(const UqOptions& o, const std::string& where) {
+  if (o.samples < 2) throw InputError(where + ": samples = " + std::to_string(o.samples) + " must be >= 2");
+  if (o.method == SamplingMethod::sobol) {
+    if (o.scramblings < 2) {
+      throw InputError(where + ": scramblings = " + std::to_string(o.scramblings) +
+                       " must be >= 2 (the interval comes from their spread)");
+    }
+    const long per = o.samples / o.scramblings;
+    if (o.samples % o.scramblings != 0 || per < 1 || (per & (per - 1)) != 0) {
+      throw InputError(where + ": samples = " + std::to_string(o.samples) + " must be scramblings (" +
+                       std::to_string(o.scramblings) + ") x a power of two for Sobol sampling (balanced nets), e.g. " +
+                       std::to_string(static_cast<long>(o.scramblings) * 256));
+    }
+  }
+  if (!(o.confidence > 0 && o.confidence < 1)) {
+    throw InputError(where + ": confidence = " + format_value(o.confidence) + " must be in (0, 1)");
+  }
+  if (o.nearest < 0) throw InputError(where + ": nearest = " + std::to_string(o.nearest) + " must be >= 0");
+}
+
+}  // namespace dipte
