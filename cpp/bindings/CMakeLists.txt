@@ -8,6 +8,7 @@ pybind11_add_module(_core MODULE
   register_parameters.cpp
   register_floquet.cpp
   register_sweep.cpp
+  register_uncertain.cpp
   register_config.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")

@@ -11,5 +11,6 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_parameters(m);
   dipte::bindings::register_floquet(m);
   dipte::bindings::register_sweep(m);
+  dipte::bindings::register_uncertain(m);
   dipte::bindings::register_config(m);
 }

@@ -11,5 +11,6 @@ void register_model(pybind11::module_& m);
 void register_parameters(pybind11::module_& m);
 void register_floquet(pybind11::module_& m);
 void register_sweep(pybind11::module_& m);
+void register_uncertain(pybind11::module_& m);
 void register_config(pybind11::module_& m);
 }  // namespace dipte::bindings

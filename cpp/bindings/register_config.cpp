@@ -49,6 +49,10 @@ void register_config(py::module_& m) {
       .def_readonly("threads", &Config::threads)
       .def_readonly("csv", &Config::csv)
       .def_readonly("npz", &Config::npz)
+      .def_readonly("uq_inputs", &Config::uq_inputs, "[[uq.inputs]]: the uncertain inputs (Distribution list)")
+      .def_property_readonly("uq_options", &uq_options, "[uq]'s sampling options, checked (UqOptions)")
+      .def_readonly("uq_npz", &Config::uq_npz)
+      .def_readonly("uq_summary", &Config::uq_summary)
       .def("override", [](Config c, const std::string& assignment) { apply_override(c, assignment); return c; },
            "assignment"_a, "A copy with one 'section.key=value' override applied.")
       .def("to_toml", [](const Config& c) { return to_toml(c); });
@@ -63,6 +67,7 @@ void register_config(py::module_& m) {
         "The ModelSpec the configuration describes (checked, profile loaded): the one way a configuration "
         "becomes a model.");
   m.def("config_profile", &config_profile, "config"_a);
+  m.def("sweep_options", &sweep_options, "config"_a, "The engine options of [sweep] (SweepOptions).");
   m.def("integrator_options", &integrator_options, "config"_a);
 }
 

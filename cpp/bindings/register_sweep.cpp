@@ -156,35 +156,38 @@ void register_sweep(py::module_& m) {
         "Floquet analysis at every cell of a DiPTE chart; progress(done, total) is called "
         "about every spec's progress_interval (0.2 s); Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.");
 
+  py::class_<SweepOptions>(m, "SweepOptions", "How charts and point lists are computed (the [sweep] options).")
+      .def(py::init(&make_options), "path"_a = "fast", "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode,
+           "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
+           "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = SweepOptions{}.threads,
+           "progress_interval"_a = SweepOptions{}.progress_interval)
+      .def_property_readonly("path", [](const SweepOptions& o) { return to_string(o.path); })
+      .def_readonly("fast", &SweepOptions::fast)
+      .def_readonly("cvode", &SweepOptions::cvode)
+      .def_readonly("boundary_tolerance", &SweepOptions::boundary_tolerance)
+      .def_readonly("max_memory_bytes", &SweepOptions::max_memory_bytes)
+      .def_readonly("threads", &SweepOptions::threads)
+      .def_readonly("progress_interval", &SweepOptions::progress_interval);
+  m.attr("mathieu_fast_options") = MathieuChartSpec{}.options.fast;  // a Mathieu chart's fast-path default
+  using PointValues = py::array_t<double, py::array::c_style | py::array::forcecast>;
   m.def("evaluate_points_dipte",
-        [](const ModelSpec& model, const std::vector<std::string>& names,
-           const py::array_t<double, py::array::c_style | py::array::forcecast>& values, const std::string& path,
-           const FastOptions& fast, const IntegratorOptions& cvode, double boundary_tolerance,
-           std::size_t max_memory_bytes, int threads, double progress_interval, const py::object& progress) {
-          const SweepOptions o = make_options(path, fast, cvode, boundary_tolerance, max_memory_bytes, threads, progress_interval);
+        [](const ModelSpec& model, const std::vector<std::string>& names, const PointValues& values,
+           const SweepOptions& options, const py::object& progress) {
           return run_points(names, values, progress, [&](const auto& n, const auto& v, const SweepProgress& p) {
-            return evaluate_points_dipte(model, n, v, o, p);
+            return evaluate_points_dipte(model, n, v, options, p);
           });
         },
-        "model"_a, "names"_a, "values"_a, "path"_a = "fast", "fast"_a = SweepOptions{}.fast,
-        "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8,
-        "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = 0,
-        "progress_interval"_a = SweepOptions{}.progress_interval, "progress"_a = py::none(),
+        "model"_a, "names"_a, "values"_a, "options"_a = SweepOptions{}, "progress"_a = py::none(),
         "Floquet analysis of a DiPTE model at a list of points: values of shape (n, len(names)) over registry "
         "parameters and 'f107' (solar activity [sfu], 70-250). Returns a dict of NumPy arrays of length n.");
   m.def("evaluate_points_mathieu",
-        [](const std::vector<std::string>& names, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
-           const std::string& path, const FastOptions& fast, const IntegratorOptions& cvode, double boundary_tolerance,
-           std::size_t max_memory_bytes, int threads, double progress_interval, const py::object& progress) {
-          const SweepOptions o = make_options(path, fast, cvode, boundary_tolerance, max_memory_bytes, threads, progress_interval);
+        [](const std::vector<std::string>& names, const PointValues& values, const SweepOptions& options,
+           const py::object& progress) {
           return run_points(names, values, progress, [&](const auto& n, const auto& v, const SweepProgress& p) {
-            return evaluate_points_mathieu(n, v, o, p);
+            return evaluate_points_mathieu(n, v, options, p);
           });
         },
-        "names"_a, "values"_a, "path"_a = "fast", "fast"_a = MathieuChartSpec{}.options.fast,
-        "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8,
-        "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = 0,
-        "progress_interval"_a = SweepOptions{}.progress_interval, "progress"_a = py::none(),
+        "names"_a, "values"_a, "options"_a = MathieuChartSpec{}.options, "progress"_a = py::none(),
         "Mathieu x'' + (a - 2q cos 2t) x = 0 at a list of points over 'a' and 'q' (one left out is 0).");
   m.def("solar_profile",
         [](double f107, const std::string& interpolation) { return solar_profile(f107, parse_interpolation(interpolation)); },

@@ -14,6 +14,7 @@
 #include "detail/utf8.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/parameters.hpp"
+#include "dipte/solar.hpp"
 
 namespace dipte {
 namespace {
@@ -136,6 +137,21 @@ Field text_field(const char* section, const char* key, const char* help, std::st
   return f;
 }
 
+// uq.seed: an integer 0..2^63-1 (TOML integers are 64-bit signed).
+Field seed_field() {
+  Field f{"uq", "seed", "seed of every random number of the run (recorded with the results), an integer >= 0", Field::integer,
+          nullptr, nullptr};
+  const std::string name = f.name(), h = f.help;
+  f.set = [name, h](Config& c, const toml::node& n, const std::string& where) {
+    if (!n.is_integer()) throw InputError(where + ": " + name + " must be an integer (" + h + "), got " + type_name(n));
+    const int64_t v = *n.value<int64_t>();
+    if (v < 0) throw InputError(where + ": " + name + " = " + std::to_string(v) + " is out of range (" + h + ")");
+    c.uq_seed = v;
+  };
+  f.get = [](const Config& c) { return std::to_string(c.uq_seed); };
+  return f;
+}
+
 bool positive(double x) { return x > 0; }
 bool non_negative(double x) { return x >= 0; }
 
@@ -198,10 +214,26 @@ std::vector<Field> make_fields() {
       int_field("sweep", "threads", "OpenMP threads, 0 for all", [](Config& c) -> int& { return c.threads; }, 0, 4096),
       text_field("output", "csv", "chart as CSV (empty: none)", [](Config& c) -> std::string& { return c.csv; }),
       text_field("output", "npz", "chart as NumPy .npz (empty: none)", [](Config& c) -> std::string& { return c.npz; }),
+      text_field("uq", "method", "sampling: sobol (scrambled Sobol QMC) or mc (plain Monte Carlo)",
+                 [](Config& c) -> std::string& { return c.uq_method; }, {"sobol", "mc"}),
+      int_field("uq", "samples", "samples of the inputs, 2..1000000000 (sobol: scramblings x a power of two)",
+                [](Config& c) -> int& { return c.uq_samples; }, 2, 1000000000),
+      int_field("uq", "scramblings", "independent Sobol scramblings (the interval), or Monte Carlo batches (the index intervals), 2..4096",
+                [](Config& c) -> int& { return c.uq_scramblings; }, 2, 4096),
+      seed_field(),
+      bool_field("uq", "indices", "first-order and total Sobol indices ((inputs + 1) x samples more evaluations)",
+                 [](Config& c) -> bool& { return c.uq_indices; }),
+      real_field("uq", "confidence", "confidence level of every interval, in (0, 1)",
+                 [](Config& c) -> double& { return c.uq_confidence; }, [](double x) { return x > 0 && x < 1; }),
+      int_field("uq", "nearest", "samples nearest each stability boundary in the summary, 0..100000",
+                [](Config& c) -> int& { return c.uq_nearest; }, 0, 100000),
+      text_field("uq", "npz", "every sample and its result as NumPy .npz (empty: none)", [](Config& c) -> std::string& { return c.uq_npz; }),
+      text_field("uq", "summary", "the probabilities, intervals, indices and convergence as JSON (empty: none)",
+                 [](Config& c) -> std::string& { return c.uq_summary; }),
   };
   // Section by section: the registry's keys first, then the others of that section.
   std::vector<Field> all;
-  for (const char* section : {"orbit", "atmosphere", "vehicle", "coefficients", "model", "pitch", "sweep", "output"}) {
+  for (const char* section : {"orbit", "atmosphere", "vehicle", "coefficients", "model", "pitch", "sweep", "output", "uq"}) {
     for (const auto& p : model_parameters()) {
       if (p.config_key.rfind(std::string(section) + ".", 0) == 0) all.push_back(parameter_field(p));
     }
@@ -275,6 +307,56 @@ void parse_axes(Config& c, const toml::node& node, const std::string& source) {
   }
 }
 
+const std::vector<std::string> kInputKeys = {"name", "distribution", "low", "high", "mean", "std", "median", "log_std"};
+
+void parse_inputs(Config& c, const toml::node& node, const std::string& source) {
+  const toml::array* array = node.as_array();
+  if (!array) throw InputError(where(source, node) + ": uq.inputs must be an array of tables ([[uq.inputs]])");
+  std::vector<Distribution> inputs;
+  for (const toml::node& item : *array) {
+    const toml::table* t = item.as_table();
+    const std::string at = where(source, item);
+    if (!t) throw InputError(at + ": each uq.inputs entry must be a table with name, distribution and its fields");
+    Distribution d;
+    std::string kind;
+    for (auto&& [k, v] : *t) {
+      const std::string key(k.str());
+      const std::string here = where(source, v);
+      if (std::find(kInputKeys.begin(), kInputKeys.end(), key) == kInputKeys.end()) {
+        throw InputError(here + ": unknown key 'uq.inputs." + key + "'; did you mean 'uq.inputs." + nearest(key, kInputKeys) + "'?");
+      }
+      if (key == "name" || key == "distribution") {
+        if (!v.is_string()) throw InputError(here + ": uq.inputs." + key + " must be a string, got " + type_name(v));
+        (key == "name" ? d.name : kind) = *v.value<std::string>();
+        continue;
+      }
+      if (!(v.is_integer() || v.is_floating_point()) || !std::isfinite(*v.value<double>())) {
+        throw InputError(here + ": uq.inputs." + key + " must be a finite number, got " + type_name(v));
+      }
+      const double x = *v.value<double>();
+      if (key == "low") d.low = x;
+      else if (key == "high") d.high = x;
+      else if (key == "mean") d.mean = x;
+      else if (key == "std") d.std_dev = x;
+      else if (key == "median") d.median = x;
+      else d.log_std = x;
+    }
+    if (d.name.empty()) throw InputError(at + ": uq.inputs entry lacks 'name' (" + kSolarFluxName + " or a registry parameter)");
+    if (kind.empty()) throw InputError(at + ": uq.inputs entry lacks 'distribution' (uniform, normal, lognormal or truncated_normal)");
+    try {
+      d.kind = parse_distribution_kind(kind);
+    } catch (const InputError& e) {
+      throw InputError(at + ": uq.inputs." + e.what());
+    }
+    check_distribution(d, at + ": uq.inputs");
+    for (const auto& e : inputs) {
+      if (e.name == d.name) throw InputError(at + ": uq.inputs: '" + d.name + "' has two distributions (give each parameter once)");
+    }
+    inputs.push_back(d);
+  }
+  c.uq_inputs = std::move(inputs);
+}
+
 void apply_table(Config& c, const toml::table& root, const std::string& source) {
   std::vector<std::string> sections;
   for (const auto& f : fields()) if (std::find(sections.begin(), sections.end(), f.section) == sections.end()) sections.push_back(f.section);
@@ -291,11 +373,16 @@ void apply_table(Config& c, const toml::table& root, const std::string& source) 
         parse_axes(c, v, source);
         continue;
       }
+      if (section == "uq" && key == "inputs") {
+        parse_inputs(c, v, source);
+        continue;
+      }
       const Field* f = find_field(section, key);
       if (!f) {
         std::vector<std::string> keys;
         for (const auto& g : fields()) keys.push_back(g.name());
         if (section == "sweep") keys.push_back("sweep.axes");
+        if (section == "uq") keys.push_back("uq.inputs");
         throw InputError(where(source, v) + ": unknown key '" + section + "." + key + "'; did you mean '" +
                          nearest(section + "." + key, keys) + "'?");
       }
@@ -469,6 +556,14 @@ std::string to_toml(const Config& c) {
         << "name = " << quote(a.name) << "\nstart = " << literal(a.start) << "\nstop = " << literal(a.stop)
         << "\nnum = " << a.num << "\nscale = " << quote(a.scale) << "  # linear or log\n";
   }
+  for (const auto& d : c.uq_inputs) {
+    out << "\n[[uq.inputs]]  # name: a registry parameter or " << kSolarFluxName
+        << "; distribution: uniform, normal, lognormal or truncated_normal\n"
+        << "name = " << quote(d.name) << "\ndistribution = " << quote(to_string(d.kind)) << "\n";
+    for (const auto& kv : distribution_fields(d)) {
+      if (!std::isnan(kv.second)) out << kv.first << " = " << literal(kv.second) << "\n";
+    }
+  }
   return out.str();
 }
 
@@ -481,6 +576,9 @@ std::vector<std::pair<std::string, std::string>> config_keys() {
   std::vector<std::pair<std::string, std::string>> keys;
   for (const auto& f : fields()) keys.emplace_back(f.name(), f.help);
   keys.emplace_back("sweep.axes", "array of tables: name (" + axis_names() + "), start, stop, num, scale (linear or log)");
+  keys.emplace_back("uq.inputs", "array of tables: name (" + axis_names() + ", " + kSolarFluxName +
+                                     " [sfu]), distribution (uniform: low, high; normal: mean, std; lognormal: median, "
+                                     "log_std; truncated_normal: mean, std, low, high), in the parameter's unit");
   return keys;
 }
 
@@ -509,6 +607,15 @@ void check_config(const Config& c) {
     throw InputError(std::string("[vehicle]: ") + e.what());
   }
   const DensityProfile profile = config_profile(c);
+  if (!c.uq_inputs.empty()) (void)uq_options(c);
+  for (const auto& d : c.uq_inputs) {
+    const auto names = DensityProfile::embedded_names();
+    if (d.name == kSolarFluxName && std::find(names.begin(), names.end(), c.profile) == names.end()) {
+      throw InputError("uq.inputs: " + std::string(kSolarFluxName) + " replaces the density profile by the embedded "
+                       "low/mean/high interpolation, but atmosphere.profile = '" + printable(c.profile) +
+                       "' is a file; use an embedded profile or leave f107 out");
+    }
+  }
   const double low = profile.min_altitude() / 1e3, high = profile.max_altitude() / 1e3;
   for (const auto& [key, value] : {std::pair<const char*, double>{"orbit.perigee_km", c.model.perigee_km},
                                    std::pair<const char*, double>{"orbit.apogee_km", c.model.apogee_km}}) {
@@ -517,6 +624,13 @@ void check_config(const Config& c) {
                        printable(c.profile) + "' (altitudes " + format_value(low) + " to " + format_value(high) + " km)");
     }
   }
+}
+
+UqOptions uq_options(const Config& c) {
+  UqOptions o{parse_sampling_method(c.uq_method), c.uq_samples, c.uq_scramblings, static_cast<std::uint64_t>(c.uq_seed),
+              c.uq_indices, c.uq_confidence, c.uq_nearest};
+  check_uq_options(o, "[uq]");
+  return o;
 }
 
 IntegratorOptions integrator_options(const Config& c) {

@@ -29,31 +29,53 @@ std::string to_string(DistributionKind kind) {
   return "?";
 }
 
-std::vector<std::string> uncertain_parameter_names() {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+const std::vector<Parameter>& mathieu_parameters() {
+  static const std::vector<Parameter> p = {
+      {"a", "a", "-", "Mathieu's a: b = a - 2 q cos 2t", "", -kInf, kInf, true, true, false, nullptr, nullptr},
+      {"q", "q", "-", "Mathieu's q: b = a - 2 q cos 2t", "", -kInf, kInf, true, true, false, nullptr, nullptr}};
+  return p;
+}
+
+void check_family(const std::string& family) {
+  if (family != "dipte" && family != "mathieu") {
+    throw InputError("uncertain inputs: family must be 'dipte' or 'mathieu', got '" + printable(family) + "'");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> uncertain_parameter_names(const std::string& family) {
+  check_family(family);
   std::vector<std::string> names;
+  if (family == "mathieu") {
+    for (const auto& p : mathieu_parameters()) names.push_back(p.name);
+    return names;
+  }
   for (const auto& p : model_parameters()) names.push_back(p.name);
   names.emplace_back(kSolarFluxName);
   return names;
 }
 
-const Parameter& uncertain_parameter(const std::string& name) {
-  if (name == kSolarFluxName) return solar_flux_parameter();
-  for (const auto& p : model_parameters()) {
+const Parameter& uncertain_parameter(const std::string& name, const std::string& family) {
+  check_family(family);
+  if (family == "dipte" && name == kSolarFluxName) return solar_flux_parameter();
+  for (const auto& p : family == "mathieu" ? mathieu_parameters() : model_parameters()) {
     if (p.name == name) return p;
   }
-  const std::vector<std::string> names = uncertain_parameter_names();
+  const std::vector<std::string> names = uncertain_parameter_names(family);
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw InputError("unknown uncertain parameter '" + printable(name) + "'; did you mean '" + nearest_name(name, names) +
-                   "'? (valid: " + list + ")");
+  throw InputError("unknown uncertain parameter '" + printable(name) + "' of the " + family + " model; did you mean '" +
+                   nearest_name(name, names) + "'? (valid: " + list + ")");
 }
 
 namespace {
 
-// The fields a kind uses, in messages' order.
-std::vector<std::pair<const char*, double>> fields(const Distribution& d) {
-  return {{"low", d.low}, {"high", d.high}, {"mean", d.mean}, {"std", d.std_dev}, {"median", d.median}, {"log_std", d.log_std}};
-}
+std::vector<std::pair<std::string, double>> fields(const Distribution& d) { return distribution_fields(d); }
 
 std::set<std::string> used(DistributionKind kind) {
   switch (kind) {
@@ -68,15 +90,19 @@ std::set<std::string> used(DistributionKind kind) {
 std::string used_text(DistributionKind kind) {
   std::string t;
   for (const auto& f : fields(Distribution{})) {
-    if (used(kind).count(f.first)) t += (t.empty() ? "" : ", ") + std::string(f.first);
+    if (used(kind).count(f.first)) t += (t.empty() ? "" : ", ") + f.first;
   }
   return t;
 }
 
 }  // namespace
 
-void check_distribution(const Distribution& d, const std::string& where) {
-  const Parameter& p = uncertain_parameter(d.name);
+std::vector<std::pair<std::string, double>> distribution_fields(const Distribution& d) {
+  return {{"low", d.low}, {"high", d.high}, {"mean", d.mean}, {"std", d.std_dev}, {"median", d.median}, {"log_std", d.log_std}};
+}
+
+void check_distribution(const Distribution& d, const std::string& where, const std::string& family) {
+  const Parameter& p = uncertain_parameter(d.name, family);
   const std::string kind = to_string(d.kind);
   const std::string at = where + ": " + kind + " distribution of '" + d.name + "'";
   const std::set<std::string> needs = used(d.kind);
@@ -123,11 +149,11 @@ void check_distribution(const Distribution& d, const std::string& where) {
   }
 }
 
-void check_distributions(const std::vector<Distribution>& inputs, const std::string& where) {
+void check_distributions(const std::vector<Distribution>& inputs, const std::string& where, const std::string& family) {
   if (inputs.empty()) throw InputError(where + ": no uncertain inputs (give at least one distribution)");
   std::set<std::string> seen;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
-    check_distribution(inputs[i], where + " input " + std::to_string(i));
+    check_distribution(inputs[i], where + " input " + std::to_string(i), family);
     if (!seen.insert(inputs[i].name).second) {
       throw InputError(where + ": '" + inputs[i].name + "' has two distributions (give each parameter once)");
     }

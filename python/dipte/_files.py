@@ -28,6 +28,13 @@ def atomic_target(path):
         raise
 
 
+def atomic_write_bytes(path, data: bytes) -> Path:
+    """Writes `data` to `path` atomically (atomic_target); returns the path."""
+    with atomic_target(path) as tmp:
+        tmp.write_bytes(data)
+    return Path(path)
+
+
 def finite_or_none(node):
     """NaN and infinities as None (JSON null) through dicts, lists and tuples: JSON written
     by dipte (results.json, --json) is standard JSON, which has no NaN."""

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from ._files import atomic_target
+from ._files import atomic_write_bytes
 
 CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
 
@@ -92,21 +92,18 @@ class Chart:
                        error_estimate_trusted=inputs.get("error_estimate_trusted") == "true")
 
 
-def _atomic_write(path, data: bytes) -> Path:
-    with atomic_target(path) as tmp:
-        tmp.write_bytes(data)
-    return Path(path)
+_atomic_write = atomic_write_bytes
 
 
 class _Progress:
     """Progress of a chart on stderr: a bar redrawn in place on a terminal, a plain line
     every 5 s otherwise (logs stay readable); nothing when quiet. Called by the engine
-    about every 0.2 s with (done, total) cells; returns None (never cancels)."""
+    about every 0.2 s with (done, total) cells (or another `unit`); returns None (never cancels)."""
 
     width = 30  # characters of the bar
 
-    def __init__(self, label: str, quiet: bool, stream=None):
-        self.label, self.quiet, self.start = label, quiet, time.perf_counter()
+    def __init__(self, label: str, quiet: bool, stream=None, unit: str = "cells"):
+        self.label, self.quiet, self.start, self.unit = label, quiet, time.perf_counter(), unit
         self.stream = stream or sys.stderr
         self.tty = getattr(self.stream, "isatty", lambda: False)()
         self.last_line = self.start
@@ -124,7 +121,7 @@ class _Progress:
         left = f"about {(total - done) / rate:.0f} s left" if rate > 0 else "starting"
         fill = int(self.width * done / total) if total else self.width
         bar = "#" * fill + "-" * (self.width - fill)
-        text = f"{self.label} [{bar}] {100 * done / total:5.1f} % of {total:,} cells, {elapsed:.1f} s, {left}"
+        text = f"{self.label} [{bar}] {100 * done / total:5.1f} % of {total:,} {self.unit}, {elapsed:.1f} s, {left}"
         self.stream.write(("\r" + text + " ") if self.tty else (text + "\n"))
         self.stream.flush()
         self.drawn = True

@@ -134,6 +134,31 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_uq(args: argparse.Namespace) -> int:
+    from . import _core
+    from .uq import format_summary, from_config
+    config = _config_from_args(args)
+    npz_path, summary_path = args.npz or config.uq_npz, args.summary or config.uq_summary
+    if npz_path and summary_path and os.path.realpath(npz_path) == os.path.realpath(summary_path):
+        raise _core.InputError(f"the .npz and the summary JSON are the same file '{npz_path}'")
+    for path in filter(None, (npz_path, summary_path)):
+        _check_writable(path)
+    if args.plot_dir:
+        _check_writable(os.path.join(args.plot_dir, "uq_convergence.png"))
+    result = from_config(config, quiet=args.quiet)
+    result.save(npz=npz_path or None, json_path=summary_path or None)
+    if args.plot_dir:
+        from .plots import plot_uq_convergence, plot_uq_inputs
+        for p in (plot_uq_convergence(result, os.path.join(args.plot_dir, "uq_convergence.png")),
+                  plot_uq_inputs(result, os.path.join(args.plot_dir, "uq_inputs.png"))):
+            print(f"wrote {p}", file=sys.stderr)
+    if args.json:
+        print(_json(result.summary))
+    else:
+        print(format_summary(result.summary))
+    return 0
+
+
 def _check_writable(path: str) -> None:
     """Fails before any computation if `path` cannot be written (a folder, say)."""
     import tempfile
@@ -350,6 +375,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="PNG", help="write the chart figure (2-D charts)")
     p.set_defaults(func=_cmd_sweep)
 
+    p = sub.add_parser("uq", help="probability of stability under uncertain inputs (docs/uq.md)",
+                       description="P(Hill stable) and P(asymptotically stable) with confidence intervals over "
+                                   "the configuration's [[uq.inputs]] distributions, by scrambled Sobol QMC or "
+                                   "plain Monte Carlo ([uq] method); a convergence record, Sobol indices, rank "
+                                   "correlations and the samples nearest the boundaries. Needs scipy "
+                                   "(pip install 'dipte[uq]').")
+    _add_config_options(p)
+    p.add_argument("--npz", help="write every sample and its result (default: the configuration's uq.npz)")
+    p.add_argument("--summary", metavar="JSON",
+                   help="write the summary as JSON (default: the configuration's uq.summary)")
+    p.add_argument("--plot-dir", metavar="DIR", help="write uq_convergence.png and uq_inputs.png here")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON instead of text")
+    p.set_defaults(func=_cmd_uq)
+
     p = sub.add_parser("analyze", help="the whole DiPTE stability report (the main job)",
                        description="Orbit, fits, moments, pitch histories, Floquet result with margins, "
                                    "charts, sensitivity and the paper-vs-dipte table, written to OUTDIR as "
@@ -397,6 +436,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
         return 1
     except OSError as exc:
+        print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
+        return 1
+    except ImportError as exc:  # an optional dependency (scipy for dipte uq): the message names the extra
         print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:

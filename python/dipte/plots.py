@@ -210,3 +210,85 @@ def plot_sensitivity(curves, path) -> Path:
         ax.legend(fontsize=8)
     fig.suptitle("Sensitivity of the design point")
     return save_figure(fig, path)
+
+
+def uq_label(name: str) -> str:
+    """'name: symbol [unit]' of an uncertain input (a registry parameter or f107)."""
+    for family in ("dipte", "mathieu"):
+        try:
+            p = _core.uncertain_parameter(name, family)
+        except _core.InputError:
+            continue
+        return f"{p.name}: {p.label}"
+    return name
+
+
+# Colour, label and line style (dashed for the second: the two often coincide).
+_OUTCOME_STYLE = {"hill_stable": ("C0", "P(Hill stable)", "-"),
+                  "asymptotically_stable": ("C3", "P(asymptotically stable)", "--")}
+
+
+def plot_uq_convergence(result, path) -> Path:
+    """A probability run's convergence record: each probability with its interval against
+    the number of samples (top), and the interval's width with an N^-1/2 line (bottom)."""
+    summary = result.summary if hasattr(result, "summary") else result
+    rows = summary["convergence"]
+    n = np.array([r["samples"] for r in rows], dtype=float)
+    fig, (top, bottom) = _subplots(2, 1, figsize=(7, 7), sharex=True)
+    for key, (color, label, style) in _OUTCOME_STYLE.items():
+        est, lo, hi = (np.array([r[key][i] for r in rows], dtype=float) for i in range(3))
+        top.semilogx(n, est, "o" + style, color=color, ms=3, label=label)
+        top.fill_between(n, lo, hi, color=color, alpha=0.2, lw=0)
+        width = hi - lo
+        ok = width > 0
+        if ok.any():
+            bottom.loglog(n[ok], width[ok], "o" + style, color=color, ms=3, label=f"{label}: interval width")
+    widths = [r["hill_stable"][2] - r["hill_stable"][1] for r in rows]
+    if widths[0] > 0:
+        bottom.loglog(n, widths[0] * np.sqrt(n[0] / n), ":", color="0.4", label="N^-1/2 (Monte Carlo rate)")
+    top.set_ylabel(f"probability, {100 * summary['confidence']:g} % interval")
+    top.set_title(f"{summary['method']} sampling, seed {summary['seed']}")
+    top.legend(loc="best", fontsize=8)
+    bottom.set_xlabel("samples N")
+    bottom.set_ylabel("interval width")
+    bottom.legend(loc="best", fontsize=8)
+    return save_figure(fig, path)
+
+
+def plot_uq_inputs(result, path, bins: int = 12) -> Path:
+    """P(Hill stable) and P(asymptotically stable) against each uncertain input: the
+    probability samples binned by that input's quantiles, each bin's share with its
+    Wilson interval (the other inputs averaged over their distributions)."""
+    from .uq import wilson_interval
+    samples = result.samples
+    confidence = result.summary["confidence"]
+    d = len(result.names)
+    cols = min(d, 3)
+    rows = (d + cols - 1) // cols
+    fig, axes = _subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    for j, name in enumerate(result.names):
+        ax = axes[j // cols][j % cols]
+        x = samples[:, j]
+        edges = np.unique(np.quantile(x, np.linspace(0, 1, bins + 1)))
+        which = np.clip(np.searchsorted(edges, x, side="right") - 1, 0, len(edges) - 2)
+        centres = 0.5 * (edges[:-1] + edges[1:])
+        for key, (color, label, style) in _OUTCOME_STYLE.items():
+            y = result.outcome(key)
+            est, lo, hi = [], [], []
+            for b in range(len(edges) - 1):
+                inside = which == b
+                k, m = int(y[inside].sum()), int(inside.sum())
+                if m == 0:
+                    est.append(np.nan), lo.append(np.nan), hi.append(np.nan)
+                    continue
+                low, high = wilson_interval(k, m, confidence)
+                est.append(k / m), lo.append(k / m - low), hi.append(high - k / m)
+            ax.errorbar(centres, est, yerr=[lo, hi], fmt="o" + style, ms=3, color=color, capsize=2, label=label)
+        ax.set_xlabel(uq_label(name))
+        ax.set_ylabel("probability")
+        ax.set_ylim(-0.03, 1.03)
+    for j in range(d, rows * cols):
+        axes[j // cols][j % cols].set_visible(False)
+    axes[0][0].legend(loc="best", fontsize=7)
+    fig.suptitle(f"probability against each input ({len(samples)} samples, {bins} quantile bins)")
+    return save_figure(fig, path)

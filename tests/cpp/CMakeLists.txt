@@ -11,6 +11,7 @@ add_executable(dipte_tests
   test_floquet.cpp
   test_sweep.cpp
   test_points.cpp
+  test_uncertain.cpp
   test_gravity_gradient.cpp
   test_magnus_kernel.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)

@@ -12,7 +12,7 @@ import dipte
 from dipte import cli
 
 DEFAULTS = tomllib.loads(dipte.default_config_toml())
-KEYS = [k for k, _ in dipte.config_keys() if k != "sweep.axes"]
+KEYS = [k for k, _ in dipte.config_keys() if k not in ("sweep.axes", "uq.inputs")]  # arrays of tables
 HELP = dict(dipte.config_keys())
 
 

@@ -9,6 +9,7 @@
 
 #include "dipte/model_spec.hpp"
 #include "dipte/sweep.hpp"
+#include "dipte/uncertain.hpp"
 
 namespace dipte {
 
@@ -47,6 +48,16 @@ struct Config {
   int threads = 0;
   // [output]
   std::string csv, npz;  ///< chart files (empty: not written)
+  // [uq] (a probability run, dipte uq; docs/uq.md)
+  std::vector<Distribution> uq_inputs;  ///< [[uq.inputs]]: the uncertain inputs (none by default)
+  std::string uq_method = "sobol";      ///< "sobol" or "mc"
+  int uq_samples = static_cast<int>(UqOptions{}.samples);
+  int uq_scramblings = UqOptions{}.scramblings;
+  long long uq_seed = static_cast<long long>(UqOptions{}.seed);
+  bool uq_indices = UqOptions{}.indices;
+  double uq_confidence = UqOptions{}.confidence;
+  int uq_nearest = UqOptions{}.nearest;
+  std::string uq_npz, uq_summary;  ///< result files: every sample (.npz) and the summary (JSON); empty: none
 };
 
 /// Parses and validates TOML text; `source` names it in messages ("config.toml").
@@ -75,6 +86,8 @@ SweepOptions sweep_options(const Config& config);
 DipteChartSpec chart_spec(const Config& config);
 /// The density profile the configuration names.
 DensityProfile config_profile(const Config& config);
+/// The sampling options of [uq], checked across keys (Sobol: samples = scramblings x 2^k).
+UqOptions uq_options(const Config& config);
 /// The pitch integration options of [pitch].
 IntegratorOptions integrator_options(const Config& config);
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dipte/parameters.hpp"
@@ -34,20 +35,26 @@ struct Distribution {
   double log_std = std::numeric_limits<double>::quiet_NaN();  ///< lognormal: standard deviation of ln x, > 0
 };
 
-/// The parameter an uncertain input may name: a registry parameter or F10.7; InputError
-/// with the nearest valid name otherwise.
-const Parameter& uncertain_parameter(const std::string& name);
-/// Names an uncertain input may take: the registry's and "f107".
-std::vector<std::string> uncertain_parameter_names();
+/// Every numeric field by its configuration and Python name (low, high, mean, std, median,
+/// log_std), NaN where the kind does not use it.
+std::vector<std::pair<std::string, double>> distribution_fields(const Distribution& d);
+
+/// The parameter an uncertain input of a family may name: for "dipte" a registry parameter
+/// or F10.7, for "mathieu" a or q (any finite value); InputError with the nearest valid
+/// name otherwise.
+const Parameter& uncertain_parameter(const std::string& name, const std::string& family = "dipte");
+/// Names an uncertain input of a family may take: the registry's and "f107"; "a" and "q".
+std::vector<std::string> uncertain_parameter_names(const std::string& family = "dipte");
 
 /// Throws InputError naming `where` unless the distribution's fields are those of its kind,
 /// finite, ordered (low < high, std > 0, ...) and its support lies inside the parameter's
 /// valid range: a normal distribution only for a parameter with no bounds, a lognormal one
 /// only for a parameter valid for every x > 0 (truncate explicitly otherwise: no silent
 /// clipping of samples).
-void check_distribution(const Distribution& d, const std::string& where);
+void check_distribution(const Distribution& d, const std::string& where, const std::string& family = "dipte");
 /// Checks each and that no parameter is named twice; at least one.
-void check_distributions(const std::vector<Distribution>& inputs, const std::string& where);
+void check_distributions(const std::vector<Distribution>& inputs, const std::string& where,
+                         const std::string& family = "dipte");
 
 enum class SamplingMethod {
   sobol,        ///< scrambled Sobol quasi-Monte Carlo, independent scramblings for the interval

@@ -1,0 +1,69 @@
+#include <pybind11/stl.h>
+
+#include <limits>
+
+#include "dipte/errors.hpp"
+#include "dipte/uncertain.hpp"
+#include "register.hpp"
+
+namespace py = pybind11;
+using namespace py::literals;
+
+namespace dipte::bindings {
+
+void register_uncertain(py::module_& m) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  py::class_<Distribution>(m, "Distribution",
+                           "One uncertain input: a parameter (registry name or 'f107') and its distribution "
+                           "(uniform: low, high; normal: mean, std; lognormal: median, log_std; truncated_normal: "
+                           "mean, std, low, high), in the parameter's unit. Checked against its valid range.")
+      .def(py::init([](std::string name, const std::string& distribution, double low, double high, double mean,
+                       double std_dev, double median, double log_std, const std::string& family) {
+             Distribution d{std::move(name), parse_distribution_kind(distribution), low, high, mean, std_dev, median, log_std};
+             check_distribution(d, "distribution", family);
+             return d;
+           }),
+           "name"_a, "distribution"_a, "low"_a = nan, "high"_a = nan, "mean"_a = nan, "std"_a = nan, "median"_a = nan,
+           "log_std"_a = nan, "family"_a = "dipte",
+           "family 'dipte' (registry parameters and 'f107') or 'mathieu' ('a', 'q') names what may be uncertain")
+      .def_readonly("name", &Distribution::name)
+      .def_property_readonly("distribution", [](const Distribution& d) { return to_string(d.kind); })
+      .def_readonly("low", &Distribution::low)
+      .def_readonly("high", &Distribution::high)
+      .def_readonly("mean", &Distribution::mean)
+      .def_readonly("std", &Distribution::std_dev)
+      .def_readonly("median", &Distribution::median)
+      .def_readonly("log_std", &Distribution::log_std)
+      .def("__repr__", [](const Distribution& d) {
+        std::string s = "Distribution('" + d.name + "', '" + to_string(d.kind) + "'";
+        for (const auto& [k, v] : distribution_fields(d)) {
+          if (v == v) s += ", " + k + "=" + format_value(v);
+        }
+        return s + ")";
+      });
+  m.def("check_distributions", &check_distributions, "inputs"_a, "where"_a = "uq", "family"_a = "dipte",
+        "InputError unless every distribution is valid and no parameter is named twice.");
+  m.def("uncertain_parameter", &uncertain_parameter, "name"_a, "family"_a = "dipte", py::return_value_policy::reference,
+        "The parameter an uncertain input may name: a registry parameter or 'f107' (F10.7 [sfu]).");
+  m.def("uncertain_parameter_names", &uncertain_parameter_names, "family"_a = "dipte");
+
+  py::class_<UqOptions>(m, "UqOptions", "How a probability run samples (see dipte.uq).")
+      .def(py::init([](const std::string& method, long samples, int scramblings, std::uint64_t seed, bool indices,
+                       double confidence, int nearest) {
+             UqOptions o{parse_sampling_method(method), samples, scramblings, seed, indices, confidence, nearest};
+             check_uq_options(o, "uq");
+             return o;
+           }),
+           "method"_a = to_string(UqOptions{}.method), "samples"_a = UqOptions{}.samples,
+           "scramblings"_a = UqOptions{}.scramblings, "seed"_a = UqOptions{}.seed, "indices"_a = UqOptions{}.indices,
+           "confidence"_a = UqOptions{}.confidence, "nearest"_a = UqOptions{}.nearest)
+      .def_property_readonly("method", [](const UqOptions& o) { return to_string(o.method); })
+      .def_readonly("samples", &UqOptions::samples)
+      .def_readonly("scramblings", &UqOptions::scramblings)
+      .def_readonly("seed", &UqOptions::seed)
+      .def_readonly("indices", &UqOptions::indices)
+      .def_readonly("confidence", &UqOptions::confidence)
+      .def_readonly("nearest", &UqOptions::nearest);
+}
+
+}  // namespace dipte::bindings

@@ -1,0 +1,478 @@
+"""Probability of stability under uncertain inputs (docs/uq.md).
+
+Inputs: distributions of model parameters (any registry parameter, or ``f107``, solar
+activity between the embedded NRLMSISE-00 profiles), checked by the engine against each
+parameter's valid range. Sampling: scrambled Sobol quasi-Monte Carlo (``method="sobol"``,
+independent scramblings give the interval) or plain Monte Carlo (``method="mc"``, the
+reference; Wilson score interval). Every sample goes through the engine's point evaluation
+(``_core.evaluate_points_dipte``: one call, OpenMP, GIL released) and is kept with its result.
+
+Outputs: P(Hill stable) (|phi| < 1, class stable) and P(asymptotically stable)
+(max |lambda_D| < 1) with confidence intervals, a convergence record (the interval against
+the number of samples), first-order (Saltelli 2010) and total (Jansen 1999) Sobol indices
+of both indicators, Spearman rank correlations, and the samples nearest each boundary.
+
+Needs scipy (the optional extra ``dipte[uq]``).
+"""
+from __future__ import annotations
+
+import io
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
+
+from . import _core
+from ._files import atomic_write_bytes, finite_or_none
+
+#: What the probabilities are of, as stored in results and files.
+OUTCOMES = ("hill_stable", "asymptotically_stable")
+#: Per-point engine arrays kept for every sample.
+FIELDS = ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov")
+#: Fewest base samples for Sobol indices (below: rank correlations only). With fewer than
+#: 256 the index estimates of an indicator scatter by more than about +-0.1.
+MIN_INDEX_SAMPLES = 256
+#: Scrambled Sobol points are multiples of 2^-bits; the midpoint of each cell is used
+#: (u + 2^-(bits+1)), so that no unit coordinate is 0 or 1 (inverse CDFs are finite).
+SOBOL_BITS = 30
+
+
+def _scipy():
+    """scipy.stats, scipy.special, or an ImportError naming the extra that installs them."""
+    try:
+        import scipy.special
+        import scipy.stats
+        from scipy.stats import qmc  # noqa: F401 (scipy >= 1.7; the extra asks for 1.10)
+    except ImportError as exc:
+        raise ImportError("dipte.uq needs scipy >= 1.10: install the optional extra with "
+                          "pip install 'dipte[uq]'") from exc
+    return scipy
+
+
+def distribution(name: str, distribution: str, family: str = "dipte", **fields) -> _core.Distribution:
+    """One uncertain input, checked: uniform (low, high), normal (mean, std), lognormal
+    (median, log_std: standard deviation of ln x) or truncated_normal (mean, std, low, high),
+    in the parameter's unit (dipte.parameters(); f107 in sfu)."""
+    return _core.Distribution(name, distribution, family=family, **fields)
+
+
+def _as_distributions(inputs, family: str) -> list:
+    """Distribution objects from Distribution objects, or from dicts / a mapping
+    name -> dict of fields (the configuration's shape)."""
+    if isinstance(inputs, Mapping):
+        inputs = [dict(name=k, **v) for k, v in inputs.items()]
+    out = []
+    for d in inputs:
+        if isinstance(d, _core.Distribution):
+            out.append(d)
+        elif isinstance(d, Mapping):
+            d = dict(d)
+            out.append(distribution(d.pop("name"), d.pop("distribution"), family=family, **d))
+        else:
+            raise _core.InputError(f"uq: an uncertain input must be a dipte.uq.distribution(...) or a dict, "
+                                   f"got a {type(d).__name__}")
+    _core.check_distributions(out, "uq", family)
+    return out
+
+
+def transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
+    """Values of distribution d at unit values u in (0, 1) (the inverse CDF)."""
+    sp = _scipy()
+    u = np.asarray(u, dtype=float)
+    if d.distribution == "uniform":
+        return d.low + u * (d.high - d.low)
+    if d.distribution == "normal":
+        return d.mean + d.std * sp.special.ndtri(u)
+    if d.distribution == "lognormal":
+        return d.median * np.exp(d.log_std * sp.special.ndtri(u))
+    a, b = (d.low - d.mean) / d.std, (d.high - d.mean) / d.std
+    x = sp.stats.truncnorm.ppf(u, a, b, loc=d.mean, scale=d.std)
+    # The ppf can round a hair outside [low, high] at the ends: the support is exact.
+    return np.minimum(np.maximum(x, d.low), d.high)
+
+
+def distribution_fields(d: _core.Distribution) -> dict:
+    """The fields of d its kind uses (name, distribution and e.g. low and high)."""
+    out = {"name": d.name, "distribution": d.distribution}
+    for k in ("low", "high", "mean", "std", "median", "log_std"):
+        v = getattr(d, k)
+        if not math.isnan(v):
+            out[k] = v
+    return out
+
+
+# --- sampling ------------------------------------------------------------------------------
+
+def unit_samples(dim: int, options: _core.UqOptions) -> tuple[np.ndarray, np.ndarray]:
+    """options.samples points in (0, 1)^dim and the replica of each: Sobol: options.scramblings
+    independent scramblings (seeds spawned from options.seed), each 2^m points, replica-major;
+    Monte Carlo: one stream from options.seed, cut into options.scramblings consecutive
+    batches (the replicas of the index intervals)."""
+    sp = _scipy()
+    n, r = int(options.samples), int(options.scramblings)
+    if options.method == "sobol":
+        per = n // r
+        m = per.bit_length() - 1
+        blocks = []
+        for child in np.random.SeedSequence(options.seed).spawn(r):
+            sobol = sp.stats.qmc.Sobol(dim, scramble=True, bits=SOBOL_BITS, seed=np.random.default_rng(child))
+            blocks.append(sobol.random_base2(m) + 2.0 ** -(SOBOL_BITS + 1))
+        return np.concatenate(blocks), np.repeat(np.arange(r), per)
+    rng = np.random.default_rng(options.seed)
+    u = rng.random((n, dim)) + 2.0 ** -54  # [0, 1) -> (0, 1): the generator's 2^-53 grid, centred
+    return u, (np.arange(n) * r) // n
+
+
+# --- estimators ----------------------------------------------------------------------------
+
+def wilson_interval(successes: int, n: int, confidence: float) -> tuple[float, float]:
+    """Wilson's score interval for a binomial proportion: inside [0, 1], close to nominal
+    coverage even near 0 and 1 and for small n (unlike the normal approximation)."""
+    z = _scipy().stats.norm.ppf(0.5 + confidence / 2)
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def replica_interval(estimate: float, replicas: np.ndarray, confidence: float) -> tuple[float, float]:
+    """estimate +- t_{R-1} s / sqrt(R), s the spread of R independent replica estimates."""
+    reps = np.asarray(replicas, dtype=float)
+    t = _scipy().stats.t.ppf(0.5 + confidence / 2, len(reps) - 1)
+    half = t * reps.std(ddof=1) / math.sqrt(len(reps))
+    return estimate - half, estimate + half
+
+
+def probability(indicator: np.ndarray, replica: np.ndarray, method: str, confidence: float) -> dict:
+    """P(indicator) and its interval. Sobol: the mean over all points and the t interval of
+    the replicas' means (clipped to [0, 1]); when every replica gives the same mean (no
+    spread to measure) the Wilson interval of all points stands in, and says so. Monte Carlo:
+    the Wilson interval."""
+    y = np.asarray(indicator, dtype=bool)
+    n, k = y.size, int(y.sum())
+    p = k / n
+    if method == "sobol":
+        means = np.array([y[replica == i].mean() for i in np.unique(replica)])
+        if np.ptp(means) > 0:
+            lo, hi = replica_interval(p, means, confidence)
+            return {"estimate": p, "low": max(0.0, lo), "high": min(1.0, hi), "samples": n,
+                    "interval": f"t over {len(means)} independent scramblings"}
+        lo, hi = wilson_interval(k, n, confidence)
+        return {"estimate": p, "low": lo, "high": hi, "samples": n,
+                "interval": f"Wilson score (all {len(means)} scramblings gave {p:g})"}
+    lo, hi = wilson_interval(k, n, confidence)
+    return {"estimate": p, "low": lo, "high": hi, "samples": n, "interval": "Wilson score"}
+
+
+def convergence_levels(samples: int, scramblings: int, method: str) -> list:
+    """Sample counts of the convergence record: Sobol: scramblings x 2^k (each scrambling's
+    first 2^k points, a balanced net), k from 2; Monte Carlo: the same counts up to the total,
+    and the total."""
+    per = samples // scramblings
+    levels = [scramblings * 2 ** k for k in range(2, max(per, 4).bit_length()) if 2 ** k <= per]
+    if method != "sobol":
+        levels = [n for n in levels if n < samples] + [samples]
+    return levels or [samples]
+
+
+def convergence(indicators: Mapping, replica: np.ndarray, method: str, confidence: float,
+                scramblings: int) -> list:
+    """The interval against the number of samples: one row per level (convergence_levels)."""
+    n = len(replica)
+    rows = []
+    for level in convergence_levels(n, scramblings, method):
+        if method == "sobol":
+            per = level // scramblings
+            take = np.concatenate([np.flatnonzero(replica == i)[:per] for i in range(scramblings)])
+        else:
+            take = np.arange(level)
+        row = {"samples": int(level)}
+        for name, y in indicators.items():
+            p = probability(np.asarray(y)[take], replica[take], method, confidence)
+            row[name] = [p["estimate"], p["low"], p["high"]]
+        rows.append(row)
+    return rows
+
+
+def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray, replica: np.ndarray,
+                  confidence: float) -> dict:
+    """First-order and total Sobol indices of an output with base samples f(A), f(B) and
+    f(AB_i) (A with column i from B), f_ab of shape (d, N):
+        V = Var over A and B together,
+        S_i = mean(f(B) (f(AB_i) - f(A))) / V              (Saltelli et al. 2010),
+        ST_i = mean((f(A) - f(AB_i))^2) / (2 V)            (Jansen 1999).
+    Intervals: the pooled estimate +- t s / sqrt(R) from the same estimators on each of the
+    R replicas. NaN when V = 0 (a constant output has no indices)."""
+    f_a, f_b, f_ab = (np.asarray(x, dtype=float) for x in (f_a, f_b, f_ab))
+
+    def estimate(a, b, ab):
+        v = np.concatenate([a, b]).var()
+        if v == 0:
+            return np.full(len(ab), np.nan), np.full(len(ab), np.nan)
+        first = (b * (ab - a)).mean(axis=1) / v
+        total = 0.5 * ((a - ab) ** 2).mean(axis=1) / v
+        return first, total
+
+    first, total = estimate(f_a, f_b, f_ab)
+    reps = [estimate(f_a[replica == r], f_b[replica == r], f_ab[:, replica == r]) for r in np.unique(replica)]
+    out = []
+    for i in range(len(f_ab)):
+        row = {}
+        for key, value, k in (("first", first[i], 0), ("total", total[i], 1)):
+            per = np.array([rep[k][i] for rep in reps])
+            if np.isnan(value) or np.isnan(per).any():
+                row[key] = [float(value), math.nan, math.nan]
+            else:
+                lo, hi = replica_interval(value, per, confidence)
+                row[key] = [float(value), float(lo), float(hi)]
+        out.append(row)
+    return out
+
+
+def rank_correlations(values: np.ndarray, outputs: Mapping) -> dict:
+    """Spearman's rank correlation of each input column with each output (NaN for a
+    constant column or output)."""
+    sp = _scipy()
+    out = []
+    for j in range(values.shape[1]):
+        row = {}
+        for name, y in outputs.items():
+            x = values[:, j]
+            if np.ptp(x) == 0 or np.ptp(y) == 0:
+                row[name] = math.nan
+            else:
+                row[name] = float(sp.stats.spearmanr(x, y).statistic)
+        out.append(row)
+    return out
+
+
+# --- the run -------------------------------------------------------------------------------
+
+@dataclass
+class UqResult:
+    """A probability run: the inputs, every evaluated point with its result, and the
+    estimates (``summary``, the JSON document)."""
+
+    names: list
+    #: (M, d) every evaluated point (block 0: the probability samples A; with indices also
+    #: block 1: B and block 2 + i: AB_i), its unit values and replica.
+    values: np.ndarray
+    unit: np.ndarray
+    block: np.ndarray
+    replica: np.ndarray
+    #: Engine results per point (FIELDS).
+    results: dict
+    summary: dict = field(default_factory=dict)
+
+    @property
+    def samples(self) -> np.ndarray:
+        """The probability samples (block 0), (N, d)."""
+        return self.values[self.block == 0]
+
+    def outcome(self, name: str, block: int = 0) -> np.ndarray:
+        """The indicator hill_stable or asymptotically_stable of every point of a block."""
+        take = self.block == block
+        if name == "hill_stable":
+            return self.results["hill_class"][take] == 0
+        if name == "asymptotically_stable":
+            return self.results["damped_spectral_radius"][take] < 1
+        raise _core.InputError(f"outcome must be one of {OUTCOMES}, got {name!r}")
+
+    @property
+    def probability(self) -> dict:
+        return self.summary["probability"]
+
+    def save(self, npz=None, json_path=None) -> list:
+        """Writes the .npz (every point and result, and the summary as JSON text) and/or the
+        JSON summary, each atomically. Returns the paths written."""
+        written = []
+        text = json.dumps(finite_or_none(self.summary), indent=2, allow_nan=False)
+        if npz is not None:
+            buffer = io.BytesIO()
+            np.savez(buffer, names=np.array(self.names), values=self.values, unit=self.unit, block=self.block,
+                     replica=self.replica, summary_json=np.array(text),
+                     **{k: self.results[k] for k in FIELDS})
+            written.append(atomic_write_bytes(npz, buffer.getvalue()))
+        if json_path is not None:
+            written.append(atomic_write_bytes(json_path, (text + "\n").encode()))
+        return written
+
+    @classmethod
+    def load_npz(cls, path) -> "UqResult":
+        with np.load(path) as z:
+            return cls(names=[str(n) for n in z["names"]], values=z["values"], unit=z["unit"], block=z["block"],
+                       replica=z["replica"], results={k: z[k] for k in FIELDS},
+                       summary=json.loads(str(z["summary_json"])))
+
+
+def _engine(family: str, model, sweep: _core.SweepOptions) -> Callable:
+    """evaluate(names, values, progress) on the engine for a family."""
+    if family == "dipte":
+        spec = model if model is not None else _core.ModelSpec()
+        return lambda names, values, progress: _core.evaluate_points_dipte(spec, names, values, sweep, progress)
+    if family == "mathieu":
+        if model is not None:
+            raise _core.InputError("uq: the Mathieu family takes no model (its parameters are a and q)")
+        return lambda names, values, progress: _core.evaluate_points_mathieu(names, values, sweep, progress)
+    raise _core.InputError(f"uq: family must be 'dipte' or 'mathieu', got {family!r}")
+
+
+#: UqOptions fields, accepted as keywords by probability_of_stability.
+UQ_KEYS = ("method", "samples", "scramblings", "seed", "indices", "confidence", "nearest")
+
+
+def probability_of_stability(inputs, model=None, family: str = "dipte", options: _core.UqOptions = None,
+                             sweep: _core.SweepOptions = None, fixed: Mapping = None, quiet: bool = True,
+                             progress=None, **settings) -> UqResult:
+    """P(Hill stable) and P(asymptotically stable) over uncertain inputs.
+
+    inputs: distributions (dipte.uq.distribution(...), dicts with name and distribution, or a
+    mapping name -> fields). model: a ModelSpec (default: the DiPTE case) for family "dipte";
+    none for "mathieu" (inputs a and q). fixed: parameter -> value held at that value in every
+    sample (e.g. Mathieu's q; for DiPTE it overrides the model's value). options: a UqOptions, or its fields as keywords
+    (method "sobol" or "mc", samples, scramblings, seed, indices, confidence, nearest).
+    sweep: the engine's SweepOptions, or its fields as keywords (path, fast, cvode,
+    boundary_tolerance, max_memory_bytes, threads, progress_interval; Mathieu's default
+    fast path takes at least 64 steps per period). Progress on stderr unless quiet (or
+    progress(done, total))."""
+    _scipy()
+    given = {k: settings.pop(k) for k in list(settings) if k in UQ_KEYS}
+    if options is not None and given:
+        raise _core.InputError(f"uq: give options= or its fields as keywords, not both (got {sorted(given)})")
+    if sweep is not None and settings:
+        raise _core.InputError(f"uq: give sweep= or its fields as keywords, not both (got {sorted(settings)})")
+    options = options if options is not None else _core.UqOptions(**given)
+    if sweep is None:
+        if family == "mathieu":
+            settings.setdefault("fast", _core.mathieu_fast_options)
+        sweep = _core.SweepOptions(**settings)
+    distributions = _as_distributions(inputs, family)
+    engine = _engine(family, model, sweep)
+    fixed = dict(fixed or {})
+    clash = sorted(set(fixed) & {d.name for d in distributions})
+    if clash:
+        raise _core.InputError(f"uq: {clash} both fixed and uncertain (give each parameter once)")
+
+    def evaluate(names, values, callback):
+        if not fixed:
+            return engine(names, values, callback)
+        constant = np.broadcast_to(np.array(list(fixed.values()), dtype=float), (len(values), len(fixed)))
+        return engine(list(names) + list(fixed), np.column_stack([values, constant]), callback)
+
+    from .chart import _Progress
+    shown = _Progress("dipte uq", quiet, unit="points")
+    callback = progress if progress is not None else shown
+    start = time.perf_counter()
+    try:
+        result = run(distributions, options, lambda names, values: evaluate(names, values, callback))
+    finally:
+        shown.close()
+    result.summary["family"] = family
+    result.summary["fixed"] = {k: float(v) for k, v in fixed.items()}
+    result.summary["seconds"] = time.perf_counter() - start
+    result.summary["seconds_per_evaluation"] = result.summary["seconds"] / len(result.values)
+    return result
+
+
+def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable) -> UqResult:
+    """The sampling and the estimates around any evaluate(names, values (M, d)) returning the
+    engine's per-point dict (FIELDS, inputs, tabulations, threads): the engine for
+    probability_of_stability, a closed-form function in tests."""
+    names = [d.name for d in distributions]
+    d = len(names)
+    n = int(options.samples)
+    with_indices = bool(options.indices) and n >= MIN_INDEX_SAMPLES
+    unit, replica = unit_samples(2 * d if with_indices else d, options)
+    u_a = unit[:, :d]
+    blocks = [u_a]
+    if with_indices:
+        u_b = unit[:, d:]
+        blocks.append(u_b)
+        for i in range(d):
+            ab = u_a.copy()
+            ab[:, i] = u_b[:, i]
+            blocks.append(ab)
+    u_all = np.concatenate(blocks)
+    values = np.column_stack([transform(dist, u_all[:, j]) for j, dist in enumerate(distributions)])
+    block = np.repeat(np.arange(len(blocks)), n)
+    replica_all = np.tile(replica, len(blocks))
+    out = evaluate(names, values)
+    results = {k: np.asarray(out[k]) for k in FIELDS}
+    r = UqResult(names=names, values=values, unit=u_all, block=block, replica=replica_all, results=results)
+
+    conf = float(options.confidence)
+    indicators = {k: r.outcome(k) for k in OUTCOMES}
+    phi_a = results["phi"][block == 0]
+    radius_a = results["damped_spectral_radius"][block == 0]
+    estimate_a = results["error_estimate"][block == 0]
+    hill_distance = np.abs(np.abs(phi_a) - 1)
+    summary = {
+        "method": options.method, "samples": n, "scramblings": int(options.scramblings), "seed": int(options.seed),
+        "confidence": conf, "evaluations": int(len(values)),
+        "tabulations": int(out.get("tabulations", 0)), "threads": int(out.get("threads", 0)),
+        "inputs": [distribution_fields(x) for x in distributions],
+        "engine_inputs": dict(out.get("inputs", {})),
+        "probability": {k: probability(y, replica, options.method, conf) for k, y in indicators.items()},
+        "convergence": convergence(indicators, replica, options.method, conf, int(options.scramblings)),
+        # A Hill class the error estimate cannot decide: the estimate reaches the boundary.
+        "undecided_hill_class": int(np.sum(estimate_a >= hill_distance)),
+        "boundary_class": int(np.sum(results["hill_class"][block == 0] == 3)),
+    }
+    outputs = {"hill_margin": np.abs(phi_a) - 1, "log_damped_spectral_radius": np.log(radius_a)}
+    summary["rank_correlations"] = dict(zip(names, rank_correlations(values[block == 0], outputs)))
+    if with_indices:
+        summary["sobol_indices"] = {}
+        per = {k: sobol_indices(r.outcome(k, 0), r.outcome(k, 1), np.array([r.outcome(k, 2 + i) for i in range(d)]),
+                                replica, conf) for k in OUTCOMES}
+        for i, name in enumerate(names):
+            summary["sobol_indices"][name] = {k: per[k][i] for k in OUTCOMES}
+    else:
+        summary["sobol_indices"] = None
+        summary["sobol_indices_note"] = (f"off: {n} samples, below {MIN_INDEX_SAMPLES}; rank correlations only"
+                                         if options.indices else "off (indices = false)")
+
+    def nearest(distance):
+        rows = []
+        for i in np.argsort(distance, kind="stable")[: int(options.nearest)]:
+            rows.append({"sample": int(i), "values": dict(zip(names, map(float, values[i]))),
+                         "phi": float(phi_a[i]), "damped_spectral_radius": float(radius_a[i]),
+                         "error_estimate": float(estimate_a[i]),
+                         "hill_class": int(results["hill_class"][i])})
+        return rows
+
+    summary["nearest_boundary"] = {"hill": nearest(hill_distance), "asymptotic": nearest(np.abs(radius_a - 1))}
+    r.summary = summary
+    return r
+
+
+def from_config(config, quiet: bool = True, progress=None) -> UqResult:
+    """The probability run a configuration's [uq] section describes, on its model and its
+    [sweep] engine options (path, theta, min_steps, error_estimate, cvode tolerances,
+    boundary_tolerance, max_memory_mb, threads)."""
+    if not config.uq_inputs:
+        raise _core.InputError("[uq]: no uncertain inputs; add [[uq.inputs]] tables (name, distribution and its "
+                               "fields; see `dipte config --keys` and docs/uq.md)")
+    model = _core.model_from_config(config)  # checks the configuration, [uq] included
+    return probability_of_stability(list(config.uq_inputs), model=model, options=config.uq_options,
+                                    sweep=_core.sweep_options(config), quiet=quiet, progress=progress)
+
+
+def format_summary(summary: dict) -> str:
+    """A few lines for the terminal."""
+    lines = []
+    for k in OUTCOMES:
+        p = summary["probability"][k]
+        lines.append(f"P({k.replace('_', ' ')}) = {p['estimate']:.4f}, {100 * summary['confidence']:g} % interval "
+                     f"[{p['low']:.4f}, {p['high']:.4f}] ({p['interval']})")
+    lines.append(f"{summary['samples']} samples ({summary['method']}, seed {summary['seed']}), "
+                 f"{summary['evaluations']} evaluations, {summary['tabulations']} tabulations, "
+                 f"{summary.get('seconds', math.nan):.2f} s")
+    if summary.get("sobol_indices"):
+        ranked = sorted(summary["sobol_indices"].items(), key=lambda kv: -np.nan_to_num(kv[1]["hill_stable"]["total"][0]))
+        lines.append("total Sobol index of Hill stability: " +
+                     ", ".join(f"{name} {v['hill_stable']['total'][0]:.3f}" for name, v in ranked))
+    return "\n".join(lines)
