@@ -94,7 +94,7 @@ from ._core import (
     spec_orbit,
     sweep_system,
 )
-from .chart import Chart, axis, mathieu_chart, stability_chart
+from .chart import Chart, axis, evaluate_points, mathieu_chart, stability_chart
 from .fit import density_fit_table, format_fit_table
 from .floquet import analyze_point, stability_margin
 from .report import Report, Results, analyze, compute, render
@@ -149,6 +149,7 @@ __all__ = [
     "mathieu_chart",
     "parse_config",
     "stability_chart",
+    "evaluate_points",
     "stability_margin",
     "with_parameter",
     "AeroCoefficients",

@@ -177,3 +177,34 @@ def mathieu_chart(axes=None, quiet: bool = True, **spec) -> Chart:
     if axes is not None:
         spec["axes"] = list(axes)
     return run_sweep(_core.sweep_mathieu, _core.MathieuChartSpec(**spec), "Mathieu chart", quiet)
+
+
+def evaluate_points(names, values, model=None, family: str = "dipte", options=None, progress=None,
+                    quiet: bool = True, **sweep) -> dict:
+    """The Floquet analysis at a list of points (not a grid): values of shape (n, len(names)),
+    one column per parameter (family "dipte": registry parameters and f107, solar activity
+    [sfu]; "mathieu": a and q), the others at the model's values (default: the DiPTE case).
+    options: a SweepOptions, or its fields as keywords (path, fast, cvode, boundary_tolerance,
+    max_memory_bytes, threads, progress_interval). Returns a dict of arrays of length n
+    (phi, damped_spectral_radius, error_estimate, hill_class, lyapunov) with names, values,
+    inputs, tabulations, steps_per_period, seconds and threads; the same numbers as a chart's
+    cells (docs/uq.md, "Point evaluation"). Progress on stderr unless quiet (or progress(done, total))."""
+    if options is not None and sweep:
+        raise _core.InputError(f"evaluate_points: give options= or its fields as keywords, not both (got {sorted(sweep)})")
+    if options is None:
+        if family == "mathieu":
+            sweep.setdefault("fast", _core.mathieu_fast_options)
+        options = _core.SweepOptions(**sweep)
+    shown = _Progress("points", quiet, unit="points")
+    callback = progress if progress is not None else shown
+    try:
+        if family == "dipte":
+            return _core.evaluate_points_dipte(model if model is not None else _core.ModelSpec(), list(names),
+                                               values, options, callback)
+        if family == "mathieu":
+            if model is not None:
+                raise _core.InputError("evaluate_points: the Mathieu family takes no model (its parameters are a and q)")
+            return _core.evaluate_points_mathieu(list(names), values, options, callback)
+        raise _core.InputError(f"evaluate_points: family must be 'dipte' or 'mathieu', got {family!r}")
+    finally:
+        shown.close()

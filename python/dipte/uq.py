@@ -28,6 +28,7 @@ import numpy as np
 
 from . import _core
 from ._files import atomic_write_bytes, finite_or_none
+from .chart import _Progress, evaluate_points
 
 #: What the probabilities are of, as stored in results and files.
 OUTCOMES = ("hill_stable", "asymptotically_stable")
@@ -36,6 +37,10 @@ FIELDS = ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyap
 #: Fewest base samples for Sobol indices (below: rank correlations only). With fewer than
 #: 256 the index estimates of an indicator scatter by more than about +-0.1.
 MIN_INDEX_SAMPLES = 256
+#: Fewest samples of each value (0 and 1) of an indicator among A and B for its Sobol
+#: indices: below, V = P (1 - P) rests on a handful of samples and the ratio estimators
+#: scatter without bound (an index of 4 was seen with one stable sample in 512).
+MIN_OUTCOME_COUNT = 10
 #: Scrambled Sobol points are multiples of 2^-bits; the midpoint of each cell is used
 #: (u + 2^-(bits+1)), so that no unit coordinate is 0 or 1 (inverse CDFs are finite).
 SOBOL_BITS = 30
@@ -309,18 +314,6 @@ class UqResult:
                        summary=json.loads(str(z["summary_json"])))
 
 
-def _engine(family: str, model, sweep: _core.SweepOptions) -> Callable:
-    """evaluate(names, values, progress) on the engine for a family."""
-    if family == "dipte":
-        spec = model if model is not None else _core.ModelSpec()
-        return lambda names, values, progress: _core.evaluate_points_dipte(spec, names, values, sweep, progress)
-    if family == "mathieu":
-        if model is not None:
-            raise _core.InputError("uq: the Mathieu family takes no model (its parameters are a and q)")
-        return lambda names, values, progress: _core.evaluate_points_mathieu(names, values, sweep, progress)
-    raise _core.InputError(f"uq: family must be 'dipte' or 'mathieu', got {family!r}")
-
-
 #: UqOptions fields, accepted as keywords by probability_of_stability.
 UQ_KEYS = ("method", "samples", "scramblings", "seed", "indices", "confidence", "nearest")
 
@@ -351,7 +344,12 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
             settings.setdefault("fast", _core.mathieu_fast_options)
         sweep = _core.SweepOptions(**settings)
     distributions = _as_distributions(inputs, family)
-    engine = _engine(family, model, sweep)
+    if family == "mathieu" and model is not None:
+        raise _core.InputError("uq: the Mathieu family takes no model (its parameters are a and q)")
+
+    def engine(names, values, callback):
+        return evaluate_points(names, values, model, family, sweep, callback)
+
     fixed = dict(fixed or {})
     clash = sorted(set(fixed) & {d.name for d in distributions})
     if clash:
@@ -363,7 +361,6 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
         constant = np.broadcast_to(np.array(list(fixed.values()), dtype=float), (len(values), len(fixed)))
         return engine(list(names) + list(fixed), np.column_stack([values, constant]), callback)
 
-    from .chart import _Progress
     shown = _Progress("dipte uq", quiet, unit="points")
     callback = progress if progress is not None else shown
     start = time.perf_counter()
@@ -425,11 +422,23 @@ def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable) -
     outputs = {"hill_margin": np.abs(phi_a) - 1, "log_damped_spectral_radius": np.log(radius_a)}
     summary["rank_correlations"] = dict(zip(names, rank_correlations(values[block == 0], outputs)))
     if with_indices:
-        summary["sobol_indices"] = {}
-        per = {k: sobol_indices(r.outcome(k, 0), r.outcome(k, 1), np.array([r.outcome(k, 2 + i) for i in range(d)]),
-                                replica, conf) for k in OUTCOMES}
-        for i, name in enumerate(names):
-            summary["sobol_indices"][name] = {k: per[k][i] for k in OUTCOMES}
+        summary["sobol_indices"] = {name: {} for name in names}
+        notes = []
+        for k in OUTCOMES:
+            ab = np.concatenate([r.outcome(k, 0), r.outcome(k, 1)])
+            fewest = int(min(ab.sum(), (~ab).sum()))
+            if fewest < MIN_OUTCOME_COUNT:
+                notes.append(f"{k}: only {fewest} of {ab.size} samples of A and B on one side "
+                             f"(fewer than {MIN_OUTCOME_COUNT}): no indices")
+                for name in names:
+                    summary["sobol_indices"][name][k] = None
+                continue
+            per = sobol_indices(r.outcome(k, 0), r.outcome(k, 1), np.array([r.outcome(k, 2 + i) for i in range(d)]),
+                                replica, conf)
+            for i, name in enumerate(names):
+                summary["sobol_indices"][name][k] = per[i]
+        if notes:
+            summary["sobol_indices_note"] = "; ".join(notes)
     else:
         summary["sobol_indices"] = None
         summary["sobol_indices_note"] = (f"off: {n} samples, below {MIN_INDEX_SAMPLES}; rank correlations only"
@@ -471,8 +480,14 @@ def format_summary(summary: dict) -> str:
     lines.append(f"{summary['samples']} samples ({summary['method']}, seed {summary['seed']}), "
                  f"{summary['evaluations']} evaluations, {summary['tabulations']} tabulations, "
                  f"{summary.get('seconds', math.nan):.2f} s")
-    if summary.get("sobol_indices"):
-        ranked = sorted(summary["sobol_indices"].items(), key=lambda kv: -np.nan_to_num(kv[1]["hill_stable"]["total"][0]))
-        lines.append("total Sobol index of Hill stability: " +
-                     ", ".join(f"{name} {v['hill_stable']['total'][0]:.3f}" for name, v in ranked))
+    indices = summary.get("sobol_indices") or {}
+    for k in OUTCOMES:
+        rows = {name: v[k] for name, v in indices.items() if v.get(k)}
+        if rows:
+            ranked = sorted(rows.items(), key=lambda kv: -np.nan_to_num(kv[1]["total"][0]))
+            lines.append(f"total Sobol index of {k.replace('_', ' ')}: " +
+                         ", ".join(f"{name} {v['total'][0]:.3f} [{v['total'][1]:.3f}, {v['total'][2]:.3f}]"
+                                   for name, v in ranked))
+    if summary.get("sobol_indices_note"):
+        lines.append(f"Sobol indices: {summary['sobol_indices_note']}")
     return "\n".join(lines)

@@ -46,8 +46,7 @@ def test_mathieu_uniform_a_interval_contains_the_band_edges_answer(method):
     assert r.summary["fixed"] == {"q": 1.0}
     # Every sample kept with its result: the engine's phi at each a is the point evaluation's.
     a = r.values[:, 0]
-    direct = _core.evaluate_points_mathieu(["a", "q"], np.column_stack([a, np.ones_like(a)]),
-                                           _core.SweepOptions(fast=_core.mathieu_fast_options))
+    direct = dipte.evaluate_points(["a", "q"], np.column_stack([a, np.ones_like(a)]), family="mathieu")
     np.testing.assert_array_equal(r.results["phi"], direct["phi"])
 
 
@@ -213,7 +212,7 @@ def test_solar_activity_samples_each_have_their_profile():
     i = 5
     f107, cma = r.samples[i]
     spec = _core.ModelSpec(profile=_core.solar_profile(float(f107)))
-    one = _core.evaluate_points_dipte(spec, ["cma"], np.array([cma]))
+    one = dipte.evaluate_points(["cma"], np.array([cma]), model=spec)
     assert one["phi"][0] == r.results["phi"][i]
 
 
@@ -345,3 +344,20 @@ def test_cli_runs_writes_and_reports_errors(tmp_path, capsys):
     assert "no uncertain inputs" in capsys.readouterr().err
     assert cli.main(["uq", str(cfg), "--quiet", "--npz", str(tmp_path / "x"), "--summary", str(tmp_path / "x")]) == 1
     assert "same file" in capsys.readouterr().err
+
+
+def test_point_evaluation_equals_the_chart_bit_for_bit():
+    # The public point API on a chart's cells (shuffled) gives the chart's numbers exactly,
+    # for any thread count: one evaluator serves both.
+    chart = dipte.stability_chart([dipte.axis("cma", -4, -1, 5), dipte.axis("sigma", -0.3, 0.3, 4)])
+    cma, sigma = np.meshgrid(chart.axes["cma"], chart.axes["sigma"], indexing="ij")
+    order = np.random.default_rng(0).permutation(cma.size)
+    values = np.column_stack([cma.ravel()[order], sigma.ravel()[order]])
+    for threads in (1, 2):
+        p = dipte.evaluate_points(["cma", "sigma"], values, threads=threads)
+        for k in uq.FIELDS:
+            np.testing.assert_array_equal(p[k], getattr(chart, k).ravel()[order])
+    with pytest.raises(dipte.InputError, match=r"values must be an array of shape \(n, 2\)"):
+        dipte.evaluate_points(["cma", "sigma"], np.zeros((3, 3)))
+    with pytest.raises(dipte.InputError, match="point 1 parameter 'sigma': sigma = 2 is out of range"):
+        dipte.evaluate_points(["cma", "sigma"], np.array([[-1.0, 0.0], [-1.0, 2.0]]))
