@@ -32,17 +32,27 @@ def mathieu_stable_fraction(q: float, low: float, high: float) -> float:
 
 @pytest.mark.parametrize("method", ["sobol", "mc"])
 def test_mathieu_uniform_a_interval_contains_the_band_edges_answer(method):
-    # q = 1, a uniform on [0, 10]: the exact share from the band edges is 0.7651; the estimate's
-    # 95 % interval must contain it, and be narrow enough that a wrong classification of any
-    # band (each at least 0.003 wide in share) would show.
+    # q = 1, a uniform on [0, 10]: the exact share from the band edges is 0.76560. A 95 %
+    # interval holds it 95 % of the time, so one seed proves little: over 8 seeds at least 6
+    # intervals must hold it (with true coverage 95 %, 5 or fewer happen with probability
+    # 0.006). The mean error of the 8 runs: Monte Carlo within 4 of its standard errors,
+    # 4 sqrt(P (1 - P) / 8192) / sqrt(8) = 0.0066; Sobol within 0.0015 (its runs scatter by
+    # 0.0005, so the mean by 0.0002), small enough that misclassifying the narrowest band,
+    # (b_3, a_3) = 0.0031 of the share, would fail it.
     exact = mathieu_stable_fraction(1.0, 0.0, 10.0)
-    r = uq.probability_of_stability([uq.distribution("a", "uniform", family="mathieu", low=0.0, high=10.0)],
-                                    family="mathieu", fixed={"q": 1.0}, method=method, samples=16 * 512, seed=11)
-    p = r.probability["hill_stable"]
-    assert p["low"] <= exact <= p["high"], (p, exact)
-    assert p["high"] - p["low"] < 0.03
-    # Undamped: never asymptotically stable (|multipliers| = 1 at best).
-    assert r.probability["asymptotically_stable"]["estimate"] == 0
+    held, errors = 0, []
+    for seed in range(8):
+        r = uq.probability_of_stability([uq.distribution("a", "uniform", family="mathieu", low=0.0, high=10.0)],
+                                        family="mathieu", fixed={"q": 1.0}, method=method, samples=16 * 512,
+                                        seed=seed, indices=False)
+        p = r.probability["hill_stable"]
+        held += p["low"] <= exact <= p["high"]
+        errors.append(p["estimate"] - exact)
+        assert p["high"] - p["low"] < 0.03
+        # Undamped: never asymptotically stable (|multipliers| = 1 at best).
+        assert r.probability["asymptotically_stable"]["estimate"] == 0
+    assert held >= 6, (held, errors)
+    assert abs(np.mean(errors)) < (0.0015 if method == "sobol" else 0.0066), errors
     assert r.summary["fixed"] == {"q": 1.0}
     # Every sample kept with its result: the engine's phi at each a is the point evaluation's.
     a = r.values[:, 0]
@@ -77,10 +87,10 @@ def test_sobol_estimator_on_ishigami():
     for i in range(3):
         for key, exact in (("first", first[i]), ("total", total[i])):
             est, lo, hi = rows[i][key]
-            # The 99 % interval holds the exact index, and the estimate is within 0.02
-            # (32768 base samples: the estimators' spread here is about 0.005).
+            # The 99 % interval holds the exact index, and the estimate is within 0.01
+            # (measured over 10 seeds: errors at most 0.0027 and 0.7 interval half-widths).
             assert lo <= exact <= hi, (i, key, rows[i][key], exact)
-            assert abs(est - exact) < 0.02, (i, key, est, exact)
+            assert abs(est - exact) < 0.01, (i, key, est, exact)
 
 
 def test_indices_of_indicators_through_the_run():
@@ -88,22 +98,27 @@ def test_indices_of_indicators_through_the_run():
     # labels only; a closed-form evaluate stands in for the engine):
     #   Y1 = 1[x1 + x2 > 1]: E[Y1 | x1] = x1, V = 1/4, so S1 = S2 = (1/12)/(1/4) = 1/3,
     #        ST1 = ST2 = 1 - 1/3 = 2/3, x3 inert (S3 = ST3 = 0 exactly);
-    #   Y2 = 1[x1 > 1/2] 1[x3 > 1/2]: E[Y2 | x1] = 1[x1 > 1/2] / 2, V = 3/16, so
-    #        S1 = S3 = (1/16)/(3/16) = 1/3, ST1 = ST3 = 2/3, x2 inert.
+    #   Y2 = 1[x1 > 0.3] 1[x3 > 0.6], p = 0.7, q = 0.4 (thresholds off the dyadic grid, where
+    #        Sobol nets would integrate exactly): V = pq (1 - pq), V1 = q^2 p (1 - p),
+    #        V3 = p^2 q (1 - q), S1 = V1 / V = 1/6, S3 = V3 / V = 7/12, ST1 = 1 - S3, ST3 = 1 - S1
+    #        (two inputs: V = V1 + V3 + V13), x2 inert.
+    # Measured over 20 seeds: errors at most 0.0097 and 0.83 of the 99 % half-width.
     names = ["cma", "damping_sum", "cmq"]
     inputs = [uq.distribution(n, "uniform", low=0.0, high=1.0) for n in names]
 
     def evaluate(_, v):
         y1 = v[:, 0] + v[:, 1] > 1
-        y2 = (v[:, 0] > 0.5) & (v[:, 2] > 0.5)
+        y2 = (v[:, 0] > 0.3) & (v[:, 2] > 0.6)
         n = len(v)
         return {"phi": np.where(y1, 0.0, 2.0), "damped_spectral_radius": np.where(y2, 0.5, 2.0),
                 "error_estimate": np.zeros(n), "hill_class": np.where(y1, 0, 1).astype(np.int8),
                 "lyapunov": np.zeros(n, np.uint8)}
 
     r = uq.run(inputs, _core.UqOptions(samples=16 * 1024, seed=3, confidence=0.99), evaluate)
+    p, q = 0.7, 0.4
+    V, V1, V3 = p * q * (1 - p * q), q * q * p * (1 - p), p * p * q * (1 - q)
     exact = {"hill_stable": ([1 / 3, 1 / 3, 0], [2 / 3, 2 / 3, 0]),
-             "asymptotically_stable": ([1 / 3, 0, 1 / 3], [2 / 3, 0, 2 / 3])}
+             "asymptotically_stable": ([V1 / V, 0, V3 / V], [1 - V3 / V, 0, 1 - V1 / V])}
     for outcome, (s1, st) in exact.items():
         for i, name in enumerate(names):
             got = r.summary["sobol_indices"][name][outcome]
@@ -115,7 +130,7 @@ def test_indices_of_indicators_through_the_run():
                 else:
                     assert lo <= value <= hi and abs(est - value) < 0.03, (outcome, name, key, got[key], value)
     assert r.probability["hill_stable"]["low"] <= 0.5 <= r.probability["hill_stable"]["high"]
-    assert r.probability["asymptotically_stable"]["low"] <= 0.25 <= r.probability["asymptotically_stable"]["high"]
+    assert r.probability["asymptotically_stable"]["low"] <= p * q <= r.probability["asymptotically_stable"]["high"]
 
 
 def test_wilson_interval_against_its_formula():
