@@ -134,6 +134,7 @@ struct ProgressClock {
   const SweepProgress& progress;
   double interval;
   std::size_t total;
+  const char* what;  // "sweep" or "evaluation of points", for the message
   Clock::time_point last = Clock::now();
   // Calls progress when the interval has passed; false: cancelled.
   bool tick(std::size_t done) {
@@ -142,7 +143,9 @@ struct ProgressClock {
     return progress(done, total);
   }
   [[noreturn]] void cancel(std::size_t done) const {
-    throw Cancelled("evaluation cancelled after " + std::to_string(done) + " of " + std::to_string(total) + " points");
+    const bool chart = std::string(what) == "sweep";
+    throw Cancelled(std::string(what) + " cancelled after " + std::to_string(done) + " of " + std::to_string(total) +
+                    (chart ? " cells" : " points"));
   }
 };
 
@@ -219,9 +222,9 @@ using PointValue = std::function<double(std::size_t, std::size_t)>;
 // arrays) count against the memory limit with the step tables.
 class Evaluator {
  public:
-  Evaluator(const SystemFamily& family, const std::vector<int>& index, std::size_t count, PointValue value,
-            const SweepOptions& options, std::size_t reserved, Evaluations& r)
-      : family_(family), index_(index), count_(count), value_(std::move(value)), options_(options), r_(r),
+  Evaluator(const char* what, const SystemFamily& family, const std::vector<int>& index, std::size_t count,
+            PointValue value, const SweepOptions& options, std::size_t reserved, Evaluations& r)
+      : what_(what), family_(family), index_(index), count_(count), value_(std::move(value)), options_(options), r_(r),
         unset_(family.unset()), fast_(options.path == SweepPath::fast),
         budget_(std::max(0.0, static_cast<double>(options.max_memory_bytes) - static_cast<double>(reserved))) {}
 
@@ -263,7 +266,7 @@ class Evaluator {
     }
     r_.tabulations = groups.size();
 
-    ProgressClock clock{progress, options_.progress_interval, count_};
+    ProgressClock clock{progress, options_.progress_interval, count_, what_};
     std::atomic<std::size_t> done{0};
     std::vector<std::pair<std::size_t, std::size_t>> small;
     for (const auto& g : groups) {
@@ -382,6 +385,7 @@ class Evaluator {
     });
   }
 
+  const char* what_;
   const SystemFamily& family_;
   const std::vector<int>& index_;
   std::size_t count_;
@@ -405,7 +409,7 @@ ChartResult sweep(const SystemFamily& family, const std::vector<SweepAxis>& axes
   ChartResult r;
   r.axes = axes;
   r.shape = shape;
-  Evaluator(family, index, ix.cells(),
+  Evaluator("sweep", family, index, ix.cells(),
             [&axes, &ix](std::size_t cell, std::size_t k) { return axes[k].values[ix.index(cell, k)]; }, options,
             chart_bytes(ix.cells()), r)
       .run(progress);
@@ -433,16 +437,22 @@ PointsResult evaluate_points(const SystemFamily& family, const std::vector<std::
   if (bytes > static_cast<long double>(options.max_memory_bytes)) {
     refuse_memory(kind + " points", static_cast<double>(n), static_cast<double>(bytes), options.max_memory_bytes);
   }
+  static const std::string quick = "points";  // no message built per value unless one is bad
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < k; ++j) {
-      family.check(index[j], values[i * k + j], "point " + std::to_string(i) + " parameter '" + names[j] + "'");
+      try {
+        family.check(index[j], values[i * k + j], quick);
+      } catch (const InputError&) {  // again, naming the point
+        family.check(index[j], values[i * k + j], "point " + std::to_string(i) + " parameter '" + names[j] + "'");
+        throw;
+      }
     }
   }
   PointsResult r;
   r.names = names;
   r.values = values;
   const double* data = r.values.data();
-  Evaluator(family, index, n, [data, k](std::size_t point, std::size_t j) { return data[point * k + j]; }, options,
+  Evaluator("evaluation of points", family, index, n, [data, k](std::size_t point, std::size_t j) { return data[point * k + j]; }, options,
             points_bytes(n, k), r)
       .run(progress);
   return r;
