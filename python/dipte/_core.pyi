@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'TabulatedSystem', 'Vehicle', 'chart_bytes', 'chart_spec', 'check_config', 'config_keys', 'config_profile', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'held_out_times', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_pitch', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_system', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'held_out_times', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     pass
 class InputError(Error, ValueError):
@@ -1156,6 +1156,33 @@ class DipteChartSpec:
     @property
     def threads(self) -> int:
         ...
+class SweepOptions:
+    """
+    How charts and point lists are computed (the [sweep] options).
+    """
+    def __init__(self, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+        ...
+    @property
+    def boundary_tolerance(self) -> float:
+        ...
+    @property
+    def cvode(self) -> IntegratorOptions:
+        ...
+    @property
+    def fast(self) -> FastOptions:
+        ...
+    @property
+    def max_memory_bytes(self) -> int:
+        ...
+    @property
+    def path(self) -> str:
+        ...
+    @property
+    def progress_interval(self) -> float:
+        ...
+    @property
+    def threads(self) -> int:
+        ...
 class MathieuChartSpec:
     """
     A chart of x'' + (a - 2q cos 2t) x = 0.
@@ -1245,6 +1272,67 @@ class LyapunovReduction:
         ...
     @property
     def w2(self) -> float:
+        ...
+class Distribution:
+    """
+    One uncertain input: a parameter (registry name or 'f107') and its distribution (uniform: low, high; normal: mean, std; lognormal: median, log_std; truncated_normal: mean, std, low, high), in the parameter's unit. Checked against its valid range.
+    """
+    def __init__(self, name: str, distribution: str, low: typing.SupportsFloat | typing.SupportsIndex = ..., high: typing.SupportsFloat | typing.SupportsIndex = ..., mean: typing.SupportsFloat | typing.SupportsIndex = ..., std: typing.SupportsFloat | typing.SupportsIndex = ..., median: typing.SupportsFloat | typing.SupportsIndex = ..., log_std: typing.SupportsFloat | typing.SupportsIndex = ..., family: str = 'dipte') -> None:
+        """
+        family 'dipte' (registry parameters and 'f107') or 'mathieu' ('a', 'q') names what may be uncertain
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def distribution(self) -> str:
+        ...
+    @property
+    def high(self) -> float:
+        ...
+    @property
+    def log_std(self) -> float:
+        ...
+    @property
+    def low(self) -> float:
+        ...
+    @property
+    def mean(self) -> float:
+        ...
+    @property
+    def median(self) -> float:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def std(self) -> float:
+        ...
+class UqOptions:
+    """
+    How a probability run samples (see dipte.uq).
+    """
+    def __init__(self, method: str = 'sobol', samples: typing.SupportsInt | typing.SupportsIndex = 4096, scramblings: typing.SupportsInt | typing.SupportsIndex = 16, seed: typing.SupportsInt | typing.SupportsIndex = 20261215, indices: bool = True, confidence: typing.SupportsFloat | typing.SupportsIndex = 0.95, nearest: typing.SupportsInt | typing.SupportsIndex = 10) -> None:
+        ...
+    @property
+    def confidence(self) -> float:
+        ...
+    @property
+    def indices(self) -> bool:
+        ...
+    @property
+    def method(self) -> str:
+        ...
+    @property
+    def nearest(self) -> int:
+        ...
+    @property
+    def samples(self) -> int:
+        ...
+    @property
+    def scramblings(self) -> int:
+        ...
+    @property
+    def seed(self) -> int:
         ...
 class AxisConfig:
     """
@@ -1376,6 +1464,22 @@ class Config:
     def threads(self) -> int:
         ...
     @property
+    def uq_inputs(self) -> list[Distribution]:
+        """
+        [[uq.inputs]]: the uncertain inputs (Distribution list)
+        """
+    @property
+    def uq_npz(self) -> str:
+        ...
+    @property
+    def uq_options(self) -> UqOptions:
+        """
+        [uq]'s sampling options, checked (UqOptions)
+        """
+    @property
+    def uq_summary(self) -> str:
+        ...
+    @property
     def vehicle(self) -> Vehicle:
         ...
 def chart_bytes(cells: typing.SupportsInt | typing.SupportsIndex) -> int:
@@ -1385,6 +1489,10 @@ def chart_spec(config: Config) -> DipteChartSpec:
 def check_config(config: Config) -> None:
     """
     The checks that span keys (apogee >= perigee, profile loadable, altitudes inside it).
+    """
+def check_distributions(inputs: collections.abc.Sequence[Distribution], where: str = 'uq', family: str = 'dipte') -> None:
+    """
+    InputError unless every distribution is valid and no parameter is named twice.
     """
 def config_keys() -> list[tuple[str, str]]:
     ...
@@ -1399,6 +1507,14 @@ def ellipj(u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], m: typing
 def ellipk(m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
     """
     Complete elliptic integral K(m), parameter m = k^2 in [0, 1).
+    """
+def evaluate_points_dipte(model: ModelSpec, names: collections.abc.Sequence[str], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], options: SweepOptions = ..., progress: typing.Any = None) -> dict:
+    """
+    Floquet analysis of a DiPTE model at a list of points: values of shape (n, len(names)) over registry parameters and 'f107' (solar activity [sfu], 70-250). Returns a dict of NumPy arrays of length n.
+    """
+def evaluate_points_mathieu(names: collections.abc.Sequence[str], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], options: SweepOptions = ..., progress: typing.Any = None) -> dict:
+    """
+    Mathieu x'' + (a - 2q cos 2t) x = 0 at a list of points over 'a' and 'q' (one left out is 0).
     """
 def fast_path_isa() -> str:
     """
@@ -1476,6 +1592,10 @@ def simulate_pitch(model: PitchModel, alpha0: typing.SupportsFloat | typing.Supp
     """
     Integrates the pitch equation with CVODE from times[0] (alpha0 [rad], alpha_rate0 [rad/s]).
     """
+def solar_profile(f107: typing.SupportsFloat | typing.SupportsIndex, interpolation: str = 'pchip') -> DensityProfile:
+    """
+    The density profile at F10.7 = f107 [sfu] in [70, 250]: log density interpolated linearly in F10.7 between the embedded low (70), mean (150) and high (250) profiles at their altitudes.
+    """
 def solve_kepler(mean_anomaly: typing.SupportsFloat | typing.SupportsIndex, eccentricity: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     Eccentric anomaly E [rad] solving E - e sin E = M, to full double precision.
@@ -1500,10 +1620,20 @@ def sweep_dipte(spec: DipteChartSpec, progress: typing.Any = None) -> dict:
     """
 def sweep_mathieu(spec: MathieuChartSpec, progress: typing.Any = None) -> dict:
     ...
+def sweep_options(config: Config) -> SweepOptions:
+    """
+    The engine options of [sweep] (SweepOptions).
+    """
 def sweep_system(system: PeriodicSystem, axes: collections.abc.Sequence[SweepAxis], path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None) -> dict:
     """
     A chart of any periodic system (tabulated, series, Meissner, a Python subclass) over 'stiffness_scale' (k -> s_k k) and 'damping_scale' (d -> s_d d); both 1 is the system itself.
     """
+def uncertain_parameter(name: str, family: str = 'dipte') -> Parameter:
+    """
+    The parameter an uncertain input may name: a registry parameter or 'f107' (F10.7 [sfu]).
+    """
+def uncertain_parameter_names(family: str = 'dipte') -> list[str]:
+    ...
 def velocity_direction(eccentricity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
     """
     phi_v = nu - gamma + pi/2 [rad]
@@ -1515,3 +1645,4 @@ def with_parameter(model: PitchModel, parameter: str, value: typing.SupportsFloa
 __version__: str = '0.1.0'
 earth_mu: float = 398600441500000.0
 earth_radius: float = 6378136.3
+mathieu_fast_options: FastOptions

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from ._files import atomic_target
+from ._files import atomic_write_bytes
 
 #: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
 #: 0 stable, 1 unstable, 2 period doubling, 3 boundary.
@@ -110,21 +110,18 @@ def _axis_unit(name: str) -> str:
         return "-"
 
 
-def _atomic_write(path, data: bytes) -> Path:
-    with atomic_target(path) as tmp:
-        tmp.write_bytes(data)
-    return Path(path)
+_atomic_write = atomic_write_bytes
 
 
 class _Progress:
     """Progress of a chart on stderr: a bar redrawn in place on a terminal, a plain line
     every 5 s otherwise (logs stay readable); nothing when quiet. Called by the engine
-    about every 0.2 s with (done, total) cells; returns None (never cancels)."""
+    about every 0.2 s with (done, total) cells (or another `unit`); returns None (never cancels)."""
 
     width = 30  # characters of the bar
 
-    def __init__(self, label: str, quiet: bool, stream=None):
-        self.label, self.quiet, self.start = label, quiet, time.perf_counter()
+    def __init__(self, label: str, quiet: bool, stream=None, unit: str = "cells"):
+        self.label, self.quiet, self.start, self.unit = label, quiet, time.perf_counter(), unit
         self.stream = stream or sys.stderr
         self.tty = getattr(self.stream, "isatty", lambda: False)()
         self.last_line = self.start
@@ -142,7 +139,7 @@ class _Progress:
         left = f"about {(total - done) / rate:.0f} s left" if rate > 0 else "starting"
         fill = int(self.width * done / total) if total else self.width
         bar = "#" * fill + "-" * (self.width - fill)
-        text = f"{self.label} [{bar}] {100 * done / total:5.1f} % of {total:,} cells, {elapsed:.1f} s, {left}"
+        text = f"{self.label} [{bar}] {100 * done / total:5.1f} % of {total:,} {self.unit}, {elapsed:.1f} s, {left}"
         self.stream.write(("\r" + text + " ") if self.tty else (text + "\n"))
         self.stream.flush()
         self.drawn = True
@@ -198,3 +195,34 @@ def mathieu_chart(axes=None, quiet: bool = True, **spec) -> Chart:
     if axes is not None:
         spec["axes"] = list(axes)
     return run_sweep(_core.sweep_mathieu, _core.MathieuChartSpec(**spec), "Mathieu chart", quiet)
+
+
+def evaluate_points(names, values, model=None, family: str = "dipte", options=None, progress=None,
+                    quiet: bool = True, **sweep) -> dict:
+    """The Floquet analysis at a list of points (not a grid): values of shape (n, len(names)),
+    one column per parameter (family "dipte": registry parameters and f107, solar activity
+    [sfu]; "mathieu": a and q), the others at the model's values (default: the DiPTE case).
+    options: a SweepOptions, or its fields as keywords (path, fast, cvode, boundary_tolerance,
+    max_memory_bytes, threads, progress_interval). Returns a dict of arrays of length n
+    (phi, damped_spectral_radius, error_estimate, hill_class, lyapunov) with names, values,
+    inputs, tabulations, steps_per_period, seconds and threads; the same numbers as a chart's
+    cells (docs/uq.md, "Point evaluation"). Progress on stderr unless quiet (or progress(done, total))."""
+    if options is not None and sweep:
+        raise _core.InputError(f"evaluate_points: give options= or its fields as keywords, not both (got {sorted(sweep)})")
+    if options is None:
+        if family == "mathieu":
+            sweep.setdefault("fast", _core.mathieu_fast_options)
+        options = _core.SweepOptions(**sweep)
+    shown = _Progress("points", quiet, unit="points")
+    callback = progress if progress is not None else shown
+    try:
+        if family == "dipte":
+            return _core.evaluate_points_dipte(model if model is not None else _core.ModelSpec(), list(names),
+                                               values, options, callback)
+        if family == "mathieu":
+            if model is not None:
+                raise _core.InputError("evaluate_points: the Mathieu family takes no model (its parameters are a and q)")
+            return _core.evaluate_points_mathieu(list(names), values, options, callback)
+        raise _core.InputError(f"evaluate_points: family must be 'dipte' or 'mathieu', got {family!r}")
+    finally:
+        shown.close()

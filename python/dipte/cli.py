@@ -285,6 +285,32 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_uq(args: argparse.Namespace) -> int:
+    from . import _core
+    from .uq import format_summary, from_config
+    config = config_from_args(args)
+    npz_path, summary_path = args.npz or config.uq_npz, args.summary or config.uq_summary
+    if npz_path and summary_path and os.path.realpath(npz_path) == os.path.realpath(summary_path):
+        raise _core.InputError(f"the .npz and the summary JSON are the same file '{npz_path}'")
+    for path in filter(None, (npz_path, summary_path)):
+        _check_writable(path)
+    if args.plot_dir:
+        _check_writable(os.path.join(args.plot_dir, "uq_convergence.png"))
+    result = from_config(config, quiet=args.quiet)
+    result.save(npz=npz_path or None, json_path=summary_path or None)
+    if args.plot_dir:
+        from .plots import plot_uq_convergence, plot_uq_inputs
+        for plot, name in ((plot_uq_convergence, "uq_convergence.png"), (plot_uq_inputs, "uq_inputs.png")):
+            path = os.path.join(args.plot_dir, name)
+            plot(result, path)
+            note(args, f"wrote {path}")
+    if args.json:
+        print(_json(result.summary))
+    else:
+        print(format_summary(result.summary))
+    return 0
+
+
 def _check_writable(path: str) -> None:
     """Fails before any computation if `path` cannot be written (a folder, say)."""
     import tempfile
@@ -487,6 +513,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--npz", help="write the chart as NumPy .npz (default: the configuration's output.npz)")
     p.add_argument("--plot", metavar="PNG", help="write the chart figure (2-D charts)")
 
+    p = add_command(sub, "uq", _cmd_uq, "probability of stability under uncertain inputs (docs/uq.md)",
+                    "P(Hill stable) and P(asymptotically stable) with confidence intervals over the "
+                    "configuration's [[uq.inputs]] distributions, by scrambled Sobol QMC or plain Monte Carlo "
+                    "([uq] method); a convergence record, Sobol indices, rank correlations and the samples "
+                    "nearest the boundaries. Needs scipy (pip install 'dipte[uq]').")
+    p.add_argument("--npz", help="write every sample and its result (default: the configuration's uq.npz)")
+    p.add_argument("--summary", metavar="JSON",
+                   help="write the summary as JSON (default: the configuration's uq.summary)")
+    p.add_argument("--plot-dir", metavar="DIR", help="write uq_convergence.png and uq_inputs.png here")
+
     p = add_command(sub, "analyze", _cmd_analyze, "the whole DiPTE stability report (the main job)",
                     "Orbit, fits, moments, pitch histories, Floquet result with margins, charts, sensitivity "
                     "and the paper-vs-dipte table, written to OUTDIR as report.html (self-contained), PNG "
@@ -535,6 +571,9 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:
         raise  # `dipte ... | head`: entry() ends quietly
     except OSError as exc:
+        print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
+        return 1
+    except ImportError as exc:  # an optional dependency (scipy for dipte uq): the message names the extra
         print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:

@@ -10,6 +10,8 @@ add_executable(dipte_tests
   test_pitch.cpp
   test_floquet.cpp
   test_sweep.cpp
+  test_points.cpp
+  test_uncertain.cpp
   test_gravity_gradient.cpp
   test_magnus_kernel.cpp
   test_breakpoints.cpp)
