@@ -68,6 +68,12 @@ add_library(dipte_core STATIC
   cpp/src/lyapunov.cpp
   cpp/src/config.cpp
   cpp/src/chart_io.cpp
+  cpp/src/aero/mesh.cpp
+  cpp/src/aero/shapes.cpp
+  cpp/src/aero/mass.cpp
+  cpp/src/aero/gas_surface.cpp
+  cpp/src/aero/shadowing.cpp
+  cpp/src/aero/panel_aero.cpp
   "${PROJECT_BINARY_DIR}/generated/embedded_profiles.cpp")
 add_library(dipte::core ALIAS dipte_core)
 set_target_properties(dipte_core PROPERTIES

@@ -1,0 +1,99 @@
+#include "dipte/aero/gas_surface.hpp"
+
+#include <cmath>
+
+#include "dipte/errors.hpp"
+#include "dipte/orbit.hpp"
+
+namespace dipte::aero {
+
+std::string to_string(GasSurfaceModel model) {
+  switch (model) {
+    case GasSurfaceModel::sentman: return "sentman";
+    case GasSurfaceModel::schaaf_chambre: return "schaaf_chambre";
+    case GasSurfaceModel::specular: return "specular";
+  }
+  return "?";
+}
+
+GasSurfaceModel gas_surface_model_from_string(const std::string& name) {
+  if (name == "sentman") return GasSurfaceModel::sentman;
+  if (name == "schaaf_chambre") return GasSurfaceModel::schaaf_chambre;
+  if (name == "specular") return GasSurfaceModel::specular;
+  throw InputError("gas-surface model '" + printable(name) + "' is not one of sentman, schaaf_chambre, specular");
+}
+
+double FlowConditions::thermal_speed() const { return std::sqrt(2 * gas_constant * temperature / molar_mass); }
+
+void validate(const FlowConditions& flow) {
+  require_positive(flow.speed, "flow speed [m/s]");
+  require_positive(flow.temperature, "atmospheric temperature [K]");
+  require_positive(flow.molar_mass, "molar mass [kg/mol]");
+}
+
+void validate(const GasSurface& s) {
+  const auto in_range = [](double x, double lo, double hi, const char* what) {
+    if (!(x >= lo && x <= hi)) {
+      throw InputError(std::string(what) + " must be in [" + format_value(lo) + ", " + format_value(hi) + "], got " +
+                       format_value(x));
+    }
+  };
+  in_range(s.energy_accommodation, 0, 1, "energy accommodation alpha_E");
+  in_range(s.normal_accommodation, 0, 2, "normal momentum accommodation sigma_n");
+  in_range(s.tangential_accommodation, 0, 2, "tangential momentum accommodation sigma_t");
+  require_positive(s.wall_temperature, "wall temperature [K]");
+}
+
+PanelForceLaw::PanelForceLaw(const GasSurface& surface, const FlowConditions& flow)
+    : surface_(surface), flow_(flow) {
+  validate(surface_);
+  validate(flow_);
+  wall_ratio_ = surface_.wall_temperature / flow_.temperature;
+}
+
+double PanelForceLaw::reemission_ratio(double w_squared) const {
+  if (surface_.model != GasSurfaceModel::sentman) return std::sqrt(wall_ratio_);
+  // T_i / T = m |u|^2 / (3 k_B T) = (2/3) |w|^2.
+  const double incident = 2 * w_squared / 3;
+  return std::sqrt(incident + surface_.energy_accommodation * (wall_ratio_ - incident));
+}
+
+Eigen::Vector3d PanelForceLaw::force(const Eigen::Vector3d& w, const Eigen::Vector3d& n,
+                                     Eigen::Matrix3d* jacobian) const {
+  const double a = w.dot(n);
+  if (surface_.model == GasSurfaceModel::specular) {
+    if (a <= 0) {
+      if (jacobian) jacobian->setZero();
+      return Eigen::Vector3d::Zero();
+    }
+    if (jacobian) *jacobian = -8 * a * n * n.transpose();
+    return -4 * a * a * n;
+  }
+  const bool sentman = surface_.model == GasSurfaceModel::sentman;
+  const double sigma_n = sentman ? 1 : surface_.normal_accommodation;
+  const double sigma_t = sentman ? 1 : surface_.tangential_accommodation;
+  static const double sqrt_pi = std::sqrt(pi);
+  const double e = std::exp(-a * a);
+  const double z = std::erfc(-a);  // 1 + erf(a), without cancellation when a << 0
+  const double g = e + sqrt_pi * a * z;
+  const double incident = a * e / sqrt_pi + (0.5 + a * a) * z;
+  const double tau = reemission_ratio(w.squaredNorm());
+  const double p = (2 - sigma_n) * incident + 0.5 * sigma_n * tau * g;
+  const Eigen::Vector3d wt = w - a * n;
+  if (jacobian) {
+    // dG/da = sqrt(pi) z and d(incident)/da = (2 / sqrt(pi)) G.
+    const double dp_da = (2 - sigma_n) * 2 * g / sqrt_pi + 0.5 * sigma_n * tau * sqrt_pi * z;
+    Eigen::Matrix3d jac = -dp_da * n * n.transpose();
+    if (sentman && surface_.energy_accommodation < 1) {
+      // d tau / dw = (1 - alpha_E)(2/3) w / tau.
+      const Eigen::Vector3d dtau = (1 - surface_.energy_accommodation) * (2.0 / 3) * w / tau;
+      jac -= 0.5 * sigma_n * g * n * dtau.transpose();
+    }
+    jac -= (sigma_t / sqrt_pi) *
+           (sqrt_pi * z * wt * n.transpose() + g * (Eigen::Matrix3d::Identity() - n * n.transpose()));
+    *jacobian = jac;
+  }
+  return -p * n - (sigma_t / sqrt_pi) * g * wt;
+}
+
+}  // namespace dipte::aero

@@ -1,0 +1,210 @@
+#include "dipte/aero/panel_aero.hpp"
+
+#include <cmath>
+#include <exception>
+
+#include <omp.h>
+
+#include "dipte/errors.hpp"
+#include "dipte/orbit.hpp"
+
+namespace dipte::aero {
+
+void validate(const AeroOptions& options) {
+  require_positive(options.reference_area, "reference area S [m^2]");
+  require_positive(options.reference_length, "reference length l [m]");
+  if (!options.center_of_mass.allFinite()) throw InputError("centre of mass [m] must be finite");
+  validate(options.surface);
+  validate(options.flow);
+}
+
+PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
+    : mesh_(std::move(mesh)), options_(std::move(options)), law_(options_.surface, options_.flow) {
+  validate(options_);
+  panels_ = mesh_.panels();
+  if (options_.ray_cast_shadows) bvh_ = std::make_shared<const Bvh>(mesh_);
+  speed_ratio_ = options_.flow.speed_ratio();
+}
+
+Eigen::Vector3d PanelAero::flow_direction(double alpha) const {
+  return Eigen::Vector3d(std::cos(alpha), 0, std::sin(alpha));
+}
+
+std::vector<std::uint8_t> PanelAero::shadow(double alpha) const {
+  require_finite(alpha, "angle of attack alpha [rad]");
+  if (!bvh_) return std::vector<std::uint8_t>(panels_.size(), 0);
+  return shadow_mask(*bvh_, panels_, flow_direction(alpha));
+}
+
+AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const {
+  require_finite(alpha, "angle of attack alpha [rad]");
+  require_finite(pitch_rate, "non-dimensional pitch rate q_hat");
+  const Eigen::Vector3d u = flow_direction(alpha);
+  const std::vector<std::uint8_t> hidden = shadow(alpha);
+  const double s = speed_ratio_, l = options_.reference_length;
+  const Eigen::Vector3d w0 = s * u;
+  // d w / d alpha for every panel, and d w / d q_hat = (2 s / l) e_y x r.
+  const Eigen::Vector3d dw_dalpha(-s * std::sin(alpha), 0, s * std::cos(alpha));
+  const double rate_scale = 2 * s / l;
+  const double norm = 1 / (options_.reference_area * s * s);
+  AeroPoint out;
+  out.alpha = alpha;
+  out.pitch_rate = pitch_rate;
+  Eigen::Matrix3d jac;
+  // The panel's velocity through the gas varies across it with the pitch rate, and C_mq is a
+  // quadratic in position over each face: both are integrated with the three-point rule at
+  // centroid + offset / 2 (exact for quadratics), so that C_mq does not depend on how a face is
+  // triangulated. Without a pitch rate the force is uniform over the face and one evaluation
+  // at the centroid is exact.
+  const bool uniform = pitch_rate == 0;
+  for (std::size_t k = 0; k < panels_.size(); ++k) {
+    if (hidden[k]) {
+      ++out.shadowed;
+      continue;
+    }
+    const auto c = static_cast<Eigen::Index>(k);
+    const Eigen::Vector3d rc = panels_.centroid.col(c) - options_.center_of_mass;
+    const Eigen::Vector3d n = panels_.normal.col(c);
+    const double weight = panels_.area(c) * norm;
+    if (uniform) {
+      if (!options_.back_face_flux && w0.dot(n) <= 0) continue;
+      const Eigen::Vector3d f = weight * law_.force(w0, n, derivatives ? &jac : nullptr);
+      out.force += f;
+      out.moment_vector += rc.cross(f);
+      if (derivatives) {
+        const Eigen::Vector3d fa = weight * (jac * dw_dalpha);
+        out.moment_slope += rc.z() * fa.x() - rc.x() * fa.z();
+        for (int i = 0; i < 3; ++i) {
+          const Eigen::Vector3d r = rc + 0.5 * panels_.corner_offset.block<3, 1>(3 * i, c);
+          const Eigen::Vector3d ey_r(r.z(), 0, -r.x());  // e_y x r
+          // e_y . (r x J e_y x r) = (e_y x r) . J (e_y x r)
+          out.pitch_damping += (weight * rate_scale / 3) * ey_r.dot(jac * ey_r);
+        }
+      }
+      continue;
+    }
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d r = rc + 0.5 * panels_.corner_offset.block<3, 1>(3 * i, c);
+      const Eigen::Vector3d ey_r(r.z(), 0, -r.x());
+      const Eigen::Vector3d w = w0 + (pitch_rate * rate_scale) * ey_r;
+      if (!options_.back_face_flux && w.dot(n) <= 0) continue;
+      const Eigen::Vector3d f = (weight / 3) * law_.force(w, n, derivatives ? &jac : nullptr);
+      out.force += f;
+      out.moment_vector += r.cross(f);
+      if (derivatives) {
+        const Eigen::Vector3d fa = (weight / 3) * (jac * dw_dalpha);
+        out.moment_slope += r.z() * fa.x() - r.x() * fa.z();
+        out.pitch_damping += (weight * rate_scale / 3) * ey_r.dot(jac * ey_r);
+      }
+    }
+  }
+  out.moment_vector /= l;
+  out.moment_slope /= l;
+  out.pitch_damping /= l;
+  out.drag = -out.force.dot(u);
+  out.lift = out.force.dot(Eigen::Vector3d(u.z(), 0, -u.x()));
+  out.moment = out.moment_vector.y();
+  return out;
+}
+
+AeroCurve PanelAero::curve(const Eigen::VectorXd& alpha, bool derivatives, int threads) const {
+  if (threads < 0) throw InputError("threads must be >= 0 (0: all), got " + std::to_string(threads));
+  const int team = threads == 0 ? omp_get_max_threads() : threads;
+  for (Eigen::Index i = 0; i < alpha.size(); ++i) require_finite(alpha(i), "angle of attack alpha [rad]");
+  const Eigen::Index n = alpha.size();
+  AeroCurve c;
+  c.alpha = alpha;
+  c.drag.resize(n);
+  c.lift.resize(n);
+  c.moment.resize(n);
+  c.moment_slope.resize(n);
+  c.pitch_damping.resize(n);
+  c.force.resize(3, n);
+  c.moment_vector.resize(3, n);
+  c.shadowed.resize(n);
+  std::exception_ptr error;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(team)
+  for (Eigen::Index i = 0; i < n; ++i) {
+    try {
+      const AeroPoint p = at(alpha(i), 0, derivatives);
+      c.drag(i) = p.drag;
+      c.lift(i) = p.lift;
+      c.moment(i) = p.moment;
+      c.moment_slope(i) = p.moment_slope;
+      c.pitch_damping(i) = p.pitch_damping;
+      c.force.col(i) = p.force;
+      c.moment_vector.col(i) = p.moment_vector;
+      c.shadowed(i) = p.shadowed;
+    } catch (...) {
+#pragma omp critical(dipte_aero_curve_error)
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  return c;
+}
+
+std::vector<Trim> PanelAero::trims(const AeroCurve& curve) const {
+  std::vector<Trim> out;
+  const Eigen::Index n = curve.alpha.size();
+  const bool full_circle = n > 1 && std::abs(curve.alpha(n - 1) - curve.alpha(0) - 2 * pi) < 1e-12;
+  const auto moment = [&](double a) { return at(a, 0, false).moment; };
+  const auto add = [&](double a, bool stable) {
+    const AeroPoint p = at(a);
+    out.push_back({a, p.moment_slope, p.pitch_damping, stable});
+  };
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double m = curve.moment(i);
+    if (m == 0) {
+      if (full_circle && i == n - 1 && curve.moment(0) == 0) break;
+      // Stable when C_m goes from > 0 below to < 0 above; at an end, the slope decides.
+      const double below = i > 0 ? curve.moment(i - 1) : -curve.moment_slope(i);
+      const double above = i + 1 < n ? curve.moment(i + 1) : curve.moment_slope(i);
+      add(curve.alpha(i), below > 0 && above < 0);
+      continue;
+    }
+    if (i + 1 >= n) break;
+    const double m1 = curve.moment(i + 1);
+    if (m1 == 0 || (m > 0) == (m1 > 0)) continue;
+    // Regula falsi with the Illinois modification: converges superlinearly and keeps the bracket.
+    double a0 = curve.alpha(i), a1 = curve.alpha(i + 1), f0 = m, f1 = m1;
+    int side = 0;
+    double a = a0;
+    for (int it = 0; it < 200 && a1 - a0 > 1e-10; ++it) {
+      a = (a0 * f1 - a1 * f0) / (f1 - f0);
+      if (!(a > a0 && a < a1)) a = 0.5 * (a0 + a1);
+      const double f = moment(a);
+      if (f == 0) {
+        a0 = a1 = a;
+        break;
+      }
+      if ((f > 0) == (f0 > 0)) {
+        a0 = a, f0 = f;
+        if (side == -1) f1 *= 0.5;
+        side = -1;
+      } else {
+        a1 = a, f1 = f;
+        if (side == +1) f0 *= 0.5;
+        side = +1;
+      }
+    }
+    add(std::abs(f0) < std::abs(f1) ? a0 : a1, m > 0);
+  }
+  return out;
+}
+
+Eigen::VectorXd PanelAero::pressure(double alpha) const {
+  const std::vector<std::uint8_t> hidden = shadow(alpha);
+  const double s = speed_ratio_;
+  const Eigen::Vector3d w = s * flow_direction(alpha);
+  Eigen::VectorXd cp = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(panels_.size()));
+  for (std::size_t k = 0; k < panels_.size(); ++k) {
+    const auto c = static_cast<Eigen::Index>(k);
+    const Eigen::Vector3d n = panels_.normal.col(c);
+    if (hidden[k] || (!options_.back_face_flux && w.dot(n) <= 0)) continue;
+    cp(c) = -law_.force(w, n).dot(n) / (s * s);
+  }
+  return cp;
+}
+
+}  // namespace dipte::aero
