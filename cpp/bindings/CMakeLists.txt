@@ -8,7 +8,8 @@ pybind11_add_module(_core MODULE
   register_parameters.cpp
   register_floquet.cpp
   register_sweep.cpp
-  register_config.cpp)
+  register_config.cpp
+  register_aero.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION dipte)

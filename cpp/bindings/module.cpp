@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_floquet(m);
   dipte::bindings::register_sweep(m);
   dipte::bindings::register_config(m);
+  dipte::bindings::register_aero(m);
 }

@@ -12,4 +12,5 @@ void register_parameters(pybind11::module_& m);
 void register_floquet(pybind11::module_& m);
 void register_sweep(pybind11::module_& m);
 void register_config(pybind11::module_& m);
+void register_aero(pybind11::module_& m);
 }  // namespace dipte::bindings

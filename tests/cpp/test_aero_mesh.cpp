@@ -14,6 +14,7 @@
 #include "dipte/aero/mass.hpp"
 #include "dipte/aero/mesh.hpp"
 #include "dipte/aero/shapes.hpp"
+#include "dipte/aero/vehicle_file.hpp"
 #include "dipte/errors.hpp"
 
 using namespace dipte;
@@ -242,4 +243,36 @@ TEST(AeroMass, BoxPartsAndParallelAxes) {
   MassProperties bad = box;
   bad.inertia(1, 1) = 10;
   EXPECT_NE(message_of([&] { validate(bad); }).find("rigid body"), std::string::npos);
+}
+
+TEST(AeroVehicleFile, ExampleVehicleAndErrors) {
+  const GeometryVehicle v = load_vehicle(std::string(DIPTE_DATA_DIR) + "/vehicle_3u_rear_panels.toml");
+  // Body 12 faces x 16 squares x 2 triangles, four two-sided panels of 16 squares.
+  EXPECT_EQ(v.mesh.size(), 6u * 16 * 2 + 4u * 2 * 16 * 2);
+  EXPECT_NEAR(v.mass.mass, 4.0, 1e-15);
+  // The panels lie aft of the body: the centre of mass moves aft by 4 x 0.1 kg x their
+  // centroid's x over 4 kg, and stays on the axis by symmetry.
+  const double panel_x = -0.17 - 0.1 * std::cos(30 * 3.14159265358979323846 / 180);
+  EXPECT_NEAR(v.mass.center_of_mass.x(), 4 * 0.1 * panel_x / 4.0, 1e-15);
+  EXPECT_NEAR(v.mass.center_of_mass.y(), 0, 1e-16);
+  EXPECT_NEAR(v.mass.center_of_mass.z(), 0, 1e-16);
+  EXPECT_EQ(v.surface.model, GasSurfaceModel::sentman);
+  EXPECT_EQ(v.flow.speed, 7700.0);
+
+  const auto msg = [](const std::string& text) { return message_of([&] { parse_vehicle(text, "v.toml"); }); };
+  EXPECT_NE(msg("[[box]]\nsize_m = [1, 1]\n").find("v.toml, line 2: [[box]].size_m must be an array of 3"),
+            std::string::npos);
+  EXPECT_NE(msg("[[box]]\nsize_m = [1, 1, 1]\nmas_kg = 1\n").find("line 3: unknown key 'mas_kg' in [[box]]"),
+            std::string::npos);
+  EXPECT_NE(msg("[[box]]\nsize_m = [1, 1, 1]\n").find("no mass"), std::string::npos);
+  EXPECT_NE(msg("[flow]\nspeed_m_s = 1\n").find("no geometry"), std::string::npos);
+  EXPECT_NE(msg("[[box]]\nsize_m = [1, 1, 1]\nmass_kg = 1\n[surface]\nmodel = \"newton\"\n").find("sentman"),
+            std::string::npos);
+  EXPECT_NE(msg("[[box]\n").find("malformed TOML"), std::string::npos);
+  EXPECT_NE(msg("[rear_panels]\ncount = 4\n").find("needs a [[box]]"), std::string::npos);
+  const GeometryVehicle given =
+      parse_vehicle("[[plate]]\nedge_a_m = [0.1, 0, 0]\nedge_b_m = [0, 0.1, 0]\n[mass]\nmass_kg = 2\n"
+                    "center_of_mass_m = [0.01, 0, 0]\ninertia_kg_m2 = [0.01, 0.02, 0.02]\n");
+  EXPECT_EQ(given.mass.inertia(1, 1), 0.02);
+  EXPECT_EQ(given.mass.center_of_mass.x(), 0.01);
 }

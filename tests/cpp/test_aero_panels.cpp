@@ -409,3 +409,31 @@ TEST(AeroPanels, BadOptionsAreRefused) {
   const PanelAero ok(cubesat(false), AeroOptions{});
   EXPECT_THROW(ok.at(std::nan("")), InputError);
 }
+
+// A symmetric vehicle with rear panels trims nose first (stable) and tail first (unstable);
+// the full circle's two ends are one attitude, reported once.
+TEST(AeroPanels, TrimsOfASymmetricVehicle) {
+  AeroOptions o;
+  const PanelAero aero(cubesat(true, deg(30), 2), o);
+  const AeroCurve c = aero.curve(Eigen::VectorXd::LinSpaced(361, -pi, pi));
+  const std::vector<Trim> trims = aero.trims(c);
+  int nose = 0, tail = 0;
+  for (const Trim& t : trims) {
+    if (std::abs(t.alpha) < 1e-9) {
+      ++nose;
+      EXPECT_TRUE(t.stable);
+      EXPECT_LT(t.moment_slope, 0);
+    } else if (std::abs(std::abs(t.alpha) - pi) < 1e-9) {
+      ++tail;
+      EXPECT_FALSE(t.stable);
+      EXPECT_GT(t.moment_slope, 0);
+    } else {
+      // Any other trim has its mirror image at -alpha (C_m is odd), of the same stability.
+      bool mirrored = false;
+      for (const Trim& u : trims) mirrored |= std::abs(u.alpha + t.alpha) < 1e-8 && u.stable == t.stable;
+      EXPECT_TRUE(mirrored) << t.alpha;
+    }
+  }
+  EXPECT_EQ(nose, 1);
+  EXPECT_EQ(tail, 1);
+}

@@ -153,10 +153,14 @@ std::vector<Trim> PanelAero::trims(const AeroCurve& curve) const {
     const AeroPoint p = at(a);
     out.push_back({a, p.moment_slope, p.pitch_damping, stable});
   };
+  // C_m within 1e-12 of its largest magnitude on the curve is a zero at that angle: a symmetric
+  // body's C_m(0) and C_m(pi) are rounding noise of either sign, not sign changes.
+  const double zero = n > 0 ? 1e-12 * curve.moment.cwiseAbs().maxCoeff() : 0;
+  const auto is_zero = [&](Eigen::Index i) { return std::abs(curve.moment(i)) <= zero; };
   for (Eigen::Index i = 0; i < n; ++i) {
     const double m = curve.moment(i);
-    if (m == 0) {
-      if (full_circle && i == n - 1 && curve.moment(0) == 0) break;
+    if (is_zero(i)) {
+      if (full_circle && i == n - 1 && is_zero(0)) break;
       // Stable when C_m goes from > 0 below to < 0 above; at an end, the slope decides.
       const double below = i > 0 ? curve.moment(i - 1) : -curve.moment_slope(i);
       const double above = i + 1 < n ? curve.moment(i + 1) : curve.moment_slope(i);
@@ -165,7 +169,7 @@ std::vector<Trim> PanelAero::trims(const AeroCurve& curve) const {
     }
     if (i + 1 >= n) break;
     const double m1 = curve.moment(i + 1);
-    if (m1 == 0 || (m > 0) == (m1 > 0)) continue;
+    if (is_zero(i + 1) || (m > 0) == (m1 > 0)) continue;
     // Regula falsi with the Illinois modification: converges superlinearly and keeps the bracket.
     double a0 = curve.alpha(i), a1 = curve.alpha(i + 1), f0 = m, f1 = m1;
     int side = 0;

@@ -199,7 +199,10 @@ std::vector<std::uint8_t> shadow_mask(const Bvh& bvh, const Panels& panels, cons
   const double t_min = offset / direction.norm();
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const auto c = static_cast<Eigen::Index>(k);
-    if (panels.normal.col(c).dot(direction) <= 0) continue;
+    // Grazed to within 1e-12 rad is not facing: such a face is treated like a back face, the
+    // same on both sides of a = 0, so that sin(pi) = 1.2e-16 in doubles does not shadow one of
+    // a symmetric body's grazed faces and not its mirror image.
+    if (panels.normal.col(c).dot(direction) <= 1e-12 * direction.norm()) continue;
     // The ray starts just off the face: a ray grazing its own face would otherwise meet the
     // edge of the neighbouring face it runs into (a box's front edge at alpha -> 0).
     const Eigen::Vector3d origin = panels.centroid.col(c) + offset * panels.normal.col(c);

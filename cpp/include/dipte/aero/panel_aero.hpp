@@ -79,8 +79,9 @@ class PanelAero {
   /// each angle is summed in panel order by one thread, so the result is the same bits for any
   /// thread count. Throws InputError for threads < 0.
   AeroCurve curve(const Eigen::VectorXd& alpha, bool derivatives = true, int threads = 0) const;
-  /// Trims between successive angles of a curve where C_m changes sign or is 0, refined by
-  /// regula falsi (Illinois) to 1e-10 rad. A trim at the last angle is left out when the curve
+  /// Trims: angles of the curve where |C_m| <= 1e-12 max |C_m| (rounding noise: a symmetric
+  /// body's C_m(0)), and sign changes between successive angles refined by regula falsi
+  /// (Illinois) to 1e-10 rad. A trim at the last angle is left out when the curve
   /// spans exactly 2 pi and the first angle is one too (the same attitude).
   std::vector<Trim> trims(const AeroCurve& curve) const;
   /// Per panel at alpha [rad]: pressure coefficient C_p = -f . n / q and the shadow flag.

@@ -36,7 +36,7 @@ class Bvh {
   double extent_ = 0;
 };
 
-/// For every triangle: 1 if it faces the flow (n . direction > 0) and the ray from its centroid
+/// For every triangle: 1 if it faces the flow (n . direction > 1e-12 |direction|) and the ray from its centroid
 /// along `direction` (the vehicle's velocity in body axes) meets another triangle, else 0.
 /// The ray starts 1e-9 of the mesh extent off the face along its normal, and ignores hits
 /// closer than that (self-intersection).

@@ -1,0 +1,221 @@
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "dipte/aero/gas_surface.hpp"
+#include "dipte/aero/mass.hpp"
+#include "dipte/aero/mesh.hpp"
+#include "dipte/aero/panel_aero.hpp"
+#include "dipte/aero/shapes.hpp"
+#include "dipte/aero/vehicle_file.hpp"
+#include "register.hpp"
+
+namespace py = pybind11;
+using namespace py::literals;
+
+namespace dipte::bindings {
+
+using namespace dipte::aero;
+
+void register_aero(py::module_& parent) {
+  py::module_ m = parent.def_submodule("aero", "Aerodynamic coefficients from the geometry (docs/aero.md)");
+  m.attr("gas_constant") = gas_constant;
+
+  py::class_<TriangleMesh>(m, "TriangleMesh", "Triangle mesh in body axes [m], wound outward.")
+      .def(py::init([](const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& vertices,
+                       const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>& triangles,
+                       const std::string& source) {
+             std::vector<Eigen::Vector3d> v(static_cast<std::size_t>(vertices.rows()));
+             for (Eigen::Index i = 0; i < vertices.rows(); ++i) v[static_cast<std::size_t>(i)] = vertices.row(i);
+             std::vector<std::array<int, 3>> t(static_cast<std::size_t>(triangles.rows()));
+             for (Eigen::Index i = 0; i < triangles.rows(); ++i)
+               t[static_cast<std::size_t>(i)] = {triangles(i, 0), triangles(i, 1), triangles(i, 2)};
+             return TriangleMesh(std::move(v), std::move(t), source);
+           }),
+           "vertices"_a, "triangles"_a, "source"_a = "mesh",
+           "From an (n, 3) array of vertices [m] and an (m, 3) array of 0-based vertex indices.")
+      .def_property_readonly("vertices", [](const TriangleMesh& mesh) {
+        Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> v(static_cast<Eigen::Index>(mesh.vertices().size()), 3);
+        for (std::size_t i = 0; i < mesh.vertices().size(); ++i) v.row(static_cast<Eigen::Index>(i)) = mesh.vertices()[i];
+        return v;
+      }, "(n, 3) [m]")
+      .def_property_readonly("triangles", [](const TriangleMesh& mesh) {
+        Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> t(static_cast<Eigen::Index>(mesh.size()), 3);
+        for (std::size_t i = 0; i < mesh.size(); ++i)
+          for (int k = 0; k < 3; ++k) t(static_cast<Eigen::Index>(i), k) = mesh.triangles()[i][static_cast<std::size_t>(k)];
+        return t;
+      }, "(m, 3) 0-based vertex indices")
+      .def_property_readonly("source", &TriangleMesh::source)
+      .def("__len__", &TriangleMesh::size)
+      .def("area", &TriangleMesh::area, "surface area [m^2]")
+      .def("enclosed_volume", &TriangleMesh::enclosed_volume, "[m^3], > 0 for a closed mesh wound outward")
+      .def("bounds", &TriangleMesh::bounds, "(min, max) corners [m]")
+      .def("merged", &TriangleMesh::merged, "other"_a)
+      .def("panels", [](const TriangleMesh& mesh) {
+        const Panels p = mesh.panels();
+        return py::make_tuple(Eigen::MatrixXd(p.centroid.transpose()), Eigen::MatrixXd(p.normal.transpose()), p.area);
+      }, "(centroids (m, 3) [m], outward unit normals (m, 3), areas (m,) [m^2])");
+
+  m.def("parse_obj", &parse_obj, "text"_a, "scale"_a = 1.0, "source"_a = "OBJ text",
+        "Mesh from Wavefront OBJ text; scale converts file units to m.");
+  m.def("parse_stl", [](const py::bytes& data, double scale, const std::string& source) {
+    return parse_stl(std::string(data), scale, source);
+  }, "data"_a, "scale"_a = 1.0, "source"_a = "STL data", "Mesh from ASCII or binary STL bytes.");
+  m.def("read_mesh", &read_mesh, "path"_a, "scale"_a = 1.0, "Mesh from a .obj or .stl file.");
+
+  py::class_<Box>(m, "Box", "Solid box with edges along the body axes [m].")
+      .def(py::init([](const Eigen::Vector3d& center, const Eigen::Vector3d& size, int divisions) {
+             return Box{center, size, divisions};
+           }),
+           "center"_a = Eigen::Vector3d::Zero().eval(), "size"_a = Eigen::Vector3d(0.34, 0.1, 0.1).eval(),
+           "divisions"_a = 1)
+      .def_readonly("center", &Box::center)
+      .def_readonly("size", &Box::size)
+      .def_readonly("divisions", &Box::divisions);
+  py::class_<Plate>(m, "Plate", "Flat rectangle center + a edge_a + b edge_b, |a|, |b| <= 1/2 [m], both sides.")
+      .def(py::init([](const Eigen::Vector3d& center, const Eigen::Vector3d& edge_a, const Eigen::Vector3d& edge_b,
+                       int divisions_a, int divisions_b) {
+             return Plate{center, edge_a, edge_b, divisions_a, divisions_b};
+           }),
+           "center"_a, "edge_a"_a, "edge_b"_a, "divisions_a"_a = 1, "divisions_b"_a = 1)
+      .def_readonly("center", &Plate::center)
+      .def_readonly("edge_a", &Plate::edge_a)
+      .def_readonly("edge_b", &Plate::edge_b);
+  py::class_<RearPanels>(m, "RearPanels", "Panels hinged at the rear edges of a box's long faces.")
+      .def(py::init([](int count, double panel_length, double panel_width, double hinge_angle, int divisions) {
+             return RearPanels{count, panel_length, panel_width, hinge_angle, divisions};
+           }),
+           "count"_a = 4, "panel_length"_a = 0.2, "panel_width"_a = 0.1, "hinge_angle"_a = 0.5235987755982988,
+           "divisions"_a = 1, "lengths [m], hinge_angle [rad] (0 trails aft, pi/2 across the flow)");
+  m.def("box_mesh", &box_mesh, "box"_a);
+  m.def("plate_mesh", &plate_mesh, "plate"_a);
+  m.def("rear_panel_plates", &rear_panel_plates, "body"_a, "panels"_a);
+
+  py::class_<MassProperties>(m, "MassProperties", "Mass [kg], centre of mass [m], inertia about it [kg m^2].")
+      .def(py::init([](double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia) {
+             MassProperties p{mass, com, inertia};
+             validate(p);
+             return p;
+           }),
+           "mass"_a, "center_of_mass"_a, "inertia"_a)
+      .def_readonly("mass", &MassProperties::mass)
+      .def_readonly("center_of_mass", &MassProperties::center_of_mass)
+      .def_readonly("inertia", &MassProperties::inertia);
+  py::class_<MassPart>(m, "MassPart", "One uniform part: mass [kg], centroid [m], second central moment [m^2].")
+      .def_readonly("mass", &MassPart::mass)
+      .def_readonly("centroid", &MassPart::centroid)
+      .def_readonly("second_moment", &MassPart::second_moment);
+  m.def("solid_box_part", &solid_box_part, "box"_a, "mass"_a);
+  m.def("plate_part", &plate_part, "plate"_a, "mass"_a);
+  m.def("point_part", &point_part, "position"_a, "mass"_a);
+  m.def("solid_mesh_part", &solid_mesh_part, "mesh"_a, "mass"_a);
+  m.def("combine", &combine, "parts"_a, "Mass properties of the parts together (parallel axes).");
+  m.def("vehicle_from", &vehicle_from, "properties"_a, "reference_area"_a, "reference_length"_a,
+        "The pitch model's Vehicle: J = I_yy, I_xx, I_zz from the tensor's diagonal.");
+
+  py::class_<FlowConditions>(m, "FlowConditions", "Free-stream magnitudes.")
+      .def(py::init([](double speed, double temperature, double molar_mass) {
+             FlowConditions f{speed, temperature, molar_mass};
+             validate(f);
+             return f;
+           }),
+           "speed"_a = 7800.0, "temperature"_a = 1000.0, "molar_mass"_a = 0.016,
+           "speed [m/s], temperature [K], molar_mass [kg/mol]")
+      .def_readonly("speed", &FlowConditions::speed, "[m/s]")
+      .def_readonly("temperature", &FlowConditions::temperature, "[K]")
+      .def_readonly("molar_mass", &FlowConditions::molar_mass, "[kg/mol]")
+      .def_property_readonly("thermal_speed", &FlowConditions::thermal_speed, "sqrt(2 R T / M) [m/s]")
+      .def_property_readonly("speed_ratio", &FlowConditions::speed_ratio, "s = V / thermal_speed [-]");
+  py::class_<GasSurface>(m, "GasSurface", "Gas-surface interaction model and its coefficients.")
+      .def(py::init([](const std::string& model, double energy_accommodation, double normal_accommodation,
+                       double tangential_accommodation, double wall_temperature) {
+             GasSurface g{gas_surface_model_from_string(model), energy_accommodation, normal_accommodation,
+                          tangential_accommodation, wall_temperature};
+             validate(g);
+             return g;
+           }),
+           "model"_a = "sentman", "energy_accommodation"_a = 1.0, "normal_accommodation"_a = 1.0,
+           "tangential_accommodation"_a = 1.0, "wall_temperature"_a = 300.0,
+           "model: sentman, schaaf_chambre or specular; wall_temperature [K]")
+      .def_property_readonly("model", [](const GasSurface& g) { return to_string(g.model); })
+      .def_readonly("energy_accommodation", &GasSurface::energy_accommodation)
+      .def_readonly("normal_accommodation", &GasSurface::normal_accommodation)
+      .def_readonly("tangential_accommodation", &GasSurface::tangential_accommodation)
+      .def_readonly("wall_temperature", &GasSurface::wall_temperature, "[K]");
+
+  py::class_<AeroOptions>(m, "AeroOptions", "Reference, moment centre, flow, surface and shadowing.")
+      .def(py::init([](double reference_area, double reference_length, const Eigen::Vector3d& center_of_mass,
+                       const GasSurface& surface, const FlowConditions& flow, bool ray_cast_shadows,
+                       bool back_face_flux) {
+             AeroOptions o{reference_area, reference_length, center_of_mass, surface, flow, ray_cast_shadows,
+                           back_face_flux};
+             validate(o);
+             return o;
+           }),
+           "reference_area"_a = 0.01, "reference_length"_a = 0.1,
+           "center_of_mass"_a = Eigen::Vector3d::Zero().eval(), "surface"_a = GasSurface{},
+           "flow"_a = FlowConditions{}, "ray_cast_shadows"_a = true, "back_face_flux"_a = true)
+      .def_readonly("reference_area", &AeroOptions::reference_area, "S [m^2]")
+      .def_readonly("reference_length", &AeroOptions::reference_length, "l [m]")
+      .def_readonly("center_of_mass", &AeroOptions::center_of_mass, "[m]")
+      .def_readonly("surface", &AeroOptions::surface)
+      .def_readonly("flow", &AeroOptions::flow)
+      .def_readonly("ray_cast_shadows", &AeroOptions::ray_cast_shadows)
+      .def_readonly("back_face_flux", &AeroOptions::back_face_flux);
+
+  py::class_<AeroPoint>(m, "AeroPoint", "Coefficients at one attitude (docs/aero.md).")
+      .def_readonly("alpha", &AeroPoint::alpha, "[rad]")
+      .def_readonly("pitch_rate", &AeroPoint::pitch_rate, "q_hat = omega_y l / (2 V)")
+      .def_readonly("drag", &AeroPoint::drag, "C_D")
+      .def_readonly("lift", &AeroPoint::lift, "C_L")
+      .def_readonly("moment", &AeroPoint::moment, "C_m")
+      .def_readonly("force", &AeroPoint::force, "F / (q S) in body axes")
+      .def_readonly("moment_vector", &AeroPoint::moment_vector, "M / (q S l) in body axes")
+      .def_readonly("moment_slope", &AeroPoint::moment_slope, "dC_m/dalpha [1/rad]")
+      .def_readonly("pitch_damping", &AeroPoint::pitch_damping, "C_mq")
+      .def_readonly("shadowed", &AeroPoint::shadowed, "panels hidden by ray casting");
+  py::class_<AeroCurve>(m, "AeroCurve", "Coefficients over many angles (arrays).")
+      .def_readonly("alpha", &AeroCurve::alpha, "[rad]")
+      .def_readonly("drag", &AeroCurve::drag)
+      .def_readonly("lift", &AeroCurve::lift)
+      .def_readonly("moment", &AeroCurve::moment)
+      .def_readonly("moment_slope", &AeroCurve::moment_slope, "[1/rad]")
+      .def_readonly("pitch_damping", &AeroCurve::pitch_damping)
+      .def_property_readonly("force", [](const AeroCurve& c) { return Eigen::MatrixXd(c.force.transpose()); }, "(n, 3)")
+      .def_property_readonly("moment_vector", [](const AeroCurve& c) { return Eigen::MatrixXd(c.moment_vector.transpose()); }, "(n, 3)")
+      .def_readonly("shadowed", &AeroCurve::shadowed);
+  py::class_<Trim>(m, "Trim", "An equilibrium C_m = 0.")
+      .def_readonly("alpha", &Trim::alpha, "[rad]")
+      .def_readonly("moment_slope", &Trim::moment_slope, "C_ma [1/rad]")
+      .def_readonly("pitch_damping", &Trim::pitch_damping, "C_mq")
+      .def_readonly("stable", &Trim::stable);
+
+  py::class_<PanelAero>(m, "PanelAero", "Free-molecular panel aerodynamics of a mesh.")
+      .def(py::init<TriangleMesh, AeroOptions>(), "mesh"_a, "options"_a)
+      .def("at", &PanelAero::at, "alpha"_a, "pitch_rate"_a = 0.0, "derivatives"_a = true,
+           "at alpha [rad] and q_hat [-]")
+      .def("curve", &PanelAero::curve, "alpha"_a, "derivatives"_a = true, "threads"_a = 0,
+           py::call_guard<py::gil_scoped_release>(), "at() for every alpha [rad], in parallel")
+      .def("trims", &PanelAero::trims, "curve"_a, py::call_guard<py::gil_scoped_release>())
+      .def("pressure", &PanelAero::pressure, "alpha"_a, "C_p per panel at alpha [rad]")
+      .def("shadow", [](const PanelAero& a, double alpha) {
+        const auto s = a.shadow(alpha);
+        return py::array_t<std::uint8_t>(static_cast<py::ssize_t>(s.size()), s.data());
+      }, "alpha"_a, "1 per panel hidden by ray casting at alpha [rad]")
+      .def_property_readonly("mesh", &PanelAero::mesh)
+      .def_property_readonly("options", &PanelAero::options)
+      .def_property_readonly("speed_ratio", &PanelAero::speed_ratio);
+
+  py::class_<GeometryVehicle>(m, "GeometryVehicle", "A vehicle from a TOML description.")
+      .def_readonly("mesh", &GeometryVehicle::mesh)
+      .def_readonly("mass", &GeometryVehicle::mass)
+      .def_readonly("reference_area", &GeometryVehicle::reference_area, "S [m^2]")
+      .def_readonly("reference_length", &GeometryVehicle::reference_length, "l [m]")
+      .def_readonly("flow", &GeometryVehicle::flow)
+      .def_readonly("surface", &GeometryVehicle::surface)
+      .def_readonly("source", &GeometryVehicle::source);
+  m.def("parse_vehicle", &parse_vehicle, "text"_a, "source"_a = "vehicle");
+  m.def("load_vehicle", &load_vehicle, "path"_a);
+}
+
+}  // namespace dipte::bindings

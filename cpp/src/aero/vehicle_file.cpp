@@ -1,0 +1,236 @@
+#include "dipte/aero/vehicle_file.hpp"
+
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "detail/text_file.hpp"
+#include "dipte/aero/shapes.hpp"
+#include "dipte/errors.hpp"
+#include "dipte/orbit.hpp"
+
+namespace dipte::aero {
+namespace {
+
+// One TOML table with the keys it may have, each read once; leftovers are errors.
+class Section {
+ public:
+  Section(const toml::table& table, std::string name, std::string source, std::set<std::string> keys)
+      : table_(table), name_(std::move(name)), source_(std::move(source)) {
+    for (const auto& [key, node] : table_) {
+      const std::string k(key.str());
+      if (!keys.count(k)) {
+        std::string list;
+        for (const auto& x : keys) list += (list.empty() ? "" : ", ") + x;
+        throw InputError(where(node) + ": unknown key '" + printable(k) + "' in " + name_ + " (expected " + list + ")");
+      }
+    }
+  }
+  std::string where(const toml::node& n) const {
+    const auto line = n.source().begin.line;
+    return line > 0 ? source_ + ", line " + std::to_string(line) : source_;
+  }
+  bool has(const char* key) const { return table_.contains(key); }
+  double number(const char* key, double fallback) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return fallback;
+    if (auto v = n->value<double>()) {
+      if (!std::isfinite(*v)) throw InputError(where(*n) + ": " + name_ + "." + key + " must be finite");
+      return *v;
+    }
+    throw InputError(where(*n) + ": " + name_ + "." + key + " must be a number");
+  }
+  int integer(const char* key, int fallback) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return fallback;
+    if (auto v = n->value_exact<int64_t>()) {
+      if (*v < -1000000 || *v > 1000000) throw InputError(where(*n) + ": " + name_ + "." + key + " is out of range");
+      return static_cast<int>(*v);
+    }
+    throw InputError(where(*n) + ": " + name_ + "." + key + " must be an integer");
+  }
+  std::string text(const char* key, const std::string& fallback) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return fallback;
+    if (auto v = n->value<std::string>()) return *v;
+    throw InputError(where(*n) + ": " + name_ + "." + key + " must be a string");
+  }
+  std::vector<double> numbers(const char* key, std::size_t size) const {
+    const toml::node* n = table_.get(key);
+    if (!n) throw InputError(source_ + ": " + name_ + " needs " + key);
+    const toml::array* a = n->as_array();
+    std::vector<double> out;
+    if (a) {
+      for (const toml::node& x : *a) {
+        if (auto v = x.value<double>(); v && std::isfinite(*v)) out.push_back(*v);
+        else out.clear(), a = nullptr;
+        if (!a) break;
+      }
+    }
+    if (!a || out.size() != size) {
+      throw InputError(where(*n) + ": " + name_ + "." + key + " must be an array of " + std::to_string(size) +
+                       " finite numbers");
+    }
+    return out;
+  }
+  Eigen::Vector3d vector(const char* key) const {
+    const auto v = numbers(key, 3);
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  Eigen::Vector3d vector(const char* key, const Eigen::Vector3d& fallback) const {
+    return has(key) ? vector(key) : fallback;
+  }
+  const std::string& name() const { return name_; }
+
+ private:
+  const toml::table& table_;
+  std::string name_, source_;
+};
+
+std::vector<const toml::table*> tables(const toml::table& root, const char* key, const std::string& source) {
+  std::vector<const toml::table*> out;
+  const toml::node* n = root.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables()) {
+    throw InputError(source + ": '" + key + "' must be an array of tables ([[" + key + "]])");
+  }
+  for (const toml::node& t : *a) out.push_back(t.as_table());
+  return out;
+}
+
+const toml::table* table(const toml::table& root, const char* key, const std::string& source) {
+  const toml::node* n = root.get(key);
+  if (!n) return nullptr;
+  if (!n->as_table()) throw InputError(source + ": '" + key + "' must be a table ([" + key + "])");
+  return n->as_table();
+}
+
+}  // namespace
+
+GeometryVehicle parse_vehicle(const std::string& text, const std::string& source) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (static_cast<unsigned char>(text[i]) >= 0x80) {
+      throw InputError(source + ": byte " + std::to_string(i + 1) + " is not ASCII (a vehicle file is ASCII TOML)");
+    }
+  }
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source + ", line " + std::to_string(e.source().begin.line) + ", column " +
+                     std::to_string(e.source().begin.column) + ": malformed TOML: " + std::string(e.description()));
+  }
+  Section top(root, "the vehicle file", source,
+              {"reference", "box", "plate", "rear_panels", "point_mass", "mass", "flow", "surface", "name"});
+  GeometryVehicle v;
+  v.source = source;
+  std::vector<TriangleMesh> parts;
+  std::vector<MassPart> masses;
+  std::vector<Box> boxes;
+  const auto mass_of = [](const Section& s) {
+    const double m = s.number("mass_kg", 0);
+    if (m < 0) throw InputError(s.name() + ".mass_kg must be >= 0 (0: geometry only), got " + format_value(m));
+    return m;
+  };
+  for (const toml::table* t : tables(root, "box", source)) {
+    Section s(*t, "[[box]]", source, {"center_m", "size_m", "mass_kg", "divisions"});
+    Box b;
+    b.center = s.vector("center_m", Eigen::Vector3d::Zero());
+    b.size = s.vector("size_m");
+    b.divisions = s.integer("divisions", 1);
+    parts.push_back(box_mesh(b));
+    if (const double m = mass_of(s); m > 0) masses.push_back(solid_box_part(b, m));
+    boxes.push_back(b);
+  }
+  const auto add_plate = [&](const Plate& p, double m) {
+    parts.push_back(plate_mesh(p));
+    if (m > 0) masses.push_back(plate_part(p, m));
+  };
+  for (const toml::table* t : tables(root, "plate", source)) {
+    Section s(*t, "[[plate]]", source, {"center_m", "edge_a_m", "edge_b_m", "mass_kg", "divisions_a", "divisions_b"});
+    Plate p;
+    p.center = s.vector("center_m", Eigen::Vector3d::Zero());
+    p.edge_a = s.vector("edge_a_m");
+    p.edge_b = s.vector("edge_b_m");
+    p.divisions_a = s.integer("divisions_a", 1);
+    p.divisions_b = s.integer("divisions_b", 1);
+    add_plate(p, mass_of(s));
+  }
+  if (const toml::table* t = table(root, "rear_panels", source)) {
+    Section s(*t, "[rear_panels]", source,
+              {"count", "length_m", "width_m", "hinge_angle_deg", "mass_kg", "divisions", "body"});
+    if (boxes.empty()) throw InputError(source + ": [rear_panels] needs a [[box]] body to hinge on");
+    const int body = s.integer("body", 1);
+    if (body < 1 || body > static_cast<int>(boxes.size())) {
+      throw InputError(source + ": [rear_panels] body must be 1.." + std::to_string(boxes.size()) + " (a [[box]]), got " +
+                       std::to_string(body));
+    }
+    RearPanels rp;
+    rp.count = s.integer("count", rp.count);
+    rp.panel_length = s.number("length_m", rp.panel_length);
+    rp.panel_width = s.number("width_m", rp.panel_width);
+    rp.hinge_angle = s.number("hinge_angle_deg", rp.hinge_angle * 180 / pi) * pi / 180;
+    rp.divisions = s.integer("divisions", rp.divisions);
+    const double each = mass_of(s);
+    for (const Plate& p : rear_panel_plates(boxes[static_cast<std::size_t>(body - 1)], rp)) add_plate(p, each);
+  }
+  for (const toml::table* t : tables(root, "point_mass", source)) {
+    Section s(*t, "[[point_mass]]", source, {"position_m", "mass_kg"});
+    masses.push_back(point_part(s.vector("position_m"), s.number("mass_kg", 0)));
+  }
+  if (parts.empty()) throw InputError(source + ": no geometry (expected [[box]], [[plate]] or [rear_panels])");
+  v.mesh = parts.front();
+  for (std::size_t k = 1; k < parts.size(); ++k) v.mesh = v.mesh.merged(parts[k]);
+  v.mesh = TriangleMesh(v.mesh.vertices(), v.mesh.triangles(), source);
+
+  if (const toml::table* t = table(root, "mass", source)) {
+    Section s(*t, "[mass]", source, {"mass_kg", "center_of_mass_m", "inertia_kg_m2"});
+    v.mass.mass = s.number("mass_kg", 0);
+    v.mass.center_of_mass = s.vector("center_of_mass_m");
+    const auto i = s.numbers("inertia_kg_m2", 3);
+    v.mass.inertia = Eigen::Vector3d(i[0], i[1], i[2]).asDiagonal();
+    validate(v.mass);
+  } else {
+    if (masses.empty()) {
+      throw InputError(source + ": no mass (give parts a mass_kg > 0, or [mass] with mass_kg, center_of_mass_m "
+                                "and inertia_kg_m2)");
+    }
+    v.mass = combine(masses);
+  }
+  if (const toml::table* t = table(root, "reference", source)) {
+    Section s(*t, "[reference]", source, {"area_m2", "length_m"});
+    v.reference_area = s.number("area_m2", v.reference_area);
+    v.reference_length = s.number("length_m", v.reference_length);
+  }
+  require_positive(v.reference_area, "reference area [m^2]");
+  require_positive(v.reference_length, "reference length [m]");
+  if (const toml::table* t = table(root, "flow", source)) {
+    Section s(*t, "[flow]", source, {"speed_m_s", "temperature_k", "molar_mass_kg_mol"});
+    v.flow.speed = s.number("speed_m_s", v.flow.speed);
+    v.flow.temperature = s.number("temperature_k", v.flow.temperature);
+    v.flow.molar_mass = s.number("molar_mass_kg_mol", v.flow.molar_mass);
+  }
+  validate(v.flow);
+  if (const toml::table* t = table(root, "surface", source)) {
+    Section s(*t, "[surface]", source,
+              {"model", "energy_accommodation", "normal_accommodation", "tangential_accommodation",
+               "wall_temperature_k"});
+    v.surface.model = gas_surface_model_from_string(s.text("model", to_string(v.surface.model)));
+    v.surface.energy_accommodation = s.number("energy_accommodation", v.surface.energy_accommodation);
+    v.surface.normal_accommodation = s.number("normal_accommodation", v.surface.normal_accommodation);
+    v.surface.tangential_accommodation = s.number("tangential_accommodation", v.surface.tangential_accommodation);
+    v.surface.wall_temperature = s.number("wall_temperature_k", v.surface.wall_temperature);
+  }
+  validate(v.surface);
+  return v;
+}
+
+GeometryVehicle load_vehicle(const std::string& path) {
+  // 1 MiB: a vehicle is a page of keys.
+  return parse_vehicle(detail::read_text_file(path, std::size_t(1) << 20, "vehicle file"), printable(path, 4096));
+}
+
+}  // namespace dipte::aero
