@@ -38,3 +38,20 @@ def finite_or_none(node):
     if isinstance(node, (list, tuple)):
         return [finite_or_none(v) for v in node]
     return node
+
+
+def write_bytes(path, data: bytes) -> Path:
+    """`data` into `path`, atomically."""
+    with atomic_target(path) as tmp:
+        tmp.write_bytes(data)
+    return Path(path)
+
+
+def write_npz(path, arrays: dict) -> Path:
+    """NumPy .npz of `arrays` into `path`, atomically."""
+    import io
+
+    import numpy as np
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)
+    return write_bytes(path, buffer.getvalue())

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from ._files import atomic_target
+from ._files import write_bytes, write_npz
 
 CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
 
@@ -65,9 +65,7 @@ class Chart:
         arrays.update({f"axis_{n}": v for n, v in self.axes.items()})
         arrays["axis_names"] = np.array(list(self.axes))
         arrays["inputs_json"] = np.array(json.dumps(self.inputs))
-        buffer = io.BytesIO()
-        np.savez(buffer, **arrays)
-        return _atomic_write(path, buffer.getvalue())
+        return write_npz(path, arrays)
 
     def save_csv(self, path) -> Path:
         """CSV: one row per cell, one column per axis and per field; inputs as # comments."""
@@ -81,7 +79,7 @@ class Chart:
         cols = [g.ravel() for g in grids] + [getattr(self, k).ravel() for k in FIELDS]
         for row in zip(*cols):
             writer.writerow([repr(float(x)) if isinstance(x, (float, np.floating)) else int(x) for x in row])
-        return _atomic_write(path, text.getvalue().encode())
+        return write_bytes(path, text.getvalue().encode())
 
     @classmethod
     def load_npz(cls, path) -> "Chart":
@@ -91,11 +89,6 @@ class Chart:
             return cls(axes={n: z[f"axis_{n}"] for n in names}, **{k: z[k] for k in FIELDS}, inputs=inputs,
                        error_estimate_trusted=inputs.get("error_estimate_trusted") == "true")
 
-
-def _atomic_write(path, data: bytes) -> Path:
-    with atomic_target(path) as tmp:
-        tmp.write_bytes(data)
-    return Path(path)
 
 
 class _Progress:

@@ -6,6 +6,8 @@ import json
 import os
 import sys
 
+import numpy as np
+
 from . import DensityProfile, Error, Orbit, orbit_summary
 from ._files import finite_or_none
 from .fit import density_fit_table, format_fit_table
@@ -131,6 +133,72 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     if not chart.error_estimate_trusted and chart.inputs.get("fast_error_estimate") == "true":
         print("warning: the coefficients are not known to be smooth (e.g. linear-in-log density): the error "
               "estimate may be far below the actual error; check with sweep.path = \"cvode\"", file=sys.stderr)
+    return 0
+
+
+def _cmd_aero(args: argparse.Namespace) -> int:
+    from . import aero
+    vehicle_path = args.vehicle
+    ext = os.path.splitext(vehicle_path)[1].lower()
+    mesh_only = [name for name, value in (("--scale", args.scale != 1.0), ("--mass-kg", args.mass_kg is not None),
+                                          ("--inertia-kg-m2", args.inertia_kg_m2 is not None)) if value]
+    if ext in (".obj", ".stl"):
+        vehicle = aero.mesh_vehicle(vehicle_path, scale=args.scale, center_of_mass=args.center_of_mass_m,
+                                    mass=args.mass_kg, inertia=args.inertia_kg_m2,
+                                    reference_area=args.reference_area_m2 or 0.01,
+                                    reference_length=args.reference_length_m or 0.1)
+    elif ext == ".toml":
+        if mesh_only:
+            raise Error(f"{', '.join(mesh_only)}: only for a mesh file (.obj, .stl); a vehicle file gives its own")
+        vehicle = aero.load_vehicle(vehicle_path)
+        if args.reference_area_m2:
+            vehicle.reference_area = args.reference_area_m2
+        if args.reference_length_m:
+            vehicle.reference_length = args.reference_length_m
+    else:
+        raise Error(f"vehicle '{vehicle_path}': expected a vehicle file (.toml) or a mesh (.obj, .stl)")
+    for path in filter(None, (args.npz, args.csv, args.plot, args.plot_pressure)):
+        _check_writable(path)
+    if args.alpha_step_deg <= 0 or not 360 % args.alpha_step_deg == 0:
+        raise Error(f"--alpha-step-deg {args.alpha_step_deg:g}: expected a step > 0 that divides 360")
+    alpha = np.linspace(-180.0, 180.0, int(round(360 / args.alpha_step_deg)) + 1)
+    flow = dict(speed=args.speed_m_s, temperature=args.temperature_k, molar_mass=args.molar_mass_kg_mol)
+    surface = dict(model=args.model, energy_accommodation=args.energy_accommodation,
+                   normal_accommodation=args.normal_accommodation,
+                   tangential_accommodation=args.tangential_accommodation, wall_temperature=args.wall_temperature_k)
+    common = dict(flow=flow, surface=surface, center_of_mass=args.center_of_mass_m if ext == ".toml" else None,
+                  ray_cast_shadows=not args.no_shadows, back_face_flux=not args.no_back_face_flux)
+    if not args.quiet:
+        print(f"dipte aero: {len(vehicle.mesh)} triangles, {alpha.size} angles", file=sys.stderr)
+    db = aero.aero_database(vehicle, alpha, threads=args.threads, **common)
+    if args.npz:
+        db.save_npz(args.npz)
+    if args.csv:
+        db.save_csv(args.csv)
+    if args.plot or args.plot_pressure:
+        from .plots import plot_aero_curve, plot_panel_pressure
+        if args.plot:
+            plot_aero_curve(db, args.plot)
+        if args.plot_pressure:
+            plot_panel_pressure(aero.make_panel_aero(vehicle, **common), args.pressure_alpha_deg, args.plot_pressure)
+    if args.json:
+        print(_json(db.summary()))
+        return 0
+    i = db.inputs
+    print(f"{i['source']}: {i['triangles']} triangles, S = {i['reference_area_m2']:g} m^2, "
+          f"l = {i['reference_length_m']:g} m, centre of mass {i['center_of_mass_m']} m")
+    print(f"flow: V = {i['speed_m_s']:g} m/s, T = {i['temperature_k']:g} K, M = {i['molar_mass_kg_mol']:g} kg/mol, "
+          f"speed ratio s = {i['speed_ratio']:.4f}; surface {i['gas_surface_model']}, "
+          f"alpha_E = {i['energy_accommodation']:g}, T_w = {i['wall_temperature_k']:g} K; "
+          f"shadows {'ray cast' if i['ray_cast_shadows'] else 'off'}")
+    print(f"C_ma(0) = {db.cma:.6g} /rad, C_mq(0) = {db.cmq:.6g}, C_madot = 0 (free-molecular), "
+          f"{db.alpha_deg.size} angles in {db.seconds:.3f} s")
+    for t in db.trims:
+        print(f"  trim alpha = {t['alpha_deg']:9.4f} deg  C_ma = {t['cma']:10.5g} /rad  C_mq = {t['cmq']:10.5g}  "
+              f"{'stable' if t['stable'] else 'unstable'}")
+    if vehicle.mass is not None:
+        v = vehicle.pitch_vehicle()
+        print(f"pitch model vehicle: J = {v.inertia:.6g} kg m^2, I_xx = {v.inertia_xx:.6g}, I_zz = {v.inertia_zz:.6g}")
     return 0
 
 
@@ -359,6 +427,45 @@ def build_parser() -> argparse.ArgumentParser:
                    help="output folder (default ./dipte-report)")
     p.add_argument("--quick", action="store_true", help="reduced resolution (seconds; for tests)")
     p.set_defaults(func=_cmd_analyze)
+
+    p = sub.add_parser("aero", help="free-molecular aerodynamic coefficients from the geometry (docs/aero.md)",
+                       description="C_D, C_L, C_m over alpha = -180..180 deg, trims, C_ma = dC_m/dalpha [1/rad] "
+                                   "and C_mq from a vehicle file (boxes, plates, rear panels: see "
+                                   "data/vehicle_3u_rear_panels.toml) or an OBJ/STL mesh in body axes (x along "
+                                   "the flow at alpha = 0, y the pitch axis). Flow and surface options override "
+                                   "the vehicle file's, which override the defaults.")
+    p.add_argument("vehicle", metavar="VEHICLE", help="vehicle file (.toml) or mesh (.obj, .stl)")
+    p.add_argument("--scale", type=float, default=1.0, help="mesh: metres per file unit (default 1; 0.001 for mm)")
+    p.add_argument("--center-of-mass-m", type=float, nargs=3, metavar=("X", "Y", "Z"),
+                   help="moment reference [m] (default: the vehicle's centre of mass; a mesh's enclosed centroid)")
+    p.add_argument("--mass-kg", type=float, help="mesh: mass [kg] of a uniform solid (gives the inertias)")
+    p.add_argument("--inertia-kg-m2", type=float, nargs=3, metavar=("IXX", "IYY", "IZZ"),
+                   help="mesh: principal inertias [kg m^2] (with --mass-kg and --center-of-mass-m)")
+    p.add_argument("--reference-area-m2", type=float, help="S [m^2] (default: the vehicle's, else 0.01)")
+    p.add_argument("--reference-length-m", type=float, help="l [m] (default: the vehicle's, else 0.1)")
+    p.add_argument("--model", choices=["sentman", "schaaf_chambre", "specular"],
+                   help="gas-surface interaction (default sentman)")
+    p.add_argument("--energy-accommodation", type=float, help="alpha_E, Sentman (default 1)")
+    p.add_argument("--normal-accommodation", type=float, help="sigma_n, Schaaf-Chambre (default 1)")
+    p.add_argument("--tangential-accommodation", type=float, help="sigma_t, Schaaf-Chambre (default 1)")
+    p.add_argument("--wall-temperature-k", type=float, help="T_w [K] (default 300)")
+    p.add_argument("--speed-m-s", type=float, help="V [m/s] (default 7800)")
+    p.add_argument("--temperature-k", type=float, help="atmospheric temperature T [K] (default 1000)")
+    p.add_argument("--molar-mass-kg-mol", type=float, help="mean molar mass [kg/mol] (default 0.016)")
+    p.add_argument("--alpha-step-deg", type=float, default=1.0, help="angle step [deg] dividing 360 (default 1: 361 angles)")
+    p.add_argument("--no-shadows", action="store_true", help="no ray-cast shadowing")
+    p.add_argument("--no-back-face-flux", action="store_true",
+                   help="panels facing away from the flow receive nothing (default: their thermal flux)")
+    p.add_argument("--threads", type=int, default=0, help="OpenMP threads (default 0: all)")
+    p.add_argument("--npz", help="write the aerodynamic database as NumPy .npz")
+    p.add_argument("--csv", help="write the aerodynamic database as CSV")
+    p.add_argument("--plot", metavar="PNG", help="write the C_m, C_D, C_L figure")
+    p.add_argument("--plot-pressure", metavar="PNG", help="write the panels coloured by pressure")
+    p.add_argument("--pressure-alpha-deg", type=float, default=20.0,
+                   help="alpha [deg] of --plot-pressure (default 20)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of text")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.set_defaults(func=_cmd_aero)
 
     p = sub.add_parser("config", help="the TOML configuration schema",
                        description="Prints the full default configuration with comments (units, "

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import matplotlib.cm
 import matplotlib.colors
 import numpy as np
 from matplotlib.figure import Figure
@@ -209,4 +210,67 @@ def plot_sensitivity(curves, path) -> Path:
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
     fig.suptitle("Sensitivity of the design point")
+    return save_figure(fig, path)
+
+
+def plot_aero_curve(database, path, title: str = None) -> Path:
+    """C_m (top), C_D and C_L (bottom) of an aerodynamic database over alpha [deg], the trims
+    marked (filled: stable, open: unstable) and C_ma at alpha = 0 in the title (docs/aero.md)."""
+    fig, (top, bottom) = _subplots(2, 1, figsize=(8, 7), sharex=True)
+    a = database.alpha_deg
+    top.plot(a, database.moment, "-", lw=1.2, color="C0", label="C_m")
+    top.axhline(0, color="0.5", lw=0.6)
+    for t in database.trims:
+        top.plot(t["alpha_deg"], 0, "o", ms=7, mec="k", mfc="k" if t["stable"] else "w",
+                 label=None)
+    top.set_ylabel("pitch moment C_m [-]")
+    top.grid(True, alpha=0.3)
+    cma = database.cma
+    inputs = database.inputs
+    top.set_title(title or (f"Free-molecular coefficients, s = {inputs.get('speed_ratio', float('nan')):.2f}, "
+                            f"{inputs.get('gas_surface_model', '')}; C_ma(0) = {cma:.4g} /rad "
+                            "(dots: trims, filled = stable)"), fontsize=9)
+    bottom.plot(a, database.drag, "-", lw=1.2, label="C_D")
+    bottom.plot(a, database.lift, "--", lw=1.2, label="C_L")
+    bottom.set_ylabel("force coefficients [-]")
+    bottom.set_xlabel("angle of attack alpha [deg]")
+    bottom.grid(True, alpha=0.3)
+    bottom.legend(fontsize=8)
+    bottom.set_xlim(a[0], a[-1])
+    return save_figure(fig, path)
+
+
+def plot_panel_pressure(panel_aero, alpha_deg: float, path) -> Path:
+    """The vehicle's triangles coloured by the pressure coefficient C_p [-] at alpha [deg]
+    (shadowed panels grey), the flow arrow drawn towards the vehicle, in body axes [m]."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+    alpha = np.radians(alpha_deg)
+    mesh = panel_aero.mesh
+    vertices, triangles = np.asarray(mesh.vertices), np.asarray(mesh.triangles)
+    cp = np.asarray(panel_aero.pressure(alpha))
+    shadow = np.asarray(panel_aero.shadow(alpha)).astype(bool)
+    fig = Figure(figsize=(8, 6))
+    ax = fig.add_subplot(projection="3d")
+    norm = matplotlib.colors.Normalize(vmin=0, vmax=max(float(cp.max()), 1e-12))
+    cmap = matplotlib.colormaps["viridis"]
+    colours = cmap(norm(cp))
+    colours[shadow] = (0.6, 0.6, 0.6, 1.0)
+    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+    centre, half = (lo + hi) / 2, (hi - lo).max() / 2
+    # The two sides of a thin plate coincide: drawn 0.5 % of the size apart along their
+    # normals, each side shows its own colour instead of a mosaic of both.
+    _, normals, _ = mesh.panels()
+    corners = vertices[triangles] + 0.01 * half * np.asarray(normals)[:, None, :]
+    ax.add_collection3d(Poly3DCollection(corners, facecolors=colours, edgecolors="none"))
+    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
+        setter(c - half, c + half)
+    wind = -np.array([np.cos(alpha), 0.0, np.sin(alpha)]) * half
+    start = centre - 1.8 * wind
+    ax.quiver(*start, *wind, color="r", arrow_length_ratio=0.2)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    mappable = matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap)
+    fig.colorbar(mappable, ax=ax, shrink=0.7, label="pressure coefficient C_p [-] (grey: shadowed)")
+    ax.set_title(f"Panel pressure at alpha = {alpha_deg:g} deg (red: the wind)", fontsize=9)
     return save_figure(fig, path)

@@ -247,8 +247,8 @@ TEST(AeroMass, BoxPartsAndParallelAxes) {
 
 TEST(AeroVehicleFile, ExampleVehicleAndErrors) {
   const GeometryVehicle v = load_vehicle(std::string(DIPTE_DATA_DIR) + "/vehicle_3u_rear_panels.toml");
-  // Body 12 faces x 16 squares x 2 triangles, four two-sided panels of 16 squares.
-  EXPECT_EQ(v.mesh.size(), 6u * 16 * 2 + 4u * 2 * 16 * 2);
+  // Body: 6 faces of 12 x 12 squares, 2 triangles each; four two-sided panels of 12 x 12 squares.
+  EXPECT_EQ(v.mesh.size(), 6u * 144 * 2 + 4u * 2 * 144 * 2);
   EXPECT_NEAR(v.mass.mass, 4.0, 1e-15);
   // The panels lie aft of the body: the centre of mass moves aft by 4 x 0.1 kg x their
   // centroid's x over 4 kg, and stays on the axis by symmetry.

@@ -1,0 +1,275 @@
+"""Aerodynamic coefficients from the vehicle's geometry in free-molecular flow (docs/aero.md).
+
+A vehicle is a triangle mesh in body axes (x along the flow at alpha = 0, y the pitch axis,
+z completing the triad; m) with its mass properties: from a TOML description of boxes,
+plates and rear panels (``load_vehicle``, e.g. data/vehicle_3u_rear_panels.toml) or from an
+OBJ/STL mesh (``mesh_vehicle``). ``aero_database`` computes C_D, C_L, C_m over alpha, the
+trims, C_ma = dC_m/dalpha [1/rad] and C_mq = dC_m/dq_hat (q_hat = omega_y l / (2 V)), the
+pitch model's conventions (docs/model.md); C_madot = 0 in free-molecular flow. The
+``AeroDatabase`` records every input beside the arrays and writes .npz and .csv atomically.
+Angles in degrees appear only where a name says so (``alpha_deg``).
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import _core
+from ._files import write_bytes, write_npz
+
+_aero = _core.aero
+
+#: Defaults shared with the engine (cpp/include/dipte/aero/*.hpp).
+DEFAULT_FLOW = dict(speed=7800.0, temperature=1000.0, molar_mass=0.016)
+DEFAULT_SURFACE = dict(model="sentman", energy_accommodation=1.0, normal_accommodation=1.0,
+                       tangential_accommodation=1.0, wall_temperature=300.0)
+GAS_SURFACE_MODELS = ("sentman", "schaaf_chambre", "specular")
+#: The default angle grid: -180..180 deg in 1 deg steps (361 angles).
+DEFAULT_ALPHA_DEG = np.linspace(-180.0, 180.0, 361)
+
+
+@dataclass
+class AeroVehicle:
+    """A mesh with its mass properties, reference area S [m^2] and length l [m], and the flow
+    and surface its description carries (None: the defaults)."""
+
+    mesh: _aero.TriangleMesh
+    mass: _aero.MassProperties | None
+    center_of_mass: np.ndarray
+    reference_area: float = 0.01
+    reference_length: float = 0.1
+    flow: _aero.FlowConditions | None = None
+    surface: _aero.GasSurface | None = None
+    source: str = ""
+    description: dict = field(default_factory=dict)
+
+    def pitch_vehicle(self) -> _core.Vehicle:
+        """The pitch model's Vehicle (S, l, J = I_yy, I_xx, I_zz); needs mass properties."""
+        if self.mass is None:
+            raise _core.InputError(f"{self.source}: no mass properties (give a mass for the mesh, or inertias)")
+        return _aero.vehicle_from(self.mass, self.reference_area, self.reference_length)
+
+
+def load_vehicle(path) -> AeroVehicle:
+    """A vehicle from a TOML description (boxes, plates, rear panels, point masses; see
+    data/vehicle_3u_rear_panels.toml and docs/aero.md)."""
+    path = str(path)
+    v = _aero.load_vehicle(path)
+    text = Path(path).read_text(encoding="ascii")
+    return AeroVehicle(mesh=v.mesh, mass=v.mass, center_of_mass=np.asarray(v.mass.center_of_mass),
+                       reference_area=v.reference_area, reference_length=v.reference_length,
+                       flow=v.flow, surface=v.surface, source=path, description={"vehicle_toml": text})
+
+
+def mesh_vehicle(path, scale: float = 1.0, center_of_mass=None, mass: float | None = None,
+                 inertia=None, reference_area: float = 0.01, reference_length: float = 0.1) -> AeroVehicle:
+    """A vehicle from an OBJ or STL file (file units times `scale` = m).
+
+    Mass properties: with `inertia` (principal I_xx, I_yy, I_zz [kg m^2] in body axes) and
+    `mass` [kg] as given, about `center_of_mass` [m]; with `mass` alone, a uniform solid of the
+    closed mesh; without either, none (aerodynamics only). The centre of mass defaults to the
+    enclosed solid's centroid (a closed mesh wound outward)."""
+    mesh = _aero.read_mesh(str(path), scale)
+    com = None if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)
+    props = None
+    if inertia is not None:
+        if mass is None or com is None:
+            raise _core.InputError("given inertias need the mass [kg] and the centre of mass [m] too")
+        props = _aero.MassProperties(float(mass), com, np.diag(np.asarray(inertia, dtype=float).reshape(3)))
+    elif mass is not None:
+        solid = _aero.combine([_aero.solid_mesh_part(mesh, float(mass))])
+        props = solid if com is None else _aero.MassProperties(
+            solid.mass, com, _shift_inertia(solid, com))
+    if com is None:
+        com = (np.asarray(props.center_of_mass) if props is not None
+               else np.asarray(_aero.solid_mesh_part(mesh, 1.0).centroid))
+    return AeroVehicle(mesh=mesh, mass=props, center_of_mass=com, reference_area=reference_area,
+                       reference_length=reference_length, source=str(path),
+                       description={"mesh_file": str(path), "scale": scale})
+
+
+def _shift_inertia(props, point) -> np.ndarray:
+    """Inertia about `point` [m] from the one about the centre of mass (parallel axes)."""
+    d = np.asarray(point) - np.asarray(props.center_of_mass)
+    return np.asarray(props.inertia) + props.mass * (d @ d * np.eye(3) - np.outer(d, d))
+
+
+@dataclass
+class AeroDatabase:
+    """C_D, C_L, C_m over alpha with derivatives, trims and every input (docs/aero.md).
+
+    Arrays (one value per angle): alpha_deg [deg], drag C_D, lift C_L, moment C_m,
+    moment_slope dC_m/dalpha [1/rad], pitch_damping C_mq, shadowed (panels hidden),
+    force (n, 3) = F / (q S) and moment_vector (n, 3) = M / (q S l) in body axes."""
+
+    alpha_deg: np.ndarray
+    drag: np.ndarray
+    lift: np.ndarray
+    moment: np.ndarray
+    moment_slope: np.ndarray
+    pitch_damping: np.ndarray
+    shadowed: np.ndarray
+    force: np.ndarray
+    moment_vector: np.ndarray
+    trims: list = field(default_factory=list)
+    inputs: dict = field(default_factory=dict)
+    seconds: float = float("nan")
+
+    #: Array names in the order files hold them.
+    ARRAYS = ("alpha_deg", "drag", "lift", "moment", "moment_slope", "pitch_damping", "shadowed")
+
+    @property
+    def cma(self) -> float:
+        """C_ma at alpha = 0 [1/rad] (the pitch model's small-angle coefficient), from the
+        trim there if there is one, else from the curve's point at 0; NaN without alpha = 0."""
+        for t in self.trims:
+            if abs(t["alpha_deg"]) < 1e-9:
+                return t["cma"]
+        zero = np.flatnonzero(self.alpha_deg == 0)
+        return float(self.moment_slope[zero[0]]) if zero.size else float("nan")
+
+    @property
+    def cmq(self) -> float:
+        """C_mq at alpha = 0 [-]; NaN without alpha = 0 on the grid."""
+        zero = np.flatnonzero(self.alpha_deg == 0)
+        return float(self.pitch_damping[zero[0]]) if zero.size else float("nan")
+
+    cmadot: float = 0.0  # free-molecular flow keeps no memory of the angle-of-attack rate
+
+    def as_dict(self) -> dict:
+        """Everything as plain Python (lists), for JSON."""
+        out = {k: np.asarray(getattr(self, k)).tolist() for k in self.ARRAYS}
+        out.update(force=self.force.tolist(), moment_vector=self.moment_vector.tolist(), trims=self.trims,
+                   cma=self.cma, cmq=self.cmq, cmadot=self.cmadot, inputs=self.inputs, seconds=self.seconds)
+        return out
+
+    def summary(self) -> dict:
+        """The figures a person reads: trims, C_ma, C_mq, drag at alpha = 0, inputs."""
+        zero = np.flatnonzero(self.alpha_deg == 0)
+        return dict(trims=self.trims, cma=self.cma, cmq=self.cmq, cmadot=self.cmadot,
+                    drag_at_zero=float(self.drag[zero[0]]) if zero.size else float("nan"),
+                    angles=int(self.alpha_deg.size), seconds=self.seconds, inputs=self.inputs)
+
+    def save_npz(self, path) -> Path:
+        """NumPy .npz: every array, trims and inputs as JSON text; written atomically."""
+        arrays = {k: np.asarray(getattr(self, k)) for k in self.ARRAYS}
+        arrays.update(force=self.force, moment_vector=self.moment_vector,
+                      trims_json=np.array(json.dumps(self.trims)), inputs_json=np.array(json.dumps(self.inputs)))
+        return write_npz(path, arrays)
+
+    def save_csv(self, path) -> Path:
+        """CSV: one row per angle; inputs and trims as '# key = JSON' comment lines first."""
+        text = io.StringIO()
+        for k, v in self.inputs.items():
+            text.write(f"# {k} = {json.dumps(v)}\n")
+        text.write(f"# trims = {json.dumps(self.trims)}\n")
+        writer = csv.writer(text, lineterminator="\n")
+        writer.writerow(["alpha_deg", "C_D", "C_L", "C_m", "C_ma_per_rad", "C_mq", "shadowed_panels",
+                         "C_X", "C_Y", "C_Z", "C_l", "C_m_y", "C_n"])
+        for i in range(self.alpha_deg.size):
+            writer.writerow([repr(float(getattr(self, k)[i])) for k in self.ARRAYS[:6]] +
+                            [int(self.shadowed[i])] + [repr(float(x)) for x in self.force[i]] +
+                            [repr(float(x)) for x in self.moment_vector[i]])
+        return write_bytes(path, text.getvalue().encode())
+
+    @classmethod
+    def load_npz(cls, path) -> "AeroDatabase":
+        with np.load(path) as z:
+            return cls(**{k: z[k] for k in cls.ARRAYS}, force=z["force"], moment_vector=z["moment_vector"],
+                       trims=json.loads(str(z["trims_json"])), inputs=json.loads(str(z["inputs_json"])))
+
+
+def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: dict | None = None,
+                    center_of_mass=None, ray_cast_shadows: bool = True,
+                    back_face_flux: bool = True) -> _aero.PanelAero:
+    """The engine's PanelAero for `vehicle`; `flow` and `surface` entries (the engine's
+    names: speed [m/s], temperature [K], molar_mass [kg/mol]; model, energy_accommodation,
+    normal_accommodation, tangential_accommodation, wall_temperature [K]) override the
+    vehicle's, which override the defaults."""
+    flow_values = dict(DEFAULT_FLOW)
+    if vehicle.flow is not None:
+        flow_values.update(speed=vehicle.flow.speed, temperature=vehicle.flow.temperature,
+                           molar_mass=vehicle.flow.molar_mass)
+    surface_values = dict(DEFAULT_SURFACE)
+    if vehicle.surface is not None:
+        surface_values.update({k: getattr(vehicle.surface, k) for k in DEFAULT_SURFACE})
+    flow_values.update({k: v for k, v in (flow or {}).items() if v is not None})
+    surface_values.update({k: v for k, v in (surface or {}).items() if v is not None})
+    unknown = set(flow_values) - set(DEFAULT_FLOW) | set(surface_values) - set(DEFAULT_SURFACE)
+    if unknown:
+        raise _core.InputError(f"unknown flow or surface settings {sorted(unknown)}")
+    com = vehicle.center_of_mass if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)
+    options = _aero.AeroOptions(reference_area=vehicle.reference_area, reference_length=vehicle.reference_length,
+                                center_of_mass=com, surface=_aero.GasSurface(**surface_values),
+                                flow=_aero.FlowConditions(**flow_values), ray_cast_shadows=ray_cast_shadows,
+                                back_face_flux=back_face_flux)
+    return _aero.PanelAero(vehicle.mesh, options)
+
+
+def aero_database(vehicle: AeroVehicle, alpha_deg=None, *, flow: dict | None = None,
+                  surface: dict | None = None, center_of_mass=None, ray_cast_shadows: bool = True,
+                  back_face_flux: bool = True, threads: int = 0) -> AeroDatabase:
+    """The aerodynamic database of `vehicle` over `alpha_deg` [deg] (default -180..180 in
+    361 steps), in parallel over the angles on `threads` threads (0: all)."""
+    alpha_deg = DEFAULT_ALPHA_DEG if alpha_deg is None else np.asarray(alpha_deg, dtype=float).ravel()
+    if alpha_deg.size == 0 or not np.all(np.isfinite(alpha_deg)):
+        raise _core.InputError("alpha_deg must be a non-empty array of finite angles [deg]")
+    if np.any(np.diff(alpha_deg) <= 0):
+        raise _core.InputError("alpha_deg must be strictly increasing")
+    aero = make_panel_aero(vehicle, flow=flow, surface=surface, center_of_mass=center_of_mass,
+                           ray_cast_shadows=ray_cast_shadows, back_face_flux=back_face_flux)
+    start = time.perf_counter()
+    # Whole degrees map to radians and back exactly enough that alpha = 0 stays 0 and the
+    # ends of -180..180 are pi and -pi to the last bit.
+    curve = aero.curve(np.radians(alpha_deg), True, threads)
+    trims = [dict(alpha_deg=math.degrees(t.alpha), cma=t.moment_slope, cmq=t.pitch_damping, stable=t.stable)
+             for t in aero.trims(curve)]
+    seconds = time.perf_counter() - start
+    return AeroDatabase(alpha_deg=alpha_deg, drag=np.asarray(curve.drag), lift=np.asarray(curve.lift),
+                        moment=np.asarray(curve.moment), moment_slope=np.asarray(curve.moment_slope),
+                        pitch_damping=np.asarray(curve.pitch_damping), shadowed=np.asarray(curve.shadowed),
+                        force=np.asarray(curve.force), moment_vector=np.asarray(curve.moment_vector),
+                        trims=trims, inputs=_inputs(vehicle, aero, alpha_deg, threads), seconds=seconds)
+
+
+def _inputs(vehicle: AeroVehicle, aero, alpha_deg: np.ndarray, threads: int) -> dict:
+    """Every input of a database, as JSON-ready values."""
+    o = aero.options
+    lo, hi = vehicle.mesh.bounds()
+    inputs = dict(
+        dipte_version=_core.__version__,
+        source=vehicle.source,
+        triangles=len(vehicle.mesh),
+        mesh_bounds_m=[list(map(float, lo)), list(map(float, hi))],
+        surface_area_m2=vehicle.mesh.area(),
+        reference_area_m2=o.reference_area,
+        reference_length_m=o.reference_length,
+        center_of_mass_m=list(map(float, o.center_of_mass)),
+        speed_m_s=o.flow.speed,
+        temperature_k=o.flow.temperature,
+        molar_mass_kg_mol=o.flow.molar_mass,
+        speed_ratio=aero.speed_ratio,
+        gas_surface_model=o.surface.model,
+        energy_accommodation=o.surface.energy_accommodation,
+        normal_accommodation=o.surface.normal_accommodation,
+        tangential_accommodation=o.surface.tangential_accommodation,
+        wall_temperature_k=o.surface.wall_temperature,
+        incident_temperature="T_i = m V^2 / (3 k_B)",
+        ray_cast_shadows=o.ray_cast_shadows,
+        back_face_flux=o.back_face_flux,
+        alpha_deg_first=float(alpha_deg[0]),
+        alpha_deg_last=float(alpha_deg[-1]),
+        angles=int(alpha_deg.size),
+        threads=threads,
+    )
+    if vehicle.mass is not None:
+        inputs.update(mass_kg=vehicle.mass.mass, inertia_kg_m2=np.asarray(vehicle.mass.inertia).tolist())
+    inputs.update(vehicle.description)
+    return inputs
