@@ -392,6 +392,16 @@ TEST(AeroPanels, CurveIsTheSameBitsForAnyThreadCount) {
     EXPECT_EQ(one.moment(i), aero.at(alpha(i)).moment);
   }
   EXPECT_GT(one.shadowed.maxCoeff(), 0) << "the panels shadow the body at some angles";
+  // Without derivatives the sums take the split form (sum of scalars times A n, A r x n):
+  // the same terms summed in another order, so equal to rounding.
+  const AeroCurve fast = aero.curve(alpha, false, 2);
+  for (Eigen::Index i = 0; i < alpha.size(); ++i) {
+    EXPECT_NEAR(fast.moment(i), one.moment(i), 1e-13 * (1 + std::abs(one.moment(i))));
+    EXPECT_NEAR(fast.drag(i), one.drag(i), 1e-13 * one.drag(i));
+    EXPECT_NEAR(fast.lift(i), one.lift(i), 1e-13 * (1 + std::abs(one.lift(i))));
+    EXPECT_LT((fast.moment_vector.col(i) - one.moment_vector.col(i)).norm(), 1e-13 * (1 + one.moment_vector.col(i).norm()));
+    EXPECT_EQ(fast.shadowed(i), one.shadowed(i));
+  }
   EXPECT_THROW(aero.curve(alpha, true, -1), InputError);
 }
 

@@ -58,42 +58,62 @@ double PanelForceLaw::reemission_ratio(double w_squared) const {
   return std::sqrt(incident + surface_.energy_accommodation * (wall_ratio_ - incident));
 }
 
-Eigen::Vector3d PanelForceLaw::force(const Eigen::Vector3d& w, const Eigen::Vector3d& n,
-                                     Eigen::Matrix3d* jacobian) const {
-  const double a = w.dot(n);
-  if (surface_.model == GasSurfaceModel::specular) {
-    if (a <= 0) {
-      if (jacobian) jacobian->setZero();
-      return Eigen::Vector3d::Zero();
-    }
-    if (jacobian) *jacobian = -8 * a * n * n.transpose();
-    return -4 * a * a * n;
-  }
-  const bool sentman = surface_.model == GasSurfaceModel::sentman;
-  const double sigma_n = sentman ? 1 : surface_.normal_accommodation;
-  const double sigma_t = sentman ? 1 : surface_.tangential_accommodation;
+namespace {
+
+// The scalars of phi at normal speed ratio a: G, 1 + erf a and P (with sqrt(T_r / T) = tau).
+struct Terms {
+  double g, z, p;
+};
+Terms terms(double a, double sigma_n, double tau) {
   static const double sqrt_pi = std::sqrt(pi);
   const double e = std::exp(-a * a);
   const double z = std::erfc(-a);  // 1 + erf(a), without cancellation when a << 0
   const double g = e + sqrt_pi * a * z;
   const double incident = a * e / sqrt_pi + (0.5 + a * a) * z;
+  return {g, z, (2 - sigma_n) * incident + 0.5 * sigma_n * tau * g};
+}
+
+}  // namespace
+
+PanelForceLaw::Split PanelForceLaw::split(double a, double tau) const {
+  if (surface_.model == GasSurfaceModel::specular) return {a > 0 ? -4 * a * a : 0.0, 0.0};
+  const bool sentman = surface_.model == GasSurfaceModel::sentman;
+  const double sigma_n = sentman ? 1 : surface_.normal_accommodation;
+  const double sigma_t = sentman ? 1 : surface_.tangential_accommodation;
+  const Terms t = terms(a, sigma_n, tau);
+  // -P n - (sigma_t / sqrt(pi)) G (w - a n)
+  const double shear = sigma_t * t.g / std::sqrt(pi);
+  return {-t.p + shear * a, -shear};
+}
+
+Eigen::Vector3d PanelForceLaw::force(const Eigen::Vector3d& w, const Eigen::Vector3d& n,
+                                     Eigen::Matrix3d* jacobian) const {
+  const double a = w.dot(n);
   const double tau = reemission_ratio(w.squaredNorm());
-  const double p = (2 - sigma_n) * incident + 0.5 * sigma_n * tau * g;
-  const Eigen::Vector3d wt = w - a * n;
-  if (jacobian) {
-    // dG/da = sqrt(pi) z and d(incident)/da = (2 / sqrt(pi)) G.
-    const double dp_da = (2 - sigma_n) * 2 * g / sqrt_pi + 0.5 * sigma_n * tau * sqrt_pi * z;
-    Eigen::Matrix3d jac = -dp_da * n * n.transpose();
-    if (sentman && surface_.energy_accommodation < 1) {
-      // d tau / dw = (1 - alpha_E)(2/3) w / tau.
-      const Eigen::Vector3d dtau = (1 - surface_.energy_accommodation) * (2.0 / 3) * w / tau;
-      jac -= 0.5 * sigma_n * g * n * dtau.transpose();
-    }
-    jac -= (sigma_t / sqrt_pi) *
-           (sqrt_pi * z * wt * n.transpose() + g * (Eigen::Matrix3d::Identity() - n * n.transpose()));
-    *jacobian = jac;
+  const Split f = split(a, tau);
+  if (!jacobian) return f.normal * n + f.along * w;
+  if (surface_.model == GasSurfaceModel::specular) {
+    *jacobian = a > 0 ? Eigen::Matrix3d(-8 * a * n * n.transpose()) : Eigen::Matrix3d::Zero();
+    return f.normal * n;
   }
-  return -p * n - (sigma_t / sqrt_pi) * g * wt;
+  const bool sentman = surface_.model == GasSurfaceModel::sentman;
+  const double sigma_n = sentman ? 1 : surface_.normal_accommodation;
+  const double sigma_t = sentman ? 1 : surface_.tangential_accommodation;
+  static const double sqrt_pi = std::sqrt(pi);
+  const Terms t = terms(a, sigma_n, tau);
+  const Eigen::Vector3d wt = w - a * n;
+  // dG/da = sqrt(pi) z and d(incident)/da = (2 / sqrt(pi)) G.
+  const double dp_da = (2 - sigma_n) * 2 * t.g / sqrt_pi + 0.5 * sigma_n * tau * sqrt_pi * t.z;
+  Eigen::Matrix3d jac = -dp_da * n * n.transpose();
+  if (sentman && surface_.energy_accommodation < 1) {
+    // d tau / dw = (1 - alpha_E)(2/3) w / tau.
+    const Eigen::Vector3d dtau = (1 - surface_.energy_accommodation) * (2.0 / 3) * w / tau;
+    jac -= 0.5 * sigma_n * t.g * n * dtau.transpose();
+  }
+  jac -= (sigma_t / sqrt_pi) *
+         (sqrt_pi * t.z * wt * n.transpose() + t.g * (Eigen::Matrix3d::Identity() - n * n.transpose()));
+  *jacobian = jac;
+  return f.normal * n + f.along * w;
 }
 
 }  // namespace dipte::aero

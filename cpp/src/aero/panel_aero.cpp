@@ -24,6 +24,16 @@ PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
   panels_ = mesh_.panels();
   if (options_.ray_cast_shadows) bvh_ = std::make_shared<const Bvh>(mesh_);
   speed_ratio_ = options_.flow.speed_ratio();
+  const Eigen::Index n = panels_.area.size();
+  area_normal_.resize(3, n);
+  area_arm_.resize(3, n);
+  area_arm_normal_.resize(3, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Vector3d r = panels_.centroid.col(k) - options_.center_of_mass;
+    area_normal_.col(k) = panels_.area(k) * panels_.normal.col(k);
+    area_arm_.col(k) = panels_.area(k) * r;
+    area_arm_normal_.col(k) = panels_.area(k) * r.cross(panels_.normal.col(k));
+  }
 }
 
 Eigen::Vector3d PanelAero::flow_direction(double alpha) const {
@@ -57,6 +67,29 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
   // triangulated. Without a pitch rate the force is uniform over the face and one evaluation
   // at the centroid is exact.
   const bool uniform = pitch_rate == 0;
+  if (uniform && !derivatives) {
+    // phi_k = normal_k n_k + along_k w: F = sum normal_k A_k n_k + (sum along_k A_k) w and
+    // M = sum normal_k A_k r_k x n_k + (sum along_k A_k r_k) x w, in panel order.
+    const double tau = law_.reemission_ratio(w0.squaredNorm());
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero(), arm = Eigen::Vector3d::Zero();
+    double along_area = 0;
+    for (std::size_t k = 0; k < panels_.size(); ++k) {
+      if (hidden[k]) {
+        ++out.shadowed;
+        continue;
+      }
+      const auto c = static_cast<Eigen::Index>(k);
+      const double a = w0.dot(panels_.normal.col(c));
+      if (!options_.back_face_flux && a <= 0) continue;
+      const PanelForceLaw::Split f = law_.split(a, tau);
+      force += f.normal * area_normal_.col(c);
+      moment += f.normal * area_arm_normal_.col(c);
+      along_area += f.along * panels_.area(c);
+      arm += f.along * area_arm_.col(c);
+    }
+    out.force = norm * (force + along_area * w0);
+    out.moment_vector = norm * (moment + arm.cross(w0));
+  } else {
   for (std::size_t k = 0; k < panels_.size(); ++k) {
     if (hidden[k]) {
       ++out.shadowed;
@@ -97,6 +130,7 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
         out.pitch_damping += (weight * rate_scale / 3) * ey_r.dot(jac * ey_r);
       }
     }
+  }
   }
   out.moment_vector /= l;
   out.moment_slope /= l;

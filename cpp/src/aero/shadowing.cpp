@@ -136,11 +136,13 @@ Bvh::Bvh(const TriangleMesh& mesh) {
   v0_.resize(static_cast<std::size_t>(n));
   e1_.resize(static_cast<std::size_t>(n));
   e2_.resize(static_cast<std::size_t>(n));
+  normal_.resize(static_cast<std::size_t>(n));
   for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
     const auto t = static_cast<std::size_t>(order_[k]);
     v0_[k] = mesh.vertex(t, 0);
     e1_[k] = mesh.vertex(t, 1) - v0_[k];
     e2_[k] = mesh.vertex(t, 2) - v0_[k];
+    normal_[k] = e1_[k].cross(e2_[k]);
   }
 }
 
@@ -176,6 +178,10 @@ bool Bvh::occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& directi
     for (std::int32_t k = node.first; k < node.first + node.count; ++k) {
       const auto i = static_cast<std::size_t>(k);
       if (order_[i] == skip) continue;
+      // The plane first: most triangles a ray leaving a surface meets in a leaf lie behind its
+      // origin (its own face's neighbours), and two dot products reject them.
+      const double facing = normal_[i].dot(direction);
+      if (facing == 0 || normal_[i].dot(v0_[i] - origin) / facing <= t_min) continue;
       // Moller-Trumbore in double.
       const Eigen::Vector3d p = direction.cross(e2_[i]);
       const double det = e1_[i].dot(p);
@@ -195,16 +201,18 @@ bool Bvh::occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& directi
 
 std::vector<std::uint8_t> shadow_mask(const Bvh& bvh, const Panels& panels, const Eigen::Vector3d& direction) {
   std::vector<std::uint8_t> mask(panels.size(), 0);
-  const double offset = 1e-9 * bvh.extent();
-  const double t_min = offset / direction.norm();
+  // The ray starts off the face by 4e-6 of the mesh's extent, four times the boxes' padding
+  // (Bvh::Bvh): outside the boxes that hold only its own face's triangles, so the traversal
+  // skips them, and clear of the edge of a neighbouring face that a grazing ray runs into (a
+  // box's front edge at alpha -> 0). Hits before the origin's offset are not counted.
+  const double offset = 4e-6 * bvh.extent();
+  const double t_min = 0;
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const auto c = static_cast<Eigen::Index>(k);
     // Grazed to within 1e-12 rad is not facing: such a face is treated like a back face, the
     // same on both sides of a = 0, so that sin(pi) = 1.2e-16 in doubles does not shadow one of
     // a symmetric body's grazed faces and not its mirror image.
     if (panels.normal.col(c).dot(direction) <= 1e-12 * direction.norm()) continue;
-    // The ray starts just off the face: a ray grazing its own face would otherwise meet the
-    // edge of the neighbouring face it runs into (a box's front edge at alpha -> 0).
     const Eigen::Vector3d origin = panels.centroid.col(c) + offset * panels.normal.col(c);
     mask[k] = bvh.occluded(origin, direction, t_min, static_cast<int>(k)) ? 1 : 0;
   }

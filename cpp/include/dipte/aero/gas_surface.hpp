@@ -60,6 +60,13 @@ class PanelForceLaw {
   /// d phi / d w (3 x 3). Valid for any a: a panel facing away from the flow (a < 0) still
   /// receives the molecules whose thermal speed overtakes it (zero in the specular limit).
   Eigen::Vector3d force(const Eigen::Vector3d& w, const Eigen::Vector3d& n, Eigen::Matrix3d* jacobian = nullptr) const;
+  /// phi = normal n + along w, the same force split into two scalars [-] of the normal speed
+  /// ratio a = w . n and tau = reemission_ratio(|w|^2) (the sums over many panels moving at
+  /// one w need only these).
+  struct Split {
+    double normal = 0, along = 0;
+  };
+  Split split(double a, double tau) const;
   /// sqrt(T_r / T) [-] for a panel moving at |w| relative to the gas.
   double reemission_ratio(double w_squared) const;
   const GasSurface& surface() const { return surface_; }

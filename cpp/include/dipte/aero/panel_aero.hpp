@@ -101,6 +101,8 @@ class PanelAero {
   PanelForceLaw law_;
   std::shared_ptr<const Bvh> bvh_;
   double speed_ratio_;
+  // Per panel, for the sums without pitch rate: A n, A r and A r x n, r from the centre of mass.
+  Eigen::Matrix3Xd area_normal_, area_arm_, area_arm_normal_;
 };
 
 }  // namespace dipte::aero

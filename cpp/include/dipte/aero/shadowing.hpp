@@ -32,14 +32,15 @@ class Bvh {
   };
   std::vector<Node> nodes_;
   std::vector<std::int32_t> order_;  // build order -> mesh triangle index
-  std::vector<Eigen::Vector3d> v0_, e1_, e2_;  // per triangle in build order: v0, v1 - v0, v2 - v0
+  // Per triangle in build order: v0, v1 - v0, v2 - v0 and (v1 - v0) x (v2 - v0).
+  std::vector<Eigen::Vector3d> v0_, e1_, e2_, normal_;
   double extent_ = 0;
 };
 
 /// For every triangle: 1 if it faces the flow (n . direction > 1e-12 |direction|) and the ray from its centroid
 /// along `direction` (the vehicle's velocity in body axes) meets another triangle, else 0.
-/// The ray starts 1e-9 of the mesh extent off the face along its normal, and ignores hits
-/// closer than that (self-intersection).
+/// The ray starts 4e-6 of the mesh's extent off the face along its normal (self-intersection):
+/// an occluder closer to the face than that is not seen.
 std::vector<std::uint8_t> shadow_mask(const Bvh& bvh, const Panels& panels, const Eigen::Vector3d& direction);
 
 }  // namespace dipte::aero
