@@ -53,12 +53,20 @@ def numpy_curve(centroids, normals, areas, com, alpha, s, tau, S, l, masks=None)
 
 
 def median_time(fn, repeat):
-    times, result = [], None
+    """Median wall time [s] and the result; the CPU time of all threads [s] of the median run
+    goes to CPU[fn] (a shared machine stretches wall time, much less CPU time)."""
+    runs, result = [], None
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         result = fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), result
+        runs.append((time.perf_counter() - t0, time.process_time() - c0))
+    runs.sort()
+    wall, cpu = runs[len(runs) // 2]
+    CPU.append(cpu)
+    return wall, result
+
+
+CPU: list = []
 
 
 def main():
@@ -87,16 +95,21 @@ def main():
     t_np_mask, m_mask = median_time(lambda: numpy_curve(centroids, normals, areas, v.center_of_mass, alpha,
                                                         s, tau, 0.01, 0.1, masks), args.repeat)
     scale = np.abs(c_plain.moment).max()
-    print(f"dipte, ray-cast shadows, C_m curve         : {t_shadow:8.3f} s  "
+    cpu = dict(zip(("shadow", "deriv", "plain", "np_plain", "np_mask"), CPU))
+    print("wall time [s] (CPU time of all threads [s])")
+    print(f"dipte, ray-cast shadows, C_m curve         : {t_shadow:8.3f} ({cpu['shadow']:7.3f})  "
           f"(up to {int(np.asarray(c_shadow.shadowed).max())} panels shadowed)")
-    print(f"dipte, ray-cast shadows, with C_ma and C_mq : {t_deriv:8.3f} s")
-    print(f"dipte, no shadows                           : {t_plain:8.3f} s")
-    print(f"NumPy, no shadows                           : {t_np_plain:8.3f} s  ratio {t_np_plain / t_plain:6.1f}x  "
+    print(f"dipte, ray-cast shadows, with C_ma and C_mq : {t_deriv:8.3f} ({cpu['deriv']:7.3f})")
+    print(f"dipte, no shadows                           : {t_plain:8.3f} ({cpu['plain']:7.3f})")
+    print(f"NumPy, no shadows                           : {t_np_plain:8.3f} ({cpu['np_plain']:7.3f})  "
+          f"ratio {t_np_plain / t_plain:6.1f}x  "
           f"max |dC_m| {np.abs(m_plain - c_plain.moment).max() / scale:.1e} of max |C_m|")
-    print(f"NumPy, dipte's shadow masks given (no rays) : {t_np_mask:8.3f} s  ratio {t_np_mask / t_shadow:6.1f}x "
+    print(f"NumPy, dipte's shadow masks given (no rays) : {t_np_mask:8.3f} ({cpu['np_mask']:7.3f})  "
+          f"ratio {t_np_mask / t_shadow:6.1f}x "
           f"(against dipte with its ray casting)  max |dC_m| "
           f"{np.abs(m_mask - c_shadow.moment).max() / scale:.1e} of max |C_m|")
-    print(f"target: <= 1 s for the shadowed curve on 2 cores: {'met' if t_shadow <= 1 else 'NOT met'}")
+    if len(v.mesh) >= 100_000:
+        print(f"target (100,000 triangles, shadowed curve <= 1 s on 2 cores): {'met' if t_shadow <= 1 else 'NOT met'}")
 
 
 if __name__ == "__main__":

@@ -26,7 +26,7 @@ cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_
       -DDIPTE_FUZZ=ON -DDIPTE_BUILD_TESTS=OFF -DDIPTE_BUILD_APPS=OFF >/dev/null
 cmake --build build/fuzz -j "$jobs"
 seconds="${DIPTE_FUZZ_SECONDS:-60}"
-for target in profile config; do
+for target in profile config mesh vehicle; do
   scratch="$(mktemp -d)"
   echo "fuzz_$target: ${seconds} s on tests/fuzz/corpus/$target" >&2
   # A fixed seed: CI explores the same inputs each run (a finding reproduces); longer runs vary it.

@@ -67,8 +67,7 @@ void register_aero(py::module_& parent) {
       .def(py::init([](const Eigen::Vector3d& center, const Eigen::Vector3d& size, int divisions) {
              return Box{center, size, divisions};
            }),
-           "center"_a = Eigen::Vector3d::Zero().eval(), "size"_a = Eigen::Vector3d(0.34, 0.1, 0.1).eval(),
-           "divisions"_a = 1)
+           "center"_a = Box{}.center, "size"_a = Box{}.size, "divisions"_a = Box{}.divisions)
       .def_readonly("center", &Box::center)
       .def_readonly("size", &Box::size)
       .def_readonly("divisions", &Box::divisions);
@@ -85,8 +84,9 @@ void register_aero(py::module_& parent) {
       .def(py::init([](int count, double panel_length, double panel_width, double hinge_angle, int divisions) {
              return RearPanels{count, panel_length, panel_width, hinge_angle, divisions};
            }),
-           "count"_a = 4, "panel_length"_a = 0.2, "panel_width"_a = 0.1, "hinge_angle"_a = 0.5235987755982988,
-           "divisions"_a = 1, "lengths [m], hinge_angle [rad] (0 trails aft, pi/2 across the flow)");
+           "count"_a = RearPanels{}.count, "panel_length"_a = RearPanels{}.panel_length,
+           "panel_width"_a = RearPanels{}.panel_width, "hinge_angle"_a = RearPanels{}.hinge_angle,
+           "divisions"_a = RearPanels{}.divisions, "lengths [m], hinge_angle [rad] (0 trails aft, pi/2 across the flow)");
   m.def("box_mesh", &box_mesh, "box"_a);
   m.def("plate_mesh", &plate_mesh, "plate"_a);
   m.def("rear_panel_plates", &rear_panel_plates, "body"_a, "panels"_a);
@@ -119,7 +119,8 @@ void register_aero(py::module_& parent) {
              validate(f);
              return f;
            }),
-           "speed"_a = 7800.0, "temperature"_a = 1000.0, "molar_mass"_a = 0.016,
+           "speed"_a = FlowConditions{}.speed, "temperature"_a = FlowConditions{}.temperature,
+           "molar_mass"_a = FlowConditions{}.molar_mass,
            "speed [m/s], temperature [K], molar_mass [kg/mol]")
       .def_readonly("speed", &FlowConditions::speed, "[m/s]")
       .def_readonly("temperature", &FlowConditions::temperature, "[K]")
@@ -134,8 +135,10 @@ void register_aero(py::module_& parent) {
              validate(g);
              return g;
            }),
-           "model"_a = "sentman", "energy_accommodation"_a = 1.0, "normal_accommodation"_a = 1.0,
-           "tangential_accommodation"_a = 1.0, "wall_temperature"_a = 300.0,
+           "model"_a = to_string(GasSurface{}.model), "energy_accommodation"_a = GasSurface{}.energy_accommodation,
+           "normal_accommodation"_a = GasSurface{}.normal_accommodation,
+           "tangential_accommodation"_a = GasSurface{}.tangential_accommodation,
+           "wall_temperature"_a = GasSurface{}.wall_temperature,
            "model: sentman, schaaf_chambre or specular; wall_temperature [K]")
       .def_property_readonly("model", [](const GasSurface& g) { return to_string(g.model); })
       .def_readonly("energy_accommodation", &GasSurface::energy_accommodation)
@@ -152,9 +155,10 @@ void register_aero(py::module_& parent) {
              validate(o);
              return o;
            }),
-           "reference_area"_a = 0.01, "reference_length"_a = 0.1,
-           "center_of_mass"_a = Eigen::Vector3d::Zero().eval(), "surface"_a = GasSurface{},
-           "flow"_a = FlowConditions{}, "ray_cast_shadows"_a = true, "back_face_flux"_a = true)
+           "reference_area"_a = AeroOptions{}.reference_area, "reference_length"_a = AeroOptions{}.reference_length,
+           "center_of_mass"_a = AeroOptions{}.center_of_mass, "surface"_a = GasSurface{},
+           "flow"_a = FlowConditions{}, "ray_cast_shadows"_a = AeroOptions{}.ray_cast_shadows,
+           "back_face_flux"_a = AeroOptions{}.back_face_flux)
       .def_readonly("reference_area", &AeroOptions::reference_area, "S [m^2]")
       .def_readonly("reference_length", &AeroOptions::reference_length, "l [m]")
       .def_readonly("center_of_mass", &AeroOptions::center_of_mass, "[m]")

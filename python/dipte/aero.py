@@ -26,10 +26,10 @@ from ._files import write_bytes, write_npz
 
 _aero = _core.aero
 
-#: Defaults shared with the engine (cpp/include/dipte/aero/*.hpp).
-DEFAULT_FLOW = dict(speed=7800.0, temperature=1000.0, molar_mass=0.016)
-DEFAULT_SURFACE = dict(model="sentman", energy_accommodation=1.0, normal_accommodation=1.0,
-                       tangential_accommodation=1.0, wall_temperature=300.0)
+#: The engine's defaults (cpp/include/dipte/aero/gas_surface.hpp), read from it, not repeated.
+DEFAULT_FLOW = {k: getattr(_aero.FlowConditions(), k) for k in ("speed", "temperature", "molar_mass")}
+DEFAULT_SURFACE = {k: getattr(_aero.GasSurface(), k) for k in (
+    "model", "energy_accommodation", "normal_accommodation", "tangential_accommodation", "wall_temperature")}
 GAS_SURFACE_MODELS = ("sentman", "schaaf_chambre", "specular")
 #: The default angle grid: -180..180 deg in 1 deg steps (361 angles).
 DEFAULT_ALPHA_DEG = np.linspace(-180.0, 180.0, 361)
@@ -74,7 +74,8 @@ def mesh_vehicle(path, scale: float = 1.0, center_of_mass=None, mass: float | No
 
     Mass properties: with `inertia` (principal I_xx, I_yy, I_zz [kg m^2] in body axes) and
     `mass` [kg] as given, about `center_of_mass` [m]; with `mass` alone, a uniform solid of the
-    closed mesh; without either, none (aerodynamics only). The centre of mass defaults to the
+    closed mesh (its inertia moved to `center_of_mass`, when given, by the parallel-axis
+    theorem); without either, none (aerodynamics only). The centre of mass defaults to the
     enclosed solid's centroid (a closed mesh wound outward)."""
     mesh = _aero.read_mesh(str(path), scale)
     com = None if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)

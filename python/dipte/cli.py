@@ -428,6 +428,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="reduced resolution (seconds; for tests)")
     p.set_defaults(func=_cmd_analyze)
 
+    from .aero import DEFAULT_FLOW, DEFAULT_SURFACE, GAS_SURFACE_MODELS
     p = sub.add_parser("aero", help="free-molecular aerodynamic coefficients from the geometry (docs/aero.md)",
                        description="C_D, C_L, C_m over alpha = -180..180 deg, trims, C_ma = dC_m/dalpha [1/rad] "
                                    "and C_mq from a vehicle file (boxes, plates, rear panels: see "
@@ -443,15 +444,20 @@ def build_parser() -> argparse.ArgumentParser:
                    help="mesh: principal inertias [kg m^2] (with --mass-kg and --center-of-mass-m)")
     p.add_argument("--reference-area-m2", type=float, help="S [m^2] (default: the vehicle's, else 0.01)")
     p.add_argument("--reference-length-m", type=float, help="l [m] (default: the vehicle's, else 0.1)")
-    p.add_argument("--model", choices=["sentman", "schaaf_chambre", "specular"],
-                   help="gas-surface interaction (default sentman)")
-    p.add_argument("--energy-accommodation", type=float, help="alpha_E, Sentman (default 1)")
-    p.add_argument("--normal-accommodation", type=float, help="sigma_n, Schaaf-Chambre (default 1)")
-    p.add_argument("--tangential-accommodation", type=float, help="sigma_t, Schaaf-Chambre (default 1)")
-    p.add_argument("--wall-temperature-k", type=float, help="T_w [K] (default 300)")
-    p.add_argument("--speed-m-s", type=float, help="V [m/s] (default 7800)")
-    p.add_argument("--temperature-k", type=float, help="atmospheric temperature T [K] (default 1000)")
-    p.add_argument("--molar-mass-kg-mol", type=float, help="mean molar mass [kg/mol] (default 0.016)")
+    s, f = DEFAULT_SURFACE, DEFAULT_FLOW
+    p.add_argument("--model", choices=GAS_SURFACE_MODELS,
+                   help=f"gas-surface interaction (default {s['model']})")
+    p.add_argument("--energy-accommodation", type=float,
+                   help=f"alpha_E, Sentman (default {s['energy_accommodation']:g})")
+    p.add_argument("--normal-accommodation", type=float,
+                   help=f"sigma_n, Schaaf-Chambre (default {s['normal_accommodation']:g})")
+    p.add_argument("--tangential-accommodation", type=float,
+                   help=f"sigma_t, Schaaf-Chambre (default {s['tangential_accommodation']:g})")
+    p.add_argument("--wall-temperature-k", type=float, help=f"T_w [K] (default {s['wall_temperature']:g})")
+    p.add_argument("--speed-m-s", type=float, help=f"V [m/s] (default {f['speed']:g})")
+    p.add_argument("--temperature-k", type=float,
+                   help=f"atmospheric temperature T [K] (default {f['temperature']:g})")
+    p.add_argument("--molar-mass-kg-mol", type=float, help=f"mean molar mass [kg/mol] (default {f['molar_mass']:g})")
     p.add_argument("--alpha-step-deg", type=float, default=1.0, help="angle step [deg] dividing 360 (default 1: 361 angles)")
     p.add_argument("--no-shadows", action="store_true", help="no ray-cast shadowing")
     p.add_argument("--no-back-face-flux", action="store_true",

@@ -9,8 +9,9 @@ namespace dipte::aero {
 namespace {
 
 void require_divisions(int n, const char* what) {
-  // 2000 x 2000 squares on each of six faces is 48 million triangles, beyond the mesh limit.
-  if (n < 1 || n > 2000) throw InputError(std::string(what) + " must be in 1..2000, got " + std::to_string(n));
+  // 1000 x 1000 squares on each of a box's six faces is 12 million triangles (about 0.5 GB),
+  // within the mesh limit; more would be allocated before the limit could refuse it.
+  if (n < 1 || n > 1000) throw InputError(std::string(what) + " must be in 1..1000, got " + std::to_string(n));
 }
 
 void require_finite_vector(const Eigen::Vector3d& v, const char* what) {

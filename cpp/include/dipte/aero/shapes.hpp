@@ -27,7 +27,7 @@ struct Plate {
   int divisions_b = 1;  ///< facets along edge_b
 };
 
-/// Throws InputError for a non-finite or non-positive size, divisions < 1 or > 2000, or
+/// Throws InputError for a non-finite or non-positive size, divisions < 1 or > 1000, or
 /// (for a plate) parallel or zero edges.
 TriangleMesh box_mesh(const Box& box);
 TriangleMesh plate_mesh(const Plate& plate);
