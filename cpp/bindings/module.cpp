@@ -13,4 +13,5 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_sweep(m);
   dipte::bindings::register_uncertain(m);
   dipte::bindings::register_config(m);
+  dipte::bindings::register_aero(m);
 }

@@ -22,4 +22,5 @@ void register_floquet(pybind11::module_& m);
 void register_sweep(pybind11::module_& m);
 void register_uncertain(pybind11::module_& m);
 void register_config(pybind11::module_& m);
+void register_aero(pybind11::module_& m);
 }  // namespace dipte::bindings

@@ -45,3 +45,13 @@ def finite_or_none(node):
     if isinstance(node, (list, tuple)):
         return [finite_or_none(v) for v in node]
     return node
+
+
+def write_npz(path, arrays: dict) -> Path:
+    """NumPy .npz of `arrays` into `path`, atomically."""
+    import io
+
+    import numpy as np
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)
+    return atomic_write_bytes(path, buffer.getvalue())

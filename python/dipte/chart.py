@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from ._files import atomic_write_bytes
+from ._files import atomic_write_bytes, write_npz
 
 #: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
 #: 0 stable, 1 unstable, 2 period doubling, 3 boundary.
@@ -75,9 +75,7 @@ class Chart:
         arrays.update({f"axis_{n}": v for n, v in self.axes.items()})
         arrays["axis_names"] = np.array(list(self.axes))
         arrays["inputs_json"] = np.array(json.dumps(self.inputs))
-        buffer = io.BytesIO()
-        np.savez(buffer, **arrays)
-        return _atomic_write(path, buffer.getvalue())
+        return write_npz(path, arrays)
 
     def save_csv(self, path) -> Path:
         """CSV: one row per cell, one column per axis and per field; inputs as # comments."""
@@ -91,7 +89,7 @@ class Chart:
         cols = [g.ravel() for g in grids] + [getattr(self, k).ravel() for k in FIELDS]
         for row in zip(*cols):
             writer.writerow([repr(float(x)) if isinstance(x, (float, np.floating)) else int(x) for x in row])
-        return _atomic_write(path, text.getvalue().encode())
+        return atomic_write_bytes(path, text.getvalue().encode())
 
     @classmethod
     def load_npz(cls, path) -> "Chart":
@@ -108,9 +106,6 @@ def _axis_unit(name: str) -> str:
         return _core.parameter(name).unit
     except _core.InputError:
         return "-"
-
-
-_atomic_write = atomic_write_bytes
 
 
 class _Progress:

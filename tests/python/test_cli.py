@@ -55,9 +55,13 @@ def _subcommands():
 def test_every_subcommand_takes_config_set_quiet_and_json():
     for name, sub in _subcommands().items():
         options = set(sub._option_string_actions)
+        assert not sub.allow_abbrev, name
+        if name == "aero":  # its input is a vehicle (a vehicle file or a mesh), not a configuration
+            assert {"--quiet", "--json"} <= options
+            assert [a.dest for a in sub._actions if not a.option_strings] == ["vehicle"]
+            continue
         assert {"--set", "--quiet", "--json"} <= options, name
         assert [a.dest for a in sub._actions if not a.option_strings] == ["config"], name
-        assert not sub.allow_abbrev, name
 
 
 def test_config_then_overrides_in_command_line_order(tmp_path, capsys):

@@ -18,8 +18,10 @@ def test_committed_stubs_are_current():
 def test_stubs_name_every_public_object():
     import ast
     import dipte._core as core
-    tree = ast.parse((ROOT / "python" / "dipte" / "_core.pyi").read_text())
+    tree = ast.parse((ROOT / "python" / "dipte" / "_core" / "__init__.pyi").read_text())
     declared = {n.name for n in tree.body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
+    declared |= {a.asname or a.name for n in tree.body if isinstance(n, ast.ImportFrom) and n.level == 1
+                 for a in n.names}  # submodules (aero), each with its own stub file
     declared |= {t.id for n in tree.body if isinstance(n, (ast.Assign, ast.AnnAssign))
                  for t in (n.targets if isinstance(n, ast.Assign) else [n.target]) if isinstance(t, ast.Name)}
     public = {name for name in dir(core) if not name.startswith("_")}

@@ -1,0 +1,424 @@
+"""
+Aerodynamic coefficients from the geometry (docs/aero.md)
+"""
+from __future__ import annotations
+import collections.abc
+import dipte._core
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['AeroCurve', 'AeroOptions', 'AeroPoint', 'Box', 'FlowConditions', 'GasSurface', 'GeometryVehicle', 'MassPart', 'MassProperties', 'PanelAero', 'Plate', 'RearPanels', 'TriangleMesh', 'Trim', 'box_mesh', 'combine', 'gas_constant', 'load_vehicle', 'parse_obj', 'parse_stl', 'parse_vehicle', 'plate_mesh', 'plate_part', 'point_part', 'read_mesh', 'rear_panel_plates', 'solid_box_part', 'solid_mesh_part', 'vehicle_from']
+class TriangleMesh:
+    """
+    Triangle mesh in body axes [m], wound outward.
+    """
+    def __init__(self, vertices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], triangles: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 3]"], source: str = 'mesh') -> None:
+        """
+        From an (n, 3) array of vertices [m] and an (m, 3) array of 0-based vertex indices.
+        """
+    def __len__(self) -> int:
+        ...
+    def area(self) -> float:
+        """
+        surface area [m^2]
+        """
+    def bounds(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+        """
+        (min, max) corners [m]
+        """
+    def enclosed_volume(self) -> float:
+        """
+        [m^3], > 0 for a closed mesh wound outward
+        """
+    def merged(self, other: TriangleMesh) -> TriangleMesh:
+        ...
+    def panels(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+        """
+        (centroids (m, 3) [m], outward unit normals (m, 3), areas (m,) [m^2])
+        """
+    @property
+    def source(self) -> str:
+        ...
+    @property
+    def triangles(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 3]"]:
+        """
+        (m, 3) 0-based vertex indices
+        """
+    @property
+    def vertices(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (n, 3) [m]
+        """
+class Box:
+    """
+    Solid box with edges along the body axes [m].
+    """
+    def __init__(self, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., size: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., divisions: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        ...
+    @property
+    def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def divisions(self) -> int:
+        ...
+    @property
+    def size(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+class Plate:
+    """
+    Flat rectangle center + a edge_a + b edge_b, |a|, |b| <= 1/2 [m], both sides.
+    """
+    def __init__(self, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], edge_a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], edge_b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], divisions_a: typing.SupportsInt | typing.SupportsIndex = 1, divisions_b: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        ...
+    @property
+    def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def edge_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def edge_b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+class RearPanels:
+    """
+    Panels hinged at the rear edges of a box's long faces.
+    """
+    def __init__(self, count: typing.SupportsInt | typing.SupportsIndex = 4, panel_length: typing.SupportsFloat | typing.SupportsIndex = 0.2, panel_width: typing.SupportsFloat | typing.SupportsIndex = 0.1, hinge_angle: typing.SupportsFloat | typing.SupportsIndex = 0.5235987755982988, divisions: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        """
+        lengths [m], hinge_angle [rad] (0 trails aft, pi/2 across the flow)
+        """
+class MassProperties:
+    """
+    Mass [kg], centre of mass [m], inertia about it [kg m^2].
+    """
+    def __init__(self, mass: typing.SupportsFloat | typing.SupportsIndex, center_of_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], inertia: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
+        ...
+    @property
+    def center_of_mass(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        ...
+    @property
+    def mass(self) -> float:
+        ...
+class MassPart:
+    """
+    One uniform part: mass [kg], centroid [m], second central moment [m^2].
+    """
+    @property
+    def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def mass(self) -> float:
+        ...
+    @property
+    def second_moment(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        ...
+class FlowConditions:
+    """
+    Free-stream magnitudes.
+    """
+    def __init__(self, speed: typing.SupportsFloat | typing.SupportsIndex = 7800.0, temperature: typing.SupportsFloat | typing.SupportsIndex = 1000.0, molar_mass: typing.SupportsFloat | typing.SupportsIndex = 0.016) -> None:
+        """
+        speed [m/s], temperature [K], molar_mass [kg/mol]
+        """
+    @property
+    def molar_mass(self) -> float:
+        """
+        [kg/mol]
+        """
+    @property
+    def speed(self) -> float:
+        """
+        [m/s]
+        """
+    @property
+    def speed_ratio(self) -> float:
+        """
+        s = V / thermal_speed [-]
+        """
+    @property
+    def temperature(self) -> float:
+        """
+        [K]
+        """
+    @property
+    def thermal_speed(self) -> float:
+        """
+        sqrt(2 R T / M) [m/s]
+        """
+class GasSurface:
+    """
+    Gas-surface interaction model and its coefficients.
+    """
+    def __init__(self, model: str = 'sentman', energy_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, normal_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, tangential_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, wall_temperature: typing.SupportsFloat | typing.SupportsIndex = 300.0) -> None:
+        """
+        model: sentman, schaaf_chambre or specular; wall_temperature [K]
+        """
+    @property
+    def energy_accommodation(self) -> float:
+        ...
+    @property
+    def model(self) -> str:
+        ...
+    @property
+    def normal_accommodation(self) -> float:
+        ...
+    @property
+    def tangential_accommodation(self) -> float:
+        ...
+    @property
+    def wall_temperature(self) -> float:
+        """
+        [K]
+        """
+class AeroOptions:
+    """
+    Reference, moment centre, flow, surface and shadowing.
+    """
+    def __init__(self, reference_area: typing.SupportsFloat | typing.SupportsIndex = 0.01, reference_length: typing.SupportsFloat | typing.SupportsIndex = 0.1, center_of_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., surface: GasSurface = ..., flow: FlowConditions = ..., ray_cast_shadows: bool = True, back_face_flux: bool = True) -> None:
+        ...
+    @property
+    def back_face_flux(self) -> bool:
+        ...
+    @property
+    def center_of_mass(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        [m]
+        """
+    @property
+    def flow(self) -> FlowConditions:
+        ...
+    @property
+    def ray_cast_shadows(self) -> bool:
+        ...
+    @property
+    def reference_area(self) -> float:
+        """
+        S [m^2]
+        """
+    @property
+    def reference_length(self) -> float:
+        """
+        l [m]
+        """
+    @property
+    def surface(self) -> GasSurface:
+        ...
+class AeroPoint:
+    """
+    Coefficients at one attitude (docs/aero.md).
+    """
+    @property
+    def alpha(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def drag(self) -> float:
+        """
+        C_D
+        """
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        F / (q S) in body axes
+        """
+    @property
+    def lift(self) -> float:
+        """
+        C_L
+        """
+    @property
+    def moment(self) -> float:
+        """
+        C_m
+        """
+    @property
+    def moment_slope(self) -> float:
+        """
+        dC_m/dalpha [1/rad]
+        """
+    @property
+    def moment_vector(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        M / (q S l) in body axes
+        """
+    @property
+    def pitch_damping(self) -> float:
+        """
+        C_mq
+        """
+    @property
+    def pitch_rate(self) -> float:
+        """
+        q_hat = omega_y l / (2 V)
+        """
+    @property
+    def shadowed(self) -> int:
+        """
+        panels hidden by ray casting
+        """
+class AeroCurve:
+    """
+    Coefficients over many angles (arrays).
+    """
+    @property
+    def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        [rad]
+        """
+    @property
+    def drag(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n, 3)
+        """
+    @property
+    def lift(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def moment(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def moment_slope(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        [1/rad]
+        """
+    @property
+    def moment_vector(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n, 3)
+        """
+    @property
+    def pitch_damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def shadowed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        ...
+class Trim:
+    """
+    An equilibrium C_m = 0.
+    """
+    @property
+    def alpha(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def moment_slope(self) -> float:
+        """
+        C_ma [1/rad]
+        """
+    @property
+    def pitch_damping(self) -> float:
+        """
+        C_mq
+        """
+    @property
+    def stable(self) -> bool:
+        ...
+class PanelAero:
+    """
+    Free-molecular panel aerodynamics of a mesh.
+    """
+    def __init__(self, mesh: TriangleMesh, options: AeroOptions) -> None:
+        ...
+    def at(self, alpha: typing.SupportsFloat | typing.SupportsIndex, pitch_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, derivatives: bool = True) -> AeroPoint:
+        """
+        at alpha [rad] and q_hat [-]
+        """
+    def curve(self, alpha: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], derivatives: bool = True, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> AeroCurve:
+        """
+        at() for every alpha [rad], in parallel
+        """
+    def pressure(self, alpha: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        C_p per panel at alpha [rad]
+        """
+    def shadow(self, alpha: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.uint8]:
+        """
+        1 per panel hidden by ray casting at alpha [rad]
+        """
+    def trims(self, curve: AeroCurve) -> list[Trim]:
+        ...
+    @property
+    def mesh(self) -> TriangleMesh:
+        ...
+    @property
+    def options(self) -> AeroOptions:
+        ...
+    @property
+    def speed_ratio(self) -> float:
+        ...
+class GeometryVehicle:
+    """
+    A vehicle from a TOML description.
+    """
+    @property
+    def flow(self) -> FlowConditions:
+        ...
+    @property
+    def mass(self) -> MassProperties:
+        ...
+    @property
+    def mesh(self) -> TriangleMesh:
+        ...
+    @property
+    def reference_area(self) -> float:
+        """
+        S [m^2]
+        """
+    @property
+    def reference_length(self) -> float:
+        """
+        l [m]
+        """
+    @property
+    def source(self) -> str:
+        ...
+    @property
+    def surface(self) -> GasSurface:
+        ...
+def box_mesh(box: Box) -> TriangleMesh:
+    ...
+def combine(parts: collections.abc.Sequence[MassPart]) -> MassProperties:
+    """
+    Mass properties of the parts together (parallel axes).
+    """
+def load_vehicle(path: str) -> GeometryVehicle:
+    ...
+def parse_obj(text: str, scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, source: str = 'OBJ text') -> TriangleMesh:
+    """
+    Mesh from Wavefront OBJ text; scale converts file units to m.
+    """
+def parse_stl(data: bytes, scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, source: str = 'STL data') -> TriangleMesh:
+    """
+    Mesh from ASCII or binary STL bytes.
+    """
+def parse_vehicle(text: str, source: str = 'vehicle') -> GeometryVehicle:
+    ...
+def plate_mesh(plate: Plate) -> TriangleMesh:
+    ...
+def plate_part(plate: Plate, mass: typing.SupportsFloat | typing.SupportsIndex) -> MassPart:
+    ...
+def point_part(position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], mass: typing.SupportsFloat | typing.SupportsIndex) -> MassPart:
+    ...
+def read_mesh(path: str, scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> TriangleMesh:
+    """
+    Mesh from a .obj or .stl file.
+    """
+def rear_panel_plates(body: Box, panels: RearPanels) -> list[Plate]:
+    ...
+def solid_box_part(box: Box, mass: typing.SupportsFloat | typing.SupportsIndex) -> MassPart:
+    ...
+def solid_mesh_part(mesh: TriangleMesh, mass: typing.SupportsFloat | typing.SupportsIndex) -> MassPart:
+    ...
+def vehicle_from(properties: MassProperties, reference_area: typing.SupportsFloat | typing.SupportsIndex, reference_length: typing.SupportsFloat | typing.SupportsIndex) -> dipte._core.Vehicle:
+    """
+    The pitch model's Vehicle: J = I_yy, I_xx, I_zz from the tensor's diagonal.
+    """
+gas_constant: float = 8.31446261815324
