@@ -206,7 +206,8 @@ def bench_mathieu(repeat):
     d_cell_est = median_time(lambda: dipte_chart(theta, True).seconds, repeat) / cells
     steps = dipte_chart(theta).steps_per_period
     print(f"    dipte theta {theta:g}, min_steps 64 ({steps} steps/period): {d_cell * 1e6:.2f} us per cell, "
-          f"max |delta phi| {d_err:.1e}{within(d_err, MATHIEU_BOUND)}   (target <= 1 us); with the error estimate {d_cell_est * 1e6:.2f} us")
+          f"max |delta phi| {d_err:.1e}{within(d_err, MATHIEU_BOUND)}   (target <= 1 us); "
+          f"with the error estimate {d_cell_est * 1e6:.2f} us")
 
     best = None
     for batch in (4, 8):
@@ -222,10 +223,12 @@ def bench_mathieu(repeat):
     rtol, s_err = loosest((1e-9, 1e-10, 1e-11, 1e-12),
                           lambda r: np.max(np.abs(scipy_mathieu(r)[1] - ref)), MATHIEU_BOUND)
     s_cell = statistics.median(scipy_mathieu(rtol)[0] for _ in range(repeat))
-    print(f"    scipy DOP853 rtol {rtol:g}: {s_cell * 1e6:.0f} us per cell, max |delta phi| {s_err:.1e}{within(s_err, MATHIEU_BOUND)}")
+    print(f"    scipy DOP853 rtol {rtol:g}: {s_cell * 1e6:.0f} us per cell, "
+          f"max |delta phi| {s_err:.1e}{within(s_err, MATHIEU_BOUND)}")
     print(f"    ratios at max |delta phi| <= {MATHIEU_BOUND:g}: dipte / heyoka (batch {best[1]}) = "
           f"{ratio(d_cell, d_err, best[0], best[2], MATHIEU_BOUND)} (dipte {d_err:.1e}, heyoka {best[2]:.1e}); "
-          f"dipte / scipy = {ratio(d_cell, d_err, s_cell, s_err, MATHIEU_BOUND)} (dipte {d_err:.1e}, scipy {s_err:.1e})")
+          f"dipte / scipy = {ratio(d_cell, d_err, s_cell, s_err, MATHIEU_BOUND)} "
+          f"(dipte {d_err:.1e}, scipy {s_err:.1e})")
 
 
 # --- (2) DiPTE cells --------------------------------------------------------------------
@@ -273,20 +276,25 @@ def bench_dipte_cells(samples, repeat):
     min_steps, d_err = loosest((2000, 3000, 4000, 6000, 8000), error, DIPTE_BOUND)
     d_cell, d_plain = per_cell(min_steps), per_cell(min_steps, False)
     print(f"    theta 0.05, min_steps {min_steps}, with the error estimate: {d_cell * 1e6:.2f} us per cell, error "
-          f"{d_err:.1e}{within(d_err, DIPTE_BOUND)}   (target <= 3 us at <= {DIPTE_BOUND:g}); without it {d_plain * 1e6:.2f} us")
+          f"{d_err:.1e}{within(d_err, DIPTE_BOUND)}   (target <= 3 us at <= {DIPTE_BOUND:g}); "
+          f"without it {d_plain * 1e6:.2f} us")
+
+    models = [cell_model(c, w) for c, w in cells[:5]]
+
+    def scipy_cell(model, rtol):
+        """(seconds, phi) by DOP853, b(t) from the engine's coefficients."""
+        return timed(dop853_phi, lambda t: model.at_times(np.array([t])).hill[0], model.period, rtol)
 
     def scipy_error(rtol):
-        phi = [dop853_phi(lambda t, m=m: m.at_times(np.array([t])).hill[0], m.period, rtol)
-               for m in (cell_model(c, w) for c, w in cells[:5])]
-        return np.max(np.abs(np.array(phi) - ref[:5]) / np.maximum(1.0, np.abs(ref[:5])))
+        phi = np.array([scipy_cell(m, rtol)[1] for m in models])
+        return np.max(np.abs(phi - ref[:5]) / np.maximum(1.0, np.abs(ref[:5])))
     rtol, s_err = loosest((1e-10, 1e-11, 1e-12, 1e-13), scipy_error, DIPTE_BOUND)
-    s_cell = statistics.median(
-        timed(dop853_phi, lambda t, m=m: m.at_times(np.array([t])).hill[0], m.period, rtol)[0]
-        for m in (cell_model(c, w) for c, w in cells[:5]))
+    s_cell = statistics.median(scipy_cell(m, rtol)[0] for m in models)
     print(f"    scipy DOP853 rtol {rtol:g} on 5 of the cells: {s_cell * 1e3:.0f} ms per cell (median of the 5), "
           f"error {s_err:.1e}{within(s_err, DIPTE_BOUND)}")
-    print(f"    ratios: dipte (min_steps {min_steps}) / scipy = {ratio(d_cell, d_err, s_cell, s_err, DIPTE_BOUND)} with the "
-          f"estimate, {ratio(d_plain, d_err, s_cell, s_err, DIPTE_BOUND)} without (dipte {d_err:.1e}, scipy {s_err:.1e})")
+    print(f"    ratios at <= {DIPTE_BOUND:g}: dipte (min_steps {min_steps}) / scipy = "
+          f"{ratio(d_cell, d_err, s_cell, s_err, DIPTE_BOUND)} with the estimate, "
+          f"{ratio(d_plain, d_err, s_cell, s_err, DIPTE_BOUND)} without (dipte {d_err:.1e}, scipy {s_err:.1e})")
 
 
 # --- (3) threads ------------------------------------------------------------------------
