@@ -10,6 +10,7 @@ using namespace py::literals;
 namespace dipte::bindings {
 
 void register_config(py::module_& m) {
+  m.attr("hill_class_legend") = kHillClassLegend;  // what chart files say the codes mean
   py::class_<AxisConfig>(m, "AxisConfig", "One [[sweep.axes]] entry.")
       .def_readonly("name", &AxisConfig::name)
       .def_readonly("start", &AxisConfig::start)

@@ -152,10 +152,13 @@ void write_chart_npz(const ChartResult& r, const std::string& path) {
 }
 
 void write_chart_csv(const ChartResult& r, const std::string& path) {
+  // The header row first, then the inputs as '#' comments: numpy.genfromtxt(names=True) takes
+  // its names from the first line, and skips comments after it (as pandas with comment='#').
   std::ostringstream out;
-  for (const auto& [k, v] : r.inputs) out << "# " << k << " = " << v << "\n";
   for (const auto& a : r.axes) out << a.name << ",";
   out << "phi,damped_spectral_radius,error_estimate,hill_class,lyapunov\n";
+  out << "# " << kHillClassLegend << "\n";
+  for (const auto& kv : r.inputs) out << "# " << kv.first << " = " << kv.second << "\n";
   std::vector<std::size_t> stride(r.shape.size(), 1);
   for (std::size_t k = r.shape.size(); k-- > 1;) stride[k - 1] = stride[k] * r.shape[k];
   char buf[32];

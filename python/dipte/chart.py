@@ -78,13 +78,17 @@ class Chart:
         return write_npz(path, arrays)
 
     def save_csv(self, path) -> Path:
-        """CSV: one row per cell, one column per axis and per field; inputs as # comments."""
+        """CSV as the C++ writer makes it: the header row, then '#' comment lines (what the
+        hill_class codes mean, the inputs as 'key = value'), then one row per cell, one column
+        per axis and per field. numpy.genfromtxt(names=True) and pandas.read_csv(comment="#")
+        read it as it is."""
         text = io.StringIO()
-        for k, v in self.inputs.items():
-            text.write(f"# {k} = {v}\n")
         writer = csv.writer(text, lineterminator="\n")
         names = list(self.axes)
         writer.writerow(names + ["phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov"])
+        text.write(f"# {_core.hill_class_legend}\n")
+        for k, v in self.inputs.items():
+            text.write(f"# {k} = {v}\n")
         grids = np.meshgrid(*[self.axes[n] for n in names], indexing="ij")
         cols = [g.ravel() for g in grids] + [getattr(self, k).ravel() for k in FIELDS]
         for row in zip(*cols):

@@ -18,10 +18,8 @@ import dipte
 from dipte import cli
 
 def read_csv(path):
-    """A chart CSV without its '# key = value' input lines, as a structured array."""
-    import io
-    text = "".join(l for l in Path(path).read_text().splitlines(True) if not l.startswith("#"))
-    return np.genfromtxt(io.StringIO(text), delimiter=",", names=True)
+    """A chart CSV as a structured array (its '#' lines are comments after the header)."""
+    return np.genfromtxt(path, delimiter=",", names=True)
 
 
 SMALL = [dipte.axis("cma", -6, -0.5, 24), dipte.axis("damping_sum", -40, -1, 9)]
@@ -347,7 +345,8 @@ def test_chart_files_as_docs_charts_md_reads_them(tmp_path):
     for name in ("cpp.csv", "py.csv"):
         path = tmp_path / name
         lines = path.read_text().splitlines()
-        cells = np.genfromtxt(path, delimiter=",", names=True, skip_header=sum(l.startswith("#") for l in lines))
+        assert lines[1] == "# hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary", name
+        cells = np.genfromtxt(path, delimiter=",", names=True)  # as it is: the header row comes first
         assert cells.dtype.names == ("cma", "inertia", "phi", "damped_spectral_radius", "error_estimate",
                                      "hill_class", "lyapunov")
         assert np.array_equal(cells["phi"], chart.phi.ravel()), name          # 17 digits: the same doubles

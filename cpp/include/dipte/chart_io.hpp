@@ -12,9 +12,14 @@ namespace dipte {
 /// lyapunov (uint8) of the chart's shape; axis_<name> per axis; axis_names; inputs_json.
 void write_chart_npz(const ChartResult& chart, const std::string& path);
 
-/// One row per cell: the axes' values, then phi, damped_spectral_radius, error_estimate,
-/// hill_class, lyapunov; the inputs as leading '# key = value' lines. Doubles with 17
-/// significant digits (they read back exactly).
+/// What the hill_class codes mean (StabilityClass as an integer), as chart files say it.
+inline constexpr const char* kHillClassLegend = "hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary";
+
+/// The header row (the axes' names, then phi, damped_spectral_radius, error_estimate,
+/// hill_class, lyapunov), then '#' comment lines (kHillClassLegend and the inputs as
+/// 'key = value'), then one row per cell. numpy.genfromtxt(path, delimiter=",", names=True)
+/// and pandas.read_csv(path, comment="#") read it as it is. Doubles with 17 significant
+/// digits (they read back exactly).
 void write_chart_csv(const ChartResult& chart, const std::string& path);
 
 /// Writes `data` to `path` atomically; throws InputError naming the path on failure.
