@@ -14,10 +14,11 @@ double PeriodicSystem::hill(double t) const {
 }
 
 std::vector<double> checked_breakpoints(std::vector<double> times, double period, const std::string& what) {
-  for (double t : times) {
-    if (!(std::isfinite(t) && t >= 0 && t < period)) {
-      throw InputError(what + ": breakpoint " + format_value(t) + " is not in [0, T) with T = " + format_value(period));
+  for (double& t : times) {
+    if (!(std::isfinite(t) && t >= 0 && t <= period)) {
+      throw InputError(what + ": breakpoint " + format_value(t) + " is not in [0, T] with T = " + format_value(period));
     }
+    if (t == period) t = 0;  // the same node: the period's start and end
   }
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());

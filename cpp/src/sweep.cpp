@@ -325,7 +325,12 @@ class Evaluator {
     const std::size_t n = end - begin;
     std::vector<double> first;
     values_of(points[0], first);
-    const std::shared_ptr<const BasisFunctions> basis = family_.basis(first);
+    std::shared_ptr<const BasisFunctions> basis;
+    try {
+      basis = family_.basis(first);
+    } catch (const InputError& e) {  // values valid one by one, not together (apogee below perigee)
+      throw InputError("point " + std::to_string(points[0]) + ": " + e.what());
+    }
     const double T = basis->period();
     // The step grid serves every point of the group: bound each b weight over them. The
     // weights can throw (a vehicle that is no rigid body): carried out of the region.

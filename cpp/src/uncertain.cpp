@@ -182,6 +182,11 @@ void check_uq_options(const UqOptions& o, const std::string& where) {
                        std::to_string(o.scramblings) + ") x a power of two for Sobol sampling (balanced nets), e.g. " +
                        std::to_string(static_cast<long>(o.scramblings) * 256));
     }
+  } else if (o.scramblings < 2 || o.scramblings > o.samples) {
+    // Monte Carlo's convergence record splits the samples into this many batches.
+    throw InputError(where + ": scramblings = " + std::to_string(o.scramblings) +
+                     " must be >= 2 and at most samples = " + std::to_string(o.samples) +
+                     " (Monte Carlo's convergence record has that many batches)");
   }
   if (!(o.confidence > 0 && o.confidence < 1)) {
     throw InputError(where + ": confidence = " + format_value(o.confidence) + " must be in (0, 1)");

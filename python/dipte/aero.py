@@ -166,14 +166,16 @@ class AeroDatabase:
         return write_npz(path, arrays)
 
     def save_csv(self, path) -> Path:
-        """CSV: one row per angle; inputs and trims as '# key = JSON' comment lines first."""
+        """CSV: the header row, then the inputs and trims as '# key = JSON' comment lines, then
+        one row per angle (numpy.genfromtxt(names=True) and pandas.read_csv(comment="#") read
+        it as it is, like a chart's CSV)."""
         text = io.StringIO()
-        for k, v in self.inputs.items():
-            text.write(f"# {k} = {json.dumps(v)}\n")
-        text.write(f"# trims = {json.dumps(self.trims)}\n")
         writer = csv.writer(text, lineterminator="\n")
         writer.writerow(["alpha_deg", "C_D", "C_L", "C_m", "C_ma_per_rad", "C_mq", "shadowed_panels",
                          "C_X", "C_Y", "C_Z", "C_l", "C_m_y", "C_n"])
+        for k, v in self.inputs.items():
+            text.write(f"# {k} = {json.dumps(v)}\n")
+        text.write(f"# trims = {json.dumps(self.trims)}\n")
         for i in range(self.alpha_deg.size):
             writer.writerow([repr(float(getattr(self, k)[i])) for k in self.ARRAYS[:6]] +
                             [int(self.shadowed[i])] + [repr(float(x)) for x in self.force[i]] +

@@ -322,23 +322,26 @@ def _cmd_aero(args: argparse.Namespace) -> int:
     if ext in (".obj", ".stl"):
         vehicle = aero.mesh_vehicle(vehicle_path, scale=args.scale, center_of_mass=args.center_of_mass_m,
                                     mass=args.mass_kg, inertia=args.inertia_kg_m2,
-                                    reference_area=args.reference_area_m2 or 0.01,
-                                    reference_length=args.reference_length_m or 0.1)
+                                    **{k: v for k, v in (("reference_area", args.reference_area_m2),
+                                                         ("reference_length", args.reference_length_m)) if v is not None})
     elif ext == ".toml":
         if mesh_only:
             raise Error(f"{', '.join(mesh_only)}: only for a mesh file (.obj, .stl); a vehicle file gives its own")
         vehicle = aero.load_vehicle(vehicle_path)
-        if args.reference_area_m2:
+        if args.reference_area_m2 is not None:
             vehicle.reference_area = args.reference_area_m2
-        if args.reference_length_m:
+        if args.reference_length_m is not None:
             vehicle.reference_length = args.reference_length_m
     else:
         raise Error(f"vehicle '{vehicle_path}': expected a vehicle file (.toml) or a mesh (.obj, .stl)")
     for path in filter(None, (args.npz, args.csv, args.plot, args.plot_pressure)):
         _check_writable(path)
-    if args.alpha_step_deg <= 0 or not 360 % args.alpha_step_deg == 0:
+    # A step divides 360 when 360 / step is a whole number up to rounding (0.1 is not exact
+    # in binary: 360 % 0.1 is 0.0999...).
+    steps = round(360 / args.alpha_step_deg) if args.alpha_step_deg > 0 else 0
+    if steps < 1 or abs(steps * args.alpha_step_deg - 360) > 1e-9 * 360:
         raise Error(f"--alpha-step-deg {args.alpha_step_deg:g}: expected a step > 0 that divides 360")
-    alpha = np.linspace(-180.0, 180.0, int(round(360 / args.alpha_step_deg)) + 1)
+    alpha = np.linspace(-180.0, 180.0, steps + 1)
     flow = dict(speed=args.speed_m_s, temperature=args.temperature_k, molar_mass=args.molar_mass_kg_mol)
     surface = dict(model=args.model, energy_accommodation=args.energy_accommodation,
                    normal_accommodation=args.normal_accommodation,

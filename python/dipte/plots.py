@@ -31,7 +31,7 @@ def axis_label(name: str) -> str:
 def save_figure(fig, path) -> Path:
     """Saves `fig` to `path` atomically (the format from the extension, 130 dpi)."""
     with atomic_target(path) as tmp:
-        fig.savefig(tmp, dpi=130, bbox_inches="tight", format=Path(path).suffix[1:] or None)
+        fig.savefig(tmp, dpi=130, bbox_inches="tight", format=Path(path).suffix[1:] or "png")
     return Path(path)
 
 

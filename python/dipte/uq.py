@@ -128,7 +128,9 @@ def unit_samples(dim: int, options: _core.UqOptions) -> tuple[np.ndarray, np.nda
             blocks.append(sobol.random_base2(m) + 2.0 ** -(SOBOL_BITS + 1))
         return np.concatenate(blocks), np.repeat(np.arange(r), per)
     rng = np.random.default_rng(options.seed)
-    u = rng.random((n, dim)) + 2.0 ** -54  # [0, 1) -> (0, 1): the generator's 2^-53 grid, centred
+    # The centres of a 2^-52 grid: strictly inside (0, 1), exactly (adding 2^-54 to rng.random()
+    # is a rounding tie above 0.5 and can reach 1.0, where an inverse CDF is infinite).
+    u = (rng.integers(0, 2 ** 52, size=(n, dim)) + 0.5) * 2.0 ** -52
     return u, (np.arange(n) * r) // n
 
 
@@ -416,7 +418,9 @@ def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable) -
         "probability": {k: probability(y, replica, options.method, conf) for k, y in indicators.items()},
         "convergence": convergence(indicators, replica, options.method, conf, int(options.scramblings)),
         # A Hill class the error estimate cannot decide: the estimate reaches the boundary.
-        "undecided_hill_class": int(np.sum(estimate_a >= hill_distance)),
+        # None where there is no estimate (the CVODE path) to decide with.
+        "undecided_hill_class": (int(np.sum(estimate_a >= hill_distance)) if np.all(np.isfinite(estimate_a))
+                                 else None),
         "boundary_class": int(np.sum(results["hill_class"][block == 0] == 3)),
     }
     outputs = {"hill_margin": np.abs(phi_a) - 1, "log_damped_spectral_radius": np.log(radius_a)}

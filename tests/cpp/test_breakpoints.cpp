@@ -115,7 +115,8 @@ TEST(Breakpoints, NodeCrossingsAreWhereTheAltitudeIsANode) {
 }
 
 TEST(Breakpoints, BadBreakpointsAreRefused) {
-  EXPECT_THROW(checked_breakpoints({0.5, 2.0}, 2.0, "test"), InputError);
+  EXPECT_THROW(checked_breakpoints({0.5, 2.5}, 2.0, "test"), InputError);
+  EXPECT_EQ(checked_breakpoints({0.5, 2.0}, 2.0, "test"), (std::vector<double>{0.0, 0.5}));  // T is 0
   EXPECT_THROW(checked_breakpoints({-1e-9}, 2.0, "test"), InputError);
   EXPECT_THROW(checked_breakpoints({std::nan("")}, 2.0, "test"), InputError);
   EXPECT_EQ(checked_breakpoints({1.5, 0.5, 1.5, 0.0}, 2.0, "test"), (std::vector<double>{0.0, 0.5, 1.5}));

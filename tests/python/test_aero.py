@@ -152,6 +152,8 @@ def test_database_files_round_trip(example, tmp_path):
     assert data[0].startswith("alpha_deg,C_D,C_L,C_m,C_ma_per_rad,C_mq")
     assert len(data) == 1 + 37
     assert float(data[19].split(",")[3]) == db.moment[18]
+    cells = np.genfromtxt(csv_path, delimiter=",", names=True)  # as it is: the header row first
+    np.testing.assert_array_equal(cells["C_m"], db.moment)
     assert not list(tmp_path.glob(".*"))  # no temporary files left
 
 
@@ -163,6 +165,8 @@ def test_cli_aero(tmp_path, capsys):
     assert out["angles"] == 73 and out["cma"] < 0
     assert any(t["stable"] and t["alpha_deg"] == 0 for t in out["trims"])
     assert npz.exists() and png.stat().st_size > 10000 and (tmp_path / "cp.png").exists()
+    assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "0.3", "--json", "--quiet"]) == 0  # 0.3 is no binary fraction
+    assert json.loads(capsys.readouterr().out)["angles"] == 1201
     assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "10", "--model", "specular"]) == 0
     text = capsys.readouterr().out
     assert "surface specular" in text and "stable" in text
@@ -173,6 +177,10 @@ def test_cli_aero_errors(tmp_path, capsys):
     assert "only for a mesh file" in capsys.readouterr().err
     assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "7"]) == 1
     assert "divides 360" in capsys.readouterr().err
+    assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "0"]) == 1
+    assert "divides 360" in capsys.readouterr().err
+    assert cli.main(["aero", str(EXAMPLE), "--reference-area-m2", "0", "--quiet"]) == 1  # refused, not ignored
+    capsys.readouterr()
     assert cli.main(["aero", str(tmp_path / "v.ply")]) == 1
     assert "expected a vehicle file" in capsys.readouterr().err
     bad = tmp_path / "bad.stl"

@@ -255,6 +255,9 @@ def test_bad_distributions_through_the_api(kwargs, message):
 def test_bad_runs_through_the_api():
     with pytest.raises(dipte.InputError, match="scramblings .16. x a power of two"):
         uq.probability_of_stability(DIPTE_INPUTS, samples=1000)
+    for batches in (0, 1, 65):  # Monte Carlo's convergence batches: 2..samples
+        with pytest.raises(dipte.InputError, match=f"scramblings = {batches} must be >= 2 and at most samples = 64"):
+            uq.probability_of_stability(DIPTE_INPUTS, samples=64, method="mc", scramblings=batches)
     with pytest.raises(dipte.InputError, match="'cma' has two distributions"):
         uq.probability_of_stability(DIPTE_INPUTS + DIPTE_INPUTS[:1], samples=32)
     with pytest.raises(dipte.InputError, match="no uncertain inputs"):

@@ -35,8 +35,8 @@ class PeriodicSystem {
   virtual std::vector<double> breakpoints() const { return {}; }
 };
 
-/// The breakpoints of a system of period T, sorted and without duplicates; InputError naming
-/// `what` for a value that is not finite or not in [0, T).
+/// The breakpoints of a system of period T, sorted, without duplicates, T taken as 0;
+/// InputError naming `what` for a value that is not finite or not in [0, T].
 std::vector<double> checked_breakpoints(std::vector<double> times, double period, const std::string& what);
 
 /// The largest number of basis functions of an affine system.
