@@ -65,6 +65,7 @@ add_library(dipte_core STATIC
   cpp/src/fast_grid.cpp
   cpp/src/cvode.cpp
   cpp/src/pitch.cpp
+  cpp/src/nonlinear_pitch.cpp
   cpp/src/magnus.cpp
   cpp/src/kernels/magnus_baseline.cpp
   cpp/src/floquet.cpp

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "detail/cvode.hpp"
+#include "detail/pitch_history.hpp"
 #include "dipte/errors.hpp"
 
 namespace dipte {
@@ -48,7 +49,15 @@ PitchHistory simulate_linear(const LinearCoefficients& coefficients, double alph
                        format_value(times[i - 1]) + " s");
     }
   }
-  detail::Cvode cvode(2, options, &linear_rhs, const_cast<LinearCoefficients*>(&coefficients));
+  return detail::integrate_history(&linear_rhs, const_cast<LinearCoefficients*>(&coefficients), alpha0,
+                                   alpha_rate0, times, options);
+}
+
+PitchHistory detail::integrate_history(detail::Cvode::Rhs rhs, void* user, double alpha0, double alpha_rate0,
+                                       const Eigen::Ref<const Eigen::ArrayXd>& times,
+                                       const IntegratorOptions& options) {
+  const Eigen::Index n = times.size();
+  detail::Cvode cvode(2, options, rhs, user);
   double y[2] = {alpha0, alpha_rate0};
   cvode.reset(times[0], y);
   PitchHistory h{times, Eigen::ArrayXd(n), Eigen::ArrayXd(n), {}};

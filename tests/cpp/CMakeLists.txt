@@ -8,6 +8,7 @@ add_executable(dipte_tests
   test_basis_fit.cpp
   test_coefficient_source.cpp
   test_pitch.cpp
+  test_nonlinear_pitch.cpp
   test_floquet.cpp
   test_sweep.cpp
   test_points.cpp

@@ -1,0 +1,90 @@
+#pragma once
+/// The nonlinear (large-angle) pitch equation (docs/model.md, "Beyond small angles"):
+///   J psi'' = q S l C_m(alpha) + J M_q psi' + J M_adot alpha' + M_gg,   alpha = psi - phi_v,
+/// q = rho v^2 / 2, M_gg = (3 mu / (2 r^3)) (I_zz - I_xx) sin(2 (alpha - gamma)), the damping
+/// moments M_q, M_adot those of the linear model. Integrated by SUNDIALS CVODE like the linear
+/// pitch history, with the motion classified (libration about the flow, tumbling, another
+/// attitude). SI units; angles in rad.
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "dipte/integrator.hpp"
+#include "dipte/model.hpp"
+#include "dipte/periodic_spline.hpp"
+
+namespace dipte {
+
+/// A pitch-moment curve C_m(alpha) over the full circle, interpolated periodically (a C2
+/// periodic cubic spline through the samples, exact at them).
+class MomentCurve {
+ public:
+  /// alpha [rad] strictly increasing from -pi to +pi (both ends, within 1e-9 rad: the aero
+  /// database's [-180, 180] deg grid), at least 4 samples; C_m [-] finite, equal at the two
+  /// ends (same attitude) within 1e-9 of max |C_m|. Throws InputError otherwise.
+  MomentCurve(const Eigen::Ref<const Eigen::ArrayXd>& alpha, const Eigen::Ref<const Eigen::ArrayXd>& moment);
+  double value(double alpha) const;  ///< C_m [-] at any alpha [rad]
+  double slope(double alpha) const;  ///< dC_m / dalpha [1/rad]
+  const Eigen::ArrayXd& alpha() const { return alpha_; }
+  const Eigen::ArrayXd& moment() const { return moment_; }
+
+ private:
+  Eigen::ArrayXd alpha_, moment_;
+  PeriodicSpline spline_;
+};
+
+/// Which aerodynamic moment the nonlinear equation used.
+enum class MomentModel {
+  curve,        ///< C_m(alpha) from a MomentCurve
+  small_angle,  ///< C_m = C_ma alpha (no curve given)
+};
+std::string to_string(MomentModel model);  ///< "curve" or "small_angle"
+
+/// What the vehicle did.
+enum class PitchMotion {
+  librates,        ///< |alpha| < pi throughout, the last orbit's motion centred within pi/4 of the flow
+  tumbles,         ///< alpha passed +-pi (a full turn relative to the flow) at least once
+  other_attitude,  ///< |alpha| < pi throughout, the last orbit centred >= pi/4 from the flow (e.g. radial)
+};
+std::string to_string(PitchMotion motion);  ///< "librates", "tumbles" or "other_attitude"
+
+/// A nonlinear pitch history on the uniform grid of orbit_time_grid and its classification.
+struct NonlinearPitchHistory {
+  Eigen::ArrayXd time;        ///< t [s] from apogee
+  Eigen::ArrayXd alpha;       ///< angle of attack [rad], continuous (unwrapped)
+  Eigen::ArrayXd alpha_rate;  ///< d alpha / dt [rad/s]
+  PitchMotion motion = PitchMotion::librates;
+  /// Net full turns relative to the flow: round(alpha_end / 2 pi) - round(alpha_0 / 2 pi) [-]
+  /// (signed; the net number of passes through odd multiples of pi).
+  long full_turns = 0;
+  double max_abs_alpha = 0;   ///< max |alpha| over the grid [rad]
+  double final_centre = 0;    ///< (max + min) / 2 of alpha over the last orbit's samples [rad]
+  MomentModel moment_model = MomentModel::small_angle;
+  IntegratorStats stats;
+};
+
+/// Right-hand side of the nonlinear equation, split by moment, at time t [s] for alpha [rad] and
+/// alpha' [rad/s]; every term divided by J [rad/s^2]. alpha'' = aero + damping + gravity + kinematic.
+struct NonlinearAcceleration {
+  double aero;       ///< q S l C_m(alpha) / J
+  double damping;    ///< M_q psi' + M_adot alpha', psi' = alpha' + phi_v'
+  double gravity;    ///< M_gg / J = (k_g / 2) sin 2 alpha + f_g cos 2 alpha (0 when the model has it off)
+  double kinematic;  ///< -phi_v'' (the kepler forcing)
+  double total() const { return aero + damping + gravity + kinematic; }
+};
+/// Throws InputError unless the model's forcing is kepler (alpha = psi - phi_v defines the
+/// equation; the paper's forcing and none are linear-model variants only).
+NonlinearAcceleration nonlinear_acceleration(const PitchModel& model, const MomentCurve* curve, double t,
+                                             double alpha, double alpha_rate);
+
+/// Integrates from t = 0 (apogee) with alpha(0) = alpha0 [rad], alpha'(0) = alpha_rate0 [rad/s]
+/// over `orbits` periods (> 0), `points_per_orbit` (>= 4) samples per orbit. Without a curve,
+/// C_m = C_ma alpha. The damping is always M_q psi' (the linear model with rate_coupling);
+/// the model's forcing must be kepler. The vehicle, coefficients, density scale and the
+/// gravity-gradient switch come from the model.
+NonlinearPitchHistory simulate_nonlinear(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+                                         const std::optional<MomentCurve>& curve = std::nullopt,
+                                         int points_per_orbit = 400, const IntegratorOptions& options = {});
+
+}  // namespace dipte
