@@ -10,7 +10,8 @@ pybind11_add_module(_core MODULE
   register_sweep.cpp
   register_uncertain.cpp
   register_config.cpp
-  register_aero.cpp)
+  register_aero.cpp
+  register_nonlinear.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION dipte)

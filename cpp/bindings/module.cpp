@@ -14,4 +14,5 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_uncertain(m);
   dipte::bindings::register_config(m);
   dipte::bindings::register_aero(m);
+  dipte::bindings::register_nonlinear(m);
 }

@@ -99,6 +99,8 @@ from .fit import density_fit_table, format_fit_table
 from .floquet import analyze_point, stability_margin
 from .report import Report, Results, analyze, compute, render
 from .pitch import PitchRun, make_model, make_source, run_pitch
+from ._core import MomentCurve, NonlinearPitchHistory
+from .nonlinear import moment_curve, simulate_nonlinear
 from .summary import orbit_summary
 
 __all__ = [
@@ -162,6 +164,10 @@ __all__ = [
     "IntegratorStats",
     "PitchCoefficientArrays",
     "PitchHistory",
+    "MomentCurve",
+    "NonlinearPitchHistory",
+    "moment_curve",
+    "simulate_nonlinear",
     "PitchModel",
     "PitchRun",
     "PitchSummary",
