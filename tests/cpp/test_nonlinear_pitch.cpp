@@ -98,10 +98,10 @@ TEST(NonlinearPitch, SmallAngleModelIsTheLinearModelWithoutGravityGradient) {
   const PitchHistory lin = simulate_pitch(m, 2 * deg, 0, nl.time, tight());
   EXPECT_EQ(nl.moment_model, MomentModel::small_angle);
   const double scale = lin.alpha.abs().maxCoeff();
-  // Two CVODE runs at rtol 1e-12 of the same equation (terms summed in another order): their
-  // global errors are ~1e-9 of the amplitude (see test_pitch.cpp); 1e-8 leaves room, not more.
-  EXPECT_LT((nl.alpha - lin.alpha).abs().maxCoeff(), 1e-8 * scale);
-  EXPECT_LT((nl.alpha_rate - lin.alpha_rate).abs().maxCoeff(), 1e-8 * lin.alpha_rate.abs().maxCoeff());
+  // Two CVODE runs at rtol 1e-12 of the same equation (terms summed in another order): they
+  // differ by 2.3e-10 of the amplitude (measured, 33 deg over 3 orbits); the pitch tests' 2e-9.
+  EXPECT_LT((nl.alpha - lin.alpha).abs().maxCoeff(), 2e-9 * scale);
+  EXPECT_LT((nl.alpha_rate - lin.alpha_rate).abs().maxCoeff(), 2e-9 * lin.alpha_rate.abs().maxCoeff());
 }
 
 // (a) With the gravity gradient the difference from the linear model comes from the cubic
