@@ -149,10 +149,6 @@ def config_from_args(args: argparse.Namespace):
     return config
 
 
-# The name before the convention, for subcommands written against it.
-_config_from_args = config_from_args
-
-
 def note(args: argparse.Namespace, message: str) -> None:
     """A message for people on stderr ("wrote x.png"), unless --quiet."""
     if not args.quiet:
