@@ -152,15 +152,17 @@ int main(int argc, char** argv) {
     auto last_line = start;
     const dipte::SweepProgress progress = [&](std::size_t done, std::size_t total) {
       const auto now = std::chrono::steady_clock::now();
-      if (quiet || (!tty && now - last_line < std::chrono::seconds(5))) return interrupted == 0;
+      if (quiet || (!tty && now - last_line < std::chrono::seconds(5))) return true;
       last_line = now;
       const double fraction = total ? static_cast<double>(done) / total : 1.0;
       const std::string bar = std::string(static_cast<std::size_t>(30 * fraction), '#') +
                               std::string(30 - static_cast<std::size_t>(30 * fraction), '-');
       std::fprintf(stderr, "%sdipte_sweep [%s] %5.1f %% of %zu cells, %.1f s%s", tty ? "\r" : "", bar.c_str(),
                    100 * fraction, total, std::chrono::duration<double>(now - start).count(), tty ? " " : "\n");
-      return interrupted == 0;
+      return true;
     };
+    // Every long loop of the engine (the sweep, a fit source's fits) stops at its next check.
+    const dipte::InterruptScope stop_on_signal([] { return interrupted == 0; });
     const dipte::ChartResult chart = dipte::sweep_dipte(spec, progress);
     if (!quiet) {
       std::fprintf(stderr, "%sdipte_sweep: %zu cells in %.2f s (%.2f us per cell, %d threads, %ld steps per orbit)\n",

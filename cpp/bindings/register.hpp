@@ -5,11 +5,49 @@
 #include <string>
 
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 
 namespace dipte::bindings {
 /// "0.042 kg m^2" for __repr__: the value as messages show it and its unit ("-" shows none).
 inline std::string with_unit(double value, const std::string& unit) {
   return format_value(value) + (unit.empty() || unit == "-" ? "" : " " + unit);
+}
+
+/// The call guard of every engine call that may run long: the GIL is released, and the
+/// engine's check_interrupt() (interrupt.hpp) asks Python's signal handlers, so that
+/// Ctrl-C (KeyboardInterrupt) or a SIGTERM handler that raises stops the call within
+/// about 0.02 s of work; that exception, not Cancelled, is what Python then sees.
+class Interruptible {
+ public:
+  Interruptible()
+      : scope_([] {
+          pybind11::gil_scoped_acquire gil;
+          return PyErr_CheckSignals() == 0;
+        }) {}
+
+ private:
+  InterruptScope scope_;
+  pybind11::gil_scoped_release release_;  // after scope_: released while the scope exists
+};
+
+// Runs a computation interruptibly (Interruptible), with progress reported on the calling
+// thread, which takes the GIL only for the callback.
+template <class Fn>
+auto with_progress(const pybind11::object& progress, Fn compute) {
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr())) {
+    throw InputError("progress must be a callable progress(done, total) or None, got a " +
+                     std::string(pybind11::str(pybind11::type::of(progress).attr("__name__"))));
+  }
+  const Progress callback = [&](std::size_t done, std::size_t total) {
+    if (!progress.is_none()) {
+      pybind11::gil_scoped_acquire gil;
+      if (PyErr_Occurred()) return false;  // a signal handler's exception: Python code must not run
+      progress(done, total);
+    }
+    return true;
+  };
+  Interruptible guard;
+  return compute(callback);
 }
 
 void register_errors(pybind11::module_& m);

@@ -199,8 +199,8 @@ void register_aero(py::module_& parent) {
       .def("at", &PanelAero::at, "alpha"_a, "pitch_rate"_a = 0.0, "derivatives"_a = true,
            "at alpha [rad] and q_hat [-]")
       .def("curve", &PanelAero::curve, "alpha"_a, "derivatives"_a = true, "threads"_a = 0,
-           py::call_guard<py::gil_scoped_release>(), "at() for every alpha [rad], in parallel")
-      .def("trims", &PanelAero::trims, "curve"_a, py::call_guard<py::gil_scoped_release>())
+           py::call_guard<Interruptible>(), "at() for every alpha [rad], in parallel")
+      .def("trims", &PanelAero::trims, "curve"_a, py::call_guard<Interruptible>())
       .def("pressure", &PanelAero::pressure, "alpha"_a, "C_p per panel at alpha [rad]")
       .def("shadow", [](const PanelAero& a, double alpha) {
         const auto s = a.shadow(alpha);

@@ -1,4 +1,5 @@
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -11,6 +12,7 @@ void dipte::bindings::register_errors(py::module_& m) {
       m, "InputError", py::make_tuple(error, py::handle(PyExc_ValueError)));
   static py::exception<SolverError> solver(m, "SolverError", error.ptr());
   static py::exception<ConvergenceError> convergence(m, "ConvergenceError", error.ptr());
+  static py::exception<Cancelled> cancelled(m, "Cancelled", error.ptr());
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -20,6 +22,9 @@ void dipte::bindings::register_errors(py::module_& m) {
       py::set_error(solver, e.what());
     } catch (const ConvergenceError& e) {
       py::set_error(convergence, e.what());
+    } catch (const Cancelled& e) {
+      // Stopped by a Python signal handler (Interruptible): its exception is already set.
+      if (!PyErr_Occurred()) py::set_error(cancelled, e.what());
     } catch (const Error& e) {
       py::set_error(error, e.what());
     }

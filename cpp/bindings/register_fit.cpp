@@ -99,14 +99,16 @@ void register_fit(py::module_& m) {
   m.def("fit_basis",
         [](const Eigen::Ref<const Eigen::ArrayXd>& t, const Eigen::Ref<const Eigen::ArrayXd>& y,
            double period, const std::string& family, const std::string& scaling,
-           const std::string& target, int harmonics, double mm, bool search_m, double m_max) {
-          return fit_basis(t, y, period,
-                           basis_options(family, scaling, target, harmonics, mm, search_m, m_max));
+           const std::string& target, int harmonics, double mm, bool search_m, double m_max,
+           const py::object& progress) {
+          const BasisOptions options = basis_options(family, scaling, target, harmonics, mm, search_m, m_max);
+          return with_progress(progress, [&](const Progress& p) { return fit_basis(t, y, period, options, p); });
         },
         "t"_a, "y"_a, "period"_a, "family"_a = "sncn", "scaling"_a = "periodic",
         "target"_a = "log", "harmonics"_a = 20, "m"_a = 0.19404, "search_m"_a = true,
-        "m_max"_a = 0.99,
-        "Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md).");
+        "m_max"_a = 0.99, "progress"_a = py::none(),
+        "Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md); "
+        "progress(done, total) is called after every least-squares solve (the m search makes about 45).");
 
   py::class_<PeriodicSpline> spline(m, "PeriodicSpline", "Periodic cubic spline (baseline).");
   spline.def(py::init([](const Eigen::Ref<const Eigen::ArrayXd>& t,

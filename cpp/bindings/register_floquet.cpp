@@ -182,10 +182,10 @@ void register_floquet(py::module_& m) {
       });
 
   m.def("floquet_cvode", &floquet_cvode, "system"_a, "options"_a = IntegratorOptions{},
-        "boundary_tolerance"_a = 1e-8, py::call_guard<py::gil_scoped_release>(),
+        "boundary_tolerance"_a = 1e-8, py::call_guard<Interruptible>(),
         "Reference path: CVODE integrates both monodromies over one period.");
   m.def("floquet_fast", &floquet_fast, "system"_a, "options"_a = FastOptions{},
-        "boundary_tolerance"_a = 1e-8, py::call_guard<py::gil_scoped_release>(),
+        "boundary_tolerance"_a = 1e-8, py::call_guard<Interruptible>(),
         "Fast path: 4th-order Magnus on a fixed grid, with a Richardson error estimate.");
   py::class_<StabilityMargin>(m, "StabilityMargin",
                                "The nearest Hill boundary |phi| = 1 below and above a design value "
@@ -216,12 +216,12 @@ void register_floquet(py::module_& m) {
         py::overload_cast<const PitchModel&, const std::string&, double, int, const FastOptions&, double>(
             &stability_margin),
         "model"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{0.05, 1000, false},
-        "xtol"_a = 1e-12, py::call_guard<py::gil_scoped_release>(), margin_doc);
+        "xtol"_a = 1e-12, py::call_guard<Interruptible>(), margin_doc);
   m.def("stability_margin",
         [](const ModelSpec& spec, const std::string& parameter, double span, int steps, const FastOptions& fast,
            double xtol) { return stability_margin(DipteFamily(spec), parameter, span, steps, fast, xtol); },
         "spec"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{0.05, 1000, false},
-        "xtol"_a = 1e-12, py::call_guard<py::gil_scoped_release>(), margin_doc);
+        "xtol"_a = 1e-12, py::call_guard<Interruptible>(), margin_doc);
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
         "forces one). Results are bit-identical for every variant.");

@@ -63,7 +63,7 @@ void register_model(py::module_& m) {
            "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform",
            "density"_a = BasisOptions{},
            "speed"_a = FitSourceOptions{}.speed,
-           "equation_of_centre"_a = FitSourceOptions{}.equation_of_centre)
+           "equation_of_centre"_a = FitSourceOptions{}.equation_of_centre, py::call_guard<Interruptible>())
       .def_property_readonly("density", &FitSource::density)
       .def_property_readonly("speed", &FitSource::speed)
       .def_property_readonly("equation_of_centre", &FitSource::equation_of_centre)
@@ -190,7 +190,7 @@ void register_model(py::module_& m) {
   m.def("simulate_pitch",
         [](const PitchModel& model, double alpha0, double alpha_rate0,
            const Eigen::Ref<const Eigen::ArrayXd>& times, const IntegratorOptions& options) {
-          py::gil_scoped_release release;
+          Interruptible guard;
           return simulate_pitch(model, alpha0, alpha_rate0, times, options);
         },
         "model"_a, "alpha0"_a, "alpha_rate0"_a, "times"_a, "options"_a = IntegratorOptions{},
@@ -208,7 +208,10 @@ void register_model(py::module_& m) {
         "times"_a, "options"_a = IntegratorOptions{},
         "alpha'' = d alpha' + k alpha + f for a callable coefficients(t) -> (d, k, f) "
         "(slow from Python: for tests and small studies).");
-  m.def("orbit_time_grid", &orbit_time_grid, "period"_a, "orbits"_a, "points_per_orbit"_a = 400);
+  m.def("orbit_time_grid", &orbit_time_grid, "period"_a, "orbits"_a, "points_per_orbit"_a = 400,
+        "max_memory_bytes"_a = std::size_t(4) << 30,
+        "t [s] from 0 over `orbits` periods [s], points_per_orbit intervals each; refused before allocating "
+        "above max_memory_bytes [B] for the pitch history on it");
 
   py::class_<PitchSummary>(m, "PitchSummary", "Per-orbit maxima [rad] and the pointing check.")
       .def_readonly("max_abs_alpha_per_orbit", &PitchSummary::max_abs_alpha_per_orbit)

@@ -61,7 +61,7 @@ void register_nonlinear(py::module_& m) {
   m.def("simulate_nonlinear",
         [](const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
            const std::optional<MomentCurve>& curve, int points_per_orbit, const IntegratorOptions& options) {
-          py::gil_scoped_release release;
+          Interruptible guard;
           return simulate_nonlinear(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options);
         },
         "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,

@@ -90,7 +90,7 @@ void register_parameters(py::module_& m) {
         return out + "profile=" + s.profile.source() + ", source=" + s.source + ", gravity_gradient=" +
                (s.options.gravity_gradient ? "True" : "False") + ", forcing=" + to_string(s.options.forcing) + ")";
       });
-  m.def("make_pitch_model", &make_pitch_model, "spec"_a, "The spec's PitchModel (its source built over its orbit).");
+  m.def("make_pitch_model", &make_pitch_model, "spec"_a, py::call_guard<Interruptible>(), "The spec's PitchModel (its source built over its orbit).");
   m.def("spec_orbit", &spec_orbit, "spec"_a);
 
   py::class_<Parameter>(m, "Parameter", "One entry of the parameter registry.")

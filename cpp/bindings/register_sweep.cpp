@@ -24,33 +24,6 @@ py::array_t<T> to_numpy(std::vector<T>&& v, const std::vector<std::size_t>& shap
   return py::array_t<T>(dims, heap->data(), owner);
 }
 
-// Runs a computation with the GIL released; progress and Ctrl-C are handled on the calling
-// thread, which takes the GIL only for the callback.
-template <class Fn>
-auto with_progress(const py::object& progress, Fn compute) {
-  if (!progress.is_none() && !PyCallable_Check(progress.ptr())) {
-    throw InputError("progress must be a callable progress(done, total) or None, got a " +
-                     std::string(py::str(py::type::of(progress).attr("__name__"))));
-  }
-  bool interrupted = false;
-  const SweepProgress callback = [&](std::size_t done, std::size_t total) {
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) {
-      interrupted = true;
-      return false;
-    }
-    if (!progress.is_none()) progress(done, total);
-    return true;
-  };
-  try {
-    py::gil_scoped_release release;
-    return compute(callback);
-  } catch (const Cancelled&) {
-    if (interrupted) throw py::error_already_set();
-    throw;
-  }
-}
-
 // The per-point arrays (moved, not copied) and the summary of any evaluation.
 py::dict evaluations_dict(Evaluations&& r, const std::vector<std::size_t>& shape) {
   py::dict out;
@@ -115,15 +88,6 @@ SweepOptions make_options(const std::string& path, const FastOptions& fast, cons
 }  // namespace
 
 void register_sweep(py::module_& m) {
-  static py::exception<Cancelled> cancelled(m, "Cancelled", m.attr("Error"));
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const Cancelled& e) {
-      py::set_error(cancelled, e.what());
-    }
-  });
-
   py::class_<SweepAxis>(m, "SweepAxis", "A chart axis: parameter name and values.")
       .def(py::init([](std::string name, std::vector<double> values) { return SweepAxis{std::move(name), std::move(values)}; }),
            "name"_a, "values"_a)

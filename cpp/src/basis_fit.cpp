@@ -1,5 +1,6 @@
 #include "dipte/basis_fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "dipte/elliptic.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 #include "detail/evaluate_all.hpp"
 #include "dipte/orbit.hpp"  // pi
 
@@ -206,17 +208,22 @@ RowMatrix design_matrix(const BasisSeries& shape, const Eigen::ArrayXd& t,
   const bool use_lattice = !lattice.empty() && shape.scaling() == ArgumentScaling::periodic &&
                            shape.family() != BasisFamily::fourier;
   if (!use_lattice) {
-    for (Eigen::Index i = 0; i < n; ++i) shape.basis_row(t[i], Z.row(i).data());
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (i % 4096 == 0) check_interrupt("fit");
+      shape.basis_row(t[i], Z.row(i).data());
+    }
     return Z;
   }
   const double m = shape.m(), K = shape.quarter_period();
   const bool dn = shape.family() == BasisFamily::dn;
   std::vector<Jacobi> table(n);
   for (Eigen::Index k = 0; k < n; ++k) {
+    if (k % 4096 == 0) check_interrupt("fit");
     const double phase = static_cast<double>(k) / static_cast<double>(n);
     table[k] = jacobi_phase(dn ? 0.5 * phase : phase, m, K);
   }
   for (Eigen::Index i = 0; i < n; ++i) {
+    if (i % 4096 == 0) check_interrupt("fit");
     const long ki = ((lattice[i] % n) + n) % n;
     Z(i, 0) = 1;
     Eigen::Index c = 1;
@@ -239,15 +246,37 @@ Solve solve_at(const Eigen::ArrayXd& t, const Eigen::ArrayXd& y, const Eigen::Ar
                           Eigen::VectorXd::Zero(1 + (two_per_harmonic(o.family) ? 2 : 1) * o.harmonics));
   const int n = shape.columns();
   const RowMatrix Z = design_matrix(shape, t, lattice);
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Z);
+  // Householder QR by blocks of rows: each block's QR folds the block into the factor R
+  // and Q^T g carried so far. The cache holds a block (about 4x faster than one QR of the
+  // whole tall Z at 1e6 samples) and an interruption is seen between blocks. A final
+  // column-pivoted QR of R gives the rank and the solution that one of Z would: R has Z's
+  // singular values.
+  constexpr Eigen::Index kRowsPerBlock = 2048;
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd qtg = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd stack(n + kRowsPerBlock, n);
+  Eigen::VectorXd rhs(n + kRowsPerBlock);
+  for (Eigen::Index first = 0; first < Z.rows(); first += kRowsPerBlock) {
+    check_interrupt("fit");
+    const Eigen::Index rows = std::min(kRowsPerBlock, Z.rows() - first);
+    stack.topRows(n) = R;
+    stack.middleRows(n, rows) = Z.middleRows(first, rows);
+    rhs.head(n) = qtg;
+    rhs.segment(n, rows) = g.matrix().segment(first, rows);
+    const Eigen::HouseholderQR<Eigen::MatrixXd> block(stack.topRows(n + rows));
+    const Eigen::VectorXd rotated = block.householderQ().adjoint() * rhs.head(n + rows);
+    R = block.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+    qtg = rotated.head(n);
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(R);
   Solve s;
   s.rank = static_cast<int>(qr.rank());
-  s.coefficients = qr.solve(g.matrix());
+  s.coefficients = qr.solve(qtg);
   const Eigen::ArrayXd fitted_g = (Z * s.coefficients).array();
   s.target_sum_squares = (g - fitted_g).square().sum();
   const Eigen::ArrayXd fitted = o.target == FitTarget::log ? Eigen::ArrayXd(fitted_g.exp()) : fitted_g;
   s.samples = residual_stats(y, fitted);
-  s.R = qr.matrixR().topLeftCorner(n, n).triangularView<Eigen::Upper>();
+  s.R = std::move(R);
   return s;
 }
 
@@ -255,7 +284,7 @@ Solve solve_at(const Eigen::ArrayXd& t, const Eigen::ArrayXd& y, const Eigen::Ar
 
 BasisFit fit_basis(const Eigen::Ref<const Eigen::ArrayXd>& t_in,
                    const Eigen::Ref<const Eigen::ArrayXd>& y_in, double period,
-                   const BasisOptions& o) {
+                   const BasisOptions& o, const Progress& progress) {
   validate_series(o.harmonics, o.search_m ? 0.0 : o.m, period);
   if (o.search_m && !(o.m_max > 0 && o.m_max < 1)) {
     throw InputError("m_max, the upper end of the m search, must be in (0, 1), got " +
@@ -280,10 +309,22 @@ BasisFit fit_basis(const Eigen::Ref<const Eigen::ArrayXd>& t_in,
   const Eigen::ArrayXd g = to_target(o.target, y, "fit data");
 
   const std::vector<long> lattice = lattice_indices(t, period);
+  // The m search: a coarse scan of kGrid + 1 points, then golden-section steps from a
+  // bracket of two grid intervals (one at an end of [0, m_max]) down to kMTolerance.
+  constexpr int kGrid = 16;
+  constexpr double kMTolerance = 1e-6;
+  const double golden = 0.5 * (std::sqrt(5.0) - 1);
+  const bool search = o.search_m && o.family != BasisFamily::fourier;
+  const int expected =
+      search ? kGrid + 1 + 2 + static_cast<int>(std::ceil(std::log(kMTolerance / (2 * o.m_max / kGrid)) / std::log(golden))) + 1
+             : 1;
   int fits = 0;
   auto objective = [&](double m, std::optional<Solve>* keep) {
     Solve s = solve_at(t, y, g, lattice, period, o, m);
     ++fits;
+    if (progress && !progress(static_cast<std::size_t>(fits), static_cast<std::size_t>(std::max(fits, expected)))) {
+      throw Cancelled("fit cancelled after " + std::to_string(fits) + " least-squares solves");
+    }
     const double value = s.rank < columns ? std::numeric_limits<double>::infinity()
                                           : s.samples.sum_squares;
     if (keep) *keep = std::move(s);
@@ -292,10 +333,10 @@ BasisFit fit_basis(const Eigen::Ref<const Eigen::ArrayXd>& t_in,
 
   // A Fourier basis does not depend on m: no search, m reported as 0.
   double m = o.family == BasisFamily::fourier ? 0.0 : o.m;
-  if (o.search_m && o.family != BasisFamily::fourier) {
+  if (search) {
     // Coarse scan (S_r(m) need not be unimodal), then golden-section refinement
     // on the bracket around the best grid point, to |dm| < 1e-6 (S_r is flat there).
-    constexpr int grid = 16;
+    constexpr int grid = kGrid;
     int best = 0;
     double best_value = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= grid; ++i) {
@@ -308,10 +349,10 @@ BasisFit fit_basis(const Eigen::Ref<const Eigen::ArrayXd>& t_in,
                        std::to_string(o.harmonics) + ")");
     }
     double lo = o.m_max * std::max(best - 1, 0) / grid, hi = o.m_max * std::min(best + 1, grid) / grid;
-    const double ratio = 0.5 * (std::sqrt(5.0) - 1);
+    const double ratio = golden;
     double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
     double f1 = objective(x1, nullptr), f2 = objective(x2, nullptr);
-    while (hi - lo > 1e-6) {
+    while (hi - lo > kMTolerance) {
       if (f1 <= f2) {
         hi = x2, x2 = x1, f2 = f1;
         x1 = hi - ratio * (hi - lo);

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 
 namespace dipte {
 
@@ -78,7 +79,12 @@ void Cvode::release() {
 
 int Cvode::rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
   auto* c = static_cast<Cvode*>(self);
+  // Once failed, always failed: CVODE's fixed-point solver takes a failed evaluation for a
+  // convergence failure and retries with a smaller step, which must not succeed.
+  if (c->rhs_error_) return -1;
   try {
+    // A few microseconds of work between checks: a signal stops a long history promptly.
+    if ((++c->calls_ & 255u) == 0) check_interrupt("integration");
     c->rhs_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), c->user_);
     for (int i = 0; i < c->n_; ++i) {
       if (!std::isfinite(N_VGetArrayPointer(ydot)[i])) {
@@ -89,7 +95,7 @@ int Cvode::rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* self) 
     return 0;
   } catch (...) {
     c->rhs_error_ = std::current_exception();
-    return -1;  // unrecoverable: CVode returns CV_RHSFUNC_FAIL
+    return -1;  // unrecoverable (CVode returns CV_RHSFUNC_FAIL or, in the fixed-point solver, fails to converge)
   }
 }
 
@@ -132,7 +138,7 @@ void Cvode::advance(double tout, double* y) {
     double reached = t_;
     const int flag = CVode(memory_, tout, y_, &reached, CV_NORMAL);
     t_ = reached;
-    check(flag, "CVode");
+    check(rhs_error_ ? -1 : flag, "CVode");
   }
   const double* data = N_VGetArrayPointer(y_);
   for (int i = 0; i < n_; ++i) y[i] = data[i];

@@ -6,6 +6,7 @@
 #include "detail/cvode.hpp"
 #include "detail/pitch_history.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 
 namespace dipte {
 namespace {
@@ -64,6 +65,7 @@ PitchHistory detail::integrate_history(detail::Cvode::Rhs rhs, void* user, doubl
   h.alpha[0] = alpha0;
   h.alpha_rate[0] = alpha_rate0;
   for (Eigen::Index i = 1; i < n; ++i) {
+    if (i % 1024 == 0) check_interrupt("integration");  // also where CVODE takes few steps per point
     cvode.advance(times[i], y);
     h.alpha[i] = y[0];
     h.alpha_rate[i] = y[1];
@@ -72,11 +74,21 @@ PitchHistory detail::integrate_history(detail::Cvode::Rhs rhs, void* user, doubl
   return h;
 }
 
-Eigen::ArrayXd orbit_time_grid(double period, double orbits, int points_per_orbit) {
+Eigen::ArrayXd orbit_time_grid(double period, double orbits, int points_per_orbit, std::size_t max_memory_bytes) {
   require_positive(period, "period T [s]");
   require_positive(orbits, "number of orbits");
   if (points_per_orbit < 4) {
     throw InputError("points per orbit must be >= 4, got " + std::to_string(points_per_orbit));
+  }
+  // Checked in floating point, before any allocation or cast (1e300 orbits must not wrap around).
+  const double points = std::ceil(orbits * points_per_orbit - 1e-9) + 1;
+  const double bytes = points * static_cast<double>(kPitchBytesPerPoint);
+  if (bytes > static_cast<double>(max_memory_bytes)) {
+    throw InputError("a pitch history of " + format_value(orbits) + " orbits at " + std::to_string(points_per_orbit) +
+                     " points per orbit has " + format_value(points) + " points and needs about " +
+                     format_value(std::round(bytes / (1 << 20))) + " MiB, above the limit of " +
+                     format_value(std::round(static_cast<double>(max_memory_bytes) / (1 << 20))) +
+                     " MiB: integrate fewer orbits or output fewer points per orbit");
   }
   const auto intervals = static_cast<Eigen::Index>(std::ceil(orbits * points_per_orbit - 1e-9));
   const Eigen::ArrayXd grid =

@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 
+#include "detail/error_box.hpp"
 #include "detail/fast_grid.hpp"
 #include "detail/magnus.hpp"
 #include "dipte/errors.hpp"
@@ -74,6 +75,7 @@ std::size_t points_bytes(std::size_t points, std::size_t parameters) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using detail::ErrorBox;
 
 [[noreturn]] void refuse_memory(const std::string& what, double count, double bytes, std::size_t max_memory) {
   throw InputError(what + ": " + format_value(count) + " need " + format_value(bytes / (1 << 20)) +
@@ -138,6 +140,7 @@ struct ProgressClock {
   Clock::time_point last = Clock::now();
   // Calls progress when the interval has passed; false: cancelled.
   bool tick(std::size_t done) {
+    check_interrupt(what);
     if (!progress || Clock::now() - last < std::chrono::duration<double>(interval)) return true;
     last = Clock::now();
     return progress(done, total);
@@ -146,21 +149,6 @@ struct ProgressClock {
     const bool chart = std::string(what) == "sweep";
     throw Cancelled(std::string(what) + " cancelled after " + std::to_string(done) + " of " + std::to_string(total) +
                     (chart ? " cells" : " points"));
-  }
-};
-
-// The first exception thrown in a parallel region, carried out of it.
-struct ErrorBox {
-  std::exception_ptr error;
-  std::mutex mutex;
-  std::atomic<bool> stop{false};
-  void capture() {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!error) error = std::current_exception();
-    stop = true;
-  }
-  void rethrow() const {
-    if (error) std::rethrow_exception(error);
   }
 };
 
@@ -174,6 +162,7 @@ void parallel_blocks(std::size_t count, int threads, ProgressClock* clock, std::
   bool cancelled = false;
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
+    const auto worker_scope = box.stop_others();
 #pragma omp for schedule(dynamic, 4)
     for (long long b = 0; b < static_cast<long long>(blocks); ++b) {
       if (box.stop.load(std::memory_order_relaxed)) continue;
@@ -281,7 +270,10 @@ class Evaluator {
     ErrorBox box;
     bool cancelled = false;
     const double share = budget_ / threads;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+#pragma omp parallel num_threads(threads)
+    {
+    const auto worker_scope = box.stop_others();
+#pragma omp for schedule(dynamic, 1)
     for (long long i = 0; i < static_cast<long long>(small.size()); ++i) {
       if (box.stop.load(std::memory_order_relaxed)) continue;
       try {
@@ -296,6 +288,7 @@ class Evaluator {
           box.capture();
         }
       }
+    }
     }
     box.rethrow();
     if (cancelled) clock.cancel(done.load());

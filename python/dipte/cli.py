@@ -20,6 +20,7 @@ import numpy as np
 
 from . import Error, Orbit, orbit_summary
 from ._files import finite_or_none
+from .chart import _Progress
 from .fit import density_fit_table, format_fit_table
 
 
@@ -174,12 +175,24 @@ def _cmd_orbit(args: argparse.Namespace) -> int:
 def _cmd_fit(args: argparse.Namespace) -> int:
     config = config_from_args(args)
     orbit, profile = _orbit_and_profile(config)
-    if args.plot:
+    bars: dict[str, _Progress] = {}
+
+    def progress(label: str, done: int, total: int) -> None:
+        if label not in bars:
+            for bar in bars.values():
+                bar.close()
+            bars[label] = _Progress(label, args.quiet, unit="solves")
+        bars[label](done, total)
+    try:
+        rows = density_fit_table(orbit, profile, harmonics=args.harmonics, samples=config.fit_samples,
+                                 sampling=config.fit_sampling, progress=progress)
+    finally:
+        for bar in bars.values():
+            bar.close()
+    if args.plot:  # after the table: an interrupted run writes nothing
         from .plots import plot_density_fit  # matplotlib only when asked for
         plot_density_fit(orbit, profile, args.plot, harmonics=max(args.harmonics), samples=config.fit_samples)
         note(args, f"wrote {args.plot}")
-    rows = density_fit_table(orbit, profile, harmonics=args.harmonics, samples=config.fit_samples,
-                             sampling=config.fit_sampling)
     if args.json:
         print(_json([r.as_dict() for r in rows]))
     else:

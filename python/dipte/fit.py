@@ -44,32 +44,43 @@ def _row(method, fit, mid_t, mid_rho) -> FitRow:
 
 def density_fit_table(orbit: _core.Orbit, profile: _core.DensityProfile,
                       harmonics=(5, 10, 20), samples: int = 502,
-                      sampling: str = "uniform") -> list[FitRow]:
+                      sampling: str = "uniform", progress=None) -> list[FitRow]:
     """S_r and held-out errors of every basis family for each H, plus the spline.
 
     For each H and each elliptic family: the paper's setup (m = 0.19404, `paper`
     scaling, linear target) and the best m (`periodic` scaling, log target, m searched);
     the Fourier basis (log target); and the periodic cubic spline through the same samples.
     Held-out errors are against the exact source at the midpoints t_i + T / (2N).
+    progress(label, done, total), if given, is called after every least-squares solve with
+    the fit's label ("fit 3 of 27: sn, H = 5, best m") and its solves done and expected
+    (a few thousand samples take milliseconds a fit; a million take minutes).
     """
+    fits = 9 * len(harmonics)
+    count = 0
+
+    def fit(name: str, family: str, H: int, **options):
+        nonlocal count
+        count += 1
+        label = f"fit {count} of {fits}: {family}, H = {H}, {name}"
+        report = None if progress is None else (lambda done, total: progress(label, done, total))
+        return _core.fit_basis(data.time, data.density, T, family=family, harmonics=H,
+                               progress=report, **options)
+
     data = _core.sample_orbit(orbit, profile, samples, sampling)
     mid_t = _core.held_out_times(orbit.period, samples)
     mid_rho = _core.sample_exact(orbit, profile, mid_t).density
     T = orbit.period
     rows: list[FitRow] = []
+    paper = {k: v for k, v in PAPER_CHOICE.items() if k != "family"}  # every family in the paper's setup
     for H in harmonics:
         for family in ("sn", "cn", "dn", "sncn"):
-            paper = dict(PAPER_CHOICE, family=family)
-            rows.append(_row("paper choice", _core.fit_basis(data.time, data.density, T,
-                                                              harmonics=H, **paper), mid_t, mid_rho))
+            rows.append(_row("paper choice", fit("paper choice", family, H, **paper), mid_t, mid_rho))
             try:
-                best = _core.fit_basis(data.time, data.density, T, family=family, harmonics=H,
-                                       scaling="periodic", target="log", search_m=True)
+                best = fit("best m", family, H, scaling="periodic", target="log", search_m=True)
                 rows.append(_row("best m", best, mid_t, mid_rho))
             except _core.InputError:  # rank-deficient for every m: nothing to report
                 pass
-        rows.append(_row("fourier", _core.fit_basis(data.time, data.density, T, family="fourier",
-                                                    harmonics=H, target="log"), mid_t, mid_rho))
+        rows.append(_row("fourier", fit("log target", "fourier", H, target="log"), mid_t, mid_rho))
     spline = _core.PeriodicSpline(data.time, data.density, T, "log")
     held = _core.residual_stats(mid_rho, spline.values(mid_t))
     rows.append(FitRow("spline", "spline", 0, "-", "log", float("nan"), 0.0, held.max_rel,

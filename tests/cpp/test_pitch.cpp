@@ -196,3 +196,15 @@ TEST(Pitch, GoldenDefaultRuns) {
   const auto& gh = golden("pitch_homogeneous_final_alpha_rad");
   EXPECT_NEAR(free.alpha[t.size() - 1], gh.value, gh.tolerance);
 }
+
+TEST(Pitch, HistoriesTooLargeAreRefusedBeforeAllocating) {
+  try {
+    orbit_time_grid(5000, 1e12, 400);
+    ADD_FAILURE() << "1e12 orbits accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("above the limit of 4096 MiB"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(orbit_time_grid(5000, 1e300, 400), InputError);  // no cast that wraps around
+  EXPECT_THROW(orbit_time_grid(5000, 10, 400, 1000), InputError);  // 4001 points x 64 B > 1000 B
+  EXPECT_EQ(orbit_time_grid(5000, 10, 400, 4001 * kPitchBytesPerPoint).size(), 4001);
+}

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "dipte/fit_target.hpp"
+#include "dipte/interrupt.hpp"
 
 namespace dipte {
 
@@ -91,9 +92,10 @@ struct BasisFit {
 
 /// Fits y(t) over one period T [s]. t and y: same length N, finite; N >= columns.
 /// Throws InputError for bad input, and for a rank-deficient Z (naming rank and cond)
-/// rather than returning an arbitrary least-squares solution.
+/// rather than returning an arbitrary least-squares solution. `progress` is called after
+/// every least-squares solve with the solves made and those the m search will make.
 BasisFit fit_basis(const Eigen::Ref<const Eigen::ArrayXd>& t,
                    const Eigen::Ref<const Eigen::ArrayXd>& y, double period,
-                   const BasisOptions& options = {});
+                   const BasisOptions& options = {}, const Progress& progress = {});
 
 }  // namespace dipte

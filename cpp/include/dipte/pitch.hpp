@@ -1,6 +1,7 @@
 #pragma once
 /// The forced pitch equation alpha'' = d alpha' + k alpha + theta'' (docs/model.md), integrated
 /// by SUNDIALS CVODE, and the figures derived from a pitch history. SI units; rad.
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -33,9 +34,15 @@ PitchHistory simulate_pitch(const PitchModel& model, double alpha0, double alpha
                             const Eigen::Ref<const Eigen::ArrayXd>& times,
                             const IntegratorOptions& options = {});
 
+/// Bytes a pitch run holds per output point: the time grid, the history's three arrays,
+/// their three copies as NumPy arrays, and one for the figures derived from them.
+inline constexpr std::size_t kPitchBytesPerPoint = 8 * sizeof(double);
+
 /// The uniform grid of `orbits` periods from t = 0 with `points_per_orbit` intervals
-/// per orbit (orbits > 0, points_per_orbit >= 4).
-Eigen::ArrayXd orbit_time_grid(double period, double orbits, int points_per_orbit = 400);
+/// per orbit (orbits > 0, points_per_orbit >= 4). Throws InputError, before allocating, when
+/// a history on it would need more than max_memory_bytes (kPitchBytesPerPoint per point).
+Eigen::ArrayXd orbit_time_grid(double period, double orbits, int points_per_orbit = 400,
+                               std::size_t max_memory_bytes = std::size_t(4) << 30);
 
 /// Figures of a history: per-orbit maxima and the pointing check.
 struct PitchSummary {

@@ -13,6 +13,7 @@
 #include "dipte/errors.hpp"
 #include "dipte/family.hpp"
 #include "dipte/floquet.hpp"
+#include "dipte/interrupt.hpp"
 #include "dipte/model_spec.hpp"
 
 namespace dipte {
@@ -83,15 +84,9 @@ struct PointsResult : Evaluations {
   std::size_t points() const { return phi.size(); }
 };
 
-/// Called about every SweepOptions::progress_interval (0.2 s) from the calling thread with cells done and the total;
-/// returning false cancels the sweep (it then throws Cancelled).
-using SweepProgress = std::function<bool(std::size_t done, std::size_t total)>;
-
-/// Thrown when a progress callback cancels a sweep.
-class Cancelled : public Error {
- public:
-  using Error::Error;
-};
+/// A chart's or a list's Progress (interrupt.hpp) in cells or points, called about every
+/// SweepOptions::progress_interval (0.2 s).
+using SweepProgress = Progress;
 
 /// Bytes a chart of `cells` cells needs (checked against max_memory_bytes first).
 std::size_t chart_bytes(std::size_t cells);

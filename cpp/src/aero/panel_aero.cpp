@@ -5,7 +5,9 @@
 
 #include <omp.h>
 
+#include "detail/error_box.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 #include "dipte/orbit.hpp"
 
 namespace dipte::aero {
@@ -156,25 +158,30 @@ AeroCurve PanelAero::curve(const Eigen::VectorXd& alpha, bool derivatives, int t
   c.force.resize(3, n);
   c.moment_vector.resize(3, n);
   c.shadowed.resize(n);
-  std::exception_ptr error;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(team)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    try {
-      const AeroPoint p = at(alpha(i), 0, derivatives);
-      c.drag(i) = p.drag;
-      c.lift(i) = p.lift;
-      c.moment(i) = p.moment;
-      c.moment_slope(i) = p.moment_slope;
-      c.pitch_damping(i) = p.pitch_damping;
-      c.force.col(i) = p.force;
-      c.moment_vector.col(i) = p.moment_vector;
-      c.shadowed(i) = p.shadowed;
-    } catch (...) {
-#pragma omp critical(dipte_aero_curve_error)
-      if (!error) error = std::current_exception();
+  detail::ErrorBox box;
+#pragma omp parallel num_threads(team)
+  {
+    const auto worker_scope = box.stop_others();
+#pragma omp for schedule(dynamic, 1)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (box.stop.load(std::memory_order_relaxed)) continue;
+      try {
+        check_interrupt("aerodynamic curve");
+        const AeroPoint p = at(alpha(i), 0, derivatives);
+        c.drag(i) = p.drag;
+        c.lift(i) = p.lift;
+        c.moment(i) = p.moment;
+        c.moment_slope(i) = p.moment_slope;
+        c.pitch_damping(i) = p.pitch_damping;
+        c.force.col(i) = p.force;
+        c.moment_vector.col(i) = p.moment_vector;
+        c.shadowed(i) = p.shadowed;
+      } catch (...) {
+        box.capture();
+      }
     }
   }
-  if (error) std::rethrow_exception(error);
+  box.rethrow();
   return c;
 }
 

@@ -54,6 +54,7 @@ class Cvode {
   double t_ = 0;
   std::string last_message_;
   std::exception_ptr rhs_error_;
+  unsigned calls_ = 0;  // right-hand side evaluations, for check_interrupt every 256
 };
 
 }  // namespace dipte::detail

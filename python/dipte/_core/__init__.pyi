@@ -16,6 +16,8 @@ class SolverError(Error):
     pass
 class ConvergenceError(Error):
     pass
+class Cancelled(Error):
+    pass
 class OrbitState:
     """
     Orbit state at one time (SI units).
@@ -1116,8 +1118,6 @@ class StabilityMargin:
     @property
     def value(self) -> float:
         ...
-class Cancelled(Error):
-    pass
 class SweepAxis:
     """
     A chart axis: parameter name and values.
@@ -1590,9 +1590,9 @@ def fast_path_isa() -> str:
     """
     The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD forces one). Results are bit-identical for every variant.
     """
-def fit_basis(t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], y: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], period: typing.SupportsFloat | typing.SupportsIndex, family: str = 'sncn', scaling: str = 'periodic', target: str = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99) -> BasisFit:
+def fit_basis(t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], y: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], period: typing.SupportsFloat | typing.SupportsIndex, family: str = 'sncn', scaling: str = 'periodic', target: str = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, progress: typing.Any = None) -> BasisFit:
     """
-    Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md).
+    Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md); progress(done, total) is called after every least-squares solve (the m search makes about 45).
     """
 def flight_path_angle(eccentricity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
     ...
@@ -1634,8 +1634,10 @@ def nearest_name(word: str, valid: collections.abc.Sequence[str]) -> str:
     """
     The nearest of `valid` to `word` (edit distance with a bonus for a common prefix), as every 'did you mean' of the engine picks it.
     """
-def orbit_time_grid(period: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-    ...
+def orbit_time_grid(period: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    t [s] from 0 over `orbits` periods [s], points_per_orbit intervals each; refused before allocating above max_memory_bytes [B] for the pitch history on it
+    """
 def parameter(name: str) -> Parameter:
     ...
 def parameters() -> list[Parameter]:
