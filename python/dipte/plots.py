@@ -6,10 +6,12 @@ figure has panels, in reading order) or else into a new Figure, returns the Figu
 when given a path, also writes the figure there atomically (temporary file, then rename)."""
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import matplotlib.cm
 import matplotlib.colors
+import matplotlib.ticker
 import numpy as np
 from matplotlib.figure import Figure
 
@@ -62,6 +64,71 @@ def _axes(ax, function: str, grid=(1, 1), figsize=(8, 6), **options):
     return axes[0].figure, axes.reshape(grid)
 
 
+
+# Line styles for curves that may coincide (exact and fit, forced and homogeneous): the first
+# wide and solid, each later one narrower, broken and drawn above it, so that every curve
+# shows where they lie on each other.
+_CURVE_STYLES = (dict(ls="-", lw=2.4), dict(ls="--", lw=1.4), dict(ls=":", lw=1.6), dict(ls="-.", lw=1.0))
+
+
+def curve_style(i: int) -> dict:
+    """Line style, width and drawing order of the i-th of several curves that may coincide."""
+    return {**_CURVE_STYLES[i % len(_CURVE_STYLES)], "zorder": 2 + i}
+
+
+def legend_outside(ax, **options):
+    """The Axes' legend to the right of its frame, off the data (saved figures are cropped
+    to their content, legend included)."""
+    return ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+                     fontsize=options.pop("fontsize", 8), **options)
+
+
+class SignedLogNorm(matplotlib.colors.Normalize):
+    """Colours for a quantity of either sign spanning many decades: 0 white (the colour map's
+    middle), +-`linthresh` to +-`limit` on a logarithmic scale each side, linear in between,
+    and the same colour for the same |value| above and below 0 whatever vmin and vmax are
+    (so that a chart with no damped cell shows no blue). vmin and vmax bound the colour bar."""
+
+    def __init__(self, linthresh: float, limit: float, vmin: float, vmax: float):
+        super().__init__(vmin=vmin, vmax=vmax)
+        self.linthresh, self.limit = float(linthresh), float(limit)
+
+    def _u(self, x):
+        x = np.asarray(x, dtype=float)
+        a = np.abs(x) / self.linthresh
+        return np.sign(x) * np.where(a <= 1, a, 1 + np.log10(np.maximum(a, 1)))
+
+    def __call__(self, value, clip=None):
+        top = float(self._u(self.limit))
+        u = np.clip(self._u(np.ma.getdata(value)), -top, top)
+        return np.ma.masked_invalid(0.5 + 0.5 * u / top)
+
+    def inverse(self, value):
+        top = float(self._u(self.limit))
+        u = (2 * np.asarray(value, dtype=float) - 1) * top
+        a = np.abs(u)
+        return np.sign(u) * self.linthresh * np.where(a <= 1, a, 10 ** (a - 1))
+
+
+def _signed_decade_ticks(vmin: float, vmax: float, linthresh: float, most: int = 6) -> list:
+    """0 and +-10^k between linthresh and the range's ends (every other decade when there
+    are many), within [vmin, vmax]."""
+    def side(end):
+        if end <= linthresh:
+            return []
+        k = np.arange(math.ceil(math.log10(linthresh)), math.floor(math.log10(end)) + 1)
+        step = max(1, math.ceil(len(k) / most))
+        return [10.0 ** j for j in k[::-1][::step][::-1]]
+    ticks = [-t for t in side(-vmin)][::-1] + ([0.0] if vmin <= 0 <= vmax else []) + side(vmax)
+    return ticks
+
+
+def _power_label(x, _pos=None) -> str:
+    if x == 0:
+        return "0"
+    return f"${'-' if x < 0 else ''}10^{{{int(round(math.log10(abs(x))))}}}$"
+
+
 def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path=None,
                      harmonics: int = 20, samples: int = 502, *, ax=None) -> Figure:
     """The paper's density figure, done right: samples, periodic spline, the default
@@ -81,26 +148,26 @@ def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path=Non
     top, bottom = axes[:, 0]
     t_min = fine / 60
     top.semilogy(data.time / 60, data.density, ".", ms=3, color="0.3", label=f"samples (N = {samples})")
-    top.semilogy(t_min, spline.values(fine), "-", lw=1, label="periodic cubic spline (log rho)")
-    top.semilogy(t_min, best.series.values(fine), "--", lw=1.2,
+    top.semilogy(t_min, spline.values(fine), **curve_style(0), label="periodic cubic spline (log rho)")
+    top.semilogy(t_min, best.series.values(fine), **curve_style(1),
                  label=f"sncn, H = {harmonics}, m = {best.series.m:.4f} (dipte default)")
     paper_values = paper.series.values(fine)
-    top.semilogy(t_min, np.where(paper_values > 0, paper_values, np.nan), ":", lw=1.2,
+    top.semilogy(t_min, np.where(paper_values > 0, paper_values, np.nan), **curve_style(2),
                  label=f"sn, H = {harmonics}, m = 0.19404, paper scaling (paper)")
     top.set_ylabel("density rho [kg/m^3]")
     top.set_title(f"Density over one orbit ({orbit.apogee_altitude / 1e3:g} km x "
                   f"{orbit.perigee_altitude / 1e3:g} km, {profile.source}); t = 0 at apogee")
-    top.legend(fontsize=8, loc="upper left")
+    legend_outside(top)
     top.grid(True, which="both", alpha=0.3)
 
-    for label, values, style in [("spline", spline.values(mid_t), "-"),
-                                 ("sncn (default)", best.series.values(mid_t), "--"),
-                                 ("sn (paper)", paper.series.values(mid_t), ":")]:
-        bottom.semilogy(mid_t / 60, np.abs(values - mid) / mid, style, lw=1, label=label)
+    for i, (label, values) in enumerate([("spline", spline.values(mid_t)),
+                                         ("sncn (default)", best.series.values(mid_t)),
+                                         ("sn (paper)", paper.series.values(mid_t))]):
+        bottom.semilogy(mid_t / 60, np.abs(values - mid) / mid, **curve_style(i), label=label)
     bottom.set_xlabel("time since apogee t [min]")
-    bottom.set_ylabel("|relative error| at held-out midpoints")
+    bottom.set_ylabel("|relative error| at held-out midpoints [-]")
     bottom.grid(True, which="both", alpha=0.3)
-    bottom.legend(fontsize=8)
+    legend_outside(bottom)
     return _finish(fig, path)
 
 
@@ -109,12 +176,13 @@ def plot_pitch_history(runs, path=None, last_orbits: int = 5, *, ax=None) -> Fig
     `last_orbits` orbits (right), one line per run: the paper's pitch-history figures
     (ax: four Axes, angle and rate rows, whole-run and tail columns)."""
     fig, axes = _axes(ax, "plot_pitch_history", (2, 2), figsize=(12, 6.5), sharex="col")
-    for run in runs:
+    for i, run in enumerate(runs):
         x = run.orbits
         tail = x >= x[-1] - last_orbits
+        style = curve_style(i)
         for row, y in enumerate((run.alpha_deg, run.alpha_rate_deg_s)):
-            axes[row, 0].plot(x, y, lw=0.7, label=run.label)
-            axes[row, 1].plot(x[tail], y[tail], lw=0.9, label=run.label)
+            axes[row, 0].plot(x, y, **{**style, "lw": 0.6 * style["lw"]}, label=run.label)
+            axes[row, 1].plot(x[tail], y[tail], **style, label=run.label)
     first = runs[0]
     limit = np.degrees(first.summary.pointing_limit)
     for col in (0, 1):
@@ -129,7 +197,7 @@ def plot_pitch_history(runs, path=None, last_orbits: int = 5, *, ax=None) -> Fig
                          f"(dotted: pointing limit +-{limit:g} deg)")
     axes[0, 1].set_title(f"Last {last_orbits} orbits (perigee at half orbits)")
     if any(r.label for r in runs):
-        axes[0, 0].legend(fontsize=8)
+        legend_outside(axes[0, 1])
     return _finish(fig, path)
 
 
@@ -137,15 +205,25 @@ def plot_phase_plane(runs, path=None, *, ax=None) -> Figure:
     """alpha' [deg/s] against alpha [deg]: the paper's phase-plane figure."""
     fig, axes = _axes(ax, "plot_phase_plane", figsize=(6.5, 6))
     ax = axes[0, 0]
-    for run in runs:
-        ax.plot(run.alpha_deg, run.alpha_rate_deg_s, lw=0.5, label=run.label)
-        ax.plot(run.alpha_deg[:1], run.alpha_rate_deg_s[:1], "o", ms=4)
+    starts = []
+    for i, run in enumerate(runs):
+        style = curve_style(i)
+        # Markers along each curve (a different one per run) tell the curves apart where
+        # they lie on each other.
+        ax.plot(run.alpha_deg, run.alpha_rate_deg_s, **{**style, "lw": 0.5 * style["lw"]},
+                marker="osD^v"[i % 5], ms=3.5 - 0.5 * (i % 3), markevery=max(1, len(run.alpha_deg) // 40),
+                mfc="none", label=run.label)
+        start = (float(run.alpha_deg[0]), float(run.alpha_rate_deg_s[0]))
+        if start not in starts:
+            starts.append(start)
+    for a0, r0 in starts:
+        ax.plot(a0, r0, "*", ms=12, mfc="gold", mec="k", zorder=10,
+                label="initial state (apogee)" if (a0, r0) == starts[0] else None)
     ax.set_xlabel("angle of attack alpha [deg]")
     ax.set_ylabel("pitch rate alpha' [deg/s]")
-    ax.set_title("Phase plane (dot: initial state at apogee)")
+    ax.set_title("Phase plane (star: initial state at apogee)")
     ax.grid(True, alpha=0.3)
-    if any(r.label for r in runs):
-        ax.legend(fontsize=8)
+    legend_outside(ax)
     return _finish(fig, path)
 
 
@@ -155,25 +233,37 @@ def plot_moments(models, path=None, labels=None, points: int = 2001, *, ax=None)
     labels = labels or [m.source.name for m in models]
     fig, axes = _axes(ax, "plot_moments", (3, 1), figsize=(8, 8), sharex=True)
     axes = axes[:, 0]
-    for model, label in zip(models, labels):
+    curves = []  # (time [min], (M_q, M_adot, M_alpha)) per model
+    for model in models:
         t = np.linspace(0, model.period, points)
         c = model.at_times(t)
-        for ax, y in zip(axes, (c.pitch_rate_moment, c.alpha_rate_moment, c.alpha_moment)):
-            ax.plot(t / 60, y, lw=1, label=label)
-    for ax, name in zip(axes, ("M_q [1/s]", "M_adot [1/s]", "M_alpha [1/s^2]")):
+        curves.append((t / 60, (c.pitch_rate_moment, c.alpha_rate_moment, c.alpha_moment)))
+    names = ("M_q [1/s]", "M_adot [1/s]", "M_alpha [1/s^2]")
+    for k, (ax, name) in enumerate(zip(axes, names)):
         ax.set_ylabel(name)
         ax.grid(True, alpha=0.3)
+        if all(not np.any(values[k]) for _, values in curves):
+            # An identically zero derivative is said, not drawn as if it carried data.
+            ax.text(0.5, 0.5, f"{name.split()[0]} = 0 over the whole orbit for every model shown\n"
+                    "(C_madot = 0, as in free-molecular flow: M_adot = A s C_madot rho v)",
+                    transform=ax.transAxes, ha="center", va="center", fontsize=9)
+            ax.set_yticks([])
+            ax.set_xlim(0, max(t[-1] for t, _ in curves))
+            continue
+        for i, ((t, values), label) in enumerate(zip(curves, labels)):
+            ax.plot(t, values[k], **curve_style(i), label=label)
     axes[0].set_title("Aerodynamic moment derivatives over one orbit (t = 0 at apogee)")
-    axes[0].legend(fontsize=8)
+    legend_outside(axes[0])
     axes[-1].set_xlabel("time since apogee t [min]")
     return _finish(fig, path)
 
 
 def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None, title: str = None,
                *, ax=None) -> Figure:
-    """A 2-D stability chart: log10 of the damped spectral radius max |lambda_D| per orbit
-    (< 0: asymptotically stable; colour), the Hill boundary |phi| = 1 (black), Lyapunov's
-    sufficient region (hatched, white outline) and the design point (star)."""
+    """A 2-D stability chart: the relative amplitude change per orbit, max |lambda_D| - 1 [-]
+    (< 0: asymptotically stable, blue; > 0: growing, red; colour bar ticks are values of it),
+    the Hill boundary |phi| = 1 (black), Lyapunov's sufficient region (hatched, white
+    outline) and the design point (star, its legend beside the chart)."""
     names = list(chart.axes)
     if len(names) != 2:
         raise ValueError(f"plot_chart needs a 2-D chart, got axes {names}")
@@ -183,15 +273,25 @@ def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None
     if names.index(x) == 0:  # arrays are [y, x] for pcolormesh
         Z = {k: v.T for k, v in Z.items()}
     X, Y = chart.axes[x], chart.axes[y]
-    measure = np.log10(np.maximum(Z["damped_spectral_radius"], 1e-300))
-    limit = max(1e-6, float(np.nanmax(np.abs(measure[np.isfinite(measure)]), initial=0)))
-    # Damping per orbit is tiny (1e-6) beside parametric growth (1e-1): a symmetric log
-    # scale shows both, blue for damped and red for growing.
-    norm = matplotlib.colors.SymLogNorm(linthresh=1e-8, vmin=-limit, vmax=limit, base=10)
+    change = Z["damped_spectral_radius"] - 1.0  # [-] per orbit, >= -1
+    finite = change[np.isfinite(change)]
+    # Damping per orbit is tiny (1e-6) beside parametric growth (1e+2): logarithmic each side
+    # of 0 shows both, blue for damped and red for growing; within +-1e-8 (the engine's
+    # accuracy on |lambda_D|) the scale is linear.
+    linthresh = 1e-8
+    low = min(-linthresh, float(finite.min(initial=0.0)))
+    high = max(linthresh, float(finite.max(initial=0.0)))
+    norm = SignedLogNorm(linthresh, max(-low, high), vmin=low, vmax=high)
     fig, axes = _axes(ax, "plot_chart", figsize=(8, 6))
     ax = axes[0, 0]
-    mesh = ax.pcolormesh(X, Y, np.clip(measure, -limit, limit), cmap="RdBu_r", norm=norm, shading="nearest")
-    fig.colorbar(mesh, ax=ax, label="log10 max |lambda_D| per period (< 0: damped; symmetric log scale)")
+    mesh = ax.pcolormesh(X, Y, change, cmap="RdBu_r", norm=norm, shading="nearest")
+    # The bar spans the chart's values only (the norm's colours stay symmetric about 0).
+    edges = norm.inverse(np.linspace(float(norm(low)), float(norm(high)), 257))
+    bar = fig.colorbar(mesh, ax=ax, boundaries=edges, label="max |lambda_D| - 1 [-]: amplitude change per orbit "
+                                          "(< 0: damped; log scale each side of 0)")
+    bar.set_ticks(_signed_decade_ticks(low, high, linthresh))
+    bar.ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(_power_label))
+    bar.ax.yaxis.set_minor_locator(matplotlib.ticker.NullLocator())
     absphi = np.abs(Z["phi"])
     if np.nanmin(absphi) < 1 < np.nanmax(absphi):
         ax.contour(X, Y, absphi, levels=[1.0], colors="k", linewidths=1.0)
@@ -200,7 +300,7 @@ def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None
         ax.contour(X, Y, Z["lyapunov"].astype(float), levels=[0.5], colors="w", linewidths=1.2)
     if design_point is not None:
         ax.plot(design_point[0], design_point[1], "*", ms=14, mfc="gold", mec="k", label="design point")
-        ax.legend(loc="lower left", fontsize=8)
+        ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.06), borderaxespad=0.0, fontsize=8)
     ax.set_xlabel(axis_label(x))
     ax.set_ylabel(axis_label(y))
     ax.set_title(title or f"Stability chart ({chart.cells} cells; black: |phi| = 1, hatched: Lyapunov)")
@@ -222,7 +322,7 @@ def plot_density_profiles(profiles, path=None, orbit=None, *, ax=None) -> Figure
     ax.set_ylabel("altitude [km]")
     ax.set_title("Density profiles (NRLMSISE-00, log rho interpolated by PCHIP)")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    legend_outside(ax)
     return _finish(fig, path)
 
 
@@ -232,15 +332,16 @@ def plot_sensitivity(curves, path=None, *, ax=None) -> Figure:
     own = ax is None
     fig, axes = _axes(ax, "plot_sensitivity", (1, len(curves)), figsize=(5 * len(curves), 4))
     for ax, (label, x, phi, design) in zip(axes[0], curves):
+        x, phi = np.asarray(x, dtype=float), np.asarray(phi, dtype=float)
         ax.plot(x, phi, lw=1.2)
         ax.axhline(1, color="k", ls=":", lw=0.8)
         ax.axhline(-1, color="k", ls=":", lw=0.8)
         ax.axvline(design, color="goldenrod", lw=1.0, label="design point")
         ax.set_xlabel(label)
-        ax.set_ylabel("phi = tr(Phi_H)/2 (stable: |phi| < 1)")
+        ax.set_ylabel("phi = tr(Phi_H)/2 [-] (stable: |phi| < 1)")
         ax.set_ylim(max(-3, np.nanmin(phi) - 0.2), min(3, np.nanmax(phi) + 0.2))
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
+    legend_outside(axes[0][-1])
     if own:  # the caller's figure keeps its own title
         fig.suptitle("Sensitivity of the design point")
     return _finish(fig, path)
@@ -282,12 +383,12 @@ def plot_uq_convergence(result, path=None, *, ax=None) -> Figure:
     widths = [r["hill_stable"][2] - r["hill_stable"][1] for r in rows]
     if widths[0] > 0:
         bottom.loglog(n, widths[0] * np.sqrt(n[0] / n), ":", color="0.4", label="N^-1/2 (Monte Carlo rate)")
-    top.set_ylabel(f"probability, {100 * summary['confidence']:g} % interval")
+    top.set_ylabel(f"probability [-], {100 * summary['confidence']:g} % interval")
     top.set_title(f"{summary['method']} sampling, seed {summary['seed']}")
-    top.legend(loc="best", fontsize=8)
-    bottom.set_xlabel("samples N")
-    bottom.set_ylabel("interval width")
-    bottom.legend(loc="best", fontsize=8)
+    legend_outside(top)
+    bottom.set_xlabel("samples N [-]")
+    bottom.set_ylabel("interval width [-]")
+    legend_outside(bottom)
     return _finish(fig, path)
 
 
@@ -319,14 +420,16 @@ def plot_uq_inputs(result, path=None, bins: int = 12, *, ax=None) -> Figure:
                     est.append(np.nan), lo.append(np.nan), hi.append(np.nan)
                     continue
                 low, high = wilson_interval(k, m, confidence)
-                est.append(k / m), lo.append(k / m - low), hi.append(high - k / m)
+                # Wilson's bounds hold the share k/m between them; at k = 0 or k = m they
+                # meet it up to rounding (3e-18), which errorbar refuses as a negative length.
+                est.append(k / m), lo.append(max(0.0, k / m - low)), hi.append(max(0.0, high - k / m))
             ax.errorbar(centres, est, yerr=[lo, hi], fmt="o" + style, ms=3, color=color, capsize=2, label=label)
         ax.set_xlabel(uq_label(name))
-        ax.set_ylabel("probability")
+        ax.set_ylabel("probability [-]")
         ax.set_ylim(-0.03, 1.03)
     for j in range(d, rows * cols):
         axes[j // cols][j % cols].set_visible(False)
-    axes[0][0].legend(loc="best", fontsize=7)
+    legend_outside(axes[0][cols - 1], fontsize=7)
     fig.suptitle(f"probability against each input ({len(samples)} samples, {bins} quantile bins)")
     return _finish(fig, path)
 
@@ -355,7 +458,7 @@ def plot_aero_curve(database, path=None, title: str = None, *, ax=None) -> Figur
     bottom.set_ylabel("force coefficients [-]")
     bottom.set_xlabel("angle of attack alpha [deg]")
     bottom.grid(True, alpha=0.3)
-    bottom.legend(fontsize=8)
+    legend_outside(bottom)
     bottom.set_xlim(a[0], a[-1])
     return _finish(fig, path)
 

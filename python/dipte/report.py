@@ -9,6 +9,7 @@ import html
 import json
 import math
 import os
+import re
 import shutil
 import sys
 import tempfile
@@ -611,22 +612,75 @@ def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, ba
     return [{"item": a, "paper": b, "dipte": c, "number": d, "compared_with": e} for a, b, c, d, e in rows_out]
 
 
-def _fmt(node) -> str:
+#: Significant digits shown on the page (results.json keeps every digit): the inputs are known
+#: to a few digits, and the engine's numbers are checked to about 1e-8 relative.
+DIGITS = 4
+
+
+def _number(v: float, digits: int = DIGITS) -> str:
+    """`v` to `digits` significant digits: plain between 1e-3 and 1e6 (no trailing exponent
+    for a period or an altitude), else in e-notation."""
+    if v == 0 or not math.isfinite(v):
+        return f"{v:g}"
+    if 1e-3 <= abs(v) < 1e6:
+        decimals = max(0, digits - 1 - math.floor(math.log10(abs(v))))
+        return _strip_zeros(f"{v:.{decimals}f}")
+    mantissa, exponent = f"{v:.{digits - 1}e}".split("e")
+    return f"{_strip_zeros(mantissa)}e{int(exponent)}"
+
+
+def _strip_zeros(text: str) -> str:
+    """'700.0' -> '700', '0.1940' -> '0.194': trailing zeros of a rounded number say nothing."""
+    return text.rstrip("0").rstrip(".") if "." in text else text
+
+
+def _fmt(node, unit: bool = True, digits: int = DIGITS) -> str:
+    """A results.json number as page text, with its unit unless `unit` is False (a table
+    whose column or unit column says it). Counts in full, 'none' for no
+    value (no boundary found, nothing to compare)."""
     v, u = node["value"], node["unit"]
     if v is None:
-        return "-"
+        return "none"
     if isinstance(v, (bool, str)):
         return html.escape(str(v))
-    if isinstance(v, int) and not isinstance(v, bool):
-        text = f"{v:,}"
-    else:
-        text = f"{v:.7g}"
-    return text + ("" if u in ("-", "") else f" {u}")
+    text = f"{v:,}" if isinstance(v, int) else _number(v, digits)
+    return text + ("" if not unit or u in ("-", "") else f" {html.escape(u)}")
+
+
+def _unit(node) -> str:
+    """The unit of a results.json number for a header or a unit column ('-': dimensionless)."""
+    return html.escape(node.get("unit") or "-") if isinstance(node, dict) else ""
+
+
+def _digits_to_resolve(value, distance) -> int:
+    """Significant digits that show `value` apart from a point `distance` away (a stability
+    boundary beside its design point): two digits of the distance, at least DIGITS."""
+    v, d = value["value"], distance["value"]
+    if not isinstance(v, float) or not isinstance(d, (int, float)) or d == 0 or v == 0:
+        return DIGITS
+    return max(DIGITS, math.floor(math.log10(abs(v))) - math.floor(math.log10(abs(d))) + 2)
 
 
 def _complex(pairs) -> str:
     """[[re, im], ...] as 're +- im i' text."""
-    return ", ".join(f"{re:.7g} {'+' if im >= 0 else '-'} {abs(im):.7g}i" for re, im in pairs)
+    return ", ".join(f"{_number(re)} {'+' if im >= 0 else '-'} {_number(abs(im))}i" for re, im in pairs)
+
+
+def _quantity_rows(numbers: dict) -> list:
+    """(quantity, value, unit) rows for the numbers of one results.json section."""
+    return [(html.escape(k.replace("_", " ")), _fmt(v, unit=False), _unit(v)) for k, v in numbers.items()
+            if isinstance(v, dict) and "unit" in v]
+
+
+def _contents(sections) -> str:
+    """The table of contents: a link to every section's anchor, from the sections themselves
+    (each '<section id=...><h2>title</h2>')."""
+    items = []
+    for text in sections:
+        m = re.match(r'<section id="([^"]+)"><h2>(.*?)</h2>', text)
+        if m:
+            items.append(f'<li><a href="#{m.group(1)}">{m.group(2)}</a></li>')
+    return f'<nav id="contents"><h2>Contents</h2><ol>{"".join(items)}</ol></nav>'
 
 
 def _img(path: Path, alt: str) -> str:
@@ -651,7 +705,9 @@ def _html(R: dict, figs: dict) -> str:
 and stiffness k strong at perigee and nearly absent at apogee. Its stability is a Floquet question:
 <b>Hill class</b> stable means |phi| &lt; 1 for phi = tr(Phi_H)/2 of Hill's equation beta'' + b beta = 0 (bounded
 motion); the <b>damped multipliers</b> lambda_D decide asymptotic stability (max |lambda_D| &lt; 1 per orbit).
-Units: SI, angles in degrees where marked, "per orbit" for multipliers. The inputs that matter most are the pitch
+Units: SI, angles in degrees where marked, "per orbit" for multipliers, "-" for a dimensionless number;
+every table gives them in its headers or a unit column, and shows 4 significant digits (more where a boundary
+must be told apart from the design point). The inputs that matter most are the pitch
 stiffness C_ma, the moment of inertia J and the density; the damping sum w = C_mq + C_madot barely moves the
 boundaries. Every number here is in results.json with its unit; inputs.toml reproduces the run.</p></section>""")
     verdict = R["sensitivity"]["verdict"]
@@ -670,48 +726,60 @@ steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_f
 {_fmt(f['aerodynamics_only']['damped_spectral_radius'])}. Least |C_ma| giving Hill stability at this orbit:
 {_fmt(f['cma_for_hill_stability'])}.</li>
 <li>Verdict ({e(f['model'])}): {e(verdict)}</li></ul></section>""")
-    orbit_rows = [(e(k.replace("_", " ")), _fmt(v)) for k, v in o.items()]
+    orbit_rows = _quantity_rows(o)
     prov = "<br>".join(e(x) for x in R["atmosphere"]["provenance"] if x)
-    sections.append(f"""<section id="orbit"><h2>Orbit and atmosphere</h2>{_table(orbit_rows, ['quantity', 'value'])}
+    sections.append(f"""<section id="orbit"><h2>Orbit and atmosphere</h2>{_table(orbit_rows, ['quantity', 'value', 'unit'])}
 <p>Density profile: {e(R['atmosphere']['source'])} ({e(R['atmosphere']['interpolation'])} in log rho).<br>{prov}</p>
 {_img(figs['density_profiles'], 'Density profiles and the orbit altitudes')}</section>""")
     fit_rows = [(e(r["method"]), e(r["family"]), r["harmonics"] or "-", e(r["scaling"]), e(r["target"]),
-                 _fmt(r["m"]), _fmt(r["sum_squares"]), _fmt(r["held_out_max_rel"])) for r in R["fit_table"]]
+                 _fmt(r["m"], unit=False), _fmt(r["sum_squares"], unit=False, digits=3),
+                 _fmt(r["held_out_max_rel"], unit=False, digits=3)) for r in R["fit_table"]]
+    first = R["fit_table"][0]
     sections.append(f"""<section id="fit"><h2>Fit quality</h2>
-{_table(fit_rows, ['method', 'family', 'H', 'scaling', 'target', 'm', 'S_r', 'held-out max rel. error'])}
+{_table(fit_rows, ['method', 'family', 'harmonics H [-]', 'scaling', 'target', f'm [{_unit(first["m"])}]',
+                   f'S_r [{_unit(first["sum_squares"])}]',
+                   f'held-out max rel. error [{_unit(first["held_out_max_rel"])}]'])}
 {_img(figs['density_fit'], 'Density samples, spline and elliptic fits with held-out errors')}</section>""")
     mom = R["moments"]
     sections.append(f"""<section id="moments"><h2>Aerodynamic moments</h2>
 <p>max |M_alpha| = {_fmt(mom['max_abs_alpha_moment'])}, max |M_q| = {_fmt(mom['max_abs_pitch_rate_moment'])};
 fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</p>
 {_img(figs['moments'], 'Moment derivatives over one orbit, exact and fit sources')}</section>""")
-    pitch_rows = [(e(v["label"]), _fmt(v["final_alpha"]), _fmt(v["steady_max_abs_alpha"]), _fmt(v["pointing_margin"]),
-                   "met" if v["pointing_met"] else "not met", _fmt(v["cvode_steps"]))
-                  for k, v in p.items() if isinstance(v, dict) and "label" in v]
+    runs = [v for v in p.values() if isinstance(v, dict) and "label" in v]
+    pitch_rows = [(e(v["label"]), _fmt(v["final_alpha"], unit=False), _fmt(v["steady_max_abs_alpha"], unit=False),
+                   _fmt(v["pointing_margin"], unit=False), "met" if v["pointing_met"] else "not met",
+                   _fmt(v["cvode_steps"], unit=False)) for v in runs]
     beyond = [p[k]["label"] for k in p["beyond_small_angles"]]
     warning = (f"<p><b>Beyond small angles:</b> {e(', '.join(beyond))} exceed {_fmt(p['small_angle_limit'])}. The "
                "pitch equation is linear in alpha, so these amplitudes are not the vehicle's motion; they show that "
                "the pointing requirement fails and why (the response to the orbital forcing).</p>") if beyond else ""
     sections.append(f"""<section id="pitch"><h2>Pitch histories</h2>
-{_table(pitch_rows, ['run', 'final alpha', 'steady max |alpha|', 'pointing margin', 'pointing', 'CVODE steps'])}
+{_table(pitch_rows, ['run', f"final alpha [{_unit(runs[0]['final_alpha'])}]",
+                     f"steady max |alpha| [{_unit(runs[0]['steady_max_abs_alpha'])}]",
+                     f"pointing margin [{_unit(runs[0]['pointing_margin'])}]", 'pointing',
+                     f"CVODE [{_unit(runs[0]['cvode_steps'])}]"])}
 <p>exact vs fit, largest difference: {_fmt(p['exact_vs_fit_max_abs_difference'])}.</p>
 {warning}
 {_img(figs['pitch_sources'], 'Pitch history: exact against fit coefficient source')}
 {_img(figs['pitch_forcing'], 'Pitch history: kepler against paper forcing and the homogeneous case')}
 {_img(figs['phase_plane'], 'Phase plane')}</section>""")
-    fl_rows = [(e(k.replace("_", " ")), _fmt(v)) for k, v in f.items() if isinstance(v, dict) and "unit" in v]
-    mg_rows = [(e(k), _fmt(v["below"]), _fmt(v["above"]), _fmt(v["distance"]), _fmt(v["phi_at_below"]),
-                _fmt(v["phi_at_above"])) for k, v in mg.items()]
-    ly_rows = [(e(k), _fmt(v) if isinstance(v, dict) else e(str(v)), e(v.get("note", "")) if isinstance(v, dict) else "")
-               for k, v in R["lyapunov"].items()]
+    fl_rows = _quantity_rows(f)
+    mg_rows = [(e(k), _unit(v["below"]),
+                _fmt(v["below"], unit=False, digits=_digits_to_resolve(v["below"], v["distance"])),
+                _fmt(v["above"], unit=False, digits=_digits_to_resolve(v["above"], v["distance"])),
+                _fmt(v["distance"], unit=False), _fmt(v["phi_at_below"], unit=False),
+                _fmt(v["phi_at_above"], unit=False)) for k, v in mg.items()]
+    ly_rows = [(e(k), _fmt(v, unit=False) if isinstance(v, dict) else e(str(v)), _unit(v),
+                e(v.get("note", "")) if isinstance(v, dict) else "") for k, v in R["lyapunov"].items()]
     sections.append(f"""<section id="floquet"><h2>Floquet result at the design point</h2>
 <p>Hill class {e(f['hill_class'])}; Hill multipliers {_complex(f['hill_multipliers'])}; damped multipliers
 {_complex(f['damped_multipliers'])} (per orbit); asymptotically stable: {f['asymptotically_stable']}.</p>
-{_table(fl_rows, ['quantity', 'value'])}
+{_table(fl_rows, ['quantity', 'value', 'unit'])}
 <h3>Stability margins (root finding on |phi| = 1)</h3>
-{_table(mg_rows, ['parameter', 'boundary below', 'boundary above', 'distance', '|phi| there', '|phi| there'])}
+{_table(mg_rows, ['parameter', 'unit', 'boundary below', 'boundary above', 'distance',
+                   '|phi| at the boundary below [-]', '|phi| at the boundary above [-]'])}
 <h3>Lyapunov's sufficient condition (the paper's criterion)</h3>
-{_table(ly_rows, ['quantity', 'value', 'what it is'])}</section>""")
+{_table(ly_rows, ['quantity', 'value', 'unit', 'what it is'])}</section>""")
     ch = R["charts"]
     sections.append(f"""<section id="charts"><h2>Stability charts</h2>
 <p>C_ma x w: {_fmt(ch['cma_w']['cells'])} in {_fmt(ch['cma_w']['seconds'])}; stable fraction {_fmt(ch['cma_w']['stable_fraction'])};
@@ -730,22 +798,29 @@ max error estimate {_fmt(ch['cma_w']['max_error_estimate'])}.</p>
 <p>Stable for {_fmt(se['stable_fraction_inertia_pm30'])} of J within +-30 %, {_fmt(se['stable_fraction_density_scale'])}
 of density scale factors 0.5-2. Solar activity: {solar}.</p><p><b>Verdict:</b> {e(se['verdict'])}</p>
 {_img(figs['sensitivity'], 'phi against J and against a density scale factor')}</section>""")
-    pv = [(e(r["item"]), e(r["paper"]), e(r["dipte"]), _fmt(r["number"]), e(r["number"].get("note", "")),
+    pv = [(e(r["item"]), e(r["paper"]), e(r["dipte"]), _fmt(r["number"], unit=False), _unit(r["number"]),
+           e(r["number"].get("note", "")),
            "<br>".join(f"{e(k)}: {_fmt(v)}" for k, v in r["compared_with"].items()))
           for r in R["paper_vs_dipte"]]
     sections.append(f"""<section id="paper"><h2>Paper vs dipte</h2>
-{_table(pv, ['item', 'paper', 'dipte', 'number', 'what the number is', 'compared with'])}</section>""")
+{_table(pv, ['item', 'paper', 'dipte', 'number', 'unit', 'what the number is', 'compared with'])}</section>""")
     style = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:0.9em}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}
 th{background:#eee}figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}figcaption{font-size:0.85em;color:#555}
-section{margin-bottom:2em}"""
+section{margin-bottom:2em}nav#contents ol{columns:2}"""
     # The probe records what rendered (image sizes, resource loads) for the browser test.
+    # The probe records what rendered (image sizes, whether each decoded, resource loads) and
+    # every link with whether it resolves (an in-page anchor naming an element), for the
+    # browser test.
     probe = """<script>window.addEventListener('load',function(){var s=[];document.querySelectorAll('img').forEach(
-function(i){s.push(i.naturalWidth+'x'+i.naturalHeight+':'+i.width+'x'+i.height)});document.body.setAttribute(
-'data-images',s.join(' '));document.body.setAttribute('data-resources',String(performance.getEntriesByType(
+function(i){s.push((i.complete?'ok':'no')+':'+i.naturalWidth+'x'+i.naturalHeight+':'+i.width+'x'+i.height)});
+document.body.setAttribute('data-images',s.join(' '));var l=[];document.querySelectorAll('a[href]').forEach(
+function(a){var h=a.getAttribute('href');var ok=h.charAt(0)==='#'&&document.getElementById(h.slice(1))!==null;
+l.push((ok?'ok':'broken')+':'+h)});document.body.setAttribute('data-links',l.join(' '));
+document.body.setAttribute('data-resources',String(performance.getEntriesByType(
 'resource').filter(function(r){return !r.name.startsWith('data:')}).length));});</script>"""
     return (f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>dipte stability report</title>"
             f"<style>{style}</style></head><body><h1>dipte stability report: DiPTE pitch stability</h1>"
             f"<p>dipte {e(str(R['meta']['dipte_version']))}{' (quick, reduced resolution)' if R['meta']['quick'] else ''}"
             f"; fast-path kernel {e(R['meta']['fast_path_isa'])}</p>"
-            + "".join(sections) + probe + "</body></html>")
+            + _contents(sections) + "".join(sections) + probe + "</body></html>")

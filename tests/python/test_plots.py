@@ -2,12 +2,15 @@
 the Figure, and writes a file only when given a path."""
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
 import dipte
-from dipte import plots
+from dipte import aero, plots, uq
 
 
 @pytest.fixture(scope="module")
@@ -18,8 +21,18 @@ def inputs():
     run = dipte.run_pitch(model, orbits=1, points_per_orbit=50, label="exact")
     chart = dipte.stability_chart([dipte.axis("cma", -3, -1, 4), dipte.axis("damping_sum", -20, -1, 3)])
     curve = ("C_ma [-]", np.linspace(-2, -1, 5), np.linspace(-1.5, 0.5, 5), -1.635)
-    # name -> (function, arguments, number of panels)
+    homogeneous = dipte.run_pitch(dipte.make_model(orbit, profile, forcing="none"), orbits=1, points_per_orbit=50,
+                                  label="homogeneous")
+    uq_result = uq.probability_of_stability(
+        [uq.distribution("a", "uniform", family="mathieu", low=0.0, high=4.0),
+         uq.distribution("q", "uniform", family="mathieu", low=0.0, high=2.0)],
+        family="mathieu", samples=16 * 16, seed=3, indices=False)
+    vehicle = aero.load_vehicle(Path(__file__).resolve().parents[2] / "data" / "vehicle_3u_rear_panels.toml")
+    # name -> (function, arguments, options, number of panels); the content tests' inputs
     return {
+        "runs": [run, homogeneous], "uq": uq_result,
+        "aero": aero.aero_database(vehicle, np.arange(-180.0, 181.0, 20.0)),
+        "panel": aero.make_panel_aero(vehicle),
         "plot_density_fit": (plots.plot_density_fit, (orbit, profile), dict(harmonics=5, samples=101), 2),
         "plot_pitch_history": (plots.plot_pitch_history, ([run],), dict(last_orbits=1), 4),
         "plot_phase_plane": (plots.plot_phase_plane, ([run],), {}, 1),
@@ -42,9 +55,10 @@ def test_draws_into_the_callers_axes_and_returns_their_figure(inputs, name, tmp_
     before = len(fig.axes)
     returned = function(*args, ax=axes if panels > 1 else axes[0], **options)
     assert returned is fig
-    # Every given Axes holds something drawn (lines, meshes or patches), and nothing was written.
+    # Every given Axes holds something drawn (lines, meshes or patches) or says why not (an
+    # identically zero moment derivative), and nothing was written.
     for ax in axes:
-        assert ax.has_data(), (name, ax)
+        assert ax.has_data() or ax.texts, (name, ax)
     assert len(fig.axes) - before in ((1,) if name == "plot_chart" else (0,))  # the chart adds its colour bar
     assert list(tmp_path.iterdir()) == []
 
@@ -55,7 +69,7 @@ def test_new_figure_and_file(inputs, name, tmp_path):
     fig = function(*args, **options)
     assert isinstance(fig, Figure)
     colour_bars = 1 if name == "plot_chart" else 0
-    assert sum(ax.has_data() for ax in fig.axes) == panels + colour_bars
+    assert sum(ax.has_data() or bool(ax.texts) for ax in fig.axes) == panels + colour_bars
     path = tmp_path / f"{name}.png"
     assert function(*args, path, **options) is not fig  # a new figure per call
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -72,3 +86,247 @@ def test_wrong_axes_are_refused(inputs):
     other = Figure().subplots()
     with pytest.raises(dipte.InputError, match="must belong to one figure, they belong to 2"):
         function(*args, ax=[*Figure().subplots(1, 2), other], **options)
+
+
+# --- Content: what each figure shows, read back from the returned Figure ------------------
+
+UNIT = re.compile(r"\[[^\]]+\]")
+
+
+def _legends_off_the_data(fig):
+    """No legend overlaps any Axes' frame (drawn once so that the extents are known)."""
+    fig.draw_without_rendering()
+    frames = [a.get_window_extent() for a in fig.axes]
+    legends = [a.get_legend() for a in fig.axes if a.get_legend() is not None]
+    for legend in legends:
+        box = legend.get_window_extent()
+        for frame in frames:
+            assert not box.overlaps(frame), (legend.get_texts()[0].get_text(), box, frame)
+    return len(legends)
+
+
+def _drawn(function, *args, panels: int, **options):
+    """(Figure, its Axes) from a plot function, which made `panels` Axes."""
+    fig = function(*args, **options)
+    assert len(fig.axes) == panels, (function.__name__, fig.axes)
+    return fig, fig.axes
+
+
+def _lines(ax, with_label=True):
+    return [l for l in ax.get_lines() if not with_label or not l.get_label().startswith("_")]
+
+
+def test_content_density_fit(inputs):
+    orbit, profile = inputs["plot_density_fit"][1]
+    fig, (top, bottom) = _drawn(plots.plot_density_fit, orbit, profile, harmonics=5, samples=101, panels=2)
+    assert "[kg/m^3]" in top.get_ylabel() and "[min]" in bottom.get_xlabel() and UNIT.search(bottom.get_ylabel())
+    samples = dipte.sample_orbit(orbit, profile, 101)
+    dots = _lines(top)[0]
+    np.testing.assert_array_equal(dots.get_xdata(), samples.time / 60)
+    np.testing.assert_array_equal(dots.get_ydata(), samples.density)
+    # The density range is the profile's between the orbit's altitudes (perigee at T/2).
+    rho = profile.density(np.array([orbit.perigee_altitude, orbit.apogee_altitude]))
+    assert np.nanmax(dots.get_ydata()) == pytest.approx(rho[0], rel=1e-12)
+    assert np.nanmin(dots.get_ydata()) == pytest.approx(rho[1], rel=1e-12)
+    assert _lines(top)[1].get_xdata()[-1] == pytest.approx(orbit.period / 60, rel=1e-12)
+    assert len(_lines(bottom)) == 3 and all(np.all(l.get_ydata() > 0) for l in _lines(bottom))
+    assert _legends_off_the_data(fig) == 2
+
+
+def test_content_pitch_history(inputs):
+    run = inputs["runs"]
+    fig = plots.plot_pitch_history(run, last_orbits=1)
+    assert len(fig.axes) == 4
+    axes = np.array(fig.axes).reshape(2, 2)
+    for col in (0, 1):
+        assert "[deg]" in axes[0, col].get_ylabel() and "[deg/s]" in axes[1, col].get_ylabel()
+        assert "[orbits]" in axes[1, col].get_xlabel()
+    for r, whole, tail in zip(run, _lines(axes[0, 0]), _lines(axes[0, 1])):
+        np.testing.assert_array_equal(whole.get_xdata(), r.orbits)
+        np.testing.assert_array_equal(whole.get_ydata(), r.alpha_deg)
+        assert tail.get_xdata().min() >= r.orbits[-1] - 1 and tail.get_xdata().max() == r.orbits[-1]
+    for r, rate in zip(run, _lines(axes[1, 0])):
+        np.testing.assert_array_equal(rate.get_ydata(), r.alpha_rate_deg_s)
+    # Curves that coincide stay visible: each later one narrower, broken and above the first.
+    first, second = _lines(axes[0, 1])
+    assert second.get_zorder() > first.get_zorder() and second.get_linewidth() < first.get_linewidth()
+    assert second.get_linestyle() != first.get_linestyle()
+    assert _legends_off_the_data(fig) == 1
+
+
+def test_content_phase_plane(inputs):
+    run = inputs["runs"]
+    fig = plots.plot_phase_plane(run)
+    (ax,) = fig.axes
+    assert "[deg]" in ax.get_xlabel() and "[deg/s]" in ax.get_ylabel()
+    curves = [l for l in _lines(ax) if len(l.get_xdata()) > 1]
+    assert len(curves) == 2 and curves[0].get_marker() != curves[1].get_marker()
+    for r, line in zip(run, curves):
+        np.testing.assert_array_equal(line.get_xdata(), r.alpha_deg)
+        np.testing.assert_array_equal(line.get_ydata(), r.alpha_rate_deg_s)
+    # One initial-state star: both runs start from the same state, at the top of the drawing order.
+    star = [l for l in _lines(ax) if l.get_marker() == "*"]
+    assert len(star) == 1 and star[0].get_zorder() > max(c.get_zorder() for c in curves)
+    assert (star[0].get_xdata()[0], star[0].get_ydata()[0]) == (run[0].alpha_deg[0], run[0].alpha_rate_deg_s[0])
+    assert _legends_off_the_data(fig) == 1
+
+
+def test_content_moments(inputs):
+    model = inputs["plot_moments"][1][0][0]
+    damped = dipte.make_model(coefficients=dipte.AeroCoefficients(cmq=-8.0, cmadot=-2.0))
+    t = np.linspace(0, model.period, 101)
+    fig = plots.plot_moments([model], points=101)
+    assert [a.get_ylabel() for a in fig.axes] == ["M_q [1/s]", "M_adot [1/s]", "M_alpha [1/s^2]"]
+    assert "[min]" in fig.axes[-1].get_xlabel()
+    c = model.at_times(t)
+    np.testing.assert_array_equal(_lines(fig.axes[0])[0].get_ydata(), c.pitch_rate_moment)
+    np.testing.assert_array_equal(_lines(fig.axes[2])[0].get_ydata(), c.alpha_moment)
+    np.testing.assert_allclose(_lines(fig.axes[0])[0].get_xdata(), t / 60, rtol=1e-15)
+    # C_madot = 0: the M_adot panel says so instead of drawing a flat line as data.
+    assert not fig.axes[1].get_lines() and not np.any(c.alpha_rate_moment)
+    assert "M_adot = 0" in " ".join(x.get_text() for x in fig.axes[1].texts)
+    # With C_madot != 0 it draws both models' curves; its data are the engine's.
+    fig = plots.plot_moments([model, damped], points=101, labels=["C_madot = 0", "C_madot = -2"])
+    zero, nonzero = _lines(fig.axes[1])
+    assert not fig.axes[1].texts and not np.any(zero.get_ydata())
+    np.testing.assert_array_equal(nonzero.get_ydata(), damped.at_times(t).alpha_rate_moment)
+    assert np.min(nonzero.get_ydata()) < 0  # M_adot = A s C_madot rho v < 0 for C_madot < 0
+    assert _legends_off_the_data(fig) == 1
+
+
+def test_content_chart(inputs):
+    chart = inputs["plot_chart"][1][0]
+    fig = plots.plot_chart(chart, design_point=(-1.635, -10))
+    ax, bar = fig.axes
+    assert ax.get_xlabel() == "cma: C_ma [-]" and ax.get_ylabel() == "damping_sum: w [-]"
+    assert bar.get_ylabel().startswith("max |lambda_D| - 1 [-]")
+    mesh = ax.collections[0]
+    change = chart.damped_spectral_radius - 1
+    np.testing.assert_array_equal(np.asarray(mesh.get_array()).reshape(change.T.shape), change.T)  # [y, x]
+    # The bar spans the chart's values, and its ticks are values of the quantity: the bar's
+    # colour at a tick is the colour a cell of that value gets.
+    norm = mesh.norm
+    low, high = bar.get_ylim()
+    assert low == pytest.approx(min(change.min(), -1e-8), rel=1e-9)
+    assert high == pytest.approx(max(change.max(), 1e-8), rel=1e-9)
+    ticks = [t for t in bar.get_yticks() if low <= t <= high]
+    assert 0.0 in ticks and len(ticks) >= 3
+    labels = [t.get_text() for t in bar.get_yticklabels()]
+    for tick in ticks:
+        if tick:
+            assert f"10^{{{round(np.log10(abs(tick)))}}}" in " ".join(labels)
+            assert float(norm.inverse(norm(tick))) == pytest.approx(tick, rel=1e-9)
+    assert float(norm(0.0)) == 0.5  # white: neither damped nor growing
+    for x in (1e-9, 1e-6, 0.3, 50.0):  # the same |value| gets the same depth of colour either side
+        assert float(norm(-x)) == pytest.approx(1 - float(norm(x)), abs=1e-12)
+    assert float(norm(1e-6)) < float(norm(1e-3)) < float(norm(1.0))
+    star = [l for l in ax.get_lines() if l.get_marker() == "*"][0]
+    assert (star.get_xdata()[0], star.get_ydata()[0]) == (-1.635, -10)
+    assert _legends_off_the_data(fig) == 1
+
+
+def test_content_density_profiles(inputs):
+    profiles, orbit = inputs["plot_density_profiles"][1][0], inputs["plot_density_profiles"][2]["orbit"]
+    fig = plots.plot_density_profiles(profiles, orbit=orbit)
+    (ax,) = fig.axes
+    assert ax.get_xlabel() == "density rho [kg/m^3]" and ax.get_ylabel() == "altitude [km]"
+    (line,) = _lines(ax)
+    p = profiles["mean"]
+    np.testing.assert_array_equal(line.get_xdata(), p.densities)
+    np.testing.assert_array_equal(line.get_ydata(), np.asarray(p.altitudes) / 1e3)
+    span = ax.patches[0]  # a Rectangle (matplotlib >= 3.9) or a Polygon, y in data units
+    y = ([span.get_y(), span.get_y() + span.get_height()] if hasattr(span, "get_height")
+         else np.asarray(span.get_xy())[:, 1])
+    assert min(y) == pytest.approx(200.0, rel=1e-12) and max(y) == pytest.approx(700.0, rel=1e-12)
+    assert _legends_off_the_data(fig) == 1
+
+
+def test_content_sensitivity(inputs):
+    curves = [("C_ma [-]", np.linspace(-2, -1, 5), np.linspace(-1.5, 0.5, 5), -1.635),
+              ("J [kg m^2]", np.linspace(0.03, 0.05, 4), np.array([0.2, 0.9, 1.4, 2.0]), 0.042)]
+    fig = plots.plot_sensitivity(curves)
+    assert len(fig.axes) == 2
+    for ax, (label, x, phi, design) in zip(fig.axes, curves):
+        assert ax.get_xlabel() == label and "[-]" in ax.get_ylabel()
+        line = _lines(ax, with_label=False)[0]
+        np.testing.assert_array_equal(line.get_xdata(), x)
+        np.testing.assert_array_equal(line.get_ydata(), phi)
+        marks = [l for l in ax.get_lines() if l.get_label() == "design point"]
+        assert marks[0].get_xdata()[0] == design
+        assert ax.get_ylim()[0] <= phi.min() and ax.get_ylim()[1] >= phi.max()
+    assert _legends_off_the_data(fig) == 1
+
+
+def test_content_uq_convergence(inputs):
+    result = inputs["uq"]
+    fig, (top, bottom) = _drawn(plots.plot_uq_convergence, result, panels=2)
+    assert "[-]" in top.get_ylabel() and "[-]" in bottom.get_xlabel() and "[-]" in bottom.get_ylabel()
+    rows = result.summary["convergence"]
+    n = [r["samples"] for r in rows]
+    estimates = _lines(top)
+    assert len(estimates) == 2
+    np.testing.assert_array_equal(estimates[0].get_xdata(), n)
+    np.testing.assert_array_equal(estimates[0].get_ydata(), [r["hill_stable"][0] for r in rows])
+    np.testing.assert_array_equal(estimates[1].get_ydata(), [r["asymptotically_stable"][0] for r in rows])
+    assert n[-1] == len(result.samples)
+    assert _legends_off_the_data(fig) == 2
+
+
+def test_content_uq_inputs(inputs):
+    result = inputs["uq"]
+    fig = plots.plot_uq_inputs(result, bins=4)
+    visible = [a for a in fig.axes if a.get_visible()]
+    assert len(visible) == len(result.names) == 2
+    for j, (ax, name) in enumerate(zip(visible, result.names)):
+        assert ax.get_xlabel() == plots.uq_label(name) and ax.get_ylabel() == "probability [-]"
+        x = result.samples[:, j]
+        for container in ax.containers:
+            centres, shares = container.lines[0].get_xdata(), container.lines[0].get_ydata()
+            assert len(centres) == 4 and x.min() <= centres.min() and centres.max() <= x.max()
+            assert np.all((0 <= shares) & (shares <= 1))
+        # The bins' shares, weighted by their sample counts, give the overall probability.
+        hill = ax.containers[0].lines[0].get_ydata()
+        edges = np.unique(np.quantile(x, np.linspace(0, 1, 5)))
+        counts = np.histogram(x, edges)[0]
+        assert np.sum(hill * counts) / counts.sum() == pytest.approx(result.probability["hill_stable"]["estimate"],
+                                                                   abs=1e-12)
+    assert _legends_off_the_data(fig) == 1
+
+
+def test_content_aero_curve(inputs):
+    db = inputs["aero"]
+    fig, (top, bottom) = _drawn(plots.plot_aero_curve, db, panels=2)
+    assert "[-]" in top.get_ylabel() and "[-]" in bottom.get_ylabel() and "[deg]" in bottom.get_xlabel()
+    cm = _lines(top)[0]
+    np.testing.assert_array_equal(cm.get_xdata(), db.alpha_deg)
+    np.testing.assert_array_equal(cm.get_ydata(), db.moment)
+    drag, lift = _lines(bottom)
+    np.testing.assert_array_equal(drag.get_ydata(), db.drag)
+    np.testing.assert_array_equal(lift.get_ydata(), db.lift)
+    assert bottom.get_xlim() == (db.alpha_deg[0], db.alpha_deg[-1])
+    trims = [l for l in top.get_lines() if l.get_marker() == "o"]
+    assert sorted(float(l.get_xdata()[0]) for l in trims) == sorted(t["alpha_deg"] for t in db.trims)
+    assert _legends_off_the_data(fig) == 1
+
+
+def test_content_panel_pressure(inputs):
+    panel = inputs["panel"]
+    fig = plots.plot_panel_pressure(panel, 20.0)
+    ax, bar = fig.axes
+    assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()) == ("x [m]", "y [m]", "z [m]")
+    assert bar.get_ylabel().startswith("pressure coefficient C_p [-]")
+    faces = ax.collections[0]
+    triangles = np.asarray(panel.mesh.triangles)
+    assert len(faces.get_facecolor()) == len(triangles)
+    cp = np.asarray(panel.pressure(np.radians(20.0)))
+    assert bar.get_ylim() == pytest.approx((0.0, cp.max()), rel=1e-12)
+    vertices = np.asarray(panel.mesh.vertices)
+    for k, limits in enumerate((ax.get_xlim(), ax.get_ylim(), ax.get_zlim())):
+        # (1e-12 m: the limits are centre +- half size, rounded)
+        assert limits[0] <= vertices[:, k].min() + 1e-12 and vertices[:, k].max() <= limits[1] + 1e-12
+
+
+def test_every_plot_function_has_a_content_test():
+    public = {n for n in dir(plots) if n.startswith("plot_") and callable(getattr(plots, n))}
+    tested = {n.replace("test_content_", "plot_") for n in globals() if n.startswith("test_content_")}
+    assert public == tested, sorted(public ^ tested)

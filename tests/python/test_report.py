@@ -112,8 +112,8 @@ def test_report_html_is_self_contained(quick_report):
     # The linear model's reach is flagged exactly when a run exceeds it.
     beyond = rep.results["pitch"]["beyond_small_angles"]
     assert ("Beyond small angles" in page) == bool(beyond)
-    # The numbers on the page come from results.json.
-    assert f"{rep.results['floquet']['phi']['value']:.7g}" in page
+    # The numbers on the page come from results.json (rounded to the page's digits).
+    assert f"phi = {report_module._number(rep.results['floquet']['phi']['value'])}" in page
 
 
 def test_report_renders_in_headless_chromium(quick_report):
@@ -129,10 +129,82 @@ def test_report_renders_in_headless_chromium(quick_report):
     assert images and resources, "the page's load probe ran"
     sizes = images.group(1).split()
     assert len(sizes) == len(quick_report[0].figures)
-    for s in sizes:
-        natural, shown = s.split(":")
-        assert all(int(x) > 0 for x in natural.split("x") + shown.split("x")), s
+    for s in sizes:  # every figure decoded and is shown at a non-zero size
+        loaded, natural, shown = s.split(":")
+        assert loaded == "ok" and all(int(x) > 0 for x in natural.split("x") + shown.split("x")), s
     assert resources.group(1) == "0", "the page made network requests"
+    # Every link resolves: the table of contents names every section, each by an anchor the
+    # page has (the probe looked each one up in the rendered document).
+    links = re.search(r'data-links="([^"]*)"', proc.stdout).group(1).split()
+    sections = re.findall(r'<section id="([^"]+)"><h2>', (out / "report.html").read_text())
+    assert len(sections) >= 10 and [link.split(":", 1)[1] for link in links] == [f"#{s}" for s in sections]
+    assert all(link.startswith("ok:") for link in links), [link for link in links if not link.startswith("ok:")]
+
+
+def _tables(page: str) -> list:
+    """Every <table> of the page as (header cells, data rows), tags stripped."""
+    import html
+    strip = lambda cell: html.unescape(re.sub(r"<[^>]+>", " ", cell)).strip()
+    tables = []
+    for table in re.findall(r"<table>(.*?)</table>", page, flags=re.S):
+        rows = re.findall(r"<tr>(.*?)</tr>", table, flags=re.S)
+        head = [strip(c) for c in re.findall(r"<th>(.*?)</th>", rows[0], flags=re.S)]
+        body = [[strip(c) for c in re.findall(r"<td>(.*?)</td>", r, flags=re.S)] for r in rows[1:]]
+        tables.append((head, body))
+    return tables
+
+
+NUMBER = re.compile(r"^[-+]?(\d[\d,]*)(\.\d+)?(e[-+]?\d+)?$")
+
+
+def _significant_digits(text: str) -> int:
+    m = NUMBER.match(text)
+    digits = (m.group(1).replace(",", "") + (m.group(2) or "")[1:]).lstrip("0")
+    return len(digits.rstrip("0")) if m.group(2) is None and m.group(3) is None else len(digits)
+
+
+def test_every_table_column_has_units_and_numbers_are_rounded(quick_report):
+    """A number in a table has its unit in its column's header ('[unit]') or in the row's unit
+    column; it shows at most the page's 4 significant digits, except a stability boundary,
+    which shows enough to tell it apart from the design point (two digits of the distance)."""
+    rep, out = quick_report
+    tables = _tables((out / "report.html").read_text())
+    assert len(tables) >= 7
+    checked = 0
+    for head, body in tables:
+        unit_column = "unit" in head
+        for row in body:
+            assert len(row) == len(head), (head, row)
+            for name, cell in zip(head, row):
+                if not NUMBER.match(cell) or name in ("harmonics H [-]",):
+                    continue
+                assert unit_column or re.search(r"\[[^\]]+\]", name), (head, name, cell)
+                if "," not in cell and "boundary" not in name:
+                    assert _significant_digits(cell) <= report_module.DIGITS, (name, cell)
+                checked += 1
+    assert checked > 100
+    # The margins' boundaries are shown closer to their values than 5 % of their distance from
+    # the design point (so that a boundary reads apart from the design value beside it).
+    margins = next(body for head, body in tables if "boundary below" in head)
+    found = 0
+    for row in margins:
+        m = rep.results["floquet"]["margins"][row[0]]
+        for cell, side in ((row[2], "below"), (row[3], "above")):
+            if m[side]["value"] is not None:
+                assert abs(float(cell.replace(",", "")) - m[side]["value"]) <= 0.05 * m["distance"]["value"], (row, side)
+                found += 1
+    assert found >= 3
+
+
+def test_number_formatting():
+    n = report_module._number
+    assert [n(700.0), n(-10.0), n(0.19404), n(6828.13), n(-128.4575)] == ["700", "-10", "0.194", "6828", "-128.5"]
+    assert [n(1.5034e12), n(2.35e-18), n(9.99e-4), n(1234567.0), n(0.0)] == ["1.503e12", "2.35e-18", "9.99e-4",
+                                                                            "1.235e6", "0"]
+    assert n(-1.63482, 6) == "-1.63482"
+    # Enough digits to resolve a boundary 2e-4 from the design point at -1.635: 6.
+    assert report_module._digits_to_resolve({"value": -1.6348}, {"value": 2e-4}) == 6
+    assert report_module._digits_to_resolve({"value": 0.0367}, {"value": 0.005}) == report_module.DIGITS
 
 
 def test_unwritable_outdir_fails_before_computing(tmp_path, capsys):
