@@ -44,13 +44,13 @@ void register_aero(py::module_& parent) {
         for (std::size_t i = 0; i < mesh.size(); ++i)
           for (int k = 0; k < 3; ++k) t(static_cast<Eigen::Index>(i), k) = mesh.triangles()[i][static_cast<std::size_t>(k)];
         return t;
-      }, "(m, 3) 0-based vertex indices")
-      .def_property_readonly("source", &TriangleMesh::source)
+      }, "(m, 3) 0-based vertex indices [-]")
+      .def_property_readonly("source", &TriangleMesh::source, "Where the mesh came from")
       .def("__len__", &TriangleMesh::size)
       .def("area", &TriangleMesh::area, "surface area [m^2]")
       .def("enclosed_volume", &TriangleMesh::enclosed_volume, "[m^3], > 0 for a closed mesh wound outward")
       .def("bounds", &TriangleMesh::bounds, "(min, max) corners [m]")
-      .def("merged", &TriangleMesh::merged, "other"_a)
+      .def("merged", &TriangleMesh::merged, "other"_a, "This mesh and another as one")
       .def("panels", [](const TriangleMesh& mesh) {
         const Panels p = mesh.panels();
         return py::make_tuple(Eigen::MatrixXd(p.centroid.transpose()), Eigen::MatrixXd(p.normal.transpose()), p.area);
@@ -68,18 +68,18 @@ void register_aero(py::module_& parent) {
              return Box{center, size, divisions};
            }),
            "center"_a = Box{}.center, "size"_a = Box{}.size, "divisions"_a = Box{}.divisions)
-      .def_readonly("center", &Box::center)
-      .def_readonly("size", &Box::size)
-      .def_readonly("divisions", &Box::divisions);
+      .def_readonly("center", &Box::center, "[m]")
+      .def_readonly("size", &Box::size, "Edge lengths [m]")
+      .def_readonly("divisions", &Box::divisions, "Each face split into divisions x divisions squares [-] (2 triangles each)");
   py::class_<Plate>(m, "Plate", "Flat rectangle center + a edge_a + b edge_b, |a|, |b| <= 1/2 [m], both sides.")
       .def(py::init([](const Eigen::Vector3d& center, const Eigen::Vector3d& edge_a, const Eigen::Vector3d& edge_b,
                        int divisions_a, int divisions_b) {
              return Plate{center, edge_a, edge_b, divisions_a, divisions_b};
            }),
            "center"_a, "edge_a"_a, "edge_b"_a, "divisions_a"_a = 1, "divisions_b"_a = 1)
-      .def_readonly("center", &Plate::center)
-      .def_readonly("edge_a", &Plate::edge_a)
-      .def_readonly("edge_b", &Plate::edge_b);
+      .def_readonly("center", &Plate::center, "[m]")
+      .def_readonly("edge_a", &Plate::edge_a, "First edge vector [m]")
+      .def_readonly("edge_b", &Plate::edge_b, "Second edge vector [m]");
   py::class_<RearPanels>(m, "RearPanels", "Panels hinged at the rear edges of a box's long faces.")
       .def(py::init([](int count, double panel_length, double panel_width, double hinge_angle, int divisions) {
              return RearPanels{count, panel_length, panel_width, hinge_angle, divisions};
@@ -87,9 +87,9 @@ void register_aero(py::module_& parent) {
            "count"_a = RearPanels{}.count, "panel_length"_a = RearPanels{}.panel_length,
            "panel_width"_a = RearPanels{}.panel_width, "hinge_angle"_a = RearPanels{}.hinge_angle,
            "divisions"_a = RearPanels{}.divisions, "lengths [m], hinge_angle [rad] (0 trails aft, pi/2 across the flow)");
-  m.def("box_mesh", &box_mesh, "box"_a);
-  m.def("plate_mesh", &plate_mesh, "plate"_a);
-  m.def("rear_panel_plates", &rear_panel_plates, "body"_a, "panels"_a);
+  m.def("box_mesh", &box_mesh, "box"_a, "The triangle mesh [m] of a box, wound outward.");
+  m.def("plate_mesh", &plate_mesh, "plate"_a, "The triangle mesh [m] of a plate, both sides.");
+  m.def("rear_panel_plates", &rear_panel_plates, "body"_a, "panels"_a, "The rear solar panels of a box body as plates [m].");
 
   py::class_<MassProperties>(m, "MassProperties", "Mass [kg], centre of mass [m], inertia about it [kg m^2].")
       .def(py::init([](double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia) {
@@ -98,17 +98,17 @@ void register_aero(py::module_& parent) {
              return p;
            }),
            "mass"_a, "center_of_mass"_a, "inertia"_a)
-      .def_readonly("mass", &MassProperties::mass)
-      .def_readonly("center_of_mass", &MassProperties::center_of_mass)
-      .def_readonly("inertia", &MassProperties::inertia);
+      .def_readonly("mass", &MassProperties::mass, "[kg]")
+      .def_readonly("center_of_mass", &MassProperties::center_of_mass, "[m]")
+      .def_readonly("inertia", &MassProperties::inertia, "Inertia tensor about the centre of mass [kg m^2]");
   py::class_<MassPart>(m, "MassPart", "One uniform part: mass [kg], centroid [m], second central moment [m^2].")
-      .def_readonly("mass", &MassPart::mass)
-      .def_readonly("centroid", &MassPart::centroid)
-      .def_readonly("second_moment", &MassPart::second_moment);
-  m.def("solid_box_part", &solid_box_part, "box"_a, "mass"_a);
-  m.def("plate_part", &plate_part, "plate"_a, "mass"_a);
-  m.def("point_part", &point_part, "position"_a, "mass"_a);
-  m.def("solid_mesh_part", &solid_mesh_part, "mesh"_a, "mass"_a);
+      .def_readonly("mass", &MassPart::mass, "[kg]")
+      .def_readonly("centroid", &MassPart::centroid, "[m]")
+      .def_readonly("second_moment", &MassPart::second_moment, "Second central moment of the part's mass distribution per unit mass [m^2]");
+  m.def("solid_box_part", &solid_box_part, "box"_a, "mass"_a, "A solid uniform box of mass [kg] as a mass part.");
+  m.def("plate_part", &plate_part, "plate"_a, "mass"_a, "A thin uniform plate of mass [kg] as a mass part.");
+  m.def("point_part", &point_part, "position"_a, "mass"_a, "A point mass [kg] at position [m].");
+  m.def("solid_mesh_part", &solid_mesh_part, "mesh"_a, "mass"_a, "A solid uniform body inside a closed mesh, of mass [kg], as a mass part.");
   m.def("combine", &combine, "parts"_a, "Mass properties of the parts together (parallel axes).");
   m.def("vehicle_from", &vehicle_from, "properties"_a, "reference_area"_a, "reference_length"_a,
         "The pitch model's Vehicle: J = I_yy, I_xx, I_zz from the tensor's diagonal.");
@@ -140,10 +140,10 @@ void register_aero(py::module_& parent) {
            "tangential_accommodation"_a = GasSurface{}.tangential_accommodation,
            "wall_temperature"_a = GasSurface{}.wall_temperature,
            "model: sentman, schaaf_chambre or specular; wall_temperature [K]")
-      .def_property_readonly("model", [](const GasSurface& g) { return to_string(g.model); })
-      .def_readonly("energy_accommodation", &GasSurface::energy_accommodation)
-      .def_readonly("normal_accommodation", &GasSurface::normal_accommodation)
-      .def_readonly("tangential_accommodation", &GasSurface::tangential_accommodation)
+      .def_property_readonly("model", [](const GasSurface& g) { return to_string(g.model); }, "sentman, schaaf_chambre or specular")
+      .def_readonly("energy_accommodation", &GasSurface::energy_accommodation, "alpha_E [-] in [0, 1] (Sentman)")
+      .def_readonly("normal_accommodation", &GasSurface::normal_accommodation, "sigma_n [-] in [0, 2] (Schaaf and Chambre)")
+      .def_readonly("tangential_accommodation", &GasSurface::tangential_accommodation, "sigma_t [-] in [0, 2] (Schaaf and Chambre)")
       .def_readonly("wall_temperature", &GasSurface::wall_temperature, "[K]");
 
   py::class_<AeroOptions>(m, "AeroOptions", "Reference, moment centre, flow, surface and shadowing.")
@@ -162,37 +162,37 @@ void register_aero(py::module_& parent) {
       .def_readonly("reference_area", &AeroOptions::reference_area, "S [m^2]")
       .def_readonly("reference_length", &AeroOptions::reference_length, "l [m]")
       .def_readonly("center_of_mass", &AeroOptions::center_of_mass, "[m]")
-      .def_readonly("surface", &AeroOptions::surface)
-      .def_readonly("flow", &AeroOptions::flow)
-      .def_readonly("ray_cast_shadows", &AeroOptions::ray_cast_shadows)
-      .def_readonly("back_face_flux", &AeroOptions::back_face_flux);
+      .def_readonly("surface", &AeroOptions::surface, "Gas-surface interaction")
+      .def_readonly("flow", &AeroOptions::flow, "Free-stream conditions (speed [m/s], temperature [K], molar mass [kg/mol])")
+      .def_readonly("ray_cast_shadows", &AeroOptions::ray_cast_shadows, "hide panels behind other parts (false: none hidden)")
+      .def_readonly("back_face_flux", &AeroOptions::back_face_flux, "Panels facing away from the flow receive the thermal molecules that overtake them (exact free-molecular flux for an unobstructed panel; what the sphere's closed form includes). false: they receive nothing, the usual hyperthermal simplification.");
 
   py::class_<AeroPoint>(m, "AeroPoint", "Coefficients at one attitude (docs/aero.md).")
       .def_readonly("alpha", &AeroPoint::alpha, "[rad]")
-      .def_readonly("pitch_rate", &AeroPoint::pitch_rate, "q_hat = omega_y l / (2 V)")
-      .def_readonly("drag", &AeroPoint::drag, "C_D")
-      .def_readonly("lift", &AeroPoint::lift, "C_L")
-      .def_readonly("moment", &AeroPoint::moment, "C_m")
-      .def_readonly("force", &AeroPoint::force, "F / (q S) in body axes")
-      .def_readonly("moment_vector", &AeroPoint::moment_vector, "M / (q S l) in body axes")
+      .def_readonly("pitch_rate", &AeroPoint::pitch_rate, "q_hat = omega_y l / (2 V) [-]")
+      .def_readonly("drag", &AeroPoint::drag, "C_D [-]")
+      .def_readonly("lift", &AeroPoint::lift, "C_L [-]")
+      .def_readonly("moment", &AeroPoint::moment, "C_m [-]")
+      .def_readonly("force", &AeroPoint::force, "F / (q S) in body axes [-]")
+      .def_readonly("moment_vector", &AeroPoint::moment_vector, "M / (q S l) in body axes [-]")
       .def_readonly("moment_slope", &AeroPoint::moment_slope, "dC_m/dalpha [1/rad]")
-      .def_readonly("pitch_damping", &AeroPoint::pitch_damping, "C_mq")
-      .def_readonly("shadowed", &AeroPoint::shadowed, "panels hidden by ray casting");
+      .def_readonly("pitch_damping", &AeroPoint::pitch_damping, "C_mq [-]")
+      .def_readonly("shadowed", &AeroPoint::shadowed, "Panels hidden by ray casting [-]");
   py::class_<AeroCurve>(m, "AeroCurve", "Coefficients over many angles (arrays).")
       .def_readonly("alpha", &AeroCurve::alpha, "[rad]")
-      .def_readonly("drag", &AeroCurve::drag)
-      .def_readonly("lift", &AeroCurve::lift)
-      .def_readonly("moment", &AeroCurve::moment)
+      .def_readonly("drag", &AeroCurve::drag, "C_D [-] at each angle")
+      .def_readonly("lift", &AeroCurve::lift, "C_L [-] at each angle")
+      .def_readonly("moment", &AeroCurve::moment, "C_m [-] at each angle")
       .def_readonly("moment_slope", &AeroCurve::moment_slope, "[1/rad]")
-      .def_readonly("pitch_damping", &AeroCurve::pitch_damping)
-      .def_property_readonly("force", [](const AeroCurve& c) { return Eigen::MatrixXd(c.force.transpose()); }, "(n, 3)")
-      .def_property_readonly("moment_vector", [](const AeroCurve& c) { return Eigen::MatrixXd(c.moment_vector.transpose()); }, "(n, 3)")
-      .def_readonly("shadowed", &AeroCurve::shadowed);
+      .def_readonly("pitch_damping", &AeroCurve::pitch_damping, "C_mq [-] at each angle")
+      .def_property_readonly("force", [](const AeroCurve& c) { return Eigen::MatrixXd(c.force.transpose()); }, "(n, 3) F / (q S) in body axes [-]")
+      .def_property_readonly("moment_vector", [](const AeroCurve& c) { return Eigen::MatrixXd(c.moment_vector.transpose()); }, "(n, 3) M / (q S l) in body axes [-]")
+      .def_readonly("shadowed", &AeroCurve::shadowed, "Panels hidden by ray casting at each angle [-]");
   py::class_<Trim>(m, "Trim", "An equilibrium C_m = 0.")
       .def_readonly("alpha", &Trim::alpha, "[rad]")
       .def_readonly("moment_slope", &Trim::moment_slope, "C_ma [1/rad]")
-      .def_readonly("pitch_damping", &Trim::pitch_damping, "C_mq")
-      .def_readonly("stable", &Trim::stable);
+      .def_readonly("pitch_damping", &Trim::pitch_damping, "C_mq [-]")
+      .def_readonly("stable", &Trim::stable, "C_m falls through zero as alpha grows (a restoring moment)");
 
   py::class_<PanelAero>(m, "PanelAero", "Free-molecular panel aerodynamics of a mesh.")
       .def(py::init<TriangleMesh, AeroOptions>(), "mesh"_a, "options"_a)
@@ -200,26 +200,26 @@ void register_aero(py::module_& parent) {
            "at alpha [rad] and q_hat [-]")
       .def("curve", &PanelAero::curve, "alpha"_a, "derivatives"_a = true, "threads"_a = 0,
            py::call_guard<py::gil_scoped_release>(), "at() for every alpha [rad], in parallel")
-      .def("trims", &PanelAero::trims, "curve"_a, py::call_guard<py::gil_scoped_release>())
+      .def("trims", &PanelAero::trims, "curve"_a, py::call_guard<py::gil_scoped_release>(), "Equilibria C_m = 0 over alpha, each with C_ma [1/rad] and its stability")
       .def("pressure", &PanelAero::pressure, "alpha"_a, "C_p per panel at alpha [rad]")
       .def("shadow", [](const PanelAero& a, double alpha) {
         const auto s = a.shadow(alpha);
         return py::array_t<std::uint8_t>(static_cast<py::ssize_t>(s.size()), s.data());
       }, "alpha"_a, "1 per panel hidden by ray casting at alpha [rad]")
-      .def_property_readonly("mesh", &PanelAero::mesh)
-      .def_property_readonly("options", &PanelAero::options)
-      .def_property_readonly("speed_ratio", &PanelAero::speed_ratio);
+      .def_property_readonly("mesh", &PanelAero::mesh, "The mesh [m]")
+      .def_property_readonly("options", &PanelAero::options, "Reference, moment centre, flow, surface and shadowing")
+      .def_property_readonly("speed_ratio", &PanelAero::speed_ratio, "s = V / sqrt(2 R T / M) [-]");
 
   py::class_<GeometryVehicle>(m, "GeometryVehicle", "A vehicle from a TOML description.")
-      .def_readonly("mesh", &GeometryVehicle::mesh)
-      .def_readonly("mass", &GeometryVehicle::mass)
+      .def_readonly("mesh", &GeometryVehicle::mesh, "The mesh [m]")
+      .def_readonly("mass", &GeometryVehicle::mass, "Mass [kg], centre of mass [m], inertia [kg m^2]")
       .def_readonly("reference_area", &GeometryVehicle::reference_area, "S [m^2]")
       .def_readonly("reference_length", &GeometryVehicle::reference_length, "l [m]")
-      .def_readonly("flow", &GeometryVehicle::flow)
-      .def_readonly("surface", &GeometryVehicle::surface)
-      .def_readonly("source", &GeometryVehicle::source);
-  m.def("parse_vehicle", &parse_vehicle, "text"_a, "source"_a = "vehicle");
-  m.def("load_vehicle", &load_vehicle, "path"_a);
+      .def_readonly("flow", &GeometryVehicle::flow, "Free-stream conditions")
+      .def_readonly("surface", &GeometryVehicle::surface, "Gas-surface interaction")
+      .def_readonly("source", &GeometryVehicle::source, "Where the description came from");
+  m.def("parse_vehicle", &parse_vehicle, "text"_a, "source"_a = "vehicle", "Parses a vehicle TOML text; `source` names it in messages.");
+  m.def("load_vehicle", &load_vehicle, "path"_a, "Reads a vehicle TOML file (docs/aero.md).");
 }
 
 }  // namespace dipte::bindings

@@ -29,26 +29,26 @@ void dipte::bindings::register_atmosphere(py::module_& m) {
                     return DensityProfile::from_text(text, source,
                                                      parse_interpolation(interpolation));
                   },
-                  "text"_a, "source"_a, "interpolation"_a = "pchip")
+                  "text"_a, "source"_a, "interpolation"_a = "pchip", "A profile from text: rows of altitude [km] and density [kg/m^3], '#' comments; `source` names it in messages.")
       .def_static("embedded",
                   [](const std::string& name, const std::string& interpolation) {
                     return DensityProfile::embedded(name, parse_interpolation(interpolation));
                   },
                   "name"_a = "mean", "interpolation"_a = "pchip",
                   "Embedded NRLMSISE-00 profile: 'mean' (F10.7 150), 'low' (70), 'high' (250).")
-      .def_static("embedded_names", &DensityProfile::embedded_names)
+      .def_static("embedded_names", &DensityProfile::embedded_names, "Names of the embedded NRLMSISE-00 tables (mean, low, high solar activity).")
       .def("density", py::vectorize(&DensityProfile::density), "altitude"_a,
            "rho [kg/m^3] at altitude [m] (scalar or array); InputError outside the table.")
       .def("density_derivative", py::vectorize(&DensityProfile::density_derivative),
            "altitude"_a, "d rho/dh [kg/m^4] at altitude [m] (scalar or array).")
-      .def("require_covers", &DensityProfile::require_covers, "low"_a, "high"_a, "what"_a)
+      .def("require_covers", &DensityProfile::require_covers, "low"_a, "high"_a, "what"_a, "InputError unless the table covers altitudes low to high [m] (`what` names the user of the range).")
       .def_property_readonly("min_altitude", &DensityProfile::min_altitude, "[m]")
       .def_property_readonly("max_altitude", &DensityProfile::max_altitude, "[m]")
       .def_property_readonly("altitudes", &DensityProfile::altitudes, "table altitudes [m]")
       .def_property_readonly("densities", &DensityProfile::densities, "table densities [kg/m^3]")
       .def_property_readonly("interpolation",
-                             [](const DensityProfile& p) { return to_string(p.interpolation()); })
-      .def_property_readonly("source", &DensityProfile::source)
+                             [](const DensityProfile& p) { return to_string(p.interpolation()); }, "pchip or linear (in log rho against altitude).")
+      .def_property_readonly("source", &DensityProfile::source, "Where the table came from: embedded:<name>, a file path or 'arrays'.")
       .def_property_readonly("provenance", &DensityProfile::provenance,
                              "the file's '#' comment lines: model, inputs, version")
       .def("__repr__", [](const DensityProfile& p) {

@@ -12,51 +12,51 @@ namespace dipte::bindings {
 void register_config(py::module_& m) {
   m.attr("hill_class_legend") = kHillClassLegend;  // what chart files say the codes mean
   py::class_<AxisConfig>(m, "AxisConfig", "One [[sweep.axes]] entry.")
-      .def_readonly("name", &AxisConfig::name)
-      .def_readonly("start", &AxisConfig::start)
-      .def_readonly("stop", &AxisConfig::stop)
-      .def_readonly("num", &AxisConfig::num)
-      .def_readonly("scale", &AxisConfig::scale);
+      .def_readonly("name", &AxisConfig::name, "Registry parameter name")
+      .def_readonly("start", &AxisConfig::start, "First value [the parameter's unit]")
+      .def_readonly("stop", &AxisConfig::stop, "Last value [the parameter's unit]")
+      .def_readonly("num", &AxisConfig::num, "Number of values [-]")
+      .def_readonly("scale", &AxisConfig::scale, "linear or log");
   py::class_<Config>(m, "Config", "A validated dipte configuration (the TOML schema of dipte_sweep).")
       .def(py::init<>())
       .def_property_readonly("apogee_km", [](const Config& c) { return c.model.apogee_km; }, "[km]")
       .def_property_readonly("perigee_km", [](const Config& c) { return c.model.perigee_km; }, "[km]")
-      .def_readonly("profile", &Config::profile)
-      .def_readonly("interpolation", &Config::interpolation)
+      .def_readonly("profile", &Config::profile, "Embedded profile name (mean, low, high) or a profile file path")
+      .def_readonly("interpolation", &Config::interpolation, "pchip or linear (log rho against altitude)")
       .def_property_readonly("density_scale", [](const Config& c) { return c.model.options.density_scale; }, "[-]")
-      .def_property_readonly("vehicle", [](const Config& c) { return c.model.vehicle; })
-      .def_property_readonly("coefficients", [](const Config& c) { return c.model.coefficients; })
-      .def_property_readonly("gravity_gradient", [](const Config& c) { return c.model.options.gravity_gradient; })
-      .def_readonly("source", &Config::source)
-      .def_readonly("fit_samples", &Config::fit_samples)
-      .def_readonly("fit_sampling", &Config::fit_sampling)
-      .def_readonly("forcing", &Config::forcing)
-      .def_readonly("rate_coupling", &Config::rate_coupling)
-      .def_readonly("alpha0_deg", &Config::alpha0_deg)
-      .def_readonly("alpha_rate0_deg_s", &Config::alpha_rate0_deg_s)
-      .def_readonly("orbits", &Config::orbits)
-      .def_readonly("points_per_orbit", &Config::points_per_orbit)
-      .def_readonly("full_cone_deg", &Config::full_cone_deg)
-      .def_readonly("method", &Config::method)
-      .def_readonly("rtol", &Config::rtol)
-      .def_readonly("atol", &Config::atol)
-      .def_readonly("axes", &Config::axes)
-      .def_readonly("path", &Config::path)
-      .def_readonly("fast", &Config::fast)
-      .def_readonly("cvode_rtol", &Config::cvode_rtol)
-      .def_readonly("cvode_atol", &Config::cvode_atol)
-      .def_readonly("boundary_tolerance", &Config::boundary_tolerance)
-      .def_readonly("max_memory_mb", &Config::max_memory_mb)
-      .def_readonly("threads", &Config::threads)
-      .def_readonly("csv", &Config::csv)
-      .def_readonly("npz", &Config::npz)
+      .def_property_readonly("vehicle", [](const Config& c) { return c.model.vehicle; }, "Inertias [kg m^2], reference area [m^2] and length [m]")
+      .def_property_readonly("coefficients", [](const Config& c) { return c.model.coefficients; }, "C_mq, C_madot, C_ma [-]")
+      .def_property_readonly("gravity_gradient", [](const Config& c) { return c.model.options.gravity_gradient; }, "Whether the gravity-gradient torque is in the model")
+      .def_readonly("source", &Config::source, "exact or fit")
+      .def_readonly("fit_samples", &Config::fit_samples, "Samples per orbit for the fit source [-]")
+      .def_readonly("fit_sampling", &Config::fit_sampling, "uniform or paper")
+      .def_readonly("forcing", &Config::forcing, "kepler, paper or none")
+      .def_readonly("rate_coupling", &Config::rate_coupling, "Whether the orbit's pitch rate enters the damping moment")
+      .def_readonly("alpha0_deg", &Config::alpha0_deg, "Initial angle of attack [deg]")
+      .def_readonly("alpha_rate0_deg_s", &Config::alpha_rate0_deg_s, "Initial pitch rate alpha' [deg/s]")
+      .def_readonly("orbits", &Config::orbits, "Length of pitch runs [orbits]")
+      .def_readonly("points_per_orbit", &Config::points_per_orbit, "Output points per orbit of pitch runs [-]")
+      .def_readonly("full_cone_deg", &Config::full_cone_deg, "Pointing requirement, full cone [deg]")
+      .def_readonly("method", &Config::method, "CVODE method of pitch runs: adams or bdf")
+      .def_readonly("rtol", &Config::rtol, "CVODE relative tolerance of pitch runs [-]")
+      .def_readonly("atol", &Config::atol, "CVODE absolute tolerance of pitch runs [rad, rad/s]")
+      .def_readonly("axes", &Config::axes, "The [[sweep.axes]] entries")
+      .def_readonly("path", &Config::path, "Floquet path of charts: fast or cvode")
+      .def_readonly("fast", &Config::fast, "Options of the fast path")
+      .def_readonly("cvode_rtol", &Config::cvode_rtol, "CVODE relative tolerance of the Floquet reference [-]")
+      .def_readonly("cvode_atol", &Config::cvode_atol, "CVODE absolute tolerance of the Floquet reference [-] (monodromy columns)")
+      .def_readonly("boundary_tolerance", &Config::boundary_tolerance, "||phi| - 1| below which a point is on the boundary [-]")
+      .def_readonly("max_memory_mb", &Config::max_memory_mb, "Memory budget of a chart [MB]")
+      .def_readonly("threads", &Config::threads, "Threads [-] (0: all cores)")
+      .def_readonly("csv", &Config::csv, "Chart CSV output path (empty: none)")
+      .def_readonly("npz", &Config::npz, "Chart .npz output path (empty: none)")
       .def_readonly("uq_inputs", &Config::uq_inputs, "[[uq.inputs]]: the uncertain inputs (Distribution list)")
       .def_property_readonly("uq_options", &uq_options, "[uq]'s sampling options, checked (UqOptions)")
-      .def_readonly("uq_npz", &Config::uq_npz)
-      .def_readonly("uq_summary", &Config::uq_summary)
+      .def_readonly("uq_npz", &Config::uq_npz, "Probability run .npz output path (empty: none)")
+      .def_readonly("uq_summary", &Config::uq_summary, "Probability run JSON summary path (empty: none)")
       .def("override", [](Config c, const std::string& assignment) { apply_override(c, assignment); return c; },
            "assignment"_a, "A copy with one 'section.key=value' override applied.")
-      .def("to_toml", [](const Config& c) { return to_toml(c); })
+      .def("to_toml", [](const Config& c) { return to_toml(c); }, "The configuration as TOML that parses back to it")
       .def("__repr__", [](const Config& c) {
         std::string axes;
         for (const auto& a : c.axes) axes += (axes.empty() ? "" : " x ") + a.name + " (" + std::to_string(a.num) + ")";
@@ -66,19 +66,19 @@ void register_config(py::module_& m) {
                ", J=" + with_unit(c.model.vehicle.inertia, "kg m^2") + ", gravity_gradient=" +
                (c.model.options.gravity_gradient ? "True" : "False") + ", axes " + axes + ", path " + c.path + ")";
       });
-  m.def("parse_config", &parse_config, "text"_a, "source"_a = "config");
-  m.def("load_config", &load_config, "path"_a);
-  m.def("default_config_toml", &default_config_toml);
-  m.def("config_keys", &config_keys);
+  m.def("parse_config", &parse_config, "text"_a, "source"_a = "config", "Parses and checks TOML text; `source` names it in messages.");
+  m.def("load_config", &load_config, "path"_a, "Reads and checks a configuration file (a relative atmosphere.profile is read from the file's folder).");
+  m.def("default_config_toml", &default_config_toml, "The full default configuration as commented TOML (it parses back to Config()).");
+  m.def("config_keys", &config_keys, "Every configuration key with its description: [(section.key, text)].");
   m.def("check_config", &check_config, "config"_a,
         "The checks that span keys (apogee >= perigee, profile loadable, altitudes inside it).");
-  m.def("chart_spec", &chart_spec, "config"_a);
+  m.def("chart_spec", &chart_spec, "config"_a, "The DipteChartSpec a configuration describes (model, axes, sweep options).");
   m.def("model_from_config", &model_from_config, "config"_a,
         "The ModelSpec the configuration describes (checked, profile loaded): the one way a configuration "
         "becomes a model.");
-  m.def("config_profile", &config_profile, "config"_a);
+  m.def("config_profile", &config_profile, "config"_a, "The density profile a configuration names (embedded or loaded from its file).");
   m.def("sweep_options", &sweep_options, "config"_a, "The engine options of [sweep] (SweepOptions).");
-  m.def("integrator_options", &integrator_options, "config"_a);
+  m.def("integrator_options", &integrator_options, "config"_a, "The CVODE options of a configuration's pitch runs.");
 }
 
 }  // namespace dipte::bindings

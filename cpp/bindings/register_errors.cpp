@@ -11,6 +11,10 @@ void dipte::bindings::register_errors(py::module_& m) {
       m, "InputError", py::make_tuple(error, py::handle(PyExc_ValueError)));
   static py::exception<SolverError> solver(m, "SolverError", error.ptr());
   static py::exception<ConvergenceError> convergence(m, "ConvergenceError", error.ptr());
+  error.attr("__doc__") = "Base of every dipte error.";
+  input.attr("__doc__") = "Bad input: the message names the value, where it came from and what was expected (also a ValueError).";
+  solver.attr("__doc__") = "The integrator (CVODE) failed, e.g. its step budget ran out.";
+  convergence.attr("__doc__") = "An iteration (root finding, a search) did not converge.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -29,16 +29,17 @@ void bind_evaluation(py::class_<C>& cls) {
       .def("second_derivatives", &C::second_derivatives, "t"_a, "d2f/dt2 at times t [s]")
       .def("__call__", py::vectorize(&C::value), "t"_a)
       .def_property_readonly("period", &C::period, "T [s]")
-      .def_property_readonly("target", [](const C& c) { return to_string(c.target()); });
+      .def_property_readonly("target", [](const C& c) { return to_string(c.target()); },
+                             "What was fitted or interpolated: linear (the values) or log (their logarithm)");
 }
 
 }  // namespace
 
 void register_fit(py::module_& m) {
   py::class_<Jacobi>(m, "Jacobi", "sn, cn, dn at one argument")
-      .def_readonly("sn", &Jacobi::sn)
-      .def_readonly("cn", &Jacobi::cn)
-      .def_readonly("dn", &Jacobi::dn);
+      .def_readonly("sn", &Jacobi::sn, "sn(u | m) [-]")
+      .def_readonly("cn", &Jacobi::cn, "cn(u | m) [-]")
+      .def_readonly("dn", &Jacobi::dn, "dn(u | m) [-]");
   m.def("ellipk", py::vectorize(&ellipk), "m"_a,
         "Complete elliptic integral K(m), parameter m = k^2 in [0, 1).");
   m.def("ellipj",
@@ -52,11 +53,11 @@ void register_fit(py::module_& m) {
         "(sn, cn, dn) at argument u and parameter m = k^2 in [0, 1), like scipy.special.ellipj.");
 
   py::class_<ResidualStats>(m, "ResidualStats", "Residuals of an approximation (data space).")
-      .def_readonly("sum_squares", &ResidualStats::sum_squares, "S_r = sum (y - f)^2")
-      .def_readonly("rms", &ResidualStats::rms)
-      .def_readonly("max_abs", &ResidualStats::max_abs)
-      .def_readonly("max_rel", &ResidualStats::max_rel);
-  m.def("residual_stats", &residual_stats, "y"_a, "f"_a);
+      .def_readonly("sum_squares", &ResidualStats::sum_squares, "S_r = sum (y - f)^2 [(unit of y)^2]")
+      .def_readonly("rms", &ResidualStats::rms, "root mean square of y - f [unit of y]")
+      .def_readonly("max_abs", &ResidualStats::max_abs, "max |y - f| [unit of y]")
+      .def_readonly("max_rel", &ResidualStats::max_rel, "max |y - f| / |y| [-]");
+  m.def("residual_stats", &residual_stats, "y"_a, "f"_a, "Residuals of f against y [unit of y].");
 
   py::class_<BasisSeries> series(m, "BasisSeries", "A fitted elliptic or Fourier series.");
   series
@@ -76,25 +77,24 @@ void register_fit(py::module_& m) {
              return Z;
            },
            "t"_a, "The design matrix Z at times t [s] (column 0 is the constant).")
-      .def_property_readonly("family", [](const BasisSeries& s) { return to_string(s.family()); })
-      .def_property_readonly("scaling", [](const BasisSeries& s) { return to_string(s.scaling()); })
-      .def_property_readonly("harmonics", &BasisSeries::harmonics)
-      .def_property_readonly("m", &BasisSeries::m, "elliptic parameter m = k^2")
-      .def_property_readonly("quarter_period", &BasisSeries::quarter_period, "K(m)")
-      .def_property_readonly("columns", &BasisSeries::columns)
-      .def_property_readonly("coefficients", &BasisSeries::coefficients);
+      .def_property_readonly("family", [](const BasisSeries& s) { return to_string(s.family()); }, "sn, cn, dn, sncn or fourier")
+      .def_property_readonly("scaling", [](const BasisSeries& s) { return to_string(s.scaling()); }, "Argument scaling: periodic or paper")
+      .def_property_readonly("harmonics", &BasisSeries::harmonics, "Harmonics H [-]")
+      .def_property_readonly("m", &BasisSeries::m, "elliptic parameter m = k^2 [-]")
+      .def_property_readonly("quarter_period", &BasisSeries::quarter_period, "K(m), the complete elliptic integral [-]")
+      .def_property_readonly("columns", &BasisSeries::columns, "Number of basis functions [-]")
+      .def_property_readonly("coefficients", &BasisSeries::coefficients, "Weights of the basis functions [unit of the fitted quantity; for target log, of its logarithm: -]");
   bind_evaluation(series);
 
   py::class_<BasisFit>(m, "BasisFit", "A basis fit and its diagnostics.")
-      .def_readonly("series", &BasisFit::series)
+      .def_readonly("series", &BasisFit::series, "The fitted series (evaluate it at times [s])")
       .def_readonly("samples", &BasisFit::samples, "residuals at the fitting samples")
-      .def_readonly("target_sum_squares", &BasisFit::target_sum_squares)
-      .def_readonly("rank", &BasisFit::rank)
-      .def_readonly("condition_number", &BasisFit::condition_number, "cond_2(Z)")
-      .def_readonly("periodicity_defect", &BasisFit::periodicity_defect, "|f(T) - f(0)|")
-      .def_readonly("periodicity_defect_rate", &BasisFit::periodicity_defect_rate,
-                    "|f'(T) - f'(0)|")
-      .def_readonly("fits_evaluated", &BasisFit::fits_evaluated);
+      .def_readonly("target_sum_squares", &BasisFit::target_sum_squares, "Sum of squared residuals in the fitted target's space [(unit of the target)^2; log target: -]")
+      .def_readonly("rank", &BasisFit::rank, "Numerical rank of the design matrix Z [-]")
+      .def_readonly("condition_number", &BasisFit::condition_number, "cond_2(Z) of the design matrix [-]")
+      .def_readonly("periodicity_defect", &BasisFit::periodicity_defect, "|f(T) - f(0)| [unit of the fitted quantity]")
+      .def_readonly("periodicity_defect_rate", &BasisFit::periodicity_defect_rate, "|f'(T) - f'(0)| [unit of the fitted quantity / s]")
+      .def_readonly("fits_evaluated", &BasisFit::fits_evaluated, "Least-squares fits made by the search over m [-]");
 
   m.def("fit_basis",
         [](const Eigen::Ref<const Eigen::ArrayXd>& t, const Eigen::Ref<const Eigen::ArrayXd>& y,
@@ -126,9 +126,9 @@ void register_fit(py::module_& m) {
         [](const Orbit& o, const DensityProfile& p, int samples, const std::string& sampling) {
           return sample_orbit(o, p, samples, parse_sampling(sampling));
         },
-        "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform");
-  m.def("sample_exact", &sample_exact, "orbit"_a, "profile"_a, "times"_a);
-  m.def("held_out_times", &held_out_times, "period"_a, "samples"_a);
+        "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform", "`samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed [m/s]); sampling uniform or paper.");
+  m.def("sample_exact", &sample_exact, "orbit"_a, "profile"_a, "times"_a, "Density [kg/m^3], speed [m/s] and anomalies [rad] of the orbit at times [s].");
+  m.def("held_out_times", &held_out_times, "period"_a, "samples"_a, "Midpoints [s] between `samples` uniform sample times over one period [s].");
 }
 
 }  // namespace dipte::bindings

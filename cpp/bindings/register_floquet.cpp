@@ -77,13 +77,11 @@ void register_floquet(py::module_& m) {
       "with period (property), at(t) -> (d, d_rate, k) and name (property).")
       .def(py::init<>())
       .def_property_readonly("period", &PeriodicSystem::period, "T [s, or the system's time unit]")
-      .def_property_readonly("name", &PeriodicSystem::name)
+      .def_property_readonly("name", &PeriodicSystem::name, "Name for messages and chart inputs")
       .def_property_readonly("smooth", &PeriodicSystem::smooth,
                              "whether d, d', k are smooth enough for the fast path's error estimate (a subclass "
                              "may define it; unknown systems say False). Smooth means: between the breakpoints")
-      .def_property_readonly("breakpoints", &PeriodicSystem::breakpoints,
-                             "times in [0, T) where d, d' or k may jump or lose smoothness (a subclass may define "
-                             "them as a property or method): the fast path puts a grid node at each")
+      .def_property_readonly("breakpoints", &PeriodicSystem::breakpoints, "Times [s] in [0, T) where d, d' or k may jump or lose smoothness")
       .def("at",
            [](const PeriodicSystem& s, double t) {
              double d, d1, k;
@@ -106,28 +104,28 @@ void register_floquet(py::module_& m) {
   py::class_<ModelSystem, AffineSystem, std::shared_ptr<ModelSystem>>(
       m, "ModelSystem", "The DiPTE pitch model's homogeneous equation as a periodic system.")
       .def(py::init<const PitchModel&>(), "model"_a)
-      .def_property_readonly("model", &ModelSystem::model);
+      .def_property_readonly("model", &ModelSystem::model, "The pitch model");
   py::class_<MathieuSystem, PeriodicSystem, std::shared_ptr<MathieuSystem>>(
       m, "MathieuSystem", "x'' + (a - 2 q cos 2t) x = 0, T = pi")
       .def(py::init<double, double>(), "a"_a, "q"_a)
-      .def_property_readonly("a", &MathieuSystem::a)
-      .def_property_readonly("q", &MathieuSystem::q);
+      .def_property_readonly("a", &MathieuSystem::a, "Mathieu's a [-]")
+      .def_property_readonly("q", &MathieuSystem::q, "Mathieu's q [-]");
   py::class_<TabulatedSystem, PeriodicSystem, std::shared_ptr<TabulatedSystem>>(
       m, "TabulatedSystem", "d and k sampled over one period, periodic cubic splines")
       .def(py::init<const Eigen::Ref<const Eigen::ArrayXd>&, const Eigen::Ref<const Eigen::ArrayXd>&,
                     const Eigen::Ref<const Eigen::ArrayXd>&, double, double>(),
            "t"_a, "damping"_a, "stiffness"_a, "period"_a, "periodicity_tolerance"_a = 0.5);
-  py::class_<SeriesSystem, PeriodicSystem, std::shared_ptr<SeriesSystem>>(m, "SeriesSystem")
+  py::class_<SeriesSystem, PeriodicSystem, std::shared_ptr<SeriesSystem>>(m, "SeriesSystem", "A periodic system given by elliptic-basis series of d(t) [1/s] and k(t) [1/s^2] over period T [s].")
       .def(py::init<BasisSeries, BasisSeries>(), "damping"_a, "stiffness"_a);
 
-  py::class_<HillSpectrum>(m, "HillSpectrum")
-      .def_property_readonly("classification", [](const HillSpectrum& s) { return to_string(s.classification); })
+  py::class_<HillSpectrum>(m, "HillSpectrum", "Floquet multipliers of Hill's equation over one period and what they mean.")
+      .def_property_readonly("classification", [](const HillSpectrum& s) { return to_string(s.classification); }, "stable, unstable, period_doubling or boundary")
       .def_property_readonly("multipliers", [](const HillSpectrum& s) {
         return std::vector<std::complex<double>>{s.multipliers[0], s.multipliers[1]};
-      })
-      .def_readonly("spectral_radius", &HillSpectrum::spectral_radius)
-      .def_readonly("rotation_number", &HillSpectrum::rotation_number, "per period (stable only)")
-      .def_readonly("exponent", &HillSpectrum::exponent, "arccosh(|phi|)/T (unstable only)")
+      }, "Floquet multipliers of Hill's equation [-] per period")
+      .def_readonly("spectral_radius", &HillSpectrum::spectral_radius, "max |multiplier| [-] per period")
+      .def_readonly("rotation_number", &HillSpectrum::rotation_number, "[-] per period (stable only)")
+      .def_readonly("exponent", &HillSpectrum::exponent, "arccosh(|phi|)/T [1/s] (unstable only)")
       .def("__repr__", [](const HillSpectrum& s) {
         const std::string head = "HillSpectrum(" + to_string(s.classification) + ", spectral radius " +
                                  format_value(s.spectral_radius) + " per period, ";
@@ -136,24 +134,24 @@ void register_floquet(py::module_& m) {
         }
         return head + "exponent " + format_value(s.exponent) + " per unit of T (1/s for a pitch model))";
       });
-  m.def("hill_spectrum", &hill_spectrum, "phi"_a, "period"_a, "boundary_tolerance"_a = 1e-8);
+  m.def("hill_spectrum", &hill_spectrum, "phi"_a, "period"_a, "boundary_tolerance"_a = 1e-8, "Multipliers and class of Hill's equation from phi = tr(Phi_H)/2 [-], period [s] and boundary tolerance [-].");
 
   py::class_<FloquetResult>(m, "FloquetResult", "Both monodromies and every check (docs/model.md).")
-      .def_readonly("hill_monodromy", &FloquetResult::hill_monodromy)
-      .def_readonly("damped_monodromy", &FloquetResult::damped_monodromy)
-      .def_readonly("phi", &FloquetResult::phi, "tr(Phi_H)/2")
-      .def_readonly("hill", &FloquetResult::hill)
-      .def_readonly("hill_det_error", &FloquetResult::hill_det_error)
-      .def_readonly("damping_integral", &FloquetResult::damping_integral)
-      .def_readonly("damped_det_error", &FloquetResult::damped_det_error)
+      .def_readonly("hill_monodromy", &FloquetResult::hill_monodromy, "Phi_H over one period, state (beta [rad], beta' [rad/s]): entries [-], [s]; [1/s], [-]")
+      .def_readonly("damped_monodromy", &FloquetResult::damped_monodromy, "Phi_D over one period, state (alpha [rad], alpha' [rad/s]): entries [-], [s]; [1/s], [-]")
+      .def_readonly("phi", &FloquetResult::phi, "tr(Phi_H)/2 [-] (|phi| < 1: Hill stable)")
+      .def_readonly("hill", &FloquetResult::hill, "Hill's multipliers and class")
+      .def_readonly("hill_det_error", &FloquetResult::hill_det_error, "|det Phi_H - 1| [-]")
+      .def_readonly("damping_integral", &FloquetResult::damping_integral, "int_0^T d dt [-]")
+      .def_readonly("damped_det_error", &FloquetResult::damped_det_error, "|det Phi_D / exp(int d) - 1| [-]")
       .def_property_readonly("damped_multipliers", [](const FloquetResult& r) {
         return std::vector<std::complex<double>>{r.damped_multipliers[0], r.damped_multipliers[1]};
-      })
-      .def_readonly("damped_spectral_radius", &FloquetResult::damped_spectral_radius)
-      .def_readonly("damped_multiplier_error", &FloquetResult::damped_multiplier_error)
-      .def_readonly("asymptotically_stable", &FloquetResult::asymptotically_stable)
-      .def_readonly("period", &FloquetResult::period)
-      .def_readonly("stats", &FloquetResult::stats)
+      }, "lambda_D [-] per period")
+      .def_readonly("damped_spectral_radius", &FloquetResult::damped_spectral_radius, "max |lambda_D| [-] per period (< 1: asymptotically stable)")
+      .def_readonly("damped_multiplier_error", &FloquetResult::damped_multiplier_error, "Estimated error of the damped multipliers [-]")
+      .def_readonly("asymptotically_stable", &FloquetResult::asymptotically_stable, "max |lambda_D| < 1")
+      .def_readonly("period", &FloquetResult::period, "T [s]")
+      .def_readonly("stats", &FloquetResult::stats, "CVODE's counters (CVODE path)")
       .def_readonly("error_estimate", &FloquetResult::error_estimate,
                     "fast path: estimate of |phi error| [-] (nan on the CVODE path)")
       .def_readonly("error_estimate_trusted", &FloquetResult::error_estimate_trusted,
@@ -174,7 +172,7 @@ void register_floquet(py::module_& m) {
            "theta"_a = FastOptions{}.theta, "min_steps"_a = FastOptions{}.min_steps,
            "error_estimate"_a = FastOptions{}.error_estimate)
       .def_readonly("theta", &FastOptions::theta, "max phase advance per step [rad]")
-      .def_readonly("min_steps", &FastOptions::min_steps, "at least this many steps per period")
+      .def_readonly("min_steps", &FastOptions::min_steps, "At least this many steps per period [-]")
       .def_readonly("error_estimate", &FastOptions::error_estimate, "Richardson estimate of |delta phi| on")
       .def("__repr__", [](const FastOptions& o) {
         return "FastOptions(theta=" + format_value(o.theta) + ", min_steps=" + std::to_string(o.min_steps) +
@@ -190,14 +188,14 @@ void register_floquet(py::module_& m) {
   py::class_<StabilityMargin>(m, "StabilityMargin",
                                "The nearest Hill boundary |phi| = 1 below and above a design value "
                                "(None where none lies within the searched span).")
-      .def_readonly("parameter", &StabilityMargin::parameter)
-      .def_readonly("value", &StabilityMargin::value)
-      .def_readonly("span", &StabilityMargin::span)
-      .def_readonly("below", &StabilityMargin::below)
-      .def_readonly("above", &StabilityMargin::above)
-      .def_readonly("phi_at_below", &StabilityMargin::phi_at_below)
-      .def_readonly("phi_at_above", &StabilityMargin::phi_at_above)
-      .def_property_readonly("distance", &StabilityMargin::distance)
+      .def_readonly("parameter", &StabilityMargin::parameter, "Registry name of the parameter searched")
+      .def_readonly("value", &StabilityMargin::value, "The design value [the parameter's unit]")
+      .def_readonly("span", &StabilityMargin::span, "Searched value +- span [the parameter's unit]")
+      .def_readonly("below", &StabilityMargin::below, "Nearest boundary below the value [the parameter's unit] (None: none within the span)")
+      .def_readonly("above", &StabilityMargin::above, "Nearest boundary above the value [the parameter's unit] (None: none within the span)")
+      .def_readonly("phi_at_below", &StabilityMargin::phi_at_below, "|phi| [-] at the boundary below (1 to the tolerance)")
+      .def_readonly("phi_at_above", &StabilityMargin::phi_at_above, "|phi| [-] at the boundary above (1 to the tolerance)")
+      .def_property_readonly("distance", &StabilityMargin::distance, "Distance to the nearer boundary [the parameter's unit] (None: none found)")
       .def("__repr__", [](const StabilityMargin& s) {
         const std::string unit = model_parameter(s.parameter).unit;  // margins are of registry parameters
         auto text = [&](const std::optional<double>& x) { return x ? with_unit(*x, unit) : std::string("None"); };

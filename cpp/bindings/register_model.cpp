@@ -22,13 +22,13 @@ void register_model(py::module_& m) {
            }),
            "family"_a = "sncn", "scaling"_a = "periodic", "target"_a = "log",
            "harmonics"_a = 20, "m"_a = 0.19404, "search_m"_a = true, "m_max"_a = 0.99)
-      .def_property_readonly("family", [](const BasisOptions& o) { return to_string(o.family); })
-      .def_property_readonly("scaling", [](const BasisOptions& o) { return to_string(o.scaling); })
-      .def_property_readonly("target", [](const BasisOptions& o) { return to_string(o.target); })
-      .def_readonly("harmonics", &BasisOptions::harmonics)
-      .def_readonly("m", &BasisOptions::m)
-      .def_readonly("search_m", &BasisOptions::search_m)
-      .def_readonly("m_max", &BasisOptions::m_max);
+      .def_property_readonly("family", [](const BasisOptions& o) { return to_string(o.family); }, "sn, cn, dn, sncn or fourier")
+      .def_property_readonly("scaling", [](const BasisOptions& o) { return to_string(o.scaling); }, "Argument scaling: periodic or paper")
+      .def_property_readonly("target", [](const BasisOptions& o) { return to_string(o.target); }, "Fit the values (linear) or their logarithm (log)")
+      .def_readonly("harmonics", &BasisOptions::harmonics, "Harmonics H [-]")
+      .def_readonly("m", &BasisOptions::m, "Elliptic parameter m = k^2 [-] (when not searched)")
+      .def_readonly("search_m", &BasisOptions::search_m, "Search m for the least held-out error (else use m)")
+      .def_readonly("m_max", &BasisOptions::m_max, "Upper end of the search over m [-]");
 
   py::class_<Environment>(m, "Environment", "rho, v, nu and their rates at one time (SI).")
       .def_readonly("density", &Environment::density, "[kg/m^3]")
@@ -42,16 +42,16 @@ void register_model(py::module_& m) {
   py::class_<CoefficientSource, std::shared_ptr<CoefficientSource>>(
       m, "CoefficientSource", "Where rho(t), v(t), nu(t) come from: ExactSource or FitSource.")
       .def("at", &CoefficientSource::at, "t"_a, "Environment at t [s] after apogee")
-      .def_property_readonly("orbit", &CoefficientSource::orbit)
-      .def_property_readonly("name", &CoefficientSource::name);
+      .def_property_readonly("orbit", &CoefficientSource::orbit, "The orbit the source describes")
+      .def_property_readonly("name", &CoefficientSource::name, "exact or fit");
   py::class_<ExactSource, CoefficientSource, std::shared_ptr<ExactSource>>(
       m, "ExactSource", "Kepler's orbit plus the interpolated density profile.")
       .def(py::init<Orbit, DensityProfile>(), "orbit"_a, "profile"_a)
-      .def_property_readonly("profile", &ExactSource::profile);
+      .def_property_readonly("profile", &ExactSource::profile, "The interpolated density profile");
 
   py::class_<FittedQuantity>(m, "FittedQuantity", "A fit and its held-out residuals.")
-      .def_readonly("fit", &FittedQuantity::fit)
-      .def_readonly("held_out", &FittedQuantity::held_out);
+      .def_readonly("fit", &FittedQuantity::fit, "The basis fit")
+      .def_readonly("held_out", &FittedQuantity::held_out, "Residuals at the held-out midpoints [unit of the fitted quantity]");
   py::class_<FitSource, CoefficientSource, std::shared_ptr<FitSource>>(
       m, "FitSource", "Elliptic-basis series of rho(t), v(t) and nu(t) - M(t).")
       .def(py::init([](const Orbit& o, const DensityProfile& p, int samples,
@@ -64,11 +64,11 @@ void register_model(py::module_& m) {
            "density"_a = BasisOptions{},
            "speed"_a = FitSourceOptions{}.speed,
            "equation_of_centre"_a = FitSourceOptions{}.equation_of_centre)
-      .def_property_readonly("density", &FitSource::density)
-      .def_property_readonly("speed", &FitSource::speed)
-      .def_property_readonly("equation_of_centre", &FitSource::equation_of_centre)
-      .def_property_readonly("samples", &FitSource::samples)
-      .def_property_readonly("held_out", &FitSource::held_out);
+      .def_property_readonly("density", &FitSource::density, "Fit of rho(t) [kg/m^3]")
+      .def_property_readonly("speed", &FitSource::speed, "Fit of v(t) [m/s]")
+      .def_property_readonly("equation_of_centre", &FitSource::equation_of_centre, "Fit of nu(t) - M(t) [rad]")
+      .def_property_readonly("samples", &FitSource::samples, "The samples fitted (times [s], density [kg/m^3], speed [m/s])")
+      .def_property_readonly("held_out", &FitSource::held_out, "The held-out midpoint samples (times [s], density [kg/m^3], speed [m/s])");
 
   py::class_<Vehicle>(m, "Vehicle",
                       "S_ref [m^2], l_ref [m], J = I_yy [kg m^2] and the inertias I_xx, I_zz [kg m^2] "
@@ -130,13 +130,13 @@ void register_model(py::module_& m) {
       .def("at_times", &PitchModel::at_times, "t"_a, "coefficients at times t [s]")
       .def_property_readonly("period", &PitchModel::period, "T [s]")
       .def_property_readonly("area_factor", &PitchModel::area_factor, "A = S l^2 / (4 J) [m^2/kg]")
-      .def_property_readonly("vehicle", &PitchModel::vehicle)
-      .def_property_readonly("coefficients", &PitchModel::coefficients)
-      .def_property_readonly("forcing", [](const PitchModel& p) { return to_string(p.forcing()); })
-      .def_property_readonly("rate_coupling", &PitchModel::rate_coupling)
+      .def_property_readonly("vehicle", &PitchModel::vehicle, "Inertias [kg m^2], reference area [m^2] and length [m]")
+      .def_property_readonly("coefficients", &PitchModel::coefficients, "C_mq, C_madot, C_ma [-]")
+      .def_property_readonly("forcing", [](const PitchModel& p) { return to_string(p.forcing()); }, "kepler, paper or none")
+      .def_property_readonly("rate_coupling", &PitchModel::rate_coupling, "Whether the orbit's pitch rate enters the damping moment")
       .def_property_readonly("gravity_gradient", &PitchModel::gravity_gradient, "whether k_g and f_g are included")
       .def_property_readonly("density_scale", &PitchModel::density_scale, "rho -> density_scale rho [-]")
-      .def_property_readonly("source", &PitchModel::source_ptr)
+      .def_property_readonly("source", &PitchModel::source_ptr, "Where rho(t), v(t), nu(t) come from")
       .def("__repr__", [](const PitchModel& p) {
         return "PitchModel(" + p.source().name() + " source, T=" + format_value(p.period()) + " s, C_ma=" +
                format_value(p.coefficients().cma) + ", w=" + format_value(p.coefficients().damping_sum()) +
@@ -157,7 +157,7 @@ void register_model(py::module_& m) {
         "true_anomaly_accel"_a, "theta'' [rad/s^2] of 'kepler', 'paper' or 'none'");
   m.def("velocity_direction", py::vectorize(&velocity_direction), "eccentricity"_a, "true_anomaly"_a,
         "phi_v = nu - gamma + pi/2 [rad]");
-  m.def("flight_path_angle", py::vectorize(&flight_path_angle), "eccentricity"_a, "true_anomaly"_a);
+  m.def("flight_path_angle", py::vectorize(&flight_path_angle), "eccentricity"_a, "true_anomaly"_a, "Flight-path angle gamma [rad] at eccentricity e [-] and true anomaly nu [rad].");
 
   py::class_<IntegratorOptions>(m, "IntegratorOptions", "CVODE method, tolerances, step budget.")
       .def(py::init([](const std::string& method, double rtol, double atol, long max_steps) {
@@ -167,26 +167,26 @@ void register_model(py::module_& m) {
            }),
            "method"_a = "adams", "rtol"_a = IntegratorOptions{}.rtol,
            "atol"_a = IntegratorOptions{}.atol, "max_steps"_a = IntegratorOptions{}.max_steps)
-      .def_property_readonly("method", [](const IntegratorOptions& o) { return to_string(o.method); })
-      .def_readonly("rtol", &IntegratorOptions::rtol)
-      .def_readonly("atol", &IntegratorOptions::atol)
-      .def_readonly("max_steps", &IntegratorOptions::max_steps)
+      .def_property_readonly("method", [](const IntegratorOptions& o) { return to_string(o.method); }, "adams or bdf")
+      .def_readonly("rtol", &IntegratorOptions::rtol, "CVODE relative tolerance [-]")
+      .def_readonly("atol", &IntegratorOptions::atol, "CVODE absolute tolerance [rad, rad/s: the state's units]")
+      .def_readonly("max_steps", &IntegratorOptions::max_steps, "Step budget per call [-]")
       .def("__repr__", [](const IntegratorOptions& o) {
         return "IntegratorOptions(method='" + to_string(o.method) + "', rtol=" + format_value(o.rtol) +
                ", atol=" + format_value(o.atol) + ", max_steps=" + std::to_string(o.max_steps) + ")";
       });
   py::class_<IntegratorStats>(m, "IntegratorStats", "CVODE's counters.")
-      .def_readonly("steps", &IntegratorStats::steps)
-      .def_readonly("rhs_evaluations", &IntegratorStats::rhs_evaluations)
-      .def_readonly("error_test_failures", &IntegratorStats::error_test_failures)
-      .def_readonly("nonlinear_iterations", &IntegratorStats::nonlinear_iterations)
-      .def_readonly("nonlinear_convergence_failures", &IntegratorStats::nonlinear_convergence_failures);
+      .def_readonly("steps", &IntegratorStats::steps, "Internal steps taken [-]")
+      .def_readonly("rhs_evaluations", &IntegratorStats::rhs_evaluations, "Right-hand side evaluations [-]")
+      .def_readonly("error_test_failures", &IntegratorStats::error_test_failures, "Steps rejected by the local error test [-]")
+      .def_readonly("nonlinear_iterations", &IntegratorStats::nonlinear_iterations, "Nonlinear solver iterations [-]")
+      .def_readonly("nonlinear_convergence_failures", &IntegratorStats::nonlinear_convergence_failures, "Nonlinear solver convergence failures [-]");
 
   py::class_<PitchHistory>(m, "PitchHistory", "alpha(t) [rad] and alpha'(t) [rad/s] on the time grid [s].")
-      .def_readonly("time", &PitchHistory::time)
-      .def_readonly("alpha", &PitchHistory::alpha)
-      .def_readonly("alpha_rate", &PitchHistory::alpha_rate)
-      .def_readonly("stats", &PitchHistory::stats);
+      .def_readonly("time", &PitchHistory::time, "Times [s] since apogee")
+      .def_readonly("alpha", &PitchHistory::alpha, "Angle of attack alpha [rad] at each time")
+      .def_readonly("alpha_rate", &PitchHistory::alpha_rate, "alpha' [rad/s] at each time")
+      .def_readonly("stats", &PitchHistory::stats, "CVODE's counters for the run");
   m.def("simulate_pitch",
         [](const PitchModel& model, double alpha0, double alpha_rate0,
            const Eigen::Ref<const Eigen::ArrayXd>& times, const IntegratorOptions& options) {
@@ -208,18 +208,18 @@ void register_model(py::module_& m) {
         "times"_a, "options"_a = IntegratorOptions{},
         "alpha'' = d alpha' + k alpha + f for a callable coefficients(t) -> (d, k, f) "
         "(slow from Python: for tests and small studies).");
-  m.def("orbit_time_grid", &orbit_time_grid, "period"_a, "orbits"_a, "points_per_orbit"_a = 400);
+  m.def("orbit_time_grid", &orbit_time_grid, "period"_a, "orbits"_a, "points_per_orbit"_a = 400, "Output times [s]: points_per_orbit per orbit [-] over `orbits` orbits of period [s].");
 
   py::class_<PitchSummary>(m, "PitchSummary", "Per-orbit maxima [rad] and the pointing check.")
-      .def_readonly("max_abs_alpha_per_orbit", &PitchSummary::max_abs_alpha_per_orbit)
-      .def_readonly("max_abs_alpha_at_perigee", &PitchSummary::max_abs_alpha_at_perigee)
-      .def_readonly("pointing_limit", &PitchSummary::pointing_limit)
-      .def_readonly("steady_max_abs_alpha", &PitchSummary::steady_max_abs_alpha)
-      .def_readonly("pointing_margin", &PitchSummary::pointing_margin)
-      .def_readonly("pointing_met", &PitchSummary::pointing_met)
-      .def_readonly("settling_time", &PitchSummary::settling_time);
+      .def_readonly("max_abs_alpha_per_orbit", &PitchSummary::max_abs_alpha_per_orbit, "max |alpha| [rad] in each orbit")
+      .def_readonly("max_abs_alpha_at_perigee", &PitchSummary::max_abs_alpha_at_perigee, "max |alpha| [rad] near each perigee pass")
+      .def_readonly("pointing_limit", &PitchSummary::pointing_limit, "Half the full pointing cone [rad]")
+      .def_readonly("steady_max_abs_alpha", &PitchSummary::steady_max_abs_alpha, "max |alpha| [rad] over the settling orbits at the end")
+      .def_readonly("pointing_margin", &PitchSummary::pointing_margin, "pointing_limit - steady_max_abs_alpha [rad] (< 0: not met)")
+      .def_readonly("pointing_met", &PitchSummary::pointing_met, "steady max |alpha| within the pointing limit")
+      .def_readonly("settling_time", &PitchSummary::settling_time, "Time [s] after which |alpha| stays within the limit (nan: never)");
   m.def("summarize_pitch", &summarize_pitch, "history"_a, "period"_a, "full_cone"_a,
-        "settle_orbits"_a = 5, "perigee_window"_a = 0.1);
+        "settle_orbits"_a = 5, "perigee_window"_a = 0.1, "Per-orbit maxima [rad] and the pointing check of a history over orbits of `period` [s]; full_cone [rad], settle_orbits [orbits], perigee_window [-] of the orbit.");
 }
 
 }  // namespace dipte::bindings

@@ -31,9 +31,9 @@ void register_nonlinear(py::module_& m) {
   py::class_<NonlinearPitchHistory>(m, "NonlinearPitchHistory",
                                     "A nonlinear pitch history: time [s], alpha [rad, unwrapped], "
                                     "alpha_rate [rad/s] and what the vehicle did.")
-      .def_readonly("time", &NonlinearPitchHistory::time)
-      .def_readonly("alpha", &NonlinearPitchHistory::alpha)
-      .def_readonly("alpha_rate", &NonlinearPitchHistory::alpha_rate)
+      .def_readonly("time", &NonlinearPitchHistory::time, "Times [s] since apogee")
+      .def_readonly("alpha", &NonlinearPitchHistory::alpha, "Angle of attack alpha [rad], unwrapped")
+      .def_readonly("alpha_rate", &NonlinearPitchHistory::alpha_rate, "alpha' [rad/s]")
       .def_property_readonly("motion", [](const NonlinearPitchHistory& h) { return to_string(h.motion); },
                              "'librates', 'tumbles' or 'other_attitude'")
       .def_readonly("full_turns", &NonlinearPitchHistory::full_turns, "net full turns relative to the flow [-]")
@@ -43,7 +43,7 @@ void register_nonlinear(py::module_& m) {
       .def_property_readonly("moment_model",
                              [](const NonlinearPitchHistory& h) { return to_string(h.moment_model); },
                              "'curve' or 'small_angle' (C_m = C_ma alpha)")
-      .def_readonly("stats", &NonlinearPitchHistory::stats)
+      .def_readonly("stats", &NonlinearPitchHistory::stats, "CVODE's counters for the run")
       .def("__repr__", [](const NonlinearPitchHistory& h) {
         constexpr double deg = 180 / 3.14159265358979323846;
         const auto g4 = [](double x) {  // 4 significant digits: a summary, not the data

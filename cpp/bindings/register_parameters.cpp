@@ -37,16 +37,16 @@ void register_parameters(py::module_& m) {
            "fit_samples"_a = 502, "fit_sampling"_a = "uniform")
       .def_readonly("apogee_km", &ModelSpec::apogee_km, "[km]")
       .def_readonly("perigee_km", &ModelSpec::perigee_km, "[km]")
-      .def_readonly("profile", &ModelSpec::profile)
-      .def_readonly("source", &ModelSpec::source)
-      .def_readonly("vehicle", &ModelSpec::vehicle)
-      .def_readonly("coefficients", &ModelSpec::coefficients)
-      .def_property_readonly("forcing", [](const ModelSpec& s) { return to_string(s.options.forcing); })
-      .def_property_readonly("rate_coupling", [](const ModelSpec& s) { return s.options.rate_coupling; })
-      .def_property_readonly("gravity_gradient", [](const ModelSpec& s) { return s.options.gravity_gradient; })
+      .def_readonly("profile", &ModelSpec::profile, "The density profile [kg/m^3 against altitude in m]")
+      .def_readonly("source", &ModelSpec::source, "exact or fit")
+      .def_readonly("vehicle", &ModelSpec::vehicle, "Inertias [kg m^2], reference area [m^2] and length [m]")
+      .def_readonly("coefficients", &ModelSpec::coefficients, "C_mq, C_madot, C_ma [-]")
+      .def_property_readonly("forcing", [](const ModelSpec& s) { return to_string(s.options.forcing); }, "kepler, paper or none")
+      .def_property_readonly("rate_coupling", [](const ModelSpec& s) { return s.options.rate_coupling; }, "Whether the orbit's pitch rate enters the damping moment")
+      .def_property_readonly("gravity_gradient", [](const ModelSpec& s) { return s.options.gravity_gradient; }, "Whether the gravity-gradient torque is in the model")
       .def_property_readonly("density_scale", [](const ModelSpec& s) { return s.options.density_scale; }, "[-]")
-      .def_property_readonly("fit_samples", [](const ModelSpec& s) { return s.fit.samples; })
-      .def_property_readonly("fit_sampling", [](const ModelSpec& s) { return to_string(s.fit.sampling); })
+      .def_property_readonly("fit_samples", [](const ModelSpec& s) { return s.fit.samples; }, "Samples per orbit for the fit source [-]")
+      .def_property_readonly("fit_sampling", [](const ModelSpec& s) { return to_string(s.fit.sampling); }, "uniform (in time, Kepler) or paper (uniform in true anomaly)")
       .def("get", [](const ModelSpec& s, const std::string& name) { return model_parameter(name).get(s); }, "name"_a,
            "A registry parameter's value (in its unit: see parameters()).")
       .def("with_values",
@@ -91,28 +91,28 @@ void register_parameters(py::module_& m) {
                (s.options.gravity_gradient ? "True" : "False") + ", forcing=" + to_string(s.options.forcing) + ")";
       });
   m.def("make_pitch_model", &make_pitch_model, "spec"_a, "The spec's PitchModel (its source built over its orbit).");
-  m.def("spec_orbit", &spec_orbit, "spec"_a);
+  m.def("spec_orbit", &spec_orbit, "spec"_a, "The orbit of a ModelSpec.");
 
   py::class_<Parameter>(m, "Parameter", "One entry of the parameter registry.")
-      .def_readonly("name", &Parameter::name)
-      .def_readonly("symbol", &Parameter::symbol)
-      .def_readonly("unit", &Parameter::unit)
-      .def_readonly("description", &Parameter::description)
+      .def_readonly("name", &Parameter::name, "Registry name (a chart axis or config key)")
+      .def_readonly("symbol", &Parameter::symbol, "Symbol as the docs write it")
+      .def_readonly("unit", &Parameter::unit, "Unit ('-': dimensionless)")
+      .def_readonly("description", &Parameter::description, "What the parameter is")
       .def_readonly("config_key", &Parameter::config_key, "'section.key', or '' when derived")
-      .def_readonly("low", &Parameter::low)
-      .def_readonly("high", &Parameter::high)
-      .def_readonly("low_open", &Parameter::low_open)
-      .def_readonly("high_open", &Parameter::high_open)
-      .def_readonly("retabulates", &Parameter::retabulates)
-      .def_property_readonly("range_text", &Parameter::range_text)
+      .def_readonly("low", &Parameter::low, "Lower end of the valid range [the parameter's unit] (-inf: none)")
+      .def_readonly("high", &Parameter::high, "Upper end of the valid range [the parameter's unit] (inf: none)")
+      .def_readonly("low_open", &Parameter::low_open, "The lower end itself is not valid")
+      .def_readonly("high_open", &Parameter::high_open, "The upper end itself is not valid")
+      .def_readonly("retabulates", &Parameter::retabulates, "A change rebuilds the basis (orbit or profile) rather than only the weights")
+      .def_property_readonly("range_text", &Parameter::range_text, "The valid range as text, as messages give it")
       .def_property_readonly("label", &Parameter::label, "'C_ma [-]' style plot label")
-      .def_property_readonly("default", [](const Parameter& p) { return p.get(ModelParameters{}); })
+      .def_property_readonly("default", [](const Parameter& p) { return p.get(ModelParameters{}); }, "Default value [the parameter's unit]")
       .def("__repr__", [](const Parameter& p) {
         return "Parameter(" + p.name + ": " + p.label() + ", " + p.range_text() + ", default " +
                with_unit(p.get(ModelParameters{}), p.unit) + ")";
       });
   m.def("parameters", &model_parameters, py::return_value_policy::reference, "The parameter registry.");
-  m.def("parameter", &model_parameter, "name"_a, py::return_value_policy::reference);
+  m.def("parameter", &model_parameter, "name"_a, py::return_value_policy::reference, "The registry entry of a parameter by name (InputError with the valid names otherwise).");
   m.def("nearest_name", &nearest_name, "word"_a, "valid"_a,
         "The nearest of `valid` to `word` (edit distance with a bonus for a common prefix), as every "
         "'did you mean' of the engine picks it.");

@@ -60,7 +60,15 @@ py::dict evaluations_dict(Evaluations&& r, const std::vector<std::size_t>& shape
   out["hill_class"] = to_numpy(std::move(r.hill_class), shape);
   out["lyapunov"] = to_numpy(std::move(r.lyapunov), shape);
   py::dict inputs;
-  for (const auto& [k, v] : r.inputs) inputs[py::str(k)] = v;
+  for (const ChartInput& in : r.inputs) {
+    py::str key(in.name);
+    switch (in.type) {
+      case ChartInput::Type::number: inputs[key] = py::float_(std::strtod(in.text.c_str(), nullptr)); break;
+      case ChartInput::Type::integer: inputs[key] = py::int_(std::stoll(in.text)); break;
+      case ChartInput::Type::boolean: inputs[key] = py::bool_(in.text == "true"); break;
+      case ChartInput::Type::text: inputs[key] = in.text; break;
+    }
+  }
   out["inputs"] = inputs;
   out["steps_per_period"] = r.steps_per_period;
   out["error_estimate_trusted"] = r.error_estimate_trusted;
@@ -116,6 +124,7 @@ SweepOptions make_options(const std::string& path, const FastOptions& fast, cons
 
 void register_sweep(py::module_& m) {
   static py::exception<Cancelled> cancelled(m, "Cancelled", m.attr("Error"));
+  cancelled.attr("__doc__") = "A chart or point list stopped by its progress callback (or Ctrl-C).";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -127,16 +136,16 @@ void register_sweep(py::module_& m) {
   py::class_<SweepAxis>(m, "SweepAxis", "A chart axis: parameter name and values.")
       .def(py::init([](std::string name, std::vector<double> values) { return SweepAxis{std::move(name), std::move(values)}; }),
            "name"_a, "values"_a)
-      .def_readonly("name", &SweepAxis::name)
-      .def_readonly("values", &SweepAxis::values)
+      .def_readonly("name", &SweepAxis::name, "Registry parameter name (or a, q; scale factors for a system)")
+      .def_readonly("values", &SweepAxis::values, "Values [the parameter's unit]")
       .def("__repr__", [](const SweepAxis& a) {
         std::string out = "SweepAxis('" + a.name + "', " + std::to_string(a.values.size()) + " values";
         if (!a.values.empty()) out += " from " + format_value(a.values.front()) + " to " + format_value(a.values.back());
         return out + ")";
       });
-  m.def("linear_axis", &linear_axis, "name"_a, "start"_a, "stop"_a, "n"_a);
-  m.def("log_axis", &log_axis, "name"_a, "start"_a, "stop"_a, "n"_a);
-  m.def("chart_bytes", &chart_bytes, "cells"_a);
+  m.def("linear_axis", &linear_axis, "name"_a, "start"_a, "stop"_a, "n"_a, "A SweepAxis of n values [the parameter's unit] evenly spaced from start to stop.");
+  m.def("log_axis", &log_axis, "name"_a, "start"_a, "stop"_a, "n"_a, "A SweepAxis of n values [the parameter's unit] evenly spaced in log from start to stop (both > 0).");
+  m.def("chart_bytes", &chart_bytes, "cells"_a, "Memory [bytes] a chart of `cells` cells takes (what the memory budget is checked against).");
 
   py::class_<DipteChartSpec>(m, "DipteChartSpec", "A DiPTE stability chart: a ModelSpec, axes and the sweep options.")
       .def(py::init([](std::vector<SweepAxis> axes, std::optional<ModelSpec> model, const std::string& path,
@@ -152,9 +161,9 @@ void register_sweep(py::module_& m) {
            "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8,
            "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = 0,
            "progress_interval"_a = SweepOptions{}.progress_interval)
-      .def_readwrite("axes", &DipteChartSpec::axes, "the chart's axes (a list of SweepAxis; assigning copies)")
-      .def_readwrite("model", &DipteChartSpec::model, "the ModelSpec (assigning copies)")
-      .def_property_readonly("threads", [](const DipteChartSpec& s) { return s.options.threads; });
+      .def_readwrite("axes", &DipteChartSpec::axes, "The chart's axes (SweepAxis list)")
+      .def_readwrite("model", &DipteChartSpec::model, "The ModelSpec every cell starts from")
+      .def_property_readonly("threads", [](const DipteChartSpec& s) { return s.options.threads; }, "Threads [-] (0: all cores)");
   m.def("sweep_dipte",
         [](const DipteChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_dipte); },
         "spec"_a, "progress"_a = py::none(),
@@ -166,13 +175,13 @@ void register_sweep(py::module_& m) {
            "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
            "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = SweepOptions{}.threads,
            "progress_interval"_a = SweepOptions{}.progress_interval)
-      .def_property_readonly("path", [](const SweepOptions& o) { return to_string(o.path); })
-      .def_readonly("fast", &SweepOptions::fast)
-      .def_readonly("cvode", &SweepOptions::cvode)
-      .def_readonly("boundary_tolerance", &SweepOptions::boundary_tolerance)
-      .def_readonly("max_memory_bytes", &SweepOptions::max_memory_bytes)
-      .def_readonly("threads", &SweepOptions::threads)
-      .def_readonly("progress_interval", &SweepOptions::progress_interval);
+      .def_property_readonly("path", [](const SweepOptions& o) { return to_string(o.path); }, "fast or cvode")
+      .def_readonly("fast", &SweepOptions::fast, "Options of the fast path")
+      .def_readonly("cvode", &SweepOptions::cvode, "CVODE options of the cvode path")
+      .def_readonly("boundary_tolerance", &SweepOptions::boundary_tolerance, "||phi| - 1| below which a point is on the boundary [-]")
+      .def_readonly("max_memory_bytes", &SweepOptions::max_memory_bytes, "Memory budget of a chart [bytes]")
+      .def_readonly("threads", &SweepOptions::threads, "Threads [-] (0: all cores)")
+      .def_readonly("progress_interval", &SweepOptions::progress_interval, "Seconds between progress calls [s]");
   m.attr("mathieu_fast_options") = MathieuChartSpec{}.options.fast;  // a Mathieu chart's fast-path default
   using PointValues = py::array_t<double, py::array::c_style | py::array::forcecast>;
   m.def("evaluate_points_dipte",
@@ -214,7 +223,7 @@ void register_sweep(py::module_& m) {
            "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8, "threads"_a = 0);
   m.def("sweep_mathieu",
         [](const MathieuChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_mathieu); },
-        "spec"_a, "progress"_a = py::none());
+        "spec"_a, "progress"_a = py::none(), "A Mathieu stability chart: a dict of NumPy arrays and inputs (progress(done, total) is called now and then).");
 
   struct SystemChart {
     std::shared_ptr<const PeriodicSystem> system;
@@ -238,32 +247,32 @@ void register_sweep(py::module_& m) {
         "'stiffness_scale' (k -> s_k k) and 'damping_scale' (d -> s_d d); both 1 is the system itself.");
 
   py::class_<LyapunovCoefficients>(m, "LyapunovCoefficients", "I1, I2, k1, k2, k3 by one quadrature.")
-      .def_readonly("I1", &LyapunovCoefficients::I1)
+      .def_readonly("I1", &LyapunovCoefficients::I1, "int rho v^2 dt over one period [kg/(m s)]")
       .def_readonly("I2", &LyapunovCoefficients::I2, "int s^2 rho^2 v^2 dt [kg^2/(m^4 s)]")
       .def_readonly("k0", &LyapunovCoefficients::k0, "[1/s]: the gravity gradient's part of int b")
-      .def_readonly("k1", &LyapunovCoefficients::k1)
-      .def_readonly("k2", &LyapunovCoefficients::k2)
-      .def_readonly("k3", &LyapunovCoefficients::k3);
+      .def_readonly("k1", &LyapunovCoefficients::k1, "[1/s]")
+      .def_readonly("k2", &LyapunovCoefficients::k2, "[1/s] (zero for any periodic model)")
+      .def_readonly("k3", &LyapunovCoefficients::k3, "[1/s]");
   py::class_<LyapunovReduction>(m, "LyapunovReduction", "Lyapunov's criterion and the paper's reduction.")
-      .def_readonly("trapezoid", &LyapunovReduction::trapezoid)
-      .def_readonly("boole", &LyapunovReduction::boole)
-      .def_readonly("adaptive", &LyapunovReduction::adaptive)
-      .def_readonly("samples", &LyapunovReduction::samples)
-      .def_readonly("period", &LyapunovReduction::period)
-      .def_readonly("damping_sum", &LyapunovReduction::damping_sum)
-      .def_readonly("cma", &LyapunovReduction::cma)
-      .def_readonly("hill_integral", &LyapunovReduction::hill_integral)
-      .def_readonly("lyapunov_number", &LyapunovReduction::lyapunov_number)
-      .def_readonly("min_hill", &LyapunovReduction::min_hill)
-      .def_readonly("hypothesis_holds", &LyapunovReduction::hypothesis_holds)
-      .def_readonly("admissible", &LyapunovReduction::admissible)
-      .def_readonly("lyapunov_stable", &LyapunovReduction::lyapunov_stable)
-      .def_readonly("cma_low", &LyapunovReduction::cma_low)
-      .def_readonly("cma_high", &LyapunovReduction::cma_high)
-      .def_readonly("discriminant", &LyapunovReduction::discriminant)
-      .def_readonly("w1", &LyapunovReduction::w1)
-      .def_readonly("w2", &LyapunovReduction::w2);
-  m.def("lyapunov_reduction", &lyapunov_reduction, "model"_a, "samples"_a = 504);
+      .def_readonly("trapezoid", &LyapunovReduction::trapezoid, "Coefficients by the trapezoid rule")
+      .def_readonly("boole", &LyapunovReduction::boole, "Coefficients by Boole's rule")
+      .def_readonly("adaptive", &LyapunovReduction::adaptive, "Coefficients by adaptive Simpson quadrature")
+      .def_readonly("samples", &LyapunovReduction::samples, "Quadrature nodes [-]")
+      .def_readonly("period", &LyapunovReduction::period, "T [s]")
+      .def_readonly("damping_sum", &LyapunovReduction::damping_sum, "Design w = C_mq + C_madot [-]")
+      .def_readonly("cma", &LyapunovReduction::cma, "Design C_ma [-]")
+      .def_readonly("hill_integral", &LyapunovReduction::hill_integral, "int_0^T b dt [1/s]")
+      .def_readonly("lyapunov_number", &LyapunovReduction::lyapunov_number, "T int_0^T b dt [-]; Lyapunov needs <= 4")
+      .def_readonly("min_hill", &LyapunovReduction::min_hill, "min b(t) [1/s^2]")
+      .def_readonly("hypothesis_holds", &LyapunovReduction::hypothesis_holds, "b(t) >= 0 at every node (the Lemma's hypothesis)")
+      .def_readonly("admissible", &LyapunovReduction::admissible, "The design C_ma lies in Lyapunov's admissible interval")
+      .def_readonly("lyapunov_stable", &LyapunovReduction::lyapunov_stable, "Hypothesis holds and 0 < T int b dt <= 4")
+      .def_readonly("cma_low", &LyapunovReduction::cma_low, "Lower end of the admissible C_ma interval [-]")
+      .def_readonly("cma_high", &LyapunovReduction::cma_high, "Upper end (exclusive) of the admissible C_ma interval [-]")
+      .def_readonly("discriminant", &LyapunovReduction::discriminant, "Delta = k2^2 - 4 k3 (k1 C_ma - 4/T) [1/s^2]")
+      .def_readonly("w1", &LyapunovReduction::w1, "Lower root in w of the admissible region [-]")
+      .def_readonly("w2", &LyapunovReduction::w2, "Upper root in w of the admissible region [-]");
+  m.def("lyapunov_reduction", &lyapunov_reduction, "model"_a, "samples"_a = 504, "Lyapunov's criterion and the paper's reduction for a model, by quadrature on `samples` nodes [-].");
 }
 
 }  // namespace dipte::bindings

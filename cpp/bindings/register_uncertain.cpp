@@ -26,14 +26,14 @@ void register_uncertain(py::module_& m) {
            "name"_a, "distribution"_a, "low"_a = nan, "high"_a = nan, "mean"_a = nan, "std"_a = nan, "median"_a = nan,
            "log_std"_a = nan, "family"_a = "dipte",
            "family 'dipte' (registry parameters and 'f107') or 'mathieu' ('a', 'q') names what may be uncertain")
-      .def_readonly("name", &Distribution::name)
-      .def_property_readonly("distribution", [](const Distribution& d) { return to_string(d.kind); })
-      .def_readonly("low", &Distribution::low)
-      .def_readonly("high", &Distribution::high)
-      .def_readonly("mean", &Distribution::mean)
-      .def_readonly("std", &Distribution::std_dev)
-      .def_readonly("median", &Distribution::median)
-      .def_readonly("log_std", &Distribution::log_std)
+      .def_readonly("name", &Distribution::name, "Registry parameter name or f107")
+      .def_property_readonly("distribution", [](const Distribution& d) { return to_string(d.kind); }, "uniform, normal, lognormal or truncated_normal")
+      .def_readonly("low", &Distribution::low, "Lower bound [the parameter's unit] (uniform, truncated_normal)")
+      .def_readonly("high", &Distribution::high, "Upper bound [the parameter's unit] (uniform, truncated_normal)")
+      .def_readonly("mean", &Distribution::mean, "Mean [the parameter's unit] (normal, truncated_normal)")
+      .def_readonly("std", &Distribution::std_dev, "Standard deviation [the parameter's unit] (normal, truncated_normal)")
+      .def_readonly("median", &Distribution::median, "Median [the parameter's unit] (lognormal)")
+      .def_readonly("log_std", &Distribution::log_std, "Standard deviation of ln x [-] (lognormal)")
       .def("__repr__", [](const Distribution& d) {
         std::string s = "Distribution('" + d.name + "', '" + to_string(d.kind) + "'";
         for (const auto& [k, v] : distribution_fields(d)) {
@@ -45,7 +45,7 @@ void register_uncertain(py::module_& m) {
         "InputError unless every distribution is valid and no parameter is named twice.");
   m.def("uncertain_parameter", &uncertain_parameter, "name"_a, "family"_a = "dipte", py::return_value_policy::reference,
         "The parameter an uncertain input may name: a registry parameter or 'f107' (F10.7 [sfu]).");
-  m.def("uncertain_parameter_names", &uncertain_parameter_names, "family"_a = "dipte");
+  m.def("uncertain_parameter_names", &uncertain_parameter_names, "family"_a = "dipte", "Names a probability run accepts as uncertain inputs for a family (dipte or mathieu).");
 
   py::class_<UqOptions>(m, "UqOptions", "How a probability run samples (see dipte.uq).")
       .def(py::init([](const std::string& method, long samples, int scramblings, std::uint64_t seed, bool indices,
@@ -57,13 +57,13 @@ void register_uncertain(py::module_& m) {
            "method"_a = to_string(UqOptions{}.method), "samples"_a = UqOptions{}.samples,
            "scramblings"_a = UqOptions{}.scramblings, "seed"_a = UqOptions{}.seed, "indices"_a = UqOptions{}.indices,
            "confidence"_a = UqOptions{}.confidence, "nearest"_a = UqOptions{}.nearest)
-      .def_property_readonly("method", [](const UqOptions& o) { return to_string(o.method); })
-      .def_readonly("samples", &UqOptions::samples)
-      .def_readonly("scramblings", &UqOptions::scramblings)
-      .def_readonly("seed", &UqOptions::seed)
-      .def_readonly("indices", &UqOptions::indices)
-      .def_readonly("confidence", &UqOptions::confidence)
-      .def_readonly("nearest", &UqOptions::nearest);
+      .def_property_readonly("method", [](const UqOptions& o) { return to_string(o.method); }, "sobol (scrambled QMC) or mc (Monte Carlo)")
+      .def_readonly("samples", &UqOptions::samples, "Samples [-] (sobol: scramblings x a power of two)")
+      .def_readonly("scramblings", &UqOptions::scramblings, "Independent scramblings (or Monte Carlo batches) for the interval [-]")
+      .def_readonly("seed", &UqOptions::seed, "Random seed [-]")
+      .def_readonly("indices", &UqOptions::indices, "Also compute first-order and total Sobol indices")
+      .def_readonly("confidence", &UqOptions::confidence, "Confidence level of the intervals [-]")
+      .def_readonly("nearest", &UqOptions::nearest, "Samples nearest the boundary to report [-]");
 }
 
 }  // namespace dipte::bindings

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -143,9 +144,20 @@ void write_chart_npz(const ChartResult& r, const std::string& path) {
     names.push_back(a.name);
   }
   files.emplace_back("axis_names.npy", npy_strings(names, false));
+  // Numbers and booleans as JSON numbers and literals (null for a non-finite number: JSON has
+  // no NaN), everything else as a string.
   std::string json = "{";
   for (std::size_t i = 0; i < r.inputs.size(); ++i) {
-    json += (i ? ", \"" : "\"") + json_escape(r.inputs[i].first) + "\": \"" + json_escape(r.inputs[i].second) + "\"";
+    const ChartInput& in = r.inputs[i];
+    std::string value = "\"" + json_escape(in.text) + "\"";
+    if (in.type == ChartInput::Type::boolean || in.type == ChartInput::Type::integer) value = in.text;
+    if (in.type == ChartInput::Type::number) {
+      // "-2" reads back as an integer in Python: a real number keeps its point ("-2.0"), as
+      // Python's json writes it.
+      const bool integral = in.text.find_first_of(".eE") == std::string::npos;
+      value = std::isfinite(std::strtod(in.text.c_str(), nullptr)) ? in.text + (integral ? ".0" : "") : "null";
+    }
+    json += (i ? ", \"" : "\"") + json_escape(in.name) + "\": " + value;
   }
   files.emplace_back("inputs_json.npy", npy_strings({json + "}"}, true));
   write_file_atomically(path, zip(files));
@@ -158,7 +170,7 @@ void write_chart_csv(const ChartResult& r, const std::string& path) {
   for (const auto& a : r.axes) out << a.name << ",";
   out << "phi,damped_spectral_radius,error_estimate,hill_class,lyapunov\n";
   out << "# " << kHillClassLegend << "\n";
-  for (const auto& kv : r.inputs) out << "# " << kv.first << " = " << kv.second << "\n";
+  for (const auto& in : r.inputs) out << "# " << in.name << " = " << in.text << "\n";
   std::vector<std::size_t> stride(r.shape.size(), 1);
   for (std::size_t k = r.shape.size(); k-- > 1;) stride[k - 1] = stride[k] * r.shape[k];
   char buf[32];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -184,7 +185,8 @@ const std::vector<Field>& fields() {
 
 std::vector<Field> make_fields() {
   const std::vector<Field> hand = {
-      text_field("atmosphere", "profile", "density profile: embedded mean, low, high, or a file of altitude [km] and density [kg/m^3]",
+      text_field("atmosphere", "profile", "density profile: embedded mean, low, high, or a file of altitude [km] and density [kg/m^3] "
+                 "(a relative path in a configuration file is read from that file's folder)",
                  [](Config& c) -> std::string& { return c.profile; }),
       text_field("atmosphere", "interpolation", "log-density interpolation: pchip or linear",
                  [](Config& c) -> std::string& { return c.interpolation; }, {"pchip", "linear"}),
@@ -491,7 +493,13 @@ Config parse_config(const std::string& text, const std::string& source) {
 
 Config load_config(const std::string& path) {
   // 1 MiB: a configuration is a page of keys.
-  return parse_config(detail::read_text_file(path, std::size_t(1) << 20, "configuration"), path);
+  Config c = parse_config(detail::read_text_file(path, std::size_t(1) << 20, "configuration"), path);
+  const auto names = DensityProfile::embedded_names();
+  const std::filesystem::path profile(c.profile), folder = std::filesystem::path(path).parent_path();
+  if (std::find(names.begin(), names.end(), c.profile) == names.end() && profile.is_relative() && !folder.empty()) {
+    c.profile = (folder / profile).string();
+  }
+  return c;
 }
 
 void apply_override(Config& c, const std::string& assignment) {

@@ -103,17 +103,17 @@ Weights DipteFamily::weights(const std::vector<double>& values) const {
   return model_weights(s.vehicle, s.coefficients, homogeneous).system;
 }
 
-std::vector<std::pair<std::string, std::string>> DipteFamily::inputs() const {
-  std::vector<std::pair<std::string, std::string>> in = {{"kind", "dipte"}};
-  for (const auto& p : model_parameters()) in.emplace_back(p.name, format_value(p.get(spec_)));
+std::vector<ChartInput> DipteFamily::inputs() const {
+  std::vector<ChartInput> in = {{"kind", "dipte"}};
+  for (const auto& p : model_parameters()) in.push_back(ChartInput::number(p.name, p.get(spec_)));
   in.emplace_back("profile", fixed_ ? std::string("(the model's source)") : spec_.profile.source());
   if (!fixed_) in.emplace_back("interpolation", to_string(spec_.profile.interpolation()));
   in.emplace_back("source", spec_.source);
   if (spec_.source == "fit") {
-    in.emplace_back("fit_samples", std::to_string(spec_.fit.samples));
+    in.push_back(ChartInput::integer("fit_samples", spec_.fit.samples));
     in.emplace_back("fit_sampling", to_string(spec_.fit.sampling));
   }
-  in.emplace_back("gravity_gradient", spec_.options.gravity_gradient ? "true" : "false");
+  in.push_back(ChartInput::boolean("gravity_gradient", spec_.options.gravity_gradient));
   return in;
 }
 
@@ -182,8 +182,8 @@ Weights MathieuFamily::weights(const std::vector<double>& v) const {
   return w;
 }
 
-std::vector<std::pair<std::string, std::string>> MathieuFamily::inputs() const {
-  return {{"kind", "mathieu"}, {"a", format_value(a_)}, {"q", format_value(q_)}};
+std::vector<ChartInput> MathieuFamily::inputs() const {
+  return {{"kind", "mathieu"}, ChartInput::number("a", a_), ChartInput::number("q", q_)};
 }
 
 std::shared_ptr<const BasisFunctions> system_basis(std::shared_ptr<const PeriodicSystem> system) {
@@ -202,7 +202,7 @@ Weights ScaledFamily::weights(const std::vector<double>& v) const {
   return scaled_weights(std::isnan(v[0]) ? 1.0 : v[0], std::isnan(v[1]) ? 1.0 : v[1]);
 }
 
-std::vector<std::pair<std::string, std::string>> ScaledFamily::inputs() const {
+std::vector<ChartInput> ScaledFamily::inputs() const {
   return {{"kind", "system"}, {"system", basis_->name()}};
 }
 

@@ -78,6 +78,6 @@ Weights SolarFamily::weights(const std::vector<double>& values) const {
   return dipte_.weights(std::vector<double>(values.begin(), values.begin() + solar_));
 }
 
-std::vector<std::pair<std::string, std::string>> SolarFamily::inputs() const { return dipte_.inputs(); }
+std::vector<ChartInput> SolarFamily::inputs() const { return dipte_.inputs(); }
 
 }  // namespace dipte

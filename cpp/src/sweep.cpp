@@ -302,13 +302,13 @@ class Evaluator {
 
     r_.inputs = family_.inputs();
     r_.inputs.insert(r_.inputs.end(), {{"path", to_string(options_.path)},
-                                       {"fast_theta", format_value(options_.fast.theta)},
-                                       {"fast_min_steps", std::to_string(options_.fast.min_steps)},
-                                       {"fast_error_estimate", options_.fast.error_estimate ? "true" : "false"},
-                                       {"error_estimate_trusted", r_.error_estimate_trusted ? "true" : "false"},
-                                       {"cvode_rtol", format_value(options_.cvode.rtol)},
-                                       {"cvode_atol", format_value(options_.cvode.atol)},
-                                       {"boundary_tolerance", format_value(options_.boundary_tolerance)}});
+                                       ChartInput::number("fast_theta", options_.fast.theta),
+                                       ChartInput::integer("fast_min_steps", options_.fast.min_steps),
+                                       ChartInput::boolean("fast_error_estimate", options_.fast.error_estimate),
+                                       ChartInput::boolean("error_estimate_trusted", r_.error_estimate_trusted),
+                                       ChartInput::number("cvode_rtol", options_.cvode.rtol),
+                                       ChartInput::number("cvode_atol", options_.cvode.atol),
+                                       ChartInput::number("boundary_tolerance", options_.boundary_tolerance)});
     r_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   }
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 import sys
 import time
 from dataclasses import dataclass, field
@@ -14,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from ._files import atomic_write_bytes, write_npz
+from ._files import atomic_write_bytes, finite_or_none, write_npz
 
 #: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
 #: 0 stable, 1 unstable, 2 period doubling, 3 boundary.
@@ -44,6 +45,7 @@ class Chart:
 
     @classmethod
     def from_result(cls, result: dict) -> "Chart":
+        """A Chart from the engine's result dict (arrays, axes, inputs, timing)."""
         return cls(axes={name: np.asarray(values) for name, values in result["axes"]},
                    **{k: result[k] for k in FIELDS}, inputs=dict(result["inputs"]),
                    seconds=result["seconds"], steps_per_period=result["steps_per_period"],
@@ -51,6 +53,7 @@ class Chart:
 
     @property
     def shape(self) -> tuple:
+        """Cells along each axis, in the axes' order [-]."""
         return self.phi.shape
 
     def __repr__(self) -> str:
@@ -63,6 +66,7 @@ class Chart:
 
     @property
     def cells(self) -> int:
+        """Number of cells [-]."""
         return int(self.phi.size)
 
     def fraction(self, name: str) -> float:
@@ -74,7 +78,8 @@ class Chart:
         arrays = {k: getattr(self, k) for k in FIELDS}
         arrays.update({f"axis_{n}": v for n, v in self.axes.items()})
         arrays["axis_names"] = np.array(list(self.axes))
-        arrays["inputs_json"] = np.array(json.dumps(self.inputs))
+        # Typed: numbers as JSON numbers (null when not finite), switches as true/false.
+        arrays["inputs_json"] = np.array(json.dumps(finite_or_none(self.inputs), allow_nan=False))
         return write_npz(path, arrays)
 
     def save_csv(self, path) -> Path:
@@ -88,7 +93,7 @@ class Chart:
         writer.writerow(names + ["phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov"])
         text.write(f"# {_core.hill_class_legend}\n")
         for k, v in self.inputs.items():
-            text.write(f"# {k} = {v}\n")
+            text.write(f"# {k} = {input_text(v)}\n")
         grids = np.meshgrid(*[self.axes[n] for n in names], indexing="ij")
         cols = [g.ravel() for g in grids] + [getattr(self, k).ravel() for k in FIELDS]
         for row in zip(*cols):
@@ -97,11 +102,28 @@ class Chart:
 
     @classmethod
     def load_npz(cls, path) -> "Chart":
+        """A Chart read back from a .npz that save_npz or dipte_sweep wrote."""
         with np.load(path) as z:
             names = [str(n) for n in z["axis_names"]]
             inputs = json.loads(str(z["inputs_json"]))
+            # (Files written before the inputs were typed hold "true" and "false" as strings.)
             return cls(axes={n: z[f"axis_{n}"] for n in names}, **{k: z[k] for k in FIELDS}, inputs=inputs,
-                       error_estimate_trusted=inputs.get("error_estimate_trusted") == "true")
+                       error_estimate_trusted=inputs.get("error_estimate_trusted") in (True, "true"))
+
+
+def input_text(value) -> str:
+    """A chart input as the engine writes it in CSV comment lines: true/false, integers in
+    full, a number in the shortest of 6 to 17 significant digits that reads back to it."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            return "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
+        for digits in range(6, 18):
+            text = f"{value:.{digits}g}"
+            if float(text) == value:
+                return text
+    return str(value)
 
 
 def _axis_unit(name: str) -> str:

@@ -277,7 +277,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         print(f"{chart.cells} cells in {chart.seconds:.2f} s ({1e6 * chart.seconds / chart.cells:.2f} us per cell, "
               f"{chart.threads} threads); stable {100 * chart.fraction('stable'):.1f} %, "
               f"Lyapunov region {100 * chart.lyapunov.mean():.2f} %")
-    if not chart.error_estimate_trusted and chart.inputs.get("fast_error_estimate") == "true":
+    if not chart.error_estimate_trusted and chart.inputs.get("fast_error_estimate") is True:
         print("warning: the coefficients are not known to be smooth between listed breakpoints: the error "
               "estimate may be far below the actual error; check with sweep.path = \"cvode\"", file=sys.stderr)
     return 0

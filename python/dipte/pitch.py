@@ -65,15 +65,17 @@ class PitchRun:
 
     @property
     def alpha_deg(self) -> np.ndarray:
+        """Angle of attack alpha [deg] at each output time."""
         return np.degrees(self.history.alpha)
 
     @property
     def alpha_rate_deg_s(self) -> np.ndarray:
+        """Pitch rate alpha' [deg/s] at each output time."""
         return np.degrees(self.history.alpha_rate)
 
     @property
     def orbits(self) -> np.ndarray:
-        """time in orbits (t / T)"""
+        """Time since apogee in orbits, t / T [orbits]."""
         return self.history.time / self.model.period
 
     def figures(self) -> dict:

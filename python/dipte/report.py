@@ -462,9 +462,11 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
 def render(results: Results, out, inputs_folder=None) -> Report:
     """The report's files in folder `out` from `results` alone: the figures as PNG,
     inputs.toml, results.json and report.html (self-contained). A profile file of the
-    configuration is copied beside inputs.toml, which names that copy by its absolute path in
-    `inputs_folder` (where the files end up; default `out`), so that inputs.toml reproduces the
-    run from any working folder."""
+    configuration is copied beside inputs.toml, which names that copy by its file name (a
+    configuration file's relative paths are read from its own folder), so that inputs.toml
+    reproduces the run from any working folder, wherever the report folder is moved.
+    `inputs_folder` is where the files end up (default `out`): the command in inputs.toml's
+    first lines names it."""
     from . import plots
 
     out = Path(out)
@@ -480,14 +482,15 @@ def render(results: Results, out, inputs_folder=None) -> Report:
 
 def _inputs_toml(results: Results, out: Path, folder: Path) -> str:
     """inputs.toml: the configuration, with a profile file replaced by its copy in `out` (named
-    by its path in `folder`: the configuration reads paths from the working folder), and the
-    command that reproduces the run."""
+    relative to inputs.toml's folder, where dipte looks for it), and the command that
+    reproduces the run (made in `folder`)."""
     config, notes = results.config, []
     if results.profile_file:
         copy = f"profile-{Path(results.profile_file).name}"
         shutil.copyfile(results.profile_file, out / copy)
-        config = config.override(f"atmosphere.profile={json.dumps(str(folder / copy))}")
-        notes.append(f"# atmosphere.profile: a copy of {results.profile_file}, made by this run.")
+        config = config.override(f"atmosphere.profile={json.dumps(copy)}")
+        notes.append(f"# atmosphere.profile: a copy of {results.profile_file}, made by this run, beside this file "
+                     "(a relative path here is read from this file's folder).")
     command = f"dipte analyze{' --quick' if results.quick else ''} {folder / 'inputs.toml'}"
     quick = " (made with --quick: reduced resolution)" if results.quick else ""
     return "\n".join([f"# The exact inputs of this run{quick}.", f"# `{command}` reproduces it.", *notes, ""]) \

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -236,6 +238,40 @@ TEST(Config, OnlyAsciiReachesTheTomlParser) {
   const std::string toml = to_toml(c);
   EXPECT_NE(toml.find("\"/tmp/caf\\u00e9\\u000ax.txt\""), std::string::npos);
   EXPECT_EQ(parse_config(toml).profile, c.profile);
+}
+
+TEST(Config, RelativeProfilePathsAreReadFromTheConfigurationsFolder) {
+  // A configuration moved with its profile still finds it; an embedded name or an absolute
+  // path is left as it is.
+  const std::string dir = ::testing::TempDir() + "/relative-profile";
+  std::filesystem::create_directories(dir);
+  auto profile_of = [&](const std::string& value) {
+    std::ofstream(dir + "/run.toml") << "[atmosphere]\nprofile = \"" << value << "\"\n";
+    return load_config(dir + "/run.toml").profile;
+  };
+  EXPECT_EQ(profile_of("profile-x.txt"), dir + "/profile-x.txt");
+  EXPECT_EQ(profile_of("sub/p.txt"), dir + "/sub/p.txt");
+  EXPECT_EQ(profile_of("/abs/p.txt"), "/abs/p.txt");
+  EXPECT_EQ(profile_of("high"), "high");
+  EXPECT_EQ(parse_config("[atmosphere]\nprofile = \"p.txt\"\n", "text").profile, "p.txt");  // no folder: as given
+}
+
+TEST(ChartIo, NpzInputsAreTypedJson) {
+  // Numbers as JSON numbers, switches as literals, names as strings.
+  DipteChartSpec s = small_chart(2);
+  const ChartResult r = sweep_dipte(s);
+  const std::string path = ::testing::TempDir() + "/typed.npz";
+  write_chart_npz(r, path);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // inputs_json is a NumPy unicode string (UTF-32): its ASCII text with NULs between.
+  bytes.erase(std::remove(bytes.begin(), bytes.end(), '\0'), bytes.end());
+  EXPECT_NE(bytes.find("\"cma\": -1.635,"), std::string::npos);
+  EXPECT_NE(bytes.find("\"damping_sum\": -10.0,"), std::string::npos);  // a real number keeps its point
+  EXPECT_NE(bytes.find("\"gravity_gradient\": true"), std::string::npos);
+  EXPECT_NE(bytes.find("\"fast_min_steps\": "), std::string::npos);
+  EXPECT_NE(bytes.find("\"kind\": \"dipte\""), std::string::npos);
+  EXPECT_EQ(bytes.find("\"cma\": \""), std::string::npos);
 }
 
 TEST(Config, FilesThatAreNotConfigurationsAreRefused) {

@@ -344,7 +344,8 @@ def test_a_closed_pipe_ends_quietly():
 
 def test_inputs_toml_reproduces_a_custom_profile_run_from_another_folder(tmp_path):
     """A run on a profile file given by a relative path: inputs.toml names a copy beside it
-    and says quick mode; rerun from another working folder it gives the same numbers."""
+    (by a path relative to its own folder) and says quick mode; with the report folder moved
+    and rerun from another working folder it gives the same numbers."""
     import sys
     here, elsewhere = tmp_path / "here", tmp_path / "elsewhere"
     here.mkdir(), elsewhere.mkdir()
@@ -359,13 +360,17 @@ def test_inputs_toml_reproduces_a_custom_profile_run_from_another_folder(tmp_pat
     inputs = (out / "inputs.toml").read_text()
     assert "--quick" in inputs.splitlines()[1] and (out / "profile-my_profile.txt").exists()
     assert (out / "profile-my_profile.txt").read_text() == (here / "my_profile.txt").read_text()
+    assert 'profile = "profile-my_profile.txt"' in inputs  # relative: the folder can move
     (here / "my_profile.txt").unlink()  # the copy alone must be enough
-    second = run(elsewhere, str(out / "inputs.toml"), "-o", "again")
+    moved = tmp_path / "moved" / "report"
+    moved.parent.mkdir()
+    out.rename(moved)
+    second = run(elsewhere, "../moved/report/inputs.toml", "-o", "again")  # a relative path to it, too
     assert second.returncode == 0, second.stderr
-    a = json.loads((out / "results.json").read_text())
+    a = json.loads((moved / "results.json").read_text())
     b = json.loads((elsewhere / "again" / "results.json").read_text())
     assert a["atmosphere"].pop("source") == "my_profile.txt"
-    assert b["atmosphere"].pop("source") == str((out / "profile-my_profile.txt").resolve())
+    assert b["atmosphere"].pop("source") == "../moved/report/profile-my_profile.txt"
     assert b["meta"]["quick"] is True
     # Everything but the run times is the same: the same inputs through the same engine.
     drop = lambda node: ({k: drop(v) for k, v in node.items() if k != "seconds"} if isinstance(node, dict)

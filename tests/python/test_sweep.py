@@ -3,6 +3,7 @@ input; progress, the GIL and Ctrl-C."""
 from __future__ import annotations
 
 import os
+import json
 import shutil
 import signal
 import subprocess
@@ -102,6 +103,19 @@ def test_files_roundtrip_and_match_dipte_sweep(tmp_path):
     assert np.array_equal(again.phi, ours.phi) and again.inputs == ours.inputs
     ours.save_csv(tmp_path / "p.csv")
     assert np.array_equal(read_csv(tmp_path / "p.csv")["phi"], ours.phi.ravel())
+    # The inputs are typed JSON in both writers' files: numbers as numbers (the configured
+    # C_ma exactly), switches as booleans, names as strings; the CSV comment lines agree.
+    for name in ("c.npz", "p.npz"):
+        with np.load(tmp_path / name) as z:
+            inputs = json.loads(str(z["inputs_json"]))
+        assert inputs["cma"] == -2.0 and isinstance(inputs["cma"], float), name
+        assert inputs["inertia"] == 0.042 and inputs["fast_min_steps"] == ours.inputs["fast_min_steps"], name
+        assert isinstance(inputs["fast_min_steps"], int) and inputs["gravity_gradient"] is True, name
+        assert inputs["kind"] == "dipte" and inputs["path"] == "fast", name
+        assert inputs == theirs.inputs == ours.inputs, name
+    cpp_comments = [l for l in (tmp_path / "c.csv").read_text().splitlines() if l.startswith("# ")]
+    assert cpp_comments == [l for l in (tmp_path / "p.csv").read_text().splitlines() if l.startswith("# ")]
+    assert "# cma = -2" in cpp_comments and "# gravity_gradient = true" in cpp_comments
 
 
 def test_dipte_sweep_exit_codes(tmp_path):

@@ -62,7 +62,10 @@ struct Config {
 
 /// Parses and validates TOML text; `source` names it in messages ("config.toml").
 Config parse_config(const std::string& text, const std::string& source = "config");
-/// Reads and parses a file.
+/// Reads and parses a file. A relative atmosphere.profile file path in it names a file in
+/// the configuration's folder (the result holds that path joined to the folder), so that a
+/// configuration and its profile can be moved together; overrides and parse_config read
+/// paths from the working folder.
 Config load_config(const std::string& path);
 /// Applies one override "section.key=value" (value in TOML syntax; bare words are strings).
 void apply_override(Config& config, const std::string& assignment);

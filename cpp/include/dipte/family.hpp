@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "dipte/chart_input.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/periodic_system.hpp"
 
@@ -31,8 +32,8 @@ class SystemFamily {
   virtual Weights weights(const std::vector<double>& values) const = 0;
   /// All NaN: the design point.
   std::vector<double> unset() const;
-  /// Every input that defines the family, as text (chart metadata).
-  virtual std::vector<std::pair<std::string, std::string>> inputs() const = 0;
+  /// Every input that defines the family, typed (chart metadata).
+  virtual std::vector<ChartInput> inputs() const = 0;
   /// "dipte", "mathieu" or "system".
   virtual std::string kind() const = 0;
   /// Index of a parameter name; InputError listing the valid names otherwise.
@@ -53,7 +54,7 @@ class DipteFamily final : public SystemFamily {
   bool retabulates(int i) const override;
   std::shared_ptr<const BasisFunctions> basis(const std::vector<double>& values) const override;
   Weights weights(const std::vector<double>& values) const override;
-  std::vector<std::pair<std::string, std::string>> inputs() const override;
+  std::vector<ChartInput> inputs() const override;
   std::string kind() const override { return "dipte"; }
   /// The parameters at these values.
   ModelParameters parameters_at(const std::vector<double>& values) const;
@@ -75,7 +76,7 @@ class MathieuFamily final : public SystemFamily {
   bool retabulates(int) const override { return false; }
   std::shared_ptr<const BasisFunctions> basis(const std::vector<double>&) const override { return basis_; }
   Weights weights(const std::vector<double>& values) const override;
-  std::vector<std::pair<std::string, std::string>> inputs() const override;
+  std::vector<ChartInput> inputs() const override;
   std::string kind() const override { return "mathieu"; }
 
  private:
@@ -95,7 +96,7 @@ class ScaledFamily final : public SystemFamily {
   bool retabulates(int) const override { return false; }
   std::shared_ptr<const BasisFunctions> basis(const std::vector<double>&) const override { return basis_; }
   Weights weights(const std::vector<double>& values) const override;
-  std::vector<std::pair<std::string, std::string>> inputs() const override;
+  std::vector<ChartInput> inputs() const override;
   std::string kind() const override { return "system"; }
 
  private:

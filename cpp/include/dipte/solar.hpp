@@ -48,7 +48,7 @@ class SolarFamily final : public SystemFamily {
   bool retabulates(int i) const override;
   std::shared_ptr<const BasisFunctions> basis(const std::vector<double>& values) const override;
   Weights weights(const std::vector<double>& values) const override;
-  std::vector<std::pair<std::string, std::string>> inputs() const override;
+  std::vector<ChartInput> inputs() const override;
   std::string kind() const override { return "dipte"; }
 
  private:

@@ -61,7 +61,7 @@ struct Evaluations {
   std::vector<double> error_estimate;          ///< fast path: Richardson |delta phi|; else nan
   std::vector<std::int8_t> hill_class;         ///< StabilityClass as an integer (0 stable, 1 unstable, 2 period doubling, 3 boundary)
   std::vector<std::uint8_t> lyapunov;          ///< 1: b >= 0 at every node and 0 < T int b <= 4
-  std::vector<std::pair<std::string, std::string>> inputs;  ///< every input, as text
+  std::vector<ChartInput> inputs;  ///< every input, typed, with its text
   long steps_per_period = 0;                   ///< fast path's grid (largest over orbits)
   bool error_estimate_trusted = false;         ///< the estimate was made on smooth coefficients everywhere
   std::size_t tabulations = 0;                 ///< bases built: distinct values of the re-tabulating parameters

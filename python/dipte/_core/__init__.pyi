@@ -9,13 +9,21 @@ import typing
 from . import aero
 __all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
-    pass
+    """
+    Base of every dipte error.
+    """
 class InputError(Error, ValueError):
-    pass
+    """
+    Bad input: the message names the value, where it came from and what was expected (also a ValueError).
+    """
 class SolverError(Error):
-    pass
+    """
+    The integrator (CVODE) failed, e.g. its step budget ran out.
+    """
 class ConvergenceError(Error):
-    pass
+    """
+    An iteration (root finding, a search) did not converge.
+    """
 class OrbitState:
     """
     Orbit state at one time (SI units).
@@ -204,7 +212,9 @@ class DensityProfile:
         """
     @staticmethod
     def embedded_names() -> list[str]:
-        ...
+        """
+        Names of the embedded NRLMSISE-00 tables (mean, low, high solar activity).
+        """
     @staticmethod
     def from_file(path: str, interpolation: str = 'pchip') -> DensityProfile:
         """
@@ -212,7 +222,9 @@ class DensityProfile:
         """
     @staticmethod
     def from_text(text: str, source: str, interpolation: str = 'pchip') -> DensityProfile:
-        ...
+        """
+        A profile from text: rows of altitude [km] and density [kg/m^3], '#' comments; `source` names it in messages.
+        """
     def __init__(self, altitude: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], density: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], interpolation: str = 'pchip', source: str = 'arrays') -> None:
         """
         From arrays: altitude [m] strictly increasing, density [kg/m^3] > 0.
@@ -228,7 +240,9 @@ class DensityProfile:
         d rho/dh [kg/m^4] at altitude [m] (scalar or array).
         """
     def require_covers(self, low: typing.SupportsFloat | typing.SupportsIndex, high: typing.SupportsFloat | typing.SupportsIndex, what: str) -> None:
-        ...
+        """
+        InputError unless the table covers altitudes low to high [m] (`what` names the user of the range).
+        """
     @property
     def altitudes(self) -> list[float]:
         """
@@ -241,7 +255,9 @@ class DensityProfile:
         """
     @property
     def interpolation(self) -> str:
-        ...
+        """
+        pchip or linear (in log rho against altitude).
+        """
     @property
     def max_altitude(self) -> float:
         """
@@ -259,37 +275,51 @@ class DensityProfile:
         """
     @property
     def source(self) -> str:
-        ...
+        """
+        Where the table came from: embedded:<name>, a file path or 'arrays'.
+        """
 class Jacobi:
     """
     sn, cn, dn at one argument
     """
     @property
     def cn(self) -> float:
-        ...
+        """
+        cn(u | m) [-]
+        """
     @property
     def dn(self) -> float:
-        ...
+        """
+        dn(u | m) [-]
+        """
     @property
     def sn(self) -> float:
-        ...
+        """
+        sn(u | m) [-]
+        """
 class ResidualStats:
     """
     Residuals of an approximation (data space).
     """
     @property
     def max_abs(self) -> float:
-        ...
+        """
+        max |y - f| [unit of y]
+        """
     @property
     def max_rel(self) -> float:
-        ...
+        """
+        max |y - f| / |y| [-]
+        """
     @property
     def rms(self) -> float:
-        ...
+        """
+        root mean square of y - f [unit of y]
+        """
     @property
     def sum_squares(self) -> float:
         """
-        S_r = sum (y - f)^2
+        S_r = sum (y - f)^2 [(unit of y)^2]
         """
 class BasisSeries:
     """
@@ -317,20 +347,28 @@ class BasisSeries:
         """
     @property
     def coefficients(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        Weights of the basis functions [unit of the fitted quantity; for target log, of its logarithm: -]
+        """
     @property
     def columns(self) -> int:
-        ...
+        """
+        Number of basis functions [-]
+        """
     @property
     def family(self) -> str:
-        ...
+        """
+        sn, cn, dn, sncn or fourier
+        """
     @property
     def harmonics(self) -> int:
-        ...
+        """
+        Harmonics H [-]
+        """
     @property
     def m(self) -> float:
         """
-        elliptic parameter m = k^2
+        elliptic parameter m = k^2 [-]
         """
     @property
     def period(self) -> float:
@@ -340,14 +378,18 @@ class BasisSeries:
     @property
     def quarter_period(self) -> float:
         """
-        K(m)
+        K(m), the complete elliptic integral [-]
         """
     @property
     def scaling(self) -> str:
-        ...
+        """
+        Argument scaling: periodic or paper
+        """
     @property
     def target(self) -> str:
-        ...
+        """
+        What was fitted or interpolated: linear (the values) or log (their logarithm)
+        """
 class BasisFit:
     """
     A basis fit and its diagnostics.
@@ -355,24 +397,28 @@ class BasisFit:
     @property
     def condition_number(self) -> float:
         """
-        cond_2(Z)
+        cond_2(Z) of the design matrix [-]
         """
     @property
     def fits_evaluated(self) -> int:
-        ...
+        """
+        Least-squares fits made by the search over m [-]
+        """
     @property
     def periodicity_defect(self) -> float:
         """
-        |f(T) - f(0)|
+        |f(T) - f(0)| [unit of the fitted quantity]
         """
     @property
     def periodicity_defect_rate(self) -> float:
         """
-        |f'(T) - f'(0)|
+        |f'(T) - f'(0)| [unit of the fitted quantity / s]
         """
     @property
     def rank(self) -> int:
-        ...
+        """
+        Numerical rank of the design matrix Z [-]
+        """
     @property
     def samples(self) -> ResidualStats:
         """
@@ -380,10 +426,14 @@ class BasisFit:
         """
     @property
     def series(self) -> BasisSeries:
-        ...
+        """
+        The fitted series (evaluate it at times [s])
+        """
     @property
     def target_sum_squares(self) -> float:
-        ...
+        """
+        Sum of squared residuals in the fitted target's space [(unit of the target)^2; log target: -]
+        """
 class PeriodicSpline:
     """
     Periodic cubic spline (baseline).
@@ -411,7 +461,9 @@ class PeriodicSpline:
         """
     @property
     def target(self) -> str:
-        ...
+        """
+        What was fitted or interpolated: linear (the values) or log (their logarithm)
+        """
 class OrbitSamples:
     """
     Samples over one orbit (SI).
@@ -444,25 +496,39 @@ class BasisOptions:
         ...
     @property
     def family(self) -> str:
-        ...
+        """
+        sn, cn, dn, sncn or fourier
+        """
     @property
     def harmonics(self) -> int:
-        ...
+        """
+        Harmonics H [-]
+        """
     @property
     def m(self) -> float:
-        ...
+        """
+        Elliptic parameter m = k^2 [-] (when not searched)
+        """
     @property
     def m_max(self) -> float:
-        ...
+        """
+        Upper end of the search over m [-]
+        """
     @property
     def scaling(self) -> str:
-        ...
+        """
+        Argument scaling: periodic or paper
+        """
     @property
     def search_m(self) -> bool:
-        ...
+        """
+        Search m for the least held-out error (else use m)
+        """
     @property
     def target(self) -> str:
-        ...
+        """
+        Fit the values (linear) or their logarithm (log)
+        """
 class Environment:
     """
     rho, v, nu and their rates at one time (SI).
@@ -512,10 +578,14 @@ class CoefficientSource:
         """
     @property
     def name(self) -> str:
-        ...
+        """
+        exact or fit
+        """
     @property
     def orbit(self) -> Orbit:
-        ...
+        """
+        The orbit the source describes
+        """
 class ExactSource(CoefficientSource):
     """
     Kepler's orbit plus the interpolated density profile.
@@ -524,17 +594,23 @@ class ExactSource(CoefficientSource):
         ...
     @property
     def profile(self) -> DensityProfile:
-        ...
+        """
+        The interpolated density profile
+        """
 class FittedQuantity:
     """
     A fit and its held-out residuals.
     """
     @property
     def fit(self) -> BasisFit:
-        ...
+        """
+        The basis fit
+        """
     @property
     def held_out(self) -> ResidualStats:
-        ...
+        """
+        Residuals at the held-out midpoints [unit of the fitted quantity]
+        """
 class FitSource(CoefficientSource):
     """
     Elliptic-basis series of rho(t), v(t) and nu(t) - M(t).
@@ -543,19 +619,29 @@ class FitSource(CoefficientSource):
         ...
     @property
     def density(self) -> FittedQuantity:
-        ...
+        """
+        Fit of rho(t) [kg/m^3]
+        """
     @property
     def equation_of_centre(self) -> FittedQuantity:
-        ...
+        """
+        Fit of nu(t) - M(t) [rad]
+        """
     @property
     def held_out(self) -> OrbitSamples:
-        ...
+        """
+        The held-out midpoint samples (times [s], density [kg/m^3], speed [m/s])
+        """
     @property
     def samples(self) -> OrbitSamples:
-        ...
+        """
+        The samples fitted (times [s], density [kg/m^3], speed [m/s])
+        """
     @property
     def speed(self) -> FittedQuantity:
-        ...
+        """
+        Fit of v(t) [m/s]
+        """
 class Vehicle:
     """
     S_ref [m^2], l_ref [m], J = I_yy [kg m^2] and the inertias I_xx, I_zz [kg m^2] (body x along the flow, y the pitch axis); DiPTE defaults.
@@ -695,7 +781,9 @@ class PitchModel:
         """
     @property
     def coefficients(self) -> AeroCoefficients:
-        ...
+        """
+        C_mq, C_madot, C_ma [-]
+        """
     @property
     def density_scale(self) -> float:
         """
@@ -703,7 +791,9 @@ class PitchModel:
         """
     @property
     def forcing(self) -> str:
-        ...
+        """
+        kepler, paper or none
+        """
     @property
     def gravity_gradient(self) -> bool:
         """
@@ -716,13 +806,19 @@ class PitchModel:
         """
     @property
     def rate_coupling(self) -> bool:
-        ...
+        """
+        Whether the orbit's pitch rate enters the damping moment
+        """
     @property
     def source(self) -> CoefficientSource:
-        ...
+        """
+        Where rho(t), v(t), nu(t) come from
+        """
     @property
     def vehicle(self) -> Vehicle:
-        ...
+        """
+        Inertias [kg m^2], reference area [m^2] and length [m]
+        """
 class IntegratorOptions:
     """
     CVODE method, tolerances, step budget.
@@ -733,76 +829,116 @@ class IntegratorOptions:
         ...
     @property
     def atol(self) -> float:
-        ...
+        """
+        CVODE absolute tolerance [rad, rad/s: the state's units]
+        """
     @property
     def max_steps(self) -> int:
-        ...
+        """
+        Step budget per call [-]
+        """
     @property
     def method(self) -> str:
-        ...
+        """
+        adams or bdf
+        """
     @property
     def rtol(self) -> float:
-        ...
+        """
+        CVODE relative tolerance [-]
+        """
 class IntegratorStats:
     """
     CVODE's counters.
     """
     @property
     def error_test_failures(self) -> int:
-        ...
+        """
+        Steps rejected by the local error test [-]
+        """
     @property
     def nonlinear_convergence_failures(self) -> int:
-        ...
+        """
+        Nonlinear solver convergence failures [-]
+        """
     @property
     def nonlinear_iterations(self) -> int:
-        ...
+        """
+        Nonlinear solver iterations [-]
+        """
     @property
     def rhs_evaluations(self) -> int:
-        ...
+        """
+        Right-hand side evaluations [-]
+        """
     @property
     def steps(self) -> int:
-        ...
+        """
+        Internal steps taken [-]
+        """
 class PitchHistory:
     """
     alpha(t) [rad] and alpha'(t) [rad/s] on the time grid [s].
     """
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        Angle of attack alpha [rad] at each time
+        """
     @property
     def alpha_rate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        alpha' [rad/s] at each time
+        """
     @property
     def stats(self) -> IntegratorStats:
-        ...
+        """
+        CVODE's counters for the run
+        """
     @property
     def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        Times [s] since apogee
+        """
 class PitchSummary:
     """
     Per-orbit maxima [rad] and the pointing check.
     """
     @property
     def max_abs_alpha_at_perigee(self) -> list[float]:
-        ...
+        """
+        max |alpha| [rad] near each perigee pass
+        """
     @property
     def max_abs_alpha_per_orbit(self) -> list[float]:
-        ...
+        """
+        max |alpha| [rad] in each orbit
+        """
     @property
     def pointing_limit(self) -> float:
-        ...
+        """
+        Half the full pointing cone [rad]
+        """
     @property
     def pointing_margin(self) -> float:
-        ...
+        """
+        pointing_limit - steady_max_abs_alpha [rad] (< 0: not met)
+        """
     @property
     def pointing_met(self) -> bool:
-        ...
+        """
+        steady max |alpha| within the pointing limit
+        """
     @property
     def settling_time(self) -> float:
-        ...
+        """
+        Time [s] after which |alpha| stays within the limit (nan: never)
+        """
     @property
     def steady_max_abs_alpha(self) -> float:
-        ...
+        """
+        max |alpha| [rad] over the settling orbits at the end
+        """
 class ModelSpec:
     """
     Everything that defines a DiPTE model: orbit altitudes [km], profile, coefficient source, vehicle, coefficients and the torques included. Read and change parameters by registry name with get/set.
@@ -830,7 +966,9 @@ class ModelSpec:
         """
     @property
     def coefficients(self) -> AeroCoefficients:
-        ...
+        """
+        C_mq, C_madot, C_ma [-]
+        """
     @property
     def density_scale(self) -> float:
         """
@@ -838,16 +976,24 @@ class ModelSpec:
         """
     @property
     def fit_samples(self) -> int:
-        ...
+        """
+        Samples per orbit for the fit source [-]
+        """
     @property
     def fit_sampling(self) -> str:
-        ...
+        """
+        uniform (in time, Kepler) or paper (uniform in true anomaly)
+        """
     @property
     def forcing(self) -> str:
-        ...
+        """
+        kepler, paper or none
+        """
     @property
     def gravity_gradient(self) -> bool:
-        ...
+        """
+        Whether the gravity-gradient torque is in the model
+        """
     @property
     def perigee_km(self) -> float:
         """
@@ -855,16 +1001,24 @@ class ModelSpec:
         """
     @property
     def profile(self) -> DensityProfile:
-        ...
+        """
+        The density profile [kg/m^3 against altitude in m]
+        """
     @property
     def rate_coupling(self) -> bool:
-        ...
+        """
+        Whether the orbit's pitch rate enters the damping moment
+        """
     @property
     def source(self) -> str:
-        ...
+        """
+        exact or fit
+        """
     @property
     def vehicle(self) -> Vehicle:
-        ...
+        """
+        Inertias [kg m^2], reference area [m^2] and length [m]
+        """
 class Parameter:
     """
     One entry of the parameter registry.
@@ -878,16 +1032,24 @@ class Parameter:
         """
     @property
     def default(self) -> float:
-        ...
+        """
+        Default value [the parameter's unit]
+        """
     @property
     def description(self) -> str:
-        ...
+        """
+        What the parameter is
+        """
     @property
     def high(self) -> float:
-        ...
+        """
+        Upper end of the valid range [the parameter's unit] (inf: none)
+        """
     @property
     def high_open(self) -> bool:
-        ...
+        """
+        The upper end itself is not valid
+        """
     @property
     def label(self) -> str:
         """
@@ -895,25 +1057,39 @@ class Parameter:
         """
     @property
     def low(self) -> float:
-        ...
+        """
+        Lower end of the valid range [the parameter's unit] (-inf: none)
+        """
     @property
     def low_open(self) -> bool:
-        ...
+        """
+        The lower end itself is not valid
+        """
     @property
     def name(self) -> str:
-        ...
+        """
+        Registry name (a chart axis or config key)
+        """
     @property
     def range_text(self) -> str:
-        ...
+        """
+        The valid range as text, as messages give it
+        """
     @property
     def retabulates(self) -> bool:
-        ...
+        """
+        A change rebuilds the basis (orbit or profile) rather than only the weights
+        """
     @property
     def symbol(self) -> str:
-        ...
+        """
+        Symbol as the docs write it
+        """
     @property
     def unit(self) -> str:
-        ...
+        """
+        Unit ('-': dimensionless)
+        """
 class PeriodicSystem:
     """
     T-periodic d(t) [1/s], d'(t) [1/s^2], k(t) [1/s^2] for Floquet analysis. Subclass it in Python with period (property), at(t) -> (d, d_rate, k) and name (property).
@@ -931,11 +1107,13 @@ class PeriodicSystem:
     @property
     def breakpoints(self) -> list[float]:
         """
-        times in [0, T) where d, d' or k may jump or lose smoothness (a subclass may define them as a property or method): the fast path puts a grid node at each
+        Times [s] in [0, T) where d, d' or k may jump or lose smoothness
         """
     @property
     def name(self) -> str:
-        ...
+        """
+        Name for messages and chart inputs
+        """
     @property
     def period(self) -> float:
         """
@@ -962,7 +1140,9 @@ class ModelSystem(AffineSystem):
         ...
     @property
     def model(self) -> PitchModel:
-        ...
+        """
+        The pitch model
+        """
 class MathieuSystem(PeriodicSystem):
     """
     x'' + (a - 2 q cos 2t) x = 0, T = pi
@@ -971,10 +1151,14 @@ class MathieuSystem(PeriodicSystem):
         ...
     @property
     def a(self) -> float:
-        ...
+        """
+        Mathieu's a [-]
+        """
     @property
     def q(self) -> float:
-        ...
+        """
+        Mathieu's q [-]
+        """
 class TabulatedSystem(PeriodicSystem):
     """
     d and k sampled over one period, periodic cubic splines
@@ -982,30 +1166,42 @@ class TabulatedSystem(PeriodicSystem):
     def __init__(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], damping: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], stiffness: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], period: typing.SupportsFloat | typing.SupportsIndex, periodicity_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         ...
 class SeriesSystem(PeriodicSystem):
+    """
+    A periodic system given by elliptic-basis series of d(t) [1/s] and k(t) [1/s^2] over period T [s].
+    """
     def __init__(self, damping: BasisSeries, stiffness: BasisSeries) -> None:
         ...
 class HillSpectrum:
+    """
+    Floquet multipliers of Hill's equation over one period and what they mean.
+    """
     def __repr__(self) -> str:
         ...
     @property
     def classification(self) -> str:
-        ...
+        """
+        stable, unstable, period_doubling or boundary
+        """
     @property
     def exponent(self) -> float:
         """
-        arccosh(|phi|)/T (unstable only)
+        arccosh(|phi|)/T [1/s] (unstable only)
         """
     @property
     def multipliers(self) -> list[complex]:
-        ...
+        """
+        Floquet multipliers of Hill's equation [-] per period
+        """
     @property
     def rotation_number(self) -> float:
         """
-        per period (stable only)
+        [-] per period (stable only)
         """
     @property
     def spectral_radius(self) -> float:
-        ...
+        """
+        max |multiplier| [-] per period
+        """
 class FloquetResult:
     """
     Both monodromies and every check (docs/model.md).
@@ -1014,25 +1210,39 @@ class FloquetResult:
         ...
     @property
     def asymptotically_stable(self) -> bool:
-        ...
+        """
+        max |lambda_D| < 1
+        """
     @property
     def damped_det_error(self) -> float:
-        ...
+        """
+        |det Phi_D / exp(int d) - 1| [-]
+        """
     @property
     def damped_monodromy(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        Phi_D over one period, state (alpha [rad], alpha' [rad/s]): entries [-], [s]; [1/s], [-]
+        """
     @property
     def damped_multiplier_error(self) -> float:
-        ...
+        """
+        Estimated error of the damped multipliers [-]
+        """
     @property
     def damped_multipliers(self) -> list[complex]:
-        ...
+        """
+        lambda_D [-] per period
+        """
     @property
     def damped_spectral_radius(self) -> float:
-        ...
+        """
+        max |lambda_D| [-] per period (< 1: asymptotically stable)
+        """
     @property
     def damping_integral(self) -> float:
-        ...
+        """
+        int_0^T d dt [-]
+        """
     @property
     def error_estimate(self) -> float:
         """
@@ -1045,24 +1255,34 @@ class FloquetResult:
         """
     @property
     def hill(self) -> HillSpectrum:
-        ...
+        """
+        Hill's multipliers and class
+        """
     @property
     def hill_det_error(self) -> float:
-        ...
+        """
+        |det Phi_H - 1| [-]
+        """
     @property
     def hill_monodromy(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        Phi_H over one period, state (beta [rad], beta' [rad/s]): entries [-], [s]; [1/s], [-]
+        """
     @property
     def period(self) -> float:
-        ...
+        """
+        T [s]
+        """
     @property
     def phi(self) -> float:
         """
-        tr(Phi_H)/2
+        tr(Phi_H)/2 [-] (|phi| < 1: Hill stable)
         """
     @property
     def stats(self) -> IntegratorStats:
-        ...
+        """
+        CVODE's counters (CVODE path)
+        """
 class FastOptions:
     """
     Fast-path (Magnus) step grid options.
@@ -1079,7 +1299,7 @@ class FastOptions:
     @property
     def min_steps(self) -> int:
         """
-        at least this many steps per period
+        At least this many steps per period [-]
         """
     @property
     def theta(self) -> float:
@@ -1094,30 +1314,48 @@ class StabilityMargin:
         ...
     @property
     def above(self) -> float | None:
-        ...
+        """
+        Nearest boundary above the value [the parameter's unit] (None: none within the span)
+        """
     @property
     def below(self) -> float | None:
-        ...
+        """
+        Nearest boundary below the value [the parameter's unit] (None: none within the span)
+        """
     @property
     def distance(self) -> float | None:
-        ...
+        """
+        Distance to the nearer boundary [the parameter's unit] (None: none found)
+        """
     @property
     def parameter(self) -> str:
-        ...
+        """
+        Registry name of the parameter searched
+        """
     @property
     def phi_at_above(self) -> float | None:
-        ...
+        """
+        |phi| [-] at the boundary above (1 to the tolerance)
+        """
     @property
     def phi_at_below(self) -> float | None:
-        ...
+        """
+        |phi| [-] at the boundary below (1 to the tolerance)
+        """
     @property
     def span(self) -> float:
-        ...
+        """
+        Searched value +- span [the parameter's unit]
+        """
     @property
     def value(self) -> float:
-        ...
+        """
+        The design value [the parameter's unit]
+        """
 class Cancelled(Error):
-    pass
+    """
+    A chart or point list stopped by its progress callback (or Ctrl-C).
+    """
 class SweepAxis:
     """
     A chart axis: parameter name and values.
@@ -1128,10 +1366,14 @@ class SweepAxis:
         ...
     @property
     def name(self) -> str:
-        ...
+        """
+        Registry parameter name (or a, q; scale factors for a system)
+        """
     @property
     def values(self) -> list[float]:
-        ...
+        """
+        Values [the parameter's unit]
+        """
 class DipteChartSpec:
     """
     A DiPTE stability chart: a ModelSpec, axes and the sweep options.
@@ -1141,7 +1383,7 @@ class DipteChartSpec:
     @property
     def axes(self) -> list[SweepAxis]:
         """
-        the chart's axes (a list of SweepAxis; assigning copies)
+        The chart's axes (SweepAxis list)
         """
     @axes.setter
     def axes(self, arg0: collections.abc.Sequence[SweepAxis]) -> None:
@@ -1149,14 +1391,16 @@ class DipteChartSpec:
     @property
     def model(self) -> ModelSpec:
         """
-        the ModelSpec (assigning copies)
+        The ModelSpec every cell starts from
         """
     @model.setter
     def model(self, arg0: ModelSpec) -> None:
         ...
     @property
     def threads(self) -> int:
-        ...
+        """
+        Threads [-] (0: all cores)
+        """
 class SweepOptions:
     """
     How charts and point lists are computed (the [sweep] options).
@@ -1165,25 +1409,39 @@ class SweepOptions:
         ...
     @property
     def boundary_tolerance(self) -> float:
-        ...
+        """
+        ||phi| - 1| below which a point is on the boundary [-]
+        """
     @property
     def cvode(self) -> IntegratorOptions:
-        ...
+        """
+        CVODE options of the cvode path
+        """
     @property
     def fast(self) -> FastOptions:
-        ...
+        """
+        Options of the fast path
+        """
     @property
     def max_memory_bytes(self) -> int:
-        ...
+        """
+        Memory budget of a chart [bytes]
+        """
     @property
     def path(self) -> str:
-        ...
+        """
+        fast or cvode
+        """
     @property
     def progress_interval(self) -> float:
-        ...
+        """
+        Seconds between progress calls [s]
+        """
     @property
     def threads(self) -> int:
-        ...
+        """
+        Threads [-] (0: all cores)
+        """
 class MathieuChartSpec:
     """
     A chart of x'' + (a - 2q cos 2t) x = 0.
@@ -1196,7 +1454,9 @@ class LyapunovCoefficients:
     """
     @property
     def I1(self) -> float:
-        ...
+        """
+        int rho v^2 dt over one period [kg/(m s)]
+        """
     @property
     def I2(self) -> float:
         """
@@ -1209,71 +1469,113 @@ class LyapunovCoefficients:
         """
     @property
     def k1(self) -> float:
-        ...
+        """
+        [1/s]
+        """
     @property
     def k2(self) -> float:
-        ...
+        """
+        [1/s] (zero for any periodic model)
+        """
     @property
     def k3(self) -> float:
-        ...
+        """
+        [1/s]
+        """
 class LyapunovReduction:
     """
     Lyapunov's criterion and the paper's reduction.
     """
     @property
     def adaptive(self) -> LyapunovCoefficients:
-        ...
+        """
+        Coefficients by adaptive Simpson quadrature
+        """
     @property
     def admissible(self) -> bool:
-        ...
+        """
+        The design C_ma lies in Lyapunov's admissible interval
+        """
     @property
     def boole(self) -> LyapunovCoefficients:
-        ...
+        """
+        Coefficients by Boole's rule
+        """
     @property
     def cma(self) -> float:
-        ...
+        """
+        Design C_ma [-]
+        """
     @property
     def cma_high(self) -> float:
-        ...
+        """
+        Upper end (exclusive) of the admissible C_ma interval [-]
+        """
     @property
     def cma_low(self) -> float:
-        ...
+        """
+        Lower end of the admissible C_ma interval [-]
+        """
     @property
     def damping_sum(self) -> float:
-        ...
+        """
+        Design w = C_mq + C_madot [-]
+        """
     @property
     def discriminant(self) -> float:
-        ...
+        """
+        Delta = k2^2 - 4 k3 (k1 C_ma - 4/T) [1/s^2]
+        """
     @property
     def hill_integral(self) -> float:
-        ...
+        """
+        int_0^T b dt [1/s]
+        """
     @property
     def hypothesis_holds(self) -> bool:
-        ...
+        """
+        b(t) >= 0 at every node (the Lemma's hypothesis)
+        """
     @property
     def lyapunov_number(self) -> float:
-        ...
+        """
+        T int_0^T b dt [-]; Lyapunov needs <= 4
+        """
     @property
     def lyapunov_stable(self) -> bool:
-        ...
+        """
+        Hypothesis holds and 0 < T int b dt <= 4
+        """
     @property
     def min_hill(self) -> float:
-        ...
+        """
+        min b(t) [1/s^2]
+        """
     @property
     def period(self) -> float:
-        ...
+        """
+        T [s]
+        """
     @property
     def samples(self) -> int:
-        ...
+        """
+        Quadrature nodes [-]
+        """
     @property
     def trapezoid(self) -> LyapunovCoefficients:
-        ...
+        """
+        Coefficients by the trapezoid rule
+        """
     @property
     def w1(self) -> float:
-        ...
+        """
+        Lower root in w of the admissible region [-]
+        """
     @property
     def w2(self) -> float:
-        ...
+        """
+        Upper root in w of the admissible region [-]
+        """
 class Distribution:
     """
     One uncertain input: a parameter (registry name or 'f107') and its distribution (uniform: low, high; normal: mean, std; lognormal: median, log_std; truncated_normal: mean, std, low, high), in the parameter's unit. Checked against its valid range.
@@ -1286,28 +1588,44 @@ class Distribution:
         ...
     @property
     def distribution(self) -> str:
-        ...
+        """
+        uniform, normal, lognormal or truncated_normal
+        """
     @property
     def high(self) -> float:
-        ...
+        """
+        Upper bound [the parameter's unit] (uniform, truncated_normal)
+        """
     @property
     def log_std(self) -> float:
-        ...
+        """
+        Standard deviation of ln x [-] (lognormal)
+        """
     @property
     def low(self) -> float:
-        ...
+        """
+        Lower bound [the parameter's unit] (uniform, truncated_normal)
+        """
     @property
     def mean(self) -> float:
-        ...
+        """
+        Mean [the parameter's unit] (normal, truncated_normal)
+        """
     @property
     def median(self) -> float:
-        ...
+        """
+        Median [the parameter's unit] (lognormal)
+        """
     @property
     def name(self) -> str:
-        ...
+        """
+        Registry parameter name or f107
+        """
     @property
     def std(self) -> float:
-        ...
+        """
+        Standard deviation [the parameter's unit] (normal, truncated_normal)
+        """
 class UqOptions:
     """
     How a probability run samples (see dipte.uq).
@@ -1316,44 +1634,68 @@ class UqOptions:
         ...
     @property
     def confidence(self) -> float:
-        ...
+        """
+        Confidence level of the intervals [-]
+        """
     @property
     def indices(self) -> bool:
-        ...
+        """
+        Also compute first-order and total Sobol indices
+        """
     @property
     def method(self) -> str:
-        ...
+        """
+        sobol (scrambled QMC) or mc (Monte Carlo)
+        """
     @property
     def nearest(self) -> int:
-        ...
+        """
+        Samples nearest the boundary to report [-]
+        """
     @property
     def samples(self) -> int:
-        ...
+        """
+        Samples [-] (sobol: scramblings x a power of two)
+        """
     @property
     def scramblings(self) -> int:
-        ...
+        """
+        Independent scramblings (or Monte Carlo batches) for the interval [-]
+        """
     @property
     def seed(self) -> int:
-        ...
+        """
+        Random seed [-]
+        """
 class AxisConfig:
     """
     One [[sweep.axes]] entry.
     """
     @property
     def name(self) -> str:
-        ...
+        """
+        Registry parameter name
+        """
     @property
     def num(self) -> int:
-        ...
+        """
+        Number of values [-]
+        """
     @property
     def scale(self) -> str:
-        ...
+        """
+        linear or log
+        """
     @property
     def start(self) -> float:
-        ...
+        """
+        First value [the parameter's unit]
+        """
     @property
     def stop(self) -> float:
-        ...
+        """
+        Last value [the parameter's unit]
+        """
 class Config:
     """
     A validated dipte configuration (the TOML schema of dipte_sweep).
@@ -1367,13 +1709,19 @@ class Config:
         A copy with one 'section.key=value' override applied.
         """
     def to_toml(self) -> str:
-        ...
+        """
+        The configuration as TOML that parses back to it
+        """
     @property
     def alpha0_deg(self) -> float:
-        ...
+        """
+        Initial angle of attack [deg]
+        """
     @property
     def alpha_rate0_deg_s(self) -> float:
-        ...
+        """
+        Initial pitch rate alpha' [deg/s]
+        """
     @property
     def apogee_km(self) -> float:
         """
@@ -1381,25 +1729,39 @@ class Config:
         """
     @property
     def atol(self) -> float:
-        ...
+        """
+        CVODE absolute tolerance of pitch runs [rad, rad/s]
+        """
     @property
     def axes(self) -> list[AxisConfig]:
-        ...
+        """
+        The [[sweep.axes]] entries
+        """
     @property
     def boundary_tolerance(self) -> float:
-        ...
+        """
+        ||phi| - 1| below which a point is on the boundary [-]
+        """
     @property
     def coefficients(self) -> AeroCoefficients:
-        ...
+        """
+        C_mq, C_madot, C_ma [-]
+        """
     @property
     def csv(self) -> str:
-        ...
+        """
+        Chart CSV output path (empty: none)
+        """
     @property
     def cvode_atol(self) -> float:
-        ...
+        """
+        CVODE absolute tolerance of the Floquet reference [-] (monodromy columns)
+        """
     @property
     def cvode_rtol(self) -> float:
-        ...
+        """
+        CVODE relative tolerance of the Floquet reference [-]
+        """
     @property
     def density_scale(self) -> float:
         """
@@ -1407,40 +1769,64 @@ class Config:
         """
     @property
     def fast(self) -> FastOptions:
-        ...
+        """
+        Options of the fast path
+        """
     @property
     def fit_samples(self) -> int:
-        ...
+        """
+        Samples per orbit for the fit source [-]
+        """
     @property
     def fit_sampling(self) -> str:
-        ...
+        """
+        uniform or paper
+        """
     @property
     def forcing(self) -> str:
-        ...
+        """
+        kepler, paper or none
+        """
     @property
     def full_cone_deg(self) -> float:
-        ...
+        """
+        Pointing requirement, full cone [deg]
+        """
     @property
     def gravity_gradient(self) -> bool:
-        ...
+        """
+        Whether the gravity-gradient torque is in the model
+        """
     @property
     def interpolation(self) -> str:
-        ...
+        """
+        pchip or linear (log rho against altitude)
+        """
     @property
     def max_memory_mb(self) -> float:
-        ...
+        """
+        Memory budget of a chart [MB]
+        """
     @property
     def method(self) -> str:
-        ...
+        """
+        CVODE method of pitch runs: adams or bdf
+        """
     @property
     def npz(self) -> str:
-        ...
+        """
+        Chart .npz output path (empty: none)
+        """
     @property
     def orbits(self) -> float:
-        ...
+        """
+        Length of pitch runs [orbits]
+        """
     @property
     def path(self) -> str:
-        ...
+        """
+        Floquet path of charts: fast or cvode
+        """
     @property
     def perigee_km(self) -> float:
         """
@@ -1448,22 +1834,34 @@ class Config:
         """
     @property
     def points_per_orbit(self) -> int:
-        ...
+        """
+        Output points per orbit of pitch runs [-]
+        """
     @property
     def profile(self) -> str:
-        ...
+        """
+        Embedded profile name (mean, low, high) or a profile file path
+        """
     @property
     def rate_coupling(self) -> bool:
-        ...
+        """
+        Whether the orbit's pitch rate enters the damping moment
+        """
     @property
     def rtol(self) -> float:
-        ...
+        """
+        CVODE relative tolerance of pitch runs [-]
+        """
     @property
     def source(self) -> str:
-        ...
+        """
+        exact or fit
+        """
     @property
     def threads(self) -> int:
-        ...
+        """
+        Threads [-] (0: all cores)
+        """
     @property
     def uq_inputs(self) -> list[Distribution]:
         """
@@ -1471,7 +1869,9 @@ class Config:
         """
     @property
     def uq_npz(self) -> str:
-        ...
+        """
+        Probability run .npz output path (empty: none)
+        """
     @property
     def uq_options(self) -> UqOptions:
         """
@@ -1479,10 +1879,14 @@ class Config:
         """
     @property
     def uq_summary(self) -> str:
-        ...
+        """
+        Probability run JSON summary path (empty: none)
+        """
     @property
     def vehicle(self) -> Vehicle:
-        ...
+        """
+        Inertias [kg m^2], reference area [m^2] and length [m]
+        """
 class MomentCurve:
     """
     C_m(alpha) over the full circle (alpha [rad] from -pi to +pi, C_m [-]), interpolated by a periodic cubic spline (docs/model.md).
@@ -1517,10 +1921,14 @@ class NonlinearPitchHistory:
         ...
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        Angle of attack alpha [rad], unwrapped
+        """
     @property
     def alpha_rate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        alpha' [rad/s]
+        """
     @property
     def final_centre(self) -> float:
         """
@@ -1548,14 +1956,22 @@ class NonlinearPitchHistory:
         """
     @property
     def stats(self) -> IntegratorStats:
-        ...
+        """
+        CVODE's counters for the run
+        """
     @property
     def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        Times [s] since apogee
+        """
 def chart_bytes(cells: typing.SupportsInt | typing.SupportsIndex) -> int:
-    ...
+    """
+    Memory [bytes] a chart of `cells` cells takes (what the memory budget is checked against).
+    """
 def chart_spec(config: Config) -> DipteChartSpec:
-    ...
+    """
+    The DipteChartSpec a configuration describes (model, axes, sweep options).
+    """
 def check_config(config: Config) -> None:
     """
     The checks that span keys (apogee >= perigee, profile loadable, altitudes inside it).
@@ -1565,11 +1981,17 @@ def check_distributions(inputs: collections.abc.Sequence[Distribution], where: s
     InputError unless every distribution is valid and no parameter is named twice.
     """
 def config_keys() -> list[tuple[str, str]]:
-    ...
+    """
+    Every configuration key with its description: [(section.key, text)].
+    """
 def config_profile(config: Config) -> DensityProfile:
-    ...
+    """
+    The density profile a configuration names (embedded or loaded from its file).
+    """
 def default_config_toml() -> str:
-    ...
+    """
+    The full default configuration as commented TOML (it parses back to Config()).
+    """
 def ellipj(u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[typing.Any, typing.Any, typing.Any]:
     """
     (sn, cn, dn) at argument u and parameter m = k^2 in [0, 1), like scipy.special.ellipj.
@@ -1595,7 +2017,9 @@ def fit_basis(t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]
     Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md).
     """
 def flight_path_angle(eccentricity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
-    ...
+    """
+    Flight-path angle gamma [rad] at eccentricity e [-] and true anomaly nu [rad].
+    """
 def floquet_cvode(system: PeriodicSystem, options: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> FloquetResult:
     """
     Reference path: CVODE integrates both monodromies over one period.
@@ -1609,19 +2033,33 @@ def forcing_acceleration(forcing: str, eccentricity: typing.Annotated[numpy.typi
     theta'' [rad/s^2] of 'kepler', 'paper' or 'none'
     """
 def held_out_times(period: typing.SupportsFloat | typing.SupportsIndex, samples: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-    ...
+    """
+    Midpoints [s] between `samples` uniform sample times over one period [s].
+    """
 def hill_spectrum(phi: typing.SupportsFloat | typing.SupportsIndex, period: typing.SupportsFloat | typing.SupportsIndex, boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> HillSpectrum:
-    ...
+    """
+    Multipliers and class of Hill's equation from phi = tr(Phi_H)/2 [-], period [s] and boundary tolerance [-].
+    """
 def integrator_options(config: Config) -> IntegratorOptions:
-    ...
+    """
+    The CVODE options of a configuration's pitch runs.
+    """
 def linear_axis(name: str, start: typing.SupportsFloat | typing.SupportsIndex, stop: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex) -> SweepAxis:
-    ...
+    """
+    A SweepAxis of n values [the parameter's unit] evenly spaced from start to stop.
+    """
 def load_config(path: str) -> Config:
-    ...
+    """
+    Reads and checks a configuration file (a relative atmosphere.profile is read from the file's folder).
+    """
 def log_axis(name: str, start: typing.SupportsFloat | typing.SupportsIndex, stop: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex) -> SweepAxis:
-    ...
+    """
+    A SweepAxis of n values [the parameter's unit] evenly spaced in log from start to stop (both > 0).
+    """
 def lyapunov_reduction(model: PitchModel, samples: typing.SupportsInt | typing.SupportsIndex = 504) -> LyapunovReduction:
-    ...
+    """
+    Lyapunov's criterion and the paper's reduction for a model, by quadrature on `samples` nodes [-].
+    """
 def make_pitch_model(spec: ModelSpec) -> PitchModel:
     """
     The spec's PitchModel (its source built over its orbit).
@@ -1635,9 +2073,13 @@ def nearest_name(word: str, valid: collections.abc.Sequence[str]) -> str:
     The nearest of `valid` to `word` (edit distance with a bonus for a common prefix), as every 'did you mean' of the engine picks it.
     """
 def orbit_time_grid(period: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-    ...
+    """
+    Output times [s]: points_per_orbit per orbit [-] over `orbits` orbits of period [s].
+    """
 def parameter(name: str) -> Parameter:
-    ...
+    """
+    The registry entry of a parameter by name (InputError with the valid names otherwise).
+    """
 def parameters() -> list[Parameter]:
     """
     The parameter registry.
@@ -1647,13 +2089,21 @@ def parameters_markdown() -> str:
     The registry as a Markdown table (docs/parameters.md).
     """
 def parse_config(text: str, source: str = 'config') -> Config:
-    ...
+    """
+    Parses and checks TOML text; `source` names it in messages.
+    """
 def residual_stats(y: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], f: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> ResidualStats:
-    ...
+    """
+    Residuals of f against y [unit of y].
+    """
 def sample_exact(orbit: Orbit, profile: DensityProfile, times: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> OrbitSamples:
-    ...
+    """
+    Density [kg/m^3], speed [m/s] and anomalies [rad] of the orbit at times [s].
+    """
 def sample_orbit(orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: str = 'uniform') -> OrbitSamples:
-    ...
+    """
+    `samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed [m/s]); sampling uniform or paper.
+    """
 def simulate_linear(coefficients: collections.abc.Callable, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], options: IntegratorOptions = ...) -> PitchHistory:
     """
     alpha'' = d alpha' + k alpha + f for a callable coefficients(t) -> (d, k, f) (slow from Python: for tests and small studies).
@@ -1675,7 +2125,9 @@ def solve_kepler(mean_anomaly: typing.SupportsFloat | typing.SupportsIndex, ecce
     Eccentric anomaly E [rad] solving E - e sin E = M, to full double precision.
     """
 def spec_orbit(spec: ModelSpec) -> Orbit:
-    ...
+    """
+    The orbit of a ModelSpec.
+    """
 @typing.overload
 def stability_margin(model: PitchModel, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex = 200, fast: FastOptions = ..., xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> StabilityMargin:
     """
@@ -1687,13 +2139,17 @@ def stability_margin(spec: ModelSpec, parameter: str, span: typing.SupportsFloat
     Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.05, 1000, error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
     """
 def summarize_pitch(history: PitchHistory, period: typing.SupportsFloat | typing.SupportsIndex, full_cone: typing.SupportsFloat | typing.SupportsIndex, settle_orbits: typing.SupportsInt | typing.SupportsIndex = 5, perigee_window: typing.SupportsFloat | typing.SupportsIndex = 0.1) -> PitchSummary:
-    ...
+    """
+    Per-orbit maxima [rad] and the pointing check of a history over orbits of `period` [s]; full_cone [rad], settle_orbits [orbits], perigee_window [-] of the orbit.
+    """
 def sweep_dipte(spec: DipteChartSpec, progress: typing.Any = None) -> dict:
     """
     Floquet analysis at every cell of a DiPTE chart; progress(done, total) is called about every spec's progress_interval (0.2 s); Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.
     """
 def sweep_mathieu(spec: MathieuChartSpec, progress: typing.Any = None) -> dict:
-    ...
+    """
+    A Mathieu stability chart: a dict of NumPy arrays and inputs (progress(done, total) is called now and then).
+    """
 def sweep_options(config: Config) -> SweepOptions:
     """
     The engine options of [sweep] (SweepOptions).
@@ -1707,7 +2163,9 @@ def uncertain_parameter(name: str, family: str = 'dipte') -> Parameter:
     The parameter an uncertain input may name: a registry parameter or 'f107' (F10.7 [sfu]).
     """
 def uncertain_parameter_names(family: str = 'dipte') -> list[str]:
-    ...
+    """
+    Names a probability run accepts as uncertain inputs for a family (dipte or mathieu).
+    """
 def velocity_direction(eccentricity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
     """
     phi_v = nu - gamma + pi/2 [rad]

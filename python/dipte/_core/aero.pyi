@@ -31,18 +31,22 @@ class TriangleMesh:
         [m^3], > 0 for a closed mesh wound outward
         """
     def merged(self, other: TriangleMesh) -> TriangleMesh:
-        ...
+        """
+        This mesh and another as one
+        """
     def panels(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
         """
         (centroids (m, 3) [m], outward unit normals (m, 3), areas (m,) [m^2])
         """
     @property
     def source(self) -> str:
-        ...
+        """
+        Where the mesh came from
+        """
     @property
     def triangles(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 3]"]:
         """
-        (m, 3) 0-based vertex indices
+        (m, 3) 0-based vertex indices [-]
         """
     @property
     def vertices(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
@@ -57,13 +61,19 @@ class Box:
         ...
     @property
     def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
+        """
+        [m]
+        """
     @property
     def divisions(self) -> int:
-        ...
+        """
+        Each face split into divisions x divisions squares [-] (2 triangles each)
+        """
     @property
     def size(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
+        """
+        Edge lengths [m]
+        """
 class Plate:
     """
     Flat rectangle center + a edge_a + b edge_b, |a|, |b| <= 1/2 [m], both sides.
@@ -72,13 +82,19 @@ class Plate:
         ...
     @property
     def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
+        """
+        [m]
+        """
     @property
     def edge_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
+        """
+        First edge vector [m]
+        """
     @property
     def edge_b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
+        """
+        Second edge vector [m]
+        """
 class RearPanels:
     """
     Panels hinged at the rear edges of a box's long faces.
@@ -95,26 +111,38 @@ class MassProperties:
         ...
     @property
     def center_of_mass(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
+        """
+        [m]
+        """
     @property
     def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
+        """
+        Inertia tensor about the centre of mass [kg m^2]
+        """
     @property
     def mass(self) -> float:
-        ...
+        """
+        [kg]
+        """
 class MassPart:
     """
     One uniform part: mass [kg], centroid [m], second central moment [m^2].
     """
     @property
     def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
+        """
+        [m]
+        """
     @property
     def mass(self) -> float:
-        ...
+        """
+        [kg]
+        """
     @property
     def second_moment(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
+        """
+        Second central moment of the part's mass distribution per unit mass [m^2]
+        """
 class FlowConditions:
     """
     Free-stream magnitudes.
@@ -158,16 +186,24 @@ class GasSurface:
         """
     @property
     def energy_accommodation(self) -> float:
-        ...
+        """
+        alpha_E [-] in [0, 1] (Sentman)
+        """
     @property
     def model(self) -> str:
-        ...
+        """
+        sentman, schaaf_chambre or specular
+        """
     @property
     def normal_accommodation(self) -> float:
-        ...
+        """
+        sigma_n [-] in [0, 2] (Schaaf and Chambre)
+        """
     @property
     def tangential_accommodation(self) -> float:
-        ...
+        """
+        sigma_t [-] in [0, 2] (Schaaf and Chambre)
+        """
     @property
     def wall_temperature(self) -> float:
         """
@@ -181,7 +217,9 @@ class AeroOptions:
         ...
     @property
     def back_face_flux(self) -> bool:
-        ...
+        """
+        Panels facing away from the flow receive the thermal molecules that overtake them (exact free-molecular flux for an unobstructed panel; what the sphere's closed form includes). false: they receive nothing, the usual hyperthermal simplification.
+        """
     @property
     def center_of_mass(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
@@ -189,10 +227,14 @@ class AeroOptions:
         """
     @property
     def flow(self) -> FlowConditions:
-        ...
+        """
+        Free-stream conditions (speed [m/s], temperature [K], molar mass [kg/mol])
+        """
     @property
     def ray_cast_shadows(self) -> bool:
-        ...
+        """
+        hide panels behind other parts (false: none hidden)
+        """
     @property
     def reference_area(self) -> float:
         """
@@ -205,7 +247,9 @@ class AeroOptions:
         """
     @property
     def surface(self) -> GasSurface:
-        ...
+        """
+        Gas-surface interaction
+        """
 class AeroPoint:
     """
     Coefficients at one attitude (docs/aero.md).
@@ -218,22 +262,22 @@ class AeroPoint:
     @property
     def drag(self) -> float:
         """
-        C_D
+        C_D [-]
         """
     @property
     def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        F / (q S) in body axes
+        F / (q S) in body axes [-]
         """
     @property
     def lift(self) -> float:
         """
-        C_L
+        C_L [-]
         """
     @property
     def moment(self) -> float:
         """
-        C_m
+        C_m [-]
         """
     @property
     def moment_slope(self) -> float:
@@ -243,22 +287,22 @@ class AeroPoint:
     @property
     def moment_vector(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        M / (q S l) in body axes
+        M / (q S l) in body axes [-]
         """
     @property
     def pitch_damping(self) -> float:
         """
-        C_mq
+        C_mq [-]
         """
     @property
     def pitch_rate(self) -> float:
         """
-        q_hat = omega_y l / (2 V)
+        q_hat = omega_y l / (2 V) [-]
         """
     @property
     def shadowed(self) -> int:
         """
-        panels hidden by ray casting
+        Panels hidden by ray casting [-]
         """
 class AeroCurve:
     """
@@ -271,18 +315,24 @@ class AeroCurve:
         """
     @property
     def drag(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        C_D [-] at each angle
+        """
     @property
     def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        (n, 3)
+        (n, 3) F / (q S) in body axes [-]
         """
     @property
     def lift(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        C_L [-] at each angle
+        """
     @property
     def moment(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        C_m [-] at each angle
+        """
     @property
     def moment_slope(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -291,14 +341,18 @@ class AeroCurve:
     @property
     def moment_vector(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        (n, 3)
+        (n, 3) M / (q S l) in body axes [-]
         """
     @property
     def pitch_damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        C_mq [-] at each angle
+        """
     @property
     def shadowed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
-        ...
+        """
+        Panels hidden by ray casting at each angle [-]
+        """
 class Trim:
     """
     An equilibrium C_m = 0.
@@ -316,11 +370,13 @@ class Trim:
     @property
     def pitch_damping(self) -> float:
         """
-        C_mq
+        C_mq [-]
         """
     @property
     def stable(self) -> bool:
-        ...
+        """
+        C_m falls through zero as alpha grows (a restoring moment)
+        """
 class PanelAero:
     """
     Free-molecular panel aerodynamics of a mesh.
@@ -344,29 +400,43 @@ class PanelAero:
         1 per panel hidden by ray casting at alpha [rad]
         """
     def trims(self, curve: AeroCurve) -> list[Trim]:
-        ...
+        """
+        Equilibria C_m = 0 over alpha, each with C_ma [1/rad] and its stability
+        """
     @property
     def mesh(self) -> TriangleMesh:
-        ...
+        """
+        The mesh [m]
+        """
     @property
     def options(self) -> AeroOptions:
-        ...
+        """
+        Reference, moment centre, flow, surface and shadowing
+        """
     @property
     def speed_ratio(self) -> float:
-        ...
+        """
+        s = V / sqrt(2 R T / M) [-]
+        """
 class GeometryVehicle:
     """
     A vehicle from a TOML description.
     """
     @property
     def flow(self) -> FlowConditions:
-        ...
+        """
+        Free-stream conditions
+        """
     @property
     def mass(self) -> MassProperties:
-        ...
+        """
+        Mass [kg], centre of mass [m], inertia [kg m^2]
+        """
     @property
     def mesh(self) -> TriangleMesh:
-        ...
+        """
+        The mesh [m]
+        """
     @property
     def reference_area(self) -> float:
         """
@@ -379,18 +449,26 @@ class GeometryVehicle:
         """
     @property
     def source(self) -> str:
-        ...
+        """
+        Where the description came from
+        """
     @property
     def surface(self) -> GasSurface:
-        ...
+        """
+        Gas-surface interaction
+        """
 def box_mesh(box: Box) -> TriangleMesh:
-    ...
+    """
+    The triangle mesh [m] of a box, wound outward.
+    """
 def combine(parts: collections.abc.Sequence[MassPart]) -> MassProperties:
     """
     Mass properties of the parts together (parallel axes).
     """
 def load_vehicle(path: str) -> GeometryVehicle:
-    ...
+    """
+    Reads a vehicle TOML file (docs/aero.md).
+    """
 def parse_obj(text: str, scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, source: str = 'OBJ text') -> TriangleMesh:
     """
     Mesh from Wavefront OBJ text; scale converts file units to m.
@@ -400,23 +478,37 @@ def parse_stl(data: bytes, scale: typing.SupportsFloat | typing.SupportsIndex = 
     Mesh from ASCII or binary STL bytes.
     """
 def parse_vehicle(text: str, source: str = 'vehicle') -> GeometryVehicle:
-    ...
+    """
+    Parses a vehicle TOML text; `source` names it in messages.
+    """
 def plate_mesh(plate: Plate) -> TriangleMesh:
-    ...
+    """
+    The triangle mesh [m] of a plate, both sides.
+    """
 def plate_part(plate: Plate, mass: typing.SupportsFloat | typing.SupportsIndex) -> MassPart:
-    ...
+    """
+    A thin uniform plate of mass [kg] as a mass part.
+    """
 def point_part(position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], mass: typing.SupportsFloat | typing.SupportsIndex) -> MassPart:
-    ...
+    """
+    A point mass [kg] at position [m].
+    """
 def read_mesh(path: str, scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> TriangleMesh:
     """
     Mesh from a .obj or .stl file.
     """
 def rear_panel_plates(body: Box, panels: RearPanels) -> list[Plate]:
-    ...
+    """
+    The rear solar panels of a box body as plates [m].
+    """
 def solid_box_part(box: Box, mass: typing.SupportsFloat | typing.SupportsIndex) -> MassPart:
-    ...
+    """
+    A solid uniform box of mass [kg] as a mass part.
+    """
 def solid_mesh_part(mesh: TriangleMesh, mass: typing.SupportsFloat | typing.SupportsIndex) -> MassPart:
-    ...
+    """
+    A solid uniform body inside a closed mesh, of mass [kg], as a mass part.
+    """
 def vehicle_from(properties: MassProperties, reference_area: typing.SupportsFloat | typing.SupportsIndex, reference_length: typing.SupportsFloat | typing.SupportsIndex) -> dipte._core.Vehicle:
     """
     The pitch model's Vehicle: J = I_yy, I_xx, I_zz from the tensor's diagonal.
