@@ -637,15 +637,23 @@ def _strip_zeros(text: str) -> str:
     return text.rstrip("0").rstrip(".") if "." in text else text
 
 
-def _fmt(node, unit: bool = True, digits: int = DIGITS) -> str:
+#: Numbers whose meaning is their distance from 1 (|phi| = 1 is the Hill boundary, |lambda_D| = 1
+#: the asymptotic one): shown with the digits that tell them apart from 1.
+NEAR_ONE = ("phi", "phi_cvode", "damped_spectral_radius")
+
+
+def _fmt(node, unit: bool = True, digits: int = DIGITS, near_one: bool = False) -> str:
     """A results.json number as page text, with its unit unless `unit` is False (a table
     whose column or unit column says it). Counts in full, 'none' for no
-    value (no boundary found, nothing to compare)."""
+    value (no boundary found, nothing to compare). near_one: a multiplier or phi, shown
+    apart from +-1 (0.9999947 is not 1)."""
     v, u = node["value"], node["unit"]
     if v is None:
         return "none"
     if isinstance(v, (bool, str)):
         return html.escape(str(v))
+    if near_one and isinstance(v, float):
+        digits = max(digits, _digits_to_resolve(node, {"value": abs(abs(v) - 1.0)}))
     text = f"{v:,}" if isinstance(v, int) else _number(v, digits)
     return text + ("" if not unit or u in ("-", "") else f" {html.escape(u)}")
 
@@ -671,8 +679,8 @@ def _complex(pairs) -> str:
 
 def _quantity_rows(numbers: dict) -> list:
     """(quantity, value, unit) rows for the numbers of one results.json section."""
-    return [(html.escape(k.replace("_", " ")), _fmt(v, unit=False), _unit(v)) for k, v in numbers.items()
-            if isinstance(v, dict) and "unit" in v]
+    return [(html.escape(k.replace("_", " ")), _fmt(v, unit=False, near_one=k in NEAR_ONE), _unit(v))
+            for k, v in numbers.items() if isinstance(v, dict) and "unit" in v]
 
 
 def _contents(sections) -> str:
@@ -716,8 +724,8 @@ boundaries. Every number here is in results.json with its unit; inputs.toml repr
     verdict = R["sensitivity"]["verdict"]
     sections.append(f"""<section id="headline"><h2>Headline</h2><ul>
 <li>Design point: C_ma = {_fmt(R['design_point']['cma'])}, w = {_fmt(R['design_point']['damping_sum'])},
-J = {_fmt(R['design_point']['inertia'])}; Hill class <b>{e(f['hill_class'])}</b>, phi = {_fmt(f['phi'])}
-(CVODE {_fmt(f['phi_cvode'])}), max |lambda_D| = {_fmt(f['damped_spectral_radius'])}.</li>
+J = {_fmt(R['design_point']['inertia'])}; Hill class <b>{e(f['hill_class'])}</b>, phi = {_fmt(f['phi'], near_one=True)}
+(CVODE {_fmt(f['phi_cvode'], near_one=True)}), max |lambda_D| = {_fmt(f['damped_spectral_radius'], near_one=True)}.</li>
 <li>Stability margin: C_ma boundary {_fmt(mg['cma']['below'])} / {_fmt(mg['cma']['above'])} (distance {_fmt(mg['cma']['distance'])});
 J boundary {_fmt(mg['inertia']['below'])} / {_fmt(mg['inertia']['above'])} (distance {_fmt(mg['inertia']['distance'])});
 w: {_fmt(mg['damping_sum']['distance']) if mg['damping_sum']['distance']['value'] is not None
@@ -725,8 +733,8 @@ w: {_fmt(mg['damping_sum']['distance']) if mg['damping_sum']['distance']['value'
 <li>Pointing (|alpha| &lt;= {_fmt(p['exact_kepler']['pointing_limit'])}, a {_fmt(p['full_cone'])} full cone): {'met' if p['exact_kepler']['pointing_met'] else 'NOT met'},
 steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_fmt(p['exact_kepler']['pointing_margin'])}).</li>
 <li>Model: {e(f['model'])}. Without the gravity-gradient torque (the paper's model) the design point would be
-{e(f['aerodynamics_only']['hill_class'])}, phi = {_fmt(f['aerodynamics_only']['phi'])}, max |lambda_D| =
-{_fmt(f['aerodynamics_only']['damped_spectral_radius'])}. Least |C_ma| giving Hill stability at this orbit:
+{e(f['aerodynamics_only']['hill_class'])}, phi = {_fmt(f['aerodynamics_only']['phi'], near_one=True)}, max |lambda_D| =
+{_fmt(f['aerodynamics_only']['damped_spectral_radius'], near_one=True)}. Least |C_ma| giving Hill stability at this orbit:
 {_fmt(f['cma_for_hill_stability'])}.</li>
 <li>Verdict ({e(f['model'])}): {e(verdict)}</li></ul></section>""")
     orbit_rows = _quantity_rows(o)

@@ -114,6 +114,9 @@ def test_report_html_is_self_contained(quick_report):
     assert ("Beyond small angles" in page) == bool(beyond)
     # The numbers on the page come from results.json (rounded to the page's digits).
     assert f"phi = {report_module._number(rep.results['floquet']['phi']['value'])}" in page
+    # A damped spectral radius just below 1 (the aerodynamics-only model's) reads apart from 1.
+    radii = re.findall(r"max \|lambda_D\| =\s*([-0-9.e]+) per orbit", page)
+    assert len(radii) >= 2 and all(float(r) != 1.0 for r in radii), radii
 
 
 def test_report_renders_in_headless_chromium(quick_report):
@@ -179,7 +182,8 @@ def test_every_table_column_has_units_and_numbers_are_rounded(quick_report):
                 if not NUMBER.match(cell) or name in ("harmonics H [-]",):
                     continue
                 assert unit_column or re.search(r"\[[^\]]+\]", name), (head, name, cell)
-                if "," not in cell and "boundary" not in name:
+                near_one = row[0].replace(" ", "_") in report_module.NEAR_ONE
+                if "," not in cell and "boundary" not in name and not near_one:
                     assert _significant_digits(cell) <= report_module.DIGITS, (name, cell)
                 checked += 1
     assert checked > 100
@@ -205,6 +209,11 @@ def test_number_formatting():
     # Enough digits to resolve a boundary 2e-4 from the design point at -1.635: 6.
     assert report_module._digits_to_resolve({"value": -1.6348}, {"value": 2e-4}) == 6
     assert report_module._digits_to_resolve({"value": 0.0367}, {"value": 0.005}) == report_module.DIGITS
+    # A multiplier just inside the unit circle is not shown as 1.
+    radius = {"value": 0.9999947, "unit": "per orbit"}
+    assert report_module._fmt(radius) == "1 per orbit"
+    assert report_module._fmt(radius, near_one=True) == "0.9999947 per orbit"
+    assert report_module._fmt({"value": -128.4575, "unit": "-"}, near_one=True) == "-128.5"
 
 
 def test_unwritable_outdir_fails_before_computing(tmp_path, capsys):
