@@ -184,6 +184,7 @@ class AeroDatabase:
 
     @classmethod
     def load_npz(cls, path) -> "AeroDatabase":
+        """An AeroDatabase read back from the .npz that save_npz wrote."""
         with np.load(path) as z:
             return cls(**{k: z[k] for k in cls.ARRAYS}, force=z["force"], moment_vector=z["moment_vector"],
                        trims=json.loads(str(z["trims_json"])), inputs=json.loads(str(z["inputs_json"])))

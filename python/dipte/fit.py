@@ -32,6 +32,7 @@ class FitRow:
     condition_number: float
 
     def as_dict(self) -> dict:
+        """The row as a dict (field name -> value, units as the field names say)."""
         return asdict(self)
 
 

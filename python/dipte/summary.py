@@ -24,9 +24,11 @@ class OrbitSummary:
     profile_provenance: tuple
 
     def as_dict(self) -> dict:
+        """The summary as a dict (field name -> value, units in the field names)."""
         return asdict(self)
 
     def format(self) -> str:
+        """The summary as aligned text with units, as `dipte orbit` prints it."""
         lines = [
             f"orbit               {self.apogee_altitude_km:g} km x {self.perigee_altitude_km:g} km "
             "(apogee x perigee altitude)",

@@ -277,7 +277,7 @@ class UqResult:
 
     @property
     def samples(self) -> np.ndarray:
-        """The probability samples (block 0), (N, d)."""
+        """The probability samples (block 0), (N, d), each column in its input's unit [the parameter's unit]."""
         return self.values[self.block == 0]
 
     def outcome(self, name: str, block: int = 0) -> np.ndarray:
@@ -291,6 +291,7 @@ class UqResult:
 
     @property
     def probability(self) -> dict:
+        """Each outcome's probability [-]: {outcome: {estimate, low, high, interval, samples}}."""
         return self.summary["probability"]
 
     def save(self, npz=None, json_path=None) -> list:
@@ -310,6 +311,7 @@ class UqResult:
 
     @classmethod
     def load_npz(cls, path) -> "UqResult":
+        """A UqResult read back from the .npz that save(npz=...) wrote."""
         with np.load(path) as z:
             return cls(names=[str(n) for n in z["names"]], values=z["values"], unit=z["unit"], block=z["block"],
                        replica=z["replica"], results={k: z[k] for k in FIELDS},

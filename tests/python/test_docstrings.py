@@ -39,14 +39,33 @@ def _stub_items():
                 yield f"{module}.{node.name}", "function", ast.get_docstring(node), ""
 
 
-def _python_items():
-    """The same for the Python layer: dipte's exports that are not the compiled module's."""
+#: The Python layer's library modules (the command line, dipte.cli, is documented by --help).
+MODULES = ("aero", "chart", "fit", "floquet", "nonlinear", "pitch", "plots", "report", "summary", "uq")
+
+
+def _python_objects():
+    """(name, object): dipte's exports that are not the compiled module's, and every public
+    class and function defined in the Python layer's library modules."""
+    import importlib
     for name in dipte.__all__:
-        obj = getattr(dipte, name)
+        yield f"dipte.{name}", getattr(dipte, name)
+    for module_name in MODULES:
+        module = importlib.import_module(f"dipte.{module_name}")
+        for name, obj in vars(module).items():
+            if not name.startswith("_") and getattr(obj, "__module__", None) == module.__name__:
+                yield f"dipte.{module_name}.{name}", obj
+
+
+def _python_items():
+    """The same for the Python layer."""
+    seen = set()
+    for name, obj in _python_objects():
         module = getattr(obj, "__module__", "") or ""
-        if module.startswith("dipte._core") or not (inspect.isclass(obj) or inspect.isfunction(obj)):
+        if (module.startswith("dipte._core") or not (inspect.isclass(obj) or inspect.isfunction(obj))
+                or id(obj) in seen):
             continue
-        yield f"dipte.{name}", "class" if inspect.isclass(obj) else "function", inspect.getdoc(obj), ""
+        seen.add(id(obj))
+        yield name, "class" if inspect.isclass(obj) else "function", inspect.getdoc(obj), ""
         if not inspect.isclass(obj):
             continue
         for attr, member in vars(obj).items():
@@ -54,9 +73,9 @@ def _python_items():
                 continue
             if isinstance(member, property):
                 ret = member.fget.__annotations__.get("return", "")
-                yield f"dipte.{name}.{attr}", "property", member.fget.__doc__, str(ret)
+                yield f"{name}.{attr}", "property", member.fget.__doc__, str(ret)
             elif inspect.isfunction(member) or isinstance(member, (classmethod, staticmethod)):
-                yield f"dipte.{name}.{attr}", "method", inspect.getdoc(member), ""
+                yield f"{name}.{attr}", "method", inspect.getdoc(member), ""
 
 
 ITEMS = list(_stub_items()) + list(_python_items())
@@ -66,7 +85,7 @@ def test_the_walk_sees_the_api():
     names = {n for n, *_ in ITEMS}
     assert len(ITEMS) > 500
     assert {"_core.FloquetResult.damped_spectral_radius", "_core.aero.AeroCurve.drag", "dipte.Chart.fraction",
-            "dipte.PitchRun.figures", "dipte.analyze"} <= names
+            "dipte.PitchRun.figures", "dipte.analyze", "dipte.plots.plot_chart", "dipte.uq.UqResult.probability"} <= names
 
 
 def test_every_public_object_has_a_docstring():
