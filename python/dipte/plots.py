@@ -3,7 +3,10 @@ backend alone, and no display is needed). Axes say units.
 
 Every function draws into the caller's Axes when given `ax=` (one Axes, or as many as the
 figure has panels, in reading order) or else into a new Figure, returns the Figure, and,
-when given a path, also writes the figure there atomically (temporary file, then rename)."""
+when given a path, also writes the figure there atomically (temporary file, then rename).
+Legends sit beside the Axes, off the data (a saved figure is cropped to include them; in
+your own figure, leave room on the right); curves that may coincide are drawn wide-solid
+under narrow-dashed (curve_style)."""
 from __future__ import annotations
 
 import math

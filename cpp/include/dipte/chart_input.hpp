@@ -4,6 +4,7 @@
 /// to the same double) and its type, so that JSON files (the .npz's inputs_json) and Python
 /// hold numbers as numbers and switches as booleans.
 #include <string>
+#include <utility>
 
 #include "dipte/errors.hpp"
 
