@@ -81,6 +81,7 @@ add_library(dipte_core STATIC
   cpp/src/aero/shadowing.cpp
   cpp/src/aero/panel_aero.cpp
   cpp/src/aero/vehicle_file.cpp
+  cpp/src/aero/coupling.cpp
   "${PROJECT_BINARY_DIR}/generated/embedded_profiles.cpp")
 add_library(dipte::core ALIAS dipte_core)
 set_target_properties(dipte_core PROPERTIES

@@ -8,11 +8,11 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_atmosphere(m);
   dipte::bindings::register_fit(m);
   dipte::bindings::register_model(m);
+  dipte::bindings::register_aero(m);  // before the ModelSpec and Config that refer to its types
   dipte::bindings::register_parameters(m);
   dipte::bindings::register_floquet(m);
   dipte::bindings::register_sweep(m);
   dipte::bindings::register_uncertain(m);
   dipte::bindings::register_config(m);
-  dipte::bindings::register_aero(m);
   dipte::bindings::register_nonlinear(m);
 }

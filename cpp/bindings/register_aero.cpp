@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "dipte/aero/coupling.hpp"
 #include "dipte/aero/gas_surface.hpp"
 #include "dipte/aero/mass.hpp"
 #include "dipte/aero/mesh.hpp"
@@ -220,6 +221,55 @@ void register_aero(py::module_& parent) {
       .def_readonly("source", &GeometryVehicle::source);
   m.def("parse_vehicle", &parse_vehicle, "text"_a, "source"_a = "vehicle");
   m.def("load_vehicle", &load_vehicle, "path"_a);
+
+  m.attr("max_trim_angle") = max_trim_angle;
+  py::class_<CouplingOptions>(m, "CouplingOptions", "Shadowing, orbit samples and threads of couple_geometry.")
+      .def(py::init([](bool ray_cast_shadows, bool back_face_flux, int orbit_samples, int threads) {
+             CouplingOptions o{ray_cast_shadows, back_face_flux, orbit_samples, threads};
+             validate(o);
+             return o;
+           }),
+           "ray_cast_shadows"_a = CouplingOptions{}.ray_cast_shadows,
+           "back_face_flux"_a = CouplingOptions{}.back_face_flux, "orbit_samples"_a = CouplingOptions{}.orbit_samples,
+           "threads"_a = CouplingOptions{}.threads)
+      .def_readonly("ray_cast_shadows", &CouplingOptions::ray_cast_shadows)
+      .def_readonly("back_face_flux", &CouplingOptions::back_face_flux)
+      .def_readonly("orbit_samples", &CouplingOptions::orbit_samples)
+      .def_readonly("threads", &CouplingOptions::threads);
+  py::class_<OrbitAeroSample>(m, "OrbitAeroSample", "The coefficients at one point of the orbit.")
+      .def_readonly("time", &OrbitAeroSample::time, "t [s] from apogee")
+      .def_readonly("altitude", &OrbitAeroSample::altitude, "[m]")
+      .def_readonly("flow", &OrbitAeroSample::flow, "V of the orbit, T and M of the vehicle")
+      .def_readonly("speed_ratio", &OrbitAeroSample::speed_ratio, "s [-]")
+      .def_readonly("trim", &OrbitAeroSample::trim, "the trim followed from perigee");
+  py::class_<GeometryCoupling, std::shared_ptr<GeometryCoupling>>(
+      m, "GeometryCoupling", "The pitch model's vehicle and coefficients from a geometry vehicle (docs/aero.md).")
+      .def_readonly("source", &GeometryCoupling::source)
+      .def_readonly("triangles", &GeometryCoupling::triangles)
+      .def_readonly("mass", &GeometryCoupling::mass)
+      .def_readonly("vehicle", &GeometryCoupling::vehicle, "S, l; J = I_yy, I_xx, I_zz of the mass model")
+      .def_readonly("coefficients", &GeometryCoupling::coefficients, "C_ma [1/rad], C_mq at the perigee trim; C_madot = 0")
+      .def_readonly("trim", &GeometryCoupling::trim, "the perigee trim the linear model is taken about")
+      .def_readonly("trims", &GeometryCoupling::trims, "every trim of the perigee curve")
+      .def_readonly("curve", &GeometryCoupling::curve, "the perigee curve, -180..180 deg in 1 deg steps")
+      .def_readonly("options", &GeometryCoupling::options, "the perigee evaluation's AeroOptions")
+      .def_readonly("speed_ratio", &GeometryCoupling::speed_ratio, "s at perigee [-]")
+      .def_readonly("along_orbit", &GeometryCoupling::along_orbit, "OrbitAeroSample list, perigee first")
+      .def_readonly("coupling", &GeometryCoupling::coupling)
+      .def("__repr__", [](const GeometryCoupling& g) {
+        return "GeometryCoupling(" + g.source + ", " + std::to_string(g.triangles) + " triangles, C_ma=" +
+               with_unit(g.coefficients.cma, "1/rad") + ", C_mq=" + format_value(g.coefficients.cmq) + " at alpha=" +
+               with_unit(g.trim.alpha * 180 / pi, "deg") + " (" + (g.trim.stable ? "stable" : "unstable") + "), J=" +
+               with_unit(g.vehicle.inertia, "kg m^2") + ", s=" + format_value(g.speed_ratio) + " at perigee)";
+      });
+  m.def("couple_geometry",
+        [](const GeometryVehicle& vehicle, const Orbit& orbit, const CouplingOptions& options) {
+          return std::make_shared<GeometryCoupling>(couple_geometry(vehicle, orbit, options));
+        },
+        "vehicle"_a, "orbit"_a, "options"_a = CouplingOptions{}, py::call_guard<py::gil_scoped_release>(),
+        "The pitch model's vehicle and coefficients from `vehicle` on `orbit` (what aero.model = 'geometry' "
+        "does at perigee).");
+  m.def("nearest_trim", &nearest_trim, "trims"_a, "alpha"_a, "The trim nearest alpha [rad] (stable on a tie).");
 }
 
 }  // namespace dipte::bindings

@@ -21,6 +21,12 @@ void register_config(py::module_& m) {
       .def(py::init<>())
       .def_property_readonly("apogee_km", [](const Config& c) { return c.model.apogee_km; }, "[km]")
       .def_property_readonly("perigee_km", [](const Config& c) { return c.model.perigee_km; }, "[km]")
+      .def_readonly("aero_model", &Config::aero_model, "'coefficients' or 'geometry' (docs/aero.md)")
+      .def_readonly("aero_vehicle", &Config::aero_vehicle, "the vehicle file of aero.model = 'geometry'")
+      .def_readonly("aero_ray_cast_shadows", &Config::aero_ray_cast_shadows)
+      .def_readonly("aero_back_face_flux", &Config::aero_back_face_flux)
+      .def_readonly("aero_orbit_samples", &Config::aero_orbit_samples)
+      .def_readonly("given", &Config::given, "every key set by the text or an override -> where")
       .def_readonly("profile", &Config::profile)
       .def_readonly("interpolation", &Config::interpolation)
       .def_property_readonly("density_scale", [](const Config& c) { return c.model.options.density_scale; }, "[-]")
@@ -72,7 +78,12 @@ void register_config(py::module_& m) {
   m.def("config_keys", &config_keys);
   m.def("check_config", &check_config, "config"_a,
         "The checks that span keys (apogee >= perigee, profile loadable, altitudes inside it).");
-  m.def("chart_spec", &chart_spec, "config"_a);
+  m.def("chart_spec", py::overload_cast<const Config&>(&chart_spec), "config"_a);
+  m.def("chart_spec", py::overload_cast<const Config&, const ModelSpec&>(&chart_spec), "config"_a, "model"_a,
+        "The chart of the configuration over `model`, a model_from_config(config) already made.");
+  m.def("geometry_keys", &geometry_keys,
+        "The configuration keys aero.model = 'geometry' supplies from the vehicle file (refused when given).");
+  m.def("config_vehicle", &config_vehicle, "config"_a, "The vehicle file aero.vehicle names, parsed.");
   m.def("model_from_config", &model_from_config, "config"_a,
         "The ModelSpec the configuration describes (checked, profile loaded): the one way a configuration "
         "becomes a model.");

@@ -1,5 +1,6 @@
 #include <pybind11/stl.h>
 
+#include "dipte/aero/coupling.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/parameters.hpp"
@@ -47,6 +48,8 @@ void register_parameters(py::module_& m) {
       .def_property_readonly("density_scale", [](const ModelSpec& s) { return s.options.density_scale; }, "[-]")
       .def_property_readonly("fit_samples", [](const ModelSpec& s) { return s.fit.samples; })
       .def_property_readonly("fit_sampling", [](const ModelSpec& s) { return to_string(s.fit.sampling); })
+      .def_readonly("geometry", &ModelSpec::geometry,
+                    "How the vehicle and coefficients came from the geometry (aero.GeometryCoupling), or None")
       .def("get", [](const ModelSpec& s, const std::string& name) { return model_parameter(name).get(s); }, "name"_a,
            "A registry parameter's value (in its unit: see parameters()).")
       .def("with_values",

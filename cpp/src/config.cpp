@@ -12,6 +12,7 @@
 
 #include "detail/text_file.hpp"
 #include "detail/utf8.hpp"
+#include "dipte/aero/coupling.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/parameters.hpp"
 #include "dipte/solar.hpp"
@@ -188,6 +189,21 @@ std::vector<Field> make_fields() {
                  [](Config& c) -> std::string& { return c.profile; }),
       text_field("atmosphere", "interpolation", "log-density interpolation: pchip or linear",
                  [](Config& c) -> std::string& { return c.interpolation; }, {"pchip", "linear"}),
+      text_field("aero", "model",
+                 "where C_ma, C_mq, C_madot, S, l and the inertias come from: coefficients (the [vehicle] and "
+                 "[coefficients] keys) or geometry (the vehicle file aero.vehicle at perigee, docs/aero.md)",
+                 [](Config& c) -> std::string& { return c.aero_model; }, {"coefficients", "geometry"}),
+      text_field("aero", "vehicle",
+                 "vehicle file for aero.model = geometry (TOML: boxes, plates, rear panels, masses; e.g. "
+                 "data/vehicle_3u_rear_panels.toml), a path from the working folder",
+                 [](Config& c) -> std::string& { return c.aero_vehicle; }),
+      bool_field("aero", "ray_cast_shadows", "geometry: hide panels behind other parts (ray casting)",
+                 [](Config& c) -> bool& { return c.aero_ray_cast_shadows; }),
+      bool_field("aero", "back_face_flux", "geometry: panels facing away from the flow receive their thermal flux",
+                 [](Config& c) -> bool& { return c.aero_back_face_flux; }),
+      int_field("aero", "orbit_samples",
+                "geometry: points equally spaced in time from perigee to apogee where the coefficients are "
+                "reported, 2..10000", [](Config& c) -> int& { return c.aero_orbit_samples; }, 2, 10000),
       text_field("model", "source", "coefficient source: exact or fit", [](Config& c) -> std::string& { return c.source; }, {"exact", "fit"}),
       int_field("model", "fit_samples", "samples per orbit for the fit source, 4..1000000", [](Config& c) -> int& { return c.fit_samples; }, 4, 1000000),
       text_field("model", "fit_sampling", "fit sampling: uniform or paper", [](Config& c) -> std::string& { return c.fit_sampling; }, {"uniform", "paper"}),
@@ -233,7 +249,8 @@ std::vector<Field> make_fields() {
   };
   // Section by section: the registry's keys first, then the others of that section.
   std::vector<Field> all;
-  for (const char* section : {"orbit", "atmosphere", "vehicle", "coefficients", "model", "pitch", "sweep", "output", "uq"}) {
+  for (const char* section :
+       {"orbit", "atmosphere", "vehicle", "coefficients", "aero", "model", "pitch", "sweep", "output", "uq"}) {
     for (const auto& p : model_parameters()) {
       if (p.config_key.rfind(std::string(section) + ".", 0) == 0) all.push_back(parameter_field(p));
     }
@@ -387,6 +404,7 @@ void apply_table(Config& c, const toml::table& root, const std::string& source) 
                          nearest(section + "." + key, keys) + "'?");
       }
       f->set(c, v, where(source, v));
+      c.given[f->name()] = where(source, v);
     }
   }
 }
@@ -544,10 +562,18 @@ void apply_override(Config& c, const std::string& assignment) {
 std::string to_toml(const Config& c) {
   std::ostringstream out;
   std::string section;
+  const std::vector<std::string> supplied = geometry_keys();
   for (const auto& f : fields()) {
     if (f.section != section) {
       section = f.section;
       out << (out.tellp() > 0 ? "\n" : "") << "[" << section << "]\n";
+    }
+    // With the geometry these keys come from the vehicle file: written as comments, so that
+    // the text parses back to the same configuration (given, they would be refused).
+    if (c.aero_model == "geometry" && !c.given.count(f.name()) &&
+        std::find(supplied.begin(), supplied.end(), f.name()) != supplied.end()) {
+      out << "# " << f.key << ": from aero.vehicle (aero.model = \"geometry\")\n";
+      continue;
     }
     out << f.key << " = " << f.get(c) << "  # " << f.help << "\n";
   }
@@ -596,7 +622,53 @@ DensityProfile config_profile(const Config& c) {
   }
 }
 
+std::vector<std::string> geometry_keys() {
+  std::vector<std::string> keys;
+  for (const auto& p : model_parameters()) {
+    if (p.config_key.rfind("vehicle.", 0) == 0 || p.config_key.rfind("coefficients.", 0) == 0) keys.push_back(p.config_key);
+  }
+  return keys;
+}
+
+aero::GeometryVehicle config_vehicle(const Config& c) {
+  const std::string shown = "aero.vehicle = '" + printable(c.aero_vehicle) + "'";
+  if (c.aero_vehicle.empty()) {
+    throw InputError("aero.model = 'geometry' needs aero.vehicle, a vehicle file (TOML: boxes, plates, rear panels "
+                     "and their masses; e.g. data/vehicle_3u_rear_panels.toml, docs/aero.md)");
+  }
+  try {
+    return aero::load_vehicle(c.aero_vehicle);
+  } catch (const InputError& e) {
+    throw InputError(shown + ": " + e.what());
+  }
+}
+
+namespace {
+
+// aero.model and the keys it decides between, before anything is computed.
+void check_aero(const Config& c) {
+  if (c.aero_model != "geometry") {
+    if (!c.aero_vehicle.empty()) {
+      throw InputError("aero.vehicle = '" + printable(c.aero_vehicle) + "' is set but aero.model = '" +
+                       printable(c.aero_model) + "' does not use it; set aero.model = 'geometry' to take the "
+                       "coefficients from that vehicle, or remove aero.vehicle");
+    }
+    return;
+  }
+  for (const auto& key : geometry_keys()) {
+    const auto it = c.given.find(key);
+    if (it == c.given.end()) continue;
+    throw InputError(key + " is given (" + it->second + "), but aero.model = 'geometry' takes it from the vehicle "
+                     "file aero.vehicle = '" + printable(c.aero_vehicle) + "'; remove the key (with the geometry, "
+                     "given inertias go in the vehicle file's [mass] section), or set aero.model = 'coefficients'");
+  }
+  (void)config_vehicle(c);
+}
+
+}  // namespace
+
 void check_config(const Config& c) {
+  check_aero(c);
   if (c.model.apogee_km < c.model.perigee_km) {
     throw InputError("orbit.apogee_km = " + format_value(c.model.apogee_km) + " is below orbit.perigee_km = " +
                      format_value(c.model.perigee_km) + " (apogee altitude must be >= perigee altitude)");
@@ -649,6 +721,22 @@ ModelSpec model_from_config(const Config& c) {
   m.source = c.source;
   m.fit.samples = c.fit_samples;
   m.fit.sampling = parse_sampling(c.fit_sampling);
+  if (c.aero_model == "geometry") {
+    aero::CouplingOptions options;
+    options.ray_cast_shadows = c.aero_ray_cast_shadows;
+    options.back_face_flux = c.aero_back_face_flux;
+    options.orbit_samples = c.aero_orbit_samples;
+    options.threads = c.threads;
+    const aero::GeometryVehicle vehicle = config_vehicle(c);
+    try {
+      m.geometry = std::make_shared<const aero::GeometryCoupling>(aero::couple_geometry(vehicle, spec_orbit(m), options));
+    } catch (const InputError& e) {
+      throw InputError("aero.vehicle = '" + printable(c.aero_vehicle) + "': " + e.what());
+    }
+    m.vehicle = m.geometry->vehicle;
+    m.coefficients = m.geometry->coefficients;
+    (void)model_weights(m.vehicle, m.coefficients, m.options);
+  }
   return m;
 }
 
@@ -666,9 +754,11 @@ SweepOptions sweep_options(const Config& c) {
   return o;
 }
 
-DipteChartSpec chart_spec(const Config& c) {
+DipteChartSpec chart_spec(const Config& c) { return chart_spec(c, model_from_config(c)); }
+
+DipteChartSpec chart_spec(const Config& c, const ModelSpec& model) {
   DipteChartSpec s;
-  s.model = model_from_config(c);
+  s.model = model;
   s.options = sweep_options(c);
   // The chart's size before its axes exist (two axes of 1e8 values are 1.6 GB themselves).
   long double cells = 1;

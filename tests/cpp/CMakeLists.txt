@@ -17,7 +17,8 @@ add_executable(dipte_tests
   test_magnus_kernel.cpp
   test_breakpoints.cpp
   test_aero_mesh.cpp
-  test_aero_panels.cpp)
+  test_aero_panels.cpp
+  test_aero_coupling.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
 # The kernel test reaches the engine's private detail/ headers.
 target_include_directories(dipte_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)

@@ -1,12 +1,14 @@
 #pragma once
 /// The TOML configuration shared by the Python package and dipte_sweep (one schema,
-/// validated here): orbit, atmosphere, vehicle, coefficients, model, pitch, sweep,
-/// output. Unknown keys are rejected with the nearest valid key suggested; every
+/// validated here): orbit, atmosphere, vehicle, coefficients, aero, model, pitch, sweep,
+/// output, uq. Unknown keys are rejected with the nearest valid key suggested; every
 /// message names the key, the value and what was expected.
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "dipte/aero/vehicle_file.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/sweep.hpp"
 #include "dipte/uncertain.hpp"
@@ -24,6 +26,15 @@ struct Config {
   /// Every registry parameter's value ([orbit], [vehicle], [coefficients],
   /// atmosphere.density_scale) and model.gravity_gradient.
   ModelParameters model{};
+  // [aero] (docs/aero.md, "Coupling into the pitch model")
+  std::string aero_model = "coefficients";  ///< "coefficients" ([vehicle], [coefficients]) or "geometry"
+  std::string aero_vehicle;                 ///< the vehicle file (TOML) of aero.model = "geometry"
+  bool aero_ray_cast_shadows = true;        ///< hide panels behind other parts
+  bool aero_back_face_flux = true;          ///< thermal flux on panels facing away from the flow
+  int aero_orbit_samples = 9;               ///< points from perigee to apogee where the coefficients are shown
+  /// Every key set by the text or an override ("section.key" -> where: "config.toml, line 12"):
+  /// aero.model = "geometry" refuses the keys the geometry supplies when they are given.
+  std::map<std::string, std::string> given;
   // [atmosphere]
   std::string profile = "mean";         ///< an embedded name (mean, low, high) or a file path
   std::string interpolation = "pchip";  ///< "pchip" or "linear"
@@ -79,11 +90,22 @@ std::vector<std::pair<std::string, std::string>> config_keys();
 void check_config(const Config& config);
 /// The model the configuration describes (checks it and loads the profile): the one way a
 /// configuration becomes a model, for dipte_sweep, the Python layer and the report alike.
+/// With aero.model = "geometry" the vehicle (S, l, J, I_xx, I_zz) and the coefficients
+/// (C_ma, C_mq, C_madot = 0) come from aero.vehicle at perigee (aero::couple_geometry), and the
+/// spec's `geometry` records how.
 ModelSpec model_from_config(const Config& config);
+/// The configuration keys the geometry supplies with aero.model = "geometry": every registry
+/// key of [vehicle] and [coefficients].
+std::vector<std::string> geometry_keys();
+/// The vehicle file aero.vehicle names (InputError naming the key when it is empty or unreadable).
+aero::GeometryVehicle config_vehicle(const Config& config);
 /// The chart options of [sweep].
 SweepOptions sweep_options(const Config& config);
 /// The chart the configuration describes: model_from_config, the axes and sweep_options.
 DipteChartSpec chart_spec(const Config& config);
+/// The same over `model`, a model_from_config(config) already made (so that the geometry is
+/// not evaluated again for every chart of a report).
+DipteChartSpec chart_spec(const Config& config, const ModelSpec& model);
 /// The density profile the configuration names.
 DensityProfile config_profile(const Config& config);
 /// The sampling options of [uq], checked across keys (Sobol: samples = scramblings x 2^k).

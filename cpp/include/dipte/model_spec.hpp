@@ -11,6 +11,9 @@
 #include "dipte/model.hpp"
 
 namespace dipte {
+namespace aero {
+struct GeometryCoupling;  // dipte/aero/coupling.hpp
+}
 
 /// The values the parameter registry reads and writes (cheap to copy: no profile).
 struct ModelParameters {
@@ -25,6 +28,10 @@ struct ModelSpec : ModelParameters {
   DensityProfile profile = DensityProfile::embedded();
   std::string source = "exact";  ///< coefficient source: "exact" or "fit"
   FitSourceOptions fit{};        ///< used when source == "fit"
+  /// How the vehicle and coefficients came from the geometry (aero.model = "geometry"), or null
+  /// when they were given (aero.model = "coefficients"). A record: the model reads only the
+  /// values above, so charts and margins may still move them.
+  std::shared_ptr<const aero::GeometryCoupling> geometry;
 };
 
 /// The orbit of the spec's altitudes.

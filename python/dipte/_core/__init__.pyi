@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     pass
 class InputError(Error, ValueError):
@@ -846,6 +846,11 @@ class ModelSpec:
     def forcing(self) -> str:
         ...
     @property
+    def geometry(self) -> aero.GeometryCoupling:
+        """
+        How the vehicle and coefficients came from the geometry (aero.GeometryCoupling), or None
+        """
+    @property
     def gravity_gradient(self) -> bool:
         ...
     @property
@@ -1369,6 +1374,25 @@ class Config:
     def to_toml(self) -> str:
         ...
     @property
+    def aero_back_face_flux(self) -> bool:
+        ...
+    @property
+    def aero_model(self) -> str:
+        """
+        'coefficients' or 'geometry' (docs/aero.md)
+        """
+    @property
+    def aero_orbit_samples(self) -> int:
+        ...
+    @property
+    def aero_ray_cast_shadows(self) -> bool:
+        ...
+    @property
+    def aero_vehicle(self) -> str:
+        """
+        the vehicle file of aero.model = 'geometry'
+        """
+    @property
     def alpha0_deg(self) -> float:
         ...
     @property
@@ -1420,6 +1444,11 @@ class Config:
     @property
     def full_cone_deg(self) -> float:
         ...
+    @property
+    def given(self) -> dict[str, str]:
+        """
+        every key set by the text or an override -> where
+        """
     @property
     def gravity_gradient(self) -> bool:
         ...
@@ -1554,8 +1583,14 @@ class NonlinearPitchHistory:
         ...
 def chart_bytes(cells: typing.SupportsInt | typing.SupportsIndex) -> int:
     ...
+@typing.overload
 def chart_spec(config: Config) -> DipteChartSpec:
     ...
+@typing.overload
+def chart_spec(config: Config, model: ModelSpec) -> DipteChartSpec:
+    """
+    The chart of the configuration over `model`, a model_from_config(config) already made.
+    """
 def check_config(config: Config) -> None:
     """
     The checks that span keys (apogee >= perigee, profile loadable, altitudes inside it).
@@ -1568,6 +1603,10 @@ def config_keys() -> list[tuple[str, str]]:
     ...
 def config_profile(config: Config) -> DensityProfile:
     ...
+def config_vehicle(config: Config) -> aero.GeometryVehicle:
+    """
+    The vehicle file aero.vehicle names, parsed.
+    """
 def default_config_toml() -> str:
     ...
 def ellipj(u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[typing.Any, typing.Any, typing.Any]:
@@ -1607,6 +1646,10 @@ def floquet_fast(system: PeriodicSystem, options: FastOptions = ..., boundary_to
 def forcing_acceleration(forcing: str, eccentricity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly_rate: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly_accel: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
     """
     theta'' [rad/s^2] of 'kepler', 'paper' or 'none'
+    """
+def geometry_keys() -> list[str]:
+    """
+    The configuration keys aero.model = 'geometry' supplies from the vehicle file (refused when given).
     """
 def held_out_times(period: typing.SupportsFloat | typing.SupportsIndex, samples: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     ...

@@ -7,7 +7,7 @@ import dipte._core
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AeroCurve', 'AeroOptions', 'AeroPoint', 'Box', 'FlowConditions', 'GasSurface', 'GeometryVehicle', 'MassPart', 'MassProperties', 'PanelAero', 'Plate', 'RearPanels', 'TriangleMesh', 'Trim', 'box_mesh', 'combine', 'gas_constant', 'load_vehicle', 'parse_obj', 'parse_stl', 'parse_vehicle', 'plate_mesh', 'plate_part', 'point_part', 'read_mesh', 'rear_panel_plates', 'solid_box_part', 'solid_mesh_part', 'vehicle_from']
+__all__: list[str] = ['AeroCurve', 'AeroOptions', 'AeroPoint', 'Box', 'CouplingOptions', 'FlowConditions', 'GasSurface', 'GeometryCoupling', 'GeometryVehicle', 'MassPart', 'MassProperties', 'OrbitAeroSample', 'PanelAero', 'Plate', 'RearPanels', 'TriangleMesh', 'Trim', 'box_mesh', 'combine', 'couple_geometry', 'gas_constant', 'load_vehicle', 'max_trim_angle', 'nearest_trim', 'parse_obj', 'parse_stl', 'parse_vehicle', 'plate_mesh', 'plate_part', 'point_part', 'read_mesh', 'rear_panel_plates', 'solid_box_part', 'solid_mesh_part', 'vehicle_from']
 class TriangleMesh:
     """
     Triangle mesh in body axes [m], wound outward.
@@ -383,14 +383,127 @@ class GeometryVehicle:
     @property
     def surface(self) -> GasSurface:
         ...
+class CouplingOptions:
+    """
+    Shadowing, orbit samples and threads of couple_geometry.
+    """
+    def __init__(self, ray_cast_shadows: bool = True, back_face_flux: bool = True, orbit_samples: typing.SupportsInt | typing.SupportsIndex = 9, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    @property
+    def back_face_flux(self) -> bool:
+        ...
+    @property
+    def orbit_samples(self) -> int:
+        ...
+    @property
+    def ray_cast_shadows(self) -> bool:
+        ...
+    @property
+    def threads(self) -> int:
+        ...
+class OrbitAeroSample:
+    """
+    The coefficients at one point of the orbit.
+    """
+    @property
+    def altitude(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def flow(self) -> FlowConditions:
+        """
+        V of the orbit, T and M of the vehicle
+        """
+    @property
+    def speed_ratio(self) -> float:
+        """
+        s [-]
+        """
+    @property
+    def time(self) -> float:
+        """
+        t [s] from apogee
+        """
+    @property
+    def trim(self) -> Trim:
+        """
+        the trim followed from perigee
+        """
+class GeometryCoupling:
+    """
+    The pitch model's vehicle and coefficients from a geometry vehicle (docs/aero.md).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def along_orbit(self) -> list[OrbitAeroSample]:
+        """
+        OrbitAeroSample list, perigee first
+        """
+    @property
+    def coefficients(self) -> dipte._core.AeroCoefficients:
+        """
+        C_ma [1/rad], C_mq at the perigee trim; C_madot = 0
+        """
+    @property
+    def coupling(self) -> CouplingOptions:
+        ...
+    @property
+    def curve(self) -> AeroCurve:
+        """
+        the perigee curve, -180..180 deg in 1 deg steps
+        """
+    @property
+    def mass(self) -> MassProperties:
+        ...
+    @property
+    def options(self) -> AeroOptions:
+        """
+        the perigee evaluation's AeroOptions
+        """
+    @property
+    def source(self) -> str:
+        ...
+    @property
+    def speed_ratio(self) -> float:
+        """
+        s at perigee [-]
+        """
+    @property
+    def triangles(self) -> int:
+        ...
+    @property
+    def trim(self) -> Trim:
+        """
+        the perigee trim the linear model is taken about
+        """
+    @property
+    def trims(self) -> list[Trim]:
+        """
+        every trim of the perigee curve
+        """
+    @property
+    def vehicle(self) -> dipte._core.Vehicle:
+        """
+        S, l; J = I_yy, I_xx, I_zz of the mass model
+        """
 def box_mesh(box: Box) -> TriangleMesh:
     ...
 def combine(parts: collections.abc.Sequence[MassPart]) -> MassProperties:
     """
     Mass properties of the parts together (parallel axes).
     """
+def couple_geometry(vehicle: GeometryVehicle, orbit: dipte._core.Orbit, options: CouplingOptions = ...) -> GeometryCoupling:
+    """
+    The pitch model's vehicle and coefficients from `vehicle` on `orbit` (what aero.model = 'geometry' does at perigee).
+    """
 def load_vehicle(path: str) -> GeometryVehicle:
     ...
+def nearest_trim(trims: collections.abc.Sequence[Trim], alpha: typing.SupportsFloat | typing.SupportsIndex) -> Trim:
+    """
+    The trim nearest alpha [rad] (stable on a tie).
+    """
 def parse_obj(text: str, scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, source: str = 'OBJ text') -> TriangleMesh:
     """
     Mesh from Wavefront OBJ text; scale converts file units to m.
@@ -422,3 +535,4 @@ def vehicle_from(properties: MassProperties, reference_area: typing.SupportsFloa
     The pitch model's Vehicle: J = I_yy, I_xx, I_zz from the tensor's diagonal.
     """
 gas_constant: float = 8.31446261815324
+max_trim_angle: float = 0.17453292519943295

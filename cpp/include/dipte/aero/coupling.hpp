@@ -1,0 +1,73 @@
+#pragma once
+/// The pitch model's coefficients and inertias from a geometry vehicle on an orbit
+/// (docs/aero.md, "Coupling into the pitch model"): the configuration's aero.model = "geometry".
+/// The flow at a point of the orbit has the orbit's speed V there (vis-viva, the speed the pitch
+/// model's rho v^2 uses) and the vehicle's temperature T and molar mass M (its [flow]; the
+/// density profiles carry neither). The linear model is taken about the trim nearest alpha = 0
+/// at perigee: C_ma = dC_m/dalpha [1/rad] and C_mq there, C_madot = 0 (free-molecular flow
+/// keeps no memory); J = I_yy, I_xx and I_zz from the vehicle's mass model (parts or its given
+/// [mass]). SI units; angles in rad.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "dipte/aero/mass.hpp"
+#include "dipte/aero/panel_aero.hpp"
+#include "dipte/aero/vehicle_file.hpp"
+#include "dipte/model.hpp"
+#include "dipte/orbit.hpp"
+
+namespace dipte::aero {
+
+/// The largest |trim angle| [rad] the linear model may be taken about: 10 deg, where
+/// sin alpha ~ alpha is off by 0.5 % (the linear pitch equation's reach).
+inline constexpr double max_trim_angle = 10 * pi / 180;
+
+struct CouplingOptions {
+  bool ray_cast_shadows = true;  ///< hide panels behind other parts (AeroOptions)
+  bool back_face_flux = true;    ///< thermal flux on panels facing away (AeroOptions)
+  /// Points of the orbit, equally spaced in time from perigee to apogee (both included), where
+  /// the coefficients are evaluated to show how they vary along the orbit; >= 2.
+  int orbit_samples = 9;
+  int threads = 0;  ///< OpenMP threads of the C_m curve (0: all); the result does not depend on it
+};
+/// Throws InputError for orbit_samples outside 2..10000 or threads < 0.
+void validate(const CouplingOptions& options);
+
+/// The coefficients at one point of the orbit.
+struct OrbitAeroSample {
+  double time = 0;         ///< t [s] from apogee
+  double altitude = 0;     ///< [m]
+  FlowConditions flow;     ///< V of the orbit there; T and M of the vehicle
+  double speed_ratio = 0;  ///< s = V / sqrt(2 R T / M) [-]
+  Trim trim;               ///< the trim followed from perigee: alpha [rad], C_ma [1/rad], C_mq [-], stable
+};
+
+/// What the geometry gives the pitch model, and how it was found.
+struct GeometryCoupling {
+  std::string source;           ///< the vehicle's source (its file)
+  std::size_t triangles = 0;    ///< of the vehicle's mesh
+  MassProperties mass;          ///< mass [kg], centre of mass [m], inertia tensor [kg m^2]
+  Vehicle vehicle;              ///< S, l of the vehicle; J = I_yy, I_xx, I_zz of its mass model
+  AeroCoefficients coefficients;  ///< C_ma [1/rad] and C_mq [-] at the perigee trim, C_madot = 0
+  Trim trim;                    ///< the perigee trim the linear model is taken about
+  std::vector<Trim> trims;      ///< every trim of the perigee curve
+  /// The perigee curve over -180..180 deg in 1 deg steps (361 angles, derivatives included):
+  /// the nonlinear pitch equation's C_m(alpha).
+  AeroCurve curve;
+  AeroOptions options;          ///< the perigee evaluation: S, l, centre of mass, flow, surface, shadowing
+  double speed_ratio = 0;       ///< s at perigee [-]
+  std::vector<OrbitAeroSample> along_orbit;  ///< perigee first, apogee last
+  CouplingOptions coupling;
+};
+
+/// The coupling of `vehicle` on `orbit`. Throws InputError (naming the vehicle's source) for
+/// invalid options or when no trim lies within max_trim_angle of alpha = 0 at perigee (the
+/// linear model has no equilibrium to be taken about; the nonlinear equation still applies).
+GeometryCoupling couple_geometry(const GeometryVehicle& vehicle, const Orbit& orbit,
+                                 const CouplingOptions& options = {});
+
+/// The trim of `trims` nearest `alpha` [rad] (a stable one on a tie); InputError when empty.
+Trim nearest_trim(const std::vector<Trim>& trims, double alpha);
+
+}  // namespace dipte::aero

@@ -1,0 +1,114 @@
+#include "dipte/aero/coupling.hpp"
+
+#include <cmath>
+
+#include "dipte/errors.hpp"
+
+namespace dipte::aero {
+namespace {
+
+constexpr double kDegree = pi / 180;
+
+// -180..180 deg in 1 deg steps, each angle deg * (pi / 180): the bits numpy.radians gives
+// the Python layer's default grid (dipte.aero.DEFAULT_ALPHA_DEG), so both find the same trims.
+Eigen::VectorXd full_circle() {
+  Eigen::VectorXd alpha(361);
+  for (int i = 0; i < 361; ++i) alpha(i) = static_cast<double>(i - 180) * kDegree;
+  return alpha;
+}
+
+AeroOptions options_for(const GeometryVehicle& vehicle, const CouplingOptions& coupling, double speed) {
+  AeroOptions o;
+  o.reference_area = vehicle.reference_area;
+  o.reference_length = vehicle.reference_length;
+  o.center_of_mass = vehicle.mass.center_of_mass;
+  o.surface = vehicle.surface;
+  o.flow = FlowConditions{speed, vehicle.flow.temperature, vehicle.flow.molar_mass};
+  o.ray_cast_shadows = coupling.ray_cast_shadows;
+  o.back_face_flux = coupling.back_face_flux;
+  return o;
+}
+
+// The trim nearest `alpha` [rad] at these flow conditions: from a curve of five angles 0.5 deg
+// apart about it (the flow along the orbit moves a trim by far less), else from the full circle.
+Trim follow_trim(const PanelAero& aero, double alpha, int threads) {
+  Eigen::VectorXd local(5);
+  for (int j = 0; j < 5; ++j) local(j) = alpha + (j - 2) * 0.5 * kDegree;
+  std::vector<Trim> found = aero.trims(aero.curve(local, false, threads));
+  if (found.empty()) found = aero.trims(aero.curve(full_circle(), false, threads));
+  return nearest_trim(found, alpha);
+}
+
+}  // namespace
+
+void validate(const CouplingOptions& options) {
+  if (options.orbit_samples < 2 || options.orbit_samples > 10000) {
+    throw InputError("orbit samples of the coefficients must be 2..10000 (perigee and apogee at least), got " +
+                     std::to_string(options.orbit_samples));
+  }
+  if (options.threads < 0) throw InputError("threads must be >= 0 (0: all), got " + std::to_string(options.threads));
+}
+
+Trim nearest_trim(const std::vector<Trim>& trims, double alpha) {
+  if (trims.empty()) throw InputError("no trim (C_m = 0) on the curve");
+  const Trim* best = &trims.front();
+  for (const Trim& t : trims) {
+    const double d = std::abs(t.alpha - alpha), b = std::abs(best->alpha - alpha);
+    if (d < b || (d == b && t.stable && !best->stable)) best = &t;
+  }
+  return *best;
+}
+
+GeometryCoupling couple_geometry(const GeometryVehicle& vehicle, const Orbit& orbit, const CouplingOptions& options) {
+  validate(options);
+  GeometryCoupling g;
+  g.source = vehicle.source;
+  g.triangles = vehicle.mesh.size();
+  g.mass = vehicle.mass;
+  g.vehicle = vehicle_from(vehicle.mass, vehicle.reference_area, vehicle.reference_length);
+  g.coupling = options;
+  const double half = orbit.period() / 2;  // t = 0 at apogee: perigee at T / 2
+  g.options = options_for(vehicle, options, orbit.state(half).speed);
+  const PanelAero perigee(vehicle.mesh, g.options);
+  g.speed_ratio = perigee.speed_ratio();
+  g.curve = perigee.curve(full_circle(), true, options.threads);
+  g.trims = perigee.trims(g.curve);
+  if (g.trims.empty()) {
+    throw InputError(vehicle.source + ": C_m has no zero over -180..180 deg at perigee (V = " +
+                     format_value(g.options.flow.speed) + " m/s), so there is no trim to take the linear model about");
+  }
+  g.trim = nearest_trim(g.trims, 0);
+  if (std::abs(g.trim.alpha) > max_trim_angle) {
+    throw InputError(vehicle.source + ": the trim nearest alpha = 0 at perigee is at " +
+                     format_value(g.trim.alpha / kDegree) + " deg (C_m(0) = " +
+                     format_value(perigee.at(0, 0, false).moment) + "); the linear pitch model needs one within " +
+                     format_value(max_trim_angle / kDegree) + " deg of the flow (see `dipte aero` for the C_m curve)");
+  }
+  g.coefficients.cma = g.trim.moment_slope;
+  g.coefficients.cmq = g.trim.pitch_damping;
+  g.coefficients.cmadot = 0;
+  const int n = options.orbit_samples;
+  double alpha = g.trim.alpha;
+  for (int k = 0; k < n; ++k) {
+    const double t = half + half * k / (n - 1);
+    const OrbitState s = orbit.state(t);
+    OrbitAeroSample sample;
+    sample.time = t;
+    sample.altitude = s.altitude;
+    if (k == 0) {
+      sample.flow = g.options.flow;
+      sample.speed_ratio = g.speed_ratio;
+      sample.trim = g.trim;
+    } else {
+      const PanelAero aero(vehicle.mesh, options_for(vehicle, options, s.speed));
+      sample.flow = aero.options().flow;
+      sample.speed_ratio = aero.speed_ratio();
+      sample.trim = follow_trim(aero, alpha, options.threads);
+    }
+    alpha = sample.trim.alpha;
+    g.along_orbit.push_back(sample);
+  }
+  return g;
+}
+
+}  // namespace dipte::aero

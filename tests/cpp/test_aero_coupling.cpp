@@ -1,0 +1,207 @@
+// The pitch model's coefficients and inertias from the geometry (aero.model = "geometry",
+// docs/aero.md "Coupling into the pitch model"), checked against finite differences, closed
+// forms written out here, and the configuration's one model path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "dipte/aero/coupling.hpp"
+#include "dipte/config.hpp"
+#include "dipte/errors.hpp"
+
+using namespace dipte;
+using namespace dipte::aero;
+
+namespace {
+
+const std::string kExample = std::string(DIPTE_DATA_DIR) + "/vehicle_3u_rear_panels.toml";
+const Orbit kOrbit = Orbit::from_altitudes_km(700, 200);
+
+// The message of the InputError f throws ("" if none).
+template <class F>
+std::string input_error(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Config geometry_config(const std::string& extra = "") {
+  return parse_config("[aero]\nmodel = \"geometry\"\nvehicle = \"" + kExample + "\"\n" + extra, "test.toml");
+}
+
+}  // namespace
+
+TEST(AeroCoupling, ExampleVehicleAtPerigee) {
+  const GeometryVehicle v = load_vehicle(kExample);
+  const GeometryCoupling g = couple_geometry(v, kOrbit);
+  // Perigee speed by vis-viva, written out: v^2 = mu (2 / r_p - 1 / a).
+  const double rp = earth_radius + 200e3, ra = earth_radius + 700e3, a = (ra + rp) / 2;
+  const double vp = std::sqrt(earth_mu * (2 / rp - 1 / a));
+  EXPECT_NEAR(g.options.flow.speed, vp, 1e-9 * vp);  // Kepler's equation at M = 2 pi: rounding only
+  EXPECT_EQ(g.options.flow.temperature, v.flow.temperature);
+  EXPECT_EQ(g.options.flow.molar_mass, v.flow.molar_mass);
+
+  // The body and its four panels are symmetric about the x-y and x-z planes: a trim at 0, stable
+  // with rear panels behind the centre of mass (docs/aero.md).
+  EXPECT_EQ(g.trim.alpha, 0.0);
+  EXPECT_TRUE(g.trim.stable);
+  EXPECT_EQ(g.coefficients.cma, g.trim.moment_slope);
+  EXPECT_EQ(g.coefficients.cmq, g.trim.pitch_damping);
+  EXPECT_EQ(g.coefficients.cmadot, 0.0);
+  EXPECT_LT(g.coefficients.cma, 0);
+  EXPECT_LT(g.coefficients.cmq, 0);
+
+  // C_ma and C_mq against central differences of C_m in alpha and in q_hat at the same flow.
+  // Steps of 1e-4: the truncation error (h^2 / 6) C_m''' is about 1e-8 of C_ma here, and no
+  // shadow edge crosses a triangle centroid within 1e-4 rad of alpha = 0 (the differences would
+  // jump by a triangle's share, about 1e-3, if one did). Tolerance 1e-6 relative: 100 times the
+  // truncation error, far below a shadow jump or a wrong sign or factor.
+  const PanelAero direct(v.mesh, g.options);
+  const double h = 1e-4;
+  const double fd_alpha = (direct.at(h, 0, false).moment - direct.at(-h, 0, false).moment) / (2 * h);
+  const double fd_rate = (direct.at(0, h, false).moment - direct.at(0, -h, false).moment) / (2 * h);
+  EXPECT_NEAR(g.coefficients.cma, fd_alpha, 1e-6 * std::abs(fd_alpha));
+  EXPECT_NEAR(g.coefficients.cmq, fd_rate, 1e-6 * std::abs(fd_rate));
+
+  // Inertias from the parts, written out: a 3.6 kg solid box 0.34 x 0.1 x 0.1 m at the origin and
+  // four 0.1 kg plates 0.2 x 0.1 m hinged at the rear edges (x = -0.17, on the faces at +-0.05)
+  // and swept back 30 deg from the face: each centroid 0.1 m from its hinge along the panel.
+  const double c30 = std::cos(pi / 6), s30 = std::sin(pi / 6), mp = 0.1, mb = 3.6;
+  const double xp = -0.17 - 0.1 * c30, rp_out = 0.05 + 0.1 * s30;  // plate centroid: x, distance off the axis
+  const double com_x = 4 * mp * xp / (mb + 4 * mp);
+  EXPECT_NEAR(g.mass.center_of_mass.x(), com_x, 1e-15);
+  const double dx = xp - com_x;
+  // About its own centroid a thin plate with edges e_a, e_b has I = m (|e_a|^2 + |e_b|^2) / 12 I
+  // - m (e_a e_a^T + e_b e_b^T) / 12. Plates on the +-z faces: e_a = 0.2 (-c30, 0, +-s30),
+  // e_b = 0.1 e_y; on the +-y faces: e_a = 0.2 (-c30, +-s30, 0), e_b = 0.1 e_z.
+  const double ea2 = 0.04, eb2 = 0.01;
+  const double iyy_z = mp * (ea2 + eb2 - eb2) / 12, iyy_y = mp * (ea2 + eb2 - ea2 * s30 * s30) / 12;
+  const double ixx_z = mp * (ea2 + eb2 - ea2 * c30 * c30) / 12;  // the same on the +-y faces
+  const double box_yy = mb * (0.34 * 0.34 + 0.1 * 0.1) / 12, box_xx = mb * (0.1 * 0.1 + 0.1 * 0.1) / 12;
+  const double J = box_yy + mb * com_x * com_x + 2 * (iyy_z + mp * (dx * dx + rp_out * rp_out)) +
+                   2 * (iyy_y + mp * dx * dx);
+  const double Ixx = box_xx + 4 * (ixx_z + mp * rp_out * rp_out);
+  EXPECT_NEAR(g.vehicle.inertia, J, 1e-14);  // sums of a few terms of 1e-2: rounding only
+  EXPECT_NEAR(g.vehicle.inertia_xx, Ixx, 1e-14);
+  EXPECT_NEAR(g.vehicle.inertia_zz, J, 1e-14);  // the vehicle is symmetric under y <-> z
+  EXPECT_EQ(g.vehicle.reference_area, 0.01);
+  EXPECT_EQ(g.vehicle.reference_length, 0.1);
+  EXPECT_EQ(g.curve.alpha.size(), 361);
+}
+
+TEST(AeroCoupling, CoefficientsAlongTheOrbit) {
+  const GeometryVehicle v = load_vehicle(kExample);
+  CouplingOptions options;
+  options.orbit_samples = 5;
+  const GeometryCoupling g = couple_geometry(v, kOrbit, options);
+  ASSERT_EQ(g.along_orbit.size(), 5u);
+  EXPECT_NEAR(g.along_orbit.front().altitude, 200e3, 1e-6);  // perigee and apogee: rounding of a km-sized radius
+  EXPECT_NEAR(g.along_orbit.back().altitude, 700e3, 1e-6);
+  EXPECT_EQ(g.along_orbit.front().trim.moment_slope, g.coefficients.cma);
+  double previous_speed = 1e300;
+  for (const OrbitAeroSample& s : g.along_orbit) {
+    // Each sample is the panel sum at that point's speed, evaluated directly here.
+    AeroOptions o = g.options;
+    o.flow.speed = kOrbit.state(s.time).speed;
+    EXPECT_EQ(s.flow.speed, o.flow.speed);
+    const AeroPoint p = PanelAero(v.mesh, o).at(s.trim.alpha);
+    EXPECT_EQ(s.trim.alpha, 0.0);  // the symmetric vehicle stays trimmed at 0
+    EXPECT_EQ(s.trim.moment_slope, p.moment_slope);
+    EXPECT_EQ(s.trim.pitch_damping, p.pitch_damping);
+    EXPECT_LT(s.flow.speed, previous_speed);  // slowing from perigee to apogee
+    previous_speed = s.flow.speed;
+  }
+  // Only the speed ratio changes along the orbit (7.6 to 7.2): C_ma moves by well under 1 %.
+  const double change = g.along_orbit.back().trim.moment_slope / g.coefficients.cma - 1;
+  EXPECT_GT(std::abs(change), 0);
+  EXPECT_LT(std::abs(change), 0.01);
+}
+
+TEST(AeroCoupling, GivenInertiasOfTheVehicleFileAreUsed) {
+  const std::string text =
+      "[[box]]\nsize_m = [0.34, 0.1, 0.1]\ndivisions = 4\n"
+      "[rear_panels]\ncount = 4\nlength_m = 0.2\nwidth_m = 0.1\nhinge_angle_deg = 30\ndivisions = 4\n"
+      "[mass]\nmass_kg = 4.0\ncenter_of_mass_m = [0.02, 0.0, 0.0]\ninertia_kg_m2 = [0.01, 0.05, 0.045]\n";
+  const GeometryCoupling g = couple_geometry(parse_vehicle(text, "given.toml"), kOrbit);
+  EXPECT_EQ(g.vehicle.inertia, 0.05);
+  EXPECT_EQ(g.vehicle.inertia_xx, 0.01);
+  EXPECT_EQ(g.vehicle.inertia_zz, 0.045);
+  EXPECT_EQ(g.options.center_of_mass.x(), 0.02);
+}
+
+TEST(AeroCoupling, NoTrimNearTheFlowIsRefused) {
+  // A box flown broadside (long axis along z) with the centre of mass 0.1 m up that axis: the
+  // drag through the box's centre turns it until the long axis lies along the flow, so its
+  // trims are at -90 deg (unstable) and +90 deg (stable) and none near alpha = 0.
+  const std::string text =
+      "[[box]]\nsize_m = [0.1, 0.1, 0.34]\nmass_kg = 1.0\ndivisions = 4\n"
+      "[[point_mass]]\nposition_m = [0.0, 0.0, 0.15]\nmass_kg = 2.0\n";
+  const std::string message = input_error([&] { couple_geometry(parse_vehicle(text, "broadside.toml"), kOrbit); });
+  EXPECT_NE(message.find("broadside.toml: the trim nearest alpha = 0 at perigee is at 90 deg"), std::string::npos)
+      << message;
+}
+
+TEST(AeroCoupling, OptionsAreChecked) {
+  const GeometryVehicle v = load_vehicle(kExample);
+  CouplingOptions o;
+  o.orbit_samples = 1;
+  EXPECT_NE(input_error([&] { couple_geometry(v, kOrbit, o); }).find("got 1"), std::string::npos);
+  o.orbit_samples = 9, o.threads = -1;
+  EXPECT_NE(input_error([&] { couple_geometry(v, kOrbit, o); }).find("threads"), std::string::npos);
+  EXPECT_NE(input_error([] { nearest_trim({}, 0); }).find("no trim"), std::string::npos);
+}
+
+TEST(AeroCouplingConfig, GeometryGoesThroughTheOneModelPath) {
+  const Config c = geometry_config();
+  const ModelSpec m = model_from_config(c);
+  ASSERT_TRUE(m.geometry);
+  const GeometryCoupling g = couple_geometry(load_vehicle(kExample), spec_orbit(m));
+  EXPECT_EQ(m.coefficients.cma, g.coefficients.cma);
+  EXPECT_EQ(m.coefficients.cmq, g.coefficients.cmq);
+  EXPECT_EQ(m.coefficients.cmadot, 0.0);
+  EXPECT_EQ(m.vehicle.inertia, g.vehicle.inertia);
+  EXPECT_EQ(m.vehicle.inertia_xx, g.vehicle.inertia_xx);
+  EXPECT_EQ(m.vehicle.inertia_zz, g.vehicle.inertia_zz);
+  // The chart, and so every path that takes a chart spec, has the same model.
+  const DipteChartSpec chart = chart_spec(c);
+  EXPECT_EQ(chart.model.coefficients.cma, m.coefficients.cma);
+  EXPECT_EQ(chart.model.vehicle.inertia, m.vehicle.inertia);
+  // The default stays the given coefficients, without a geometry record.
+  const ModelSpec plain = model_from_config(Config{});
+  EXPECT_FALSE(plain.geometry);
+  EXPECT_EQ(plain.coefficients.cma, AeroCoefficients{}.cma);
+  // The configuration written back parses to the same model: the keys the geometry supplies
+  // are comments, not values (which would be refused as given).
+  const std::string text = to_toml(c);
+  EXPECT_NE(text.find("# cma: from aero.vehicle"), std::string::npos);
+  const ModelSpec again = model_from_config(parse_config(text, "written.toml"));
+  EXPECT_EQ(again.coefficients.cma, m.coefficients.cma);
+  EXPECT_EQ(again.vehicle.inertia, m.vehicle.inertia);
+}
+
+TEST(AeroCouplingConfig, BadInputNamesTheKeyAndValue) {
+  std::string e = input_error([] { parse_config("[aero]\nmodel = \"wing\"\n", "t.toml"); });
+  EXPECT_NE(e.find("aero.model = 'wing' is not one of coefficients, geometry"), std::string::npos) << e;
+  e = input_error([] { model_from_config(parse_config("[aero]\nmodel = \"geometry\"\n", "t.toml")); });
+  EXPECT_NE(e.find("aero.model = 'geometry' needs aero.vehicle"), std::string::npos) << e;
+  e = input_error([] {
+    model_from_config(parse_config("[aero]\nmodel = \"geometry\"\nvehicle = \"no/such/vehicle.toml\"\n", "t.toml"));
+  });
+  EXPECT_NE(e.find("aero.vehicle = 'no/such/vehicle.toml': cannot open vehicle file"), std::string::npos) << e;
+  e = input_error([] { check_config(geometry_config("[coefficients]\ncma = -3.0\n")); });
+  EXPECT_NE(e.find("coefficients.cma is given (test.toml, line 5)"), std::string::npos) << e;
+  e = input_error([] {
+    Config c = geometry_config();
+    apply_override(c, "vehicle.inertia_kg_m2=0.05");
+    check_config(c);
+  });
+  EXPECT_NE(e.find("vehicle.inertia_kg_m2 is given (override 'vehicle.inertia_kg_m2=0.05')"), std::string::npos) << e;
+  e = input_error([] { check_config(parse_config("[aero]\nvehicle = \"" + kExample + "\"\n", "t.toml")); });
+  EXPECT_NE(e.find("aero.model = 'coefficients' does not use it"), std::string::npos) << e;
+  e = input_error([] { parse_config("[aero]\norbit_samples = 1\n", "t.toml"); });
+  EXPECT_NE(e.find("aero.orbit_samples = 1 is out of range"), std::string::npos) << e;
+}
