@@ -100,7 +100,7 @@ from .floquet import analyze_point, stability_margin
 from .report import Report, Results, analyze, compute, render
 from .pitch import PitchRun, make_model, make_source, run_pitch
 from ._core import MomentCurve, NonlinearPitchHistory
-from .nonlinear import moment_curve, simulate_nonlinear
+from .nonlinear import NonlinearRun, moment_curve, nonlinear_run, simulate_nonlinear
 from .summary import orbit_summary
 
 __all__ = [
@@ -167,6 +167,8 @@ __all__ = [
     "MomentCurve",
     "NonlinearPitchHistory",
     "moment_curve",
+    "NonlinearRun",
+    "nonlinear_run",
     "simulate_nonlinear",
     "PitchModel",
     "PitchRun",

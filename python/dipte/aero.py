@@ -232,19 +232,48 @@ def aero_database(vehicle: AeroVehicle, alpha_deg=None, *, flow: dict | None = N
     # Whole degrees map to radians and back exactly enough that alpha = 0 stays 0 and the
     # ends of -180..180 are pi and -pi to the last bit.
     curve = aero.curve(np.radians(alpha_deg), True, threads)
-    trims = [dict(alpha_deg=math.degrees(t.alpha), cma=t.moment_slope, cmq=t.pitch_damping, stable=t.stable)
-             for t in aero.trims(curve)]
+    trims = [trim_dict(t) for t in aero.trims(curve)]
     seconds = time.perf_counter() - start
-    return AeroDatabase(alpha_deg=alpha_deg, drag=np.asarray(curve.drag), lift=np.asarray(curve.lift),
-                        moment=np.asarray(curve.moment), moment_slope=np.asarray(curve.moment_slope),
-                        pitch_damping=np.asarray(curve.pitch_damping), shadowed=np.asarray(curve.shadowed),
-                        force=np.asarray(curve.force), moment_vector=np.asarray(curve.moment_vector),
-                        trims=trims, inputs=_inputs(vehicle, aero, alpha_deg, threads), seconds=seconds)
+    return _database(curve, alpha_deg, trims, _inputs(vehicle, aero, alpha_deg, threads), seconds)
+
+
+def _database(curve, alpha_deg, trims, inputs, seconds) -> AeroDatabase:
+    """An AeroDatabase of an engine AeroCurve over `alpha_deg` [deg]."""
+    return AeroDatabase(alpha_deg=np.asarray(alpha_deg, dtype=float), drag=np.asarray(curve.drag),
+                        lift=np.asarray(curve.lift), moment=np.asarray(curve.moment),
+                        moment_slope=np.asarray(curve.moment_slope), pitch_damping=np.asarray(curve.pitch_damping),
+                        shadowed=np.asarray(curve.shadowed), force=np.asarray(curve.force),
+                        moment_vector=np.asarray(curve.moment_vector), trims=trims, inputs=inputs, seconds=seconds)
+
+
+def trim_dict(trim) -> dict:
+    """A trim as plain Python: alpha_deg [deg], cma [1/rad], cmq [-], stable."""
+    return dict(alpha_deg=math.degrees(trim.alpha), cma=trim.moment_slope, cmq=trim.pitch_damping,
+                stable=bool(trim.stable))
+
+
+def coupling_database(coupling: _aero.GeometryCoupling) -> AeroDatabase:
+    """The perigee database of a geometry coupling (a ModelSpec's ``geometry`` with
+    aero.model = "geometry", docs/aero.md): the curve the pitch model's C_ma, C_mq and the
+    nonlinear C_m(alpha) come from, with its inputs (the flow at perigee) recorded."""
+    alpha_deg = np.degrees(np.asarray(coupling.curve.alpha))
+    inputs = dict(dipte_version=_core.__version__, source=coupling.source, triangles=int(coupling.triangles),
+                  **_option_inputs(coupling.options, coupling.speed_ratio),
+                  mass_kg=coupling.mass.mass, inertia_kg_m2=np.asarray(coupling.mass.inertia).tolist(),
+                  flow_point="perigee", angles=int(alpha_deg.size), threads=coupling.coupling.threads)
+    return _database(coupling.curve, alpha_deg, [trim_dict(t) for t in coupling.trims], inputs, float("nan"))
+
+
+def along_orbit(coupling: _aero.GeometryCoupling) -> list:
+    """The coefficients at the coupling's points from perigee to apogee, as plain Python:
+    time_s [s from apogee], altitude_km [km], speed_m_s [m/s], speed_ratio [-] and the trim
+    followed from perigee (alpha_deg [deg], cma [1/rad], cmq [-], stable)."""
+    return [dict(time_s=s.time, altitude_km=s.altitude / 1e3, speed_m_s=s.flow.speed, speed_ratio=s.speed_ratio,
+                 **trim_dict(s.trim)) for s in coupling.along_orbit]
 
 
 def _inputs(vehicle: AeroVehicle, aero, alpha_deg: np.ndarray, threads: int) -> dict:
     """Every input of a database, as JSON-ready values."""
-    o = aero.options
     lo, hi = vehicle.mesh.bounds()
     inputs = dict(
         dipte_version=_core.__version__,
@@ -252,21 +281,7 @@ def _inputs(vehicle: AeroVehicle, aero, alpha_deg: np.ndarray, threads: int) -> 
         triangles=len(vehicle.mesh),
         mesh_bounds_m=[list(map(float, lo)), list(map(float, hi))],
         surface_area_m2=vehicle.mesh.area(),
-        reference_area_m2=o.reference_area,
-        reference_length_m=o.reference_length,
-        center_of_mass_m=list(map(float, o.center_of_mass)),
-        speed_m_s=o.flow.speed,
-        temperature_k=o.flow.temperature,
-        molar_mass_kg_mol=o.flow.molar_mass,
-        speed_ratio=aero.speed_ratio,
-        gas_surface_model=o.surface.model,
-        energy_accommodation=o.surface.energy_accommodation,
-        normal_accommodation=o.surface.normal_accommodation,
-        tangential_accommodation=o.surface.tangential_accommodation,
-        wall_temperature_k=o.surface.wall_temperature,
-        incident_temperature="T_i = m V^2 / (3 k_B)",
-        ray_cast_shadows=o.ray_cast_shadows,
-        back_face_flux=o.back_face_flux,
+        **_option_inputs(aero.options, aero.speed_ratio),
         alpha_deg_first=float(alpha_deg[0]),
         alpha_deg_last=float(alpha_deg[-1]),
         angles=int(alpha_deg.size),
@@ -276,3 +291,24 @@ def _inputs(vehicle: AeroVehicle, aero, alpha_deg: np.ndarray, threads: int) -> 
         inputs.update(mass_kg=vehicle.mass.mass, inertia_kg_m2=np.asarray(vehicle.mass.inertia).tolist())
     inputs.update(vehicle.description)
     return inputs
+
+
+def _option_inputs(o, speed_ratio: float) -> dict:
+    """The inputs an AeroOptions holds (reference, centre of mass, flow, surface, shadowing)."""
+    return dict(
+        reference_area_m2=o.reference_area,
+        reference_length_m=o.reference_length,
+        center_of_mass_m=list(map(float, o.center_of_mass)),
+        speed_m_s=o.flow.speed,
+        temperature_k=o.flow.temperature,
+        molar_mass_kg_mol=o.flow.molar_mass,
+        speed_ratio=speed_ratio,
+        gas_surface_model=o.surface.model,
+        energy_accommodation=o.surface.energy_accommodation,
+        normal_accommodation=o.surface.normal_accommodation,
+        tangential_accommodation=o.surface.tangential_accommodation,
+        wall_temperature_k=o.surface.wall_temperature,
+        incident_temperature="T_i = m V^2 / (3 k_B)",
+        ray_cast_shadows=o.ray_cast_shadows,
+        back_face_flux=o.back_face_flux,
+    )

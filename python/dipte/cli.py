@@ -264,7 +264,8 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         written.append(str(chart.save_npz(npz_path)))
     if args.plot:
         from .plots import plot_chart
-        dp = (config.coefficients.cma, config.coefficients.damping_sum) if list(chart.axes)[:2] == ["cma", "damping_sum"] else None
+        c = spec.model.coefficients  # the model's (with aero.model = "geometry", the vehicle's)
+        dp = (c.cma, c.damping_sum) if list(chart.axes)[:2] == ["cma", "damping_sum"] else None
         plot_chart(chart, args.plot, design_point=dp)
         written.append(args.plot)
     if args.json:
@@ -466,15 +467,27 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         runs += [run(other_source, forcing, f"{other_source}, {forcing} forcing"),
                  run(source, other_forcing, f"{source}, {other_forcing} forcing"),
                  run(source, "none", f"{source}, homogeneous")]
+    nonlinear = None
+    if args.nonlinear:
+        from .nonlinear import nonlinear_run
+        nonlinear = nonlinear_run(spec, config.alpha0_deg, config.alpha_rate0_deg_s, config.orbits,
+                                  config.points_per_orbit, options)
     if args.plot_dir:
-        from .plots import plot_phase_plane, plot_pitch_history
+        from .plots import plot_nonlinear_history, plot_phase_plane, plot_pitch_history
         from pathlib import Path
         out = Path(args.plot_dir)
         for p in (out / "pitch_history.png", out / "phase_plane.png"):
             (plot_pitch_history if p.stem == "pitch_history" else plot_phase_plane)(runs, p)
             note(args, f"wrote {p}")
+        if nonlinear is not None:
+            p = out / "nonlinear_pitch.png"
+            plot_nonlinear_history(nonlinear, p, linear=runs[0])
+            note(args, f"wrote {p}")
     if args.json:
-        print(_json([dict(label=r.label, inputs=r.inputs, **r.figures()) for r in runs]))
+        linear = [dict(label=r.label, inputs=r.inputs, **r.figures()) for r in runs]
+        print(_json(linear if nonlinear is None else
+                    {"linear": linear, "nonlinear": dict(label=nonlinear.label, inputs=nonlinear.inputs,
+                                                         **nonlinear.figures())}))
         return 0
     for r in runs:
         f = r.figures()
@@ -486,6 +499,12 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
               f"{f['pointing_limit_deg']:g} deg): {verdict}, margin {f['pointing_margin_deg']:.4f} deg")
         print(f"  CVODE {r.inputs['method']}: {f['cvode_steps']} steps, "
               f"{f['cvode_rhs_evaluations']} right-hand sides")
+    if nonlinear is not None:
+        f = nonlinear.figures()
+        print(f"{nonlinear.label} (kepler forcing, exact gravity gradient): {config.orbits:g} orbits from the same state")
+        print(f"  {nonlinear.describe()}; final alpha (unwrapped) {f['final_alpha_deg']:.4f} deg, last orbit "
+              f"centred at {f['final_centre_deg']:.4f} deg")
+        print(f"  CVODE {nonlinear.inputs['method']}: {f['cvode_steps']} steps")
     return 0
 
 
@@ -556,7 +575,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="CVODE step budget between output times (default 100000)")
     p.add_argument("--compare", action="store_true",
                    help="also run the other source, the other forcing and the homogeneous case")
-    p.add_argument("--plot-dir", metavar="DIR", help="write pitch_history.png and phase_plane.png here")
+    p.add_argument("--nonlinear", action="store_true",
+                   help="also integrate the nonlinear pitch equation (exact gravity gradient, C_m(alpha) from the "
+                        "geometry with aero.model = geometry, else C_ma alpha) and say whether the vehicle librates, "
+                        "tumbles or settles elsewhere (docs/model.md)")
+    p.add_argument("--plot-dir", metavar="DIR",
+                   help="write pitch_history.png and phase_plane.png (and nonlinear_pitch.png) here")
 
     p = add_command(sub, "floquet", _cmd_floquet, "Floquet analysis at one design point (docs/model.md)",
                     "Hill and damped monodromies, class, multipliers and checks at one design point; with "

@@ -5,17 +5,24 @@ a moment curve given in the usual ways into the engine's MomentCurve. Angles in 
 """
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass, field
+
 import numpy as np
 
 from . import _core
+from .pitch import HistoryViews
 
 
 def moment_curve(curve) -> _core.MomentCurve:
-    """A MomentCurve from a MomentCurve, an aerodynamic database (anything with ``alpha_deg``
+    """A MomentCurve from a MomentCurve, a geometry coupling (a ModelSpec's ``geometry``: its
+    perigee curve), an aerodynamic database (anything with ``alpha_deg``
     [deg] and ``moment`` C_m [-], e.g. dipte.aero.aero_database's result) or a pair
     (alpha [rad], C_m [-]). The angles must run from -180 to +180 deg."""
     if isinstance(curve, _core.MomentCurve):
         return curve
+    if isinstance(curve, _core.aero.GeometryCoupling):  # a ModelSpec's geometry: its perigee curve
+        return _core.MomentCurve(curve.curve.alpha, curve.curve.moment)
     if hasattr(curve, "alpha_deg") and hasattr(curve, "moment"):
         alpha = np.radians(np.asarray(curve.alpha_deg, dtype=float))
         return _core.MomentCurve(alpha, np.asarray(curve.moment, dtype=float))
@@ -40,3 +47,58 @@ def simulate_nonlinear(model: _core.PitchModel, alpha0: float, alpha_rate0: floa
     return _core.simulate_nonlinear(model, alpha0, alpha_rate0, orbits,
                                     None if curve is None else moment_curve(curve), points_per_orbit,
                                     options or _core.IntegratorOptions())
+
+
+@dataclass
+class NonlinearRun(HistoryViews):
+    """A nonlinear pitch history of a ModelSpec with the model and inputs that made it
+    (alpha unwrapped: a tumble climbs 2 pi a turn)."""
+
+    history: _core.NonlinearPitchHistory
+    model: _core.PitchModel
+    label: str = ""
+    inputs: dict = field(default_factory=dict)
+
+    def describe(self) -> str:
+        """What the vehicle does, in words (with the figures that say so)."""
+        f = self.figures()
+        if f["motion"] == "tumbles":
+            turns = abs(f["full_turns"])
+            return f"tumbles: {turns} net full turn{'' if turns == 1 else 's'} relative to the flow, max |alpha| " \
+                   f"{f['max_abs_alpha_deg']:.4g} deg"
+        if f["motion"] == "other_attitude":
+            return (f"settles elsewhere: the last orbit is centred at {f['final_centre_deg']:.4g} deg from the flow "
+                    "(the gravity-gradient, radial attitude is at +-90 deg)")
+        return f"librates about the flow: max |alpha| {f['max_abs_alpha_deg']:.4g} deg"
+
+    def figures(self) -> dict:
+        """What the vehicle did, in degrees, for reports and JSON."""
+        h = self.history
+        return {"motion": h.motion, "full_turns": int(h.full_turns),
+                "max_abs_alpha_deg": math.degrees(h.max_abs_alpha),
+                "final_centre_deg": math.degrees(h.final_centre), "final_alpha_deg": float(self.alpha_deg[-1]),
+                "moment_model": h.moment_model, "cvode_steps": int(h.stats.steps)}
+
+    def __repr__(self) -> str:
+        f = self.figures()
+        return (f"NonlinearRun({self.label!r}, {f['motion']}, {f['full_turns']} full turns, max |alpha| "
+                f"{f['max_abs_alpha_deg']:.4g} deg, C_m {f['moment_model']})")
+
+
+def nonlinear_run(spec: _core.ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
+                  orbits: float = 50.0, points_per_orbit: int = 400,
+                  options: _core.IntegratorOptions | None = None) -> NonlinearRun:
+    """The nonlinear pitch motion of `spec` from apogee (alpha0_deg [deg], alpha_rate0_deg_s
+    [deg/s]) over `orbits` periods: its model with the kepler forcing (the equation is written in
+    alpha = psi - phi_v), and C_m(alpha) from its geometry's perigee curve when it has one
+    (aero.model = "geometry"), else C_m = C_ma alpha."""
+    model = _core.make_pitch_model(spec.with_options(forcing="kepler"))
+    options = options or _core.IntegratorOptions()
+    curve = spec.geometry
+    history = simulate_nonlinear(model, math.radians(alpha0_deg), math.radians(alpha_rate0_deg_s), orbits,
+                                 curve, points_per_orbit, options)
+    label = f"nonlinear, C_m {'from the geometry' if curve is not None else '= C_ma alpha'}"
+    inputs = dict(alpha0_deg=alpha0_deg, alpha_rate0_deg_s=alpha_rate0_deg_s, orbits=orbits,
+                  points_per_orbit=points_per_orbit, method=options.method, rtol=options.rtol, atol=options.atol,
+                  source=model.source.name, forcing=model.forcing, moment_model=history.moment_model)
+    return NonlinearRun(history, model, label, inputs)

@@ -36,22 +36,9 @@ def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, co
                             forcing, rate_coupling, gravity_gradient, density_scale)
 
 
-@dataclass
-class PitchRun:
-    """A pitch history with its summary and the model and inputs that made it."""
-
-    history: _core.PitchHistory
-    summary: _core.PitchSummary
-    model: _core.PitchModel
-    label: str = ""
-    inputs: dict = field(default_factory=dict)
-
-    def __repr__(self) -> str:
-        f = self.figures()
-        label = f"{self.label!r}, " if self.label else ""
-        return (f"PitchRun({label}{self.orbits[-1]:g} orbits, final alpha {f['final_alpha_deg']:.4g} deg, max |alpha| "
-                f"{f['steady_max_abs_alpha_deg']:.4g} deg over the last orbits, pointing "
-                f"{'met' if f['pointing_met'] else 'NOT met'}, {f['cvode_steps']} CVODE steps)")
+class HistoryViews:
+    """The views of a run's `history` (time [s], alpha [rad], alpha_rate [rad/s]) over its
+    `model`'s period, shared by the linear and the nonlinear runs."""
 
     @property
     def time(self) -> np.ndarray:
@@ -75,6 +62,24 @@ class PitchRun:
     def orbits(self) -> np.ndarray:
         """time in orbits (t / T)"""
         return self.history.time / self.model.period
+
+
+@dataclass
+class PitchRun(HistoryViews):
+    """A pitch history with its summary and the model and inputs that made it."""
+
+    history: _core.PitchHistory
+    summary: _core.PitchSummary
+    model: _core.PitchModel
+    label: str = ""
+    inputs: dict = field(default_factory=dict)
+
+    def __repr__(self) -> str:
+        f = self.figures()
+        label = f"{self.label!r}, " if self.label else ""
+        return (f"PitchRun({label}{self.orbits[-1]:g} orbits, final alpha {f['final_alpha_deg']:.4g} deg, max |alpha| "
+                f"{f['steady_max_abs_alpha_deg']:.4g} deg over the last orbits, pointing "
+                f"{'met' if f['pointing_met'] else 'NOT met'}, {f['cvode_steps']} CVODE steps)")
 
     def figures(self) -> dict:
         """The derived figures in degrees, for reports and JSON."""

@@ -395,3 +395,34 @@ def plot_panel_pressure(panel_aero, alpha_deg: float, path=None) -> Figure:
     fig.colorbar(mappable, ax=ax, shrink=0.7, label="pressure coefficient C_p [-] (grey: shadowed)")
     ax.set_title(f"Panel pressure at alpha = {alpha_deg:g} deg (red: the wind)", fontsize=9)
     return _finish(fig, path)
+
+
+def plot_nonlinear_history(nonlinear, path=None, *, linear=None, ax=None) -> Figure:
+    """The nonlinear pitch history's angle of attack [deg] (unwrapped: a tumble climbs by 360
+    deg a turn) against time [orbits], with the linear model's history from the same state
+    beside it (a PitchRun, optional): what the vehicle does against what the small-angle
+    equation says (ax: two Axes, the whole run and the linear model's +-small-angle range)."""
+    fig, axes = _axes(ax, "plot_nonlinear_history", (2, 1), figsize=(10, 6.5), sharex=True)
+    top, bottom = axes[0, 0], axes[1, 0]
+    f = nonlinear.figures()
+    for a in (top, bottom):
+        a.plot(nonlinear.orbits, nonlinear.alpha_deg, lw=0.8, color="C3", label=nonlinear.label)
+        if linear is not None:
+            a.plot(linear.orbits, linear.alpha_deg, lw=0.7, color="C0", alpha=0.8,
+                   label=f"linear ({linear.label})" if linear.label else "linear")
+        a.grid(True, alpha=0.3)
+        a.set_ylabel("angle of attack alpha [deg]")
+    low, high = np.min(nonlinear.alpha_deg), np.max(nonlinear.alpha_deg)
+    pad = 0.05 * max(high - low, 40.0)
+    top.set_ylim(min(low, -20.0) - pad, max(high, 20.0) + pad)  # the linear history can run to 1e6 deg: clipped
+    for turn in np.arange(np.ceil((low - 180) / 360), np.floor((high - 180) / 360) + 1):
+        top.axhline(180 + 360 * turn, color="k", ls=":", lw=0.6)  # +-180 deg: a pass through the wind's tail
+    top.set_title(f"Nonlinear pitch: {f['motion'].replace('_', ' ')}, {f['full_turns']} full turns, max |alpha| "
+                  f"{f['max_abs_alpha_deg']:.4g} deg, C_m {f['moment_model'].replace('_', ' ')} (dotted: +-180 deg; "
+                  "the linear history clipped to this range)",
+                  fontsize=9)
+    top.legend(fontsize=8)
+    bottom.set_ylim(-20, 20)
+    bottom.set_title("The same within +-20 deg (the linear equation holds to about 10 deg)", fontsize=9)
+    bottom.set_xlabel("time since apogee [orbits]")
+    return _finish(fig, path)

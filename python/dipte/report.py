@@ -65,6 +65,9 @@ class Results:
     #: The configuration's profile file as an absolute path (None for an embedded profile):
     #: render copies it beside inputs.toml.
     profile_file: str = None
+    #: The vehicle file of aero.model = "geometry" as an absolute path (None without one):
+    #: render copies it beside inputs.toml too.
+    vehicle_file: str = None
 
     def __repr__(self) -> str:
         return f"Results({_headline(self.numbers)}; {len(self.figures)} figures to draw)"
@@ -111,13 +114,11 @@ class _Stages:
             print(f"[{self.n}/{self.total}] {what} ({time.perf_counter() - self.start:.1f} s)", file=sys.stderr)
 
 
-def _chart(config, axes, quiet, label, model=None):
-    """A chart of the configured model (every chart input from config, or `model`, a
-    ModelSpec) over other axes."""
-    spec = _core.chart_spec(config)
+def _chart(config, axes, quiet, label, model):
+    """A chart of `model` (a ModelSpec: the configured one, made once, so that a geometry is
+    not evaluated again per chart) over other axes, with the configuration's [sweep] options."""
+    spec = _core.chart_spec(config, model)
     spec.axes = axes
-    if model is not None:
-        spec.model = model
     return run_sweep(_core.sweep_dipte, spec, label, quiet)
 
 
@@ -198,16 +199,20 @@ def _lock_folder(outdir: Path):
 def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     """The analysis: every number of the report and the data of every figure, nothing written."""
     stage = _Stages(quiet, 9)
+    # The one model: every point, chart, margin and pitch run below is built from `spec` (with
+    # aero.model = "geometry" its vehicle and coefficients come from the vehicle file).
+    spec = _core.model_from_config(config)
     R: dict = {"meta": {"dipte_version": _core.__version__, "quick": quick,
                         "fast_path_isa": _core.fast_path_isa()},
-               "design_point": {"cma": q(config.coefficients.cma, "-"),
-                                "damping_sum": q(config.coefficients.damping_sum, "-", "w = C_mq + C_madot"),
-                                "inertia": q(config.vehicle.inertia, "kg m^2"),
-                                "reference_area": q(config.vehicle.reference_area, "m^2"),
-                                "reference_length": q(config.vehicle.reference_length, "m")}}
+               "design_point": {"cma": q(spec.coefficients.cma, "-"),
+                                "damping_sum": q(spec.coefficients.damping_sum, "-", "w = C_mq + C_madot"),
+                                "inertia": q(spec.vehicle.inertia, "kg m^2"),
+                                "reference_area": q(spec.vehicle.reference_area, "m^2"),
+                                "reference_length": q(spec.vehicle.reference_length, "m"),
+                                "aero_model": config.aero_model}}
     figs: dict = {}
-    # The one model: every point, chart, margin and pitch run below is built from `spec`.
-    spec = _core.model_from_config(config)
+    if spec.geometry is not None:
+        R["geometry"], figs["aero_curve"] = _geometry_results(spec.geometry)
     physical = spec.with_options(forcing="none")                          # Floquet: homogeneous
     aero_only = spec.with_options(forcing="none", gravity_gradient=False)  # the paper's model
     orbit = _core.spec_orbit(spec)
@@ -302,6 +307,8 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     figs["pitch_sources"] = _figure("plot_pitch_history", [runs["exact_kepler"], runs["fit_kepler"]])
     figs["pitch_forcing"] = _figure("plot_pitch_history", [runs["exact_kepler"], runs["exact_paper"], runs["exact_none"]])
     figs["phase_plane"] = _figure("plot_phase_plane", [runs["exact_kepler"], runs["exact_none"]])
+    # Beside them, what the vehicle does beyond small angles (same stage: CVODE again).
+    R["nonlinear"], figs["nonlinear_pitch"] = _nonlinear_results(spec, config, runs, orbits, options)
 
     # 5. Floquet at the design point, and margins by root finding.
     stage("Floquet analysis and stability margins")
@@ -375,17 +382,18 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     # The configured axes, as configured (quick: at most n values each).
     configured = [_core.SweepAxis(a.name, list(_axis(a, min(a.num, n) if quick else a.num).values))
                   for a in config.axes]
-    chart_w = _chart(config, configured, quiet, "chart (configured axes)")
+    chart_w = _chart(config, configured, quiet, "chart (configured axes)", model=spec)
     ax_cma = next((a for a in config.axes if a.name == "cma"), None)
     cma_axis = _core.linear_axis("cma", ax_cma.start, ax_cma.stop, n) if ax_cma else _core.linear_axis("cma", -10, 0, n)
-    chart_J = _chart(config, [cma_axis, _core.log_axis("inertia", 0.25 * J0, 4 * J0, n)], quiet, "chart C_ma x J")
+    chart_J = _chart(config, [cma_axis, _core.log_axis("inertia", 0.25 * J0, 4 * J0, n)], quiet, "chart C_ma x J",
+                     model=spec)
     # Where aerodynamic stiffness beats the gravity gradient: C_ma over a wide range against
     # the apogee altitude and against sigma.
     wide = _core.linear_axis("cma", -100.0 * max(1.0, abs(cma0)) / 2, 0.0, n)
     top = profile.max_altitude / 1e3  # [m] -> [km]
     chart_ap = _chart(config, [wide, _core.linear_axis("apogee_km", spec.perigee_km, min(top, spec.perigee_km + 1000.0), n)],
-                      quiet, "chart C_ma x apogee")
-    chart_sg = _chart(config, [wide, _core.linear_axis("sigma", -1.0, 1.0, n)], quiet, "chart C_ma x sigma")
+                      quiet, "chart C_ma x apogee", model=spec)
+    chart_sg = _chart(config, [wide, _core.linear_axis("sigma", -1.0, 1.0, n)], quiet, "chart C_ma x sigma", model=spec)
     names = [a.name for a in configured]
     if len(configured) == 2:
         point = tuple(spec.get(nm) for nm in names)
@@ -421,9 +429,9 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     stage("sensitivity")
     m = 31 if quick else 121
     sens_J = _chart(config, [_core.SweepAxis("cma", [cma0]), _core.linear_axis("inertia", 0.7 * J0, 1.3 * J0, m)],
-                    True, "J")
+                    True, "J", model=spec)
     sens_s = _chart(config, [_core.SweepAxis("cma", [cma0]), _core.log_axis("density_scale", 0.5, 2.0, m)],
-                    True, "scale")
+                    True, "scale", model=spec)
     solar = {}
     for name in ("low", "mean", "high"):
         p = _core.DensityProfile.embedded(name, profile.interpolation)
@@ -455,7 +463,142 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
 
     stage("results complete")
     custom = config.profile not in _core.DensityProfile.embedded_names()
-    return Results(R, figs, config, quick, os.path.abspath(config.profile) if custom else None)
+    return Results(R, figs, config, quick, os.path.abspath(config.profile) if custom else None,
+                   os.path.abspath(config.aero_vehicle) if spec.geometry is not None else None)
+
+
+def _geometry_results(g) -> tuple:
+    """The vehicle's coefficients from its geometry (aero.model = "geometry", docs/aero.md):
+    results.json's "geometry" entry and the perigee C_m(alpha) figure."""
+    from .aero import along_orbit, coupling_database
+    o, v = g.options, g.vehicle
+    inertia = np.asarray(g.mass.inertia)
+    samples, db = along_orbit(g), coupling_database(g)
+    cma0, cmq0 = g.coefficients.cma, g.coefficients.cmq
+    out = {
+        "vehicle_file": g.source, "triangles": q(int(g.triangles), "triangles"),
+        "flow_point": "perigee",
+        "perigee_speed": q(o.flow.speed, "m/s", "the orbit's speed at perigee (vis-viva)"),
+        "temperature": q(o.flow.temperature, "K", "the vehicle file's [flow]: the density profiles carry none"),
+        "molar_mass": q(o.flow.molar_mass, "kg/mol", "the vehicle file's [flow]"),
+        "speed_ratio": q(g.speed_ratio, "-", "s = V / sqrt(2 R T / M) at perigee"),
+        "gas_surface_model": o.surface.model,
+        "energy_accommodation": q(o.surface.energy_accommodation, "-"),
+        "wall_temperature": q(o.surface.wall_temperature, "K"),
+        "ray_cast_shadows": bool(o.ray_cast_shadows), "back_face_flux": bool(o.back_face_flux),
+        "cma": q(cma0, "1/rad", "dC_m/dalpha at the trim, at perigee"),
+        "cmq": q(cmq0, "-", "dC_m/dq_hat, q_hat = omega_y l / (2 V), at the trim"),
+        "cmadot": q(g.coefficients.cmadot, "-", "0: free-molecular flow keeps no memory"),
+        "damping_sum": q(g.coefficients.damping_sum, "-", "w = C_mq + C_madot"),
+        "trim_alpha": q(math.degrees(g.trim.alpha), "deg", "the trim nearest alpha = 0, the linear model's"),
+        "trim_stable": bool(g.trim.stable),
+        "trims": [{"alpha": q(t["alpha_deg"], "deg"), "cma": q(t["cma"], "1/rad"), "cmq": q(t["cmq"], "-"),
+                   "stable": t["stable"]} for t in db.trims],
+        "reference_area": q(v.reference_area, "m^2"), "reference_length": q(v.reference_length, "m"),
+        "mass": q(g.mass.mass, "kg"),
+        "center_of_mass": [q(float(x), "m") for x in np.asarray(g.mass.center_of_mass)],
+        "inertia": q(v.inertia, "kg m^2", "J = I_yy of the mass model"),
+        "inertia_xx": q(v.inertia_xx, "kg m^2"), "inertia_zz": q(v.inertia_zz, "kg m^2"),
+        "sigma": q(v.sigma, "-", "(I_zz - I_xx) / J"),
+        "products_of_inertia": [q(float(inertia[i, j]), "kg m^2", n) for i, j, n in
+                                ((0, 1, "I_xy"), (0, 2, "I_xz"), (1, 2, "I_yz"))],
+        "along_orbit": [{"altitude": q(r["altitude_km"], "km"), "time": q(r["time_s"], "s", "from apogee"),
+                         "speed": q(r["speed_m_s"], "m/s"), "speed_ratio": q(r["speed_ratio"], "-"),
+                         "trim_alpha": q(r["alpha_deg"], "deg"), "cma": q(r["cma"], "1/rad"),
+                         "cmq": q(r["cmq"], "-")} for r in samples],
+        "cma_variation": q(max(abs(r["cma"] / cma0 - 1) for r in samples) if cma0 else None, "-",
+                           "largest relative change of C_ma from its perigee value along the orbit"),
+        "cmq_variation": q(max(abs(r["cmq"] / cmq0 - 1) for r in samples) if cmq0 else None, "-",
+                           "largest relative change of C_mq from its perigee value along the orbit"),
+    }
+    figure = _figure("plot_aero_curve", db,
+                     title=f"{Path(g.source).name} at perigee: s = {g.speed_ratio:.3f}, {o.surface.model}; "
+                           f"C_ma = {cma0:.5g} /rad at alpha = {math.degrees(g.trim.alpha):.3g} deg "
+                           "(dots: trims, filled = stable)")
+    return out, figure
+
+
+def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
+    """The nonlinear pitch motion (docs/model.md, "Beyond small angles") from the configured
+    initial state beside the linear history of the kepler forcing: results.json's "nonlinear"
+    entry and its figure."""
+    from .nonlinear import nonlinear_run
+    run = nonlinear_run(spec.with_options(source="exact"), config.alpha0_deg, config.alpha_rate0_deg_s, orbits,
+                        config.points_per_orbit, options)
+    linear = runs["exact_kepler"] if config.forcing == "kepler" else run_pitch(
+        _core.make_pitch_model(spec.with_options(source="exact", forcing="kepler")), config.alpha0_deg,
+        config.alpha_rate0_deg_s, orbits, config.points_per_orbit, options, config.full_cone_deg,
+        label="exact, kepler forcing")
+    f = run.figures()
+    out = {
+        "label": run.label, "motion": f["motion"], "summary": run.describe(),
+        "moment_model": f["moment_model"],
+        "full_turns": q(f["full_turns"], "turns", "net full turns relative to the flow (signed)"),
+        "max_abs_alpha": q(f["max_abs_alpha_deg"], "deg"),
+        "final_alpha": q(f["final_alpha_deg"], "deg", "unwrapped"),
+        "final_centre": q(f["final_centre_deg"], "deg", "centre of alpha's range over the last orbit"),
+        "orbits": q(orbits, "orbits"), "cvode_steps": q(f["cvode_steps"], "steps"),
+        "linear_label": linear.label,
+        "linear_max_abs_alpha": q(float(np.max(np.abs(linear.alpha_deg))), "deg",
+                                  "the linear model from the same state"),
+    }
+    return out, Figure("plot_nonlinear_history", (run,), (), {"linear": linear})
+
+
+def _geometry_html(R: dict, figs: dict) -> str:
+    """The section on the vehicle's geometry-derived coefficients (aero.model = "geometry")."""
+    e, g, f = html.escape, R["geometry"], R["floquet"]
+    com = ", ".join(f"{c['value']:.6g}" for c in g["center_of_mass"])
+    rows = [("C_ma (dC_m/dalpha at the trim)", _fmt(g["cma"])), ("C_mq", _fmt(g["cmq"])),
+            ("C_madot", _fmt(g["cmadot"]) + " (free-molecular)"), ("w = C_mq + C_madot", _fmt(g["damping_sum"])),
+            ("trim angle", f"{_fmt(g['trim_alpha'])}, {'stable' if g['trim_stable'] else 'unstable'}"),
+            ("J = I_yy", _fmt(g["inertia"])), ("I_xx", _fmt(g["inertia_xx"])), ("I_zz", _fmt(g["inertia_zz"])),
+            ("sigma = (I_zz - I_xx) / J", _fmt(g["sigma"])), ("mass", _fmt(g["mass"])),
+            ("centre of mass", f"({com}) m"),
+            ("products of inertia I_xy, I_xz, I_yz", ", ".join(_fmt(x) for x in g["products_of_inertia"])),
+            ("S, l", f"{_fmt(g['reference_area'])}, {_fmt(g['reference_length'])}"),
+            ("flow at perigee", f"V = {_fmt(g['perigee_speed'])}, T = {_fmt(g['temperature'])}, "
+                                f"M = {_fmt(g['molar_mass'])}, s = {_fmt(g['speed_ratio'])}"),
+            ("surface", f"{e(g['gas_surface_model'])}, alpha_E = {_fmt(g['energy_accommodation'])}, "
+                        f"T_w = {_fmt(g['wall_temperature'])}"),
+            ("mesh", f"{_fmt(g['triangles'])}; shadows {'ray cast' if g['ray_cast_shadows'] else 'off'}")]
+    trims = [(_fmt(t["alpha"]), _fmt(t["cma"]), _fmt(t["cmq"]), "stable" if t["stable"] else "unstable")
+             for t in g["trims"]]
+    orbit = [(_fmt(r["altitude"]), _fmt(r["speed"]), _fmt(r["speed_ratio"]), _fmt(r["trim_alpha"]), _fmt(r["cma"]),
+              _fmt(r["cmq"])) for r in g["along_orbit"]]
+    return f"""<section id="geometry"><h2>The vehicle from its geometry</h2>
+<p>aero.model = "geometry": C_ma, C_mq (C_madot = 0), S, l and the inertias come from the vehicle file
+{e(g['vehicle_file'])} (free-molecular panel method, docs/aero.md) at the perigee flow, and every result of
+this report (Floquet, margins, charts, pitch histories) uses them.</p>
+{_table(rows, ['quantity', 'value'])}
+<h3>Trims at perigee</h3>{_table(trims, ['alpha', 'C_ma', 'C_mq', 'stability'])}
+<h3>Along the orbit</h3>
+<p>The coefficients at points from perigee to apogee: only the speed (the speed ratio) changes, T and M are the
+vehicle file's. Largest change from perigee: C_ma {_fmt(g['cma_variation'])}, C_mq {_fmt(g['cmq_variation'])}
+(relative); the model uses the perigee values, where the aerodynamic moments are largest.</p>
+{_table(orbit, ['altitude', 'V', 's', 'trim', 'C_ma', 'C_mq'])}
+<h3>Linear verdict</h3>
+<p>Hill class <b>{e(f['hill_class'])}</b>, phi = {_fmt(f['phi'])}, max |lambda_D| = {_fmt(f['damped_spectral_radius'])}
+({'asymptotically stable' if f['asymptotically_stable'] else 'not asymptotically stable'}). Verdict:
+{e(R['sensitivity']['verdict'])}. Beyond small angles: the vehicle {e(R['nonlinear']['summary'])}
+(see "Beyond small angles").</p>
+{_img(figs['aero_curve'], 'C_m, C_D and C_L of the vehicle at perigee')}</section>"""
+
+
+def _nonlinear_html(R: dict, figs: dict) -> str:
+    """The section on the nonlinear pitch motion beside the linear history."""
+    e, n = html.escape, R["nonlinear"]
+    rows = [("motion", e(n["summary"])), ("full turns", _fmt(n["full_turns"])),
+            ("max |alpha|, nonlinear", _fmt(n["max_abs_alpha"])),
+            (f"max |alpha|, linear ({e(n['linear_label'])})", _fmt(n["linear_max_abs_alpha"])),
+            ("final alpha (unwrapped)", _fmt(n["final_alpha"])), ("last orbit centred at", _fmt(n["final_centre"])),
+            ("C_m", "from the geometry's perigee curve" if n["moment_model"] == "curve" else "C_ma alpha (small angle)"),
+            ("orbits, CVODE steps", f"{_fmt(n['orbits'])}, {_fmt(n['cvode_steps'])}")]
+    return f"""<section id="nonlinear"><h2>Beyond small angles: the nonlinear pitch motion</h2>
+<p>J psi'' = q S l C_m(alpha) + damping + the exact gravity-gradient moment (docs/model.md), from the same initial
+state as the linear histories: what the vehicle does when the linear equation's alpha leaves its reach.</p>
+{_table(rows, ['quantity', 'value'])}
+{_img(figs['nonlinear_pitch'], 'Nonlinear pitch history beside the linear one')}</section>"""
 
 
 def render(results: Results, out, inputs_folder=None) -> Report:
@@ -487,6 +630,11 @@ def _inputs_toml(results: Results, out: Path, folder: Path) -> str:
         shutil.copyfile(results.profile_file, out / copy)
         config = config.override(f"atmosphere.profile={json.dumps(str(folder / copy))}")
         notes.append(f"# atmosphere.profile: a copy of {results.profile_file}, made by this run.")
+    if results.vehicle_file:
+        copy = f"vehicle-{Path(results.vehicle_file).name}"
+        shutil.copyfile(results.vehicle_file, out / copy)
+        config = config.override(f"aero.vehicle={json.dumps(str(folder / copy))}")
+        notes.append(f"# aero.vehicle: a copy of {results.vehicle_file}, made by this run.")
     command = f"dipte analyze{' --quick' if results.quick else ''} {folder / 'inputs.toml'}"
     quick = " (made with --quick: reduced resolution)" if results.quick else ""
     return "\n".join([f"# The exact inputs of this run{quick}.", f"# `{command}` reproduces it.", *notes, ""]) \
@@ -670,6 +818,8 @@ steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_f
 {_fmt(f['aerodynamics_only']['damped_spectral_radius'])}. Least |C_ma| giving Hill stability at this orbit:
 {_fmt(f['cma_for_hill_stability'])}.</li>
 <li>Verdict ({e(f['model'])}): {e(verdict)}</li></ul></section>""")
+    if "geometry" in R:
+        sections.append(_geometry_html(R, figs))
     orbit_rows = [(e(k.replace("_", " ")), _fmt(v)) for k, v in o.items()]
     prov = "<br>".join(e(x) for x in R["atmosphere"]["provenance"] if x)
     sections.append(f"""<section id="orbit"><h2>Orbit and atmosphere</h2>{_table(orbit_rows, ['quantity', 'value'])}
@@ -699,6 +849,7 @@ fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</
 {_img(figs['pitch_sources'], 'Pitch history: exact against fit coefficient source')}
 {_img(figs['pitch_forcing'], 'Pitch history: kepler against paper forcing and the homogeneous case')}
 {_img(figs['phase_plane'], 'Phase plane')}</section>""")
+    sections.append(_nonlinear_html(R, figs))
     fl_rows = [(e(k.replace("_", " ")), _fmt(v)) for k, v in f.items() if isinstance(v, dict) and "unit" in v]
     mg_rows = [(e(k), _fmt(v["below"]), _fmt(v["above"]), _fmt(v["distance"]), _fmt(v["phi_at_below"]),
                 _fmt(v["phi_at_above"])) for k, v in mg.items()]

@@ -1,0 +1,165 @@
+"""aero.model = "geometry" (docs/aero.md, "Coupling into the pitch model"): `dipte analyze` on the
+shipped 3U vehicle end to end, the coefficients against the aero API computed independently at
+the same flow, the inertias against the mass model, the C++ and Python names, the nonlinear
+motion on the command line, and bad input."""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import dipte
+from dipte import _core, aero, cli
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE = ROOT / "data" / "vehicle_3u_rear_panels.toml"
+GEOMETRY = ["--set", "aero.model=geometry", "--set", f"aero.vehicle={json.dumps(str(EXAMPLE))}"]
+
+
+def geometry_config(**overrides):
+    config = dipte.Config().override("aero.model=geometry").override(f"aero.vehicle={json.dumps(str(EXAMPLE))}")
+    for key, value in overrides.items():
+        config = config.override(f"{key}={value}")
+    return config
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return dipte.model_from_config(geometry_config())
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    """`dipte analyze --quick` with the geometry, through the command line (one run: ~10 s)."""
+    out = tmp_path_factory.mktemp("geometry") / "report"
+    assert cli.main(["analyze", "--quick", "--quiet", "-o", str(out), *GEOMETRY]) == 0
+    return out, json.loads((out / "results.json").read_text())
+
+
+def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report, spec):
+    out, R = report
+    g = R["geometry"]
+    # The report's design point is the geometry's, and so is every number built from it.
+    assert R["design_point"]["aero_model"] == "geometry"
+    assert R["design_point"]["cma"]["value"] == spec.coefficients.cma == g["cma"]["value"]
+    assert R["design_point"]["damping_sum"]["value"] == spec.coefficients.damping_sum == g["damping_sum"]["value"]
+    assert R["design_point"]["inertia"]["value"] == spec.vehicle.inertia == g["inertia"]["value"]
+    assert g["cmadot"]["value"] == 0.0 and g["trim_alpha"]["value"] == 0.0 and g["trim_stable"] is True
+    fast = dipte.analyze_point(dipte.make_pitch_model(spec.with_options(forcing="none")))
+    assert R["floquet"]["phi"]["value"] == fast.phi  # the Floquet result is the geometry model's
+    assert R["floquet"]["hill_class"] == fast.hill.classification
+    # The nonlinear motion is the engine's on the geometry's C_m(alpha), from the configured state.
+    run = dipte.nonlinear_run(spec, 2.0, 0.0, 5.0, 400)
+    n = R["nonlinear"]
+    assert n["moment_model"] == "curve" and n["motion"] == run.history.motion
+    assert n["full_turns"]["value"] == run.history.full_turns
+    assert n["max_abs_alpha"]["value"] == pytest.approx(math.degrees(run.history.max_abs_alpha), rel=1e-15)
+    assert n["summary"] == run.describe()
+    # The variation along the orbit: perigee first, apogee last, each C_ma the engine's there.
+    samples = g["along_orbit"]
+    assert len(samples) == 9 and samples[0]["cma"]["value"] == g["cma"]["value"]
+    assert samples[0]["altitude"]["value"] == pytest.approx(200, abs=1e-9)
+    assert samples[-1]["altitude"]["value"] == pytest.approx(700, abs=1e-9)
+    assert 0 < g["cma_variation"]["value"] < 0.01
+    page = (out / "report.html").read_text()
+    for part in ('id="geometry"', 'id="nonlinear"', "Trims at perigee", "Along the orbit", "Linear verdict",
+                 run.describe()):
+        assert part in page, part
+    assert (out / "aero_curve.png").stat().st_size > 0 and (out / "nonlinear_pitch.png").stat().st_size > 0
+    # inputs.toml reproduces the model from a copy of the vehicle file.
+    inputs = dipte.load_config(str(out / "inputs.toml"))
+    assert Path(inputs.aero_vehicle) == (out / "vehicle-vehicle_3u_rear_panels.toml").resolve()
+    again = dipte.model_from_config(inputs)
+    assert again.coefficients.cma == spec.coefficients.cma and again.vehicle.inertia == spec.vehicle.inertia
+
+
+def test_cma_and_cmq_equal_the_aero_api_at_the_same_flow(spec):
+    """The aero API's database (the `dipte aero` path) at the perigee speed from vis-viva,
+    written out here, gives the coefficients the model took."""
+    mu, R = dipte.earth_mu, dipte.earth_radius
+    rp, ra = R + 200e3, R + 700e3
+    vp = math.sqrt(mu * (2 / rp - 1 / (0.5 * (ra + rp))))
+    db = aero.aero_database(aero.load_vehicle(EXAMPLE), flow=dict(speed=vp))
+    # Kepler's state at perigee and vis-viva agree to rounding (1e-16 relative in V); C_ma moves
+    # with V by about 1e-3 per 1 %: 1e-12 relative leaves room for nothing else.
+    assert spec.coefficients.cma == pytest.approx(db.cma, rel=1e-12)
+    assert spec.coefficients.cmq == pytest.approx(db.cmq, rel=1e-12)
+    apogee = spec.geometry.along_orbit[-1]
+    va = math.sqrt(mu * (2 / ra - 1 / (0.5 * (ra + rp))))
+    db_a = aero.aero_database(aero.load_vehicle(EXAMPLE), alpha_deg=[-1.0, 0.0, 1.0], flow=dict(speed=va))
+    assert apogee.trim.moment_slope == pytest.approx(db_a.cma, rel=1e-12)
+    # The Python layer's reading of the same curve: the same trims and the same C_ma.
+    same = aero.coupling_database(spec.geometry)
+    assert same.cma == spec.coefficients.cma and same.trims == db.trims
+    np.testing.assert_allclose(same.moment, db.moment, rtol=0, atol=1e-12 * np.abs(db.moment).max())
+
+
+def test_inertias_equal_the_mass_model(spec):
+    v = aero.load_vehicle(EXAMPLE).pitch_vehicle()
+    assert (spec.vehicle.inertia, spec.vehicle.inertia_xx, spec.vehicle.inertia_zz) == \
+        (v.inertia, v.inertia_xx, v.inertia_zz)
+    mass = spec.geometry.mass
+    assert spec.vehicle.inertia == np.asarray(mass.inertia)[1, 1] and mass.mass == pytest.approx(4.0, rel=1e-15)
+    assert (spec.vehicle.reference_area, spec.vehicle.reference_length) == (0.01, 0.1)
+
+
+def test_the_cpp_and_python_layers_use_the_same_names():
+    keys = dict(dipte.config_keys())
+    config = geometry_config()
+    for key in ("aero.model", "aero.vehicle", "aero.ray_cast_shadows", "aero.back_face_flux", "aero.orbit_samples"):
+        assert key in keys
+        assert hasattr(config, key.replace(".", "_")), key
+    # The keys the geometry supplies are the registry's [vehicle] and [coefficients] keys.
+    registry = sorted(p.config_key for p in dipte.parameters() if p.config_key.split(".")[0] in ("vehicle", "coefficients"))
+    assert sorted(_core.geometry_keys()) == registry
+    g = dipte.model_from_config(config).geometry
+    assert isinstance(g, _core.aero.GeometryCoupling) and g.coupling.orbit_samples == config.aero_orbit_samples
+    assert dipte.model_from_config(dipte.Config()).geometry is None
+
+
+def test_nonlinear_run_is_the_engine_on_the_geometry_curve(spec):
+    run = dipte.nonlinear_run(spec, 2.0, 0.0, 1.0, 200)
+    model = dipte.make_pitch_model(spec.with_options(forcing="kepler"))
+    curve = _core.MomentCurve(spec.geometry.curve.alpha, spec.geometry.curve.moment)
+    direct = _core.simulate_nonlinear(model, math.radians(2.0), 0.0, 1.0, curve, 200, dipte.IntegratorOptions())
+    np.testing.assert_array_equal(run.history.alpha, direct.alpha)  # the same bits
+    assert run.history.moment_model == "curve"
+    assert dipte.nonlinear_run(dipte.model_from_config(dipte.Config()), 2.0, 0.0, 0.2, 50).history.moment_model \
+        == "small_angle"
+
+
+def test_simulate_nonlinear_on_the_command_line(capsys, tmp_path, spec):
+    assert cli.main(["simulate", "--nonlinear", "--orbits", "1", "--points-per-orbit", "200", "--json", *GEOMETRY]) == 0
+    out = json.loads(capsys.readouterr().out)
+    run = dipte.nonlinear_run(spec, 2.0, 0.0, 1.0, 200)
+    assert out["nonlinear"]["motion"] == run.history.motion and out["nonlinear"]["moment_model"] == "curve"
+    assert out["nonlinear"]["max_abs_alpha_deg"] == math.degrees(run.history.max_abs_alpha)
+    assert out["linear"][0]["label"] == "exact, kepler forcing"
+    assert cli.main(["simulate", "--nonlinear", "--orbits", "0.5", "--quiet", "--plot-dir", str(tmp_path)]) == 0
+    text = capsys.readouterr().out
+    assert "nonlinear, C_m = C_ma alpha" in text and (tmp_path / "nonlinear_pitch.png").exists()
+
+
+@pytest.mark.parametrize("argv, expected", [
+    (["--set", "aero.model=wing"], "aero.model = 'wing' is not one of coefficients, geometry"),
+    (["--set", "aero.model=geometry"], "aero.model = 'geometry' needs aero.vehicle"),
+    (["--set", "aero.model=geometry", "--set", "aero.vehicle=missing.toml"],
+     "aero.vehicle = 'missing.toml': cannot open vehicle file 'missing.toml'"),
+    ([*GEOMETRY, "--cma", "-3"], "coefficients.cma is given (override 'coefficients.cma=-3.0')"),
+    ([*GEOMETRY, "--set", "vehicle.inertia_kg_m2=0.05"], "vehicle.inertia_kg_m2 is given"),
+    (["--set", f"aero.vehicle={json.dumps(str(EXAMPLE))}"], "aero.model = 'coefficients' does not use it"),
+])
+def test_bad_input_names_the_key_and_value(capsys, argv, expected):
+    assert cli.main(["floquet", *argv]) == 1
+    assert expected in capsys.readouterr().err
+
+
+def test_a_vehicle_file_error_names_the_key_and_the_line(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[[box]]\nsize_m = [0.34, 0.1]\nmass_kg = 1.0\n")
+    with pytest.raises(dipte.InputError, match=r"aero.vehicle = '.*bad.toml': .*bad.toml, line 2: \[\[box\]\].size_m "
+                                               r"must be an array of 3 finite numbers"):
+        dipte.check_config(dipte.Config().override("aero.model=geometry").override(f"aero.vehicle={json.dumps(str(bad))}"))
