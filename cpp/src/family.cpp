@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dipte/aero/coupling.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/parameters.hpp"
 
@@ -114,6 +115,11 @@ std::vector<std::pair<std::string, std::string>> DipteFamily::inputs() const {
     in.emplace_back("fit_sampling", to_string(spec_.fit.sampling));
   }
   in.emplace_back("gravity_gradient", spec_.options.gravity_gradient ? "true" : "false");
+  if (spec_.geometry) {  // where the design point's coefficients and inertias came from
+    in.emplace_back("aero_model", "geometry");
+    in.emplace_back("aero_vehicle", spec_.geometry->source);
+    in.emplace_back("aero_perigee_speed_ratio", format_value(spec_.geometry->speed_ratio));
+  }
   return in;
 }
 

@@ -405,22 +405,33 @@ def plot_nonlinear_history(nonlinear, path=None, *, linear=None, ax=None) -> Fig
     fig, axes = _axes(ax, "plot_nonlinear_history", (2, 1), figsize=(10, 6.5), sharex=True)
     top, bottom = axes[0, 0], axes[1, 0]
     f = nonlinear.figures()
+    # The linear history means nothing once |alpha| passes 180 deg (it can run on to 1e68 deg):
+    # drawn up to there, the end marked.
+    end = None
+    if linear is not None:
+        beyond = np.flatnonzero(np.abs(linear.alpha_deg) > 180)
+        stop = beyond[0] + 1 if beyond.size else linear.alpha_deg.size
+        end = linear.orbits[stop - 1] if beyond.size else None
     for a in (top, bottom):
         a.plot(nonlinear.orbits, nonlinear.alpha_deg, lw=0.8, color="C3", label=nonlinear.label)
         if linear is not None:
-            a.plot(linear.orbits, linear.alpha_deg, lw=0.7, color="C0", alpha=0.8,
+            a.plot(linear.orbits[:stop], linear.alpha_deg[:stop], lw=0.7, color="C0", alpha=0.8,
                    label=f"linear ({linear.label})" if linear.label else "linear")
+            if end is not None:
+                a.axvline(end, color="C0", ls="--", lw=0.7)
         a.grid(True, alpha=0.3)
         a.set_ylabel("angle of attack alpha [deg]")
     low, high = np.min(nonlinear.alpha_deg), np.max(nonlinear.alpha_deg)
     pad = 0.05 * max(high - low, 40.0)
-    top.set_ylim(min(low, -20.0) - pad, max(high, 20.0) + pad)  # the linear history can run to 1e6 deg: clipped
-    for turn in np.arange(np.ceil((low - 180) / 360), np.floor((high - 180) / 360) + 1):
-        top.axhline(180 + 360 * turn, color="k", ls=":", lw=0.6)  # +-180 deg: a pass through the wind's tail
-    top.set_title(f"Nonlinear pitch: {f['motion'].replace('_', ' ')}, {f['full_turns']} full turns, max |alpha| "
-                  f"{f['max_abs_alpha_deg']:.4g} deg, C_m {f['moment_model'].replace('_', ' ')} (dotted: +-180 deg; "
-                  "the linear history clipped to this range)",
-                  fontsize=9)
+    top.set_ylim(min(low, -200.0) - pad, max(high, 200.0) + pad)
+    turns = np.arange(np.ceil((low - 180) / 360), np.floor((high - 180) / 360) + 1)
+    if turns.size <= 12:  # +-180 deg (+ 360 k): a pass through the wind's tail, while few enough to read
+        for turn in turns:
+            top.axhline(180 + 360 * turn, color="k", ls=":", lw=0.6)
+    cut = f"; dashed: the linear |alpha| passes 180 deg at {end:.3g} orbits" if end is not None else ""
+    top.set_title(f"Nonlinear pitch: {f['motion'].replace('_', ' ')}, {f['full_turns']} net turns, max |alpha| "
+                  f"{f['max_abs_alpha_deg']:.4g} deg, C_m {f['moment_model'].replace('_', ' ')} (dotted: "
+                  f"+-180 deg{cut})", fontsize=9)
     top.legend(fontsize=8)
     bottom.set_ylim(-20, 20)
     bottom.set_title("The same within +-20 deg (the linear equation holds to about 10 deg)", fontsize=9)

@@ -9,6 +9,7 @@
 #include "dipte/aero/coupling.hpp"
 #include "dipte/config.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/family.hpp"
 
 using namespace dipte;
 using namespace dipte::aero;
@@ -170,6 +171,10 @@ TEST(AeroCouplingConfig, GeometryGoesThroughTheOneModelPath) {
   const DipteChartSpec chart = chart_spec(c);
   EXPECT_EQ(chart.model.coefficients.cma, m.coefficients.cma);
   EXPECT_EQ(chart.model.vehicle.inertia, m.vehicle.inertia);
+  // A chart file records where its design point came from.
+  bool recorded = false;
+  for (const auto& kv : DipteFamily(m).inputs()) recorded |= kv.first == "aero_vehicle" && kv.second == kExample;
+  EXPECT_TRUE(recorded);
   // The default stays the given coefficients, without a geometry record.
   const ModelSpec plain = model_from_config(Config{});
   EXPECT_FALSE(plain.geometry);
