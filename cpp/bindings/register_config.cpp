@@ -66,10 +66,16 @@ void register_config(py::module_& m) {
       .def("__repr__", [](const Config& c) {
         std::string axes;
         for (const auto& a : c.axes) axes += (axes.empty() ? "" : " x ") + a.name + " (" + std::to_string(a.num) + ")";
+        // With the geometry the [coefficients] and [vehicle] values are not the model's: the vehicle file is.
+        const std::string design =
+            c.aero_model == "geometry"
+                ? "coefficients and inertias from the geometry of " + c.aero_vehicle
+                : "C_ma=" + format_value(c.model.coefficients.cma) + ", w=" +
+                      format_value(c.model.coefficients.damping_sum()) + ", J=" +
+                      with_unit(c.model.vehicle.inertia, "kg m^2");
         return "Config(orbit " + format_value(c.model.apogee_km) + " x " + format_value(c.model.perigee_km) +
-               " km, profile " + c.profile + ", source " + c.source + ", forcing " + c.forcing + ", C_ma=" +
-               format_value(c.model.coefficients.cma) + ", w=" + format_value(c.model.coefficients.damping_sum()) +
-               ", J=" + with_unit(c.model.vehicle.inertia, "kg m^2") + ", gravity_gradient=" +
+               " km, profile " + c.profile + ", source " + c.source + ", forcing " + c.forcing + ", " + design +
+               ", gravity_gradient=" +
                (c.model.options.gravity_gradient ? "True" : "False") + ", axes " + axes + ", path " + c.path + ")";
       });
   m.def("parse_config", &parse_config, "text"_a, "source"_a = "config");

@@ -118,6 +118,8 @@ def test_the_cpp_and_python_layers_use_the_same_names():
     g = dipte.model_from_config(config).geometry
     assert isinstance(g, _core.aero.GeometryCoupling) and g.coupling.orbit_samples == config.aero_orbit_samples
     assert dipte.model_from_config(dipte.Config()).geometry is None
+    assert f"coefficients and inertias from the geometry of {EXAMPLE}" in repr(config) and "C_ma=" not in repr(config)
+    assert "vehicle_3u_rear_panels.toml" in repr(g) and "C_ma=-25.48" in repr(g)
 
 
 def test_nonlinear_run_is_the_engine_on_the_geometry_curve(spec):
