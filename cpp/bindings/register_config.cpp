@@ -21,6 +21,12 @@ void register_config(py::module_& m) {
       .def(py::init<>())
       .def_property_readonly("apogee_km", [](const Config& c) { return c.model.apogee_km; }, "[km]")
       .def_property_readonly("perigee_km", [](const Config& c) { return c.model.perigee_km; }, "[km]")
+      .def_readonly("aero_model", &Config::aero_model, "'coefficients' or 'geometry' (docs/aero.md)")
+      .def_readonly("aero_vehicle", &Config::aero_vehicle, "The vehicle file of aero.model = 'geometry'")
+      .def_readonly("aero_ray_cast_shadows", &Config::aero_ray_cast_shadows, "Ray-cast shadowing of the geometry model (aero.ray_cast_shadows)")
+      .def_readonly("aero_back_face_flux", &Config::aero_back_face_flux, "Thermal flux on back faces (aero.back_face_flux)")
+      .def_readonly("aero_orbit_samples", &Config::aero_orbit_samples, "Points from perigee to apogee where the coefficients are reported [-]")
+      .def_readonly("given", &Config::given, "Every key set by the text or an override -> where")
       .def_readonly("profile", &Config::profile, "Embedded profile name (mean, low, high) or a profile file path")
       .def_readonly("interpolation", &Config::interpolation, "pchip or linear (log rho against altitude)")
       .def_property_readonly("density_scale", [](const Config& c) { return c.model.options.density_scale; }, "[-]")
@@ -60,10 +66,16 @@ void register_config(py::module_& m) {
       .def("__repr__", [](const Config& c) {
         std::string axes;
         for (const auto& a : c.axes) axes += (axes.empty() ? "" : " x ") + a.name + " (" + std::to_string(a.num) + ")";
+        // With the geometry the [coefficients] and [vehicle] values are not the model's: the vehicle file is.
+        const std::string design =
+            c.aero_model == "geometry"
+                ? "coefficients and inertias from the geometry of " + c.aero_vehicle
+                : "C_ma=" + format_value(c.model.coefficients.cma) + ", w=" +
+                      format_value(c.model.coefficients.damping_sum()) + ", J=" +
+                      with_unit(c.model.vehicle.inertia, "kg m^2");
         return "Config(orbit " + format_value(c.model.apogee_km) + " x " + format_value(c.model.perigee_km) +
-               " km, profile " + c.profile + ", source " + c.source + ", forcing " + c.forcing + ", C_ma=" +
-               format_value(c.model.coefficients.cma) + ", w=" + format_value(c.model.coefficients.damping_sum()) +
-               ", J=" + with_unit(c.model.vehicle.inertia, "kg m^2") + ", gravity_gradient=" +
+               " km, profile " + c.profile + ", source " + c.source + ", forcing " + c.forcing + ", " + design +
+               ", gravity_gradient=" +
                (c.model.options.gravity_gradient ? "True" : "False") + ", axes " + axes + ", path " + c.path + ")";
       });
   m.def("parse_config", &parse_config, "text"_a, "source"_a = "config", "Parses and checks TOML text; `source` names it in messages.");
@@ -72,7 +84,13 @@ void register_config(py::module_& m) {
   m.def("config_keys", &config_keys, "Every configuration key with its description: [(section.key, text)].");
   m.def("check_config", &check_config, "config"_a,
         "The checks that span keys (apogee >= perigee, profile loadable, altitudes inside it).");
-  m.def("chart_spec", &chart_spec, "config"_a, "The DipteChartSpec a configuration describes (model, axes, sweep options).");
+  m.def("chart_spec", py::overload_cast<const Config&>(&chart_spec), "config"_a,
+        "The DipteChartSpec a configuration describes (model, axes, sweep options).");
+  m.def("chart_spec", py::overload_cast<const Config&, const ModelSpec&>(&chart_spec), "config"_a, "model"_a,
+        "The chart of the configuration over `model`, a model_from_config(config) already made.");
+  m.def("geometry_keys", &geometry_keys,
+        "The configuration keys aero.model = 'geometry' supplies from the vehicle file (refused when given).");
+  m.def("config_vehicle", &config_vehicle, "config"_a, "The vehicle file aero.vehicle names, parsed.");
   m.def("model_from_config", &model_from_config, "config"_a,
         "The ModelSpec the configuration describes (checked, profile loaded): the one way a configuration "
         "becomes a model.");

@@ -501,3 +501,45 @@ def plot_panel_pressure(panel_aero, alpha_deg: float, path=None) -> Figure:
     fig.colorbar(mappable, ax=ax, shrink=0.7, label="pressure coefficient C_p [-] (grey: shadowed)")
     ax.set_title(f"Panel pressure at alpha = {alpha_deg:g} deg (red: the wind)", fontsize=9)
     return _finish(fig, path)
+
+
+def plot_nonlinear_history(nonlinear, path=None, *, linear=None, ax=None) -> Figure:
+    """The nonlinear pitch history's angle of attack [deg] (unwrapped: a tumble climbs by 360
+    deg a turn) against time [orbits], with the linear model's history from the same state
+    beside it (a PitchRun, optional): what the vehicle does against what the small-angle
+    equation says (ax: two Axes, the whole run and the linear model's +-small-angle range)."""
+    fig, axes = _axes(ax, "plot_nonlinear_history", (2, 1), figsize=(10, 6.5), sharex=True)
+    top, bottom = axes[0, 0], axes[1, 0]
+    f = nonlinear.figures()
+    # The linear history means nothing once |alpha| passes 180 deg (it can run on to 1e68 deg):
+    # drawn up to there, the end marked.
+    end = None
+    if linear is not None:
+        beyond = np.flatnonzero(np.abs(linear.alpha_deg) > 180)
+        stop = beyond[0] + 1 if beyond.size else linear.alpha_deg.size
+        end = linear.orbits[stop - 1] if beyond.size else None
+    for a in (top, bottom):
+        a.plot(nonlinear.orbits, nonlinear.alpha_deg, lw=0.8, color="C3", label=nonlinear.label)
+        if linear is not None:
+            a.plot(linear.orbits[:stop], linear.alpha_deg[:stop], lw=0.7, color="C0", alpha=0.8,
+                   label=f"linear ({linear.label})" if linear.label else "linear")
+            if end is not None:
+                a.axvline(end, color="C0", ls="--", lw=0.7)
+        a.grid(True, alpha=0.3)
+        a.set_ylabel("angle of attack alpha [deg]")
+    low, high = np.min(nonlinear.alpha_deg), np.max(nonlinear.alpha_deg)
+    pad = 0.05 * max(high - low, 40.0)
+    top.set_ylim(min(low, -200.0) - pad, max(high, 200.0) + pad)
+    turns = np.arange(np.ceil((low - 180) / 360), np.floor((high - 180) / 360) + 1)
+    if turns.size <= 12:  # +-180 deg (+ 360 k): a pass through the wind's tail, while few enough to read
+        for turn in turns:
+            top.axhline(180 + 360 * turn, color="k", ls=":", lw=0.6)
+    cut = f"; dashed: the linear |alpha| passes 180 deg at {end:.3g} orbits" if end is not None else ""
+    top.set_title(f"Nonlinear pitch: {f['motion'].replace('_', ' ')}, {f['full_turns']} net turns, max |alpha| "
+                  f"{f['max_abs_alpha_deg']:.4g} deg, C_m {f['moment_model'].replace('_', ' ')} (dotted: "
+                  f"+-180 deg{cut})", fontsize=9)
+    legend_outside(top)
+    bottom.set_ylim(-20, 20)
+    bottom.set_title("The same within +-20 deg (the linear equation holds to about 10 deg)", fontsize=9)
+    bottom.set_xlabel("time since apogee [orbits]")
+    return _finish(fig, path)

@@ -326,6 +326,25 @@ def test_content_panel_pressure(inputs):
         assert limits[0] <= vertices[:, k].min() + 1e-12 and vertices[:, k].max() <= limits[1] + 1e-12
 
 
+def test_content_nonlinear_history(inputs):
+    run = inputs["runs"][0]
+    nonlinear = dipte.nonlinear_run(dipte._core.ModelSpec(), orbits=1, points_per_orbit=50)
+    fig = plots.plot_nonlinear_history(nonlinear, linear=run)
+    top, bottom = fig.axes
+    for a in (top, bottom):
+        assert a.get_ylabel() == "angle of attack alpha [deg]"
+        first, second = _lines(a)[:2]
+        np.testing.assert_array_equal(first.get_xdata(), nonlinear.orbits)
+        np.testing.assert_array_equal(first.get_ydata(), nonlinear.alpha_deg)
+        # the linear history is drawn until |alpha| passes 180 deg, where it means nothing
+        assert np.all(np.abs(second.get_ydata()[:-1]) <= 180)
+        np.testing.assert_array_equal(second.get_ydata(), run.alpha_deg[:len(second.get_ydata())])
+    assert bottom.get_xlabel() == "time since apogee [orbits]" and bottom.get_ylim() == (-20, 20)
+    low, high = top.get_ylim()
+    assert low <= nonlinear.alpha_deg.min() and nonlinear.alpha_deg.max() <= high
+    assert _legends_off_the_data(fig) == 1
+
+
 def test_every_plot_function_has_a_content_test():
     public = {n for n in dir(plots) if n.startswith("plot_") and callable(getattr(plots, n))}
     tested = {n.replace("test_content_", "plot_") for n in globals() if n.startswith("test_content_")}
