@@ -67,6 +67,7 @@ py::dict evaluations_dict(Evaluations&& r, const std::vector<std::size_t>& shape
   out["tabulations"] = r.tabulations;
   out["seconds"] = r.seconds;
   out["threads"] = r.threads;
+  out["grid_bounds"] = r.grid_bounds;
   return out;
 }
 
@@ -108,8 +109,10 @@ py::dict run_points(const std::vector<std::string>& names, const py::array_t<dou
 }
 
 SweepOptions make_options(const std::string& path, const FastOptions& fast, const IntegratorOptions& cvode,
-                          double boundary_tolerance, std::size_t max_memory_bytes, int threads, double progress_interval) {
-  return SweepOptions{parse_sweep_path(path), fast, cvode, boundary_tolerance, max_memory_bytes, threads, progress_interval};
+                          double boundary_tolerance, std::size_t max_memory_bytes, int threads, double progress_interval,
+                          std::vector<GridBound> grid_bounds = {}, bool bounds_only = false) {
+  return SweepOptions{parse_sweep_path(path), fast,    cvode, boundary_tolerance, max_memory_bytes, threads,
+                      progress_interval,      std::move(grid_bounds), bounds_only};
 }
 
 }  // namespace
@@ -138,6 +141,29 @@ void register_sweep(py::module_& m) {
   m.def("log_axis", &log_axis, "name"_a, "start"_a, "stop"_a, "n"_a);
   m.def("chart_bytes", &chart_bytes, "cells"_a);
 
+  py::class_<GridBound>(m, "GridBound",
+                        "The step grid's bound of one group of points: key (the re-tabulating parameters' values) "
+                        "and bound (max |w_b[j]| over the group's points); docs/distributed.md.")
+      .def(py::init([](std::vector<double> key, const Weights::Row& bound) { return GridBound{std::move(key), bound}; }),
+           "key"_a, "bound"_a)
+      .def_readonly("key", &GridBound::key)
+      .def_readonly("bound", &GridBound::bound)
+      .def("__repr__", [](const GridBound& b) { return "GridBound(" + std::to_string(b.key.size()) + " key values)"; });
+  py::class_<SweepOptions>(m, "SweepOptions", "How charts and point lists are computed (the [sweep] options).")
+      .def(py::init(&make_options), "path"_a = "fast", "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode,
+           "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
+           "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = SweepOptions{}.threads,
+           "progress_interval"_a = SweepOptions{}.progress_interval, "grid_bounds"_a = std::vector<GridBound>{},
+           "bounds_only"_a = false)
+      .def_property_readonly("path", [](const SweepOptions& o) { return to_string(o.path); })
+      .def_readonly("fast", &SweepOptions::fast)
+      .def_readonly("cvode", &SweepOptions::cvode)
+      .def_readonly("boundary_tolerance", &SweepOptions::boundary_tolerance)
+      .def_readonly("max_memory_bytes", &SweepOptions::max_memory_bytes)
+      .def_readonly("threads", &SweepOptions::threads)
+      .def_readonly("progress_interval", &SweepOptions::progress_interval)
+      .def_readonly("grid_bounds", &SweepOptions::grid_bounds)
+      .def_readonly("bounds_only", &SweepOptions::bounds_only);
   py::class_<DipteChartSpec>(m, "DipteChartSpec", "A DiPTE stability chart: a ModelSpec, axes and the sweep options.")
       .def(py::init([](std::vector<SweepAxis> axes, std::optional<ModelSpec> model, const std::string& path,
                        const FastOptions& fast, const IntegratorOptions& cvode, double boundary_tolerance,
@@ -154,6 +180,7 @@ void register_sweep(py::module_& m) {
            "progress_interval"_a = SweepOptions{}.progress_interval)
       .def_readwrite("axes", &DipteChartSpec::axes, "the chart's axes (a list of SweepAxis; assigning copies)")
       .def_readwrite("model", &DipteChartSpec::model, "the ModelSpec (assigning copies)")
+      .def_readwrite("options", &DipteChartSpec::options, "the SweepOptions (assigning copies)")
       .def_property_readonly("threads", [](const DipteChartSpec& s) { return s.options.threads; });
   m.def("sweep_dipte",
         [](const DipteChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_dipte); },
@@ -161,18 +188,6 @@ void register_sweep(py::module_& m) {
         "Floquet analysis at every cell of a DiPTE chart; progress(done, total) is called "
         "about every spec's progress_interval (0.2 s); Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.");
 
-  py::class_<SweepOptions>(m, "SweepOptions", "How charts and point lists are computed (the [sweep] options).")
-      .def(py::init(&make_options), "path"_a = "fast", "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode,
-           "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
-           "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = SweepOptions{}.threads,
-           "progress_interval"_a = SweepOptions{}.progress_interval)
-      .def_property_readonly("path", [](const SweepOptions& o) { return to_string(o.path); })
-      .def_readonly("fast", &SweepOptions::fast)
-      .def_readonly("cvode", &SweepOptions::cvode)
-      .def_readonly("boundary_tolerance", &SweepOptions::boundary_tolerance)
-      .def_readonly("max_memory_bytes", &SweepOptions::max_memory_bytes)
-      .def_readonly("threads", &SweepOptions::threads)
-      .def_readonly("progress_interval", &SweepOptions::progress_interval);
   m.attr("mathieu_fast_options") = MathieuChartSpec{}.options.fast;  // a Mathieu chart's fast-path default
   using PointValues = py::array_t<double, py::array::c_style | py::array::forcecast>;
   m.def("evaluate_points_dipte",

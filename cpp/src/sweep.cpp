@@ -8,6 +8,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -214,6 +215,12 @@ void store(Evaluations& r, std::size_t point, double phi, double estimate, doubl
   r.lyapunov[point] = min_b >= 0 && hill_integral > 0 && period * hill_integral <= 4;
 }
 
+std::string key_text(const std::vector<double>& key) {
+  std::string out = "(";
+  for (std::size_t i = 0; i < key.size(); ++i) out += (i ? ", " : "") + format_value(key[i]);
+  return out + ")";
+}
+
 // value(point, slot): the value of parameter index[slot] at a point.
 using PointValue = std::function<double(std::size_t, std::size_t)>;
 
@@ -235,14 +242,14 @@ class Evaluator {
       throw InputError("sweep: progress_interval must be finite and >= 0 [s], got " +
                        format_value(options_.progress_interval));
     }
-    allocate(r_, count_);
+    if (!options_.bounds_only) allocate(r_, count_);
     r_.threads = threads;
     r_.error_estimate_trusted = fast_ && options_.fast.error_estimate;
 
     // Points in groups of equal values of the re-tabulating parameters (e.g. the orbit's
     // altitudes): contiguous runs of `order`, sorted by those values (a stable sort: the
     // order within a group is the points' order, and the groups' order is the values').
-    std::vector<std::size_t> retab;
+    std::vector<std::size_t>& retab = retab_;
     for (std::size_t k = 0; k < index_.size(); ++k) if (family_.retabulates(index_[k])) retab.push_back(k);
     order_.resize(count_);
     for (std::size_t i = 0; i < count_; ++i) order_[i] = i;
@@ -265,17 +272,26 @@ class Evaluator {
       }
     }
     r_.tabulations = groups.size();
+    r_.grid_bounds.resize(groups.size());
+    for (std::size_t g = 0; g < groups.size(); ++g) r_.grid_bounds[g].key = key_of(order_[groups[g].first]);
+    for (const GridBound& b : options_.grid_bounds) given_.emplace(b.key, b.bound);
+    if (options_.bounds_only) {
+      bounds(groups, threads);
+      r_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      return;
+    }
 
     ProgressClock clock{progress, options_.progress_interval, count_, what_};
     std::atomic<std::size_t> done{0};
-    std::vector<std::pair<std::size_t, std::size_t>> small;
-    for (const auto& g : groups) {
-      if (g.second - g.first < kPointsPerParallelGroup && groups.size() >= static_cast<std::size_t>(threads)) {
+    std::vector<std::size_t> small;  // indices into groups
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (groups[g].second - groups[g].first < kPointsPerParallelGroup &&
+          groups.size() >= static_cast<std::size_t>(threads)) {
         small.push_back(g);
         continue;
       }
       if (!clock.tick(done.load())) clock.cancel(done.load());
-      group(g.first, g.second, threads, &clock, done, budget_);
+      group(groups[g].first, groups[g].second, r_.grid_bounds[g], threads, &clock, done, budget_);
     }
     // Small groups one per thread, each with its share of the tables' memory.
     ErrorBox box;
@@ -285,7 +301,8 @@ class Evaluator {
     for (long long i = 0; i < static_cast<long long>(small.size()); ++i) {
       if (box.stop.load(std::memory_order_relaxed)) continue;
       try {
-        group(small[i].first, small[i].second, 1, nullptr, done, share);
+        const auto& g = groups[small[i]];
+        group(g.first, g.second, r_.grid_bounds[small[i]], 1, nullptr, done, share);
       } catch (...) {
         box.capture();
       }
@@ -318,22 +335,38 @@ class Evaluator {
     for (std::size_t k = 0; k < index_.size(); ++k) v[index_[k]] = value_(point, k);
   }
 
-  // The points order_[begin, end) of one group on `threads` threads (1: this one).
-  void group(std::size_t begin, std::size_t end, int threads, ProgressClock* clock, std::atomic<std::size_t>& done,
-             double max_bytes) {
-    const std::size_t* points = order_.data() + begin;  // a pointer, not a binding: OpenMP and lambdas use it
-    const std::size_t n = end - begin;
-    std::vector<double> first;
-    values_of(points[0], first);
-    std::shared_ptr<const BasisFunctions> basis;
-    try {
-      basis = family_.basis(first);
-    } catch (const InputError& e) {  // values valid one by one, not together (apogee below perigee)
-      throw InputError("point " + std::to_string(points[0]) + ": " + e.what());
+  // The values of the re-tabulating parameters at a point: its group's key.
+  std::vector<double> key_of(std::size_t point) const {
+    std::vector<double> key;
+    for (std::size_t k : retab_) key.push_back(value_(point, k));
+    return key;
+  }
+
+  // Every group's own bound (bounds_only): the groups on `threads` threads, one each.
+  void bounds(const std::vector<std::pair<std::size_t, std::size_t>>& groups, int threads) {
+    if (groups.size() < static_cast<std::size_t>(threads)) {  // few large groups: each on every thread
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        r_.grid_bounds[g].bound =
+            own_bound(order_.data() + groups[g].first, groups[g].second - groups[g].first, threads);
+      }
+      return;
     }
-    const double T = basis->period();
-    // The step grid serves every point of the group: bound each b weight over them. The
-    // weights can throw (a vehicle that is no rigid body): carried out of the region.
+    ErrorBox box;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (long long g = 0; g < static_cast<long long>(groups.size()); ++g) {
+      if (box.stop.load(std::memory_order_relaxed)) continue;
+      try {
+        r_.grid_bounds[g].bound = own_bound(order_.data() + groups[g].first, groups[g].second - groups[g].first, 1);
+      } catch (...) {
+        box.capture();
+      }
+    }
+    box.rethrow();
+  }
+
+  // max |w_b[j]| over n points (a max: exact, whatever the order or the split of the points).
+  Weights::Row own_bound(const std::size_t* points, std::size_t n, int threads) const {
+    // The weights can throw (a vehicle that is no rigid body): carried out of the region.
     Weights::Row bound{};
     ErrorBox box;
 #pragma omp parallel num_threads(threads) if (threads > 1)
@@ -354,6 +387,37 @@ class Evaluator {
       for (int j = 0; j < kMaxBasis; ++j) bound[j] = std::max(bound[j], local[j]);
     }
     box.rethrow();
+    return bound;
+  }
+
+  // The points order_[begin, end) of one group on `threads` threads (1: this one); `used`
+  // receives the bound its grid is designed from.
+  void group(std::size_t begin, std::size_t end, GridBound& used, int threads, ProgressClock* clock,
+             std::atomic<std::size_t>& done, double max_bytes) {
+    const std::size_t* points = order_.data() + begin;  // a pointer, not a binding: OpenMP and lambdas use it
+    const std::size_t n = end - begin;
+    std::vector<double> first;
+    values_of(points[0], first);
+    std::shared_ptr<const BasisFunctions> basis;
+    try {
+      basis = family_.basis(first);
+    } catch (const InputError& e) {  // values valid one by one, not together (apogee below perigee)
+      throw InputError("point " + std::to_string(points[0]) + ": " + e.what());
+    }
+    const double T = basis->period();
+    // The step grid serves every point of the group: its bound over them, or the one given.
+    const bool given = !given_.empty();
+    if (given) {
+      const auto it = given_.find(used.key);
+      if (it == given_.end()) {
+        throw InputError("sweep: grid_bounds has no bound for the group of point " + std::to_string(points[0]) +
+                         " (re-tabulating values " + key_text(used.key) + ")");
+      }
+      used.bound = it->second;
+    } else {
+      used.bound = own_bound(points, n, threads);
+    }
+    const Weights::Row& bound = used.bound;
     const detail::FastGrid grid = detail::fast_grid(
         *basis, bound, fast_ ? options_.fast : FastOptions{options_.fast.theta, options_.fast.min_steps, false},
         max_bytes);
@@ -371,6 +435,14 @@ class Evaluator {
         values_of(points[first_point + k], v);
         w[k] = family_.weights(v);
         pw[k] = &w[k];
+        // A given bound below a point's weight would give it too coarse a grid.
+        for (int j = 0; given && j < kMaxBasis; ++j) {
+          if (std::abs(w[k].hill[j]) > bound[j]) {
+            throw InputError("sweep: grid_bounds gives " + format_value(bound[j]) + " for weight " +
+                             std::to_string(j) + ", below |" + format_value(w[k].hill[j]) + "| at point " +
+                             std::to_string(points[first_point + k]));
+          }
+        }
       }
       // The fast points also give min b and int b for Lyapunov's flag on the CVODE path.
       detail::FastCell out[detail::kLanes];
@@ -401,6 +473,8 @@ class Evaluator {
   bool fast_;
   double budget_;
   std::vector<std::size_t> order_;
+  std::vector<std::size_t> retab_;                    // slots of the re-tabulating parameters
+  std::map<std::vector<double>, Weights::Row> given_;  // options_.grid_bounds by key
   std::mutex summary_mutex_;
 };
 

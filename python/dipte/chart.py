@@ -65,6 +65,11 @@ class Chart:
     def cells(self) -> int:
         return int(self.phi.size)
 
+    @property
+    def lyapunov_fraction(self) -> float:
+        """Share of cells where Lyapunov's criterion holds."""
+        return float(self.lyapunov.mean())
+
     def fraction(self, name: str) -> float:
         """Share of cells in Hill class `name` (stable, unstable, period_doubling, boundary)."""
         return float(np.mean(self.hill_class == CLASS_NAMES.index(name)))

@@ -20,6 +20,7 @@ import numpy as np
 
 from . import Error, Orbit, orbit_summary
 from ._files import finite_or_none
+from .distributed import add_scheduler_option, add_store_options
 from .fit import density_fit_table, format_fit_table
 
 
@@ -256,8 +257,16 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
             raise _core.InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
     for path in filter(None, (csv_path, npz_path, args.plot)):
         _check_writable(path)
-    chart = run_sweep(_core.sweep_dipte, spec, "dipte sweep", args.quiet)
-    written = []
+    from . import distributed
+    with distributed.connect(args.scheduler) as client:
+        if client is None and args.zarr is None and args.chunk is None:
+            chart = run_sweep(_core.sweep_dipte, spec, "dipte sweep", args.quiet)
+        else:  # in chunks (docs/distributed.md), bit for bit the chart above
+            chart = distributed.chart(config, client=client, zarr=args.zarr, chunk=args.chunk, quiet=args.quiet)
+            note(args, distributed.describe(chart.stats) + (f"; wrote {args.zarr}" if args.zarr else ""))
+    if args.zarr and (csv_path or npz_path or args.plot):
+        chart = chart.load()  # the other outputs from the whole chart in memory
+    written = [args.zarr] if args.zarr else []
     if csv_path:
         written.append(str(chart.save_csv(csv_path)))
     if npz_path:
@@ -271,12 +280,12 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         print(_json({"cells": chart.cells, "seconds": chart.seconds, "threads": chart.threads,
                      "us_per_cell": 1e6 * chart.seconds / chart.cells,
                      "fractions": {name: chart.fraction(name) for name in CLASS_NAMES},
-                     "lyapunov_fraction": float(chart.lyapunov.mean()),
+                     "lyapunov_fraction": chart.lyapunov_fraction,
                      "error_estimate_trusted": chart.error_estimate_trusted, "written": written}))
     else:
         print(f"{chart.cells} cells in {chart.seconds:.2f} s ({1e6 * chart.seconds / chart.cells:.2f} us per cell, "
               f"{chart.threads} threads); stable {100 * chart.fraction('stable'):.1f} %, "
-              f"Lyapunov region {100 * chart.lyapunov.mean():.2f} %")
+              f"Lyapunov region {100 * chart.lyapunov_fraction:.2f} %")
     if not chart.error_estimate_trusted and chart.inputs.get("fast_error_estimate") == "true":
         print("warning: the coefficients are not known to be smooth between listed breakpoints: the error "
               "estimate may be far below the actual error; check with sweep.path = \"cvode\"", file=sys.stderr)
@@ -294,7 +303,9 @@ def _cmd_uq(args: argparse.Namespace) -> int:
         _check_writable(path)
     if args.plot_dir:
         _check_writable(os.path.join(args.plot_dir, "uq_convergence.png"))
-    result = from_config(config, quiet=args.quiet)
+    from . import distributed
+    with distributed.connect(args.scheduler) as client:
+        result = from_config(config, quiet=args.quiet, client=client, zarr=args.zarr, chunk=args.chunk)
     result.save(npz=npz_path or None, json_path=summary_path or None)
     if args.plot_dir:
         from .plots import plot_uq_convergence, plot_uq_inputs
@@ -428,7 +439,9 @@ def _cmd_config(args: argparse.Namespace) -> int:
 def _cmd_analyze(args: argparse.Namespace) -> int:
     from .report import analyze
     config = config_from_args(args)
-    report = analyze(config, args.output, quick=args.quick, quiet=args.quiet)
+    from . import distributed
+    with distributed.connect(args.scheduler):  # the report's charts on the cluster (docs/distributed.md)
+        report = analyze(config, args.output, quick=args.quick, quiet=args.quiet)
     f = report.results["floquet"]
     if args.json:
         print(_json({"report": str(report.html), "outdir": str(report.outdir), "seconds": report.seconds,
@@ -579,6 +592,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--csv", help="write the chart as CSV (default: the configuration's output.csv)")
     p.add_argument("--npz", help="write the chart as NumPy .npz (default: the configuration's output.npz)")
     p.add_argument("--plot", metavar="PNG", help="write the chart figure (2-D charts)")
+    add_scheduler_option(p)
+    add_store_options(p, "chart")
 
     p = add_command(sub, "uq", _cmd_uq, "probability of stability under uncertain inputs (docs/uq.md)",
                     "P(Hill stable) and P(asymptotically stable) with confidence intervals over the "
@@ -589,6 +604,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--summary", metavar="JSON",
                    help="write the summary as JSON (default: the configuration's uq.summary)")
     p.add_argument("--plot-dir", metavar="DIR", help="write uq_convergence.png and uq_inputs.png here")
+    add_scheduler_option(p)
+    add_store_options(p, "samples and their results")
 
     p = add_command(sub, "analyze", _cmd_analyze, "the whole DiPTE stability report (the main job)",
                     "Orbit, fits, moments, pitch histories, Floquet result with margins, charts, sensitivity "
@@ -597,6 +614,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", default="dipte-report", metavar="OUTDIR",
                    help="output folder (default ./dipte-report)")
     p.add_argument("--quick", action="store_true", help="reduced resolution (seconds; for tests)")
+    add_scheduler_option(p)
 
     from .aero import DEFAULT_FLOW, DEFAULT_SURFACE, GAS_SURFACE_MODELS
     p = sub.add_parser("aero", help="free-molecular aerodynamic coefficients from the geometry (docs/aero.md)",

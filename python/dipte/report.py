@@ -114,6 +114,9 @@ class _Stages:
 def _chart(config, axes, quiet, label, model=None):
     """A chart of the configured model (every chart input from config, or `model`, a
     ModelSpec) over other axes."""
+    from . import distributed
+    if model is None and distributed.active_client() is not None:  # dipte analyze --scheduler
+        return distributed.chart(config, axes, client=distributed.active_client(), quiet=quiet, label=label)
     spec = _core.chart_spec(config)
     spec.axes = axes
     if model is not None:

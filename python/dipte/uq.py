@@ -322,7 +322,7 @@ UQ_KEYS = ("method", "samples", "scramblings", "seed", "indices", "confidence", 
 
 def probability_of_stability(inputs, model=None, family: str = "dipte", options: _core.UqOptions = None,
                              sweep: _core.SweepOptions = None, fixed: Mapping = None, quiet: bool = True,
-                             progress=None, **settings) -> UqResult:
+                             progress=None, engine: Callable = None, **settings) -> UqResult:
     """P(Hill stable) and P(asymptotically stable) over uncertain inputs.
 
     inputs: distributions (dipte.uq.distribution(...), dicts with name and distribution, or a
@@ -333,7 +333,8 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     sweep: the engine's SweepOptions, or its fields as keywords (path, fast, cvode,
     boundary_tolerance, max_memory_bytes, threads, progress_interval; Mathieu's default
     fast path takes at least 64 steps per period). Progress on stderr unless quiet (or
-    progress(done, total))."""
+    progress(done, total)). engine(names, values, progress): evaluates the points instead of one
+    engine call here (dipte.distributed.points_engine: in chunks, on a cluster)."""
     _scipy()
     given = {k: settings.pop(k) for k in list(settings) if k in UQ_KEYS}
     if options is not None and given:
@@ -349,8 +350,9 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     if family == "mathieu" and model is not None:
         raise _core.InputError("uq: the Mathieu family takes no model (its parameters are a and q)")
 
-    def engine(names, values, callback):
-        return evaluate_points(names, values, model, family, sweep, callback)
+    if engine is None:
+        def engine(names, values, callback):
+            return evaluate_points(names, values, model, family, sweep, callback)
 
     fixed = dict(fixed or {})
     clash = sorted(set(fixed) & {d.name for d in distributions})
@@ -462,16 +464,23 @@ def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable) -
     return r
 
 
-def from_config(config, quiet: bool = True, progress=None) -> UqResult:
+def from_config(config, quiet: bool = True, progress=None, client=None, zarr=None, chunk=None,
+                stats=None) -> UqResult:
     """The probability run a configuration's [uq] section describes, on its model and its
     [sweep] engine options (path, theta, min_steps, error_estimate, cvode tolerances,
-    boundary_tolerance, max_memory_mb, threads)."""
+    boundary_tolerance, max_memory_mb, threads). client (a dask.distributed Client), zarr (a
+    store path) or chunk (points per task): the points in chunks, on the cluster or here, bit
+    for bit the one-call run (docs/distributed.md); stats: a distributed.RunStats to fill."""
     if not config.uq_inputs:
         raise _core.InputError("[uq]: no uncertain inputs; add [[uq.inputs]] tables (name, distribution and its "
                                "fields; see `dipte config --keys` and docs/uq.md)")
     model = _core.model_from_config(config)  # checks the configuration, [uq] included
+    engine = None
+    if client is not None or zarr is not None or chunk is not None:
+        from .distributed import points_engine
+        engine = points_engine(config, client=client, zarr=zarr, chunk=chunk, quiet=quiet, stats=stats)
     return probability_of_stability(list(config.uq_inputs), model=model, options=config.uq_options,
-                                    sweep=_core.sweep_options(config), quiet=quiet, progress=progress)
+                                    sweep=_core.sweep_options(config), quiet=quiet, progress=progress, engine=engine)
 
 
 def format_summary(summary: dict) -> str:

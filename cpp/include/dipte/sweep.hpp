@@ -35,6 +35,15 @@ enum class SweepPath { fast, cvode };
 SweepPath parse_sweep_path(const std::string& name);  ///< "fast" or "cvode"
 std::string to_string(SweepPath path);
 
+/// The step grid's bound for one group of points (those sharing the values of the
+/// re-tabulating parameters, e.g. one orbit): bound[j] = max |w_b[j]| over the group. A
+/// point's result depends on its grid, so on this bound: a run split into chunks gets the
+/// whole run's bounds (docs/distributed.md) to give every point the bits of the whole run.
+struct GridBound {
+  std::vector<double> key;  ///< the re-tabulating parameters' values, in axis (or name) order; empty: none
+  Weights::Row bound{};     ///< max |w_b[j]| over the group's points (dimensionless weights)
+};
+
 /// How a chart is computed (every family).
 struct SweepOptions {
   SweepPath path = SweepPath::fast;
@@ -44,6 +53,11 @@ struct SweepOptions {
   std::size_t max_memory_bytes = std::size_t(4) << 30;  ///< refuse larger charts before allocating
   int threads = 0;                         ///< 0: OpenMP's default
   double progress_interval = 0.2;          ///< [s] between progress calls (0: after every block of cells)
+  /// Non-empty: each group's step grid from the bound given for its key (an InputError if
+  /// none is given, or a point's weight exceeds it) instead of from the group's own points.
+  std::vector<GridBound> grid_bounds{};
+  /// true: only the groups' bounds (Evaluations::grid_bounds), no point evaluated (empty arrays).
+  bool bounds_only = false;
 };
 
 /// A DiPTE chart: the model with some registry parameters (parameters.hpp) on axes; the
@@ -67,6 +81,7 @@ struct Evaluations {
   std::size_t tabulations = 0;                 ///< bases built: distinct values of the re-tabulating parameters
   double seconds = 0;                          ///< wall time
   int threads = 0;                             ///< threads used
+  std::vector<GridBound> grid_bounds;          ///< the bound each group's grid was designed from, in group order
 };
 
 /// Every cell of a chart, C order over the axes (last axis fastest).

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     pass
 class InputError(Error, ValueError):
@@ -1132,6 +1132,53 @@ class SweepAxis:
     @property
     def values(self) -> list[float]:
         ...
+class GridBound:
+    """
+    The step grid's bound of one group of points: key (the re-tabulating parameters' values) and bound (max |w_b[j]| over the group's points); docs/distributed.md.
+    """
+    def __init__(self, key: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], bound: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(10)"]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def bound(self) -> typing.Annotated[list[float], "FixedSize(10)"]:
+        ...
+    @property
+    def key(self) -> list[float]:
+        ...
+class SweepOptions:
+    """
+    How charts and point lists are computed (the [sweep] options).
+    """
+    def __init__(self, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2, grid_bounds: collections.abc.Sequence[GridBound] = [], bounds_only: bool = False) -> None:
+        ...
+    @property
+    def boundary_tolerance(self) -> float:
+        ...
+    @property
+    def bounds_only(self) -> bool:
+        ...
+    @property
+    def cvode(self) -> IntegratorOptions:
+        ...
+    @property
+    def fast(self) -> FastOptions:
+        ...
+    @property
+    def grid_bounds(self) -> list[GridBound]:
+        ...
+    @property
+    def max_memory_bytes(self) -> int:
+        ...
+    @property
+    def path(self) -> str:
+        ...
+    @property
+    def progress_interval(self) -> float:
+        ...
+    @property
+    def threads(self) -> int:
+        ...
 class DipteChartSpec:
     """
     A DiPTE stability chart: a ModelSpec, axes and the sweep options.
@@ -1155,31 +1202,12 @@ class DipteChartSpec:
     def model(self, arg0: ModelSpec) -> None:
         ...
     @property
-    def threads(self) -> int:
-        ...
-class SweepOptions:
-    """
-    How charts and point lists are computed (the [sweep] options).
-    """
-    def __init__(self, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
-        ...
-    @property
-    def boundary_tolerance(self) -> float:
-        ...
-    @property
-    def cvode(self) -> IntegratorOptions:
-        ...
-    @property
-    def fast(self) -> FastOptions:
-        ...
-    @property
-    def max_memory_bytes(self) -> int:
-        ...
-    @property
-    def path(self) -> str:
-        ...
-    @property
-    def progress_interval(self) -> float:
+    def options(self) -> SweepOptions:
+        """
+        the SweepOptions (assigning copies)
+        """
+    @options.setter
+    def options(self, arg0: SweepOptions) -> None:
         ...
     @property
     def threads(self) -> int:

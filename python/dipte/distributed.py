@@ -1,0 +1,524 @@
+"""Charts and probability runs in chunks (docs/distributed.md): on this machine, or on a Dask
+cluster (``client=``, or ``--scheduler ADDRESS``), and written to Zarr chunk by chunk as the
+chunks finish, resumable after an interruption.
+
+The work is split into tasks of whole chunks (a block of a chart's cells, a run of a point
+list's rows); each task calls the engine (the GIL released, OpenMP inside) on its chunk. A
+point's result depends on its step grid, which the engine designs per group of points (those
+sharing the re-tabulating parameters' values, e.g. one orbit) from the largest weight over
+the group. So a run in chunks first takes every chunk's bounds (weights only, no Floquet
+analysis), merges them per group by their maximum (exact, in any order), and gives each chunk
+the whole run's bounds: every point then gets the bits of the one-call run, for any chunking
+and any number of workers.
+
+A task is described by plain data (the configuration as TOML text, axes as arrays, points as
+arrays), so that it pickles to any worker: files named in the configuration must be readable
+at the same path on the workers.
+
+Needs the ``dask`` extra (``pip install 'dipte[dask]'``: dask.distributed and zarr) for a
+cluster or a Zarr store; a run in chunks on this machine without a store needs neither.
+"""
+from __future__ import annotations
+
+import contextlib
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import _core
+from .chart import FIELDS, Chart, _Progress
+
+#: Default cells (or points) per chunk: 2^18 cells are about 7 MiB of results and, at a few
+#: microseconds per cell, a second or more of engine time, against Dask's milliseconds per task.
+CHUNK_CELLS = 1 << 18
+
+#: dtype of each result array (the engine's).
+DTYPES = {"phi": "f8", "damped_spectral_radius": "f8", "error_estimate": "f8", "hill_class": "i1", "lyapunov": "u1"}
+
+#: Tasks in flight per worker thread: enough to keep the workers busy while the client writes,
+#: few enough that finished results waiting for the client stay a few chunks per worker.
+WINDOW_PER_THREAD = 2
+
+_active_client = None  # the client of `connect`, for callers that take no client= (the report's charts)
+
+
+def _require(module: str):
+    """Imports dask.distributed or zarr, with the extra that brings them named."""
+    try:
+        if module == "distributed":
+            import distributed
+            return distributed
+        import zarr
+        return zarr
+    except ImportError as exc:
+        raise ImportError(f"{module} is not installed: pip install 'dipte[dask]' ({exc})") from exc
+
+
+@contextlib.contextmanager
+def connect(address: str | None, timeout_s: float = 30.0):
+    """A dask.distributed Client of the scheduler at `address` ("tcp://127.0.0.1:8786"), or
+    None without one (everything then stays local). While open, it is the client of the
+    runs that take none (active_client())."""
+    global _active_client
+    if address is None:
+        yield None
+        return
+    distributed = _require("distributed")
+    try:
+        client = distributed.Client(address, timeout=f"{timeout_s}s")
+    except OSError as exc:
+        raise _core.InputError(f"--scheduler {address}: no Dask scheduler answered within {timeout_s:g} s ({exc})") from exc
+    previous, _active_client = _active_client, client
+    try:
+        yield client
+    finally:
+        _active_client = previous
+        client.close()
+
+
+def active_client():
+    """The client of the innermost open connect(), else None."""
+    return _active_client
+
+
+def add_scheduler_option(p) -> None:
+    """--scheduler ADDRESS on a subcommand."""
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run on the Dask cluster whose scheduler is at ADDRESS (e.g. tcp://127.0.0.1:8786; "
+                        "needs pip install 'dipte[dask]'); without it everything runs on this machine")
+
+
+def add_store_options(p, what: str) -> None:
+    """--zarr PATH and --chunk N on a subcommand."""
+    p.add_argument("--zarr", metavar="PATH",
+                   help=f"write the {what} to a Zarr store chunk by chunk as chunks finish; an interrupted run "
+                        "given the same PATH resumes from the chunks already written (docs/distributed.md)")
+    p.add_argument("--chunk", type=int, metavar="N", default=None,
+                   help=f"cells (points) per task and per Zarr chunk (default {CHUNK_CELLS})")
+
+
+# --- chunks ---------------------------------------------------------------------------------
+
+def chunk_shape(shape, cells: int) -> tuple:
+    """Chunks of at most `cells` cells: the last axes whole as far as they fit, then a part of
+    the next (C order, so a chunk is contiguous rows of the chart)."""
+    if not (isinstance(cells, (int, np.integer)) and cells >= 1):
+        raise _core.InputError(f"chunk: cells per chunk must be an integer >= 1, got {cells!r}")
+    out, room = [], int(cells)
+    for n in reversed(shape):
+        c = max(1, min(int(n), room))
+        out.append(c)
+        room = max(1, room // c)
+    return tuple(reversed(out))
+
+
+def chunk_grid(shape, chunks) -> tuple:
+    """Chunks per axis."""
+    return tuple(math.ceil(n / c) for n, c in zip(shape, chunks))
+
+
+def chunk_slices(index, shape, chunks) -> tuple:
+    """The slices of chunk `index` (a tuple of chunk indices)."""
+    return tuple(slice(i * c, min((i + 1) * c, n)) for i, c, n in zip(index, chunks, shape))
+
+
+def _indices(grid):
+    return list(np.ndindex(*grid))
+
+
+# --- the tasks (module functions: a worker imports this module to run them) ------------------
+
+def _options(o, threads: int, bounds=(), bounds_only: bool = False):
+    """SweepOptions `o` with `threads`, the given groups' grid bounds or bounds_only."""
+    return _core.SweepOptions(path=o.path, fast=o.fast, cvode=o.cvode, boundary_tolerance=o.boundary_tolerance,
+                              max_memory_bytes=o.max_memory_bytes, threads=threads,
+                              progress_interval=o.progress_interval,
+                              grid_bounds=[_core.GridBound(list(k), list(b)) for k, b in bounds],
+                              bounds_only=bounds_only)
+
+
+def _plain(result: dict) -> dict:
+    """An engine result with its grid bounds as (key tuple, bound array): picklable."""
+    result = dict(result)
+    result["grid_bounds"] = [(tuple(b.key), np.array(b.bound)) for b in result["grid_bounds"]]
+    return result
+
+
+def chart_task(config_toml: str, axes, threads: int, bounds=(), bounds_only: bool = False,
+               progress=None) -> dict:
+    """The engine on one block of a chart: axes [(name, values)] (the block's values)."""
+    config = _core.parse_config(config_toml, "chunk task")
+    spec = _core.chart_spec(config)
+    spec.axes = [_core.SweepAxis(name, list(map(float, values))) for name, values in axes]
+    spec.options = _options(spec.options, threads, bounds, bounds_only)
+    return _plain(_core.sweep_dipte(spec, progress))
+
+
+def points_task(config_toml: str, names, values, threads: int, bounds=(), bounds_only: bool = False,
+                progress=None) -> dict:
+    """The engine on a run of points: values (n, len(names))."""
+    config = _core.parse_config(config_toml, "chunk task")
+    options = _options(_core.sweep_options(config), threads, bounds, bounds_only)
+    return _plain(_core.evaluate_points_dipte(_core.model_from_config(config), list(names), values, options, progress))
+
+
+# --- running tasks ----------------------------------------------------------------------------
+
+def _run(client, fn, jobs: dict, on_result, label: str = "dipte", quiet: bool = True, sizes=None) -> None:
+    """fn(*jobs[i]) for every i, here in order (client None) or on the cluster; on_result(i,
+    result) on this thread as each finishes (each once, even when Dask reran a task whose
+    worker died). Progress on stderr unless quiet."""
+    total = sum(sizes.values()) if sizes else len(jobs)
+    progress = _Progress(label, quiet, unit="cells" if sizes else "chunks")
+    done = 0
+    try:
+        if client is None:
+            for i, args in jobs.items():
+                on_result(i, fn(*args))
+                done += sizes[i] if sizes else 1
+                progress(done, total)
+            return
+        distributed = _require("distributed")
+        window = max(1, WINDOW_PER_THREAD * sum(client.nthreads().values()))
+        pending = list(jobs)
+        futures = {}
+        running = distributed.as_completed()
+
+        def submit():
+            while pending and len(futures) < window:
+                i = pending.pop(0)
+                future = client.submit(fn, *jobs[i], pure=False)
+                futures[future] = i
+                running.add(future)
+
+        submit()
+        for future in running:
+            i = futures.pop(future)
+            result = future.result()  # a task's error is raised here, with its message
+            future.release()
+            on_result(i, result)
+            done += sizes[i] if sizes else 1
+            progress(done, total)
+            submit()
+    finally:
+        progress.close()
+
+
+def _merge_bounds(per_chunk: dict) -> dict:
+    """key -> the largest bound over every chunk (an elementwise max: exact, order-free)."""
+    merged = {}
+    for bounds in per_chunk.values():
+        for key, bound in bounds:
+            merged[key] = np.maximum(merged[key], bound) if key in merged else bound
+    return merged
+
+
+def _task_threads(client, config_threads: int) -> int:
+    """Engine threads per task: the configuration's here, 1 on a cluster (a worker's threads
+    run one task each)."""
+    return 1 if client is not None else int(config_threads)
+
+
+# --- Zarr stores ------------------------------------------------------------------------------
+
+class ChunkStore:
+    """A Zarr group of result arrays written chunk by chunk. chunk_done (one uint8 per chunk,
+    its own Zarr array) is set only after every array of the chunk is written (Zarr writes each
+    chunk file whole), so a chunk is either recorded complete or rewritten on resume. The
+    attribute dipte_job identifies the run: a store of another run is refused, not mixed."""
+
+    def __init__(self, path, job: dict, arrays: dict, grid: tuple):
+        """arrays: name -> (shape, chunks, dtype, fill value)."""
+        zarr = _require("zarr")
+        self.path, self.grid = Path(path), tuple(grid)
+        self.written = []  # chunk indices written by this process, in order (tests count them)
+        if (self.path / "zarr.json").exists():
+            self.group = zarr.open_group(str(self.path), mode="r+")
+            if self.group.attrs.get("dipte_job") != job:
+                raise _core.InputError(f"Zarr store '{path}' holds another run (its configuration, axes or chunks "
+                                       "differ): remove it or choose another path")
+        else:
+            if self.path.exists() and any(self.path.iterdir()):
+                raise _core.InputError(f"Zarr store '{path}': the folder exists and is no Zarr store; "
+                                       "remove it or choose another path")
+            self.group = zarr.open_group(str(self.path), mode="w")
+            for name, (shape, chunks, dtype, fill) in arrays.items():
+                self.group.create_array(name, shape=shape, chunks=chunks, dtype=dtype, fill_value=fill)
+            self.group.create_array("chunk_done", shape=self.grid, chunks=(1,) * len(self.grid), dtype="u1",
+                                    fill_value=0)
+            self.group.attrs.update({"dipte_job": job, "complete": False})
+        self.done = self.group["chunk_done"][...].astype(bool)
+
+    def write(self, index: tuple, slices: tuple, blocks: dict) -> None:
+        for name, block in blocks.items():
+            self.group[name][slices] = block
+        self.group["chunk_done"][index] = 1
+        self.done[index] = True
+        self.written.append(index)
+
+    def finish(self, attrs: dict) -> None:
+        self.group.attrs.update({**attrs, "complete": True})
+
+
+def _check_store_path(path) -> None:
+    if path is not None and Path(path).suffix not in (".zarr", ""):
+        raise _core.InputError(f"--zarr '{path}': name a folder ending in .zarr (a Zarr store is a folder)")
+
+
+# --- charts -----------------------------------------------------------------------------------
+
+@dataclass
+class RunStats:
+    """What a run in chunks did: chunks in all, computed by this run, found complete in the store."""
+
+    chunks: int = 0
+    computed: list = field(default_factory=list)
+    resumed: int = 0
+
+
+@dataclass
+class ZarrChart:
+    """A chart in a Zarr store: the arrays stay on disk (zarr arrays), the summary is here."""
+
+    path: Path
+    axes: dict
+    shape: tuple
+    fractions: dict
+    lyapunov_fraction: float
+    inputs: dict
+    seconds: float
+    steps_per_period: int
+    threads: int
+    error_estimate_trusted: bool
+    stats: RunStats
+
+    @property
+    def cells(self) -> int:
+        return int(np.prod(self.shape))
+
+    def fraction(self, name: str) -> float:
+        return self.fractions[name]
+
+    def load(self) -> Chart:
+        """The whole chart in memory (load_zarr)."""
+        return load_zarr(self.path)
+
+
+def _chart_job(config, axes, chunks) -> dict:
+    return {"kind": "chart", "config": config.to_toml(), "axes": {n: [float(x) for x in v] for n, v in axes},
+            "chunks": list(chunks)}
+
+
+def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, quiet: bool = True,
+          label: str = "dipte sweep", on_chunk=None):
+    """The chart of a configuration (its [[sweep.axes]], or axes: SweepAxis or (name, values)
+    pairs) in chunks of `chunk` cells, on the cluster of `client` (a dask.distributed Client)
+    or here (None). Bit for bit the chart of one engine call. zarr: a store path; the chart is
+    written there chunk by chunk and a ZarrChart returned (an existing store of the same run is
+    resumed); without it, a Chart in memory. on_chunk(index, stats): called after each chunk
+    is stored (tests stop a run with it)."""
+    _check_store_path(zarr)
+    spec = _core.chart_spec(config)
+    axes = [(a.name, np.asarray(a.values, dtype=float)) if isinstance(a, _core.SweepAxis)
+            else (a[0], np.asarray(a[1], dtype=float)) for a in (axes if axes is not None else spec.axes)]
+    shape = tuple(len(v) for _, v in axes)
+    chunks = chunk_shape(shape, CHUNK_CELLS if chunk is None else chunk)
+    grid = chunk_grid(shape, chunks)
+    toml = config.to_toml()
+    threads = _task_threads(client, spec.options.threads)
+    indices = _indices(grid)
+    sub = {i: [(n, v[s]) for (n, v), s in zip(axes, chunk_slices(i, shape, chunks))] for i in indices}
+    store = None
+    if zarr is not None:
+        arrays = {k: (shape, chunks, DTYPES[k], np.nan if DTYPES[k] == "f8" else 0) for k in FIELDS}
+        arrays.update({f"axis_{n}": ((len(v),), (len(v),), "f8", np.nan) for n, v in axes})
+        store = ChunkStore(zarr, _chart_job(config, axes, chunks), arrays, grid)
+        for n, v in axes:
+            store.group[f"axis_{n}"][...] = v
+    stats = RunStats(chunks=len(indices))
+    start = time.perf_counter()
+
+    # 1. Every chunk's grid bounds (weights only), merged per group.
+    per_chunk = {}
+    _run(client, chart_task, {i: (toml, sub[i], threads, (), True) for i in indices},
+         lambda i, r: per_chunk.__setitem__(i, r["grid_bounds"]), f"{label} (grid bounds)", quiet)
+    merged = _merge_bounds(per_chunk)
+
+    # 2. The chunks not yet stored, each with the whole run's bounds of its groups.
+    todo = [i for i in indices if store is None or not store.done[i]]
+    stats.resumed = len(indices) - len(todo)
+    result = {"steps_per_period": 0, "error_estimate_trusted": True, "inputs": None, "threads": 0}
+    full = None if store is not None else {k: np.empty(shape, dtype=DTYPES[k]) for k in FIELDS}
+
+    def stored(i, r):
+        slices = chunk_slices(i, shape, chunks)
+        blocks = {k: r[k] for k in FIELDS}
+        if store is not None:
+            store.write(i, slices, blocks)
+        else:
+            for k in FIELDS:
+                full[k][slices] = blocks[k]
+        result["steps_per_period"] = max(result["steps_per_period"], int(r["steps_per_period"]))
+        result["error_estimate_trusted"] &= bool(r["error_estimate_trusted"])
+        result["inputs"] = dict(r["inputs"])
+        result["threads"] = int(r["threads"])
+        stats.computed.append(i)
+        if on_chunk is not None:
+            on_chunk(i, stats)
+
+    jobs = {i: (toml, sub[i], threads, [(k, merged[k]) for k, _ in per_chunk[i]]) for i in todo}
+    sizes = {i: int(np.prod([len(v) for _, v in sub[i]])) for i in todo}
+    _run(client, chart_task, jobs, stored, label, quiet, sizes)
+    seconds = time.perf_counter() - start
+    if result["inputs"] is None:  # every chunk was already stored: the summary is the store's
+        result.update({k: store.group.attrs[k] for k in ("steps_per_period", "error_estimate_trusted", "inputs",
+                                                         "threads")})
+    total_threads = sum(client.nthreads().values()) if client is not None else result["threads"]
+    summary = {"steps_per_period": result["steps_per_period"],
+               "error_estimate_trusted": bool(result["error_estimate_trusted"]), "inputs": result["inputs"],
+               "tabulations": len(merged)}
+    if store is None:
+        c = Chart(axes=dict(axes), **full, inputs=summary["inputs"], seconds=seconds,
+                  steps_per_period=summary["steps_per_period"], threads=total_threads,
+                  error_estimate_trusted=summary["error_estimate_trusted"])
+        c.stats = stats
+        return c
+    counts = np.zeros(4, dtype=np.int64)
+    lyapunov = 0
+    for i in indices:  # the class shares chunk by chunk: the chart need not fit in memory
+        s = chunk_slices(i, shape, chunks)
+        counts += np.bincount(store.group["hill_class"][s].ravel().astype(np.int64), minlength=4)[:4]
+        lyapunov += int(store.group["lyapunov"][s].sum())
+    cells = int(np.prod(shape))
+    from .chart import CLASS_NAMES
+    fractions = {name: float(counts[k] / cells) for k, name in enumerate(CLASS_NAMES)}
+    store.finish({**summary, "axis_names": [n for n, _ in axes], "seconds": seconds, "threads": total_threads,
+                  "fractions": fractions, "lyapunov_fraction": lyapunov / cells})
+    return ZarrChart(path=Path(zarr), axes=dict(axes), shape=shape, fractions=fractions,
+                     lyapunov_fraction=lyapunov / cells, inputs=summary["inputs"], seconds=seconds,
+                     steps_per_period=summary["steps_per_period"], threads=total_threads,
+                     error_estimate_trusted=summary["error_estimate_trusted"], stats=stats)
+
+
+def load_zarr(path) -> Chart:
+    """A complete chart store (chart(..., zarr=path)) as a Chart in memory. Zarr itself reads
+    the store as it is: zarr.open_group(path)["phi"], ... and the axes as axis_<name>."""
+    zarr = _require("zarr")
+    if not (Path(path) / "zarr.json").exists():
+        raise _core.InputError(f"'{path}' is no Zarr store (no zarr.json)")
+    group = zarr.open_group(str(path), mode="r")
+    attrs = group.attrs
+    if attrs.get("dipte_job", {}).get("kind") != "chart":
+        raise _core.InputError(f"Zarr store '{path}' holds no dipte chart")
+    if not attrs.get("complete"):
+        missing = int((group["chunk_done"][...] == 0).sum())
+        raise _core.InputError(f"Zarr store '{path}' is incomplete: {missing} chunks not written; "
+                               "run the same command again to resume it")
+    names = list(attrs["axis_names"])
+    return Chart(axes={n: group[f"axis_{n}"][...] for n in names}, **{k: group[k][...] for k in FIELDS},
+                 inputs=dict(attrs["inputs"]), seconds=float(attrs["seconds"]),
+                 steps_per_period=int(attrs["steps_per_period"]), threads=int(attrs["threads"]),
+                 error_estimate_trusted=bool(attrs["error_estimate_trusted"]))
+
+
+# --- point lists (probability runs) ------------------------------------------------------------
+
+def points_engine(config, client=None, zarr=None, chunk: int | None = None, quiet: bool = True, on_chunk=None,
+                  stats: RunStats | None = None):
+    """An engine(names, values, progress) for dipte.uq.probability_of_stability that evaluates
+    the points of `config`'s model in chunks of `chunk` rows, on `client`'s cluster or here;
+    bit for bit the one-call result. zarr: every point and result written to that store chunk by
+    chunk (values, and one array per result field); an existing store of the same run is
+    resumed. stats (a RunStats) receives what was computed."""
+    _check_store_path(zarr)
+    toml = config.to_toml()
+    threads = _task_threads(client, _core.sweep_options(config).threads)
+    stats = stats if stats is not None else RunStats()
+
+    def engine(names, values, progress=None):
+        values = np.ascontiguousarray(values, dtype=float)
+        n, d = values.shape
+        rows = min(n, CHUNK_CELLS if chunk is None else chunk)
+        chunk_shape((n,), rows)  # checks rows
+        grid = (math.ceil(n / rows),)
+        indices = _indices(grid)
+        part = {i: values[i[0] * rows:(i[0] + 1) * rows] for i in indices}
+        store = None
+        if zarr is not None:
+            arrays = {k: ((n,), (rows,), DTYPES[k], np.nan if DTYPES[k] == "f8" else 0) for k in FIELDS}
+            arrays["values"] = ((n, d), (rows, d), "f8", np.nan)
+            job = {"kind": "points", "config": toml, "names": list(names), "chunks": [rows], "points": n,
+                   "values_sha256": _digest(values)}
+            store = ChunkStore(zarr, job, arrays, grid)
+        per_chunk = {}
+        _run(client, points_task, {i: (toml, names, part[i], threads, (), True) for i in indices},
+             lambda i, r: per_chunk.__setitem__(i, r["grid_bounds"]), "dipte uq (grid bounds)", quiet)
+        merged = _merge_bounds(per_chunk)
+        out = {k: np.empty(n, dtype=DTYPES[k]) for k in FIELDS}
+        todo = [i for i in indices if store is None or not store.done[i]]
+        stats.chunks, stats.resumed = len(indices), len(indices) - len(todo)
+        meta = {"inputs": {}, "steps_per_period": 0, "error_estimate_trusted": True, "threads": 0}
+        if store is not None:
+            for i in indices:
+                if store.done[i]:
+                    s = slice(i[0] * rows, (i[0] + 1) * rows)
+                    for k in FIELDS:
+                        out[k][s] = store.group[k][s]
+
+        def stored(i, r):
+            s = slice(i[0] * rows, (i[0] + 1) * rows)
+            for k in FIELDS:
+                out[k][s] = r[k]
+            if store is not None:
+                store.write(i, (s,), {**{k: r[k] for k in FIELDS}, "values": part[i]})
+            meta["inputs"] = dict(r["inputs"])
+            meta["threads"] = int(r["threads"])
+            meta["steps_per_period"] = max(meta["steps_per_period"], int(r["steps_per_period"]))
+            meta["error_estimate_trusted"] &= bool(r["error_estimate_trusted"])
+            stats.computed.append(i)
+            if on_chunk is not None:
+                on_chunk(i, stats)
+
+        jobs = {i: (toml, names, part[i], threads, [(k, merged[k]) for k, _ in per_chunk[i]]) for i in todo}
+        _run(client, points_task, jobs, stored, "dipte uq", quiet, {i: len(part[i]) for i in todo})
+        if not meta["inputs"] and store is not None:
+            meta.update({k: store.group.attrs[k] for k in ("inputs", "steps_per_period", "error_estimate_trusted")
+                         if k in store.group.attrs})
+        if store is not None:
+            store.finish({**meta, "names": list(names)})
+        if client is not None:
+            meta["threads"] = sum(client.nthreads().values())
+        return {**out, **meta, "names": list(names), "values": values, "tabulations": len(merged)}
+
+    return engine
+
+
+def _digest(values: np.ndarray) -> str:
+    """SHA-256 of the points: a store is resumed only for the very same points."""
+    import hashlib
+    return hashlib.sha256(np.ascontiguousarray(values).tobytes()).hexdigest()
+
+
+def load_points_zarr(path) -> dict:
+    """A complete point store (points_engine(..., zarr=path)): names, values and the result arrays."""
+    zarr = _require("zarr")
+    group = zarr.open_group(str(path), mode="r")
+    if group.attrs.get("dipte_job", {}).get("kind") != "points":
+        raise _core.InputError(f"Zarr store '{path}' holds no dipte point list")
+    if not group.attrs.get("complete"):
+        raise _core.InputError(f"Zarr store '{path}' is incomplete; run the same command again to resume it")
+    return {"names": list(group.attrs["names"]), "values": group["values"][...],
+            **{k: group[k][...] for k in FIELDS}, "inputs": dict(group.attrs["inputs"])}
+
+
+def describe(stats: RunStats) -> str:
+    """One line on what a run in chunks did."""
+    return (f"{len(stats.computed)} of {stats.chunks} chunks computed"
+            + (f", {stats.resumed} already in the store" if stats.resumed else ""))
+
+
+__all__ = ["CHUNK_CELLS", "ChunkStore", "RunStats", "ZarrChart", "active_client", "chart", "chunk_shape",
+           "connect", "load_points_zarr", "load_zarr", "points_engine"]

@@ -1,0 +1,269 @@
+"""Charts and probability runs in chunks (docs/distributed.md): here, on a LocalCluster, and on
+`dask scheduler` / `dask worker` processes (loopback only), bit for bit the one-call run; Zarr
+stores read back with dipte and with zarr; a killed worker and an interrupted run.
+
+Bit for bit is the reference throughout: the chunked run is the same engine on the same points
+with the same step grids, so any difference, even in the last bit, is a bug (a chunk's grid
+designed from its own points instead of the whole run's groups)."""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dipte import _core, distributed
+from dipte.chart import FIELDS
+
+distributed_mod = pytest.importorskip("distributed")
+zarr = pytest.importorskip("zarr")
+
+# An orbit axis: every apogee is its own group (its own basis and grid), and C_ma sets the
+# weights whose maximum designs each group's grid: chunks that split a group must be given the
+# group's bound to match.
+# (The engine's linear_axis: the values of the configuration's [[sweep.axes]] to the bit.)
+AXES = [(a.name, np.array(a.values)) for a in (_core.linear_axis("apogee_km", 300.0, 900.0, 6),
+                                               _core.linear_axis("cma", -10.0, 0.0, 40))]
+CHART_SET = ('sweep.axes=[{name="apogee_km",start=300,stop=900,num=6},'
+             '{name="cma",start=-10,stop=0,num=40}]')
+UQ_SETS = ["uq.samples=64", "uq.scramblings=2", "uq.indices=false",
+           'uq.inputs=[{name="cma",distribution="uniform",low=-8.0,high=-1.0},'
+           '{name="apogee_km",distribution="uniform",low=400.0,high=800.0}]']
+
+
+def _config(*sets):
+    config = _core.Config()
+    for s in sets:
+        config = config.override(s)
+    return config
+
+
+def _one_call_chart():
+    spec = _core.chart_spec(_core.Config())
+    spec.axes = [_core.SweepAxis(n, list(v)) for n, v in AXES]
+    return _core.sweep_dipte(spec)
+
+
+def _assert_same(reference, chart):
+    for k in FIELDS:
+        got = getattr(chart, k) if hasattr(chart, k) else chart[k]
+        np.testing.assert_array_equal(np.asarray(got), np.asarray(reference[k]), err_msg=k)  # NaN == NaN here
+
+
+def test_chunks_respect_groups():
+    shape = (6, 40)
+    assert distributed.chunk_shape(shape, 7) == (1, 7)
+    assert distributed.chunk_shape(shape, 100) == (2, 40)
+    assert distributed.chunk_shape(shape, 10**9) == shape
+    with pytest.raises(_core.InputError, match="integer >= 1"):
+        distributed.chunk_shape(shape, 0)
+
+
+@pytest.mark.parametrize("chunk", [7, 100, 10**6])
+def test_chunked_chart_is_the_one_call_chart(chunk):
+    reference = _one_call_chart()
+    chart = distributed.chart(_core.Config(), axes=AXES, chunk=chunk)
+    _assert_same(reference, chart)
+    assert chart.steps_per_period == reference["steps_per_period"]
+
+
+def test_a_chunk_alone_would_differ():
+    """Why the bounds are merged: the chunk of small |C_ma| evaluated on its own designs a
+    coarser grid and gives other bits (the check above could otherwise not fail)."""
+    reference = _one_call_chart()
+    spec = _core.chart_spec(_core.Config())
+    spec.axes = [_core.SweepAxis("apogee_km", list(AXES[0][1])), _core.SweepAxis("cma", list(AXES[1][1][-5:]))]
+    alone = _core.sweep_dipte(spec)
+    assert not np.array_equal(alone["phi"], reference["phi"][:, -5:])
+
+
+def test_grid_bounds_checked():
+    spec = _core.chart_spec(_core.Config())
+    spec.axes = [_core.SweepAxis("cma", [-5.0])]
+    o = spec.options
+    spec.options = distributed._options(o, 1, [((), np.zeros(10))])
+    with pytest.raises(_core.InputError, match="grid_bounds gives 0 for weight"):
+        _core.sweep_dipte(spec)
+    spec.axes = [_core.SweepAxis("apogee_km", [500.0])]
+    spec.options = distributed._options(o, 1, [((600.0,), np.ones(10))])
+    with pytest.raises(_core.InputError, match="no bound for the group"):
+        _core.sweep_dipte(spec)
+
+
+def test_zarr_chart_read_back_and_resumed(tmp_path):
+    reference = _one_call_chart()
+    path = tmp_path / "chart.zarr"
+
+    class Stop(Exception):
+        pass
+
+    def stop_after_three(index, stats):
+        if len(stats.computed) == 3:
+            raise Stop()
+
+    with pytest.raises(Stop):
+        distributed.chart(_core.Config(), axes=AXES, chunk=40, zarr=path, on_chunk=stop_after_three)
+    with pytest.raises(_core.InputError, match="incomplete: 3 chunks not written"):
+        distributed.load_zarr(path)
+    done = zarr.open_group(str(path), mode="r")["chunk_done"][...]
+    assert done.sum() == 3
+    resumed = distributed.chart(_core.Config(), axes=AXES, chunk=40, zarr=path)
+    # 6 chunks (one apogee each): the 3 written are not computed again.
+    assert resumed.stats.chunks == 6 and resumed.stats.resumed == 3 and len(resumed.stats.computed) == 3
+    assert not set(resumed.stats.computed) & {tuple(i) for i in np.argwhere(done)}
+    _assert_same(reference, distributed.load_zarr(path))
+    group = zarr.open_group(str(path), mode="r")  # zarr alone reads it
+    _assert_same(reference, {k: group[k][...] for k in FIELDS})
+    np.testing.assert_array_equal(group["axis_cma"][...], AXES[1][1])
+    # Another run into the same store is refused, not mixed in.
+    with pytest.raises(_core.InputError, match="holds another run"):
+        distributed.chart(_core.Config(), axes=AXES, chunk=20, zarr=path)
+
+
+def test_zarr_points_resumed(tmp_path):
+    pytest.importorskip("scipy")
+    from dipte.uq import from_config, probability_of_stability
+    config = _config(*UQ_SETS)
+    reference = from_config(config)
+    path = tmp_path / "uq.zarr"
+
+    def stop_after_one(index, stats):
+        if len(stats.computed) == 1:
+            raise KeyboardInterrupt
+
+    engine = distributed.points_engine(config, chunk=30, zarr=path, on_chunk=stop_after_one)
+    with pytest.raises(KeyboardInterrupt):
+        probability_of_stability(list(config.uq_inputs), model=_core.model_from_config(config),
+                                 options=config.uq_options, sweep=_core.sweep_options(config), engine=engine)
+    stats = distributed.RunStats()
+    resumed = from_config(config, chunk=30, zarr=path, stats=stats)
+    n = len(reference.values)
+    assert stats.chunks == -(-n // 30) and stats.resumed == 1 and len(stats.computed) == stats.chunks - 1
+    _assert_same(reference.results, resumed.results)
+    assert resumed.summary["probability"] == reference.summary["probability"]
+    stored = distributed.load_points_zarr(path)
+    np.testing.assert_array_equal(stored["values"], reference.values)
+    _assert_same(reference.results, stored)
+
+
+def test_local_cluster_two_workers():
+    pytest.importorskip("scipy")
+    from dipte.uq import from_config
+    reference = _one_call_chart()
+    config = _config(*UQ_SETS)
+    uq_reference = from_config(config)
+    with distributed_mod.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                      dashboard_address=None) as cluster, distributed_mod.Client(cluster) as client:
+        chart = distributed.chart(_core.Config(), axes=AXES, chunk=17, client=client)
+        _assert_same(reference, chart)
+        assert chart.threads == 2
+        result = from_config(config, chunk=10, client=client)
+        _assert_same(uq_reference.results, result.results)
+        assert result.summary["probability"] == uq_reference.summary["probability"]
+
+
+# --- dask scheduler / dask worker processes -----------------------------------------------------
+
+def _dask(*args, **kw):
+    return subprocess.Popen([str(Path(sys.executable).parent / "dask"), *args], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, **kw)
+
+
+@pytest.fixture
+def cluster(tmp_path):
+    """A `dask scheduler` and two `dask worker` processes (one thread, no nanny: a killed worker
+    stays dead) on 127.0.0.1; yields (address, [worker processes])."""
+    info = tmp_path / "scheduler.json"
+    procs = [_dask("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", str(info))]
+    try:
+        deadline = time.monotonic() + 60
+        while not info.exists() or not info.read_text().strip():
+            assert time.monotonic() < deadline, "the dask scheduler did not start within 60 s"
+            assert procs[0].poll() is None, "the dask scheduler exited"
+            time.sleep(0.1)
+        workers = [_dask("worker", "--scheduler-file", str(info), "--nthreads", "1", "--no-nanny",
+                         "--no-dashboard", "--host", "127.0.0.1") for _ in range(2)]
+        procs += workers
+        import json
+        address = json.loads(info.read_text())["address"]
+        with distributed_mod.Client(address, timeout="60s") as client:
+            client.wait_for_workers(2, timeout=60)
+        yield address, workers
+    finally:
+        for p in reversed(procs):  # the workers first: without their scheduler they would retry
+            if p.poll() is None:
+                p.terminate()
+        for p in procs:
+            try:
+                p.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+
+
+def _cli(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "dipte.cli", *args], cwd=cwd, capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_cli_on_dask_processes(cluster, tmp_path):
+    pytest.importorskip("scipy")
+    address, _ = cluster
+    for name, extra in (("local", []), ("cluster", ["--scheduler", address, "--chunk", "25"])):
+        r = _cli("sweep", "--set", CHART_SET, "--npz", f"{name}.npz", "--quiet", *extra, cwd=tmp_path)
+        assert r.returncode == 0, r.stderr
+        r = _cli("uq", *[a for s in UQ_SETS for a in ("--set", s)], "--npz", f"{name}_uq.npz", "--quiet", *extra,
+                 cwd=tmp_path)
+        assert r.returncode == 0, r.stderr
+    for stem in ("", "_uq"):
+        with np.load(tmp_path / f"local{stem}.npz") as a, np.load(tmp_path / f"cluster{stem}.npz") as b:
+            for k in FIELDS:
+                np.testing.assert_array_equal(a[k], b[k], err_msg=f"{stem} {k}")
+
+
+def test_worker_killed_mid_run(cluster, tmp_path):
+    """One worker is killed after the first chunk is stored: Dask reruns its tasks on the other;
+    the chart is the one-call chart and every chunk is written exactly once."""
+    address, workers = cluster
+    reference = _one_call_chart()
+    killed = []
+
+    def kill_one(index, stats):
+        if not killed:
+            workers[1].send_signal(signal.SIGKILL)
+            killed.append(index)
+
+    path = tmp_path / "chart.zarr"
+    with distributed_mod.Client(address, timeout="60s") as client:
+        chart = distributed.chart(_core.Config(), axes=AXES, chunk=10, client=client, zarr=path, on_chunk=kill_one)
+    assert workers[1].wait(timeout=10) == -signal.SIGKILL
+    assert chart.stats.chunks == 24 and len(chart.stats.computed) == 24
+    assert len(set(chart.stats.computed)) == 24  # each stored once
+    _assert_same(reference, distributed.load_zarr(path))
+
+
+def test_cli_interrupted_zarr_resumes(tmp_path):
+    """SIGINT during `dipte sweep --zarr`: exit 130, the store keeps only whole chunks, and the
+    same command finishes it without recomputing them."""
+    args = ["sweep", "--set", CHART_SET, "--zarr", "c.zarr", "--chunk", "4", "--set", "sweep.threads=1"]
+    p = subprocess.Popen([sys.executable, "-m", "dipte.cli", *args], cwd=tmp_path, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    done = tmp_path / "c.zarr" / "chunk_done" / "c"
+    deadline = time.monotonic() + 120
+    while not (done.exists() and sum(1 for _ in done.rglob("*") if _.is_file()) >= 5):
+        assert p.poll() is None and time.monotonic() < deadline, p.communicate()
+        time.sleep(0.05)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    written = int(zarr.open_group(str(tmp_path / "c.zarr"), mode="r")["chunk_done"][...].sum())
+    assert 5 <= written < 60
+    r = _cli(*args, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert f"{60 - written} of 60 chunks computed, {written} already in the store" in r.stderr
+    _assert_same(_one_call_chart(), distributed.load_zarr(tmp_path / "c.zarr"))
