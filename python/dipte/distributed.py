@@ -263,6 +263,19 @@ class ChunkStore:
         self.group.attrs.update({**attrs, "complete": True})
 
 
+@contextlib.contextmanager
+def _kept_on_interrupt(store, quiet: bool):
+    """On any exception (Ctrl-C, SIGTERM, an error) says what the store keeps, unless quiet."""
+    try:
+        yield
+    except BaseException:
+        if store is not None and not quiet:
+            import sys
+            print(f"{int(store.done.sum())} of {store.done.size} chunks are complete in '{store.path}'; "
+                  "the same command resumes from them", file=sys.stderr)
+        raise
+
+
 def _check_store_path(path) -> None:
     if path is not None and Path(path).suffix not in (".zarr", ""):
         raise _core.InputError(f"--zarr '{path}': name a folder ending in .zarr (a Zarr store is a folder)")
@@ -371,7 +384,8 @@ def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, q
 
     jobs = {i: (toml, sub[i], threads, [(k, merged[k]) for k, _ in per_chunk[i]]) for i in todo}
     sizes = {i: int(np.prod([len(v) for _, v in sub[i]])) for i in todo}
-    _run(client, chart_task, jobs, stored, label, quiet, sizes)
+    with _kept_on_interrupt(store, quiet):
+        _run(client, chart_task, jobs, stored, label, quiet, sizes)
     seconds = time.perf_counter() - start
     if result["inputs"] is None:  # every chunk was already stored: the summary is the store's
         result.update({k: store.group.attrs[k] for k in ("steps_per_period", "error_estimate_trusted", "inputs",
@@ -483,7 +497,8 @@ def points_engine(config, client=None, zarr=None, chunk: int | None = None, quie
                 on_chunk(i, stats)
 
         jobs = {i: (toml, names, part[i], threads, [(k, merged[k]) for k, _ in per_chunk[i]]) for i in todo}
-        _run(client, points_task, jobs, stored, "dipte uq", quiet, {i: len(part[i]) for i in todo})
+        with _kept_on_interrupt(store, quiet):
+            _run(client, points_task, jobs, stored, "dipte uq", quiet, {i: len(part[i]) for i in todo})
         if not meta["inputs"] and store is not None:
             meta.update({k: store.group.attrs[k] for k in ("inputs", "steps_per_period", "error_estimate_trusted")
                          if k in store.group.attrs})

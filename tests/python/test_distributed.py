@@ -267,3 +267,20 @@ def test_cli_interrupted_zarr_resumes(tmp_path):
     assert r.returncode == 0, r.stderr
     assert f"{60 - written} of 60 chunks computed, {written} already in the store" in r.stderr
     _assert_same(_one_call_chart(), distributed.load_zarr(tmp_path / "c.zarr"))
+
+
+def test_analyze_charts_on_dask_processes(cluster, tmp_path):
+    """`dipte analyze --scheduler`: the report's charts of the configured model on the cluster,
+    the same numbers in results.json as the local report."""
+    import json
+    address, _ = cluster
+    for name, extra in (("local", []), ("cluster", ["--scheduler", address])):
+        r = _cli("analyze", "--quick", "--quiet", "-o", name, *extra, cwd=tmp_path)
+        assert r.returncode == 0, r.stderr
+    local, remote = (json.loads((tmp_path / n / "results.json").read_text())["charts"] for n in ("local", "cluster"))
+    # The class shares and the largest error estimate (a last-bit change shows in it), not the times.
+    assert local.pop("configured_axes") == remote.pop("configured_axes")
+    for chart in local:
+        for key, value in local[chart].items():
+            if key != "seconds":
+                assert remote[chart][key] == value, (chart, key)
