@@ -51,8 +51,10 @@ auto with_progress(const py::object& progress, Fn compute) {
   }
 }
 
-// The per-point arrays (moved, not copied) and the summary of any evaluation.
-py::dict evaluations_dict(Evaluations&& r, const std::vector<std::size_t>& shape) {
+// The per-point arrays (moved, not copied) and the summary of any evaluation. A bounds-only
+// run has no arrays: they come back empty, not of the chart's shape.
+py::dict evaluations_dict(Evaluations&& r, const std::vector<std::size_t>& result_shape) {
+  const std::vector<std::size_t> shape = r.phi.empty() ? std::vector<std::size_t>{0} : result_shape;
   py::dict out;
   out["phi"] = to_numpy(std::move(r.phi), shape);
   out["damped_spectral_radius"] = to_numpy(std::move(r.damped_spectral_radius), shape);

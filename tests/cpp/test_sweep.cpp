@@ -35,6 +35,38 @@ TEST(Sweep, IdenticalForOneAndTwoThreads) {
   EXPECT_EQ(b.threads, 2);
 }
 
+// A block of a chart given the whole chart's grid bounds is the whole chart's block, bit for
+// bit (docs/distributed.md); without them its grid is its own and its bits differ.
+TEST(Sweep, ABlockWithTheChartsGridBoundsIsTheChartsBlock) {
+  DipteChartSpec s;
+  s.axes = {linear_axis("apogee_km", 400, 800, 3), linear_axis("cma", -8, -0.5, 10)};
+  const ChartResult whole = sweep_dipte(s);
+  ASSERT_EQ(whole.grid_bounds.size(), 3u);  // one group per orbit
+  DipteChartSpec block = s;
+  block.axes[1].values.assign(s.axes[1].values.begin() + 6, s.axes[1].values.end());  // small |C_ma| only
+  const ChartResult alone = sweep_dipte(block);
+  block.options.bounds_only = true;
+  const ChartResult own = sweep_dipte(block);
+  EXPECT_TRUE(own.phi.empty());
+  ASSERT_EQ(own.grid_bounds.size(), 3u);
+  EXPECT_EQ(own.grid_bounds[1].key, std::vector<double>{600.0});
+  for (int j = 0; j < kMaxBasis; ++j) EXPECT_LE(own.grid_bounds[0].bound[j], whole.grid_bounds[0].bound[j]);
+  block.options.bounds_only = false;
+  block.options.grid_bounds = whole.grid_bounds;
+  const ChartResult given = sweep_dipte(block);
+  bool differs = false;
+  for (std::size_t a = 0; a < 3; ++a) {
+    for (std::size_t c = 0; c < 4; ++c) {
+      EXPECT_EQ(given.phi[a * 4 + c], whole.phi[a * 10 + 6 + c]);
+      EXPECT_EQ(given.damped_spectral_radius[a * 4 + c], whole.damped_spectral_radius[a * 10 + 6 + c]);
+      differs = differs || alone.phi[a * 4 + c] != whole.phi[a * 10 + 6 + c];
+    }
+  }
+  EXPECT_TRUE(differs);  // the bounds matter: the check above can fail
+  block.options.grid_bounds[0].bound[0] = 0;  // below every point's weight
+  EXPECT_THROW(sweep_dipte(block), InputError);
+}
+
 TEST(Sweep, FastPathAgreesWithCvodePath) {
   DipteChartSpec s;
   s.axes = {linear_axis("cma", -8, -0.2, 4), linear_axis("damping_sum", -30, -5, 2), linear_axis("inertia", 0.02, 0.06, 2)};
