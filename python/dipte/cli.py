@@ -304,8 +304,11 @@ def _cmd_uq(args: argparse.Namespace) -> int:
     if args.plot_dir:
         _check_writable(os.path.join(args.plot_dir, "uq_convergence.png"))
     from . import distributed
+    stats = distributed.RunStats()
     with distributed.connect(args.scheduler) as client:
-        result = from_config(config, quiet=args.quiet, client=client, zarr=args.zarr, chunk=args.chunk)
+        result = from_config(config, quiet=args.quiet, client=client, zarr=args.zarr, chunk=args.chunk, stats=stats)
+    if stats.chunks:  # in chunks (docs/distributed.md)
+        note(args, distributed.describe(stats) + (f"; wrote {args.zarr}" if args.zarr else ""))
     result.save(npz=npz_path or None, json_path=summary_path or None)
     if args.plot_dir:
         from .plots import plot_uq_convergence, plot_uq_inputs

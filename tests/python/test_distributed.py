@@ -247,9 +247,10 @@ def test_worker_killed_mid_run(cluster, tmp_path):
     _assert_same(reference, distributed.load_zarr(path))
 
 
-def test_cli_interrupted_zarr_resumes(tmp_path):
-    """SIGINT during `dipte sweep --zarr`: exit 130, the store keeps only whole chunks, and the
-    same command finishes it without recomputing them."""
+@pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_cli_interrupted_zarr_resumes(tmp_path, sig, code):
+    """SIGINT or SIGTERM during `dipte sweep --zarr`: exit 130 or 143, the store keeps only
+    whole chunks, and the same command finishes it without recomputing them."""
     args = ["sweep", "--set", CHART_SET, "--zarr", "c.zarr", "--chunk", "4", "--set", "sweep.threads=1"]
     p = subprocess.Popen([sys.executable, "-m", "dipte.cli", *args], cwd=tmp_path, stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)
@@ -258,9 +259,10 @@ def test_cli_interrupted_zarr_resumes(tmp_path):
     while not (done.exists() and sum(1 for _ in done.rglob("*") if _.is_file()) >= 5):
         assert p.poll() is None and time.monotonic() < deadline, p.communicate()
         time.sleep(0.05)
-    p.send_signal(signal.SIGINT)
+    p.send_signal(sig)
     _, err = p.communicate(timeout=60)
-    assert p.returncode == 130, err
+    assert p.returncode == code, err
+    assert "chunks are complete in 'c.zarr'; the same command resumes from them" in err
     written = int(zarr.open_group(str(tmp_path / "c.zarr"), mode="r")["chunk_done"][...].sum())
     assert 5 <= written < 60
     r = _cli(*args, cwd=tmp_path)
