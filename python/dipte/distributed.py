@@ -167,12 +167,14 @@ def points_task(config_toml: str, names, values, threads: int, bounds=(), bounds
 
 # --- running tasks ----------------------------------------------------------------------------
 
-def _run(client, fn, jobs: dict, on_result, label: str = "dipte", quiet: bool = True, sizes=None) -> None:
+def _run(client, fn, jobs: dict, on_result, label: str = "dipte", quiet: bool = True, sizes=None,
+         progress=None) -> None:
     """fn(*jobs[i]) for every i, here in order (client None) or on the cluster; on_result(i,
     result) on this thread as each finishes (each once, even when Dask reran a task whose
-    worker died). Progress on stderr unless quiet."""
+    worker died). Progress on stderr unless quiet, or progress(done, total) when given."""
     total = sum(sizes.values()) if sizes else len(jobs)
-    progress = _Progress(label, quiet, unit="cells" if sizes else "chunks")
+    shown = _Progress(label, quiet, unit="cells" if sizes else "chunks")
+    progress = progress if progress is not None else shown
     done = 0
     try:
         if client is None:
@@ -204,7 +206,7 @@ def _run(client, fn, jobs: dict, on_result, label: str = "dipte", quiet: bool = 
             progress(done, total)
             submit()
     finally:
-        progress.close()
+        shown.close()
 
 
 def _merge_bounds(per_chunk: dict) -> dict:
@@ -498,7 +500,7 @@ def points_engine(config, client=None, zarr=None, chunk: int | None = None, quie
 
         jobs = {i: (toml, names, part[i], threads, [(k, merged[k]) for k, _ in per_chunk[i]]) for i in todo}
         with _kept_on_interrupt(store, quiet):
-            _run(client, points_task, jobs, stored, "dipte uq", quiet, {i: len(part[i]) for i in todo})
+            _run(client, points_task, jobs, stored, "dipte uq", quiet, {i: len(part[i]) for i in todo}, progress)
         if not meta["inputs"] and store is not None:
             meta.update({k: store.group.attrs[k] for k in ("inputs", "steps_per_period", "error_estimate_trusted")
                          if k in store.group.attrs})
