@@ -69,6 +69,11 @@ class Chart:
         """Number of cells [-]."""
         return int(self.phi.size)
 
+    @property
+    def lyapunov_fraction(self) -> float:
+        """Share of cells where Lyapunov's criterion holds [-] (0 to 1)."""
+        return float(self.lyapunov.mean())
+
     def fraction(self, name: str) -> float:
         """Share of cells in Hill class `name` (stable, unstable, period_doubling, boundary)."""
         return float(np.mean(self.hill_class == CLASS_NAMES.index(name)))

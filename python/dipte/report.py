@@ -115,9 +115,14 @@ class _Stages:
             print(f"[{self.n}/{self.total}] {what} ({time.perf_counter() - self.start:.1f} s)", file=sys.stderr)
 
 
-def _chart(config, axes, quiet, label, model):
+def _chart(config, axes, quiet, label, model, configured=True):
     """A chart of `model` (a ModelSpec: the configured one, made once, so that a geometry is
-    not evaluated again per chart) over other axes, with the configuration's [sweep] options."""
+    not evaluated again per chart; configured=False for another) over other axes, with the
+    configuration's [sweep] options; on the Dask cluster of `dipte analyze --scheduler` when
+    `model` is the configured one (the workers make it again from the configuration)."""
+    from . import distributed
+    if configured and distributed.active_client() is not None:
+        return distributed.chart(config, axes, client=distributed.active_client(), quiet=quiet, label=label)
     spec = _core.chart_spec(config, model)
     spec.axes = axes
     return run_sweep(_core.sweep_dipte, spec, label, quiet)
@@ -409,7 +414,8 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
                                                title="C_ma x sigma = (I_zz - I_xx)/J, with the gravity gradient")
     zoom = 2 * min(x for x in (band, lyap.cma_low, -0.005) if np.isfinite(x))  # twice the wider of the two
     lyap_axes = [_core.linear_axis("cma", zoom, 0.0, n), _core.linear_axis("damping_sum", -50, 0, n)]
-    chart_l = _chart(config, lyap_axes, quiet, "chart near C_ma = 0", model=aero_only)
+    chart_l = _chart(config, lyap_axes, quiet, "chart near C_ma = 0", model=aero_only,
+                     configured=False)
     figs["chart_lyapunov"] = _figure("plot_chart", chart_l,
                                               title="Near C_ma = 0: Lyapunov's region (hatched) inside the stable band")
     R["charts"] = {

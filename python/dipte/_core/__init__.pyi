@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -1379,43 +1379,39 @@ class SweepAxis:
         """
         Values [the parameter's unit]
         """
-class DipteChartSpec:
+class GridBound:
     """
-    A DiPTE stability chart: a ModelSpec, axes and the sweep options.
+    The step grid's bound of one group of points: key (the re-tabulating parameters' values) and bound (max |w_b[j]| over the group's points); docs/distributed.md.
     """
-    def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., model: ModelSpec | None = None, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+    def __init__(self, key: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], bound: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(10)"]) -> None:
+        ...
+    def __repr__(self) -> str:
         ...
     @property
-    def axes(self) -> list[SweepAxis]:
+    def bound(self) -> typing.Annotated[list[float], "FixedSize(10)"]:
         """
-        The chart's axes (SweepAxis list)
+        max |w_b[j]| over the group's points [-]
         """
-    @axes.setter
-    def axes(self, arg0: collections.abc.Sequence[SweepAxis]) -> None:
-        ...
     @property
-    def model(self) -> ModelSpec:
+    def key(self) -> list[float]:
         """
-        The ModelSpec every cell starts from
-        """
-    @model.setter
-    def model(self, arg0: ModelSpec) -> None:
-        ...
-    @property
-    def threads(self) -> int:
-        """
-        Threads [-] (0: all cores)
+        Values of the re-tabulating parameters [their units]
         """
 class SweepOptions:
     """
     How charts and point lists are computed (the [sweep] options).
     """
-    def __init__(self, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+    def __init__(self, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2, grid_bounds: collections.abc.Sequence[GridBound] = [], bounds_only: bool = False) -> None:
         ...
     @property
     def boundary_tolerance(self) -> float:
         """
         ||phi| - 1| below which a point is on the boundary [-]
+        """
+    @property
+    def bounds_only(self) -> bool:
+        """
+        Compute only the step-grid bounds, not the points
         """
     @property
     def cvode(self) -> IntegratorOptions:
@@ -1426,6 +1422,11 @@ class SweepOptions:
     def fast(self) -> FastOptions:
         """
         Options of the fast path
+        """
+    @property
+    def grid_bounds(self) -> list[GridBound]:
+        """
+        Step-grid bounds given per group (GridBound list; empty: designed from the points)
         """
     @property
     def max_memory_bytes(self) -> int:
@@ -1442,6 +1443,41 @@ class SweepOptions:
         """
         Seconds between progress calls [s]
         """
+    @property
+    def threads(self) -> int:
+        """
+        Threads [-] (0: all cores)
+        """
+class DipteChartSpec:
+    """
+    A DiPTE stability chart: a ModelSpec, axes and the sweep options.
+    """
+    def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., model: ModelSpec | None = None, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+        ...
+    @property
+    def axes(self) -> list[SweepAxis]:
+        """
+        The chart's axes (SweepAxis list; assigning copies)
+        """
+    @axes.setter
+    def axes(self, arg0: collections.abc.Sequence[SweepAxis]) -> None:
+        ...
+    @property
+    def model(self) -> ModelSpec:
+        """
+        The ModelSpec every cell starts from (assigning copies)
+        """
+    @model.setter
+    def model(self, arg0: ModelSpec) -> None:
+        ...
+    @property
+    def options(self) -> SweepOptions:
+        """
+        The SweepOptions (assigning copies)
+        """
+    @options.setter
+    def options(self, arg0: SweepOptions) -> None:
+        ...
     @property
     def threads(self) -> int:
         """
