@@ -778,7 +778,13 @@ DipteChartSpec chart_spec(const Config& c, const ModelSpec& model) {
                      format_value(c.max_memory_mb) + " MiB");
   }
   s.axes.clear();
-  for (const auto& a : c.axes) {
+  for (std::size_t i = 0; i < c.axes.size(); ++i) {
+    const auto& a = c.axes[i];
+    try {
+      model_parameter(a.name);  // a name the chart knows, before any cell (as dipte config --check says)
+    } catch (const InputError& e) {
+      throw InputError("sweep.axes[" + std::to_string(i) + "]: " + e.what());
+    }
     s.axes.push_back(a.scale == "log" ? log_axis(a.name, a.start, a.stop, a.num) : linear_axis(a.name, a.start, a.stop, a.num));
   }
   return s;

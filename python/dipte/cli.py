@@ -433,6 +433,7 @@ def _cmd_config(args: argparse.Namespace) -> int:
     config = config_from_args(args)
     if args.check:
         _core.check_config(config)
+        _core.chart_spec(config)  # the chart's axes and size, as dipte sweep checks them before computing
         if args.json:
             print(_json({"config": args.config, "valid": True}))
         else:

@@ -19,14 +19,16 @@ add_executable(dipte_tests
   test_aero_mesh.cpp
   test_aero_panels.cpp
   test_interrupt.cpp
-  test_aero_coupling.cpp)
+  test_aero_coupling.cpp
+  test_bad_input_corpus.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
 # The kernel test reaches the engine's private detail/ headers.
 target_include_directories(dipte_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 # Golden values and fixtures shared with pytest live in tests/golden.
 target_compile_definitions(dipte_tests PRIVATE
   DIPTE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
-  DIPTE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  DIPTE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  DIPTE_BAD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/tests/bad_inputs")
 gtest_discover_tests(dipte_tests DISCOVERY_TIMEOUT 60)
 
 # The installed CMake package: install this build into a scratch prefix, then configure,
