@@ -39,3 +39,15 @@ for target in profile config mesh vehicle; do
   grep -E "^Done|stat::number_of_executed_units" "$scratch.log" >&2
   rm -rf "$scratch" "$scratch.log"
 done
+# The Python readers of .npz charts, databases and probability runs (atheris: libFuzzer for Python).
+scratch="$(mktemp -d)"
+echo "fuzz_npz: ${seconds} s on tests/fuzz/corpus/npz" >&2
+(cd "$scratch" && "$root/.venv/bin/python" "$root/tests/fuzz/fuzz_npz.py" -seed="${DIPTE_FUZZ_SEED:-1}" \
+    -max_total_time="$seconds" -max_len=32768 -rss_limit_mb=2048 -print_final_stats=1 \
+    "$scratch" "$root/tests/fuzz/corpus/npz" 2>"$scratch.log") || {
+  tail -n 60 "$scratch.log" >&2
+  echo "fuzz_npz found a failure; the input is in $scratch (crash-*)" >&2
+  exit 1
+}
+grep -E "^Done|stat::number_of_executed_units" "$scratch.log" >&2
+rm -rf "$scratch" "$scratch.log"

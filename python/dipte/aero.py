@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from ._files import atomic_write_bytes, write_npz
+from ._files import NpzReader, atomic_write_bytes, write_npz
 
 _aero = _core.aero
 
@@ -184,10 +184,15 @@ class AeroDatabase:
 
     @classmethod
     def load_npz(cls, path) -> "AeroDatabase":
-        """An AeroDatabase read back from the .npz that save_npz wrote."""
-        with np.load(path) as z:
-            return cls(**{k: z[k] for k in cls.ARRAYS}, force=z["force"], moment_vector=z["moment_vector"],
-                       trims=json.loads(str(z["trims_json"])), inputs=json.loads(str(z["inputs_json"])))
+        """An AeroDatabase read back from the .npz that save_npz wrote (a path or a binary file
+        object); InputError for anything else, naming the file and the array."""
+        with NpzReader(path, "aerodynamic database") as z:
+            alpha = z.array("alpha_deg", "f", ndim=1)
+            n = alpha.shape
+            arrays = {k: z.array(k, "iub" if k == "shadowed" else "f", shape=n) for k in cls.ARRAYS[1:]}
+            return cls(alpha_deg=alpha, **arrays, force=z.array("force", "f", shape=(n[0], 3)),
+                       moment_vector=z.array("moment_vector", "f", shape=(n[0], 3)),
+                       trims=z.json("trims_json", list), inputs=z.json("inputs_json"))
 
 
 def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: dict | None = None,

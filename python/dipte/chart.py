@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from ._files import atomic_write_bytes, finite_or_none, write_npz
+from ._files import NpzReader, atomic_write_bytes, finite_or_none, write_npz
 
 #: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
 #: 0 stable, 1 unstable, 2 period doubling, 3 boundary.
@@ -23,6 +23,8 @@ CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
 
 #: Chart arrays, in the order files hold them.
 FIELDS = ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov")
+#: The NumPy dtype kinds of the fields in a chart or points file ('f' float, 'i'/'u' integer).
+FIELD_KINDS = {"phi": "f", "damped_spectral_radius": "f", "error_estimate": "f", "hill_class": "iu", "lyapunov": "iub"}
 
 
 @dataclass
@@ -107,13 +109,17 @@ class Chart:
 
     @classmethod
     def load_npz(cls, path) -> "Chart":
-        """A Chart read back from a .npz that save_npz or dipte_sweep wrote."""
-        with np.load(path) as z:
-            names = [str(n) for n in z["axis_names"]]
-            inputs = json.loads(str(z["inputs_json"]))
-            # (Files written before the inputs were typed hold "true" and "false" as strings.)
-            return cls(axes={n: z[f"axis_{n}"] for n in names}, **{k: z[k] for k in FIELDS}, inputs=inputs,
-                       error_estimate_trusted=inputs.get("error_estimate_trusted") in (True, "true"))
+        """A Chart read back from a .npz that save_npz or dipte_sweep wrote (a path or a binary
+        file object); InputError for anything else, naming the file and the array."""
+        with NpzReader(path, "chart") as z:
+            names = [str(n) for n in z.array("axis_names", "U", ndim=1)]
+            axes = {n: z.array(f"axis_{n}", "f", ndim=1) for n in names}
+            shape = tuple(len(a) for a in axes.values())
+            fields = {k: z.array(k, FIELD_KINDS[k], shape=shape) for k in FIELDS}
+            inputs = z.json("inputs_json")
+        # (Files written before the inputs were typed hold "true" and "false" as strings.)
+        return cls(axes=axes, **fields, inputs=inputs,
+                   error_estimate_trusted=inputs.get("error_estimate_trusted") in (True, "true"))
 
 
 def input_text(value) -> str:

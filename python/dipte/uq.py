@@ -27,13 +27,12 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 
 from . import _core
-from ._files import atomic_write_bytes, finite_or_none
-from .chart import _Progress, evaluate_points
+from ._files import NpzReader, atomic_write_bytes, finite_or_none
+from .chart import FIELD_KINDS, FIELDS, _Progress, evaluate_points
 
 #: What the probabilities are of, as stored in results and files.
 OUTCOMES = ("hill_stable", "asymptotically_stable")
 #: Per-point engine arrays kept for every sample.
-FIELDS = ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov")
 #: Fewest base samples for Sobol indices (below: rank correlations only). With fewer than
 #: 256 the index estimates of an indicator scatter by more than about +-0.1.
 MIN_INDEX_SAMPLES = 256
@@ -311,11 +310,16 @@ class UqResult:
 
     @classmethod
     def load_npz(cls, path) -> "UqResult":
-        """A UqResult read back from the .npz that save(npz=...) wrote."""
-        with np.load(path) as z:
-            return cls(names=[str(n) for n in z["names"]], values=z["values"], unit=z["unit"], block=z["block"],
-                       replica=z["replica"], results={k: z[k] for k in FIELDS},
-                       summary=json.loads(str(z["summary_json"])))
+        """A UqResult read back from the .npz that save(npz=...) wrote (a path or a binary file
+        object); InputError for anything else, naming the file and the array."""
+        with NpzReader(path, "probability run") as z:
+            names = [str(n) for n in z.array("names", "U", ndim=1)]
+            values = z.array("values", "f", shape=(z.array("block", "iu", ndim=1).shape[0], len(names)))
+            m = values.shape[0]
+            return cls(names=names, values=values, unit=z.array("unit", "f", shape=values.shape),
+                       block=z.array("block", "iu", shape=(m,)), replica=z.array("replica", "iu", shape=(m,)),
+                       results={k: z.array(k, FIELD_KINDS[k], shape=(m,)) for k in FIELDS},
+                       summary=z.json("summary_json"))
 
 
 #: UqOptions fields, accepted as keywords by probability_of_stability.

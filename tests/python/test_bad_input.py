@@ -2,6 +2,9 @@
 traceback from deeper down or a wrapped-around number."""
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import pytest
 
 import dipte
@@ -127,3 +130,36 @@ def test_dipte_sweep_command_honours_output_and_checks_plot(tmp_path):
     assert cli.main(["sweep", "--set", axes, "--plot", str(tmp_path / "chart"), "--quiet"]) == 1
     assert cli.main(["sweep", "--set", axes, "--csv", str(tmp_path), "--quiet"]) == 1
     assert not same.exists() and not (tmp_path / "chart").exists()
+
+
+def test_npz_readers_refuse_what_dipte_did_not_write(tmp_path):
+    """Every .npz reader gives an InputError naming the file and the array for a file that is
+    not what dipte wrote (tests/fuzz/fuzz_npz.py fuzzes them; its first finding is here)."""
+    import io
+    import zipfile
+
+    import numpy as np
+    from dipte import aero, uq
+    corpus = Path(__file__).resolve().parents[1] / "fuzz" / "corpus" / "npz"
+    chart = (corpus / "chart.npz").read_bytes()
+    assert dipte.Chart.load_npz(io.BytesIO(chart)).phi.shape == (3, 2)  # the seed itself reads
+    member = io.BytesIO()
+    with zipfile.ZipFile(member, "w") as z:
+        z.writestr("axis_names", b"not an array")  # np.load hands such a member back as bytes
+    cases = [
+        (dipte.Chart.load_npz, member.getvalue(), "has a member 'axis_names' that is not an array"),
+        (dipte.Chart.load_npz, chart[: len(chart) // 2], "cannot be read as a .npz file"),
+        (dipte.Chart.load_npz, (corpus / "aero.npz").read_bytes(), "has no array 'axis_names'"),
+        (aero.AeroDatabase.load_npz, chart, "aerodynamic database file"),
+        (uq.UqResult.load_npz, b"plain text", "cannot be read as a .npz file"),
+    ]
+    for read, data, message in cases:
+        with pytest.raises(dipte.InputError, match=re.escape(message)):
+            read(io.BytesIO(data))
+    bad_shape = tmp_path / "shape.npz"
+    with np.load(corpus / "chart.npz") as z:
+        arrays = {k: z[k] for k in z.files}
+    arrays["phi"] = arrays["phi"][:2]
+    np.savez(bad_shape, **arrays)
+    with pytest.raises(dipte.InputError, match=r"shape.npz' has array 'phi' of shape \(2, 2\), expected \(3, 2\)"):
+        dipte.Chart.load_npz(bad_shape)
