@@ -375,7 +375,8 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     callback = progress if progress is not None else shown
     start = time.perf_counter()
     try:
-        result = run(distributions, options, lambda names, values: evaluate(names, values, callback))
+        result = run(distributions, options, lambda names, values: evaluate(names, values, callback),
+                     max_memory_bytes=sweep.max_memory_bytes)
     finally:
         shown.close()
     result.summary["family"] = family
@@ -385,14 +386,30 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     return result
 
 
-def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable) -> UqResult:
+def run_bytes(samples: int, inputs: int, indices: bool) -> int:
+    """Memory [bytes] a probability run of `samples` samples of `inputs` inputs holds: every
+    point (samples x (inputs + 2) with indices) as unit values, values and their stacking (3
+    doubles per input), its block and replica, and the engine's per-point results."""
+    points = samples * (inputs + 2 if indices else 1)
+    return points * (3 * 8 * inputs + 2 * 8) + _core.chart_bytes(points)
+
+
+def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable,
+        max_memory_bytes: int = 4 << 30) -> UqResult:
     """The sampling and the estimates around any evaluate(names, values (M, d)) returning the
     engine's per-point dict (FIELDS, inputs, tabulations, threads): the engine for
-    probability_of_stability, a closed-form function in tests."""
+    probability_of_stability, a closed-form function in tests. Refused before any sample
+    exists when run_bytes is above max_memory_bytes (sweep.max_memory_mb)."""
     names = [d.name for d in distributions]
     d = len(names)
     n = int(options.samples)
     with_indices = bool(options.indices) and n >= MIN_INDEX_SAMPLES
+    need = run_bytes(n, d, with_indices)
+    if need > max_memory_bytes:
+        raise _core.InputError(
+            f"uq: {n:,} samples of {d} inputs{' with Sobol indices' if with_indices else ''} need about "
+            f"{need / 2**20:,.0f} MiB, above the limit of {max_memory_bytes / 2**20:,.0f} MiB "
+            "(sweep.max_memory_mb): take fewer samples, or indices = false")
     unit, replica = unit_samples(2 * d if with_indices else d, options)
     u_a = unit[:, :d]
     blocks = [u_a]

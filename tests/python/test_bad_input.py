@@ -163,3 +163,17 @@ def test_npz_readers_refuse_what_dipte_did_not_write(tmp_path):
     np.savez(bad_shape, **arrays)
     with pytest.raises(dipte.InputError, match=r"shape.npz' has array 'phi' of shape \(2, 2\), expected \(3, 2\)"):
         dipte.Chart.load_npz(bad_shape)
+
+
+def test_probability_runs_too_large_are_refused_before_sampling():
+    """1e9 Sobol samples of two inputs would be tens of GB: refused at once, naming the limit."""
+    import time
+    from dipte import uq
+    inputs = [uq.distribution("a", "uniform", family="mathieu", low=0.0, high=4.0),
+              uq.distribution("q", "uniform", family="mathieu", low=0.0, high=2.0)]
+    t0 = time.perf_counter()
+    with pytest.raises(dipte.InputError, match=r"uq: 1,073,741,824 samples of 2 inputs with Sobol indices need about "
+                                               r"[\d,]+ MiB, above the limit of 4,096 MiB"):
+        uq.probability_of_stability(inputs, family="mathieu", samples=2**30, scramblings=2, seed=1)
+    assert time.perf_counter() - t0 < 5.0
+    assert uq.run_bytes(1000, 2, False) == 1000 * 64 + dipte._core.chart_bytes(1000)
