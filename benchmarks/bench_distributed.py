@@ -90,7 +90,7 @@ def main() -> None:
     rates = {}
     for workers in (1, 2):
         with dd.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                             dashboard_address=None) as cluster, dd.Client(cluster) as client:
+                             dashboard_address=":0") as cluster, dd.Client(cluster) as client:
             distributed.chart(config, axes=[(n, v[:2]) for n, v in ax], client=client)  # warm the workers up
             c, t = timed(lambda: distributed.chart(config, axes=ax, chunk=args.chunk, client=client))
             rates[workers] = cells / t

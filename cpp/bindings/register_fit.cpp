@@ -24,9 +24,9 @@ BasisOptions basis_options(const std::string& family, const std::string& scaling
 
 template <class C>
 void bind_evaluation(py::class_<C>& cls) {
-  cls.def("values", &C::values, "t"_a, "f at times t [s]")
-      .def("derivatives", &C::derivatives, "t"_a, "df/dt at times t [s]")
-      .def("second_derivatives", &C::second_derivatives, "t"_a, "d2f/dt2 at times t [s]")
+  cls.def("values", &C::values, "t"_a, py::call_guard<Interruptible>(), "f at times t [s]")
+      .def("derivatives", &C::derivatives, "t"_a, py::call_guard<Interruptible>(), "df/dt at times t [s]")
+      .def("second_derivatives", &C::second_derivatives, "t"_a, py::call_guard<Interruptible>(), "d2f/dt2 at times t [s]")
       .def("__call__", py::vectorize(&C::value), "t"_a)
       .def_property_readonly("period", &C::period, "T [s]")
       .def_property_readonly("target", [](const C& c) { return to_string(c.target()); },
@@ -128,8 +128,8 @@ void register_fit(py::module_& m) {
         [](const Orbit& o, const DensityProfile& p, int samples, const std::string& sampling) {
           return sample_orbit(o, p, samples, parse_sampling(sampling));
         },
-        "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform", "`samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed [m/s]); sampling uniform or paper.");
-  m.def("sample_exact", &sample_exact, "orbit"_a, "profile"_a, "times"_a, "Density [kg/m^3], speed [m/s] and anomalies [rad] of the orbit at times [s].");
+        "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform", py::call_guard<Interruptible>(), "`samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed [m/s]); sampling uniform or paper.");
+  m.def("sample_exact", &sample_exact, "orbit"_a, "profile"_a, "times"_a, py::call_guard<Interruptible>(), "Density [kg/m^3], speed [m/s] and anomalies [rad] of the orbit at times [s].");
   m.def("held_out_times", &held_out_times, "period"_a, "samples"_a, "Midpoints [s] between `samples` uniform sample times over one period [s].");
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 #include "dipte/periodic_system.hpp"
 
 namespace dipte {
@@ -86,6 +87,7 @@ OrbitSamples sample_exact(const Orbit& orbit, const DensityProfile& profile,
   const Eigen::Index n = times.size();
   OrbitSamples out{times, Eigen::ArrayXd(n), Eigen::ArrayXd(n), Eigen::ArrayXd(n)};
   for (Eigen::Index i = 0; i < n; ++i) {
+    if (i % 4096 == 0) check_interrupt("orbit sampling");  // a Kepler solve each: 1e6 take a second
     const OrbitState s = orbit.state(times[i]);
     out.density[i] = profile.density(s.altitude);
     out.speed[i] = s.speed;

@@ -158,7 +158,7 @@ def test_local_cluster_two_workers():
     config = _config(*UQ_SETS)
     uq_reference = from_config(config)
     with distributed_mod.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                      dashboard_address=None) as cluster, distributed_mod.Client(cluster) as client:
+                                      dashboard_address=":0") as cluster, distributed_mod.Client(cluster) as client:
         chart = distributed.chart(_core.Config(), axes=AXES, chunk=17, client=client)
         _assert_same(reference, chart)
         assert chart.threads == 2
