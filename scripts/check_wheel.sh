@@ -3,8 +3,9 @@
 # compiled module and dipte_sweep qualify for and which shared libraries they need from the
 # system. With --repair it also runs `auditwheel repair` (which copies those libraries, here
 # SUNDIALS' libsundials_cvode and GCC's libgomp, into the wheel), installs the repaired wheel
-# into a scratch environment and runs a Floquet analysis and dipte_sweep from it.
-# Not part of scripts/test.sh: the wheel build compiles everything again (minutes on 2 cores).
+# into a scratch environment and runs `dipte analyze --quick` and dipte_sweep from it, outside
+# the repository. .ci/run runs it with --repair; not part of scripts/test.sh (the wheel build
+# compiles everything again: minutes on 2 cores).
 # Usage: bash scripts/check_wheel.sh [--repair]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,8 +34,15 @@ if [ "${1:-}" = "--repair" ]; then
   module="$("$scratch/venv/bin/python" -c 'import dipte._core as c; print(c.__file__)')"
   echo "== the repaired wheel in $scratch/venv: its module loads these libraries" >&2
   ldd "$module" | grep -E "sundials|gomp"
-  (cd "$scratch" && "$scratch/venv/bin/python" -c \
-     "import dipte; r = dipte.analyze_point(dipte.make_model()); print('dipte', dipte.__version__, 'phi =', r.phi)" &&
+  # SUNDIALS and libgomp must come from inside the wheel (dipte.libs), not from the system.
+  if ldd "$module" | grep -E "sundials|gomp" | grep -v "$scratch/venv/"; then
+    echo "check_wheel: the repaired module loads a library from outside the wheel (above)" >&2
+    exit 1
+  fi
+  # The main job, from outside the repository, on the installed wheel alone.
+  (cd "$scratch" && "$scratch/venv/bin/dipte" analyze --quick --quiet --output "$scratch/report" &&
+   test -s "$scratch/report/report.html" && test -s "$scratch/report/results.json" &&
    "$scratch/venv/bin/dipte_sweep" --quiet --set "sweep.axes=[{name='cma',start=-2.0,stop=-1.0,num=2,scale='linear'}]" \
      --csv "$scratch/c.csv" && tail -n 2 "$scratch/c.csv")
+  echo "check_wheel: the repaired wheel installs into a fresh venv and runs dipte analyze --quick" >&2
 fi
