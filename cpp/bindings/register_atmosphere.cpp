@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 
 #include "dipte/atmosphere.hpp"
+#include "real_array.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -37,10 +38,13 @@ void dipte::bindings::register_atmosphere(py::module_& m) {
                   "name"_a = "mean", "interpolation"_a = "pchip",
                   "Embedded NRLMSISE-00 profile: 'mean' (F10.7 150), 'low' (70), 'high' (250).")
       .def_static("embedded_names", &DensityProfile::embedded_names, "Names of the embedded NRLMSISE-00 tables (mean, low, high solar activity).")
-      .def("density", py::vectorize(&DensityProfile::density), "altitude"_a,
+      .def("density", [](const DensityProfile& p, const RealArray& h) {
+             return py::vectorize([&p](double x) { return p.density(x); })(h.array);
+           }, "altitude"_a,
            "rho [kg/m^3] at altitude [m] (scalar or array); InputError outside the table.")
-      .def("density_derivative", py::vectorize(&DensityProfile::density_derivative),
-           "altitude"_a, "d rho/dh [kg/m^4] at altitude [m] (scalar or array).")
+      .def("density_derivative", [](const DensityProfile& p, const RealArray& h) {
+             return py::vectorize([&p](double x) { return p.density_derivative(x); })(h.array);
+           }, "altitude"_a, "d rho/dh [kg/m^4] at altitude [m] (scalar or array).")
       .def("require_covers", &DensityProfile::require_covers, "low"_a, "high"_a, "what"_a, "InputError unless the table covers altitudes low to high [m] (`what` names the user of the range).")
       .def_property_readonly("min_altitude", &DensityProfile::min_altitude, "[m]")
       .def_property_readonly("max_altitude", &DensityProfile::max_altitude, "[m]")

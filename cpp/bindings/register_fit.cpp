@@ -6,6 +6,7 @@
 #include "dipte/coefficient_source.hpp"
 #include "dipte/elliptic.hpp"
 #include "dipte/periodic_spline.hpp"
+#include "real_array.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -24,9 +25,17 @@ BasisOptions basis_options(const std::string& family, const std::string& scaling
 
 template <class C>
 void bind_evaluation(py::class_<C>& cls) {
-  cls.def("values", &C::values, "t"_a, py::call_guard<Interruptible>(), "f at times t [s]")
-      .def("derivatives", &C::derivatives, "t"_a, py::call_guard<Interruptible>(), "df/dt at times t [s]")
-      .def("second_derivatives", &C::second_derivatives, "t"_a, py::call_guard<Interruptible>(), "d2f/dt2 at times t [s]")
+  // With t checked as real numbers first, then the GIL released for the evaluation.
+  const auto at = [](Eigen::ArrayXd (C::*of)(const Eigen::Ref<const Eigen::ArrayXd>&) const) {
+    return [of](const C& c, const RealArray& t) {
+      const auto times = t.vector("t");
+      Interruptible guard;
+      return (c.*of)(times);
+    };
+  };
+  cls.def("values", at(&C::values), "t"_a, "f at times t [s]")
+      .def("derivatives", at(&C::derivatives), "t"_a, "df/dt at times t [s]")
+      .def("second_derivatives", at(&C::second_derivatives), "t"_a, "d2f/dt2 at times t [s]")
       .def("__call__", py::vectorize(&C::value), "t"_a)
       .def_property_readonly("period", &C::period, "T [s]")
       .def_property_readonly("target", [](const C& c) { return to_string(c.target()); },
@@ -57,7 +66,8 @@ void register_fit(py::module_& m) {
       .def_readonly("rms", &ResidualStats::rms, "root mean square of y - f [unit of y]")
       .def_readonly("max_abs", &ResidualStats::max_abs, "max |y - f| [unit of y]")
       .def_readonly("max_rel", &ResidualStats::max_rel, "max |y - f| / |y| [-]");
-  m.def("residual_stats", &residual_stats, "y"_a, "f"_a, "Residuals of f against y [unit of y].");
+  m.def("residual_stats", [](const RealArray& y, const RealArray& f) { return residual_stats(y.vector("y"), f.vector("f")); },
+        "y"_a, "f"_a, "Residuals of f against y [unit of y].");
 
   py::class_<BasisSeries> series(m, "BasisSeries", "A fitted elliptic or Fourier series.");
   series
@@ -97,12 +107,13 @@ void register_fit(py::module_& m) {
       .def_readonly("fits_evaluated", &BasisFit::fits_evaluated, "Least-squares fits made by the search over m [-]");
 
   m.def("fit_basis",
-        [](const Eigen::Ref<const Eigen::ArrayXd>& t, const Eigen::Ref<const Eigen::ArrayXd>& y,
+        [](const RealArray& t, const RealArray& y,
            double period, const std::string& family, const std::string& scaling,
            const std::string& target, int harmonics, double mm, bool search_m, double m_max,
            const py::object& progress) {
           const BasisOptions options = basis_options(family, scaling, target, harmonics, mm, search_m, m_max);
-          return with_progress(progress, [&](const Progress& p) { return fit_basis(t, y, period, options, p); });
+          const auto tv = t.vector("t"), yv = y.vector("y");
+          return with_progress(progress, [&](const Progress& p) { return fit_basis(tv, yv, period, options, p); });
         },
         "t"_a, "y"_a, "period"_a, "family"_a = "sncn", "scaling"_a = "periodic",
         "target"_a = "log", "harmonics"_a = 20, "m"_a = 0.19404, "search_m"_a = true,
@@ -129,7 +140,13 @@ void register_fit(py::module_& m) {
           return sample_orbit(o, p, samples, parse_sampling(sampling));
         },
         "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform", py::call_guard<Interruptible>(), "`samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed [m/s]); sampling uniform or paper.");
-  m.def("sample_exact", &sample_exact, "orbit"_a, "profile"_a, "times"_a, py::call_guard<Interruptible>(), "Density [kg/m^3], speed [m/s] and anomalies [rad] of the orbit at times [s].");
+  m.def("sample_exact",
+        [](const Orbit& o, const DensityProfile& p, const RealArray& times) {
+          const auto t = times.vector("times");
+          Interruptible guard;
+          return sample_exact(o, p, t);
+        },
+        "orbit"_a, "profile"_a, "times"_a, "Density [kg/m^3], speed [m/s] and anomalies [rad] of the orbit at times [s].");
   m.def("held_out_times", &held_out_times, "period"_a, "samples"_a, "Midpoints [s] between `samples` uniform sample times over one period [s].");
 }
 

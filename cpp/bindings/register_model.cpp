@@ -5,6 +5,7 @@
 #include "dipte/errors.hpp"
 #include "dipte/model.hpp"
 #include "dipte/pitch.hpp"
+#include "real_array.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -189,9 +190,10 @@ void register_model(py::module_& m) {
       .def_readonly("stats", &PitchHistory::stats, "CVODE's counters for the run");
   m.def("simulate_pitch",
         [](const PitchModel& model, double alpha0, double alpha_rate0,
-           const Eigen::Ref<const Eigen::ArrayXd>& times, const IntegratorOptions& options) {
+           const RealArray& times, const IntegratorOptions& options) {
+          const auto t = times.vector("times");
           Interruptible guard;
-          return simulate_pitch(model, alpha0, alpha_rate0, times, options);
+          return simulate_pitch(model, alpha0, alpha_rate0, t, options);
         },
         "model"_a, "alpha0"_a, "alpha_rate0"_a, "times"_a, "options"_a = IntegratorOptions{},
         "Integrates the pitch equation with CVODE from times[0] (alpha0 [rad], alpha_rate0 [rad/s]).");

@@ -7,6 +7,7 @@
 #include "dipte/lyapunov.hpp"
 #include "dipte/solar.hpp"
 #include "dipte/sweep.hpp"
+#include "real_array.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -68,8 +69,9 @@ py::dict run(const Spec& spec, const py::object& progress, Fn sweep) {
 // Points from Python: names and a C-ordered (n, k) array of values (any float array is
 // converted; a 1-D array with one name is n points).
 template <class Fn>
-py::dict run_points(const std::vector<std::string>& names, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
+py::dict run_points(const std::vector<std::string>& names, const RealArray& real_values,
                     const py::object& progress, Fn evaluate) {
+  const auto& values = real_values.array;
   if (values.ndim() > 2 || (values.ndim() == 2 && static_cast<std::size_t>(values.shape(1)) != names.size()) ||
       (values.ndim() < 2 && names.size() != 1)) {
     std::string shape;
@@ -163,7 +165,7 @@ void register_sweep(py::module_& m) {
         "about every spec's progress_interval (0.2 s); Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.");
 
   m.attr("mathieu_fast_options") = MathieuChartSpec{}.options.fast;  // a Mathieu chart's fast-path default
-  using PointValues = py::array_t<double, py::array::c_style | py::array::forcecast>;
+  using PointValues = RealArray;
   m.def("evaluate_points_dipte",
         [](const ModelSpec& model, const std::vector<std::string>& names, const PointValues& values,
            const SweepOptions& options, const py::object& progress) {

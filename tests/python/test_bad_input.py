@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import dipte
@@ -177,3 +178,23 @@ def test_probability_runs_too_large_are_refused_before_sampling():
         uq.probability_of_stability(inputs, family="mathieu", samples=2**30, scramblings=2, seed=1)
     assert time.perf_counter() - t0 < 5.0
     assert uq.run_bytes(1000, 2, False) == 1000 * 64 + dipte._core.chart_bytes(1000)
+
+
+@pytest.mark.parametrize("value, what", [("2e5", "text '2e5'"), ([2e5, "3e5"], "text"),
+                                         (np.array([2e5 + 1j]), "complex numbers"), (True, "booleans"),
+                                         (np.array([2e5], dtype=object), "values")])
+def test_numbers_must_be_real_numbers(value, what):
+    """Strings are not parsed and complex input is not cut to its real part (NumPy's forcecast
+    would do both, with at most a warning): every array argument says what it got."""
+    profile = dipte.DensityProfile.embedded()
+    orbit = dipte.Orbit.from_altitudes_km(700, 200)
+    series = dipte.fit_basis(np.linspace(0, 5000, 64, endpoint=False), np.ones(64) + 0.1, 5000.0,
+                             family="fourier", harmonics=3, search_m=False).series
+    calls = [lambda v: profile.density(v), lambda v: profile.density_derivative(v),
+             lambda v: dipte._core.sample_exact(orbit, profile, v), lambda v: series.values(v),
+             lambda v: dipte.fit_basis(v, [1.0, 2.0], 5000.0), lambda v: dipte._core.residual_stats(v, [1.0]),
+             lambda v: dipte._core.evaluate_points_mathieu(["a"], v)]
+    for call in calls:
+        with pytest.raises(dipte.InputError, match=re.escape(f"expected real numbers (floats or integers), got {what}")):
+            call(value)
+    assert profile.density(200000) == profile.density(2e5)  # integers are numbers

@@ -235,11 +235,11 @@ class DensityProfile:
         """
     def __repr__(self) -> str:
         ...
-    def density(self, altitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+    def density(self, altitude: numpy.typing.ArrayLike) -> typing.Any:
         """
         rho [kg/m^3] at altitude [m] (scalar or array); InputError outside the table.
         """
-    def density_derivative(self, altitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+    def density_derivative(self, altitude: numpy.typing.ArrayLike) -> typing.Any:
         """
         d rho/dh [kg/m^4] at altitude [m] (scalar or array).
         """
@@ -337,15 +337,15 @@ class BasisSeries:
         """
         The design matrix Z at times t [s] (column 0 is the constant).
         """
-    def derivatives(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def derivatives(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         df/dt at times t [s]
         """
-    def second_derivatives(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def second_derivatives(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         d2f/dt2 at times t [s]
         """
-    def values(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def values(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         f at times t [s]
         """
@@ -446,15 +446,15 @@ class PeriodicSpline:
         ...
     def __init__(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], y: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], period: typing.SupportsFloat | typing.SupportsIndex, target: str = 'log') -> None:
         ...
-    def derivatives(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def derivatives(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         df/dt at times t [s]
         """
-    def second_derivatives(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def second_derivatives(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         d2f/dt2 at times t [s]
         """
-    def values(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def values(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         f at times t [s]
         """
@@ -2081,11 +2081,11 @@ def ellipk(m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing
     """
     Complete elliptic integral K(m), parameter m = k^2 in [0, 1).
     """
-def evaluate_points_dipte(model: ModelSpec, names: collections.abc.Sequence[str], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], options: SweepOptions = ..., progress: typing.Any = None) -> dict:
+def evaluate_points_dipte(model: ModelSpec, names: collections.abc.Sequence[str], values: numpy.typing.ArrayLike, options: SweepOptions = ..., progress: typing.Any = None) -> dict:
     """
     Floquet analysis of a DiPTE model at a list of points: values of shape (n, len(names)) over registry parameters and 'f107' (solar activity [sfu], 70-250). Returns a dict of NumPy arrays of length n.
     """
-def evaluate_points_mathieu(names: collections.abc.Sequence[str], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], options: SweepOptions = ..., progress: typing.Any = None) -> dict:
+def evaluate_points_mathieu(names: collections.abc.Sequence[str], values: numpy.typing.ArrayLike, options: SweepOptions = ..., progress: typing.Any = None) -> dict:
     """
     Mathieu x'' + (a - 2q cos 2t) x = 0 at a list of points over 'a' and 'q' (one left out is 0).
     """
@@ -2093,7 +2093,7 @@ def fast_path_isa() -> str:
     """
     The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD forces one). Results are bit-identical for every variant.
     """
-def fit_basis(t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], y: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], period: typing.SupportsFloat | typing.SupportsIndex, family: str = 'sncn', scaling: str = 'periodic', target: str = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, progress: typing.Any = None) -> BasisFit:
+def fit_basis(t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, family: str = 'sncn', scaling: str = 'periodic', target: str = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, progress: typing.Any = None) -> BasisFit:
     """
     Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md); progress(done, total) is called after every least-squares solve (the m search makes about 45).
     """
@@ -2177,11 +2177,11 @@ def parse_config(text: str, source: str = 'config') -> Config:
     """
     Parses and checks TOML text; `source` names it in messages.
     """
-def residual_stats(y: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], f: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> ResidualStats:
+def residual_stats(y: numpy.typing.ArrayLike, f: numpy.typing.ArrayLike) -> ResidualStats:
     """
     Residuals of f against y [unit of y].
     """
-def sample_exact(orbit: Orbit, profile: DensityProfile, times: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> OrbitSamples:
+def sample_exact(orbit: Orbit, profile: DensityProfile, times: numpy.typing.ArrayLike) -> OrbitSamples:
     """
     Density [kg/m^3], speed [m/s] and anomalies [rad] of the orbit at times [s].
     """
@@ -2197,7 +2197,7 @@ def simulate_nonlinear(model: PitchModel, alpha0: typing.SupportsFloat | typing.
     """
     Integrates the nonlinear pitch equation with CVODE from apogee (alpha0 [rad], alpha_rate0 [rad/s]) over `orbits` periods; without a curve C_m = C_ma alpha.
     """
-def simulate_pitch(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], options: IntegratorOptions = ...) -> PitchHistory:
+def simulate_pitch(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: numpy.typing.ArrayLike, options: IntegratorOptions = ...) -> PitchHistory:
     """
     Integrates the pitch equation with CVODE from times[0] (alpha0 [rad], alpha_rate0 [rad/s]).
     """
