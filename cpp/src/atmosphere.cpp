@@ -25,7 +25,10 @@ void validate(const std::vector<double>& altitude, const std::vector<double>& de
   }
   if (altitude.size() < 2) {
     throw InputError(source + ": a density profile needs at least 2 rows, got " +
-                     std::to_string(altitude.size()));
+                     std::to_string(altitude.size()) +
+                     (altitude.size() == 1 ? " (" + row_label(lines, 0) + ": " + format_value(altitude[0] / 1e3) +
+                                                 " km, " + format_value(density[0]) + " kg/m^3)"
+                                           : std::string()));
   }
   for (std::size_t i = 0; i < altitude.size(); ++i) {
     const std::string where = source + ", " + row_label(lines, i);
