@@ -9,6 +9,7 @@
 #include "dipte/aero/panel_aero.hpp"
 #include "dipte/aero/shapes.hpp"
 #include "dipte/aero/vehicle_file.hpp"
+#include "real_array.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -199,8 +200,13 @@ void register_aero(py::module_& parent) {
       .def(py::init<TriangleMesh, AeroOptions>(), "mesh"_a, "options"_a)
       .def("at", &PanelAero::at, "alpha"_a, "pitch_rate"_a = 0.0, "derivatives"_a = true,
            "at alpha [rad] and q_hat [-]")
-      .def("curve", &PanelAero::curve, "alpha"_a, "derivatives"_a = true, "threads"_a = 0,
-           py::call_guard<Interruptible>(), "at() for every alpha [rad], in parallel")
+      .def("curve",
+           [](const PanelAero& a, const RealArray& alpha, bool derivatives, int threads) {
+             const Eigen::VectorXd angles = alpha.vector("alpha").matrix();
+             Interruptible guard;
+             return a.curve(angles, derivatives, threads);
+           },
+           "alpha"_a, "derivatives"_a = true, "threads"_a = 0, "at() for every alpha [rad], in parallel")
       .def("trims", &PanelAero::trims, "curve"_a, py::call_guard<Interruptible>(), "Equilibria C_m = 0 over alpha, each with C_ma [1/rad] and its stability")
       .def("pressure", &PanelAero::pressure, "alpha"_a, "C_p per panel at alpha [rad]")
       .def("shadow", [](const PanelAero& a, double alpha) {

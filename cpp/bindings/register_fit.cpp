@@ -49,10 +49,12 @@ void register_fit(py::module_& m) {
       .def_readonly("sn", &Jacobi::sn, "sn(u | m) [-]")
       .def_readonly("cn", &Jacobi::cn, "cn(u | m) [-]")
       .def_readonly("dn", &Jacobi::dn, "dn(u | m) [-]");
-  m.def("ellipk", py::vectorize(&ellipk), "m"_a,
+  m.def("ellipk", [](const RealArray& mm) { return py::vectorize(&ellipk)(mm.array); }, "m"_a,
         "Complete elliptic integral K(m), parameter m = k^2 in [0, 1).");
   m.def("ellipj",
-        [](py::array_t<double> u, py::array_t<double> mm) {
+        [](const RealArray& u_in, const RealArray& m_in) {
+          const auto& u = u_in.array;
+          const auto& mm = m_in.array;
           auto sn = py::vectorize([](double x, double p) { return jacobi(x, p).sn; })(u, mm);
           auto cn = py::vectorize([](double x, double p) { return jacobi(x, p).cn; })(u, mm);
           auto dn = py::vectorize([](double x, double p) { return jacobi(x, p).dn; })(u, mm);
@@ -122,10 +124,9 @@ void register_fit(py::module_& m) {
         "progress(done, total) is called after every least-squares solve (the m search makes about 45).");
 
   py::class_<PeriodicSpline> spline(m, "PeriodicSpline", "Periodic cubic spline (baseline).");
-  spline.def(py::init([](const Eigen::Ref<const Eigen::ArrayXd>& t,
-                         const Eigen::Ref<const Eigen::ArrayXd>& y, double period,
+  spline.def(py::init([](const RealArray& t, const RealArray& y, double period,
                          const std::string& target) {
-               return PeriodicSpline(t, y, period, parse_fit_target(target));
+               return PeriodicSpline(t.vector("t"), y.vector("y"), period, parse_fit_target(target));
              }),
              "t"_a, "y"_a, "period"_a, "target"_a = "log");
   bind_evaluation(spline);

@@ -7,6 +7,7 @@
 #include "dipte/margin.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/parameters.hpp"
+#include "real_array.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -90,15 +91,15 @@ void register_floquet(py::module_& m) {
            },
            "t"_a, "(d [1/s], d' [1/s^2], k [1/s^2]) at t")
       .def("hill",
-           [](const PeriodicSystem& s, py::array_t<double> t) {
-             return py::vectorize([&s](double x) { return s.hill(x); })(t);
+           [](const PeriodicSystem& s, const RealArray& t) {
+             return py::vectorize([&s](double x) { return s.hill(x); })(t.array);
            },
            "t"_a, "b(t) = -k + d'/2 - d^2/4");
   py::class_<AffineSystem, PeriodicSystem, std::shared_ptr<AffineSystem>>(
       m, "AffineSystem", "A system whose coefficients are weighted sums of basis functions of time (the DiPTE model).")
       .def("forcing",
-           [](const AffineSystem& s, py::array_t<double> t) {
-             return py::vectorize([&s](double x) { return s.forcing(x); })(t);
+           [](const AffineSystem& s, const RealArray& t) {
+             return py::vectorize([&s](double x) { return s.forcing(x); })(t.array);
            },
            "t"_a, "the forcing f(t) [rad/s^2]");
   py::class_<ModelSystem, AffineSystem, std::shared_ptr<ModelSystem>>(
@@ -112,8 +113,10 @@ void register_floquet(py::module_& m) {
       .def_property_readonly("q", &MathieuSystem::q, "Mathieu's q [-]");
   py::class_<TabulatedSystem, PeriodicSystem, std::shared_ptr<TabulatedSystem>>(
       m, "TabulatedSystem", "d and k sampled over one period, periodic cubic splines")
-      .def(py::init<const Eigen::Ref<const Eigen::ArrayXd>&, const Eigen::Ref<const Eigen::ArrayXd>&,
-                    const Eigen::Ref<const Eigen::ArrayXd>&, double, double>(),
+      .def(py::init([](const RealArray& t, const RealArray& d, const RealArray& k, double period, double tolerance) {
+             return std::make_shared<TabulatedSystem>(t.vector("t"), d.vector("damping"), k.vector("stiffness"), period,
+                                                      tolerance);
+           }),
            "t"_a, "damping"_a, "stiffness"_a, "period"_a, "periodicity_tolerance"_a = 0.5);
   py::class_<SeriesSystem, PeriodicSystem, std::shared_ptr<SeriesSystem>>(m, "SeriesSystem", "A periodic system given by elliptic-basis series of d(t) [1/s] and k(t) [1/s^2] over period T [s].")
       .def(py::init<BasisSeries, BasisSeries>(), "damping"_a, "stiffness"_a);

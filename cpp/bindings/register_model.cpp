@@ -147,18 +147,22 @@ void register_model(py::module_& m) {
       });
 
   m.def("forcing_acceleration",
-        [](const std::string& name, py::array_t<double> e, py::array_t<double> nu,
-           py::array_t<double> nu1, py::array_t<double> nu2) {
+        [](const std::string& name, const RealArray& e, const RealArray& nu, const RealArray& nu1,
+           const RealArray& nu2) {
           const Forcing f = parse_forcing(name);
           return py::vectorize([f](double a, double b, double c, double d) {
             return forcing_acceleration(f, a, b, c, d);
-          })(e, nu, nu1, nu2);
+          })(e.array, nu.array, nu1.array, nu2.array);
         },
         "forcing"_a, "eccentricity"_a, "true_anomaly"_a, "true_anomaly_rate"_a,
         "true_anomaly_accel"_a, "theta'' [rad/s^2] of 'kepler', 'paper' or 'none'");
-  m.def("velocity_direction", py::vectorize(&velocity_direction), "eccentricity"_a, "true_anomaly"_a,
+  m.def("velocity_direction",
+        [](const RealArray& e, const RealArray& nu) { return py::vectorize(&velocity_direction)(e.array, nu.array); },
+        "eccentricity"_a, "true_anomaly"_a,
         "phi_v = nu - gamma + pi/2 [rad]");
-  m.def("flight_path_angle", py::vectorize(&flight_path_angle), "eccentricity"_a, "true_anomaly"_a, "Flight-path angle gamma [rad] at eccentricity e [-] and true anomaly nu [rad].");
+  m.def("flight_path_angle",
+        [](const RealArray& e, const RealArray& nu) { return py::vectorize(&flight_path_angle)(e.array, nu.array); },
+        "eccentricity"_a, "true_anomaly"_a, "Flight-path angle gamma [rad] at eccentricity e [-] and true anomaly nu [rad].");
 
   py::class_<IntegratorOptions>(m, "IntegratorOptions", "CVODE method, tolerances, step budget.")
       .def(py::init([](const std::string& method, double rtol, double atol, long max_steps) {
@@ -199,7 +203,8 @@ void register_model(py::module_& m) {
         "Integrates the pitch equation with CVODE from times[0] (alpha0 [rad], alpha_rate0 [rad/s]).");
   m.def("simulate_linear",
         [](const py::function& fn, double alpha0, double alpha_rate0,
-           const Eigen::Ref<const Eigen::ArrayXd>& times, const IntegratorOptions& options) {
+           const RealArray& real_times, const IntegratorOptions& options) {
+          const auto times = real_times.vector("times");
           const LinearCoefficients c = [&fn](double t, double& d, double& k, double& f) {
             const py::tuple r = fn(t);
             d = r[0].cast<double>(), k = r[1].cast<double>(), f = r[2].cast<double>();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dipte/nonlinear_pitch.hpp"
+#include "real_array.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -17,7 +18,9 @@ void register_nonlinear(py::module_& m) {
   py::class_<MomentCurve>(m, "MomentCurve",
                           "C_m(alpha) over the full circle (alpha [rad] from -pi to +pi, C_m [-]), "
                           "interpolated by a periodic cubic spline (docs/model.md).")
-      .def(py::init<const Eigen::Ref<const Eigen::ArrayXd>&, const Eigen::Ref<const Eigen::ArrayXd>&>(),
+      .def(py::init([](const RealArray& alpha, const RealArray& moment) {
+             return MomentCurve(alpha.vector("alpha"), moment.vector("moment"));
+           }),
            "alpha"_a, "moment"_a)
       .def("value", &MomentCurve::value, "alpha"_a, "C_m [-] at alpha [rad].")
       .def("slope", &MomentCurve::slope, "alpha"_a, "dC_m/dalpha [1/rad] at alpha [rad].")

@@ -193,7 +193,11 @@ def test_numbers_must_be_real_numbers(value, what):
     calls = [lambda v: profile.density(v), lambda v: profile.density_derivative(v),
              lambda v: dipte._core.sample_exact(orbit, profile, v), lambda v: series.values(v),
              lambda v: dipte.fit_basis(v, [1.0, 2.0], 5000.0), lambda v: dipte._core.residual_stats(v, [1.0]),
-             lambda v: dipte._core.evaluate_points_mathieu(["a"], v)]
+             lambda v: dipte._core.evaluate_points_mathieu(["a"], v), lambda v: dipte._core.ellipk(v),
+             lambda v: dipte._core.flight_path_angle(v, 0.0), lambda v: dipte._core.MathieuSystem(1.0, 0.5).hill(v),
+             lambda v: dipte._core.PeriodicSpline(v, [1.0, 2.0], 5000.0),
+             lambda v: dipte._core.TabulatedSystem(v, [0.0, 0.0], [1.0, 1.0], 2.0),
+             lambda v: dipte._core.MomentCurve(v, [0.0, 0.0])]
     for call in calls:
         with pytest.raises(dipte.InputError, match=re.escape(f"expected real numbers (floats or integers), got {what}")):
             call(value)

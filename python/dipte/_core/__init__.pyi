@@ -444,7 +444,7 @@ class PeriodicSpline:
     """
     def __call__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
         ...
-    def __init__(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], y: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], period: typing.SupportsFloat | typing.SupportsIndex, target: str = 'log') -> None:
+    def __init__(self, t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, target: str = 'log') -> None:
         ...
     def derivatives(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -1109,7 +1109,7 @@ class PeriodicSystem:
         """
         (d [1/s], d' [1/s^2], k [1/s^2]) at t
         """
-    def hill(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+    def hill(self, t: numpy.typing.ArrayLike) -> typing.Any:
         """
         b(t) = -k + d'/2 - d^2/4
         """
@@ -1137,7 +1137,7 @@ class AffineSystem(PeriodicSystem):
     """
     A system whose coefficients are weighted sums of basis functions of time (the DiPTE model).
     """
-    def forcing(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+    def forcing(self, t: numpy.typing.ArrayLike) -> typing.Any:
         """
         the forcing f(t) [rad/s^2]
         """
@@ -1172,7 +1172,7 @@ class TabulatedSystem(PeriodicSystem):
     """
     d and k sampled over one period, periodic cubic splines
     """
-    def __init__(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], damping: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], stiffness: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], period: typing.SupportsFloat | typing.SupportsIndex, periodicity_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
+    def __init__(self, t: numpy.typing.ArrayLike, damping: numpy.typing.ArrayLike, stiffness: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, periodicity_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         ...
 class SeriesSystem(PeriodicSystem):
     """
@@ -1962,7 +1962,7 @@ class MomentCurve:
     """
     C_m(alpha) over the full circle (alpha [rad] from -pi to +pi, C_m [-]), interpolated by a periodic cubic spline (docs/model.md).
     """
-    def __init__(self, alpha: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], moment: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> None:
+    def __init__(self, alpha: numpy.typing.ArrayLike, moment: numpy.typing.ArrayLike) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2073,11 +2073,11 @@ def default_config_toml() -> str:
     """
     The full default configuration as commented TOML (it parses back to Config()).
     """
-def ellipj(u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[typing.Any, typing.Any, typing.Any]:
+def ellipj(u: numpy.typing.ArrayLike, m: numpy.typing.ArrayLike) -> tuple[typing.Any, typing.Any, typing.Any]:
     """
     (sn, cn, dn) at argument u and parameter m = k^2 in [0, 1), like scipy.special.ellipj.
     """
-def ellipk(m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+def ellipk(m: numpy.typing.ArrayLike) -> typing.Any:
     """
     Complete elliptic integral K(m), parameter m = k^2 in [0, 1).
     """
@@ -2097,7 +2097,7 @@ def fit_basis(t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typi
     """
     Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md); progress(done, total) is called after every least-squares solve (the m search makes about 45).
     """
-def flight_path_angle(eccentricity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+def flight_path_angle(eccentricity: numpy.typing.ArrayLike, true_anomaly: numpy.typing.ArrayLike) -> typing.Any:
     """
     Flight-path angle gamma [rad] at eccentricity e [-] and true anomaly nu [rad].
     """
@@ -2109,7 +2109,7 @@ def floquet_fast(system: PeriodicSystem, options: FastOptions = ..., boundary_to
     """
     Fast path: 4th-order Magnus on a fixed grid, with a Richardson error estimate.
     """
-def forcing_acceleration(forcing: str, eccentricity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly_rate: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly_accel: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+def forcing_acceleration(forcing: str, eccentricity: numpy.typing.ArrayLike, true_anomaly: numpy.typing.ArrayLike, true_anomaly_rate: numpy.typing.ArrayLike, true_anomaly_accel: numpy.typing.ArrayLike) -> typing.Any:
     """
     theta'' [rad/s^2] of 'kepler', 'paper' or 'none'
     """
@@ -2189,7 +2189,7 @@ def sample_orbit(orbit: Orbit, profile: DensityProfile, samples: typing.Supports
     """
     `samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed [m/s]); sampling uniform or paper.
     """
-def simulate_linear(coefficients: collections.abc.Callable, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], options: IntegratorOptions = ...) -> PitchHistory:
+def simulate_linear(coefficients: collections.abc.Callable, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: numpy.typing.ArrayLike, options: IntegratorOptions = ...) -> PitchHistory:
     """
     alpha'' = d alpha' + k alpha + f for a callable coefficients(t) -> (d, k, f) (slow from Python: for tests and small studies).
     """
@@ -2251,7 +2251,7 @@ def uncertain_parameter_names(family: str = 'dipte') -> list[str]:
     """
     Names a probability run accepts as uncertain inputs for a family (dipte or mathieu).
     """
-def velocity_direction(eccentricity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], true_anomaly: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+def velocity_direction(eccentricity: numpy.typing.ArrayLike, true_anomaly: numpy.typing.ArrayLike) -> typing.Any:
     """
     phi_v = nu - gamma + pi/2 [rad]
     """

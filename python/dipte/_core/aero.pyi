@@ -387,7 +387,7 @@ class PanelAero:
         """
         at alpha [rad] and q_hat [-]
         """
-    def curve(self, alpha: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], derivatives: bool = True, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> AeroCurve:
+    def curve(self, alpha: numpy.typing.ArrayLike, derivatives: bool = True, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> AeroCurve:
         """
         at() for every alpha [rad], in parallel
         """
