@@ -36,7 +36,8 @@ void bind_evaluation(py::class_<C>& cls) {
   cls.def("values", at(&C::values), "t"_a, "f at times t [s]")
       .def("derivatives", at(&C::derivatives), "t"_a, "df/dt at times t [s]")
       .def("second_derivatives", at(&C::second_derivatives), "t"_a, "d2f/dt2 at times t [s]")
-      .def("__call__", py::vectorize(&C::value), "t"_a)
+      .def("__call__", [](const C& c, const RealArray& t) { return py::vectorize([&c](double x) { return c.value(x); })(t.array); },
+           "t"_a, "f at t [s] (a number or an array)")
       .def_property_readonly("period", &C::period, "T [s]")
       .def_property_readonly("target", [](const C& c) { return to_string(c.target()); },
                              "What was fitted or interpolated: linear (the values) or log (their logarithm)");
@@ -83,7 +84,8 @@ void register_fit(py::module_& m) {
            "family"_a, "scaling"_a, "target"_a, "harmonics"_a, "m"_a, "period"_a,
            "coefficients"_a)
       .def("basis_matrix",
-           [](const BasisSeries& s, const Eigen::Ref<const Eigen::ArrayXd>& t) {
+           [](const BasisSeries& s, const RealArray& real_t) {
+             const auto t = real_t.vector("t");
              Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Z(t.size(), s.columns());
              for (Eigen::Index i = 0; i < t.size(); ++i) s.basis_row(t[i], Z.row(i).data());
              return Z;

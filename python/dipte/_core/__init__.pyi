@@ -329,11 +329,13 @@ class BasisSeries:
     """
     A fitted elliptic or Fourier series.
     """
-    def __call__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
-        ...
+    def __call__(self, t: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        f at t [s] (a number or an array)
+        """
     def __init__(self, family: str, scaling: str, target: str, harmonics: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsFloat | typing.SupportsIndex, period: typing.SupportsFloat | typing.SupportsIndex, coefficients: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
-    def basis_matrix(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def basis_matrix(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         The design matrix Z at times t [s] (column 0 is the constant).
         """
@@ -442,8 +444,10 @@ class PeriodicSpline:
     """
     Periodic cubic spline (baseline).
     """
-    def __call__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
-        ...
+    def __call__(self, t: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        f at t [s] (a number or an array)
+        """
     def __init__(self, t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, target: str = 'log') -> None:
         ...
     def derivatives(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
