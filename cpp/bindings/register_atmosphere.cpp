@@ -11,9 +11,10 @@ using namespace py::literals;
 void dipte::bindings::register_atmosphere(py::module_& m) {
   py::class_<DensityProfile>(m, "DensityProfile",
                              "Tabulated density rho(h); log(rho) interpolated in altitude.")
-      .def(py::init([](std::vector<double> altitude, std::vector<double> density,
+      .def(py::init([](const RealArray& altitude_in, const RealArray& density_in,
                        const std::string& interpolation, std::string source) {
-             return DensityProfile(std::move(altitude), std::move(density),
+             const auto h = altitude_in.vector("altitude"), rho = density_in.vector("density");
+             return DensityProfile(std::vector<double>(h.begin(), h.end()), std::vector<double>(rho.begin(), rho.end()),
                                    parse_interpolation(interpolation), std::move(source));
            }),
            "altitude"_a, "density"_a, "interpolation"_a = "pchip", "source"_a = "arrays",

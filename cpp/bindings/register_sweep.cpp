@@ -104,7 +104,10 @@ SweepOptions make_options(const std::string& path, const FastOptions& fast, cons
 
 void register_sweep(py::module_& m) {
   py::class_<SweepAxis>(m, "SweepAxis", "A chart axis: parameter name and values.")
-      .def(py::init([](std::string name, std::vector<double> values) { return SweepAxis{std::move(name), std::move(values)}; }),
+      .def(py::init([](std::string name, const RealArray& values) {
+             const auto v = values.vector("axis values");
+             return SweepAxis{std::move(name), std::vector<double>(v.begin(), v.end())};
+           }),
            "name"_a, "values"_a)
       .def_readonly("name", &SweepAxis::name, "Registry parameter name (or a, q; scale factors for a system)")
       .def_readonly("values", &SweepAxis::values, "Values [the parameter's unit]")

@@ -197,7 +197,8 @@ def test_numbers_must_be_real_numbers(value, what):
              lambda v: dipte._core.flight_path_angle(v, 0.0), lambda v: dipte._core.MathieuSystem(1.0, 0.5).hill(v),
              lambda v: dipte._core.PeriodicSpline(v, [1.0, 2.0], 5000.0),
              lambda v: dipte._core.TabulatedSystem(v, [0.0, 0.0], [1.0, 1.0], 2.0),
-             lambda v: dipte._core.MomentCurve(v, [0.0, 0.0])]
+             lambda v: dipte._core.MomentCurve(v, [0.0, 0.0]),
+             lambda v: dipte.DensityProfile(v, [1e-10, 1e-13]), lambda v: dipte.SweepAxis("cma", v)]
     for call in calls:
         with pytest.raises(dipte.InputError, match=re.escape(f"expected real numbers (floats or integers), got {what}")):
             call(value)

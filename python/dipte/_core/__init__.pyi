@@ -229,7 +229,7 @@ class DensityProfile:
         """
         A profile from text: rows of altitude [km] and density [kg/m^3], '#' comments; `source` names it in messages.
         """
-    def __init__(self, altitude: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], density: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], interpolation: str = 'pchip', source: str = 'arrays') -> None:
+    def __init__(self, altitude: numpy.typing.ArrayLike, density: numpy.typing.ArrayLike, interpolation: str = 'pchip', source: str = 'arrays') -> None:
         """
         From arrays: altitude [m] strictly increasing, density [kg/m^3] > 0.
         """
@@ -1369,7 +1369,7 @@ class SweepAxis:
     """
     A chart axis: parameter name and values.
     """
-    def __init__(self, name: str, values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+    def __init__(self, name: str, values: numpy.typing.ArrayLike) -> None:
         ...
     def __repr__(self) -> str:
         ...
