@@ -5,17 +5,17 @@ within the same bound, and each ratio is printed beside the error each side reac
 
  (1) Mathieu chart, a in [0, 20] x q in [0, 10], 41 x 21 cells, 1 thread. Reference: scipy
      DOP853 at rtol 1e-13 (atol 1e-15) per cell, cross-checked against heyoka at tol 1e-15.
-     dipte: the loosest theta of 0.05 ... 0.005 (min_steps 64, the Mathieu default; without
+     dipte: the loosest theta of 0.3 ... 0.05 (min_steps 16, the Mathieu default; without
      the error estimate, which the peers do not compute) whose max |delta phi| over the grid
      is <= 5e-9; heyoka: taylor_adaptive_batch (batch size 4, its recommended SIMD width on
      this CPU, and 8), the loosest tol of 1e-6 ... 1e-15 reaching it; scipy: the loosest rtol
      of 1e-9 ... 1e-12 reaching it. Target: dipte <= 1 us per cell.
  (2) DiPTE chart cells (default model, C_ma in [-10, 0] x w in [-50, 0]), 1 thread, with the
-     error estimate: per-cell time at the default options (theta 0.05, min_steps 1000) and the
+     error estimate: per-cell time at the default options (theta 0.15, min_steps 150) and the
      accuracy they reach on --samples random cells, |delta phi| / max(1, |phi|) against the
      fast path at theta / 8 and 8 x min_steps (itself checked against CVODE at rtol 1e-13 on
-     4 cells); then the smallest min_steps of 2000 ... 8000 reaching <= 1e-8 and its per-cell
-     time. Target: <= 3 us per cell at <= 1e-8. scipy DOP853 on the same Hill monodromy (b(t)
+     4 cells); then the loosest of the defaults and finer settings reaching <= 1e-8 and its
+     per-cell time. Target: <= 3 us per cell at <= 1e-8. scipy DOP853 on the same Hill monodromy (b(t)
      from the engine's coefficients) at the loosest rtol of 1e-10 ... 1e-13 whose error on 5 of
      the cells is <= 1e-8, for the ratio.
  (3) An --n x --n DiPTE chart with the error estimate on 2 threads (target <= 2 s at n = 1000)
@@ -199,13 +199,13 @@ def bench_mathieu(repeat):
           f"agrees to {ref_check:.1e}); accuracy bound max |delta phi| <= {MATHIEU_BOUND:g}")
 
     def dipte_chart(theta, estimate=False):
-        return dipte.mathieu_chart(mathieu_axes(), threads=1, fast=dipte.FastOptions(theta, 64, estimate))
-    theta, d_err = loosest((0.05, 0.03, 0.02, 0.015, 0.0125, 0.01, 0.0075, 0.005),
+        return dipte.mathieu_chart(mathieu_axes(), threads=1, fast=dipte.FastOptions(theta, 16, estimate))
+    theta, d_err = loosest((0.3, 0.25, 0.2, 0.15, 0.12, 0.1, 0.075, 0.05),
                            lambda th: np.max(np.abs(dipte_chart(th).phi - ref)), MATHIEU_BOUND)
     d_cell = median_time(lambda: dipte_chart(theta).seconds, repeat) / cells
     d_cell_est = median_time(lambda: dipte_chart(theta, True).seconds, repeat) / cells
     steps = dipte_chart(theta).steps_per_period
-    print(f"    dipte theta {theta:g}, min_steps 64 ({steps} steps/period): {d_cell * 1e6:.2f} us per cell, "
+    print(f"    dipte theta {theta:g}, min_steps 16 ({steps} steps/period): {d_cell * 1e6:.2f} us per cell, "
           f"max |delta phi| {d_err:.1e}{within(d_err, MATHIEU_BOUND)}   (target <= 1 us); "
           f"with the error estimate {d_cell_est * 1e6:.2f} us")
 
@@ -233,7 +233,13 @@ def bench_mathieu(repeat):
 
 # --- (2) DiPTE cells --------------------------------------------------------------------
 
-def dipte_chart(axes, threads, theta=0.05, min_steps=1000, estimate=True):
+DEFAULTS = (dipte.FastOptions().theta, dipte.FastOptions().min_steps)
+# The defaults first, then finer settings: (theta, min_steps), loosest first.
+SETTINGS = (DEFAULTS, (0.1, 200), (0.1, 300), (0.05, 400))
+
+
+def dipte_chart(axes, threads, setting=DEFAULTS, estimate=True):
+    theta, min_steps = setting
     return dipte.stability_chart(axes, threads=threads, fast=dipte.FastOptions(theta, min_steps, estimate))
 
 
@@ -256,27 +262,26 @@ def bench_dipte_cells(samples, repeat):
 
     def on_cells(chart):
         return np.array([chart.phi[index[0][c], index[1][w]] for c, w in cells])
-    ref = on_cells(dipte_chart(axes, 2, 0.05 / 8, 8000, False))
+    truth = (DEFAULTS[0] / 8, DEFAULTS[1] * 8)
+    ref = on_cells(dipte_chart(axes, 2, truth, False))
     cvode_check = max(abs(p - dipte.floquet_cvode(dipte.ModelSystem(cell_model(c, w)),
                                                   dipte.IntegratorOptions(rtol=1e-13, atol=1e-15, max_steps=10**6)).phi)
                       / max(1.0, abs(p)) for p, (c, w) in zip(ref[:4], cells[:4]))
 
-    def error(min_steps):
-        return np.max(np.abs(on_cells(dipte_chart(axes, 2, 0.05, min_steps)) - ref) / np.maximum(1.0, np.abs(ref)))
+    def error(setting):
+        return np.max(np.abs(on_cells(dipte_chart(axes, 2, setting)) - ref) / np.maximum(1.0, np.abs(ref)))
     timing_axes = square_axes(200)
 
-    def per_cell(min_steps, estimate=True):
-        return median_time(lambda: dipte_chart(timing_axes, 1, 0.05, min_steps, estimate).seconds, repeat) / 200**2
-    default_err = error(1000)
+    def per_cell(setting, estimate=True):
+        return median_time(lambda: dipte_chart(timing_axes, 1, setting, estimate).seconds, repeat) / 200**2
     print(f"(2) DiPTE chart cells, C_ma in {CMA} x w in {W}, default model, 1 thread, 200 x 200 chart for "
           f"timing; accuracy on {samples} random cells, |delta phi| / max(1, |phi|) against the fast path at "
-          f"theta 0.00625, min_steps 8000 (within {cvode_check:.1e} of CVODE rtol 1e-13 on 4 cells)")
-    print(f"    defaults (theta 0.05, min_steps 1000), with the error estimate: {per_cell(1000) * 1e6:.2f} us per "
-          f"cell, error {default_err:.1e}")
-    min_steps, d_err = loosest((2000, 3000, 4000, 6000, 8000), error, DIPTE_BOUND)
-    d_cell, d_plain = per_cell(min_steps), per_cell(min_steps, False)
-    print(f"    theta 0.05, min_steps {min_steps}, with the error estimate: {d_cell * 1e6:.2f} us per cell, error "
-          f"{d_err:.1e}{within(d_err, DIPTE_BOUND)}   (target <= 3 us at <= {DIPTE_BOUND:g}); "
+          f"theta {truth[0]:g}, min_steps {truth[1]} (within {cvode_check:.1e} of CVODE rtol 1e-13 on 4 cells)")
+    setting, d_err = loosest(SETTINGS, error, DIPTE_BOUND)
+    d_cell, d_plain = per_cell(setting), per_cell(setting, False)
+    name = "the defaults" if setting == DEFAULTS else "finer than the defaults"
+    print(f"    theta {setting[0]:g}, min_steps {setting[1]} ({name}), with the error estimate: {d_cell * 1e6:.2f} us "
+          f"per cell, error {d_err:.1e}{within(d_err, DIPTE_BOUND)}   (target <= 3 us at <= {DIPTE_BOUND:g}); "
           f"without it {d_plain * 1e6:.2f} us")
 
     models = [cell_model(c, w) for c, w in cells[:5]]
@@ -292,7 +297,7 @@ def bench_dipte_cells(samples, repeat):
     s_cell = statistics.median(scipy_cell(m, rtol)[0] for m in models)
     print(f"    scipy DOP853 rtol {rtol:g} on 5 of the cells: {s_cell * 1e3:.0f} ms per cell (median of the 5), "
           f"error {s_err:.1e}{within(s_err, DIPTE_BOUND)}")
-    print(f"    ratios at <= {DIPTE_BOUND:g}: dipte (min_steps {min_steps}) / scipy = "
+    print(f"    ratios at <= {DIPTE_BOUND:g}: dipte (theta {setting[0]:g}, min_steps {setting[1]}) / scipy = "
           f"{ratio(d_cell, d_err, s_cell, s_err, DIPTE_BOUND)} with the estimate, "
           f"{ratio(d_plain, d_err, s_cell, s_err, DIPTE_BOUND)} without (dipte {d_err:.1e}, scipy {s_err:.1e})")
 

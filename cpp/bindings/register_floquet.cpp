@@ -52,6 +52,14 @@ class PyPeriodicSystem : public PeriodicSystem {
       return {};
     }
   }
+  int breakpoint_continuity() const override {  // optional in a subclass: a jump by default
+    py::gil_scoped_acquire gil;
+    try {
+      return member("breakpoint_continuity").cast<int>();
+    } catch (const InputError&) {
+      return -1;
+    }
+  }
 
  private:
   // The subclass's attribute: a property's value, or a method (called when `call`), never the
@@ -83,6 +91,10 @@ void register_floquet(py::module_& m) {
                              "whether d, d', k are smooth enough for the fast path's error estimate (a subclass "
                              "may define it; unknown systems say False). Smooth means: between the breakpoints")
       .def_property_readonly("breakpoints", &PeriodicSystem::breakpoints, "Times [s] in [0, T) where d, d' or k may jump or lose smoothness")
+      .def_property_readonly("breakpoint_continuity", &PeriodicSystem::breakpoint_continuity,
+                             "How smooth d, d', k stay at the breakpoints [-]: -1 a jump (the default), 0 a kink, 1 a "
+                             "continuous first derivative; below 1 the fast path puts a grid node at each (a subclass "
+                             "may define it)")
       .def("at",
            [](const PeriodicSystem& s, double t) {
              double d, d1, k;
@@ -210,18 +222,18 @@ void register_floquet(py::module_& m) {
   const char* margin_doc =
       "Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also "
       "perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and "
-      "bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.05, 1000, "
+      "bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.15, 150, "
       "error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the "
       "orbit. below, above and distance are None where no boundary lies within the span.";
   m.def("stability_margin",
         py::overload_cast<const PitchModel&, const std::string&, double, int, const FastOptions&, double>(
             &stability_margin),
-        "model"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{0.05, 1000, false},
+        "model"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{FastOptions{}.theta, FastOptions{}.min_steps, false},
         "xtol"_a = 1e-12, py::call_guard<Interruptible>(), margin_doc);
   m.def("stability_margin",
         [](const ModelSpec& spec, const std::string& parameter, double span, int steps, const FastOptions& fast,
            double xtol) { return stability_margin(DipteFamily(spec), parameter, span, steps, fast, xtol); },
-        "spec"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{0.05, 1000, false},
+        "spec"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{FastOptions{}.theta, FastOptions{}.min_steps, false},
         "xtol"_a = 1e-12, py::call_guard<Interruptible>(), margin_doc);
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "

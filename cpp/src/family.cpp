@@ -155,6 +155,7 @@ class SystemBasis final : public BasisFunctions {
   std::string name() const override { return system_->name(); }
   bool smooth() const override { return system_->smooth(); }
   std::vector<double> breakpoints() const override { return system_->breakpoints(); }
+  int breakpoint_continuity() const override { return system_->breakpoint_continuity(); }
 
  private:
   std::shared_ptr<const PeriodicSystem> system_;

@@ -8,8 +8,8 @@
 namespace dipte::detail {
 
 double fast_grid_bytes_per_step(const BasisFunctions& basis, bool error_estimate) {
-  const double per_grid = sizeof(double) * (1.0 + 2.0 * basis.floquet_size());
-  return per_grid * (error_estimate ? 1.75 : 1.0) + 2 * sizeof(double);  // + the design's nodes
+  const double per_grid = sizeof(double) * (1.0 + kNodes * basis.floquet_size());
+  return per_grid * (error_estimate ? 1.5 : 1.0) + 2 * sizeof(double);  // + the design's nodes
 }
 
 FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const FastOptions& options,
@@ -27,24 +27,26 @@ FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const
     basis.evaluate(t, all);
     for (int j = 0; j < nb; ++j) f[j] = all[j];
   };
-  const StepGrid steps = design_steps(T, nb, hill_part, bound.data(),
-                                      StepRule{options.theta, options.min_steps},
-                                      max_bytes / fast_grid_bytes_per_step(basis, options.error_estimate),
-                                      checked_breakpoints(basis.breakpoints(), T, "basis '" + basis.name() + "'"));
+  const std::vector<double> breakpoints =
+      checked_breakpoints(basis.breakpoints(), T, "basis '" + basis.name() + "'");
+  const StepGrid steps =
+      design_steps(T, nb, hill_part, bound.data(), StepRule{options.theta, options.min_steps},
+                   max_bytes / fast_grid_bytes_per_step(basis, options.error_estimate),
+                   basis.breakpoint_continuity() < 1 ? breakpoints : std::vector<double>{});
   FastGrid g;
   // Functions no cell weights (the gravity gradient's G when it is off or sigma = 0) are
   // left out of the kernel's sum: the same bits (x + 0 f = x), less work.
   g.hill_size = 1;
   for (int j = 0; j < nb; ++j) if (bound[j] != 0) g.hill_size = j + 1;
   const std::vector<double>& h = steps.h;
-  g.table = tabulate(T, h, nf, tabulated);
+  g.table = tabulate(T, h, nf, tabulated, breakpoints);
+  // int_0^T f_j dt: the 3-point Gauss sum of the table's projections is the exact zeroth moment.
   g.integral.assign(nf, 0.0);
   for (std::size_t i = 0; i < h.size(); ++i) {
-    for (int j = 0; j < nf; ++j) {
-      g.integral[j] += 0.5 * h[i] * (g.table.f[(2 * i) * nf + j] + g.table.f[(2 * i + 1) * nf + j]);
-    }
+    const double* f = &g.table.f[kNodes * i * nf];
+    for (int j = 0; j < nf; ++j) g.integral[j] += h[i] * (5 * f[j] + 8 * f[nf + j] + 5 * f[2 * nf + j]) / 18;
   }
-  if (options.error_estimate) g.grids = error_grids(T, steps, nf, tabulated);
+  if (options.error_estimate) g.grids = error_grids(T, steps, nf, tabulated, breakpoints);
   return g;
 }
 
@@ -64,7 +66,7 @@ void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCel
     phi[k] = std::isnan(p) ? std::numeric_limits<double>::infinity() : p;
   }
   if (g.grids) {
-    estimate_errors(*g.grids, nb, n, c, phi, estimate);
+    estimate_errors(*g.grids, nb, n, c, m, g.table.h.size(), estimate);
   } else {
     for (int k = 0; k < n; ++k) estimate[k] = std::numeric_limits<double>::quiet_NaN();
   }

@@ -9,15 +9,10 @@
 #include "dipte/errors.hpp"
 
 namespace dipte::detail {
-namespace {
-
-constexpr double kNode1 = 0.5 - kSqrt3 / 6, kNode2 = 0.5 + kSqrt3 / 6;
-
-}  // namespace
 
 StepGrid design_steps(double period, int functions, const std::function<void(double, double*)>& basis,
-                      const double* bound, const StepRule& rule, double max_steps,
-                      const std::vector<double>& breakpoints) {
+                                 const double* bound, const StepRule& rule, double max_steps,
+                                 const std::vector<double>& breakpoints) {
   require_positive(period, "period T");
   require_positive(rule.theta, "fast-path theta [rad per step]");
   if (rule.min_steps < 4) throw InputError("fast path: min_steps must be >= 4, got " + std::to_string(rule.min_steps));
@@ -29,10 +24,10 @@ StepGrid design_steps(double period, int functions, const std::function<void(dou
   std::vector<double> f((samples + 1) * J);
   for (int i = 0; i <= samples; ++i) basis(i * dt, &f[i * J]);
   // Steps per unit time: the phase advance h sqrt(B) <= theta with B(t) = sum_j bound_j |f_j(t)|
-  // >= |b(t)|, and min_steps per period. (The local error of a step is h^5 |b''| / 360 to
-  // leading order, measured on the DiPTE model, but a grid that equidistributes it is less
-  // accurate for the same steps than this one: over a period int b'' dt = 0, and on a
-  // slowly varying grid the leading errors largely cancel.)
+  // >= |b(t)|, and min_steps per period. (A grid that equidistributes the local error
+  // instead, h^7 times derivatives of b, was less accurate for the same steps with the
+  // fourth-order scheme this one replaced: over a period the leading local errors of a
+  // slowly varying grid largely cancel.)
   std::vector<double> B(samples + 1);
   for (int i = 0; i <= samples; ++i) {
     double b = 0;
@@ -52,11 +47,11 @@ StepGrid design_steps(double period, int functions, const std::function<void(dou
     previous = current;
   }
   // The pieces between breakpoints (one piece, [0, T], without any), each with a whole
-  // number of steps, a multiple of 4 when there are breakpoints: then the 2h and 4h grids of
-  // the error estimate merge pairs and quadruples within pieces, and see every step. (With
-  // a piece's odd last step left alone, that step's error is the same on every grid and
-  // invisible to the estimate: measured, 9.5x underestimates on the DiPTE model, where
-  // many pieces between 2-km profile nodes get only one to three steps.)
+  // number of steps, an even number when there are breakpoints: then the 2h grid of the
+  // error estimate merges pairs within pieces and sees every step. (With a piece's odd last
+  // step left alone, that step's error is the same on both grids and invisible to the
+  // estimate: measured with the fourth-order scheme this one replaced, 9.5x underestimates
+  // on the DiPTE model, where many pieces between 2-km profile nodes get one or two steps.)
   std::vector<double> ends{0.0};
   for (double t : breakpoints) {
     if (t > 0) ends.push_back(t);
@@ -70,10 +65,10 @@ StepGrid design_steps(double period, int functions, const std::function<void(dou
     const int j = std::min(static_cast<int>(x), samples - 1);
     return cumulative[j] + (x - j) * (cumulative[j + 1] - cumulative[j]);
   };
-  const double quantum = breakpoints.empty() ? 1 : 4;
   std::vector<double> steps(ends.size() - 1);
   double wanted = 0;  // checked as a double, before any integer conversion (theta = 1e-30 asks for 1e30 steps)
   for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
+    const double quantum = breakpoints.empty() ? 1 : 2;
     steps[k] = quantum * std::max(1.0, std::ceil((count_at(ends[k + 1]) - count_at(ends[k])) / quantum));
     wanted += steps[k];
   }
@@ -107,21 +102,67 @@ StepGrid design_steps(double period, int functions, const std::function<void(dou
   return grid;
 }
 
+namespace {
+
+// 5-point Gauss-Legendre on [-1, 1] (exact to degree 9): the moments of each piece of a step.
+constexpr double kGaussX[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                               0.9061798459386640};
+constexpr double kGaussW[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                               0.2369268850561891};
+
+}  // namespace
+
 MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
-                     const std::function<void(double, double*)>& basis) {
+                     const std::function<void(double, double*)>& basis, const std::vector<double>& breakpoints) {
   if (functions < 1 || functions > 8) {
     throw InputError("fast path: 1 to 8 basis functions, got " + std::to_string(functions));
   }
+  const int J = functions;
   MagnusTable table;
   table.period = period;
-  table.functions = functions;
+  table.functions = J;
   table.h = h;
-  table.f.resize(2 * h.size() * functions);
-  double t = 0;
+  table.f.resize(kNodes * h.size() * J);
+  // The nodes tau_g = -sqrt(3/5), 0, sqrt(3/5) of the step in [-1, 1] and the Legendre
+  // polynomials there: P_1 = tau, P_2 = (3 tau^2 - 1) / 2 = 2/5, -1/2, 2/5.
+  const double tau_node[kNodes] = {-kSqrt15 / 5, 0.0, kSqrt15 / 5};
+  const double p2_node[kNodes] = {0.4, -0.5, 0.4};
+  std::size_t next = 0;  // the first breakpoint not before the step's start
+  double t0 = 0;
+  double values[8];
   for (std::size_t i = 0; i < h.size(); ++i) {
-    basis(t + kNode1 * h[i], &table.f[(2 * i) * functions]);
-    basis(t + kNode2 * h[i], &table.f[(2 * i + 1) * functions]);
-    t += h[i];
+    const double t1 = i + 1 == h.size() ? period : t0 + h[i];
+    const double half = 0.5 * (t1 - t0);
+    // mu_k = (1 / h) int f P_k(tau) dt, tau = (t - mid) / half (mid the step's midpoint), piece by piece.
+    double mu[3][8] = {};
+    while (next < breakpoints.size() && breakpoints[next] <= t0) ++next;
+    double a = t0;
+    for (std::size_t k = next;; ++k) {
+      const double b = k < breakpoints.size() && breakpoints[k] < t1 ? breakpoints[k] : t1;
+      // tau from the piece's offset within the step, not from t - mid, which would cancel
+      // (t ~ T, half ~ T / steps): a piece that is the whole step gets tau = x exactly.
+      const double m = 0.5 * (a + b), r = 0.5 * (b - a);
+      const double shift = 0.5 * ((a - t0) + (b - t1)) / half, scale = r / half;
+      for (int q = 0; q < 5; ++q) {
+        const double t = m + r * kGaussX[q], tau = shift + scale * kGaussX[q];
+        const double w = kGaussW[q] * r / (t1 - t0), p2 = 1.5 * tau * tau - 0.5;
+        basis(t, values);
+        for (int j = 0; j < J; ++j) {
+          mu[0][j] += w * values[j];
+          mu[1][j] += w * tau * values[j];
+          mu[2][j] += w * p2 * values[j];
+        }
+      }
+      if (b == t1) break;
+      a = b;
+    }
+    // The projection sum_k (2k + 1) mu_k P_k at the nodes: its 3-point Gauss moments are mu.
+    for (int g = 0; g < kNodes; ++g) {
+      for (int j = 0; j < J; ++j) {
+        table.f[(kNodes * i + g) * J + j] = mu[0][j] + 3 * mu[1][j] * tau_node[g] + 5 * mu[2][j] * p2_node[g];
+      }
+    }
+    t0 = t1;
   }
   return table;
 }
@@ -129,13 +170,11 @@ MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
 StepGrid coarsen(const StepGrid& grid) {
   const std::vector<double>& h = grid.h;
   StepGrid out;
-  out.h.reserve(h.size() / 2 + 1);
-  out.ends_piece.reserve(h.size() / 2 + 1);
   for (std::size_t i = 0; i < h.size(); ++i) {
     if (!grid.ends_piece[i] && i + 1 < h.size()) {  // a pair within one piece
       out.h.push_back(h[i] + h[i + 1]);
       ++i;
-    } else {  // the last step of a piece stays alone: merged steps never straddle a breakpoint
+    } else {  // the odd last step of a piece (none on a grid of design_steps) stays alone
       out.h.push_back(h[i]);
     }
     out.ends_piece.push_back(grid.ends_piece[i]);
@@ -144,22 +183,27 @@ StepGrid coarsen(const StepGrid& grid) {
 }
 
 ErrorGrids error_grids(double period, const StepGrid& grid, int functions,
-                       const std::function<void(double, double*)>& basis) {
-  const StepGrid g2 = coarsen(grid);
-  return {tabulate(period, g2.h, functions, basis), tabulate(period, coarsen(g2).h, functions, basis)};
+                       const std::function<void(double, double*)>& basis, const std::vector<double>& breakpoints) {
+  return {tabulate(period, coarsen(grid).h, functions, basis, breakpoints)};
 }
 
-double richardson_estimate(double phi_h, double phi_2h, double phi_4h) {
-  return 2 * std::max(std::abs(phi_h - phi_2h), std::abs(phi_2h - phi_4h) / 16) / 15;
+double richardson_estimate(double phi_h, double phi_2h, double rounding) {
+  return 2 * std::abs(phi_h - phi_2h) / 63 + rounding;
 }
 
-void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* phi,
-                     double* estimate) {
-  double m2[kLanes * 4], m4[kLanes * 4], unused[kLanes];
+double rounding_floor(std::size_t steps, const double* monodromy) {
+  double largest = 0;
+  for (int i = 0; i < 4; ++i) largest = std::max(largest, std::abs(monodromy[i]));
+  return static_cast<double>(steps) * 0x1p-53 * largest;
+}
+
+void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* monodromy,
+                     std::size_t steps, double* estimate) {
+  double m2[kLanes * 4], unused[kLanes];
   propagate(grids.coarse, functions, cells, c, m2, unused);
-  propagate(grids.coarser, functions, cells, c, m4, unused);
   for (int k = 0; k < cells; ++k) {
-    estimate[k] = richardson_estimate(phi[k], 0.5 * (m2[4 * k] + m2[4 * k + 3]), 0.5 * (m4[4 * k] + m4[4 * k + 3]));
+    const double* m = monodromy + 4 * k;
+    estimate[k] = richardson_estimate(0.5 * (m[0] + m[3]), 0.5 * (m2[4 * k] + m2[4 * k + 3]), rounding_floor(steps, m));
   }
 }
 

@@ -11,6 +11,7 @@
 #include "dipte/errors.hpp"
 #include "dipte/floquet.hpp"
 #include "dipte/model_spec.hpp"
+#include "dipte/sweep.hpp"
 
 using namespace dipte;
 
@@ -146,44 +147,73 @@ TEST(Breakpoints, MeissnerIsExactWithItsJumpAsANode) {
 }
 
 // The error estimate against the truth on random cells of the default chart's range, for
-// both interpolations (and the gravity gradient on, the default): |error| <= estimate in at
-// least 99 % of the cells and <= 2 estimate in every one. The truth: the fast path at theta / 8
-// and 8 x min_steps (a fourth-order method: ~4000x smaller errors), itself checked against
-// CVODE at rtol 1e-13 piecewise (an independent integrator) on a few cells. Measured: the
-// error / estimate is at most 0.86 (PCHIP) and 0.85 (linear in log) over 100 cells.
+// both interpolations (and the gravity gradient on, the default), at the defaults and at a
+// coarse grid: |error| <= estimate in at least 99 % of the cells and <= 2 estimate in every
+// one. The truth: the fast path at theta / 8 and 8 x min_steps (a sixth-order method: ~2e5x
+// smaller discretisation errors), itself checked against CVODE at rtol 1e-13 (an independent
+// integrator) on a few cells; its own estimate, which holds its rounding floor, is added to
+// the allowance. Measured over 100 cells: error / estimate at most 0.49 (defaults) and 0.53
+// (theta 0.3, min_steps 100), both interpolations.
 TEST(Breakpoints, ErrorEstimateBoundsTheErrorOnRandomCells) {
   for (Interpolation interpolation : {Interpolation::pchip, Interpolation::linear}) {
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> cma(-10, 0), w(-50, 0);
-    int exceeded = 0, cells = 60;
-    for (int i = 0; i < cells; ++i) {
-      const double c = cma(rng), d = w(rng);  // in this order (function arguments have none)
-      const ModelSystem s = dipte_cell(interpolation, c, d);
-      const FloquetResult f = floquet_fast(s);
-      const double truth = floquet_fast(s, FastOptions{0.05 / 8, 8000, false}).phi;
-      ASSERT_TRUE(f.error_estimate_trusted);
-      const double error = std::abs(f.phi - truth);
-      exceeded += error > f.error_estimate;
-      EXPECT_LE(error, 2 * f.error_estimate) << "cell " << i << ": cma " << c << ", w " << d << ", phi " << truth;
-      if (i < 3) {
-        // CVODE's own error at rtol 1e-13: ~1e-10 relative (measured up to 2.1e-10).
-        EXPECT_NEAR(floquet_cvode(s, tight()).phi, truth, 2e-9 * std::max(1.0, std::abs(truth)));
+    for (const FastOptions& options : {FastOptions{}, FastOptions{0.3, 100, true}}) {
+      std::mt19937_64 rng(7);
+      std::uniform_real_distribution<double> cma(-10, 0), w(-50, 0);
+      int exceeded = 0, cells = 60;
+      for (int i = 0; i < cells; ++i) {
+        const double c = cma(rng), d = w(rng);  // in this order (function arguments have none)
+        const ModelSystem s = dipte_cell(interpolation, c, d);
+        const FloquetResult f = floquet_fast(s, options);
+        const FloquetResult truth = floquet_fast(s, FastOptions{options.theta / 8, 8 * options.min_steps, true});
+        ASSERT_TRUE(f.error_estimate_trusted);
+        const double error = std::abs(f.phi - truth.phi);
+        exceeded += error > f.error_estimate + truth.error_estimate;
+        EXPECT_LE(error, 2 * f.error_estimate + truth.error_estimate)
+            << "cell " << i << ": cma " << c << ", w " << d << ", phi " << truth.phi << ", theta " << options.theta;
+        if (i < 2 && options.theta == FastOptions{}.theta) {
+          // CVODE's own error at rtol 1e-13: ~1e-10 relative (measured up to 2.1e-10).
+          EXPECT_NEAR(floquet_cvode(s, tight()).phi, truth.phi, 2e-9 * std::max(1.0, std::abs(truth.phi)));
+        }
       }
+      EXPECT_LE(exceeded, cells / 100) << to_string(interpolation) << ", theta " << options.theta;
     }
-    EXPECT_LE(exceeded, cells / 100) << to_string(interpolation);
   }
 }
 
-// The accuracy a user can ask for: min_steps = 4000 brings every random cell within 1e-8 of
-// max(1, |phi|) for both interpolations (measured: 6.9e-9 at most over 100 cells).
-TEST(Breakpoints, LinearInLogReachesTheTargetAccuracy) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> cma(-10, 0), w(-50, 0);
-  for (int i = 0; i < 12; ++i) {
-    const double c = cma(rng), d = w(rng);
-    const ModelSystem s = dipte_cell(Interpolation::linear, c, d);
-    const double phi = floquet_fast(s, FastOptions{0.05, 4000, false}).phi;
-    const double truth = floquet_fast(s, FastOptions{0.05 / 8, 32000, false}).phi;
-    EXPECT_NEAR(phi, truth, 1e-8 * std::max(1.0, std::abs(truth))) << "cell " << i;
+// The accuracy the defaults promise (README, "Floquet analysis"): every random cell within
+// 1e-8 of max(1, |phi|) for both interpolations (measured over 100 cells: 4.5e-9 PCHIP,
+// 1.5e-9 linear in log rho, whose kinks are grid nodes).
+TEST(Breakpoints, TheDefaultsReachTheTargetAccuracy) {
+  for (Interpolation interpolation : {Interpolation::pchip, Interpolation::linear}) {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> cma(-10, 0), w(-50, 0);
+    for (int i = 0; i < 12; ++i) {
+      const double c = cma(rng), d = w(rng);
+      const ModelSystem s = dipte_cell(interpolation, c, d);
+      const double phi = floquet_fast(s).phi;
+      const double truth = floquet_fast(s, FastOptions{FastOptions{}.theta / 8, 8 * FastOptions{}.min_steps, false}).phi;
+      EXPECT_NEAR(phi, truth, 1e-8 * std::max(1.0, std::abs(truth))) << "cell " << i << ", " << to_string(interpolation);
+    }
   }
+}
+
+// Mathieu's equation on the chart a in [0, 20] x q in [0, 10] (41 x 21, the README's) at
+// the Mathieu chart's defaults: the estimate bounds the error as above, and every cell is
+// within 5e-9 (measured: 3.4e-9, error / estimate at most 0.92). The truth: the same chart at
+// theta / 8 and 8 x min_steps, within 3.7e-12 of DOP853 at rtol 1e-13 (measured with scipy).
+TEST(Breakpoints, MathieuEstimateBoundsTheError) {
+  MathieuChartSpec s;
+  s.axes = {linear_axis("a", 0, 20, 41), linear_axis("q", 0, 10, 21)};
+  const ChartResult r = sweep_mathieu(s);
+  const FastOptions defaults = s.options.fast;
+  s.options.fast = FastOptions{defaults.theta / 8, 8 * defaults.min_steps, true};
+  const ChartResult truth = sweep_mathieu(s);
+  int exceeded = 0;
+  for (std::size_t i = 0; i < r.cells(); ++i) {
+    const double error = std::abs(r.phi[i] - truth.phi[i]);
+    EXPECT_LE(error, 5e-9) << "cell " << i;
+    exceeded += error > r.error_estimate[i] + truth.error_estimate[i];
+    EXPECT_LE(error, 2 * r.error_estimate[i] + truth.error_estimate[i]) << "cell " << i;
+  }
+  EXPECT_LE(exceeded, static_cast<int>(r.cells()) / 100);
 }

@@ -19,10 +19,12 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 // Runs `work`, which would take far longer than `after`, under a scope that says stop once
-// `after` has passed: it must throw Cancelled from the loop `what` (or `or_what`), within
-// 0.5 s of the request (the promise to a user who presses Ctrl-C). Returns the delay [s].
+// `after` has passed: it must throw Cancelled from the loop `what` (or `or_what`, or
+// `or_else`), within 0.5 s of the request (the promise to a user who presses Ctrl-C).
+// Returns the delay [s].
 template <class Work>
-double delay_of_stop(Work work, const std::string& what, const std::string& or_what = "", double after = 0.15) {
+double delay_of_stop(Work work, const std::string& what, const std::string& or_what = "", double after = 0.15,
+                     const std::string& or_else = "") {
   const auto start = Clock::now();
   const auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(after));
   const InterruptScope scope([&] { return Clock::now() < deadline; });
@@ -31,7 +33,9 @@ double delay_of_stop(Work work, const std::string& what, const std::string& or_w
     ADD_FAILURE() << what << ": finished instead of stopping";
   } catch (const Cancelled& e) {
     const std::string message = e.what();
-    EXPECT_TRUE(message == what + " interrupted" || message == or_what + " interrupted") << message;
+    EXPECT_TRUE(message == what + " interrupted" || message == or_what + " interrupted" ||
+                message == or_else + " interrupted")
+        << message;
   }
   const double delay = std::chrono::duration<double>(Clock::now() - deadline).count();
   EXPECT_LT(delay, 0.5) << what;
@@ -94,7 +98,8 @@ TEST(Interrupt, AChartOverOrbitsWithFitsStopsOnEveryThread) {
   s.model.fit.samples = 100000;
   s.options.threads = 2;
   s.axes = {linear_axis("apogee_km", 400, 900, 64), linear_axis("cma", -3, -1, 2)};
-  delay_of_stop([&] { sweep_dipte(s); }, "fit", "sweep");
+  // A fit source samples the orbit, then fits: the request may land in either, or between groups.
+  delay_of_stop([&] { sweep_dipte(s); }, "fit", "sweep", 0.15, "orbit sampling");
 }
 
 TEST(Interrupt, AChartOnTheCvodePathStops) {

@@ -81,15 +81,65 @@ TEST(MagnusKernel, TooManyFunctionsIsAnError) {
 // DIPTE_SIMD (an unknown or forced variant) is tested from Python, in fresh processes.
 
 TEST(MagnusKernel, RichardsonEstimateOnExactPowerLaws) {
-  // phi_h = phi + C h^p. p = 4: |e1| / 15 is the error, e2 = 16 e1, the estimate is twice it.
+  // phi_h = phi + C h^6: |phi_h - phi_2h| / 63 is the error, the estimate is twice it, plus
+  // the rounding floor given.
   const double phi = 0.3, C = 2e-3, h = 0.1;
-  auto at = [&](double p, double step) { return phi + C * std::pow(step, p); };
-  const double err4 = C * std::pow(h, 4);
-  EXPECT_NEAR(richardson_estimate(at(4, h), at(4, 2 * h), at(4, 4 * h)), 2 * err4, 1e-15);
-  // p = 2 (a C1 coefficient): |e1| / 15 underestimates 5x; the factor 2 leaves 2.5x.
-  const double err2 = C * h * h;
-  EXPECT_NEAR(richardson_estimate(at(2, h), at(2, 2 * h), at(2, 4 * h)), 2 * 3 * err2 / 15, 1e-15);
-  // e1 = 0 by coincidence (phi_h = phi_2h): the 4h grid still gives |e2| / 16 * 2 / 15.
-  // (1 + 2.4e-7 is represented to 1.1e-16 absolute: 1e-17 on the estimate is rounding.)
-  EXPECT_NEAR(richardson_estimate(1.0, 1.0, 1.0 + 16 * 15e-9), 2 * 15e-9 / 15, 1e-17);
+  auto at = [&](double step) { return phi + C * std::pow(step, 6); };
+  EXPECT_NEAR(richardson_estimate(at(h), at(2 * h), 0.0), 2 * C * std::pow(h, 6), 1e-18);
+  EXPECT_NEAR(richardson_estimate(at(h), at(2 * h), 1e-12), 2 * C * std::pow(h, 6) + 1e-12, 1e-18);
+  // The floor: steps u max |Phi_ij|.
+  const double m[4] = {3.0, -40.0, 0.5, 2.0};
+  EXPECT_DOUBLE_EQ(rounding_floor(1000, m), 1000 * 40.0 * std::ldexp(1.0, -53));
+}
+
+// x = exp(g), g = eps sin(w t), solves x'' + b x = 0 with b = -(g'' + g'^2): a T-periodic
+// solution, so the monodromy has the eigenvalue 1 twice (det = 1) and phi = 1 exactly. The
+// kernel converges to it at sixth order: halving the step divides the error by 2^6 = 64
+// (between 48 and 80 allowed: the next term of the error expansion, h^8, shifts the ratio
+// by a few percent at these steps, and a fourth-order scheme would give 16).
+TEST(MagnusKernel, SixthOrderOnAClosedForm) {
+  const double T = 10.0, w = 2 * M_PI / T, eps = 0.8;
+  auto basis = [&](double t, double* f) {
+    const double g1 = eps * w * std::cos(w * t), g2 = -eps * w * w * std::sin(w * t);
+    f[0] = -(g2 + g1 * g1);
+  };
+  auto error = [&](int steps) {
+    const MagnusTable table = tabulate(T, std::vector<double>(steps, T / steps), 1, basis);
+    const double c = 1.0;
+    double m[4], min_b;
+    propagate(table, 1, 1, &c, m, &min_b);
+    return std::abs(0.5 * (m[0] + m[3]) - 1.0);
+  };
+  const double e1 = error(20), e2 = error(40), e3 = error(80);
+  // 80 steps of 1.6 rad each of the period's phase: measured 2.3e-9.
+  EXPECT_LT(e3, 1e-8) << e1 << " " << e2;
+  EXPECT_GT(e1 / e2, 48);
+  EXPECT_LT(e1 / e2, 80);
+  EXPECT_GT(e2 / e3, 48);
+  EXPECT_LT(e2 / e3, 80);
+}
+
+// A jump of b inside a step: with the moments integrated on both sides of a declared
+// breakpoint the two first Magnus terms are exact, so a coarse grid that never puts a node
+// at the jump still converges, and far better than sampling b at the nodes would: b = 1 on
+// [0, T/2), 4 on [T/2, T) against the exact product of the two propagators.
+TEST(MagnusKernel, MomentsAcrossAJump) {
+  const double T = 3.0;
+  auto basis = [&](double t, double* f) { f[0] = t < T / 2 ? 1.0 : 4.0; };
+  const double exact = [&] {
+    const double a0 = std::cos(T / 2), a1 = std::sin(T / 2), a2 = -std::sin(T / 2);
+    const double b0 = std::cos(T), b1 = std::sin(T) / 2, b2 = -2 * std::sin(T);
+    return 0.5 * ((b0 * a0 + b1 * a2) + (b2 * a1 + b0 * a0));
+  }();
+  auto phi = [&](int steps, const std::vector<double>& breakpoints) {
+    const MagnusTable table = tabulate(T, std::vector<double>(steps, T / steps), 1, basis, breakpoints);
+    const double c = 1.0;
+    double m[4], min_b;
+    propagate(table, 1, 1, &c, m, &min_b);
+    return 0.5 * (m[0] + m[3]);
+  };
+  // 7 steps: the jump at 1.5 falls in the middle of the fourth.
+  const double declared = std::abs(phi(7, {T / 2}) - exact), sampled = std::abs(phi(7, {}) - exact);
+  EXPECT_LT(declared, 1e-3) << sampled;  // measured 7.8e-4, against 8.9e-2 sampled
+  EXPECT_GT(sampled, 10 * declared) << declared;
 }

@@ -36,6 +36,8 @@ class CoefficientSource {
   virtual bool smooth() const { return true; }
   /// Times in [0, T) [s] where rho(t) or a derivative may jump (see PeriodicSystem::breakpoints).
   virtual std::vector<double> breakpoints() const { return {}; }
+  /// See PeriodicSystem::breakpoint_continuity.
+  virtual int breakpoint_continuity() const { return -1; }
 };
 
 /// The times in [0, T) [s] where the orbit's altitude crosses one of `altitudes` [m]: the
@@ -56,6 +58,8 @@ class ExactSource final : public CoefficientSource {
   /// Both interpolations are smooth between the profile's nodes, which are the breakpoints.
   bool smooth() const override { return true; }
   std::vector<double> breakpoints() const override { return crossings_; }
+  /// PCHIP in log rho has a continuous first derivative at the nodes, linear in log rho not.
+  int breakpoint_continuity() const override { return profile_.interpolation() == Interpolation::pchip ? 1 : 0; }
   const DensityProfile& profile() const { return profile_; }
 
  private:

@@ -52,7 +52,7 @@ struct Config {
   // [sweep]
   std::vector<AxisConfig> axes{{"cma", -10, 0, 101, "linear"}, {"damping_sum", -50, 0, 101, "linear"}};
   std::string path = "fast";
-  FastOptions fast{0.05, 1000, true};
+  FastOptions fast{};
   double cvode_rtol = 1e-12, cvode_atol = 1e-14;
   double boundary_tolerance = 1e-8;
   double max_memory_mb = 4096;

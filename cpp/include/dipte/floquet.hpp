@@ -122,9 +122,9 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
 /// for charts), with local step h chosen so that h sqrt(|b(t)|) <= theta, and never
 /// more than T / min_steps.
 struct FastOptions {
-  double theta = 0.05;       ///< max phase advance per step [rad] (accuracy knob)
-  int min_steps = 1000;      ///< at least this many steps per period (resolves the perigee pass)
-  bool error_estimate = true;  ///< also propagate on the 2h and 4h grids: Richardson estimate of |delta phi|
+  double theta = 0.15;       ///< max phase advance per step [rad] (accuracy knob)
+  int min_steps = 150;       ///< at least this many steps per period (resolves the perigee pass)
+  bool error_estimate = true;  ///< also propagate on the 2h grid: Richardson estimate of |delta phi|
 };
 
 /// Fast path for one system: an affine system's basis functions tabulated at the Gauss

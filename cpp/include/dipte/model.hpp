@@ -64,6 +64,7 @@ class OrbitBasis final : public BasisFunctions {
   std::string name() const override { return "DiPTE model (" + source_->name() + ")"; }
   bool smooth() const override { return source_->smooth(); }
   std::vector<double> breakpoints() const override { return source_->breakpoints(); }
+  int breakpoint_continuity() const override { return source_->breakpoint_continuity(); }
   const CoefficientSource& source() const { return *source_; }
   std::shared_ptr<const CoefficientSource> source_ptr() const { return source_; }
 

@@ -24,15 +24,23 @@ class PeriodicSystem {
   virtual double hill(double t) const;
   /// A short description for reports ("DiPTE model (exact)", "Mathieu a=1 q=0.5", ...).
   virtual std::string name() const = 0;
-  /// Whether d, d' and k are smooth (four times continuously differentiable, as the fast
-  /// path's fourth-order steps and their error estimate assume) between the breakpoints.
+  /// Whether d, d' and k are smooth (six times continuously differentiable, as the fast
+  /// path's sixth-order steps and their error estimate assume) between the breakpoints.
   /// Unknown systems say no: their estimate is then reported as not to be trusted.
   virtual bool smooth() const { return false; }
-  /// Times in [0, T) [time unit of the period] where d, d' or k or one of their first four
+  /// Times in [0, T) [time unit of the period] where d, d' or k or one of their first six
   /// derivatives may jump: a profile node crossed, a piecewise-defined coefficient. The fast
-  /// path puts a grid node at each, so that every step integrates one smooth piece. Any
-  /// order; duplicates are ignored.
+  /// path integrates its moments piece by piece between them, and puts a grid node at each
+  /// unless breakpoint_continuity() >= 1. Any order; duplicates are ignored.
   virtual std::vector<double> breakpoints() const { return {}; }
+  /// How smooth the coefficients stay at the breakpoints: -1 a coefficient may jump
+  /// (Meissner's equation), 0 continuous with a jump of the first derivative (density linear
+  /// in log rho), 1 continuous first derivative, a jump of the second or a higher one (PCHIP).
+  /// Below 1 the fast path puts a grid node at every breakpoint, with an even number of steps
+  /// between two, so that its 2h grid for the error estimate has the node too; at 1 the steps
+  /// may straddle them (measured: the same accuracy and an estimate as good, with half the
+  /// steps on the DiPTE model; README, "Floquet analysis"). Unknown systems say -1.
+  virtual int breakpoint_continuity() const { return -1; }
 };
 
 /// The breakpoints of a system of period T, sorted, without duplicates, T taken as 0;
@@ -58,6 +66,8 @@ class BasisFunctions {
   virtual bool smooth() const = 0;
   /// Where some f_j may be non-smooth (see PeriodicSystem::breakpoints).
   virtual std::vector<double> breakpoints() const { return {}; }
+  /// See PeriodicSystem::breakpoint_continuity.
+  virtual int breakpoint_continuity() const { return -1; }
 };
 
 /// The weights of each coefficient over a basis: coefficient(t) = sum_j row[j] f_j(t).
@@ -87,6 +97,7 @@ class AffineSystem : public PeriodicSystem {
   std::string name() const override { return basis_->name(); }
   bool smooth() const override { return basis_->smooth(); }
   std::vector<double> breakpoints() const override { return basis_->breakpoints(); }
+  int breakpoint_continuity() const override { return basis_->breakpoint_continuity(); }
   const BasisFunctions& basis() const { return *basis_; }
   std::shared_ptr<const BasisFunctions> basis_ptr() const { return basis_; }
   const Weights& weights() const { return weights_; }

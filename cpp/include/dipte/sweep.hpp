@@ -48,7 +48,7 @@ struct GridBound {
 /// How a chart is computed (every family).
 struct SweepOptions {
   SweepPath path = SweepPath::fast;
-  FastOptions fast{0.05, 1000, true};
+  FastOptions fast{};
   IntegratorOptions cvode{Method::adams, 1e-12, 1e-14, 1000000};
   double boundary_tolerance = 1e-8;        ///< | |phi| - 1 | below this: class boundary
   std::size_t max_memory_bytes = std::size_t(4) << 30;  ///< refuse larger charts before allocating
@@ -144,7 +144,9 @@ PointsResult evaluate_points_mathieu(const std::vector<std::string>& names, cons
 /// A Mathieu chart over axes "a" and "q".
 struct MathieuChartSpec {
   std::vector<SweepAxis> axes{linear_axis("a", 0, 20, 201), linear_axis("q", 0, 10, 101)};
-  SweepOptions options{SweepPath::fast, FastOptions{0.05, 64, true}};
+  // Measured on a 41 x 21 grid over a in [0, 20] x q in [0, 10]: max |delta phi| 3.4e-9
+  // (README, "Floquet analysis").
+  SweepOptions options{SweepPath::fast, FastOptions{0.1, 16, true}};
 };
 ChartResult sweep_mathieu(const MathieuChartSpec& spec, const SweepProgress& progress = {});
 

@@ -13,8 +13,8 @@ namespace dipte::detail {
 
 struct FastGrid {
   MagnusTable table;                // the first floquet_size() basis functions at the Gauss nodes
-  std::optional<ErrorGrids> grids;  // the 2h and 4h grids, when the estimate is on
-  std::vector<double> integral;     // int_0^T f_j dt by 2-point Gauss on the grid, j < floquet_size()
+  std::optional<ErrorGrids> grids;  // the 2h grid, when the estimate is on
+  std::vector<double> integral;     // int_0^T f_j dt (exact moments), j < floquet_size()
   int hill_size = 0;                // basis functions b needs: the last one any cell weights, + 1
 };
 
@@ -24,13 +24,13 @@ struct FastGrid {
 // before anything is allocated.
 FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const FastOptions& options,
                    double max_bytes = 1e300);
-// Bytes of the tables per step: h and the Gauss-node values, on the h, 2h and 4h grids.
+// Bytes of the tables per step: h and the Gauss-node values, on the h and 2h grids.
 double fast_grid_bytes_per_step(const BasisFunctions& basis, bool error_estimate);
 
 struct FastCell {
   double phi;               // tr(Phi_H) / 2 (+inf when the propagator overflowed)
   double estimate;          // error estimate of phi (nan when off)
-  double min_hill;          // min b over the Gauss nodes
+  double min_hill;          // min b over the Gauss nodes (of b's projections onto quadratics)
   double damping_integral;  // int_0^T d dt
   double hill_integral;     // int_0^T b dt
   double monodromy[4];      // Phi_H, row major

@@ -1,26 +1,31 @@
 #pragma once
-// The fast path's kernel: fourth-order Magnus steps for the Hill system
+// The fast path's kernel: sixth-order Magnus steps for the Hill system
 // X' = [[0, 1], [-b(t), 0]] X over one period, on a fixed step grid shared by every cell
-// of a chart, with b(t) = sum_j c_j f_j(t) a linear combination of basis functions
-// tabulated once at the two Gauss nodes of every step. Each step is
-//   Omega = (h/2)(A1 + A2) + (sqrt(3)/12) h^2 [A2, A1],   X <- exp(Omega) X,
-// and exp of the traceless 2x2 Omega is C(s) I + S(s) Omega with s = -det(Omega):
-// C = cosh(sqrt s), S = sinh(sqrt s)/sqrt s, evaluated by their (entire) Taylor series when
-// |s| is small, so the inner loop is polynomial and vectorises across cells. det exp = 1
-// exactly: the propagator is symplectic, like the true flow.
+// of a chart, with b(t) = sum_j c_j f_j(t) a linear combination of basis functions.
+// Each step uses three values of b, b_1..b_3 at the Gauss-Legendre nodes of the step, and
+// the sixth-order Gauss scheme of Blanes, Casas and Ros (see docs/model.md, "Fast path"):
+//   alpha_1 = h A_2, alpha_2 = (sqrt(15) h / 3)(A_3 - A_1), alpha_3 = (10 h / 3)(A_3 - 2 A_2 + A_1),
+//   C_1 = [alpha_1, alpha_2], C_2 = -[alpha_1, 2 alpha_3 + C_1] / 60,
+//   Omega = alpha_1 + alpha_3 / 12 + [-20 alpha_1 - alpha_3 + C_1, alpha_2 + C_2] / 240,
+// X <- exp(Omega) X; exp of the traceless 2x2 Omega is C(s) I + S(s) Omega with
+// s = -det(Omega): C = cosh(sqrt s), S = sinh(sqrt s)/sqrt s, evaluated by their (entire)
+// Taylor series when |s| is small, so the inner loop is polynomial and vectorises across
+// cells. det exp = 1 exactly: the propagator is symplectic, like the true flow.
+//
+// The table does not hold the f_j sampled at the nodes but the values at the nodes of
+// their projection onto quadratics over the step, from moments integrated piece by piece
+// between the breakpoints (where some f_j or a derivative jumps). The scheme depends on b
+// only through those moments, so with exact moments the first two Magnus terms are exact
+// whatever b does inside the step (for this Hill structure the second term is linear in
+// b), and a kink or a jump inside a step costs only higher-order terms.
 #include <functional>
 #include <vector>
 
 namespace dipte::detail {
 
-inline constexpr double kSqrt3 = 1.7320508075688772;  // Gauss nodes and the Magnus commutator
-
-struct MagnusTable {
-  double period = 0;
-  int functions = 0;        // J
-  std::vector<double> h;    // step sizes, summing to the period
-  std::vector<double> f;    // f[(2 i + g) J + j]: basis j at Gauss node g of step i
-};
+// The three Gauss-Legendre nodes of a step, as fractions of it: 1/2 -+ sqrt(15)/10 and 1/2.
+inline constexpr int kNodes = 3;
+inline constexpr double kSqrt15 = 3.872983346207417;
 
 // A step grid over one period: step sizes h (summing to the period) and, per step,
 // whether it ends a piece (at a breakpoint or at the period's end).
@@ -29,49 +34,61 @@ struct StepGrid {
   std::vector<char> ends_piece;
 };
 
+struct MagnusTable {
+  double period = 0;
+  int functions = 0;        // J
+  std::vector<double> h;    // step sizes, summing to the period
+  std::vector<double> f;    // f[(3 i + g) J + j]: basis j's projection at Gauss node g of step i
+};
+
 // What the steps must satisfy (FastOptions' fields of the same names).
 struct StepRule {
   double theta;   // max phase advance per step [rad]
   int min_steps;  // at least this many steps per period
 };
 
-// Steps for b = sum_j w_j f_j with |w_j| <= bound[j], from the J basis functions
-// basis(t, f[J]) sampled over the period: h sqrt(B(t)) <= theta with B = sum_j bound_j |f_j|,
-// and at most T / min_steps; placed by equidistributing the density these imply, with a node at every
-// breakpoint (sorted, in [0, period): checked_breakpoints) and a multiple of 4 steps
-// between two of them (so that the 2h and 4h grids have every breakpoint as a node too).
+// Steps (sizes summing to the period) for b = sum_j w_j f_j with |w_j| <= bound[j], from the
+// J basis functions basis(t, f[J]) sampled over the period: h sqrt(B(t)) <= theta with
+// B = sum_j bound_j |f_j|, and at most T / min_steps; placed by equidistributing the density
+// these imply, with a node at every breakpoint given (sorted, in [0, period):
+// checked_breakpoints) and an even number of steps between two of them.
 // At most max_steps steps (InputError naming the count otherwise), checked before the grid
 // is allocated: the memory a chart may use bounds it.
 StepGrid design_steps(double period, int functions, const std::function<void(double, double*)>& basis,
-                      const double* bound, const StepRule& rule, double max_steps = 5e7,
-                      const std::vector<double>& breakpoints = {});
+                                 const double* bound, const StepRule& rule, double max_steps = 5e7,
+                                 const std::vector<double>& breakpoints = {});
 
-// The table of J basis functions, basis(t, out[J]), at the Gauss nodes of the steps h.
+// The table of J basis functions, basis(t, out[J]), on the steps h: per step, the values at
+// the three Gauss nodes of the functions' projection onto quadratics (Legendre moments by
+// 5-point Gauss-Legendre on each piece of the step between the breakpoints).
 MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
-                     const std::function<void(double, double*)>& basis);
+                     const std::function<void(double, double*)>& basis,
+                     const std::vector<double>& breakpoints = {});
 
-// Pairs of steps within a piece merged (a piece's odd last step stays alone): the 2h grid
-// for Richardson's error estimate, with a node at every breakpoint still.
+// Pairs of steps within a piece merged: the 2h grid of Richardson's error estimate, with a
+// node at every breakpoint that is a node of the h grid still.
 StepGrid coarsen(const StepGrid& grid);
 
-// The error estimate of phi: the same cells propagated on the 2h and 4h grids (pairs and
-// quadruples of the steps merged), tabulated once per chart.
-//   e1 = phi_h - phi_2h, e2 = phi_2h - phi_4h, estimate = 2 max(|e1|, |e2| / 16) / 15.
-// For 4th order, |e1| / 15 is the error and e2 = 16 e1. The |e2| / 16 term covers cells
-// where the leading error term changes sign with the parameters (e1 ~ 0 by coincidence);
-// the factor 2 is a margin. With breakpoints as nodes of all three grids, measured on 100
-// random DiPTE cells (PCHIP and linear-in-log density, gravity gradient on) against a grid
-// 8x finer: error / estimate at most 0.57 (README, "Floquet analysis").
+// The error estimate of phi: the same cells propagated on the 2h grid (pairs of steps
+// merged), tabulated once per chart. For a sixth-order scheme phi_2h - phi_h is 63 times
+// the error of phi_h; the estimate is twice that, 2 |phi_h - phi_2h| / 63 (the factor 2 a
+// margin, measured in the README's "Floquet analysis").
 struct ErrorGrids {
-  MagnusTable coarse;   // 2h
-  MagnusTable coarser;  // 4h
+  MagnusTable coarse;  // 2h
 };
 ErrorGrids error_grids(double period, const StepGrid& grid, int functions,
-                       const std::function<void(double, double*)>& basis);
-// Writes estimate[k] for the `cells` cells of c (as propagate), given phi on the h grid.
-void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* phi,
-                     double* estimate);
-double richardson_estimate(double phi_h, double phi_2h, double phi_4h);
+                       const std::function<void(double, double*)>& basis,
+                       const std::vector<double>& breakpoints = {});
+// Writes estimate[k] for the `cells` cells of c (as propagate), given their monodromies on
+// the h grid of `steps` steps.
+void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* monodromy,
+                     std::size_t steps, double* estimate);
+// 2 |phi_h - phi_2h| / 63 + rounding.
+double richardson_estimate(double phi_h, double phi_2h, double rounding);
+// A bound on the rounding error of phi after `steps` steps: steps u max |Phi_ij| (u = 2^-53),
+// the error of one product of 2x2 matrices of the propagator's size, once per step. Below
+// it the difference of two grids is noise, not discretisation error.
+double rounding_floor(std::size_t steps, const double* monodromy);
 
 // Cells per batch: the lanes of the vectorised loop. Results never depend on a cell's
 // batch (every lane runs the same IEEE operations), so charts are bit-identical for

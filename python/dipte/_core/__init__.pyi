@@ -1118,6 +1118,11 @@ class PeriodicSystem:
         b(t) = -k + d'/2 - d^2/4
         """
     @property
+    def breakpoint_continuity(self) -> int:
+        """
+        How smooth d, d', k stay at the breakpoints [-]: -1 a jump (the default), 0 a kink, 1 a continuous first derivative; below 1 the fast path puts a grid node at each (a subclass may define it)
+        """
+    @property
     def breakpoints(self) -> list[float]:
         """
         Times [s] in [0, T) where d, d' or k may jump or lose smoothness
@@ -1300,7 +1305,7 @@ class FastOptions:
     """
     Fast-path (Magnus) step grid options.
     """
-    def __init__(self, theta: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_steps: typing.SupportsInt | typing.SupportsIndex = 1000, error_estimate: bool = True) -> None:
+    def __init__(self, theta: typing.SupportsFloat | typing.SupportsIndex = 0.15, min_steps: typing.SupportsInt | typing.SupportsIndex = 150, error_estimate: bool = True) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2220,12 +2225,12 @@ def spec_orbit(spec: ModelSpec) -> Orbit:
 @typing.overload
 def stability_margin(model: PitchModel, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex = 200, fast: FastOptions = ..., xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> StabilityMargin:
     """
-    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.05, 1000, error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
+    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.15, 150, error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
     """
 @typing.overload
 def stability_margin(spec: ModelSpec, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex = 200, fast: FastOptions = ..., xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> StabilityMargin:
     """
-    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.05, 1000, error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
+    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.15, 150, error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
     """
 def summarize_pitch(history: PitchHistory, period: typing.SupportsFloat | typing.SupportsIndex, full_cone: typing.SupportsFloat | typing.SupportsIndex, settle_orbits: typing.SupportsInt | typing.SupportsIndex = 5, perigee_window: typing.SupportsFloat | typing.SupportsIndex = 0.1) -> PitchSummary:
     """
