@@ -68,7 +68,9 @@ def run_in_bench_venv():
         print(f"bench_fast_path: creating {BENCH_VENV} (numpy {numpy.__version__}, scipy {scipy.__version__}, heyoka)",
               file=sys.stderr)
         subprocess.run([sys.executable, "-m", "venv", str(BENCH_VENV)], check=True)
-        subprocess.run([str(python), "-m", "pip", "install", "-q", f"numpy=={numpy.__version__}",
+        # --prefer-binary: the newest heyoka may have no wheel for this Python yet, and its
+        # source build needs fmt, LLVM and more that this machine lacks.
+        subprocess.run([str(python), "-m", "pip", "install", "-q", "--prefer-binary", f"numpy=={numpy.__version__}",
                         f"scipy=={scipy.__version__}", "heyoka"], check=True)
         site = subprocess.run([str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
                               check=True, capture_output=True, text=True).stdout.strip()

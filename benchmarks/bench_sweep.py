@@ -120,7 +120,8 @@ def main():
     isas = {isa: per_cell_with_isa(isa, 200, args.repeat) for isa in ("baseline", "avx2", "avx512")}
 
     s_cell = statistics.median(t_scipy)
-    print(f"DiPTE chart, C_ma in {CMA} x w in {W}, fast path (theta 0.05, >= 1000 steps/orbit, "
+    defaults = dipte.FastOptions()
+    print(f"DiPTE chart, C_ma in {CMA} x w in {W}, fast path (theta {defaults.theta:g}, >= {defaults.min_steps} steps/orbit, "
           f"{big.steps_per_period} steps/orbit, with Richardson estimate), kernel {dipte.fast_path_isa()}")
     print(f"(1) per cell, 1 thread: dipte {per_cell_plain * 1e6:.1f} us (|dphi| <= {max_err:.1e}; "
           f"{per_cell_1 * 1e6:.1f} us with the error estimate); scipy DOP853 rtol {scipy_rtol:g}: "

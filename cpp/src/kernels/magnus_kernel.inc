@@ -39,7 +39,12 @@ constexpr int kWidth = 2;
 static_assert(kLanes % kWidth == 0, "kLanes must be a multiple of the vector width");
 typedef double V __attribute__((vector_size(kWidth * sizeof(double))));
 
-inline V splat(double x) { return V{} + x; }
+// Every lane x (not V{} + x, which costs a scalar addition per constant: 0 + x is not x for x = -0).
+inline V splat(double x) {
+  V r;
+  for (int l = 0; l < kWidth; ++l) r[l] = x;
+  return r;
+}
 // a * b + c with one rounding, per lane.
 inline V fmadd(V a, V b, V c) {
 #if defined(__AVX512F__)
