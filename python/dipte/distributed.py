@@ -419,9 +419,12 @@ def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, q
                      error_estimate_trusted=summary["error_estimate_trusted"], stats=stats)
 
 
-def load_zarr(path) -> Chart:
-    """A complete chart store (chart(..., zarr=path)) as a Chart in memory. Zarr itself reads
-    the store as it is: zarr.open_group(path)["phi"], ... and the axes as axis_<name>."""
+def load_zarr(path, block=None) -> Chart:
+    """A complete chart store (chart(..., zarr=path)) as a Chart in memory. block: one slice or
+    array of indices per axis, to read only that part of the chart (its axes restricted to
+    it; the chunks it touches are read, nothing else), e.g. (slice(0, 100), [0, 5, 9]) for a
+    store larger than memory. Zarr itself reads the store as it is:
+    zarr.open_group(path)["phi"], ... and the axes as axis_<name>."""
     zarr = _require("zarr")
     if not (Path(path) / "zarr.json").exists():
         raise _core.InputError(f"'{path}' is no Zarr store (no zarr.json)")
@@ -434,10 +437,39 @@ def load_zarr(path) -> Chart:
         raise _core.InputError(f"Zarr store '{path}' is incomplete: {missing} chunks not written; "
                                "run the same command again to resume it")
     names = list(attrs["axis_names"])
-    return Chart(axes={n: group[f"axis_{n}"][...] for n in names}, **{k: group[k][...] for k in FIELDS},
+    axes = {n: group[f"axis_{n}"][...] for n in names}
+    if block is None:
+        fields = {k: group[k][...] for k in FIELDS}
+    else:
+        picks = _block_indices(path, block, axes)
+        axes = {n: v[i] for (n, v), i in zip(axes.items(), picks)}
+        fields = {k: group[k].get_orthogonal_selection(tuple(picks)) for k in FIELDS}
+    return Chart(axes=axes, **fields,
                  inputs=dict(attrs["inputs"]), seconds=float(attrs["seconds"]),
                  steps_per_period=int(attrs["steps_per_period"]), threads=int(attrs["threads"]),
                  error_estimate_trusted=bool(attrs["error_estimate_trusted"]))
+
+
+def _block_indices(path, block, axes: dict) -> list:
+    """load_zarr's block as one array of indices per axis; InputError naming the axis and
+    its length for a wrong count, an index outside an axis or an empty selection."""
+    if not isinstance(block, (tuple, list)) or len(block) != len(axes):
+        raise _core.InputError(f"load_zarr('{path}'): block must give one slice or index array per axis "
+                               f"({', '.join(axes)}: {len(axes)}), got {block!r}")
+    picks = []
+    for (name, values), b in zip(axes.items(), block):
+        n = len(values)
+        if isinstance(b, slice):
+            picks.append(np.arange(n)[b])
+        else:
+            i = np.asarray(b)
+            if i.ndim != 1 or i.dtype.kind not in "iu" or i.size and (i.min() < -n or i.max() >= n):
+                raise _core.InputError(f"load_zarr('{path}'): block for axis '{name}' (length {n}) must be a slice "
+                                       f"or a 1-D array of integers in [-{n}, {n}), got {b!r}")
+            picks.append(np.where(i < 0, i + n, i).astype(np.int64))
+        if picks[-1].size == 0:
+            raise _core.InputError(f"load_zarr('{path}'): block for axis '{name}' (length {n}) selects no cell: {b!r}")
+    return picks
 
 
 # --- point lists (probability runs) ------------------------------------------------------------

@@ -117,6 +117,18 @@ def test_zarr_chart_read_back_and_resumed(tmp_path):
     assert resumed.stats.chunks == 6 and resumed.stats.resumed == 3 and len(resumed.stats.computed) == 3
     assert not set(resumed.stats.computed) & {tuple(i) for i in np.argwhere(done)}
     _assert_same(reference, distributed.load_zarr(path))
+    # A block of the store (what a store larger than memory is read by): the same cells.
+    rows, cols = [0, 5, -1], slice(3, 30, 7)
+    part = distributed.load_zarr(path, block=(rows, cols))
+    _assert_same({k: reference[k][np.ix_(rows, np.arange(40)[cols])] for k in FIELDS}, part)
+    np.testing.assert_array_equal(part.axes["apogee_km"], AXES[0][1][rows])
+    np.testing.assert_array_equal(part.axes["cma"], AXES[1][1][cols])
+    for block, match in (((slice(None),), "one slice or index array per axis"),
+                         (([6], slice(None)), "axis 'apogee_km' \\(length 6\\)"),
+                         (([0], [0.5]), "axis 'cma' \\(length 40\\)"),
+                         ((slice(None), slice(5, 5)), "selects no cell")):
+        with pytest.raises(_core.InputError, match=match):
+            distributed.load_zarr(path, block=block)
     group = zarr.open_group(str(path), mode="r")  # zarr alone reads it
     _assert_same(reference, {k: group[k][...] for k in FIELDS})
     np.testing.assert_array_equal(group["axis_cma"][...], AXES[1][1])
