@@ -12,11 +12,20 @@ analyze_point per sample) as the peer, in the same run:
 Both methods evaluate the same samples; their phi agree to the fast path's accuracy (each
 grid is designed for its own points), which is checked.
 
+ (0) with --million: the run of (1) with 16 x 2^16 = 1,048,576 Sobol samples (the first
+     16-scrambling balanced size >= 10^6), measured, not extrapolated: wall and CPU time,
+     samples per second, P(Hill stable) with its interval; with --dask-workers N the same run
+     again in chunks on a LocalCluster of N one-thread worker processes, checked bit for bit.
+     The machine's load average is printed with every figure (it is shared with other jobs).
+
     .venv/bin/python benchmarks/bench_uq.py [--samples 65536] [--solar-samples 1024] [--peer 200]
+    .venv/bin/python benchmarks/bench_uq.py --million [--dask-workers 2] [--skip-peer]
 """
 from __future__ import annotations
 
 import argparse
+import os
+import resource
 import time
 
 import numpy as np
@@ -76,13 +85,64 @@ def measure(inputs, samples, peer_samples, label, **sweep):
     assert worst <= 1e-6, worst
 
 
+def load() -> str:
+    """The 1, 5 and 15 min load averages: other jobs share this machine's cores."""
+    return "load average " + ", ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+def cpu_seconds() -> float:
+    """CPU time [s] of this process, every thread (the engine's OpenMP threads included)."""
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
+
+
+def million(dask_workers: int) -> None:
+    """(0): 1,048,576 samples of run (1), measured."""
+    samples = 16 * 2 ** 16
+    print(f"(0) {samples:,} Sobol samples, C_ma, J, density scale uncertain, default DiPTE case "
+          f"(before: {load()})")
+    cpu = cpu_seconds()
+    r = uq.probability_of_stability(INPUTS, samples=samples, indices=False, seed=1)
+    cpu = cpu_seconds() - cpu
+    s = r.summary
+    p = s["probability"]["hill_stable"]
+    a = s["probability"]["asymptotically_stable"]
+    print(f"  wall {s['seconds']:.1f} s, CPU {cpu:.1f} s on {s['threads']} threads: {samples / s['seconds']:,.0f} "
+          f"samples/s wall, {samples / cpu:,.0f} samples per CPU-second ({1e6 * cpu / samples:.2f} CPU-us per "
+          f"sample); {s['tabulations']} tabulation(s) (after: {load()})")
+    print(f"  P(Hill stable) = {p['estimate']:.5f} [{p['low']:.5f}, {p['high']:.5f}] ({p['interval']}); "
+          f"P(asymptotically stable) = {a['estimate']:.5f} [{a['low']:.5f}, {a['high']:.5f}]")
+    if dask_workers:
+        import distributed as dd
+        from dipte import distributed
+        with dd.LocalCluster(n_workers=dask_workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                             dashboard_address=":0") as cluster, dd.Client(cluster) as client:
+            engine = distributed.points_engine(_core.Config(), client=client)
+            c = uq.probability_of_stability(INPUTS, samples=samples, indices=False, seed=1, engine=engine)
+        same = all(np.array_equal(c.results[k], r.results[k], equal_nan=True) for k in r.results
+                   if isinstance(r.results[k], np.ndarray))
+        q = c.summary["probability"]["hill_stable"]
+        print(f"  on a LocalCluster of {dask_workers} worker process(es) x 1 thread, chunks of "
+              f"{distributed.CHUNK_CELLS} samples: wall {c.summary['seconds']:.1f} s "
+              f"({samples / c.summary['seconds']:,.0f} samples/s), P(Hill stable) = {q['estimate']:.5f}; "
+              f"bit for bit the one-call run: {same} ({load()})")
+        assert same
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--samples", type=int, default=16 * 4096, help="samples of run (1), 16 x a power of two")
     ap.add_argument("--solar-samples", type=int, default=16 * 64, help="samples of run (2), 16 x a power of two")
     ap.add_argument("--peer", type=int, default=200, help="samples the peer loop evaluates")
+    ap.add_argument("--million", action="store_true", help="run (0), the measured 1,048,576-sample run")
+    ap.add_argument("--dask-workers", type=int, default=0, help="with --million: repeat it on N local workers")
+    ap.add_argument("--skip-peer", action="store_true", help="with --million: only run (0)")
     args = ap.parse_args()
-    print(f"dipte {dipte.__version__}, fast-path kernel {dipte.fast_path_isa()}")
+    print(f"dipte {dipte.__version__}, fast-path kernel {dipte.fast_path_isa()}, {os.cpu_count()} CPUs, {load()}")
+    if args.million:
+        million(args.dask_workers)
+        if args.skip_peer:
+            return
     measure(INPUTS, args.samples, args.peer, "(1) C_ma, J, density scale uncertain (one tabulation)")
     measure(INPUTS + [SOLAR], args.solar_samples, min(args.peer, 50),
             "(2) and solar activity F10.7 (one tabulation per sample)")
