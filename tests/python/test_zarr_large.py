@@ -8,12 +8,12 @@ The choices, so that 10^8 cells take about a minute of this 2-core machine (abou
   coefficients, no profile breakpoints, so no steps forced at every profile node; 64 samples
   per orbit, which makes each task's fit cheap) with theta = 100 rad and min_steps = 4 gives
   5 steps per period and about 0.6 CPU-us per cell, against about 20 on the default fast
-  path (3216 steps per period), where 10^8 cells would take half an hour. No error estimate
+  path (3216 steps per period), where 10^8 cells would take 2,000 CPU-s. No error estimate
   (its two coarser tables would add work and nothing to check);
 - axes C_ma [-10, 0] x sigma [-0.9, 0.9]: every Hill class but `boundary` occurs on this grid
   (stable about 2 %), so the class counts check something;
 - chunks of 2^20 cells (97 tasks of 104 rows): each task pays a fixed cost per pass (the
-  fit, the grid design: about 50 ms), 2 x 97 x 50 ms here against 2 x 382 x 50 ms with the
+  fit, the grid design: about 50 ms), 2 x 97 x 50 ms here against 2 x 385 x 50 ms with the
   default 2^18; the memory in flight is still one chunk of results (26 MiB) at a time.
 Resuming an interrupted store without recomputing its complete chunks is checked on small
 charts in test_distributed.py (test_zarr_chart_read_back_and_resumed, counted through the
