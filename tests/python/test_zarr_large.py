@@ -2,7 +2,8 @@
 peak resident memory under 1 GB (the chart's arrays alone are 2.4 GiB), read back with zarr
 and with dipte, and spot-checked against the engine's own one-call chart.
 
-The choices, so that 10^8 cells take about a minute of this 2-core machine (about 100 CPU-s):
+The choices, so that 10^8 cells take about 64 CPU-s (measured; under a minute on two free
+cores, several under other jobs' load):
 - the cells need not be the default model's: the check is of the chunked writing and its
   memory, which do not depend on the grid. The `fit` source (elliptic-basis fit: smooth
   coefficients, no profile breakpoints, so no steps forced at every profile node; 64 samples
