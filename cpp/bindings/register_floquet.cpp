@@ -199,7 +199,7 @@ void register_floquet(py::module_& m) {
         "Reference path: CVODE integrates both monodromies over one period.");
   m.def("floquet_fast", &floquet_fast, "system"_a, "options"_a = FastOptions{},
         "boundary_tolerance"_a = 1e-8, py::call_guard<Interruptible>(),
-        "Fast path: 4th-order Magnus on a fixed grid, with a Richardson error estimate.");
+        "Fast path: 6th-order Magnus on a fixed grid, with a Richardson error estimate.");
   py::class_<StabilityMargin>(m, "StabilityMargin",
                                "The nearest Hill boundary |phi| = 1 below and above a design value "
                                "(None where none lies within the searched span).")

@@ -118,7 +118,7 @@ struct FloquetResult {
 FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOptions& options = {},
                             double boundary_tolerance = 1e-8);
 
-/// Fast path options: a fixed step grid for 4th-order Magnus steps (docs/model.md's engine
+/// Fast path options: a fixed step grid for 6th-order Magnus steps (docs/model.md's engine
 /// for charts), with local step h chosen so that h sqrt(|b(t)|) <= theta, and never
 /// more than T / min_steps.
 struct FastOptions {

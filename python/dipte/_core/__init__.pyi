@@ -2116,7 +2116,7 @@ def floquet_cvode(system: PeriodicSystem, options: IntegratorOptions = ..., boun
     """
 def floquet_fast(system: PeriodicSystem, options: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> FloquetResult:
     """
-    Fast path: 4th-order Magnus on a fixed grid, with a Richardson error estimate.
+    Fast path: 6th-order Magnus on a fixed grid, with a Richardson error estimate.
     """
 def forcing_acceleration(forcing: str, eccentricity: numpy.typing.ArrayLike, true_anomaly: numpy.typing.ArrayLike, true_anomaly_rate: numpy.typing.ArrayLike, true_anomaly_accel: numpy.typing.ArrayLike) -> typing.Any:
     """
