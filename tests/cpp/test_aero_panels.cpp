@@ -1,6 +1,7 @@
 // Free-molecular panel aerodynamics against closed forms written out here (docs/aero.md).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -311,43 +312,101 @@ TEST(AeroPanels, PlateBehindPlateShadow) {
   EXPECT_EQ(below.shadowed, 0);
 }
 
+namespace {
+
+// `count` random triangles: centres uniform in the cube [-1, 1]^3, corners within `size` of
+// the centre (`large` for every tenth triangle).
+TriangleMesh random_soup(std::mt19937_64& rng, int count, double size, double large) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Eigen::Vector3d> v;
+  std::vector<std::array<int, 3>> t;
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3d c(u(rng), u(rng), u(rng));
+    const double s = k % 10 == 0 ? large : size;
+    for (int j = 0; j < 3; ++j) v.push_back(c + s * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    t.push_back({3 * k, 3 * k + 1, 3 * k + 2});
+  }
+  return TriangleMesh(v, t, "soup");
+}
+
+// Whether the ray o + t d, t > t_min, meets a triangle other than `skip`, by testing every one:
+// the plane crossing, then the three edge sides (a different test from the BVH's).
+bool brute_force_hit(const TriangleMesh& mesh, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_min,
+                     std::size_t skip) {
+  for (std::size_t k = 0; k < mesh.size(); ++k) {
+    if (k == skip) continue;
+    const Eigen::Vector3d p0 = mesh.vertex(k, 0), p1 = mesh.vertex(k, 1), p2 = mesh.vertex(k, 2);
+    const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
+    const double dn = d.dot(n);
+    if (dn == 0) continue;
+    const double tt = (p0 - o).dot(n) / dn;
+    if (tt <= t_min) continue;
+    const Eigen::Vector3d x = o + tt * d;
+    if ((p1 - p0).cross(x - p0).dot(n) >= 0 && (p2 - p1).cross(x - p1).dot(n) >= 0 &&
+        (p0 - p2).cross(x - p2).dot(n) >= 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 // The BVH's any-hit query against testing every triangle, for random rays in a random soup.
 TEST(AeroPanels, BvhMatchesBruteForce) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<Eigen::Vector3d> v;
-  std::vector<std::array<int, 3>> t;
-  for (int k = 0; k < 3000; ++k) {
-    const Eigen::Vector3d c(u(rng), u(rng), u(rng));
-    for (int j = 0; j < 3; ++j) v.push_back(c + 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
-    t.push_back({3 * k, 3 * k + 1, 3 * k + 2});
-  }
-  const TriangleMesh mesh(v, t, "soup");
+  const TriangleMesh mesh = random_soup(rng, 3000, 0.05, 0.05);
   const Bvh bvh(mesh);
   int hits = 0;
   for (int r = 0; r < 4000; ++r) {
     const Eigen::Vector3d o(u(rng), u(rng), u(rng));
     Eigen::Vector3d d(u(rng), u(rng), u(rng));
     if (r % 4 == 0) d.y() = 0;  // pitch-plane rays, as the aerodynamics casts
-    bool brute = false;
-    for (std::size_t k = 0; k < mesh.size() && !brute; ++k) {
-      // Plane crossing, then the three edge sides (a different test from the BVH's).
-      const Eigen::Vector3d p0 = mesh.vertex(k, 0), p1 = mesh.vertex(k, 1), p2 = mesh.vertex(k, 2);
-      const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
-      const double dn = d.dot(n);
-      if (dn == 0) continue;
-      const double tt = (p0 - o).dot(n) / dn;
-      if (tt <= 1e-9) continue;
-      const Eigen::Vector3d x = o + tt * d;
-      const double e0 = (p1 - p0).cross(x - p0).dot(n), e1 = (p2 - p1).cross(x - p1).dot(n),
-                   e2 = (p0 - p2).cross(x - p2).dot(n);
-      brute = e0 >= 0 && e1 >= 0 && e2 >= 0;
-    }
+    const bool brute = brute_force_hit(mesh, o, d, 1e-9, mesh.size());
     EXPECT_EQ(bvh.occluded(o, d, 1e-9, -1), brute) << "ray " << r;
     hits += brute;
   }
   EXPECT_GT(hits, 400);  // both outcomes are exercised
   EXPECT_LT(hits, 3600);
+}
+
+// The shadow masks (rays of neighbouring panels traced together as beams, nodes that keep their
+// plane: shadowing.hpp) against casting every panel's ray at every other triangle, O(n^2), with a
+// different intersection test, in many directions (in the pitch plane, along the axes with a -0
+// component, and oblique). Two meshes: a random soup of 1500 triangles, some of them large, and
+// a 3U body with four rear panels (flat faces, plates of two coincident sides). Each mask is
+// exact: no ray passes within rounding of a triangle's edge (random coordinates; for the body,
+// angles that do not line a centroid up with a grid line), so the two agree bit for bit.
+TEST(AeroPanels, ShadowMaskMatchesBruteForce) {
+  std::mt19937_64 rng(11);
+  for (const TriangleMesh& mesh : {random_soup(rng, 1500, 0.08, 0.5), cubesat(true, deg(40), 6)}) {
+    const Panels panels = mesh.panels();
+    const Bvh bvh(mesh);
+    const auto [lo, hi] = mesh.bounds();
+    const double offset = 4e-6 * (hi - lo).maxCoeff();  // the origin's offset off the face (shadowing.hpp)
+    std::vector<Eigen::Vector3d> directions{{1, -0.0, 0}, {-1, 0, -0.0}, {-0.0, 0, 1}, {0.3, -0.5, 0.8}, {-2, 1, 0.1}};
+    for (int k = 0; k < 12; ++k) directions.emplace_back(std::cos(0.5 * k + 0.1), 0, std::sin(0.5 * k + 0.1));
+    int shadowed = 0, facing = 0;
+    for (const Eigen::Vector3d& d : directions) {
+      const std::vector<std::uint8_t> mask = shadow_mask(bvh, d);
+      ASSERT_EQ(mask.size(), mesh.size());
+      for (std::size_t k = 0; k < mesh.size(); ++k) {
+        const auto c = static_cast<Eigen::Index>(k);
+        const Eigen::Vector3d n = panels.normal.col(c);
+        bool hidden = false;
+        if (n.dot(d) > 1e-12 * d.norm()) {
+          ++facing;
+          hidden = brute_force_hit(mesh, panels.centroid.col(c) + offset * n, d, 0, k);
+        }
+        EXPECT_EQ(mask[k], hidden ? 1 : 0) << "triangle " << k << " direction " << d.transpose();
+        shadowed += hidden;
+      }
+    }
+    // Both outcomes are common among the facing panels.
+    EXPECT_GT(shadowed, facing / 10) << mesh.source();
+    EXPECT_LT(shadowed, 4 * facing / 5) << mesh.source();
+  }
 }
 
 // A 3U body flown long axis first: with the centre of mass at the centroid the pressure on the

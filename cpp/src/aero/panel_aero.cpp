@@ -1,7 +1,10 @@
 #include "dipte/aero/panel_aero.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <exception>
+#include <unordered_map>
 
 #include <omp.h>
 
@@ -36,6 +39,25 @@ PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
     area_arm_.col(k) = panels_.area(k) * r;
     area_arm_normal_.col(k) = panels_.area(k) * r.cross(panels_.normal.col(k));
   }
+  struct BitsHash {
+    std::size_t operator()(const std::array<std::uint64_t, 3>& b) const {
+      return std::hash<std::uint64_t>()(b[0] ^ (b[1] * 0x9e3779b97f4a7c15ULL) ^ (b[2] * 0xc2b2ae3d27d4eb4fULL));
+    }
+  };
+  std::unordered_map<std::array<std::uint64_t, 3>, std::int32_t, BitsHash> index;
+  std::vector<Eigen::Index> first_panel;
+  normal_id_.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    std::array<std::uint64_t, 3> bits;
+    std::memcpy(bits.data(), panels_.normal.col(k).data(), sizeof bits);
+    const auto [it, added] = index.emplace(bits, static_cast<std::int32_t>(first_panel.size()));
+    if (added) first_panel.push_back(k);
+    normal_id_[static_cast<std::size_t>(k)] = it->second;
+  }
+  distinct_normal_.resize(3, static_cast<Eigen::Index>(first_panel.size()));
+  for (std::size_t j = 0; j < first_panel.size(); ++j) {
+    distinct_normal_.col(static_cast<Eigen::Index>(j)) = panels_.normal.col(first_panel[j]);
+  }
 }
 
 Eigen::Vector3d PanelAero::flow_direction(double alpha) const {
@@ -45,7 +67,7 @@ Eigen::Vector3d PanelAero::flow_direction(double alpha) const {
 std::vector<std::uint8_t> PanelAero::shadow(double alpha) const {
   require_finite(alpha, "angle of attack alpha [rad]");
   if (!bvh_) return std::vector<std::uint8_t>(panels_.size(), 0);
-  return shadow_mask(*bvh_, panels_, flow_direction(alpha));
+  return shadow_mask(*bvh_, flow_direction(alpha));
 }
 
 AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const {
@@ -73,6 +95,12 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
     // phi_k = normal_k n_k + along_k w: F = sum normal_k A_k n_k + (sum along_k A_k) w and
     // M = sum normal_k A_k r_k x n_k + (sum along_k A_k r_k) x w, in panel order.
     const double tau = law_.reemission_ratio(w0.squaredNorm());
+    std::vector<double> normal_speed(static_cast<std::size_t>(distinct_normal_.cols()));
+    std::vector<PanelForceLaw::Split> split(normal_speed.size());
+    for (std::size_t j = 0; j < split.size(); ++j) {
+      normal_speed[j] = w0.dot(distinct_normal_.col(static_cast<Eigen::Index>(j)));
+      split[j] = law_.split(normal_speed[j], tau);
+    }
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero(), arm = Eigen::Vector3d::Zero();
     double along_area = 0;
     for (std::size_t k = 0; k < panels_.size(); ++k) {
@@ -81,9 +109,9 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
         continue;
       }
       const auto c = static_cast<Eigen::Index>(k);
-      const double a = w0.dot(panels_.normal.col(c));
-      if (!options_.back_face_flux && a <= 0) continue;
-      const PanelForceLaw::Split f = law_.split(a, tau);
+      const auto j = static_cast<std::size_t>(normal_id_[k]);
+      if (!options_.back_face_flux && normal_speed[j] <= 0) continue;
+      const PanelForceLaw::Split f = split[j];
       force += f.normal * area_normal_.col(c);
       moment += f.normal * area_arm_normal_.col(c);
       along_area += f.along * panels_.area(c);
@@ -92,6 +120,17 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
     out.force = norm * (force + along_area * w0);
     out.moment_vector = norm * (moment + arm.cross(w0));
   } else {
+  // Without pitch rate: phi and d phi / d w per distinct normal.
+  std::vector<Eigen::Vector3d> uniform_force;
+  std::vector<Eigen::Matrix3d> uniform_jac;
+  if (uniform) {
+    uniform_force.resize(static_cast<std::size_t>(distinct_normal_.cols()));
+    uniform_jac.resize(uniform_force.size());
+    for (std::size_t j = 0; j < uniform_force.size(); ++j) {
+      uniform_force[j] = law_.force(w0, distinct_normal_.col(static_cast<Eigen::Index>(j)),
+                                    derivatives ? &uniform_jac[j] : nullptr);
+    }
+  }
   for (std::size_t k = 0; k < panels_.size(); ++k) {
     if (hidden[k]) {
       ++out.shadowed;
@@ -103,7 +142,9 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
     const double weight = panels_.area(c) * norm;
     if (uniform) {
       if (!options_.back_face_flux && w0.dot(n) <= 0) continue;
-      const Eigen::Vector3d f = weight * law_.force(w0, n, derivatives ? &jac : nullptr);
+      const auto j = static_cast<std::size_t>(normal_id_[k]);
+      const Eigen::Vector3d f = weight * uniform_force[j];
+      if (derivatives) jac = uniform_jac[j];
       out.force += f;
       out.moment_vector += rc.cross(f);
       if (derivatives) {

@@ -103,6 +103,11 @@ class PanelAero {
   double speed_ratio_;
   // Per panel, for the sums without pitch rate: A n, A r and A r x n, r from the centre of mass.
   Eigen::Matrix3Xd area_normal_, area_arm_, area_arm_normal_;
+  // The distinct normals (bit for bit) and per panel the index of its own: without pitch rate
+  // the force law's terms depend on the normal only, so the panels of a flat face share one
+  // evaluation per attitude, the same bits as one per panel.
+  Eigen::Matrix3Xd distinct_normal_;
+  std::vector<std::int32_t> normal_id_;
 };
 
 }  // namespace dipte::aero
