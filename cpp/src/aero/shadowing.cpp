@@ -145,7 +145,7 @@ Bvh::Bvh(const TriangleMesh& mesh) {
     Task task = stack.back();
     stack.pop_back();
     if (!task.grouped && task.count <= group_size) {
-      groups_.push_back({task.first, task.count});
+      groups_.push_back({task.first, task.count, 0, 0, false, Eigen::Vector3d::Zero()});
       task.grouped = true;
     }
     Aabb bounds, centres;
@@ -166,7 +166,7 @@ Bvh::Bvh(const TriangleMesh& mesh) {
     // split into several beams.
     const auto leaf = [&] {
       for (std::int32_t k = 0; !task.grouped && k < task.count; k += group_size) {
-        groups_.push_back({task.first + k, std::min(group_size, task.count - k)});
+        groups_.push_back({task.first + k, std::min(group_size, task.count - k), 0, 0, false, Eigen::Vector3d::Zero()});
       }
     };
     if (task.count <= leaf_size || task.depth >= max_depth) {
@@ -257,6 +257,22 @@ Bvh::Bvh(const TriangleMesh& mesh) {
     origin_.col(k) = panels.centroid.col(c) + offset * panels.normal.col(c);
   }
   origin_float_ = origin_.cast<float>();
+  for (Group& g : groups_) {
+    g.normal = unit_normal_.col(g.first);
+    g.sided = true;
+    for (std::int32_t k = g.first; k < g.first + g.count && g.sided; ++k) {
+      const Eigen::Vector3d nk = unit_normal_.col(k);
+      g.sided = (nk - (nk.dot(g.normal) >= 0 ? 1.0 : -1.0) * g.normal).cwiseAbs().maxCoeff() <= 5e-13;
+    }
+    if (!g.sided) continue;
+    g.begin = static_cast<std::int32_t>(members_.size());
+    for (int side : {1, -1}) {
+      for (std::int32_t k = g.first; k < g.first + g.count; ++k) {
+        if ((unit_normal_.col(k).dot(g.normal) >= 0) == (side > 0)) members_.push_back(k);
+      }
+      if (side > 0) g.plus = static_cast<std::int32_t>(members_.size()) - g.begin;
+    }
+  }
 }
 
 bool Bvh::hits(std::size_t i, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min) const {
@@ -308,7 +324,7 @@ std::vector<std::uint8_t> Bvh::shadow_mask(const Eigen::Vector3d& direction) con
   // Grazed to within 1e-12 rad is not facing: such a face is treated like a back face, the
   // same on both sides of a = 0, so that sin(pi) = 1.2e-16 in doubles does not shadow one of
   // a symmetric body's grazed faces and not its mirror image.
-  const double facing_min = 1e-12 * direction.norm();
+  const double direction_norm = direction.norm(), facing_min = 1e-12 * direction_norm;
   const Slopes slopes(direction);
   // One beam's rays still unresolved: origin (double and float), triangle (build order).
   std::array<Eigen::Vector3d, group_size> origin;
@@ -328,20 +344,29 @@ std::vector<std::uint8_t> Bvh::shadow_mask(const Eigen::Vector3d& direction) con
       lo[a] = std::numeric_limits<float>::infinity();
       hi[a] = -std::numeric_limits<float>::infinity();
     }
-    // Branch-free (a plate's two sides alternate in a beam): every panel is written to the next
-    // slot, which only a facing one keeps.
-    for (std::int32_t k = group[0]; k < group[0] + group[1]; ++k) {
+    const auto add = [&](std::int32_t k) {
       const auto c = static_cast<Eigen::Index>(k);
-      const bool facing = unit_normal_.col(c).dot(direction) > facing_min;
-      const auto r = static_cast<std::size_t>(live);
+      const auto r = static_cast<std::size_t>(live++);
       origin[r] = origin_.col(c);
       ray_triangle[r] = k;
       for (int a = 0; a < 3; ++a) {
         o[r][a] = origin_float_(a, c);
-        lo[a] = std::min(lo[a], facing ? o[r][a] : std::numeric_limits<float>::infinity());
-        hi[a] = std::max(hi[a], facing ? o[r][a] : -std::numeric_limits<float>::infinity());
+        lo[a] = std::min(lo[a], o[r][a]);
+        hi[a] = std::max(hi[a], o[r][a]);
       }
-      live += facing;
+    };
+    // A sided beam whose normal is more than 2e-12 rad from grazing: each member's n . direction
+    // is that of +-normal to within 1e-12 |direction| (and the rounding of a dot product, 1e-15),
+    // so its side alone tells whether it faces the flow, without reading its normal.
+    const double facing = group.sided ? group.normal.dot(direction) : 0;
+    if (group.sided && std::abs(facing) > facing_min + 2e-12 * direction_norm) {
+      const std::int32_t from = group.begin + (facing > 0 ? 0 : group.plus);
+      const std::int32_t to = facing > 0 ? group.begin + group.plus : group.begin + group.count;
+      for (std::int32_t m = from; m < to; ++m) add(members_[static_cast<std::size_t>(m)]);
+    } else {
+      for (std::int32_t k = group.first; k < group.first + group.count; ++k) {
+        if (unit_normal_.col(static_cast<Eigen::Index>(k)).dot(direction) > facing_min) add(k);
+      }
     }
     if (live == 0) continue;
     int top = 0;

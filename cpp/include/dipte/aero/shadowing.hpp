@@ -8,7 +8,6 @@
 /// and are tested one by one only against the leaves the beam reaches. A node whose triangles
 /// all lie in one plane (a flat face, a plate's two sides) also keeps that plane: a ray that starts
 /// off it and moves away, as every ray leaving that face does, skips the node whatever its box.
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -49,8 +48,17 @@ class Bvh {
   std::vector<std::int32_t> plane_of_;  // per node: index into planes_, or -1 (triangles not coplanar)
   std::vector<Plane> planes_;
   std::vector<std::int32_t> order_;  // build order -> mesh triangle index
-  // The beams: ranges (first, count) of build order, each a subtree of at most 32 triangles.
-  std::vector<std::array<std::int32_t, 2>> groups_;
+  // A beam: a range of build order, a subtree of at most 32 triangles. When every unit normal
+  // in it lies within 1e-12 of +normal or -normal (a flat face, a plate's two sides), sided is
+  // set and members_[begin, begin + count) lists the range's triangles, the `plus` on the
+  // + side first: the sign of normal . direction tells which of them face the flow.
+  struct Group {
+    std::int32_t first, count, begin = 0, plus = 0;
+    bool sided = false;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  };
+  std::vector<Group> groups_;
+  std::vector<std::int32_t> members_;
   // Per triangle in build order: v0, v1 - v0, v2 - v0 and (v1 - v0) x (v2 - v0).
   std::vector<Eigen::Vector3d> v0_, e1_, e2_, normal_;
   // Per triangle in build order: unit normal and ray origin (centroid + 4e-6 extent normal)
