@@ -39,6 +39,16 @@ PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
     area_arm_.col(k) = panels_.area(k) * r;
     area_arm_normal_.col(k) = panels_.area(k) * r.cross(panels_.normal.col(k));
   }
+  arm_moment_.resize(3, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Vector3d rc = panels_.centroid.col(k) - options_.center_of_mass;
+    arm_moment_.col(k).setZero();
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d r = rc + 0.5 * panels_.corner_offset.block<3, 1>(3 * i, k);
+      const double a = r.z(), b = -r.x();  // e_y x r = (a, 0, b)
+      arm_moment_.col(k) += Eigen::Vector3d(a * a, a * b, b * b);
+    }
+  }
   struct BitsHash {
     std::size_t operator()(const std::array<std::uint64_t, 3>& b) const {
       return std::hash<std::uint64_t>()(b[0] ^ (b[1] * 0x9e3779b97f4a7c15ULL) ^ (b[2] * 0xc2b2ae3d27d4eb4fULL));
@@ -121,14 +131,16 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
     out.moment_vector = norm * (moment + arm.cross(w0));
   } else {
   // Without pitch rate: phi and d phi / d w per distinct normal.
-  std::vector<Eigen::Vector3d> uniform_force;
+  std::vector<Eigen::Vector3d> uniform_force, uniform_force_dalpha;
   std::vector<Eigen::Matrix3d> uniform_jac;
   if (uniform) {
     uniform_force.resize(static_cast<std::size_t>(distinct_normal_.cols()));
+    uniform_force_dalpha.resize(uniform_force.size());
     uniform_jac.resize(uniform_force.size());
     for (std::size_t j = 0; j < uniform_force.size(); ++j) {
       uniform_force[j] = law_.force(w0, distinct_normal_.col(static_cast<Eigen::Index>(j)),
                                     derivatives ? &uniform_jac[j] : nullptr);
+      if (derivatives) uniform_force_dalpha[j] = uniform_jac[j] * dw_dalpha;
     }
   }
   for (std::size_t k = 0; k < panels_.size(); ++k) {
@@ -144,18 +156,17 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
       if (!options_.back_face_flux && w0.dot(n) <= 0) continue;
       const auto j = static_cast<std::size_t>(normal_id_[k]);
       const Eigen::Vector3d f = weight * uniform_force[j];
-      if (derivatives) jac = uniform_jac[j];
       out.force += f;
       out.moment_vector += rc.cross(f);
       if (derivatives) {
-        const Eigen::Vector3d fa = weight * (jac * dw_dalpha);
+        const Eigen::Vector3d fa = weight * uniform_force_dalpha[j];
         out.moment_slope += rc.z() * fa.x() - rc.x() * fa.z();
-        for (int i = 0; i < 3; ++i) {
-          const Eigen::Vector3d r = rc + 0.5 * panels_.corner_offset.block<3, 1>(3 * i, c);
-          const Eigen::Vector3d ey_r(r.z(), 0, -r.x());  // e_y x r
-          // e_y . (r x J e_y x r) = (e_y x r) . J (e_y x r)
-          out.pitch_damping += (weight * rate_scale / 3) * ey_r.dot(jac * ey_r);
-        }
+        // e_y . (r x J e_y x r) = (e_y x r) . J (e_y x r) = J_xx a^2 + (J_xz + J_zx) a b + J_zz b^2
+        // with e_y x r = (a, 0, b), summed over the three points from the panel's moments.
+        const Eigen::Matrix3d& jac_j = uniform_jac[j];
+        const Eigen::Vector3d m = arm_moment_.col(c);
+        out.pitch_damping += (weight * rate_scale / 3) *
+                             (jac_j(0, 0) * m.x() + (jac_j(0, 2) + jac_j(2, 0)) * m.y() + jac_j(2, 2) * m.z());
       }
       continue;
     }

@@ -103,6 +103,9 @@ class PanelAero {
   double speed_ratio_;
   // Per panel, for the sums without pitch rate: A n, A r and A r x n, r from the centre of mass.
   Eigen::Matrix3Xd area_normal_, area_arm_, area_arm_normal_;
+  // Per panel, for C_mq without pitch rate: the sums of a^2, a b and b^2 over the three points r
+  // of its quadrature rule, (a, 0, b) = e_y x r.
+  Eigen::Matrix3Xd arm_moment_;
   // The distinct normals (bit for bit) and per panel the index of its own: without pitch rate
   // the force law's terms depend on the normal only, so the panels of a flat face share one
   // evaluation per attitude, the same bits as one per panel.
