@@ -232,16 +232,14 @@ Bvh::Bvh(const TriangleMesh& mesh) {
     stack.push_back({left + 1, task.first + left_count, task.count - left_count, task.depth + 1, task.grouped, task.plane});
     stack.push_back({left, task.first, left_count, task.depth + 1, task.grouped, task.plane});
   }
-  v0_.resize(static_cast<std::size_t>(n));
-  e1_.resize(static_cast<std::size_t>(n));
-  e2_.resize(static_cast<std::size_t>(n));
-  normal_.resize(static_cast<std::size_t>(n));
+  triangles_.resize(static_cast<std::size_t>(n));
   for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
     const auto t = static_cast<std::size_t>(order_[k]);
-    v0_[k] = mesh.vertex(t, 0);
-    e1_[k] = mesh.vertex(t, 1) - v0_[k];
-    e2_[k] = mesh.vertex(t, 2) - v0_[k];
-    normal_[k] = e1_[k].cross(e2_[k]);
+    Triangle& tri = triangles_[k];
+    tri.v0 = mesh.vertex(t, 0);
+    tri.e1 = mesh.vertex(t, 1) - tri.v0;
+    tri.e2 = mesh.vertex(t, 2) - tri.v0;
+    tri.normal = tri.e1.cross(tri.e2);
   }
   // The ray starts off the face by 4e-6 of the mesh's extent, four times the boxes' padding:
   // outside the boxes that hold only its own face's triangles, so the traversal skips them, and
@@ -278,20 +276,21 @@ Bvh::Bvh(const TriangleMesh& mesh) {
 bool Bvh::hits(std::size_t i, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min) const {
   // The plane first: most triangles a ray leaving a surface meets in a leaf lie behind its
   // origin (its own face's neighbours), and two dot products reject them.
-  const double facing = normal_[i].dot(direction);
-  if (facing == 0 || normal_[i].dot(v0_[i] - origin) / facing <= t_min) return false;
+  const Triangle& tri = triangles_[i];
+  const double facing = tri.normal.dot(direction);
+  if (facing == 0 || tri.normal.dot(tri.v0 - origin) / facing <= t_min) return false;
   // Moller-Trumbore in double.
-  const Eigen::Vector3d p = direction.cross(e2_[i]);
-  const double det = e1_[i].dot(p);
+  const Eigen::Vector3d p = direction.cross(tri.e2);
+  const double det = tri.e1.dot(p);
   if (det == 0) return false;  // the ray runs in the triangle's plane
   const double inv_det = 1 / det;
-  const Eigen::Vector3d s = origin - v0_[i];
+  const Eigen::Vector3d s = origin - tri.v0;
   const double u = s.dot(p) * inv_det;
   if (u < 0 || u > 1) return false;
-  const Eigen::Vector3d q = s.cross(e1_[i]);
+  const Eigen::Vector3d q = s.cross(tri.e1);
   const double v = direction.dot(q) * inv_det;
   if (v < 0 || u + v > 1) return false;
-  return e2_[i].dot(q) * inv_det > t_min;
+  return tri.e2.dot(q) * inv_det > t_min;
 }
 
 bool Bvh::occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min, int skip) const {

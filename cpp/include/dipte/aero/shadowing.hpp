@@ -27,7 +27,7 @@ class Bvh {
   /// shadow_mask() below.
   std::vector<std::uint8_t> shadow_mask(const Eigen::Vector3d& direction) const;
   std::size_t node_count() const { return nodes_.size(); }
-  std::size_t triangle_count() const { return v0_.size(); }
+  std::size_t triangle_count() const { return triangles_.size(); }
   /// The largest edge of the mesh's bounding box [m]: sets the self-intersection tolerance.
   double extent() const { return extent_; }
 
@@ -59,8 +59,12 @@ class Bvh {
   };
   std::vector<Group> groups_;
   std::vector<std::int32_t> members_;
-  // Per triangle in build order: v0, v1 - v0, v2 - v0 and (v1 - v0) x (v2 - v0).
-  std::vector<Eigen::Vector3d> v0_, e1_, e2_, normal_;
+  // Per triangle in build order, together (a ray's test reads them all): v0, v1 - v0, v2 - v0
+  // and (v1 - v0) x (v2 - v0).
+  struct Triangle {
+    Eigen::Vector3d v0, e1, e2, normal;
+  };
+  std::vector<Triangle> triangles_;
   // Per triangle in build order: unit normal and ray origin (centroid + 4e-6 extent normal)
   // from TriangleMesh::panels(), the origin also rounded to float.
   Eigen::Matrix3Xd unit_normal_, origin_;
