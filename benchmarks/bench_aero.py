@@ -7,13 +7,14 @@ time), without shadowing and with dipte's shadow masks given to it.
 
     .venv/bin/python benchmarks/bench_aero.py [--divisions 60] [--threads 2] [--repeat 3]
 
-Prints medians, the ratios and how far apart the two C_m curves are.
+Prints medians, the ratios, how far apart the two C_m curves are, and the machine's load
+average before and after (a shared machine stretches wall time: compare CPU times then).
 """
 from __future__ import annotations
 
 import argparse
 import math
-import statistics
+import os
 import time
 
 import numpy as np
@@ -84,6 +85,7 @@ def main():
     s, tau = shadowed.speed_ratio, math.sqrt(shadowed.options.surface.wall_temperature / flow.temperature)
     centroids, normals, areas = (np.asarray(x) for x in v.mesh.panels())
 
+    load_before = os.getloadavg()[0]
     print(f"{len(v.mesh)} triangles, {alpha.size} angles, speed ratio {s:.3f}, Sentman alpha_E = 1; "
           f"medians of {args.repeat}, {args.threads} threads for dipte")
     t_shadow, c_shadow = median_time(lambda: shadowed.curve(alpha, False, args.threads), args.repeat)
@@ -108,6 +110,8 @@ def main():
           f"ratio {t_np_mask / t_shadow:6.1f}x "
           f"(against dipte with its ray casting)  max |dC_m| "
           f"{np.abs(m_mask - c_shadow.moment).max() / scale:.1e} of max |C_m|")
+    print(f"load average (1 min): {load_before:.2f} before, {os.getloadavg()[0]:.2f} after, "
+          f"on {os.cpu_count()} CPUs")
     if len(v.mesh) >= 100_000:
         print(f"target (100,000 triangles, shadowed curve <= 1 s on 2 cores): {'met' if t_shadow <= 1 else 'NOT met'}")
 

@@ -64,9 +64,21 @@ PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
     if (added) first_panel.push_back(k);
     normal_id_[static_cast<std::size_t>(k)] = it->second;
   }
-  distinct_normal_.resize(3, static_cast<Eigen::Index>(first_panel.size()));
-  for (std::size_t j = 0; j < first_panel.size(); ++j) {
-    distinct_normal_.col(static_cast<Eigen::Index>(j)) = panels_.normal.col(first_panel[j]);
+  const auto distinct = static_cast<Eigen::Index>(first_panel.size());
+  distinct_normal_.resize(3, distinct);
+  for (Eigen::Index j = 0; j < distinct; ++j) {
+    distinct_normal_.col(j) = panels_.normal.col(first_panel[static_cast<std::size_t>(j)]);
+  }
+  distinct_sums_.area_normal.setZero(3, distinct);
+  distinct_sums_.area_arm.setZero(3, distinct);
+  distinct_sums_.area_arm_normal.setZero(3, distinct);
+  distinct_sums_.area.setZero(distinct);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Index j = normal_id_[static_cast<std::size_t>(k)];
+    distinct_sums_.area_normal.col(j) += area_normal_.col(k);
+    distinct_sums_.area_arm.col(j) += area_arm_.col(k);
+    distinct_sums_.area_arm_normal.col(j) += area_arm_normal_.col(k);
+    distinct_sums_.area(j) += panels_.area(k);
   }
 }
 
@@ -103,29 +115,35 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
   const bool uniform = pitch_rate == 0;
   if (uniform && !derivatives) {
     // phi_k = normal_k n_k + along_k w: F = sum normal_k A_k n_k + (sum along_k A_k) w and
-    // M = sum normal_k A_k r_k x n_k + (sum along_k A_k r_k) x w, in panel order.
+    // M = sum normal_k A_k r_k x n_k + (sum along_k A_k r_k) x w. The scalars depend on the
+    // normal only: the sums run over the distinct normals with each one's panel sums (in panel
+    // order), less the terms of the hidden panels.
     const double tau = law_.reemission_ratio(w0.squaredNorm());
     std::vector<double> normal_speed(static_cast<std::size_t>(distinct_normal_.cols()));
     std::vector<PanelForceLaw::Split> split(normal_speed.size());
-    for (std::size_t j = 0; j < split.size(); ++j) {
-      normal_speed[j] = w0.dot(distinct_normal_.col(static_cast<Eigen::Index>(j)));
-      split[j] = law_.split(normal_speed[j], tau);
-    }
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero(), arm = Eigen::Vector3d::Zero();
     double along_area = 0;
+    for (std::size_t j = 0; j < split.size(); ++j) {
+      const auto c = static_cast<Eigen::Index>(j);
+      normal_speed[j] = w0.dot(distinct_normal_.col(c));
+      split[j] = law_.split(normal_speed[j], tau);
+      if (!options_.back_face_flux && normal_speed[j] <= 0) continue;
+      force += split[j].normal * distinct_sums_.area_normal.col(c);
+      moment += split[j].normal * distinct_sums_.area_arm_normal.col(c);
+      along_area += split[j].along * distinct_sums_.area(c);
+      arm += split[j].along * distinct_sums_.area_arm.col(c);
+    }
     for (std::size_t k = 0; k < panels_.size(); ++k) {
-      if (hidden[k]) {
-        ++out.shadowed;
-        continue;
-      }
+      if (!hidden[k]) continue;
+      ++out.shadowed;
       const auto c = static_cast<Eigen::Index>(k);
       const auto j = static_cast<std::size_t>(normal_id_[k]);
       if (!options_.back_face_flux && normal_speed[j] <= 0) continue;
       const PanelForceLaw::Split f = split[j];
-      force += f.normal * area_normal_.col(c);
-      moment += f.normal * area_arm_normal_.col(c);
-      along_area += f.along * panels_.area(c);
-      arm += f.along * area_arm_.col(c);
+      force -= f.normal * area_normal_.col(c);
+      moment -= f.normal * area_arm_normal_.col(c);
+      along_area -= f.along * panels_.area(c);
+      arm -= f.along * area_arm_.col(c);
     }
     out.force = norm * (force + along_area * w0);
     out.moment_vector = norm * (moment + arm.cross(w0));

@@ -76,7 +76,7 @@ class PanelAero {
   /// with derivatives = false they are left at 0.
   AeroPoint at(double alpha, double pitch_rate = 0, bool derivatives = true) const;
   /// at() for every alpha [rad], in parallel over the angles on `threads` OpenMP threads (0: all);
-  /// each angle is summed in panel order by one thread, so the result is the same bits for any
+  /// each angle is summed in a fixed order by one thread, so the result is the same bits for any
   /// thread count. Throws InputError for threads < 0.
   AeroCurve curve(const Eigen::VectorXd& alpha, bool derivatives = true, int threads = 0) const;
   /// Trims: angles of the curve where |C_m| <= 1e-12 max |C_m| (rounding noise: a symmetric
@@ -111,6 +111,11 @@ class PanelAero {
   // evaluation per attitude, the same bits as one per panel.
   Eigen::Matrix3Xd distinct_normal_;
   std::vector<std::int32_t> normal_id_;
+  // Per distinct normal, the sums of A n, A r, A r x n and A over its panels (in panel order).
+  struct Sums {
+    Eigen::Matrix3Xd area_normal, area_arm, area_arm_normal;
+    Eigen::VectorXd area;
+  } distinct_sums_;
 };
 
 }  // namespace dipte::aero
