@@ -1,7 +1,10 @@
 #include "dipte/aero/panel_aero.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <exception>
+#include <unordered_map>
 
 #include <omp.h>
 
@@ -36,6 +39,47 @@ PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
     area_arm_.col(k) = panels_.area(k) * r;
     area_arm_normal_.col(k) = panels_.area(k) * r.cross(panels_.normal.col(k));
   }
+  arm_moment_.resize(3, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Vector3d rc = panels_.centroid.col(k) - options_.center_of_mass;
+    arm_moment_.col(k).setZero();
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d r = rc + 0.5 * panels_.corner_offset.block<3, 1>(3 * i, k);
+      const double a = r.z(), b = -r.x();  // e_y x r = (a, 0, b)
+      arm_moment_.col(k) += Eigen::Vector3d(a * a, a * b, b * b);
+    }
+  }
+  struct BitsHash {
+    std::size_t operator()(const std::array<std::uint64_t, 3>& b) const {
+      return std::hash<std::uint64_t>()(b[0] ^ (b[1] * 0x9e3779b97f4a7c15ULL) ^ (b[2] * 0xc2b2ae3d27d4eb4fULL));
+    }
+  };
+  std::unordered_map<std::array<std::uint64_t, 3>, std::int32_t, BitsHash> index;
+  std::vector<Eigen::Index> first_panel;
+  normal_id_.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    std::array<std::uint64_t, 3> bits;
+    std::memcpy(bits.data(), panels_.normal.col(k).data(), sizeof bits);
+    const auto [it, added] = index.emplace(bits, static_cast<std::int32_t>(first_panel.size()));
+    if (added) first_panel.push_back(k);
+    normal_id_[static_cast<std::size_t>(k)] = it->second;
+  }
+  const auto distinct = static_cast<Eigen::Index>(first_panel.size());
+  distinct_normal_.resize(3, distinct);
+  for (Eigen::Index j = 0; j < distinct; ++j) {
+    distinct_normal_.col(j) = panels_.normal.col(first_panel[static_cast<std::size_t>(j)]);
+  }
+  distinct_sums_.area_normal.setZero(3, distinct);
+  distinct_sums_.area_arm.setZero(3, distinct);
+  distinct_sums_.area_arm_normal.setZero(3, distinct);
+  distinct_sums_.area.setZero(distinct);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Index j = normal_id_[static_cast<std::size_t>(k)];
+    distinct_sums_.area_normal.col(j) += area_normal_.col(k);
+    distinct_sums_.area_arm.col(j) += area_arm_.col(k);
+    distinct_sums_.area_arm_normal.col(j) += area_arm_normal_.col(k);
+    distinct_sums_.area(j) += panels_.area(k);
+  }
 }
 
 Eigen::Vector3d PanelAero::flow_direction(double alpha) const {
@@ -45,7 +89,7 @@ Eigen::Vector3d PanelAero::flow_direction(double alpha) const {
 std::vector<std::uint8_t> PanelAero::shadow(double alpha) const {
   require_finite(alpha, "angle of attack alpha [rad]");
   if (!bvh_) return std::vector<std::uint8_t>(panels_.size(), 0);
-  return shadow_mask(*bvh_, panels_, flow_direction(alpha));
+  return shadow_mask(*bvh_, flow_direction(alpha));
 }
 
 AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const {
@@ -71,27 +115,52 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
   const bool uniform = pitch_rate == 0;
   if (uniform && !derivatives) {
     // phi_k = normal_k n_k + along_k w: F = sum normal_k A_k n_k + (sum along_k A_k) w and
-    // M = sum normal_k A_k r_k x n_k + (sum along_k A_k r_k) x w, in panel order.
+    // M = sum normal_k A_k r_k x n_k + (sum along_k A_k r_k) x w. The scalars depend on the
+    // normal only: the sums run over the distinct normals with each one's panel sums (in panel
+    // order), less the terms of the hidden panels.
     const double tau = law_.reemission_ratio(w0.squaredNorm());
+    std::vector<double> normal_speed(static_cast<std::size_t>(distinct_normal_.cols()));
+    std::vector<PanelForceLaw::Split> split(normal_speed.size());
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero(), arm = Eigen::Vector3d::Zero();
     double along_area = 0;
+    for (std::size_t j = 0; j < split.size(); ++j) {
+      const auto c = static_cast<Eigen::Index>(j);
+      normal_speed[j] = w0.dot(distinct_normal_.col(c));
+      split[j] = law_.split(normal_speed[j], tau);
+      if (!options_.back_face_flux && normal_speed[j] <= 0) continue;
+      force += split[j].normal * distinct_sums_.area_normal.col(c);
+      moment += split[j].normal * distinct_sums_.area_arm_normal.col(c);
+      along_area += split[j].along * distinct_sums_.area(c);
+      arm += split[j].along * distinct_sums_.area_arm.col(c);
+    }
     for (std::size_t k = 0; k < panels_.size(); ++k) {
-      if (hidden[k]) {
-        ++out.shadowed;
-        continue;
-      }
+      if (!hidden[k]) continue;
+      ++out.shadowed;
       const auto c = static_cast<Eigen::Index>(k);
-      const double a = w0.dot(panels_.normal.col(c));
-      if (!options_.back_face_flux && a <= 0) continue;
-      const PanelForceLaw::Split f = law_.split(a, tau);
-      force += f.normal * area_normal_.col(c);
-      moment += f.normal * area_arm_normal_.col(c);
-      along_area += f.along * panels_.area(c);
-      arm += f.along * area_arm_.col(c);
+      const auto j = static_cast<std::size_t>(normal_id_[k]);
+      if (!options_.back_face_flux && normal_speed[j] <= 0) continue;
+      const PanelForceLaw::Split f = split[j];
+      force -= f.normal * area_normal_.col(c);
+      moment -= f.normal * area_arm_normal_.col(c);
+      along_area -= f.along * panels_.area(c);
+      arm -= f.along * area_arm_.col(c);
     }
     out.force = norm * (force + along_area * w0);
     out.moment_vector = norm * (moment + arm.cross(w0));
   } else {
+  // Without pitch rate: phi and d phi / d w per distinct normal.
+  std::vector<Eigen::Vector3d> uniform_force, uniform_force_dalpha;
+  std::vector<Eigen::Matrix3d> uniform_jac;
+  if (uniform) {
+    uniform_force.resize(static_cast<std::size_t>(distinct_normal_.cols()));
+    uniform_force_dalpha.resize(uniform_force.size());
+    uniform_jac.resize(uniform_force.size());
+    for (std::size_t j = 0; j < uniform_force.size(); ++j) {
+      uniform_force[j] = law_.force(w0, distinct_normal_.col(static_cast<Eigen::Index>(j)),
+                                    derivatives ? &uniform_jac[j] : nullptr);
+      if (derivatives) uniform_force_dalpha[j] = uniform_jac[j] * dw_dalpha;
+    }
+  }
   for (std::size_t k = 0; k < panels_.size(); ++k) {
     if (hidden[k]) {
       ++out.shadowed;
@@ -103,18 +172,19 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
     const double weight = panels_.area(c) * norm;
     if (uniform) {
       if (!options_.back_face_flux && w0.dot(n) <= 0) continue;
-      const Eigen::Vector3d f = weight * law_.force(w0, n, derivatives ? &jac : nullptr);
+      const auto j = static_cast<std::size_t>(normal_id_[k]);
+      const Eigen::Vector3d f = weight * uniform_force[j];
       out.force += f;
       out.moment_vector += rc.cross(f);
       if (derivatives) {
-        const Eigen::Vector3d fa = weight * (jac * dw_dalpha);
+        const Eigen::Vector3d fa = weight * uniform_force_dalpha[j];
         out.moment_slope += rc.z() * fa.x() - rc.x() * fa.z();
-        for (int i = 0; i < 3; ++i) {
-          const Eigen::Vector3d r = rc + 0.5 * panels_.corner_offset.block<3, 1>(3 * i, c);
-          const Eigen::Vector3d ey_r(r.z(), 0, -r.x());  // e_y x r
-          // e_y . (r x J e_y x r) = (e_y x r) . J (e_y x r)
-          out.pitch_damping += (weight * rate_scale / 3) * ey_r.dot(jac * ey_r);
-        }
+        // e_y . (r x J e_y x r) = (e_y x r) . J (e_y x r) = J_xx a^2 + (J_xz + J_zx) a b + J_zz b^2
+        // with e_y x r = (a, 0, b), summed over the three points from the panel's moments.
+        const Eigen::Matrix3d& jac_j = uniform_jac[j];
+        const Eigen::Vector3d m = arm_moment_.col(c);
+        out.pitch_damping += (weight * rate_scale / 3) *
+                             (jac_j(0, 0) * m.x() + (jac_j(0, 2) + jac_j(2, 0)) * m.y() + jac_j(2, 2) * m.z());
       }
       continue;
     }
