@@ -18,7 +18,15 @@ std::string row_label(const std::vector<int>& lines, std::size_t i) {
 }
 
 void validate(const std::vector<double>& altitude, const std::vector<double>& density,
+              const std::vector<double>& temperature, const std::vector<double>& molar_mass,
               const std::string& source, const std::vector<int>& lines) {
+  for (const auto& [column, values] : {std::pair<const char*, const std::vector<double>*>{"temperatures", &temperature},
+                                       std::pair<const char*, const std::vector<double>*>{"molar masses", &molar_mass}}) {
+    if (!values->empty() && values->size() != altitude.size()) {
+      throw InputError(source + ": " + std::to_string(altitude.size()) + " altitudes but " +
+                       std::to_string(values->size()) + " " + column);
+    }
+  }
   if (altitude.size() != density.size()) {
     throw InputError(source + ": " + std::to_string(altitude.size()) + " altitudes but " +
                      std::to_string(density.size()) + " densities");
@@ -38,6 +46,16 @@ void validate(const std::vector<double>& altitude, const std::vector<double>& de
     if (!std::isfinite(density[i]) || !(density[i] > 0)) {
       throw InputError(where + ": density must be finite and > 0 kg/m^3, got " +
                        format_value(density[i]));
+    }
+    if (!temperature.empty() && (!std::isfinite(temperature[i]) || !(temperature[i] > 0))) {
+      throw InputError(where + ": temperature must be finite and > 0 K, got " + format_value(temperature[i]));
+    }
+    if (!molar_mass.empty() && (!std::isfinite(molar_mass[i]) || !(molar_mass[i] > 0) ||
+                                !(molar_mass[i] < max_molar_mass))) {
+      throw InputError(where + ": molar mass must be finite, > 0 and < " + format_value(max_molar_mass) +
+                       " kg/mol, got " + format_value(molar_mass[i]) +
+                       (molar_mass[i] >= max_molar_mass && std::isfinite(molar_mass[i])
+                            ? " (the column is in kg/mol, not g/mol)" : ""));
     }
     if (i > 0 && !(altitude[i] > altitude[i - 1])) {
       throw InputError(where + ": altitudes must be strictly increasing, got " +
@@ -103,21 +121,34 @@ std::string to_string(Interpolation interpolation) {
 
 DensityProfile::DensityProfile(std::vector<double> altitude, std::vector<double> density,
                                Interpolation interpolation, std::string source)
-    : altitude_(std::move(altitude)), density_(std::move(density)),
-      interpolation_(interpolation), source_(std::move(source)) {
-  validate(altitude_, density_, source_, {});
+    : DensityProfile(std::move(altitude), std::move(density), {}, {}, interpolation, std::move(source)) {}
+
+DensityProfile::DensityProfile(std::vector<double> altitude, std::vector<double> density,
+                               std::vector<double> temperature, std::vector<double> molar_mass,
+                               Interpolation interpolation, std::string source)
+    : altitude_(std::move(altitude)), density_(std::move(density)), temperature_(std::move(temperature)),
+      molar_mass_(std::move(molar_mass)), interpolation_(interpolation), source_(std::move(source)) {
+  validate(altitude_, density_, temperature_, molar_mass_, source_, {});
   log_density_.resize(density_.size());
   std::transform(density_.begin(), density_.end(), log_density_.begin(),
                  [](double r) { return std::log(r); });
-  if (interpolation_ == Interpolation::pchip) slope_ = pchip_slopes(altitude_, log_density_);
+  if (interpolation_ == Interpolation::pchip) {
+    slope_ = pchip_slopes(altitude_, log_density_);
+    if (has_temperature()) temperature_slope_ = pchip_slopes(altitude_, temperature_);
+    if (has_molar_mass()) molar_mass_slope_ = pchip_slopes(altitude_, molar_mass_);
+  }
 }
 
 DensityProfile DensityProfile::from_text(const std::string& text, const std::string& source,
                                          Interpolation interpolation) {
-  std::vector<double> altitude, density;
+  std::vector<double> altitude, density, temperature, molar_mass;
   std::vector<int> lines;
   std::vector<std::string> provenance;
   bool header_seen = false;
+  // The column count (2 or 4) and the line that set it: the header row or the first data row.
+  std::size_t columns = 0;
+  int columns_line = 0;
+  static const char* const names[] = {"altitude", "density", "temperature", "molar mass"};
   // A UTF-8 byte-order mark before the first line is no part of the data.
   std::istringstream in(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text);
   int line_no = 0;
@@ -135,29 +166,49 @@ DensityProfile DensityProfile::from_text(const std::string& text, const std::str
     }
     const std::vector<std::string> cells = split_cells(line);
     const std::string where = source + ", line " + std::to_string(line_no);
-    double h = 0, r = 0;
-    const bool h_ok = cells.size() >= 1 && parse_number(cells[0], h);
-    const bool r_ok = cells.size() >= 2 && parse_number(cells[1], r);
-    if (!h_ok && !r_ok && altitude.empty() && !header_seen && cells.size() == 2) {
+    double value[4] = {0, 0, 0, 0};
+    bool ok[4] = {false, false, false, false};
+    for (std::size_t j = 0; j < 4 && j < cells.size(); ++j) ok[j] = parse_number(cells[j], value[j]);
+    const bool two_or_four = cells.size() == 2 || cells.size() == 4;
+    if (!ok[0] && !ok[1] && altitude.empty() && !header_seen && two_or_four) {
       header_seen = true;  // a header row such as "altitude_km density_kg_m3"
+      columns = cells.size();
+      columns_line = line_no;
       continue;
     }
-    if (cells.size() != 2) {
-      throw InputError(where + ": expected 2 columns (altitude [km], density [kg/m^3]), got " +
-                       std::to_string(cells.size()) + ": '" + printable(line) + "'");
+    if (columns == 0 && two_or_four) {
+      columns = cells.size();
+      columns_line = line_no;
     }
-    if (!h_ok) throw InputError(where + ": altitude '" + printable(cells[0]) + "' is not a number");
-    if (!r_ok) throw InputError(where + ": density '" + printable(cells[1]) + "' is not a number");
-    altitude.push_back(h * 1e3);
-    density.push_back(r);
+    if (columns == 0) {
+      throw InputError(where + ": expected 2 columns (altitude [km], density [kg/m^3]) or 4 (and temperature [K], "
+                       "molar mass [kg/mol]), got " + std::to_string(cells.size()) + ": '" + printable(line) + "'");
+    }
+    if (cells.size() != columns) {
+      throw InputError(where + ": expected " + std::to_string(columns) + " columns as on line " +
+                       std::to_string(columns_line) +
+                       (columns == 2 ? " (altitude [km], density [kg/m^3])"
+                                     : " (altitude [km], density [kg/m^3], temperature [K], molar mass [kg/mol])") +
+                       ", got " + std::to_string(cells.size()) + ": '" + printable(line) + "'");
+    }
+    for (std::size_t j = 0; j < columns; ++j) {
+      if (!ok[j]) throw InputError(where + ": " + names[j] + " '" + printable(cells[j]) + "' is not a number");
+    }
+    altitude.push_back(value[0] * 1e3);
+    density.push_back(value[1]);
+    if (columns == 4) {
+      temperature.push_back(value[2]);
+      molar_mass.push_back(value[3]);
+    }
     lines.push_back(line_no);
   }
   if (altitude.empty()) {
     throw InputError(source + ": no data rows in " + std::to_string(line_no) +
                      " lines (expected rows of altitude [km] and density [kg/m^3])");
   }
-  validate(altitude, density, source, lines);
-  DensityProfile profile(std::move(altitude), std::move(density), interpolation, source);
+  validate(altitude, density, temperature, molar_mass, source, lines);
+  DensityProfile profile(std::move(altitude), std::move(density), std::move(temperature), std::move(molar_mass),
+                         interpolation, source);
   profile.provenance_ = std::move(provenance);
   return profile;
 }
@@ -193,7 +244,7 @@ namespace {
 constexpr double kAltitudeRounding = 1e-6;  // [m]
 }  // namespace
 
-void DensityProfile::evaluate(double h, double& rho, double& drho_dh) const {
+std::size_t DensityProfile::interval(double h, double& s) const {
   if (!(h >= min_altitude() - kAltitudeRounding && h <= max_altitude() + kAltitudeRounding)) {
     throw InputError("altitude " + format_value(h / 1e3) + " km is outside the density table " +
                      format_value(min_altitude() / 1e3) + "-" + format_value(max_altitude() / 1e3) +
@@ -203,25 +254,51 @@ void DensityProfile::evaluate(double h, double& rho, double& drho_dh) const {
   const auto it = std::upper_bound(altitude_.begin(), altitude_.end(), h);
   const std::size_t k =
       std::min<std::size_t>(std::max<std::ptrdiff_t>(it - altitude_.begin() - 1, 0), altitude_.size() - 2);
+  s = (h - altitude_[k]) / (altitude_[k + 1] - altitude_[k]);
+  return k;
+}
+
+void DensityProfile::interpolate(const std::vector<double>& values, const std::vector<double>& slope, double h,
+                                 double& y, double& dy) const {
+  double s;
+  const std::size_t k = interval(h, s);
   const double hk = altitude_[k + 1] - altitude_[k];
-  const double s = (h - altitude_[k]) / hk;
-  const double y0 = log_density_[k], y1 = log_density_[k + 1];
-  double y, dy;
+  const double y0 = values[k], y1 = values[k + 1];
   if (interpolation_ == Interpolation::linear) {
     dy = (y1 - y0) / hk;
     y = y0 + (y1 - y0) * s;
   } else {
     // Cubic Hermite on [0, 1] in s with end slopes scaled by hk.
-    const double d0 = slope_[k] * hk, d1 = slope_[k + 1] * hk;
+    const double d0 = slope[k] * hk, d1 = slope[k + 1] * hk;
     const double s2 = s * s, s3 = s2 * s;
     y = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * d0 + (-2 * s3 + 3 * s2) * y1 +
         (s3 - s2) * d1;
     dy = ((6 * s2 - 6 * s) * y0 + (3 * s2 - 4 * s + 1) * d0 + (-6 * s2 + 6 * s) * y1 +
           (3 * s2 - 2 * s) * d1) / hk;
   }
+}
+
+void DensityProfile::evaluate(double h, double& rho, double& drho_dh) const {
+  double y, dy;
+  interpolate(log_density_, slope_, h, y, dy);
   rho = std::exp(y);
   drho_dh = rho * dy;
 }
+
+double DensityProfile::column(const std::vector<double>& values, const std::vector<double>& slope, const char* name,
+                              double h) const {
+  if (values.empty()) {
+    throw InputError("the density profile '" + source_ + "' has no " + name + " column (a profile of four columns "
+                     "gives it: altitude [km], density [kg/m^3], temperature [K], molar mass [kg/mol])");
+  }
+  double y, dy;
+  interpolate(values, slope, h, y, dy);
+  return y;
+}
+
+double DensityProfile::temperature(double h) const { return column(temperature_, temperature_slope_, "temperature", h); }
+
+double DensityProfile::molar_mass(double h) const { return column(molar_mass_, molar_mass_slope_, "molar mass", h); }
 
 double DensityProfile::density(double h) const {
   double rho, drho;

@@ -187,7 +187,7 @@ const std::vector<Field>& fields() {
 std::vector<Field> make_fields() {
   const std::vector<Field> hand = {
       text_field("atmosphere", "profile", "density profile: embedded mean, low, high, or a file of altitude [km] and density [kg/m^3] "
-                 "(a relative path in a configuration file is read from that file's folder)",
+                 "(optionally also temperature [K] and molar mass [kg/mol]; a relative path in a configuration file is read from that file's folder)",
                  [](Config& c) -> std::string& { return c.profile; }),
       text_field("atmosphere", "interpolation", "log-density interpolation: pchip or linear",
                  [](Config& c) -> std::string& { return c.interpolation; }, {"pchip", "linear"}),

@@ -34,7 +34,18 @@ DensityProfile solar_profile(double f107, Interpolation interpolation) {
     // The nodes exactly: exp(log x) need not give x back.
     rho[i] = u == 0 ? x : u == 1 ? y : std::exp((1 - u) * std::log(x) + u * std::log(y));
   }
-  return DensityProfile(a.altitudes(), std::move(rho), interpolation, "solar:f107=" + format_value(f107));
+  // Temperature and molar mass, when both tables give them: linear in F10.7 between the two
+  // (they vary far less than rho, over a factor of about 1.5 from low to high activity).
+  auto between = [u](const std::vector<double>& x, const std::vector<double>& y) {
+    std::vector<double> v;
+    if (x.empty() || y.empty()) return v;
+    v.resize(x.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = u == 0 ? x[i] : u == 1 ? y[i] : (1 - u) * x[i] + u * y[i];
+    return v;
+  };
+  return DensityProfile(a.altitudes(), std::move(rho), between(a.temperatures(), b.temperatures()),
+                        between(a.molar_masses(), b.molar_masses()), interpolation,
+                        "solar:f107=" + format_value(f107));
 }
 
 SolarFamily::SolarFamily(ModelSpec spec)

@@ -556,8 +556,8 @@ def _add_orbit_options(p: argparse.ArgumentParser) -> None:
     add_config_option(p, "--apogee-km", "orbit.apogee_km", type=float, help="apogee altitude [km]")
     add_config_option(p, "--perigee-km", "orbit.perigee_km", type=float, help="perigee altitude [km]")
     add_config_option(p, "--profile", "atmosphere.profile",
-                      help="density profile: an embedded name (mean, low, high) or a two-column "
-                           "file of altitude [km] and density [kg/m^3]")
+                      help="density profile: an embedded name (mean, low, high) or a file of altitude [km] "
+                           "and density [kg/m^3] (optionally temperature [K] and molar mass [kg/mol])")
     add_config_option(p, "--interpolation", "atmosphere.interpolation", choices=["pchip", "linear"],
                       help="interpolation of log density in altitude")
 

@@ -14,7 +14,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       const dipte::DensityProfile p = dipte::DensityProfile::from_text(text, "fuzz", interpolation);
       const double lo = p.min_altitude(), hi = p.max_altitude();
-      for (int i = 0; i <= 8; ++i) (void)p.density(lo + (hi - lo) * i / 8);
+      for (int i = 0; i <= 8; ++i) {
+        const double h = lo + (hi - lo) * i / 8;
+        (void)p.density(h);
+        // The optional columns, when present, interpolated too (and refused when absent).
+        if (p.has_temperature()) (void)p.temperature(h);
+        if (p.has_molar_mass()) (void)p.molar_mass(h);
+      }
     } catch (const dipte::InputError&) {
     }
   }

@@ -105,3 +105,64 @@ def test_bad_arrays_and_options():
         DensityProfile([1.0, 2.0], [1.0, 1.0], interpolation="cubic")
     with pytest.raises(dipte.InputError, match="no embedded density profile 'medium'"):
         DensityProfile.embedded("medium")
+
+
+def test_four_column_file_temperature_and_molar_mass_match_scipy(tmp_path):
+    """A hand-written four-column file: density as from its first two columns alone; T and M
+    interpolated in the value by the same PCHIP as scipy's (agreement to rounding)."""
+    rows = [(200, 2.5e-10, 800.0, 0.022), (300, 2.0e-11, 900.0, 0.019), (450, 3.0e-12, 950.0, 0.017),
+            (500, 5.0e-13, 1000.0, 0.016)]
+    four, two = tmp_path / "four.txt", tmp_path / "two.txt"
+    four.write_text("altitude_km density_kg_m3 temperature_K molar_mass_kg_mol\n"
+                    + "".join(f"{h} {r} {t} {m}\n" for h, r, t, m in rows))
+    two.write_text("".join(f"{h} {r}\n" for h, r, _, _ in rows))
+    p, q = DensityProfile.from_file(str(four)), DensityProfile.from_file(str(two))
+    assert p.has_temperature and p.has_molar_mass and not q.has_temperature and not q.has_molar_mass
+    h = np.linspace(200e3, 500e3, 301)
+    np.testing.assert_array_equal(p.density(h), q.density(h))
+    nodes = np.array([r[0] for r in rows]) * 1e3
+    np.testing.assert_allclose(p.temperature(h), PchipInterpolator(nodes, [r[2] for r in rows])(h), rtol=1e-14)
+    np.testing.assert_allclose(p.molar_mass(h), PchipInterpolator(nodes, [r[3] for r in rows])(h), rtol=1e-14)
+    lin = DensityProfile.from_file(str(four), interpolation="linear")
+    np.testing.assert_allclose(lin.temperature(h), np.interp(h, nodes, [r[2] for r in rows]), rtol=1e-14)
+    with pytest.raises(dipte.InputError, match="has no temperature column"):
+        q.temperature(300e3)
+    with pytest.raises(dipte.InputError, match="has no molar mass column"):
+        q.molar_mass(300e3)
+    a = DensityProfile([200e3, 300e3], [1e-10, 1e-11], temperature=[800, 900], molar_mass=[0.02, 0.018])
+    assert a.temperature(250e3) == pytest.approx(850, rel=1e-14) and a.temperatures == [800, 900]
+    with pytest.raises(dipte.InputError, match="row 1: temperature must be finite and > 0 K"):
+        DensityProfile([200e3, 300e3], [1e-10, 1e-11], temperature=[800, -1])
+
+
+def test_embedded_molar_mass_is_the_species_mean():
+    """The embedded M against NRLMSISE-00's species recomputed here: sum n_i m_i / sum n_i with the
+    model's own masses (integer mass numbers times 1.66e-27 kg), and T its neutral temperature.
+    pymsis is a maintainers' tool: skipped without it. Tolerance: the file's 7-8 digits and
+    pymsis's float32 (about 1e-7 relative), with margin."""
+    pymsis = pytest.importorskip("pymsis")
+    masses = {"N2": 28, "O2": 32, "O": 16, "HE": 4, "H": 1, "AR": 40, "N": 14, "ANOMALOUS_O": 16}
+    for name, f107 in (("low", 70.0), ("mean", 150.0), ("high", 250.0)):
+        p = DensityProfile.embedded(name)
+        h_km = np.asarray(p.altitudes) / 1e3
+        out = np.asarray(pymsis.calculate(np.datetime64("2010-06-21T12:00"), 0.0, 0.0, h_km, f107s=[f107],
+                                          f107as=[f107], aps=[[4.0] * 7], version=0), float).reshape(h_km.size, -1)
+        n = np.stack([out[:, getattr(pymsis.Variable, k)] for k in masses], axis=1)
+        species = n @ (np.array(list(masses.values())) * 1.66e-27 * 6.02214076e23) / n.sum(axis=1)
+        np.testing.assert_allclose(p.molar_masses, species, rtol=1e-6)
+        np.testing.assert_allclose(p.temperatures, out[:, pymsis.Variable.TEMPERATURE], rtol=1e-6)
+        np.testing.assert_array_equal(p.densities, [float(f"{r:.7e}") for r in out[:, pymsis.Variable.MASS_DENSITY]])
+
+
+def test_embedded_temperature_and_molar_mass_physical():
+    """Independent of pymsis: T from about 175 K at 100 km (mesopause region) to an exospheric
+    700-1500 K that grows with solar activity; M from air's 28.96 g/mol down past atomic oxygen."""
+    tops = []
+    for name in ("low", "mean", "high"):
+        p = DensityProfile.embedded(name)
+        t, m = np.asarray(p.temperatures), np.asarray(p.molar_masses)
+        assert 150 < t[0] < 230 and 600 < t[-1] < 1600 and np.all(t > 150)
+        assert 0.027 < m[0] < 0.0295 and np.all(np.diff(m) < 0) and m[-1] > 0.001
+        assert 0.016 < p.molar_mass(200e3) < 0.024  # O and N2 mixed at 200 km
+        tops.append(t[-1])
+    assert tops == sorted(tops)

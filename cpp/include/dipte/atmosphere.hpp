@@ -1,7 +1,11 @@
 #pragma once
 /// Tabulated atmospheric density profiles (docs/model.md). Altitudes are in metres in the
 /// API (SI); files hold kilometres. log(rho) is interpolated in altitude, so rho is
-/// positive everywhere and d rho / dh exists (Hill's b(t) needs it).
+/// positive everywhere and d rho / dh exists (Hill's b(t) needs it). A profile may also
+/// tabulate the gas's kinetic temperature T [K] and mean molar mass M [kg/mol] (the free-molecular
+/// flow's speed ratio needs them); those are interpolated in the value itself, with the same
+/// interpolation as log(rho): PCHIP keeps them between neighbouring nodes, so T and M stay > 0.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -17,7 +21,12 @@ enum class Interpolation {
 Interpolation parse_interpolation(const std::string& name);
 std::string to_string(Interpolation interpolation);
 
-/// A density profile rho(h): altitudes strictly increasing, densities finite and > 0.
+/// The largest mean molar mass [kg/mol] a profile may give: 1 kg/mol is 25 times argon's, so a
+/// larger value is a column in g/mol (the molar_mass_kg_mol column is in kg/mol).
+inline constexpr double max_molar_mass = 1.0;
+
+/// A density profile rho(h): altitudes strictly increasing, densities finite and > 0; optionally
+/// temperatures [K] finite and > 0 and molar masses [kg/mol] finite, > 0 and < max_molar_mass.
 class DensityProfile {
  public:
   /// From arrays: altitude [m], density [kg/m^3]; at least two rows. `source` names the
@@ -25,9 +34,15 @@ class DensityProfile {
   DensityProfile(std::vector<double> altitude, std::vector<double> density,
                  Interpolation interpolation = Interpolation::pchip,
                  std::string source = "arrays");
+  /// The same with temperature [K] and molar mass [kg/mol] at each altitude; either may be
+  /// empty (the profile then has no such column), else it has one value per altitude.
+  DensityProfile(std::vector<double> altitude, std::vector<double> density, std::vector<double> temperature,
+                 std::vector<double> molar_mass, Interpolation interpolation = Interpolation::pchip,
+                 std::string source = "arrays");
 
   /// From a text file: '#' comment lines (kept as provenance), an optional header row,
-  /// then two whitespace- or comma-separated columns: altitude [km], density [kg/m^3].
+  /// then two or four whitespace- or comma-separated columns: altitude [km], density [kg/m^3],
+  /// and optionally temperature [K] and mean molar mass [kg/mol] (every row the same count).
   static DensityProfile from_file(const std::string& path,
                                   Interpolation interpolation = Interpolation::pchip);
   /// Parses the same format from a string; `source` names it in error messages.
@@ -47,6 +62,15 @@ class DensityProfile {
   /// Both at once (one table lookup).
   void evaluate(double altitude, double& density, double& derivative) const;
 
+  /// Whether the profile tabulates the temperature / the molar mass.
+  bool has_temperature() const { return !temperature_.empty(); }
+  bool has_molar_mass() const { return !molar_mass_.empty(); }
+  /// T [K] at altitude h [m]; InputError outside the table or when the profile has no
+  /// temperature column.
+  double temperature(double altitude) const;
+  /// M [kg/mol] at altitude h [m]; InputError outside the table or without a molar mass column.
+  double molar_mass(double altitude) const;
+
   /// Throws InputError unless [low, high] (altitudes [m]) lies inside the table;
   /// `what` says what needs the range (e.g. "the orbit 700 km x 200 km").
   void require_covers(double low, double high, const std::string& what) const;
@@ -55,6 +79,8 @@ class DensityProfile {
   double max_altitude() const { return altitude_.back(); }   ///< [m]
   const std::vector<double>& altitudes() const { return altitude_; }   ///< [m]
   const std::vector<double>& densities() const { return density_; }   ///< [kg/m^3]
+  const std::vector<double>& temperatures() const { return temperature_; }  ///< [K]; empty without the column
+  const std::vector<double>& molar_masses() const { return molar_mass_; }   ///< [kg/mol]; empty without the column
   Interpolation interpolation() const { return interpolation_; }
   /// Where the data came from: a path, "embedded:<name>" or "arrays".
   const std::string& source() const { return source_; }
@@ -62,7 +88,17 @@ class DensityProfile {
   const std::vector<std::string>& provenance() const { return provenance_; }
 
  private:
+  // Interval k with altitude_[k] <= h <= altitude_[k+1] and s = (h - altitude_[k]) / width in [0, 1];
+  // InputError outside the table.
+  std::size_t interval(double altitude, double& s) const;
+  // The interpolated y(h) and dy/dh of a tabulated column with its PCHIP slopes.
+  void interpolate(const std::vector<double>& y, const std::vector<double>& slope, double altitude, double& value,
+                   double& derivative) const;
+  // One optional column at h: InputError naming `name` when the profile has none.
+  double column(const std::vector<double>& values, const std::vector<double>& slope, const char* name,
+                double altitude) const;
   std::vector<double> altitude_, density_, log_density_, slope_;
+  std::vector<double> temperature_, temperature_slope_, molar_mass_, molar_mass_slope_;
   Interpolation interpolation_;
   std::string source_;
   std::vector<std::string> provenance_;

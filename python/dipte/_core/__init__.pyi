@@ -222,16 +222,16 @@ class DensityProfile:
     @staticmethod
     def from_file(path: str, interpolation: str = 'pchip') -> DensityProfile:
         """
-        From a two-column text file: altitude [km], density [kg/m^3].
+        From a text file of two columns, altitude [km] and density [kg/m^3], or four: and temperature [K], mean molar mass [kg/mol].
         """
     @staticmethod
     def from_text(text: str, source: str, interpolation: str = 'pchip') -> DensityProfile:
         """
-        A profile from text: rows of altitude [km] and density [kg/m^3], '#' comments; `source` names it in messages.
+        A profile from text: rows of altitude [km] and density [kg/m^3] (and optionally temperature [K] and molar mass [kg/mol]), '#' comments; `source` names it in messages.
         """
-    def __init__(self, altitude: numpy.typing.ArrayLike, density: numpy.typing.ArrayLike, interpolation: str = 'pchip', source: str = 'arrays') -> None:
+    def __init__(self, altitude: numpy.typing.ArrayLike, density: numpy.typing.ArrayLike, interpolation: str = 'pchip', source: str = 'arrays', temperature: numpy.typing.ArrayLike | None = None, molar_mass: numpy.typing.ArrayLike | None = None) -> None:
         """
-        From arrays: altitude [m] strictly increasing, density [kg/m^3] > 0.
+        From arrays: altitude [m] strictly increasing, density [kg/m^3] > 0; optionally temperature [K] > 0 and molar_mass [kg/mol] in (0, 1) at each altitude (None: the profile has no such column).
         """
     def __repr__(self) -> str:
         ...
@@ -243,9 +243,17 @@ class DensityProfile:
         """
         d rho/dh [kg/m^4] at altitude [m] (scalar or array).
         """
+    def molar_mass(self, altitude: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        Mean molar mass M [kg/mol] at altitude [m] (scalar or array); InputError outside the table or when the profile has no molar mass column.
+        """
     def require_covers(self, low: typing.SupportsFloat | typing.SupportsIndex, high: typing.SupportsFloat | typing.SupportsIndex, what: str) -> None:
         """
         InputError unless the table covers altitudes low to high [m] (`what` names the user of the range).
+        """
+    def temperature(self, altitude: numpy.typing.ArrayLike) -> typing.Any:
+        """
+        Kinetic temperature T [K] at altitude [m] (scalar or array); InputError outside the table or when the profile has no temperature column.
         """
     @property
     def altitudes(self) -> list[float]:
@@ -256,6 +264,16 @@ class DensityProfile:
     def densities(self) -> list[float]:
         """
         table densities [kg/m^3]
+        """
+    @property
+    def has_molar_mass(self) -> bool:
+        """
+        Whether the profile tabulates the mean molar mass [kg/mol] (bool)
+        """
+    @property
+    def has_temperature(self) -> bool:
+        """
+        Whether the profile tabulates the temperature [K] (bool)
         """
     @property
     def interpolation(self) -> str:
@@ -273,6 +291,11 @@ class DensityProfile:
         [m]
         """
     @property
+    def molar_masses(self) -> list[float]:
+        """
+        table mean molar masses [kg/mol]; empty without the column
+        """
+    @property
     def provenance(self) -> list[str]:
         """
         the file's '#' comment lines: model, inputs, version
@@ -281,6 +304,11 @@ class DensityProfile:
     def source(self) -> str:
         """
         Where the table came from: embedded:<name>, a file path or 'arrays'.
+        """
+    @property
+    def temperatures(self) -> list[float]:
+        """
+        table temperatures [K]; empty without the column
         """
 class Jacobi:
     """
