@@ -2,6 +2,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "dipte/aero/coupling.hpp"
 #include "dipte/aero/gas_surface.hpp"
 #include "dipte/aero/mass.hpp"
@@ -245,9 +247,11 @@ void register_aero(py::module_& parent) {
   py::class_<OrbitAeroSample>(m, "OrbitAeroSample", "The coefficients at one point of the orbit.")
       .def_readonly("time", &OrbitAeroSample::time, "t [s] from apogee")
       .def_readonly("altitude", &OrbitAeroSample::altitude, "[m]")
-      .def_readonly("flow", &OrbitAeroSample::flow, "V of the orbit, T and M of the vehicle")
+      .def_readonly("flow", &OrbitAeroSample::flow,
+                    "V [m/s] of the orbit; T [K] and M [kg/mol] of the density profile there, or of the vehicle")
       .def_readonly("speed_ratio", &OrbitAeroSample::speed_ratio, "s [-]")
-      .def_readonly("trim", &OrbitAeroSample::trim, "the trim followed from perigee");
+      .def_readonly("trim", &OrbitAeroSample::trim, "the trim followed from perigee")
+      .def_readonly("drag", &OrbitAeroSample::drag, "C_D [-] at that trim");
   py::class_<GeometryCoupling, std::shared_ptr<GeometryCoupling>>(
       m, "GeometryCoupling", "The pitch model's vehicle and coefficients from a geometry vehicle (docs/aero.md).")
       .def_readonly("source", &GeometryCoupling::source, "The vehicle file the geometry came from")
@@ -260,6 +264,9 @@ void register_aero(py::module_& parent) {
       .def_readonly("curve", &GeometryCoupling::curve, "the perigee curve, -180..180 deg in 1 deg steps")
       .def_readonly("options", &GeometryCoupling::options, "the perigee evaluation's AeroOptions")
       .def_readonly("speed_ratio", &GeometryCoupling::speed_ratio, "s at perigee [-]")
+      .def_property_readonly("flow_source", [](const GeometryCoupling& g) { return to_string(g.flow_source); },
+                             "Where T and M came from: 'profile' (its columns) or 'vehicle' (the vehicle file's [flow])")
+      .def_readonly("flow_origin", &GeometryCoupling::flow_origin, "The same for people: which profile or file")
       .def_readonly("along_orbit", &GeometryCoupling::along_orbit, "OrbitAeroSample list, perigee first")
       .def_readonly("coupling", &GeometryCoupling::coupling, "The CouplingOptions used")
       .def("__repr__", [](const GeometryCoupling& g) {
@@ -269,12 +276,16 @@ void register_aero(py::module_& parent) {
                with_unit(g.vehicle.inertia, "kg m^2") + ", s=" + format_value(g.speed_ratio) + " at perigee)";
       });
   m.def("couple_geometry",
-        [](const GeometryVehicle& vehicle, const Orbit& orbit, const CouplingOptions& options) {
-          return std::make_shared<GeometryCoupling>(couple_geometry(vehicle, orbit, options));
+        [](const GeometryVehicle& vehicle, const Orbit& orbit, const CouplingOptions& options,
+           const std::optional<DensityProfile>& profile) {
+          return std::make_shared<GeometryCoupling>(profile ? couple_geometry(vehicle, orbit, *profile, options)
+                                                            : couple_geometry(vehicle, orbit, options));
         },
-        "vehicle"_a, "orbit"_a, "options"_a = CouplingOptions{}, py::call_guard<py::gil_scoped_release>(),
+        "vehicle"_a, "orbit"_a, "options"_a = CouplingOptions{}, "profile"_a = py::none(),
+        py::call_guard<py::gil_scoped_release>(),
         "The pitch model's vehicle and coefficients from `vehicle` on `orbit` (what aero.model = 'geometry' "
-        "does at perigee).");
+        "does at perigee); T [K] and M [kg/mol] from `profile` (a DensityProfile) when it has both columns, else "
+        "from the vehicle's [flow].");
   m.def("nearest_trim", &nearest_trim, "trims"_a, "alpha"_a, "The trim nearest alpha [rad] (stable on a tie).");
 }
 

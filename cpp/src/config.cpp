@@ -737,7 +737,7 @@ ModelSpec model_from_config(const Config& c) {
     options.threads = c.threads;
     const aero::GeometryVehicle vehicle = config_vehicle(c);
     try {
-      m.geometry = std::make_shared<const aero::GeometryCoupling>(aero::couple_geometry(vehicle, spec_orbit(m), options));
+      m.geometry = std::make_shared<const aero::GeometryCoupling>(aero::couple_geometry(vehicle, spec_orbit(m), m.profile, options));
     } catch (const InputError& e) {
       throw InputError("aero.vehicle = '" + printable(c.aero_vehicle) + "': " + e.what());
     }

@@ -266,16 +266,19 @@ def coupling_database(coupling: _aero.GeometryCoupling) -> AeroDatabase:
     inputs = dict(dipte_version=_core.__version__, source=coupling.source, triangles=int(coupling.triangles),
                   **_option_inputs(coupling.options, coupling.speed_ratio),
                   mass_kg=coupling.mass.mass, inertia_kg_m2=np.asarray(coupling.mass.inertia).tolist(),
-                  flow_point="perigee", angles=int(alpha_deg.size), threads=coupling.coupling.threads)
+                  flow_point="perigee", flow_source=coupling.flow_source, flow_origin=coupling.flow_origin,
+                  angles=int(alpha_deg.size), threads=coupling.coupling.threads)
     return _database(coupling.curve, alpha_deg, [trim_dict(t) for t in coupling.trims], inputs, float("nan"))
 
 
 def along_orbit(coupling: _aero.GeometryCoupling) -> list:
     """The coefficients at the coupling's points from perigee to apogee, as plain Python:
-    time_s [s from apogee], altitude_km [km], speed_m_s [m/s], speed_ratio [-] and the trim
-    followed from perigee (alpha_deg [deg], cma [1/rad], cmq [-], stable)."""
-    return [dict(time_s=s.time, altitude_km=s.altitude / 1e3, speed_m_s=s.flow.speed, speed_ratio=s.speed_ratio,
-                 **trim_dict(s.trim)) for s in coupling.along_orbit]
+    time_s [s from apogee], altitude_km [km], the flow there (speed_m_s [m/s], temperature_k [K],
+    molar_mass_kg_mol [kg/mol], speed_ratio [-]), the trim followed from perigee (alpha_deg [deg],
+    cma [1/rad], cmq [-], stable) and drag [-], C_D at that trim."""
+    return [dict(time_s=s.time, altitude_km=s.altitude / 1e3, speed_m_s=s.flow.speed,
+                 temperature_k=s.flow.temperature, molar_mass_kg_mol=s.flow.molar_mass, speed_ratio=s.speed_ratio,
+                 drag=s.drag, **trim_dict(s.trim)) for s in coupling.along_orbit]
 
 
 def _inputs(vehicle: AeroVehicle, aero, alpha_deg: np.ndarray, threads: int) -> dict:

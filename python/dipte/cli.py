@@ -471,6 +471,15 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     print(f"wrote {report.html} ({len(report.figures)} figures, results.json, inputs.toml) in {report.seconds:.1f} s")
     print(f"design point: {f['hill_class']}, phi = {f['phi']['value']:.6f}, "
           f"max |lambda_D| = {f['damped_spectral_radius']['value']:.7f} per orbit")
+    g = report.results.get("geometry")
+    if g is not None:  # aero.model = "geometry": where the coefficients came from and how they vary
+        def pct(node):
+            return "none" if node["value"] is None else f"{100 * node['value']:.2f} %"
+        print(f"geometry: C_ma = {g['cma']['value']:.6g} /rad, C_mq = {g['cmq']['value']:.6g} at perigee "
+              f"(V = {g['perigee_speed']['value']:.1f} m/s, T = {g['temperature']['value']:.1f} K, "
+              f"M = {1e3 * g['molar_mass']['value']:.3f} g/mol, s = {g['speed_ratio']['value']:.4f}; "
+              f"T and M from {g['flow_origin']}); to apogee C_ma changes by {pct(g['cma_variation'])}, "
+              f"C_mq by {pct(g['cmq_variation'])}, C_D by {pct(g['cd_variation'])}")
     print(f"verdict: {report.results['sensitivity']['verdict']}")
     return 0
 

@@ -486,8 +486,9 @@ def _geometry_results(g) -> tuple:
         "vehicle_file": g.source, "triangles": q(int(g.triangles), "triangles"),
         "flow_point": "perigee",
         "perigee_speed": q(o.flow.speed, "m/s", "the orbit's speed at perigee (vis-viva)"),
-        "temperature": q(o.flow.temperature, "K", "the vehicle file's [flow]: the density profiles carry none"),
-        "molar_mass": q(o.flow.molar_mass, "kg/mol", "the vehicle file's [flow]"),
+        "flow_source": g.flow_source, "flow_origin": g.flow_origin,
+        "temperature": q(o.flow.temperature, "K", f"at perigee, from {g.flow_origin}"),
+        "molar_mass": q(o.flow.molar_mass, "kg/mol", f"at perigee, from {g.flow_origin}"),
         "speed_ratio": q(g.speed_ratio, "-", "s = V / sqrt(2 R T / M) at perigee"),
         "gas_surface_model": o.surface.model,
         "energy_accommodation": q(o.surface.energy_accommodation, "-"),
@@ -510,13 +511,16 @@ def _geometry_results(g) -> tuple:
         "products_of_inertia": [q(float(inertia[i, j]), "kg m^2", n) for i, j, n in
                                 ((0, 1, "I_xy"), (0, 2, "I_xz"), (1, 2, "I_yz"))],
         "along_orbit": [{"altitude": q(r["altitude_km"], "km"), "time": q(r["time_s"], "s", "from apogee"),
-                         "speed": q(r["speed_m_s"], "m/s"), "speed_ratio": q(r["speed_ratio"], "-"),
+                         "speed": q(r["speed_m_s"], "m/s"), "temperature": q(r["temperature_k"], "K"),
+                         "molar_mass": q(r["molar_mass_kg_mol"], "kg/mol"), "speed_ratio": q(r["speed_ratio"], "-"),
                          "trim_alpha": q(r["alpha_deg"], "deg"), "cma": q(r["cma"], "1/rad"),
-                         "cmq": q(r["cmq"], "-")} for r in samples],
+                         "cmq": q(r["cmq"], "-"), "cd": q(r["drag"], "-", "C_D at the trim")} for r in samples],
         "cma_variation": q(max(abs(r["cma"] / cma0 - 1) for r in samples) if cma0 else None, "-",
                            "largest relative change of C_ma from its perigee value along the orbit"),
         "cmq_variation": q(max(abs(r["cmq"] / cmq0 - 1) for r in samples) if cmq0 else None, "-",
                            "largest relative change of C_mq from its perigee value along the orbit"),
+        "cd_variation": q(max(abs(r["drag"] / samples[0]["drag"] - 1) for r in samples) if samples[0]["drag"] else None,
+                          "-", "largest relative change of C_D at the trim from its perigee value along the orbit"),
     }
     figure = _figure("plot_aero_curve", db,
                      title=f"{Path(g.source).name} at perigee: s = {g.speed_ratio:.3f}, {o.surface.model}; "
@@ -565,14 +569,18 @@ def _geometry_html(R: dict, figs: dict) -> str:
             ("products of inertia I_xy, I_xz, I_yz", ", ".join(_fmt(x) for x in g["products_of_inertia"])),
             ("S, l", f"{_fmt(g['reference_area'])}, {_fmt(g['reference_length'])}"),
             ("flow at perigee", f"V = {_fmt(g['perigee_speed'])}, T = {_fmt(g['temperature'])}, "
-                                f"M = {_fmt(g['molar_mass'])}, s = {_fmt(g['speed_ratio'])}"),
+                                f"M = {_fmt(g['molar_mass'])}, s = {_fmt(g['speed_ratio'])} "
+                                f"(V from the orbit, T and M from {e(g['flow_origin'])})"),
             ("surface", f"{e(g['gas_surface_model'])}, alpha_E = {_fmt(g['energy_accommodation'])}, "
                         f"T_w = {_fmt(g['wall_temperature'])}"),
             ("mesh", f"{_fmt(g['triangles'])}; shadows {'ray cast' if g['ray_cast_shadows'] else 'off'}")]
     trims = [(_fmt(t["alpha"]), _fmt(t["cma"]), _fmt(t["cmq"]), "stable" if t["stable"] else "unstable")
              for t in g["trims"]]
-    orbit = [(_fmt(r["altitude"]), _fmt(r["speed"]), _fmt(r["speed_ratio"]), _fmt(r["trim_alpha"]), _fmt(r["cma"]),
-              _fmt(r["cmq"])) for r in g["along_orbit"]]
+    orbit = [(_fmt(r["altitude"]), _fmt(r["speed"]), _fmt(r["temperature"]), _fmt(r["molar_mass"]),
+              _fmt(r["speed_ratio"]), _fmt(r["trim_alpha"]), _fmt(r["cma"]), _fmt(r["cmq"]), _fmt(r["cd"]))
+             for r in g["along_orbit"]]
+    varying = ("the speed V, and the temperature T and molar mass M of the density profile there"
+               if g["flow_source"] == "profile" else "only the speed V (the speed ratio): T and M are the vehicle file's")
     return f"""<section id="geometry"><h2>The vehicle from its geometry</h2>
 <p>aero.model = "geometry": C_ma, C_mq (C_madot = 0), S, l and the inertias come from the vehicle file
 {e(g['vehicle_file'])} (free-molecular panel method, docs/aero.md) at the perigee flow, and every result of
@@ -580,10 +588,11 @@ this report (Floquet, margins, charts, pitch histories) uses them.</p>
 {_table(rows, ['quantity', 'value'])}
 <h3>Trims at perigee</h3>{_table(trims, ['alpha', 'C_ma', 'C_mq', 'stability'])}
 <h3>Along the orbit</h3>
-<p>The coefficients at points from perigee to apogee: only the speed (the speed ratio) changes, T and M are the
-vehicle file's. Largest change from perigee: C_ma {_fmt(g['cma_variation'])}, C_mq {_fmt(g['cmq_variation'])}
-(relative); the model uses the perigee values, where the aerodynamic moments are largest.</p>
-{_table(orbit, ['altitude', 'V', 's', 'trim', 'C_ma', 'C_mq'])}
+<p>The coefficients at points from perigee to apogee, where the flow changes with {e(varying)} (T and M from
+{e(g['flow_origin'])}). Largest change from perigee: C_ma {_fmt(g['cma_variation'])}, C_mq
+{_fmt(g['cmq_variation'])}, C_D {_fmt(g['cd_variation'])} (relative); the model uses the perigee values, where the
+aerodynamic moments are largest.</p>
+{_table(orbit, ['altitude', 'V', 'T', 'M', 's', 'trim', 'C_ma', 'C_mq', 'C_D'])}
 <h3>Linear verdict</h3>
 <p>Hill class <b>{e(f['hill_class'])}</b>, phi = {_fmt(f['phi'])}, max |lambda_D| = {_fmt(f['damped_spectral_radius'])}
 ({'asymptotically stable' if f['asymptotically_stable'] else 'not asymptotically stable'}). Verdict:

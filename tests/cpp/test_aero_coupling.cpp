@@ -122,6 +122,67 @@ TEST(AeroCoupling, CoefficientsAlongTheOrbit) {
   EXPECT_LT(std::abs(change), 0.01);
 }
 
+// The flow from the atmosphere: V by vis-viva, T and M from the profile's columns, and the speed
+// ratio s = V / sqrt(2 R T / M) written out here; each sample's coefficients are the panel sums at
+// that flow. Perigee (200 km) is a table node, where the interpolant is the tabulated value; the
+// orbit's altitude there carries ~1e-9 m of rounding, so T and M agree to ~1e-12 relative (the
+// slope times 1e-9 m), and s, a square root of their ratio, to the same.
+TEST(AeroCoupling, FlowConditionsFromTheDensityProfile) {
+  const GeometryVehicle v = load_vehicle(kExample);
+  const DensityProfile profile = DensityProfile::embedded("mean");
+  CouplingOptions options;
+  options.orbit_samples = 4;
+  const GeometryCoupling g = couple_geometry(v, kOrbit, profile, options);
+  EXPECT_EQ(g.flow_source, FlowSource::profile);
+  EXPECT_EQ(g.flow_origin, "the density profile 'embedded:mean'");
+  const double rp = earth_radius + 200e3, ra = earth_radius + 700e3, a = (rp + ra) / 2;
+  const double vp = std::sqrt(earth_mu * (2 / rp - 1 / a));
+  std::size_t node = 0;
+  while (profile.altitudes()[node] != 200e3) ++node;
+  const double tp = profile.temperatures()[node], mp = profile.molar_masses()[node];
+  EXPECT_NEAR(g.options.flow.speed / vp, 1, 1e-14);
+  EXPECT_NEAR(g.options.flow.temperature / tp, 1, 1e-12);
+  EXPECT_NEAR(g.options.flow.molar_mass / mp, 1, 1e-12);
+  const double s_hand = vp / std::sqrt(2 * 8.31446261815324 * tp / mp);
+  EXPECT_NEAR(g.speed_ratio / s_hand, 1, 1e-12);
+  // The profile's 200 km gas (T = 976 K, M = 21.4 g/mol) is slower thermally than the vehicle
+  // file's 1000 K atomic oxygen: s rises from 7.8 to 9.1.
+  EXPECT_GT(g.speed_ratio, 8.5);
+  EXPECT_LT(g.speed_ratio, 10);
+  ASSERT_EQ(g.along_orbit.size(), 4u);
+  for (const OrbitAeroSample& sample : g.along_orbit) {
+    EXPECT_EQ(sample.flow.temperature, profile.temperature(sample.altitude));
+    EXPECT_EQ(sample.flow.molar_mass, profile.molar_mass(sample.altitude));
+    AeroOptions o = g.options;
+    o.flow = sample.flow;
+    const PanelAero direct(v.mesh, o);
+    EXPECT_EQ(sample.speed_ratio, direct.speed_ratio());
+    const AeroPoint p = direct.at(sample.trim.alpha);
+    EXPECT_EQ(sample.trim.moment_slope, p.moment_slope);
+    EXPECT_EQ(sample.trim.pitch_damping, p.pitch_damping);
+    EXPECT_EQ(sample.drag, direct.at(sample.trim.alpha, 0, false).drag);  // the sum without derivatives
+    EXPECT_NEAR(sample.drag, p.drag, 1e-13 * p.drag);                     // and with them, to rounding
+  }
+  EXPECT_EQ(g.along_orbit.front().trim.moment_slope, g.coefficients.cma);
+  // Hotter, lighter gas towards apogee (1120 K, 12 g/mol at 700 km): s falls, C_D rises (more
+  // thermal momentum per unit dynamic pressure).
+  EXPECT_LT(g.along_orbit.back().speed_ratio, g.speed_ratio);
+  EXPECT_GT(g.along_orbit.back().drag, g.along_orbit.front().drag);
+  // A two-column profile gives the vehicle file's T and M: the same bits as no profile at all.
+  const DensityProfile two(profile.altitudes(), profile.densities(), Interpolation::pchip, "two.txt");
+  const GeometryCoupling w = couple_geometry(v, kOrbit, two, options), none = couple_geometry(v, kOrbit, options);
+  EXPECT_EQ(w.flow_source, FlowSource::vehicle);
+  EXPECT_NE(w.flow_origin.find("'two.txt' has no temperature and molar mass columns"), std::string::npos);
+  EXPECT_EQ(w.options.flow.temperature, v.flow.temperature);
+  EXPECT_EQ(w.options.flow.molar_mass, v.flow.molar_mass);
+  EXPECT_EQ(w.coefficients.cma, none.coefficients.cma);
+  EXPECT_EQ(w.along_orbit.back().trim.moment_slope, none.along_orbit.back().trim.moment_slope);
+  // A profile that does not reach the apogee is refused before anything is computed.
+  const DensityProfile short_table({100e3, 500e3}, {1e-9, 1e-12}, {500, 900}, {0.02, 0.016});
+  EXPECT_NE(input_error([&] { couple_geometry(v, kOrbit, short_table, options); }).find("outside the density table"),
+            std::string::npos);
+}
+
 TEST(AeroCoupling, GivenInertiasOfTheVehicleFileAreUsed) {
   const std::string text =
       "[[box]]\nsize_m = [0.34, 0.1, 0.1]\ndivisions = 4\n"
@@ -160,7 +221,8 @@ TEST(AeroCouplingConfig, GeometryGoesThroughTheOneModelPath) {
   const Config c = geometry_config();
   const ModelSpec m = model_from_config(c);
   ASSERT_TRUE(m.geometry);
-  const GeometryCoupling g = couple_geometry(load_vehicle(kExample), spec_orbit(m));
+  const GeometryCoupling g = couple_geometry(load_vehicle(kExample), spec_orbit(m), m.profile);
+  EXPECT_EQ(m.geometry->flow_source, FlowSource::profile);  // the embedded profile has T and M
   EXPECT_EQ(m.coefficients.cma, g.coefficients.cma);
   EXPECT_EQ(m.coefficients.cmq, g.coefficients.cmq);
   EXPECT_EQ(m.coefficients.cmadot, 0.0);

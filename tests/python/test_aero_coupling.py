@@ -4,6 +4,8 @@ the same flow, the inertias against the mass model, the C++ and Python names, th
 motion on the command line, and bad input."""
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import math
 from pathlib import Path
@@ -35,12 +37,14 @@ def spec():
 def report(tmp_path_factory):
     """`dipte analyze --quick` with the geometry, through the command line (one run: ~10 s)."""
     out = tmp_path_factory.mktemp("geometry") / "report"
-    assert cli.main(["analyze", "--quick", "--quiet", "-o", str(out), *GEOMETRY]) == 0
-    return out, json.loads((out / "results.json").read_text())
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        assert cli.main(["analyze", "--quick", "--quiet", "-o", str(out), *GEOMETRY]) == 0
+    return out, json.loads((out / "results.json").read_text()), printed.getvalue()
 
 
 def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report, spec):
-    out, R = report
+    out, R, printed = report
     g = R["geometry"]
     # The report's design point is the geometry's, and so is every number built from it.
     assert R["design_point"]["aero_model"] == "geometry"
@@ -64,9 +68,23 @@ def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report
     assert samples[0]["altitude"]["value"] == pytest.approx(200, abs=1e-9)
     assert samples[-1]["altitude"]["value"] == pytest.approx(700, abs=1e-9)
     assert 0 < g["cma_variation"]["value"] < 0.01
+    # The flow along the orbit is the atmosphere's, and the report says so: T and M at each point are
+    # the profile's there, C_D at the trim is reported with its change.
+    assert g["flow_source"] == "profile" and g["flow_origin"] == "the density profile 'embedded:mean'"
+    profile = dipte.DensityProfile.embedded()
+    for row, sample in zip(samples, spec.geometry.along_orbit):
+        assert row["temperature"]["value"] == profile.temperature(sample.altitude) == sample.flow.temperature
+        assert row["molar_mass"]["value"] == profile.molar_mass(sample.altitude)
+        assert row["cd"]["value"] == sample.drag
+    assert samples[-1]["temperature"]["value"] > samples[0]["temperature"]["value"]  # hotter at apogee
+    assert 0 < g["cd_variation"]["value"] < 0.2
+    # The command's own summary says it too.
+    line = next(x for x in printed.splitlines() if x.startswith("geometry: "))
+    assert f"C_ma = {g['cma']['value']:.6g} /rad" in line and "T and M from the density profile 'embedded:mean'" in line
+    assert f"C_D by {100 * g['cd_variation']['value']:.2f} %" in line
     page = (out / "report.html").read_text()
     for part in ('id="geometry"', 'id="nonlinear"', "Trims at perigee", "Along the orbit", "Linear verdict",
-                 run.describe()):
+                 run.describe(), "T and M from the density profile &#x27;embedded:mean&#x27;", "<th>C_D</th>"):
         assert part in page, part
     assert (out / "aero_curve.png").stat().st_size > 0 and (out / "nonlinear_pitch.png").stat().st_size > 0
     # inputs.toml reproduces the model from a copy of the vehicle file.
@@ -76,25 +94,58 @@ def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report
     assert again.coefficients.cma == spec.coefficients.cma and again.vehicle.inertia == spec.vehicle.inertia
 
 
+def _profile_row(h_km: float) -> tuple:
+    """T [K] and M [kg/mol] of the embedded mean profile's data file at a node, read here."""
+    text = (ROOT / "data" / "density_nrlmsise00_f107_150.txt").read_text().splitlines()
+    row = next(line.split() for line in text if line[:1].isdigit() and float(line.split()[0]) == h_km)
+    return float(row[2]), float(row[3])
+
+
 def test_cma_and_cmq_equal_the_aero_api_at_the_same_flow(spec):
-    """The aero API's database (the `dipte aero` path) at the perigee speed from vis-viva,
-    written out here, gives the coefficients the model took."""
+    """The aero API's database (the `dipte aero` path) at the perigee flow written out here, V from
+    vis-viva and T, M from the profile's data file at 200 km, gives the coefficients the model
+    took; the speed ratio s = V / sqrt(2 R T / M) by hand."""
     mu, R = dipte.earth_mu, dipte.earth_radius
     rp, ra = R + 200e3, R + 700e3
     vp = math.sqrt(mu * (2 / rp - 1 / (0.5 * (ra + rp))))
-    db = aero.aero_database(aero.load_vehicle(EXAMPLE), flow=dict(speed=vp))
+    tp, mp = _profile_row(200.0)
+    g = spec.geometry
+    assert g.flow_source == "profile" and g.flow_origin == "the density profile 'embedded:mean'"
+    # 200 km is a node: the interpolant gives the tabulated value, up to the slope times the
+    # orbit altitude's ~1e-9 m of rounding (1e-13 relative at most).
+    assert g.options.flow.temperature == pytest.approx(tp, rel=1e-13)
+    assert g.options.flow.molar_mass == pytest.approx(mp, rel=1e-13)
+    assert g.speed_ratio == pytest.approx(vp / math.sqrt(2 * 8.31446261815324 * tp / mp), rel=1e-13)
+    db = aero.aero_database(aero.load_vehicle(EXAMPLE), flow=dict(speed=vp, temperature=tp, molar_mass=mp))
     # Kepler's state at perigee and vis-viva agree to rounding (1e-16 relative in V); C_ma moves
-    # with V by about 1e-3 per 1 %: 1e-12 relative leaves room for nothing else.
+    # with V, T and M by about 1e-3 per 1 %: 1e-12 relative leaves room for nothing else.
     assert spec.coefficients.cma == pytest.approx(db.cma, rel=1e-12)
     assert spec.coefficients.cmq == pytest.approx(db.cmq, rel=1e-12)
-    apogee = spec.geometry.along_orbit[-1]
+    apogee = g.along_orbit[-1]
     va = math.sqrt(mu * (2 / ra - 1 / (0.5 * (ra + rp))))
-    db_a = aero.aero_database(aero.load_vehicle(EXAMPLE), alpha_deg=[-1.0, 0.0, 1.0], flow=dict(speed=va))
+    ta, ma = _profile_row(700.0)
+    db_a = aero.aero_database(aero.load_vehicle(EXAMPLE), alpha_deg=[-1.0, 0.0, 1.0],
+                              flow=dict(speed=va, temperature=ta, molar_mass=ma))
     assert apogee.trim.moment_slope == pytest.approx(db_a.cma, rel=1e-12)
+    assert apogee.drag == pytest.approx(db_a.drag[1], rel=1e-12)
     # The Python layer's reading of the same curve: the same trims and the same C_ma.
     same = aero.coupling_database(spec.geometry)
     assert same.cma == spec.coefficients.cma and same.trims == db.trims
     np.testing.assert_allclose(same.moment, db.moment, rtol=0, atol=1e-12 * np.abs(db.moment).max())
+
+
+def test_a_two_column_profile_leaves_the_vehicle_files_flow(tmp_path):
+    """Without T and M columns the coupling takes the vehicle file's [flow] (1000 K, 0.016 kg/mol)
+    and says so; the coefficients are then the aero API's at the vehicle file's T and M."""
+    p = dipte.DensityProfile.embedded()
+    f = tmp_path / "two.txt"
+    f.write_text("".join(f"{h / 1e3:.1f} {r!r}\n" for h, r in zip(p.altitudes, p.densities)))
+    g = dipte.model_from_config(geometry_config(**{"atmosphere.profile": json.dumps(str(f))})).geometry
+    assert g.flow_source == "vehicle" and "has no temperature and molar mass columns" in g.flow_origin
+    assert (g.options.flow.temperature, g.options.flow.molar_mass) == (1000.0, 0.016)
+    db = aero.aero_database(aero.load_vehicle(EXAMPLE), flow=dict(speed=g.options.flow.speed))
+    assert g.coefficients.cma == pytest.approx(db.cma, rel=1e-12)
+    assert [s.flow.temperature for s in g.along_orbit] == [1000.0] * len(g.along_orbit)
 
 
 def test_inertias_equal_the_mass_model(spec):
@@ -119,7 +170,7 @@ def test_the_cpp_and_python_layers_use_the_same_names():
     assert isinstance(g, _core.aero.GeometryCoupling) and g.coupling.orbit_samples == config.aero_orbit_samples
     assert dipte.model_from_config(dipte.Config()).geometry is None
     assert f"coefficients and inertias from the geometry of {EXAMPLE}" in repr(config) and "C_ma=" not in repr(config)
-    assert "vehicle_3u_rear_panels.toml" in repr(g) and "C_ma=-25.48" in repr(g)
+    assert "vehicle_3u_rear_panels.toml" in repr(g) and "C_ma=-25.40" in repr(g)
 
 
 def test_nonlinear_run_is_the_engine_on_the_geometry_curve(spec):

@@ -17,13 +17,13 @@ Eigen::VectorXd full_circle() {
   return alpha;
 }
 
-AeroOptions options_for(const GeometryVehicle& vehicle, const CouplingOptions& coupling, double speed) {
+AeroOptions options_for(const GeometryVehicle& vehicle, const CouplingOptions& coupling, const FlowConditions& flow) {
   AeroOptions o;
   o.reference_area = vehicle.reference_area;
   o.reference_length = vehicle.reference_length;
   o.center_of_mass = vehicle.mass.center_of_mass;
   o.surface = vehicle.surface;
-  o.flow = FlowConditions{speed, vehicle.flow.temperature, vehicle.flow.molar_mass};
+  o.flow = flow;
   o.ray_cast_shadows = coupling.ray_cast_shadows;
   o.back_face_flux = coupling.back_face_flux;
   return o;
@@ -39,7 +39,37 @@ Trim follow_trim(const PanelAero& aero, double alpha, int threads) {
   return nearest_trim(found, alpha);
 }
 
+// The flow at an orbit state: its speed; T and M of `profile` at its altitude when it is given
+// (it has both columns), else the vehicle's.
+FlowConditions flow_at(const GeometryVehicle& vehicle, const DensityProfile* profile, const OrbitState& state) {
+  if (!profile) return FlowConditions{state.speed, vehicle.flow.temperature, vehicle.flow.molar_mass};
+  return FlowConditions{state.speed, profile->temperature(state.altitude), profile->molar_mass(state.altitude)};
+}
+
+GeometryCoupling couple(const GeometryVehicle& vehicle, const Orbit& orbit, const DensityProfile* profile,
+                        const CouplingOptions& options);
+
 }  // namespace
+
+std::string to_string(FlowSource source) { return source == FlowSource::profile ? "profile" : "vehicle"; }
+
+GeometryCoupling couple_geometry(const GeometryVehicle& vehicle, const Orbit& orbit, const DensityProfile& profile,
+                                 const CouplingOptions& options) {
+  const bool both = profile.has_temperature() && profile.has_molar_mass();
+  GeometryCoupling g = couple(vehicle, orbit, both ? &profile : nullptr, options);
+  g.flow_source = both ? FlowSource::profile : FlowSource::vehicle;
+  g.flow_origin = both ? "the density profile '" + profile.source() + "'"
+                       : "the vehicle file's [flow] (the density profile '" + profile.source() +
+                             "' has no temperature and molar mass columns)";
+  return g;
+}
+
+GeometryCoupling couple_geometry(const GeometryVehicle& vehicle, const Orbit& orbit, const CouplingOptions& options) {
+  GeometryCoupling g = couple(vehicle, orbit, nullptr, options);
+  g.flow_source = FlowSource::vehicle;
+  g.flow_origin = "the vehicle file's [flow] (no density profile given)";
+  return g;
+}
 
 void validate(const CouplingOptions& options) {
   if (options.orbit_samples < 2 || options.orbit_samples > 10000) {
@@ -59,8 +89,15 @@ Trim nearest_trim(const std::vector<Trim>& trims, double alpha) {
   return *best;
 }
 
-GeometryCoupling couple_geometry(const GeometryVehicle& vehicle, const Orbit& orbit, const CouplingOptions& options) {
+namespace {
+
+GeometryCoupling couple(const GeometryVehicle& vehicle, const Orbit& orbit, const DensityProfile* profile,
+                        const CouplingOptions& options) {
   validate(options);
+  if (profile) {
+    profile->require_covers(orbit.perigee_radius() - earth_radius, orbit.apogee_radius() - earth_radius,
+                            vehicle.source + ": the flow along the orbit");
+  }
   GeometryCoupling g;
   g.source = vehicle.source;
   g.triangles = vehicle.mesh.size();
@@ -68,7 +105,7 @@ GeometryCoupling couple_geometry(const GeometryVehicle& vehicle, const Orbit& or
   g.vehicle = vehicle_from(vehicle.mass, vehicle.reference_area, vehicle.reference_length);
   g.coupling = options;
   const double half = orbit.period() / 2;  // t = 0 at apogee: perigee at T / 2
-  g.options = options_for(vehicle, options, orbit.state(half).speed);
+  g.options = options_for(vehicle, options, flow_at(vehicle, profile, orbit.state(half)));
   const PanelAero perigee(vehicle.mesh, g.options);
   g.speed_ratio = perigee.speed_ratio();
   g.curve = perigee.curve(full_circle(), true, options.threads);
@@ -99,16 +136,20 @@ GeometryCoupling couple_geometry(const GeometryVehicle& vehicle, const Orbit& or
       sample.flow = g.options.flow;
       sample.speed_ratio = g.speed_ratio;
       sample.trim = g.trim;
+      sample.drag = perigee.at(g.trim.alpha, 0, false).drag;
     } else {
-      const PanelAero aero(vehicle.mesh, options_for(vehicle, options, s.speed));
+      const PanelAero aero(vehicle.mesh, options_for(vehicle, options, flow_at(vehicle, profile, s)));
       sample.flow = aero.options().flow;
       sample.speed_ratio = aero.speed_ratio();
       sample.trim = follow_trim(aero, alpha, options.threads);
+      sample.drag = aero.at(sample.trim.alpha, 0, false).drag;
     }
     alpha = sample.trim.alpha;
     g.along_orbit.push_back(sample);
   }
   return g;
 }
+
+}  // namespace
 
 }  // namespace dipte::aero

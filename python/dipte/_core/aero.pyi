@@ -493,9 +493,14 @@ class OrbitAeroSample:
         [m]
         """
     @property
+    def drag(self) -> float:
+        """
+        C_D [-] at that trim
+        """
+    @property
     def flow(self) -> FlowConditions:
         """
-        V of the orbit, T and M of the vehicle
+        V [m/s] of the orbit; T [K] and M [kg/mol] of the density profile there, or of the vehicle
         """
     @property
     def speed_ratio(self) -> float:
@@ -537,6 +542,16 @@ class GeometryCoupling:
     def curve(self) -> AeroCurve:
         """
         the perigee curve, -180..180 deg in 1 deg steps
+        """
+    @property
+    def flow_origin(self) -> str:
+        """
+        The same for people: which profile or file
+        """
+    @property
+    def flow_source(self) -> str:
+        """
+        Where T and M came from: 'profile' (its columns) or 'vehicle' (the vehicle file's [flow])
         """
     @property
     def mass(self) -> MassProperties:
@@ -586,9 +601,9 @@ def combine(parts: collections.abc.Sequence[MassPart]) -> MassProperties:
     """
     Mass properties of the parts together (parallel axes).
     """
-def couple_geometry(vehicle: GeometryVehicle, orbit: dipte._core.Orbit, options: CouplingOptions = ...) -> GeometryCoupling:
+def couple_geometry(vehicle: GeometryVehicle, orbit: dipte._core.Orbit, options: CouplingOptions = ..., profile: dipte._core.DensityProfile | None = None) -> GeometryCoupling:
     """
-    The pitch model's vehicle and coefficients from `vehicle` on `orbit` (what aero.model = 'geometry' does at perigee).
+    The pitch model's vehicle and coefficients from `vehicle` on `orbit` (what aero.model = 'geometry' does at perigee); T [K] and M [kg/mol] from `profile` (a DensityProfile) when it has both columns, else from the vehicle's [flow].
     """
 def load_vehicle(path: str) -> GeometryVehicle:
     """

@@ -2,8 +2,9 @@
 /// The pitch model's coefficients and inertias from a geometry vehicle on an orbit
 /// (docs/aero.md, "Coupling into the pitch model"): the configuration's aero.model = "geometry".
 /// The flow at a point of the orbit has the orbit's speed V there (vis-viva, the speed the pitch
-/// model's rho v^2 uses) and the vehicle's temperature T and molar mass M (its [flow]; the
-/// density profiles carry neither). The linear model is taken about the trim nearest alpha = 0
+/// model's rho v^2 uses) and the atmosphere's temperature T and mean molar mass M at its altitude
+/// when the density profile tabulates both (the embedded NRLMSISE-00 profiles do), else the
+/// vehicle file's [flow] T and M. The linear model is taken about the trim nearest alpha = 0
 /// at perigee: C_ma = dC_m/dalpha [1/rad] and C_mq there, C_madot = 0 (free-molecular flow
 /// keeps no memory); J = I_yy, I_xx and I_zz from the vehicle's mass model (parts or its given
 /// [mass]). SI units; angles in rad.
@@ -14,6 +15,7 @@
 #include "dipte/aero/mass.hpp"
 #include "dipte/aero/panel_aero.hpp"
 #include "dipte/aero/vehicle_file.hpp"
+#include "dipte/atmosphere.hpp"
 #include "dipte/model.hpp"
 #include "dipte/orbit.hpp"
 
@@ -38,10 +40,18 @@ void validate(const CouplingOptions& options);
 struct OrbitAeroSample {
   double time = 0;         ///< t [s] from apogee
   double altitude = 0;     ///< [m]
-  FlowConditions flow;     ///< V of the orbit there; T and M of the vehicle
+  FlowConditions flow;     ///< V of the orbit there; T and M of the profile there, or of the vehicle
   double speed_ratio = 0;  ///< s = V / sqrt(2 R T / M) [-]
   Trim trim;               ///< the trim followed from perigee: alpha [rad], C_ma [1/rad], C_mq [-], stable
+  double drag = 0;         ///< C_D [-] at that trim
 };
+
+/// Where the coupling's T and M came from.
+enum class FlowSource {
+  profile,  ///< the density profile's temperature and molar mass columns at each altitude
+  vehicle,  ///< the vehicle file's [flow] (the profile has no such columns, or none was given)
+};
+std::string to_string(FlowSource source);
 
 /// What the geometry gives the pitch model, and how it was found.
 struct GeometryCoupling {
@@ -57,13 +67,22 @@ struct GeometryCoupling {
   AeroCurve curve;
   AeroOptions options;          ///< the perigee evaluation: S, l, centre of mass, flow, surface, shadowing
   double speed_ratio = 0;       ///< s at perigee [-]
+  FlowSource flow_source = FlowSource::vehicle;  ///< where T and M came from
+  /// Says where T and M came from, for people: "the density profile 'embedded:mean'" or
+  /// "the vehicle file's [flow] (the density profile '...' has no temperature and molar mass columns)".
+  std::string flow_origin;
   std::vector<OrbitAeroSample> along_orbit;  ///< perigee first, apogee last
   CouplingOptions coupling;
 };
 
-/// The coupling of `vehicle` on `orbit`. Throws InputError (naming the vehicle's source) for
-/// invalid options or when no trim lies within max_trim_angle of alpha = 0 at perigee (the
-/// linear model has no equilibrium to be taken about; the nonlinear equation still applies).
+/// The coupling of `vehicle` on `orbit` in the atmosphere `profile`: T and M at each point from
+/// the profile when it has both columns, else from the vehicle's [flow]. Throws InputError (naming
+/// the vehicle's source) for invalid options, an orbit the profile does not cover, or when no trim
+/// lies within max_trim_angle of alpha = 0 at perigee (the linear model has no equilibrium to be
+/// taken about; the nonlinear equation still applies).
+GeometryCoupling couple_geometry(const GeometryVehicle& vehicle, const Orbit& orbit, const DensityProfile& profile,
+                                 const CouplingOptions& options = {});
+/// The same with the vehicle's [flow] T and M everywhere (no atmosphere given).
 GeometryCoupling couple_geometry(const GeometryVehicle& vehicle, const Orbit& orbit,
                                  const CouplingOptions& options = {});
 
