@@ -780,8 +780,14 @@ DipteChartSpec chart_spec(const Config& c, const ModelSpec& model) {
   s.axes.clear();
   for (std::size_t i = 0; i < c.axes.size(); ++i) {
     const auto& a = c.axes[i];
+    const auto& geometric = geometry_parameter_names();
+    const bool is_geometric = std::find(geometric.begin(), geometric.end(), a.name) != geometric.end();
+    if (is_geometric && !model.geometry) {
+      throw InputError("sweep.axes[" + std::to_string(i) + "]: '" + a.name +
+                       "' is a geometric parameter, which needs aero.model = 'geometry' (a vehicle file)");
+    }
     try {
-      model_parameter(a.name);  // a name the chart knows, before any cell (as dipte config --check says)
+      if (!is_geometric) model_parameter(a.name);  // a name the chart knows, before any cell (as dipte config --check says)
     } catch (const InputError& e) {
       throw InputError("sweep.axes[" + std::to_string(i) + "]: " + e.what());
     }

@@ -1,8 +1,11 @@
 #include "dipte/family.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 
 #include "dipte/aero/coupling.hpp"
 #include "dipte/errors.hpp"
@@ -121,6 +124,104 @@ std::vector<ChartInput> DipteFamily::inputs() const {
     in.push_back(ChartInput::number("aero_perigee_speed_ratio", spec_.geometry->speed_ratio));
   }
   return in;
+}
+
+// --- DiPTE with geometric parameters -----------------------------------------------------
+
+const std::vector<std::string>& geometry_parameter_names() {
+  static const std::vector<std::string> names = {"com_offset_x_m", "hinge_angle_deg", "energy_accommodation"};
+  return names;
+}
+
+// The geometry's values per distinct geometric triple (a chart repeats each along its other axes).
+struct GeometryFamily::Cache {
+  std::mutex mutex;
+  std::map<std::array<double, 3>, aero::GeometryPoint> points;
+};
+
+GeometryFamily::GeometryFamily(ModelSpec spec)
+    : dipte_(std::move(spec)), first_(static_cast<int>(model_parameters().size())), cache_(std::make_unique<Cache>()) {
+  if (!dipte_.spec().geometry) {
+    throw InputError("geometric parameters (" + geometry_parameter_names()[0] + ", " + geometry_parameter_names()[1] +
+                     ", " + geometry_parameter_names()[2] + ") need aero.model = 'geometry'");
+  }
+}
+
+GeometryFamily::~GeometryFamily() = default;
+
+std::vector<std::string> GeometryFamily::parameter_names() const {
+  std::vector<std::string> names = dipte_.parameter_names();
+  names.insert(names.end(), geometry_parameter_names().begin(), geometry_parameter_names().end());
+  return names;
+}
+
+std::vector<double> GeometryFamily::base_values() const {
+  const aero::GeometryCoupling& g = *dipte_.spec().geometry;
+  std::vector<double> v = dipte_.base_values();
+  v.push_back(0);
+  v.push_back(g.input.has_rear_panels ? g.input.hinge_angle_deg : std::nan(""));
+  v.push_back(g.options.surface.energy_accommodation);
+  return v;
+}
+
+void GeometryFamily::check(int i, double value, const std::string& where) const {
+  if (i < first_) return dipte_.check(i, value, where);
+  const std::string& name = geometry_parameter_names().at(static_cast<std::size_t>(i - first_));
+  const aero::GeometryCoupling& g = *dipte_.spec().geometry;
+  require_finite(value, where + ": " + name);
+  if (i == first_ + 1) {
+    if (!g.input.has_rear_panels) {
+      throw InputError(where + ": " + name + " needs a vehicle with [rear_panels], and " + g.source + " has none");
+    }
+    if (value < 0 || value > 180) {
+      throw InputError(where + ": " + name + " = " + format_value(value) + " is out of range (in [0, 180] deg)");
+    }
+  }
+  if (i == first_ + 2 && (value < 0 || value > 1)) {
+    throw InputError(where + ": " + name + " = " + format_value(value) + " is out of range (in [0, 1])");
+  }
+}
+
+bool GeometryFamily::retabulates(int i) const { return i < first_ && dipte_.retabulates(i); }
+
+std::shared_ptr<const BasisFunctions> GeometryFamily::basis(const std::vector<double>& values) const {
+  return dipte_.basis(std::vector<double>(values.begin(), values.begin() + first_));
+}
+
+ModelParameters GeometryFamily::parameters_at(const std::vector<double>& values) const {
+  const std::vector<double> registry(values.begin(), values.begin() + first_);
+  const std::array<double, 3> key = {values[first_], values[first_ + 1], values[first_ + 2]};
+  if (std::isnan(key[0]) && std::isnan(key[1]) && std::isnan(key[2])) return dipte_.parameters_at(registry);
+  aero::GeometryPoint point;
+  {
+    // One evaluation per distinct triple; NaN keys compare unequal, so they are stored as given
+    // after mapping NaN to the design's own values.
+    aero::GeometryChange change;
+    change.com_offset_x = std::isnan(key[0]) ? 0.0 : key[0];
+    change.hinge_angle_deg = key[1];
+    change.energy_accommodation = key[2];
+    const std::array<double, 3> stored = {change.com_offset_x, std::isnan(key[1]) ? -1.0 : key[1],
+                                          std::isnan(key[2]) ? -1.0 : key[2]};
+    std::lock_guard<std::mutex> lock(cache_->mutex);
+    const auto it = cache_->points.find(stored);
+    if (it != cache_->points.end()) {
+      point = it->second;
+    } else {
+      point = aero::geometry_point(*dipte_.spec().geometry, change);
+      cache_->points.emplace(stored, point);
+    }
+  }
+  ModelSpec s = dipte_.spec();
+  s.vehicle = point.vehicle;
+  s.coefficients = point.coefficients;
+  return DipteFamily(std::move(s)).parameters_at(registry);
+}
+
+Weights GeometryFamily::weights(const std::vector<double>& values) const {
+  const ModelParameters s = parameters_at(values);
+  ModelOptions homogeneous = s.options;
+  homogeneous.forcing = Forcing::none;
+  return model_weights(s.vehicle, s.coefficients, homogeneous).system;
 }
 
 // --- Mathieu ------------------------------------------------------------------------------

@@ -531,6 +531,8 @@ PointsResult evaluate_points(const SystemFamily& family, const std::vector<std::
 }
 
 ChartResult sweep_dipte(const DipteChartSpec& spec, const SweepProgress& progress) {
+  // With a geometry the geometric parameters are axes too (the registry's give the same cells).
+  if (spec.model.geometry) return sweep(GeometryFamily(spec.model), spec.axes, spec.options, progress);
   return sweep(DipteFamily(spec.model), spec.axes, spec.options, progress);
 }
 

@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "dipte/aero/coupling.hpp"
 #include "dipte/config.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/family.hpp"
+#include "dipte/sweep.hpp"
 
 using namespace dipte;
 using namespace dipte::aero;
@@ -271,4 +274,136 @@ TEST(AeroCouplingConfig, BadInputNamesTheKeyAndValue) {
   EXPECT_NE(e.find("aero.model = 'coefficients' does not use it"), std::string::npos) << e;
   e = input_error([] { parse_config("[aero]\norbit_samples = 1\n", "t.toml"); });
   EXPECT_NE(e.find("aero.orbit_samples = 1 is out of range"), std::string::npos) << e;
+}
+
+namespace {
+
+// The example vehicle file with `from` replaced by `to` (once; the fragment must be there).
+std::string example_with(const std::string& from, const std::string& to) {
+  std::string text = load_vehicle(kExample).text;
+  const auto at = text.find(from);
+  if (at == std::string::npos) ADD_FAILURE() << "no '" << from << "' in the example";
+  return text.replace(at, from.size(), to);
+}
+
+// The spec model_from_config makes of a vehicle file with this text (a single-point run).
+ModelSpec spec_of_vehicle(const std::string& text, const std::string& name) {
+  const std::string path = testing::TempDir() + name;
+  FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return model_from_config(parse_config("[aero]\nmodel = \"geometry\"\nvehicle = \"" + path + "\"\n", "t.toml"));
+}
+
+// The chart's Floquet phi over one axis, at each of its values.
+std::vector<double> chart_phi(const ModelSpec& model, const SweepAxis& axis) {
+  DipteChartSpec s;
+  s.model = model;
+  s.axes = {axis};
+  return sweep_dipte(s).phi;
+}
+
+}  // namespace
+
+// A geometric chart axis gives, at each of its values, the model a single run with that value in
+// the vehicle file gives: the same C_ma, C_mq and inertias (the same bits: the trim at alpha = 0
+// is found at the same node and evaluated by the same panel sum) and so the same Floquet phi.
+TEST(AeroCouplingChart, GeometricAxesReproduceTheSinglePointModel) {
+  const ModelSpec m = model_from_config(geometry_config());
+  const GeometryFamily family(m);
+  const int hinge = family.index("hinge_angle_deg"), alpha_e = family.index("energy_accommodation"),
+            offset = family.index("com_offset_x_m");
+  EXPECT_EQ(family.base_values()[static_cast<std::size_t>(hinge)], 30.0);
+  EXPECT_EQ(family.base_values()[static_cast<std::size_t>(alpha_e)], 1.0);
+  struct Case {
+    int index;
+    double value;
+    std::string from, to;
+  };
+  const Case cases[] = {
+      {hinge, 45, "hinge_angle_deg = 30", "hinge_angle_deg = 45"},
+      {alpha_e, 0.9, "energy_accommodation = 1.0", "energy_accommodation = 0.9"},
+  };
+  for (const Case& c : cases) {
+    std::vector<double> v = family.unset();
+    v[static_cast<std::size_t>(c.index)] = c.value;
+    const ModelParameters chart = family.parameters_at(v);
+    const ModelSpec single = spec_of_vehicle(example_with(c.from, c.to), "changed.toml");
+    EXPECT_EQ(chart.coefficients.cma, single.coefficients.cma) << c.to;
+    EXPECT_EQ(chart.coefficients.cmq, single.coefficients.cmq) << c.to;
+    EXPECT_EQ(chart.vehicle.inertia, single.vehicle.inertia) << c.to;
+    EXPECT_EQ(chart.vehicle.inertia_xx, single.vehicle.inertia_xx) << c.to;
+    EXPECT_EQ(chart.vehicle.inertia_zz, single.vehicle.inertia_zz) << c.to;
+    const std::string name = family.parameter_names()[static_cast<std::size_t>(c.index)];
+    const std::vector<double> phi = chart_phi(m, linear_axis(name, c.value, c.value, 1));
+    const std::vector<double> at = chart_phi(single, linear_axis("cma", single.coefficients.cma, single.coefficients.cma, 1));
+    ASSERT_EQ(phi.size(), 1u);
+    EXPECT_EQ(phi[0], at[0]) << c.to;
+  }
+  // The hinge changes the mass model (the panels move), alpha_E does not.
+  std::vector<double> v = family.unset();
+  v[static_cast<std::size_t>(hinge)] = 60;
+  EXPECT_NE(family.parameters_at(v).vehicle.inertia, m.vehicle.inertia);
+  // The centre of mass moved along x with the inertias kept: a vehicle file giving [mass] with that
+  // centre and the parts' inertias (diagonal: the vehicle is symmetric) is the single point.
+  const aero::MassProperties& mass = m.geometry->mass;
+  char given[400];
+  std::snprintf(given, sizeof given, "\n[mass]\nmass_kg = %.17g\ncenter_of_mass_m = [%.17g, %.17g, %.17g]\n"
+                "inertia_kg_m2 = [%.17g, %.17g, %.17g]\n", mass.mass, mass.center_of_mass.x() + 0.02,
+                mass.center_of_mass.y(), mass.center_of_mass.z(), mass.inertia(0, 0), mass.inertia(1, 1),
+                mass.inertia(2, 2));
+  const ModelSpec forward = spec_of_vehicle(example_with("[flow]", std::string(given) + "\n[flow]"), "forward.toml");
+  v = family.unset();
+  v[static_cast<std::size_t>(offset)] = 0.02;
+  const ModelParameters chart = family.parameters_at(v);
+  EXPECT_EQ(chart.coefficients.cma, forward.coefficients.cma);
+  EXPECT_EQ(chart.vehicle.inertia, forward.vehicle.inertia);
+  // Registry values set in the same cell apply on top of the geometry's.
+  const int cma = family.index("cma");
+  v[static_cast<std::size_t>(cma)] = -3;
+  EXPECT_EQ(family.parameters_at(v).coefficients.cma, -3);
+  EXPECT_EQ(family.parameters_at(v).coefficients.cmq, forward.coefficients.cmq);
+}
+
+// The 3U's trend (as in AeroPanels.CubesatStabilityTrend): moving the centre of mass forward (+x)
+// makes C_ma more negative, aft less; a chart over the offset shows it cell by cell.
+TEST(AeroCouplingChart, CentreOfMassOffsetTrend) {
+  const ModelSpec m = model_from_config(geometry_config());
+  const GeometryFamily family(m);
+  const int offset = family.index("com_offset_x_m");
+  double previous = 0;
+  for (double dx : {-0.04, -0.02, 0.0, 0.02, 0.04}) {
+    std::vector<double> v = family.unset();
+    v[static_cast<std::size_t>(offset)] = dx;
+    const double cma = family.parameters_at(v).coefficients.cma;
+    if (dx == 0.0) EXPECT_EQ(cma, m.coefficients.cma);  // no offset: the design point
+    if (dx > -0.04) EXPECT_LT(cma, previous) << dx;
+    previous = cma;
+  }
+  DipteChartSpec s;
+  s.model = m;
+  s.axes = {linear_axis("com_offset_x_m", -0.02, 0.02, 3)};
+  EXPECT_EQ(sweep_dipte(s).phi.size(), 3u);
+}
+
+TEST(AeroCouplingChart, GeometricAxesAreChecked) {
+  const ModelSpec m = model_from_config(geometry_config());
+  const GeometryFamily family(m);
+  std::string e = input_error([&] { family.check(family.index("hinge_angle_deg"), 200, "axis"); });
+  EXPECT_NE(e.find("hinge_angle_deg = 200 is out of range (in [0, 180] deg)"), std::string::npos) << e;
+  e = input_error([&] { family.check(family.index("energy_accommodation"), 1.5, "axis"); });
+  EXPECT_NE(e.find("energy_accommodation = 1.5 is out of range (in [0, 1])"), std::string::npos) << e;
+  e = input_error([] { GeometryFamily{ModelSpec{}}; });
+  EXPECT_NE(e.find("need aero.model = 'geometry'"), std::string::npos) << e;
+  Config c = Config{};
+  c.axes = {{"hinge_angle_deg", 0, 60, 3, "linear"}};
+  e = input_error([&] { chart_spec(c); });
+  EXPECT_NE(e.find("'hinge_angle_deg' is a geometric parameter, which needs aero.model = 'geometry'"),
+            std::string::npos) << e;
+  // A trim pushed beyond 10 deg is refused naming the change: none here for the symmetric 3U, so
+  // check the message path with an offset the trim survives and a hinge the parser refuses.
+  std::vector<double> v = family.unset();
+  v[static_cast<std::size_t>(family.index("hinge_angle_deg"))] = -5;
+  e = input_error([&] { family.parameters_at(v); });
+  EXPECT_NE(e.find("hinge angle"), std::string::npos) << e;
 }

@@ -216,3 +216,18 @@ def test_a_vehicle_file_error_names_the_key_and_the_line(tmp_path):
     with pytest.raises(dipte.InputError, match=r"aero.vehicle = '.*bad.toml': .*bad.toml, line 2: \[\[box\]\].size_m "
                                                r"must be an array of 3 finite numbers"):
         dipte.check_config(dipte.Config().override("aero.model=geometry").override(f"aero.vehicle={json.dumps(str(bad))}"))
+
+
+def test_a_chart_over_geometric_axes_is_the_engines(spec):
+    """Chart axes in geometric quantities (docs/aero.md), through the Python API to the engine's
+    GeometryFamily: the cell at the vehicle file's own hinge angle (30 deg), alpha_E (1) and no
+    offset is the design point, bit for bit (the C++ tests compare other values with single runs)."""
+    design = _core.sweep_dipte(_core.DipteChartSpec(axes=[dipte.SweepAxis("cma", [spec.coefficients.cma])], model=spec))
+    for name, value in (("hinge_angle_deg", 30.0), ("energy_accommodation", 1.0), ("com_offset_x_m", 0.0)):
+        chart = _core.sweep_dipte(_core.DipteChartSpec(axes=[dipte.SweepAxis(name, [value])], model=spec))
+        assert chart["phi"][0] == design["phi"][0], name
+    with pytest.raises(dipte.InputError, match="needs aero.model = 'geometry'"):
+        _core.chart_spec(dipte.Config().override("sweep.axes=[{name='hinge_angle_deg', start=0, stop=60, num=3}]"))
+    config = geometry_config(**{"sweep.axes": "[{name='com_offset_x_m', start=-0.02, stop=0.02, num=3}]"})
+    chart = _core.sweep_dipte(_core.chart_spec(config, spec))
+    assert len(chart["phi"]) == 3 and np.all(np.isfinite(chart["phi"]))

@@ -66,6 +66,37 @@ class DipteFamily final : public SystemFamily {
   std::shared_ptr<const BasisFunctions> fixed_;  // set when built from a model
 };
 
+/// The geometric parameters a chart may sweep with aero.model = "geometry" (docs/aero.md):
+/// "com_offset_x_m" [m], "hinge_angle_deg" [deg], "energy_accommodation" [-].
+const std::vector<std::string>& geometry_parameter_names();
+
+/// The DiPTE family of a spec with a geometry (spec.geometry set): every registry parameter, then
+/// the geometric ones. A cell that sets a geometric value recomputes C_ma, C_mq and the inertias
+/// from the geometry at the perigee flow (aero::geometry_point, once per distinct geometric
+/// values), then applies the registry values it sets on top, as DipteFamily does.
+class GeometryFamily final : public SystemFamily {
+ public:
+  /// InputError unless spec.geometry is set.
+  explicit GeometryFamily(ModelSpec spec);
+  ~GeometryFamily() override;
+  std::vector<std::string> parameter_names() const override;
+  std::vector<double> base_values() const override;
+  void check(int i, double value, const std::string& where) const override;
+  bool retabulates(int i) const override;
+  std::shared_ptr<const BasisFunctions> basis(const std::vector<double>& values) const override;
+  Weights weights(const std::vector<double>& values) const override;
+  std::vector<ChartInput> inputs() const override { return dipte_.inputs(); }
+  std::string kind() const override { return "dipte"; }
+  /// The registry's parameters at these values (the geometric ones applied first).
+  ModelParameters parameters_at(const std::vector<double>& values) const;
+
+ private:
+  struct Cache;
+  DipteFamily dipte_;
+  int first_;  // index of the first geometric parameter
+  std::unique_ptr<Cache> cache_;
+};
+
 /// x'' + (a - 2 q cos 2t) x = 0: b = a f_0 + q f_1 with f_0 = 1, f_1 = -2 cos 2t; T = pi.
 class MathieuFamily final : public SystemFamily {
  public:

@@ -104,6 +104,7 @@ GeometryCoupling couple(const GeometryVehicle& vehicle, const Orbit& orbit, cons
   g.mass = vehicle.mass;
   g.vehicle = vehicle_from(vehicle.mass, vehicle.reference_area, vehicle.reference_length);
   g.coupling = options;
+  g.input = vehicle;
   const double half = orbit.period() / 2;  // t = 0 at apogee: perigee at T / 2
   g.options = options_for(vehicle, options, flow_at(vehicle, profile, orbit.state(half)));
   const PanelAero perigee(vehicle.mesh, g.options);
@@ -151,5 +152,42 @@ GeometryCoupling couple(const GeometryVehicle& vehicle, const Orbit& orbit, cons
 }
 
 }  // namespace
+
+GeometryPoint geometry_point(const GeometryCoupling& g, const GeometryChange& change) {
+  const std::string what = g.source + " with the centre of mass moved " + format_value(change.com_offset_x) +
+                           " m along x" +
+                           (std::isnan(change.hinge_angle_deg) ? std::string()
+                                                               : ", hinge angle " + format_value(change.hinge_angle_deg) + " deg") +
+                           (std::isnan(change.energy_accommodation)
+                                ? std::string()
+                                : ", alpha_E = " + format_value(change.energy_accommodation));
+  if (!std::isfinite(change.com_offset_x)) {
+    throw InputError(what + ": the centre-of-mass offset must be finite");
+  }
+  const GeometryVehicle vehicle =
+      std::isnan(change.hinge_angle_deg) ? g.input : with_hinge_angle(g.input, change.hinge_angle_deg);
+  AeroOptions o = options_for(vehicle, g.coupling, g.options.flow);
+  o.center_of_mass.x() += change.com_offset_x;
+  if (!std::isnan(change.energy_accommodation)) o.surface.energy_accommodation = change.energy_accommodation;
+  GeometryPoint p;
+  try {
+    const PanelAero aero(vehicle.mesh, o);
+    p.trim = follow_trim(aero, g.trim.alpha, g.coupling.threads);
+  } catch (const InputError& e) {
+    throw InputError(what + ": " + e.what());
+  }
+  if (std::abs(p.trim.alpha) > max_trim_angle) {
+    throw InputError(what + ": the trim nearest alpha = 0 at perigee is at " + format_value(p.trim.alpha / kDegree) +
+                     " deg; the linear pitch model needs one within " + format_value(max_trim_angle / kDegree) +
+                     " deg of the flow");
+  }
+  MassProperties mass = vehicle.mass;
+  mass.center_of_mass.x() += change.com_offset_x;
+  p.vehicle = vehicle_from(mass, vehicle.reference_area, vehicle.reference_length);
+  p.coefficients.cma = p.trim.moment_slope;
+  p.coefficients.cmq = p.trim.pitch_damping;
+  p.coefficients.cmadot = 0;
+  return p;
+}
 
 }  // namespace dipte::aero

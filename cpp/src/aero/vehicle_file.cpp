@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -127,6 +128,7 @@ GeometryVehicle parse_vehicle(const std::string& text, const std::string& source
               {"reference", "box", "plate", "rear_panels", "point_mass", "mass", "flow", "surface", "name"});
   GeometryVehicle v;
   v.source = source;
+  v.text = text;
   std::vector<TriangleMesh> parts;
   std::vector<MassPart> masses;
   std::vector<Box> boxes;
@@ -172,7 +174,9 @@ GeometryVehicle parse_vehicle(const std::string& text, const std::string& source
     rp.count = s.integer("count", rp.count);
     rp.panel_length = s.number("length_m", rp.panel_length);
     rp.panel_width = s.number("width_m", rp.panel_width);
-    rp.hinge_angle = s.number("hinge_angle_deg", rp.hinge_angle * 180 / pi) * pi / 180;
+    v.hinge_angle_deg = s.number("hinge_angle_deg", rp.hinge_angle * 180 / pi);
+    v.has_rear_panels = true;
+    rp.hinge_angle = v.hinge_angle_deg * pi / 180;
     rp.divisions = s.integer("divisions", rp.divisions);
     const double each = mass_of(s);
     for (const Plate& p : rear_panel_plates(boxes[static_cast<std::size_t>(body - 1)], rp)) add_plate(p, each);
@@ -225,6 +229,23 @@ GeometryVehicle parse_vehicle(const std::string& text, const std::string& source
     v.surface.wall_temperature = s.number("wall_temperature_k", v.surface.wall_temperature);
   }
   validate(v.surface);
+  return v;
+}
+
+GeometryVehicle with_hinge_angle(const GeometryVehicle& vehicle, double degrees) {
+  if (!vehicle.has_rear_panels || vehicle.text.empty()) {
+    throw InputError(vehicle.source + ": a hinge angle needs a vehicle file with [rear_panels], and this vehicle "
+                     "has none");
+  }
+  if (!std::isfinite(degrees)) {
+    throw InputError(vehicle.source + ": hinge angle must be finite, got " + format_value(degrees) + " deg");
+  }
+  toml::table root = toml::parse(vehicle.text, vehicle.source);  // parsed once already: no error here
+  root["rear_panels"].as_table()->insert_or_assign("hinge_angle_deg", degrees);
+  std::ostringstream text;
+  text << root;
+  GeometryVehicle v = parse_vehicle(text.str(), vehicle.source);
+  v.text = vehicle.text;  // the file's own text: the angle is the one change, recorded in hinge_angle_deg
   return v;
 }
 

@@ -8,6 +8,7 @@
 /// at perigee: C_ma = dC_m/dalpha [1/rad] and C_mq there, C_madot = 0 (free-molecular flow
 /// keeps no memory); J = I_yy, I_xx and I_zz from the vehicle's mass model (parts or its given
 /// [mass]). SI units; angles in rad.
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -73,7 +74,31 @@ struct GeometryCoupling {
   std::string flow_origin;
   std::vector<OrbitAeroSample> along_orbit;  ///< perigee first, apogee last
   CouplingOptions coupling;
+  GeometryVehicle input;        ///< the vehicle it was computed from (geometric chart axes rebuild it)
 };
+
+/// The geometric quantities a chart may vary (NaN keeps the vehicle's own): the centre of mass
+/// moved along x [m] (the moment reference; the inertias about it are kept, as for a ballast
+/// shift whose own inertia is negligible), the rear panels' hinge angle [deg] (mesh, centre of
+/// mass and inertias rebuilt from the vehicle file) and the Sentman energy accommodation [-].
+struct GeometryChange {
+  double com_offset_x = 0;            ///< [m], added to the centre of mass's x
+  double hinge_angle_deg = std::nan("");  ///< [deg]
+  double energy_accommodation = std::nan("");  ///< alpha_E [-]
+};
+
+/// What the pitch model takes from the geometry at one GeometryChange.
+struct GeometryPoint {
+  Vehicle vehicle;                ///< S, l, J = I_yy, I_xx, I_zz
+  AeroCoefficients coefficients;  ///< C_ma [1/rad], C_mq [-] at the perigee trim, C_madot = 0
+  Trim trim;                      ///< the perigee trim followed from the coupling's
+};
+
+/// The coupling's perigee coefficients and pitch vehicle with `change` applied, at the coupling's
+/// perigee flow (the same V, T and M). The trim is followed from the coupling's (five angles
+/// 0.5 deg apart, else the full circle); InputError (naming the change) when it lies beyond
+/// max_trim_angle, for a hinge angle without rear panels, or alpha_E outside [0, 1].
+GeometryPoint geometry_point(const GeometryCoupling& coupling, const GeometryChange& change);
 
 /// The coupling of `vehicle` on `orbit` in the atmosphere `profile`: T and M at each point from
 /// the profile when it has both columns, else from the vehicle's [flow]. Throws InputError (naming

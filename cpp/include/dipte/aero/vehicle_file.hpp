@@ -19,6 +19,9 @@ struct GeometryVehicle {
   FlowConditions flow;
   GasSurface surface;
   std::string source;             ///< where it came from, for messages and records
+  std::string text;               ///< the TOML text it was parsed from ("" when built otherwise)
+  double hinge_angle_deg = 0;     ///< of its [rear_panels] [deg] (0 without them)
+  bool has_rear_panels = false;   ///< whether it has [rear_panels]
 };
 
 /// Throws InputError naming the line for malformed TOML, an unknown key, a value of the wrong
@@ -26,5 +29,8 @@ struct GeometryVehicle {
 GeometryVehicle parse_vehicle(const std::string& text, const std::string& source = "vehicle");
 /// The same from a file of at most 1 MiB.
 GeometryVehicle load_vehicle(const std::string& path);
+/// The vehicle parsed again with its [rear_panels] hinge_angle_deg set to `degrees` (mesh and
+/// mass model follow); InputError when it has no [rear_panels] or no text, or for a bad angle.
+GeometryVehicle with_hinge_angle(const GeometryVehicle& vehicle, double degrees);
 
 }  // namespace dipte::aero
