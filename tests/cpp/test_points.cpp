@@ -147,6 +147,14 @@ TEST(Points, SolarProfileInterpolatesInLogDensity) {
     EXPECT_NEAR(p110.densities()[i] / std::sqrt(low.densities()[i] * mean.densities()[i]), 1.0, 1e-14) << i;
     EXPECT_NEAR(p200.densities()[i] / std::sqrt(mean.densities()[i] * high.densities()[i]), 1.0, 1e-14) << i;
   }
+  // Temperature and molar mass: the tables' own at the nodes, the arithmetic mean half way
+  // (linear in F10.7; one rounding of (x + y) / 2, so 1e-15 relative).
+  EXPECT_EQ(solar_profile(70).temperatures(), low.temperatures());
+  EXPECT_EQ(solar_profile(250).molar_masses(), high.molar_masses());
+  for (std::size_t i = 0; i < p110.temperatures().size(); i += 37) {
+    EXPECT_NEAR(p110.temperatures()[i] / (0.5 * (low.temperatures()[i] + mean.temperatures()[i])), 1.0, 1e-15) << i;
+    EXPECT_NEAR(p200.molar_masses()[i] / (0.5 * (mean.molar_masses()[i] + high.molar_masses()[i])), 1.0, 1e-15) << i;
+  }
   // F10.7 = 70 as a point parameter gives the model with the low profile, bit for bit.
   ModelSpec with_low;
   with_low.profile = low;
