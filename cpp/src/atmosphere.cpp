@@ -244,25 +244,21 @@ namespace {
 constexpr double kAltitudeRounding = 1e-6;  // [m]
 }  // namespace
 
-std::size_t DensityProfile::interval(double h, double& s) const {
-  if (!(h >= min_altitude() - kAltitudeRounding && h <= max_altitude() + kAltitudeRounding)) {
-    throw InputError("altitude " + format_value(h / 1e3) + " km is outside the density table " +
-                     format_value(min_altitude() / 1e3) + "-" + format_value(max_altitude() / 1e3) +
-                     " km of '" + source_ + "' (no extrapolation)");
-  }
-  // Interval k with altitude_[k] <= h <= altitude_[k+1].
-  const auto it = std::upper_bound(altitude_.begin(), altitude_.end(), h);
-  const std::size_t k =
-      std::min<std::size_t>(std::max<std::ptrdiff_t>(it - altitude_.begin() - 1, 0), altitude_.size() - 2);
-  s = (h - altitude_[k]) / (altitude_[k + 1] - altitude_[k]);
-  return k;
+void DensityProfile::outside(double h) const {
+  throw InputError("altitude " + format_value(h / 1e3) + " km is outside the density table " +
+                   format_value(min_altitude() / 1e3) + "-" + format_value(max_altitude() / 1e3) +
+                   " km of '" + source_ + "' (no extrapolation)");
 }
 
 void DensityProfile::interpolate(const std::vector<double>& values, const std::vector<double>& slope, double h,
                                  double& y, double& dy) const {
-  double s;
-  const std::size_t k = interval(h, s);
+  if (!(h >= min_altitude() - kAltitudeRounding && h <= max_altitude() + kAltitudeRounding)) outside(h);
+  // Interval k with altitude_[k] <= h <= altitude_[k+1].
+  const auto it = std::upper_bound(altitude_.begin(), altitude_.end(), h);
+  const std::size_t k =
+      std::min<std::size_t>(std::max<std::ptrdiff_t>(it - altitude_.begin() - 1, 0), altitude_.size() - 2);
   const double hk = altitude_[k + 1] - altitude_[k];
+  const double s = (h - altitude_[k]) / hk;
   const double y0 = values[k], y1 = values[k + 1];
   if (interpolation_ == Interpolation::linear) {
     dy = (y1 - y0) / hk;

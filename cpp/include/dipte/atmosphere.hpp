@@ -88,10 +88,10 @@ class DensityProfile {
   const std::vector<std::string>& provenance() const { return provenance_; }
 
  private:
-  // Interval k with altitude_[k] <= h <= altitude_[k+1] and s = (h - altitude_[k]) / width in [0, 1];
-  // InputError outside the table.
-  std::size_t interval(double altitude, double& s) const;
-  // The interpolated y(h) and dy/dh of a tabulated column with its PCHIP slopes.
+  // Throws the InputError for an altitude outside the table (out of line: the lookup stays small).
+  [[noreturn]] void outside(double altitude) const;
+  // The interpolated y(h) and dy/dh of a tabulated column with its PCHIP slopes; InputError
+  // outside the table.
   void interpolate(const std::vector<double>& y, const std::vector<double>& slope, double altitude, double& value,
                    double& derivative) const;
   // One optional column at h: InputError naming `name` when the profile has none.
