@@ -187,7 +187,7 @@ const std::vector<Field>& fields() {
 std::vector<Field> make_fields() {
   const std::vector<Field> hand = {
       text_field("atmosphere", "profile", "density profile: embedded mean, low, high, or a file of altitude [km] and density [kg/m^3] "
-                 "(a relative path in a configuration file is read from that file's folder)",
+                 "(optionally also temperature [K] and molar mass [kg/mol]; a relative path in a configuration file is read from that file's folder)",
                  [](Config& c) -> std::string& { return c.profile; }),
       text_field("atmosphere", "interpolation", "log-density interpolation: pchip or linear",
                  [](Config& c) -> std::string& { return c.interpolation; }, {"pchip", "linear"}),
@@ -737,7 +737,7 @@ ModelSpec model_from_config(const Config& c) {
     options.threads = c.threads;
     const aero::GeometryVehicle vehicle = config_vehicle(c);
     try {
-      m.geometry = std::make_shared<const aero::GeometryCoupling>(aero::couple_geometry(vehicle, spec_orbit(m), options));
+      m.geometry = std::make_shared<const aero::GeometryCoupling>(aero::couple_geometry(vehicle, spec_orbit(m), m.profile, options));
     } catch (const InputError& e) {
       throw InputError("aero.vehicle = '" + printable(c.aero_vehicle) + "': " + e.what());
     }
@@ -780,8 +780,14 @@ DipteChartSpec chart_spec(const Config& c, const ModelSpec& model) {
   s.axes.clear();
   for (std::size_t i = 0; i < c.axes.size(); ++i) {
     const auto& a = c.axes[i];
+    const auto& geometric = geometry_parameter_names();
+    const bool is_geometric = std::find(geometric.begin(), geometric.end(), a.name) != geometric.end();
+    if (is_geometric && !model.geometry) {
+      throw InputError("sweep.axes[" + std::to_string(i) + "]: '" + a.name +
+                       "' is a geometric parameter, which needs aero.model = 'geometry' (a vehicle file)");
+    }
     try {
-      model_parameter(a.name);  // a name the chart knows, before any cell (as dipte config --check says)
+      if (!is_geometric) model_parameter(a.name);  // a name the chart knows, before any cell (as dipte config --check says)
     } catch (const InputError& e) {
       throw InputError("sweep.axes[" + std::to_string(i) + "]: " + e.what());
     }

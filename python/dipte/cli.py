@@ -471,6 +471,15 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     print(f"wrote {report.html} ({len(report.figures)} figures, results.json, inputs.toml) in {report.seconds:.1f} s")
     print(f"design point: {f['hill_class']}, phi = {f['phi']['value']:.6f}, "
           f"max |lambda_D| = {f['damped_spectral_radius']['value']:.7f} per orbit")
+    g = report.results.get("geometry")
+    if g is not None:  # aero.model = "geometry": where the coefficients came from and how they vary
+        def pct(node):
+            return "none" if node["value"] is None else f"{100 * node['value']:.2f} %"
+        print(f"geometry: C_ma = {g['cma']['value']:.6g} /rad, C_mq = {g['cmq']['value']:.6g} at perigee "
+              f"(V = {g['perigee_speed']['value']:.1f} m/s, T = {g['temperature']['value']:.1f} K, "
+              f"M = {1e3 * g['molar_mass']['value']:.3f} g/mol, s = {g['speed_ratio']['value']:.4f}; "
+              f"T and M from {g['flow_origin']}); to apogee C_ma changes by {pct(g['cma_variation'])}, "
+              f"C_mq by {pct(g['cmq_variation'])}, C_D by {pct(g['cd_variation'])}")
     print(f"verdict: {report.results['sensitivity']['verdict']}")
     return 0
 
@@ -556,8 +565,8 @@ def _add_orbit_options(p: argparse.ArgumentParser) -> None:
     add_config_option(p, "--apogee-km", "orbit.apogee_km", type=float, help="apogee altitude [km]")
     add_config_option(p, "--perigee-km", "orbit.perigee_km", type=float, help="perigee altitude [km]")
     add_config_option(p, "--profile", "atmosphere.profile",
-                      help="density profile: an embedded name (mean, low, high) or a two-column "
-                           "file of altitude [km] and density [kg/m^3]")
+                      help="density profile: an embedded name (mean, low, high) or a file of altitude [km] "
+                           "and density [kg/m^3] (optionally temperature [K] and molar mass [kg/mol])")
     add_config_option(p, "--interpolation", "atmosphere.interpolation", choices=["pchip", "linear"],
                       help="interpolation of log density in altitude")
 
