@@ -24,10 +24,10 @@ StepGrid design_steps(double period, int functions, const std::function<void(dou
   std::vector<double> f((samples + 1) * J);
   for (int i = 0; i <= samples; ++i) basis(i * dt, &f[i * J]);
   // Steps per unit time: the phase advance h sqrt(B) <= theta with B(t) = sum_j bound_j |f_j(t)|
-  // >= |b(t)|, and min_steps per period. (A grid that equidistributes the local error
-  // instead, h^7 times derivatives of b, was less accurate for the same steps with the
-  // fourth-order scheme this one replaced: over a period the leading local errors of a
-  // slowly varying grid largely cancel.)
+  // >= |b(t)|, and min_steps per period. (With the fourth-order scheme this one replaced, a
+  // grid that equidistributed the measured local error, h^5 |b''| / 360, was less accurate
+  // for the same steps: over a period the leading local errors of a slowly varying grid
+  // largely cancel. Not retried at sixth order.)
   std::vector<double> B(samples + 1);
   for (int i = 0; i <= samples; ++i) {
     double b = 0;
@@ -46,9 +46,9 @@ StepGrid design_steps(double period, int functions, const std::function<void(dou
     cumulative[i] = cumulative[i - 1] + dt * std::max(previous, current);
     previous = current;
   }
-  // The pieces between breakpoints (one piece, [0, T], without any), each with a whole
-  // number of steps, an even number when there are breakpoints: then the 2h grid of the
-  // error estimate merges pairs within pieces and sees every step. (With a piece's odd last
+  // The pieces between breakpoints (one piece, [0, T], without any), each with an even
+  // number of steps: then the 2h grid of the error estimate merges pairs within pieces and
+  // sees every step. (With a piece's odd last
   // step left alone, that step's error is the same on both grids and invisible to the
   // estimate: measured with the fourth-order scheme this one replaced, 9.5x underestimates
   // on the DiPTE model, where many pieces between 2-km profile nodes get one or two steps.)
@@ -68,7 +68,7 @@ StepGrid design_steps(double period, int functions, const std::function<void(dou
   std::vector<double> steps(ends.size() - 1);
   double wanted = 0;  // checked as a double, before any integer conversion (theta = 1e-30 asks for 1e30 steps)
   for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
-    const double quantum = breakpoints.empty() ? 1 : 2;
+    constexpr double quantum = 2;
     steps[k] = quantum * std::max(1.0, std::ceil((count_at(ends[k + 1]) - count_at(ends[k])) / quantum));
     wanted += steps[k];
   }
@@ -140,7 +140,9 @@ MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
     for (std::size_t k = next;; ++k) {
       const double b = k < breakpoints.size() && breakpoints[k] < t1 ? breakpoints[k] : t1;
       // tau from the piece's offset within the step, not from t - mid, which would cancel
-      // (t ~ T, half ~ T / steps): a piece that is the whole step gets tau = x exactly.
+      // (t ~ T, half ~ T / steps): a piece that is the whole step gets tau = x exactly. (A
+      // breakpoint that is a node may miss t1, summed from the h, by an ulp: a sliver piece
+      // of a few ulps, harmless.)
       const double m = 0.5 * (a + b), r = 0.5 * (b - a);
       const double shift = 0.5 * ((a - t0) + (b - t1)) / half, scale = r / half;
       for (int q = 0; q < 5; ++q) {
@@ -174,7 +176,7 @@ StepGrid coarsen(const StepGrid& grid) {
     if (!grid.ends_piece[i] && i + 1 < h.size()) {  // a pair within one piece
       out.h.push_back(h[i] + h[i + 1]);
       ++i;
-    } else {  // the odd last step of a piece (none on a grid of design_steps) stays alone
+    } else {  // an odd last step of a piece (none on a grid of design_steps: even counts) stays alone
       out.h.push_back(h[i]);
     }
     out.ends_piece.push_back(grid.ends_piece[i]);

@@ -152,7 +152,7 @@ TEST(Breakpoints, MeissnerIsExactWithItsJumpAsANode) {
 // one. The truth: the fast path at theta / 8 and 8 x min_steps (a sixth-order method: ~2e5x
 // smaller discretisation errors), itself checked against CVODE at rtol 1e-13 (an independent
 // integrator) on a few cells; its own estimate, which holds its rounding floor, is added to
-// the allowance. Measured over 100 cells: error / estimate at most 0.49 (defaults) and 0.53
+// the allowance. Measured over 100 cells: error / estimate at most 0.50 (defaults) and 0.58
 // (theta 0.3, min_steps 100), both interpolations.
 TEST(Breakpoints, ErrorEstimateBoundsTheErrorOnRandomCells) {
   for (Interpolation interpolation : {Interpolation::pchip, Interpolation::linear}) {

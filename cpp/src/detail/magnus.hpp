@@ -51,7 +51,8 @@ struct StepRule {
 // J basis functions basis(t, f[J]) sampled over the period: h sqrt(B(t)) <= theta with
 // B = sum_j bound_j |f_j|, and at most T / min_steps; placed by equidistributing the density
 // these imply, with a node at every breakpoint given (sorted, in [0, period):
-// checked_breakpoints) and an even number of steps between two of them.
+// checked_breakpoints) and an even number of steps between two of them (and over the period
+// without any), so that the 2h grid merges every step.
 // At most max_steps steps (InputError naming the count otherwise), checked before the grid
 // is allocated: the memory a chart may use bounds it.
 StepGrid design_steps(double period, int functions, const std::function<void(double, double*)>& basis,
@@ -105,8 +106,10 @@ Simd simd_in_use();              // throws when DIPTE_SIMD is unknown or unsuppo
 
 // Propagates `cells` <= kLanes cells with b = sum_{j < functions} c[cell functions + j] f_j
 // (the table may hold more functions than b uses, e.g. for quadratures). Writes per cell
-// the monodromy (4 values, row major) and min over the Gauss nodes of b (for Lyapunov's
-// b >= 0). A cell whose propagator overflows double range gets +-inf or nan in its monodromy.
+// the monodromy (4 values, row major) and min over the Gauss nodes of b's projections (for
+// Lyapunov's b >= 0: like the node samples it replaced, a test at the nodes, not a bound on
+// the minimum of b between them). A cell whose propagator overflows double range gets +-inf
+// or nan in its monodromy.
 void propagate(const MagnusTable& table, int functions, int cells, const double* c,
                double* monodromy, double* min_b);
 // The same with a given variant (which must be supported): for the tests of bit identity.

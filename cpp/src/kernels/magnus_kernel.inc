@@ -22,7 +22,7 @@ namespace {
 
 // Below this |s| the 7-term series of C and S are exact to rounding: the first omitted
 // terms are s^7 / 14! < 2e-17 and s^7 / 15! at |s| = 0.15, against C, S >= 0.92. Step grids
-// put |s| near theta^2 (0.0625 at the default theta) and below: a lane with a larger |s|
+// put |s| near theta^2 (0.0225 at the default theta) and below: a lane with a larger |s|
 // takes the transcendental branch.
 constexpr double kSeriesLimit = 0.15;
 
@@ -122,7 +122,8 @@ bool propagate_pass(const MagnusTable& table, const V* coef, V x[4], V& lowest) 
     V S = fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, splat(1.0 / 6227020800.0), 1.0 / 39916800), 1.0 / 362880), 1.0 / 5040), 1.0 / 120), 1.0 / 6), 1.0);
     if (Guarded) {
       for (int l = 0; l < kWidth; ++l) {
-        if (std::fabs(s[l]) <= kSeriesLimit) continue;
+        // Not NaN either: a NaN s stays on the series (NaN), as in the unguarded pass.
+        if (!(std::fabs(s[l]) > kSeriesLimit)) continue;
         double Cl, Sl;
         exact(s[l], Cl, Sl);
         C[l] = Cl, S[l] = Sl;
