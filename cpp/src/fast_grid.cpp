@@ -40,24 +40,19 @@ FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const
   for (int j = 0; j < nb; ++j) if (bound[j] != 0) g.hill_size = j + 1;
   const std::vector<double>& h = steps.h;
   g.table = tabulate(T, h, nf, tabulated, breakpoints);
-  // int_0^T f_j dt: the 3-point Gauss sum of the table's projections is the exact zeroth moment.
-  g.integral.assign(nf, 0.0);
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const double* f = &g.table.f[kNodes * i * nf];
-    for (int j = 0; j < nf; ++j) g.integral[j] += h[i] * (5 * f[j] + 8 * f[nf + j] + 5 * f[2 * nf + j]) / 18;
-  }
   if (options.error_estimate) g.grids = error_grids(T, steps, nf, tabulated, breakpoints);
   return g;
 }
 
 void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCell* out) {
-  const int nb = g.hill_size, nf = static_cast<int>(g.integral.size());
+  const int nb = g.hill_size, nf = g.table.functions;
   double c[kLanes * 4] = {};  // lanes past n are propagated too (whole vectors): zeros, not garbage
   for (int k = 0; k < n; ++k) {
     for (int j = 0; j < nb; ++j) c[k * nb + j] = weights[k]->hill[j];
   }
-  double m[kLanes * 4], min_b[kLanes];
-  propagate(g.table, nb, n, c, m, min_b);
+  double m[kLanes * 4];
+  bool nonnegative[kLanes];
+  propagate(g.table, nb, n, c, m, nonnegative);
   double phi[kLanes], estimate[kLanes];
   for (int k = 0; k < n; ++k) {
     // An overflowed propagator: +-inf keeps its sign (period doubling stays period
@@ -74,9 +69,9 @@ void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCel
     FastCell& cell = out[k];
     cell.phi = phi[k];
     cell.estimate = estimate[k];
-    cell.min_hill = min_b[k];
-    cell.damping_integral = weighted_sum(weights[k]->damping, g.integral.data(), nf);
-    cell.hill_integral = weighted_sum(weights[k]->hill, g.integral.data(), nb);
+    cell.hill_nonnegative = nonnegative[k];
+    cell.damping_integral = weighted_sum(weights[k]->damping, g.table.integral.data(), nf);
+    cell.hill_integral = weighted_sum(weights[k]->hill, g.table.integral.data(), nb);
     for (int i = 0; i < 4; ++i) cell.monodromy[i] = m[4 * k + i];
   }
 }

@@ -122,11 +122,9 @@ MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
   table.period = period;
   table.functions = J;
   table.h = h;
-  table.f.resize(kNodes * h.size() * J);
-  // The nodes tau_g = -sqrt(3/5), 0, sqrt(3/5) of the step in [-1, 1] and the Legendre
-  // polynomials there: P_1 = tau, P_2 = (3 tau^2 - 1) / 2 = 2/5, -1/2, 2/5.
-  const double tau_node[kNodes] = {-kSqrt15 / 5, 0.0, kSqrt15 / 5};
-  const double p2_node[kNodes] = {0.4, -0.5, 0.4};
+  table.inverse_h.resize(h.size());
+  table.g.resize(kNodes * h.size() * J);
+  table.integral.assign(J, 0.0);
   std::size_t next = 0;  // the first breakpoint not before the step's start
   double t0 = 0;
   double values[8];
@@ -158,11 +156,18 @@ MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
       if (b == t1) break;
       a = b;
     }
-    // The projection sum_k (2k + 1) mu_k P_k at the nodes: its 3-point Gauss moments are mu.
-    for (int g = 0; g < kNodes; ++g) {
-      for (int j = 0; j < J; ++j) {
-        table.f[(kNodes * i + g) * J + j] = mu[0][j] + 3 * mu[1][j] * tau_node[g] + 5 * mu[2][j] * p2_node[g];
-      }
+    // The projection sum_k (2k + 1) mu_k P_k has, at the nodes tau = -+sqrt(3/5), 0, the values
+    // b_1,3 = mu_0 -+ 3 sqrt(3/5) mu_1 + 2 mu_2 and b_2 = mu_0 - 5 mu_2 / 2; the scheme's
+    // R_1 = -h^2 b_2, R_2 = -(sqrt(15) / 3) h^2 (b_3 - b_1), R_3 = -(10 / 3) h^2 (b_3 - 2 b_2 + b_1)
+    // are then the moments times constants, without the cancellation of the differences.
+    const double hh = h[i] * h[i];
+    table.inverse_h[i] = 1 / h[i];
+    double* g = &table.g[kNodes * i * J];
+    for (int j = 0; j < J; ++j) {
+      g[j] = -hh * (mu[0][j] - 2.5 * mu[2][j]);
+      g[J + j] = -6 * hh * mu[1][j];
+      g[2 * J + j] = -30 * hh * mu[2][j];
+      table.integral[j] += h[i] * mu[0][j];
     }
     t0 = t1;
   }
@@ -201,8 +206,8 @@ double rounding_floor(std::size_t steps, const double* monodromy) {
 
 void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* monodromy,
                      std::size_t steps, double* estimate) {
-  double m2[kLanes * 4], unused[kLanes];
-  propagate(grids.coarse, functions, cells, c, m2, unused);
+  double m2[kLanes * 4];
+  propagate(grids.coarse, functions, cells, c, m2, nullptr);
   for (int k = 0; k < cells; ++k) {
     const double* m = monodromy + 4 * k;
     estimate[k] = richardson_estimate(0.5 * (m[0] + m[3]), 0.5 * (m2[4 * k] + m2[4 * k + 3]), rounding_floor(steps, m));
@@ -255,7 +260,7 @@ Simd simd_in_use() {
 
 namespace {
 
-using Kernel = void (*)(const MagnusTable&, int, int, const double*, double*, double*);
+using Kernel = void (*)(const MagnusTable&, int, int, const double*, double*, bool*);
 
 Kernel kernel_for(Simd simd) {
 #if defined(DIPTE_HAVE_X86_KERNELS)
@@ -275,18 +280,18 @@ void check_functions(const MagnusTable& table, int functions) {
 }  // namespace
 
 void propagate_with(Simd simd, const MagnusTable& table, int functions, int cells, const double* c,
-                    double* monodromy, double* min_b) {
+                    double* monodromy, bool* nonnegative) {
   check_functions(table, functions);
   if (!simd_supported(simd)) throw InputError(std::string("fast path: ") + simd_name(simd) + " is not supported here");
-  kernel_for(simd)(table, functions, cells, c, monodromy, min_b);
+  kernel_for(simd)(table, functions, cells, c, monodromy, nonnegative);
 }
 
 void propagate(const MagnusTable& table, int functions, int cells, const double* c,
-               double* monodromy, double* min_b) {
+               double* monodromy, bool* nonnegative) {
   // The CPU check is made once per process (simd_in_use), not once per batch of cells.
   static const Kernel kernel = kernel_for(simd_in_use());
   check_functions(table, functions);
-  kernel(table, functions, cells, c, monodromy, min_b);
+  kernel(table, functions, cells, c, monodromy, nonnegative);
 }
 
 }  // namespace dipte::detail

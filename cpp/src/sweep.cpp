@@ -194,14 +194,14 @@ int thread_count(int requested) {
 }
 
 // Writes one point's figures.
-void store(Evaluations& r, std::size_t point, double phi, double estimate, double damped_radius, double min_b,
-           double hill_integral, double period, double tolerance) {
+void store(Evaluations& r, std::size_t point, double phi, double estimate, double damped_radius,
+           bool hill_nonnegative, double hill_integral, double period, double tolerance) {
   const HillSpectrum s = hill_spectrum(phi, period, tolerance);
   r.phi[point] = phi;
   r.hill_class[point] = static_cast<std::int8_t>(s.classification);
   r.damped_spectral_radius[point] = damped_radius;
   r.error_estimate[point] = estimate;
-  r.lyapunov[point] = min_b >= 0 && hill_integral > 0 && period * hill_integral <= 4;
+  r.lyapunov[point] = hill_nonnegative && hill_integral > 0 && period * hill_integral <= 4;
 }
 
 std::string key_text(const std::vector<double>& key) {
@@ -437,7 +437,7 @@ class Evaluator {
           }
         }
       }
-      // The fast points also give min b and int b for Lyapunov's flag on the CVODE path.
+      // The fast points also give the sign of b and int b for Lyapunov's flag on the CVODE path.
       detail::FastCell out[detail::kLanes];
       detail::fast_cells(grid, pw, lanes, out);
       for (int k = 0; k < lanes; ++k) {
@@ -445,11 +445,11 @@ class Evaluator {
         if (fast_) {
           const double radius =
               std::exp(0.5 * out[k].damping_integral) * hill_spectrum(out[k].phi, T, tolerance).spectral_radius;
-          store(r_, point, out[k].phi, out[k].estimate, radius, out[k].min_hill, out[k].hill_integral, T, tolerance);
+          store(r_, point, out[k].phi, out[k].estimate, radius, out[k].hill_nonnegative, out[k].hill_integral, T, tolerance);
         } else {
           const FloquetResult f = floquet_cvode(AffineSystem(basis, w[k]), options_.cvode, tolerance);
           store(r_, point, f.phi, std::numeric_limits<double>::quiet_NaN(), f.damped_spectral_radius,
-                out[k].min_hill, out[k].hill_integral, T, tolerance);
+                out[k].hill_nonnegative, out[k].hill_integral, T, tolerance);
         }
       }
     });

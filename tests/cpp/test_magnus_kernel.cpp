@@ -34,15 +34,17 @@ TEST(MagnusKernel, EveryInstructionSetGivesTheSameBits) {
   const double c[8 * 3] = {1e-3, 0.02, 1e-4,  -2e-3, 0.5,  0.0,   0.3, -0.1, 2e-3,  4.0, 1.0, 0.5,
                            1e-6, 0.0,  -1e-6, 0.01,  0.01, 0.01,  9.0, 30.0, -1.0,  0.0, 0.0, 0.0};
   for (int cells : {8, 5}) {
-    double ref[8 * 4], ref_min[8];
-    propagate_with(Simd::baseline, table, 3, cells, c, ref, ref_min);
+    double ref[8 * 4];
+    bool ref_sign[8];
+    propagate_with(Simd::baseline, table, 3, cells, c, ref, ref_sign);
     int compared = 0;
     for (Simd simd : {Simd::avx2, Simd::avx512}) {
       if (!simd_supported(simd)) continue;
-      double m[8 * 4], min_b[8];
-      propagate_with(simd, table, 3, cells, c, m, min_b);
+      double m[8 * 4];
+      bool sign[8];
+      propagate_with(simd, table, 3, cells, c, m, sign);
       EXPECT_EQ(std::memcmp(m, ref, sizeof(double) * 4 * cells), 0) << simd_name(simd);
-      EXPECT_EQ(std::memcmp(min_b, ref_min, sizeof(double) * cells), 0) << simd_name(simd);
+      EXPECT_EQ(std::memcmp(sign, ref_sign, sizeof(bool) * cells), 0) << simd_name(simd);
       ++compared;
     }
     // This machine kind has AVX-512; a CPU without AVX2 has nothing to compare with.
@@ -56,8 +58,9 @@ TEST(MagnusKernel, ConstantCoefficientMatchesTheExactPropagator) {
   const MagnusTable table = pulse_table(100.0, 700);
   for (double b : {0.04, -0.0004, 0.9}) {
     const double c[3] = {b, 0.0, 0.0};
-    double m[4], min_b;
-    propagate(table, 3, 1, c, m, &min_b);
+    double m[4];
+    bool nonnegative;
+    propagate(table, 3, 1, c, m, &nonnegative);
     const double w = std::sqrt(std::abs(b)), T = 100.0;
     const double e00 = b > 0 ? std::cos(w * T) : std::cosh(w * T);
     const double e01 = b > 0 ? std::sin(w * T) / w : std::sinh(w * T) / w;
@@ -67,16 +70,16 @@ TEST(MagnusKernel, ConstantCoefficientMatchesTheExactPropagator) {
     EXPECT_NEAR(m[1], e01, 1e-12 * scale) << b;
     EXPECT_NEAR(m[2], e10, 1e-12 * scale) << b;
     EXPECT_NEAR(m[3], e00, 1e-12 * scale) << b;
-    EXPECT_DOUBLE_EQ(min_b, b);
+    EXPECT_EQ(nonnegative, b >= 0) << b;
   }
 }
 
 TEST(MagnusKernel, TooManyFunctionsIsAnError) {
   const MagnusTable table = pulse_table(100.0, 8);
   const double c[5] = {1, 0, 0, 0, 0};
-  double m[4], min_b;
-  EXPECT_THROW(propagate_with(Simd::baseline, table, 5, 1, c, m, &min_b), InputError);
-  EXPECT_THROW(propagate_with(Simd::baseline, table, 0, 1, c, m, &min_b), InputError);
+  double m[4];
+  EXPECT_THROW(propagate_with(Simd::baseline, table, 5, 1, c, m, nullptr), InputError);
+  EXPECT_THROW(propagate_with(Simd::baseline, table, 0, 1, c, m, nullptr), InputError);
 }
 // DIPTE_SIMD (an unknown or forced variant) is tested from Python, in fresh processes.
 
@@ -106,8 +109,8 @@ TEST(MagnusKernel, SixthOrderOnAClosedForm) {
   auto error = [&](int steps) {
     const MagnusTable table = tabulate(T, std::vector<double>(steps, T / steps), 1, basis);
     const double c = 1.0;
-    double m[4], min_b;
-    propagate(table, 1, 1, &c, m, &min_b);
+    double m[4];
+    propagate(table, 1, 1, &c, m, nullptr);
     return std::abs(0.5 * (m[0] + m[3]) - 1.0);
   };
   const double e1 = error(20), e2 = error(40), e3 = error(80);
@@ -134,8 +137,8 @@ TEST(MagnusKernel, MomentsAcrossAJump) {
   auto phi = [&](int steps, const std::vector<double>& breakpoints) {
     const MagnusTable table = tabulate(T, std::vector<double>(steps, T / steps), 1, basis, breakpoints);
     const double c = 1.0;
-    double m[4], min_b;
-    propagate(table, 1, 1, &c, m, &min_b);
+    double m[4];
+    propagate(table, 1, 1, &c, m, nullptr);
     return 0.5 * (m[0] + m[3]);
   };
   // 7 steps: the jump at 1.5 falls in the middle of the fourth.

@@ -14,7 +14,6 @@ namespace dipte::detail {
 struct FastGrid {
   MagnusTable table;                // the first floquet_size() basis functions at the Gauss nodes
   std::optional<ErrorGrids> grids;  // the 2h grid, when the estimate is on
-  std::vector<double> integral;     // int_0^T f_j dt (exact moments), j < floquet_size()
   int hill_size = 0;                // basis functions b needs: the last one any cell weights, + 1
 };
 
@@ -30,7 +29,7 @@ double fast_grid_bytes_per_step(const BasisFunctions& basis, bool error_estimate
 struct FastCell {
   double phi;               // tr(Phi_H) / 2 (+inf when the propagator overflowed)
   double estimate;          // error estimate of phi (nan when off)
-  double min_hill;          // min b over the Gauss nodes (of b's projections onto quadratics)
+  bool hill_nonnegative;    // b >= 0 at every Gauss node (of b's projections onto quadratics)
   double damping_integral;  // int_0^T d dt
   double hill_integral;     // int_0^T b dt
   double monodromy[4];      // Phi_H, row major

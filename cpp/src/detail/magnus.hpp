@@ -12,12 +12,13 @@
 // Taylor series when |s| is small, so the inner loop is polynomial and vectorises across
 // cells. det exp = 1 exactly: the propagator is symplectic, like the true flow.
 //
-// The table does not hold the f_j sampled at the nodes but the values at the nodes of
-// their projection onto quadratics over the step, from moments integrated piece by piece
-// between the breakpoints (where some f_j or a derivative jumps). The scheme depends on b
-// only through those moments, so with exact moments the first two Magnus terms are exact
-// whatever b does inside the step (for this Hill structure the second term is linear in
-// b), and a kink or a jump inside a step costs only higher-order terms.
+// The table does not hold the f_j sampled at the nodes but, per step, the scheme's
+// dimensionless R_k (see the kernel) per unit weight of each f_j, from the moments of f_j's
+// projection onto quadratics over the step, integrated piece by piece between the
+// breakpoints (where some f_j or a derivative jumps). The scheme depends on b only through
+// those moments, so with exact moments the first two Magnus terms are exact whatever b does
+// inside the step (for this Hill structure the second term is linear in b), and a kink or a
+// jump inside a step costs only higher-order terms.
 #include <functional>
 #include <vector>
 
@@ -36,9 +37,14 @@ struct StepGrid {
 
 struct MagnusTable {
   double period = 0;
-  int functions = 0;        // J
-  std::vector<double> h;    // step sizes, summing to the period
-  std::vector<double> f;    // f[(3 i + g) J + j]: basis j's projection at Gauss node g of step i
+  int functions = 0;             // J
+  std::vector<double> h;         // step sizes, summing to the period [s]
+  std::vector<double> inverse_h; // 1 / h [1/s]
+  // g[(3 i + k) J + j]: R_{k+1} of step i for b = f_j (dimensionless). With mu_0..mu_2 the
+  // Legendre moments of f_j over the step, (1 / h) int f_j P_k(tau) dt:
+  // R_1 = -h^2 (mu_0 - 5 mu_2 / 2), R_2 = -6 h^2 mu_1, R_3 = -30 h^2 mu_2.
+  std::vector<double> g;
+  std::vector<double> integral;  // int_0^T f_j dt: the steps' zeroth moments summed
 };
 
 // What the steps must satisfy (FastOptions' fields of the same names).
@@ -59,8 +65,7 @@ StepGrid design_steps(double period, int functions, const std::function<void(dou
                                  const double* bound, const StepRule& rule, double max_steps = 5e7,
                                  const std::vector<double>& breakpoints = {});
 
-// The table of J basis functions, basis(t, out[J]), on the steps h: per step, the values at
-// the three Gauss nodes of the functions' projection onto quadratics (Legendre moments by
+// The table of J basis functions, basis(t, out[J]), on the steps h (Legendre moments by
 // 5-point Gauss-Legendre on each piece of the step between the breakpoints).
 MagnusTable tabulate(double period, const std::vector<double>& h, int functions,
                      const std::function<void(double, double*)>& basis,
@@ -106,19 +111,19 @@ Simd simd_in_use();              // throws when DIPTE_SIMD is unknown or unsuppo
 
 // Propagates `cells` <= kLanes cells with b = sum_{j < functions} c[cell functions + j] f_j
 // (the table may hold more functions than b uses, e.g. for quadratures). Writes per cell
-// the monodromy (4 values, row major) and min over the Gauss nodes of b's projections (for
-// Lyapunov's b >= 0: like the node samples it replaced, a test at the nodes, not a bound on
-// the minimum of b between them). A cell whose propagator overflows double range gets +-inf
-// or nan in its monodromy.
+// the monodromy (4 values, row major) and, unless `nonnegative` is null, whether b's
+// projections are >= 0 at every Gauss node (for Lyapunov's b >= 0: like the node samples
+// they replaced, a test at the nodes, not a bound on b between them). A cell whose
+// propagator overflows double range gets +-inf or nan in its monodromy.
 void propagate(const MagnusTable& table, int functions, int cells, const double* c,
-               double* monodromy, double* min_b);
+               double* monodromy, bool* nonnegative);
 // The same with a given variant (which must be supported): for the tests of bit identity.
 void propagate_with(Simd simd, const MagnusTable& table, int functions, int cells, const double* c,
-                    double* monodromy, double* min_b);
+                    double* monodromy, bool* nonnegative);
 
 // The per-ISA kernels (internal; functions <= 4, already checked).
-void propagate_baseline(const MagnusTable&, int, int, const double*, double*, double*);
-void propagate_avx2(const MagnusTable&, int, int, const double*, double*, double*);
-void propagate_avx512(const MagnusTable&, int, int, const double*, double*, double*);
+void propagate_baseline(const MagnusTable&, int, int, const double*, double*, bool*);
+void propagate_avx2(const MagnusTable&, int, int, const double*, double*, bool*);
+void propagate_avx512(const MagnusTable&, int, int, const double*, double*, bool*);
 
 }  // namespace dipte::detail
