@@ -5,13 +5,14 @@ within the same bound, and each ratio is printed beside the error each side reac
 
  (1) Mathieu chart, a in [0, 20] x q in [0, 10], 41 x 21 cells, 1 thread. Reference: scipy
      DOP853 at rtol 1e-13 (atol 1e-15) per cell, cross-checked against heyoka at tol 1e-15.
-     dipte: the loosest theta of 0.3 ... 0.05 (min_steps 16, the Mathieu default; without
-     the error estimate, which the peers do not compute) whose max |delta phi| over the grid
-     is <= 5e-9; heyoka: taylor_adaptive_batch (batch size 4, its recommended SIMD width on
+     dipte: the loosest theta of 0.4 ... 0.05 (min_steps 16, the Mathieu default) whose max
+     |delta phi| over the grid is <= 5e-9, in each of its modes: without the error estimate
+     (phi_h alone; the peers compute no estimate) and with it (phi extrapolated from the h and
+     2h grids), the faster one for the ratios; heyoka: taylor_adaptive_batch (batch size 4, its recommended SIMD width on
      this CPU, and 8), the loosest tol of 1e-6 ... 1e-15 reaching it; scipy: the loosest rtol
      of 1e-9 ... 1e-12 reaching it. Target: dipte <= 1 us per cell.
  (2) DiPTE chart cells (default model, C_ma in [-10, 0] x w in [-50, 0]), 1 thread, with the
-     error estimate: per-cell time at the default options (theta 0.15, min_steps 150) and the
+     error estimate: per-cell time at the default options (theta 0.25, min_steps 100) and the
      accuracy they reach on --samples random cells, |delta phi| / max(1, |phi|) against the
      fast path at theta / 8 and 8 x min_steps (itself checked against CVODE at rtol 1e-13 on
      4 cells); then the loosest of the defaults and finer settings reaching <= 1e-8 and its
@@ -200,16 +201,22 @@ def bench_mathieu(repeat):
           f"1 thread; max |phi| {np.max(np.abs(ref)):.1f}. Reference DOP853 rtol 1e-13 (heyoka tol 1e-15 "
           f"agrees to {ref_check:.1e}); accuracy bound max |delta phi| <= {MATHIEU_BOUND:g}")
 
-    def dipte_chart(theta, estimate=False):
+    def dipte_chart(theta, estimate):
         return dipte.mathieu_chart(mathieu_axes(), threads=1, fast=dipte.FastOptions(theta, 16, estimate))
-    theta, d_err = loosest((0.3, 0.25, 0.2, 0.15, 0.12, 0.1, 0.075, 0.05),
-                           lambda th: np.max(np.abs(dipte_chart(th).phi - ref)), MATHIEU_BOUND)
-    d_cell = median_time(lambda: dipte_chart(theta).seconds, repeat) / cells
-    d_cell_est = median_time(lambda: dipte_chart(theta, True).seconds, repeat) / cells
-    steps = dipte_chart(theta).steps_per_period
-    print(f"    dipte theta {theta:g}, min_steps 16 ({steps} steps/period): {d_cell * 1e6:.2f} us per cell, "
-          f"max |delta phi| {d_err:.1e}{within(d_err, MATHIEU_BOUND)}   (target <= 1 us); "
-          f"with the error estimate {d_cell_est * 1e6:.2f} us")
+    # Both of dipte's modes: phi_h alone (error_estimate off) and phi extrapolated from the h
+    # and 2h grids (on: 1.5 times the work per step, far fewer steps for the same error).
+    modes = []
+    for estimate in (False, True):
+        theta, err = loosest((0.4, 0.35, 0.3, 0.25, 0.2, 0.15, 0.12, 0.1, 0.075, 0.05),
+                             lambda th: np.max(np.abs(dipte_chart(th, estimate).phi - ref)), MATHIEU_BOUND)
+        cell = median_time(lambda: dipte_chart(theta, estimate).seconds, repeat) / cells
+        steps = dipte_chart(theta, estimate).steps_per_period
+        name = "with the error estimate (phi extrapolated)" if estimate else "without the error estimate"
+        print(f"    dipte {name}: theta {theta:g}, min_steps 16 ({steps} steps/period), {cell * 1e6:.2f} us per "
+              f"cell, max |delta phi| {err:.1e}{within(err, MATHIEU_BOUND)}")
+        modes.append((cell, err, name))
+    d_cell, d_err, d_name = min(modes)
+    print(f"    dipte's faster mode at the bound: {d_name}, {d_cell * 1e6:.2f} us per cell   (target <= 1 us)")
 
     best = None
     for batch in (4, 8):
@@ -237,7 +244,7 @@ def bench_mathieu(repeat):
 
 DEFAULTS = (dipte.FastOptions().theta, dipte.FastOptions().min_steps)
 # The defaults first, then finer settings: (theta, min_steps), loosest first.
-SETTINGS = (DEFAULTS, (0.1, 200), (0.1, 300), (0.05, 400))
+SETTINGS = (DEFAULTS, (0.2, 100), (0.15, 150), (0.1, 300))
 
 
 def dipte_chart(axes, threads, setting=DEFAULTS, estimate=True):
@@ -270,8 +277,8 @@ def bench_dipte_cells(samples, repeat):
                                                   dipte.IntegratorOptions(rtol=1e-13, atol=1e-15, max_steps=10**6)).phi)
                       / max(1.0, abs(p)) for p, (c, w) in zip(ref[:4], cells[:4]))
 
-    def error(setting):
-        return np.max(np.abs(on_cells(dipte_chart(axes, 2, setting)) - ref) / np.maximum(1.0, np.abs(ref)))
+    def error(setting, estimate=True):
+        return np.max(np.abs(on_cells(dipte_chart(axes, 2, setting, estimate)) - ref) / np.maximum(1.0, np.abs(ref)))
     timing_axes = square_axes(200)
 
     def per_cell(setting, estimate=True):
@@ -284,7 +291,7 @@ def bench_dipte_cells(samples, repeat):
     name = "the defaults" if setting == DEFAULTS else "finer than the defaults"
     print(f"    theta {setting[0]:g}, min_steps {setting[1]} ({name}), with the error estimate: {d_cell * 1e6:.2f} us "
           f"per cell, error {d_err:.1e}{within(d_err, DIPTE_BOUND)}   (target <= 3 us at <= {DIPTE_BOUND:g}); "
-          f"without it {d_plain * 1e6:.2f} us")
+          f"without it {d_plain * 1e6:.2f} us (phi_h alone, not extrapolated: error {error(setting, False):.1e})")
 
     models = [cell_model(c, w) for c, w in cells[:5]]
 

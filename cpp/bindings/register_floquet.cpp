@@ -222,18 +222,18 @@ void register_floquet(py::module_& m) {
   const char* margin_doc =
       "Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also "
       "perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and "
-      "bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.15, 150, "
-      "error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the "
+      "bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(): the error estimate "
+      "on, so phi is extrapolated from the h and 2h grids); one step grid and table serve every evaluation unless the parameter moves the "
       "orbit. below, above and distance are None where no boundary lies within the span.";
   m.def("stability_margin",
         py::overload_cast<const PitchModel&, const std::string&, double, int, const FastOptions&, double>(
             &stability_margin),
-        "model"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{FastOptions{}.theta, FastOptions{}.min_steps, false},
+        "model"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{},
         "xtol"_a = 1e-12, py::call_guard<Interruptible>(), margin_doc);
   m.def("stability_margin",
         [](const ModelSpec& spec, const std::string& parameter, double span, int steps, const FastOptions& fast,
            double xtol) { return stability_margin(DipteFamily(spec), parameter, span, steps, fast, xtol); },
-        "spec"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{FastOptions{}.theta, FastOptions{}.min_steps, false},
+        "spec"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{},
         "xtol"_a = 1e-12, py::call_guard<Interruptible>(), margin_doc);
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "

@@ -224,7 +224,7 @@ std::vector<Field> make_fields() {
       text_field("sweep", "path", "fast (Magnus) or cvode (reference)", [](Config& c) -> std::string& { return c.path; }, {"fast", "cvode"}),
       real_field("sweep", "theta", "fast path: max phase advance per step [rad], > 0", [](Config& c) -> double& { return c.fast.theta; }, positive),
       int_field("sweep", "min_steps", "fast path: minimum steps per orbit, 4..10000000", [](Config& c) -> int& { return c.fast.min_steps; }, 4, 10000000),
-      bool_field("sweep", "error_estimate", "fast path: Richardson error estimate (1.75x the work)", [](Config& c) -> bool& { return c.fast.error_estimate; }),
+      bool_field("sweep", "error_estimate", "fast path: the 2h pass, an error estimate and phi extrapolated from both grids (1.5x the work)", [](Config& c) -> bool& { return c.fast.error_estimate; }),
       real_field("sweep", "cvode_rtol", "cvode path: relative tolerance, > 0", [](Config& c) -> double& { return c.cvode_rtol; }, positive),
       real_field("sweep", "cvode_atol", "cvode path: absolute tolerance, > 0", [](Config& c) -> double& { return c.cvode_atol; }, positive),
       real_field("sweep", "boundary_tolerance", "| |phi| - 1 | below this is class boundary, >= 0", [](Config& c) -> double& { return c.boundary_tolerance; }, non_negative),

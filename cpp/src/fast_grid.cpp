@@ -54,16 +54,16 @@ void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCel
   bool nonnegative[kLanes];
   propagate(g.table, nb, n, c, m, nonnegative);
   double phi[kLanes], estimate[kLanes];
+  if (g.grids) {
+    extrapolate(*g.grids, nb, n, c, m, g.table.h.size(), estimate);
+  } else {
+    for (int k = 0; k < n; ++k) estimate[k] = std::numeric_limits<double>::quiet_NaN();
+  }
   for (int k = 0; k < n; ++k) {
     // An overflowed propagator: +-inf keeps its sign (period doubling stays period
     // doubling); inf - inf gives nan, reported as +inf (hugely unstable, sign unknown).
     const double p = 0.5 * (m[4 * k] + m[4 * k + 3]);
     phi[k] = std::isnan(p) ? std::numeric_limits<double>::infinity() : p;
-  }
-  if (g.grids) {
-    estimate_errors(*g.grids, nb, n, c, m, g.table.h.size(), estimate);
-  } else {
-    for (int k = 0; k < n; ++k) estimate[k] = std::numeric_limits<double>::quiet_NaN();
   }
   for (int k = 0; k < n; ++k) {
     FastCell& cell = out[k];

@@ -89,6 +89,18 @@ std::string to_string(StabilityClass c) {
   return "?";
 }
 
+StabilityClass hill_class(double phi, double boundary_tolerance) {
+  const double a = std::abs(phi);
+  if (std::abs(a - 1) <= boundary_tolerance) return StabilityClass::boundary;
+  if (a < 1) return StabilityClass::stable;
+  return phi > 0 ? StabilityClass::unstable : StabilityClass::period_doubling;
+}
+
+double hill_spectral_radius(double phi) {
+  const double a = std::abs(phi);
+  return a <= 1 ? 1.0 : a + std::sqrt((a - 1) * (a + 1));
+}
+
 HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance) {
   require_positive(period, "period T");
   if (!(boundary_tolerance >= 0)) {
@@ -98,18 +110,12 @@ HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance)
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double a = std::abs(phi);
   if (std::isnan(phi)) throw SolverError("Floquet: phi = tr(Phi_H)/2 is nan");
-  if (std::abs(a - 1) <= boundary_tolerance) {
-    s.classification = StabilityClass::boundary;
-  } else if (a < 1) {
-    s.classification = StabilityClass::stable;
-  } else {
-    s.classification = phi > 0 ? StabilityClass::unstable : StabilityClass::period_doubling;
-  }
+  s.classification = hill_class(phi, boundary_tolerance);
   if (a <= 1) {
     const double im = std::sqrt(1 - phi * phi);
     s.multipliers[0] = {phi, im};
     s.multipliers[1] = {phi, -im};
-    s.spectral_radius = 1;
+    s.spectral_radius = hill_spectral_radius(phi);
     s.rotation_number = std::acos(phi) / pi;
     s.exponent = 0;
   } else {
@@ -117,7 +123,7 @@ HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance)
     const double big = phi + std::copysign(std::sqrt((a - 1) * (a + 1)), phi);
     s.multipliers[0] = big;
     s.multipliers[1] = 1 / big;
-    s.spectral_radius = std::abs(big);
+    s.spectral_radius = hill_spectral_radius(phi);  // |big|, the same bits
     s.rotation_number = nan;
     s.exponent = std::acosh(a) / period;
   }

@@ -16,35 +16,58 @@ StepGrid design_steps(double period, int functions, const std::function<void(dou
   require_positive(period, "period T");
   require_positive(rule.theta, "fast-path theta [rad per step]");
   if (rule.min_steps < 4) throw InputError("fast path: min_steps must be >= 4, got " + std::to_string(rule.min_steps));
-  // The basis at `samples` + 1 times t_i = i dt, finely enough to see the perigee pass (where
-  // the coefficients change by orders of magnitude within minutes).
-  constexpr int samples = 8192;
-  const double dt = period / samples;
-  const int J = functions;
-  std::vector<double> f((samples + 1) * J);
-  for (int i = 0; i <= samples; ++i) basis(i * dt, &f[i * J]);
   // Steps per unit time: the phase advance h sqrt(B) <= theta with B(t) = sum_j bound_j |f_j(t)|
   // >= |b(t)|, and min_steps per period. (With the fourth-order scheme this one replaced, a
   // grid that equidistributed the measured local error, h^5 |b''| / 360, was less accurate
   // for the same steps: over a period the leading local errors of a slowly varying grid
-  // largely cancel. Not retried at sixth order.)
-  std::vector<double> B(samples + 1);
-  for (int i = 0; i <= samples; ++i) {
+  // largely cancel. Not retried at sixth order.) The density is sampled at `samples` + 1
+  // times t_i = i dt: 1024 first, then doubled (the previous samples kept) until there are
+  // 16 per step on average or 8192, finely enough to see the perigee pass (where the
+  // coefficients change by orders of magnitude within minutes) and to place the steps.
+  // Sampling is the fixed cost of a chart: 8192 always was 0.3 ms of a 41 x 21 Mathieu
+  // chart's 1.2 ms.
+  const int J = functions;
+  int samples = 1024;
+  double dt = period / samples;
+  std::vector<double> f, B, cumulative;
+  auto density = [&](int i) { return std::sqrt(B[i]) / rule.theta + rule.min_steps / period; };
+  auto bound_at = [&](int i) {
     double b = 0;
     for (int j = 0; j < J; ++j) b += std::abs(bound[j]) * std::abs(f[i * J + j]);
     if (!std::isfinite(b)) {
       throw InputError("fast path: the coefficients are not finite at t = " + format_value(i * dt));
     }
-    B[i] = b;
-  }
-  std::vector<double> cumulative(samples + 1, 0.0);
-  auto density = [&](int i) { return std::sqrt(B[i]) / rule.theta + rule.min_steps / period; };
-  double previous = density(0);
-  for (int i = 1; i <= samples; ++i) {
-    const double current = density(i);
-    // The maximum of the two ends: a conservative (never too few steps) quadrature.
-    cumulative[i] = cumulative[i - 1] + dt * std::max(previous, current);
-    previous = current;
+    return b;
+  };
+  for (;;) {
+    const std::size_t n = static_cast<std::size_t>(samples) + 1;
+    if (f.empty()) {
+      f.resize(n * J);
+      for (int i = 0; i < samples + 1; ++i) basis(i * dt, &f[i * J]);
+    } else {  // the previous samples are the even ones now
+      std::vector<double> finer(n * J);
+      for (int i = 0; i < samples + 1; ++i) {
+        if (i % 2 == 0) {
+          std::copy_n(&f[(i / 2) * J], J, &finer[i * J]);
+        } else {
+          basis(i * dt, &finer[i * J]);
+        }
+      }
+      f.swap(finer);
+    }
+    B.resize(n);
+    for (int i = 0; i <= samples; ++i) B[i] = bound_at(i);
+    cumulative.assign(n, 0.0);
+    double previous = density(0);
+    for (int i = 1; i <= samples; ++i) {
+      const double current = density(i);
+      // The maximum of the two ends: a conservative (never too few steps) quadrature.
+      cumulative[i] = cumulative[i - 1] + dt * std::max(previous, current);
+      previous = current;
+    }
+    if (samples >= 8192 || !(samples < 16 * cumulative[samples])) break;
+    samples *= 2;
+    dt = period / samples;
   }
   // The pieces between breakpoints (one piece, [0, T], without any), each with an even
   // number of steps: then the 2h grid of the error estimate merges pairs within pieces and
@@ -204,13 +227,19 @@ double rounding_floor(std::size_t steps, const double* monodromy) {
   return static_cast<double>(steps) * 0x1p-53 * largest;
 }
 
-void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* monodromy,
-                     std::size_t steps, double* estimate) {
+void extrapolate(const ErrorGrids& grids, int functions, int cells, const double* c, double* monodromy,
+                 std::size_t steps, double* estimate) {
   double m2[kLanes * 4];
   propagate(grids.coarse, functions, cells, c, m2, nullptr);
   for (int k = 0; k < cells; ++k) {
-    const double* m = monodromy + 4 * k;
-    estimate[k] = richardson_estimate(0.5 * (m[0] + m[3]), 0.5 * (m2[4 * k] + m2[4 * k + 3]), rounding_floor(steps, m));
+    double* m = monodromy + 4 * k;
+    const double* coarse = m2 + 4 * k;
+    estimate[k] = richardson_estimate(0.5 * (m[0] + m[3]), 0.5 * (coarse[0] + coarse[3]), rounding_floor(steps, m));
+    // An overflowed propagator (+-inf, nan) stays as it was: inf - inf would lose its sign.
+    bool finite = true;
+    for (int e = 0; e < 4; ++e) finite = finite && std::isfinite(m[e]) && std::isfinite(coarse[e]);
+    if (!finite) continue;
+    for (int e = 0; e < 4; ++e) m[e] += (m[e] - coarse[e]) / 63;
   }
 }
 

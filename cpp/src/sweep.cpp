@@ -196,9 +196,8 @@ int thread_count(int requested) {
 // Writes one point's figures.
 void store(Evaluations& r, std::size_t point, double phi, double estimate, double damped_radius,
            bool hill_nonnegative, double hill_integral, double period, double tolerance) {
-  const HillSpectrum s = hill_spectrum(phi, period, tolerance);
   r.phi[point] = phi;
-  r.hill_class[point] = static_cast<std::int8_t>(s.classification);
+  r.hill_class[point] = static_cast<std::int8_t>(hill_class(phi, tolerance));
   r.damped_spectral_radius[point] = damped_radius;
   r.error_estimate[point] = estimate;
   r.lyapunov[point] = hill_nonnegative && hill_integral > 0 && period * hill_integral <= 4;
@@ -227,6 +226,8 @@ class Evaluator {
   void run(const SweepProgress& progress) {
     const auto start = Clock::now();
     const int threads = thread_count(options_.threads);
+    // Checked here once: the cells use hill_class, which takes the tolerance as given.
+    (void)hill_spectrum(0.0, 1.0, options_.boundary_tolerance);
     if (!(options_.progress_interval >= 0) || !std::isfinite(options_.progress_interval)) {
       throw InputError("sweep: progress_interval must be finite and >= 0 [s], got " +
                        format_value(options_.progress_interval));
@@ -444,7 +445,7 @@ class Evaluator {
         const std::size_t point = points[first_point + k];
         if (fast_) {
           const double radius =
-              std::exp(0.5 * out[k].damping_integral) * hill_spectrum(out[k].phi, T, tolerance).spectral_radius;
+              std::exp(0.5 * out[k].damping_integral) * hill_spectral_radius(out[k].phi);
           store(r_, point, out[k].phi, out[k].estimate, radius, out[k].hill_nonnegative, out[k].hill_integral, T, tolerance);
         } else {
           const FloquetResult f = floquet_cvode(AffineSystem(basis, w[k]), options_.cvode, tolerance);

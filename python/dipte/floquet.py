@@ -19,6 +19,6 @@ def analyze_point(model: _core.PitchModel, path: str = "fast", fast=None, cvode=
 
 # The nearest Hill boundary |phi| = 1 below and above the model's value of a parameter
 # ("cma", "damping_sum" or "inertia" [kg m^2]), by the engine (dipte/margin.hpp):
-# stability_margin(model, parameter, span, steps=200, fast=FastOptions(error_estimate=False),
+# stability_margin(model, parameter, span, steps=200, fast=FastOptions(),
 # xtol=1e-12); `below`, `above` and `distance` are None where no boundary lies within span.
 stability_margin = _core.stability_margin

@@ -255,24 +255,32 @@ def test_progress_bar_on_a_terminal_and_lines_in_a_log():
 
 
 def test_error_estimate_against_a_finer_grid():
-    """The chart's error estimate (2 max(|e1|, |e2|/16)/15, detail/magnus.hpp) against the
-    actual error, taken from the same chart on a 4x finer grid (whose own error is ~256x
-    smaller). Measured: DiPTE error/estimate at most 2.0 and above 1 in ~9 % of cells;
-    Mathieu (smooth) 0.50-0.54. The bounds below leave room for other grids, not more."""
+    """The chart's error estimate, 2 |phi_h - phi_2h| / 63 + a rounding floor (detail/magnus.hpp),
+    is Richardson's estimate of phi_h's error; the chart reports phi extrapolated from both
+    grids. Against the same chart on a much finer grid (theta / 16 or less: its own error is
+    ~1e7x smaller), at each chart's defaults: phi_h's error (the chart with the estimate off)
+    sits within [0.3, 1] times the estimate on the smooth Mathieu chart (measured 0.35-0.68:
+    an upper bound, and not a loose one); the reported phi's error is within the estimate in
+    at least 99 % of the cells and within twice it in all (measured at most 0.82 DiPTE, 1.18
+    Mathieu in 1 of 339 cells), and at least 10x below phi_h's (measured 37x DiPTE, 165x
+    Mathieu)."""
     finer = dipte.FastOptions(0.0125, 4000, False)
-    ax = [dipte.axis("cma", -10, -0.01, 80), dipte.axis("damping_sum", -50, 0, 2)]
-    chart, ref = dipte.stability_chart(ax), dipte.stability_chart(ax, fast=finer)
-    err, est = np.abs(chart.phi - ref.phi), chart.error_estimate
-    seen = err > 1e-11  # below this the reference's own error and rounding dominate
-    assert seen.sum() > 100
-    assert np.all(err[seen] <= 3 * est[seen]) and np.mean(err[seen] > est[seen]) < 0.2
-    ax = [dipte.axis("a", 0, 20, 30), dipte.axis("q", 0, 10, 30)]
-    chart, ref = dipte.mathieu_chart(ax), dipte.mathieu_chart(ax, fast=finer)
-    err, est = np.abs(chart.phi - ref.phi), chart.error_estimate
-    seen = err > 1e-11
-    assert seen.sum() > 100
-    ratio = err[seen] / est[seen]
-    assert ratio.max() <= 1 and ratio.min() >= 0.3  # an upper bound, and not a loose one
+    dipte_axes = [dipte.axis("cma", -10, -0.01, 80), dipte.axis("damping_sum", -50, 0, 2)]
+    mathieu_axes = [dipte.axis("a", 0, 20, 30), dipte.axis("q", 0, 10, 30)]
+    for chart_of, axes, defaults in ((dipte.stability_chart, dipte_axes, dipte.FastOptions()),
+                                     (dipte.mathieu_chart, mathieu_axes, dipte.FastOptions(0.2, 16))):
+        chart, ref = chart_of(axes), chart_of(axes, fast=finer)
+        plain = chart_of(axes, fast=dipte.FastOptions(defaults.theta, defaults.min_steps, False))
+        err, est, plain_err = np.abs(chart.phi - ref.phi), chart.error_estimate, np.abs(plain.phi - ref.phi)
+        seen = err > 1e-11  # below this the reference's own error and rounding dominate
+        assert seen.sum() > 100
+        ratio = err[seen] / est[seen]
+        assert ratio.max() <= 2 and np.mean(ratio > 1) <= 0.01
+        assert err.max() * 10 <= plain_err.max()
+        if chart_of is dipte.mathieu_chart:
+            assert chart.inputs["fast_theta"] == defaults.theta  # the Mathieu chart's own defaults
+            plain_ratio = plain_err[plain_err > 1e-11] / est[plain_err > 1e-11]
+            assert plain_ratio.max() <= 1 and plain_ratio.min() >= 0.3
 
 
 @pytest.mark.parametrize("signum, code", [("SIGINT", 130), ("SIGTERM", 143)])

@@ -93,6 +93,10 @@ struct HillSpectrum {
   double exponent;                      ///< arccosh(|phi|) / T [1/time unit] (unstable; else 0)
 };
 HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance);
+/// hill_spectrum's classification alone (no checks of its arguments): what a chart cell needs.
+StabilityClass hill_class(double phi, double boundary_tolerance);
+/// hill_spectrum's spectral radius alone: 1 for |phi| <= 1, |phi| + sqrt(phi^2 - 1) above.
+double hill_spectral_radius(double phi);
 
 /// A Floquet analysis: both monodromies and every check.
 struct FloquetResult {
@@ -122,9 +126,11 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
 /// for charts), with local step h chosen so that h sqrt(|b(t)|) <= theta, and never
 /// more than T / min_steps.
 struct FastOptions {
-  double theta = 0.15;       ///< max phase advance per step [rad] (accuracy knob)
-  int min_steps = 150;       ///< at least this many steps per period (resolves the perigee pass)
-  bool error_estimate = true;  ///< also propagate on the 2h grid: Richardson estimate of |delta phi|
+  double theta = 0.25;       ///< max phase advance per step [rad] (accuracy knob)
+  int min_steps = 100;       ///< at least this many steps per period (resolves the perigee pass)
+  /// Also propagate on the 2h grid: Richardson's estimate of phi_h's error, and phi (and
+  /// Phi_H) extrapolated from both grids, far more accurate than phi_h alone.
+  bool error_estimate = true;
 };
 
 /// Fast path for one system: an affine system's basis functions tabulated at the Gauss

@@ -35,11 +35,11 @@ PitchModel with_parameter(const PitchModel& model, const std::string& parameter,
 /// in the span); an orbit parameter re-tabulates at every evaluation. Throws InputError
 /// for a bad parameter, span or steps.
 StabilityMargin stability_margin(const SystemFamily& family, const std::string& parameter, double span,
-                                 int steps = 200, const FastOptions& fast = FastOptions{FastOptions{}.theta, FastOptions{}.min_steps, false},
+                                 int steps = 200, const FastOptions& fast = FastOptions{},
                                  double xtol = 1e-12);
 /// The same for one model's parameters (its orbit fixed).
 StabilityMargin stability_margin(const PitchModel& model, const std::string& parameter, double span,
-                                 int steps = 200, const FastOptions& fast = FastOptions{FastOptions{}.theta, FastOptions{}.min_steps, false},
+                                 int steps = 200, const FastOptions& fast = FastOptions{},
                                  double xtol = 1e-12);
 
 }  // namespace dipte

@@ -144,9 +144,9 @@ PointsResult evaluate_points_mathieu(const std::vector<std::string>& names, cons
 /// A Mathieu chart over axes "a" and "q".
 struct MathieuChartSpec {
   std::vector<SweepAxis> axes{linear_axis("a", 0, 20, 201), linear_axis("q", 0, 10, 101)};
-  // Measured on a 41 x 21 grid over a in [0, 20] x q in [0, 10]: max |delta phi| 3.4e-9
-  // (README, "Floquet analysis").
-  SweepOptions options{SweepPath::fast, FastOptions{0.1, 16, true}};
+  // Measured on a 41 x 21 grid over a in [0, 20] x q in [0, 10]: max |delta phi| 7.9e-10
+  // with phi extrapolated from the h and 2h grids (README, "Floquet analysis").
+  SweepOptions options{SweepPath::fast, FastOptions{0.2, 16, true}};
 };
 ChartResult sweep_mathieu(const MathieuChartSpec& spec, const SweepProgress& progress = {});
 

@@ -32,7 +32,7 @@ struct FastCell {
   bool hill_nonnegative;    // b >= 0 at every Gauss node (of b's projections onto quadratics)
   double damping_integral;  // int_0^T d dt
   double hill_integral;     // int_0^T b dt
-  double monodromy[4];      // Phi_H, row major
+  double monodromy[4];      // Phi_H, row major (extrapolated from the h and 2h grids with the estimate on)
 };
 
 // n <= kLanes cells with the given weights.

@@ -85,10 +85,15 @@ struct ErrorGrids {
 ErrorGrids error_grids(double period, const StepGrid& grid, int functions,
                        const std::function<void(double, double*)>& basis,
                        const std::vector<double>& breakpoints = {});
-// Writes estimate[k] for the `cells` cells of c (as propagate), given their monodromies on
-// the h grid of `steps` steps.
-void estimate_errors(const ErrorGrids& grids, int functions, int cells, const double* c, const double* monodromy,
-                     std::size_t steps, double* estimate);
+// Given the `cells` cells' monodromies Phi_h on the h grid of `steps` steps, writes
+// estimate[k], the estimate of phi_h's error, and replaces each monodromy by Richardson's
+// extrapolation Phi_h + (Phi_h - Phi_2h) / 63, whose h^6 error term cancels: local
+// extrapolation, as embedded Runge-Kutta pairs propagate their higher-order solution while
+// estimating the lower-order one's error. The estimate then bounds the reported phi's error
+// with room to spare (measured in the README), and the extrapolated Phi_H is symplectic
+// only to about that accuracy (det Phi_H = 1 + O(|Phi_h - Phi_2h| / 63)).
+void extrapolate(const ErrorGrids& grids, int functions, int cells, const double* c, double* monodromy,
+                 std::size_t steps, double* estimate);
 // 2 |phi_h - phi_2h| / 63 + rounding.
 double richardson_estimate(double phi_h, double phi_2h, double rounding);
 // A bound on the rounding error of phi after `steps` steps: steps u max |Phi_ij| (u = 2^-53),

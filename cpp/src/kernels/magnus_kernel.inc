@@ -21,11 +21,13 @@
 namespace dipte::detail {
 namespace {
 
-// Below this |s| the 7-term series of C and S are exact to rounding: the first omitted
-// terms are s^7 / 14! < 2e-17 and s^7 / 15! at |s| = 0.15, against C, S >= 0.92. Step grids
-// put |s| near theta^2 (0.0225 at the default theta) and below: a lane with a larger |s|
-// takes the transcendental branch.
-constexpr double kSeriesLimit = 0.15;
+// Below this |s| the 8-term series of C and S are exact to rounding: the first omitted
+// terms are s^8 / 16! < 3.2e-17 and s^8 / 17! at |s| = 0.4, against C, S >= 0.8. Step grids
+// put |s| near theta^2 and below, and the error estimate's 2h grid near (2 theta)^2: 0.25 at
+// the default theta 0.25. A lane with a larger |s| takes the transcendental branch, which
+// costs a rerun of the batch's pass with scalar sin and cos (with 7 terms and a limit of
+// 0.15, the 2h pass at the defaults took it and cost as much as the h pass).
+constexpr double kSeriesLimit = 0.4;
 
 // A batch of kLanes cells is propagated kPack native vectors at a time, in lockstep: each
 // operation is issued for every vector of the pack before the next, so the out-of-order
@@ -171,8 +173,8 @@ bool propagate_pass(const MagnusTable& table, const Pack* coef, Pack x[4], Pack&
       high = max_of(max_of(max_of(u - v, u + v), R1), high);
     }
     // Horner's scheme, one fused multiply-add per term.
-    Pack C = fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, all(1.0 / 479001600), 1.0 / 3628800), 1.0 / 40320), 1.0 / 720), 1.0 / 24), 1.0 / 2), 1.0);
-    Pack S = fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, all(1.0 / 6227020800.0), 1.0 / 39916800), 1.0 / 362880), 1.0 / 5040), 1.0 / 120), 1.0 / 6), 1.0);
+    Pack C = fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, all(1.0 / 87178291200.0), 1.0 / 479001600), 1.0 / 3628800), 1.0 / 40320), 1.0 / 720), 1.0 / 24), 1.0 / 2), 1.0);
+    Pack S = fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, fmadd(s, all(1.0 / 1307674368000.0), 1.0 / 6227020800.0), 1.0 / 39916800), 1.0 / 362880), 1.0 / 5040), 1.0 / 120), 1.0 / 6), 1.0);
     if (Guarded) {
       for (int l = 0; l < kPass; ++l) {
         // Not NaN either: a NaN s stays on the series (NaN), as in the unguarded pass.

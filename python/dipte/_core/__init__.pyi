@@ -1333,7 +1333,7 @@ class FastOptions:
     """
     Fast-path (Magnus) step grid options.
     """
-    def __init__(self, theta: typing.SupportsFloat | typing.SupportsIndex = 0.15, min_steps: typing.SupportsInt | typing.SupportsIndex = 150, error_estimate: bool = True) -> None:
+    def __init__(self, theta: typing.SupportsFloat | typing.SupportsIndex = 0.25, min_steps: typing.SupportsInt | typing.SupportsIndex = 100, error_estimate: bool = True) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2253,12 +2253,12 @@ def spec_orbit(spec: ModelSpec) -> Orbit:
 @typing.overload
 def stability_margin(model: PitchModel, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex = 200, fast: FastOptions = ..., xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> StabilityMargin:
     """
-    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.15, 150, error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
+    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(): the error estimate on, so phi is extrapolated from the h and 2h grids); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
     """
 @typing.overload
 def stability_margin(spec: ModelSpec, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex = 200, fast: FastOptions = ..., xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> StabilityMargin:
     """
-    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(0.15, 150, error_estimate=False)); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
+    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(): the error estimate on, so phi is extrapolated from the h and 2h grids); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
     """
 def summarize_pitch(history: PitchHistory, period: typing.SupportsFloat | typing.SupportsIndex, full_cone: typing.SupportsFloat | typing.SupportsIndex, settle_orbits: typing.SupportsInt | typing.SupportsIndex = 5, perigee_window: typing.SupportsFloat | typing.SupportsIndex = 0.1) -> PitchSummary:
     """
