@@ -12,7 +12,7 @@ within the same bound, and each ratio is printed beside the error each side reac
      this CPU, and 8), the loosest tol of 1e-6 ... 1e-15 reaching it; scipy: the loosest rtol
      of 1e-9 ... 1e-12 reaching it. Target: dipte <= 1 us per cell.
  (2) DiPTE chart cells (default model, C_ma in [-10, 0] x w in [-50, 0]), 1 thread, with the
-     error estimate: per-cell time at the default options (theta 0.25, min_steps 100) and the
+     error estimate: per-cell time at the default options (theta 0.25, min_steps 64) and the
      accuracy they reach on --samples random cells, |delta phi| / max(1, |phi|) against the
      fast path at theta / 8 and 8 x min_steps (itself checked against CVODE at rtol 1e-13 on
      4 cells); then the loosest of the defaults and finer settings reaching <= 1e-8 and its
@@ -244,7 +244,7 @@ def bench_mathieu(repeat):
 
 DEFAULTS = (dipte.FastOptions().theta, dipte.FastOptions().min_steps)
 # The defaults first, then finer settings: (theta, min_steps), loosest first.
-SETTINGS = (DEFAULTS, (0.2, 100), (0.15, 150), (0.1, 300))
+SETTINGS = (DEFAULTS, (0.2, 64), (0.15, 150), (0.1, 300))
 
 
 def dipte_chart(axes, threads, setting=DEFAULTS, estimate=True):

@@ -154,11 +154,11 @@ TEST(Breakpoints, MeissnerIsExactWithItsJumpAsANode) {
 // integrator) on a few cells; its own estimate, which holds its rounding floor, is added to
 // the allowance. The estimate is phi_h's and the result is phi extrapolated from the h and
 // 2h grids, whose error is far smaller. Measured over 100 other cells: error / estimate at
-// most 0.20 (PCHIP) and 0.06 (linear) at the defaults, 0.49 and 0.02 at theta 0.2; coarser
-// than the defaults it fails (2.05 in 1 of 100 PCHIP cells at theta 0.35, README).
+// most 0.38 (PCHIP) and 0.10 (linear) at the defaults, 0.12 and 0.01 at theta 0.2; coarser
+// than the defaults it fails (1.8 in 1 of 100 PCHIP cells at theta 0.3, README).
 TEST(Breakpoints, ErrorEstimateBoundsTheErrorOnRandomCells) {
   for (Interpolation interpolation : {Interpolation::pchip, Interpolation::linear}) {
-    for (const FastOptions& options : {FastOptions{}, FastOptions{0.2, 100, true}}) {
+    for (const FastOptions& options : {FastOptions{}, FastOptions{0.2, 64, true}}) {
       std::mt19937_64 rng(7);
       std::uniform_real_distribution<double> cma(-10, 0), w(-50, 0);
       int exceeded = 0, cells = 60;
@@ -183,8 +183,8 @@ TEST(Breakpoints, ErrorEstimateBoundsTheErrorOnRandomCells) {
 }
 
 // The accuracy the defaults promise (README, "Floquet analysis"): every random cell within
-// 1e-8 of max(1, |phi|) for both interpolations (measured over 100 cells: 9.8e-10 PCHIP,
-// 3.8e-10 linear in log rho, whose kinks are grid nodes).
+// 1e-8 of max(1, |phi|) for both interpolations (measured over 100 cells: 1.2e-9 PCHIP,
+// 1.2e-10 linear in log rho, whose kinks are grid nodes).
 TEST(Breakpoints, TheDefaultsReachTheTargetAccuracy) {
   for (Interpolation interpolation : {Interpolation::pchip, Interpolation::linear}) {
     std::mt19937_64 rng(11);

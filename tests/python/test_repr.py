@@ -41,7 +41,7 @@ EXPECTED = {
     "vehicle": ["J=0.042 kg m^2", "S_ref=0.01 m^2", "l_ref=0.1 m", "sigma=0.84126"],
     "coefficients": ["cma=-1.635", "cmq=-10"],
     "model": ["exact source", "T=5615.187", " s,", "J=0.042 kg m^2", "C_ma=-1.635"],
-    "fast": ["FastOptions(theta=0.25, min_steps=100, error_estimate=True)"],
+    "fast": ["FastOptions(theta=0.25, min_steps=64, error_estimate=True)"],
     "cvode": ["IntegratorOptions(method='adams', rtol=1e-10, atol=1e-12, max_steps=100000)"],
     "floquet": ["period_doubling", "phi = -128.4575", "max |lambda_D| = 256.909", "per period",
                 "not asymptotically stable", "error estimate"],

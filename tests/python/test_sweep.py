@@ -261,8 +261,8 @@ def test_error_estimate_against_a_finer_grid():
     ~1e7x smaller), at each chart's defaults: phi_h's error (the chart with the estimate off)
     sits within [0.3, 1] times the estimate on the smooth Mathieu chart (measured 0.35-0.68:
     an upper bound, and not a loose one); the reported phi's error is within the estimate in
-    at least 99 % of the cells and within twice it in all (measured at most 0.82 DiPTE, 1.18
-    Mathieu in 1 of 339 cells), and at least 10x below phi_h's (measured 37x DiPTE, 165x
+    at least 99 % of the cells and within twice it in all (measured at most 0.36 DiPTE, 1.18
+    Mathieu in 1 of 339 cells), and at least 10x below phi_h's (measured 35x DiPTE, 165x
     Mathieu)."""
     finer = dipte.FastOptions(0.0125, 4000, False)
     dipte_axes = [dipte.axis("cma", -10, -0.01, 80), dipte.axis("damping_sum", -50, 0, 2)]

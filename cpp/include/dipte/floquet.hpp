@@ -127,7 +127,7 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
 /// more than T / min_steps.
 struct FastOptions {
   double theta = 0.25;       ///< max phase advance per step [rad] (accuracy knob)
-  int min_steps = 100;       ///< at least this many steps per period (resolves the perigee pass)
+  int min_steps = 64;        ///< at least this many steps per period (bounds the step where b is small)
   /// Also propagate on the 2h grid: Richardson's estimate of phi_h's error, and phi (and
   /// Phi_H) extrapolated from both grids, far more accurate than phi_h alone.
   bool error_estimate = true;

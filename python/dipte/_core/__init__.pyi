@@ -1333,7 +1333,7 @@ class FastOptions:
     """
     Fast-path (Magnus) step grid options.
     """
-    def __init__(self, theta: typing.SupportsFloat | typing.SupportsIndex = 0.25, min_steps: typing.SupportsInt | typing.SupportsIndex = 100, error_estimate: bool = True) -> None:
+    def __init__(self, theta: typing.SupportsFloat | typing.SupportsIndex = 0.25, min_steps: typing.SupportsInt | typing.SupportsIndex = 64, error_estimate: bool = True) -> None:
         ...
     def __repr__(self) -> str:
         ...
