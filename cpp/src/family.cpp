@@ -104,7 +104,7 @@ Weights DipteFamily::weights(const std::vector<double>& values) const {
   const ModelParameters s = parameters_at(values);
   ModelOptions homogeneous = s.options;
   homogeneous.forcing = Forcing::none;
-  return model_weights(s.vehicle, s.coefficients, homogeneous).system;
+  return system_weights(s.vehicle, s.coefficients, homogeneous);
 }
 
 std::vector<ChartInput> DipteFamily::inputs() const {
@@ -221,7 +221,7 @@ Weights GeometryFamily::weights(const std::vector<double>& values) const {
   const ModelParameters s = parameters_at(values);
   ModelOptions homogeneous = s.options;
   homogeneous.forcing = Forcing::none;
-  return model_weights(s.vehicle, s.coefficients, homogeneous).system;
+  return system_weights(s.vehicle, s.coefficients, homogeneous);
 }
 
 // --- Mathieu ------------------------------------------------------------------------------

@@ -48,7 +48,20 @@ void OrbitBasis::evaluate(double t, double* f) const {
   f[Q_phi_rate] = q * velocity_direction_rate(e, env.true_anomaly, env.true_anomaly_rate);
 }
 
-ModelWeights model_weights(const Vehicle& vehicle, const AeroCoefficients& c, const ModelOptions& options) {
+namespace {
+
+// The model's terms per unit basis function, from validated inputs: what ModelWeights names
+// and what its system is made of.
+struct Terms {
+  double pitch_rate;         // M_q on Q [1/s per unit Q]
+  double alpha_rate;         // M_adot on Q
+  double alpha;              // M_a on P
+  double gravity_stiffness;  // k_g on G
+  double gravity_forcing;    // f_g on H
+  double damping;            // d on Q (M_q + M_adot)
+};
+
+Terms model_terms(const Vehicle& vehicle, const AeroCoefficients& c, const ModelOptions& options) {
   validate(vehicle);
   require_finite(c.cmq, "C_mq");
   require_finite(c.cmadot, "C_madot");
@@ -56,30 +69,49 @@ ModelWeights model_weights(const Vehicle& vehicle, const AeroCoefficients& c, co
   require_positive(options.density_scale, "density scale");
   const double l = vehicle.reference_length;
   const double A = vehicle.reference_area * l * l / (4 * vehicle.inertia);
-  const double as = A * options.density_scale, w = c.damping_sum();
+  const double as = A * options.density_scale;
   const double sigma = options.gravity_gradient ? vehicle.sigma() : 0.0;
+  return {as * c.cmq, as * c.cmadot, 2 * as * c.cma / l, 3 * sigma, -1.5 * sigma, as * c.damping_sum()};
+}
+
+// The system's weights (a chart cell's whole need: built without ModelWeights' other rows,
+// which cost a chart cell as much again).
+Weights system_of(const Terms& t, const ModelOptions& options) {
   using B = OrbitBasis;
-  ModelWeights m;
-  m.pitch_rate_moment[B::Q] = as * c.cmq;
-  m.alpha_rate_moment[B::Q] = as * c.cmadot;
-  m.alpha_moment[B::P] = 2 * as * c.cma / l;
-  m.gravity_stiffness[B::G] = 3 * sigma;
-  m.gravity_forcing[B::H] = -1.5 * sigma;
-  Weights& s = m.system;
-  s.damping[B::Q] = as * w;
-  s.damping_rate[B::Q_rate] = as * w;
-  s.stiffness[B::P] = m.alpha_moment[B::P];
-  s.stiffness[B::G] = m.gravity_stiffness[B::G];
+  Weights s;
+  s.damping[B::Q] = t.damping;
+  s.damping_rate[B::Q_rate] = t.damping;
+  s.stiffness[B::P] = t.alpha;
+  s.stiffness[B::G] = t.gravity_stiffness;
   // b = -k + d'/2 - d^2/4, term by term over the basis.
   s.hill[B::P] = -s.stiffness[B::P];
-  s.hill[B::Q_rate] = 0.5 * as * w;
-  s.hill[B::Q_squared] = -0.25 * (as * w) * (as * w);
+  s.hill[B::Q_rate] = 0.5 * t.damping;
+  s.hill[B::Q_squared] = -0.25 * t.damping * t.damping;
   s.hill[B::G] = -s.stiffness[B::G];
   if (options.forcing != Forcing::none) {
     s.forcing[options.forcing == Forcing::kepler ? B::theta_kepler : B::theta_paper] = 1;
-    s.forcing[B::H] = m.gravity_forcing[B::H];
-    if (options.rate_coupling) s.forcing[B::Q_phi_rate] = m.pitch_rate_moment[B::Q];
+    s.forcing[B::H] = t.gravity_forcing;
+    if (options.rate_coupling) s.forcing[B::Q_phi_rate] = t.pitch_rate;
   }
+  return s;
+}
+
+}  // namespace
+
+Weights system_weights(const Vehicle& vehicle, const AeroCoefficients& c, const ModelOptions& options) {
+  return system_of(model_terms(vehicle, c, options), options);
+}
+
+ModelWeights model_weights(const Vehicle& vehicle, const AeroCoefficients& c, const ModelOptions& options) {
+  const Terms t = model_terms(vehicle, c, options);
+  using B = OrbitBasis;
+  ModelWeights m;
+  m.pitch_rate_moment[B::Q] = t.pitch_rate;
+  m.alpha_rate_moment[B::Q] = t.alpha_rate;
+  m.alpha_moment[B::P] = t.alpha;
+  m.gravity_stiffness[B::G] = t.gravity_stiffness;
+  m.gravity_forcing[B::H] = t.gravity_forcing;
+  m.system = system_of(t, options);
   return m;
 }
 

@@ -87,6 +87,8 @@ struct ModelWeights {
 /// Throws InputError for an invalid vehicle, non-finite coefficients or a density scale <= 0.
 ModelWeights model_weights(const Vehicle& vehicle, const AeroCoefficients& coefficients,
                            const ModelOptions& options);
+/// model_weights(...).system alone, the same numbers, without building the other rows.
+Weights system_weights(const Vehicle& vehicle, const AeroCoefficients& coefficients, const ModelOptions& options);
 
 /// Everything the pitch equation needs at one time.
 struct PitchCoefficients {
