@@ -287,11 +287,11 @@ def bench_dipte_cells(samples, repeat):
           f"timing; accuracy on {samples} random cells, |delta phi| / max(1, |phi|) against the fast path at "
           f"theta {truth[0]:g}, min_steps {truth[1]} (within {cvode_check:.1e} of CVODE rtol 1e-13 on 4 cells)")
     setting, d_err = loosest(SETTINGS, error, DIPTE_BOUND)
-    d_cell, d_plain = per_cell(setting), per_cell(setting, False)
+    d_cell, d_plain, p_err = per_cell(setting), per_cell(setting, False), error(setting, False)
     name = "the defaults" if setting == DEFAULTS else "finer than the defaults"
     print(f"    theta {setting[0]:g}, min_steps {setting[1]} ({name}), with the error estimate: {d_cell * 1e6:.2f} us "
           f"per cell, error {d_err:.1e}{within(d_err, DIPTE_BOUND)}   (target <= 3 us at <= {DIPTE_BOUND:g}); "
-          f"without it {d_plain * 1e6:.2f} us (phi_h alone, not extrapolated: error {error(setting, False):.1e})")
+          f"without it {d_plain * 1e6:.2f} us (phi_h alone, not extrapolated: error {p_err:.1e})")
 
     models = [cell_model(c, w) for c, w in cells[:5]]
 
@@ -308,7 +308,8 @@ def bench_dipte_cells(samples, repeat):
           f"error {s_err:.1e}{within(s_err, DIPTE_BOUND)}")
     print(f"    ratios at <= {DIPTE_BOUND:g}: dipte (theta {setting[0]:g}, min_steps {setting[1]}) / scipy = "
           f"{ratio(d_cell, d_err, s_cell, s_err, DIPTE_BOUND)} with the estimate, "
-          f"{ratio(d_plain, d_err, s_cell, s_err, DIPTE_BOUND)} without (dipte {d_err:.1e}, scipy {s_err:.1e})")
+          f"{ratio(d_plain, p_err, s_cell, s_err, DIPTE_BOUND)} without (dipte {d_err:.1e} with, {p_err:.1e} without, "
+          f"scipy {s_err:.1e})")
 
 
 # --- (3) threads ------------------------------------------------------------------------
