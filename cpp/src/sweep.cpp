@@ -423,7 +423,7 @@ class Evaluator {
     const double tolerance = options_.boundary_tolerance;
     parallel_blocks(n, threads, clock, done, [&](std::size_t first_point, int lanes) {
       Weights w[detail::kLanes];
-      const Weights* pw[detail::kLanes];
+      const Weights* pw[detail::kLanes] = {};
       std::vector<double> v;
       for (int k = 0; k < lanes; ++k) {
         values_of(points[first_point + k], v);

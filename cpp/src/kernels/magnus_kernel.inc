@@ -73,8 +73,9 @@ inline V max_of(V a, V b) { return a > b ? a : b; }
 // kPack vectors, every operation applied to each (scalar operands broadcast once).
 struct Pack {
   V v[kPack];
-  double& operator[](int l) { return v[l / kWidth][l % kWidth]; }
+  // Lane access by value (Clang binds no reference to a vector element).
   double operator[](int l) const { return v[l / kWidth][l % kWidth]; }
+  void set(int l, double x) { v[l / kWidth][l % kWidth] = x; }
 };
 inline Pack all(double x) {
   Pack r;
@@ -181,7 +182,7 @@ bool propagate_pass(const MagnusTable& table, const Pack* coef, Pack x[4], Pack&
         if (!(std::fabs(s[l]) > kSeriesLimit)) continue;
         double Cl, Sl;
         exact(s[l], Cl, Sl);
-        C[l] = Cl, S[l] = Sl;
+        C.set(l, Cl), S.set(l, Sl);
       }
     } else {
       s_low = min_of(s, s_low), s_high = max_of(s, s_high);
