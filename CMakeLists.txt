@@ -71,6 +71,7 @@ add_library(dipte_core STATIC
   cpp/src/kernels/magnus_baseline.cpp
   cpp/src/floquet.cpp
   cpp/src/margin.cpp
+  cpp/src/rotation.cpp
   cpp/src/sweep.cpp
   cpp/src/lyapunov.cpp
   cpp/src/config.cpp

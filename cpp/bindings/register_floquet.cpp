@@ -139,14 +139,11 @@ void register_floquet(py::module_& m) {
         return std::vector<std::complex<double>>{s.multipliers[0], s.multipliers[1]};
       }, "Floquet multipliers of Hill's equation [-] per period")
       .def_readonly("spectral_radius", &HillSpectrum::spectral_radius, "max |multiplier| [-] per period")
-      .def_readonly("rotation_number", &HillSpectrum::rotation_number, "[-] per period (stable only)")
       .def_readonly("exponent", &HillSpectrum::exponent, "arccosh(|phi|)/T [1/s] (unstable only)")
       .def("__repr__", [](const HillSpectrum& s) {
         const std::string head = "HillSpectrum(" + to_string(s.classification) + ", spectral radius " +
                                  format_value(s.spectral_radius) + " per period, ";
-        if (s.classification == StabilityClass::stable) {
-          return head + "rotation number " + format_value(s.rotation_number) + " per period)";
-        }
+        if (s.classification == StabilityClass::stable) return head + "elliptic)";
         return head + "exponent " + format_value(s.exponent) + " per unit of T (1/s for a pitch model))";
       });
   m.def("hill_spectrum", &hill_spectrum, "phi"_a, "period"_a, "boundary_tolerance"_a = 1e-8, "Multipliers and class of Hill's equation from phi = tr(Phi_H)/2 [-], period [s] and boundary tolerance [-].");
@@ -155,6 +152,9 @@ void register_floquet(py::module_& m) {
       .def_readonly("hill_monodromy", &FloquetResult::hill_monodromy, "Phi_H over one period, state (beta [rad], beta' [rad/s]): entries [-], [s]; [1/s], [-]")
       .def_readonly("damped_monodromy", &FloquetResult::damped_monodromy, "Phi_D over one period, state (alpha [rad], alpha' [rad/s]): entries [-], [s]; [1/s], [-]")
       .def_readonly("phi", &FloquetResult::phi, "tr(Phi_H)/2 [-] (|phi| < 1: Hill stable)")
+      .def_readonly("rotation_number", &FloquetResult::rotation_number,
+                    "lifted rotation number rho [half-turns per period]: an integer where |phi| >= 1, "
+                    "phi = cos(pi rho) where |phi| < 1; its integer part names the band (docs/model.md)")
       .def_readonly("hill", &FloquetResult::hill, "Hill's multipliers and class")
       .def_readonly("hill_det_error", &FloquetResult::hill_det_error, "|det Phi_H - 1| [-]")
       .def_readonly("damping_integral", &FloquetResult::damping_integral, "int_0^T d dt [-]")
@@ -174,7 +174,7 @@ void register_floquet(py::module_& m) {
                     "system without smooth = True): the estimate may then be far too small")
       .def("__repr__", [](const FloquetResult& r) {
         return "FloquetResult(" + to_string(r.hill.classification) + ", phi = " + format_value(r.phi) +
-               ", max |lambda_D| = " + format_value(r.damped_spectral_radius) + " per period (" +
+               ", rotation number " + format_value(r.rotation_number) + " half-turns per period, max |lambda_D| = " + format_value(r.damped_spectral_radius) + " per period (" +
                (r.asymptotically_stable ? "asymptotically stable" : "not asymptotically stable") +
                "), error estimate " + format_value(r.error_estimate) +
                (r.error_estimate_trusted ? "" : " (not trusted)") + ")";
@@ -201,40 +201,117 @@ void register_floquet(py::module_& m) {
         "boundary_tolerance"_a = 1e-8, py::call_guard<Interruptible>(),
         "Fast path: 6th-order Magnus on a fixed grid, with a Richardson error estimate.");
   py::class_<StabilityMargin>(m, "StabilityMargin",
-                               "The nearest Hill boundary |phi| = 1 below and above a design value "
-                               "(None where none lies within the searched span).")
-      .def_readonly("parameter", &StabilityMargin::parameter, "Registry name of the parameter searched")
+                               "The ends of the band (stable) or instability interval that holds a design value, "
+                               "from the lifted rotation number (None where no boundary lies within the searched span).")
+      .def_readonly("parameter", &StabilityMargin::parameter, "Name of the parameter searched")
       .def_readonly("value", &StabilityMargin::value, "The design value [the parameter's unit]")
       .def_readonly("span", &StabilityMargin::span, "Searched value +- span [the parameter's unit]")
+      .def_readonly("searched_below", &StabilityMargin::searched_below, "Lowest value searched [the parameter's unit]")
+      .def_readonly("searched_above", &StabilityMargin::searched_above, "Highest value searched [the parameter's unit]")
+      .def_readonly("rotation_number", &StabilityMargin::rotation_number, "rho at the design value [half-turns per period]")
       .def_readonly("below", &StabilityMargin::below, "Nearest boundary below the value [the parameter's unit] (None: none within the span)")
       .def_readonly("above", &StabilityMargin::above, "Nearest boundary above the value [the parameter's unit] (None: none within the span)")
       .def_readonly("phi_at_below", &StabilityMargin::phi_at_below, "|phi| [-] at the boundary below (1 to the tolerance)")
       .def_readonly("phi_at_above", &StabilityMargin::phi_at_above, "|phi| [-] at the boundary above (1 to the tolerance)")
+      .def_readonly("guaranteed", &StabilityMargin::guaranteed,
+                    "True: rho is monotone in the parameter over the range (b affine in it, db/dp of one sign at every "
+                    "node), so no band was skipped; False: a stepped search (max_rotation_step)")
+      .def_readonly("max_rotation_step", &StabilityMargin::max_rotation_step,
+                    "The stepped search's largest change of rho between samples [half-turns] (0 when guaranteed)")
       .def_property_readonly("distance", &StabilityMargin::distance, "Distance to the nearer boundary [the parameter's unit] (None: none found)")
       .def("__repr__", [](const StabilityMargin& s) {
-        const std::string unit = model_parameter(s.parameter).unit;  // margins are of registry parameters
+        const std::string unit = parameter_unit(s.parameter);
         auto text = [&](const std::optional<double>& x) { return x ? with_unit(*x, unit) : std::string("None"); };
         return "StabilityMargin(" + s.parameter + " = " + with_unit(s.value, unit) + ": below " + text(s.below) +
-               ", above " + text(s.above) + ", within +- " + with_unit(s.span, unit) + ")";
+               ", above " + text(s.above) + ", within +- " + with_unit(s.span, unit) + ", " +
+               (s.guaranteed ? "guaranteed" : "not guaranteed") + ")";
+      });
+  py::class_<StableBand>(m, "StableBand", "One stability interval of a parameter: |phi| < 1 and m < rho < m + 1 inside.")
+      .def_readonly("lower", &StableBand::lower, "Lower end [the parameter's unit] (the range's end where it cuts the band)")
+      .def_readonly("upper", &StableBand::upper, "Upper end [the parameter's unit]")
+      .def_readonly("rotation_floor", &StableBand::rotation_floor, "m, rho's integer part in the band [-]")
+      .def_readonly("rotation_lower", &StableBand::rotation_lower, "rho at the lower end [half-turns per period]")
+      .def_readonly("rotation_upper", &StableBand::rotation_upper, "rho at the upper end [half-turns per period]")
+      .def_property_readonly("width", [](const StableBand& b) { return b.upper - b.lower; }, "upper - lower [the parameter's unit]")
+      .def("__repr__", [](const StableBand& b) {
+        return "StableBand(" + format_value(b.lower) + " .. " + format_value(b.upper) + ", " +
+               std::to_string(b.rotation_floor) + " < rho < " + std::to_string(b.rotation_floor + 1) + ")";
+      });
+  py::class_<StableBands>(m, "StableBands", "Every stable band of a parameter in a range, in increasing order.")
+      .def_readonly("parameter", &StableBands::parameter, "Name of the parameter")
+      .def_readonly("lo", &StableBands::lo, "Range searched, lower end [the parameter's unit]")
+      .def_readonly("hi", &StableBands::hi, "Range searched, upper end [the parameter's unit]")
+      .def_readonly("value", &StableBands::value, "The design value [the parameter's unit]")
+      .def_readonly("bands", &StableBands::bands, "The bands (list of StableBand)")
+      .def_readonly("guaranteed", &StableBands::guaranteed, "As StabilityMargin.guaranteed")
+      .def_readonly("max_rotation_step", &StableBands::max_rotation_step, "As StabilityMargin.max_rotation_step [half-turns]")
+      .def_readonly("evaluations", &StableBands::evaluations, "Floquet evaluations the search made [-]")
+      .def("nearest_stable", &StableBands::nearest_stable, "x"_a,
+           "The stable value nearest x [the parameter's unit] (x inside a band; None without bands)")
+      .def("__len__", [](const StableBands& b) { return b.bands.size(); })
+      .def("__repr__", [](const StableBands& b) {
+        return "StableBands(" + b.parameter + " in [" + format_value(b.lo) + ", " + format_value(b.hi) + "]: " +
+               std::to_string(b.bands.size()) + " bands, " + (b.guaranteed ? "guaranteed" : "not guaranteed") + ")";
       });
   m.def("with_parameter", &with_parameter, "model"_a, "parameter"_a, "value"_a,
         "The model with one registry parameter changed (not the orbit's), forcing none.");
   const char* margin_doc =
-      "Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also "
-      "perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and "
-      "bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(): the error estimate "
-      "on, so phi is extrapolated from the h and 2h grids); one step grid and table serve every evaluation unless the parameter moves the "
-      "orbit. below, above and distance are None where no boundary lies within the span.";
+      "The ends [the parameter's unit] of the band or instability interval holding the design value of a parameter "
+      "(registry names: cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and "
+      "apogee_km; a and q of a MathieuSystem) within value +- span, from the lifted rotation number rho: bisection "
+      "on rho's band, guaranteed to skip no band where rho is monotone in the parameter, else a search stepping so "
+      "that rho changes by at most max_rotation_step [half-turns] between samples (at least min_samples of them); "
+      "boundaries to xtol |value| (xtol at 0). By the fast path (fast: FastOptions). below, above and distance are "
+      "None where no boundary lies within the span.";
+  const char* bands_doc =
+      "Every stable band of a parameter in [lo, hi] [the parameter's unit], by the same search as stability_margin "
+      "(boundaries to xtol max(|lo|, |hi|)).";
+  auto options = [](double xtol, double max_rotation_step, int min_samples, const FastOptions& fast) {
+    return MarginOptions{xtol, max_rotation_step, min_samples, fast};
+  };
+  const MarginOptions d{};
+#define DIPTE_MARGIN_ARGS                                                                                   \
+  py::kw_only(), "xtol"_a = d.xtol, "max_rotation_step"_a = d.max_rotation_step, "min_samples"_a = d.min_samples, \
+      "fast"_a = d.fast, py::call_guard<Interruptible>()
   m.def("stability_margin",
-        py::overload_cast<const PitchModel&, const std::string&, double, int, const FastOptions&, double>(
-            &stability_margin),
-        "model"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{},
-        "xtol"_a = 1e-12, py::call_guard<Interruptible>(), margin_doc);
+        [options](const PitchModel& model, const std::string& parameter, double span, double xtol, double step,
+                  int samples, const FastOptions& fast) {
+          return stability_margin(model, parameter, span, options(xtol, step, samples, fast));
+        },
+        "model"_a, "parameter"_a, "span"_a, DIPTE_MARGIN_ARGS, margin_doc);
   m.def("stability_margin",
-        [](const ModelSpec& spec, const std::string& parameter, double span, int steps, const FastOptions& fast,
-           double xtol) { return stability_margin(DipteFamily(spec), parameter, span, steps, fast, xtol); },
-        "spec"_a, "parameter"_a, "span"_a, "steps"_a = 200, "fast"_a = FastOptions{},
-        "xtol"_a = 1e-12, py::call_guard<Interruptible>(), margin_doc);
+        [options](const ModelSpec& spec, const std::string& parameter, double span, double xtol, double step,
+                  int samples, const FastOptions& fast) {
+          return stability_margin(DipteFamily(spec), parameter, span, options(xtol, step, samples, fast));
+        },
+        "spec"_a, "parameter"_a, "span"_a, DIPTE_MARGIN_ARGS, margin_doc);
+  m.def("stability_margin",
+        [options](const MathieuSystem& system, const std::string& parameter, double span, double xtol, double step,
+                  int samples, const FastOptions& fast) {
+          return stability_margin(MathieuFamily(system.a(), system.q()), parameter, span,
+                                  options(xtol, step, samples, fast));
+        },
+        "system"_a, "parameter"_a, "span"_a, DIPTE_MARGIN_ARGS, margin_doc);
+  m.def("stable_bands",
+        [options](const ModelSpec& spec, const std::string& parameter, double lo, double hi, double xtol, double step,
+                  int samples, const FastOptions& fast) {
+          return stable_bands(DipteFamily(spec), parameter, lo, hi, options(xtol, step, samples, fast));
+        },
+        "spec"_a, "parameter"_a, "lo"_a, "hi"_a, DIPTE_MARGIN_ARGS, bands_doc);
+  m.def("stable_bands",
+        [options](const PitchModel& model, const std::string& parameter, double lo, double hi, double xtol,
+                  double step, int samples, const FastOptions& fast) {
+          return stable_bands(DipteFamily(model), parameter, lo, hi, options(xtol, step, samples, fast));
+        },
+        "model"_a, "parameter"_a, "lo"_a, "hi"_a, DIPTE_MARGIN_ARGS, bands_doc);
+  m.def("stable_bands",
+        [options](const MathieuSystem& system, const std::string& parameter, double lo, double hi, double xtol,
+                  double step, int samples, const FastOptions& fast) {
+          return stable_bands(MathieuFamily(system.a(), system.q()), parameter, lo, hi,
+                              options(xtol, step, samples, fast));
+        },
+        "system"_a, "parameter"_a, "lo"_a, "hi"_a, DIPTE_MARGIN_ARGS, bands_doc);
+#undef DIPTE_MARGIN_ARGS
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
         "forces one). Results are bit-identical for every variant.");

@@ -31,6 +31,7 @@ py::dict evaluations_dict(Evaluations&& r, const std::vector<std::size_t>& resul
   const std::vector<std::size_t> shape = r.phi.empty() ? std::vector<std::size_t>{0} : result_shape;
   py::dict out;
   out["phi"] = to_numpy(std::move(r.phi), shape);
+  out["rotation_number"] = to_numpy(std::move(r.rotation_number), shape);
   out["damped_spectral_radius"] = to_numpy(std::move(r.damped_spectral_radius), shape);
   out["error_estimate"] = to_numpy(std::move(r.error_estimate), shape);
   out["hill_class"] = to_numpy(std::move(r.hill_class), shape);

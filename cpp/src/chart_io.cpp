@@ -134,6 +134,7 @@ std::string json_escape(const std::string& s) {
 void write_chart_npz(const ChartResult& r, const std::string& path) {
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back("phi.npy", npy("<f8", r.shape, r.phi.data(), r.phi.size() * 8));
+  files.emplace_back("rotation_number.npy", npy("<f8", r.shape, r.rotation_number.data(), r.phi.size() * 8));
   files.emplace_back("damped_spectral_radius.npy", npy("<f8", r.shape, r.damped_spectral_radius.data(), r.phi.size() * 8));
   files.emplace_back("error_estimate.npy", npy("<f8", r.shape, r.error_estimate.data(), r.phi.size() * 8));
   files.emplace_back("hill_class.npy", npy("|i1", r.shape, r.hill_class.data(), r.phi.size()));
@@ -168,7 +169,7 @@ void write_chart_csv(const ChartResult& r, const std::string& path) {
   // its names from the first line, and skips comments after it (as pandas with comment='#').
   std::ostringstream out;
   for (const auto& a : r.axes) out << a.name << ",";
-  out << "phi,damped_spectral_radius,error_estimate,hill_class,lyapunov\n";
+  out << "phi,rotation_number,damped_spectral_radius,error_estimate,hill_class,lyapunov\n";
   out << "# " << kHillClassLegend << "\n";
   for (const auto& in : r.inputs) out << "# " << in.name << " = " << in.text << "\n";
   std::vector<std::size_t> stride(r.shape.size(), 1);
@@ -182,7 +183,7 @@ void write_chart_csv(const ChartResult& r, const std::string& path) {
   };
   for (std::size_t cell = 0; cell < r.phi.size(); ++cell) {
     for (std::size_t k = 0; k < r.axes.size(); ++k) out << num(r.axes[k].values[(cell / stride[k]) % r.shape[k]]) << ",";
-    out << num(r.phi[cell]) << "," << num(r.damped_spectral_radius[cell]) << "," << num(r.error_estimate[cell]) << ","
+    out << num(r.phi[cell]) << "," << num(r.rotation_number[cell]) << "," << num(r.damped_spectral_radius[cell]) << "," << num(r.error_estimate[cell]) << ","
         << int(r.hill_class[cell]) << "," << int(r.lyapunov[cell]) << "\n";
   }
   write_file_atomically(path, out.str());

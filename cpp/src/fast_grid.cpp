@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "dipte/errors.hpp"
+#include "dipte/rotation.hpp"
 
 namespace dipte::detail {
 
@@ -52,7 +53,8 @@ void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCel
   }
   double m[kLanes * 4];
   bool nonnegative[kLanes];
-  propagate(g.table, nb, n, c, m, nonnegative);
+  double zeros[2 * kLanes];
+  propagate(g.table, nb, n, c, m, nonnegative, zeros);
   double phi[kLanes], estimate[kLanes];
   if (g.grids) {
     extrapolate(*g.grids, nb, n, c, m, g.table.h.size(), estimate);
@@ -73,6 +75,14 @@ void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCel
     cell.damping_integral = weighted_sum(weights[k]->damping, g.table.integral.data(), nf);
     cell.hill_integral = weighted_sum(weights[k]->hill, g.table.integral.data(), nb);
     for (int i = 0; i < 4; ++i) cell.monodromy[i] = m[4 * k + i];
+    // The zeros counted on the h grid, the end from the reported (extrapolated) monodromy:
+    // the two agree to far better than the half-turn the count resolves.
+    const double* x = &m[4 * k];
+    const double turns[2] = {lifted_half_turns(1, 0, zeros[2 * k], x[0], x[2]),
+                             lifted_half_turns(0, 1, zeros[2 * k + 1], x[1], x[3])};
+    Eigen::Matrix2d hill;
+    hill << x[0], x[1], x[2], x[3];
+    cell.rotation_number = rotation_number(hill, turns);
   }
 }
 

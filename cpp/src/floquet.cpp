@@ -11,6 +11,7 @@
 #include "detail/magnus.hpp"
 #include "dipte/family.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/rotation.hpp"
 
 namespace dipte {
 
@@ -107,7 +108,6 @@ HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance)
     throw InputError("boundary tolerance must be >= 0, got " + format_value(boundary_tolerance));
   }
   HillSpectrum s;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   const double a = std::abs(phi);
   if (std::isnan(phi)) throw SolverError("Floquet: phi = tr(Phi_H)/2 is nan");
   s.classification = hill_class(phi, boundary_tolerance);
@@ -116,7 +116,6 @@ HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance)
     s.multipliers[0] = {phi, im};
     s.multipliers[1] = {phi, -im};
     s.spectral_radius = hill_spectral_radius(phi);
-    s.rotation_number = std::acos(phi) / pi;
     s.exponent = 0;
   } else {
     // phi +- sqrt(phi^2 - 1) without cancellation: the small root is 1 / the large one.
@@ -124,10 +123,8 @@ HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance)
     s.multipliers[0] = big;
     s.multipliers[1] = 1 / big;
     s.spectral_radius = hill_spectral_radius(phi);  // |big|, the same bits
-    s.rotation_number = nan;
     s.exponent = std::acosh(a) / period;
   }
-  if (s.classification == StabilityClass::boundary) s.rotation_number = a <= 1 ? s.rotation_number : (phi > 0 ? 0.0 : 1.0);
   return s;
 }
 
@@ -135,12 +132,13 @@ namespace {
 
 // Fills every derived field from the two monodromies and int d.
 FloquetResult assemble(const Eigen::Matrix2d& hill, const Eigen::Matrix2d& damped,
-                       double damping_integral, double period, double boundary_tolerance) {
+                       double damping_integral, double rotation, double period, double boundary_tolerance) {
   FloquetResult r;
   r.hill_monodromy = hill;
   r.damped_monodromy = damped;
   r.period = period;
   r.phi = 0.5 * hill.trace();
+  r.rotation_number = rotation;
   r.hill = hill_spectrum(r.phi, period, boundary_tolerance);
   r.hill_det_error = std::abs(hill.determinant() - 1);
   r.damping_integral = damping_integral;
@@ -182,6 +180,11 @@ void monodromy_rhs(double t, const double* y, double* ydot, void* user) {
     ydot[4 + 2 * col + 1] = k * z[0] + d * z[1];
   }
   ydot[8] = d;
+  // Prufer angles of the Hill columns, beta = r sin theta, beta' = r cos theta.
+  for (int col = 0; col < 2; ++col) {
+    const double c = std::cos(y[9 + col]), s_ = std::sin(y[9 + col]);
+    ydot[9 + col] = c * c + b * s_ * s_;
+  }
 }
 
 }  // namespace
@@ -191,8 +194,9 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
   const double T = system.period();
   require_positive(T, "period T");
   CvodeUser user{&system};
-  detail::Cvode cvode(9, options, &monodromy_rhs, &user);
-  double y[9] = {1, 0, 0, 1, 1, 0, 0, 1, 0};
+  detail::Cvode cvode(11, options, &monodromy_rhs, &user);
+  // theta(0) = atan2(beta, beta'): pi / 2 for the column from (1, 0), 0 for (0, 1).
+  double y[11] = {1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5 * pi, 0};
   cvode.reset(0, y);
   // Straight through the breakpoints: stopping there, with or without a restart, cost more
   // steps and gave no consistent gain in accuracy (measured on linear-in-log density with
@@ -202,7 +206,8 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
   Eigen::Matrix2d hill, damped;
   hill << y[0], y[2], y[1], y[3];
   damped << y[4], y[6], y[5], y[7];
-  FloquetResult r = assemble(hill, damped, y[8], T, boundary_tolerance);
+  const double turns[2] = {(y[9] - 0.5 * pi) / pi, y[10] / pi};
+  FloquetResult r = assemble(hill, damped, y[8], rotation_number(hill, turns), T, boundary_tolerance);
   r.stats = cvode.stats();
   return r;
 }
@@ -229,7 +234,8 @@ FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& opti
   L << 1, 0, 0.5 * d0, 1;
   Linv << 1, 0, -0.5 * d0, 1;
   const Eigen::Matrix2d damped = std::exp(0.5 * cell.damping_integral) * (L * hill * Linv);
-  FloquetResult r = assemble(hill, damped, cell.damping_integral, affine->period(), boundary_tolerance);
+  FloquetResult r =
+      assemble(hill, damped, cell.damping_integral, cell.rotation_number, affine->period(), boundary_tolerance);
   r.error_estimate = cell.estimate;
   r.error_estimate_trusted = options.error_estimate && affine->smooth();
   return r;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "dipte/errors.hpp"
@@ -230,7 +231,7 @@ double rounding_floor(std::size_t steps, const double* monodromy) {
 void extrapolate(const ErrorGrids& grids, int functions, int cells, const double* c, double* monodromy,
                  std::size_t steps, double* estimate) {
   double m2[kLanes * 4];
-  propagate(grids.coarse, functions, cells, c, m2, nullptr);
+  propagate(grids.coarse, functions, cells, c, m2, nullptr, nullptr);
   for (int k = 0; k < cells; ++k) {
     double* m = monodromy + 4 * k;
     const double* coarse = m2 + 4 * k;
@@ -289,7 +290,7 @@ Simd simd_in_use() {
 
 namespace {
 
-using Kernel = void (*)(const MagnusTable&, int, int, const double*, double*, bool*);
+using Kernel = void (*)(const MagnusTable&, int, int, const double*, double*, bool*, double*);
 
 Kernel kernel_for(Simd simd) {
 #if defined(DIPTE_HAVE_X86_KERNELS)
@@ -299,28 +300,31 @@ Kernel kernel_for(Simd simd) {
   return &propagate_baseline;
 }
 
-void check_functions(const MagnusTable& table, int functions) {
+void check_functions(const MagnusTable& table, int functions, const bool* nonnegative, const double* zeros) {
   if (functions < 1 || functions > table.functions || functions > 4) {
     throw InputError("fast path: b uses " + std::to_string(functions) + " of the table's " +
                      std::to_string(table.functions) + " functions (at most 4)");
+  }
+  if ((nonnegative == nullptr) != (zeros == nullptr)) {
+    throw std::logic_error("fast path: the fine pass's outputs (signs and zeros) are asked for together");
   }
 }
 
 }  // namespace
 
 void propagate_with(Simd simd, const MagnusTable& table, int functions, int cells, const double* c,
-                    double* monodromy, bool* nonnegative) {
-  check_functions(table, functions);
+                    double* monodromy, bool* nonnegative, double* zeros) {
+  check_functions(table, functions, nonnegative, zeros);
   if (!simd_supported(simd)) throw InputError(std::string("fast path: ") + simd_name(simd) + " is not supported here");
-  kernel_for(simd)(table, functions, cells, c, monodromy, nonnegative);
+  kernel_for(simd)(table, functions, cells, c, monodromy, nonnegative, zeros);
 }
 
 void propagate(const MagnusTable& table, int functions, int cells, const double* c,
-               double* monodromy, bool* nonnegative) {
+               double* monodromy, bool* nonnegative, double* zeros) {
   // The CPU check is made once per process (simd_in_use), not once per batch of cells.
   static const Kernel kernel = kernel_for(simd_in_use());
-  check_functions(table, functions);
-  kernel(table, functions, cells, c, monodromy, nonnegative);
+  check_functions(table, functions, nonnegative, zeros);
+  kernel(table, functions, cells, c, monodromy, nonnegative, zeros);
 }
 
 }  // namespace dipte::detail

@@ -150,6 +150,13 @@ const Parameter& model_parameter(const std::string& name) {
                    "'? (valid: " + list + ")");
 }
 
+std::string parameter_unit(const std::string& name) {
+  for (const auto& p : model_parameters()) {
+    if (p.name == name) return p.unit;
+  }
+  return "-";
+}
+
 std::string parameters_markdown() {
   const ModelParameters defaults;
   std::string out =

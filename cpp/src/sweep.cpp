@@ -55,9 +55,9 @@ SweepPath parse_sweep_path(const std::string& name) {
 std::string to_string(SweepPath path) { return path == SweepPath::fast ? "fast" : "cvode"; }
 
 std::size_t chart_bytes(std::size_t cells) {
-  // phi, spectral radius, error estimate (8 bytes each), class and Lyapunov flag (1 each),
-  // plus the per-orbit cell index list built while sweeping (8).
-  constexpr std::size_t per_cell = 3 * sizeof(double) + 2 + sizeof(std::size_t);
+  // phi, rotation number, spectral radius, error estimate (8 bytes each), class and
+  // Lyapunov flag (1 each), plus the per-orbit cell index list built while sweeping (8).
+  constexpr std::size_t per_cell = 4 * sizeof(double) + 2 + sizeof(std::size_t);
   if (cells > std::numeric_limits<std::size_t>::max() / per_cell) {
     throw InputError("a chart of " + std::to_string(cells) + " cells needs more bytes than a size_t counts");
   }
@@ -124,6 +124,7 @@ struct Indexer {
 
 void allocate(Evaluations& r, std::size_t n) {
   r.phi.assign(n, 0.0);
+  r.rotation_number.assign(n, 0.0);
   r.damped_spectral_radius.assign(n, 0.0);
   r.error_estimate.assign(n, std::numeric_limits<double>::quiet_NaN());
   r.hill_class.assign(n, 0);
@@ -194,9 +195,10 @@ int thread_count(int requested) {
 }
 
 // Writes one point's figures.
-void store(Evaluations& r, std::size_t point, double phi, double estimate, double damped_radius,
+void store(Evaluations& r, std::size_t point, double phi, double rotation, double estimate, double damped_radius,
            bool hill_nonnegative, double hill_integral, double period, double tolerance) {
   r.phi[point] = phi;
+  r.rotation_number[point] = rotation;
   r.hill_class[point] = static_cast<std::int8_t>(hill_class(phi, tolerance));
   r.damped_spectral_radius[point] = damped_radius;
   r.error_estimate[point] = estimate;
@@ -446,10 +448,10 @@ class Evaluator {
         if (fast_) {
           const double radius =
               std::exp(0.5 * out[k].damping_integral) * hill_spectral_radius(out[k].phi);
-          store(r_, point, out[k].phi, out[k].estimate, radius, out[k].hill_nonnegative, out[k].hill_integral, T, tolerance);
+          store(r_, point, out[k].phi, out[k].rotation_number, out[k].estimate, radius, out[k].hill_nonnegative, out[k].hill_integral, T, tolerance);
         } else {
           const FloquetResult f = floquet_cvode(AffineSystem(basis, w[k]), options_.cvode, tolerance);
-          store(r_, point, f.phi, std::numeric_limits<double>::quiet_NaN(), f.damped_spectral_radius,
+          store(r_, point, f.phi, f.rotation_number, std::numeric_limits<double>::quiet_NaN(), f.damped_spectral_radius,
                 out[k].hill_nonnegative, out[k].hill_integral, T, tolerance);
         }
       }

@@ -66,6 +66,8 @@ from ._core import (
     PeriodicSystem,
     SeriesSystem,
     StabilityMargin,
+    StableBand,
+    StableBands,
     SweepAxis,
     TabulatedSystem,
     chart_spec,
@@ -96,7 +98,7 @@ from ._core import (
 )
 from .chart import Chart, axis, evaluate_points, mathieu_chart, stability_chart
 from .fit import density_fit_table, format_fit_table
-from .floquet import analyze_point, stability_margin
+from .floquet import analyze_point, stability_margin, stable_bands
 from .report import Report, Results, analyze, compute, render
 from .pitch import PitchRun, make_model, make_source, run_pitch
 from ._core import MomentCurve, NonlinearPitchHistory
@@ -127,6 +129,8 @@ __all__ = [
     "HillSpectrum",
     "LyapunovReduction",
     "StabilityMargin",
+    "StableBand",
+    "StableBands",
     "MathieuChartSpec",
     "MathieuSystem",
     "ModelSystem",
@@ -153,6 +157,7 @@ __all__ = [
     "stability_chart",
     "evaluate_points",
     "stability_margin",
+    "stable_bands",
     "with_parameter",
     "AeroCoefficients",
     "BasisOptions",

@@ -216,27 +216,29 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
     out = {
         "path": config.path, "phi": r.phi, "hill_class": r.hill.classification,
         "hill_multipliers": [[m.real, m.imag] for m in r.hill.multipliers],
-        "rotation_number_per_orbit": r.hill.rotation_number, "exponent_per_s": r.hill.exponent,
+        "rotation_number_half_turns_per_orbit": r.rotation_number, "exponent_per_s": r.hill.exponent,
         "damped_spectral_radius_per_orbit": r.damped_spectral_radius,
         "asymptotically_stable": r.asymptotically_stable,
         "damping_integral": r.damping_integral, "hill_det_error": r.hill_det_error,
         "damped_det_error": r.damped_det_error, "error_estimate": r.error_estimate,
+        "error_estimate_trusted": r.error_estimate_trusted,
     }
     if args.margins:
         spans = {"cma": args.cma_span, "damping_sum": args.damping_span, "inertia": args.inertia_span}
         for p, span in spans.items():
             mg = stability_margin(model, p, span)
             out[f"margin_{p}"] = {"below": mg.below, "above": mg.above, "distance": mg.distance,
-                                  "searched_span": span}
+                                  "searched_span": span, "guaranteed": mg.guaranteed,
+                                  "max_rotation_step": mg.max_rotation_step}
     if args.json:
         print(_json(out))
         return 0
     print(f"Floquet analysis ({config.path} path), C_ma = {coefficients.cma:g}, "
           f"w = {coefficients.damping_sum:g}, J = {vehicle.inertia:g} kg m^2")
     print(f"  phi = tr(Phi_H)/2 = {r.phi:.12f}: {r.hill.classification}")
-    if r.hill.classification == "stable":
-        print(f"  rotation number {r.hill.rotation_number:.6f} per orbit")
-    else:
+    print(f"  rotation number rho = {r.rotation_number:.6f} half-turns per orbit "
+          f"({'band ' + str(int(r.rotation_number)) + ' < rho < ' + str(int(r.rotation_number) + 1) if r.hill.classification == 'stable' else 'an instability interval: rho is an integer'})")
+    if r.hill.classification != "stable":
         print(f"  growth exponent {r.hill.exponent:.4e} 1/s")
     print(f"  damped spectral radius max|lambda_D| = {r.damped_spectral_radius:.10f} per orbit "
           f"({'asymptotically stable' if r.asymptotically_stable else 'not asymptotically stable'})")
@@ -246,11 +248,13 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
         if f"margin_{p}" in out:
             m = out[f"margin_{p}"]
             side = lambda x: "none" if x is None else f"{x:.8g}"
+            how = ("guaranteed: no band skipped" if m["guaranteed"] else
+                   f"not guaranteed: stepped, rho changing by <= {m['max_rotation_step']:g} between samples")
             if m["distance"] is None:
-                print(f"  margin in {p}: no boundary within +- {m['searched_span']:g} of the design value")
+                print(f"  margin in {p}: no boundary within +- {m['searched_span']:g} of the design value ({how})")
             else:
                 print(f"  margin in {p}: boundary below at {side(m['below'])}, above at {side(m['above'])} "
-                      f"(distance {m['distance']:.4g}; searched +- {m['searched_span']:g})")
+                      f"(distance {m['distance']:.4g}; searched +- {m['searched_span']:g}; {how})")
     return 0
 
 

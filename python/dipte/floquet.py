@@ -1,5 +1,6 @@
-"""Floquet analysis at one design point (docs/model.md) and the stability margin: the distance
-in C_ma, in w and in J to the nearest Hill boundary |phi| = 1, by root finding."""
+"""Floquet analysis at one design point (docs/model.md), the stability margin (the ends of the
+band or instability interval holding a design value) and every stable band of a parameter in a
+range, both from the lifted rotation number (docs/model.md, "Stability regions")."""
 from __future__ import annotations
 
 from . import _core
@@ -17,8 +18,11 @@ def analyze_point(model: _core.PitchModel, path: str = "fast", fast=None, cvode=
     raise _core.InputError(f"Floquet path must be 'fast' or 'cvode', got {path!r}")
 
 
-# The nearest Hill boundary |phi| = 1 below and above the model's value of a parameter
-# ("cma", "damping_sum" or "inertia" [kg m^2]), by the engine (dipte/margin.hpp):
-# stability_margin(model, parameter, span, steps=200, fast=FastOptions(),
-# xtol=1e-12); `below`, `above` and `distance` are None where no boundary lies within span.
+# The ends of the band or instability interval holding the model's (spec's, Mathieu system's)
+# value of a parameter, by the engine (dipte/margin.hpp): stability_margin(model, parameter,
+# span, *, xtol=1e-12, max_rotation_step=0.05, min_samples=64, fast=FastOptions()); `below`,
+# `above` and `distance` are None where no boundary lies within span, `guaranteed` says whether
+# the search could have skipped a band.
 stability_margin = _core.stability_margin
+# Every stable band of a parameter in [lo, hi]: stable_bands(spec, parameter, lo, hi, *, ...).
+stable_bands = _core.stable_bands

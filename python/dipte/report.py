@@ -23,7 +23,7 @@ from . import _core
 from ._files import finite_or_none
 from .chart import run_sweep
 from .fit import PAPER_CHOICE, density_fit_table
-from .floquet import analyze_point, stability_margin
+from .floquet import analyze_point, stability_margin, stable_bands
 from .pitch import run_pitch
 from .summary import orbit_summary
 
@@ -133,13 +133,13 @@ def _axis(a, num: int):
     return (_core.log_axis if a.scale == "log" else _core.linear_axis)(a.name, a.start, a.stop, num)
 
 
-def _first_stable_band(spec, start: float = -1e-6, span: float = 3.0, steps: int = 600) -> float:
+def _first_stable_band(spec, start: float = -1e-6, span: float = 3.0) -> float:
     """The lower end of the stable C_ma interval adjacent to C_ma = 0 from below (the
     engine's margin search from `start`); nan when `start` itself is not stable."""
     point = spec.with_values(cma=start)
     if abs(analyze_point(_core.make_pitch_model(point)).phi) >= 1:
         return float("nan")
-    below = stability_margin(point, "cma", span, steps=steps).below
+    below = stability_margin(point, "cma", span).below
     return float("nan") if below is None else below
 
 
@@ -323,21 +323,25 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     ref = analyze_point(hom, "cvode", cvode=_core.IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol))
     hom_aero = _core.make_pitch_model(aero_only)
     fast_aero = analyze_point(hom_aero, "fast", config.fast)
-    steps = 40 if quick else 200
+    # Margins from the rotation number (dipte/margin.hpp): quick mode brackets the boundaries
+    # less tightly, with the same search, so it finds the same boundaries to its tolerance.
+    xtol = 1e-8 if quick else 1e-12
     # Searched either side of the design point (sigma within its range [-1, 1], the apogee
     # above the perigee and inside the profile).
     spans = {"cma": 1.0, "damping_sum": 50.0, "inertia": 0.3 * J0, "sigma": 0.5, "apogee_km": 300.0}
-    margins = {p: stability_margin(physical, p, span, steps=steps) for p, span in spans.items()}
+    margins = {p: stability_margin(physical, p, span, xtol=xtol) for p, span in spans.items()}
     units = {p: _core.parameter(p).unit for p in spans}
-    # The least |C_ma| beyond the design value that gives Hill stability (the engine's margin
-    # over a wide span of stiffer C_ma), when the design point is not stable itself.
-    stiff = stability_margin(physical, "cma", 100.0 * max(1.0, abs(cma0)), steps=20 * steps)
+    # The least |C_ma| at or beyond the design value that gives Hill stability: the nearest
+    # point of every stable band over a wide span of stiffer C_ma.
+    stiff_span = 100.0 * max(1.0, abs(cma0))
+    stiff = stable_bands(physical, "cma", cma0 - stiff_span, cma0, xtol=xtol)
     R["floquet"] = {
         "phi": q(fast.phi, "-", "tr(Phi_H)/2, fast path"), "phi_cvode": q(ref.phi, "-", "CVODE reference"),
         "phi_difference": q(abs(fast.phi - ref.phi), "-"), "error_estimate": q(fast.error_estimate, "-"),
         "hill_class": fast.hill.classification,
         "hill_multipliers": [[m.real, m.imag] for m in fast.hill.multipliers],
-        "rotation_number": q(fast.hill.rotation_number, "per orbit"),
+        "rotation_number": q(fast.rotation_number, "half-turns per orbit",
+                             "lifted: an integer in an instability interval, m < rho < m + 1 in a stable band"),
         "exponent": q(fast.hill.exponent, "1/s"),
         "damped_multipliers": [[m.real, m.imag] for m in fast.damped_multipliers],
         "damped_spectral_radius": q(fast.damped_spectral_radius, "per orbit"),
@@ -348,12 +352,19 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "margins": {p: {"below": q(m.below, units[p]), "above": q(m.above, units[p]),
                         "distance": q(m.distance, units[p]),
                         "searched_span": q(spans[p], units[p], "searched value +- span"),
-                        "phi_at_below": q(m.phi_at_below, "-"), "phi_at_above": q(m.phi_at_above, "-")}
+                        "phi_at_below": q(m.phi_at_below, "-"), "phi_at_above": q(m.phi_at_above, "-"),
+                        "rotation_number": q(m.rotation_number, "half-turns per orbit", "at the design value"),
+                        "guaranteed": m.guaranteed,
+                        "max_rotation_step": q(m.max_rotation_step, "half-turns",
+                                               "stepped search: largest change of rho between samples (0: guaranteed)")}
                     for p, m in margins.items()},
         "model": "aerodynamics and gravity gradient" if spec.gravity_gradient else "aerodynamics only",
-        "cma_for_hill_stability": q(cma0 if fast.hill.classification == "stable" else stiff.below, "-",
-                                    "the least |C_ma| at or beyond the design value with |phi| < 1 (none: not within "
-                                    f"{100 * max(1.0, abs(cma0)):g})"),
+        "cma_for_hill_stability": q(stiff.nearest_stable(cma0), "-",
+                                    "the least |C_ma| at or beyond the design value with |phi| < 1, the nearest end of "
+                                    f"the stable bands in C_ma [{cma0 - stiff_span:g}, {cma0:g}] (none: no band there)"),
+        "cma_stable_bands": {"range": [q(stiff.lo, "-"), q(stiff.hi, "-")], "count": len(stiff),
+                             "guaranteed": stiff.guaranteed,
+                             "bands": [[b.lower, b.upper] for b in stiff.bands]},
         "aerodynamics_only": {"phi": q(fast_aero.phi, "-", "the paper's model: no gravity-gradient torque"),
                               "hill_class": fast_aero.hill.classification,
                               "damped_spectral_radius": q(fast_aero.damped_spectral_radius, "per orbit")},
@@ -945,16 +956,21 @@ fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</
                 _fmt(v["below"], unit=False, digits=_digits_to_resolve(v["below"], v["distance"])),
                 _fmt(v["above"], unit=False, digits=_digits_to_resolve(v["above"], v["distance"])),
                 _fmt(v["distance"], unit=False), _fmt(v["phi_at_below"], unit=False),
-                _fmt(v["phi_at_above"], unit=False)) for k, v in mg.items()]
+                _fmt(v["phi_at_above"], unit=False),
+                "yes" if v["guaranteed"] else f"no (rho steps <= {_fmt(v['max_rotation_step'], unit=False)})")
+               for k, v in mg.items()]
     ly_rows = [(e(k), _fmt(v, unit=False) if isinstance(v, dict) else e(str(v)), _unit(v),
                 e(v.get("note", "")) if isinstance(v, dict) else "") for k, v in R["lyapunov"].items()]
     sections.append(f"""<section id="floquet"><h2>Floquet result at the design point</h2>
 <p>Hill class {e(f['hill_class'])}; Hill multipliers {_complex(f['hill_multipliers'])}; damped multipliers
 {_complex(f['damped_multipliers'])} (per orbit); asymptotically stable: {f['asymptotically_stable']}.</p>
 {_table(fl_rows, ['quantity', 'value', 'unit'])}
-<h3>Stability margins (root finding on |phi| = 1)</h3>
+<h3>Stability margins (bisection on the rotation number's band)</h3>
+<p>The ends of the band or instability interval holding the design value. Guaranteed: rho is monotone in the
+parameter over the range (b affine in it, db/dp of one sign at every node), so no stable band was skipped;
+otherwise the search stepped so that rho changed by at most the stated amount between samples.</p>
 {_table(mg_rows, ['parameter', 'unit', 'boundary below', 'boundary above', 'distance',
-                   '|phi| at the boundary below [-]', '|phi| at the boundary above [-]'])}
+                   '|phi| at the boundary below [-]', '|phi| at the boundary above [-]', 'guaranteed'])}
 <h3>Lyapunov's sufficient condition (the paper's criterion)</h3>
 {_table(ly_rows, ['quantity', 'value', 'unit', 'what it is'])}</section>""")
     ch = R["charts"]

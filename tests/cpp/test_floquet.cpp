@@ -138,8 +138,9 @@ TEST(Margin, RootsLieOnTheBoundaryAndBracketTheDesignPoint) {
   const Orbit o = Orbit::from_altitudes_km(700, 200);
   const PitchModel model(std::make_shared<ExactSource>(o, DensityProfile::embedded()), Vehicle{},
                          AeroCoefficients{-10, 0, -1.635}, ModelOptions{Forcing::none, false, false});
-  const StabilityMargin m = stability_margin(model, "cma", 1.0, 40);
+  const StabilityMargin m = stability_margin(model, "cma", 1.0);
   ASSERT_TRUE(m.below && m.above);
+  EXPECT_TRUE(m.guaranteed);  // b is affine in C_ma, db/dC_ma = -k_a >= 0 (rho v^2 >= 0)
   EXPECT_LT(*m.below, -1.635);
   EXPECT_GT(*m.above, -1.635);
   // |phi| = 1 at the roots to the bisection tolerance times |d phi / d C_ma| (~10).
@@ -151,17 +152,22 @@ TEST(Margin, RootsLieOnTheBoundaryAndBracketTheDesignPoint) {
   EXPECT_NEAR(std::abs(ref), 1.0, 2e-8);
   EXPECT_DOUBLE_EQ(*m.distance(), std::min(-1.635 - *m.below, *m.above + 1.635));
   // No boundary in w within +- 50 here: none, not nan.
-  const StabilityMargin w = stability_margin(model, "damping_sum", 50.0, 10);
+  const StabilityMargin w = stability_margin(model, "damping_sum", 50.0);
   EXPECT_FALSE(w.below || w.above || w.distance());
+  EXPECT_FALSE(w.guaranteed);  // b is quadratic in w
   EXPECT_THROW(stability_margin(model, "J", 1.0), InputError);
   EXPECT_THROW(stability_margin(model, "cma", -1.0), InputError);
-  EXPECT_THROW(stability_margin(model, "cma", 1.0, 0), InputError);
+  MarginOptions bad;
+  bad.xtol = 0;
+  EXPECT_THROW(stability_margin(model, "cma", 1.0, bad), InputError);
+  bad = MarginOptions{};
+  bad.max_rotation_step = -1;
+  EXPECT_THROW(stability_margin(model, "cma", 1.0, bad), InputError);
 }
 
 TEST(Floquet, ClassificationAndSpectrum) {
   const auto s = hill_spectrum(0.5, 2.0, 1e-8);
   EXPECT_EQ(s.classification, StabilityClass::stable);
-  EXPECT_NEAR(s.rotation_number, 1.0 / 3, 1e-15);
   const auto u = hill_spectrum(1.5, 2.0, 1e-8);
   EXPECT_EQ(u.classification, StabilityClass::unstable);
   EXPECT_NEAR(std::abs(u.multipliers[0]) * std::abs(u.multipliers[1]), 1.0, 1e-15);

@@ -120,7 +120,7 @@ TEST(GravityGradient, MarginEndsForASmallDesignValue) {
   s.options.forcing = Forcing::none;
   s.options.gravity_gradient = false;
   s.coefficients.cma = -1e-7;
-  const StabilityMargin m = stability_margin(DipteFamily(s), "cma", 3.0, 200);
+  const StabilityMargin m = stability_margin(DipteFamily(s), "cma", 3.0);
   ASSERT_TRUE(m.below.has_value());
   EXPECT_NEAR(*m.phi_at_below, 1.0, 1e-8);
 }

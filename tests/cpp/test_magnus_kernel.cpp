@@ -10,6 +10,7 @@
 
 #include "detail/magnus.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/orbit.hpp"
 
 using namespace dipte;
 using namespace dipte::detail;
@@ -36,15 +37,18 @@ TEST(MagnusKernel, EveryInstructionSetGivesTheSameBits) {
   for (int cells : {8, 5}) {
     double ref[8 * 4];
     bool ref_sign[8];
-    propagate_with(Simd::baseline, table, 3, cells, c, ref, ref_sign);
+    double ref_zeros[16];
+    propagate_with(Simd::baseline, table, 3, cells, c, ref, ref_sign, ref_zeros);
     int compared = 0;
     for (Simd simd : {Simd::avx2, Simd::avx512}) {
       if (!simd_supported(simd)) continue;
       double m[8 * 4];
       bool sign[8];
-      propagate_with(simd, table, 3, cells, c, m, sign);
+      double zeros[16];
+      propagate_with(simd, table, 3, cells, c, m, sign, zeros);
       EXPECT_EQ(std::memcmp(m, ref, sizeof(double) * 4 * cells), 0) << simd_name(simd);
       EXPECT_EQ(std::memcmp(sign, ref_sign, sizeof(bool) * cells), 0) << simd_name(simd);
+      EXPECT_EQ(std::memcmp(zeros, ref_zeros, sizeof(double) * 2 * cells), 0) << simd_name(simd);
       ++compared;
     }
     // This machine kind has AVX-512; a CPU without AVX2 has nothing to compare with.
@@ -60,8 +64,13 @@ TEST(MagnusKernel, ConstantCoefficientMatchesTheExactPropagator) {
     const double c[3] = {b, 0.0, 0.0};
     double m[4];
     bool nonnegative;
-    propagate(table, 3, 1, c, m, &nonnegative);
+    double zeros[2];
+    propagate(table, 3, 1, c, m, &nonnegative, zeros);
     const double w = std::sqrt(std::abs(b)), T = 100.0;
+    // The zeros of beta in (0, T] of the exact solutions sin(w t) / w and cos(w t): the count
+    // of the kernel's sign changes (none where b < 0).
+    EXPECT_EQ(zeros[0], b > 0 ? std::floor(w * T / pi + 0.5) : 0.0) << b;
+    EXPECT_EQ(zeros[1], b > 0 ? std::floor(w * T / pi) : 0.0) << b;
     const double e00 = b > 0 ? std::cos(w * T) : std::cosh(w * T);
     const double e01 = b > 0 ? std::sin(w * T) / w : std::sinh(w * T) / w;
     const double e10 = b > 0 ? -w * std::sin(w * T) : w * std::sinh(w * T);
@@ -78,8 +87,8 @@ TEST(MagnusKernel, TooManyFunctionsIsAnError) {
   const MagnusTable table = pulse_table(100.0, 8);
   const double c[5] = {1, 0, 0, 0, 0};
   double m[4];
-  EXPECT_THROW(propagate_with(Simd::baseline, table, 5, 1, c, m, nullptr), InputError);
-  EXPECT_THROW(propagate_with(Simd::baseline, table, 0, 1, c, m, nullptr), InputError);
+  EXPECT_THROW(propagate_with(Simd::baseline, table, 5, 1, c, m, nullptr, nullptr), InputError);
+  EXPECT_THROW(propagate_with(Simd::baseline, table, 0, 1, c, m, nullptr, nullptr), InputError);
 }
 // DIPTE_SIMD (an unknown or forced variant) is tested from Python, in fresh processes.
 
@@ -110,7 +119,7 @@ TEST(MagnusKernel, SixthOrderOnAClosedForm) {
     const MagnusTable table = tabulate(T, std::vector<double>(steps, T / steps), 1, basis);
     const double c = 1.0;
     double m[4];
-    propagate(table, 1, 1, &c, m, nullptr);
+    propagate(table, 1, 1, &c, m, nullptr, nullptr);
     return std::abs(0.5 * (m[0] + m[3]) - 1.0);
   };
   const double e1 = error(20), e2 = error(40), e3 = error(80);
@@ -138,7 +147,7 @@ TEST(MagnusKernel, MomentsAcrossAJump) {
     const MagnusTable table = tabulate(T, std::vector<double>(steps, T / steps), 1, basis, breakpoints);
     const double c = 1.0;
     double m[4];
-    propagate(table, 1, 1, &c, m, nullptr);
+    propagate(table, 1, 1, &c, m, nullptr, nullptr);
     return 0.5 * (m[0] + m[3]);
   };
   // 7 steps: the jump at 1.5 falls in the middle of the fourth.

@@ -125,7 +125,8 @@ def test_k2_of_a_non_periodic_fit_is_the_jump_of_rho_v():
 
 def test_stability_margin_roots_are_on_the_boundary():
     model = dipte.make_model(forcing="none", gravity_gradient=False)
-    m = dipte.stability_margin(model, "cma", 1.0, steps=40)
+    m = dipte.stability_margin(model, "cma", 1.0)
+    assert m.guaranteed and m.max_rotation_step == 0  # b affine in C_ma, db/dC_ma >= 0
     assert m.below < -1.635 < m.above
     assert abs(m.phi_at_below - 1) < 1e-9 and abs(m.phi_at_above - 1) < 1e-9
     assert m.distance == pytest.approx(min(abs(m.below + 1.635), abs(m.above + 1.635)))
@@ -136,9 +137,10 @@ def test_stability_margin_roots_are_on_the_boundary():
         return abs(dipte.analyze_point(dipte.with_parameter(model, "cma", cma), "cvode").phi) - 1
     assert brentq(g, m.below - 1e-4, m.below + 1e-4, xtol=1e-13) == pytest.approx(m.below, abs=1e-8)
     # J: the nearest side; w: no boundary within +- 50 at this design point (None, not nan).
-    j = dipte.stability_margin(model, "inertia", 0.3 * 0.042, steps=40)
+    j = dipte.stability_margin(model, "inertia", 0.3 * 0.042)
+    assert not j.guaranteed and j.max_rotation_step == 0.05  # b is affine in 1 / J, not in J
     assert j.below == pytest.approx(0.0419778, abs=1e-7) and j.distance == pytest.approx(0.042 - j.below)
-    w = dipte.stability_margin(model, "damping_sum", 50.0, steps=10)
+    w = dipte.stability_margin(model, "damping_sum", 50.0)
     assert w.below is None and w.above is None and w.distance is None and w.phi_at_below is None
     with pytest.raises(dipte.InputError, match="unknown parameter 'J'; did you mean 'inertia'"):
         dipte.stability_margin(model, "J", 1.0)

@@ -112,7 +112,7 @@ def test_fast_and_cvode_agree_on_every_axis():
 def test_margins_in_sigma_and_apogee_lie_on_the_boundary():
     spec = _core.ModelSpec(forcing="none").with_values(cma=-20.0)
     for p, span in (("sigma", 0.9), ("apogee_km", 300.0), ("cma", 10.0)):
-        m = dipte.stability_margin(spec, p, span, steps=60)
+        m = dipte.stability_margin(spec, p, span)
         roots = [(x, v) for x, v in ((m.below, m.phi_at_below), (m.above, m.phi_at_above)) if x is not None]
         assert roots, p
         for x, v in roots:

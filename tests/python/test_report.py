@@ -332,10 +332,14 @@ def test_a_second_analyze_into_the_same_folder_is_refused(tmp_path, monkeypatch)
 def test_json_output_is_standard(capsys):
     """--json prints null where a figure is not a number (RFC 8259 has no NaN)."""
     import json as json_module
-    assert cli.main(["floquet", "--json"]) == 0
+    assert cli.main(["floquet", "--json", "--margins"]) == 0
     text = capsys.readouterr().out
     assert "NaN" not in text
-    assert json_module.loads(text)["rotation_number_per_orbit"] is None  # unstable: no rotation number
+    out = json_module.loads(text)
+    # Period doubling (phi = -128.46): rho is the odd integer 7 of its instability interval.
+    assert out["rotation_number_half_turns_per_orbit"] == 7.0
+    assert out["margin_damping_sum"]["distance"] is None  # no boundary within w +- 50
+    assert out["margin_cma"]["guaranteed"] is True and out["margin_damping_sum"]["guaranteed"] is False
 
 
 def test_a_closed_pipe_ends_quietly():

@@ -62,7 +62,11 @@ def test_repr_shows_key_values_with_units(objects, name):
 
 
 def test_hill_spectrum_repr_by_class(objects):
-    assert "rotation number 0.05159849" in repr(objects["floquet_aero"].hill)
+    assert "elliptic" in repr(objects["floquet_aero"].hill)
+    # The lifted rotation number of the aerodynamics-only point: 8 - arccos(phi) / pi with
+    # phi = 0.98689 (in the band 7 < rho < 8), and the odd integer 7 where phi = -128.46.
+    assert "rotation number 7.9484015" in repr(objects["floquet_aero"])
+    assert "rotation number 7 half-turns" in repr(objects["floquet"])
     assert "exponent 0.000988164" in repr(objects["floquet"].hill)
 
 

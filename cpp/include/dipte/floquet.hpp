@@ -89,7 +89,6 @@ struct HillSpectrum {
   StabilityClass classification;
   std::complex<double> multipliers[2];  ///< rho_1,2 = phi +- sqrt(phi^2 - 1)
   double spectral_radius;               ///< max |rho| (1 when |phi| <= 1)
-  double rotation_number;               ///< arccos(phi) / pi per period (stable; else nan)
   double exponent;                      ///< arccosh(|phi|) / T [1/time unit] (unstable; else 0)
 };
 HillSpectrum hill_spectrum(double phi, double period, double boundary_tolerance);
@@ -103,6 +102,9 @@ struct FloquetResult {
   Eigen::Matrix2d hill_monodromy;     ///< Phi_H
   Eigen::Matrix2d damped_monodromy;   ///< Phi_D
   double phi;                         ///< tr(Phi_H) / 2
+  /// The lifted rotation number rho [half-turns per period] (dipte/rotation.hpp): an integer
+  /// where |phi| >= 1, phi = cos(pi rho) where |phi| < 1; its integer part names the band.
+  double rotation_number;
   HillSpectrum hill;
   double hill_det_error;              ///< |det Phi_H - 1| (Liouville: 0)
   double damping_integral;            ///< int_0^T d dt [-]
@@ -117,8 +119,9 @@ struct FloquetResult {
   bool error_estimate_trusted;        ///< fast path: the system is smooth (PeriodicSystem::smooth); else false
 };
 
-/// Reference path: CVODE integrates Phi_H' = [[0,1],[-b,0]] Phi_H, Phi_D' = [[0,1],[k,d]] Phi_D
-/// and int d over one period from the identity (one 9-state system).
+/// Reference path: CVODE integrates Phi_H' = [[0,1],[-b,0]] Phi_H, Phi_D' = [[0,1],[k,d]] Phi_D,
+/// int d and the Prufer angles theta' = cos^2 theta + b sin^2 theta of Phi_H's two columns
+/// (for the rotation number) over one period from the identity (one 11-state system).
 FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOptions& options = {},
                             double boundary_tolerance = 1e-8);
 

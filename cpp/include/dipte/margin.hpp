@@ -1,10 +1,21 @@
 #pragma once
-/// The stability margin of a design point: along one parameter of a family (any registry
-/// parameter of the DiPTE model: C_ma, w, J, sigma, the apogee altitude, ...), the nearest
-/// Hill boundary |phi| = 1 below and above the design value, found by scanning for a sign
-/// change of |phi| - 1 and bisecting it (root finding, not read off a grid).
+/// Stability regions along one parameter of a family (any registry parameter of the DiPTE
+/// model: C_ma, w, J, sigma, the apogee altitude, ...; Mathieu's a and q): the stability
+/// margin of a design point (the ends of the band or instability interval that holds it)
+/// and every stable band in a range, found from the lifted rotation number rho
+/// (dipte/rotation.hpp), not from a scan of phi (docs/model.md, "Stability regions"):
+/// - rho is continuous in the parameter and its band (rho = m, or m < rho < m + 1) changes
+///   exactly at a Hill boundary |phi| = 1, so two values in different bands have a boundary
+///   between them, however close they are;
+/// - where b is affine in the parameter and db/dp has one sign at every node of the
+///   tabulation, rho is monotone in it (Sturm comparison): bisection on the band then finds
+///   every boundary, with none skipped, and the result is `guaranteed`;
+/// - elsewhere (w, J, the orbit, ...) the search steps so that rho changes by at most
+///   `max_rotation_step` between samples and bisects each change of band it sees; a band
+///   could hide between two samples only where rho is not monotone: `guaranteed` is false.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dipte/family.hpp"
 #include "dipte/floquet.hpp"
@@ -12,34 +23,79 @@
 
 namespace dipte {
 
+/// How a margin or a band list is searched.
+struct MarginOptions {
+  /// Boundaries are bracketed to xtol times the larger of |value| (or |lo|, |hi|) and 1e-300
+  /// (absolute xtol at 0) [-]. The report's quick mode loosens this, never the search.
+  double xtol = 1e-12;
+  /// Where the search is not guaranteed: the largest change of rho between two samples
+  /// [half-turns] (0.05: a band must narrow to well under a twentieth of rho's change per
+  /// sample to hide).
+  double max_rotation_step = 0.05;
+  /// At least this many samples over the range where the search is not guaranteed [-].
+  int min_samples = 64;
+  FastOptions fast{};
+};
+
 struct StabilityMargin {
   std::string parameter;               ///< a parameter name of the family (its unit: parameters.hpp)
   double value = 0;                    ///< the design value
-  double span = 0;                     ///< searched: value - span to value + span
+  double span = 0;                     ///< searched: value - span to value + span (as far as the values are valid)
+  double searched_below = 0;           ///< the lowest value searched (value - span, or the valid range's end)
+  double searched_above = 0;           ///< the highest value searched
+  double rotation_number = 0;          ///< rho at the design value [half-turns per period]
   std::optional<double> below;         ///< the boundary below the design value, if one lies within span
   std::optional<double> above;         ///< the boundary above, if one lies within span
   std::optional<double> phi_at_below;  ///< |phi| at that root: 1 to the fast path's accuracy
   std::optional<double> phi_at_above;
+  /// rho monotone in the parameter over the searched range (b affine in it, db/dp of one
+  /// sign at every node): no band can have been skipped. False: a stepped search.
+  bool guaranteed = false;
+  /// The stepped search's largest change of rho between samples [half-turns] (0 when guaranteed).
+  double max_rotation_step = 0;
   /// Distance to the nearer boundary found (none when neither side has one within span).
   std::optional<double> distance() const;
+};
+
+/// One stability interval of a parameter: |phi| < 1 and m < rho < m + 1 on (lower, upper).
+struct StableBand {
+  double lower = 0, upper = 0;   ///< its ends [the parameter's unit] (a range end where it is cut by one)
+  long long rotation_floor = 0;  ///< m: rho's integer part in the band
+  double rotation_lower = 0;     ///< rho at `lower` (m or m + 1 at a boundary; inside where the range cuts it)
+  double rotation_upper = 0;     ///< rho at `upper`
+};
+
+/// Every stable band of a parameter in [lo, hi], in increasing order.
+struct StableBands {
+  std::string parameter;
+  double lo = 0, hi = 0;             ///< the range searched
+  double value = 0;                  ///< the family's design value of the parameter
+  std::vector<StableBand> bands;
+  bool guaranteed = false;           ///< as StabilityMargin::guaranteed
+  double max_rotation_step = 0;      ///< as StabilityMargin::max_rotation_step
+  std::size_t evaluations = 0;       ///< Floquet evaluations made (the search's cost)
+  /// The stable value nearest `x` (x itself inside a band, else the nearer end of the nearest
+  /// band); none when there is no band.
+  std::optional<double> nearest_stable(double x) const;
 };
 
 /// The model with one registry parameter changed (not the orbit's); forcing none (Floquet
 /// concerns the homogeneous equation).
 PitchModel with_parameter(const PitchModel& model, const std::string& parameter, double value);
 
-/// Scans the parameter over value +- span in `steps` equal steps each way (as far as its
-/// valid range goes) for the first sign change of |phi| - 1 on each side, by the fast path,
-/// and bisects it to xtol |value| (xtol when the value is 0). A parameter that keeps the functions of time
-/// shares one step grid and table over the whole search (designed for the largest weights
-/// in the span); an orbit parameter re-tabulates at every evaluation. Throws InputError
-/// for a bad parameter, span or steps.
+/// The margin of the family's design point in `parameter` within value +- span (as far as
+/// the parameter's valid range goes). Throws InputError for an unknown parameter, a span or
+/// tolerance <= 0; SolverError when rho is NaN at the design point.
 StabilityMargin stability_margin(const SystemFamily& family, const std::string& parameter, double span,
-                                 int steps = 200, const FastOptions& fast = FastOptions{},
-                                 double xtol = 1e-12);
+                                 const MarginOptions& options = {});
 /// The same for one model's parameters (its orbit fixed).
 StabilityMargin stability_margin(const PitchModel& model, const std::string& parameter, double span,
-                                 int steps = 200, const FastOptions& fast = FastOptions{},
-                                 double xtol = 1e-12);
+                                 const MarginOptions& options = {});
+
+/// Every stable band of `parameter` in [lo, hi] (lo < hi, both valid values). Throws
+/// InputError for an unknown parameter, lo >= hi, a value outside the valid range, or a
+/// tolerance <= 0.
+StableBands stable_bands(const SystemFamily& family, const std::string& parameter, double lo, double hi,
+                         const MarginOptions& options = {});
 
 }  // namespace dipte

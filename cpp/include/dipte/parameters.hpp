@@ -37,6 +37,8 @@ struct Parameter {
 const std::vector<Parameter>& model_parameters();
 /// The parameter of that name; InputError with the nearest valid name otherwise.
 const Parameter& model_parameter(const std::string& name);
+/// The unit of a registry parameter; "-" for any other name (Mathieu's a and q, scale factors).
+std::string parameter_unit(const std::string& name);
 /// The nearest of `valid` to `word` (edit distance with a bonus for a common prefix).
 std::string nearest_name(const std::string& word, const std::vector<std::string>& valid);
 /// The registry as a Markdown table (docs/parameters.md is this text).

@@ -72,6 +72,9 @@ struct DipteChartSpec {
 /// The Floquet analysis at each evaluated point: a chart's cells or a list of points.
 struct Evaluations {
   std::vector<double> phi;                     ///< tr(Phi_H) / 2 (+-inf if it overflowed)
+  /// The lifted rotation number rho [half-turns per period] (dipte/rotation.hpp), from the
+  /// same propagation as phi: cells whose integer parts differ have a band boundary between them.
+  std::vector<double> rotation_number;
   std::vector<double> damped_spectral_radius;  ///< max |lambda_D| per period
   std::vector<double> error_estimate;          ///< fast path: Richardson |delta phi|; else nan
   std::vector<std::int8_t> hill_class;         ///< StabilityClass as an integer (0 stable, 1 unstable, 2 period doubling, 3 boundary)

@@ -29,6 +29,7 @@ double fast_grid_bytes_per_step(const BasisFunctions& basis, bool error_estimate
 struct FastCell {
   double phi;               // tr(Phi_H) / 2 (+inf when the propagator overflowed)
   double estimate;          // error estimate of phi (nan when off)
+  double rotation_number;   // lifted rho [half-turns per period] (dipte/rotation.hpp); nan when the monodromy is
   bool hill_nonnegative;    // b >= 0 at every Gauss node (of b's projections onto quadratics)
   double damping_integral;  // int_0^T d dt
   double hill_integral;     // int_0^T b dt

@@ -116,19 +116,22 @@ Simd simd_in_use();              // throws when DIPTE_SIMD is unknown or unsuppo
 
 // Propagates `cells` <= kLanes cells with b = sum_{j < functions} c[cell functions + j] f_j
 // (the table may hold more functions than b uses, e.g. for quadratures). Writes per cell
-// the monodromy (4 values, row major) and, unless `nonnegative` is null, whether b's
-// projections are >= 0 at every Gauss node (for Lyapunov's b >= 0: like the node samples
-// they replaced, a test at the nodes, not a bound on b between them). A cell whose
-// propagator overflows double range gets +-inf or nan in its monodromy.
+// the monodromy (4 values, row major) and, unless `nonnegative` is null (the fine pass),
+// whether b's projections are >= 0 at every Gauss node (for Lyapunov's b >= 0: like the
+// node samples they replaced, a test at the nodes, not a bound on b between them) and in
+// zeros[2 cell + c] the number of zeros of beta crossed by column c of X (the count the
+// lifted rotation number needs: lifted_half_turns). `zeros` is null exactly when
+// `nonnegative` is. A cell whose propagator overflows double range gets +-inf or nan in
+// its monodromy.
 void propagate(const MagnusTable& table, int functions, int cells, const double* c,
-               double* monodromy, bool* nonnegative);
+               double* monodromy, bool* nonnegative, double* zeros);
 // The same with a given variant (which must be supported): for the tests of bit identity.
 void propagate_with(Simd simd, const MagnusTable& table, int functions, int cells, const double* c,
-                    double* monodromy, bool* nonnegative);
+                    double* monodromy, bool* nonnegative, double* zeros);
 
 // The per-ISA kernels (internal; functions <= 4, already checked).
-void propagate_baseline(const MagnusTable&, int, int, const double*, double*, bool*);
-void propagate_avx2(const MagnusTable&, int, int, const double*, double*, bool*);
-void propagate_avx512(const MagnusTable&, int, int, const double*, double*, bool*);
+void propagate_baseline(const MagnusTable&, int, int, const double*, double*, bool*, double*);
+void propagate_avx2(const MagnusTable&, int, int, const double*, double*, bool*, double*);
+void propagate_avx512(const MagnusTable&, int, int, const double*, double*, bool*, double*);
 
 }  // namespace dipte::detail

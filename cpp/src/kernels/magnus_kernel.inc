@@ -113,6 +113,14 @@ inline Pack max_of(const Pack& a, const Pack& b) {
   for (int k = 0; k < kPack; ++k) r.v[k] = max_of(a.v[k], b.v[k]);
   return r;
 }
+// count + 1 in the lanes where `before` and `after` lie on opposite sides of 0 (a zero
+// counts as positive): a zero of beta crossed within the step.
+inline Pack count_crossing(const Pack& count, const Pack& before, const Pack& after) {
+  Pack r;
+  const V one = splat(1.0), zero = splat(0.0);
+  for (int k = 0; k < kPack; ++k) r.v[k] = count.v[k] + (((before.v[k] < 0) != (after.v[k] < 0)) ? one : zero);
+  return r;
+}
 
 // C(s) = cosh(sqrt s) = sum s^k / (2k)!, S(s) = sinh(sqrt s) / sqrt s = sum s^k / (2k+1)!:
 // the series in the loop below, the closed forms here.
@@ -142,13 +150,19 @@ inline Pack weighted(const Pack* coef, const double* g) {
 // [-limit, limit], and the caller reruns guarded. Guarded: a lane whose |s| exceeds the
 // limit at a step takes the closed forms there. Each lane's arithmetic depends on that lane
 // alone, so a cell's bits depend neither on its neighbours in the batch nor on the vector
-// width. Signs: also track whether -h^2 b <= 0 (b >= 0) at every Gauss node.
+// width. Signs (the fine pass): also track whether -h^2 b <= 0 (b >= 0) at every Gauss
+// node, and count the sign changes of beta in each column of X (the solutions from
+// (beta, beta') = (1, 0) and (0, 1)): the zeros of beta crossed, which the lifted rotation
+// number needs (docs/model.md, "Rotation number"). A zero of a solution of Hill's equation
+// is always crossed forwards (the Prufer angle's rate is 1 there), and a step turns a vector
+// by less than pi, so a step changes the sign at most once and every change is one zero.
 template <int J, bool Guarded, bool Signs>
-bool propagate_pass(const MagnusTable& table, const Pack* coef, Pack x[4], Pack& highest) {
+bool propagate_pass(const MagnusTable& table, const Pack* coef, Pack x[4], Pack& highest, Pack zeros[2]) {
   const int stride = table.functions;
   Pack x00 = all(1.0), x01 = all(0.0), x10 = all(0.0), x11 = all(1.0);
   Pack high = all(-std::numeric_limits<double>::infinity());
   Pack s_low = all(0.0), s_high = all(0.0);
+  Pack zeros0 = all(0.0), zeros1 = all(0.0);
   const std::size_t steps = table.h.size();
   const double* g = table.g.data();
   for (std::size_t i = 0; i < steps; ++i, g += kNodes * stride) {
@@ -192,6 +206,7 @@ bool propagate_pass(const MagnusTable& table, const Pack* coef, Pack x[4], Pack&
     const Pack e00 = C + Sp, e01 = (S * qh) * table.h[i], e10 = (S * rh) * table.inverse_h[i], e11 = C - Sp;
     const Pack y00 = fmadd(e00, x00, e01 * x10), y01 = fmadd(e00, x01, e01 * x11);
     const Pack y10 = fmadd(e10, x00, e11 * x10), y11 = fmadd(e10, x01, e11 * x11);
+    if (Signs) zeros0 = count_crossing(zeros0, x00, y00), zeros1 = count_crossing(zeros1, x01, y01);
     x00 = y00, x01 = y01, x10 = y10, x11 = y11;
   }
   if (!Guarded) {
@@ -201,11 +216,13 @@ bool propagate_pass(const MagnusTable& table, const Pack* coef, Pack x[4], Pack&
   }
   x[0] = x00, x[1] = x01, x[2] = x10, x[3] = x11;
   highest = high;
+  zeros[0] = zeros0, zeros[1] = zeros1;
   return true;
 }
 
 template <int J, bool Signs>
-void propagate_fixed(const MagnusTable& table, int cells, const double* c, double* monodromy, bool* nonnegative) {
+void propagate_fixed(const MagnusTable& table, int cells, const double* c, double* monodromy, bool* nonnegative,
+                     double* zeros) {
   for (int first = 0; first < cells; first += kPass) {
     // Lanes past `cells` repeat the last cell; their results are discarded.
     Pack coef[J];
@@ -215,32 +232,36 @@ void propagate_fixed(const MagnusTable& table, int cells, const double* c, doubl
       static_assert(sizeof(Pack) == sizeof lanes, "a Pack is kPass doubles");
       std::memcpy(&coef[j], lanes, sizeof lanes);
     }
-    Pack x[4], highest;
-    if (!propagate_pass<J, false, Signs>(table, coef, x, highest)) {
-      propagate_pass<J, true, Signs>(table, coef, x, highest);
+    Pack x[4], highest, z[2];
+    if (!propagate_pass<J, false, Signs>(table, coef, x, highest, z)) {
+      propagate_pass<J, true, Signs>(table, coef, x, highest, z);
     }
     for (int l = 0; l < kPass && first + l < cells; ++l) {
       for (int e = 0; e < 4; ++e) monodromy[4 * (first + l) + e] = x[e][l];
-      if (Signs) nonnegative[first + l] = highest[l] <= 0;
+      if (Signs) {
+        nonnegative[first + l] = highest[l] <= 0;
+        zeros[2 * (first + l)] = z[0][l], zeros[2 * (first + l) + 1] = z[1][l];
+      }
     }
   }
 }
 
 template <int J>
-void propagate_fixed(const MagnusTable& table, int cells, const double* c, double* monodromy, bool* nonnegative) {
-  if (nonnegative != nullptr) return propagate_fixed<J, true>(table, cells, c, monodromy, nonnegative);
-  propagate_fixed<J, false>(table, cells, c, monodromy, nonnegative);
+void propagate_fixed(const MagnusTable& table, int cells, const double* c, double* monodromy, bool* nonnegative,
+                     double* zeros) {
+  if (nonnegative != nullptr) return propagate_fixed<J, true>(table, cells, c, monodromy, nonnegative, zeros);
+  propagate_fixed<J, false>(table, cells, c, monodromy, nonnegative, zeros);
 }
 
 }  // namespace
 
 void DIPTE_KERNEL_NAME(const MagnusTable& table, int functions, int cells, const double* c,
-                       double* monodromy, bool* nonnegative) {
+                       double* monodromy, bool* nonnegative, double* zeros) {
   switch (functions) {
-    case 1: return propagate_fixed<1>(table, cells, c, monodromy, nonnegative);
-    case 2: return propagate_fixed<2>(table, cells, c, monodromy, nonnegative);
-    case 3: return propagate_fixed<3>(table, cells, c, monodromy, nonnegative);
-    default: return propagate_fixed<4>(table, cells, c, monodromy, nonnegative);
+    case 1: return propagate_fixed<1>(table, cells, c, monodromy, nonnegative, zeros);
+    case 2: return propagate_fixed<2>(table, cells, c, monodromy, nonnegative, zeros);
+    case 3: return propagate_fixed<3>(table, cells, c, monodromy, nonnegative, zeros);
+    default: return propagate_fixed<4>(table, cells, c, monodromy, nonnegative, zeros);
   }
 }
 

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -1239,11 +1239,6 @@ class HillSpectrum:
         Floquet multipliers of Hill's equation [-] per period
         """
     @property
-    def rotation_number(self) -> float:
-        """
-        [-] per period (stable only)
-        """
-    @property
     def spectral_radius(self) -> float:
         """
         max |multiplier| [-] per period
@@ -1325,6 +1320,11 @@ class FloquetResult:
         tr(Phi_H)/2 [-] (|phi| < 1: Hill stable)
         """
     @property
+    def rotation_number(self) -> float:
+        """
+        lifted rotation number rho [half-turns per period]: an integer where |phi| >= 1, phi = cos(pi rho) where |phi| < 1; its integer part names the band (docs/model.md)
+        """
+    @property
     def stats(self) -> IntegratorStats:
         """
         CVODE's counters (CVODE path)
@@ -1354,7 +1354,7 @@ class FastOptions:
         """
 class StabilityMargin:
     """
-    The nearest Hill boundary |phi| = 1 below and above a design value (None where none lies within the searched span).
+    The ends of the band (stable) or instability interval that holds a design value, from the lifted rotation number (None where no boundary lies within the searched span).
     """
     def __repr__(self) -> str:
         ...
@@ -1374,9 +1374,19 @@ class StabilityMargin:
         Distance to the nearer boundary [the parameter's unit] (None: none found)
         """
     @property
+    def guaranteed(self) -> bool:
+        """
+        True: rho is monotone in the parameter over the range (b affine in it, db/dp of one sign at every node), so no band was skipped; False: a stepped search (max_rotation_step)
+        """
+    @property
+    def max_rotation_step(self) -> float:
+        """
+        The stepped search's largest change of rho between samples [half-turns] (0 when guaranteed)
+        """
+    @property
     def parameter(self) -> str:
         """
-        Registry name of the parameter searched
+        Name of the parameter searched
         """
     @property
     def phi_at_above(self) -> float | None:
@@ -1389,9 +1399,112 @@ class StabilityMargin:
         |phi| [-] at the boundary below (1 to the tolerance)
         """
     @property
+    def rotation_number(self) -> float:
+        """
+        rho at the design value [half-turns per period]
+        """
+    @property
+    def searched_above(self) -> float:
+        """
+        Highest value searched [the parameter's unit]
+        """
+    @property
+    def searched_below(self) -> float:
+        """
+        Lowest value searched [the parameter's unit]
+        """
+    @property
     def span(self) -> float:
         """
         Searched value +- span [the parameter's unit]
+        """
+    @property
+    def value(self) -> float:
+        """
+        The design value [the parameter's unit]
+        """
+class StableBand:
+    """
+    One stability interval of a parameter: |phi| < 1 and m < rho < m + 1 inside.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def lower(self) -> float:
+        """
+        Lower end [the parameter's unit] (the range's end where it cuts the band)
+        """
+    @property
+    def rotation_floor(self) -> int:
+        """
+        m, rho's integer part in the band [-]
+        """
+    @property
+    def rotation_lower(self) -> float:
+        """
+        rho at the lower end [half-turns per period]
+        """
+    @property
+    def rotation_upper(self) -> float:
+        """
+        rho at the upper end [half-turns per period]
+        """
+    @property
+    def upper(self) -> float:
+        """
+        Upper end [the parameter's unit]
+        """
+    @property
+    def width(self) -> float:
+        """
+        upper - lower [the parameter's unit]
+        """
+class StableBands:
+    """
+    Every stable band of a parameter in a range, in increasing order.
+    """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def nearest_stable(self, x: typing.SupportsFloat | typing.SupportsIndex) -> float | None:
+        """
+        The stable value nearest x [the parameter's unit] (x inside a band; None without bands)
+        """
+    @property
+    def bands(self) -> list[StableBand]:
+        """
+        The bands (list of StableBand)
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Floquet evaluations the search made [-]
+        """
+    @property
+    def guaranteed(self) -> bool:
+        """
+        As StabilityMargin.guaranteed
+        """
+    @property
+    def hi(self) -> float:
+        """
+        Range searched, upper end [the parameter's unit]
+        """
+    @property
+    def lo(self) -> float:
+        """
+        Range searched, lower end [the parameter's unit]
+        """
+    @property
+    def max_rotation_step(self) -> float:
+        """
+        As StabilityMargin.max_rotation_step [half-turns]
+        """
+    @property
+    def parameter(self) -> str:
+        """
+        Name of the parameter
         """
     @property
     def value(self) -> float:
@@ -2251,14 +2364,34 @@ def spec_orbit(spec: ModelSpec) -> Orbit:
     The orbit of a ModelSpec.
     """
 @typing.overload
-def stability_margin(model: PitchModel, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex = 200, fast: FastOptions = ..., xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> StabilityMargin:
+def stability_margin(model: PitchModel, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StabilityMargin:
     """
-    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(): the error estimate on, so phi is extrapolated from the h and 2h grids); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
+    The ends [the parameter's unit] of the band or instability interval holding the design value of a parameter (registry names: cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km; a and q of a MathieuSystem) within value +- span, from the lifted rotation number rho: bisection on rho's band, guaranteed to skip no band where rho is monotone in the parameter, else a search stepping so that rho changes by at most max_rotation_step [half-turns] between samples (at least min_samples of them); boundaries to xtol |value| (xtol at 0). By the fast path (fast: FastOptions). below, above and distance are None where no boundary lies within the span.
     """
 @typing.overload
-def stability_margin(spec: ModelSpec, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex = 200, fast: FastOptions = ..., xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> StabilityMargin:
+def stability_margin(spec: ModelSpec, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StabilityMargin:
     """
-    Scans a registry parameter (cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km) over value +- span for the first sign change of |phi| - 1 on each side and bisects it to xtol |value| (xtol at 0), by the fast path (default FastOptions(): the error estimate on, so phi is extrapolated from the h and 2h grids); one step grid and table serve every evaluation unless the parameter moves the orbit. below, above and distance are None where no boundary lies within the span.
+    The ends [the parameter's unit] of the band or instability interval holding the design value of a parameter (registry names: cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km; a and q of a MathieuSystem) within value +- span, from the lifted rotation number rho: bisection on rho's band, guaranteed to skip no band where rho is monotone in the parameter, else a search stepping so that rho changes by at most max_rotation_step [half-turns] between samples (at least min_samples of them); boundaries to xtol |value| (xtol at 0). By the fast path (fast: FastOptions). below, above and distance are None where no boundary lies within the span.
+    """
+@typing.overload
+def stability_margin(system: MathieuSystem, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StabilityMargin:
+    """
+    The ends [the parameter's unit] of the band or instability interval holding the design value of a parameter (registry names: cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km; a and q of a MathieuSystem) within value +- span, from the lifted rotation number rho: bisection on rho's band, guaranteed to skip no band where rho is monotone in the parameter, else a search stepping so that rho changes by at most max_rotation_step [half-turns] between samples (at least min_samples of them); boundaries to xtol |value| (xtol at 0). By the fast path (fast: FastOptions). below, above and distance are None where no boundary lies within the span.
+    """
+@typing.overload
+def stable_bands(spec: ModelSpec, parameter: str, lo: typing.SupportsFloat | typing.SupportsIndex, hi: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StableBands:
+    """
+    Every stable band of a parameter in [lo, hi] [the parameter's unit], by the same search as stability_margin (boundaries to xtol max(|lo|, |hi|)).
+    """
+@typing.overload
+def stable_bands(model: PitchModel, parameter: str, lo: typing.SupportsFloat | typing.SupportsIndex, hi: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StableBands:
+    """
+    Every stable band of a parameter in [lo, hi] [the parameter's unit], by the same search as stability_margin (boundaries to xtol max(|lo|, |hi|)).
+    """
+@typing.overload
+def stable_bands(system: MathieuSystem, parameter: str, lo: typing.SupportsFloat | typing.SupportsIndex, hi: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StableBands:
+    """
+    Every stable band of a parameter in [lo, hi] [the parameter's unit], by the same search as stability_margin (boundaries to xtol max(|lo|, |hi|)).
     """
 def summarize_pitch(history: PitchHistory, period: typing.SupportsFloat | typing.SupportsIndex, full_cone: typing.SupportsFloat | typing.SupportsIndex, settle_orbits: typing.SupportsInt | typing.SupportsIndex = 5, perigee_window: typing.SupportsFloat | typing.SupportsIndex = 0.1) -> PitchSummary:
     """

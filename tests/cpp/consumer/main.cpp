@@ -27,7 +27,7 @@ int main() {
   const dipte::PitchModel model(source, dipte::Vehicle{}, dipte::AeroCoefficients{-10, 0, -1.635},
                                 dipte::ModelOptions{dipte::Forcing::none, false, /*gravity_gradient=*/false});
   const dipte::FloquetResult r = dipte::floquet_fast(dipte::ModelSystem(model));
-  const dipte::StabilityMargin m = dipte::stability_margin(model, "cma", 1.0, 40);
+  const dipte::StabilityMargin m = dipte::stability_margin(model, "cma", 1.0);
   std::printf("phi %.5f, C_ma boundary below %.5f\n", r.phi, m.below ? *m.below : 0.0);
   return 0;
 }
