@@ -88,11 +88,13 @@ class NpzReader:
         from . import _core
         return _core.InputError(f"{self.what} file '{self.name}' {text}")
 
-    def array(self, key: str, kinds: str, ndim: int | None = None, shape: tuple | None = None):
+    def array(self, key: str, kinds: str, ndim: int | None = None, shape: tuple | None = None,
+              missing: str | None = None):
         """The array `key`, of a dtype kind in `kinds` (NumPy's: 'f' float, 'i' signed,
-        'u' unsigned, 'b' bool, 'U' text), with `ndim` dimensions or exactly `shape`."""
+        'u' unsigned, 'b' bool, 'U' text), with `ndim` dimensions or exactly `shape`;
+        `missing`: why the array may be absent, said when it is."""
         if key not in self._z.files:
-            raise self._error(f"has no array '{key}' (not a file dipte wrote?)")
+            raise self._error(f"has no array '{key}' ({missing or 'not a file dipte wrote?'})")
         try:
             a = self._z[key]
         except Exception as exc:  # a corrupted member: zlib, zipfile, format errors

@@ -21,10 +21,39 @@ from ._files import NpzReader, atomic_write_bytes, finite_or_none, write_npz
 #: 0 stable, 1 unstable, 2 period doubling, 3 boundary.
 CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
 
-#: Chart arrays, in the order files hold them.
-FIELDS = ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov")
+#: Chart arrays, in the order files hold them (the CSV's columns after the axes).
+FIELDS = ("phi", "rotation_number", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov")
 #: The NumPy dtype kinds of the fields in a chart or points file ('f' float, 'i'/'u' integer).
-FIELD_KINDS = {"phi": "f", "damped_spectral_radius": "f", "error_estimate": "f", "hill_class": "iu", "lyapunov": "iub"}
+FIELD_KINDS = {"phi": "f", "rotation_number": "f", "damped_spectral_radius": "f", "error_estimate": "f",
+               "hill_class": "iu", "lyapunov": "iub"}
+#: The fields' dtypes as the engine returns them (and the chart files and Zarr stores hold them).
+FIELD_DTYPES = {"phi": "f8", "rotation_number": "f8", "damped_spectral_radius": "f8", "error_estimate": "f8",
+                "hill_class": "i1", "lyapunov": "u1"}
+#: Why a file or store without rotation_number is refused rather than read (docs/charts.md).
+OLD_FILE_HINT = ("written before dipte recorded the rotation number rho: compute it again (there is no way to "
+                 "recover rho from phi alone)")
+
+
+def missing_fields(result, what: str) -> None:
+    """InputError naming `what` and the fields of FIELDS that the mapping `result` lacks
+    (an engine= of a probability run, a file or store of an older dipte)."""
+    missing = [k for k in FIELDS if k not in result]
+    if missing:
+        hint = f" ({OLD_FILE_HINT})" if missing == ["rotation_number"] else ""
+        raise _core.InputError(f"{what} has no {', '.join(repr(k) for k in missing)}{hint}")
+
+
+def rotation_band(rotation_number) -> np.ndarray:
+    """rho's band [-] per value (docs/model.md, "Rotation number"): 2 m where rho = m (an
+    instability interval, |phi| >= 1), 2 m + 1 where m < rho < m + 1 (a stable band); -1 where
+    rho is NaN (no result). int64, the shape of the input. Two values whose bands differ have
+    a Hill boundary between them; every odd band strictly between two bands is a stable band
+    that lies between the two values."""
+    rho = np.asarray(rotation_number, dtype=float)
+    floor = np.floor(rho)
+    with np.errstate(invalid="ignore"):
+        band = 2 * floor + (rho != floor)
+    return np.where(np.isfinite(rho), band, -1).astype(np.int64)
 
 
 @dataclass
@@ -33,6 +62,8 @@ class Chart:
 
     axes: dict
     phi: np.ndarray
+    #: The lifted rotation number rho [half-turns per period] of each cell (docs/model.md).
+    rotation_number: np.ndarray
     damped_spectral_radius: np.ndarray
     error_estimate: np.ndarray
     hill_class: np.ndarray
@@ -97,7 +128,7 @@ class Chart:
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
         names = list(self.axes)
-        writer.writerow(names + ["phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov"])
+        writer.writerow(names + list(FIELDS))
         text.write(f"# {_core.hill_class_legend}\n")
         for k, v in self.inputs.items():
             text.write(f"# {k} = {input_text(v)}\n")
@@ -115,11 +146,265 @@ class Chart:
             names = [str(n) for n in z.array("axis_names", "U", ndim=1)]
             axes = {n: z.array(f"axis_{n}", "f", ndim=1) for n in names}
             shape = tuple(len(a) for a in axes.values())
-            fields = {k: z.array(k, FIELD_KINDS[k], shape=shape) for k in FIELDS}
+            fields = read_fields(z, shape)
             inputs = z.json("inputs_json")
         # (Files written before the inputs were typed hold "true" and "false" as strings.)
         return cls(axes=axes, **fields, inputs=inputs,
                    error_estimate_trusted=inputs.get("error_estimate_trusted") in (True, "true"))
+
+    @classmethod
+    def load_csv(cls, path) -> "Chart":
+        """A Chart read back from a CSV that save_csv or dipte_sweep wrote: the header row,
+        the '#' lines (the inputs, numbers and true/false typed as their text reads), one row
+        per cell in C order. The shape is taken from the axis columns (each axis's values are
+        those of its first run of cells; an axis that repeats a value in a row reads as the
+        same cells over a shorter axis and more rows of the others). InputError for anything
+        else, naming the file, the line or the column."""
+        import re
+        name = str(path)
+
+        def error(text):
+            return _core.InputError(f"chart file '{name}' {text}")
+
+        try:
+            lines = Path(path).read_text().splitlines()
+        except (OSError, UnicodeDecodeError) as exc:
+            raise error(f"cannot be read ({type(exc).__name__}: {exc})") from None
+        if not lines:
+            raise error("is empty")
+        header = next(csv.reader([lines[0]]))
+        missing = [k for k in FIELDS if k not in header]
+        if missing:
+            hint = f" ({OLD_FILE_HINT})" if missing == ["rotation_number"] else " (not a chart file dipte wrote?)"
+            raise error(f"has no column {', '.join(repr(k) for k in missing)}{hint}")
+        names = [h for h in header if h not in FIELDS]
+        inputs, rows = {}, []
+        for number, line in enumerate(lines[1:], start=2):
+            if line.startswith("#"):
+                if " = " in line:
+                    key, text = line[2:].split(" = ", 1)
+                    inputs[key] = (text == "true" if text in ("true", "false") else int(text)
+                                   if re.fullmatch(r"[-+]?\d+", text) else _number_or_text(text))
+                continue
+            row = next(csv.reader([line]), [])
+            if len(row) != len(header):
+                raise error(f"line {number} has {len(row)} values, the header {len(header)}")
+            try:
+                rows.append([float(x) for x in row])
+            except ValueError:
+                raise error(f"line {number} holds a value that is not a number: {line!r}") from None
+        table = np.array(rows, dtype=float).reshape(len(rows), len(header))
+        column = {h: table[:, j] for j, h in enumerate(header)}
+        axes = _grid_axes(error, names, [column[n] for n in names])
+        shape = tuple(len(v) for v in axes.values())
+        fields = {}
+        for k in FIELDS:
+            values = column[k]
+            if FIELD_DTYPES[k][0] in "iu" and not np.array_equal(values, np.round(values)):
+                raise error(f"has a column '{k}' that is not integer")
+            fields[k] = values.astype(FIELD_DTYPES[k]).reshape(shape)
+        return cls(axes=axes, **fields, inputs=inputs,
+                   error_estimate_trusted=inputs.get("error_estimate_trusted") is True)
+
+    # --- rho's bands ---------------------------------------------------------------------
+
+    @property
+    def bands(self) -> np.ndarray:
+        """rho's band per cell [-] (rotation_band: 2 m where rho = m, an instability interval;
+        2 m + 1 where m < rho < m + 1, a stable band; -1 where rho is NaN)."""
+        return rotation_band(self.rotation_number)
+
+    def axis_index(self, axis) -> int:
+        """The position [-] of an axis given by name or position; InputError naming the axes."""
+        names = list(self.axes)
+        if isinstance(axis, (int, np.integer)) and not isinstance(axis, bool) and -len(names) <= axis < len(names):
+            return int(axis) % len(names)
+        if axis in names:
+            return names.index(axis)
+        raise _core.InputError(f"chart axis {axis!r}: the chart's axes are {names} (a name or a position)")
+
+    def _pair_bands(self, axis) -> tuple:
+        """(axis position, band of each pair's first cell, band of its second) along `axis`."""
+        k = self.axis_index(axis)
+        b = self.bands
+        n = b.shape[k]
+        return k, np.take(b, np.arange(n - 1), axis=k), np.take(b, np.arange(1, n), axis=k)
+
+    def _pairs(self, mask) -> np.ndarray:
+        return np.argwhere(mask).astype(np.int64).reshape(-1, self.phi.ndim)
+
+    def band_boundaries(self, axis) -> np.ndarray:
+        """The adjacent cell pairs along `axis` (a name or a position) whose bands differ: at
+        least one Hill boundary lies between the two cells. An int64 array (pairs, axes): each
+        row the index of a pair's first cell, the second one further along the axis; C order.
+        Pairs with a NaN rho are left out."""
+        _, first, second = self._pair_bands(axis)
+        return self._pairs((first != second) & (first >= 0) & (second >= 0))
+
+    def hidden_band_counts(self, axis) -> np.ndarray:
+        """For each adjacent pair along `axis` (the chart's shape, one less along the axis):
+        how many stable bands lie between the two cells that neither cell is in [-], the odd
+        bands strictly between theirs (rho is continuous along the segment, so it passes
+        through every band between). Both cells unstable with different integers rho hide
+        at least one; 0 where rho is NaN."""
+        _, first, second = self._pair_bands(axis)
+        lo, hi = np.minimum(first, second), np.maximum(first, second)
+        return np.where((lo >= 0) & (hi > lo), hi // 2 - (lo + 1) // 2, 0)
+
+    def hidden_bands(self, axis) -> np.ndarray:
+        """The adjacent cell pairs along `axis` with a stable band between them that the grid
+        does not show (hidden_band_counts > 0: e.g. both cells unstable with different integers
+        rho), as band_boundaries lists pairs."""
+        return self._pairs(self.hidden_band_counts(axis) > 0)
+
+    def refine_bands(self, axis, model=None, which: str = "hidden", xtol: float = 1e-12,
+                     max_rotation_step: float = 0.05, min_samples: int = 64) -> "BandRefinement":
+        """Resolves the stable bands between adjacent cells along `axis`: for each pair of
+        `which` ("hidden": hidden_bands; "boundaries": band_boundaries), _core.stable_bands
+        over the axis's parameter from one cell's value to the other's, the other axes at the
+        pair's values. model: the ModelSpec the chart was made with (a DiPTE chart; checked
+        against the chart's inputs), None for a Mathieu chart (MathieuSystem(a, q)). The fast
+        path with the chart's fast options (also for a chart of the CVODE path); xtol,
+        max_rotation_step and min_samples as stable_bands takes them.
+
+        Cost: per pair, the evaluations of stable_bands (BandRefinement.evaluations and
+        .seconds give the totals): where rho is monotone in the parameter (C_ma, sigma;
+        `guaranteed`) about 2 + 2 log2(cell width / (xtol |value|)) / 8 rounds of 8 lanes per
+        boundary, e.g. 1554 evaluations (0.04 s) for the 18 boundaries of C_ma in [-6, -1];
+        elsewhere at least min_samples more. A DiPTE pair costs about what a few hundred chart
+        cells do."""
+        return refine_bands(self, axis, model, which, xtol, max_rotation_step, min_samples)
+
+
+@dataclass
+class RefinedPair:
+    """One adjacent cell pair of a chart and the stable bands found between its cells."""
+
+    #: The pair's first cell (its index) and second cell (one further along the axis).
+    cell: tuple
+    next_cell: tuple
+    #: The axis's parameter from `lower` to `upper` [the parameter's unit] (the two cells' values).
+    lower: float
+    upper: float
+    #: The other axes' values of the pair [their units].
+    fixed: dict
+    #: Stable bands the two cells' bands imply lie between them [-] (Chart.hidden_band_counts).
+    expected: int
+    #: What _core.stable_bands found over [lower, upper].
+    result: object
+
+    @property
+    def bands(self) -> list:
+        """The stable bands found between the cells (StableBand: lower, upper, rotation_floor, ...)."""
+        return list(self.result.bands)
+
+    @property
+    def resolved(self) -> bool:
+        """True when the search found at least the `expected` bands."""
+        return len(self.result.bands) >= self.expected
+
+
+@dataclass
+class BandRefinement:
+    """Chart.refine_bands's answer: the stable bands between adjacent cells along one axis."""
+
+    #: The axis refined (its name).
+    axis: str
+    pairs: list
+    #: Floquet evaluations of every search together [-].
+    evaluations: int = 0
+    #: Wall time of the searches [s].
+    seconds: float = 0.0
+
+    @property
+    def bands(self) -> list:
+        """(cell, next cell, StableBand) for every band found, pair by pair in C order."""
+        return [(pair.cell, pair.next_cell, band) for pair in self.pairs for band in pair.result.bands]
+
+    @property
+    def guaranteed(self) -> bool:
+        """True when every search was guaranteed (rho monotone in the parameter: no band missed)."""
+        return all(pair.result.guaranteed for pair in self.pairs)
+
+    @property
+    def resolved(self) -> bool:
+        """True when every pair's search found at least the bands its cells imply."""
+        return all(pair.resolved for pair in self.pairs)
+
+    def __repr__(self) -> str:
+        return (f"BandRefinement({self.axis}: {len(self.bands)} stable bands between {len(self.pairs)} cell pairs, "
+                f"{self.evaluations} evaluations, {self.seconds:.3f} s, "
+                f"{'guaranteed' if self.guaranteed else 'not guaranteed'})")
+
+
+#: ModelSpec switches a DiPTE chart records in its inputs, checked by refine_bands.
+_CHECKED_SWITCHES = ("gravity_gradient", "source")
+
+
+def _check_model(chart, model) -> None:
+    """InputError when `model` is not the model of the DiPTE chart: a registry parameter (not
+    an axis) or a switch of its inputs with another value."""
+    if not isinstance(model, _core.ModelSpec):
+        raise _core.InputError(f"refine_bands: a DiPTE chart needs the ModelSpec it was made with as model=, "
+                               f"got {type(model).__name__}")
+    differ = []
+    for p in _core.parameters():
+        if p.name in chart.inputs and p.name not in chart.axes and chart.inputs[p.name] is not None:
+            if float(chart.inputs[p.name]) != model.get(p.name):
+                differ.append(f"{p.name} = {model.get(p.name):g} (the chart's {float(chart.inputs[p.name]):g})")
+    for k in _CHECKED_SWITCHES:
+        if k in chart.inputs and chart.inputs[k] != getattr(model, k):
+            differ.append(f"{k} = {getattr(model, k)} (the chart's {chart.inputs[k]})")
+    if differ:
+        raise _core.InputError("refine_bands: the model is not the chart's: " + "; ".join(differ))
+
+
+def _fast_options(inputs: dict) -> _core.FastOptions:
+    """The chart's fast-path options (its inputs fast_theta, fast_min_steps, fast_error_estimate)."""
+    defaults = _core.FastOptions()
+    return _core.FastOptions(theta=float(inputs.get("fast_theta", defaults.theta)),
+                             min_steps=int(inputs.get("fast_min_steps", defaults.min_steps)),
+                             error_estimate=inputs.get("fast_error_estimate", True) in (True, "true"))
+
+
+def refine_bands(chart: Chart, axis, model=None, which: str = "hidden", xtol: float = 1e-12,
+                 max_rotation_step: float = 0.05, min_samples: int = 64) -> BandRefinement:
+    """Chart.refine_bands (its docstring says what and at what cost)."""
+    k = chart.axis_index(axis)
+    name = list(chart.axes)[k]
+    if which == "hidden":
+        pairs = chart.hidden_bands(k)
+    elif which == "boundaries":
+        pairs = chart.band_boundaries(k)
+    else:
+        raise _core.InputError(f"refine_bands: which must be 'hidden' or 'boundaries', got {which!r}")
+    kind = chart.inputs.get("kind", "dipte")
+    if kind == "mathieu":
+        if model is not None:
+            raise _core.InputError("refine_bands: a Mathieu chart takes no model (its parameters are a and q)")
+    else:
+        _check_model(chart, model)
+    counts = chart.hidden_band_counts(k)
+    fast = _fast_options(chart.inputs)
+    start = time.perf_counter()
+    out = BandRefinement(axis=name, pairs=[])
+    for cell in (tuple(int(i) for i in row) for row in pairs):
+        nxt = cell[:k] + (cell[k] + 1,) + cell[k + 1:]
+        fixed = {n: float(chart.axes[n][cell[j]]) for j, n in enumerate(chart.axes) if j != k}
+        x0, x1 = float(chart.axes[name][cell[k]]), float(chart.axes[name][nxt[k]])
+        lo, hi = min(x0, x1), max(x0, x1)
+        if kind == "mathieu":
+            values = {"a": float(chart.inputs.get("a", 0.0)), "q": float(chart.inputs.get("q", 0.0)), **fixed}
+            family = _core.MathieuSystem(values["a"], values["q"])
+        else:
+            family = model.with_values(**fixed) if fixed else model
+        result = _core.stable_bands(family, name, lo, hi, xtol=xtol, max_rotation_step=max_rotation_step,
+                                    min_samples=min_samples, fast=fast)
+        out.evaluations += int(result.evaluations)
+        out.pairs.append(RefinedPair(cell=cell, next_cell=nxt, lower=lo, upper=hi, fixed=fixed,
+                                     expected=int(counts[cell]), result=result))
+    out.seconds = time.perf_counter() - start
+    return out
 
 
 def input_text(value) -> str:
@@ -135,6 +420,44 @@ def input_text(value) -> str:
             if float(text) == value:
                 return text
     return str(value)
+
+
+def _number_or_text(text: str):
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def read_fields(z, shape) -> dict:
+    """Every field of FIELDS from an NpzReader `z`, each of `shape` and its kind; a file
+    without rotation_number (an older dipte's) is refused with OLD_FILE_HINT."""
+    return {k: z.array(k, FIELD_KINDS[k], shape=shape, missing=OLD_FILE_HINT if k == "rotation_number" else None)
+            for k in FIELDS}
+
+
+def _grid_axes(error, names, columns) -> dict:
+    """The axes of a C-order grid from its axis columns (last axis fastest): each axis the
+    shortest run that repeats over the rows, the first axis whatever is left."""
+    rows = len(columns[0]) if columns else 1
+    axes, stride = {}, 1
+    if not columns and error is not None:
+        raise error("has no axis column")
+    for k in range(len(names) - 1, -1, -1):
+        col = columns[k]
+        sizes = [rows // stride] if k == 0 else range(1, rows // stride + 1)
+        for n in sizes:
+            if rows % (n * stride) == 0:
+                block = col.reshape(-1, n, stride)
+                if np.array_equal(block, np.broadcast_to(block[:1, :, :1], block.shape)):
+                    break
+        else:
+            raise error(f"has axis column '{names[k]}' that is no grid axis (cells not in C order?)")
+        axes[names[k]] = block[0, :, 0].copy()
+        stride *= n
+    if stride != rows:
+        raise error(f"has {rows} cells, not the {stride} of its axes")
+    return dict(reversed(list(axes.items())))
 
 
 def _axis_unit(name: str) -> str:

@@ -29,14 +29,14 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from .chart import FIELDS, Chart, _Progress
+from .chart import FIELD_DTYPES, FIELDS, OLD_FILE_HINT, Chart, _Progress
 
 #: Default cells (or points) per chunk: 2^18 cells are about 7 MiB of results and, at a few
 #: microseconds per cell, a second or more of engine time, against Dask's milliseconds per task.
 CHUNK_CELLS = 1 << 18
 
 #: dtype of each result array (the engine's).
-DTYPES = {"phi": "f8", "damped_spectral_radius": "f8", "error_estimate": "f8", "hill_class": "i1", "lyapunov": "u1"}
+DTYPES = FIELD_DTYPES
 
 #: Tasks in flight per worker thread: enough to keep the workers busy while the client writes,
 #: few enough that finished results waiting for the client stay a few chunks per worker.
@@ -242,6 +242,7 @@ class ChunkStore:
             if self.group.attrs.get("dipte_job") != job:
                 raise _core.InputError(f"Zarr store '{path}' holds another run (its configuration, axes or chunks "
                                        "differ): remove it or choose another path")
+            _check_fields(self.group, path, list(arrays), "remove it or choose another path")
         else:
             if self.path.exists() and any(self.path.iterdir()):
                 raise _core.InputError(f"Zarr store '{path}': the folder exists and is no Zarr store; "
@@ -276,6 +277,16 @@ def _kept_on_interrupt(store, quiet: bool):
             print(f"{int(store.done.sum())} of {store.done.size} chunks are complete in '{store.path}'; "
                   "the same command resumes from them", file=sys.stderr)
         raise
+
+
+def _check_fields(group, path, names, then: str = "") -> None:
+    """InputError when the store lacks an array of `names` (one an older dipte did not write:
+    rotation_number), naming the store and the arrays."""
+    missing = [k for k in names if k not in group]
+    if missing:
+        hint = OLD_FILE_HINT if "rotation_number" in missing else "not a store dipte wrote?"
+        raise _core.InputError(f"Zarr store '{path}' has no array {', '.join(repr(k) for k in missing)} "
+                               f"({hint}){': ' + then if then else ''}")
 
 
 def _check_store_path(path) -> None:
@@ -437,6 +448,7 @@ def load_zarr(path, block=None) -> Chart:
         raise _core.InputError(f"Zarr store '{path}' is incomplete: {missing} chunks not written; "
                                "run the same command again to resume it")
     names = list(attrs["axis_names"])
+    _check_fields(group, path, list(FIELDS))
     axes = {n: group[f"axis_{n}"][...] for n in names}
     if block is None:
         fields = {k: group[k][...] for k in FIELDS}
@@ -559,6 +571,7 @@ def load_points_zarr(path) -> dict:
         raise _core.InputError(f"Zarr store '{path}' holds no dipte point list")
     if not group.attrs.get("complete"):
         raise _core.InputError(f"Zarr store '{path}' is incomplete; run the same command again to resume it")
+    _check_fields(group, path, list(FIELDS))
     return {"names": list(group.attrs["names"]), "values": group["values"][...],
             **{k: group[k][...] for k in FIELDS}, "inputs": dict(group.attrs["inputs"])}
 

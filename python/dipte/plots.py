@@ -266,7 +266,10 @@ def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None
     """A 2-D stability chart: the relative amplitude change per orbit, max |lambda_D| - 1 [-]
     (< 0: asymptotically stable, blue; > 0: growing, red; colour bar ticks are values of it),
     the Hill boundary |phi| = 1 (black), Lyapunov's sufficient region (hatched, white
-    outline) and the design point (star, its legend beside the chart)."""
+    outline), the design point (star, its legend beside the chart) and, from the rotation
+    number rho, the bands narrower than a cell: the shared edge of two adjacent cells with a
+    stable band between them (magenta: e.g. both unstable with different integers rho) or
+    only an instability interval (orange, dashed), which |phi| = 1 between cells cannot show."""
     names = list(chart.axes)
     if len(names) != 2:
         raise ValueError(f"plot_chart needs a 2-D chart, got axes {names}")
@@ -301,13 +304,58 @@ def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None
     if Z["lyapunov"].any():
         ax.contourf(X, Y, Z["lyapunov"].astype(float), levels=[0.5, 1.5], colors="none", hatches=["//"])
         ax.contour(X, Y, Z["lyapunov"].astype(float), levels=[0.5], colors="w", linewidths=1.2)
+    hidden = _hidden_band_edges(ax, chart, x, y)
     if design_point is not None:
         ax.plot(design_point[0], design_point[1], "*", ms=14, mfc="gold", mec="k", label="design point")
-        ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.06), borderaxespad=0.0, fontsize=8)
+    entries = len(hidden) + (design_point is not None)
+    if entries:  # one row between the frame and the title
+        ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.02), borderaxespad=0.0, fontsize=8, ncols=entries)
     ax.set_xlabel(axis_label(x))
     ax.set_ylabel(axis_label(y))
-    ax.set_title(title or f"Stability chart ({chart.cells} cells; black: |phi| = 1, hatched: Lyapunov)")
+    ax.set_title(title or f"Stability chart ({chart.cells} cells; black: |phi| = 1, hatched: Lyapunov"
+                 + ("; magenta: stable band between cells" if "stable" in hidden else "") + ")",
+                 pad=26 if entries else 6.0)
     return _finish(fig, path)
+
+
+def _cell_edges(values) -> np.ndarray:
+    """The edges of cells centred on `values` (as pcolormesh's nearest shading draws them)."""
+    v = np.asarray(values, dtype=float)
+    if len(v) == 1:
+        return np.array([v[0] - 0.5, v[0] + 0.5])
+    mid = 0.5 * (v[1:] + v[:-1])
+    return np.concatenate([[2 * v[0] - mid[0]], mid, [2 * v[-1] - mid[-1]]])
+
+
+def _hidden_band_edges(ax, chart, x: str, y: str) -> list:
+    """Segments on the shared edge of every adjacent pair of cells whose rho bands differ by
+    more than one (docs/charts.md, "Bands between cells"): |phi| = 1 drawn between them shows
+    one boundary at most. Magenta: a stable band lies between the cells (e.g. both unstable
+    with different integers rho); orange, dashed: only an instability interval does (both
+    stable, in bands two apart). Returns which kinds were drawn ('stable', 'unstable')."""
+    from matplotlib.collections import LineCollection
+    X, Y = np.asarray(chart.axes[x], dtype=float), np.asarray(chart.axes[y], dtype=float)
+    ex, ey = _cell_edges(X), _cell_edges(Y)
+    kinds = {"stable": [], "unstable": []}
+    for name in (x, y):
+        k = chart.axis_index(name)
+        _, first, second = chart._pair_bands(k)
+        counts = chart.hidden_band_counts(k)
+        wide = (np.abs(first - second) > 1) & (first >= 0) & (second >= 0)
+        for kind, mask in (("stable", counts > 0), ("unstable", wide & (counts == 0))):
+            for cell in np.argwhere(mask):
+                i, j = (cell[0], cell[1]) if list(chart.axes).index(x) == 0 else (cell[1], cell[0])  # x, y indices
+                if name == x:
+                    kinds[kind].append([(0.5 * (X[i] + X[i + 1]), ey[j]), (0.5 * (X[i] + X[i + 1]), ey[j + 1])])
+                else:
+                    kinds[kind].append([(ex[i], 0.5 * (Y[j] + Y[j + 1])), (ex[i + 1], 0.5 * (Y[j] + Y[j + 1]))])
+    styles = {"stable": dict(colors="m", linewidths=2.4, label="stable band between two cells (rho's integer changes)"),
+              "unstable": dict(colors="darkorange", linewidths=1.8, linestyles="--",
+                               label="instability interval between two stable cells")}
+    for kind, segments in kinds.items():
+        if segments:
+            ax.add_collection(LineCollection(segments, zorder=4, **styles[kind]))
+    return [kind for kind, segments in kinds.items() if segments]
 
 
 def plot_density_profiles(profiles, path=None, orbit=None, *, ax=None) -> Figure:

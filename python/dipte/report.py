@@ -331,10 +331,15 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     spans = {"cma": 1.0, "damping_sum": 50.0, "inertia": 0.3 * J0, "sigma": 0.5, "apogee_km": 300.0}
     margins = {p: stability_margin(physical, p, span, xtol=xtol) for p, span in spans.items()}
     units = {p: _core.parameter(p).unit for p in spans}
-    # The least |C_ma| at or beyond the design value that gives Hill stability: the nearest
-    # point of every stable band over a wide span of stiffer C_ma.
-    stiff_span = 100.0 * max(1.0, abs(cma0))
-    stiff = stable_bands(physical, "cma", cma0 - stiff_span, cma0, xtol=xtol)
+    # What Hill stability needs: the stable value nearest the design value, from every stable
+    # band in a range (C_ma: stiffer values only, over a wide span; the others around it).
+    apogee0 = physical.apogee_km
+    need_ranges = {"cma": (cma0 - 100.0 * max(1.0, abs(cma0)), cma0), "sigma": (-1.0, 1.0),
+                   "inertia": (0.5 * J0, 2.0 * J0),
+                   "apogee_km": (max(physical.perigee_km + 50.0, apogee0 - 300.0), apogee0 + 300.0)}
+    design = {"cma": cma0, "sigma": sigma0, "inertia": J0, "apogee_km": apogee0}
+    needs = {p: stable_bands(physical, p, lo, hi, xtol=xtol) for p, (lo, hi) in need_ranges.items()}
+    stiff = needs["cma"]
     R["floquet"] = {
         "phi": q(fast.phi, "-", "tr(Phi_H)/2, fast path"), "phi_cvode": q(ref.phi, "-", "CVODE reference"),
         "phi_difference": q(abs(fast.phi - ref.phi), "-"), "error_estimate": q(fast.error_estimate, "-"),
@@ -361,10 +366,14 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "model": "aerodynamics and gravity gradient" if spec.gravity_gradient else "aerodynamics only",
         "cma_for_hill_stability": q(stiff.nearest_stable(cma0), "-",
                                     "the least |C_ma| at or beyond the design value with |phi| < 1, the nearest end of "
-                                    f"the stable bands in C_ma [{cma0 - stiff_span:g}, {cma0:g}] (none: no band there)"),
-        "cma_stable_bands": {"range": [q(stiff.lo, "-"), q(stiff.hi, "-")], "count": len(stiff),
-                             "guaranteed": stiff.guaranteed,
-                             "bands": [[b.lower, b.upper] for b in stiff.bands]},
+                                    f"the stable bands in C_ma [{stiff.lo:g}, {stiff.hi:g}] (none: no band there)"),
+        "needs": {p: {"nearest_stable": q(b.nearest_stable(design[p]), units[p],
+                                          "the stable value nearest the design value (None: no band in the range)"),
+                      "design_value": q(design[p], units[p]),
+                      "range": [q(b.lo, units[p]), q(b.hi, units[p])], "bands": len(b),
+                      "guaranteed": b.guaranteed,
+                      "band_ends": [[x.lower, x.upper] for x in b.bands]}
+                  for p, b in needs.items()},
         "aerodynamics_only": {"phi": q(fast_aero.phi, "-", "the paper's model: no gravity-gradient torque"),
                               "hill_class": fast_aero.hill.classification,
                               "damped_spectral_radius": q(fast_aero.damped_spectral_radius, "per orbit")},
@@ -464,7 +473,9 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     relative = [d / abs(scale) for d, scale in ((margins["cma"].distance, cma0), (margins["inertia"].distance, J0))
                 if d is not None and scale != 0]
     nearest = min(relative) if relative else None
-    verdict = _verdict(fast, stable_J, stable_s, solar_stable, nearest)
+    how = "; ".join(f"{name}: {'guaranteed' if margins[p].guaranteed else 'stepped search, not guaranteed'}"
+                    for p, name in (("cma", "C_ma"), ("inertia", "J")))
+    verdict = _verdict(fast, stable_J, stable_s, solar_stable, nearest, how)
     R["sensitivity"] = {
         "stable_fraction_inertia_pm30": q(stable_J, "-"), "stable_fraction_density_scale": q(stable_s, "-"),
         "inertia_range": [q(float(sens_J.axes["inertia"][0]), "kg m^2"), q(float(sens_J.axes["inertia"][-1]), "kg m^2")],
@@ -676,10 +687,11 @@ def _relative(difference, scale):
     return float(difference / scale) if scale != 0 else None
 
 
-def _verdict(point, stable_J: float, stable_s: float, solar_stable: bool, nearest) -> str:
+def _verdict(point, stable_J: float, stable_s: float, solar_stable: bool, nearest, how: str = "") -> str:
     """One line on the design point: unstable, undamped, robust or fragile, with the numbers
-    behind it (fractions of the J +-30 % and density x0.5-2 scans, the nearest boundary)."""
-    where = (f"the nearest stability boundary is {100 * nearest:.3g} % away (relative to C_ma or J)"
+    behind it (fractions of the J +-30 % and density x0.5-2 scans, the nearest boundary and
+    `how` its margins were found)."""
+    where = (f"the nearest stability boundary is {100 * nearest:.3g} % away (relative to C_ma or J; {how})"
              if nearest is not None else "no stability boundary within the searched C_ma and J spans")
     scans = (f"stable for {100 * stable_J:.0f} % of J in +-30 % and {100 * stable_s:.0f} % of density "
              f"scales 0.5-2; {'all' if solar_stable else 'not all'} solar-activity profiles stable")
@@ -959,6 +971,9 @@ fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</
                 _fmt(v["phi_at_above"], unit=False),
                 "yes" if v["guaranteed"] else f"no (rho steps <= {_fmt(v['max_rotation_step'], unit=False)})")
                for k, v in mg.items()]
+    nd_rows = [(e(k), _unit(v["design_value"]), _fmt(v["design_value"], unit=False),
+                _fmt(v["nearest_stable"], unit=False), f"{_fmt(v['range'][0], unit=False)} to {_fmt(v['range'][1], unit=False)}",
+                str(v["bands"]), "yes" if v["guaranteed"] else "no (stepped)") for k, v in f["needs"].items()]
     ly_rows = [(e(k), _fmt(v, unit=False) if isinstance(v, dict) else e(str(v)), _unit(v),
                 e(v.get("note", "")) if isinstance(v, dict) else "") for k, v in R["lyapunov"].items()]
     sections.append(f"""<section id="floquet"><h2>Floquet result at the design point</h2>
@@ -971,6 +986,11 @@ parameter over the range (b affine in it, db/dp of one sign at every node), so n
 otherwise the search stepped so that rho changed by at most the stated amount between samples.</p>
 {_table(mg_rows, ['parameter', 'unit', 'boundary below', 'boundary above', 'distance',
                    '|phi| at the boundary below [-]', '|phi| at the boundary above [-]', 'guaranteed'])}
+<h3>What Hill stability needs</h3>
+<p>The stable value nearest the design value of each parameter (the others at their design values), from every
+stable band in the range searched (stable_bands; C_ma on the stiffer side only).</p>
+{_table(nd_rows, ['parameter', 'unit', 'design value', 'nearest stable value', 'range searched', 'stable bands in it',
+                   'guaranteed'])}
 <h3>Lyapunov's sufficient condition (the paper's criterion)</h3>
 {_table(ly_rows, ['quantity', 'value', 'unit', 'what it is'])}</section>""")
     ch = R["charts"]

@@ -28,7 +28,7 @@ import numpy as np
 
 from . import _core
 from ._files import NpzReader, atomic_write_bytes, finite_or_none
-from .chart import FIELD_KINDS, FIELDS, _Progress, evaluate_points
+from .chart import FIELDS, _Progress, evaluate_points, missing_fields, read_fields
 
 #: What the probabilities are of, as stored in results and files.
 OUTCOMES = ("hill_stable", "asymptotically_stable")
@@ -270,7 +270,7 @@ class UqResult:
     unit: np.ndarray
     block: np.ndarray
     replica: np.ndarray
-    #: Engine results per point (FIELDS).
+    #: Engine results per point (FIELDS: phi, rotation_number [half-turns per period], ...).
     results: dict
     summary: dict = field(default_factory=dict)
 
@@ -318,7 +318,7 @@ class UqResult:
             m = values.shape[0]
             return cls(names=names, values=values, unit=z.array("unit", "f", shape=values.shape),
                        block=z.array("block", "iu", shape=(m,)), replica=z.array("replica", "iu", shape=(m,)),
-                       results={k: z.array(k, FIELD_KINDS[k], shape=(m,)) for k in FIELDS},
+                       results=read_fields(z, (m,)),
                        summary=z.json("summary_json"))
 
 
@@ -425,6 +425,7 @@ def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable,
     block = np.repeat(np.arange(len(blocks)), n)
     replica_all = np.tile(replica, len(blocks))
     out = evaluate(names, values)
+    missing_fields(out, "uq: the engine's result")
     results = {k: np.asarray(out[k]) for k in FIELDS}
     r = UqResult(names=names, values=values, unit=u_all, block=block, replica=replica_all, results=results)
 
@@ -477,7 +478,8 @@ def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable,
         rows = []
         for i in np.argsort(distance, kind="stable")[: int(options.nearest)]:
             rows.append({"sample": int(i), "values": dict(zip(names, map(float, values[i]))),
-                         "phi": float(phi_a[i]), "damped_spectral_radius": float(radius_a[i]),
+                         "phi": float(phi_a[i]), "rotation_number": float(results["rotation_number"][i]),
+                         "damped_spectral_radius": float(radius_a[i]),
                          "error_estimate": float(estimate_a[i]),
                          "hill_class": int(results["hill_class"][i])})
         return rows

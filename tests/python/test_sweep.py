@@ -17,6 +17,7 @@ import pytest
 
 import dipte
 from dipte import cli
+from dipte.chart import FIELDS
 
 def read_csv(path):
     """A chart CSV as a structured array (its '#' lines are comments after the header)."""
@@ -29,7 +30,7 @@ SMALL = [dipte.axis("cma", -6, -0.5, 24), dipte.axis("damping_sum", -40, -1, 9)]
 def test_identical_for_one_and_two_threads():
     a = dipte.stability_chart(SMALL, threads=1)
     b = dipte.stability_chart(SMALL, threads=2)
-    for k in ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov"):
+    for k in FIELDS:
         assert np.array_equal(getattr(a, k), getattr(b, k), equal_nan=True), k
     assert a.shape == (24, 9) and b.threads == 2
 
@@ -92,16 +93,29 @@ def test_files_roundtrip_and_match_dipte_sweep(tmp_path):
     assert proc.returncode == 0, proc.stderr
     ours = dipte.Chart.from_result(dipte._core.sweep_dipte(dipte.chart_spec(dipte.load_config(str(cfg)))))
     theirs = dipte.Chart.load_npz(tmp_path / "c.npz")
-    for k in ("phi", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov"):
-        assert np.array_equal(getattr(ours, k), getattr(theirs, k), equal_nan=True), k  # bit for bit
+    from_csv = dipte.Chart.load_csv(tmp_path / "c.csv")
+    # rho spans several integers and bands here (the check below could fail on a constant).
+    assert len(np.unique(np.floor(ours.rotation_number))) > 3 and len(np.unique(ours.bands)) > 3
+    for k in FIELDS:  # rotation_number included: the C++ writers' files hold it
+        for read in (theirs, from_csv):
+            assert getattr(read, k).dtype == getattr(ours, k).dtype, k
+            assert np.array_equal(getattr(ours, k), getattr(read, k), equal_nan=True), k  # bit for bit
     assert theirs.axes["inertia"][2] == pytest.approx(np.sqrt(0.02 * 0.1), rel=1e-14)
+    for name, values in ours.axes.items():
+        assert np.array_equal(from_csv.axes[name], values) and np.array_equal(theirs.axes[name], values), name
+    assert from_csv.inputs == theirs.inputs == ours.inputs  # typed from the CSV's text, the same values
     csv = read_csv(tmp_path / "c.csv")
     assert np.array_equal(csv["phi"], ours.phi.ravel())
+    assert np.array_equal(csv["rotation_number"], ours.rotation_number.ravel())
     # Python's own writers read back to the same arrays.
     ours.save_npz(tmp_path / "p.npz")
     again = dipte.Chart.load_npz(tmp_path / "p.npz")
-    assert np.array_equal(again.phi, ours.phi) and again.inputs == ours.inputs
+    assert again.inputs == ours.inputs
     ours.save_csv(tmp_path / "p.csv")
+    assert (tmp_path / "p.csv").read_text().splitlines()[0] == (tmp_path / "c.csv").read_text().splitlines()[0]
+    for read in (again, dipte.Chart.load_csv(tmp_path / "p.csv")):
+        for k in FIELDS:
+            assert np.array_equal(getattr(read, k), getattr(ours, k), equal_nan=True), k
     assert np.array_equal(read_csv(tmp_path / "p.csv")["phi"], ours.phi.ravel())
     # The inputs are typed JSON in both writers' files: numbers as numbers (the configured
     # C_ma exactly), switches as booleans, names as strings; the CSV comment lines agree.
@@ -369,8 +383,9 @@ def test_chart_files_as_docs_charts_md_reads_them(tmp_path):
         lines = path.read_text().splitlines()
         assert lines[1] == "# hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary", name
         cells = np.genfromtxt(path, delimiter=",", names=True)  # as it is: the header row comes first
-        assert cells.dtype.names == ("cma", "inertia", "phi", "damped_spectral_radius", "error_estimate",
-                                     "hill_class", "lyapunov")
+        assert cells.dtype.names == ("cma", "inertia", "phi", "rotation_number", "damped_spectral_radius",
+                                     "error_estimate", "hill_class", "lyapunov")
+        assert np.array_equal(cells["rotation_number"], chart.rotation_number.ravel()), name
         assert np.array_equal(cells["phi"], chart.phi.ravel()), name          # 17 digits: the same doubles
         assert np.array_equal(cells["hill_class"], chart.hill_class.ravel()), name
         assert np.array_equal(cells["inertia"], np.tile(chart.axes["inertia"], 24)), name  # last axis fastest
