@@ -43,7 +43,8 @@ std::string help_footer() {
       "Options take their value as the next word or after '=' (--csv=out.csv). --set and\n"
       "--threads apply after CONFIG in command-line order, then the last --csv and --npz.\n"
       "When no output is configured, dipte-chart.csv and dipte-chart.npz are written here.\n"
-      "Per cell: phi, damped_spectral_radius, error_estimate, hill_class (0 stable, 1 unstable,\n"
+      "Per cell: phi, rotation_number (rho, half-turns per orbit), damped_spectral_radius,\n"
+      "error_estimate, hill_class (0 stable, 1 unstable,\n"
       "2 period doubling, 3 boundary) and lyapunov (1: Lyapunov's criterion holds); docs/charts.md.\n"
       "Exit codes: 0 done, 1 error, 2 usage, 130 interrupted (SIGINT), 143 terminated (SIGTERM).\n\n"
       "configuration keys:\n";

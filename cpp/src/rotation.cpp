@@ -8,19 +8,6 @@
 
 namespace dipte {
 
-double lifted_half_turns(double beta0, double rate0, double zeros, double beta, double rate) {
-  if (std::isnan(beta) || std::isnan(rate) || std::isnan(zeros)) return std::numeric_limits<double>::quiet_NaN();
-  // theta = atan2(beta, beta'): the start in [0, pi) for beta0 >= 0 lies in half-turn 0 (a
-  // start below the axis in half-turn -1), and each zero crossed moves one half-turn on.
-  const double theta0 = std::atan2(beta0, rate0);
-  const double half = std::floor(theta0 / pi) + zeros;
-  // The end's angle is theta_p + 2 pi j; the half-turn's middle picks j (robust to an end
-  // that sits exactly on the axis).
-  const double theta_p = std::atan2(beta, rate);
-  const double j = std::nearbyint(((half + 0.5) * pi - theta_p) / (2 * pi));
-  return (theta_p + 2 * pi * j - theta0) / pi;
-}
-
 double rotation_number(const Eigen::Matrix2d& hill_monodromy, const double half_turns[2]) {
   const double phi = 0.5 * hill_monodromy.trace();
   if (std::isnan(phi)) return std::numeric_limits<double>::quiet_NaN();

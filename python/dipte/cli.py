@@ -640,7 +640,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = add_command(sub, "sweep", _cmd_sweep, "stability chart from a TOML configuration (docs/model.md)",
                     "The same chart as dipte_sweep, from Python: the configuration's [[sweep.axes]] "
-                    "(default C_ma x w, 101 x 101). Per cell: phi, damped_spectral_radius, error_estimate, "
+                    "(default C_ma x w, 101 x 101). Per cell: phi, rotation_number (rho, half-turns per orbit), "
+                    "damped_spectral_radius, error_estimate, "
                     "hill_class (0 stable, 1 unstable, 2 period doubling, 3 boundary) and lyapunov (1: "
                     "Lyapunov's criterion holds); the file formats are in docs/charts.md.")
     p.add_argument("--csv", help="write the chart as CSV (default: the configuration's output.csv)")

@@ -113,13 +113,16 @@ inline Pack max_of(const Pack& a, const Pack& b) {
   for (int k = 0; k < kPack; ++k) r.v[k] = max_of(a.v[k], b.v[k]);
   return r;
 }
-// count + 1 in the lanes where `before` and `after` lie on opposite sides of 0 (a zero
-// counts as positive): a zero of beta crossed within the step.
-inline Pack count_crossing(const Pack& count, const Pack& before, const Pack& after) {
-  Pack r;
-  const V one = splat(1.0), zero = splat(0.0);
-  for (int k = 0; k < kPack; ++k) r.v[k] = count.v[k] + (((before.v[k] < 0) != (after.v[k] < 0)) ? one : zero);
-  return r;
+// Per-lane counters, as unsigned integers of the vectors' width.
+typedef unsigned long long U __attribute__((vector_size(kWidth * sizeof(double))));
+struct Counts {
+  U v[kPack];
+};
+// count + 1 in the lanes where the sign bits of `before` and `after` differ: a zero of beta
+// crossed within the step (-0 counts as negative, +0 as positive: one rule for every step).
+// Three integer operations a vector: the xor of the bit patterns, its sign bit, the sum.
+inline void count_crossing(Counts& count, const Pack& before, const Pack& after) {
+  for (int k = 0; k < kPack; ++k) count.v[k] += ((U)before.v[k] ^ (U)after.v[k]) >> 63;
 }
 
 // C(s) = cosh(sqrt s) = sum s^k / (2k)!, S(s) = sinh(sqrt s) / sqrt s = sum s^k / (2k+1)!:
@@ -162,7 +165,7 @@ bool propagate_pass(const MagnusTable& table, const Pack* coef, Pack x[4], Pack&
   Pack x00 = all(1.0), x01 = all(0.0), x10 = all(0.0), x11 = all(1.0);
   Pack high = all(-std::numeric_limits<double>::infinity());
   Pack s_low = all(0.0), s_high = all(0.0);
-  Pack zeros0 = all(0.0), zeros1 = all(0.0);
+  Counts zeros0{}, zeros1{};
   const std::size_t steps = table.h.size();
   const double* g = table.g.data();
   for (std::size_t i = 0; i < steps; ++i, g += kNodes * stride) {
@@ -206,7 +209,7 @@ bool propagate_pass(const MagnusTable& table, const Pack* coef, Pack x[4], Pack&
     const Pack e00 = C + Sp, e01 = (S * qh) * table.h[i], e10 = (S * rh) * table.inverse_h[i], e11 = C - Sp;
     const Pack y00 = fmadd(e00, x00, e01 * x10), y01 = fmadd(e00, x01, e01 * x11);
     const Pack y10 = fmadd(e10, x00, e11 * x10), y11 = fmadd(e10, x01, e11 * x11);
-    if (Signs) zeros0 = count_crossing(zeros0, x00, y00), zeros1 = count_crossing(zeros1, x01, y01);
+    if (Signs) count_crossing(zeros0, x00, y00), count_crossing(zeros1, x01, y01);
     x00 = y00, x01 = y01, x10 = y10, x11 = y11;
   }
   if (!Guarded) {
@@ -216,7 +219,10 @@ bool propagate_pass(const MagnusTable& table, const Pack* coef, Pack x[4], Pack&
   }
   x[0] = x00, x[1] = x01, x[2] = x10, x[3] = x11;
   highest = high;
-  zeros[0] = zeros0, zeros[1] = zeros1;
+  for (int l = 0; l < kPass; ++l) {
+    zeros[0].set(l, static_cast<double>(zeros0.v[l / kWidth][l % kWidth]));
+    zeros[1].set(l, static_cast<double>(zeros1.v[l / kWidth][l % kWidth]));
+  }
   return true;
 }
 
