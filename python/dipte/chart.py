@@ -30,8 +30,7 @@ FIELD_KINDS = {"phi": "f", "rotation_number": "f", "damped_spectral_radius": "f"
 FIELD_DTYPES = {"phi": "f8", "rotation_number": "f8", "damped_spectral_radius": "f8", "error_estimate": "f8",
                 "hill_class": "i1", "lyapunov": "u1"}
 #: Why a file or store without rotation_number is refused rather than read (docs/charts.md).
-OLD_FILE_HINT = ("written before dipte recorded the rotation number rho: compute it again (there is no way to "
-                 "recover rho from phi alone)")
+OLD_FILE_HINT = "written before dipte recorded the rotation number rho, which phi alone cannot give: compute it again"
 
 
 def missing_fields(result, what: str) -> None:
@@ -58,7 +57,9 @@ def rotation_band(rotation_number) -> np.ndarray:
 
 @dataclass
 class Chart:
-    """A chart: axes (name -> values, C order, last axis fastest) and one array per field."""
+    """A chart: axes (name -> values, C order, last axis fastest) and one array per field
+    (FIELDS); rho's bands between cells: bands, band_boundaries, hidden_bands, refine_bands
+    (docs/charts.md, "Bands between cells")."""
 
     axes: dict
     phi: np.ndarray
@@ -559,7 +560,8 @@ def evaluate_points(names, values, model=None, family: str = "dipte", options=No
     [sfu]; "mathieu": a and q), the others at the model's values (default: the DiPTE case).
     options: a SweepOptions, or its fields as keywords (path, fast, cvode, boundary_tolerance,
     max_memory_bytes, threads, progress_interval). Returns a dict of arrays of length n
-    (phi, damped_spectral_radius, error_estimate, hill_class, lyapunov) with names, values,
+    (FIELDS: phi, rotation_number, damped_spectral_radius, error_estimate, hill_class,
+    lyapunov) with names, values,
     inputs, tabulations, steps_per_period, seconds and threads; the same numbers as a chart's
     cells (docs/uq.md, "Point evaluation"). Progress on stderr unless quiet (or progress(done, total))."""
     if options is not None and sweep:

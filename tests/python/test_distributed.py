@@ -163,6 +163,22 @@ def test_zarr_points_resumed(tmp_path):
     _assert_same(reference.results, stored)
 
 
+def test_a_store_without_rotation_number_is_refused(tmp_path):
+    """A store an older dipte wrote (no rotation_number array) is neither read with an
+    invented rho nor resumed into: both name the store and the array."""
+    import shutil
+    path = tmp_path / "chart.zarr"
+    distributed.chart(_core.Config(), axes=AXES, chunk=120, zarr=path)
+    rho = distributed.load_zarr(path).rotation_number
+    assert np.unique(rho).size > 10 and np.all(np.isfinite(rho))  # a real field, read back
+    shutil.rmtree(path / "rotation_number")
+    with pytest.raises(_core.InputError, match=r"chart.zarr' has no array 'rotation_number' \(written before dipte "
+                                               r"recorded the rotation number"):
+        distributed.load_zarr(path)
+    with pytest.raises(_core.InputError, match=r"has no array 'rotation_number' .*: remove it or choose another path"):
+        distributed.chart(_core.Config(), axes=AXES, chunk=120, zarr=path)
+
+
 def test_local_cluster_two_workers():
     pytest.importorskip("scipy")
     from dipte.uq import from_config

@@ -222,6 +222,17 @@ def test_content_chart(inputs):
     assert float(norm(1e-6)) < float(norm(1e-3)) < float(norm(1.0))
     star = [l for l in ax.get_lines() if l.get_marker() == "*"][0]
     assert (star.get_xdata()[0], star.get_ydata()[0]) == (-1.635, -10)
+    # Every adjacent pair of cells with a stable band between them (from rho: here C_ma's
+    # narrow bands between unstable cells) has its shared cell edge drawn, in magenta.
+    hidden = chart.hidden_bands("cma")
+    assert len(hidden) > 0 and len(chart.hidden_bands("damping_sum")) == 0
+    (edges,) = [c for c in ax.collections if c.get_label().startswith("stable band between two cells")]
+    x, w = chart.axes["cma"], chart.axes["damping_sum"]
+    segments = sorted(tuple(map(tuple, s)) for s in edges.get_segments())
+    assert len(segments) == len(hidden)
+    for (i, j), ((x0, y0), (x1, y1)) in zip(sorted(map(tuple, hidden), key=lambda c: (c[0], c[1])), segments):
+        assert x0 == x1 == pytest.approx(0.5 * (x[i] + x[i + 1]), rel=1e-12) and y0 < w[j] < y1
+    assert "magenta: stable band between cells" in ax.get_title()
     assert _legends_off_the_data(fig) == 1
 
 

@@ -58,6 +58,7 @@ def test_mathieu_uniform_a_interval_contains_the_band_edges_answer(method):
     a = r.values[:, 0]
     direct = dipte.evaluate_points(["a", "q"], np.column_stack([a, np.ones_like(a)]), family="mathieu")
     np.testing.assert_array_equal(r.results["phi"], direct["phi"])
+    np.testing.assert_array_equal(r.results["rotation_number"], direct["rotation_number"])
 
 
 def test_sobol_estimator_on_ishigami():
@@ -110,7 +111,8 @@ def test_indices_of_indicators_through_the_run():
         y1 = v[:, 0] + v[:, 1] > 1
         y2 = (v[:, 0] > 0.3) & (v[:, 2] > 0.6)
         n = len(v)
-        return {"phi": np.where(y1, 0.0, 2.0), "damped_spectral_radius": np.where(y2, 0.5, 2.0),
+        return {"phi": np.where(y1, 0.0, 2.0), "rotation_number": np.where(y1, 0.5, 0.0),
+                "damped_spectral_radius": np.where(y2, 0.5, 2.0),
                 "error_estimate": np.zeros(n), "hill_class": np.where(y1, 0, 1).astype(np.int8),
                 "lyapunov": np.zeros(n, np.uint8)}
 
@@ -211,7 +213,10 @@ def test_every_sample_kept_files_round_trip_and_threads_agree(tmp_path):
     r1.save(npz=npz, json_path=js)
     back = uq.UqResult.load_npz(npz)
     np.testing.assert_array_equal(back.values, r1.values)
-    np.testing.assert_array_equal(back.results["phi"], r1.results["phi"])
+    for k in uq.FIELDS:  # rotation_number among them, bit for bit and of its dtype
+        np.testing.assert_array_equal(back.results[k], r1.results[k])
+        assert back.results[k].dtype == r1.results[k].dtype, k
+    assert near["rotation_number"] == r1.results["rotation_number"][near["sample"]]
     assert json.loads(js.read_text())["probability"]["hill_stable"]["estimate"] == \
         r1.probability["hill_stable"]["estimate"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.json", "s.npz"]  # no temporary left
@@ -229,6 +234,7 @@ def test_solar_activity_samples_each_have_their_profile():
     spec = _core.ModelSpec(profile=_core.solar_profile(float(f107)))
     one = dipte.evaluate_points(["cma"], np.array([cma]), model=spec)
     assert one["phi"][0] == r.results["phi"][i]
+    assert one["rotation_number"][0] == r.results["rotation_number"][i]
 
 
 # --- bad input ---------------------------------------------------------------------------------
@@ -268,6 +274,13 @@ def test_bad_runs_through_the_api():
         uq.probability_of_stability(DIPTE_INPUTS, samples=32, confidence=1.5)
     with pytest.raises(dipte.InputError, match="unknown uncertain parameter 'cma' of the mathieu model"):
         uq.probability_of_stability(DIPTE_INPUTS, family="mathieu", samples=32)
+    # An engine= that returns no rotation number (an older one's results) is refused, not filled in.
+    def old_engine(names, values, progress):
+        out = dipte.evaluate_points(names, values)
+        del out["rotation_number"]
+        return out
+    with pytest.raises(dipte.InputError, match=r"uq: the engine's result has no 'rotation_number' \(written before"):
+        uq.probability_of_stability(DIPTE_INPUTS, samples=32, indices=False, engine=old_engine)
     # f107 replaces an embedded profile only.
     spec = _core.ModelSpec(profile=_core.DensityProfile.embedded("mean").__class__(
         list(_core.DensityProfile.embedded("mean").altitudes), list(_core.DensityProfile.embedded("mean").densities),
