@@ -72,6 +72,7 @@ add_library(dipte_core STATIC
   cpp/src/floquet.cpp
   cpp/src/margin.cpp
   cpp/src/rotation.cpp
+  cpp/src/periodic_motion.cpp
   cpp/src/sweep.cpp
   cpp/src/lyapunov.cpp
   cpp/src/config.cpp

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "dipte/nonlinear_pitch.hpp"
+#include "dipte/orbit.hpp"
+#include "dipte/periodic_motion.hpp"
 #include "real_array.hpp"
 #include "register.hpp"
 
@@ -71,6 +73,43 @@ void register_nonlinear(py::module_& m) {
         "options"_a = IntegratorOptions{},
         "Integrates the nonlinear pitch equation with CVODE from apogee (alpha0 [rad], alpha_rate0 [rad/s]) "
         "over `orbits` periods; without a curve C_m = C_ma alpha.");
+
+  py::class_<PeriodicMotion>(m, "PeriodicMotion",
+                             "The forced T-periodic motion of the nonlinear pitch equation and the Floquet result "
+                             "of the variational equation about it (docs/model.md).")
+      .def_readonly("converged", &PeriodicMotion::converged, "Newton shooting converged to the tolerance")
+      .def_readonly("iterations", &PeriodicMotion::iterations, "Newton iterations [-]")
+      .def_readonly("residual", &PeriodicMotion::residual,
+                    "max(|delta alpha|, |delta alpha'| T / (2 pi)) over one period at the last iterate [rad]")
+      .def_readonly("alpha0", &PeriodicMotion::alpha0, "alpha at t = 0 (apogee) on the periodic motion [rad]")
+      .def_readonly("alpha_rate0", &PeriodicMotion::alpha_rate0, "alpha' at t = 0 [rad/s]")
+      .def_readonly("max_abs_alpha", &PeriodicMotion::max_abs_alpha, "max |alpha| over the sampled period [rad]")
+      .def_readonly("time", &PeriodicMotion::time, "One period's sample times [s]")
+      .def_readonly("alpha", &PeriodicMotion::alpha, "alpha at those times [rad]")
+      .def_readonly("alpha_rate", &PeriodicMotion::alpha_rate, "alpha' at those times [rad/s]")
+      .def_readonly("floquet", &PeriodicMotion::floquet,
+                    "FloquetResult of the variational equation about the motion (phi, class, rho, lambda_D)")
+      .def("__repr__", [](const PeriodicMotion& p) {
+        return std::string("PeriodicMotion(") + (p.converged ? "converged" : "NOT converged") + " in " +
+               std::to_string(p.iterations) + " iterations, max |alpha| " + format_value(p.max_abs_alpha * 180 / pi) +
+               " deg, about it: " + to_string(p.floquet.hill.classification) + ", phi = " + format_value(p.floquet.phi) + ")";
+      });
+  m.def("periodic_motion",
+        [](const PitchModel& model, const std::optional<MomentCurve>& curve, double tolerance, int max_iterations,
+           double alpha0, double alpha_rate0, int points, const IntegratorOptions& integrator) {
+          Interruptible guard;
+          PeriodicMotionOptions o;
+          o.tolerance = tolerance, o.max_iterations = max_iterations, o.alpha0 = alpha0, o.alpha_rate0 = alpha_rate0;
+          o.points = points, o.integrator = integrator;
+          return periodic_motion(model, curve, o);
+        },
+        "model"_a, "curve"_a = py::none(), py::kw_only(), "tolerance"_a = PeriodicMotionOptions{}.tolerance,
+        "max_iterations"_a = PeriodicMotionOptions{}.max_iterations, "alpha0"_a = PeriodicMotionOptions{}.alpha0,
+        "alpha_rate0"_a = PeriodicMotionOptions{}.alpha_rate0, "points"_a = PeriodicMotionOptions{}.points,
+        "integrator"_a = PeriodicMotionOptions{}.integrator,
+        "The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on "
+        "(alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion."
+        "residual), and the Floquet result about it; without a curve C_m = C_ma alpha.");
 }
 
 }  // namespace dipte::bindings

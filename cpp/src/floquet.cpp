@@ -162,6 +162,22 @@ FloquetResult assemble(const Eigen::Matrix2d& hill, const Eigen::Matrix2d& dampe
   return r;
 }
 
+}  // namespace
+
+FloquetResult floquet_from_damped(const Eigen::Matrix2d& damped, double damping0, double damping_integral,
+                                  const double zeros[2], double period, double boundary_tolerance) {
+  require_positive(period, "period T");
+  Eigen::Matrix2d L, Linv;
+  L << 1, 0, 0.5 * damping0, 1;
+  Linv << 1, 0, -0.5 * damping0, 1;
+  const Eigen::Matrix2d hill = std::exp(-0.5 * damping_integral) * (Linv * damped * L);
+  const double turns[2] = {lifted_half_turns(1, 0, zeros[0], hill(0, 0), hill(1, 0)),
+                           lifted_half_turns(0, 1, zeros[1], hill(0, 1), hill(1, 1))};
+  return assemble(hill, damped, damping_integral, rotation_number(hill, turns), period, boundary_tolerance);
+}
+
+namespace {
+
 struct CvodeUser {
   const PeriodicSystem* system;
 };

@@ -52,8 +52,12 @@ namespace {
 // evaluated (an orbit the profile cannot hold) or rho is NaN (an overflowed propagator).
 struct Sample {
   double x = 0, phi = 0, rho = 0;
+  double noise = 0;  // the fast path's error estimate of phi
   long long band = 0;
   bool valid = false;
+  // | |phi| - 1 | within ten times phi's error estimate: the band is not decided here (at a
+  // coexistence point, where an instability interval shrinks to a point, rounding flips it).
+  bool undecided() const { return !(std::abs(std::abs(phi) - 1) > 10 * noise); }
 };
 
 // Evaluations of one parameter of a family over [lo, hi]. A parameter that keeps the basis
@@ -93,7 +97,9 @@ class Search {
         for (int k = 0; k < n; ++k) w[k] = weights(xs[first + k]), p[k] = &w[k];
         detail::FastCell cells[detail::kLanes];
         detail::fast_cells(*grid_, p, n, cells);
-        for (int k = 0; k < n; ++k) out[first + k] = sample(xs[first + k], cells[k].phi, cells[k].rotation_number);
+        for (int k = 0; k < n; ++k) {
+          out[first + k] = sample(xs[first + k], cells[k].phi, cells[k].rotation_number, cells[k].estimate);
+        }
       }
       return out;
     }
@@ -106,7 +112,7 @@ class Search {
         continue;  // invalid: the search ends before it
       }
       const FloquetResult f = floquet_fast(AffineSystem(basis, weights(xs[k])), options_.fast);
-      out[k] = sample(xs[k], f.phi, f.rotation_number);
+      out[k] = sample(xs[k], f.phi, f.rotation_number, f.error_estimate);
     }
     return out;
   }
@@ -121,9 +127,10 @@ class Search {
   }
   Weights weights(double x) const { return family_.weights(values(x)); }
 
-  static Sample sample(double x, double phi, double rho) {
+  static Sample sample(double x, double phi, double rho, double estimate) {
     Sample s;
     s.x = x, s.phi = phi, s.rho = rho;
+    s.noise = std::isfinite(estimate) ? estimate : 0.0;
     s.valid = !std::isnan(rho);
     if (s.valid) s.band = rotation_band(rho);
     return s;
@@ -375,9 +382,24 @@ StableBands stable_bands(const SystemFamily& family, const std::string& paramete
     throw SolverError("stable_bands: " + parameter + " = " + format_value(samples.back().x) +
                       " is the last value that can be evaluated, below hi = " + format_value(hi));
   }
-  std::vector<Bracket> changes;
+  std::vector<Bracket> found;
   for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
-    if (samples[k].band != samples[k + 1].band) refine(search, samples[k], samples[k + 1], tol, false, changes);
+    if (samples[k].band != samples[k + 1].band) refine(search, samples[k], samples[k + 1], tol, false, found);
+  }
+  // Changes separated only by undecided values (|phi| within its error of 1) are one change:
+  // at a coexistence point rounding flips the band back and forth, and those flips are not
+  // bands. Undecided ends alone do not show it (a band may lie between two coexistence
+  // points): the value midway between them must be undecided too. A merged change back to
+  // the band it left is none.
+  std::vector<Bracket> changes;
+  for (const Bracket& br : found) {
+    if (!changes.empty() && changes.back().b.undecided() && br.a.undecided() &&
+        search.at(0.5 * (changes.back().b.x + br.a.x)).undecided()) {
+      changes.back().b = br.b;
+      if (changes.back().a.band == changes.back().b.band) changes.pop_back();
+    } else {
+      changes.push_back(br);
+    }
   }
   // Walk the bands from lo: an odd band 2 m + 1 is stable (rho >= 0 for Hill's equation: a
   // zero is always crossed forwards, so the band is never negative).

@@ -80,7 +80,7 @@ std::string to_string(PitchMotion motion) {
 }
 
 NonlinearAcceleration nonlinear_acceleration(const PitchModel& model, const MomentCurve* curve, double t,
-                                             double alpha, double alpha_rate) {
+                                             double alpha, double alpha_rate, NonlinearSlopes* slopes) {
   if (model.forcing() != Forcing::kepler) {
     throw InputError("nonlinear pitch needs the kepler forcing (alpha = psi - phi_v), got forcing '" +
                      to_string(model.forcing()) + "'");
@@ -91,21 +91,26 @@ NonlinearAcceleration nonlinear_acceleration(const PitchModel& model, const Mome
   const ModelWeights& w = model.weights();
   const int n = model.basis().size();
   NonlinearAcceleration a{};
+  double aero_slope;
   if (curve != nullptr) {
     // q S l / J = (2 A s / l) rho v^2: the linear model's M_a without its C_ma.
     const double scale = 2 * model.area_factor() * model.density_scale() / model.vehicle().reference_length;
     a.aero = scale * v[B::P] * curve->value(alpha);
+    aero_slope = slopes != nullptr ? scale * v[B::P] * curve->slope(alpha) : 0.0;
   } else {
-    a.aero = weighted_sum(w.alpha_moment, v, n) * alpha;
+    aero_slope = weighted_sum(w.alpha_moment, v, n);
+    a.aero = aero_slope * alpha;
   }
   // M_q psi' with psi' = alpha' + phi_v'; Q phi_v' is a basis function of its own.
-  a.damping = (weighted_sum(w.pitch_rate_moment, v, n) + weighted_sum(w.alpha_rate_moment, v, n)) * alpha_rate +
-              w.pitch_rate_moment[B::Q] * v[B::Q_phi_rate];
+  const double damping = weighted_sum(w.pitch_rate_moment, v, n) + weighted_sum(w.alpha_rate_moment, v, n);
+  a.damping = damping * alpha_rate + w.pitch_rate_moment[B::Q] * v[B::Q_phi_rate];
   // (3 sigma / 2)(mu / r^3) sin(2 alpha - 2 gamma) expanded over G = (mu/r^3) cos 2 gamma and
   // H = (mu/r^3) sin 2 gamma, whose weights are k_g = 3 sigma G and f_g = -(3 sigma / 2) H.
-  a.gravity = 0.5 * weighted_sum(w.gravity_stiffness, v, n) * std::sin(2 * alpha) +
-              weighted_sum(w.gravity_forcing, v, n) * std::cos(2 * alpha);
+  const double k_g = weighted_sum(w.gravity_stiffness, v, n), f_g = weighted_sum(w.gravity_forcing, v, n);
+  const double s2 = std::sin(2 * alpha), c2 = std::cos(2 * alpha);
+  a.gravity = 0.5 * k_g * s2 + f_g * c2;
   a.kinematic = v[B::theta_kepler];
+  if (slopes != nullptr) slopes->alpha = aero_slope + k_g * c2 - 2 * f_g * s2, slopes->rate = damping;
   return a;
 }
 

@@ -63,6 +63,7 @@ from ._core import (
     MathieuChartSpec,
     MathieuSystem,
     ModelSystem,
+    PeriodicMotion,
     PeriodicSystem,
     SeriesSystem,
     StabilityMargin,
@@ -102,7 +103,7 @@ from .floquet import analyze_point, stability_margin, stable_bands
 from .report import Report, Results, analyze, compute, render
 from .pitch import PitchRun, make_model, make_source, run_pitch
 from ._core import MomentCurve, NonlinearPitchHistory
-from .nonlinear import NonlinearRun, moment_curve, nonlinear_run, simulate_nonlinear
+from .nonlinear import NonlinearRun, moment_curve, nonlinear_run, periodic_motion, simulate_nonlinear
 from .summary import orbit_summary
 
 __all__ = [
@@ -134,6 +135,7 @@ __all__ = [
     "MathieuChartSpec",
     "MathieuSystem",
     "ModelSystem",
+    "PeriodicMotion",
     "PeriodicSystem",
     "SeriesSystem",
     "SweepAxis",
@@ -174,6 +176,7 @@ __all__ = [
     "moment_curve",
     "NonlinearRun",
     "nonlinear_run",
+    "periodic_motion",
     "simulate_nonlinear",
     "PitchModel",
     "PitchRun",

@@ -14,6 +14,16 @@ from . import _core
 from .pitch import HistoryViews
 
 
+def periodic_motion(model: _core.PitchModel, curve=None, **options) -> _core.PeriodicMotion:
+    """The forced T-periodic motion of the model's nonlinear pitch equation by Newton shooting,
+    and the Floquet result of the variational equation about it (``.floquet``: phi, class,
+    rotation number, max |lambda_D|), beside which the result about alpha = 0 is
+    ``dipte.analyze_point``'s. `curve`: anything `moment_curve` takes (None: C_m = C_ma alpha).
+    `options`: tolerance [rad], max_iterations, alpha0 [rad], alpha_rate0 [rad/s], points,
+    integrator (dipte._core.periodic_motion)."""
+    return _core.periodic_motion(model, None if curve is None else moment_curve(curve), **options)
+
+
 def moment_curve(curve) -> _core.MomentCurve:
     """A MomentCurve from a MomentCurve, a geometry coupling (a ModelSpec's ``geometry``: its
     perigee curve), an aerodynamic database (anything with ``alpha_deg``

@@ -11,7 +11,9 @@
 #include <Eigen/LU>
 
 #include "dipte/errors.hpp"
+#include "dipte/family.hpp"
 #include "dipte/floquet.hpp"
+#include "dipte/margin.hpp"
 #include "dipte/orbit.hpp"
 #include "dipte/rotation.hpp"
 
@@ -146,4 +148,19 @@ TEST(RotationNumber, Bands) {
   EXPECT_EQ(rotation_band(3.0), 6);
   EXPECT_EQ(rotation_band(3.9999), 7);
   EXPECT_THROW(rotation_band(std::numeric_limits<double>::quiet_NaN()), SolverError);
+}
+
+TEST(RotationNumber, CoexistencePointsAreOneBoundary) {
+  // Mathieu at q = 0: every instability interval [b_r, a_r] shrinks to the point a = r^2,
+  // where |phi| touches 1 and rounding flips the band back and forth. stable_bands reports
+  // one boundary there: the bands (0, 1), (1, 4), (4, 5) with rho's floors 0, 1, 2.
+  const StableBands b = stable_bands(MathieuFamily(0, 0), "a", 0.0, 5.0);
+  ASSERT_EQ(b.bands.size(), 3u);
+  EXPECT_TRUE(b.guaranteed);
+  const double ends[3][2] = {{0, 1}, {1, 4}, {4, 5}};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(b.bands[k].rotation_floor, k);
+    EXPECT_NEAR(b.bands[k].lower, ends[k][0], 1e-6);
+    EXPECT_NEAR(b.bands[k].upper, ends[k][1], 1e-6);
+  }
 }

@@ -125,6 +125,14 @@ struct FloquetResult {
 FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOptions& options = {},
                             double boundary_tolerance = 1e-8);
 
+/// The Floquet result of alpha'' = d alpha' + k alpha from its damped monodromy Phi_D over one
+/// period T, d(0) [1/s], int_0^T d dt [-] and the zeros of alpha crossed over the period by the
+/// solutions from (alpha, alpha') = (1, d(0) / 2) and (0, 1): those of Phi_H's columns, since
+/// alpha = beta exp((1/2) int d) and Phi_H = exp(-int d / 2) L^-1 Phi_D L, L = [[1, 0], [d(0) / 2, 1]].
+/// For a monodromy integrated by other means (the variational equation about a periodic motion).
+FloquetResult floquet_from_damped(const Eigen::Matrix2d& damped, double damping0, double damping_integral,
+                                  const double zeros[2], double period, double boundary_tolerance = 1e-8);
+
 /// Fast path options: a fixed step grid for 6th-order Magnus steps (docs/model.md's engine
 /// for charts), with local step h chosen so that h sqrt(|b(t)|) <= theta, and never
 /// more than T / min_steps.

@@ -73,10 +73,16 @@ struct NonlinearAcceleration {
   double kinematic;  ///< -phi_v'' (the kepler forcing)
   double total() const { return aero + damping + gravity + kinematic; }
 };
+/// The partial derivatives of alpha'' = total(): the variational equation's coefficients.
+struct NonlinearSlopes {
+  double alpha;  ///< d alpha'' / d alpha [1/s^2]: aerodynamic and gravity-gradient stiffness at alpha
+  double rate;   ///< d alpha'' / d alpha' [1/s]: the damping d(t) of the linear model
+};
 /// Throws InputError unless the model's forcing is kepler (alpha = psi - phi_v defines the
-/// equation; the paper's forcing and none are linear-model variants only).
+/// equation; the paper's forcing and none are linear-model variants only). With `slopes`, also
+/// its partial derivatives at the same point, from the same basis values.
 NonlinearAcceleration nonlinear_acceleration(const PitchModel& model, const MomentCurve* curve, double t,
-                                             double alpha, double alpha_rate);
+                                             double alpha, double alpha_rate, NonlinearSlopes* slopes = nullptr);
 
 /// Integrates from t = 0 (apogee) with alpha(0) = alpha0 [rad], alpha'(0) = alpha_rate0 [rad/s]
 /// over `orbits` periods (> 0), `points_per_orbit` (>= 4) samples per orbit. Without a curve,

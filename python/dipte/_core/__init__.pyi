@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -2185,6 +2185,62 @@ class NonlinearPitchHistory:
         """
         Times [s] since apogee
         """
+class PeriodicMotion:
+    """
+    The forced T-periodic motion of the nonlinear pitch equation and the Floquet result of the variational equation about it (docs/model.md).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        alpha at those times [rad]
+        """
+    @property
+    def alpha0(self) -> float:
+        """
+        alpha at t = 0 (apogee) on the periodic motion [rad]
+        """
+    @property
+    def alpha_rate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        alpha' at those times [rad/s]
+        """
+    @property
+    def alpha_rate0(self) -> float:
+        """
+        alpha' at t = 0 [rad/s]
+        """
+    @property
+    def converged(self) -> bool:
+        """
+        Newton shooting converged to the tolerance
+        """
+    @property
+    def floquet(self) -> FloquetResult:
+        """
+        FloquetResult of the variational equation about the motion (phi, class, rho, lambda_D)
+        """
+    @property
+    def iterations(self) -> int:
+        """
+        Newton iterations [-]
+        """
+    @property
+    def max_abs_alpha(self) -> float:
+        """
+        max |alpha| over the sampled period [rad]
+        """
+    @property
+    def residual(self) -> float:
+        """
+        max(|delta alpha|, |delta alpha'| T / (2 pi)) over one period at the last iterate [rad]
+        """
+    @property
+    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        One period's sample times [s]
+        """
 def chart_bytes(cells: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
     Memory [bytes] a chart of `cells` cells takes (what the memory budget is checked against).
@@ -2326,6 +2382,10 @@ def parameters_markdown() -> str:
 def parse_config(text: str, source: str = 'config') -> Config:
     """
     Parses and checks TOML text; `source` names it in messages.
+    """
+def periodic_motion(model: PitchModel, curve: MomentCurve | None = None, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, max_iterations: typing.SupportsInt | typing.SupportsIndex = 30, alpha0: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex = 0.0, points: typing.SupportsInt | typing.SupportsIndex = 400, integrator: IntegratorOptions = ...) -> PeriodicMotion:
+    """
+    The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on (alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion.residual), and the Floquet result about it; without a curve C_m = C_ma alpha.
     """
 def residual_stats(y: numpy.typing.ArrayLike, f: numpy.typing.ArrayLike) -> ResidualStats:
     """

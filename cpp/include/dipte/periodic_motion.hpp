@@ -1,0 +1,63 @@
+#pragma once
+/// The forced periodic motion of the nonlinear pitch equation and its Floquet multipliers
+/// (docs/model.md, "The forced periodic motion"). The forcing (the turning flow direction and
+/// the gravity-gradient term f_g) drives a T-periodic motion of a few degrees; the multipliers
+/// that decide its stability are those of the variational equation about that motion, not
+/// about alpha = 0. Found by Newton shooting on (alpha(0), alpha'(0)), the Jacobian from the
+/// variational equation integrated beside the motion (CVODE).
+#include <complex>
+#include <functional>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "dipte/floquet.hpp"
+#include "dipte/integrator.hpp"
+#include "dipte/model.hpp"
+#include "dipte/nonlinear_pitch.hpp"
+
+namespace dipte {
+
+/// A T-periodic equation alpha'' = f(t, alpha, alpha'): rhs(t, alpha, alpha', out) writes
+/// out[0] = f [rad/s^2], out[1] = df/dalpha [1/s^2], out[2] = df/dalpha' [1/s].
+struct PeriodicEquation {
+  double period = 0;  ///< T [s]
+  std::function<void(double, double, double, double*)> rhs;
+};
+
+struct PeriodicMotionOptions {
+  IntegratorOptions integrator{Method::adams, 1e-12, 1e-14, 1000000};
+  /// Newton stops when max(|delta alpha| [rad], |delta alpha'| T / (2 pi) [rad]) over one
+  /// period is at most tolerance max(1, |alpha(0)|).
+  double tolerance = 1e-10;
+  int max_iterations = 30;
+  double alpha0 = 0;       ///< the iteration's start [rad]
+  double alpha_rate0 = 0;  ///< [rad/s]
+  int points = 400;        ///< samples of the motion over the period (>= 4)
+  double boundary_tolerance = 1e-8;  ///< as for every Floquet result
+};
+
+struct PeriodicMotion {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0;      ///< the last scaled mismatch (see PeriodicMotionOptions::tolerance) [rad]
+  double alpha0 = 0;        ///< the periodic state at t = 0 [rad]
+  double alpha_rate0 = 0;   ///< [rad/s]
+  double max_abs_alpha = 0; ///< over the samples of one period [rad]
+  Eigen::ArrayXd time, alpha, alpha_rate;  ///< one period of the motion [s], [rad], [rad/s]
+  /// The variational equation about the motion, y'' = (df/dalpha') y' + (df/dalpha) y: its
+  /// monodromy is `floquet.damped_monodromy`, and phi, class, rho and max |lambda_D| follow
+  /// as for any periodic system (Hill's Phi_H = exp(-int d / 2) L^-1 Phi_D L).
+  FloquetResult floquet;
+};
+
+/// Newton shooting for any periodic equation. Not converged (converged = false, the last
+/// iterate kept) when the iteration stalls or Phi_D - I is singular (a multiplier at +1: a
+/// fold, no isolated periodic motion). Throws InputError for a bad period or options.
+PeriodicMotion periodic_motion(const PeriodicEquation& equation, const PeriodicMotionOptions& options = {});
+
+/// The model's nonlinear pitch equation (nonlinear_pitch.hpp: its forcing must be kepler).
+PeriodicMotion periodic_motion(const PitchModel& model, const std::optional<MomentCurve>& curve = std::nullopt,
+                               const PeriodicMotionOptions& options = {});
+
+}  // namespace dipte
