@@ -306,15 +306,16 @@ def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None
         ax.contour(X, Y, Z["lyapunov"].astype(float), levels=[0.5], colors="w", linewidths=1.2)
     hidden = _hidden_band_edges(ax, chart, x, y)
     if design_point is not None:
-        ax.plot(design_point[0], design_point[1], "*", ms=14, mfc="gold", mec="k", label="design point")
+        # Above the band edges, which may cover whole columns where the bands are narrower than a cell.
+        ax.plot(design_point[0], design_point[1], "*", ms=14, mfc="gold", mec="k", label="design point", zorder=10)
     entries = len(hidden) + (design_point is not None)
-    if entries:  # one row between the frame and the title
-        ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.02), borderaxespad=0.0, fontsize=8, ncols=entries)
+    if entries:  # below the axis label, one entry a row, clear of the title and the colour bar
+        ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.12), borderaxespad=0.0, fontsize=8, ncols=1)
     ax.set_xlabel(axis_label(x))
     ax.set_ylabel(axis_label(y))
     ax.set_title(title or f"Stability chart ({chart.cells} cells; black: |phi| = 1, hatched: Lyapunov"
                  + ("; magenta: stable band between cells" if "stable" in hidden else "") + ")",
-                 pad=26 if entries else 6.0)
+                 pad=6.0)
     return _finish(fig, path)
 
 
@@ -349,8 +350,10 @@ def _hidden_band_edges(ax, chart, x: str, y: str) -> list:
                     kinds[kind].append([(0.5 * (X[i] + X[i + 1]), ey[j]), (0.5 * (X[i] + X[i + 1]), ey[j + 1])])
                 else:
                     kinds[kind].append([(ex[i], 0.5 * (Y[j] + Y[j + 1])), (ex[i + 1], 0.5 * (Y[j] + Y[j + 1]))])
-    styles = {"stable": dict(colors="m", linewidths=2.4, label="stable band between two cells (rho's integer changes)"),
-              "unstable": dict(colors="darkorange", linewidths=1.8, linestyles="--",
+    # Thin: where the bands are narrower than a cell the edges fill whole regions, and the
+    # colours below must still show.
+    styles = {"stable": dict(colors="m", linewidths=0.8, label="stable band between two cells (rho's integer changes)"),
+              "unstable": dict(colors="darkorange", linewidths=0.6, linestyles="--",
                                label="instability interval between two stable cells")}
     for kind, segments in kinds.items():
         if segments:
