@@ -331,6 +331,11 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     spans = {"cma": 1.0, "damping_sum": 50.0, "inertia": 0.3 * J0, "sigma": 0.5, "apogee_km": 300.0}
     margins = {p: stability_margin(physical, p, span, xtol=xtol) for p, span in spans.items()}
     units = {p: _core.parameter(p).unit for p in spans}
+    # About the forced periodic motion (docs/model.md, "The forced periodic motion"): the
+    # multipliers of the variational equation about it, beside those about alpha = 0.
+    from .nonlinear import periodic_motion
+    motion = periodic_motion(_core.make_pitch_model(physical.with_options(forcing="kepler", source="exact")),
+                             physical.geometry)
     # What Hill stability needs: the stable value nearest the design value, from every stable
     # band in a range (C_ma: stiffer values only, over a wide span; the others around it).
     apogee0 = physical.apogee_km
@@ -364,6 +369,14 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
                                                "stepped search: largest change of rho between samples (0: guaranteed)")}
                     for p, m in margins.items()},
         "model": "aerodynamics and gravity gradient" if spec.gravity_gradient else "aerodynamics only",
+        "about_periodic_motion": {
+            "converged": motion.converged, "iterations": motion.iterations,
+            "max_abs_alpha": q(math.degrees(motion.max_abs_alpha), "deg", "amplitude of the forced periodic motion"),
+            "phi": q(motion.floquet.phi, "-", "tr(Phi_H)/2 of the variational equation about the motion"),
+            "hill_class": motion.floquet.hill.classification,
+            "rotation_number": q(motion.floquet.rotation_number, "half-turns per orbit"),
+            "damped_spectral_radius": q(motion.floquet.damped_spectral_radius, "per orbit"),
+            "note": "the multipliers that decide the stability of the forced motion; phi above is about alpha = 0"},
         "cma_for_hill_stability": q(stiff.nearest_stable(cma0), "-",
                                     "the least |C_ma| at or beyond the design value with |phi| < 1, the nearest end of "
                                     f"the stable bands in C_ma [{stiff.lo:g}, {stiff.hi:g}] (none: no band there)"),
@@ -475,7 +488,13 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     nearest = min(relative) if relative else None
     how = "; ".join(f"{name}: {'guaranteed' if margins[p].guaranteed else 'stepped search, not guaranteed'}"
                     for p, name in (("cma", "C_ma"), ("inertia", "J")))
-    verdict = _verdict(fast, stable_J, stable_s, solar_stable, nearest, how)
+    # The design point's own stability is that of its forced periodic motion where one was found.
+    if motion.converged:
+        basis = f"about the forced periodic motion (max |alpha| {math.degrees(motion.max_abs_alpha):.3g} deg)"
+        verdict = basis + ": " + _verdict(motion.floquet, stable_J, stable_s, solar_stable, nearest, how)
+    else:
+        verdict = ("about alpha = 0 (no periodic motion found): "
+                   + _verdict(fast, stable_J, stable_s, solar_stable, nearest, how))
     R["sensitivity"] = {
         "stable_fraction_inertia_pm30": q(stable_J, "-"), "stable_fraction_density_scale": q(stable_s, "-"),
         "inertia_range": [q(float(sens_J.axes["inertia"][0]), "kg m^2"), q(float(sens_J.axes["inertia"][-1]), "kg m^2")],
@@ -918,6 +937,11 @@ w: {_fmt(mg['damping_sum']['distance']) if mg['damping_sum']['distance']['value'
      else 'no boundary within w +- ' + _fmt(mg['damping_sum']['searched_span'])}.</li>
 <li>Pointing (|alpha| &lt;= {_fmt(p['exact_kepler']['pointing_limit'])}, a {_fmt(p['full_cone'])} full cone): {'met' if p['exact_kepler']['pointing_met'] else 'NOT met'},
 steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_fmt(p['exact_kepler']['pointing_margin'])}).</li>
+<li>About the forced periodic motion (max |alpha| {_fmt(f['about_periodic_motion']['max_abs_alpha'])},
+Newton shooting {'converged' if f['about_periodic_motion']['converged'] else 'NOT converged'}): Hill class
+<b>{e(f['about_periodic_motion']['hill_class'])}</b>, phi = {_fmt(f['about_periodic_motion']['phi'], near_one=True)},
+rho = {_fmt(f['about_periodic_motion']['rotation_number'])}, max |lambda_D| =
+{_fmt(f['about_periodic_motion']['damped_spectral_radius'], near_one=True)} (the figures above are about alpha = 0).</li>
 <li>Model: {e(f['model'])}. Without the gravity-gradient torque (the paper's model) the design point would be
 {e(f['aerodynamics_only']['hill_class'])}, phi = {_fmt(f['aerodynamics_only']['phi'], near_one=True)}, max |lambda_D| =
 {_fmt(f['aerodynamics_only']['damped_spectral_radius'], near_one=True)}. Least |C_ma| giving Hill stability at this orbit:
