@@ -35,7 +35,8 @@ double rotation_number(const Eigen::Matrix2d& hill_monodromy, const double half_
 }
 
 long long rotation_band(double rotation_number) {
-  if (!std::isfinite(rotation_number)) {
+  // Beyond 2^52 half-turns a double no longer tells an integer from its neighbours.
+  if (!(std::abs(rotation_number) < 0x1p52)) {
     throw SolverError("rotation number is " + format_value(rotation_number) + ": no band");
   }
   const double m = std::floor(rotation_number);

@@ -148,6 +148,7 @@ TEST(RotationNumber, Bands) {
   EXPECT_EQ(rotation_band(3.0), 6);
   EXPECT_EQ(rotation_band(3.9999), 7);
   EXPECT_THROW(rotation_band(std::numeric_limits<double>::quiet_NaN()), SolverError);
+  EXPECT_THROW(rotation_band(1e300), SolverError);  // no integer part a double can tell
 }
 
 TEST(RotationNumber, CoexistencePointsAreOneBoundary) {

@@ -42,7 +42,7 @@ double rotation_number(const Eigen::Matrix2d& hill_monodromy, const double half_
 
 /// The band of the rotation number: 2 m for rho = m (an instability interval, |phi| >= 1),
 /// 2 m + 1 for m < rho < m + 1 (a stability band). Two parameter values in different bands
-/// have a band boundary between them. Throws SolverError for a NaN rho.
+/// have a band boundary between them. Throws SolverError for a NaN rho or one of 2^52 or more.
 long long rotation_band(double rotation_number);
 
 }  // namespace dipte
