@@ -26,6 +26,8 @@ void register_config(py::module_& m) {
       .def_readonly("aero_ray_cast_shadows", &Config::aero_ray_cast_shadows, "Ray-cast shadowing of the geometry model (aero.ray_cast_shadows)")
       .def_readonly("aero_back_face_flux", &Config::aero_back_face_flux, "Thermal flux on back faces (aero.back_face_flux)")
       .def_readonly("aero_orbit_samples", &Config::aero_orbit_samples, "Points from perigee to apogee where the coefficients are reported [-]")
+      .def_readonly("aero_moment_curve", &Config::aero_moment_curve,
+                    "The nonlinear model's C_m(alpha) without a geometry: 'linear' or 'plate' (aero.moment_curve)")
       .def_readonly("given", &Config::given, "Every key set by the text or an override -> where")
       .def_readonly("profile", &Config::profile, "Embedded profile name (mean, low, high) or a profile file path")
       .def_readonly("interpolation", &Config::interpolation, "pchip or linear (log rho against altitude)")

@@ -63,6 +63,9 @@ void register_nonlinear(py::module_& m) {
                std::to_string(h.stats.steps) + " CVODE steps)";
       });
 
+  m.def("plate_moment_curve", &plate_moment_curve, "cma"_a,
+        "C_m = C_ma sin alpha max(cos alpha, 0) over the full circle (every 0.5 deg): a flat plate behind the centre "
+        "of mass in free-molecular flow; aero.moment_curve = 'plate'.");
   m.def("simulate_nonlinear",
         [](const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
            const std::optional<MomentCurve>& curve, int points_per_orbit, const IntegratorOptions& options) {

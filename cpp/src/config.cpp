@@ -203,6 +203,11 @@ std::vector<Field> make_fields() {
                  [](Config& c) -> bool& { return c.aero_ray_cast_shadows; }),
       bool_field("aero", "back_face_flux", "geometry: panels facing away from the flow receive their thermal flux",
                  [](Config& c) -> bool& { return c.aero_back_face_flux; }),
+      text_field("aero", "moment_curve",
+                 "the nonlinear pitch model's C_m(alpha) without a geometry: linear (C_ma alpha at every angle) or "
+                 "plate (C_ma sin alpha max(cos alpha, 0): a flat plate behind the centre of mass in free-molecular "
+                 "flow); with aero.model = geometry the vehicle's own curve",
+                 [](Config& c) -> std::string& { return c.aero_moment_curve; }, {"linear", "plate"}),
       int_field("aero", "orbit_samples",
                 "geometry: points equally spaced in time from perigee to apogee where the coefficients are "
                 "reported, 2..10000", [](Config& c) -> int& { return c.aero_orbit_samples; }, 2, 10000),
@@ -635,6 +640,7 @@ std::vector<std::string> geometry_keys() {
   for (const auto& p : model_parameters()) {
     if (p.config_key.rfind("vehicle.", 0) == 0 || p.config_key.rfind("coefficients.", 0) == 0) keys.push_back(p.config_key);
   }
+  keys.push_back("aero.moment_curve");  // the nonlinear model's curve: the vehicle's own
   return keys;
 }
 

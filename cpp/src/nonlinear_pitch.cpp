@@ -68,6 +68,14 @@ double MomentCurve::slope(double alpha) const {
   return df;
 }
 
+MomentCurve plate_moment_curve(double cma) {
+  require_finite(cma, "plate moment curve C_ma [-]");
+  constexpr int kSamples = 721;  // -180 to 180 deg every 0.5 deg
+  const Eigen::ArrayXd alpha = Eigen::ArrayXd::LinSpaced(kSamples, -pi, pi);
+  const Eigen::ArrayXd moment = cma * alpha.sin() * alpha.cos().max(0.0);
+  return MomentCurve(alpha, moment);
+}
+
 std::string to_string(MomentModel model) { return model == MomentModel::curve ? "curve" : "small_angle"; }
 
 std::string to_string(PitchMotion motion) {

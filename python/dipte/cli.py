@@ -514,7 +514,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if args.nonlinear:
         from .nonlinear import nonlinear_run
         nonlinear = nonlinear_run(spec, config.alpha0_deg, config.alpha_rate0_deg_s, config.orbits,
-                                  config.points_per_orbit, options)
+                                  config.points_per_orbit, options, moment_curve=config.aero_moment_curve)
     if args.plot_dir:
         from .plots import plot_nonlinear_history, plot_phase_plane, plot_pitch_history
         from pathlib import Path

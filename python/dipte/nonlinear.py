@@ -95,20 +95,37 @@ class NonlinearRun(HistoryViews):
                 f"{f['max_abs_alpha_deg']:.4g} deg, C_m {f['moment_model']})")
 
 
+#: The nonlinear model's moment curves without a geometry (aero.moment_curve), as labels say them.
+MOMENT_CURVES = {"linear": "C_m = C_ma alpha", "plate": "C_m = C_ma sin alpha max(cos alpha, 0) (plate)"}
+
+
+def curve_for(spec: _core.ModelSpec, moment_curve: str = "linear"):
+    """The nonlinear model's moment curve and its name: the geometry's perigee curve when `spec`
+    has one (aero.model = "geometry"), else `moment_curve` ("linear": None, C_m = C_ma alpha;
+    "plate": dipte._core.plate_moment_curve at the spec's C_ma)."""
+    if spec.geometry is not None:
+        return spec.geometry, "geometry"
+    if moment_curve not in MOMENT_CURVES:
+        raise _core.InputError(f"moment curve must be one of {', '.join(MOMENT_CURVES)}, got {moment_curve!r}")
+    return (None if moment_curve == "linear" else _core.plate_moment_curve(spec.coefficients.cma)), moment_curve
+
+
 def nonlinear_run(spec: _core.ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
                   orbits: float = 50.0, points_per_orbit: int = 400,
-                  options: _core.IntegratorOptions | None = None) -> NonlinearRun:
+                  options: _core.IntegratorOptions | None = None, moment_curve: str = "linear") -> NonlinearRun:
     """The nonlinear pitch motion of `spec` from apogee (alpha0_deg [deg], alpha_rate0_deg_s
     [deg/s]) over `orbits` periods: its model with the kepler forcing (the equation is written in
     alpha = psi - phi_v), and C_m(alpha) from its geometry's perigee curve when it has one
-    (aero.model = "geometry"), else C_m = C_ma alpha."""
+    (aero.model = "geometry"), else `moment_curve` (aero.moment_curve: "linear", C_m = C_ma alpha,
+    or "plate", C_m = C_ma sin alpha max(cos alpha, 0))."""
     model = _core.make_pitch_model(spec.with_options(forcing="kepler"))
     options = options or _core.IntegratorOptions()
-    curve = spec.geometry
+    curve, name = curve_for(spec, moment_curve)
     history = simulate_nonlinear(model, math.radians(alpha0_deg), math.radians(alpha_rate0_deg_s), orbits,
                                  curve, points_per_orbit, options)
-    label = f"nonlinear, C_m {'from the geometry' if curve is not None else '= C_ma alpha'}"
+    label = "nonlinear, C_m " + ("from the geometry" if name == "geometry" else MOMENT_CURVES[name][4:])
     inputs = dict(alpha0_deg=alpha0_deg, alpha_rate0_deg_s=alpha_rate0_deg_s, orbits=orbits,
                   points_per_orbit=points_per_orbit, method=options.method, rtol=options.rtol, atol=options.atol,
-                  source=model.source.name, forcing=model.forcing, moment_model=history.moment_model)
+                  source=model.source.name, forcing=model.forcing, moment_model=history.moment_model,
+                  moment_curve=name)
     return NonlinearRun(history, model, label, inputs)

@@ -72,3 +72,32 @@ def test_bad_input():
         dipte.simulate_nonlinear(dipte.make_model(forcing="paper"), 0.01, 0.0, 1)
     with pytest.raises(dipte.InputError, match="moment curve must be"):
         dipte.simulate_nonlinear(model, 0.01, 0.0, 1, curve=3.0)
+
+
+def test_moment_curve_choice():
+    """aero.moment_curve: linear (C_ma alpha) or a plate behind the centre of mass, C_m =
+    C_ma sin alpha max(cos alpha, 0), against its closed form; a geometry's own curve wins, and
+    naming a curve with a geometry, or an unknown one, is an error."""
+    import math
+    from dipte import _core
+    from dipte.nonlinear import curve_for
+    cma = -1.635
+    plate = _core.plate_moment_curve(cma)
+    for a in np.linspace(-math.pi, math.pi, 97):
+        assert plate.value(a) == pytest.approx(cma * math.sin(a) * max(math.cos(a), 0.0), abs=1e-6)
+    assert plate.slope(0.0) == pytest.approx(cma, rel=1e-6)
+    spec = _core.ModelSpec()
+    assert curve_for(spec, "linear") == (None, "linear")
+    assert curve_for(spec, "plate")[1] == "plate"
+    with pytest.raises(dipte.InputError, match="moment curve must be one of linear, plate"):
+        curve_for(spec, "sphere")
+    assert _core.parse_config("[aero]\nmoment_curve = 'plate'\n").aero_moment_curve == "plate"
+    assert _core.Config().aero_moment_curve == "linear"
+    with pytest.raises(dipte.InputError, match="aero.moment_curve"):
+        _core.parse_config("[aero]\nmoment_curve = 'sphere'\n")
+    with pytest.raises(dipte.InputError, match="aero.moment_curve is given"):  # the vehicle has its own curve
+        _core.check_config(_core.parse_config(
+            "[aero]\nmodel = 'geometry'\nvehicle = 'data/vehicle_3u_rear_panels.toml'\nmoment_curve = 'plate'\n"))
+    # Small amplitude: the two curves agree (C_m = C_ma alpha to second order).
+    runs = [dipte.nonlinear_run(spec.with_values(cma=-100.0), 0.1, 0.0, 1.0, moment_curve=m) for m in ("linear", "plate")]
+    assert np.max(np.abs(runs[0].history.alpha - runs[1].history.alpha)) < 1e-3 * np.max(np.abs(runs[0].history.alpha))

@@ -32,6 +32,9 @@ struct Config {
   bool aero_ray_cast_shadows = true;        ///< hide panels behind other parts
   bool aero_back_face_flux = true;          ///< thermal flux on panels facing away from the flow
   int aero_orbit_samples = 9;               ///< points from perigee to apogee where the coefficients are shown
+  /// The nonlinear model's C_m(alpha) without a geometry: "linear" (C_ma alpha) or "plate"
+  /// (C_ma sin alpha max(cos alpha, 0)); docs/model.md, "Beyond small angles".
+  std::string aero_moment_curve = "linear";
   /// Every key set by the text or an override ("section.key" -> where: "config.toml, line 12"):
   /// aero.model = "geometry" refuses the keys the geometry supplies when they are given.
   std::map<std::string, std::string> given;
@@ -98,7 +101,7 @@ void check_config(const Config& config);
 /// spec's `geometry` records how.
 ModelSpec model_from_config(const Config& config);
 /// The configuration keys the geometry supplies with aero.model = "geometry": every registry
-/// key of [vehicle] and [coefficients].
+/// key of [vehicle] and [coefficients], and aero.moment_curve (the vehicle's own C_m curve).
 std::vector<std::string> geometry_keys();
 /// The vehicle file aero.vehicle names (InputError naming the key when it is empty or unreadable).
 aero::GeometryVehicle config_vehicle(const Config& config);

@@ -34,6 +34,11 @@ class MomentCurve {
   PeriodicSpline spline_;
 };
 
+/// C_m = C_ma sin alpha max(cos alpha, 0) over the full circle, sampled every 0.5 deg: a flat
+/// plate behind the centre of mass in free-molecular flow (its moment is C_ma alpha at small
+/// alpha, and nothing once the plate is in the wake, |alpha| > 90 deg). C_ma [-] finite.
+MomentCurve plate_moment_curve(double cma);
+
 /// Which aerodynamic moment the nonlinear equation used.
 enum class MomentModel {
   curve,        ///< C_m(alpha) from a MomentCurve
