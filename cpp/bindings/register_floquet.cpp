@@ -241,6 +241,8 @@ void register_floquet(py::module_& m) {
       .def_readonly("parameter", &StableBands::parameter, "Name of the parameter")
       .def_readonly("lo", &StableBands::lo, "Range searched, lower end [the parameter's unit]")
       .def_readonly("hi", &StableBands::hi, "Range searched, upper end [the parameter's unit]")
+      .def_readonly("truncated", &StableBands::truncated,
+                    "The search stopped below the hi asked for, at the last value that can be evaluated (hi)")
       .def_readonly("value", &StableBands::value, "The design value [the parameter's unit]")
       .def_readonly("bands", &StableBands::bands, "The bands (list of StableBand)")
       .def_readonly("guaranteed", &StableBands::guaranteed, "As StabilityMargin.guaranteed")

@@ -130,7 +130,8 @@ class Search {
   static Sample sample(double x, double phi, double rho, double estimate) {
     Sample s;
     s.x = x, s.phi = phi, s.rho = rho;
-    s.noise = std::isfinite(estimate) ? estimate : 0.0;
+    // Without the estimate (FastOptions::error_estimate off), a rounding-level floor.
+    s.noise = std::isfinite(estimate) ? estimate : 1e-13 * std::max(1.0, std::abs(phi));
     s.valid = !std::isnan(rho);
     if (s.valid) s.band = rotation_band(rho);
     return s;
@@ -258,6 +259,9 @@ std::vector<Sample> march(Search& search, const Sample& from, double to, const M
   return out;
 }
 
+// Eight ulps of x: the finest bracket worth asking for.
+double resolution(double x) { return 8 * std::numeric_limits<double>::epsilon() * std::max(x, 1e-300); }
+
 void check_options(const MarginOptions& o) {
   require_positive(o.xtol, "margin xtol");
   require_positive(o.max_rotation_step, "margin max_rotation_step");
@@ -288,8 +292,10 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
     }
   };
   // Relative to the design value (absolute at 0): a small J or sigma needs a fine root,
-  // since |phi| can change by 10^4 per unit of them near a boundary.
-  const double tol = options.xtol * (m.value != 0 ? std::abs(m.value) : 1.0);
+  // since |phi| can change by 10^4 per unit of them near a boundary. Never below a few
+  // ulps of the values searched, where bisection would stop making progress.
+  const double tol = std::max(options.xtol * (m.value != 0 ? std::abs(m.value) : 1.0),
+                              resolution(std::max(std::abs(m.value), std::abs(m.value) + span)));
   // Each side's end: value +- span, or the last valid value before it (the valid range is an
   // interval around the design value).
   double end[2];
@@ -297,7 +303,9 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
     double good = m.value, far = m.value + (side == 0 ? -span : span);
     if (!valid(far)) {
       while (std::abs(far - good) > tol) {
+        check_interrupt("stability regions");
         const double mid = 0.5 * (good + far);
+        if (mid == good || mid == far) break;  // no progress left in double precision
         (valid(mid) ? good : far) = mid;
       }
       far = good;
@@ -361,7 +369,8 @@ StableBands stable_bands(const SystemFamily& family, const std::string& paramete
   r.parameter = parameter;
   r.lo = lo, r.hi = hi;
   r.value = family.base_values()[i];
-  const double tol = options.xtol * std::max(std::abs(lo), std::abs(hi));
+  const double tol = std::max(options.xtol * std::max(std::abs(lo), std::abs(hi)),
+                              resolution(std::max(std::abs(lo), std::abs(hi))));
   Search search(family, i, lo, hi, options);
   r.guaranteed = search.monotone();
   r.max_rotation_step = r.guaranteed ? 0.0 : options.max_rotation_step;
@@ -378,10 +387,9 @@ StableBands stable_bands(const SystemFamily& family, const std::string& paramete
                         " cannot be evaluated (no orbit, or an overflowed propagator)");
     }
   }
-  if (samples.back().x != hi) {
-    throw SolverError("stable_bands: " + parameter + " = " + format_value(samples.back().x) +
-                      " is the last value that can be evaluated, below hi = " + format_value(hi));
-  }
+  // The stepped search ends before a value that cannot be evaluated (an orbit the profile
+  // cannot hold): the range searched ends there, and says so.
+  if (samples.back().x != hi) r.hi = samples.back().x, r.truncated = true;
   std::vector<Bracket> found;
   for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
     if (samples[k].band != samples[k + 1].band) refine(search, samples[k], samples[k + 1], tol, false, found);
@@ -413,7 +421,7 @@ StableBands stable_bands(const SystemFamily& family, const std::string& paramete
     close(x, rho);
     band = br.b.band, start_x = x, start_rho = rho;
   }
-  close(hi, samples.back().rho);
+  close(r.hi, samples.back().rho);
   r.evaluations = search.evaluations();
   return r;
 }

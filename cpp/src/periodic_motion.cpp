@@ -101,12 +101,10 @@ PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOp
   double x[2] = {o.alpha0, o.alpha_rate0};
   Shot shot = shooter.shoot(x[0], x[1]);
   m.residual = mismatch(x, shot);
-  for (m.iterations = 0; m.iterations < o.max_iterations; ++m.iterations) {
+  auto done = [&] { return m.residual <= o.tolerance * std::max(1.0, std::abs(x[0])); };
+  m.converged = done();
+  for (m.iterations = 0; m.iterations < o.max_iterations && !m.converged; ++m.iterations) {
     check_interrupt("periodic motion");
-    if (m.residual <= o.tolerance * std::max(1.0, std::abs(x[0]))) {
-      m.converged = true;
-      break;
-    }
     // F(x) = X(T; x) - x, F' = Phi_D - I; singular at a multiplier +1 (a fold).
     const Eigen::Matrix2d jacobian = shot.damped - Eigen::Matrix2d::Identity();
     const double scale = jacobian.cwiseAbs().maxCoeff();
@@ -117,11 +115,17 @@ PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOp
     for (int half = 0; half <= 10 && !improved; ++half) {
       const double f = std::ldexp(1.0, -half);
       const double trial[2] = {x[0] + f * step[0], x[1] + f * step[1]};
-      Shot s = shooter.shoot(trial[0], trial[1]);
+      Shot s;
+      try {
+        s = shooter.shoot(trial[0], trial[1]);
+      } catch (const SolverError&) {
+        continue;  // a start CVODE cannot integrate over the period (a tumbling run): a shorter step
+      }
       const double r = mismatch(trial, s);
       if (r < m.residual) x[0] = trial[0], x[1] = trial[1], shot = s, m.residual = r, improved = true;
     }
     if (!improved) break;  // stalled
+    m.converged = done();
   }
   m.alpha0 = x[0], m.alpha_rate0 = x[1];
   m.time = Eigen::ArrayXd::LinSpaced(o.points, 0, T * (o.points - 1) / o.points);

@@ -333,9 +333,17 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     units = {p: _core.parameter(p).unit for p in spans}
     # About the forced periodic motion (docs/model.md, "The forced periodic motion"): the
     # multipliers of the variational equation about it, beside those about alpha = 0.
-    from .nonlinear import periodic_motion
-    motion = periodic_motion(_core.make_pitch_model(physical.with_options(forcing="kepler", source="exact")),
-                             physical.geometry)
+    # Only with the kepler forcing, the one the nonlinear equation is written for (without
+    # forcing the motion is alpha = 0; the paper's forcing is a linear-model variant).
+    from .nonlinear import curve_for, periodic_motion
+    motion = None
+    if config.forcing == "kepler":
+        try:
+            motion = periodic_motion(_core.make_pitch_model(physical.with_options(forcing="kepler", source="exact")),
+                                     curve_for(physical, config.aero_moment_curve)[0])
+        except _core.SolverError:  # CVODE could not follow a start over the period (a tumbling motion)
+            motion = None
+    found = motion is not None and motion.converged
     # What Hill stability needs: the stable value nearest the design value, from every stable
     # band in a range (C_ma: stiffer values only, over a wide span; the others around it).
     apogee0 = physical.apogee_km
@@ -362,6 +370,10 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "margins": {p: {"below": q(m.below, units[p]), "above": q(m.above, units[p]),
                         "distance": q(m.distance, units[p]),
                         "searched_span": q(spans[p], units[p], "searched value +- span"),
+                        "searched_below": q(m.searched_below, units[p], "lowest value searched"),
+                        "searched_above": q(m.searched_above, units[p],
+                                            "highest value searched (the valid range's end, or where a stepped "
+                                            "search stopped)"),
                         "phi_at_below": q(m.phi_at_below, "-"), "phi_at_above": q(m.phi_at_above, "-"),
                         "rotation_number": q(m.rotation_number, "half-turns per orbit", "at the design value"),
                         "guaranteed": m.guaranteed,
@@ -369,13 +381,14 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
                                                "stepped search: largest change of rho between samples (0: guaranteed)")}
                     for p, m in margins.items()},
         "model": "aerodynamics and gravity gradient" if spec.gravity_gradient else "aerodynamics only",
-        "about_periodic_motion": {
+        "about_periodic_motion": None if not found else {
             "converged": motion.converged, "iterations": motion.iterations,
             "max_abs_alpha": q(math.degrees(motion.max_abs_alpha), "deg", "amplitude of the forced periodic motion"),
             "phi": q(motion.floquet.phi, "-", "tr(Phi_H)/2 of the variational equation about the motion"),
             "hill_class": motion.floquet.hill.classification,
             "rotation_number": q(motion.floquet.rotation_number, "half-turns per orbit"),
             "damped_spectral_radius": q(motion.floquet.damped_spectral_radius, "per orbit"),
+            "moment_curve": curve_for(physical, config.aero_moment_curve)[1],
             "note": "the multipliers that decide the stability of the forced motion; phi above is about alpha = 0"},
         "cma_for_hill_stability": q(stiff.nearest_stable(cma0), "-",
                                     "the least |C_ma| at or beyond the design value with |phi| < 1, the nearest end of "
@@ -384,6 +397,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
                                           "the stable value nearest the design value (None: no band in the range)"),
                       "design_value": q(design[p], units[p]),
                       "range": [q(b.lo, units[p]), q(b.hi, units[p])], "bands": len(b),
+                      "truncated": b.truncated,
                       "guaranteed": b.guaranteed,
                       "band_ends": [[x.lower, x.upper] for x in b.bands]}
                   for p, b in needs.items()},
@@ -488,12 +502,15 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     nearest = min(relative) if relative else None
     how = "; ".join(f"{name}: {'guaranteed' if margins[p].guaranteed else 'stepped search, not guaranteed'}"
                     for p, name in (("cma", "C_ma"), ("inertia", "J")))
-    # The design point's own stability is that of its forced periodic motion where one was found.
-    if motion.converged:
-        basis = f"about the forced periodic motion (max |alpha| {math.degrees(motion.max_abs_alpha):.3g} deg)"
+    # The design point's own stability is that of its forced periodic motion where one was found
+    # (its class and phi); the margins and scans are about alpha = 0 and say so.
+    if found:
+        basis = (f"class and phi about the forced periodic motion (max |alpha| "
+                 f"{math.degrees(motion.max_abs_alpha):.3g} deg), margins and scans about alpha = 0")
         verdict = basis + ": " + _verdict(motion.floquet, stable_J, stable_s, solar_stable, nearest, how)
     else:
-        verdict = ("about alpha = 0 (no periodic motion found): "
+        verdict = ("about alpha = 0 (" + ("no periodic motion found" if config.forcing == "kepler" else
+                                      f"forcing {config.forcing}: no forced periodic motion computed") + "): "
                    + _verdict(fast, stable_J, stable_s, solar_stable, nearest, how))
     R["sensitivity"] = {
         "stable_fraction_inertia_pm30": q(stable_J, "-"), "stable_fraction_density_scale": q(stable_s, "-"),
@@ -576,7 +593,7 @@ def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
     entry and its figure."""
     from .nonlinear import nonlinear_run
     run = nonlinear_run(spec.with_options(source="exact"), config.alpha0_deg, config.alpha_rate0_deg_s, orbits,
-                        config.points_per_orbit, options)
+                        config.points_per_orbit, options, moment_curve=config.aero_moment_curve)
     linear = runs["exact_kepler"] if config.forcing == "kepler" else run_pitch(
         _core.make_pitch_model(spec.with_options(source="exact", forcing="kepler")), config.alpha0_deg,
         config.alpha_rate0_deg_s, orbits, config.points_per_orbit, options, config.full_cone_deg,
@@ -585,6 +602,7 @@ def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
     out = {
         "label": run.label, "motion": f["motion"], "summary": run.describe(),
         "moment_model": f["moment_model"],
+        "moment_curve": run.inputs["moment_curve"],
         "full_turns": q(f["full_turns"], "turns", "net full turns relative to the flow (signed)"),
         "max_abs_alpha": q(f["max_abs_alpha_deg"], "deg"),
         "final_alpha": q(f["final_alpha_deg"], "deg", "unwrapped"),
@@ -649,7 +667,9 @@ def _nonlinear_html(R: dict, figs: dict) -> str:
             ("max |alpha|, nonlinear", _fmt(n["max_abs_alpha"])),
             (f"max |alpha|, linear ({e(n['linear_label'])})", _fmt(n["linear_max_abs_alpha"])),
             ("final alpha (unwrapped)", _fmt(n["final_alpha"])), ("last orbit centred at", _fmt(n["final_centre"])),
-            ("C_m", "from the geometry's perigee curve" if n["moment_model"] == "curve" else "C_ma alpha (small angle)"),
+            ("C_m (aero.moment_curve)", {"geometry": "from the geometry's perigee curve",
+                                         "linear": "C_ma alpha at every angle (linear)",
+                                         "plate": "C_ma sin alpha max(cos alpha, 0) (plate)"}[n["moment_curve"]]),
             ("orbits, CVODE steps", f"{_fmt(n['orbits'])}, {_fmt(n['cvode_steps'])}")]
     return f"""<section id="nonlinear"><h2>Beyond small angles: the nonlinear pitch motion</h2>
 <p>J psi'' = q S l C_m(alpha) + damping + the exact gravity-gradient moment (docs/model.md), from the same initial
@@ -868,6 +888,16 @@ def _unit(node) -> str:
     return html.escape(node.get("unit") or "-") if isinstance(node, dict) else ""
 
 
+def _motion_item(m) -> str:
+    """The headline's line on the forced periodic motion (None: not found or not computed)."""
+    if m is None:
+        return "<li>No forced periodic motion was found (or the forcing is not kepler): the figures are about alpha = 0.</li>"
+    return (f"<li>About the forced periodic motion (max |alpha| {_fmt(m['max_abs_alpha'])}, C_m "
+            f"{html.escape(m['moment_curve'])}): Hill class <b>{html.escape(m['hill_class'])}</b>, phi = "
+            f"{_fmt(m['phi'], near_one=True)}, rho = {_fmt(m['rotation_number'])}, max |lambda_D| = "
+            f"{_fmt(m['damped_spectral_radius'], near_one=True)} (the figures above are about alpha = 0).</li>")
+
+
 def _digits_to_resolve(value, distance) -> int:
     """Significant digits that show `value` apart from a point `distance` away (a stability
     boundary beside its design point): two digits of the distance, at least DIGITS."""
@@ -937,11 +967,7 @@ w: {_fmt(mg['damping_sum']['distance']) if mg['damping_sum']['distance']['value'
      else 'no boundary within w +- ' + _fmt(mg['damping_sum']['searched_span'])}.</li>
 <li>Pointing (|alpha| &lt;= {_fmt(p['exact_kepler']['pointing_limit'])}, a {_fmt(p['full_cone'])} full cone): {'met' if p['exact_kepler']['pointing_met'] else 'NOT met'},
 steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_fmt(p['exact_kepler']['pointing_margin'])}).</li>
-<li>About the forced periodic motion (max |alpha| {_fmt(f['about_periodic_motion']['max_abs_alpha'])},
-Newton shooting {'converged' if f['about_periodic_motion']['converged'] else 'NOT converged'}): Hill class
-<b>{e(f['about_periodic_motion']['hill_class'])}</b>, phi = {_fmt(f['about_periodic_motion']['phi'], near_one=True)},
-rho = {_fmt(f['about_periodic_motion']['rotation_number'])}, max |lambda_D| =
-{_fmt(f['about_periodic_motion']['damped_spectral_radius'], near_one=True)} (the figures above are about alpha = 0).</li>
+{_motion_item(f['about_periodic_motion'])}
 <li>Model: {e(f['model'])}. Without the gravity-gradient torque (the paper's model) the design point would be
 {e(f['aerodynamics_only']['hill_class'])}, phi = {_fmt(f['aerodynamics_only']['phi'], near_one=True)}, max |lambda_D| =
 {_fmt(f['aerodynamics_only']['damped_spectral_radius'], near_one=True)}. Least |C_ma| giving Hill stability at this orbit:

@@ -104,3 +104,15 @@ TEST(PeriodicMotion, BadInput) {
   s.options.forcing = Forcing::none;
   EXPECT_THROW(periodic_motion(make_pitch_model(s)), InputError);
 }
+
+TEST(PeriodicMotion, ConvergedOnItsLastIteration) {
+  // The default point converges in 6 Newton steps: with max_iterations = 6 that is converged.
+  const PitchModel model = make_pitch_model(ModelSpec{});
+  PeriodicMotionOptions o;
+  const PeriodicMotion all = periodic_motion(model, std::nullopt, o);
+  ASSERT_TRUE(all.converged);
+  o.max_iterations = all.iterations;
+  const PeriodicMotion exact = periodic_motion(model, std::nullopt, o);
+  EXPECT_TRUE(exact.converged);
+  EXPECT_EQ(exact.iterations, all.iterations);
+}

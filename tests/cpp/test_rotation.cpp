@@ -165,3 +165,20 @@ TEST(RotationNumber, CoexistencePointsAreOneBoundary) {
     EXPECT_NEAR(b.bands[k].upper, ends[k][1], 1e-6);
   }
 }
+
+TEST(RotationNumber, CoexistenceWithoutTheErrorEstimate) {
+  // Without the estimate a rounding-level floor decides what is undecided: still 3 bands.
+  MarginOptions o;
+  o.fast.error_estimate = false;
+  const StableBands b = stable_bands(MathieuFamily(0, 0), "a", 0.0, 5.0, o);
+  EXPECT_EQ(b.bands.size(), 3u);
+}
+
+TEST(RotationNumber, ToleranceBelowTheDoublesEnds) {
+  // xtol far below an ulp: the brackets stop at a few ulps instead of bisecting for ever.
+  MarginOptions o;
+  o.xtol = 1e-20;
+  const StabilityMargin m = stability_margin(MathieuFamily(1.5, 0.5), "a", 3.0, o);  // a_1 = 1.4668, b_2 = 3.9170
+  ASSERT_TRUE(m.below && m.above);
+  EXPECT_TRUE(m.guaranteed);
+}

@@ -68,7 +68,10 @@ struct StableBand {
 /// Every stable band of a parameter in [lo, hi], in increasing order.
 struct StableBands {
   std::string parameter;
-  double lo = 0, hi = 0;             ///< the range searched
+  double lo = 0, hi = 0;             ///< the range searched (hi below the one asked for when truncated)
+  /// The stepped search stopped before the hi asked for, at the last value that can be
+  /// evaluated (an orbit parameter beyond what the profile holds); hi says where.
+  bool truncated = false;
   double value = 0;                  ///< the family's design value of the parameter
   std::vector<StableBand> bands;
   bool guaranteed = false;           ///< as StabilityMargin::guaranteed
@@ -92,9 +95,9 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
 StabilityMargin stability_margin(const PitchModel& model, const std::string& parameter, double span,
                                  const MarginOptions& options = {});
 
-/// Every stable band of `parameter` in [lo, hi] (lo < hi, both valid values). Throws
-/// InputError for an unknown parameter, lo >= hi, a value outside the valid range, or a
-/// tolerance <= 0.
+/// Every stable band of `parameter` in [lo, hi] (lo < hi, both valid values; where values
+/// below hi cannot be evaluated, the result is `truncated` there). Throws InputError for an
+/// unknown parameter, lo >= hi, a value outside the valid range, or a tolerance <= 0.
 StableBands stable_bands(const SystemFamily& family, const std::string& parameter, double lo, double hi,
                          const MarginOptions& options = {});
 

@@ -26,7 +26,8 @@ struct PeriodicEquation {
 };
 
 struct PeriodicMotionOptions {
-  IntegratorOptions integrator{Method::adams, 1e-12, 1e-14, 1000000};
+  /// At most 1e5 steps a period: a start that tumbles fails in seconds, not minutes.
+  IntegratorOptions integrator{Method::adams, 1e-12, 1e-14, 100000};
   /// Newton stops when max(|delta alpha| [rad], |delta alpha'| T / (2 pi) [rad]) over one
   /// period is at most tolerance max(1, |alpha(0)|).
   double tolerance = 1e-10;
