@@ -160,12 +160,14 @@ def test_inertias_equal_the_mass_model(spec):
 def test_the_cpp_and_python_layers_use_the_same_names():
     keys = dict(dipte.config_keys())
     config = geometry_config()
-    for key in ("aero.model", "aero.vehicle", "aero.ray_cast_shadows", "aero.back_face_flux", "aero.orbit_samples"):
+    for key in ("aero.model", "aero.vehicle", "aero.ray_cast_shadows", "aero.back_face_flux", "aero.orbit_samples",
+                "aero.moment_curve"):
         assert key in keys
         assert hasattr(config, key.replace(".", "_")), key
-    # The keys the geometry supplies are the registry's [vehicle] and [coefficients] keys.
+    # The keys the geometry supplies are the registry's [vehicle] and [coefficients] keys, and
+    # the nonlinear model's moment curve (the vehicle's own).
     registry = sorted(p.config_key for p in dipte.parameters() if p.config_key.split(".")[0] in ("vehicle", "coefficients"))
-    assert sorted(_core.geometry_keys()) == registry
+    assert sorted(_core.geometry_keys()) == sorted(registry + ["aero.moment_curve"])
     g = dipte.model_from_config(config).geometry
     assert isinstance(g, _core.aero.GeometryCoupling) and g.coupling.orbit_samples == config.aero_orbit_samples
     assert dipte.model_from_config(dipte.Config()).geometry is None
