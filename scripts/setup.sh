@@ -8,10 +8,19 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
+# One setup at a time: .ci/run runs the wheel check and the sanitizer stage side by side, and
+# each of them calls this script; the second waits here, then finds everything in place.
+mkdir -p build
+exec 9>build/.setup.lock
+flock 9
+
 # libcli11-dev: dipte_sweep's argument parser. chromium: the report test opens report.html in a headless browser. clang-14,
 # libclang-rt-14-dev and libomp-14-dev: the libFuzzer targets (scripts/test_sanitizers.sh).
+# ccache: the builds that compile the same sources with the same flags share their objects
+# (scripts/common.sh).
 debs=(g++ cmake ninja-build pkg-config libsundials-dev libeigen3-dev libgtest-dev
-      libtomlplusplus-dev libcli11-dev python3-venv chromium clang-14 libclang-rt-14-dev libomp-14-dev)
+      libtomlplusplus-dev libcli11-dev python3-venv chromium clang-14 libclang-rt-14-dev libomp-14-dev
+      ccache)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -36,11 +45,16 @@ if [ ! -f "$stamp" ] || ! cmp -s requirements-dev.txt "$stamp"; then
   cp requirements-dev.txt "$stamp"
 fi
 
-# (Re)install dipte when any source changed since the last install.
+# After the Debian packages: ccache is one of them.
+source scripts/common.sh
+
+# (Re)install dipte when any source changed since the last install. Not for the bytecode that
+# importing the editable package writes into python/dipte/__pycache__ (every test run does).
 installed=.venv/.dipte-installed
 if [ ! -f "$installed" ] || [ -n "$(find CMakeLists.txt pyproject.toml cmake cpp python data \
-      -newer "$installed" -type f -print -quit)" ]; then
-  echo "setup: building and installing dipte into .venv" >&2
+      -name __pycache__ -prune -o -newer "$installed" -type f -print -quit)" ]; then
+  stage "setup: building and installing dipte into .venv (editable)"
   .venv/bin/python -m pip install -q --no-build-isolation --no-deps -e .
   touch "$installed"
+  stage ""
 fi
