@@ -1,18 +1,28 @@
 #!/usr/bin/env bash
-# Runs every test: the C++ GoogleTest suite and the consumer-package test (ctest), the
-# Python suite (pytest), then the documentation build (Sphinx, warnings as errors).
-# Exits non-zero on any failure or when no test ran.
+# Runs every test: the C++ GoogleTest suite and the consumer-package tests (ctest), the
+# Python suite (pytest, on every core with pytest-xdist), then the documentation build
+# (Sphinx, warnings as errors). Exits non-zero on any failure or when no test ran.
+# Arguments go to pytest (e.g. -n 0 for one process, or a test file).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/setup.sh
+source scripts/common.sh
 
 jobs="$(nproc 2>/dev/null || echo 2)"
+stage "test: C++ Release build (build/cpp)"
 cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DDIPTE_BUILD_TESTS=ON >/dev/null
 cmake --build build/cpp -j "$jobs"
+stage "test: ctest (build/cpp)"
 ctest --test-dir build/cpp --output-on-failure -j "$jobs" --no-tests=error
 
-.venv/bin/python -m pytest "$@"
+# The tests are independent (each writes only below its tmp_path), so they run in "$jobs"
+# worker processes; --dist loadfile keeps a file's tests in one worker, so that a module's
+# expensive fixtures (the quick report, the aero database) are computed once.
+stage "test: pytest"
+.venv/bin/python -m pytest -n "$jobs" --dist loadfile "$@"
 
 # docs/ (the markdown docs and the API reference from the docstrings): a warning fails it.
+stage "test: Sphinx"
 .venv/bin/python -m sphinx -W --keep-going -q -b html docs build/docs
+stage ""
