@@ -50,3 +50,24 @@ set_tests_properties(consumer.build PROPERTIES FIXTURES_REQUIRED consumer_config
                                                FIXTURES_SETUP consumer_built)
 set_tests_properties(consumer.run PROPERTIES FIXTURES_REQUIRED consumer_built
                      PASS_REGULAR_EXPRESSION "period 5615\\.19 s.*with gravity gradient: phi -128\\.457[0-9]* \\(period_doubling\\).*phi 0\\.98689, C_ma boundary below -1\\.63587")
+
+# The source tree embedded with add_subdirectory: configure, build and run an outside project
+# (consumer_subdir/) that adds this checkout as its subdirectory. It compiles dipte_core
+# again, with this build's compiler, build type, sanitizer option and compiler launcher: with
+# ccache (scripts/common.sh) the objects come from this build's cache entries. Only the
+# consumer's target is built (dipte's own tests and apps are off there anyway).
+set(subdir_consumer_build "${PROJECT_BINARY_DIR}/consumer-subdir-build")
+add_test(NAME consumer_subdir.configure
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer_subdir -B ${subdir_consumer_build}
+                 -G ${CMAKE_GENERATOR} -DDIPTE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 -DDIPTE_SANITIZE=${DIPTE_SANITIZE})
+add_test(NAME consumer_subdir.build
+         COMMAND ${CMAKE_COMMAND} --build ${subdir_consumer_build} --target dipte_consumer)
+add_test(NAME consumer_subdir.run COMMAND ${subdir_consumer_build}/dipte_consumer)
+set_tests_properties(consumer_subdir.configure PROPERTIES FIXTURES_SETUP consumer_subdir_configured)
+set_tests_properties(consumer_subdir.build PROPERTIES FIXTURES_REQUIRED consumer_subdir_configured
+                                                      FIXTURES_SETUP consumer_subdir_built)
+set_tests_properties(consumer_subdir.run PROPERTIES FIXTURES_REQUIRED consumer_subdir_built
+                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s.*with gravity gradient: phi -128\\.457[0-9]* \\(period_doubling\\).*phi 0\\.98689, C_ma boundary below -1\\.63587")
