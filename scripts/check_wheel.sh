@@ -4,14 +4,17 @@
 # system. With --repair it also runs `auditwheel repair` (which copies those libraries, here
 # SUNDIALS' libsundials_cvode and GCC's libgomp, into the wheel), installs the repaired wheel
 # into a scratch environment and runs `dipte analyze --quick` and dipte_sweep from it, outside
-# the repository. .ci/run runs it with --repair; not part of scripts/test.sh (the wheel build
-# compiles everything again: minutes on 2 cores).
+# the repository. .ci/run runs it with --repair; not part of scripts/test.sh. Its own build
+# folder, but with ccache (scripts/common.sh) the objects of the editable install's build are
+# reused: what is left is linking, packaging and the scratch environment's installs.
 # Usage: bash scripts/check_wheel.sh [--repair]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/setup.sh
+source scripts/common.sh
 
+stage "wheel: pip wheel (build/wheel)"
 out=build/wheelhouse
 rm -rf "$out"
 # Its own build folder: the editable install's (build/<wheel tag>) is left alone.
@@ -21,7 +24,7 @@ echo "== auditwheel show $wheel" >&2
 .venv/bin/auditwheel show "$wheel"
 
 if [ "${1:-}" = "--repair" ]; then
-  echo "== auditwheel repair" >&2
+  stage "wheel: auditwheel repair, a fresh venv, dipte analyze --quick"
   export PATH="$root/.venv/bin:$PATH"   # patchelf from PyPI, installed into .venv
   .venv/bin/auditwheel repair "$wheel" -w "$out/repaired"
   repaired="$(ls "$out"/repaired/dipte-*.whl)"
@@ -46,3 +49,4 @@ if [ "${1:-}" = "--repair" ]; then
      --csv "$scratch/c.csv" && tail -n 2 "$scratch/c.csv")
   echo "check_wheel: the repaired wheel installs into a fresh venv and runs dipte analyze --quick" >&2
 fi
+stage ""
