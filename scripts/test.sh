@@ -2,7 +2,7 @@
 # Runs every test: the C++ GoogleTest suite and the consumer-package tests (ctest), the
 # Python suite (pytest, on every core with pytest-xdist), then the documentation build
 # (Sphinx, warnings as errors). Exits non-zero on any failure or when no test ran.
-# Arguments go to pytest (e.g. -n 0 for one process, or a test file).
+# Arguments, if any, go to a single pytest run instead (e.g. a test file, -n 2 for workers).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -18,9 +18,20 @@ ctest --test-dir build/cpp --output-on-failure -j "$jobs" --no-tests=error
 
 # The tests are independent (each writes only below its tmp_path), so they run in "$jobs"
 # worker processes; --dist loadfile keeps a file's tests in one worker, so that a module's
-# expensive fixtures (the quick report, the aero database) are computed once.
-stage "test: pytest"
-.venv/bin/python -m pytest -n "$jobs" --dist loadfile "$@"
+# expensive fixtures (the quick report, the aero database) are computed once. Two files
+# time a process against the wall clock (a signal stops a run within 1 s; a sweep leaves the
+# GIL to another thread): they run afterwards, one test at a time, with no other worker
+# competing for the cores. With arguments, one pytest run of just those.
+serial=(tests/python/test_interrupt.py tests/python/test_sweep.py)
+if (($#)); then
+  stage "test: pytest $*"
+  .venv/bin/python -m pytest "$@"
+else
+  stage "test: pytest, $jobs workers"
+  .venv/bin/python -m pytest -n "$jobs" --dist loadfile "${serial[@]/#/--ignore=}"
+  stage "test: pytest, the wall-clock tests one at a time"
+  .venv/bin/python -m pytest "${serial[@]}"
+fi
 
 # docs/ (the markdown docs and the API reference from the docstrings): a warning fails it.
 stage "test: Sphinx"
