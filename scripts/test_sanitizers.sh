@@ -6,6 +6,9 @@
 # each for its full time. Exits non-zero on any report.
 #   DIPTE_FUZZ_SECONDS   seconds per fuzz target (default 60)
 #   DIPTE_FUZZ_SEED      libFuzzer's seed (default 1: the same exploration every run)
+# Usage: bash scripts/test_sanitizers.sh [--build-only]
+#   --build-only         only the two builds (.ci/run compiles them while the wheel check
+#                        runs, then runs this script again for the tests, with nothing beside)
 # Longer runs for maintainers: see README, "Sanitizers and fuzzing".
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -21,13 +24,17 @@ stage "sanitizers: C++ build with ASan + UBSan (build/asan)"
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIPTE_SANITIZE=ON \
       -DDIPTE_BUILD_TESTS=ON -DDIPTE_BUILD_APPS=ON >/dev/null
 cmake --build build/asan -j "$jobs"
-stage "sanitizers: ctest with ASan + UBSan (build/asan)"
-ctest --test-dir build/asan --output-on-failure -j "$jobs" --no-tests=error
-
 stage "sanitizers: libFuzzer targets' build (clang, build/fuzz)"
 cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DDIPTE_FUZZ=ON -DDIPTE_BUILD_TESTS=OFF -DDIPTE_BUILD_APPS=OFF >/dev/null
 cmake --build build/fuzz -j "$jobs"
+if [ "${1:-}" = "--build-only" ]; then
+  stage ""
+  exit 0
+fi
+
+stage "sanitizers: ctest with ASan + UBSan (build/asan)"
+ctest --test-dir build/asan --output-on-failure -j "$jobs" --no-tests=error
 seconds="${DIPTE_FUZZ_SECONDS:-60}"
 seed="${DIPTE_FUZZ_SEED:-1}"
 
