@@ -15,7 +15,7 @@ if command -v ccache >/dev/null 2>&1; then
   export CXX="${CXX:-g++}"
   export CCACHE_DIR="${CCACHE_DIR:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/build/ccache}"
   # The sanitizer build has debug info (-g), for which ccache would also hash the build
-  # folder; not hashing it lets the add_subdirectory consumer of build/fuzz reuse its objects
+  # folder; not hashing it lets the add_subdirectory consumer of build/asan reuse its objects
   # (the debug info then may name the other folder as the compile directory; the file names
   # in it are absolute, so sanitizer reports still name the right source lines).
   export CCACHE_NOHASHDIR=1

@@ -7,7 +7,7 @@
 #   DIPTE_FUZZ_SECONDS   seconds per fuzz target (default 60)
 #   DIPTE_FUZZ_SEED      libFuzzer's seed (default 1: the same exploration every run)
 # Usage: bash scripts/test_sanitizers.sh [--build-only]
-#   --build-only         only the build (.ci/run compiles it while the wheel check
+#   --build-only         only the two builds (.ci/run compiles them while the wheel check
 #                        runs, then runs this script again for the tests, with nothing beside)
 # Longer runs for maintainers: see README, "Sanitizers and fuzzing".
 set -euo pipefail
@@ -20,22 +20,21 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
-# One clang build serves both: -DDIPTE_FUZZ=ON compiles dipte_core with ASan + UBSan and
-# libFuzzer's coverage instrumentation, and with the tests and dipte_sweep on it also builds
-# the GoogleTest suite and the consumer tests on those objects. (The Release tests build the
-# same sources with GCC; a second sanitizer build of the core with GCC would take as long as
-# all of this again on 2 cores.)
-stage "sanitizers: clang build with ASan + UBSan: tests, dipte_sweep, fuzz targets (build/fuzz)"
+stage "sanitizers: C++ build with ASan + UBSan (build/asan)"
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIPTE_SANITIZE=ON \
+      -DDIPTE_BUILD_TESTS=ON -DDIPTE_BUILD_APPS=ON >/dev/null
+cmake --build build/asan -j "$jobs"
+stage "sanitizers: libFuzzer targets' build (clang, build/fuzz)"
 cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DDIPTE_FUZZ=ON -DDIPTE_BUILD_TESTS=ON -DDIPTE_BUILD_APPS=ON >/dev/null
+      -DDIPTE_FUZZ=ON -DDIPTE_BUILD_TESTS=OFF -DDIPTE_BUILD_APPS=OFF >/dev/null
 cmake --build build/fuzz -j "$jobs"
 if [ "${1:-}" = "--build-only" ]; then
   stage ""
   exit 0
 fi
 
-stage "sanitizers: ctest with ASan + UBSan (build/fuzz)"
-ctest --test-dir build/fuzz --output-on-failure -j "$jobs" --no-tests=error
+stage "sanitizers: ctest with ASan + UBSan (build/asan)"
+ctest --test-dir build/asan --output-on-failure -j "$jobs" --no-tests=error
 seconds="${DIPTE_FUZZ_SECONDS:-60}"
 seed="${DIPTE_FUZZ_SEED:-1}"
 

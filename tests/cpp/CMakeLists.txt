@@ -53,7 +53,7 @@ set_tests_properties(consumer.run PROPERTIES FIXTURES_REQUIRED consumer_built
 
 # The source tree embedded with add_subdirectory: configure, build and run an outside project
 # (consumer_subdir/) that adds this checkout as its subdirectory. It compiles dipte_core
-# again, with this build's compiler, build type, sanitizer options and compiler launcher: with
+# again, with this build's compiler, build type, sanitizer option and compiler launcher: with
 # ccache (scripts/common.sh) the objects come from this build's cache entries. Only the
 # consumer's target is built (dipte's own tests and apps are off there anyway).
 set(subdir_consumer_build "${PROJECT_BINARY_DIR}/consumer-subdir-build")
@@ -62,7 +62,7 @@ add_test(NAME consumer_subdir.configure
                  -G ${CMAKE_GENERATOR} -DDIPTE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-                 -DDIPTE_SANITIZE=${DIPTE_SANITIZE} -DDIPTE_FUZZ=${DIPTE_FUZZ})
+                 -DDIPTE_SANITIZE=${DIPTE_SANITIZE})
 add_test(NAME consumer_subdir.build
          COMMAND ${CMAKE_COMMAND} --build ${subdir_consumer_build} --target dipte_consumer)
 add_test(NAME consumer_subdir.run COMMAND ${subdir_consumer_build}/dipte_consumer)
