@@ -79,6 +79,38 @@ class PyPeriodicSystem : public PeriodicSystem {
 
 }  // namespace
 
+namespace {
+
+// The family each input stands for in a margin or band search: a model's (its orbit fixed),
+// a spec's (every registry parameter), a Mathieu system's (a and q).
+DipteFamily family_of(const PitchModel& model) { return DipteFamily(model); }
+DipteFamily family_of(const ModelSpec& spec) { return DipteFamily(spec); }
+MathieuFamily family_of(const MathieuSystem& system) { return MathieuFamily(system.a(), system.q()); }
+
+// stability_margin and stable_bands for one kind of input, with MarginOptions' fields as keywords.
+template <class Input>
+void def_regions(py::module_& m, const char* input, const char* margin_doc, const char* bands_doc) {
+  const MarginOptions d{};
+  m.def("stability_margin",
+        [](const Input& in, const std::string& parameter, double span, double xtol, double step, int samples,
+           const FastOptions& fast) {
+          return stability_margin(family_of(in), parameter, span, MarginOptions{xtol, step, samples, fast});
+        },
+        py::arg(input), "parameter"_a, "span"_a, py::kw_only(), "xtol"_a = d.xtol,
+        "max_rotation_step"_a = d.max_rotation_step, "min_samples"_a = d.min_samples, "fast"_a = d.fast,
+        py::call_guard<Interruptible>(), margin_doc);
+  m.def("stable_bands",
+        [](const Input& in, const std::string& parameter, double lo, double hi, double xtol, double step,
+           int samples, const FastOptions& fast) {
+          return stable_bands(family_of(in), parameter, lo, hi, MarginOptions{xtol, step, samples, fast});
+        },
+        py::arg(input), "parameter"_a, "lo"_a, "hi"_a, py::kw_only(), "xtol"_a = d.xtol,
+        "max_rotation_step"_a = d.max_rotation_step, "min_samples"_a = d.min_samples, "fast"_a = d.fast,
+        py::call_guard<Interruptible>(), bands_doc);
+}
+
+}  // namespace
+
 void register_floquet(py::module_& m) {
   py::class_<PeriodicSystem, PyPeriodicSystem, std::shared_ptr<PeriodicSystem>>(
       m, "PeriodicSystem",
@@ -268,52 +300,9 @@ void register_floquet(py::module_& m) {
   const char* bands_doc =
       "Every stable band of a parameter in [lo, hi] [the parameter's unit], by the same search as stability_margin "
       "(boundaries to xtol max(|lo|, |hi|)).";
-  auto options = [](double xtol, double max_rotation_step, int min_samples, const FastOptions& fast) {
-    return MarginOptions{xtol, max_rotation_step, min_samples, fast};
-  };
-  const MarginOptions d{};
-#define DIPTE_MARGIN_ARGS                                                                                   \
-  py::kw_only(), "xtol"_a = d.xtol, "max_rotation_step"_a = d.max_rotation_step, "min_samples"_a = d.min_samples, \
-      "fast"_a = d.fast, py::call_guard<Interruptible>()
-  m.def("stability_margin",
-        [options](const PitchModel& model, const std::string& parameter, double span, double xtol, double step,
-                  int samples, const FastOptions& fast) {
-          return stability_margin(model, parameter, span, options(xtol, step, samples, fast));
-        },
-        "model"_a, "parameter"_a, "span"_a, DIPTE_MARGIN_ARGS, margin_doc);
-  m.def("stability_margin",
-        [options](const ModelSpec& spec, const std::string& parameter, double span, double xtol, double step,
-                  int samples, const FastOptions& fast) {
-          return stability_margin(DipteFamily(spec), parameter, span, options(xtol, step, samples, fast));
-        },
-        "spec"_a, "parameter"_a, "span"_a, DIPTE_MARGIN_ARGS, margin_doc);
-  m.def("stability_margin",
-        [options](const MathieuSystem& system, const std::string& parameter, double span, double xtol, double step,
-                  int samples, const FastOptions& fast) {
-          return stability_margin(MathieuFamily(system.a(), system.q()), parameter, span,
-                                  options(xtol, step, samples, fast));
-        },
-        "system"_a, "parameter"_a, "span"_a, DIPTE_MARGIN_ARGS, margin_doc);
-  m.def("stable_bands",
-        [options](const ModelSpec& spec, const std::string& parameter, double lo, double hi, double xtol, double step,
-                  int samples, const FastOptions& fast) {
-          return stable_bands(DipteFamily(spec), parameter, lo, hi, options(xtol, step, samples, fast));
-        },
-        "spec"_a, "parameter"_a, "lo"_a, "hi"_a, DIPTE_MARGIN_ARGS, bands_doc);
-  m.def("stable_bands",
-        [options](const PitchModel& model, const std::string& parameter, double lo, double hi, double xtol,
-                  double step, int samples, const FastOptions& fast) {
-          return stable_bands(DipteFamily(model), parameter, lo, hi, options(xtol, step, samples, fast));
-        },
-        "model"_a, "parameter"_a, "lo"_a, "hi"_a, DIPTE_MARGIN_ARGS, bands_doc);
-  m.def("stable_bands",
-        [options](const MathieuSystem& system, const std::string& parameter, double lo, double hi, double xtol,
-                  double step, int samples, const FastOptions& fast) {
-          return stable_bands(MathieuFamily(system.a(), system.q()), parameter, lo, hi,
-                              options(xtol, step, samples, fast));
-        },
-        "system"_a, "parameter"_a, "lo"_a, "hi"_a, DIPTE_MARGIN_ARGS, bands_doc);
-#undef DIPTE_MARGIN_ARGS
+  def_regions<PitchModel>(m, "model", margin_doc, bands_doc);
+  def_regions<ModelSpec>(m, "spec", margin_doc, bands_doc);
+  def_regions<MathieuSystem>(m, "system", margin_doc, bands_doc);
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
         "forces one). Results are bit-identical for every variant.");

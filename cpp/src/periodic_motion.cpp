@@ -41,6 +41,7 @@ struct Shot {
   double end[2];          // (alpha, alpha') at T
   Eigen::Matrix2d damped; // the variational monodromy
   double damping_integral;
+  double damping0;        // d(0) [1/s]: the variational start (1, d(0) / 2) of the first Prufer angle
   double zeros[2];
 };
 
@@ -69,6 +70,7 @@ class Shooter {
     s.end[0] = y[0], s.end[1] = y[1];
     s.damped << y[2], y[4], y[3], y[5];
     s.damping_integral = y[6];
+    s.damping0 = f[2];
     // Every zero is crossed forwards (theta' = 1 at sin theta = 0): the count of multiples of
     // pi passed is exact.
     s.zeros[0] = std::floor(y[7] / pi) - std::floor(theta_a / pi);
@@ -132,9 +134,8 @@ PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOp
   m.alpha.resize(o.points), m.alpha_rate.resize(o.points);
   shot = shooter.shoot(x[0], x[1], &m.time, &m.alpha, &m.alpha_rate);
   m.max_abs_alpha = m.alpha.abs().maxCoeff();
-  double f[3];
-  e.rhs(0, x[0], x[1], f);
-  m.floquet = floquet_from_damped(shot.damped, f[2], shot.damping_integral, shot.zeros, T, o.boundary_tolerance);
+  m.floquet = floquet_from_damped(shot.damped, shot.damping0, shot.damping_integral, shot.zeros, T,
+                                  o.boundary_tolerance);
   return m;
 }
 

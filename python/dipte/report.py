@@ -337,10 +337,11 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     # forcing the motion is alpha = 0; the paper's forcing is a linear-model variant).
     from .nonlinear import curve_for, periodic_motion
     motion = None
+    curve, curve_name = curve_for(physical, config.aero_moment_curve)
     if config.forcing == "kepler":
         try:
             motion = periodic_motion(_core.make_pitch_model(physical.with_options(forcing="kepler", source="exact")),
-                                     curve_for(physical, config.aero_moment_curve)[0])
+                                     curve)
         except _core.SolverError:  # CVODE could not follow a start over the period (a tumbling motion)
             motion = None
     found = motion is not None and motion.converged
@@ -388,7 +389,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
             "hill_class": motion.floquet.hill.classification,
             "rotation_number": q(motion.floquet.rotation_number, "half-turns per orbit"),
             "damped_spectral_radius": q(motion.floquet.damped_spectral_radius, "per orbit"),
-            "moment_curve": curve_for(physical, config.aero_moment_curve)[1],
+            "moment_curve": curve_name,
             "note": "the multipliers that decide the stability of the forced motion; phi above is about alpha = 0"},
         "cma_for_hill_stability": q(stiff.nearest_stable(cma0), "-",
                                     "the least |C_ma| at or beyond the design value with |phi| < 1, the nearest end of "

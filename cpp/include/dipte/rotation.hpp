@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "dipte/orbit.hpp"
+
 namespace dipte {
 
 /// The lifted angle a solution turns through over one period, in half-turns (pi rad), from
@@ -19,7 +21,6 @@ namespace dipte {
 /// start's angle is folded at compile time, and a cell pays one atan2 per column.
 inline double lifted_half_turns(double beta0, double rate0, double zeros, double beta, double rate) {
   if (std::isnan(beta) || std::isnan(rate) || std::isnan(zeros)) return std::numeric_limits<double>::quiet_NaN();
-  constexpr double pi = 3.14159265358979323846;
   // theta = atan2(beta, beta'): the start in [0, pi) for beta0 >= 0 lies in half-turn 0 (a
   // start below the axis in half-turn -1), and each zero crossed moves one half-turn on.
   const double theta0 = std::atan2(beta0, rate0);

@@ -2453,12 +2453,12 @@ def stability_margin(system: MathieuSystem, parameter: str, span: typing.Support
     The ends [the parameter's unit] of the band or instability interval holding the design value of a parameter (registry names: cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km; a and q of a MathieuSystem) within value +- span, from the lifted rotation number rho: bisection on rho's band, guaranteed to skip no band where rho is monotone in the parameter, else a search stepping so that rho changes by at most max_rotation_step [half-turns] between samples (at least min_samples of them); boundaries to xtol |value| (xtol at 0). By the fast path (fast: FastOptions). below, above and distance are None where no boundary lies within the span.
     """
 @typing.overload
-def stable_bands(spec: ModelSpec, parameter: str, lo: typing.SupportsFloat | typing.SupportsIndex, hi: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StableBands:
+def stable_bands(model: PitchModel, parameter: str, lo: typing.SupportsFloat | typing.SupportsIndex, hi: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StableBands:
     """
     Every stable band of a parameter in [lo, hi] [the parameter's unit], by the same search as stability_margin (boundaries to xtol max(|lo|, |hi|)).
     """
 @typing.overload
-def stable_bands(model: PitchModel, parameter: str, lo: typing.SupportsFloat | typing.SupportsIndex, hi: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StableBands:
+def stable_bands(spec: ModelSpec, parameter: str, lo: typing.SupportsFloat | typing.SupportsIndex, hi: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StableBands:
     """
     Every stable band of a parameter in [lo, hi] [the parameter's unit], by the same search as stability_margin (boundaries to xtol max(|lo|, |hi|)).
     """
