@@ -90,6 +90,7 @@ void register_nonlinear(py::module_& m) {
       .def_readonly("time", &PeriodicMotion::time, "One period's sample times [s]")
       .def_readonly("alpha", &PeriodicMotion::alpha, "alpha at those times [rad]")
       .def_readonly("alpha_rate", &PeriodicMotion::alpha_rate, "alpha' at those times [rad/s]")
+      .def_readonly("steps", &PeriodicMotion::steps, "The fast path's collocation steps a period (0 on the CVODE path)")
       .def_readonly("floquet", &PeriodicMotion::floquet,
                     "FloquetResult of the variational equation about the motion (phi, class, rho, lambda_D)")
       .def("__repr__", [](const PeriodicMotion& p) {
@@ -99,20 +100,24 @@ void register_nonlinear(py::module_& m) {
       });
   m.def("periodic_motion",
         [](const PitchModel& model, const std::optional<MomentCurve>& curve, double tolerance, int max_iterations,
-           double alpha0, double alpha_rate0, int points, const IntegratorOptions& integrator) {
+           double alpha0, double alpha_rate0, int points, bool fast, const FastOptions& fast_options,
+           const IntegratorOptions& integrator) {
           Interruptible guard;
           PeriodicMotionOptions o;
           o.tolerance = tolerance, o.max_iterations = max_iterations, o.alpha0 = alpha0, o.alpha_rate0 = alpha_rate0;
-          o.points = points, o.integrator = integrator;
+          o.points = points, o.fast = fast, o.fast_options = fast_options, o.integrator = integrator;
           return periodic_motion(model, curve, o);
         },
         "model"_a, "curve"_a = py::none(), py::kw_only(), "tolerance"_a = PeriodicMotionOptions{}.tolerance,
         "max_iterations"_a = PeriodicMotionOptions{}.max_iterations, "alpha0"_a = PeriodicMotionOptions{}.alpha0,
         "alpha_rate0"_a = PeriodicMotionOptions{}.alpha_rate0, "points"_a = PeriodicMotionOptions{}.points,
+        "fast"_a = PeriodicMotionOptions{}.fast, "fast_options"_a = PeriodicMotionOptions{}.fast_options,
         "integrator"_a = PeriodicMotionOptions{}.integrator,
         "The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on "
         "(alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion."
-        "residual), and the Floquet result about it; without a curve C_m = C_ma alpha.");
+        "residual), and the Floquet result about it; without a curve C_m = C_ma alpha. fast: sixth-order "
+        "Gauss-Legendre collocation on a fixed grid (fast_options: theta [rad per step], min_steps, error_estimate: "
+        "Richardson from the 2h grid, in floquet.error_estimate); False: CVODE with `integrator`.");
 }
 
 }  // namespace dipte::bindings

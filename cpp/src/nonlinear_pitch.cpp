@@ -89,13 +89,19 @@ std::string to_string(PitchMotion motion) {
 
 NonlinearAcceleration nonlinear_acceleration(const PitchModel& model, const MomentCurve* curve, double t,
                                              double alpha, double alpha_rate, NonlinearSlopes* slopes) {
+  double v[kMaxBasis];
+  model.basis().evaluate(t, v);
+  return nonlinear_acceleration_from_basis(model, curve, v, alpha, alpha_rate, slopes);
+}
+
+NonlinearAcceleration nonlinear_acceleration_from_basis(const PitchModel& model, const MomentCurve* curve,
+                                                        const double* v, double alpha, double alpha_rate,
+                                                        NonlinearSlopes* slopes) {
   if (model.forcing() != Forcing::kepler) {
     throw InputError("nonlinear pitch needs the kepler forcing (alpha = psi - phi_v), got forcing '" +
                      to_string(model.forcing()) + "'");
   }
   using B = OrbitBasis;
-  double v[kMaxBasis];
-  model.basis().evaluate(t, v);
   const ModelWeights& w = model.weights();
   const int n = model.basis().size();
   NonlinearAcceleration a{};

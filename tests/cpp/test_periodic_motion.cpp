@@ -23,10 +23,14 @@ TEST(PeriodicMotion, ForcedDampedOscillatorClosedForm) {
   const double d = -0.03, k = -2.5, F = 0.4, w = 1.3, T = 2 * pi / w;
   PeriodicEquation e;
   e.period = T;
-  e.rhs = [=](double t, double a, double r, double* out) {
+  e.rhs = [=](double t, const double*, double a, double r, double* out) {
     out[0] = d * r + k * a + F * std::cos(w * t), out[1] = k, out[2] = d;
   };
-  const PeriodicMotion m = periodic_motion(e);
+  for (bool fast : {true, false}) {
+  SCOPED_TRACE(fast ? "fast path" : "CVODE path");
+  PeriodicMotionOptions o;
+  o.fast = fast;
+  const PeriodicMotion m = periodic_motion(e, o);
   ASSERT_TRUE(m.converged);
   const std::complex<double> A = F / std::complex<double>(-w * w - k, -w * d);
   EXPECT_NEAR(m.alpha0, A.real(), 1e-10);
@@ -42,6 +46,11 @@ TEST(PeriodicMotion, ForcedDampedOscillatorClosedForm) {
   const double b = -k - d * d / 4;
   EXPECT_NEAR(m.floquet.phi, std::cos(T * std::sqrt(b)), 1e-9);
   EXPECT_NEAR(m.floquet.rotation_number, T * std::sqrt(b) / pi, 1e-9);
+  if (fast) {
+    EXPECT_TRUE(std::isfinite(m.floquet.error_estimate));
+    EXPECT_LE(std::abs(m.floquet.phi - std::cos(T * std::sqrt(b))), m.floquet.error_estimate + 1e-13);
+  }
+  }
 }
 
 TEST(PeriodicMotion, ModelAgainstFiniteDifferenceShooting) {
@@ -50,7 +59,11 @@ TEST(PeriodicMotion, ModelAgainstFiniteDifferenceShooting) {
     s.coefficients.cma = cma;
     s.options.rate_coupling = true;
     const PitchModel model = make_pitch_model(s);
-    const PeriodicMotion m = periodic_motion(model);
+    for (bool fast : {true, false}) {
+    SCOPED_TRACE(fast ? "fast path" : "CVODE path");
+    PeriodicMotionOptions o;
+    o.fast = fast;
+    const PeriodicMotion m = periodic_motion(model, std::nullopt, o);
     ASSERT_TRUE(m.converged) << cma;
     // The reference: the flow map P(x) over one period from simulate_nonlinear, Newton with a
     // central-difference Jacobian.
@@ -85,6 +98,7 @@ TEST(PeriodicMotion, ModelAgainstFiniteDifferenceShooting) {
     EXPECT_LT((M - jac).cwiseAbs().maxCoeff(), 1e-5 * scale) << cma;
     EXPECT_NEAR(m.floquet.phi, 0.5 * jac.trace() / std::sqrt(jac.determinant()), 1e-5 * std::max(1.0, std::abs(m.floquet.phi)));
     EXPECT_LT(m.floquet.damped_det_error, 1e-9);
+    }
   }
 }
 
@@ -93,13 +107,17 @@ TEST(PeriodicMotion, BadInput) {
   EXPECT_THROW(periodic_motion(e), InputError);  // no period
   e.period = 1;
   EXPECT_THROW(periodic_motion(e), InputError);  // no right-hand side
-  e.rhs = [](double, double a, double, double* out) { out[0] = -a, out[1] = -1, out[2] = 0; };
+  e.rhs = [](double, const double*, double a, double, double* out) { out[0] = -a, out[1] = -1, out[2] = 0; };
   PeriodicMotionOptions o;
   o.tolerance = 0;
   EXPECT_THROW(periodic_motion(e, o), InputError);
   o = PeriodicMotionOptions{};
   o.points = 2;
   EXPECT_THROW(periodic_motion(e, o), InputError);
+  o = PeriodicMotionOptions{};
+  e.functions = 2;  // functions of time but no basis
+  EXPECT_THROW(periodic_motion(e, o), InputError);
+  e.functions = 0;
   ModelSpec s;
   s.options.forcing = Forcing::none;
   EXPECT_THROW(periodic_motion(make_pitch_model(s)), InputError);

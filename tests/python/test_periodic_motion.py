@@ -16,10 +16,11 @@ from dipte import _core
 
 # Well-conditioned cases (|phi| ~ 0.1 and 1.4): at the default C_ma (phi = -128) the flow
 # map's Jacobian spans eight orders of magnitude and a finite-difference phi is not a reference.
+@pytest.mark.parametrize("fast", [True, False], ids=["fast", "cvode"])
 @pytest.mark.parametrize("cma", [-100.0, -80.0])
-def test_periodic_motion_against_scipy_shooting(cma):
+def test_periodic_motion_against_scipy_shooting(cma, fast):
     model = _core.make_pitch_model(_core.ModelSpec().with_values(cma=cma))  # gravity gradient, kepler forcing
-    motion = dipte.periodic_motion(model)
+    motion = dipte.periodic_motion(model, fast=fast)
     assert motion.converged
     T = model.period
     scale = T / (2 * math.pi)  # alpha' [rad/s] to rad per orbit-radian, as the engine's tolerance
@@ -47,6 +48,19 @@ def test_periodic_motion_against_scipy_shooting(cma):
     about_zero = dipte.analyze_point(_core.make_pitch_model(_core.ModelSpec(forcing="none").with_values(cma=cma)))
     assert motion.floquet.phi != about_zero.phi
     assert abs(motion.floquet.phi - about_zero.phi) < 0.01 * max(1.0, abs(about_zero.phi))
+
+
+def test_fast_path_error_estimate_bounds_its_error():
+    """The fast path's Richardson estimate against the CVODE path at tight tolerances (a
+    regression of one path against another: both integrate the engine's model)."""
+    model = _core.make_pitch_model(_core.ModelSpec())
+    fast = dipte.periodic_motion(model)
+    tight = dipte.periodic_motion(model, fast=False, integrator=_core.IntegratorOptions("adams", 1e-13, 1e-16, 1000000))
+    assert fast.steps > 0 and fast.floquet.error_estimate_trusted
+    assert abs(fast.floquet.phi - tight.floquet.phi) <= fast.floquet.error_estimate
+    assert fast.floquet.rotation_number == tight.floquet.rotation_number
+    assert fast.alpha0 == pytest.approx(tight.alpha0, abs=1e-10)
+    assert np.max(np.abs(fast.alpha - tight.alpha)) < 1e-9
 
 
 def test_periodic_motion_bad_input():

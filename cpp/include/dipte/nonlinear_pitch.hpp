@@ -88,6 +88,11 @@ struct NonlinearSlopes {
 /// its partial derivatives at the same point, from the same basis values.
 NonlinearAcceleration nonlinear_acceleration(const PitchModel& model, const MomentCurve* curve, double t,
                                              double alpha, double alpha_rate, NonlinearSlopes* slopes = nullptr);
+/// The same from the model's basis values at t (model.basis().evaluate(t, basis_values)),
+/// for callers that tabulate them once (the periodic motion's fast path).
+NonlinearAcceleration nonlinear_acceleration_from_basis(const PitchModel& model, const MomentCurve* curve,
+                                                        const double* basis_values, double alpha, double alpha_rate,
+                                                        NonlinearSlopes* slopes = nullptr);
 
 /// Integrates from t = 0 (apogee) with alpha(0) = alpha0 [rad], alpha'(0) = alpha_rate0 [rad/s]
 /// over `orbits` periods (> 0), `points_per_orbit` (>= 4) samples per orbit. Without a curve,

@@ -8,6 +8,7 @@
 #include <complex>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -18,15 +19,29 @@
 
 namespace dipte {
 
-/// A T-periodic equation alpha'' = f(t, alpha, alpha'): rhs(t, alpha, alpha', out) writes
-/// out[0] = f [rad/s^2], out[1] = df/dalpha [1/s^2], out[2] = df/dalpha' [1/s].
+/// A T-periodic equation alpha'' = f(t, alpha, alpha'), whose right-hand side may read
+/// `functions` functions of time (the model's basis functions): the fast path tabulates them
+/// once at its fixed nodes, so that each Newton shot costs arithmetic only.
 struct PeriodicEquation {
   double period = 0;  ///< T [s]
-  std::function<void(double, double, double, double*)> rhs;
+  int functions = 0;  ///< how many values basis(t, out) writes (0: the right-hand side reads t alone)
+  std::function<void(double, double*)> basis;
+  /// rhs(t, f, alpha, alpha', out), f the basis values at t: out[0] = alpha'' [rad/s^2],
+  /// out[1] = d alpha'' / d alpha [1/s^2], out[2] = d alpha'' / d alpha' [1/s].
+  std::function<void(double, const double*, double, double, double*)> rhs;
+  /// Times in [0, T) [s] where a function or a derivative may jump: the fast path's steps end
+  /// there, so that every step integrates a smooth right-hand side.
+  std::vector<double> breakpoints;
 };
 
 struct PeriodicMotionOptions {
-  /// At most 1e5 steps a period: a start that tumbles fails in seconds, not minutes.
+  /// true: the fast path, sixth-order Gauss-Legendre collocation on a fixed step grid designed
+  /// as the Floquet fast path's (phase advance theta per step at alpha = 0, at least min_steps
+  /// a period), its periodic state and monodromy extrapolated from the h and 2h grids, with
+  /// Richardson's estimate of phi's error when fast_options.error_estimate; false: CVODE.
+  bool fast = true;
+  FastOptions fast_options{0.1, 64, true};
+  /// The CVODE path's. At most 1e5 steps a period: a start that tumbles fails in seconds.
   IntegratorOptions integrator{Method::adams, 1e-12, 1e-14, 100000};
   /// Newton stops when max(|delta alpha| [rad], |delta alpha'| T / (2 pi) [rad]) over one
   /// period is at most tolerance max(1, |alpha(0)|).
@@ -48,8 +63,10 @@ struct PeriodicMotion {
   Eigen::ArrayXd time, alpha, alpha_rate;  ///< one period of the motion [s], [rad], [rad/s]
   /// The variational equation about the motion, y'' = (df/dalpha') y' + (df/dalpha) y: its
   /// monodromy is `floquet.damped_monodromy`, and phi, class, rho and max |lambda_D| follow
-  /// as for any periodic system (Hill's Phi_H = exp(-int d / 2) L^-1 Phi_D L).
+  /// as for any periodic system (Hill's Phi_H = exp(-int d / 2) L^-1 Phi_D L). On the fast
+  /// path its error_estimate is Richardson's (h against 2h grid) estimate of phi's error.
   FloquetResult floquet;
+  int steps = 0;  ///< the fast path's steps a period (0 on the CVODE path)
 };
 
 /// Newton shooting for any periodic equation. Not converged (converged = false, the last

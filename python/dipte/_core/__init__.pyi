@@ -2247,6 +2247,11 @@ class PeriodicMotion:
         max(|delta alpha|, |delta alpha'| T / (2 pi)) over one period at the last iterate [rad]
         """
     @property
+    def steps(self) -> int:
+        """
+        The fast path's collocation steps a period (0 on the CVODE path)
+        """
+    @property
     def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         One period's sample times [s]
@@ -2393,9 +2398,9 @@ def parse_config(text: str, source: str = 'config') -> Config:
     """
     Parses and checks TOML text; `source` names it in messages.
     """
-def periodic_motion(model: PitchModel, curve: MomentCurve | None = None, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, max_iterations: typing.SupportsInt | typing.SupportsIndex = 30, alpha0: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex = 0.0, points: typing.SupportsInt | typing.SupportsIndex = 400, integrator: IntegratorOptions = ...) -> PeriodicMotion:
+def periodic_motion(model: PitchModel, curve: MomentCurve | None = None, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, max_iterations: typing.SupportsInt | typing.SupportsIndex = 30, alpha0: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex = 0.0, points: typing.SupportsInt | typing.SupportsIndex = 400, fast: bool = True, fast_options: FastOptions = ..., integrator: IntegratorOptions = ...) -> PeriodicMotion:
     """
-    The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on (alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion.residual), and the Floquet result about it; without a curve C_m = C_ma alpha.
+    The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on (alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion.residual), and the Floquet result about it; without a curve C_m = C_ma alpha. fast: sixth-order Gauss-Legendre collocation on a fixed grid (fast_options: theta [rad per step], min_steps, error_estimate: Richardson from the 2h grid, in floquet.error_estimate); False: CVODE with `integrator`.
     """
 def plate_moment_curve(cma: typing.SupportsFloat | typing.SupportsIndex) -> MomentCurve:
     """
