@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "dipte/continuation.hpp"
 #include "dipte/nonlinear_pitch.hpp"
 #include "dipte/orbit.hpp"
 #include "dipte/periodic_motion.hpp"
@@ -90,7 +91,7 @@ void register_nonlinear(py::module_& m) {
       .def_readonly("time", &PeriodicMotion::time, "One period's sample times [s]")
       .def_readonly("alpha", &PeriodicMotion::alpha, "alpha at those times [rad]")
       .def_readonly("alpha_rate", &PeriodicMotion::alpha_rate, "alpha' at those times [rad/s]")
-      .def_readonly("steps", &PeriodicMotion::steps, "The fast path's collocation steps a period (0 on the CVODE path)")
+      .def_readonly("steps", &PeriodicMotion::steps, "The fast path's collocation steps a period [-] (0 on the CVODE path)")
       .def_readonly("floquet", &PeriodicMotion::floquet,
                     "FloquetResult of the variational equation about the motion (phi, class, rho, lambda_D)")
       .def("__repr__", [](const PeriodicMotion& p) {
@@ -118,6 +119,48 @@ void register_nonlinear(py::module_& m) {
         "residual), and the Floquet result about it; without a curve C_m = C_ma alpha. fast: sixth-order "
         "Gauss-Legendre collocation on a fixed grid (fast_options: theta [rad per step], min_steps, error_estimate: "
         "Richardson from the 2h grid, in floquet.error_estimate); False: CVODE with `integrator`.");
+
+  py::class_<ContinuationPoint>(m, "ContinuationPoint", "The periodic motion at one point of a branch.")
+      .def_readonly("parameter", &ContinuationPoint::parameter, "the parameter's value [its unit]")
+      .def_readonly("alpha0", &ContinuationPoint::alpha0, "alpha(0) on the motion [rad]")
+      .def_readonly("alpha_rate0", &ContinuationPoint::alpha_rate0, "alpha'(0) [rad/s]")
+      .def_readonly("max_abs_alpha", &ContinuationPoint::max_abs_alpha, "max |alpha| over one period [rad]")
+      .def_readonly("floquet", &ContinuationPoint::floquet, "FloquetResult about the motion");
+  py::class_<Bifurcation>(m, "Bifurcation", "A multiplier through +1 or -1 on a branch of periodic motions.")
+      .def_property_readonly("kind", [](const Bifurcation& b) { return to_string(b.kind); },
+                             "'fold' (+1, the branch turns back), 'branch_point' (+1, it goes on) or "
+                             "'period_doubling' (-1)")
+      .def_readonly("parameter", &Bifurcation::parameter, "where [the parameter's unit]")
+      .def_readonly("alpha0", &Bifurcation::alpha0, "alpha(0) there [rad]")
+      .def_readonly("after", &Bifurcation::after, "between points after and after + 1 (an index [-])")
+      .def("__repr__", [](const Bifurcation& b) {
+        return "Bifurcation(" + to_string(b.kind) + " at " + format_value(b.parameter) + ")";
+      });
+  py::class_<Continuation>(m, "Continuation", "A branch of periodic motions (docs/model.md).")
+      .def_readonly("parameter", &Continuation::parameter, "the registry parameter continued in")
+      .def_readonly("points", &Continuation::points, "ContinuationPoint list in the order continuation met them")
+      .def_readonly("bifurcations", &Continuation::bifurcations, "Bifurcation list where a multiplier crosses +-1")
+      .def_readonly("reached_stop", &Continuation::reached_stop, "Whether the branch reached the stop value")
+      .def_readonly("stopped", &Continuation::stopped, "why the branch ended");
+  m.def("continue_periodic_motion",
+        [](const ModelSpec& spec, const std::string& parameter, double start, double stop,
+           const std::optional<MomentCurve>& curve, double step, double min_step, double max_step, int max_points,
+           double max_amplitude, double tolerance, const FastOptions& fast_options) {
+          Interruptible guard;
+          ContinuationOptions o;
+          o.step = step, o.min_step = min_step, o.max_step = max_step, o.max_points = max_points;
+          o.max_amplitude = max_amplitude, o.motion.tolerance = tolerance, o.motion.fast_options = fast_options;
+          return continue_periodic_motion(spec, parameter, start, stop, curve, o);
+        },
+        "spec"_a, "parameter"_a, "start"_a, "stop"_a, "curve"_a = py::none(), py::kw_only(),
+        "step"_a = ContinuationOptions{}.step, "min_step"_a = ContinuationOptions{}.min_step,
+        "max_step"_a = ContinuationOptions{}.max_step, "max_points"_a = ContinuationOptions{}.max_points,
+        "max_amplitude"_a = ContinuationOptions{}.max_amplitude, "tolerance"_a = PeriodicMotionOptions{}.tolerance,
+        "fast_options"_a = PeriodicMotionOptions{}.fast_options,
+        "Pseudo-arclength continuation of the forced periodic motion in a registry parameter that does not change "
+        "the orbit, from start to stop (its unit), with folds, branch points and period doublings located; "
+        "steps in scaled units (alpha [rad], alpha' T / (2 pi) [rad], parameter / |stop - start|), max_amplitude "
+        "[rad] ends the branch.");
 }
 
 }  // namespace dipte::bindings

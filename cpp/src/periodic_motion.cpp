@@ -1,10 +1,13 @@
 #include "dipte/periodic_motion.hpp"
+#include "dipte/continuation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include "detail/cvode.hpp"
@@ -12,6 +15,7 @@
 #include "dipte/errors.hpp"
 #include "dipte/interrupt.hpp"
 #include "dipte/orbit.hpp"
+#include "dipte/parameters.hpp"
 
 namespace dipte {
 namespace {
@@ -24,6 +28,7 @@ struct Shot {
   double damping_integral;
   double damping0;         // d(0) [1/s]: the variational start (1, d(0) / 2) of the first column
   double zeros[2];         // zeros over (0, T] of the variational solutions from (1, d(0)/2) and (0, 1)
+  double max_abs_alpha = 0;  // over the step ends (fast path)
 };
 
 // Samples of the motion at given times, filled by a shooter's last shot.
@@ -165,6 +170,7 @@ class CollocationShooter final : public Shooter {
     evaluate(e_, linear, 0, &ends_[0], alpha, rate, out);
     Shot s;
     s.damping0 = out[2];
+    s.max_abs_alpha = std::abs(alpha);
     std::vector<double> a, r, acc;  // the step ends, for the samples' Hermite interpolation
     if (samples != nullptr) a.assign(1, alpha), r.assign(1, rate), acc.assign(1, out[0]);
     Eigen::Vector2d y(alpha, rate);
@@ -261,6 +267,7 @@ class CollocationShooter final : public Shooter {
       }
       y += dy;
       phi = step * phi;
+      s.max_abs_alpha = std::max(s.max_abs_alpha, std::abs(y[0]));
       if (!y.allFinite() || !phi.allFinite()) {
         throw SolverError("periodic motion: the motion or its monodromy overflowed by t = " +
                           format_value(start_[i + 1]) + " s (a start that tumbles?)");
@@ -399,21 +406,24 @@ FloquetResult floquet_of(const Shot& s, double period, double boundary_tolerance
   return floquet_from_damped(s.damped, s.damping0, s.damping_integral, s.zeros, period, boundary_tolerance);
 }
 
+// |k(t)| + d(t)^2 / 4 of the variational equation about alpha = 0: the squared phase rate
+// the fast path's steps follow.
+double variational_scale(const PeriodicEquation& e, double t, std::vector<double>& values) {
+  values.resize(std::max(e.functions, 1));
+  if (e.functions > 0) e.basis(t, values.data());
+  double r[3];
+  e.rhs(t, values.data(), 0, 0, r);
+  return std::abs(r[1]) + 0.25 * r[2] * r[2];
+}
+
 // The fast path's step grid: the Floquet fast path's rule (h sqrt(B) <= theta, at least
-// min_steps a period) for B(t) = |k(t)| + d(t)^2 / 4 of the variational equation about
-// alpha = 0, with a node at every breakpoint.
-detail::StepGrid collocation_grid(const PeriodicEquation& e, const FastOptions& f) {
-  const int J = std::max(e.functions, 1);
-  std::vector<double> values(J);
-  auto scale = [&](double t, double* out) {
-    if (e.functions > 0) e.basis(t, values.data());
-    double r[3];
-    e.rhs(t, values.data(), 0, 0, r);
-    out[0] = std::abs(r[1]) + 0.25 * r[2] * r[2];
-  };
+// min_steps a period) for B(t) = scale(t), with a node at every breakpoint.
+detail::StepGrid collocation_grid(double period, const std::function<double(double)>& scale,
+                                  const std::vector<double>& breakpoints, const FastOptions& f) {
+  auto density = [&](double t, double* out) { out[0] = scale(t); };
   const double bound[1] = {1};
-  return detail::design_steps(e.period, 1, scale, bound, detail::StepRule{f.theta, f.min_steps}, 5e6,
-                              checked_breakpoints(e.breakpoints, e.period, "periodic motion breakpoints"));
+  return detail::design_steps(period, 1, density, bound, detail::StepRule{f.theta, f.min_steps}, 5e6,
+                              checked_breakpoints(breakpoints, period, "periodic motion breakpoints"));
 }
 
 }  // namespace
@@ -448,7 +458,9 @@ PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOp
     const Shot shot = shooter.shoot(n.x[0], n.x[1], &samples);
     m.floquet = floquet_of(shot, T, o.boundary_tolerance);
   } else {
-    const detail::StepGrid grid = collocation_grid(e, o.fast_options);
+    std::vector<double> values;
+    const detail::StepGrid grid = collocation_grid(
+        T, [&](double t) { return variational_scale(e, t, values); }, e.breakpoints, o.fast_options);
     CollocationShooter fine(e, grid.h);
     const Newton n = newton(fine, start, T, o, true);
     keep(n);
@@ -480,21 +492,258 @@ PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOp
   return m;
 }
 
-PeriodicMotion periodic_motion(const PitchModel& model, const std::optional<MomentCurve>& curve,
-                               const PeriodicMotionOptions& options) {
-  const MomentCurve* c = curve ? &*curve : nullptr;
-  nonlinear_acceleration(model, c, 0, 0, 0);  // the model's forcing, before anything runs
+namespace {
+
+// The model's nonlinear pitch equation, read through `model` (a pointer the caller may move to
+// another model of the same orbit: the basis values the fast path tabulated stay valid).
+PeriodicEquation model_equation(const PitchModel* const& model, const MomentCurve* curve) {
+  nonlinear_acceleration(*model, curve, 0, 0, 0);  // the model's forcing, before anything runs
   PeriodicEquation e;
-  e.period = model.period();
-  e.functions = model.basis().size();
-  e.basis = [&model](double t, double* f) { model.basis().evaluate(t, f); };
-  e.rhs = [&model, c](double, const double* f, double alpha, double rate, double* out) {
+  e.period = model->period();
+  e.functions = model->basis().size();
+  e.basis = [&model](double t, double* f) { model->basis().evaluate(t, f); };
+  e.rhs = [&model, curve](double, const double* f, double alpha, double rate, double* out) {
     NonlinearSlopes s;
-    out[0] = nonlinear_acceleration_from_basis(model, c, f, alpha, rate, &s).total();
+    out[0] = nonlinear_acceleration_from_basis(*model, curve, f, alpha, rate, &s).total();
     out[1] = s.alpha, out[2] = s.rate;
   };
-  e.breakpoints = model.basis().breakpoints();
-  return periodic_motion(e, options);
+  e.breakpoints = model->basis().breakpoints();
+  return e;
+}
+
+}  // namespace
+
+PeriodicMotion periodic_motion(const PitchModel& model, const std::optional<MomentCurve>& curve,
+                               const PeriodicMotionOptions& options) {
+  const PitchModel* current = &model;
+  return periodic_motion(model_equation(current, curve ? &*curve : nullptr), options);
+}
+
+std::string to_string(Bifurcation::Kind kind) {
+  switch (kind) {
+    case Bifurcation::fold: return "fold";
+    case Bifurcation::branch_point: return "branch_point";
+    case Bifurcation::period_doubling: return "period_doubling";
+  }
+  return "?";
+}
+
+Continuation continue_periodic_motion(const ModelSpec& spec, const std::string& name, double start, double stop,
+                                      const std::optional<MomentCurve>& curve, const ContinuationOptions& o) {
+  const Parameter& par = model_parameter(name);
+  if (par.retabulates) {
+    throw InputError("continuation: parameter '" + name +
+                     "' changes the orbit's functions of time; continue in a parameter that does not (" +
+                     "the vehicle's, the coefficients' or the density scale)");
+  }
+  par.check(start, "continuation start");
+  par.check(stop, "continuation stop");
+  if (!(start != stop)) throw InputError("continuation: start and stop must differ, both are " + format_value(start));
+  require_positive(o.step, "continuation step");
+  require_positive(o.min_step, "continuation min_step");
+  require_positive(o.max_step, "continuation max_step");
+  if (!(o.min_step <= o.step && o.step <= o.max_step)) {
+    throw InputError("continuation: steps must satisfy min_step <= step <= max_step, got " + format_value(o.min_step) +
+                     ", " + format_value(o.step) + ", " + format_value(o.max_step));
+  }
+  if (o.max_points < 2) throw InputError("continuation: max_points must be >= 2, got " + std::to_string(o.max_points));
+  require_positive(o.max_amplitude, "continuation max_amplitude [rad]");
+  if (!o.motion.fast) throw InputError("continuation runs on the periodic motion's fast path (motion.fast = true)");
+  const MomentCurve* c = curve ? &*curve : nullptr;
+  const auto source = make_source(spec);
+  auto model_at = [&](double p) {
+    ModelParameters q = spec;
+    par.set(q, p);
+    return PitchModel(source, q.vehicle, q.coefficients, q.options);
+  };
+  PitchModel at_start = model_at(start), at_stop = model_at(stop), moving = at_start;
+  const PitchModel* current = &at_start;
+  const PeriodicEquation e = model_equation(current, c);
+  const double T = e.period, cr = T / (2 * pi), span = stop - start;
+  // One grid for the whole branch (the discrete map must not change with p): fine enough for
+  // both ends, where the stiffness, affine or monotone in these parameters, is largest.
+  std::vector<double> values;
+  const detail::StepGrid grid = collocation_grid(
+      T,
+      [&](double t) {
+        current = &at_start;
+        const double a = variational_scale(e, t, values);
+        current = &at_stop;
+        return std::max(a, variational_scale(e, t, values));
+      },
+      e.breakpoints, o.motion.fast_options);
+  CollocationShooter shooter(e, grid.h);
+  auto shoot = [&](const Eigen::Vector3d& u) {
+    moving = model_at(start + u[2] * span);
+    current = &moving;
+    return shooter.shoot(u[0], u[1] / cr, nullptr);
+  };
+  // The scaled residual G(u) = (alpha(T) - alpha(0), (alpha'(T) - alpha'(0)) T / (2 pi)) and its
+  // Jacobian [S (Phi_D - I) S^-1, dG/du_p], u = (alpha(0), alpha'(0) T / (2 pi), (p - start) / span);
+  // dG/du_p by central differences at 1e-6 (the discrete map is smooth in p on a fixed grid).
+  struct Eval {
+    Eigen::Vector2d g;
+    Eigen::Matrix<double, 2, 3> jacobian;
+    Shot shot;
+  };
+  auto evaluate_at = [&](const Eigen::Vector3d& u) {
+    Eval v;
+    v.shot = shoot(u);
+    v.g << v.shot.end[0] - u[0], v.shot.end[1] * cr - u[1];
+    const Eigen::Matrix2d& m = v.shot.damped;
+    v.jacobian(0, 0) = m(0, 0) - 1, v.jacobian(0, 1) = m(0, 1) / cr;
+    v.jacobian(1, 0) = m(1, 0) * cr, v.jacobian(1, 1) = m(1, 1) - 1;
+    constexpr double kDelta = 1e-6;
+    const Eigen::Vector3d du(0, 0, kDelta);
+    const Shot plus = shoot(u + du);
+    const Shot minus = shoot(u - du);
+    v.jacobian(0, 2) = (plus.end[0] - minus.end[0]) / (2 * kDelta);
+    v.jacobian(1, 2) = (plus.end[1] - minus.end[1]) * cr / (2 * kDelta);
+    return v;
+  };
+  auto tangent = [](const Eigen::Matrix<double, 2, 3>& j, const Eigen::Vector3d& previous) {
+    Eigen::Vector3d t = Eigen::Vector3d(j.row(0)).cross(Eigen::Vector3d(j.row(1)));
+    t.normalize();
+    return t.dot(previous) < 0 ? Eigen::Vector3d(-t) : t;
+  };
+  Continuation out;
+  out.parameter = name;
+  auto record = [&](const Eigen::Vector3d& u, const Shot& shot) {
+    ContinuationPoint q;
+    q.parameter = start + u[2] * span;
+    q.alpha0 = u[0], q.alpha_rate0 = u[1] / cr;
+    q.max_abs_alpha = shot.max_abs_alpha;
+    q.floquet = floquet_of(shot, T, o.motion.boundary_tolerance);
+    out.points.push_back(q);
+  };
+  // The start: Newton at p = start.
+  PeriodicMotionOptions first = o.motion;
+  first.fast_options.error_estimate = false;
+  const double x0[2] = {first.alpha0, first.alpha_rate0};
+  current = &at_start;
+  const Newton n0 = newton(shooter, x0, T, first, true);
+  if (!n0.converged) {
+    throw SolverError("continuation: no periodic motion found at " + name + " = " + format_value(start) +
+                      " (Newton did not converge: the vehicle does not librate about alpha = 0 there)");
+  }
+  Eigen::Vector3d u(n0.x[0], n0.x[1] * cr, 0);
+  Eval ev = evaluate_at(u);
+  record(u, ev.shot);
+  Eigen::Vector3d tau = tangent(ev.jacobian, Eigen::Vector3d(0, 0, 1));
+  double ds = o.step;
+  auto tests = [](const Shot& s) {
+    const Eigen::Matrix2d& m = s.damped;
+    return std::pair<double, double>((m - Eigen::Matrix2d::Identity()).determinant(),
+                                     (m + Eigen::Matrix2d::Identity()).determinant());
+  };
+  auto previous_tests = tests(ev.shot);
+  // Predictor along the tangent by sigma from u, corrector (Newton) on G = 0 and
+  // tau . (v - u - sigma tau) = 0: the converged point or nothing.
+  struct Corrected {
+    Eigen::Vector3d v;
+    Eval eval;
+    int iterations;
+  };
+  auto correct = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& t, double sigma) -> std::optional<Corrected> {
+    const Eigen::Vector3d predicted = from + sigma * t;
+    Corrected c{predicted, {}, 0};
+    try {
+      for (; c.iterations < 8; ++c.iterations) {
+        c.eval = evaluate_at(c.v);
+        Eigen::Matrix3d a;
+        a.topRows<2>() = c.eval.jacobian;
+        a.row(2) = t.transpose();
+        Eigen::Vector3d r;
+        r << c.eval.g, t.dot(c.v - predicted);
+        const Eigen::Vector3d dv = -a.partialPivLu().solve(r);
+        if (!dv.allFinite()) return std::nullopt;
+        c.v += dv;
+        if (dv.cwiseAbs().maxCoeff() <= 1e-10 &&
+            c.eval.g.cwiseAbs().maxCoeff() <= 10 * o.motion.tolerance * std::max(1.0, std::abs(c.v[0]))) {
+          c.eval = evaluate_at(c.v);
+          return c;
+        }
+      }
+    } catch (const SolverError&) {
+      // a predicted state the collocation cannot follow (tumbling): a shorter step
+    } catch (const InputError&) {
+      // a parameter outside its valid range (e.g. inertias no longer a rigid body)
+    }
+    return std::nullopt;
+  };
+  while (static_cast<int>(out.points.size()) < o.max_points) {
+    check_interrupt("continuation");
+    std::optional<Corrected> next = correct(u, tau, ds);
+    // A step may cross a stable band at most partly: rho changes by at most a quarter
+    // half-turn, so that each multiplier crossing of +-1 is seen on its own.
+    if (next && std::abs(floquet_of(next->eval.shot, T, o.motion.boundary_tolerance).rotation_number -
+                         out.points.back().floquet.rotation_number) > 0.25) {
+      next.reset();
+    }
+    if (!next) {
+      ds *= 0.5;
+      if (ds < o.min_step) {
+        out.stopped = "lost the branch after " + name + " = " + format_value(out.points.back().parameter) +
+                      " (the corrector failed down to the smallest step)";
+        return out;
+      }
+      continue;
+    }
+    const auto now = tests(next->eval.shot);
+    const int after = static_cast<int>(out.points.size()) - 1;
+    // A test function's sign change within the step: its zero by the Illinois variant of
+    // regula falsi on sigma, each trial corrected onto the branch.
+    auto locate = [&](double f0, double f1, Bifurcation::Kind kind, bool first) {
+      if (!(std::signbit(f0) != std::signbit(f1))) return;
+      double lo = 0, hi = ds, flo = f0, fhi = f1;
+      Eigen::Vector3d at = next->v;
+      int side = 0;
+      for (int it = 0; it < 40 && hi - lo > 1e-10; ++it) {
+        const double sigma = (lo * fhi - hi * flo) / (fhi - flo);
+        const std::optional<Corrected> c = correct(u, tau, sigma);
+        if (!c) break;
+        at = c->v;
+        const auto t = tests(c->eval.shot);
+        const double f = first ? t.first : t.second;
+        if (std::signbit(f) == std::signbit(flo)) {
+          lo = sigma, flo = f;
+          if (side == -1) fhi *= 0.5;
+          side = -1;
+        } else {
+          hi = sigma, fhi = f;
+          if (side == 1) flo *= 0.5;
+          side = 1;
+        }
+      }
+      out.bifurcations.push_back(Bifurcation{kind, start + at[2] * span, at[0], after});
+    };
+    const Eigen::Vector3d tau_next = tangent(next->eval.jacobian, tau);
+    // +1: a fold where the branch turns back in p, else a branch point.
+    const bool turns = std::signbit(tau[2]) != std::signbit(tau_next[2]);
+    locate(previous_tests.first, now.first, turns ? Bifurcation::fold : Bifurcation::branch_point, true);
+    locate(previous_tests.second, now.second, Bifurcation::period_doubling, false);
+    u = next->v;
+    record(u, next->eval.shot);
+    previous_tests = now;
+    tau = tau_next;
+    if (next->iterations <= 3) ds = std::min(ds * 1.5, o.max_step);
+    if (out.points.back().max_abs_alpha > o.max_amplitude) {
+      out.stopped = "the motion's max |alpha| exceeds " + format_value(o.max_amplitude * 180 / pi) + " deg at " + name +
+                    " = " + format_value(out.points.back().parameter) + ": no libration near alpha = 0 beyond";
+      return out;
+    }
+    if (u[2] >= 1) {
+      out.reached_stop = true;
+      out.stopped = "reached the stop value";
+      return out;
+    }
+    if (u[2] < 0) {
+      out.stopped = "the branch turned back past the start value";
+      return out;
+    }
+  }
+  out.stopped = "reached max_points = " + std::to_string(o.max_points);
+  return out;
 }
 
 }  // namespace dipte

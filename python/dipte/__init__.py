@@ -103,7 +103,8 @@ from .floquet import analyze_point, stability_margin, stable_bands
 from .report import Report, Results, analyze, compute, render
 from .pitch import PitchRun, make_model, make_source, run_pitch
 from ._core import MomentCurve, NonlinearPitchHistory
-from .nonlinear import NonlinearRun, moment_curve, nonlinear_run, periodic_motion, simulate_nonlinear
+from .nonlinear import (NonlinearRun, PeriodicBranch, continue_periodic_motion, moment_curve, nonlinear_run,
+                        periodic_motion, simulate_nonlinear)
 from .summary import orbit_summary
 
 __all__ = [
@@ -177,6 +178,8 @@ __all__ = [
     "NonlinearRun",
     "nonlinear_run",
     "periodic_motion",
+    "continue_periodic_motion",
+    "PeriodicBranch",
     "simulate_nonlinear",
     "PitchModel",
     "PitchRun",

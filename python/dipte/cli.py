@@ -258,6 +258,36 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_continuation(args: argparse.Namespace) -> int:
+    from . import _core
+    from .nonlinear import continue_periodic_motion
+    config = config_from_args(args)
+    spec = _core.model_from_config(config)
+    par = _core.parameter(args.parameter)
+    unit = "" if par.unit == "-" else " " + par.unit
+    start = spec.get(args.parameter) if args.start is None else args.start
+    note(args, f"continuing the periodic motion in {args.parameter} from {start:g} to {args.stop:g}{unit} ...")
+    branch = continue_periodic_motion(spec, args.parameter, start, args.stop, config.aero_moment_curve,
+                                      max_points=args.max_points)
+    if args.plot:
+        branch.plot(args.plot)
+        note(args, f"wrote {args.plot}")
+    if args.json:
+        print(_json(branch.to_dict()))
+        return 0
+    v, amplitude, phi = branch.values, branch.max_abs_alpha_deg, branch.phi
+    print(f"Periodic motion continued in {args.parameter} [{par.unit}] ({config.aero_moment_curve} moment curve): "
+          f"{v.size} points from {v[0]:.6g} to {v[-1]:.6g}; {branch.stopped}")
+    print(f"  at the start: max |alpha| {amplitude[0]:.4g} deg, phi about it {phi[0]:.6g}; "
+          f"largest max |alpha| on the branch {amplitude.max():.4g} deg")
+    if not branch.bifurcations:
+        print("  no multiplier crosses +1 or -1 on the branch")
+    for b in branch.bifurcations:
+        print(f"  {b['kind'].replace('_', ' ')} at {args.parameter} = {b['parameter']:.8g}{unit} "
+              f"(alpha(0) {b['alpha0_deg']:.3g} deg)")
+    return 0
+
+
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from . import _core
     from .chart import CLASS_NAMES, run_sweep
@@ -637,6 +667,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--damping-span", type=float, default=50.0, help="margin search range in w (default +-50)")
     p.add_argument("--inertia-span", type=float, default=0.03,
                    help="margin search range in J [kg m^2] (default +-0.03)")
+
+    p = add_command(sub, "continuation", _cmd_continuation,
+                    "the forced periodic motion followed in a parameter (docs/model.md)",
+                    "Pseudo-arclength continuation of the forced periodic motion (the nonlinear pitch equation, "
+                    "kepler forcing) in a model parameter that does not change the orbit, from its configured "
+                    "value (or --start) to --stop: the motion's amplitude and phi about it along the branch, and "
+                    "where a multiplier crosses +1 (fold, branch point) or -1 (period doubling).")
+    p.add_argument("--parameter", required=True, metavar="NAME",
+                   help="registry parameter (cma, damping_sum, inertia, sigma, ...; see docs/parameters.md)")
+    p.add_argument("--start", type=float, help="start value [the parameter's unit] (default: the configured one)")
+    p.add_argument("--stop", type=float, required=True, help="stop value [the parameter's unit]")
+    p.add_argument("--max-points", type=int, default=400, help="most points on the branch (default 400)")
+    p.add_argument("--plot", metavar="PNG", help="write the branch figure (amplitude and phi against the parameter)")
 
     p = add_command(sub, "sweep", _cmd_sweep, "stability chart from a TOML configuration (docs/model.md)",
                     "The same chart as dipte_sweep, from Python: the configuration's [[sweep.axes]] "

@@ -129,3 +129,100 @@ def nonlinear_run(spec: _core.ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_de
                   source=model.source.name, forcing=model.forcing, moment_model=history.moment_model,
                   moment_curve=name)
     return NonlinearRun(history, model, label, inputs)
+
+
+@dataclass
+class PeriodicBranch:
+    """A branch of forced periodic motions continued in one model parameter
+    (dipte.continue_periodic_motion; docs/model.md, "Continuation of the periodic motion"):
+    arrays along the branch, in the order continuation met them (a fold turns the parameter
+    back), and the bifurcations located on it."""
+
+    continuation: _core.Continuation
+    unit: str
+
+    @property
+    def parameter(self) -> str:
+        """The registry parameter continued in."""
+        return self.continuation.parameter
+
+    def _array(self, get) -> np.ndarray:
+        return np.array([get(p) for p in self.continuation.points], dtype=float)
+
+    @property
+    def values(self) -> np.ndarray:
+        """The parameter along the branch [its unit]."""
+        return self._array(lambda p: p.parameter)
+
+    @property
+    def max_abs_alpha_deg(self) -> np.ndarray:
+        """The motion's max |alpha| over one period [deg]."""
+        return np.degrees(self._array(lambda p: p.max_abs_alpha))
+
+    @property
+    def alpha0_deg(self) -> np.ndarray:
+        """alpha(0) at apogee on the motion [deg]."""
+        return np.degrees(self._array(lambda p: p.alpha0))
+
+    @property
+    def phi(self) -> np.ndarray:
+        """phi = tr(Phi_H) / 2 about the motion [-]."""
+        return self._array(lambda p: p.floquet.phi)
+
+    @property
+    def rotation_number(self) -> np.ndarray:
+        """The rotation number about the motion [half-turns per orbit]."""
+        return self._array(lambda p: p.floquet.rotation_number)
+
+    @property
+    def bifurcations(self) -> list:
+        """[{kind, parameter [unit], alpha0_deg, after}] where a multiplier crosses +1 or -1,
+        between points `after` and `after` + 1."""
+        return [{"kind": b.kind, "parameter": b.parameter, "alpha0_deg": math.degrees(b.alpha0), "after": b.after}
+                for b in self.continuation.bifurcations]
+
+    @property
+    def stopped(self) -> str:
+        """Why the branch ended."""
+        return self.continuation.stopped
+
+    def to_dict(self) -> dict:
+        """The branch for JSON: {value, unit} objects like results.json's."""
+        return {"parameter": self.parameter, "unit": self.unit, "stopped": self.stopped,
+                "reached_stop": bool(self.continuation.reached_stop),
+                "bifurcations": [dict(kind=b["kind"], parameter={"value": b["parameter"], "unit": self.unit},
+                                      alpha0={"value": b["alpha0_deg"], "unit": "deg"}) for b in self.bifurcations],
+                "points": {"parameter": {"value": self.values.tolist(), "unit": self.unit},
+                           "max_abs_alpha": {"value": self.max_abs_alpha_deg.tolist(), "unit": "deg"},
+                           "phi": {"value": self.phi.tolist(), "unit": "-"},
+                           "rotation_number": {"value": self.rotation_number.tolist(),
+                                               "unit": "half-turns per orbit"}}}
+
+    def plot(self, path=None, *, ax=None):
+        """plots.plot_continuation of this branch."""
+        from .plots import plot_continuation
+        return plot_continuation(self, path, ax=ax)
+
+    def __repr__(self) -> str:
+        kinds = ", ".join(f"{b['kind']} at {b['parameter']:.6g}" for b in self.bifurcations) or "no bifurcation"
+        v = self.values
+        return (f"PeriodicBranch({self.parameter} from {v[0]:.6g} to {v[-1]:.6g} {self.unit}, {v.size} points, "
+                f"{kinds}; {self.stopped})")
+
+
+_to_moment_curve = moment_curve  # the parameter of the same name below is the curve's name
+
+
+def continue_periodic_motion(spec: _core.ModelSpec, parameter: str, start: float, stop: float,
+                             moment_curve: str = "linear", **options) -> PeriodicBranch:
+    """Pseudo-arclength continuation of the forced periodic motion of `spec` (its kepler
+    forcing) in a registry `parameter` that does not change the orbit (C_ma, the inertias, the
+    damping, the density scale...), from `start` to `stop` [the parameter's unit], with folds,
+    branch points and period doublings located (dipte._core.continue_periodic_motion; `options`:
+    step, min_step, max_step, max_points, max_amplitude [rad], tolerance [rad], fast_options).
+    C_m(alpha) as for nonlinear_run (`moment_curve`, or the geometry's)."""
+    spec = spec.with_options(forcing="kepler")
+    curve, _ = curve_for(spec, moment_curve)
+    continuation = _core.continue_periodic_motion(spec, parameter, start, stop,
+                                                  None if curve is None else _to_moment_curve(curve), **options)
+    return PeriodicBranch(continuation, _core.parameter(parameter).unit)

@@ -594,3 +594,37 @@ def plot_nonlinear_history(nonlinear, path=None, *, linear=None, ax=None) -> Fig
     bottom.set_title("The same within +-20 deg (the linear equation holds to about 10 deg)", fontsize=9)
     bottom.set_xlabel("time since apogee [orbits]")
     return _finish(fig, path)
+
+
+def plot_continuation(branch, path=None, *, ax=None) -> Figure:
+    """A branch of forced periodic motions (a dipte.nonlinear.PeriodicBranch) against its
+    parameter: the motion's max |alpha| [deg] (top) and phi about it (bottom, symlog: the stable
+    band |phi| <= 1 shaded), with the folds, branch points and period doublings marked
+    (ax: two Axes)."""
+    fig, axes = _axes(ax, "plot_continuation", (2, 1), figsize=(8, 6.5), sharex=True)
+    top, bottom = axes[0, 0], axes[1, 0]
+    x = branch.values
+    top.plot(x, branch.max_abs_alpha_deg, color="C0", lw=1.2)
+    top.set_ylabel("max |alpha| on the motion [deg]")
+    bottom.plot(x, branch.phi, color="C3", lw=1.2)
+    bottom.set_yscale("symlog", linthresh=1.0)
+    bottom.axhspan(-1, 1, color="C2", alpha=0.15, lw=0, label="|phi| <= 1 (stable)")
+    bottom.set_ylabel("phi about the motion [-]")
+    bottom.set_xlabel(axis_label(branch.parameter))
+    marks = {"fold": ("v", "k"), "branch_point": ("s", "C1"), "period_doubling": ("o", "C4")}
+    for kind, (marker, color) in marks.items():
+        found = [b for b in branch.bifurcations if b["kind"] == kind]
+        at = [b["parameter"] for b in found]
+        if at:
+            # Between the two branch points around it (a fold turns the parameter back).
+            amplitude = branch.max_abs_alpha_deg
+            y = [0.5 * (amplitude[b["after"]] + amplitude[b["after"] + 1]) for b in found]
+            top.plot(at, y, ls="none", marker=marker, color=color, label=kind.replace("_", " "))
+            for a in at:
+                bottom.axvline(a, color=color, ls=":", lw=0.8)
+    for a in (top, bottom):
+        a.grid(True, alpha=0.3)
+    top.set_title(f"The forced periodic motion continued in {branch.parameter} ({branch.stopped})", fontsize=9)
+    legend_outside(top)
+    legend_outside(bottom)
+    return _finish(fig, path)

@@ -12,6 +12,7 @@ add_executable(dipte_tests
   test_floquet.cpp
   test_rotation.cpp
   test_periodic_motion.cpp
+  test_continuation.cpp
   test_sweep.cpp
   test_points.cpp
   test_uncertain.cpp

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -2249,12 +2249,96 @@ class PeriodicMotion:
     @property
     def steps(self) -> int:
         """
-        The fast path's collocation steps a period (0 on the CVODE path)
+        The fast path's collocation steps a period [-] (0 on the CVODE path)
         """
     @property
     def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         One period's sample times [s]
+        """
+class ContinuationPoint:
+    """
+    The periodic motion at one point of a branch.
+    """
+    @property
+    def alpha0(self) -> float:
+        """
+        alpha(0) on the motion [rad]
+        """
+    @property
+    def alpha_rate0(self) -> float:
+        """
+        alpha'(0) [rad/s]
+        """
+    @property
+    def floquet(self) -> FloquetResult:
+        """
+        FloquetResult about the motion
+        """
+    @property
+    def max_abs_alpha(self) -> float:
+        """
+        max |alpha| over one period [rad]
+        """
+    @property
+    def parameter(self) -> float:
+        """
+        the parameter's value [its unit]
+        """
+class Bifurcation:
+    """
+    A multiplier through +1 or -1 on a branch of periodic motions.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def after(self) -> int:
+        """
+        between points after and after + 1 (an index [-])
+        """
+    @property
+    def alpha0(self) -> float:
+        """
+        alpha(0) there [rad]
+        """
+    @property
+    def kind(self) -> str:
+        """
+        'fold' (+1, the branch turns back), 'branch_point' (+1, it goes on) or 'period_doubling' (-1)
+        """
+    @property
+    def parameter(self) -> float:
+        """
+        where [the parameter's unit]
+        """
+class Continuation:
+    """
+    A branch of periodic motions (docs/model.md).
+    """
+    @property
+    def bifurcations(self) -> list[Bifurcation]:
+        """
+        Bifurcation list where a multiplier crosses +-1
+        """
+    @property
+    def parameter(self) -> str:
+        """
+        the registry parameter continued in
+        """
+    @property
+    def points(self) -> list[ContinuationPoint]:
+        """
+        ContinuationPoint list in the order continuation met them
+        """
+    @property
+    def reached_stop(self) -> bool:
+        """
+        Whether the branch reached the stop value
+        """
+    @property
+    def stopped(self) -> str:
+        """
+        why the branch ended
         """
 def chart_bytes(cells: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
@@ -2289,6 +2373,10 @@ def config_profile(config: Config) -> DensityProfile:
 def config_vehicle(config: Config) -> aero.GeometryVehicle:
     """
     The vehicle file aero.vehicle names, parsed.
+    """
+def continue_periodic_motion(spec: ModelSpec, parameter: str, start: typing.SupportsFloat | typing.SupportsIndex, stop: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, *, step: typing.SupportsFloat | typing.SupportsIndex = 0.02, min_step: typing.SupportsFloat | typing.SupportsIndex = 1e-05, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.1, max_points: typing.SupportsInt | typing.SupportsIndex = 400, max_amplitude: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, fast_options: FastOptions = ...) -> Continuation:
+    """
+    Pseudo-arclength continuation of the forced periodic motion in a registry parameter that does not change the orbit, from start to stop (its unit), with folds, branch points and period doublings located; steps in scaled units (alpha [rad], alpha' T / (2 pi) [rad], parameter / |stop - start|), max_amplitude [rad] ends the branch.
     """
 def default_config_toml() -> str:
     """
