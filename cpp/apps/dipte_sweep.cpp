@@ -1,6 +1,6 @@
 // dipte_sweep: a DiPTE stability chart from a TOML configuration, without Python.
-// Exit codes: 0 done, 1 error, 2 usage, 130 interrupted (SIGINT), 143 terminated (SIGTERM);
-// on a signal nothing is written.
+// Exit codes: 0 done, 1 error, 2 usage (also two outputs naming one file), 130 interrupted
+// (SIGINT), 143 terminated (SIGTERM); on a signal nothing is written.
 #include <unistd.h>
 
 #include <algorithm>
@@ -61,7 +61,7 @@ std::string help_footer() {
 void require_writable(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw dipte::InputError("output '" + dipte::printable(path) + "' is a directory");
+  dipte::check_output_path(path);  // a directory, a device, a FIFO or a socket is refused
   const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
   if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK | X_OK) != 0) {
     throw dipte::InputError("cannot write output '" + dipte::printable(path) + "': folder '" +
@@ -74,6 +74,9 @@ void require_writable(const std::string& path) {
 int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);  // before any work: a signal during set-up counts too
   std::signal(SIGTERM, on_signal);
+  // Past a file-size limit (ulimit -f) a write then fails with EFBIG, reported naming the file
+  // with the temporary file removed, instead of the signal ending the process and leaving it.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"dipte_sweep: a DiPTE stability chart from a TOML configuration, without Python.", "dipte_sweep"};
   app.set_version_flag("--version", std::string("dipte_sweep ") + DIPTE_VERSION);
   app.footer(help_footer());
@@ -136,9 +139,12 @@ int main(int argc, char** argv) {
     for (const auto& o : overrides) dipte::apply_override(config, o);
     if (!csv_values.empty()) config.csv = csv_values.back();  // paths as given, not TOML
     if (!npz_values.empty()) config.npz = npz_values.back();
-    if (!config.csv.empty() && !config.npz.empty() &&
-        std::filesystem::weakly_canonical(config.csv) == std::filesystem::weakly_canonical(config.npz)) {
-      throw dipte::InputError("the CSV and the .npz output are the same file '" + dipte::printable(config.csv) + "'");
+    if (!config.csv.empty() && !config.npz.empty() && dipte::same_file(config.csv, config.npz)) {
+      // A usage error (exit 2), before any computation: one output would replace the other.
+      std::fprintf(stderr, "dipte_sweep: error: %s '%s' and %s '%s' are the same file: name two different paths\n",
+                   csv_values.empty() ? "output.csv" : "--csv", dipte::printable(config.csv).c_str(),
+                   npz_values.empty() ? "output.npz" : "--npz", dipte::printable(config.npz).c_str());
+      return 2;
     }
     if (print_config) {
       std::cout << dipte::to_toml(config);

@@ -10,35 +10,92 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include "dipte/errors.hpp"
 
 namespace dipte {
 
+namespace {
+
+// What a non-regular file is, for the messages; nullptr for a regular file.
+const char* non_regular_kind(mode_t mode) {
+  if (S_ISREG(mode)) return nullptr;
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+std::string errno_text(int error) {
+  return std::string(std::strerror(error)) + (error == EFBIG ? " (past the file-size limit, ulimit -f?)" : "");
+}
+
+}  // namespace
+
+void check_output_path(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return;  // no file (or a dangling link): it is created
+  if (const char* kind = non_regular_kind(st.st_mode)) {
+    throw InputError("output '" + printable(path) + "' is " + kind +
+                     ", not a regular file: dipte writes outputs only as regular files (it never replaces nor "
+                     "writes into a device, FIFO, socket or folder); name a file");
+  }
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ea, eb;
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ea), ea), cb = fs::weakly_canonical(fs::absolute(b, eb), eb);
+  if (!ea && !eb && ca == cb) return true;
+  struct stat sa {}, sb {};
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 void write_file_atomically(const std::string& path, const std::string& data) {
+  check_output_path(path);
   const auto slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
   std::string tmp = dir + "/." + name + ".XXXXXX";
+  const std::string target = "cannot write '" + printable(path) + "': ";
   const int fd = mkstemp(tmp.data());
-  if (fd < 0) throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+  if (fd < 0) {
+    throw InputError(target + "cannot create a temporary file in '" + printable(dir) + "': " + errno_text(errno));
+  }
+  auto fail = [&](const std::string& what, int error) {
+    ::close(fd);
+    std::remove(tmp.c_str());
+    throw InputError(target + what + errno_text(error));
+  };
   ::fchmod(fd, 0644);  // mkstemp makes 0600; chart files are ordinary user files
   std::size_t written = 0;
   while (written < data.size()) {
     const ssize_t n = ::write(fd, data.data() + written, data.size() - written);
-    if (n <= 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      std::remove(tmp.c_str());
-      throw InputError("cannot write '" + path + "': " + why);
-    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("writing " + std::to_string(data.size()) + " bytes failed after " + std::to_string(written) + ": ",
+                     n < 0 ? errno : ENOSPC);
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
+  if (::fsync(fd) != 0) fail("flushing it to disk failed: ", errno);
+  if (::close(fd) != 0) {
+    const int error = errno;
     std::remove(tmp.c_str());
-    throw InputError("cannot write '" + path + "': " + why);
+    throw InputError(target + "closing it failed: " + errno_text(error));
+  }
+  try {
+    check_output_path(path);  // it may have appeared meanwhile: still never replace a device
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    std::remove(tmp.c_str());
+    throw InputError(target + "renaming its temporary file into place failed: " + errno_text(error));
   }
 }
 

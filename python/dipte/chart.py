@@ -144,8 +144,10 @@ class Chart:
         """A Chart read back from a .npz that save_npz or dipte_sweep wrote (a path or a binary
         file object); InputError for anything else, naming the file and the array."""
         with NpzReader(path, "chart") as z:
-            names = [str(n) for n in z.array("axis_names", "U", ndim=1)]
-            axes = {n: z.array(f"axis_{n}", "f", ndim=1) for n in names}
+            names = known_names(z, "axis_names", z.array("axis_names", "U", ndim=1))
+            axes = {n: z.array(f"axis_{n}", "f", ndim=1, itemsize=8) for n in names}
+            for n, a in axes.items():
+                z.finite(f"axis_{n}", a)
             shape = tuple(len(a) for a in axes.values())
             fields = read_fields(z, shape)
             inputs = z.json("inputs_json")
@@ -430,11 +432,41 @@ def _number_or_text(text: str):
         return text
 
 
+#: The values a chart's integer fields may hold (docs/charts.md): the Hill class codes, and
+#: Lyapunov's criterion as 0 or 1.
+FIELD_VALUES = {"hill_class": tuple(range(len(CLASS_NAMES))), "lyapunov": (0, 1)}
+
+
 def read_fields(z, shape) -> dict:
-    """Every field of FIELDS from an NpzReader `z`, each of `shape` and its kind; a file
-    without rotation_number (an older dipte's) is refused with OLD_FILE_HINT."""
-    return {k: z.array(k, FIELD_KINDS[k], shape=shape, missing=OLD_FILE_HINT if k == "rotation_number" else None)
-            for k in FIELDS}
+    """Every field of FIELDS from an NpzReader `z`, each of `shape`: the float fields
+    float64 (a narrower float would have lost digits), the integer ones of an integer kind
+    holding only FIELD_VALUES (then as FIELD_DTYPES); a file without rotation_number (an
+    older dipte's) is refused with OLD_FILE_HINT."""
+    fields = {}
+    for k in FIELDS:
+        floating = FIELD_DTYPES[k] == "f8"
+        a = z.array(k, FIELD_KINDS[k], shape=shape, missing=OLD_FILE_HINT if k == "rotation_number" else None,
+                    itemsize=8 if floating else None)
+        if not floating:
+            z.values(k, a, FIELD_VALUES[k])
+            a = a.astype(FIELD_DTYPES[k])
+        fields[k] = a
+    return fields
+
+
+def known_names(z, key: str, names) -> list:
+    """The parameter names of array `key` of an NpzReader `z` (a chart's axes, a probability
+    run's inputs), each a name the engine knows and none twice; InputError naming the first
+    that is not, with the nearest known one."""
+    known = set(_core.uncertain_parameter_names("dipte")) | set(_core.uncertain_parameter_names("mathieu"))
+    names = [str(n) for n in names]
+    for n in names:
+        if n not in known:
+            hint = f"; did you mean '{_core.nearest_name(n, sorted(known))}'?"
+            raise z.error(f"has array '{key}' naming '{n}', which is no parameter{hint}")
+        if names.count(n) > 1:
+            raise z.error(f"has array '{key}' naming '{n}' twice")
+    return names
 
 
 def _grid_axes(error, names, columns) -> dict:

@@ -175,6 +175,8 @@ def _cmd_orbit(args: argparse.Namespace) -> int:
 
 def _cmd_fit(args: argparse.Namespace) -> int:
     config = config_from_args(args)
+    if args.plot:
+        _check_writable(args.plot, "--plot")
     orbit, profile = _orbit_and_profile(config)
     bars: dict[str, _Progress] = {}
 
@@ -264,16 +266,18 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     config = config_from_args(args)
     # The command line's paths, else the configuration's [output] (as dipte_sweep).
     csv_path, npz_path = args.csv or config.csv, args.npz or config.npz
-    if csv_path and npz_path and os.path.realpath(csv_path) == os.path.realpath(npz_path):
-        raise _core.InputError(f"the CSV and the .npz output are the same file '{csv_path}'")
+    _distinct_outputs([("--csv" if args.csv else "output.csv", csv_path),
+                       ("--npz" if args.npz else "output.npz", npz_path), ("--plot", args.plot), ("--zarr", args.zarr)])
     spec = _core.chart_spec(config)
     if args.plot:
         if len(spec.axes) != 2:
             raise _core.InputError(f"--plot draws a 2-D chart; this one has {len(spec.axes)} axes")
         if os.path.splitext(args.plot)[1].lower() not in (".png", ".pdf", ".svg", ".jpg", ".jpeg"):
             raise _core.InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
-    for path in filter(None, (csv_path, npz_path, args.plot)):
-        _check_writable(path)
+    for option, path in (("--csv" if args.csv else "output.csv", csv_path),
+                         ("--npz" if args.npz else "output.npz", npz_path), ("--plot", args.plot)):
+        if path:
+            _check_writable(path, option)
     from . import distributed
     with distributed.connect(args.scheduler) as client:
         if client is None and args.zarr is None and args.chunk is None:
@@ -310,17 +314,25 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+#: The figures of `dipte uq --plot-dir`.
+UQ_PLOTS = ("uq_convergence.png", "uq_inputs.png")
+
+
 def _cmd_uq(args: argparse.Namespace) -> int:
     from . import _core
     from .uq import format_summary, from_config
     config = config_from_args(args)
     npz_path, summary_path = args.npz or config.uq_npz, args.summary or config.uq_summary
-    if npz_path and summary_path and os.path.realpath(npz_path) == os.path.realpath(summary_path):
-        raise _core.InputError(f"the .npz and the summary JSON are the same file '{npz_path}'")
-    for path in filter(None, (npz_path, summary_path)):
-        _check_writable(path)
+    _distinct_outputs([("--npz" if args.npz else "uq.npz", npz_path),
+                       ("--summary" if args.summary else "uq.summary", summary_path),
+                       ("--plot-dir", args.plot_dir, UQ_PLOTS), ("--zarr", args.zarr)])
+    for option, path in (("--npz" if args.npz else "uq.npz", npz_path),
+                         ("--summary" if args.summary else "uq.summary", summary_path)):
+        if path:
+            _check_writable(path, option)
     if args.plot_dir:
-        _check_writable(os.path.join(args.plot_dir, "uq_convergence.png"))
+        for name in UQ_PLOTS:
+            _check_writable(os.path.join(args.plot_dir, name), "--plot-dir")
     from . import distributed
     stats = distributed.RunStats()
     with distributed.connect(args.scheduler) as client:
@@ -330,7 +342,7 @@ def _cmd_uq(args: argparse.Namespace) -> int:
     result.save(npz=npz_path or None, json_path=summary_path or None)
     if args.plot_dir:
         from .plots import plot_uq_convergence, plot_uq_inputs
-        for plot, name in ((plot_uq_convergence, "uq_convergence.png"), (plot_uq_inputs, "uq_inputs.png")):
+        for plot, name in zip((plot_uq_convergence, plot_uq_inputs), UQ_PLOTS):
             path = os.path.join(args.plot_dir, name)
             plot(result, path)
             note(args, f"wrote {path}")
@@ -362,8 +374,12 @@ def _cmd_aero(args: argparse.Namespace) -> int:
             vehicle.reference_length = args.reference_length_m
     else:
         raise Error(f"vehicle '{vehicle_path}': expected a vehicle file (.toml) or a mesh (.obj, .stl)")
-    for path in filter(None, (args.npz, args.csv, args.plot, args.plot_pressure)):
-        _check_writable(path)
+    _distinct_outputs([("--npz", args.npz), ("--csv", args.csv), ("--plot", args.plot),
+                       ("--plot-pressure", args.plot_pressure)])
+    for option, path in (("--npz", args.npz), ("--csv", args.csv), ("--plot", args.plot),
+                         ("--plot-pressure", args.plot_pressure)):
+        if path:
+            _check_writable(path, option)
     # A step divides 360 when 360 / step is a whole number up to rounding (0.1 is not exact
     # in binary: 360 % 0.1 is 0.0999...).
     steps = round(360 / args.alpha_step_deg) if args.alpha_step_deg > 0 else 0
@@ -410,18 +426,60 @@ def _cmd_aero(args: argparse.Namespace) -> int:
     return 0
 
 
-def _check_writable(path: str) -> None:
-    """Fails before any computation if `path` cannot be written (a folder, say)."""
+def _check_writable(path: str, option: str | None = None) -> None:
+    """Fails before any computation if `path` cannot be written: a folder, a device, a FIFO
+    (check_output), or no writable folder to hold it. Creates nothing: the folders of an
+    output are made when it is written, so a run that fails or is interrupted leaves none."""
     import tempfile
-    if os.path.isdir(path):
-        raise OSError(f"cannot write '{path}': it is a directory")
+    from ._files import check_output, os_reason
+    check_output(path, option)
     folder = os.path.dirname(os.path.abspath(path))
+    existing = folder
+    while not os.path.lexists(existing):
+        existing = os.path.dirname(existing)
+    what = f"{option} '{path}'" if option else f"'{path}'"
+    if not os.path.isdir(existing):
+        kind = "a symbolic link to a missing target" if os.path.islink(existing) else "not a folder"
+        raise OSError(f"cannot write {what}: '{existing}' is {kind}")
     try:
-        os.makedirs(folder, exist_ok=True)
-        with tempfile.NamedTemporaryFile(dir=folder):
-            pass
+        if existing == folder:
+            with tempfile.NamedTemporaryFile(dir=folder):
+                pass
+        elif not os.access(existing, os.W_OK | os.X_OK):
+            raise PermissionError(13, "Permission denied")
     except OSError as exc:
-        raise OSError(f"cannot write '{path}': {exc.strerror or exc}") from None
+        raise OSError(f"cannot write {what}: folder '{existing}': {os_reason(exc)}") from None
+
+
+class UsageError(Exception):
+    """A usage error found after parsing (two options naming one file): exit 2."""
+
+
+def _distinct_outputs(outputs) -> None:
+    """UsageError naming both options when two outputs of one command are the same file, by
+    resolved path (symbolic links, '.', '..', relative or absolute) and, for files that
+    exist, by device and inode (hard links). outputs: (option, path or None) pairs; a
+    folder option lists its files as (option, folder, names)."""
+    entries = []
+    for item in outputs:
+        option, path = item[0], item[1]
+        if not path:
+            continue
+        entries.append((option, str(path)))
+        for name in (item[2] if len(item) > 2 else ()):
+            entries.append((f"{option} ({name})", os.path.join(str(path), name)))
+
+    def same(a: str, b: str) -> bool:
+        if os.path.realpath(a) == os.path.realpath(b):
+            return True
+        try:
+            return os.path.samefile(a, b)
+        except OSError:
+            return False
+    for i, (option_a, a) in enumerate(entries):
+        for option_b, b in entries[i + 1:]:
+            if option_a.split(" (")[0] != option_b.split(" (")[0] and same(a, b):
+                raise UsageError(f"{option_a} '{a}' and {option_b} '{b}' are the same file: name two different paths")
 
 
 def _cmd_config(args: argparse.Namespace) -> int:
@@ -492,6 +550,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     from . import _core
     from .pitch import run_pitch
     config = config_from_args(args)
+    if args.plot_dir:
+        for name in ("pitch_history.png", "phase_plane.png") + (("nonlinear_pitch.png",) if args.nonlinear else ()):
+            _check_writable(os.path.join(args.plot_dir, name), "--plot-dir")
     spec = _core.model_from_config(config)
     options = _core.integrator_options(config)
     if args.max_steps is not None:
@@ -748,8 +809,16 @@ def main(argv: list[str] | None = None) -> int:
     # Signal handlers can only be set from the main thread (main() may run elsewhere, e.g. in tests).
     main_thread = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if main_thread else None
+    if main_thread and hasattr(signal, "SIGXFSZ"):
+        # Past a file-size limit (ulimit -f) a write fails with EFBIG, reported naming the file,
+        # instead of the signal ending the process with its temporary file left behind (Python
+        # ignores SIGXFSZ from its start; said here for an embedding that does not).
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
     try:
         return args.func(args)
+    except UsageError as exc:
+        print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
+        return 2
     except Error as exc:
         print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
         return 1

@@ -226,44 +226,187 @@ def _task_threads(client, config_threads: int) -> int:
 
 # --- Zarr stores ------------------------------------------------------------------------------
 
+#: The per-chunk checksum array of a store: the CRC-32 of a chunk's decoded values, every
+#: array of the chunk in CHECKSUM_FIELDS order, each as its store dtype in C order; -1 (the
+#: fill value) where none was written. A chunk whose file is missing reads as the fill value
+#: and one whose bytes were altered decodes to other values (or fails to decode): either way
+#: the checksum differs, and the chunk is recomputed on resume and refused on load.
+CHECKSUM = "chunk_crc32"
+
+
+def _crc32(blocks: dict, names, dtypes: dict) -> int:
+    import zlib
+    crc = 0
+    for name in names:
+        crc = zlib.crc32(np.ascontiguousarray(blocks[name], dtype=dtypes[name]).data.cast("B"), crc)
+    return crc
+
+
+def _store_error(path, text: str):
+    return _core.InputError(f"Zarr store '{path}' {text}")
+
+
+def _open_group(path, mode: str):
+    """The store's group with its attributes read; an unreadable or damaged zarr.json (bad
+    JSON, a wrong field) is an InputError naming the store, never zarr's traceback."""
+    zarr = _require("zarr")
+    try:
+        group = zarr.open_group(str(path), mode=mode)
+        attrs = dict(group.attrs.asdict())
+    except Exception as exc:  # zarr raises JSON, key, value and type errors of its own for a damaged file
+        raise _store_error(path, f"has metadata that cannot be read ({type(exc).__name__}: {exc}); "
+                                 "remove the store and run again") from None
+    return group, attrs
+
+
+def _open_arrays(group, path, names, then: str = "") -> dict:
+    """name -> zarr array for `names`; InputError naming the store and the array when one is
+    missing (then: what to do, for _check_fields) or its metadata cannot be read."""
+    _check_fields(group, path, [n for n in names if n != CHECKSUM], then)
+    arrays = {}
+    for name in names:
+        try:
+            arrays[name] = group[name]
+        except KeyError:
+            raise _store_error(path, f"has no array '{name}' (written by a dipte without chunk checksums? "
+                                     "remove it and run again)") from None
+        except Exception as exc:
+            raise _store_error(path, f"has array '{name}' whose metadata cannot be read "
+                                     f"({type(exc).__name__}: {exc}); remove the store and run again") from None
+    return arrays
+
+
+def _array_slices(index: tuple, array) -> tuple:
+    """The slices of chunk `index` (an index over the store's chunk grid) in `array`, whose
+    further dimensions (a point list's values) are whole."""
+    full = tuple(index) + (0,) * (array.ndim - len(index))
+    return chunk_slices(full, array.shape, array.chunks)
+
+
+def _verified_chunk(arrays: dict, names, index: tuple, expected: int):
+    """(blocks of chunk `index`, None) when they match checksum `expected`, else (None, why)."""
+    blocks = {}
+    for name in names:
+        try:
+            blocks[name] = arrays[name][_array_slices(index, arrays[name])]
+        except Exception as exc:  # a damaged chunk file: a decompression or decoding error
+            return None, f"array '{name}' cannot be decoded ({type(exc).__name__}: {exc})"
+    if expected < 0:
+        return None, "no checksum is recorded for it"
+    if _crc32(blocks, names, {n: arrays[n].dtype for n in names}) != expected:
+        return None, "its values do not match its checksum (a chunk file missing or altered)"
+    return blocks, None
+
+
+def _read_checksums(arrays: dict, path) -> np.ndarray:
+    try:
+        return np.asarray(arrays[CHECKSUM][...], dtype=np.int64)
+    except Exception as exc:
+        raise _store_error(path, f"has a checksum array that cannot be read ({type(exc).__name__}: {exc}); "
+                                 "remove the store and run again") from None
+
+
 class ChunkStore:
     """A Zarr group of result arrays written chunk by chunk. chunk_done (one uint8 per chunk,
-    its own Zarr array) is set only after every array of the chunk is written (Zarr writes each
-    chunk file whole), so a chunk is either recorded complete or rewritten on resume. The
-    attribute dipte_job identifies the run: a store of another run is refused, not mixed."""
+    its own Zarr array) is set only after every array of the chunk and its checksum
+    (CHECKSUM) are written, so a chunk is either recorded complete or rewritten on resume; a
+    chunk recorded complete whose values no longer match its checksum (a file lost or
+    altered) is recomputed too (damaged lists them). The attribute dipte_job identifies the
+    run: a store of another run is refused, not mixed."""
 
     def __init__(self, path, job: dict, arrays: dict, grid: tuple):
         """arrays: name -> (shape, chunks, dtype, fill value)."""
         zarr = _require("zarr")
         self.path, self.grid = Path(path), tuple(grid)
         self.written = []  # chunk indices written by this process, in order (tests count them)
+        self.damaged = []  # (chunk index, why) of chunks recorded complete that failed their checksum
+        self.fields = [n for n in arrays if not n.startswith("axis_")]  # the arrays written chunk by chunk
         if (self.path / "zarr.json").exists():
-            self.group = zarr.open_group(str(self.path), mode="r+")
-            if self.group.attrs.get("dipte_job") != job:
+            self.group, attrs = _open_group(self.path, "r+")
+            if attrs.get("dipte_job") != job:
                 raise _core.InputError(f"Zarr store '{path}' holds another run (its configuration, axes or chunks "
                                        "differ): remove it or choose another path")
-            _check_fields(self.group, path, list(arrays), "remove it or choose another path")
+            self.arrays = _open_arrays(self.group, path, [*arrays, "chunk_done", CHECKSUM],
+                                       "remove it or choose another path")
         else:
-            if self.path.exists() and any(self.path.iterdir()):
-                raise _core.InputError(f"Zarr store '{path}': the folder exists and is no Zarr store; "
+            if self.path.exists() and (not self.path.is_dir() or any(self.path.iterdir())):
+                raise _core.InputError(f"Zarr store '{path}': the path exists and is no Zarr store; "
                                        "remove it or choose another path")
             self.group = zarr.open_group(str(self.path), mode="w")
             for name, (shape, chunks, dtype, fill) in arrays.items():
                 self.group.create_array(name, shape=shape, chunks=chunks, dtype=dtype, fill_value=fill)
-            self.group.create_array("chunk_done", shape=self.grid, chunks=(1,) * len(self.grid), dtype="u1",
-                                    fill_value=0)
-            self.group.attrs.update({"dipte_job": job, "complete": False})
-        self.done = self.group["chunk_done"][...].astype(bool)
+            for name, dtype, fill in (("chunk_done", "u1", 0), (CHECKSUM, "i8", -1)):
+                self.group.create_array(name, shape=self.grid, chunks=(1,) * len(self.grid), dtype=dtype,
+                                        fill_value=fill)
+            self.group.attrs.update({"dipte_job": job, "complete": False, "checksum_fields": self.fields})
+            self.arrays = {name: self.group[name] for name in [*arrays, "chunk_done", CHECKSUM]}
+        self.dtypes = {n: self.arrays[n].dtype for n in self.fields}
+        try:
+            self.done = np.asarray(self.arrays["chunk_done"][...]).astype(bool)
+        except Exception:  # a damaged chunk_done chunk: every chunk is checked below anyway
+            self.done = np.ones(self.grid, dtype=bool)
+        crc = _read_checksums(self.arrays, path)
+        for index in _indices(self.grid):
+            if self.done[index]:
+                _, why = _verified_chunk(self.arrays, self.fields, index, int(crc[index]))
+                if why is not None:
+                    self.done[index] = False
+                    self.damaged.append((index, why))
 
     def write(self, index: tuple, slices: tuple, blocks: dict) -> None:
         for name, block in blocks.items():
-            self.group[name][slices] = block
-        self.group["chunk_done"][index] = 1
+            self.arrays[name][slices] = block
+        self.arrays[CHECKSUM][index] = _crc32(blocks, self.fields, self.dtypes)
+        self.arrays["chunk_done"][index] = 1
         self.done[index] = True
         self.written.append(index)
 
     def finish(self, attrs: dict) -> None:
         self.group.attrs.update({**attrs, "complete": True})
+
+
+def _read_verified(path, group, attrs, picks, required) -> dict:
+    """The CHECKSUM_FIELDS of a complete store at the indices `picks` (one index array per
+    chunk-grid axis), read chunk by chunk, each chunk checked against its checksum first;
+    InputError naming the chunk, the array and why for a damaged one."""
+    import itertools
+    try:
+        names = [str(n) for n in attrs["checksum_fields"]]
+    except (KeyError, TypeError):
+        names = []
+    if not set(required) <= set(names):
+        raise _store_error(path, "records no chunk checksums of its arrays (written by an older dipte, or its "
+                                 "zarr.json was altered): compute it again")
+    arrays = _open_arrays(group, path, [*names, CHECKSUM])
+    crc = _read_checksums(arrays, path)
+    chunks = [arrays[names[0]].chunks[k] for k in range(crc.ndim)]
+    out = {n: np.empty(tuple(len(p) for p in picks) + arrays[n].shape[crc.ndim:], dtype=arrays[n].dtype)
+           for n in names}
+    touched = [np.unique(p // c) for p, c in zip(picks, chunks)]
+    for index in itertools.product(*(map(int, t) for t in touched)):
+        blocks, why = _verified_chunk(arrays, names, index, int(crc[index]))
+        if why is not None:
+            raise _store_error(path, f"is damaged: chunk {index}: {why}; nothing read (run the same command "
+                                     "again to recompute the chunk)")
+        where = [p // c == i for p, c, i in zip(picks, chunks, index)]
+        into = np.ix_(*[np.flatnonzero(w) for w in where])
+        local = np.ix_(*[p[w] - i * c for p, w, i, c in zip(picks, where, index, chunks)])
+        for n in names:
+            out[n][into] = blocks[n][local]
+    return out
+
+
+def _stored_summary(store) -> dict:
+    """The run summary a complete store recorded (a resumed run with nothing left to compute
+    reports it); InputError naming the store when an attribute is missing or malformed."""
+    attrs = store.group.attrs
+    try:
+        return {"steps_per_period": int(attrs["steps_per_period"]),
+                "error_estimate_trusted": bool(attrs["error_estimate_trusted"]), "inputs": dict(attrs["inputs"]),
+                "threads": int(attrs["threads"])}
+    except (KeyError, TypeError, ValueError) as exc:
+        raise _store_error(store.path, f"has attributes that are missing or malformed ({type(exc).__name__}: "
+                                       f"{exc}); remove the store and run again") from None
 
 
 @contextlib.contextmanager
@@ -282,7 +425,12 @@ def _kept_on_interrupt(store, quiet: bool):
 def _check_fields(group, path, names, then: str = "") -> None:
     """InputError when the store lacks an array of `names` (one an older dipte did not write:
     rotation_number), naming the store and the arrays."""
-    missing = [k for k in names if k not in group]
+    def absent(name) -> bool:
+        try:
+            return name not in group
+        except Exception:  # its metadata is damaged: present, and opening it says what is wrong
+            return False
+    missing = [k for k in names if absent(k)]
     if missing:
         hint = OLD_FILE_HINT if "rotation_number" in missing else "not a store dipte wrote?"
         raise _core.InputError(f"Zarr store '{path}' has no array {', '.join(repr(k) for k in missing)} "
@@ -303,6 +451,7 @@ class RunStats:
     chunks: int = 0
     computed: list = field(default_factory=list)
     resumed: int = 0
+    damaged: list = field(default_factory=list)  # (chunk index, why): recorded complete, failed its checksum
 
 
 @dataclass
@@ -376,6 +525,7 @@ def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, q
     # 2. The chunks not yet stored, each with the whole run's bounds of its groups.
     todo = [i for i in indices if store is None or not store.done[i]]
     stats.resumed = len(indices) - len(todo)
+    stats.damaged = list(store.damaged) if store is not None else []
     result = {"steps_per_period": 0, "error_estimate_trusted": True, "inputs": None, "threads": 0}
     full = None if store is not None else {k: np.empty(shape, dtype=DTYPES[k]) for k in FIELDS}
 
@@ -401,8 +551,7 @@ def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, q
         _run(client, chart_task, jobs, stored, label, quiet, sizes)
     seconds = time.perf_counter() - start
     if result["inputs"] is None:  # every chunk was already stored: the summary is the store's
-        result.update({k: store.group.attrs[k] for k in ("steps_per_period", "error_estimate_trusted", "inputs",
-                                                         "threads")})
+        result.update(_stored_summary(store))
     total_threads = sum(client.nthreads().values()) if client is not None else result["threads"]
     summary = {"steps_per_period": result["steps_per_period"],
                "error_estimate_trusted": bool(result["error_estimate_trusted"]), "inputs": result["inputs"],
@@ -434,32 +583,56 @@ def load_zarr(path, block=None) -> Chart:
     """A complete chart store (chart(..., zarr=path)) as a Chart in memory. block: one slice or
     array of indices per axis, to read only that part of the chart (its axes restricted to
     it; the chunks it touches are read, nothing else), e.g. (slice(0, 100), [0, 5, 9]) for a
-    store larger than memory. Zarr itself reads the store as it is:
-    zarr.open_group(path)["phi"], ... and the axes as axis_<name>."""
-    zarr = _require("zarr")
-    if not (Path(path) / "zarr.json").exists():
-        raise _core.InputError(f"'{path}' is no Zarr store (no zarr.json)")
-    group = zarr.open_group(str(path), mode="r")
-    attrs = group.attrs
-    if attrs.get("dipte_job", {}).get("kind") != "chart":
-        raise _core.InputError(f"Zarr store '{path}' holds no dipte chart")
+    store larger than memory. Every chunk read is checked against its checksum: a missing or
+    altered chunk file is an InputError naming the chunk, never the fill value. Zarr itself
+    reads the store as it is: zarr.open_group(path)["phi"], ... and the axes as axis_<name>."""
+    group, attrs, job = _open_store(path, "chart", "chart")
     if not attrs.get("complete"):
-        missing = int((group["chunk_done"][...] == 0).sum())
+        try:
+            missing = int((np.asarray(group["chunk_done"][...]) == 0).sum())
+        except Exception:
+            missing = "some"
         raise _core.InputError(f"Zarr store '{path}' is incomplete: {missing} chunks not written; "
                                "run the same command again to resume it")
-    names = list(attrs["axis_names"])
-    _check_fields(group, path, list(FIELDS))
-    axes = {n: group[f"axis_{n}"][...] for n in names}
-    if block is None:
-        fields = {k: group[k][...] for k in FIELDS}
-    else:
-        picks = _block_indices(path, block, axes)
+    try:
+        names = [str(n) for n in attrs["axis_names"]]
+        recorded = {str(n): np.asarray(v, dtype=float) for n, v in job["axes"].items()}
+        summary = dict(inputs=dict(attrs["inputs"]), seconds=float(attrs["seconds"]),
+                       steps_per_period=int(attrs["steps_per_period"]), threads=int(attrs["threads"]),
+                       error_estimate_trusted=bool(attrs["error_estimate_trusted"]))
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise _store_error(path, f"has attributes that are missing or malformed ({type(exc).__name__}: {exc}); "
+                                 "compute it again") from None
+    axes = {}
+    for n in names:
+        values = _open_arrays(group, path, [f"axis_{n}"])[f"axis_{n}"]
+        try:
+            axes[n] = np.asarray(values[...], dtype=float)
+        except Exception as exc:
+            raise _store_error(path, f"has axis array 'axis_{n}' that cannot be read ({type(exc).__name__}: "
+                                     f"{exc})") from None
+        if n not in recorded or not np.array_equal(axes[n], recorded[n]):
+            raise _store_error(path, f"has axis array 'axis_{n}' that differs from the axis its run recorded "
+                                     "(altered?): compute it again")
+    picks = [np.arange(len(v)) for v in axes.values()] if block is None else _block_indices(path, block, axes)
+    if block is not None:
         axes = {n: v[i] for (n, v), i in zip(axes.items(), picks)}
-        fields = {k: group[k].get_orthogonal_selection(tuple(picks)) for k in FIELDS}
-    return Chart(axes=axes, **fields,
-                 inputs=dict(attrs["inputs"]), seconds=float(attrs["seconds"]),
-                 steps_per_period=int(attrs["steps_per_period"]), threads=int(attrs["threads"]),
-                 error_estimate_trusted=bool(attrs["error_estimate_trusted"]))
+    _check_fields(group, path, list(FIELDS))
+    fields = _read_verified(path, group, attrs, picks, FIELDS)
+    return Chart(axes=axes, **{k: fields[k] for k in FIELDS}, **summary)
+
+
+def _open_store(path, kind: str, what: str) -> tuple:
+    """(group, attributes, dipte_job) of the store at `path` for reading, which must hold a
+    dipte run of `kind` ("chart", "points"); InputError naming the store otherwise."""
+    _require("zarr")
+    if not (Path(path) / "zarr.json").exists():
+        raise _core.InputError(f"'{path}' is no Zarr store (no zarr.json)")
+    group, attrs = _open_group(path, "r")
+    job = attrs.get("dipte_job")
+    if not isinstance(job, dict) or job.get("kind") != kind:
+        raise _core.InputError(f"Zarr store '{path}' holds no dipte {what}")
+    return group, attrs, job
 
 
 def _block_indices(path, block, axes: dict) -> list:
@@ -520,6 +693,7 @@ def points_engine(config, client=None, zarr=None, chunk: int | None = None, quie
         out = {k: np.empty(n, dtype=DTYPES[k]) for k in FIELDS}
         todo = [i for i in indices if store is None or not store.done[i]]
         stats.chunks, stats.resumed = len(indices), len(indices) - len(todo)
+        stats.damaged = list(store.damaged) if store is not None else []
         meta = {"inputs": {}, "steps_per_period": 0, "error_estimate_trusted": True, "threads": 0}
         if store is not None:
             for i in indices:
@@ -546,8 +720,7 @@ def points_engine(config, client=None, zarr=None, chunk: int | None = None, quie
         with _kept_on_interrupt(store, quiet):
             _run(client, points_task, jobs, stored, "dipte uq", quiet, {i: len(part[i]) for i in todo}, progress)
         if not meta["inputs"] and store is not None:
-            meta.update({k: store.group.attrs[k] for k in ("inputs", "steps_per_period", "error_estimate_trusted")
-                         if k in store.group.attrs})
+            meta.update({k: v for k, v in _stored_summary(store).items() if k != "threads"})
         if store is not None:
             store.finish({**meta, "names": list(names)})
         if client is not None:
@@ -564,22 +737,28 @@ def _digest(values: np.ndarray) -> str:
 
 
 def load_points_zarr(path) -> dict:
-    """A complete point store (points_engine(..., zarr=path)): names, values and the result arrays."""
-    zarr = _require("zarr")
-    group = zarr.open_group(str(path), mode="r")
-    if group.attrs.get("dipte_job", {}).get("kind") != "points":
-        raise _core.InputError(f"Zarr store '{path}' holds no dipte point list")
-    if not group.attrs.get("complete"):
+    """A complete point store (points_engine(..., zarr=path)): names, values and the result
+    arrays, every chunk checked against its checksum (as load_zarr)."""
+    group, attrs, job = _open_store(path, "points", "point list")
+    if not attrs.get("complete"):
         raise _core.InputError(f"Zarr store '{path}' is incomplete; run the same command again to resume it")
+    try:
+        names, inputs, points = list(map(str, attrs["names"])), dict(attrs["inputs"]), int(job["points"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise _store_error(path, f"has attributes that are missing or malformed ({type(exc).__name__}: {exc}); "
+                                 "compute it again") from None
     _check_fields(group, path, list(FIELDS))
-    return {"names": list(group.attrs["names"]), "values": group["values"][...],
-            **{k: group[k][...] for k in FIELDS}, "inputs": dict(group.attrs["inputs"])}
+    arrays = _read_verified(path, group, attrs, [np.arange(points)], [*FIELDS, "values"])
+    return {"names": names, "values": arrays["values"], **{k: arrays[k] for k in FIELDS}, "inputs": inputs}
 
 
 def describe(stats: RunStats) -> str:
     """One line on what a run in chunks did."""
     return (f"{len(stats.computed)} of {stats.chunks} chunks computed"
-            + (f", {stats.resumed} already in the store" if stats.resumed else ""))
+            + (f", {stats.resumed} already in the store" if stats.resumed else "")
+            + (f", {len(stats.damaged)} damaged in the store and recomputed (chunk "
+               + ", ".join(str(i) for i, _ in stats.damaged[:3]) + (", ..." if len(stats.damaged) > 3 else "")
+               + ")" if stats.damaged else ""))
 
 
 __all__ = ["CHUNK_CELLS", "ChunkStore", "RunStats", "ZarrChart", "active_client", "chart", "chunk_shape",

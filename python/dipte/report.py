@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from ._files import finite_or_none
+from ._files import finite_or_none, os_reason
 from .chart import run_sweep
 from .fit import PAPER_CHOICE, density_fit_table
 from .floquet import analyze_point, stability_margin, stable_bands
@@ -161,17 +161,23 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         except FileExistsError:
             pass
         lock = _lock_folder(outdir)
+        _remove_stale_partials(outdir)
         staging = Path(tempfile.mkdtemp(prefix=".dipte-partial-", dir=outdir))
     except OSError as exc:
         if created:
             shutil.rmtree(outdir, ignore_errors=True)
-        raise OSError(f"cannot write the report to '{outdir}': {exc.strerror or exc}") from None
+        raise OSError(f"cannot write the report to '{outdir}': {os_reason(exc)}") from None
     t_start = time.perf_counter()
     try:
-        report = render(compute(config, quick, quiet), staging, inputs_folder=outdir.resolve())
-        # Publish: every file moved into place by rename, the page last.
-        for f in sorted(staging.iterdir(), key=lambda p: p.name == "report.html"):
-            os.replace(f, outdir / f.name)
+        results = compute(config, quick, quiet)
+        try:
+            report = render(results, staging, inputs_folder=outdir.resolve())
+            # Publish: every file moved into place by rename, the page last.
+            for f in sorted(staging.iterdir(), key=lambda p: p.name == "report.html"):
+                os.replace(f, outdir / f.name)
+        except OSError as exc:  # no space, a read-only folder: the message names the folder and the file
+            where = f" (writing '{exc.filename}')" if exc.filename else ""
+            raise OSError(f"cannot write the report to '{outdir}': {os_reason(exc)}{where}") from None
         report.figures = {k: outdir / Path(v).name for k, v in report.figures.items()}
         report.outdir, report.html = outdir, outdir / "report.html"
         report.seconds = time.perf_counter() - t_start
@@ -187,6 +193,16 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
                 outdir.rmdir()  # only if empty: a published report stays
             except OSError:
                 pass
+
+
+def _remove_stale_partials(outdir: Path) -> None:
+    """Removes the staging folders (.dipte-partial-*) that a killed run (SIGKILL, a power cut)
+    left in OUTDIR. Safe under the lock: only a run holding it stages here, so these belong to
+    no live run. Only folders are removed, and a symbolic link is unlinked, never followed."""
+    for p in outdir.glob(".dipte-partial-*"):
+        if p.is_symlink() or not p.is_dir():
+            continue
+        shutil.rmtree(p, ignore_errors=True)
 
 
 def _lock_folder(outdir: Path):

@@ -28,7 +28,7 @@ import numpy as np
 
 from . import _core
 from ._files import NpzReader, atomic_write_bytes, finite_or_none
-from .chart import FIELDS, _Progress, evaluate_points, missing_fields, read_fields
+from .chart import FIELDS, _Progress, evaluate_points, known_names, missing_fields, read_fields
 
 #: What the probabilities are of, as stored in results and files.
 OUTCOMES = ("hill_stable", "asymptotically_stable")
@@ -313,13 +313,18 @@ class UqResult:
         """A UqResult read back from the .npz that save(npz=...) wrote (a path or a binary file
         object); InputError for anything else, naming the file and the array."""
         with NpzReader(path, "probability run") as z:
-            names = [str(n) for n in z.array("names", "U", ndim=1)]
-            values = z.array("values", "f", shape=(z.array("block", "iu", ndim=1).shape[0], len(names)))
+            names = known_names(z, "names", z.array("names", "U", ndim=1))
+            values = z.array("values", "f", shape=(z.array("block", "iu", ndim=1).shape[0], len(names)), itemsize=8)
             m = values.shape[0]
-            return cls(names=names, values=values, unit=z.array("unit", "f", shape=values.shape),
-                       block=z.array("block", "iu", shape=(m,)), replica=z.array("replica", "iu", shape=(m,)),
-                       results=read_fields(z, (m,)),
-                       summary=z.json("summary_json"))
+            unit = z.array("unit", "f", shape=values.shape, itemsize=8)
+            block, replica = z.array("block", "iu", shape=(m,)), z.array("replica", "iu", shape=(m,))
+            for key, a in (("values", values), ("unit", unit)):
+                z.finite(key, a)
+            for key, a in (("block", block), ("replica", replica)):
+                if a.size and a.min() < 0:
+                    raise z.error(f"has array '{key}' holding {a.min().item()}, expected integers >= 0")
+            return cls(names=names, values=values, unit=unit, block=block, replica=replica,
+                       results=read_fields(z, (m,)), summary=z.json("summary_json"))
 
 
 #: UqOptions fields, accepted as keywords by probability_of_stability.

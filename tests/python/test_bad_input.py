@@ -127,7 +127,7 @@ def test_dipte_sweep_command_honours_output_and_checks_plot(tmp_path):
     assert cli.main(["sweep", "--set", axes, "--set", f"output.csv={out}", "--quiet"]) == 0
     assert out.exists()
     same = tmp_path / "same"
-    assert cli.main(["sweep", "--set", axes, "--csv", str(same), "--npz", str(same), "--quiet"]) == 1
+    assert cli.main(["sweep", "--set", axes, "--csv", str(same), "--npz", str(same), "--quiet"]) == 2  # usage
     assert cli.main(["sweep", "--set", axes, "--plot", str(tmp_path / "chart"), "--quiet"]) == 1
     assert cli.main(["sweep", "--set", axes, "--csv", str(tmp_path), "--quiet"]) == 1
     assert not same.exists() and not (tmp_path / "chart").exists()

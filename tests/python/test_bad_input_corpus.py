@@ -52,7 +52,13 @@ def test_bad_input_is_refused_everywhere(tmp_path, capsys, name, entry, fragment
     assert (CORPUS / name).is_file(), name
     out = tmp_path / "out"
     out.mkdir()
-    if entry == "api":
+    if entry == "load":  # a file dipte reads back (.npz), through its loader
+        from dipte import uq
+        load = dipte.Chart.load_npz if name.startswith("chart_") else uq.UqResult.load_npz
+        with pytest.raises(dipte.InputError) as info:
+            load(str(CORPUS / name))
+        message = str(info.value)
+    elif entry == "api":
         with pytest.raises(dipte.InputError) as info:
             if name.startswith("profile_"):
                 dipte.DensityProfile.from_file(str(CORPUS / name))

@@ -336,7 +336,7 @@ def test_dipte_sweep_takes_output_paths_as_paths(tmp_path):
     assert odd.exists() and (odd.parent / (odd.name + ".probe")).read_text() == "the user's"
     same = subprocess.run([exe, "--quiet", "--csv", str(tmp_path / "keep.csv"), "--npz",
                            str(tmp_path / "." / "keep.csv")], capture_output=True, text=True)
-    assert same.returncode == 1 and "are the same file" in same.stderr
+    assert same.returncode == 2 and "are the same file" in same.stderr  # a usage error
     assert not (tmp_path / "keep.csv").exists()
 
 

@@ -373,7 +373,7 @@ def test_cli_runs_writes_and_reports_errors(tmp_path, capsys):
     assert "did you mean 'uniform'" in capsys.readouterr().err
     assert cli.main(["uq", "--quiet"]) == 1  # the defaults have no uncertain inputs
     assert "no uncertain inputs" in capsys.readouterr().err
-    assert cli.main(["uq", str(cfg), "--quiet", "--npz", str(tmp_path / "x"), "--summary", str(tmp_path / "x")]) == 1
+    assert cli.main(["uq", str(cfg), "--quiet", "--npz", str(tmp_path / "x"), "--summary", str(tmp_path / "x")]) == 2
     assert "same file" in capsys.readouterr().err
 
 

@@ -22,7 +22,19 @@ inline constexpr const char* kHillClassLegend = "hill_class: 0 stable, 1 unstabl
 /// digits (they read back exactly).
 void write_chart_csv(const ChartResult& chart, const std::string& path);
 
-/// Writes `data` to `path` atomically; throws InputError naming the path on failure.
+/// Writes `data` to `path` atomically; throws InputError naming the path and what failed
+/// (creating the temporary file, writing it: no space, past a file-size limit, renaming).
+/// Only a regular file is replaced: check_output_path first, and again before the rename.
 void write_file_atomically(const std::string& path, const std::string& data);
+
+/// Throws InputError naming `path` when it exists (symbolic links followed) and is not a
+/// regular file: a directory, a character or block device (/dev/null, /dev/stdout), a FIFO
+/// or a socket. Outputs are only ever regular files, never written into a device nor
+/// replacing one (docs/charts.md, "Output files").
+void check_output_path(const std::string& path);
+
+/// Whether `a` and `b` name one file: the same path once made absolute and resolved
+/// (symbolic links, '.', '..'), or, for files that exist, the same device and inode.
+bool same_file(const std::string& a, const std::string& b);
 
 }  // namespace dipte
