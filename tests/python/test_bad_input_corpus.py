@@ -1,7 +1,8 @@
 """The bad-input corpus (tests/bad_inputs/cases.txt) through every entry point that takes
 each input: the Python API (and the .npz loaders, entry "load"), the dipte commands and
-dipte_sweep. Each must fail with a dipte error whose message holds the expected fragment (file, line and value where there are
-ones), exit 1 from a command, print no traceback, and write nothing."""
+dipte_sweep. Each must fail with a dipte error whose message holds the expected fragment
+(file, line and value where there are ones), exit 1 from a command, print no traceback, and
+write nothing."""
 from __future__ import annotations
 
 import os
