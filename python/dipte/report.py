@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from . import _core
-from ._files import finite_or_none, os_reason
+from ._files import check_output, finite_or_none, os_reason
 from .chart import run_sweep
 from .fit import PAPER_CHOICE, density_fit_table
 from .floquet import analyze_point, stability_margin, stable_bands
@@ -172,8 +172,12 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         results = compute(config, quick, quiet)
         try:
             report = render(results, staging, inputs_folder=outdir.resolve())
-            # Publish: every file moved into place by rename, the page last.
-            for f in sorted(staging.iterdir(), key=lambda p: p.name == "report.html"):
+            # Publish: every file moved into place by rename, the page last; none if any
+            # target is a device, FIFO or folder (only regular files are replaced).
+            files = sorted(staging.iterdir(), key=lambda p: p.name == "report.html")
+            for f in files:
+                check_output(outdir / f.name)
+            for f in files:
                 os.replace(f, outdir / f.name)
         except OSError as exc:  # no space, a read-only folder: the message names the folder and the file
             where = f" (writing '{exc.filename}')" if exc.filename else ""

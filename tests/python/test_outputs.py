@@ -242,6 +242,33 @@ def test_a_killed_analyze_leaves_partials_the_next_run_removes(tmp_path, capsys,
     assert (elsewhere / "keep").read_text() == "k"
 
 
+class _Staged:
+    """What analyze reads of render's result before publishing."""
+
+    def __init__(self):
+        self.figures = {}
+
+
+def test_analyze_replaces_no_fifo_in_its_folder(tmp_path, capsys, monkeypatch):
+    """A report file name taken by a FIFO: nothing is published, the FIFO stays (render is
+    replaced by one that stages two files, as the real one does, to keep this fast)."""
+    import dipte.report
+    out = tmp_path / "report"
+    out.mkdir()
+    os.mkfifo(out / "results.json")
+
+    def staged(results, staging, inputs_folder=None):
+        for name in ("report.html", "results.json"):
+            (staging / name).write_text(name)
+        return _Staged()
+    monkeypatch.setattr(dipte.report, "compute", lambda *a, **k: {})
+    monkeypatch.setattr(dipte.report, "render", staged)
+    code, err = _run_cli(["analyze", "--quick", "--output", str(out), "--quiet"], tmp_path, capsys)
+    assert code == 1 and "results.json' is a FIFO (named pipe), not a regular file" in err, err
+    assert sorted(p.name for p in out.iterdir()) == ["results.json"]
+    assert stat.S_ISFIFO(os.stat(out / "results.json").st_mode)
+
+
 # ---- 5. npz readers ---------------------------------------------------------------------------------
 
 def _chart_arrays() -> dict:
