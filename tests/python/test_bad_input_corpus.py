@@ -1,7 +1,8 @@
 """The bad-input corpus (tests/bad_inputs/cases.txt) through every entry point that takes
-each input: the Python API, the dipte commands and dipte_sweep. Each must fail with a dipte
-error whose message holds the expected fragment (file, line and value where there are
-ones), exit 1 from a command, print no traceback, and write nothing."""
+each input: the Python API (and the .npz loaders, entry "load"), the dipte commands and
+dipte_sweep. Each must fail with a dipte error whose message holds the expected fragment
+(file, line and value where there are ones), exit 1 from a command, print no traceback, and
+write nothing."""
 from __future__ import annotations
 
 import os
@@ -52,7 +53,13 @@ def test_bad_input_is_refused_everywhere(tmp_path, capsys, name, entry, fragment
     assert (CORPUS / name).is_file(), name
     out = tmp_path / "out"
     out.mkdir()
-    if entry == "api":
+    if entry == "load":  # a file dipte reads back (.npz), through its loader
+        from dipte import uq
+        load = dipte.Chart.load_npz if name.startswith("chart_") else uq.UqResult.load_npz
+        with pytest.raises(dipte.InputError) as info:
+            load(str(CORPUS / name))
+        message = str(info.value)
+    elif entry == "api":
         with pytest.raises(dipte.InputError) as info:
             if name.startswith("profile_"):
                 dipte.DensityProfile.from_file(str(CORPUS / name))
