@@ -2,8 +2,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "dipte/nonlinear_pitch.hpp"
 #include "dipte/orbit.hpp"
@@ -15,6 +17,20 @@ namespace py = pybind11;
 using namespace py::literals;
 
 namespace dipte::bindings {
+namespace {
+
+std::string g4(double x) {  // 4 significant digits: a summary, not the data
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return std::string(text);
+}
+
+std::string five(const FiveNumberSummary& d, double scale) {
+  return g4(d.min * scale) + " / " + g4(d.lower_quartile * scale) + " / " + g4(d.median * scale) + " / " +
+         g4(d.upper_quartile * scale) + " / " + g4(d.max * scale);
+}
+
+}  // namespace
 
 void register_nonlinear(py::module_& m) {
   py::class_<MomentCurve>(m, "MomentCurve",
@@ -113,6 +129,176 @@ void register_nonlinear(py::module_& m) {
         "The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on "
         "(alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion."
         "residual), and the Floquet result about it; without a curve C_m = C_ma alpha.");
+  py::class_<NonlinearLyapunov>(m, "NonlinearLyapunov",
+                                "The finite-time Lyapunov exponent of a nonlinear run (docs/model.md, "
+                                "\"Chaotic motion\").")
+      .def_readonly("exponent_per_orbit", &NonlinearLyapunov::exponent_per_orbit, "FTLE lambda [1/orbit]")
+      .def_readonly("exponent_per_second", &NonlinearLyapunov::exponent_per_second, "FTLE lambda / T [1/s]")
+      .def_readonly("orbits", &NonlinearLyapunov::orbits, "run length [orbits]")
+      .def_readonly("period", &NonlinearLyapunov::period, "orbital period T [s]")
+      .def_readonly("end_orbits", &NonlinearLyapunov::end_orbits, "each orbit's end t_j / T [orbits]")
+      .def_readonly("log_growth", &NonlinearLyapunov::log_growth,
+                    "ln(|delta(t_j)| / |delta(0)|) of the tangent at those times [-]")
+      .def_readonly("stats", &NonlinearLyapunov::stats, "CVODE's counters")
+      .def("__repr__", [](const NonlinearLyapunov& l) {
+        return "NonlinearLyapunov(" + g4(l.exponent_per_orbit) + " /orbit = " + g4(l.exponent_per_second) +
+               " /s over " + g4(l.orbits) + " orbits)";
+      });
+  py::class_<PredictabilityOptions>(m, "PredictabilityOptions",
+                                    "Initial uncertainty, separation threshold and tolerance ratio of the "
+                                    "predictability horizon.")
+      .def(py::init([](double uncertainty, double threshold, double tolerance_ratio, double regular_growth) {
+             PredictabilityOptions o{uncertainty, threshold, tolerance_ratio, regular_growth};
+             validate(o);
+             return o;
+           }),
+           "uncertainty"_a = PredictabilityOptions{}.uncertainty, "threshold"_a = PredictabilityOptions{}.threshold,
+           "tolerance_ratio"_a = PredictabilityOptions{}.tolerance_ratio,
+           "regular_growth"_a = PredictabilityOptions{}.regular_growth)
+      .def_readonly("uncertainty", &PredictabilityOptions::uncertainty, "initial uncertainty delta_0 [rad]")
+      .def_readonly("threshold", &PredictabilityOptions::threshold, "separation threshold Delta [rad]")
+      .def_readonly("tolerance_ratio", &PredictabilityOptions::tolerance_ratio,
+                    "the second run at rtol / ratio, atol / ratio [-]")
+      .def_readonly("regular_growth", &PredictabilityOptions::regular_growth,
+                    "tangent growth per orbit of run beyond which the exponent is clearly positive [-]")
+      .def("__repr__", [](const PredictabilityOptions& o) {
+        return "PredictabilityOptions(uncertainty=" + format_value(o.uncertainty) + ", threshold=" +
+               format_value(o.threshold) + ", tolerance_ratio=" + format_value(o.tolerance_ratio) +
+               ", regular_growth=" + format_value(o.regular_growth) + ")";
+      });
+  py::class_<Predictability>(m, "Predictability",
+                             "The FTLE of a nonlinear run, the horizon it implies and the horizon measured by two "
+                             "runs at different tolerances.")
+      .def_readonly("lyapunov", &Predictability::lyapunov, "NonlinearLyapunov of the run")
+      .def_readonly("options", &Predictability::options, "PredictabilityOptions used")
+      .def_readonly("horizon_orbits", &Predictability::horizon_orbits,
+                    "ln(threshold / uncertainty) / lambda [orbits] (inf when lambda <= 0)")
+      .def_readonly("horizon_s", &Predictability::horizon_s, "the same [s]")
+      .def_readonly("separation_orbits", &Predictability::separation_orbits,
+                    "when the runs at rtol and rtol / ratio first differ by more than the threshold [orbits] "
+                    "(inf: never within the run)")
+      .def_readonly("max_separation", &Predictability::max_separation,
+                    "max |alpha_1 - alpha_2| of those runs [rad]")
+      .def_readonly("chaotic", &Predictability::chaotic,
+                    "the exponent is clearly positive (tangent growth beyond regular_growth x orbits) or the two "
+                    "runs separate within the run")
+      .def_readonly("beyond_horizon", &Predictability::beyond_horizon,
+                    "horizon or separation within the run: the run's own figures are not reproducible")
+      .def("__repr__", [](const Predictability& p) {
+        return std::string("Predictability(") + (p.chaotic ? "chaotic" : "regular") +
+               (p.beyond_horizon ? " beyond its horizon" : "") + ", FTLE " +
+               g4(p.lyapunov.exponent_per_orbit) + " /orbit, horizon " + g4(p.horizon_orbits) +
+               " orbits, runs at two tolerances separate " +
+               (std::isfinite(p.separation_orbits) ? "at " + g4(p.separation_orbits) + " orbits"
+                                                   : "never (max " + g4(p.max_separation) + " rad)") +
+               ", of " + g4(p.lyapunov.orbits) + ")";
+      });
+  py::class_<FiveNumberSummary>(m, "FiveNumberSummary", "Five-number summary of a sample (quartiles as numpy's linear).")
+      .def_readonly("min", &FiveNumberSummary::min, "smallest value [the sample's units]")
+      .def_readonly("lower_quartile", &FiveNumberSummary::lower_quartile, "25 % quantile [the sample's units]")
+      .def_readonly("median", &FiveNumberSummary::median, "50 % quantile [the sample's units]")
+      .def_readonly("upper_quartile", &FiveNumberSummary::upper_quartile, "75 % quantile [the sample's units]")
+      .def_readonly("max", &FiveNumberSummary::max, "largest value [the sample's units]")
+      .def("__repr__", [](const FiveNumberSummary& d) { return "FiveNumberSummary(min / q1 / median / q3 / max = " + five(d, 1) + ")"; });
+  m.def("five_number_summary", [](const RealArray& sample) { return five_number_summary(sample.vector("sample")); }, "sample"_a,
+        "The five-number summary (min, quartiles, median, max) of a sample; quartiles as numpy.quantile's linear.");
+  py::class_<EnsembleOptions>(m, "EnsembleOptions",
+                              "The ensemble's members: alpha0 + i step for i < perturbations, at every rtol.")
+      .def(py::init([](int perturbations, double perturbation_step, std::vector<double> rtols) {
+             EnsembleOptions o{perturbations, perturbation_step, std::move(rtols)};
+             validate(o);
+             return o;
+           }),
+           "perturbations"_a = EnsembleOptions{}.perturbations,
+           "perturbation_step"_a = EnsembleOptions{}.perturbation_step, "rtols"_a = EnsembleOptions{}.rtols)
+      .def_readonly("perturbations", &EnsembleOptions::perturbations, "initial angles per tolerance [-]")
+      .def_readonly("perturbation_step", &EnsembleOptions::perturbation_step, "step of alpha0 [rad]")
+      .def_readonly("rtols", &EnsembleOptions::rtols, "the tolerances (atol scaled with each) [-]")
+      .def("__repr__", [](const EnsembleOptions& o) {
+        std::string r;
+        for (const double x : o.rtols) r += (r.empty() ? "" : ", ") + format_value(x);
+        return "EnsembleOptions(perturbations=" + std::to_string(o.perturbations) + ", perturbation_step=" +
+               format_value(o.perturbation_step) + ", rtols=[" + r + "])";
+      });
+  py::class_<NonlinearEnsemble>(m, "NonlinearEnsemble",
+                                "Nonlinear runs over small changes of tolerance and initial angle, and the "
+                                "distribution of their figures.")
+      .def_readonly("options", &NonlinearEnsemble::options, "EnsembleOptions: the members' definition")
+      .def_readonly("alpha0", &NonlinearEnsemble::alpha0, "each member's alpha(0) [rad]")
+      .def_readonly("rtol", &NonlinearEnsemble::rtol, "each member's rtol [-]")
+      .def_readonly("full_turns", &NonlinearEnsemble::full_turns, "net full turns, signed [-]")
+      .def_readonly("max_abs_alpha", &NonlinearEnsemble::max_abs_alpha, "max |alpha| [rad]")
+      .def_readonly("final_alpha", &NonlinearEnsemble::final_alpha, "alpha at the end, unwrapped [rad]")
+      .def_readonly("tumbling", &NonlinearEnsemble::tumbling, "members that tumble [-]")
+      .def_readonly("turns", &NonlinearEnsemble::turns, "FiveNumberSummary of full_turns [-]")
+      .def_readonly("max_abs", &NonlinearEnsemble::max_abs, "FiveNumberSummary of max_abs_alpha [rad]")
+      .def_readonly("final", &NonlinearEnsemble::final, "FiveNumberSummary of final_alpha [rad]")
+      .def_readonly("steps", &NonlinearEnsemble::steps, "CVODE steps over all members [-]")
+      .def("__repr__", [](const NonlinearEnsemble& e) {
+        return "NonlinearEnsemble(" + std::to_string(e.alpha0.size()) + " runs, " + std::to_string(e.tumbling) +
+               " tumble; full turns min / q1 / median / q3 / max = " + five(e.turns, 1) + "; max |alpha| " +
+               five(e.max_abs, 180 / pi) + " deg)";
+      });
+  py::class_<NonlinearAssessment>(m, "NonlinearAssessment",
+                                  "A nonlinear run's predictability and, when chaotic, the ensemble that replaces "
+                                  "its single-run figures.")
+      .def_readonly("predictability", &NonlinearAssessment::predictability, "Predictability of the run")
+      .def_readonly("ensemble", &NonlinearAssessment::ensemble, "NonlinearEnsemble, or None (a regular run)")
+      .def("__repr__", [](const NonlinearAssessment& a) {
+        return "NonlinearAssessment(" + std::string(a.predictability.chaotic ? "chaotic" : "regular") + ", FTLE " +
+               g4(a.predictability.lyapunov.exponent_per_orbit) + " /orbit, horizon " +
+               g4(a.predictability.horizon_orbits) + " orbits" +
+               (a.ensemble ? ", " + std::to_string(a.ensemble->alpha0.size()) + " runs: full turns median " +
+                                 g4(a.ensemble->turns.median) + " (" + g4(a.ensemble->turns.min) + " to " +
+                                 g4(a.ensemble->turns.max) + ")"
+                           : std::string()) +
+               ")";
+      });
+  m.def("nonlinear_lyapunov",
+        [](const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+           const std::optional<MomentCurve>& curve, const IntegratorOptions& options) {
+          Interruptible guard;
+          return nonlinear_lyapunov(model, alpha0, alpha_rate0, orbits, curve, options);
+        },
+        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "options"_a = IntegratorOptions{},
+        "The finite-time Lyapunov exponent of simulate_nonlinear's run (alpha0 [rad], alpha_rate0 [rad/s], "
+        "orbits): the variational equation beside the motion, renormalised every orbit.");
+  m.def("nonlinear_predictability",
+        [](const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+           const std::optional<MomentCurve>& curve, int points_per_orbit, const IntegratorOptions& options,
+           const PredictabilityOptions& predictability) {
+          Interruptible guard;
+          return nonlinear_predictability(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options,
+                                          predictability);
+        },
+        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,
+        "options"_a = IntegratorOptions{}, "predictability"_a = PredictabilityOptions{},
+        "The FTLE, the predictability horizon ln(threshold / uncertainty) / lambda and the separation time of "
+        "runs at rtol and rtol / ratio.");
+  m.def("nonlinear_ensemble",
+        [](const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+           const std::optional<MomentCurve>& curve, int points_per_orbit, const IntegratorOptions& options,
+           const EnsembleOptions& ensemble) {
+          Interruptible guard;
+          return nonlinear_ensemble(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options, ensemble);
+        },
+        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,
+        "options"_a = IntegratorOptions{}, "ensemble"_a = EnsembleOptions{},
+        "simulate_nonlinear over alpha0 + i step and every rtol of `ensemble` (serially), with the distribution "
+        "of net full turns, max |alpha| and final alpha.");
+  m.def("assess_nonlinear",
+        [](const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+           const std::optional<MomentCurve>& curve, int points_per_orbit, const IntegratorOptions& options,
+           const PredictabilityOptions& predictability, const EnsembleOptions& ensemble, bool always_ensemble) {
+          Interruptible guard;
+          return assess_nonlinear(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options,
+                                  predictability, ensemble, always_ensemble);
+        },
+        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,
+        "options"_a = IntegratorOptions{}, "predictability"_a = PredictabilityOptions{},
+        "ensemble"_a = EnsembleOptions{}, "always_ensemble"_a = false,
+        "simulate_nonlinear's run judged: its Predictability and, when chaotic (or always_ensemble), the "
+        "NonlinearEnsemble whose distribution replaces the single run's figures.");
 }
 
 }  // namespace dipte::bindings

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "detail/pitch_history.hpp"
+#include "detail/cvode.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 #include "dipte/orbit.hpp"
 #include "dipte/pitch.hpp"
 
@@ -53,6 +57,16 @@ void nonlinear_rhs(double t, const double* y, double* ydot, void* user) {
   const Rhs& r = *static_cast<const Rhs*>(user);
   ydot[0] = y[1];
   ydot[1] = nonlinear_acceleration(r.model, r.curve, t, y[0], y[1]).total();
+}
+
+// The motion (alpha, alpha') and its tangent (delta, delta').
+void tangent_rhs(double t, const double* y, double* ydot, void* user) {
+  const Rhs& r = *static_cast<const Rhs*>(user);
+  NonlinearSlopes s;
+  ydot[0] = y[1];
+  ydot[1] = nonlinear_acceleration(r.model, r.curve, t, y[0], y[1], &s).total();
+  ydot[2] = y[3];
+  ydot[3] = s.alpha * y[2] + s.rate * y[3];
 }
 
 }  // namespace
@@ -154,6 +168,161 @@ NonlinearPitchHistory simulate_nonlinear(const PitchModel& model, double alpha0,
     h.motion = std::abs(h.final_centre) < pi / 4 ? PitchMotion::librates : PitchMotion::other_attitude;
   }
   return h;
+}
+
+
+NonlinearLyapunov nonlinear_lyapunov(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+                                     const std::optional<MomentCurve>& curve, const IntegratorOptions& options) {
+  require_finite(alpha0, "initial angle of attack alpha0 [rad]");
+  require_finite(alpha_rate0, "initial rate alpha_rate0 [rad/s]");
+  require_positive(orbits, "number of orbits");
+  validate(options);
+  const double period = model.period(), n = 2 * pi / period;
+  const MomentCurve* c = curve ? &*curve : nullptr;
+  nonlinear_acceleration(model, c, 0, alpha0, alpha_rate0);  // the model's forcing, before CVODE starts
+  Rhs rhs{model, c};
+  detail::Cvode cvode(4, options, &tangent_rhs, &rhs);
+  // Orbit ends, the last one at the run's end (1e-9: a whole number of orbits stays whole).
+  const auto ends = static_cast<Eigen::Index>(std::ceil(orbits - 1e-9));
+  NonlinearLyapunov l;
+  l.orbits = orbits, l.period = period;
+  l.end_orbits.resize(ends), l.log_growth.resize(ends);
+  double y[4] = {alpha0, alpha_rate0, 1, 0}, log_growth = 0, t = 0;
+  for (Eigen::Index j = 0; j < ends; ++j) {
+    check_interrupt("Lyapunov exponent");
+    cvode.reset(t, y);
+    const double end_orbit = std::min(static_cast<double>(j + 1), orbits);
+    t = end_orbit * period;
+    cvode.advance(t, y);
+    const double norm = std::hypot(y[2], y[3] / n);
+    if (!(norm > 0) || !std::isfinite(norm)) {
+      throw SolverError("Lyapunov exponent: the tangent's norm is " + format_value(norm) + " at t = " +
+                        format_value(t) + " s");
+    }
+    // Renormalised: the tangent stays O(1), far from overflow, whatever the exponent.
+    log_growth += std::log(norm);
+    y[2] /= norm, y[3] /= norm;
+    l.end_orbits[j] = end_orbit, l.log_growth[j] = log_growth;
+  }
+  l.exponent_per_orbit = log_growth / orbits;
+  l.exponent_per_second = l.exponent_per_orbit / period;
+  l.stats = cvode.stats();
+  return l;
+}
+
+void validate(const PredictabilityOptions& o) {
+  require_positive(o.uncertainty, "predictability: uncertainty delta_0 [rad]");
+  require_positive(o.threshold, "predictability: threshold Delta [rad]");
+  if (!(o.uncertainty < o.threshold)) {
+    throw InputError("predictability: the uncertainty " + format_value(o.uncertainty) +
+                     " rad must be below the threshold " + format_value(o.threshold) + " rad");
+  }
+  require_finite(o.tolerance_ratio, "predictability: tolerance ratio [-]");
+  if (!(o.tolerance_ratio > 1)) {
+    throw InputError("predictability: the tolerance ratio must be > 1, got " + format_value(o.tolerance_ratio));
+  }
+  require_finite(o.regular_growth, "predictability: regular growth [-]");
+  if (!(o.regular_growth > 1)) {
+    throw InputError("predictability: the regular growth must be > 1, got " + format_value(o.regular_growth));
+  }
+}
+
+Predictability nonlinear_predictability(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+                                        const std::optional<MomentCurve>& curve, int points_per_orbit,
+                                        const IntegratorOptions& options, const PredictabilityOptions& o) {
+  validate(o);
+  Predictability p;
+  p.options = o;
+  p.lyapunov = nonlinear_lyapunov(model, alpha0, alpha_rate0, orbits, curve, options);
+  const double lambda = p.lyapunov.exponent_per_orbit, period = p.lyapunov.period;
+  p.horizon_orbits = lambda > 0 ? std::log(o.threshold / o.uncertainty) / lambda
+                                : std::numeric_limits<double>::infinity();
+  p.horizon_s = p.horizon_orbits * period;
+  IntegratorOptions fine = options;
+  fine.rtol /= o.tolerance_ratio, fine.atol /= o.tolerance_ratio;
+  const NonlinearPitchHistory a = simulate_nonlinear(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options);
+  const NonlinearPitchHistory b = simulate_nonlinear(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, fine);
+  const Eigen::ArrayXd gap = (a.alpha - b.alpha).abs();
+  p.max_separation = gap.maxCoeff();
+  p.separation_orbits = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < gap.size(); ++i) {
+    if (gap[i] > o.threshold) {
+      p.separation_orbits = a.time[i] / period;
+      break;
+    }
+  }
+  const bool separated = std::isfinite(p.separation_orbits);
+  const double log_growth = p.lyapunov.log_growth[p.lyapunov.log_growth.size() - 1];
+  p.chaotic = log_growth > std::log(o.regular_growth * std::max(orbits, 1.0)) || separated;
+  p.beyond_horizon = p.horizon_orbits < orbits || separated;
+  return p;
+}
+
+FiveNumberSummary five_number_summary(const Eigen::Ref<const Eigen::ArrayXd>& sample) {
+  if (sample.size() == 0) throw InputError("distribution of an empty sample");
+  std::vector<double> v(sample.data(), sample.data() + sample.size());
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) {  // numpy's "linear": position q (n - 1)
+    const double x = q * static_cast<double>(v.size() - 1);
+    const auto i = static_cast<std::size_t>(std::floor(x));
+    return i + 1 < v.size() ? v[i] + (x - static_cast<double>(i)) * (v[i + 1] - v[i]) : v[i];
+  };
+  return {v.front(), at(0.25), at(0.5), at(0.75), v.back()};
+}
+
+void validate(const EnsembleOptions& o) {
+  if (o.perturbations < 1) {
+    throw InputError("ensemble: perturbations must be >= 1, got " + std::to_string(o.perturbations));
+  }
+  require_finite(o.perturbation_step, "ensemble: perturbation step [rad]");
+  if (o.rtols.empty()) throw InputError("ensemble: needs at least one rtol");
+  for (std::size_t j = 0; j < o.rtols.size(); ++j) require_positive(o.rtols[j], "ensemble: rtol[" + std::to_string(j) + "]");
+}
+
+NonlinearEnsemble nonlinear_ensemble(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+                                     const std::optional<MomentCurve>& curve, int points_per_orbit,
+                                     const IntegratorOptions& options, const EnsembleOptions& o) {
+  validate(o);
+  validate(options);
+  const auto members = static_cast<Eigen::Index>(o.perturbations) * static_cast<Eigen::Index>(o.rtols.size());
+  NonlinearEnsemble e;
+  e.options = o;
+  e.alpha0.resize(members), e.rtol.resize(members), e.full_turns.resize(members);
+  e.max_abs_alpha.resize(members), e.final_alpha.resize(members);
+  Eigen::Index m = 0;
+  for (const double rtol : o.rtols) {
+    IntegratorOptions member = options;
+    member.rtol = rtol, member.atol = options.atol * rtol / options.rtol;
+    for (int i = 0; i < o.perturbations; ++i, ++m) {
+      const double start = alpha0 + i * o.perturbation_step;
+      const NonlinearPitchHistory h =
+          simulate_nonlinear(model, start, alpha_rate0, orbits, curve, points_per_orbit, member);
+      e.alpha0[m] = start, e.rtol[m] = rtol;
+      e.full_turns[m] = static_cast<double>(h.full_turns);
+      e.max_abs_alpha[m] = h.max_abs_alpha;
+      e.final_alpha[m] = h.alpha[h.alpha.size() - 1];
+      e.tumbling += h.motion == PitchMotion::tumbles;
+      e.steps += h.stats.steps;
+    }
+  }
+  e.turns = five_number_summary(e.full_turns), e.max_abs = five_number_summary(e.max_abs_alpha);
+  e.final = five_number_summary(e.final_alpha);
+  return e;
+}
+
+NonlinearAssessment assess_nonlinear(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+                                     const std::optional<MomentCurve>& curve, int points_per_orbit,
+                                     const IntegratorOptions& options, const PredictabilityOptions& predictability,
+                                     const EnsembleOptions& ensemble, bool always_ensemble) {
+  validate(ensemble);  // before the first run: bad input fails fast
+  NonlinearAssessment a;
+  a.predictability =
+      nonlinear_predictability(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options, predictability);
+  // beyond_horizon implies chaotic (growth by Delta / delta_0 = 1e10 over the run by default).
+  if (a.predictability.chaotic || a.predictability.beyond_horizon || always_ensemble) {
+    a.ensemble = nonlinear_ensemble(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options, ensemble);
+  }
+  return a;
 }
 
 }  // namespace dipte

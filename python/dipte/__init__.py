@@ -102,8 +102,11 @@ from .fit import density_fit_table, format_fit_table
 from .floquet import analyze_point, stability_margin, stable_bands
 from .report import Report, Results, analyze, compute, render
 from .pitch import PitchRun, make_model, make_source, run_pitch
-from ._core import MomentCurve, NonlinearPitchHistory
-from .nonlinear import NonlinearRun, moment_curve, nonlinear_run, periodic_motion, simulate_nonlinear
+from ._core import (EnsembleOptions, FiveNumberSummary, MomentCurve, NonlinearAssessment, NonlinearEnsemble,
+                    NonlinearLyapunov, NonlinearPitchHistory, Predictability, PredictabilityOptions,
+                    five_number_summary, nonlinear_ensemble, nonlinear_lyapunov, nonlinear_predictability)
+from .nonlinear import (NonlinearRun, NonlinearVerdict, assess_nonlinear, moment_curve, nonlinear_run,
+                        nonlinear_verdict, periodic_motion, simulate_nonlinear)
 from .summary import orbit_summary
 
 __all__ = [
@@ -178,6 +181,20 @@ __all__ = [
     "nonlinear_run",
     "periodic_motion",
     "simulate_nonlinear",
+    "EnsembleOptions",
+    "FiveNumberSummary",
+    "NonlinearAssessment",
+    "NonlinearEnsemble",
+    "NonlinearLyapunov",
+    "NonlinearVerdict",
+    "Predictability",
+    "PredictabilityOptions",
+    "assess_nonlinear",
+    "five_number_summary",
+    "nonlinear_ensemble",
+    "nonlinear_lyapunov",
+    "nonlinear_predictability",
+    "nonlinear_verdict",
     "PitchModel",
     "PitchRun",
     "PitchSummary",

@@ -510,11 +510,14 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         runs += [run(other_source, forcing, f"{other_source}, {forcing} forcing"),
                  run(source, other_forcing, f"{source}, {other_forcing} forcing"),
                  run(source, "none", f"{source}, homogeneous")]
-    nonlinear = None
+    nonlinear = judged = None
     if args.nonlinear:
-        from .nonlinear import nonlinear_run
-        nonlinear = nonlinear_run(spec, config.alpha0_deg, config.alpha_rate0_deg_s, config.orbits,
-                                  config.points_per_orbit, options, moment_curve=config.aero_moment_curve)
+        from .nonlinear import nonlinear_verdict
+        ensemble = _core.EnsembleOptions(perturbations=args.ensemble_perturbations)
+        judged = nonlinear_verdict(spec, config.alpha0_deg, config.alpha_rate0_deg_s, config.orbits,
+                                    config.points_per_orbit, options, moment_curve=config.aero_moment_curve,
+                                    ensemble=ensemble, always_ensemble=args.always_ensemble)
+        nonlinear = judged.run
     if args.plot_dir:
         from .plots import plot_nonlinear_history, plot_phase_plane, plot_pitch_history
         from pathlib import Path
@@ -530,7 +533,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         linear = [dict(label=r.label, inputs=r.inputs, **r.figures()) for r in runs]
         print(_json(linear if nonlinear is None else
                     {"linear": linear, "nonlinear": dict(label=nonlinear.label, inputs=nonlinear.inputs,
-                                                         **nonlinear.figures())}))
+                                                         **_nonlinear_json(judged))}))
         return 0
     for r in runs:
         f = r.figures()
@@ -543,12 +546,55 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         print(f"  CVODE {r.inputs['method']}: {f['cvode_steps']} steps, "
               f"{f['cvode_rhs_evaluations']} right-hand sides")
     if nonlinear is not None:
-        f = nonlinear.figures()
-        print(f"{nonlinear.label} (kepler forcing, exact gravity gradient): {config.orbits:g} orbits from the same state")
-        print(f"  {nonlinear.describe()}; final alpha (unwrapped) {f['final_alpha_deg']:.4f} deg, last orbit "
-              f"centred at {f['final_centre_deg']:.4f} deg")
-        print(f"  CVODE {nonlinear.inputs['method']}: {f['cvode_steps']} steps")
+        _print_nonlinear(judged, config.orbits)
     return 0
+
+
+def _nonlinear_json(verdict) -> dict:
+    """The nonlinear entry of `simulate --json`: the verdict's figures, with the single run's
+    own (motion, turns, max |alpha|) at the top level only when the run ends within its
+    predictability horizon."""
+    v = verdict.figures()
+    single = v.pop("single_run", None)
+    out = {"moment_model": verdict.run.history.moment_model, "cvode_steps": int(verdict.run.history.stats.steps)}
+    return {**out, **(single or {}), "predictability": v}
+
+
+def _print_nonlinear(verdict, orbits: float) -> None:
+    """The nonlinear run's lines of `dipte simulate`: FTLE and horizon, then the single run's
+    figures when the run ends within its horizon, and the ensemble's distribution when it is
+    chaotic."""
+    run, f = verdict.run, verdict.figures()
+    print(f"{run.label} (kepler forcing, exact gravity gradient): {orbits:g} orbits from the same state")
+    horizon = "infinite (FTLE <= 0)" if f["horizon_orbits"] is None else \
+        f"{f['horizon_orbits']:.3g} orbits = {f['horizon_s']:.4g} s"
+    separation = f"at {f['separation_orbits']:.3g} orbits" if f["separation_orbits"] is not None else \
+        f"never within the run (max {f['max_separation_deg']:.3g} deg)"
+    print(f"  FTLE {f['ftle_per_orbit']:.4g} /orbit = {f['ftle_per_s']:.4g} /s over {f['orbits']:g} orbits; "
+          f"predictability horizon ln({f['threshold_rad']:g} rad / {f['uncertainty_rad']:g} rad) / FTLE: {horizon}")
+    print(f"  runs at rtol {f['rtol']:g} and {f['fine_rtol']:g} separate by > {f['threshold_rad']:g} rad: {separation}")
+    if f["beyond_horizon"]:
+        print("  chaotic, and the run is longer than its horizon: one run's turn count and max |alpha| are not "
+              "reproducible; the ensemble's distribution instead")
+    else:
+        s = f["single_run"]
+        what = "chaotic, but the run ends within its horizon" if f["chaotic"] else \
+            f"regular (FTLE ~ 0 against ln(N)/N = {f['regular_scale_per_orbit']:.3g} /orbit)"
+        print(f"  {what}: {run.describe()}; final alpha (unwrapped) {s['final_alpha_deg']:.4f} deg, last orbit "
+              f"centred at {s['final_centre_deg']:.4f} deg")
+    e = f["ensemble"]
+    if e is not None:
+        t, a = e["full_turns"], e["max_abs_alpha_deg"]
+        print(f"  ensemble of {e['runs']} runs (alpha0 + i * {e['perturbation_step_rad']:g} rad, i < "
+              f"{e['perturbations']}, at rtol {', '.join(f'{x:g}' for x in e['rtols'])}): {e['tumbling']} tumble")
+        print(f"    net full turns: min {t['min']:g}, quartiles {t['lower_quartile']:g} / {t['median']:g} / "
+              f"{t['upper_quartile']:g}, max {t['max']:g}")
+        print(f"    max |alpha| [deg]: min {a['min']:.4g}, quartiles {a['lower_quartile']:.4g} / {a['median']:.4g} / "
+              f"{a['upper_quartile']:.4g}, max {a['max']:.4g}")
+    steps = f"{run.history.stats.steps} steps for the run"
+    if e is not None:
+        steps += f", {e['cvode_steps']} for the ensemble"
+    print(f"  CVODE {run.inputs['method']}: {steps}")
 
 
 def _add_vehicle_options(p: argparse.ArgumentParser) -> None:
@@ -620,8 +666,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also run the other source, the other forcing and the homogeneous case")
     p.add_argument("--nonlinear", action="store_true",
                    help="also integrate the nonlinear pitch equation (exact gravity gradient, C_m(alpha) from the "
-                        "geometry with aero.model = geometry, else C_ma alpha) and say whether the vehicle librates, "
-                        "tumbles or settles elsewhere (docs/model.md)")
+                        "geometry with aero.model = geometry, else C_ma alpha), its finite-time Lyapunov exponent and "
+                        "predictability horizon, and say whether the vehicle librates, tumbles or settles elsewhere "
+                        "(for a chaotic motion: over an ensemble of nearby runs; docs/model.md)")
+    p.add_argument("--ensemble-perturbations", type=int, default=3, metavar="N",
+                   help="with --nonlinear: initial angles alpha0 + i * 1e-9 rad (i < N) of the ensemble, each at "
+                        "rtol 1e-9, 1e-10, 1e-11 and 1e-12, run when the motion is chaotic (default 3: 12 runs)")
+    p.add_argument("--always-ensemble", action="store_true",
+                   help="with --nonlinear: run the ensemble for a regular motion too")
     p.add_argument("--plot-dir", metavar="DIR",
                    help="write pitch_history.png and phase_plane.png (and nonlinear_pitch.png) here")
 

@@ -59,6 +59,91 @@ def simulate_nonlinear(model: _core.PitchModel, alpha0: float, alpha_rate0: floa
                                     options or _core.IntegratorOptions())
 
 
+def assess_nonlinear(model: _core.PitchModel, alpha0: float, alpha_rate0: float, orbits: float, curve=None,
+                     points_per_orbit: int = 400, options: _core.IntegratorOptions | None = None,
+                     predictability: _core.PredictabilityOptions | None = None,
+                     ensemble: _core.EnsembleOptions | None = None,
+                     always_ensemble: bool = False) -> _core.NonlinearAssessment:
+    """simulate_nonlinear's run (same arguments) judged (docs/model.md, "Chaotic motion"): the
+    finite-time Lyapunov exponent [1/orbit, 1/s], the predictability horizon ln(threshold /
+    uncertainty) / lambda [orbits], when runs at rtol and rtol / ratio separate by more than the
+    threshold, whether the run is chaotic, and for a chaotic run (or with `always_ensemble`) the
+    ensemble over alpha0 + i step [rad] and the tolerances of `ensemble` with the distribution
+    of net full turns, max |alpha| [rad] and final alpha [rad] (dipte._core.assess_nonlinear)."""
+    return _core.assess_nonlinear(model, alpha0, alpha_rate0, orbits,
+                                  None if curve is None else moment_curve(curve), points_per_orbit,
+                                  options or _core.IntegratorOptions(), predictability or _core.PredictabilityOptions(),
+                                  ensemble or _core.EnsembleOptions(), always_ensemble)
+
+
+def _summary(d: _core.FiveNumberSummary, scale: float = 1.0) -> dict:
+    return {name: scale * getattr(d, name) for name in ("min", "lower_quartile", "median", "upper_quartile", "max")}
+
+
+def _finite(x: float) -> float | None:
+    return x if math.isfinite(x) else None
+
+
+@dataclass
+class NonlinearVerdict:
+    """A nonlinear run of a ModelSpec judged: its predictability and, when chaotic, the
+    ensemble whose distribution replaces the single run's figures (docs/model.md, "Chaotic
+    motion"). `run` is the single run (its figures are reproducible only when regular)."""
+
+    run: NonlinearRun
+    assessment: _core.NonlinearAssessment
+
+    @property
+    def chaotic(self) -> bool:
+        """The FTLE's horizon or the two-tolerance separation falls within the run."""
+        return self.assessment.predictability.chaotic
+
+    def figures(self) -> dict:
+        """The verdict for reports and JSON: FTLE [1/orbit, 1/s], horizons [orbits, s] (None:
+        infinite, never within the run), the ensemble's distributions (deg for angles), and the
+        single run's figures only when the run is regular."""
+        p, e = self.assessment.predictability, self.assessment.ensemble
+        lyap, o = p.lyapunov, p.options
+        out = {"chaotic": p.chaotic, "beyond_horizon": p.beyond_horizon, "ftle_per_orbit": lyap.exponent_per_orbit, "ftle_per_s": lyap.exponent_per_second,
+               "regular_scale_per_orbit": math.log(max(lyap.orbits, 1.0)) / lyap.orbits,
+               "uncertainty_rad": o.uncertainty, "threshold_rad": o.threshold, "tolerance_ratio": o.tolerance_ratio,
+               "rtol": self.run.inputs["rtol"], "fine_rtol": self.run.inputs["rtol"] / o.tolerance_ratio,
+               "horizon_orbits": _finite(p.horizon_orbits), "horizon_s": _finite(p.horizon_s),
+               "separation_orbits": _finite(p.separation_orbits), "max_separation_deg": math.degrees(p.max_separation),
+               "orbits": lyap.orbits, "ensemble": None}
+        if e is not None:
+            out["ensemble"] = {"runs": int(len(e.alpha0)), "tumbling": int(e.tumbling), "rtols": list(e.options.rtols),
+                               "perturbations": e.options.perturbations,
+                               "perturbation_step_rad": e.options.perturbation_step,
+                               "full_turns": _summary(e.turns), "max_abs_alpha_deg": _summary(e.max_abs, math.degrees(1)),
+                               "final_alpha_deg": _summary(e.final, math.degrees(1)), "cvode_steps": int(e.steps)}
+        if not p.beyond_horizon:
+            out["single_run"] = self.run.figures()
+        return out
+
+    def describe(self) -> str:
+        """What the vehicle does, in words: the single run's figures when the run ends within its
+        predictability horizon, else the horizon and the ensemble's distribution."""
+        f = self.figures()
+        horizon = "an infinite horizon" if f["horizon_orbits"] is None else \
+            f"a horizon of {f['horizon_orbits']:.3g} orbits"
+        if not f["chaotic"]:
+            return f"{self.run.describe()} (regular: FTLE {f['ftle_per_orbit']:.3g} /orbit, ~0 against " \
+                   f"ln(N)/N = {f['regular_scale_per_orbit']:.3g} /orbit)"
+        if not f["beyond_horizon"]:
+            return f"{self.run.describe()} (chaotic: FTLE {f['ftle_per_orbit']:.3g} /orbit, {horizon}; this " \
+                   f"{f['orbits']:g}-orbit run ends within it, so its figures are reproducible)"
+        text = f"chaotic: FTLE {f['ftle_per_orbit']:.3g} /orbit, {horizon}, shorter than the run"
+        e = f["ensemble"]
+        t, a = e["full_turns"], e["max_abs_alpha_deg"]
+        return (f"{text}; over {e['runs']} nearby runs {e['tumbling']} tumble, net full turns median "
+                f"{t['median']:g} (quartiles {t['lower_quartile']:g} to {t['upper_quartile']:g}, range {t['min']:g} "
+                f"to {t['max']:g}), max |alpha| median {a['median']:.4g} deg (range {a['min']:.4g} to {a['max']:.4g} deg)")
+
+    def __repr__(self) -> str:
+        return f"NonlinearVerdict({self.run.label!r}, {self.describe()})"
+
+
 @dataclass
 class NonlinearRun(HistoryViews):
     """A nonlinear pitch history of a ModelSpec with the model and inputs that made it
@@ -129,3 +214,21 @@ def nonlinear_run(spec: _core.ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_de
                   source=model.source.name, forcing=model.forcing, moment_model=history.moment_model,
                   moment_curve=name)
     return NonlinearRun(history, model, label, inputs)
+
+
+def nonlinear_verdict(spec: _core.ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
+                      orbits: float = 50.0, points_per_orbit: int = 400,
+                      options: _core.IntegratorOptions | None = None, moment_curve: str = "linear",
+                      predictability: _core.PredictabilityOptions | None = None,
+                      ensemble: _core.EnsembleOptions | None = None,
+                      always_ensemble: bool = False) -> NonlinearVerdict:
+    """nonlinear_run's run (same arguments) and its assessment (assess_nonlinear): FTLE,
+    predictability horizon, and for a chaotic run the ensemble statistics that replace the
+    single run's turn count and maximum angle. Costs the run, its FTLE (about twice a run),
+    a second run at rtol / ratio and, when chaotic, perturbations x len(rtols) more runs
+    (12 by default)."""
+    run = nonlinear_run(spec, alpha0_deg, alpha_rate0_deg_s, orbits, points_per_orbit, options, moment_curve)
+    curve, _ = curve_for(spec, moment_curve)
+    assessment = assess_nonlinear(run.model, math.radians(alpha0_deg), math.radians(alpha_rate0_deg_s), orbits, curve,
+                                  points_per_orbit, options, predictability, ensemble, always_ensemble)
+    return NonlinearVerdict(run, assessment)

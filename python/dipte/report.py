@@ -590,29 +590,58 @@ def _geometry_results(g) -> tuple:
 
 def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
     """The nonlinear pitch motion (docs/model.md, "Beyond small angles") from the configured
-    initial state beside the linear history of the kepler forcing: results.json's "nonlinear"
-    entry and its figure."""
-    from .nonlinear import nonlinear_run
-    run = nonlinear_run(spec.with_options(source="exact"), config.alpha0_deg, config.alpha_rate0_deg_s, orbits,
-                        config.points_per_orbit, options, moment_curve=config.aero_moment_curve)
+    initial state beside the linear history of the kepler forcing, judged by its finite-time
+    Lyapunov exponent and predictability horizon ("Chaotic motion"): results.json's "nonlinear"
+    entry and its figure. A run that ends within its horizon has its own figures reported; one
+    beyond it has them replaced by the distribution over an ensemble of nearby runs."""
+    from .nonlinear import nonlinear_verdict
+    verdict = nonlinear_verdict(spec.with_options(source="exact"), config.alpha0_deg, config.alpha_rate0_deg_s,
+                                orbits, config.points_per_orbit, options, moment_curve=config.aero_moment_curve)
+    run = verdict.run
     linear = runs["exact_kepler"] if config.forcing == "kepler" else run_pitch(
         _core.make_pitch_model(spec.with_options(source="exact", forcing="kepler")), config.alpha0_deg,
         config.alpha_rate0_deg_s, orbits, config.points_per_orbit, options, config.full_cone_deg,
         label="exact, kepler forcing")
-    f = run.figures()
+    v = verdict.figures()
     out = {
-        "label": run.label, "motion": f["motion"], "summary": run.describe(),
-        "moment_model": f["moment_model"],
+        "label": run.label, "motion": "chaotic" if v["beyond_horizon"] else run.history.motion,
+        "summary": verdict.describe(), "chaotic": v["chaotic"], "beyond_horizon": v["beyond_horizon"],
+        "moment_model": run.history.moment_model,
         "moment_curve": run.inputs["moment_curve"],
-        "full_turns": q(f["full_turns"], "turns", "net full turns relative to the flow (signed)"),
-        "max_abs_alpha": q(f["max_abs_alpha_deg"], "deg"),
-        "final_alpha": q(f["final_alpha_deg"], "deg", "unwrapped"),
-        "final_centre": q(f["final_centre_deg"], "deg", "centre of alpha's range over the last orbit"),
-        "orbits": q(orbits, "orbits"), "cvode_steps": q(f["cvode_steps"], "steps"),
+        "ftle": q(v["ftle_per_orbit"], "1/orbit", "finite-time Lyapunov exponent over the run"),
+        "ftle_per_s": q(v["ftle_per_s"], "1/s"),
+        "regular_scale": q(v["regular_scale_per_orbit"], "1/orbit", "ln(N) / N: a regular motion's FTLE decays so"),
+        "uncertainty": q(v["uncertainty_rad"], "rad", "initial uncertainty delta_0"),
+        "threshold": q(v["threshold_rad"], "rad", "separation at which the prediction is lost"),
+        "horizon": q(v["horizon_orbits"], "orbits", "ln(threshold / delta_0) / FTLE (none: FTLE <= 0)"),
+        "horizon_s": q(v["horizon_s"], "s"),
+        "separation": q(v["separation_orbits"], "orbits",
+                        f"runs at rtol {v['rtol']:g} and {v['fine_rtol']:g} first differ by more than the threshold "
+                        "(none: never within the run)"),
+        "max_separation": q(v["max_separation_deg"], "deg", "largest difference of those two runs"),
+        "orbits": q(orbits, "orbits"), "cvode_steps": q(int(run.history.stats.steps), "steps"),
         "linear_label": linear.label,
         "linear_max_abs_alpha": q(float(np.max(np.abs(linear.alpha_deg))), "deg",
                                   "the linear model from the same state"),
     }
+    if not v["beyond_horizon"]:
+        f = v["single_run"]
+        out.update({"full_turns": q(f["full_turns"], "turns", "net full turns relative to the flow (signed)"),
+                    "max_abs_alpha": q(f["max_abs_alpha_deg"], "deg"),
+                    "final_alpha": q(f["final_alpha_deg"], "deg", "unwrapped"),
+                    "final_centre": q(f["final_centre_deg"], "deg", "centre of alpha's range over the last orbit")})
+    e = v["ensemble"]
+    if e is not None:
+        five = ("min", "lower_quartile", "median", "upper_quartile", "max")
+        out["ensemble"] = {
+            "runs": q(e["runs"], "runs"), "tumbling": q(e["tumbling"], "runs", "members that tumble"),
+            "rtols": e["rtols"], "perturbations": q(e["perturbations"], "runs", "initial angles per rtol"),
+            "perturbation_step": q(e["perturbation_step_rad"], "rad", "alpha0 + i * step"),
+            "full_turns": {k: q(e["full_turns"][k], "turns") for k in five},
+            "max_abs_alpha": {k: q(e["max_abs_alpha_deg"][k], "deg") for k in five},
+            "final_alpha": {k: q(e["final_alpha_deg"][k], "deg") for k in five},
+            "cvode_steps": q(e["cvode_steps"], "steps"),
+        }
     return out, Figure("plot_nonlinear_history", (run,), (), {"linear": linear})
 
 
@@ -662,20 +691,51 @@ aerodynamic moments are largest.</p>
 
 
 def _nonlinear_html(R: dict, figs: dict) -> str:
-    """The section on the nonlinear pitch motion beside the linear history."""
+    """The section on the nonlinear pitch motion beside the linear history: its FTLE and
+    predictability horizon, then the single run's figures (a run within its horizon) and, for a chaotic run, the
+    ensemble's distribution."""
     e, n = html.escape, R["nonlinear"]
-    rows = [("motion", e(n["summary"])), ("full turns", _fmt(n["full_turns"])),
-            ("max |alpha|, nonlinear", _fmt(n["max_abs_alpha"])),
-            (f"max |alpha|, linear ({e(n['linear_label'])})", _fmt(n["linear_max_abs_alpha"])),
-            ("final alpha (unwrapped)", _fmt(n["final_alpha"])), ("last orbit centred at", _fmt(n["final_centre"])),
-            ("C_m (aero.moment_curve)", {"geometry": "from the geometry's perigee curve",
-                                         "linear": "C_ma alpha at every angle (linear)",
-                                         "plate": "C_ma sin alpha max(cos alpha, 0) (plate)"}[n["moment_curve"]]),
-            ("orbits, CVODE steps", f"{_fmt(n['orbits'])}, {_fmt(n['cvode_steps'])}")]
+    rows = [("motion", e(n["summary"])),
+            ("finite-time Lyapunov exponent", f"{_fmt(n['ftle'])} = {_fmt(n['ftle_per_s'])} "
+                                              f"(ln(N)/N = {_fmt(n['regular_scale'])})"),
+            (f"predictability horizon, ln({_fmt(n['threshold'])} / {_fmt(n['uncertainty'])}) / FTLE",
+             f"{_fmt(n['horizon'])} = {_fmt(n['horizon_s'])}"),
+            (e(n["separation"]["note"]), _fmt(n["separation"]) if n["separation"]["value"] is not None
+             else f"never (largest difference {_fmt(n['max_separation'])})")]
+    if not n["beyond_horizon"]:
+        rows += [("full turns", _fmt(n["full_turns"])), ("max |alpha|, nonlinear", _fmt(n["max_abs_alpha"])),
+                 ("final alpha (unwrapped)", _fmt(n["final_alpha"])),
+                 ("last orbit centred at", _fmt(n["final_centre"]))]
+    rows += [(f"max |alpha|, linear ({e(n['linear_label'])})", _fmt(n["linear_max_abs_alpha"])),
+             ("C_m (aero.moment_curve)", {"geometry": "from the geometry's perigee curve",
+                                          "linear": "C_ma alpha at every angle (linear)",
+                                          "plate": "C_ma sin alpha max(cos alpha, 0) (plate)"}[n["moment_curve"]]),
+             ("orbits, CVODE steps", f"{_fmt(n['orbits'])}, {_fmt(n['cvode_steps'])}")]
+    if not n["chaotic"]:
+        verdict = ("<p>The motion is <b>regular</b> (FTLE ~ 0: no faster than a regular motion's ln(N)/N, and runs at "
+                   "two tolerances stay together): the single run's figures are reproducible.</p>")
+    elif not n["beyond_horizon"]:
+        verdict = ("<p>The motion is <b>chaotic</b> (FTLE clearly positive), but the run ends within its "
+                   "predictability horizon: its figures are reproducible; a longer run's would not be.</p>")
+    else:
+        verdict = ("<p>The motion is <b>chaotic</b> and the run is longer than its predictability horizon: one "
+                   "run's turn count, maximum angle and final angle are not results. The figure shows one run of "
+                   "many.</p>")
+    m = n.get("ensemble")
+    if m is not None:
+        verdict += (f"<p>The distribution over {_fmt(m['runs'], unit=False)} nearby runs (alpha0 + i &times; "
+                    f"{_fmt(m['perturbation_step'])}, i &lt; {_fmt(m['perturbations'], unit=False)}, at rtol "
+                    f"{e(', '.join(f'{x:g}' for x in m['rtols']))}); {_fmt(m['tumbling'], unit=False)} of them "
+                    "tumble.</p>")
+        labels = {"full_turns": "net full turns", "max_abs_alpha": "max |alpha|", "final_alpha": "final alpha"}
+        verdict += _table([(labels[k], *(_fmt(m[k][c]) for c in
+                                         ("min", "lower_quartile", "median", "upper_quartile", "max")))
+                           for k in labels], ["ensemble", "min", "lower quartile", "median", "upper quartile", "max"])
     return f"""<section id="nonlinear"><h2>Beyond small angles: the nonlinear pitch motion</h2>
 <p>J psi'' = q S l C_m(alpha) + damping + the exact gravity-gradient moment (docs/model.md), from the same initial
 state as the linear histories: what the vehicle does when the linear equation's alpha leaves its reach.</p>
 {_table(rows, ['quantity', 'value'])}
+{verdict}
 {_img(figs['nonlinear_pitch'], 'Nonlinear pitch history beside the linear one')}</section>"""
 
 

@@ -9,6 +9,7 @@ add_executable(dipte_tests
   test_coefficient_source.cpp
   test_pitch.cpp
   test_nonlinear_pitch.cpp
+  test_nonlinear_chaos.cpp
   test_floquet.cpp
   test_rotation.cpp
   test_periodic_motion.cpp

@@ -56,12 +56,21 @@ def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report
     assert R["floquet"]["phi"]["value"] == fast.phi  # the Floquet result is the geometry model's
     assert R["floquet"]["hill_class"] == fast.hill.classification
     # The nonlinear motion is the engine's on the geometry's C_m(alpha), from the configured state.
-    run = dipte.nonlinear_run(spec, 2.0, 0.0, 5.0, 400)
+    verdict = dipte.nonlinear_verdict(spec, 2.0, 0.0, 5.0, 400)
+    run = verdict.run
     n = R["nonlinear"]
-    assert n["moment_model"] == "curve" and n["motion"] == run.history.motion
-    assert n["full_turns"]["value"] == run.history.full_turns
-    assert n["max_abs_alpha"]["value"] == pytest.approx(math.degrees(run.history.max_abs_alpha), rel=1e-15)
-    assert n["summary"] == run.describe()
+    assert n["moment_model"] == "curve" and n["chaotic"] == verdict.chaotic
+    assert n["ftle"]["value"] == verdict.figures()["ftle_per_orbit"]
+    if verdict.chaotic:  # no single-run figures: the ensemble's distribution instead
+        assert n["motion"] == "chaotic" and "full_turns" not in n and "max_abs_alpha" not in n
+        assert n["ensemble"]["runs"]["value"] == 12
+        assert n["ensemble"]["max_abs_alpha"]["max"]["value"] == pytest.approx(
+            math.degrees(verdict.assessment.ensemble.max_abs.max), rel=1e-15)
+    else:
+        assert n["motion"] == run.history.motion and "ensemble" not in n
+        assert n["full_turns"]["value"] == run.history.full_turns
+        assert n["max_abs_alpha"]["value"] == pytest.approx(math.degrees(run.history.max_abs_alpha), rel=1e-15)
+    assert n["summary"] == verdict.describe()
     # The variation along the orbit: perigee first, apogee last, each C_ma the engine's there.
     samples = g["along_orbit"]
     assert len(samples) == 9 and samples[0]["cma"]["value"] == g["cma"]["value"]
@@ -84,7 +93,7 @@ def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report
     assert f"C_D by {100 * g['cd_variation']['value']:.2f} %" in line
     page = (out / "report.html").read_text()
     for part in ('id="geometry"', 'id="nonlinear"', "Trims at perigee", "Along the orbit", "Linear verdict",
-                 run.describe(), "T and M from the density profile &#x27;embedded:mean&#x27;", "<th>C_D</th>"):
+                 verdict.describe(), "T and M from the density profile &#x27;embedded:mean&#x27;", "<th>C_D</th>"):
         assert part in page, part
     assert (out / "aero_curve.png").stat().st_size > 0 and (out / "nonlinear_pitch.png").stat().st_size > 0
     # inputs.toml reproduces the model from a copy of the vehicle file.
@@ -189,9 +198,13 @@ def test_nonlinear_run_is_the_engine_on_the_geometry_curve(spec):
 def test_simulate_nonlinear_on_the_command_line(capsys, tmp_path, spec):
     assert cli.main(["simulate", "--nonlinear", "--orbits", "1", "--points-per-orbit", "200", "--json", *GEOMETRY]) == 0
     out = json.loads(capsys.readouterr().out)
-    run = dipte.nonlinear_run(spec, 2.0, 0.0, 1.0, 200)
-    assert out["nonlinear"]["motion"] == run.history.motion and out["nonlinear"]["moment_model"] == "curve"
-    assert out["nonlinear"]["max_abs_alpha_deg"] == math.degrees(run.history.max_abs_alpha)
+    verdict = dipte.nonlinear_verdict(spec, 2.0, 0.0, 1.0, 200)
+    run = verdict.run
+    assert out["nonlinear"]["moment_model"] == "curve"
+    assert out["nonlinear"]["predictability"]["chaotic"] == verdict.chaotic
+    if not verdict.chaotic:  # a chaotic run's single-run figures are not printed
+        assert out["nonlinear"]["motion"] == run.history.motion
+        assert out["nonlinear"]["max_abs_alpha_deg"] == math.degrees(run.history.max_abs_alpha)
     assert out["linear"][0]["label"] == "exact, kepler forcing"
     assert cli.main(["simulate", "--nonlinear", "--orbits", "0.5", "--quiet", "--plot-dir", str(tmp_path)]) == 0
     text = capsys.readouterr().out

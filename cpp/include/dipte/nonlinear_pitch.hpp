@@ -7,6 +7,7 @@
 /// attitude). SI units; angles in rad.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -97,5 +98,116 @@ NonlinearAcceleration nonlinear_acceleration(const PitchModel& model, const Mome
 NonlinearPitchHistory simulate_nonlinear(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
                                          const std::optional<MomentCurve>& curve = std::nullopt,
                                          int points_per_orbit = 400, const IntegratorOptions& options = {});
+
+/// The finite-time Lyapunov exponent (FTLE) of a nonlinear run (docs/model.md, "Chaotic
+/// motion"): the variational equation delta'' = (d alpha''/d alpha) delta + (d alpha''/d alpha')
+/// delta' integrated beside the motion, from delta(0) = (1 rad, 0), its norm
+/// |delta| = sqrt(delta_alpha^2 + (delta_alpha' / n)^2) (n = 2 pi / T: a rate weighed as the
+/// angle it turns in 1/n) renormalised to 1 at every orbit's end.
+struct NonlinearLyapunov {
+  double exponent_per_orbit = 0;   ///< lambda = ln(|delta(t_end)| / |delta(0)|) / (t_end / T) [1/orbit]
+  double exponent_per_second = 0;  ///< lambda / T [1/s]
+  double orbits = 0;               ///< run length t_end / T [orbits]
+  double period = 0;               ///< T [s]
+  Eigen::ArrayXd end_orbits;       ///< t_j / T at each orbit's end (the last one may be a fraction) [orbits]
+  Eigen::ArrayXd log_growth;       ///< ln(|delta(t_j)| / |delta(0)|) at those times [-]
+  IntegratorStats stats;
+};
+
+/// The FTLE of the run simulate_nonlinear makes from the same arguments (the motion integrated
+/// with its tangent, in one CVODE error control: the same motion to within the tolerance).
+NonlinearLyapunov nonlinear_lyapunov(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+                                     const std::optional<MomentCurve>& curve = std::nullopt,
+                                     const IntegratorOptions& options = {});
+
+/// How the predictability of a nonlinear run is judged.
+struct PredictabilityOptions {
+  double uncertainty = 1e-10;     ///< delta_0 [rad]: the initial uncertainty (the default rtol on a 1 rad angle)
+  double threshold = 1.0;         ///< Delta [rad]: the separation at which a run has lost its prediction
+  double tolerance_ratio = 100;   ///< the second run integrates at rtol / ratio and atol / ratio (> 1)
+  /// A regular motion's tangent grows at most linearly, |delta(t)| <= C t / T: growth beyond
+  /// regular_growth * t / T (> 1) [-] is taken as a clearly positive exponent.
+  double regular_growth = 1e3;
+};
+/// Throws InputError unless uncertainty and threshold are > 0 and finite, uncertainty < threshold,
+/// ratio > 1 and regular_growth > 1.
+void validate(const PredictabilityOptions& options);
+
+/// The FTLE, the predictability horizon it implies and the horizon measured by two runs.
+struct Predictability {
+  NonlinearLyapunov lyapunov;
+  PredictabilityOptions options;
+  /// ln(Delta / delta_0) / lambda [orbits]: when an uncertainty delta_0 has grown to Delta;
+  /// +infinity when lambda <= 0.
+  double horizon_orbits = 0;
+  double horizon_s = 0;  ///< the same [s]
+  /// First output time where the runs at rtol and rtol / ratio differ in alpha by more than
+  /// Delta [orbits]; +infinity when they never do within the run.
+  double separation_orbits = 0;
+  double max_separation = 0;  ///< max |alpha_1 - alpha_2| over the run [rad]
+  /// The exponent is clearly positive, ln|delta(t_end)| > ln(regular_growth * max(t_end / T, 1))
+  /// (a regular motion's lambda decays like ln(t) / t), or the two runs separate within the run.
+  bool chaotic = false;
+  /// horizon_orbits < orbits or separation_orbits finite: the run's own figures (turns, max
+  /// |alpha|, final alpha) are not reproducible and are replaced by the ensemble's.
+  bool beyond_horizon = false;
+};
+
+/// The FTLE of the run (nonlinear_lyapunov), its horizon, and the runs of simulate_nonlinear at
+/// options and at rtol / ratio, atol / ratio compared on the output grid.
+Predictability nonlinear_predictability(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+                                        const std::optional<MomentCurve>& curve = std::nullopt,
+                                        int points_per_orbit = 400, const IntegratorOptions& options = {},
+                                        const PredictabilityOptions& predictability = {});
+
+/// The five-number summary of a sample (quartiles interpolated linearly between order
+/// statistics, as numpy.quantile's default).
+struct FiveNumberSummary {
+  double min = 0, lower_quartile = 0, median = 0, upper_quartile = 0, max = 0;
+};
+/// Throws InputError on an empty sample.
+FiveNumberSummary five_number_summary(const Eigen::Ref<const Eigen::ArrayXd>& sample);
+
+/// Which runs form the ensemble: alpha0 + i * step for i = 0..perturbations-1, each at every
+/// rtol (atol scaled with it: atol_j = options.atol rtol_j / options.rtol).
+struct EnsembleOptions {
+  int perturbations = 3;                            ///< initial angles per tolerance (>= 1)
+  double perturbation_step = 1e-9;                  ///< [rad] (finite)
+  std::vector<double> rtols = {1e-9, 1e-10, 1e-11, 1e-12};  ///< (each > 0)
+};
+void validate(const EnsembleOptions& options);  ///< throws InputError
+
+/// The runs of an ensemble and the distribution of their figures.
+struct NonlinearEnsemble {
+  EnsembleOptions options;       ///< the members' definition
+  Eigen::ArrayXd alpha0;         ///< each member's alpha(0) [rad]
+  Eigen::ArrayXd rtol;           ///< each member's rtol [-]
+  Eigen::ArrayXd full_turns;     ///< net full turns relative to the flow (signed) [-]
+  Eigen::ArrayXd max_abs_alpha;  ///< [rad]
+  Eigen::ArrayXd final_alpha;    ///< alpha at the run's end, unwrapped [rad]
+  long tumbling = 0;             ///< members whose motion is tumbles
+  FiveNumberSummary turns, max_abs, final;  ///< of full_turns [-], max_abs_alpha [rad], final_alpha [rad]
+  long steps = 0;                ///< CVODE steps over all members
+};
+
+/// simulate_nonlinear for every member (serially: one run's cost times the member count).
+NonlinearEnsemble nonlinear_ensemble(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+                                     const std::optional<MomentCurve>& curve = std::nullopt,
+                                     int points_per_orbit = 400, const IntegratorOptions& options = {},
+                                     const EnsembleOptions& ensemble = {});
+
+/// A nonlinear run judged: its predictability, and for a chaotic one the ensemble whose
+/// distribution replaces the single run's figures.
+struct NonlinearAssessment {
+  Predictability predictability;
+  std::optional<NonlinearEnsemble> ensemble;  ///< only when chaotic (or with always_ensemble)
+};
+/// The run of simulate_nonlinear with these arguments, judged. `always_ensemble`: the ensemble
+/// also for a regular run.
+NonlinearAssessment assess_nonlinear(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
+                                     const std::optional<MomentCurve>& curve = std::nullopt,
+                                     int points_per_orbit = 400, const IntegratorOptions& options = {},
+                                     const PredictabilityOptions& predictability = {},
+                                     const EnsembleOptions& ensemble = {}, bool always_ensemble = false);
 
 }  // namespace dipte

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -2251,6 +2251,256 @@ class PeriodicMotion:
         """
         One period's sample times [s]
         """
+class NonlinearLyapunov:
+    """
+    The finite-time Lyapunov exponent of a nonlinear run (docs/model.md, "Chaotic motion").
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def end_orbits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        each orbit's end t_j / T [orbits]
+        """
+    @property
+    def exponent_per_orbit(self) -> float:
+        """
+        FTLE lambda [1/orbit]
+        """
+    @property
+    def exponent_per_second(self) -> float:
+        """
+        FTLE lambda / T [1/s]
+        """
+    @property
+    def log_growth(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        ln(|delta(t_j)| / |delta(0)|) of the tangent at those times [-]
+        """
+    @property
+    def orbits(self) -> float:
+        """
+        run length [orbits]
+        """
+    @property
+    def period(self) -> float:
+        """
+        orbital period T [s]
+        """
+    @property
+    def stats(self) -> IntegratorStats:
+        """
+        CVODE's counters
+        """
+class PredictabilityOptions:
+    """
+    Initial uncertainty, separation threshold and tolerance ratio of the predictability horizon.
+    """
+    def __init__(self, uncertainty: typing.SupportsFloat | typing.SupportsIndex = 1e-10, threshold: typing.SupportsFloat | typing.SupportsIndex = 1.0, tolerance_ratio: typing.SupportsFloat | typing.SupportsIndex = 100.0, regular_growth: typing.SupportsFloat | typing.SupportsIndex = 1000.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def regular_growth(self) -> float:
+        """
+        tangent growth per orbit of run beyond which the exponent is clearly positive [-]
+        """
+    @property
+    def threshold(self) -> float:
+        """
+        separation threshold Delta [rad]
+        """
+    @property
+    def tolerance_ratio(self) -> float:
+        """
+        the second run at rtol / ratio, atol / ratio [-]
+        """
+    @property
+    def uncertainty(self) -> float:
+        """
+        initial uncertainty delta_0 [rad]
+        """
+class Predictability:
+    """
+    The FTLE of a nonlinear run, the horizon it implies and the horizon measured by two runs at different tolerances.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def beyond_horizon(self) -> bool:
+        """
+        horizon or separation within the run: the run's own figures are not reproducible
+        """
+    @property
+    def chaotic(self) -> bool:
+        """
+        the exponent is clearly positive (tangent growth beyond regular_growth x orbits) or the two runs separate within the run
+        """
+    @property
+    def horizon_orbits(self) -> float:
+        """
+        ln(threshold / uncertainty) / lambda [orbits] (inf when lambda <= 0)
+        """
+    @property
+    def horizon_s(self) -> float:
+        """
+        the same [s]
+        """
+    @property
+    def lyapunov(self) -> NonlinearLyapunov:
+        """
+        NonlinearLyapunov of the run
+        """
+    @property
+    def max_separation(self) -> float:
+        """
+        max |alpha_1 - alpha_2| of those runs [rad]
+        """
+    @property
+    def options(self) -> PredictabilityOptions:
+        """
+        PredictabilityOptions used
+        """
+    @property
+    def separation_orbits(self) -> float:
+        """
+        when the runs at rtol and rtol / ratio first differ by more than the threshold [orbits] (inf: never within the run)
+        """
+class FiveNumberSummary:
+    """
+    Five-number summary of a sample (quartiles as numpy's linear).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def lower_quartile(self) -> float:
+        """
+        25 % quantile [the sample's units]
+        """
+    @property
+    def max(self) -> float:
+        """
+        largest value [the sample's units]
+        """
+    @property
+    def median(self) -> float:
+        """
+        50 % quantile [the sample's units]
+        """
+    @property
+    def min(self) -> float:
+        """
+        smallest value [the sample's units]
+        """
+    @property
+    def upper_quartile(self) -> float:
+        """
+        75 % quantile [the sample's units]
+        """
+class EnsembleOptions:
+    """
+    The ensemble's members: alpha0 + i step for i < perturbations, at every rtol.
+    """
+    def __init__(self, perturbations: typing.SupportsInt | typing.SupportsIndex = 3, perturbation_step: typing.SupportsFloat | typing.SupportsIndex = 1e-09, rtols: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [1e-09, 1e-10, 1e-11, 1e-12]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def perturbation_step(self) -> float:
+        """
+        step of alpha0 [rad]
+        """
+    @property
+    def perturbations(self) -> int:
+        """
+        initial angles per tolerance [-]
+        """
+    @property
+    def rtols(self) -> list[float]:
+        """
+        the tolerances (atol scaled with each) [-]
+        """
+class NonlinearEnsemble:
+    """
+    Nonlinear runs over small changes of tolerance and initial angle, and the distribution of their figures.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alpha0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        each member's alpha(0) [rad]
+        """
+    @property
+    def final(self) -> FiveNumberSummary:
+        """
+        FiveNumberSummary of final_alpha [rad]
+        """
+    @property
+    def final_alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        alpha at the end, unwrapped [rad]
+        """
+    @property
+    def full_turns(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        net full turns, signed [-]
+        """
+    @property
+    def max_abs(self) -> FiveNumberSummary:
+        """
+        FiveNumberSummary of max_abs_alpha [rad]
+        """
+    @property
+    def max_abs_alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        max |alpha| [rad]
+        """
+    @property
+    def options(self) -> EnsembleOptions:
+        """
+        EnsembleOptions: the members' definition
+        """
+    @property
+    def rtol(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        each member's rtol [-]
+        """
+    @property
+    def steps(self) -> int:
+        """
+        CVODE steps over all members [-]
+        """
+    @property
+    def tumbling(self) -> int:
+        """
+        members that tumble [-]
+        """
+    @property
+    def turns(self) -> FiveNumberSummary:
+        """
+        FiveNumberSummary of full_turns [-]
+        """
+class NonlinearAssessment:
+    """
+    A nonlinear run's predictability and, when chaotic, the ensemble that replaces its single-run figures.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def ensemble(self) -> NonlinearEnsemble | None:
+        """
+        NonlinearEnsemble, or None (a regular run)
+        """
+    @property
+    def predictability(self) -> Predictability:
+        """
+        Predictability of the run
+        """
+def assess_nonlinear(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ..., predictability: PredictabilityOptions = ..., ensemble: EnsembleOptions = ..., always_ensemble: bool = False) -> NonlinearAssessment:
+    """
+    simulate_nonlinear's run judged: its Predictability and, when chaotic (or always_ensemble), the NonlinearEnsemble whose distribution replaces the single run's figures.
+    """
 def chart_bytes(cells: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
     Memory [bytes] a chart of `cells` cells takes (what the memory budget is checked against).
@@ -2313,6 +2563,10 @@ def fit_basis(t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typi
     """
     Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md); progress(done, total) is called after every least-squares solve (the m search makes about 45).
     """
+def five_number_summary(sample: numpy.typing.ArrayLike) -> FiveNumberSummary:
+    """
+    The five-number summary (min, quartiles, median, max) of a sample; quartiles as numpy.quantile's linear.
+    """
 def flight_path_angle(eccentricity: numpy.typing.ArrayLike, true_anomaly: numpy.typing.ArrayLike) -> typing.Any:
     """
     Flight-path angle gamma [rad] at eccentricity e [-] and true anomaly nu [rad].
@@ -2372,6 +2626,18 @@ def model_from_config(config: Config) -> ModelSpec:
 def nearest_name(word: str, valid: collections.abc.Sequence[str]) -> str:
     """
     The nearest of `valid` to `word` (edit distance with a bonus for a common prefix), as every 'did you mean' of the engine picks it.
+    """
+def nonlinear_ensemble(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ..., ensemble: EnsembleOptions = ...) -> NonlinearEnsemble:
+    """
+    simulate_nonlinear over alpha0 + i step and every rtol of `ensemble` (serially), with the distribution of net full turns, max |alpha| and final alpha.
+    """
+def nonlinear_lyapunov(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, options: IntegratorOptions = ...) -> NonlinearLyapunov:
+    """
+    The finite-time Lyapunov exponent of simulate_nonlinear's run (alpha0 [rad], alpha_rate0 [rad/s], orbits): the variational equation beside the motion, renormalised every orbit.
+    """
+def nonlinear_predictability(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ..., predictability: PredictabilityOptions = ...) -> Predictability:
+    """
+    The FTLE, the predictability horizon ln(threshold / uncertainty) / lambda and the separation time of runs at rtol and rtol / ratio.
     """
 def orbit_time_grid(period: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
