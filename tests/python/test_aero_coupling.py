@@ -61,13 +61,16 @@ def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report
     n = R["nonlinear"]
     assert n["moment_model"] == "curve" and n["chaotic"] == verdict.chaotic
     assert n["ftle"]["value"] == verdict.figures()["ftle_per_orbit"]
-    if verdict.chaotic:  # no single-run figures: the ensemble's distribution instead
-        assert n["motion"] == "chaotic" and "full_turns" not in n and "max_abs_alpha" not in n
+    if verdict.chaotic:  # the ensemble's distribution
         assert n["ensemble"]["runs"]["value"] == 12
         assert n["ensemble"]["max_abs_alpha"]["max"]["value"] == pytest.approx(
             math.degrees(verdict.assessment.ensemble.max_abs.max), rel=1e-15)
     else:
-        assert n["motion"] == run.history.motion and "ensemble" not in n
+        assert "ensemble" not in n
+    if verdict.figures()["beyond_horizon"]:  # no single-run figures
+        assert n["motion"] == "chaotic" and "full_turns" not in n and "max_abs_alpha" not in n
+    else:
+        assert n["motion"] == run.history.motion
         assert n["full_turns"]["value"] == run.history.full_turns
         assert n["max_abs_alpha"]["value"] == pytest.approx(math.degrees(run.history.max_abs_alpha), rel=1e-15)
     assert n["summary"] == verdict.describe()
@@ -202,7 +205,7 @@ def test_simulate_nonlinear_on_the_command_line(capsys, tmp_path, spec):
     run = verdict.run
     assert out["nonlinear"]["moment_model"] == "curve"
     assert out["nonlinear"]["predictability"]["chaotic"] == verdict.chaotic
-    if not verdict.chaotic:  # a chaotic run's single-run figures are not printed
+    if not verdict.figures()["beyond_horizon"]:  # beyond it, the single run's figures are not printed
         assert out["nonlinear"]["motion"] == run.history.motion
         assert out["nonlinear"]["max_abs_alpha_deg"] == math.degrees(run.history.max_abs_alpha)
     assert out["linear"][0]["label"] == "exact, kepler forcing"
