@@ -48,9 +48,10 @@ TEST(NonlinearChaos, LyapunovExponentAtTheSaddleIsSqrtK) {
     // Relative 1e-12 per step of a linear equation: the log of the growth to about 1e-10 absolute.
     EXPECT_NEAR(l.log_growth[j], exact, 1e-8) << j;
   }
-  // ln of the closed form / 6 orbits: w T + ln((1 + w / n) / 2) / 6, within 2 % of w T here.
+  // cosh ~ sinh ~ e^(w t) / 2 (to e^(-2 w t) = e^(-120)): the exponent over 6 orbits is
+  // w T + (ln(1 + (w / n)^2) / 2 - ln 2) / 6, within 0.2 % of w T here.
   std::printf("saddle: FTLE %.6f /orbit, sqrt(k) T = %.6f /orbit\n", l.exponent_per_orbit, w * m.period());
-  EXPECT_NEAR(l.exponent_per_orbit, w * m.period() + std::log((1 + w / n) / 2) / 6, 1e-8);
+  EXPECT_NEAR(l.exponent_per_orbit, w * m.period() + (0.5 * std::log(1 + (w / n) * (w / n)) - std::log(2.0)) / 6, 1e-8);
   EXPECT_NEAR(l.exponent_per_second, l.exponent_per_orbit / m.period(), 1e-15);
 }
 
