@@ -194,6 +194,12 @@ NonlinearLyapunov nonlinear_lyapunov(const PitchModel& model, double alpha0, dou
     const double end_orbit = std::min(static_cast<double>(j + 1), orbits);
     t = end_orbit * period;
     cvode.advance(t, y);
+    // CVodeReInit zeroes CVODE's counters: each orbit's are added up.
+    const IntegratorStats orbit = cvode.stats();
+    l.stats.steps += orbit.steps, l.stats.rhs_evaluations += orbit.rhs_evaluations;
+    l.stats.error_test_failures += orbit.error_test_failures;
+    l.stats.nonlinear_iterations += orbit.nonlinear_iterations;
+    l.stats.nonlinear_convergence_failures += orbit.nonlinear_convergence_failures;
     const double norm = std::hypot(y[2], y[3] / n);
     if (!(norm > 0) || !std::isfinite(norm)) {
       throw SolverError("Lyapunov exponent: the tangent's norm is " + format_value(norm) + " at t = " +
@@ -206,7 +212,6 @@ NonlinearLyapunov nonlinear_lyapunov(const PitchModel& model, double alpha0, dou
   }
   l.exponent_per_orbit = log_growth / orbits;
   l.exponent_per_second = l.exponent_per_orbit / period;
-  l.stats = cvode.stats();
   return l;
 }
 

@@ -53,6 +53,9 @@ TEST(NonlinearChaos, LyapunovExponentAtTheSaddleIsSqrtK) {
   std::printf("saddle: FTLE %.6f /orbit, sqrt(k) T = %.6f /orbit\n", l.exponent_per_orbit, w * m.period());
   EXPECT_NEAR(l.exponent_per_orbit, w * m.period() + (0.5 * std::log(1 + (w / n) * (w / n)) - std::log(2.0)) / 6, 1e-8);
   EXPECT_NEAR(l.exponent_per_second, l.exponent_per_orbit / m.period(), 1e-15);
+  // Every orbit's steps counted (CVODE's own counters restart at each renormalisation).
+  const NonlinearLyapunov one = nonlinear_lyapunov(m, 0, 0, 1, std::nullopt, tight());
+  EXPECT_GT(l.stats.steps, 4 * one.stats.steps);
 }
 
 // A regular libration (about the radial attitude, amplitude 20 deg, a pendulum with shear:
