@@ -275,7 +275,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     for path in filter(None, (csv_path, npz_path, args.plot)):
         _check_writable(path)
     from . import distributed
-    with distributed.connect(args.scheduler) as client:
+    with distributed.connect(args.scheduler, args.scheduler_timeout, quiet=True) as client:
         if client is None and args.zarr is None and args.chunk is None:
             chart = run_sweep(_core.sweep_dipte, spec, "dipte sweep", args.quiet)
         else:  # in chunks (docs/distributed.md), bit for bit the chart above
@@ -323,7 +323,7 @@ def _cmd_uq(args: argparse.Namespace) -> int:
         _check_writable(os.path.join(args.plot_dir, "uq_convergence.png"))
     from . import distributed
     stats = distributed.RunStats()
-    with distributed.connect(args.scheduler) as client:
+    with distributed.connect(args.scheduler, args.scheduler_timeout, quiet=True) as client:
         result = from_config(config, quiet=args.quiet, client=client, zarr=args.zarr, chunk=args.chunk, stats=stats)
     if stats.chunks:  # in chunks (docs/distributed.md)
         note(args, distributed.describe(stats) + (f"; wrote {args.zarr}" if args.zarr else ""))
@@ -462,7 +462,7 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     from .report import analyze
     config = config_from_args(args)
     from . import distributed
-    with distributed.connect(args.scheduler):  # the report's charts on the cluster (docs/distributed.md)
+    with distributed.connect(args.scheduler, args.scheduler_timeout, quiet=True):  # the report's charts on the cluster (docs/distributed.md)
         report = analyze(config, args.output, quick=args.quick, quiet=args.quiet)
     f = report.results["floquet"]
     if args.json:

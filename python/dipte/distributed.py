@@ -57,26 +57,170 @@ def _require(module: str):
         raise ImportError(f"{module} is not installed: pip install 'dipte[dask]' ({exc})") from exc
 
 
+class ClusterError(_core.Error):
+    """A Dask cluster that cannot run the tasks: nothing answers at the scheduler's address,
+    something that is no Dask scheduler answers, the scheduler is gone, or no worker is left
+    while tasks are outstanding (docs/distributed.md)."""
+
+
+#: Default bound [s] on connecting to a scheduler and on a run that makes no progress
+#: without a worker (connect(timeout_s=...), --scheduler-timeout).
+TIMEOUT_S = 30.0
+
+#: A Dask server's first message on a new connection (its handshake) is a few hundred bytes;
+#: a longer announced frame means the other end does not speak Dask's protocol.
+_MAX_HANDSHAKE_BYTES = 1 << 20
+
+
+def address_problem(address) -> str | None:
+    """What is wrong with a scheduler address, or None for tcp://HOST:PORT (HOST a name, an
+    IPv4 address or [an IPv6 address], PORT 1-65535). Only tcp: a TLS or UCX cluster needs a
+    Client built with its security settings, which chart(client=...) and from_config(client=...)
+    take."""
+    if not isinstance(address, str):
+        return f"expected a string tcp://HOST:PORT, got a {type(address).__name__}"
+    example = "expected tcp://HOST:PORT, e.g. tcp://127.0.0.1:8786 (the address `dask scheduler` prints)"
+    scheme, sep, rest = address.partition("://")
+    if not sep:
+        return f"no scheme; {example}"
+    if scheme != "tcp":
+        hint = " (the dashboard's web address is not the scheduler's)" if scheme in ("http", "https") else ""
+        return f"scheme '{scheme}' is not tcp{hint}; {example}"
+    if rest.startswith("["):
+        host, bracket, tail = rest[1:].partition("]")
+        if not bracket:
+            return f"an IPv6 host must be closed by ']'; {example}"
+        colon, port = tail[:1], tail[1:]
+    else:
+        host, colon, port = rest.rpartition(":")
+        if not colon:
+            host, port = rest, ""
+        elif ":" in host:
+            return f"an IPv6 host needs brackets, tcp://[{host}]:{port}"
+    if not host or any(c.isspace() or c in "/?#@" for c in host):
+        return f"no host name{' (empty)' if not host else f' in {host!r}'}; {example}"
+    if not colon or not port:
+        return f"no port; {example}"
+    if not (port.isascii() and port.isdigit()) or not 1 <= int(port) <= 65535:
+        return f"port '{port}' is not an integer in 1..65535; {example}"
+    return None
+
+
+def check_address(address, option: str = "scheduler") -> str:
+    """`address` if it is tcp://HOST:PORT, else InputError naming `option` and the value."""
+    problem = address_problem(address)
+    if problem is not None:
+        raise _core.InputError(f"{option} '{address}': {problem}")
+    return address
+
+
+def check_timeout(timeout_s, option: str = "timeout_s") -> float:
+    """timeout_s as a float if finite and > 0, else InputError naming `option`."""
+    try:
+        value = float(timeout_s)
+    except (TypeError, ValueError):
+        value = math.nan
+    if isinstance(timeout_s, bool) or not (math.isfinite(value) and value > 0):
+        raise _core.InputError(f"{option} = {timeout_s!r}: expected a finite number of seconds > 0")
+    return value
+
+
+def _host_port(address: str) -> tuple:
+    rest = address.partition("://")[2]
+    host, _, port = rest.rpartition(":")
+    return host.strip("[]"), int(port)
+
+
+def _probe(address: str, timeout_s: float) -> None:
+    """ClusterError unless the server at `address` starts Dask's protocol within timeout_s:
+    a Dask server sends its handshake first, an 8-byte frame length (the "Q" header of
+    distributed.comm.tcp) and a short message. Read here with a plain socket, so that an HTTP
+    server (silent until it gets a request) cannot hold the client, nor a stream of garbage
+    make it allocate the length that garbage announces. A refused connection is retried up to
+    timeout_s (a scheduler may be starting)."""
+    import socket
+    import struct
+    host, port = _host_port(address)
+    deadline = time.monotonic() + timeout_s
+    pause = 0.05
+    while True:
+        left = deadline - time.monotonic()
+        try:
+            with socket.create_connection((host, port), timeout=max(left, 0.01)) as sock:
+                head = b""
+                while len(head) < 8:
+                    sock.settimeout(max(deadline - time.monotonic(), 0.01))
+                    part = sock.recv(8 - len(head))
+                    if not part:
+                        raise ClusterError(f"scheduler {address}: the other end closed the connection without "
+                                           "Dask's handshake (not a Dask scheduler?)")
+                    head += part
+            break
+        except socket.gaierror as exc:
+            raise ClusterError(f"scheduler {address}: unknown host '{host}' ({exc.strerror})") from None
+        except (socket.timeout, TimeoutError):
+            raise ClusterError(f"scheduler {address}: no Dask handshake within {timeout_s:g} s (something accepts "
+                               "connections there but does not speak Dask's protocol: an HTTP server such as the "
+                               "dashboard, or a busy port?)") from None
+        except ConnectionRefusedError:
+            if time.monotonic() + pause >= deadline:
+                raise ClusterError(f"scheduler {address}: connection refused for {timeout_s:g} s (no Dask scheduler "
+                                   "listens there)") from None
+            time.sleep(pause)  # a retry of a refused connection, not a synchronisation
+            pause = min(2 * pause, 1.0)
+        except OSError as exc:
+            raise ClusterError(f"scheduler {address}: cannot connect ({exc.strerror or exc})") from None
+    (length,) = struct.unpack("Q", head)
+    if length > _MAX_HANDSHAKE_BYTES:
+        raise ClusterError(f"scheduler {address}: the answer is not Dask's protocol (it starts with "
+                           f"{head!r}): not a Dask scheduler")
+
+
 @contextlib.contextmanager
-def connect(address: str | None, timeout_s: float = 30.0):
+def connect(address: str | None, timeout_s: float = TIMEOUT_S, quiet: bool = False):
     """A dask.distributed Client of the scheduler at `address` ("tcp://127.0.0.1:8786"), or
     None without one (everything then stays local). While open, it is the client of the
-    runs that take none (active_client())."""
+    runs that take none (active_client()). timeout_s [s] bounds the connection and, during a
+    run, the time with tasks outstanding and no worker (or no scheduler): then ClusterError.
+    quiet: distributed's own log messages (its reconnection attempts after a failure) are
+    held back while the client is open; the ClusterError says what happened."""
     global _active_client
     if address is None:
         yield None
         return
+    check_address(address)
+    timeout_s = check_timeout(timeout_s)
     distributed = _require("distributed")
+    with _quiet_logs(quiet):
+        _probe(address, timeout_s)
+        try:
+            client = distributed.Client(address, timeout=f"{timeout_s}s")
+        except Exception as exc:  # noqa: BLE001 (whatever the other end did, the message says it)
+            raise ClusterError(f"scheduler {address}: no Dask scheduler answered within {timeout_s:g} s "
+                               f"({type(exc).__name__}: {exc})") from None
+        client.dipte_timeout_s = timeout_s
+        previous, _active_client = _active_client, client
+        try:
+            yield client
+        finally:
+            _active_client = previous
+            with contextlib.suppress(Exception):
+                client.close(timeout=min(timeout_s, 5.0))
+
+
+@contextlib.contextmanager
+def _quiet_logs(quiet: bool):
+    """distributed's and tornado's loggers at CRITICAL while open, if quiet."""
+    import logging
+    loggers = [logging.getLogger(n) for n in ("distributed", "tornado", "asyncio")] if quiet else []
+    levels = [lg.level for lg in loggers]
+    for lg in loggers:
+        lg.setLevel(logging.CRITICAL)
     try:
-        client = distributed.Client(address, timeout=f"{timeout_s}s")
-    except OSError as exc:
-        raise _core.InputError(f"--scheduler {address}: no Dask scheduler answered within {timeout_s:g} s ({exc})") from exc
-    previous, _active_client = _active_client, client
-    try:
-        yield client
+        yield
     finally:
-        _active_client = previous
-        client.close()
+        for lg, level in zip(loggers, levels):
+            lg.setLevel(level)
 
 
 def active_client():
@@ -84,11 +228,32 @@ def active_client():
     return _active_client
 
 
+def _scheduler_type(value: str) -> str:
+    """argparse type of --scheduler: a usage error naming the value."""
+    import argparse
+    problem = address_problem(value)
+    if problem is not None:
+        raise argparse.ArgumentTypeError(f"'{value}': {problem}")
+    return value
+
+
+def _timeout_type(value: str) -> float:
+    import argparse
+    try:
+        return check_timeout(value, "")
+    except _core.InputError:
+        raise argparse.ArgumentTypeError(f"'{value}': expected a finite number of seconds > 0") from None
+
+
 def add_scheduler_option(p) -> None:
-    """--scheduler ADDRESS on a subcommand."""
-    p.add_argument("--scheduler", metavar="ADDRESS",
-                   help="run on the Dask cluster whose scheduler is at ADDRESS (e.g. tcp://127.0.0.1:8786; "
-                        "needs pip install 'dipte[dask]'); without it everything runs on this machine")
+    """--scheduler ADDRESS and --scheduler-timeout SECONDS on a subcommand."""
+    p.add_argument("--scheduler", metavar="ADDRESS", type=_scheduler_type,
+                   help="run on the Dask cluster whose scheduler is at ADDRESS (tcp://HOST:PORT, e.g. "
+                        "tcp://127.0.0.1:8786; needs pip install 'dipte[dask]'); without it everything runs on "
+                        "this machine")
+    p.add_argument("--scheduler-timeout", metavar="SECONDS", type=_timeout_type, default=TIMEOUT_S,
+                   help=f"with --scheduler: give up after SECONDS (default {TIMEOUT_S:g}) connecting, or with "
+                        "tasks outstanding and no worker left (or the scheduler gone)")
 
 
 def add_store_options(p, what: str) -> None:
@@ -183,21 +348,18 @@ def _run(client, fn, jobs: dict, on_result, label: str = "dipte", quiet: bool = 
                 done += sizes[i] if sizes else 1
                 progress(done, total)
             return
-        distributed = _require("distributed")
-        window = max(1, WINDOW_PER_THREAD * sum(client.nthreads().values()))
+        timeout_s = getattr(client, "dipte_timeout_s", TIMEOUT_S)
+        window = max(1, WINDOW_PER_THREAD * sum(_cluster_threads(client, timeout_s).values()))
         pending = list(jobs)
         futures = {}
-        running = distributed.as_completed()
 
         def submit():
             while pending and len(futures) < window:
                 i = pending.pop(0)
-                future = client.submit(fn, *jobs[i], pure=False)
-                futures[future] = i
-                running.add(future)
+                futures[client.submit(fn, *jobs[i], pure=False)] = i
 
         submit()
-        for future in running:
+        for future in _completed(client, futures, timeout_s):
             i = futures.pop(future)
             result = future.result()  # a task's error is raised here, with its message
             future.release()
@@ -207,6 +369,67 @@ def _run(client, fn, jobs: dict, on_result, label: str = "dipte", quiet: bool = 
             submit()
     finally:
         shown.close()
+
+
+def _cluster_threads(client, timeout_s: float) -> dict:
+    """worker -> threads, asked of the scheduler within timeout_s; ClusterError when it does
+    not answer or has no worker for timeout_s."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            threads = client.nthreads(callback_timeout=timeout_s)
+        except Exception as exc:  # noqa: BLE001 (a timeout, a closed comm: the scheduler did not answer)
+            raise _lost(client, timeout_s, exc) from None
+        if threads:
+            return threads
+        if time.monotonic() >= deadline:
+            raise ClusterError(f"scheduler {client.scheduler.address}: no Dask worker for {timeout_s:g} s "
+                               "(start workers with `dask worker ADDRESS`)")
+        time.sleep(min(0.2, timeout_s / 10))  # a poll of the scheduler's state, not a synchronisation
+
+
+def _lost(client, timeout_s: float, exc=None) -> ClusterError:
+    """The error of a scheduler that stopped answering."""
+    why = f" ({type(exc).__name__}{': ' + str(exc) if str(exc) else ''})" if exc is not None else ""
+    return ClusterError(f"scheduler {client.scheduler.address}: the Dask scheduler stopped answering within "
+                        f"{timeout_s:g} s{why}; it was stopped or its machine is unreachable")
+
+
+def _completed(client, futures: dict, timeout_s: float):
+    """The futures (keys of `futures`, which the caller may extend while iterating) as they
+    finish, in submission order among those finishing together. ClusterError when the
+    cluster cannot finish them: a task cancelled (the scheduler gone), the scheduler not
+    answering, or no worker, for timeout_s [s] with tasks outstanding (a worker that is busy
+    on a long task is progress: only an empty cluster counts)."""
+    distributed = _require("distributed")
+    poll = min(1.0, timeout_s / 4)
+    healthy_at = time.monotonic()
+    while futures:
+        try:
+            done, _ = distributed.wait(list(futures), timeout=poll, return_when="FIRST_COMPLETED")
+        except TimeoutError:
+            done = ()
+        except Exception:  # noqa: BLE001 (FuturesCancelledError: the client lost its scheduler and cancelled them)
+            raise _lost(client, timeout_s) from None
+        if done:
+            for future in sorted(done, key=lambda f: futures[f]):
+                if future.status in ("cancelled", "lost"):
+                    raise _lost(client, timeout_s, None)
+                yield future
+            healthy_at = time.monotonic()
+            continue
+        try:
+            workers = len(client.nthreads(callback_timeout=poll)) if client.status == "running" else 0
+        except Exception:  # noqa: BLE001 (no answer within poll: counted below)
+            workers = 0
+        if workers:
+            healthy_at = time.monotonic()
+        elif time.monotonic() - healthy_at >= timeout_s:
+            if client.status != "running":
+                raise _lost(client, timeout_s)
+            raise ClusterError(f"scheduler {client.scheduler.address}: no Dask worker left for {timeout_s:g} s "
+                               f"with {len(futures)} tasks outstanding (the workers stopped or were killed; "
+                               "start workers with `dask worker ADDRESS`, then run the same command again)")
 
 
 def _merge_bounds(per_chunk: dict) -> dict:
@@ -582,5 +805,5 @@ def describe(stats: RunStats) -> str:
             + (f", {stats.resumed} already in the store" if stats.resumed else ""))
 
 
-__all__ = ["CHUNK_CELLS", "ChunkStore", "RunStats", "ZarrChart", "active_client", "chart", "chunk_shape",
+__all__ = ["CHUNK_CELLS", "ChunkStore", "ClusterError", "TIMEOUT_S", "check_address", "RunStats", "ZarrChart", "active_client", "chart", "chunk_shape",
            "connect", "load_points_zarr", "load_zarr", "points_engine"]

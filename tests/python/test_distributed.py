@@ -206,6 +206,24 @@ def _dask(*args, **kw):
 def cluster(tmp_path):
     """A `dask scheduler` and two `dask worker` processes (one thread, no nanny: a killed worker
     stays dead) on 127.0.0.1; yields (address, [worker processes])."""
+    yield from _processes(tmp_path, 2)
+
+
+@pytest.fixture
+def one_worker(tmp_path):
+    """As cluster, with one worker; yields (address, scheduler process, worker process)."""
+    for address, workers, procs in _processes(tmp_path, 1, with_procs=True):
+        yield address, procs[0], workers[0]
+
+
+@pytest.fixture
+def no_worker(tmp_path):
+    """A `dask scheduler` alone; yields its address."""
+    for address, _ in _processes(tmp_path, 0):
+        yield address
+
+
+def _processes(tmp_path, n_workers, with_procs=False):
     info = tmp_path / "scheduler.json"
     procs = [_dask("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", str(info))]
     try:
@@ -215,13 +233,14 @@ def cluster(tmp_path):
             assert procs[0].poll() is None, "the dask scheduler exited"
             time.sleep(0.1)
         workers = [_dask("worker", "--scheduler-file", str(info), "--nthreads", "1", "--no-nanny",
-                         "--no-dashboard", "--host", "127.0.0.1") for _ in range(2)]
+                         "--no-dashboard", "--host", "127.0.0.1") for _ in range(n_workers)]
         procs += workers
         import json
         address = json.loads(info.read_text())["address"]
-        with distributed_mod.Client(address, timeout="60s") as client:
-            client.wait_for_workers(2, timeout=60)
-        yield address, workers
+        if n_workers:
+            with distributed_mod.Client(address, timeout="60s") as client:
+                client.wait_for_workers(n_workers, timeout=60)
+        yield (address, workers, procs) if with_procs else (address, workers)
     finally:
         for p in reversed(procs):  # the workers first: without their scheduler they would retry
             if p.poll() is None:
@@ -314,3 +333,166 @@ def test_analyze_charts_on_dask_processes(cluster, tmp_path):
         for key, value in local[chart].items():
             if key != "seconds":
                 assert remote[chart][key] == value, (chart, key)
+
+
+# --- clusters that fail cleanly ---------------------------------------------------------------
+
+@pytest.mark.parametrize("address, fragment", [
+    ("127.0.0.1", "no scheme; expected tcp://HOST:PORT"),
+    ("foo", "no scheme"),
+    ("tcp://", "no host name (empty)"),
+    ("", "no scheme"),
+    ("http://127.0.0.1:8787", "scheme 'http' is not tcp (the dashboard's web address is not the scheduler's)"),
+    ("tcp://127.0.0.1:99999", "port '99999' is not an integer in 1..65535"),
+    ("tcp://127.0.0.1:0", "port '0' is not an integer"),
+    ("tcp://127.0.0.1", "no port"),
+    ("tcp://::1:8786", "an IPv6 host needs brackets, tcp://[::1]:8786"),
+    ("tcp://host name:8786", "no host name in 'host name'"),
+])
+def test_malformed_address_is_refused_before_connecting(address, fragment, capsys):
+    with pytest.raises(_core.InputError) as info:
+        with distributed.connect(address):
+            pass
+    assert str(info.value) == f"scheduler '{address}': " + distributed.address_problem(address)
+    assert fragment in str(info.value)
+    from dipte import cli
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main(["sweep", "--scheduler", address, "--quiet"])
+    assert exit_info.value.code == 2  # a usage error
+    err = capsys.readouterr().err
+    assert f"dipte sweep: error: argument --scheduler: '{address}': " in err and fragment in err, err
+
+
+def test_well_formed_addresses_pass():
+    for address in ("tcp://127.0.0.1:8786", "tcp://[::1]:1", "tcp://scheduler.example:65535"):
+        assert distributed.check_address(address) == address
+    with pytest.raises(_core.InputError, match=r"timeout_s = 0: expected a finite number of seconds > 0"):
+        with distributed.connect("tcp://127.0.0.1:8786", timeout_s=0):
+            pass
+
+
+class _Server:
+    """A TCP server on 127.0.0.1 that is no Dask scheduler: "http" answers like an HTTP server
+    (nothing until it has read a request, then a 400), "garbage" sends bytes at once, "close"
+    hangs up at once."""
+
+    def __init__(self, mode):
+        import socket
+        import threading
+        self.mode, self.sock = mode, socket.create_server(("127.0.0.1", 0))
+        self.address = f"tcp://127.0.0.1:{self.sock.getsockname()[1]}"
+        self.thread = threading.Thread(target=self._serve, daemon=True)
+        self.thread.start()
+
+    def _serve(self):
+        while True:
+            try:
+                conn, _ = self.sock.accept()
+            except OSError:  # closed
+                return
+            with conn:
+                try:
+                    if self.mode == "garbage":
+                        conn.sendall(b"\xffgarbage, not Dask's protocol\r\n" * 4)
+                    if self.mode != "close":
+                        if conn.recv(65536) and self.mode == "http":
+                            conn.sendall(b"HTTP/1.1 400 Bad Request\r\nContent-Length: 0\r\n\r\n")
+                except OSError:
+                    pass
+
+    def close(self):
+        self.sock.close()
+        self.thread.join(timeout=10)
+
+
+@pytest.mark.parametrize("mode, fragment", [
+    ("http", "no Dask handshake within 2 s (something accepts connections there but does not speak Dask's protocol"),
+    ("garbage", "the answer is not Dask's protocol (it starts with b'\\xffgarbage'): not a Dask scheduler"),
+    ("close", "closed the connection without Dask's handshake"),
+])
+def test_a_server_that_is_no_scheduler(mode, fragment, capsys):
+    server = _Server(mode)
+    try:
+        with pytest.raises(distributed.ClusterError) as info:
+            with distributed.connect(server.address, timeout_s=2):
+                pass
+        assert str(info.value).startswith(f"scheduler {server.address}: ") and fragment in str(info.value)
+        from dipte import cli
+        code = cli.main(["sweep", "--set", CHART_SET, "--scheduler", server.address, "--scheduler-timeout", "2",
+                         "--quiet"])
+        err = capsys.readouterr().err
+        assert code == 1 and err.count("\n") == 1 and fragment in err and "Traceback" not in err, err
+    finally:
+        server.close()
+
+
+def test_refused_connection_is_bounded():
+    import socket
+    with socket.create_server(("127.0.0.1", 0)) as s:  # a port that was free a moment ago, now closed
+        port = s.getsockname()[1]
+    with pytest.raises(distributed.ClusterError, match=r"connection refused for 0.5 s \(no Dask scheduler listens"):
+        with distributed.connect(f"tcp://127.0.0.1:{port}", timeout_s=0.5):
+            pass
+
+
+def test_cli_scheduler_without_workers(no_worker, tmp_path):
+    """A scheduler with no worker: exit 1 after --scheduler-timeout, one line, no traceback, no
+    log flood (the whole stderr of the process is the error), nothing written."""
+    run = tmp_path / "run"
+    run.mkdir()
+    r = _cli("sweep", "--set", CHART_SET, "--npz", "c.npz", "--scheduler", no_worker, "--scheduler-timeout", "2",
+             cwd=run)
+    assert r.returncode == 1, r.stderr
+    assert r.stderr == f"dipte sweep: error: scheduler {no_worker}: no Dask worker for 2 s (start workers with " \
+                       "`dask worker ADDRESS`)\n"
+    assert list(run.iterdir()) == []
+
+
+def _kill_after_first_chunk(proc):
+    killed = []
+
+    def on_chunk(index, stats):
+        if not killed:
+            os.kill(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=10)
+            killed.append(index)
+    return on_chunk, killed
+
+
+def test_only_worker_killed_mid_run(one_worker, tmp_path, capfd):
+    """The only worker killed after the first stored chunk: no worker left, a ClusterError after
+    timeout_s (not a hang); the store keeps the chunk, and the same run resumes from it."""
+    address, _, worker = one_worker
+    on_chunk, killed = _kill_after_first_chunk(worker)
+    path = tmp_path / "chart.zarr"
+    with pytest.raises(distributed.ClusterError, match=r"no Dask worker left for 2 s with \d+ tasks outstanding"):
+        with distributed.connect(address, timeout_s=2, quiet=True) as client:
+            distributed.chart(_core.Config(), axes=AXES, chunk=10, client=client, zarr=path, on_chunk=on_chunk)
+    assert len(killed) == 1
+    assert zarr.open_group(str(path), mode="r")["chunk_done"][...].sum() >= 1
+    assert "Traceback" not in capfd.readouterr().err
+    resumed = distributed.chart(_core.Config(), axes=AXES, chunk=10, zarr=path)  # here, from the store
+    assert resumed.stats.resumed >= 1
+    _assert_same(_one_call_chart(), distributed.load_zarr(path))
+
+
+def test_scheduler_killed_mid_run(one_worker, capfd):
+    """The scheduler killed after the first finished chunk of a probability run: a ClusterError
+    naming it, not distributed's FutureCancelledError."""
+    pytest.importorskip("scipy")
+    from dipte.uq import from_config
+    address, scheduler, _ = one_worker
+    killed = []
+
+    def progress(done, total):  # the progress callback, after each finished chunk
+        if done and not killed:
+            os.kill(scheduler.pid, signal.SIGKILL)
+            scheduler.wait(timeout=10)
+            killed.append(done)
+
+    config = _config(*UQ_SETS)
+    with pytest.raises(distributed.ClusterError, match=rf"scheduler {address}: the Dask scheduler stopped answering"):
+        with distributed.connect(address, timeout_s=2, quiet=True) as client:
+            from_config(config, chunk=8, client=client, progress=progress)
+    assert len(killed) == 1
+    assert "Traceback" not in capfd.readouterr().err
