@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "dipte/errors.hpp"
+#include "dipte/model_spec.hpp"
 #include "dipte/uncertain.hpp"
 #include "register.hpp"
 
@@ -43,6 +44,15 @@ void register_uncertain(py::module_& m) {
       });
   m.def("check_distributions", &check_distributions, "inputs"_a, "where"_a = "uq", "family"_a = "dipte",
         "InputError unless every distribution is valid and no parameter is named twice.");
+  m.def("check_support", [](const ModelSpec& base, const std::vector<Distribution>& inputs,
+                            const std::vector<std::pair<std::string, double>>& fixed, const std::string& where) {
+          check_support(base, inputs, fixed, where);
+        }, "base"_a, "inputs"_a, "fixed"_a = std::vector<std::pair<std::string, double>>{}, "where"_a = "uq",
+        "InputError naming the inputs and their ranges' ends unless every corner of the box of the inputs' sampled "
+        "ranges (fixed: (parameter, value) pairs held) gives a valid model: apogee >= perigee, a rigid body's "
+        "inertias, finite weights.");
+  m.def("sampled_range", [](const Distribution& d) { return sampled_range(d); }, "d"_a,
+        "(lowest, highest) value a sample of d can take [the parameter's unit].");
   m.def("uncertain_parameter", &uncertain_parameter, "name"_a, "family"_a = "dipte", py::return_value_policy::reference,
         "The parameter an uncertain input may name: a registry parameter or 'f107' (F10.7 [sfu]).");
   m.def("uncertain_parameter_names", &uncertain_parameter_names, "family"_a = "dipte", "Names a probability run accepts as uncertain inputs for a family (dipte or mathieu).");

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #define TOML_HEADER_ONLY 1
@@ -343,6 +344,7 @@ void parse_inputs(Config& c, const toml::node& node, const std::string& source) 
     if (!t) throw InputError(at + ": each uq.inputs entry must be a table with name, distribution and its fields");
     Distribution d;
     std::string kind;
+    const std::optional<std::string> named = (*t)["name"].value<std::string>();  // for messages on the other keys
     for (auto&& [k, v] : *t) {
       const std::string key(k.str());
       const std::string here = where(source, v);
@@ -354,10 +356,14 @@ void parse_inputs(Config& c, const toml::node& node, const std::string& source) 
         (key == "name" ? d.name : kind) = *v.value<std::string>();
         continue;
       }
-      if (!(v.is_integer() || v.is_floating_point()) || !std::isfinite(*v.value<double>())) {
+      if (!(v.is_integer() || v.is_floating_point())) {
         throw InputError(here + ": uq.inputs." + key + " must be a finite number, got " + type_name(v));
       }
       const double x = *v.value<double>();
+      if (!std::isfinite(x)) {
+        throw InputError(here + ": uq.inputs." + key + " = " + format_value(x) + " must be a finite number" +
+                         (named ? " (input '" + printable(*named) + "')" : std::string()));
+      }
       if (key == "low") d.low = x;
       else if (key == "high") d.high = x;
       else if (key == "mean") d.mean = x;
@@ -689,11 +695,19 @@ void check_config(const Config& c) {
   }
   try {
     validate(c.model.vehicle);
+    // Inputs each in range whose product overflows a weight (J = 1e-300 kg m^2), named here
+    // before any computation; a geometry's vehicle is checked once it is coupled.
+    if (c.aero_model != "geometry") (void)system_weights(c.model.vehicle, c.model.coefficients, c.model.options);
   } catch (const InputError& e) {
     throw InputError(std::string("[vehicle]: ") + e.what());
   }
   const DensityProfile profile = config_profile(c);
-  if (!c.uq_inputs.empty()) (void)uq_options(c);
+  if (!c.uq_inputs.empty()) {
+    (void)uq_options(c);
+    // With aero.model = "geometry" the inertias and coefficients are the vehicle's, known
+    // after the coupling: probability_of_stability checks the support on that model.
+    if (c.aero_model != "geometry") check_support(c.model, c.uq_inputs, {}, "uq.inputs");
+  }
   for (const auto& d : c.uq_inputs) {
     const auto names = DensityProfile::embedded_names();
     if (d.name == kSolarFluxName && std::find(names.begin(), names.end(), c.profile) == names.end()) {

@@ -71,7 +71,25 @@ Terms model_terms(const Vehicle& vehicle, const AeroCoefficients& c, const Model
   const double A = vehicle.reference_area * l * l / (4 * vehicle.inertia);
   const double as = A * options.density_scale;
   const double sigma = options.gravity_gradient ? vehicle.sigma() : 0.0;
-  return {as * c.cmq, as * c.cmadot, 2 * as * c.cma / l, 3 * sigma, -1.5 * sigma, as * c.damping_sum()};
+  const Terms t{as * c.cmq, as * c.cmadot, 2 * as * c.cma / l, 3 * sigma, -1.5 * sigma, as * c.damping_sum()};
+  // Inputs each in range can still overflow a weight (J = 1e-300 kg m^2 makes A infinite, and
+  // b carries d^2 / 4): the message names those inputs, not a weight's index.
+  if (!std::isfinite(as) || !std::isfinite(t.alpha) || !std::isfinite(t.pitch_rate) || !std::isfinite(t.alpha_rate) ||
+      !std::isfinite(0.25 * t.damping * t.damping)) {
+    throw InputError("the aerodynamic weights overflow: A s = S_ref l_ref^2 s / (4 J) = " + format_value(as) +
+                     " 1/kg from S_ref = " + format_value(vehicle.reference_area) + " m^2, l_ref = " +
+                     format_value(l) + " m, J = " + format_value(vehicle.inertia) + " kg m^2, density scale s = " +
+                     format_value(options.density_scale) + ", with C_ma = " + format_value(c.cma) + ", C_mq = " +
+                     format_value(c.cmq) + ", C_madot = " + format_value(c.cmadot) +
+                     " (A s C_ma and (A s (C_mq + C_madot))^2 / 4 must be finite): J too small or S_ref, l_ref, s "
+                     "or a coefficient too large");
+  }
+  if (!std::isfinite(t.gravity_stiffness)) {
+    throw InputError("sigma = (I_zz - I_xx) / J = " + format_value(sigma) + " from I_zz = " +
+                     format_value(vehicle.inertia_zz) + ", I_xx = " + format_value(vehicle.inertia_xx) + ", J = " +
+                     format_value(vehicle.inertia) + " kg m^2 is not finite");
+  }
+  return t;
 }
 
 // The system's weights (a chart cell's whole need: built without ModelWeights' other rows,

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "dipte/errors.hpp"
+#include "dipte/model.hpp"
 #include "dipte/solar.hpp"
 
 namespace dipte {
@@ -157,6 +158,81 @@ void check_distributions(const std::vector<Distribution>& inputs, const std::str
     if (!seen.insert(inputs[i].name).second) {
       throw InputError(where + ": '" + inputs[i].name + "' has two distributions (give each parameter once)");
     }
+  }
+}
+
+std::pair<double, double> sampled_range(const Distribution& d) {
+  switch (d.kind) {
+    case DistributionKind::uniform:
+    case DistributionKind::truncated_normal: return {d.low, d.high};
+    case DistributionKind::normal:
+      return {d.mean - kSampledNormalTail * d.std_dev, d.mean + kSampledNormalTail * d.std_dev};
+    case DistributionKind::lognormal:
+      return {d.median * std::exp(-kSampledNormalTail * d.log_std), d.median * std::exp(kSampledNormalTail * d.log_std)};
+  }
+  return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+}
+
+void check_support(const ModelParameters& base, const std::vector<Distribution>& inputs,
+                   const std::vector<std::pair<std::string, double>>& fixed, const std::string& where) {
+  const auto& registry = model_parameters();
+  auto index = [&registry](const std::string& name) {
+    for (std::size_t i = 0; i < registry.size(); ++i) {
+      if (registry[i].name == name) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  struct Range {
+    int parameter;
+    std::size_t input;
+    double ends[2];
+  };
+  std::vector<Range> ranges;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const int i = index(inputs[k].name);
+    if (i < 0) continue;  // f107: the density profile, no model parameter
+    const auto r = sampled_range(inputs[k]);
+    ranges.push_back({i, k, {r.first, r.second}});
+  }
+  std::vector<double> held(registry.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const auto& [name, value] : fixed) {
+    const int i = index(name);
+    if (i >= 0) held[static_cast<std::size_t>(i)] = value;
+  }
+  if (ranges.empty()) return;
+  const std::size_t corners = std::size_t{1} << ranges.size();  // at most 2^13: the registry's size
+  for (std::size_t corner = 0; corner < corners; ++corner) {
+    std::vector<double> values = held;
+    for (std::size_t j = 0; j < ranges.size(); ++j) {
+      values[static_cast<std::size_t>(ranges[j].parameter)] = ranges[j].ends[(corner >> j) & 1];
+    }
+    ModelParameters s = base;
+    for (std::size_t i = 0; i < registry.size(); ++i) {
+      if (!std::isnan(values[i])) registry[i].set(s, values[i]);
+    }
+    std::string why;
+    if (s.apogee_km < s.perigee_km) {
+      why = "apogee_km = " + format_value(s.apogee_km) + " is below perigee_km = " + format_value(s.perigee_km) +
+            " (apogee altitude must be >= perigee altitude)";
+    } else {
+      try {
+        (void)system_weights(s.vehicle, s.coefficients, s.options);
+      } catch (const InputError& e) {
+        why = e.what();
+      }
+    }
+    if (why.empty()) continue;
+    std::string at;
+    for (std::size_t j = 0; j < ranges.size(); ++j) {
+      const Distribution& d = inputs[ranges[j].input];
+      const auto r = sampled_range(d);
+      const bool high = (corner >> j) & 1;
+      at += (at.empty() ? "" : ", ") + d.name + " = " + format_value(ranges[j].ends[high]) + " (the " +
+            (high ? "high" : "low") + " end of its " + to_string(d.kind) + " range [" + format_value(r.first) + ", " +
+            format_value(r.second) + "])";
+    }
+    throw InputError(where + ": the uncertain inputs' samples reach " + at + ", where " + why +
+                     "; narrow the distributions so that every sample is a valid model");
   }
 }
 

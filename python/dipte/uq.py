@@ -364,6 +364,9 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     clash = sorted(set(fixed) & {d.name for d in distributions})
     if clash:
         raise _core.InputError(f"uq: {clash} both fixed and uncertain (give each parameter once)")
+    if family == "dipte":  # every sample a valid model, decided on the inputs' ranges before any sample exists
+        _core.check_support(model if model is not None else _core.ModelSpec(), distributions,
+                            [(k, float(v)) for k, v in fixed.items()], "uq")
 
     def evaluate(names, values, callback):
         if not fixed:

@@ -44,6 +44,8 @@ def _command(name: str, entry: str, out: Path) -> list[str]:
         return ["simulate", path, "--plot-dir", str(out / "plots")]
     if entry == "dipte_sweep":
         return [*(profile if is_profile else [path]), *csv]
+    if entry == "uq":
+        return ["uq", *(profile if is_profile else [path]), "--npz", str(out / "u.npz")]
     raise AssertionError(entry)
 
 

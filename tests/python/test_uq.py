@@ -392,3 +392,91 @@ def test_point_evaluation_equals_the_chart_bit_for_bit():
         dipte.evaluate_points(["cma", "sigma"], np.zeros((3, 3)))
     with pytest.raises(dipte.InputError, match="point 1 parameter 'sigma': sigma = 2 is out of range"):
         dipte.evaluate_points(["cma", "sigma"], np.array([[-1.0, 0.0], [-1.0, 2.0]]))
+
+
+# --- the whole support checked before sampling ---------------------------------------------------
+
+def _never(names, values, progress=None):
+    raise AssertionError("the engine was called: the support should have been refused before sampling")
+
+
+@pytest.mark.parametrize("inputs, fixed, message", [
+    # J = 0.042 and I_xx = 0.02/3 kg m^2 (the default vehicle): I_zz = 0.06 gives |I_zz - I_xx| > J.
+    ([uq.distribution("inertia_zz", "uniform", low=0.038, high=0.06)], {},
+     r"^uq: the uncertain inputs' samples reach inertia_zz = 0.06 \(the high end of its uniform range \[0.038, 0.06\]\), "
+     r"where inertias J = 0.042, I_xx = 0.00666\d*, I_zz = 0.06 kg m\^2 are not those of a rigid body"),
+    # A fixed I_xx is applied as the samples' are: J <= I_xx + I_zz fails at I_zz's low end.
+    ([uq.distribution("inertia_zz", "uniform", low=0.02, high=0.04)], {"inertia_xx": 0.001},
+     r"reach inertia_zz = 0.02 \(the low end of its uniform range \[0.02, 0.04\]\), where inertias J = 0.042, "
+     r"I_xx = 0.001, I_zz = 0.02 kg m\^2 are not those of a rigid body"),
+    # Both altitudes uncertain: the corner of the lowest apogee and the highest perigee.
+    ([uq.distribution("perigee_km", "uniform", low=200.0, high=400.0),
+      uq.distribution("apogee_km", "uniform", low=300.0, high=800.0)], {},
+     r"reach perigee_km = 400 \(the high end .*\), apogee_km = 300 \(the low end .*\), where apogee_km = 300 is below "
+     r"perigee_km = 400"),
+    # J scaled down to 1e-300 (I_xx and I_zz with it): the weights overflow, and the message names J.
+    ([uq.distribution("inertia", "uniform", low=1e-300, high=0.05)], {},
+     r"reach inertia = 1e-300 \(the low end .*\), where the aerodynamic weights overflow: A s = S_ref l_ref\^2 s / "
+     r"\(4 J\) = 2.5e\+295 1/kg from S_ref = 0.01 m\^2, l_ref = 0.1 m, J = 1e-300 kg m\^2"),
+    # A lognormal I_zz reaches exp(+-8.21 log_std) times its median: at the low end J > I_xx + I_zz.
+    ([uq.distribution("inertia_zz", "lognormal", median=0.042, log_std=0.05)], {},
+     r"reach inertia_zz = 0.02786\d* \(the low end of its lognormal range \[0.02786\d*, 0.06331\d*\]\), where inertias "
+     r"J = 0.042, I_xx = 0.00666\d*, I_zz = 0.02786\d* kg m\^2 are not those of a rigid body"),
+])
+def test_support_refused_before_sampling(inputs, fixed, message):
+    with pytest.raises(dipte.InputError, match=message):
+        uq.probability_of_stability(inputs, fixed=fixed, samples=64, scramblings=2, indices=False, engine=_never)
+
+
+def test_support_inside_the_rules_runs():
+    """Ranges whose every corner is a valid model pass the check and run (the corners are the
+    extremes: the rigid-body rule is linear in the inertias)."""
+    r = uq.probability_of_stability([uq.distribution("inertia_zz", "uniform", low=0.036, high=0.048),
+                                     uq.distribution("apogee_km", "uniform", low=300.0, high=800.0)],
+                                    samples=64, scramblings=2, indices=False)
+    assert r.values[:, 0].min() >= 0.036 and r.values[:, 0].max() <= 0.048
+    # An independent check of the boundary used: at I_zz = 0.048 |I_zz - I_xx| = 0.0413 <= J = 0.042.
+    assert abs(0.048 - 0.02 / 3) <= 0.042 <= 0.048 + 0.02 / 3
+
+
+def test_sampled_range_is_the_sampler_s():
+    """The engine's bound on a normal quantile is scipy's at the sampler's extreme unit value,
+    2^-53, and no unit value of either method lies outside [2^-53, 1 - 2^-53]."""
+    assert _core.sampled_range(uq.distribution("cma", "normal", mean=0.0, std=1.0)) == pytest.approx(
+        (scipy.special.ndtri(2.0 ** -53), -scipy.special.ndtri(2.0 ** -53)), rel=1e-15)
+    lo, hi = _core.sampled_range(uq.distribution("inertia", "lognormal", median=2.0, log_std=0.5))
+    assert lo == pytest.approx(2.0 * math.exp(0.5 * scipy.special.ndtri(2.0 ** -53)), rel=1e-14)
+    assert hi == pytest.approx(2.0 * math.exp(-0.5 * scipy.special.ndtri(2.0 ** -53)), rel=1e-14)
+    for method in ("sobol", "mc"):
+        u, _ = uq.unit_samples(3, _core.UqOptions(method=method, samples=4096, scramblings=2, seed=1))
+        assert u.min() >= 2.0 ** -53 and u.max() <= 1 - 2.0 ** -53
+
+
+def test_support_of_the_configuration(tmp_path, capsys):
+    """The same check on a configuration's [uq] section: `dipte config --check` and `dipte uq`
+    refuse it at once, naming the input and the end of its range."""
+    text = '[[uq.inputs]]\nname = "inertia_zz"\ndistribution = "uniform"\nlow = 0.038\nhigh = 0.06\n'
+    with pytest.raises(dipte.InputError, match=r"^uq.inputs: the uncertain inputs' samples reach inertia_zz = 0.06"):
+        _core.check_config(_core.parse_config(text, "uq.toml"))
+    (tmp_path / "uq.toml").write_text(text)
+    assert cli.main(["uq", str(tmp_path / "uq.toml"), "--quiet"]) == 1
+    assert "dipte uq: error: uq.inputs: the uncertain inputs' samples reach inertia_zz = 0.06" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("value, shown", [("nan", "nan"), ("inf", "inf"), ("-inf", "-inf")])
+def test_non_finite_field_named_with_its_value(value, shown):
+    text = f'[[uq.inputs]]\nname = "cma"\ndistribution = "uniform"\nlow = {value}\nhigh = -1.0\n'
+    with pytest.raises(dipte.InputError, match=rf"^uq.toml, line 4: uq.inputs.low = {shown} must be a "
+                                               r"finite number \(input 'cma'\)$"):
+        _core.parse_config(text, "uq.toml")
+
+
+def test_overflowing_weights_name_the_inputs():
+    """J = 1e-300 kg m^2 (a rigid body, each inertia > 0) makes A = S l^2 / (4 J) infinite: the
+    error names J and the other factors, not "weight 2 of b is -inf"."""
+    config = _core.Config()
+    for key in ("inertia_kg_m2", "inertia_xx_kg_m2", "inertia_zz_kg_m2"):
+        config = config.override(f"vehicle.{key}=1e-300")
+    with pytest.raises(dipte.InputError, match=r"the aerodynamic weights overflow: .*J = 1e-300 kg m\^2") as info:
+        dipte.evaluate_points(["cma"], np.array([[-2.0]]), _core.model_from_config(config))
+    assert "weight 2 of b" not in str(info.value)

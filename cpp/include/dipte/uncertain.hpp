@@ -56,6 +56,27 @@ void check_distribution(const Distribution& d, const std::string& where, const s
 void check_distributions(const std::vector<Distribution>& inputs, const std::string& where,
                          const std::string& family = "dipte");
 
+/// The largest |z| of a standard normal quantile a sample reaches: the sampler's unit values
+/// lie in [2^-53, 1 - 2^-53] (Monte Carlo's cell centres; Sobol's are inside [2^-31, 1 - 2^-31],
+/// dipte.uq.unit_samples), and the quantile at 2^-53 is -8.209536151601387.
+inline constexpr double kSampledNormalTail = 8.209536151601387;
+
+/// [lowest, highest] value a sample of `d` can take [the parameter's unit]: [low, high] for
+/// uniform and truncated_normal, mean -+ kSampledNormalTail std for normal, median
+/// exp(-+kSampledNormalTail log_std) for lognormal.
+std::pair<double, double> sampled_range(const Distribution& d);
+
+/// Throws InputError naming `where`, the inputs and the ends of their ranges unless every
+/// sample of the box of the inputs' sampled ranges is a valid model: apogee >= perigee,
+/// inertias of a rigid body, finite system weights (an overflow from J = 1e-300, say).
+/// Each constraint is monotone in every input along its range (linear in the inertias and
+/// altitudes, a product of monotone factors in the weights), so the box's corners decide it,
+/// checked here before any sample exists. The inputs (and `fixed` parameters, held at one
+/// value) are applied to `base` as a sample's are (the registry's set, in registry order);
+/// inputs that are no registry parameter (f107) do not enter.
+void check_support(const ModelParameters& base, const std::vector<Distribution>& inputs,
+                   const std::vector<std::pair<std::string, double>>& fixed, const std::string& where);
+
 enum class SamplingMethod {
   sobol,        ///< scrambled Sobol quasi-Monte Carlo, independent scramblings for the interval
   monte_carlo,  ///< plain (pseudo-random) Monte Carlo, the reference
