@@ -11,7 +11,8 @@ pybind11_add_module(_core MODULE
   register_uncertain.cpp
   register_config.cpp
   register_aero.cpp
-  register_nonlinear.cpp)
+  register_nonlinear.cpp
+  register_mission.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION dipte)

@@ -15,4 +15,5 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_uncertain(m);
   dipte::bindings::register_config(m);
   dipte::bindings::register_nonlinear(m);
+  dipte::bindings::register_mission(m);
 }

@@ -62,4 +62,5 @@ void register_uncertain(pybind11::module_& m);
 void register_config(pybind11::module_& m);
 void register_aero(pybind11::module_& m);
 void register_nonlinear(pybind11::module_& m);
+void register_mission(pybind11::module_& m);
 }  // namespace dipte::bindings

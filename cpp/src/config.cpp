@@ -15,6 +15,7 @@
 #include "detail/utf8.hpp"
 #include "dipte/aero/coupling.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/mission.hpp"
 #include "dipte/parameters.hpp"
 #include "dipte/solar.hpp"
 
@@ -186,6 +187,24 @@ const std::vector<Field>& fields() {
 
 std::vector<Field> make_fields() {
   const std::vector<Field> hand = {
+      real_field("orbit", "inclination_deg", "orbit inclination i [deg], in [0, 180] (dipte mission: J2 and the drag)",
+                 [](Config& c) -> double& { return c.inclination_deg; }, [](double x) { return x >= 0 && x <= 180; }),
+      real_field("orbit", "argument_of_perigee_deg", "argument of perigee omega_p [deg], in [0, 360) (dipte mission)",
+                 [](Config& c) -> double& { return c.argument_of_perigee_deg; }, [](double x) { return x >= 0 && x < 360; }),
+      real_field("mission", "drag_coefficient", "drag coefficient C_D [-] of the decay, > 0 (aero.model = geometry: the vehicle's)",
+                 [](Config& c) -> double& { return c.mission_drag_coefficient; }, positive),
+      real_field("mission", "mass_kg", "vehicle mass m [kg] of the decay, > 0 (aero.model = geometry: the vehicle's)",
+                 [](Config& c) -> double& { return c.mission_mass_kg; }, positive),
+      real_field("mission", "reentry_altitude_km", "the mission ends when perigee falls below this [km], >= 0 (the profile must reach it)",
+                 [](Config& c) -> double& { return c.mission_reentry_altitude_km; }, non_negative),
+      real_field("mission", "max_years", "longest mission [years of 365.25 d], > 0: after it the vehicle has not re-entered",
+                 [](Config& c) -> double& { return c.mission_max_years; }, positive),
+      real_field("mission", "f107", "constant F10.7 [sfu] in [70, 250] over the mission (the embedded profiles interpolated); 0: atmosphere.profile throughout",
+                 [](Config& c) -> double& { return c.mission_f107; }, [](double x) { return x == 0 || (x >= 70 && x <= 250); }),
+      text_field("mission", "f107_file", "a file of day [d from deployment] and F10.7 [sfu] per line (# comments; days strictly increasing, the first <= 0); empty: none",
+                 [](Config& c) -> std::string& { return c.mission_f107_file; }),
+      real_field("mission", "rtol", "relative tolerance of the decay integration per step, in (0, 1)",
+                 [](Config& c) -> double& { return c.mission_rtol; }, [](double x) { return x > 0 && x < 1; }),
       text_field("atmosphere", "profile", "density profile: embedded mean, low, high, or a file of altitude [km] and density [kg/m^3] "
                  "(optionally also temperature [K] and molar mass [kg/mol]; a relative path in a configuration file is read from that file's folder)",
                  [](Config& c) -> std::string& { return c.profile; }),
@@ -257,7 +276,7 @@ std::vector<Field> make_fields() {
   // Section by section: the registry's keys first, then the others of that section.
   std::vector<Field> all;
   for (const char* section :
-       {"orbit", "atmosphere", "vehicle", "coefficients", "aero", "model", "pitch", "sweep", "output", "uq"}) {
+       {"orbit", "atmosphere", "vehicle", "coefficients", "aero", "model", "pitch", "sweep", "output", "uq", "mission"}) {
     for (const auto& p : model_parameters()) {
       if (p.config_key.rfind(std::string(section) + ".", 0) == 0) all.push_back(parameter_field(p));
     }
@@ -381,6 +400,32 @@ void parse_inputs(Config& c, const toml::node& node, const std::string& source) 
   c.uq_inputs = std::move(inputs);
 }
 
+// mission.f107_table = [[day, f107], ...]: days strictly increasing (each message names the line).
+void parse_f107_table(Config& c, const toml::node& node, const std::string& source) {
+  const toml::array* array = node.as_array();
+  const std::string at = where(source, node);
+  if (!array) throw InputError(at + ": mission.f107_table must be an array of [day, f107] pairs, got " + type_name(node));
+  std::vector<double> days, values;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& item = *array->get(i);
+    const std::string here = where(source, item) + ": mission.f107_table[" + std::to_string(i) + "]";
+    const toml::array* pair = item.as_array();
+    if (!pair || pair->size() != 2) throw InputError(here + " must be a pair [day, f107] (day [d], F10.7 [sfu])");
+    double v[2];
+    for (int k = 0; k < 2; ++k) {
+      const toml::node& x = *pair->get(k);
+      if (!(x.is_integer() || x.is_floating_point()) || !std::isfinite(*x.value<double>())) {
+        throw InputError(here + ": " + (k ? "F10.7" : "day") + " must be a finite number, got " + type_name(x));
+      }
+      v[k] = *x.value<double>();
+    }
+    append_f107_row(days, values, v[0], v[1], here);
+  }
+  if (days.empty()) throw InputError(at + ": mission.f107_table is empty (give [day, f107] pairs, or leave it out)");
+  c.mission_f107_days = std::move(days), c.mission_f107_values = std::move(values);
+  c.mission_f107_origin = at + ": mission.f107_table";
+}
+
 void apply_table(Config& c, const toml::table& root, const std::string& source) {
   std::vector<std::string> sections;
   for (const auto& f : fields()) if (std::find(sections.begin(), sections.end(), f.section) == sections.end()) sections.push_back(f.section);
@@ -401,12 +446,18 @@ void apply_table(Config& c, const toml::table& root, const std::string& source) 
         parse_inputs(c, v, source);
         continue;
       }
+      if (section == "mission" && key == "f107_table") {
+        parse_f107_table(c, v, source);
+        c.given["mission.f107_table"] = where(source, v);
+        continue;
+      }
       const Field* f = find_field(section, key);
       if (!f) {
         std::vector<std::string> keys;
         for (const auto& g : fields()) keys.push_back(g.name());
         if (section == "sweep") keys.push_back("sweep.axes");
         if (section == "uq") keys.push_back("uq.inputs");
+        if (section == "mission") keys.push_back("mission.f107_table");
         throw InputError(where(source, v) + ": unknown key '" + section + "." + key + "'; did you mean '" +
                          nearest(section + "." + key, keys) + "'?");
       }
@@ -522,6 +573,9 @@ Config load_config(const std::string& path) {
   if (std::find(names.begin(), names.end(), c.profile) == names.end() && profile.is_relative() && !folder.empty()) {
     c.profile = (folder / profile).string();
   }
+  if (!c.mission_f107_file.empty() && std::filesystem::path(c.mission_f107_file).is_relative() && !folder.empty()) {
+    c.mission_f107_file = (folder / c.mission_f107_file).string();
+  }
   return c;
 }
 
@@ -590,6 +644,13 @@ std::string to_toml(const Config& c) {
     }
     out << f.key << " = " << f.get(c) << "  # " << f.help << "\n";
   }
+  if (!c.mission_f107_days.empty() && c.mission_f107_file.empty()) {
+    out << "f107_table = [";  // [mission] is the last section of the keys above
+    for (std::size_t i = 0; i < c.mission_f107_days.size(); ++i) {
+      out << (i ? ", " : "") << "[" << literal(c.mission_f107_days[i]) << ", " << literal(c.mission_f107_values[i]) << "]";
+    }
+    out << "]  # [day [d], F10.7 [sfu]] pairs\n";
+  }
   for (const auto& a : c.axes) {
     out << "\n[[sweep.axes]]  # name: " << axis_names() << "\n"
         << "name = " << quote(a.name) << "\nstart = " << literal(a.start) << "\nstop = " << literal(a.stop)
@@ -615,6 +676,8 @@ std::vector<std::pair<std::string, std::string>> config_keys() {
   std::vector<std::pair<std::string, std::string>> keys;
   for (const auto& f : fields()) keys.emplace_back(f.name(), f.help);
   keys.emplace_back("sweep.axes", "array of tables: name (" + axis_names() + "), start, stop, num, scale (linear or log)");
+  keys.emplace_back("mission.f107_table", "array of [day [d from deployment], F10.7 [sfu]] pairs, days strictly "
+                                          "increasing, the first <= 0 (the mission ends at the last day)");
   keys.emplace_back("uq.inputs", "array of tables: name (" + axis_names() + ", " + kSolarFluxName +
                                      " [sfu]), distribution (uniform: low, high; normal: mean, std; lognormal: median, "
                                      "log_std; truncated_normal: mean, std, low, high), in the parameter's unit");

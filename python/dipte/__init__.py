@@ -105,8 +105,14 @@ from .pitch import PitchRun, make_model, make_source, run_pitch
 from ._core import MomentCurve, NonlinearPitchHistory
 from .nonlinear import NonlinearRun, moment_curve, nonlinear_run, periodic_motion, simulate_nonlinear
 from .summary import orbit_summary
+from ._core import MissionOptions, MissionResult
+from .timeline import Mission, mission
 
 __all__ = [
+    "Mission",
+    "MissionOptions",
+    "MissionResult",
+    "mission",
     "AffineSystem",
     "ModelSpec",
     "Parameter",

@@ -341,6 +341,57 @@ def _cmd_uq(args: argparse.Namespace) -> int:
     return 0
 
 
+def format_mission(m) -> str:
+    """The text `dipte mission` prints: the mission's figures in a few lines."""
+    s = m.summary
+    first = m.first_stably_stable_day
+    lines = [
+        f"mission: {m.orbits} orbits in {m.lifetime_days:.2f} days ({m.lifetime_days / 365.25:.3f} years); "
+        f"ended by {m.end_reason} at perigee {m.end_perigee_km:.2f} km, apogee {m.end_apogee_km:.2f} km"
+        + ("" if m.reentered else " (the vehicle has not re-entered)"),
+        f"  drag: C_D = {m.drag_coefficient:g}, m = {m.mass_kg:g} kg, B = C_D S / m = {m.ballistic_coefficient:.6g} m^2/kg",
+        f"  stable {100 * m.stable_fraction:.2f} % of the time; {len(m.class_changes)} class changes"
+        + (f" (first at day {m.class_change_days[0]:.2f})" if len(m.class_changes) else ""),
+        "  first epoch from which it stays stable: "
+        + ("none (the last orbit is not stable)" if first is None
+           else f"day {first:.2f} (orbit {m.first_stably_stable_orbit})"),
+        f"  amplification from deployment: 10^{s['final_log10_amplification']:.4g} at the end, "
+        f"at most 10^{s['max_log10_amplification']:.4g}",
+        f"  {m.steps} decay steps ({m.rejected_steps} rejected, {m.rate_evaluations} rate evaluations) in "
+        f"{m.decay_seconds:.3f} s; {m.seconds:.2f} s in all on {m.threads} threads",
+    ]
+    return "\n".join(lines)
+
+
+def _cmd_mission(args: argparse.Namespace) -> int:
+    from . import _core
+    from .timeline import mission
+    config = config_from_args(args)
+    outputs = [p for p in (args.csv, args.npz, args.plot) if p]
+    if len({os.path.realpath(p) for p in outputs}) != len(outputs):
+        raise _core.InputError(f"two outputs name the same file: {outputs}")
+    if args.plot and os.path.splitext(args.plot)[1].lower() not in (".png", ".pdf", ".svg", ".jpg", ".jpeg"):
+        raise _core.InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
+    for path in outputs:
+        _check_writable(path)
+    m = mission(config, quiet=args.quiet)
+    written = []
+    if args.csv:
+        written.append(str(m.save_csv(args.csv)))
+    if args.npz:
+        written.append(str(m.save_npz(args.npz)))
+    if args.plot:
+        m.plot(args.plot)
+        written.append(args.plot)
+    for path in written:
+        note(args, f"wrote {path}")
+    if args.json:
+        print(_json({**m.summary, "written": written}))
+    else:
+        print(format_mission(m))
+    return 0
+
+
 def _cmd_aero(args: argparse.Namespace) -> int:
     from . import aero
     vehicle_path = args.vehicle
@@ -661,6 +712,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot-dir", metavar="DIR", help="write uq_convergence.png and uq_inputs.png here")
     add_scheduler_option(p)
     add_store_options(p, "samples and their results")
+
+    p = add_command(sub, "mission", _cmd_mission, "orbit decay to re-entry and the verdict at every orbit (docs/mission.md)",
+                    "The orbit decays by drag (Gauss's equations averaged over each orbit, J2's secular rates, "
+                    "integrated in the orbit count with error control) from deployment until perigee falls below "
+                    "mission.reentry_altitude_km or mission.max_years pass; the Floquet verdict (phi, rho, class, "
+                    "max |lambda_D|) is evaluated at every orbit, with the linear amplification from deployment. "
+                    "Prints the lifetime, the stable fraction, the class changes and the first epoch from which it "
+                    "stays stable.")
+    p.add_argument("--csv", help="write one row per orbit as CSV")
+    p.add_argument("--npz", help="write the timeline as NumPy .npz")
+    p.add_argument("--plot", metavar="PNG", help="write the timeline figure")
 
     p = add_command(sub, "analyze", _cmd_analyze, "the whole DiPTE stability report (the main job)",
                     "Orbit, fits, moments, pitch histories, Floquet result with margins, charts, sensitivity "

@@ -594,3 +594,53 @@ def plot_nonlinear_history(nonlinear, path=None, *, linear=None, ax=None) -> Fig
     bottom.set_title("The same within +-20 deg (the linear equation holds to about 10 deg)", fontsize=9)
     bottom.set_xlabel("time since apogee [orbits]")
     return _finish(fig, path)
+
+
+# The verdict's colours on a mission timeline, by Hill class code (0 stable, 1 unstable,
+# 2 period doubling, 3 boundary).
+_CLASS_COLOURS = ("C2", "C3", "C1", "k")
+
+
+def plot_mission(mission, path=None, *, ax=None) -> Figure:
+    """A mission's timeline (dipte.mission): perigee and apogee altitude [km] against days,
+    each orbit's point coloured by its Hill class; phi against days; and the linear
+    amplification from deployment (the spectral norm of the product of the damped
+    monodromies) on a log axis (ax: three Axes)."""
+    from .timeline import CLASS_NAMES
+    fig, axes = _axes(ax, "plot_mission", (3, 1), figsize=(10, 9), sharex=True)
+    alt, phi_ax, amp = axes[0, 0], axes[1, 0], axes[2, 0]
+    day, cls = mission.day, np.asarray(mission.hill_class)
+    for code, name in enumerate(CLASS_NAMES):
+        mask = cls == code
+        if not mask.any():
+            continue
+        colour = _CLASS_COLOURS[code]
+        alt.scatter(day[mask], mission.apogee_km[mask], s=2, color=colour, label=f"{name.replace('_', ' ')}",
+                    rasterized=True)
+        alt.scatter(day[mask], mission.perigee_km[mask], s=2, color=colour, rasterized=True)
+        phi_ax.scatter(day[mask], mission.phi[mask], s=2, color=colour, rasterized=True)
+    alt.plot(day, mission.apogee_km, lw=0.4, color="0.6", zorder=0)
+    alt.plot(day, mission.perigee_km, lw=0.4, color="0.6", zorder=0)
+    alt.set_ylabel("altitude [km] (upper: apogee, lower: perigee)")
+    alt.grid(True, alpha=0.3)
+    first = mission.first_stably_stable_day
+    stays = "never stays stable" if first is None else f"stable from day {first:.4g}"
+    alt.set_title(f"Over the mission: {mission.lifetime_days:.4g} days ({mission.end_reason.replace('_', ' ')}), "
+                  f"stable {100 * mission.stable_fraction:.1f} % of the time, {stays}", fontsize=9)
+    legend_outside(alt, markerscale=4)
+    for level in (-1.0, 1.0):
+        phi_ax.axhline(level, color="k", ls=":", lw=0.7)
+    phi_ax.set_ylabel("phi = tr(Phi_H)/2 [-]")
+    if np.nanmax(np.abs(mission.phi), initial=0.0) > 10:
+        phi_ax.set_yscale("symlog", linthresh=1.0)
+    phi_ax.grid(True, alpha=0.3)
+    if np.max(np.abs(mission.log10_amplification), initial=0.0) < 100:
+        amp.plot(day, mission.amplification, lw=0.9, color="C0")
+        amp.set_yscale("log")
+        amp.set_ylabel("amplification from deployment [-]")
+    else:  # too many decades for a log axis (its ticks overflow): the exponent
+        amp.plot(day, mission.log10_amplification, lw=0.9, color="C0")
+        amp.set_ylabel("log10 of the amplification from deployment [-]")
+    amp.set_xlabel("time since deployment [days]")
+    amp.grid(True, which="both", alpha=0.3)
+    return _finish(fig, path)

@@ -22,7 +22,8 @@ add_executable(dipte_tests
   test_aero_panels.cpp
   test_interrupt.cpp
   test_aero_coupling.cpp
-  test_bad_input_corpus.cpp)
+  test_bad_input_corpus.cpp
+  test_mission.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
 # The kernel test reaches the engine's private detail/ headers.
 target_include_directories(dipte_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)

@@ -12,7 +12,8 @@ import dipte
 from dipte import cli
 
 DEFAULTS = tomllib.loads(dipte.default_config_toml())
-KEYS = [k for k, _ in dipte.config_keys() if k not in ("sweep.axes", "uq.inputs")]  # arrays of tables
+KEYS = [k for k, _ in dipte.config_keys()
+        if k not in ("sweep.axes", "uq.inputs", "mission.f107_table")]  # arrays (of tables; of pairs), no default
 HELP = dict(dipte.config_keys())
 
 

@@ -38,6 +38,20 @@ struct Config {
   /// Every key set by the text or an override ("section.key" -> where: "config.toml, line 12"):
   /// aero.model = "geometry" refuses the keys the geometry supplies when they are given.
   std::map<std::string, std::string> given;
+  // [orbit] beyond the apsides (docs/mission.md)
+  double inclination_deg = 51.6;        ///< i [deg], in [0, 180]
+  double argument_of_perigee_deg = 0;   ///< omega_p [deg], in [0, 360)
+  // [mission] (dipte mission; docs/mission.md)
+  double mission_drag_coefficient = 2.2;    ///< C_D [-] of the drag (aero.model = "geometry": the vehicle's)
+  double mission_mass_kg = 4;               ///< m [kg] (aero.model = "geometry": the vehicle's)
+  double mission_reentry_altitude_km = 120; ///< the mission ends when perigee falls below this [km]
+  double mission_max_years = 25;            ///< longest mission [years]
+  double mission_f107 = 0;                  ///< constant F10.7 [sfu] in [70, 250]; 0: atmosphere.profile throughout
+  /// F10.7 [sfu] against day [d] from mission.f107_table ([[day, f107], ...]) or mission.f107_file.
+  std::vector<double> mission_f107_days, mission_f107_values;
+  std::string mission_f107_origin;          ///< where the table came from ("config.toml, line 30"), for messages
+  std::string mission_f107_file;            ///< a 2-column file of day [d] and F10.7 [sfu] (empty: none)
+  double mission_rtol = 1e-10;              ///< the decay integration's relative tolerance
   // [atmosphere]
   std::string profile = "mean";         ///< an embedded name (mean, low, high) or a file path
   std::string interpolation = "pchip";  ///< "pchip" or "linear"
