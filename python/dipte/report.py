@@ -204,7 +204,7 @@ def _lock_folder(outdir: Path):
 
 def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     """The analysis: every number of the report and the data of every figure, nothing written."""
-    stage = _Stages(quiet, 9)
+    stage = _Stages(quiet, 10)
     # The one model: every point, chart, margin and pitch run below is built from `spec` (with
     # aero.model = "geometry" its vehicle and coefficients come from the vehicle file).
     spec = _core.model_from_config(config)
@@ -523,7 +523,11 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "nearest_boundary_relative": q(nearest, "-"), "verdict": verdict,
     }
 
-    # 8. Paper vs dipte (docs/model.md), every number computed here.
+    # 8. Over the mission (docs/mission.md): the decay and the verdict at every orbit.
+    stage("over the mission")
+    R["mission"], figs["mission_timeline"] = _mission_results(config, spec, quick, quiet)
+
+    # 9. Paper vs dipte (docs/model.md), every number computed here.
     stage("paper vs dipte")
     R["paper_vs_dipte"] = _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, band, fast_aero)
 
@@ -614,6 +618,67 @@ def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
                                   "the linear model from the same state"),
     }
     return out, Figure("plot_nonlinear_history", (run,), (), {"linear": linear})
+
+
+def _mission_results(config, spec, quick: bool, quiet: bool) -> tuple:
+    """The mission (docs/mission.md) of the configuration: results.json's "mission" entry and
+    the timeline figure. Quick reports fly at most 0.05 years."""
+    from .timeline import mission
+    if quick:
+        config = config.override(f"mission.max_years={min(config.mission_max_years, 0.05)!r}")
+    m = mission(config, quiet=quiet, model=spec)
+    first = m.first_stably_stable_day
+    out = {
+        "lifetime": q(m.lifetime_days, "d"), "orbits": q(m.orbits, "orbits"), "end_reason": m.end_reason,
+        "reentered": bool(m.reentered), "quick_limit": quick,
+        "stable_fraction": q(m.stable_fraction, "-", "share of the mission's time in Hill-stable orbits"),
+        "class_changes": q(len(m.class_changes), "changes"),
+        "class_change_days": [q(float(d), "d") for d in m.class_change_days[:50]],
+        "first_stably_stable": q(first, "d", "from this epoch every orbit is stable (null: the last orbit is not)"),
+        "final_log10_amplification": q(m.summary["final_log10_amplification"], "-"),
+        "max_log10_amplification": q(m.summary["max_log10_amplification"], "-"),
+        "end_perigee": q(m.end_perigee_km, "km"), "end_apogee": q(m.end_apogee_km, "km"),
+        "drag_coefficient": q(m.drag_coefficient, "-"), "mass": q(m.mass_kg, "kg"),
+        "ballistic_coefficient": q(m.ballistic_coefficient, "m^2/kg", "C_D S_ref / m"),
+        "inclination": q(config.inclination_deg, "deg"), "argument_of_perigee": q(config.argument_of_perigee_deg, "deg"),
+        "seconds": q(m.seconds, "s"),
+    }
+    return out, Figure("plot_mission", (m,))
+
+
+def _mission_html(R: dict, figs: dict) -> str:
+    """The section "Over the mission": the timeline figure and its table."""
+    e, m = html.escape, R["mission"]
+    ended = {"reentry": "perigee fell below the re-entry altitude", "averaging":
+             "a changed by more than 1 % in one orbit (re-entry imminent)", "max_years":
+             "the maximum mission length passed: the vehicle has not re-entered", "f107_table":
+             "the F10.7 table ended"}.get(m["end_reason"], m["end_reason"])
+    first = m["first_stably_stable"]
+    days = ", ".join(_fmt(d, unit=False) for d in m["class_change_days"][:10]) + (" ..." if len(m["class_change_days"]) > 10 else "")
+    first_text = _fmt(first, unit=False) if first["value"] is not None else "none: the last orbit is not stable"
+    rows = [("lifetime", _fmt(m["lifetime"], unit=False), "d"),
+            ("orbits flown", _fmt(m["orbits"], unit=False), "orbits"),
+            ("end", e(ended) + (" (quick report: at most 0.05 years)" if m["quick_limit"] else ""), "-"),
+            ("stable fraction (of the time)", _fmt(m["stable_fraction"], unit=False), "-"),
+            ("class changes", _fmt(m["class_changes"], unit=False), "changes"),
+            ("first class changes at", days or "none", "d"),
+            ("first epoch from which it stays stable", first_text, "d"),
+            ("log10 of the amplification from deployment at the end",
+             _fmt(m["final_log10_amplification"], unit=False), "-"),
+            ("log10 of the largest amplification", _fmt(m["max_log10_amplification"], unit=False), "-"),
+            ("perigee at the end", _fmt(m["end_perigee"], unit=False), "km"),
+            ("apogee at the end", _fmt(m["end_apogee"], unit=False), "km"),
+            ("drag coefficient C_D", _fmt(m["drag_coefficient"], unit=False), "-"),
+            ("mass m", _fmt(m["mass"], unit=False), "kg"),
+            ("ballistic coefficient B = C_D S / m", _fmt(m["ballistic_coefficient"], unit=False), "m^2/kg"),
+            ("inclination i (the paper states none)", _fmt(m["inclination"], unit=False), "deg"),
+            ("argument of perigee omega_p (the paper states none)", _fmt(m["argument_of_perigee"], unit=False), "deg")]
+    return f"""<section id="mission"><h2>Over the mission</h2>
+<p>The orbit decays by drag (Gauss's equations averaged over each orbit, J2's secular rates; an atmosphere at rest,
+a spherical Earth) from deployment until it re-enters, and the Floquet verdict is evaluated at every orbit, each from
+its own elements (docs/mission.md).</p>
+{_table(rows, ['quantity', 'value', 'unit'])}
+{_img(figs['mission_timeline'], 'Perigee and apogee against days coloured by the Hill class; phi; the amplification from deployment')}</section>"""
 
 
 def _geometry_html(R: dict, figs: dict) -> str:
@@ -1062,6 +1127,7 @@ max error estimate {_fmt(ch['cma_w']['max_error_estimate'])}.</p>
 <p>Stable for {_fmt(se['stable_fraction_inertia_pm30'])} of J within +-30 %, {_fmt(se['stable_fraction_density_scale'])}
 of density scale factors 0.5-2. Solar activity: {solar}.</p><p><b>Verdict:</b> {e(se['verdict'])}</p>
 {_img(figs['sensitivity'], 'phi against J and against a density scale factor')}</section>""")
+    sections.append(_mission_html(R, figs))
     pv = [(e(r["item"]), e(r["paper"]), e(r["dipte"]), _fmt(r["number"], unit=False), _unit(r["number"]),
            e(r["number"].get("note", "")),
            "<br>".join(f"{e(k)}: {_fmt(v)}" for k, v in r["compared_with"].items()))

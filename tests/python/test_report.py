@@ -269,7 +269,7 @@ def test_a_signal_during_a_real_run_leaves_no_report(tmp_path, signum, code, wor
                             stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     # Wait for the pitch stage (figures are already staged by then), then signal.
     seen = ""
-    while "[4/9]" not in seen:
+    while "[4/10]" not in seen:
         line = proc.stderr.readline()
         assert line, f"analyze ended before the pitch stage: {seen}"
         seen += line
