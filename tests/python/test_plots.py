@@ -356,6 +356,22 @@ def test_content_nonlinear_history(inputs):
     assert _legends_off_the_data(fig) == 1
 
 
+def test_content_mission():
+    m = dipte.mission(model=dipte.ModelSpec(apogee_km=400, perigee_km=200), options=dipte.MissionOptions(mass_kg=0.2))
+    fig, (alt, phi, amp) = _drawn(plots.plot_mission, m, panels=3)
+    assert "[km]" in alt.get_ylabel() and "[-]" in phi.get_ylabel() and "[-]" in amp.get_ylabel()
+    assert amp.get_xlabel() == "time since deployment [days]"
+    # Every orbit's perigee and apogee once, in the colour of its class.
+    points = np.vstack([c.get_offsets() for c in alt.collections])
+    assert len(points) == 2 * m.orbits
+    assert sorted(points[:, 1]) == sorted(np.concatenate([m.perigee_km, m.apogee_km]))
+    line = amp.get_lines()[0]
+    np.testing.assert_array_equal(line.get_xdata(), m.day)
+    expected = m.amplification if amp.get_yscale() == "log" else m.log10_amplification
+    np.testing.assert_array_equal(line.get_ydata(), expected)
+    assert _legends_off_the_data(fig) == 1
+
+
 def test_every_plot_function_has_a_content_test():
     public = {n for n in dir(plots) if n.startswith("plot_") and callable(getattr(plots, n))}
     tested = {n.replace("test_content_", "plot_") for n in globals() if n.startswith("test_content_")}
