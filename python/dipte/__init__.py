@@ -108,8 +108,14 @@ from ._core import (EnsembleOptions, FiveNumberSummary, MomentCurve, NonlinearAs
 from .nonlinear import (NonlinearRun, NonlinearVerdict, PeriodicBranch, assess_nonlinear, continue_periodic_motion,
                         moment_curve, nonlinear_run, nonlinear_verdict, periodic_motion, simulate_nonlinear)
 from .summary import orbit_summary
+from ._core import MissionOptions, MissionResult
+from .timeline import Mission, mission
 
 __all__ = [
+    "Mission",
+    "MissionOptions",
+    "MissionResult",
+    "mission",
     "AffineSystem",
     "ModelSpec",
     "Parameter",
