@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'check_support', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'residual_stats', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -1954,6 +1954,11 @@ class Config:
         [km]
         """
     @property
+    def argument_of_perigee_deg(self) -> float:
+        """
+        Argument of perigee omega_p [deg] (orbit.argument_of_perigee_deg)
+        """
+    @property
     def atol(self) -> float:
         """
         CVODE absolute tolerance of pitch runs [rad, rad/s]
@@ -2029,6 +2034,11 @@ class Config:
         Whether the gravity-gradient torque is in the model
         """
     @property
+    def inclination_deg(self) -> float:
+        """
+        Orbit inclination i [deg] (orbit.inclination_deg)
+        """
+    @property
     def interpolation(self) -> str:
         """
         pchip or linear (log rho against altitude)
@@ -2042,6 +2052,41 @@ class Config:
     def method(self) -> str:
         """
         CVODE method of pitch runs: adams or bdf
+        """
+    @property
+    def mission_drag_coefficient(self) -> float:
+        """
+        C_D of the decay [-] (mission.drag_coefficient)
+        """
+    @property
+    def mission_f107(self) -> float:
+        """
+        Constant F10.7 [sfu]; 0: atmosphere.profile throughout (mission.f107)
+        """
+    @property
+    def mission_f107_file(self) -> str:
+        """
+        F10.7 table file (mission.f107_file; empty: none)
+        """
+    @property
+    def mission_mass_kg(self) -> float:
+        """
+        Vehicle mass of the decay [kg] (mission.mass_kg)
+        """
+    @property
+    def mission_max_years(self) -> float:
+        """
+        Longest mission [years] (mission.max_years)
+        """
+    @property
+    def mission_reentry_altitude_km(self) -> float:
+        """
+        Re-entry altitude [km] (mission.reentry_altitude_km)
+        """
+    @property
+    def mission_rtol(self) -> float:
+        """
+        Relative tolerance of the decay integration [-] (mission.rtol)
         """
     @property
     def npz(self) -> str:
@@ -2586,6 +2631,321 @@ class NonlinearAssessment:
         """
         Predictability of the run
         """
+class MissionElements:
+    """
+    Keplerian elements of one frozen orbit of a mission (SI, rad).
+    """
+    def __init__(self, semi_major_axis: typing.SupportsFloat | typing.SupportsIndex, eccentricity: typing.SupportsFloat | typing.SupportsIndex, inclination: typing.SupportsFloat | typing.SupportsIndex = 0.0, argument_of_perigee: typing.SupportsFloat | typing.SupportsIndex = 0.0, raan: typing.SupportsFloat | typing.SupportsIndex = 0.0, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    @property
+    def argument_of_perigee(self) -> float:
+        """
+        omega_p [rad]
+        """
+    @property
+    def eccentricity(self) -> float:
+        """
+        e [-]
+        """
+    @property
+    def inclination(self) -> float:
+        """
+        i [rad]
+        """
+    @property
+    def raan(self) -> float:
+        """
+        Omega [rad]
+        """
+    @property
+    def semi_major_axis(self) -> float:
+        """
+        a [m]
+        """
+    @property
+    def time(self) -> float:
+        """
+        t since deployment [s]
+        """
+class ElementRates:
+    """
+    Changes of the elements per orbit (d/dn).
+    """
+    @property
+    def argument_of_perigee(self) -> float:
+        """
+        d omega_p/dn [rad per orbit]
+        """
+    @property
+    def eccentricity(self) -> float:
+        """
+        de/dn [per orbit]
+        """
+    @property
+    def inclination(self) -> float:
+        """
+        di/dn [rad per orbit]
+        """
+    @property
+    def raan(self) -> float:
+        """
+        d Omega/dn [rad per orbit]
+        """
+    @property
+    def semi_major_axis(self) -> float:
+        """
+        da/dn [m per orbit]
+        """
+    @property
+    def time(self) -> float:
+        """
+        dt/dn = T [s per orbit]
+        """
+class MissionOptions:
+    """
+    What a mission run takes beside the model (docs/mission.md).
+    """
+    def __init__(self, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, mass_kg: typing.SupportsFloat | typing.SupportsIndex = 4.0, inclination_deg: typing.SupportsFloat | typing.SupportsIndex = 51.6, argument_of_perigee_deg: typing.SupportsFloat | typing.SupportsIndex = 0.0, reentry_altitude_km: typing.SupportsFloat | typing.SupportsIndex = 120.0, max_years: typing.SupportsFloat | typing.SupportsIndex = 25.0, f107: typing.SupportsFloat | typing.SupportsIndex = 0.0, f107_days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], f107_values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, quadrature_nodes: typing.SupportsInt | typing.SupportsIndex = 0, max_change_per_orbit: typing.SupportsFloat | typing.SupportsIndex = 0.01, fast: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    @property
+    def argument_of_perigee_deg(self) -> float:
+        """
+        omega_p [deg]
+        """
+    @property
+    def drag_coefficient(self) -> float:
+        """
+        C_D [-]
+        """
+    @property
+    def f107(self) -> float:
+        """
+        Constant F10.7 [sfu]; 0: the model's profile
+        """
+    @property
+    def f107_days(self) -> list[float]:
+        """
+        F10.7 table: days [d]
+        """
+    @property
+    def f107_values(self) -> list[float]:
+        """
+        F10.7 table: values [sfu]
+        """
+    @property
+    def inclination_deg(self) -> float:
+        """
+        i [deg]
+        """
+    @property
+    def mass_kg(self) -> float:
+        """
+        m [kg]
+        """
+    @property
+    def max_years(self) -> float:
+        """
+        [years]
+        """
+    @property
+    def reentry_altitude_km(self) -> float:
+        """
+        [km]
+        """
+    @property
+    def rtol(self) -> float:
+        """
+        Decay relative tolerance [-]
+        """
+    @property
+    def threads(self) -> int:
+        """
+        OpenMP threads [-] (0: all)
+        """
+class MissionResult:
+    """
+    The engine's mission timeline (see dipte.mission).
+    """
+    @property
+    def amplification_log10_scale(self) -> float:
+        """
+        log10 of the product's scale [-]
+        """
+    @property
+    def amplification_matrix(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        The product, scaled to Frobenius norm 1 [-]
+        """
+    @property
+    def apogee_km(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [km]
+        """
+    @property
+    def argument_of_perigee(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        omega_p [rad]
+        """
+    @property
+    def ballistic_coefficient(self) -> float:
+        """
+        B = C_D S / m [m^2/kg]
+        """
+    @property
+    def class_changes(self) -> list[int]:
+        """
+        Orbits [-] whose class differs from the previous one's
+        """
+    @property
+    def damped_monodromy(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Phi_D of each orbit [-], shape (orbits, 2, 2)
+        """
+    @property
+    def damped_spectral_radius(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        max |lambda_D| [-] per orbit
+        """
+    @property
+    def day(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Start of each orbit [d]
+        """
+    @property
+    def decay_seconds(self) -> float:
+        """
+        Wall time of the decay alone [s]
+        """
+    @property
+    def drag_coefficient(self) -> float:
+        """
+        C_D [-]
+        """
+    @property
+    def eccentricity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        e [-]
+        """
+    @property
+    def end_apogee_km(self) -> float:
+        """
+        [km]
+        """
+    @property
+    def end_perigee_km(self) -> float:
+        """
+        [km]
+        """
+    @property
+    def end_reason(self) -> str:
+        """
+        reentry, averaging, max_years or f107_table
+        """
+    @property
+    def f107(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        F10.7 [sfu] (empty: the model's profile)
+        """
+    @property
+    def first_stably_stable_orbit(self) -> int:
+        """
+        The first orbit [-] from which every orbit is stable; -1: the last orbit is not stable
+        """
+    @property
+    def hill_class(self) -> numpy.typing.NDArray[numpy.int8]:
+        """
+        Hill class [-]: 0 stable, 1 unstable, 2 period doubling, 3 boundary
+        """
+    @property
+    def inclination(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        i [rad]
+        """
+    @property
+    def lifetime_days(self) -> float:
+        """
+        [d]
+        """
+    @property
+    def log10_amplification(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        log10 [-] of the spectral norm of the product of the damped monodromies so far
+        """
+    @property
+    def mass_kg(self) -> float:
+        """
+        m [kg]
+        """
+    @property
+    def orbits_flown(self) -> float:
+        """
+        n at the end [-]
+        """
+    @property
+    def perigee_km(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [km]
+        """
+    @property
+    def period(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        T [s]
+        """
+    @property
+    def phi(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        tr(Phi_H)/2 [-]
+        """
+    @property
+    def raan(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Omega [rad]
+        """
+    @property
+    def rate_evaluations(self) -> int:
+        """
+        Averaged-rate evaluations [-]
+        """
+    @property
+    def reentered(self) -> bool:
+        """
+        Whether the vehicle re-entered
+        """
+    @property
+    def rejected_steps(self) -> int:
+        """
+        Rejected decay steps [-]
+        """
+    @property
+    def rotation_number(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        rho [half-turns per orbit]
+        """
+    @property
+    def seconds(self) -> float:
+        """
+        Wall time [s]
+        """
+    @property
+    def semi_major_axis(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        a [m]
+        """
+    @property
+    def stable_fraction(self) -> float:
+        """
+        Share of the mission's time in stable orbits [-]
+        """
+    @property
+    def steps(self) -> int:
+        """
+        Accepted decay steps [-]
+        """
+    @property
+    def threads(self) -> int:
+        """
+        Threads used [-]
+        """
 def assess_nonlinear(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ..., predictability: PredictabilityOptions = ..., ensemble: EnsembleOptions = ..., always_ensemble: bool = False) -> NonlinearAssessment:
     """
     simulate_nonlinear's run judged: its Predictability and, when chaotic (or always_ensemble), the NonlinearEnsemble whose distribution replaces the single run's figures.
@@ -2612,6 +2972,10 @@ def check_distributions(inputs: collections.abc.Sequence[Distribution], where: s
     """
     InputError unless every distribution is valid and no parameter is named twice.
     """
+def check_support(base: ModelSpec, inputs: collections.abc.Sequence[Distribution], fixed: collections.abc.Sequence[tuple[str, typing.SupportsFloat | typing.SupportsIndex]] = [], where: str = 'uq') -> None:
+    """
+    InputError naming the inputs and their ranges' ends unless every corner of the box of the inputs' sampled ranges (fixed: (parameter, value) pairs held) gives a valid model: apogee >= perigee, a rigid body's inertias, finite weights.
+    """
 def config_keys() -> list[tuple[str, str]]:
     """
     Every configuration key with its description: [(section.key, text)].
@@ -2631,6 +2995,10 @@ def continue_periodic_motion(spec: ModelSpec, parameter: str, start: typing.Supp
 def default_config_toml() -> str:
     """
     The full default configuration as commented TOML (it parses back to Config()).
+    """
+def drag_rates_per_orbit(elements: MissionElements, profile: DensityProfile, density_scale: typing.SupportsFloat | typing.SupportsIndex, ballistic_coefficient: typing.SupportsFloat | typing.SupportsIndex, nodes: typing.SupportsInt | typing.SupportsIndex) -> ElementRates:
+    """
+    Gauss's equations for the drag a_D = -(1/2) rho |v_rel| v_rel B (B = C_D S / m [m^2/kg]) integrated over one frozen orbit by the trapezoid rule at N uniform times from apogee: the change per orbit of each element.
     """
 def ellipj(u: numpy.typing.ArrayLike, m: numpy.typing.ArrayLike) -> tuple[typing.Any, typing.Any, typing.Any]:
     """
@@ -2692,6 +3060,10 @@ def integrator_options(config: Config) -> IntegratorOptions:
     """
     The CVODE options of a configuration's pitch runs.
     """
+def j2_rates_per_orbit(elements: MissionElements) -> ElementRates:
+    """
+    J2's secular changes per orbit of omega_p and Omega (and dt/dn = T).
+    """
 def linear_axis(name: str, start: typing.SupportsFloat | typing.SupportsIndex, stop: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex) -> SweepAxis:
     """
     A SweepAxis of n values [the parameter's unit] evenly spaced from start to stop.
@@ -2711,6 +3083,10 @@ def lyapunov_reduction(model: PitchModel, samples: typing.SupportsInt | typing.S
 def make_pitch_model(spec: ModelSpec) -> PitchModel:
     """
     The spec's PitchModel (its source built over its orbit).
+    """
+def mission_options(config: Config, model: ModelSpec) -> MissionOptions:
+    """
+    The MissionOptions of a configuration's [mission] and [orbit] keys (the geometry's C_D and mass with aero.model = 'geometry').
     """
 def model_from_config(config: Config) -> ModelSpec:
     """
@@ -2760,9 +3136,17 @@ def plate_moment_curve(cma: typing.SupportsFloat | typing.SupportsIndex) -> Mome
     """
     C_m = C_ma sin alpha max(cos alpha, 0) over the full circle (every 0.5 deg): a flat plate behind the centre of mass in free-molecular flow; aero.moment_curve = 'plate'.
     """
+def read_f107_file(path: str) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    """
+    A table of F10.7 [sfu] against day [d] from a two-column text file: (days, values).
+    """
 def residual_stats(y: numpy.typing.ArrayLike, f: numpy.typing.ArrayLike) -> ResidualStats:
     """
     Residuals of f against y [unit of y].
+    """
+def run_mission(model: ModelSpec, options: MissionOptions = ..., progress: typing.Any = None) -> MissionResult:
+    """
+    The decay from deployment to re-entry and the Floquet verdict at every orbit (docs/mission.md).
     """
 def sample_exact(orbit: Orbit, profile: DensityProfile, times: numpy.typing.ArrayLike) -> OrbitSamples:
     """
@@ -2771,6 +3155,10 @@ def sample_exact(orbit: Orbit, profile: DensityProfile, times: numpy.typing.Arra
 def sample_orbit(orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: str = 'uniform') -> OrbitSamples:
     """
     `samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed [m/s]); sampling uniform or paper.
+    """
+def sampled_range(d: Distribution) -> tuple[float, float]:
+    """
+    (lowest, highest) value a sample of d can take [the parameter's unit].
     """
 def simulate_linear(coefficients: collections.abc.Callable, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: numpy.typing.ArrayLike, options: IntegratorOptions = ...) -> PitchHistory:
     """
@@ -2863,6 +3251,7 @@ def with_parameter(model: PitchModel, parameter: str, value: typing.SupportsFloa
     The model with one registry parameter changed (not the orbit's), forcing none.
     """
 __version__: str = '0.1.0'
+earth_j2: float = 0.00108262668
 earth_mu: float = 398600441500000.0
 earth_radius: float = 6378136.3
 hill_class_legend: str = 'hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary'
