@@ -34,6 +34,7 @@ void register_aero(py::module_& parent) {
              std::vector<std::array<int, 3>> t(static_cast<std::size_t>(triangles.rows()));
              for (Eigen::Index i = 0; i < triangles.rows(); ++i)
                t[static_cast<std::size_t>(i)] = {triangles(i, 0), triangles(i, 1), triangles(i, 2)};
+             Interruptible guard;
              return TriangleMesh(std::move(v), std::move(t), source);
            }),
            "vertices"_a, "triangles"_a, "source"_a = "mesh",
@@ -54,18 +55,27 @@ void register_aero(py::module_& parent) {
       .def("area", &TriangleMesh::area, "surface area [m^2]")
       .def("enclosed_volume", &TriangleMesh::enclosed_volume, "[m^3], > 0 for a closed mesh wound outward")
       .def("bounds", &TriangleMesh::bounds, "(min, max) corners [m]")
-      .def("merged", &TriangleMesh::merged, "other"_a, "This mesh and another as one")
+      .def("merged", &TriangleMesh::merged, "other"_a, py::call_guard<Interruptible>(), "This mesh and another as one")
+      .def("closed", [](const TriangleMesh& mesh) { return mesh.topology().closed(); }, py::call_guard<Interruptible>(),
+           "Whether every edge is traversed as often one way as the other (a closed surface wound consistently)")
       .def("panels", [](const TriangleMesh& mesh) {
         const Panels p = mesh.panels();
         return py::make_tuple(Eigen::MatrixXd(p.centroid.transpose()), Eigen::MatrixXd(p.normal.transpose()), p.area);
       }, "(centroids (m, 3) [m], outward unit normals (m, 3), areas (m,) [m^2])");
 
-  m.def("parse_obj", &parse_obj, "text"_a, "scale"_a = 1.0, "source"_a = "OBJ text",
+  m.def("parse_obj", &parse_obj, "text"_a, "scale"_a = 1.0, "source"_a = "OBJ text", py::call_guard<Interruptible>(),
         "Mesh from Wavefront OBJ text; scale converts file units to m.");
   m.def("parse_stl", [](const py::bytes& data, double scale, const std::string& source) {
-    return parse_stl(std::string(data), scale, source);
+    const std::string bytes(data);
+    Interruptible guard;
+    return parse_stl(bytes, scale, source);
   }, "data"_a, "scale"_a = 1.0, "source"_a = "STL data", "Mesh from ASCII or binary STL bytes.");
-  m.def("read_mesh", &read_mesh, "path"_a, "scale"_a = 1.0, "Mesh from a .obj or .stl file.");
+  m.def("read_mesh", &read_mesh, "path"_a, "scale"_a = 1.0, py::call_guard<Interruptible>(),
+        "Mesh from a .obj or .stl file (a regular file of at most max_mesh_file_bytes).");
+  m.def("require_center_of_mass_inside", &require_center_of_mass_inside, "mesh"_a, "point"_a, "what"_a,
+        "InputError naming `what`, the point [m] and the box unless the point lies in the mesh's bounding box.");
+  m.attr("max_mesh_triangles") = max_mesh_triangles;
+  m.attr("max_mesh_file_bytes") = max_mesh_file_bytes;
 
   py::class_<Box>(m, "Box", "Solid box with edges along the body axes [m].")
       .def(py::init([](const Eigen::Vector3d& center, const Eigen::Vector3d& size, int divisions) {
@@ -91,8 +101,8 @@ void register_aero(py::module_& parent) {
            "count"_a = RearPanels{}.count, "panel_length"_a = RearPanels{}.panel_length,
            "panel_width"_a = RearPanels{}.panel_width, "hinge_angle"_a = RearPanels{}.hinge_angle,
            "divisions"_a = RearPanels{}.divisions, "lengths [m], hinge_angle [rad] (0 trails aft, pi/2 across the flow)");
-  m.def("box_mesh", &box_mesh, "box"_a, "The triangle mesh [m] of a box, wound outward.");
-  m.def("plate_mesh", &plate_mesh, "plate"_a, "The triangle mesh [m] of a plate, both sides.");
+  m.def("box_mesh", &box_mesh, "box"_a, py::call_guard<Interruptible>(), "The triangle mesh [m] of a box, wound outward.");
+  m.def("plate_mesh", &plate_mesh, "plate"_a, py::call_guard<Interruptible>(), "The triangle mesh [m] of a plate, both sides.");
   m.def("rear_panel_plates", &rear_panel_plates, "body"_a, "panels"_a, "The rear solar panels of a box body as plates [m].");
 
   py::class_<MassProperties>(m, "MassProperties", "Mass [kg], centre of mass [m], inertia about it [kg m^2].")
@@ -112,7 +122,8 @@ void register_aero(py::module_& parent) {
   m.def("solid_box_part", &solid_box_part, "box"_a, "mass"_a, "A solid uniform box of mass [kg] as a mass part.");
   m.def("plate_part", &plate_part, "plate"_a, "mass"_a, "A thin uniform plate of mass [kg] as a mass part.");
   m.def("point_part", &point_part, "position"_a, "mass"_a, "A point mass [kg] at position [m].");
-  m.def("solid_mesh_part", &solid_mesh_part, "mesh"_a, "mass"_a, "A solid uniform body inside a closed mesh, of mass [kg], as a mass part.");
+  m.def("solid_mesh_part", &solid_mesh_part, "mesh"_a, "mass"_a, py::call_guard<Interruptible>(),
+        "A solid uniform body inside a closed mesh, of mass [kg], as a mass part.");
   m.def("combine", &combine, "parts"_a, "Mass properties of the parts together (parallel axes).");
   m.def("vehicle_from", &vehicle_from, "properties"_a, "reference_area"_a, "reference_length"_a,
         "The pitch model's Vehicle: J = I_yy, I_xx, I_zz from the tensor's diagonal.");
@@ -153,23 +164,26 @@ void register_aero(py::module_& parent) {
   py::class_<AeroOptions>(m, "AeroOptions", "Reference, moment centre, flow, surface and shadowing.")
       .def(py::init([](double reference_area, double reference_length, const Eigen::Vector3d& center_of_mass,
                        const GasSurface& surface, const FlowConditions& flow, bool ray_cast_shadows,
-                       bool back_face_flux) {
+                       bool back_face_flux, bool open_mesh, bool center_of_mass_outside) {
              AeroOptions o{reference_area, reference_length, center_of_mass, surface, flow, ray_cast_shadows,
-                           back_face_flux};
+                           back_face_flux, open_mesh, center_of_mass_outside};
              validate(o);
              return o;
            }),
            "reference_area"_a = AeroOptions{}.reference_area, "reference_length"_a = AeroOptions{}.reference_length,
            "center_of_mass"_a = AeroOptions{}.center_of_mass, "surface"_a = GasSurface{},
            "flow"_a = FlowConditions{}, "ray_cast_shadows"_a = AeroOptions{}.ray_cast_shadows,
-           "back_face_flux"_a = AeroOptions{}.back_face_flux)
+           "back_face_flux"_a = AeroOptions{}.back_face_flux, "open_mesh"_a = AeroOptions{}.open_mesh,
+           "center_of_mass_outside"_a = AeroOptions{}.center_of_mass_outside)
       .def_readonly("reference_area", &AeroOptions::reference_area, "S [m^2]")
       .def_readonly("reference_length", &AeroOptions::reference_length, "l [m]")
       .def_readonly("center_of_mass", &AeroOptions::center_of_mass, "[m]")
       .def_readonly("surface", &AeroOptions::surface, "Gas-surface interaction")
       .def_readonly("flow", &AeroOptions::flow, "Free-stream conditions (speed [m/s], temperature [K], molar mass [kg/mol])")
       .def_readonly("ray_cast_shadows", &AeroOptions::ray_cast_shadows, "hide panels behind other parts (false: none hidden)")
-      .def_readonly("back_face_flux", &AeroOptions::back_face_flux, "Panels facing away from the flow receive the thermal molecules that overtake them (exact free-molecular flux for an unobstructed panel; what the sphere's closed form includes). false: they receive nothing, the usual hyperthermal simplification.");
+      .def_readonly("back_face_flux", &AeroOptions::back_face_flux, "Panels facing away from the flow receive the thermal molecules that overtake them (exact free-molecular flux for an unobstructed panel; what the sphere's closed form includes). false: they receive nothing, the usual hyperthermal simplification.")
+      .def_readonly("open_mesh", &AeroOptions::open_mesh, "The mesh may be open or inconsistently wound (no mass properties follow from it)")
+      .def_readonly("center_of_mass_outside", &AeroOptions::center_of_mass_outside, "The centre of mass may lie outside the mesh's bounding box");
 
   py::class_<AeroPoint>(m, "AeroPoint", "Coefficients at one attitude (docs/aero.md).")
       .def_readonly("alpha", &AeroPoint::alpha, "[rad]")
@@ -199,7 +213,11 @@ void register_aero(py::module_& parent) {
       .def_readonly("stable", &Trim::stable, "C_m falls through zero as alpha grows (a restoring moment)");
 
   py::class_<PanelAero>(m, "PanelAero", "Free-molecular panel aerodynamics of a mesh.")
-      .def(py::init<TriangleMesh, AeroOptions>(), "mesh"_a, "options"_a)
+      .def(py::init([](const TriangleMesh& mesh, const AeroOptions& options) {
+             Interruptible guard;
+             return PanelAero(mesh, options);
+           }),
+           "mesh"_a, "options"_a)
       .def("at", &PanelAero::at, "alpha"_a, "pitch_rate"_a = 0.0, "derivatives"_a = true,
            "at alpha [rad] and q_hat [-]")
       .def("curve",
@@ -226,9 +244,12 @@ void register_aero(py::module_& parent) {
       .def_readonly("reference_length", &GeometryVehicle::reference_length, "l [m]")
       .def_readonly("flow", &GeometryVehicle::flow, "Free-stream conditions")
       .def_readonly("surface", &GeometryVehicle::surface, "Gas-surface interaction")
-      .def_readonly("source", &GeometryVehicle::source, "Where the description came from");
-  m.def("parse_vehicle", &parse_vehicle, "text"_a, "source"_a = "vehicle", "Parses a vehicle TOML text; `source` names it in messages.");
-  m.def("load_vehicle", &load_vehicle, "path"_a, "Reads a vehicle TOML file (docs/aero.md).");
+      .def_readonly("source", &GeometryVehicle::source, "Where the description came from")
+      .def_readonly("center_of_mass_outside", &GeometryVehicle::center_of_mass_outside,
+                    "The file's center_of_mass_outside: the centre of mass may lie outside the mesh's bounding box");
+  m.def("parse_vehicle", &parse_vehicle, "text"_a, "source"_a = "vehicle", py::call_guard<Interruptible>(),
+        "Parses a vehicle TOML text; `source` names it in messages.");
+  m.def("load_vehicle", &load_vehicle, "path"_a, py::call_guard<Interruptible>(), "Reads a vehicle TOML file (docs/aero.md).");
 
   m.attr("max_trim_angle") = max_trim_angle;
   py::class_<CouplingOptions>(m, "CouplingOptions", "Shadowing, orbit samples and threads of couple_geometry.")

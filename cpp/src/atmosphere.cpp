@@ -47,16 +47,8 @@ void validate(const std::vector<double>& altitude, const std::vector<double>& de
       throw InputError(where + ": density must be finite and > 0 kg/m^3, got " +
                        format_value(density[i]));
     }
-    if (!temperature.empty() && (!std::isfinite(temperature[i]) || !(temperature[i] > 0))) {
-      throw InputError(where + ": temperature must be finite and > 0 K, got " + format_value(temperature[i]));
-    }
-    if (!molar_mass.empty() && (!std::isfinite(molar_mass[i]) || !(molar_mass[i] > 0) ||
-                                !(molar_mass[i] < max_molar_mass))) {
-      throw InputError(where + ": molar mass must be finite, > 0 and < " + format_value(max_molar_mass) +
-                       " kg/mol, got " + format_value(molar_mass[i]) +
-                       (molar_mass[i] >= max_molar_mass && std::isfinite(molar_mass[i])
-                            ? " (the column is in kg/mol, not g/mol)" : ""));
-    }
+    if (!temperature.empty()) require_gas_temperature(temperature[i], where + ": temperature");
+    if (!molar_mass.empty()) require_molar_mass(molar_mass[i], where + ": molar mass", "the column");
     if (i > 0 && !(altitude[i] > altitude[i - 1])) {
       throw InputError(where + ": altitudes must be strictly increasing, got " +
                        format_value(altitude[i] / 1e3) + " km after " +
@@ -108,6 +100,22 @@ std::vector<std::string> split_cells(const std::string& line) {
 }
 
 }  // namespace
+
+void require_gas_temperature(double kelvin, const std::string& what) {
+  if (!std::isfinite(kelvin) || !(kelvin > 0)) {
+    throw InputError(what + " must be finite and > 0 K, got " + format_value(kelvin));
+  }
+}
+
+void require_molar_mass(double kg_per_mol, const std::string& what, const std::string& holder) {
+  if (!std::isfinite(kg_per_mol) || !(kg_per_mol > 0) || !(kg_per_mol < max_molar_mass)) {
+    throw InputError(what + " must be finite, > 0 and < " + format_value(max_molar_mass) + " kg/mol, got " +
+                     format_value(kg_per_mol) +
+                     (kg_per_mol >= max_molar_mass && std::isfinite(kg_per_mol)
+                          ? " (" + holder + " is in kg/mol, not g/mol)"
+                          : ""));
+  }
+}
 
 Interpolation parse_interpolation(const std::string& name) {
   if (name == "pchip") return Interpolation::pchip;

@@ -667,6 +667,23 @@ void check_aero(const Config& c) {
                        printable(c.aero_model) + "' does not use it; set aero.model = 'geometry' to take the "
                        "coefficients from that vehicle, or remove aero.vehicle");
     }
+    // The geometry's options, like aero.vehicle, do nothing without it: one set to anything but
+    // its default is refused rather than ignored (a default value, as `dipte config` writes
+    // them, changes nothing either way).
+    const Config defaults;
+    const std::pair<const char*, bool> unused[] = {
+        {"aero.ray_cast_shadows", c.aero_ray_cast_shadows != defaults.aero_ray_cast_shadows},
+        {"aero.back_face_flux", c.aero_back_face_flux != defaults.aero_back_face_flux},
+        {"aero.orbit_samples", c.aero_orbit_samples != defaults.aero_orbit_samples}};
+    for (const auto& [key, changed] : unused) {
+      const auto it = c.given.find(key);
+      if (!changed || it == c.given.end()) continue;
+      const Field* f = nullptr;
+      for (const auto& g : fields()) if (g.name() == key) f = &g;
+      throw InputError(it->second + ": " + key + " = " + f->get(c) + " is set but aero.model = '" +
+                       printable(c.aero_model) + "' does not use it (it applies to aero.model = 'geometry' only); "
+                       "remove it, or set aero.model = 'geometry' and aero.vehicle");
+    }
     return;
   }
   for (const auto& key : geometry_keys()) {

@@ -38,7 +38,9 @@ DEFAULT_ALPHA_DEG = np.linspace(-180.0, 180.0, 361)
 @dataclass
 class AeroVehicle:
     """A mesh with its mass properties, reference area S [m^2] and length l [m], and the flow
-    and surface its description carries (None: the defaults)."""
+    and surface its description carries (None: the defaults). open_mesh: the mesh may be open
+    (refused otherwise); center_of_mass_outside: the centre of mass may lie outside the mesh's
+    bounding box (refused otherwise)."""
 
     mesh: _aero.TriangleMesh
     mass: _aero.MassProperties | None
@@ -49,6 +51,8 @@ class AeroVehicle:
     surface: _aero.GasSurface | None = None
     source: str = ""
     description: dict = field(default_factory=dict)
+    open_mesh: bool = False
+    center_of_mass_outside: bool = False
 
     def pitch_vehicle(self) -> _core.Vehicle:
         """The pitch model's Vehicle (S, l, J = I_yy, I_xx, I_zz); needs mass properties."""
@@ -65,20 +69,29 @@ def load_vehicle(path) -> AeroVehicle:
     text = Path(path).read_text(encoding="ascii")
     return AeroVehicle(mesh=v.mesh, mass=v.mass, center_of_mass=np.asarray(v.mass.center_of_mass),
                        reference_area=v.reference_area, reference_length=v.reference_length,
-                       flow=v.flow, surface=v.surface, source=path, description={"vehicle_toml": text})
+                       flow=v.flow, surface=v.surface, source=path, description={"vehicle_toml": text},
+                       center_of_mass_outside=v.center_of_mass_outside)
 
 
 def mesh_vehicle(path, scale: float = 1.0, center_of_mass=None, mass: float | None = None,
-                 inertia=None, reference_area: float = 0.01, reference_length: float = 0.1) -> AeroVehicle:
+                 inertia=None, reference_area: float = 0.01, reference_length: float = 0.1,
+                 open_mesh: bool = False, center_of_mass_outside: bool = False) -> AeroVehicle:
     """A vehicle from an OBJ or STL file (file units times `scale` = m).
 
-    Mass properties: with `inertia` (principal I_xx, I_yy, I_zz [kg m^2] in body axes) and
-    `mass` [kg] as given, about `center_of_mass` [m]; with `mass` alone, a uniform solid of the
-    closed mesh (its inertia moved to `center_of_mass`, when given, by the parallel-axis
-    theorem); without either, none (aerodynamics only). The centre of mass defaults to the
-    enclosed solid's centroid (a closed mesh wound outward)."""
+    The mesh must be closed and wound consistently, without duplicated triangles, and the
+    centre of mass inside its bounding box (docs/aero.md, "Geometry"); open_mesh=True and
+    center_of_mass_outside=True say otherwise on purpose. Mass properties: with `inertia`
+    (principal I_xx, I_yy, I_zz [kg m^2] in body axes) and `mass` [kg] as given, about
+    `center_of_mass` [m]; with `mass` alone, a uniform solid of the closed mesh (its inertia
+    moved to `center_of_mass`, when given, by the parallel-axis theorem); without either, none
+    (aerodynamics only). The centre of mass defaults to the enclosed solid's centroid. An open
+    mesh encloses no solid: it needs `center_of_mass`, and for mass properties all three."""
     mesh = _aero.read_mesh(str(path), scale)
     com = None if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)
+    if open_mesh and (com is None or (mass is not None and inertia is None)):
+        raise _core.InputError(f"{mesh.source}: an open mesh (open_mesh) encloses no solid, so neither a centre of "
+                               "mass nor inertias follow from it: give center_of_mass [m], and for the pitch model "
+                               "mass [kg] and inertia [kg m^2] too")
     props = None
     if inertia is not None:
         if mass is None or com is None:
@@ -93,7 +106,9 @@ def mesh_vehicle(path, scale: float = 1.0, center_of_mass=None, mass: float | No
                else np.asarray(_aero.solid_mesh_part(mesh, 1.0).centroid))
     return AeroVehicle(mesh=mesh, mass=props, center_of_mass=com, reference_area=reference_area,
                        reference_length=reference_length, source=str(path),
-                       description={"mesh_file": str(path), "scale": scale})
+                       description={"mesh_file": str(path), "scale": scale, "open_mesh": bool(open_mesh),
+                                    "center_of_mass_outside": bool(center_of_mass_outside)},
+                       open_mesh=bool(open_mesh), center_of_mass_outside=bool(center_of_mass_outside))
 
 
 def _shift_inertia(props, point) -> np.ndarray:
@@ -218,7 +233,8 @@ def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: 
     options = _aero.AeroOptions(reference_area=vehicle.reference_area, reference_length=vehicle.reference_length,
                                 center_of_mass=com, surface=_aero.GasSurface(**surface_values),
                                 flow=_aero.FlowConditions(**flow_values), ray_cast_shadows=ray_cast_shadows,
-                                back_face_flux=back_face_flux)
+                                back_face_flux=back_face_flux, open_mesh=vehicle.open_mesh,
+                                center_of_mass_outside=vehicle.center_of_mass_outside)
     return _aero.PanelAero(vehicle.mesh, options)
 
 

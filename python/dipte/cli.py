@@ -342,26 +342,37 @@ def _cmd_uq(args: argparse.Namespace) -> int:
 
 
 def _cmd_aero(args: argparse.Namespace) -> int:
-    from . import aero
+    from . import _core, aero
     vehicle_path = args.vehicle
     ext = os.path.splitext(vehicle_path)[1].lower()
     mesh_only = [name for name, value in (("--scale", args.scale != 1.0), ("--mass-kg", args.mass_kg is not None),
-                                          ("--inertia-kg-m2", args.inertia_kg_m2 is not None)) if value]
+                                          ("--inertia-kg-m2", args.inertia_kg_m2 is not None),
+                                          ("--open-mesh", args.open_mesh)) if value]
+    # The flow options get the density profile's checks, naming the option, before any reading.
+    if args.temperature_k is not None:
+        _core.require_gas_temperature(args.temperature_k, "--temperature-k")
+    if args.molar_mass_kg_mol is not None:
+        _core.require_molar_mass(args.molar_mass_kg_mol, "--molar-mass-kg-mol", "the option")
     if ext in (".obj", ".stl"):
         vehicle = aero.mesh_vehicle(vehicle_path, scale=args.scale, center_of_mass=args.center_of_mass_m,
-                                    mass=args.mass_kg, inertia=args.inertia_kg_m2,
+                                    mass=args.mass_kg, inertia=args.inertia_kg_m2, open_mesh=args.open_mesh,
+                                    center_of_mass_outside=args.center_of_mass_outside,
                                     **{k: v for k, v in (("reference_area", args.reference_area_m2),
                                                          ("reference_length", args.reference_length_m)) if v is not None})
     elif ext == ".toml":
         if mesh_only:
             raise Error(f"{', '.join(mesh_only)}: only for a mesh file (.obj, .stl); a vehicle file gives its own")
         vehicle = aero.load_vehicle(vehicle_path)
+        vehicle.center_of_mass_outside = vehicle.center_of_mass_outside or args.center_of_mass_outside
         if args.reference_area_m2 is not None:
             vehicle.reference_area = args.reference_area_m2
         if args.reference_length_m is not None:
             vehicle.reference_length = args.reference_length_m
     else:
         raise Error(f"vehicle '{vehicle_path}': expected a vehicle file (.toml) or a mesh (.obj, .stl)")
+    if args.center_of_mass_m is not None and not vehicle.center_of_mass_outside:
+        _core.aero.require_center_of_mass_inside(vehicle.mesh, np.asarray(args.center_of_mass_m, dtype=float),
+                                                 "--center-of-mass-m")
     for path in filter(None, (args.npz, args.csv, args.plot, args.plot_pressure)):
         _check_writable(path)
     # A step divides 360 when 360 / step is a whole number up to rounding (0.1 is not exact
@@ -682,6 +693,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scale", type=float, default=1.0, help="mesh: metres per file unit (default 1; 0.001 for mm)")
     p.add_argument("--center-of-mass-m", type=float, nargs=3, metavar=("X", "Y", "Z"),
                    help="moment reference [m] (default: the vehicle's centre of mass; a mesh's enclosed centroid)")
+    p.add_argument("--center-of-mass-outside", action="store_true",
+                   help="the centre of mass may lie outside the mesh's bounding box (refused otherwise)")
+    p.add_argument("--open-mesh", action="store_true",
+                   help="mesh: the surface may be open or wound inconsistently (refused otherwise); then "
+                        "--center-of-mass-m is needed, and --mass-kg only with --inertia-kg-m2")
     p.add_argument("--mass-kg", type=float, help="mesh: mass [kg] of a uniform solid (gives the inertias)")
     p.add_argument("--inertia-kg-m2", type=float, nargs=3, metavar=("IXX", "IYY", "IZZ"),
                    help="mesh: principal inertias [kg m^2] (with --mass-kg and --center-of-mass-m)")

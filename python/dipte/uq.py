@@ -83,10 +83,33 @@ def _as_distributions(inputs, family: str) -> list:
     return out
 
 
+#: Samples between two interruption checks of the sampling (about 10 ms of an inverse CDF,
+#: 50 ms of the slowest, the truncated normal's): the interpreter runs a signal's handler
+#: between two chunks, not inside one numpy call.
+SAMPLING_CHUNK = 1 << 16
+
+
+def _chunks(n: int):
+    """Slices of range(n) of SAMPLING_CHUNK each, with the engine's interruption check
+    (dipte._core.check_interrupt) before each."""
+    for start in range(0, n, SAMPLING_CHUNK):
+        _core.check_interrupt("uq sampling")
+        yield slice(start, min(start + SAMPLING_CHUNK, n))
+
+
 def transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
-    """Values of distribution d at unit values u in (0, 1) (the inverse CDF)."""
-    sp = _scipy()
+    """Values of distribution d at unit values u in (0, 1) (the inverse CDF), in chunks."""
     u = np.asarray(u, dtype=float)
+    if u.ndim != 1 or u.size <= SAMPLING_CHUNK:
+        return _transform(d, u)
+    out = np.empty_like(u)
+    for part in _chunks(u.size):
+        out[part] = _transform(d, u[part])
+    return out
+
+
+def _transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
+    sp = _scipy()
     if d.distribution == "uniform":
         return d.low + u * (d.high - d.low)
     if d.distribution == "normal":
@@ -122,14 +145,21 @@ def unit_samples(dim: int, options: _core.UqOptions) -> tuple[np.ndarray, np.nda
         per = n // r
         m = per.bit_length() - 1
         blocks = []
-        for child in np.random.SeedSequence(options.seed).spawn(r):
+        out = np.empty((r * 2 ** m, dim))
+        for k, child in enumerate(np.random.SeedSequence(options.seed).spawn(r)):
             sobol = sp.stats.qmc.Sobol(dim, scramble=True, bits=SOBOL_BITS, seed=np.random.default_rng(child))
-            blocks.append(sobol.random_base2(m) + 2.0 ** -(SOBOL_BITS + 1))
-        return np.concatenate(blocks), np.repeat(np.arange(r), per)
+            # random_base2(m) is random(2^m): drawn in chunks of a power of 2, the same points.
+            for part in _chunks(2 ** m):
+                out[k * 2 ** m + part.start:k * 2 ** m + part.stop] = sobol.random(part.stop - part.start)
+        out += 2.0 ** -(SOBOL_BITS + 1)
+        return out, np.repeat(np.arange(r), per)
     rng = np.random.default_rng(options.seed)
     # The centres of a 2^-52 grid: strictly inside (0, 1), exactly (adding 2^-54 to rng.random()
-    # is a rounding tie above 0.5 and can reach 1.0, where an inverse CDF is infinite).
-    u = (rng.integers(0, 2 ** 52, size=(n, dim)) + 0.5) * 2.0 ** -52
+    # is a rounding tie above 0.5 and can reach 1.0, where an inverse CDF is infinite). Drawn
+    # by rows in chunks: the same stream as one (n, dim) draw.
+    u = np.empty((n, dim))
+    for part in _chunks(n):
+        u[part] = (rng.integers(0, 2 ** 52, size=(part.stop - part.start, dim)) + 0.5) * 2.0 ** -52
     return u, (np.arange(n) * r) // n
 
 

@@ -19,6 +19,7 @@ add_executable(dipte_tests
   test_magnus_kernel.cpp
   test_breakpoints.cpp
   test_aero_mesh.cpp
+  test_aero_checks.cpp
   test_aero_panels.cpp
   test_interrupt.cpp
   test_aero_coupling.cpp

@@ -16,6 +16,7 @@
 #include "dipte/aero/shapes.hpp"
 #include "dipte/aero/vehicle_file.hpp"
 #include "dipte/errors.hpp"
+#include "mesh_files.hpp"
 
 using namespace dipte;
 using namespace dipte::aero;
@@ -27,20 +28,6 @@ const char* cube_obj =
     "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
     "vn 0 0 1\n"
     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2/1/1 3/1/1 7/1/1 6/1/1\nf -5 -1 -2 -6\nf 1 5 8 4\n";
-
-std::string binary_stl(const TriangleMesh& mesh) {
-  std::string bytes(80, ' ');
-  const auto n = static_cast<std::uint32_t>(mesh.size());
-  bytes.append(reinterpret_cast<const char*>(&n), 4);
-  for (std::size_t t = 0; t < mesh.size(); ++t) {
-    float record[12] = {};
-    for (int k = 0; k < 3; ++k)
-      for (int a = 0; a < 3; ++a) record[3 + 3 * k + a] = static_cast<float>(mesh.vertex(t, k)[a]);
-    bytes.append(reinterpret_cast<const char*>(record), 48);
-    bytes.append(2, '\0');
-  }
-  return bytes;
-}
 
 std::string message_of(const std::function<void()>& f) {
   try {

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "dipte/aero/mesh.hpp"
+#include "dipte/aero/panel_aero.hpp"
+#include "dipte/aero/vehicle_file.hpp"
 #include "dipte/atmosphere.hpp"
 #include "dipte/config.hpp"
 #include "dipte/errors.hpp"
@@ -60,4 +63,32 @@ TEST(BadInputCorpus, EveryApiCaseIsRefusedWithItsMessage) {
     ++checked;
   }
   EXPECT_GE(checked, 20);
+}
+
+TEST(BadInputCorpus, EveryAeroCaseIsRefusedWithItsMessage) {
+  // The vehicle file or mesh read, then its panels set up about its centre of mass (a mesh's
+  // bounding-box centre): every check of the geometry has run by then.
+  int checked = 0;
+  for (const Case& c : corpus()) {
+    if ((" " + c.entries + " ").find(" aero_api ") == std::string::npos) continue;
+    const std::string path = std::string(DIPTE_BAD_INPUTS_DIR) + "/" + c.file;
+    try {
+      if (c.file.size() > 5 && c.file.compare(c.file.size() - 5, 5, ".toml") == 0) {
+        const aero::GeometryVehicle v = aero::load_vehicle(path);
+        aero::AeroOptions o;
+        o.center_of_mass = v.mass.center_of_mass;
+        aero::PanelAero(v.mesh, o);
+      } else {
+        const aero::TriangleMesh mesh = aero::read_mesh(path);
+        aero::AeroOptions o;
+        o.center_of_mass = 0.5 * (mesh.bounds().first + mesh.bounds().second);
+        aero::PanelAero(mesh, o);
+      }
+      ADD_FAILURE() << c.file << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.fragment), std::string::npos) << c.file << ": " << e.what();
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 6);
 }

@@ -135,7 +135,7 @@ def test_mesh_files_and_their_errors(tmp_path):
         aero.mesh_vehicle(empty)
     open_mesh = tmp_path / "open.obj"
     open_mesh.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
-    with pytest.raises(dipte.InputError, match="closed mesh"):
+    with pytest.raises(dipte.InputError, match="not a closed surface wound consistently: 3 open edges"):
         aero.mesh_vehicle(open_mesh, mass=1.0)
 
 

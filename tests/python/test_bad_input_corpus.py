@@ -44,6 +44,8 @@ def _command(name: str, entry: str, out: Path) -> list[str]:
         return ["simulate", path, "--plot-dir", str(out / "plots")]
     if entry == "dipte_sweep":
         return [*(profile if is_profile else [path]), *csv]
+    if entry == "aero":
+        return ["aero", path, "--npz", str(out / "a.npz"), "--csv", str(out / "a.csv")]
     raise AssertionError(entry)
 
 
@@ -60,6 +62,13 @@ def test_bad_input_is_refused_everywhere(tmp_path, capsys, name, entry, fragment
                 config = dipte.load_config(str(CORPUS / name))
                 _core.check_config(config)
                 _core.chart_spec(config)
+        message = str(info.value)
+    elif entry == "aero_api":
+        from dipte import aero
+        with pytest.raises(dipte.InputError) as info:
+            path = str(CORPUS / name)
+            vehicle = aero.load_vehicle(path) if name.endswith(".toml") else aero.mesh_vehicle(path)
+            aero.aero_database(vehicle, [0.0])
         message = str(info.value)
     elif entry == "dipte_sweep":
         exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))

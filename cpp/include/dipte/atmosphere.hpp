@@ -25,6 +25,13 @@ std::string to_string(Interpolation interpolation);
 /// larger value is a column in g/mol (the molar_mass_kg_mol column is in kg/mol).
 inline constexpr double max_molar_mass = 1.0;
 
+/// The checks of a gas's temperature and mean molar mass wherever one is read (profile columns,
+/// a vehicle file's [flow], `dipte aero`'s options, the free-molecular flow): InputError
+/// "<what> must be finite and > 0 K, got X", and "<what> must be finite, > 0 and <
+/// max_molar_mass kg/mol, got X" with "(<holder> is in kg/mol, not g/mol)" for a finite X >= 1.
+void require_gas_temperature(double kelvin, const std::string& what);
+void require_molar_mass(double kg_per_mol, const std::string& what, const std::string& holder = "the value");
+
 /// A density profile rho(h): altitudes strictly increasing, densities finite and > 0; optionally
 /// temperatures [K] finite and > 0 and molar masses [kg/mol] finite, > 0 and < max_molar_mass.
 class DensityProfile {

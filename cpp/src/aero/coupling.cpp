@@ -26,6 +26,7 @@ AeroOptions options_for(const GeometryVehicle& vehicle, const CouplingOptions& c
   o.flow = flow;
   o.ray_cast_shadows = coupling.ray_cast_shadows;
   o.back_face_flux = coupling.back_face_flux;
+  o.center_of_mass_outside = vehicle.center_of_mass_outside;
   return o;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dipte/atmosphere.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/orbit.hpp"
 
@@ -27,8 +28,8 @@ double FlowConditions::thermal_speed() const { return std::sqrt(2 * gas_constant
 
 void validate(const FlowConditions& flow) {
   require_positive(flow.speed, "flow speed [m/s]");
-  require_positive(flow.temperature, "atmospheric temperature [K]");
-  require_positive(flow.molar_mass, "molar mass [kg/mol]");
+  require_gas_temperature(flow.temperature, "atmospheric temperature");
+  require_molar_mass(flow.molar_mass, "mean molar mass", "the molar mass");
 }
 
 void validate(const GasSurface& s) {

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 
 namespace dipte::aero {
 
@@ -30,7 +31,7 @@ void validate(const MassProperties& p) {
 
 MassPart solid_box_part(const Box& box, double mass) {
   require_positive(mass, "box mass [kg]");
-  box_mesh(box);  // the same checks of the box itself
+  triangle_count(box);  // the checks of box_mesh, without building it
   MassPart p;
   p.mass = mass;
   p.centroid = box.center;
@@ -40,7 +41,7 @@ MassPart solid_box_part(const Box& box, double mass) {
 
 MassPart plate_part(const Plate& plate, double mass) {
   require_positive(mass, "plate mass [kg]");
-  plate_mesh(plate);
+  triangle_count(plate);  // the checks of plate_mesh, without building it
   MassPart p;
   p.mass = mass;
   p.centroid = plate.center;
@@ -59,12 +60,16 @@ MassPart point_part(const Eigen::Vector3d& position, double mass) {
 
 MassPart solid_mesh_part(const TriangleMesh& mesh, double mass) {
   require_positive(mass, "mesh mass [kg]");
+  // An open surface encloses no solid, and a face counted twice moves its centroid.
+  require_no_duplicate_triangles(mesh);
+  require_closed(mesh);
   // Tetrahedra (0, a, b, c): volume V = a.(b x c)/6, first moment V (a+b+c)/4 and second
   // moment (V/20) (a a^T + b b^T + c c^T + s s^T) with s = a + b + c.
   double volume = 0;
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
   for (std::size_t t = 0; t < mesh.size(); ++t) {
+    if (t % 65536 == 0) check_interrupt("mass properties");
     const Eigen::Vector3d a = mesh.vertex(t, 0), b = mesh.vertex(t, 1), c = mesh.vertex(t, 2);
     const double v = a.dot(b.cross(c)) / 6;
     const Eigen::Vector3d s = a + b + c;

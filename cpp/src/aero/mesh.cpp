@@ -7,9 +7,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <unordered_map>
 
 #include "detail/text_file.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 
 namespace dipte::aero {
 namespace {
@@ -70,14 +72,243 @@ void check_triangle_count(std::size_t n, const std::string& source) {
   }
 }
 
+// Work between two interruption checks in the per-triangle and per-vertex loops: 65536
+// triangles take well under 0.1 s in every one of them.
+constexpr std::size_t kCheckEvery = 65536;
+
+// Sorts 64-bit keys, 16 bits a pass (the passes over bits every key shares are skipped),
+// with an interruption check every kCheckEvery keys.
+void radix_sort(std::vector<std::uint64_t>& keys, const char* what) {
+  std::uint64_t any = 0, all = ~std::uint64_t(0);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (i % kCheckEvery == 0) check_interrupt(what);
+    any |= keys[i], all &= keys[i];
+  }
+  std::vector<std::uint64_t> buffer(keys.size());
+  std::vector<std::size_t> start(65537);
+  for (int shift = 0; shift < 64; shift += 16) {
+    if ((((any ^ all) >> shift) & 0xFFFF) == 0) continue;
+    std::fill(start.begin(), start.end(), 0);
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (i % kCheckEvery == 0) check_interrupt(what);
+      ++start[((keys[i] >> shift) & 0xFFFF) + 1];
+    }
+    for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (i % kCheckEvery == 0) check_interrupt(what);
+      buffer[start[(keys[i] >> shift) & 0xFFFF]++] = keys[i];
+    }
+    keys.swap(buffer);
+  }
+}
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Per vertex, the first vertex at the same position (exact coordinates; -0 is 0), by open
+// addressing on the coordinates' bits.
+std::vector<std::uint32_t> weld(const std::vector<Eigen::Vector3d>& vertices) {
+  std::size_t capacity = 1;
+  while (capacity < 2 * vertices.size()) capacity <<= 1;
+  constexpr std::uint32_t empty = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> table(capacity, empty), same(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    if (i % kCheckEvery == 0) check_interrupt("mesh check");
+    const Eigen::Vector3d p = vertices[i] + Eigen::Vector3d::Zero();  // -0 + 0 = +0
+    std::uint64_t bits[3];
+    std::memcpy(bits, p.data(), sizeof bits);
+    std::size_t slot = mix(bits[0] ^ mix(bits[1] ^ mix(bits[2]))) & (capacity - 1);
+    while (true) {
+      const std::uint32_t j = table[slot];
+      if (j == empty) {
+        table[slot] = static_cast<std::uint32_t>(i);
+        same[i] = static_cast<std::uint32_t>(i);
+        break;
+      }
+      if (vertices[j] == p) {
+        same[i] = j;
+        break;
+      }
+      slot = (slot + 1) & (capacity - 1);
+    }
+  }
+  return same;
+}
+
+MeshTopology compute_topology(const std::vector<Eigen::Vector3d>& vertices,
+                              const std::vector<std::array<int, 3>>& triangles) {
+  const std::vector<std::uint32_t> same = weld(vertices);
+  const auto corner = [&](std::size_t t, int k) {
+    return static_cast<std::uint64_t>(same[static_cast<std::size_t>(triangles[t][static_cast<std::size_t>(k)])]);
+  };
+  // An edge a -> b as (min << 33 | max << 1 | (a > b)): sorted, the traversals of one edge are
+  // adjacent, each direction counted by the low bit. Vertex indices are below 2^31.
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (t % kCheckEvery == 0) check_interrupt("mesh check");
+    for (int k = 0; k < 3; ++k) {
+      const std::uint64_t a = corner(t, k), b = corner(t, (k + 1) % 3);
+      edges.push_back(std::min(a, b) << 33 | std::max(a, b) << 1 | (a > b ? 1 : 0));
+    }
+  }
+  radix_sort(edges, "mesh check");
+  MeshTopology out;
+  std::uint64_t open_edge = 0, misoriented_edge = 0;
+  bool repeated = false;  // an edge traversed twice the same way: a duplicate is possible
+  for (std::size_t i = 0; i < edges.size();) {
+    if (i % kCheckEvery == 0) check_interrupt("mesh check");
+    std::size_t j = i, forward = 0;
+    while (j < edges.size() && edges[j] >> 1 == edges[i] >> 1) forward += (edges[j++] & 1) == 0;
+    const std::size_t backward = j - i - forward;
+    if (j - i == 1) {
+      if (out.open_edges++ == 0) open_edge = edges[i] >> 1;
+    } else if (forward != backward) {
+      if (out.misoriented_edges++ == 0) misoriented_edge = edges[i] >> 1;
+    }
+    repeated = repeated || forward > 1 || backward > 1;
+    i = j;
+  }
+  const auto point = [&](std::uint64_t v) { return vector_text(vertices[static_cast<std::size_t>(v)]); };
+  const auto example = [&](std::uint64_t edge) {
+    const std::uint64_t lo = edge >> 32, hi = edge & 0xFFFFFFFFu;
+    std::size_t first = 0;
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      bool a = false, b = false;
+      for (int k = 0; k < 3; ++k) a = a || corner(t, k) == lo, b = b || corner(t, k) == hi;
+      if (a && b) {
+        first = t;
+        break;
+      }
+    }
+    return point(lo) + "-" + point(hi) + " m, of triangle " + std::to_string(first + 1);
+  };
+  if (out.open_edges > 0) out.open_example = example(open_edge);
+  if (out.misoriented_edges > 0) out.misoriented_example = example(misoriented_edge);
+  if (!repeated) return out;
+  // A duplicate wound the same way has all three edges repeated: only then are the triangles
+  // compared, by a hash of their corners from the lowest (the winding kept), then exactly.
+  const auto canonical = [&](std::size_t t) {
+    std::array<std::uint64_t, 3> c{corner(t, 0), corner(t, 1), corner(t, 2)};
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    return c;
+  };
+  const auto hash = [&](std::size_t t) {
+    const auto c = canonical(t);
+    return mix(c[0] ^ mix(c[1] ^ mix(c[2] + 0x9e3779b97f4a7c15ULL)));
+  };
+  std::vector<std::uint64_t> hashes(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (t % kCheckEvery == 0) check_interrupt("mesh check");
+    hashes[t] = hash(t);
+  }
+  std::vector<std::uint64_t> sorted = hashes, repeated_hashes;
+  radix_sort(sorted, "mesh check");
+  for (std::size_t i = 1; i < sorted.size(); ++i) {
+    if (sorted[i] == sorted[i - 1] && (repeated_hashes.empty() || repeated_hashes.back() != sorted[i])) {
+      repeated_hashes.push_back(sorted[i]);
+    }
+  }
+  // The first duplicate in mesh order: the triangle j and the earlier i it repeats.
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> seen;
+  for (std::size_t t = 0; t < triangles.size() && out.duplicate.empty(); ++t) {
+    if (t % kCheckEvery == 0) check_interrupt("mesh check");
+    if (!std::binary_search(repeated_hashes.begin(), repeated_hashes.end(), hashes[t])) continue;
+    std::vector<std::size_t>& earlier = seen[hashes[t]];
+    for (std::size_t i : earlier) {
+      if (canonical(i) != canonical(t)) continue;  // a collision of the hash
+      out.duplicate = "triangles " + std::to_string(i + 1) + " and " + std::to_string(t + 1) + " at " +
+                      point(corner(i, 0)) + ", " + point(corner(i, 1)) + ", " + point(corner(i, 2)) + " m";
+      break;
+    }
+    earlier.push_back(t);
+  }
+  return out;
+}
+
 }  // namespace
+
+const MeshTopology& TriangleMesh::topology() const {
+  static const MeshTopology none;
+  if (!topology_) return none;
+  std::call_once(topology_->once, [&] { topology_->value = compute_topology(vertices_, triangles_); });
+  return topology_->value;
+}
+
+void require_closed(const TriangleMesh& mesh) {
+  const MeshTopology& t = mesh.topology();
+  if (t.closed()) return;
+  std::string found;
+  if (t.open_edges > 0) {
+    found = std::to_string(t.open_edges) + " open edge" + (t.open_edges == 1 ? "" : "s") +
+            " (of one triangle only, e.g. " + t.open_example + ")";
+  }
+  if (t.misoriented_edges > 0) {
+    found += (found.empty() ? "" : " and ") + std::to_string(t.misoriented_edges) + " inconsistently oriented edge" +
+             (t.misoriented_edges == 1 ? "" : "s") + " (traversed more often one way than the other, e.g. " +
+             t.misoriented_example + ")";
+  }
+  throw InputError(mesh.source() + ": the mesh is not a closed surface wound consistently: " + found +
+                   "; its mass properties and moments would be wrong (say open_mesh = true if the surface is open "
+                   "on purpose, and give its mass, centre of mass and inertias)");
+}
+
+void require_no_duplicate_triangles(const TriangleMesh& mesh) {
+  const MeshTopology& t = mesh.topology();
+  if (t.duplicate.empty()) return;
+  throw InputError(mesh.source() + ": duplicated triangles: " + t.duplicate +
+                   ", wound the same way (the face would count twice; a thin plate's two sides are wound "
+                   "oppositely)");
+}
+
+void require_center_of_mass_inside(const TriangleMesh& mesh, const Eigen::Vector3d& point, const std::string& what) {
+  const auto [lo, hi] = mesh.bounds();
+  const double slack = 1e-9 * (hi - lo).norm();  // a point on a face of the box, to rounding
+  if (((point.array() >= lo.array() - slack) && (point.array() <= hi.array() + slack)).all()) return;
+  std::string box;
+  for (int k = 0; k < 3; ++k) {
+    box += std::string(k ? ", " : "") + "xyz"[k] + " [" + format_value(lo[k]) + ", " + format_value(hi[k]) + "]";
+  }
+  throw InputError(what + " " + vector_text(point) + " m lies outside the bounding box of the mesh (" + box +
+                   " m): C_ma and C_mq about a point off the body are rarely meant (say center_of_mass_outside = "
+                   "true if it is)");
+}
+
+void require_mesh_size(std::size_t triangles, const std::string& what) {
+  if (triangles <= max_mesh_triangles) return;
+  const double gib = static_cast<double>(triangles) * mesh_bytes_per_triangle / double(1 << 30);
+  throw InputError(what + ": " + std::to_string(triangles) + " triangles (about " + format_value(std::round(gib * 10) / 10) +
+                   " GiB to build and evaluate), above the limit of " + std::to_string(max_mesh_triangles) +
+                   " triangles");
+}
+
+TriangleMesh merge(const std::vector<TriangleMesh>& parts, const std::string& source) {
+  std::vector<Eigen::Vector3d> v;
+  std::vector<std::array<int, 3>> t;
+  for (const TriangleMesh& part : parts) {
+    check_interrupt("mesh building");
+    const int shift = static_cast<int>(v.size());
+    v.insert(v.end(), part.vertices().begin(), part.vertices().end());
+    for (auto tri : part.triangles()) t.push_back({tri[0] + shift, tri[1] + shift, tri[2] + shift});
+  }
+  return TriangleMesh(std::move(v), std::move(t), source);
+}
 
 TriangleMesh::TriangleMesh(std::vector<Eigen::Vector3d> vertices, std::vector<std::array<int, 3>> triangles,
                            std::string source)
-    : vertices_(std::move(vertices)), triangles_(std::move(triangles)), source_(std::move(source)) {
+    : vertices_(std::move(vertices)),
+      triangles_(std::move(triangles)),
+      source_(std::move(source)),
+      topology_(std::make_shared<TopologyCache>()) {
   if (triangles_.empty()) throw InputError(source_ + ": no triangles (expected a surface mesh)");
   check_triangle_count(triangles_.size(), source_);
   for (std::size_t i = 0; i < vertices_.size(); ++i) {
+    if (i % kCheckEvery == 0) check_interrupt("mesh check");
     if (!vertices_[i].allFinite()) {
       throw InputError(source_ + ": vertex " + std::to_string(i + 1) + " " + vector_text(vertices_[i]) +
                        " is not finite");
@@ -85,6 +316,7 @@ TriangleMesh::TriangleMesh(std::vector<Eigen::Vector3d> vertices, std::vector<st
   }
   const auto n_vertices = static_cast<long>(vertices_.size());
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    if (t % kCheckEvery == 0) check_interrupt("mesh check");
     for (int k : triangles_[t]) {
       if (k < 0 || k >= n_vertices) {
         throw InputError(source_ + ": triangle " + std::to_string(t + 1) + " refers to vertex " +
@@ -97,6 +329,7 @@ TriangleMesh::TriangleMesh(std::vector<Eigen::Vector3d> vertices, std::vector<st
   // Relative to the extent squared: a triangle this thin has no reliable normal in doubles.
   const double min_area = 1e-12 * extent * extent;
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    if (t % kCheckEvery == 0) check_interrupt("mesh check");
     const double a = 0.5 * (vertex(t, 1) - vertex(t, 0)).cross(vertex(t, 2) - vertex(t, 0)).norm();
     if (!(a > min_area)) {
       throw InputError(source_ + ": triangle " + std::to_string(t + 1) + " (vertices " +
@@ -115,6 +348,7 @@ Panels TriangleMesh::panels() const {
   p.area.resize(n);
   p.corner_offset.resize(9, n);
   for (Eigen::Index t = 0; t < n; ++t) {
+    if (t % static_cast<Eigen::Index>(kCheckEvery) == 0) check_interrupt("mesh check");
     const auto i = static_cast<std::size_t>(t);
     const Eigen::Vector3d a = vertex(i, 0), b = vertex(i, 1), c = vertex(i, 2);
     const Eigen::Vector3d cross = (b - a).cross(c - a);
@@ -175,7 +409,7 @@ TriangleMesh parse_obj(const std::string& text, double scale, const std::string&
   std::istringstream in(strip_bom(text));
   int line_no = 0;
   for (std::string line; std::getline(in, line);) {
-    ++line_no;
+    if (++line_no % kCheckEvery == 0) check_interrupt("mesh reading");
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
     const std::vector<std::string> w = words(line);
@@ -249,6 +483,7 @@ TriangleMesh parse_stl_binary(const std::string& bytes, double scale, const std:
   std::vector<std::array<int, 3>> triangles;
   triangles.reserve(count);
   for (std::size_t t = 0; t < count; ++t) {
+    if (t % kCheckEvery == 0) check_interrupt("mesh reading");
     const char* record = bytes.data() + 84 + 50 * t;
     for (int k = 0; k < 3; ++k) {
       float xyz[3];
@@ -272,7 +507,7 @@ TriangleMesh parse_stl_ascii(const std::string& text, double scale, const std::s
   std::istringstream in(text);
   int line_no = 0, in_loop = 0, loop_line = 0;
   for (std::string line; std::getline(in, line);) {
-    ++line_no;
+    if (++line_no % kCheckEvery == 0) check_interrupt("mesh reading");
     const std::vector<std::string> w = words(line);
     if (w.empty()) continue;
     const std::string where = source + ", line " + std::to_string(line_no);
@@ -336,7 +571,7 @@ TriangleMesh read_mesh(const std::string& path, double scale) {
   if (ext != "obj" && ext != "stl") {
     throw InputError("mesh file " + shown + ": unknown extension (expected .obj or .stl)");
   }
-  const std::string bytes = detail::read_text_file(path, max_mesh_file_bytes, "mesh file");
+  const std::string bytes = detail::read_regular_file(path, max_mesh_file_bytes, "mesh file");
   if (bytes.empty()) throw InputError("mesh file " + shown + " is empty (expected an " + ext + " mesh)");
   return ext == "obj" ? parse_obj(bytes, scale, shown) : parse_stl(bytes, scale, shown);
 }

@@ -26,6 +26,11 @@ void validate(const AeroOptions& options) {
 PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
     : mesh_(std::move(mesh)), options_(std::move(options)), law_(options_.surface, options_.flow) {
   validate(options_);
+  require_no_duplicate_triangles(mesh_);
+  if (!options_.open_mesh) require_closed(mesh_);
+  if (!options_.center_of_mass_outside) {
+    require_center_of_mass_inside(mesh_, options_.center_of_mass, mesh_.source() + ": the centre of mass");
+  }
   panels_ = mesh_.panels();
   if (options_.ray_cast_shadows) bvh_ = std::make_shared<const Bvh>(mesh_);
   speed_ratio_ = options_.flow.speed_ratio();
@@ -33,7 +38,10 @@ PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
   area_normal_.resize(3, n);
   area_arm_.resize(3, n);
   area_arm_normal_.resize(3, n);
+  // 65536 panels between interruption checks: a few milliseconds of work in each loop.
+  constexpr Eigen::Index every = 65536;
   for (Eigen::Index k = 0; k < n; ++k) {
+    if (k % every == 0) check_interrupt("aerodynamic set-up");
     const Eigen::Vector3d r = panels_.centroid.col(k) - options_.center_of_mass;
     area_normal_.col(k) = panels_.area(k) * panels_.normal.col(k);
     area_arm_.col(k) = panels_.area(k) * r;
@@ -41,6 +49,7 @@ PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
   }
   arm_moment_.resize(3, n);
   for (Eigen::Index k = 0; k < n; ++k) {
+    if (k % every == 0) check_interrupt("aerodynamic set-up");
     const Eigen::Vector3d rc = panels_.centroid.col(k) - options_.center_of_mass;
     arm_moment_.col(k).setZero();
     for (int i = 0; i < 3; ++i) {
@@ -58,6 +67,7 @@ PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
   std::vector<Eigen::Index> first_panel;
   normal_id_.resize(static_cast<std::size_t>(n));
   for (Eigen::Index k = 0; k < n; ++k) {
+    if (k % every == 0) check_interrupt("aerodynamic set-up");
     std::array<std::uint64_t, 3> bits;
     std::memcpy(bits.data(), panels_.normal.col(k).data(), sizeof bits);
     const auto [it, added] = index.emplace(bits, static_cast<std::int32_t>(first_panel.size()));
@@ -74,6 +84,7 @@ PanelAero::PanelAero(TriangleMesh mesh, AeroOptions options)
   distinct_sums_.area_arm_normal.setZero(3, distinct);
   distinct_sums_.area.setZero(distinct);
   for (Eigen::Index k = 0; k < n; ++k) {
+    if (k % every == 0) check_interrupt("aerodynamic set-up");
     const Eigen::Index j = normal_id_[static_cast<std::size_t>(k)];
     distinct_sums_.area_normal.col(j) += area_normal_.col(k);
     distinct_sums_.area_arm.col(j) += area_arm_.col(k);
@@ -134,6 +145,7 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
       arm += split[j].along * distinct_sums_.area_arm.col(c);
     }
     for (std::size_t k = 0; k < panels_.size(); ++k) {
+      if (k % 65536 == 0) check_interrupt("aerodynamic curve");
       if (!hidden[k]) continue;
       ++out.shadowed;
       const auto c = static_cast<Eigen::Index>(k);
@@ -162,6 +174,7 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
     }
   }
   for (std::size_t k = 0; k < panels_.size(); ++k) {
+    if (k % 65536 == 0) check_interrupt("aerodynamic curve");
     if (hidden[k]) {
       ++out.shadowed;
       continue;

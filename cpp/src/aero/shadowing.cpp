@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "dipte/interrupt.hpp"
+
 namespace dipte::aero {
 namespace {
 
@@ -96,11 +98,14 @@ bool clear_of(const Plane& p, const Eigen::Vector3d* origin, int count, const Ei
 
 Bvh::Bvh(const TriangleMesh& mesh) {
   const auto n = static_cast<std::int32_t>(mesh.size());
+  // Triangles between interruption checks: well under 0.1 s of work in every loop here.
+  constexpr std::int32_t every = 65536;
   const auto [lo, hi] = mesh.bounds();
   extent_ = (hi - lo).maxCoeff();
   std::vector<Aabb> box(static_cast<std::size_t>(n));
   std::vector<Eigen::Vector3d> centre(static_cast<std::size_t>(n));
   for (std::int32_t t = 0; t < n; ++t) {
+    if (t % every == 0) check_interrupt("shadowing set-up");
     const auto i = static_cast<std::size_t>(t);
     for (int k = 0; k < 3; ++k) box[i].grow(mesh.vertex(i, k));
     centre[i] = 0.5 * (box[i].lo + box[i].hi);
@@ -141,6 +146,10 @@ Bvh::Bvh(const TriangleMesh& mesh) {
   plane_of_.reserve(nodes_.capacity());
   plane_of_.push_back(-1);
   std::vector<Task> stack{{0, 0, n, 0, false, -1}};
+  std::int64_t work = 0;  // triangles visited since the last interruption check
+  const auto visit = [&] {
+    if (++work >= every) check_interrupt("shadowing set-up"), work = 0;
+  };
   while (!stack.empty()) {
     Task task = stack.back();
     stack.pop_back();
@@ -150,6 +159,7 @@ Bvh::Bvh(const TriangleMesh& mesh) {
     }
     Aabb bounds, centres;
     for (std::int32_t k = task.first; k < task.first + task.count; ++k) {
+      visit();
       const auto t = static_cast<std::size_t>(order_[static_cast<std::size_t>(k)]);
       bounds.grow(box[t]);
       centres.grow(centre[t]);
@@ -189,6 +199,7 @@ Bvh::Bvh(const TriangleMesh& mesh) {
       return std::min(bins - 1, static_cast<int>((centre[t][axis] - centres.lo[axis]) * scale));
     };
     for (std::int32_t k = task.first; k < task.first + task.count; ++k) {
+      visit();
       const auto t = static_cast<std::size_t>(order_[static_cast<std::size_t>(k)]);
       const int b = bin_of(t);
       bin_box[static_cast<std::size_t>(b)].grow(box[t]);
@@ -234,6 +245,7 @@ Bvh::Bvh(const TriangleMesh& mesh) {
   }
   triangles_.resize(static_cast<std::size_t>(n));
   for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
+    if (k % every == 0) check_interrupt("shadowing set-up");
     const auto t = static_cast<std::size_t>(order_[k]);
     Triangle& tri = triangles_[k];
     tri.v0 = mesh.vertex(t, 0);
@@ -250,12 +262,14 @@ Bvh::Bvh(const TriangleMesh& mesh) {
   unit_normal_.resize(3, n);
   origin_.resize(3, n);
   for (Eigen::Index k = 0; k < n; ++k) {
+    if (k % every == 0) check_interrupt("shadowing set-up");
     const auto c = static_cast<Eigen::Index>(order_[static_cast<std::size_t>(k)]);
     unit_normal_.col(k) = panels.normal.col(c);
     origin_.col(k) = panels.centroid.col(c) + offset * panels.normal.col(c);
   }
   origin_float_ = origin_.cast<float>();
   for (Group& g : groups_) {
+    visit();
     g.normal = unit_normal_.col(g.first);
     g.sided = true;
     for (std::int32_t k = g.first; k < g.first + g.count && g.sided; ++k) {
@@ -336,6 +350,9 @@ std::vector<std::uint8_t> Bvh::shadow_mask(const Eigen::Vector3d& direction) con
   std::vector<std::int32_t> plane_beam(planes_.size(), -1);
   std::vector<std::uint8_t> plane_clear(planes_.size(), 0);
   for (std::size_t beam = 0; beam < groups_.size(); ++beam) {
+    // 2048 beams (up to 65536 rays) between interruption checks: a mask of millions of panels
+    // takes seconds.
+    if (beam % 2048 == 0) check_interrupt("shadowing");
     const auto& group = groups_[beam];
     int live = 0;
     float lo[3], hi[3];

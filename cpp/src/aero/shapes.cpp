@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 #include "dipte/orbit.hpp"
 
 namespace dipte::aero {
@@ -33,6 +34,7 @@ void add_grid(const Eigen::Vector3d& center, const Eigen::Vector3d& edge_a, cons
   }
   const auto id = [&](int i, int j) { return base + j * (na + 1) + i; };
   for (int j = 0; j < nb; ++j) {
+    check_interrupt("mesh building");  // at most 1000 squares a row
     for (int i = 0; i < na; ++i) {
       const int p00 = id(i, j), p10 = id(i + 1, j), p11 = id(i + 1, j + 1), p01 = id(i, j + 1);
       if (sign > 0) {
@@ -48,11 +50,32 @@ void add_grid(const Eigen::Vector3d& center, const Eigen::Vector3d& edge_a, cons
 
 }  // namespace
 
-TriangleMesh box_mesh(const Box& box) {
+std::size_t triangle_count(const Box& box) {
   require_finite_vector(box.center, "box center [m]");
   require_finite_vector(box.size, "box size [m]");
   for (int k = 0; k < 3; ++k) require_positive(box.size[k], "box size [m]");
   require_divisions(box.divisions, "box divisions");
+  const auto n = static_cast<std::size_t>(box.divisions);
+  return 12 * n * n;
+}
+
+std::size_t triangle_count(const Plate& plate) {
+  require_finite_vector(plate.center, "plate center [m]");
+  require_finite_vector(plate.edge_a, "plate edge_a [m]");
+  require_finite_vector(plate.edge_b, "plate edge_b [m]");
+  require_divisions(plate.divisions_a, "plate divisions_a");
+  require_divisions(plate.divisions_b, "plate divisions_b");
+  const double area = plate.edge_a.cross(plate.edge_b).norm();
+  // Relative to the edge lengths: edges closer to parallel than this give no usable normal.
+  if (!(area > 1e-9 * plate.edge_a.norm() * plate.edge_b.norm()) || !(area > 0)) {
+    throw InputError("plate edges must be nonzero and not parallel, got |edge_a x edge_b| = " + format_value(area) +
+                     " m^2");
+  }
+  return 4 * static_cast<std::size_t>(plate.divisions_a) * static_cast<std::size_t>(plate.divisions_b);
+}
+
+TriangleMesh box_mesh(const Box& box) {
+  triangle_count(box);
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
   const int n = box.divisions;
@@ -69,17 +92,7 @@ TriangleMesh box_mesh(const Box& box) {
 }
 
 TriangleMesh plate_mesh(const Plate& plate) {
-  require_finite_vector(plate.center, "plate center [m]");
-  require_finite_vector(plate.edge_a, "plate edge_a [m]");
-  require_finite_vector(plate.edge_b, "plate edge_b [m]");
-  require_divisions(plate.divisions_a, "plate divisions_a");
-  require_divisions(plate.divisions_b, "plate divisions_b");
-  const double area = plate.edge_a.cross(plate.edge_b).norm();
-  // Relative to the edge lengths: edges closer to parallel than this give no usable normal.
-  if (!(area > 1e-9 * plate.edge_a.norm() * plate.edge_b.norm()) || !(area > 0)) {
-    throw InputError("plate edges must be nonzero and not parallel, got |edge_a x edge_b| = " + format_value(area) +
-                     " m^2");
-  }
+  triangle_count(plate);
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
   add_grid(plate.center, plate.edge_a, plate.edge_b, plate.divisions_a, plate.divisions_b, +1, vertices, triangles);

@@ -9,6 +9,7 @@
 
 #include "detail/text_file.hpp"
 #include "dipte/aero/shapes.hpp"
+#include "dipte/atmosphere.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/orbit.hpp"
 
@@ -34,6 +35,17 @@ class Section {
     return line > 0 ? source_ + ", line " + std::to_string(line) : source_;
   }
   bool has(const char* key) const { return table_.contains(key); }
+  /// "<source>, line N: <section>.<key>" for messages about the key's value.
+  std::string key_where(const char* key) const {
+    const toml::node* n = table_.get(key);
+    return (n ? where(*n) : source_) + ": " + name_ + "." + key;
+  }
+  bool flag(const char* key, bool fallback) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return fallback;
+    if (auto v = n->value_exact<bool>()) return *v;
+    throw InputError(where(*n) + ": " + name_ + "." + key + " must be true or false");
+  }
   double number(const char* key, double fallback) const {
     const toml::node* n = table_.get(key);
     if (!n) return fallback;
@@ -125,32 +137,31 @@ GeometryVehicle parse_vehicle(const std::string& text, const std::string& source
                      std::to_string(e.source().begin.column) + ": malformed TOML: " + std::string(e.description()));
   }
   Section top(root, "the vehicle file", source,
-              {"reference", "box", "plate", "rear_panels", "point_mass", "mass", "flow", "surface", "name"});
+              {"reference", "box", "plate", "rear_panels", "point_mass", "mass", "flow", "surface", "name",
+               "center_of_mass_outside"});
   GeometryVehicle v;
   v.source = source;
   v.text = text;
-  std::vector<TriangleMesh> parts;
+  v.center_of_mass_outside = top.flag("center_of_mass_outside", false);
   std::vector<MassPart> masses;
   std::vector<Box> boxes;
+  std::vector<std::pair<Plate, double>> plates;  // with each one's mass [kg] (0: geometry only)
   const auto mass_of = [](const Section& s) {
     const double m = s.number("mass_kg", 0);
     if (m < 0) throw InputError(s.name() + ".mass_kg must be >= 0 (0: geometry only), got " + format_value(m));
     return m;
   };
+  // Every part is read and counted before any is built: a vehicle above the mesh limit is
+  // refused before gigabytes are allocated.
   for (const toml::table* t : tables(root, "box", source)) {
     Section s(*t, "[[box]]", source, {"center_m", "size_m", "mass_kg", "divisions"});
     Box b;
     b.center = s.vector("center_m", Eigen::Vector3d::Zero());
     b.size = s.vector("size_m");
     b.divisions = s.integer("divisions", 1);
-    parts.push_back(box_mesh(b));
     if (const double m = mass_of(s); m > 0) masses.push_back(solid_box_part(b, m));
     boxes.push_back(b);
   }
-  const auto add_plate = [&](const Plate& p, double m) {
-    parts.push_back(plate_mesh(p));
-    if (m > 0) masses.push_back(plate_part(p, m));
-  };
   for (const toml::table* t : tables(root, "plate", source)) {
     Section s(*t, "[[plate]]", source, {"center_m", "edge_a_m", "edge_b_m", "mass_kg", "divisions_a", "divisions_b"});
     Plate p;
@@ -159,7 +170,9 @@ GeometryVehicle parse_vehicle(const std::string& text, const std::string& source
     p.edge_b = s.vector("edge_b_m");
     p.divisions_a = s.integer("divisions_a", 1);
     p.divisions_b = s.integer("divisions_b", 1);
-    add_plate(p, mass_of(s));
+    const double m = mass_of(s);
+    if (m > 0) masses.push_back(plate_part(p, m));
+    plates.emplace_back(p, m);
   }
   if (const toml::table* t = table(root, "rear_panels", source)) {
     Section s(*t, "[rear_panels]", source,
@@ -179,16 +192,29 @@ GeometryVehicle parse_vehicle(const std::string& text, const std::string& source
     rp.hinge_angle = v.hinge_angle_deg * pi / 180;
     rp.divisions = s.integer("divisions", rp.divisions);
     const double each = mass_of(s);
-    for (const Plate& p : rear_panel_plates(boxes[static_cast<std::size_t>(body - 1)], rp)) add_plate(p, each);
+    for (const Plate& p : rear_panel_plates(boxes[static_cast<std::size_t>(body - 1)], rp)) {
+      if (each > 0) masses.push_back(plate_part(p, each));
+      plates.emplace_back(p, each);
+    }
   }
   for (const toml::table* t : tables(root, "point_mass", source)) {
     Section s(*t, "[[point_mass]]", source, {"position_m", "mass_kg"});
     masses.push_back(point_part(s.vector("position_m"), s.number("mass_kg", 0)));
   }
-  if (parts.empty()) throw InputError(source + ": no geometry (expected [[box]], [[plate]] or [rear_panels])");
-  v.mesh = parts.front();
-  for (std::size_t k = 1; k < parts.size(); ++k) v.mesh = v.mesh.merged(parts[k]);
-  v.mesh = TriangleMesh(v.mesh.vertices(), v.mesh.triangles(), source);
+  if (boxes.empty() && plates.empty()) {
+    throw InputError(source + ": no geometry (expected [[box]], [[plate]] or [rear_panels])");
+  }
+  std::size_t triangles = 0;
+  for (const Box& b : boxes) triangles += triangle_count(b);
+  for (const auto& p : plates) triangles += triangle_count(p.first);
+  require_mesh_size(triangles, source + ": the vehicle's " + std::to_string(boxes.size()) + " boxes and " +
+                                   std::to_string(plates.size()) + " plates");
+  {
+    std::vector<TriangleMesh> parts;
+    for (const Box& b : boxes) parts.push_back(box_mesh(b));
+    for (const auto& p : plates) parts.push_back(plate_mesh(p.first));
+    v.mesh = merge(parts, source);
+  }
 
   if (const toml::table* t = table(root, "mass", source)) {
     Section s(*t, "[mass]", source, {"mass_kg", "center_of_mass_m", "inertia_kg_m2"});
@@ -197,12 +223,16 @@ GeometryVehicle parse_vehicle(const std::string& text, const std::string& source
     const auto i = s.numbers("inertia_kg_m2", 3);
     v.mass.inertia = Eigen::Vector3d(i[0], i[1], i[2]).asDiagonal();
     validate(v.mass);
+    if (!v.center_of_mass_outside) require_center_of_mass_inside(v.mesh, v.mass.center_of_mass, s.key_where("center_of_mass_m"));
   } else {
     if (masses.empty()) {
       throw InputError(source + ": no mass (give parts a mass_kg > 0, or [mass] with mass_kg, center_of_mass_m "
                                 "and inertia_kg_m2)");
     }
     v.mass = combine(masses);
+    if (!v.center_of_mass_outside) {
+      require_center_of_mass_inside(v.mesh, v.mass.center_of_mass, source + ": the parts' centre of mass");
+    }
   }
   if (const toml::table* t = table(root, "reference", source)) {
     Section s(*t, "[reference]", source, {"area_m2", "length_m"});
@@ -216,6 +246,8 @@ GeometryVehicle parse_vehicle(const std::string& text, const std::string& source
     v.flow.speed = s.number("speed_m_s", v.flow.speed);
     v.flow.temperature = s.number("temperature_k", v.flow.temperature);
     v.flow.molar_mass = s.number("molar_mass_kg_mol", v.flow.molar_mass);
+    require_gas_temperature(v.flow.temperature, s.key_where("temperature_k"));
+    require_molar_mass(v.flow.molar_mass, s.key_where("molar_mass_kg_mol"), "the key");
   }
   validate(v.flow);
   if (const toml::table* t = table(root, "surface", source)) {

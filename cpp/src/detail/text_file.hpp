@@ -10,4 +10,9 @@ namespace dipte::detail {
 
 std::string read_text_file(const std::string& path, std::size_t max_bytes, const std::string& what);
 
+// The same for inputs that can be large (meshes): the path must name a regular file (after
+// symbolic links: not a device such as /dev/zero, not a FIFO) of at most max_bytes, both
+// checked before a byte is read; the reading checks for an interruption every MiB.
+std::string read_regular_file(const std::string& path, std::size_t max_bytes, const std::string& what);
+
 }  // namespace dipte::detail

@@ -7,7 +7,7 @@ import dipte._core
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AeroCurve', 'AeroOptions', 'AeroPoint', 'Box', 'CouplingOptions', 'FlowConditions', 'GasSurface', 'GeometryCoupling', 'GeometryVehicle', 'MassPart', 'MassProperties', 'OrbitAeroSample', 'PanelAero', 'Plate', 'RearPanels', 'TriangleMesh', 'Trim', 'box_mesh', 'combine', 'couple_geometry', 'gas_constant', 'load_vehicle', 'max_trim_angle', 'nearest_trim', 'parse_obj', 'parse_stl', 'parse_vehicle', 'plate_mesh', 'plate_part', 'point_part', 'read_mesh', 'rear_panel_plates', 'solid_box_part', 'solid_mesh_part', 'vehicle_from']
+__all__: list[str] = ['AeroCurve', 'AeroOptions', 'AeroPoint', 'Box', 'CouplingOptions', 'FlowConditions', 'GasSurface', 'GeometryCoupling', 'GeometryVehicle', 'MassPart', 'MassProperties', 'OrbitAeroSample', 'PanelAero', 'Plate', 'RearPanels', 'TriangleMesh', 'Trim', 'box_mesh', 'combine', 'couple_geometry', 'gas_constant', 'load_vehicle', 'max_mesh_file_bytes', 'max_mesh_triangles', 'max_trim_angle', 'nearest_trim', 'parse_obj', 'parse_stl', 'parse_vehicle', 'plate_mesh', 'plate_part', 'point_part', 'read_mesh', 'rear_panel_plates', 'require_center_of_mass_inside', 'solid_box_part', 'solid_mesh_part', 'vehicle_from']
 class TriangleMesh:
     """
     Triangle mesh in body axes [m], wound outward.
@@ -25,6 +25,10 @@ class TriangleMesh:
     def bounds(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
         """
         (min, max) corners [m]
+        """
+    def closed(self) -> bool:
+        """
+        Whether every edge is traversed as often one way as the other (a closed surface wound consistently)
         """
     def enclosed_volume(self) -> float:
         """
@@ -213,7 +217,7 @@ class AeroOptions:
     """
     Reference, moment centre, flow, surface and shadowing.
     """
-    def __init__(self, reference_area: typing.SupportsFloat | typing.SupportsIndex = 0.01, reference_length: typing.SupportsFloat | typing.SupportsIndex = 0.1, center_of_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., surface: GasSurface = ..., flow: FlowConditions = ..., ray_cast_shadows: bool = True, back_face_flux: bool = True) -> None:
+    def __init__(self, reference_area: typing.SupportsFloat | typing.SupportsIndex = 0.01, reference_length: typing.SupportsFloat | typing.SupportsIndex = 0.1, center_of_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., surface: GasSurface = ..., flow: FlowConditions = ..., ray_cast_shadows: bool = True, back_face_flux: bool = True, open_mesh: bool = False, center_of_mass_outside: bool = False) -> None:
         ...
     @property
     def back_face_flux(self) -> bool:
@@ -226,9 +230,19 @@ class AeroOptions:
         [m]
         """
     @property
+    def center_of_mass_outside(self) -> bool:
+        """
+        The centre of mass may lie outside the mesh's bounding box
+        """
+    @property
     def flow(self) -> FlowConditions:
         """
         Free-stream conditions (speed [m/s], temperature [K], molar mass [kg/mol])
+        """
+    @property
+    def open_mesh(self) -> bool:
+        """
+        The mesh may be open or inconsistently wound (no mass properties follow from it)
         """
     @property
     def ray_cast_shadows(self) -> bool:
@@ -422,6 +436,11 @@ class GeometryVehicle:
     """
     A vehicle from a TOML description.
     """
+    @property
+    def center_of_mass_outside(self) -> bool:
+        """
+        The file's center_of_mass_outside: the centre of mass may lie outside the mesh's bounding box
+        """
     @property
     def flow(self) -> FlowConditions:
         """
@@ -639,11 +658,15 @@ def point_part(position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64,
     """
 def read_mesh(path: str, scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> TriangleMesh:
     """
-    Mesh from a .obj or .stl file.
+    Mesh from a .obj or .stl file (a regular file of at most max_mesh_file_bytes).
     """
 def rear_panel_plates(body: Box, panels: RearPanels) -> list[Plate]:
     """
     The rear solar panels of a box body as plates [m].
+    """
+def require_center_of_mass_inside(mesh: TriangleMesh, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], what: str) -> None:
+    """
+    InputError naming `what`, the point [m] and the box unless the point lies in the mesh's bounding box.
     """
 def solid_box_part(box: Box, mass: typing.SupportsFloat | typing.SupportsIndex) -> MassPart:
     """
@@ -658,4 +681,6 @@ def vehicle_from(properties: MassProperties, reference_area: typing.SupportsFloa
     The pitch model's Vehicle: J = I_yy, I_xx, I_zz from the tensor's diagonal.
     """
 gas_constant: float = 8.31446261815324
+max_mesh_file_bytes: int = 1000000084
+max_mesh_triangles: int = 20000000
 max_trim_angle: float = 0.17453292519943295

@@ -38,7 +38,8 @@ struct FlowConditions {
   /// s = V / c [-].
   double speed_ratio() const { return speed / thermal_speed(); }
 };
-/// Throws InputError unless V, T and M are finite and > 0.
+/// Throws InputError unless V, T and M are finite and > 0 and M < 1 kg/mol (the density
+/// profile's checks: require_gas_temperature, require_molar_mass in dipte/atmosphere.hpp).
 void validate(const FlowConditions& flow);
 
 struct GasSurface {

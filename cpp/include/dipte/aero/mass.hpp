@@ -35,7 +35,8 @@ MassPart plate_part(const Plate& plate, double mass);
 /// A point mass (C = 0), e.g. a payload or a ballast mass.
 MassPart point_part(const Eigen::Vector3d& position, double mass);
 /// The uniform solid a closed, outward-wound mesh encloses (tetrahedra from the origin).
-/// Throws InputError if its enclosed volume is not > 0 (an open or inward-wound mesh).
+/// Throws InputError for a mesh that is not closed (require_closed), duplicated triangles, or an
+/// enclosed volume not > 0 (an inward-wound mesh).
 MassPart solid_mesh_part(const TriangleMesh& mesh, double mass);
 
 /// The whole vehicle from its parts (parallel-axis theorem). Throws InputError for no parts or

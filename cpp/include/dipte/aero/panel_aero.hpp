@@ -33,6 +33,11 @@ struct AeroOptions {
   /// free-molecular flux for an unobstructed panel; what the sphere's closed form includes).
   /// false: they receive nothing, the usual hyperthermal simplification.
   bool back_face_flux = true;
+  /// The mesh may be open or inconsistently wound (refused otherwise: require_closed). Its
+  /// moments are then those of the panels as given; no mass properties follow from it.
+  bool open_mesh = false;
+  /// The centre of mass may lie outside the mesh's bounding box (refused otherwise).
+  bool center_of_mass_outside = false;
 };
 /// Throws InputError for S or l not finite and > 0, a non-finite centre of mass, or invalid
 /// flow or surface.
@@ -69,7 +74,9 @@ struct Trim {
 
 class PanelAero {
  public:
-  /// Throws InputError for invalid options.
+  /// Throws InputError for invalid options, duplicated triangles, a mesh that is not closed
+  /// (unless options.open_mesh) and a centre of mass outside the mesh's bounding box (unless
+  /// options.center_of_mass_outside).
   PanelAero(TriangleMesh mesh, AeroOptions options);
 
   /// Coefficients at alpha [rad] and q_hat [-]. The derivatives cost a Jacobian per panel:

@@ -31,6 +31,10 @@ struct Plate {
 /// (for a plate) parallel or zero edges.
 TriangleMesh box_mesh(const Box& box);
 TriangleMesh plate_mesh(const Plate& plate);
+/// The triangles box_mesh / plate_mesh would build (12 n^2 for a box, 4 n_a n_b for a plate),
+/// after the same checks, without building them.
+std::size_t triangle_count(const Box& box);
+std::size_t triangle_count(const Plate& plate);
 
 /// A box body with `count` (0, 2 or 4) rectangular panels hinged at the rear edges (x =
 /// x_center - length/2) of its long faces: panel k is hinged on the face whose outward normal is

@@ -22,10 +22,15 @@ struct GeometryVehicle {
   std::string text;               ///< the TOML text it was parsed from ("" when built otherwise)
   double hinge_angle_deg = 0;     ///< of its [rear_panels] [deg] (0 without them)
   bool has_rear_panels = false;   ///< whether it has [rear_panels]
+  /// The file's center_of_mass_outside: the centre of mass may lie outside the mesh's bounding
+  /// box (refused otherwise: a moment reference off the body is rarely meant).
+  bool center_of_mass_outside = false;
 };
 
 /// Throws InputError naming the line for malformed TOML, an unknown key, a value of the wrong
-/// type or out of range, no geometry, or no mass (neither parts with mass_kg > 0 nor [mass]).
+/// type or out of range, no geometry, no mass (neither parts with mass_kg > 0 nor [mass]),
+/// parts of more than max_mesh_triangles triangles in all (counted before any is built), or a
+/// centre of mass outside the mesh's bounding box without center_of_mass_outside = true.
 GeometryVehicle parse_vehicle(const std::string& text, const std::string& source = "vehicle");
 /// The same from a file of at most 1 MiB.
 GeometryVehicle load_vehicle(const std::string& path);
