@@ -21,7 +21,7 @@ void dipte::bindings::register_errors(py::module_& m) {
   m.def("check_interrupt", [](const std::string& what) { check_interrupt(what.c_str()); }, py::arg("what"),
         "The engine's interruption check, for Python loops that count as long ones (the test hook of "
         "_signal_at_check counts it); on a thread without an engine call it does nothing else.");
-  m.def("_signal_at_check", &testing::signal_at_check, py::arg("n"), py::arg("signum"),
+  m.def("_signal_at_check", &test_hook::signal_at_check, py::arg("n"), py::arg("signum"),
         "For tests: raise signal `signum` at the n-th interruption check from now (0: off); returns the checks "
         "counted since the previous call [-].");
   py::register_exception_translator([](std::exception_ptr p) {

@@ -7,7 +7,7 @@
 namespace dipte {
 namespace {
 thread_local InterruptScope* innermost = nullptr;
-// The test hook (testing::signal_at_check): checks left before the signal (0: off), the checks
+// The test hook (test_hook::signal_at_check): checks left before the signal (0: off), the checks
 // counted since it was armed, and the signal. Off, a check costs one relaxed load more.
 std::atomic<long> countdown{0};
 std::atomic<long> counted{0};
@@ -26,7 +26,7 @@ bool hook_fires() {
 }
 }  // namespace
 
-namespace testing {
+namespace test_hook {
 long signal_at_check(long n, int signum) {
   countdown.store(0);
   const long before = counted.exchange(0);
@@ -34,7 +34,7 @@ long signal_at_check(long n, int signum) {
   countdown.store(n > 0 ? n : 0);
   return before;
 }
-}  // namespace testing
+}  // namespace test_hook
 
 InterruptScope::InterruptScope(std::function<bool()> keep_going, double interval_s)
     : keep_going_(std::move(keep_going)),

@@ -20,7 +20,7 @@
 #include "dipte/aero/vehicle_file.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/interrupt.hpp"
-#include "mesh_files.hpp"
+#include "aero_helpers.hpp"
 
 using namespace dipte;
 using namespace dipte::aero;
@@ -44,15 +44,6 @@ TriangleMesh cube(const std::vector<int>& faces = {0, 1, 2, 3, 4, 5}, bool flip_
     }
   }
   return TriangleMesh(v, t, "cube");
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
 }
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -265,17 +256,17 @@ TEST(AeroChecks, TheTestHookRaisesItsSignalAtTheNthCheck) {
   {
     // A scope that asks only once an hour: the hook's check asks it at once.
     const InterruptScope scope([] { return received == 0; }, 3600.0);
-    dipte::testing::signal_at_check(5, SIGUSR1);
+    dipte::test_hook::signal_at_check(5, SIGUSR1);
     for (int i = 0; i < 4; ++i) EXPECT_NO_THROW(check_interrupt("work"));
     EXPECT_EQ(received, 0);
     EXPECT_THROW(check_interrupt("work"), Cancelled);
     EXPECT_EQ(received, 1);
-    EXPECT_EQ(dipte::testing::signal_at_check(0, 0), 5);
+    EXPECT_EQ(dipte::test_hook::signal_at_check(0, 0), 5);
   }
-  dipte::testing::signal_at_check(LONG_MAX, SIGUSR1);  // counting only
+  dipte::test_hook::signal_at_check(LONG_MAX, SIGUSR1);  // counting only
   for (int i = 0; i < 7; ++i) check_interrupt("work");
-  EXPECT_EQ(dipte::testing::signal_at_check(0, 0), 7);
+  EXPECT_EQ(dipte::test_hook::signal_at_check(0, 0), 7);
   check_interrupt("work");
-  EXPECT_EQ(dipte::testing::signal_at_check(0, 0), 0) << "disarmed: nothing counted";
+  EXPECT_EQ(dipte::test_hook::signal_at_check(0, 0), 0) << "disarmed: nothing counted";
   std::signal(SIGUSR1, previous);
 }

@@ -16,7 +16,7 @@
 #include "dipte/aero/shapes.hpp"
 #include "dipte/aero/vehicle_file.hpp"
 #include "dipte/errors.hpp"
-#include "mesh_files.hpp"
+#include "aero_helpers.hpp"
 
 using namespace dipte;
 using namespace dipte::aero;
@@ -28,15 +28,6 @@ const char* cube_obj =
     "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
     "vn 0 0 1\n"
     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2/1/1 3/1/1 7/1/1 6/1/1\nf -5 -1 -2 -6\nf 1 5 8 4\n";
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
 
 std::string temp_file(const std::string& name, const std::string& contents) {
   const auto path = std::filesystem::temp_directory_path() / ("dipte_test_aero_" + name);

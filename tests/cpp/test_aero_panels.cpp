@@ -246,6 +246,7 @@ TEST(AeroPanels, SameFaceTriangulatedTwoWaysGivesTheSameCoefficients) {
   }
   const TriangleMesh fan(v, t, "fan");
   AeroOptions o;
+  o.center_of_mass_outside = true;  // the moment reference is off the plate on purpose (above)
   const PanelAero one(grid, o), two(fan, o);
   for (double a_deg : {-150.0, -40.0, 5.0, 60.0}) {
     const AeroPoint x = one.at(deg(a_deg)), y = two.at(deg(a_deg));

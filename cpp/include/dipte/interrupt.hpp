@@ -50,13 +50,13 @@ class InterruptScope {
 /// costs a clock read otherwise, and nothing on a thread without a scope.
 void check_interrupt(const char* what);
 
-namespace testing {
+namespace test_hook {
 /// For tests: a signal delivered at a chosen check instead of at a wall-clock time. From now
 /// on check_interrupt() counts its calls on every thread, and the n-th one (n >= 1) raises
 /// `signum` (std::raise, as if it had arrived then) and asks the calling thread's scope at once,
 /// whatever its interval. Returns the calls counted since the previous call of this function;
 /// n = 0 disarms (and counts nothing further). n larger than any run only counts the checks.
 long signal_at_check(long n, int signum);
-}  // namespace testing
+}  // namespace test_hook
 
 }  // namespace dipte

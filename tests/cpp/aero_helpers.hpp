@@ -1,9 +1,12 @@
 #pragma once
-// Mesh files written by the tests: a binary STL of a mesh (50 bytes a triangle, stored normal 0).
+// Helpers of the aerodynamics tests: a binary STL of a mesh (50 bytes a triangle, stored
+// normal 0), and the message of the InputError a call throws.
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "dipte/aero/mesh.hpp"
+#include "dipte/errors.hpp"
 
 inline std::string binary_stl(const dipte::aero::TriangleMesh& mesh) {
   std::string bytes(80, ' ');
@@ -17,4 +20,13 @@ inline std::string binary_stl(const dipte::aero::TriangleMesh& mesh) {
     bytes.append(2, '\0');
   }
   return bytes;
+}
+
+inline std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const dipte::InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
 }
