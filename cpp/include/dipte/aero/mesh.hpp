@@ -107,8 +107,8 @@ constexpr std::size_t max_mesh_triangles = 20'000'000;
 /// each, the most compact form dipte reads one in), about 954 MiB.
 constexpr std::size_t max_mesh_file_bytes = 84 + 50 * max_mesh_triangles;
 /// Memory [bytes] a mesh costs per triangle, read or built and evaluated (`dipte aero`: the mesh,
-/// its panels, the shadowing hierarchy, the aerodynamic sums and the closedness check), measured
-/// on a 4.3 million triangle box (docs/aero.md).
+/// its panels, the shadowing hierarchy, the aerodynamic sums and the closedness check): the peak
+/// of `dipte aero` on a 4.49 million triangle box was 566 bytes a triangle (docs/aero.md).
 constexpr std::size_t mesh_bytes_per_triangle = 600;
 /// Throws InputError when `triangles` is above max_mesh_triangles, naming `what`, the count and
 /// the memory it would take (mesh_bytes_per_triangle).
