@@ -290,11 +290,19 @@ void require_mesh_size(std::size_t triangles, const std::string& what) {
 TriangleMesh merge(const std::vector<TriangleMesh>& parts, const std::string& source) {
   std::vector<Eigen::Vector3d> v;
   std::vector<std::array<int, 3>> t;
+  std::size_t vertices = 0, triangles = 0;
+  for (const TriangleMesh& part : parts) vertices += part.vertices().size(), triangles += part.size();
+  v.reserve(vertices);
+  t.reserve(triangles);
   for (const TriangleMesh& part : parts) {
     check_interrupt("mesh building");
     const int shift = static_cast<int>(v.size());
     v.insert(v.end(), part.vertices().begin(), part.vertices().end());
-    for (auto tri : part.triangles()) t.push_back({tri[0] + shift, tri[1] + shift, tri[2] + shift});
+    for (std::size_t k = 0; k < part.size(); ++k) {
+      if (k % kCheckEvery == 0) check_interrupt("mesh building");
+      const auto& tri = part.triangles()[k];
+      t.push_back({tri[0] + shift, tri[1] + shift, tri[2] + shift});
+    }
   }
   return TriangleMesh(std::move(v), std::move(t), source);
 }
@@ -371,8 +379,9 @@ double TriangleMesh::area() const {
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> TriangleMesh::bounds() const {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
-  for (const auto& tri : triangles_) {
-    for (int k : tri) {
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    if (t % kCheckEvery == 0) check_interrupt("mesh check");
+    for (int k : triangles_[t]) {
       lo = lo.cwiseMin(vertices_[static_cast<std::size_t>(k)]);
       hi = hi.cwiseMax(vertices_[static_cast<std::size_t>(k)]);
     }
