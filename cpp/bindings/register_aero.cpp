@@ -232,23 +232,25 @@ void register_aero(py::module_& parent) {
 
   m.attr("max_trim_angle") = max_trim_angle;
   py::class_<CouplingOptions>(m, "CouplingOptions", "Shadowing, orbit samples and threads of couple_geometry.")
-      .def(py::init([](bool ray_cast_shadows, bool back_face_flux, int orbit_samples, int threads) {
-             CouplingOptions o{ray_cast_shadows, back_face_flux, orbit_samples, threads};
+      .def(py::init([](bool ray_cast_shadows, bool back_face_flux, int orbit_samples, int threads, bool co_rotating) {
+             CouplingOptions o{ray_cast_shadows, back_face_flux, orbit_samples, threads, co_rotating};
              validate(o);
              return o;
            }),
            "ray_cast_shadows"_a = CouplingOptions{}.ray_cast_shadows,
            "back_face_flux"_a = CouplingOptions{}.back_face_flux, "orbit_samples"_a = CouplingOptions{}.orbit_samples,
-           "threads"_a = CouplingOptions{}.threads)
+           "threads"_a = CouplingOptions{}.threads, "co_rotating"_a = CouplingOptions{}.co_rotating)
       .def_readonly("ray_cast_shadows", &CouplingOptions::ray_cast_shadows, "Hide panels behind other parts (ray casting)")
       .def_readonly("back_face_flux", &CouplingOptions::back_face_flux, "Thermal flux on panels facing away from the flow")
       .def_readonly("orbit_samples", &CouplingOptions::orbit_samples, "Points from perigee to apogee where the coefficients are reported [-]")
-      .def_readonly("threads", &CouplingOptions::threads, "OpenMP threads of the curves (0: all) [-]");
+      .def_readonly("threads", &CouplingOptions::threads, "OpenMP threads of the curves (0: all) [-]")
+      .def_readonly("co_rotating", &CouplingOptions::co_rotating,
+                    "The flow speed is the speed through the co-rotating air |v_rel| (else v)");
   py::class_<OrbitAeroSample>(m, "OrbitAeroSample", "The coefficients at one point of the orbit.")
       .def_readonly("time", &OrbitAeroSample::time, "t [s] from apogee")
       .def_readonly("altitude", &OrbitAeroSample::altitude, "[m]")
       .def_readonly("flow", &OrbitAeroSample::flow,
-                    "V [m/s] of the orbit; T [K] and M [kg/mol] of the density profile there, or of the vehicle")
+                    "V [m/s] through the air (|v_rel| with co-rotation); T [K] and M [kg/mol] of the density profile there, or of the vehicle")
       .def_readonly("speed_ratio", &OrbitAeroSample::speed_ratio, "s [-]")
       .def_readonly("trim", &OrbitAeroSample::trim, "the trim followed from perigee")
       .def_readonly("drag", &OrbitAeroSample::drag, "C_D [-] at that trim");

@@ -136,20 +136,25 @@ void register_fit(py::module_& m) {
   py::class_<OrbitSamples>(m, "OrbitSamples", "Samples over one orbit (SI).")
       .def_readonly("time", &OrbitSamples::time, "[s]")
       .def_readonly("density", &OrbitSamples::density, "[kg/m^3]")
-      .def_readonly("speed", &OrbitSamples::speed, "[m/s]")
+      .def_readonly("speed", &OrbitSamples::speed, "Speed through the air [m/s] (|v_rel|, or v in still air)")
       .def_readonly("equation_of_centre", &OrbitSamples::equation_of_centre, "nu - M [rad]");
   m.def("sample_orbit",
-        [](const Orbit& o, const DensityProfile& p, int samples, const std::string& sampling) {
-          return sample_orbit(o, p, samples, parse_sampling(sampling));
+        [](const Orbit& o, const DensityProfile& p, int samples, const std::string& sampling, bool co_rotating) {
+          return sample_orbit(o, p, samples, parse_sampling(sampling), co_rotating);
         },
-        "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform", py::call_guard<Interruptible>(), "`samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed [m/s]); sampling uniform or paper.");
+        "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform", "co_rotating"_a = true,
+        py::call_guard<Interruptible>(),
+        "`samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed through the air "
+        "[m/s]: |v_rel| with co_rotating, else v); sampling uniform or paper.");
   m.def("sample_exact",
-        [](const Orbit& o, const DensityProfile& p, const RealArray& times) {
+        [](const Orbit& o, const DensityProfile& p, const RealArray& times, bool co_rotating) {
           const auto t = times.vector("times");
           Interruptible guard;
-          return sample_exact(o, p, t);
+          return sample_exact(o, p, t, co_rotating);
         },
-        "orbit"_a, "profile"_a, "times"_a, "Density [kg/m^3], speed [m/s] and anomalies [rad] of the orbit at times [s].");
+        "orbit"_a, "profile"_a, "times"_a, "co_rotating"_a = true,
+        "Density [kg/m^3], speed through the air [m/s] (|v_rel| with co_rotating, else v) and anomalies [rad] of "
+        "the orbit at times [s].");
   m.def("held_out_times", &held_out_times, "period"_a, "samples"_a, "Midpoints [s] between `samples` uniform sample times over one period [s].");
 }
 

@@ -34,20 +34,31 @@ void register_model(py::module_& m) {
   py::class_<Environment>(m, "Environment", "rho, v, nu and their rates at one time (SI).")
       .def_readonly("density", &Environment::density, "[kg/m^3]")
       .def_readonly("density_rate", &Environment::density_rate, "[kg/m^3/s]")
-      .def_readonly("speed", &Environment::speed, "[m/s]")
-      .def_readonly("speed_rate", &Environment::speed_rate, "[m/s^2]")
+      .def_readonly("speed", &Environment::speed, "Speed through the air |v_rel| [m/s] (v in still air)")
+      .def_readonly("speed_rate", &Environment::speed_rate, "d|v_rel|/dt [m/s^2]")
       .def_readonly("true_anomaly", &Environment::true_anomaly, "[rad]")
       .def_readonly("true_anomaly_rate", &Environment::true_anomaly_rate, "[rad/s]")
-      .def_readonly("true_anomaly_accel", &Environment::true_anomaly_accel, "[rad/s^2]");
+      .def_readonly("true_anomaly_accel", &Environment::true_anomaly_accel, "[rad/s^2]")
+      .def_readonly("flow_direction", &Environment::flow_direction,
+                    "phi_rel = nu - gamma_rel + pi/2 [rad]: the inertial direction of v_rel's in-plane part")
+      .def_readonly("flow_direction_rate", &Environment::flow_direction_rate, "phi_rel' [rad/s]")
+      .def_readonly("flow_direction_accel", &Environment::flow_direction_accel, "phi_rel'' [rad/s^2]")
+      .def_readonly("flow_radial", &Environment::flow_radial, "v_rel along r [m/s] (= r')")
+      .def_readonly("flow_transverse", &Environment::flow_transverse, "v_rel along h x r [m/s] (r nu' - omega_E cos i r)")
+      .def_readonly("crossflow", &Environment::crossflow, "v_rel along the orbit normal [m/s]: omega_E r sin i cos u")
+      .def_readonly("sideslip", &Environment::sideslip, "atan2(crossflow, in-plane |v_rel|) [rad]")
+      .def_readonly("air_turn_rate", &Environment::air_turn_rate, "omega_E cos i [rad/s] (0 in still air)");
 
   py::class_<CoefficientSource, std::shared_ptr<CoefficientSource>>(
       m, "CoefficientSource", "Where rho(t), v(t), nu(t) come from: ExactSource or FitSource.")
       .def("at", &CoefficientSource::at, "t"_a, "Environment at t [s] after apogee")
       .def_property_readonly("orbit", &CoefficientSource::orbit, "The orbit the source describes")
-      .def_property_readonly("name", &CoefficientSource::name, "exact or fit");
+      .def_property_readonly("name", &CoefficientSource::name, "exact or fit")
+      .def_property_readonly("co_rotating", &CoefficientSource::co_rotating,
+                             "Whether the air turns with the Earth (else it is at rest)");
   py::class_<ExactSource, CoefficientSource, std::shared_ptr<ExactSource>>(
       m, "ExactSource", "Kepler's orbit plus the interpolated density profile.")
-      .def(py::init<Orbit, DensityProfile>(), "orbit"_a, "profile"_a)
+      .def(py::init<Orbit, DensityProfile, bool>(), "orbit"_a, "profile"_a, "co_rotating"_a = true)
       .def_property_readonly("profile", &ExactSource::profile, "The interpolated density profile");
 
   py::class_<FittedQuantity>(m, "FittedQuantity", "A fit and its held-out residuals.")
@@ -57,16 +68,18 @@ void register_model(py::module_& m) {
       m, "FitSource", "Elliptic-basis series of rho(t), v(t) and nu(t) - M(t).")
       .def(py::init([](const Orbit& o, const DensityProfile& p, int samples,
                        const std::string& sampling, const BasisOptions& density,
-                       const BasisOptions& speed, const BasisOptions& equation_of_centre) {
+                       const BasisOptions& speed, const BasisOptions& equation_of_centre, bool co_rotating) {
              return std::make_shared<FitSource>(
-                 o, p, FitSourceOptions{density, speed, equation_of_centre, samples, parse_sampling(sampling)});
+                 o, p, FitSourceOptions{density, speed, equation_of_centre, samples, parse_sampling(sampling)},
+                 co_rotating);
            }),
            "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform",
            "density"_a = BasisOptions{},
            "speed"_a = FitSourceOptions{}.speed,
-           "equation_of_centre"_a = FitSourceOptions{}.equation_of_centre, py::call_guard<Interruptible>())
+           "equation_of_centre"_a = FitSourceOptions{}.equation_of_centre, "co_rotating"_a = true,
+           py::call_guard<Interruptible>())
       .def_property_readonly("density", &FitSource::density, "Fit of rho(t) [kg/m^3]")
-      .def_property_readonly("speed", &FitSource::speed, "Fit of v(t) [m/s]")
+      .def_property_readonly("speed", &FitSource::speed, "Fit of the speed through the air |v_rel|(t) [m/s] (v in still air)")
       .def_property_readonly("equation_of_centre", &FitSource::equation_of_centre, "Fit of nu(t) - M(t) [rad]")
       .def_property_readonly("samples", &FitSource::samples, "The samples fitted (times [s], density [kg/m^3], speed [m/s])")
       .def_property_readonly("held_out", &FitSource::held_out, "The held-out midpoint samples (times [s], density [kg/m^3], speed [m/s])");

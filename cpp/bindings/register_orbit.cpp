@@ -9,6 +9,7 @@ using namespace py::literals;
 void dipte::bindings::register_orbit(py::module_& m) {
   m.attr("earth_radius") = earth_radius;
   m.attr("earth_mu") = earth_mu;
+  m.attr("earth_rotation_rate") = earth_rotation_rate;
   m.def("solve_kepler", &solve_kepler, "mean_anomaly"_a, "eccentricity"_a,
         "Eccentric anomaly E [rad] solving E - e sin E = M, to full double precision.");
 
@@ -50,12 +51,19 @@ void dipte::bindings::register_orbit(py::module_& m) {
       .def_property_readonly("perigee_radius", &Orbit::perigee_radius, "[m]")
       .def_property_readonly("apogee_altitude", &Orbit::apogee_altitude, "[m]")
       .def_property_readonly("perigee_altitude", &Orbit::perigee_altitude, "[m]")
+      .def("with_orientation", &Orbit::with_orientation, "inclination_deg"_a, "argument_of_perigee_deg"_a,
+           "The same orbit with inclination [deg] in [0, 180] and argument of perigee [deg] in [0, 360).")
+      .def_property_readonly("inclination", &Orbit::inclination, "i [rad] (default 51.6 deg)")
+      .def_property_readonly("argument_of_perigee", &Orbit::argument_of_perigee, "omega_p [rad] (default 0)")
+      .def_property_readonly("inclination_deg", &Orbit::inclination_deg, "i [deg]")
+      .def_property_readonly("argument_of_perigee_deg", &Orbit::argument_of_perigee_deg, "omega_p [deg]")
       .def("state", &Orbit::state, "t"_a, "State at time t [s] after apogee.")
       .def("states", &Orbit::states, "t"_a,
            "States at times t [s] (1-D float64 array, read without copying).")
       .def("__repr__", [](const Orbit& o) {
         return "Orbit(apogee " + with_unit(o.apogee_altitude() / 1e3, "km") + ", perigee " +
                with_unit(o.perigee_altitude() / 1e3, "km") + ", e = " + format_value(o.eccentricity()) +
-               ", T = " + with_unit(o.period(), "s") + ")";
+               ", T = " + with_unit(o.period(), "s") + ", i = " + with_unit(o.inclination_deg(), "deg") +
+               ", omega_p = " + with_unit(o.argument_of_perigee_deg(), "deg") + ")";
       });
 }

@@ -19,9 +19,12 @@ void register_parameters(py::module_& m) {
       .def(py::init([](double apogee_km, double perigee_km, const DensityProfile& profile, const std::string& source,
                        const Vehicle& vehicle, const AeroCoefficients& coefficients, const std::string& forcing,
                        bool rate_coupling, bool gravity_gradient, double density_scale, int fit_samples,
-                       const std::string& fit_sampling) {
+                       const std::string& fit_sampling, double inclination_deg, double argument_of_perigee_deg,
+                       bool co_rotating) {
              ModelSpec s;
              s.apogee_km = apogee_km, s.perigee_km = perigee_km;
+             s.inclination_deg = inclination_deg, s.argument_of_perigee_deg = argument_of_perigee_deg;
+             s.co_rotating = co_rotating;
              s.profile = profile, s.source = source;
              s.vehicle = vehicle, s.coefficients = coefficients;
              s.options = ModelOptions{parse_forcing(forcing), rate_coupling, gravity_gradient, density_scale};
@@ -29,15 +32,21 @@ void register_parameters(py::module_& m) {
              s.fit.sampling = parse_sampling(fit_sampling);
              model_parameter("apogee_km").check(apogee_km, "ModelSpec");
              model_parameter("perigee_km").check(perigee_km, "ModelSpec");
+             model_parameter("inclination_deg").check(inclination_deg, "ModelSpec");
+             model_parameter("argument_of_perigee_deg").check(argument_of_perigee_deg, "ModelSpec");
              (void)model_weights(s.vehicle, s.coefficients, s.options);
              return s;
            }),
            "apogee_km"_a = 700.0, "perigee_km"_a = 200.0, "profile"_a = DensityProfile::embedded(),
            "source"_a = "exact", "vehicle"_a = Vehicle{}, "coefficients"_a = AeroCoefficients{},
            "forcing"_a = "kepler", "rate_coupling"_a = false, "gravity_gradient"_a = true, "density_scale"_a = 1.0,
-           "fit_samples"_a = 502, "fit_sampling"_a = "uniform")
+           "fit_samples"_a = 502, "fit_sampling"_a = "uniform", "inclination_deg"_a = default_inclination_deg,
+           "argument_of_perigee_deg"_a = default_argument_of_perigee_deg, "co_rotating"_a = true)
       .def_readonly("apogee_km", &ModelSpec::apogee_km, "[km]")
       .def_readonly("perigee_km", &ModelSpec::perigee_km, "[km]")
+      .def_readonly("inclination_deg", &ModelSpec::inclination_deg, "Orbit inclination i [deg]")
+      .def_readonly("argument_of_perigee_deg", &ModelSpec::argument_of_perigee_deg, "Argument of perigee omega_p [deg]")
+      .def_readonly("co_rotating", &ModelSpec::co_rotating, "Whether the air turns with the Earth (else at rest)")
       .def_readonly("profile", &ModelSpec::profile, "The density profile [kg/m^3 against altitude in m]")
       .def_readonly("source", &ModelSpec::source, "exact or fit")
       .def_readonly("vehicle", &ModelSpec::vehicle, "Inertias [kg m^2], reference area [m^2] and length [m]")
@@ -70,8 +79,10 @@ void register_parameters(py::module_& m) {
            "(e.g. with_values(cma=-3, sigma=0)).")
       .def("with_options",
            [](const ModelSpec& s, std::optional<std::string> forcing, std::optional<bool> gravity_gradient,
-              std::optional<std::string> source, std::optional<DensityProfile> profile, std::optional<std::string> fit_sampling) {
+              std::optional<std::string> source, std::optional<DensityProfile> profile, std::optional<std::string> fit_sampling,
+              std::optional<bool> co_rotating) {
              ModelSpec out = s;
+             if (co_rotating) out.co_rotating = *co_rotating;
              if (forcing) out.options.forcing = parse_forcing(*forcing);
              if (gravity_gradient) out.options.gravity_gradient = *gravity_gradient;
              if (source) out.source = *source;
@@ -80,9 +91,10 @@ void register_parameters(py::module_& m) {
              return out;
            },
            "forcing"_a = py::none(), "gravity_gradient"_a = py::none(), "source"_a = py::none(),
-           "profile"_a = py::none(), "fit_sampling"_a = py::none(),
+           "profile"_a = py::none(), "fit_sampling"_a = py::none(), "co_rotating"_a = py::none(),
            "A copy with the forcing ('kepler', 'paper', 'none'), the gravity gradient, the source ('exact', "
-           "'fit'), the density profile or the fit's sampling ('uniform', 'paper') changed.")
+           "'fit'), the density profile, the fit's sampling ('uniform', 'paper') or the co-rotating atmosphere "
+           "changed.")
       .def("__repr__", [](const ModelSpec& s) {
         // A name that ends in its unit (perigee_km) shows the bare number.
         std::string out = "ModelSpec(";
@@ -91,7 +103,8 @@ void register_parameters(py::module_& m) {
           out += p.name + "=" + (named ? format_value(p.get(s)) : with_unit(p.get(s), p.unit)) + ", ";
         }
         return out + "profile=" + s.profile.source() + ", source=" + s.source + ", gravity_gradient=" +
-               (s.options.gravity_gradient ? "True" : "False") + ", forcing=" + to_string(s.options.forcing) + ")";
+               (s.options.gravity_gradient ? "True" : "False") + ", co_rotating=" + (s.co_rotating ? "True" : "False") +
+               ", forcing=" + to_string(s.options.forcing) + ")";
       });
   m.def("make_pitch_model", &make_pitch_model, "spec"_a, py::call_guard<Interruptible>(), "The spec's PitchModel (its source built over its orbit).");
   m.def("spec_orbit", &spec_orbit, "spec"_a, "The orbit of a ModelSpec.");

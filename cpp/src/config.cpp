@@ -191,6 +191,10 @@ std::vector<Field> make_fields() {
                  [](Config& c) -> std::string& { return c.profile; }),
       text_field("atmosphere", "interpolation", "log-density interpolation: pchip or linear",
                  [](Config& c) -> std::string& { return c.interpolation; }, {"pchip", "linear"}),
+      bool_field("atmosphere", "co_rotating",
+                 "the air turns with the Earth (omega_E = 7.2921159e-5 rad/s): the flow is v_rel = v - omega_E z x r "
+                 "in the dynamic pressure, the flow direction and the damping (false: the air at rest, as the paper)",
+                 [](Config& c) -> bool& { return c.co_rotating; }),
       text_field("aero", "model",
                  "where C_ma, C_mq, C_madot, S, l and the inertias come from: coefficients (the [vehicle] and "
                  "[coefficients] keys) or geometry (the vehicle file aero.vehicle at perigee, docs/aero.md)",
@@ -215,7 +219,7 @@ std::vector<Field> make_fields() {
       int_field("model", "fit_samples", "samples per orbit for the fit source, 4..1000000", [](Config& c) -> int& { return c.fit_samples; }, 4, 1000000),
       text_field("model", "fit_sampling", "fit sampling: uniform or paper", [](Config& c) -> std::string& { return c.fit_sampling; }, {"uniform", "paper"}),
       text_field("model", "forcing", "forcing: kepler, paper or none", [](Config& c) -> std::string& { return c.forcing; }, {"kepler", "paper", "none"}),
-      bool_field("model", "rate_coupling", "add the M_q phi_v' forcing term", [](Config& c) -> bool& { return c.rate_coupling; }),
+      bool_field("model", "rate_coupling", "add the M_q (phi_rel' - omega_E cos i) forcing term (M_q phi_v' in still air)", [](Config& c) -> bool& { return c.rate_coupling; }),
       bool_field("model", "gravity_gradient", "include the gravity-gradient torque (false: the paper's aerodynamics-only model)",
                  [](Config& c) -> bool& { return c.model.options.gravity_gradient; }),
       real_field("pitch", "alpha0_deg", "initial angle of attack at apogee [deg]", [](Config& c) -> double& { return c.alpha0_deg; }),
@@ -731,6 +735,7 @@ ModelSpec model_from_config(const Config& c) {
   static_cast<ModelParameters&>(m) = c.model;
   m.options.forcing = parse_forcing(c.forcing);
   m.options.rate_coupling = c.rate_coupling;
+  m.co_rotating = c.co_rotating;
   m.profile = config_profile(c);
   m.source = c.source;
   m.fit.samples = c.fit_samples;
@@ -741,6 +746,7 @@ ModelSpec model_from_config(const Config& c) {
     options.back_face_flux = c.aero_back_face_flux;
     options.orbit_samples = c.aero_orbit_samples;
     options.threads = c.threads;
+    options.co_rotating = c.co_rotating;
     const aero::GeometryVehicle vehicle = config_vehicle(c);
     try {
       m.geometry = std::make_shared<const aero::GeometryCoupling>(aero::couple_geometry(vehicle, spec_orbit(m), m.profile, options));

@@ -54,6 +54,9 @@ DipteFamily::DipteFamily(ModelSpec spec) : spec_(std::move(spec)), base_(registr
 DipteFamily::DipteFamily(const PitchModel& model) : fixed_(model.basis_ptr()) {
   spec_.apogee_km = model.source().orbit().apogee_altitude() / 1e3;
   spec_.perigee_km = model.source().orbit().perigee_altitude() / 1e3;
+  spec_.inclination_deg = model.source().orbit().inclination_deg();
+  spec_.argument_of_perigee_deg = model.source().orbit().argument_of_perigee_deg();
+  spec_.co_rotating = model.source().co_rotating();
   spec_.source = model.source().name();
   spec_.vehicle = model.vehicle();
   spec_.coefficients = model.coefficients();
@@ -118,6 +121,7 @@ std::vector<ChartInput> DipteFamily::inputs() const {
     in.emplace_back("fit_sampling", to_string(spec_.fit.sampling));
   }
   in.push_back(ChartInput::boolean("gravity_gradient", spec_.options.gravity_gradient));
+  in.push_back(ChartInput::boolean("co_rotating", spec_.co_rotating));
   if (spec_.geometry) {  // where the design point's coefficients and inertias came from
     in.emplace_back("aero_model", "geometry");
     in.emplace_back("aero_vehicle", spec_.geometry->source);

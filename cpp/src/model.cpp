@@ -36,16 +36,26 @@ void OrbitBasis::evaluate(double t, double* f) const {
   // mu / r^3 with r = p / u, and 2 gamma from tan gamma = v / u (u = 1 + e cos nu,
   // v = e sin nu): cos 2 gamma = (u^2 - v^2) / D, sin 2 gamma = 2 u v / D, D = u^2 + v^2.
   const double u = 1 + e * std::cos(env.true_anomaly), v = e * std::sin(env.true_anomaly);
-  const double D = u * u + v * v;
   const double mu_r3 = earth_mu * (u / p) * (u / p) * (u / p);
-  f[G] = mu_r3 * (u * u - v * v) / D;
   f[Q] = q;
-  f[H] = mu_r3 * 2 * u * v / D;
-  f[theta_kepler] = forcing_acceleration(Forcing::kepler, e, env.true_anomaly, env.true_anomaly_rate,
-                                         env.true_anomaly_accel);
   f[theta_paper] = forcing_acceleration(Forcing::paper, e, env.true_anomaly, env.true_anomaly_rate,
                                         env.true_anomaly_accel);
-  f[Q_phi_rate] = q * velocity_direction_rate(e, env.true_anomaly, env.true_anomaly_rate);
+  if (!source_->co_rotating()) {  // still air: the formulas in nu, kept for their bits
+    const double D = u * u + v * v;
+    f[G] = mu_r3 * (u * u - v * v) / D;
+    f[H] = mu_r3 * 2 * u * v / D;
+    f[theta_kepler] = forcing_acceleration(Forcing::kepler, e, env.true_anomaly, env.true_anomaly_rate,
+                                           env.true_anomaly_accel);
+    f[Q_phi_rate] = q * velocity_direction_rate(e, env.true_anomaly, env.true_anomaly_rate);
+    return;
+  }
+  // The air-relative flow: 2 gamma_rel from tan gamma_rel = y / x (the in-plane components
+  // of v_rel), the forcing -phi_rel'', and the damping's rate relative to the turning air.
+  const double x = env.flow_transverse, y = env.flow_radial, Dr = x * x + y * y;
+  f[G] = mu_r3 * (x * x - y * y) / Dr;
+  f[H] = mu_r3 * 2 * x * y / Dr;
+  f[theta_kepler] = -env.flow_direction_accel;
+  f[Q_phi_rate] = q * (env.flow_direction_rate - env.air_turn_rate);
 }
 
 namespace {

@@ -4,11 +4,14 @@
 
 namespace dipte {
 
-Orbit spec_orbit(const ModelSpec& spec) { return Orbit::from_altitudes_km(spec.apogee_km, spec.perigee_km); }
+Orbit spec_orbit(const ModelSpec& spec) {
+  return Orbit::from_altitudes_km(spec.apogee_km, spec.perigee_km)
+      .with_orientation(spec.inclination_deg, spec.argument_of_perigee_deg);
+}
 
 std::shared_ptr<const CoefficientSource> make_source(const ModelSpec& spec) {
-  if (spec.source == "exact") return std::make_shared<ExactSource>(spec_orbit(spec), spec.profile);
-  if (spec.source == "fit") return std::make_shared<FitSource>(spec_orbit(spec), spec.profile, spec.fit);
+  if (spec.source == "exact") return std::make_shared<ExactSource>(spec_orbit(spec), spec.profile, spec.co_rotating);
+  if (spec.source == "fit") return std::make_shared<FitSource>(spec_orbit(spec), spec.profile, spec.fit, spec.co_rotating);
   throw InputError("coefficient source must be 'exact' or 'fit', got '" + spec.source + "'");
 }
 

@@ -92,6 +92,20 @@ Orbit Orbit::from_elements(double semi_major_axis, double eccentricity) {
   return Orbit(semi_major_axis, eccentricity);
 }
 
+Orbit Orbit::with_orientation(double inclination_deg, double argument_of_perigee_deg) const {
+  if (!(inclination_deg >= 0 && inclination_deg <= 180)) {
+    throw InputError("inclination must be in [0, 180] deg, got " + format_value(inclination_deg) + " deg");
+  }
+  if (!(argument_of_perigee_deg >= 0 && argument_of_perigee_deg < 360)) {
+    throw InputError("argument of perigee must be in [0, 360) deg, got " + format_value(argument_of_perigee_deg) +
+                     " deg");
+  }
+  Orbit o = *this;
+  o.inclination_deg_ = inclination_deg, o.argument_of_perigee_deg_ = argument_of_perigee_deg;
+  o.inclination_ = inclination_deg * (pi / 180), o.argument_of_perigee_ = argument_of_perigee_deg * (pi / 180);
+  return o;
+}
+
 OrbitState Orbit::state(double t) const {
   require_finite(t, "time t [s]");
   OrbitState s;

@@ -79,6 +79,18 @@ std::vector<Parameter> make_registry() {
   p.push_back({"apogee_km", "h_a", "km", "apogee altitude, >= perigee (re-tabulates the orbit)", "orbit.apogee_km", 0,
                kInf, false, true, true, [](const ModelParameters& m) { return m.apogee_km; },
                [](ModelParameters& m, double x) { m.apogee_km = x; }});
+  p.push_back({"inclination_deg", "i", "deg",
+               "orbit inclination; the co-rotating air turns at omega_E cos i in the orbit plane and crosses it at "
+               "omega_E r sin i cos u (re-tabulates the orbit; nothing changes with the atmosphere at rest)",
+               "orbit.inclination_deg", 0, 180, false, false, true,
+               [](const ModelParameters& m) { return m.inclination_deg; },
+               [](ModelParameters& m, double x) { m.inclination_deg = x; }});
+  p.push_back({"argument_of_perigee_deg", "omega_p", "deg",
+               "argument of perigee; u = omega_p + nu places the co-rotating air's crossflow (re-tabulates the "
+               "orbit; nothing changes with the atmosphere at rest)",
+               "orbit.argument_of_perigee_deg", 0, 360, false, true, true,
+               [](const ModelParameters& m) { return m.argument_of_perigee_deg; },
+               [](ModelParameters& m, double x) { m.argument_of_perigee_deg = x; }});
   for (auto& q : p) {
     if (!q.assign) q.assign = q.set;
   }

@@ -339,7 +339,7 @@ class BandRefinement:
 
 
 #: ModelSpec switches a DiPTE chart records in its inputs, checked by refine_bands.
-_CHECKED_SWITCHES = ("gravity_gradient", "source")
+_CHECKED_SWITCHES = ("gravity_gradient", "co_rotating", "source")
 
 
 def _check_model(chart, model) -> None:
@@ -527,14 +527,16 @@ def run_sweep(sweep, spec, label: str = "chart", quiet: bool = True) -> Chart:
 
 #: Keyword arguments of stability_chart that define the model (those of ModelSpec).
 MODEL_KEYS = ("apogee_km", "perigee_km", "profile", "source", "vehicle", "coefficients", "forcing",
-              "rate_coupling", "gravity_gradient", "density_scale", "fit_samples", "fit_sampling")
+              "rate_coupling", "gravity_gradient", "density_scale", "fit_samples", "fit_sampling",
+              "inclination_deg", "argument_of_perigee_deg", "co_rotating")
 
 
 def stability_chart(axes=None, quiet: bool = True, model=None, **options) -> Chart:
     """A DiPTE chart. axes: SweepAxis list over any registry parameter (dipte.parameters();
     default C_ma in [-10, 0] x w in [-50, 0], 101 x 101). The model: a ModelSpec, or the
     keyword arguments of ModelSpec (apogee_km, perigee_km, profile, source, vehicle,
-    coefficients, gravity_gradient, density_scale, fit_samples, fit_sampling); the sweep:
+    coefficients, gravity_gradient, density_scale, fit_samples, fit_sampling, inclination_deg,
+    argument_of_perigee_deg, co_rotating); the sweep:
     path, fast, cvode, boundary_tolerance, max_memory_bytes, threads."""
     model_options = {k: options.pop(k) for k in list(options) if k in MODEL_KEYS}
     if model is not None and model_options:

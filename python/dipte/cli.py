@@ -568,6 +568,12 @@ def _add_vehicle_options(p: argparse.ArgumentParser) -> None:
 def _add_orbit_options(p: argparse.ArgumentParser) -> None:
     add_config_option(p, "--apogee-km", "orbit.apogee_km", type=float, help="apogee altitude [km]")
     add_config_option(p, "--perigee-km", "orbit.perigee_km", type=float, help="perigee altitude [km]")
+    add_config_option(p, "--inclination-deg", "orbit.inclination_deg", type=float,
+                      help="orbit inclination [deg], in [0, 180] (seen only by the co-rotating atmosphere)")
+    add_config_option(p, "--argument-of-perigee-deg", "orbit.argument_of_perigee_deg", type=float,
+                      help="argument of perigee [deg], in [0, 360) (seen only by the co-rotating atmosphere)")
+    add_config_option(p, "--no-co-rotation", "atmosphere.co_rotating", flag=False,
+                      help="the atmosphere at rest (the paper's), not turning with the Earth")
     add_config_option(p, "--profile", "atmosphere.profile",
                       help="density profile: an embedded name (mean, low, high) or a file of altitude [km] "
                            "and density [kg/m^3] (optionally temperature [K] and molar mass [kg/mol])")

@@ -13,25 +13,28 @@ from . import _core
 
 
 def make_source(orbit: _core.Orbit, profile: _core.DensityProfile, source: str = "exact",
-                samples: int = 502, sampling: str = "uniform") -> _core.CoefficientSource:
-    """The coefficient source: 'exact' (Kepler + profile) or 'fit' (elliptic-basis series)."""
+                samples: int = 502, sampling: str = "uniform", co_rotating: bool = True) -> _core.CoefficientSource:
+    """The coefficient source: 'exact' (Kepler + profile) or 'fit' (elliptic-basis series);
+    co_rotating: the air turns with the Earth (default) or is at rest (docs/model.md)."""
     if source == "exact":
-        return _core.ExactSource(orbit, profile)
+        return _core.ExactSource(orbit, profile, co_rotating=co_rotating)
     if source == "fit":
-        return _core.FitSource(orbit, profile, samples=samples, sampling=sampling)
+        return _core.FitSource(orbit, profile, samples=samples, sampling=sampling, co_rotating=co_rotating)
     raise _core.InputError(f"coefficient source must be 'exact' or 'fit', got {source!r}")
 
 
 def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, coefficients=None,
                forcing: str = "kepler", rate_coupling: bool = False, samples: int = 502,
                sampling: str = "uniform", gravity_gradient: bool = True,
-               density_scale: float = 1.0) -> _core.PitchModel:
+               density_scale: float = 1.0, co_rotating: bool = True) -> _core.PitchModel:
     """A PitchModel with the DiPTE defaults for anything not given (docs/model.md):
     aerodynamics and, unless gravity_gradient=False (the paper's model), the
-    gravity-gradient torque; density_scale multiplies the profile's density [-]."""
+    gravity-gradient torque; density_scale multiplies the profile's density [-];
+    co_rotating=False puts the atmosphere at rest (the orbit's inclination and argument of
+    perigee, Orbit.with_orientation, matter only with it on)."""
     orbit = orbit or _core.Orbit.from_altitudes_km(700, 200)
     profile = profile or _core.DensityProfile.embedded()
-    return _core.PitchModel(make_source(orbit, profile, source, samples, sampling),
+    return _core.PitchModel(make_source(orbit, profile, source, samples, sampling, co_rotating),
                             vehicle or _core.Vehicle(), coefficients or _core.AeroCoefficients(),
                             forcing, rate_coupling, gravity_gradient, density_scale)
 

@@ -240,9 +240,13 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "perigee_speed": q(s.perigee_speed_m_s, "m/s"), "apogee_density": q(s.apogee_density_kg_m3, "kg/m^3"),
         "perigee_density": q(s.perigee_density_kg_m3, "kg/m^3"),
         "density_ratio": q(s.density_ratio_perigee_apogee, "-", "perigee / apogee"),
+        "inclination": q(spec.inclination_deg, "deg", "the paper states none"),
+        "argument_of_perigee": q(spec.argument_of_perigee_deg, "deg", "the paper states none"),
     }
     R["atmosphere"] = {"source": profile.source, "provenance": list(profile.provenance),
-                       "interpolation": profile.interpolation}
+                       "interpolation": profile.interpolation, "co_rotating": bool(spec.co_rotating),
+                       "altitude": "r - R_E above a spherical Earth (the oblate Earth's geodetic altitude, up to "
+                                   "about 13 km higher at 51.6 deg latitude, is left out)"}
     profiles = {n: _core.DensityProfile.embedded(n) for n in _core.DensityProfile.embedded_names()}
     if profile.source not in {p.source for p in profiles.values()}:
         profiles["configured"] = profile
@@ -544,7 +548,8 @@ def _geometry_results(g) -> tuple:
     out = {
         "vehicle_file": g.source, "triangles": q(int(g.triangles), "triangles"),
         "flow_point": "perigee",
-        "perigee_speed": q(o.flow.speed, "m/s", "the orbit's speed at perigee (vis-viva)"),
+        "perigee_speed": q(o.flow.speed, "m/s", "the speed through the air at perigee (|v_rel| with the co-rotating "
+                                                "atmosphere, else vis-viva)"),
         "flow_source": g.flow_source, "flow_origin": g.flow_origin,
         "temperature": q(o.flow.temperature, "K", f"at perigee, from {g.flow_origin}"),
         "molar_mass": q(o.flow.molar_mass, "kg/mol", f"at perigee, from {g.flow_origin}"),
@@ -720,6 +725,17 @@ def _inputs_toml(results: Results, out: Path, folder: Path) -> str:
     quick = " (made with --quick: reduced resolution)" if results.quick else ""
     return "\n".join([f"# The exact inputs of this run{quick}.", f"# `{command}` reproduces it.", *notes, ""]) \
         + config.to_toml()
+
+
+def _air_text(R: dict) -> str:
+    """The atmosphere's motion, the orbit's orientation and what is left out, in one sentence."""
+    o = R["orbit"]
+    moving = ("The atmosphere co-rotates with the Earth (the flow is v - omega_E z x r in the dynamic "
+              "pressure, the flow direction and the damping)" if R["atmosphere"]["co_rotating"]
+              else "The atmosphere is at rest (co-rotation off)")
+    return (f"{moving}; inclination {o['inclination']['value']:g} deg and argument of perigee "
+            f"{o['argument_of_perigee']['value']:g} deg (the paper states neither). Altitude is "
+            f"{R['atmosphere']['altitude']}.")
 
 
 def _relative(difference, scale):
@@ -980,6 +996,7 @@ steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_f
     prov = "<br>".join(e(x) for x in R["atmosphere"]["provenance"] if x)
     sections.append(f"""<section id="orbit"><h2>Orbit and atmosphere</h2>{_table(orbit_rows, ['quantity', 'value', 'unit'])}
 <p>Density profile: {e(R['atmosphere']['source'])} ({e(R['atmosphere']['interpolation'])} in log rho).<br>{prov}</p>
+<p>{e(_air_text(R))}</p>
 {_img(figs['density_profiles'], 'Density profiles and the orbit altitudes')}</section>""")
     fit_rows = [(e(r["method"]), e(r["family"]), r["harmonics"] or "-", e(r["scaling"]), e(r["target"]),
                  _fmt(r["m"], unit=False), _fmt(r["sum_squares"], unit=False, digits=3),

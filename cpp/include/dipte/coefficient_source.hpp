@@ -14,16 +14,48 @@
 
 namespace dipte {
 
-/// The orbit-dependent functions of time that every coefficient is built from.
+/// The orbit-dependent functions of time that every coefficient is built from. The flow is
+/// the air-relative velocity v_rel = v - omega_E z x r (docs/model.md, "The co-rotating
+/// atmosphere"); in still air (co-rotation off) v_rel = v and phi_rel = phi_v.
 struct Environment {
   double density;             ///< rho [kg/m^3]
   double density_rate;        ///< d rho / dt [kg/m^3/s]
-  double speed;               ///< v [m/s]
-  double speed_rate;          ///< dv/dt [m/s^2]
+  double speed;               ///< speed through the air |v_rel| [m/s] (v in still air)
+  double speed_rate;          ///< d|v_rel|/dt [m/s^2]
   double true_anomaly;        ///< nu [rad] (continuous in t)
   double true_anomaly_rate;   ///< dnu/dt [rad/s]
   double true_anomaly_accel;  ///< d^2 nu / dt^2 [rad/s^2]
+  double flow_direction = 0;        ///< phi_rel = nu - gamma_rel + pi/2 [rad]: the inertial direction of v_rel's in-plane part
+  double flow_direction_rate = 0;   ///< phi_rel' [rad/s]
+  double flow_direction_accel = 0;  ///< phi_rel'' [rad/s^2]
+  double flow_radial = 0;           ///< v_rel along r / r [m/s] (= r')
+  double flow_transverse = 0;       ///< v_rel along h x r / r [m/s] (= r nu' - omega_E cos i r)
+  double crossflow = 0;             ///< v_rel along the orbit normal h [m/s]: omega_E r sin i cos u
+  double sideslip = 0;              ///< atan2(crossflow, in-plane |v_rel|) [rad], for three-axis models
+  double air_turn_rate = 0;         ///< the air's in-plane rotation omega_E cos i [rad/s] (0 in still air)
 };
+
+/// The air-relative flow at true anomaly nu [rad] as functions of nu (docs/model.md, "The
+/// co-rotating atmosphere"): with k = sqrt(mu/p), u = 1 + e cos nu, W = omega_E cos i,
+/// x = k u - W p / u (transverse), y = k e sin nu (radial), w = omega_E sin i r cos(omega_p + nu).
+/// In still air W = w = 0 and gamma_rel is the flight-path angle.
+struct AirFlow {
+  double speed;             ///< |v_rel| = sqrt(x^2 + y^2 + w^2) [m/s]
+  double speed_nu;          ///< d|v_rel|/dnu [m/s/rad]
+  double radial;            ///< y [m/s]
+  double transverse;        ///< x [m/s]
+  double crossflow;         ///< w [m/s]
+  double sideslip;          ///< atan2(w, sqrt(x^2 + y^2)) [rad]
+  double path_angle;        ///< gamma_rel = atan2(y, x) [rad]
+  double path_angle_nu;     ///< d gamma_rel / dnu [-]
+  double path_angle_nunu;   ///< d^2 gamma_rel / dnu^2 [1/rad]
+  double turn_rate;         ///< W [rad/s]
+};
+AirFlow air_flow(const Orbit& orbit, double true_anomaly, bool co_rotating);
+/// The environment's flow entries from air_flow and nu' [rad/s], nu'' [rad/s^2]:
+/// phi_rel = nu - gamma_rel + pi/2, phi_rel' = (1 - gamma_nu) nu',
+/// phi_rel'' = (1 - gamma_nu) nu'' - gamma_nunu nu'^2. The speed entries are left alone.
+void set_flow(Environment& env, const AirFlow& flow);
 
 /// Environment at any time t [s] after apogee.
 class CoefficientSource {
@@ -32,6 +64,8 @@ class CoefficientSource {
   virtual Environment at(double t) const = 0;
   virtual const Orbit& orbit() const = 0;
   virtual std::string name() const = 0;  ///< "exact" or "fit"
+  /// Whether the air turns with the Earth (v_rel) or is at rest (v_rel = v).
+  virtual bool co_rotating() const = 0;
   /// rho(t) and v(t) smooth between the breakpoints (see PeriodicSystem::smooth).
   virtual bool smooth() const { return true; }
   /// Times in [0, T) [s] where rho(t) or a derivative may jump (see PeriodicSystem::breakpoints).
@@ -50,11 +84,13 @@ std::vector<double> altitude_crossings(const Orbit& orbit, const std::vector<dou
 /// Kepler's orbit and the interpolated density: rho' = (d rho / dh) r'.
 class ExactSource final : public CoefficientSource {
  public:
-  /// Throws InputError unless the profile covers the orbit's altitudes.
-  ExactSource(Orbit orbit, DensityProfile profile);
+  /// Throws InputError unless the profile covers the orbit's altitudes. co_rotating: the
+  /// air turns with the Earth (default) or is at rest.
+  ExactSource(Orbit orbit, DensityProfile profile, bool co_rotating = true);
   Environment at(double t) const override;
   const Orbit& orbit() const override { return orbit_; }
   std::string name() const override { return "exact"; }
+  bool co_rotating() const override { return co_rotating_; }
   /// Both interpolations are smooth between the profile's nodes, which are the breakpoints.
   bool smooth() const override { return true; }
   std::vector<double> breakpoints() const override { return crossings_; }
@@ -66,6 +102,7 @@ class ExactSource final : public CoefficientSource {
   Orbit orbit_;
   DensityProfile profile_;
   std::vector<double> crossings_;  // altitude_crossings of the profile's nodes
+  bool co_rotating_;
 };
 
 /// How samples over one orbit are taken.
@@ -82,15 +119,16 @@ std::string to_string(Sampling sampling);
 struct OrbitSamples {
   Eigen::ArrayXd time;                ///< t_i [s]
   Eigen::ArrayXd density;             ///< rho [kg/m^3]
-  Eigen::ArrayXd speed;               ///< v [m/s]
+  Eigen::ArrayXd speed;               ///< speed through the air |v_rel| [m/s] (v in still air)
   Eigen::ArrayXd equation_of_centre;  ///< nu - M [rad] (periodic, unlike nu)
 };
-/// N >= 4 (even for `paper` sampling); the profile must cover the orbit.
+/// N >= 4 (even for `paper` sampling); the profile must cover the orbit. co_rotating: the
+/// speed is |v_rel| (the air turning with the Earth) or v (air at rest).
 OrbitSamples sample_orbit(const Orbit& orbit, const DensityProfile& profile, int samples = 502,
-                          Sampling sampling = Sampling::uniform);
+                          Sampling sampling = Sampling::uniform, bool co_rotating = true);
 /// Exact (Kepler and profile) values at the given times [s].
 OrbitSamples sample_exact(const Orbit& orbit, const DensityProfile& profile,
-                          const Eigen::Ref<const Eigen::ArrayXd>& times);
+                          const Eigen::Ref<const Eigen::ArrayXd>& times, bool co_rotating = true);
 
 /// Options of the `fit` source: one basis per fitted quantity. Density defaults to a
 /// log target and H = 20; speed and the equation of centre (which changes sign) to a
@@ -112,14 +150,19 @@ struct FittedQuantity {
   ResidualStats held_out;
 };
 
-/// Series fits of rho(t), v(t) and the equation of centre nu(t) - M(t); derivatives
-/// from the series, nu = M + (nu - M), nu' = n + (nu - M)', nu'' = (nu - M)''.
+/// Series fits of rho(t), |v_rel|(t) and the equation of centre nu(t) - M(t); derivatives
+/// from the series, nu = M + (nu - M), nu' = n + (nu - M)', nu'' = (nu - M)''. The flow
+/// direction's rates come from the fitted nu through air_flow (as the still-air forcing
+/// always came from it).
 class FitSource final : public CoefficientSource {
  public:
-  FitSource(const Orbit& orbit, const DensityProfile& profile, const FitSourceOptions& options = {});
+  /// co_rotating: fit |v_rel| (the air turning with the Earth, default) or v (air at rest).
+  FitSource(const Orbit& orbit, const DensityProfile& profile, const FitSourceOptions& options = {},
+            bool co_rotating = true);
   Environment at(double t) const override;
   const Orbit& orbit() const override { return orbit_; }
   std::string name() const override { return "fit"; }
+  bool co_rotating() const override { return co_rotating_; }
 
   const FittedQuantity& density() const { return density_; }
   const FittedQuantity& speed() const { return speed_; }
@@ -131,6 +174,7 @@ class FitSource final : public CoefficientSource {
  private:
   Orbit orbit_;
   FitSourceOptions options_;
+  bool co_rotating_;
   OrbitSamples samples_, held_out_;
   FittedQuantity density_, speed_, eoc_;
 };

@@ -41,6 +41,7 @@ struct Config {
   // [atmosphere]
   std::string profile = "mean";         ///< an embedded name (mean, low, high) or a file path
   std::string interpolation = "pchip";  ///< "pchip" or "linear"
+  bool co_rotating = true;              ///< the air turns with the Earth (false: at rest)
   // [model]
   std::string source = "exact";     ///< "exact" or "fit"
   int fit_samples = 502;

@@ -41,17 +41,19 @@ struct AeroCoefficients {
 /// What the model includes besides the vehicle.
 struct ModelOptions {
   Forcing forcing = Forcing::kepler;  ///< theta'' (none: the homogeneous equation, no f_g either)
-  bool rate_coupling = false;         ///< add M_q phi_v' to the forcing
+  bool rate_coupling = false;         ///< add M_q (phi_rel' - omega_E cos i) to the forcing
   bool gravity_gradient = true;       ///< the gravity-gradient torque (false: the paper's model)
   double density_scale = 1;           ///< rho -> density_scale rho [-]
 };
 
-/// The DiPTE model's functions of time over one orbit, from a coefficient source
-/// (P = rho v^2, Q = rho v, mu / r^3 with r = p / (1 + e cos nu) and the flight-path angle
-/// gamma from the source's true anomaly):
+/// The DiPTE model's functions of time over one orbit, from a coefficient source, with V the
+/// speed through the air (|v_rel| with the co-rotating atmosphere, v in still air) and gamma
+/// the flight-path angle relative to the air (gamma_rel; docs/model.md):
+/// P = rho V^2, Q = rho V, mu / r^3 with r = p / (1 + e cos nu):
 ///   0 P [kg/(m s^2)], 1 Q' [kg/(m^2 s^2)], 2 Q^2 [kg^2/(m^4 s^2)], 3 G = (mu/r^3) cos 2 gamma [1/s^2]
 ///   (b needs these four), 4 Q [kg/(m^2 s)] (d needs it), 5 (mu/r^3) sin 2 gamma [1/s^2],
-///   6 theta'' of the kepler forcing, 7 theta'' of the paper forcing [rad/s^2], 8 Q phi_v'.
+///   6 theta'' = -phi_rel'' of the kepler forcing, 7 theta'' of the paper forcing [rad/s^2],
+///   8 Q (phi_rel' - omega_E cos i) (Q phi_v' in still air).
 class OrbitBasis final : public BasisFunctions {
  public:
   enum Index { P, Q_rate, Q_squared, G, Q, H, theta_kepler, theta_paper, Q_phi_rate, count };

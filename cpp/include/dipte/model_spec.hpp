@@ -19,6 +19,8 @@ struct GeometryCoupling;  // dipte/aero/coupling.hpp
 struct ModelParameters {
   double apogee_km = 700;    ///< apogee altitude [km]
   double perigee_km = 200;   ///< perigee altitude [km]
+  double inclination_deg = default_inclination_deg;                  ///< i [deg], in [0, 180]
+  double argument_of_perigee_deg = default_argument_of_perigee_deg;  ///< omega_p [deg], in [0, 360)
   Vehicle vehicle{};
   AeroCoefficients coefficients{};
   ModelOptions options{};
@@ -28,13 +30,14 @@ struct ModelSpec : ModelParameters {
   DensityProfile profile = DensityProfile::embedded();
   std::string source = "exact";  ///< coefficient source: "exact" or "fit"
   FitSourceOptions fit{};        ///< used when source == "fit"
+  bool co_rotating = true;       ///< the air turns with the Earth (false: at rest)
   /// How the vehicle and coefficients came from the geometry (aero.model = "geometry"), or null
   /// when they were given (aero.model = "coefficients"). A record: the model reads only the
   /// values above, so charts and margins may still move them.
   std::shared_ptr<const aero::GeometryCoupling> geometry;
 };
 
-/// The orbit of the spec's altitudes.
+/// The orbit of the spec's altitudes and orientation.
 Orbit spec_orbit(const ModelSpec& spec);
 /// The coefficient source the spec names over its orbit (InputError for an unknown name).
 std::shared_ptr<const CoefficientSource> make_source(const ModelSpec& spec);

@@ -9,6 +9,12 @@ namespace dipte {
 inline constexpr double earth_radius = 6378.1363e3;
 inline constexpr double earth_mu = 3.986004415e14;
 inline constexpr double pi = 3.14159265358979323846;
+/// The Earth's rotation rate about its axis z [rad/s] (the air co-rotates with it).
+inline constexpr double earth_rotation_rate = 7.2921159e-5;
+/// Default orbit orientation: inclination 51.6 deg (the ISS's, from which CubeSats such as
+/// DiPTE are deployed) and argument of perigee 0 [deg]. The paper states neither.
+inline constexpr double default_inclination_deg = 51.6;
+inline constexpr double default_argument_of_perigee_deg = 0;
 
 /// Solves Kepler's equation E - e sin E = M for the eccentric anomaly E [rad], to full
 /// double precision, for any M [rad] and 0 <= e < 1. The result lies within pi of M
@@ -40,10 +46,15 @@ struct OrbitStates {
 class Orbit {
  public:
   /// From apogee and perigee altitudes above the equatorial radius [km].
-  /// Requires 0 <= perigee_km <= apogee_km, both finite.
+  /// Requires 0 <= perigee_km <= apogee_km, both finite. The orientation is the default
+  /// (see with_orientation).
   static Orbit from_altitudes_km(double apogee_km, double perigee_km);
-  /// From semi-major axis [m] (> 0) and eccentricity (0 <= e < 1).
+  /// From semi-major axis [m] (> 0) and eccentricity (0 <= e < 1), default orientation.
   static Orbit from_elements(double semi_major_axis, double eccentricity);
+  /// The same orbit with inclination i [deg] in [0, 180] and argument of perigee omega_p
+  /// [deg] in [0, 360) (InputError otherwise). They place the orbit plane and the perigee
+  /// against the Earth's axis: only the co-rotating atmosphere sees them (docs/model.md).
+  Orbit with_orientation(double inclination_deg, double argument_of_perigee_deg) const;
 
   double semi_major_axis() const { return a_; }      ///< a [m]
   double eccentricity() const { return e_; }         ///< e [-]
@@ -54,6 +65,10 @@ class Orbit {
   double perigee_radius() const { return a_ * (1 - e_); }  ///< [m]
   double apogee_altitude() const { return apogee_radius() - earth_radius; }    ///< [m]
   double perigee_altitude() const { return perigee_radius() - earth_radius; }  ///< [m]
+  double inclination() const { return inclination_; }                    ///< i [rad]
+  double argument_of_perigee() const { return argument_of_perigee_; }    ///< omega_p [rad]
+  double inclination_deg() const { return inclination_deg_; }            ///< i [deg], as given
+  double argument_of_perigee_deg() const { return argument_of_perigee_deg_; }  ///< omega_p [deg], as given
 
   /// State at time t [s] after apogee; t must be finite.
   OrbitState state(double t) const;
@@ -63,6 +78,8 @@ class Orbit {
  private:
   Orbit(double a, double e);
   double a_, e_, p_, n_, period_;
+  double inclination_deg_ = default_inclination_deg, argument_of_perigee_deg_ = default_argument_of_perigee_deg;
+  double inclination_ = default_inclination_deg * pi / 180, argument_of_perigee_ = 0;
 };
 
 }  // namespace dipte

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dipte/coefficient_source.hpp"
 #include "dipte/errors.hpp"
 
 namespace dipte::aero {
@@ -39,11 +40,13 @@ Trim follow_trim(const PanelAero& aero, double alpha, int threads) {
   return nearest_trim(found, alpha);
 }
 
-// The flow at an orbit state: its speed; T and M of `profile` at its altitude when it is given
-// (it has both columns), else the vehicle's.
-FlowConditions flow_at(const GeometryVehicle& vehicle, const DensityProfile* profile, const OrbitState& state) {
-  if (!profile) return FlowConditions{state.speed, vehicle.flow.temperature, vehicle.flow.molar_mass};
-  return FlowConditions{state.speed, profile->temperature(state.altitude), profile->molar_mass(state.altitude)};
+// The flow at an orbit state: its speed through the air (|v_rel| when the air co-rotates); T and M
+// of `profile` at its altitude when it is given (it has both columns), else the vehicle's.
+FlowConditions flow_at(const GeometryVehicle& vehicle, const DensityProfile* profile, const Orbit& orbit,
+                       const OrbitState& state, bool co_rotating) {
+  const double speed = co_rotating ? air_flow(orbit, state.true_anomaly, true).speed : state.speed;
+  if (!profile) return FlowConditions{speed, vehicle.flow.temperature, vehicle.flow.molar_mass};
+  return FlowConditions{speed, profile->temperature(state.altitude), profile->molar_mass(state.altitude)};
 }
 
 GeometryCoupling couple(const GeometryVehicle& vehicle, const Orbit& orbit, const DensityProfile* profile,
@@ -106,7 +109,7 @@ GeometryCoupling couple(const GeometryVehicle& vehicle, const Orbit& orbit, cons
   g.coupling = options;
   g.input = vehicle;
   const double half = orbit.period() / 2;  // t = 0 at apogee: perigee at T / 2
-  g.options = options_for(vehicle, options, flow_at(vehicle, profile, orbit.state(half)));
+  g.options = options_for(vehicle, options, flow_at(vehicle, profile, orbit, orbit.state(half), options.co_rotating));
   const PanelAero perigee(vehicle.mesh, g.options);
   g.speed_ratio = perigee.speed_ratio();
   g.curve = perigee.curve(full_circle(), true, options.threads);
@@ -139,7 +142,7 @@ GeometryCoupling couple(const GeometryVehicle& vehicle, const Orbit& orbit, cons
       sample.trim = g.trim;
       sample.drag = perigee.at(g.trim.alpha, 0, false).drag;
     } else {
-      const PanelAero aero(vehicle.mesh, options_for(vehicle, options, flow_at(vehicle, profile, s)));
+      const PanelAero aero(vehicle.mesh, options_for(vehicle, options, flow_at(vehicle, profile, orbit, s, options.co_rotating)));
       sample.flow = aero.options().flow;
       sample.speed_ratio = aero.speed_ratio();
       sample.trim = follow_trim(aero, alpha, options.threads);

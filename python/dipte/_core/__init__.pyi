@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -160,6 +160,10 @@ class Orbit:
         """
         States at times t [s] (1-D float64 array, read without copying).
         """
+    def with_orientation(self, inclination_deg: typing.SupportsFloat | typing.SupportsIndex, argument_of_perigee_deg: typing.SupportsFloat | typing.SupportsIndex) -> Orbit:
+        """
+        The same orbit with inclination [deg] in [0, 180] and argument of perigee [deg] in [0, 360).
+        """
     @property
     def apogee_altitude(self) -> float:
         """
@@ -171,9 +175,29 @@ class Orbit:
         [m]
         """
     @property
+    def argument_of_perigee(self) -> float:
+        """
+        omega_p [rad] (default 0)
+        """
+    @property
+    def argument_of_perigee_deg(self) -> float:
+        """
+        omega_p [deg]
+        """
+    @property
     def eccentricity(self) -> float:
         """
         e [-]
+        """
+    @property
+    def inclination(self) -> float:
+        """
+        i [rad] (default 51.6 deg)
+        """
+    @property
+    def inclination_deg(self) -> float:
+        """
+        i [deg]
         """
     @property
     def mean_motion(self) -> float:
@@ -517,7 +541,7 @@ class OrbitSamples:
     @property
     def speed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        [m/s]
+        Speed through the air [m/s] (|v_rel|, or v in still air)
         """
     @property
     def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -570,6 +594,16 @@ class Environment:
     rho, v, nu and their rates at one time (SI).
     """
     @property
+    def air_turn_rate(self) -> float:
+        """
+        omega_E cos i [rad/s] (0 in still air)
+        """
+    @property
+    def crossflow(self) -> float:
+        """
+        v_rel along the orbit normal [m/s]: omega_E r sin i cos u
+        """
+    @property
     def density(self) -> float:
         """
         [kg/m^3]
@@ -580,14 +614,44 @@ class Environment:
         [kg/m^3/s]
         """
     @property
+    def flow_direction(self) -> float:
+        """
+        phi_rel = nu - gamma_rel + pi/2 [rad]: the inertial direction of v_rel's in-plane part
+        """
+    @property
+    def flow_direction_accel(self) -> float:
+        """
+        phi_rel'' [rad/s^2]
+        """
+    @property
+    def flow_direction_rate(self) -> float:
+        """
+        phi_rel' [rad/s]
+        """
+    @property
+    def flow_radial(self) -> float:
+        """
+        v_rel along r [m/s] (= r')
+        """
+    @property
+    def flow_transverse(self) -> float:
+        """
+        v_rel along h x r [m/s] (r nu' - omega_E cos i r)
+        """
+    @property
+    def sideslip(self) -> float:
+        """
+        atan2(crossflow, in-plane |v_rel|) [rad]
+        """
+    @property
     def speed(self) -> float:
         """
-        [m/s]
+        Speed through the air |v_rel| [m/s] (v in still air)
         """
     @property
     def speed_rate(self) -> float:
         """
-        [m/s^2]
+        d|v_rel|/dt [m/s^2]
         """
     @property
     def true_anomaly(self) -> float:
@@ -613,6 +677,11 @@ class CoefficientSource:
         Environment at t [s] after apogee
         """
     @property
+    def co_rotating(self) -> bool:
+        """
+        Whether the air turns with the Earth (else it is at rest)
+        """
+    @property
     def name(self) -> str:
         """
         exact or fit
@@ -626,7 +695,7 @@ class ExactSource(CoefficientSource):
     """
     Kepler's orbit plus the interpolated density profile.
     """
-    def __init__(self, orbit: Orbit, profile: DensityProfile) -> None:
+    def __init__(self, orbit: Orbit, profile: DensityProfile, co_rotating: bool = True) -> None:
         ...
     @property
     def profile(self) -> DensityProfile:
@@ -651,7 +720,7 @@ class FitSource(CoefficientSource):
     """
     Elliptic-basis series of rho(t), v(t) and nu(t) - M(t).
     """
-    def __init__(self, orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: str = 'uniform', density: BasisOptions = ..., speed: BasisOptions = ..., equation_of_centre: BasisOptions = ...) -> None:
+    def __init__(self, orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: str = 'uniform', density: BasisOptions = ..., speed: BasisOptions = ..., equation_of_centre: BasisOptions = ..., co_rotating: bool = True) -> None:
         ...
     @property
     def density(self) -> FittedQuantity:
@@ -676,7 +745,7 @@ class FitSource(CoefficientSource):
     @property
     def speed(self) -> FittedQuantity:
         """
-        Fit of v(t) [m/s]
+        Fit of the speed through the air |v_rel|(t) [m/s] (v in still air)
         """
 class Vehicle:
     """
@@ -979,7 +1048,7 @@ class ModelSpec:
     """
     Everything that defines a DiPTE model: orbit altitudes [km], profile, coefficient source, vehicle, coefficients and the torques included. Read and change parameters by registry name with get/set.
     """
-    def __init__(self, apogee_km: typing.SupportsFloat | typing.SupportsIndex = 700.0, perigee_km: typing.SupportsFloat | typing.SupportsIndex = 200.0, profile: DensityProfile = ..., source: str = 'exact', vehicle: Vehicle = ..., coefficients: AeroCoefficients = ..., forcing: str = 'kepler', rate_coupling: bool = False, gravity_gradient: bool = True, density_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, fit_samples: typing.SupportsInt | typing.SupportsIndex = 502, fit_sampling: str = 'uniform') -> None:
+    def __init__(self, apogee_km: typing.SupportsFloat | typing.SupportsIndex = 700.0, perigee_km: typing.SupportsFloat | typing.SupportsIndex = 200.0, profile: DensityProfile = ..., source: str = 'exact', vehicle: Vehicle = ..., coefficients: AeroCoefficients = ..., forcing: str = 'kepler', rate_coupling: bool = False, gravity_gradient: bool = True, density_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, fit_samples: typing.SupportsInt | typing.SupportsIndex = 502, fit_sampling: str = 'uniform', inclination_deg: typing.SupportsFloat | typing.SupportsIndex = 51.6, argument_of_perigee_deg: typing.SupportsFloat | typing.SupportsIndex = 0.0, co_rotating: bool = True) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -987,9 +1056,9 @@ class ModelSpec:
         """
         A registry parameter's value (in its unit: see parameters()).
         """
-    def with_options(self, forcing: str | None = None, gravity_gradient: bool | None = None, source: str | None = None, profile: DensityProfile | None = None, fit_sampling: str | None = None) -> ModelSpec:
+    def with_options(self, forcing: str | None = None, gravity_gradient: bool | None = None, source: str | None = None, profile: DensityProfile | None = None, fit_sampling: str | None = None, co_rotating: bool | None = None) -> ModelSpec:
         """
-        A copy with the forcing ('kepler', 'paper', 'none'), the gravity gradient, the source ('exact', 'fit'), the density profile or the fit's sampling ('uniform', 'paper') changed.
+        A copy with the forcing ('kepler', 'paper', 'none'), the gravity gradient, the source ('exact', 'fit'), the density profile, the fit's sampling ('uniform', 'paper') or the co-rotating atmosphere changed.
         """
     def with_values(self, **kwargs) -> ModelSpec:
         """
@@ -999,6 +1068,16 @@ class ModelSpec:
     def apogee_km(self) -> float:
         """
         [km]
+        """
+    @property
+    def argument_of_perigee_deg(self) -> float:
+        """
+        Argument of perigee omega_p [deg]
+        """
+    @property
+    def co_rotating(self) -> bool:
+        """
+        Whether the air turns with the Earth (else at rest)
         """
     @property
     def coefficients(self) -> AeroCoefficients:
@@ -1034,6 +1113,11 @@ class ModelSpec:
     def gravity_gradient(self) -> bool:
         """
         Whether the gravity-gradient torque is in the model
+        """
+    @property
+    def inclination_deg(self) -> float:
+        """
+        Orbit inclination i [deg]
         """
     @property
     def perigee_km(self) -> float:
@@ -2405,13 +2489,13 @@ def residual_stats(y: numpy.typing.ArrayLike, f: numpy.typing.ArrayLike) -> Resi
     """
     Residuals of f against y [unit of y].
     """
-def sample_exact(orbit: Orbit, profile: DensityProfile, times: numpy.typing.ArrayLike) -> OrbitSamples:
+def sample_exact(orbit: Orbit, profile: DensityProfile, times: numpy.typing.ArrayLike, co_rotating: bool = True) -> OrbitSamples:
     """
-    Density [kg/m^3], speed [m/s] and anomalies [rad] of the orbit at times [s].
+    Density [kg/m^3], speed through the air [m/s] (|v_rel| with co_rotating, else v) and anomalies [rad] of the orbit at times [s].
     """
-def sample_orbit(orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: str = 'uniform') -> OrbitSamples:
+def sample_orbit(orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: str = 'uniform', co_rotating: bool = True) -> OrbitSamples:
     """
-    `samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed [m/s]); sampling uniform or paper.
+    `samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed through the air [m/s]: |v_rel| with co_rotating, else v); sampling uniform or paper.
     """
 def simulate_linear(coefficients: collections.abc.Callable, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: numpy.typing.ArrayLike, options: IntegratorOptions = ...) -> PitchHistory:
     """
@@ -2506,5 +2590,6 @@ def with_parameter(model: PitchModel, parameter: str, value: typing.SupportsFloa
 __version__: str = '0.1.0'
 earth_mu: float = 398600441500000.0
 earth_radius: float = 6378136.3
+earth_rotation_rate: float = 7.2921159e-05
 hill_class_legend: str = 'hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary'
 mathieu_fast_options: FastOptions

@@ -461,12 +461,17 @@ class CouplingOptions:
     """
     Shadowing, orbit samples and threads of couple_geometry.
     """
-    def __init__(self, ray_cast_shadows: bool = True, back_face_flux: bool = True, orbit_samples: typing.SupportsInt | typing.SupportsIndex = 9, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, ray_cast_shadows: bool = True, back_face_flux: bool = True, orbit_samples: typing.SupportsInt | typing.SupportsIndex = 9, threads: typing.SupportsInt | typing.SupportsIndex = 0, co_rotating: bool = True) -> None:
         ...
     @property
     def back_face_flux(self) -> bool:
         """
         Thermal flux on panels facing away from the flow
+        """
+    @property
+    def co_rotating(self) -> bool:
+        """
+        The flow speed is the speed through the co-rotating air |v_rel| (else v)
         """
     @property
     def orbit_samples(self) -> int:
@@ -500,7 +505,7 @@ class OrbitAeroSample:
     @property
     def flow(self) -> FlowConditions:
         """
-        V [m/s] of the orbit; T [K] and M [kg/mol] of the density profile there, or of the vehicle
+        V [m/s] through the air (|v_rel| with co-rotation); T [K] and M [kg/mol] of the density profile there, or of the vehicle
         """
     @property
     def speed_ratio(self) -> float:

@@ -33,6 +33,8 @@ struct CouplingOptions {
   /// the coefficients are evaluated to show how they vary along the orbit; >= 2.
   int orbit_samples = 9;
   int threads = 0;  ///< OpenMP threads of the C_m curve (0: all); the result does not depend on it
+  /// The flow speed is the speed through the co-rotating air |v_rel| (docs/model.md), else v.
+  bool co_rotating = true;
 };
 /// Throws InputError for orbit_samples outside 2..10000 or threads < 0.
 void validate(const CouplingOptions& options);
