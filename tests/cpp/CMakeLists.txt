@@ -51,7 +51,7 @@ set_tests_properties(consumer.configure PROPERTIES FIXTURES_REQUIRED consumer_in
 set_tests_properties(consumer.build PROPERTIES FIXTURES_REQUIRED consumer_configured
                                                FIXTURES_SETUP consumer_built)
 set_tests_properties(consumer.run PROPERTIES FIXTURES_REQUIRED consumer_built
-                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s.*with gravity gradient: phi -128\\.457[0-9]* \\(period_doubling\\).*phi 0\\.98689, C_ma boundary below -1\\.63587")
+                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s.*with gravity gradient: phi -69\\.2176[0-9]* \\(period_doubling\\).*phi -1\\.04348, C_ma boundary below -1\\.63788")
 
 # The source tree embedded with add_subdirectory: configure, build and run an outside project
 # (consumer_subdir/) that adds this checkout as its subdirectory. It compiles dipte_core
@@ -72,4 +72,4 @@ set_tests_properties(consumer_subdir.configure PROPERTIES FIXTURES_SETUP consume
 set_tests_properties(consumer_subdir.build PROPERTIES FIXTURES_REQUIRED consumer_subdir_configured
                                                       FIXTURES_SETUP consumer_subdir_built)
 set_tests_properties(consumer_subdir.run PROPERTIES FIXTURES_REQUIRED consumer_subdir_built
-                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s.*with gravity gradient: phi -128\\.457[0-9]* \\(period_doubling\\).*phi 0\\.98689, C_ma boundary below -1\\.63587")
+                     PASS_REGULAR_EXPRESSION "period 5615\\.19 s.*with gravity gradient: phi -69\\.2176[0-9]* \\(period_doubling\\).*phi -1\\.04348, C_ma boundary below -1\\.63788")

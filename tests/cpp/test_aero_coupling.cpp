@@ -41,7 +41,9 @@ Config geometry_config(const std::string& extra = "") {
 
 TEST(AeroCoupling, ExampleVehicleAtPerigee) {
   const GeometryVehicle v = load_vehicle(kExample);
-  const GeometryCoupling g = couple_geometry(v, kOrbit);
+  CouplingOptions still;
+  still.co_rotating = false;  // the reference speed is vis-viva's: the atmosphere at rest
+  const GeometryCoupling g = couple_geometry(v, kOrbit, still);
   // Perigee speed by vis-viva, written out: v^2 = mu (2 / r_p - 1 / a).
   const double rp = earth_radius + 200e3, ra = earth_radius + 700e3, a = (ra + rp) / 2;
   const double vp = std::sqrt(earth_mu * (2 / rp - 1 / a));
@@ -101,6 +103,7 @@ TEST(AeroCoupling, CoefficientsAlongTheOrbit) {
   const GeometryVehicle v = load_vehicle(kExample);
   CouplingOptions options;
   options.orbit_samples = 5;
+  options.co_rotating = false;  // the references' speeds are vis-viva's: the atmosphere at rest
   const GeometryCoupling g = couple_geometry(v, kOrbit, options);
   ASSERT_EQ(g.along_orbit.size(), 5u);
   EXPECT_NEAR(g.along_orbit.front().altitude, 200e3, 1e-6);  // perigee and apogee: rounding of a km-sized radius
@@ -135,6 +138,7 @@ TEST(AeroCoupling, FlowConditionsFromTheDensityProfile) {
   const DensityProfile profile = DensityProfile::embedded("mean");
   CouplingOptions options;
   options.orbit_samples = 4;
+  options.co_rotating = false;  // the references' speeds are vis-viva's: the atmosphere at rest
   const GeometryCoupling g = couple_geometry(v, kOrbit, profile, options);
   EXPECT_EQ(g.flow_source, FlowSource::profile);
   EXPECT_EQ(g.flow_origin, "the density profile 'embedded:mean'");

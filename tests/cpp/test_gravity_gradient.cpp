@@ -53,6 +53,7 @@ TEST(GravityGradient, EccentricIntegralOfTheStiffness) {
   // own states (r, nu; gamma = atan2(e sin nu, 1 + e cos nu) here) by a 20000-point periodic
   // trapezoid (spectrally accurate for a smooth periodic integrand).
   ModelSpec s;
+  s.co_rotating = false;  // the reference's gamma is Kepler's: the atmosphere at rest
   const PitchModel m = make_pitch_model(s);
   const Orbit& o = m.source().orbit();
   const double e = o.eccentricity(), T = m.period(), sigma = m.vehicle().sigma();
@@ -147,8 +148,10 @@ TEST(GravityGradient, OffAndSigmaZeroAreTheSameBits) {
 
 TEST(GravityGradient, DesignPointIsFarFromStable) {
   // With the gravity gradient the default vehicle is period-doubling unstable with |phi| of
-  // order 10^2; the aerodynamics-only model is stable (|phi| < 1).
+  // order 10^2; the aerodynamics-only model is stable (|phi| < 1) in an atmosphere at rest (with
+  // the co-rotating one it is just past the period-doubling boundary, phi = -1.0435).
   ModelSpec s;
+  s.co_rotating = false;
   s.options.forcing = Forcing::none;
   const double with = floquet_fast(ModelSystem(make_pitch_model(s))).phi;
   s.options.gravity_gradient = false;

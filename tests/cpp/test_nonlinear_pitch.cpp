@@ -32,6 +32,7 @@ void set_sigma(Vehicle& v, double sigma) {
 // Rate coupling on: the nonlinear equation damps psi' = alpha' + phi_v', and phi_v' = n here.
 PitchModel circular(double sigma, AeroCoefficients c, bool gravity_gradient = true) {
   ModelSpec s;
+  s.co_rotating = false;  // phi_v' = n and psi' = alpha' + n hold for the atmosphere at rest
   s.apogee_km = s.perigee_km = 400;
   s.coefficients = c;
   s.options.gravity_gradient = gravity_gradient;
@@ -60,6 +61,7 @@ double mean_period(const std::vector<double>& crossings) {
 // linearisation about alpha = 0 equals the linear model's k_g alpha + f_g.
 TEST(NonlinearPitch, GravityGradientClosedFormAndLinearisation) {
   ModelSpec s;  // the default eccentric orbit and vehicle
+  s.co_rotating = false;  // the reference's gamma is Kepler's: the atmosphere at rest
   const PitchModel m = make_pitch_model(s);
   const Orbit& orbit = m.source().orbit();
   const double sigma = m.vehicle().sigma();

@@ -187,7 +187,7 @@ TEST(Pitch, SummaryFigures) {
 // The DiPTE default run, asserted to the same golden values by pytest (cross-layer).
 TEST(Pitch, GoldenDefaultRuns) {
   const Orbit o = Orbit::from_altitudes_km(700, 200);
-  auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
+  auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded(), false);  // golden values: air at rest
   const Eigen::ArrayXd t = orbit_time_grid(o.period(), 50, 400);
   const PitchHistory forced = simulate_pitch(PitchModel(src, {}, {}, ModelOptions{Forcing::kepler, false, false}), 2 * pi / 180, 0, t);
   const auto& gf = golden("pitch_kepler_final_alpha_rad");

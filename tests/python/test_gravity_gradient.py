@@ -19,8 +19,9 @@ RE = 6378.1363e3     # [m]
 
 
 def _no_aero(apogee_km=700.0, perigee_km=200.0, sigma=None):
+    # The references below take gamma and phi_v from Kepler: the atmosphere at rest.
     spec = _core.ModelSpec(apogee_km=apogee_km, perigee_km=perigee_km,
-                           coefficients=dipte.AeroCoefficients(0.0, 0.0, 0.0), forcing="none")
+                           coefficients=dipte.AeroCoefficients(0.0, 0.0, 0.0), forcing="none", co_rotating=False)
     return spec if sigma is None else spec.with_values(sigma=sigma)
 
 

@@ -105,7 +105,8 @@ def test_fit_and_exact_sources_agree_on_coefficients(dipte_orbit):
 
 def test_golden_default_runs_same_as_cpp(golden):
     for forcing, key in (("kepler", "pitch_kepler_final_alpha_rad"), ("none", "pitch_homogeneous_final_alpha_rad")):
-        run = dipte.run_pitch(dipte.make_model(forcing=forcing, gravity_gradient=False))
+        # The golden values are the atmosphere at rest's (tests/golden/values.txt).
+        run = dipte.run_pitch(dipte.make_model(forcing=forcing, gravity_gradient=False, co_rotating=False))
         value, tol = golden(key)
         assert abs(run.alpha[-1] - value) <= tol
         assert run.history.stats.steps > 1000
