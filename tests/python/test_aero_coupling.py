@@ -105,6 +105,8 @@ def test_cma_and_cmq_equal_the_aero_api_at_the_same_flow(spec):
     """The aero API's database (the `dipte aero` path) at the perigee flow written out here, V from
     vis-viva and T, M from the profile's data file at 200 km, gives the coefficients the model
     took; the speed ratio s = V / sqrt(2 R T / M) by hand."""
+    # The references take V from vis-viva: the atmosphere at rest.
+    spec = dipte.model_from_config(geometry_config(**{"atmosphere.co_rotating": "false"}))
     mu, R = dipte.earth_mu, dipte.earth_radius
     rp, ra = R + 200e3, R + 700e3
     vp = math.sqrt(mu * (2 / rp - 1 / (0.5 * (ra + rp))))
@@ -159,7 +161,7 @@ def test_inertias_equal_the_mass_model(spec):
 
 def test_the_cpp_and_python_layers_use_the_same_names():
     keys = dict(dipte.config_keys())
-    config = geometry_config()
+    config = geometry_config(**{"atmosphere.co_rotating": "false"})  # C_ma = -25.40 at the still-air V
     for key in ("aero.model", "aero.vehicle", "aero.ray_cast_shadows", "aero.back_face_flux", "aero.orbit_samples",
                 "aero.moment_curve"):
         assert key in keys

@@ -64,7 +64,7 @@ def _assert_stable_inside(refinement, evaluate):
 def test_dipte_chart_hidden_bands_resolved_by_refinement():
     """C_ma in [-6, -1] with the gravity gradient: nine stable bands about 0.01 wide, every
     one between two unstable cells of a 6-cell axis, with different integers rho."""
-    model = _core.ModelSpec()
+    model = _core.ModelSpec(co_rotating=False)  # the counts below are the atmosphere at rest's
     chart = dipte.stability_chart([dipte.axis("cma", -6, -1, 6), dipte.axis("damping_sum", -20, -1, 2)], model=model)
     assert np.all(chart.hill_class != 0)  # the grid shows no stable cell at all
     hidden = chart.hidden_bands("cma")

@@ -62,8 +62,9 @@ def test_liouville_and_paths_agree_on_the_dipte_model():
 
 def test_exact_and_fit_sources_give_close_floquet_results():
     # The aerodynamics-only model (stable: phi near 1, where the comparison is sharpest).
-    exact = dipte.analyze_point(dipte.make_model(source="exact", forcing="none", gravity_gradient=False))
-    fit = dipte.analyze_point(dipte.make_model(source="fit", forcing="none", gravity_gradient=False))
+    # Stable only with the atmosphere at rest (co-rotating, phi = -1.0435).
+    exact = dipte.analyze_point(dipte.make_model(source="exact", forcing="none", gravity_gradient=False, co_rotating=False))
+    fit = dipte.analyze_point(dipte.make_model(source="fit", forcing="none", gravity_gradient=False, co_rotating=False))
     # Density fit error 4e-5 relative (held out) moves phi by ~1e-5.
     assert abs(exact.phi - fit.phi) < 1e-4
     assert exact.hill.classification == fit.hill.classification == "stable"
@@ -124,7 +125,7 @@ def test_k2_of_a_non_periodic_fit_is_the_jump_of_rho_v():
 
 
 def test_stability_margin_roots_are_on_the_boundary():
-    model = dipte.make_model(forcing="none", gravity_gradient=False)
+    model = dipte.make_model(forcing="none", gravity_gradient=False, co_rotating=False)  # stable at rest only
     m = dipte.stability_margin(model, "cma", 1.0)
     assert m.guaranteed and m.max_rotation_step == 0  # b affine in C_ma, db/dC_ma >= 0
     assert m.below < -1.635 < m.above

@@ -138,7 +138,9 @@ def margins_and_scans():
 
 def test_default_point_margin_and_rotation():
     """The documented figures at the default point (gravity gradient on): phi = -128.4575,
-    rho = 7, C_ma margin below -1.87324, above -1.44936; sigma: no boundary within +- 0.5."""
+    rho = 7, C_ma margin below -1.87324, above -1.44936; sigma: no boundary within +- 0.5. These
+    are the atmosphere at rest's (co-rotating: phi = -69.2176, C_ma margin -2.02149 / -1.56397)."""
+    SPEC = _core.model_from_config(_core.Config().override("atmosphere.co_rotating=false")).with_options(forcing="none")
     point = dipte.analyze_point(_core.make_pitch_model(SPEC), "fast")
     assert point.phi == pytest.approx(-128.4575, abs=5e-5) and point.rotation_number == 7.0
     m = dipte.stability_margin(SPEC, "cma", 1.0)

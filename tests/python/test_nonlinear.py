@@ -16,7 +16,8 @@ def _circular(sigma: float, **kwargs):
     vehicle = dipte.Vehicle()
     mean = 0.5 * (vehicle.inertia_xx + vehicle.inertia_zz)
     vehicle = dipte.Vehicle(inertia_xx=mean - 0.5 * sigma * vehicle.inertia, inertia_zz=mean + 0.5 * sigma * vehicle.inertia)
-    return dipte.make_model(orbit=dipte.Orbit.from_altitudes_km(400, 400), vehicle=vehicle, **kwargs)
+    # The atmosphere at rest: the references assume the circular orbit's constant q and phi_v' = n.
+    return dipte.make_model(orbit=dipte.Orbit.from_altitudes_km(400, 400), vehicle=vehicle, co_rotating=False, **kwargs)
 
 
 def test_wrapper_is_the_engine_and_matches_the_libration_period():

@@ -11,7 +11,7 @@ import dipte
 
 @pytest.fixture(scope="module")
 def objects():
-    model = dipte.make_model()
+    model = dipte.make_model(co_rotating=False)  # the numbers below are the atmosphere at rest's
     return {
         "spec": dipte.ModelSpec(),
         "parameter": dipte.parameter("inertia"),
@@ -23,7 +23,7 @@ def objects():
         "fast": dipte.FastOptions(),
         "cvode": dipte.IntegratorOptions(),
         "floquet": dipte.analyze_point(model),
-        "floquet_aero": dipte.analyze_point(dipte.make_model(gravity_gradient=False)),
+        "floquet_aero": dipte.analyze_point(dipte.make_model(gravity_gradient=False, co_rotating=False)),
         "margin": dipte.stability_margin(model, "inertia", 0.01),
         "axis": dipte.axis("cma", -10, 0, 11),
         "config": dipte.Config(),
