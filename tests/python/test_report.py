@@ -40,14 +40,15 @@ def test_results_trace_to_the_engine(quick_report, golden):
     value, tol = golden("dipte_period_s")
     assert abs(R["orbit"]["period"]["value"] - value) <= tol and R["orbit"]["period"]["unit"] == "s"
     # The verdict's model: aerodynamics and gravity gradient (period doubling, |phi| ~ 10^2);
-    # the paper's aerodynamics-only model beside it (stable).
+    # the paper's aerodynamics-only model beside it (with the co-rotating atmosphere just past the
+    # period-doubling boundary, phi = -1.0435; stable, 0.98689, in the atmosphere at rest).
     model = dipte.make_model(forcing="none")
     assert R["floquet"]["phi"]["value"] == dipte.analyze_point(model).phi
     assert R["floquet"]["hill_class"] == "period_doubling" and abs(R["floquet"]["phi"]["value"]) > 10
     assert R["floquet"]["model"] == "aerodynamics and gravity gradient"
     aero = dipte.analyze_point(dipte.make_model(forcing="none", gravity_gradient=False))
     assert R["floquet"]["aerodynamics_only"]["phi"]["value"] == aero.phi
-    assert R["floquet"]["aerodynamics_only"]["hill_class"] == "stable"
+    assert R["floquet"]["aerodynamics_only"]["hill_class"] == aero.hill.classification == "period_doubling"
     # The margins' roots lie on the boundary: |phi| = 1 to 1e-9 (where there is one).
     found = 0
     for p, m in R["floquet"]["margins"].items():

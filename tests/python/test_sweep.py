@@ -233,7 +233,9 @@ def test_sweep_and_floquet_cli(tmp_path, capsys):
     assert cli.main(["floquet", "--json"]) == 0
     # The default vehicle with the gravity gradient: period doubling, |phi| of order 10^2.
     assert '"hill_class": "period_doubling"' in capsys.readouterr().out
-    assert cli.main(["floquet", "--json", "--no-gravity-gradient"]) == 0
+    # The paper's aerodynamics-only model is stable in the atmosphere at rest (co-rotating: just
+    # past the period-doubling boundary, phi = -1.0435).
+    assert cli.main(["floquet", "--json", "--no-gravity-gradient", "--no-co-rotation"]) == 0
     assert '"hill_class": "stable"' in capsys.readouterr().out
 
 
