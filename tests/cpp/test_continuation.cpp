@@ -32,7 +32,8 @@ TEST(Continuation, BifurcationsWhereTheMultipliersCross) {
   // Below the default C_ma (-1.635) to stiffer values: out of the period-doubling region
   // through the first stable band (a multiplier through -1) to phi > 1 (one through +1), where
   // the branch turns back (a fold).
-  const ModelSpec s;
+  ModelSpec s;
+  s.co_rotating = false;  // the atmosphere at rest: the figures of docs/model.md
   const Continuation c = continue_periodic_motion(s, "cma", -1.84, -1.9);
   ASSERT_GE(c.points.size(), 3u);
   EXPECT_DOUBLE_EQ(c.points.front().parameter, -1.84);

@@ -19,7 +19,8 @@ from dipte import _core
 
 @pytest.fixture(scope="module")
 def branch():
-    return dipte.continue_periodic_motion(_core.ModelSpec(), "cma", -1.84, -1.9)
+    # The atmosphere at rest: the figures of docs/model.md.
+    return dipte.continue_periodic_motion(_core.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
 
 
 def test_branch_and_its_bifurcations(branch):
@@ -35,7 +36,7 @@ def test_branch_and_its_bifurcations(branch):
 
 def test_period_doubling_against_scipy_shooting(branch):
     pd = next(b for b in branch.bifurcations if b["kind"] == "period_doubling")
-    model = _core.make_pitch_model(_core.ModelSpec().with_values(cma=pd["parameter"]))
+    model = _core.make_pitch_model(_core.ModelSpec(co_rotating=False).with_values(cma=pd["parameter"]))
     T = model.period
     scale = T / (2 * math.pi)
     tight = _core.IntegratorOptions("adams", 1e-12, 1e-15)
@@ -58,7 +59,8 @@ def test_period_doubling_against_scipy_shooting(branch):
 def test_cli_json_and_plot(tmp_path):
     png = tmp_path / "branch.png"
     out = subprocess.run([sys.executable, "-m", "dipte.cli", "continuation", "--parameter", "cma", "--start",
-                          "-1.84", "--stop", "-1.9", "--json", "--plot", str(png), "--quiet"],
+                          "-1.84", "--stop", "-1.9", "--set", "atmosphere.co_rotating=false", "--json", "--plot", str(png),
+                          "--quiet"],
                          capture_output=True, text=True, check=True)
     data = json.loads(out.stdout)
     assert data["parameter"] == "cma"
