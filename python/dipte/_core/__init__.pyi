@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Cancelled', 'CoefficientSource', 'Config', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'config_keys', 'config_profile', 'config_vehicle', 'default_config_toml', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'model_from_config', 'nearest_name', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'residual_stats', 'sample_exact', 'sample_orbit', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'max_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -2038,6 +2038,11 @@ class Config:
         [km]
         """
     @property
+    def argument_of_perigee_deg(self) -> float:
+        """
+        Argument of perigee omega_p [deg] (orbit.argument_of_perigee_deg)
+        """
+    @property
     def atol(self) -> float:
         """
         CVODE absolute tolerance of pitch runs [rad, rad/s]
@@ -2113,6 +2118,11 @@ class Config:
         Whether the gravity-gradient torque is in the model
         """
     @property
+    def inclination_deg(self) -> float:
+        """
+        Orbit inclination i [deg] (orbit.inclination_deg)
+        """
+    @property
     def interpolation(self) -> str:
         """
         pchip or linear (log rho against altitude)
@@ -2126,6 +2136,41 @@ class Config:
     def method(self) -> str:
         """
         CVODE method of pitch runs: adams or bdf
+        """
+    @property
+    def mission_drag_coefficient(self) -> float:
+        """
+        C_D of the decay [-] (mission.drag_coefficient)
+        """
+    @property
+    def mission_f107(self) -> float:
+        """
+        Constant F10.7 [sfu]; 0: atmosphere.profile throughout (mission.f107)
+        """
+    @property
+    def mission_f107_file(self) -> str:
+        """
+        F10.7 table file (mission.f107_file; empty: none)
+        """
+    @property
+    def mission_mass_kg(self) -> float:
+        """
+        Vehicle mass of the decay [kg] (mission.mass_kg)
+        """
+    @property
+    def mission_max_years(self) -> float:
+        """
+        Longest mission [years] (mission.max_years)
+        """
+    @property
+    def mission_reentry_altitude_km(self) -> float:
+        """
+        Re-entry altitude [km] (mission.reentry_altitude_km)
+        """
+    @property
+    def mission_rtol(self) -> float:
+        """
+        Relative tolerance of the decay integration [-] (mission.rtol)
         """
     @property
     def npz(self) -> str:
@@ -2331,10 +2376,668 @@ class PeriodicMotion:
         max(|delta alpha|, |delta alpha'| T / (2 pi)) over one period at the last iterate [rad]
         """
     @property
+    def steps(self) -> int:
+        """
+        The fast path's collocation steps a period [-] (0 on the CVODE path)
+        """
+    @property
     def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         One period's sample times [s]
         """
+class ContinuationPoint:
+    """
+    The periodic motion at one point of a branch.
+    """
+    @property
+    def alpha0(self) -> float:
+        """
+        alpha(0) on the motion [rad]
+        """
+    @property
+    def alpha_rate0(self) -> float:
+        """
+        alpha'(0) [rad/s]
+        """
+    @property
+    def floquet(self) -> FloquetResult:
+        """
+        FloquetResult about the motion
+        """
+    @property
+    def max_abs_alpha(self) -> float:
+        """
+        max |alpha| over one period [rad]
+        """
+    @property
+    def parameter(self) -> float:
+        """
+        the parameter's value [its unit]
+        """
+class Bifurcation:
+    """
+    A multiplier through +1 or -1 on a branch of periodic motions.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def after(self) -> int:
+        """
+        between points after and after + 1 (an index [-])
+        """
+    @property
+    def alpha0(self) -> float:
+        """
+        alpha(0) there [rad]
+        """
+    @property
+    def kind(self) -> str:
+        """
+        'fold' (+1, the branch turns back), 'branch_point' (+1, it goes on) or 'period_doubling' (-1)
+        """
+    @property
+    def parameter(self) -> float:
+        """
+        where [the parameter's unit]
+        """
+class Continuation:
+    """
+    A branch of periodic motions (docs/model.md).
+    """
+    @property
+    def bifurcations(self) -> list[Bifurcation]:
+        """
+        Bifurcation list where a multiplier crosses +-1
+        """
+    @property
+    def parameter(self) -> str:
+        """
+        the registry parameter continued in
+        """
+    @property
+    def points(self) -> list[ContinuationPoint]:
+        """
+        ContinuationPoint list in the order continuation met them
+        """
+    @property
+    def reached_stop(self) -> bool:
+        """
+        Whether the branch reached the stop value
+        """
+    @property
+    def stopped(self) -> str:
+        """
+        why the branch ended
+        """
+class NonlinearLyapunov:
+    """
+    The finite-time Lyapunov exponent of a nonlinear run (docs/model.md, "Chaotic motion").
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def end_orbits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        each orbit's end t_j / T [orbits]
+        """
+    @property
+    def exponent_per_orbit(self) -> float:
+        """
+        FTLE lambda [1/orbit]
+        """
+    @property
+    def exponent_per_second(self) -> float:
+        """
+        FTLE lambda / T [1/s]
+        """
+    @property
+    def log_growth(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        ln(|delta(t_j)| / |delta(0)|) of the tangent at those times [-]
+        """
+    @property
+    def orbits(self) -> float:
+        """
+        run length [orbits]
+        """
+    @property
+    def period(self) -> float:
+        """
+        orbital period T [s]
+        """
+    @property
+    def stats(self) -> IntegratorStats:
+        """
+        CVODE's counters
+        """
+class PredictabilityOptions:
+    """
+    Initial uncertainty, separation threshold and tolerance ratio of the predictability horizon.
+    """
+    def __init__(self, uncertainty: typing.SupportsFloat | typing.SupportsIndex = 1e-10, threshold: typing.SupportsFloat | typing.SupportsIndex = 1.0, tolerance_ratio: typing.SupportsFloat | typing.SupportsIndex = 100.0, regular_growth: typing.SupportsFloat | typing.SupportsIndex = 1000.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def regular_growth(self) -> float:
+        """
+        tangent growth per orbit of run beyond which the exponent is clearly positive [-]
+        """
+    @property
+    def threshold(self) -> float:
+        """
+        separation threshold Delta [rad]
+        """
+    @property
+    def tolerance_ratio(self) -> float:
+        """
+        the second run at rtol / ratio, atol / ratio [-]
+        """
+    @property
+    def uncertainty(self) -> float:
+        """
+        initial uncertainty delta_0 [rad]
+        """
+class Predictability:
+    """
+    The FTLE of a nonlinear run, the horizon it implies and the horizon measured by two runs at different tolerances.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def beyond_horizon(self) -> bool:
+        """
+        horizon or separation within the run: the run's own figures are not reproducible
+        """
+    @property
+    def chaotic(self) -> bool:
+        """
+        the exponent is clearly positive (tangent growth beyond regular_growth x orbits) or the two runs separate within the run
+        """
+    @property
+    def horizon_orbits(self) -> float:
+        """
+        ln(threshold / uncertainty) / lambda [orbits] (inf when lambda <= 0)
+        """
+    @property
+    def horizon_s(self) -> float:
+        """
+        the same [s]
+        """
+    @property
+    def lyapunov(self) -> NonlinearLyapunov:
+        """
+        NonlinearLyapunov of the run
+        """
+    @property
+    def max_separation(self) -> float:
+        """
+        max |alpha_1 - alpha_2| of those runs [rad]
+        """
+    @property
+    def options(self) -> PredictabilityOptions:
+        """
+        PredictabilityOptions used
+        """
+    @property
+    def separation_orbits(self) -> float:
+        """
+        when the runs at rtol and rtol / ratio first differ by more than the threshold [orbits] (inf: never within the run)
+        """
+class FiveNumberSummary:
+    """
+    Five-number summary of a sample (quartiles as numpy's linear).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def lower_quartile(self) -> float:
+        """
+        25 % quantile [the sample's units]
+        """
+    @property
+    def max(self) -> float:
+        """
+        largest value [the sample's units]
+        """
+    @property
+    def median(self) -> float:
+        """
+        50 % quantile [the sample's units]
+        """
+    @property
+    def min(self) -> float:
+        """
+        smallest value [the sample's units]
+        """
+    @property
+    def upper_quartile(self) -> float:
+        """
+        75 % quantile [the sample's units]
+        """
+class EnsembleOptions:
+    """
+    The ensemble's members: alpha0 + i step for i < perturbations, at every rtol.
+    """
+    def __init__(self, perturbations: typing.SupportsInt | typing.SupportsIndex = 3, perturbation_step: typing.SupportsFloat | typing.SupportsIndex = 1e-09, rtols: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [1e-09, 1e-10, 1e-11, 1e-12]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def perturbation_step(self) -> float:
+        """
+        step of alpha0 [rad]
+        """
+    @property
+    def perturbations(self) -> int:
+        """
+        initial angles per tolerance [-]
+        """
+    @property
+    def rtols(self) -> list[float]:
+        """
+        the tolerances (atol scaled with each) [-]
+        """
+class NonlinearEnsemble:
+    """
+    Nonlinear runs over small changes of tolerance and initial angle, and the distribution of their figures.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alpha0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        each member's alpha(0) [rad]
+        """
+    @property
+    def final(self) -> FiveNumberSummary:
+        """
+        FiveNumberSummary of final_alpha [rad]
+        """
+    @property
+    def final_alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        alpha at the end, unwrapped [rad]
+        """
+    @property
+    def full_turns(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        net full turns, signed [-]
+        """
+    @property
+    def max_abs(self) -> FiveNumberSummary:
+        """
+        FiveNumberSummary of max_abs_alpha [rad]
+        """
+    @property
+    def max_abs_alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        max |alpha| [rad]
+        """
+    @property
+    def options(self) -> EnsembleOptions:
+        """
+        EnsembleOptions: the members' definition
+        """
+    @property
+    def rtol(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        each member's rtol [-]
+        """
+    @property
+    def steps(self) -> int:
+        """
+        CVODE steps over all members [-]
+        """
+    @property
+    def tumbling(self) -> int:
+        """
+        members that tumble [-]
+        """
+    @property
+    def turns(self) -> FiveNumberSummary:
+        """
+        FiveNumberSummary of full_turns [-]
+        """
+class NonlinearAssessment:
+    """
+    A nonlinear run's predictability and, when chaotic, the ensemble that replaces its single-run figures.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def ensemble(self) -> NonlinearEnsemble | None:
+        """
+        NonlinearEnsemble, or None (a regular run)
+        """
+    @property
+    def predictability(self) -> Predictability:
+        """
+        Predictability of the run
+        """
+class MissionElements:
+    """
+    Keplerian elements of one frozen orbit of a mission (SI, rad).
+    """
+    def __init__(self, semi_major_axis: typing.SupportsFloat | typing.SupportsIndex, eccentricity: typing.SupportsFloat | typing.SupportsIndex, inclination: typing.SupportsFloat | typing.SupportsIndex = 0.0, argument_of_perigee: typing.SupportsFloat | typing.SupportsIndex = 0.0, raan: typing.SupportsFloat | typing.SupportsIndex = 0.0, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    @property
+    def argument_of_perigee(self) -> float:
+        """
+        omega_p [rad]
+        """
+    @property
+    def eccentricity(self) -> float:
+        """
+        e [-]
+        """
+    @property
+    def inclination(self) -> float:
+        """
+        i [rad]
+        """
+    @property
+    def raan(self) -> float:
+        """
+        Omega [rad]
+        """
+    @property
+    def semi_major_axis(self) -> float:
+        """
+        a [m]
+        """
+    @property
+    def time(self) -> float:
+        """
+        t since deployment [s]
+        """
+class ElementRates:
+    """
+    Changes of the elements per orbit (d/dn).
+    """
+    @property
+    def argument_of_perigee(self) -> float:
+        """
+        d omega_p/dn [rad per orbit]
+        """
+    @property
+    def eccentricity(self) -> float:
+        """
+        de/dn [per orbit]
+        """
+    @property
+    def inclination(self) -> float:
+        """
+        di/dn [rad per orbit]
+        """
+    @property
+    def raan(self) -> float:
+        """
+        d Omega/dn [rad per orbit]
+        """
+    @property
+    def semi_major_axis(self) -> float:
+        """
+        da/dn [m per orbit]
+        """
+    @property
+    def time(self) -> float:
+        """
+        dt/dn = T [s per orbit]
+        """
+class MissionOptions:
+    """
+    What a mission run takes beside the model (docs/mission.md).
+    """
+    def __init__(self, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, mass_kg: typing.SupportsFloat | typing.SupportsIndex = 4.0, inclination_deg: typing.SupportsFloat | typing.SupportsIndex = 51.6, argument_of_perigee_deg: typing.SupportsFloat | typing.SupportsIndex = 0.0, reentry_altitude_km: typing.SupportsFloat | typing.SupportsIndex = 120.0, max_years: typing.SupportsFloat | typing.SupportsIndex = 25.0, f107: typing.SupportsFloat | typing.SupportsIndex = 0.0, f107_days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], f107_values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, quadrature_nodes: typing.SupportsInt | typing.SupportsIndex = 0, max_change_per_orbit: typing.SupportsFloat | typing.SupportsIndex = 0.01, fast: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    @property
+    def argument_of_perigee_deg(self) -> float:
+        """
+        omega_p [deg]
+        """
+    @property
+    def drag_coefficient(self) -> float:
+        """
+        C_D [-]
+        """
+    @property
+    def f107(self) -> float:
+        """
+        Constant F10.7 [sfu]; 0: the model's profile
+        """
+    @property
+    def f107_days(self) -> list[float]:
+        """
+        F10.7 table: days [d]
+        """
+    @property
+    def f107_values(self) -> list[float]:
+        """
+        F10.7 table: values [sfu]
+        """
+    @property
+    def inclination_deg(self) -> float:
+        """
+        i [deg]
+        """
+    @property
+    def mass_kg(self) -> float:
+        """
+        m [kg]
+        """
+    @property
+    def max_years(self) -> float:
+        """
+        [years]
+        """
+    @property
+    def reentry_altitude_km(self) -> float:
+        """
+        [km]
+        """
+    @property
+    def rtol(self) -> float:
+        """
+        Decay relative tolerance [-]
+        """
+    @property
+    def threads(self) -> int:
+        """
+        OpenMP threads [-] (0: all)
+        """
+class MissionResult:
+    """
+    The engine's mission timeline (see dipte.mission).
+    """
+    @property
+    def amplification_log10_scale(self) -> float:
+        """
+        log10 of the product's scale [-]
+        """
+    @property
+    def amplification_matrix(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        The product, scaled to Frobenius norm 1 [-]
+        """
+    @property
+    def apogee_km(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [km]
+        """
+    @property
+    def argument_of_perigee(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        omega_p [rad]
+        """
+    @property
+    def ballistic_coefficient(self) -> float:
+        """
+        B = C_D S / m [m^2/kg]
+        """
+    @property
+    def class_changes(self) -> list[int]:
+        """
+        Orbits [-] whose class differs from the previous one's
+        """
+    @property
+    def damped_monodromy(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Phi_D of each orbit [-], shape (orbits, 2, 2)
+        """
+    @property
+    def damped_spectral_radius(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        max |lambda_D| [-] per orbit
+        """
+    @property
+    def day(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Start of each orbit [d]
+        """
+    @property
+    def decay_seconds(self) -> float:
+        """
+        Wall time of the decay alone [s]
+        """
+    @property
+    def drag_coefficient(self) -> float:
+        """
+        C_D [-]
+        """
+    @property
+    def eccentricity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        e [-]
+        """
+    @property
+    def end_apogee_km(self) -> float:
+        """
+        [km]
+        """
+    @property
+    def end_perigee_km(self) -> float:
+        """
+        [km]
+        """
+    @property
+    def end_reason(self) -> str:
+        """
+        reentry, averaging, max_years or f107_table
+        """
+    @property
+    def f107(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        F10.7 [sfu] (empty: the model's profile)
+        """
+    @property
+    def first_stably_stable_orbit(self) -> int:
+        """
+        The first orbit [-] from which every orbit is stable; -1: the last orbit is not stable
+        """
+    @property
+    def hill_class(self) -> numpy.typing.NDArray[numpy.int8]:
+        """
+        Hill class [-]: 0 stable, 1 unstable, 2 period doubling, 3 boundary
+        """
+    @property
+    def inclination(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        i [rad]
+        """
+    @property
+    def lifetime_days(self) -> float:
+        """
+        [d]
+        """
+    @property
+    def log10_amplification(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        log10 [-] of the spectral norm of the product of the damped monodromies so far
+        """
+    @property
+    def mass_kg(self) -> float:
+        """
+        m [kg]
+        """
+    @property
+    def orbits_flown(self) -> float:
+        """
+        n at the end [-]
+        """
+    @property
+    def perigee_km(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [km]
+        """
+    @property
+    def period(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        T [s]
+        """
+    @property
+    def phi(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        tr(Phi_H)/2 [-]
+        """
+    @property
+    def raan(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Omega [rad]
+        """
+    @property
+    def rate_evaluations(self) -> int:
+        """
+        Averaged-rate evaluations [-]
+        """
+    @property
+    def reentered(self) -> bool:
+        """
+        Whether the vehicle re-entered
+        """
+    @property
+    def rejected_steps(self) -> int:
+        """
+        Rejected decay steps [-]
+        """
+    @property
+    def rotation_number(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        rho [half-turns per orbit]
+        """
+    @property
+    def seconds(self) -> float:
+        """
+        Wall time [s]
+        """
+    @property
+    def semi_major_axis(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        a [m]
+        """
+    @property
+    def stable_fraction(self) -> float:
+        """
+        Share of the mission's time in stable orbits [-]
+        """
+    @property
+    def steps(self) -> int:
+        """
+        Accepted decay steps [-]
+        """
+    @property
+    def threads(self) -> int:
+        """
+        Threads used [-]
+        """
+def _signal_at_check(n: typing.SupportsInt | typing.SupportsIndex, signum: typing.SupportsInt | typing.SupportsIndex) -> int:
+    """
+    For tests: raise signal `signum` at the n-th interruption check from now (0: off); returns the checks counted since the previous call [-].
+    """
+def assess_nonlinear(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ..., predictability: PredictabilityOptions = ..., ensemble: EnsembleOptions = ..., always_ensemble: bool = False) -> NonlinearAssessment:
+    """
+    simulate_nonlinear's run judged: its Predictability and, when chaotic (or always_ensemble), the NonlinearEnsemble whose distribution replaces the single run's figures.
+    """
 def chart_bytes(cells: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
     Memory [bytes] a chart of `cells` cells takes (what the memory budget is checked against).
@@ -2357,6 +3060,14 @@ def check_distributions(inputs: collections.abc.Sequence[Distribution], where: s
     """
     InputError unless every distribution is valid and no parameter is named twice.
     """
+def check_interrupt(what: str) -> None:
+    """
+    The engine's interruption check, for Python loops that count as long ones (the test hook of _signal_at_check counts it); on a thread without an engine call it does nothing else.
+    """
+def check_support(base: ModelSpec, inputs: collections.abc.Sequence[Distribution], fixed: collections.abc.Sequence[tuple[str, typing.SupportsFloat | typing.SupportsIndex]] = [], where: str = 'uq') -> None:
+    """
+    InputError naming the inputs and their ranges' ends unless every corner of the box of the inputs' sampled ranges (fixed: (parameter, value) pairs held) gives a valid model: apogee >= perigee, a rigid body's inertias, finite weights.
+    """
 def config_keys() -> list[tuple[str, str]]:
     """
     Every configuration key with its description: [(section.key, text)].
@@ -2369,9 +3080,17 @@ def config_vehicle(config: Config) -> aero.GeometryVehicle:
     """
     The vehicle file aero.vehicle names, parsed.
     """
+def continue_periodic_motion(spec: ModelSpec, parameter: str, start: typing.SupportsFloat | typing.SupportsIndex, stop: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, *, step: typing.SupportsFloat | typing.SupportsIndex = 0.02, min_step: typing.SupportsFloat | typing.SupportsIndex = 1e-05, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.1, max_points: typing.SupportsInt | typing.SupportsIndex = 400, max_amplitude: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, fast_options: FastOptions = ...) -> Continuation:
+    """
+    Pseudo-arclength continuation of the forced periodic motion in a registry parameter that does not change the orbit, from start to stop (its unit), with folds, branch points and period doublings located; steps in scaled units (alpha [rad], alpha' T / (2 pi) [rad], parameter / |stop - start|), max_amplitude [rad] ends the branch.
+    """
 def default_config_toml() -> str:
     """
     The full default configuration as commented TOML (it parses back to Config()).
+    """
+def drag_rates_per_orbit(elements: MissionElements, profile: DensityProfile, density_scale: typing.SupportsFloat | typing.SupportsIndex, ballistic_coefficient: typing.SupportsFloat | typing.SupportsIndex, nodes: typing.SupportsInt | typing.SupportsIndex) -> ElementRates:
+    """
+    Gauss's equations for the drag a_D = -(1/2) rho |v_rel| v_rel B (B = C_D S / m [m^2/kg]) integrated over one frozen orbit by the trapezoid rule at N uniform times from apogee: the change per orbit of each element.
     """
 def ellipj(u: numpy.typing.ArrayLike, m: numpy.typing.ArrayLike) -> tuple[typing.Any, typing.Any, typing.Any]:
     """
@@ -2396,6 +3115,10 @@ def fast_path_isa() -> str:
 def fit_basis(t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, family: str = 'sncn', scaling: str = 'periodic', target: str = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, progress: typing.Any = None) -> BasisFit:
     """
     Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md); progress(done, total) is called after every least-squares solve (the m search makes about 45).
+    """
+def five_number_summary(sample: numpy.typing.ArrayLike) -> FiveNumberSummary:
+    """
+    The five-number summary (min, quartiles, median, max) of a sample; quartiles as numpy.quantile's linear.
     """
 def flight_path_angle(eccentricity: numpy.typing.ArrayLike, true_anomaly: numpy.typing.ArrayLike) -> typing.Any:
     """
@@ -2429,6 +3152,10 @@ def integrator_options(config: Config) -> IntegratorOptions:
     """
     The CVODE options of a configuration's pitch runs.
     """
+def j2_rates_per_orbit(elements: MissionElements) -> ElementRates:
+    """
+    J2's secular changes per orbit of omega_p and Omega (and dt/dn = T).
+    """
 def linear_axis(name: str, start: typing.SupportsFloat | typing.SupportsIndex, stop: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex) -> SweepAxis:
     """
     A SweepAxis of n values [the parameter's unit] evenly spaced from start to stop.
@@ -2449,6 +3176,10 @@ def make_pitch_model(spec: ModelSpec) -> PitchModel:
     """
     The spec's PitchModel (its source built over its orbit).
     """
+def mission_options(config: Config, model: ModelSpec) -> MissionOptions:
+    """
+    The MissionOptions of a configuration's [mission] and [orbit] keys (the geometry's C_D and mass with aero.model = 'geometry').
+    """
 def model_from_config(config: Config) -> ModelSpec:
     """
     The ModelSpec the configuration describes (checked, profile loaded): the one way a configuration becomes a model.
@@ -2456,6 +3187,18 @@ def model_from_config(config: Config) -> ModelSpec:
 def nearest_name(word: str, valid: collections.abc.Sequence[str]) -> str:
     """
     The nearest of `valid` to `word` (edit distance with a bonus for a common prefix), as every 'did you mean' of the engine picks it.
+    """
+def nonlinear_ensemble(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ..., ensemble: EnsembleOptions = ...) -> NonlinearEnsemble:
+    """
+    simulate_nonlinear over alpha0 + i step and every rtol of `ensemble` (serially), with the distribution of net full turns, max |alpha| and final alpha.
+    """
+def nonlinear_lyapunov(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, options: IntegratorOptions = ...) -> NonlinearLyapunov:
+    """
+    The finite-time Lyapunov exponent of simulate_nonlinear's run (alpha0 [rad], alpha_rate0 [rad/s], orbits): the variational equation beside the motion, renormalised every orbit.
+    """
+def nonlinear_predictability(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ..., predictability: PredictabilityOptions = ...) -> Predictability:
+    """
+    The FTLE, the predictability horizon ln(threshold / uncertainty) / lambda and the separation time of runs at rtol and rtol / ratio.
     """
 def orbit_time_grid(period: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
@@ -2477,17 +3220,33 @@ def parse_config(text: str, source: str = 'config') -> Config:
     """
     Parses and checks TOML text; `source` names it in messages.
     """
-def periodic_motion(model: PitchModel, curve: MomentCurve | None = None, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, max_iterations: typing.SupportsInt | typing.SupportsIndex = 30, alpha0: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex = 0.0, points: typing.SupportsInt | typing.SupportsIndex = 400, integrator: IntegratorOptions = ...) -> PeriodicMotion:
+def periodic_motion(model: PitchModel, curve: MomentCurve | None = None, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, max_iterations: typing.SupportsInt | typing.SupportsIndex = 30, alpha0: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex = 0.0, points: typing.SupportsInt | typing.SupportsIndex = 400, fast: bool = True, fast_options: FastOptions = ..., integrator: IntegratorOptions = ...) -> PeriodicMotion:
     """
-    The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on (alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion.residual), and the Floquet result about it; without a curve C_m = C_ma alpha.
+    The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on (alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion.residual), and the Floquet result about it; without a curve C_m = C_ma alpha. fast: sixth-order Gauss-Legendre collocation on a fixed grid (fast_options: theta [rad per step], min_steps, error_estimate: Richardson from the 2h grid, in floquet.error_estimate); False: CVODE with `integrator`.
     """
 def plate_moment_curve(cma: typing.SupportsFloat | typing.SupportsIndex) -> MomentCurve:
     """
     C_m = C_ma sin alpha max(cos alpha, 0) over the full circle (every 0.5 deg): a flat plate behind the centre of mass in free-molecular flow; aero.moment_curve = 'plate'.
     """
+def read_f107_file(path: str) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    """
+    A table of F10.7 [sfu] against day [d] from a two-column text file: (days, values).
+    """
+def require_gas_temperature(kelvin: typing.SupportsFloat | typing.SupportsIndex, what: str) -> None:
+    """
+    InputError '<what> must be finite and > 0 K' unless the temperature [K] is (the density profile's check).
+    """
+def require_molar_mass(kg_per_mol: typing.SupportsFloat | typing.SupportsIndex, what: str, holder: str = 'the value') -> None:
+    """
+    InputError unless the mean molar mass [kg/mol] is finite, > 0 and < max_molar_mass (the density profile's check; a value >= 1 adds '(<holder> is in kg/mol, not g/mol)').
+    """
 def residual_stats(y: numpy.typing.ArrayLike, f: numpy.typing.ArrayLike) -> ResidualStats:
     """
     Residuals of f against y [unit of y].
+    """
+def run_mission(model: ModelSpec, options: MissionOptions = ..., progress: typing.Any = None) -> MissionResult:
+    """
+    The decay from deployment to re-entry and the Floquet verdict at every orbit (docs/mission.md).
     """
 def sample_exact(orbit: Orbit, profile: DensityProfile, times: numpy.typing.ArrayLike, co_rotating: bool = True) -> OrbitSamples:
     """
@@ -2496,6 +3255,10 @@ def sample_exact(orbit: Orbit, profile: DensityProfile, times: numpy.typing.Arra
 def sample_orbit(orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: str = 'uniform', co_rotating: bool = True) -> OrbitSamples:
     """
     `samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed through the air [m/s]: |v_rel| with co_rotating, else v); sampling uniform or paper.
+    """
+def sampled_range(d: Distribution) -> tuple[float, float]:
+    """
+    (lowest, highest) value a sample of d can take [the parameter's unit].
     """
 def simulate_linear(coefficients: collections.abc.Callable, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: numpy.typing.ArrayLike, options: IntegratorOptions = ...) -> PitchHistory:
     """
@@ -2588,8 +3351,10 @@ def with_parameter(model: PitchModel, parameter: str, value: typing.SupportsFloa
     The model with one registry parameter changed (not the orbit's), forcing none.
     """
 __version__: str = '0.1.0'
+earth_j2: float = 0.00108262668
 earth_mu: float = 398600441500000.0
 earth_radius: float = 6378136.3
 earth_rotation_rate: float = 7.2921159e-05
 hill_class_legend: str = 'hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary'
 mathieu_fast_options: FastOptions
+max_molar_mass: float = 1.0
