@@ -197,8 +197,12 @@ NonlinearLyapunov nonlinear_lyapunov(const PitchModel& model, double alpha0, dou
   for (Eigen::Index j = 0; j < ends; ++j) {
     check_interrupt("Lyapunov exponent");
     cvode.reset(t, y);
-    const double end_orbit = std::min(static_cast<double>(j + 1), orbits);
+    const double start = t, end_orbit = std::min(static_cast<double>(j + 1), orbits);
     t = end_orbit * period;
+    // In 400 parts, as simulate_nonlinear's default output grid: max_steps is a budget between
+    // two output times, and a fast tumble needs far more than 1e5 steps an orbit at rtol 1e-12.
+    constexpr int kParts = 400;
+    for (int k = 1; k < kParts; ++k) cvode.advance(start + (t - start) * k / kParts, y);
     cvode.advance(t, y);
     // CVodeReInit zeroes CVODE's counters: each orbit's are added up.
     const IntegratorStats orbit = cvode.stats();
