@@ -43,9 +43,10 @@ void register_mission(py::module_& m) {
       .def_readonly("raan", &ElementRates::raan, "d Omega/dn [rad per orbit]")
       .def_readonly("time", &ElementRates::time, "dt/dn = T [s per orbit]");
   m.def("drag_rates_per_orbit", &drag_rates_per_orbit, "elements"_a, "profile"_a, "density_scale"_a,
-        "ballistic_coefficient"_a, "nodes"_a,
-        "Gauss's equations for the drag a_D = -(1/2) rho |v_rel| v_rel B (B = C_D S / m [m^2/kg]) integrated over "
-        "one frozen orbit by the trapezoid rule at N uniform times from apogee: the change per orbit of each element.");
+        "ballistic_coefficient"_a, "nodes"_a, "co_rotating"_a,
+        "Gauss's equations for the drag a_D = -(1/2) rho |v_rel| v_rel B (B = C_D S / m [m^2/kg]; v_rel = v - "
+        "omega_E z x r when co_rotating, else v) integrated over one frozen orbit by the trapezoid rule at N uniform "
+        "times from apogee: the change per orbit of each element.");
   m.def("j2_rates_per_orbit", &j2_rates_per_orbit, "elements"_a,
         "J2's secular changes per orbit of omega_p and Omega (and dt/dn = T).");
   m.attr("earth_j2") = kEarthJ2;

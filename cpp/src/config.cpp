@@ -188,10 +188,6 @@ const std::vector<Field>& fields() {
 
 std::vector<Field> make_fields() {
   const std::vector<Field> hand = {
-      real_field("orbit", "inclination_deg", "orbit inclination i [deg], in [0, 180] (dipte mission: J2 and the drag)",
-                 [](Config& c) -> double& { return c.inclination_deg; }, [](double x) { return x >= 0 && x <= 180; }),
-      real_field("orbit", "argument_of_perigee_deg", "argument of perigee omega_p [deg], in [0, 360) (dipte mission)",
-                 [](Config& c) -> double& { return c.argument_of_perigee_deg; }, [](double x) { return x >= 0 && x < 360; }),
       real_field("mission", "drag_coefficient", "drag coefficient C_D [-] of the decay, > 0 (aero.model = geometry: the vehicle's)",
                  [](Config& c) -> double& { return c.mission_drag_coefficient; }, positive),
       real_field("mission", "mass_kg", "vehicle mass m [kg] of the decay, > 0 (aero.model = geometry: the vehicle's)",

@@ -46,10 +46,13 @@ Eigen::Matrix3d perifocal_to_inertial(double raan, double inclination, double om
 
 }  // namespace
 
-Eigen::Vector3d drag_relative_velocity(const Eigen::Vector3d& /*r*/, const Eigen::Vector3d& v) { return v; }
+Eigen::Vector3d drag_relative_velocity(const Eigen::Vector3d& r, const Eigen::Vector3d& v, bool co_rotating) {
+  if (!co_rotating) return v;
+  return v - Eigen::Vector3d(0, 0, earth_rotation_rate).cross(r);
+}
 
 ElementRates drag_rates_per_orbit(const MissionElements& x, const DensityProfile& profile, double density_scale,
-                                  double ballistic, int nodes) {
+                                  double ballistic, int nodes, bool co_rotating) {
   if (nodes < 4) throw InputError("mission: quadrature nodes per orbit must be >= 4, got " + std::to_string(nodes));
   const Orbit orbit = Orbit::from_elements(x.semi_major_axis, x.eccentricity);
   const double a = orbit.semi_major_axis(), e = orbit.eccentricity(), p = orbit.semi_latus_rectum(),
@@ -64,7 +67,7 @@ ElementRates drag_rates_per_orbit(const MissionElements& x, const DensityProfile
     const double nu = s.true_anomaly, c = std::cos(nu), sn = std::sin(nu), r = s.radius;
     const Eigen::Vector3d r_vec = q * Eigen::Vector3d(r * c, r * sn, 0);
     const Eigen::Vector3d v_vec = q * Eigen::Vector3d(-vp * sn, vp * (e + c), 0);
-    const Eigen::Vector3d v_rel = drag_relative_velocity(r_vec, v_vec);
+    const Eigen::Vector3d v_rel = drag_relative_velocity(r_vec, v_vec, co_rotating);
     const double rho = density_scale * profile.density(s.altitude);
     const Eigen::Vector3d f = -0.5 * rho * ballistic * v_rel.norm() * v_rel;  // [m/s^2]
     // Radial, along-track (in the plane, ahead) and normal (along h) components.
@@ -200,7 +203,8 @@ class Decay {
     // A circular orbit's e rounds to a few 1e-17 either side of 0: it is 0.
     x.eccentricity = std::max(0.0, x.eccentricity);
     const auto profile = activity_.profile(x.time / kSecondsPerDay);
-    const ElementRates d = drag_rates_per_orbit(x, *profile, model_.options.density_scale, ballistic_, nodes_);
+    const ElementRates d = drag_rates_per_orbit(x, *profile, model_.options.density_scale, ballistic_, nodes_,
+                                                model_.co_rotating);
     const ElementRates g = j2_rates_per_orbit(x);
     State r;
     r << d.semi_major_axis, d.eccentricity, d.inclination, d.argument_of_perigee + g.argument_of_perigee,
@@ -566,8 +570,10 @@ MissionOptions mission_options(const Config& c, const ModelSpec& model) {
     o.drag_coefficient = model.geometry->along_orbit.front().drag;
     o.mass = model.geometry->mass.mass;
   }
-  o.inclination = c.inclination_deg * pi / 180;
-  o.argument_of_perigee = c.argument_of_perigee_deg * pi / 180;
+  // The orbit's orientation is the model's (registry parameters orbit.inclination_deg and
+  // orbit.argument_of_perigee_deg).
+  o.inclination = model.inclination_deg * pi / 180;
+  o.argument_of_perigee = model.argument_of_perigee_deg * pi / 180;
   o.reentry_altitude = c.mission_reentry_altitude_km * 1e3;
   o.max_years = c.mission_max_years;
   o.f107 = c.mission_f107;

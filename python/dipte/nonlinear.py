@@ -311,6 +311,8 @@ def continue_periodic_motion(spec: _core.ModelSpec, parameter: str, start: float
     continuation = _core.continue_periodic_motion(spec, parameter, start, stop,
                                                   None if curve is None else _to_moment_curve(curve), **options)
     return PeriodicBranch(continuation, _core.parameter(parameter).unit)
+
+
 def nonlinear_verdict(spec: _core.ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
                       orbits: float = 50.0, points_per_orbit: int = 400,
                       options: _core.IntegratorOptions | None = None, moment_curve: str = "linear",

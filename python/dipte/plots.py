@@ -627,6 +627,9 @@ def plot_continuation(branch, path=None, *, ax=None) -> Figure:
     top.set_title(f"The forced periodic motion continued in {branch.parameter} ({branch.stopped})", fontsize=9)
     legend_outside(top)
     legend_outside(bottom)
+    return _finish(fig, path)
+
+
 # The verdict's colours on a mission timeline, by Hill class code (0 stable, 1 unstable,
 # 2 period doubling, 3 boundary).
 _CLASS_COLOURS = ("C2", "C3", "C1", "k")

@@ -32,6 +32,7 @@ DensityProfile exponential_profile() {
 
 ModelSpec circular_spec(double altitude_km) {
   ModelSpec s;
+  s.co_rotating = false;  // the closed form's drag: the atmosphere at rest
   s.apogee_km = s.perigee_km = altitude_km;
   s.profile = exponential_profile();
   return s;
@@ -88,12 +89,29 @@ TEST(Mission, J2RatesAreTheTextbookFormulas) {
   }
 }
 
+TEST(Mission, CoRotatingDragOnAnEquatorialCircularOrbit) {
+  // i = 0, e = 0: the air moves along track at omega_E r, so v_rel = v (1 - omega_E r / v) and
+  // the drag, quadratic in it, scales da/dn by (1 - omega_E r / v)^2 exactly; i and Omega stay.
+  MissionElements x;
+  x.semi_major_axis = earth_radius + 300e3;
+  const double r = x.semi_major_axis, v = std::sqrt(earth_mu / r), f = 1 - earth_rotation_rate * r / v;
+  const ElementRates rest = drag_rates_per_orbit(x, exponential_profile(), 1, 0.0055, 64, false);
+  const ElementRates air = drag_rates_per_orbit(x, exponential_profile(), 1, 0.0055, 64, true);
+  EXPECT_NEAR(air.semi_major_axis / rest.semi_major_axis, f * f, 1e-12);
+  EXPECT_NEAR(air.inclination, 0, 1e-18);
+  // The vector formula itself: v - omega_E z x r at r = (r, 0, 0), v = (0, v, 0).
+  const Eigen::Vector3d rel = drag_relative_velocity({r, 0, 0}, {0, v, 0}, true);
+  EXPECT_NEAR(rel[1], v - earth_rotation_rate * r, 1e-9);
+  EXPECT_EQ(rel[0], 0);
+  EXPECT_EQ(drag_relative_velocity({r, 0, 0}, {0, v, 0}, false)[1], v);
+}
+
 TEST(Mission, AtRestDragChangesNeitherInclinationNorNode) {
   // The drag of an atmosphere at rest lies in the orbit plane, and by the orbit's symmetry
   // about its apsides it does not turn omega_p.
   MissionElements x;
   x.semi_major_axis = earth_radius + 450e3, x.eccentricity = 0.0366, x.inclination = 0.9, x.argument_of_perigee = 0.4;
-  const ElementRates d = drag_rates_per_orbit(x, exponential_profile(), 1, 0.0055, 502);
+  const ElementRates d = drag_rates_per_orbit(x, exponential_profile(), 1, 0.0055, 502, /*co_rotating=*/false);
   EXPECT_LT(d.semi_major_axis, 0);
   EXPECT_LT(d.eccentricity, 0);
   EXPECT_NEAR(d.inclination, 0, 1e-18);
@@ -265,7 +283,7 @@ TEST(Mission, ConfigurationKeysBecomeOptions) {
   // Written back and read again: the same table.
   const Config again = parse_config(to_toml(c), "again");
   EXPECT_EQ(again.mission_f107_values, (std::vector<double>{150, 120}));
-  EXPECT_EQ(again.inclination_deg, 97.5);
+  EXPECT_EQ(again.model.inclination_deg, 97.5);
   for (const char* bad : {"[orbit]\ninclination_deg = 181\n", "[orbit]\nargument_of_perigee_deg = 360\n",
                           "[mission]\nmass_kg = 0\n", "[mission]\ndrag_coefficient = 0\n",
                           "[mission]\nf107_table = [[0, 150], [0, 120]]\n"}) {

@@ -32,7 +32,8 @@ def test_circular_orbit_decays_as_the_closed_form():
     from a0 down to a is sqrt(pi H) (erfi(sqrt(a0/H)) - erfi(sqrt(a/H))) / (sqrt(mu) B c),
     c = rho0 exp((R_E + h0)/H), written with scipy's erfi scaled (Dawson's function)."""
     from scipy.special import dawsn
-    model = dipte.ModelSpec(apogee_km=250, perigee_km=250, profile=exponential_profile())
+    # The atmosphere at rest: King-Hele's drag.
+    model = dipte.ModelSpec(apogee_km=250, perigee_km=250, profile=exponential_profile(), co_rotating=False)
     opts = dipte.MissionOptions(mass_kg=0.2, reentry_altitude_km=140)
     m = dipte.mission(model=model, options=opts)
     assert m.end_reason == "reentry"
@@ -95,12 +96,12 @@ def test_eccentric_orbit_changes_per_orbit_as_a_non_averaged_propagation():
     profile = exponential_profile()
     for k in range(orbits):
         mid = _core.MissionElements(0.5 * (el[k, 0] + el[k + 1, 0]), 0.5 * (el[k, 1] + el[k + 1, 1]))
-        r = _core.drag_rates_per_orbit(mid, profile, 1.0, B, 502)
+        r = _core.drag_rates_per_orbit(mid, profile, 1.0, B, 502, False)  # the reference's still air
         assert r.semi_major_axis == pytest.approx(da[k], rel=2e-5), k
         assert r.eccentricity == pytest.approx(de[k], rel=2e-5), k
     # The engine's whole decay over those orbits: a and e at every orbit's start.
     apogee_km, perigee_km = (a0 * (1 + e0) - RE) / 1e3, (a0 * (1 - e0) - RE) / 1e3
-    model = dipte.ModelSpec(apogee_km=apogee_km, perigee_km=perigee_km, profile=profile)
+    model = dipte.ModelSpec(apogee_km=apogee_km, perigee_km=perigee_km, profile=profile, co_rotating=False)
     m = dipte.mission(model=model, options=dipte.MissionOptions(mass_kg=0.4, max_years=orbits * 5600 / 86400 / 365.25))
     n = min(orbits, m.orbits)
     total_a, total_e = el[n - 1, 0] - el[0, 0], el[n - 1, 1] - el[0, 1]

@@ -15,7 +15,9 @@ from scipy.integrate import solve_ivp
 import dipte
 from dipte import _core, cli
 
-NO_AERO = dict(coefficients=dipte.AeroCoefficients(cmq=0, cmadot=0, cma=0))
+# The references below are written for the atmosphere at rest (the flow along the Kepler
+# velocity, gamma its flight-path angle), as are the figures of docs/model.md's "Chaotic motion".
+NO_AERO = dict(coefficients=dipte.AeroCoefficients(cmq=0, cmadot=0, cma=0), co_rotating=False)
 
 
 def _reference_log_growth(orbit: dipte.Orbit, sigma: float, alpha0: float, orbits: int) -> np.ndarray:
@@ -86,7 +88,8 @@ def test_regular_libration_against_scipy_and_its_log_t_over_t_decay():
 
 
 def _simulate_json(capsys, *extra) -> dict:
-    assert cli.main(["simulate", "--nonlinear", "--orbits", "8", "--points-per-orbit", "100", "--json", *extra]) == 0
+    assert cli.main(["simulate", "--nonlinear", "--no-co-rotation", "--orbits", "8", "--points-per-orbit", "100",
+                     "--json", *extra]) == 0
     return json.loads(capsys.readouterr().out)["nonlinear"]
 
 
@@ -108,7 +111,7 @@ def test_default_run_is_chaotic_and_its_horizon_reproducible_across_tolerances(c
 
 
 def test_a_run_beyond_its_horizon_prints_the_ensemble_not_its_own_figures(capsys):
-    assert cli.main(["simulate", "--nonlinear", "--orbits", "30", "--points-per-orbit", "50",
+    assert cli.main(["simulate", "--nonlinear", "--no-co-rotation", "--orbits", "30", "--points-per-orbit", "50",
                      "--ensemble-perturbations", "1"]) == 0
     text = capsys.readouterr().out
     for part in ("FTLE", "predictability horizon", "separate by > 1 rad: at", "longer than its horizon",
@@ -118,7 +121,7 @@ def test_a_run_beyond_its_horizon_prints_the_ensemble_not_its_own_figures(capsys
     assert "tumbles:" not in nonlinear and "librates about the flow" not in nonlinear
     # The same verdict from the API: a larger initial uncertainty (1e-4 rad) puts the horizon of an
     # 8-orbit run inside it.
-    spec = dipte.model_from_config(dipte.Config())
+    spec = dipte.model_from_config(dipte.Config().override("atmosphere.co_rotating=false"))
     v = dipte.nonlinear_verdict(spec, 2.0, 0.0, 8.0, 50, predictability=dipte.PredictabilityOptions(uncertainty=1e-4),
                                 ensemble=dipte.EnsembleOptions(perturbations=1, rtols=[1e-9, 1e-10]))
     f = v.figures()

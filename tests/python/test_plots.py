@@ -356,6 +356,21 @@ def test_content_nonlinear_history(inputs):
     assert _legends_off_the_data(fig) == 1
 
 
+def test_content_continuation():
+    branch = dipte.continue_periodic_motion(dipte.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
+    fig, (top, bottom) = _drawn(plots.plot_continuation, branch, panels=2)
+    curve = top.get_lines()[0]
+    np.testing.assert_array_equal(curve.get_xdata(), branch.values)
+    np.testing.assert_array_equal(curve.get_ydata(), branch.max_abs_alpha_deg)
+    np.testing.assert_array_equal(bottom.get_lines()[0].get_ydata(), branch.phi)
+    assert "[deg]" in top.get_ylabel() and "[-]" in bottom.get_ylabel() and bottom.get_yscale() == "symlog"
+    assert bottom.get_xlabel() == plots.axis_label("cma")
+    # One marker per bifurcation, at its parameter, labelled by its kind.
+    marks = {l.get_label(): list(l.get_xdata()) for l in _lines(top)}  # the curve has no label
+    assert marks == {b["kind"].replace("_", " "): [b["parameter"]] for b in branch.bifurcations}
+    assert _legends_off_the_data(fig) == 2
+
+
 def test_content_mission():
     m = dipte.mission(model=dipte.ModelSpec(apogee_km=400, perigee_km=200), options=dipte.MissionOptions(mass_kg=0.2))
     fig, (alt, phi, amp) = _drawn(plots.plot_mission, m, panels=3)

@@ -39,8 +39,6 @@ struct Config {
   /// aero.model = "geometry" refuses the keys the geometry supplies when they are given.
   std::map<std::string, std::string> given;
   // [orbit] beyond the apsides (docs/mission.md)
-  double inclination_deg = 51.6;        ///< i [deg], in [0, 180]
-  double argument_of_perigee_deg = 0;   ///< omega_p [deg], in [0, 360)
   // [mission] (dipte mission; docs/mission.md)
   double mission_drag_coefficient = 2.2;    ///< C_D [-] of the drag (aero.model = "geometry": the vehicle's)
   double mission_mass_kg = 4;               ///< m [kg] (aero.model = "geometry": the vehicle's)

@@ -45,10 +45,10 @@ struct ElementRates {
 };
 
 /// The velocity of the vehicle relative to the air [m/s] at inertial position r [m] and
-/// velocity v [m/s] (Earth-centred, z the Earth's axis): the atmosphere at rest, v_rel = v.
-/// The one place the drag's air speed is defined (the co-rotating atmosphere replaces it by
-/// v - omega_E z x r).
-Eigen::Vector3d drag_relative_velocity(const Eigen::Vector3d& r, const Eigen::Vector3d& v);
+/// velocity v [m/s] (Earth-centred, z the Earth's axis): v_rel = v - omega_E z x r in the
+/// co-rotating atmosphere (atmosphere.co_rotating), v in an atmosphere at rest. The one place
+/// the drag's air speed is defined.
+Eigen::Vector3d drag_relative_velocity(const Eigen::Vector3d& r, const Eigen::Vector3d& v, bool co_rotating);
 
 /// Gauss's equations for the drag a_D = -(1/2) rho |v_rel| v_rel B (B = C_D S_ref / m
 /// [m^2/kg]), integrated over one frozen orbit by the trapezoid rule at the N uniform times
@@ -56,7 +56,7 @@ Eigen::Vector3d drag_relative_velocity(const Eigen::Vector3d& r, const Eigen::Ve
 /// integrand): the change per orbit of a, e, i, omega_p and Omega. rho = density_scale x the
 /// profile's density at r - R_E (InputError outside the profile). N >= 4.
 ElementRates drag_rates_per_orbit(const MissionElements& elements, const DensityProfile& profile,
-                                  double density_scale, double ballistic_coefficient, int nodes);
+                                  double density_scale, double ballistic_coefficient, int nodes, bool co_rotating);
 
 /// J2's secular rates per orbit (d/dn = T d/dt): d omega_p/dt = 3 n J2 R_E^2 (4 - 5 sin^2 i) /
 /// (4 p^2), d Omega/dt = -3 n J2 R_E^2 cos i / (2 p^2); a, e and i unchanged; time: T.

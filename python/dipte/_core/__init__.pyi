@@ -3088,9 +3088,9 @@ def default_config_toml() -> str:
     """
     The full default configuration as commented TOML (it parses back to Config()).
     """
-def drag_rates_per_orbit(elements: MissionElements, profile: DensityProfile, density_scale: typing.SupportsFloat | typing.SupportsIndex, ballistic_coefficient: typing.SupportsFloat | typing.SupportsIndex, nodes: typing.SupportsInt | typing.SupportsIndex) -> ElementRates:
+def drag_rates_per_orbit(elements: MissionElements, profile: DensityProfile, density_scale: typing.SupportsFloat | typing.SupportsIndex, ballistic_coefficient: typing.SupportsFloat | typing.SupportsIndex, nodes: typing.SupportsInt | typing.SupportsIndex, co_rotating: bool) -> ElementRates:
     """
-    Gauss's equations for the drag a_D = -(1/2) rho |v_rel| v_rel B (B = C_D S / m [m^2/kg]) integrated over one frozen orbit by the trapezoid rule at N uniform times from apogee: the change per orbit of each element.
+    Gauss's equations for the drag a_D = -(1/2) rho |v_rel| v_rel B (B = C_D S / m [m^2/kg]; v_rel = v - omega_E z x r when co_rotating, else v) integrated over one frozen orbit by the trapezoid rule at N uniform times from apogee: the change per orbit of each element.
     """
 def ellipj(u: numpy.typing.ArrayLike, m: numpy.typing.ArrayLike) -> tuple[typing.Any, typing.Any, typing.Any]:
     """
