@@ -413,8 +413,13 @@ def _completed(client, futures: dict, timeout_s: float):
             raise _lost(client, timeout_s) from None
         if done:
             for future in sorted(done, key=lambda f: futures[f]):
-                if future.status in ("cancelled", "lost"):
+                if future.status == "cancelled":
                     raise _lost(client, timeout_s, None)
+                if future.status == "lost":
+                    # Finished, then its worker died before the result was fetched: the
+                    # scheduler computes it again (a worker killed mid-run), so it is waited for
+                    # again, not an error.
+                    continue
                 yield future
             healthy_at = time.monotonic()
             continue

@@ -83,7 +83,7 @@ def test_memory_limits_hold_before_allocation():
     import subprocess
     import sys
     code = (
-        "import resource, dipte\n"
+        "import dipte\n"
         "c = dipte.Config().override(\"sweep.axes=[{name='cma',start=-1.0,stop=0.0,num=100000000,scale='linear'},"
         "{name='damping_sum',start=-1.0,stop=0.0,num=100000000,scale='linear'}]\")\n"
         "try:\n"
@@ -96,7 +96,10 @@ def test_memory_limits_hold_before_allocation():
         "    dipte._core.sweep_dipte(dipte.chart_spec(c))\n"
         "except dipte.InputError as e:\n"
         "    print('refused:', e)\n"
-        "print('peak', resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)\n")
+        # VmHWM, this process's own peak since its exec: ru_maxrss keeps the peak of the image it
+        # replaced (a forked pytest worker that ran large tests before, 557 MiB in one CI run).
+        "hwm = [l for l in open('/proc/self/status') if l.startswith('VmHWM:')][0]\n"
+        "print('peak', int(hwm.split()[1]) // 1024)\n")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     lines = run.stdout.splitlines()
     assert run.returncode == 0, run.stderr
