@@ -67,12 +67,14 @@ add_library(dipte_core STATIC
   cpp/src/cvode.cpp
   cpp/src/pitch.cpp
   cpp/src/nonlinear_pitch.cpp
+  cpp/src/attitude.cpp
   cpp/src/magnus.cpp
   cpp/src/kernels/magnus_baseline.cpp
   cpp/src/floquet.cpp
   cpp/src/margin.cpp
   cpp/src/rotation.cpp
   cpp/src/periodic_motion.cpp
+  cpp/src/roll_yaw.cpp
   cpp/src/sweep.cpp
   cpp/src/lyapunov.cpp
   cpp/src/config.cpp
@@ -112,12 +114,23 @@ endif()
 # Sanitizers are PUBLIC: whatever links dipte::core (tests, dipte_sweep, an installed
 # consumer) is compiled and linked with them too, so their runtime is always present.
 if(DIPTE_SANITIZE OR DIPTE_FUZZ)
-  set(DIPTE_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  if(DIPTE_FUZZ)
-    list(APPEND DIPTE_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
-  endif()
-  target_compile_options(dipte_core PUBLIC ${DIPTE_SANITIZER_FLAGS})
+  target_compile_options(dipte_core PUBLIC
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(dipte_core PUBLIC -fsanitize=address,undefined)
+  # clang's UBSan checks float conversions, which Debian's toml++ formatter trips (not dipte's
+  # code): that one check stays recoverable so that tests/ubsan.supp can name the toml++ file;
+  # anywhere else it still stops the program (UBSAN_OPTIONS=halt_on_error=1).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    target_compile_options(dipte_core PUBLIC -fsanitize-recover=float-cast-overflow)
+  endif()
+  # libFuzzer's coverage instrumentation, PRIVATE: the core is compiled once for both the
+  # sanitizer tests and the fuzz targets (one build folder). A program linked without
+  # -fsanitize=fuzzer (the GoogleTest suite, dipte_sweep, the consumers) gets the
+  # sanitizer runtime's empty coverage callbacks; the fuzz targets link libFuzzer
+  # (tests/fuzz/CMakeLists.txt).
+  if(DIPTE_FUZZ)
+    target_compile_options(dipte_core PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endif()
 
 # The fast path's kernel, once per instruction set, picked at run time by the CPU

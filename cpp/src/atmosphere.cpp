@@ -43,16 +43,26 @@ void validate(const std::vector<double>& altitude, const std::vector<double>& de
     if (!std::isfinite(altitude[i])) {
       throw InputError(where + ": altitude must be finite, got " + format_value(altitude[i]));
     }
+    if (!(altitude[i] >= min_profile_altitude && altitude[i] <= max_profile_altitude)) {
+      throw InputError(where + ": altitude must be within [" + format_value(min_profile_altitude / 1e3) + ", " +
+                       format_value(max_profile_altitude / 1e3) + "] km, got " + format_value(altitude[i] / 1e3) +
+                       " km");
+    }
     if (!std::isfinite(density[i]) || !(density[i] > 0)) {
       throw InputError(where + ": density must be finite and > 0 kg/m^3, got " +
                        format_value(density[i]));
     }
-    if (!temperature.empty()) require_gas_temperature(temperature[i], where + ": temperature");
-    if (!molar_mass.empty()) require_molar_mass(molar_mass[i], where + ": molar mass", "the column");
+    // Columns 3 and 4 of a profile file (altitude_km, density, temperature_k, molar_mass_kg_mol).
+    if (!temperature.empty()) require_gas_temperature(temperature[i], where + ", column 3: temperature");
+    if (!molar_mass.empty()) require_molar_mass(molar_mass[i], where + ", column 4: molar mass", "the column");
     if (i > 0 && !(altitude[i] > altitude[i - 1])) {
       throw InputError(where + ": altitudes must be strictly increasing, got " +
                        format_value(altitude[i] / 1e3) + " km after " +
                        format_value(altitude[i - 1] / 1e3) + " km");
+    }
+    if (i > 0 && !(altitude[i] - altitude[i - 1] >= min_profile_spacing)) {
+      throw InputError(where + ": altitudes must be at least " + format_value(min_profile_spacing) + " m apart, got " +
+                       format_value(altitude[i] / 1e3) + " km after " + format_value(altitude[i - 1] / 1e3) + " km");
     }
   }
 }
@@ -102,15 +112,16 @@ std::vector<std::string> split_cells(const std::string& line) {
 }  // namespace
 
 void require_gas_temperature(double kelvin, const std::string& what) {
-  if (!std::isfinite(kelvin) || !(kelvin > 0)) {
-    throw InputError(what + " must be finite and > 0 K, got " + format_value(kelvin));
+  if (!std::isfinite(kelvin) || !(kelvin >= min_gas_temperature) || !(kelvin <= max_gas_temperature)) {
+    throw InputError(what + " must be finite and within [" + format_value(min_gas_temperature) + ", " +
+                     format_value(max_gas_temperature) + "] K, got " + format_value(kelvin));
   }
 }
 
 void require_molar_mass(double kg_per_mol, const std::string& what, const std::string& holder) {
-  if (!std::isfinite(kg_per_mol) || !(kg_per_mol > 0) || !(kg_per_mol < max_molar_mass)) {
-    throw InputError(what + " must be finite, > 0 and < " + format_value(max_molar_mass) + " kg/mol, got " +
-                     format_value(kg_per_mol) +
+  if (!std::isfinite(kg_per_mol) || !(kg_per_mol >= min_molar_mass) || !(kg_per_mol < max_molar_mass)) {
+    throw InputError(what + " must be finite and within [" + format_value(min_molar_mass) + ", " +
+                     format_value(max_molar_mass) + ") kg/mol, got " + format_value(kg_per_mol) +
                      (kg_per_mol >= max_molar_mass && std::isfinite(kg_per_mol)
                           ? " (" + holder + " is in kg/mol, not g/mol)"
                           : ""));

@@ -261,6 +261,7 @@ class SystemBasis final : public BasisFunctions {
   bool smooth() const override { return system_->smooth(); }
   std::vector<double> breakpoints() const override { return system_->breakpoints(); }
   int breakpoint_continuity() const override { return system_->breakpoint_continuity(); }
+  int square_index(int j) const override { return j == 3 ? 2 : -1; }  // f_3 = d, f_2 = d^2
 
  private:
   std::shared_ptr<const PeriodicSystem> system_;
@@ -268,7 +269,6 @@ class SystemBasis final : public BasisFunctions {
 
 Weights scaled_weights(double sk, double sd) {
   Weights w;
-  w.hill[0] = -sk, w.hill[1] = 0.5 * sd, w.hill[2] = -0.25 * sd * sd;
   w.stiffness[0] = sk;
   w.damping_rate[1] = sd;
   w.damping[3] = sd;
@@ -289,7 +289,6 @@ void MathieuFamily::check(int i, double value, const std::string& where) const {
 Weights MathieuFamily::weights(const std::vector<double>& v) const {
   const double a = std::isnan(v[0]) ? a_ : v[0], q = std::isnan(v[1]) ? q_ : v[1];
   Weights w;
-  w.hill[0] = a, w.hill[1] = q;
   w.stiffness[0] = -a, w.stiffness[1] = -q;
   return w;
 }

@@ -45,11 +45,12 @@ FastGrid fast_grid(const BasisFunctions& basis, const Weights::Row& bound, const
   return g;
 }
 
-void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCell* out) {
+void fast_cells(const FastGrid& g, const Weights* const* weights, const Weights::Row* const* hill, int n,
+                FastCell* out) {
   const int nb = g.hill_size, nf = g.table.functions;
   double c[kLanes * 4] = {};  // lanes past n are propagated too (whole vectors): zeros, not garbage
   for (int k = 0; k < n; ++k) {
-    for (int j = 0; j < nb; ++j) c[k * nb + j] = weights[k]->hill[j];
+    for (int j = 0; j < nb; ++j) c[k * nb + j] = (*hill[k])[j];
   }
   double m[kLanes * 4];
   bool nonnegative[kLanes];
@@ -73,7 +74,7 @@ void fast_cells(const FastGrid& g, const Weights* const* weights, int n, FastCel
     cell.estimate = estimate[k];
     cell.hill_nonnegative = nonnegative[k];
     cell.damping_integral = weighted_sum(weights[k]->damping, g.table.integral.data(), nf);
-    cell.hill_integral = weighted_sum(weights[k]->hill, g.table.integral.data(), nb);
+    cell.hill_integral = weighted_sum(*hill[k], g.table.integral.data(), nb);
     for (int i = 0; i < 4; ++i) cell.monodromy[i] = m[4 * k + i];
     // The zeros counted on the h grid, the end from the reported (extrapolated) monodromy:
     // the two agree to far better than the half-turn the count resolves.

@@ -186,7 +186,7 @@ void monodromy_rhs(double t, const double* y, double* ydot, void* user) {
   const PeriodicSystem& s = *static_cast<CvodeUser*>(user)->system;
   double d, d1, k;
   s.at(t, d, d1, k);
-  const double b = -k + 0.5 * d1 - 0.25 * d * d;
+  const double b = hill_coefficient(d * d, d1, k);
   for (int col = 0; col < 2; ++col) {
     const double* x = y + 2 * col;  // Hill column: (x, x')
     ydot[2 * col] = x[1];
@@ -237,11 +237,12 @@ FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& opti
                     unit_system_weights());
     affine = &*wrapped;
   }
-  const Weights& w = affine->weights();
-  const detail::FastGrid grid = detail::fast_grid(affine->basis(), w.hill, options);
-  const Weights* cells[1] = {&w};
+  const Weights::Row& b = affine->hill_weights();
+  const detail::FastGrid grid = detail::fast_grid(affine->basis(), b, options);
+  const Weights* cells[1] = {&affine->weights()};
+  const Weights::Row* rows[1] = {&b};
   detail::FastCell cell;
-  detail::fast_cells(grid, cells, 1, &cell);
+  detail::fast_cells(grid, cells, rows, 1, &cell);
   double d0, d01, k0;
   affine->at(0, d0, d01, k0);
   Eigen::Matrix2d hill;

@@ -41,7 +41,7 @@ LyapunovCoefficients coefficients(const PitchModel& model, const double* I) {
     AeroCoefficients c = model.coefficients();
     c.cma = cma;
     c.cmq = w - c.cmadot;
-    const Weights::Row& row = model_weights(model.vehicle(), c, model.options()).system.hill;
+    const Weights::Row row = hill_weights(system_weights(model.vehicle(), c, model.options()), model.basis());
     return weighted_sum(row, I, model.basis().hill_size());
   };
   const double k0 = hill_integral(0, 0), plus = hill_integral(0, 1), minus = hill_integral(0, -1);

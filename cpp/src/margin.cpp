@@ -1,9 +1,12 @@
 #include "dipte/margin.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <memory>
+
+#include <Eigen/Core>
 
 #include "detail/fast_grid.hpp"
 #include "dipte/errors.hpp"
@@ -68,16 +71,17 @@ class Search {
   Search(const SystemFamily& family, int i, double lo, double hi, const MarginOptions& options)
       : family_(family), i_(i), options_(options), unset_(family.unset()) {
     if (family.retabulates(i)) return;
+    basis_ = family.basis(unset_);
     Weights::Row bound{};
     auto widen = [&](double x) {
-      const Weights w = weights(x);
-      for (int j = 0; j < kMaxBasis; ++j) bound[j] = std::max(bound[j], std::abs(w.hill[j]));
+      const Weights::Row b = hill(weights(x));
+      for (int j = 0; j < kMaxBasis; ++j) bound[j] = std::max(bound[j], std::abs(b[j]));
     };
     // Weights that are not affine in the parameter (w, J) peak anywhere: sampled densely.
     constexpr int kBoundSamples = 128;
     for (int k = 0; k <= kBoundSamples; ++k) widen(lo + (hi - lo) * k / kBoundSamples);
     widen(family.base_values()[i]);
-    grid_ = std::make_unique<detail::FastGrid>(detail::fast_grid(*family.basis(unset_), bound, options.fast));
+    grid_ = std::make_unique<detail::FastGrid>(detail::fast_grid(*basis_, bound, options.fast));
     monotone_ = decide_monotone(lo, hi);
   }
 
@@ -93,10 +97,15 @@ class Search {
       for (std::size_t first = 0; first < xs.size(); first += detail::kLanes) {
         const int n = static_cast<int>(std::min<std::size_t>(detail::kLanes, xs.size() - first));
         Weights w[detail::kLanes];
+        Weights::Row b[detail::kLanes];
         const Weights* p[detail::kLanes];
-        for (int k = 0; k < n; ++k) w[k] = weights(xs[first + k]), p[k] = &w[k];
+        const Weights::Row* pb[detail::kLanes];
+        for (int k = 0; k < n; ++k) {
+          w[k] = weights(xs[first + k]), b[k] = hill(w[k]);
+          p[k] = &w[k], pb[k] = &b[k];
+        }
         detail::FastCell cells[detail::kLanes];
-        detail::fast_cells(*grid_, p, n, cells);
+        detail::fast_cells(*grid_, p, pb, n, cells);
         for (int k = 0; k < n; ++k) {
           out[first + k] = sample(xs[first + k], cells[k].phi, cells[k].rotation_number, cells[k].estimate);
         }
@@ -104,6 +113,9 @@ class Search {
       return out;
     }
     for (std::size_t k = 0; k < xs.size(); ++k) {
+      // An orbit parameter re-tabulates at every value (a few tenths of a second each under
+      // load): asked before each one, not once per round of kLanes values.
+      if (k > 0) check_interrupt("stability regions");
       std::shared_ptr<const BasisFunctions> basis;
       try {
         basis = family_.basis(values(xs[k]));
@@ -111,6 +123,7 @@ class Search {
         out[k].x = xs[k];
         continue;  // invalid: the search ends before it
       }
+      check_interrupt("stability regions");
       const FloquetResult f = floquet_fast(AffineSystem(basis, weights(xs[k])), options_.fast);
       out[k] = sample(xs[k], f.phi, f.rotation_number, f.error_estimate);
     }
@@ -126,6 +139,7 @@ class Search {
     return v;
   }
   Weights weights(double x) const { return family_.weights(values(x)); }
+  Weights::Row hill(const Weights& w) const { return hill_weights(w, *basis_); }
 
   static Sample sample(double x, double phi, double rho, double estimate) {
     Sample s;
@@ -142,23 +156,25 @@ class Search {
   // with c the weights' slope: its sign at every Gauss node comes from the fine pass's test
   // of b >= 0, on a cell whose weights are c (and one whose weights are -c).
   int decide_monotone(double lo, double hi) const {
-    const Weights w_lo = weights(lo), w_hi = weights(hi);
+    const Weights::Row b_lo = hill(weights(lo)), b_hi = hill(weights(hi));
     for (int k = 1; k < 4; ++k) {
-      const Weights w = weights(lo + (hi - lo) * k / 4);
+      const Weights::Row b = hill(weights(lo + (hi - lo) * k / 4));
       for (int j = 0; j < kMaxBasis; ++j) {
-        const double line = w_lo.hill[j] + (w_hi.hill[j] - w_lo.hill[j]) * k / 4;
-        const double scale = std::max(std::abs(w_lo.hill[j]), std::abs(w_hi.hill[j]));
-        if (std::abs(w.hill[j] - line) > 1e-12 * scale) return 0;
+        const double line = b_lo[j] + (b_hi[j] - b_lo[j]) * k / 4;
+        const double scale = std::max(std::abs(b_lo[j]), std::abs(b_hi[j]));
+        if (std::abs(b[j] - line) > 1e-12 * scale) return 0;
       }
     }
-    Weights slope, negative;
+    Weights::Row slope, negative;
     for (int j = 0; j < kMaxBasis; ++j) {
-      slope.hill[j] = (w_hi.hill[j] - w_lo.hill[j]) / (hi - lo);
-      negative.hill[j] = -slope.hill[j];
+      slope[j] = (b_hi[j] - b_lo[j]) / (hi - lo);
+      negative[j] = -slope[j];
     }
-    const Weights* p[2] = {&slope, &negative};
+    const Weights none;  // the cells' d: unused, only the sign of b is read
+    const Weights* p[2] = {&none, &none};
+    const Weights::Row* pb[2] = {&slope, &negative};
     detail::FastCell cells[2];
-    detail::fast_cells(*grid_, p, 2, cells);
+    detail::fast_cells(*grid_, p, pb, 2, cells);
     if (cells[0].hill_nonnegative) return 1;
     if (cells[1].hill_nonnegative) return -1;
     return 0;
@@ -168,6 +184,7 @@ class Search {
   int i_;
   MarginOptions options_;
   std::vector<double> unset_;
+  std::shared_ptr<const BasisFunctions> basis_;  // the shared grid's (when grid_ is set)
   std::unique_ptr<detail::FastGrid> grid_;
   int monotone_ = 0;
   std::size_t evaluations_ = 0;
@@ -268,14 +285,46 @@ void check_options(const MarginOptions& o) {
   if (o.min_samples < 1) throw InputError("margin min_samples must be >= 1, got " + std::to_string(o.min_samples));
 }
 
-}  // namespace
+// Each side's end of a margin's search: value +- span, or the last valid value before it (the
+// valid range is an interval around the design value), to tol.
+void searched_ends(const std::function<bool(double)>& valid, double value, double span, double tol, double end[2]) {
+  for (int side = 0; side < 2; ++side) {
+    double good = value, far = value + (side == 0 ? -span : span);
+    if (!valid(far)) {
+      while (std::abs(far - good) > tol) {
+        check_interrupt("stability regions");
+        const double mid = 0.5 * (good + far);
+        if (mid == good || mid == far) break;  // no progress left in double precision
+        (valid(mid) ? good : far) = mid;
+      }
+      far = good;
+    }
+    end[side] = far;
+  }
+}
 
-StabilityMargin stability_margin(const SystemFamily& family, const std::string& parameter, double span,
-                                 const MarginOptions& options) {
-  const int i = family.index(parameter);
+// Relative to the design value (absolute at 0): a small J or sigma needs a fine root,
+// since |phi| can change by 10^4 per unit of them near a boundary. Never below a few
+// ulps of the values searched, where bisection would stop making progress.
+double margin_tolerance(const MarginOptions& o, double value, double span) {
+  return std::max(o.xtol * (value != 0 ? std::abs(value) : 1.0),
+                  resolution(std::max(std::abs(value), std::abs(value) + span)));
+}
+
+// A margin's start: its parameter, design value and searched range (value +- span within the
+// valid values), and the bracketing tolerance.
+struct MarginStart {
+  StabilityMargin margin;
+  double tol;
+  double end[2];
+};
+
+MarginStart margin_start(const SystemFamily& family, int i, const std::string& parameter, double span,
+                         const MarginOptions& options) {
   require_positive(span, "margin span");
   check_options(options);
-  StabilityMargin m;
+  MarginStart start;
+  StabilityMargin& m = start.margin;
   m.parameter = parameter;
   m.span = span;
   m.value = family.base_values()[i];
@@ -291,28 +340,21 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
       return false;
     }
   };
-  // Relative to the design value (absolute at 0): a small J or sigma needs a fine root,
-  // since |phi| can change by 10^4 per unit of them near a boundary. Never below a few
-  // ulps of the values searched, where bisection would stop making progress.
-  const double tol = std::max(options.xtol * (m.value != 0 ? std::abs(m.value) : 1.0),
-                              resolution(std::max(std::abs(m.value), std::abs(m.value) + span)));
-  // Each side's end: value +- span, or the last valid value before it (the valid range is an
-  // interval around the design value).
-  double end[2];
-  for (int side = 0; side < 2; ++side) {
-    double good = m.value, far = m.value + (side == 0 ? -span : span);
-    if (!valid(far)) {
-      while (std::abs(far - good) > tol) {
-        check_interrupt("stability regions");
-        const double mid = 0.5 * (good + far);
-        if (mid == good || mid == far) break;  // no progress left in double precision
-        (valid(mid) ? good : far) = mid;
-      }
-      far = good;
-    }
-    end[side] = far;
-  }
-  m.searched_below = end[0], m.searched_above = end[1];
+  start.tol = margin_tolerance(options, m.value, span);
+  searched_ends(valid, m.value, span, start.tol, start.end);
+  m.searched_below = start.end[0], m.searched_above = start.end[1];
+  return start;
+}
+
+}  // namespace
+
+StabilityMargin stability_margin(const SystemFamily& family, const std::string& parameter, double span,
+                                 const MarginOptions& options) {
+  const int i = family.index(parameter);
+  MarginStart start = margin_start(family, i, parameter, span, options);
+  StabilityMargin& m = start.margin;
+  const double tol = start.tol;
+  const double* end = start.end;
   Search search(family, i, end[0], end[1], options);
   const Sample design = search.at(m.value);
   if (!design.valid) {
@@ -424,6 +466,166 @@ StableBands stable_bands(const SystemFamily& family, const std::string& paramete
   close(r.hi, samples.back().rho);
   r.evaluations = search.evaluations();
   return r;
+}
+
+
+namespace {
+
+// The forced periodic motion at one value of a spec's parameter (docs/model.md, "Margins about
+// the periodic motion"), its Newton shooting started from a neighbour's periodic state.
+struct MotionSample {
+  Sample s;
+  double alpha0 = 0, rate0 = 0, amplitude = 0;
+  double period = 0;  // [s]
+  // The periodic state in the shooting's scaled units (alpha [rad], alpha' T / (2 pi) [rad]).
+  Eigen::Vector2d state() const { return Eigen::Vector2d(alpha0, rate0 * period / (2 * pi)); }
+};
+
+// Whether `next` continues the motion of prev2 -> prev (the secant's prediction at next's value
+// holds to a tenth of the step's change, or 1e-9 rad): not another motion that Newton reached
+// from prev's state (past a fold, the nearest periodic motion is another branch's).
+bool continues(const MotionSample* prev2, const MotionSample& prev, const MotionSample& next) {
+  if (prev2 == nullptr || prev2->s.x == prev.s.x) return true;
+  const double f = (next.s.x - prev.s.x) / (prev.s.x - prev2->s.x);
+  const Eigen::Vector2d predicted = prev.state() + f * (prev.state() - prev2->state());
+  const double change = (next.state() - prev.state()).cwiseAbs().maxCoeff();
+  return (next.state() - predicted).cwiseAbs().maxCoeff() <= 0.1 * change + 1e-9;
+}
+
+class MotionSearch {
+ public:
+  MotionSearch(const ModelSpec& spec, const Parameter& par, const std::optional<MomentCurve>& curve,
+               const PeriodicMotionOptions& motion, double max_amplitude)
+      : spec_(spec), par_(par), curve_(curve), motion_(motion), max_amplitude_(max_amplitude) {
+    spec_.options.forcing = Forcing::kepler;
+    motion_.fast_options.error_estimate = false;  // the band decides, not phi's last digits
+  }
+
+  // None where no motion is found from `from` (Newton does not converge, the collocation
+  // cannot follow it, or it is no libration near alpha = 0).
+  std::optional<MotionSample> at(double x, const MotionSample* from) {
+    check_interrupt("margin about the periodic motion");
+    ModelSpec s = spec_;
+    par_.set(s, x);
+    PeriodicMotionOptions o = motion_;
+    if (from != nullptr) o.alpha0 = from->alpha0, o.alpha_rate0 = from->rate0;
+    PeriodicMotion m;
+    double period = 0;
+    try {
+      const PitchModel model = make_pitch_model(s);
+      period = model.period();
+      m = periodic_motion(model, curve_, o);
+    } catch (const SolverError&) {
+      return std::nullopt;
+    }
+    ++evaluations;
+    if (!m.converged || !(m.max_abs_alpha <= max_amplitude_) || std::isnan(m.floquet.rotation_number)) {
+      return std::nullopt;
+    }
+    MotionSample r;
+    r.s.x = x, r.s.phi = m.floquet.phi, r.s.rho = m.floquet.rotation_number, r.s.valid = true;
+    r.s.band = rotation_band(r.s.rho);
+    r.alpha0 = m.alpha0, r.rate0 = m.alpha_rate0, r.amplitude = m.max_abs_alpha, r.period = period;
+    return r;
+  }
+
+  std::size_t evaluations = 0;
+
+ private:
+  ModelSpec spec_;
+  const Parameter& par_;
+  std::optional<MomentCurve> curve_;
+  PeriodicMotionOptions motion_;
+  double max_amplitude_;
+};
+
+}  // namespace
+
+StabilityMargin stability_margin_about_motion(const ModelSpec& spec, const std::string& parameter, double span,
+                                             const std::optional<MomentCurve>& curve, const MarginOptions& options,
+                                             const PeriodicMotionOptions& motion, double max_amplitude) {
+  require_positive(max_amplitude, "margin max_amplitude [rad]");
+  const DipteFamily family(spec);
+  auto about_zero = [&](const std::string& why) {
+    StabilityMargin m = stability_margin(family, parameter, span, options);
+    m.about_note = why;
+    return m;
+  };
+  if (spec.options.forcing != Forcing::kepler) {
+    return about_zero("forcing " + to_string(spec.options.forcing) +
+                      ": no forced periodic motion (the nonlinear equation is written for the kepler forcing)");
+  }
+  const int i = family.index(parameter);
+  const Parameter& par = model_parameter(parameter);
+  MarginStart start = margin_start(family, i, parameter, span, options);
+  StabilityMargin& m = start.margin;
+  const double tol = start.tol;
+  const double* end = start.end;
+  m.about = "periodic_motion";
+  MotionSearch search(spec, par, curve, motion, max_amplitude);
+  const std::optional<MotionSample> design = search.at(m.value, nullptr);
+  if (!design) {
+    return about_zero("no periodic motion found at the design value " + parameter + " = " + format_value(m.value) +
+                      " (Newton shooting did not converge, or the motion is no libration near alpha = 0)");
+  }
+  m.rotation_number = design->s.rho;
+  m.motion_amplitude = design->amplitude;
+  m.guaranteed = false;
+  m.max_rotation_step = options.max_rotation_step;
+  for (int side = 0; side < 2; ++side) {
+    const double to = end[side];
+    if (to == m.value) continue;
+    const double longest = (to - m.value) / options.min_samples;
+    double h = longest;
+    MotionSample prev = *design;
+    std::optional<MotionSample> prev2;
+    while (prev.s.x != to) {
+      double x = prev.s.x + h;
+      if ((to - x) * (to - m.value) <= 0) x = to;
+      std::optional<MotionSample> next = search.at(x, &prev);
+      if (next && !continues(prev2 ? &*prev2 : nullptr, prev, *next)) next.reset();
+      const bool small = !(std::abs(x - prev.s.x) > tol);
+      const bool jumped =
+          next && next->s.band == prev.s.band && std::abs(next->s.rho - prev.s.rho) > options.max_rotation_step;
+      if (!next || (jumped && !small)) {
+        if (!next && small) {  // lost within tol: a fold, or the motion growing beyond max_amplitude
+          (side == 0 ? m.motion_ends_below : m.motion_ends_above) = prev.s.x;
+          break;
+        }
+        h /= 2;
+        continue;
+      }
+      if (next->s.band != prev.s.band) {
+        // Bisection on the band, each value shot from the nearer side's state.
+        MotionSample a = prev, b = *next;
+        while (std::abs(b.s.x - a.s.x) > tol) {
+          const double mid = 0.5 * (a.s.x + b.s.x);
+          if (mid == a.s.x || mid == b.s.x) break;  // no progress left in double precision
+          const std::optional<MotionSample> c = search.at(mid, &a);
+          // Lost between two found motions, or another motion (beyond both ends' states): the
+          // bracket so far.
+          if (!c || (c->state() - a.state()).cwiseAbs().maxCoeff() >
+                        2 * (b.state() - a.state()).cwiseAbs().maxCoeff() + 1e-9) {
+            break;
+          }
+          (c->s.band == a.s.band ? a : b) = *c;
+        }
+        const double root = boundary(Bracket{a.s, b.s});
+        (side == 0 ? m.below : m.above) = root;
+        const std::optional<MotionSample> at_root = search.at(root, &a);
+        if (at_root) (side == 0 ? m.phi_at_below : m.phi_at_above) = std::abs(at_root->s.phi);
+        prev = b;
+        break;
+      }
+      if (std::abs(next->s.rho - prev.s.rho) < options.max_rotation_step / 4 && std::abs(2 * h) <= std::abs(longest)) {
+        h *= 2;
+      }
+      prev2 = prev;
+      prev = *next;
+    }
+    (side == 0 ? m.searched_below : m.searched_above) = prev.s.x;
+  }
+  return m;
 }
 
 }  // namespace dipte

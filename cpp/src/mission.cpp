@@ -108,10 +108,6 @@ void validate(const MissionOptions& o) {
   };
   if (!(o.drag_coefficient > 0) || !std::isfinite(o.drag_coefficient)) bad("drag_coefficient", o.drag_coefficient, "C_D > 0");
   if (!(o.mass > 0) || !std::isfinite(o.mass)) bad("mass_kg", o.mass, "m > 0 kg");
-  if (!(o.inclination >= 0 && o.inclination <= pi)) bad("inclination_deg", o.inclination * 180 / pi, "in [0, 180] deg");
-  if (!(o.argument_of_perigee >= 0 && o.argument_of_perigee < two_pi)) {
-    bad("argument_of_perigee_deg", o.argument_of_perigee * 180 / pi, "in [0, 360) deg");
-  }
   if (!(o.reentry_altitude >= 0) || !std::isfinite(o.reentry_altitude)) {
     bad("reentry_altitude_km", o.reentry_altitude / 1e3, ">= 0 km");
   }
@@ -244,11 +240,15 @@ double crossing(const Step& step, const std::function<double(const State&)>& g) 
   return hi;
 }
 
-// The DiPTE verdict at one frozen orbit: the charts' fast path at its own elements.
-FloquetResult orbit_verdict(const ModelSpec& model, double apogee_km, double perigee_km,
-                            std::shared_ptr<const DensityProfile> profile, const MissionOptions& o) {
+// The DiPTE verdict at one frozen orbit: the charts' fast path at its own elements, the
+// orientation included (with the co-rotating atmosphere the air's velocity in the orbit plane
+// depends on i and omega_p, which J2 turns).
+FloquetResult orbit_verdict(const ModelSpec& model, double apogee_km, double perigee_km, double inclination_deg,
+                            double argument_of_perigee_deg, std::shared_ptr<const DensityProfile> profile,
+                            const MissionOptions& o) {
   ModelSpec s = model;
   s.apogee_km = apogee_km, s.perigee_km = perigee_km;
+  s.inclination_deg = inclination_deg, s.argument_of_perigee_deg = argument_of_perigee_deg;
   s.profile = *profile;
   ModelOptions homogeneous = s.options;
   homogeneous.forcing = Forcing::none;
@@ -308,7 +308,8 @@ MissionResult run_mission(const ModelSpec& model, const MissionOptions& o, const
                           e6 = 22.0 / 525, e7 = -1.0 / 40;
   (void)c2, (void)c3, (void)c4, (void)c5;  // the equations are autonomous in n
   State y;
-  y << deployed.semi_major_axis(), deployed.eccentricity(), o.inclination, o.argument_of_perigee, 0, 0;
+  y << deployed.semi_major_axis(), deployed.eccentricity(), deployed.inclination(), deployed.argument_of_perigee(), 0,
+      0;
   // Absolute floors of the error's scale: 1 mm, 1e-12 in e and the angles, 1 us.
   const State y0 = y;
   State floor_scale;
@@ -412,6 +413,9 @@ MissionResult run_mission(const ModelSpec& model, const MissionOptions& o, const
     v->assign(count, 0.0);
   }
   if (activity.solar()) r.f107.assign(count, 0.0);
+  // The orientation each orbit's verdict takes [deg]: the model's plus the change since
+  // deployment, so that orbit 0 is the configured orbit bit for bit.
+  std::vector<double> inclination_deg(count), argument_of_perigee_deg(count);
   r.hill_class.assign(count, 0);
   r.damped_monodromy.assign(count, {});
   for (std::size_t k = 0; k < count; ++k) {
@@ -428,6 +432,11 @@ MissionResult run_mission(const ModelSpec& model, const MissionOptions& o, const
       r.apogee_km[k] = (x[0] * (1 + x[1]) - earth_radius) / 1e3;
     }
     if (activity.solar()) r.f107[k] = activity.f107(r.day[k]);
+    // Drag's di/dn is of order 1e-9 rad per orbit: the clamp only takes off the rounding at 0 and 180.
+    inclination_deg[k] = std::clamp(model.inclination_deg + (x[2] - y0[2]) * (180 / pi), 0.0, 180.0);
+    double w = std::fmod(model.argument_of_perigee_deg + (x[3] - y0[3]) * (180 / pi), 360.0);
+    if (w < 0) w += 360;
+    argument_of_perigee_deg[k] = w < 360 ? w : 0;  // fmod's result rounded up to 360
   }
 
   // ---- the verdict at every orbit, in parallel: blocks of orbits, interruptible ----
@@ -449,7 +458,8 @@ MissionResult run_mission(const ModelSpec& model, const MissionOptions& o, const
         const std::size_t first = static_cast<std::size_t>(b) * block;
         for (std::size_t k = first; k < std::min(count, first + block); ++k) {
           const FloquetResult v =
-              orbit_verdict(model, r.apogee_km[k], r.perigee_km[k], activity.profile(r.day[k]), o);
+              orbit_verdict(model, r.apogee_km[k], r.perigee_km[k], inclination_deg[k], argument_of_perigee_deg[k],
+                            activity.profile(r.day[k]), o);
           r.phi[k] = v.phi, r.rotation_number[k] = v.rotation_number;
           r.damped_spectral_radius[k] = v.damped_spectral_radius;
           r.hill_class[k] = static_cast<std::int8_t>(v.hill.classification);
@@ -570,10 +580,6 @@ MissionOptions mission_options(const Config& c, const ModelSpec& model) {
     o.drag_coefficient = model.geometry->along_orbit.front().drag;
     o.mass = model.geometry->mass.mass;
   }
-  // The orbit's orientation is the model's (registry parameters orbit.inclination_deg and
-  // orbit.argument_of_perigee_deg).
-  o.inclination = model.inclination_deg * pi / 180;
-  o.argument_of_perigee = model.argument_of_perigee_deg * pi / 180;
   o.reentry_altitude = c.mission_reentry_altitude_km * 1e3;
   o.max_years = c.mission_max_years;
   o.f107 = c.mission_f107;

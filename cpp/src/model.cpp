@@ -78,10 +78,10 @@ Terms model_terms(const Vehicle& vehicle, const AeroCoefficients& c, const Model
   require_finite(c.cma, "C_ma");
   require_positive(options.density_scale, "density scale");
   const double l = vehicle.reference_length;
-  const double A = vehicle.reference_area * l * l / (4 * vehicle.inertia);
-  const double as = A * options.density_scale;
+  const double as = area_factor(vehicle) * options.density_scale;
   const double sigma = options.gravity_gradient ? vehicle.sigma() : 0.0;
-  const Terms t{as * c.cmq, as * c.cmadot, 2 * as * c.cma / l, 3 * sigma, -1.5 * sigma, as * c.damping_sum()};
+  const Terms t{as * c.cmq, as * c.cmadot, aero_stiffness(vehicle, options.density_scale, c.cma),
+                3 * sigma,  -1.5 * sigma,  as * c.damping_sum()};
   // Inputs each in range can still overflow a weight (J = 1e-300 kg m^2 makes A infinite, and
   // b carries d^2 / 4): the message names those inputs, not a weight's index.
   if (!std::isfinite(as) || !std::isfinite(t.alpha) || !std::isfinite(t.pitch_rate) || !std::isfinite(t.alpha_rate) ||
@@ -111,11 +111,6 @@ Weights system_of(const Terms& t, const ModelOptions& options) {
   s.damping_rate[B::Q_rate] = t.damping;
   s.stiffness[B::P] = t.alpha;
   s.stiffness[B::G] = t.gravity_stiffness;
-  // b = -k + d'/2 - d^2/4, term by term over the basis.
-  s.hill[B::P] = -s.stiffness[B::P];
-  s.hill[B::Q_rate] = 0.5 * t.damping;
-  s.hill[B::Q_squared] = -0.25 * t.damping * t.damping;
-  s.hill[B::G] = -s.stiffness[B::G];
   if (options.forcing != Forcing::none) {
     s.forcing[options.forcing == Forcing::kepler ? B::theta_kepler : B::theta_paper] = 1;
     s.forcing[B::H] = t.gravity_forcing;
@@ -149,10 +144,16 @@ PitchModel::PitchModel(std::shared_ptr<const CoefficientSource> source, Vehicle 
       options_(options), weights_(model_weights(vehicle, coefficients, options)),
       system_(std::make_shared<AffineSystem>(basis_, weights_.system)) {}
 
-double PitchModel::area_factor() const {
-  const double l = vehicle_.reference_length;
-  return vehicle_.reference_area * l * l / (4 * vehicle_.inertia);
+double area_factor(const Vehicle& v) {
+  const double l = v.reference_length;
+  return v.reference_area * l * l / (4 * v.inertia);
 }
+
+double aero_stiffness(const Vehicle& v, double density_scale, double cma) {
+  return 2 * (area_factor(v) * density_scale) * cma / v.reference_length;
+}
+
+double PitchModel::area_factor() const { return dipte::area_factor(vehicle_); }
 
 PitchCoefficients PitchModel::at(double t) const {
   double f[OrbitBasis::count];
@@ -168,7 +169,7 @@ PitchCoefficients PitchModel::at(double t) const {
   c.damping = weighted_sum(s.damping, f, n);
   c.damping_rate = weighted_sum(s.damping_rate, f, n);
   c.stiffness = weighted_sum(s.stiffness, f, n);
-  c.hill = weighted_sum(s.hill, f, basis_->hill_size());
+  c.hill = weighted_sum(system_->hill_weights(), f, basis_->hill_size());
   c.forcing = weighted_sum(s.forcing, f, n);
   return c;
 }

@@ -122,7 +122,7 @@ NonlinearAcceleration nonlinear_acceleration_from_basis(const PitchModel& model,
   double aero_slope;
   if (curve != nullptr) {
     // q S l / J = (2 A s / l) rho v^2: the linear model's M_a without its C_ma.
-    const double scale = 2 * model.area_factor() * model.density_scale() / model.vehicle().reference_length;
+    const double scale = aero_stiffness(model.vehicle(), model.density_scale(), 1.0);
     a.aero = scale * v[B::P] * curve->value(alpha);
     aero_slope = slopes != nullptr ? scale * v[B::P] * curve->slope(alpha) : 0.0;
   } else {

@@ -38,6 +38,28 @@ std::vector<Parameter> make_registry() {
   p.push_back(any("cmadot", "C_madot", "pitch damping from the angle-of-attack rate; enters d through w",
                   "coefficients.cmadot", [](const ModelParameters& m) { return m.coefficients.cmadot; },
                   [](ModelParameters& m, double x) { m.coefficients.cmadot = x; }));
+  // The lateral derivatives (docs/model.md, "Roll and yaw"): only the roll-yaw model reads them.
+  struct Lateral {
+    const char *name, *symbol, *text;
+    double AeroCoefficients::*field;
+  };
+  const Lateral lateral[] = {
+      {"clbeta", "C_lbeta", "roll moment from sideslip beta [1/rad]; L = Q S l (C_lbeta beta + C_lp p^ + C_lr r^)",
+       &AeroCoefficients::clbeta},
+      {"cnbeta", "C_nbeta", "yaw moment from sideslip beta [1/rad] (positive restores yaw); N = Q S l (C_nbeta beta + ...)",
+       &AeroCoefficients::cnbeta},
+      {"clp", "C_lp", "roll moment from the roll rate p^ = omega_x l / (2 V) (< 0 damps roll)", &AeroCoefficients::clp},
+      {"clr", "C_lr", "roll moment from the yaw rate r^ = omega_z l / (2 V)", &AeroCoefficients::clr},
+      {"cnp", "C_np", "yaw moment from the roll rate p^ = omega_x l / (2 V)", &AeroCoefficients::cnp},
+      {"cnr", "C_nr", "yaw moment from the yaw rate r^ = omega_z l / (2 V) (< 0 damps yaw)", &AeroCoefficients::cnr},
+  };
+  for (const Lateral& d : lateral) {
+    const auto field = d.field;
+    p.push_back(any(d.name, d.symbol, std::string(d.text) + "; enters the roll-yaw model only, not pitch",
+                    std::string("coefficients.") + d.name,
+                    [field](const ModelParameters& m) { return m.coefficients.*field; },
+                    [field](ModelParameters& m, double x) { m.coefficients.*field = x; }));
+  }
   p.push_back(positive(
       "inertia", "J", "kg m^2",
       "pitch moment of inertia I_yy; A = S l^2 / (4 J). In the configuration J alone; on an axis or in a margin "

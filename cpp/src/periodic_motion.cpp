@@ -2,6 +2,7 @@
 #include "dipte/continuation.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -29,7 +30,13 @@ struct Shot {
   double damping0;         // d(0) [1/s]: the variational start (1, d(0) / 2) of the first column
   double zeros[2];         // zeros over (0, T] of the variational solutions from (1, d(0)/2) and (0, 1)
   double max_abs_alpha = 0;  // over the step ends (fast path)
+  // d(alpha(T), alpha'(T)) / dp of the discrete map (fast path, with a parameter derivative)
+  double end_p[2] = {0, 0};
 };
+
+// d alpha'' / dp (t, f, alpha, alpha') [per unit of p] for the collocation shooter's
+// derivative of the map in a parameter p.
+using ParameterDerivative = std::function<double(double, const double*, double, double)>;
 
 // Samples of the motion at given times, filled by a shooter's last shot.
 struct Samples {
@@ -162,6 +169,8 @@ class CollocationShooter final : public Shooter {
   }
 
   std::size_t steps() const { return h_.size(); }
+  /// With a derivative, each shot also differentiates the discrete map in p (Shot::end_p).
+  void differentiate(ParameterDerivative d) { dfdp_ = std::move(d); }
 
   Shot shoot(double alpha, double rate, const Samples* samples) override {
     const int J = std::max(e_.functions, 1);
@@ -179,6 +188,7 @@ class CollocationShooter final : public Shooter {
     double col[2] = {1, 0};
     double zeros[2] = {0, 0};
     double damping_integral = 0;
+    Eigen::Vector2d sens(0, 0);  // d y / dp
     Eigen::Matrix<double, 6, 1> z;
     std::vector<Eigen::Matrix<double, 6, 1>> next_guess(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -265,6 +275,26 @@ class CollocationShooter final : public Shooter {
         step += h * kB[k] * jk * (Eigen::Matrix2d::Identity() + dz_dy.block<2, 2>(2 * k, 0));
         damping_integral += h * kB[k] * slope[k][1];
       }
+      if (dfdp_) {
+        // In p the stage equations give M dz/dp = h (A x I) (0, f_p)_k, and the step
+        // dy_new/dp = step dy/dp + h sum_k b_k (J_k dz_k/dp + (0, f_p)_k).
+        double fp[3];
+        for (int k = 0; k < 3; ++k) {
+          fp[k] = dfdp_(start_[i] + kC[k] * h, &stages_[(3 * i + k) * J], y[0] + z[2 * k], y[1] + z[2 * k + 1]);
+        }
+        Eigen::Matrix<double, 6, 1> rhs_p = Eigen::Matrix<double, 6, 1>::Zero();
+        for (int k = 0; k < 3; ++k) {
+          for (int j = 0; j < 3; ++j) rhs_p[2 * k + 1] += h * kA[k][j] * fp[j];
+        }
+        const Eigen::Matrix<double, 6, 1> dz_dp = M.partialPivLu().solve(rhs_p);
+        Eigen::Vector2d add(0, 0);
+        for (int k = 0; k < 3; ++k) {
+          Eigen::Matrix2d jk;
+          jk << 0, 1, slope[k][0], slope[k][1];
+          add += h * kB[k] * (jk * dz_dp.segment<2>(2 * k) + Eigen::Vector2d(0, fp[k]));
+        }
+        sens = step * sens + add;
+      }
       y += dy;
       phi = step * phi;
       s.max_abs_alpha = std::max(s.max_abs_alpha, std::abs(y[0]));
@@ -291,6 +321,7 @@ class CollocationShooter final : public Shooter {
     s.damped = phi;
     s.damping_integral = damping_integral;
     s.zeros[0] = zeros[0], s.zeros[1] = zeros[1];
+    s.end_p[0] = sens[0], s.end_p[1] = sens[1];
     if (samples != nullptr) interpolate(a, r, acc, *samples);
     return s;
   }
@@ -323,6 +354,7 @@ class CollocationShooter final : public Shooter {
   std::vector<double> h_, start_;
   std::vector<double> stages_, ends_;  // basis values at the Gauss nodes and the step starts
   std::vector<double> guess_;          // the last completed shot's stage increments, 6 a step
+  ParameterDerivative dfdp_;
 };
 
 struct Newton {
@@ -496,16 +528,27 @@ namespace {
 
 // The model's nonlinear pitch equation, read through `model` (a pointer the caller may move to
 // another model of the same orbit: the basis values the fast path tabulated stay valid).
-PeriodicEquation model_equation(const PitchModel* const& model, const MomentCurve* curve) {
+PeriodicEquation model_equation(const PitchModel* const& model, const MomentCurve* curve, double forcing_scale = 1) {
   nonlinear_acceleration(*model, curve, 0, 0, 0);  // the model's forcing, before anything runs
+  require_finite(forcing_scale, "periodic motion forcing_scale [-]");
   PeriodicEquation e;
   e.period = model->period();
   e.functions = model->basis().size();
   e.basis = [&model](double t, double* f) { model->basis().evaluate(t, f); };
-  e.rhs = [&model, curve](double, const double* f, double alpha, double rate, double* out) {
+  e.rhs = [&model, curve, forcing_scale](double, const double* f, double alpha, double rate, double* out) {
     NonlinearSlopes s;
     out[0] = nonlinear_acceleration_from_basis(*model, curve, f, alpha, rate, &s).total();
     out[1] = s.alpha, out[2] = s.rate;
+    if (forcing_scale != 1) {
+      // The forced terms, (1 - scale) of them taken off: -phi_v'', f_g cos 2 alpha (its slope
+      // -2 f_g sin 2 alpha) and M_q phi_v' (nonlinear_pitch.cpp's expansion).
+      using B = OrbitBasis;
+      const ModelWeights& w = model->weights();
+      const int n = model->basis().size();
+      const double f_g = weighted_sum(w.gravity_forcing, f, n), off = 1 - forcing_scale;
+      out[0] -= off * (f[B::theta_kepler] + f_g * std::cos(2 * alpha) + w.pitch_rate_moment[B::Q] * f[B::Q_phi_rate]);
+      out[1] -= off * (-2 * f_g * std::sin(2 * alpha));
+    }
   };
   e.breakpoints = model->basis().breakpoints();
   return e;
@@ -516,7 +559,7 @@ PeriodicEquation model_equation(const PitchModel* const& model, const MomentCurv
 PeriodicMotion periodic_motion(const PitchModel& model, const std::optional<MomentCurve>& curve,
                                const PeriodicMotionOptions& options) {
   const PitchModel* current = &model;
-  return periodic_motion(model_equation(current, curve ? &*curve : nullptr), options);
+  return periodic_motion(model_equation(current, curve ? &*curve : nullptr, options.forcing_scale), options);
 }
 
 std::string to_string(Bifurcation::Kind kind) {
@@ -528,16 +571,9 @@ std::string to_string(Bifurcation::Kind kind) {
   return "?";
 }
 
-Continuation continue_periodic_motion(const ModelSpec& spec, const std::string& name, double start, double stop,
-                                      const std::optional<MomentCurve>& curve, const ContinuationOptions& o) {
-  const Parameter& par = model_parameter(name);
-  if (par.retabulates) {
-    throw InputError("continuation: parameter '" + name +
-                     "' changes the orbit's functions of time; continue in a parameter that does not (" +
-                     "the vehicle's, the coefficients' or the density scale)");
-  }
-  par.check(start, "continuation start");
-  par.check(stop, "continuation stop");
+namespace {
+
+void check_continuation(double start, double stop, const ContinuationOptions& o) {
   if (!(start != stop)) throw InputError("continuation: start and stop must differ, both are " + format_value(start));
   require_positive(o.step, "continuation step");
   require_positive(o.min_step, "continuation min_step");
@@ -549,16 +585,47 @@ Continuation continue_periodic_motion(const ModelSpec& spec, const std::string& 
   if (o.max_points < 2) throw InputError("continuation: max_points must be >= 2, got " + std::to_string(o.max_points));
   require_positive(o.max_amplitude, "continuation max_amplitude [rad]");
   if (!o.motion.fast) throw InputError("continuation runs on the periodic motion's fast path (motion.fast = true)");
-  const MomentCurve* c = curve ? &*curve : nullptr;
-  const auto source = make_source(spec);
-  auto model_at = [&](double p) {
-    ModelParameters q = spec;
-    par.set(q, p);
-    return PitchModel(source, q.vehicle, q.coefficients, q.options);
+}
+
+// Pseudo-arclength continuation of the periodic motion of `e`, whose right-hand side reads the
+// parameter p that `set(p)` points it at (the basis functions do not depend on p).
+// d alpha'' / dp where the right-hand side is affine in p (checked at three interior values,
+// at a few times and states, to 1e-9 of its size): (f(stop) - f(start)) / (stop - start), read
+// with `set` and then pointed back at *now. Empty where it is not affine (e.g. in J: 1/J).
+ParameterDerivative affine_derivative(const PeriodicEquation& e, const std::function<void(double)>& set, double start,
+                                      double stop, const double* now) {
+  std::vector<double> f(std::max(e.functions, 1));
+  auto value = [&](double p, double t, double alpha, double rate) {
+    set(p);
+    if (e.functions > 0) e.basis(t, f.data());
+    double out[3];
+    e.rhs(t, f.data(), alpha, rate, out);
+    return out[0];
   };
-  PitchModel at_start = model_at(start), at_stop = model_at(stop), moving = at_start;
-  const PitchModel* current = &at_start;
-  const PeriodicEquation e = model_equation(current, c);
+  const double T = e.period;
+  for (const double t : {0.0, 0.31 * T, 0.5 * T, 0.77 * T}) {
+    for (const auto& x : {std::pair<double, double>(0.1, 1e-3 / T), std::pair<double, double>(-0.7, -2e-2 / T)}) {
+      const double lo = value(start, t, x.first, x.second), hi = value(stop, t, x.first, x.second);
+      for (int k = 1; k < 4; ++k) {
+        const double mid = value(start + (stop - start) * k / 4, t, x.first, x.second);
+        const double line = lo + (hi - lo) * k / 4;
+        if (!(std::abs(mid - line) <= 1e-9 * std::max(std::abs(lo), std::abs(hi)))) return {};
+      }
+    }
+  }
+  return [&e, &set, start, stop, now](double t, const double* f, double alpha, double rate) {
+    double lo[3], hi[3];
+    set(start);
+    e.rhs(t, f, alpha, rate, lo);
+    set(stop);
+    e.rhs(t, f, alpha, rate, hi);
+    set(*now);
+    return (hi[0] - lo[0]) / (stop - start);
+  };
+}
+
+Continuation continue_equation(const PeriodicEquation& e, const std::function<void(double)>& set,
+                               const std::string& name, double start, double stop, const ContinuationOptions& o) {
   const double T = e.period, cr = T / (2 * pi), span = stop - start;
   // One grid for the whole branch (the discrete map must not change with p): fine enough for
   // both ends, where the stiffness, affine or monotone in these parameters, is largest.
@@ -566,16 +633,21 @@ Continuation continue_periodic_motion(const ModelSpec& spec, const std::string& 
   const detail::StepGrid grid = collocation_grid(
       T,
       [&](double t) {
-        current = &at_start;
+        set(start);
         const double a = variational_scale(e, t, values);
-        current = &at_stop;
+        set(stop);
         return std::max(a, variational_scale(e, t, values));
       },
       e.breakpoints, o.motion.fast_options);
   CollocationShooter shooter(e, grid.h);
+  // Where alpha'' is affine in p (C_ma, Mathieu's a and q, ...), dG/dp comes with each shot from
+  // the discrete map's derivative in p: one shot an evaluation instead of three.
+  double now = start;
+  const ParameterDerivative dfdp = affine_derivative(e, set, start, stop, &now);
+  if (dfdp) shooter.differentiate(dfdp);
   auto shoot = [&](const Eigen::Vector3d& u) {
-    moving = model_at(start + u[2] * span);
-    current = &moving;
+    now = start + u[2] * span;
+    set(now);
     return shooter.shoot(u[0], u[1] / cr, nullptr);
   };
   // The scaled residual G(u) = (alpha(T) - alpha(0), (alpha'(T) - alpha'(0)) T / (2 pi)) and its
@@ -593,6 +665,11 @@ Continuation continue_periodic_motion(const ModelSpec& spec, const std::string& 
     const Eigen::Matrix2d& m = v.shot.damped;
     v.jacobian(0, 0) = m(0, 0) - 1, v.jacobian(0, 1) = m(0, 1) / cr;
     v.jacobian(1, 0) = m(1, 0) * cr, v.jacobian(1, 1) = m(1, 1) - 1;
+    if (dfdp) {
+      v.jacobian(0, 2) = v.shot.end_p[0] * span;
+      v.jacobian(1, 2) = v.shot.end_p[1] * cr * span;
+      return v;
+    }
     constexpr double kDelta = 1e-6;
     const Eigen::Vector3d du(0, 0, kDelta);
     const Shot plus = shoot(u + du);
@@ -620,7 +697,8 @@ Continuation continue_periodic_motion(const ModelSpec& spec, const std::string& 
   PeriodicMotionOptions first = o.motion;
   first.fast_options.error_estimate = false;
   const double x0[2] = {first.alpha0, first.alpha_rate0};
-  current = &at_start;
+  now = start;
+  set(start);
   const Newton n0 = newton(shooter, x0, T, first, true);
   if (!n0.converged) {
     throw SolverError("continuation: no periodic motion found at " + name + " = " + format_value(start) +
@@ -744,6 +822,103 @@ Continuation continue_periodic_motion(const ModelSpec& spec, const std::string& 
   }
   out.stopped = "reached max_points = " + std::to_string(o.max_points);
   return out;
+}
+
+}  // namespace
+
+Continuation continue_periodic_motion(const ModelSpec& spec, const std::string& name, double start, double stop,
+                                      const std::optional<MomentCurve>& curve, const ContinuationOptions& o) {
+  const Parameter& par = model_parameter(name);
+  if (par.retabulates) {
+    throw InputError("continuation: parameter '" + name +
+                     "' changes the orbit's functions of time; continue in a parameter that does not (" +
+                     "the vehicle's, the coefficients' or the density scale)");
+  }
+  par.check(start, "continuation start");
+  par.check(stop, "continuation stop");
+  check_continuation(start, stop, o);
+  const MomentCurve* c = curve ? &*curve : nullptr;
+  const auto source = make_source(spec);
+  auto model_at = [&](double p) {
+    ModelParameters q = spec;
+    par.set(q, p);
+    return PitchModel(source, q.vehicle, q.coefficients, q.options);
+  };
+  // The models at the ends are kept (the grid's design reads both, point by point); a model
+  // between them is built once for each new value, not for each shot at it.
+  PitchModel at_start = model_at(start), at_stop = model_at(stop), moving = at_start;
+  double moving_at = start;
+  const PitchModel* current = &at_start;
+  const PeriodicEquation e = model_equation(current, c);
+  auto set = [&](double p) {
+    if (p == start) {
+      current = &at_start;
+    } else if (p == stop) {
+      current = &at_stop;
+    } else {
+      if (p != moving_at) moving = model_at(p), moving_at = p;
+      current = &moving;
+    }
+  };
+  return continue_equation(e, set, name, start, stop, o);
+}
+
+Continuation continue_periodic_motion(const SystemFamily& family, const std::string& name, double start, double stop,
+                                      const ForcedOscillator& oscillator, const ContinuationOptions& o) {
+  const int i = family.index(name);
+  if (family.retabulates(i)) {
+    throw InputError("continuation: parameter '" + name + "' changes the family's functions of time; continue in one "
+                     "that does not");
+  }
+  family.check(i, start, "continuation start");
+  family.check(i, stop, "continuation stop");
+  check_continuation(start, stop, o);
+  if (oscillator.nonlinearity != "sine" && oscillator.nonlinearity != "linear") {
+    throw InputError("continuation: oscillator nonlinearity must be 'sine' or 'linear', got '" +
+                     oscillator.nonlinearity + "'");
+  }
+  require_finite(oscillator.forcing, "continuation: oscillator forcing amplitude");
+  if (oscillator.harmonic < 0) {
+    throw InputError("continuation: oscillator harmonic must be >= 0, got " + std::to_string(oscillator.harmonic));
+  }
+  std::vector<double> at = family.unset();
+  const std::shared_ptr<const BasisFunctions> basis = family.basis(at);
+  const int n = basis->size();
+  // The weights at the ends and at the current value, computed once for each new value.
+  auto weights_at = [&](double p) {
+    at[i] = p;
+    return family.weights(at);
+  };
+  const Weights w_start = weights_at(start), w_stop = weights_at(stop);
+  Weights w_moving = w_start;
+  double moving_at = start;
+  const Weights* wp = &w_start;
+  auto set = [&](double p) {
+    if (p == start) {
+      wp = &w_start;
+    } else if (p == stop) {
+      wp = &w_stop;
+    } else {
+      if (p != moving_at) w_moving = weights_at(p), moving_at = p;
+      wp = &w_moving;
+    }
+  };
+  const bool sine = oscillator.nonlinearity == "sine";
+  const double omega = 2 * pi * oscillator.harmonic / basis->period(), amplitude = oscillator.forcing;
+  PeriodicEquation e;
+  e.period = basis->period();
+  e.functions = n;
+  e.basis = [basis](double t, double* f) { basis->evaluate(t, f); };
+  e.rhs = [&wp, n, sine, omega, amplitude](double t, const double* f, double alpha, double rate, double* out) {
+    const Weights& w = *wp;
+    const double d = weighted_sum(w.damping, f, n), k = weighted_sum(w.stiffness, f, n);
+    out[0] = d * rate + k * (sine ? std::sin(alpha) : alpha) + weighted_sum(w.forcing, f, n) +
+             amplitude * std::cos(omega * t);
+    out[1] = k * (sine ? std::cos(alpha) : 1.0);
+    out[2] = d;
+  };
+  e.breakpoints = basis->breakpoints();
+  return continue_equation(e, set, name, start, stop, o);
 }
 
 }  // namespace dipte

@@ -10,7 +10,7 @@ namespace dipte {
 double PeriodicSystem::hill(double t) const {
   double d, d1, k;
   at(t, d, d1, k);
-  return -k + 0.5 * d1 - 0.25 * d * d;
+  return hill_coefficient(d * d, d1, k);
 }
 
 std::vector<double> checked_breakpoints(std::vector<double> times, double period, const std::string& what) {
@@ -23,6 +23,26 @@ std::vector<double> checked_breakpoints(std::vector<double> times, double period
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
   return times;
+}
+
+Weights::Row hill_weights(const Weights& w, const BasisFunctions& basis) {
+  Weights::Row squared{};  // d^2's weights
+  int damped = -1;
+  for (int j = 0; j < kMaxBasis; ++j) {
+    if (w.damping[j] == 0) continue;
+    const int m = j < basis.size() ? basis.square_index(j) : -1;
+    if (damped >= 0 || m < 0 || m >= basis.size()) {
+      throw InputError("affine system: d weights basis function " + std::to_string(j) + " of '" + basis.name() + "'" +
+                       (damped >= 0 ? " besides function " + std::to_string(damped)
+                                    : std::string(", whose square is not one of its functions")) +
+                       " (Hill's b needs d^2 as one basis function)");
+    }
+    damped = j;
+    squared[m] = w.damping[j] * w.damping[j];
+  }
+  Weights::Row b{};
+  for (int j = 0; j < kMaxBasis; ++j) b[j] = hill_coefficient(squared[j], w.damping_rate[j], w.stiffness[j]);
+  return b;
 }
 
 double weighted_sum(const Weights::Row& row, const double* f, int n) {
@@ -41,12 +61,13 @@ AffineSystem::AffineSystem(std::shared_ptr<const BasisFunctions> basis, Weights 
                      " for b and d (expected 1 to 4 for b, that many up to 8 for b and d, and at most " +
                      std::to_string(kMaxBasis) + " in all)");
   }
+  hill_ = dipte::hill_weights(weights_, *basis_);
   const struct {
     const Weights::Row* row;
     const char* what;
     int used;
-  } rows[] = {{&weights_.hill, "b", nb},           {&weights_.damping, "d", nf}, {&weights_.damping_rate, "d'", nf},
-              {&weights_.stiffness, "k", n},       {&weights_.forcing, "forcing", n}};
+  } rows[] = {{&weights_.damping, "d", nf}, {&weights_.damping_rate, "d'", nf}, {&weights_.stiffness, "k", n},
+              {&weights_.forcing, "forcing", n}, {&hill_, "b", nb}};
   for (const auto& r : rows) {
     for (int j = 0; j < kMaxBasis; ++j) {
       const double w = (*r.row)[j];
@@ -75,7 +96,7 @@ void AffineSystem::at(double t, double& d, double& d_rate, double& k) const {
 double AffineSystem::hill(double t) const {
   double f[kMaxBasis];
   basis_->evaluate(t, f);
-  return weighted_sum(weights_.hill, f, basis_->hill_size());
+  return weighted_sum(hill_, f, basis_->hill_size());
 }
 
 double AffineSystem::forcing(double t) const {

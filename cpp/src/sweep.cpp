@@ -338,12 +338,28 @@ class Evaluator {
     return key;
   }
 
+  // The basis of a point's group (b's weights need it, hill_weights).
+  std::shared_ptr<const BasisFunctions> basis_of(std::size_t point) const {
+    std::vector<double> v;
+    values_of(point, v);
+    try {
+      return family_.basis(v);
+    } catch (const InputError& e) {  // values valid one by one, not together (apogee below perigee)
+      throw InputError("point " + std::to_string(point) + ": " + e.what());
+    }
+  }
+
+  // A group's own bound.
+  Weights::Row group_bound(std::size_t begin, std::size_t end, int threads) const {
+    const std::size_t* points = order_.data() + begin;
+    return own_bound(*basis_of(points[0]), points, end - begin, threads);
+  }
+
   // Every group's own bound (bounds_only): the groups on `threads` threads, one each.
   void bounds(const std::vector<std::pair<std::size_t, std::size_t>>& groups, int threads) {
     if (groups.size() < static_cast<std::size_t>(threads)) {  // few large groups: each on every thread
       for (std::size_t g = 0; g < groups.size(); ++g) {
-        r_.grid_bounds[g].bound =
-            own_bound(order_.data() + groups[g].first, groups[g].second - groups[g].first, threads);
+        r_.grid_bounds[g].bound = group_bound(groups[g].first, groups[g].second, threads);
       }
       return;
     }
@@ -352,7 +368,7 @@ class Evaluator {
     for (long long g = 0; g < static_cast<long long>(groups.size()); ++g) {
       if (box.stop.load(std::memory_order_relaxed)) continue;
       try {
-        r_.grid_bounds[g].bound = own_bound(order_.data() + groups[g].first, groups[g].second - groups[g].first, 1);
+        r_.grid_bounds[g].bound = group_bound(groups[g].first, groups[g].second, 1);
       } catch (...) {
         box.capture();
       }
@@ -361,20 +377,24 @@ class Evaluator {
   }
 
   // max |w_b[j]| over n points (a max: exact, whatever the order or the split of the points).
-  Weights::Row own_bound(const std::size_t* points, std::size_t n, int threads) const {
+  Weights::Row own_bound(const BasisFunctions& basis, const std::size_t* points, std::size_t n, int threads) const {
     // The weights can throw (a vehicle that is no rigid body): carried out of the region.
     Weights::Row bound{};
     ErrorBox box;
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
+      const auto worker_scope = box.stop_others();
       Weights::Row local{};
       std::vector<double> v;
 #pragma omp for schedule(static)
       for (long long i = 0; i < static_cast<long long>(n); ++i) {
+        if (box.stop.load(std::memory_order_relaxed)) continue;
         try {
+          // A chart of 9 million cells spends seconds here before its first cell: checked too.
+          if (i % 4096 == 0) check_interrupt("sweep");
           values_of(points[i], v);
-          const Weights w = family_.weights(v);
-          for (int j = 0; j < kMaxBasis; ++j) local[j] = std::max(local[j], std::abs(w.hill[j]));
+          const Weights::Row b = hill_weights(family_.weights(v), basis);
+          for (int j = 0; j < kMaxBasis; ++j) local[j] = std::max(local[j], std::abs(b[j]));
         } catch (...) {
           box.capture();
         }
@@ -392,14 +412,7 @@ class Evaluator {
              std::atomic<std::size_t>& done, double max_bytes) {
     const std::size_t* points = order_.data() + begin;  // a pointer, not a binding: OpenMP and lambdas use it
     const std::size_t n = end - begin;
-    std::vector<double> first;
-    values_of(points[0], first);
-    std::shared_ptr<const BasisFunctions> basis;
-    try {
-      basis = family_.basis(first);
-    } catch (const InputError& e) {  // values valid one by one, not together (apogee below perigee)
-      throw InputError("point " + std::to_string(points[0]) + ": " + e.what());
-    }
+    const std::shared_ptr<const BasisFunctions> basis = basis_of(points[0]);
     const double T = basis->period();
     // The step grid serves every point of the group: its bound over them, or the one given.
     const bool given = !given_.empty();
@@ -411,7 +424,7 @@ class Evaluator {
       }
       used.bound = it->second;
     } else {
-      used.bound = own_bound(points, n, threads);
+      used.bound = own_bound(*basis, points, n, threads);
     }
     const Weights::Row& bound = used.bound;
     const detail::FastGrid grid = detail::fast_grid(
@@ -425,24 +438,27 @@ class Evaluator {
     const double tolerance = options_.boundary_tolerance;
     parallel_blocks(n, threads, clock, done, [&](std::size_t first_point, int lanes) {
       Weights w[detail::kLanes];
+      Weights::Row b[detail::kLanes];
       const Weights* pw[detail::kLanes] = {};
+      const Weights::Row* pb[detail::kLanes] = {};
       std::vector<double> v;
       for (int k = 0; k < lanes; ++k) {
         values_of(points[first_point + k], v);
         w[k] = family_.weights(v);
-        pw[k] = &w[k];
+        b[k] = hill_weights(w[k], *basis);
+        pw[k] = &w[k], pb[k] = &b[k];
         // A given bound below a point's weight would give it too coarse a grid.
         for (int j = 0; given && j < kMaxBasis; ++j) {
-          if (std::abs(w[k].hill[j]) > bound[j]) {
+          if (std::abs(b[k][j]) > bound[j]) {
             throw InputError("sweep: grid_bounds gives " + format_value(bound[j]) + " for weight " +
-                             std::to_string(j) + ", below |" + format_value(w[k].hill[j]) + "| at point " +
+                             std::to_string(j) + ", below |" + format_value(b[k][j]) + "| at point " +
                              std::to_string(points[first_point + k]));
           }
         }
       }
       // The fast points also give the sign of b and int b for Lyapunov's flag on the CVODE path.
       detail::FastCell out[detail::kLanes];
-      detail::fast_cells(grid, pw, lanes, out);
+      detail::fast_cells(grid, pw, pb, lanes, out);
       for (int k = 0; k < lanes; ++k) {
         const std::size_t point = points[first_point + k];
         if (fast_) {

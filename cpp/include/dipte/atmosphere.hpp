@@ -24,16 +24,31 @@ std::string to_string(Interpolation interpolation);
 /// The largest mean molar mass [kg/mol] a profile may give: 1 kg/mol is 25 times argon's, so a
 /// larger value is a column in g/mol (the molar_mass_kg_mol column is in kg/mol).
 inline constexpr double max_molar_mass = 1.0;
+/// The smallest mean molar mass [kg/mol]: atomic hydrogen's is 1.008e-3, the lightest gas; a
+/// smaller value is no gas (2.1e-5 kg/mol is a unit slip, not air).
+inline constexpr double min_molar_mass = 1e-3;
+/// The range of a gas temperature [K]: an atmosphere is colder than 1 K nowhere (the coldest
+/// mesopause is about 100 K) and hotter than 1e5 K nowhere below the solar wind's (the hottest
+/// thermosphere is about 2500 K); outside it is a unit slip or a damaged column.
+inline constexpr double min_gas_temperature = 1.0;
+inline constexpr double max_gas_temperature = 1e5;
+/// A profile's altitudes [m]: from the ground to 100,000 km (beyond the geostationary orbit),
+/// at least 1 m apart. Outside, the interpolation's slopes overflow (a table spanning 1e305 km
+/// gave NaN densities) and the rows are a unit slip or a damaged column.
+inline constexpr double min_profile_altitude = 0;
+inline constexpr double max_profile_altitude = 1e8;
+inline constexpr double min_profile_spacing = 1;
 
 /// The checks of a gas's temperature and mean molar mass wherever one is read (profile columns,
 /// a vehicle file's [flow], `dipte aero`'s options, the free-molecular flow): InputError
-/// "<what> must be finite and > 0 K, got X", and "<what> must be finite, > 0 and <
-/// max_molar_mass kg/mol, got X" with "(<holder> is in kg/mol, not g/mol)" for a finite X >= 1.
+/// "<what> must be finite and within [min_gas_temperature, max_gas_temperature] K, got X", and
+/// "<what> must be finite and within [min_molar_mass, max_molar_mass) kg/mol, got X" with
+/// "(<holder> is in kg/mol, not g/mol)" for a finite X >= 1.
 void require_gas_temperature(double kelvin, const std::string& what);
 void require_molar_mass(double kg_per_mol, const std::string& what, const std::string& holder = "the value");
 
 /// A density profile rho(h): altitudes strictly increasing, densities finite and > 0; optionally
-/// temperatures [K] finite and > 0 and molar masses [kg/mol] finite, > 0 and < max_molar_mass.
+/// temperatures [K] and molar masses [kg/mol] within the ranges above.
 class DensityProfile {
  public:
   /// From arrays: altitude [m], density [kg/m^3]; at least two rows. `source` names the

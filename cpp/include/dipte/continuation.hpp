@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dipte/family.hpp"
 #include "dipte/floquet.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/nonlinear_pitch.hpp"
@@ -64,6 +65,24 @@ struct Continuation {
 /// (not an orbit parameter: InputError). The spec's forcing must be kepler.
 Continuation continue_periodic_motion(const ModelSpec& spec, const std::string& parameter, double start, double stop,
                                       const std::optional<MomentCurve>& curve = std::nullopt,
+                                      const ContinuationOptions& options = {});
+
+/// A forced oscillator over any family of periodic coefficients (docs/model.md, "Continuation
+/// of the periodic motion"): with d, k and f the family's damping, stiffness and forcing at
+/// the parameter's value (Mathieu's: d = 0, k = -(a - 2 q cos 2t), f = 0),
+///   alpha'' = d(t) alpha' + k(t) s(alpha) + f(t) + forcing cos(2 pi harmonic t / T),
+/// s(alpha) = sin alpha ("sine", a pendulum) or alpha ("linear").
+struct ForcedOscillator {
+  std::string nonlinearity = "sine";
+  double forcing = 0;  ///< amplitude [rad / (time unit)^2]
+  int harmonic = 1;    ///< of the period T [-], >= 0 (0: a constant forcing)
+};
+
+/// The same continuation for a ForcedOscillator of a family, in one of its parameters that
+/// keeps the basis (a and q for Mathieu's). InputError for an unknown or re-tabulating
+/// parameter, an unknown nonlinearity, a forcing not finite or a negative harmonic.
+Continuation continue_periodic_motion(const SystemFamily& family, const std::string& parameter, double start,
+                                      double stop, const ForcedOscillator& oscillator,
                                       const ContinuationOptions& options = {});
 
 }  // namespace dipte

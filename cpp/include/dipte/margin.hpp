@@ -20,6 +20,10 @@
 #include "dipte/family.hpp"
 #include "dipte/floquet.hpp"
 #include "dipte/model.hpp"
+#include "dipte/model_spec.hpp"
+#include "dipte/nonlinear_pitch.hpp"
+#include "dipte/orbit.hpp"
+#include "dipte/periodic_motion.hpp"
 
 namespace dipte {
 
@@ -53,6 +57,18 @@ struct StabilityMargin {
   bool guaranteed = false;
   /// The stepped search's largest change of rho between samples [half-turns] (0 when guaranteed).
   double max_rotation_step = 0;
+  /// Whose multipliers: "alpha_zero" (the equation linearised about alpha = 0) or
+  /// "periodic_motion" (the variational equation about the forced periodic motion, followed
+  /// in the parameter; stability_margin_about_motion).
+  std::string about = "alpha_zero";
+  /// Why a margin about the motion fell back to alpha = 0 ("" otherwise).
+  std::string about_note;
+  /// The motion's max |alpha| at the design value [rad] (0 about alpha = 0).
+  double motion_amplitude = 0;
+  /// Where the followed motion is lost before a boundary (a fold: a multiplier through +1 and
+  /// the branch turning back, or the motion growing beyond max_amplitude): no periodic motion
+  /// near alpha = 0 is connected to the design's beyond it [the parameter's unit].
+  std::optional<double> motion_ends_below, motion_ends_above;
   /// Distance to the nearer boundary found (none when neither side has one within span).
   std::optional<double> distance() const;
 };
@@ -94,6 +110,21 @@ StabilityMargin stability_margin(const SystemFamily& family, const std::string& 
 /// The same for one model's parameters (its orbit fixed).
 StabilityMargin stability_margin(const PitchModel& model, const std::string& parameter, double span,
                                  const MarginOptions& options = {});
+
+/// The margin of a spec's design point about its forced periodic motion (docs/model.md,
+/// "Margins about the periodic motion"): the motion is followed from the design value in the
+/// parameter (each value's Newton shooting started from its neighbour's state), and the band
+/// of the rotation number of the variational equation about it decides, as above. Never
+/// guaranteed (the motion moves with the parameter: no Sturm comparison), a stepped search
+/// with rho changing by at most max_rotation_step between samples; a side ends where the
+/// motion is lost (motion_ends_below / above). Where the spec's forcing is not kepler or no
+/// motion is found at the design value, the margin about alpha = 0, with `about_note` saying
+/// why. `curve`: C_m(alpha) (none: C_ma alpha). `motion`: the shooting's options (fast path;
+/// its error estimate is not used). `max_amplitude` [rad]: beyond, no libration near alpha = 0.
+StabilityMargin stability_margin_about_motion(const ModelSpec& spec, const std::string& parameter, double span,
+                                             const std::optional<MomentCurve>& curve = std::nullopt,
+                                             const MarginOptions& options = {},
+                                             const PeriodicMotionOptions& motion = {}, double max_amplitude = pi / 2);
 
 /// Every stable band of `parameter` in [lo, hi] (lo < hi, both valid values; where values
 /// below hi cannot be evaluated, the result is `truncated` there). Throws InputError for an

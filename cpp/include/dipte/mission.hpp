@@ -66,8 +66,6 @@ ElementRates j2_rates_per_orbit(const MissionElements& elements);
 struct MissionOptions {
   double drag_coefficient = 2.2;               ///< C_D [-], > 0
   double mass = 4;                             ///< m [kg], > 0
-  double inclination = 51.6 * pi / 180;        ///< i at deployment [rad], in [0, pi]
-  double argument_of_perigee = 0;              ///< omega_p at deployment [rad], in [0, 2 pi)
   double reentry_altitude = 120e3;             ///< the mission ends when perigee falls below this [m]
   double max_years = 25;                       ///< longest mission [Julian years], > 0
   /// Solar activity: 0 keeps the model's own profile throughout; a value in [70, 250] sfu

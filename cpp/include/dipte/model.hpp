@@ -30,11 +30,27 @@ struct Vehicle {
 /// satisfy the triangle inequalities of a rigid body (|I_zz - I_xx| <= J <= I_xx + I_zz).
 void validate(const Vehicle& vehicle);
 
+/// A = S_ref l_ref^2 / (4 J) [m^2/kg]: d = A s w rho v, the one place A is written.
+double area_factor(const Vehicle& vehicle);
+/// The aerodynamic stiffness per unit rho v^2, 2 A s C_ma / l_ref [m/kg] (rad^-1 folded into
+/// C_ma): k's weight on P, and with C_ma = 1 the nonlinear model's scale of C_m(alpha).
+double aero_stiffness(const Vehicle& vehicle, double density_scale, double cma);
+
 /// Non-dimensional pitch coefficients [-]. Only the sum w = C_mq + C_madot enters d(t).
 struct AeroCoefficients {
   double cmq = -10;      ///< C_mq, pitch damping from pitch rate
   double cmadot = 0;     ///< C_madot, pitch damping from the angle-of-attack rate
   double cma = -1.635;   ///< C_ma, pitch stiffness (< 0: statically stable)
+  // Lateral (roll-yaw) derivatives in the aircraft convention of docs/model.md's three-axis
+  // axes: L = Q S l (C_lbeta beta + C_lp p^ + C_lr r^), N = Q S l (C_nbeta beta + C_np p^ +
+  // C_nr r^), beta the sideslip [rad], p^ = omega_x l / (2 V), r^ = omega_z l / (2 V) [-].
+  // They do not enter the pitch model.
+  double clbeta = 0;     ///< C_lbeta, roll moment from sideslip [1/rad]
+  double cnbeta = 0;     ///< C_nbeta, yaw moment from sideslip [1/rad] (> 0 restores yaw)
+  double clp = 0;        ///< C_lp, roll moment from roll rate [-]
+  double clr = 0;        ///< C_lr, roll moment from yaw rate [-]
+  double cnp = 0;        ///< C_np, yaw moment from roll rate [-]
+  double cnr = 0;        ///< C_nr, yaw moment from yaw rate [-] (< 0 damps)
   double damping_sum() const { return cmq + cmadot; }  ///< w
 };
 
@@ -67,6 +83,7 @@ class OrbitBasis final : public BasisFunctions {
   bool smooth() const override { return source_->smooth(); }
   std::vector<double> breakpoints() const override { return source_->breakpoints(); }
   int breakpoint_continuity() const override { return source_->breakpoint_continuity(); }
+  int square_index(int j) const override { return j == Q ? Q_squared : -1; }
   const CoefficientSource& source() const { return *source_; }
   std::shared_ptr<const CoefficientSource> source_ptr() const { return source_; }
 
@@ -121,7 +138,7 @@ class PitchModel {
   PitchCoefficients at(double t) const;
   PitchCoefficientArrays at_times(const Eigen::Ref<const Eigen::ArrayXd>& t) const;
   double period() const { return basis_->period(); }  ///< T [s]
-  /// A = S l^2 / (4 J) [m^2/kg]: d = A s w rho v.
+  /// A = S l^2 / (4 J) [m^2/kg]: d = A s w rho v (dipte::area_factor).
   double area_factor() const;
 
   /// The pitch equation as an affine system (forcing included; Floquet ignores it).

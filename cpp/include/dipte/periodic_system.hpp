@@ -20,7 +20,7 @@ class PeriodicSystem {
   virtual ~PeriodicSystem() = default;
   virtual double period() const = 0;
   virtual void at(double t, double& d, double& d_rate, double& k) const = 0;
-  /// b(t) = -k + d'/2 - d^2/4.
+  /// b(t) = -k + d'/2 - d^2/4 (hill_coefficient).
   virtual double hill(double t) const;
   /// A short description for reports ("DiPTE model (exact)", "Mathieu a=1 q=0.5", ...).
   virtual std::string name() const = 0;
@@ -42,6 +42,11 @@ class PeriodicSystem {
   /// steps on the DiPTE model; README, "Floquet analysis"). Unknown systems say -1.
   virtual int breakpoint_continuity() const { return -1; }
 };
+
+/// Hill's transform b = -k + d'/2 - d^2/4 [1/s^2] from d^2 [1/s^2], d' [1/s^2] and k [1/s^2]:
+/// the one place it is written. Taking d^2 (not d) lets it serve the weights too, where d^2 is
+/// a basis function of its own (hill_weights).
+inline double hill_coefficient(double d_squared, double d_rate, double k) { return -k + 0.5 * d_rate - 0.25 * d_squared; }
 
 /// The breakpoints of a system of period T, sorted, without duplicates, T taken as 0;
 /// InputError naming `what` for a value that is not finite or not in [0, T].
@@ -68,17 +73,25 @@ class BasisFunctions {
   virtual std::vector<double> breakpoints() const { return {}; }
   /// See PeriodicSystem::breakpoint_continuity.
   virtual int breakpoint_continuity() const { return -1; }
+  /// The index m with f_m = f_j^2, or -1 when the basis has no such function: what b's
+  /// weights need for d^2 when d weights f_j (hill_weights).
+  virtual int square_index(int /*j*/) const { return -1; }
 };
 
 /// The weights of each coefficient over a basis: coefficient(t) = sum_j row[j] f_j(t).
+/// Hill's b is not stored: hill_weights derives it, so that it cannot disagree with d, d', k.
 struct Weights {
   using Row = std::array<double, kMaxBasis>;
-  Row hill{};          ///< b [1/s^2]
   Row damping{};       ///< d [1/s]
   Row damping_rate{};  ///< d' [1/s^2]
   Row stiffness{};     ///< k [1/s^2]
   Row forcing{};       ///< f [rad/s^2]
 };
+
+/// b's weights over `basis`, hill_coefficient term by term: -k + d'/2 - d^2/4 with d^2 on the
+/// function square_index(j) of the one f_j that d weights. InputError when d weights more than
+/// one function (d^2 would need their products) or one whose square the basis lacks.
+Weights::Row hill_weights(const Weights& weights, const BasisFunctions& basis);
 
 /// sum_{j < n} row[j] f[j], always in the order j = 0, 1, ... (the kernels' order too).
 double weighted_sum(const Weights::Row& row, const double* f, int n);
@@ -101,10 +114,13 @@ class AffineSystem : public PeriodicSystem {
   const BasisFunctions& basis() const { return *basis_; }
   std::shared_ptr<const BasisFunctions> basis_ptr() const { return basis_; }
   const Weights& weights() const { return weights_; }
+  /// b's weights, hill_weights(weights(), basis()) [1/s^2].
+  const Weights::Row& hill_weights() const { return hill_; }
 
  private:
   std::shared_ptr<const BasisFunctions> basis_;
   Weights weights_;
+  Weights::Row hill_;
 };
 
 }  // namespace dipte

@@ -95,6 +95,11 @@ Trim nearest_trim(const std::vector<Trim>& trims, double alpha) {
 
 namespace {
 
+// The lateral derivatives at the trim (the roll-yaw model's, about the same attitude as C_ma).
+void set_lateral(AeroCoefficients& c, const LateralDerivatives& d) {
+  c.clbeta = d.clbeta, c.cnbeta = d.cnbeta, c.clp = d.clp, c.clr = d.clr, c.cnp = d.cnp, c.cnr = d.cnr;
+}
+
 GeometryCoupling couple(const GeometryVehicle& vehicle, const Orbit& orbit, const DensityProfile* profile,
                         const CouplingOptions& options) {
   validate(options);
@@ -129,6 +134,7 @@ GeometryCoupling couple(const GeometryVehicle& vehicle, const Orbit& orbit, cons
   g.coefficients.cma = g.trim.moment_slope;
   g.coefficients.cmq = g.trim.pitch_damping;
   g.coefficients.cmadot = 0;
+  set_lateral(g.coefficients, perigee.lateral_derivatives(g.trim.alpha));
   const int n = options.orbit_samples;
   double alpha = g.trim.alpha;
   for (int k = 0; k < n; ++k) {
@@ -177,6 +183,7 @@ GeometryPoint geometry_point(const GeometryCoupling& g, const GeometryChange& ch
   try {
     const PanelAero aero(vehicle.mesh, o);
     p.trim = follow_trim(aero, g.trim.alpha, g.coupling.threads);
+    set_lateral(p.coefficients, aero.lateral_derivatives(p.trim.alpha));
   } catch (const InputError& e) {
     throw InputError(what + ": " + e.what());
   }

@@ -103,6 +103,79 @@ std::vector<std::uint8_t> PanelAero::shadow(double alpha) const {
   return shadow_mask(*bvh_, flow_direction(alpha));
 }
 
+template <class Visit>
+int PanelAero::for_visible_panels(const std::vector<std::uint8_t>& hidden, const char* what, Visit visit) const {
+  int shadowed = 0;
+  for (std::size_t k = 0; k < panels_.size(); ++k) {
+    if (k % 65536 == 0) check_interrupt(what);  // a few milliseconds of work between checks
+    if (hidden[k]) {
+      ++shadowed;
+      continue;
+    }
+    const auto c = static_cast<Eigen::Index>(k);
+    visit(k, c, Eigen::Vector3d(panels_.centroid.col(c) - options_.center_of_mass), Eigen::Vector3d(panels_.normal.col(c)));
+  }
+  return shadowed;
+}
+
+FlowPoint PanelAero::at_flow(const Eigen::Vector3d& direction, const Eigen::Vector3d& rate) const {
+  if (!direction.allFinite() || !(direction.norm() > 0)) {
+    throw InputError("flow direction (" + format_value(direction.x()) + ", " + format_value(direction.y()) + ", " +
+                     format_value(direction.z()) + "): expected a finite non-zero vector");
+  }
+  if (!rate.allFinite()) throw InputError("non-dimensional body rate omega l / (2 V) must be finite");
+  const Eigen::Vector3d u = direction.normalized();
+  const std::vector<std::uint8_t> hidden =
+      bvh_ ? shadow_mask(*bvh_, u) : std::vector<std::uint8_t>(panels_.size(), 0);
+  const double s = speed_ratio_, l = options_.reference_length;
+  const double norm = 1 / (options_.reference_area * s * s), rate_scale = 2 * s / l;
+  FlowPoint out;
+  out.shadowed = for_visible_panels(hidden, "aerodynamic moment", [&](std::size_t, Eigen::Index c,
+                                                                     const Eigen::Vector3d& rc, const Eigen::Vector3d& n) {
+    const double weight = panels_.area(c) * norm / 3;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d r = rc + 0.5 * panels_.corner_offset.block<3, 1>(3 * i, c);
+      const Eigen::Vector3d w = s * u + rate_scale * rate.cross(r);
+      if (!options_.back_face_flux && w.dot(n) <= 0) continue;
+      const Eigen::Vector3d f = weight * law_.force(w, n);
+      out.force += f;
+      out.moment += r.cross(f);
+    }
+  });
+  out.moment /= l;
+  return out;
+}
+
+LateralDerivatives PanelAero::lateral_derivatives(double alpha) const {
+  require_finite(alpha, "angle of attack alpha [rad]");
+  const Eigen::Vector3d u = flow_direction(alpha);
+  const std::vector<std::uint8_t> hidden = shadow(alpha);
+  const double s = speed_ratio_, l = options_.reference_length;
+  const double norm = 1 / (options_.reference_area * s * s), rate_scale = 2 * s / l;
+  // d w / d beta = s (0, -1, 0); d w / d p^ = (2 s / l) e_x x r; d w / d r^ = -(2 s / l) e_z x r.
+  const Eigen::Vector3d w0 = s * u, dw_dbeta(0, -s, 0);
+  Eigen::Vector3d d_beta = Eigen::Vector3d::Zero(), d_p = Eigen::Vector3d::Zero(), d_r = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d jac;
+  for_visible_panels(hidden, "lateral derivatives", [&](std::size_t, Eigen::Index c, const Eigen::Vector3d& rc,
+                                                        const Eigen::Vector3d& n) {
+    if (!options_.back_face_flux && w0.dot(n) <= 0) return;
+    law_.force(w0, n, &jac);  // without a rate the flow is uniform over the panel: one Jacobian
+    const double weight = panels_.area(c) * norm / 3;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d r = rc + 0.5 * panels_.corner_offset.block<3, 1>(3 * i, c);
+      d_beta += r.cross(weight * (jac * dw_dbeta));
+      d_p += r.cross(weight * rate_scale * (jac * Eigen::Vector3d::UnitX().cross(r)));
+      d_r -= r.cross(weight * rate_scale * (jac * Eigen::Vector3d::UnitZ().cross(r)));
+    }
+  });
+  // C_l = M_x / (q S l), C_n = -M_z / (q S l) (the three-axis z is -z here).
+  LateralDerivatives d;
+  d.clbeta = d_beta.x() / l, d.cnbeta = -d_beta.z() / l;
+  d.clp = d_p.x() / l, d.cnp = -d_p.z() / l;
+  d.clr = d_r.x() / l, d.cnr = -d_r.z() / l;
+  return d;
+}
+
 AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const {
   require_finite(alpha, "angle of attack alpha [rad]");
   require_finite(pitch_rate, "non-dimensional pitch rate q_hat");
@@ -173,18 +246,11 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
       if (derivatives) uniform_force_dalpha[j] = uniform_jac[j] * dw_dalpha;
     }
   }
-  for (std::size_t k = 0; k < panels_.size(); ++k) {
-    if (k % 65536 == 0) check_interrupt("aerodynamic curve");
-    if (hidden[k]) {
-      ++out.shadowed;
-      continue;
-    }
-    const auto c = static_cast<Eigen::Index>(k);
-    const Eigen::Vector3d rc = panels_.centroid.col(c) - options_.center_of_mass;
-    const Eigen::Vector3d n = panels_.normal.col(c);
+  out.shadowed += for_visible_panels(hidden, "aerodynamic curve", [&](std::size_t k, Eigen::Index c,
+                                                                    const Eigen::Vector3d& rc, const Eigen::Vector3d& n) {
     const double weight = panels_.area(c) * norm;
     if (uniform) {
-      if (!options_.back_face_flux && w0.dot(n) <= 0) continue;
+      if (!options_.back_face_flux && w0.dot(n) <= 0) return;
       const auto j = static_cast<std::size_t>(normal_id_[k]);
       const Eigen::Vector3d f = weight * uniform_force[j];
       out.force += f;
@@ -199,7 +265,7 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
         out.pitch_damping += (weight * rate_scale / 3) *
                              (jac_j(0, 0) * m.x() + (jac_j(0, 2) + jac_j(2, 0)) * m.y() + jac_j(2, 2) * m.z());
       }
-      continue;
+      return;
     }
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector3d r = rc + 0.5 * panels_.corner_offset.block<3, 1>(3 * i, c);
@@ -215,7 +281,7 @@ AeroPoint PanelAero::at(double alpha, double pitch_rate, bool derivatives) const
         out.pitch_damping += (weight * rate_scale / 3) * ey_r.dot(jac * ey_r);
       }
     }
-  }
+  });
   }
   out.moment_vector /= l;
   out.moment_slope /= l;

@@ -128,6 +128,10 @@ Bvh::Bvh(const TriangleMesh& mesh) {
   // plane, so that a ray judged clear of the slab never meets one of the node's triangles.
   const double coplanar = 1e-6 * extent_;
   const double margin = 1e-9 * (extent_ + std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()));
+  std::int64_t work = 0;  // triangles visited since the last interruption check
+  const auto visit = [&] {
+    if (++work >= every) check_interrupt("shadowing set-up"), work = 0;
+  };
   const auto plane_of = [&](std::int32_t first, std::int32_t count) {
     const auto t0 = static_cast<std::size_t>(order_[static_cast<std::size_t>(first)]);
     Plane p;
@@ -135,6 +139,7 @@ Bvh::Bvh(const TriangleMesh& mesh) {
     p.offset = p.normal.dot(mesh.vertex(t0, 0));
     double thickness = 0;
     for (std::int32_t k = first; k < first + count && thickness <= coplanar; ++k) {
+      visit();
       const auto t = static_cast<std::size_t>(order_[static_cast<std::size_t>(k)]);
       for (int c = 0; c < 3; ++c) thickness = std::max(thickness, std::abs(p.normal.dot(mesh.vertex(t, c)) - p.offset));
     }
@@ -146,10 +151,6 @@ Bvh::Bvh(const TriangleMesh& mesh) {
   plane_of_.reserve(nodes_.capacity());
   plane_of_.push_back(-1);
   std::vector<Task> stack{{0, 0, n, 0, false, -1}};
-  std::int64_t work = 0;  // triangles visited since the last interruption check
-  const auto visit = [&] {
-    if (++work >= every) check_interrupt("shadowing set-up"), work = 0;
-  };
   while (!stack.empty()) {
     Task task = stack.back();
     stack.pop_back();
@@ -230,9 +231,21 @@ Bvh::Bvh(const TriangleMesh& mesh) {
       leaf();
       continue;
     }
-    const auto mid = std::partition(order_.begin() + task.first, order_.begin() + task.first + task.count,
-                                    [&](std::int32_t t) { return bin_of(static_cast<std::size_t>(t)) <= split; });
-    const auto left_count = static_cast<std::int32_t>(mid - (order_.begin() + task.first));
+    // std::partition's two-ended scan (the order libstdc++ gives), written out so that the
+    // root's pass over millions of triangles checks for an interruption too.
+    const auto in_left = [&](std::int32_t t) { return bin_of(static_cast<std::size_t>(t)) <= split; };
+    std::int32_t* first = order_.data() + task.first;
+    std::int32_t* last = first + task.count;
+    for (;;) {
+      while (first != last && in_left(*first)) ++first, visit();
+      if (first == last) break;
+      --last;
+      while (first != last && !in_left(*last)) --last, visit();
+      if (first == last) break;
+      std::iter_swap(first, last);
+      ++first, visit();
+    }
+    const auto left_count = static_cast<std::int32_t>(first - (order_.data() + task.first));
     const auto left = static_cast<std::int32_t>(nodes_.size());
     nodes_[static_cast<std::size_t>(task.node)].first = left;
     nodes_[static_cast<std::size_t>(task.node)].count = 0;

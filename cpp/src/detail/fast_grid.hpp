@@ -36,7 +36,8 @@ struct FastCell {
   double monodromy[4];      // Phi_H, row major (extrapolated from the h and 2h grids with the estimate on)
 };
 
-// n <= kLanes cells with the given weights.
-void fast_cells(const FastGrid& grid, const Weights* const* weights, int n, FastCell* out);
+// n <= kLanes cells with the given weights and hill[k] = hill_weights(*weights[k], basis).
+void fast_cells(const FastGrid& grid, const Weights* const* weights, const Weights::Row* const* hill, int n,
+                FastCell* out);
 
 }  // namespace dipte::detail

@@ -62,7 +62,9 @@ struct GeometryCoupling {
   std::size_t triangles = 0;    ///< of the vehicle's mesh
   MassProperties mass;          ///< mass [kg], centre of mass [m], inertia tensor [kg m^2]
   Vehicle vehicle;              ///< S, l of the vehicle; J = I_yy, I_xx, I_zz of its mass model
-  AeroCoefficients coefficients;  ///< C_ma [1/rad] and C_mq [-] at the perigee trim, C_madot = 0
+  /// C_ma [1/rad] and C_mq [-] at the perigee trim, C_madot = 0, and the lateral derivatives
+  /// C_lbeta ... C_nr there (PanelAero::lateral_derivatives).
+  AeroCoefficients coefficients;
   Trim trim;                    ///< the perigee trim the linear model is taken about
   std::vector<Trim> trims;      ///< every trim of the perigee curve
   /// The perigee curve over -180..180 deg in 1 deg steps (361 angles, derivatives included):
@@ -92,7 +94,7 @@ struct GeometryChange {
 /// What the pitch model takes from the geometry at one GeometryChange.
 struct GeometryPoint {
   Vehicle vehicle;                ///< S, l, J = I_yy, I_xx, I_zz
-  AeroCoefficients coefficients;  ///< C_ma [1/rad], C_mq [-] at the perigee trim, C_madot = 0
+  AeroCoefficients coefficients;  ///< C_ma [1/rad], C_mq [-], C_madot = 0 and C_lbeta ... C_nr at the perigee trim
   Trim trim;                      ///< the perigee trim followed from the coupling's
 };
 

@@ -64,6 +64,27 @@ struct AeroCurve {
   Eigen::VectorXi shadowed;
 };
 
+/// Force and moment at any flow direction and body rate.
+struct FlowPoint {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< F / (q S) in body axes [-]
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< M / (q S l) about the centre of mass, body axes [-]
+  int shadowed = 0;                                  ///< panels hidden by ray casting
+};
+
+/// The lateral derivatives in the three-axis convention (docs/attitude.md, "Axes"), whose body
+/// axes are this header's turned by 180 deg about x (y' = -y, z' = -z): L = C_l q S l,
+/// N = C_n q S l with C_l = M_x / (q S l), C_n = -M_z / (q S l); sideslip beta = asin(v_y' / V),
+/// the flow direction (cos alpha cos beta, -sin beta, sin alpha cos beta) here; p^ = omega_x l / (2 V),
+/// r^ = omega_z' l / (2 V) = -omega_z l / (2 V). All at beta = 0, zero rate, the shadow mask held fixed.
+struct LateralDerivatives {
+  double clbeta = 0;  ///< dC_l / dbeta [1/rad]
+  double cnbeta = 0;  ///< dC_n / dbeta [1/rad] (> 0 restores yaw)
+  double clp = 0;     ///< dC_l / dp^ [-]
+  double clr = 0;     ///< dC_l / dr^ [-]
+  double cnp = 0;     ///< dC_n / dp^ [-]
+  double cnr = 0;     ///< dC_n / dr^ [-]
+};
+
 /// An equilibrium C_m(alpha) = 0.
 struct Trim {
   double alpha = 0;          ///< [rad]
@@ -82,6 +103,15 @@ class PanelAero {
   /// Coefficients at alpha [rad] and q_hat [-]. The derivatives cost a Jacobian per panel:
   /// with derivatives = false they are left at 0.
   AeroPoint at(double alpha, double pitch_rate = 0, bool derivatives = true) const;
+  /// The force and moment when the vehicle moves through the gas along `direction` (any
+  /// non-zero finite vector, normalised here) while turning at the non-dimensional body rate
+  /// `rate` = omega l / (2 V) [-]: each panel moves at V u_hat + omega x r (the three-point rule
+  /// of at()), the shadow mask that of `direction`. at(alpha, q) is at_flow((cos alpha, 0,
+  /// sin alpha), (0, q, 0)). Throws InputError for a zero or non-finite direction or rate.
+  FlowPoint at_flow(const Eigen::Vector3d& direction, const Eigen::Vector3d& rate = Eigen::Vector3d::Zero()) const;
+  /// C_lbeta ... C_nr at angle of attack alpha [rad] (see LateralDerivatives), from the force
+  /// law's Jacobian as C_ma and C_mq are.
+  LateralDerivatives lateral_derivatives(double alpha) const;
   /// at() for every alpha [rad], in parallel over the angles on `threads` OpenMP threads (0: all);
   /// each angle is summed in a fixed order by one thread, so the result is the same bits for any
   /// thread count. Throws InputError for threads < 0.
@@ -102,6 +132,10 @@ class PanelAero {
 
  private:
   Eigen::Vector3d flow_direction(double alpha) const;
+  // Calls visit(k, c, r, n) in panel order for every panel k (c its Eigen index) not hidden,
+  // r its centroid from the centre of mass [m], n its normal; returns how many were hidden.
+  template <class Visit>
+  int for_visible_panels(const std::vector<std::uint8_t>& hidden, const char* what, Visit visit) const;
   TriangleMesh mesh_;
   Panels panels_;
   AeroOptions options_;
