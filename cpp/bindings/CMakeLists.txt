@@ -12,7 +12,9 @@ pybind11_add_module(_core MODULE
   register_config.cpp
   register_aero.cpp
   register_nonlinear.cpp
-  register_mission.cpp)
+  register_attitude.cpp
+  register_mission.cpp
+  register_roll_yaw.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION dipte)

@@ -15,5 +15,7 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_uncertain(m);
   dipte::bindings::register_config(m);
   dipte::bindings::register_nonlinear(m);
+  dipte::bindings::register_attitude(m);
   dipte::bindings::register_mission(m);
+  dipte::bindings::register_roll_yaw(m);
 }

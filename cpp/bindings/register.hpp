@@ -8,6 +8,11 @@
 #include "dipte/interrupt.hpp"
 
 namespace dipte::bindings {
+/// Issues dipte.UntrustedEstimateWarning (a UserWarning) for `what`, an error estimate made on
+/// coefficients not known to be smooth between their breakpoints; with the GIL held. A filter
+/// that turns the warning into an error raises it (py::error_already_set).
+void warn_untrusted_estimate(const std::string& what);
+
 /// "0.042 kg m^2" for __repr__: the value as messages show it and its unit ("-" shows none).
 inline std::string with_unit(double value, const std::string& unit) {
   return format_value(value) + (unit.empty() || unit == "-" ? "" : " " + unit);
@@ -60,7 +65,9 @@ void register_floquet(pybind11::module_& m);
 void register_sweep(pybind11::module_& m);
 void register_uncertain(pybind11::module_& m);
 void register_config(pybind11::module_& m);
+void register_attitude(pybind11::module_& m);
 void register_aero(pybind11::module_& m);
 void register_nonlinear(pybind11::module_& m);
 void register_mission(pybind11::module_& m);
+void register_roll_yaw(pybind11::module_& m);
 }  // namespace dipte::bindings

@@ -206,6 +206,30 @@ void register_aero(py::module_& parent) {
       .def_property_readonly("force", [](const AeroCurve& c) { return Eigen::MatrixXd(c.force.transpose()); }, "(n, 3) F / (q S) in body axes [-]")
       .def_property_readonly("moment_vector", [](const AeroCurve& c) { return Eigen::MatrixXd(c.moment_vector.transpose()); }, "(n, 3) M / (q S l) in body axes [-]")
       .def_readonly("shadowed", &AeroCurve::shadowed, "Panels hidden by ray casting at each angle [-]");
+  py::class_<FlowPoint>(m, "FlowPoint", "Force and moment at any flow direction and body rate (body axes of docs/aero.md).")
+      .def_readonly("force", &FlowPoint::force, "F / (q S) [-]")
+      .def_readonly("moment", &FlowPoint::moment, "M / (q S l) about the centre of mass [-]")
+      .def_readonly("shadowed", &FlowPoint::shadowed, "Panels hidden by ray casting [-]");
+  py::class_<LateralDerivatives>(m, "LateralDerivatives",
+                                 "C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] in the three-axis convention "
+                                 "(docs/attitude.md): L = q S l (C_lbeta beta + C_lp p^ + C_lr r^), N likewise.")
+      .def_readonly("clbeta", &LateralDerivatives::clbeta, "dC_l/dbeta [1/rad]")
+      .def_readonly("cnbeta", &LateralDerivatives::cnbeta, "dC_n/dbeta [1/rad] (> 0 restores yaw)")
+      .def_readonly("clp", &LateralDerivatives::clp, "dC_l/dp^ [-]")
+      .def_readonly("clr", &LateralDerivatives::clr, "dC_l/dr^ [-]")
+      .def_readonly("cnp", &LateralDerivatives::cnp, "dC_n/dp^ [-]")
+      .def_readonly("cnr", &LateralDerivatives::cnr, "dC_n/dr^ [-]")
+      .def("as_dict", [](const LateralDerivatives& d) {
+        py::dict out;
+        out["clbeta"] = d.clbeta, out["cnbeta"] = d.cnbeta, out["clp"] = d.clp;
+        out["clr"] = d.clr, out["cnp"] = d.cnp, out["cnr"] = d.cnr;
+        return out;
+      }, "The six as a dict")
+      .def("__repr__", [](const LateralDerivatives& d) {
+        return "LateralDerivatives(clbeta=" + format_value(d.clbeta) + ", cnbeta=" + format_value(d.cnbeta) +
+               ", clp=" + format_value(d.clp) + ", clr=" + format_value(d.clr) + ", cnp=" + format_value(d.cnp) +
+               ", cnr=" + format_value(d.cnr) + ")";
+      });
   py::class_<Trim>(m, "Trim", "An equilibrium C_m = 0.")
       .def_readonly("alpha", &Trim::alpha, "[rad]")
       .def_readonly("moment_slope", &Trim::moment_slope, "C_ma [1/rad]")
@@ -227,6 +251,11 @@ void register_aero(py::module_& parent) {
              return a.curve(angles, derivatives, threads);
            },
            "alpha"_a, "derivatives"_a = true, "threads"_a = 0, "at() for every alpha [rad], in parallel")
+      .def("at_flow", &PanelAero::at_flow, "direction"_a, "rate"_a = Eigen::Vector3d::Zero(),
+           py::call_guard<Interruptible>(),
+           "Force and moment moving along `direction` (normalised) at the body rate omega l / (2 V) [-]")
+      .def("lateral_derivatives", &PanelAero::lateral_derivatives, "alpha"_a = 0.0, py::call_guard<Interruptible>(),
+           "C_lbeta ... C_nr at alpha [rad] in the three-axis convention (docs/attitude.md)")
       .def("trims", &PanelAero::trims, "curve"_a, py::call_guard<Interruptible>(), "Equilibria C_m = 0 over alpha, each with C_ma [1/rad] and its stability")
       .def("pressure", &PanelAero::pressure, "alpha"_a, "C_p per panel at alpha [rad]")
       .def("shadow", [](const PanelAero& a, double alpha) {
@@ -282,6 +311,10 @@ void register_aero(py::module_& parent) {
       .def_readonly("mass", &GeometryCoupling::mass, "Mass properties of the vehicle (kg, m, kg m^2)")
       .def_readonly("vehicle", &GeometryCoupling::vehicle, "S, l; J = I_yy, I_xx, I_zz of the mass model")
       .def_readonly("coefficients", &GeometryCoupling::coefficients, "C_ma [1/rad], C_mq at the perigee trim; C_madot = 0")
+      .def_property_readonly("lateral", [](const GeometryCoupling& g) {
+        const AeroCoefficients& c = g.coefficients;
+        return LateralDerivatives{c.clbeta, c.cnbeta, c.clp, c.clr, c.cnp, c.cnr};
+      }, "C_lbeta ... C_nr at the perigee trim (docs/attitude.md's convention)")
       .def_readonly("trim", &GeometryCoupling::trim, "the perigee trim the linear model is taken about")
       .def_readonly("trims", &GeometryCoupling::trims, "every trim of the perigee curve")
       .def_readonly("curve", &GeometryCoupling::curve, "the perigee curve, -180..180 deg in 1 deg steps")

@@ -92,9 +92,13 @@ void dipte::bindings::register_atmosphere(py::module_& m) {
                " points, " + to_string(p.interpolation()) + " in log rho)";
       });
   m.attr("max_molar_mass") = max_molar_mass;
+  m.attr("min_molar_mass") = min_molar_mass;
+  m.attr("min_gas_temperature") = min_gas_temperature;
+  m.attr("max_gas_temperature") = max_gas_temperature;
   m.def("require_gas_temperature", &require_gas_temperature, "kelvin"_a, "what"_a,
-        "InputError '<what> must be finite and > 0 K' unless the temperature [K] is (the density profile's check).");
+        "InputError '<what> must be finite and within [min_gas_temperature, max_gas_temperature] K' unless the "
+        "temperature [K] is (the density profile's check).");
   m.def("require_molar_mass", &require_molar_mass, "kg_per_mol"_a, "what"_a, "holder"_a = "the value",
-        "InputError unless the mean molar mass [kg/mol] is finite, > 0 and < max_molar_mass (the density "
+        "InputError unless the mean molar mass [kg/mol] is finite and within [min_molar_mass, max_molar_mass) (the density "
         "profile's check; a value >= 1 adds '(<holder> is in kg/mol, not g/mol)').");
 }

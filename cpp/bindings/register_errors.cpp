@@ -4,6 +4,18 @@
 
 namespace py = pybind11;
 
+namespace {
+py::handle untrusted_estimate_warning;  // dipte.UntrustedEstimateWarning, alive with the module
+}  // namespace
+
+void dipte::bindings::warn_untrusted_estimate(const std::string& what) {
+  const std::string message = what +
+                              ": the error estimate is not trusted (the coefficients are not known to be smooth "
+                              "between their breakpoints): it may be far below the actual error; check with the "
+                              "CVODE path";
+  if (PyErr_WarnEx(untrusted_estimate_warning.ptr(), message.c_str(), 1) != 0) throw py::error_already_set();
+}
+
 void dipte::bindings::register_errors(py::module_& m) {
   // Every dipte error derives from dipte.Error; InputError is also a ValueError so that
   // idiomatic `except ValueError` works too.
@@ -18,6 +30,14 @@ void dipte::bindings::register_errors(py::module_& m) {
   solver.attr("__doc__") = "The integrator (CVODE) failed, e.g. its step budget ran out.";
   convergence.attr("__doc__") = "An iteration (root finding, a search) did not converge.";
   cancelled.attr("__doc__") = "A computation stopped by its progress callback; Ctrl-C raises KeyboardInterrupt instead.";
+  static py::handle untrusted(PyErr_NewExceptionWithDoc(
+      "dipte._core.UntrustedEstimateWarning",
+      "An error estimate made on coefficients not known to be smooth between their breakpoints (a system "
+      "without smooth = True): it may be far below the actual error; check with the CVODE path.",
+      PyExc_UserWarning, nullptr));
+  if (!untrusted) throw py::error_already_set();
+  m.attr("UntrustedEstimateWarning") = untrusted;
+  untrusted_estimate_warning = untrusted;
   m.def("check_interrupt", [](const std::string& what) { check_interrupt(what.c_str()); }, py::arg("what"),
         "The engine's interruption check, for Python loops that count as long ones (the test hook of "
         "_signal_at_check counts it); on a thread without an engine call it does nothing else.");

@@ -229,9 +229,19 @@ void register_floquet(py::module_& m) {
   m.def("floquet_cvode", &floquet_cvode, "system"_a, "options"_a = IntegratorOptions{},
         "boundary_tolerance"_a = 1e-8, py::call_guard<Interruptible>(),
         "Reference path: CVODE integrates both monodromies over one period.");
-  m.def("floquet_fast", &floquet_fast, "system"_a, "options"_a = FastOptions{},
-        "boundary_tolerance"_a = 1e-8, py::call_guard<Interruptible>(),
-        "Fast path: 6th-order Magnus on a fixed grid, with a Richardson error estimate.");
+  m.def("floquet_fast",
+        [](const PeriodicSystem& system, const FastOptions& options, double boundary_tolerance) {
+          FloquetResult r;
+          {
+            Interruptible guard;
+            r = floquet_fast(system, options, boundary_tolerance);
+          }
+          if (options.error_estimate && !r.error_estimate_trusted) warn_untrusted_estimate("floquet_fast");
+          return r;
+        },
+        "system"_a, "options"_a = FastOptions{}, "boundary_tolerance"_a = 1e-8,
+        "Fast path: 6th-order Magnus on a fixed grid, with a Richardson error estimate; "
+        "UntrustedEstimateWarning when the estimate is not trusted (error_estimate_trusted).");
   py::class_<StabilityMargin>(m, "StabilityMargin",
                                "The ends of the band (stable) or instability interval that holds a design value, "
                                "from the lifted rotation number (None where no boundary lies within the searched span).")
@@ -250,13 +260,24 @@ void register_floquet(py::module_& m) {
                     "node), so no band was skipped; False: a stepped search (max_rotation_step)")
       .def_readonly("max_rotation_step", &StabilityMargin::max_rotation_step,
                     "The stepped search's largest change of rho between samples [half-turns] (0 when guaranteed)")
+      .def_readonly("about", &StabilityMargin::about,
+                    "Whose multipliers: 'alpha_zero' (the equation linearised about alpha = 0) or 'periodic_motion' "
+                    "(the variational equation about the forced periodic motion, followed in the parameter)")
+      .def_readonly("about_note", &StabilityMargin::about_note,
+                    "Why a margin about the motion fell back to alpha = 0 ('' otherwise)")
+      .def_readonly("motion_amplitude", &StabilityMargin::motion_amplitude,
+                    "The motion's max |alpha| at the design value [rad] (0 about alpha = 0)")
+      .def_readonly("motion_ends_below", &StabilityMargin::motion_ends_below,
+                    "Where the followed motion is lost below the value before a boundary (a fold, or beyond "
+                    "max_amplitude) [the parameter's unit] (None: not lost)")
+      .def_readonly("motion_ends_above", &StabilityMargin::motion_ends_above, "Where the followed motion is lost above the value before a boundary [the parameter's unit] (None: not lost)")
       .def_property_readonly("distance", &StabilityMargin::distance, "Distance to the nearer boundary [the parameter's unit] (None: none found)")
       .def("__repr__", [](const StabilityMargin& s) {
         const std::string unit = parameter_unit(s.parameter);
         auto text = [&](const std::optional<double>& x) { return x ? with_unit(*x, unit) : std::string("None"); };
         return "StabilityMargin(" + s.parameter + " = " + with_unit(s.value, unit) + ": below " + text(s.below) +
                ", above " + text(s.above) + ", within +- " + with_unit(s.span, unit) + ", " +
-               (s.guaranteed ? "guaranteed" : "not guaranteed") + ")";
+               (s.guaranteed ? "guaranteed" : "not guaranteed") + ", about " + s.about + ")";
       });
   py::class_<StableBand>(m, "StableBand", "One stability interval of a parameter: |phi| < 1 and m < rho < m + 1 inside.")
       .def_readonly("lower", &StableBand::lower, "Lower end [the parameter's unit] (the range's end where it cuts the band)")

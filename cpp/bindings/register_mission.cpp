@@ -52,13 +52,12 @@ void register_mission(py::module_& m) {
   m.attr("earth_j2") = kEarthJ2;
 
   py::class_<MissionOptions>(m, "MissionOptions", "What a mission run takes beside the model (docs/mission.md).")
-      .def(py::init([](double cd, double mass, double inclination_deg, double omega_deg, double reentry_km,
+      .def(py::init([](double cd, double mass, double reentry_km,
                        double max_years, double f107, std::vector<double> days, std::vector<double> values,
                        double rtol, int nodes, double max_change, const FastOptions& fast, double tolerance,
                        int threads) {
              MissionOptions o;
              o.drag_coefficient = cd, o.mass = mass;
-             o.inclination = inclination_deg * pi / 180, o.argument_of_perigee = omega_deg * pi / 180;
              o.reentry_altitude = reentry_km * 1e3, o.max_years = max_years, o.f107 = f107;
              o.f107_days = std::move(days), o.f107_values = std::move(values);
              o.f107_origin = "f107_days/f107_values";
@@ -68,15 +67,13 @@ void register_mission(py::module_& m) {
              validate(o);
              return o;
            }),
-           "drag_coefficient"_a = 2.2, "mass_kg"_a = 4.0, "inclination_deg"_a = 51.6, "argument_of_perigee_deg"_a = 0.0,
+           "drag_coefficient"_a = 2.2, "mass_kg"_a = 4.0,
            "reentry_altitude_km"_a = 120.0, "max_years"_a = 25.0, "f107"_a = 0.0,
            "f107_days"_a = std::vector<double>{}, "f107_values"_a = std::vector<double>{}, "rtol"_a = 1e-10,
            "quadrature_nodes"_a = 0, "max_change_per_orbit"_a = 0.01, "fast"_a = FastOptions{},
            "boundary_tolerance"_a = 1e-8, "threads"_a = 0)
       .def_readonly("drag_coefficient", &MissionOptions::drag_coefficient, "C_D [-]")
       .def_readonly("mass_kg", &MissionOptions::mass, "m [kg]")
-      .def_property_readonly("inclination_deg", [](const MissionOptions& o) { return o.inclination * 180 / pi; }, "i [deg]")
-      .def_property_readonly("argument_of_perigee_deg", [](const MissionOptions& o) { return o.argument_of_perigee * 180 / pi; }, "omega_p [deg]")
       .def_property_readonly("reentry_altitude_km", [](const MissionOptions& o) { return o.reentry_altitude / 1e3; }, "[km]")
       .def_readonly("max_years", &MissionOptions::max_years, "[years]")
       .def_readonly("f107", &MissionOptions::f107, "Constant F10.7 [sfu]; 0: the model's profile")

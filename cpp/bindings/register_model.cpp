@@ -106,17 +106,33 @@ void register_model(py::module_& m) {
                " m, J=" + with_unit(v.inertia, "kg m^2") + ", I_xx=" + with_unit(v.inertia_xx, "kg m^2") +
                ", I_zz=" + with_unit(v.inertia_zz, "kg m^2") + ", sigma=" + format_value(v.sigma()) + ")";
       });
-  py::class_<AeroCoefficients>(m, "AeroCoefficients", "C_mq, C_madot, C_ma [-]; DiPTE defaults.")
-      .def(py::init([](double q, double ad, double a) { return AeroCoefficients{q, ad, a}; }),
-           "cmq"_a = AeroCoefficients{}.cmq, "cmadot"_a = AeroCoefficients{}.cmadot,
-           "cma"_a = AeroCoefficients{}.cma)
+  const AeroCoefficients d{};
+  py::class_<AeroCoefficients>(m, "AeroCoefficients",
+                               "C_mq, C_madot, C_ma [-] (pitch) and the lateral derivatives C_lbeta, C_nbeta [1/rad], "
+                               "C_lp, C_lr, C_np, C_nr [-] (roll-yaw, docs/model.md); DiPTE defaults.")
+      .def(py::init([](double q, double ad, double a, double lb, double nb, double lp, double lr, double np,
+                       double nr) { return AeroCoefficients{q, ad, a, lb, nb, lp, lr, np, nr}; }),
+           "cmq"_a = d.cmq, "cmadot"_a = d.cmadot, "cma"_a = d.cma, "clbeta"_a = d.clbeta, "cnbeta"_a = d.cnbeta,
+           "clp"_a = d.clp, "clr"_a = d.clr, "cnp"_a = d.cnp, "cnr"_a = d.cnr)
       .def_readonly("cmq", &AeroCoefficients::cmq, "C_mq [-]")
       .def_readonly("cmadot", &AeroCoefficients::cmadot, "C_madot [-]")
       .def_readonly("cma", &AeroCoefficients::cma, "C_ma [-]")
+      .def_readonly("clbeta", &AeroCoefficients::clbeta, "C_lbeta, roll moment from sideslip [1/rad]")
+      .def_readonly("cnbeta", &AeroCoefficients::cnbeta, "C_nbeta, yaw moment from sideslip [1/rad] (> 0 restores)")
+      .def_readonly("clp", &AeroCoefficients::clp, "C_lp, roll moment from p^ = omega_x l / (2 V) [-]")
+      .def_readonly("clr", &AeroCoefficients::clr, "C_lr, roll moment from r^ = omega_z l / (2 V) [-]")
+      .def_readonly("cnp", &AeroCoefficients::cnp, "C_np, yaw moment from p^ [-]")
+      .def_readonly("cnr", &AeroCoefficients::cnr, "C_nr, yaw moment from r^ [-]")
       .def_property_readonly("damping_sum", &AeroCoefficients::damping_sum, "w = C_mq + C_madot [-]")
       .def("__repr__", [](const AeroCoefficients& c) {
+        std::string lateral;
+        const std::pair<const char*, double> fields[] = {{"clbeta", c.clbeta}, {"cnbeta", c.cnbeta}, {"clp", c.clp},
+                                                         {"clr", c.clr},       {"cnp", c.cnp},       {"cnr", c.cnr}};
+        for (const auto& [name, value] : fields) {
+          if (value != 0) lateral += std::string(", ") + name + "=" + format_value(value);
+        }
         return "AeroCoefficients(cmq=" + format_value(c.cmq) + ", cmadot=" + format_value(c.cmadot) +
-               ", cma=" + format_value(c.cma) + ")";
+               ", cma=" + format_value(c.cma) + lateral + ")";
       });
 
   py::class_<PitchCoefficientArrays>(m, "PitchCoefficientArrays", "Pitch-equation coefficients at many times.")

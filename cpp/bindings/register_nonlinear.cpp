@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dipte/continuation.hpp"
+#include "dipte/margin.hpp"
 #include "dipte/nonlinear_pitch.hpp"
 #include "dipte/orbit.hpp"
 #include "dipte/periodic_motion.hpp"
@@ -19,6 +20,14 @@ using namespace py::literals;
 
 namespace dipte::bindings {
 namespace {
+
+ContinuationOptions continuation_options(double step, double min_step, double max_step, int max_points,
+                                         double max_amplitude, double tolerance, const FastOptions& fast_options) {
+  ContinuationOptions o;
+  o.step = step, o.min_step = min_step, o.max_step = max_step, o.max_points = max_points;
+  o.max_amplitude = max_amplitude, o.motion.tolerance = tolerance, o.motion.fast_options = fast_options;
+  return o;
+}
 
 std::string g4(double x) {  // 4 significant digits: a summary, not the data
   char text[32];
@@ -118,24 +127,50 @@ void register_nonlinear(py::module_& m) {
   m.def("periodic_motion",
         [](const PitchModel& model, const std::optional<MomentCurve>& curve, double tolerance, int max_iterations,
            double alpha0, double alpha_rate0, int points, bool fast, const FastOptions& fast_options,
-           const IntegratorOptions& integrator) {
+           const IntegratorOptions& integrator, double forcing_scale) {
           Interruptible guard;
           PeriodicMotionOptions o;
           o.tolerance = tolerance, o.max_iterations = max_iterations, o.alpha0 = alpha0, o.alpha_rate0 = alpha_rate0;
           o.points = points, o.fast = fast, o.fast_options = fast_options, o.integrator = integrator;
+          o.forcing_scale = forcing_scale;
           return periodic_motion(model, curve, o);
         },
         "model"_a, "curve"_a = py::none(), py::kw_only(), "tolerance"_a = PeriodicMotionOptions{}.tolerance,
         "max_iterations"_a = PeriodicMotionOptions{}.max_iterations, "alpha0"_a = PeriodicMotionOptions{}.alpha0,
         "alpha_rate0"_a = PeriodicMotionOptions{}.alpha_rate0, "points"_a = PeriodicMotionOptions{}.points,
         "fast"_a = PeriodicMotionOptions{}.fast, "fast_options"_a = PeriodicMotionOptions{}.fast_options,
-        "integrator"_a = PeriodicMotionOptions{}.integrator,
+        "integrator"_a = PeriodicMotionOptions{}.integrator, "forcing_scale"_a = PeriodicMotionOptions{}.forcing_scale,
         "The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on "
         "(alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion."
         "residual), and the Floquet result about it; without a curve C_m = C_ma alpha. fast: sixth-order "
         "Gauss-Legendre collocation on a fixed grid (fast_options: theta [rad per step], min_steps, error_estimate: "
-        "Richardson from the 2h grid, in floquet.error_estimate); False: CVODE with `integrator`.");
+        "Richardson from the 2h grid, in floquet.error_estimate); False: CVODE with `integrator`. forcing_scale [-]: "
+        "the forcing terms (-phi_v'', f_g cos 2 alpha, M_q phi_v') times this factor (1: the model).");
 
+  {
+    const MarginOptions d{};
+    const PeriodicMotionOptions pm{};
+    m.def("stability_margin_about_motion",
+          [](const ModelSpec& spec, const std::string& parameter, double span, const std::optional<MomentCurve>& curve,
+             double xtol, double step, int samples, double tolerance, const FastOptions& fast_options,
+             double max_amplitude) {
+            PeriodicMotionOptions o;
+            o.tolerance = tolerance, o.fast_options = fast_options;
+            return stability_margin_about_motion(spec, parameter, span, curve, MarginOptions{xtol, step, samples, {}}, o,
+                                                 max_amplitude);
+          },
+          "spec"_a, "parameter"_a, "span"_a, "curve"_a = py::none(), py::kw_only(), "xtol"_a = d.xtol,
+          "max_rotation_step"_a = d.max_rotation_step, "min_samples"_a = d.min_samples, "tolerance"_a = pm.tolerance,
+          "fast_options"_a = pm.fast_options, "max_amplitude"_a = pi / 2, py::call_guard<Interruptible>(),
+          "The margin of the spec's design value of a registry parameter about its forced periodic motion "
+          "(kepler forcing): the motion followed in the parameter by Newton shooting from each neighbour's state "
+          "(tolerance [rad], fast_options), the band of the rotation number about it deciding; a stepped search "
+          "(never guaranteed: rho changes by at most max_rotation_step [half-turns] between samples, at least "
+          "min_samples of them), boundaries to xtol |value|; a side ends where the motion is lost "
+          "(motion_ends_below / above: a fold, or max |alpha| beyond max_amplitude [rad]). curve: C_m(alpha) "
+          "(None: C_ma alpha). Without the kepler forcing or a motion at the design value: the margin about "
+          "alpha = 0, about = 'alpha_zero' and about_note saying why.");
+  }
   py::class_<ContinuationPoint>(m, "ContinuationPoint", "The periodic motion at one point of a branch.")
       .def_readonly("parameter", &ContinuationPoint::parameter, "the parameter's value [its unit]")
       .def_readonly("alpha0", &ContinuationPoint::alpha0, "alpha(0) on the motion [rad]")
@@ -163,9 +198,8 @@ void register_nonlinear(py::module_& m) {
            const std::optional<MomentCurve>& curve, double step, double min_step, double max_step, int max_points,
            double max_amplitude, double tolerance, const FastOptions& fast_options) {
           Interruptible guard;
-          ContinuationOptions o;
-          o.step = step, o.min_step = min_step, o.max_step = max_step, o.max_points = max_points;
-          o.max_amplitude = max_amplitude, o.motion.tolerance = tolerance, o.motion.fast_options = fast_options;
+          const ContinuationOptions o =
+              continuation_options(step, min_step, max_step, max_points, max_amplitude, tolerance, fast_options);
           return continue_periodic_motion(spec, parameter, start, stop, curve, o);
         },
         "spec"_a, "parameter"_a, "start"_a, "stop"_a, "curve"_a = py::none(), py::kw_only(),
@@ -177,6 +211,25 @@ void register_nonlinear(py::module_& m) {
         "the orbit, from start to stop (its unit), with folds, branch points and period doublings located; "
         "steps in scaled units (alpha [rad], alpha' T / (2 pi) [rad], parameter / |stop - start|), max_amplitude "
         "[rad] ends the branch.");
+  m.def("continue_periodic_motion",
+        [](const MathieuSystem& system, const std::string& parameter, double start, double stop,
+           const std::string& nonlinearity, double forcing, int harmonic, double step, double min_step,
+           double max_step, int max_points, double max_amplitude, double tolerance, const FastOptions& fast_options) {
+          Interruptible guard;
+          const ContinuationOptions o =
+              continuation_options(step, min_step, max_step, max_points, max_amplitude, tolerance, fast_options);
+          return continue_periodic_motion(MathieuFamily(system.a(), system.q()), parameter, start, stop,
+                                          ForcedOscillator{nonlinearity, forcing, harmonic}, o);
+        },
+        "system"_a, "parameter"_a, "start"_a, "stop"_a, py::kw_only(), "nonlinearity"_a = ForcedOscillator{}.nonlinearity,
+        "forcing"_a = ForcedOscillator{}.forcing, "harmonic"_a = ForcedOscillator{}.harmonic,
+        "step"_a = ContinuationOptions{}.step, "min_step"_a = ContinuationOptions{}.min_step,
+        "max_step"_a = ContinuationOptions{}.max_step, "max_points"_a = ContinuationOptions{}.max_points,
+        "max_amplitude"_a = ContinuationOptions{}.max_amplitude, "tolerance"_a = PeriodicMotionOptions{}.tolerance,
+        "fast_options"_a = PeriodicMotionOptions{}.fast_options,
+        "The same for the forced oscillator of a Mathieu system, alpha'' = -(a - 2 q cos 2t) s(alpha) + forcing "
+        "cos(2 harmonic t) (T = pi; s = sin for nonlinearity 'sine', the identity for 'linear'), continued in "
+        "'a' or 'q' from start to stop.");
   py::class_<NonlinearLyapunov>(m, "NonlinearLyapunov",
                                 "The finite-time Lyapunov exponent of a nonlinear run (docs/model.md, "
                                 "\"Chaotic motion\").")

@@ -2,6 +2,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "dipte/lyapunov.hpp"
@@ -29,6 +31,9 @@ py::array_t<T> to_numpy(std::vector<T>&& v, const std::vector<std::size_t>& shap
 // run has no arrays: they come back empty, not of the chart's shape.
 py::dict evaluations_dict(Evaluations&& r, const std::vector<std::size_t>& result_shape) {
   const std::vector<std::size_t> shape = r.phi.empty() ? std::vector<std::size_t>{0} : result_shape;
+  const bool estimated = std::any_of(r.error_estimate.begin(), r.error_estimate.end(),
+                                     [](double e) { return std::isfinite(e); });
+  if (estimated && !r.error_estimate_trusted) warn_untrusted_estimate("sweep");
   py::dict out;
   out["phi"] = to_numpy(std::move(r.phi), shape);
   out["rotation_number"] = to_numpy(std::move(r.rotation_number), shape);

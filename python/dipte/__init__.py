@@ -32,6 +32,7 @@ from ._core import (
     PitchSummary,
     ResidualStats,
     SolverError,
+    UntrustedEstimateWarning,
     Vehicle,
     __version__,
     earth_mu,
@@ -99,17 +100,22 @@ from ._core import (
 )
 from .chart import Chart, axis, evaluate_points, mathieu_chart, stability_chart
 from .fit import density_fit_table, format_fit_table
-from .floquet import analyze_point, stability_margin, stable_bands
+from .floquet import ROLL_YAW_CLASSES, analyze_point, roll_yaw, roll_yaw_chart, stability_margin, stable_bands
+from ._core import RollYawResult, RollYawSpectrum, roll_yaw_spectrum
 from .report import Report, Results, analyze, compute, render
 from .pitch import PitchRun, make_model, make_source, run_pitch
 from ._core import (EnsembleOptions, FiveNumberSummary, MomentCurve, NonlinearAssessment, NonlinearEnsemble,
                     NonlinearLyapunov, NonlinearPitchHistory, Predictability, PredictabilityOptions,
                     five_number_summary, nonlinear_ensemble, nonlinear_lyapunov, nonlinear_predictability)
 from .nonlinear import (NonlinearRun, NonlinearVerdict, PeriodicBranch, assess_nonlinear, continue_periodic_motion,
-                        moment_curve, nonlinear_run, nonlinear_verdict, periodic_motion, simulate_nonlinear)
+                        moment_curve, nonlinear_run, nonlinear_verdict, periodic_motion, simulate_nonlinear,
+                        stability_margin_about_motion)
+from .attitude import AttitudeRun, attitude_run, simulate_attitude
+from ._core import AttitudeHistory, AttitudeInitial
 from .summary import orbit_summary
 from ._core import MissionOptions, MissionResult
 from .timeline import Mission, mission
+from . import _pickling  # noqa: F401  (registers pickling of the engine objects)
 
 __all__ = [
     "Mission",
@@ -150,6 +156,12 @@ __all__ = [
     "SweepAxis",
     "TabulatedSystem",
     "analyze_point",
+    "ROLL_YAW_CLASSES",
+    "RollYawResult",
+    "RollYawSpectrum",
+    "roll_yaw",
+    "roll_yaw_chart",
+    "roll_yaw_spectrum",
     "axis",
     "chart_spec",
     "check_config",
@@ -168,6 +180,7 @@ __all__ = [
     "stability_chart",
     "evaluate_points",
     "stability_margin",
+    "stability_margin_about_motion",
     "stable_bands",
     "with_parameter",
     "AeroCoefficients",
@@ -189,6 +202,11 @@ __all__ = [
     "continue_periodic_motion",
     "PeriodicBranch",
     "simulate_nonlinear",
+    "AttitudeHistory",
+    "AttitudeInitial",
+    "AttitudeRun",
+    "attitude_run",
+    "simulate_attitude",
     "EnsembleOptions",
     "FiveNumberSummary",
     "NonlinearAssessment",
@@ -230,6 +248,7 @@ __all__ = [
     "PeriodicSpline",
     "ResidualStats",
     "SolverError",
+    "UntrustedEstimateWarning",
     "__version__",
     "density_fit_table",
     "earth_mu",

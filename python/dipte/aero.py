@@ -123,7 +123,10 @@ class AeroDatabase:
 
     Arrays (one value per angle): alpha_deg [deg], drag C_D, lift C_L, moment C_m,
     moment_slope dC_m/dalpha [1/rad], pitch_damping C_mq, shadowed (panels hidden),
-    force (n, 3) = F / (q S) and moment_vector (n, 3) = M / (q S l) in body axes."""
+    force (n, 3) = F / (q S) and moment_vector (n, 3) = M / (q S l) in body axes.
+    lateral: C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] at alpha = 0 (at the perigee
+    trim for a coupling's database) in the three-axis convention (docs/attitude.md); not kept
+    by save_npz and save_csv (empty when loaded)."""
 
     alpha_deg: np.ndarray
     drag: np.ndarray
@@ -137,6 +140,7 @@ class AeroDatabase:
     trims: list = field(default_factory=list)
     inputs: dict = field(default_factory=dict)
     seconds: float = float("nan")
+    lateral: dict = field(default_factory=dict)
 
     #: Array names in the order files hold them.
     ARRAYS = ("alpha_deg", "drag", "lift", "moment", "moment_slope", "pitch_damping", "shadowed")
@@ -163,13 +167,15 @@ class AeroDatabase:
         """Everything as plain Python (lists), for JSON."""
         out = {k: np.asarray(getattr(self, k)).tolist() for k in self.ARRAYS}
         out.update(force=self.force.tolist(), moment_vector=self.moment_vector.tolist(), trims=self.trims,
-                   cma=self.cma, cmq=self.cmq, cmadot=self.cmadot, inputs=self.inputs, seconds=self.seconds)
+                   cma=self.cma, cmq=self.cmq, cmadot=self.cmadot, lateral=self.lateral, inputs=self.inputs,
+                   seconds=self.seconds)
         return out
 
     def summary(self) -> dict:
-        """The figures a person reads: trims, C_ma, C_mq, drag at alpha = 0, inputs."""
+        """The figures a person reads: trims, C_ma, C_mq, the lateral derivatives, drag at
+        alpha = 0, inputs."""
         zero = np.flatnonzero(self.alpha_deg == 0)
-        return dict(trims=self.trims, cma=self.cma, cmq=self.cmq, cmadot=self.cmadot,
+        return dict(trims=self.trims, cma=self.cma, cmq=self.cmq, cmadot=self.cmadot, lateral=self.lateral,
                     drag_at_zero=float(self.drag[zero[0]]) if zero.size else float("nan"),
                     angles=int(self.alpha_deg.size), seconds=self.seconds, inputs=self.inputs)
 
@@ -200,14 +206,46 @@ class AeroDatabase:
     @classmethod
     def load_npz(cls, path) -> "AeroDatabase":
         """An AeroDatabase read back from the .npz that save_npz wrote (a path or a binary file
-        object); InputError for anything else, naming the file and the array."""
+        object); InputError for anything else, naming the file and the array: the archive's
+        decompressed size and every array header are checked before reading (NpzReader), then
+        each array's dtype (float64 coefficients and angles, integer shadow counts), shape
+        (one value per angle; 3 per angle for the force and moment vectors) and values (angles
+        finite and strictly increasing as aero_database requires, coefficients finite, counts
+        >= 0), and the trims and inputs as JSON of bounded depth."""
         with NpzReader(path, "aerodynamic database") as z:
-            alpha = z.array("alpha_deg", "f", ndim=1)
+            alpha = z.array("alpha_deg", "f", ndim=1, itemsize=8)
             n = alpha.shape
-            arrays = {k: z.array(k, "iub" if k == "shadowed" else "f", shape=n) for k in cls.ARRAYS[1:]}
-            return cls(alpha_deg=alpha, **arrays, force=z.array("force", "f", shape=(n[0], 3)),
-                       moment_vector=z.array("moment_vector", "f", shape=(n[0], 3)),
-                       trims=z.json("trims_json", list), inputs=z.json("inputs_json"))
+            if alpha.size == 0:
+                raise z.error("has an empty array 'alpha_deg', expected at least one angle [deg]")
+            z.finite("alpha_deg", alpha)
+            steps = np.flatnonzero(np.diff(alpha) <= 0)
+            if steps.size:
+                k = int(steps[0])
+                raise z.error(f"has array 'alpha_deg' not strictly increasing: {float(alpha[k + 1])!r} after "
+                              f"{float(alpha[k])!r} at index {k + 1}")
+            arrays = {}
+            for k in cls.ARRAYS[1:]:
+                if k == "shadowed":
+                    a = z.array(k, "iu", shape=n)
+                    if a.size and a.min() < 0:
+                        raise z.error(f"has array 'shadowed' holding {int(a.min())}, expected panel counts >= 0")
+                else:
+                    a = z.array(k, "f", shape=n, itemsize=8)
+                    z.finite(k, a)
+                arrays[k] = a
+            vectors = {}
+            for k in ("force", "moment_vector"):
+                vectors[k] = z.array(k, "f", shape=(n[0], 3), itemsize=8)
+                z.finite(k, vectors[k])
+            trims = z.json("trims_json", list)
+            for i, t in enumerate(trims):
+                if not (isinstance(t, dict) and set(t) == {"alpha_deg", "cma", "cmq", "stable"}
+                        and all(isinstance(t[key], (int, float)) and not isinstance(t[key], bool)
+                                and math.isfinite(t[key]) for key in ("alpha_deg", "cma", "cmq"))
+                        and isinstance(t["stable"], bool)):
+                    raise z.error(f"has array 'trims_json' whose trim {i} is {t!r}, expected "
+                                  "{'alpha_deg', 'cma', 'cmq': finite numbers, 'stable': true or false}")
+            return cls(alpha_deg=alpha, **arrays, **vectors, trims=trims, inputs=z.json("inputs_json"))
 
 
 def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: dict | None = None,
@@ -255,17 +293,19 @@ def aero_database(vehicle: AeroVehicle, alpha_deg=None, *, flow: dict | None = N
     # ends of -180..180 are pi and -pi to the last bit.
     curve = aero.curve(np.radians(alpha_deg), True, threads)
     trims = [trim_dict(t) for t in aero.trims(curve)]
+    lateral = aero.lateral_derivatives(0.0).as_dict()
     seconds = time.perf_counter() - start
-    return _database(curve, alpha_deg, trims, _inputs(vehicle, aero, alpha_deg, threads), seconds)
+    return _database(curve, alpha_deg, trims, _inputs(vehicle, aero, alpha_deg, threads), seconds, lateral)
 
 
-def _database(curve, alpha_deg, trims, inputs, seconds) -> AeroDatabase:
+def _database(curve, alpha_deg, trims, inputs, seconds, lateral) -> AeroDatabase:
     """An AeroDatabase of an engine AeroCurve over `alpha_deg` [deg]."""
     return AeroDatabase(alpha_deg=np.asarray(alpha_deg, dtype=float), drag=np.asarray(curve.drag),
                         lift=np.asarray(curve.lift), moment=np.asarray(curve.moment),
                         moment_slope=np.asarray(curve.moment_slope), pitch_damping=np.asarray(curve.pitch_damping),
                         shadowed=np.asarray(curve.shadowed), force=np.asarray(curve.force),
-                        moment_vector=np.asarray(curve.moment_vector), trims=trims, inputs=inputs, seconds=seconds)
+                        moment_vector=np.asarray(curve.moment_vector), trims=trims, inputs=inputs, seconds=seconds,
+                        lateral=lateral)
 
 
 def trim_dict(trim) -> dict:
@@ -284,7 +324,8 @@ def coupling_database(coupling: _aero.GeometryCoupling) -> AeroDatabase:
                   mass_kg=coupling.mass.mass, inertia_kg_m2=np.asarray(coupling.mass.inertia).tolist(),
                   flow_point="perigee", flow_source=coupling.flow_source, flow_origin=coupling.flow_origin,
                   angles=int(alpha_deg.size), threads=coupling.coupling.threads)
-    return _database(coupling.curve, alpha_deg, [trim_dict(t) for t in coupling.trims], inputs, float("nan"))
+    return _database(coupling.curve, alpha_deg, [trim_dict(t) for t in coupling.trims], inputs, float("nan"),
+                     coupling.lateral.as_dict())
 
 
 def along_orbit(coupling: _aero.GeometryCoupling) -> list:

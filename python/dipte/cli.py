@@ -12,17 +12,21 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import re
 import sys
+import warnings
 
 import numpy as np
 
-from . import Error, Orbit, orbit_summary
+from ._core import Error, Orbit, UntrustedEstimateWarning
+from .summary import orbit_summary
 from ._files import finite_or_none
 from .chart import _Progress
 from .distributed import add_scheduler_option, add_store_options
 from .fit import density_fit_table, format_fit_table
+from .floquet import INERTIA_SPAN_FRACTION, MARGIN_SPANS, margin_span
 
 
 def _json(node) -> str:
@@ -206,8 +210,9 @@ def _cmd_fit(args: argparse.Namespace) -> int:
 
 
 def _cmd_floquet(args: argparse.Namespace) -> int:
-    from . import IntegratorOptions, _core
-    from .floquet import analyze_point, stability_margin
+    from . import _core
+    from ._core import IntegratorOptions
+    from .floquet import analyze_point, format_roll_yaw, roll_yaw_point, stability_margin
     config = config_from_args(args)
     spec = _core.model_from_config(config).with_options(forcing="none")  # Floquet: homogeneous
     model = _core.make_pitch_model(spec)
@@ -225,13 +230,25 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
         "damped_det_error": r.damped_det_error, "error_estimate": r.error_estimate,
         "error_estimate_trusted": r.error_estimate_trusted,
     }
+    if config.path == "fast" and config.fast.error_estimate and not r.error_estimate_trusted:
+        print(UNTRUSTED_NOTE, file=sys.stderr)
+    out["roll_yaw"] = roll_yaw_point(_core.model_from_config(config), config.aero_moment_curve)
     if args.margins:
-        spans = {"cma": args.cma_span, "damping_sum": args.damping_span, "inertia": args.inertia_span}
+        from .nonlinear import stability_margin_about_motion
+        given = {"cma": args.cma_span, "damping_sum": args.damping_span, "inertia": args.inertia_span}
+        spans = {p: margin_span(p, spec) if span is None else span for p, span in given.items()}
+        forced = _core.model_from_config(config)  # with its forcing: the periodic motion's
         for p, span in spans.items():
-            mg = stability_margin(model, p, span)
+            if args.margins_about == "motion":
+                mg = stability_margin_about_motion(forced, p, span, config.aero_moment_curve)
+            else:
+                mg = stability_margin(model, p, span)
             out[f"margin_{p}"] = {"below": mg.below, "above": mg.above, "distance": mg.distance,
                                   "searched_span": span, "guaranteed": mg.guaranteed,
-                                  "max_rotation_step": mg.max_rotation_step}
+                                  "max_rotation_step": mg.max_rotation_step, "about": mg.about,
+                                  "about_note": mg.about_note,
+                                  "motion_max_abs_alpha_deg": math.degrees(mg.motion_amplitude),
+                                  "motion_ends_below": mg.motion_ends_below, "motion_ends_above": mg.motion_ends_above}
     if args.json:
         print(_json(out))
         return 0
@@ -245,18 +262,29 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
     print(f"  damped spectral radius max|lambda_D| = {r.damped_spectral_radius:.10f} per orbit "
           f"({'asymptotically stable' if r.asymptotically_stable else 'not asymptotically stable'})")
     print(f"  checks: |det Phi_H - 1| = {r.hill_det_error:.1e}, det Phi_D vs exp(int d): "
-          f"{r.damped_det_error:.1e}, error estimate {r.error_estimate:.1e}")
+          f"{r.damped_det_error:.1e}, error estimate {r.error_estimate:.1e}"
+          f"{'' if r.error_estimate_trusted or config.path != 'fast' else ' (not trusted)'}")
+    print(format_roll_yaw(out["roll_yaw"]))
     for p in ("cma", "damping_sum", "inertia"):
         if f"margin_{p}" in out:
             m = out[f"margin_{p}"]
             side = lambda x: "none" if x is None else f"{x:.8g}"
             how = ("guaranteed: no band skipped" if m["guaranteed"] else
                    f"not guaranteed: stepped, rho changing by <= {m['max_rotation_step']:g} between samples")
+            about = (f"about the periodic motion, max |alpha| {m['motion_max_abs_alpha_deg']:.3g} deg"
+                     if m["about"] == "periodic_motion" else "about alpha = 0")
             if m["distance"] is None:
-                print(f"  margin in {p}: no boundary within +- {m['searched_span']:g} of the design value ({how})")
+                print(f"  margin in {p} ({about}): no boundary within +- {m['searched_span']:g} of the design value "
+                      f"({how})")
             else:
-                print(f"  margin in {p}: boundary below at {side(m['below'])}, above at {side(m['above'])} "
-                      f"(distance {m['distance']:.4g}; searched +- {m['searched_span']:g}; {how})")
+                print(f"  margin in {p} ({about}): boundary below at {side(m['below'])}, above at "
+                      f"{side(m['above'])} (distance {m['distance']:.4g}; searched +- {m['searched_span']:g}; {how})")
+            for end, where in (("motion_ends_below", "below"), ("motion_ends_above", "above")):
+                if m[end] is not None:
+                    print(f"    the periodic motion is lost {where} the design value at {p} = {m[end]:.8g} "
+                          "(a fold: no motion near alpha = 0 beyond)")
+            if m["about_note"]:
+                print(f"    {m['about_note']}")
     return 0
 
 
@@ -339,9 +367,14 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
               f"{chart.threads} threads); stable {100 * chart.fraction('stable'):.1f} %, "
               f"Lyapunov region {100 * chart.lyapunov_fraction:.2f} %")
     if not chart.error_estimate_trusted and chart.inputs.get("fast_error_estimate") is True:
-        print("warning: the coefficients are not known to be smooth between listed breakpoints: the error "
-              "estimate may be far below the actual error; check with sweep.path = \"cvode\"", file=sys.stderr)
+        print(UNTRUSTED_NOTE, file=sys.stderr)
     return 0
+
+
+#: What the CLI prints (on stderr) where an error estimate is not trusted; the API issues
+#: UntrustedEstimateWarning instead, which main() leaves to this note.
+UNTRUSTED_NOTE = ("warning: the coefficients are not known to be smooth between listed breakpoints: the error "
+                  "estimate may be far below the actual error; check with sweep.path = \"cvode\"")
 
 
 #: The figures of `dipte uq --plot-dir`.
@@ -380,6 +413,8 @@ def _cmd_uq(args: argparse.Namespace) -> int:
         print(_json(result.summary))
     else:
         print(format_summary(result.summary))
+    if result.summary["error_estimate_trusted"] is False:
+        print(UNTRUSTED_NOTE, file=sys.stderr)
     return 0
 
 
@@ -509,6 +544,10 @@ def _cmd_aero(args: argparse.Namespace) -> int:
           f"shadows {'ray cast' if i['ray_cast_shadows'] else 'off'}")
     print(f"C_ma(0) = {db.cma:.6g} /rad, C_mq(0) = {db.cmq:.6g}, C_madot = 0 (free-molecular), "
           f"{db.alpha_deg.size} angles in {db.seconds:.3f} s")
+    d = db.lateral
+    print(f"lateral (docs/attitude.md's axes, alpha = 0): C_lbeta = {d['clbeta']:.6g} /rad, "
+          f"C_nbeta = {d['cnbeta']:.6g} /rad, C_lp = {d['clp']:.6g}, C_lr = {d['clr']:.6g}, "
+          f"C_np = {d['cnp']:.6g}, C_nr = {d['cnr']:.6g}")
     for t in db.trims:
         print(f"  trim alpha = {t['alpha_deg']:9.4f} deg  C_ma = {t['cma']:10.5g} /rad  C_mq = {t['cmq']:10.5g}  "
               f"{'stable' if t['stable'] else 'unstable'}")
@@ -617,12 +656,12 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     f = report.results["floquet"]
     if args.json:
         print(_json({"report": str(report.html), "outdir": str(report.outdir), "seconds": report.seconds,
-                     "figures": {k: str(v) for k, v in report.figures.items()},
+                     "figures": {k: str(v) for k, v in report.figure_files.items()},
                      "hill_class": f["hill_class"], "phi": f["phi"]["value"],
                      "damped_spectral_radius": f["damped_spectral_radius"]["value"],
                      "verdict": report.results["sensitivity"]["verdict"]}))
         return 0
-    print(f"wrote {report.html} ({len(report.figures)} figures, results.json, inputs.toml) in {report.seconds:.1f} s")
+    print(f"wrote {report.html} ({len(report.figure_files)} figures, results.json, inputs.toml) in {report.seconds:.1f} s")
     print(f"design point: {f['hill_class']}, phi = {f['phi']['value']:.6f}, "
           f"max |lambda_D| = {f['damped_spectral_radius']['value']:.7f} per orbit")
     g = report.results.get("geometry")
@@ -641,6 +680,10 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
 def _cmd_simulate(args: argparse.Namespace) -> int:
     from . import _core
     from .pitch import run_pitch
+    if args.axes == 3:
+        return _simulate_attitude(args)
+    if args.plot is not None:
+        raise UsageError("--plot writes the three-axis figure: use it with --axes 3 (--plot-dir for pitch)")
     config = config_from_args(args)
     if args.plot_dir:
         for name in ("pitch_history.png", "phase_plane.png") + (("nonlinear_pitch.png",) if args.nonlinear else ()):
@@ -683,19 +726,26 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
             plot_nonlinear_history(nonlinear, p, linear=runs[0])
             note(args, f"wrote {p}")
     if args.json:
-        linear = [dict(label=r.label, inputs=r.inputs, **r.figures()) for r in runs]
+        linear = [dict(label=r.label, inputs=r.inputs, **r.numbers()) for r in runs]
         print(_json(linear if nonlinear is None else
                     {"linear": linear, "nonlinear": dict(label=nonlinear.label, inputs=nonlinear.inputs,
                                                          **_nonlinear_json(judged))}))
         return 0
     for r in runs:
-        f = r.figures()
+        f = r.numbers()
+        beyond = _beyond_small_angles(r)
+        # Beyond the linear model's range the angles run to 1e100 deg and more: 4 significant
+        # digits in e-notation, not 120 digits of a number that is not the vehicle's motion.
+        deg = (lambda x: f"{x:.3e}") if beyond else (lambda x: f"{x:.4f}")
         print(f"{r.label}: {config.orbits:g} orbits from alpha0 = {config.alpha0_deg:g} deg at apogee")
-        print(f"  final alpha {f['final_alpha_deg']:.4f} deg; max |alpha| over the last "
-              f"{r.inputs['settle_orbits']} orbits {f['steady_max_abs_alpha_deg']:.4f} deg")
+        print(f"  final alpha {deg(f['final_alpha_deg'])} deg; max |alpha| over the last "
+              f"{r.inputs['settle_orbits']} orbits {deg(f['steady_max_abs_alpha_deg'])} deg")
+        if beyond:
+            print(f"  beyond the linear model's range: {beyond}; these angles are not the vehicle's "
+                  "motion (the nonlinear equation: --nonlinear)")
         verdict = "met" if f["pointing_met"] else "NOT met"
         print(f"  pointing ({config.full_cone_deg:g} deg full cone, |alpha| <= "
-              f"{f['pointing_limit_deg']:g} deg): {verdict}, margin {f['pointing_margin_deg']:.4f} deg")
+              f"{f['pointing_limit_deg']:g} deg): {verdict}, margin {deg(f['pointing_margin_deg'])} deg")
         print(f"  CVODE {r.inputs['method']}: {f['cvode_steps']} steps, "
               f"{f['cvode_rhs_evaluations']} right-hand sides")
     if nonlinear is not None:
@@ -703,11 +753,71 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _beyond_small_angles(run) -> str:
+    """Where a linear run leaves the linear model's range (|alpha| > SMALL_ANGLE_DEG, or an
+    angle that overflowed), in words; '' while it stays inside."""
+    from .pitch import SMALL_ANGLE_DEG
+    import numpy as np
+    alpha = np.abs(run.alpha_deg)
+    out = ~(alpha <= SMALL_ANGLE_DEG)  # nan and inf too
+    if not out.any():
+        return ""
+    first = int(np.argmax(out))
+    finite = alpha[np.isfinite(alpha)]
+    peak = (f"max |alpha| {np.max(finite):.3e} deg" if finite.size == alpha.size else
+            f"it overflows (non-finite) from {run.orbits[int(np.argmax(~np.isfinite(alpha)))]:.4g} orbits")
+    return f"|alpha| > {SMALL_ANGLE_DEG:g} deg from {run.orbits[first]:.4g} orbits, {peak}"
+
+
+def _simulate_attitude(args: argparse.Namespace) -> int:
+    """`dipte simulate --axes 3`: the nonlinear three-axis attitude run (docs/attitude.md)."""
+    from . import _core
+    from .attitude import attitude_run
+    for option in ("compare", "nonlinear", "always_ensemble"):
+        if getattr(args, option):
+            raise UsageError(f"--{option.replace('_', '-')} is a pitch option (--axes 1); --axes 3 runs the "
+                             "three-axis simulation alone")
+    if args.plot_dir:
+        raise UsageError("--plot-dir writes the pitch figures (--axes 1); with --axes 3 use --plot PNG")
+    for option, value in (("--roll0-deg", args.roll0_deg), ("--yaw0-deg", args.yaw0_deg)):
+        if not math.isfinite(value):
+            raise _core.InputError(f"{option} = {value}: expected a finite angle [deg]")
+    if not abs(args.yaw0_deg) < 90:
+        raise _core.InputError(f"--yaw0-deg = {args.yaw0_deg:g}: expected |yaw| < 90 deg (the pitch-yaw-roll "
+                               "angles are singular at 90 deg yaw)")
+    config = config_from_args(args)
+    if args.plot:
+        _check_writable(args.plot, "--plot")
+    spec = _core.model_from_config(config)
+    options = _core.integrator_options(config)
+    if args.max_steps is not None:
+        options = _core.IntegratorOptions(options.method, options.rtol, options.atol, args.max_steps)
+    run = attitude_run(spec, config.orbits, args.roll0_deg, config.alpha0_deg, args.yaw0_deg,
+                       config.alpha_rate0_deg_s, config.points_per_orbit, options,
+                       moment_curve=config.aero_moment_curve)
+    if args.plot:
+        run.plot(args.plot)
+        note(args, f"wrote {args.plot}")
+    f = run.numbers()
+    if args.json:
+        print(_json({"label": run.label, "inputs": run.inputs, **f}))
+        return 0
+    i = run.inputs
+    print(f"{run.label}: {config.orbits:g} orbits from roll {i['roll0_deg']:g}, pitch {i['pitch0_deg']:g}, "
+          f"yaw {i['yaw0_deg']:g} deg at apogee")
+    print(f"  max |roll| {f['max_abs_roll_deg']:.6g} deg, max |pitch| {f['max_abs_pitch_deg']:.6g} deg, "
+          f"max |yaw| {f['max_abs_yaw_deg']:.6g} deg")
+    print(f"  final roll {f['final_roll_deg']:.6g} deg, pitch {f['final_pitch_deg']:.6g} deg, "
+          f"yaw {f['final_yaw_deg']:.6g} deg")
+    print(f"  CVODE {i['method']}: {f['cvode_steps']} steps")
+    return 0
+
+
 def _nonlinear_json(verdict) -> dict:
     """The nonlinear entry of `simulate --json`: the verdict's figures, with the single run's
     own (motion, turns, max |alpha|) at the top level only when the run ends within its
     predictability horizon."""
-    v = verdict.figures()
+    v = verdict.numbers()
     single = v.pop("single_run", None)
     out = {"moment_model": verdict.run.history.moment_model, "cvode_steps": int(verdict.run.history.stats.steps)}
     return {**out, **(single or {}), "predictability": v}
@@ -717,7 +827,7 @@ def _print_nonlinear(verdict, orbits: float) -> None:
     """The nonlinear run's lines of `dipte simulate`: FTLE and horizon, then the single run's
     figures when the run ends within its horizon, and the ensemble's distribution when it is
     chaotic."""
-    run, f = verdict.run, verdict.figures()
+    run, f = verdict.run, verdict.numbers()
     print(f"{run.label} (kepler forcing, exact gravity gradient): {orbits:g} orbits from the same state")
     horizon = "infinite (FTLE <= 0)" if f["horizon_orbits"] is None else \
         f"{f['horizon_orbits']:.3g} orbits = {f['horizon_s']:.4g} s"
@@ -835,6 +945,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --nonlinear: run the ensemble for a regular motion too")
     p.add_argument("--plot-dir", metavar="DIR",
                    help="write pitch_history.png and phase_plane.png (and nonlinear_pitch.png) here")
+    p.add_argument("--axes", type=int, choices=[1, 3], default=1,
+                   help="1: the pitch history (default); 3: the nonlinear three-axis attitude (quaternion, exact "
+                        "gravity gradient, the aerodynamic derivatives with the sideslip; docs/attitude.md)")
+    p.add_argument("--roll0-deg", type=float, default=0.0, help="with --axes 3: initial roll [deg]")
+    p.add_argument("--yaw0-deg", type=float, default=0.0, help="with --axes 3: initial yaw [deg] (|yaw| < 90)")
+    p.add_argument("--plot", metavar="PNG", default=None,
+                   help="with --axes 3: write the roll, pitch, yaw and body-rate history here")
 
     p = add_command(sub, "floquet", _cmd_floquet, "Floquet analysis at one design point (docs/model.md)",
                     "Hill and damped monodromies, class, multipliers and checks at one design point; with "
@@ -844,10 +961,16 @@ def build_parser() -> argparse.ArgumentParser:
     add_config_option(p, "--path", "sweep.path", choices=["fast", "cvode"],
                       help="fast (Magnus) or cvode (the reference, at sweep.cvode_rtol)")
     p.add_argument("--margins", action="store_true", help="also find the stability margins")
-    p.add_argument("--cma-span", type=float, default=1.0, help="margin search range in C_ma (default +-1)")
-    p.add_argument("--damping-span", type=float, default=50.0, help="margin search range in w (default +-50)")
-    p.add_argument("--inertia-span", type=float, default=0.03,
-                   help="margin search range in J [kg m^2] (default +-0.03)")
+    p.add_argument("--margins-about", choices=("motion", "alpha0"), default="motion",
+                   help="whose multipliers the margins use: the forced periodic motion's, followed in the parameter "
+                        "(default; alpha = 0 where the forcing is not kepler or no motion exists), or alpha0: "
+                        "the equation linearised about alpha = 0")
+    p.add_argument("--cma-span", type=float, default=None,
+                   help=f"margin search range in C_ma (default +-{MARGIN_SPANS['cma']:g}, as the report's)")
+    p.add_argument("--damping-span", type=float, default=None,
+                   help=f"margin search range in w (default +-{MARGIN_SPANS['damping_sum']:g}, as the report's)")
+    p.add_argument("--inertia-span", type=float, default=None,
+                   help=f"margin search range in J [kg m^2] (default +-{INERTIA_SPAN_FRACTION:g} J, as the report's)")
 
     p = add_command(sub, "continuation", _cmd_continuation,
                     "the forced periodic motion followed in a parameter (docs/model.md)",
@@ -994,7 +1117,9 @@ def main(argv: list[str] | None = None) -> int:
         # ignores SIGXFSZ from its start; said here for an embedding that does not).
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
     try:
-        return args.func(args)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UntrustedEstimateWarning)  # the commands print UNTRUSTED_NOTE
+            return args.func(args)
     except UsageError as exc:
         print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
         return 2

@@ -576,6 +576,7 @@ class ChunkStore:
         crc = _read_checksums(self.arrays, path)
         for index in _indices(self.grid):
             if self.done[index]:
+                _core.check_interrupt("store check")  # a chunk's read and checksum each
                 _, why = _verified_chunk(self.arrays, self.fields, index, int(crc[index]))
                 if why is not None:
                     self.done[index] = False
@@ -583,6 +584,9 @@ class ChunkStore:
 
     def write(self, index: tuple, slices: tuple, blocks: dict) -> None:
         for name, block in blocks.items():
+            # Between arrays (a compressed chunk each): a stop here leaves the chunk recorded
+            # incomplete, and it is computed again on resume.
+            _core.check_interrupt("store writing")
             self.arrays[name][slices] = block
         self.arrays[CHECKSUM][index] = _crc32(blocks, self.fields, self.dtypes)
         self.arrays["chunk_done"][index] = 1
@@ -607,6 +611,16 @@ def _read_verified(path, group, attrs, picks, required) -> dict:
                                  "zarr.json was altered): compute it again")
     arrays = _open_arrays(group, path, [*names, CHECKSUM])
     crc = _read_checksums(arrays, path)
+    # The arrays' shapes and chunks against each other and the checksums' grid: metadata that
+    # disagree (an altered zarr.json) are refused here, not met as an IndexError below.
+    first = arrays[names[0]]
+    layout = {n: (tuple(arrays[n].shape[:crc.ndim]), tuple(arrays[n].chunks[:crc.ndim])) for n in names}
+    grid = tuple(math.ceil(n / c) if c > 0 else -1 for n, c in zip(*layout[names[0]]))
+    if (len(first.shape) < crc.ndim or crc.shape != grid or any(v != layout[names[0]] for v in layout.values())
+            or len(picks) != crc.ndim or any(p.size and p.max() >= n for p, n in zip(picks, first.shape))):
+        raise _store_error(path, f"has metadata whose arrays disagree (shapes and chunks "
+                                 f"{ {n: layout[n] for n in names} }, checksums {crc.shape}): remove the store and "
+                                 "run again")
     chunks = [arrays[names[0]].chunks[k] for k in range(crc.ndim)]
     out = {n: np.empty(tuple(len(p) for p in picks) + arrays[n].shape[crc.ndim:], dtype=arrays[n].dtype)
            for n in names}
@@ -928,6 +942,7 @@ def points_engine(config, client=None, zarr=None, chunk: int | None = None, quie
                 if store.done[i]:
                     s = slice(i[0] * rows, (i[0] + 1) * rows)
                     for k in FIELDS:
+                        _core.check_interrupt("store reading")
                         out[k][s] = store.group[k][s]
 
         def stored(i, r):
@@ -961,7 +976,13 @@ def points_engine(config, client=None, zarr=None, chunk: int | None = None, quie
 def _digest(values: np.ndarray) -> str:
     """SHA-256 of the points: a store is resumed only for the very same points."""
     import hashlib
-    return hashlib.sha256(np.ascontiguousarray(values).tobytes()).hexdigest()
+    digest = hashlib.sha256()
+    data = memoryview(np.ascontiguousarray(values)).cast("B")
+    step = 1 << 23  # 8 MiB between interruption checks: a few milliseconds of hashing
+    for start in range(0, len(data), step):
+        _core.check_interrupt("store check")
+        digest.update(data[start:start + step])
+    return digest.hexdigest()
 
 
 def load_points_zarr(path) -> dict:

@@ -3,6 +3,8 @@ band or instability interval holding a design value) and every stable band of a 
 range, both from the lifted rotation number (docs/model.md, "Stability regions")."""
 from __future__ import annotations
 
+import math
+
 from . import _core
 
 
@@ -26,3 +28,95 @@ def analyze_point(model: _core.PitchModel, path: str = "fast", fast=None, cvode=
 stability_margin = _core.stability_margin
 # Every stable band of a parameter in [lo, hi]: stable_bands(spec, parameter, lo, hi, *, ...).
 stable_bands = _core.stable_bands
+
+# The default margin searches either side of the design value [the parameter's unit], one set
+# for `dipte floquet --margins` and the report: sigma within its range [-1, 1], the apogee above
+# the perigee and inside the profile; the inertia's scales with J (INERTIA_SPAN_FRACTION).
+MARGIN_SPANS = {"cma": 1.0, "damping_sum": 50.0, "sigma": 0.5, "apogee_km": 300.0}
+INERTIA_SPAN_FRACTION = 0.3
+
+
+def margin_span(parameter: str, spec: _core.ModelSpec) -> float:
+    """The default margin search span of `parameter` at `spec` [the parameter's unit]: its
+    MARGIN_SPANS entry, and INERTIA_SPAN_FRACTION of J for the inertia."""
+    if parameter == "inertia":
+        return INERTIA_SPAN_FRACTION * spec.vehicle.inertia
+    if parameter not in MARGIN_SPANS:
+        raise _core.InputError(f"no default margin span for parameter {parameter!r}; give one "
+                               f"(defaults exist for {', '.join([*MARGIN_SPANS, 'inertia'])})")
+    return MARGIN_SPANS[parameter]
+
+
+# The roll-yaw classes in the order of RollYawChart.classes' codes (-1: no periodic reference).
+ROLL_YAW_CLASSES = ("stable", "neutral", "unstable", "asymptotically_stable", "boundary")
+
+
+def _roll_yaw_integrator(integrator):
+    return integrator or _core.IntegratorOptions("adams", 1e-11, 1e-13)
+
+
+def roll_yaw(model: _core.PitchModel, curve=None, reference: str = "periodic_motion",
+             integrator: _core.IntegratorOptions | None = None,
+             boundary_tolerance: float = 1e-8) -> _core.RollYawResult:
+    """The linear roll-yaw Floquet analysis (docs/model.md, "Roll and yaw") of the model's
+    vehicle, lateral derivatives and orbit on the CVODE path: the 4 x 4 monodromy of
+    (phi, psi, phi', psi'), its multipliers, class ('stable', 'neutral', 'unstable',
+    'asymptotically_stable', 'boundary'), max |lambda|, error estimate, and the reference pitch
+    motion it is linearised about: reference 'periodic_motion' (the forced periodic pitch; the
+    model's forcing must be kepler; curve: C_m(alpha), None for C_ma alpha) or 'alpha_zero' (a
+    labelled comparison, result.reference_label 'alpha = 0'). integrator: CVODE's options
+    (default Adams, rtol 1e-11, atol 1e-13; the error estimate from a second run at 100 times both)."""
+    return _core.roll_yaw_floquet(model, curve, reference=reference, integrator=_roll_yaw_integrator(integrator),
+                                  boundary_tolerance=boundary_tolerance)
+
+
+def roll_yaw_chart(axes, spec: _core.ModelSpec | None = None, curve=None, reference: str = "periodic_motion",
+                   integrator: _core.IntegratorOptions | None = None, boundary_tolerance: float = 1e-8) -> dict:
+    """The roll-yaw class over a grid of registry axes (a list of dipte.axis / SweepAxis; any
+    registry parameter, e.g. inertia_xx and inertia_zz), on the CVODE path, cell by cell as
+    roll_yaw. Returns a dict: 'axes' {name: values}, 'classes' (an int array shaped by the axes,
+    the codes of ROLL_YAW_CLASSES, -1 where no periodic pitch exists), 'class_names' (the same as
+    strings, 'no_reference' for -1), 'spectral_radius' [-] and 'error_estimate' [-] (NaN where -1),
+    'reference'."""
+    import numpy as np
+    spec = spec if spec is not None else _core.ModelSpec()
+    chart = _core.roll_yaw_chart(spec, list(axes), curve, reference=reference,
+                                 integrator=_roll_yaw_integrator(integrator), boundary_tolerance=boundary_tolerance)
+    shape = tuple(len(a.values) for a in chart.axes)
+    classes = np.asarray(chart.classes, dtype=int).reshape(shape)
+    names = np.array([ROLL_YAW_CLASSES[c] if c >= 0 else "no_reference" for c in classes.ravel()],
+                     dtype=object).reshape(shape)
+    return {"axes": {a.name: np.asarray(a.values) for a in chart.axes}, "classes": classes, "class_names": names,
+            "spectral_radius": np.asarray(chart.spectral_radius).reshape(shape),
+            "error_estimate": np.asarray(chart.error_estimate).reshape(shape), "reference": chart.reference}
+
+
+def roll_yaw_point(spec: _core.ModelSpec, moment_curve: str = "linear") -> dict:
+    """The roll-yaw verdict of a design point as plain Python (the point outputs' `roll_yaw`):
+    about the forced periodic pitch when the spec's forcing is kepler (C_m(alpha) as for
+    nonlinear_run), else about alpha = 0 and labelled so. Where no periodic pitch exists the
+    verdict is {'reference': 'periodic motion', 'classification': None, 'error': why}."""
+    from .nonlinear import _to_moment_curve, curve_for
+    model = _core.make_pitch_model(spec)
+    reference = "periodic_motion" if model.forcing == "kepler" else "alpha_zero"
+    curve, _ = curve_for(spec, moment_curve)
+    try:
+        r = roll_yaw(model, None if curve is None else _to_moment_curve(curve), reference)
+    except _core.ConvergenceError as e:
+        return {"reference": "periodic motion", "classification": None, "error": str(e)}
+    return {"reference": r.reference_label, "classification": r.classification,
+            "multipliers": [[m.real, m.imag] for m in r.multipliers],
+            "spectral_radius_per_orbit": r.spectral_radius, "error_estimate": r.error_estimate,
+            "invariant_tolerance": r.spectrum.tolerance, "repeated_multiplier": r.spectrum.repeated,
+            "det_error": r.det_error, "reference_max_abs_alpha_deg": math.degrees(r.reference_max_abs_alpha)}
+
+
+def format_roll_yaw(v: dict) -> str:
+    """One line of text for roll_yaw_point's verdict."""
+    if v["classification"] is None:
+        return f"  roll-yaw (about the {v['reference']}): not computed: {v['error']}"
+    repeated = {1: ", multiplier +1 repeated", -1: ", multiplier -1 repeated"}.get(v["repeated_multiplier"], "")
+    about = "the periodic motion" if v["reference"] == "periodic motion" else v["reference"]
+    return (f"  roll-yaw (linear, about {about}, max |alpha_ref| {v['reference_max_abs_alpha_deg']:.3g} deg): "
+            f"{v['classification']}{repeated}, max |lambda| = {v['spectral_radius_per_orbit']:.10g} per orbit "
+            f"(error estimate {v['error_estimate']:.1e})")

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _core
-from .pitch import HistoryViews
+from .pitch import HistoryViews, _deprecated_figures
 
 
 def periodic_motion(model: _core.PitchModel, curve=None, **options) -> _core.PeriodicMotion:
@@ -99,6 +99,10 @@ class NonlinearVerdict:
         return self.assessment.predictability.chaotic
 
     def figures(self) -> dict:
+        """Deprecated name of numbers() (it returns numbers, not figures)."""
+        return _deprecated_figures(self)
+
+    def numbers(self) -> dict:
         """The verdict for reports and JSON: FTLE [1/orbit, 1/s], horizons [orbits, s] (None:
         infinite, never within the run), the ensemble's distributions (deg for angles), and the
         single run's figures only when the run is regular."""
@@ -118,13 +122,13 @@ class NonlinearVerdict:
                                "full_turns": _summary(e.turns), "max_abs_alpha_deg": _summary(e.max_abs, math.degrees(1)),
                                "final_alpha_deg": _summary(e.final, math.degrees(1)), "cvode_steps": int(e.steps)}
         if not p.beyond_horizon:
-            out["single_run"] = self.run.figures()
+            out["single_run"] = self.run.numbers()
         return out
 
     def describe(self) -> str:
         """What the vehicle does, in words: the single run's figures when the run ends within its
         predictability horizon, else the horizon and the ensemble's distribution."""
-        f = self.figures()
+        f = self.numbers()
         horizon = "an infinite horizon" if f["horizon_orbits"] is None else \
             f"a horizon of {f['horizon_orbits']:.3g} orbits"
         if not f["chaotic"]:
@@ -156,7 +160,7 @@ class NonlinearRun(HistoryViews):
 
     def describe(self) -> str:
         """What the vehicle does, in words (with the figures that say so)."""
-        f = self.figures()
+        f = self.numbers()
         if f["motion"] == "tumbles":
             turns = abs(f["full_turns"])
             return f"tumbles: {turns} net full turn{'' if turns == 1 else 's'} relative to the flow, max |alpha| " \
@@ -166,7 +170,13 @@ class NonlinearRun(HistoryViews):
                     "(the gravity-gradient, radial attitude is at +-90 deg)")
         return f"librates about the flow: max |alpha| {f['max_abs_alpha_deg']:.4g} deg"
 
-    def figures(self) -> dict:
+    def plot(self, path=None, *, linear=None, ax=None, **kwargs):
+        """This run's history (dipte.plots.plot_nonlinear_history), with a linear PitchRun
+        beside it when given: returns its two Axes; written to `path` only when given one."""
+        from .plots import plot_nonlinear_history
+        return plot_nonlinear_history(self, path, linear=linear, ax=ax, **kwargs)
+
+    def numbers(self) -> dict:
         """What the vehicle did, in degrees, for reports and JSON."""
         h = self.history
         return {"motion": h.motion, "full_turns": int(h.full_turns),
@@ -175,7 +185,7 @@ class NonlinearRun(HistoryViews):
                 "moment_model": h.moment_model, "cvode_steps": int(h.stats.steps)}
 
     def __repr__(self) -> str:
-        f = self.figures()
+        f = self.numbers()
         return (f"NonlinearRun({self.label!r}, {f['motion']}, {f['full_turns']} full turns, max |alpha| "
                 f"{f['max_abs_alpha_deg']:.4g} deg, C_m {f['moment_model']})")
 
@@ -298,19 +308,41 @@ class PeriodicBranch:
 _to_moment_curve = moment_curve  # the parameter of the same name below is the curve's name
 
 
-def continue_periodic_motion(spec: _core.ModelSpec, parameter: str, start: float, stop: float,
-                             moment_curve: str = "linear", **options) -> PeriodicBranch:
+def continue_periodic_motion(spec: _core.ModelSpec | _core.MathieuSystem, parameter: str, start: float,
+                             stop: float, moment_curve: str = "linear", **options) -> PeriodicBranch:
     """Pseudo-arclength continuation of the forced periodic motion of `spec` (its kepler
     forcing) in a registry `parameter` that does not change the orbit (C_ma, the inertias, the
     damping, the density scale...), from `start` to `stop` [the parameter's unit], with folds,
     branch points and period doublings located (dipte._core.continue_periodic_motion; `options`:
     step, min_step, max_step, max_points, max_amplitude [rad], tolerance [rad], fast_options).
-    C_m(alpha) as for nonlinear_run (`moment_curve`, or the geometry's)."""
+    C_m(alpha) as for nonlinear_run (`moment_curve`, or the geometry's).
+
+    `spec` may instead be a MathieuSystem: the forced oscillator alpha'' = -(a - 2 q cos 2t)
+    s(alpha) + forcing cos(2 harmonic t), continued in "a" or "q" (`options` also take
+    nonlinearity "sine" (s = sin, the default) or "linear", forcing [rad] and harmonic [-];
+    `moment_curve` plays no part)."""
+    if isinstance(spec, _core.MathieuSystem):
+        return PeriodicBranch(_core.continue_periodic_motion(spec, parameter, start, stop, **options), "-")
     spec = spec.with_options(forcing="kepler")
     curve, _ = curve_for(spec, moment_curve)
     continuation = _core.continue_periodic_motion(spec, parameter, start, stop,
                                                   None if curve is None else _to_moment_curve(curve), **options)
     return PeriodicBranch(continuation, _core.parameter(parameter).unit)
+
+
+def stability_margin_about_motion(spec: _core.ModelSpec, parameter: str, span: float, moment_curve: str = "linear",
+                                  **options) -> _core.StabilityMargin:
+    """The stability margin of `spec`'s design value of `parameter` about its forced periodic
+    motion (docs/model.md, "Margins about the periodic motion"; dipte._core.
+    stability_margin_about_motion, `options`: xtol, max_rotation_step [half-turns], min_samples,
+    tolerance [rad], fast_options, max_amplitude [rad]): the motion followed in the parameter and
+    the band of the rotation number about it deciding. ``about`` says whose multipliers the
+    result is about: "periodic_motion", or "alpha_zero" where the spec's forcing is not kepler
+    or no motion exists at the design value (``about_note`` says which). C_m(alpha) as for
+    nonlinear_run (`moment_curve`, or the geometry's)."""
+    curve, _ = curve_for(spec, moment_curve)
+    return _core.stability_margin_about_motion(spec, parameter, span, None if curve is None else _to_moment_curve(curve),
+                                               **options)
 
 
 def nonlinear_verdict(spec: _core.ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,

@@ -5,11 +5,23 @@ does the work (dipte._core.simulate_pitch, summarize_pitch); this module arrange
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import _core
+
+#: [deg] where sin(alpha) ~ alpha is off by 0.5 %: the linear model's reach. Beyond it the
+#: CLI and the report say that the linear response has left its range.
+SMALL_ANGLE_DEG = 10.0
+
+
+def _deprecated_figures(obj) -> dict:
+    """The old name of numbers(): it returned numbers, not figures."""
+    warnings.warn(f"{type(obj).__name__}.figures() is deprecated: it returns numbers; use .numbers() "
+                  "(and .plot() for a figure)", DeprecationWarning, stacklevel=3)
+    return obj.numbers()
 
 
 def make_source(orbit: _core.Orbit, profile: _core.DensityProfile, source: str = "exact",
@@ -68,6 +80,13 @@ class HistoryViews:
         """Time since apogee in orbits, t / T [orbits]."""
         return self.history.time / self.model.period
 
+    #: The label of the time axis the plots draw `orbits` on.
+    time_label = "time since apogee [orbits]"
+
+    def figures(self) -> dict:
+        """Deprecated name of numbers() (it returns numbers, not figures)."""
+        return _deprecated_figures(self)
+
 
 @dataclass
 class PitchRun(HistoryViews):
@@ -80,14 +99,21 @@ class PitchRun(HistoryViews):
     inputs: dict = field(default_factory=dict)
 
     def __repr__(self) -> str:
-        f = self.figures()
+        f = self.numbers()
         label = f"{self.label!r}, " if self.label else ""
         return (f"PitchRun({label}{self.orbits[-1]:g} orbits, final alpha {f['final_alpha_deg']:.4g} deg, max |alpha| "
                 f"{f['steady_max_abs_alpha_deg']:.4g} deg over the last orbits, pointing "
                 f"{'met' if f['pointing_met'] else 'NOT met'}, {f['cvode_steps']} CVODE steps)")
 
-    def figures(self) -> dict:
-        """The derived figures in degrees, for reports and JSON."""
+    def plot(self, path=None, *, ax=None, **kwargs):
+        """This run's pitch history (dipte.plots.plot_pitch_history): returns its Axes (an
+        array of four); written to `path` only when given one."""
+        from .plots import plot_pitch_history
+        return plot_pitch_history([self], path, ax=ax, **kwargs)
+
+    def numbers(self) -> dict:
+        """The derived numbers in degrees (steady max |alpha|, pointing, settling time, CVODE
+        counts), for reports and JSON."""
         s = self.summary
         return {
             "steady_max_abs_alpha_deg": float(np.degrees(s.steady_max_abs_alpha)),

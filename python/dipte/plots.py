@@ -1,9 +1,14 @@
-"""Figures (matplotlib Figure objects, no pyplot: importing this module leaves the user's
-backend alone, and no display is needed). Axes say units.
+"""Figures in matplotlib's style (no pyplot: importing this module leaves the user's backend
+alone, and no display is needed). Axes say units.
 
 Every function draws into the caller's Axes when given `ax=` (one Axes, or as many as the
-figure has panels, in reading order) or else into a new Figure, returns the Figure, and,
-when given a path, also writes the figure there atomically (temporary file, then rename).
+figure has panels, in reading order, e.g. a row of a user's `subplots` grid) or else into a
+new matplotlib Figure, and returns what it drew into: the Axes, or for a figure of several
+panels a NumPy array of them (shaped as `subplots(..., squeeze=True)` returns them; the
+Figure is `.figure` of any). Keyword arguments beyond a function's own go to the artist that
+draws the data (`plot`'s lines, the chart's `pcolormesh`: `cmap`, `norm`, `vmin`, `vmax`).
+Nothing is written unless a path is given; then the figure is also written there atomically
+(temporary file, then rename).
 Legends sit beside the Axes, off the data (a saved figure is cropped to include them; in
 your own figure, leave room on the right); curves that may coincide are drawn wide-solid
 under narrow-dashed (curve_style)."""
@@ -21,6 +26,29 @@ from matplotlib.figure import Figure
 from . import _core
 from ._files import atomic_target
 from .fit import PAPER_CHOICE
+from .pitch import SMALL_ANGLE_DEG, HistoryViews
+
+
+class _HistoryOnly(HistoryViews):
+    """The views of a bare history (dipte.simulate_nonlinear's), against orbits when its orbit's
+    period [s] is known, else against time [s]."""
+
+    def __init__(self, history, period=None):
+        self.history, self.period, self.label = history, period, "nonlinear"
+
+    @property
+    def orbits(self) -> np.ndarray:
+        """Time since apogee in orbits [orbits], or in s without a period."""
+        return self.history.time / (self.period or 1.0)
+
+    @property
+    def time_label(self) -> str:
+        return "time since apogee [orbits]" if self.period else "time since apogee t [s]"
+
+    def numbers(self) -> dict:
+        h = self.history
+        return {"motion": h.motion, "full_turns": int(h.full_turns), "max_abs_alpha_deg": math.degrees(h.max_abs_alpha),
+                "moment_model": h.moment_model}
 
 
 def axis_label(name: str) -> str:
@@ -40,11 +68,36 @@ def save_figure(fig, path) -> Path:
     return Path(path)
 
 
-def _finish(fig, path):
-    """The figure, written to `path` first when one is given."""
+def _finish(fig, path, axes=None):
+    """The Axes drawn into (one, or an array squeezed as subplots squeezes it), after the
+    figure is written to `path` when one is given. (Without `axes`: the figure, for a plot
+    function not yet converted to returning its Axes.)"""
     if path is not None:
         save_figure(fig, path)
-    return fig
+    if axes is None:
+        return fig
+    axes = np.asarray(axes, dtype=object)
+    if axes.size == 1:
+        return axes.flat[0]
+    return axes.ravel() if 1 in axes.shape else axes
+
+
+def _style(i: int, kwargs: dict) -> dict:
+    """curve_style(i) with the caller's artist keywords over it."""
+    return {**curve_style(i), **kwargs}
+
+
+def _extent_note(ax, values, limit: float, what: str) -> bool:
+    """A symlog axis (linear within +-limit) when `values` leave +-limit or overflow: the
+    linear model's response then spans decades that a linear axis would flatten to a line
+    at 0. Returns whether it did so."""
+    v = np.asarray(values, dtype=float)
+    finite = v[np.isfinite(v)]
+    if finite.size == v.size and (finite.size == 0 or np.max(np.abs(finite)) <= limit):
+        return False
+    ax.set_yscale("symlog", linthresh=limit)
+    ax.axhspan(-limit, limit, color="0.92", zorder=0, lw=0, label=what)
+    return True
 
 
 def _axes(ax, function: str, grid=(1, 1), figsize=(8, 6), **options):
@@ -133,7 +186,7 @@ def _power_label(x, _pos=None) -> str:
 
 
 def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path=None,
-                     harmonics: int = 20, samples: int = 502, *, ax=None) -> Figure:
+                     harmonics: int = 20, samples: int = 502, *, ax=None, **kwargs):
     """The paper's density figure, done right: samples, periodic spline, the default
     elliptic fit (sncn, periodic, log, best m) and the paper's sn fit on a log axis,
     with relative errors at the held-out midpoints below (ax: two Axes, top and bottom)."""
@@ -151,11 +204,11 @@ def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path=Non
     top, bottom = axes[:, 0]
     t_min = fine / 60
     top.semilogy(data.time / 60, data.density, ".", ms=3, color="0.3", label=f"samples (N = {samples})")
-    top.semilogy(t_min, spline.values(fine), **curve_style(0), label="periodic cubic spline (log rho)")
-    top.semilogy(t_min, best.series.values(fine), **curve_style(1),
+    top.semilogy(t_min, spline.values(fine), **_style(0, kwargs), label="periodic cubic spline (log rho)")
+    top.semilogy(t_min, best.series.values(fine), **_style(1, kwargs),
                  label=f"sncn, H = {harmonics}, m = {best.series.m:.4f} (dipte default)")
     paper_values = paper.series.values(fine)
-    top.semilogy(t_min, np.where(paper_values > 0, paper_values, np.nan), **curve_style(2),
+    top.semilogy(t_min, np.where(paper_values > 0, paper_values, np.nan), **_style(2, kwargs),
                  label=f"sn, H = {harmonics}, m = 0.19404, paper scaling (paper)")
     top.set_ylabel("density rho [kg/m^3]")
     top.set_title(f"Density over one orbit ({orbit.apogee_altitude / 1e3:g} km x "
@@ -166,26 +219,42 @@ def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path=Non
     for i, (label, values) in enumerate([("spline", spline.values(mid_t)),
                                          ("sncn (default)", best.series.values(mid_t)),
                                          ("sn (paper)", paper.series.values(mid_t))]):
-        bottom.semilogy(mid_t / 60, np.abs(values - mid) / mid, **curve_style(i), label=label)
+        bottom.semilogy(mid_t / 60, np.abs(values - mid) / mid, **_style(i, kwargs), label=label)
     bottom.set_xlabel("time since apogee t [min]")
     bottom.set_ylabel("|relative error| at held-out midpoints [-]")
     bottom.grid(True, which="both", alpha=0.3)
     legend_outside(bottom)
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
 
 
-def plot_pitch_history(runs, path=None, last_orbits: int = 5, *, ax=None) -> Figure:
+def plot_pitch_history(runs, path=None, last_orbits: int = 5, *, ax=None, **kwargs):
     """Pitch angle [deg] and rate [deg/s] over the whole run (left) and the last
-    `last_orbits` orbits (right), one line per run: the paper's pitch-history figures
-    (ax: four Axes, angle and rate rows, whole-run and tail columns)."""
+    `last_orbits` orbits (right), one line per run (a PitchRun or a list of them): the paper's
+    pitch-history figures (ax: four Axes, angle and rate rows, whole-run and tail columns).
+    Where an angle leaves the linear model's range (|alpha| > 10 deg, SMALL_ANGLE_DEG) or
+    overflows, its row is drawn on a symlog axis (linear within +-10 deg, that range shaded)
+    and the title says so. kwargs: to every line (matplotlib's plot)."""
+    if isinstance(runs, HistoryViews):
+        runs = [runs]
     fig, axes = _axes(ax, "plot_pitch_history", (2, 2), figsize=(12, 6.5), sharex="col")
     for i, run in enumerate(runs):
         x = run.orbits
         tail = x >= x[-1] - last_orbits
-        style = curve_style(i)
+        style = _style(i, kwargs)
         for row, y in enumerate((run.alpha_deg, run.alpha_rate_deg_s)):
             axes[row, 0].plot(x, y, **{**style, "lw": 0.6 * style["lw"]}, label=run.label)
             axes[row, 1].plot(x[tail], y[tail], **style, label=run.label)
+    beyond = False
+    for col in (0, 1):
+        beyond |= _extent_note(axes[0, col], np.concatenate([r.alpha_deg for r in runs]), SMALL_ANGLE_DEG,
+                               f"the linear model's range (+-{SMALL_ANGLE_DEG:g} deg)")
+        rates = np.concatenate([r.alpha_rate_deg_s for r in runs])
+        small = np.concatenate([np.abs(r.alpha_deg) <= SMALL_ANGLE_DEG for r in runs])
+        if beyond and np.any(small):
+            # The rate's linear range: what it reaches while the angle is within the linear model's.
+            limit = float(np.max(np.abs(rates[small]), initial=0.0)) or 1.0
+            if not np.all(np.abs(rates[np.isfinite(rates)]) <= limit):
+                axes[1, col].set_yscale("symlog", linthresh=limit)
     first = runs[0]
     limit = np.degrees(first.summary.pointing_limit)
     for col in (0, 1):
@@ -196,21 +265,26 @@ def plot_pitch_history(runs, path=None, last_orbits: int = 5, *, ax=None) -> Fig
         axes[1, col].set_xlabel("time since apogee [orbits]")
         for row in (0, 1):
             axes[row, col].grid(True, alpha=0.3)
+    peak = max(float(np.max(np.abs(r.alpha_deg))) for r in runs)
+    out = (f"; beyond the linear model's range: max |alpha| {peak:.4g} deg, symlog axis" if beyond else "")
     axes[0, 0].set_title(f"Pitch history over {first.orbits[-1]:g} orbits "
-                         f"(dotted: pointing limit +-{limit:g} deg)")
+                         f"(dotted: pointing limit +-{limit:g} deg{out})", fontsize=9 if beyond else None)
     axes[0, 1].set_title(f"Last {last_orbits} orbits (perigee at half orbits)")
     if any(r.label for r in runs):
         legend_outside(axes[0, 1])
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
 
 
-def plot_phase_plane(runs, path=None, *, ax=None) -> Figure:
-    """alpha' [deg/s] against alpha [deg]: the paper's phase-plane figure."""
+def plot_phase_plane(runs, path=None, *, ax=None, **kwargs):
+    """alpha' [deg/s] against alpha [deg]: the paper's phase-plane figure (kwargs: to every
+    run's line)."""
+    if isinstance(runs, HistoryViews):
+        runs = [runs]
     fig, axes = _axes(ax, "plot_phase_plane", figsize=(6.5, 6))
     ax = axes[0, 0]
     starts = []
     for i, run in enumerate(runs):
-        style = curve_style(i)
+        style = _style(i, kwargs)
         # Markers along each curve (a different one per run) tell the curves apart where
         # they lie on each other.
         ax.plot(run.alpha_deg, run.alpha_rate_deg_s, **{**style, "lw": 0.5 * style["lw"]},
@@ -227,15 +301,18 @@ def plot_phase_plane(runs, path=None, *, ax=None) -> Figure:
     ax.set_title("Phase plane (star: initial state at apogee)")
     ax.grid(True, alpha=0.3)
     legend_outside(ax)
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
 
 
-def plot_moments(models, path=None, labels=None, points: int = 2001, *, ax=None) -> Figure:
+def plot_moments(models, path=None, labels=None, points: int = 2001, *, ax=None, **kwargs):
     """M_q, M_adot [1/s] and M_a [1/s^2] over one orbit for each model: the paper's
-    moments figure (e.g. the exact and fit coefficient sources side by side; ax: three Axes)."""
+    moments figure (e.g. the exact and fit coefficient sources side by side; ax: three Axes;
+    kwargs: to every line)."""
+    if isinstance(models, _core.PitchModel):
+        models = [models]
     labels = labels or [m.source.name for m in models]
     fig, axes = _axes(ax, "plot_moments", (3, 1), figsize=(8, 8), sharex=True)
-    axes = axes[:, 0]
+    grid, axes = axes, axes[:, 0]
     curves = []  # (time [min], (M_q, M_adot, M_alpha)) per model
     for model in models:
         t = np.linspace(0, model.period, points)
@@ -254,22 +331,27 @@ def plot_moments(models, path=None, labels=None, points: int = 2001, *, ax=None)
             ax.set_xlim(0, max(t[-1] for t, _ in curves))
             continue
         for i, ((t, values), label) in enumerate(zip(curves, labels)):
-            ax.plot(t, values[k], **curve_style(i), label=label)
+            ax.plot(t, values[k], **_style(i, kwargs), label=label)
     axes[0].set_title("Aerodynamic moment derivatives over one orbit (t = 0 at apogee)")
     legend_outside(axes[0])
     axes[-1].set_xlabel("time since apogee t [min]")
-    return _finish(fig, path)
+    return _finish(fig, path, grid)
 
 
 def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None, title: str = None,
-               *, ax=None) -> Figure:
+               *, ax=None, cmap="RdBu_r", norm=None, vmin=None, vmax=None, colorbar: bool = True, **kwargs):
     """A 2-D stability chart: the relative amplitude change per orbit, max |lambda_D| - 1 [-]
     (< 0: asymptotically stable, blue; > 0: growing, red; colour bar ticks are values of it),
     the Hill boundary |phi| = 1 (black), Lyapunov's sufficient region (hatched, white
     outline), the design point (star, its legend beside the chart) and, from the rotation
     number rho, the bands narrower than a cell: the shared edge of two adjacent cells with a
     stable band between them (magenta: e.g. both unstable with different integers rho) or
-    only an instability interval (orange, dashed), which |phi| = 1 between cells cannot show."""
+    only an instability interval (orange, dashed), which |phi| = 1 between cells cannot show.
+
+    cmap, norm, vmin, vmax and kwargs go to the colour mesh (matplotlib's pcolormesh); by default
+    the colours are logarithmic each side of 0 (SignedLogNorm) over the chart's range, which
+    vmin and vmax narrow or widen. colorbar=False leaves the colour bar out (e.g. to share one
+    between several charts: the mesh is `ax.collections[0]`)."""
     names = list(chart.axes)
     if len(names) != 2:
         raise ValueError(f"plot_chart needs a 2-D chart, got axes {names}")
@@ -287,17 +369,25 @@ def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None
     linthresh = 1e-8
     low = min(-linthresh, float(finite.min(initial=0.0)))
     high = max(linthresh, float(finite.max(initial=0.0)))
-    norm = SignedLogNorm(linthresh, max(-low, high), vmin=low, vmax=high)
+    own_norm = norm is None
+    if own_norm:
+        low = low if vmin is None else float(vmin)
+        high = high if vmax is None else float(vmax)
+        norm = SignedLogNorm(linthresh, max(-low, high), vmin=low, vmax=high)
+        vmin = vmax = None  # in the norm (matplotlib refuses both)
     fig, axes = _axes(ax, "plot_chart", figsize=(8, 6))
     ax = axes[0, 0]
-    mesh = ax.pcolormesh(X, Y, change, cmap="RdBu_r", norm=norm, shading="nearest")
-    # The bar spans the chart's values only (the norm's colours stay symmetric about 0).
-    edges = norm.inverse(np.linspace(float(norm(low)), float(norm(high)), 257))
-    bar = fig.colorbar(mesh, ax=ax, boundaries=edges, label="max |lambda_D| - 1 [-]: amplitude change per orbit "
-                                          "(< 0: damped; log scale each side of 0)")
-    bar.set_ticks(_signed_decade_ticks(low, high, linthresh))
-    bar.ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(_power_label))
-    bar.ax.yaxis.set_minor_locator(matplotlib.ticker.NullLocator())
+    mesh = ax.pcolormesh(X, Y, change, **{"shading": "nearest", **kwargs}, cmap=cmap, norm=norm, vmin=vmin, vmax=vmax)
+    label = "max |lambda_D| - 1 [-]: amplitude change per orbit"
+    if colorbar and own_norm:
+        # The bar spans the chart's values only (the norm's colours stay symmetric about 0).
+        edges = norm.inverse(np.linspace(float(norm(low)), float(norm(high)), 257))
+        bar = fig.colorbar(mesh, ax=ax, boundaries=edges, label=f"{label} (< 0: damped; log scale each side of 0)")
+        bar.set_ticks(_signed_decade_ticks(low, high, linthresh))
+        bar.ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(_power_label))
+        bar.ax.yaxis.set_minor_locator(matplotlib.ticker.NullLocator())
+    elif colorbar:
+        fig.colorbar(mesh, ax=ax, label=label)
     absphi = np.abs(Z["phi"])
     if np.nanmin(absphi) < 1 < np.nanmax(absphi):
         ax.contour(X, Y, absphi, levels=[1.0], colors="k", linewidths=1.0)
@@ -316,7 +406,7 @@ def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None
     ax.set_title(title or f"Stability chart ({chart.cells} cells; black: |phi| = 1, hatched: Lyapunov"
                  + ("; magenta: stable band between cells" if "stable" in hidden else "") + ")",
                  pad=6.0)
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
 
 
 def _cell_edges(values) -> np.ndarray:
@@ -361,14 +451,15 @@ def _hidden_band_edges(ax, chart, x: str, y: str) -> list:
     return [kind for kind, segments in kinds.items() if segments]
 
 
-def plot_density_profiles(profiles, path=None, orbit=None, *, ax=None) -> Figure:
-    """Density [kg/m^3] against altitude [km] for each profile, with the orbit's altitude
-    range shaded: the atmosphere the vehicle flies through."""
+def plot_density_profiles(profiles, path=None, orbit=None, *, ax=None, **kwargs):
+    """Density [kg/m^3] against altitude [km] for each profile (a dict name -> profile), with
+    the orbit's altitude range shaded: the atmosphere the vehicle flies through (kwargs: to
+    every profile's line)."""
     fig, axes = _axes(ax, "plot_density_profiles", figsize=(7, 5))
     ax = axes[0, 0]
     for name, p in profiles.items():
         h = np.asarray(p.altitudes) / 1e3
-        ax.semilogx(p.densities, h, lw=1.2, label=f"{name} ({p.source})")
+        ax.semilogx(p.densities, h, **{"lw": 1.2, **kwargs}, label=f"{name} ({p.source})")
     if orbit is not None:
         ax.axhspan(orbit.perigee_altitude / 1e3, orbit.apogee_altitude / 1e3, color="0.9", zorder=0,
                    label="orbit altitudes")
@@ -377,17 +468,17 @@ def plot_density_profiles(profiles, path=None, orbit=None, *, ax=None) -> Figure
     ax.set_title("Density profiles (NRLMSISE-00, log rho interpolated by PCHIP)")
     ax.grid(True, which="both", alpha=0.3)
     legend_outside(ax)
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
 
 
-def plot_sensitivity(curves, path=None, *, ax=None) -> Figure:
+def plot_sensitivity(curves, path=None, *, ax=None, **kwargs):
     """phi against each parameter (one panel per curve: (label, x, phi, design x)), with
-    the stability boundaries |phi| = 1 (ax: one Axes per curve)."""
+    the stability boundaries |phi| = 1 (ax: one Axes per curve; kwargs: to each curve's line)."""
     own = ax is None
     fig, axes = _axes(ax, "plot_sensitivity", (1, len(curves)), figsize=(5 * len(curves), 4))
     for ax, (label, x, phi, design) in zip(axes[0], curves):
         x, phi = np.asarray(x, dtype=float), np.asarray(phi, dtype=float)
-        ax.plot(x, phi, lw=1.2)
+        ax.plot(x, phi, **{"lw": 1.2, **kwargs})
         ax.axhline(1, color="k", ls=":", lw=0.8)
         ax.axhline(-1, color="k", ls=":", lw=0.8)
         ax.axvline(design, color="goldenrod", lw=1.0, label="design point")
@@ -398,7 +489,7 @@ def plot_sensitivity(curves, path=None, *, ax=None) -> Figure:
     legend_outside(axes[0][-1])
     if own:  # the caller's figure keeps its own title
         fig.suptitle("Sensitivity of the design point")
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
 
 
 def uq_label(name: str) -> str:
@@ -417,10 +508,10 @@ _OUTCOME_STYLE = {"hill_stable": ("C0", "P(Hill stable)", "-"),
                   "asymptotically_stable": ("C3", "P(asymptotically stable)", "--")}
 
 
-def plot_uq_convergence(result, path=None, *, ax=None) -> Figure:
+def plot_uq_convergence(result, path=None, *, ax=None, **kwargs):
     """A probability run's convergence record: each probability with its interval against
     the number of samples (top), and the interval's width with an N^-1/2 line (bottom;
-    ax: two Axes, top and bottom)."""
+    ax: two Axes, top and bottom; kwargs: to the estimates' and the widths' lines)."""
     summary = result.summary if hasattr(result, "summary") else result
     rows = summary["convergence"]
     n = np.array([r["samples"] for r in rows], dtype=float)
@@ -428,12 +519,13 @@ def plot_uq_convergence(result, path=None, *, ax=None) -> Figure:
     top, bottom = axes[0, 0], axes[1, 0]
     for key, (color, label, style) in _OUTCOME_STYLE.items():
         est, lo, hi = (np.array([r[key][i] for r in rows], dtype=float) for i in range(3))
-        top.semilogx(n, est, "o" + style, color=color, ms=3, label=label)
+        top.semilogx(n, est, "o" + style, **{"color": color, "ms": 3, **kwargs}, label=label)
         top.fill_between(n, lo, hi, color=color, alpha=0.2, lw=0)
         width = hi - lo
         ok = width > 0
         if ok.any():
-            bottom.loglog(n[ok], width[ok], "o" + style, color=color, ms=3, label=f"{label}: interval width")
+            bottom.loglog(n[ok], width[ok], "o" + style, **{"color": color, "ms": 3, **kwargs},
+                          label=f"{label}: interval width")
     widths = [r["hill_stable"][2] - r["hill_stable"][1] for r in rows]
     if widths[0] > 0:
         bottom.loglog(n, widths[0] * np.sqrt(n[0] / n), ":", color="0.4", label="N^-1/2 (Monte Carlo rate)")
@@ -443,20 +535,21 @@ def plot_uq_convergence(result, path=None, *, ax=None) -> Figure:
     bottom.set_xlabel("samples N [-]")
     bottom.set_ylabel("interval width [-]")
     legend_outside(bottom)
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
 
 
-def plot_uq_inputs(result, path=None, bins: int = 12, *, ax=None) -> Figure:
+def plot_uq_inputs(result, path=None, bins: int = 12, *, ax=None, **kwargs):
     """P(Hill stable) and P(asymptotically stable) against each uncertain input: the
     probability samples binned by that input's quantiles, each bin's share with its
     Wilson interval (the other inputs averaged over their distributions). ax: one Axes per
-    panel (up to 3 per row, in reading order)."""
+    panel (up to 3 per row, in reading order); kwargs: to every errorbar."""
     from .uq import wilson_interval
     samples = result.samples
     confidence = result.summary["confidence"]
     d = len(result.names)
     cols = min(d, 3)
     rows = (d + cols - 1) // cols
+    own = ax is None
     fig, axes = _axes(ax, "plot_uq_inputs", (rows, cols), figsize=(4.2 * cols, 3.4 * rows))
     for j, name in enumerate(result.names):
         ax = axes[j // cols][j % cols]
@@ -477,25 +570,27 @@ def plot_uq_inputs(result, path=None, bins: int = 12, *, ax=None) -> Figure:
                 # Wilson's bounds hold the share k/m between them; at k = 0 or k = m they
                 # meet it up to rounding (3e-18), which errorbar refuses as a negative length.
                 est.append(k / m), lo.append(max(0.0, k / m - low)), hi.append(max(0.0, high - k / m))
-            ax.errorbar(centres, est, yerr=[lo, hi], fmt="o" + style, ms=3, color=color, capsize=2, label=label)
+            ax.errorbar(centres, est, yerr=[lo, hi], fmt="o" + style, **{"ms": 3, "color": color, "capsize": 2,
+                                                                         **kwargs}, label=label)
         ax.set_xlabel(uq_label(name))
         ax.set_ylabel("probability [-]")
         ax.set_ylim(-0.03, 1.03)
     for j in range(d, rows * cols):
         axes[j // cols][j % cols].set_visible(False)
     legend_outside(axes[0][cols - 1], fontsize=7)
-    fig.suptitle(f"probability against each input ({len(samples)} samples, {bins} quantile bins)")
-    return _finish(fig, path)
+    if own:  # the caller's figure keeps its own title
+        fig.suptitle(f"probability against each input ({len(samples)} samples, {bins} quantile bins)")
+    return _finish(fig, path, axes)
 
 
-def plot_aero_curve(database, path=None, title: str = None, *, ax=None) -> Figure:
+def plot_aero_curve(database, path=None, title: str = None, *, ax=None, **kwargs):
     """C_m (top), C_D and C_L (bottom) of an aerodynamic database over alpha [deg], the trims
     marked (filled: stable, open: unstable) and C_ma at alpha = 0 in the title (docs/aero.md;
-    ax: two Axes, top and bottom)."""
+    ax: two Axes, top and bottom; kwargs: to the C_m, C_D and C_L lines)."""
     fig, axes = _axes(ax, "plot_aero_curve", (2, 1), figsize=(8, 7), sharex=True)
     top, bottom = axes[0, 0], axes[1, 0]
     a = database.alpha_deg
-    top.plot(a, database.moment, "-", lw=1.2, color="C0", label="C_m")
+    top.plot(a, database.moment, "-", **{"lw": 1.2, "color": "C0", **kwargs}, label="C_m")
     top.axhline(0, color="0.5", lw=0.6)
     for t in database.trims:
         top.plot(t["alpha_deg"], 0, "o", ms=7, mec="k", mfc="k" if t["stable"] else "w",
@@ -507,30 +602,40 @@ def plot_aero_curve(database, path=None, title: str = None, *, ax=None) -> Figur
     top.set_title(title or (f"Free-molecular coefficients, s = {inputs.get('speed_ratio', float('nan')):.2f}, "
                             f"{inputs.get('gas_surface_model', '')}; C_ma(0) = {cma:.4g} /rad "
                             "(dots: trims, filled = stable)"), fontsize=9)
-    bottom.plot(a, database.drag, "-", lw=1.2, label="C_D")
-    bottom.plot(a, database.lift, "--", lw=1.2, label="C_L")
+    bottom.plot(a, database.drag, "-", **{"lw": 1.2, **kwargs}, label="C_D")
+    bottom.plot(a, database.lift, "--", **{"lw": 1.2, **kwargs}, label="C_L")
     bottom.set_ylabel("force coefficients [-]")
     bottom.set_xlabel("angle of attack alpha [deg]")
     bottom.grid(True, alpha=0.3)
     legend_outside(bottom)
     bottom.set_xlim(a[0], a[-1])
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
 
 
-def plot_panel_pressure(panel_aero, alpha_deg: float, path=None) -> Figure:
+def plot_panel_pressure(panel_aero, alpha_deg: float, path=None, *, ax=None, cmap="viridis", norm=None,
+                        vmin=None, vmax=None, **kwargs):
     """The vehicle's triangles coloured by the pressure coefficient C_p [-] at alpha [deg]
-    (shadowed panels grey), the flow arrow drawn towards the vehicle, in body axes [m]. (A 3-D
-    view: it makes its own Figure.)"""
+    (shadowed panels grey), the flow arrow drawn towards the vehicle, in body axes [m]. A 3-D
+    view: ax= must be a 3-D Axes (`subplots(subplot_kw=dict(projection="3d"))`); cmap, norm (by
+    default 0 to max C_p, which vmin and vmax change) and kwargs go to the panels'
+    Poly3DCollection."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
     alpha = np.radians(alpha_deg)
     mesh = panel_aero.mesh
     vertices, triangles = np.asarray(mesh.vertices), np.asarray(mesh.triangles)
     cp = np.asarray(panel_aero.pressure(alpha))
     shadow = np.asarray(panel_aero.shadow(alpha)).astype(bool)
-    fig = Figure(figsize=(8, 6))
-    ax = fig.add_subplot(projection="3d")
-    norm = matplotlib.colors.Normalize(vmin=0, vmax=max(float(cp.max()), 1e-12))
-    cmap = matplotlib.colormaps["viridis"]
+    if ax is None:
+        fig = Figure(figsize=(8, 6))
+        ax = fig.add_subplot(projection="3d")
+    elif not hasattr(ax, "add_collection3d"):
+        raise _core.InputError(f"plot_panel_pressure: ax= must be a 3-D matplotlib Axes (projection='3d'), "
+                               f"got {type(ax).__name__}")
+    fig = ax.figure
+    if norm is None:
+        norm = matplotlib.colors.Normalize(vmin=0.0 if vmin is None else vmin,
+                                           vmax=max(float(cp.max()), 1e-12) if vmax is None else vmax)
+    cmap = matplotlib.colormaps[cmap] if isinstance(cmap, str) else cmap
     colours = cmap(norm(cp))
     colours[shadow] = (0.6, 0.6, 0.6, 1.0)
     lo, hi = vertices.min(axis=0), vertices.max(axis=0)
@@ -539,7 +644,10 @@ def plot_panel_pressure(panel_aero, alpha_deg: float, path=None) -> Figure:
     # normals, each side shows its own colour instead of a mosaic of both.
     _, normals, _ = mesh.panels()
     corners = vertices[triangles] + 0.01 * half * np.asarray(normals)[:, None, :]
-    ax.add_collection3d(Poly3DCollection(corners, facecolors=colours, edgecolors="none"))
+    panels = Poly3DCollection(corners, **{"edgecolors": "none", **kwargs}, facecolors=colours)
+    panels.set_cmap(cmap)  # (the colours are set: cmap and norm say what they mean, as the bar does)
+    panels.set_norm(norm)
+    ax.add_collection3d(panels)
     for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
         setter(c - half, c + half)
     wind = -np.array([np.cos(alpha), 0.0, np.sin(alpha)]) * half
@@ -551,17 +659,22 @@ def plot_panel_pressure(panel_aero, alpha_deg: float, path=None) -> Figure:
     mappable = matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap)
     fig.colorbar(mappable, ax=ax, shrink=0.7, label="pressure coefficient C_p [-] (grey: shadowed)")
     ax.set_title(f"Panel pressure at alpha = {alpha_deg:g} deg (red: the wind)", fontsize=9)
-    return _finish(fig, path)
+    return _finish(fig, path, ax)
 
 
-def plot_nonlinear_history(nonlinear, path=None, *, linear=None, ax=None) -> Figure:
+def plot_nonlinear_history(nonlinear, path=None, *, linear=None, period=None, ax=None, **kwargs):
     """The nonlinear pitch history's angle of attack [deg] (unwrapped: a tumble climbs by 360
     deg a turn) against time [orbits], with the linear model's history from the same state
     beside it (a PitchRun, optional): what the vehicle does against what the small-angle
-    equation says (ax: two Axes, the whole run and the linear model's +-small-angle range)."""
+    equation says (ax: two Axes, the whole run and the linear model's +-small-angle range).
+    `nonlinear`: a NonlinearRun (dipte.nonlinear_run) or the history dipte.simulate_nonlinear
+    returns, drawn against time [orbits] given its orbit's `period` [s] (else against time [s]).
+    kwargs: to the nonlinear history's line."""
+    if not isinstance(nonlinear, HistoryViews):
+        nonlinear = _HistoryOnly(nonlinear, period)
     fig, axes = _axes(ax, "plot_nonlinear_history", (2, 1), figsize=(10, 6.5), sharex=True)
     top, bottom = axes[0, 0], axes[1, 0]
-    f = nonlinear.figures()
+    f = nonlinear.numbers()
     # The linear history means nothing once |alpha| passes 180 deg (it can run on to 1e68 deg):
     # drawn up to there, the end marked.
     end = None
@@ -570,7 +683,7 @@ def plot_nonlinear_history(nonlinear, path=None, *, linear=None, ax=None) -> Fig
         stop = beyond[0] + 1 if beyond.size else linear.alpha_deg.size
         end = linear.orbits[stop - 1] if beyond.size else None
     for a in (top, bottom):
-        a.plot(nonlinear.orbits, nonlinear.alpha_deg, lw=0.8, color="C3", label=nonlinear.label)
+        a.plot(nonlinear.orbits, nonlinear.alpha_deg, **{"lw": 0.8, "color": "C3", **kwargs}, label=nonlinear.label)
         if linear is not None:
             a.plot(linear.orbits[:stop], linear.alpha_deg[:stop], lw=0.7, color="C0", alpha=0.8,
                    label=f"linear ({linear.label})" if linear.label else "linear")
@@ -592,21 +705,21 @@ def plot_nonlinear_history(nonlinear, path=None, *, linear=None, ax=None) -> Fig
     legend_outside(top)
     bottom.set_ylim(-20, 20)
     bottom.set_title("The same within +-20 deg (the linear equation holds to about 10 deg)", fontsize=9)
-    bottom.set_xlabel("time since apogee [orbits]")
-    return _finish(fig, path)
+    bottom.set_xlabel(nonlinear.time_label)
+    return _finish(fig, path, axes)
 
 
-def plot_continuation(branch, path=None, *, ax=None) -> Figure:
+def plot_continuation(branch, path=None, *, ax=None, **kwargs):
     """A branch of forced periodic motions (a dipte.nonlinear.PeriodicBranch) against its
     parameter: the motion's max |alpha| [deg] (top) and phi about it (bottom, symlog: the stable
     band |phi| <= 1 shaded), with the folds, branch points and period doublings marked
-    (ax: two Axes)."""
+    (ax: two Axes; kwargs: to the two curves' lines)."""
     fig, axes = _axes(ax, "plot_continuation", (2, 1), figsize=(8, 6.5), sharex=True)
     top, bottom = axes[0, 0], axes[1, 0]
     x = branch.values
-    top.plot(x, branch.max_abs_alpha_deg, color="C0", lw=1.2)
+    top.plot(x, branch.max_abs_alpha_deg, **{"color": "C0", "lw": 1.2, **kwargs})
     top.set_ylabel("max |alpha| on the motion [deg]")
-    bottom.plot(x, branch.phi, color="C3", lw=1.2)
+    bottom.plot(x, branch.phi, **{"color": "C3", "lw": 1.2, **kwargs})
     bottom.set_yscale("symlog", linthresh=1.0)
     bottom.axhspan(-1, 1, color="C2", alpha=0.15, lw=0, label="|phi| <= 1 (stable)")
     bottom.set_ylabel("phi about the motion [-]")
@@ -627,7 +740,7 @@ def plot_continuation(branch, path=None, *, ax=None) -> Figure:
     top.set_title(f"The forced periodic motion continued in {branch.parameter} ({branch.stopped})", fontsize=9)
     legend_outside(top)
     legend_outside(bottom)
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
 
 
 # The verdict's colours on a mission timeline, by Hill class code (0 stable, 1 unstable,
@@ -635,11 +748,11 @@ def plot_continuation(branch, path=None, *, ax=None) -> Figure:
 _CLASS_COLOURS = ("C2", "C3", "C1", "k")
 
 
-def plot_mission(mission, path=None, *, ax=None) -> Figure:
+def plot_mission(mission, path=None, *, ax=None, **kwargs):
     """A mission's timeline (dipte.mission): perigee and apogee altitude [km] against days,
     each orbit's point coloured by its Hill class; phi against days; and the linear
     amplification from deployment (the spectral norm of the product of the damped
-    monodromies) on a log axis (ax: three Axes)."""
+    monodromies) on a log axis (ax: three Axes; kwargs: to the orbits' scatter points)."""
     from .timeline import CLASS_NAMES
     fig, axes = _axes(ax, "plot_mission", (3, 1), figsize=(10, 9), sharex=True)
     alt, phi_ax, amp = axes[0, 0], axes[1, 0], axes[2, 0]
@@ -649,10 +762,10 @@ def plot_mission(mission, path=None, *, ax=None) -> Figure:
         if not mask.any():
             continue
         colour = _CLASS_COLOURS[code]
-        alt.scatter(day[mask], mission.apogee_km[mask], s=2, color=colour, label=f"{name.replace('_', ' ')}",
-                    rasterized=True)
-        alt.scatter(day[mask], mission.perigee_km[mask], s=2, color=colour, rasterized=True)
-        phi_ax.scatter(day[mask], mission.phi[mask], s=2, color=colour, rasterized=True)
+        style = {"s": 2, "color": colour, "rasterized": True, **kwargs}
+        alt.scatter(day[mask], mission.apogee_km[mask], **style, label=f"{name.replace('_', ' ')}")
+        alt.scatter(day[mask], mission.perigee_km[mask], **style)
+        phi_ax.scatter(day[mask], mission.phi[mask], **style)
     alt.plot(day, mission.apogee_km, lw=0.4, color="0.6", zorder=0)
     alt.plot(day, mission.perigee_km, lw=0.4, color="0.6", zorder=0)
     alt.set_ylabel("altitude [km] (upper: apogee, lower: perigee)")
@@ -677,4 +790,25 @@ def plot_mission(mission, path=None, *, ax=None) -> Figure:
         amp.set_ylabel("log10 of the amplification from deployment [-]")
     amp.set_xlabel("time since deployment [days]")
     amp.grid(True, which="both", alpha=0.3)
-    return _finish(fig, path)
+    return _finish(fig, path, axes)
+
+
+def plot_attitude_history(run, path=None, *, ax=None, **kwargs):
+    """A three-axis run's roll, pitch and yaw [deg] against the flow frame and its body rates
+    [deg/s] against time [orbits] (an AttitudeRun; ax: two Axes)."""
+    fig, axes = _axes(ax, "plot_attitude_history", (2, 1), figsize=(10, 6.5), sharex=True)
+    top, bottom = axes[0, 0], axes[1, 0]
+    for values, name, color in ((run.roll_deg, "roll phi", "C0"), (run.pitch_deg, "pitch alpha", "C3"),
+                                (run.yaw_deg, "yaw psi", "C2")):
+        top.plot(run.orbits, values, **{"lw": 0.8, "color": color, "label": name, **kwargs})
+    top.set_ylabel("angle against the flow frame [deg]")
+    top.set_title(f"Three-axis attitude{': ' + run.label if run.label else ''}", fontsize=9)
+    rates = run.rate_deg_s
+    for k, (name, color) in enumerate((("omega_x", "C0"), ("omega_y", "C3"), ("omega_z", "C2"))):
+        bottom.plot(run.orbits, rates[:, k], **{"lw": 0.8, "color": color, "label": name, **kwargs})
+    bottom.set_ylabel("body rate [deg/s]")
+    bottom.set_xlabel("time since apogee [orbits]")
+    for a in (top, bottom):
+        a.grid(True, alpha=0.3)
+        legend_outside(a)
+    return _finish(fig, path, axes)

@@ -24,11 +24,8 @@ from ._files import check_output, finite_or_none, os_reason
 from .chart import run_sweep
 from .fit import PAPER_CHOICE, density_fit_table
 from .floquet import analyze_point, stability_margin, stable_bands
-from .pitch import run_pitch
+from .pitch import SMALL_ANGLE_DEG, run_pitch
 from .summary import orbit_summary
-
-
-SMALL_ANGLE_DEG = 10.0  # [deg] where sin(alpha) ~ alpha is off by 0.5 %: the linear model's reach
 
 
 def q(value, unit: str, note: str = "") -> dict:
@@ -79,14 +76,22 @@ class Report:
     """What `analyze` made: the results (value + unit), figure files and the report."""
 
     results: dict
-    figures: dict = field(default_factory=dict)   # name -> PNG path
+    figure_files: dict = field(default_factory=dict)   # name -> PNG path
     outdir: Path = None
     html: Path = None
     seconds: float = 0.0
 
+    @property
+    def figures(self) -> dict:
+        """Deprecated name of figure_files (name -> PNG path: files, not figures)."""
+        import warnings
+        warnings.warn("Report.figures is deprecated: it holds the figures' PNG paths; use Report.figure_files",
+                      DeprecationWarning, stacklevel=2)
+        return self.figure_files
+
     def __repr__(self) -> str:
         where = f"{self.html}, " if self.html else ""
-        return f"Report({where}{_headline(self.results)}; {len(self.figures)} figures, {self.seconds:.1f} s)"
+        return f"Report({where}{_headline(self.results)}; {len(self.figure_files)} figures, {self.seconds:.1f} s)"
 
     def value(self, *keys):
         """results[k1][k2]...['value']"""
@@ -182,7 +187,7 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
         except OSError as exc:  # no space, a read-only folder: the message names the folder and the file
             where = f" (writing '{exc.filename}')" if exc.filename else ""
             raise OSError(f"cannot write the report to '{outdir}': {os_reason(exc)}{where}") from None
-        report.figures = {k: outdir / Path(v).name for k, v in report.figures.items()}
+        report.figure_files = {k: outdir / Path(v).name for k, v in report.figure_files.items()}
         report.outdir, report.html = outdir, outdir / "report.html"
         report.seconds = time.perf_counter() - t_start
         return report
@@ -315,7 +320,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
                               config.points_per_orbit, options, config.full_cone_deg, label=label)
     R["pitch"] = {}
     for key, r in runs.items():
-        f = r.figures()
+        f = r.numbers()
         R["pitch"][key] = {
             "label": r.label, "orbits": q(orbits, "orbits"),
             "final_alpha": q(f["final_alpha_deg"], "deg"),
@@ -352,8 +357,9 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     xtol = 1e-8 if quick else 1e-12
     # Searched either side of the design point (sigma within its range [-1, 1], the apogee
     # above the perigee and inside the profile).
-    spans = {"cma": 1.0, "damping_sum": 50.0, "inertia": 0.3 * J0, "sigma": 0.5, "apogee_km": 300.0}
-    margins = {p: stability_margin(physical, p, span, xtol=xtol) for p, span in spans.items()}
+    from .floquet import margin_span
+    spans = {p: margin_span(p, physical) for p in ("cma", "damping_sum", "inertia", "sigma", "apogee_km")}
+    margins = _margins(physical, config, spans, xtol)
     units = {p: _core.parameter(p).unit for p in spans}
     # About the forced periodic motion (docs/model.md, "The forced periodic motion"): the
     # multipliers of the variational equation about it, beside those about alpha = 0.
@@ -378,9 +384,13 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     design = {"cma": cma0, "sigma": sigma0, "inertia": J0, "apogee_km": apogee0}
     needs = {p: stable_bands(physical, p, lo, hi, xtol=xtol) for p, (lo, hi) in need_ranges.items()}
     stiff = needs["cma"]
+    R["continuation"], figure = _continuation_results(physical, config, cma0, spans["cma"], stiff, quick)
+    if figure is not None:  # none without the kepler forcing or a motion at the design value
+        figs["continuation"] = figure
     R["floquet"] = {
         "phi": q(fast.phi, "-", "tr(Phi_H)/2, fast path"), "phi_cvode": q(ref.phi, "-", "CVODE reference"),
         "phi_difference": q(abs(fast.phi - ref.phi), "-"), "error_estimate": q(fast.error_estimate, "-"),
+        "error_estimate_trusted": fast.error_estimate_trusted,
         "hill_class": fast.hill.classification,
         "hill_multipliers": [[m.real, m.imag] for m in fast.hill.multipliers],
         "rotation_number": q(fast.rotation_number, "half-turns per orbit",
@@ -403,7 +413,8 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
                         "rotation_number": q(m.rotation_number, "half-turns per orbit", "at the design value"),
                         "guaranteed": m.guaranteed,
                         "max_rotation_step": q(m.max_rotation_step, "half-turns",
-                                               "stepped search: largest change of rho between samples (0: guaranteed)")}
+                                               "stepped search: largest change of rho between samples (0: guaranteed)"),
+                        **_margin_about(m, units[p])}
                     for p, m in margins.items()},
         "model": "aerodynamics and gravity gradient" if spec.gravity_gradient else "aerodynamics only",
         "about_periodic_motion": None if not found else {
@@ -497,7 +508,8 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "cma_w": {"cells": q(chart_w.cells, "cells"), "seconds": q(chart_w.seconds, "s"),
                   "stable_fraction": q(chart_w.fraction("stable"), "-"),
                   "lyapunov_fraction": q(float(chart_w.lyapunov.mean()), "-"),
-                  "max_error_estimate": q(float(np.nanmax(chart_w.error_estimate)), "-")},
+                  "max_error_estimate": q(float(np.nanmax(chart_w.error_estimate)), "-"),
+                  "error_estimate_trusted": chart_w.error_estimate_trusted},
         "cma_J": {"cells": q(chart_J.cells, "cells"), "seconds": q(chart_J.seconds, "s"),
                   "stable_fraction": q(chart_J.fraction("stable"), "-")},
         "near_zero": {"lyapunov_fraction": q(float(chart_l.lyapunov.mean()), "-"),
@@ -531,7 +543,8 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     # (its class and phi); the margins and scans are about alpha = 0 and say so.
     if found:
         basis = (f"class and phi about the forced periodic motion (max |alpha| "
-                 f"{math.degrees(motion.max_abs_alpha):.3g} deg), margins and scans about alpha = 0")
+                 f"{math.degrees(motion.max_abs_alpha):.3g} deg), margins {_margins_basis(margins)}, "
+                 "scans about alpha = 0")
         verdict = basis + ": " + _verdict(motion.floquet, stable_J, stable_s, solar_stable, nearest, how)
     else:
         verdict = ("about alpha = 0 (" + ("no periodic motion found" if config.forcing == "kepler" else
@@ -617,6 +630,92 @@ def _geometry_results(g) -> tuple:
     return out, figure
 
 
+def _margins(physical, config, spans: dict, xtol: float) -> dict:
+    """The design point's stability margins (docs/model.md, "Margins about the periodic motion"):
+    about its forced periodic motion, followed in each parameter, where one exists (the kepler
+    forcing and a motion found at the design value), else about alpha = 0; each margin's
+    ``about`` says which."""
+    from .nonlinear import stability_margin_about_motion
+    return {p: stability_margin_about_motion(physical, p, span, config.aero_moment_curve, xtol=xtol)
+            for p, span in spans.items()}
+
+
+def _margin_about(m, unit: str) -> dict:
+    """results.json's record of whose multipliers a margin uses, and where the followed motion
+    was lost."""
+    return {"about": m.about, "about_note": m.about_note,
+            "motion_max_abs_alpha": q(math.degrees(m.motion_amplitude), "deg",
+                                      "the periodic motion's amplitude at the design value (0: about alpha = 0)"),
+            "motion_ends_below": q(m.motion_ends_below, unit,
+                                   "the followed motion is lost here below the design value (a fold; none: not lost)"),
+            "motion_ends_above": q(m.motion_ends_above, unit, "the same above the design value")}
+
+
+def _margins_basis(margins: dict) -> str:
+    """How the verdict names the margins' linearisation."""
+    about = {m.about for m in margins.values()}
+    if about == {"periodic_motion"}:
+        return "about the periodic motion"
+    if about == {"alpha_zero"}:
+        return "about alpha = 0"
+    return "about the periodic motion (" + ", ".join(p for p, m in margins.items() if m.about == "alpha_zero") + \
+        ": about alpha = 0)"
+
+
+def _continuation_results(physical, config, cma0: float, span: float, stiff, quick: bool) -> tuple:
+    """The forced periodic motion continued in C_ma from the design value to the stiffer side,
+    to the stable value Hill stability needs when that lies beyond the margin span (docs/model.md,
+    "Continuation of the periodic motion"): results.json's "continuation" entry (with a note when
+    the small motion folds before the needed value: the motion near alpha = 0 does not reach
+    it) and the figure of its amplitude and phi about it (None without the kepler forcing or a
+    motion at the design value)."""
+    from .nonlinear import continue_periodic_motion
+    needed = stiff.nearest_stable(cma0)
+    stop = cma0 - span if needed is None else min(cma0 - span, needed)
+    out = {"parameter": "cma", "start": q(cma0, "-"), "stop": q(stop, "-"), "needed": q(needed, "-"),
+           "found": False, "note": None}
+    if config.forcing != "kepler":
+        out["note"] = f"forcing {config.forcing}: the forced periodic motion is not continued"
+        return out, None
+    try:
+        branch = continue_periodic_motion(physical, "cma", cma0, stop, config.aero_moment_curve,
+                                          max_points=150 if quick else 400)
+    except _core.SolverError as err:  # no motion at the design value
+        out["note"] = str(err)
+        return out, None
+    folds = [b for b in branch.bifurcations if b["kind"] == "fold"]
+    out.update({"found": True, "points": q(int(branch.values.size), "points"), "stopped": branch.stopped,
+                "reached_stop": bool(branch.continuation.reached_stop),
+                "bifurcations": [{"kind": b["kind"], "parameter": q(b["parameter"], "-"),
+                                  "alpha0": q(b["alpha0_deg"], "deg")} for b in branch.bifurcations],
+                "max_abs_alpha_largest": q(float(branch.max_abs_alpha_deg.max()), "deg")})
+    if needed is not None and needed < cma0 and (folds or not branch.continuation.reached_stop):
+        at = ", ".join(f"{b['parameter']:.6g}" for b in folds)
+        where = f"folds at C_ma = {at}" if folds else f"is lost ({branch.stopped})"
+        out["note"] = (f"Continued from the design value towards C_ma = {needed:.6g}, the small forced periodic "
+                       f"motion {where} before reaching it: no periodic motion near alpha = 0 connects the design "
+                       "point to the value Hill stability needs, which is about alpha = 0.")
+    return out, _figure("plot_continuation", branch)
+
+
+def _continuation_html(R: dict, figs: dict) -> str:
+    """The continuation's paragraph and figure (empty without one)."""
+    c = R.get("continuation")
+    if not c or not c["found"]:
+        return ""
+    kinds = "; ".join(f"{b['kind'].replace('_', ' ')} at C_ma = {_fmt(b['parameter'], unit=False, digits=8)}"
+                      for b in c["bifurcations"]) or "no multiplier crosses +1 or -1"
+    return (f"<h3>The forced periodic motion continued in C_ma</h3><p>From the design value to C_ma = "
+            f"{_fmt(c['stop'], unit=False)} ({html.escape(c['stopped'])}): {html.escape(kinds)}.</p>"
+            + _img(figs["continuation"], "Amplitude of the forced periodic motion and phi about it along C_ma"))
+
+
+def _needs_note(R: dict) -> str:
+    """The note before the value Hill stability needs, when the small motion folds before it."""
+    note = (R.get("continuation") or {}).get("note")
+    return f"<p><b>Note:</b> {html.escape(note)}</p>" if note else ""
+
+
 def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
     """The nonlinear pitch motion (docs/model.md, "Beyond small angles") from the configured
     initial state beside the linear history of the kepler forcing, judged by its finite-time
@@ -631,7 +730,7 @@ def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
         _core.make_pitch_model(spec.with_options(source="exact", forcing="kepler")), config.alpha0_deg,
         config.alpha_rate0_deg_s, orbits, config.points_per_orbit, options, config.full_cone_deg,
         label="exact, kepler forcing")
-    v = verdict.figures()
+    v = verdict.numbers()
     out = {
         "label": run.label, "motion": "chaotic" if v["beyond_horizon"] else run.history.motion,
         "summary": verdict.describe(), "chaotic": v["chaotic"], "beyond_horizon": v["beyond_horizon"],
@@ -929,9 +1028,13 @@ def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, ba
     sn_fit = _core.fit_basis(samples.time, samples.density, T, harmonics=H, **PAPER_CHOICE)
     sn_periodic = _core.fit_basis(samples.time, samples.density, T, harmonics=H,
                                   **{**PAPER_CHOICE, "scaling": "periodic"})
-    v0, vT = orbit.state(0.0).speed, orbit.state(T).speed
-    A = exact.area_factor
-    k2_paper = 0.5 * A * (sn_fit.series.values(np.array([T]))[0] * vT - sn_fit.series.values(np.array([0.0]))[0] * v0)
+    # Its k2 = (A s / 2) [rho v]_0^T by the engine's Lyapunov reduction of a model on that fit
+    # (in the paper's still air, as its fit was made).
+    paper_source = _core.FitSource(orbit, profile, density=_core.BasisOptions(harmonics=H, **PAPER_CHOICE),
+                                   co_rotating=False)
+    k2_paper = _core.lyapunov_reduction(_core.PitchModel(
+        paper_source, spec.vehicle, spec.coefficients, forcing="none", gravity_gradient=False,
+        density_scale=spec.density_scale)).adaptive.k2
     paper_s = _core.sample_orbit(orbit, profile, 502, "paper")
     kepler_s = _core.sample_orbit(orbit, profile, 502, "uniform")
     fit_paper = analyze_point(_core.make_pitch_model(spec.with_options(source="fit", forcing="none",
@@ -944,7 +1047,7 @@ def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, ba
     eoc_fit = _core.FitSource(orbit, profile).equation_of_centre.held_out.max_abs
     w = hom.coefficients.damping_sum
     rho_H = fast.hill.spectral_radius
-    steady = {k: runs[k].figures()["steady_max_abs_alpha_deg"] for k in ("exact_paper", "exact_kepler")}
+    steady = {k: runs[k].numbers()["steady_max_abs_alpha_deg"] for k in ("exact_paper", "exact_kepler")}
     # (item, the paper, dipte, the number it changes, the numbers it is compared with)
     rows_out = [
         ("theta' equation", "spurious arctan around the rate", "theta' = g_p nu'",
@@ -1050,6 +1153,15 @@ def _unit(node) -> str:
     return html.escape(node.get("unit") or "-") if isinstance(node, dict) else ""
 
 
+def _margin_about_cell(v: dict) -> str:
+    """A margin's linearisation for its table row, with where the followed motion was lost."""
+    if v["about"] != "periodic_motion":
+        return "alpha = 0" + (f" ({html.escape(v['about_note'])})" if v["about_note"] else "")
+    lost = [f"lost at {_fmt(v[k], unit=False)}" for k in ("motion_ends_below", "motion_ends_above")
+            if v[k]["value"] is not None]
+    return f"periodic motion (max |alpha| {_fmt(v['motion_max_abs_alpha'])})" + (f"; {', '.join(lost)}" if lost else "")
+
+
 def _motion_item(m) -> str:
     """The headline's line on the forced periodic motion (None: not found or not computed)."""
     if m is None:
@@ -1132,8 +1244,8 @@ steady max |alpha| {_fmt(p['exact_kepler']['steady_max_abs_alpha'])} (margin {_f
 {_motion_item(f['about_periodic_motion'])}
 <li>Model: {e(f['model'])}. Without the gravity-gradient torque (the paper's model) the design point would be
 {e(f['aerodynamics_only']['hill_class'])}, phi = {_fmt(f['aerodynamics_only']['phi'], near_one=True)}, max |lambda_D| =
-{_fmt(f['aerodynamics_only']['damped_spectral_radius'], near_one=True)}. Least |C_ma| giving Hill stability at this orbit:
-{_fmt(f['cma_for_hill_stability'])}.</li>
+{_fmt(f['aerodynamics_only']['damped_spectral_radius'], near_one=True)}. {_needs_note(R)}Least |C_ma| giving Hill
+stability at this orbit: {_fmt(f['cma_for_hill_stability'])}.</li>
 <li>Verdict ({e(f['model'])}): {e(verdict)}</li></ul></section>""")
     if "geometry" in R:
         sections.append(_geometry_html(R, figs))
@@ -1182,7 +1294,8 @@ fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</
                 _fmt(v["above"], unit=False, digits=_digits_to_resolve(v["above"], v["distance"])),
                 _fmt(v["distance"], unit=False), _fmt(v["phi_at_below"], unit=False),
                 _fmt(v["phi_at_above"], unit=False),
-                "yes" if v["guaranteed"] else f"no (rho steps <= {_fmt(v['max_rotation_step'], unit=False)})")
+                "yes" if v["guaranteed"] else f"no (rho steps <= {_fmt(v['max_rotation_step'], unit=False)})",
+                _margin_about_cell(v))
                for k, v in mg.items()]
     nd_rows = [(e(k), _unit(v["design_value"]), _fmt(v["design_value"], unit=False),
                 _fmt(v["nearest_stable"], unit=False), f"{_fmt(v['range'][0], unit=False)} to {_fmt(v['range'][1], unit=False)}",
@@ -1198,8 +1311,10 @@ fit vs exact: {_fmt(mom['fit_vs_exact_max_rel_alpha_moment'])} (max relative).</
 parameter over the range (b affine in it, db/dp of one sign at every node), so no stable band was skipped;
 otherwise the search stepped so that rho changed by at most the stated amount between samples.</p>
 {_table(mg_rows, ['parameter', 'unit', 'boundary below', 'boundary above', 'distance',
-                   '|phi| at the boundary below [-]', '|phi| at the boundary above [-]', 'guaranteed'])}
+                   '|phi| at the boundary below [-]', '|phi| at the boundary above [-]', 'guaranteed', 'about'])}
+{_continuation_html(R, figs)}
 <h3>What Hill stability needs</h3>
+{_needs_note(R)}
 <p>The stable value nearest the design value of each parameter (the others at their design values), from every
 stable band in the range searched (stable_bands; C_ma on the stiffer side only).</p>
 {_table(nd_rows, ['parameter', 'unit', 'design value', 'nearest stable value', 'range searched', 'stable bands in it',

@@ -158,10 +158,11 @@ class Mission:
         arrays["inputs"] = np.array(json.dumps({k: str(v) for k, v in self.inputs.items()}))
         return write_npz(path, arrays)
 
-    def plot(self, path=None):
-        """The timeline figure (dipte.plots.plot_mission); written to `path` when given."""
+    def plot(self, path=None, *, ax=None, **kwargs):
+        """The timeline figure (dipte.plots.plot_mission): returns its three Axes; written to
+        `path` only when given one."""
         from .plots import plot_mission
-        return plot_mission(self, path)
+        return plot_mission(self, path, ax=ax, **kwargs)
 
 
 def options_from_config(config, model=None) -> "_core.MissionOptions":
@@ -194,7 +195,7 @@ def mission(config=None, quiet: bool = True, progress=None, model=None, options=
             bar.close()
     inputs = {}
     inputs.update({"drag_coefficient": options.drag_coefficient, "mass_kg": options.mass_kg,
-                   "inclination_deg": options.inclination_deg, "argument_of_perigee_deg": options.argument_of_perigee_deg,
+                   "inclination_deg": model.inclination_deg, "argument_of_perigee_deg": model.argument_of_perigee_deg,
                    "reentry_altitude_km": options.reentry_altitude_km, "max_years": options.max_years,
                    "f107": options.f107, "apogee_km": model.apogee_km, "perigee_km": model.perigee_km,
                    "profile": model.profile.source})

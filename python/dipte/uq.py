@@ -97,6 +97,33 @@ def _chunks(n: int):
         yield slice(start, min(start + SAMPLING_CHUNK, n))
 
 
+def _waiting(what: str, fn, *args):
+    """fn(*args) on a helper thread while this one waits in steps of 20 ms: one numpy sort of
+    millions of samples (a rank correlation, the nearest samples) runs for longer than a signal
+    may wait, and the interpreter runs a signal's handler only between two calls, which a
+    timed wait is. The engine's interruption check comes before and after (two per call,
+    whatever the time taken: the test hook counts them). The helper is a daemon: an
+    interrupted run exits without waiting for it."""
+    import threading
+    box = {}
+
+    def work():
+        try:
+            box["value"] = fn(*args)
+        except BaseException as exc:  # noqa: BLE001 (re-raised on the calling thread)
+            box["error"] = exc
+
+    _core.check_interrupt(what)
+    thread = threading.Thread(target=work, name=f"dipte {what}", daemon=True)
+    thread.start()
+    while thread.is_alive():
+        thread.join(0.02)
+    _core.check_interrupt(what)
+    if "error" in box:
+        raise box["error"]
+    return box["value"]
+
+
 def transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
     """Values of distribution d at unit values u in (0, 1) (the inverse CDF), in chunks."""
     u = np.asarray(u, dtype=float)
@@ -192,7 +219,10 @@ def probability(indicator: np.ndarray, replica: np.ndarray, method: str, confide
     n, k = y.size, int(y.sum())
     p = k / n
     if method == "sobol":
-        means = np.array([y[replica == i].mean() for i in np.unique(replica)])
+        # Each replica's mean: exact integer counts over the replica's size (one pass, no sort).
+        index = np.asarray(replica, dtype=np.intp)
+        counts = np.bincount(index)
+        means = np.bincount(index, weights=y)[counts > 0] / counts[counts > 0]
         if np.ptp(means) > 0:
             lo, hi = replica_interval(p, means, confidence)
             return {"estimate": p, "low": max(0.0, lo), "high": min(1.0, hi), "samples": n,
@@ -220,10 +250,16 @@ def convergence(indicators: Mapping, replica: np.ndarray, method: str, confidenc
     """The interval against the number of samples: one row per level (convergence_levels)."""
     n = len(replica)
     rows = []
+    members = []
+    if method == "sobol":
+        for i in range(scramblings):
+            _core.check_interrupt("uq estimates")
+            members.append(np.flatnonzero(replica == i))
     for level in convergence_levels(n, scramblings, method):
+        _core.check_interrupt("uq estimates")
         if method == "sobol":
             per = level // scramblings
-            take = np.concatenate([np.flatnonzero(replica == i)[:per] for i in range(scramblings)])
+            take = np.concatenate([m[:per] for m in members])
         else:
             take = np.arange(level)
         row = {"samples": int(level)}
@@ -254,7 +290,10 @@ def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray, replica: n
         return first, total
 
     first, total = estimate(f_a, f_b, f_ab)
-    reps = [estimate(f_a[replica == r], f_b[replica == r], f_ab[:, replica == r]) for r in np.unique(replica)]
+    reps = []
+    for r in np.unique(replica):
+        _core.check_interrupt("uq estimates")
+        reps.append(estimate(f_a[replica == r], f_b[replica == r], f_ab[:, replica == r]))
     out = []
     for i in range(len(f_ab)):
         row = {}
@@ -281,7 +320,7 @@ def rank_correlations(values: np.ndarray, outputs: Mapping) -> dict:
             if np.ptp(x) == 0 or np.ptp(y) == 0:
                 row[name] = math.nan
             else:
-                row[name] = float(sp.stats.spearmanr(x, y).statistic)
+                row[name] = float(_waiting("uq estimates", sp.stats.spearmanr, x, y).statistic)
         out.append(row)
     return out
 
@@ -486,6 +525,10 @@ def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable,
         "undecided_hill_class": (int(np.sum(estimate_a >= hill_distance)) if np.all(np.isfinite(estimate_a))
                                  else None),
         "boundary_class": int(np.sum(results["hill_class"][block == 0] == 3)),
+        # False: the estimates were made on coefficients not known to be smooth (the engine
+        # warned, UntrustedEstimateWarning); None where there is no estimate.
+        "error_estimate_trusted": (bool(out.get("error_estimate_trusted", False)) if np.any(np.isfinite(estimate_a))
+                                   else None),
     }
     outputs = {"hill_margin": np.abs(phi_a) - 1, "log_damped_spectral_radius": np.log(radius_a)}
     summary["rank_correlations"] = dict(zip(names, rank_correlations(values[block == 0], outputs)))
@@ -514,11 +557,13 @@ def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable,
 
     def nearest(distance):
         rows = []
-        for i in np.argsort(distance, kind="stable")[: int(options.nearest)]:
+        order = _waiting("uq estimates", np.argsort, distance, -1, "stable")
+        for i in order[: int(options.nearest)]:
             rows.append({"sample": int(i), "values": dict(zip(names, map(float, values[i]))),
                          "phi": float(phi_a[i]), "rotation_number": float(results["rotation_number"][i]),
                          "damped_spectral_radius": float(radius_a[i]),
                          "error_estimate": float(estimate_a[i]),
+                         "error_estimate_trusted": summary["error_estimate_trusted"],
                          "hill_class": int(results["hill_class"][i])})
         return rows
 

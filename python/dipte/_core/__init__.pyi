@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'max_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AttitudeHistory', 'AttitudeInitial', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'RollYawChart', 'RollYawResult', 'RollYawSpectrum', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UntrustedEstimateWarning', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'attitude_torque', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'max_gas_temperature', 'max_molar_mass', 'min_gas_temperature', 'min_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'roll_yaw_chart', 'roll_yaw_floquet', 'roll_yaw_spectrum', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_attitude', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stability_margin_about_motion', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -27,6 +27,10 @@ class ConvergenceError(Error):
 class Cancelled(Error):
     """
     A computation stopped by its progress callback; Ctrl-C raises KeyboardInterrupt instead.
+    """
+class UntrustedEstimateWarning(UserWarning):
+    """
+    An error estimate made on coefficients not known to be smooth between their breakpoints (a system without smooth = True): it may be far below the actual error; check with the CVODE path.
     """
 class OrbitState:
     """
@@ -787,12 +791,27 @@ class Vehicle:
         """
 class AeroCoefficients:
     """
-    C_mq, C_madot, C_ma [-]; DiPTE defaults.
+    C_mq, C_madot, C_ma [-] (pitch) and the lateral derivatives C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] (roll-yaw, docs/model.md); DiPTE defaults.
     """
-    def __init__(self, cmq: typing.SupportsFloat | typing.SupportsIndex = -10.0, cmadot: typing.SupportsFloat | typing.SupportsIndex = 0.0, cma: typing.SupportsFloat | typing.SupportsIndex = -1.635) -> None:
+    def __init__(self, cmq: typing.SupportsFloat | typing.SupportsIndex = -10.0, cmadot: typing.SupportsFloat | typing.SupportsIndex = 0.0, cma: typing.SupportsFloat | typing.SupportsIndex = -1.635, clbeta: typing.SupportsFloat | typing.SupportsIndex = 0.0, cnbeta: typing.SupportsFloat | typing.SupportsIndex = 0.0, clp: typing.SupportsFloat | typing.SupportsIndex = 0.0, clr: typing.SupportsFloat | typing.SupportsIndex = 0.0, cnp: typing.SupportsFloat | typing.SupportsIndex = 0.0, cnr: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __repr__(self) -> str:
         ...
+    @property
+    def clbeta(self) -> float:
+        """
+        C_lbeta, roll moment from sideslip [1/rad]
+        """
+    @property
+    def clp(self) -> float:
+        """
+        C_lp, roll moment from p^ = omega_x l / (2 V) [-]
+        """
+    @property
+    def clr(self) -> float:
+        """
+        C_lr, roll moment from r^ = omega_z l / (2 V) [-]
+        """
     @property
     def cma(self) -> float:
         """
@@ -807,6 +826,21 @@ class AeroCoefficients:
     def cmq(self) -> float:
         """
         C_mq [-]
+        """
+    @property
+    def cnbeta(self) -> float:
+        """
+        C_nbeta, yaw moment from sideslip [1/rad] (> 0 restores)
+        """
+    @property
+    def cnp(self) -> float:
+        """
+        C_np, yaw moment from p^ [-]
+        """
+    @property
+    def cnr(self) -> float:
+        """
+        C_nr, yaw moment from r^ [-]
         """
     @property
     def damping_sum(self) -> float:
@@ -1443,6 +1477,16 @@ class StabilityMargin:
     def __repr__(self) -> str:
         ...
     @property
+    def about(self) -> str:
+        """
+        Whose multipliers: 'alpha_zero' (the equation linearised about alpha = 0) or 'periodic_motion' (the variational equation about the forced periodic motion, followed in the parameter)
+        """
+    @property
+    def about_note(self) -> str:
+        """
+        Why a margin about the motion fell back to alpha = 0 ('' otherwise)
+        """
+    @property
     def above(self) -> float | None:
         """
         Nearest boundary above the value [the parameter's unit] (None: none within the span)
@@ -1466,6 +1510,21 @@ class StabilityMargin:
     def max_rotation_step(self) -> float:
         """
         The stepped search's largest change of rho between samples [half-turns] (0 when guaranteed)
+        """
+    @property
+    def motion_amplitude(self) -> float:
+        """
+        The motion's max |alpha| at the design value [rad] (0 about alpha = 0)
+        """
+    @property
+    def motion_ends_above(self) -> float | None:
+        """
+        Where the followed motion is lost above the value before a boundary [the parameter's unit] (None: not lost)
+        """
+    @property
+    def motion_ends_below(self) -> float | None:
+        """
+        Where the followed motion is lost below the value before a boundary (a fold, or beyond max_amplitude) [the parameter's unit] (None: not lost)
         """
     @property
     def parameter(self) -> str:
@@ -2715,6 +2774,95 @@ class NonlinearAssessment:
         """
         Predictability of the run
         """
+class AttitudeInitial:
+    """
+    Where the three-axis motion starts at apogee, against the flow frame: roll, pitch (alpha, about +h), yaw [rad] and their rates [rad/s] (docs/attitude.md).
+    """
+    def __init__(self, roll: typing.SupportsFloat | typing.SupportsIndex = 0.0, pitch: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0, roll_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, pitch_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def pitch(self) -> float:
+        """
+        alpha [rad]
+        """
+    @property
+    def pitch_rate(self) -> float:
+        """
+        alpha' [rad/s]
+        """
+    @property
+    def roll(self) -> float:
+        """
+        phi [rad]
+        """
+    @property
+    def roll_rate(self) -> float:
+        """
+        phi' [rad/s]
+        """
+    @property
+    def yaw(self) -> float:
+        """
+        psi [rad]
+        """
+    @property
+    def yaw_rate(self) -> float:
+        """
+        psi' [rad/s]
+        """
+class AttitudeHistory:
+    """
+    A three-axis history: time [s], quaternion body to perifocal (w, x, y, z), roll, pitch (unwrapped), yaw against the flow frame [rad], body rates [rad/s], sideslip [rad].
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def moment_model(self) -> str:
+        """
+        'curve' or 'small_angle' (C_m = C_ma alpha)
+        """
+    @property
+    def pitch(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        pitch alpha [rad], unwrapped
+        """
+    @property
+    def quaternion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (samples, 4) body to perifocal, scalar first [-]
+        """
+    @property
+    def rate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (samples, 3) body rates omega_x, omega_y, omega_z [rad/s]
+        """
+    @property
+    def roll(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        roll phi [rad], unwrapped
+        """
+    @property
+    def sideslip(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        beta = asin(v_y / |v_rel|) [rad]
+        """
+    @property
+    def stats(self) -> IntegratorStats:
+        """
+        CVODE's counters for the run
+        """
+    @property
+    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Times [s] since apogee
+        """
+    @property
+    def yaw(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        yaw psi [rad]
+        """
 class MissionElements:
     """
     Keplerian elements of one frozen orbit of a mission (SI, rad).
@@ -2789,13 +2937,8 @@ class MissionOptions:
     """
     What a mission run takes beside the model (docs/mission.md).
     """
-    def __init__(self, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, mass_kg: typing.SupportsFloat | typing.SupportsIndex = 4.0, inclination_deg: typing.SupportsFloat | typing.SupportsIndex = 51.6, argument_of_perigee_deg: typing.SupportsFloat | typing.SupportsIndex = 0.0, reentry_altitude_km: typing.SupportsFloat | typing.SupportsIndex = 120.0, max_years: typing.SupportsFloat | typing.SupportsIndex = 25.0, f107: typing.SupportsFloat | typing.SupportsIndex = 0.0, f107_days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], f107_values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, quadrature_nodes: typing.SupportsInt | typing.SupportsIndex = 0, max_change_per_orbit: typing.SupportsFloat | typing.SupportsIndex = 0.01, fast: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, mass_kg: typing.SupportsFloat | typing.SupportsIndex = 4.0, reentry_altitude_km: typing.SupportsFloat | typing.SupportsIndex = 120.0, max_years: typing.SupportsFloat | typing.SupportsIndex = 25.0, f107: typing.SupportsFloat | typing.SupportsIndex = 0.0, f107_days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], f107_values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, quadrature_nodes: typing.SupportsInt | typing.SupportsIndex = 0, max_change_per_orbit: typing.SupportsFloat | typing.SupportsIndex = 0.01, fast: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
-    @property
-    def argument_of_perigee_deg(self) -> float:
-        """
-        omega_p [deg]
-        """
     @property
     def drag_coefficient(self) -> float:
         """
@@ -2815,11 +2958,6 @@ class MissionOptions:
     def f107_values(self) -> list[float]:
         """
         F10.7 table: values [sfu]
-        """
-    @property
-    def inclination_deg(self) -> float:
-        """
-        i [deg]
         """
     @property
     def mass_kg(self) -> float:
@@ -3030,6 +3168,155 @@ class MissionResult:
         """
         Threads used [-]
         """
+class RollYawSpectrum:
+    """
+    The roll-yaw class of a 4 x 4 monodromy (docs/model.md).
+    """
+    @property
+    def classification(self) -> str:
+        """
+        'stable', 'neutral', 'unstable', 'asymptotically_stable' or 'boundary'
+        """
+    @property
+    def invariants(self) -> typing.Annotated[list[float], "FixedSize(4)"]:
+        """
+        (trace, sum of principal 2 x 2 minors, of 3 x 3 minors, det) of the monodromy [-]
+        """
+    @property
+    def multipliers(self) -> typing.Annotated[list[complex], "FixedSize(4)"]:
+        """
+        The four multipliers, by decreasing modulus [-]
+        """
+    @property
+    def repeated(self) -> int:
+        """
+        +1 or -1 when that multiplier is repeated, else 0 [-]
+        """
+    @property
+    def spectral_radius(self) -> float:
+        """
+        max |lambda| [-]
+        """
+    @property
+    def tolerance(self) -> float:
+        """
+        tau, the invariants' tolerance [-]
+        """
+class RollYawResult:
+    """
+    The roll-yaw Floquet analysis about a reference pitch motion.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def classification(self) -> str:
+        """
+        the roll-yaw class
+        """
+    @property
+    def damping_integral(self) -> float:
+        """
+        int_0^T tr A dt [-]
+        """
+    @property
+    def det_error(self) -> float:
+        """
+        |det M / exp(int tr A) - 1| (Liouville: 0) [-]
+        """
+    @property
+    def error_estimate(self) -> float:
+        """
+        max entry |M - M_loose| against a run at 100 times the tolerances [-]
+        """
+    @property
+    def invariant_error(self) -> float:
+        """
+        max |c_k - c_k,loose|: the invariants' change against the looser run [-]
+        """
+    @property
+    def monodromy(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        4 x 4 monodromy of (phi [rad], psi [rad], phi' [rad/s], psi' [rad/s]), in those units
+        """
+    @property
+    def multipliers(self) -> typing.Annotated[list[complex], "FixedSize(4)"]:
+        """
+        the four multipliers [-]
+        """
+    @property
+    def period(self) -> float:
+        """
+        T [s]
+        """
+    @property
+    def reference(self) -> str:
+        """
+        'periodic_motion' or 'alpha_zero'
+        """
+    @property
+    def reference_alpha0(self) -> float:
+        """
+        alpha_ref(0) [rad]
+        """
+    @property
+    def reference_alpha_rate0(self) -> float:
+        """
+        alpha_ref'(0) [rad/s]
+        """
+    @property
+    def reference_label(self) -> str:
+        """
+        'periodic motion' or 'alpha = 0'
+        """
+    @property
+    def reference_max_abs_alpha(self) -> float:
+        """
+        max |alpha_ref| [rad]
+        """
+    @property
+    def spectral_radius(self) -> float:
+        """
+        max |lambda| [-]
+        """
+    @property
+    def spectrum(self) -> RollYawSpectrum:
+        """
+        RollYawSpectrum: class, multipliers, invariants
+        """
+    @property
+    def stats(self) -> IntegratorStats:
+        """
+        CVODE's counters (the tight run)
+        """
+class RollYawChart:
+    """
+    The roll-yaw class over a grid of registry parameters (CVODE path).
+    """
+    @property
+    def axes(self) -> list[SweepAxis]:
+        """
+        SweepAxis list, the first the slowest
+        """
+    @property
+    def classes(self) -> list[int]:
+        """
+        per cell [-]: 0 stable, 1 neutral, 2 unstable, 3 asymptotically_stable, 4 boundary, -1 no periodic reference
+        """
+    @property
+    def error_estimate(self) -> list[float]:
+        """
+        per cell monodromy error estimate [-]
+        """
+    @property
+    def reference(self) -> str:
+        """
+        'periodic_motion' or 'alpha_zero'
+        """
+    @property
+    def spectral_radius(self) -> list[float]:
+        """
+        per cell max |lambda| [-] (NaN where -1)
+        """
 def _signal_at_check(n: typing.SupportsInt | typing.SupportsIndex, signum: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
     For tests: raise signal `signum` at the n-th interruption check from now (0: off); returns the checks counted since the previous call [-].
@@ -3037,6 +3324,10 @@ def _signal_at_check(n: typing.SupportsInt | typing.SupportsIndex, signum: typin
 def assess_nonlinear(model: PitchModel, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ..., predictability: PredictabilityOptions = ..., ensemble: EnsembleOptions = ..., always_ensemble: bool = False) -> NonlinearAssessment:
     """
     simulate_nonlinear's run judged: its Predictability and, when chaotic (or always_ensemble), the NonlinearEnsemble whose distribution replaces the single run's figures.
+    """
+def attitude_torque(model: PitchModel, curve: MomentCurve | None, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+    """
+    (gravity, aero): the body-axis torques [N m] at t [s] for the state (q_w, q_x, q_y, q_z [-], omega_x, omega_y, omega_z [rad/s]) of simulate_attitude.
     """
 def chart_bytes(cells: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
@@ -3080,9 +3371,15 @@ def config_vehicle(config: Config) -> aero.GeometryVehicle:
     """
     The vehicle file aero.vehicle names, parsed.
     """
+@typing.overload
 def continue_periodic_motion(spec: ModelSpec, parameter: str, start: typing.SupportsFloat | typing.SupportsIndex, stop: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, *, step: typing.SupportsFloat | typing.SupportsIndex = 0.02, min_step: typing.SupportsFloat | typing.SupportsIndex = 1e-05, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.1, max_points: typing.SupportsInt | typing.SupportsIndex = 400, max_amplitude: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, fast_options: FastOptions = ...) -> Continuation:
     """
     Pseudo-arclength continuation of the forced periodic motion in a registry parameter that does not change the orbit, from start to stop (its unit), with folds, branch points and period doublings located; steps in scaled units (alpha [rad], alpha' T / (2 pi) [rad], parameter / |stop - start|), max_amplitude [rad] ends the branch.
+    """
+@typing.overload
+def continue_periodic_motion(system: MathieuSystem, parameter: str, start: typing.SupportsFloat | typing.SupportsIndex, stop: typing.SupportsFloat | typing.SupportsIndex, *, nonlinearity: str = 'sine', forcing: typing.SupportsFloat | typing.SupportsIndex = 0.0, harmonic: typing.SupportsInt | typing.SupportsIndex = 1, step: typing.SupportsFloat | typing.SupportsIndex = 0.02, min_step: typing.SupportsFloat | typing.SupportsIndex = 1e-05, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.1, max_points: typing.SupportsInt | typing.SupportsIndex = 400, max_amplitude: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, fast_options: FastOptions = ...) -> Continuation:
+    """
+    The same for the forced oscillator of a Mathieu system, alpha'' = -(a - 2 q cos 2t) s(alpha) + forcing cos(2 harmonic t) (T = pi; s = sin for nonlinearity 'sine', the identity for 'linear'), continued in 'a' or 'q' from start to stop.
     """
 def default_config_toml() -> str:
     """
@@ -3130,7 +3427,7 @@ def floquet_cvode(system: PeriodicSystem, options: IntegratorOptions = ..., boun
     """
 def floquet_fast(system: PeriodicSystem, options: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> FloquetResult:
     """
-    Fast path: 6th-order Magnus on a fixed grid, with a Richardson error estimate.
+    Fast path: 6th-order Magnus on a fixed grid, with a Richardson error estimate; UntrustedEstimateWarning when the estimate is not trusted (error_estimate_trusted).
     """
 def forcing_acceleration(forcing: str, eccentricity: numpy.typing.ArrayLike, true_anomaly: numpy.typing.ArrayLike, true_anomaly_rate: numpy.typing.ArrayLike, true_anomaly_accel: numpy.typing.ArrayLike) -> typing.Any:
     """
@@ -3220,9 +3517,9 @@ def parse_config(text: str, source: str = 'config') -> Config:
     """
     Parses and checks TOML text; `source` names it in messages.
     """
-def periodic_motion(model: PitchModel, curve: MomentCurve | None = None, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, max_iterations: typing.SupportsInt | typing.SupportsIndex = 30, alpha0: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex = 0.0, points: typing.SupportsInt | typing.SupportsIndex = 400, fast: bool = True, fast_options: FastOptions = ..., integrator: IntegratorOptions = ...) -> PeriodicMotion:
+def periodic_motion(model: PitchModel, curve: MomentCurve | None = None, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, max_iterations: typing.SupportsInt | typing.SupportsIndex = 30, alpha0: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex = 0.0, points: typing.SupportsInt | typing.SupportsIndex = 400, fast: bool = True, fast_options: FastOptions = ..., integrator: IntegratorOptions = ..., forcing_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> PeriodicMotion:
     """
-    The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on (alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion.residual), and the Floquet result about it; without a curve C_m = C_ma alpha. fast: sixth-order Gauss-Legendre collocation on a fixed grid (fast_options: theta [rad per step], min_steps, error_estimate: Richardson from the 2h grid, in floquet.error_estimate); False: CVODE with `integrator`.
+    The T-periodic motion of the model's nonlinear pitch equation (kepler forcing) by Newton shooting on (alpha(0) [rad], alpha'(0) [rad/s]) from (alpha0, alpha_rate0), to tolerance [rad] (see PeriodicMotion.residual), and the Floquet result about it; without a curve C_m = C_ma alpha. fast: sixth-order Gauss-Legendre collocation on a fixed grid (fast_options: theta [rad per step], min_steps, error_estimate: Richardson from the 2h grid, in floquet.error_estimate); False: CVODE with `integrator`. forcing_scale [-]: the forcing terms (-phi_v'', f_g cos 2 alpha, M_q phi_v') times this factor (1: the model).
     """
 def plate_moment_curve(cma: typing.SupportsFloat | typing.SupportsIndex) -> MomentCurve:
     """
@@ -3234,15 +3531,27 @@ def read_f107_file(path: str) -> tuple[numpy.typing.NDArray[numpy.float64], nump
     """
 def require_gas_temperature(kelvin: typing.SupportsFloat | typing.SupportsIndex, what: str) -> None:
     """
-    InputError '<what> must be finite and > 0 K' unless the temperature [K] is (the density profile's check).
+    InputError '<what> must be finite and within [min_gas_temperature, max_gas_temperature] K' unless the temperature [K] is (the density profile's check).
     """
 def require_molar_mass(kg_per_mol: typing.SupportsFloat | typing.SupportsIndex, what: str, holder: str = 'the value') -> None:
     """
-    InputError unless the mean molar mass [kg/mol] is finite, > 0 and < max_molar_mass (the density profile's check; a value >= 1 adds '(<holder> is in kg/mol, not g/mol)').
+    InputError unless the mean molar mass [kg/mol] is finite and within [min_molar_mass, max_molar_mass) (the density profile's check; a value >= 1 adds '(<holder> is in kg/mol, not g/mol)').
     """
 def residual_stats(y: numpy.typing.ArrayLike, f: numpy.typing.ArrayLike) -> ResidualStats:
     """
     Residuals of f against y [unit of y].
+    """
+def roll_yaw_chart(spec: ModelSpec, axes: collections.abc.Sequence[SweepAxis], curve: MomentCurve | None = None, *, reference: str = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> RollYawChart:
+    """
+    The roll-yaw class at every cell of a grid over registry axes (SweepAxis list), on the CVODE path.
+    """
+def roll_yaw_floquet(model: PitchModel, curve: MomentCurve | None = None, *, reference: str = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> RollYawResult:
+    """
+    Roll-yaw Floquet analysis (CVODE) of the model about the reference pitch motion: 'periodic_motion' (the forced periodic pitch, kepler forcing) or 'alpha_zero' (a comparison only).
+    """
+def roll_yaw_spectrum(monodromy: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"], error_estimate: typing.SupportsFloat | typing.SupportsIndex, boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, invariant_error: typing.SupportsFloat | typing.SupportsIndex = -1.0) -> RollYawSpectrum:
+    """
+    The roll-yaw class of a 4 x 4 monodromy whose entries are accurate to error_estimate [-] (and whose invariants to invariant_error [-], when >= 0: tau is then 10 times it).
     """
 def run_mission(model: ModelSpec, options: MissionOptions = ..., progress: typing.Any = None) -> MissionResult:
     """
@@ -3259,6 +3568,10 @@ def sample_orbit(orbit: Orbit, profile: DensityProfile, samples: typing.Supports
 def sampled_range(d: Distribution) -> tuple[float, float]:
     """
     (lowest, highest) value a sample of d can take [the parameter's unit].
+    """
+def simulate_attitude(model: PitchModel, initial: AttitudeInitial, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ...) -> AttitudeHistory:
+    """
+    Integrates the rigid body's attitude (quaternion, Euler's equations) with CVODE from apogee over `orbits` periods under the exact gravity gradient and the model's aerodynamic derivatives (docs/attitude.md).
     """
 def simulate_linear(coefficients: collections.abc.Callable, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: numpy.typing.ArrayLike, options: IntegratorOptions = ...) -> PitchHistory:
     """
@@ -3298,6 +3611,10 @@ def stability_margin(spec: ModelSpec, parameter: str, span: typing.SupportsFloat
 def stability_margin(system: MathieuSystem, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StabilityMargin:
     """
     The ends [the parameter's unit] of the band or instability interval holding the design value of a parameter (registry names: cma, damping_sum, inertia, sigma, density_scale, ...; with a ModelSpec also perigee_km and apogee_km; a and q of a MathieuSystem) within value +- span, from the lifted rotation number rho: bisection on rho's band, guaranteed to skip no band where rho is monotone in the parameter, else a search stepping so that rho changes by at most max_rotation_step [half-turns] between samples (at least min_samples of them); boundaries to xtol |value| (xtol at 0). By the fast path (fast: FastOptions). below, above and distance are None where no boundary lies within the span.
+    """
+def stability_margin_about_motion(spec: ModelSpec, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, fast_options: FastOptions = ..., max_amplitude: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966) -> StabilityMargin:
+    """
+    The margin of the spec's design value of a registry parameter about its forced periodic motion (kepler forcing): the motion followed in the parameter by Newton shooting from each neighbour's state (tolerance [rad], fast_options), the band of the rotation number about it deciding; a stepped search (never guaranteed: rho changes by at most max_rotation_step [half-turns] between samples, at least min_samples of them), boundaries to xtol |value|; a side ends where the motion is lost (motion_ends_below / above: a fold, or max |alpha| beyond max_amplitude [rad]). curve: C_m(alpha) (None: C_ma alpha). Without the kepler forcing or a motion at the design value: the margin about alpha = 0, about = 'alpha_zero' and about_note saying why.
     """
 @typing.overload
 def stable_bands(model: PitchModel, parameter: str, lo: typing.SupportsFloat | typing.SupportsIndex, hi: typing.SupportsFloat | typing.SupportsIndex, *, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_rotation_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_samples: typing.SupportsInt | typing.SupportsIndex = 64, fast: FastOptions = ...) -> StableBands:
@@ -3357,4 +3674,7 @@ earth_radius: float = 6378136.3
 earth_rotation_rate: float = 7.2921159e-05
 hill_class_legend: str = 'hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary'
 mathieu_fast_options: FastOptions
+max_gas_temperature: float = 100000.0
 max_molar_mass: float = 1.0
+min_gas_temperature: float = 1.0
+min_molar_mass: float = 0.001

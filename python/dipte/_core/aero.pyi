@@ -7,7 +7,7 @@ import dipte._core
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AeroCurve', 'AeroOptions', 'AeroPoint', 'Box', 'CouplingOptions', 'FlowConditions', 'GasSurface', 'GeometryCoupling', 'GeometryVehicle', 'MassPart', 'MassProperties', 'OrbitAeroSample', 'PanelAero', 'Plate', 'RearPanels', 'TriangleMesh', 'Trim', 'box_mesh', 'combine', 'couple_geometry', 'gas_constant', 'load_vehicle', 'max_mesh_file_bytes', 'max_mesh_triangles', 'max_trim_angle', 'nearest_trim', 'parse_obj', 'parse_stl', 'parse_vehicle', 'plate_mesh', 'plate_part', 'point_part', 'read_mesh', 'rear_panel_plates', 'require_center_of_mass_inside', 'solid_box_part', 'solid_mesh_part', 'vehicle_from']
+__all__: list[str] = ['AeroCurve', 'AeroOptions', 'AeroPoint', 'Box', 'CouplingOptions', 'FlowConditions', 'FlowPoint', 'GasSurface', 'GeometryCoupling', 'GeometryVehicle', 'LateralDerivatives', 'MassPart', 'MassProperties', 'OrbitAeroSample', 'PanelAero', 'Plate', 'RearPanels', 'TriangleMesh', 'Trim', 'box_mesh', 'combine', 'couple_geometry', 'gas_constant', 'load_vehicle', 'max_mesh_file_bytes', 'max_mesh_triangles', 'max_trim_angle', 'nearest_trim', 'parse_obj', 'parse_stl', 'parse_vehicle', 'plate_mesh', 'plate_part', 'point_part', 'read_mesh', 'rear_panel_plates', 'require_center_of_mass_inside', 'solid_box_part', 'solid_mesh_part', 'vehicle_from']
 class TriangleMesh:
     """
     Triangle mesh in body axes [m], wound outward.
@@ -367,6 +367,65 @@ class AeroCurve:
         """
         Panels hidden by ray casting at each angle [-]
         """
+class FlowPoint:
+    """
+    Force and moment at any flow direction and body rate (body axes of docs/aero.md).
+    """
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        F / (q S) [-]
+        """
+    @property
+    def moment(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        M / (q S l) about the centre of mass [-]
+        """
+    @property
+    def shadowed(self) -> int:
+        """
+        Panels hidden by ray casting [-]
+        """
+class LateralDerivatives:
+    """
+    C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] in the three-axis convention (docs/attitude.md): L = q S l (C_lbeta beta + C_lp p^ + C_lr r^), N likewise.
+    """
+    def __repr__(self) -> str:
+        ...
+    def as_dict(self) -> dict:
+        """
+        The six as a dict
+        """
+    @property
+    def clbeta(self) -> float:
+        """
+        dC_l/dbeta [1/rad]
+        """
+    @property
+    def clp(self) -> float:
+        """
+        dC_l/dp^ [-]
+        """
+    @property
+    def clr(self) -> float:
+        """
+        dC_l/dr^ [-]
+        """
+    @property
+    def cnbeta(self) -> float:
+        """
+        dC_n/dbeta [1/rad] (> 0 restores yaw)
+        """
+    @property
+    def cnp(self) -> float:
+        """
+        dC_n/dp^ [-]
+        """
+    @property
+    def cnr(self) -> float:
+        """
+        dC_n/dr^ [-]
+        """
 class Trim:
     """
     An equilibrium C_m = 0.
@@ -401,9 +460,17 @@ class PanelAero:
         """
         at alpha [rad] and q_hat [-]
         """
+    def at_flow(self, direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], rate: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> FlowPoint:
+        """
+        Force and moment moving along `direction` (normalised) at the body rate omega l / (2 V) [-]
+        """
     def curve(self, alpha: numpy.typing.ArrayLike, derivatives: bool = True, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> AeroCurve:
         """
         at() for every alpha [rad], in parallel
+        """
+    def lateral_derivatives(self, alpha: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> LateralDerivatives:
+        """
+        C_lbeta ... C_nr at alpha [rad] in the three-axis convention (docs/attitude.md)
         """
     def pressure(self, alpha: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -576,6 +643,11 @@ class GeometryCoupling:
     def flow_source(self) -> str:
         """
         Where T and M came from: 'profile' (its columns) or 'vehicle' (the vehicle file's [flow])
+        """
+    @property
+    def lateral(self) -> LateralDerivatives:
+        """
+        C_lbeta ... C_nr at the perigee trim (docs/attitude.md's convention)
         """
     @property
     def mass(self) -> MassProperties:

@@ -1,0 +1,25 @@
+"""Pickling of the engine's objects that a user passes between processes (multiprocessing,
+joblib, a notebook's saved state): each is rebuilt from the values that define it, through the
+engine's own constructors, so the copy is the original bit for bit.
+
+Only Orbit so far; the other engine objects (ModelSpec, FloquetResult, ...) still refuse to be
+pickled (TypeError), rather than coming back different."""
+from __future__ import annotations
+
+import copyreg
+
+from . import _core
+
+
+def _orbit(semi_major_axis: float, eccentricity: float, inclination_deg: float,
+           argument_of_perigee_deg: float) -> _core.Orbit:
+    """The orbit of a (m), e (-), i and omega_p as given (deg): Orbit's state when pickled."""
+    return _core.Orbit.from_elements(semi_major_axis, eccentricity).with_orientation(
+        inclination_deg, argument_of_perigee_deg)
+
+
+def _reduce_orbit(o: _core.Orbit):
+    return _orbit, (o.semi_major_axis, o.eccentricity, o.inclination_deg, o.argument_of_perigee_deg)
+
+
+copyreg.pickle(_core.Orbit, _reduce_orbit)

@@ -1,0 +1,133 @@
+"""The nonlinear three-axis attitude simulation from Python (docs/attitude.md).
+
+The engine integrates (dipte._core.simulate_attitude: a quaternion, Euler's equations, the exact
+gravity gradient and the model's aerodynamic derivatives, CVODE); this module only names the
+history's arrays in degrees and draws them.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _core
+from .nonlinear import MOMENT_CURVES, curve_for, moment_curve
+
+
+@dataclass
+class AttitudeRun:
+    """A three-axis history (dipte._core.AttitudeHistory) with its arrays in degrees: roll,
+    pitch (alpha, unwrapped) and yaw against the flow frame (docs/attitude.md, "Axes")."""
+
+    history: _core.AttitudeHistory
+    period: float  #: T [s]
+    label: str = ""
+    inputs: dict = field(default_factory=dict)
+
+    @property
+    def time(self) -> np.ndarray:
+        """t [s] since apogee."""
+        return np.asarray(self.history.time)
+
+    @property
+    def orbits(self) -> np.ndarray:
+        """t / T [orbits]."""
+        return self.time / self.period
+
+    @property
+    def quaternion(self) -> np.ndarray:
+        """(samples, 4) body to perifocal, scalar first (w, x, y, z) [-]."""
+        return np.asarray(self.history.quaternion)
+
+    @property
+    def roll_deg(self) -> np.ndarray:
+        """Roll phi about body x [deg], unwrapped."""
+        return np.degrees(self.history.roll)
+
+    @property
+    def pitch_deg(self) -> np.ndarray:
+        """Pitch alpha about +h [deg], unwrapped (dipte.simulate_nonlinear's alpha)."""
+        return np.degrees(self.history.pitch)
+
+    @property
+    def yaw_deg(self) -> np.ndarray:
+        """Yaw psi about body z [deg]."""
+        return np.degrees(self.history.yaw)
+
+    @property
+    def rate_deg_s(self) -> np.ndarray:
+        """(samples, 3) body rates omega_x, omega_y, omega_z (inertial) [deg/s]."""
+        return np.degrees(self.history.rate)
+
+    @property
+    def sideslip_deg(self) -> np.ndarray:
+        """Sideslip beta = asin(v_y / |v_rel|) [deg]."""
+        return np.degrees(self.history.sideslip)
+
+    def numbers(self) -> dict:
+        """The run's extremes and end state [deg], for reports and JSON."""
+        return {"max_abs_roll_deg": float(np.max(np.abs(self.roll_deg))),
+                "max_abs_pitch_deg": float(np.max(np.abs(self.pitch_deg))),
+                "max_abs_yaw_deg": float(np.max(np.abs(self.yaw_deg))),
+                "final_roll_deg": float(self.roll_deg[-1]), "final_pitch_deg": float(self.pitch_deg[-1]),
+                "final_yaw_deg": float(self.yaw_deg[-1]), "moment_model": self.history.moment_model,
+                "cvode_steps": int(self.history.stats.steps)}
+
+    def to_dict(self) -> dict:
+        """Everything as plain lists: inputs, numbers and the arrays (time [s], quaternion,
+        roll/pitch/yaw and sideslip [deg], body rates [deg/s])."""
+        return {"label": self.label, "inputs": self.inputs, **self.numbers(),
+                "time_s": self.time.tolist(), "quaternion": self.quaternion.tolist(),
+                "roll_deg": self.roll_deg.tolist(), "pitch_deg": self.pitch_deg.tolist(),
+                "yaw_deg": self.yaw_deg.tolist(), "sideslip_deg": self.sideslip_deg.tolist(),
+                "rate_deg_s": self.rate_deg_s.tolist()}
+
+    def plot(self, path=None, *, ax=None, **kwargs):
+        """dipte.plots.plot_attitude_history of this run: its Axes (keywords go to the lines)."""
+        from .plots import plot_attitude_history
+        return plot_attitude_history(self, path, ax=ax, **kwargs)
+
+    def __repr__(self) -> str:
+        f = self.numbers()
+        return (f"AttitudeRun({self.label!r}, {self.time.size} samples, max |roll| {f['max_abs_roll_deg']:.4g} deg, "
+                f"max |pitch| {f['max_abs_pitch_deg']:.4g} deg, max |yaw| {f['max_abs_yaw_deg']:.4g} deg)")
+
+
+def simulate_attitude(model: _core.PitchModel, orbits: float, roll0: float = 0.0, pitch0: float = 0.0,
+                      yaw0: float = 0.0, roll_rate0: float = 0.0, pitch_rate0: float = 0.0, yaw_rate0: float = 0.0,
+                      curve=None, points_per_orbit: int = 400,
+                      options: _core.IntegratorOptions | None = None, label: str = "") -> AttitudeRun:
+    """Integrates the three-axis attitude of `model`'s vehicle with CVODE from apogee over `orbits`
+    periods [-]: initial roll0, pitch0 (alpha), yaw0 [rad] against the flow frame and their rates
+    [rad/s] (pitch_rate0 is alpha', as simulate_nonlinear's alpha_rate0). Torques: the exact
+    gravity gradient (when the model has it) and the aerodynamic moments of the model's
+    coefficients (C_ma or `curve` for pitch, see dipte.moment_curve; C_mq, C_madot; C_lbeta ...
+    C_nr with the sideslip) in the model's air (still or co-rotating). The model's forcing must
+    be 'kepler'. Returns an AttitudeRun (arrays in deg)."""
+    initial = _core.AttitudeInitial(roll0, pitch0, yaw0, roll_rate0, pitch_rate0, yaw_rate0)
+    options = options or _core.IntegratorOptions()
+    history = _core.simulate_attitude(model, initial, orbits, None if curve is None else moment_curve(curve),
+                                      points_per_orbit, options)
+    inputs = dict(roll0_deg=math.degrees(roll0), pitch0_deg=math.degrees(pitch0), yaw0_deg=math.degrees(yaw0),
+                  roll_rate0_deg_s=math.degrees(roll_rate0), pitch_rate0_deg_s=math.degrees(pitch_rate0),
+                  yaw_rate0_deg_s=math.degrees(yaw_rate0), orbits=orbits, points_per_orbit=points_per_orbit,
+                  method=options.method, rtol=options.rtol, atol=options.atol, source=model.source.name,
+                  moment_model=history.moment_model)
+    return AttitudeRun(history, model.period, label, inputs)
+
+
+def attitude_run(spec: _core.ModelSpec, orbits: float = 50.0, roll0_deg: float = 0.0, pitch0_deg: float = 2.0,
+                 yaw0_deg: float = 0.0, pitch_rate0_deg_s: float = 0.0, points_per_orbit: int = 400,
+                 options: _core.IntegratorOptions | None = None, moment_curve: str = "linear") -> AttitudeRun:
+    """`dipte simulate --axes 3`'s run of `spec` (angles in deg): its model with the kepler
+    forcing, the pitch moment from its geometry's perigee curve when it has one, else
+    `moment_curve` (aero.moment_curve: "linear" or "plate")."""
+    model = _core.make_pitch_model(spec.with_options(forcing="kepler"))
+    curve, name = curve_for(spec, moment_curve)
+    label = "three-axis, C_m " + ("from the geometry" if name == "geometry" else MOMENT_CURVES[name][4:])
+    run = simulate_attitude(model, orbits, math.radians(roll0_deg), math.radians(pitch0_deg), math.radians(yaw0_deg),
+                            pitch_rate0=math.radians(pitch_rate0_deg_s), curve=curve,
+                            points_per_orbit=points_per_orbit, options=options, label=label)
+    run.inputs["moment_curve"] = name
+    return run
