@@ -10,6 +10,7 @@ add_executable(dipte_tests
   test_pitch.cpp
   test_nonlinear_pitch.cpp
   test_nonlinear_chaos.cpp
+  test_attitude.cpp
   test_floquet.cpp
   test_rotation.cpp
   test_periodic_motion.cpp
@@ -23,11 +24,13 @@ add_executable(dipte_tests
   test_aero_mesh.cpp
   test_aero_checks.cpp
   test_aero_panels.cpp
+  test_aero_lateral.cpp
   test_interrupt.cpp
   test_aero_coupling.cpp
   test_bad_input_corpus.cpp
   test_chart_io.cpp
-  test_mission.cpp)
+  test_mission.cpp
+  test_roll_yaw.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
 # The kernel test reaches the engine's private detail/ headers.
 target_include_directories(dipte_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
@@ -63,13 +66,18 @@ set_tests_properties(consumer.run PROPERTIES FIXTURES_REQUIRED consumer_built
 # again, with this build's compiler, build type, sanitizer option and compiler launcher: with
 # ccache (scripts/common.sh) the objects come from this build's cache entries. Only the
 # consumer's target is built (dipte's own tests and apps are off there anyway).
+# The build type's flags and the fuzz option are passed on too (scripts/test_sanitizers.sh sets
+# both), so that the core's objects are the same and come from the cache.
 set(subdir_consumer_build "${PROJECT_BINARY_DIR}/consumer-subdir-build")
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 add_test(NAME consumer_subdir.configure
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer_subdir -B ${subdir_consumer_build}
                  -G ${CMAKE_GENERATOR} -DDIPTE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-                 -DDIPTE_SANITIZE=${DIPTE_SANITIZE})
+                 "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DCMAKE_CXX_FLAGS_${build_type_upper}=${CMAKE_CXX_FLAGS_${build_type_upper}}"
+                 -DDIPTE_SANITIZE=${DIPTE_SANITIZE} -DDIPTE_FUZZ=${DIPTE_FUZZ})
 add_test(NAME consumer_subdir.build
          COMMAND ${CMAKE_COMMAND} --build ${subdir_consumer_build} --target dipte_consumer)
 add_test(NAME consumer_subdir.run COMMAND ${subdir_consumer_build}/dipte_consumer)

@@ -175,18 +175,18 @@ TEST(AeroChecks, TheFlowHasTheDensityProfilesRanges) {
   FlowConditions f;
   f.molar_mass = 16;
   EXPECT_EQ(message_of([&] { validate(f); }),
-            "mean molar mass must be finite, > 0 and < 1 kg/mol, got 16 (the molar mass is in kg/mol, not g/mol)");
+            "mean molar mass must be finite and within [0.001, 1) kg/mol, got 16 (the molar mass is in kg/mol, not g/mol)");
   f.molar_mass = 0.016;
   f.temperature = -1;
-  EXPECT_EQ(message_of([&] { validate(f); }), "atmospheric temperature must be finite and > 0 K, got -1");
+  EXPECT_EQ(message_of([&] { validate(f); }), "atmospheric temperature must be finite and within [1, 100000] K, got -1");
   const std::string v =
       message_of([&] { parse_vehicle("[[box]]\nmass_kg = 1.0\nsize_m = [1.0, 1.0, 1.0]\n[flow]\nmolar_mass_kg_mol = 16\n", "v.toml"); });
-  EXPECT_EQ(v, "v.toml, line 5: [flow].molar_mass_kg_mol must be finite, > 0 and < 1 kg/mol, got 16 (the key is in "
+  EXPECT_EQ(v, "v.toml, line 5: [flow].molar_mass_kg_mol must be finite and within [0.001, 1) kg/mol, got 16 (the key is in "
                "kg/mol, not g/mol)");
   EXPECT_TRUE(has(message_of([&] {
                     parse_vehicle("[[box]]\nmass_kg = 1.0\nsize_m = [1.0, 1.0, 1.0]\n[flow]\ntemperature_k = 0.0\n", "v.toml");
                   }),
-                  "v.toml, line 5: [flow].temperature_k must be finite and > 0 K, got 0"));
+                  "v.toml, line 5: [flow].temperature_k must be finite and within [1, 100000] K, got 0"));
 }
 
 TEST(AeroChecks, ABuiltVehicleHasTheMeshLimitBeforeItIsBuilt) {

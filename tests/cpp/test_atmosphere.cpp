@@ -119,6 +119,13 @@ TEST(Atmosphere, BadFilesNameFileLineAndValue) {
                      "got inf");
   expect_input_error([] { DensityProfile::from_text("100 1e-6\ninf 1e-7\n", "f.txt"); },
                      "altitude must be finite, got inf");
+  // The fuzzer's find: a table up to 8.8e304 km was accepted and interpolated to NaN.
+  expect_input_error([] { DensityProfile::from_text("100 1e-6\n8.778e304 1e-7\n", "f.txt"); },
+                     "f.txt, line 2: altitude must be within [0, 100000] km, got 8.778e+304 km");
+  expect_input_error([] { DensityProfile::from_text("-1 1e-6\n100 1e-7\n", "f.txt"); },
+                     "line 1: altitude must be within [0, 100000] km, got -1 km");
+  expect_input_error([] { DensityProfile::from_text("100 1e-6\n100.0000001 1e-7\n", "f.txt"); },
+                     "line 2: altitudes must be at least 1 m apart");
   expect_input_error([] { DensityProfile::from_text("100 1e-6\n200 0\n", "f.txt"); },
                      "line 2: density must be finite and > 0 kg/m^3, got 0");
   expect_input_error([] { DensityProfile::from_text("100 1e-6\n200 -1e-9\n", "f.txt"); },
@@ -203,23 +210,23 @@ TEST(Atmosphere, MissingOrBadFlowColumnsAreRefused) {
   expect_input_error([] { DensityProfile::from_text("100 1e-6 200 0.028 1\n200 1e-8 700 0.02 1\n", "f.txt"); },
                      "f.txt, line 1: expected 2 columns (altitude [km], density [kg/m^3]) or 4");
   expect_input_error([] { DensityProfile::from_text("100 1e-6 200 0.028\n200 1e-8 0 0.02\n", "f.txt"); },
-                     "f.txt, line 2: temperature must be finite and > 0 K, got 0");
+                     "f.txt, line 2, column 3: temperature must be finite and within [1, 100000] K, got 0");
   expect_input_error([] { DensityProfile::from_text("100 1e-6 -5 0.028\n200 1e-8 700 0.02\n", "f.txt"); },
-                     "f.txt, line 1: temperature must be finite and > 0 K, got -5");
+                     "f.txt, line 1, column 3: temperature must be finite and within [1, 100000] K, got -5");
   expect_input_error([] { DensityProfile::from_text("100 1e-6 200 0.028\n200 1e-8 nan 0.02\n", "f.txt"); },
-                     "line 2: temperature must be finite and > 0 K, got nan");
+                     "line 2, column 3: temperature must be finite and within [1, 100000] K, got nan");
   expect_input_error([] { DensityProfile::from_text("100 1e-6 200 0.028\n200 1e-8 700 inf\n", "f.txt"); },
-                     "line 2: molar mass must be finite, > 0 and < 1 kg/mol, got inf");
+                     "line 2, column 4: molar mass must be finite and within [0.001, 1) kg/mol, got inf");
   expect_input_error([] { DensityProfile::from_text("100 1e-6 200 0.028\n200 1e-8 700 -0.02\n", "f.txt"); },
-                     "line 2: molar mass must be finite, > 0 and < 1 kg/mol, got -0.02");
+                     "line 2, column 4: molar mass must be finite and within [0.001, 1) kg/mol, got -0.02");
   expect_input_error([] { DensityProfile::from_text("100 1e-6 200 28\n200 1e-8 700 20\n", "f.txt"); },
-                     "line 1: molar mass must be finite, > 0 and < 1 kg/mol, got 28 (the column is in kg/mol, not g/mol)");
+                     "line 1, column 4: molar mass must be finite and within [0.001, 1) kg/mol, got 28 (the column is in kg/mol, not g/mol)");
   expect_input_error([] { DensityProfile::from_text("100 1e-6 200 0.028\n200 1e-8 hot 0.02\n", "f.txt"); },
                      "line 2: temperature 'hot' is not a number");
   expect_input_error([] { DensityProfile::from_text("100 1e-6 200 0.028\n200 1e-8 700 x\n", "f.txt"); },
                      "line 2: molar mass 'x' is not a number");
   expect_input_error([] { DensityProfile({1, 2}, {1, 1}, {300}, {}); }, "2 altitudes but 1 temperatures");
-  expect_input_error([] { DensityProfile({1, 2}, {1, 1}, std::vector<double>{}, {0.02, 0}); }, "arrays, row 1: molar mass");
+  expect_input_error([] { DensityProfile({1, 2}, {1, 1}, std::vector<double>{}, {0.02, 0}); }, "arrays, row 1, column 4: molar mass");
 }
 
 // The embedded NRLMSISE-00 tables carry T and M: physically, T rises from about 190 K at 100 km

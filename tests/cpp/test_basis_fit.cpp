@@ -133,7 +133,9 @@ TEST(BasisFit, MSearchFindsAtLeastAsGoodAsTheGrid) {
   }
 }
 
-// Cross-layer golden: the same fixed fit asserted by pytest to the same tolerance.
+// Cross-layer golden: the same fixed fit asserted by pytest to the same tolerance, to the
+// engine's regression values and to the independent *_reference values
+// (tools/make_golden_values.py: numpy's least squares on the formulas' samples).
 TEST(BasisFit, GoldenFourierFit) {
   const Orbit o = Orbit::from_altitudes_km(700, 200);
   const auto s = sample_orbit(o, DensityProfile::embedded());
@@ -143,6 +145,10 @@ TEST(BasisFit, GoldenFourierFit) {
   EXPECT_NEAR(fit.series.coefficients()[0], g.value, g.tolerance);
   const auto& sr = golden("fit_fourier10_log_sum_squares");
   EXPECT_NEAR(fit.samples.sum_squares, sr.value, sr.tolerance);
+  const auto& ra = golden("fit_fourier10_log_a0_reference");
+  EXPECT_NEAR(fit.series.coefficients()[0], ra.value, ra.tolerance);
+  const auto& rs = golden("fit_fourier10_log_sum_squares_reference");
+  EXPECT_NEAR(fit.samples.sum_squares, rs.value, rs.tolerance);
 }
 
 TEST(BasisFit, BadInput) {

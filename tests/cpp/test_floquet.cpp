@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <memory>
@@ -8,6 +9,7 @@
 #include "dipte/floquet.hpp"
 #include "dipte/lyapunov.hpp"
 #include "dipte/margin.hpp"
+#include "dipte/model_spec.hpp"
 #include "golden.hpp"
 
 using namespace dipte;
@@ -185,9 +187,10 @@ TEST(Floquet, NonPeriodicTabulationIsRejected) {
   EXPECT_NO_THROW(TabulatedSystem(t, (t * 2 * pi / 5).sin(), Eigen::ArrayXd::Constant(50, -1.0), 5.0));
 }
 
-// The paper's reduction: k2 = 0 for a periodic model; the rules agree; the interval ends
-// give int b = 4 / T and 0.
-TEST(Lyapunov, ReductionOfTheDipteModel) {
+// Regression only (the engine against itself: its quadrature rules over its own integrand and
+// the interval's ends against the equation they were solved from). The independent
+// references are Lyapunov.CircularOrbitClosedForms below and tests/python/test_floquet.py.
+TEST(Lyapunov, RegressionReductionOfTheDipteModel) {
   const Orbit o = Orbit::from_altitudes_km(700, 200);
   auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
   const PitchModel model(src);
@@ -203,4 +206,98 @@ TEST(Lyapunov, ReductionOfTheDipteModel) {
   EXPECT_FALSE(r.admissible);  // T int b = 1542 at the design point: far outside
   EXPECT_GT(r.lyapunov_number, 1000);
   EXPECT_THROW(lyapunov_reduction(model, 502), InputError);
+}
+
+// A circular orbit at a profile node (400 km) in still air, aerodynamics only: rho and V are
+// constants, so every integral is closed form and every quadrature rule exact. rho is the
+// table's value at its node, V = sqrt(mu / a) with mu from docs/model.md; then
+// I_1 = rho V^2 T, I_2 = rho^2 V^2 T, k_1 = -2 (A/l) I_1, k_3 = -(A^2/4) I_2, the admissible
+// interval 0 < k_1 C_ma + k_3 w^2 <= 4/T, and b = -k - d^2/4 constant: phi = cos(sqrt(b) T).
+TEST(Lyapunov, CircularOrbitClosedForms) {
+  ModelSpec s;
+  s.apogee_km = s.perigee_km = 400;
+  s.co_rotating = false;
+  s.options.gravity_gradient = false;
+  s.options.forcing = Forcing::none;
+  const std::vector<double>& h = s.profile.altitudes();
+  const auto node = std::find(h.begin(), h.end(), 400e3);
+  ASSERT_NE(node, h.end());
+  const double rho = s.profile.densities()[static_cast<std::size_t>(node - h.begin())];
+  const double mu = 3.986004415e14, a = 6378136.3 + 400e3, V = std::sqrt(mu / a), T = 2 * pi * std::sqrt(a * a * a / mu);
+  const double S = 0.01, l = 0.1, J = 0.042, A = S * l * l / (4 * J), w = -10;
+  const double I1 = rho * V * V * T, I2 = rho * rho * V * V * T, k1 = -2 * A / l * I1, k3 = -A * A / 4 * I2;
+  const double low = (4 / T - k3 * w * w) / k1, high = -k3 * w * w / k1;
+  for (double cma : {-1.635, 0.5 * (low + high)}) {
+    SCOPED_TRACE(cma);
+    s.coefficients = AeroCoefficients{w, 0, cma};
+    const PitchModel m = make_pitch_model(s);
+    ASSERT_NEAR(m.period() / T, 1, 1e-14);
+    const LyapunovReduction r = lyapunov_reduction(m);
+    for (const LyapunovCoefficients* c : {&r.adaptive, &r.trapezoid, &r.boole}) {
+      EXPECT_NEAR(c->I1 / I1, 1, 1e-12);
+      EXPECT_NEAR(c->I2 / I2, 1, 1e-12);
+      EXPECT_NEAR(c->k1 / k1, 1, 1e-12);
+      EXPECT_NEAR(c->k3 / k3, 1, 1e-12);
+      EXPECT_NEAR(c->k2, 0, 1e-15 * std::abs(k3 * w));
+    }
+    EXPECT_NEAR(r.cma_low / low, 1, 1e-12);
+    EXPECT_NEAR(r.cma_high / high, 1, 1e-12);
+    const double d = A * w * rho * V, k = 2 * A * cma / l * rho * V * V, b = -k - d * d / 4;
+    EXPECT_NEAR(r.hill_integral / (b * T), 1, 1e-12);
+    EXPECT_NEAR(r.min_hill / b, 1, 1e-12);
+    const bool inside = low <= cma && cma < high;
+    EXPECT_EQ(r.admissible, inside);
+    EXPECT_EQ(r.lyapunov_stable, inside && b > 0 && b * T * T <= 4);
+    // Hill with constant b > 0: X(T) is a rotation by sqrt(b) T. The fast path on constant
+    // coefficients is exact to rounding.
+    ASSERT_GT(b, 0);
+    EXPECT_NEAR(floquet_fast(ModelSystem(m)).phi, std::cos(std::sqrt(b) * T), 1e-10);
+  }
+}
+
+// b's weights are derived from d, d' and k: at any time they give the transform written here
+// from its definition, b = -k + d'/2 - d^2/4, with d, d', k summed from their own weights.
+TEST(Floquet, HillWeightsGiveTheTransformOfDAndK) {
+  const Orbit o = Orbit::from_altitudes_km(700, 200);
+  auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded());
+  const PitchModel model(src, Vehicle{}, AeroCoefficients{-10, -3, -1.635}, ModelOptions{Forcing::kepler, true, true});
+  const AffineSystem& s = model.system();
+  for (int i = 0; i < 64; ++i) {
+    const double t = s.period() * i / 64;
+    double d, d1, k;
+    s.at(t, d, d1, k);
+    const double b = -k + d1 / 2 - d * d / 4;
+    EXPECT_NEAR(s.hill(t), b, 1e-13 * (std::abs(k) + std::abs(d1) + d * d)) << t;
+  }
+}
+
+namespace {
+
+// d on a function whose square the basis does not have.
+class NoSquareBasis final : public BasisFunctions {
+ public:
+  double period() const override { return 1; }
+  int size() const override { return 2; }
+  int hill_size() const override { return 2; }
+  int floquet_size() const override { return 2; }
+  void evaluate(double t, double* f) const override { f[0] = 1, f[1] = std::cos(2 * M_PI * t); }
+  std::string name() const override { return "no square"; }
+  bool smooth() const override { return true; }
+};
+
+}  // namespace
+
+TEST(Floquet, HillWeightsNeedTheSquareOfTheDamping) {
+  Weights w;
+  w.damping[1] = 0.1;
+  try {
+    AffineSystem(std::make_shared<NoSquareBasis>(), w);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("d weights basis function 1 of 'no square'"), std::string::npos) << e.what();
+  }
+  w.damping[1] = 0;
+  w.stiffness[0] = -2, w.stiffness[1] = -0.5;  // Mathieu's a = 2, q = 0.25: b = -k
+  const AffineSystem s(std::make_shared<NoSquareBasis>(), w);
+  EXPECT_DOUBLE_EQ(s.hill(0.1), 2 + 0.5 * std::cos(2 * M_PI * 0.1));
 }

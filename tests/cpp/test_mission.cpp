@@ -119,10 +119,13 @@ TEST(Mission, AtRestDragChangesNeitherInclinationNorNode) {
   EXPECT_NEAR(d.argument_of_perigee, 0, 1e-12 * std::abs(d.eccentricity));
 }
 
-// The damped monodromy of one frozen orbit, computed here from the public API.
-Eigen::Matrix2d monodromy_at(const ModelSpec& spec, double apogee_km, double perigee_km) {
+// The damped monodromy of one frozen orbit, computed here from the public API, at the
+// orbit's own orientation when given [rad].
+Eigen::Matrix2d monodromy_at(const ModelSpec& spec, double apogee_km, double perigee_km, double inclination = -1,
+                             double argument_of_perigee = 0) {
   ModelSpec s = spec;
   s.apogee_km = apogee_km, s.perigee_km = perigee_km;
+  if (inclination >= 0) s.inclination_deg = inclination * 180 / pi, s.argument_of_perigee_deg = argument_of_perigee * 180 / pi;
   s.options.forcing = Forcing::none;
   const PitchModel model = make_pitch_model(s);
   return floquet_fast(ModelSystem(model), FastOptions{}, 1e-8).damped_monodromy;
@@ -138,7 +141,8 @@ TEST(Mission, AmplificationIsTheProductOfEveryOrbitsMonodromy) {
   Eigen::Matrix2d product = Eigen::Matrix2d::Identity();
   double scale = 0;
   for (std::size_t k = 0; k < r.orbits(); ++k) {
-    const Eigen::Matrix2d m = monodromy_at(spec, r.apogee_km[k], r.perigee_km[k]);
+    const Eigen::Matrix2d m =
+        monodromy_at(spec, r.apogee_km[k], r.perigee_km[k], r.inclination[k], r.argument_of_perigee[k]);
     const auto& got = r.damped_monodromy[k];
     EXPECT_NEAR(got[0], m(0, 0), 1e-12 * m.norm());
     EXPECT_NEAR(got[3], m(1, 1), 1e-12 * m.norm());
@@ -149,10 +153,17 @@ TEST(Mission, AmplificationIsTheProductOfEveryOrbitsMonodromy) {
     EXPECT_NEAR(r.log10_amplification[k], expected, 1e-9) << "orbit " << k;
   }
   EXPECT_EQ(r.orbits(), static_cast<std::size_t>(std::ceil(r.orbits_flown)));
+  // J2 has turned omega_p by then, and in the co-rotating air the last orbit's verdict is not
+  // that of the same orbit at the deployment's orientation.
+  const std::size_t last = r.orbits() - 1;
+  EXPECT_GT(std::abs(r.argument_of_perigee[last] - r.argument_of_perigee[0]), 0.01);
+  const Eigen::Matrix2d frozen_orientation = monodromy_at(spec, r.apogee_km[last], r.perigee_km[last]);
+  EXPECT_GT(std::abs(r.damped_monodromy[last][0] - frozen_orientation(0, 0)), 1e-9 * frozen_orientation.norm());
 }
 
 TEST(Mission, WithoutDecayTheAmplificationIsTheFrozenMonodromyToThePowerN) {
   ModelSpec spec;
+  spec.co_rotating = false;  // in still air J2's turn of omega_p leaves the orbit's coefficients alone
   MissionOptions o;
   o.mass = 1e30;       // no decay to double precision
   o.max_years = 0.02;  // about 112 orbits of the DiPTE orbit
@@ -240,9 +251,9 @@ void expect_error(const ModelSpec& spec, const MissionOptions& o, const std::str
 TEST(Mission, BadInputIsRefusedNamingTheValue) {
   const ModelSpec spec;
   MissionOptions o;
-  o.inclination = 190 * pi / 180;
-  expect_error(spec, o, "inclination_deg = 190");
-  o = MissionOptions{};
+  ModelSpec polar = spec;
+  polar.inclination_deg = 190;
+  expect_error(polar, o, "inclination must be in [0, 180] deg, got 190");
   o.mass = 0;
   expect_error(spec, o, "mass_kg = 0");
   o = MissionOptions{};
@@ -274,8 +285,7 @@ TEST(Mission, ConfigurationKeysBecomeOptions) {
       "f107_table = [[0, 150], [100, 120]]\n",
       "test.toml");
   const MissionOptions o = mission_options(c, model_from_config(c));
-  EXPECT_DOUBLE_EQ(o.inclination, 97.5 * pi / 180);
-  EXPECT_DOUBLE_EQ(o.argument_of_perigee, 45 * pi / 180);
+  EXPECT_EQ(model_from_config(c).argument_of_perigee_deg, 45);
   EXPECT_EQ(o.drag_coefficient, 2.5);
   EXPECT_EQ(o.mass, 3);
   EXPECT_EQ(o.reentry_altitude, 130e3);

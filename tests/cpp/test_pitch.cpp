@@ -184,7 +184,9 @@ TEST(Pitch, SummaryFigures) {
 
 #include "golden.hpp"
 
-// The DiPTE default run, asserted to the same golden values by pytest (cross-layer).
+// The DiPTE default run, asserted to the same golden values by pytest: the cross-layer
+// regression values (the engine's own) and the independent *_reference values
+// (tools/make_golden_values.py: the formulas by numpy/scipy, RK4).
 TEST(Pitch, GoldenDefaultRuns) {
   const Orbit o = Orbit::from_altitudes_km(700, 200);
   auto src = std::make_shared<ExactSource>(o, DensityProfile::embedded(), false);  // golden values: air at rest
@@ -195,6 +197,10 @@ TEST(Pitch, GoldenDefaultRuns) {
   const PitchHistory free = simulate_pitch(PitchModel(src, {}, {}, ModelOptions{Forcing::none, false, false}), 2 * pi / 180, 0, t);
   const auto& gh = golden("pitch_homogeneous_final_alpha_rad");
   EXPECT_NEAR(free.alpha[t.size() - 1], gh.value, gh.tolerance);
+  const auto& rf = golden("pitch_kepler_final_alpha_rad_reference");
+  EXPECT_NEAR(forced.alpha[t.size() - 1], rf.value, rf.tolerance);
+  const auto& rh = golden("pitch_homogeneous_final_alpha_rad_reference");
+  EXPECT_NEAR(free.alpha[t.size() - 1], rh.value, rh.tolerance);
 }
 
 TEST(Pitch, HistoriesTooLargeAreRefusedBeforeAllocating) {

@@ -60,14 +60,14 @@ def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report
     run = verdict.run
     n = R["nonlinear"]
     assert n["moment_model"] == "curve" and n["chaotic"] == verdict.chaotic
-    assert n["ftle"]["value"] == verdict.figures()["ftle_per_orbit"]
+    assert n["ftle"]["value"] == verdict.numbers()["ftle_per_orbit"]
     if verdict.chaotic:  # the ensemble's distribution
         assert n["ensemble"]["runs"]["value"] == 12
         assert n["ensemble"]["max_abs_alpha"]["max"]["value"] == pytest.approx(
             math.degrees(verdict.assessment.ensemble.max_abs.max), rel=1e-15)
     else:
         assert "ensemble" not in n
-    if verdict.figures()["beyond_horizon"]:  # no single-run figures
+    if verdict.numbers()["beyond_horizon"]:  # no single-run figures
         assert n["motion"] == "chaotic" and "full_turns" not in n and "max_abs_alpha" not in n
     else:
         assert n["motion"] == run.history.motion
@@ -207,7 +207,7 @@ def test_simulate_nonlinear_on_the_command_line(capsys, tmp_path, spec):
     run = verdict.run
     assert out["nonlinear"]["moment_model"] == "curve"
     assert out["nonlinear"]["predictability"]["chaotic"] == verdict.chaotic
-    if not verdict.figures()["beyond_horizon"]:  # beyond it, the single run's figures are not printed
+    if not verdict.numbers()["beyond_horizon"]:  # beyond it, the single run's figures are not printed
         assert out["nonlinear"]["motion"] == run.history.motion
         assert out["nonlinear"]["max_abs_alpha_deg"] == math.degrees(run.history.max_abs_alpha)
     assert out["linear"][0]["label"] == "exact, kepler forcing"

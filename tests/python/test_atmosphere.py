@@ -131,16 +131,16 @@ def test_four_column_file_temperature_and_molar_mass_match_scipy(tmp_path):
         q.molar_mass(300e3)
     a = DensityProfile([200e3, 300e3], [1e-10, 1e-11], temperature=[800, 900], molar_mass=[0.02, 0.018])
     assert a.temperature(250e3) == pytest.approx(850, rel=1e-14) and a.temperatures == [800, 900]
-    with pytest.raises(dipte.InputError, match="row 1: temperature must be finite and > 0 K"):
+    with pytest.raises(dipte.InputError, match=r"row 1, column 3: temperature must be finite and within \[1, 100000\] K"):
         DensityProfile([200e3, 300e3], [1e-10, 1e-11], temperature=[800, -1])
 
 
 def test_embedded_molar_mass_is_the_species_mean():
     """The embedded M against NRLMSISE-00's species recomputed here: sum n_i m_i / sum n_i with the
     model's own masses (integer mass numbers times 1.66e-27 kg), and T its neutral temperature.
-    pymsis is a maintainers' tool: skipped without it. Tolerance: the file's 7-8 digits and
+    pymsis is in the test environment (requirements-dev.txt). Tolerance: the file's 7-8 digits and
     pymsis's float32 (about 1e-7 relative), with margin."""
-    pymsis = pytest.importorskip("pymsis")
+    import pymsis
     masses = {"N2": 28, "O2": 32, "O": 16, "HE": 4, "H": 1, "AR": 40, "N": 14, "ANOMALOUS_O": 16}
     for name, f107 in (("low", 70.0), ("mean", 150.0), ("high", 250.0)):
         p = DensityProfile.embedded(name)

@@ -3,6 +3,8 @@ traceback from deeper down or a wrapped-around number."""
 from __future__ import annotations
 
 import re
+import signal
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -171,15 +173,19 @@ def test_npz_readers_refuse_what_dipte_did_not_write(tmp_path):
 
 def test_probability_runs_too_large_are_refused_before_sampling():
     """1e9 Sobol samples of two inputs would be tens of GB: refused at once, naming the limit."""
-    import time
     from dipte import uq
     inputs = [uq.distribution("a", "uniform", family="mathieu", low=0.0, high=4.0),
               uq.distribution("q", "uniform", family="mathieu", low=0.0, high=2.0)]
-    t0 = time.perf_counter()
-    with pytest.raises(dipte.InputError, match=r"uq: 1,073,741,824 samples of 2 inputs with Sobol indices need about "
-                                               r"[\d,]+ MiB, above the limit of 4,096 MiB"):
-        uq.probability_of_stability(inputs, family="mathieu", samples=2**30, scramblings=2, seed=1)
-    assert time.perf_counter() - t0 < 5.0
+    # At once: the engine made no interruption check (the test hook counts them; sampling and
+    # every evaluation make them).
+    dipte._core._signal_at_check(sys.maxsize, signal.SIGINT)  # counting only
+    try:
+        with pytest.raises(dipte.InputError, match=r"uq: 1,073,741,824 samples of 2 inputs with Sobol indices need about "
+                                                   r"[\d,]+ MiB, above the limit of 4,096 MiB"):
+            uq.probability_of_stability(inputs, family="mathieu", samples=2**30, scramblings=2, seed=1)
+    finally:
+        checks = dipte._core._signal_at_check(0, 0)
+    assert checks == 0
     assert uq.run_bytes(1000, 2, False) == 1000 * 64 + dipte._core.chart_bytes(1000)
 
 

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 
@@ -92,7 +93,7 @@ def test_options_and_their_configuration_keys_give_the_same_run(capsys):
 def test_no_abbreviations_and_did_you_mean(capsys):
     cases = [
         (["orbit", "--apog", "800"], "unrecognized arguments: --apog; did you mean '--apogee-km'?"),
-        (["simulate", "--plot", "x"], "did you mean '--plot-dir'?"),   # no prefix matching
+        (["simulate", "--plot-di", "x"], "did you mean '--plot-dir'?"),   # no prefix matching (--plot is its own)
         (["orbit", "--apogee-kn=800"], "did you mean '--apogee-km'?"),
         (["analyse"], "invalid choice: 'analyse'"),
         (["simulate", "--forcing", "keplr"], "did you mean 'kepler'?"),
@@ -139,3 +140,24 @@ def test_quiet_leaves_stderr_empty(tmp_path, capsys):
     assert capsys.readouterr().err == "" and (tmp_path / "f.png").exists()
     assert cli.main(["fit", "--harmonics", "5", "--plot", str(tmp_path / "g.png")]) == 0
     assert f"wrote {tmp_path / 'g.png'}" in capsys.readouterr().err
+
+
+def test_simulate_on_the_defaults_prints_short_numbers_and_says_where_the_linear_model_ends(capsys):
+    # The default forced response leaves the linear model's range (|alpha| > 10 deg) and runs to
+    # about 1e120 deg: printed with 4 significant digits, never as a 121-digit number.
+    assert cli.main(["simulate", "--quiet"]) == 0
+    out = capsys.readouterr().out
+    numbers = re.findall(r"[-+]?(?:\d[\d,]*\.?\d*|\.\d+)(?:e[-+]?\d+)?", out, flags=re.I)
+    assert numbers and max(len(n) for n in numbers) <= 12, sorted(numbers, key=len)[-3:]
+    assert "beyond the linear model's range: |alpha| > 10 deg from" in out
+    final = float(re.search(r"final alpha (\S+) deg", out).group(1))
+    assert abs(final) > 1e100 and re.search(r"final alpha -?\d\.\d{3}e\+\d+ deg", out)
+
+
+def test_simulate_within_the_linear_range_keeps_its_decimals(capsys):
+    # The paper's homogeneous model in still air is Hill stable (phi = 0.987): |alpha| stays near 2 deg.
+    assert cli.main(["simulate", "--quiet", "--no-gravity-gradient", "--no-co-rotation", "--set", "model.forcing=none",
+                     "--set", "pitch.orbits=2"]) == 0
+    out = capsys.readouterr().out
+    assert "beyond the linear model's range" not in out
+    assert re.search(r"final alpha -?\d+\.\d{4} deg", out)

@@ -123,7 +123,7 @@ def test_rates_against_finite_differences(i_deg, w_deg):
 def test_nu_derivatives_symbolically():
     """The flow direction and |v_rel| as sympy functions of nu, differentiated by sympy and
     chained with nu', nu'' from the orbit, against the engine's rates."""
-    sp = pytest.importorskip("sympy")
+    import sympy as sp
     nu, e, p, W, Ws, wp = sp.symbols("nu e p W W_s omega_p", real=True)
     k = sp.sqrt(MU / p)
     u = 1 + e * sp.cos(nu)
@@ -220,7 +220,7 @@ def _bits(values):
     return {k: [x.hex() for x in v] for k, v in values.items()}
 
 
-def test_off_gives_the_bits_of_the_engine_before_co_rotation():
+def test_regression_off_gives_the_bits_of_the_engine_before_co_rotation():
     """Co-rotation off reproduces the numbers of commit 434da4b (the last without it) on every
     path: coefficients of both sources, both Floquet paths, the linear and nonlinear pitch,
     a margin and points over an orbit axis. A regression test against the engine itself."""

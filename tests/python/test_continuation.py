@@ -11,6 +11,7 @@ import sys
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
 from scipy.optimize import root
 
 import dipte
@@ -76,3 +77,82 @@ def test_bad_input():
     out = subprocess.run([sys.executable, "-m", "dipte.cli", "continuation", "--parameter", "cmx", "--stop", "1"],
                          capture_output=True, text=True)
     assert out.returncode == 1 and "Traceback" not in out.stderr and "cmx" in out.stderr
+
+
+# The forced Mathieu pendulum alpha'' = -(a - 2 q cos 2t) sin alpha + eps cos 2t (T = pi),
+# continued in a: its reference is written here (solve_ivp on the motion and its variational
+# equation, scipy's root on the bifurcation conditions), not the engine's collocation.
+Q, EPS = 0.3, 0.05
+
+
+def mathieu_flow(x, a):
+    """(alpha, alpha') at T = pi from x, and the monodromy of the variational equation."""
+    def f(t, y):
+        k = -(a - 2 * Q * math.cos(2 * t))
+        c = math.cos(y[0])
+        return [y[1], k * math.sin(y[0]) + EPS * math.cos(2 * t), y[3], k * c * y[2], y[5], k * c * y[4]]
+
+    sol = solve_ivp(f, (0.0, math.pi), [x[0], x[1], 1.0, 0.0, 0.0, 1.0], method="DOP853", rtol=1e-12, atol=1e-14)
+    y = sol.y[:, -1]
+    return y[:2], np.array([[y[2], y[4]], [y[3], y[5]]])
+
+
+@pytest.fixture(scope="module")
+def mathieu_branches():
+    """Up from a = 0.2 through the first instability tongue (period doublings at its edges), and
+    down from a = 5 towards the resonance at a = 4, where the softening pendulum's branch folds."""
+    system = _core.MathieuSystem(0.2, Q)
+    return (dipte.continue_periodic_motion(system, "a", 0.2, 3.0, forcing=EPS),
+            dipte.continue_periodic_motion(system, "a", 5.0, 3.0, forcing=EPS))
+
+
+def reference_crossings(a_values):
+    """Natural-parameter continuation of the reference over a_values (Newton on the flow map
+    with the variational Jacobian from the previous solution): its crossings of phi = -1 and +1."""
+    x = np.zeros(2)
+    crossings = {"period_doubling": 0, "plus_one": 0}
+    previous = None
+    for a in a_values:
+        for _ in range(20):
+            end, M = mathieu_flow(x, a)
+            step = np.linalg.solve(M - np.eye(2), end - x)
+            x = x - step
+            if np.max(np.abs(step)) < 1e-11:
+                break
+        phi = 0.5 * np.trace(mathieu_flow(x, a)[1])
+        if previous is not None:
+            crossings["period_doubling"] += int((previous + 1) * (phi + 1) < 0)
+            crossings["plus_one"] += int((previous - 1) * (phi - 1) < 0)
+        previous = phi
+    return crossings
+
+
+def test_mathieu_bifurcations_against_scipy(mathieu_branches):
+    up, down = mathieu_branches
+    assert up.unit == "-" and up.parameter == "a"
+    assert [b["kind"] for b in up.bifurcations] == ["period_doubling", "period_doubling"]
+    assert [b["kind"] for b in down.bifurcations] == ["fold"]
+    assert "turned back" in down.stopped
+    for branch in (up, down):
+        for b in branch.bifurcations:
+            # The engine's point as the start of the reference's root on (alpha(0), alpha'(0), a):
+            # periodic, with a multiplier at +1 (tr M = 2: det M = 1, no damping) or -1.
+            p = branch.continuation.points[b["after"]]
+            sign = -1.0 if b["kind"] == "period_doubling" else 1.0
+
+            def conditions(z):
+                end, M = mathieu_flow(z[:2], z[2])
+                return [end[0] - z[0], end[1] - z[1], np.trace(M) - 2 * sign]
+
+            sol = root(conditions, [math.radians(b["alpha0_deg"]), p.alpha_rate0, b["parameter"]], method="hybr",
+                       options={"xtol": 1e-12})
+            assert np.max(np.abs(conditions(sol.x))) < 1e-9, sol.message
+            assert b["parameter"] == pytest.approx(sol.x[2], abs=1e-7)
+            assert math.radians(b["alpha0_deg"]) == pytest.approx(sol.x[0], abs=1e-6)
+    # The fold is the down branch's least a: it turns back there.
+    assert down.bifurcations[0]["parameter"] <= down.values.min() + 1e-9
+    # None missed: the reference's own natural-parameter continuation crosses -1 twice on the up
+    # branch's range, and neither -1 nor +1 from a = 5 to just above the fold.
+    assert reference_crossings(np.linspace(0.2, 3.0, 141)) == {"period_doubling": 2, "plus_one": 0}
+    fold = down.bifurcations[0]["parameter"]
+    assert reference_crossings(np.linspace(5.0, fold + 0.01, 60)) == {"period_doubling": 0, "plus_one": 0}

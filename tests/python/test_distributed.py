@@ -14,14 +14,13 @@ import sys
 import time
 from pathlib import Path
 
+import distributed as distributed_mod  # the dask extra is in the test environment: missing, the run fails
 import numpy as np
 import pytest
+import zarr
 
-from dipte import _core, distributed
+from dipte import _core, cli, distributed
 from dipte.chart import FIELDS
-
-distributed_mod = pytest.importorskip("distributed")
-zarr = pytest.importorskip("zarr")
 
 # An orbit axis: every apogee is its own group (its own basis and grid), and C_ma sets the
 # weights whose maximum designs each group's grid: chunks that split a group must be given the
@@ -138,7 +137,6 @@ def test_zarr_chart_read_back_and_resumed(tmp_path):
 
 
 def test_zarr_points_resumed(tmp_path):
-    pytest.importorskip("scipy")
     from dipte.uq import from_config, probability_of_stability
     config = _config(*UQ_SETS)
     reference = from_config(config)
@@ -180,7 +178,6 @@ def test_a_store_without_rotation_number_is_refused(tmp_path):
 
 
 def test_local_cluster_two_workers():
-    pytest.importorskip("scipy")
     from dipte.uq import from_config
     reference = _one_call_chart()
     config = _config(*UQ_SETS)
@@ -259,7 +256,6 @@ def _cli(*args, cwd):
 
 
 def test_cli_on_dask_processes(cluster, tmp_path):
-    pytest.importorskip("scipy")
     address, _ = cluster
     for name, extra in (("local", []), ("cluster", ["--scheduler", address, "--chunk", "25"])):
         r = _cli("sweep", "--set", CHART_SET, "--npz", f"{name}.npz", "--quiet", *extra, cwd=tmp_path)
@@ -295,20 +291,29 @@ def test_worker_killed_mid_run(cluster, tmp_path):
 
 
 @pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
-def test_cli_interrupted_zarr_resumes(tmp_path, sig, code):
+def test_cli_interrupted_zarr_resumes(tmp_path, capsys, sig, code):
     """SIGINT or SIGTERM during `dipte sweep --zarr`: exit 130 or 143, the store keeps only
-    whole chunks, and the same command finishes it without recomputing them."""
+    whole chunks, and the same command finishes it without recomputing them. The signal comes
+    from the engine's test hook at the interruption check half-way through the whole run's
+    checks (counted on a first run into another store), not after a sleep."""
     args = ["sweep", "--set", CHART_SET, "--zarr", "c.zarr", "--chunk", "4", "--set", "sweep.threads=1"]
-    p = subprocess.Popen([sys.executable, "-m", "dipte.cli", *args], cwd=tmp_path, stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True)
-    done = tmp_path / "c.zarr" / "chunk_done" / "c"
-    deadline = time.monotonic() + 120
-    while not (done.exists() and sum(1 for _ in done.rglob("*") if _.is_file()) >= 5):
-        assert p.poll() is None and time.monotonic() < deadline, p.communicate()
-        time.sleep(0.05)
-    p.send_signal(sig)
-    _, err = p.communicate(timeout=60)
-    assert p.returncode == code, err
+
+    def run(folder, n, signum):
+        folder.mkdir(exist_ok=True)
+        cwd = os.getcwd()
+        os.chdir(folder)
+        _core._signal_at_check(n, signum)
+        try:
+            result = cli.main(args)
+        finally:
+            checks = _core._signal_at_check(0, 0)
+            os.chdir(cwd)
+        return result, checks, capsys.readouterr().err
+
+    result, total, err = run(tmp_path / "whole", sys.maxsize, sig)  # counting only
+    assert result == 0 and total >= 60, err  # a check per chunk at least
+    result, _, err = run(tmp_path, total // 2, sig)  # measured: 29 of 60 chunks kept
+    assert result == code, err
     assert "chunks are complete in 'c.zarr'; the same command resumes from them" in err
     written = int(zarr.open_group(str(tmp_path / "c.zarr"), mode="r")["chunk_done"][...].sum())
     assert 5 <= written < 60
@@ -479,7 +484,6 @@ def test_only_worker_killed_mid_run(one_worker, tmp_path, capfd):
 def test_scheduler_killed_mid_run(one_worker, capfd):
     """The scheduler killed after the first finished chunk of a probability run: a ClusterError
     naming it, not distributed's FutureCancelledError."""
-    pytest.importorskip("scipy")
     from dipte.uq import from_config
     address, scheduler, _ = one_worker
     killed = []

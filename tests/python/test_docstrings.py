@@ -85,7 +85,7 @@ def test_the_walk_sees_the_api():
     names = {n for n, *_ in ITEMS}
     assert len(ITEMS) > 500
     assert {"_core.FloquetResult.damped_spectral_radius", "_core.aero.AeroCurve.drag", "dipte.Chart.fraction",
-            "dipte.PitchRun.figures", "dipte.analyze", "dipte.plots.plot_chart", "dipte.uq.UqResult.probability"} <= names
+            "dipte.PitchRun.numbers", "dipte.analyze", "dipte.plots.plot_chart", "dipte.uq.UqResult.probability"} <= names
 
 
 def test_every_public_object_has_a_docstring():

@@ -9,6 +9,8 @@ from scipy.special import ellipk as scipy_ellipk
 import dipte
 from dipte import _core
 
+from spec_reference import Reference, fourier_fit
+
 M_VALUES = [0.0, 1e-9, 0.19404, 0.5, 0.9, 0.999, 1 - 1e-9]
 
 
@@ -34,7 +36,7 @@ def test_ellipj_and_ellipk_match_scipy(m):
 @pytest.mark.parametrize("m", M_VALUES)
 def test_ellipj_against_mpmath_at_large_arguments(m):
     """40-digit reference: error within 5e-15 + 3 eps |u| (the reduction's rounding)."""
-    mpmath = pytest.importorskip("mpmath")
+    import mpmath
     mpmath.mp.dps = 40
     u = np.concatenate([np.linspace(-1e3, 1e3, 41), [0.1, 1.7, -3.3]])
     sn, cn, dn = dipte.ellipj(u, m)
@@ -68,6 +70,13 @@ def test_golden_fourier_fit_same_as_cpp(dipte_orbit, golden):
     assert abs(fit.series.coefficients[0] - a0) <= tol
     sr, tol = golden("fit_fourier10_log_sum_squares")
     assert abs(fit.samples.sum_squares - sr) <= tol
+    # The independent values (tools/make_golden_values.py: numpy's least squares on the
+    # formulas' samples), and the same computed here from spec_reference.py.
+    a0, tol = golden("fit_fourier10_log_a0_reference")
+    assert abs(fit.series.coefficients[0] - a0) <= tol
+    sr, tol = golden("fit_fourier10_log_sum_squares_reference")
+    assert abs(fit.samples.sum_squares - sr) <= tol
+    assert fourier_fit(Reference()) == pytest.approx((a0, sr), rel=1e-12)
 
 
 def test_m_zero_series_is_a_fourier_series():

@@ -8,9 +8,11 @@ import itertools
 
 import numpy as np
 import pytest
-from scipy.special import mathieu_a, mathieu_b
+from scipy.special import mathieu_a, mathieu_b, roots_legendre
 
 import dipte
+
+from spec_reference import Reference, read_profile
 
 REF = dipte.IntegratorOptions("adams", 1e-12, 1e-14)
 
@@ -83,28 +85,64 @@ def test_series_and_tabulated_systems_reproduce_the_model():
         dipte.TabulatedSystem(t[:2048], c.damping[:2048], c.stiffness[:2048], T / 2 + 1.0)
 
 
-def test_lyapunov_reduction():
+def test_lyapunov_reduction_against_the_formulas():
+    """The paper's reduction of the aerodynamics-only model (co-rotating air) against
+    spec_reference.py: I_1 = int rho V^2 dt and I_2 = int rho^2 V^2 dt over the
+    reference's rho(t), V(t); k_1 = -2 (A/l) I_1, k_3 = -(A^2/4) I_2; the
+    admissible C_ma interval's ends in closed form, 0 < k_1 C_ma + k_3 w^2 <= 4/T; and
+    int_0^T b dt from the reference's b(t) itself (its d'/2 term integrates to zero:
+    the reduction's k_2 = 0). The integrals by 16-point Gauss-Legendre between the orbit's
+    crossings of the profile's nodes, and on halves of those (agreeing to 1e-13); 1e-9 leaves room
+    for the engine's adaptive Simpson (measured 6e-13 apart) and catches any wrong factor; the
+    fixed rules on 504 nodes are 3e-8 apart at most (Boole's I_1), hence 1e-6 for them."""
     model = dipte.make_model(gravity_gradient=False)
     r = dipte.lyapunov_reduction(model)
-    # k2 = (A/2) int (rho v)' dt, a quadrature now (not set to 0): for the periodic exact
-    # model it vanishes to rounding, measured against the size of its terms (A/2) max rho v.
-    t = np.linspace(0, model.period, 2001)
-    scale = 0.5 * model.area_factor * np.max(model.at_times(t).damping / (model.area_factor * -10.0))
-    assert abs(r.adaptive.k2) < 1e-12 * scale and r.adaptive.k0 == 0.0
-    for rule in (r.trapezoid, r.boole):
-        assert rule.I1 == pytest.approx(r.adaptive.I1, rel=1e-6)
-        assert rule.I2 == pytest.approx(r.adaptive.I2, rel=1e-6)
-    assert r.hypothesis_holds and r.min_hill > 0
-    assert not r.admissible and r.lyapunov_number > 1000
-    k, w, T = r.adaptive, -10.0, r.period
-    assert k.k1 * r.cma_low + k.k2 * w + k.k3 * w * w == pytest.approx(4 / T, rel=1e-9)
-    assert r.cma_low < r.cma_high < 0
-    # A design point inside the interval is admissible and bounded by Lyapunov.
-    inside = dipte.lyapunov_reduction(dipte.make_model(
-        coefficients=dipte.AeroCoefficients(cma=0.5 * (r.cma_low + r.cma_high)), gravity_gradient=False))
-    assert inside.admissible
-    assert abs(dipte.analyze_point(dipte.make_model(coefficients=dipte.AeroCoefficients(
-        cma=0.5 * (r.cma_low + r.cma_high)), forcing="none", gravity_gradient=False)).phi) < 1
+    ref = Reference(gravity_gradient=False)
+    T, A, l, w, cma = ref.period, ref.area_factor, ref.length_m, -10.0, -1.635
+    x, g = roots_legendre(16)
+    # The integrands are smooth between the times the orbit crosses a profile node (the PCHIP
+    # is C1 only there): Kepler inverted in closed form, r = a (1 - e cos E), E in [pi, 2 pi]
+    # from apogee down to perigee, mirrored for the way up.
+    nodes = read_profile()[0] * 1e3 + 6378.1363e3
+    radii = nodes[(nodes > ref.a * (1 - ref.e)) & (nodes < ref.a * (1 + ref.e))]
+    E = 2 * np.pi - np.arccos((1 - radii / ref.a) / ref.e)
+    down = (E - ref.e * np.sin(E) - np.pi) / ref.n
+    edges0 = np.unique(np.concatenate([[0.0, T / 2, T], down, T - down]))
+
+    def gauss(f, split):
+        edges = np.unique(np.concatenate([edges0[:-1] + (edges0[1:] - edges0[:-1]) * k / split for k in range(split)] + [[T]]))
+        mid, half = (edges[1:] + edges[:-1]) / 2, (edges[1:] - edges[:-1]) / 2
+        t = (mid[:, None] + half[:, None] * x[None, :]).ravel()
+        return float(np.sum(f(ref.coefficients(t)).reshape(mid.size, 16) * g * half[:, None]))
+
+    def integral(f):
+        coarse, fine = gauss(f, 1), gauss(f, 2)
+        assert abs(fine - coarse) <= 1e-13 * abs(fine)  # converged
+        return fine
+    I1 = integral(lambda c: c["density"] * c["speed"] ** 2)
+    I2 = integral(lambda c: (c["density"] * c["speed"]) ** 2)
+    k1, k3 = -2 * A / l * I1, -A * A / 4 * I2
+    for rule, tol in ((r.adaptive, 1e-9), (r.boole, 1e-6), (r.trapezoid, 1e-6)):
+        assert rule.I1 == pytest.approx(I1, rel=tol) and rule.I2 == pytest.approx(I2, rel=tol)
+        assert rule.k1 == pytest.approx(k1, rel=tol) and rule.k3 == pytest.approx(k3, rel=tol)
+    assert r.adaptive.k0 == 0.0
+    assert abs(r.adaptive.k2 * w) < 1e-9 * abs(k3 * w * w)  # k2 = 0 for a periodic model
+    assert r.cma_low == pytest.approx((4 / T - k3 * w * w) / k1, rel=1e-9)
+    assert r.cma_high == pytest.approx(-k3 * w * w / k1, rel=1e-9)
+    hill = integral(lambda c: c["hill"])
+    assert hill == pytest.approx(k1 * cma + k3 * w * w, rel=1e-9)
+    assert r.hill_integral == pytest.approx(hill, rel=1e-9)
+    assert r.lyapunov_number == pytest.approx(T * hill, rel=1e-9) and r.lyapunov_number > 1000
+    t = np.linspace(0, T, 20001)
+    assert r.hypothesis_holds == bool(np.all(ref.coefficients(t)["hill"] >= 0))
+    assert r.min_hill == pytest.approx(np.min(ref.coefficients(t)["hill"]), rel=1e-6)
+    assert not r.admissible and r.cma_low < r.cma_high < 0
+    # Inside the interval Lyapunov's lemma says bounded: the independent monodromy agrees.
+    mid = 0.5 * (r.cma_low + r.cma_high)
+    inside = dipte.lyapunov_reduction(dipte.make_model(coefficients=dipte.AeroCoefficients(cma=mid), gravity_gradient=False))
+    assert inside.admissible and inside.lyapunov_stable
+    X, err = Reference(gravity_gradient=False, cma=mid).hill_monodromy(1 << 12)
+    assert abs(np.trace(X) / 2) + err < 1
 
 
 def test_k2_of_a_non_periodic_fit_is_the_jump_of_rho_v():
@@ -181,9 +219,14 @@ def test_python_subclass_of_periodic_system_runs_on_every_path():
     ref = dipte.floquet_cvode(builtin, REF).phi
     assert dipte.floquet_cvode(mine, REF).phi == pytest.approx(ref, abs=1e-9)
     # The fast path sees a general system through the basis {k, d', d^2, d}: same grid rule.
-    assert dipte.floquet_fast(mine).phi == pytest.approx(dipte.floquet_fast(builtin).phi, abs=1e-6)
-    chart = dipte.sweep_system(mine, [dipte.SweepAxis("stiffness_scale", [1.0]), dipte.SweepAxis("damping_scale", [1.0])])
-    assert chart["phi"][0, 0] == dipte.floquet_fast(mine).phi
+    # Not declared smooth: its estimates come with a warning.
+    with pytest.warns(dipte.UntrustedEstimateWarning):
+        alone = dipte.floquet_fast(mine)
+    assert alone.phi == pytest.approx(dipte.floquet_fast(builtin).phi, abs=1e-6)
+    with pytest.warns(dipte.UntrustedEstimateWarning, match="sweep: the error estimate is not trusted"):
+        chart = dipte.sweep_system(mine, [dipte.SweepAxis("stiffness_scale", [1.0]),
+                                          dipte.SweepAxis("damping_scale", [1.0])])
+    assert chart["phi"][0, 0] == alone.phi and not chart["error_estimate_trusted"]
 
 
 def test_error_estimate_says_when_it_cannot_be_trusted():
@@ -214,8 +257,14 @@ def test_error_estimate_says_when_it_cannot_be_trusted():
         return np.array([[np.cos(w * tau), np.sin(w * tau) / w], [-w * np.sin(w * tau), np.cos(w * tau)]])
 
     exact = 0.5 * np.trace(rotation(3.0, 1.0) @ rotation(1.0, 1.0))
-    assert not Meissner().smooth and not dipte.floquet_fast(Meissner()).error_estimate_trusted
-    hidden, declared = dipte.floquet_fast(Meissner()), dipte.floquet_fast(DeclaredMeissner())
+    # The undeclared jump: an estimate far below the error, and a warning saying so.
+    with pytest.warns(dipte.UntrustedEstimateWarning, match="floquet_fast: the error estimate is not trusted"):
+        hidden = dipte.floquet_fast(Meissner())
+    assert not Meissner().smooth and not hidden.error_estimate_trusted
+    assert hidden.error_estimate < abs(hidden.phi - exact)
+    # No estimate, nothing to warn about (filterwarnings = error would raise here).
+    assert not dipte.floquet_fast(Meissner(), dipte.FastOptions(error_estimate=False)).error_estimate_trusted
+    declared = dipte.floquet_fast(DeclaredMeissner())
     assert declared.error_estimate_trusted and DeclaredMeissner().breakpoints == [1.0]
     # With the jump a node, each step has a constant b (one step is the exact exponential):
     # rounding only. Without, the jump falls inside a step: a first-order error.

@@ -34,13 +34,13 @@ def _run(capsys, tmp_path, *argv):
 def test_flow_options_have_the_profile_checks(tmp_path, capsys):
     code, err = _run(capsys, tmp_path, "aero", str(EXAMPLE), "--molar-mass-kg-mol", "16", "--npz", "a.npz")
     assert code == 1
-    assert err == ("dipte aero: error: --molar-mass-kg-mol must be finite, > 0 and < 1 kg/mol, got 16 "
+    assert err == ("dipte aero: error: --molar-mass-kg-mol must be finite and within [0.001, 1) kg/mol, got 16 "
                    "(the option is in kg/mol, not g/mol)\n")
     code, err = _run(capsys, tmp_path, "aero", str(EXAMPLE), "--temperature-k", "-5", "--npz", "a.npz")
-    assert code == 1 and "--temperature-k must be finite and > 0 K, got -5" in err
+    assert code == 1 and "--temperature-k must be finite and within [1, 100000] K, got -5" in err
     assert os.listdir(tmp_path) == []
     # The same function in the API, as the profile reader uses it.
-    with pytest.raises(dipte.InputError, match=r"mean molar mass must be finite, > 0 and < 1 kg/mol, got 16"):
+    with pytest.raises(dipte.InputError, match=r"mean molar mass must be finite and within \[0.001, 1\) kg/mol, got 16"):
         _core.aero.FlowConditions(molar_mass=16.0)
 
 

@@ -14,6 +14,8 @@ from scipy.optimize import brentq
 import dipte
 from dipte import _core
 
+from spec_reference import Reference
+
 MU = 3.986004415e14  # [m^3/s^2]
 RE = 6378.1363e3     # [m]
 
@@ -87,9 +89,31 @@ def test_variational_equation_of_the_exact_torque():
     assert phi == pytest.approx(expected, rel=1e-7)
 
 
-def test_density_scale_is_honoured_on_every_path():
-    """The design-point phi at density_scale = 2 is the same from a chart cell, from the
-    point path and in the report's configuration path (one model)."""
+@pytest.mark.parametrize("scale", [0.5, 2.0])
+def test_density_scale_scaling_law(scale):
+    """rho -> s rho: d, d' and the aerodynamic stiffness scale by s, the gravity gradient not at
+    all, so b_s = -(s k_a + k_g) + s d'/2 - s^2 d^2/4 from the unscaled model's terms; and the
+    engine's phi at s against the independent Hill monodromy of spec_reference.py at s (its
+    density times s): measured 2.5e-9 (s = 0.5) and 8e-11 (s = 2) of max(1, |phi|) apart,
+    within the fast path's own error estimate; tolerance 1e-8 of it."""
+    one, scaled = dipte.make_model(forcing="none"), dipte.make_model(forcing="none", density_scale=scale)
+    t = np.linspace(0, one.period, 501)
+    c1, cs = one.at_times(t), scaled.at_times(t)
+    for name in ("damping", "damping_rate", "alpha_moment", "pitch_rate_moment"):
+        np.testing.assert_allclose(getattr(cs, name), scale * getattr(c1, name), rtol=1e-14, err_msg=name)
+    np.testing.assert_array_equal(cs.gravity_stiffness, c1.gravity_stiffness)
+    hill = -(scale * c1.alpha_moment + c1.gravity_stiffness) + scale * c1.damping_rate / 2 - scale**2 * c1.damping**2 / 4
+    np.testing.assert_allclose(cs.hill, hill, rtol=0, atol=1e-13 * np.max(np.abs(hill)))
+    X, err = Reference(density_scale=scale).hill_monodromy()
+    phi = dipte.analyze_point(scaled).phi
+    assert phi == pytest.approx(np.trace(X) / 2, abs=1e-8 * max(1.0, abs(phi)) + err)
+    assert abs(phi - dipte.analyze_point(one).phi) > 1e-3 * abs(phi)  # the scale matters here
+
+
+def test_regression_density_scale_is_honoured_on_every_path():
+    """Regression (the engine against itself): the design-point phi at density_scale = 2 is
+    the same from a chart cell, from the point path and in the report's configuration path
+    (one model). The independent check is test_density_scale_scaling_law."""
     config = dipte.Config().override("atmosphere.density_scale=2")
     spec = _core.model_from_config(config)
     point = dipte.analyze_point(_core.make_pitch_model(spec.with_options(forcing="none"))).phi

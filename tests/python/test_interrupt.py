@@ -1,6 +1,13 @@
-"""SIGINT and SIGTERM stop every long loop of every front end promptly (the engine checks
-every few milliseconds: interrupt.hpp), with exit code 130 or 143, a one-line message, no
-traceback and nothing written."""
+"""SIGINT and SIGTERM stop every long loop of every front end at the interruption check where
+they arrive (interrupt.hpp), with exit code 130 or 143, a one-line message, no traceback and
+nothing written.
+
+Deterministic: the signal is raised by the engine's test hook at a chosen interruption check
+(dipte._core._signal_at_check(n, signum)), not after a wall-clock time, and the commands run
+in this process (cli.main), so the result does not depend on the machine's load and the tests
+can run beside others. dipte_sweep (a C++ executable without the hook) gets its signal once it
+has reported progress, i.e. once it is inside its long loop, and no time is measured. How soon
+a signal stops a run in wall time is measured, not tested (docs/cli.md, "Exit codes")."""
 from __future__ import annotations
 
 import os
@@ -8,50 +15,132 @@ import shutil
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 
+from dipte import _core, cli
+
 BIN = Path(sys.executable).parent
 BIG_CHART = ("sweep.axes=[{name='cma',start=-9.0,stop=-0.1,num=3000,scale='linear'},"
              "{name='damping_sum',start=-40.0,stop=-0.1,num=3000,scale='linear'}]")
+SIGNALS = [(signal.SIGINT, 130, "interrupted"), (signal.SIGTERM, 143, "terminated")]
 
-# Each runs for minutes; the signal comes when it is well inside its long loop.
+# Each would run for minutes; the n-th checks below are well inside its long loop (the set-up
+# of each makes a few checks at most before it).
 CASES = {
-    "fit of a million samples": ["dipte", "fit", "--samples", "1000000", "--plot", "fit.png"],
-    "chart with a fit source": ["dipte", "sweep", "--set", BIG_CHART, "--set", "model.source='fit'",
+    "fit of a million samples": ["fit", "--samples", "1000000", "--plot", "fit.png"],
+    "chart with a fit source": ["sweep", "--set", BIG_CHART, "--set", "model.source='fit'",
                                 "--set", "model.fit_samples=300000", "--csv", "c.csv"],
-    "chart on the cvode path": ["dipte", "sweep", "--set", BIG_CHART, "--set", "sweep.path='cvode'",
-                                "--csv", "c.csv"],
-    "floquet with a fit source": ["dipte", "floquet", "--source", "fit", "--set", "model.fit_samples=1000000"],
-    "pitch history": ["dipte", "simulate", "--orbits", "20000", "--no-gravity-gradient",
-                      "--plot-dir", "plots"],
-    "dipte_sweep with a fit source": ["dipte_sweep", "--set", "model.source='fit'", "--set",
-                                      "model.fit_samples=300000", "--set", BIG_CHART, "--csv", "c.csv"],
+    "chart on the cvode path": ["sweep", "--set", BIG_CHART, "--set", "sweep.path='cvode'", "--csv", "c.csv"],
+    "floquet with a fit source": ["floquet", "--source", "fit", "--set", "model.fit_samples=1000000"],
+    "pitch history": ["simulate", "--orbits", "20000", "--no-gravity-gradient", "--plot-dir", "plots"],
+    "nonlinear pitch history": ["simulate", "--nonlinear", "--orbits", "20000", "--plot-dir", "plots"],
+    "continuation": ["continuation", "--parameter", "cma", "--stop", "-0.1", "--max-points", "100000",
+                     "--plot", "b.png"],
+    "mission": ["mission", "--csv", "m.csv"],
+    "analyze": ["analyze", "-o", "report"],
 }
 
 
-@pytest.mark.parametrize("case", list(CASES))
-@pytest.mark.parametrize("signum, code, word", [("SIGINT", 130, "interrupted"), ("SIGTERM", 143, "terminated")])
-def test_a_signal_stops_a_long_run_at_once(tmp_path, case, signum, code, word):
-    cmd = CASES[case]
-    exe = shutil.which(cmd[0], path=str(BIN))
-    assert exe, f"{cmd[0]} is installed beside the interpreter"
-    proc = subprocess.Popen([exe, *cmd[1:], "--quiet"], cwd=tmp_path, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True)
+def _main(tmp_path: Path, capsys, argv) -> tuple:
+    """cli.main(argv) in tmp_path: (exit code, stderr)."""
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
     try:
-        time.sleep(1.5)  # inside its long loop by then (set-up takes well under a second)
-        assert proc.poll() is None, proc.communicate()[1]
-        t0 = time.perf_counter()
-        proc.send_signal(getattr(signal, signum))
-        _, err = proc.communicate(timeout=20)
-        delay = time.perf_counter() - t0
+        code = cli.main([*argv, "--quiet"])
     finally:
-        proc.kill()  # a regression must not leave a run going for minutes
+        os.chdir(cwd)
+    return code, capsys.readouterr().err
+
+
+def _stopped_at(n: int, signum, tmp_path: Path, capsys, argv) -> tuple:
+    """The command stopped by `signum` raised at its n-th interruption check; (code, stderr,
+    checks counted: n when the signal came)."""
+    _core._signal_at_check(n, signum)
+    try:
+        code, err = _main(tmp_path, capsys, argv)
+    finally:
+        checks = _core._signal_at_check(0, 0)
+    return code, err, checks
+
+
+def _checks(tmp_path: Path, capsys, argv) -> int:
+    """The interruption checks a whole run makes."""
+    _core._signal_at_check(sys.maxsize, signal.SIGINT)  # counting only
+    try:
+        code, err = _main(tmp_path, capsys, argv)
+    finally:
+        checks = _core._signal_at_check(0, 0)
+    assert code == 0, err
+    return checks
+
+
+def _expect_stopped(code, err, checks, n, expected, word, where):
+    assert code == expected, f"{where}: {err}"
+    assert checks >= n, f"{where}: the signal came at check {n}"
+    assert word in err and "Traceback" not in err and err.count("\n") == 1, f"{where}: {err}"
+
+
+@pytest.mark.parametrize("case", list(CASES))
+@pytest.mark.parametrize("signum, code, word", SIGNALS)
+def test_a_signal_stops_a_long_run_at_any_check(tmp_path, capsys, case, signum, code, word):
+    for n in (1, 40):
+        got, err, checks = _stopped_at(n, signum, tmp_path, capsys, CASES[case])
+        _expect_stopped(got, err, checks, n, code, word, f"{case}, check {n}")
+        assert os.listdir(tmp_path) == [], f"{case}, check {n}: nothing written, nothing left behind"
+
+
+UQ = ("[uq]\nsamples = {samples}\nindices = {indices}\nscramblings = 4\n"
+      "[[uq.inputs]]\nname = 'cma'\ndistribution = 'truncated_normal'\nmean = -2.0\nstd = 0.3\nlow = -3.0\nhigh = -1.0\n"
+      "[[uq.inputs]]\nname = 'sigma'\ndistribution = 'uniform'\nlow = 0.2\nhigh = 0.4\n")
+
+
+@pytest.mark.parametrize("signum, code, word", SIGNALS)
+def test_uq_stops_in_its_estimates_and_in_its_store(tmp_path, capsys, signum, code, word):
+    # The estimates after the sampling (convergence, indices, rank correlations, the nearest
+    # samples) and the store's writing check too: a whole run's checks counted, then the run
+    # stopped at each of its last ones (the estimates come last) and at checks spread over it.
+    pytest.importorskip("scipy")
+    config = tmp_path / "uq.toml"
+    config.write_text(UQ.format(samples=4096, indices="true"))
+    out = tmp_path / "out"
+    out.mkdir()
+    one = ["--set", "sweep.threads=1"]  # the same checks in every run (none are timed)
+    for argv in (["uq", str(config), *one, "--npz", str(out / "u.npz"), "--summary", str(out / "u.json")],
+                 ["uq", str(config), *one, "--zarr", str(out / "u.zarr"), "--chunk", "1024"]):
+        total = _checks(out, capsys, argv)
+        shutil.rmtree(out)
+        out.mkdir()
+        for n in sorted({1, total // 4, total // 2, total - 12, total - 4, total - 1, total}):
+            got, err, checks = _stopped_at(n, signum, out, capsys, argv)
+            _expect_stopped(got, err, checks, n, code, word, f"{argv[2:]}, check {n} of {total}")
+            left = os.listdir(out)
+            if "--zarr" in argv:
+                # An interrupted store is kept to be resumed (docs/distributed.md): nothing else.
+                assert left in ([], ["u.zarr"]), left
+                shutil.rmtree(out / "u.zarr", ignore_errors=True)
+            else:
+                assert left == [], f"check {n} of {total}: nothing written"
+
+
+@pytest.mark.parametrize("signum, code, word", SIGNALS)
+def test_dipte_sweep_stops_inside_its_long_loop(tmp_path, signum, code, word):
+    # The C++ front end: the signal is sent once it has reported progress (it is in its loop by
+    # then); it must exit with 130 or 143, say so in one line and leave nothing.
+    exe = shutil.which("dipte_sweep", path=str(BIN))
+    assert exe, "dipte_sweep is installed beside the interpreter"
+    with subprocess.Popen([exe, "--set", "model.source='fit'", "--set", "model.fit_samples=300000", "--set",
+                           BIG_CHART, "--csv", "c.csv"], cwd=tmp_path, stdout=subprocess.DEVNULL,
+                          stderr=subprocess.PIPE, text=True) as proc:
+        try:
+            first = proc.stderr.readline()  # the first progress line: inside the loop
+            assert first, "dipte_sweep reports its progress on stderr"
+            proc.send_signal(signum)
+            err = first + proc.stderr.read()
+            proc.wait()
+        finally:
+            proc.kill()  # a regression must not leave a run going for minutes
     assert proc.returncode == code, err
     assert word in err and "Traceback" not in err, err
-    # The engine stops within 0.5 s of being asked (tests/cpp/test_interrupt.cpp measures that);
-    # the process exit adds the interpreter's shutdown, hence 1 s here.
-    assert delay < 1.0, f"{case}: {delay:.2f} s from the signal to the exit"
     assert os.listdir(tmp_path) == [], "nothing written, nothing left behind"

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -121,8 +122,11 @@ def test_j2_rates_are_the_textbook_formulas():
         assert r.raan == pytest.approx(-T * 3 * n * J2 * RE ** 2 * math.cos(i) / (2 * p * p), rel=1e-13, abs=1e-18)
 
 
-def _damped_monodromy(apogee_km, perigee_km):
-    spec = dipte.ModelSpec(apogee_km=apogee_km, perigee_km=perigee_km, forcing="none")
+def _damped_monodromy(apogee_km, perigee_km, inclination=math.radians(51.6), argument_of_perigee=0.0, **model):
+    """The damped monodromy of one frozen orbit, from the public API, at its own orientation [rad]."""
+    spec = dipte.ModelSpec(apogee_km=apogee_km, perigee_km=perigee_km, forcing="none",
+                           inclination_deg=math.degrees(inclination), argument_of_perigee_deg=math.degrees(argument_of_perigee),
+                           **model)
     return np.asarray(dipte.floquet_fast(dipte.ModelSystem(dipte.make_pitch_model(spec))).damped_monodromy)
 
 
@@ -132,15 +136,18 @@ def test_amplification_is_the_product_of_separately_computed_monodromies():
     assert m.reentered and m.orbits > 10
     product = np.eye(2)
     for k in range(m.orbits):
-        product = _damped_monodromy(m.apogee_km[k], m.perigee_km[k]) @ product
+        product = _damped_monodromy(m.apogee_km[k], m.perigee_km[k], math.radians(m.inclination_deg[k]),
+                                    math.radians(m.argument_of_perigee_deg[k])) @ product
         assert m.log10_amplification[k] == pytest.approx(math.log10(np.linalg.norm(product, 2)), abs=1e-9), k
     assert m.amplification[-1] == pytest.approx(np.linalg.norm(product, 2), rel=1e-8)
 
 
 def test_without_decay_the_amplification_is_the_frozen_monodromy_to_the_power_n():
-    m = dipte.mission(options=dipte.MissionOptions(mass_kg=1e30, max_years=0.01))
+    # In still air J2's turn of omega_p leaves the coefficients alone: the orbit stays frozen.
+    m = dipte.mission(model=dipte.ModelSpec(co_rotating=False),
+                      options=dipte.MissionOptions(mass_kg=1e30, max_years=0.01))
     assert m.end_reason == "max_years" and not m.reentered
-    M = _damped_monodromy(700, 200)
+    M = _damped_monodromy(700, 200, co_rotating=False)
     w, V = np.linalg.eig(M)
     power = (V @ np.diag(w ** m.orbits) @ np.linalg.inv(V)).real
     assert m.log10_amplification[-1] == pytest.approx(math.log10(np.linalg.norm(power, 2)), abs=1e-8)
@@ -201,3 +208,23 @@ def test_f107_file_errors_name_the_line(tmp_path):
     m = dipte.mission(config=dipte.Config().override(f"mission.f107_file={json.dumps(str(f))}")
                       .override("mission.max_years=0.01"))
     np.testing.assert_allclose(m.f107, 150 - 30 * m.day / 300, rtol=1e-12)
+
+
+def test_geometry_vehicle_gives_the_mission_its_mass_and_perigee_drag():
+    """With aero.model = "geometry" the drag is the vehicle's C_D at the perigee trim and the mass
+    its mass model's: the example file states 3.6 kg for the body and 0.1 kg for each of four
+    panels (the panel model's C_D itself is checked against closed forms in test_aero.py)."""
+    vehicle = json.dumps(str(Path(__file__).resolve().parents[2] / "data" / "vehicle_3u_rear_panels.toml"))
+    config = dipte.Config().override("aero.model=geometry").override(f"aero.vehicle={vehicle}")
+    model = dipte.model_from_config(config)
+    options = _core.mission_options(config, model)
+    assert options.mass_kg == pytest.approx(3.6 + 4 * 0.1, rel=1e-12)
+    perigee = model.geometry.along_orbit[0]
+    assert perigee.altitude == pytest.approx(200e3, abs=1e-6)
+    assert options.drag_coefficient == perigee.drag
+    # Free-molecular C_D on the projected frontal area is 2 to 2.6 (Sentman, s ~ 8); the frontal
+    # area is the body's 0.01 m^2 and the panels' 4 (0.2 x 0.1 m^2) sin 30 deg, five times S_ref.
+    frontal_m2 = 0.1 * 0.1 + 4 * 0.2 * 0.1 * math.sin(math.radians(30))
+    assert 2.0 < options.drag_coefficient * 0.01 / frontal_m2 < 2.6
+    with pytest.raises(dipte.InputError, match=r"mission.mass_kg is given \(override 'mission.mass_kg=3'\), but aero.model = 'geometry'"):
+        _core.mission_options(config.override("mission.mass_kg=3"), model)

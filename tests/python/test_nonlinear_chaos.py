@@ -124,7 +124,7 @@ def test_a_run_beyond_its_horizon_prints_the_ensemble_not_its_own_figures(capsys
     spec = dipte.model_from_config(dipte.Config().override("atmosphere.co_rotating=false"))
     v = dipte.nonlinear_verdict(spec, 2.0, 0.0, 8.0, 50, predictability=dipte.PredictabilityOptions(uncertainty=1e-4),
                                 ensemble=dipte.EnsembleOptions(perturbations=1, rtols=[1e-9, 1e-10]))
-    f = v.figures()
+    f = v.numbers()
     assert f["beyond_horizon"] and f["horizon_orbits"] < 8 and "single_run" not in f
     assert f["ensemble"]["runs"] == 2 and "over 2 nearby runs" in v.describe()
 
@@ -133,9 +133,9 @@ def test_verdict_of_a_regular_run_keeps_the_single_run_figures():
     config = dipte.Config()
     spec = dipte.model_from_config(config)
     v = dipte.nonlinear_verdict(spec.with_options(gravity_gradient=False), 2.0, 0.0, 3.0, 100)
-    f = v.figures()
+    f = v.numbers()
     assert not v.chaotic and f["ensemble"] is None and f["separation_orbits"] is None
-    assert f["single_run"] == v.run.figures()
+    assert f["single_run"] == v.run.numbers()
     assert "regular: FTLE" in v.describe() and "librates" in v.describe()
     assert "NonlinearVerdict(" in repr(v)
     # A wrapper of the engine's call: the same numbers.

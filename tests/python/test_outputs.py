@@ -206,7 +206,6 @@ def test_write_errors_name_the_path(tmp_path, capsys, monkeypatch):
 
 
 def test_an_interrupted_uq_leaves_no_plot_folder(tmp_path, capsys, monkeypatch):
-    pytest.importorskip("scipy")
     import dipte.uq
 
     def interrupted(*args, **kwargs):
@@ -246,7 +245,7 @@ class _Staged:
     """What analyze reads of render's result before publishing."""
 
     def __init__(self):
-        self.figures = {}
+        self.figure_files = {}
 
 
 def test_analyze_replaces_no_fifo_in_its_folder(tmp_path, capsys, monkeypatch):
@@ -359,7 +358,7 @@ def test_uq_npz_names_and_blocks_are_checked(tmp_path):
 
 # ---- 1. Zarr stores are checked against their checksums --------------------------------------------
 
-zarr = pytest.importorskip("zarr")
+import zarr  # noqa: E402  (in the test environment: missing, the run fails)
 
 STORE_SET = ("sweep.axes=[{name='cma',start=-8.0,stop=-1.0,num=4,scale='linear'},"
              "{name='damping_sum',start=-20.0,stop=-1.0,num=6,scale='linear'}]")

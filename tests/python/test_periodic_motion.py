@@ -68,3 +68,56 @@ def test_periodic_motion_bad_input():
         dipte.periodic_motion(_core.make_pitch_model(_core.ModelSpec(forcing="none")))
     with pytest.raises(dipte.InputError, match="tolerance"):
         dipte.periodic_motion(_core.make_pitch_model(_core.ModelSpec()), tolerance=0.0)
+
+
+def test_small_forcing_multipliers_tend_to_those_about_alpha_zero():
+    """With the forcing scaled by eps the motion is O(eps), and the variational stiffness about
+    it differs from alpha = 0's by O(eps^2): k_g cos 2 alpha - 2 eps f_g sin 2 alpha with
+    C_m = C_ma alpha (the damping does not depend on alpha). So phi(eps) - phi_0 ~ c eps^2,
+    phi_0 the linear model's about alpha = 0 (a different code path: the Floquet fast path of the
+    homogeneous affine system)."""
+    spec = _core.ModelSpec(co_rotating=False).with_values(cma=-100.0)
+    model = _core.make_pitch_model(spec)
+    phi0 = dipte.analyze_point(_core.make_pitch_model(spec.with_options(forcing="none"))).phi
+    eps = [0.4, 0.2, 0.1, 0.05]
+    motions = [dipte.periodic_motion(model, forcing_scale=x) for x in eps]
+    assert all(m.converged for m in motions)
+    deviation = np.array([m.floquet.phi - phi0 for m in motions])
+    errors = np.array([m.floquet.error_estimate for m in motions])
+    assert np.all(np.abs(deviation) > 100 * errors)  # resolved far above the fast path's error
+    # The amplitude is linear in eps, the multipliers' deviation quadratic.
+    amplitude = np.array([m.max_abs_alpha for m in motions])
+    assert np.allclose(amplitude[:-1] / amplitude[1:], 2.0, rtol=0.05)
+    order = np.log2(deviation[:-1] / deviation[1:])
+    assert np.all(np.abs(order - 2.0) < 0.1), order
+    # And the scaled deviation settles, c(eps) = c + O(eps^2): measured 2e-5 relative between
+    # eps = 0.2 and 0.1; at 0.05 phi's own error (1e-10 on either side) is 1e-4 of c eps^2.
+    c = deviation / np.square(eps)
+    assert np.max(np.abs(c[1:] / c[-1] - 1)) < 1e-3
+    with pytest.raises(dipte.InputError, match="forcing_scale"):
+        dipte.periodic_motion(model, forcing_scale=float("nan"))
+
+
+def _phi_about_motion(spec, cma):
+    motion = dipte.periodic_motion(dipte.make_pitch_model(spec.with_values(cma=cma)))
+    return motion.floquet.phi, math.degrees(motion.max_abs_alpha)
+
+
+def test_margin_about_the_motion_lies_where_phi_about_it_crosses_one():
+    """The C_ma margin about the forced periodic motion at the defaults: at each boundary phi
+    about the motion (the point computation, itself checked against scipy shooting in
+    test_periodic_motion_reference.py) passes through -1 or +1, with the small motion on both
+    sides; a consistency check of the margin search against the point, not an independent
+    reference. Without the forcing there is no motion and the margin is the one about alpha = 0."""
+    spec = dipte.ModelSpec()
+    m = dipte.stability_margin_about_motion(spec, "cma", 1.0)
+    assert m.about == "periodic_motion" and not m.guaranteed
+    assert m.below is not None and m.above is not None and m.below < spec.coefficients.cma < m.above
+    for x in (m.below, m.above):
+        (phi_in, amp_in), (phi_out, amp_out) = (_phi_about_motion(spec, x + s * 1e-6) for s in (1, -1))
+        assert (abs(phi_in) - 1) * (abs(phi_out) - 1) < 0, (x, phi_in, phi_out)
+        assert amp_in < 30 and abs(amp_in - amp_out) < 0.1, (x, amp_in, amp_out)
+    still = dipte.stability_margin_about_motion(spec.with_options(forcing="none"), "cma", 1.0)
+    alpha_zero = dipte.stability_margin(spec.with_options(forcing="none"), "cma", 1.0)
+    assert still.about == "alpha_zero" and still.about_note
+    assert (still.below, still.above) == (alpha_zero.below, alpha_zero.above)

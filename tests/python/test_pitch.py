@@ -1,14 +1,15 @@
-"""Moments, forcing and the CVODE pitch simulation (docs/model.md) against closed forms,
-scipy's solve_ivp and finite differences; both layers against the shared golden values."""
+"""Moments, forcing and the CVODE pitch simulation (docs/model.md) against closed forms, finite
+differences and spec_reference.py (the model's formulas in numpy/scipy, integrated by a
+fixed-step RK4 written there); both layers against the shared golden values."""
 from __future__ import annotations
 
 import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
-
 import dipte
+
+from spec_reference import Reference
 
 
 def tight():
@@ -38,23 +39,62 @@ def test_sinusoidally_forced_oscillator_closed_form():
     np.testing.assert_allclose(h.alpha, ref, atol=2e-9 * a0)
 
 
-def test_time_varying_case_against_scipy(dipte_orbit):
-    """The DiPTE model over 2 orbits: CVODE Adams at rtol 1e-12 against DOP853 at 1e-12.
-    Both have global errors ~1e-10 here; 1e-8 rad leaves room and still catches any
-    wrong coefficient (they change alpha at the 1e-3 level)."""
-    model = dipte.make_model(dipte_orbit)
-    T = model.period
-    t = np.linspace(0, 2 * T, 81)
+@pytest.mark.parametrize("co_rotating", [True, False], ids=["co_rotating", "at_rest"])
+@pytest.mark.parametrize("gravity_gradient", [True, False], ids=["gg", "aero"])
+def test_coefficients_against_the_formulas(co_rotating, gravity_gradient):
+    """d, d', k, the forcing and Hill's b over one orbit against tests/python/spec_reference.py,
+    which computes them from the model's formulas with numpy and scipy's PchipInterpolator
+    (vector derivation of the flow angle, not the engine's scalar g formulas). Both evaluate
+    the same closed forms in double precision: agreement to 1e-13 relative (measured) is
+    rounding; 1e-10 of each row's own scale catches any wrong term of d, d', k or the forcing
+    (the co-rotation moves them by a few per cent). In b the d^2/4 term is ~1e-11 of b at the
+    design point, below the tolerance: the d row checks it."""
+    ref = Reference(co_rotating=co_rotating, gravity_gradient=gravity_gradient)
+    model = dipte.make_model(co_rotating=co_rotating, gravity_gradient=gravity_gradient)
+    assert model.period == pytest.approx(ref.period, rel=1e-14)
+    t = np.linspace(0, ref.period, 1001)
+    got, want = model.at_times(t), ref.coefficients(t)
+    for name in ("damping", "damping_rate", "stiffness", "forcing", "hill", "gravity_stiffness", "gravity_forcing"):
+        scale = np.max(np.abs(want[name])) if name not in ("gravity_stiffness", "gravity_forcing") or gravity_gradient else 1.0
+        np.testing.assert_allclose(getattr(got, name), want[name], rtol=0, atol=1e-10 * scale, err_msg=name)
+    np.testing.assert_allclose(got.alpha_moment, want["aero_stiffness"], rtol=1e-10)
+
+
+def test_damping_rate_is_the_derivative_of_damping():
+    """d'(t) against an eighth-order central difference of the engine's own d(t) (co-rotating
+    air: the speed's derivative has the out-of-plane wind's term). d is only C1 in t (the
+    profile's PCHIP has a jump of its second derivative at every 2 km node), so the times are
+    those whose stencil (+- 4 h) stays inside one altitude interval of the table, where d is
+    smooth: the truncation, h^8 |d^(9)| / 630, and the rounding, ~eps |d| / h, are then far
+    below 1e-9 of max |d'|."""
+    model = dipte.make_model()
+    ref = Reference()
+    h = 1.0
+    t = np.linspace(0, model.period, 2001)
+    node = lambda s: np.floor((ref.states(s)[1] - 6378.1363e3) / 2e3)  # the 2 km table interval
+    t = t[node(t - 4 * h) == node(t + 4 * h)]
+    assert t.size > 500
+    weights = {1: 4 / 5, 2: -1 / 5, 3: 4 / 105, 4: -1 / 280}
+    fd = sum(w * (model.at_times(t + j * h).damping - model.at_times(t - j * h).damping) for j, w in weights.items()) / h
+    dd = model.at_times(t).damping_rate
+    np.testing.assert_allclose(fd, dd, rtol=0, atol=1e-9 * np.max(np.abs(dd)))
+
+
+def test_pitch_history_against_an_independent_integration():
+    """The default model (co-rotating air, gravity gradient) over 2 orbits: CVODE Adams at
+    rtol 1e-12 against a fixed-step RK4 written in spec_reference.py on the formulas'
+    coefficients (not the engine's). alpha grows to ~1.5e3 rad (the gravity gradient's
+    instability), so errors are relative to max |alpha|: RK4 at 512 steps per output agrees
+    with 256 to 2e-10 of it, CVODE's global error is ~1e-10; 1e-8 leaves room for both. (The
+    coefficients themselves are checked row by row in test_coefficients_against_the_formulas;
+    this checks the integration of the engine's own right-hand side against them.)"""
+    ref = Reference()
+    model = dipte.make_model()
+    t, alpha, rate = ref.pitch(math.radians(2), 0.0, 2 * ref.period, 80, 512)
     ours = dipte.simulate_pitch(model, math.radians(2), 0.0, t, tight())
-
-    def rhs(s, y):
-        c = model.at_times(np.array([s]))
-        return [y[1], c.damping[0] * y[1] + c.stiffness[0] * y[0] + c.forcing[0]]
-
-    ref = solve_ivp(rhs, (0, 2 * T), [math.radians(2), 0.0], method="DOP853", t_eval=t,
-                    rtol=1e-12, atol=1e-15)
-    np.testing.assert_allclose(ours.alpha, ref.y[0], atol=1e-8)
-    np.testing.assert_allclose(ours.alpha_rate, ref.y[1], atol=1e-10)
+    scale = np.max(np.abs(alpha))
+    np.testing.assert_allclose(ours.alpha, alpha, rtol=0, atol=1e-8 * scale)
+    np.testing.assert_allclose(ours.alpha_rate, rate, rtol=0, atol=1e-8 * np.max(np.abs(rate)))
 
 
 def test_forcing_against_finite_differences(dipte_orbit):
@@ -104,18 +144,24 @@ def test_fit_and_exact_sources_agree_on_coefficients(dipte_orbit):
 
 
 def test_golden_default_runs_same_as_cpp(golden):
+    """The cross-layer regression values (the engine's own, as GoogleTest asserts them) and the
+    independent *_reference values (tools/make_golden_values.py: the formulas by numpy/scipy,
+    RK4) with the engine's accuracy at rtol 1e-10 as their tolerance."""
     for forcing, key in (("kepler", "pitch_kepler_final_alpha_rad"), ("none", "pitch_homogeneous_final_alpha_rad")):
         # The golden values are the atmosphere at rest's (tests/golden/values.txt).
         run = dipte.run_pitch(dipte.make_model(forcing=forcing, gravity_gradient=False, co_rotating=False))
-        value, tol = golden(key)
-        assert abs(run.alpha[-1] - value) <= tol
+        for name in (key, key + "_reference"):
+            value, tol = golden(name)
+            assert abs(run.alpha[-1] - value) <= tol, name
         assert run.history.stats.steps > 1000
-    fig = run.figures()
-    assert fig["pointing_limit_deg"] == pytest.approx(1.0)
-    assert len(fig["max_abs_alpha_per_orbit_deg"]) == 50
+    numbers = run.numbers()
+    assert numbers["pointing_limit_deg"] == pytest.approx(1.0)
+    assert len(numbers["max_abs_alpha_per_orbit_deg"]) == 50
+    with pytest.warns(DeprecationWarning, match=r"PitchRun.figures\(\) is deprecated.*numbers\(\)"):
+        assert run.figures() == numbers  # the old name, kept for a while
 
 
-def test_fit_source_run_is_fast_and_close_to_exact():
+def test_fit_source_run_is_close_to_exact():
     exact = dipte.run_pitch(dipte.make_model(forcing="none", gravity_gradient=False), orbits=10)
     fit = dipte.run_pitch(dipte.make_model(forcing="none", source="fit", gravity_gradient=False), orbits=10)
     # Density fit error 4e-5 relative moves alpha by a small fraction of its 2-deg scale.

@@ -1,5 +1,6 @@
 """dipte.plots: every function draws into the caller's Axes (ax=) or a new Figure, returns
-the Figure, and writes a file only when given a path."""
+the Axes it drew into (an array for several panels), passes artist keywords on, and writes a
+file only when given a path."""
 from __future__ import annotations
 
 import re
@@ -43,18 +44,26 @@ def inputs():
     }
 
 
+def _figure(drawn):
+    """The Figure of what a plot function returned (one Axes or an array of them)."""
+    return np.asarray(drawn, dtype=object).flat[0].figure
+
+
 NAMES = ["plot_density_fit", "plot_pitch_history", "plot_phase_plane", "plot_moments", "plot_chart",
          "plot_density_profiles", "plot_sensitivity"]
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_draws_into_the_callers_axes_and_returns_their_figure(inputs, name, tmp_path):
+def test_draws_into_the_callers_axes_and_returns_them(inputs, name, tmp_path):
     function, args, options, panels = inputs[name]
     fig = Figure()
     axes = fig.subplots(1, panels, squeeze=False).ravel()
     before = len(fig.axes)
     returned = function(*args, ax=axes if panels > 1 else axes[0], **options)
-    assert returned is fig
+    if panels == 1:
+        assert returned is axes[0]
+    else:
+        assert isinstance(returned, np.ndarray) and list(returned.ravel()) == list(axes)
     # Every given Axes holds something drawn (lines, meshes or patches) or says why not (an
     # identically zero moment derivative), and nothing was written.
     for ax in axes:
@@ -66,12 +75,12 @@ def test_draws_into_the_callers_axes_and_returns_their_figure(inputs, name, tmp_
 @pytest.mark.parametrize("name", NAMES)
 def test_new_figure_and_file(inputs, name, tmp_path):
     function, args, options, panels = inputs[name]
-    fig = function(*args, **options)
+    fig = _figure(function(*args, **options))
     assert isinstance(fig, Figure)
     colour_bars = 1 if name == "plot_chart" else 0
     assert sum(ax.has_data() or bool(ax.texts) for ax in fig.axes) == panels + colour_bars
     path = tmp_path / f"{name}.png"
-    assert function(*args, path, **options) is not fig  # a new figure per call
+    assert _figure(function(*args, path, **options)) is not fig  # a new figure per call
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert [p.name for p in tmp_path.iterdir()] == [path.name]  # no temporary file left
 
@@ -107,7 +116,7 @@ def _legends_off_the_data(fig):
 
 def _drawn(function, *args, panels: int, **options):
     """(Figure, its Axes) from a plot function, which made `panels` Axes."""
-    fig = function(*args, **options)
+    fig = _figure(function(*args, **options))
     assert len(fig.axes) == panels, (function.__name__, fig.axes)
     return fig, fig.axes
 
@@ -135,7 +144,7 @@ def test_content_density_fit(inputs):
 
 def test_content_pitch_history(inputs):
     run = inputs["runs"]
-    fig = plots.plot_pitch_history(run, last_orbits=1)
+    fig = _figure(plots.plot_pitch_history(run, last_orbits=1))
     assert len(fig.axes) == 4
     axes = np.array(fig.axes).reshape(2, 2)
     for col in (0, 1):
@@ -156,7 +165,7 @@ def test_content_pitch_history(inputs):
 
 def test_content_phase_plane(inputs):
     run = inputs["runs"]
-    fig = plots.plot_phase_plane(run)
+    fig = _figure(plots.plot_phase_plane(run))
     (ax,) = fig.axes
     assert "[deg]" in ax.get_xlabel() and "[deg/s]" in ax.get_ylabel()
     curves = [l for l in _lines(ax) if len(l.get_xdata()) > 1]
@@ -175,7 +184,7 @@ def test_content_moments(inputs):
     model = inputs["plot_moments"][1][0][0]
     damped = dipte.make_model(coefficients=dipte.AeroCoefficients(cmq=-8.0, cmadot=-2.0))
     t = np.linspace(0, model.period, 101)
-    fig = plots.plot_moments([model], points=101)
+    fig = _figure(plots.plot_moments([model], points=101))
     assert [a.get_ylabel() for a in fig.axes] == ["M_q [1/s]", "M_adot [1/s]", "M_alpha [1/s^2]"]
     assert "[min]" in fig.axes[-1].get_xlabel()
     c = model.at_times(t)
@@ -186,7 +195,7 @@ def test_content_moments(inputs):
     assert not fig.axes[1].get_lines() and not np.any(c.alpha_rate_moment)
     assert "M_adot = 0" in " ".join(x.get_text() for x in fig.axes[1].texts)
     # With C_madot != 0 it draws both models' curves; its data are the engine's.
-    fig = plots.plot_moments([model, damped], points=101, labels=["C_madot = 0", "C_madot = -2"])
+    fig = _figure(plots.plot_moments([model, damped], points=101, labels=["C_madot = 0", "C_madot = -2"]))
     zero, nonzero = _lines(fig.axes[1])
     assert not fig.axes[1].texts and not np.any(zero.get_ydata())
     np.testing.assert_array_equal(nonzero.get_ydata(), damped.at_times(t).alpha_rate_moment)
@@ -196,7 +205,7 @@ def test_content_moments(inputs):
 
 def test_content_chart(inputs):
     chart = inputs["plot_chart"][1][0]
-    fig = plots.plot_chart(chart, design_point=(-1.635, -10))
+    fig = _figure(plots.plot_chart(chart, design_point=(-1.635, -10)))
     ax, bar = fig.axes
     assert ax.get_xlabel() == "cma: C_ma [-]" and ax.get_ylabel() == "damping_sum: w [-]"
     assert bar.get_ylabel().startswith("max |lambda_D| - 1 [-]")
@@ -238,7 +247,7 @@ def test_content_chart(inputs):
 
 def test_content_density_profiles(inputs):
     profiles, orbit = inputs["plot_density_profiles"][1][0], inputs["plot_density_profiles"][2]["orbit"]
-    fig = plots.plot_density_profiles(profiles, orbit=orbit)
+    fig = _figure(plots.plot_density_profiles(profiles, orbit=orbit))
     (ax,) = fig.axes
     assert ax.get_xlabel() == "density rho [kg/m^3]" and ax.get_ylabel() == "altitude [km]"
     (line,) = _lines(ax)
@@ -255,7 +264,7 @@ def test_content_density_profiles(inputs):
 def test_content_sensitivity(inputs):
     curves = [("C_ma [-]", np.linspace(-2, -1, 5), np.linspace(-1.5, 0.5, 5), -1.635),
               ("J [kg m^2]", np.linspace(0.03, 0.05, 4), np.array([0.2, 0.9, 1.4, 2.0]), 0.042)]
-    fig = plots.plot_sensitivity(curves)
+    fig = _figure(plots.plot_sensitivity(curves))
     assert len(fig.axes) == 2
     for ax, (label, x, phi, design) in zip(fig.axes, curves):
         assert ax.get_xlabel() == label and "[-]" in ax.get_ylabel()
@@ -285,7 +294,7 @@ def test_content_uq_convergence(inputs):
 
 def test_content_uq_inputs(inputs):
     result = inputs["uq"]
-    fig = plots.plot_uq_inputs(result, bins=4)
+    fig = _figure(plots.plot_uq_inputs(result, bins=4))
     visible = [a for a in fig.axes if a.get_visible()]
     assert len(visible) == len(result.names) == 2
     for j, (ax, name) in enumerate(zip(visible, result.names)):
@@ -322,7 +331,7 @@ def test_content_aero_curve(inputs):
 
 def test_content_panel_pressure(inputs):
     panel = inputs["panel"]
-    fig = plots.plot_panel_pressure(panel, 20.0)
+    fig = _figure(plots.plot_panel_pressure(panel, 20.0))
     ax, bar = fig.axes
     assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()) == ("x [m]", "y [m]", "z [m]")
     assert bar.get_ylabel().startswith("pressure coefficient C_p [-]")
@@ -340,7 +349,7 @@ def test_content_panel_pressure(inputs):
 def test_content_nonlinear_history(inputs):
     run = inputs["runs"][0]
     nonlinear = dipte.nonlinear_run(dipte._core.ModelSpec(), orbits=1, points_per_orbit=50)
-    fig = plots.plot_nonlinear_history(nonlinear, linear=run)
+    fig = _figure(plots.plot_nonlinear_history(nonlinear, linear=run))
     top, bottom = fig.axes
     for a in (top, bottom):
         assert a.get_ylabel() == "angle of attack alpha [deg]"
@@ -354,6 +363,21 @@ def test_content_nonlinear_history(inputs):
     low, high = top.get_ylim()
     assert low <= nonlinear.alpha_deg.min() and nonlinear.alpha_deg.max() <= high
     assert _legends_off_the_data(fig) == 1
+
+
+def test_content_attitude_history():
+    model = dipte._core.make_pitch_model(dipte._core.ModelSpec())
+    run = dipte.simulate_attitude(model, 0.5, roll0=1e-3, yaw0=2e-3, points_per_orbit=40, label="default")
+    fig, (top, bottom) = _drawn(plots.plot_attitude_history, run, panels=2)
+    roll, pitch, yaw = _lines(top)
+    for line, values in ((roll, run.roll_deg), (pitch, run.pitch_deg), (yaw, run.yaw_deg)):
+        np.testing.assert_array_equal(line.get_xdata(), run.orbits)
+        np.testing.assert_array_equal(line.get_ydata(), values)
+    for k, line in enumerate(_lines(bottom)):
+        np.testing.assert_array_equal(line.get_ydata(), run.rate_deg_s[:, k])
+    assert [l.get_label() for l in _lines(bottom)] == ["omega_x", "omega_y", "omega_z"]
+    assert bottom.get_xlabel() == "time since apogee [orbits]" and "default" in top.get_title()
+    assert _legends_off_the_data(fig) == 2
 
 
 def test_content_continuation():
@@ -391,3 +415,123 @@ def test_every_plot_function_has_a_content_test():
     public = {n for n in dir(plots) if n.startswith("plot_") and callable(getattr(plots, n))}
     tested = {n.replace("test_content_", "plot_") for n in globals() if n.startswith("test_content_")}
     assert public == tested, sorted(public ^ tested)
+
+
+# --- matplotlib style: the caller's grid, artist keywords, the objects' plot() methods --------
+
+def _overlap(a, b) -> bool:
+    """Two display boxes overlap by more than a pixel (touching edges are not an overlap)."""
+    return min(a.x1, b.x1) - max(a.x0, b.x0) > 1 and min(a.y1, b.y1) - max(a.y0, b.y0) > 1
+
+
+def test_plots_share_a_users_grid_without_overlap(inputs):
+    """Five figures in one user's 2 x 3 subplots grid (constrained layout): each draws in its own
+    Axes only, adds no title to the user's figure, and no frame, colour bar or legend overlaps
+    another Axes."""
+    fig = Figure(figsize=(18, 10), layout="constrained")
+    grid = fig.subplots(2, 3)
+    run = inputs["runs"][0]
+    curve = inputs["plot_sensitivity"][1][0][0]
+    assert plots.plot_chart(inputs["plot_chart"][1][0], ax=grid[0, 0]) is grid[0, 0]
+    assert plots.plot_phase_plane(run, ax=grid[0, 1]) is grid[0, 1]
+    assert plots.plot_density_profiles(*inputs["plot_density_profiles"][1], ax=grid[0, 2]) is grid[0, 2]
+    assert plots.plot_sensitivity([curve], ax=grid[1, 0]) is grid[1, 0]
+    returned = plots.plot_uq_convergence(inputs["uq"], ax=grid[1, 1:])
+    assert list(returned) == list(grid[1, 1:])
+    assert fig.get_suptitle() == ""
+    fig.draw_without_rendering()
+    frames = [a.get_window_extent() for a in fig.axes]
+    assert len(frames) == 7  # six Axes and the chart's colour bar
+    for i, a in enumerate(frames):
+        for b in frames[i + 1:]:
+            assert not _overlap(a, b), (a, b)
+    for ax in fig.axes:
+        legend = ax.get_legend()
+        if legend is None:
+            continue
+        box = legend.get_window_extent()
+        for other in fig.axes:
+            assert not _overlap(box, other.get_window_extent()), (legend.get_texts()[0].get_text(), other)
+
+
+def test_artist_keywords_reach_the_artists(inputs):
+    import matplotlib.colors
+    chart = inputs["plot_chart"][1][0]
+    ax = plots.plot_chart(chart, cmap="viridis", vmin=-0.5, vmax=2.0, alpha=0.7)
+    mesh = ax.collections[0]
+    assert mesh.get_cmap().name == "viridis" and mesh.get_alpha() == 0.7
+    assert (mesh.norm.vmin, mesh.norm.vmax) == (-0.5, 2.0)
+    norm = matplotlib.colors.Normalize(0.0, 3.0)
+    ax = plots.plot_chart(chart, norm=norm, colorbar=False)
+    assert ax.collections[0].norm is norm and len(ax.figure.axes) == 1
+    run = inputs["runs"][0]
+    axes = plots.plot_pitch_history(run, color="k", lw=0.5)
+    assert axes.shape == (2, 2)
+    for line in _lines(axes[0, 1]):
+        assert line.get_color() == "k" and line.get_linewidth() == 0.5
+    (line,) = [l for l in _lines(plots.plot_phase_plane(run, color="m")) if len(l.get_xdata()) > 1]
+    assert line.get_color() == "m"
+    (line,) = _lines(plots.plot_density_profiles(*inputs["plot_density_profiles"][1], ls="--"))
+    assert line.get_linestyle() == "--"
+
+
+def test_nothing_is_written_unless_asked(inputs, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    plots.plot_pitch_history(inputs["runs"][0])
+    inputs["runs"][0].plot()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_linear_history_beyond_its_range_is_drawn_on_a_symlog_axis():
+    # The DiPTE default: the forced linear response runs to 1e120 deg in 50 orbits.
+    run = dipte.run_pitch(dipte.make_model(), orbits=50, points_per_orbit=100)
+    assert np.max(np.abs(run.alpha_deg)) > 1e100
+    axes = run.plot()
+    for col in (0, 1):
+        assert axes[0, col].get_yscale() == "symlog"
+        assert axes[0, col].yaxis.get_transform().linthresh == plots.SMALL_ANGLE_DEG
+    assert "beyond the linear model's range" in axes[0, 0].get_title()
+    assert f"{np.max(np.abs(run.alpha_deg)):.4g} deg" in axes[0, 0].get_title()
+    # Within its range (the paper's homogeneous model in still air: Hill stable, phi = 0.987):
+    # linear axes, no such words.
+    small = dipte.run_pitch(dipte.make_model(forcing="none", gravity_gradient=False, co_rotating=False), orbits=1,
+                            points_per_orbit=50)
+    assert np.max(np.abs(small.alpha_deg)) < plots.SMALL_ANGLE_DEG
+    axes = small.plot()
+    assert axes[0, 0].get_yscale() == "linear" and "beyond" not in axes[0, 0].get_title()
+
+
+def test_the_history_simulate_nonlinear_returns_is_plotted():
+    model = dipte.make_model()
+    h = dipte.simulate_nonlinear(model, np.radians(2.0), 0.0, orbits=1, points_per_orbit=50)
+    top, bottom = plots.plot_nonlinear_history(h, period=model.period)
+    line = _lines(top, with_label=False)[0]
+    np.testing.assert_array_equal(line.get_xdata(), h.time / model.period)
+    np.testing.assert_array_equal(line.get_ydata(), np.degrees(h.alpha))
+    assert bottom.get_xlabel() == "time since apogee [orbits]"
+    top, bottom = plots.plot_nonlinear_history(h, color="k")  # no period: against time [s]
+    line = _lines(top, with_label=False)[0]
+    np.testing.assert_array_equal(line.get_xdata(), h.time)
+    assert line.get_color() == "k" and bottom.get_xlabel() == "time since apogee t [s]"
+
+
+def test_plot_methods_and_the_deprecated_names(inputs):
+    run = inputs["runs"][0]
+    nonlinear = dipte.nonlinear_run(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
+    top, bottom = nonlinear.plot(linear=run)
+    np.testing.assert_array_equal(_lines(top)[0].get_ydata(), nonlinear.alpha_deg)
+    assert nonlinear.numbers()["motion"] == nonlinear.history.motion
+    with pytest.warns(DeprecationWarning, match=r"NonlinearRun.figures\(\) is deprecated"):
+        assert nonlinear.figures() == nonlinear.numbers()
+    fig = Figure()
+    grid = fig.subplots(2, 2)
+    assert run.plot(ax=grid) is not None and all(a.has_data() for a in grid.ravel())
+
+
+def test_panel_pressure_into_a_users_3d_axes(inputs):
+    fig = Figure()
+    ax = fig.add_subplot(projection="3d")
+    assert plots.plot_panel_pressure(inputs["panel"], 20.0, ax=ax, cmap="plasma") is ax
+    assert ax.collections[0].get_cmap().name == "plasma"
+    with pytest.raises(dipte.InputError, match="ax= must be a 3-D matplotlib Axes"):
+        plots.plot_panel_pressure(inputs["panel"], 20.0, ax=Figure().subplots())

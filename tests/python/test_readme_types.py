@@ -1,6 +1,6 @@
-"""mypy over README's Python examples: each ```python block type-checks against dipte's
-stubs (python/dipte/_core/*.pyi and the Python layer's annotations), so an example and the
-types it shows a user cannot drift apart."""
+"""mypy over the Python examples of README.md and the docs pages: each ```python block
+type-checks against dipte's stubs (python/dipte/_core/*.pyi and the Python layer's
+annotations), so an example and the types it shows a user cannot drift apart."""
 from __future__ import annotations
 
 import os
@@ -12,25 +12,43 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def readme_python_blocks() -> list[tuple[int, str]]:
-    """(line number, code) of every ```python block in README.md."""
-    text = (ROOT / "README.md").read_text()
+# In the order a user meets them: the README, getting started, then the topic pages.
+PAGES = ["README.md", "docs/getting_started.md", "docs/usage.md", "docs/charts.md", "docs/uq.md",
+         "docs/distributed.md", "docs/aero.md"]
+
+
+def readme_python_blocks() -> list[tuple[str, str]]:
+    """(page and line number, code) of every ```python block in the pages, but those marked
+    `<!-- mypy: skip REASON -->` on the line before."""
     blocks = []
-    for m in re.finditer(r"^```python\n(.*?)^```", text, flags=re.S | re.M):
-        blocks.append((text[:m.start()].count("\n") + 2, m.group(1)))
+    for page in PAGES:
+        text = (ROOT / page).read_text()
+        for m in re.finditer(r"^```python\n(.*?)^```", text, flags=re.S | re.M):
+            if text[:m.start()].endswith("-->\n") and "<!-- mypy: skip " in text[:m.start()].rsplit("\n", 2)[-2]:
+                continue  # a block whose library has no usable types says so, with the reason
+            blocks.append((f"{page} line {text[:m.start()].count(chr(10)) + 2}", m.group(1)))
     return blocks
 
 
 def test_readme_has_python_examples():
     assert len(readme_python_blocks()) >= 8
+    assert any(where.startswith("README.md") for where, _ in readme_python_blocks())
 
 
 def test_readme_python_examples_type_check(tmp_path):
-    # The blocks read as one session, each building on the ones before it (as a user types
-    # them into one notebook): one module, each block marked by its README line.
-    path = tmp_path / "readme_examples.py"
-    path.write_text("".join(f"# README.md line {line}\n{code}" for line, code in readme_python_blocks()))
-    files = [str(path)]
+    # The blocks of a page read as one session, each building on the ones before it (as a user
+    # types them into one notebook): one module per page, each block marked by its line; the
+    # README's and getting started's blocks begin the usage page's session.
+    sessions: dict[str, str] = {}
+    for where, code in readme_python_blocks():
+        page = where.split(" line ")[0]
+        name = "usage" if page in ("README.md", "docs/getting_started.md", "docs/usage.md") else Path(page).stem
+        sessions[name] = sessions.get(name, "") + f"# {where}\n{code}"
+    files = []
+    for name, text in sessions.items():
+        path = tmp_path / f"examples_{name}.py"
+        path.write_text(text)
+        files.append(str(path))
     # The package from the source tree (its stubs beside it): an editable install's import
     # hook is invisible to mypy.
     env = {**os.environ, "MYPYPATH": str(ROOT / "python")}

@@ -5,8 +5,9 @@ from __future__ import annotations
 import json
 import re
 import shutil
+import signal
 import subprocess
-import time
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +16,9 @@ import pytest
 import dipte
 from dipte import cli
 from dipte import report as report_module
+from dipte.fit import PAPER_CHOICE
+
+from spec_reference import Reference
 
 
 @pytest.fixture(scope="module")
@@ -27,7 +31,7 @@ def quick_report(tmp_path_factory):
 def test_outputs_exist(quick_report):
     rep, out = quick_report
     assert (out / "report.html").stat().st_size > 100_000
-    for name, path in rep.figures.items():
+    for name, path in rep.figure_files.items():
         assert path.parent == out and path.stat().st_size > 10_000, name
         assert path.stat().st_mode & 0o777 == 0o644, name  # an ordinary file, not mkstemp's 0600
     assert not list(out.glob(".dipte-partial-*"))
@@ -42,9 +46,18 @@ def test_results_trace_to_the_engine(quick_report, golden):
     # The verdict's model: aerodynamics and gravity gradient (period doubling, |phi| ~ 10^2);
     # the paper's aerodynamics-only model beside it (with the co-rotating atmosphere just past the
     # period-doubling boundary, phi = -1.0435; stable, 0.98689, in the atmosphere at rest).
+    assert R["floquet"]["error_estimate_trusted"] is True and R["charts"]["cma_w"]["error_estimate_trusted"] is True
     model = dipte.make_model(forcing="none")
     assert R["floquet"]["phi"]["value"] == dipte.analyze_point(model).phi
-    assert R["floquet"]["hill_class"] == "period_doubling" and abs(R["floquet"]["phi"]["value"]) > 10
+    assert R["floquet"]["hill_class"] == "period_doubling"
+    # The independent value: Hill's monodromy from the formulas' b(t) (spec_reference.py, RK4
+    # Richardson-extrapolated, bound err). Measured: 3e-11 (design point) and 9e-11
+    # (aerodynamics only) of max(1, |phi|) apart; 1e-8 leaves room for the fast path's error
+    # elsewhere (2.5e-9 at density_scale 0.5) and is 10^9 times tighter than "|phi| > 10".
+    for phi, ref in ((R["floquet"]["phi"]["value"], Reference()),
+                     (R["floquet"]["aerodynamics_only"]["phi"]["value"], Reference(gravity_gradient=False))):
+        X, err = ref.hill_monodromy()
+        assert phi == pytest.approx(np.trace(X) / 2, abs=1e-8 * max(1.0, abs(phi)) + err)
     assert R["floquet"]["model"] == "aerodynamics and gravity gradient"
     aero = dipte.analyze_point(dipte.make_model(forcing="none", gravity_gradient=False))
     assert R["floquet"]["aerodynamics_only"]["phi"]["value"] == aero.phi
@@ -95,6 +108,17 @@ def test_paper_vs_dipte_rows(quick_report):
     assert rows["sn-only basis"] > 1
     assert rows["3-D surfaces in C_mq, C_madot"] is None  # a statement of the model, not a measurement
     assert rows["k_2"] != 0.0  # the paper's non-periodic fit
+    # The engine's k2 of that fit is int b's term in w, (A s / 2) [rho_fit v]_0^T with v the
+    # inertial speed (the paper's still air): the closed form of int d'/2 over a period.
+    spec = dipte._core.model_from_config(dipte.Config())  # the fixture's
+    orbit = dipte._core.spec_orbit(spec)
+    T = orbit.period
+    H = max(r["harmonics"] for r in rep.results["fit_table"])
+    samples = dipte.sample_orbit(orbit, spec.profile)
+    sn = dipte.fit_basis(samples.time, samples.density, T, harmonics=H, **PAPER_CHOICE).series
+    A = spec.vehicle.reference_area * spec.vehicle.reference_length**2 / (4 * spec.vehicle.inertia)
+    rho_v = [sn.values(np.array([t]))[0] * orbit.state(t).speed for t in (0.0, T)]
+    assert rows["k_2"] == pytest.approx(0.5 * A * spec.density_scale * (rho_v[1] - rho_v[0]), rel=1e-9)
     assert rows["speed (Eq. sp)"] > 0.01
 
 
@@ -108,8 +132,8 @@ def test_report_html_is_self_contained(quick_report):
     rep, out = quick_report
     page = (out / "report.html").read_text()
     assert not re.search(r"""(src|href)\s*=\s*["']?(https?:|//)""", page)
-    assert page.count("<img ") == len(rep.figures)
-    assert page.count('src="data:image/png;base64,') == len(rep.figures)
+    assert page.count("<img ") == len(rep.figure_files)
+    assert page.count('src="data:image/png;base64,') == len(rep.figure_files)
     # The linear model's reach is flagged exactly when a run exceeds it.
     beyond = rep.results["pitch"]["beyond_small_angles"]
     assert ("Beyond small angles" in page) == bool(beyond)
@@ -132,7 +156,7 @@ def test_report_renders_in_headless_chromium(quick_report):
     resources = re.search(r'data-resources="([^"]*)"', proc.stdout)
     assert images and resources, "the page's load probe ran"
     sizes = images.group(1).split()
-    assert len(sizes) == len(quick_report[0].figures)
+    assert len(sizes) == len(quick_report[0].figure_files)
     for s in sizes:  # every figure decoded and is shown at a non-zero size
         loaded, natural, shown = s.split(":")
         assert loaded == "ok" and all(int(x) > 0 for x in natural.split("x") + shown.split("x")), s
@@ -220,9 +244,14 @@ def test_number_formatting():
 def test_unwritable_outdir_fails_before_computing(tmp_path, capsys):
     blocker = tmp_path / "file"
     blocker.write_text("not a folder")
-    t0 = time.perf_counter()
-    assert cli.main(["analyze", "--quick", "--quiet", "-o", str(blocker / "report")]) == 1
-    assert time.perf_counter() - t0 < 2.0
+    # Before computing: the engine made no interruption check (the test hook counts them;
+    # any model evaluation, fit or chart makes many).
+    dipte._core._signal_at_check(sys.maxsize, signal.SIGINT)  # counting only
+    try:
+        assert cli.main(["analyze", "--quick", "--quiet", "-o", str(blocker / "report")]) == 1
+    finally:
+        checks = dipte._core._signal_at_check(0, 0)
+    assert checks == 0
     assert "cannot write the report" in capsys.readouterr().err
 
 
@@ -309,6 +338,9 @@ def test_report_honours_the_density_scale_and_fit_samples():
     cell = dipte.stability_chart([dipte.SweepAxis("cma", [-1.635]), dipte.SweepAxis("damping_sum", [-10.0])],
                                  model=spec).phi[0, 0]
     assert phi == pytest.approx(cell, rel=2e-8)
+    # The independent value: Hill's monodromy of the formulas with the density doubled.
+    X, err = Reference(density_scale=2.0).hill_monodromy()
+    assert phi == pytest.approx(np.trace(X) / 2, abs=1e-8 * max(1.0, abs(phi)) + err)
     assert results.numbers["design_point"]["density_scale"]["value"] == 2.0
     unscaled = dipte.analyze_point(dipte.make_model(forcing="none")).phi
     assert abs(phi - unscaled) > 1e-3 * abs(unscaled)
@@ -340,6 +372,13 @@ def test_json_output_is_standard(capsys):
     # Period doubling (phi = -128.46): rho is the odd integer 7 of its instability interval.
     assert out["rotation_number_half_turns_per_orbit"] == 7.0
     assert out["margin_damping_sum"]["distance"] is None  # no boundary within w +- 50
+    # The margins are about the forced periodic motion, which moves with the parameter: never
+    # guaranteed (docs/model.md, "Margins about the periodic motion"); about alpha = 0 the C_ma
+    # search is (rho is monotone in C_ma there).
+    assert out["margin_cma"]["about"] == "periodic_motion" and out["margin_cma"]["guaranteed"] is False
+    assert cli.main(["floquet", "--json", "--margins", "--margins-about", "alpha0"]) == 0
+    out = json_module.loads(capsys.readouterr().out)
+    assert out["margin_cma"]["about"] == "alpha_zero"
     assert out["margin_cma"]["guaranteed"] is True and out["margin_damping_sum"]["guaranteed"] is False
 
 

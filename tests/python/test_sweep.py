@@ -9,7 +9,6 @@ import signal
 import subprocess
 import sys
 import threading
-import time
 from pathlib import Path
 
 import numpy as np
@@ -155,52 +154,63 @@ def test_dipte_sweep_exit_codes(tmp_path):
 
 
 def test_progress_and_gil_release():
+    """A progress call per block (progress_interval 0), monotone, with the right total; and the
+    GIL released while the cells run: a Python thread woken by the first progress call gets
+    its work done before the last one. The interpreter's switch interval is raised for the
+    run, so that thread cannot take the GIL from the progress callbacks themselves (a Python
+    thread holding the GIL is then never asked to drop it): only a sweep that releases the
+    GIL lets it run. No clock is read."""
     calls = []
-    ticks = []
-    stop = threading.Event()
+    go, done, seen = threading.Event(), threading.Event(), []
 
-    def ticker():
-        while not stop.is_set():
-            ticks.append(time.perf_counter())
-            time.sleep(0.01)
+    def worker():
+        go.wait()
+        sum(range(1000))  # Python bytecode: needs the GIL
+        done.set()
 
-    # A chart sized to take about 1.5 s on this machine (whatever its kernel's speed), so
-    # that progress (every 0.2 s) is reported several times.
-    fast = dipte.FastOptions(0.05, 20000, True)
-    probe = dipte._core.sweep_dipte(dipte.DipteChartSpec(axes=[dipte.axis("cma", -10, 0, 200),
-                                                               dipte.axis("damping_sum", -50, 0, 10)], fast=fast))
-    rows = max(10, int(10 * 1.5 / probe["seconds"]))
-    th = threading.Thread(target=ticker)
+    def progress(n, total):
+        calls.append((n, total))
+        go.set()
+        seen.append(done.is_set())
+
+    axes = [dipte.axis("cma", -10, 0, 200), dipte.axis("damping_sum", -50, 0, 40)]
+    spec = dipte.DipteChartSpec(axes=axes, fast=dipte.FastOptions(0.05, 2000, True), progress_interval=0.0)
+    th = threading.Thread(target=worker)
+    interval = sys.getswitchinterval()
     th.start()
-    axes = [dipte.axis("cma", -10, 0, 200), dipte.axis("damping_sum", -50, 0, rows)]
-    t0 = time.perf_counter()
-    spec = dipte.DipteChartSpec(axes=axes, fast=fast, progress_interval=0.0)  # a call per block: >= 2 calls
-    dipte._core.sweep_dipte(spec, lambda done, total: calls.append((done, total)))
-    elapsed = time.perf_counter() - t0
-    stop.set()
-    th.join()
-    assert elapsed > 0.5, "the sweep must run long enough to report progress"
-    assert len(calls) >= 2 and all(t == 200 * rows for _, t in calls)
+    sys.setswitchinterval(1000.0)
+    try:
+        dipte._core.sweep_dipte(spec, progress)
+    finally:
+        sys.setswitchinterval(interval)
+        go.set()
+        th.join()
+    assert len(calls) >= 10 and all(t == 200 * 40 for _, t in calls)
     assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
-    # The other Python thread kept running during the sweep (GIL released).
-    assert len([t for t in ticks if t0 < t < t0 + elapsed]) > 0.5 * elapsed / 0.01 * 0.5
+    assert not seen[0] and seen[-1], "the worker thread ran while the sweep's cells were computed"
 
 
-def test_ctrl_c_stops_a_sweep_within_a_second(tmp_path):
-    script = ("import dipte\n"
-              "axes=[dipte.axis('cma',-10,0,1000), dipte.axis('damping_sum',-50,0,1000)]\n"
-              "print('started', flush=True)\n"
-              "dipte.stability_chart(axes, fast=dipte.FastOptions(0.05, 20000, True))\n")  # tens of seconds
-    proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
-    assert proc.stdout.readline().strip() == "started"
-    time.sleep(1.0)
-    t0 = time.perf_counter()
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=10)
-    stopped = time.perf_counter() - t0
-    assert proc.returncode != 0 and "KeyboardInterrupt" in err
-    assert stopped < 1.0, f"took {stopped:.2f} s to stop"
+def test_a_signal_stops_a_sweep_at_the_next_check():
+    """The test hook raises SIGINT at the n-th interruption check of a chart; the chart stops
+    there (KeyboardInterrupt), making no more than a block per thread of further checks,
+    far fewer than the whole chart makes (counted first)."""
+    axes = [dipte.axis("cma", -10, 0, 60), dipte.axis("damping_sum", -50, 0, 60)]
+    fast = dipte.FastOptions(0.05, 2000, True)
+    signum, exc = signal.SIGINT, KeyboardInterrupt
+    dipte._core._signal_at_check(sys.maxsize, signum)  # counting only
+    try:
+        chart = dipte.stability_chart(axes, fast=fast)
+    finally:
+        total = dipte._core._signal_at_check(0, 0)
+    assert chart.phi.shape == (60, 60) and total > 100
+    n = total // 3
+    dipte._core._signal_at_check(n, signum)
+    try:
+        with pytest.raises(exc):
+            dipte.stability_chart(axes, fast=fast)
+    finally:
+        made = dipte._core._signal_at_check(0, 0)
+    assert n <= made <= n + 8 * (os.cpu_count() or 1), (n, made, total)
 
 
 def test_bad_charts():
@@ -309,27 +319,38 @@ def test_error_estimate_against_a_finer_grid():
 
 @pytest.mark.parametrize("signum, code", [("SIGINT", 130), ("SIGTERM", 143)])
 def test_dipte_sweep_stops_on_signals_and_writes_nothing(tmp_path, signum, code):
-    """dipte_sweep on a chart over the apogee (one short group per orbit): a signal stops it
-    within a second, with the conventional exit code and no output files."""
+    """dipte_sweep on a chart over the apogee (one short group per orbit, minutes in all): a
+    signal sent once it has reported progress stops it, with the conventional exit code and no
+    output files. stderr is a terminal (a pty) so that the first progress call prints at once:
+    that line, not a sleep, says the sweep is running. (How soon the engine stops after a
+    signal is tests/cpp/test_interrupt.cpp's subject.)"""
+    import pty
     exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))
     assert exe, "dipte_sweep is installed beside the interpreter"
     config = tmp_path / "c.toml"
     config.write_text("[sweep]\nthreads = 1\nmin_steps = 20000\n[[sweep.axes]]\nname = 'apogee_km'\nstart = 300.0\n"
                       "stop = 900.0\nnum = 2000\nscale = 'linear'\n[[sweep.axes]]\nname = 'cma'\nstart = -3.0\n"
                       "stop = -1.0\nnum = 16\nscale = 'linear'\n")
-    proc = subprocess.Popen([exe, str(config), "--quiet", "--csv", str(tmp_path / "c.csv"), "--npz",
-                             str(tmp_path / "c.npz")], stderr=subprocess.PIPE, text=True)
-    time.sleep(1.0)  # running by then (the chart takes minutes)
-    assert proc.poll() is None
-    t0 = time.perf_counter()
+    master, slave = pty.openpty()
+    proc = subprocess.Popen([exe, str(config), "--csv", str(tmp_path / "c.csv"), "--npz", str(tmp_path / "c.npz")],
+                            stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    err = b""
     try:
+        while b"dipte_sweep [" not in err:
+            try:
+                chunk = os.read(master, 4096)
+            except OSError:  # EIO: the child closed the terminal (it exited)
+                chunk = b""
+            assert chunk, (proc.wait(), err)
+            err += chunk
+        assert proc.poll() is None
         proc.send_signal(getattr(signal, signum))
-        _, err = proc.communicate(timeout=10)
+        proc.wait(timeout=60)  # a hang guard, not a measurement
     finally:
         proc.kill()  # a regression must not leave a sweep running for minutes
+        os.close(master)
     assert proc.returncode == code, (proc.returncode, err)
-    # The sweep checks for the signal between blocks of 8 cells (~0.5 ms each): well within 1 s.
-    assert time.perf_counter() - t0 < 1.0
     assert not (tmp_path / "c.csv").exists() and not (tmp_path / "c.npz").exists()
 
 

@@ -209,6 +209,8 @@ def test_every_sample_kept_files_round_trip_and_threads_agree(tmp_path):
     near = r1.summary["nearest_boundary"]["hill"][0]
     dist = np.abs(np.abs(r1.results["phi"][r1.block == 0]) - 1)
     assert abs(abs(near["phi"]) - 1) == dist.min()
+    # The DiPTE model's coefficients are smooth between the profile's nodes: trusted, and said.
+    assert r1.summary["error_estimate_trusted"] is True and near["error_estimate_trusted"] is True
     npz, js = tmp_path / "s.npz", tmp_path / "s.json"
     r1.save(npz=npz, json_path=js)
     back = uq.UqResult.load_npz(npz)

@@ -33,7 +33,7 @@ import pytest
 from dipte import _core, distributed
 from dipte.chart import CLASS_NAMES, FIELDS
 
-zarr = pytest.importorskip("zarr")
+import zarr  # noqa: E402  (in the test environment: missing, the run fails)
 
 N = 10_000  # cells per axis: N x N = 10^8
 CHUNK = 1 << 20
