@@ -7,19 +7,23 @@
 # the environment when it configures a build folder for the first time, and so does the
 # CMake run of scikit-build-core under pip. The cache lives in build/ccache: a fresh clone
 # starts with an empty one (rm -rf build/ clears it with everything else).
-if command -v ccache >/dev/null 2>&1; then
-  export CMAKE_CXX_COMPILER_LAUNCHER=ccache
-  # The same compiler driver everywhere: scikit-build-core sets CXX to the interpreter's
-  # (sysconfig's CXX, g++) unless CXX is set, where plain CMake would pick c++, and ccache
-  # counts the driver's name into its hash. The same GCC either way.
-  export CXX="${CXX:-g++}"
-  export CCACHE_DIR="${CCACHE_DIR:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/build/ccache}"
-  # The sanitizer build has debug info (-g), for which ccache would also hash the build
-  # folder; not hashing it lets the add_subdirectory consumer of build/asan reuse its objects
-  # (the debug info then may name the other folder as the compile directory; the file names
-  # in it are absolute, so sanitizer reports still name the right source lines).
-  export CCACHE_NOHASHDIR=1
-fi
+# use_ccache: called here and again by scripts/setup.sh once it has installed ccache.
+use_ccache() {
+  if command -v ccache >/dev/null 2>&1; then
+    export CMAKE_CXX_COMPILER_LAUNCHER=ccache
+    # The same compiler driver everywhere: scikit-build-core sets CXX to the interpreter's
+    # (sysconfig's CXX, g++) unless CXX is set, where plain CMake would pick c++, and ccache
+    # counts the driver's name into its hash. The same GCC either way.
+    export CXX="${CXX:-g++}"
+    export CCACHE_DIR="${CCACHE_DIR:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/build/ccache}"
+    # The sanitizer build has debug info (-g), for which ccache would also hash the build
+    # folder; not hashing it lets the add_subdirectory consumer of build/asan reuse its objects
+    # (the debug info then may name the other folder as the compile directory; the file names
+    # in it are absolute, so sanitizer reports still name the right source lines).
+    export CCACHE_NOHASHDIR=1
+  fi
+}
+use_ccache
 
 # stage NAME: a time-stamped marker on stderr, with the seconds the previous stage of the
 # same script took, so that a CI log tells where its time went.

@@ -6,7 +6,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-bash scripts/setup.sh
+bash scripts/setup.sh --test
 source scripts/common.sh
 
 jobs="$(nproc 2>/dev/null || echo 2)"
@@ -18,19 +18,15 @@ ctest --test-dir build/cpp --output-on-failure -j "$jobs" --no-tests=error
 
 # The tests are independent (each writes only below its tmp_path), so they run in "$jobs"
 # worker processes; --dist loadfile keeps a file's tests in one worker, so that a module's
-# expensive fixtures (the quick report, the aero database) are computed once. Two files
-# time a process against the wall clock (a signal stops a run within 1 s; a sweep leaves the
-# GIL to another thread): they run afterwards, one test at a time, with no other worker
-# competing for the cores. With arguments, one pytest run of just those.
-serial=(tests/python/test_interrupt.py tests/python/test_sweep.py)
+# expensive fixtures (the quick report, the aero database) are computed once. No test reads
+# the wall clock (signals are raised at the n-th interruption check or progress line), so
+# none needs the cores to itself. With arguments, one pytest run of just those.
 if (($#)); then
   stage "test: pytest $*"
   .venv/bin/python -m pytest "$@"
 else
   stage "test: pytest, $jobs workers"
-  .venv/bin/python -m pytest -n "$jobs" --dist loadfile "${serial[@]/#/--ignore=}"
-  stage "test: pytest, the wall-clock tests one at a time"
-  .venv/bin/python -m pytest "${serial[@]}"
+  .venv/bin/python -m pytest -n "$jobs" --dist loadfile
 fi
 
 # docs/ (the markdown docs and the API reference from the docstrings): a warning fails it.
