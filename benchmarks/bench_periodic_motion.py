@@ -11,7 +11,9 @@ equation's damping) and at C_ma = -80:
      PitchModel.at_times([t]) at every right-hand-side call, started like the engine from rest, at
      matched accuracy: the loosest rtol of 1e-8 ... 1e-12 (atol rtol / 1e4) whose phi is at
      least as close to the reference as the fast path's;
- (4) the accuracy of each against one tight reference: the CVODE path at rtol 1e-13.
+ (4) the accuracy of each against one tight reference: the CVODE path at rtol 1e-13;
+ (5) the continuation of docs/model.md (still air, C_ma from -1.84 to -1.9: a period doubling
+     and a fold), median wall and CPU time, with its shots (three per corrector iteration).
 
 OMP_NUM_THREADS=1 is set before dipte is imported. The machine may be shared: the load
 average is printed beside the figures.
@@ -84,8 +86,15 @@ def scipy_periodic_motion(model, rtol):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--continuation-only", action="store_true", help="only (5)")
     args = parser.parse_args()
     print(f"load average {os.getloadavg()[0]:.2f} (2-core machine); medians of {args.repeat} runs, one thread")
+    spec = _core.ModelSpec(co_rotating=False)
+    t_branch, branch = timed(lambda: dipte.continue_periodic_motion(spec, "cma", -1.84, -1.9), args.repeat, "branch")
+    print(f"\ncontinuation in C_ma from -1.84 to -1.9 (still air): {t_branch:.3f} s (CPU {CPU['branch']:.3f} s), "
+          f"{branch.values.size} points, {[b['kind'] for b in branch.bifurcations]}")
+    if args.continuation_only:
+        return
     for cma in (None, -80.0):
         spec = _core.ModelSpec(rate_coupling=True)
         if cma is not None:

@@ -53,9 +53,13 @@ def main():
     # Accuracy at the same tolerances, against scipy at rtol 1e-13 (untimed): the forced
     # near-resonant response amplifies local errors, so the final angle is a strict test.
     ref = scipy_run(1e-13, 1e-15).y[0, -1]
-    print(f"final alpha: dipte {h.alpha[-1]:.9f} rad, scipy {r.y[0, -1]:.9f} rad, "
-          f"reference (DOP853 rtol 1e-13) {ref:.9f} rad")
-    print(f"error of the final alpha: dipte {abs(h.alpha[-1] - ref):.1e} rad, scipy {abs(r.y[0, -1] - ref):.1e} rad")
+    # The linear response grows by orders of magnitude (1e120 rad after 50 default orbits):
+    # errors relative to the reference, angles in 4 significant digits.
+    print(f"final alpha: dipte {h.alpha[-1]:.4e} rad, scipy {r.y[0, -1]:.4e} rad, "
+          f"reference (DOP853 rtol 1e-13) {ref:.4e} rad")
+    scale = max(abs(ref), 1.0)
+    print(f"error of the final alpha relative to max(|reference|, 1 rad): dipte {abs(h.alpha[-1] - ref) / scale:.1e}, "
+          f"scipy {abs(r.y[0, -1] - ref) / scale:.1e}")
 
 
 if __name__ == "__main__":
