@@ -1,4 +1,4 @@
-"""mypy over the Python examples of README.md and the docs pages: each ```python block
+"""mypy over the Python examples of README.md, the docs pages and the gallery (docs/examples/): each ```python block
 type-checks against dipte's stubs (python/dipte/_core/*.pyi and the Python layer's
 annotations), so an example and the types it shows a user cannot drift apart."""
 from __future__ import annotations
@@ -49,6 +49,8 @@ def test_readme_python_examples_type_check(tmp_path):
         path = tmp_path / f"examples_{name}.py"
         path.write_text(text)
         files.append(str(path))
+    # The tutorial and gallery scripts, each a session of its own.
+    files += [str(p) for p in sorted((ROOT / "docs" / "examples").glob("plot_*.py"))]
     # The package from the source tree (its stubs beside it): an editable install's import
     # hook is invisible to mypy.
     env = {**os.environ, "MYPYPATH": str(ROOT / "python")}
