@@ -18,4 +18,5 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_attitude(m);
   dipte::bindings::register_mission(m);
   dipte::bindings::register_roll_yaw(m);
+  dipte::bindings::register_pickle(m);
 }

@@ -70,4 +70,5 @@ void register_aero(pybind11::module_& m);
 void register_nonlinear(pybind11::module_& m);
 void register_mission(pybind11::module_& m);
 void register_roll_yaw(pybind11::module_& m);
+void register_pickle(pybind11::module_& m);  // last: every class exists
 }  // namespace dipte::bindings

@@ -2,8 +2,10 @@
 joblib, a notebook's saved state): each is rebuilt from the values that define it, through the
 engine's own constructors, so the copy is the original bit for bit.
 
-Only Orbit so far; the other engine objects (ModelSpec, FloquetResult, ...) still refuse to be
-pickled (TypeError), rather than coming back different."""
+Orbit here; every other engine class pickles through the bindings (cpp/bindings/pickle.hpp:
+structs field by field, classes with private state through their public constructors), and the
+Python result classes (dataclasses holding those) pickle as plain Python objects. The few that
+refuse pickling, and why, are listed in tests/python/test_pickle.py."""
 from __future__ import annotations
 
 import copyreg

@@ -108,6 +108,12 @@ class DensityProfile {
   const std::string& source() const { return source_; }
   /// The file's '#' comment lines (without the '#'), in order: model, inputs, version.
   const std::vector<std::string>& provenance() const { return provenance_; }
+  /// This profile with `lines` as its provenance (pickling rebuilds a profile from its columns).
+  DensityProfile with_provenance(std::vector<std::string> lines) const {
+    DensityProfile p = *this;
+    p.provenance_ = std::move(lines);
+    return p;
+  }
 
  private:
   // Throws the InputError for an altitude outside the table (out of line: the lookup stays small).

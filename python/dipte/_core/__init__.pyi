@@ -36,6 +36,10 @@ class OrbitState:
     """
     Orbit state at one time (SI units).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def altitude(self) -> float:
         """
@@ -90,6 +94,10 @@ class OrbitStates:
     """
     Orbit states at many times: one array each (SI).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def altitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -257,11 +265,15 @@ class DensityProfile:
         """
         A profile from text: rows of altitude [km] and density [kg/m^3] (and optionally temperature [K] and molar mass [kg/mol]), '#' comments; `source` names it in messages.
         """
+    def __getstate__(self) -> tuple[list[float], list[float], list[float], list[float], typing.Any, str, list[str]]:
+        ...
     def __init__(self, altitude: numpy.typing.ArrayLike, density: numpy.typing.ArrayLike, interpolation: str = 'pchip', source: str = 'arrays', temperature: numpy.typing.ArrayLike | None = None, molar_mass: numpy.typing.ArrayLike | None = None) -> None:
         """
         From arrays: altitude [m] strictly increasing, density [kg/m^3] > 0; optionally temperature [K] > 0 and molar_mass [kg/mol] in (0, 1) at each altitude (None: the profile has no such column).
         """
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def density(self, altitude: numpy.typing.ArrayLike) -> typing.Any:
         """
@@ -342,6 +354,10 @@ class Jacobi:
     """
     sn, cn, dn at one argument
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def cn(self) -> float:
         """
@@ -361,6 +377,10 @@ class ResidualStats:
     """
     Residuals of an approximation (data space).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def max_abs(self) -> float:
         """
@@ -389,7 +409,11 @@ class BasisSeries:
         """
         f at t [s] (a number or an array)
         """
+    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, int, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+        ...
     def __init__(self, family: str, scaling: str, target: str, harmonics: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsFloat | typing.SupportsIndex, period: typing.SupportsFloat | typing.SupportsIndex, coefficients: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def basis_matrix(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
@@ -456,6 +480,10 @@ class BasisFit:
     """
     A basis fit and its diagnostics.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def condition_number(self) -> float:
         """
@@ -532,6 +560,10 @@ class OrbitSamples:
     """
     Samples over one orbit (SI).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def density(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -556,7 +588,11 @@ class BasisOptions:
     """
     Options of one basis fit (docs/model.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, family: str = 'sncn', scaling: str = 'periodic', target: str = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def family(self) -> str:
@@ -597,6 +633,10 @@ class Environment:
     """
     rho, v, nu and their rates at one time (SI).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def air_turn_rate(self) -> float:
         """
@@ -699,7 +739,11 @@ class ExactSource(CoefficientSource):
     """
     Kepler's orbit plus the interpolated density profile.
     """
+    def __getstate__(self) -> tuple[Orbit, DensityProfile, bool]:
+        ...
     def __init__(self, orbit: Orbit, profile: DensityProfile, co_rotating: bool = True) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def profile(self) -> DensityProfile:
@@ -710,6 +754,10 @@ class FittedQuantity:
     """
     A fit and its held-out residuals.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def fit(self) -> BasisFit:
         """
@@ -755,9 +803,13 @@ class Vehicle:
     """
     S_ref [m^2], l_ref [m], J = I_yy [kg m^2] and the inertias I_xx, I_zz [kg m^2] (body x along the flow, y the pitch axis); DiPTE defaults.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, reference_area: typing.SupportsFloat | typing.SupportsIndex = 0.01, reference_length: typing.SupportsFloat | typing.SupportsIndex = 0.1, inertia: typing.SupportsFloat | typing.SupportsIndex = 0.042, inertia_xx: typing.SupportsFloat | typing.SupportsIndex = 0.006666666666666667, inertia_zz: typing.SupportsFloat | typing.SupportsIndex = 0.042) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def inertia(self) -> float:
@@ -793,9 +845,13 @@ class AeroCoefficients:
     """
     C_mq, C_madot, C_ma [-] (pitch) and the lateral derivatives C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] (roll-yaw, docs/model.md); DiPTE defaults.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, cmq: typing.SupportsFloat | typing.SupportsIndex = -10.0, cmadot: typing.SupportsFloat | typing.SupportsIndex = 0.0, cma: typing.SupportsFloat | typing.SupportsIndex = -1.635, clbeta: typing.SupportsFloat | typing.SupportsIndex = 0.0, cnbeta: typing.SupportsFloat | typing.SupportsIndex = 0.0, clp: typing.SupportsFloat | typing.SupportsIndex = 0.0, clr: typing.SupportsFloat | typing.SupportsIndex = 0.0, cnp: typing.SupportsFloat | typing.SupportsIndex = 0.0, cnr: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def clbeta(self) -> float:
@@ -851,6 +907,10 @@ class PitchCoefficientArrays:
     """
     Pitch-equation coefficients at many times.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def alpha_moment(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -905,9 +965,13 @@ class PitchModel:
     """
     d(t), k(t), b(t) and the forcing of the pitch equation.
     """
+    def __getstate__(self) -> tuple[CoefficientSource, Vehicle, AeroCoefficients, tuple]:
+        ...
     def __init__(self, source: CoefficientSource, vehicle: Vehicle = ..., coefficients: AeroCoefficients = ..., forcing: str = 'kepler', rate_coupling: bool = False, gravity_gradient: bool = True, density_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def at_times(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> PitchCoefficientArrays:
         """
@@ -962,9 +1026,13 @@ class IntegratorOptions:
     """
     CVODE method, tolerances, step budget.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, method: str = 'adams', rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_steps: typing.SupportsInt | typing.SupportsIndex = 100000) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def atol(self) -> float:
@@ -990,6 +1058,10 @@ class IntegratorStats:
     """
     CVODE's counters.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def error_test_failures(self) -> int:
         """
@@ -1019,6 +1091,10 @@ class PitchHistory:
     """
     alpha(t) [rad] and alpha'(t) [rad/s] on the time grid [s].
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -1043,6 +1119,10 @@ class PitchSummary:
     """
     Per-orbit maxima [rad] and the pointing check.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def max_abs_alpha_at_perigee(self) -> list[float]:
         """
@@ -1082,9 +1162,13 @@ class ModelSpec:
     """
     Everything that defines a DiPTE model: orbit altitudes [km], profile, coefficient source, vehicle, coefficients and the torques included. Read and change parameters by registry name with get/set.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, apogee_km: typing.SupportsFloat | typing.SupportsIndex = 700.0, perigee_km: typing.SupportsFloat | typing.SupportsIndex = 200.0, profile: DensityProfile = ..., source: str = 'exact', vehicle: Vehicle = ..., coefficients: AeroCoefficients = ..., forcing: str = 'kepler', rate_coupling: bool = False, gravity_gradient: bool = True, density_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, fit_samples: typing.SupportsInt | typing.SupportsIndex = 502, fit_sampling: str = 'uniform', inclination_deg: typing.SupportsFloat | typing.SupportsIndex = 51.6, argument_of_perigee_deg: typing.SupportsFloat | typing.SupportsIndex = 0.0, co_rotating: bool = True) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def get(self, name: str) -> float:
         """
@@ -1182,7 +1266,11 @@ class Parameter:
     """
     One entry of the parameter registry.
     """
+    def __getstate__(self) -> tuple[str]:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def config_key(self) -> str:
@@ -1300,7 +1388,11 @@ class ModelSystem(AffineSystem):
     """
     The DiPTE pitch model's homogeneous equation as a periodic system.
     """
+    def __getstate__(self) -> tuple[PitchModel]:
+        ...
     def __init__(self, model: PitchModel) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def model(self) -> PitchModel:
@@ -1311,7 +1403,11 @@ class MathieuSystem(PeriodicSystem):
     """
     x'' + (a - 2 q cos 2t) x = 0, T = pi
     """
+    def __getstate__(self) -> tuple[float, float]:
+        ...
     def __init__(self, a: typing.SupportsFloat | typing.SupportsIndex, q: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def a(self) -> float:
@@ -1339,7 +1435,11 @@ class HillSpectrum:
     """
     Floquet multipliers of Hill's equation over one period and what they mean.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def classification(self) -> str:
@@ -1365,7 +1465,11 @@ class FloquetResult:
     """
     Both monodromies and every check (docs/model.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def asymptotically_stable(self) -> bool:
@@ -1451,9 +1555,13 @@ class FastOptions:
     """
     Fast-path (Magnus) step grid options.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, theta: typing.SupportsFloat | typing.SupportsIndex = 0.25, min_steps: typing.SupportsInt | typing.SupportsIndex = 64, error_estimate: bool = True) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def error_estimate(self) -> bool:
@@ -1474,7 +1582,11 @@ class StabilityMargin:
     """
     The ends of the band (stable) or instability interval that holds a design value, from the lifted rotation number (None where no boundary lies within the searched span).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def about(self) -> str:
@@ -1570,7 +1682,11 @@ class StableBand:
     """
     One stability interval of a parameter: |phi| < 1 and m < rho < m + 1 inside.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def lower(self) -> float:
@@ -1606,9 +1722,13 @@ class StableBands:
     """
     Every stable band of a parameter in a range, in increasing order.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __len__(self) -> int:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def nearest_stable(self, x: typing.SupportsFloat | typing.SupportsIndex) -> float | None:
         """
@@ -1663,9 +1783,13 @@ class SweepAxis:
     """
     A chart axis: parameter name and values.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, name: str, values: numpy.typing.ArrayLike) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def name(self) -> str:
@@ -1681,9 +1805,13 @@ class GridBound:
     """
     The step grid's bound of one group of points: key (the re-tabulating parameters' values) and bound (max |w_b[j]| over the group's points); docs/distributed.md.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, key: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], bound: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(10)"]) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def bound(self) -> typing.Annotated[list[float], "FixedSize(10)"]:
@@ -1699,7 +1827,11 @@ class SweepOptions:
     """
     How charts and point lists are computed (the [sweep] options).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2, grid_bounds: collections.abc.Sequence[GridBound] = [], bounds_only: bool = False) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def boundary_tolerance(self) -> float:
@@ -1750,7 +1882,11 @@ class DipteChartSpec:
     """
     A DiPTE stability chart: a ModelSpec, axes and the sweep options.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., model: ModelSpec | None = None, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def axes(self) -> list[SweepAxis]:
@@ -1785,12 +1921,20 @@ class MathieuChartSpec:
     """
     A chart of x'' + (a - 2q cos 2t) x = 0.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
 class LyapunovCoefficients:
     """
     I1, I2, k1, k2, k3 by one quadrature.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def I1(self) -> float:
         """
@@ -1825,6 +1969,10 @@ class LyapunovReduction:
     """
     Lyapunov's criterion and the paper's reduction.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def adaptive(self) -> LyapunovCoefficients:
         """
@@ -1919,11 +2067,15 @@ class Distribution:
     """
     One uncertain input: a parameter (registry name or 'f107') and its distribution (uniform: low, high; normal: mean, std; lognormal: median, log_std; truncated_normal: mean, std, low, high), in the parameter's unit. Checked against its valid range.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, name: str, distribution: str, low: typing.SupportsFloat | typing.SupportsIndex = ..., high: typing.SupportsFloat | typing.SupportsIndex = ..., mean: typing.SupportsFloat | typing.SupportsIndex = ..., std: typing.SupportsFloat | typing.SupportsIndex = ..., median: typing.SupportsFloat | typing.SupportsIndex = ..., log_std: typing.SupportsFloat | typing.SupportsIndex = ..., family: str = 'dipte') -> None:
         """
         family 'dipte' (registry parameters and 'f107') or 'mathieu' ('a', 'q') names what may be uncertain
         """
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def distribution(self) -> str:
@@ -1969,7 +2121,11 @@ class UqOptions:
     """
     How a probability run samples (see dipte.uq).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, method: str = 'sobol', samples: typing.SupportsInt | typing.SupportsIndex = 4096, scramblings: typing.SupportsInt | typing.SupportsIndex = 16, seed: typing.SupportsInt | typing.SupportsIndex = 20261215, indices: bool = True, confidence: typing.SupportsFloat | typing.SupportsIndex = 0.95, nearest: typing.SupportsInt | typing.SupportsIndex = 10) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def confidence(self) -> float:
@@ -2010,6 +2166,10 @@ class AxisConfig:
     """
     One [[sweep.axes]] entry.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def name(self) -> str:
         """
@@ -2039,9 +2199,13 @@ class Config:
     """
     A validated dipte configuration (the TOML schema of dipte_sweep).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def override(self, assignment: str) -> Config:
         """
@@ -2310,9 +2474,13 @@ class MomentCurve:
     """
     C_m(alpha) over the full circle (alpha [rad] from -pi to +pi, C_m [-]), interpolated by a periodic cubic spline (docs/model.md).
     """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+        ...
     def __init__(self, alpha: numpy.typing.ArrayLike, moment: numpy.typing.ArrayLike) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def slope(self, alpha: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
@@ -2336,7 +2504,11 @@ class NonlinearPitchHistory:
     """
     A nonlinear pitch history: time [s], alpha [rad, unwrapped], alpha_rate [rad/s] and what the vehicle did.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2387,7 +2559,11 @@ class PeriodicMotion:
     """
     The forced T-periodic motion of the nonlinear pitch equation and the Floquet result of the variational equation about it (docs/model.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2448,6 +2624,10 @@ class ContinuationPoint:
     """
     The periodic motion at one point of a branch.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def alpha0(self) -> float:
         """
@@ -2477,7 +2657,11 @@ class Bifurcation:
     """
     A multiplier through +1 or -1 on a branch of periodic motions.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def after(self) -> int:
@@ -2503,6 +2687,10 @@ class Continuation:
     """
     A branch of periodic motions (docs/model.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def bifurcations(self) -> list[Bifurcation]:
         """
@@ -2532,7 +2720,11 @@ class NonlinearLyapunov:
     """
     The finite-time Lyapunov exponent of a nonlinear run (docs/model.md, "Chaotic motion").
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def end_orbits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2573,9 +2765,13 @@ class PredictabilityOptions:
     """
     Initial uncertainty, separation threshold and tolerance ratio of the predictability horizon.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, uncertainty: typing.SupportsFloat | typing.SupportsIndex = 1e-10, threshold: typing.SupportsFloat | typing.SupportsIndex = 1.0, tolerance_ratio: typing.SupportsFloat | typing.SupportsIndex = 100.0, regular_growth: typing.SupportsFloat | typing.SupportsIndex = 1000.0) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def regular_growth(self) -> float:
@@ -2601,7 +2797,11 @@ class Predictability:
     """
     The FTLE of a nonlinear run, the horizon it implies and the horizon measured by two runs at different tolerances.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def beyond_horizon(self) -> bool:
@@ -2647,7 +2847,11 @@ class FiveNumberSummary:
     """
     Five-number summary of a sample (quartiles as numpy's linear).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def lower_quartile(self) -> float:
@@ -2678,9 +2882,13 @@ class EnsembleOptions:
     """
     The ensemble's members: alpha0 + i step for i < perturbations, at every rtol.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, perturbations: typing.SupportsInt | typing.SupportsIndex = 3, perturbation_step: typing.SupportsFloat | typing.SupportsIndex = 1e-09, rtols: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [1e-09, 1e-10, 1e-11, 1e-12]) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def perturbation_step(self) -> float:
@@ -2701,7 +2909,11 @@ class NonlinearEnsemble:
     """
     Nonlinear runs over small changes of tolerance and initial angle, and the distribution of their figures.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def alpha0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2762,7 +2974,11 @@ class NonlinearAssessment:
     """
     A nonlinear run's predictability and, when chaotic, the ensemble that replaces its single-run figures.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def ensemble(self) -> NonlinearEnsemble | None:
@@ -2778,9 +2994,13 @@ class AttitudeInitial:
     """
     Where the three-axis motion starts at apogee, against the flow frame: roll, pitch (alpha, about +h), yaw [rad] and their rates [rad/s] (docs/attitude.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, roll: typing.SupportsFloat | typing.SupportsIndex = 0.0, pitch: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0, roll_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, pitch_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def pitch(self) -> float:
@@ -2816,7 +3036,11 @@ class AttitudeHistory:
     """
     A three-axis history: time [s], quaternion body to perifocal (w, x, y, z), roll, pitch (unwrapped), yaw against the flow frame [rad], body rates [rad/s], sideslip [rad].
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def moment_model(self) -> str:
@@ -2867,7 +3091,11 @@ class MissionElements:
     """
     Keplerian elements of one frozen orbit of a mission (SI, rad).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, semi_major_axis: typing.SupportsFloat | typing.SupportsIndex, eccentricity: typing.SupportsFloat | typing.SupportsIndex, inclination: typing.SupportsFloat | typing.SupportsIndex = 0.0, argument_of_perigee: typing.SupportsFloat | typing.SupportsIndex = 0.0, raan: typing.SupportsFloat | typing.SupportsIndex = 0.0, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def argument_of_perigee(self) -> float:
@@ -2903,6 +3131,10 @@ class ElementRates:
     """
     Changes of the elements per orbit (d/dn).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def argument_of_perigee(self) -> float:
         """
@@ -2937,7 +3169,11 @@ class MissionOptions:
     """
     What a mission run takes beside the model (docs/mission.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, mass_kg: typing.SupportsFloat | typing.SupportsIndex = 4.0, reentry_altitude_km: typing.SupportsFloat | typing.SupportsIndex = 120.0, max_years: typing.SupportsFloat | typing.SupportsIndex = 25.0, f107: typing.SupportsFloat | typing.SupportsIndex = 0.0, f107_days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], f107_values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, quadrature_nodes: typing.SupportsInt | typing.SupportsIndex = 0, max_change_per_orbit: typing.SupportsFloat | typing.SupportsIndex = 0.01, fast: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def drag_coefficient(self) -> float:
@@ -2988,6 +3224,10 @@ class MissionResult:
     """
     The engine's mission timeline (see dipte.mission).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def amplification_log10_scale(self) -> float:
         """
@@ -3172,6 +3412,10 @@ class RollYawSpectrum:
     """
     The roll-yaw class of a 4 x 4 monodromy (docs/model.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def classification(self) -> str:
         """
@@ -3206,7 +3450,11 @@ class RollYawResult:
     """
     The roll-yaw Floquet analysis about a reference pitch motion.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def classification(self) -> str:
@@ -3292,6 +3540,10 @@ class RollYawChart:
     """
     The roll-yaw class over a grid of registry parameters (CVODE path).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def axes(self) -> list[SweepAxis]:
         """

@@ -12,11 +12,15 @@ class TriangleMesh:
     """
     Triangle mesh in body axes [m], wound outward.
     """
+    def __getstate__(self) -> tuple[list[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]], list[typing.Annotated[list[int], "FixedSize(3)"]], str]:
+        ...
     def __init__(self, vertices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], triangles: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 3]"], source: str = 'mesh') -> None:
         """
         From an (n, 3) array of vertices [m] and an (m, 3) array of 0-based vertex indices.
         """
     def __len__(self) -> int:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def area(self) -> float:
         """
@@ -61,7 +65,11 @@ class Box:
     """
     Solid box with edges along the body axes [m].
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., size: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., divisions: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -82,7 +90,11 @@ class Plate:
     """
     Flat rectangle center + a edge_a + b edge_b, |a|, |b| <= 1/2 [m], both sides.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], edge_a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], edge_b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], divisions_a: typing.SupportsInt | typing.SupportsIndex = 1, divisions_b: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -103,15 +115,23 @@ class RearPanels:
     """
     Panels hinged at the rear edges of a box's long faces.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, count: typing.SupportsInt | typing.SupportsIndex = 4, panel_length: typing.SupportsFloat | typing.SupportsIndex = 0.2, panel_width: typing.SupportsFloat | typing.SupportsIndex = 0.1, hinge_angle: typing.SupportsFloat | typing.SupportsIndex = 0.5235987755982988, divisions: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
         """
         lengths [m], hinge_angle [rad] (0 trails aft, pi/2 across the flow)
         """
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
 class MassProperties:
     """
     Mass [kg], centre of mass [m], inertia about it [kg m^2].
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, mass: typing.SupportsFloat | typing.SupportsIndex, center_of_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], inertia: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def center_of_mass(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -132,6 +152,10 @@ class MassPart:
     """
     One uniform part: mass [kg], centroid [m], second central moment [m^2].
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
@@ -151,10 +175,14 @@ class FlowConditions:
     """
     Free-stream magnitudes.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, speed: typing.SupportsFloat | typing.SupportsIndex = 7800.0, temperature: typing.SupportsFloat | typing.SupportsIndex = 1000.0, molar_mass: typing.SupportsFloat | typing.SupportsIndex = 0.016) -> None:
         """
         speed [m/s], temperature [K], molar_mass [kg/mol]
         """
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def molar_mass(self) -> float:
         """
@@ -184,10 +212,14 @@ class GasSurface:
     """
     Gas-surface interaction model and its coefficients.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, model: str = 'sentman', energy_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, normal_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, tangential_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, wall_temperature: typing.SupportsFloat | typing.SupportsIndex = 300.0) -> None:
         """
         model: sentman, schaaf_chambre or specular; wall_temperature [K]
         """
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def energy_accommodation(self) -> float:
         """
@@ -217,7 +249,11 @@ class AeroOptions:
     """
     Reference, moment centre, flow, surface and shadowing.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, reference_area: typing.SupportsFloat | typing.SupportsIndex = 0.01, reference_length: typing.SupportsFloat | typing.SupportsIndex = 0.1, center_of_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., surface: GasSurface = ..., flow: FlowConditions = ..., ray_cast_shadows: bool = True, back_face_flux: bool = True, open_mesh: bool = False, center_of_mass_outside: bool = False) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def back_face_flux(self) -> bool:
@@ -268,6 +304,10 @@ class AeroPoint:
     """
     Coefficients at one attitude (docs/aero.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def alpha(self) -> float:
         """
@@ -322,6 +362,10 @@ class AeroCurve:
     """
     Coefficients over many angles (arrays).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -371,6 +415,10 @@ class FlowPoint:
     """
     Force and moment at any flow direction and body rate (body axes of docs/aero.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
@@ -390,7 +438,11 @@ class LateralDerivatives:
     """
     C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] in the three-axis convention (docs/attitude.md): L = q S l (C_lbeta beta + C_lp p^ + C_lr r^), N likewise.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def as_dict(self) -> dict:
         """
@@ -430,6 +482,10 @@ class Trim:
     """
     An equilibrium C_m = 0.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def alpha(self) -> float:
         """
@@ -454,7 +510,11 @@ class PanelAero:
     """
     Free-molecular panel aerodynamics of a mesh.
     """
+    def __getstate__(self) -> tuple[TriangleMesh, AeroOptions]:
+        ...
     def __init__(self, mesh: TriangleMesh, options: AeroOptions) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def at(self, alpha: typing.SupportsFloat | typing.SupportsIndex, pitch_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, derivatives: bool = True) -> AeroPoint:
         """
@@ -503,6 +563,10 @@ class GeometryVehicle:
     """
     A vehicle from a TOML description.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def center_of_mass_outside(self) -> bool:
         """
@@ -547,7 +611,11 @@ class CouplingOptions:
     """
     Shadowing, orbit samples and threads of couple_geometry.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __init__(self, ray_cast_shadows: bool = True, back_face_flux: bool = True, orbit_samples: typing.SupportsInt | typing.SupportsIndex = 9, threads: typing.SupportsInt | typing.SupportsIndex = 0, co_rotating: bool = True) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def back_face_flux(self) -> bool:
@@ -578,6 +646,10 @@ class OrbitAeroSample:
     """
     The coefficients at one point of the orbit.
     """
+    def __getstate__(self) -> tuple:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def altitude(self) -> float:
         """
@@ -612,7 +684,11 @@ class GeometryCoupling:
     """
     The pitch model's vehicle and coefficients from a geometry vehicle (docs/aero.md).
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def along_orbit(self) -> list[OrbitAeroSample]:
