@@ -6,6 +6,11 @@ at apogee. See docs/model.md for every equation and convention.
 """
 from __future__ import annotations
 
+# First: a signal while the console script imports the rest ends it with one line (_signals).
+from . import _signals
+
+_signals.install_while_importing()
+
 from ._core import (
     AeroCoefficients,
     BasisFit,

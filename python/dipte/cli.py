@@ -1106,39 +1106,46 @@ def main(argv: list[str] | None = None) -> int:
     (SIGTERM); on a signal nothing is written and staged files are removed."""
     import signal
     import threading
-    parser = build_parser()
-    args = parser.parse_args(argv)  # exits with 2 on a usage error
+    from . import _signals
     # Signal handlers can only be set from the main thread (main() may run elsewhere, e.g. in tests).
+    # Set before the parser is built, so that a signal from here on is reported in one line.
     main_thread = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if main_thread else None
+    if previous is _signals._stop:  # the console script's handler while importing: the default after main
+        previous = signal.SIG_DFL
+    _signals.end_of_import()  # SIGINT raises KeyboardInterrupt again
+    command = "dipte"
     if main_thread and hasattr(signal, "SIGXFSZ"):
         # Past a file-size limit (ulimit -f) a write fails with EFBIG, reported naming the file,
         # instead of the signal ending the process with its temporary file left behind (Python
         # ignores SIGXFSZ from its start; said here for an embedding that does not).
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
     try:
+        parser = build_parser()
+        args = parser.parse_args(argv)  # exits with 2 on a usage error
+        command = f"dipte {args.command}"
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UntrustedEstimateWarning)  # the commands print UNTRUSTED_NOTE
             return args.func(args)
     except UsageError as exc:
-        print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{command}: error: {exc}", file=sys.stderr)
         return 2
     except Error as exc:
-        print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{command}: error: {exc}", file=sys.stderr)
         return 1
     except BrokenPipeError:
         raise  # `dipte ... | head`: entry() ends quietly
     except OSError as exc:
-        print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{command}: error: {exc}", file=sys.stderr)
         return 1
     except ImportError as exc:  # an optional dependency (scipy for dipte uq): the message names the extra
-        print(f"dipte {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{command}: error: {exc}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
-        print(f"dipte {args.command}: interrupted; nothing written", file=sys.stderr)
+        print(f"{command}: interrupted; nothing written", file=sys.stderr)
         return 130
     except Terminated:
-        print(f"dipte {args.command}: terminated; nothing written", file=sys.stderr)
+        print(f"{command}: terminated; nothing written", file=sys.stderr)
         return 143
     finally:
         if previous is not None:
@@ -1146,7 +1153,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def entry() -> None:
-    """The console script: main() with a closed pipe (`dipte ... | head`) ending quietly."""
+    """The console script: main() with a closed pipe (`dipte ... | head`) ending quietly, and a
+    signal ending the process at once."""
     try:
         code = main()
         sys.stdout.flush()
@@ -1154,6 +1162,13 @@ def entry() -> None:
         # Python would complain once more while flushing stdout at exit: point it at devnull.
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         code = 141  # 128 + SIGPIPE, as a shell reports it
+    if code in (130, 143):
+        # Interrupted: main() has removed what it staged and said so, and nothing is left to
+        # write. The interpreter's own exit (its last garbage collection over the millions of
+        # objects of a large run, the modules' teardown) would take another 0.4 s or more on
+        # a loaded machine; skipped.
+        sys.stderr.flush()
+        os._exit(code)
     sys.exit(code)
 
 
