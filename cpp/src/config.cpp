@@ -894,6 +894,17 @@ DipteChartSpec chart_spec(const Config& c, const ModelSpec& model) {
       throw InputError("sweep.axes[" + std::to_string(i) + "]: " + e.what());
     }
     s.axes.push_back(a.scale == "log" ? log_axis(a.name, a.start, a.stop, a.num) : linear_axis(a.name, a.start, a.stop, a.num));
+    if (!is_geometric) {
+      // Every value in the parameter's range, named by its axis and its place on it, before
+      // any cell (and by dipte config --check): the chart's own check names only the value.
+      const Parameter& p = model_parameter(a.name);
+      const std::vector<double>& values = s.axes.back().values;
+      for (std::size_t j = 0; j < values.size(); ++j) {
+        p.check(values[j], "sweep.axes[" + std::to_string(i) + "] ('" + a.name + "' from " + format_value(a.start) +
+                               " to " + format_value(a.stop) + ", " + a.scale + "), value " + std::to_string(j) +
+                               " of " + std::to_string(values.size()));
+      }
+    }
   }
   return s;
 }

@@ -212,3 +212,39 @@ def test_numbers_must_be_real_numbers(value, what):
         with pytest.raises(dipte.InputError, match=re.escape(f"expected real numbers (floats or integers), got {what}")):
             call(value)
     assert profile.density(200000) == profile.density(2e5)  # integers are numbers
+
+
+# An axis whose third value leaves its parameter's range, on the second axis: every entry point
+# that takes a sweep axis names that axis and that value (the configuration file's case is in
+# the corpus, tests/bad_inputs/config_axis_value_out_of_range.toml).
+BAD_SECOND_AXIS = ("sweep.axes=[{name='cma',start=-2.0,stop=-1.0,num=3,scale='linear'},"
+                   "{name='sigma',start=0.2,stop=1.5,num=4,scale='linear'}]")
+BAD_VALUE = "sigma = 1.0666666666666667 is out of range (sigma [-], in [-1, 1])"
+FROM_CONFIG = f"sweep.axes[1] ('sigma' from 0.2 to 1.5, linear), value 2 of 4: {BAD_VALUE}"
+
+
+def test_a_bad_axis_value_is_named_by_its_axis_through_set(tmp_path, capsys):
+    import os
+    import subprocess
+    from dipte import cli
+    for command in ("sweep", "config"):
+        argv = [command, "--set", BAD_SECOND_AXIS] + (["--check"] if command == "config" else ["--csv", "c.csv"])
+        cwd = os.getcwd()
+        os.chdir(tmp_path)
+        try:
+            assert cli.main([*argv, "--quiet"] if command == "sweep" else argv) == 1
+        finally:
+            os.chdir(cwd)
+        assert capsys.readouterr().err == f"dipte {command}: error: {FROM_CONFIG}\n"
+    exe = Path(sys.executable).parent / "dipte_sweep"
+    run = subprocess.run([str(exe), "--set", BAD_SECOND_AXIS, "--csv", "c.csv", "--quiet"], cwd=tmp_path,
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 1 and FROM_CONFIG in run.stderr and "Traceback" not in run.stderr, run.stderr
+    assert os.listdir(tmp_path) == []
+
+
+def test_a_bad_axis_value_is_named_by_its_axis_in_the_chart_api():
+    axes = [dipte.axis("cma", -2.0, -1.0, 3), dipte.axis("sigma", 0.2, 1.5, 4)]
+    with pytest.raises(dipte.InputError) as info:
+        dipte.stability_chart(axes=axes)
+    assert str(info.value) == f"axis 'sigma' value 2: {BAD_VALUE}"
