@@ -457,6 +457,9 @@ MissionResult run_mission(const ModelSpec& model, const MissionOptions& o, const
       try {
         const std::size_t first = static_cast<std::size_t>(b) * block;
         for (std::size_t k = first; k < std::min(count, first + block); ++k) {
+          // An orbit's verdict is a tabulation and a Floquet solve (5 ms; several times that on
+          // a loaded machine): a check before each, not one per block of 16.
+          check_interrupt("mission");
           const FloquetResult v =
               orbit_verdict(model, r.apogee_km[k], r.perigee_km[k], inclination_deg[k], argument_of_perigee_deg[k],
                             activity.profile(r.day[k]), o);

@@ -144,3 +144,59 @@ def test_dipte_sweep_stops_inside_its_long_loop(tmp_path, signum, code, word):
     assert proc.returncode == code, err
     assert word in err and "Traceback" not in err, err
     assert os.listdir(tmp_path) == [], "nothing written, nothing left behind"
+
+
+# --- the console script: a signal while it imports dipte, and its exit ------------------------
+
+# A launcher like pip's (`from dipte.cli import entry`), named `dipte` as the console script is,
+# that raises the signal when dipte's own import reaches its engine module (dipte._core): at a
+# chosen point of `import dipte`, not after a wall-clock time.
+LAUNCHER = """import signal, sys
+class RaiseAtCore:
+    def find_spec(self, name, path=None, target=None):
+        if name == "dipte._core":
+            sys.meta_path.remove(self)
+            signal.raise_signal({signum})
+        return None
+sys.meta_path.insert(0, RaiseAtCore())
+from dipte.cli import entry
+print("imported", file=sys.stderr)
+sys.exit(entry())
+"""
+
+
+@pytest.mark.parametrize("signum, code, word", SIGNALS)
+def test_a_signal_while_the_console_script_imports_dipte_ends_it_in_one_line(tmp_path, signum, code, word):
+    launcher = tmp_path / "bin" / "dipte"
+    launcher.parent.mkdir()
+    launcher.write_text(LAUNCHER.format(signum=int(signum)))
+    run = subprocess.run([sys.executable, str(launcher), "sweep", "--set", BIG_CHART, "--csv", "c.csv"],
+                         cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert run.returncode == code, run.stderr
+    assert run.stderr == f"dipte: {word} while starting; nothing written\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bin"], "nothing written"
+
+
+def test_importing_dipte_in_a_program_leaves_its_signal_handlers_alone():
+    # dipte is imported here by pytest's process, which is no console script.
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGTERM) in (signal.SIG_DFL, None)
+    code = ("import signal, dipte; print(signal.getsignal(signal.SIGINT) is signal.default_int_handler, "
+            "signal.getsignal(signal.SIGTERM) == signal.SIG_DFL)")
+    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=300).stdout.split() == ["True", "True"]
+
+
+@pytest.mark.parametrize("signum, code, word", SIGNALS)
+def test_the_console_script_exits_at_once_when_interrupted(tmp_path, signum, code, word):
+    # entry() as the console script runs it, stopped at the 40th check of a pitch history:
+    # the exit code and one line, and no interpreter teardown after it (os._exit: a line
+    # registered with atexit is not printed; a normal exit would print it).
+    script = (f"import atexit, sys; from dipte import _core; from dipte.cli import entry; "
+              f"atexit.register(lambda: print('teardown', file=sys.stderr)); "
+              f"_core._signal_at_check(40, {int(signum)}); "
+              f"sys.argv = ['dipte'] + {CASES['pitch history']!r}; entry()")
+    run = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert run.returncode == code, run.stderr
+    assert run.stderr == f"dipte simulate: {word}; nothing written\n"
+    assert os.listdir(tmp_path) == []
