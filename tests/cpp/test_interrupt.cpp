@@ -16,6 +16,7 @@
 #include "dipte/family.hpp"
 #include "dipte/interrupt.hpp"
 #include "dipte/margin.hpp"
+#include "dipte/mission.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/pitch.hpp"
 #include "dipte/sweep.hpp"
@@ -200,5 +201,23 @@ TEST(Interrupt, AMarginOverAnOrbitParameterStopsBetweenTabulations) {
     EXPECT_EQ(stopped_at(n, [&] { stability_margin(family, "apogee_km", 20.0); },
                          {"stability regions", "orbit sampling", "integration"}),
               n);
+  }
+}
+
+TEST(Interrupt, AMissionChecksBeforeEveryOrbitsVerdict) {
+  // The verdicts come after the decay, one Floquet solve per orbit (5 ms each, more under
+  // load): a check before each of them, not one per block of orbits, so a run makes at least
+  // as many checks as it has orbits and stops at any of the last ones (inside the verdicts).
+  MissionOptions o;
+  o.mass = 0.15;  // a fast decay: about a hundred orbits
+  o.threads = 1;
+  const ModelSpec spec;
+  std::size_t orbits = 0;
+  const long checks = checks_of([&] { orbits = run_mission(spec, o).orbits(); });
+  ASSERT_GT(orbits, 16u);
+  EXPECT_GE(checks, static_cast<long>(orbits)) << checks << " checks for " << orbits << " orbits";
+  // (Once per block of 16 the last orbits / 2 checks would reach back into the decay.)
+  for (long n : {checks - static_cast<long>(orbits) / 2, checks - 1, checks}) {
+    EXPECT_EQ(stopped_at(n, [&] { (void)run_mission(spec, o); }, {"mission", "integration", "orbit sampling"}), n);
   }
 }
