@@ -92,7 +92,7 @@ def commands(divisions: int, uq_samples: int) -> dict:
                      {}, None, 3.0),
         "simulate --axes 3": (dipte + ["simulate", "--axes", "3", "--orbits", "20000", "--plot", "a.png"], {}, None, 3.0),
         "continuation": (dipte + ["continuation", "--parameter", "cma", "--stop", "-0.1", "--max-points", "100000",
-                                  "--plot", "b.png"], {}, None, 3.0),
+                                  "--plot", "b.png"], {}, None, 1.6),  # done in 3.5 s in all
     }
 
 
@@ -205,7 +205,7 @@ def main() -> int:
                   flush=True)
             for r in runs:
                 if not r["ok"]:
-                    print(f"    {r['why']}", flush=True)
+                    print(f"    {r['why']}\n    stderr after the signal:\n{r['err'][:2000]}", flush=True)
                 for i, stack in enumerate(r.get("stacks", [])):
                     print(f"    stack {0.1 * (i + 1):.1f} s after the signal:\n" + stack, flush=True)
     print(f"load average at the end: {' '.join(f'{x:.2f}' for x in os.getloadavg())} on {os.cpu_count()} CPUs")
