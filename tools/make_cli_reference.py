@@ -22,6 +22,20 @@ same text. Every command that computes takes an optional CONFIG file (TOML, see
 `dipte config`) and `--set KEY=VALUE` overrides; the keys are in
 [parameters.md](parameters.md) and `dipte config --keys`. `dipte_sweep`, the standalone C++
 executable, is described in [charts.md](charts.md).
+
+## Exit codes
+
+| code | meaning |
+| --- | --- |
+| 0 | done |
+| 1 | an error: bad input (the message names the value, where it came from and what was expected), a solver failure or a failed write |
+| 2 | a usage error: an unknown option, choice, subcommand or key (answered with the nearest valid one) |
+| 130 | interrupted (SIGINT, Ctrl-C) |
+| 143 | terminated (SIGTERM, e.g. from `timeout` or a batch scheduler) |
+
+After a signal nothing is written and no staged file is left behind (an interrupted Zarr store
+stays, to be resumed); every long command stops within about half a second
+(`benchmarks/bench_signal_exit.py` measures each, see [getting_started.md](getting_started.md)).
 """
 
 
