@@ -100,7 +100,8 @@ from ._core import (
 )
 from .chart import Chart, axis, evaluate_points, mathieu_chart, stability_chart
 from .fit import density_fit_table, format_fit_table
-from .floquet import ROLL_YAW_CLASSES, analyze_point, roll_yaw, roll_yaw_chart, stability_margin, stable_bands
+from .floquet import ROLL_YAW_CLASSES, analyze_point, roll_yaw, roll_yaw_chart
+from ._core import stability_margin, stable_bands
 from ._core import RollYawResult, RollYawSpectrum, roll_yaw_spectrum
 from .report import Report, Results, analyze, compute, render
 from .pitch import PitchRun, make_model, make_source, run_pitch
@@ -115,7 +116,7 @@ from ._core import AttitudeHistory, AttitudeInitial
 from .summary import orbit_summary
 from ._core import MissionOptions, MissionResult
 from .timeline import Mission, mission
-from . import _pickling  # noqa: F401  (registers pickling of the engine objects)
+from ._pickling import _reduce_orbit  # noqa: F401  (the import registers pickling of the engine objects)
 
 __all__ = [
     "Mission",

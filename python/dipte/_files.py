@@ -15,14 +15,15 @@ import stat
 import tempfile
 from pathlib import Path
 
+from ._core import InputError
+
 #: What a non-regular file is, by its stat type, for the messages.
 _KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
           (stat.S_ISFIFO, "a FIFO (named pipe)"), (stat.S_ISSOCK, "a socket"))
 
 
 def _error(text: str):
-    from . import _core
-    return _core.InputError(text)
+    return InputError(text)
 
 
 def os_reason(exc: OSError) -> str:

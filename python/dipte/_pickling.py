@@ -8,18 +8,18 @@ from __future__ import annotations
 
 import copyreg
 
-from . import _core
+from ._core import Orbit
 
 
 def _orbit(semi_major_axis: float, eccentricity: float, inclination_deg: float,
-           argument_of_perigee_deg: float) -> _core.Orbit:
+           argument_of_perigee_deg: float) -> Orbit:
     """The orbit of a (m), e (-), i and omega_p as given (deg): Orbit's state when pickled."""
-    return _core.Orbit.from_elements(semi_major_axis, eccentricity).with_orientation(
+    return Orbit.from_elements(semi_major_axis, eccentricity).with_orientation(
         inclination_deg, argument_of_perigee_deg)
 
 
-def _reduce_orbit(o: _core.Orbit):
+def _reduce_orbit(o: Orbit):
     return _orbit, (o.semi_major_axis, o.eccentricity, o.inclination_deg, o.argument_of_perigee_deg)
 
 
-copyreg.pickle(_core.Orbit, _reduce_orbit)
+copyreg.pickle(Orbit, _reduce_orbit)

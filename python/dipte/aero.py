@@ -21,10 +21,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _core
+from ._core import InputError, Vehicle, __version__
+from ._core import aero as _aero
 from ._files import NpzReader, atomic_write_bytes, write_npz
-
-_aero = _core.aero
 
 #: The engine's defaults (cpp/include/dipte/aero/gas_surface.hpp), read from it, not repeated.
 DEFAULT_FLOW = {k: getattr(_aero.FlowConditions(), k) for k in ("speed", "temperature", "molar_mass")}
@@ -54,10 +53,10 @@ class AeroVehicle:
     open_mesh: bool = False
     center_of_mass_outside: bool = False
 
-    def pitch_vehicle(self) -> _core.Vehicle:
+    def pitch_vehicle(self) -> Vehicle:
         """The pitch model's Vehicle (S, l, J = I_yy, I_xx, I_zz); needs mass properties."""
         if self.mass is None:
-            raise _core.InputError(f"{self.source}: no mass properties (give a mass for the mesh, or inertias)")
+            raise InputError(f"{self.source}: no mass properties (give a mass for the mesh, or inertias)")
         return _aero.vehicle_from(self.mass, self.reference_area, self.reference_length)
 
 
@@ -89,13 +88,13 @@ def mesh_vehicle(path, scale: float = 1.0, center_of_mass=None, mass: float | No
     mesh = _aero.read_mesh(str(path), scale)
     com = None if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)
     if open_mesh and (com is None or (mass is not None and inertia is None)):
-        raise _core.InputError(f"{mesh.source}: an open mesh (open_mesh) encloses no solid, so neither a centre of "
-                               "mass nor inertias follow from it: give center_of_mass [m], and for the pitch model "
-                               "mass [kg] and inertia [kg m^2] too")
+        raise InputError(f"{mesh.source}: an open mesh (open_mesh) encloses no solid, so neither a centre of "
+                         "mass nor inertias follow from it: give center_of_mass [m], and for the pitch model "
+                         "mass [kg] and inertia [kg m^2] too")
     props = None
     if inertia is not None:
         if mass is None or com is None:
-            raise _core.InputError("given inertias need the mass [kg] and the centre of mass [m] too")
+            raise InputError("given inertias need the mass [kg] and the centre of mass [m] too")
         props = _aero.MassProperties(float(mass), com, np.diag(np.asarray(inertia, dtype=float).reshape(3)))
     elif mass is not None:
         solid = _aero.combine([_aero.solid_mesh_part(mesh, float(mass))])
@@ -266,7 +265,7 @@ def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: 
     surface_values.update({k: v for k, v in (surface or {}).items() if v is not None})
     unknown = set(flow_values) - set(DEFAULT_FLOW) | set(surface_values) - set(DEFAULT_SURFACE)
     if unknown:
-        raise _core.InputError(f"unknown flow or surface settings {sorted(unknown)}")
+        raise InputError(f"unknown flow or surface settings {sorted(unknown)}")
     com = vehicle.center_of_mass if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)
     options = _aero.AeroOptions(reference_area=vehicle.reference_area, reference_length=vehicle.reference_length,
                                 center_of_mass=com, surface=_aero.GasSurface(**surface_values),
@@ -283,9 +282,9 @@ def aero_database(vehicle: AeroVehicle, alpha_deg=None, *, flow: dict | None = N
     361 steps), in parallel over the angles on `threads` threads (0: all)."""
     alpha_deg = DEFAULT_ALPHA_DEG if alpha_deg is None else np.asarray(alpha_deg, dtype=float).ravel()
     if alpha_deg.size == 0 or not np.all(np.isfinite(alpha_deg)):
-        raise _core.InputError("alpha_deg must be a non-empty array of finite angles [deg]")
+        raise InputError("alpha_deg must be a non-empty array of finite angles [deg]")
     if np.any(np.diff(alpha_deg) <= 0):
-        raise _core.InputError("alpha_deg must be strictly increasing")
+        raise InputError("alpha_deg must be strictly increasing")
     aero = make_panel_aero(vehicle, flow=flow, surface=surface, center_of_mass=center_of_mass,
                            ray_cast_shadows=ray_cast_shadows, back_face_flux=back_face_flux)
     start = time.perf_counter()
@@ -319,7 +318,7 @@ def coupling_database(coupling: _aero.GeometryCoupling) -> AeroDatabase:
     aero.model = "geometry", docs/aero.md): the curve the pitch model's C_ma, C_mq and the
     nonlinear C_m(alpha) come from, with its inputs (the flow at perigee) recorded."""
     alpha_deg = np.degrees(np.asarray(coupling.curve.alpha))
-    inputs = dict(dipte_version=_core.__version__, source=coupling.source, triangles=int(coupling.triangles),
+    inputs = dict(dipte_version=__version__, source=coupling.source, triangles=int(coupling.triangles),
                   **_option_inputs(coupling.options, coupling.speed_ratio),
                   mass_kg=coupling.mass.mass, inertia_kg_m2=np.asarray(coupling.mass.inertia).tolist(),
                   flow_point="perigee", flow_source=coupling.flow_source, flow_origin=coupling.flow_origin,
@@ -342,7 +341,7 @@ def _inputs(vehicle: AeroVehicle, aero, alpha_deg: np.ndarray, threads: int) -> 
     """Every input of a database, as JSON-ready values."""
     lo, hi = vehicle.mesh.bounds()
     inputs = dict(
-        dipte_version=_core.__version__,
+        dipte_version=__version__,
         source=vehicle.source,
         triangles=len(vehicle.mesh),
         mesh_bounds_m=[list(map(float, lo)), list(map(float, hi))],

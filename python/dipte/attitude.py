@@ -11,7 +11,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    AttitudeHistory, AttitudeInitial, IntegratorOptions, ModelSpec, PitchModel, make_pitch_model,
+    simulate_attitude as engine_simulate_attitude,
+)
 from .nonlinear import MOMENT_CURVES, curve_for, moment_curve
 
 
@@ -20,7 +23,7 @@ class AttitudeRun:
     """A three-axis history (dipte._core.AttitudeHistory) with its arrays in degrees: roll,
     pitch (alpha, unwrapped) and yaw against the flow frame (docs/attitude.md, "Axes")."""
 
-    history: _core.AttitudeHistory
+    history: AttitudeHistory
     period: float  #: T [s]
     label: str = ""
     inputs: dict = field(default_factory=dict)
@@ -94,10 +97,10 @@ class AttitudeRun:
                 f"max |pitch| {f['max_abs_pitch_deg']:.4g} deg, max |yaw| {f['max_abs_yaw_deg']:.4g} deg)")
 
 
-def simulate_attitude(model: _core.PitchModel, orbits: float, roll0: float = 0.0, pitch0: float = 0.0,
+def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitch0: float = 0.0,
                       yaw0: float = 0.0, roll_rate0: float = 0.0, pitch_rate0: float = 0.0, yaw_rate0: float = 0.0,
                       curve=None, points_per_orbit: int = 400,
-                      options: _core.IntegratorOptions | None = None, label: str = "") -> AttitudeRun:
+                      options: IntegratorOptions | None = None, label: str = "") -> AttitudeRun:
     """Integrates the three-axis attitude of `model`'s vehicle with CVODE from apogee over `orbits`
     periods [-]: initial roll0, pitch0 (alpha), yaw0 [rad] against the flow frame and their rates
     [rad/s] (pitch_rate0 is alpha', as simulate_nonlinear's alpha_rate0). Torques: the exact
@@ -105,10 +108,10 @@ def simulate_attitude(model: _core.PitchModel, orbits: float, roll0: float = 0.0
     coefficients (C_ma or `curve` for pitch, see dipte.moment_curve; C_mq, C_madot; C_lbeta ...
     C_nr with the sideslip) in the model's air (still or co-rotating). The model's forcing must
     be 'kepler'. Returns an AttitudeRun (arrays in deg)."""
-    initial = _core.AttitudeInitial(roll0, pitch0, yaw0, roll_rate0, pitch_rate0, yaw_rate0)
-    options = options or _core.IntegratorOptions()
-    history = _core.simulate_attitude(model, initial, orbits, None if curve is None else moment_curve(curve),
-                                      points_per_orbit, options)
+    initial = AttitudeInitial(roll0, pitch0, yaw0, roll_rate0, pitch_rate0, yaw_rate0)
+    options = options or IntegratorOptions()
+    history = engine_simulate_attitude(model, initial, orbits, None if curve is None else moment_curve(curve),
+                                       points_per_orbit, options)
     inputs = dict(roll0_deg=math.degrees(roll0), pitch0_deg=math.degrees(pitch0), yaw0_deg=math.degrees(yaw0),
                   roll_rate0_deg_s=math.degrees(roll_rate0), pitch_rate0_deg_s=math.degrees(pitch_rate0),
                   yaw_rate0_deg_s=math.degrees(yaw_rate0), orbits=orbits, points_per_orbit=points_per_orbit,
@@ -117,13 +120,13 @@ def simulate_attitude(model: _core.PitchModel, orbits: float, roll0: float = 0.0
     return AttitudeRun(history, model.period, label, inputs)
 
 
-def attitude_run(spec: _core.ModelSpec, orbits: float = 50.0, roll0_deg: float = 0.0, pitch0_deg: float = 2.0,
+def attitude_run(spec: ModelSpec, orbits: float = 50.0, roll0_deg: float = 0.0, pitch0_deg: float = 2.0,
                  yaw0_deg: float = 0.0, pitch_rate0_deg_s: float = 0.0, points_per_orbit: int = 400,
-                 options: _core.IntegratorOptions | None = None, moment_curve: str = "linear") -> AttitudeRun:
+                 options: IntegratorOptions | None = None, moment_curve: str = "linear") -> AttitudeRun:
     """`dipte simulate --axes 3`'s run of `spec` (angles in deg): its model with the kepler
     forcing, the pitch moment from its geometry's perigee curve when it has one, else
     `moment_curve` (aero.moment_curve: "linear" or "plate")."""
-    model = _core.make_pitch_model(spec.with_options(forcing="kepler"))
+    model = make_pitch_model(spec.with_options(forcing="kepler"))
     curve, name = curve_for(spec, moment_curve)
     label = "three-axis, C_m " + ("from the geometry" if name == "geometry" else MOMENT_CURVES[name][4:])
     run = simulate_attitude(model, orbits, math.radians(roll0_deg), math.radians(pitch0_deg), math.radians(yaw0_deg),

@@ -14,7 +14,11 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    DipteChartSpec, FastOptions, InputError, MathieuChartSpec, MathieuSystem, ModelSpec, SweepAxis, SweepOptions,
+    evaluate_points_dipte, evaluate_points_mathieu, hill_class_legend, linear_axis, log_axis, mathieu_fast_options,
+    nearest_name, parameter, parameters, stable_bands, sweep_dipte, sweep_mathieu, uncertain_parameter_names,
+)
 from ._files import NpzReader, atomic_write_bytes, finite_or_none, write_npz
 
 #: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
@@ -39,7 +43,7 @@ def missing_fields(result, what: str) -> None:
     missing = [k for k in FIELDS if k not in result]
     if missing:
         hint = f" ({OLD_FILE_HINT})" if missing == ["rotation_number"] else ""
-        raise _core.InputError(f"{what} has no {', '.join(repr(k) for k in missing)}{hint}")
+        raise InputError(f"{what} has no {', '.join(repr(k) for k in missing)}{hint}")
 
 
 def rotation_band(rotation_number) -> np.ndarray:
@@ -130,7 +134,7 @@ class Chart:
         writer = csv.writer(text, lineterminator="\n")
         names = list(self.axes)
         writer.writerow(names + list(FIELDS))
-        text.write(f"# {_core.hill_class_legend}\n")
+        text.write(f"# {hill_class_legend}\n")
         for k, v in self.inputs.items():
             text.write(f"# {k} = {input_text(v)}\n")
         grids = np.meshgrid(*[self.axes[n] for n in names], indexing="ij")
@@ -167,7 +171,7 @@ class Chart:
         name = str(path)
 
         def error(text):
-            return _core.InputError(f"chart file '{name}' {text}")
+            return InputError(f"chart file '{name}' {text}")
 
         try:
             lines = Path(path).read_text().splitlines()
@@ -224,7 +228,7 @@ class Chart:
             return int(axis) % len(names)
         if axis in names:
             return names.index(axis)
-        raise _core.InputError(f"chart axis {axis!r}: the chart's axes are {names} (a name or a position)")
+        raise InputError(f"chart axis {axis!r}: the chart's axes are {names} (a name or a position)")
 
     def _pair_bands(self, axis) -> tuple:
         """(axis position, band of each pair's first cell, band of its second) along `axis`."""
@@ -347,11 +351,11 @@ _CHECKED_SWITCHES = ("gravity_gradient", "co_rotating", "source")
 def _check_model(chart, model) -> None:
     """InputError when `model` is not the model of the DiPTE chart: a registry parameter (not
     an axis) or a switch of its inputs with another value."""
-    if not isinstance(model, _core.ModelSpec):
-        raise _core.InputError(f"refine_bands: a DiPTE chart needs the ModelSpec it was made with as model=, "
-                               f"got {type(model).__name__}")
+    if not isinstance(model, ModelSpec):
+        raise InputError(f"refine_bands: a DiPTE chart needs the ModelSpec it was made with as model=, "
+                         f"got {type(model).__name__}")
     differ = []
-    for p in _core.parameters():
+    for p in parameters():
         if p.name in chart.inputs and p.name not in chart.axes and chart.inputs[p.name] is not None:
             if float(chart.inputs[p.name]) != model.get(p.name):
                 differ.append(f"{p.name} = {model.get(p.name):g} (the chart's {float(chart.inputs[p.name]):g})")
@@ -359,15 +363,15 @@ def _check_model(chart, model) -> None:
         if k in chart.inputs and chart.inputs[k] != getattr(model, k):
             differ.append(f"{k} = {getattr(model, k)} (the chart's {chart.inputs[k]})")
     if differ:
-        raise _core.InputError("refine_bands: the model is not the chart's: " + "; ".join(differ))
+        raise InputError("refine_bands: the model is not the chart's: " + "; ".join(differ))
 
 
-def _fast_options(inputs: dict) -> _core.FastOptions:
+def _fast_options(inputs: dict) -> FastOptions:
     """The chart's fast-path options (its inputs fast_theta, fast_min_steps, fast_error_estimate)."""
-    defaults = _core.FastOptions()
-    return _core.FastOptions(theta=float(inputs.get("fast_theta", defaults.theta)),
-                             min_steps=int(inputs.get("fast_min_steps", defaults.min_steps)),
-                             error_estimate=inputs.get("fast_error_estimate", True) in (True, "true"))
+    defaults = FastOptions()
+    return FastOptions(theta=float(inputs.get("fast_theta", defaults.theta)),
+                       min_steps=int(inputs.get("fast_min_steps", defaults.min_steps)),
+                       error_estimate=inputs.get("fast_error_estimate", True) in (True, "true"))
 
 
 def refine_bands(chart: Chart, axis, model=None, which: str = "hidden", xtol: float = 1e-12,
@@ -380,11 +384,11 @@ def refine_bands(chart: Chart, axis, model=None, which: str = "hidden", xtol: fl
     elif which == "boundaries":
         pairs = chart.band_boundaries(k)
     else:
-        raise _core.InputError(f"refine_bands: which must be 'hidden' or 'boundaries', got {which!r}")
+        raise InputError(f"refine_bands: which must be 'hidden' or 'boundaries', got {which!r}")
     kind = chart.inputs.get("kind", "dipte")
     if kind == "mathieu":
         if model is not None:
-            raise _core.InputError("refine_bands: a Mathieu chart takes no model (its parameters are a and q)")
+            raise InputError("refine_bands: a Mathieu chart takes no model (its parameters are a and q)")
     else:
         _check_model(chart, model)
     counts = chart.hidden_band_counts(k)
@@ -398,11 +402,11 @@ def refine_bands(chart: Chart, axis, model=None, which: str = "hidden", xtol: fl
         lo, hi = min(x0, x1), max(x0, x1)
         if kind == "mathieu":
             values = {"a": float(chart.inputs.get("a", 0.0)), "q": float(chart.inputs.get("q", 0.0)), **fixed}
-            family = _core.MathieuSystem(values["a"], values["q"])
+            family = MathieuSystem(values["a"], values["q"])
         else:
             family = model.with_values(**fixed) if fixed else model
-        result = _core.stable_bands(family, name, lo, hi, xtol=xtol, max_rotation_step=max_rotation_step,
-                                    min_samples=min_samples, fast=fast)
+        result = stable_bands(family, name, lo, hi, xtol=xtol, max_rotation_step=max_rotation_step,
+                              min_samples=min_samples, fast=fast)
         out.evaluations += int(result.evaluations)
         out.pairs.append(RefinedPair(cell=cell, next_cell=nxt, lower=lo, upper=hi, fixed=fixed,
                                      expected=int(counts[cell]), result=result))
@@ -458,11 +462,11 @@ def known_names(z, key: str, names) -> list:
     """The parameter names of array `key` of an NpzReader `z` (a chart's axes, a probability
     run's inputs), each a name the engine knows and none twice; InputError naming the first
     that is not, with the nearest known one."""
-    known = set(_core.uncertain_parameter_names("dipte")) | set(_core.uncertain_parameter_names("mathieu"))
+    known = set(uncertain_parameter_names("dipte")) | set(uncertain_parameter_names("mathieu"))
     names = [str(n) for n in names]
     for n in names:
         if n not in known:
-            hint = f"; did you mean '{_core.nearest_name(n, sorted(known))}'?"
+            hint = f"; did you mean '{nearest_name(n, sorted(known))}'?"
             raise z.error(f"has array '{key}' naming '{n}', which is no parameter{hint}")
         if names.count(n) > 1:
             raise z.error(f"has array '{key}' naming '{n}' twice")
@@ -496,8 +500,8 @@ def _grid_axes(error, names, columns) -> dict:
 def _axis_unit(name: str) -> str:
     """The registry unit of a chart axis; '-' for the axes of other systems (Mathieu's a, q)."""
     try:
-        return _core.parameter(name).unit
-    except _core.InputError:
+        return parameter(name).unit
+    except InputError:
         return "-"
 
 
@@ -538,13 +542,13 @@ class _Progress:
             self.stream.flush()
 
 
-def axis(name: str, start: float, stop: float, n: int, scale: str = "linear") -> _core.SweepAxis:
+def axis(name: str, start: float, stop: float, n: int, scale: str = "linear") -> SweepAxis:
     """An axis of n values from start to stop, 'linear' or 'log' spaced."""
     if scale == "linear":
-        return _core.linear_axis(name, start, stop, n)
+        return linear_axis(name, start, stop, n)
     if scale == "log":
-        return _core.log_axis(name, start, stop, n)
-    raise _core.InputError(f"axis '{name}': scale must be 'linear' or 'log', got {scale!r}")
+        return log_axis(name, start, stop, n)
+    raise InputError(f"axis '{name}': scale must be 'linear' or 'log', got {scale!r}")
 
 
 def run_sweep(sweep, spec, label: str = "chart", quiet: bool = True) -> Chart:
@@ -572,19 +576,19 @@ def stability_chart(axes=None, quiet: bool = True, model=None, **options) -> Cha
     path, fast, cvode, boundary_tolerance, max_memory_bytes, threads."""
     model_options = {k: options.pop(k) for k in list(options) if k in MODEL_KEYS}
     if model is not None and model_options:
-        raise _core.InputError(f"stability_chart: give the model as model= or as keywords, not both "
-                               f"(got model= and {sorted(model_options)})")
-    model = model if model is not None else _core.ModelSpec(**model_options)
+        raise InputError(f"stability_chart: give the model as model= or as keywords, not both "
+                         f"(got model= and {sorted(model_options)})")
+    model = model if model is not None else ModelSpec(**model_options)
     if axes is not None:
         options["axes"] = list(axes)
-    return run_sweep(_core.sweep_dipte, _core.DipteChartSpec(model=model, **options), "stability chart", quiet)
+    return run_sweep(sweep_dipte, DipteChartSpec(model=model, **options), "stability chart", quiet)
 
 
 def mathieu_chart(axes=None, quiet: bool = True, **spec) -> Chart:
     """A Mathieu chart over axes 'a' and 'q' (default a in [0, 20] x q in [0, 10])."""
     if axes is not None:
         spec["axes"] = list(axes)
-    return run_sweep(_core.sweep_mathieu, _core.MathieuChartSpec(**spec), "Mathieu chart", quiet)
+    return run_sweep(sweep_mathieu, MathieuChartSpec(**spec), "Mathieu chart", quiet)
 
 
 def evaluate_points(names, values, model=None, family: str = "dipte", options=None, progress=None,
@@ -599,21 +603,21 @@ def evaluate_points(names, values, model=None, family: str = "dipte", options=No
     inputs, tabulations, steps_per_period, seconds and threads; the same numbers as a chart's
     cells (docs/uq.md, "Point evaluation"). Progress on stderr unless quiet (or progress(done, total))."""
     if options is not None and sweep:
-        raise _core.InputError(f"evaluate_points: give options= or its fields as keywords, not both (got {sorted(sweep)})")
+        raise InputError(f"evaluate_points: give options= or its fields as keywords, not both (got {sorted(sweep)})")
     if options is None:
         if family == "mathieu":
-            sweep.setdefault("fast", _core.mathieu_fast_options)
-        options = _core.SweepOptions(**sweep)
+            sweep.setdefault("fast", mathieu_fast_options)
+        options = SweepOptions(**sweep)
     shown = _Progress("points", quiet, unit="points")
     callback = progress if progress is not None else shown
     try:
         if family == "dipte":
-            return _core.evaluate_points_dipte(model if model is not None else _core.ModelSpec(), list(names),
-                                               values, options, callback)
+            return evaluate_points_dipte(model if model is not None else ModelSpec(), list(names),
+                                         values, options, callback)
         if family == "mathieu":
             if model is not None:
-                raise _core.InputError("evaluate_points: the Mathieu family takes no model (its parameters are a and q)")
-            return _core.evaluate_points_mathieu(list(names), values, options, callback)
-        raise _core.InputError(f"evaluate_points: family must be 'dipte' or 'mathieu', got {family!r}")
+                raise InputError("evaluate_points: the Mathieu family takes no model (its parameters are a and q)")
+            return evaluate_points_mathieu(list(names), values, options, callback)
+        raise InputError(f"evaluate_points: family must be 'dipte' or 'mathieu', got {family!r}")
     finally:
         shown.close()

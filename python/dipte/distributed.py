@@ -28,8 +28,11 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _core
-from .chart import FIELD_DTYPES, FIELDS, OLD_FILE_HINT, Chart, _Progress
+from ._core import (
+    Error, GridBound, InputError, SweepAxis, SweepOptions, chart_spec, check_interrupt, evaluate_points_dipte,
+    model_from_config, parse_config, sweep_dipte, sweep_options,
+)
+from .chart import CLASS_NAMES, FIELD_DTYPES, FIELDS, OLD_FILE_HINT, Chart, _Progress
 
 #: Default cells (or points) per chunk: 2^18 cells are about 7 MiB of results and, at a few
 #: microseconds per cell, a second or more of engine time, against Dask's milliseconds per task.
@@ -57,7 +60,7 @@ def _require(module: str):
         raise ImportError(f"{module} is not installed: pip install 'dipte[dask]' ({exc})") from exc
 
 
-class ClusterError(_core.Error):
+class ClusterError(Error):
     """A Dask cluster that cannot run the tasks: nothing answers at the scheduler's address,
     something that is no Dask scheduler answers, the scheduler is gone, or no worker is left
     while tasks are outstanding (docs/distributed.md)."""
@@ -110,7 +113,7 @@ def check_address(address, option: str = "scheduler") -> str:
     """`address` if it is tcp://HOST:PORT, else InputError naming `option` and the value."""
     problem = address_problem(address)
     if problem is not None:
-        raise _core.InputError(f"{option} '{address}': {problem}")
+        raise InputError(f"{option} '{address}': {problem}")
     return address
 
 
@@ -121,7 +124,7 @@ def check_timeout(timeout_s, option: str = "timeout_s") -> float:
     except (TypeError, ValueError):
         value = math.nan
     if isinstance(timeout_s, bool) or not (math.isfinite(value) and value > 0):
-        raise _core.InputError(f"{option} = {timeout_s!r}: expected a finite number of seconds > 0")
+        raise InputError(f"{option} = {timeout_s!r}: expected a finite number of seconds > 0")
     return value
 
 
@@ -241,7 +244,7 @@ def _timeout_type(value: str) -> float:
     import argparse
     try:
         return check_timeout(value, "")
-    except _core.InputError:
+    except InputError:
         raise argparse.ArgumentTypeError(f"'{value}': expected a finite number of seconds > 0") from None
 
 
@@ -271,7 +274,7 @@ def chunk_shape(shape, cells: int) -> tuple:
     """Chunks of at most `cells` cells: the last axes whole as far as they fit, then a part of
     the next (C order, so a chunk is contiguous rows of the chart)."""
     if not (isinstance(cells, (int, np.integer)) and cells >= 1):
-        raise _core.InputError(f"chunk: cells per chunk must be an integer >= 1, got {cells!r}")
+        raise InputError(f"chunk: cells per chunk must be an integer >= 1, got {cells!r}")
     out, room = [], int(cells)
     for n in reversed(shape):
         c = max(1, min(int(n), room))
@@ -298,11 +301,11 @@ def _indices(grid):
 
 def _options(o, threads: int, bounds=(), bounds_only: bool = False):
     """SweepOptions `o` with `threads`, the given groups' grid bounds or bounds_only."""
-    return _core.SweepOptions(path=o.path, fast=o.fast, cvode=o.cvode, boundary_tolerance=o.boundary_tolerance,
-                              max_memory_bytes=o.max_memory_bytes, threads=threads,
-                              progress_interval=o.progress_interval,
-                              grid_bounds=[_core.GridBound(list(k), list(b)) for k, b in bounds],
-                              bounds_only=bounds_only)
+    return SweepOptions(path=o.path, fast=o.fast, cvode=o.cvode, boundary_tolerance=o.boundary_tolerance,
+                        max_memory_bytes=o.max_memory_bytes, threads=threads,
+                        progress_interval=o.progress_interval,
+                        grid_bounds=[GridBound(list(k), list(b)) for k, b in bounds],
+                        bounds_only=bounds_only)
 
 
 def _plain(result: dict) -> dict:
@@ -315,19 +318,19 @@ def _plain(result: dict) -> dict:
 def chart_task(config_toml: str, axes, threads: int, bounds=(), bounds_only: bool = False,
                progress=None) -> dict:
     """The engine on one block of a chart: axes [(name, values)] (the block's values)."""
-    config = _core.parse_config(config_toml, "chunk task")
-    spec = _core.chart_spec(config)
-    spec.axes = [_core.SweepAxis(name, list(map(float, values))) for name, values in axes]
+    config = parse_config(config_toml, "chunk task")
+    spec = chart_spec(config)
+    spec.axes = [SweepAxis(name, list(map(float, values))) for name, values in axes]
     spec.options = _options(spec.options, threads, bounds, bounds_only)
-    return _plain(_core.sweep_dipte(spec, progress))
+    return _plain(sweep_dipte(spec, progress))
 
 
 def points_task(config_toml: str, names, values, threads: int, bounds=(), bounds_only: bool = False,
                 progress=None) -> dict:
     """The engine on a run of points: values (n, len(names))."""
-    config = _core.parse_config(config_toml, "chunk task")
-    options = _options(_core.sweep_options(config), threads, bounds, bounds_only)
-    return _plain(_core.evaluate_points_dipte(_core.model_from_config(config), list(names), values, options, progress))
+    config = parse_config(config_toml, "chunk task")
+    options = _options(sweep_options(config), threads, bounds, bounds_only)
+    return _plain(evaluate_points_dipte(model_from_config(config), list(names), values, options, progress))
 
 
 # --- running tasks ----------------------------------------------------------------------------
@@ -471,7 +474,7 @@ def _crc32(blocks: dict, names, dtypes: dict) -> int:
 
 
 def _store_error(path, text: str):
-    return _core.InputError(f"Zarr store '{path}' {text}")
+    return InputError(f"Zarr store '{path}' {text}")
 
 
 def _open_group(path, mode: str):
@@ -552,14 +555,14 @@ class ChunkStore:
         if (self.path / "zarr.json").exists():
             self.group, attrs = _open_group(self.path, "r+")
             if attrs.get("dipte_job") != job:
-                raise _core.InputError(f"Zarr store '{path}' holds another run (its configuration, axes or chunks "
-                                       "differ): remove it or choose another path")
+                raise InputError(f"Zarr store '{path}' holds another run (its configuration, axes or chunks "
+                                 "differ): remove it or choose another path")
             self.arrays = _open_arrays(self.group, path, [*arrays, "chunk_done", CHECKSUM],
                                        "remove it or choose another path")
         else:
             if self.path.exists() and (not self.path.is_dir() or any(self.path.iterdir())):
-                raise _core.InputError(f"Zarr store '{path}': the path exists and is no Zarr store; "
-                                       "remove it or choose another path")
+                raise InputError(f"Zarr store '{path}': the path exists and is no Zarr store; "
+                                 "remove it or choose another path")
             self.group = zarr.open_group(str(self.path), mode="w")
             for name, (shape, chunks, dtype, fill) in arrays.items():
                 self.group.create_array(name, shape=shape, chunks=chunks, dtype=dtype, fill_value=fill)
@@ -576,7 +579,7 @@ class ChunkStore:
         crc = _read_checksums(self.arrays, path)
         for index in _indices(self.grid):
             if self.done[index]:
-                _core.check_interrupt("store check")  # a chunk's read and checksum each
+                check_interrupt("store check")  # a chunk's read and checksum each
                 _, why = _verified_chunk(self.arrays, self.fields, index, int(crc[index]))
                 if why is not None:
                     self.done[index] = False
@@ -586,7 +589,7 @@ class ChunkStore:
         for name, block in blocks.items():
             # Between arrays (a compressed chunk each): a stop here leaves the chunk recorded
             # incomplete, and it is computed again on resume.
-            _core.check_interrupt("store writing")
+            check_interrupt("store writing")
             self.arrays[name][slices] = block
         self.arrays[CHECKSUM][index] = _crc32(blocks, self.fields, self.dtypes)
         self.arrays["chunk_done"][index] = 1
@@ -675,13 +678,13 @@ def _check_fields(group, path, names, then: str = "") -> None:
     missing = [k for k in names if absent(k)]
     if missing:
         hint = OLD_FILE_HINT if "rotation_number" in missing else "not a store dipte wrote?"
-        raise _core.InputError(f"Zarr store '{path}' has no array {', '.join(repr(k) for k in missing)} "
-                               f"({hint}){': ' + then if then else ''}")
+        raise InputError(f"Zarr store '{path}' has no array {', '.join(repr(k) for k in missing)} "
+                         f"({hint}){': ' + then if then else ''}")
 
 
 def _check_store_path(path) -> None:
     if path is not None and Path(path).suffix not in (".zarr", ""):
-        raise _core.InputError(f"--zarr '{path}': name a folder ending in .zarr (a Zarr store is a folder)")
+        raise InputError(f"--zarr '{path}': name a folder ending in .zarr (a Zarr store is a folder)")
 
 
 # --- charts -----------------------------------------------------------------------------------
@@ -738,8 +741,8 @@ def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, q
     resumed); without it, a Chart in memory. on_chunk(index, stats): called after each chunk
     is stored (tests stop a run with it)."""
     _check_store_path(zarr)
-    spec = _core.chart_spec(config)
-    axes = [(a.name, np.asarray(a.values, dtype=float)) if isinstance(a, _core.SweepAxis)
+    spec = chart_spec(config)
+    axes = [(a.name, np.asarray(a.values, dtype=float)) if isinstance(a, SweepAxis)
             else (a[0], np.asarray(a[1], dtype=float)) for a in (axes if axes is not None else spec.axes)]
     shape = tuple(len(v) for _, v in axes)
     chunks = chunk_shape(shape, CHUNK_CELLS if chunk is None else chunk)
@@ -811,7 +814,6 @@ def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, q
         counts += np.bincount(store.group["hill_class"][s].ravel().astype(np.int64), minlength=4)[:4]
         lyapunov += int(store.group["lyapunov"][s].sum())
     cells = int(np.prod(shape))
-    from .chart import CLASS_NAMES
     fractions = {name: float(counts[k] / cells) for k, name in enumerate(CLASS_NAMES)}
     store.finish({**summary, "axis_names": [n for n, _ in axes], "seconds": seconds, "threads": total_threads,
                   "fractions": fractions, "lyapunov_fraction": lyapunov / cells})
@@ -834,8 +836,8 @@ def load_zarr(path, block=None) -> Chart:
             missing = int((np.asarray(group["chunk_done"][...]) == 0).sum())
         except Exception:
             missing = "some"
-        raise _core.InputError(f"Zarr store '{path}' is incomplete: {missing} chunks not written; "
-                               "run the same command again to resume it")
+        raise InputError(f"Zarr store '{path}' is incomplete: {missing} chunks not written; "
+                         "run the same command again to resume it")
     try:
         names = [str(n) for n in attrs["axis_names"]]
         recorded = {str(n): np.asarray(v, dtype=float) for n, v in job["axes"].items()}
@@ -869,11 +871,11 @@ def _open_store(path, kind: str, what: str) -> tuple:
     dipte run of `kind` ("chart", "points"); InputError naming the store otherwise."""
     _require("zarr")
     if not (Path(path) / "zarr.json").exists():
-        raise _core.InputError(f"'{path}' is no Zarr store (no zarr.json)")
+        raise InputError(f"'{path}' is no Zarr store (no zarr.json)")
     group, attrs = _open_group(path, "r")
     job = attrs.get("dipte_job")
     if not isinstance(job, dict) or job.get("kind") != kind:
-        raise _core.InputError(f"Zarr store '{path}' holds no dipte {what}")
+        raise InputError(f"Zarr store '{path}' holds no dipte {what}")
     return group, attrs, job
 
 
@@ -881,8 +883,8 @@ def _block_indices(path, block, axes: dict) -> list:
     """load_zarr's block as one array of indices per axis; InputError naming the axis and
     its length for a wrong count, an index outside an axis or an empty selection."""
     if not isinstance(block, (tuple, list)) or len(block) != len(axes):
-        raise _core.InputError(f"load_zarr('{path}'): block must give one slice or index array per axis "
-                               f"({', '.join(axes)}: {len(axes)}), got {block!r}")
+        raise InputError(f"load_zarr('{path}'): block must give one slice or index array per axis "
+                         f"({', '.join(axes)}: {len(axes)}), got {block!r}")
     picks = []
     for (name, values), b in zip(axes.items(), block):
         n = len(values)
@@ -891,11 +893,11 @@ def _block_indices(path, block, axes: dict) -> list:
         else:
             i = np.asarray(b)
             if i.ndim != 1 or i.dtype.kind not in "iu" or i.size and (i.min() < -n or i.max() >= n):
-                raise _core.InputError(f"load_zarr('{path}'): block for axis '{name}' (length {n}) must be a slice "
-                                       f"or a 1-D array of integers in [-{n}, {n}), got {b!r}")
+                raise InputError(f"load_zarr('{path}'): block for axis '{name}' (length {n}) must be a slice "
+                                 f"or a 1-D array of integers in [-{n}, {n}), got {b!r}")
             picks.append(np.where(i < 0, i + n, i).astype(np.int64))
         if picks[-1].size == 0:
-            raise _core.InputError(f"load_zarr('{path}'): block for axis '{name}' (length {n}) selects no cell: {b!r}")
+            raise InputError(f"load_zarr('{path}'): block for axis '{name}' (length {n}) selects no cell: {b!r}")
     return picks
 
 
@@ -910,7 +912,7 @@ def points_engine(config, client=None, zarr=None, chunk: int | None = None, quie
     resumed. stats (a RunStats) receives what was computed."""
     _check_store_path(zarr)
     toml = config.to_toml()
-    threads = _task_threads(client, _core.sweep_options(config).threads)
+    threads = _task_threads(client, sweep_options(config).threads)
     stats = stats if stats is not None else RunStats()
 
     def engine(names, values, progress=None):
@@ -942,7 +944,7 @@ def points_engine(config, client=None, zarr=None, chunk: int | None = None, quie
                 if store.done[i]:
                     s = slice(i[0] * rows, (i[0] + 1) * rows)
                     for k in FIELDS:
-                        _core.check_interrupt("store reading")
+                        check_interrupt("store reading")
                         out[k][s] = store.group[k][s]
 
         def stored(i, r):
@@ -980,7 +982,7 @@ def _digest(values: np.ndarray) -> str:
     data = memoryview(np.ascontiguousarray(values)).cast("B")
     step = 1 << 23  # 8 MiB between interruption checks: a few milliseconds of hashing
     for start in range(0, len(data), step):
-        _core.check_interrupt("store check")
+        check_interrupt("store check")
         digest.update(data[start:start + step])
     return digest.hexdigest()
 
@@ -990,7 +992,7 @@ def load_points_zarr(path) -> dict:
     arrays, every chunk checked against its checksum (as load_zarr)."""
     group, attrs, job = _open_store(path, "points", "point list")
     if not attrs.get("complete"):
-        raise _core.InputError(f"Zarr store '{path}' is incomplete; run the same command again to resume it")
+        raise InputError(f"Zarr store '{path}' is incomplete; run the same command again to resume it")
     try:
         names, inputs, points = list(map(str, attrs["names"])), dict(attrs["inputs"]), int(job["points"])
     except (KeyError, TypeError, ValueError) as exc:

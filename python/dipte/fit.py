@@ -9,7 +9,10 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    DensityProfile, InputError, Orbit, PeriodicSpline, fit_basis, held_out_times, residual_stats, sample_exact,
+    sample_orbit,
+)
 
 #: The paper's choice: sn basis, k = 0.4405 (m = k^2 = 0.19404), zeta_j = j omega_0 t,
 #: fitted to rho itself (linear target).
@@ -38,12 +41,12 @@ class FitRow:
 
 def _row(method, fit, mid_t, mid_rho) -> FitRow:
     s = fit.series
-    held = _core.residual_stats(mid_rho, s.values(mid_t))
+    held = residual_stats(mid_rho, s.values(mid_t))
     return FitRow(method, s.family, s.harmonics, s.scaling, s.target, float(s.m),
                   fit.samples.sum_squares, held.max_rel, held.rms, fit.condition_number)
 
 
-def density_fit_table(orbit: _core.Orbit, profile: _core.DensityProfile,
+def density_fit_table(orbit: Orbit, profile: DensityProfile,
                       harmonics=(5, 10, 20), samples: int = 502,
                       sampling: str = "uniform", progress=None) -> list[FitRow]:
     """S_r and held-out errors of every basis family for each H, plus the spline.
@@ -64,12 +67,12 @@ def density_fit_table(orbit: _core.Orbit, profile: _core.DensityProfile,
         count += 1
         label = f"fit {count} of {fits}: {family}, H = {H}, {name}"
         report = None if progress is None else (lambda done, total: progress(label, done, total))
-        return _core.fit_basis(data.time, data.density, T, family=family, harmonics=H,
-                               progress=report, **options)
+        return fit_basis(data.time, data.density, T, family=family, harmonics=H,
+                         progress=report, **options)
 
-    data = _core.sample_orbit(orbit, profile, samples, sampling)
-    mid_t = _core.held_out_times(orbit.period, samples)
-    mid_rho = _core.sample_exact(orbit, profile, mid_t).density
+    data = sample_orbit(orbit, profile, samples, sampling)
+    mid_t = held_out_times(orbit.period, samples)
+    mid_rho = sample_exact(orbit, profile, mid_t).density
     T = orbit.period
     rows: list[FitRow] = []
     paper = {k: v for k, v in PAPER_CHOICE.items() if k != "family"}  # every family in the paper's setup
@@ -79,11 +82,11 @@ def density_fit_table(orbit: _core.Orbit, profile: _core.DensityProfile,
             try:
                 best = fit("best m", family, H, scaling="periodic", target="log", search_m=True)
                 rows.append(_row("best m", best, mid_t, mid_rho))
-            except _core.InputError:  # rank-deficient for every m: nothing to report
+            except InputError:  # rank-deficient for every m: nothing to report
                 pass
         rows.append(_row("fourier", fit("log target", "fourier", H, target="log"), mid_t, mid_rho))
-    spline = _core.PeriodicSpline(data.time, data.density, T, "log")
-    held = _core.residual_stats(mid_rho, spline.values(mid_t))
+    spline = PeriodicSpline(data.time, data.density, T, "log")
+    held = residual_stats(mid_rho, spline.values(mid_t))
     rows.append(FitRow("spline", "spline", 0, "-", "log", float("nan"), 0.0, held.max_rel,
                        held.rms, float("nan")))
     return rows

@@ -5,19 +5,26 @@ from __future__ import annotations
 
 import math
 
-from . import _core
+import numpy as np
+
+from ._core import (
+    ConvergenceError, FastOptions, FloquetResult, InputError, IntegratorOptions, ModelSpec, ModelSystem, PitchModel,
+    RollYawResult, floquet_cvode, floquet_fast, make_pitch_model, roll_yaw_chart as engine_roll_yaw_chart,
+    roll_yaw_floquet, stability_margin as engine_stability_margin, stable_bands as engine_stable_bands,
+)
+from .nonlinear import _to_moment_curve, curve_for
 
 
-def analyze_point(model: _core.PitchModel, path: str = "fast", fast=None, cvode=None,
-                  boundary_tolerance: float = 1e-8) -> _core.FloquetResult:
+def analyze_point(model: PitchModel, path: str = "fast", fast=None, cvode=None,
+                  boundary_tolerance: float = 1e-8) -> FloquetResult:
     """Both monodromies and every check for the model's coefficients (forcing ignored)."""
-    system = _core.ModelSystem(model)
+    system = ModelSystem(model)
     if path == "fast":
-        return _core.floquet_fast(system, fast or _core.FastOptions(), boundary_tolerance)
+        return floquet_fast(system, fast or FastOptions(), boundary_tolerance)
     if path == "cvode":
-        return _core.floquet_cvode(system, cvode or _core.IntegratorOptions("adams", 1e-12, 1e-14),
-                                   boundary_tolerance)
-    raise _core.InputError(f"Floquet path must be 'fast' or 'cvode', got {path!r}")
+        return floquet_cvode(system, cvode or IntegratorOptions("adams", 1e-12, 1e-14),
+                             boundary_tolerance)
+    raise InputError(f"Floquet path must be 'fast' or 'cvode', got {path!r}")
 
 
 # The ends of the band or instability interval holding the model's (spec's, Mathieu system's)
@@ -25,9 +32,9 @@ def analyze_point(model: _core.PitchModel, path: str = "fast", fast=None, cvode=
 # span, *, xtol=1e-12, max_rotation_step=0.05, min_samples=64, fast=FastOptions()); `below`,
 # `above` and `distance` are None where no boundary lies within span, `guaranteed` says whether
 # the search could have skipped a band.
-stability_margin = _core.stability_margin
+stability_margin = engine_stability_margin
 # Every stable band of a parameter in [lo, hi]: stable_bands(spec, parameter, lo, hi, *, ...).
-stable_bands = _core.stable_bands
+stable_bands = engine_stable_bands
 
 # The default margin searches either side of the design value [the parameter's unit], one set
 # for `dipte floquet --margins` and the report: sigma within its range [-1, 1], the apogee above
@@ -36,14 +43,14 @@ MARGIN_SPANS = {"cma": 1.0, "damping_sum": 50.0, "sigma": 0.5, "apogee_km": 300.
 INERTIA_SPAN_FRACTION = 0.3
 
 
-def margin_span(parameter: str, spec: _core.ModelSpec) -> float:
+def margin_span(parameter: str, spec: ModelSpec) -> float:
     """The default margin search span of `parameter` at `spec` [the parameter's unit]: its
     MARGIN_SPANS entry, and INERTIA_SPAN_FRACTION of J for the inertia."""
     if parameter == "inertia":
         return INERTIA_SPAN_FRACTION * spec.vehicle.inertia
     if parameter not in MARGIN_SPANS:
-        raise _core.InputError(f"no default margin span for parameter {parameter!r}; give one "
-                               f"(defaults exist for {', '.join([*MARGIN_SPANS, 'inertia'])})")
+        raise InputError(f"no default margin span for parameter {parameter!r}; give one "
+                         f"(defaults exist for {', '.join([*MARGIN_SPANS, 'inertia'])})")
     return MARGIN_SPANS[parameter]
 
 
@@ -52,12 +59,12 @@ ROLL_YAW_CLASSES = ("stable", "neutral", "unstable", "asymptotically_stable", "b
 
 
 def _roll_yaw_integrator(integrator):
-    return integrator or _core.IntegratorOptions("adams", 1e-11, 1e-13)
+    return integrator or IntegratorOptions("adams", 1e-11, 1e-13)
 
 
-def roll_yaw(model: _core.PitchModel, curve=None, reference: str = "periodic_motion",
-             integrator: _core.IntegratorOptions | None = None,
-             boundary_tolerance: float = 1e-8) -> _core.RollYawResult:
+def roll_yaw(model: PitchModel, curve=None, reference: str = "periodic_motion",
+             integrator: IntegratorOptions | None = None,
+             boundary_tolerance: float = 1e-8) -> RollYawResult:
     """The linear roll-yaw Floquet analysis (docs/model.md, "Roll and yaw") of the model's
     vehicle, lateral derivatives and orbit on the CVODE path: the 4 x 4 monodromy of
     (phi, psi, phi', psi'), its multipliers, class ('stable', 'neutral', 'unstable',
@@ -66,22 +73,21 @@ def roll_yaw(model: _core.PitchModel, curve=None, reference: str = "periodic_mot
     model's forcing must be kepler; curve: C_m(alpha), None for C_ma alpha) or 'alpha_zero' (a
     labelled comparison, result.reference_label 'alpha = 0'). integrator: CVODE's options
     (default Adams, rtol 1e-11, atol 1e-13; the error estimate from a second run at 100 times both)."""
-    return _core.roll_yaw_floquet(model, curve, reference=reference, integrator=_roll_yaw_integrator(integrator),
-                                  boundary_tolerance=boundary_tolerance)
+    return roll_yaw_floquet(model, curve, reference=reference, integrator=_roll_yaw_integrator(integrator),
+                            boundary_tolerance=boundary_tolerance)
 
 
-def roll_yaw_chart(axes, spec: _core.ModelSpec | None = None, curve=None, reference: str = "periodic_motion",
-                   integrator: _core.IntegratorOptions | None = None, boundary_tolerance: float = 1e-8) -> dict:
+def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: str = "periodic_motion",
+                   integrator: IntegratorOptions | None = None, boundary_tolerance: float = 1e-8) -> dict:
     """The roll-yaw class over a grid of registry axes (a list of dipte.axis / SweepAxis; any
     registry parameter, e.g. inertia_xx and inertia_zz), on the CVODE path, cell by cell as
     roll_yaw. Returns a dict: 'axes' {name: values}, 'classes' (an int array shaped by the axes,
     the codes of ROLL_YAW_CLASSES, -1 where no periodic pitch exists), 'class_names' (the same as
     strings, 'no_reference' for -1), 'spectral_radius' [-] and 'error_estimate' [-] (NaN where -1),
     'reference'."""
-    import numpy as np
-    spec = spec if spec is not None else _core.ModelSpec()
-    chart = _core.roll_yaw_chart(spec, list(axes), curve, reference=reference,
-                                 integrator=_roll_yaw_integrator(integrator), boundary_tolerance=boundary_tolerance)
+    spec = spec if spec is not None else ModelSpec()
+    chart = engine_roll_yaw_chart(spec, list(axes), curve, reference=reference,
+                                  integrator=_roll_yaw_integrator(integrator), boundary_tolerance=boundary_tolerance)
     shape = tuple(len(a.values) for a in chart.axes)
     classes = np.asarray(chart.classes, dtype=int).reshape(shape)
     names = np.array([ROLL_YAW_CLASSES[c] if c >= 0 else "no_reference" for c in classes.ravel()],
@@ -91,18 +97,17 @@ def roll_yaw_chart(axes, spec: _core.ModelSpec | None = None, curve=None, refere
             "error_estimate": np.asarray(chart.error_estimate).reshape(shape), "reference": chart.reference}
 
 
-def roll_yaw_point(spec: _core.ModelSpec, moment_curve: str = "linear") -> dict:
+def roll_yaw_point(spec: ModelSpec, moment_curve: str = "linear") -> dict:
     """The roll-yaw verdict of a design point as plain Python (the point outputs' `roll_yaw`):
     about the forced periodic pitch when the spec's forcing is kepler (C_m(alpha) as for
     nonlinear_run), else about alpha = 0 and labelled so. Where no periodic pitch exists the
     verdict is {'reference': 'periodic motion', 'classification': None, 'error': why}."""
-    from .nonlinear import _to_moment_curve, curve_for
-    model = _core.make_pitch_model(spec)
+    model = make_pitch_model(spec)
     reference = "periodic_motion" if model.forcing == "kepler" else "alpha_zero"
     curve, _ = curve_for(spec, moment_curve)
     try:
         r = roll_yaw(model, None if curve is None else _to_moment_curve(curve), reference)
-    except _core.ConvergenceError as e:
+    except ConvergenceError as e:
         return {"reference": "periodic motion", "classification": None, "error": str(e)}
     return {"reference": r.reference_label, "classification": r.classification,
             "multipliers": [[m.real, m.imag] for m in r.multipliers],

@@ -10,43 +10,50 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    Continuation, EnsembleOptions, FiveNumberSummary, InputError, IntegratorOptions, MathieuSystem, ModelSpec,
+    MomentCurve, NonlinearAssessment, NonlinearPitchHistory, PeriodicMotion, PitchModel, PredictabilityOptions,
+    StabilityMargin, aero, assess_nonlinear as engine_assess_nonlinear,
+    continue_periodic_motion as engine_continue_periodic_motion, make_pitch_model, parameter as engine_parameter,
+    periodic_motion as engine_periodic_motion, plate_moment_curve, simulate_nonlinear as engine_simulate_nonlinear,
+    stability_margin_about_motion as engine_stability_margin_about_motion,
+)
 from .pitch import HistoryViews, _deprecated_figures
 
 
-def periodic_motion(model: _core.PitchModel, curve=None, **options) -> _core.PeriodicMotion:
+def periodic_motion(model: PitchModel, curve=None, **options) -> PeriodicMotion:
     """The forced T-periodic motion of the model's nonlinear pitch equation by Newton shooting,
     and the Floquet result of the variational equation about it (``.floquet``: phi, class,
     rotation number, max |lambda_D|), beside which the result about alpha = 0 is
     ``dipte.analyze_point``'s. `curve`: anything `moment_curve` takes (None: C_m = C_ma alpha).
     `options`: tolerance [rad], max_iterations, alpha0 [rad], alpha_rate0 [rad/s], points,
     integrator (dipte._core.periodic_motion)."""
-    return _core.periodic_motion(model, None if curve is None else moment_curve(curve), **options)
+    return engine_periodic_motion(model, None if curve is None else moment_curve(curve), **options)
 
 
-def moment_curve(curve) -> _core.MomentCurve:
+def moment_curve(curve) -> MomentCurve:
     """A MomentCurve from a MomentCurve, a geometry coupling (a ModelSpec's ``geometry``: its
     perigee curve), an aerodynamic database (anything with ``alpha_deg``
     [deg] and ``moment`` C_m [-], e.g. dipte.aero.aero_database's result) or a pair
     (alpha [rad], C_m [-]). The angles must run from -180 to +180 deg."""
-    if isinstance(curve, _core.MomentCurve):
+    if isinstance(curve, MomentCurve):
         return curve
-    if isinstance(curve, _core.aero.GeometryCoupling):  # a ModelSpec's geometry: its perigee curve
-        return _core.MomentCurve(curve.curve.alpha, curve.curve.moment)
+    if isinstance(curve, aero.GeometryCoupling):  # a ModelSpec's geometry: its perigee curve
+        return MomentCurve(curve.curve.alpha, curve.curve.moment)
     if hasattr(curve, "alpha_deg") and hasattr(curve, "moment"):
         alpha = np.radians(np.asarray(curve.alpha_deg, dtype=float))
-        return _core.MomentCurve(alpha, np.asarray(curve.moment, dtype=float))
+        return MomentCurve(alpha, np.asarray(curve.moment, dtype=float))
     try:
         alpha, moment = curve
     except (TypeError, ValueError):
-        raise _core.InputError("moment curve must be a MomentCurve, an aerodynamic database (alpha_deg, moment) "
-                               f"or a pair (alpha [rad], C_m [-]); got {type(curve).__name__}") from None
-    return _core.MomentCurve(np.asarray(alpha, dtype=float), np.asarray(moment, dtype=float))
+        raise InputError("moment curve must be a MomentCurve, an aerodynamic database (alpha_deg, moment) "
+                         f"or a pair (alpha [rad], C_m [-]); got {type(curve).__name__}") from None
+    return MomentCurve(np.asarray(alpha, dtype=float), np.asarray(moment, dtype=float))
 
 
-def simulate_nonlinear(model: _core.PitchModel, alpha0: float, alpha_rate0: float, orbits: float,
+def simulate_nonlinear(model: PitchModel, alpha0: float, alpha_rate0: float, orbits: float,
                        curve=None, points_per_orbit: int = 400,
-                       options: _core.IntegratorOptions | None = None) -> _core.NonlinearPitchHistory:
+                       options: IntegratorOptions | None = None) -> NonlinearPitchHistory:
     """Integrates J psi'' = q S l C_m(alpha) + damping + M_gg (alpha = psi - phi_v) with CVODE from
     apogee: alpha0 [rad], alpha_rate0 [rad/s], over `orbits` orbital periods [-] with
     `points_per_orbit` samples per orbit. `curve`: C_m(alpha) over the full circle (see
@@ -54,29 +61,29 @@ def simulate_nonlinear(model: _core.PitchModel, alpha0: float, alpha_rate0: floa
     The model's forcing must be 'kepler'. The result has time [s], alpha [rad, unwrapped],
     alpha_rate [rad/s], motion ('librates', 'tumbles', 'other_attitude'), full_turns,
     max_abs_alpha [rad], final_centre [rad] and CVODE's stats."""
-    return _core.simulate_nonlinear(model, alpha0, alpha_rate0, orbits,
-                                    None if curve is None else moment_curve(curve), points_per_orbit,
-                                    options or _core.IntegratorOptions())
+    return engine_simulate_nonlinear(model, alpha0, alpha_rate0, orbits,
+                                     None if curve is None else moment_curve(curve), points_per_orbit,
+                                     options or IntegratorOptions())
 
 
-def assess_nonlinear(model: _core.PitchModel, alpha0: float, alpha_rate0: float, orbits: float, curve=None,
-                     points_per_orbit: int = 400, options: _core.IntegratorOptions | None = None,
-                     predictability: _core.PredictabilityOptions | None = None,
-                     ensemble: _core.EnsembleOptions | None = None,
-                     always_ensemble: bool = False) -> _core.NonlinearAssessment:
+def assess_nonlinear(model: PitchModel, alpha0: float, alpha_rate0: float, orbits: float, curve=None,
+                     points_per_orbit: int = 400, options: IntegratorOptions | None = None,
+                     predictability: PredictabilityOptions | None = None,
+                     ensemble: EnsembleOptions | None = None,
+                     always_ensemble: bool = False) -> NonlinearAssessment:
     """simulate_nonlinear's run (same arguments) judged (docs/model.md, "Chaotic motion"): the
     finite-time Lyapunov exponent [1/orbit, 1/s], the predictability horizon ln(threshold /
     uncertainty) / lambda [orbits], when runs at rtol and rtol / ratio separate by more than the
     threshold, whether the run is chaotic, and for a chaotic run (or with `always_ensemble`) the
     ensemble over alpha0 + i step [rad] and the tolerances of `ensemble` with the distribution
     of net full turns, max |alpha| [rad] and final alpha [rad] (dipte._core.assess_nonlinear)."""
-    return _core.assess_nonlinear(model, alpha0, alpha_rate0, orbits,
-                                  None if curve is None else moment_curve(curve), points_per_orbit,
-                                  options or _core.IntegratorOptions(), predictability or _core.PredictabilityOptions(),
-                                  ensemble or _core.EnsembleOptions(), always_ensemble)
+    return engine_assess_nonlinear(model, alpha0, alpha_rate0, orbits,
+                                   None if curve is None else moment_curve(curve), points_per_orbit,
+                                   options or IntegratorOptions(), predictability or PredictabilityOptions(),
+                                   ensemble or EnsembleOptions(), always_ensemble)
 
 
-def _summary(d: _core.FiveNumberSummary, scale: float = 1.0) -> dict:
+def _summary(d: FiveNumberSummary, scale: float = 1.0) -> dict:
     return {name: scale * getattr(d, name) for name in ("min", "lower_quartile", "median", "upper_quartile", "max")}
 
 
@@ -91,7 +98,7 @@ class NonlinearVerdict:
     motion"). `run` is the single run (its figures are reproducible only when regular)."""
 
     run: NonlinearRun
-    assessment: _core.NonlinearAssessment
+    assessment: NonlinearAssessment
 
     @property
     def chaotic(self) -> bool:
@@ -153,8 +160,8 @@ class NonlinearRun(HistoryViews):
     """A nonlinear pitch history of a ModelSpec with the model and inputs that made it
     (alpha unwrapped: a tumble climbs 2 pi a turn)."""
 
-    history: _core.NonlinearPitchHistory
-    model: _core.PitchModel
+    history: NonlinearPitchHistory
+    model: PitchModel
     label: str = ""
     inputs: dict = field(default_factory=dict)
 
@@ -194,27 +201,27 @@ class NonlinearRun(HistoryViews):
 MOMENT_CURVES = {"linear": "C_m = C_ma alpha", "plate": "C_m = C_ma sin alpha max(cos alpha, 0) (plate)"}
 
 
-def curve_for(spec: _core.ModelSpec, moment_curve: str = "linear"):
+def curve_for(spec: ModelSpec, moment_curve: str = "linear"):
     """The nonlinear model's moment curve and its name: the geometry's perigee curve when `spec`
     has one (aero.model = "geometry"), else `moment_curve` ("linear": None, C_m = C_ma alpha;
     "plate": dipte._core.plate_moment_curve at the spec's C_ma)."""
     if spec.geometry is not None:
         return spec.geometry, "geometry"
     if moment_curve not in MOMENT_CURVES:
-        raise _core.InputError(f"moment curve must be one of {', '.join(MOMENT_CURVES)}, got {moment_curve!r}")
-    return (None if moment_curve == "linear" else _core.plate_moment_curve(spec.coefficients.cma)), moment_curve
+        raise InputError(f"moment curve must be one of {', '.join(MOMENT_CURVES)}, got {moment_curve!r}")
+    return (None if moment_curve == "linear" else plate_moment_curve(spec.coefficients.cma)), moment_curve
 
 
-def nonlinear_run(spec: _core.ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
+def nonlinear_run(spec: ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
                   orbits: float = 50.0, points_per_orbit: int = 400,
-                  options: _core.IntegratorOptions | None = None, moment_curve: str = "linear") -> NonlinearRun:
+                  options: IntegratorOptions | None = None, moment_curve: str = "linear") -> NonlinearRun:
     """The nonlinear pitch motion of `spec` from apogee (alpha0_deg [deg], alpha_rate0_deg_s
     [deg/s]) over `orbits` periods: its model with the kepler forcing (the equation is written in
     alpha = psi - phi_v), and C_m(alpha) from its geometry's perigee curve when it has one
     (aero.model = "geometry"), else `moment_curve` (aero.moment_curve: "linear", C_m = C_ma alpha,
     or "plate", C_m = C_ma sin alpha max(cos alpha, 0))."""
-    model = _core.make_pitch_model(spec.with_options(forcing="kepler"))
-    options = options or _core.IntegratorOptions()
+    model = make_pitch_model(spec.with_options(forcing="kepler"))
+    options = options or IntegratorOptions()
     curve, name = curve_for(spec, moment_curve)
     history = simulate_nonlinear(model, math.radians(alpha0_deg), math.radians(alpha_rate0_deg_s), orbits,
                                  curve, points_per_orbit, options)
@@ -233,7 +240,7 @@ class PeriodicBranch:
     arrays along the branch, in the order continuation met them (a fold turns the parameter
     back), and the bifurcations located on it."""
 
-    continuation: _core.Continuation
+    continuation: Continuation
     unit: str
 
     @property
@@ -308,7 +315,7 @@ class PeriodicBranch:
 _to_moment_curve = moment_curve  # the parameter of the same name below is the curve's name
 
 
-def continue_periodic_motion(spec: _core.ModelSpec | _core.MathieuSystem, parameter: str, start: float,
+def continue_periodic_motion(spec: ModelSpec | MathieuSystem, parameter: str, start: float,
                              stop: float, moment_curve: str = "linear", **options) -> PeriodicBranch:
     """Pseudo-arclength continuation of the forced periodic motion of `spec` (its kepler
     forcing) in a registry `parameter` that does not change the orbit (C_ma, the inertias, the
@@ -321,17 +328,17 @@ def continue_periodic_motion(spec: _core.ModelSpec | _core.MathieuSystem, parame
     s(alpha) + forcing cos(2 harmonic t), continued in "a" or "q" (`options` also take
     nonlinearity "sine" (s = sin, the default) or "linear", forcing [rad] and harmonic [-];
     `moment_curve` plays no part)."""
-    if isinstance(spec, _core.MathieuSystem):
-        return PeriodicBranch(_core.continue_periodic_motion(spec, parameter, start, stop, **options), "-")
+    if isinstance(spec, MathieuSystem):
+        return PeriodicBranch(engine_continue_periodic_motion(spec, parameter, start, stop, **options), "-")
     spec = spec.with_options(forcing="kepler")
     curve, _ = curve_for(spec, moment_curve)
-    continuation = _core.continue_periodic_motion(spec, parameter, start, stop,
-                                                  None if curve is None else _to_moment_curve(curve), **options)
-    return PeriodicBranch(continuation, _core.parameter(parameter).unit)
+    continuation = engine_continue_periodic_motion(spec, parameter, start, stop,
+                                                   None if curve is None else _to_moment_curve(curve), **options)
+    return PeriodicBranch(continuation, engine_parameter(parameter).unit)
 
 
-def stability_margin_about_motion(spec: _core.ModelSpec, parameter: str, span: float, moment_curve: str = "linear",
-                                  **options) -> _core.StabilityMargin:
+def stability_margin_about_motion(spec: ModelSpec, parameter: str, span: float, moment_curve: str = "linear",
+                                  **options) -> StabilityMargin:
     """The stability margin of `spec`'s design value of `parameter` about its forced periodic
     motion (docs/model.md, "Margins about the periodic motion"; dipte._core.
     stability_margin_about_motion, `options`: xtol, max_rotation_step [half-turns], min_samples,
@@ -341,15 +348,15 @@ def stability_margin_about_motion(spec: _core.ModelSpec, parameter: str, span: f
     or no motion exists at the design value (``about_note`` says which). C_m(alpha) as for
     nonlinear_run (`moment_curve`, or the geometry's)."""
     curve, _ = curve_for(spec, moment_curve)
-    return _core.stability_margin_about_motion(spec, parameter, span, None if curve is None else _to_moment_curve(curve),
-                                               **options)
+    return engine_stability_margin_about_motion(spec, parameter, span, None if curve is None else _to_moment_curve(curve),
+                                                **options)
 
 
-def nonlinear_verdict(spec: _core.ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
+def nonlinear_verdict(spec: ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
                       orbits: float = 50.0, points_per_orbit: int = 400,
-                      options: _core.IntegratorOptions | None = None, moment_curve: str = "linear",
-                      predictability: _core.PredictabilityOptions | None = None,
-                      ensemble: _core.EnsembleOptions | None = None,
+                      options: IntegratorOptions | None = None, moment_curve: str = "linear",
+                      predictability: PredictabilityOptions | None = None,
+                      ensemble: EnsembleOptions | None = None,
                       always_ensemble: bool = False) -> NonlinearVerdict:
     """nonlinear_run's run (same arguments) and its assessment (assess_nonlinear): FTLE,
     predictability horizon, and for a chaotic run the ensemble statistics that replace the

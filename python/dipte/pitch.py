@@ -10,7 +10,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    AeroCoefficients, CoefficientSource, DensityProfile, ExactSource, FitSource, InputError, IntegratorOptions,
+    Orbit, PitchHistory, PitchModel, PitchSummary, Vehicle, orbit_time_grid, simulate_pitch, summarize_pitch,
+)
 
 #: [deg] where sin(alpha) ~ alpha is off by 0.5 %: the linear model's reach. Beyond it the
 #: CLI and the report say that the linear response has left its range.
@@ -24,31 +27,31 @@ def _deprecated_figures(obj) -> dict:
     return obj.numbers()
 
 
-def make_source(orbit: _core.Orbit, profile: _core.DensityProfile, source: str = "exact",
-                samples: int = 502, sampling: str = "uniform", co_rotating: bool = True) -> _core.CoefficientSource:
+def make_source(orbit: Orbit, profile: DensityProfile, source: str = "exact",
+                samples: int = 502, sampling: str = "uniform", co_rotating: bool = True) -> CoefficientSource:
     """The coefficient source: 'exact' (Kepler + profile) or 'fit' (elliptic-basis series);
     co_rotating: the air turns with the Earth (default) or is at rest (docs/model.md)."""
     if source == "exact":
-        return _core.ExactSource(orbit, profile, co_rotating=co_rotating)
+        return ExactSource(orbit, profile, co_rotating=co_rotating)
     if source == "fit":
-        return _core.FitSource(orbit, profile, samples=samples, sampling=sampling, co_rotating=co_rotating)
-    raise _core.InputError(f"coefficient source must be 'exact' or 'fit', got {source!r}")
+        return FitSource(orbit, profile, samples=samples, sampling=sampling, co_rotating=co_rotating)
+    raise InputError(f"coefficient source must be 'exact' or 'fit', got {source!r}")
 
 
 def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, coefficients=None,
                forcing: str = "kepler", rate_coupling: bool = False, samples: int = 502,
                sampling: str = "uniform", gravity_gradient: bool = True,
-               density_scale: float = 1.0, co_rotating: bool = True) -> _core.PitchModel:
+               density_scale: float = 1.0, co_rotating: bool = True) -> PitchModel:
     """A PitchModel with the DiPTE defaults for anything not given (docs/model.md):
     aerodynamics and, unless gravity_gradient=False (the paper's model), the
     gravity-gradient torque; density_scale multiplies the profile's density [-];
     co_rotating=False puts the atmosphere at rest (the orbit's inclination and argument of
     perigee, Orbit.with_orientation, matter only with it on)."""
-    orbit = orbit or _core.Orbit.from_altitudes_km(700, 200)
-    profile = profile or _core.DensityProfile.embedded()
-    return _core.PitchModel(make_source(orbit, profile, source, samples, sampling, co_rotating),
-                            vehicle or _core.Vehicle(), coefficients or _core.AeroCoefficients(),
-                            forcing, rate_coupling, gravity_gradient, density_scale)
+    orbit = orbit or Orbit.from_altitudes_km(700, 200)
+    profile = profile or DensityProfile.embedded()
+    return PitchModel(make_source(orbit, profile, source, samples, sampling, co_rotating),
+                      vehicle or Vehicle(), coefficients or AeroCoefficients(),
+                      forcing, rate_coupling, gravity_gradient, density_scale)
 
 
 class HistoryViews:
@@ -92,9 +95,9 @@ class HistoryViews:
 class PitchRun(HistoryViews):
     """A pitch history with its summary and the model and inputs that made it."""
 
-    history: _core.PitchHistory
-    summary: _core.PitchSummary
-    model: _core.PitchModel
+    history: PitchHistory
+    summary: PitchSummary
+    model: PitchModel
     label: str = ""
     inputs: dict = field(default_factory=dict)
 
@@ -130,7 +133,7 @@ class PitchRun(HistoryViews):
         }
 
 
-def run_pitch(model: _core.PitchModel, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
+def run_pitch(model: PitchModel, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
               orbits: float = 50.0, points_per_orbit: int = 400, options=None,
               full_cone_deg: float = 2.0, settle_orbits: int = 5, label: str = "") -> PitchRun:
     """Integrates the pitch equation from apogee (t = 0) over `orbits` periods.
@@ -139,11 +142,11 @@ def run_pitch(model: _core.PitchModel, alpha0_deg: float = 2.0, alpha_rate0_deg_
     full_cone_deg: pointing requirement as a full cone (DiPTE: 2 deg, i.e. |alpha| <= 1 deg),
     checked over the last `settle_orbits` orbits.
     """
-    options = options or _core.IntegratorOptions()
-    times = _core.orbit_time_grid(model.period, orbits, points_per_orbit)
-    history = _core.simulate_pitch(model, np.radians(alpha0_deg), np.radians(alpha_rate0_deg_s),
-                                   times, options)
-    summary = _core.summarize_pitch(history, model.period, np.radians(full_cone_deg), settle_orbits)
+    options = options or IntegratorOptions()
+    times = orbit_time_grid(model.period, orbits, points_per_orbit)
+    history = simulate_pitch(model, np.radians(alpha0_deg), np.radians(alpha_rate0_deg_s),
+                             times, options)
+    summary = summarize_pitch(history, model.period, np.radians(full_cone_deg), settle_orbits)
     inputs = dict(alpha0_deg=alpha0_deg, alpha_rate0_deg_s=alpha_rate0_deg_s, orbits=orbits,
                   points_per_orbit=points_per_orbit, method=options.method, rtol=options.rtol,
                   atol=options.atol, full_cone_deg=full_cone_deg, settle_orbits=settle_orbits,

@@ -23,10 +23,15 @@ import matplotlib.ticker
 import numpy as np
 from matplotlib.figure import Figure
 
-from . import _core
+from ._core import (
+    DensityProfile, InputError, Orbit, PeriodicSpline, PitchModel, fit_basis, held_out_times, parameter,
+    sample_exact, sample_orbit, uncertain_parameter,
+)
 from ._files import atomic_target
+from .chart import CLASS_NAMES
 from .fit import PAPER_CHOICE
 from .pitch import SMALL_ANGLE_DEG, HistoryViews
+from .uq import wilson_interval
 
 
 class _HistoryOnly(HistoryViews):
@@ -55,8 +60,8 @@ def axis_label(name: str) -> str:
     """'name: symbol [unit]' from the parameter registry; other axes (Mathieu's a and q, a
     system's scale factors) by their name."""
     try:
-        p = _core.parameter(name)
-    except _core.InputError:
+        p = parameter(name)
+    except InputError:
         return name
     return f"{p.name}: {p.label}"
 
@@ -110,13 +115,13 @@ def _axes(ax, function: str, grid=(1, 1), figsize=(8, 6), **options):
     axes = np.asarray(ax, dtype=object).ravel()
     n = grid[0] * grid[1]
     if axes.size != n or not all(hasattr(a, "figure") for a in axes):
-        raise _core.InputError(f"{function}: ax= must be {n} matplotlib Axes for this figure's panels "
-                               f"({grid[0]} x {grid[1]}), got {axes.size} object(s) of type "
-                               f"{sorted({type(a).__name__ for a in axes})}")
+        raise InputError(f"{function}: ax= must be {n} matplotlib Axes for this figure's panels "
+                         f"({grid[0]} x {grid[1]}), got {axes.size} object(s) of type "
+                         f"{sorted({type(a).__name__ for a in axes})}")
     figures = {id(a.figure) for a in axes}
     if len(figures) != 1:
-        raise _core.InputError(f"{function}: the {n} Axes given as ax= must belong to one figure, "
-                               f"they belong to {len(figures)}")
+        raise InputError(f"{function}: the {n} Axes given as ax= must belong to one figure, "
+                         f"they belong to {len(figures)}")
     return axes[0].figure, axes.reshape(grid)
 
 
@@ -185,19 +190,19 @@ def _power_label(x, _pos=None) -> str:
     return f"${'-' if x < 0 else ''}10^{{{int(round(math.log10(abs(x))))}}}$"
 
 
-def plot_density_fit(orbit: _core.Orbit, profile: _core.DensityProfile, path=None,
+def plot_density_fit(orbit: Orbit, profile: DensityProfile, path=None,
                      harmonics: int = 20, samples: int = 502, *, ax=None, **kwargs):
     """The paper's density figure, done right: samples, periodic spline, the default
     elliptic fit (sncn, periodic, log, best m) and the paper's sn fit on a log axis,
     with relative errors at the held-out midpoints below (ax: two Axes, top and bottom)."""
     T = orbit.period
-    data = _core.sample_orbit(orbit, profile, samples)
+    data = sample_orbit(orbit, profile, samples)
     fine = np.linspace(0, T, 4001)
-    mid_t = _core.held_out_times(T, samples)
-    mid = _core.sample_exact(orbit, profile, mid_t).density
-    spline = _core.PeriodicSpline(data.time, data.density, T, "log")
-    best = _core.fit_basis(data.time, data.density, T, harmonics=harmonics)
-    paper = _core.fit_basis(data.time, data.density, T, harmonics=harmonics, **PAPER_CHOICE)
+    mid_t = held_out_times(T, samples)
+    mid = sample_exact(orbit, profile, mid_t).density
+    spline = PeriodicSpline(data.time, data.density, T, "log")
+    best = fit_basis(data.time, data.density, T, harmonics=harmonics)
+    paper = fit_basis(data.time, data.density, T, harmonics=harmonics, **PAPER_CHOICE)
 
     fig, axes = _axes(ax, "plot_density_fit", (2, 1), figsize=(8, 7), sharex=True,
                       gridspec_kw=dict(height_ratios=[3, 2]))
@@ -308,7 +313,7 @@ def plot_moments(models, path=None, labels=None, points: int = 2001, *, ax=None,
     """M_q, M_adot [1/s] and M_a [1/s^2] over one orbit for each model: the paper's
     moments figure (e.g. the exact and fit coefficient sources side by side; ax: three Axes;
     kwargs: to every line)."""
-    if isinstance(models, _core.PitchModel):
+    if isinstance(models, PitchModel):
         models = [models]
     labels = labels or [m.source.name for m in models]
     fig, axes = _axes(ax, "plot_moments", (3, 1), figsize=(8, 8), sharex=True)
@@ -496,8 +501,8 @@ def uq_label(name: str) -> str:
     """'name: symbol [unit]' of an uncertain input (a registry parameter or f107)."""
     for family in ("dipte", "mathieu"):
         try:
-            p = _core.uncertain_parameter(name, family)
-        except _core.InputError:
+            p = uncertain_parameter(name, family)
+        except InputError:
             continue
         return f"{p.name}: {p.label}"
     return name
@@ -543,7 +548,6 @@ def plot_uq_inputs(result, path=None, bins: int = 12, *, ax=None, **kwargs):
     probability samples binned by that input's quantiles, each bin's share with its
     Wilson interval (the other inputs averaged over their distributions). ax: one Axes per
     panel (up to 3 per row, in reading order); kwargs: to every errorbar."""
-    from .uq import wilson_interval
     samples = result.samples
     confidence = result.summary["confidence"]
     d = len(result.names)
@@ -629,8 +633,8 @@ def plot_panel_pressure(panel_aero, alpha_deg: float, path=None, *, ax=None, cma
         fig = Figure(figsize=(8, 6))
         ax = fig.add_subplot(projection="3d")
     elif not hasattr(ax, "add_collection3d"):
-        raise _core.InputError(f"plot_panel_pressure: ax= must be a 3-D matplotlib Axes (projection='3d'), "
-                               f"got {type(ax).__name__}")
+        raise InputError(f"plot_panel_pressure: ax= must be a 3-D matplotlib Axes (projection='3d'), "
+                         f"got {type(ax).__name__}")
     fig = ax.figure
     if norm is None:
         norm = matplotlib.colors.Normalize(vmin=0.0 if vmin is None else vmin,
@@ -753,7 +757,6 @@ def plot_mission(mission, path=None, *, ax=None, **kwargs):
     each orbit's point coloured by its Hill class; phi against days; and the linear
     amplification from deployment (the spectral norm of the product of the damped
     monodromies) on a log axis (ax: three Axes; kwargs: to the orbits' scatter points)."""
-    from .timeline import CLASS_NAMES
     fig, axes = _axes(ax, "plot_mission", (3, 1), figsize=(10, 9), sharex=True)
     alt, phi_ax, amp = axes[0, 0], axes[1, 0], axes[2, 0]
     day, cls = mission.day, np.asarray(mission.hill_class)

@@ -19,13 +19,23 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    BasisOptions, Config, DensityProfile, FitSource, IntegratorOptions, PitchModel, SolverError, SweepAxis,
+    __version__, chart_spec, check_config, earth_mu, fast_path_isa, fit_basis, forcing_acceleration, held_out_times,
+    integrator_options, linear_axis, load_config, log_axis, lyapunov_reduction, make_pitch_model, model_from_config,
+    parameter, sample_orbit, spec_orbit, stability_margin, stable_bands, sweep_dipte,
+)
 from ._files import check_output, finite_or_none, os_reason
+from .aero import along_orbit, coupling_database
 from .chart import run_sweep
+from .distributed import active_client, chart as distributed_chart
 from .fit import PAPER_CHOICE, density_fit_table
-from .floquet import analyze_point, stability_margin, stable_bands
+from .floquet import analyze_point, margin_span
+from .nonlinear import (continue_periodic_motion, curve_for, nonlinear_verdict, periodic_motion,
+                        stability_margin_about_motion)
 from .pitch import SMALL_ANGLE_DEG, run_pitch
 from .summary import orbit_summary
+from .timeline import mission
 
 
 def q(value, unit: str, note: str = "") -> dict:
@@ -125,24 +135,24 @@ def _chart(config, axes, quiet, label, model, configured=True):
     not evaluated again per chart; configured=False for another) over other axes, with the
     configuration's [sweep] options; on the Dask cluster of `dipte analyze --scheduler` when
     `model` is the configured one (the workers make it again from the configuration)."""
-    from . import distributed
-    if configured and distributed.active_client() is not None:
-        return distributed.chart(config, axes, client=distributed.active_client(), quiet=quiet, label=label)
-    spec = _core.chart_spec(config, model)
+    client = active_client() if configured else None
+    if client is not None:
+        return distributed_chart(config, axes, client=client, quiet=quiet, label=label)
+    spec = chart_spec(config, model)
     spec.axes = axes
-    return run_sweep(_core.sweep_dipte, spec, label, quiet)
+    return run_sweep(sweep_dipte, spec, label, quiet)
 
 
 def _axis(a, num: int):
     """The SweepAxis of a configured [[sweep.axes]] entry, with `num` values."""
-    return (_core.log_axis if a.scale == "log" else _core.linear_axis)(a.name, a.start, a.stop, num)
+    return (log_axis if a.scale == "log" else linear_axis)(a.name, a.start, a.stop, num)
 
 
 def _first_stable_band(spec, start: float = -1e-6, span: float = 3.0) -> float:
     """The lower end of the stable C_ma interval adjacent to C_ma = 0 from below (the
     engine's margin search from `start`); nan when `start` itself is not stable."""
     point = spec.with_values(cma=start)
-    if abs(analyze_point(_core.make_pitch_model(point)).phi) >= 1:
+    if abs(analyze_point(make_pitch_model(point)).phi) >= 1:
         return float("nan")
     below = stability_margin(point, "cma", span).below
     return float("nan") if below is None else below
@@ -153,10 +163,10 @@ def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool
     results.json and inputs.toml. quick: reduced resolution (seconds, for tests).
     Files appear only when everything succeeded; an interrupted run leaves none.
     Two stages: compute (every number and figure's data) and render (files from them alone)."""
-    config = config if config is not None else _core.Config()
+    config = config if config is not None else Config()
     if isinstance(config, (str, os.PathLike)):
-        config = _core.load_config(str(config))
-    _core.check_config(config)  # errors that span keys, before any file or computation
+        config = load_config(str(config))
+    check_config(config)  # errors that span keys, before any file or computation
     outdir = Path(outdir)
     created = False  # a folder this run made is removed again if the run fails and leaves it empty
     try:
@@ -232,9 +242,9 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     stage = _Stages(quiet, 10)
     # The one model: every point, chart, margin and pitch run below is built from `spec` (with
     # aero.model = "geometry" its vehicle and coefficients come from the vehicle file).
-    spec = _core.model_from_config(config)
-    R: dict = {"meta": {"dipte_version": _core.__version__, "quick": quick,
-                        "fast_path_isa": _core.fast_path_isa()},
+    spec = model_from_config(config)
+    R: dict = {"meta": {"dipte_version": __version__, "quick": quick,
+                        "fast_path_isa": fast_path_isa()},
                "design_point": {"cma": q(spec.coefficients.cma, "-"),
                                 "damping_sum": q(spec.coefficients.damping_sum, "-", "w = C_mq + C_madot"),
                                 "inertia": q(spec.vehicle.inertia, "kg m^2"),
@@ -246,7 +256,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         R["geometry"], figs["aero_curve"] = _geometry_results(spec.geometry)
     physical = spec.with_options(forcing="none")                          # Floquet: homogeneous
     aero_only = spec.with_options(forcing="none", gravity_gradient=False)  # the paper's model
-    orbit = _core.spec_orbit(spec)
+    orbit = spec_orbit(spec)
     profile = spec.profile
     vehicle, coefficients = spec.vehicle, spec.coefficients
     w0, cma0, J0, sigma0 = coefficients.damping_sum, coefficients.cma, vehicle.inertia, vehicle.sigma
@@ -272,7 +282,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
                        "interpolation": profile.interpolation, "co_rotating": bool(spec.co_rotating),
                        "altitude": "r - R_E above a spherical Earth (the oblate Earth's geodetic altitude, up to "
                                    "about 13 km higher at 51.6 deg latitude, is left out)"}
-    profiles = {n: _core.DensityProfile.embedded(n) for n in _core.DensityProfile.embedded_names()}
+    profiles = {n: DensityProfile.embedded(n) for n in DensityProfile.embedded_names()}
     if profile.source not in {p.source for p in profiles.values()}:
         profiles["configured"] = profile
     figs["density_profiles"] = _figure("plot_density_profiles", profiles, orbit)
@@ -291,8 +301,8 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
 
     # 3. Moments from both sources.
     stage("aerodynamic moments")
-    exact = _core.make_pitch_model(spec.with_options(source="exact"))
-    fit = _core.make_pitch_model(spec.with_options(source="fit"))
+    exact = make_pitch_model(spec.with_options(source="exact"))
+    fit = make_pitch_model(spec.with_options(source="fit"))
     figs["moments"] = _figure("plot_moments", [exact, fit], labels=["exact", "fit"])
     t = np.linspace(0, orbit.period, 4001)
     ce, cf = exact.at_times(t), fit.at_times(t)
@@ -308,13 +318,13 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     # 4. Pitch histories.
     stage("pitch histories (CVODE)")
     orbits = min(config.orbits, 5.0) if quick else config.orbits
-    options = _core.integrator_options(config)
+    options = integrator_options(config)
     runs = {}
     for key, source, forcing, label in [("exact_kepler", "exact", config.forcing, f"exact, {config.forcing} forcing"),
                                         ("fit_kepler", "fit", config.forcing, f"fit, {config.forcing} forcing"),
                                         ("exact_paper", "exact", "paper", "exact, paper forcing"),
                                         ("exact_none", "exact", "none", "exact, homogeneous")]:
-        model = exact if (source, forcing) == ("exact", config.forcing) else _core.make_pitch_model(
+        model = exact if (source, forcing) == ("exact", config.forcing) else make_pitch_model(
             spec.with_options(source=source, forcing=forcing))
         runs[key] = run_pitch(model, config.alpha0_deg, config.alpha_rate0_deg_s, orbits,
                               config.points_per_orbit, options, config.full_cone_deg, label=label)
@@ -347,32 +357,30 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
 
     # 5. Floquet at the design point, and margins by root finding.
     stage("Floquet analysis and stability margins")
-    hom = _core.make_pitch_model(physical)
+    hom = make_pitch_model(physical)
     fast = analyze_point(hom, "fast", config.fast)
-    ref = analyze_point(hom, "cvode", cvode=_core.IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol))
-    hom_aero = _core.make_pitch_model(aero_only)
+    ref = analyze_point(hom, "cvode", cvode=IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol))
+    hom_aero = make_pitch_model(aero_only)
     fast_aero = analyze_point(hom_aero, "fast", config.fast)
     # Margins from the rotation number (dipte/margin.hpp): quick mode brackets the boundaries
     # less tightly, with the same search, so it finds the same boundaries to its tolerance.
     xtol = 1e-8 if quick else 1e-12
     # Searched either side of the design point (sigma within its range [-1, 1], the apogee
     # above the perigee and inside the profile).
-    from .floquet import margin_span
     spans = {p: margin_span(p, physical) for p in ("cma", "damping_sum", "inertia", "sigma", "apogee_km")}
     margins = _margins(physical, config, spans, xtol)
-    units = {p: _core.parameter(p).unit for p in spans}
+    units = {p: parameter(p).unit for p in spans}
     # About the forced periodic motion (docs/model.md, "The forced periodic motion"): the
     # multipliers of the variational equation about it, beside those about alpha = 0.
     # Only with the kepler forcing, the one the nonlinear equation is written for (without
     # forcing the motion is alpha = 0; the paper's forcing is a linear-model variant).
-    from .nonlinear import curve_for, periodic_motion
     motion = None
     curve, curve_name = curve_for(physical, config.aero_moment_curve)
     if config.forcing == "kepler":
         try:
-            motion = periodic_motion(_core.make_pitch_model(physical.with_options(forcing="kepler", source="exact")),
+            motion = periodic_motion(make_pitch_model(physical.with_options(forcing="kepler", source="exact")),
                                      curve)
-        except _core.SolverError:  # CVODE could not follow a start over the period (a tumbling motion)
+        except SolverError:  # CVODE could not follow a start over the period (a tumbling motion)
             motion = None
     found = motion is not None and motion.converged
     # What Hill stability needs: the stable value nearest the design value, from every stable
@@ -446,7 +454,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     # stable band of C_ma below 0 (scanned and bisected on |phi| = 1).
     # The paper's criterion on the paper's model (aerodynamics only): with the gravity gradient
     # b < 0 between perigee passes and the hypothesis b >= 0 fails everywhere.
-    lyap = _core.lyapunov_reduction(_core.make_pitch_model(aero_only.with_options(source="exact")))
+    lyap = lyapunov_reduction(make_pitch_model(aero_only.with_options(source="exact")))
     band = _first_stable_band(aero_only)
     R["lyapunov"] = {
         "model": "aerodynamics only (the paper's)",
@@ -469,20 +477,20 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     stage("stability charts")
     n = 41 if quick else 201
     # The configured axes, as configured (quick: at most n values each).
-    configured = [_core.SweepAxis(a.name, list(_axis(a, min(a.num, n) if quick else a.num).values))
+    configured = [SweepAxis(a.name, list(_axis(a, min(a.num, n) if quick else a.num).values))
                   for a in config.axes]
     chart_w = _chart(config, configured, quiet, "chart (configured axes)", model=spec)
     ax_cma = next((a for a in config.axes if a.name == "cma"), None)
-    cma_axis = _core.linear_axis("cma", ax_cma.start, ax_cma.stop, n) if ax_cma else _core.linear_axis("cma", -10, 0, n)
-    chart_J = _chart(config, [cma_axis, _core.log_axis("inertia", 0.25 * J0, 4 * J0, n)], quiet, "chart C_ma x J",
+    cma_axis = linear_axis("cma", ax_cma.start, ax_cma.stop, n) if ax_cma else linear_axis("cma", -10, 0, n)
+    chart_J = _chart(config, [cma_axis, log_axis("inertia", 0.25 * J0, 4 * J0, n)], quiet, "chart C_ma x J",
                      model=spec)
     # Where aerodynamic stiffness beats the gravity gradient: C_ma over a wide range against
     # the apogee altitude and against sigma.
-    wide = _core.linear_axis("cma", -100.0 * max(1.0, abs(cma0)) / 2, 0.0, n)
+    wide = linear_axis("cma", -100.0 * max(1.0, abs(cma0)) / 2, 0.0, n)
     top = profile.max_altitude / 1e3  # [m] -> [km]
-    chart_ap = _chart(config, [wide, _core.linear_axis("apogee_km", spec.perigee_km, min(top, spec.perigee_km + 1000.0), n)],
+    chart_ap = _chart(config, [wide, linear_axis("apogee_km", spec.perigee_km, min(top, spec.perigee_km + 1000.0), n)],
                       quiet, "chart C_ma x apogee", model=spec)
-    chart_sg = _chart(config, [wide, _core.linear_axis("sigma", -1.0, 1.0, n)], quiet, "chart C_ma x sigma", model=spec)
+    chart_sg = _chart(config, [wide, linear_axis("sigma", -1.0, 1.0, n)], quiet, "chart C_ma x sigma", model=spec)
     names = [a.name for a in configured]
     if len(configured) == 2:
         point = tuple(spec.get(nm) for nm in names)
@@ -496,7 +504,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     figs["chart_cma_sigma"] = _figure("plot_chart", chart_sg, design_point=(cma0, sigma0),
                                                title="C_ma x sigma = (I_zz - I_xx)/J, with the gravity gradient")
     zoom = 2 * min(x for x in (band, lyap.cma_low, -0.005) if np.isfinite(x))  # twice the wider of the two
-    lyap_axes = [_core.linear_axis("cma", zoom, 0.0, n), _core.linear_axis("damping_sum", -50, 0, n)]
+    lyap_axes = [linear_axis("cma", zoom, 0.0, n), linear_axis("damping_sum", -50, 0, n)]
     chart_l = _chart(config, lyap_axes, quiet, "chart near C_ma = 0", model=aero_only,
                      configured=False)
     figs["chart_lyapunov"] = _figure("plot_chart", chart_l,
@@ -519,17 +527,17 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     # 7. Sensitivity.
     stage("sensitivity")
     m = 31 if quick else 121
-    sens_J = _chart(config, [_core.SweepAxis("cma", [cma0]), _core.linear_axis("inertia", 0.7 * J0, 1.3 * J0, m)],
+    sens_J = _chart(config, [SweepAxis("cma", [cma0]), linear_axis("inertia", 0.7 * J0, 1.3 * J0, m)],
                     True, "J", model=spec)
-    sens_s = _chart(config, [_core.SweepAxis("cma", [cma0]), _core.log_axis("density_scale", 0.5, 2.0, m)],
+    sens_s = _chart(config, [SweepAxis("cma", [cma0]), log_axis("density_scale", 0.5, 2.0, m)],
                     True, "scale", model=spec)
     solar = {}
     for name in ("low", "mean", "high"):
-        p = _core.DensityProfile.embedded(name, profile.interpolation)
-        solar[name] = analyze_point(_core.make_pitch_model(physical.with_options(profile=p)))
+        p = DensityProfile.embedded(name, profile.interpolation)
+        solar[name] = analyze_point(make_pitch_model(physical.with_options(profile=p)))
     figs["sensitivity"] = _figure("plot_sensitivity", 
-        [(f"inertia: {_core.parameter('inertia').label}", sens_J.axes["inertia"], sens_J.phi[0], J0),
-         (f"density_scale: {_core.parameter('density_scale').label}", sens_s.axes["density_scale"], sens_s.phi[0], 1.0)])
+        [(f"inertia: {parameter('inertia').label}", sens_J.axes["inertia"], sens_J.phi[0], J0),
+         (f"density_scale: {parameter('density_scale').label}", sens_s.axes["density_scale"], sens_s.phi[0], 1.0)])
     stable_J = float(np.mean(np.abs(sens_J.phi[0]) < 1))
     stable_s = float(np.mean(np.abs(sens_s.phi[0]) < 1))
     solar_stable = all(abs(r.phi) < 1 for r in solar.values())
@@ -569,7 +577,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     R["paper_vs_dipte"] = _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, band, fast_aero)
 
     stage("results complete")
-    custom = config.profile not in _core.DensityProfile.embedded_names()
+    custom = config.profile not in DensityProfile.embedded_names()
     return Results(R, figs, config, quick, os.path.abspath(config.profile) if custom else None,
                    os.path.abspath(config.aero_vehicle) if spec.geometry is not None else None)
 
@@ -577,7 +585,6 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
 def _geometry_results(g) -> tuple:
     """The vehicle's coefficients from its geometry (aero.model = "geometry", docs/aero.md):
     results.json's "geometry" entry and the perigee C_m(alpha) figure."""
-    from .aero import along_orbit, coupling_database
     o, v = g.options, g.vehicle
     inertia = np.asarray(g.mass.inertia)
     samples, db = along_orbit(g), coupling_database(g)
@@ -635,7 +642,6 @@ def _margins(physical, config, spans: dict, xtol: float) -> dict:
     about its forced periodic motion, followed in each parameter, where one exists (the kepler
     forcing and a motion found at the design value), else about alpha = 0; each margin's
     ``about`` says which."""
-    from .nonlinear import stability_margin_about_motion
     return {p: stability_margin_about_motion(physical, p, span, config.aero_moment_curve, xtol=xtol)
             for p, span in spans.items()}
 
@@ -669,7 +675,6 @@ def _continuation_results(physical, config, cma0: float, span: float, stiff, qui
     the small motion folds before the needed value: the motion near alpha = 0 does not reach
     it) and the figure of its amplitude and phi about it (None without the kepler forcing or a
     motion at the design value)."""
-    from .nonlinear import continue_periodic_motion
     needed = stiff.nearest_stable(cma0)
     stop = cma0 - span if needed is None else min(cma0 - span, needed)
     out = {"parameter": "cma", "start": q(cma0, "-"), "stop": q(stop, "-"), "needed": q(needed, "-"),
@@ -680,7 +685,7 @@ def _continuation_results(physical, config, cma0: float, span: float, stiff, qui
     try:
         branch = continue_periodic_motion(physical, "cma", cma0, stop, config.aero_moment_curve,
                                           max_points=150 if quick else 400)
-    except _core.SolverError as err:  # no motion at the design value
+    except SolverError as err:  # no motion at the design value
         out["note"] = str(err)
         return out, None
     folds = [b for b in branch.bifurcations if b["kind"] == "fold"]
@@ -722,12 +727,11 @@ def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
     Lyapunov exponent and predictability horizon ("Chaotic motion"): results.json's "nonlinear"
     entry and its figure. A run that ends within its horizon has its own figures reported; one
     beyond it has them replaced by the distribution over an ensemble of nearby runs."""
-    from .nonlinear import nonlinear_verdict
     verdict = nonlinear_verdict(spec.with_options(source="exact"), config.alpha0_deg, config.alpha_rate0_deg_s,
                                 orbits, config.points_per_orbit, options, moment_curve=config.aero_moment_curve)
     run = verdict.run
     linear = runs["exact_kepler"] if config.forcing == "kepler" else run_pitch(
-        _core.make_pitch_model(spec.with_options(source="exact", forcing="kepler")), config.alpha0_deg,
+        make_pitch_model(spec.with_options(source="exact", forcing="kepler")), config.alpha0_deg,
         config.alpha_rate0_deg_s, orbits, config.points_per_orbit, options, config.full_cone_deg,
         label="exact, kepler forcing")
     v = verdict.numbers()
@@ -776,7 +780,6 @@ def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
 def _mission_results(config, spec, quick: bool, quiet: bool) -> tuple:
     """The mission (docs/mission.md) of the configuration: results.json's "mission" entry and
     the timeline figure. Quick reports fly at most 0.05 years."""
-    from .timeline import mission
     if quick:
         config = config.override(f"mission.max_years={min(config.mission_max_years, 0.05)!r}")
     m = mission(config, quiet=quiet, model=spec)
@@ -936,13 +939,19 @@ def render(results: Results, out, inputs_folder=None) -> Report:
     reproduces the run from any working folder, wherever the report folder is moved.
     `inputs_folder` is where the files end up (default `out`): the command in inputs.toml's
     first lines names it."""
-    from . import plots
+    # matplotlib only when the report is drawn (compute needs none of it).
+    from .plots import (plot_aero_curve, plot_chart, plot_continuation, plot_density_fit, plot_density_profiles,
+                        plot_mission, plot_moments, plot_nonlinear_history, plot_phase_plane, plot_pitch_history,
+                        plot_sensitivity)
+    draw = {f.__name__: f for f in (plot_aero_curve, plot_chart, plot_continuation, plot_density_fit,
+                                    plot_density_profiles, plot_mission, plot_moments, plot_nonlinear_history,
+                                    plot_phase_plane, plot_pitch_history, plot_sensitivity)}
 
     out = Path(out)
     paths = {}
     for name, f in results.figures.items():
         paths[name] = out / f"{name}.png"
-        getattr(plots, f.function)(*f.before, paths[name], *f.after, **f.options)
+        draw[f.function](*f.before, paths[name], *f.after, **f.options)
     (out / "inputs.toml").write_text(_inputs_toml(results, out, Path(inputs_folder or out).resolve()))
     (out / "results.json").write_text(json.dumps(finite_or_none(results.numbers), indent=2, default=float, allow_nan=False))
     (out / "report.html").write_text(_html(results.numbers, paths))
@@ -1016,35 +1025,35 @@ def _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, ba
     D = 1 + e * e + 2 * e * np.cos(nu)
     gp = (1 + 2 * e * e + 3 * e * np.cos(nu)) / D
     printed = gp * n2 + e * (e * e - 1) * np.sin(nu) / (1 + e + 2 * e * np.cos(nu)) ** 2 * n1**2
-    correct = _core.forcing_acceleration("paper", e, nu, n1, n2)
-    kepler = _core.forcing_acceleration("kepler", e, nu, n1, n2)
-    p_speed = np.sqrt(_core.earth_mu / st.radius * (1 + e * e) / (1 + e * np.cos(nu)))
+    correct = forcing_acceleration("paper", e, nu, n1, n2)
+    kepler = forcing_acceleration("kepler", e, nu, n1, n2)
+    p_speed = np.sqrt(earth_mu / st.radius * (1 + e * e) / (1 + e * np.cos(nu)))
     rate = gp * n1
     by = {(r.method, r.family, r.harmonics): r for r in rows}
     H = max(r.harmonics for r in rows)
     sn_paper, default = by[("paper choice", "sn", H)], by[("best m", "sncn", H)]
     # k2 from the paper's (non-periodic) sn fit of density.
-    samples = _core.sample_orbit(orbit, profile)
-    sn_fit = _core.fit_basis(samples.time, samples.density, T, harmonics=H, **PAPER_CHOICE)
-    sn_periodic = _core.fit_basis(samples.time, samples.density, T, harmonics=H,
-                                  **{**PAPER_CHOICE, "scaling": "periodic"})
+    samples = sample_orbit(orbit, profile)
+    sn_fit = fit_basis(samples.time, samples.density, T, harmonics=H, **PAPER_CHOICE)
+    sn_periodic = fit_basis(samples.time, samples.density, T, harmonics=H,
+                            **{**PAPER_CHOICE, "scaling": "periodic"})
     # Its k2 = (A s / 2) [rho v]_0^T by the engine's Lyapunov reduction of a model on that fit
     # (in the paper's still air, as its fit was made).
-    paper_source = _core.FitSource(orbit, profile, density=_core.BasisOptions(harmonics=H, **PAPER_CHOICE),
-                                   co_rotating=False)
-    k2_paper = _core.lyapunov_reduction(_core.PitchModel(
+    paper_source = FitSource(orbit, profile, density=BasisOptions(harmonics=H, **PAPER_CHOICE),
+                             co_rotating=False)
+    k2_paper = lyapunov_reduction(PitchModel(
         paper_source, spec.vehicle, spec.coefficients, forcing="none", gravity_gradient=False,
         density_scale=spec.density_scale)).adaptive.k2
-    paper_s = _core.sample_orbit(orbit, profile, 502, "paper")
-    kepler_s = _core.sample_orbit(orbit, profile, 502, "uniform")
-    fit_paper = analyze_point(_core.make_pitch_model(spec.with_options(source="fit", forcing="none",
-                                                                       fit_sampling="paper")))
-    nu_direct = _core.fit_basis(kepler_s.time, kepler_s.equation_of_centre + np.pi + 2 * np.pi * kepler_s.time / T,
-                                T, harmonics=10, target="linear")
-    mid = _core.held_out_times(T, 502)
+    paper_s = sample_orbit(orbit, profile, 502, "paper")
+    kepler_s = sample_orbit(orbit, profile, 502, "uniform")
+    fit_paper = analyze_point(make_pitch_model(spec.with_options(source="fit", forcing="none",
+                                                                 fit_sampling="paper")))
+    nu_direct = fit_basis(kepler_s.time, kepler_s.equation_of_centre + np.pi + 2 * np.pi * kepler_s.time / T,
+                          T, harmonics=10, target="linear")
+    mid = held_out_times(T, 502)
     nu_mid = orbit.states(mid).true_anomaly
     nu_direct_err = float(np.max(np.abs(nu_direct.series.values(mid) - nu_mid)))
-    eoc_fit = _core.FitSource(orbit, profile).equation_of_centre.held_out.max_abs
+    eoc_fit = FitSource(orbit, profile).equation_of_centre.held_out.max_abs
     w = hom.coefficients.damping_sum
     rho_H = fast.hill.spectral_radius
     steady = {k: runs[k].numbers()["steady_max_abs_alpha_deg"] for k in ("exact_paper", "exact_kepler")}

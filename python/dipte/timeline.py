@@ -14,11 +14,11 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    Config, MissionOptions, MissionResult, load_config, mission_options, model_from_config, run_mission,
+)
 from ._files import atomic_write_bytes, finite_or_none, write_npz
-
-#: Hill class names by code (as charts).
-CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
+from .chart import CLASS_NAMES, _Progress  # the Hill class names by code, as charts hold them
 
 #: The per-orbit arrays, in the order of the CSV's columns, with their units.
 COLUMNS = {
@@ -46,7 +46,7 @@ class Mission:
     f107_table), ``reentered``, ``stable_fraction`` (of the time), ``class_changes`` (orbits),
     ``first_stably_stable_orbit`` (None when the last orbit is not stable) and its day."""
 
-    def __init__(self, result: "_core.MissionResult", inputs: dict | None = None):
+    def __init__(self, result: "MissionResult", inputs: dict | None = None):
         self._r = result
         self.inputs = dict(inputs or {})
         self.day = result.day
@@ -165,10 +165,10 @@ class Mission:
         return plot_mission(self, path, ax=ax, **kwargs)
 
 
-def options_from_config(config, model=None) -> "_core.MissionOptions":
+def options_from_config(config, model=None) -> "MissionOptions":
     """The MissionOptions of a configuration's [mission] and [orbit] keys."""
-    model = model if model is not None else _core.model_from_config(config)
-    return _core.mission_options(config, model)
+    model = model if model is not None else model_from_config(config)
+    return mission_options(config, model)
 
 
 def mission(config=None, quiet: bool = True, progress=None, model=None, options=None) -> Mission:
@@ -178,18 +178,17 @@ def mission(config=None, quiet: bool = True, progress=None, model=None, options=
     |lambda_D| and the amplification at every orbit. `model` (a ModelSpec) and `options`
     (MissionOptions) replace what the configuration gives. Progress on stderr unless quiet
     (or a callable progress(done, total) in orbits)."""
-    from .chart import _Progress
     if config is None:
-        config = _core.Config()
+        config = Config()
     elif isinstance(config, (str, Path)):
-        config = _core.load_config(str(config))
-    model = model if model is not None else _core.model_from_config(config)
-    options = options if options is not None else _core.mission_options(config, model)
+        config = load_config(str(config))
+    model = model if model is not None else model_from_config(config)
+    options = options if options is not None else mission_options(config, model)
     bar = None
     if progress is None:
         bar = progress = _Progress("dipte mission", quiet, unit="orbits")
     try:
-        result = _core.run_mission(model, options, progress)
+        result = run_mission(model, options, progress)
     finally:
         if bar is not None:
             bar.close()

@@ -26,9 +26,12 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    Distribution, InputError, ModelSpec, SweepOptions, UqOptions, chart_bytes, check_distributions, check_interrupt,
+)
 from ._files import NpzReader, atomic_write_bytes, finite_or_none
 from .chart import FIELDS, _Progress, evaluate_points, known_names, missing_fields, read_fields
+from .distributed import points_engine
 
 #: What the probabilities are of, as stored in results and files.
 OUTCOMES = ("hill_stable", "asymptotically_stable")
@@ -57,11 +60,11 @@ def _scipy():
     return scipy
 
 
-def distribution(name: str, distribution: str, family: str = "dipte", **fields) -> _core.Distribution:
+def distribution(name: str, distribution: str, family: str = "dipte", **fields) -> Distribution:
     """One uncertain input, checked: uniform (low, high), normal (mean, std), lognormal
     (median, log_std: standard deviation of ln x) or truncated_normal (mean, std, low, high),
     in the parameter's unit (dipte.parameters(); f107 in sfu)."""
-    return _core.Distribution(name, distribution, family=family, **fields)
+    return Distribution(name, distribution, family=family, **fields)
 
 
 def _as_distributions(inputs, family: str) -> list:
@@ -71,15 +74,15 @@ def _as_distributions(inputs, family: str) -> list:
         inputs = [dict(name=k, **v) for k, v in inputs.items()]
     out = []
     for d in inputs:
-        if isinstance(d, _core.Distribution):
+        if isinstance(d, Distribution):
             out.append(d)
         elif isinstance(d, Mapping):
             d = dict(d)
             out.append(distribution(d.pop("name"), d.pop("distribution"), family=family, **d))
         else:
-            raise _core.InputError(f"uq: an uncertain input must be a dipte.uq.distribution(...) or a dict, "
-                                   f"got a {type(d).__name__}")
-    _core.check_distributions(out, "uq", family)
+            raise InputError(f"uq: an uncertain input must be a dipte.uq.distribution(...) or a dict, "
+                             f"got a {type(d).__name__}")
+    check_distributions(out, "uq", family)
     return out
 
 
@@ -93,7 +96,7 @@ def _chunks(n: int):
     """Slices of range(n) of SAMPLING_CHUNK each, with the engine's interruption check
     (dipte._core.check_interrupt) before each."""
     for start in range(0, n, SAMPLING_CHUNK):
-        _core.check_interrupt("uq sampling")
+        check_interrupt("uq sampling")
         yield slice(start, min(start + SAMPLING_CHUNK, n))
 
 
@@ -113,18 +116,18 @@ def _waiting(what: str, fn, *args):
         except BaseException as exc:  # noqa: BLE001 (re-raised on the calling thread)
             box["error"] = exc
 
-    _core.check_interrupt(what)
+    check_interrupt(what)
     thread = threading.Thread(target=work, name=f"dipte {what}", daemon=True)
     thread.start()
     while thread.is_alive():
         thread.join(0.02)
-    _core.check_interrupt(what)
+    check_interrupt(what)
     if "error" in box:
         raise box["error"]
     return box["value"]
 
 
-def transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
+def transform(d: Distribution, u: np.ndarray) -> np.ndarray:
     """Values of distribution d at unit values u in (0, 1) (the inverse CDF), in chunks."""
     u = np.asarray(u, dtype=float)
     if u.ndim != 1 or u.size <= SAMPLING_CHUNK:
@@ -135,7 +138,7 @@ def transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
     return out
 
 
-def _transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
+def _transform(d: Distribution, u: np.ndarray) -> np.ndarray:
     sp = _scipy()
     if d.distribution == "uniform":
         return d.low + u * (d.high - d.low)
@@ -149,7 +152,7 @@ def _transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
     return np.minimum(np.maximum(x, d.low), d.high)
 
 
-def distribution_fields(d: _core.Distribution) -> dict:
+def distribution_fields(d: Distribution) -> dict:
     """The fields of d its kind uses (name, distribution and e.g. low and high)."""
     out = {"name": d.name, "distribution": d.distribution}
     for k in ("low", "high", "mean", "std", "median", "log_std"):
@@ -161,7 +164,7 @@ def distribution_fields(d: _core.Distribution) -> dict:
 
 # --- sampling ------------------------------------------------------------------------------
 
-def unit_samples(dim: int, options: _core.UqOptions) -> tuple[np.ndarray, np.ndarray]:
+def unit_samples(dim: int, options: UqOptions) -> tuple[np.ndarray, np.ndarray]:
     """options.samples points in (0, 1)^dim and the replica of each: Sobol: options.scramblings
     independent scramblings (seeds spawned from options.seed), each 2^m points, replica-major;
     Monte Carlo: one stream from options.seed, cut into options.scramblings consecutive
@@ -253,10 +256,10 @@ def convergence(indicators: Mapping, replica: np.ndarray, method: str, confidenc
     members = []
     if method == "sobol":
         for i in range(scramblings):
-            _core.check_interrupt("uq estimates")
+            check_interrupt("uq estimates")
             members.append(np.flatnonzero(replica == i))
     for level in convergence_levels(n, scramblings, method):
-        _core.check_interrupt("uq estimates")
+        check_interrupt("uq estimates")
         if method == "sobol":
             per = level // scramblings
             take = np.concatenate([m[:per] for m in members])
@@ -292,7 +295,7 @@ def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray, replica: n
     first, total = estimate(f_a, f_b, f_ab)
     reps = []
     for r in np.unique(replica):
-        _core.check_interrupt("uq estimates")
+        check_interrupt("uq estimates")
         reps.append(estimate(f_a[replica == r], f_b[replica == r], f_ab[:, replica == r]))
     out = []
     for i in range(len(f_ab)):
@@ -355,7 +358,7 @@ class UqResult:
             return self.results["hill_class"][take] == 0
         if name == "asymptotically_stable":
             return self.results["damped_spectral_radius"][take] < 1
-        raise _core.InputError(f"outcome must be one of {OUTCOMES}, got {name!r}")
+        raise InputError(f"outcome must be one of {OUTCOMES}, got {name!r}")
 
     @property
     def probability(self) -> dict:
@@ -400,8 +403,8 @@ class UqResult:
 UQ_KEYS = ("method", "samples", "scramblings", "seed", "indices", "confidence", "nearest")
 
 
-def probability_of_stability(inputs, model=None, family: str = "dipte", options: _core.UqOptions = None,
-                             sweep: _core.SweepOptions = None, fixed: Mapping = None, quiet: bool = True,
+def probability_of_stability(inputs, model=None, family: str = "dipte", options: UqOptions = None,
+                             sweep: SweepOptions = None, fixed: Mapping = None, quiet: bool = True,
                              progress=None, engine: Callable = None, **settings) -> UqResult:
     """P(Hill stable) and P(asymptotically stable) over uncertain inputs.
 
@@ -418,17 +421,17 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     _scipy()
     given = {k: settings.pop(k) for k in list(settings) if k in UQ_KEYS}
     if options is not None and given:
-        raise _core.InputError(f"uq: give options= or its fields as keywords, not both (got {sorted(given)})")
+        raise InputError(f"uq: give options= or its fields as keywords, not both (got {sorted(given)})")
     if sweep is not None and settings:
-        raise _core.InputError(f"uq: give sweep= or its fields as keywords, not both (got {sorted(settings)})")
-    options = options if options is not None else _core.UqOptions(**given)
+        raise InputError(f"uq: give sweep= or its fields as keywords, not both (got {sorted(settings)})")
+    options = options if options is not None else UqOptions(**given)
     if sweep is None:
         if family == "mathieu":
-            settings.setdefault("fast", _core.mathieu_fast_options)
-        sweep = _core.SweepOptions(**settings)
+            settings.setdefault("fast", mathieu_fast_options)
+        sweep = SweepOptions(**settings)
     distributions = _as_distributions(inputs, family)
     if family == "mathieu" and model is not None:
-        raise _core.InputError("uq: the Mathieu family takes no model (its parameters are a and q)")
+        raise InputError("uq: the Mathieu family takes no model (its parameters are a and q)")
 
     if engine is None:
         def engine(names, values, callback):
@@ -437,10 +440,10 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     fixed = dict(fixed or {})
     clash = sorted(set(fixed) & {d.name for d in distributions})
     if clash:
-        raise _core.InputError(f"uq: {clash} both fixed and uncertain (give each parameter once)")
+        raise InputError(f"uq: {clash} both fixed and uncertain (give each parameter once)")
     if family == "dipte":  # every sample a valid model, decided on the inputs' ranges before any sample exists
-        _core.check_support(model if model is not None else _core.ModelSpec(), distributions,
-                            [(k, float(v)) for k, v in fixed.items()], "uq")
+        check_support(model if model is not None else ModelSpec(), distributions,
+                      [(k, float(v)) for k, v in fixed.items()], "uq")
 
     def evaluate(names, values, callback):
         if not fixed:
@@ -468,10 +471,10 @@ def run_bytes(samples: int, inputs: int, indices: bool) -> int:
     point (samples x (inputs + 2) with indices) as unit values, values and their stacking (3
     doubles per input), its block and replica, and the engine's per-point results."""
     points = samples * (inputs + 2 if indices else 1)
-    return points * (3 * 8 * inputs + 2 * 8) + _core.chart_bytes(points)
+    return points * (3 * 8 * inputs + 2 * 8) + chart_bytes(points)
 
 
-def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable,
+def run(distributions: Sequence, options: UqOptions, evaluate: Callable,
         max_memory_bytes: int = 4 << 30) -> UqResult:
     """The sampling and the estimates around any evaluate(names, values (M, d)) returning the
     engine's per-point dict (FIELDS, inputs, tabulations, threads): the engine for
@@ -483,7 +486,7 @@ def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable,
     with_indices = bool(options.indices) and n >= MIN_INDEX_SAMPLES
     need = run_bytes(n, d, with_indices)
     if need > max_memory_bytes:
-        raise _core.InputError(
+        raise InputError(
             f"uq: {n:,} samples of {d} inputs{' with Sobol indices' if with_indices else ''} need about "
             f"{need / 2**20:,.0f} MiB, above the limit of {max_memory_bytes / 2**20:,.0f} MiB "
             "(sweep.max_memory_mb): take fewer samples, or indices = false")
@@ -580,15 +583,14 @@ def from_config(config, quiet: bool = True, progress=None, client=None, zarr=Non
     store path) or chunk (points per task): the points in chunks, on the cluster or here, bit
     for bit the one-call run (docs/distributed.md); stats: a distributed.RunStats to fill."""
     if not config.uq_inputs:
-        raise _core.InputError("[uq]: no uncertain inputs; add [[uq.inputs]] tables (name, distribution and its "
-                               "fields; see `dipte config --keys` and docs/uq.md)")
-    model = _core.model_from_config(config)  # checks the configuration, [uq] included
+        raise InputError("[uq]: no uncertain inputs; add [[uq.inputs]] tables (name, distribution and its "
+                         "fields; see `dipte config --keys` and docs/uq.md)")
+    model = model_from_config(config)  # checks the configuration, [uq] included
     engine = None
     if client is not None or zarr is not None or chunk is not None:
-        from .distributed import points_engine
         engine = points_engine(config, client=client, zarr=zarr, chunk=chunk, quiet=quiet, stats=stats)
     return probability_of_stability(list(config.uq_inputs), model=model, options=config.uq_options,
-                                    sweep=_core.sweep_options(config), quiet=quiet, progress=progress, engine=engine)
+                                    sweep=sweep_options(config), quiet=quiet, progress=progress, engine=engine)
 
 
 def format_summary(summary: dict) -> str:
