@@ -15,6 +15,7 @@ import sys
 import tempfile
 import time
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -237,38 +238,131 @@ def _lock_folder(outdir: Path):
     return handle
 
 
+@dataclass(frozen=True)
+class _Case:
+    """What every stage of compute reads: the configuration, the one model made from it
+    (`spec`: every point, chart, margin and pitch run is built from it; with aero.model =
+    "geometry" its vehicle and coefficients come from the vehicle file) and its variants."""
+
+    config: object
+    spec: object
+    quick: bool
+    quiet: bool
+
+    @cached_property
+    def physical(self):
+        """The Floquet analysis's model: homogeneous (no forcing)."""
+        return self.spec.with_options(forcing="none")
+
+    @cached_property
+    def aero_only(self):
+        """The paper's model: homogeneous, without the gravity-gradient torque."""
+        return self.spec.with_options(forcing="none", gravity_gradient=False)
+
+    @cached_property
+    def orbit(self):
+        """The model's orbit."""
+        return spec_orbit(self.spec)
+
+    @property
+    def xtol(self) -> float:
+        """The margins' and bands' root tolerance: quick mode brackets the boundaries less
+        tightly, with the same search, so it finds the same boundaries to its tolerance."""
+        return 1e-8 if self.quick else 1e-12
+
+
 def compute(config, quick: bool = False, quiet: bool = True) -> Results:
-    """The analysis: every number of the report and the data of every figure, nothing written."""
+    """The analysis: every number of the report and the data of every figure, nothing written.
+    Each stage below fills its entries of results.json (R) and the figures it draws (figs)."""
     stage = _Stages(quiet, 10)
-    # The one model: every point, chart, margin and pitch run below is built from `spec` (with
-    # aero.model = "geometry" its vehicle and coefficients come from the vehicle file).
-    spec = model_from_config(config)
-    R: dict = {"meta": {"dipte_version": __version__, "quick": quick,
-                        "fast_path_isa": fast_path_isa()},
-               "design_point": {"cma": q(spec.coefficients.cma, "-"),
-                                "damping_sum": q(spec.coefficients.damping_sum, "-", "w = C_mq + C_madot"),
-                                "inertia": q(spec.vehicle.inertia, "kg m^2"),
-                                "reference_area": q(spec.vehicle.reference_area, "m^2"),
-                                "reference_length": q(spec.vehicle.reference_length, "m"),
-                                "aero_model": config.aero_model}}
+    case = _Case(config, model_from_config(config), quick, quiet)
+    spec = case.spec
+    R: dict = {"meta": {"dipte_version": __version__, "quick": quick, "fast_path_isa": fast_path_isa()},
+               "design_point": _design_point(case)}
     figs: dict = {}
     if spec.geometry is not None:
         R["geometry"], figs["aero_curve"] = _geometry_results(spec.geometry)
-    physical = spec.with_options(forcing="none")                          # Floquet: homogeneous
-    aero_only = spec.with_options(forcing="none", gravity_gradient=False)  # the paper's model
-    orbit = spec_orbit(spec)
-    profile = spec.profile
-    vehicle, coefficients = spec.vehicle, spec.coefficients
-    w0, cma0, J0, sigma0 = coefficients.damping_sum, coefficients.cma, vehicle.inertia, vehicle.sigma
-    R["design_point"].update({"inertia_xx": q(vehicle.inertia_xx, "kg m^2"), "inertia_zz": q(vehicle.inertia_zz, "kg m^2"),
-                              "sigma": q(sigma0, "-", "(I_zz - I_xx) / J"),
-                              "density_scale": q(spec.density_scale, "-"),
-                              "gravity_gradient": bool(spec.gravity_gradient)})
+    R["design_point"].update(_design_point_physics(spec))
 
-    # 1. Orbit and atmosphere.
-    stage("orbit and atmosphere")
+    stage("orbit and atmosphere")  # 1.
+    R["orbit"], R["atmosphere"], figs["density_profiles"] = _orbit_results(case)
+
+    stage("elliptic-basis fits")  # 2.
+    R["fit_table"], rows, figs["density_fit"] = _fit_results(case)
+
+    stage("aerodynamic moments")  # 3. from both sources
+    R["moments"], exact, figs["moments"] = _moment_results(case)
+
+    stage("pitch histories (CVODE)")  # 4.
+    orbits = min(config.orbits, 5.0) if quick else config.orbits
+    options = integrator_options(config)
+    runs = _pitch_runs(case, exact, orbits, options)
+    R["pitch"], pitch_figures = _pitch_results(case, runs, orbits)
+    figs.update(pitch_figures)
+    # Beside them, what the vehicle does beyond small angles (same stage: CVODE again).
+    R["nonlinear"], figs["nonlinear_pitch"] = _nonlinear_results(spec, config, runs, orbits, options)
+
+    stage("Floquet analysis and stability margins")  # 5. Floquet at the design point, margins by root finding
+    points = _floquet_points(case)
+    spans = {p: margin_span(p, case.physical) for p in ("cma", "damping_sum", "inertia", "sigma", "apogee_km")}
+    margins = _margins(case.physical, config, spans, case.xtol)
+    motion, curve_name = _design_motion(case)
+    needs, design = _needs(case)
+    R["continuation"], figure = _continuation_results(case.physical, config, spec.coefficients.cma, spans["cma"],
+                                                      needs["cma"], quick)
+    if figure is not None:  # none without the kepler forcing or a motion at the design value
+        figs["continuation"] = figure
+    R["floquet"] = _floquet_numbers(spec, points, margins, spans, motion, curve_name, needs, design)
+
+    # Lyapunov's sufficient condition against the exact first stable band of C_ma below 0.
+    R["lyapunov"], lyap, band = _lyapunov_results(case)
+
+    stage("stability charts")  # 6.
+    R["charts"], chart_figures = _chart_results(case, band, lyap)
+    figs.update(chart_figures)
+
+    stage("sensitivity")  # 7.
+    R["sensitivity"], figs["sensitivity"] = _sensitivity_results(case, margins, motion, points["fast"])
+
+    stage("over the mission")  # 8. (docs/mission.md): the decay and the verdict at every orbit
+    R["mission"], figs["mission_timeline"] = _mission_results(config, spec, quick, quiet)
+
+    stage("paper vs dipte")  # 9. (docs/model.md), every number computed here
+    R["paper_vs_dipte"] = _paper_vs_dipte(spec, case.orbit, spec.profile, exact, points["hom"], points["fast"], runs,
+                                          rows, lyap, band, points["fast_aero"])
+
+    stage("results complete")
+    custom = config.profile not in DensityProfile.embedded_names()
+    return Results(R, figs, config, quick, os.path.abspath(config.profile) if custom else None,
+                   os.path.abspath(config.aero_vehicle) if spec.geometry is not None else None)
+
+
+def _design_point(case: _Case) -> dict:
+    """results.json's "design_point": the configured coefficients and vehicle."""
+    spec = case.spec
+    return {"cma": q(spec.coefficients.cma, "-"),
+            "damping_sum": q(spec.coefficients.damping_sum, "-", "w = C_mq + C_madot"),
+            "inertia": q(spec.vehicle.inertia, "kg m^2"),
+            "reference_area": q(spec.vehicle.reference_area, "m^2"),
+            "reference_length": q(spec.vehicle.reference_length, "m"),
+            "aero_model": case.config.aero_model}
+
+
+def _design_point_physics(spec) -> dict:
+    """The rest of "design_point" (after "geometry" in results.json): the inertias and the
+    model's switches."""
+    vehicle = spec.vehicle
+    return {"inertia_xx": q(vehicle.inertia_xx, "kg m^2"), "inertia_zz": q(vehicle.inertia_zz, "kg m^2"),
+            "sigma": q(vehicle.sigma, "-", "(I_zz - I_xx) / J"),
+            "density_scale": q(spec.density_scale, "-"),
+            "gravity_gradient": bool(spec.gravity_gradient)}
+
+
+def _orbit_results(case: _Case) -> tuple:
+    """Stage 1: results.json's "orbit" and "atmosphere" and the density profiles' figure."""
+    spec, orbit, profile = case.spec, case.orbit, case.spec.profile
     s = orbit_summary(orbit, profile)
-    R["orbit"] = {
+    out = {
         "apogee_altitude": q(s.apogee_altitude_km, "km"), "perigee_altitude": q(s.perigee_altitude_km, "km"),
         "semi_major_axis": q(s.semi_major_axis_km, "km"), "eccentricity": q(s.eccentricity, "-"),
         "period": q(s.period_s, "s"), "apogee_speed": q(s.apogee_speed_m_s, "m/s"),
@@ -278,35 +372,39 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "inclination": q(spec.inclination_deg, "deg", "the paper states none"),
         "argument_of_perigee": q(spec.argument_of_perigee_deg, "deg", "the paper states none"),
     }
-    R["atmosphere"] = {"source": profile.source, "provenance": list(profile.provenance),
-                       "interpolation": profile.interpolation, "co_rotating": bool(spec.co_rotating),
-                       "altitude": "r - R_E above a spherical Earth (the oblate Earth's geodetic altitude, up to "
-                                   "about 13 km higher at 51.6 deg latitude, is left out)"}
+    atmosphere = {"source": profile.source, "provenance": list(profile.provenance),
+                  "interpolation": profile.interpolation, "co_rotating": bool(spec.co_rotating),
+                  "altitude": "r - R_E above a spherical Earth (the oblate Earth's geodetic altitude, up to "
+                              "about 13 km higher at 51.6 deg latitude, is left out)"}
     profiles = {n: DensityProfile.embedded(n) for n in DensityProfile.embedded_names()}
     if profile.source not in {p.source for p in profiles.values()}:
         profiles["configured"] = profile
-    figs["density_profiles"] = _figure("plot_density_profiles", profiles, orbit)
+    return out, atmosphere, _figure("plot_density_profiles", profiles, orbit)
 
-    # 2. Fit quality.
-    stage("elliptic-basis fits")
-    harmonics = (5, 10) if quick else (5, 10, 20)
+
+def _fit_results(case: _Case) -> tuple:
+    """Stage 2: results.json's "fit_table", its rows (FitRow) and the fit's figure."""
+    spec, orbit, profile = case.spec, case.orbit, case.spec.profile
+    harmonics = (5, 10) if case.quick else (5, 10, 20)
     rows = density_fit_table(orbit, profile, harmonics=harmonics, samples=spec.fit_samples,
                              sampling=spec.fit_sampling)
-    R["fit_table"] = [{"method": r.method, "family": r.family, "harmonics": r.harmonics, "scaling": r.scaling,
-                       "target": r.target, "m": q(r.m, "-", "elliptic parameter m = k^2"),
-                       "sum_squares": q(r.sum_squares, "(kg/m^3)^2"),
-                       "held_out_max_rel": q(r.held_out_max_rel, "-")} for r in rows]
-    figs["density_fit"] = Figure("plot_density_fit", (orbit, profile), (),
-                                 {"harmonics": max(harmonics), "samples": spec.fit_samples})
+    table = [{"method": r.method, "family": r.family, "harmonics": r.harmonics, "scaling": r.scaling,
+              "target": r.target, "m": q(r.m, "-", "elliptic parameter m = k^2"),
+              "sum_squares": q(r.sum_squares, "(kg/m^3)^2"),
+              "held_out_max_rel": q(r.held_out_max_rel, "-")} for r in rows]
+    figure = Figure("plot_density_fit", (orbit, profile), (), {"harmonics": max(harmonics), "samples": spec.fit_samples})
+    return table, rows, figure
 
-    # 3. Moments from both sources.
-    stage("aerodynamic moments")
+
+def _moment_results(case: _Case) -> tuple:
+    """Stage 3: results.json's "moments" from the exact and the fitted source, the exact
+    model (the pitch runs and the paper comparison use it) and the moments' figure."""
+    spec = case.spec
     exact = make_pitch_model(spec.with_options(source="exact"))
     fit = make_pitch_model(spec.with_options(source="fit"))
-    figs["moments"] = _figure("plot_moments", [exact, fit], labels=["exact", "fit"])
-    t = np.linspace(0, orbit.period, 4001)
+    t = np.linspace(0, case.orbit.period, 4001)
     ce, cf = exact.at_times(t), fit.at_times(t)
-    R["moments"] = {
+    out = {
         "max_abs_alpha_moment": q(float(np.max(np.abs(ce.alpha_moment))), "1/s^2", "max |M_alpha| (at perigee)"),
         "max_abs_pitch_rate_moment": q(float(np.max(np.abs(ce.pitch_rate_moment))), "1/s"),
         "fit_vs_exact_max_rel_alpha_moment": q(_relative(np.max(np.abs(cf.alpha_moment - ce.alpha_moment)),
@@ -314,11 +412,12 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
                                                "none when M_alpha is zero (C_ma = 0)"),
         "area_factor": q(exact.area_factor, "m^2/kg", "A = S l^2 / (4 J)"),
     }
+    return out, exact, _figure("plot_moments", [exact, fit], labels=["exact", "fit"])
 
-    # 4. Pitch histories.
-    stage("pitch histories (CVODE)")
-    orbits = min(config.orbits, 5.0) if quick else config.orbits
-    options = integrator_options(config)
+
+def _pitch_runs(case: _Case, exact, orbits: float, options) -> dict:
+    """Stage 4's runs: the pitch histories of both sources and the three forcings (CVODE)."""
+    config, spec = case.config, case.spec
     runs = {}
     for key, source, forcing, label in [("exact_kepler", "exact", config.forcing, f"exact, {config.forcing} forcing"),
                                         ("fit_kepler", "fit", config.forcing, f"fit, {config.forcing} forcing"),
@@ -328,10 +427,15 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
             spec.with_options(source=source, forcing=forcing))
         runs[key] = run_pitch(model, config.alpha0_deg, config.alpha_rate0_deg_s, orbits,
                               config.points_per_orbit, options, config.full_cone_deg, label=label)
-    R["pitch"] = {}
+    return runs
+
+
+def _pitch_results(case: _Case, runs: dict, orbits: float) -> tuple:
+    """Stage 4's numbers: results.json's "pitch" and the three pitch figures."""
+    out = {}
     for key, r in runs.items():
         f = r.numbers()
-        R["pitch"][key] = {
+        out[key] = {
             "label": r.label, "orbits": q(orbits, "orbits"),
             "final_alpha": q(f["final_alpha_deg"], "deg"),
             "steady_max_abs_alpha": q(f["steady_max_abs_alpha_deg"], "deg", "over the last 5 orbits"),
@@ -343,59 +447,68 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         }
     # The pitch equation is linear in alpha (small angles): beyond about 10 deg its solutions
     # are not the vehicle's motion, only evidence that the requirement fails and why.
-    R["pitch"]["full_cone"] = q(config.full_cone_deg, "deg", "pointing requirement, full cone")
-    R["pitch"]["small_angle_limit"] = q(SMALL_ANGLE_DEG, "deg", "validity of the linear pitch equation")
-    R["pitch"]["beyond_small_angles"] = [k for k, r in runs.items()
-                                         if float(np.max(np.abs(r.alpha_deg))) > SMALL_ANGLE_DEG]
-    R["pitch"]["exact_vs_fit_max_abs_difference"] = q(
+    out["full_cone"] = q(case.config.full_cone_deg, "deg", "pointing requirement, full cone")
+    out["small_angle_limit"] = q(SMALL_ANGLE_DEG, "deg", "validity of the linear pitch equation")
+    out["beyond_small_angles"] = [k for k, r in runs.items() if float(np.max(np.abs(r.alpha_deg))) > SMALL_ANGLE_DEG]
+    out["exact_vs_fit_max_abs_difference"] = q(
         float(np.max(np.abs(runs["exact_kepler"].alpha_deg - runs["fit_kepler"].alpha_deg))), "deg")
-    figs["pitch_sources"] = _figure("plot_pitch_history", [runs["exact_kepler"], runs["fit_kepler"]])
-    figs["pitch_forcing"] = _figure("plot_pitch_history", [runs["exact_kepler"], runs["exact_paper"], runs["exact_none"]])
-    figs["phase_plane"] = _figure("plot_phase_plane", [runs["exact_kepler"], runs["exact_none"]])
-    # Beside them, what the vehicle does beyond small angles (same stage: CVODE again).
-    R["nonlinear"], figs["nonlinear_pitch"] = _nonlinear_results(spec, config, runs, orbits, options)
+    figures = {"pitch_sources": _figure("plot_pitch_history", [runs["exact_kepler"], runs["fit_kepler"]]),
+               "pitch_forcing": _figure("plot_pitch_history",
+                                        [runs["exact_kepler"], runs["exact_paper"], runs["exact_none"]]),
+               "phase_plane": _figure("plot_phase_plane", [runs["exact_kepler"], runs["exact_none"]])}
+    return out, figures
 
-    # 5. Floquet at the design point, and margins by root finding.
-    stage("Floquet analysis and stability margins")
-    hom = make_pitch_model(physical)
-    fast = analyze_point(hom, "fast", config.fast)
-    ref = analyze_point(hom, "cvode", cvode=IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol))
-    hom_aero = make_pitch_model(aero_only)
-    fast_aero = analyze_point(hom_aero, "fast", config.fast)
-    # Margins from the rotation number (dipte/margin.hpp): quick mode brackets the boundaries
-    # less tightly, with the same search, so it finds the same boundaries to its tolerance.
-    xtol = 1e-8 if quick else 1e-12
-    # Searched either side of the design point (sigma within its range [-1, 1], the apogee
-    # above the perigee and inside the profile).
-    spans = {p: margin_span(p, physical) for p in ("cma", "damping_sum", "inertia", "sigma", "apogee_km")}
-    margins = _margins(physical, config, spans, xtol)
-    units = {p: parameter(p).unit for p in spans}
-    # About the forced periodic motion (docs/model.md, "The forced periodic motion"): the
-    # multipliers of the variational equation about it, beside those about alpha = 0.
-    # Only with the kepler forcing, the one the nonlinear equation is written for (without
-    # forcing the motion is alpha = 0; the paper's forcing is a linear-model variant).
-    motion = None
-    curve, curve_name = curve_for(physical, config.aero_moment_curve)
-    if config.forcing == "kepler":
-        try:
-            motion = periodic_motion(make_pitch_model(physical.with_options(forcing="kepler", source="exact")),
-                                     curve)
-        except SolverError:  # CVODE could not follow a start over the period (a tumbling motion)
-            motion = None
-    found = motion is not None and motion.converged
-    # What Hill stability needs: the stable value nearest the design value, from every stable
-    # band in a range (C_ma: stiffer values only, over a wide span; the others around it).
+
+def _floquet_points(case: _Case) -> dict:
+    """Stage 5's Floquet results at the design point: the homogeneous model `hom`, its fast
+    path `fast` and CVODE reference `ref`, and the fast path of the paper's model `fast_aero`."""
+    config = case.config
+    hom = make_pitch_model(case.physical)
+    return {"hom": hom, "fast": analyze_point(hom, "fast", config.fast),
+            "ref": analyze_point(hom, "cvode", cvode=IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol)),
+            "fast_aero": analyze_point(make_pitch_model(case.aero_only), "fast", config.fast)}
+
+
+def _design_motion(case: _Case) -> tuple:
+    """The design point's forced periodic motion (docs/model.md, "The forced periodic motion")
+    and the name of its moment curve: the multipliers of the variational equation about it,
+    beside those about alpha = 0. Only with the kepler forcing, the one the nonlinear equation
+    is written for (without forcing the motion is alpha = 0; the paper's forcing is a
+    linear-model variant); None where none is computed or CVODE could not follow it."""
+    physical = case.physical
+    curve, curve_name = curve_for(physical, case.config.aero_moment_curve)
+    if case.config.forcing != "kepler":
+        return None, curve_name
+    try:
+        return periodic_motion(make_pitch_model(physical.with_options(forcing="kepler", source="exact")),
+                               curve), curve_name
+    except SolverError:  # CVODE could not follow a start over the period (a tumbling motion)
+        return None, curve_name
+
+
+def _needs(case: _Case) -> tuple:
+    """What Hill stability needs: every stable band of C_ma, sigma, J and the apogee in a range
+    (C_ma: stiffer values only, over a wide span; the others around the design value), and the
+    design values. ({parameter: StableBands}, {parameter: design value})."""
+    physical = case.physical
+    cma0, sigma0, J0 = physical.coefficients.cma, physical.vehicle.sigma, physical.vehicle.inertia
     apogee0 = physical.apogee_km
-    need_ranges = {"cma": (cma0 - 100.0 * max(1.0, abs(cma0)), cma0), "sigma": (-1.0, 1.0),
-                   "inertia": (0.5 * J0, 2.0 * J0),
-                   "apogee_km": (max(physical.perigee_km + 50.0, apogee0 - 300.0), apogee0 + 300.0)}
+    ranges = {"cma": (cma0 - 100.0 * max(1.0, abs(cma0)), cma0), "sigma": (-1.0, 1.0),
+              "inertia": (0.5 * J0, 2.0 * J0),
+              "apogee_km": (max(physical.perigee_km + 50.0, apogee0 - 300.0), apogee0 + 300.0)}
     design = {"cma": cma0, "sigma": sigma0, "inertia": J0, "apogee_km": apogee0}
-    needs = {p: stable_bands(physical, p, lo, hi, xtol=xtol) for p, (lo, hi) in need_ranges.items()}
+    return {p: stable_bands(physical, p, lo, hi, xtol=case.xtol) for p, (lo, hi) in ranges.items()}, design
+
+
+def _floquet_numbers(spec, points: dict, margins: dict, spans: dict, motion, curve_name: str, needs: dict,
+                     design: dict) -> dict:
+    """results.json's "floquet": the design point's multipliers and checks, its margins, the
+    result about its periodic motion, what Hill stability needs and the paper's model."""
+    fast, ref, fast_aero = points["fast"], points["ref"], points["fast_aero"]
+    units = {p: parameter(p).unit for p in spans}
     stiff = needs["cma"]
-    R["continuation"], figure = _continuation_results(physical, config, cma0, spans["cma"], stiff, quick)
-    if figure is not None:  # none without the kepler forcing or a motion at the design value
-        figs["continuation"] = figure
-    R["floquet"] = {
+    cma0 = spec.coefficients.cma
+    return {
         "phi": q(fast.phi, "-", "tr(Phi_H)/2, fast path"), "phi_cvode": q(ref.phi, "-", "CVODE reference"),
         "phi_difference": q(abs(fast.phi - ref.phi), "-"), "error_estimate": q(fast.error_estimate, "-"),
         "error_estimate_trusted": fast.error_estimate_trusted,
@@ -410,53 +523,72 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "damping_integral": q(fast.damping_integral, "-", "int_0^T d dt"),
         "hill_det_error": q(ref.hill_det_error, "-", "|det Phi_H - 1|, CVODE"),
         "damped_det_error": q(ref.damped_det_error, "-", "|det Phi_D / exp(int d) - 1|, CVODE"),
-        "margins": {p: {"below": q(m.below, units[p]), "above": q(m.above, units[p]),
-                        "distance": q(m.distance, units[p]),
-                        "searched_span": q(spans[p], units[p], "searched value +- span"),
-                        "searched_below": q(m.searched_below, units[p], "lowest value searched"),
-                        "searched_above": q(m.searched_above, units[p],
-                                            "highest value searched (the valid range's end, or where a stepped "
-                                            "search stopped)"),
-                        "phi_at_below": q(m.phi_at_below, "-"), "phi_at_above": q(m.phi_at_above, "-"),
-                        "rotation_number": q(m.rotation_number, "half-turns per orbit", "at the design value"),
-                        "guaranteed": m.guaranteed,
-                        "max_rotation_step": q(m.max_rotation_step, "half-turns",
-                                               "stepped search: largest change of rho between samples (0: guaranteed)"),
-                        **_margin_about(m, units[p])}
-                    for p, m in margins.items()},
+        "margins": {p: _margin_numbers(m, spans[p], units[p]) for p, m in margins.items()},
         "model": "aerodynamics and gravity gradient" if spec.gravity_gradient else "aerodynamics only",
-        "about_periodic_motion": None if not found else {
-            "converged": motion.converged, "iterations": motion.iterations,
+        "about_periodic_motion": _motion_numbers(motion, curve_name),
+        "cma_for_hill_stability": q(stiff.nearest_stable(cma0), "-",
+                                    "the least |C_ma| at or beyond the design value with |phi| < 1, the nearest end of "
+                                    f"the stable bands in C_ma [{stiff.lo:g}, {stiff.hi:g}] (none: no band there)"),
+        "needs": {p: _needs_numbers(b, design[p], units[p]) for p, b in needs.items()},
+        "aerodynamics_only": {"phi": q(fast_aero.phi, "-", "the paper's model: no gravity-gradient torque"),
+                              "hill_class": fast_aero.hill.classification,
+                              "damped_spectral_radius": q(fast_aero.damped_spectral_radius, "per orbit")},
+    }
+
+
+def _margin_numbers(m, span: float, unit: str) -> dict:
+    """results.json's record of one margin (a StabilityMargin searched over +- span)."""
+    return {"below": q(m.below, unit), "above": q(m.above, unit),
+            "distance": q(m.distance, unit),
+            "searched_span": q(span, unit, "searched value +- span"),
+            "searched_below": q(m.searched_below, unit, "lowest value searched"),
+            "searched_above": q(m.searched_above, unit,
+                                "highest value searched (the valid range's end, or where a stepped "
+                                "search stopped)"),
+            "phi_at_below": q(m.phi_at_below, "-"), "phi_at_above": q(m.phi_at_above, "-"),
+            "rotation_number": q(m.rotation_number, "half-turns per orbit", "at the design value"),
+            "guaranteed": m.guaranteed,
+            "max_rotation_step": q(m.max_rotation_step, "half-turns",
+                                   "stepped search: largest change of rho between samples (0: guaranteed)"),
+            **_margin_about(m, unit)}
+
+
+def _motion_numbers(motion, curve_name: str):
+    """results.json's "about_periodic_motion": the multipliers about the forced periodic motion
+    (None where none converged)."""
+    if motion is None or not motion.converged:
+        return None
+    return {"converged": motion.converged, "iterations": motion.iterations,
             "max_abs_alpha": q(math.degrees(motion.max_abs_alpha), "deg", "amplitude of the forced periodic motion"),
             "phi": q(motion.floquet.phi, "-", "tr(Phi_H)/2 of the variational equation about the motion"),
             "hill_class": motion.floquet.hill.classification,
             "rotation_number": q(motion.floquet.rotation_number, "half-turns per orbit"),
             "damped_spectral_radius": q(motion.floquet.damped_spectral_radius, "per orbit"),
             "moment_curve": curve_name,
-            "note": "the multipliers that decide the stability of the forced motion; phi above is about alpha = 0"},
-        "cma_for_hill_stability": q(stiff.nearest_stable(cma0), "-",
-                                    "the least |C_ma| at or beyond the design value with |phi| < 1, the nearest end of "
-                                    f"the stable bands in C_ma [{stiff.lo:g}, {stiff.hi:g}] (none: no band there)"),
-        "needs": {p: {"nearest_stable": q(b.nearest_stable(design[p]), units[p],
-                                          "the stable value nearest the design value (None: no band in the range)"),
-                      "design_value": q(design[p], units[p]),
-                      "range": [q(b.lo, units[p]), q(b.hi, units[p])], "bands": len(b),
-                      "truncated": b.truncated,
-                      "guaranteed": b.guaranteed,
-                      "band_ends": [[x.lower, x.upper] for x in b.bands]}
-                  for p, b in needs.items()},
-        "aerodynamics_only": {"phi": q(fast_aero.phi, "-", "the paper's model: no gravity-gradient torque"),
-                              "hill_class": fast_aero.hill.classification,
-                              "damped_spectral_radius": q(fast_aero.damped_spectral_radius, "per orbit")},
-    }
+            "note": "the multipliers that decide the stability of the forced motion; phi above is about alpha = 0"}
 
-    # Lyapunov's sufficient condition (at the design point's w) against the exact first
-    # stable band of C_ma below 0 (scanned and bisected on |phi| = 1).
-    # The paper's criterion on the paper's model (aerodynamics only): with the gravity gradient
-    # b < 0 between perigee passes and the hypothesis b >= 0 fails everywhere.
+
+def _needs_numbers(bands, design_value: float, unit: str) -> dict:
+    """results.json's record of one parameter's stable bands around its design value."""
+    return {"nearest_stable": q(bands.nearest_stable(design_value), unit,
+                                "the stable value nearest the design value (None: no band in the range)"),
+            "design_value": q(design_value, unit),
+            "range": [q(bands.lo, unit), q(bands.hi, unit)], "bands": len(bands),
+            "truncated": bands.truncated,
+            "guaranteed": bands.guaranteed,
+            "band_ends": [[x.lower, x.upper] for x in bands.bands]}
+
+
+def _lyapunov_results(case: _Case) -> tuple:
+    """Lyapunov's sufficient condition (at the design point's w) against the exact first stable
+    band of C_ma below 0 (scanned and bisected on |phi| = 1), on the paper's model
+    (aerodynamics only: with the gravity gradient b < 0 between perigee passes and the
+    hypothesis b >= 0 fails everywhere). (results.json's "lyapunov", the reduction, the band's
+    lower end)."""
+    aero_only = case.aero_only
     lyap = lyapunov_reduction(make_pitch_model(aero_only.with_options(source="exact")))
     band = _first_stable_band(aero_only)
-    R["lyapunov"] = {
+    out = {
         "model": "aerodynamics only (the paper's)",
         "I1": q(lyap.adaptive.I1, "kg/(m s)", "int rho v^2 dt, adaptive Simpson"),
         "I2": q(lyap.adaptive.I2, "kg^2/(m^4 s)", "int rho^2 v^2 dt"),
@@ -472,44 +604,59 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "w1": q(lyap.w1, "-"), "w2": q(lyap.w2, "-"),
         "first_stable_band_low": q(band, "-", "exact (Floquet) first stable band of C_ma below 0: lower end"),
     }
+    return out, lyap, band
 
-    # 6. Charts.
-    stage("stability charts")
-    n = 41 if quick else 201
-    # The configured axes, as configured (quick: at most n values each).
-    configured = [SweepAxis(a.name, list(_axis(a, min(a.num, n) if quick else a.num).values))
+
+def _charts(case: _Case, band: float, lyap) -> dict:
+    """Stage 6's charts: the configured axes (quick: at most n values each), C_ma x J, where
+    aerodynamic stiffness beats the gravity gradient (C_ma over a wide range against the apogee
+    altitude and against sigma), and near C_ma = 0 on the paper's model."""
+    config, spec, quiet = case.config, case.spec, case.quiet
+    cma0, J0 = spec.coefficients.cma, spec.vehicle.inertia
+    n = 41 if case.quick else 201
+    configured = [SweepAxis(a.name, list(_axis(a, min(a.num, n) if case.quick else a.num).values))
                   for a in config.axes]
-    chart_w = _chart(config, configured, quiet, "chart (configured axes)", model=spec)
+    charts = {"configured": configured,
+              "w": _chart(config, configured, quiet, "chart (configured axes)", model=spec)}
     ax_cma = next((a for a in config.axes if a.name == "cma"), None)
     cma_axis = linear_axis("cma", ax_cma.start, ax_cma.stop, n) if ax_cma else linear_axis("cma", -10, 0, n)
-    chart_J = _chart(config, [cma_axis, log_axis("inertia", 0.25 * J0, 4 * J0, n)], quiet, "chart C_ma x J",
-                     model=spec)
-    # Where aerodynamic stiffness beats the gravity gradient: C_ma over a wide range against
-    # the apogee altitude and against sigma.
+    charts["J"] = _chart(config, [cma_axis, log_axis("inertia", 0.25 * J0, 4 * J0, n)], quiet, "chart C_ma x J",
+                         model=spec)
     wide = linear_axis("cma", -100.0 * max(1.0, abs(cma0)) / 2, 0.0, n)
-    top = profile.max_altitude / 1e3  # [m] -> [km]
-    chart_ap = _chart(config, [wide, linear_axis("apogee_km", spec.perigee_km, min(top, spec.perigee_km + 1000.0), n)],
-                      quiet, "chart C_ma x apogee", model=spec)
-    chart_sg = _chart(config, [wide, linear_axis("sigma", -1.0, 1.0, n)], quiet, "chart C_ma x sigma", model=spec)
-    names = [a.name for a in configured]
-    if len(configured) == 2:
-        point = tuple(spec.get(nm) for nm in names)
-        figs["chart_cma_w"] = _figure("plot_chart", chart_w, design_point=point,
-                                               title=f"Stability over {names[0]} x {names[1]} (black: |phi| = 1; hatched: Lyapunov)")
-    figs["chart_cma_J"] = _figure("plot_chart", chart_J, design_point=(cma0, J0),
-                                           title="Stability over C_ma x J")
-    figs["chart_cma_apogee"] = _figure("plot_chart", chart_ap,
-                                                design_point=(cma0, spec.apogee_km),
-                                                title="C_ma x apogee altitude, with the gravity gradient")
-    figs["chart_cma_sigma"] = _figure("plot_chart", chart_sg, design_point=(cma0, sigma0),
-                                               title="C_ma x sigma = (I_zz - I_xx)/J, with the gravity gradient")
+    top = spec.profile.max_altitude / 1e3  # [m] -> [km]
+    charts["apogee"] = _chart(config, [wide, linear_axis("apogee_km", spec.perigee_km,
+                                                         min(top, spec.perigee_km + 1000.0), n)],
+                              quiet, "chart C_ma x apogee", model=spec)
+    charts["sigma"] = _chart(config, [wide, linear_axis("sigma", -1.0, 1.0, n)], quiet, "chart C_ma x sigma",
+                             model=spec)
     zoom = 2 * min(x for x in (band, lyap.cma_low, -0.005) if np.isfinite(x))  # twice the wider of the two
     lyap_axes = [linear_axis("cma", zoom, 0.0, n), linear_axis("damping_sum", -50, 0, n)]
-    chart_l = _chart(config, lyap_axes, quiet, "chart near C_ma = 0", model=aero_only,
-                     configured=False)
+    charts["lyapunov"] = _chart(config, lyap_axes, quiet, "chart near C_ma = 0", model=case.aero_only,
+                                configured=False)
+    return charts
+
+
+def _chart_results(case: _Case, band: float, lyap) -> tuple:
+    """Stage 6: results.json's "charts" and the chart figures."""
+    spec = case.spec
+    cma0, J0, sigma0 = spec.coefficients.cma, spec.vehicle.inertia, spec.vehicle.sigma
+    charts = _charts(case, band, lyap)
+    chart_w, chart_J, chart_ap, chart_sg, chart_l = (charts[k] for k in ("w", "J", "apogee", "sigma", "lyapunov"))
+    names = [a.name for a in charts["configured"]]
+    figs = {}
+    if len(names) == 2:
+        point = tuple(spec.get(nm) for nm in names)
+        figs["chart_cma_w"] = _figure("plot_chart", chart_w, design_point=point,
+                                      title=f"Stability over {names[0]} x {names[1]} (black: |phi| = 1; hatched: "
+                                            "Lyapunov)")
+    figs["chart_cma_J"] = _figure("plot_chart", chart_J, design_point=(cma0, J0), title="Stability over C_ma x J")
+    figs["chart_cma_apogee"] = _figure("plot_chart", chart_ap, design_point=(cma0, spec.apogee_km),
+                                       title="C_ma x apogee altitude, with the gravity gradient")
+    figs["chart_cma_sigma"] = _figure("plot_chart", chart_sg, design_point=(cma0, sigma0),
+                                      title="C_ma x sigma = (I_zz - I_xx)/J, with the gravity gradient")
     figs["chart_lyapunov"] = _figure("plot_chart", chart_l,
-                                              title="Near C_ma = 0: Lyapunov's region (hatched) inside the stable band")
-    R["charts"] = {
+                                     title="Near C_ma = 0: Lyapunov's region (hatched) inside the stable band")
+    out = {
         "configured_axes": names,
         "cma_apogee": {"stable_fraction": q(chart_ap.fraction("stable"), "-")},
         "cma_sigma": {"stable_fraction": q(chart_sg.fraction("stable"), "-")},
@@ -523,21 +670,27 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
         "near_zero": {"lyapunov_fraction": q(float(chart_l.lyapunov.mean()), "-"),
                       "stable_fraction": q(chart_l.fraction("stable"), "-")},
     }
+    return out, figs
 
-    # 7. Sensitivity.
-    stage("sensitivity")
-    m = 31 if quick else 121
+
+def _sensitivity_results(case: _Case, margins: dict, motion, fast) -> tuple:
+    """Stage 7: phi over J +- 30 % and the density scale 0.5..2 at the design C_ma, phi at low,
+    mean and high solar activity, and the verdict: results.json's "sensitivity" and its figure."""
+    config, spec = case.config, case.spec
+    cma0, J0 = spec.coefficients.cma, spec.vehicle.inertia
+    m = 31 if case.quick else 121
     sens_J = _chart(config, [SweepAxis("cma", [cma0]), linear_axis("inertia", 0.7 * J0, 1.3 * J0, m)],
                     True, "J", model=spec)
     sens_s = _chart(config, [SweepAxis("cma", [cma0]), log_axis("density_scale", 0.5, 2.0, m)],
                     True, "scale", model=spec)
     solar = {}
     for name in ("low", "mean", "high"):
-        p = DensityProfile.embedded(name, profile.interpolation)
-        solar[name] = analyze_point(make_pitch_model(physical.with_options(profile=p)))
-    figs["sensitivity"] = _figure("plot_sensitivity", 
-        [(f"inertia: {parameter('inertia').label}", sens_J.axes["inertia"], sens_J.phi[0], J0),
-         (f"density_scale: {parameter('density_scale').label}", sens_s.axes["density_scale"], sens_s.phi[0], 1.0)])
+        p = DensityProfile.embedded(name, spec.profile.interpolation)
+        solar[name] = analyze_point(make_pitch_model(case.physical.with_options(profile=p)))
+    figure = _figure("plot_sensitivity",
+                     [(f"inertia: {parameter('inertia').label}", sens_J.axes["inertia"], sens_J.phi[0], J0),
+                      (f"density_scale: {parameter('density_scale').label}", sens_s.axes["density_scale"],
+                       sens_s.phi[0], 1.0)])
     stable_J = float(np.mean(np.abs(sens_J.phi[0]) < 1))
     stable_s = float(np.mean(np.abs(sens_s.phi[0]) < 1))
     solar_stable = all(abs(r.phi) < 1 for r in solar.values())
@@ -545,41 +698,34 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     relative = [d / abs(scale) for d, scale in ((margins["cma"].distance, cma0), (margins["inertia"].distance, J0))
                 if d is not None and scale != 0]
     nearest = min(relative) if relative else None
-    how = "; ".join(f"{name}: {'guaranteed' if margins[p].guaranteed else 'stepped search, not guaranteed'}"
-                    for p, name in (("cma", "C_ma"), ("inertia", "J")))
-    # The design point's own stability is that of its forced periodic motion where one was found
-    # (its class and phi); the margins and scans are about alpha = 0 and say so.
-    if found:
-        basis = (f"class and phi about the forced periodic motion (max |alpha| "
-                 f"{math.degrees(motion.max_abs_alpha):.3g} deg), margins {_margins_basis(margins)}, "
-                 "scans about alpha = 0")
-        verdict = basis + ": " + _verdict(motion.floquet, stable_J, stable_s, solar_stable, nearest, how)
-    else:
-        verdict = ("about alpha = 0 (" + ("no periodic motion found" if config.forcing == "kepler" else
-                                      f"forcing {config.forcing}: no forced periodic motion computed") + "): "
-                   + _verdict(fast, stable_J, stable_s, solar_stable, nearest, how))
-    R["sensitivity"] = {
+    out = {
         "stable_fraction_inertia_pm30": q(stable_J, "-"), "stable_fraction_density_scale": q(stable_s, "-"),
         "inertia_range": [q(float(sens_J.axes["inertia"][0]), "kg m^2"), q(float(sens_J.axes["inertia"][-1]), "kg m^2")],
         "density_scale_range": [q(float(sens_s.axes["density_scale"][0]), "-"),
                                 q(float(sens_s.axes["density_scale"][-1]), "-")],
         "phi_solar": {k: q(r.phi, "-", f"{k} solar activity") for k, r in solar.items()},
         "class_solar": {k: r.hill.classification for k, r in solar.items()},
-        "nearest_boundary_relative": q(nearest, "-"), "verdict": verdict,
+        "nearest_boundary_relative": q(nearest, "-"),
+        "verdict": _design_verdict(config, margins, motion, fast, stable_J, stable_s, solar_stable, nearest),
     }
+    return out, figure
 
-    # 8. Over the mission (docs/mission.md): the decay and the verdict at every orbit.
-    stage("over the mission")
-    R["mission"], figs["mission_timeline"] = _mission_results(config, spec, quick, quiet)
 
-    # 9. Paper vs dipte (docs/model.md), every number computed here.
-    stage("paper vs dipte")
-    R["paper_vs_dipte"] = _paper_vs_dipte(spec, orbit, profile, exact, hom, fast, runs, rows, lyap, band, fast_aero)
-
-    stage("results complete")
-    custom = config.profile not in DensityProfile.embedded_names()
-    return Results(R, figs, config, quick, os.path.abspath(config.profile) if custom else None,
-                   os.path.abspath(config.aero_vehicle) if spec.geometry is not None else None)
+def _design_verdict(config, margins: dict, motion, fast, stable_J: float, stable_s: float, solar_stable: bool,
+                    nearest) -> str:
+    """The verdict in words. The design point's own stability is that of its forced periodic
+    motion where one was found (its class and phi); the margins and scans are about alpha = 0
+    and say so."""
+    how = "; ".join(f"{name}: {'guaranteed' if margins[p].guaranteed else 'stepped search, not guaranteed'}"
+                    for p, name in (("cma", "C_ma"), ("inertia", "J")))
+    if motion is not None and motion.converged:
+        basis = (f"class and phi about the forced periodic motion (max |alpha| "
+                 f"{math.degrees(motion.max_abs_alpha):.3g} deg), margins {_margins_basis(margins)}, "
+                 "scans about alpha = 0")
+        return basis + ": " + _verdict(motion.floquet, stable_J, stable_s, solar_stable, nearest, how)
+    return ("about alpha = 0 (" + ("no periodic motion found" if config.forcing == "kepler" else
+                                   f"forcing {config.forcing}: no forced periodic motion computed") + "): "
+            + _verdict(fast, stable_J, stable_s, solar_stable, nearest, how))
 
 
 def _geometry_results(g) -> tuple:
