@@ -23,6 +23,7 @@ import numpy as np
 
 from ._core import InputError, Vehicle, __version__
 from ._core import aero as _aero
+from ._export import Variable, dataframe, dataset, html_table, number, span
 from ._files import NpzReader, atomic_write_bytes, write_npz
 
 #: The engine's defaults (cpp/include/dipte/aero/gas_surface.hpp), read from it, not repeated.
@@ -52,6 +53,19 @@ class AeroVehicle:
     description: dict = field(default_factory=dict)
     open_mesh: bool = False
     center_of_mass_outside: bool = False
+
+    def __repr__(self) -> str:
+        mass = f"mass {self.mass.mass:.6g} kg" if self.mass is not None else "no mass properties"
+        return (f"AeroVehicle({self.source!r}, {len(self.mesh)} triangles, {mass}, S_ref {self.reference_area:g} m^2, "
+                f"l_ref {self.reference_length:g} m{', open mesh' if self.open_mesh else ''})")
+
+    def _repr_html_(self) -> str:
+        rows = [("source", self.source), ("triangles", number(len(self.mesh))),
+                ("closed", number(bool(self.mesh.closed()))), ("area", number(self.mesh.area(), "m^2")),
+                ("mass", number(self.mass.mass, "kg") if self.mass is not None else "none"),
+                ("centre of mass", ", ".join(f"{x:.6g}" for x in np.asarray(self.center_of_mass)) + " m"),
+                ("S_ref", number(self.reference_area, "m^2")), ("l_ref", number(self.reference_length, "m"))]
+        return html_table("AeroVehicle", rows)
 
     def pitch_vehicle(self) -> Vehicle:
         """The pitch model's Vehicle (S, l, J = I_yy, I_xx, I_zz); needs mass properties."""
@@ -161,6 +175,54 @@ class AeroDatabase:
         return float(self.pitch_damping[zero[0]]) if zero.size else float("nan")
 
     cmadot: float = 0.0  # free-molecular flow keeps no memory of the angle-of-attack rate
+
+    def __repr__(self) -> str:
+        a = np.asarray(self.alpha_deg)
+        grid = f"{a.size} angles {a[0]:g}..{a[-1]:g} deg" if a.size else "no angles"
+        stable = sum(1 for x in self.trims if x.get("stable"))
+        return (f"AeroDatabase({grid}; C_ma {self.cma:.6g} /rad, C_mq {self.cmq:.6g} at alpha = 0; "
+                f"{len(self.trims)} trims ({stable} stable))")
+
+    def _repr_html_(self) -> str:
+        rows = [("angles", span(self.alpha_deg, "deg")), ("C_ma at alpha = 0", number(self.cma, "1/rad")),
+                ("C_mq at alpha = 0", number(self.cmq))]
+        rows += [(f"trim at {x['alpha_deg']:.4g} deg", f"C_ma {x['cma']:.6g} /rad, "
+                                                       f"{'stable' if x.get('stable') else 'unstable'}")
+                 for x in self.trims[:6]]
+        rows.append(("time", number(self.seconds, "s")))
+        return html_table("AeroDatabase", rows)
+
+    def _variables(self) -> tuple:
+        dim = ("alpha_deg",)
+        return [Variable("alpha", dim, self.alpha_deg, "deg", "angle of attack")], [
+            Variable("drag", dim, self.drag, "-", "C_D"), Variable("lift", dim, self.lift, "-", "C_L"),
+            Variable("moment", dim, self.moment, "-", "C_m"),
+            Variable("moment_slope", dim, self.moment_slope, "1/rad", "dC_m/dalpha"),
+            Variable("pitch_damping", dim, self.pitch_damping, "-", "C_mq"),
+            Variable("shadowed", dim, self.shadowed, "-", "panels hidden from the flow"),
+            Variable("force", dim, self.force, "-", "F / (q S) in body axes", components=("x", "y", "z"),
+                     component_dim="body_axis"),
+            Variable("moment_vector", dim, self.moment_vector, "-", "M / (q S l) in body axes",
+                     components=("x", "y", "z"), component_dim="body_axis")]
+
+    def _scalars(self) -> dict:
+        return {**self.inputs, "cma": self.cma, "cmq": self.cmq, "cmadot": self.cmadot, "trims": self.trims,
+                "lateral": self.lateral, "seconds": self.seconds}
+
+    def to_xarray(self):
+        """The database as an xarray Dataset: dimension `alpha_deg` [deg], variables drag, lift,
+        moment (C_D, C_L, C_m [-]), `moment_slope_per_rad` [1/rad], pitch_damping, shadowed,
+        force and moment_vector over (alpha_deg, body_axis x, y, z); attrs: the inputs, C_ma,
+        C_mq, C_madot, trims and lateral derivatives (JSON text). Needs xarray (pip install
+        'dipte[xarray]')."""
+        coords, variables = self._variables()
+        return dataset(coords, variables, self._scalars())
+
+    def to_dataframe(self):
+        """The database as a pandas DataFrame indexed by `alpha_deg` [deg], the variables of
+        to_xarray as columns (force_x ... moment_vector_z). Needs pandas."""
+        coords, variables = self._variables()
+        return dataframe(coords, variables, self._scalars())
 
     def as_dict(self) -> dict:
         """Everything as plain Python (lists), for JSON."""

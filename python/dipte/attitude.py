@@ -15,6 +15,7 @@ from ._core import (
     AttitudeHistory, AttitudeInitial, IntegratorOptions, ModelSpec, PitchModel, make_pitch_model,
     simulate_attitude as engine_simulate_attitude,
 )
+from ._export import Variable, dataframe, dataset, html_table, number
 from .nonlinear import MOMENT_CURVES, curve_for, moment_curve
 
 
@@ -85,6 +86,43 @@ class AttitudeRun:
                 "roll_deg": self.roll_deg.tolist(), "pitch_deg": self.pitch_deg.tolist(),
                 "yaw_deg": self.yaw_deg.tolist(), "sideslip_deg": self.sideslip_deg.tolist(),
                 "rate_deg_s": self.rate_deg_s.tolist()}
+
+    def _variables(self) -> tuple:
+        t = ("time_s",)
+        return [Variable("time", t, self.time, "s", "time since apogee"),
+                Variable("orbits", t, self.orbits, "orbits", "time since apogee t / T")], [
+            Variable("roll", t, self.roll_deg, "deg", "roll phi about body x, unwrapped"),
+            Variable("pitch", t, self.pitch_deg, "deg", "pitch alpha about +h, unwrapped"),
+            Variable("yaw", t, self.yaw_deg, "deg", "yaw psi about body z"),
+            Variable("sideslip", t, self.sideslip_deg, "deg", "sideslip beta = asin(v_y / |v_rel|)"),
+            Variable("rate", t, self.rate_deg_s, "deg/s", "body rates (inertial)", components=("x", "y", "z"),
+                     component_dim="body_axis"),
+            Variable("quaternion", t, self.quaternion, "-", "body to perifocal, scalar first",
+                     components=("w", "x", "y", "z"), component_dim="quaternion_component")]
+
+    def _scalars(self) -> dict:
+        return {"label": self.label, **self.inputs, "period_s": float(self.period), **self.numbers()}
+
+    def to_xarray(self):
+        """The history as an xarray Dataset: dimension `time_s` [s] (and `orbits` beside it),
+        `roll_deg`, `pitch_deg`, `yaw_deg`, `sideslip_deg` [deg], `rate_deg_s` [deg/s] over
+        (time_s, body_axis x, y, z) and `quaternion` over (time_s, quaternion_component w, x,
+        y, z); attrs: the label, inputs, period_s and numbers(). Needs xarray (pip install
+        'dipte[xarray]')."""
+        coords, variables = self._variables()
+        return dataset(coords, variables, self._scalars())
+
+    def to_dataframe(self):
+        """The history as a pandas DataFrame indexed by `time_s` [s]: `orbits`, the angles [deg],
+        `rate_x_deg_s` ... `rate_z_deg_s` and `quaternion_w` ... `quaternion_z`. Needs pandas."""
+        (time, orbits), variables = self._variables()
+        return dataframe([time], variables, self._scalars(), columns=[orbits])
+
+    def _repr_html_(self) -> str:
+        rows = [("label", self.label or "none"), ("samples", number(self.time.size)),
+                ("span", f"{self.orbits[-1]:.6g} orbits ({self.time[-1]:.6g} s)")]
+        rows += [(k, number(v)) for k, v in self.numbers().items()]
+        return html_table("AttitudeRun", rows)
 
     def plot(self, path=None, *, ax=None, **kwargs):
         """dipte.plots.plot_attitude_history of this run: its Axes (keywords go to the lines)."""

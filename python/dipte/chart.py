@@ -19,6 +19,7 @@ from ._core import (
     evaluate_points_dipte, evaluate_points_mathieu, hill_class_legend, linear_axis, log_axis, mathieu_fast_options,
     nearest_name, parameter, parameters, stable_bands, sweep_dipte, sweep_mathieu, uncertain_parameter_names,
 )
+from ._export import Variable, attrs, dataframe, dataset, html_table, number, pandas, span, unit_name
 from ._files import NpzReader, atomic_write_bytes, finite_or_none, write_npz
 
 #: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
@@ -33,6 +34,17 @@ FIELD_KINDS = {"phi": "f", "rotation_number": "f", "damped_spectral_radius": "f"
 #: The fields' dtypes as the engine returns them (and the chart files and Zarr stores hold them).
 FIELD_DTYPES = {"phi": "f8", "rotation_number": "f8", "damped_spectral_radius": "f8", "error_estimate": "f8",
                 "hill_class": "i1", "lyapunov": "u1"}
+#: The fields' units and meanings (docs/charts.md, "Fields per cell"), for the exports.
+FIELD_UNITS = {"phi": ("-", "tr(Phi_H) / 2 of the Hill monodromy over one period"),
+               "rotation_number": ("half-turns per period", "the lifted rotation number rho"),
+               "damped_spectral_radius": ("per period", "max |lambda_D| of the damped monodromy"),
+               "error_estimate": ("-", "the fast path's estimate of the error of phi (nan: not computed)"),
+               "hill_class": ("-", "the Hill class code"),
+               "lyapunov": ("-", "1 where Lyapunov's sufficient criterion holds")}
+#: The integer fields' codes, as CF flag attributes in the exports.
+FIELD_FLAGS = {"hill_class": {"flag_values": np.arange(len(CLASS_NAMES), dtype=np.int8),
+                              "flag_meanings": " ".join(CLASS_NAMES)},
+               "lyapunov": {"flag_values": np.array([0, 1], dtype=np.uint8), "flag_meanings": "fails holds"}}
 #: Why a file or store without rotation_number is refused rather than read (docs/charts.md).
 OLD_FILE_HINT = "written before dipte recorded the rotation number rho, which phi alone cannot give: compute it again"
 
@@ -101,6 +113,46 @@ class Chart:
                            if self.fraction(name) > 0)
         timing = (f", {self.seconds:.2f} s on {self.threads} threads" if np.isfinite(self.seconds) else "")
         return f"Chart({axes}: {self.cells} cells; {shares}{timing})"
+
+    def _repr_html_(self) -> str:
+        rows = [(f"axis {n}", span(v, _axis_unit(n))) for n, v in self.axes.items()]
+        rows += [("cells", number(self.cells))]
+        rows += [(f"{name} share", f"{100 * self.fraction(name):.1f} %") for name in CLASS_NAMES]
+        rows += [("Lyapunov share", f"{100 * self.lyapunov_fraction:.1f} %"),
+                 ("max error estimate", number(float(np.nanmax(self.error_estimate)) if
+                                               np.any(np.isfinite(self.error_estimate)) else None)),
+                 ("error estimate trusted", number(self.error_estimate_trusted))]
+        if np.isfinite(self.seconds):
+            rows.append(("time", f"{self.seconds:.3g} s on {self.threads} threads"))
+        return html_table("Chart", rows)
+
+    def _variables(self) -> tuple:
+        """The coordinates (one per axis) and the fields, as the exports name them."""
+        coords = [Variable(n, (unit_name(n, _axis_unit(n)),), values, _axis_unit(n), _axis_label(n), {"parameter": n})
+                  for n, values in self.axes.items()]
+        dims = tuple(c.name for c in coords)
+        fields = [Variable(k, dims, getattr(self, k), FIELD_UNITS[k][0], FIELD_UNITS[k][1], FIELD_FLAGS.get(k))
+                  for k in FIELDS]
+        return coords, fields
+
+    def _export_inputs(self) -> dict:
+        return {**self.inputs, "seconds": self.seconds, "steps_per_period": self.steps_per_period,
+                "threads": self.threads, "error_estimate_trusted": self.error_estimate_trusted}
+
+    def to_xarray(self):
+        """The chart as an xarray Dataset: one dimension per axis, named with its unit
+        (`cma`, `inertia_kg_m2`, `apogee_km`; attrs: units, label, the registry parameter),
+        one variable per field (FIELDS, attrs: units; hill_class and lyapunov with CF flag
+        attributes) and the inputs as attrs. Needs xarray (pip install 'dipte[xarray]')."""
+        coords, fields = self._variables()
+        return dataset(coords, fields, self._export_inputs())
+
+    def to_dataframe(self):
+        """The chart as a pandas DataFrame: one row per cell (a MultiIndex over the axes, named
+        as to_xarray names them, C order like the CSV), one column per field; attrs: the inputs
+        and "units". Needs pandas (pip install 'dipte[xarray]')."""
+        coords, fields = self._variables()
+        return dataframe(coords, fields, self._export_inputs())
 
     @property
     def cells(self) -> int:
@@ -343,6 +395,33 @@ class BandRefinement:
                 f"{self.evaluations} evaluations, {self.seconds:.3f} s, "
                 f"{'guaranteed' if self.guaranteed else 'not guaranteed'})")
 
+    def _repr_html_(self) -> str:
+        rows = [("axis", f"{self.axis} [{_axis_unit(self.axis)}]"), ("cell pairs", number(len(self.pairs))),
+                ("stable bands found", number(len(self.bands))), ("resolved", number(self.resolved)),
+                ("guaranteed", number(self.guaranteed)), ("evaluations", number(self.evaluations)),
+                ("time", number(self.seconds, "s"))]
+        return html_table("BandRefinement", rows)
+
+    def to_dataframe(self):
+        """The stable bands found as a pandas DataFrame, one row per band (index `band`): the
+        pair's cells (`cell`, `next_cell`, index tuples), the band's ends `lower` and `upper`
+        and the pair's value of each other axis (all named with their units, e.g.
+        `lower_kg_m2` for an inertia axis), and the band's rotation_floor. Needs pandas (pip
+        install 'dipte[xarray]')."""
+        pd = pandas()
+        unit = _axis_unit(self.axis)
+        rows = []
+        for pair in self.pairs:
+            for b in pair.result.bands:
+                row = {"cell": pair.cell, "next_cell": pair.next_cell, unit_name("lower", unit): b.lower,
+                       unit_name("upper", unit): b.upper, "rotation_floor": int(b.rotation_floor)}
+                row.update({unit_name(n, _axis_unit(n)): v for n, v in pair.fixed.items()})
+                rows.append(row)
+        frame = pd.DataFrame(rows, index=pd.RangeIndex(len(rows), name="band"))
+        frame.attrs.update(attrs({"axis": self.axis, "unit": unit, "evaluations": self.evaluations,
+                                  "seconds": self.seconds, "guaranteed": self.guaranteed, "resolved": self.resolved}))
+        return frame
+
 
 #: ModelSpec switches a DiPTE chart records in its inputs, checked by refine_bands.
 _CHECKED_SWITCHES = ("gravity_gradient", "co_rotating", "source")
@@ -503,6 +582,14 @@ def _axis_unit(name: str) -> str:
         return parameter(name).unit
     except InputError:
         return "-"
+
+
+def _axis_label(name: str) -> str:
+    """The registry label of a chart axis; the name for the axes of other systems."""
+    try:
+        return parameter(name).label
+    except InputError:
+        return name
 
 
 class _Progress:

@@ -32,6 +32,7 @@ from ._core import (
     Error, GridBound, InputError, SweepAxis, SweepOptions, chart_spec, check_interrupt, evaluate_points_dipte,
     model_from_config, parse_config, sweep_dipte, sweep_options,
 )
+from ._export import html_table, number, span
 from .chart import CLASS_NAMES, FIELD_DTYPES, FIELDS, OLD_FILE_HINT, Chart, _Progress
 
 #: Default cells (or points) per chunk: 2^18 cells are about 7 MiB of results and, at a few
@@ -725,6 +726,27 @@ class ZarrChart:
     def load(self) -> Chart:
         """The whole chart in memory (load_zarr)."""
         return load_zarr(self.path)
+
+    def __repr__(self) -> str:
+        axes = " x ".join(f"{n} {v[0]:g}..{v[-1]:g} ({len(v)})" if len(v) else f"{n} (0)" for n, v in self.axes.items())
+        shares = ", ".join(f"{n} {100 * s:.1f} %" for n, s in self.fractions.items() if s > 0)
+        return f"ZarrChart({self.path}: {axes}: {self.cells} cells; {shares}; {self.seconds:.2f} s)"
+
+    def _repr_html_(self) -> str:
+        rows = [("store", str(self.path))] + [(f"axis {n}", span(v)) for n, v in self.axes.items()]
+        rows += [("cells", number(self.cells))] + [(f"{n} share", f"{100 * s:.1f} %") for n, s in self.fractions.items()]
+        rows += [("chunks", f"{self.stats.chunks} ({len(self.stats.computed)} computed, {self.stats.resumed} resumed)"),
+                 ("time", number(self.seconds, "s"))]
+        return html_table("ZarrChart", rows)
+
+    def to_xarray(self):
+        """The chart as an xarray Dataset (Chart.to_xarray of load(): the whole chart in memory;
+        load_zarr(path, block).to_xarray() for a part)."""
+        return self.load().to_xarray()
+
+    def to_dataframe(self):
+        """The chart as a pandas DataFrame (Chart.to_dataframe of load(): in memory)."""
+        return self.load().to_dataframe()
 
 
 def _chart_job(config, axes, chunks) -> dict:

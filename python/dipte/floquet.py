@@ -12,6 +12,8 @@ from ._core import (
     RollYawResult, floquet_cvode, floquet_fast, make_pitch_model, roll_yaw_chart as engine_roll_yaw_chart,
     roll_yaw_floquet, stability_margin as engine_stability_margin, stable_bands as engine_stable_bands,
 )
+from ._export import Variable, dataframe, dataset, html_table, number, span, unit_name
+from .chart import _axis_label, _axis_unit
 from .nonlinear import _to_moment_curve, curve_for
 
 
@@ -77,14 +79,61 @@ def roll_yaw(model: PitchModel, curve=None, reference: str = "periodic_motion",
                             boundary_tolerance=boundary_tolerance)
 
 
+class RollYawGrid(dict):
+    """roll_yaw_chart's answer: a dict ('axes', 'classes', 'class_names', 'spectral_radius',
+    'error_estimate', 'reference') with a short repr and the exports of a chart."""
+
+    def _shares(self) -> list:
+        names, counts = np.unique(np.asarray(self["class_names"], dtype=str), return_counts=True)
+        return [(str(n), 100.0 * c / max(1, self["classes"].size)) for n, c in zip(names, counts)]
+
+    def __repr__(self) -> str:
+        axes = " x ".join(f"{n} {v[0]:g}..{v[-1]:g} ({len(v)})" if len(v) else f"{n} (0)"
+                          for n, v in self["axes"].items())
+        shares = ", ".join(f"{n} {s:.1f} %" for n, s in self._shares())
+        return f"RollYawGrid({axes}: {self['classes'].size} cells; {shares}; about {self['reference']})"
+
+    def _repr_html_(self) -> str:
+        rows = [(f"axis {n}", span(v, _axis_unit(n))) for n, v in self["axes"].items()]
+        rows += [("cells", number(int(self["classes"].size))), ("reference", self["reference"])]
+        rows += [(f"{n} share", f"{s:.1f} %") for n, s in self._shares()]
+        return html_table("RollYawGrid", rows)
+
+    def _variables(self) -> tuple:
+        coords = [Variable(n, (unit_name(n, _axis_unit(n)),), v, _axis_unit(n), _axis_label(n), {"parameter": n})
+                  for n, v in self["axes"].items()]
+        dims = tuple(c.name for c in coords)
+        flags = {"flag_values": np.arange(-1, len(ROLL_YAW_CLASSES)),
+                 "flag_meanings": " ".join(("no_reference",) + ROLL_YAW_CLASSES)}
+        return coords, [Variable("classes", dims, self["classes"], "-", "the roll-yaw class code", flags),
+                        Variable("spectral_radius", dims, self["spectral_radius"], "per orbit",
+                                 "max |lambda| of the roll-yaw monodromy (nan: no reference)"),
+                        Variable("error_estimate", dims, self["error_estimate"], "-",
+                                 "the estimate of the error of the spectral radius (nan: no reference)")]
+
+    def to_xarray(self):
+        """The chart as an xarray Dataset: one dimension per axis (named with its unit, e.g.
+        `inertia_xx_kg_m2`), `classes` (codes of ROLL_YAW_CLASSES, -1: no periodic reference;
+        CF flag attributes), `spectral_radius` [per orbit], `error_estimate`; attrs: the
+        reference. Needs xarray (pip install 'dipte[xarray]')."""
+        coords, variables = self._variables()
+        return dataset(coords, variables, {"reference": self["reference"]})
+
+    def to_dataframe(self):
+        """The chart as a pandas DataFrame, one row per cell (a MultiIndex over the axes, C
+        order), columns classes, spectral_radius, error_estimate. Needs pandas."""
+        coords, variables = self._variables()
+        return dataframe(coords, variables, {"reference": self["reference"]})
+
+
 def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: str = "periodic_motion",
-                   integrator: IntegratorOptions | None = None, boundary_tolerance: float = 1e-8) -> dict:
+                   integrator: IntegratorOptions | None = None, boundary_tolerance: float = 1e-8) -> RollYawGrid:
     """The roll-yaw class over a grid of registry axes (a list of dipte.axis / SweepAxis; any
     registry parameter, e.g. inertia_xx and inertia_zz), on the CVODE path, cell by cell as
     roll_yaw. Returns a dict: 'axes' {name: values}, 'classes' (an int array shaped by the axes,
     the codes of ROLL_YAW_CLASSES, -1 where no periodic pitch exists), 'class_names' (the same as
     strings, 'no_reference' for -1), 'spectral_radius' [-] and 'error_estimate' [-] (NaN where -1),
-    'reference'."""
+    'reference' (a RollYawGrid: that dict, with to_xarray and to_dataframe)."""
     spec = spec if spec is not None else ModelSpec()
     chart = engine_roll_yaw_chart(spec, list(axes), curve, reference=reference,
                                   integrator=_roll_yaw_integrator(integrator), boundary_tolerance=boundary_tolerance)
@@ -92,9 +141,10 @@ def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: s
     classes = np.asarray(chart.classes, dtype=int).reshape(shape)
     names = np.array([ROLL_YAW_CLASSES[c] if c >= 0 else "no_reference" for c in classes.ravel()],
                      dtype=object).reshape(shape)
-    return {"axes": {a.name: np.asarray(a.values) for a in chart.axes}, "classes": classes, "class_names": names,
-            "spectral_radius": np.asarray(chart.spectral_radius).reshape(shape),
-            "error_estimate": np.asarray(chart.error_estimate).reshape(shape), "reference": chart.reference}
+    return RollYawGrid({"axes": {a.name: np.asarray(a.values) for a in chart.axes}, "classes": classes,
+                        "class_names": names, "spectral_radius": np.asarray(chart.spectral_radius).reshape(shape),
+                        "error_estimate": np.asarray(chart.error_estimate).reshape(shape),
+                        "reference": chart.reference})
 
 
 def roll_yaw_point(spec: ModelSpec, moment_curve: str = "linear") -> dict:

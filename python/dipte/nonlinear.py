@@ -18,6 +18,7 @@ from ._core import (
     periodic_motion as engine_periodic_motion, plate_moment_curve, simulate_nonlinear as engine_simulate_nonlinear,
     stability_margin_about_motion as engine_stability_margin_about_motion,
 )
+from ._export import Variable, dataframe, dataset, html_table, number, span
 from .pitch import HistoryViews, _deprecated_figures
 
 
@@ -153,6 +154,12 @@ class NonlinearVerdict:
 
     def __repr__(self) -> str:
         return f"NonlinearVerdict({self.run.label!r}, {self.describe()})"
+
+    def _repr_html_(self) -> str:
+        f = self.numbers()
+        rows = [("run", self.run.label), ("verdict", self.describe())]
+        rows += [(k, number(v)) for k, v in f.items() if not isinstance(v, (list, tuple, dict))]
+        return html_table("NonlinearVerdict", rows)
 
 
 @dataclass
@@ -310,6 +317,45 @@ class PeriodicBranch:
         v = self.values
         return (f"PeriodicBranch({self.parameter} from {v[0]:.6g} to {v[-1]:.6g} {self.unit}, {v.size} points, "
                 f"{kinds}; {self.stopped})")
+
+    def _repr_html_(self) -> str:
+        rows = [("parameter", f"{self.parameter} [{self.unit}]"), ("points", number(self.values.size)),
+                ("values", span(self.values, self.unit)),
+                ("largest max |alpha|", number(float(self.max_abs_alpha_deg.max()), "deg") if self.values.size
+                 else "none")]
+        rows += [(b["kind"], number(b["parameter"], self.unit)) for b in self.bifurcations]
+        rows.append(("stopped", self.stopped))
+        return html_table("PeriodicBranch", rows)
+
+    def _variables(self) -> tuple:
+        point = Variable("point", ("point",), np.arange(self.values.size), "-", "the point's index along the branch")
+        value = Variable(self.parameter, ("point",), self.values, self.unit, f"{self.parameter} along the branch",
+                         {"parameter": self.parameter})
+        return [point, value], [
+            Variable("max_abs_alpha", ("point",), self.max_abs_alpha_deg, "deg", "the motion's max |alpha| over a period"),
+            Variable("alpha0", ("point",), self.alpha0_deg, "deg", "alpha(0) at apogee on the motion"),
+            Variable("phi", ("point",), self.phi, "-", "tr(Phi_H) / 2 about the motion"),
+            Variable("rotation_number", ("point",), self.rotation_number, "half-turns per orbit",
+                     "the rotation number about the motion")]
+
+    def _export_inputs(self) -> dict:
+        return {"parameter": self.parameter, "unit": self.unit, "stopped": self.stopped,
+                "reached_stop": bool(self.continuation.reached_stop), "bifurcations": self.bifurcations}
+
+    def to_xarray(self):
+        """The branch as an xarray Dataset: dimension `point` (in the order continuation met
+        them), the parameter's values beside it (named with its unit, e.g. `inertia_kg_m2`),
+        variables `max_abs_alpha_deg`, `alpha0_deg` [deg], `phi` [-] and `rotation_number`
+        [half-turns per orbit]; attrs: parameter, unit, why it stopped and the bifurcations
+        (JSON text). Needs xarray (pip install 'dipte[xarray]')."""
+        coords, variables = self._variables()
+        return dataset(coords, variables, self._export_inputs())
+
+    def to_dataframe(self):
+        """The branch as a pandas DataFrame, one row per point (index `point`), the parameter's
+        values and the variables of to_xarray as columns. Needs pandas."""
+        (point, value), variables = self._variables()
+        return dataframe([point], variables, self._export_inputs(), columns=[value])
 
 
 _to_moment_curve = moment_curve  # the parameter of the same name below is the curve's name

@@ -14,6 +14,7 @@ from ._core import (
     AeroCoefficients, CoefficientSource, DensityProfile, ExactSource, FitSource, InputError, IntegratorOptions,
     Orbit, PitchHistory, PitchModel, PitchSummary, Vehicle, orbit_time_grid, simulate_pitch, summarize_pitch,
 )
+from ._export import Variable, dataframe, dataset, html_table, number
 
 #: [deg] where sin(alpha) ~ alpha is off by 0.5 %: the linear model's reach. Beyond it the
 #: CLI and the report say that the linear response has left its range.
@@ -89,6 +90,39 @@ class HistoryViews:
     def figures(self) -> dict:
         """Deprecated name of numbers() (it returns numbers, not figures)."""
         return _deprecated_figures(self)
+
+    # --- exports (docs/usage.md, "Exporting to xarray and pandas") ---------------------------
+
+    def _scalars(self) -> dict:
+        """The run's label, inputs, period and the scalar entries of numbers(): the exports' attrs."""
+        numbers = {k: v for k, v in self.numbers().items() if not isinstance(v, (list, tuple, dict))}
+        return {"label": self.label, **self.inputs, "period_s": float(self.model.period), **numbers}
+
+    def _variables(self) -> tuple:
+        time = Variable("time", ("time_s",), self.time, "s", "time since apogee")
+        orbits = Variable("orbits", ("time_s",), self.orbits, "orbits", "time since apogee t / T")
+        return [time, orbits], [Variable("alpha", ("time_s",), self.alpha_deg, "deg", "angle of attack"),
+                                Variable("alpha_rate", ("time_s",), self.alpha_rate_deg_s, "deg/s", "pitch rate")]
+
+    def to_xarray(self):
+        """The history as an xarray Dataset: dimension `time_s` [s] (and `orbits`, t / T, beside
+        it), variables `alpha_deg` [deg] and `alpha_rate_deg_s` [deg/s] (attrs: units), attrs:
+        the label, inputs, period_s and the scalar numbers(). Needs xarray (pip install
+        'dipte[xarray]')."""
+        coords, variables = self._variables()
+        return dataset(coords, variables, self._scalars())
+
+    def to_dataframe(self):
+        """The history as a pandas DataFrame indexed by `time_s` [s], columns `orbits`,
+        `alpha_deg`, `alpha_rate_deg_s`; attrs as to_xarray's and "units". Needs pandas."""
+        (time, orbits), variables = self._variables()
+        return dataframe([time], variables, self._scalars(), columns=[orbits])
+
+    def _repr_html_(self) -> str:
+        rows = [("label", self.label or "none"), ("samples", number(self.time.size)),
+                ("span", f"{self.orbits[-1]:.6g} orbits ({self.time[-1]:.6g} s)")]
+        rows += [(k, number(v)) for k, v in self.numbers().items() if not isinstance(v, (list, tuple, dict))]
+        return html_table(type(self).__name__, rows)
 
 
 @dataclass

@@ -26,6 +26,7 @@ from ._core import (
     integrator_options, linear_axis, load_config, log_axis, lyapunov_reduction, make_pitch_model, model_from_config,
     parameter, sample_orbit, spec_orbit, stability_margin, stable_bands, sweep_dipte,
 )
+from ._export import html_table
 from ._files import check_output, finite_or_none, os_reason
 from .aero import along_orbit, coupling_database
 from .chart import run_sweep
@@ -81,6 +82,9 @@ class Results:
     def __repr__(self) -> str:
         return f"Results({_headline(self.numbers)}; {len(self.figures)} figures to draw)"
 
+    def _repr_html_(self) -> str:
+        return html_table("Results", _headline_rows(self.numbers) + [("figures to draw", len(self.figures))])
+
 
 @dataclass
 class Report:
@@ -104,6 +108,10 @@ class Report:
         where = f"{self.html}, " if self.html else ""
         return f"Report({where}{_headline(self.results)}; {len(self.figure_files)} figures, {self.seconds:.1f} s)"
 
+    def _repr_html_(self) -> str:
+        rows = [("report", str(self.html) if self.html else "not written")] + _headline_rows(self.results)
+        return html_table("Report", rows + [("figures", len(self.figure_files)), ("time", f"{self.seconds:.1f} s")])
+
     def value(self, *keys):
         """results[k1][k2]...['value']"""
         node = self.results
@@ -119,6 +127,15 @@ def _headline(numbers: dict) -> str:
         return "no Floquet result"
     return (f"{f['hill_class']}, phi = {f['phi']['value']:.7g}, max |lambda_D| = "
             f"{f['damped_spectral_radius']['value']:.7g} per orbit")
+
+
+def _headline_rows(numbers: dict) -> list:
+    """The headline of the reprs as (quantity, value) rows."""
+    f = numbers.get("floquet")
+    if not f:
+        return [("Floquet", "no result")]
+    return [("Hill class", f["hill_class"]), ("phi", f"{f['phi']['value']:.7g}"),
+            ("max |lambda_D|", f"{f['damped_spectral_radius']['value']:.7g} per orbit")]
 
 
 class _Stages:

@@ -17,6 +17,7 @@ import numpy as np
 from ._core import (
     Config, MissionOptions, MissionResult, load_config, mission_options, model_from_config, run_mission,
 )
+from ._export import Variable, dataframe, dataset, html_table, number
 from ._files import atomic_write_bytes, finite_or_none, write_npz
 from .chart import CLASS_NAMES, _Progress  # the Hill class names by code, as charts hold them
 
@@ -127,6 +128,59 @@ class Mission:
                  "f107_table": "stopped at the F10.7 table's last day"}.get(self.end_reason, self.end_reason)
         return (f"Mission({self.orbits} orbits, {self.lifetime_days:.1f} days, {ended}; stable "
                 f"{100 * self.stable_fraction:.1f} % of the time, {len(self.class_changes)} class changes, {stays})")
+
+    def _repr_html_(self) -> str:
+        s = self.summary
+        first = self.first_stably_stable_day
+        rows = [("orbits", number(self.orbits)), ("lifetime", number(self.lifetime_days, "d")),
+                ("end", self.end_reason), ("stable share of the time", f"{100 * self.stable_fraction:.1f} %"),
+                ("class changes", number(len(self.class_changes))),
+                ("stable from", "never stays stable" if first is None else number(first, "d")),
+                ("final log10 amplification", number(s["final_log10_amplification"])),
+                ("time", number(self.seconds, "s"))]
+        return html_table("Mission", rows)
+
+    def _variables(self) -> tuple:
+        """The coordinates (orbit, and day beside it) and the per-orbit arrays as the exports
+        name them (the CSV's columns, each named with its unit)."""
+        cols = self.columns()
+        orbit = ("orbit",)
+        coords = [Variable("orbit", orbit, cols["orbit"], "-", "orbit index k"),
+                  Variable("day", orbit, cols["day"], "d", "days since deployment at the orbit's start")]
+        variables = []
+        for name, unit in COLUMNS.items():
+            if name in ("orbit", "day"):
+                continue
+            if name == "hill_class":
+                variables.append(Variable(name, orbit, cols[name], "-", "the Hill class code",
+                                          {"flag_values": np.arange(len(CLASS_NAMES), dtype=np.int8),
+                                           "flag_meanings": " ".join(CLASS_NAMES)}))
+            else:
+                variables.append(Variable(name, orbit, cols[name], unit))
+        return coords, variables
+
+    def _scalars(self) -> dict:
+        """The inputs and the summary's scalars: the exports' attrs."""
+        return {**self.inputs, **{k: v for k, v in self.summary.items() if not isinstance(v, (list, tuple, dict))}}
+
+    def to_xarray(self):
+        """The timeline as an xarray Dataset: dimension `orbit` with `day` [d] beside it, one
+        variable per CSV column (COLUMNS, named with its unit: `perigee_km`,
+        `semi_major_axis_m`, `period_s`, `f107_sfu`, ...; hill_class with CF flag attributes)
+        and `damped_monodromy` over (orbit, row, column); attrs: the inputs and the summary's
+        scalars. Needs xarray (pip install 'dipte[xarray]')."""
+        coords, variables = self._variables()
+        ds = dataset(coords, variables, self._scalars())
+        ds["damped_monodromy"] = (("orbit", "row", "column"), np.asarray(self.damped_monodromy),
+                                  {"units": "-", "long_name": "the damped monodromy of the orbit"})
+        return ds
+
+    def to_dataframe(self):
+        """The timeline as a pandas DataFrame, one row per orbit (index `orbit`), the CSV's
+        columns named as to_xarray names them; attrs: the inputs, the summary's scalars and
+        "units". Needs pandas (pip install 'dipte[xarray]')."""
+        (orbit, day), variables = self._variables()
+        return dataframe([orbit], variables, self._scalars(), columns=[day])
 
     def columns(self) -> dict:
         """The per-orbit arrays by CSV column name."""

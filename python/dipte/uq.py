@@ -28,9 +28,12 @@ import numpy as np
 
 from ._core import (
     Distribution, InputError, ModelSpec, SweepOptions, UqOptions, chart_bytes, check_distributions, check_interrupt,
+    check_support, mathieu_fast_options, model_from_config, sweep_options, uncertain_parameter,
 )
+from ._export import Variable, dataframe, dataset, html_table, number
 from ._files import NpzReader, atomic_write_bytes, finite_or_none
-from .chart import FIELDS, _Progress, evaluate_points, known_names, missing_fields, read_fields
+from .chart import (FIELD_FLAGS, FIELD_UNITS, FIELDS, _Progress, evaluate_points, known_names, missing_fields,
+                    read_fields)
 from .distributed import points_engine
 
 #: What the probabilities are of, as stored in results and files.
@@ -364,6 +367,89 @@ class UqResult:
     def probability(self) -> dict:
         """Each outcome's probability [-]: {outcome: {estimate, low, high, interval, samples}}."""
         return self.summary["probability"]
+
+    # --- display and exports (docs/usage.md, "Exporting to xarray and pandas") --------------
+
+    def _estimates(self) -> list:
+        """'P(hill stable) = 0.4512 [0.4301, 0.4725]' for each outcome the summary holds."""
+        return [f"P({k.replace('_', ' ')}) = {p['estimate']:.4f} [{p['low']:.4f}, {p['high']:.4f}]"
+                for k, p in self.summary.get("probability", {}).items()]
+
+    def __repr__(self) -> str:
+        s = self.summary
+        how = f" ({s['method']})" if "method" in s else ""
+        return (f"UqResult({len(self.names)} inputs {', '.join(self.names)}; {int(np.sum(self.block == 0))} "
+                f"samples{how}, {len(self.values)} evaluations" + "".join(f"; {e}" for e in self._estimates()) + ")")
+
+    def _repr_html_(self) -> str:
+        s = self.summary
+        rows = [("inputs", ", ".join(self.names)), ("samples", number(int(np.sum(self.block == 0)))),
+                ("evaluations", number(len(self.values)))]
+        rows += [(k, number(s[k])) for k in ("method", "confidence", "seed", "seconds") if k in s]
+        rows += [(e.split(" = ")[0], e.split(" = ")[1]) for e in self._estimates()]
+        return html_table("UqResult", rows)
+
+    def _units(self) -> dict:
+        """Each input's unit (the registry's; f107 [sfu])."""
+        family = self.summary.get("family", "mathieu" if set(self.names) <= {"a", "q"} else "dipte")
+        return {n: uncertain_parameter(n, family).unit for n in self.names}
+
+    def _variables(self) -> tuple:
+        units = self._units()
+        point = ("point",)
+        coords = [Variable("point", point, np.arange(len(self.values)), "-", "the point's index"),
+                  Variable("block", point, self.block, "-", "0: the probability samples A; with indices 1: B, "
+                                                            "2 + i: AB_i"),
+                  Variable("replica", point, self.replica, "-", "the scrambling (Sobol) or replica of the point")]
+        variables = [Variable(n, point, self.values[:, j], units[n], f"the uncertain input {n}", {"parameter": n})
+                     for j, n in enumerate(self.names)]
+        variables.append(Variable("unit_sample", point, self.unit, "-", "the point in the unit cube",
+                                  components=tuple(self.names), component_dim="input"))
+        variables += [Variable(k, point, self.results[k], FIELD_UNITS[k][0], FIELD_UNITS[k][1], FIELD_FLAGS.get(k))
+                      for k in FIELDS]
+        variables += [Variable("hill_stable", point, self.results["hill_class"] == 0, "-", "|phi| < 1, class stable"),
+                      Variable("asymptotically_stable", point, self.results["damped_spectral_radius"] < 1, "-",
+                               "max |lambda_D| < 1")]
+        return coords, variables
+
+    def _scalars(self) -> dict:
+        """The summary's scalars and each probability with its interval: the exports' attrs."""
+        out = {k: v for k, v in self.summary.items() if not isinstance(v, (list, tuple, dict))}
+        out["inputs"] = self.summary.get("inputs", [])
+        for k, p in self.summary.get("probability", {}).items():
+            out.update({f"probability_{k}": p["estimate"], f"probability_{k}_low": p["low"],
+                        f"probability_{k}_high": p["high"]})
+        return out
+
+    def to_xarray(self):
+        """The run as an xarray Dataset: dimension `point` (every evaluated point; `block` and
+        `replica` beside it), one variable per input (named with its unit, e.g.
+        `inertia_kg_m2`, `f107_sfu`), `unit_sample` over (point, input), the engine's fields
+        (FIELDS, units as a chart's) and the indicators `hill_stable`, `asymptotically_stable`;
+        the convergence record over dimension `level` (`convergence_samples`, and per outcome
+        `convergence_<outcome>` over (level, bound: estimate, low, high)); attrs: the summary's
+        scalars, each probability with its interval and the inputs' distributions (JSON text).
+        Needs xarray (pip install 'dipte[xarray]')."""
+        coords, variables = self._variables()
+        ds = dataset(coords, variables, self._scalars())
+        rows = self.summary.get("convergence") or []
+        if rows:
+            ds = ds.assign_coords(bound=("bound", ["estimate", "low", "high"]))
+            ds["convergence_samples"] = (("level",), np.array([r["samples"] for r in rows]),
+                                         {"units": "-", "long_name": "samples of the level"})
+            for k in OUTCOMES:
+                if k in rows[0]:
+                    ds[f"convergence_{k}"] = (("level", "bound"), np.array([r[k] for r in rows], dtype=float),
+                                              {"units": "-", "long_name": f"P({k.replace('_', ' ')}) and its "
+                                                                          "interval at the level"})
+        return ds
+
+    def to_dataframe(self):
+        """The run as a pandas DataFrame, one row per evaluated point (index `point`): block,
+        replica, the inputs (named with their units), unit_sample_<input>, the fields and the
+        indicators; attrs as to_xarray's and "units". Needs pandas (pip install 'dipte[xarray]')."""
+        (point, block, replica), variables = self._variables()
+        return dataframe([point], variables, self._scalars(), columns=[block, replica])
 
     def save(self, npz=None, json_path=None) -> list:
         """Writes the .npz (every point and result, and the summary as JSON text) and/or the

@@ -8,6 +8,7 @@ a submodule X; `from .X import name` says where the name lives."""
 from __future__ import annotations
 
 import ast
+import re
 import sys
 from pathlib import Path
 
@@ -17,6 +18,7 @@ import dipte
 from dipte import _core
 
 PACKAGE = Path(dipte.__file__).parent
+ROOT = Path(__file__).resolve().parents[2]
 MODULES = sorted(p.stem for p in PACKAGE.glob("*.py"))
 #: Modules still to be converted, each with what it still does; empty when none is left.
 #: (dipte/cli.py has its own owner; its entries go when it takes its names as the others do.)
@@ -147,3 +149,7 @@ def test_the_modules_form_layers():
     assert order["_files"] == 0 and order["__init__"] == len(found) - 1
     assert order["pitch"] < order["nonlinear"] < order["floquet"] < order["report"]
     assert order["chart"] < order["distributed"] < order["uq"] < order["plots"]
+    # docs/contributing.md lists the same layers.
+    text = " ".join((ROOT / "docs" / "contributing.md").read_text().split())
+    listed = text.split("(the compiled module under them all): ", 1)[1].split(" at the top", 1)[0]
+    assert [sorted(re.findall(r"`(\w+)`", layer)) for layer in listed.split(";")] == found
