@@ -4,6 +4,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 from ._core import DensityProfile, Orbit
+from ._export import html_table, number
 
 
 @dataclass(frozen=True)
@@ -26,6 +27,15 @@ class OrbitSummary:
     def as_dict(self) -> dict:
         """The summary as a dict (field name -> value, units in the field names)."""
         return asdict(self)
+
+    def __repr__(self) -> str:
+        return (f"OrbitSummary({self.apogee_altitude_km:g} x {self.perigee_altitude_km:g} km, e = "
+                f"{self.eccentricity:.7g}, T = {self.period_s:.7g} s, density {self.apogee_density_kg_m3:.4g} to "
+                f"{self.perigee_density_kg_m3:.4g} kg/m^3 (ratio {self.density_ratio_perigee_apogee:.4g}), "
+                f"{self.profile_source})")
+
+    def _repr_html_(self) -> str:
+        return html_table("OrbitSummary", [(k, number(v)) for k, v in self.as_dict().items() if k != "profile_provenance"])
 
     def format(self) -> str:
         """The summary as aligned text with units, as `dipte orbit` prints it."""

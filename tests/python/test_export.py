@@ -259,7 +259,8 @@ def test_reprs_are_short_and_tables_small(chart, pitch_run, nonlinear_run, attit
     verdict = dipte.nonlinear_verdict(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
     objects = [chart, chart.refine_bands("cma", dipte.ModelSpec()), pitch_run, nonlinear_run, verdict, attitude_run,
                mission, uq_run, branch, roll_yaw, database, aero.load_vehicle(EXAMPLE), dipte.Results({}, {}, None),
-               dipte.Report({}, {})]
+               dipte.Report({}, {}), dipte.orbit_summary(dipte.Orbit.from_altitudes_km(700, 200),
+                                                         dipte.DensityProfile.embedded())]
     for obj in objects:
         name, text, page = type(obj).__name__, repr(obj), obj._repr_html_()
         # A line or a few, never an array's values or an address.
