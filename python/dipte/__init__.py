@@ -100,7 +100,7 @@ from ._core import (
 )
 from .chart import Chart, axis, evaluate_points, mathieu_chart, stability_chart
 from .fit import density_fit_table, format_fit_table
-from .floquet import ROLL_YAW_CLASSES, analyze_point, roll_yaw, roll_yaw_chart
+from .floquet import ROLL_YAW_CLASSES, RollYawGrid, analyze_point, roll_yaw, roll_yaw_chart
 from ._core import stability_margin, stable_bands
 from ._core import RollYawResult, RollYawSpectrum, roll_yaw_spectrum
 from .report import Report, Results, analyze, compute, render
@@ -160,6 +160,7 @@ __all__ = [
     "ROLL_YAW_CLASSES",
     "RollYawResult",
     "RollYawSpectrum",
+    "RollYawGrid",
     "roll_yaw",
     "roll_yaw_chart",
     "roll_yaw_spectrum",
