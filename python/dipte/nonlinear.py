@@ -14,7 +14,7 @@ from ._core import (
     Continuation, EnsembleOptions, FiveNumberSummary, InputError, IntegratorOptions, MathieuSystem, ModelSpec,
     MomentCurve, NonlinearAssessment, NonlinearPitchHistory, PeriodicMotion, PitchModel, PredictabilityOptions,
     StabilityMargin, aero, assess_nonlinear as engine_assess_nonlinear,
-    continue_periodic_motion as engine_continue_periodic_motion, make_pitch_model, parameter as engine_parameter,
+    continue_periodic_motion as engine_continue_periodic_motion, make_pitch_model, parameter as registry_parameter,
     periodic_motion as engine_periodic_motion, plate_moment_curve, simulate_nonlinear as engine_simulate_nonlinear,
     stability_margin_about_motion as engine_stability_margin_about_motion,
 )
@@ -380,7 +380,7 @@ def continue_periodic_motion(spec: ModelSpec | MathieuSystem, parameter: str, st
     curve, _ = curve_for(spec, moment_curve)
     continuation = engine_continue_periodic_motion(spec, parameter, start, stop,
                                                    None if curve is None else _to_moment_curve(curve), **options)
-    return PeriodicBranch(continuation, engine_parameter(parameter).unit)
+    return PeriodicBranch(continuation, registry_parameter(parameter).unit)
 
 
 def stability_margin_about_motion(spec: ModelSpec, parameter: str, span: float, moment_curve: str = "linear",
