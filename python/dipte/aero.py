@@ -21,10 +21,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _core
+from ._core import InputError, Vehicle, __version__
+from ._core import aero as _aero
+from ._export import Variable, dataframe, dataset, html_table, number, span
 from ._files import NpzReader, atomic_write_bytes, write_npz
-
-_aero = _core.aero
 
 #: The engine's defaults (cpp/include/dipte/aero/gas_surface.hpp), read from it, not repeated.
 DEFAULT_FLOW = {k: getattr(_aero.FlowConditions(), k) for k in ("speed", "temperature", "molar_mass")}
@@ -54,10 +54,23 @@ class AeroVehicle:
     open_mesh: bool = False
     center_of_mass_outside: bool = False
 
-    def pitch_vehicle(self) -> _core.Vehicle:
+    def __repr__(self) -> str:
+        mass = f"mass {self.mass.mass:.6g} kg" if self.mass is not None else "no mass properties"
+        return (f"AeroVehicle({self.source!r}, {len(self.mesh)} triangles, {mass}, S_ref {self.reference_area:g} m^2, "
+                f"l_ref {self.reference_length:g} m{', open mesh' if self.open_mesh else ''})")
+
+    def _repr_html_(self) -> str:
+        rows = [("source", self.source), ("triangles", number(len(self.mesh))),
+                ("closed", number(bool(self.mesh.closed()))), ("area", number(self.mesh.area(), "m^2")),
+                ("mass", number(self.mass.mass, "kg") if self.mass is not None else "none"),
+                ("centre of mass", ", ".join(f"{x:.6g}" for x in np.asarray(self.center_of_mass)) + " m"),
+                ("S_ref", number(self.reference_area, "m^2")), ("l_ref", number(self.reference_length, "m"))]
+        return html_table("AeroVehicle", rows)
+
+    def pitch_vehicle(self) -> Vehicle:
         """The pitch model's Vehicle (S, l, J = I_yy, I_xx, I_zz); needs mass properties."""
         if self.mass is None:
-            raise _core.InputError(f"{self.source}: no mass properties (give a mass for the mesh, or inertias)")
+            raise InputError(f"{self.source}: no mass properties (give a mass for the mesh, or inertias)")
         return _aero.vehicle_from(self.mass, self.reference_area, self.reference_length)
 
 
@@ -89,13 +102,13 @@ def mesh_vehicle(path, scale: float = 1.0, center_of_mass=None, mass: float | No
     mesh = _aero.read_mesh(str(path), scale)
     com = None if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)
     if open_mesh and (com is None or (mass is not None and inertia is None)):
-        raise _core.InputError(f"{mesh.source}: an open mesh (open_mesh) encloses no solid, so neither a centre of "
-                               "mass nor inertias follow from it: give center_of_mass [m], and for the pitch model "
-                               "mass [kg] and inertia [kg m^2] too")
+        raise InputError(f"{mesh.source}: an open mesh (open_mesh) encloses no solid, so neither a centre of "
+                         "mass nor inertias follow from it: give center_of_mass [m], and for the pitch model "
+                         "mass [kg] and inertia [kg m^2] too")
     props = None
     if inertia is not None:
         if mass is None or com is None:
-            raise _core.InputError("given inertias need the mass [kg] and the centre of mass [m] too")
+            raise InputError("given inertias need the mass [kg] and the centre of mass [m] too")
         props = _aero.MassProperties(float(mass), com, np.diag(np.asarray(inertia, dtype=float).reshape(3)))
     elif mass is not None:
         solid = _aero.combine([_aero.solid_mesh_part(mesh, float(mass))])
@@ -162,6 +175,54 @@ class AeroDatabase:
         return float(self.pitch_damping[zero[0]]) if zero.size else float("nan")
 
     cmadot: float = 0.0  # free-molecular flow keeps no memory of the angle-of-attack rate
+
+    def __repr__(self) -> str:
+        a = np.asarray(self.alpha_deg)
+        grid = f"{a.size} angles {a[0]:g}..{a[-1]:g} deg" if a.size else "no angles"
+        stable = sum(1 for x in self.trims if x.get("stable"))
+        return (f"AeroDatabase({grid}; C_ma {self.cma:.6g} /rad, C_mq {self.cmq:.6g} at alpha = 0; "
+                f"{len(self.trims)} trims ({stable} stable))")
+
+    def _repr_html_(self) -> str:
+        rows = [("angles", span(self.alpha_deg, "deg")), ("C_ma at alpha = 0", number(self.cma, "1/rad")),
+                ("C_mq at alpha = 0", number(self.cmq))]
+        rows += [(f"trim at {x['alpha_deg']:.4g} deg", f"C_ma {x['cma']:.6g} /rad, "
+                                                       f"{'stable' if x.get('stable') else 'unstable'}")
+                 for x in self.trims[:6]]
+        rows.append(("time", number(self.seconds, "s")))
+        return html_table("AeroDatabase", rows)
+
+    def _variables(self) -> tuple:
+        dim = ("alpha_deg",)
+        return [Variable("alpha", dim, self.alpha_deg, "deg", "angle of attack")], [
+            Variable("drag", dim, self.drag, "-", "C_D"), Variable("lift", dim, self.lift, "-", "C_L"),
+            Variable("moment", dim, self.moment, "-", "C_m"),
+            Variable("moment_slope", dim, self.moment_slope, "1/rad", "dC_m/dalpha"),
+            Variable("pitch_damping", dim, self.pitch_damping, "-", "C_mq"),
+            Variable("shadowed", dim, self.shadowed, "-", "panels hidden from the flow"),
+            Variable("force", dim, self.force, "-", "F / (q S) in body axes", components=("x", "y", "z"),
+                     component_dim="body_axis"),
+            Variable("moment_vector", dim, self.moment_vector, "-", "M / (q S l) in body axes",
+                     components=("x", "y", "z"), component_dim="body_axis")]
+
+    def _scalars(self) -> dict:
+        return {**self.inputs, "cma": self.cma, "cmq": self.cmq, "cmadot": self.cmadot, "trims": self.trims,
+                "lateral": self.lateral, "seconds": self.seconds}
+
+    def to_xarray(self):
+        """The database as an xarray Dataset: dimension `alpha_deg` [deg], variables drag, lift,
+        moment (C_D, C_L, C_m [-]), `moment_slope_per_rad` [1/rad], pitch_damping, shadowed,
+        force and moment_vector over (alpha_deg, body_axis x, y, z); attrs: the inputs, C_ma,
+        C_mq, C_madot, trims and lateral derivatives (JSON text). Needs xarray (pip install
+        'dipte[xarray]')."""
+        coords, variables = self._variables()
+        return dataset(coords, variables, self._scalars())
+
+    def to_dataframe(self):
+        """The database as a pandas DataFrame indexed by `alpha_deg` [deg], the variables of
+        to_xarray as columns (force_x ... moment_vector_z). Needs pandas."""
+        coords, variables = self._variables()
+        return dataframe(coords, variables, self._scalars())
 
     def as_dict(self) -> dict:
         """Everything as plain Python (lists), for JSON."""
@@ -266,7 +327,7 @@ def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: 
     surface_values.update({k: v for k, v in (surface or {}).items() if v is not None})
     unknown = set(flow_values) - set(DEFAULT_FLOW) | set(surface_values) - set(DEFAULT_SURFACE)
     if unknown:
-        raise _core.InputError(f"unknown flow or surface settings {sorted(unknown)}")
+        raise InputError(f"unknown flow or surface settings {sorted(unknown)}")
     com = vehicle.center_of_mass if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)
     options = _aero.AeroOptions(reference_area=vehicle.reference_area, reference_length=vehicle.reference_length,
                                 center_of_mass=com, surface=_aero.GasSurface(**surface_values),
@@ -283,9 +344,9 @@ def aero_database(vehicle: AeroVehicle, alpha_deg=None, *, flow: dict | None = N
     361 steps), in parallel over the angles on `threads` threads (0: all)."""
     alpha_deg = DEFAULT_ALPHA_DEG if alpha_deg is None else np.asarray(alpha_deg, dtype=float).ravel()
     if alpha_deg.size == 0 or not np.all(np.isfinite(alpha_deg)):
-        raise _core.InputError("alpha_deg must be a non-empty array of finite angles [deg]")
+        raise InputError("alpha_deg must be a non-empty array of finite angles [deg]")
     if np.any(np.diff(alpha_deg) <= 0):
-        raise _core.InputError("alpha_deg must be strictly increasing")
+        raise InputError("alpha_deg must be strictly increasing")
     aero = make_panel_aero(vehicle, flow=flow, surface=surface, center_of_mass=center_of_mass,
                            ray_cast_shadows=ray_cast_shadows, back_face_flux=back_face_flux)
     start = time.perf_counter()
@@ -319,7 +380,7 @@ def coupling_database(coupling: _aero.GeometryCoupling) -> AeroDatabase:
     aero.model = "geometry", docs/aero.md): the curve the pitch model's C_ma, C_mq and the
     nonlinear C_m(alpha) come from, with its inputs (the flow at perigee) recorded."""
     alpha_deg = np.degrees(np.asarray(coupling.curve.alpha))
-    inputs = dict(dipte_version=_core.__version__, source=coupling.source, triangles=int(coupling.triangles),
+    inputs = dict(dipte_version=__version__, source=coupling.source, triangles=int(coupling.triangles),
                   **_option_inputs(coupling.options, coupling.speed_ratio),
                   mass_kg=coupling.mass.mass, inertia_kg_m2=np.asarray(coupling.mass.inertia).tolist(),
                   flow_point="perigee", flow_source=coupling.flow_source, flow_origin=coupling.flow_origin,
@@ -342,7 +403,7 @@ def _inputs(vehicle: AeroVehicle, aero, alpha_deg: np.ndarray, threads: int) -> 
     """Every input of a database, as JSON-ready values."""
     lo, hi = vehicle.mesh.bounds()
     inputs = dict(
-        dipte_version=_core.__version__,
+        dipte_version=__version__,
         source=vehicle.source,
         triangles=len(vehicle.mesh),
         mesh_bounds_m=[list(map(float, lo)), list(map(float, hi))],

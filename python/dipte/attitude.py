@@ -11,7 +11,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    AttitudeHistory, AttitudeInitial, IntegratorOptions, ModelSpec, PitchModel, make_pitch_model,
+    simulate_attitude as engine_simulate_attitude,
+)
+from ._export import Variable, dataframe, dataset, html_table, number
 from .nonlinear import MOMENT_CURVES, curve_for, moment_curve
 
 
@@ -20,7 +24,7 @@ class AttitudeRun:
     """A three-axis history (dipte._core.AttitudeHistory) with its arrays in degrees: roll,
     pitch (alpha, unwrapped) and yaw against the flow frame (docs/attitude.md, "Axes")."""
 
-    history: _core.AttitudeHistory
+    history: AttitudeHistory
     period: float  #: T [s]
     label: str = ""
     inputs: dict = field(default_factory=dict)
@@ -83,6 +87,43 @@ class AttitudeRun:
                 "yaw_deg": self.yaw_deg.tolist(), "sideslip_deg": self.sideslip_deg.tolist(),
                 "rate_deg_s": self.rate_deg_s.tolist()}
 
+    def _variables(self) -> tuple:
+        t = ("time_s",)
+        return [Variable("time", t, self.time, "s", "time since apogee"),
+                Variable("orbits", t, self.orbits, "orbits", "time since apogee t / T")], [
+            Variable("roll", t, self.roll_deg, "deg", "roll phi about body x, unwrapped"),
+            Variable("pitch", t, self.pitch_deg, "deg", "pitch alpha about +h, unwrapped"),
+            Variable("yaw", t, self.yaw_deg, "deg", "yaw psi about body z"),
+            Variable("sideslip", t, self.sideslip_deg, "deg", "sideslip beta = asin(v_y / |v_rel|)"),
+            Variable("rate", t, self.rate_deg_s, "deg/s", "body rates (inertial)", components=("x", "y", "z"),
+                     component_dim="body_axis"),
+            Variable("quaternion", t, self.quaternion, "-", "body to perifocal, scalar first",
+                     components=("w", "x", "y", "z"), component_dim="quaternion_component")]
+
+    def _scalars(self) -> dict:
+        return {"label": self.label, **self.inputs, "period_s": float(self.period), **self.numbers()}
+
+    def to_xarray(self):
+        """The history as an xarray Dataset: dimension `time_s` [s] (and `orbits` beside it),
+        `roll_deg`, `pitch_deg`, `yaw_deg`, `sideslip_deg` [deg], `rate_deg_s` [deg/s] over
+        (time_s, body_axis x, y, z) and `quaternion` over (time_s, quaternion_component w, x,
+        y, z); attrs: the label, inputs, period_s and numbers(). Needs xarray (pip install
+        'dipte[xarray]')."""
+        coords, variables = self._variables()
+        return dataset(coords, variables, self._scalars())
+
+    def to_dataframe(self):
+        """The history as a pandas DataFrame indexed by `time_s` [s]: `orbits`, the angles [deg],
+        `rate_x_deg_s` ... `rate_z_deg_s` and `quaternion_w` ... `quaternion_z`. Needs pandas."""
+        (time, orbits), variables = self._variables()
+        return dataframe([time], variables, self._scalars(), columns=[orbits])
+
+    def _repr_html_(self) -> str:
+        rows = [("label", self.label or "none"), ("samples", number(self.time.size)),
+                ("span", f"{self.orbits[-1]:.6g} orbits ({self.time[-1]:.6g} s)")]
+        rows += [(k, number(v)) for k, v in self.numbers().items()]
+        return html_table("AttitudeRun", rows)
+
     def plot(self, path=None, *, ax=None, **kwargs):
         """dipte.plots.plot_attitude_history of this run: its Axes (keywords go to the lines)."""
         from .plots import plot_attitude_history
@@ -94,10 +135,10 @@ class AttitudeRun:
                 f"max |pitch| {f['max_abs_pitch_deg']:.4g} deg, max |yaw| {f['max_abs_yaw_deg']:.4g} deg)")
 
 
-def simulate_attitude(model: _core.PitchModel, orbits: float, roll0: float = 0.0, pitch0: float = 0.0,
+def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitch0: float = 0.0,
                       yaw0: float = 0.0, roll_rate0: float = 0.0, pitch_rate0: float = 0.0, yaw_rate0: float = 0.0,
                       curve=None, points_per_orbit: int = 400,
-                      options: _core.IntegratorOptions | None = None, label: str = "") -> AttitudeRun:
+                      options: IntegratorOptions | None = None, label: str = "") -> AttitudeRun:
     """Integrates the three-axis attitude of `model`'s vehicle with CVODE from apogee over `orbits`
     periods [-]: initial roll0, pitch0 (alpha), yaw0 [rad] against the flow frame and their rates
     [rad/s] (pitch_rate0 is alpha', as simulate_nonlinear's alpha_rate0). Torques: the exact
@@ -105,10 +146,10 @@ def simulate_attitude(model: _core.PitchModel, orbits: float, roll0: float = 0.0
     coefficients (C_ma or `curve` for pitch, see dipte.moment_curve; C_mq, C_madot; C_lbeta ...
     C_nr with the sideslip) in the model's air (still or co-rotating). The model's forcing must
     be 'kepler'. Returns an AttitudeRun (arrays in deg)."""
-    initial = _core.AttitudeInitial(roll0, pitch0, yaw0, roll_rate0, pitch_rate0, yaw_rate0)
-    options = options or _core.IntegratorOptions()
-    history = _core.simulate_attitude(model, initial, orbits, None if curve is None else moment_curve(curve),
-                                      points_per_orbit, options)
+    initial = AttitudeInitial(roll0, pitch0, yaw0, roll_rate0, pitch_rate0, yaw_rate0)
+    options = options or IntegratorOptions()
+    history = engine_simulate_attitude(model, initial, orbits, None if curve is None else moment_curve(curve),
+                                       points_per_orbit, options)
     inputs = dict(roll0_deg=math.degrees(roll0), pitch0_deg=math.degrees(pitch0), yaw0_deg=math.degrees(yaw0),
                   roll_rate0_deg_s=math.degrees(roll_rate0), pitch_rate0_deg_s=math.degrees(pitch_rate0),
                   yaw_rate0_deg_s=math.degrees(yaw_rate0), orbits=orbits, points_per_orbit=points_per_orbit,
@@ -117,13 +158,13 @@ def simulate_attitude(model: _core.PitchModel, orbits: float, roll0: float = 0.0
     return AttitudeRun(history, model.period, label, inputs)
 
 
-def attitude_run(spec: _core.ModelSpec, orbits: float = 50.0, roll0_deg: float = 0.0, pitch0_deg: float = 2.0,
+def attitude_run(spec: ModelSpec, orbits: float = 50.0, roll0_deg: float = 0.0, pitch0_deg: float = 2.0,
                  yaw0_deg: float = 0.0, pitch_rate0_deg_s: float = 0.0, points_per_orbit: int = 400,
-                 options: _core.IntegratorOptions | None = None, moment_curve: str = "linear") -> AttitudeRun:
+                 options: IntegratorOptions | None = None, moment_curve: str = "linear") -> AttitudeRun:
     """`dipte simulate --axes 3`'s run of `spec` (angles in deg): its model with the kepler
     forcing, the pitch moment from its geometry's perigee curve when it has one, else
     `moment_curve` (aero.moment_curve: "linear" or "plate")."""
-    model = _core.make_pitch_model(spec.with_options(forcing="kepler"))
+    model = make_pitch_model(spec.with_options(forcing="kepler"))
     curve, name = curve_for(spec, moment_curve)
     label = "three-axis, C_m " + ("from the geometry" if name == "geometry" else MOMENT_CURVES[name][4:])
     run = simulate_attitude(model, orbits, math.radians(roll0_deg), math.radians(pitch0_deg), math.radians(yaw0_deg),

@@ -14,7 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    DipteChartSpec, FastOptions, InputError, MathieuChartSpec, MathieuSystem, ModelSpec, SweepAxis, SweepOptions,
+    evaluate_points_dipte, evaluate_points_mathieu, hill_class_legend, linear_axis, log_axis, mathieu_fast_options,
+    nearest_name, parameter, parameters, stable_bands, sweep_dipte, sweep_mathieu, uncertain_parameter_names,
+)
+from ._export import Variable, attrs, dataframe, dataset, html_table, number, pandas, span, unit_name
 from ._files import NpzReader, atomic_write_bytes, finite_or_none, write_npz
 
 #: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
@@ -29,6 +34,17 @@ FIELD_KINDS = {"phi": "f", "rotation_number": "f", "damped_spectral_radius": "f"
 #: The fields' dtypes as the engine returns them (and the chart files and Zarr stores hold them).
 FIELD_DTYPES = {"phi": "f8", "rotation_number": "f8", "damped_spectral_radius": "f8", "error_estimate": "f8",
                 "hill_class": "i1", "lyapunov": "u1"}
+#: The fields' units and meanings (docs/charts.md, "Fields per cell"), for the exports.
+FIELD_UNITS = {"phi": ("-", "tr(Phi_H) / 2 of the Hill monodromy over one period"),
+               "rotation_number": ("half-turns per period", "the lifted rotation number rho"),
+               "damped_spectral_radius": ("per period", "max |lambda_D| of the damped monodromy"),
+               "error_estimate": ("-", "the fast path's estimate of the error of phi (nan: not computed)"),
+               "hill_class": ("-", "the Hill class code"),
+               "lyapunov": ("-", "1 where Lyapunov's sufficient criterion holds")}
+#: The integer fields' codes, as CF flag attributes in the exports.
+FIELD_FLAGS = {"hill_class": {"flag_values": np.arange(len(CLASS_NAMES), dtype=np.int8),
+                              "flag_meanings": " ".join(CLASS_NAMES)},
+               "lyapunov": {"flag_values": np.array([0, 1], dtype=np.uint8), "flag_meanings": "fails holds"}}
 #: Why a file or store without rotation_number is refused rather than read (docs/charts.md).
 OLD_FILE_HINT = "written before dipte recorded the rotation number rho, which phi alone cannot give: compute it again"
 
@@ -39,7 +55,7 @@ def missing_fields(result, what: str) -> None:
     missing = [k for k in FIELDS if k not in result]
     if missing:
         hint = f" ({OLD_FILE_HINT})" if missing == ["rotation_number"] else ""
-        raise _core.InputError(f"{what} has no {', '.join(repr(k) for k in missing)}{hint}")
+        raise InputError(f"{what} has no {', '.join(repr(k) for k in missing)}{hint}")
 
 
 def rotation_band(rotation_number) -> np.ndarray:
@@ -98,6 +114,46 @@ class Chart:
         timing = (f", {self.seconds:.2f} s on {self.threads} threads" if np.isfinite(self.seconds) else "")
         return f"Chart({axes}: {self.cells} cells; {shares}{timing})"
 
+    def _repr_html_(self) -> str:
+        rows = [(f"axis {n}", span(v, _axis_unit(n))) for n, v in self.axes.items()]
+        rows += [("cells", number(self.cells))]
+        rows += [(f"{name} share", f"{100 * self.fraction(name):.1f} %") for name in CLASS_NAMES]
+        rows += [("Lyapunov share", f"{100 * self.lyapunov_fraction:.1f} %"),
+                 ("max error estimate", number(float(np.nanmax(self.error_estimate)) if
+                                               np.any(np.isfinite(self.error_estimate)) else None)),
+                 ("error estimate trusted", number(self.error_estimate_trusted))]
+        if np.isfinite(self.seconds):
+            rows.append(("time", f"{self.seconds:.3g} s on {self.threads} threads"))
+        return html_table("Chart", rows)
+
+    def _variables(self) -> tuple:
+        """The coordinates (one per axis) and the fields, as the exports name them."""
+        coords = [Variable(n, (unit_name(n, _axis_unit(n)),), values, _axis_unit(n), _axis_label(n), {"parameter": n})
+                  for n, values in self.axes.items()]
+        dims = tuple(c.name for c in coords)
+        fields = [Variable(k, dims, getattr(self, k), FIELD_UNITS[k][0], FIELD_UNITS[k][1], FIELD_FLAGS.get(k))
+                  for k in FIELDS]
+        return coords, fields
+
+    def _export_inputs(self) -> dict:
+        return {**self.inputs, "seconds": self.seconds, "steps_per_period": self.steps_per_period,
+                "threads": self.threads, "error_estimate_trusted": self.error_estimate_trusted}
+
+    def to_xarray(self):
+        """The chart as an xarray Dataset: one dimension per axis, named with its unit
+        (`cma`, `inertia_kg_m2`, `apogee_km`; attrs: units, label, the registry parameter),
+        one variable per field (FIELDS, attrs: units; hill_class and lyapunov with CF flag
+        attributes) and the inputs as attrs. Needs xarray (pip install 'dipte[xarray]')."""
+        coords, fields = self._variables()
+        return dataset(coords, fields, self._export_inputs())
+
+    def to_dataframe(self):
+        """The chart as a pandas DataFrame: one row per cell (a MultiIndex over the axes, named
+        as to_xarray names them, C order like the CSV), one column per field; attrs: the inputs
+        and "units". Needs pandas (pip install 'dipte[xarray]')."""
+        coords, fields = self._variables()
+        return dataframe(coords, fields, self._export_inputs())
+
     @property
     def cells(self) -> int:
         """Number of cells [-]."""
@@ -130,7 +186,7 @@ class Chart:
         writer = csv.writer(text, lineterminator="\n")
         names = list(self.axes)
         writer.writerow(names + list(FIELDS))
-        text.write(f"# {_core.hill_class_legend}\n")
+        text.write(f"# {hill_class_legend}\n")
         for k, v in self.inputs.items():
             text.write(f"# {k} = {input_text(v)}\n")
         grids = np.meshgrid(*[self.axes[n] for n in names], indexing="ij")
@@ -167,7 +223,7 @@ class Chart:
         name = str(path)
 
         def error(text):
-            return _core.InputError(f"chart file '{name}' {text}")
+            return InputError(f"chart file '{name}' {text}")
 
         try:
             lines = Path(path).read_text().splitlines()
@@ -224,7 +280,7 @@ class Chart:
             return int(axis) % len(names)
         if axis in names:
             return names.index(axis)
-        raise _core.InputError(f"chart axis {axis!r}: the chart's axes are {names} (a name or a position)")
+        raise InputError(f"chart axis {axis!r}: the chart's axes are {names} (a name or a position)")
 
     def _pair_bands(self, axis) -> tuple:
         """(axis position, band of each pair's first cell, band of its second) along `axis`."""
@@ -339,6 +395,33 @@ class BandRefinement:
                 f"{self.evaluations} evaluations, {self.seconds:.3f} s, "
                 f"{'guaranteed' if self.guaranteed else 'not guaranteed'})")
 
+    def _repr_html_(self) -> str:
+        rows = [("axis", f"{self.axis} [{_axis_unit(self.axis)}]"), ("cell pairs", number(len(self.pairs))),
+                ("stable bands found", number(len(self.bands))), ("resolved", number(self.resolved)),
+                ("guaranteed", number(self.guaranteed)), ("evaluations", number(self.evaluations)),
+                ("time", number(self.seconds, "s"))]
+        return html_table("BandRefinement", rows)
+
+    def to_dataframe(self):
+        """The stable bands found as a pandas DataFrame, one row per band (index `band`): the
+        pair's cells (`cell`, `next_cell`, index tuples), the band's ends `lower` and `upper`
+        and the pair's value of each other axis (all named with their units, e.g.
+        `lower_kg_m2` for an inertia axis), and the band's rotation_floor. Needs pandas (pip
+        install 'dipte[xarray]')."""
+        pd = pandas()
+        unit = _axis_unit(self.axis)
+        rows = []
+        for pair in self.pairs:
+            for b in pair.result.bands:
+                row = {"cell": pair.cell, "next_cell": pair.next_cell, unit_name("lower", unit): b.lower,
+                       unit_name("upper", unit): b.upper, "rotation_floor": int(b.rotation_floor)}
+                row.update({unit_name(n, _axis_unit(n)): v for n, v in pair.fixed.items()})
+                rows.append(row)
+        frame = pd.DataFrame(rows, index=pd.RangeIndex(len(rows), name="band"))
+        frame.attrs.update(attrs({"axis": self.axis, "unit": unit, "evaluations": self.evaluations,
+                                  "seconds": self.seconds, "guaranteed": self.guaranteed, "resolved": self.resolved}))
+        return frame
+
 
 #: ModelSpec switches a DiPTE chart records in its inputs, checked by refine_bands.
 _CHECKED_SWITCHES = ("gravity_gradient", "co_rotating", "source")
@@ -347,11 +430,11 @@ _CHECKED_SWITCHES = ("gravity_gradient", "co_rotating", "source")
 def _check_model(chart, model) -> None:
     """InputError when `model` is not the model of the DiPTE chart: a registry parameter (not
     an axis) or a switch of its inputs with another value."""
-    if not isinstance(model, _core.ModelSpec):
-        raise _core.InputError(f"refine_bands: a DiPTE chart needs the ModelSpec it was made with as model=, "
-                               f"got {type(model).__name__}")
+    if not isinstance(model, ModelSpec):
+        raise InputError(f"refine_bands: a DiPTE chart needs the ModelSpec it was made with as model=, "
+                         f"got {type(model).__name__}")
     differ = []
-    for p in _core.parameters():
+    for p in parameters():
         if p.name in chart.inputs and p.name not in chart.axes and chart.inputs[p.name] is not None:
             if float(chart.inputs[p.name]) != model.get(p.name):
                 differ.append(f"{p.name} = {model.get(p.name):g} (the chart's {float(chart.inputs[p.name]):g})")
@@ -359,15 +442,15 @@ def _check_model(chart, model) -> None:
         if k in chart.inputs and chart.inputs[k] != getattr(model, k):
             differ.append(f"{k} = {getattr(model, k)} (the chart's {chart.inputs[k]})")
     if differ:
-        raise _core.InputError("refine_bands: the model is not the chart's: " + "; ".join(differ))
+        raise InputError("refine_bands: the model is not the chart's: " + "; ".join(differ))
 
 
-def _fast_options(inputs: dict) -> _core.FastOptions:
+def _fast_options(inputs: dict) -> FastOptions:
     """The chart's fast-path options (its inputs fast_theta, fast_min_steps, fast_error_estimate)."""
-    defaults = _core.FastOptions()
-    return _core.FastOptions(theta=float(inputs.get("fast_theta", defaults.theta)),
-                             min_steps=int(inputs.get("fast_min_steps", defaults.min_steps)),
-                             error_estimate=inputs.get("fast_error_estimate", True) in (True, "true"))
+    defaults = FastOptions()
+    return FastOptions(theta=float(inputs.get("fast_theta", defaults.theta)),
+                       min_steps=int(inputs.get("fast_min_steps", defaults.min_steps)),
+                       error_estimate=inputs.get("fast_error_estimate", True) in (True, "true"))
 
 
 def refine_bands(chart: Chart, axis, model=None, which: str = "hidden", xtol: float = 1e-12,
@@ -380,11 +463,11 @@ def refine_bands(chart: Chart, axis, model=None, which: str = "hidden", xtol: fl
     elif which == "boundaries":
         pairs = chart.band_boundaries(k)
     else:
-        raise _core.InputError(f"refine_bands: which must be 'hidden' or 'boundaries', got {which!r}")
+        raise InputError(f"refine_bands: which must be 'hidden' or 'boundaries', got {which!r}")
     kind = chart.inputs.get("kind", "dipte")
     if kind == "mathieu":
         if model is not None:
-            raise _core.InputError("refine_bands: a Mathieu chart takes no model (its parameters are a and q)")
+            raise InputError("refine_bands: a Mathieu chart takes no model (its parameters are a and q)")
     else:
         _check_model(chart, model)
     counts = chart.hidden_band_counts(k)
@@ -398,11 +481,11 @@ def refine_bands(chart: Chart, axis, model=None, which: str = "hidden", xtol: fl
         lo, hi = min(x0, x1), max(x0, x1)
         if kind == "mathieu":
             values = {"a": float(chart.inputs.get("a", 0.0)), "q": float(chart.inputs.get("q", 0.0)), **fixed}
-            family = _core.MathieuSystem(values["a"], values["q"])
+            family = MathieuSystem(values["a"], values["q"])
         else:
             family = model.with_values(**fixed) if fixed else model
-        result = _core.stable_bands(family, name, lo, hi, xtol=xtol, max_rotation_step=max_rotation_step,
-                                    min_samples=min_samples, fast=fast)
+        result = stable_bands(family, name, lo, hi, xtol=xtol, max_rotation_step=max_rotation_step,
+                              min_samples=min_samples, fast=fast)
         out.evaluations += int(result.evaluations)
         out.pairs.append(RefinedPair(cell=cell, next_cell=nxt, lower=lo, upper=hi, fixed=fixed,
                                      expected=int(counts[cell]), result=result))
@@ -458,11 +541,11 @@ def known_names(z, key: str, names) -> list:
     """The parameter names of array `key` of an NpzReader `z` (a chart's axes, a probability
     run's inputs), each a name the engine knows and none twice; InputError naming the first
     that is not, with the nearest known one."""
-    known = set(_core.uncertain_parameter_names("dipte")) | set(_core.uncertain_parameter_names("mathieu"))
+    known = set(uncertain_parameter_names("dipte")) | set(uncertain_parameter_names("mathieu"))
     names = [str(n) for n in names]
     for n in names:
         if n not in known:
-            hint = f"; did you mean '{_core.nearest_name(n, sorted(known))}'?"
+            hint = f"; did you mean '{nearest_name(n, sorted(known))}'?"
             raise z.error(f"has array '{key}' naming '{n}', which is no parameter{hint}")
         if names.count(n) > 1:
             raise z.error(f"has array '{key}' naming '{n}' twice")
@@ -496,9 +579,17 @@ def _grid_axes(error, names, columns) -> dict:
 def _axis_unit(name: str) -> str:
     """The registry unit of a chart axis; '-' for the axes of other systems (Mathieu's a, q)."""
     try:
-        return _core.parameter(name).unit
-    except _core.InputError:
+        return parameter(name).unit
+    except InputError:
         return "-"
+
+
+def _axis_label(name: str) -> str:
+    """The registry label of a chart axis; the name for the axes of other systems."""
+    try:
+        return parameter(name).label
+    except InputError:
+        return name
 
 
 class _Progress:
@@ -538,13 +629,13 @@ class _Progress:
             self.stream.flush()
 
 
-def axis(name: str, start: float, stop: float, n: int, scale: str = "linear") -> _core.SweepAxis:
+def axis(name: str, start: float, stop: float, n: int, scale: str = "linear") -> SweepAxis:
     """An axis of n values from start to stop, 'linear' or 'log' spaced."""
     if scale == "linear":
-        return _core.linear_axis(name, start, stop, n)
+        return linear_axis(name, start, stop, n)
     if scale == "log":
-        return _core.log_axis(name, start, stop, n)
-    raise _core.InputError(f"axis '{name}': scale must be 'linear' or 'log', got {scale!r}")
+        return log_axis(name, start, stop, n)
+    raise InputError(f"axis '{name}': scale must be 'linear' or 'log', got {scale!r}")
 
 
 def run_sweep(sweep, spec, label: str = "chart", quiet: bool = True) -> Chart:
@@ -572,19 +663,19 @@ def stability_chart(axes=None, quiet: bool = True, model=None, **options) -> Cha
     path, fast, cvode, boundary_tolerance, max_memory_bytes, threads."""
     model_options = {k: options.pop(k) for k in list(options) if k in MODEL_KEYS}
     if model is not None and model_options:
-        raise _core.InputError(f"stability_chart: give the model as model= or as keywords, not both "
-                               f"(got model= and {sorted(model_options)})")
-    model = model if model is not None else _core.ModelSpec(**model_options)
+        raise InputError(f"stability_chart: give the model as model= or as keywords, not both "
+                         f"(got model= and {sorted(model_options)})")
+    model = model if model is not None else ModelSpec(**model_options)
     if axes is not None:
         options["axes"] = list(axes)
-    return run_sweep(_core.sweep_dipte, _core.DipteChartSpec(model=model, **options), "stability chart", quiet)
+    return run_sweep(sweep_dipte, DipteChartSpec(model=model, **options), "stability chart", quiet)
 
 
 def mathieu_chart(axes=None, quiet: bool = True, **spec) -> Chart:
     """A Mathieu chart over axes 'a' and 'q' (default a in [0, 20] x q in [0, 10])."""
     if axes is not None:
         spec["axes"] = list(axes)
-    return run_sweep(_core.sweep_mathieu, _core.MathieuChartSpec(**spec), "Mathieu chart", quiet)
+    return run_sweep(sweep_mathieu, MathieuChartSpec(**spec), "Mathieu chart", quiet)
 
 
 def evaluate_points(names, values, model=None, family: str = "dipte", options=None, progress=None,
@@ -599,21 +690,21 @@ def evaluate_points(names, values, model=None, family: str = "dipte", options=No
     inputs, tabulations, steps_per_period, seconds and threads; the same numbers as a chart's
     cells (docs/uq.md, "Point evaluation"). Progress on stderr unless quiet (or progress(done, total))."""
     if options is not None and sweep:
-        raise _core.InputError(f"evaluate_points: give options= or its fields as keywords, not both (got {sorted(sweep)})")
+        raise InputError(f"evaluate_points: give options= or its fields as keywords, not both (got {sorted(sweep)})")
     if options is None:
         if family == "mathieu":
-            sweep.setdefault("fast", _core.mathieu_fast_options)
-        options = _core.SweepOptions(**sweep)
+            sweep.setdefault("fast", mathieu_fast_options)
+        options = SweepOptions(**sweep)
     shown = _Progress("points", quiet, unit="points")
     callback = progress if progress is not None else shown
     try:
         if family == "dipte":
-            return _core.evaluate_points_dipte(model if model is not None else _core.ModelSpec(), list(names),
-                                               values, options, callback)
+            return evaluate_points_dipte(model if model is not None else ModelSpec(), list(names),
+                                         values, options, callback)
         if family == "mathieu":
             if model is not None:
-                raise _core.InputError("evaluate_points: the Mathieu family takes no model (its parameters are a and q)")
-            return _core.evaluate_points_mathieu(list(names), values, options, callback)
-        raise _core.InputError(f"evaluate_points: family must be 'dipte' or 'mathieu', got {family!r}")
+                raise InputError("evaluate_points: the Mathieu family takes no model (its parameters are a and q)")
+            return evaluate_points_mathieu(list(names), values, options, callback)
+        raise InputError(f"evaluate_points: family must be 'dipte' or 'mathieu', got {family!r}")
     finally:
         shown.close()

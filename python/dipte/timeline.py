@@ -14,11 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    Config, MissionOptions, MissionResult, load_config, mission_options, model_from_config, run_mission,
+)
+from ._export import Variable, dataframe, dataset, html_table, number
 from ._files import atomic_write_bytes, finite_or_none, write_npz
-
-#: Hill class names by code (as charts).
-CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
+from .chart import CLASS_NAMES, _Progress  # the Hill class names by code, as charts hold them
 
 #: The per-orbit arrays, in the order of the CSV's columns, with their units.
 COLUMNS = {
@@ -46,7 +47,7 @@ class Mission:
     f107_table), ``reentered``, ``stable_fraction`` (of the time), ``class_changes`` (orbits),
     ``first_stably_stable_orbit`` (None when the last orbit is not stable) and its day."""
 
-    def __init__(self, result: "_core.MissionResult", inputs: dict | None = None):
+    def __init__(self, result: "MissionResult", inputs: dict | None = None):
         self._r = result
         self.inputs = dict(inputs or {})
         self.day = result.day
@@ -128,6 +129,59 @@ class Mission:
         return (f"Mission({self.orbits} orbits, {self.lifetime_days:.1f} days, {ended}; stable "
                 f"{100 * self.stable_fraction:.1f} % of the time, {len(self.class_changes)} class changes, {stays})")
 
+    def _repr_html_(self) -> str:
+        s = self.summary
+        first = self.first_stably_stable_day
+        rows = [("orbits", number(self.orbits)), ("lifetime", number(self.lifetime_days, "d")),
+                ("end", self.end_reason), ("stable share of the time", f"{100 * self.stable_fraction:.1f} %"),
+                ("class changes", number(len(self.class_changes))),
+                ("stable from", "never stays stable" if first is None else number(first, "d")),
+                ("final log10 amplification", number(s["final_log10_amplification"])),
+                ("time", number(self.seconds, "s"))]
+        return html_table("Mission", rows)
+
+    def _variables(self) -> tuple:
+        """The coordinates (orbit, and day beside it) and the per-orbit arrays as the exports
+        name them (the CSV's columns, each named with its unit)."""
+        cols = self.columns()
+        orbit = ("orbit",)
+        coords = [Variable("orbit", orbit, cols["orbit"], "-", "orbit index k"),
+                  Variable("day", orbit, cols["day"], "d", "days since deployment at the orbit's start")]
+        variables = []
+        for name, unit in COLUMNS.items():
+            if name in ("orbit", "day"):
+                continue
+            if name == "hill_class":
+                variables.append(Variable(name, orbit, cols[name], "-", "the Hill class code",
+                                          {"flag_values": np.arange(len(CLASS_NAMES), dtype=np.int8),
+                                           "flag_meanings": " ".join(CLASS_NAMES)}))
+            else:
+                variables.append(Variable(name, orbit, cols[name], unit))
+        return coords, variables
+
+    def _scalars(self) -> dict:
+        """The inputs and the summary's scalars: the exports' attrs."""
+        return {**self.inputs, **{k: v for k, v in self.summary.items() if not isinstance(v, (list, tuple, dict))}}
+
+    def to_xarray(self):
+        """The timeline as an xarray Dataset: dimension `orbit` with `day` [d] beside it, one
+        variable per CSV column (COLUMNS, named with its unit: `perigee_km`,
+        `semi_major_axis_m`, `period_s`, `f107_sfu`, ...; hill_class with CF flag attributes)
+        and `damped_monodromy` over (orbit, row, column); attrs: the inputs and the summary's
+        scalars. Needs xarray (pip install 'dipte[xarray]')."""
+        coords, variables = self._variables()
+        ds = dataset(coords, variables, self._scalars())
+        ds["damped_monodromy"] = (("orbit", "row", "column"), np.asarray(self.damped_monodromy),
+                                  {"units": "-", "long_name": "the damped monodromy of the orbit"})
+        return ds
+
+    def to_dataframe(self):
+        """The timeline as a pandas DataFrame, one row per orbit (index `orbit`), the CSV's
+        columns named as to_xarray names them; attrs: the inputs, the summary's scalars and
+        "units". Needs pandas (pip install 'dipte[xarray]')."""
+        (orbit, day), variables = self._variables()
+        return dataframe([orbit], variables, self._scalars(), columns=[day])
+
     def columns(self) -> dict:
         """The per-orbit arrays by CSV column name."""
         return {name: (self.orbit if name == "orbit" else getattr(self, name)) for name in COLUMNS}
@@ -165,10 +219,10 @@ class Mission:
         return plot_mission(self, path, ax=ax, **kwargs)
 
 
-def options_from_config(config, model=None) -> "_core.MissionOptions":
+def options_from_config(config, model=None) -> "MissionOptions":
     """The MissionOptions of a configuration's [mission] and [orbit] keys."""
-    model = model if model is not None else _core.model_from_config(config)
-    return _core.mission_options(config, model)
+    model = model if model is not None else model_from_config(config)
+    return mission_options(config, model)
 
 
 def mission(config=None, quiet: bool = True, progress=None, model=None, options=None) -> Mission:
@@ -178,18 +232,17 @@ def mission(config=None, quiet: bool = True, progress=None, model=None, options=
     |lambda_D| and the amplification at every orbit. `model` (a ModelSpec) and `options`
     (MissionOptions) replace what the configuration gives. Progress on stderr unless quiet
     (or a callable progress(done, total) in orbits)."""
-    from .chart import _Progress
     if config is None:
-        config = _core.Config()
+        config = Config()
     elif isinstance(config, (str, Path)):
-        config = _core.load_config(str(config))
-    model = model if model is not None else _core.model_from_config(config)
-    options = options if options is not None else _core.mission_options(config, model)
+        config = load_config(str(config))
+    model = model if model is not None else model_from_config(config)
+    options = options if options is not None else mission_options(config, model)
     bar = None
     if progress is None:
         bar = progress = _Progress("dipte mission", quiet, unit="orbits")
     try:
-        result = _core.run_mission(model, options, progress)
+        result = run_mission(model, options, progress)
     finally:
         if bar is not None:
             bar.close()

@@ -26,9 +26,15 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
-from . import _core
+from ._core import (
+    Distribution, InputError, ModelSpec, SweepOptions, UqOptions, chart_bytes, check_distributions, check_interrupt,
+    check_support, mathieu_fast_options, model_from_config, sweep_options, uncertain_parameter,
+)
+from ._export import Variable, dataframe, dataset, html_table, number
 from ._files import NpzReader, atomic_write_bytes, finite_or_none
-from .chart import FIELDS, _Progress, evaluate_points, known_names, missing_fields, read_fields
+from .chart import (FIELD_FLAGS, FIELD_UNITS, FIELDS, _Progress, evaluate_points, known_names, missing_fields,
+                    read_fields)
+from .distributed import points_engine
 
 #: What the probabilities are of, as stored in results and files.
 OUTCOMES = ("hill_stable", "asymptotically_stable")
@@ -57,11 +63,11 @@ def _scipy():
     return scipy
 
 
-def distribution(name: str, distribution: str, family: str = "dipte", **fields) -> _core.Distribution:
+def distribution(name: str, distribution: str, family: str = "dipte", **fields) -> Distribution:
     """One uncertain input, checked: uniform (low, high), normal (mean, std), lognormal
     (median, log_std: standard deviation of ln x) or truncated_normal (mean, std, low, high),
     in the parameter's unit (dipte.parameters(); f107 in sfu)."""
-    return _core.Distribution(name, distribution, family=family, **fields)
+    return Distribution(name, distribution, family=family, **fields)
 
 
 def _as_distributions(inputs, family: str) -> list:
@@ -71,15 +77,15 @@ def _as_distributions(inputs, family: str) -> list:
         inputs = [dict(name=k, **v) for k, v in inputs.items()]
     out = []
     for d in inputs:
-        if isinstance(d, _core.Distribution):
+        if isinstance(d, Distribution):
             out.append(d)
         elif isinstance(d, Mapping):
             d = dict(d)
             out.append(distribution(d.pop("name"), d.pop("distribution"), family=family, **d))
         else:
-            raise _core.InputError(f"uq: an uncertain input must be a dipte.uq.distribution(...) or a dict, "
-                                   f"got a {type(d).__name__}")
-    _core.check_distributions(out, "uq", family)
+            raise InputError(f"uq: an uncertain input must be a dipte.uq.distribution(...) or a dict, "
+                             f"got a {type(d).__name__}")
+    check_distributions(out, "uq", family)
     return out
 
 
@@ -93,7 +99,7 @@ def _chunks(n: int):
     """Slices of range(n) of SAMPLING_CHUNK each, with the engine's interruption check
     (dipte._core.check_interrupt) before each."""
     for start in range(0, n, SAMPLING_CHUNK):
-        _core.check_interrupt("uq sampling")
+        check_interrupt("uq sampling")
         yield slice(start, min(start + SAMPLING_CHUNK, n))
 
 
@@ -113,18 +119,18 @@ def _waiting(what: str, fn, *args):
         except BaseException as exc:  # noqa: BLE001 (re-raised on the calling thread)
             box["error"] = exc
 
-    _core.check_interrupt(what)
+    check_interrupt(what)
     thread = threading.Thread(target=work, name=f"dipte {what}", daemon=True)
     thread.start()
     while thread.is_alive():
         thread.join(0.02)
-    _core.check_interrupt(what)
+    check_interrupt(what)
     if "error" in box:
         raise box["error"]
     return box["value"]
 
 
-def transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
+def transform(d: Distribution, u: np.ndarray) -> np.ndarray:
     """Values of distribution d at unit values u in (0, 1) (the inverse CDF), in chunks."""
     u = np.asarray(u, dtype=float)
     if u.ndim != 1 or u.size <= SAMPLING_CHUNK:
@@ -135,7 +141,7 @@ def transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
     return out
 
 
-def _transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
+def _transform(d: Distribution, u: np.ndarray) -> np.ndarray:
     sp = _scipy()
     if d.distribution == "uniform":
         return d.low + u * (d.high - d.low)
@@ -149,7 +155,7 @@ def _transform(d: _core.Distribution, u: np.ndarray) -> np.ndarray:
     return np.minimum(np.maximum(x, d.low), d.high)
 
 
-def distribution_fields(d: _core.Distribution) -> dict:
+def distribution_fields(d: Distribution) -> dict:
     """The fields of d its kind uses (name, distribution and e.g. low and high)."""
     out = {"name": d.name, "distribution": d.distribution}
     for k in ("low", "high", "mean", "std", "median", "log_std"):
@@ -161,7 +167,7 @@ def distribution_fields(d: _core.Distribution) -> dict:
 
 # --- sampling ------------------------------------------------------------------------------
 
-def unit_samples(dim: int, options: _core.UqOptions) -> tuple[np.ndarray, np.ndarray]:
+def unit_samples(dim: int, options: UqOptions) -> tuple[np.ndarray, np.ndarray]:
     """options.samples points in (0, 1)^dim and the replica of each: Sobol: options.scramblings
     independent scramblings (seeds spawned from options.seed), each 2^m points, replica-major;
     Monte Carlo: one stream from options.seed, cut into options.scramblings consecutive
@@ -253,10 +259,10 @@ def convergence(indicators: Mapping, replica: np.ndarray, method: str, confidenc
     members = []
     if method == "sobol":
         for i in range(scramblings):
-            _core.check_interrupt("uq estimates")
+            check_interrupt("uq estimates")
             members.append(np.flatnonzero(replica == i))
     for level in convergence_levels(n, scramblings, method):
-        _core.check_interrupt("uq estimates")
+        check_interrupt("uq estimates")
         if method == "sobol":
             per = level // scramblings
             take = np.concatenate([m[:per] for m in members])
@@ -292,7 +298,7 @@ def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray, replica: n
     first, total = estimate(f_a, f_b, f_ab)
     reps = []
     for r in np.unique(replica):
-        _core.check_interrupt("uq estimates")
+        check_interrupt("uq estimates")
         reps.append(estimate(f_a[replica == r], f_b[replica == r], f_ab[:, replica == r]))
     out = []
     for i in range(len(f_ab)):
@@ -355,12 +361,95 @@ class UqResult:
             return self.results["hill_class"][take] == 0
         if name == "asymptotically_stable":
             return self.results["damped_spectral_radius"][take] < 1
-        raise _core.InputError(f"outcome must be one of {OUTCOMES}, got {name!r}")
+        raise InputError(f"outcome must be one of {OUTCOMES}, got {name!r}")
 
     @property
     def probability(self) -> dict:
         """Each outcome's probability [-]: {outcome: {estimate, low, high, interval, samples}}."""
         return self.summary["probability"]
+
+    # --- display and exports (docs/usage.md, "Exporting to xarray and pandas") --------------
+
+    def _estimates(self) -> list:
+        """'P(hill stable) = 0.4512 [0.4301, 0.4725]' for each outcome the summary holds."""
+        return [f"P({k.replace('_', ' ')}) = {p['estimate']:.4f} [{p['low']:.4f}, {p['high']:.4f}]"
+                for k, p in self.summary.get("probability", {}).items()]
+
+    def __repr__(self) -> str:
+        s = self.summary
+        how = f" ({s['method']})" if "method" in s else ""
+        return (f"UqResult({len(self.names)} inputs {', '.join(self.names)}; {int(np.sum(self.block == 0))} "
+                f"samples{how}, {len(self.values)} evaluations" + "".join(f"; {e}" for e in self._estimates()) + ")")
+
+    def _repr_html_(self) -> str:
+        s = self.summary
+        rows = [("inputs", ", ".join(self.names)), ("samples", number(int(np.sum(self.block == 0)))),
+                ("evaluations", number(len(self.values)))]
+        rows += [(k, number(s[k])) for k in ("method", "confidence", "seed", "seconds") if k in s]
+        rows += [(e.split(" = ")[0], e.split(" = ")[1]) for e in self._estimates()]
+        return html_table("UqResult", rows)
+
+    def _units(self) -> dict:
+        """Each input's unit (the registry's; f107 [sfu])."""
+        family = self.summary.get("family", "mathieu" if set(self.names) <= {"a", "q"} else "dipte")
+        return {n: uncertain_parameter(n, family).unit for n in self.names}
+
+    def _variables(self) -> tuple:
+        units = self._units()
+        point = ("point",)
+        coords = [Variable("point", point, np.arange(len(self.values)), "-", "the point's index"),
+                  Variable("block", point, self.block, "-", "0: the probability samples A; with indices 1: B, "
+                                                            "2 + i: AB_i"),
+                  Variable("replica", point, self.replica, "-", "the scrambling (Sobol) or replica of the point")]
+        variables = [Variable(n, point, self.values[:, j], units[n], f"the uncertain input {n}", {"parameter": n})
+                     for j, n in enumerate(self.names)]
+        variables.append(Variable("unit_sample", point, self.unit, "-", "the point in the unit cube",
+                                  components=tuple(self.names), component_dim="input"))
+        variables += [Variable(k, point, self.results[k], FIELD_UNITS[k][0], FIELD_UNITS[k][1], FIELD_FLAGS.get(k))
+                      for k in FIELDS]
+        variables += [Variable("hill_stable", point, self.results["hill_class"] == 0, "-", "|phi| < 1, class stable"),
+                      Variable("asymptotically_stable", point, self.results["damped_spectral_radius"] < 1, "-",
+                               "max |lambda_D| < 1")]
+        return coords, variables
+
+    def _scalars(self) -> dict:
+        """The summary's scalars and each probability with its interval: the exports' attrs."""
+        out = {k: v for k, v in self.summary.items() if not isinstance(v, (list, tuple, dict))}
+        out["inputs"] = self.summary.get("inputs", [])
+        for k, p in self.summary.get("probability", {}).items():
+            out.update({f"probability_{k}": p["estimate"], f"probability_{k}_low": p["low"],
+                        f"probability_{k}_high": p["high"]})
+        return out
+
+    def to_xarray(self):
+        """The run as an xarray Dataset: dimension `point` (every evaluated point; `block` and
+        `replica` beside it), one variable per input (named with its unit, e.g.
+        `inertia_kg_m2`, `f107_sfu`), `unit_sample` over (point, input), the engine's fields
+        (FIELDS, units as a chart's) and the indicators `hill_stable`, `asymptotically_stable`;
+        the convergence record over dimension `level` (`convergence_samples`, and per outcome
+        `convergence_<outcome>` over (level, bound: estimate, low, high)); attrs: the summary's
+        scalars, each probability with its interval and the inputs' distributions (JSON text).
+        Needs xarray (pip install 'dipte[xarray]')."""
+        coords, variables = self._variables()
+        ds = dataset(coords, variables, self._scalars())
+        rows = self.summary.get("convergence") or []
+        if rows:
+            ds = ds.assign_coords(bound=("bound", ["estimate", "low", "high"]))
+            ds["convergence_samples"] = (("level",), np.array([r["samples"] for r in rows]),
+                                         {"units": "-", "long_name": "samples of the level"})
+            for k in OUTCOMES:
+                if k in rows[0]:
+                    ds[f"convergence_{k}"] = (("level", "bound"), np.array([r[k] for r in rows], dtype=float),
+                                              {"units": "-", "long_name": f"P({k.replace('_', ' ')}) and its "
+                                                                          "interval at the level"})
+        return ds
+
+    def to_dataframe(self):
+        """The run as a pandas DataFrame, one row per evaluated point (index `point`): block,
+        replica, the inputs (named with their units), unit_sample_<input>, the fields and the
+        indicators; attrs as to_xarray's and "units". Needs pandas (pip install 'dipte[xarray]')."""
+        (point, block, replica), variables = self._variables()
+        return dataframe([point], variables, self._scalars(), columns=[block, replica])
 
     def save(self, npz=None, json_path=None) -> list:
         """Writes the .npz (every point and result, and the summary as JSON text) and/or the
@@ -400,8 +489,8 @@ class UqResult:
 UQ_KEYS = ("method", "samples", "scramblings", "seed", "indices", "confidence", "nearest")
 
 
-def probability_of_stability(inputs, model=None, family: str = "dipte", options: _core.UqOptions = None,
-                             sweep: _core.SweepOptions = None, fixed: Mapping = None, quiet: bool = True,
+def probability_of_stability(inputs, model=None, family: str = "dipte", options: UqOptions = None,
+                             sweep: SweepOptions = None, fixed: Mapping = None, quiet: bool = True,
                              progress=None, engine: Callable = None, **settings) -> UqResult:
     """P(Hill stable) and P(asymptotically stable) over uncertain inputs.
 
@@ -418,17 +507,17 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     _scipy()
     given = {k: settings.pop(k) for k in list(settings) if k in UQ_KEYS}
     if options is not None and given:
-        raise _core.InputError(f"uq: give options= or its fields as keywords, not both (got {sorted(given)})")
+        raise InputError(f"uq: give options= or its fields as keywords, not both (got {sorted(given)})")
     if sweep is not None and settings:
-        raise _core.InputError(f"uq: give sweep= or its fields as keywords, not both (got {sorted(settings)})")
-    options = options if options is not None else _core.UqOptions(**given)
+        raise InputError(f"uq: give sweep= or its fields as keywords, not both (got {sorted(settings)})")
+    options = options if options is not None else UqOptions(**given)
     if sweep is None:
         if family == "mathieu":
-            settings.setdefault("fast", _core.mathieu_fast_options)
-        sweep = _core.SweepOptions(**settings)
+            settings.setdefault("fast", mathieu_fast_options)
+        sweep = SweepOptions(**settings)
     distributions = _as_distributions(inputs, family)
     if family == "mathieu" and model is not None:
-        raise _core.InputError("uq: the Mathieu family takes no model (its parameters are a and q)")
+        raise InputError("uq: the Mathieu family takes no model (its parameters are a and q)")
 
     if engine is None:
         def engine(names, values, callback):
@@ -437,10 +526,10 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     fixed = dict(fixed or {})
     clash = sorted(set(fixed) & {d.name for d in distributions})
     if clash:
-        raise _core.InputError(f"uq: {clash} both fixed and uncertain (give each parameter once)")
+        raise InputError(f"uq: {clash} both fixed and uncertain (give each parameter once)")
     if family == "dipte":  # every sample a valid model, decided on the inputs' ranges before any sample exists
-        _core.check_support(model if model is not None else _core.ModelSpec(), distributions,
-                            [(k, float(v)) for k, v in fixed.items()], "uq")
+        check_support(model if model is not None else ModelSpec(), distributions,
+                      [(k, float(v)) for k, v in fixed.items()], "uq")
 
     def evaluate(names, values, callback):
         if not fixed:
@@ -468,10 +557,10 @@ def run_bytes(samples: int, inputs: int, indices: bool) -> int:
     point (samples x (inputs + 2) with indices) as unit values, values and their stacking (3
     doubles per input), its block and replica, and the engine's per-point results."""
     points = samples * (inputs + 2 if indices else 1)
-    return points * (3 * 8 * inputs + 2 * 8) + _core.chart_bytes(points)
+    return points * (3 * 8 * inputs + 2 * 8) + chart_bytes(points)
 
 
-def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable,
+def run(distributions: Sequence, options: UqOptions, evaluate: Callable,
         max_memory_bytes: int = 4 << 30) -> UqResult:
     """The sampling and the estimates around any evaluate(names, values (M, d)) returning the
     engine's per-point dict (FIELDS, inputs, tabulations, threads): the engine for
@@ -483,7 +572,7 @@ def run(distributions: Sequence, options: _core.UqOptions, evaluate: Callable,
     with_indices = bool(options.indices) and n >= MIN_INDEX_SAMPLES
     need = run_bytes(n, d, with_indices)
     if need > max_memory_bytes:
-        raise _core.InputError(
+        raise InputError(
             f"uq: {n:,} samples of {d} inputs{' with Sobol indices' if with_indices else ''} need about "
             f"{need / 2**20:,.0f} MiB, above the limit of {max_memory_bytes / 2**20:,.0f} MiB "
             "(sweep.max_memory_mb): take fewer samples, or indices = false")
@@ -580,15 +669,14 @@ def from_config(config, quiet: bool = True, progress=None, client=None, zarr=Non
     store path) or chunk (points per task): the points in chunks, on the cluster or here, bit
     for bit the one-call run (docs/distributed.md); stats: a distributed.RunStats to fill."""
     if not config.uq_inputs:
-        raise _core.InputError("[uq]: no uncertain inputs; add [[uq.inputs]] tables (name, distribution and its "
-                               "fields; see `dipte config --keys` and docs/uq.md)")
-    model = _core.model_from_config(config)  # checks the configuration, [uq] included
+        raise InputError("[uq]: no uncertain inputs; add [[uq.inputs]] tables (name, distribution and its "
+                         "fields; see `dipte config --keys` and docs/uq.md)")
+    model = model_from_config(config)  # checks the configuration, [uq] included
     engine = None
     if client is not None or zarr is not None or chunk is not None:
-        from .distributed import points_engine
         engine = points_engine(config, client=client, zarr=zarr, chunk=chunk, quiet=quiet, stats=stats)
     return probability_of_stability(list(config.uq_inputs), model=model, options=config.uq_options,
-                                    sweep=_core.sweep_options(config), quiet=quiet, progress=progress, engine=engine)
+                                    sweep=sweep_options(config), quiet=quiet, progress=progress, engine=engine)
 
 
 def format_summary(summary: dict) -> str:
