@@ -7,9 +7,9 @@ at apogee. See docs/model.md for every equation and convention.
 from __future__ import annotations
 
 # First: a signal while the console script imports the rest ends it with one line (_signals).
-from . import _signals
+from ._signals import install_while_importing as _install_while_importing
 
-_signals.install_while_importing()
+_install_while_importing()
 
 from ._core import (
     AeroCoefficients,
