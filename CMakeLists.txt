@@ -46,6 +46,7 @@ configure_file(cpp/src/embedded_profiles.cpp.in
 
 add_library(dipte_core STATIC
   cpp/src/errors.cpp
+  cpp/src/choice.cpp
   cpp/src/interrupt.cpp
   cpp/src/text_file.cpp
   cpp/src/orbit.cpp

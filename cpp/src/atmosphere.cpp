@@ -128,15 +128,13 @@ void require_molar_mass(double kg_per_mol, const std::string& what, const std::s
   }
 }
 
-Interpolation parse_interpolation(const std::string& name) {
-  if (name == "pchip") return Interpolation::pchip;
-  if (name == "linear") return Interpolation::linear;
-  throw InputError("interpolation must be 'pchip' or 'linear', got '" + name + "'");
-}
+DIPTE_CHOICE_TABLE(Interpolation, interpolation_choices, "interpolation", "interpolation",
+                   {Interpolation::pchip, "pchip", "monotone cubic in log density (C1)"},
+                   {Interpolation::linear, "linear", "linear in log density: exponential between nodes"})
 
-std::string to_string(Interpolation interpolation) {
-  return interpolation == Interpolation::pchip ? "pchip" : "linear";
-}
+Interpolation parse_interpolation(const std::string& name) { return interpolation_choices().parse(name); }
+
+std::string to_string(Interpolation interpolation) { return interpolation_choices().name(interpolation); }
 
 DensityProfile::DensityProfile(std::vector<double> altitude, std::vector<double> density,
                                Interpolation interpolation, std::string source)

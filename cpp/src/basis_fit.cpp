@@ -17,35 +17,24 @@
 
 namespace dipte {
 
-BasisFamily parse_basis_family(const std::string& name) {
-  if (name == "sn") return BasisFamily::sn;
-  if (name == "cn") return BasisFamily::cn;
-  if (name == "dn") return BasisFamily::dn;
-  if (name == "sncn") return BasisFamily::sncn;
-  if (name == "fourier") return BasisFamily::fourier;
-  throw InputError("basis family must be one of sn, cn, dn, sncn, fourier, got '" + name + "'");
-}
+DIPTE_CHOICE_TABLE(BasisFamily, basis_family_choices, "basis_family", "basis family",
+                   {BasisFamily::sn, "sn", "sn(zeta_j | m): odd about t = 0 (the paper's choice)"},
+                   {BasisFamily::cn, "cn", "cn(zeta_j | m)"},
+                   {BasisFamily::dn, "dn", "dn(zeta_j | m) (period 2 K)"},
+                   {BasisFamily::sncn, "sncn", "sn and cn for each harmonic (2 H columns)"},
+                   {BasisFamily::fourier, "fourier", "sin and cos (2 H columns): the m = 0 limit of sncn"})
 
-std::string to_string(BasisFamily family) {
-  switch (family) {
-    case BasisFamily::sn: return "sn";
-    case BasisFamily::cn: return "cn";
-    case BasisFamily::dn: return "dn";
-    case BasisFamily::sncn: return "sncn";
-    case BasisFamily::fourier: return "fourier";
-  }
-  return "?";
-}
+BasisFamily parse_basis_family(const std::string& name) { return basis_family_choices().parse(name); }
 
-ArgumentScaling parse_argument_scaling(const std::string& name) {
-  if (name == "periodic") return ArgumentScaling::periodic;
-  if (name == "paper") return ArgumentScaling::paper;
-  throw InputError("argument scaling must be 'periodic' or 'paper', got '" + name + "'");
-}
+std::string to_string(BasisFamily family) { return basis_family_choices().name(family); }
 
-std::string to_string(ArgumentScaling scaling) {
-  return scaling == ArgumentScaling::periodic ? "periodic" : "paper";
-}
+DIPTE_CHOICE_TABLE(ArgumentScaling, argument_scaling_choices, "argument_scaling", "argument scaling",
+                   {ArgumentScaling::periodic, "periodic", "zeta_j = j P(m) t / T: period T / j exactly"},
+                   {ArgumentScaling::paper, "paper", "zeta_j = j (2 pi / T) t, T-periodic only at m = 0 (the paper's)"})
+
+ArgumentScaling parse_argument_scaling(const std::string& name) { return argument_scaling_choices().parse(name); }
+
+std::string to_string(ArgumentScaling scaling) { return argument_scaling_choices().name(scaling); }
 
 namespace {
 

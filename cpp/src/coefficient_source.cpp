@@ -18,15 +18,13 @@ std::string orbit_label(const Orbit& o) {
 
 }  // namespace
 
-Sampling parse_sampling(const std::string& name) {
-  if (name == "uniform") return Sampling::uniform;
-  if (name == "paper") return Sampling::paper;
-  throw InputError("sampling must be 'uniform' or 'paper', got '" + name + "'");
-}
+DIPTE_CHOICE_TABLE(Sampling, sampling_choices, "sampling", "sampling",
+                   {Sampling::uniform, "uniform", "uniform in time from Kepler"},
+                   {Sampling::paper, "paper", "the paper's altitude sampling"})
 
-std::string to_string(Sampling sampling) {
-  return sampling == Sampling::uniform ? "uniform" : "paper";
-}
+Sampling parse_sampling(const std::string& name) { return sampling_choices().parse(name); }
+
+std::string to_string(Sampling sampling) { return sampling_choices().name(sampling); }
 
 std::vector<double> altitude_crossings(const Orbit& orbit, const std::vector<double>& altitudes) {
   const double a = orbit.semi_major_axis(), e = orbit.eccentricity(), n = orbit.mean_motion(), T = orbit.period();

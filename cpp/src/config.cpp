@@ -21,7 +21,23 @@
 #include "dipte/solar.hpp"
 
 namespace dipte {
+
+DIPTE_CHOICE_TABLE(AeroModel, aero_model_choices, "aero_model", "aero model",
+                   {AeroModel::coefficients, "coefficients", "the [vehicle] and [coefficients] keys"},
+                   {AeroModel::geometry, "geometry", "the vehicle file aero.vehicle at perigee"})
+
+DIPTE_CHOICE_TABLE(MomentCurveChoice, moment_curve_choices, "moment_curve", "moment curve",
+                   {MomentCurveChoice::linear, "linear", "C_m = C_ma alpha"},
+                   {MomentCurveChoice::plate, "plate", "C_m = C_ma sin alpha max(cos alpha, 0) (plate)"})
+
+DIPTE_CHOICE_TABLE(AxisScale, axis_scale_choices, "axis_scale", "axis scale",
+                   {AxisScale::linear, "linear", "equally spaced values"},
+                   {AxisScale::log, "log", "equally spaced logarithms"})
+
 namespace {
+
+// aero.model = "geometry" (the key is checked when it is set).
+bool uses_geometry(const Config& c) { return aero_model_choices().parse(c.aero_model, "aero.model") == AeroModel::geometry; }
 
 // One scalar key of the schema.
 struct Field {
@@ -29,6 +45,7 @@ struct Field {
   enum Kind { real, integer, boolean, text } kind;
   std::function<void(Config&, const toml::node&, const std::string& where)> set;
   std::function<std::string(const Config&)> get;  // as a TOML literal
+  std::string choice = {};  // key of the choice table of its values (choice_lists()), "" for none
   std::string name() const { return section + "." + key; }
 };
 
@@ -120,7 +137,14 @@ Field bool_field(const char* section, const char* key, const char* help, bool& (
   return f;
 }
 
-Field text_field(const char* section, const char* key, const char* help, std::string& (*ref)(Config&),
+// "a, b, c": the allowed names in a message.
+std::string names_text(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& s : names) list += (list.empty() ? "" : ", ") + s;
+  return list;
+}
+
+Field text_field(const char* section, const char* key, const std::string& help, std::string& (*ref)(Config&),
                  std::vector<std::string> choices = {}) {
   Field f{section, key, help, Field::text, nullptr, nullptr};
   const std::string name = f.name(), h = help;
@@ -131,13 +155,21 @@ Field text_field(const char* section, const char* key, const char* help, std::st
       throw InputError(where + ": " + name + " contains a NUL character (\\u0000), which no name or path can hold");
     }
     if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
-      std::string list;
-      for (const auto& s : choices) list += (list.empty() ? "" : ", ") + s;
-      throw InputError(where + ": " + name + " = '" + printable(v) + "' is not one of " + list);
+      throw InputError(where + ": " + name + " = '" + printable(v) + "' is not one of " + names_text(choices));
     }
     ref(c) = v;
   };
   f.get = [ref](const Config& c) { return quote(ref(const_cast<Config&>(c))); };
+  return f;
+}
+
+// A text key that takes a name of `choices`: the allowed names from the table; the help
+// `what` followed by the names and their descriptions unless `help` is given.
+Field choice_field(const char* section, const char* key, const char* what, std::string& (*ref)(Config&),
+                   const ChoiceList& choices, const char* help = nullptr) {
+  Field f = text_field(section, key, help ? std::string(help) : std::string(what) + ": " + choices.described(), ref,
+                       choices.names());
+  f.choice = choices.key;
   return f;
 }
 
@@ -205,16 +237,15 @@ std::vector<Field> make_fields() {
       text_field("atmosphere", "profile", "density profile: embedded mean, low, high, or a file of altitude [km] and density [kg/m^3] "
                  "(optionally also temperature [K] and molar mass [kg/mol]; a relative path in a configuration file is read from that file's folder)",
                  [](Config& c) -> std::string& { return c.profile; }),
-      text_field("atmosphere", "interpolation", "log-density interpolation: pchip or linear",
-                 [](Config& c) -> std::string& { return c.interpolation; }, {"pchip", "linear"}),
+      choice_field("atmosphere", "interpolation", "log-density interpolation",
+                   [](Config& c) -> std::string& { return c.interpolation; }, interpolation_choices().list()),
       bool_field("atmosphere", "co_rotating",
                  "the air turns with the Earth (omega_E = 7.2921159e-5 rad/s): the flow is v_rel = v - omega_E z x r "
                  "in the dynamic pressure, the flow direction and the damping (false: the air at rest, as the paper)",
                  [](Config& c) -> bool& { return c.co_rotating; }),
-      text_field("aero", "model",
-                 "where C_ma, C_mq, C_madot, S, l and the inertias come from: coefficients (the [vehicle] and "
-                 "[coefficients] keys) or geometry (the vehicle file aero.vehicle at perigee, docs/aero.md)",
-                 [](Config& c) -> std::string& { return c.aero_model; }, {"coefficients", "geometry"}),
+      choice_field("aero", "model",
+                   "where C_ma, C_mq, C_madot, S, l and the inertias come from (docs/aero.md)",
+                   [](Config& c) -> std::string& { return c.aero_model; }, aero_model_choices().list()),
       text_field("aero", "vehicle",
                  "vehicle file for aero.model = geometry (TOML: boxes, plates, rear panels, masses; e.g. "
                  "data/vehicle_3u_rear_panels.toml), a path from the working folder",
@@ -223,18 +254,18 @@ std::vector<Field> make_fields() {
                  [](Config& c) -> bool& { return c.aero_ray_cast_shadows; }),
       bool_field("aero", "back_face_flux", "geometry: panels facing away from the flow receive their thermal flux",
                  [](Config& c) -> bool& { return c.aero_back_face_flux; }),
-      text_field("aero", "moment_curve",
-                 "the nonlinear pitch model's C_m(alpha) without a geometry: linear (C_ma alpha at every angle) or "
-                 "plate (C_ma sin alpha max(cos alpha, 0): a flat plate behind the centre of mass in free-molecular "
-                 "flow); with aero.model = geometry the vehicle's own curve",
-                 [](Config& c) -> std::string& { return c.aero_moment_curve; }, {"linear", "plate"}),
+      choice_field("aero", "moment_curve", "", [](Config& c) -> std::string& { return c.aero_moment_curve; },
+                   moment_curve_choices().list(),
+                   "the nonlinear pitch model's C_m(alpha) without a geometry: linear (C_ma alpha at every angle) or "
+                   "plate (C_ma sin alpha max(cos alpha, 0): a flat plate behind the centre of mass in free-molecular "
+                   "flow); with aero.model = geometry the vehicle's own curve"),
       int_field("aero", "orbit_samples",
                 "geometry: points equally spaced in time from perigee to apogee where the coefficients are "
                 "reported, 2..10000", [](Config& c) -> int& { return c.aero_orbit_samples; }, 2, 10000),
-      text_field("model", "source", "coefficient source: exact or fit", [](Config& c) -> std::string& { return c.source; }, {"exact", "fit"}),
+      choice_field("model", "source", "coefficient source", [](Config& c) -> std::string& { return c.source; }, source_choices().list()),
       int_field("model", "fit_samples", "samples per orbit for the fit source, 4..1000000", [](Config& c) -> int& { return c.fit_samples; }, 4, 1000000),
-      text_field("model", "fit_sampling", "fit sampling: uniform or paper", [](Config& c) -> std::string& { return c.fit_sampling; }, {"uniform", "paper"}),
-      text_field("model", "forcing", "forcing: kepler, paper or none", [](Config& c) -> std::string& { return c.forcing; }, {"kepler", "paper", "none"}),
+      choice_field("model", "fit_sampling", "fit sampling", [](Config& c) -> std::string& { return c.fit_sampling; }, sampling_choices().list()),
+      choice_field("model", "forcing", "forcing", [](Config& c) -> std::string& { return c.forcing; }, forcing_choices().list()),
       bool_field("model", "rate_coupling", "add the M_q (phi_rel' - omega_E cos i) forcing term (M_q phi_v' in still air)", [](Config& c) -> bool& { return c.rate_coupling; }),
       bool_field("model", "gravity_gradient", "include the gravity-gradient torque (false: the paper's aerodynamics-only model)",
                  [](Config& c) -> bool& { return c.model.options.gravity_gradient; }),
@@ -243,10 +274,10 @@ std::vector<Field> make_fields() {
       real_field("pitch", "orbits", "orbits to integrate, > 0", [](Config& c) -> double& { return c.orbits; }, positive),
       int_field("pitch", "points_per_orbit", "output points per orbit, 4..100000", [](Config& c) -> int& { return c.points_per_orbit; }, 4, 100000),
       real_field("pitch", "full_cone_deg", "pointing requirement, full cone [deg], > 0", [](Config& c) -> double& { return c.full_cone_deg; }, positive),
-      text_field("pitch", "method", "CVODE method: adams or bdf", [](Config& c) -> std::string& { return c.method; }, {"adams", "bdf"}),
+      choice_field("pitch", "method", "CVODE method", [](Config& c) -> std::string& { return c.method; }, method_choices().list()),
       real_field("pitch", "rtol", "CVODE relative tolerance, > 0", [](Config& c) -> double& { return c.rtol; }, positive),
       real_field("pitch", "atol", "CVODE absolute tolerance [rad], > 0", [](Config& c) -> double& { return c.atol; }, positive),
-      text_field("sweep", "path", "fast (Magnus) or cvode (reference)", [](Config& c) -> std::string& { return c.path; }, {"fast", "cvode"}),
+      choice_field("sweep", "path", "chart path", [](Config& c) -> std::string& { return c.path; }, sweep_path_choices().list()),
       real_field("sweep", "theta", "fast path: max phase advance per step [rad], > 0", [](Config& c) -> double& { return c.fast.theta; }, positive),
       int_field("sweep", "min_steps", "fast path: minimum steps per orbit, 4..10000000", [](Config& c) -> int& { return c.fast.min_steps; }, 4, 10000000),
       bool_field("sweep", "error_estimate", "fast path: the 2h pass, an error estimate and phi extrapolated from both grids (1.5x the work)", [](Config& c) -> bool& { return c.fast.error_estimate; }),
@@ -257,8 +288,8 @@ std::vector<Field> make_fields() {
       int_field("sweep", "threads", "OpenMP threads, 0 for all", [](Config& c) -> int& { return c.threads; }, 0, 4096),
       text_field("output", "csv", "chart as CSV (empty: none)", [](Config& c) -> std::string& { return c.csv; }),
       text_field("output", "npz", "chart as NumPy .npz (empty: none)", [](Config& c) -> std::string& { return c.npz; }),
-      text_field("uq", "method", "sampling: sobol (scrambled Sobol QMC) or mc (plain Monte Carlo)",
-                 [](Config& c) -> std::string& { return c.uq_method; }, {"sobol", "mc"}),
+      choice_field("uq", "method", "sampling", [](Config& c) -> std::string& { return c.uq_method; },
+                   sampling_method_choices().list()),
       int_field("uq", "samples", "samples of the inputs, 2..1000000000 (sobol: scramblings x a power of two)",
                 [](Config& c) -> int& { return c.uq_samples; }, 2, 1000000000),
       int_field("uq", "scramblings", "independent Sobol scramblings (the interval), or Monte Carlo batches (the index intervals), 2..4096",
@@ -344,8 +375,9 @@ void parse_axes(Config& c, const toml::node& node, const std::string& source) {
     for (int i = 0; i < 4; ++i) {
       if (!has[i]) throw InputError(at + ": sweep.axes entry lacks '" + kAxisKeys[i] + "'");
     }
-    if (a.scale != "linear" && a.scale != "log") {
-      throw InputError(at + ": sweep.axes.scale = '" + printable(a.scale) + "' is not one of linear, log");
+    const auto scales = axis_scale_choices().names();
+    if (std::find(scales.begin(), scales.end(), a.scale) == scales.end()) {
+      throw InputError(at + ": sweep.axes.scale = '" + printable(a.scale) + "' is not one of " + names_text(scales));
     }
     c.axes.push_back(a);
   }
@@ -391,7 +423,7 @@ void parse_inputs(Config& c, const toml::node& node, const std::string& source) 
       else d.log_std = x;
     }
     if (d.name.empty()) throw InputError(at + ": uq.inputs entry lacks 'name' (" + kSolarFluxName + " or a registry parameter)");
-    if (kind.empty()) throw InputError(at + ": uq.inputs entry lacks 'distribution' (uniform, normal, lognormal or truncated_normal)");
+    if (kind.empty()) throw InputError(at + ": uq.inputs entry lacks 'distribution' (" + distribution_choices().list().alternatives() + ")");
     try {
       d.kind = parse_distribution_kind(kind);
     } catch (const InputError& e) {
@@ -643,7 +675,7 @@ std::string to_toml(const Config& c) {
     }
     // With the geometry these keys come from the vehicle file: written as comments, so that
     // the text parses back to the same configuration (given, they would be refused).
-    if (c.aero_model == "geometry" && !c.given.count(f.name()) &&
+    if (uses_geometry(c) && !c.given.count(f.name()) &&
         std::find(supplied.begin(), supplied.end(), f.name()) != supplied.end()) {
       out << "# " << f.key << ": from aero.vehicle (aero.model = \"geometry\")\n";
       continue;
@@ -660,11 +692,11 @@ std::string to_toml(const Config& c) {
   for (const auto& a : c.axes) {
     out << "\n[[sweep.axes]]  # name: " << axis_names() << "\n"
         << "name = " << quote(a.name) << "\nstart = " << literal(a.start) << "\nstop = " << literal(a.stop)
-        << "\nnum = " << a.num << "\nscale = " << quote(a.scale) << "  # linear or log\n";
+        << "\nnum = " << a.num << "\nscale = " << quote(a.scale) << "  # " << axis_scale_choices().list().alternatives() << "\n";
   }
   for (const auto& d : c.uq_inputs) {
     out << "\n[[uq.inputs]]  # name: a registry parameter or " << kSolarFluxName
-        << "; distribution: uniform, normal, lognormal or truncated_normal\n"
+        << "; distribution: " << distribution_choices().list().alternatives() << "\n"
         << "name = " << quote(d.name) << "\ndistribution = " << quote(to_string(d.kind)) << "\n";
     for (const auto& kv : distribution_fields(d)) {
       if (!std::isnan(kv.second)) out << kv.first << " = " << literal(kv.second) << "\n";
@@ -678,10 +710,21 @@ std::string default_config_toml() {
          to_toml(Config{});
 }
 
+std::vector<std::pair<std::string, std::string>> config_choices() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& f : fields()) {
+    if (!f.choice.empty()) out.emplace_back(f.name(), f.choice);
+  }
+  out.emplace_back("sweep.axes.scale", axis_scale_choices().list().key);
+  out.emplace_back("uq.inputs.distribution", distribution_choices().list().key);
+  return out;
+}
+
 std::vector<std::pair<std::string, std::string>> config_keys() {
   std::vector<std::pair<std::string, std::string>> keys;
   for (const auto& f : fields()) keys.emplace_back(f.name(), f.help);
-  keys.emplace_back("sweep.axes", "array of tables: name (" + axis_names() + "), start, stop, num, scale (linear or log)");
+  keys.emplace_back("sweep.axes", "array of tables: name (" + axis_names() + "), start, stop, num, scale (" +
+                                      axis_scale_choices().list().alternatives() + ")");
   keys.emplace_back("mission.f107_table", "array of [day [d from deployment], F10.7 [sfu]] pairs, days strictly "
                                           "increasing, the first <= 0 (the mission ends at the last day)");
   keys.emplace_back("uq.inputs", "array of tables: name (" + axis_names() + ", " + kSolarFluxName +
@@ -730,7 +773,7 @@ namespace {
 
 // aero.model and the keys it decides between, before anything is computed.
 void check_aero(const Config& c) {
-  if (c.aero_model != "geometry") {
+  if (!uses_geometry(c)) {
     if (!c.aero_vehicle.empty()) {
       throw InputError("aero.vehicle = '" + printable(c.aero_vehicle) + "' is set but aero.model = '" +
                        printable(c.aero_model) + "' does not use it; set aero.model = 'geometry' to take the "
@@ -777,7 +820,7 @@ void check_config(const Config& c) {
     validate(c.model.vehicle);
     // Inputs each in range whose product overflows a weight (J = 1e-300 kg m^2), named here
     // before any computation; a geometry's vehicle is checked once it is coupled.
-    if (c.aero_model != "geometry") (void)system_weights(c.model.vehicle, c.model.coefficients, c.model.options);
+    if (!uses_geometry(c)) (void)system_weights(c.model.vehicle, c.model.coefficients, c.model.options);
   } catch (const InputError& e) {
     throw InputError(std::string("[vehicle]: ") + e.what());
   }
@@ -786,7 +829,7 @@ void check_config(const Config& c) {
     (void)uq_options(c);
     // With aero.model = "geometry" the inertias and coefficients are the vehicle's, known
     // after the coupling: probability_of_stability checks the support on that model.
-    if (c.aero_model != "geometry") check_support(c.model, c.uq_inputs, {}, "uq.inputs");
+    if (!uses_geometry(c)) check_support(c.model, c.uq_inputs, {}, "uq.inputs");
   }
   for (const auto& d : c.uq_inputs) {
     const auto names = DensityProfile::embedded_names();
@@ -830,7 +873,7 @@ ModelSpec model_from_config(const Config& c) {
   m.source = c.source;
   m.fit.samples = c.fit_samples;
   m.fit.sampling = parse_sampling(c.fit_sampling);
-  if (c.aero_model == "geometry") {
+  if (uses_geometry(c)) {
     aero::CouplingOptions options;
     options.ray_cast_shadows = c.aero_ray_cast_shadows;
     options.back_face_flux = c.aero_back_face_flux;
@@ -893,7 +936,7 @@ DipteChartSpec chart_spec(const Config& c, const ModelSpec& model) {
     } catch (const InputError& e) {
       throw InputError("sweep.axes[" + std::to_string(i) + "]: " + e.what());
     }
-    s.axes.push_back(a.scale == "log" ? log_axis(a.name, a.start, a.stop, a.num) : linear_axis(a.name, a.start, a.stop, a.num));
+    s.axes.push_back(axis_scale_choices().parse(a.scale) == AxisScale::log ? log_axis(a.name, a.start, a.stop, a.num) : linear_axis(a.name, a.start, a.stop, a.num));
   }
   return s;
 }

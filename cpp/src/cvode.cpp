@@ -8,13 +8,13 @@
 
 namespace dipte {
 
-Method parse_method(const std::string& name) {
-  if (name == "adams") return Method::adams;
-  if (name == "bdf") return Method::bdf;
-  throw InputError("integration method must be 'adams' or 'bdf', got '" + name + "'");
-}
+DIPTE_CHOICE_TABLE(Method, method_choices, "method", "integration method",
+                   {Method::adams, "adams", "Adams-Moulton with fixed-point iteration (non-stiff)"},
+                   {Method::bdf, "bdf", "BDF with Newton iteration (stiff)"})
 
-std::string to_string(Method method) { return method == Method::adams ? "adams" : "bdf"; }
+Method parse_method(const std::string& name) { return method_choices().parse(name); }
+
+std::string to_string(Method method) { return method_choices().name(method); }
 
 void validate(const IntegratorOptions& o) {
   require_positive(o.rtol, "relative tolerance rtol");

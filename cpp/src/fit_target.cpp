@@ -7,13 +7,13 @@
 
 namespace dipte {
 
-FitTarget parse_fit_target(const std::string& name) {
-  if (name == "linear") return FitTarget::linear;
-  if (name == "log") return FitTarget::log;
-  throw InputError("fit target must be 'linear' or 'log', got '" + name + "'");
-}
+DIPTE_CHOICE_TABLE(FitTarget, fit_target_choices, "fit_target", "fit target",
+                   {FitTarget::linear, "linear", "fit the values"},
+                   {FitTarget::log, "log", "fit their logarithm (positive values)"})
 
-std::string to_string(FitTarget target) { return target == FitTarget::log ? "log" : "linear"; }
+FitTarget parse_fit_target(const std::string& name) { return fit_target_choices().parse(name); }
+
+std::string to_string(FitTarget target) { return fit_target_choices().name(target); }
 
 Eigen::ArrayXd to_target(FitTarget target, const Eigen::ArrayXd& y, const std::string& what) {
   for (Eigen::Index i = 0; i < y.size(); ++i) {

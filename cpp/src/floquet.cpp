@@ -80,15 +80,13 @@ void SeriesSystem::at(double t, double& d, double& d_rate, double& k) const {
   k_.evaluate(t, k, k1, k2);
 }
 
-std::string to_string(StabilityClass c) {
-  switch (c) {
-    case StabilityClass::stable: return "stable";
-    case StabilityClass::unstable: return "unstable";
-    case StabilityClass::period_doubling: return "period_doubling";
-    case StabilityClass::boundary: return "boundary";
-  }
-  return "?";
-}
+DIPTE_CHOICE_TABLE(StabilityClass, stability_class_choices, "stability_class", "Hill class",
+                   {StabilityClass::stable, "stable", "|phi| < 1: bounded"},
+                   {StabilityClass::unstable, "unstable", "phi > 1: growing"},
+                   {StabilityClass::period_doubling, "period_doubling", "phi < -1: growing, multipliers negative"},
+                   {StabilityClass::boundary, "boundary", "| |phi| - 1 | within the boundary tolerance"})
+
+std::string to_string(StabilityClass c) { return stability_class_choices().name(c); }
 
 StabilityClass hill_class(double phi, double boundary_tolerance) {
   const double a = std::abs(phi);

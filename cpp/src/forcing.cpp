@@ -7,21 +7,14 @@
 
 namespace dipte {
 
-Forcing parse_forcing(const std::string& name) {
-  if (name == "kepler") return Forcing::kepler;
-  if (name == "paper") return Forcing::paper;
-  if (name == "none") return Forcing::none;
-  throw InputError("forcing must be 'kepler', 'paper' or 'none', got '" + name + "'");
-}
+DIPTE_CHOICE_TABLE(Forcing, forcing_choices, "forcing", "forcing",
+                   {Forcing::kepler, "kepler", "the physical one: -phi_v'', phi_v the velocity direction"},
+                   {Forcing::paper, "paper", "the paper's theta differentiated twice"},
+                   {Forcing::none, "none", "the homogeneous equation"})
 
-std::string to_string(Forcing forcing) {
-  switch (forcing) {
-    case Forcing::kepler: return "kepler";
-    case Forcing::paper: return "paper";
-    case Forcing::none: return "none";
-  }
-  return "?";
-}
+Forcing parse_forcing(const std::string& name) { return forcing_choices().parse(name); }
+
+std::string to_string(Forcing forcing) { return forcing_choices().name(forcing); }
 
 double flight_path_angle(double e, double nu) {
   return std::atan2(e * std::sin(nu), 1 + e * std::cos(nu));

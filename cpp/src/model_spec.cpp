@@ -1,6 +1,7 @@
 #include "dipte/model_spec.hpp"
 
 #include "dipte/errors.hpp"
+#include "dipte/parameters.hpp"
 
 namespace dipte {
 
@@ -9,10 +10,37 @@ Orbit spec_orbit(const ModelSpec& spec) {
       .with_orientation(spec.inclination_deg, spec.argument_of_perigee_deg);
 }
 
+DIPTE_CHOICE_TABLE(SourceKind, source_choices, "source", "coefficient source",
+                   {SourceKind::exact, "exact", "Kepler's orbit and the interpolated profile"},
+                   {SourceKind::fit, "fit", "elliptic-basis series fitted to samples of them"})
+
 std::shared_ptr<const CoefficientSource> make_source(const ModelSpec& spec) {
-  if (spec.source == "exact") return std::make_shared<ExactSource>(spec_orbit(spec), spec.profile, spec.co_rotating);
-  if (spec.source == "fit") return std::make_shared<FitSource>(spec_orbit(spec), spec.profile, spec.fit, spec.co_rotating);
-  throw InputError("coefficient source must be 'exact' or 'fit', got '" + spec.source + "'");
+  if (source_choices().parse(spec.source) == SourceKind::exact) {
+    return std::make_shared<ExactSource>(spec_orbit(spec), spec.profile, spec.co_rotating);
+  }
+  return std::make_shared<FitSource>(spec_orbit(spec), spec.profile, spec.fit, spec.co_rotating);
+}
+
+void validate(const ModelSpec& spec, const std::string& where) {
+  for (const char* name : {"apogee_km", "perigee_km", "inclination_deg", "argument_of_perigee_deg"}) {
+    const Parameter& p = model_parameter(name);
+    p.check(p.get(spec), where);
+  }
+  (void)source_choices().parse(spec.source, where);
+  (void)model_weights(spec.vehicle, spec.coefficients, spec.options);
+}
+
+ModelSpec with_values(const ModelSpec& spec, const std::vector<std::pair<std::string, double>>& values,
+                      const std::string& where) {
+  for (const auto& [name, value] : values) model_parameter(name).check(value, where);
+  ModelSpec out = spec;
+  for (const auto& p : model_parameters()) {
+    for (const auto& [name, value] : values) {
+      if (name == p.name) p.set(out, value);
+    }
+  }
+  (void)model_weights(out.vehicle, out.coefficients, out.options);
+  return out;
 }
 
 PitchModel make_pitch_model(const ModelSpec& spec) {

@@ -12,30 +12,26 @@
 
 namespace dipte {
 
-RollYawReference parse_roll_yaw_reference(const std::string& name) {
-  if (name == "periodic_motion") return RollYawReference::periodic_motion;
-  if (name == "alpha_zero") return RollYawReference::alpha_zero;
-  throw InputError("roll-yaw reference must be 'periodic_motion' or 'alpha_zero', got '" + name + "'");
-}
+DIPTE_CHOICE_TABLE(RollYawReference, roll_yaw_reference_choices, "roll_yaw_reference", "roll-yaw reference",
+                   {RollYawReference::periodic_motion, "periodic_motion", "the forced periodic pitch motion (needs the kepler forcing)"},
+                   {RollYawReference::alpha_zero, "alpha_zero", "alpha = 0: a comparison only"})
 
-std::string to_string(RollYawReference r) {
-  return r == RollYawReference::periodic_motion ? "periodic_motion" : "alpha_zero";
-}
+RollYawReference parse_roll_yaw_reference(const std::string& name) { return roll_yaw_reference_choices().parse(name); }
+
+std::string to_string(RollYawReference r) { return roll_yaw_reference_choices().name(r); }
 
 std::string reference_label(RollYawReference r) {
   return r == RollYawReference::periodic_motion ? "periodic motion" : "alpha = 0";
 }
 
-std::string to_string(RollYawClass c) {
-  switch (c) {
-    case RollYawClass::stable: return "stable";
-    case RollYawClass::neutral: return "neutral";
-    case RollYawClass::unstable: return "unstable";
-    case RollYawClass::asymptotically_stable: return "asymptotically_stable";
-    case RollYawClass::boundary: return "boundary";
-  }
-  return "?";
-}
+DIPTE_CHOICE_TABLE(RollYawClass, roll_yaw_class_choices, "roll_yaw_class", "roll-yaw class",
+                   {RollYawClass::stable, "stable", "four distinct multipliers on the unit circle"},
+                   {RollYawClass::neutral, "neutral", "+1 or -1 repeated, none outside the circle"},
+                   {RollYawClass::unstable, "unstable", "a multiplier outside the unit circle"},
+                   {RollYawClass::asymptotically_stable, "asymptotically_stable", "every multiplier inside the unit circle"},
+                   {RollYawClass::boundary, "boundary", "on the unit circle within the tolerance, undecided"})
+
+std::string to_string(RollYawClass c) { return roll_yaw_class_choices().name(c); }
 
 RollYawTerms roll_yaw_terms(const Vehicle& v, const AeroCoefficients& c, const ModelOptions& options) {
   try {

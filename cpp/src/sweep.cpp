@@ -46,13 +46,13 @@ SweepAxis log_axis(const std::string& name, double start, double stop, int n) {
   return a;
 }
 
-SweepPath parse_sweep_path(const std::string& name) {
-  if (name == "fast") return SweepPath::fast;
-  if (name == "cvode") return SweepPath::cvode;
-  throw InputError("sweep path must be 'fast' or 'cvode', got '" + name + "'");
-}
+DIPTE_CHOICE_TABLE(SweepPath, sweep_path_choices, "sweep_path", "sweep path",
+                   {SweepPath::fast, "fast", "the Magnus product on a fixed grid (fourth order, with an error estimate from a second grid)"},
+                   {SweepPath::cvode, "cvode", "CVODE's variable-step integration (the reference, at its tolerances)"})
 
-std::string to_string(SweepPath path) { return path == SweepPath::fast ? "fast" : "cvode"; }
+SweepPath parse_sweep_path(const std::string& name) { return sweep_path_choices().parse(name); }
+
+std::string to_string(SweepPath path) { return sweep_path_choices().name(path); }
 
 std::size_t chart_bytes(std::size_t cells) {
   // phi, rotation number, spectral radius, error estimate (8 bytes each), class and

@@ -10,25 +10,15 @@
 
 namespace dipte {
 
-DistributionKind parse_distribution_kind(const std::string& name) {
-  if (name == "uniform") return DistributionKind::uniform;
-  if (name == "normal") return DistributionKind::normal;
-  if (name == "lognormal") return DistributionKind::lognormal;
-  if (name == "truncated_normal") return DistributionKind::truncated_normal;
-  throw InputError("distribution must be 'uniform', 'normal', 'lognormal' or 'truncated_normal', got '" +
-                   printable(name) + "'; did you mean '" +
-                   nearest_name(name, {"uniform", "normal", "lognormal", "truncated_normal"}) + "'?");
-}
+DIPTE_CHOICE_TABLE(DistributionKind, distribution_choices, "distribution", "distribution",
+                   {DistributionKind::uniform, "uniform", "on [low, high]"},
+                   {DistributionKind::normal, "normal", "mean, std"},
+                   {DistributionKind::lognormal, "lognormal", "ln x normal: median, log_std"},
+                   {DistributionKind::truncated_normal, "truncated_normal", "mean, std, restricted to [low, high]"})
 
-std::string to_string(DistributionKind kind) {
-  switch (kind) {
-    case DistributionKind::uniform: return "uniform";
-    case DistributionKind::normal: return "normal";
-    case DistributionKind::lognormal: return "lognormal";
-    case DistributionKind::truncated_normal: return "truncated_normal";
-  }
-  return "?";
-}
+DistributionKind parse_distribution_kind(const std::string& name) { return distribution_choices().parse(name); }
+
+std::string to_string(DistributionKind kind) { return distribution_choices().name(kind); }
 
 namespace {
 
@@ -236,14 +226,13 @@ void check_support(const ModelParameters& base, const std::vector<Distribution>&
   }
 }
 
-SamplingMethod parse_sampling_method(const std::string& name) {
-  if (name == "sobol") return SamplingMethod::sobol;
-  if (name == "mc") return SamplingMethod::monte_carlo;
-  throw InputError("sampling method must be 'sobol' (scrambled Sobol QMC) or 'mc' (plain Monte Carlo), got '" +
-                   printable(name) + "'");
-}
+DIPTE_CHOICE_TABLE(SamplingMethod, sampling_method_choices, "sampling_method", "sampling method",
+                   {SamplingMethod::sobol, "sobol", "scrambled Sobol QMC"},
+                   {SamplingMethod::monte_carlo, "mc", "plain Monte Carlo"})
 
-std::string to_string(SamplingMethod method) { return method == SamplingMethod::sobol ? "sobol" : "mc"; }
+SamplingMethod parse_sampling_method(const std::string& name) { return sampling_method_choices().parse(name); }
+
+std::string to_string(SamplingMethod method) { return sampling_method_choices().name(method); }
 
 void check_uq_options(const UqOptions& o, const std::string& where) {
   if (o.samples < 2) throw InputError(where + ": samples = " + std::to_string(o.samples) + " must be >= 2");

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "dipte/choice.hpp"
+
 namespace dipte {
 
 /// How log(rho) is interpolated between table nodes.
@@ -17,7 +19,9 @@ enum class Interpolation {
   linear,  ///< piecewise linear in log(rho): exponential between nodes, rho' jumps at nodes
 };
 
-/// Parses "pchip" or "linear"; anything else is an InputError naming the value.
+/// Anything but a name of interpolation_choices() is an InputError naming the value.
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<Interpolation>& interpolation_choices();
 Interpolation parse_interpolation(const std::string& name);
 std::string to_string(Interpolation interpolation);
 

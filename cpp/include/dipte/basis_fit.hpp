@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "dipte/choice.hpp"
 #include "dipte/fit_target.hpp"
 #include "dipte/interrupt.hpp"
 
@@ -19,6 +20,8 @@ enum class BasisFamily {
   sncn,     ///< sn and cn for each harmonic (2 H columns): the default
   fourier,  ///< sin and cos (2 H columns): the m = 0 limit of sncn
 };
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<BasisFamily>& basis_family_choices();
 BasisFamily parse_basis_family(const std::string& name);
 std::string to_string(BasisFamily family);
 
@@ -27,6 +30,8 @@ enum class ArgumentScaling {
   periodic,  ///< zeta_j = j P(m) t / T, P = 4 K (sn, cn) or 2 K (dn): period T / j exactly
   paper,     ///< zeta_j = j (2 pi / T) t, T-periodic only at m = 0 (the paper's Eq. Z)
 };
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<ArgumentScaling>& argument_scaling_choices();
 ArgumentScaling parse_argument_scaling(const std::string& name);
 std::string to_string(ArgumentScaling scaling);
 

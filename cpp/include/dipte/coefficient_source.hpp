@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "dipte/choice.hpp"
 #include "dipte/atmosphere.hpp"
 #include "dipte/basis_fit.hpp"
 #include "dipte/orbit.hpp"
@@ -112,6 +113,8 @@ enum class Sampling {
             ///< span from apogee to perigee in N/2 - 1 equal steps), mirrored and laid on
             ///< uniform times; speed by vis-viva at that altitude; nu = pi + i (359 deg) / (N - 1)
 };
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<Sampling>& sampling_choices();
 Sampling parse_sampling(const std::string& name);
 std::string to_string(Sampling sampling);
 

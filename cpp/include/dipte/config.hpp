@@ -9,17 +9,27 @@
 #include <vector>
 
 #include "dipte/aero/vehicle_file.hpp"
+#include "dipte/choice.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/sweep.hpp"
 #include "dipte/uncertain.hpp"
 
 namespace dipte {
 
+/// The choices of the configuration's text keys that no engine enum holds (dipte/choice.hpp):
+/// aero.model, aero.moment_curve and sweep.axes.scale; the others are the engine's tables.
+enum class AeroModel { coefficients, geometry };
+const ChoiceTable<AeroModel>& aero_model_choices();
+enum class MomentCurveChoice { linear, plate };
+const ChoiceTable<MomentCurveChoice>& moment_curve_choices();
+enum class AxisScale { linear, log };
+const ChoiceTable<AxisScale>& axis_scale_choices();
+
 struct AxisConfig {
   std::string name;
   double start = 0, stop = 0;
   int num = 0;
-  std::string scale = "linear";  ///< "linear" or "log"
+  std::string scale = "linear";  ///< a name of axis_scale_choices()
 };
 
 struct Config {
@@ -102,6 +112,9 @@ std::string default_config_toml();
 std::string to_toml(const Config& config);
 /// Every valid key, "section.key", with its help text (unit and valid range).
 std::vector<std::pair<std::string, std::string>> config_keys();
+/// Every key whose value is a name of a choice table, with that table's key (choice_lists()):
+/// ("model.forcing", "forcing"), ...
+std::vector<std::pair<std::string, std::string>> config_choices();
 
 /// The checks that span keys, made before any computation (and by chart_spec): apogee not
 /// below perigee, the profile loadable, both altitudes inside its table. Each message names

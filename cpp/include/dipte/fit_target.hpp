@@ -6,11 +6,15 @@
 
 #include <Eigen/Core>
 
+#include "dipte/choice.hpp"
+
 namespace dipte {
 
 enum class FitTarget { linear, log };
 
-FitTarget parse_fit_target(const std::string& name);  ///< "linear" or "log"
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<FitTarget>& fit_target_choices();
+FitTarget parse_fit_target(const std::string& name);
 std::string to_string(FitTarget target);
 
 /// Data y -> the fitted quantity g (y or log y); InputError naming `what` and the

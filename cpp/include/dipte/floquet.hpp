@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "dipte/basis_fit.hpp"
+#include "dipte/choice.hpp"
 #include "dipte/integrator.hpp"
 #include "dipte/model.hpp"
 #include "dipte/periodic_spline.hpp"
@@ -82,6 +83,8 @@ enum class StabilityClass {
   period_doubling,  ///< phi < -1: unstable, multipliers negative
   boundary,         ///< | |phi| - 1 | <= boundary tolerance
 };
+/// The classes' names in the order of their codes (chart files' hill_class; dipte/choice.hpp).
+const ChoiceTable<StabilityClass>& stability_class_choices();
 std::string to_string(StabilityClass c);
 
 /// Classification and derived figures of phi = tr(Phi_H) / 2.

@@ -3,6 +3,8 @@
 /// eccentricity and the true anomaly nu with its rates. Angles in rad, rates in rad/s.
 #include <string>
 
+#include "dipte/choice.hpp"
+
 namespace dipte {
 
 enum class Forcing {
@@ -10,7 +12,9 @@ enum class Forcing {
   paper,   ///< the paper's Eq. theta differentiated twice: +theta'', theta = nu + gamma - pi/2
   none,    ///< homogeneous equation
 };
-Forcing parse_forcing(const std::string& name);  ///< "kepler", "paper" or "none"
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<Forcing>& forcing_choices();
+Forcing parse_forcing(const std::string& name);
 std::string to_string(Forcing forcing);
 
 /// Flight-path angle gamma = atan2(e sin nu, 1 + e cos nu) [rad].

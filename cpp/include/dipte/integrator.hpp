@@ -3,13 +3,17 @@
 /// monodromies). The CVODE handles themselves are private (cpp/src/detail/cvode.hpp).
 #include <string>
 
+#include "dipte/choice.hpp"
+
 namespace dipte {
 
 enum class Method {
   adams,  ///< CVODE Adams-Moulton with fixed-point iteration (non-stiff; as MATLAB ode113)
   bdf,    ///< CVODE BDF with Newton iteration and a dense linear solver (stiff)
 };
-Method parse_method(const std::string& name);  ///< "adams" or "bdf"
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<Method>& method_choices();
+Method parse_method(const std::string& name);
 std::string to_string(Method method);
 
 struct IntegratorOptions {

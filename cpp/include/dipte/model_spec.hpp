@@ -5,8 +5,11 @@
 /// models from it, so they cannot disagree.
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "dipte/atmosphere.hpp"
+#include "dipte/choice.hpp"
 #include "dipte/coefficient_source.hpp"
 #include "dipte/model.hpp"
 
@@ -14,6 +17,11 @@ namespace dipte {
 namespace aero {
 struct GeometryCoupling;  // dipte/aero/coupling.hpp
 }
+
+/// The coefficient sources a spec names (ModelSpec::source holds the name).
+enum class SourceKind { exact, fit };
+/// The names and descriptions of the sources (dipte/choice.hpp).
+const ChoiceTable<SourceKind>& source_choices();
 
 /// The values the parameter registry reads and writes (cheap to copy: no profile).
 struct ModelParameters {
@@ -28,7 +36,7 @@ struct ModelParameters {
 
 struct ModelSpec : ModelParameters {
   DensityProfile profile = DensityProfile::embedded();
-  std::string source = "exact";  ///< coefficient source: "exact" or "fit"
+  std::string source = "exact";  ///< coefficient source: a name of source_choices()
   FitSourceOptions fit{};        ///< used when source == "fit"
   bool co_rotating = true;       ///< the air turns with the Earth (false: at rest)
   /// How the vehicle and coefficients came from the geometry (aero.model = "geometry"), or null
@@ -36,6 +44,16 @@ struct ModelSpec : ModelParameters {
   /// values above, so charts and margins may still move them.
   std::shared_ptr<const aero::GeometryCoupling> geometry;
 };
+
+/// Throws InputError "<where>: ..." naming the value unless the orbit's altitudes and orientation
+/// lie in their registry ranges, the source and the fit's sampling are names of their tables
+/// and the vehicle, coefficients and options give finite weights (model_weights).
+void validate(const ModelSpec& spec, const std::string& where = "ModelSpec");
+/// A copy with registry parameters set as chart axes set them: each (name, value) checked
+/// against its range first (InputError naming `where`), then set in the registry's order, and
+/// the result's weights checked.
+ModelSpec with_values(const ModelSpec& spec, const std::vector<std::pair<std::string, double>>& values,
+                      const std::string& where = "ModelSpec.with_values");
 
 /// The orbit of the spec's altitudes and orientation.
 Orbit spec_orbit(const ModelSpec& spec);

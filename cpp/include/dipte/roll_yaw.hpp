@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "dipte/choice.hpp"
 #include "dipte/integrator.hpp"
 #include "dipte/model.hpp"
 #include "dipte/model_spec.hpp"
@@ -27,8 +28,10 @@ enum class RollYawReference {
   periodic_motion,  ///< the forced T-periodic pitch (Newton shooting; needs the kepler forcing)
   alpha_zero,       ///< alpha = 0: a comparison only, not a motion of a forced vehicle
 };
-RollYawReference parse_roll_yaw_reference(const std::string& name);  ///< "periodic_motion" or "alpha_zero"
-std::string to_string(RollYawReference reference);                     ///< "periodic_motion" or "alpha_zero"
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<RollYawReference>& roll_yaw_reference_choices();
+RollYawReference parse_roll_yaw_reference(const std::string& name);
+std::string to_string(RollYawReference reference);
 std::string reference_label(RollYawReference reference);               ///< "periodic motion" or "alpha = 0"
 
 /// The roll-yaw class of a 4 x 4 monodromy (docs/model.md, "Roll and yaw: classes").
@@ -39,6 +42,8 @@ enum class RollYawClass {
   asymptotically_stable,  ///< every multiplier inside the unit circle (damping)
   boundary,               ///< on the unit circle within the tolerance, neither of the above decided
 };
+/// The classes' names in the order of their codes (RollYawChart::classes; dipte/choice.hpp).
+const ChoiceTable<RollYawClass>& roll_yaw_class_choices();
 std::string to_string(RollYawClass c);
 
 /// The roll-yaw terms per unit basis function (from validated inputs), I_xx and I_zz divided out.

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "dipte/choice.hpp"
 #include "dipte/coefficient_source.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/family.hpp"
@@ -33,7 +34,9 @@ SweepAxis log_axis(const std::string& name, double start, double stop, int n);
 
 /// How each cell is computed.
 enum class SweepPath { fast, cvode };
-SweepPath parse_sweep_path(const std::string& name);  ///< "fast" or "cvode"
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<SweepPath>& sweep_path_choices();
+SweepPath parse_sweep_path(const std::string& name);
 std::string to_string(SweepPath path);
 
 /// The step grid's bound for one group of points (those sharing the values of the

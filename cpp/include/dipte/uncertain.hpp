@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "dipte/choice.hpp"
 #include "dipte/parameters.hpp"
 
 namespace dipte {
@@ -20,8 +21,10 @@ enum class DistributionKind {
   lognormal,         ///< ln x normal with median exp(mu) = median, standard deviation log_std (support: x > 0)
   truncated_normal,  ///< mean, std, restricted to [low, high] (renormalised)
 };
-DistributionKind parse_distribution_kind(const std::string& name);  ///< the names below
-std::string to_string(DistributionKind kind);  ///< "uniform", "normal", "lognormal", "truncated_normal"
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<DistributionKind>& distribution_choices();
+DistributionKind parse_distribution_kind(const std::string& name);
+std::string to_string(DistributionKind kind);
 
 /// One uncertain input. Fields a kind does not use are NaN.
 struct Distribution {
@@ -81,7 +84,9 @@ enum class SamplingMethod {
   sobol,        ///< scrambled Sobol quasi-Monte Carlo, independent scramblings for the interval
   monte_carlo,  ///< plain (pseudo-random) Monte Carlo, the reference
 };
-SamplingMethod parse_sampling_method(const std::string& name);  ///< "sobol" or "mc"
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<SamplingMethod>& sampling_method_choices();
+SamplingMethod parse_sampling_method(const std::string& name);
 std::string to_string(SamplingMethod method);
 
 /// How a probability run samples. samples counts the base samples (Sobol: scramblings x a

@@ -8,21 +8,14 @@
 
 namespace dipte::aero {
 
-std::string to_string(GasSurfaceModel model) {
-  switch (model) {
-    case GasSurfaceModel::sentman: return "sentman";
-    case GasSurfaceModel::schaaf_chambre: return "schaaf_chambre";
-    case GasSurfaceModel::specular: return "specular";
-  }
-  return "?";
-}
+DIPTE_CHOICE_TABLE(GasSurfaceModel, gas_surface_model_choices, "gas_surface_model", "gas-surface model",
+                   {GasSurfaceModel::sentman, "sentman", "diffuse re-emission with energy accommodation alpha_E"},
+                   {GasSurfaceModel::schaaf_chambre, "schaaf_chambre", "normal and tangential momentum accommodation"},
+                   {GasSurfaceModel::specular, "specular", "hyperthermal specular reflection"})
 
-GasSurfaceModel gas_surface_model_from_string(const std::string& name) {
-  if (name == "sentman") return GasSurfaceModel::sentman;
-  if (name == "schaaf_chambre") return GasSurfaceModel::schaaf_chambre;
-  if (name == "specular") return GasSurfaceModel::specular;
-  throw InputError("gas-surface model '" + printable(name) + "' is not one of sentman, schaaf_chambre, specular");
-}
+std::string to_string(GasSurfaceModel model) { return gas_surface_model_choices().name(model); }
+
+GasSurfaceModel gas_surface_model_from_string(const std::string& name) { return gas_surface_model_choices().parse(name); }
 
 double FlowConditions::thermal_speed() const { return std::sqrt(2 * gas_constant * temperature / molar_mass); }
 

@@ -254,7 +254,7 @@ GeometryVehicle parse_vehicle(const std::string& text, const std::string& source
     Section s(*t, "[surface]", source,
               {"model", "energy_accommodation", "normal_accommodation", "tangential_accommodation",
                "wall_temperature_k"});
-    v.surface.model = gas_surface_model_from_string(s.text("model", to_string(v.surface.model)));
+    v.surface.model = gas_surface_model_choices().parse(s.text("model", to_string(v.surface.model)), s.key_where("model"));
     v.surface.energy_accommodation = s.number("energy_accommodation", v.surface.energy_accommodation);
     v.surface.normal_accommodation = s.number("normal_accommodation", v.surface.normal_accommodation);
     v.surface.tangential_accommodation = s.number("tangential_accommodation", v.surface.tangential_accommodation);

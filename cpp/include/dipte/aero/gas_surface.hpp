@@ -14,6 +14,8 @@
 
 #include <Eigen/Core>
 
+#include "dipte/choice.hpp"
+
 namespace dipte::aero {
 
 /// Universal gas constant [J/(mol K)] (2019 SI: N_A k_B exactly).
@@ -24,8 +26,10 @@ enum class GasSurfaceModel {
   schaaf_chambre,  ///< normal and tangential momentum accommodation sigma_n, sigma_t; re-emission at T_w
   specular,        ///< hyperthermal specular reflection (s -> infinity): C_p = 4 (V.n / V)^2, no shear
 };
+/// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
+const ChoiceTable<GasSurfaceModel>& gas_surface_model_choices();
 std::string to_string(GasSurfaceModel model);
-/// Throws InputError naming the accepted names (sentman, schaaf_chambre, specular).
+/// Throws InputError naming the accepted names (gas_surface_model_choices()).
 GasSurfaceModel gas_surface_model_from_string(const std::string& name);
 
 /// The free stream in body axes is set by the attitude; these are its magnitudes.
