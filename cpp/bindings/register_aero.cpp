@@ -154,8 +154,8 @@ void register_aero(py::module_& parent) {
            "normal_accommodation"_a = GasSurface{}.normal_accommodation,
            "tangential_accommodation"_a = GasSurface{}.tangential_accommodation,
            "wall_temperature"_a = GasSurface{}.wall_temperature,
-           "model: sentman, schaaf_chambre or specular; wall_temperature [K]")
-      .def_property_readonly("model", [](const GasSurface& g) { return to_string(g.model); }, "sentman, schaaf_chambre or specular")
+           ("model: " + gas_surface_model_choices().alternatives() + "; wall_temperature [K]").c_str())
+      .def_property_readonly("model", [](const GasSurface& g) { return to_string(g.model); }, gas_surface_model_choices().alternatives().c_str())
       .def_readonly("energy_accommodation", &GasSurface::energy_accommodation, "alpha_E [-] in [0, 1] (Sentman)")
       .def_readonly("normal_accommodation", &GasSurface::normal_accommodation, "sigma_n [-] in [0, 2] (Schaaf and Chambre)")
       .def_readonly("tangential_accommodation", &GasSurface::tangential_accommodation, "sigma_t [-] in [0, 2] (Schaaf and Chambre)")

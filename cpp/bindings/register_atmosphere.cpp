@@ -26,7 +26,7 @@ void dipte::bindings::register_atmosphere(py::module_& m) {
                                    column(temperature_in, "temperature"), column(molar_mass_in, "molar_mass"),
                                    parse_interpolation(interpolation), std::move(source));
            }),
-           "altitude"_a, "density"_a, "interpolation"_a = "pchip", "source"_a = "arrays", "temperature"_a = py::none(),
+           "altitude"_a, "density"_a, "interpolation"_a = to_string(default_interpolation), "source"_a = "arrays", "temperature"_a = py::none(),
            "molar_mass"_a = py::none(),
            "From arrays: altitude [m] strictly increasing, density [kg/m^3] > 0; optionally temperature [K] > 0 "
            "and molar_mass [kg/mol] in (0, 1) at each altitude (None: the profile has no such column).")
@@ -34,7 +34,7 @@ void dipte::bindings::register_atmosphere(py::module_& m) {
                   [](const std::string& path, const std::string& interpolation) {
                     return DensityProfile::from_file(path, parse_interpolation(interpolation));
                   },
-                  "path"_a, "interpolation"_a = "pchip",
+                  "path"_a, "interpolation"_a = to_string(default_interpolation),
                   "From a text file of two columns, altitude [km] and density [kg/m^3], or four: and temperature [K], "
                   "mean molar mass [kg/mol].")
       .def_static("from_text",
@@ -43,13 +43,13 @@ void dipte::bindings::register_atmosphere(py::module_& m) {
                     return DensityProfile::from_text(text, source,
                                                      parse_interpolation(interpolation));
                   },
-                  "text"_a, "source"_a, "interpolation"_a = "pchip", "A profile from text: rows of altitude [km] and density [kg/m^3] (and optionally temperature [K] and molar "
+                  "text"_a, "source"_a, "interpolation"_a = to_string(default_interpolation), "A profile from text: rows of altitude [km] and density [kg/m^3] (and optionally temperature [K] and molar "
                   "mass [kg/mol]), '#' comments; `source` names it in messages.")
       .def_static("embedded",
                   [](const std::string& name, const std::string& interpolation) {
                     return DensityProfile::embedded(name, parse_interpolation(interpolation));
                   },
-                  "name"_a = "mean", "interpolation"_a = "pchip",
+                  "name"_a = "mean", "interpolation"_a = to_string(default_interpolation),
                   "Embedded NRLMSISE-00 profile: 'mean' (F10.7 150), 'low' (70), 'high' (250).")
       .def_static("embedded_names", &DensityProfile::embedded_names, "Names of the embedded NRLMSISE-00 tables (mean, low, high solar activity).")
       .def("density", [](const DensityProfile& p, const RealArray& h) {
@@ -82,7 +82,7 @@ void dipte::bindings::register_atmosphere(py::module_& m) {
       .def_property_readonly("altitudes", &DensityProfile::altitudes, "table altitudes [m]")
       .def_property_readonly("densities", &DensityProfile::densities, "table densities [kg/m^3]")
       .def_property_readonly("interpolation",
-                             [](const DensityProfile& p) { return to_string(p.interpolation()); }, "pchip or linear (in log rho against altitude).")
+                             [](const DensityProfile& p) { return to_string(p.interpolation()); }, (interpolation_choices().alternatives() + " (in log rho against altitude)").c_str())
       .def_property_readonly("source", &DensityProfile::source, "Where the table came from: embedded:<name>, a file path or 'arrays'.")
       .def_property_readonly("provenance", &DensityProfile::provenance,
                              "the file's '#' comment lines: model, inputs, version")

@@ -1,6 +1,7 @@
 #include <pybind11/stl.h>
 
 #include "dipte/chart_io.hpp"
+#include "dipte/choice.hpp"
 #include "dipte/config.hpp"
 #include "register.hpp"
 
@@ -16,7 +17,7 @@ void register_config(py::module_& m) {
       .def_readonly("start", &AxisConfig::start, "First value [the parameter's unit]")
       .def_readonly("stop", &AxisConfig::stop, "Last value [the parameter's unit]")
       .def_readonly("num", &AxisConfig::num, "Number of values [-]")
-      .def_readonly("scale", &AxisConfig::scale, "linear or log");
+      .def_readonly("scale", &AxisConfig::scale, axis_scale_choices().alternatives().c_str());
   py::class_<Config>(m, "Config", "A validated dipte configuration (the TOML schema of dipte_sweep).")
       .def(py::init<>())
       .def_property_readonly("apogee_km", [](const Config& c) { return c.model.apogee_km; }, "[km]")
@@ -30,26 +31,26 @@ void register_config(py::module_& m) {
                     "The nonlinear model's C_m(alpha) without a geometry: 'linear' or 'plate' (aero.moment_curve)")
       .def_readonly("given", &Config::given, "Every key set by the text or an override -> where")
       .def_readonly("profile", &Config::profile, "Embedded profile name (mean, low, high) or a profile file path")
-      .def_readonly("interpolation", &Config::interpolation, "pchip or linear (log rho against altitude)")
+      .def_readonly("interpolation", &Config::interpolation, (interpolation_choices().alternatives() + " (log rho against altitude)").c_str())
       .def_property_readonly("density_scale", [](const Config& c) { return c.model.options.density_scale; }, "[-]")
       .def_property_readonly("vehicle", [](const Config& c) { return c.model.vehicle; }, "Inertias [kg m^2], reference area [m^2] and length [m]")
       .def_property_readonly("coefficients", [](const Config& c) { return c.model.coefficients; }, "C_mq, C_madot, C_ma [-]")
       .def_property_readonly("gravity_gradient", [](const Config& c) { return c.model.options.gravity_gradient; }, "Whether the gravity-gradient torque is in the model")
-      .def_readonly("source", &Config::source, "exact or fit")
+      .def_readonly("source", &Config::source, source_choices().alternatives().c_str())
       .def_readonly("fit_samples", &Config::fit_samples, "Samples per orbit for the fit source [-]")
-      .def_readonly("fit_sampling", &Config::fit_sampling, "uniform or paper")
-      .def_readonly("forcing", &Config::forcing, "kepler, paper or none")
+      .def_readonly("fit_sampling", &Config::fit_sampling, sampling_choices().alternatives().c_str())
+      .def_readonly("forcing", &Config::forcing, forcing_choices().alternatives().c_str())
       .def_readonly("rate_coupling", &Config::rate_coupling, "Whether the orbit's pitch rate enters the damping moment")
       .def_readonly("alpha0_deg", &Config::alpha0_deg, "Initial angle of attack [deg]")
       .def_readonly("alpha_rate0_deg_s", &Config::alpha_rate0_deg_s, "Initial pitch rate alpha' [deg/s]")
       .def_readonly("orbits", &Config::orbits, "Length of pitch runs [orbits]")
       .def_readonly("points_per_orbit", &Config::points_per_orbit, "Output points per orbit of pitch runs [-]")
       .def_readonly("full_cone_deg", &Config::full_cone_deg, "Pointing requirement, full cone [deg]")
-      .def_readonly("method", &Config::method, "CVODE method of pitch runs: adams or bdf")
+      .def_readonly("method", &Config::method, ("CVODE method of pitch runs: " + method_choices().alternatives()).c_str())
       .def_readonly("rtol", &Config::rtol, "CVODE relative tolerance of pitch runs [-]")
       .def_readonly("atol", &Config::atol, "CVODE absolute tolerance of pitch runs [rad, rad/s]")
       .def_readonly("axes", &Config::axes, "The [[sweep.axes]] entries")
-      .def_readonly("path", &Config::path, "Floquet path of charts: fast or cvode")
+      .def_readonly("path", &Config::path, ("Floquet path of charts: " + sweep_path_choices().alternatives()).c_str())
       .def_readonly("fast", &Config::fast, "Options of the fast path")
       .def_readonly("cvode_rtol", &Config::cvode_rtol, "CVODE relative tolerance of the Floquet reference [-]")
       .def_readonly("cvode_atol", &Config::cvode_atol, "CVODE absolute tolerance of the Floquet reference [-] (monodromy columns)")
@@ -108,6 +109,24 @@ void register_config(py::module_& m) {
   m.def("config_profile", &config_profile, "config"_a, "The density profile a configuration names (embedded or loaded from its file).");
   m.def("sweep_options", &sweep_options, "config"_a, "The engine options of [sweep] (SweepOptions).");
   m.def("integrator_options", &integrator_options, "config"_a, "The CVODE options of a configuration's pitch runs.");
+  m.def("choices",
+        [] {
+          std::map<std::string, std::vector<std::pair<std::string, std::string>>> out;
+          for (const auto& c : choice_lists()) out[c.key] = c.entries;
+          return out;
+        },
+        "Every choice table of the engine (dipte/choice.hpp): {key: [(name, description), ...]} in each table's "
+        "order, the one source of the names that parse, the configuration, the command line and the stubs accept.");
+  m.def("config_choices",
+        [] {
+          std::map<std::string, std::string> out;
+          for (const auto& [key, choice] : config_choices()) out[key] = choice;
+          return out;
+        },
+        "The configuration keys whose values are names of a choice table: {'model.forcing': 'forcing', ...}.");
+  m.def("check_choice", &check_choice, "key"_a, "name"_a, "where"_a = "",
+        "`name` when it is a name of the choice table `key` (choices()); else InputError naming it, `where` it "
+        "came from and the valid names.");
 }
 
 }  // namespace dipte::bindings

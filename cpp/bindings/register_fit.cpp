@@ -91,8 +91,9 @@ void register_fit(py::module_& m) {
              return Z;
            },
            "t"_a, "The design matrix Z at times t [s] (column 0 is the constant).")
-      .def_property_readonly("family", [](const BasisSeries& s) { return to_string(s.family()); }, "sn, cn, dn, sncn or fourier")
-      .def_property_readonly("scaling", [](const BasisSeries& s) { return to_string(s.scaling()); }, "Argument scaling: periodic or paper")
+      .def_property_readonly("family", [](const BasisSeries& s) { return to_string(s.family()); }, basis_family_choices().alternatives().c_str())
+      .def_property_readonly("scaling", [](const BasisSeries& s) { return to_string(s.scaling()); },
+                             ("Argument scaling: " + argument_scaling_choices().alternatives()).c_str())
       .def_property_readonly("harmonics", &BasisSeries::harmonics, "Harmonics H [-]")
       .def_property_readonly("m", &BasisSeries::m, "elliptic parameter m = k^2 [-]")
       .def_property_readonly("quarter_period", &BasisSeries::quarter_period, "K(m), the complete elliptic integral [-]")
@@ -119,9 +120,10 @@ void register_fit(py::module_& m) {
           const auto tv = t.vector("t"), yv = y.vector("y");
           return with_progress(progress, [&](const Progress& p) { return fit_basis(tv, yv, period, options, p); });
         },
-        "t"_a, "y"_a, "period"_a, "family"_a = "sncn", "scaling"_a = "periodic",
-        "target"_a = "log", "harmonics"_a = 20, "m"_a = 0.19404, "search_m"_a = true,
-        "m_max"_a = 0.99, "progress"_a = py::none(),
+        "t"_a, "y"_a, "period"_a, "family"_a = to_string(BasisOptions{}.family),
+        "scaling"_a = to_string(BasisOptions{}.scaling), "target"_a = to_string(BasisOptions{}.target),
+        "harmonics"_a = BasisOptions{}.harmonics, "m"_a = BasisOptions{}.m, "search_m"_a = BasisOptions{}.search_m,
+        "m_max"_a = BasisOptions{}.m_max, "progress"_a = py::none(),
         "Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md); "
         "progress(done, total) is called after every least-squares solve (the m search makes about 45).");
 
@@ -130,7 +132,7 @@ void register_fit(py::module_& m) {
                          const std::string& target) {
                return PeriodicSpline(t.vector("t"), y.vector("y"), period, parse_fit_target(target));
              }),
-             "t"_a, "y"_a, "period"_a, "target"_a = "log");
+             "t"_a, "y"_a, "period"_a, "target"_a = to_string(BasisOptions{}.target));
   bind_evaluation(spline);
 
   py::class_<OrbitSamples>(m, "OrbitSamples", "Samples over one orbit (SI).")
@@ -142,7 +144,8 @@ void register_fit(py::module_& m) {
         [](const Orbit& o, const DensityProfile& p, int samples, const std::string& sampling, bool co_rotating) {
           return sample_orbit(o, p, samples, parse_sampling(sampling), co_rotating);
         },
-        "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform", "co_rotating"_a = true,
+        "orbit"_a, "profile"_a, "samples"_a = FitSourceOptions{}.samples,
+        "sampling"_a = to_string(FitSourceOptions{}.sampling), "co_rotating"_a = true,
         py::call_guard<Interruptible>(),
         "`samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed through the air "
         "[m/s]: |v_rel| with co_rotating, else v); sampling uniform or paper.");

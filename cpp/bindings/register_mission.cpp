@@ -67,11 +67,13 @@ void register_mission(py::module_& m) {
              validate(o);
              return o;
            }),
-           "drag_coefficient"_a = 2.2, "mass_kg"_a = 4.0,
-           "reentry_altitude_km"_a = 120.0, "max_years"_a = 25.0, "f107"_a = 0.0,
-           "f107_days"_a = std::vector<double>{}, "f107_values"_a = std::vector<double>{}, "rtol"_a = 1e-10,
-           "quadrature_nodes"_a = 0, "max_change_per_orbit"_a = 0.01, "fast"_a = FastOptions{},
-           "boundary_tolerance"_a = 1e-8, "threads"_a = 0)
+           "drag_coefficient"_a = MissionOptions{}.drag_coefficient, "mass_kg"_a = MissionOptions{}.mass,
+           "reentry_altitude_km"_a = MissionOptions{}.reentry_altitude / 1e3, "max_years"_a = MissionOptions{}.max_years,
+           "f107"_a = MissionOptions{}.f107, "f107_days"_a = MissionOptions{}.f107_days,
+           "f107_values"_a = MissionOptions{}.f107_values, "rtol"_a = MissionOptions{}.rtol,
+           "quadrature_nodes"_a = MissionOptions{}.quadrature_nodes,
+           "max_change_per_orbit"_a = MissionOptions{}.max_change_per_orbit, "fast"_a = MissionOptions{}.fast,
+           "boundary_tolerance"_a = MissionOptions{}.boundary_tolerance, "threads"_a = MissionOptions{}.threads)
       .def_readonly("drag_coefficient", &MissionOptions::drag_coefficient, "C_D [-]")
       .def_readonly("mass_kg", &MissionOptions::mass, "m [kg]")
       .def_property_readonly("reentry_altitude_km", [](const MissionOptions& o) { return o.reentry_altitude / 1e3; }, "[km]")

@@ -4,6 +4,7 @@
 
 #include "dipte/errors.hpp"
 #include "dipte/model.hpp"
+#include "dipte/model_spec.hpp"
 #include "dipte/pitch.hpp"
 #include "real_array.hpp"
 #include "register.hpp"
@@ -21,10 +22,12 @@ void register_model(py::module_& m) {
              return BasisOptions{parse_basis_family(family), parse_argument_scaling(scaling),
                                  parse_fit_target(target), harmonics, mm, search_m, m_max};
            }),
-           "family"_a = "sncn", "scaling"_a = "periodic", "target"_a = "log",
-           "harmonics"_a = 20, "m"_a = 0.19404, "search_m"_a = true, "m_max"_a = 0.99)
-      .def_property_readonly("family", [](const BasisOptions& o) { return to_string(o.family); }, "sn, cn, dn, sncn or fourier")
-      .def_property_readonly("scaling", [](const BasisOptions& o) { return to_string(o.scaling); }, "Argument scaling: periodic or paper")
+           "family"_a = to_string(BasisOptions{}.family), "scaling"_a = to_string(BasisOptions{}.scaling),
+           "target"_a = to_string(BasisOptions{}.target), "harmonics"_a = BasisOptions{}.harmonics,
+           "m"_a = BasisOptions{}.m, "search_m"_a = BasisOptions{}.search_m, "m_max"_a = BasisOptions{}.m_max)
+      .def_property_readonly("family", [](const BasisOptions& o) { return to_string(o.family); }, basis_family_choices().alternatives().c_str())
+      .def_property_readonly("scaling", [](const BasisOptions& o) { return to_string(o.scaling); },
+                             ("Argument scaling: " + argument_scaling_choices().alternatives()).c_str())
       .def_property_readonly("target", [](const BasisOptions& o) { return to_string(o.target); }, "Fit the values (linear) or their logarithm (log)")
       .def_readonly("harmonics", &BasisOptions::harmonics, "Harmonics H [-]")
       .def_readonly("m", &BasisOptions::m, "Elliptic parameter m = k^2 [-] (when not searched)")
@@ -53,7 +56,7 @@ void register_model(py::module_& m) {
       m, "CoefficientSource", "Where rho(t), v(t), nu(t) come from: ExactSource or FitSource.")
       .def("at", &CoefficientSource::at, "t"_a, "Environment at t [s] after apogee")
       .def_property_readonly("orbit", &CoefficientSource::orbit, "The orbit the source describes")
-      .def_property_readonly("name", &CoefficientSource::name, "exact or fit")
+      .def_property_readonly("name", &CoefficientSource::name, source_choices().alternatives().c_str())
       .def_property_readonly("co_rotating", &CoefficientSource::co_rotating,
                              "Whether the air turns with the Earth (else it is at rest)");
   py::class_<ExactSource, CoefficientSource, std::shared_ptr<ExactSource>>(
@@ -73,8 +76,8 @@ void register_model(py::module_& m) {
                  o, p, FitSourceOptions{density, speed, equation_of_centre, samples, parse_sampling(sampling)},
                  co_rotating);
            }),
-           "orbit"_a, "profile"_a, "samples"_a = 502, "sampling"_a = "uniform",
-           "density"_a = BasisOptions{},
+           "orbit"_a, "profile"_a, "samples"_a = FitSourceOptions{}.samples,
+           "sampling"_a = to_string(FitSourceOptions{}.sampling), "density"_a = FitSourceOptions{}.density,
            "speed"_a = FitSourceOptions{}.speed,
            "equation_of_centre"_a = FitSourceOptions{}.equation_of_centre, "co_rotating"_a = true,
            py::call_guard<Interruptible>())
@@ -155,14 +158,15 @@ void register_model(py::module_& m) {
              return PitchModel(std::move(source), v, c,
                                ModelOptions{parse_forcing(forcing), rate_coupling, gravity_gradient, density_scale});
            }),
-           "source"_a, "vehicle"_a = Vehicle{}, "coefficients"_a = AeroCoefficients{}, "forcing"_a = "kepler",
-           "rate_coupling"_a = false, "gravity_gradient"_a = true, "density_scale"_a = 1.0)
+           "source"_a, "vehicle"_a = Vehicle{}, "coefficients"_a = AeroCoefficients{}, "forcing"_a = to_string(ModelOptions{}.forcing),
+           "rate_coupling"_a = ModelOptions{}.rate_coupling, "gravity_gradient"_a = ModelOptions{}.gravity_gradient,
+           "density_scale"_a = ModelOptions{}.density_scale)
       .def("at_times", &PitchModel::at_times, "t"_a, "coefficients at times t [s]")
       .def_property_readonly("period", &PitchModel::period, "T [s]")
       .def_property_readonly("area_factor", &PitchModel::area_factor, "A = S l^2 / (4 J) [m^2/kg]")
       .def_property_readonly("vehicle", &PitchModel::vehicle, "Inertias [kg m^2], reference area [m^2] and length [m]")
       .def_property_readonly("coefficients", &PitchModel::coefficients, "C_mq, C_madot, C_ma [-]")
-      .def_property_readonly("forcing", [](const PitchModel& p) { return to_string(p.forcing()); }, "kepler, paper or none")
+      .def_property_readonly("forcing", [](const PitchModel& p) { return to_string(p.forcing()); }, forcing_choices().alternatives().c_str())
       .def_property_readonly("rate_coupling", &PitchModel::rate_coupling, "Whether the orbit's pitch rate enters the damping moment")
       .def_property_readonly("gravity_gradient", &PitchModel::gravity_gradient, "whether k_g and f_g are included")
       .def_property_readonly("density_scale", &PitchModel::density_scale, "rho -> density_scale rho [-]")
@@ -199,9 +203,9 @@ void register_model(py::module_& m) {
              validate(o);
              return o;
            }),
-           "method"_a = "adams", "rtol"_a = IntegratorOptions{}.rtol,
+           "method"_a = to_string(IntegratorOptions{}.method), "rtol"_a = IntegratorOptions{}.rtol,
            "atol"_a = IntegratorOptions{}.atol, "max_steps"_a = IntegratorOptions{}.max_steps)
-      .def_property_readonly("method", [](const IntegratorOptions& o) { return to_string(o.method); }, "adams or bdf")
+      .def_property_readonly("method", [](const IntegratorOptions& o) { return to_string(o.method); }, method_choices().alternatives().c_str())
       .def_readonly("rtol", &IntegratorOptions::rtol, "CVODE relative tolerance [-]")
       .def_readonly("atol", &IntegratorOptions::atol, "CVODE absolute tolerance [rad, rad/s: the state's units]")
       .def_readonly("max_steps", &IntegratorOptions::max_steps, "Step budget per call [-]")

@@ -30,28 +30,27 @@ void register_parameters(py::module_& m) {
              s.options = ModelOptions{parse_forcing(forcing), rate_coupling, gravity_gradient, density_scale};
              s.fit.samples = fit_samples;
              s.fit.sampling = parse_sampling(fit_sampling);
-             model_parameter("apogee_km").check(apogee_km, "ModelSpec");
-             model_parameter("perigee_km").check(perigee_km, "ModelSpec");
-             model_parameter("inclination_deg").check(inclination_deg, "ModelSpec");
-             model_parameter("argument_of_perigee_deg").check(argument_of_perigee_deg, "ModelSpec");
-             (void)model_weights(s.vehicle, s.coefficients, s.options);
+             validate(s);
              return s;
            }),
-           "apogee_km"_a = 700.0, "perigee_km"_a = 200.0, "profile"_a = DensityProfile::embedded(),
-           "source"_a = "exact", "vehicle"_a = Vehicle{}, "coefficients"_a = AeroCoefficients{},
-           "forcing"_a = "kepler", "rate_coupling"_a = false, "gravity_gradient"_a = true, "density_scale"_a = 1.0,
-           "fit_samples"_a = 502, "fit_sampling"_a = "uniform", "inclination_deg"_a = default_inclination_deg,
-           "argument_of_perigee_deg"_a = default_argument_of_perigee_deg, "co_rotating"_a = true)
+           "apogee_km"_a = ModelSpec{}.apogee_km, "perigee_km"_a = ModelSpec{}.perigee_km,
+           "profile"_a = ModelSpec{}.profile, "source"_a = ModelSpec{}.source, "vehicle"_a = ModelSpec{}.vehicle,
+           "coefficients"_a = ModelSpec{}.coefficients, "forcing"_a = to_string(ModelSpec{}.options.forcing),
+           "rate_coupling"_a = ModelSpec{}.options.rate_coupling,
+           "gravity_gradient"_a = ModelSpec{}.options.gravity_gradient,
+           "density_scale"_a = ModelSpec{}.options.density_scale, "fit_samples"_a = ModelSpec{}.fit.samples,
+           "fit_sampling"_a = to_string(ModelSpec{}.fit.sampling), "inclination_deg"_a = ModelSpec{}.inclination_deg,
+           "argument_of_perigee_deg"_a = ModelSpec{}.argument_of_perigee_deg, "co_rotating"_a = ModelSpec{}.co_rotating)
       .def_readonly("apogee_km", &ModelSpec::apogee_km, "[km]")
       .def_readonly("perigee_km", &ModelSpec::perigee_km, "[km]")
       .def_readonly("inclination_deg", &ModelSpec::inclination_deg, "Orbit inclination i [deg]")
       .def_readonly("argument_of_perigee_deg", &ModelSpec::argument_of_perigee_deg, "Argument of perigee omega_p [deg]")
       .def_readonly("co_rotating", &ModelSpec::co_rotating, "Whether the air turns with the Earth (else at rest)")
       .def_readonly("profile", &ModelSpec::profile, "The density profile [kg/m^3 against altitude in m]")
-      .def_readonly("source", &ModelSpec::source, "exact or fit")
+      .def_readonly("source", &ModelSpec::source, source_choices().alternatives().c_str())
       .def_readonly("vehicle", &ModelSpec::vehicle, "Inertias [kg m^2], reference area [m^2] and length [m]")
       .def_readonly("coefficients", &ModelSpec::coefficients, "C_mq, C_madot, C_ma [-]")
-      .def_property_readonly("forcing", [](const ModelSpec& s) { return to_string(s.options.forcing); }, "kepler, paper or none")
+      .def_property_readonly("forcing", [](const ModelSpec& s) { return to_string(s.options.forcing); }, forcing_choices().alternatives().c_str())
       .def_property_readonly("rate_coupling", [](const ModelSpec& s) { return s.options.rate_coupling; }, "Whether the orbit's pitch rate enters the damping moment")
       .def_property_readonly("gravity_gradient", [](const ModelSpec& s) { return s.options.gravity_gradient; }, "Whether the gravity-gradient torque is in the model")
       .def_property_readonly("density_scale", [](const ModelSpec& s) { return s.options.density_scale; }, "[-]")
@@ -63,17 +62,9 @@ void register_parameters(py::module_& m) {
            "A registry parameter's value (in its unit: see parameters()).")
       .def("with_values",
            [](const ModelSpec& s, const py::kwargs& values) {
-             // In the registry's order, as a chart cell applies its axes' values.
-             for (const auto& [k, v] : values) {
-               const Parameter& p = model_parameter(py::str(k));
-               p.check(v.cast<double>(), "ModelSpec.with_values");
-             }
-             ModelSpec out = s;
-             for (const auto& p : model_parameters()) {
-               if (values.contains(p.name.c_str())) p.set(out, values[p.name.c_str()].cast<double>());
-             }
-             (void)model_weights(out.vehicle, out.coefficients, out.options);
-             return out;
+             std::vector<std::pair<std::string, double>> given;
+             for (const auto& [k, v] : values) given.emplace_back(py::str(k), v.cast<double>());
+             return with_values(s, given);
            },
            "A copy with registry parameters set as chart axes set them, in the registry's order "
            "(e.g. with_values(cma=-3, sigma=0)).")
@@ -85,7 +76,7 @@ void register_parameters(py::module_& m) {
              if (co_rotating) out.co_rotating = *co_rotating;
              if (forcing) out.options.forcing = parse_forcing(*forcing);
              if (gravity_gradient) out.options.gravity_gradient = *gravity_gradient;
-             if (source) out.source = *source;
+             if (source) out.source = source_choices().name(source_choices().parse(*source));
              if (profile) out.profile = *profile;
              if (fit_sampling) out.fit.sampling = parse_sampling(*fit_sampling);
              return out;
@@ -123,10 +114,18 @@ void register_parameters(py::module_& m) {
       .def_property_readonly("range_text", &Parameter::range_text, "The valid range as text, as messages give it")
       .def_property_readonly("label", &Parameter::label, "'C_ma [-]' style plot label")
       .def_property_readonly("default", [](const Parameter& p) { return p.get(ModelParameters{}); }, "Default value [the parameter's unit]")
+      .def_readonly("margin_span", &Parameter::margin_span,
+                    "Default margin search span either side of the design value [the parameter's unit], or a fraction "
+                    "[-] of it when margin_span_relative (NaN: none)")
+      .def_readonly("margin_span_relative", &Parameter::margin_span_relative, "margin_span is a fraction of the value")
       .def("__repr__", [](const Parameter& p) {
         return "Parameter(" + p.name + ": " + p.label() + ", " + p.range_text() + ", default " +
                with_unit(p.get(ModelParameters{}), p.unit) + ")";
       });
+  m.def("default_margin_span", [](const std::string& name, const ModelSpec& spec) { return default_margin_span(name, spec); },
+        "parameter"_a, "spec"_a,
+        "The default margin search span of `parameter` at `spec` [the parameter's unit] (the registry's "
+        "margin_span; InputError for a parameter without one).");
   m.def("parameters", &model_parameters, py::return_value_policy::reference, "The parameter registry.");
   m.def("parameter", &model_parameter, "name"_a, py::return_value_policy::reference, "The registry entry of a parameter by name (InputError with the valid names otherwise).");
   m.def("nearest_name", &nearest_name, "word"_a, "valid"_a,

@@ -27,7 +27,7 @@ RollYawOptions options(const std::string& reference, const IntegratorOptions& in
 void register_roll_yaw(py::module_& m) {
   py::class_<RollYawSpectrum>(m, "RollYawSpectrum", "The roll-yaw class of a 4 x 4 monodromy (docs/model.md).")
       .def_property_readonly("classification", [](const RollYawSpectrum& s) { return to_string(s.classification); },
-                             "'stable', 'neutral', 'unstable', 'asymptotically_stable' or 'boundary'")
+                             roll_yaw_class_choices().alternatives().c_str())
       .def_readonly("multipliers", &RollYawSpectrum::multipliers, "The four multipliers, by decreasing modulus [-]")
       .def_readonly("spectral_radius", &RollYawSpectrum::spectral_radius, "max |lambda| [-]")
       .def_readonly("invariants", &RollYawSpectrum::invariants,
@@ -55,7 +55,7 @@ void register_roll_yaw(py::module_& m) {
       .def_readonly("damping_integral", &RollYawResult::damping_integral, "int_0^T tr A dt [-]")
       .def_readonly("det_error", &RollYawResult::det_error, "|det M / exp(int tr A) - 1| (Liouville: 0) [-]")
       .def_property_readonly("reference", [](const RollYawResult& r) { return to_string(r.reference); },
-                             "'periodic_motion' or 'alpha_zero'")
+                             roll_yaw_reference_choices().alternatives().c_str())
       .def_property_readonly("reference_label", [](const RollYawResult& r) { return reference_label(r.reference); },
                              "'periodic motion' or 'alpha = 0'")
       .def_readonly("reference_alpha0", &RollYawResult::reference_alpha0, "alpha_ref(0) [rad]")
@@ -75,7 +75,7 @@ void register_roll_yaw(py::module_& m) {
           const RollYawOptions o = options(reference, integrator, boundary_tolerance);
           return roll_yaw_floquet(model, curve, o);
         },
-        "model"_a, "curve"_a = py::none(), py::kw_only(), "reference"_a = "periodic_motion",
+        "model"_a, "curve"_a = py::none(), py::kw_only(), "reference"_a = to_string(RollYawOptions{}.reference),
         "integrator"_a = RollYawOptions{}.integrator, "boundary_tolerance"_a = RollYawOptions{}.boundary_tolerance,
         "Roll-yaw Floquet analysis (CVODE) of the model about the reference pitch motion: 'periodic_motion' "
         "(the forced periodic pitch, kepler forcing) or 'alpha_zero' (a comparison only).");
@@ -83,7 +83,7 @@ void register_roll_yaw(py::module_& m) {
   py::class_<RollYawChart>(m, "RollYawChart", "The roll-yaw class over a grid of registry parameters (CVODE path).")
       .def_readonly("axes", &RollYawChart::axes, "SweepAxis list, the first the slowest")
       .def_property_readonly("reference", [](const RollYawChart& c) { return to_string(c.reference); },
-                             "'periodic_motion' or 'alpha_zero'")
+                             roll_yaw_reference_choices().alternatives().c_str())
       .def_readonly("classes", &RollYawChart::classes,
                     "per cell [-]: 0 stable, 1 neutral, 2 unstable, 3 asymptotically_stable, 4 boundary, -1 no "
                     "periodic reference")
@@ -96,7 +96,7 @@ void register_roll_yaw(py::module_& m) {
           const RollYawOptions o = options(reference, integrator, boundary_tolerance);
           return roll_yaw_chart(spec, axes, curve, o);
         },
-        "spec"_a, "axes"_a, "curve"_a = py::none(), py::kw_only(), "reference"_a = "periodic_motion",
+        "spec"_a, "axes"_a, "curve"_a = py::none(), py::kw_only(), "reference"_a = to_string(RollYawOptions{}.reference),
         "integrator"_a = RollYawOptions{}.integrator, "boundary_tolerance"_a = RollYawOptions{}.boundary_tolerance,
         "The roll-yaw class at every cell of a grid over registry axes (SweepAxis list), on the CVODE path.");
 }

@@ -135,12 +135,12 @@ void register_sweep(py::module_& m) {
       .def_readonly("bound", &GridBound::bound, "max |w_b[j]| over the group's points [-]")
       .def("__repr__", [](const GridBound& b) { return "GridBound(" + std::to_string(b.key.size()) + " key values)"; });
   py::class_<SweepOptions>(m, "SweepOptions", "How charts and point lists are computed (the [sweep] options).")
-      .def(py::init(&make_options), "path"_a = "fast", "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode,
+      .def(py::init(&make_options), "path"_a = to_string(SweepOptions{}.path), "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode,
            "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
            "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = SweepOptions{}.threads,
            "progress_interval"_a = SweepOptions{}.progress_interval, "grid_bounds"_a = std::vector<GridBound>{},
            "bounds_only"_a = false)
-      .def_property_readonly("path", [](const SweepOptions& o) { return to_string(o.path); }, "fast or cvode")
+      .def_property_readonly("path", [](const SweepOptions& o) { return to_string(o.path); }, sweep_path_choices().alternatives().c_str())
       .def_readonly("fast", &SweepOptions::fast, "Options of the fast path")
       .def_readonly("cvode", &SweepOptions::cvode, "CVODE options of the cvode path")
       .def_readonly("boundary_tolerance", &SweepOptions::boundary_tolerance, "||phi| - 1| below which a point is on the boundary [-]")
@@ -159,9 +159,10 @@ void register_sweep(py::module_& m) {
              s.options = make_options(path, fast, cvode, boundary_tolerance, max_memory_bytes, threads, progress_interval);
              return s;
            }),
-           "axes"_a = DipteChartSpec{}.axes, "model"_a = py::none(), "path"_a = "fast",
-           "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8,
-           "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = 0,
+           "axes"_a = DipteChartSpec{}.axes, "model"_a = py::none(), "path"_a = to_string(SweepOptions{}.path),
+           "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode,
+           "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
+           "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = SweepOptions{}.threads,
            "progress_interval"_a = SweepOptions{}.progress_interval)
       .def_readwrite("axes", &DipteChartSpec::axes, "The chart's axes (SweepAxis list; assigning copies)")
       .def_readwrite("model", &DipteChartSpec::model, "The ModelSpec every cell starts from (assigning copies)")
@@ -196,7 +197,7 @@ void register_sweep(py::module_& m) {
         "Mathieu x'' + (a - 2q cos 2t) x = 0 at a list of points over 'a' and 'q' (one left out is 0).");
   m.def("solar_profile",
         [](double f107, const std::string& interpolation) { return solar_profile(f107, parse_interpolation(interpolation)); },
-        "f107"_a, "interpolation"_a = "pchip",
+        "f107"_a, "interpolation"_a = to_string(default_interpolation),
         "The density profile at F10.7 = f107 [sfu] in [70, 250]: log density interpolated linearly in F10.7 "
         "between the embedded low (70), mean (150) and high (250) profiles at their altitudes.");
 
@@ -210,8 +211,9 @@ void register_sweep(py::module_& m) {
              s.options.threads = threads;
              return s;
            }),
-           "axes"_a = MathieuChartSpec{}.axes, "path"_a = "fast", "fast"_a = MathieuChartSpec{}.options.fast,
-           "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = 1e-8, "threads"_a = 0);
+           "axes"_a = MathieuChartSpec{}.axes, "path"_a = to_string(MathieuChartSpec{}.options.path), "fast"_a = MathieuChartSpec{}.options.fast,
+           "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
+           "threads"_a = SweepOptions{}.threads);
   m.def("sweep_mathieu",
         [](const MathieuChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_mathieu); },
         "spec"_a, "progress"_a = py::none(), "A Mathieu stability chart: a dict of NumPy arrays and inputs (progress(done, total) is called now and then).");
@@ -232,8 +234,9 @@ void register_sweep(py::module_& m) {
             return sweep(ScaledFamily(c.system), c.axes, c.options, p);
           });
         },
-        "system"_a, "axes"_a, "path"_a = "fast", "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode,
-        "boundary_tolerance"_a = 1e-8, "threads"_a = 0, "progress"_a = py::none(),
+        "system"_a, "axes"_a, "path"_a = to_string(SweepOptions{}.path), "fast"_a = SweepOptions{}.fast,
+        "cvode"_a = SweepOptions{}.cvode, "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
+        "threads"_a = SweepOptions{}.threads, "progress"_a = py::none(),
         "A chart of any periodic system (tabulated, series, Meissner, a Python subclass) over "
         "'stiffness_scale' (k -> s_k k) and 'damping_scale' (d -> s_d d); both 1 is the system itself.");
 

@@ -28,7 +28,7 @@ void register_uncertain(py::module_& m) {
            "log_std"_a = nan, "family"_a = "dipte",
            "family 'dipte' (registry parameters and 'f107') or 'mathieu' ('a', 'q') names what may be uncertain")
       .def_readonly("name", &Distribution::name, "Registry parameter name or f107")
-      .def_property_readonly("distribution", [](const Distribution& d) { return to_string(d.kind); }, "uniform, normal, lognormal or truncated_normal")
+      .def_property_readonly("distribution", [](const Distribution& d) { return to_string(d.kind); }, distribution_choices().alternatives().c_str())
       .def_readonly("low", &Distribution::low, "Lower bound [the parameter's unit] (uniform, truncated_normal)")
       .def_readonly("high", &Distribution::high, "Upper bound [the parameter's unit] (uniform, truncated_normal)")
       .def_readonly("mean", &Distribution::mean, "Mean [the parameter's unit] (normal, truncated_normal)")
@@ -67,7 +67,8 @@ void register_uncertain(py::module_& m) {
            "method"_a = to_string(UqOptions{}.method), "samples"_a = UqOptions{}.samples,
            "scramblings"_a = UqOptions{}.scramblings, "seed"_a = UqOptions{}.seed, "indices"_a = UqOptions{}.indices,
            "confidence"_a = UqOptions{}.confidence, "nearest"_a = UqOptions{}.nearest)
-      .def_property_readonly("method", [](const UqOptions& o) { return to_string(o.method); }, "sobol (scrambled QMC) or mc (Monte Carlo)")
+      .def_property_readonly("method", [](const UqOptions& o) { return to_string(o.method); },
+                             sampling_method_choices().list().described().c_str())
       .def_readonly("samples", &UqOptions::samples, "Samples [-] (sobol: scramblings x a power of two)")
       .def_readonly("scramblings", &UqOptions::scramblings, "Independent scramblings (or Monte Carlo batches) for the interval [-]")
       .def_readonly("seed", &UqOptions::seed, "Random seed [-]")

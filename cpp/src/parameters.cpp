@@ -116,6 +116,16 @@ std::vector<Parameter> make_registry() {
   for (auto& q : p) {
     if (!q.assign) q.assign = q.set;
   }
+  // The default margin searches, one set for `dipte floquet --margins` and the report: sigma
+  // within its range [-1, 1], the apogee above the perigee and inside the profile, the
+  // inertia's a fraction of J.
+  const std::pair<const char*, double> spans[] = {{"cma", 1.0}, {"damping_sum", 50.0}, {"sigma", 0.5}, {"apogee_km", 300.0}};
+  for (auto& q : p) {
+    for (const auto& [name, span] : spans) {
+      if (q.name == name) q.margin_span = span;
+    }
+    if (q.name == "inertia") q.margin_span = 0.3, q.margin_span_relative = true;
+  }
   return p;
 }
 
@@ -182,6 +192,18 @@ const Parameter& model_parameter(const std::string& name) {
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
   throw InputError("unknown model parameter '" + name + "'; did you mean '" + nearest_name(name, names) +
                    "'? (valid: " + list + ")");
+}
+
+double default_margin_span(const std::string& name, const ModelParameters& m) {
+  const Parameter& p = model_parameter(name);
+  if (std::isnan(p.margin_span)) {
+    std::string with;
+    for (const auto& q : model_parameters()) {
+      if (!std::isnan(q.margin_span)) with += (with.empty() ? "" : ", ") + q.name;
+    }
+    throw InputError("no default margin span for parameter '" + name + "'; give one (defaults exist for " + with + ")");
+  }
+  return p.margin_span_relative ? p.margin_span * p.get(m) : p.margin_span;
 }
 
 std::string parameter_unit(const std::string& name) {

@@ -30,7 +30,8 @@ _aero = _core.aero
 DEFAULT_FLOW = {k: getattr(_aero.FlowConditions(), k) for k in ("speed", "temperature", "molar_mass")}
 DEFAULT_SURFACE = {k: getattr(_aero.GasSurface(), k) for k in (
     "model", "energy_accommodation", "normal_accommodation", "tangential_accommodation", "wall_temperature")}
-GAS_SURFACE_MODELS = ("sentman", "schaaf_chambre", "specular")
+#: The gas-surface models, from the engine's table (dipte._core.choices()).
+GAS_SURFACE_MODELS = tuple(name for name, _ in _core.choices()["gas_surface_model"])
 #: The default angle grid: -180..180 deg in 1 deg steps (361 angles).
 DEFAULT_ALPHA_DEG = np.linspace(-180.0, 180.0, 361)
 

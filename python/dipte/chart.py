@@ -19,7 +19,7 @@ from ._files import NpzReader, atomic_write_bytes, finite_or_none, write_npz
 
 #: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
 #: 0 stable, 1 unstable, 2 period doubling, 3 boundary.
-CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
+CLASS_NAMES = tuple(name for name, _ in _core.choices()["stability_class"])
 
 #: Chart arrays, in the order files hold them (the CSV's columns after the axes).
 FIELDS = ("phi", "rotation_number", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov")

@@ -26,7 +26,7 @@ from ._files import finite_or_none
 from .chart import _Progress
 from .distributed import add_scheduler_option, add_store_options
 from .fit import density_fit_table, format_fit_table
-from .floquet import INERTIA_SPAN_FRACTION, MARGIN_SPANS, margin_span
+from .floquet import margin_span
 
 
 def _json(node) -> str:
@@ -103,16 +103,27 @@ def _config_default(key: str):
     return getattr(_core.Config(), key.partition(".")[2])
 
 
+def choice_names(table: str) -> list[str]:
+    """The names of the engine's choice table `table` ('forcing', 'sweep_path': see
+    dipte._core.choices()), in its order."""
+    from ._core import choices
+    return [name for name, _ in choices()[table]]
+
+
 def add_config_option(p: argparse.ArgumentParser, option: str, key: str, help: str, type=None,
-                      choices=None, flag=None, metavar=None) -> None:
+                      flag=None, metavar=None) -> None:
     """An option that stands for the configuration key `key` ('section.key'): it is appended
-    to the --set overrides in order and its default is the configuration's, shown in the help.
+    to the --set overrides in order and its default is the configuration's, shown in the help;
+    a key that takes a name of a choice table (dipte._core.config_choices()) takes its names.
     flag=True/False: an option without a value that sets the key to that value."""
     if flag is not None:
         p.add_argument(option, action=_ConfigOverride, key=key, value=flag, nargs=0,
                        help=f"{help} (same as --set {key}={_toml_value(flag)})")
         return
+    from ._core import config_choices
     default = _config_default(key)
+    table = config_choices().get(key)
+    choices = choice_names(table) if table else None
     shown = f"{default:g}" if isinstance(default, float) else str(default)
     metavar = metavar or (None if choices else option.lstrip("-").replace("-", "_").upper())
     p.add_argument(option, action=_ConfigOverride, key=key, type=type, choices=choices, metavar=metavar,
@@ -211,15 +222,14 @@ def _cmd_fit(args: argparse.Namespace) -> int:
 
 def _cmd_floquet(args: argparse.Namespace) -> int:
     from . import _core
-    from ._core import IntegratorOptions
     from .floquet import analyze_point, format_roll_yaw, roll_yaw_point, stability_margin
     config = config_from_args(args)
     spec = _core.model_from_config(config).with_options(forcing="none")  # Floquet: homogeneous
     model = _core.make_pitch_model(spec)
     vehicle, coefficients = spec.vehicle, spec.coefficients
-    r = analyze_point(model, config.path, fast=config.fast,
-                      cvode=IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol),
-                      boundary_tolerance=config.boundary_tolerance)
+    sweep = _core.sweep_options(config)  # [sweep]: a point is computed as a chart's cell
+    r = analyze_point(model, config.path, fast=sweep.fast, cvode=sweep.cvode,
+                      boundary_tolerance=sweep.boundary_tolerance)
     out = {
         "path": config.path, "phi": r.phi, "hill_class": r.hill.classification,
         "hill_multipliers": [[m.real, m.imag] for m in r.hill.multipliers],
@@ -860,46 +870,47 @@ def _print_nonlinear(verdict, orbits: float) -> None:
     print(f"  CVODE {run.inputs['method']}: {steps}")
 
 
-def _add_vehicle_options(p: argparse.ArgumentParser) -> None:
-    """--<key> for every registry parameter of [vehicle] and [coefficients] (names, units,
-    ranges and defaults from the registry), the gravity-gradient switch and the source."""
+def _add_registry_options(p: argparse.ArgumentParser, sections: tuple[str, ...]) -> None:
+    """--<key> for every registry parameter whose configuration key is in one of `sections`
+    (names, units, ranges, descriptions and defaults from the registry)."""
     from ._core import parameters
     for par in parameters():
         section, _, key = par.config_key.partition(".")
-        if section in ("vehicle", "coefficients"):
+        if section in sections:
             add_config_option(p, "--" + key.replace("_", "-"), par.config_key, type=float,
                               help=f"{par.label}, {par.range_text}: {par.description}")
+
+
+def _add_vehicle_options(p: argparse.ArgumentParser) -> None:
+    """The registry's [vehicle] and [coefficients] options, the gravity-gradient switch and the source."""
+    _add_registry_options(p, ("vehicle", "coefficients"))
     add_config_option(p, "--no-gravity-gradient", "model.gravity_gradient", flag=False,
                       help="leave out the gravity-gradient torque (the paper's aerodynamics-only model)")
-    add_config_option(p, "--source", "model.source", choices=["exact", "fit"], help="coefficient source")
+    add_config_option(p, "--source", "model.source", help="coefficient source")
 
 
 def _add_orbit_options(p: argparse.ArgumentParser) -> None:
-    add_config_option(p, "--apogee-km", "orbit.apogee_km", type=float, help="apogee altitude [km]")
-    add_config_option(p, "--perigee-km", "orbit.perigee_km", type=float, help="perigee altitude [km]")
-    add_config_option(p, "--inclination-deg", "orbit.inclination_deg", type=float,
-                      help="orbit inclination [deg], in [0, 180] (seen only by the co-rotating atmosphere)")
-    add_config_option(p, "--argument-of-perigee-deg", "orbit.argument_of_perigee_deg", type=float,
-                      help="argument of perigee [deg], in [0, 360) (seen only by the co-rotating atmosphere)")
+    """The registry's [orbit] options, the co-rotation switch, the profile and its interpolation."""
+    _add_registry_options(p, ("orbit",))
     add_config_option(p, "--no-co-rotation", "atmosphere.co_rotating", flag=False,
                       help="the atmosphere at rest (the paper's), not turning with the Earth")
     add_config_option(p, "--profile", "atmosphere.profile",
                       help="density profile: an embedded name (mean, low, high) or a file of altitude [km] "
                            "and density [kg/m^3] (optionally temperature [K] and molar mass [kg/mol])")
-    add_config_option(p, "--interpolation", "atmosphere.interpolation", choices=["pchip", "linear"],
+    add_config_option(p, "--interpolation", "atmosphere.interpolation",
                       help="interpolation of log density in altitude")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = Parser(prog="dipte", description="Pitch stability of satellites in low, eccentric Earth orbits.")
-    parser.add_argument("--version", action="version", version=f"dipte {__import__('dipte').__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-
+def _add_orbit_command(sub) -> None:
+    """`dipte orbit`: the orbit and atmosphere figures."""
     p = add_command(sub, "orbit", _cmd_orbit, "orbit and atmosphere figures of one orbit",
                     "Orbit and atmosphere figures: period, eccentricity, semi-major axis, speeds, "
                     "altitudes and densities at apogee and perigee.")
     _add_orbit_options(p)
 
+
+def _add_fit_command(sub) -> None:
+    """`dipte fit`: the density-fit comparison table."""
     p = add_command(sub, "fit", _cmd_fit, "elliptic-basis fits of the density over one orbit",
                     "Comparison table of density fits over one orbit (docs/model.md): every basis family "
                     "for each H, the paper's choice (sn, m = 0.19404, paper scaling), the best m, Fourier "
@@ -909,16 +920,31 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--harmonics", type=int, nargs="+", default=[5, 10, 20],
                    help="numbers of harmonics H (default 5 10 20)")
     add_config_option(p, "--samples", "model.fit_samples", type=int, help="samples per orbit N")
-    add_config_option(p, "--sampling", "model.fit_sampling", choices=["uniform", "paper"],
+    add_config_option(p, "--sampling", "model.fit_sampling",
                       help="uniform in time from Kepler or the paper's altitude sampling")
     p.add_argument("--plot", metavar="PNG", help="also write the density-fit figure to this file")
 
+
+def _add_attitude_options(p: argparse.ArgumentParser) -> None:
+    """--axes and the options of the three-axis run (`dipte simulate --axes 3`)."""
+    p.add_argument("--axes", type=int, choices=[1, 3], default=1,
+                   help="1: the pitch history (default); 3: the nonlinear three-axis attitude (quaternion, exact "
+                        "gravity gradient, the aerodynamic derivatives with the sideslip; docs/attitude.md)")
+    p.add_argument("--roll0-deg", type=float, default=0.0, help="with --axes 3: initial roll [deg]")
+    p.add_argument("--yaw0-deg", type=float, default=0.0, help="with --axes 3: initial yaw [deg] (|yaw| < 90)")
+    p.add_argument("--plot", metavar="PNG", default=None,
+                   help="with --axes 3: write the roll, pitch, yaw and body-rate history here")
+
+
+def _add_simulate_command(sub) -> None:
+    """`dipte simulate`: the pitch history (or the three-axis attitude)."""
+    from ._core import IntegratorOptions
     p = add_command(sub, "simulate", _cmd_simulate, "pitch history with CVODE (docs/model.md)",
                     "Integrates alpha'' = d alpha' + k alpha + theta'' from apogee and checks the "
                     "pointing requirement.")
     _add_orbit_options(p)
     _add_vehicle_options(p)
-    add_config_option(p, "--forcing", "model.forcing", choices=["kepler", "paper", "none"],
+    add_config_option(p, "--forcing", "model.forcing",
                       help="forcing theta'' (kepler is the physical one)")
     add_config_option(p, "--rate-coupling", "model.rate_coupling", flag=True, help="add the M_q phi_v' forcing term")
     add_config_option(p, "--orbits", "pitch.orbits", type=float, help="orbits to integrate")
@@ -926,11 +952,11 @@ def build_parser() -> argparse.ArgumentParser:
     add_config_option(p, "--alpha-rate0-deg-s", "pitch.alpha_rate0_deg_s", type=float, help="initial alpha' [deg/s]")
     add_config_option(p, "--points-per-orbit", "pitch.points_per_orbit", type=int, help="output points per orbit")
     add_config_option(p, "--full-cone-deg", "pitch.full_cone_deg", type=float, help="pointing requirement, full cone [deg]")
-    add_config_option(p, "--method", "pitch.method", choices=["adams", "bdf"], help="CVODE method")
+    add_config_option(p, "--method", "pitch.method", help="CVODE method")
     add_config_option(p, "--rtol", "pitch.rtol", type=float, help="relative tolerance")
     add_config_option(p, "--atol", "pitch.atol", type=float, help="absolute tolerance [rad]")
     p.add_argument("--max-steps", type=int, default=None,
-                   help="CVODE step budget between output times (default 100000)")
+                   help=f"CVODE step budget between output times (default {IntegratorOptions().max_steps})")
     p.add_argument("--compare", action="store_true",
                    help="also run the other source, the other forcing and the homogeneous case")
     p.add_argument("--nonlinear", action="store_true",
@@ -945,33 +971,33 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --nonlinear: run the ensemble for a regular motion too")
     p.add_argument("--plot-dir", metavar="DIR",
                    help="write pitch_history.png and phase_plane.png (and nonlinear_pitch.png) here")
-    p.add_argument("--axes", type=int, choices=[1, 3], default=1,
-                   help="1: the pitch history (default); 3: the nonlinear three-axis attitude (quaternion, exact "
-                        "gravity gradient, the aerodynamic derivatives with the sideslip; docs/attitude.md)")
-    p.add_argument("--roll0-deg", type=float, default=0.0, help="with --axes 3: initial roll [deg]")
-    p.add_argument("--yaw0-deg", type=float, default=0.0, help="with --axes 3: initial yaw [deg] (|yaw| < 90)")
-    p.add_argument("--plot", metavar="PNG", default=None,
-                   help="with --axes 3: write the roll, pitch, yaw and body-rate history here")
+    _add_attitude_options(p)
 
+def _add_floquet_command(sub) -> None:
+    """`dipte floquet`: Floquet analysis at one design point and the margins."""
     p = add_command(sub, "floquet", _cmd_floquet, "Floquet analysis at one design point (docs/model.md)",
                     "Hill and damped monodromies, class, multipliers and checks at one design point; with "
                     "--margins the distance in C_ma, w and J to the nearest |phi| = 1 boundary, by root finding.")
     _add_orbit_options(p)
     _add_vehicle_options(p)
-    add_config_option(p, "--path", "sweep.path", choices=["fast", "cvode"],
+    add_config_option(p, "--path", "sweep.path",
                       help="fast (Magnus) or cvode (the reference, at sweep.cvode_rtol)")
     p.add_argument("--margins", action="store_true", help="also find the stability margins")
     p.add_argument("--margins-about", choices=("motion", "alpha0"), default="motion",
                    help="whose multipliers the margins use: the forced periodic motion's, followed in the parameter "
                         "(default; alpha = 0 where the forcing is not kepler or no motion exists), or alpha0: "
                         "the equation linearised about alpha = 0")
-    p.add_argument("--cma-span", type=float, default=None,
-                   help=f"margin search range in C_ma (default +-{MARGIN_SPANS['cma']:g}, as the report's)")
-    p.add_argument("--damping-span", type=float, default=None,
-                   help=f"margin search range in w (default +-{MARGIN_SPANS['damping_sum']:g}, as the report's)")
-    p.add_argument("--inertia-span", type=float, default=None,
-                   help=f"margin search range in J [kg m^2] (default +-{INERTIA_SPAN_FRACTION:g} J, as the report's)")
+    from ._core import parameter
+    for option, name in (("--cma-span", "cma"), ("--damping-span", "damping_sum"), ("--inertia-span", "inertia")):
+        par = parameter(name)
+        unit = "" if par.unit == "-" else f" [{par.unit}]"
+        default = f"{par.margin_span:g} {par.symbol}" if par.margin_span_relative else f"{par.margin_span:g}"
+        p.add_argument(option, type=float, default=None,
+                       help=f"margin search range in {par.symbol}{unit} (default +-{default}, as the report's)")
 
+
+def _add_continuation_command(sub) -> None:
+    """`dipte continuation`: the forced periodic motion followed in a parameter."""
     p = add_command(sub, "continuation", _cmd_continuation,
                     "the forced periodic motion followed in a parameter (docs/model.md)",
                     "Pseudo-arclength continuation of the forced periodic motion (the nonlinear pitch equation, "
@@ -985,6 +1011,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-points", type=int, default=400, help="most points on the branch (default 400)")
     p.add_argument("--plot", metavar="PNG", help="write the branch figure (amplitude and phi against the parameter)")
 
+
+def _add_sweep_command(sub) -> None:
+    """`dipte sweep`: a stability chart."""
     p = add_command(sub, "sweep", _cmd_sweep, "stability chart from a TOML configuration (docs/model.md)",
                     "The same chart as dipte_sweep, from Python: the configuration's [[sweep.axes]] "
                     "(default C_ma x w, 101 x 101). Per cell: phi, rotation_number (rho, half-turns per orbit), "
@@ -997,6 +1026,9 @@ def build_parser() -> argparse.ArgumentParser:
     add_scheduler_option(p)
     add_store_options(p, "chart")
 
+
+def _add_uq_command(sub) -> None:
+    """`dipte uq`: the probability of stability under uncertain inputs."""
     p = add_command(sub, "uq", _cmd_uq, "probability of stability under uncertain inputs (docs/uq.md)",
                     "P(Hill stable) and P(asymptotically stable) with confidence intervals over the "
                     "configuration's [[uq.inputs]] distributions, by scrambled Sobol QMC or plain Monte Carlo "
@@ -1009,6 +1041,9 @@ def build_parser() -> argparse.ArgumentParser:
     add_scheduler_option(p)
     add_store_options(p, "samples and their results")
 
+
+def _add_mission_command(sub) -> None:
+    """`dipte mission`: the orbit decay and the verdict at every orbit."""
     p = add_command(sub, "mission", _cmd_mission, "orbit decay to re-entry and the verdict at every orbit (docs/mission.md)",
                     "The orbit decays by drag (Gauss's equations averaged over each orbit, J2's secular rates, "
                     "integrated in the orbit count with error control) from deployment until perigee falls below "
@@ -1020,6 +1055,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--npz", help="write the timeline as NumPy .npz")
     p.add_argument("--plot", metavar="PNG", help="write the timeline figure")
 
+
+def _add_analyze_command(sub) -> None:
+    """`dipte analyze`: the whole report."""
     p = add_command(sub, "analyze", _cmd_analyze, "the whole DiPTE stability report (the main job)",
                     "Orbit, fits, moments, pitch histories, Floquet result with margins, charts, sensitivity "
                     "and the paper-vs-dipte table, written to OUTDIR as report.html (self-contained), PNG "
@@ -1029,7 +1067,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="reduced resolution (seconds; for tests)")
     add_scheduler_option(p)
 
-    from .aero import DEFAULT_FLOW, DEFAULT_SURFACE, GAS_SURFACE_MODELS
+
+def _add_aero_flow_options(p: argparse.ArgumentParser) -> None:
+    """The gas-surface and flow options of `dipte aero`, their defaults the engine's."""
+    from .aero import DEFAULT_FLOW, DEFAULT_SURFACE
+    s, f = DEFAULT_SURFACE, DEFAULT_FLOW
+    p.add_argument("--model", choices=choice_names("gas_surface_model"),
+                   help=f"gas-surface interaction (default {s['model']})")
+    p.add_argument("--energy-accommodation", type=float,
+                   help=f"alpha_E, Sentman (default {s['energy_accommodation']:g})")
+    p.add_argument("--normal-accommodation", type=float,
+                   help=f"sigma_n, Schaaf-Chambre (default {s['normal_accommodation']:g})")
+    p.add_argument("--tangential-accommodation", type=float,
+                   help=f"sigma_t, Schaaf-Chambre (default {s['tangential_accommodation']:g})")
+    p.add_argument("--wall-temperature-k", type=float, help=f"T_w [K] (default {s['wall_temperature']:g})")
+    p.add_argument("--speed-m-s", type=float, help=f"V [m/s] (default {f['speed']:g})")
+    p.add_argument("--temperature-k", type=float,
+                   help=f"atmospheric temperature T [K] (default {f['temperature']:g})")
+    p.add_argument("--molar-mass-kg-mol", type=float, help=f"mean molar mass [kg/mol] (default {f['molar_mass']:g})")
+
+
+def _add_aero_command(sub) -> None:
+    """`dipte aero`: free-molecular coefficients from a geometry (its own options, no CONFIG)."""
     p = sub.add_parser("aero", help="free-molecular aerodynamic coefficients from the geometry (docs/aero.md)",
                        description="C_D, C_L, C_m over alpha = -180..180 deg, trims, C_ma = dC_m/dalpha [1/rad] "
                                    "and C_mq from a vehicle file (boxes, plates, rear panels: see "
@@ -1050,20 +1109,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="mesh: principal inertias [kg m^2] (with --mass-kg and --center-of-mass-m)")
     p.add_argument("--reference-area-m2", type=float, help="S [m^2] (default: the vehicle's, else 0.01)")
     p.add_argument("--reference-length-m", type=float, help="l [m] (default: the vehicle's, else 0.1)")
-    s, f = DEFAULT_SURFACE, DEFAULT_FLOW
-    p.add_argument("--model", choices=GAS_SURFACE_MODELS,
-                   help=f"gas-surface interaction (default {s['model']})")
-    p.add_argument("--energy-accommodation", type=float,
-                   help=f"alpha_E, Sentman (default {s['energy_accommodation']:g})")
-    p.add_argument("--normal-accommodation", type=float,
-                   help=f"sigma_n, Schaaf-Chambre (default {s['normal_accommodation']:g})")
-    p.add_argument("--tangential-accommodation", type=float,
-                   help=f"sigma_t, Schaaf-Chambre (default {s['tangential_accommodation']:g})")
-    p.add_argument("--wall-temperature-k", type=float, help=f"T_w [K] (default {s['wall_temperature']:g})")
-    p.add_argument("--speed-m-s", type=float, help=f"V [m/s] (default {f['speed']:g})")
-    p.add_argument("--temperature-k", type=float,
-                   help=f"atmospheric temperature T [K] (default {f['temperature']:g})")
-    p.add_argument("--molar-mass-kg-mol", type=float, help=f"mean molar mass [kg/mol] (default {f['molar_mass']:g})")
+    _add_aero_flow_options(p)
     p.add_argument("--alpha-step-deg", type=float, default=1.0, help="angle step [deg] dividing 360 (default 1: 361 angles)")
     p.add_argument("--no-shadows", action="store_true", help="no ray-cast shadowing")
     p.add_argument("--no-back-face-flux", action="store_true",
@@ -1079,6 +1125,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p.set_defaults(func=_cmd_aero)
 
+
+def _add_config_command(sub) -> None:
+    """`dipte config`: the configuration schema, defaults and checks."""
     p = add_command(sub, "config", _cmd_config, "the TOML configuration schema",
                     "Prints the full default configuration with comments (units, ranges), or the effective "
                     "configuration of CONFIG and --set; --keys lists every key; --check validates.")
@@ -1088,6 +1137,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--check", action="store_true",
                    help="validate CONFIG with the --set overrides, as every command does before computing")
     p.add_argument("--verbose", action="store_true", help="with --check, print the effective configuration")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The `dipte` parser: each subcommand from its _add_<name>_command."""
+    parser = Parser(prog="dipte", description="Pitch stability of satellites in low, eccentric Earth orbits.")
+    parser.add_argument("--version", action="version", version=f"dipte {__import__('dipte').__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for add in (_add_orbit_command, _add_fit_command, _add_simulate_command, _add_floquet_command,
+                _add_continuation_command, _add_sweep_command, _add_uq_command, _add_mission_command,
+                _add_analyze_command, _add_aero_command, _add_config_command):
+        add(sub)
     return parser
 
 

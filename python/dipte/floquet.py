@@ -8,16 +8,18 @@ import math
 from . import _core
 
 
-def analyze_point(model: _core.PitchModel, path: str = "fast", fast=None, cvode=None,
-                  boundary_tolerance: float = 1e-8) -> _core.FloquetResult:
-    """Both monodromies and every check for the model's coefficients (forcing ignored)."""
+_SWEEP = _core.SweepOptions()  # the chart's defaults: one point is computed as a chart's cell
+
+
+def analyze_point(model: _core.PitchModel, path: str = _SWEEP.path, fast=None, cvode=None,
+                  boundary_tolerance: float = _SWEEP.boundary_tolerance) -> _core.FloquetResult:
+    """Both monodromies and every check for the model's coefficients (forcing ignored), on the
+    fast path (fast: FastOptions) or the cvode path (cvode: IntegratorOptions; by default both
+    as a chart's, SweepOptions())."""
     system = _core.ModelSystem(model)
-    if path == "fast":
-        return _core.floquet_fast(system, fast or _core.FastOptions(), boundary_tolerance)
-    if path == "cvode":
-        return _core.floquet_cvode(system, cvode or _core.IntegratorOptions("adams", 1e-12, 1e-14),
-                                   boundary_tolerance)
-    raise _core.InputError(f"Floquet path must be 'fast' or 'cvode', got {path!r}")
+    if _core.check_choice("sweep_path", path, "Floquet path") == "fast":
+        return _core.floquet_fast(system, fast or _SWEEP.fast, boundary_tolerance)
+    return _core.floquet_cvode(system, cvode or _SWEEP.cvode, boundary_tolerance)
 
 
 # The ends of the band or instability interval holding the model's (spec's, Mathieu system's)
@@ -29,35 +31,23 @@ stability_margin = _core.stability_margin
 # Every stable band of a parameter in [lo, hi]: stable_bands(spec, parameter, lo, hi, *, ...).
 stable_bands = _core.stable_bands
 
-# The default margin searches either side of the design value [the parameter's unit], one set
-# for `dipte floquet --margins` and the report: sigma within its range [-1, 1], the apogee above
-# the perigee and inside the profile; the inertia's scales with J (INERTIA_SPAN_FRACTION).
-MARGIN_SPANS = {"cma": 1.0, "damping_sum": 50.0, "sigma": 0.5, "apogee_km": 300.0}
-INERTIA_SPAN_FRACTION = 0.3
-
-
-def margin_span(parameter: str, spec: _core.ModelSpec) -> float:
-    """The default margin search span of `parameter` at `spec` [the parameter's unit]: its
-    MARGIN_SPANS entry, and INERTIA_SPAN_FRACTION of J for the inertia."""
-    if parameter == "inertia":
-        return INERTIA_SPAN_FRACTION * spec.vehicle.inertia
-    if parameter not in MARGIN_SPANS:
-        raise _core.InputError(f"no default margin span for parameter {parameter!r}; give one "
-                               f"(defaults exist for {', '.join([*MARGIN_SPANS, 'inertia'])})")
-    return MARGIN_SPANS[parameter]
+# The default margin search span of a parameter at a spec [the parameter's unit], one set for
+# `dipte floquet --margins` and the report: the registry's (Parameter.margin_span).
+margin_span = _core.default_margin_span
 
 
 # The roll-yaw classes in the order of RollYawChart.classes' codes (-1: no periodic reference).
-ROLL_YAW_CLASSES = ("stable", "neutral", "unstable", "asymptotically_stable", "boundary")
+ROLL_YAW_CLASSES = tuple(name for name, _ in _core.choices()["roll_yaw_class"])
 
 
-def _roll_yaw_integrator(integrator):
-    return integrator or _core.IntegratorOptions("adams", 1e-11, 1e-13)
+def _given(**options) -> dict:
+    """The options that are not None: the others take the engine's defaults (RollYawOptions)."""
+    return {k: v for k, v in options.items() if v is not None}
 
 
-def roll_yaw(model: _core.PitchModel, curve=None, reference: str = "periodic_motion",
+def roll_yaw(model: _core.PitchModel, curve=None, reference: str | None = None,
              integrator: _core.IntegratorOptions | None = None,
-             boundary_tolerance: float = 1e-8) -> _core.RollYawResult:
+             boundary_tolerance: float | None = None) -> _core.RollYawResult:
     """The linear roll-yaw Floquet analysis (docs/model.md, "Roll and yaw") of the model's
     vehicle, lateral derivatives and orbit on the CVODE path: the 4 x 4 monodromy of
     (phi, psi, phi', psi'), its multipliers, class ('stable', 'neutral', 'unstable',
@@ -65,13 +55,14 @@ def roll_yaw(model: _core.PitchModel, curve=None, reference: str = "periodic_mot
     motion it is linearised about: reference 'periodic_motion' (the forced periodic pitch; the
     model's forcing must be kepler; curve: C_m(alpha), None for C_ma alpha) or 'alpha_zero' (a
     labelled comparison, result.reference_label 'alpha = 0'). integrator: CVODE's options
-    (default Adams, rtol 1e-11, atol 1e-13; the error estimate from a second run at 100 times both)."""
-    return _core.roll_yaw_floquet(model, curve, reference=reference, integrator=_roll_yaw_integrator(integrator),
-                                  boundary_tolerance=boundary_tolerance)
+    (default Adams, rtol 1e-11, atol 1e-13; the error estimate from a second run at 100 times both).
+    None takes the engine's default (periodic_motion, those options, boundary tolerance 1e-8)."""
+    return _core.roll_yaw_floquet(model, curve, **_given(reference=reference, integrator=integrator,
+                                                         boundary_tolerance=boundary_tolerance))
 
 
-def roll_yaw_chart(axes, spec: _core.ModelSpec | None = None, curve=None, reference: str = "periodic_motion",
-                   integrator: _core.IntegratorOptions | None = None, boundary_tolerance: float = 1e-8) -> dict:
+def roll_yaw_chart(axes, spec: _core.ModelSpec | None = None, curve=None, reference: str | None = None,
+                   integrator: _core.IntegratorOptions | None = None, boundary_tolerance: float | None = None) -> dict:
     """The roll-yaw class over a grid of registry axes (a list of dipte.axis / SweepAxis; any
     registry parameter, e.g. inertia_xx and inertia_zz), on the CVODE path, cell by cell as
     roll_yaw. Returns a dict: 'axes' {name: values}, 'classes' (an int array shaped by the axes,
@@ -80,8 +71,8 @@ def roll_yaw_chart(axes, spec: _core.ModelSpec | None = None, curve=None, refere
     'reference'."""
     import numpy as np
     spec = spec if spec is not None else _core.ModelSpec()
-    chart = _core.roll_yaw_chart(spec, list(axes), curve, reference=reference,
-                                 integrator=_roll_yaw_integrator(integrator), boundary_tolerance=boundary_tolerance)
+    chart = _core.roll_yaw_chart(spec, list(axes), curve, **_given(reference=reference, integrator=integrator,
+                                                                   boundary_tolerance=boundary_tolerance))
     shape = tuple(len(a.values) for a in chart.axes)
     classes = np.asarray(chart.classes, dtype=int).reshape(shape)
     names = np.array([ROLL_YAW_CLASSES[c] if c >= 0 else "no_reference" for c in classes.ravel()],

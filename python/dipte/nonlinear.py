@@ -191,7 +191,7 @@ class NonlinearRun(HistoryViews):
 
 
 #: The nonlinear model's moment curves without a geometry (aero.moment_curve), as labels say them.
-MOMENT_CURVES = {"linear": "C_m = C_ma alpha", "plate": "C_m = C_ma sin alpha max(cos alpha, 0) (plate)"}
+MOMENT_CURVES = dict(_core.choices()["moment_curve"])
 
 
 def curve_for(spec: _core.ModelSpec, moment_curve: str = "linear"):
@@ -200,8 +200,7 @@ def curve_for(spec: _core.ModelSpec, moment_curve: str = "linear"):
     "plate": dipte._core.plate_moment_curve at the spec's C_ma)."""
     if spec.geometry is not None:
         return spec.geometry, "geometry"
-    if moment_curve not in MOMENT_CURVES:
-        raise _core.InputError(f"moment curve must be one of {', '.join(MOMENT_CURVES)}, got {moment_curve!r}")
+    _core.check_choice("moment_curve", moment_curve)
     return (None if moment_curve == "linear" else _core.plate_moment_curve(spec.coefficients.cma)), moment_curve
 
 

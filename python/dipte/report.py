@@ -349,7 +349,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     stage("Floquet analysis and stability margins")
     hom = _core.make_pitch_model(physical)
     fast = analyze_point(hom, "fast", config.fast)
-    ref = analyze_point(hom, "cvode", cvode=_core.IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol))
+    ref = analyze_point(hom, "cvode", cvode=_core.sweep_options(config).cvode)
     hom_aero = _core.make_pitch_model(aero_only)
     fast_aero = analyze_point(hom_aero, "fast", config.fast)
     # Margins from the rotation number (dipte/margin.hpp): quick mode brackets the boundaries

@@ -18,7 +18,7 @@ from . import _core
 from ._files import atomic_write_bytes, finite_or_none, write_npz
 
 #: Hill class names by code (as charts).
-CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
+CLASS_NAMES = tuple(name for name, _ in _core.choices()["stability_class"])
 
 #: The per-orbit arrays, in the order of the CSV's columns, with their units.
 COLUMNS = {

@@ -147,7 +147,7 @@ def test_paper_scaling_reports_periodicity_defect(dipte_orbit):
         (dict(m=1.0, search_m=False), "m = k^2 must be in [0, 1), got 1"),
         (dict(harmonics=0), "H must be >= 1, got 0"),
         (dict(harmonics=30), "61 unknowns (sncn, H = 30) but only 50 samples"),
-        (dict(family="elliptic"), "basis family must be one of sn, cn, dn, sncn, fourier, got 'elliptic'"),
+        (dict(family="elliptic"), "basis family must be 'sn', 'cn', 'dn', 'sncn' or 'fourier', got 'elliptic'"),
         (dict(scaling="natural"), "argument scaling must be 'periodic' or 'paper'"),
         (dict(target="sqrt"), "fit target must be 'linear' or 'log', got 'sqrt'"),
         (dict(family="dn", m=0.0, search_m=False, harmonics=3, target="linear"), "rank-deficient: rank 1 of 4 columns"),

@@ -188,7 +188,7 @@ def test_stability_margin_roots_are_on_the_boundary():
 
 
 def test_bad_floquet_input():
-    with pytest.raises(dipte.InputError, match="Floquet path must be 'fast' or 'cvode'"):
+    with pytest.raises(dipte.InputError, match="Floquet path: sweep path must be 'fast' or 'cvode', got 'rk4'"):
         dipte.analyze_point(dipte.make_model(), "rk4")
     with pytest.raises(dipte.InputError, match="Mathieu a must be finite"):
         dipte.MathieuSystem(float("nan"), 1.0)

@@ -90,7 +90,7 @@ def test_moment_curve_choice():
     spec = _core.ModelSpec()
     assert curve_for(spec, "linear") == (None, "linear")
     assert curve_for(spec, "plate")[1] == "plate"
-    with pytest.raises(dipte.InputError, match="moment curve must be one of linear, plate"):
+    with pytest.raises(dipte.InputError, match="moment curve must be 'linear' or 'plate'"):
         curve_for(spec, "sphere")
     assert _core.parse_config("[aero]\nmoment_curve = 'plate'\n").aero_moment_curve == "plate"
     assert _core.Config().aero_moment_curve == "linear"

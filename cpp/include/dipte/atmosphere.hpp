@@ -23,6 +23,8 @@ enum class Interpolation {
 /// The names and descriptions of the values (dipte/choice.hpp): parse and to_string use them.
 const ChoiceTable<Interpolation>& interpolation_choices();
 Interpolation parse_interpolation(const std::string& name);
+/// The profiles' interpolation unless one is named (the configuration's atmosphere.interpolation too).
+inline constexpr Interpolation default_interpolation = Interpolation::pchip;
 std::string to_string(Interpolation interpolation);
 
 /// The largest mean molar mass [kg/mol] a profile may give: 1 kg/mol is 25 times argon's, so a
@@ -58,26 +60,26 @@ class DensityProfile {
   /// From arrays: altitude [m], density [kg/m^3]; at least two rows. `source` names the
   /// data in error messages. Throws InputError (naming the row) on bad data.
   DensityProfile(std::vector<double> altitude, std::vector<double> density,
-                 Interpolation interpolation = Interpolation::pchip,
+                 Interpolation interpolation = default_interpolation,
                  std::string source = "arrays");
   /// The same with temperature [K] and molar mass [kg/mol] at each altitude; either may be
   /// empty (the profile then has no such column), else it has one value per altitude.
   DensityProfile(std::vector<double> altitude, std::vector<double> density, std::vector<double> temperature,
-                 std::vector<double> molar_mass, Interpolation interpolation = Interpolation::pchip,
+                 std::vector<double> molar_mass, Interpolation interpolation = default_interpolation,
                  std::string source = "arrays");
 
   /// From a text file: '#' comment lines (kept as provenance), an optional header row,
   /// then two or four whitespace- or comma-separated columns: altitude [km], density [kg/m^3],
   /// and optionally temperature [K] and mean molar mass [kg/mol] (every row the same count).
   static DensityProfile from_file(const std::string& path,
-                                  Interpolation interpolation = Interpolation::pchip);
+                                  Interpolation interpolation = default_interpolation);
   /// Parses the same format from a string; `source` names it in error messages.
   static DensityProfile from_text(const std::string& text, const std::string& source,
-                                  Interpolation interpolation = Interpolation::pchip);
+                                  Interpolation interpolation = default_interpolation);
   /// An embedded NRLMSISE-00 profile, 100-1000 km in 2 km steps (data/ in the sources):
   /// "mean" (F10.7 = 150, the default), "low" (F10.7 = 70) or "high" (F10.7 = 250).
   static DensityProfile embedded(const std::string& name = "mean",
-                                 Interpolation interpolation = Interpolation::pchip);
+                                 Interpolation interpolation = default_interpolation);
   /// Names accepted by embedded().
   static std::vector<std::string> embedded_names();
 

@@ -37,7 +37,7 @@ struct Config {
   /// atmosphere.density_scale) and model.gravity_gradient.
   ModelParameters model{};
   // [aero] (docs/aero.md, "Coupling into the pitch model")
-  std::string aero_model = "coefficients";  ///< "coefficients" ([vehicle], [coefficients]) or "geometry"
+  std::string aero_model = "coefficients";  ///< a name of aero_model_choices()
   std::string aero_vehicle;                 ///< the vehicle file (TOML) of aero.model = "geometry"
   bool aero_ray_cast_shadows = true;        ///< hide panels behind other parts
   bool aero_back_face_flux = true;          ///< thermal flux on panels facing away from the flow
@@ -62,32 +62,33 @@ struct Config {
   double mission_rtol = 1e-10;              ///< the decay integration's relative tolerance
   // [atmosphere]
   std::string profile = "mean";         ///< an embedded name (mean, low, high) or a file path
-  std::string interpolation = "pchip";  ///< "pchip" or "linear"
-  bool co_rotating = true;              ///< the air turns with the Earth (false: at rest)
+  std::string interpolation = to_string(default_interpolation);  ///< a name of interpolation_choices()
+  bool co_rotating = default_co_rotating;  ///< the air turns with the Earth (false: at rest)
   // [model]
-  std::string source = "exact";     ///< "exact" or "fit"
-  int fit_samples = 502;
-  std::string fit_sampling = "uniform";
-  std::string forcing = "kepler";   ///< "kepler", "paper" or "none"
-  bool rate_coupling = false;
+  // Each default the engine struct's, as a name of its choice table.
+  std::string source = source_choices().name(default_source);  ///< a name of source_choices()
+  int fit_samples = FitSourceOptions{}.samples;
+  std::string fit_sampling = to_string(FitSourceOptions{}.sampling);  ///< a name of sampling_choices()
+  std::string forcing = to_string(ModelOptions{}.forcing);         ///< a name of forcing_choices()
+  bool rate_coupling = ModelOptions{}.rate_coupling;
   // [pitch]
   double alpha0_deg = 2, alpha_rate0_deg_s = 0, orbits = 50, full_cone_deg = 2;
   int points_per_orbit = 400;
-  std::string method = "adams";  ///< CVODE method: "adams" or "bdf"
-  double rtol = 1e-10, atol = 1e-12;
+  std::string method = to_string(IntegratorOptions{}.method);  ///< CVODE method: a name of method_choices()
+  double rtol = IntegratorOptions{}.rtol, atol = IntegratorOptions{}.atol;
   // [sweep]
   std::vector<AxisConfig> axes{{"cma", -10, 0, 101, "linear"}, {"damping_sum", -50, 0, 101, "linear"}};
-  std::string path = "fast";
+  std::string path = to_string(SweepOptions{}.path);  ///< a name of sweep_path_choices()
   FastOptions fast{};
-  double cvode_rtol = 1e-12, cvode_atol = 1e-14;
-  double boundary_tolerance = 1e-8;
-  double max_memory_mb = 4096;
-  int threads = 0;
+  double cvode_rtol = SweepOptions{}.cvode.rtol, cvode_atol = SweepOptions{}.cvode.atol;
+  double boundary_tolerance = SweepOptions{}.boundary_tolerance;
+  double max_memory_mb = static_cast<double>(SweepOptions{}.max_memory_bytes >> 20);  ///< [MiB]
+  int threads = SweepOptions{}.threads;
   // [output]
   std::string csv, npz;  ///< chart files (empty: not written)
   // [uq] (a probability run, dipte uq; docs/uq.md)
   std::vector<Distribution> uq_inputs;  ///< [[uq.inputs]]: the uncertain inputs (none by default)
-  std::string uq_method = "sobol";      ///< "sobol" or "mc"
+  std::string uq_method = to_string(UqOptions{}.method);  ///< a name of sampling_method_choices()
   int uq_samples = static_cast<int>(UqOptions{}.samples);
   int uq_scramblings = UqOptions{}.scramblings;
   long long uq_seed = static_cast<long long>(UqOptions{}.seed);

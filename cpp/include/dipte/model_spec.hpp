@@ -22,6 +22,9 @@ struct GeometryCoupling;  // dipte/aero/coupling.hpp
 enum class SourceKind { exact, fit };
 /// The names and descriptions of the sources (dipte/choice.hpp).
 const ChoiceTable<SourceKind>& source_choices();
+/// The defaults of ModelSpec's source and co_rotating (the configuration's too).
+inline constexpr SourceKind default_source = SourceKind::exact;
+inline constexpr bool default_co_rotating = true;
 
 /// The values the parameter registry reads and writes (cheap to copy: no profile).
 struct ModelParameters {
@@ -36,9 +39,9 @@ struct ModelParameters {
 
 struct ModelSpec : ModelParameters {
   DensityProfile profile = DensityProfile::embedded();
-  std::string source = "exact";  ///< coefficient source: a name of source_choices()
+  std::string source = source_choices().name(default_source);  ///< coefficient source: a name of source_choices()
   FitSourceOptions fit{};        ///< used when source == "fit"
-  bool co_rotating = true;       ///< the air turns with the Earth (false: at rest)
+  bool co_rotating = default_co_rotating;  ///< the air turns with the Earth (false: at rest)
   /// How the vehicle and coefficients came from the geometry (aero.model = "geometry"), or null
   /// when they were given (aero.model = "coefficients"). A record: the model reads only the
   /// values above, so charts and margins may still move them.

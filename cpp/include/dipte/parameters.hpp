@@ -4,6 +4,7 @@
 /// Configuration keys, chart axes, margin parameters, plot labels, chart metadata and the
 /// reference documentation (docs/parameters.md) are generated from it.
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct Parameter {
   std::function<double(const ModelParameters&)> get;
   std::function<void(ModelParameters&, double)> set;     ///< on an axis or in a margin
   std::function<void(ModelParameters&, double)> assign = nullptr;  ///< from its configuration key (set unless stated)
+  /// The default margin search span either side of the design value [the unit] (NaN: none; a
+  /// margin then needs one given), or with margin_span_relative a fraction of that value.
+  double margin_span = std::numeric_limits<double>::quiet_NaN();
+  bool margin_span_relative = false;
 
   /// "> 0", "in [-1, 1]", "any finite value": for help texts and messages.
   std::string range_text() const;
@@ -37,6 +42,9 @@ struct Parameter {
 const std::vector<Parameter>& model_parameters();
 /// The parameter of that name; InputError with the nearest valid name otherwise.
 const Parameter& model_parameter(const std::string& name);
+/// The default margin search span of a parameter at `m` [its unit]: its margin_span, times its
+/// value when relative; InputError naming the parameters that have one otherwise.
+double default_margin_span(const std::string& name, const ModelParameters& m);
 /// The unit of a registry parameter; "-" for any other name (Mathieu's a and q, scale factors).
 std::string parameter_unit(const std::string& name);
 /// The nearest of `valid` to `word` (edit distance with a bonus for a common prefix).

@@ -32,7 +32,7 @@ const Parameter& solar_flux_parameter();
 /// u = (f107 - F_a) / (F_b - F_a) at every altitude h_i of the embedded tables, then
 /// interpolated in altitude as any profile. f107 = 70, 150 and 250 give the embedded
 /// profiles' densities exactly. InputError outside [70, 250] (no extrapolation).
-DensityProfile solar_profile(double f107, Interpolation interpolation = Interpolation::pchip);
+DensityProfile solar_profile(double f107, Interpolation interpolation = default_interpolation);
 
 /// The DiPTE family (every registry parameter) and "f107" [sfu] last: NaN keeps the spec's
 /// profile; a value replaces it by solar_profile(f107) with the spec's interpolation and

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AttitudeHistory', 'AttitudeInitial', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'RollYawChart', 'RollYawResult', 'RollYawSpectrum', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UntrustedEstimateWarning', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'attitude_torque', 'chart_bytes', 'chart_spec', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'max_gas_temperature', 'max_molar_mass', 'min_gas_temperature', 'min_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'roll_yaw_chart', 'roll_yaw_floquet', 'roll_yaw_spectrum', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_attitude', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stability_margin_about_motion', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AttitudeHistory', 'AttitudeInitial', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'RollYawChart', 'RollYawResult', 'RollYawSpectrum', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UntrustedEstimateWarning', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'attitude_torque', 'chart_bytes', 'chart_spec', 'check_choice', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'choices', 'config_choices', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'default_margin_span', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'max_gas_temperature', 'max_molar_mass', 'min_gas_temperature', 'min_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'roll_yaw_chart', 'roll_yaw_floquet', 'roll_yaw_spectrum', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_attitude', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stability_margin_about_motion', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -238,7 +238,7 @@ class DensityProfile:
     Tabulated density rho(h); log(rho) interpolated in altitude.
     """
     @staticmethod
-    def embedded(name: str = 'mean', interpolation: str = 'pchip') -> DensityProfile:
+    def embedded(name: str = 'mean', interpolation: typing.Literal['pchip', 'linear'] = 'pchip') -> DensityProfile:
         """
         Embedded NRLMSISE-00 profile: 'mean' (F10.7 150), 'low' (70), 'high' (250).
         """
@@ -248,16 +248,16 @@ class DensityProfile:
         Names of the embedded NRLMSISE-00 tables (mean, low, high solar activity).
         """
     @staticmethod
-    def from_file(path: str, interpolation: str = 'pchip') -> DensityProfile:
+    def from_file(path: str, interpolation: typing.Literal['pchip', 'linear'] = 'pchip') -> DensityProfile:
         """
         From a text file of two columns, altitude [km] and density [kg/m^3], or four: and temperature [K], mean molar mass [kg/mol].
         """
     @staticmethod
-    def from_text(text: str, source: str, interpolation: str = 'pchip') -> DensityProfile:
+    def from_text(text: str, source: str, interpolation: typing.Literal['pchip', 'linear'] = 'pchip') -> DensityProfile:
         """
         A profile from text: rows of altitude [km] and density [kg/m^3] (and optionally temperature [K] and molar mass [kg/mol]), '#' comments; `source` names it in messages.
         """
-    def __init__(self, altitude: numpy.typing.ArrayLike, density: numpy.typing.ArrayLike, interpolation: str = 'pchip', source: str = 'arrays', temperature: numpy.typing.ArrayLike | None = None, molar_mass: numpy.typing.ArrayLike | None = None) -> None:
+    def __init__(self, altitude: numpy.typing.ArrayLike, density: numpy.typing.ArrayLike, interpolation: typing.Literal['pchip', 'linear'] = 'pchip', source: str = 'arrays', temperature: numpy.typing.ArrayLike | None = None, molar_mass: numpy.typing.ArrayLike | None = None) -> None:
         """
         From arrays: altitude [m] strictly increasing, density [kg/m^3] > 0; optionally temperature [K] > 0 and molar_mass [kg/mol] in (0, 1) at each altitude (None: the profile has no such column).
         """
@@ -306,7 +306,7 @@ class DensityProfile:
     @property
     def interpolation(self) -> str:
         """
-        pchip or linear (in log rho against altitude).
+        'pchip' or 'linear' (in log rho against altitude)
         """
     @property
     def max_altitude(self) -> float:
@@ -389,7 +389,7 @@ class BasisSeries:
         """
         f at t [s] (a number or an array)
         """
-    def __init__(self, family: str, scaling: str, target: str, harmonics: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsFloat | typing.SupportsIndex, period: typing.SupportsFloat | typing.SupportsIndex, coefficients: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def __init__(self, family: typing.Literal['sn', 'cn', 'dn', 'sncn', 'fourier'], scaling: typing.Literal['periodic', 'paper'], target: typing.Literal['linear', 'log'], harmonics: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsFloat | typing.SupportsIndex, period: typing.SupportsFloat | typing.SupportsIndex, coefficients: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     def basis_matrix(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
@@ -420,7 +420,7 @@ class BasisSeries:
     @property
     def family(self) -> str:
         """
-        sn, cn, dn, sncn or fourier
+        'sn', 'cn', 'dn', 'sncn' or 'fourier'
         """
     @property
     def harmonics(self) -> int:
@@ -445,7 +445,7 @@ class BasisSeries:
     @property
     def scaling(self) -> str:
         """
-        Argument scaling: periodic or paper
+        Argument scaling: 'periodic' or 'paper'
         """
     @property
     def target(self) -> str:
@@ -504,7 +504,7 @@ class PeriodicSpline:
         """
         f at t [s] (a number or an array)
         """
-    def __init__(self, t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, target: str = 'log') -> None:
+    def __init__(self, t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, target: typing.Literal['linear', 'log'] = 'log') -> None:
         ...
     def derivatives(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -556,12 +556,12 @@ class BasisOptions:
     """
     Options of one basis fit (docs/model.md).
     """
-    def __init__(self, family: str = 'sncn', scaling: str = 'periodic', target: str = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99) -> None:
+    def __init__(self, family: typing.Literal['sn', 'cn', 'dn', 'sncn', 'fourier'] = 'sncn', scaling: typing.Literal['periodic', 'paper'] = 'periodic', target: typing.Literal['linear', 'log'] = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99) -> None:
         ...
     @property
     def family(self) -> str:
         """
-        sn, cn, dn, sncn or fourier
+        'sn', 'cn', 'dn', 'sncn' or 'fourier'
         """
     @property
     def harmonics(self) -> int:
@@ -581,7 +581,7 @@ class BasisOptions:
     @property
     def scaling(self) -> str:
         """
-        Argument scaling: periodic or paper
+        Argument scaling: 'periodic' or 'paper'
         """
     @property
     def search_m(self) -> bool:
@@ -688,7 +688,7 @@ class CoefficientSource:
     @property
     def name(self) -> str:
         """
-        exact or fit
+        'exact' or 'fit'
         """
     @property
     def orbit(self) -> Orbit:
@@ -724,7 +724,7 @@ class FitSource(CoefficientSource):
     """
     Elliptic-basis series of rho(t), v(t) and nu(t) - M(t).
     """
-    def __init__(self, orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: str = 'uniform', density: BasisOptions = ..., speed: BasisOptions = ..., equation_of_centre: BasisOptions = ..., co_rotating: bool = True) -> None:
+    def __init__(self, orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: typing.Literal['uniform', 'paper'] = 'uniform', density: BasisOptions = ..., speed: BasisOptions = ..., equation_of_centre: BasisOptions = ..., co_rotating: bool = True) -> None:
         ...
     @property
     def density(self) -> FittedQuantity:
@@ -905,7 +905,7 @@ class PitchModel:
     """
     d(t), k(t), b(t) and the forcing of the pitch equation.
     """
-    def __init__(self, source: CoefficientSource, vehicle: Vehicle = ..., coefficients: AeroCoefficients = ..., forcing: str = 'kepler', rate_coupling: bool = False, gravity_gradient: bool = True, density_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+    def __init__(self, source: CoefficientSource, vehicle: Vehicle = ..., coefficients: AeroCoefficients = ..., forcing: typing.Literal['kepler', 'paper', 'none'] = 'kepler', rate_coupling: bool = False, gravity_gradient: bool = True, density_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -931,7 +931,7 @@ class PitchModel:
     @property
     def forcing(self) -> str:
         """
-        kepler, paper or none
+        'kepler', 'paper' or 'none'
         """
     @property
     def gravity_gradient(self) -> bool:
@@ -962,7 +962,7 @@ class IntegratorOptions:
     """
     CVODE method, tolerances, step budget.
     """
-    def __init__(self, method: str = 'adams', rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_steps: typing.SupportsInt | typing.SupportsIndex = 100000) -> None:
+    def __init__(self, method: typing.Literal['adams', 'bdf'] = 'adams', rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_steps: typing.SupportsInt | typing.SupportsIndex = 100000) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -979,7 +979,7 @@ class IntegratorOptions:
     @property
     def method(self) -> str:
         """
-        adams or bdf
+        'adams' or 'bdf'
         """
     @property
     def rtol(self) -> float:
@@ -1082,7 +1082,7 @@ class ModelSpec:
     """
     Everything that defines a DiPTE model: orbit altitudes [km], profile, coefficient source, vehicle, coefficients and the torques included. Read and change parameters by registry name with get/set.
     """
-    def __init__(self, apogee_km: typing.SupportsFloat | typing.SupportsIndex = 700.0, perigee_km: typing.SupportsFloat | typing.SupportsIndex = 200.0, profile: DensityProfile = ..., source: str = 'exact', vehicle: Vehicle = ..., coefficients: AeroCoefficients = ..., forcing: str = 'kepler', rate_coupling: bool = False, gravity_gradient: bool = True, density_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, fit_samples: typing.SupportsInt | typing.SupportsIndex = 502, fit_sampling: str = 'uniform', inclination_deg: typing.SupportsFloat | typing.SupportsIndex = 51.6, argument_of_perigee_deg: typing.SupportsFloat | typing.SupportsIndex = 0.0, co_rotating: bool = True) -> None:
+    def __init__(self, apogee_km: typing.SupportsFloat | typing.SupportsIndex = 700.0, perigee_km: typing.SupportsFloat | typing.SupportsIndex = 200.0, profile: DensityProfile = ..., source: typing.Literal['exact', 'fit'] = 'exact', vehicle: Vehicle = ..., coefficients: AeroCoefficients = ..., forcing: typing.Literal['kepler', 'paper', 'none'] = 'kepler', rate_coupling: bool = False, gravity_gradient: bool = True, density_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, fit_samples: typing.SupportsInt | typing.SupportsIndex = 502, fit_sampling: typing.Literal['uniform', 'paper'] = 'uniform', inclination_deg: typing.SupportsFloat | typing.SupportsIndex = 51.6, argument_of_perigee_deg: typing.SupportsFloat | typing.SupportsIndex = 0.0, co_rotating: bool = True) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1090,7 +1090,7 @@ class ModelSpec:
         """
         A registry parameter's value (in its unit: see parameters()).
         """
-    def with_options(self, forcing: str | None = None, gravity_gradient: bool | None = None, source: str | None = None, profile: DensityProfile | None = None, fit_sampling: str | None = None, co_rotating: bool | None = None) -> ModelSpec:
+    def with_options(self, forcing: typing.Literal['kepler', 'paper', 'none'] | None = None, gravity_gradient: bool | None = None, source: str | None = None, profile: DensityProfile | None = None, fit_sampling: typing.Literal['uniform', 'paper'] | None = None, co_rotating: bool | None = None) -> ModelSpec:
         """
         A copy with the forcing ('kepler', 'paper', 'none'), the gravity gradient, the source ('exact', 'fit'), the density profile, the fit's sampling ('uniform', 'paper') or the co-rotating atmosphere changed.
         """
@@ -1136,7 +1136,7 @@ class ModelSpec:
     @property
     def forcing(self) -> str:
         """
-        kepler, paper or none
+        'kepler', 'paper' or 'none'
         """
     @property
     def geometry(self) -> aero.GeometryCoupling:
@@ -1171,7 +1171,7 @@ class ModelSpec:
     @property
     def source(self) -> str:
         """
-        exact or fit
+        'exact' or 'fit'
         """
     @property
     def vehicle(self) -> Vehicle:
@@ -1223,6 +1223,16 @@ class Parameter:
     def low_open(self) -> bool:
         """
         The lower end itself is not valid
+        """
+    @property
+    def margin_span(self) -> float:
+        """
+        Default margin search span either side of the design value [the parameter's unit], or a fraction [-] of it when margin_span_relative (NaN: none)
+        """
+    @property
+    def margin_span_relative(self) -> bool:
+        """
+        margin_span is a fraction of the value
         """
     @property
     def name(self) -> str:
@@ -1699,7 +1709,7 @@ class SweepOptions:
     """
     How charts and point lists are computed (the [sweep] options).
     """
-    def __init__(self, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2, grid_bounds: collections.abc.Sequence[GridBound] = [], bounds_only: bool = False) -> None:
+    def __init__(self, path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2, grid_bounds: collections.abc.Sequence[GridBound] = [], bounds_only: bool = False) -> None:
         ...
     @property
     def boundary_tolerance(self) -> float:
@@ -1734,7 +1744,7 @@ class SweepOptions:
     @property
     def path(self) -> str:
         """
-        fast or cvode
+        'fast' or 'cvode'
         """
     @property
     def progress_interval(self) -> float:
@@ -1750,7 +1760,7 @@ class DipteChartSpec:
     """
     A DiPTE stability chart: a ModelSpec, axes and the sweep options.
     """
-    def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., model: ModelSpec | None = None, path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+    def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., model: ModelSpec | None = None, path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
         ...
     @property
     def axes(self) -> list[SweepAxis]:
@@ -1785,7 +1795,7 @@ class MathieuChartSpec:
     """
     A chart of x'' + (a - 2q cos 2t) x = 0.
     """
-    def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
 class LyapunovCoefficients:
     """
@@ -1919,7 +1929,7 @@ class Distribution:
     """
     One uncertain input: a parameter (registry name or 'f107') and its distribution (uniform: low, high; normal: mean, std; lognormal: median, log_std; truncated_normal: mean, std, low, high), in the parameter's unit. Checked against its valid range.
     """
-    def __init__(self, name: str, distribution: str, low: typing.SupportsFloat | typing.SupportsIndex = ..., high: typing.SupportsFloat | typing.SupportsIndex = ..., mean: typing.SupportsFloat | typing.SupportsIndex = ..., std: typing.SupportsFloat | typing.SupportsIndex = ..., median: typing.SupportsFloat | typing.SupportsIndex = ..., log_std: typing.SupportsFloat | typing.SupportsIndex = ..., family: str = 'dipte') -> None:
+    def __init__(self, name: str, distribution: typing.Literal['uniform', 'normal', 'lognormal', 'truncated_normal'], low: typing.SupportsFloat | typing.SupportsIndex = ..., high: typing.SupportsFloat | typing.SupportsIndex = ..., mean: typing.SupportsFloat | typing.SupportsIndex = ..., std: typing.SupportsFloat | typing.SupportsIndex = ..., median: typing.SupportsFloat | typing.SupportsIndex = ..., log_std: typing.SupportsFloat | typing.SupportsIndex = ..., family: str = 'dipte') -> None:
         """
         family 'dipte' (registry parameters and 'f107') or 'mathieu' ('a', 'q') names what may be uncertain
         """
@@ -1928,7 +1938,7 @@ class Distribution:
     @property
     def distribution(self) -> str:
         """
-        uniform, normal, lognormal or truncated_normal
+        'uniform', 'normal', 'lognormal' or 'truncated_normal'
         """
     @property
     def high(self) -> float:
@@ -1969,7 +1979,7 @@ class UqOptions:
     """
     How a probability run samples (see dipte.uq).
     """
-    def __init__(self, method: str = 'sobol', samples: typing.SupportsInt | typing.SupportsIndex = 4096, scramblings: typing.SupportsInt | typing.SupportsIndex = 16, seed: typing.SupportsInt | typing.SupportsIndex = 20261215, indices: bool = True, confidence: typing.SupportsFloat | typing.SupportsIndex = 0.95, nearest: typing.SupportsInt | typing.SupportsIndex = 10) -> None:
+    def __init__(self, method: typing.Literal['sobol', 'mc'] = 'sobol', samples: typing.SupportsInt | typing.SupportsIndex = 4096, scramblings: typing.SupportsInt | typing.SupportsIndex = 16, seed: typing.SupportsInt | typing.SupportsIndex = 20261215, indices: bool = True, confidence: typing.SupportsFloat | typing.SupportsIndex = 0.95, nearest: typing.SupportsInt | typing.SupportsIndex = 10) -> None:
         ...
     @property
     def confidence(self) -> float:
@@ -1984,7 +1994,7 @@ class UqOptions:
     @property
     def method(self) -> str:
         """
-        sobol (scrambled QMC) or mc (Monte Carlo)
+        sobol (scrambled Sobol QMC) or mc (plain Monte Carlo)
         """
     @property
     def nearest(self) -> int:
@@ -2023,7 +2033,7 @@ class AxisConfig:
     @property
     def scale(self) -> str:
         """
-        linear or log
+        'linear' or 'log'
         """
     @property
     def start(self) -> float:
@@ -2154,12 +2164,12 @@ class Config:
     @property
     def fit_sampling(self) -> str:
         """
-        uniform or paper
+        'uniform' or 'paper'
         """
     @property
     def forcing(self) -> str:
         """
-        kepler, paper or none
+        'kepler', 'paper' or 'none'
         """
     @property
     def full_cone_deg(self) -> float:
@@ -2184,7 +2194,7 @@ class Config:
     @property
     def interpolation(self) -> str:
         """
-        pchip or linear (log rho against altitude)
+        'pchip' or 'linear' (log rho against altitude)
         """
     @property
     def max_memory_mb(self) -> float:
@@ -2194,7 +2204,7 @@ class Config:
     @property
     def method(self) -> str:
         """
-        CVODE method of pitch runs: adams or bdf
+        CVODE method of pitch runs: 'adams' or 'bdf'
         """
     @property
     def mission_drag_coefficient(self) -> float:
@@ -2244,7 +2254,7 @@ class Config:
     @property
     def path(self) -> str:
         """
-        Floquet path of charts: fast or cvode
+        Floquet path of charts: 'fast' or 'cvode'
         """
     @property
     def perigee_km(self) -> float:
@@ -2274,7 +2284,7 @@ class Config:
     @property
     def source(self) -> str:
         """
-        exact or fit
+        'exact' or 'fit'
         """
     @property
     def threads(self) -> int:
@@ -3343,6 +3353,10 @@ def chart_spec(config: Config, model: ModelSpec) -> DipteChartSpec:
     """
     The chart of the configuration over `model`, a model_from_config(config) already made.
     """
+def check_choice(key: str, name: str, where: str = '') -> str:
+    """
+    `name` when it is a name of the choice table `key` (choices()); else InputError naming it, `where` it came from and the valid names.
+    """
 def check_config(config: Config) -> None:
     """
     The checks that span keys (apogee >= perigee, profile loadable, altitudes inside it).
@@ -3358,6 +3372,14 @@ def check_interrupt(what: str) -> None:
 def check_support(base: ModelSpec, inputs: collections.abc.Sequence[Distribution], fixed: collections.abc.Sequence[tuple[str, typing.SupportsFloat | typing.SupportsIndex]] = [], where: str = 'uq') -> None:
     """
     InputError naming the inputs and their ranges' ends unless every corner of the box of the inputs' sampled ranges (fixed: (parameter, value) pairs held) gives a valid model: apogee >= perigee, a rigid body's inertias, finite weights.
+    """
+def choices() -> dict[str, list[tuple[str, str]]]:
+    """
+    Every choice table of the engine (dipte/choice.hpp): {key: [(name, description), ...]} in each table's order, the one source of the names that parse, the configuration, the command line and the stubs accept.
+    """
+def config_choices() -> dict[str, str]:
+    """
+    The configuration keys whose values are names of a choice table: {'model.forcing': 'forcing', ...}.
     """
 def config_keys() -> list[tuple[str, str]]:
     """
@@ -3385,6 +3407,10 @@ def default_config_toml() -> str:
     """
     The full default configuration as commented TOML (it parses back to Config()).
     """
+def default_margin_span(parameter: str, spec: ModelSpec) -> float:
+    """
+    The default margin search span of `parameter` at `spec` [the parameter's unit] (the registry's margin_span; InputError for a parameter without one).
+    """
 def drag_rates_per_orbit(elements: MissionElements, profile: DensityProfile, density_scale: typing.SupportsFloat | typing.SupportsIndex, ballistic_coefficient: typing.SupportsFloat | typing.SupportsIndex, nodes: typing.SupportsInt | typing.SupportsIndex, co_rotating: bool) -> ElementRates:
     """
     Gauss's equations for the drag a_D = -(1/2) rho |v_rel| v_rel B (B = C_D S / m [m^2/kg]; v_rel = v - omega_E z x r when co_rotating, else v) integrated over one frozen orbit by the trapezoid rule at N uniform times from apogee: the change per orbit of each element.
@@ -3409,7 +3435,7 @@ def fast_path_isa() -> str:
     """
     The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD forces one). Results are bit-identical for every variant.
     """
-def fit_basis(t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, family: str = 'sncn', scaling: str = 'periodic', target: str = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, progress: typing.Any = None) -> BasisFit:
+def fit_basis(t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, family: typing.Literal['sn', 'cn', 'dn', 'sncn', 'fourier'] = 'sncn', scaling: typing.Literal['periodic', 'paper'] = 'periodic', target: typing.Literal['linear', 'log'] = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99, progress: typing.Any = None) -> BasisFit:
     """
     Least-squares elliptic-basis fit of samples y(t) over one period T [s] (docs/model.md); progress(done, total) is called after every least-squares solve (the m search makes about 45).
     """
@@ -3429,7 +3455,7 @@ def floquet_fast(system: PeriodicSystem, options: FastOptions = ..., boundary_to
     """
     Fast path: 6th-order Magnus on a fixed grid, with a Richardson error estimate; UntrustedEstimateWarning when the estimate is not trusted (error_estimate_trusted).
     """
-def forcing_acceleration(forcing: str, eccentricity: numpy.typing.ArrayLike, true_anomaly: numpy.typing.ArrayLike, true_anomaly_rate: numpy.typing.ArrayLike, true_anomaly_accel: numpy.typing.ArrayLike) -> typing.Any:
+def forcing_acceleration(forcing: typing.Literal['kepler', 'paper', 'none'], eccentricity: numpy.typing.ArrayLike, true_anomaly: numpy.typing.ArrayLike, true_anomaly_rate: numpy.typing.ArrayLike, true_anomaly_accel: numpy.typing.ArrayLike) -> typing.Any:
     """
     theta'' [rad/s^2] of 'kepler', 'paper' or 'none'
     """
@@ -3541,11 +3567,11 @@ def residual_stats(y: numpy.typing.ArrayLike, f: numpy.typing.ArrayLike) -> Resi
     """
     Residuals of f against y [unit of y].
     """
-def roll_yaw_chart(spec: ModelSpec, axes: collections.abc.Sequence[SweepAxis], curve: MomentCurve | None = None, *, reference: str = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> RollYawChart:
+def roll_yaw_chart(spec: ModelSpec, axes: collections.abc.Sequence[SweepAxis], curve: MomentCurve | None = None, *, reference: typing.Literal['periodic_motion', 'alpha_zero'] = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> RollYawChart:
     """
     The roll-yaw class at every cell of a grid over registry axes (SweepAxis list), on the CVODE path.
     """
-def roll_yaw_floquet(model: PitchModel, curve: MomentCurve | None = None, *, reference: str = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> RollYawResult:
+def roll_yaw_floquet(model: PitchModel, curve: MomentCurve | None = None, *, reference: typing.Literal['periodic_motion', 'alpha_zero'] = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> RollYawResult:
     """
     Roll-yaw Floquet analysis (CVODE) of the model about the reference pitch motion: 'periodic_motion' (the forced periodic pitch, kepler forcing) or 'alpha_zero' (a comparison only).
     """
@@ -3561,7 +3587,7 @@ def sample_exact(orbit: Orbit, profile: DensityProfile, times: numpy.typing.Arra
     """
     Density [kg/m^3], speed through the air [m/s] (|v_rel| with co_rotating, else v) and anomalies [rad] of the orbit at times [s].
     """
-def sample_orbit(orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: str = 'uniform', co_rotating: bool = True) -> OrbitSamples:
+def sample_orbit(orbit: Orbit, profile: DensityProfile, samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: typing.Literal['uniform', 'paper'] = 'uniform', co_rotating: bool = True) -> OrbitSamples:
     """
     `samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed through the air [m/s]: |v_rel| with co_rotating, else v); sampling uniform or paper.
     """
@@ -3585,7 +3611,7 @@ def simulate_pitch(model: PitchModel, alpha0: typing.SupportsFloat | typing.Supp
     """
     Integrates the pitch equation with CVODE from times[0] (alpha0 [rad], alpha_rate0 [rad/s]).
     """
-def solar_profile(f107: typing.SupportsFloat | typing.SupportsIndex, interpolation: str = 'pchip') -> DensityProfile:
+def solar_profile(f107: typing.SupportsFloat | typing.SupportsIndex, interpolation: typing.Literal['pchip', 'linear'] = 'pchip') -> DensityProfile:
     """
     The density profile at F10.7 = f107 [sfu] in [70, 250]: log density interpolated linearly in F10.7 between the embedded low (70), mean (150) and high (250) profiles at their altitudes.
     """
@@ -3647,7 +3673,7 @@ def sweep_options(config: Config) -> SweepOptions:
     """
     The engine options of [sweep] (SweepOptions).
     """
-def sweep_system(system: PeriodicSystem, axes: collections.abc.Sequence[SweepAxis], path: str = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None) -> dict:
+def sweep_system(system: PeriodicSystem, axes: collections.abc.Sequence[SweepAxis], path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None) -> dict:
     """
     A chart of any periodic system (tabulated, series, Meissner, a Python subclass) over 'stiffness_scale' (k -> s_k k) and 'damping_scale' (d -> s_d d); both 1 is the system itself.
     """

@@ -184,9 +184,9 @@ class GasSurface:
     """
     Gas-surface interaction model and its coefficients.
     """
-    def __init__(self, model: str = 'sentman', energy_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, normal_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, tangential_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, wall_temperature: typing.SupportsFloat | typing.SupportsIndex = 300.0) -> None:
+    def __init__(self, model: typing.Literal['sentman', 'schaaf_chambre', 'specular'] = 'sentman', energy_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, normal_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, tangential_accommodation: typing.SupportsFloat | typing.SupportsIndex = 1.0, wall_temperature: typing.SupportsFloat | typing.SupportsIndex = 300.0) -> None:
         """
-        model: sentman, schaaf_chambre or specular; wall_temperature [K]
+        model: 'sentman', 'schaaf_chambre' or 'specular'; wall_temperature [K]
         """
     @property
     def energy_accommodation(self) -> float:
@@ -196,7 +196,7 @@ class GasSurface:
     @property
     def model(self) -> str:
         """
-        sentman, schaaf_chambre or specular
+        'sentman', 'schaaf_chambre' or 'specular'
         """
     @property
     def normal_accommodation(self) -> float:
