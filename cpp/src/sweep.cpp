@@ -47,7 +47,7 @@ SweepAxis log_axis(const std::string& name, double start, double stop, int n) {
 }
 
 DIPTE_CHOICE_TABLE(SweepPath, sweep_path_choices, "sweep_path", "sweep path",
-                   {SweepPath::fast, "fast", "the Magnus product on a fixed grid (fourth order, with an error estimate from a second grid)"},
+                   {SweepPath::fast, "fast", "sixth-order Magnus steps on a fixed grid, with a Richardson error estimate"},
                    {SweepPath::cvode, "cvode", "CVODE's variable-step integration (the reference, at its tolerances)"})
 
 SweepPath parse_sweep_path(const std::string& name) { return sweep_path_choices().parse(name); }

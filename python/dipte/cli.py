@@ -120,10 +120,12 @@ def add_config_option(p: argparse.ArgumentParser, option: str, key: str, help: s
         p.add_argument(option, action=_ConfigOverride, key=key, value=flag, nargs=0,
                        help=f"{help} (same as --set {key}={_toml_value(flag)})")
         return
-    from ._core import config_choices
+    from ._core import choices as tables, config_choices
     default = _config_default(key)
     table = config_choices().get(key)
     choices = choice_names(table) if table else None
+    if table:  # each name with its description, from the table
+        help = f"{help}: " + "; ".join(f"{name}: {text}" for name, text in tables()[table])
     shown = f"{default:g}" if isinstance(default, float) else str(default)
     metavar = metavar or (None if choices else option.lstrip("-").replace("-", "_").upper())
     p.add_argument(option, action=_ConfigOverride, key=key, type=type, choices=choices, metavar=metavar,
@@ -920,8 +922,7 @@ def _add_fit_command(sub) -> None:
     p.add_argument("--harmonics", type=int, nargs="+", default=[5, 10, 20],
                    help="numbers of harmonics H (default 5 10 20)")
     add_config_option(p, "--samples", "model.fit_samples", type=int, help="samples per orbit N")
-    add_config_option(p, "--sampling", "model.fit_sampling",
-                      help="uniform in time from Kepler or the paper's altitude sampling")
+    add_config_option(p, "--sampling", "model.fit_sampling", help="how the orbit is sampled")
     p.add_argument("--plot", metavar="PNG", help="also write the density-fit figure to this file")
 
 
@@ -945,7 +946,7 @@ def _add_simulate_command(sub) -> None:
     _add_orbit_options(p)
     _add_vehicle_options(p)
     add_config_option(p, "--forcing", "model.forcing",
-                      help="forcing theta'' (kepler is the physical one)")
+                      help="forcing theta''")
     add_config_option(p, "--rate-coupling", "model.rate_coupling", flag=True, help="add the M_q phi_v' forcing term")
     add_config_option(p, "--orbits", "pitch.orbits", type=float, help="orbits to integrate")
     add_config_option(p, "--alpha0-deg", "pitch.alpha0_deg", type=float, help="initial alpha [deg]")
@@ -980,8 +981,7 @@ def _add_floquet_command(sub) -> None:
                     "--margins the distance in C_ma, w and J to the nearest |phi| = 1 boundary, by root finding.")
     _add_orbit_options(p)
     _add_vehicle_options(p)
-    add_config_option(p, "--path", "sweep.path",
-                      help="fast (Magnus) or cvode (the reference, at sweep.cvode_rtol)")
+    add_config_option(p, "--path", "sweep.path", help="the Floquet path (cvode at sweep.cvode_rtol)")
     p.add_argument("--margins", action="store_true", help="also find the stability margins")
     p.add_argument("--margins-about", choices=("motion", "alpha0"), default="motion",
                    help="whose multipliers the margins use: the forced periodic motion's, followed in the parameter "
