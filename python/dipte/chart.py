@@ -17,14 +17,14 @@ import numpy as np
 from ._core import (
     DipteChartSpec, FastOptions, InputError, MathieuChartSpec, MathieuSystem, ModelSpec, SweepAxis, SweepOptions,
     evaluate_points_dipte, evaluate_points_mathieu, hill_class_legend, linear_axis, log_axis, mathieu_fast_options,
-    nearest_name, parameter, parameters, stable_bands, sweep_dipte, sweep_mathieu, uncertain_parameter_names,
+    choices, nearest_name, parameter, parameters, stable_bands, sweep_dipte, sweep_mathieu, uncertain_parameter_names,
 )
 from ._export import Variable, attrs, dataframe, dataset, html_table, number, pandas, span, unit_name
 from ._files import NpzReader, atomic_write_bytes, finite_or_none, write_npz
 
 #: The Hill classes by their integer code in Chart.hill_class and in chart files (docs/charts.md):
 #: 0 stable, 1 unstable, 2 period doubling, 3 boundary.
-CLASS_NAMES = ("stable", "unstable", "period_doubling", "boundary")
+CLASS_NAMES = tuple(name for name, _ in choices()["stability_class"])
 
 #: Chart arrays, in the order files hold them (the CSV's columns after the axes).
 FIELDS = ("phi", "rotation_number", "damped_spectral_radius", "error_estimate", "hill_class", "lyapunov")

@@ -13,7 +13,7 @@ import numpy as np
 from ._core import (
     Continuation, EnsembleOptions, FiveNumberSummary, InputError, IntegratorOptions, MathieuSystem, ModelSpec,
     MomentCurve, NonlinearAssessment, NonlinearPitchHistory, PeriodicMotion, PitchModel, PredictabilityOptions,
-    StabilityMargin, aero, assess_nonlinear as engine_assess_nonlinear,
+    StabilityMargin, aero, assess_nonlinear as engine_assess_nonlinear, check_choice, choices,
     continue_periodic_motion as engine_continue_periodic_motion, make_pitch_model, parameter as registry_parameter,
     periodic_motion as engine_periodic_motion, plate_moment_curve, simulate_nonlinear as engine_simulate_nonlinear,
     stability_margin_about_motion as engine_stability_margin_about_motion,
@@ -205,7 +205,7 @@ class NonlinearRun(HistoryViews):
 
 
 #: The nonlinear model's moment curves without a geometry (aero.moment_curve), as labels say them.
-MOMENT_CURVES = {"linear": "C_m = C_ma alpha", "plate": "C_m = C_ma sin alpha max(cos alpha, 0) (plate)"}
+MOMENT_CURVES = dict(choices()["moment_curve"])
 
 
 def curve_for(spec: ModelSpec, moment_curve: str = "linear"):
@@ -214,8 +214,7 @@ def curve_for(spec: ModelSpec, moment_curve: str = "linear"):
     "plate": dipte._core.plate_moment_curve at the spec's C_ma)."""
     if spec.geometry is not None:
         return spec.geometry, "geometry"
-    if moment_curve not in MOMENT_CURVES:
-        raise InputError(f"moment curve must be one of {', '.join(MOMENT_CURVES)}, got {moment_curve!r}")
+    check_choice("moment_curve", moment_curve)
     return (None if moment_curve == "linear" else plate_moment_curve(spec.coefficients.cma)), moment_curve
 
 

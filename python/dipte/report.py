@@ -21,10 +21,10 @@ from pathlib import Path
 import numpy as np
 
 from ._core import (
-    BasisOptions, Config, DensityProfile, FitSource, IntegratorOptions, PitchModel, SolverError, SweepAxis,
+    BasisOptions, Config, DensityProfile, FitSource, PitchModel, SolverError, SweepAxis,
     __version__, chart_spec, check_config, earth_mu, fast_path_isa, fit_basis, forcing_acceleration, held_out_times,
     integrator_options, linear_axis, load_config, log_axis, lyapunov_reduction, make_pitch_model, model_from_config,
-    parameter, sample_orbit, spec_orbit, stability_margin, stable_bands, sweep_dipte,
+    parameter, sample_orbit, spec_orbit, stability_margin, stable_bands, sweep_dipte, sweep_options,
 )
 from ._export import html_table
 from ._files import check_output, finite_or_none, os_reason
@@ -482,7 +482,7 @@ def _floquet_points(case: _Case) -> dict:
     config = case.config
     hom = make_pitch_model(case.physical)
     return {"hom": hom, "fast": analyze_point(hom, "fast", config.fast),
-            "ref": analyze_point(hom, "cvode", cvode=IntegratorOptions("adams", config.cvode_rtol, config.cvode_atol)),
+            "ref": analyze_point(hom, "cvode", cvode=sweep_options(config).cvode),
             "fast_aero": analyze_point(make_pitch_model(case.aero_only), "fast", config.fast)}
 
 

@@ -9,17 +9,27 @@
 #include <vector>
 
 #include "dipte/aero/vehicle_file.hpp"
+#include "dipte/choice.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/sweep.hpp"
 #include "dipte/uncertain.hpp"
 
 namespace dipte {
 
+/// The choices of the configuration's text keys that no engine enum holds (dipte/choice.hpp):
+/// aero.model, aero.moment_curve and sweep.axes.scale; the others are the engine's tables.
+enum class AeroModel { coefficients, geometry };
+const ChoiceTable<AeroModel>& aero_model_choices();
+enum class MomentCurveChoice { linear, plate };
+const ChoiceTable<MomentCurveChoice>& moment_curve_choices();
+enum class AxisScale { linear, log };
+const ChoiceTable<AxisScale>& axis_scale_choices();
+
 struct AxisConfig {
   std::string name;
   double start = 0, stop = 0;
   int num = 0;
-  std::string scale = "linear";  ///< "linear" or "log"
+  std::string scale = "linear";  ///< a name of axis_scale_choices()
 };
 
 struct Config {
@@ -27,7 +37,7 @@ struct Config {
   /// atmosphere.density_scale) and model.gravity_gradient.
   ModelParameters model{};
   // [aero] (docs/aero.md, "Coupling into the pitch model")
-  std::string aero_model = "coefficients";  ///< "coefficients" ([vehicle], [coefficients]) or "geometry"
+  std::string aero_model = "coefficients";  ///< a name of aero_model_choices()
   std::string aero_vehicle;                 ///< the vehicle file (TOML) of aero.model = "geometry"
   bool aero_ray_cast_shadows = true;        ///< hide panels behind other parts
   bool aero_back_face_flux = true;          ///< thermal flux on panels facing away from the flow
@@ -52,32 +62,33 @@ struct Config {
   double mission_rtol = 1e-10;              ///< the decay integration's relative tolerance
   // [atmosphere]
   std::string profile = "mean";         ///< an embedded name (mean, low, high) or a file path
-  std::string interpolation = "pchip";  ///< "pchip" or "linear"
-  bool co_rotating = true;              ///< the air turns with the Earth (false: at rest)
+  std::string interpolation = to_string(default_interpolation);  ///< a name of interpolation_choices()
+  bool co_rotating = default_co_rotating;  ///< the air turns with the Earth (false: at rest)
   // [model]
-  std::string source = "exact";     ///< "exact" or "fit"
-  int fit_samples = 502;
-  std::string fit_sampling = "uniform";
-  std::string forcing = "kepler";   ///< "kepler", "paper" or "none"
-  bool rate_coupling = false;
+  // Each default the engine struct's, as a name of its choice table.
+  std::string source = source_choices().name(default_source);  ///< a name of source_choices()
+  int fit_samples = FitSourceOptions{}.samples;
+  std::string fit_sampling = to_string(FitSourceOptions{}.sampling);  ///< a name of sampling_choices()
+  std::string forcing = to_string(ModelOptions{}.forcing);         ///< a name of forcing_choices()
+  bool rate_coupling = ModelOptions{}.rate_coupling;
   // [pitch]
   double alpha0_deg = 2, alpha_rate0_deg_s = 0, orbits = 50, full_cone_deg = 2;
   int points_per_orbit = 400;
-  std::string method = "adams";  ///< CVODE method: "adams" or "bdf"
-  double rtol = 1e-10, atol = 1e-12;
+  std::string method = to_string(IntegratorOptions{}.method);  ///< CVODE method: a name of method_choices()
+  double rtol = IntegratorOptions{}.rtol, atol = IntegratorOptions{}.atol;
   // [sweep]
   std::vector<AxisConfig> axes{{"cma", -10, 0, 101, "linear"}, {"damping_sum", -50, 0, 101, "linear"}};
-  std::string path = "fast";
+  std::string path = to_string(SweepOptions{}.path);  ///< a name of sweep_path_choices()
   FastOptions fast{};
-  double cvode_rtol = 1e-12, cvode_atol = 1e-14;
-  double boundary_tolerance = 1e-8;
-  double max_memory_mb = 4096;
-  int threads = 0;
+  double cvode_rtol = SweepOptions{}.cvode.rtol, cvode_atol = SweepOptions{}.cvode.atol;
+  double boundary_tolerance = SweepOptions{}.boundary_tolerance;
+  double max_memory_mb = static_cast<double>(SweepOptions{}.max_memory_bytes >> 20);  ///< [MiB]
+  int threads = SweepOptions{}.threads;
   // [output]
   std::string csv, npz;  ///< chart files (empty: not written)
   // [uq] (a probability run, dipte uq; docs/uq.md)
   std::vector<Distribution> uq_inputs;  ///< [[uq.inputs]]: the uncertain inputs (none by default)
-  std::string uq_method = "sobol";      ///< "sobol" or "mc"
+  std::string uq_method = to_string(UqOptions{}.method);  ///< a name of sampling_method_choices()
   int uq_samples = static_cast<int>(UqOptions{}.samples);
   int uq_scramblings = UqOptions{}.scramblings;
   long long uq_seed = static_cast<long long>(UqOptions{}.seed);
@@ -102,6 +113,9 @@ std::string default_config_toml();
 std::string to_toml(const Config& config);
 /// Every valid key, "section.key", with its help text (unit and valid range).
 std::vector<std::pair<std::string, std::string>> config_keys();
+/// Every key whose value is a name of a choice table, with that table's key (choice_lists()):
+/// ("model.forcing", "forcing"), ...
+std::vector<std::pair<std::string, std::string>> config_choices();
 
 /// The checks that span keys, made before any computation (and by chart_spec): apogee not
 /// below perigee, the profile loadable, both altitudes inside its table. Each message names
