@@ -20,13 +20,27 @@ import warnings
 
 import numpy as np
 
-from ._core import Error, Orbit, UntrustedEstimateWarning
-from .summary import orbit_summary
-from ._files import finite_or_none
-from .chart import _Progress
-from .distributed import add_scheduler_option, add_store_options
+from ._core import (
+    chart_spec, check_config, Config, config_choices, config_keys, config_profile, default_config_toml,
+    EnsembleOptions, Error, InputError, integrator_options, IntegratorOptions, load_config, make_pitch_model,
+    model_from_config, nearest_name, Orbit, parameter, parameters, require_gas_temperature,
+    require_molar_mass, stability_margin, sweep_dipte, sweep_options, UntrustedEstimateWarning,
+    aero as engine_aero, choices as choice_tables,
+)
+from ._files import check_output, finite_or_none, os_reason
+from ._signals import _stop as _import_stop, end_of_import
+from .aero import DEFAULT_FLOW, DEFAULT_SURFACE, aero_database, load_vehicle, make_panel_aero, mesh_vehicle
+from .attitude import attitude_run
+from .chart import CLASS_NAMES, _Progress, run_sweep
+from .distributed import RunStats, add_scheduler_option, add_store_options, chart as distributed_chart, connect, describe
 from .fit import density_fit_table, format_fit_table
-from .floquet import margin_span
+from .floquet import analyze_point, format_roll_yaw, margin_span, roll_yaw_point
+from .nonlinear import continue_periodic_motion, nonlinear_verdict, stability_margin_about_motion
+from .pitch import SMALL_ANGLE_DEG, run_pitch
+from .report import analyze
+from .summary import orbit_summary
+from .timeline import mission
+from .uq import format_summary, from_config
 
 
 def _json(node) -> str:
@@ -38,7 +52,6 @@ def _json(node) -> str:
 
 def _did_you_mean(word: str, valid) -> str:
     """'; did you mean 'x'?' with the engine's nearest name, or '' when there is nothing to offer."""
-    from ._core import nearest_name
     valid = sorted(set(valid))
     return f"; did you mean '{nearest_name(word, valid)}'?" if valid else ""
 
@@ -96,18 +109,16 @@ class _ConfigOverride(argparse.Action):
 
 def _config_default(key: str):
     """The embedded default of configuration key 'section.key' (from the engine's Config)."""
-    from . import _core
-    for par in _core.parameters():
+    for par in parameters():
         if par.config_key == key:
             return par.default
-    return getattr(_core.Config(), key.partition(".")[2])
+    return getattr(Config(), key.partition(".")[2])
 
 
 def choice_names(table: str) -> list[str]:
     """The names of the engine's choice table `table` ('forcing', 'sweep_path': see
     dipte._core.choices()), in its order."""
-    from ._core import choices
-    return [name for name, _ in choices()[table]]
+    return [name for name, _ in choice_tables()[table]]
 
 
 def add_config_option(p: argparse.ArgumentParser, option: str, key: str, help: str, type=None,
@@ -120,12 +131,11 @@ def add_config_option(p: argparse.ArgumentParser, option: str, key: str, help: s
         p.add_argument(option, action=_ConfigOverride, key=key, value=flag, nargs=0,
                        help=f"{help} (same as --set {key}={_toml_value(flag)})")
         return
-    from ._core import choices as tables, config_choices
     default = _config_default(key)
     table = config_choices().get(key)
     choices = choice_names(table) if table else None
     if table:  # each name with its description, from the table
-        help = f"{help}: " + "; ".join(f"{name}: {text}" for name, text in tables()[table])
+        help = f"{help}: " + "; ".join(f"{name}: {text}" for name, text in choice_tables()[table])
     shown = f"{default:g}" if isinstance(default, float) else str(default)
     metavar = metavar or (None if choices else option.lstrip("-").replace("-", "_").upper())
     p.add_argument(option, action=_ConfigOverride, key=key, type=type, choices=choices, metavar=metavar,
@@ -161,8 +171,7 @@ def add_command(sub, name: str, func, help: str, description: str) -> argparse.A
 def config_from_args(args: argparse.Namespace):
     """CONFIG (or the embedded defaults) with every --set override and configuration option
     applied in command-line order."""
-    from . import _core
-    config = _core.load_config(args.config) if args.config else _core.Config()
+    config = load_config(args.config) if args.config else Config()
     for assignment in args.set or []:
         config = config.override(assignment)
     return config
@@ -177,8 +186,7 @@ def note(args: argparse.Namespace, message: str) -> None:
 # ---- the subcommands ----------------------------------------------------------------------
 
 def _orbit_and_profile(config):
-    from . import _core
-    return Orbit.from_altitudes_km(config.apogee_km, config.perigee_km), _core.config_profile(config)
+    return Orbit.from_altitudes_km(config.apogee_km, config.perigee_km), config_profile(config)
 
 
 def _cmd_orbit(args: argparse.Namespace) -> int:
@@ -223,13 +231,11 @@ def _cmd_fit(args: argparse.Namespace) -> int:
 
 
 def _cmd_floquet(args: argparse.Namespace) -> int:
-    from . import _core
-    from .floquet import analyze_point, format_roll_yaw, roll_yaw_point, stability_margin
     config = config_from_args(args)
-    spec = _core.model_from_config(config).with_options(forcing="none")  # Floquet: homogeneous
-    model = _core.make_pitch_model(spec)
+    spec = model_from_config(config).with_options(forcing="none")  # Floquet: homogeneous
+    model = make_pitch_model(spec)
     vehicle, coefficients = spec.vehicle, spec.coefficients
-    sweep = _core.sweep_options(config)  # [sweep]: a point is computed as a chart's cell
+    sweep = sweep_options(config)  # [sweep]: a point is computed as a chart's cell
     r = analyze_point(model, config.path, fast=sweep.fast, cvode=sweep.cvode,
                       boundary_tolerance=sweep.boundary_tolerance)
     out = {
@@ -244,12 +250,11 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
     }
     if config.path == "fast" and config.fast.error_estimate and not r.error_estimate_trusted:
         print(UNTRUSTED_NOTE, file=sys.stderr)
-    out["roll_yaw"] = roll_yaw_point(_core.model_from_config(config), config.aero_moment_curve)
+    out["roll_yaw"] = roll_yaw_point(model_from_config(config), config.aero_moment_curve)
     if args.margins:
-        from .nonlinear import stability_margin_about_motion
         given = {"cma": args.cma_span, "damping_sum": args.damping_span, "inertia": args.inertia_span}
         spans = {p: margin_span(p, spec) if span is None else span for p, span in given.items()}
-        forced = _core.model_from_config(config)  # with its forcing: the periodic motion's
+        forced = model_from_config(config)  # with its forcing: the periodic motion's
         for p, span in spans.items():
             if args.margins_about == "motion":
                 mg = stability_margin_about_motion(forced, p, span, config.aero_moment_curve)
@@ -301,11 +306,9 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
 
 
 def _cmd_continuation(args: argparse.Namespace) -> int:
-    from . import _core
-    from .nonlinear import continue_periodic_motion
     config = config_from_args(args)
-    spec = _core.model_from_config(config)
-    par = _core.parameter(args.parameter)
+    spec = model_from_config(config)
+    par = parameter(args.parameter)
     unit = "" if par.unit == "-" else " " + par.unit
     start = spec.get(args.parameter) if args.start is None else args.start
     note(args, f"continuing the periodic motion in {args.parameter} from {start:g} to {args.stop:g}{unit} ...")
@@ -331,30 +334,27 @@ def _cmd_continuation(args: argparse.Namespace) -> int:
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
-    from . import _core
-    from .chart import CLASS_NAMES, run_sweep
     config = config_from_args(args)
     # The command line's paths, else the configuration's [output] (as dipte_sweep).
     csv_path, npz_path = args.csv or config.csv, args.npz or config.npz
     _distinct_outputs([("--csv" if args.csv else "output.csv", csv_path),
                        ("--npz" if args.npz else "output.npz", npz_path), ("--plot", args.plot), ("--zarr", args.zarr)])
-    spec = _core.chart_spec(config)
+    spec = chart_spec(config)
     if args.plot:
         if len(spec.axes) != 2:
-            raise _core.InputError(f"--plot draws a 2-D chart; this one has {len(spec.axes)} axes")
+            raise InputError(f"--plot draws a 2-D chart; this one has {len(spec.axes)} axes")
         if os.path.splitext(args.plot)[1].lower() not in (".png", ".pdf", ".svg", ".jpg", ".jpeg"):
-            raise _core.InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
+            raise InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
     for option, path in (("--csv" if args.csv else "output.csv", csv_path),
                          ("--npz" if args.npz else "output.npz", npz_path), ("--plot", args.plot)):
         if path:
             _check_writable(path, option)
-    from . import distributed
-    with distributed.connect(args.scheduler, args.scheduler_timeout, quiet=True) as client:
+    with connect(args.scheduler, args.scheduler_timeout, quiet=True) as client:
         if client is None and args.zarr is None and args.chunk is None:
-            chart = run_sweep(_core.sweep_dipte, spec, "dipte sweep", args.quiet)
+            chart = run_sweep(sweep_dipte, spec, "dipte sweep", args.quiet)
         else:  # in chunks (docs/distributed.md), bit for bit the chart above
-            chart = distributed.chart(config, client=client, zarr=args.zarr, chunk=args.chunk, quiet=args.quiet)
-            note(args, distributed.describe(chart.stats) + (f"; wrote {args.zarr}" if args.zarr else ""))
+            chart = distributed_chart(config, client=client, zarr=args.zarr, chunk=args.chunk, quiet=args.quiet)
+            note(args, describe(chart.stats) + (f"; wrote {args.zarr}" if args.zarr else ""))
     if args.zarr and (csv_path or npz_path or args.plot):
         chart = chart.load()  # the other outputs from the whole chart in memory
     written = [args.zarr] if args.zarr else []
@@ -394,8 +394,6 @@ UQ_PLOTS = ("uq_convergence.png", "uq_inputs.png")
 
 
 def _cmd_uq(args: argparse.Namespace) -> int:
-    from . import _core
-    from .uq import format_summary, from_config
     config = config_from_args(args)
     npz_path, summary_path = args.npz or config.uq_npz, args.summary or config.uq_summary
     _distinct_outputs([("--npz" if args.npz else "uq.npz", npz_path),
@@ -408,12 +406,11 @@ def _cmd_uq(args: argparse.Namespace) -> int:
     if args.plot_dir:
         for name in UQ_PLOTS:
             _check_writable(os.path.join(args.plot_dir, name), "--plot-dir")
-    from . import distributed
-    stats = distributed.RunStats()
-    with distributed.connect(args.scheduler, args.scheduler_timeout, quiet=True) as client:
+    stats = RunStats()
+    with connect(args.scheduler, args.scheduler_timeout, quiet=True) as client:
         result = from_config(config, quiet=args.quiet, client=client, zarr=args.zarr, chunk=args.chunk, stats=stats)
     if stats.chunks:  # in chunks (docs/distributed.md)
-        note(args, distributed.describe(stats) + (f"; wrote {args.zarr}" if args.zarr else ""))
+        note(args, describe(stats) + (f"; wrote {args.zarr}" if args.zarr else ""))
     result.save(npz=npz_path or None, json_path=summary_path or None)
     if args.plot_dir:
         from .plots import plot_uq_convergence, plot_uq_inputs
@@ -453,13 +450,11 @@ def format_mission(m) -> str:
 
 
 def _cmd_mission(args: argparse.Namespace) -> int:
-    from . import _core
-    from .timeline import mission
     config = config_from_args(args)
     named = [("--csv", args.csv), ("--npz", args.npz), ("--plot", args.plot)]
     _distinct_outputs(named)
     if args.plot and os.path.splitext(args.plot)[1].lower() not in (".png", ".pdf", ".svg", ".jpg", ".jpeg"):
-        raise _core.InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
+        raise InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
     for option, path in named:
         if path:
             _check_writable(path, option)
@@ -482,7 +477,6 @@ def _cmd_mission(args: argparse.Namespace) -> int:
 
 
 def _cmd_aero(args: argparse.Namespace) -> int:
-    from . import _core, aero
     vehicle_path = args.vehicle
     ext = os.path.splitext(vehicle_path)[1].lower()
     mesh_only = [name for name, value in (("--scale", args.scale != 1.0), ("--mass-kg", args.mass_kg is not None),
@@ -490,11 +484,11 @@ def _cmd_aero(args: argparse.Namespace) -> int:
                                           ("--open-mesh", args.open_mesh)) if value]
     # The flow options get the density profile's checks, naming the option, before any reading.
     if args.temperature_k is not None:
-        _core.require_gas_temperature(args.temperature_k, "--temperature-k")
+        require_gas_temperature(args.temperature_k, "--temperature-k")
     if args.molar_mass_kg_mol is not None:
-        _core.require_molar_mass(args.molar_mass_kg_mol, "--molar-mass-kg-mol", "the option")
+        require_molar_mass(args.molar_mass_kg_mol, "--molar-mass-kg-mol", "the option")
     if ext in (".obj", ".stl"):
-        vehicle = aero.mesh_vehicle(vehicle_path, scale=args.scale, center_of_mass=args.center_of_mass_m,
+        vehicle = mesh_vehicle(vehicle_path, scale=args.scale, center_of_mass=args.center_of_mass_m,
                                     mass=args.mass_kg, inertia=args.inertia_kg_m2, open_mesh=args.open_mesh,
                                     center_of_mass_outside=args.center_of_mass_outside,
                                     **{k: v for k, v in (("reference_area", args.reference_area_m2),
@@ -502,7 +496,7 @@ def _cmd_aero(args: argparse.Namespace) -> int:
     elif ext == ".toml":
         if mesh_only:
             raise Error(f"{', '.join(mesh_only)}: only for a mesh file (.obj, .stl); a vehicle file gives its own")
-        vehicle = aero.load_vehicle(vehicle_path)
+        vehicle = load_vehicle(vehicle_path)
         vehicle.center_of_mass_outside = vehicle.center_of_mass_outside or args.center_of_mass_outside
         if args.reference_area_m2 is not None:
             vehicle.reference_area = args.reference_area_m2
@@ -511,7 +505,7 @@ def _cmd_aero(args: argparse.Namespace) -> int:
     else:
         raise Error(f"vehicle '{vehicle_path}': expected a vehicle file (.toml) or a mesh (.obj, .stl)")
     if args.center_of_mass_m is not None and not vehicle.center_of_mass_outside:
-        _core.aero.require_center_of_mass_inside(vehicle.mesh, np.asarray(args.center_of_mass_m, dtype=float),
+        engine_aero.require_center_of_mass_inside(vehicle.mesh, np.asarray(args.center_of_mass_m, dtype=float),
                                                  "--center-of-mass-m")
     _distinct_outputs([("--npz", args.npz), ("--csv", args.csv), ("--plot", args.plot),
                        ("--plot-pressure", args.plot_pressure)])
@@ -533,7 +527,7 @@ def _cmd_aero(args: argparse.Namespace) -> int:
                   ray_cast_shadows=not args.no_shadows, back_face_flux=not args.no_back_face_flux)
     if not args.quiet:
         print(f"dipte aero: {len(vehicle.mesh)} triangles, {alpha.size} angles", file=sys.stderr)
-    db = aero.aero_database(vehicle, alpha, threads=args.threads, **common)
+    db = aero_database(vehicle, alpha, threads=args.threads, **common)
     if args.npz:
         db.save_npz(args.npz)
     if args.csv:
@@ -543,7 +537,7 @@ def _cmd_aero(args: argparse.Namespace) -> int:
         if args.plot:
             plot_aero_curve(db, args.plot)
         if args.plot_pressure:
-            plot_panel_pressure(aero.make_panel_aero(vehicle, **common), args.pressure_alpha_deg, args.plot_pressure)
+            plot_panel_pressure(make_panel_aero(vehicle, **common), args.pressure_alpha_deg, args.plot_pressure)
     if args.json:
         print(_json(db.summary()))
         return 0
@@ -574,7 +568,6 @@ def _check_writable(path: str, option: str | None = None) -> None:
     (check_output), or no writable folder to hold it. Creates nothing: the folders of an
     output are made when it is written, so a run that fails or is interrupted leaves none."""
     import tempfile
-    from ._files import check_output, os_reason
     check_output(path, option)
     folder = os.path.dirname(os.path.abspath(path))
     existing = folder
@@ -626,9 +619,8 @@ def _distinct_outputs(outputs) -> None:
 
 
 def _cmd_config(args: argparse.Namespace) -> int:
-    from . import _core
     if args.keys:
-        keys = _core.config_keys()
+        keys = config_keys()
         if args.json:
             print(_json({key: help_text for key, help_text in keys}))
         else:
@@ -637,8 +629,8 @@ def _cmd_config(args: argparse.Namespace) -> int:
         return 0
     config = config_from_args(args)
     if args.check:
-        _core.check_config(config)
-        _core.chart_spec(config)  # the chart's axes and size, as dipte sweep checks them before computing
+        check_config(config)
+        chart_spec(config)  # the chart's axes and size, as dipte sweep checks them before computing
         if args.json:
             print(_json({"config": args.config, "valid": True}))
         else:
@@ -647,7 +639,7 @@ def _cmd_config(args: argparse.Namespace) -> int:
             print(config.to_toml())
         return 0
     effective = (args.config or args.set) and not args.default
-    text = config.to_toml() if effective else _core.default_config_toml()
+    text = config.to_toml() if effective else default_config_toml()
     if args.json:
         try:
             import tomllib
@@ -660,10 +652,8 @@ def _cmd_config(args: argparse.Namespace) -> int:
 
 
 def _cmd_analyze(args: argparse.Namespace) -> int:
-    from .report import analyze
     config = config_from_args(args)
-    from . import distributed
-    with distributed.connect(args.scheduler, args.scheduler_timeout, quiet=True):  # the report's charts on the cluster (docs/distributed.md)
+    with connect(args.scheduler, args.scheduler_timeout, quiet=True):  # the report's charts on the cluster (docs/distributed.md)
         report = analyze(config, args.output, quick=args.quick, quiet=args.quiet)
     f = report.results["floquet"]
     if args.json:
@@ -690,8 +680,6 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
-    from . import _core
-    from .pitch import run_pitch
     if args.axes == 3:
         return _simulate_attitude(args)
     if args.plot is not None:
@@ -700,13 +688,13 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if args.plot_dir:
         for name in ("pitch_history.png", "phase_plane.png") + (("nonlinear_pitch.png",) if args.nonlinear else ()):
             _check_writable(os.path.join(args.plot_dir, name), "--plot-dir")
-    spec = _core.model_from_config(config)
-    options = _core.integrator_options(config)
+    spec = model_from_config(config)
+    options = integrator_options(config)
     if args.max_steps is not None:
-        options = _core.IntegratorOptions(options.method, options.rtol, options.atol, args.max_steps)
+        options = IntegratorOptions(options.method, options.rtol, options.atol, args.max_steps)
 
     def run(source, forcing, label):
-        model = _core.make_pitch_model(spec.with_options(source=source, forcing=forcing))
+        model = make_pitch_model(spec.with_options(source=source, forcing=forcing))
         return run_pitch(model, config.alpha0_deg, config.alpha_rate0_deg_s, config.orbits,
                          config.points_per_orbit, options, config.full_cone_deg, label=label)
 
@@ -720,8 +708,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
                  run(source, "none", f"{source}, homogeneous")]
     nonlinear = judged = None
     if args.nonlinear:
-        from .nonlinear import nonlinear_verdict
-        ensemble = _core.EnsembleOptions(perturbations=args.ensemble_perturbations)
+        ensemble = EnsembleOptions(perturbations=args.ensemble_perturbations)
         judged = nonlinear_verdict(spec, config.alpha0_deg, config.alpha_rate0_deg_s, config.orbits,
                                     config.points_per_orbit, options, moment_curve=config.aero_moment_curve,
                                     ensemble=ensemble, always_ensemble=args.always_ensemble)
@@ -768,7 +755,6 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 def _beyond_small_angles(run) -> str:
     """Where a linear run leaves the linear model's range (|alpha| > SMALL_ANGLE_DEG, or an
     angle that overflowed), in words; '' while it stays inside."""
-    from .pitch import SMALL_ANGLE_DEG
     import numpy as np
     alpha = np.abs(run.alpha_deg)
     out = ~(alpha <= SMALL_ANGLE_DEG)  # nan and inf too
@@ -783,8 +769,6 @@ def _beyond_small_angles(run) -> str:
 
 def _simulate_attitude(args: argparse.Namespace) -> int:
     """`dipte simulate --axes 3`: the nonlinear three-axis attitude run (docs/attitude.md)."""
-    from . import _core
-    from .attitude import attitude_run
     for option in ("compare", "nonlinear", "always_ensemble"):
         if getattr(args, option):
             raise UsageError(f"--{option.replace('_', '-')} is a pitch option (--axes 1); --axes 3 runs the "
@@ -793,17 +777,17 @@ def _simulate_attitude(args: argparse.Namespace) -> int:
         raise UsageError("--plot-dir writes the pitch figures (--axes 1); with --axes 3 use --plot PNG")
     for option, value in (("--roll0-deg", args.roll0_deg), ("--yaw0-deg", args.yaw0_deg)):
         if not math.isfinite(value):
-            raise _core.InputError(f"{option} = {value}: expected a finite angle [deg]")
+            raise InputError(f"{option} = {value}: expected a finite angle [deg]")
     if not abs(args.yaw0_deg) < 90:
-        raise _core.InputError(f"--yaw0-deg = {args.yaw0_deg:g}: expected |yaw| < 90 deg (the pitch-yaw-roll "
+        raise InputError(f"--yaw0-deg = {args.yaw0_deg:g}: expected |yaw| < 90 deg (the pitch-yaw-roll "
                                "angles are singular at 90 deg yaw)")
     config = config_from_args(args)
     if args.plot:
         _check_writable(args.plot, "--plot")
-    spec = _core.model_from_config(config)
-    options = _core.integrator_options(config)
+    spec = model_from_config(config)
+    options = integrator_options(config)
     if args.max_steps is not None:
-        options = _core.IntegratorOptions(options.method, options.rtol, options.atol, args.max_steps)
+        options = IntegratorOptions(options.method, options.rtol, options.atol, args.max_steps)
     run = attitude_run(spec, config.orbits, args.roll0_deg, config.alpha0_deg, args.yaw0_deg,
                        config.alpha_rate0_deg_s, config.points_per_orbit, options,
                        moment_curve=config.aero_moment_curve)
@@ -875,7 +859,6 @@ def _print_nonlinear(verdict, orbits: float) -> None:
 def _add_registry_options(p: argparse.ArgumentParser, sections: tuple[str, ...]) -> None:
     """--<key> for every registry parameter whose configuration key is in one of `sections`
     (names, units, ranges, descriptions and defaults from the registry)."""
-    from ._core import parameters
     for par in parameters():
         section, _, key = par.config_key.partition(".")
         if section in sections:
@@ -939,7 +922,6 @@ def _add_attitude_options(p: argparse.ArgumentParser) -> None:
 
 def _add_simulate_command(sub) -> None:
     """`dipte simulate`: the pitch history (or the three-axis attitude)."""
-    from ._core import IntegratorOptions
     p = add_command(sub, "simulate", _cmd_simulate, "pitch history with CVODE (docs/model.md)",
                     "Integrates alpha'' = d alpha' + k alpha + theta'' from apogee and checks the "
                     "pointing requirement.")
@@ -987,7 +969,6 @@ def _add_floquet_command(sub) -> None:
                    help="whose multipliers the margins use: the forced periodic motion's, followed in the parameter "
                         "(default; alpha = 0 where the forcing is not kepler or no motion exists), or alpha0: "
                         "the equation linearised about alpha = 0")
-    from ._core import parameter
     for option, name in (("--cma-span", "cma"), ("--damping-span", "damping_sum"), ("--inertia-span", "inertia")):
         par = parameter(name)
         unit = "" if par.unit == "-" else f" [{par.unit}]"
@@ -1070,7 +1051,6 @@ def _add_analyze_command(sub) -> None:
 
 def _add_aero_flow_options(p: argparse.ArgumentParser) -> None:
     """The gas-surface and flow options of `dipte aero`, their defaults the engine's."""
-    from .aero import DEFAULT_FLOW, DEFAULT_SURFACE
     s, f = DEFAULT_SURFACE, DEFAULT_FLOW
     p.add_argument("--model", choices=choice_names("gas_surface_model"),
                    help=f"gas-surface interaction (default {s['model']})")
@@ -1166,14 +1146,13 @@ def main(argv: list[str] | None = None) -> int:
     (SIGTERM); on a signal nothing is written and staged files are removed."""
     import signal
     import threading
-    from . import _signals
     # Signal handlers can only be set from the main thread (main() may run elsewhere, e.g. in tests).
     # Set before the parser is built, so that a signal from here on is reported in one line.
     main_thread = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if main_thread else None
-    if previous is _signals._stop:  # the console script's handler while importing: the default after main
+    if previous is _import_stop:  # the console script's handler while importing: the default after main
         previous = signal.SIG_DFL
-    _signals.end_of_import()  # SIGINT raises KeyboardInterrupt again
+    end_of_import()  # SIGINT raises KeyboardInterrupt again
     command = "dipte"
     if main_thread and hasattr(signal, "SIGXFSZ"):
         # Past a file-size limit (ulimit -f) a write fails with EFBIG, reported naming the file,

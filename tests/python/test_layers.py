@@ -20,9 +20,8 @@ from dipte import _core
 PACKAGE = Path(dipte.__file__).parent
 ROOT = Path(__file__).resolve().parents[2]
 MODULES = sorted(p.stem for p in PACKAGE.glob("*.py"))
-#: Modules still to be converted, each with what it still does; empty when none is left.
-#: (dipte/cli.py has its own owner; its entries go when it takes its names as the others do.)
-PENDING = {"cli"}
+#: Modules still to be converted to the rules; empty: every module follows them.
+PENDING: set[str] = set()
 
 
 def tree(module: str) -> ast.Module:

@@ -206,11 +206,11 @@ def test_write_errors_name_the_path(tmp_path, capsys, monkeypatch):
 
 
 def test_an_interrupted_uq_leaves_no_plot_folder(tmp_path, capsys, monkeypatch):
-    import dipte.uq
+    import dipte.cli
 
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
-    monkeypatch.setattr(dipte.uq, "from_config", interrupted)
+    monkeypatch.setattr(dipte.cli, "from_config", interrupted)  # the name `dipte uq` calls
     code, err = _run_cli(["uq", "--plot-dir", "plots/sub", "--quiet"], tmp_path, capsys)
     assert code == 130, err
     assert _listing(tmp_path) == []
