@@ -363,9 +363,8 @@ def _run(client, fn, jobs: dict, on_result, label: str = "dipte", quiet: bool = 
                 futures[client.submit(fn, *jobs[i], pure=False)] = i
 
         submit()
-        for future in _completed(client, futures, timeout_s):
+        for future, result in _completed(client, futures, timeout_s):
             i = futures.pop(future)
-            result = future.result()  # a task's error is raised here, with its message
             future.release()
             on_result(i, result)
             done += sizes[i] if sizes else 1
@@ -400,8 +399,9 @@ def _lost(client, timeout_s: float, exc=None) -> ClusterError:
 
 
 def _completed(client, futures: dict, timeout_s: float):
-    """The futures (keys of `futures`, which the caller may extend while iterating) as they
-    finish, in submission order among those finishing together. ClusterError when the
+    """(future, result) for the futures (keys of `futures`, which the caller may extend while
+    iterating) as they finish, in submission order among those finishing together; a task's
+    error is raised with its message when its result is fetched. ClusterError when the
     cluster cannot finish them: a task cancelled (the scheduler gone), the scheduler not
     answering, or no worker, for timeout_s [s] with tasks outstanding (a worker that is busy
     on a long task is progress: only an empty cluster counts)."""
@@ -415,6 +415,7 @@ def _completed(client, futures: dict, timeout_s: float):
             done = ()
         except Exception:  # noqa: BLE001 (FuturesCancelledError: the client lost its scheduler and cancelled them)
             raise _lost(client, timeout_s) from None
+        yielded = False
         if done:
             for future in sorted(done, key=lambda f: futures[f]):
                 if future.status == "cancelled":
@@ -424,7 +425,16 @@ def _completed(client, futures: dict, timeout_s: float):
                     # scheduler computes it again (a worker killed mid-run), so it is waited for
                     # again, not an error.
                     continue
-                yield future
+                try:
+                    # Bounded: a worker killed after `wait` saw the task finish (while the
+                    # caller handled an earlier result) leaves a fetch that would wait for the
+                    # recomputation for ever on an empty cluster.
+                    result = future.result(timeout=timeout_s)
+                except TimeoutError:
+                    continue  # lost meanwhile: waited for again, under the no-worker bound below
+                yielded = True
+                yield future, result
+        if yielded:  # progress; a batch of lost results only is none: the cluster is checked
             healthy_at = time.monotonic()
             continue
         try:

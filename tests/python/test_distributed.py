@@ -7,6 +7,7 @@ with the same step grids, so any difference, even in the last bit, is a bug (a c
 designed from its own points instead of the whole run's groups)."""
 from __future__ import annotations
 
+import itertools
 import os
 import signal
 import subprocess
@@ -479,6 +480,36 @@ def test_only_worker_killed_mid_run(one_worker, tmp_path, capfd):
     resumed = distributed.chart(_core.Config(), axes=AXES, chunk=10, zarr=path)  # here, from the store
     assert resumed.stats.resumed >= 1
     _assert_same(_one_call_chart(), distributed.load_zarr(path))
+
+
+def test_a_result_lost_after_its_task_finished_is_bounded(monkeypatch):
+    """A task seen finished whose worker is killed before its result is fetched (the race of
+    the test above under load, made certain here with stand-ins for Dask's future and client):
+    the fetch is bounded and the run ends with the no-worker ClusterError instead of waiting
+    for the recomputation for ever."""
+    fetches = []
+
+    class Finished:  # `wait` says finished; the data died with its worker
+        status = "finished"
+
+        def result(self, timeout=None):
+            fetches.append(timeout)
+            assert timeout is not None, "an unbounded fetch of a lost result hangs on an empty cluster"
+            raise TimeoutError
+
+    class Client:
+        status = "running"
+        scheduler = type("Scheduler", (), {"address": "tcp://127.0.0.1:1"})
+
+        def nthreads(self, callback_timeout=None):
+            return {}  # the only worker is gone
+
+    future = Finished()
+    monkeypatch.setattr(distributed_mod, "wait", lambda futures, timeout, return_when: ({future}, set()))
+    with pytest.raises(distributed.ClusterError, match=r"no Dask worker left for 0.05 s with 1 tasks outstanding"):
+        # (at most 1000 results: code that yields the lost one again and again fails, not hangs)
+        list(itertools.islice(distributed._completed(Client(), {future: 0}, 0.05), 1000))
+    assert fetches and all(t == 0.05 for t in fetches)
 
 
 def test_scheduler_killed_mid_run(one_worker, capfd):
