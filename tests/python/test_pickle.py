@@ -257,6 +257,8 @@ EXAMPLES = {
     # the Python results
     "dipte.pitch.PitchRun": lambda: dipte.run_pitch(model(), orbits=1, points_per_orbit=40),
     "dipte.chart.Chart": chart,
+    "dipte.floquet.RollYawGrid": lambda: dipte.roll_yaw_chart([dipte.axis("cma", -2.0, -1.0, 2)],
+                                                              reference="alpha_zero"),
     "dipte.uq.UqResult": uq_result,
     "dipte.timeline.Mission": mission,
     "dipte.attitude.AttitudeRun": lambda: dipte.simulate_attitude(model(), 0.2, roll0=1e-3, points_per_orbit=20),
