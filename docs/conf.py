@@ -35,13 +35,41 @@ html_theme = "alabaster"
 html_static_path = []
 
 
+#: Section headings of numpydoc's layout (tests/python/test_numpydoc.py checks the docstrings).
+_SECTIONS = ("Parameters", "Returns", "Yields", "Raises", "Warns", "See Also", "Notes", "Examples",
+             "Attributes", "Methods")
+
+
+def _numpydoc_sections(what, lines):
+    """A function's, method's or class's docstring in numpydoc's layout, as reST field lists
+    (sphinx.ext.napoleon's NumpyDocstring, called here rather than as an extension: napoleon
+    would also read the first line of every property docstring, "meaning: detail", as
+    "type: description"). Other docstrings are returned as they are."""
+    if what not in ("function", "method", "class", "exception") or not any(
+            a.strip() in _SECTIONS and b.strip() and set(b.strip()) == {"-"} for a, b in zip(lines, lines[1:])):
+        return lines
+    from sphinx.ext.napoleon import Config, NumpyDocstring
+    config = Config(napoleon_google_docstring=False, napoleon_numpy_docstring=True, napoleon_use_rtype=False)
+    return NumpyDocstring(lines, config, what=what).lines()
+
+
 def _plain_text(app, what, name, obj, options, lines):
     """dipte's docstrings are plain text that says units and formulas (|phi| < 1, alpha'',
-    *args): characters that reST would read as markup are escaped, so they show as written."""
+    *args): characters that reST would read as markup are escaped, so they show as written.
+    A docstring in numpydoc's layout becomes field lists first (_numpydoc_sections); lines
+    made markup (":param x:", ".. rubric::") keep it and have their text escaped; a doctest
+    block (">>>" up to the next blank line) is literal and kept as it is."""
     import re
+    lines[:] = _numpydoc_sections(what, list(lines))
+    doctest = False
     for i, line in enumerate(lines):
-        line = line.replace("\\", "\\\\").replace("|", "\\|").replace("*", "\\*")
-        lines[i] = re.sub(r"(\w)_(?=\W|$)", r"\1\\_", line)
+        doctest = line.lstrip().startswith(">>>") or (doctest and line.strip() != "")
+        if doctest:
+            continue
+        head = re.match(r"\s*(\.\. \w+::|:\w+(?: [^:]+)?:(?=\s|$))", line)
+        start = head.end() if head else 0
+        text = line[start:].replace("\\", "\\\\").replace("|", "\\|").replace("*", "\\*")
+        lines[i] = line[:start] + re.sub(r"(\w)_(?=\W|$)", r"\1\\_", text)
 
 
 def setup(app):

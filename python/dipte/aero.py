@@ -75,8 +75,25 @@ class AeroVehicle:
 
 
 def load_vehicle(path) -> AeroVehicle:
-    """A vehicle from a TOML description (boxes, plates, rear panels, point masses; see
-    data/vehicle_3u_rear_panels.toml and docs/aero.md)."""
+    """A vehicle from a TOML description (boxes, plates, rear panels, point masses).
+
+    See data/vehicle_3u_rear_panels.toml and docs/aero.md.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The TOML file.
+
+    Returns
+    -------
+    AeroVehicle
+        The mesh with its mass properties, reference area and length, flow and surface.
+
+    Examples
+    --------
+    >>> from dipte import aero
+    >>> v = aero.load_vehicle("data/vehicle_3u_rear_panels.toml")
+    """
     path = str(path)
     v = _aero.load_vehicle(path)
     text = Path(path).read_text(encoding="ascii")
@@ -340,8 +357,49 @@ def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: 
 def aero_database(vehicle: AeroVehicle, alpha_deg=None, *, flow: dict | None = None,
                   surface: dict | None = None, center_of_mass=None, ray_cast_shadows: bool = True,
                   back_face_flux: bool = True, threads: int = 0) -> AeroDatabase:
-    """The aerodynamic database of `vehicle` over `alpha_deg` [deg] (default -180..180 in
-    361 steps), in parallel over the angles on `threads` threads (0: all)."""
+    """The aerodynamic database of `vehicle` over `alpha_deg` [deg].
+
+    In parallel over the angles on `threads` threads.
+
+    Parameters
+    ----------
+    vehicle : AeroVehicle
+        The vehicle (load_vehicle, mesh_vehicle).
+    alpha_deg : array_like, optional
+        Strictly increasing finite angles of attack [deg] (default -180..180 in 361 steps).
+    flow : dict, optional
+        Entries that override the vehicle's flow (the engine's names: speed [m/s], temperature
+        [K], molar_mass [kg/mol]).
+    surface : dict, optional
+        Entries that override the vehicle's gas-surface interaction (model,
+        energy_accommodation, normal_accommodation, tangential_accommodation, wall_temperature
+        [K]).
+    center_of_mass : array_like, optional
+        The centre of mass the moments are about [m] (default the vehicle's).
+    ray_cast_shadows : bool
+        Shadow the panels that other triangles hide from the flow (docs/aero.md, "Shadowing").
+    back_face_flux : bool
+        Panels facing away from the flow receive the thermal molecules that overtake them; false:
+        nothing.
+    threads : int
+        Threads [-] (0: all).
+
+    Returns
+    -------
+    AeroDatabase
+        C_D, C_L, C_m over alpha with derivatives, trims and every input.
+
+    Raises
+    ------
+    InputError
+        Where alpha_deg is empty, not finite or not strictly increasing.
+
+    Examples
+    --------
+    >>> from dipte import aero
+    >>> v = aero.load_vehicle("data/vehicle_3u_rear_panels.toml")
+    >>> db = aero.aero_database(v, flow=dict(temperature=900.0), surface=dict(energy_accommodation=0.9))
+    """
     alpha_deg = DEFAULT_ALPHA_DEG if alpha_deg is None else np.asarray(alpha_deg, dtype=float).ravel()
     if alpha_deg.size == 0 or not np.all(np.isfinite(alpha_deg)):
         raise InputError("alpha_deg must be a non-empty array of finite angles [deg]")

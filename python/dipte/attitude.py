@@ -70,7 +70,13 @@ class AttitudeRun:
         return np.degrees(self.history.sideslip)
 
     def numbers(self) -> dict:
-        """The run's extremes and end state [deg], for reports and JSON."""
+        """The run's extremes and end state [deg], for reports and JSON.
+
+        Returns
+        -------
+        dict
+            Name -> value, units as the names say.
+        """
         return {"max_abs_roll_deg": float(np.max(np.abs(self.roll_deg))),
                 "max_abs_pitch_deg": float(np.max(np.abs(self.pitch_deg))),
                 "max_abs_yaw_deg": float(np.max(np.abs(self.yaw_deg))),
@@ -79,8 +85,14 @@ class AttitudeRun:
                 "cvode_steps": int(self.history.stats.steps)}
 
     def to_dict(self) -> dict:
-        """Everything as plain lists: inputs, numbers and the arrays (time [s], quaternion,
-        roll/pitch/yaw and sideslip [deg], body rates [deg/s])."""
+        """Everything as plain lists: inputs, numbers and the arrays.
+
+        Returns
+        -------
+        dict
+            The inputs, numbers() and the arrays: time [s], quaternion, roll/pitch/yaw and sideslip
+            [deg], body rates [deg/s].
+        """
         return {"label": self.label, "inputs": self.inputs, **self.numbers(),
                 "time_s": self.time.tolist(), "quaternion": self.quaternion.tolist(),
                 "roll_deg": self.roll_deg.tolist(), "pitch_deg": self.pitch_deg.tolist(),
@@ -104,17 +116,32 @@ class AttitudeRun:
         return {"label": self.label, **self.inputs, "period_s": float(self.period), **self.numbers()}
 
     def to_xarray(self):
-        """The history as an xarray Dataset: dimension `time_s` [s] (and `orbits` beside it),
-        `roll_deg`, `pitch_deg`, `yaw_deg`, `sideslip_deg` [deg], `rate_deg_s` [deg/s] over
-        (time_s, body_axis x, y, z) and `quaternion` over (time_s, quaternion_component w, x,
-        y, z); attrs: the label, inputs, period_s and numbers(). Needs xarray (pip install
-        'dipte[xarray]')."""
+        """The history as an xarray Dataset.
+
+        Needs xarray (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        xarray.Dataset
+            Dimension `time_s` [s] (and `orbits` beside it), `roll_deg`, `pitch_deg`, `yaw_deg`,
+            `sideslip_deg` [deg], `rate_deg_s` [deg/s] over (time_s, body_axis x, y, z) and
+            `quaternion` over (time_s, quaternion_component w, x, y, z); attrs: the label, inputs,
+            period_s and numbers().
+        """
         coords, variables = self._variables()
         return dataset(coords, variables, self._scalars())
 
     def to_dataframe(self):
-        """The history as a pandas DataFrame indexed by `time_s` [s]: `orbits`, the angles [deg],
-        `rate_x_deg_s` ... `rate_z_deg_s` and `quaternion_w` ... `quaternion_z`. Needs pandas."""
+        """The history as a pandas DataFrame indexed by `time_s` [s].
+
+        Needs pandas.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns `orbits`, the angles [deg], `rate_x_deg_s` ... `rate_z_deg_s` and
+            `quaternion_w` ... `quaternion_z`.
+        """
         (time, orbits), variables = self._variables()
         return dataframe([time], variables, self._scalars(), columns=[orbits])
 
@@ -125,7 +152,22 @@ class AttitudeRun:
         return html_table("AttitudeRun", rows)
 
     def plot(self, path=None, *, ax=None, **kwargs):
-        """dipte.plots.plot_attitude_history of this run: its Axes (keywords go to the lines)."""
+        """dipte.plots.plot_attitude_history of this run.
+
+        Parameters
+        ----------
+        path : str or os.PathLike, optional
+            Where the figure is also written.
+        ax : sequence of matplotlib.axes.Axes, optional
+            Two Axes drawn into.
+        **kwargs
+            To the lines.
+
+        Returns
+        -------
+        numpy.ndarray of matplotlib.axes.Axes
+            Its Axes.
+        """
         from .plots import plot_attitude_history
         return plot_attitude_history(self, path, ax=ax, **kwargs)
 
@@ -139,13 +181,43 @@ def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitc
                       yaw0: float = 0.0, roll_rate0: float = 0.0, pitch_rate0: float = 0.0, yaw_rate0: float = 0.0,
                       curve=None, points_per_orbit: int = 400,
                       options: IntegratorOptions | None = None, label: str = "") -> AttitudeRun:
-    """Integrates the three-axis attitude of `model`'s vehicle with CVODE from apogee over `orbits`
-    periods [-]: initial roll0, pitch0 (alpha), yaw0 [rad] against the flow frame and their rates
-    [rad/s] (pitch_rate0 is alpha', as simulate_nonlinear's alpha_rate0). Torques: the exact
-    gravity gradient (when the model has it) and the aerodynamic moments of the model's
-    coefficients (C_ma or `curve` for pitch, see dipte.moment_curve; C_mq, C_madot; C_lbeta ...
-    C_nr with the sideslip) in the model's air (still or co-rotating). The model's forcing must
-    be 'kepler'. Returns an AttitudeRun (arrays in deg)."""
+    """Integrates the three-axis attitude of `model`'s vehicle with CVODE from apogee.
+
+    Torques: the exact gravity gradient (when the model has it) and the aerodynamic moments of
+    the model's coefficients (C_ma or `curve` for pitch, see dipte.moment_curve; C_mq, C_madot;
+    C_lbeta ... C_nr with the sideslip) in the model's air (still or co-rotating). The model's
+    forcing must be 'kepler'.
+
+    Parameters
+    ----------
+    model : PitchModel
+        The model (make_model).
+    orbits : float
+        Orbital periods integrated [-].
+    roll0, pitch0, yaw0 : float
+        Initial roll, pitch (alpha) and yaw against the flow frame [rad].
+    roll_rate0, pitch_rate0, yaw_rate0 : float
+        Their initial rates [rad/s] (pitch_rate0 is alpha', as simulate_nonlinear's alpha_rate0).
+    curve : optional
+        C_m(alpha) for pitch (see dipte.moment_curve); None: C_m = C_ma alpha.
+    points_per_orbit : int
+        Samples per orbit [-].
+    options : IntegratorOptions, optional
+        CVODE's options.
+    label : str
+        The run's name in plots.
+
+    Returns
+    -------
+    AttitudeRun
+        The history (arrays in deg).
+
+    Examples
+    --------
+    >>> import math
+    >>> import dipte
+    >>> run = dipte.simulate_attitude(dipte.make_model(), 1.0, pitch0=math.radians(2.0))
+    """
     initial = AttitudeInitial(roll0, pitch0, yaw0, roll_rate0, pitch_rate0, yaw_rate0)
     options = options or IntegratorOptions()
     history = engine_simulate_attitude(model, initial, orbits, None if curve is None else moment_curve(curve),
@@ -161,9 +233,38 @@ def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitc
 def attitude_run(spec: ModelSpec, orbits: float = 50.0, roll0_deg: float = 0.0, pitch0_deg: float = 2.0,
                  yaw0_deg: float = 0.0, pitch_rate0_deg_s: float = 0.0, points_per_orbit: int = 400,
                  options: IntegratorOptions | None = None, moment_curve: str = "linear") -> AttitudeRun:
-    """`dipte simulate --axes 3`'s run of `spec` (angles in deg): its model with the kepler
-    forcing, the pitch moment from its geometry's perigee curve when it has one, else
-    `moment_curve` (aero.moment_curve: "linear" or "plate")."""
+    """`dipte simulate --axes 3`'s run of `spec` (angles in deg).
+
+    Its model with the kepler forcing, the pitch moment from its geometry's perigee curve when
+    it has one, else `moment_curve`.
+
+    Parameters
+    ----------
+    spec : ModelSpec
+        The configured model.
+    orbits : float
+        Orbital periods integrated [-].
+    roll0_deg, pitch0_deg, yaw0_deg : float
+        Initial roll, pitch and yaw against the flow frame [deg].
+    pitch_rate0_deg_s : float
+        Initial pitch rate [deg/s].
+    points_per_orbit : int
+        Samples per orbit [-].
+    options : IntegratorOptions, optional
+        CVODE's options.
+    moment_curve : str
+        aero.moment_curve: "linear" or "plate".
+
+    Returns
+    -------
+    AttitudeRun
+        The history (arrays in deg).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> run = dipte.attitude_run(dipte.ModelSpec(), orbits=1, roll0_deg=1.0)
+    """
     model = make_pitch_model(spec.with_options(forcing="kepler"))
     curve, name = curve_for(spec, moment_curve)
     label = "three-axis, C_m " + ("from the geometry" if name == "geometry" else MOMENT_CURVES[name][4:])

@@ -455,7 +455,44 @@ def _fast_options(inputs: dict) -> FastOptions:
 
 def refine_bands(chart: Chart, axis, model=None, which: str = "hidden", xtol: float = 1e-12,
                  max_rotation_step: float = 0.05, min_samples: int = 64) -> BandRefinement:
-    """Chart.refine_bands (its docstring says what and at what cost)."""
+    """Resolves the stable bands between adjacent cells of `chart` along `axis`.
+
+    The function behind Chart.refine_bands, whose docstring says what is done and at what cost.
+
+    Parameters
+    ----------
+    chart : Chart
+        The chart refined.
+    axis : str or int
+        The axis (its name or index).
+    model : ModelSpec, optional
+        The ModelSpec the chart was made with (a DiPTE chart); None for a Mathieu chart.
+    which : str
+        "hidden" (the pairs of Chart.hidden_bands) or "boundaries" (Chart.band_boundaries).
+    xtol : float
+        Relative tolerance on a band's edges [-], as _core.stable_bands takes it.
+    max_rotation_step : float
+        Largest step in rho between samples [half-turns], as stable_bands takes it.
+    min_samples : int
+        Fewest samples per pair [-], as stable_bands takes it.
+
+    Returns
+    -------
+    BandRefinement
+        The pairs and the bands found between their cells, with the evaluations and seconds.
+
+    Raises
+    ------
+    InputError
+        Where `which` is neither "hidden" nor "boundaries", or the model does not match the chart.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte.chart import refine_bands
+    >>> chart = dipte.stability_chart([dipte.axis("cma", -6.0, -1.0, 11)])
+    >>> refined = refine_bands(chart, "cma", model=dipte.ModelSpec())
+    """
     k = chart.axis_index(axis)
     name = list(chart.axes)[k]
     if which == "hidden":
@@ -630,7 +667,35 @@ class _Progress:
 
 
 def axis(name: str, start: float, stop: float, n: int, scale: str = "linear") -> SweepAxis:
-    """An axis of n values from start to stop, 'linear' or 'log' spaced."""
+    """An axis of n values from start to stop, 'linear' or 'log' spaced.
+
+    Parameters
+    ----------
+    name : str
+        The registry parameter swept (dipte.parameters(); 'a' or 'q' for a Mathieu chart).
+    start, stop : float
+        The first and last value [the parameter's unit].
+    n : int
+        Number of values [-].
+    scale : str
+        'linear' or 'log' spacing.
+
+    Returns
+    -------
+    SweepAxis
+        The axis, for stability_chart, mathieu_chart or a DipteChartSpec.
+
+    Raises
+    ------
+    InputError
+        Where scale is neither 'linear' nor 'log'.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> ax = dipte.axis("cma", -6.0, -1.0, 51)
+    >>> ax = dipte.axis("density_scale", 0.1, 10.0, 21, scale="log")
+    """
     if scale == "linear":
         return linear_axis(name, start, stop, n)
     if scale == "log":
@@ -655,12 +720,41 @@ MODEL_KEYS = ("apogee_km", "perigee_km", "profile", "source", "vehicle", "coeffi
 
 
 def stability_chart(axes=None, quiet: bool = True, model=None, **options) -> Chart:
-    """A DiPTE chart. axes: SweepAxis list over any registry parameter (dipte.parameters();
-    default C_ma in [-10, 0] x w in [-50, 0], 101 x 101). The model: a ModelSpec, or the
-    keyword arguments of ModelSpec (apogee_km, perigee_km, profile, source, vehicle,
-    coefficients, gravity_gradient, density_scale, fit_samples, fit_sampling, inclination_deg,
-    argument_of_perigee_deg, co_rotating); the sweep:
-    path, fast, cvode, boundary_tolerance, max_memory_bytes, threads."""
+    """A DiPTE chart: the Floquet analysis of the pitch equation on a grid of parameters.
+
+    Parameters
+    ----------
+    axes : list of SweepAxis, optional
+        Axes over any registry parameter (dipte.parameters(); default C_ma in [-10, 0] x w in
+        [-50, 0], 101 x 101).
+    quiet : bool
+        No progress on stderr.
+    model : ModelSpec, optional
+        The model; or give the keyword arguments of ModelSpec instead (below).
+    **options
+        The model's keywords (those of ModelSpec: apogee_km, perigee_km, profile, source, vehicle,
+        coefficients, gravity_gradient, density_scale, fit_samples, fit_sampling, inclination_deg,
+        argument_of_perigee_deg, co_rotating) and the sweep's: path, fast, cvode,
+        boundary_tolerance, max_memory_bytes, threads.
+
+    Returns
+    -------
+    Chart
+        One array per field (FIELDS) over the axes, with the inputs and timing.
+
+    Raises
+    ------
+    InputError
+        Where the model is given both as model= and as keywords, or an option is not valid.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> chart = dipte.stability_chart([dipte.axis("cma", -6.0, -1.0, 11), dipte.axis("damping_sum", -20.0, 0.0, 5)])
+    >>> chart.shape
+    (11, 5)
+    >>> share = chart.fraction("stable")
+    """
     model_options = {k: options.pop(k) for k in list(options) if k in MODEL_KEYS}
     if model is not None and model_options:
         raise InputError(f"stability_chart: give the model as model= or as keywords, not both "
@@ -672,7 +766,29 @@ def stability_chart(axes=None, quiet: bool = True, model=None, **options) -> Cha
 
 
 def mathieu_chart(axes=None, quiet: bool = True, **spec) -> Chart:
-    """A Mathieu chart over axes 'a' and 'q' (default a in [0, 20] x q in [0, 10])."""
+    """A Mathieu chart over axes 'a' and 'q' (default a in [0, 20] x q in [0, 10]).
+
+    Parameters
+    ----------
+    axes : list of SweepAxis, optional
+        The axes over 'a' and 'q'.
+    quiet : bool
+        No progress on stderr.
+    **spec
+        The other fields of MathieuChartSpec.
+
+    Returns
+    -------
+    Chart
+        One array per field (FIELDS) over the axes.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> chart = dipte.mathieu_chart([dipte.axis("a", 0.0, 5.0, 21), dipte.axis("q", 0.0, 2.0, 11)])
+    >>> chart.shape
+    (21, 11)
+    """
     if axes is not None:
         spec["axes"] = list(axes)
     return run_sweep(sweep_mathieu, MathieuChartSpec(**spec), "Mathieu chart", quiet)
@@ -680,15 +796,52 @@ def mathieu_chart(axes=None, quiet: bool = True, **spec) -> Chart:
 
 def evaluate_points(names, values, model=None, family: str = "dipte", options=None, progress=None,
                     quiet: bool = True, **sweep) -> dict:
-    """The Floquet analysis at a list of points (not a grid): values of shape (n, len(names)),
-    one column per parameter (family "dipte": registry parameters and f107, solar activity
-    [sfu]; "mathieu": a and q), the others at the model's values (default: the DiPTE case).
-    options: a SweepOptions, or its fields as keywords (path, fast, cvode, boundary_tolerance,
-    max_memory_bytes, threads, progress_interval). Returns a dict of arrays of length n
-    (FIELDS: phi, rotation_number, damped_spectral_radius, error_estimate, hill_class,
-    lyapunov) with names, values,
-    inputs, tabulations, steps_per_period, seconds and threads; the same numbers as a chart's
-    cells (docs/uq.md, "Point evaluation"). Progress on stderr unless quiet (or progress(done, total))."""
+    """The Floquet analysis at a list of points (not a grid).
+
+    The same numbers as a chart's cells (docs/uq.md, "Point evaluation").
+
+    Parameters
+    ----------
+    names : list of str
+        One parameter per column of `values` (family "dipte": registry parameters and f107,
+        solar activity [sfu]; "mathieu": a and q); the others at the model's values (default:
+        the DiPTE case).
+    values : array_like
+        The points, shape (n, len(names)) [the parameters' units].
+    model : ModelSpec, optional
+        The model (family "dipte" only; default the DiPTE case).
+    family : str
+        "dipte" or "mathieu".
+    options : SweepOptions, optional
+        The sweep's options; or give its fields as keywords (below).
+    progress : callable, optional
+        progress(done, total), called instead of the progress shown on stderr.
+    quiet : bool
+        No progress on stderr.
+    **sweep
+        The fields of SweepOptions (path, fast, cvode, boundary_tolerance, max_memory_bytes,
+        threads, progress_interval).
+
+    Returns
+    -------
+    dict
+        Arrays of length n (FIELDS: phi, rotation_number, damped_spectral_radius,
+        error_estimate, hill_class, lyapunov) with names, values, inputs, tabulations,
+        steps_per_period, seconds and threads.
+
+    Raises
+    ------
+    InputError
+        Where options= and keywords are both given, the family is unknown, or the Mathieu family
+        is given a model.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> points = dipte.evaluate_points(["cma", "damping_sum"], [[-3.0, -10.0], [-5.0, -20.0]])
+    >>> points["hill_class"].shape
+    (2,)
+    """
     if options is not None and sweep:
         raise InputError(f"evaluate_points: give options= or its fields as keywords, not both (got {sorted(sweep)})")
     if options is None:

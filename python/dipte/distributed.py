@@ -587,6 +587,17 @@ class ChunkStore:
                     self.damaged.append((index, why))
 
     def write(self, index: tuple, slices: tuple, blocks: dict) -> None:
+        """Writes one chunk's blocks, then its checksum, then records it complete.
+
+        Parameters
+        ----------
+        index : tuple of int
+            The chunk's index in the chunk grid.
+        slices : tuple of slice
+            Where the chunk lies in the arrays.
+        blocks : dict
+            Array name -> the chunk's values.
+        """
         for name, block in blocks.items():
             # Between arrays (a compressed chunk each): a stop here leaves the chunk recorded
             # incomplete, and it is computed again on resume.
@@ -598,6 +609,13 @@ class ChunkStore:
         self.written.append(index)
 
     def finish(self, attrs: dict) -> None:
+        """Marks the store complete, with `attrs` (the run's inputs and timing) beside.
+
+        Parameters
+        ----------
+        attrs : dict
+            Attributes added to the group's.
+        """
         self.group.attrs.update({**attrs, "complete": True})
 
 
@@ -718,9 +736,22 @@ class ZarrChart:
 
     @property
     def cells(self) -> int:
+        """Number of cells [-]."""
         return int(np.prod(self.shape))
 
     def fraction(self, name: str) -> float:
+        """Share of cells in Hill class `name` [-] (0 to 1).
+
+        Parameters
+        ----------
+        name : str
+            stable, unstable, period_doubling or boundary.
+
+        Returns
+        -------
+        float
+            The share [-].
+        """
         return self.fractions[name]
 
     def load(self) -> Chart:

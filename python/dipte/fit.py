@@ -35,7 +35,13 @@ class FitRow:
     condition_number: float
 
     def as_dict(self) -> dict:
-        """The row as a dict (field name -> value, units as the field names say)."""
+        """The row as a dict.
+
+        Returns
+        -------
+        dict
+            Field name -> value, units as the field names say.
+        """
         return asdict(self)
 
 
@@ -51,13 +57,32 @@ def density_fit_table(orbit: Orbit, profile: DensityProfile,
                       sampling: str = "uniform", progress=None) -> list[FitRow]:
     """S_r and held-out errors of every basis family for each H, plus the spline.
 
-    For each H and each elliptic family: the paper's setup (m = 0.19404, `paper`
-    scaling, linear target) and the best m (`periodic` scaling, log target, m searched);
-    the Fourier basis (log target); and the periodic cubic spline through the same samples.
-    Held-out errors are against the exact source at the midpoints t_i + T / (2N).
-    progress(label, done, total), if given, is called after every least-squares solve with
-    the fit's label ("fit 3 of 27: sn, H = 5, best m") and its solves done and expected
-    (a few thousand samples take milliseconds a fit; a million take minutes).
+    For each H and each elliptic family: the paper's setup (m = 0.19404, `paper` scaling,
+    linear target) and the best m (`periodic` scaling, log target, m searched); the Fourier
+    basis (log target); and the periodic cubic spline through the same samples. Held-out errors
+    are against the exact source at the midpoints t_i + T / (2N).
+
+    Parameters
+    ----------
+    orbit : Orbit
+        The orbit.
+    profile : DensityProfile
+        The density profile.
+    harmonics : sequence of int
+        The numbers of harmonics H [-].
+    samples : int
+        Samples N over one orbit [-].
+    sampling : str
+        How the samples are placed.
+    progress : callable, optional
+        progress(label, done, total), called after every least-squares solve with the fit's
+        label ("fit 3 of 27: sn, H = 5, best m") and its solves done and expected (a few
+        thousand samples take milliseconds a fit; a million take minutes).
+
+    Returns
+    -------
+    list of FitRow
+        One row per fit.
     """
     fits = 9 * len(harmonics)
     count = 0
@@ -93,7 +118,18 @@ def density_fit_table(orbit: Orbit, profile: DensityProfile,
 
 
 def format_fit_table(rows: list[FitRow]) -> str:
-    """The table as aligned text."""
+    """The table as aligned text.
+
+    Parameters
+    ----------
+    rows : list of FitRow
+        What density_fit_table returned.
+
+    Returns
+    -------
+    str
+        The table.
+    """
     head = (f"{'method':<13}{'family':<8}{'H':>3}  {'scaling':<9}{'target':<7}{'m':>9}"
             f"{'S_r [(kg/m^3)^2]':>18}{'held-out max rel':>18}{'cond(Z)':>10}")
     lines = [head, "-" * len(head)]

@@ -23,12 +23,32 @@ from .pitch import HistoryViews, _deprecated_figures
 
 
 def periodic_motion(model: PitchModel, curve=None, **options) -> PeriodicMotion:
-    """The forced T-periodic motion of the model's nonlinear pitch equation by Newton shooting,
-    and the Floquet result of the variational equation about it (``.floquet``: phi, class,
+    """The forced T-periodic motion of the model's nonlinear pitch equation by Newton shooting.
+
+    Also the Floquet result of the variational equation about it (``.floquet``: phi, class,
     rotation number, max |lambda_D|), beside which the result about alpha = 0 is
-    ``dipte.analyze_point``'s. `curve`: anything `moment_curve` takes (None: C_m = C_ma alpha).
-    `options`: tolerance [rad], max_iterations, alpha0 [rad], alpha_rate0 [rad/s], points,
-    integrator (dipte._core.periodic_motion)."""
+    ``dipte.analyze_point``'s.
+
+    Parameters
+    ----------
+    model : PitchModel
+        The model (make_model; its forcing 'kepler').
+    curve : optional
+        Anything `moment_curve` takes (None: C_m = C_ma alpha).
+    **options
+        tolerance [rad], max_iterations, alpha0 [rad], alpha_rate0 [rad/s], points, integrator
+        (dipte._core.periodic_motion).
+
+    Returns
+    -------
+    PeriodicMotion
+        The motion and the Floquet result about it.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> motion = dipte.periodic_motion(dipte.make_model())
+    """
     return engine_periodic_motion(model, None if curve is None else moment_curve(curve), **options)
 
 
@@ -55,13 +75,40 @@ def moment_curve(curve) -> MomentCurve:
 def simulate_nonlinear(model: PitchModel, alpha0: float, alpha_rate0: float, orbits: float,
                        curve=None, points_per_orbit: int = 400,
                        options: IntegratorOptions | None = None) -> NonlinearPitchHistory:
-    """Integrates J psi'' = q S l C_m(alpha) + damping + M_gg (alpha = psi - phi_v) with CVODE from
-    apogee: alpha0 [rad], alpha_rate0 [rad/s], over `orbits` orbital periods [-] with
-    `points_per_orbit` samples per orbit. `curve`: C_m(alpha) over the full circle (see
-    moment_curve); None uses C_m = C_ma alpha (the result's moment_model says which).
-    The model's forcing must be 'kepler'. The result has time [s], alpha [rad, unwrapped],
-    alpha_rate [rad/s], motion ('librates', 'tumbles', 'other_attitude'), full_turns,
-    max_abs_alpha [rad], final_centre [rad] and CVODE's stats."""
+    """Integrates J psi'' = q S l C_m(alpha) + damping + M_gg (alpha = psi - phi_v) with CVODE.
+
+    From apogee. The model's forcing must be 'kepler'.
+
+    Parameters
+    ----------
+    model : PitchModel
+        The model (make_model).
+    alpha0 : float
+        Initial pitch angle [rad].
+    alpha_rate0 : float
+        Initial pitch rate [rad/s].
+    orbits : float
+        Orbital periods integrated [-].
+    curve : optional
+        C_m(alpha) over the full circle (see moment_curve); None uses C_m = C_ma alpha (the
+        result's moment_model says which).
+    points_per_orbit : int
+        Samples per orbit [-].
+    options : IntegratorOptions, optional
+        CVODE's options.
+
+    Returns
+    -------
+    NonlinearPitchHistory
+        time [s], alpha [rad, unwrapped], alpha_rate [rad/s], motion ('librates', 'tumbles',
+        'other_attitude'), full_turns, max_abs_alpha [rad], final_centre [rad] and CVODE's stats.
+
+    Examples
+    --------
+    >>> import math
+    >>> import dipte
+    >>> history = dipte.simulate_nonlinear(dipte.make_model(), math.radians(2.0), 0.0, 2.0)
+    """
     return engine_simulate_nonlinear(model, alpha0, alpha_rate0, orbits,
                                      None if curve is None else moment_curve(curve), points_per_orbit,
                                      options or IntegratorOptions())
@@ -222,11 +269,40 @@ def curve_for(spec: ModelSpec, moment_curve: str = "linear"):
 def nonlinear_run(spec: ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: float = 0.0,
                   orbits: float = 50.0, points_per_orbit: int = 400,
                   options: IntegratorOptions | None = None, moment_curve: str = "linear") -> NonlinearRun:
-    """The nonlinear pitch motion of `spec` from apogee (alpha0_deg [deg], alpha_rate0_deg_s
-    [deg/s]) over `orbits` periods: its model with the kepler forcing (the equation is written in
-    alpha = psi - phi_v), and C_m(alpha) from its geometry's perigee curve when it has one
-    (aero.model = "geometry"), else `moment_curve` (aero.moment_curve: "linear", C_m = C_ma alpha,
-    or "plate", C_m = C_ma sin alpha max(cos alpha, 0))."""
+    """The nonlinear pitch motion of `spec` from apogee over `orbits` periods.
+
+    Its model with the kepler forcing (the equation is written in alpha = psi - phi_v), and
+    C_m(alpha) from its geometry's perigee curve when it has one (aero.model = "geometry"), else
+    `moment_curve`.
+
+    Parameters
+    ----------
+    spec : ModelSpec
+        The configured model.
+    alpha0_deg : float
+        Initial pitch angle [deg].
+    alpha_rate0_deg_s : float
+        Initial pitch rate [deg/s].
+    orbits : float
+        Orbital periods integrated [-].
+    points_per_orbit : int
+        Samples per orbit [-].
+    options : IntegratorOptions, optional
+        CVODE's options.
+    moment_curve : str
+        aero.moment_curve: "linear", C_m = C_ma alpha, or "plate", C_m = C_ma sin alpha
+        max(cos alpha, 0).
+
+    Returns
+    -------
+    NonlinearRun
+        The history and its numbers.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> run = dipte.nonlinear_run(dipte.ModelSpec(), orbits=2, moment_curve="plate")
+    """
     model = make_pitch_model(spec.with_options(forcing="kepler"))
     options = options or IntegratorOptions()
     curve, name = curve_for(spec, moment_curve)
@@ -363,17 +439,41 @@ _to_moment_curve = moment_curve  # the parameter of the same name below is the c
 
 def continue_periodic_motion(spec: ModelSpec | MathieuSystem, parameter: str, start: float,
                              stop: float, moment_curve: str = "linear", **options) -> PeriodicBranch:
-    """Pseudo-arclength continuation of the forced periodic motion of `spec` (its kepler
-    forcing) in a registry `parameter` that does not change the orbit (C_ma, the inertias, the
-    damping, the density scale...), from `start` to `stop` [the parameter's unit], with folds,
-    branch points and period doublings located (dipte._core.continue_periodic_motion; `options`:
-    step, min_step, max_step, max_points, max_amplitude [rad], tolerance [rad], fast_options).
-    C_m(alpha) as for nonlinear_run (`moment_curve`, or the geometry's).
+    """Pseudo-arclength continuation of the forced periodic motion of `spec` in `parameter`.
+
+    With its kepler forcing, in a registry parameter that does not change the orbit (C_ma, the
+    inertias, the damping, the density scale...), with folds, branch points and period doublings
+    located (dipte._core.continue_periodic_motion). C_m(alpha) as for nonlinear_run
+    (`moment_curve`, or the geometry's).
 
     `spec` may instead be a MathieuSystem: the forced oscillator alpha'' = -(a - 2 q cos 2t)
-    s(alpha) + forcing cos(2 harmonic t), continued in "a" or "q" (`options` also take
-    nonlinearity "sine" (s = sin, the default) or "linear", forcing [rad] and harmonic [-];
-    `moment_curve` plays no part)."""
+    s(alpha) + forcing cos(2 harmonic t), continued in "a" or "q".
+
+    Parameters
+    ----------
+    spec : ModelSpec or MathieuSystem
+        The model, or the Mathieu oscillator.
+    parameter : str
+        The parameter continued in.
+    start, stop : float
+        From `start` to `stop` [the parameter's unit].
+    moment_curve : str
+        "linear" or "plate" (no part for a MathieuSystem).
+    **options
+        step, min_step, max_step, max_points, max_amplitude [rad], tolerance [rad], fast_options;
+        for a MathieuSystem also nonlinearity "sine" (s = sin, the default) or "linear", forcing
+        [rad] and harmonic [-].
+
+    Returns
+    -------
+    PeriodicBranch
+        The branch's points and the special points located on it.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> branch = dipte.continue_periodic_motion(dipte.ModelSpec(), "cma", -1.635, -1.9)
+    """
     if isinstance(spec, MathieuSystem):
         return PeriodicBranch(engine_continue_periodic_motion(spec, parameter, start, stop, **options), "-")
     spec = spec.with_options(forcing="kepler")
@@ -385,14 +485,38 @@ def continue_periodic_motion(spec: ModelSpec | MathieuSystem, parameter: str, st
 
 def stability_margin_about_motion(spec: ModelSpec, parameter: str, span: float, moment_curve: str = "linear",
                                   **options) -> StabilityMargin:
-    """The stability margin of `spec`'s design value of `parameter` about its forced periodic
-    motion (docs/model.md, "Margins about the periodic motion"; dipte._core.
-    stability_margin_about_motion, `options`: xtol, max_rotation_step [half-turns], min_samples,
-    tolerance [rad], fast_options, max_amplitude [rad]): the motion followed in the parameter and
-    the band of the rotation number about it deciding. ``about`` says whose multipliers the
-    result is about: "periodic_motion", or "alpha_zero" where the spec's forcing is not kepler
-    or no motion exists at the design value (``about_note`` says which). C_m(alpha) as for
-    nonlinear_run (`moment_curve`, or the geometry's)."""
+    """The stability margin of `spec`'s design value of `parameter` about its forced periodic motion.
+
+    docs/model.md, "Margins about the periodic motion" (dipte._core.stability_margin_about_motion):
+    the motion followed in the parameter and the band of the rotation number about it deciding.
+    C_m(alpha) as for nonlinear_run (`moment_curve`, or the geometry's).
+
+    Parameters
+    ----------
+    spec : ModelSpec
+        The model; its value of `parameter` is the design value.
+    parameter : str
+        The registry parameter.
+    span : float
+        The search is within value +- span [the parameter's unit].
+    moment_curve : str
+        "linear" or "plate".
+    **options
+        xtol, max_rotation_step [half-turns], min_samples, tolerance [rad], fast_options,
+        max_amplitude [rad].
+
+    Returns
+    -------
+    StabilityMargin
+        The margin. ``about`` says whose multipliers the result is about: "periodic_motion", or
+        "alpha_zero" where the spec's forcing is not kepler or no motion exists at the design value
+        (``about_note`` says which).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> margin = dipte.stability_margin_about_motion(dipte.ModelSpec(), "cma", 0.5)
+    """
     curve, _ = curve_for(spec, moment_curve)
     return engine_stability_margin_about_motion(spec, parameter, span, None if curve is None else _to_moment_curve(curve),
                                                 **options)

@@ -30,8 +30,33 @@ def _deprecated_figures(obj) -> dict:
 
 def make_source(orbit: Orbit, profile: DensityProfile, source: str = "exact",
                 samples: int = 502, sampling: str = "uniform", co_rotating: bool = True) -> CoefficientSource:
-    """The coefficient source: 'exact' (Kepler + profile) or 'fit' (elliptic-basis series);
-    co_rotating: the air turns with the Earth (default) or is at rest (docs/model.md)."""
+    """The coefficient source: 'exact' (Kepler + profile) or 'fit' (elliptic-basis series).
+
+    Parameters
+    ----------
+    orbit : Orbit
+        The orbit.
+    profile : DensityProfile
+        The density profile.
+    source : str
+        'exact' or 'fit'.
+    samples : int
+        Samples of the fit [-].
+    sampling : str
+        How the fit's samples are placed.
+    co_rotating : bool
+        The air turns with the Earth (default) or is at rest (docs/model.md).
+
+    Returns
+    -------
+    CoefficientSource
+        The source, for PitchModel.
+
+    Raises
+    ------
+    InputError
+        Where `source` is neither 'exact' nor 'fit'.
+    """
     if source == "exact":
         return ExactSource(orbit, profile, co_rotating=co_rotating)
     if source == "fit":
@@ -43,11 +68,50 @@ def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, co
                forcing: str = "kepler", rate_coupling: bool = False, samples: int = 502,
                sampling: str = "uniform", gravity_gradient: bool = True,
                density_scale: float = 1.0, co_rotating: bool = True) -> PitchModel:
-    """A PitchModel with the DiPTE defaults for anything not given (docs/model.md):
-    aerodynamics and, unless gravity_gradient=False (the paper's model), the
-    gravity-gradient torque; density_scale multiplies the profile's density [-];
-    co_rotating=False puts the atmosphere at rest (the orbit's inclination and argument of
-    perigee, Orbit.with_orientation, matter only with it on)."""
+    """A PitchModel with the DiPTE defaults for anything not given (docs/model.md).
+
+    Aerodynamics and, unless gravity_gradient=False (the paper's model), the gravity-gradient
+    torque.
+
+    Parameters
+    ----------
+    orbit : Orbit, optional
+        The orbit (default the DiPTE orbit).
+    profile : DensityProfile, optional
+        The density profile (default the embedded one).
+    source : str
+        The coefficient source: 'exact' (Kepler + profile) or 'fit' (elliptic-basis series).
+    vehicle : Vehicle, optional
+        The vehicle's geometry and inertias (default the DiPTE vehicle).
+    coefficients : AeroCoefficients, optional
+        C_ma, C_mq, C_madot [-] (default the DiPTE values).
+    forcing : str
+        The orbital forcing of the pitch equation ('kepler', 'none', ...).
+    rate_coupling : bool
+        Keep the coupling of the damping to the orbital rate.
+    samples : int
+        Samples of the density fit [-].
+    sampling : str
+        How the fit's samples are placed ('uniform', ...).
+    gravity_gradient : bool
+        Include the gravity-gradient torque.
+    density_scale : float
+        Multiplies the profile's density [-].
+    co_rotating : bool
+        False puts the atmosphere at rest (the orbit's inclination and argument of perigee,
+        Orbit.with_orientation, matter only with it on).
+
+    Returns
+    -------
+    PitchModel
+        The model, for run_pitch, analyze_point, simulate_nonlinear and periodic_motion.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> model = dipte.make_model()
+    >>> paper = dipte.make_model(gravity_gradient=False, forcing="none")
+    """
     orbit = orbit or Orbit.from_altitudes_km(700, 200)
     profile = profile or DensityProfile.embedded()
     return PitchModel(make_source(orbit, profile, source, samples, sampling, co_rotating),
@@ -66,7 +130,7 @@ class HistoryViews:
 
     @property
     def alpha(self) -> np.ndarray:
-        """angle of attack [rad]"""
+        """Angle of attack [rad]."""
         return self.history.alpha
 
     @property
@@ -88,7 +152,13 @@ class HistoryViews:
     time_label = "time since apogee [orbits]"
 
     def figures(self) -> dict:
-        """Deprecated name of numbers() (it returns numbers, not figures)."""
+        """Deprecated name of numbers() (it returns numbers, not figures).
+
+        Returns
+        -------
+        dict
+            What numbers() returns.
+        """
         return _deprecated_figures(self)
 
     # --- exports (docs/usage.md, "Exporting to xarray and pandas") ---------------------------
@@ -105,16 +175,30 @@ class HistoryViews:
                                 Variable("alpha_rate", ("time_s",), self.alpha_rate_deg_s, "deg/s", "pitch rate")]
 
     def to_xarray(self):
-        """The history as an xarray Dataset: dimension `time_s` [s] (and `orbits`, t / T, beside
-        it), variables `alpha_deg` [deg] and `alpha_rate_deg_s` [deg/s] (attrs: units), attrs:
-        the label, inputs, period_s and the scalar numbers(). Needs xarray (pip install
-        'dipte[xarray]')."""
+        """The history as an xarray Dataset.
+
+        Needs xarray (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        xarray.Dataset
+            Dimension `time_s` [s] (and `orbits`, t / T, beside it), variables `alpha_deg` [deg]
+            and `alpha_rate_deg_s` [deg/s] (attrs: units), attrs: the label, inputs, period_s and the
+            scalar numbers().
+        """
         coords, variables = self._variables()
         return dataset(coords, variables, self._scalars())
 
     def to_dataframe(self):
-        """The history as a pandas DataFrame indexed by `time_s` [s], columns `orbits`,
-        `alpha_deg`, `alpha_rate_deg_s`; attrs as to_xarray's and "units". Needs pandas."""
+        """The history as a pandas DataFrame indexed by `time_s` [s].
+
+        Needs pandas.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns `orbits`, `alpha_deg`, `alpha_rate_deg_s`; attrs as to_xarray's and "units".
+        """
         (time, orbits), variables = self._variables()
         return dataframe([time], variables, self._scalars(), columns=[orbits])
 
@@ -143,14 +227,33 @@ class PitchRun(HistoryViews):
                 f"{'met' if f['pointing_met'] else 'NOT met'}, {f['cvode_steps']} CVODE steps)")
 
     def plot(self, path=None, *, ax=None, **kwargs):
-        """This run's pitch history (dipte.plots.plot_pitch_history): returns its Axes (an
-        array of four); written to `path` only when given one."""
+        """This run's pitch history (dipte.plots.plot_pitch_history).
+
+        Parameters
+        ----------
+        path : str or os.PathLike, optional
+            Where the figure is written (only when given one).
+        ax : sequence of matplotlib.axes.Axes, optional
+            Four Axes drawn into.
+        **kwargs
+            To every line.
+
+        Returns
+        -------
+        numpy.ndarray of matplotlib.axes.Axes
+            Its Axes (an array of four).
+        """
         from .plots import plot_pitch_history
         return plot_pitch_history([self], path, ax=ax, **kwargs)
 
     def numbers(self) -> dict:
-        """The derived numbers in degrees (steady max |alpha|, pointing, settling time, CVODE
-        counts), for reports and JSON."""
+        """The derived numbers in degrees, for reports and JSON.
+
+        Returns
+        -------
+        dict
+            Steady max |alpha|, pointing, settling time, CVODE counts; units as the names say.
+        """
         s = self.summary
         return {
             "steady_max_abs_alpha_deg": float(np.degrees(s.steady_max_abs_alpha)),
@@ -172,9 +275,37 @@ def run_pitch(model: PitchModel, alpha0_deg: float = 2.0, alpha_rate0_deg_s: flo
               full_cone_deg: float = 2.0, settle_orbits: int = 5, label: str = "") -> PitchRun:
     """Integrates the pitch equation from apogee (t = 0) over `orbits` periods.
 
-    alpha0_deg [deg], alpha_rate0_deg_s [deg/s]: initial state (DiPTE: 2 deg, 0).
-    full_cone_deg: pointing requirement as a full cone (DiPTE: 2 deg, i.e. |alpha| <= 1 deg),
-    checked over the last `settle_orbits` orbits.
+    Parameters
+    ----------
+    model : PitchModel
+        The model (make_model).
+    alpha0_deg : float
+        Initial pitch angle [deg] (DiPTE: 2 deg).
+    alpha_rate0_deg_s : float
+        Initial pitch rate [deg/s] (DiPTE: 0).
+    orbits : float
+        Orbital periods integrated [-].
+    points_per_orbit : int
+        Samples per orbit [-].
+    options : IntegratorOptions, optional
+        CVODE's options.
+    full_cone_deg : float
+        Pointing requirement as a full cone [deg] (DiPTE: 2 deg, i.e. |alpha| <= 1 deg), checked
+        over the last `settle_orbits` orbits.
+    settle_orbits : int
+        Orbits at the end over which the requirement is checked [-].
+    label : str
+        The run's name in plots and reports.
+
+    Returns
+    -------
+    PitchRun
+        The history and its numbers.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> run = dipte.run_pitch(dipte.make_model(), orbits=1, points_per_orbit=50)
     """
     options = options or IntegratorOptions()
     times = orbit_time_grid(model.period, orbits, points_per_orbit)

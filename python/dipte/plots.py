@@ -57,8 +57,20 @@ class _HistoryOnly(HistoryViews):
 
 
 def axis_label(name: str) -> str:
-    """'name: symbol [unit]' from the parameter registry; other axes (Mathieu's a and q, a
-    system's scale factors) by their name."""
+    """'name: symbol [unit]' from the parameter registry.
+
+    Other axes (Mathieu's a and q, a system's scale factors) by their name.
+
+    Parameters
+    ----------
+    name : str
+        The axis's parameter.
+
+    Returns
+    -------
+    str
+        The label.
+    """
     try:
         p = parameter(name)
     except InputError:
@@ -67,7 +79,20 @@ def axis_label(name: str) -> str:
 
 
 def save_figure(fig, path) -> Path:
-    """Saves `fig` to `path` atomically (the format from the extension, 130 dpi)."""
+    """Saves `fig` to `path` atomically (the format from the extension, 130 dpi).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or os.PathLike
+        Where it is written.
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+    """
     with atomic_target(path) as tmp:
         fig.savefig(tmp, dpi=130, bbox_inches="tight", format=Path(path).suffix[1:] or "png")
     return Path(path)
@@ -133,13 +158,38 @@ _CURVE_STYLES = (dict(ls="-", lw=2.4), dict(ls="--", lw=1.4), dict(ls=":", lw=1.
 
 
 def curve_style(i: int) -> dict:
-    """Line style, width and drawing order of the i-th of several curves that may coincide."""
+    """Line style, width and drawing order of the i-th of several curves that may coincide.
+
+    Parameters
+    ----------
+    i : int
+        The curve's index [-].
+
+    Returns
+    -------
+    dict
+        Keywords for matplotlib's plot.
+    """
     return {**_CURVE_STYLES[i % len(_CURVE_STYLES)], "zorder": 2 + i}
 
 
 def legend_outside(ax, **options):
-    """The Axes' legend to the right of its frame, off the data (saved figures are cropped
-    to their content, legend included)."""
+    """The Axes' legend to the right of its frame, off the data.
+
+    Saved figures are cropped to their content, legend included.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The Axes.
+    **options
+        To matplotlib's legend (fontsize default 8).
+
+    Returns
+    -------
+    matplotlib.legend.Legend
+        The legend.
+    """
     return ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
                      fontsize=options.pop("fontsize", 8), **options)
 
@@ -165,6 +215,18 @@ class SignedLogNorm(matplotlib.colors.Normalize):
         return np.ma.masked_invalid(0.5 + 0.5 * u / top)
 
     def inverse(self, value):
+        """The values of the quantity whose colours are `value` (matplotlib's Normalize.inverse).
+
+        Parameters
+        ----------
+        value : array_like
+            Normalized colours, 0 to 1.
+
+        Returns
+        -------
+        numpy.ndarray
+            The quantity's values.
+        """
         top = float(self._u(self.limit))
         u = (2 * np.asarray(value, dtype=float) - 1) * top
         a = np.abs(u)
@@ -192,9 +254,41 @@ def _power_label(x, _pos=None) -> str:
 
 def plot_density_fit(orbit: Orbit, profile: DensityProfile, path=None,
                      harmonics: int = 20, samples: int = 502, *, ax=None, **kwargs):
-    """The paper's density figure, done right: samples, periodic spline, the default
-    elliptic fit (sncn, periodic, log, best m) and the paper's sn fit on a log axis,
-    with relative errors at the held-out midpoints below (ax: two Axes, top and bottom)."""
+    """The paper's density figure, done right, on a log axis.
+
+    Samples, periodic spline, the default elliptic fit (sncn, periodic, log, best m) and the
+    paper's sn fit, with relative errors at the held-out midpoints below.
+
+    Parameters
+    ----------
+    orbit : Orbit
+        The orbit.
+    profile : DensityProfile
+        The density profile.
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    harmonics : int
+        Harmonics of the fits [-].
+    samples : int
+        Samples over one orbit [-].
+    ax : sequence of matplotlib.axes.Axes, optional
+        The two Axes, top and bottom drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To every line (matplotlib's plot).
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> orbit = dipte.Orbit.from_altitudes_km(700, 200)
+    >>> profile = dipte.DensityProfile.embedded("mean")
+    >>> top, bottom = plots.plot_density_fit(orbit, profile)
+    """
     T = orbit.period
     data = sample_orbit(orbit, profile, samples)
     fine = np.linspace(0, T, 4001)
@@ -233,12 +327,38 @@ def plot_density_fit(orbit: Orbit, profile: DensityProfile, path=None,
 
 
 def plot_pitch_history(runs, path=None, last_orbits: int = 5, *, ax=None, **kwargs):
-    """Pitch angle [deg] and rate [deg/s] over the whole run (left) and the last
-    `last_orbits` orbits (right), one line per run (a PitchRun or a list of them): the paper's
-    pitch-history figures (ax: four Axes, angle and rate rows, whole-run and tail columns).
+    """Pitch angle [deg] and rate [deg/s], whole run and tail: the paper's pitch-history figures.
+
+    Over the whole run (left) and the last `last_orbits` orbits (right), one line per run.
     Where an angle leaves the linear model's range (|alpha| > 10 deg, SMALL_ANGLE_DEG) or
-    overflows, its row is drawn on a symlog axis (linear within +-10 deg, that range shaded)
-    and the title says so. kwargs: to every line (matplotlib's plot)."""
+    overflows, its row is drawn on a symlog axis (linear within +-10 deg, that range shaded) and
+    the title says so.
+
+    Parameters
+    ----------
+    runs : PitchRun or list of PitchRun
+        The runs drawn.
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    last_orbits : int
+        Orbits in the right-hand column [-].
+    ax : sequence of matplotlib.axes.Axes, optional
+        The four Axes (angle and rate rows, whole-run and tail columns) drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To every line (matplotlib's plot).
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> run = dipte.run_pitch(dipte.make_model(), orbits=5, points_per_orbit=50)
+    >>> axes = plots.plot_pitch_history(run, last_orbits=2)
+    """
     if isinstance(runs, HistoryViews):
         runs = [runs]
     fig, axes = _axes(ax, "plot_pitch_history", (2, 2), figsize=(12, 6.5), sharex="col")
@@ -281,8 +401,31 @@ def plot_pitch_history(runs, path=None, last_orbits: int = 5, *, ax=None, **kwar
 
 
 def plot_phase_plane(runs, path=None, *, ax=None, **kwargs):
-    """alpha' [deg/s] against alpha [deg]: the paper's phase-plane figure (kwargs: to every
-    run's line)."""
+    """alpha' [deg/s] against alpha [deg]: the paper's phase-plane figure.
+
+    Parameters
+    ----------
+    runs : PitchRun or list of PitchRun
+        The runs drawn.
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    ax : matplotlib.axes.Axes, optional
+        The Axes drawn into (default: a new Figure's).
+    **kwargs
+        To every run's line.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The Axes drawn into (the Figure is its `.figure`).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> run = dipte.run_pitch(dipte.make_model(), orbits=5, points_per_orbit=50)
+    >>> ax = plots.plot_phase_plane([run])
+    """
     if isinstance(runs, HistoryViews):
         runs = [runs]
     fig, axes = _axes(ax, "plot_phase_plane", figsize=(6.5, 6))
@@ -310,9 +453,36 @@ def plot_phase_plane(runs, path=None, *, ax=None, **kwargs):
 
 
 def plot_moments(models, path=None, labels=None, points: int = 2001, *, ax=None, **kwargs):
-    """M_q, M_adot [1/s] and M_a [1/s^2] over one orbit for each model: the paper's
-    moments figure (e.g. the exact and fit coefficient sources side by side; ax: three Axes;
-    kwargs: to every line)."""
+    """M_q, M_adot [1/s] and M_a [1/s^2] over one orbit for each model: the paper's moments figure.
+
+    E.g. the exact and fit coefficient sources side by side.
+
+    Parameters
+    ----------
+    models : list of PitchModel
+        The models drawn.
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    labels : list of str, optional
+        One legend entry per model.
+    points : int
+        Samples over the orbit [-].
+    ax : sequence of matplotlib.axes.Axes, optional
+        The three Axes drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To every line.
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> axes = plots.plot_moments([dipte.make_model(), dipte.make_model(source="fit")], labels=["exact", "fit"])
+    """
     if isinstance(models, PitchModel):
         models = [models]
     labels = labels or [m.source.name for m in models]
@@ -345,18 +515,55 @@ def plot_moments(models, path=None, labels=None, points: int = 2001, *, ax=None,
 
 def plot_chart(chart, path=None, x: str = None, y: str = None, design_point=None, title: str = None,
                *, ax=None, cmap="RdBu_r", norm=None, vmin=None, vmax=None, colorbar: bool = True, **kwargs):
-    """A 2-D stability chart: the relative amplitude change per orbit, max |lambda_D| - 1 [-]
-    (< 0: asymptotically stable, blue; > 0: growing, red; colour bar ticks are values of it),
-    the Hill boundary |phi| = 1 (black), Lyapunov's sufficient region (hatched, white
-    outline), the design point (star, its legend beside the chart) and, from the rotation
-    number rho, the bands narrower than a cell: the shared edge of two adjacent cells with a
-    stable band between them (magenta: e.g. both unstable with different integers rho) or
-    only an instability interval (orange, dashed), which |phi| = 1 between cells cannot show.
+    """A 2-D stability chart: the relative amplitude change per orbit, max |lambda_D| - 1 [-].
 
-    cmap, norm, vmin, vmax and kwargs go to the colour mesh (matplotlib's pcolormesh); by default
-    the colours are logarithmic each side of 0 (SignedLogNorm) over the chart's range, which
-    vmin and vmax narrow or widen. colorbar=False leaves the colour bar out (e.g. to share one
-    between several charts: the mesh is `ax.collections[0]`)."""
+    (< 0: asymptotically stable, blue; > 0: growing, red; colour bar ticks are values of it),
+    the Hill boundary |phi| = 1 (black), Lyapunov's sufficient region (hatched, white outline),
+    the design point (star, its legend beside the chart) and, from the rotation number rho, the
+    bands narrower than a cell: the shared edge of two adjacent cells with a stable band between
+    them (magenta: e.g. both unstable with different integers rho) or only an instability
+    interval (orange, dashed), which |phi| = 1 between cells cannot show.
+
+    Parameters
+    ----------
+    chart : Chart
+        A chart of two axes.
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    x, y : str, optional
+        The axes drawn across and up (default the chart's first and second).
+    design_point : tuple of float, optional
+        (x, y) of the star [the axes' units].
+    title : str, optional
+        The title.
+    ax : matplotlib.axes.Axes, optional
+        The Axes drawn into (default: a new Figure's).
+    cmap, norm, vmin, vmax
+        To the colour mesh (matplotlib's pcolormesh); by default the colours are logarithmic each
+        side of 0 (SignedLogNorm) over the chart's range, which vmin and vmax narrow or widen.
+    colorbar : bool
+        False leaves the colour bar out (e.g. to share one between several charts: the mesh is
+        `ax.collections[0]`).
+    **kwargs
+        To the colour mesh.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The Axes drawn into (the Figure is its `.figure`).
+
+    Raises
+    ------
+    ValueError
+        Where the chart has not two axes.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> chart = dipte.stability_chart([dipte.axis("cma", -3, -1, 21), dipte.axis("damping_sum", -20, -1, 11)])
+    >>> ax = plots.plot_chart(chart, design_point=(-1.635, -10), path="chart.png")
+    """
     names = list(chart.axes)
     if len(names) != 2:
         raise ValueError(f"plot_chart needs a 2-D chart, got axes {names}")
@@ -457,9 +664,37 @@ def _hidden_band_edges(ax, chart, x: str, y: str) -> list:
 
 
 def plot_density_profiles(profiles, path=None, orbit=None, *, ax=None, **kwargs):
-    """Density [kg/m^3] against altitude [km] for each profile (a dict name -> profile), with
-    the orbit's altitude range shaded: the atmosphere the vehicle flies through (kwargs: to
-    every profile's line)."""
+    """Density [kg/m^3] against altitude [km] for each profile.
+
+    With the orbit's altitude range shaded: the atmosphere the vehicle flies through.
+
+    Parameters
+    ----------
+    profiles : dict
+        name -> DensityProfile.
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    orbit : Orbit, optional
+        The orbit whose altitude range is shaded.
+    ax : matplotlib.axes.Axes, optional
+        The Axes drawn into (default: a new Figure's).
+    **kwargs
+        To every profile's line.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The Axes drawn into (the Figure is its `.figure`).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> orbit = dipte.Orbit.from_altitudes_km(700, 200)
+    >>> profile = dipte.DensityProfile.embedded("mean")
+    >>> profiles = {name: dipte.DensityProfile.embedded(name) for name in ("low", "mean", "high")}
+    >>> ax = plots.plot_density_profiles(profiles, orbit=orbit)
+    """
     fig, axes = _axes(ax, "plot_density_profiles", figsize=(7, 5))
     ax = axes[0, 0]
     for name, p in profiles.items():
@@ -477,8 +712,33 @@ def plot_density_profiles(profiles, path=None, orbit=None, *, ax=None, **kwargs)
 
 
 def plot_sensitivity(curves, path=None, *, ax=None, **kwargs):
-    """phi against each parameter (one panel per curve: (label, x, phi, design x)), with
-    the stability boundaries |phi| = 1 (ax: one Axes per curve; kwargs: to each curve's line)."""
+    """phi against each parameter, with the stability boundaries |phi| = 1.
+
+    One panel per curve.
+
+    Parameters
+    ----------
+    curves : list of tuple
+        (label, x, phi, design x) per panel.
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    ax : sequence of matplotlib.axes.Axes, optional
+        The one Axes per curve drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To each curve's line.
+
+    Returns
+    -------
+    matplotlib.axes.Axes or numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into: one for one curve (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from dipte import plots
+    >>> curve = ("C_ma [-]", np.linspace(-2, -1, 5), np.linspace(-1.5, 0.5, 5), -1.635)
+    >>> ax = plots.plot_sensitivity([curve])
+    """
     own = ax is None
     fig, axes = _axes(ax, "plot_sensitivity", (1, len(curves)), figsize=(5 * len(curves), 4))
     for ax, (label, x, phi, design) in zip(axes[0], curves):
@@ -498,7 +758,18 @@ def plot_sensitivity(curves, path=None, *, ax=None, **kwargs):
 
 
 def uq_label(name: str) -> str:
-    """'name: symbol [unit]' of an uncertain input (a registry parameter or f107)."""
+    """'name: symbol [unit]' of an uncertain input (a registry parameter or f107).
+
+    Parameters
+    ----------
+    name : str
+        The input's name.
+
+    Returns
+    -------
+    str
+        The label.
+    """
     for family in ("dipte", "mathieu"):
         try:
             p = uncertain_parameter(name, family)
@@ -514,9 +785,36 @@ _OUTCOME_STYLE = {"hill_stable": ("C0", "P(Hill stable)", "-"),
 
 
 def plot_uq_convergence(result, path=None, *, ax=None, **kwargs):
-    """A probability run's convergence record: each probability with its interval against
-    the number of samples (top), and the interval's width with an N^-1/2 line (bottom;
-    ax: two Axes, top and bottom; kwargs: to the estimates' and the widths' lines)."""
+    """A probability run's convergence record.
+
+    Each probability with its interval against the number of samples (top), and the
+    interval's width with an N^-1/2 line (bottom).
+
+    Parameters
+    ----------
+    result : UqResult
+        The probability run (dipte.uq.probability_of_stability).
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    ax : sequence of matplotlib.axes.Axes, optional
+        The two Axes, top and bottom drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To the estimates' and the widths' lines.
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> from dipte import plots, uq
+    >>> result = uq.probability_of_stability(
+    ...     [uq.distribution("a", "uniform", family="mathieu", low=0.0, high=4.0),
+    ...      uq.distribution("q", "uniform", family="mathieu", low=0.0, high=2.0)],
+    ...     family="mathieu", samples=256, seed=3, indices=False)
+    >>> top, bottom = plots.plot_uq_convergence(result)
+    """
     summary = result.summary if hasattr(result, "summary") else result
     rows = summary["convergence"]
     n = np.array([r["samples"] for r in rows], dtype=float)
@@ -544,10 +842,38 @@ def plot_uq_convergence(result, path=None, *, ax=None, **kwargs):
 
 
 def plot_uq_inputs(result, path=None, bins: int = 12, *, ax=None, **kwargs):
-    """P(Hill stable) and P(asymptotically stable) against each uncertain input: the
-    probability samples binned by that input's quantiles, each bin's share with its
-    Wilson interval (the other inputs averaged over their distributions). ax: one Axes per
-    panel (up to 3 per row, in reading order); kwargs: to every errorbar."""
+    """P(Hill stable) and P(asymptotically stable) against each uncertain input.
+
+    The probability samples binned by that input's quantiles, each bin's share with its Wilson
+    interval (the other inputs averaged over their distributions).
+
+    Parameters
+    ----------
+    result : UqResult
+        The probability run (dipte.uq.probability_of_stability).
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    bins : int
+        Bins per input [-].
+    ax : sequence of matplotlib.axes.Axes, optional
+        The one Axes per panel (up to 3 per row) drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To every errorbar.
+
+    Returns
+    -------
+    matplotlib.axes.Axes or numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> from dipte import plots, uq
+    >>> result = uq.probability_of_stability(
+    ...     [uq.distribution("a", "uniform", family="mathieu", low=0.0, high=4.0),
+    ...      uq.distribution("q", "uniform", family="mathieu", low=0.0, high=2.0)],
+    ...     family="mathieu", samples=256, seed=3, indices=False)
+    >>> axes = plots.plot_uq_inputs(result, bins=8)
+    """
     samples = result.samples
     confidence = result.summary["confidence"]
     d = len(result.names)
@@ -588,9 +914,34 @@ def plot_uq_inputs(result, path=None, bins: int = 12, *, ax=None, **kwargs):
 
 
 def plot_aero_curve(database, path=None, title: str = None, *, ax=None, **kwargs):
-    """C_m (top), C_D and C_L (bottom) of an aerodynamic database over alpha [deg], the trims
-    marked (filled: stable, open: unstable) and C_ma at alpha = 0 in the title (docs/aero.md;
-    ax: two Axes, top and bottom; kwargs: to the C_m, C_D and C_L lines)."""
+    """C_m (top), C_D and C_L (bottom) of an aerodynamic database over alpha [deg].
+
+    The trims marked (filled: stable, open: unstable) and C_ma at alpha = 0 in the title (docs/aero.md).
+
+    Parameters
+    ----------
+    database : AeroDatabase
+        The database (dipte.aero.aero_database).
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    title : str, optional
+        The title.
+    ax : sequence of matplotlib.axes.Axes, optional
+        The two Axes, top and bottom drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To the C_m, C_D and C_L lines.
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> from dipte import aero, plots
+    >>> db = aero.aero_database(aero.load_vehicle("data/vehicle_3u_rear_panels.toml"))
+    >>> top, bottom = plots.plot_aero_curve(db)
+    """
     fig, axes = _axes(ax, "plot_aero_curve", (2, 1), figsize=(8, 7), sharex=True)
     top, bottom = axes[0, 0], axes[1, 0]
     a = database.alpha_deg
@@ -618,11 +969,37 @@ def plot_aero_curve(database, path=None, title: str = None, *, ax=None, **kwargs
 
 def plot_panel_pressure(panel_aero, alpha_deg: float, path=None, *, ax=None, cmap="viridis", norm=None,
                         vmin=None, vmax=None, **kwargs):
-    """The vehicle's triangles coloured by the pressure coefficient C_p [-] at alpha [deg]
-    (shadowed panels grey), the flow arrow drawn towards the vehicle, in body axes [m]. A 3-D
-    view: ax= must be a 3-D Axes (`subplots(subplot_kw=dict(projection="3d"))`); cmap, norm (by
-    default 0 to max C_p, which vmin and vmax change) and kwargs go to the panels'
-    Poly3DCollection."""
+    """The vehicle's triangles coloured by the pressure coefficient C_p [-] at alpha [deg].
+
+    Shadowed panels grey, the flow arrow drawn towards the vehicle, in body axes [m]. A 3-D
+    view.
+
+    Parameters
+    ----------
+    panel_aero : PanelAero
+        The vehicle's panels (dipte.aero.make_panel_aero).
+    alpha_deg : float
+        The angle of attack [deg].
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D, optional
+        A 3-D Axes (`subplots(subplot_kw=dict(projection="3d"))`; default: a new Figure's).
+    cmap, norm, vmin, vmax
+        To the panels' Poly3DCollection; norm by default 0 to max C_p, which vmin and vmax change.
+    **kwargs
+        To the panels' Poly3DCollection.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The Axes drawn into (the Figure is its `.figure`).
+
+    Examples
+    --------
+    >>> from dipte import aero, plots
+    >>> vehicle = aero.load_vehicle("data/vehicle_3u_rear_panels.toml")
+    >>> ax = plots.plot_panel_pressure(aero.make_panel_aero(vehicle), 20.0)
+    """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
     alpha = np.radians(alpha_deg)
     mesh = panel_aero.mesh
@@ -667,13 +1044,40 @@ def plot_panel_pressure(panel_aero, alpha_deg: float, path=None, *, ax=None, cma
 
 
 def plot_nonlinear_history(nonlinear, path=None, *, linear=None, period=None, ax=None, **kwargs):
-    """The nonlinear pitch history's angle of attack [deg] (unwrapped: a tumble climbs by 360
-    deg a turn) against time [orbits], with the linear model's history from the same state
-    beside it (a PitchRun, optional): what the vehicle does against what the small-angle
-    equation says (ax: two Axes, the whole run and the linear model's +-small-angle range).
-    `nonlinear`: a NonlinearRun (dipte.nonlinear_run) or the history dipte.simulate_nonlinear
-    returns, drawn against time [orbits] given its orbit's `period` [s] (else against time [s]).
-    kwargs: to the nonlinear history's line."""
+    """The nonlinear pitch history's angle of attack [deg] against time [orbits].
+
+    Unwrapped: a tumble climbs by 360 deg a turn; with the linear model's history from the
+    same state beside it: what the vehicle does against what the small-angle equation says.
+
+    Parameters
+    ----------
+    nonlinear : NonlinearRun or NonlinearPitchHistory
+        A NonlinearRun (dipte.nonlinear_run) or the history dipte.simulate_nonlinear returns.
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    linear : PitchRun, optional
+        The linear model's run from the same state.
+    period : float, optional
+        The orbit's period [s], for a bare history to be drawn against time [orbits] (else
+        against time [s]).
+    ax : sequence of matplotlib.axes.Axes, optional
+        The two Axes, the whole run and the linear model's +-small-angle range drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To the nonlinear history's line.
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> nonlinear = dipte.nonlinear_run(dipte.ModelSpec(), orbits=5)
+    >>> linear = dipte.run_pitch(dipte.make_model(), orbits=5)
+    >>> axes = plots.plot_nonlinear_history(nonlinear, linear=linear)
+    """
     if not isinstance(nonlinear, HistoryViews):
         nonlinear = _HistoryOnly(nonlinear, period)
     fig, axes = _axes(ax, "plot_nonlinear_history", (2, 1), figsize=(10, 6.5), sharex=True)
@@ -714,10 +1118,34 @@ def plot_nonlinear_history(nonlinear, path=None, *, linear=None, period=None, ax
 
 
 def plot_continuation(branch, path=None, *, ax=None, **kwargs):
-    """A branch of forced periodic motions (a dipte.nonlinear.PeriodicBranch) against its
-    parameter: the motion's max |alpha| [deg] (top) and phi about it (bottom, symlog: the stable
-    band |phi| <= 1 shaded), with the folds, branch points and period doublings marked
-    (ax: two Axes; kwargs: to the two curves' lines)."""
+    """A branch of forced periodic motions against its parameter.
+
+    The motion's max |alpha| [deg] (top) and phi about it (bottom, symlog: the stable band
+    |phi| <= 1 shaded), with the folds, branch points and period doublings marked.
+
+    Parameters
+    ----------
+    branch : PeriodicBranch
+        The branch (dipte.continue_periodic_motion).
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    ax : sequence of matplotlib.axes.Axes, optional
+        The two Axes drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To the two curves' lines.
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> branch = dipte.continue_periodic_motion(dipte.ModelSpec(), "cma", -1.635, -1.9)
+    >>> top, bottom = plots.plot_continuation(branch)
+    """
     fig, axes = _axes(ax, "plot_continuation", (2, 1), figsize=(8, 6.5), sharex=True)
     top, bottom = axes[0, 0], axes[1, 0]
     x = branch.values
@@ -753,10 +1181,34 @@ _CLASS_COLOURS = ("C2", "C3", "C1", "k")
 
 
 def plot_mission(mission, path=None, *, ax=None, **kwargs):
-    """A mission's timeline (dipte.mission): perigee and apogee altitude [km] against days,
-    each orbit's point coloured by its Hill class; phi against days; and the linear
-    amplification from deployment (the spectral norm of the product of the damped
-    monodromies) on a log axis (ax: three Axes; kwargs: to the orbits' scatter points)."""
+    """A mission's timeline (dipte.mission) against days.
+
+    Perigee and apogee altitude [km], each orbit's point coloured by its Hill class; phi; and
+    the linear amplification from deployment (the spectral norm of the product of the damped
+    monodromies) on a log axis.
+
+    Parameters
+    ----------
+    mission : Mission
+        The mission (dipte.mission).
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    ax : sequence of matplotlib.axes.Axes, optional
+        The three Axes drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To the orbits' scatter points.
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> axes = plots.plot_mission(dipte.mission())
+    """
     fig, axes = _axes(ax, "plot_mission", (3, 1), figsize=(10, 9), sharex=True)
     alt, phi_ax, amp = axes[0, 0], axes[1, 0], axes[2, 0]
     day, cls = mission.day, np.asarray(mission.hill_class)
@@ -797,8 +1249,33 @@ def plot_mission(mission, path=None, *, ax=None, **kwargs):
 
 
 def plot_attitude_history(run, path=None, *, ax=None, **kwargs):
-    """A three-axis run's roll, pitch and yaw [deg] against the flow frame and its body rates
-    [deg/s] against time [orbits] (an AttitudeRun; ax: two Axes)."""
+    """A three-axis run's roll, pitch and yaw [deg] and body rates [deg/s] against time [orbits].
+
+    The angles against the flow frame.
+
+    Parameters
+    ----------
+    run : AttitudeRun
+        The run (dipte.attitude_run, dipte.simulate_attitude).
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically (the format from the extension).
+    ax : sequence of matplotlib.axes.Axes, optional
+        The two Axes drawn into, in reading order (default: a new Figure's).
+    **kwargs
+        To every line.
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The Axes drawn into (the Figure is `.figure` of any).
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import plots
+    >>> run = dipte.attitude_run(dipte.ModelSpec(), orbits=2, roll0_deg=1.0)
+    >>> angles, rates = plots.plot_attitude_history(run)
+    """
     fig, axes = _axes(ax, "plot_attitude_history", (2, 1), figsize=(10, 6.5), sharex=True)
     top, bottom = axes[0, 0], axes[1, 0]
     for values, name, color in ((run.roll_deg, "roll phi", "C0"), (run.pitch_deg, "pitch alpha", "C3"),

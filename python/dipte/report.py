@@ -41,7 +41,22 @@ from .timeline import mission
 
 
 def q(value, unit: str, note: str = "") -> dict:
-    """A number with its unit (and what it is), as results.json holds every number."""
+    """A number with its unit (and what it is), as results.json holds every number.
+
+    Parameters
+    ----------
+    value : float or int or str or None
+        The number.
+    unit : str
+        Its unit.
+    note : str
+        What it is.
+
+    Returns
+    -------
+    dict
+        value (None where it is NaN), unit (and note).
+    """
     out = {"value": None if value is None or (isinstance(value, float) and math.isnan(value)) else value,
            "unit": unit}
     if note:
@@ -113,7 +128,18 @@ class Report:
         return html_table("Report", rows + [("figures", len(self.figure_files)), ("time", f"{self.seconds:.1f} s")])
 
     def value(self, *keys):
-        """results[k1][k2]...['value']"""
+        """results[k1][k2]...['value'].
+
+        Parameters
+        ----------
+        *keys : str
+            The keys from the top of results.
+
+        Returns
+        -------
+        object
+            The value.
+        """
         node = self.results
         for k in keys:
             node = node[k]
@@ -177,10 +203,38 @@ def _first_stable_band(spec, start: float = -1e-6, span: float = 3.0) -> float:
 
 
 def analyze(config=None, outdir="dipte-report", quick: bool = False, quiet: bool = True) -> Report:
-    """Runs the whole analysis and writes OUTDIR/report.html, the figures as PNG,
-    results.json and inputs.toml. quick: reduced resolution (seconds, for tests).
-    Files appear only when everything succeeded; an interrupted run leaves none.
-    Two stages: compute (every number and figure's data) and render (files from them alone)."""
+    """Runs the whole analysis and writes OUTDIR/report.html, the figures, results and inputs.
+
+    The figures as PNG, results.json and inputs.toml. Files appear only when everything
+    succeeded; an interrupted run leaves none. Two stages: compute (every number and figure's
+    data) and render (files from them alone).
+
+    Parameters
+    ----------
+    config : Config or str or os.PathLike, optional
+        The configuration, or a path to its TOML file (None: the defaults).
+    outdir : str or os.PathLike
+        The report's folder (made if missing).
+    quick : bool
+        Reduced resolution (seconds, for tests).
+    quiet : bool
+        No progress on stderr.
+
+    Returns
+    -------
+    Report
+        The results (value + unit), figure files and the report.
+
+    Raises
+    ------
+    OSError
+        Where the folder cannot be written, or another dipte analyze is writing to it.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> report = dipte.analyze(outdir="out", quick=True)
+    """
     config = config if config is not None else Config()
     if isinstance(config, (str, os.PathLike)):
         config = load_config(str(config))
@@ -290,7 +344,30 @@ class _Case:
 
 def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     """The analysis: every number of the report and the data of every figure, nothing written.
-    Each stage below fills its entries of results.json (R) and the figures it draws (figs)."""
+
+    Each stage fills its entries of results.json (R) and the figures it draws (figs).
+
+    Parameters
+    ----------
+    config : Config
+        The configuration (dipte.Config(), dipte.load_config(path)).
+    quick : bool
+        Reduced resolution (seconds, for tests).
+    quiet : bool
+        No progress on stderr.
+
+    Returns
+    -------
+    Results
+        The numbers (value + unit), the figures as data and the configuration, for render.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import report
+    >>> results = report.compute(dipte.Config(), quick=True)
+    >>> files = report.render(results, "out")
+    """
     stage = _Stages(quiet, 10)
     case = _Case(config, model_from_config(config), quick, quiet)
     spec = case.spec
@@ -1095,13 +1172,34 @@ state as the linear histories: what the vehicle does when the linear equation's 
 
 
 def render(results: Results, out, inputs_folder=None) -> Report:
-    """The report's files in folder `out` from `results` alone: the figures as PNG,
-    inputs.toml, results.json and report.html (self-contained). A profile file of the
-    configuration is copied beside inputs.toml, which names that copy by its file name (a
-    configuration file's relative paths are read from its own folder), so that inputs.toml
-    reproduces the run from any working folder, wherever the report folder is moved.
-    `inputs_folder` is where the files end up (default `out`): the command in inputs.toml's
-    first lines names it."""
+    """The report's files in folder `out` from `results` alone.
+
+    The figures as PNG, inputs.toml, results.json and report.html (self-contained). A profile
+    file of the configuration is copied beside inputs.toml, which names that copy by its file
+    name (a configuration file's relative paths are read from its own folder), so that
+    inputs.toml reproduces the run from any working folder, wherever the report folder is moved.
+
+    Parameters
+    ----------
+    results : Results
+        What compute returned.
+    out : str or os.PathLike
+        The folder written.
+    inputs_folder : str or os.PathLike, optional
+        Where the files end up (default `out`): the command in inputs.toml's first lines names it.
+
+    Returns
+    -------
+    Report
+        The results (value + unit), figure files and the report.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> from dipte import report
+    >>> results = report.compute(dipte.Config(), quick=True)
+    >>> files = report.render(results, "out")
+    """
     # matplotlib only when the report is drawn (compute needs none of it).
     from .plots import (plot_aero_curve, plot_chart, plot_continuation, plot_density_fit, plot_density_profiles,
                         plot_mission, plot_moments, plot_nonlinear_history, plot_phase_plane, plot_pitch_history,

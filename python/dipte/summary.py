@@ -25,7 +25,13 @@ class OrbitSummary:
     profile_provenance: tuple
 
     def as_dict(self) -> dict:
-        """The summary as a dict (field name -> value, units in the field names)."""
+        """The summary as a dict.
+
+        Returns
+        -------
+        dict
+            Field name -> value, units in the field names.
+        """
         return asdict(self)
 
     def __repr__(self) -> str:
@@ -38,7 +44,13 @@ class OrbitSummary:
         return html_table("OrbitSummary", [(k, number(v)) for k, v in self.as_dict().items() if k != "profile_provenance"])
 
     def format(self) -> str:
-        """The summary as aligned text with units, as `dipte orbit` prints it."""
+        """The summary as aligned text with units, as `dipte orbit` prints it.
+
+        Returns
+        -------
+        str
+            The text.
+        """
         lines = [
             f"orbit               {self.apogee_altitude_km:g} km x {self.perigee_altitude_km:g} km "
             "(apogee x perigee altitude)",
@@ -57,7 +69,20 @@ class OrbitSummary:
 
 
 def orbit_summary(orbit: Orbit, profile: DensityProfile) -> OrbitSummary:
-    """Figures of `orbit` with densities from `profile` (which must cover the orbit)."""
+    """Figures of `orbit` with densities from `profile` (which must cover the orbit).
+
+    Parameters
+    ----------
+    orbit : Orbit
+        The orbit.
+    profile : DensityProfile
+        The density profile.
+
+    Returns
+    -------
+    OrbitSummary
+        The orbit's figures.
+    """
     profile.require_covers(orbit.perigee_altitude, orbit.apogee_altitude,
                            f"the orbit {orbit.apogee_altitude / 1e3:g} km x "
                            f"{orbit.perigee_altitude / 1e3:g} km")

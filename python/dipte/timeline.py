@@ -226,12 +226,34 @@ def options_from_config(config, model=None) -> "MissionOptions":
 
 
 def mission(config=None, quiet: bool = True, progress=None, model=None, options=None) -> Mission:
-    """The mission of a configuration (a Config, a path to a TOML file, or None for the
-    embedded defaults): the decay from deployment until perigee falls below
-    mission.reentry_altitude_km (or mission.max_years pass), with phi, rho, the class, max
-    |lambda_D| and the amplification at every orbit. `model` (a ModelSpec) and `options`
-    (MissionOptions) replace what the configuration gives. Progress on stderr unless quiet
-    (or a callable progress(done, total) in orbits)."""
+    """The mission of a configuration: its decay from deployment, orbit by orbit.
+
+    Until perigee falls below mission.reentry_altitude_km (or mission.max_years pass), with
+    phi, rho, the class, max |lambda_D| and the amplification at every orbit.
+
+    Parameters
+    ----------
+    config : Config or str or os.PathLike, optional
+        A Config, a path to a TOML file, or None for the embedded defaults.
+    quiet : bool
+        No progress on stderr.
+    progress : callable, optional
+        progress(done, total) in orbits, called instead of the progress shown on stderr.
+    model : ModelSpec, optional
+        Replaces the model the configuration gives.
+    options : MissionOptions, optional
+        Replace the mission options the configuration gives.
+
+    Returns
+    -------
+    Mission
+        Arrays against days since deployment.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> m = dipte.mission()
+    """
     if config is None:
         config = Config()
     elif isinstance(config, (str, Path)):

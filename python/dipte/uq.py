@@ -64,9 +64,37 @@ def _scipy():
 
 
 def distribution(name: str, distribution: str, family: str = "dipte", **fields) -> Distribution:
-    """One uncertain input, checked: uniform (low, high), normal (mean, std), lognormal
-    (median, log_std: standard deviation of ln x) or truncated_normal (mean, std, low, high),
-    in the parameter's unit (dipte.parameters(); f107 in sfu)."""
+    """One uncertain input, checked.
+
+    Parameters
+    ----------
+    name : str
+        The parameter (dipte.parameters(); f107, solar activity [sfu]; a or q for the Mathieu
+        family).
+    distribution : str
+        uniform (low, high), normal (mean, std), lognormal (median, log_std: standard deviation
+        of ln x) or truncated_normal (mean, std, low, high).
+    family : str
+        "dipte" or "mathieu".
+    **fields
+        The distribution's fields, in the parameter's unit (log_std [-]).
+
+    Returns
+    -------
+    Distribution
+        The input, for probability_of_stability.
+
+    Raises
+    ------
+    InputError
+        Where the name, the distribution or its fields are not valid.
+
+    Examples
+    --------
+    >>> from dipte import uq
+    >>> cma = uq.distribution("cma", "normal", mean=-1.635, std=0.2)
+    >>> sigma = uq.distribution("sigma", "uniform", low=-0.3, high=0.3)
+    """
     return Distribution(name, distribution, family=family, **fields)
 
 
@@ -494,16 +522,49 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
                              progress=None, engine: Callable = None, **settings) -> UqResult:
     """P(Hill stable) and P(asymptotically stable) over uncertain inputs.
 
-    inputs: distributions (dipte.uq.distribution(...), dicts with name and distribution, or a
-    mapping name -> fields). model: a ModelSpec (default: the DiPTE case) for family "dipte";
-    none for "mathieu" (inputs a and q). fixed: parameter -> value held at that value in every
-    sample (e.g. Mathieu's q; for DiPTE it overrides the model's value). options: a UqOptions, or its fields as keywords
-    (method "sobol" or "mc", samples, scramblings, seed, indices, confidence, nearest).
-    sweep: the engine's SweepOptions, or its fields as keywords (path, fast, cvode,
-    boundary_tolerance, max_memory_bytes, threads, progress_interval; Mathieu's default
-    fast path takes at least 64 steps per period). Progress on stderr unless quiet (or
-    progress(done, total)). engine(names, values, progress): evaluates the points instead of one
-    engine call here (dipte.distributed.points_engine: in chunks, on a cluster)."""
+    Parameters
+    ----------
+    inputs : list or mapping
+        Distributions (dipte.uq.distribution(...), dicts with name and distribution, or a mapping
+        name -> fields).
+    model : ModelSpec, optional
+        The model (default: the DiPTE case) for family "dipte"; none for "mathieu" (inputs a and
+        q).
+    family : str
+        "dipte" or "mathieu".
+    options : UqOptions, optional
+        The run's options, or its fields as keywords (method "sobol" or "mc", samples,
+        scramblings, seed, indices, confidence, nearest).
+    sweep : SweepOptions, optional
+        The engine's SweepOptions, or its fields as keywords (path, fast, cvode,
+        boundary_tolerance, max_memory_bytes, threads, progress_interval; Mathieu's default fast
+        path takes at least 64 steps per period).
+    fixed : mapping, optional
+        parameter -> value held at that value in every sample (e.g. Mathieu's q; for DiPTE it
+        overrides the model's value) [the parameter's unit].
+    quiet : bool
+        No progress on stderr.
+    progress : callable, optional
+        progress(done, total), called instead of the progress shown on stderr.
+    engine : callable, optional
+        engine(names, values, progress): evaluates the points instead of one engine call here
+        (dipte.distributed.points_engine: in chunks, on a cluster).
+    **settings
+        The fields of UqOptions and of SweepOptions, as keywords.
+
+    Returns
+    -------
+    UqResult
+        The inputs, every evaluated point with its result, and the estimates.
+
+    Examples
+    --------
+    >>> from dipte import uq
+    >>> u = uq.probability_of_stability([uq.distribution("cma", "normal", mean=-1.635, std=0.2),
+    ...                                  uq.distribution("sigma", "uniform", low=-0.3, high=0.3)],
+    ...                                 samples=256)
+    >>> p = u.probability
+    """
     _scipy()
     given = {k: settings.pop(k) for k in list(settings) if k in UQ_KEYS}
     if options is not None and given:
