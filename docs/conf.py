@@ -57,7 +57,7 @@ def _plain_text(app, what, name, obj, options, lines):
     """dipte's docstrings are plain text that says units and formulas (|phi| < 1, alpha'',
     *args): characters that reST would read as markup are escaped, so they show as written.
     A docstring in numpydoc's layout becomes field lists first (_numpydoc_sections); lines
-    made markup (":param x:", ".. rubric::") keep it and have their text escaped; a doctest
+    made markup (":param x:", ".. rubric::", a return type ":returns: *Chart* --") keep it and have their text escaped; a doctest
     block (">>>" up to the next blank line) is literal and kept as it is."""
     import re
     lines[:] = _numpydoc_sections(what, list(lines))
@@ -66,7 +66,7 @@ def _plain_text(app, what, name, obj, options, lines):
         doctest = line.lstrip().startswith(">>>") or (doctest and line.strip() != "")
         if doctest:
             continue
-        head = re.match(r"\s*(\.\. \w+::|:\w+(?: [^:]+)?:(?=\s|$))", line)
+        head = re.match(r"\s*(\.\. \w+::|:\w+(?: [^:]+)?:(?=\s|$)(?: \*[^*]+\* --)?)", line)
         start = head.end() if head else 0
         text = line[start:].replace("\\", "\\\\").replace("|", "\\|").replace("*", "\\*")
         lines[i] = line[:start] + re.sub(r"(\w)_(?=\W|$)", r"\1\\_", text)

@@ -68,7 +68,13 @@ class AeroVehicle:
         return html_table("AeroVehicle", rows)
 
     def pitch_vehicle(self) -> Vehicle:
-        """The pitch model's Vehicle (S, l, J = I_yy, I_xx, I_zz); needs mass properties."""
+        """The pitch model's Vehicle (S, l, J = I_yy, I_xx, I_zz); needs mass properties.
+
+        Returns
+        -------
+        Vehicle
+            For make_model(vehicle=...).
+        """
         if self.mass is None:
             raise InputError(f"{self.source}: no mass properties (give a mass for the mesh, or inertias)")
         return _aero.vehicle_from(self.mass, self.reference_area, self.reference_length)
@@ -110,12 +116,38 @@ def mesh_vehicle(path, scale: float = 1.0, center_of_mass=None, mass: float | No
 
     The mesh must be closed and wound consistently, without duplicated triangles, and the
     centre of mass inside its bounding box (docs/aero.md, "Geometry"); open_mesh=True and
-    center_of_mass_outside=True say otherwise on purpose. Mass properties: with `inertia`
-    (principal I_xx, I_yy, I_zz [kg m^2] in body axes) and `mass` [kg] as given, about
-    `center_of_mass` [m]; with `mass` alone, a uniform solid of the closed mesh (its inertia
-    moved to `center_of_mass`, when given, by the parallel-axis theorem); without either, none
-    (aerodynamics only). The centre of mass defaults to the enclosed solid's centroid. An open
-    mesh encloses no solid: it needs `center_of_mass`, and for mass properties all three."""
+    center_of_mass_outside=True say otherwise on purpose. Mass properties: with `inertia` and
+    `mass` as given, about `center_of_mass`; with `mass` alone, a uniform solid of the closed
+    mesh (its inertia moved to `center_of_mass`, when given, by the parallel-axis theorem);
+    without either, none (aerodynamics only). An open mesh encloses no solid: it needs
+    `center_of_mass`, and for mass properties all three.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The OBJ or STL file.
+    scale : float
+        Metres per file unit [m].
+    center_of_mass : array_like, optional
+        The centre of mass [m] in body axes (default the enclosed solid's centroid).
+    mass : float, optional
+        The mass [kg].
+    inertia : array_like, optional
+        Principal I_xx, I_yy, I_zz [kg m^2] in body axes.
+    reference_area : float
+        S [m^2].
+    reference_length : float
+        l [m].
+    open_mesh : bool
+        The mesh may be open (refused otherwise).
+    center_of_mass_outside : bool
+        The centre of mass may lie outside the mesh's bounding box.
+
+    Returns
+    -------
+    AeroVehicle
+        The vehicle.
+    """
     mesh = _aero.read_mesh(str(path), scale)
     com = None if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)
     if open_mesh and (com is None or (mass is not None and inertia is None)):
@@ -177,8 +209,11 @@ class AeroDatabase:
 
     @property
     def cma(self) -> float:
-        """C_ma at alpha = 0 [1/rad] (the pitch model's small-angle coefficient), from the
-        trim there if there is one, else from the curve's point at 0; NaN without alpha = 0."""
+        """C_ma at alpha = 0 [1/rad] (the pitch model's small-angle coefficient).
+
+        From the trim there if there is one, else from the curve's point at 0; NaN without
+        alpha = 0.
+        """
         for t in self.trims:
             if abs(t["alpha_deg"]) < 1e-9:
                 return t["cma"]
@@ -227,22 +262,42 @@ class AeroDatabase:
                 "lateral": self.lateral, "seconds": self.seconds}
 
     def to_xarray(self):
-        """The database as an xarray Dataset: dimension `alpha_deg` [deg], variables drag, lift,
-        moment (C_D, C_L, C_m [-]), `moment_slope_per_rad` [1/rad], pitch_damping, shadowed,
-        force and moment_vector over (alpha_deg, body_axis x, y, z); attrs: the inputs, C_ma,
-        C_mq, C_madot, trims and lateral derivatives (JSON text). Needs xarray (pip install
-        'dipte[xarray]')."""
+        """The database as an xarray Dataset.
+
+        Needs xarray (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        xarray.Dataset
+            Dimension `alpha_deg` [deg], variables drag, lift, moment (C_D, C_L, C_m [-]),
+            `moment_slope_per_rad` [1/rad], pitch_damping, shadowed, force and moment_vector over
+            (alpha_deg, body_axis x, y, z); attrs: the inputs, C_ma, C_mq, C_madot, trims and
+            lateral derivatives (JSON text).
+        """
         coords, variables = self._variables()
         return dataset(coords, variables, self._scalars())
 
     def to_dataframe(self):
-        """The database as a pandas DataFrame indexed by `alpha_deg` [deg], the variables of
-        to_xarray as columns (force_x ... moment_vector_z). Needs pandas."""
+        """The database as a pandas DataFrame indexed by `alpha_deg` [deg].
+
+        Needs pandas.
+
+        Returns
+        -------
+        pandas.DataFrame
+            The variables of to_xarray as columns (force_x ... moment_vector_z).
+        """
         coords, variables = self._variables()
         return dataframe(coords, variables, self._scalars())
 
     def as_dict(self) -> dict:
-        """Everything as plain Python (lists), for JSON."""
+        """Everything as plain Python (lists), for JSON.
+
+        Returns
+        -------
+        dict
+            The arrays, trims and inputs.
+        """
         out = {k: np.asarray(getattr(self, k)).tolist() for k in self.ARRAYS}
         out.update(force=self.force.tolist(), moment_vector=self.moment_vector.tolist(), trims=self.trims,
                    cma=self.cma, cmq=self.cmq, cmadot=self.cmadot, lateral=self.lateral, inputs=self.inputs,
@@ -250,24 +305,52 @@ class AeroDatabase:
         return out
 
     def summary(self) -> dict:
-        """The figures a person reads: trims, C_ma, C_mq, the lateral derivatives, drag at
-        alpha = 0, inputs."""
+        """The figures a person reads.
+
+        Returns
+        -------
+        dict
+            Trims, C_ma, C_mq, the lateral derivatives, drag at alpha = 0, inputs.
+        """
         zero = np.flatnonzero(self.alpha_deg == 0)
         return dict(trims=self.trims, cma=self.cma, cmq=self.cmq, cmadot=self.cmadot, lateral=self.lateral,
                     drag_at_zero=float(self.drag[zero[0]]) if zero.size else float("nan"),
                     angles=int(self.alpha_deg.size), seconds=self.seconds, inputs=self.inputs)
 
     def save_npz(self, path) -> Path:
-        """NumPy .npz: every array, trims and inputs as JSON text; written atomically."""
+        """NumPy .npz: every array, trims and inputs as JSON text; written atomically.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file written (atomically).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+        """
         arrays = {k: np.asarray(getattr(self, k)) for k in self.ARRAYS}
         arrays.update(force=self.force, moment_vector=self.moment_vector,
                       trims_json=np.array(json.dumps(self.trims)), inputs_json=np.array(json.dumps(self.inputs)))
         return write_npz(path, arrays)
 
     def save_csv(self, path) -> Path:
-        """CSV: the header row, then the inputs and trims as '# key = JSON' comment lines, then
-        one row per angle (numpy.genfromtxt(names=True) and pandas.read_csv(comment="#") read
-        it as it is, like a chart's CSV)."""
+        """CSV: the header row, the inputs and trims as '# key = JSON' lines, one row per angle.
+
+        numpy.genfromtxt(names=True) and pandas.read_csv(comment="#") read it as it is, like a
+        chart's CSV.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file written (atomically).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+        """
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
         writer.writerow(["alpha_deg", "C_D", "C_L", "C_m", "C_ma_per_rad", "C_mq", "shadowed_panels",
@@ -283,13 +366,29 @@ class AeroDatabase:
 
     @classmethod
     def load_npz(cls, path) -> "AeroDatabase":
-        """An AeroDatabase read back from the .npz that save_npz wrote (a path or a binary file
-        object); InputError for anything else, naming the file and the array: the archive's
-        decompressed size and every array header are checked before reading (NpzReader), then
-        each array's dtype (float64 coefficients and angles, integer shadow counts), shape
-        (one value per angle; 3 per angle for the force and moment vectors) and values (angles
-        finite and strictly increasing as aero_database requires, coefficients finite, counts
-        >= 0), and the trims and inputs as JSON of bounded depth."""
+        """An AeroDatabase read back from the .npz that save_npz wrote.
+
+        The archive's decompressed size and every array header are checked before reading
+        (NpzReader), then each array's dtype (float64 coefficients and angles, integer shadow
+        counts), shape (one value per angle; 3 per angle for the force and moment vectors) and
+        values (angles finite and strictly increasing as aero_database requires, coefficients
+        finite, counts >= 0), and the trims and inputs as JSON of bounded depth.
+
+        Parameters
+        ----------
+        path : str or os.PathLike or file
+            A path or a binary file object.
+
+        Returns
+        -------
+        AeroDatabase
+            The database.
+
+        Raises
+        ------
+        InputError
+            For anything else, naming the file and the array.
+        """
         with NpzReader(path, "aerodynamic database") as z:
             alpha = z.array("alpha_deg", "f", ndim=1, itemsize=8)
             n = alpha.shape
@@ -329,10 +428,31 @@ class AeroDatabase:
 def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: dict | None = None,
                     center_of_mass=None, ray_cast_shadows: bool = True,
                     back_face_flux: bool = True) -> _aero.PanelAero:
-    """The engine's PanelAero for `vehicle`; `flow` and `surface` entries (the engine's
-    names: speed [m/s], temperature [K], molar_mass [kg/mol]; model, energy_accommodation,
-    normal_accommodation, tangential_accommodation, wall_temperature [K]) override the
-    vehicle's, which override the defaults."""
+    """The engine's PanelAero for `vehicle`.
+
+    `flow` and `surface` entries override the vehicle's, which override the defaults.
+
+    Parameters
+    ----------
+    vehicle : AeroVehicle
+        The vehicle.
+    flow : dict, optional
+        The engine's names: speed [m/s], temperature [K], molar_mass [kg/mol].
+    surface : dict, optional
+        model, energy_accommodation, normal_accommodation, tangential_accommodation,
+        wall_temperature [K].
+    center_of_mass : array_like, optional
+        The centre of mass the moments are about [m] (default the vehicle's).
+    ray_cast_shadows : bool
+        Shadow the panels that other triangles hide from the flow.
+    back_face_flux : bool
+        Panels facing away from the flow receive the thermal molecules that overtake them.
+
+    Returns
+    -------
+    PanelAero
+        dipte._core.aero.PanelAero.
+    """
     flow_values = dict(DEFAULT_FLOW)
     if vehicle.flow is not None:
         flow_values.update(speed=vehicle.flow.speed, temperature=vehicle.flow.temperature,
@@ -428,15 +548,38 @@ def _database(curve, alpha_deg, trims, inputs, seconds, lateral) -> AeroDatabase
 
 
 def trim_dict(trim) -> dict:
-    """A trim as plain Python: alpha_deg [deg], cma [1/rad], cmq [-], stable."""
+    """A trim as plain Python: alpha_deg [deg], cma [1/rad], cmq [-], stable.
+
+    Parameters
+    ----------
+    trim : Trim
+        The engine's trim.
+
+    Returns
+    -------
+    dict
+        Its fields.
+    """
     return dict(alpha_deg=math.degrees(trim.alpha), cma=trim.moment_slope, cmq=trim.pitch_damping,
                 stable=bool(trim.stable))
 
 
 def coupling_database(coupling: _aero.GeometryCoupling) -> AeroDatabase:
-    """The perigee database of a geometry coupling (a ModelSpec's ``geometry`` with
-    aero.model = "geometry", docs/aero.md): the curve the pitch model's C_ma, C_mq and the
-    nonlinear C_m(alpha) come from, with its inputs (the flow at perigee) recorded."""
+    """The perigee database of a geometry coupling, with its inputs (the flow at perigee).
+
+    A ModelSpec's ``geometry`` with aero.model = "geometry" (docs/aero.md): the curve the pitch
+    model's C_ma, C_mq and the nonlinear C_m(alpha) come from.
+
+    Parameters
+    ----------
+    coupling : GeometryCoupling
+        The coupling.
+
+    Returns
+    -------
+    AeroDatabase
+        The database.
+    """
     alpha_deg = np.degrees(np.asarray(coupling.curve.alpha))
     inputs = dict(dipte_version=__version__, source=coupling.source, triangles=int(coupling.triangles),
                   **_option_inputs(coupling.options, coupling.speed_ratio),
@@ -448,10 +591,20 @@ def coupling_database(coupling: _aero.GeometryCoupling) -> AeroDatabase:
 
 
 def along_orbit(coupling: _aero.GeometryCoupling) -> list:
-    """The coefficients at the coupling's points from perigee to apogee, as plain Python:
-    time_s [s from apogee], altitude_km [km], the flow there (speed_m_s [m/s], temperature_k [K],
-    molar_mass_kg_mol [kg/mol], speed_ratio [-]), the trim followed from perigee (alpha_deg [deg],
-    cma [1/rad], cmq [-], stable) and drag [-], C_D at that trim."""
+    """The coefficients at the coupling's points from perigee to apogee, as plain Python.
+
+    Parameters
+    ----------
+    coupling : GeometryCoupling
+        The coupling (a ModelSpec's ``geometry``).
+
+    Returns
+    -------
+    list of dict
+        time_s [s from apogee], altitude_km [km], the flow there (speed_m_s [m/s],
+        temperature_k [K], molar_mass_kg_mol [kg/mol], speed_ratio [-]), the trim followed from
+        perigee (alpha_deg [deg], cma [1/rad], cmq [-], stable) and drag [-], C_D at that trim.
+    """
     return [dict(time_s=s.time, altitude_km=s.altitude / 1e3, speed_m_s=s.flow.speed,
                  temperature_k=s.flow.temperature, molar_mass_kg_mol=s.flow.molar_mass, speed_ratio=s.speed_ratio,
                  drag=s.drag, **trim_dict(s.trim)) for s in coupling.along_orbit]

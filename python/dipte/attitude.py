@@ -21,8 +21,21 @@ from .nonlinear import MOMENT_CURVES, curve_for, moment_curve
 
 @dataclass
 class AttitudeRun:
-    """A three-axis history (dipte._core.AttitudeHistory) with its arrays in degrees: roll,
-    pitch (alpha, unwrapped) and yaw against the flow frame (docs/attitude.md, "Axes")."""
+    """A three-axis history (dipte._core.AttitudeHistory) with its arrays in degrees.
+
+    Roll, pitch (alpha, unwrapped) and yaw against the flow frame (docs/attitude.md, "Axes").
+
+    Parameters
+    ----------
+    history : AttitudeHistory
+        The engine's history.
+    period : float
+        T [s].
+    label : str
+        The run's name in plots.
+    inputs : dict
+        What made it (for reports and exports).
+    """
 
     history: AttitudeHistory
     period: float  #: T [s]

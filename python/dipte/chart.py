@@ -50,8 +50,22 @@ OLD_FILE_HINT = "written before dipte recorded the rotation number rho, which ph
 
 
 def missing_fields(result, what: str) -> None:
-    """InputError naming `what` and the fields of FIELDS that the mapping `result` lacks
-    (an engine= of a probability run, a file or store of an older dipte)."""
+    """InputError naming `what` and the fields of FIELDS that the mapping `result` lacks.
+
+    E.g. an engine= of a probability run, a file or store of an older dipte.
+
+    Parameters
+    ----------
+    result : mapping
+        The arrays by field name.
+    what : str
+        What `result` is, for the message.
+
+    Raises
+    ------
+    InputError
+        Where a field is missing (with OLD_FILE_HINT where it is rotation_number alone).
+    """
     missing = [k for k in FIELDS if k not in result]
     if missing:
         hint = f" ({OLD_FILE_HINT})" if missing == ["rotation_number"] else ""
@@ -59,11 +73,23 @@ def missing_fields(result, what: str) -> None:
 
 
 def rotation_band(rotation_number) -> np.ndarray:
-    """rho's band [-] per value (docs/model.md, "Rotation number"): 2 m where rho = m (an
-    instability interval, |phi| >= 1), 2 m + 1 where m < rho < m + 1 (a stable band); -1 where
-    rho is NaN (no result). int64, the shape of the input. Two values whose bands differ have
-    a Hill boundary between them; every odd band strictly between two bands is a stable band
-    that lies between the two values."""
+    """rho's band [-] per value (docs/model.md, "Rotation number").
+
+    2 m where rho = m (an instability interval, |phi| >= 1), 2 m + 1 where m < rho < m + 1 (a
+    stable band); -1 where rho is NaN (no result). Two values whose bands differ have a Hill
+    boundary between them; every odd band strictly between two bands is a stable band that
+    lies between the two values.
+
+    Parameters
+    ----------
+    rotation_number : array_like
+        rho [half-turns per period].
+
+    Returns
+    -------
+    numpy.ndarray
+        int64, the shape of the input.
+    """
     rho = np.asarray(rotation_number, dtype=float)
     floor = np.floor(rho)
     with np.errstate(invalid="ignore"):
@@ -95,7 +121,18 @@ class Chart:
 
     @classmethod
     def from_result(cls, result: dict) -> "Chart":
-        """A Chart from the engine's result dict (arrays, axes, inputs, timing)."""
+        """A Chart from the engine's result dict (arrays, axes, inputs, timing).
+
+        Parameters
+        ----------
+        result : dict
+            What _core.sweep_dipte or _core.sweep_mathieu returned.
+
+        Returns
+        -------
+        Chart
+            The chart.
+        """
         return cls(axes={name: np.asarray(values) for name, values in result["axes"]},
                    **{k: result[k] for k in FIELDS}, inputs=dict(result["inputs"]),
                    seconds=result["seconds"], steps_per_period=result["steps_per_period"],
@@ -140,17 +177,31 @@ class Chart:
                 "threads": self.threads, "error_estimate_trusted": self.error_estimate_trusted}
 
     def to_xarray(self):
-        """The chart as an xarray Dataset: one dimension per axis, named with its unit
-        (`cma`, `inertia_kg_m2`, `apogee_km`; attrs: units, label, the registry parameter),
-        one variable per field (FIELDS, attrs: units; hill_class and lyapunov with CF flag
-        attributes) and the inputs as attrs. Needs xarray (pip install 'dipte[xarray]')."""
+        """The chart as an xarray Dataset.
+
+        Needs xarray (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        xarray.Dataset
+            One dimension per axis, named with its unit (`cma`, `inertia_kg_m2`, `apogee_km`;
+            attrs: units, label, the registry parameter), one variable per field (FIELDS, attrs:
+            units; hill_class and lyapunov with CF flag attributes) and the inputs as attrs.
+        """
         coords, fields = self._variables()
         return dataset(coords, fields, self._export_inputs())
 
     def to_dataframe(self):
-        """The chart as a pandas DataFrame: one row per cell (a MultiIndex over the axes, named
-        as to_xarray names them, C order like the CSV), one column per field; attrs: the inputs
-        and "units". Needs pandas (pip install 'dipte[xarray]')."""
+        """The chart as a pandas DataFrame, one row per cell.
+
+        Needs pandas (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        pandas.DataFrame
+            A MultiIndex over the axes (named as to_xarray names them, C order like the CSV), one
+            column per field; attrs: the inputs and "units".
+        """
         coords, fields = self._variables()
         return dataframe(coords, fields, self._export_inputs())
 
@@ -165,11 +216,33 @@ class Chart:
         return float(self.lyapunov.mean())
 
     def fraction(self, name: str) -> float:
-        """Share of cells in Hill class `name` (stable, unstable, period_doubling, boundary)."""
+        """Share of cells in Hill class `name` [-] (0 to 1).
+
+        Parameters
+        ----------
+        name : str
+            stable, unstable, period_doubling or boundary.
+
+        Returns
+        -------
+        float
+            The share [-].
+        """
         return float(np.mean(self.hill_class == CLASS_NAMES.index(name)))
 
     def save_npz(self, path) -> Path:
-        """NumPy .npz: every field, the axes as axis_<name>, inputs as JSON text."""
+        """NumPy .npz: every field, the axes as axis_<name>, inputs as JSON text.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file written (atomically).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+        """
         arrays = {k: getattr(self, k) for k in FIELDS}
         arrays.update({f"axis_{n}": v for n, v in self.axes.items()})
         arrays["axis_names"] = np.array(list(self.axes))
@@ -178,10 +251,22 @@ class Chart:
         return write_npz(path, arrays)
 
     def save_csv(self, path) -> Path:
-        """CSV as the C++ writer makes it: the header row, then '#' comment lines (what the
-        hill_class codes mean, the inputs as 'key = value'), then one row per cell, one column
-        per axis and per field. numpy.genfromtxt(names=True) and pandas.read_csv(comment="#")
-        read it as it is."""
+        """CSV as the C++ writer makes it.
+
+        The header row, then '#' comment lines (what the hill_class codes mean, the inputs as
+        'key = value'), then one row per cell, one column per axis and per field.
+        numpy.genfromtxt(names=True) and pandas.read_csv(comment="#") read it as it is.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file written (atomically).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+        """
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
         names = list(self.axes)
@@ -197,8 +282,23 @@ class Chart:
 
     @classmethod
     def load_npz(cls, path) -> "Chart":
-        """A Chart read back from a .npz that save_npz or dipte_sweep wrote (a path or a binary
-        file object); InputError for anything else, naming the file and the array."""
+        """A Chart read back from a .npz that save_npz or dipte_sweep wrote.
+
+        Parameters
+        ----------
+        path : str or os.PathLike or file
+            A path or a binary file object.
+
+        Returns
+        -------
+        Chart
+            The chart.
+
+        Raises
+        ------
+        InputError
+            For anything else, naming the file and the array.
+        """
         with NpzReader(path, "chart") as z:
             names = known_names(z, "axis_names", z.array("axis_names", "U", ndim=1))
             axes = {n: z.array(f"axis_{n}", "f", ndim=1, itemsize=8) for n in names}
@@ -213,12 +313,28 @@ class Chart:
 
     @classmethod
     def load_csv(cls, path) -> "Chart":
-        """A Chart read back from a CSV that save_csv or dipte_sweep wrote: the header row,
-        the '#' lines (the inputs, numbers and true/false typed as their text reads), one row
-        per cell in C order. The shape is taken from the axis columns (each axis's values are
-        those of its first run of cells; an axis that repeats a value in a row reads as the
-        same cells over a shorter axis and more rows of the others). InputError for anything
-        else, naming the file, the line or the column."""
+        """A Chart read back from a CSV that save_csv or dipte_sweep wrote.
+
+        The header row, the '#' lines (the inputs, numbers and true/false typed as their text
+        reads), one row per cell in C order. The shape is taken from the axis columns (each axis's
+        values are those of its first run of cells; an axis that repeats a value in a row reads as
+        the same cells over a shorter axis and more rows of the others).
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file.
+
+        Returns
+        -------
+        Chart
+            The chart.
+
+        Raises
+        ------
+        InputError
+            For anything else, naming the file, the line or the column.
+        """
         import re
         name = str(path)
 
@@ -269,12 +385,31 @@ class Chart:
 
     @property
     def bands(self) -> np.ndarray:
-        """rho's band per cell [-] (rotation_band: 2 m where rho = m, an instability interval;
-        2 m + 1 where m < rho < m + 1, a stable band; -1 where rho is NaN)."""
+        """rho's band per cell [-].
+
+        rotation_band: 2 m where rho = m, an instability interval; 2 m + 1 where m < rho < m + 1,
+        a stable band; -1 where rho is NaN.
+        """
         return rotation_band(self.rotation_number)
 
     def axis_index(self, axis) -> int:
-        """The position [-] of an axis given by name or position; InputError naming the axes."""
+        """The position [-] of an axis given by name or position.
+
+        Parameters
+        ----------
+        axis : str or int
+            The axis, by name or position.
+
+        Returns
+        -------
+        int
+            Its position [-].
+
+        Raises
+        ------
+        InputError
+            Naming the axes, where there is no such axis.
+        """
         names = list(self.axes)
         if isinstance(axis, (int, np.integer)) and not isinstance(axis, bool) and -len(names) <= axis < len(names):
             return int(axis) % len(names)
@@ -293,45 +428,97 @@ class Chart:
         return np.argwhere(mask).astype(np.int64).reshape(-1, self.phi.ndim)
 
     def band_boundaries(self, axis) -> np.ndarray:
-        """The adjacent cell pairs along `axis` (a name or a position) whose bands differ: at
-        least one Hill boundary lies between the two cells. An int64 array (pairs, axes): each
-        row the index of a pair's first cell, the second one further along the axis; C order.
-        Pairs with a NaN rho are left out."""
+        """The adjacent cell pairs along `axis` whose bands differ.
+
+        At least one Hill boundary lies between the two cells. Pairs with a NaN rho are left out.
+
+        Parameters
+        ----------
+        axis : str or int
+            The axis, by name or position.
+
+        Returns
+        -------
+        numpy.ndarray
+            int64 (pairs, axes): each row the index of a pair's first cell, the second one further
+            along the axis; C order.
+        """
         _, first, second = self._pair_bands(axis)
         return self._pairs((first != second) & (first >= 0) & (second >= 0))
 
     def hidden_band_counts(self, axis) -> np.ndarray:
-        """For each adjacent pair along `axis` (the chart's shape, one less along the axis):
-        how many stable bands lie between the two cells that neither cell is in [-], the odd
-        bands strictly between theirs (rho is continuous along the segment, so it passes
-        through every band between). Both cells unstable with different integers rho hide
-        at least one; 0 where rho is NaN."""
+        """For each adjacent pair along `axis`, how many stable bands lie between the two cells.
+
+        Those that neither cell is in [-], the odd bands strictly between theirs (rho is continuous
+        along the segment, so it passes through every band between). Both cells unstable with
+        different integers rho hide at least one; 0 where rho is NaN.
+
+        Parameters
+        ----------
+        axis : str or int
+            The axis, by name or position.
+
+        Returns
+        -------
+        numpy.ndarray
+            The counts [-], the chart's shape with one less along the axis.
+        """
         _, first, second = self._pair_bands(axis)
         lo, hi = np.minimum(first, second), np.maximum(first, second)
         return np.where((lo >= 0) & (hi > lo), hi // 2 - (lo + 1) // 2, 0)
 
     def hidden_bands(self, axis) -> np.ndarray:
-        """The adjacent cell pairs along `axis` with a stable band between them that the grid
-        does not show (hidden_band_counts > 0: e.g. both cells unstable with different integers
-        rho), as band_boundaries lists pairs."""
+        """The adjacent cell pairs along `axis` with a stable band between them that the grid does not show.
+
+        hidden_band_counts > 0: e.g. both cells unstable with different integers rho.
+
+        Parameters
+        ----------
+        axis : str or int
+            The axis, by name or position.
+
+        Returns
+        -------
+        numpy.ndarray
+            The pairs, as band_boundaries lists them.
+        """
         return self._pairs(self.hidden_band_counts(axis) > 0)
 
     def refine_bands(self, axis, model=None, which: str = "hidden", xtol: float = 1e-12,
                      max_rotation_step: float = 0.05, min_samples: int = 64) -> "BandRefinement":
-        """Resolves the stable bands between adjacent cells along `axis`: for each pair of
-        `which` ("hidden": hidden_bands; "boundaries": band_boundaries), _core.stable_bands
-        over the axis's parameter from one cell's value to the other's, the other axes at the
-        pair's values. model: the ModelSpec the chart was made with (a DiPTE chart; checked
-        against the chart's inputs), None for a Mathieu chart (MathieuSystem(a, q)). The fast
-        path with the chart's fast options (also for a chart of the CVODE path); xtol,
-        max_rotation_step and min_samples as stable_bands takes them.
+        """Resolves the stable bands between adjacent cells along `axis`.
 
-        Cost: per pair, the evaluations of stable_bands (BandRefinement.evaluations and
-        .seconds give the totals): where rho is monotone in the parameter (C_ma, sigma;
-        `guaranteed`) about 2 + 2 log2(cell width / (xtol |value|)) / 8 rounds of 8 lanes per
-        boundary, e.g. 1554 evaluations (0.04 s) for the 18 boundaries of C_ma in [-6, -1];
-        elsewhere at least min_samples more. A DiPTE pair costs about what a few hundred chart
-        cells do."""
+        For each pair of `which`, _core.stable_bands over the axis's parameter from one cell's
+        value to the other's, the other axes at the pair's values; the fast path with the chart's
+        fast options (also for a chart of the CVODE path).
+
+        Cost: per pair, the evaluations of stable_bands (BandRefinement.evaluations and .seconds
+        give the totals): where rho is monotone in the parameter (C_ma, sigma; `guaranteed`) about
+        2 + 2 log2(cell width / (xtol |value|)) / 8 rounds of 8 lanes per boundary, e.g. 1554
+        evaluations (0.04 s) for the 18 boundaries of C_ma in [-6, -1]; elsewhere at least
+        min_samples more. A DiPTE pair costs about what a few hundred chart cells do.
+
+        Parameters
+        ----------
+        axis : str or int
+            The axis, by name or position.
+        model : ModelSpec, optional
+            The ModelSpec the chart was made with (a DiPTE chart; checked against the chart's
+            inputs), None for a Mathieu chart (MathieuSystem(a, q)).
+        which : str
+            "hidden": hidden_bands; "boundaries": band_boundaries.
+        xtol : float
+            As stable_bands takes it [-].
+        max_rotation_step : float
+            As stable_bands takes it [half-turns].
+        min_samples : int
+            As stable_bands takes it [-].
+
+        Returns
+        -------
+        BandRefinement
+            The pairs and the bands found between their cells.
+        """
         return refine_bands(self, axis, model, which, xtol, max_rotation_step, min_samples)
 
 
@@ -365,7 +552,19 @@ class RefinedPair:
 
 @dataclass
 class BandRefinement:
-    """Chart.refine_bands's answer: the stable bands between adjacent cells along one axis."""
+    """Chart.refine_bands's answer: the stable bands between adjacent cells along one axis.
+
+    Parameters
+    ----------
+    axis : str
+        The axis refined (its name).
+    pairs : list of RefinedPair
+        The pairs and the bands found between their cells.
+    evaluations : int
+        Floquet evaluations of every search together [-].
+    seconds : float
+        Wall time of the searches [s].
+    """
 
     #: The axis refined (its name).
     axis: str
@@ -403,11 +602,17 @@ class BandRefinement:
         return html_table("BandRefinement", rows)
 
     def to_dataframe(self):
-        """The stable bands found as a pandas DataFrame, one row per band (index `band`): the
-        pair's cells (`cell`, `next_cell`, index tuples), the band's ends `lower` and `upper`
-        and the pair's value of each other axis (all named with their units, e.g.
-        `lower_kg_m2` for an inertia axis), and the band's rotation_floor. Needs pandas (pip
-        install 'dipte[xarray]')."""
+        """The stable bands found as a pandas DataFrame, one row per band (index `band`).
+
+        Needs pandas (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        pandas.DataFrame
+            The pair's cells (`cell`, `next_cell`, index tuples), the band's ends `lower` and
+            `upper` and the pair's value of each other axis (all named with their units, e.g.
+            `lower_kg_m2` for an inertia axis), and the band's rotation_floor.
+        """
         pd = pandas()
         unit = _axis_unit(self.axis)
         rows = []
@@ -531,8 +736,21 @@ def refine_bands(chart: Chart, axis, model=None, which: str = "hidden", xtol: fl
 
 
 def input_text(value) -> str:
-    """A chart input as the engine writes it in CSV comment lines: true/false, integers in
-    full, a number in the shortest of 6 to 17 significant digits that reads back to it."""
+    """A chart input as the engine writes it in CSV comment lines.
+
+    true/false, integers in full, a number in the shortest of 6 to 17 significant digits that
+    reads back to it.
+
+    Parameters
+    ----------
+    value : bool or int or float or str
+        The input.
+
+    Returns
+    -------
+    str
+        Its text.
+    """
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, float):
@@ -558,10 +776,24 @@ FIELD_VALUES = {"hill_class": tuple(range(len(CLASS_NAMES))), "lyapunov": (0, 1)
 
 
 def read_fields(z, shape) -> dict:
-    """Every field of FIELDS from an NpzReader `z`, each of `shape`: the float fields
-    float64 (a narrower float would have lost digits), the integer ones of an integer kind
-    holding only FIELD_VALUES (then as FIELD_DTYPES); a file without rotation_number (an
-    older dipte's) is refused with OLD_FILE_HINT."""
+    """Every field of FIELDS from an NpzReader `z`, each of `shape`.
+
+    The float fields float64 (a narrower float would have lost digits), the integer ones of an
+    integer kind holding only FIELD_VALUES (then as FIELD_DTYPES); a file without
+    rotation_number (an older dipte's) is refused with OLD_FILE_HINT.
+
+    Parameters
+    ----------
+    z : NpzReader
+        The file.
+    shape : tuple of int
+        Every field's shape.
+
+    Returns
+    -------
+    dict
+        Field name -> array.
+    """
     fields = {}
     for k in FIELDS:
         floating = FIELD_DTYPES[k] == "f8"
@@ -575,9 +807,29 @@ def read_fields(z, shape) -> dict:
 
 
 def known_names(z, key: str, names) -> list:
-    """The parameter names of array `key` of an NpzReader `z` (a chart's axes, a probability
-    run's inputs), each a name the engine knows and none twice; InputError naming the first
-    that is not, with the nearest known one."""
+    """The parameter names of array `key` of an NpzReader `z`.
+
+    A chart's axes, a probability run's inputs: each a name the engine knows and none twice.
+
+    Parameters
+    ----------
+    z : NpzReader
+        The file.
+    key : str
+        The array's name.
+    names : array_like
+        The array's values, the names read.
+
+    Returns
+    -------
+    list of str
+        The names.
+
+    Raises
+    ------
+    InputError
+        Naming the first that is not known, with the nearest known one, or one given twice.
+    """
     known = set(uncertain_parameter_names("dipte")) | set(uncertain_parameter_names("mathieu"))
     names = [str(n) for n in names]
     for n in names:
@@ -704,8 +956,26 @@ def axis(name: str, start: float, stop: float, n: int, scale: str = "linear") ->
 
 
 def run_sweep(sweep, spec, label: str = "chart", quiet: bool = True) -> Chart:
-    """Runs `sweep` (_core.sweep_dipte or _core.sweep_mathieu) on a spec with progress on
-    stderr unless quiet; Ctrl-C stops it (KeyboardInterrupt)."""
+    """Runs `sweep` on a spec with progress on stderr unless quiet.
+
+    Ctrl-C stops it (KeyboardInterrupt).
+
+    Parameters
+    ----------
+    sweep : callable
+        _core.sweep_dipte or _core.sweep_mathieu.
+    spec : DipteChartSpec or MathieuChartSpec
+        What it sweeps.
+    label : str
+        The progress line's name.
+    quiet : bool
+        No progress on stderr.
+
+    Returns
+    -------
+    Chart
+        The chart.
+    """
     progress = _Progress(label, quiet)
     try:
         return Chart.from_result(sweep(spec, progress))

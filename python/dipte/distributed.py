@@ -62,9 +62,11 @@ def _require(module: str):
 
 
 class ClusterError(Error):
-    """A Dask cluster that cannot run the tasks: nothing answers at the scheduler's address,
-    something that is no Dask scheduler answers, the scheduler is gone, or no worker is left
-    while tasks are outstanding (docs/distributed.md)."""
+    """A Dask cluster that cannot run the tasks (docs/distributed.md).
+
+    Nothing answers at the scheduler's address, something that is no Dask scheduler answers,
+    the scheduler is gone, or no worker is left while tasks are outstanding.
+    """
 
 
 #: Default bound [s] on connecting to a scheduler and on a run that makes no progress
@@ -77,10 +79,22 @@ _MAX_HANDSHAKE_BYTES = 1 << 20
 
 
 def address_problem(address) -> str | None:
-    """What is wrong with a scheduler address, or None for tcp://HOST:PORT (HOST a name, an
-    IPv4 address or [an IPv6 address], PORT 1-65535). Only tcp: a TLS or UCX cluster needs a
-    Client built with its security settings, which chart(client=...) and from_config(client=...)
-    take."""
+    """What is wrong with a scheduler address, or None for tcp://HOST:PORT.
+
+    HOST a name, an IPv4 address or [an IPv6 address], PORT 1-65535. Only tcp: a TLS or UCX
+    cluster needs a Client built with its security settings, which chart(client=...) and
+    from_config(client=...) take.
+
+    Parameters
+    ----------
+    address : str
+        The scheduler's address.
+
+    Returns
+    -------
+    str or None
+        The problem, in words; None for a good address.
+    """
     if not isinstance(address, str):
         return f"expected a string tcp://HOST:PORT, got a {type(address).__name__}"
     example = "expected tcp://HOST:PORT, e.g. tcp://127.0.0.1:8786 (the address `dask scheduler` prints)"
@@ -111,7 +125,25 @@ def address_problem(address) -> str | None:
 
 
 def check_address(address, option: str = "scheduler") -> str:
-    """`address` if it is tcp://HOST:PORT, else InputError naming `option` and the value."""
+    """`address` if it is tcp://HOST:PORT, else InputError naming `option` and the value.
+
+    Parameters
+    ----------
+    address : str
+        The scheduler's address.
+    option : str
+        Where it came from, for the message.
+
+    Returns
+    -------
+    str
+        The address.
+
+    Raises
+    ------
+    InputError
+        Where address_problem finds a problem.
+    """
     problem = address_problem(address)
     if problem is not None:
         raise InputError(f"{option} '{address}': {problem}")
@@ -119,7 +151,25 @@ def check_address(address, option: str = "scheduler") -> str:
 
 
 def check_timeout(timeout_s, option: str = "timeout_s") -> float:
-    """timeout_s as a float if finite and > 0, else InputError naming `option`."""
+    """timeout_s as a float if finite and > 0, else InputError naming `option`.
+
+    Parameters
+    ----------
+    timeout_s : float
+        The timeout [s].
+    option : str
+        Where it came from, for the message.
+
+    Returns
+    -------
+    float
+        The timeout [s].
+
+    Raises
+    ------
+    InputError
+        Where it is not a finite number > 0.
+    """
     try:
         value = float(timeout_s)
     except (TypeError, ValueError):
@@ -182,12 +232,27 @@ def _probe(address: str, timeout_s: float) -> None:
 
 @contextlib.contextmanager
 def connect(address: str | None, timeout_s: float = TIMEOUT_S, quiet: bool = False):
-    """A dask.distributed Client of the scheduler at `address` ("tcp://127.0.0.1:8786"), or
-    None without one (everything then stays local). While open, it is the client of the
-    runs that take none (active_client()). timeout_s [s] bounds the connection and, during a
-    run, the time with tasks outstanding and no worker (or no scheduler): then ClusterError.
-    quiet: distributed's own log messages (its reconnection attempts after a failure) are
-    held back while the client is open; the ClusterError says what happened."""
+    """A dask.distributed Client of the scheduler at `address`, or None without one.
+
+    Everything then stays local. While open, it is the client of the runs that take none
+    (active_client()).
+
+    Parameters
+    ----------
+    address : str or None
+        E.g. "tcp://127.0.0.1:8786"; None: no cluster.
+    timeout_s : float
+        Bounds the connection and, during a run, the time with tasks outstanding and no worker
+        (or no scheduler): then ClusterError [s].
+    quiet : bool
+        distributed's own log messages (its reconnection attempts after a failure) are held back
+        while the client is open; the ClusterError says what happened.
+
+    Yields
+    ------
+    dask.distributed.Client or None
+        The client (a context manager: closed on leaving).
+    """
     global _active_client
     if address is None:
         yield None
@@ -228,7 +293,13 @@ def _quiet_logs(quiet: bool):
 
 
 def active_client():
-    """The client of the innermost open connect(), else None."""
+    """The client of the innermost open connect(), else None.
+
+    Returns
+    -------
+    dask.distributed.Client or None
+        The client.
+    """
     return _active_client
 
 
@@ -250,7 +321,13 @@ def _timeout_type(value: str) -> float:
 
 
 def add_scheduler_option(p) -> None:
-    """--scheduler ADDRESS and --scheduler-timeout SECONDS on a subcommand."""
+    """--scheduler ADDRESS and --scheduler-timeout SECONDS on a subcommand.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The subcommand's parser.
+    """
     p.add_argument("--scheduler", metavar="ADDRESS", type=_scheduler_type,
                    help="run on the Dask cluster whose scheduler is at ADDRESS (tcp://HOST:PORT, e.g. "
                         "tcp://127.0.0.1:8786; needs pip install 'dipte[dask]'); without it everything runs on "
@@ -261,7 +338,15 @@ def add_scheduler_option(p) -> None:
 
 
 def add_store_options(p, what: str) -> None:
-    """--zarr PATH and --chunk N on a subcommand."""
+    """--zarr PATH and --chunk N on a subcommand.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The subcommand's parser.
+    what : str
+        What is stored, for the options' help.
+    """
     p.add_argument("--zarr", metavar="PATH",
                    help=f"write the {what} to a Zarr store chunk by chunk as chunks finish; an interrupted run "
                         "given the same PATH resumes from the chunks already written (docs/distributed.md)")
@@ -272,8 +357,22 @@ def add_store_options(p, what: str) -> None:
 # --- chunks ---------------------------------------------------------------------------------
 
 def chunk_shape(shape, cells: int) -> tuple:
-    """Chunks of at most `cells` cells: the last axes whole as far as they fit, then a part of
-    the next (C order, so a chunk is contiguous rows of the chart)."""
+    """Chunks of at most `cells` cells: the last axes whole as far as they fit, then a part of the next.
+
+    C order, so a chunk is contiguous rows of the chart.
+
+    Parameters
+    ----------
+    shape : tuple of int
+        The chart's shape.
+    cells : int
+        Most cells per chunk [-].
+
+    Returns
+    -------
+    tuple of int
+        The chunk's shape.
+    """
     if not (isinstance(cells, (int, np.integer)) and cells >= 1):
         raise InputError(f"chunk: cells per chunk must be an integer >= 1, got {cells!r}")
     out, room = [], int(cells)
@@ -285,12 +384,40 @@ def chunk_shape(shape, cells: int) -> tuple:
 
 
 def chunk_grid(shape, chunks) -> tuple:
-    """Chunks per axis."""
+    """Chunks per axis.
+
+    Parameters
+    ----------
+    shape : tuple of int
+        The array's shape.
+    chunks : tuple of int
+        The chunk's shape.
+
+    Returns
+    -------
+    tuple of int
+        Chunks along each axis [-].
+    """
     return tuple(math.ceil(n / c) for n, c in zip(shape, chunks))
 
 
 def chunk_slices(index, shape, chunks) -> tuple:
-    """The slices of chunk `index` (a tuple of chunk indices)."""
+    """The slices of chunk `index` (a tuple of chunk indices).
+
+    Parameters
+    ----------
+    index : tuple of int
+        The chunk's index in the chunk grid.
+    shape : tuple of int
+        The array's shape.
+    chunks : tuple of int
+        The chunk's shape.
+
+    Returns
+    -------
+    tuple of slice
+        One per axis.
+    """
     return tuple(slice(i * c, min((i + 1) * c, n)) for i, c, n in zip(index, chunks, shape))
 
 
@@ -318,7 +445,28 @@ def _plain(result: dict) -> dict:
 
 def chart_task(config_toml: str, axes, threads: int, bounds=(), bounds_only: bool = False,
                progress=None) -> dict:
-    """The engine on one block of a chart: axes [(name, values)] (the block's values)."""
+    """The engine on one block of a chart.
+
+    Parameters
+    ----------
+    config_toml : str
+        The configuration as TOML text.
+    axes : list of tuple
+        [(name, values)], the block's values.
+    threads : int
+        The engine's threads [-].
+    bounds : sequence
+        (key, bound) grid bounds of groups (SweepOptions.grid_bounds).
+    bounds_only : bool
+        Compute the grid bounds only.
+    progress : callable, optional
+        The engine's progress(done, total).
+
+    Returns
+    -------
+    dict
+        The engine's result, its grid bounds as (key tuple, bound array): picklable.
+    """
     config = parse_config(config_toml, "chunk task")
     spec = chart_spec(config)
     spec.axes = [SweepAxis(name, list(map(float, values))) for name, values in axes]
@@ -328,7 +476,30 @@ def chart_task(config_toml: str, axes, threads: int, bounds=(), bounds_only: boo
 
 def points_task(config_toml: str, names, values, threads: int, bounds=(), bounds_only: bool = False,
                 progress=None) -> dict:
-    """The engine on a run of points: values (n, len(names))."""
+    """The engine on a run of points.
+
+    Parameters
+    ----------
+    config_toml : str
+        The configuration as TOML text.
+    names : list of str
+        The parameters, one per column.
+    values : array_like
+        The points, (n, len(names)).
+    threads : int
+        The engine's threads [-].
+    bounds : sequence
+        (key, bound) grid bounds of groups (SweepOptions.grid_bounds).
+    bounds_only : bool
+        Compute the grid bounds only.
+    progress : callable, optional
+        The engine's progress(done, total).
+
+    Returns
+    -------
+    dict
+        The engine's result, its grid bounds as (key tuple, bound array): picklable.
+    """
     config = parse_config(config_toml, "chunk task")
     options = _options(sweep_options(config), threads, bounds, bounds_only)
     return _plain(evaluate_points_dipte(model_from_config(config), list(names), values, options, progress))
@@ -539,12 +710,25 @@ def _read_checksums(arrays: dict, path) -> np.ndarray:
 
 
 class ChunkStore:
-    """A Zarr group of result arrays written chunk by chunk. chunk_done (one uint8 per chunk,
-    its own Zarr array) is set only after every array of the chunk and its checksum
-    (CHECKSUM) are written, so a chunk is either recorded complete or rewritten on resume; a
-    chunk recorded complete whose values no longer match its checksum (a file lost or
-    altered) is recomputed too (damaged lists them). The attribute dipte_job identifies the
-    run: a store of another run is refused, not mixed."""
+    """A Zarr group of result arrays written chunk by chunk.
+
+    chunk_done (one uint8 per chunk, its own Zarr array) is set only after every array of the
+    chunk and its checksum (CHECKSUM) are written, so a chunk is either recorded complete or
+    rewritten on resume; a chunk recorded complete whose values no longer match its checksum (a
+    file lost or altered) is recomputed too (damaged lists them). The attribute dipte_job
+    identifies the run: a store of another run is refused, not mixed.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The store.
+    job : dict
+        What identifies the run (its configuration, axes and chunks).
+    arrays : dict
+        name -> (shape, chunks, dtype, fill value).
+    grid : tuple of int
+        Chunks per axis.
+    """
 
     def __init__(self, path, job: dict, arrays: dict, grid: tuple):
         """arrays: name -> (shape, chunks, dtype, fill value)."""
@@ -755,7 +939,13 @@ class ZarrChart:
         return self.fractions[name]
 
     def load(self) -> Chart:
-        """The whole chart in memory (load_zarr)."""
+        """The whole chart in memory (load_zarr).
+
+        Returns
+        -------
+        Chart
+            The chart.
+        """
         return load_zarr(self.path)
 
     def __repr__(self) -> str:
@@ -771,12 +961,25 @@ class ZarrChart:
         return html_table("ZarrChart", rows)
 
     def to_xarray(self):
-        """The chart as an xarray Dataset (Chart.to_xarray of load(): the whole chart in memory;
-        load_zarr(path, block).to_xarray() for a part)."""
+        """The chart as an xarray Dataset (Chart.to_xarray of load(): the whole chart in memory).
+
+        load_zarr(path, block).to_xarray() for a part.
+
+        Returns
+        -------
+        xarray.Dataset
+            As Chart.to_xarray.
+        """
         return self.load().to_xarray()
 
     def to_dataframe(self):
-        """The chart as a pandas DataFrame (Chart.to_dataframe of load(): in memory)."""
+        """The chart as a pandas DataFrame (Chart.to_dataframe of load(): in memory).
+
+        Returns
+        -------
+        pandas.DataFrame
+            As Chart.to_dataframe.
+        """
         return self.load().to_dataframe()
 
 
@@ -787,12 +990,35 @@ def _chart_job(config, axes, chunks) -> dict:
 
 def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, quiet: bool = True,
           label: str = "dipte sweep", on_chunk=None):
-    """The chart of a configuration (its [[sweep.axes]], or axes: SweepAxis or (name, values)
-    pairs) in chunks of `chunk` cells, on the cluster of `client` (a dask.distributed Client)
-    or here (None). Bit for bit the chart of one engine call. zarr: a store path; the chart is
-    written there chunk by chunk and a ZarrChart returned (an existing store of the same run is
-    resumed); without it, a Chart in memory. on_chunk(index, stats): called after each chunk
-    is stored (tests stop a run with it)."""
+    """The chart of a configuration in chunks, on a cluster or here.
+
+    Bit for bit the chart of one engine call.
+
+    Parameters
+    ----------
+    config : Config
+        The configuration (its [[sweep.axes]] unless `axes` is given).
+    axes : list, optional
+        SweepAxis or (name, values) pairs.
+    client : dask.distributed.Client, optional
+        The cluster's client; None: here.
+    zarr : str or os.PathLike, optional
+        A store path; the chart is written there chunk by chunk and a ZarrChart returned (an
+        existing store of the same run is resumed); without it, a Chart in memory.
+    chunk : int, optional
+        Cells per chunk [-].
+    quiet : bool
+        No progress on stderr.
+    label : str
+        The progress line's name.
+    on_chunk : callable, optional
+        on_chunk(index, stats): called after each chunk is stored (tests stop a run with it).
+
+    Returns
+    -------
+    Chart or ZarrChart
+        The chart.
+    """
     _check_store_path(zarr)
     spec = chart_spec(config)
     axes = [(a.name, np.asarray(a.values, dtype=float)) if isinstance(a, SweepAxis)
@@ -877,12 +1103,31 @@ def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, q
 
 
 def load_zarr(path, block=None) -> Chart:
-    """A complete chart store (chart(..., zarr=path)) as a Chart in memory. block: one slice or
-    array of indices per axis, to read only that part of the chart (its axes restricted to
-    it; the chunks it touches are read, nothing else), e.g. (slice(0, 100), [0, 5, 9]) for a
-    store larger than memory. Every chunk read is checked against its checksum: a missing or
-    altered chunk file is an InputError naming the chunk, never the fill value. Zarr itself
-    reads the store as it is: zarr.open_group(path)["phi"], ... and the axes as axis_<name>."""
+    """A complete chart store (chart(..., zarr=path)) as a Chart in memory.
+
+    Every chunk read is checked against its checksum. Zarr itself reads the store as it is:
+    zarr.open_group(path)["phi"], ... and the axes as axis_<name>.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The store.
+    block : tuple, optional
+        One slice or array of indices per axis, to read only that part of the chart (its axes
+        restricted to it; the chunks it touches are read, nothing else), e.g. (slice(0, 100),
+        [0, 5, 9]) for a store larger than memory.
+
+    Returns
+    -------
+    Chart
+        The chart (or its part).
+
+    Raises
+    ------
+    InputError
+        For an incomplete store, or a missing or altered chunk file naming the chunk (never the
+        fill value).
+    """
     group, attrs, job = _open_store(path, "chart", "chart")
     if not attrs.get("complete"):
         try:
@@ -958,11 +1203,34 @@ def _block_indices(path, block, axes: dict) -> list:
 
 def points_engine(config, client=None, zarr=None, chunk: int | None = None, quiet: bool = True, on_chunk=None,
                   stats: RunStats | None = None):
-    """An engine(names, values, progress) for dipte.uq.probability_of_stability that evaluates
-    the points of `config`'s model in chunks of `chunk` rows, on `client`'s cluster or here;
-    bit for bit the one-call result. zarr: every point and result written to that store chunk by
-    chunk (values, and one array per result field); an existing store of the same run is
-    resumed. stats (a RunStats) receives what was computed."""
+    """An engine(names, values, progress) for dipte.uq.probability_of_stability, in chunks.
+
+    It evaluates the points of `config`'s model in chunks of `chunk` rows, on `client`'s cluster
+    or here; bit for bit the one-call result.
+
+    Parameters
+    ----------
+    config : Config
+        The configuration.
+    client : dask.distributed.Client, optional
+        The cluster's client; None: here.
+    zarr : str or os.PathLike, optional
+        Every point and result written to that store chunk by chunk (values, and one array per
+        result field); an existing store of the same run is resumed.
+    chunk : int, optional
+        Points per chunk [-].
+    quiet : bool
+        No progress on stderr.
+    on_chunk : callable, optional
+        on_chunk(index, stats): called after each chunk is stored.
+    stats : RunStats, optional
+        Receives what was computed.
+
+    Returns
+    -------
+    callable
+        engine(names, values, progress).
+    """
     _check_store_path(zarr)
     toml = config.to_toml()
     threads = _task_threads(client, sweep_options(config).threads)
@@ -1041,8 +1309,20 @@ def _digest(values: np.ndarray) -> str:
 
 
 def load_points_zarr(path) -> dict:
-    """A complete point store (points_engine(..., zarr=path)): names, values and the result
-    arrays, every chunk checked against its checksum (as load_zarr)."""
+    """A complete point store (points_engine(..., zarr=path)).
+
+    Every chunk checked against its checksum (as load_zarr).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The store.
+
+    Returns
+    -------
+    dict
+        names, values and the result arrays.
+    """
     group, attrs, job = _open_store(path, "points", "point list")
     if not attrs.get("complete"):
         raise InputError(f"Zarr store '{path}' is incomplete; run the same command again to resume it")
@@ -1057,7 +1337,18 @@ def load_points_zarr(path) -> dict:
 
 
 def describe(stats: RunStats) -> str:
-    """One line on what a run in chunks did."""
+    """One line on what a run in chunks did.
+
+    Parameters
+    ----------
+    stats : RunStats
+        The run's record.
+
+    Returns
+    -------
+    str
+        The line.
+    """
     return (f"{len(stats.computed)} of {stats.chunks} chunks computed"
             + (f", {stats.resumed} already in the store" if stats.resumed else "")
             + (f", {len(stats.damaged)} damaged in the store and recomputed (chunk "

@@ -53,10 +53,23 @@ def periodic_motion(model: PitchModel, curve=None, **options) -> PeriodicMotion:
 
 
 def moment_curve(curve) -> MomentCurve:
-    """A MomentCurve from a MomentCurve, a geometry coupling (a ModelSpec's ``geometry``: its
-    perigee curve), an aerodynamic database (anything with ``alpha_deg``
-    [deg] and ``moment`` C_m [-], e.g. dipte.aero.aero_database's result) or a pair
-    (alpha [rad], C_m [-]). The angles must run from -180 to +180 deg."""
+    """A MomentCurve from a curve, a geometry coupling, an aerodynamic database or a pair.
+
+    A MomentCurve, a geometry coupling (a ModelSpec's ``geometry``: its perigee curve), an
+    aerodynamic database (anything with ``alpha_deg`` [deg] and ``moment`` C_m [-], e.g.
+    dipte.aero.aero_database's result) or a pair (alpha [rad], C_m [-]). The angles must run
+    from -180 to +180 deg.
+
+    Parameters
+    ----------
+    curve : MomentCurve or GeometryCoupling or AeroDatabase or tuple
+        What the curve is made from.
+
+    Returns
+    -------
+    MomentCurve
+        C_m(alpha) over the full circle.
+    """
     if isinstance(curve, MomentCurve):
         return curve
     if isinstance(curve, aero.GeometryCoupling):  # a ModelSpec's geometry: its perigee curve
@@ -119,12 +132,42 @@ def assess_nonlinear(model: PitchModel, alpha0: float, alpha_rate0: float, orbit
                      predictability: PredictabilityOptions | None = None,
                      ensemble: EnsembleOptions | None = None,
                      always_ensemble: bool = False) -> NonlinearAssessment:
-    """simulate_nonlinear's run (same arguments) judged (docs/model.md, "Chaotic motion"): the
-    finite-time Lyapunov exponent [1/orbit, 1/s], the predictability horizon ln(threshold /
+    """simulate_nonlinear's run (same arguments) judged (docs/model.md, "Chaotic motion").
+
+    The finite-time Lyapunov exponent [1/orbit, 1/s], the predictability horizon ln(threshold /
     uncertainty) / lambda [orbits], when runs at rtol and rtol / ratio separate by more than the
     threshold, whether the run is chaotic, and for a chaotic run (or with `always_ensemble`) the
     ensemble over alpha0 + i step [rad] and the tolerances of `ensemble` with the distribution
-    of net full turns, max |alpha| [rad] and final alpha [rad] (dipte._core.assess_nonlinear)."""
+    of net full turns, max |alpha| [rad] and final alpha [rad] (dipte._core.assess_nonlinear).
+
+    Parameters
+    ----------
+    model : PitchModel
+        As simulate_nonlinear takes it.
+    alpha0 : float
+        Initial pitch angle [rad].
+    alpha_rate0 : float
+        Initial pitch rate [rad/s].
+    orbits : float
+        Orbital periods integrated [-].
+    curve : optional
+        C_m(alpha), as simulate_nonlinear takes it.
+    points_per_orbit : int
+        Samples per orbit [-].
+    options : IntegratorOptions, optional
+        CVODE's options.
+    predictability : PredictabilityOptions, optional
+        The FTLE's and the horizon's settings.
+    ensemble : EnsembleOptions, optional
+        The ensemble's perturbations and tolerances.
+    always_ensemble : bool
+        Run the ensemble also for a regular run.
+
+    Returns
+    -------
+    NonlinearAssessment
+        The assessment.
+    """
     return engine_assess_nonlinear(model, alpha0, alpha_rate0, orbits,
                                    None if curve is None else moment_curve(curve), points_per_orbit,
                                    options or IntegratorOptions(), predictability or PredictabilityOptions(),
@@ -141,9 +184,18 @@ def _finite(x: float) -> float | None:
 
 @dataclass
 class NonlinearVerdict:
-    """A nonlinear run of a ModelSpec judged: its predictability and, when chaotic, the
-    ensemble whose distribution replaces the single run's figures (docs/model.md, "Chaotic
-    motion"). `run` is the single run (its figures are reproducible only when regular)."""
+    """A nonlinear run of a ModelSpec judged.
+
+    Its predictability and, when chaotic, the ensemble whose distribution replaces the single
+    run's figures (docs/model.md, "Chaotic motion").
+
+    Parameters
+    ----------
+    run : NonlinearRun
+        The single run (its figures are reproducible only when regular).
+    assessment : NonlinearAssessment
+        Its assessment (assess_nonlinear).
+    """
 
     run: NonlinearRun
     assessment: NonlinearAssessment
@@ -154,13 +206,25 @@ class NonlinearVerdict:
         return self.assessment.predictability.chaotic
 
     def figures(self) -> dict:
-        """Deprecated name of numbers() (it returns numbers, not figures)."""
+        """Deprecated name of numbers() (it returns numbers, not figures).
+
+        Returns
+        -------
+        dict
+            What numbers() returns.
+        """
         return _deprecated_figures(self)
 
     def numbers(self) -> dict:
-        """The verdict for reports and JSON: FTLE [1/orbit, 1/s], horizons [orbits, s] (None:
-        infinite, never within the run), the ensemble's distributions (deg for angles), and the
-        single run's figures only when the run is regular."""
+        """The verdict for reports and JSON.
+
+        Returns
+        -------
+        dict
+            FTLE [1/orbit, 1/s], horizons [orbits, s] (None: infinite, never within the run), the
+            ensemble's distributions (deg for angles), and the single run's figures only when the
+            run is regular.
+        """
         p, e = self.assessment.predictability, self.assessment.ensemble
         lyap, o = p.lyapunov, p.options
         out = {"chaotic": p.chaotic, "beyond_horizon": p.beyond_horizon, "ftle_per_orbit": lyap.exponent_per_orbit, "ftle_per_s": lyap.exponent_per_second,
@@ -181,8 +245,14 @@ class NonlinearVerdict:
         return out
 
     def describe(self) -> str:
-        """What the vehicle does, in words: the single run's figures when the run ends within its
-        predictability horizon, else the horizon and the ensemble's distribution."""
+        """What the vehicle does, in words.
+
+        Returns
+        -------
+        str
+            The single run's figures when the run ends within its predictability horizon, else the
+            horizon and the ensemble's distribution.
+        """
         f = self.numbers()
         horizon = "an infinite horizon" if f["horizon_orbits"] is None else \
             f"a horizon of {f['horizon_orbits']:.3g} orbits"
@@ -211,8 +281,21 @@ class NonlinearVerdict:
 
 @dataclass
 class NonlinearRun(HistoryViews):
-    """A nonlinear pitch history of a ModelSpec with the model and inputs that made it
-    (alpha unwrapped: a tumble climbs 2 pi a turn)."""
+    """A nonlinear pitch history of a ModelSpec with the model and inputs that made it.
+
+    alpha unwrapped: a tumble climbs 2 pi a turn.
+
+    Parameters
+    ----------
+    history : NonlinearPitchHistory
+        The history (simulate_nonlinear).
+    model : PitchModel
+        The model integrated.
+    label : str
+        The run's name in plots.
+    inputs : dict
+        What made it (for reports and exports).
+    """
 
     history: NonlinearPitchHistory
     model: PitchModel
@@ -220,7 +303,13 @@ class NonlinearRun(HistoryViews):
     inputs: dict = field(default_factory=dict)
 
     def describe(self) -> str:
-        """What the vehicle does, in words (with the figures that say so)."""
+        """What the vehicle does, in words (with the figures that say so).
+
+        Returns
+        -------
+        str
+            The description.
+        """
         f = self.numbers()
         if f["motion"] == "tumbles":
             turns = abs(f["full_turns"])
@@ -232,13 +321,35 @@ class NonlinearRun(HistoryViews):
         return f"librates about the flow: max |alpha| {f['max_abs_alpha_deg']:.4g} deg"
 
     def plot(self, path=None, *, linear=None, ax=None, **kwargs):
-        """This run's history (dipte.plots.plot_nonlinear_history), with a linear PitchRun
-        beside it when given: returns its two Axes; written to `path` only when given one."""
+        """This run's history (dipte.plots.plot_nonlinear_history).
+
+        Parameters
+        ----------
+        path : str or os.PathLike, optional
+            Where the figure is written (only when given one).
+        linear : PitchRun, optional
+            A linear run drawn beside it.
+        ax : sequence of matplotlib.axes.Axes, optional
+            Two Axes drawn into.
+        **kwargs
+            To the nonlinear history's line.
+
+        Returns
+        -------
+        numpy.ndarray of matplotlib.axes.Axes
+            Its two Axes.
+        """
         from .plots import plot_nonlinear_history
         return plot_nonlinear_history(self, path, linear=linear, ax=ax, **kwargs)
 
     def numbers(self) -> dict:
-        """What the vehicle did, in degrees, for reports and JSON."""
+        """What the vehicle did, in degrees, for reports and JSON.
+
+        Returns
+        -------
+        dict
+            Name -> value, units as the names say.
+        """
         h = self.history
         return {"motion": h.motion, "full_turns": int(h.full_turns),
                 "max_abs_alpha_deg": math.degrees(h.max_abs_alpha),
@@ -256,9 +367,24 @@ MOMENT_CURVES = {"linear": "C_m = C_ma alpha", "plate": "C_m = C_ma sin alpha ma
 
 
 def curve_for(spec: ModelSpec, moment_curve: str = "linear"):
-    """The nonlinear model's moment curve and its name: the geometry's perigee curve when `spec`
-    has one (aero.model = "geometry"), else `moment_curve` ("linear": None, C_m = C_ma alpha;
-    "plate": dipte._core.plate_moment_curve at the spec's C_ma)."""
+    """The nonlinear model's moment curve and its name.
+
+    The geometry's perigee curve when `spec` has one (aero.model = "geometry"), else
+    `moment_curve`.
+
+    Parameters
+    ----------
+    spec : ModelSpec
+        The model.
+    moment_curve : str
+        "linear": None, C_m = C_ma alpha; "plate": dipte._core.plate_moment_curve at the spec's
+        C_ma.
+
+    Returns
+    -------
+    tuple
+        (curve, name): the curve (None for "linear") and "geometry", "linear" or "plate".
+    """
     if spec.geometry is not None:
         return spec.geometry, "geometry"
     if moment_curve not in MOMENT_CURVES:
@@ -318,10 +444,19 @@ def nonlinear_run(spec: ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: f
 
 @dataclass
 class PeriodicBranch:
-    """A branch of forced periodic motions continued in one model parameter
-    (dipte.continue_periodic_motion; docs/model.md, "Continuation of the periodic motion"):
+    """A branch of forced periodic motions continued in one model parameter.
+
+    dipte.continue_periodic_motion; docs/model.md, "Continuation of the periodic motion":
     arrays along the branch, in the order continuation met them (a fold turns the parameter
-    back), and the bifurcations located on it."""
+    back), and the bifurcations located on it.
+
+    Parameters
+    ----------
+    continuation : Continuation
+        The engine's result.
+    unit : str
+        The parameter's unit.
+    """
 
     continuation: Continuation
     unit: str
@@ -361,8 +496,10 @@ class PeriodicBranch:
 
     @property
     def bifurcations(self) -> list:
-        """[{kind, parameter [unit], alpha0_deg, after}] where a multiplier crosses +1 or -1,
-        between points `after` and `after` + 1."""
+        """Where a multiplier crosses +1 or -1, between points `after` and `after` + 1.
+
+        [{kind, parameter [unit], alpha0_deg, after}].
+        """
         return [{"kind": b.kind, "parameter": b.parameter, "alpha0_deg": math.degrees(b.alpha0), "after": b.after}
                 for b in self.continuation.bifurcations]
 
@@ -372,7 +509,13 @@ class PeriodicBranch:
         return self.continuation.stopped
 
     def to_dict(self) -> dict:
-        """The branch for JSON: {value, unit} objects like results.json's."""
+        """The branch for JSON.
+
+        Returns
+        -------
+        dict
+            {value, unit} objects like results.json's.
+        """
         return {"parameter": self.parameter, "unit": self.unit, "stopped": self.stopped,
                 "reached_stop": bool(self.continuation.reached_stop),
                 "bifurcations": [dict(kind=b["kind"], parameter={"value": b["parameter"], "unit": self.unit},
@@ -384,7 +527,20 @@ class PeriodicBranch:
                                                "unit": "half-turns per orbit"}}}
 
     def plot(self, path=None, *, ax=None):
-        """plots.plot_continuation of this branch."""
+        """plots.plot_continuation of this branch.
+
+        Parameters
+        ----------
+        path : str or os.PathLike, optional
+            Where the figure is written (only when given one).
+        ax : sequence of matplotlib.axes.Axes, optional
+            Two Axes drawn into.
+
+        Returns
+        -------
+        numpy.ndarray of matplotlib.axes.Axes
+            Its two Axes.
+        """
         from .plots import plot_continuation
         return plot_continuation(self, path, ax=ax)
 
@@ -419,17 +575,31 @@ class PeriodicBranch:
                 "reached_stop": bool(self.continuation.reached_stop), "bifurcations": self.bifurcations}
 
     def to_xarray(self):
-        """The branch as an xarray Dataset: dimension `point` (in the order continuation met
-        them), the parameter's values beside it (named with its unit, e.g. `inertia_kg_m2`),
-        variables `max_abs_alpha_deg`, `alpha0_deg` [deg], `phi` [-] and `rotation_number`
-        [half-turns per orbit]; attrs: parameter, unit, why it stopped and the bifurcations
-        (JSON text). Needs xarray (pip install 'dipte[xarray]')."""
+        """The branch as an xarray Dataset.
+
+        Needs xarray (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        xarray.Dataset
+            Dimension `point` (in the order continuation met them), the parameter's values beside
+            it (named with its unit, e.g. `inertia_kg_m2`), variables `max_abs_alpha_deg`,
+            `alpha0_deg` [deg], `phi` [-] and `rotation_number` [half-turns per orbit]; attrs:
+            parameter, unit, why it stopped and the bifurcations (JSON text).
+        """
         coords, variables = self._variables()
         return dataset(coords, variables, self._export_inputs())
 
     def to_dataframe(self):
-        """The branch as a pandas DataFrame, one row per point (index `point`), the parameter's
-        values and the variables of to_xarray as columns. Needs pandas."""
+        """The branch as a pandas DataFrame, one row per point (index `point`).
+
+        Needs pandas.
+
+        Returns
+        -------
+        pandas.DataFrame
+            The parameter's values and the variables of to_xarray as columns.
+        """
         (point, value), variables = self._variables()
         return dataframe([point], variables, self._export_inputs(), columns=[value])
 
@@ -528,11 +698,41 @@ def nonlinear_verdict(spec: ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_
                       predictability: PredictabilityOptions | None = None,
                       ensemble: EnsembleOptions | None = None,
                       always_ensemble: bool = False) -> NonlinearVerdict:
-    """nonlinear_run's run (same arguments) and its assessment (assess_nonlinear): FTLE,
-    predictability horizon, and for a chaotic run the ensemble statistics that replace the
-    single run's turn count and maximum angle. Costs the run, its FTLE (about twice a run),
-    a second run at rtol / ratio and, when chaotic, perturbations x len(rtols) more runs
-    (12 by default)."""
+    """nonlinear_run's run (same arguments) and its assessment (assess_nonlinear).
+
+    FTLE, predictability horizon, and for a chaotic run the ensemble statistics that replace
+    the single run's turn count and maximum angle. Costs the run, its FTLE (about twice a run),
+    a second run at rtol / ratio and, when chaotic, perturbations x len(rtols) more runs (12 by
+    default).
+
+    Parameters
+    ----------
+    spec : ModelSpec
+        The configured model.
+    alpha0_deg : float
+        Initial pitch angle [deg].
+    alpha_rate0_deg_s : float
+        Initial pitch rate [deg/s].
+    orbits : float
+        Orbital periods integrated [-].
+    points_per_orbit : int
+        Samples per orbit [-].
+    options : IntegratorOptions, optional
+        CVODE's options.
+    moment_curve : str
+        "linear" or "plate", as nonlinear_run takes it.
+    predictability : PredictabilityOptions, optional
+        The FTLE's and the horizon's settings.
+    ensemble : EnsembleOptions, optional
+        The ensemble's perturbations and tolerances.
+    always_ensemble : bool
+        Run the ensemble also for a regular run.
+
+    Returns
+    -------
+    NonlinearVerdict
+        The run and its assessment.
+    """
     run = nonlinear_run(spec, alpha0_deg, alpha_rate0_deg_s, orbits, points_per_orbit, options, moment_curve)
     curve, _ = curve_for(spec, moment_curve)
     assessment = assess_nonlinear(run.model, math.radians(alpha0_deg), math.radians(alpha_rate0_deg_s), orbits, curve,

@@ -120,8 +120,10 @@ def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, co
 
 
 class HistoryViews:
-    """The views of a run's `history` (time [s], alpha [rad], alpha_rate [rad/s]) over its
-    `model`'s period, shared by the linear and the nonlinear runs."""
+    """The views of a run's `history` over its `model`'s period.
+
+    time [s], alpha [rad], alpha_rate [rad/s]; shared by the linear and the nonlinear runs.
+    """
 
     @property
     def time(self) -> np.ndarray:
@@ -211,7 +213,21 @@ class HistoryViews:
 
 @dataclass
 class PitchRun(HistoryViews):
-    """A pitch history with its summary and the model and inputs that made it."""
+    """A pitch history with its summary and the model and inputs that made it.
+
+    Parameters
+    ----------
+    history : PitchHistory
+        The engine's history.
+    summary : PitchSummary
+        Its summary (pointing, settling).
+    model : PitchModel
+        The model integrated.
+    label : str
+        The run's name in plots.
+    inputs : dict
+        What made it (for reports and exports).
+    """
 
     history: PitchHistory
     summary: PitchSummary

@@ -195,10 +195,21 @@ def legend_outside(ax, **options):
 
 
 class SignedLogNorm(matplotlib.colors.Normalize):
-    """Colours for a quantity of either sign spanning many decades: 0 white (the colour map's
-    middle), +-`linthresh` to +-`limit` on a logarithmic scale each side, linear in between,
-    and the same colour for the same |value| above and below 0 whatever vmin and vmax are
-    (so that a chart with no damped cell shows no blue). vmin and vmax bound the colour bar."""
+    """Colours for a quantity of either sign spanning many decades.
+
+    0 white (the colour map's middle), +-`linthresh` to +-`limit` on a logarithmic scale each
+    side, linear in between, and the same colour for the same |value| above and below 0
+    whatever vmin and vmax are (so that a chart with no damped cell shows no blue).
+
+    Parameters
+    ----------
+    linthresh : float
+        Where the logarithmic scale starts [the quantity's unit].
+    limit : float
+        Where it ends [the quantity's unit].
+    vmin, vmax : float
+        Bound the colour bar.
+    """
 
     def __init__(self, linthresh: float, limit: float, vmin: float, vmax: float):
         super().__init__(vmin=vmin, vmax=vmax)

@@ -66,7 +66,19 @@ def q(value, unit: str, note: str = "") -> dict:
 
 @dataclass
 class Figure:
-    """A figure to draw: plots.<function>(*before, path, *after, **options) writes it."""
+    """A figure to draw: plots.<function>(*before, path, *after, **options) writes it.
+
+    Parameters
+    ----------
+    function : str
+        The dipte.plots function's name.
+    before : tuple
+        The arguments before the path.
+    after : tuple
+        The arguments after it.
+    options : dict
+        Its keyword arguments.
+    """
 
     function: str
     before: tuple
@@ -103,7 +115,21 @@ class Results:
 
 @dataclass
 class Report:
-    """What `analyze` made: the results (value + unit), figure files and the report."""
+    """What `analyze` made: the results (value + unit), figure files and the report.
+
+    Parameters
+    ----------
+    results : dict
+        The numbers, as results.json holds them.
+    figure_files : dict
+        Figure name -> PNG path.
+    outdir : pathlib.Path
+        The report's folder.
+    html : pathlib.Path
+        report.html.
+    seconds : float
+        Wall time of the run [s].
+    """
 
     results: dict
     figure_files: dict = field(default_factory=dict)   # name -> PNG path

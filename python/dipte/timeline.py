@@ -37,15 +37,25 @@ SUMMARY = ("lifetime_days", "orbits_flown", "end_reason", "reentered", "end_peri
 
 
 class Mission:
-    """A mission's timeline: per orbit k (arrays of length ``orbits``, at the orbit's start)
-    ``day`` [d], ``perigee_km``, ``apogee_km``, ``semi_major_axis`` [m], ``eccentricity``,
-    ``inclination_deg``, ``argument_of_perigee_deg``, ``raan_deg``, ``period`` [s], ``f107``
-    [sfu] (NaN where the model's own profile was used), ``phi``, ``rotation_number``,
-    ``damped_spectral_radius``, ``hill_class``, ``damped_monodromy`` (orbits x 2 x 2) and
-    ``log10_amplification`` (the spectral norm of the product of the damped monodromies so
-    far); and the summary: ``lifetime_days``, ``end_reason`` (reentry, averaging, max_years or
-    f107_table), ``reentered``, ``stable_fraction`` (of the time), ``class_changes`` (orbits),
-    ``first_stably_stable_orbit`` (None when the last orbit is not stable) and its day."""
+    """A mission's timeline: per orbit and the summary.
+
+    Per orbit k (arrays of length ``orbits``, at the orbit's start) ``day`` [d], ``perigee_km``,
+    ``apogee_km``, ``semi_major_axis`` [m], ``eccentricity``, ``inclination_deg``,
+    ``argument_of_perigee_deg``, ``raan_deg``, ``period`` [s], ``f107`` [sfu] (NaN where the
+    model's own profile was used), ``phi``, ``rotation_number``, ``damped_spectral_radius``,
+    ``hill_class``, ``damped_monodromy`` (orbits x 2 x 2) and ``log10_amplification`` (the
+    spectral norm of the product of the damped monodromies so far); and the summary:
+    ``lifetime_days``, ``end_reason`` (reentry, averaging, max_years or f107_table),
+    ``reentered``, ``stable_fraction`` (of the time), ``class_changes`` (orbits),
+    ``first_stably_stable_orbit`` (None when the last orbit is not stable) and its day.
+
+    Parameters
+    ----------
+    result : MissionResult
+        The engine's result (dipte._core.mission).
+    inputs : dict, optional
+        What made it (for the files and exports).
+    """
 
     def __init__(self, result: "MissionResult", inputs: dict | None = None):
         self._r = result
@@ -97,13 +107,26 @@ class Mission:
 
     @property
     def amplification(self) -> np.ndarray:
-        """The linear amplification from deployment after each orbit [-] (10^log10_amplification;
-        inf where it exceeds double range: use log10_amplification)."""
+        """The linear amplification from deployment after each orbit [-].
+
+        10^log10_amplification; inf where it exceeds double range: use log10_amplification.
+        """
         with np.errstate(over="ignore"):
             return np.power(10.0, self.log10_amplification)
 
     def class_name(self, k: int) -> str:
-        """The Hill class of orbit k by name (stable, unstable, period_doubling, boundary)."""
+        """The Hill class of orbit k by name (stable, unstable, period_doubling, boundary).
+
+        Parameters
+        ----------
+        k : int
+            The orbit's index [-].
+
+        Returns
+        -------
+        str
+            The class's name.
+        """
         return CLASS_NAMES[int(self.hill_class[k])]
 
     @property
@@ -164,11 +187,18 @@ class Mission:
         return {**self.inputs, **{k: v for k, v in self.summary.items() if not isinstance(v, (list, tuple, dict))}}
 
     def to_xarray(self):
-        """The timeline as an xarray Dataset: dimension `orbit` with `day` [d] beside it, one
-        variable per CSV column (COLUMNS, named with its unit: `perigee_km`,
-        `semi_major_axis_m`, `period_s`, `f107_sfu`, ...; hill_class with CF flag attributes)
-        and `damped_monodromy` over (orbit, row, column); attrs: the inputs and the summary's
-        scalars. Needs xarray (pip install 'dipte[xarray]')."""
+        """The timeline as an xarray Dataset.
+
+        Needs xarray (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        xarray.Dataset
+            Dimension `orbit` with `day` [d] beside it, one variable per CSV column (COLUMNS, named
+            with its unit: `perigee_km`, `semi_major_axis_m`, `period_s`, `f107_sfu`, ...;
+            hill_class with CF flag attributes) and `damped_monodromy` over (orbit, row, column);
+            attrs: the inputs and the summary's scalars.
+        """
         coords, variables = self._variables()
         ds = dataset(coords, variables, self._scalars())
         ds["damped_monodromy"] = (("orbit", "row", "column"), np.asarray(self.damped_monodromy),
@@ -176,19 +206,42 @@ class Mission:
         return ds
 
     def to_dataframe(self):
-        """The timeline as a pandas DataFrame, one row per orbit (index `orbit`), the CSV's
-        columns named as to_xarray names them; attrs: the inputs, the summary's scalars and
-        "units". Needs pandas (pip install 'dipte[xarray]')."""
+        """The timeline as a pandas DataFrame, one row per orbit (index `orbit`).
+
+        Needs pandas (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        pandas.DataFrame
+            The CSV's columns named as to_xarray names them; attrs: the inputs, the summary's
+            scalars and "units".
+        """
         (orbit, day), variables = self._variables()
         return dataframe([orbit], variables, self._scalars(), columns=[day])
 
     def columns(self) -> dict:
-        """The per-orbit arrays by CSV column name."""
+        """The per-orbit arrays by CSV column name.
+
+        Returns
+        -------
+        dict
+            Column name -> array.
+        """
         return {name: (self.orbit if name == "orbit" else getattr(self, name)) for name in COLUMNS}
 
     def save_csv(self, path) -> Path:
-        """One row per orbit (columns: COLUMNS), then '#' lines with the summary and the inputs;
-        written atomically."""
+        """One row per orbit (columns: COLUMNS), then '#' lines with the summary and the inputs.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file written (atomically).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+        """
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
         cols = self.columns()
@@ -202,8 +255,20 @@ class Mission:
         return atomic_write_bytes(path, text.getvalue().encode())
 
     def save_npz(self, path) -> Path:
-        """Every per-orbit array, the damped monodromies, the product and the summary (JSON
-        text in `summary`), atomically."""
+        """Every per-orbit array, the damped monodromies, the product and the summary.
+
+        The summary as JSON text in `summary`.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file written (atomically).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+        """
         arrays = dict(self.columns())
         arrays["damped_monodromy"] = self.damped_monodromy
         arrays["amplification_matrix"] = self.amplification_matrix
@@ -213,14 +278,41 @@ class Mission:
         return write_npz(path, arrays)
 
     def plot(self, path=None, *, ax=None, **kwargs):
-        """The timeline figure (dipte.plots.plot_mission): returns its three Axes; written to
-        `path` only when given one."""
+        """The timeline figure (dipte.plots.plot_mission).
+
+        Parameters
+        ----------
+        path : str or os.PathLike, optional
+            Where the figure is written (only when given one).
+        ax : sequence of matplotlib.axes.Axes, optional
+            Three Axes drawn into.
+        **kwargs
+            To the orbits' scatter points.
+
+        Returns
+        -------
+        numpy.ndarray of matplotlib.axes.Axes
+            Its three Axes.
+        """
         from .plots import plot_mission
         return plot_mission(self, path, ax=ax, **kwargs)
 
 
 def options_from_config(config, model=None) -> "MissionOptions":
-    """The MissionOptions of a configuration's [mission] and [orbit] keys."""
+    """The MissionOptions of a configuration's [mission] and [orbit] keys.
+
+    Parameters
+    ----------
+    config : Config
+        The configuration.
+    model : ModelSpec, optional
+        The model (default the configuration's).
+
+    Returns
+    -------
+    MissionOptions
+        The options, for dipte._core.mission.
+    """
     model = model if model is not None else model_from_config(config)
     return mission_options(config, model)
 

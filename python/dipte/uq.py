@@ -159,7 +159,20 @@ def _waiting(what: str, fn, *args):
 
 
 def transform(d: Distribution, u: np.ndarray) -> np.ndarray:
-    """Values of distribution d at unit values u in (0, 1) (the inverse CDF), in chunks."""
+    """Values of distribution d at unit values u in (0, 1) (the inverse CDF), in chunks.
+
+    Parameters
+    ----------
+    d : Distribution
+        The distribution.
+    u : numpy.ndarray
+        Unit values in (0, 1) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The values [the parameter's unit], the shape of u.
+    """
     u = np.asarray(u, dtype=float)
     if u.ndim != 1 or u.size <= SAMPLING_CHUNK:
         return _transform(d, u)
@@ -184,7 +197,18 @@ def _transform(d: Distribution, u: np.ndarray) -> np.ndarray:
 
 
 def distribution_fields(d: Distribution) -> dict:
-    """The fields of d its kind uses (name, distribution and e.g. low and high)."""
+    """The fields of d its kind uses (name, distribution and e.g. low and high).
+
+    Parameters
+    ----------
+    d : Distribution
+        The distribution.
+
+    Returns
+    -------
+    dict
+        Field name -> value.
+    """
     out = {"name": d.name, "distribution": d.distribution}
     for k in ("low", "high", "mean", "std", "median", "log_std"):
         v = getattr(d, k)
@@ -196,10 +220,24 @@ def distribution_fields(d: Distribution) -> dict:
 # --- sampling ------------------------------------------------------------------------------
 
 def unit_samples(dim: int, options: UqOptions) -> tuple[np.ndarray, np.ndarray]:
-    """options.samples points in (0, 1)^dim and the replica of each: Sobol: options.scramblings
-    independent scramblings (seeds spawned from options.seed), each 2^m points, replica-major;
-    Monte Carlo: one stream from options.seed, cut into options.scramblings consecutive
-    batches (the replicas of the index intervals)."""
+    """options.samples points in (0, 1)^dim and the replica of each.
+
+    Sobol: options.scramblings independent scramblings (seeds spawned from options.seed), each
+    2^m points, replica-major; Monte Carlo: one stream from options.seed, cut into
+    options.scramblings consecutive batches (the replicas of the index intervals).
+
+    Parameters
+    ----------
+    dim : int
+        Number of inputs [-].
+    options : UqOptions
+        method, samples, scramblings, seed.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (points of shape (samples, dim), the replica of each point).
+    """
     sp = _scipy()
     n, r = int(options.samples), int(options.scramblings)
     if options.method == "sobol":
@@ -227,8 +265,25 @@ def unit_samples(dim: int, options: UqOptions) -> tuple[np.ndarray, np.ndarray]:
 # --- estimators ----------------------------------------------------------------------------
 
 def wilson_interval(successes: int, n: int, confidence: float) -> tuple[float, float]:
-    """Wilson's score interval for a binomial proportion: inside [0, 1], close to nominal
-    coverage even near 0 and 1 and for small n (unlike the normal approximation)."""
+    """Wilson's score interval for a binomial proportion.
+
+    Inside [0, 1], close to nominal coverage even near 0 and 1 and for small n (unlike the
+    normal approximation).
+
+    Parameters
+    ----------
+    successes : int
+        Successes [-].
+    n : int
+        Trials [-].
+    confidence : float
+        The intervals' confidence level [-] (e.g. 0.95).
+
+    Returns
+    -------
+    tuple of float
+        (low, high) [-].
+    """
     z = _scipy().stats.norm.ppf(0.5 + confidence / 2)
     p = successes / n
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
@@ -237,7 +292,22 @@ def wilson_interval(successes: int, n: int, confidence: float) -> tuple[float, f
 
 
 def replica_interval(estimate: float, replicas: np.ndarray, confidence: float) -> tuple[float, float]:
-    """estimate +- t_{R-1} s / sqrt(R), s the spread of R independent replica estimates."""
+    """estimate +- t_(R-1) s / sqrt(R), s the spread of R independent replica estimates.
+
+    Parameters
+    ----------
+    estimate : float
+        The pooled estimate.
+    replicas : numpy.ndarray
+        The R replicas' estimates.
+    confidence : float
+        The intervals' confidence level [-] (e.g. 0.95).
+
+    Returns
+    -------
+    tuple of float
+        (low, high).
+    """
     reps = np.asarray(replicas, dtype=float)
     t = _scipy().stats.t.ppf(0.5 + confidence / 2, len(reps) - 1)
     half = t * reps.std(ddof=1) / math.sqrt(len(reps))
@@ -245,10 +315,28 @@ def replica_interval(estimate: float, replicas: np.ndarray, confidence: float) -
 
 
 def probability(indicator: np.ndarray, replica: np.ndarray, method: str, confidence: float) -> dict:
-    """P(indicator) and its interval. Sobol: the mean over all points and the t interval of
-    the replicas' means (clipped to [0, 1]); when every replica gives the same mean (no
-    spread to measure) the Wilson interval of all points stands in, and says so. Monte Carlo:
-    the Wilson interval."""
+    """P(indicator) and its interval.
+
+    Sobol: the mean over all points and the t interval of the replicas' means (clipped to
+    [0, 1]); when every replica gives the same mean (no spread to measure) the Wilson interval
+    of all points stands in, and says so. Monte Carlo: the Wilson interval.
+
+    Parameters
+    ----------
+    indicator : numpy.ndarray
+        True or false per point.
+    replica : numpy.ndarray
+        The replica of each point.
+    method : str
+        "sobol" or "mc".
+    confidence : float
+        The intervals' confidence level [-] (e.g. 0.95).
+
+    Returns
+    -------
+    dict
+        estimate, low, high [-], samples and the interval's kind.
+    """
     y = np.asarray(indicator, dtype=bool)
     n, k = y.size, int(y.sum())
     p = k / n
@@ -269,9 +357,25 @@ def probability(indicator: np.ndarray, replica: np.ndarray, method: str, confide
 
 
 def convergence_levels(samples: int, scramblings: int, method: str) -> list:
-    """Sample counts of the convergence record: Sobol: scramblings x 2^k (each scrambling's
-    first 2^k points, a balanced net), k from 2; Monte Carlo: the same counts up to the total,
-    and the total."""
+    """Sample counts of the convergence record.
+
+    Sobol: scramblings x 2^k (each scrambling's first 2^k points, a balanced net), k from 2;
+    Monte Carlo: the same counts up to the total, and the total.
+
+    Parameters
+    ----------
+    samples : int
+        The run's samples [-].
+    scramblings : int
+        Its scramblings (replicas) [-].
+    method : str
+        "sobol" or "mc".
+
+    Returns
+    -------
+    list of int
+        The counts [-].
+    """
     per = samples // scramblings
     levels = [scramblings * 2 ** k for k in range(2, max(per, 4).bit_length()) if 2 ** k <= per]
     if method != "sobol":
@@ -281,7 +385,26 @@ def convergence_levels(samples: int, scramblings: int, method: str) -> list:
 
 def convergence(indicators: Mapping, replica: np.ndarray, method: str, confidence: float,
                 scramblings: int) -> list:
-    """The interval against the number of samples: one row per level (convergence_levels)."""
+    """The interval against the number of samples: one row per level (convergence_levels).
+
+    Parameters
+    ----------
+    indicators : mapping
+        Outcome name -> indicator per point.
+    replica : numpy.ndarray
+        The replica of each point.
+    method : str
+        "sobol" or "mc".
+    confidence : float
+        The intervals' confidence level [-] (e.g. 0.95).
+    scramblings : int
+        The run's scramblings [-].
+
+    Returns
+    -------
+    list of dict
+        samples, and per outcome [estimate, low, high].
+    """
     n = len(replica)
     rows = []
     members = []
@@ -306,13 +429,31 @@ def convergence(indicators: Mapping, replica: np.ndarray, method: str, confidenc
 
 def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray, replica: np.ndarray,
                   confidence: float) -> dict:
-    """First-order and total Sobol indices of an output with base samples f(A), f(B) and
-    f(AB_i) (A with column i from B), f_ab of shape (d, N):
+    """First-order and total Sobol indices of an output.
+
+    With base samples f(A), f(B) and f(AB_i) (A with column i from B):
         V = Var over A and B together,
         S_i = mean(f(B) (f(AB_i) - f(A))) / V              (Saltelli et al. 2010),
         ST_i = mean((f(A) - f(AB_i))^2) / (2 V)            (Jansen 1999).
-    Intervals: the pooled estimate +- t s / sqrt(R) from the same estimators on each of the
-    R replicas. NaN when V = 0 (a constant output has no indices)."""
+    Intervals: the pooled estimate +- t s / sqrt(R) from the same estimators on each of the R
+    replicas. NaN when V = 0 (a constant output has no indices).
+
+    Parameters
+    ----------
+    f_a, f_b : numpy.ndarray
+        f(A) and f(B), shape (N,).
+    f_ab : numpy.ndarray
+        f(AB_i), shape (d, N).
+    replica : numpy.ndarray
+        The replica of each base sample.
+    confidence : float
+        The intervals' confidence level [-] (e.g. 0.95).
+
+    Returns
+    -------
+    list of dict
+        Per input: first and total, each [estimate, low, high] [-].
+    """
     f_a, f_b, f_ab = (np.asarray(x, dtype=float) for x in (f_a, f_b, f_ab))
 
     def estimate(a, b, ab):
@@ -343,8 +484,22 @@ def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray, replica: n
 
 
 def rank_correlations(values: np.ndarray, outputs: Mapping) -> dict:
-    """Spearman's rank correlation of each input column with each output (NaN for a
-    constant column or output)."""
+    """Spearman's rank correlation of each input column with each output.
+
+    NaN for a constant column or output.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        The inputs, one column each.
+    outputs : mapping
+        Output name -> values per point.
+
+    Returns
+    -------
+    list of dict
+        Per input: output name -> correlation [-].
+    """
     sp = _scipy()
     out = []
     for j in range(values.shape[1]):
@@ -383,7 +538,25 @@ class UqResult:
         return self.values[self.block == 0]
 
     def outcome(self, name: str, block: int = 0) -> np.ndarray:
-        """The indicator hill_stable or asymptotically_stable of every point of a block."""
+        """The indicator hill_stable or asymptotically_stable of every point of a block.
+
+        Parameters
+        ----------
+        name : str
+            hill_stable or asymptotically_stable.
+        block : int
+            The block (0: the base samples A).
+
+        Returns
+        -------
+        numpy.ndarray
+            bool per point.
+
+        Raises
+        ------
+        InputError
+            For another name.
+        """
         take = self.block == block
         if name == "hill_stable":
             return self.results["hill_class"][take] == 0
@@ -450,14 +623,21 @@ class UqResult:
         return out
 
     def to_xarray(self):
-        """The run as an xarray Dataset: dimension `point` (every evaluated point; `block` and
-        `replica` beside it), one variable per input (named with its unit, e.g.
-        `inertia_kg_m2`, `f107_sfu`), `unit_sample` over (point, input), the engine's fields
-        (FIELDS, units as a chart's) and the indicators `hill_stable`, `asymptotically_stable`;
-        the convergence record over dimension `level` (`convergence_samples`, and per outcome
-        `convergence_<outcome>` over (level, bound: estimate, low, high)); attrs: the summary's
-        scalars, each probability with its interval and the inputs' distributions (JSON text).
-        Needs xarray (pip install 'dipte[xarray]')."""
+        """The run as an xarray Dataset.
+
+        Needs xarray (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        xarray.Dataset
+            Dimension `point` (every evaluated point; `block` and `replica` beside it), one
+            variable per input (named with its unit, e.g. `inertia_kg_m2`, `f107_sfu`),
+            `unit_sample` over (point, input), the engine's fields (FIELDS, units as a chart's) and
+            the indicators `hill_stable`, `asymptotically_stable`; the convergence record over
+            dimension `level` (`convergence_samples`, and per outcome `convergence_<outcome>` over
+            (level, bound: estimate, low, high)); attrs: the summary's scalars, each probability
+            with its interval and the inputs' distributions (JSON text).
+        """
         coords, variables = self._variables()
         ds = dataset(coords, variables, self._scalars())
         rows = self.summary.get("convergence") or []
@@ -473,15 +653,34 @@ class UqResult:
         return ds
 
     def to_dataframe(self):
-        """The run as a pandas DataFrame, one row per evaluated point (index `point`): block,
-        replica, the inputs (named with their units), unit_sample_<input>, the fields and the
-        indicators; attrs as to_xarray's and "units". Needs pandas (pip install 'dipte[xarray]')."""
+        """The run as a pandas DataFrame, one row per evaluated point (index `point`).
+
+        Needs pandas (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        pandas.DataFrame
+            block, replica, the inputs (named with their units), unit_sample_<input>, the fields
+            and the indicators; attrs as to_xarray's and "units".
+        """
         (point, block, replica), variables = self._variables()
         return dataframe([point], variables, self._scalars(), columns=[block, replica])
 
     def save(self, npz=None, json_path=None) -> list:
-        """Writes the .npz (every point and result, and the summary as JSON text) and/or the
-        JSON summary, each atomically. Returns the paths written."""
+        """Writes the .npz and/or the JSON summary, each atomically.
+
+        Parameters
+        ----------
+        npz : str or os.PathLike, optional
+            The .npz written: every point and result, and the summary as JSON text.
+        json_path : str or os.PathLike, optional
+            The JSON summary written.
+
+        Returns
+        -------
+        list of pathlib.Path
+            The paths written.
+        """
         written = []
         text = json.dumps(finite_or_none(self.summary), indent=2, allow_nan=False)
         if npz is not None:
@@ -496,8 +695,23 @@ class UqResult:
 
     @classmethod
     def load_npz(cls, path) -> "UqResult":
-        """A UqResult read back from the .npz that save(npz=...) wrote (a path or a binary file
-        object); InputError for anything else, naming the file and the array."""
+        """A UqResult read back from the .npz that save(npz=...) wrote.
+
+        Parameters
+        ----------
+        path : str or os.PathLike or file
+            A path or a binary file object.
+
+        Returns
+        -------
+        UqResult
+            The run.
+
+        Raises
+        ------
+        InputError
+            For anything else, naming the file and the array.
+        """
         with NpzReader(path, "probability run") as z:
             names = known_names(z, "names", z.array("names", "U", ndim=1))
             values = z.array("values", "f", shape=(z.array("block", "iu", ndim=1).shape[0], len(names)), itemsize=8)
@@ -614,19 +828,58 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
 
 
 def run_bytes(samples: int, inputs: int, indices: bool) -> int:
-    """Memory [bytes] a probability run of `samples` samples of `inputs` inputs holds: every
-    point (samples x (inputs + 2) with indices) as unit values, values and their stacking (3
-    doubles per input), its block and replica, and the engine's per-point results."""
+    """Memory [bytes] a probability run of `samples` samples of `inputs` inputs holds.
+
+    Every point (samples x (inputs + 2) with indices) as unit values, values and their stacking
+    (3 doubles per input), its block and replica, and the engine's per-point results.
+
+    Parameters
+    ----------
+    samples : int
+        Samples [-].
+    inputs : int
+        Uncertain inputs [-].
+    indices : bool
+        With the Sobol indices' points.
+
+    Returns
+    -------
+    int
+        The memory [bytes].
+    """
     points = samples * (inputs + 2 if indices else 1)
     return points * (3 * 8 * inputs + 2 * 8) + chart_bytes(points)
 
 
 def run(distributions: Sequence, options: UqOptions, evaluate: Callable,
         max_memory_bytes: int = 4 << 30) -> UqResult:
-    """The sampling and the estimates around any evaluate(names, values (M, d)) returning the
-    engine's per-point dict (FIELDS, inputs, tabulations, threads): the engine for
-    probability_of_stability, a closed-form function in tests. Refused before any sample
-    exists when run_bytes is above max_memory_bytes (sweep.max_memory_mb)."""
+    """The sampling and the estimates around any evaluate(names, values (M, d)).
+
+    evaluate returns the engine's per-point dict (FIELDS, inputs, tabulations, threads): the
+    engine for probability_of_stability, a closed-form function in tests.
+
+    Parameters
+    ----------
+    distributions : sequence of Distribution
+        The inputs.
+    options : UqOptions
+        The run's options.
+    evaluate : callable
+        evaluate(names, values) -> the per-point dict.
+    max_memory_bytes : int
+        The run is refused before any sample exists when run_bytes is above it [bytes]
+        (sweep.max_memory_mb).
+
+    Returns
+    -------
+    UqResult
+        The run.
+
+    Raises
+    ------
+    InputError
+        Where run_bytes is above max_memory_bytes.
+    """
     names = [d.name for d in distributions]
     d = len(names)
     n = int(options.samples)
@@ -724,11 +977,33 @@ def run(distributions: Sequence, options: UqOptions, evaluate: Callable,
 
 def from_config(config, quiet: bool = True, progress=None, client=None, zarr=None, chunk=None,
                 stats=None) -> UqResult:
-    """The probability run a configuration's [uq] section describes, on its model and its
-    [sweep] engine options (path, theta, min_steps, error_estimate, cvode tolerances,
-    boundary_tolerance, max_memory_mb, threads). client (a dask.distributed Client), zarr (a
-    store path) or chunk (points per task): the points in chunks, on the cluster or here, bit
-    for bit the one-call run (docs/distributed.md); stats: a distributed.RunStats to fill."""
+    """The probability run a configuration's [uq] section describes.
+
+    On its model and its [sweep] engine options (path, theta, min_steps, error_estimate, cvode
+    tolerances, boundary_tolerance, max_memory_mb, threads).
+
+    Parameters
+    ----------
+    config : Config
+        The configuration.
+    quiet : bool
+        No progress on stderr.
+    progress : callable, optional
+        progress(done, total), called instead of the progress shown on stderr.
+    client : dask.distributed.Client, optional
+        The points in chunks on the cluster, bit for bit the one-call run (docs/distributed.md).
+    zarr : str or os.PathLike, optional
+        A store path: the points in chunks, written there.
+    chunk : int, optional
+        Points per task [-].
+    stats : RunStats, optional
+        A distributed.RunStats to fill.
+
+    Returns
+    -------
+    UqResult
+        The run.
+    """
     if not config.uq_inputs:
         raise InputError("[uq]: no uncertain inputs; add [[uq.inputs]] tables (name, distribution and its "
                          "fields; see `dipte config --keys` and docs/uq.md)")
@@ -741,7 +1016,18 @@ def from_config(config, quiet: bool = True, progress=None, client=None, zarr=Non
 
 
 def format_summary(summary: dict) -> str:
-    """A few lines for the terminal."""
+    """A few lines for the terminal.
+
+    Parameters
+    ----------
+    summary : dict
+        UqResult.summary.
+
+    Returns
+    -------
+    str
+        The lines.
+    """
     lines = []
     for k in OUTCOMES:
         p = summary["probability"][k]

@@ -72,43 +72,9 @@ NAMES = list(_names())
 #: that each has one and that its properties say their units). Each is a strict xfail, so
 #: one that is converted must leave this list; GL08 (no docstring) is checked for them too.
 PENDING = frozenset("""
-dipte.aero.AeroVehicle dipte.aero.AeroVehicle.pitch_vehicle dipte.aero.mesh_vehicle dipte.aero.AeroDatabase
-dipte.aero.AeroDatabase.cma dipte.aero.AeroDatabase.to_xarray dipte.aero.AeroDatabase.to_dataframe
-dipte.aero.AeroDatabase.as_dict dipte.aero.AeroDatabase.summary dipte.aero.AeroDatabase.save_npz
-dipte.aero.AeroDatabase.save_csv dipte.aero.AeroDatabase.load_npz dipte.aero.make_panel_aero
-dipte.aero.trim_dict dipte.aero.coupling_database dipte.aero.along_orbit dipte.attitude.AttitudeRun
-dipte.chart.missing_fields dipte.chart.rotation_band dipte.chart.Chart dipte.chart.Chart.from_result
-dipte.chart.Chart.to_xarray dipte.chart.Chart.to_dataframe dipte.chart.Chart.fraction
-dipte.chart.Chart.save_npz dipte.chart.Chart.save_csv dipte.chart.Chart.load_npz dipte.chart.Chart.load_csv
-dipte.chart.Chart.bands dipte.chart.Chart.axis_index dipte.chart.Chart.band_boundaries
-dipte.chart.Chart.hidden_band_counts dipte.chart.Chart.hidden_bands dipte.chart.Chart.refine_bands
-dipte.chart.RefinedPair dipte.chart.BandRefinement dipte.chart.BandRefinement.to_dataframe
-dipte.chart.input_text dipte.chart.read_fields dipte.chart.known_names dipte.chart.run_sweep
-dipte.distributed.ClusterError dipte.distributed.address_problem dipte.distributed.check_address
-dipte.distributed.check_timeout dipte.distributed.connect dipte.distributed.active_client
-dipte.distributed.add_scheduler_option dipte.distributed.add_store_options dipte.distributed.chunk_shape
-dipte.distributed.chunk_grid dipte.distributed.chunk_slices dipte.distributed.chart_task
-dipte.distributed.points_task dipte.distributed.ChunkStore dipte.distributed.RunStats
-dipte.distributed.ZarrChart dipte.distributed.ZarrChart.load dipte.distributed.ZarrChart.to_xarray
-dipte.distributed.ZarrChart.to_dataframe dipte.distributed.chart dipte.distributed.load_zarr
-dipte.distributed.points_engine dipte.distributed.load_points_zarr dipte.distributed.describe dipte.fit.FitRow
-dipte.nonlinear.moment_curve dipte.nonlinear.assess_nonlinear dipte.nonlinear.NonlinearVerdict
-dipte.nonlinear.NonlinearVerdict.figures dipte.nonlinear.NonlinearVerdict.numbers
-dipte.nonlinear.NonlinearVerdict.describe dipte.nonlinear.NonlinearRun dipte.nonlinear.NonlinearRun.describe
-dipte.nonlinear.NonlinearRun.plot dipte.nonlinear.NonlinearRun.numbers dipte.nonlinear.curve_for
-dipte.nonlinear.PeriodicBranch dipte.nonlinear.PeriodicBranch.bifurcations
-dipte.nonlinear.PeriodicBranch.to_dict dipte.nonlinear.PeriodicBranch.plot
-dipte.nonlinear.PeriodicBranch.to_xarray dipte.nonlinear.PeriodicBranch.to_dataframe
-dipte.nonlinear.nonlinear_verdict dipte.pitch.HistoryViews dipte.pitch.PitchRun dipte.plots.SignedLogNorm
-dipte.report.Figure dipte.report.Results dipte.report.Report dipte.summary.OrbitSummary dipte.timeline.Mission
-dipte.timeline.Mission.amplification dipte.timeline.Mission.class_name dipte.timeline.Mission.to_xarray
-dipte.timeline.Mission.to_dataframe dipte.timeline.Mission.columns dipte.timeline.Mission.save_csv
-dipte.timeline.Mission.save_npz dipte.timeline.Mission.plot dipte.timeline.options_from_config
-dipte.uq.transform dipte.uq.distribution_fields dipte.uq.unit_samples dipte.uq.wilson_interval
-dipte.uq.replica_interval dipte.uq.probability dipte.uq.convergence_levels dipte.uq.convergence
-dipte.uq.sobol_indices dipte.uq.rank_correlations dipte.uq.UqResult dipte.uq.UqResult.outcome
-dipte.uq.UqResult.to_xarray dipte.uq.UqResult.to_dataframe dipte.uq.UqResult.save dipte.uq.UqResult.load_npz
-dipte.uq.run_bytes dipte.uq.run dipte.uq.from_config dipte.uq.format_summary
+dipte.aero.AeroVehicle dipte.aero.AeroDatabase dipte.chart.Chart dipte.chart.RefinedPair
+dipte.distributed.RunStats dipte.distributed.ZarrChart dipte.fit.FitRow dipte.report.Results
+dipte.summary.OrbitSummary dipte.uq.UqResult
 """.split())
 
 
