@@ -56,9 +56,10 @@ def _numpydoc_sections(what, lines):
 def _plain_text(app, what, name, obj, options, lines):
     """dipte's docstrings are plain text that says units and formulas (|phi| < 1, alpha'',
     *args): characters that reST would read as markup are escaped, so they show as written.
-    A docstring in numpydoc's layout becomes field lists first (_numpydoc_sections); lines
-    made markup (":param x:", ".. rubric::", a return type ":returns: *Chart* --") keep it and have their text escaped; a doctest
-    block (">>>" up to the next blank line) is literal and kept as it is."""
+    A docstring in numpydoc's layout becomes field lists first (_numpydoc_sections); what
+    that made markup (":param x:", ".. rubric::", a return type ":returns: *Chart* --") stays
+    markup and the text after it is escaped; a doctest block (">>>" up to the next blank line)
+    is literal and kept as it is."""
     import re
     lines[:] = _numpydoc_sections(what, list(lines))
     doctest = False

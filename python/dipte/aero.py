@@ -37,10 +37,35 @@ DEFAULT_ALPHA_DEG = np.linspace(-180.0, 180.0, 361)
 
 @dataclass
 class AeroVehicle:
-    """A mesh with its mass properties, reference area S [m^2] and length l [m], and the flow
-    and surface its description carries (None: the defaults). open_mesh: the mesh may be open
-    (refused otherwise); center_of_mass_outside: the centre of mass may lie outside the mesh's
-    bounding box (refused otherwise)."""
+    """A mesh with its mass properties, reference area and length, and its flow and surface.
+
+    The flow and surface its description carries (None: the defaults).
+
+    Parameters
+    ----------
+    mesh : TriangleMesh
+        The triangles in body axes [m].
+    mass : MassProperties or None
+        Mass [kg] and inertia [kg m^2]; None: aerodynamics only.
+    center_of_mass : numpy.ndarray
+        [m], body axes.
+    reference_area : float
+        S [m^2].
+    reference_length : float
+        l [m].
+    flow : FlowConditions, optional
+        The description's flow (None: the defaults).
+    surface : GasSurface, optional
+        The description's gas-surface interaction (None: the defaults).
+    source : str
+        The file it was read from.
+    description : dict
+        The description's text (e.g. vehicle_toml), for the reports.
+    open_mesh : bool
+        The mesh may be open (refused otherwise).
+    center_of_mass_outside : bool
+        The centre of mass may lie outside the mesh's bounding box (refused otherwise).
+    """
 
     mesh: _aero.TriangleMesh
     mass: _aero.MassProperties | None
@@ -183,12 +208,35 @@ def _shift_inertia(props, point) -> np.ndarray:
 class AeroDatabase:
     """C_D, C_L, C_m over alpha with derivatives, trims and every input (docs/aero.md).
 
-    Arrays (one value per angle): alpha_deg [deg], drag C_D, lift C_L, moment C_m,
-    moment_slope dC_m/dalpha [1/rad], pitch_damping C_mq, shadowed (panels hidden),
-    force (n, 3) = F / (q S) and moment_vector (n, 3) = M / (q S l) in body axes.
-    lateral: C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] at alpha = 0 (at the perigee
-    trim for a coupling's database) in the three-axis convention (docs/attitude.md); not kept
-    by save_npz and save_csv (empty when loaded)."""
+    Parameters
+    ----------
+    alpha_deg : numpy.ndarray
+        The angles [deg]; the arrays below have one value per angle.
+    drag, lift, moment : numpy.ndarray
+        C_D, C_L, C_m [-].
+    moment_slope : numpy.ndarray
+        dC_m/dalpha [1/rad].
+    pitch_damping : numpy.ndarray
+        C_mq [-].
+    shadowed : numpy.ndarray
+        Panels hidden [-].
+    force : numpy.ndarray
+        (n, 3) = F / (q S) [-] in body axes.
+    moment_vector : numpy.ndarray
+        (n, 3) = M / (q S l) [-] in body axes.
+    trims : list of dict
+        The trims (trim_dict).
+    inputs : dict
+        Every input.
+    seconds : float
+        Wall time [s].
+    lateral : dict
+        C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] at alpha = 0 (at the perigee trim
+        for a coupling's database) in the three-axis convention (docs/attitude.md); not kept by
+        save_npz and save_csv (empty when loaded).
+    cmadot : float
+        C_madot [-]: 0, free-molecular flow keeps no memory of the angle-of-attack rate.
+    """
 
     alpha_deg: np.ndarray
     drag: np.ndarray

@@ -99,9 +99,40 @@ def rotation_band(rotation_number) -> np.ndarray:
 
 @dataclass
 class Chart:
-    """A chart: axes (name -> values, C order, last axis fastest) and one array per field
-    (FIELDS); rho's bands between cells: bands, band_boundaries, hidden_bands, refine_bands
-    (docs/charts.md, "Bands between cells")."""
+    """A chart: axes and one array per field (FIELDS).
+
+    rho's bands between cells: bands, band_boundaries, hidden_bands, refine_bands
+    (docs/charts.md, "Bands between cells").
+
+    Parameters
+    ----------
+    axes : dict
+        name -> values [the parameter's unit], C order, last axis fastest.
+    phi : numpy.ndarray
+        tr(Phi_H) / 2 [-] per cell.
+    rotation_number : numpy.ndarray
+        The lifted rotation number rho [half-turns per period] per cell.
+    damped_spectral_radius : numpy.ndarray
+        max |lambda_D| [per period] per cell.
+    error_estimate : numpy.ndarray
+        The fast path's estimate of the error of phi [-] (nan: not computed).
+    hill_class : numpy.ndarray
+        The Hill class code per cell (CLASS_NAMES).
+    lyapunov : numpy.ndarray
+        1 where Lyapunov's sufficient criterion holds.
+    inputs : dict
+        The inputs that made it.
+    seconds : float
+        Wall time [s].
+    steps_per_period : int
+        The engine's steps per period [-].
+    threads : int
+        The engine's threads [-].
+    error_estimate_trusted : bool
+        False where the coefficients are not known to be smooth between listed breakpoints (a
+        Python system without smooth = True): error_estimate may then be far below the actual
+        error.
+    """
 
     axes: dict
     phi: np.ndarray
@@ -524,7 +555,24 @@ class Chart:
 
 @dataclass
 class RefinedPair:
-    """One adjacent cell pair of a chart and the stable bands found between its cells."""
+    """One adjacent cell pair of a chart and the stable bands found between its cells.
+
+    Parameters
+    ----------
+    cell : tuple of int
+        The pair's first cell (its index).
+    next_cell : tuple of int
+        The second cell (one further along the axis).
+    lower, upper : float
+        The axis's parameter from `lower` to `upper` [the parameter's unit] (the two cells'
+        values).
+    fixed : dict
+        The other axes' values of the pair [their units].
+    expected : int
+        Stable bands the two cells' bands imply lie between them [-] (Chart.hidden_band_counts).
+    result : StableBands
+        What _core.stable_bands found over [lower, upper].
+    """
 
     #: The pair's first cell (its index) and second cell (one further along the axis).
     cell: tuple

@@ -894,7 +894,19 @@ def _check_store_path(path) -> None:
 
 @dataclass
 class RunStats:
-    """What a run in chunks did: chunks in all, computed by this run, found complete in the store."""
+    """What a run in chunks did: chunks in all, computed by this run, found complete in the store.
+
+    Parameters
+    ----------
+    chunks : int
+        Chunks in all [-].
+    computed : list
+        The chunks this run computed.
+    resumed : int
+        Chunks found complete in the store [-].
+    damaged : list
+        (chunk index, why): recorded complete, failed its checksum.
+    """
 
     chunks: int = 0
     computed: list = field(default_factory=list)
@@ -904,7 +916,33 @@ class RunStats:
 
 @dataclass
 class ZarrChart:
-    """A chart in a Zarr store: the arrays stay on disk (zarr arrays), the summary is here."""
+    """A chart in a Zarr store: the arrays stay on disk (zarr arrays), the summary is here.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The store.
+    axes : dict
+        name -> values [the parameter's unit].
+    shape : tuple of int
+        Cells along each axis [-].
+    fractions : dict
+        Hill class name -> share of cells [-].
+    lyapunov_fraction : float
+        Share of cells where Lyapunov's criterion holds [-].
+    inputs : dict
+        The inputs that made it.
+    seconds : float
+        Wall time [s].
+    steps_per_period : int
+        The engine's steps per period [-].
+    threads : int
+        The engine's threads [-].
+    error_estimate_trusted : bool
+        As Chart.error_estimate_trusted.
+    stats : RunStats
+        What the run in chunks did.
+    """
 
     path: Path
     axes: dict

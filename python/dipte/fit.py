@@ -21,7 +21,31 @@ PAPER_CHOICE = dict(family="sn", scaling="paper", target="linear", m=0.19404, se
 
 @dataclass(frozen=True)
 class FitRow:
-    """One row of the density-fit comparison table."""
+    """One row of the density-fit comparison table.
+
+    Parameters
+    ----------
+    method : str
+        "paper choice", "best m", "fourier", "spline".
+    family : str
+        sn, cn, dn, sncn, fourier, spline.
+    harmonics : int
+        H [-] (0 for the spline).
+    scaling : str
+        Argument scaling: periodic or paper.
+    target : str
+        What was fitted: linear (the values) or log (their logarithm).
+    m : float
+        Elliptic parameter m = k^2 [-] (nan where none).
+    sum_squares : float
+        S_r at the fitting samples [(kg/m^3)^2].
+    held_out_max_rel : float
+        Max relative error at the N held-out midpoints [-].
+    held_out_rms : float
+        [kg/m^3].
+    condition_number : float
+        Of the least-squares matrix [-].
+    """
 
     method: str            # "paper choice", "best m", "fourier", "spline"
     family: str            # sn, cn, dn, sncn, fourier, spline

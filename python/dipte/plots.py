@@ -354,7 +354,8 @@ def plot_pitch_history(runs, path=None, last_orbits: int = 5, *, ax=None, **kwar
     last_orbits : int
         Orbits in the right-hand column [-].
     ax : sequence of matplotlib.axes.Axes, optional
-        The four Axes (angle and rate rows, whole-run and tail columns) drawn into, in reading order (default: a new Figure's).
+        The four Axes (angle and rate rows, whole-run and tail columns) drawn into, in
+        reading order (default: a new Figure's).
     **kwargs
         To every line (matplotlib's plot).
 
@@ -867,7 +868,8 @@ def plot_uq_inputs(result, path=None, bins: int = 12, *, ax=None, **kwargs):
     bins : int
         Bins per input [-].
     ax : sequence of matplotlib.axes.Axes, optional
-        The one Axes per panel (up to 3 per row) drawn into, in reading order (default: a new Figure's).
+        The one Axes per panel (up to 3 per row) drawn into, in reading order (default: a
+        new Figure's).
     **kwargs
         To every errorbar.
 
@@ -1072,7 +1074,8 @@ def plot_nonlinear_history(nonlinear, path=None, *, linear=None, period=None, ax
         The orbit's period [s], for a bare history to be drawn against time [orbits] (else
         against time [s]).
     ax : sequence of matplotlib.axes.Axes, optional
-        The two Axes, the whole run and the linear model's +-small-angle range drawn into, in reading order (default: a new Figure's).
+        The two Axes, the whole run and the linear model's +-small-angle range drawn into,
+        in reading order (default: a new Figure's).
     **kwargs
         To the nonlinear history's line.
 

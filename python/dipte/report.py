@@ -92,8 +92,28 @@ def _figure(function: str, first, *after, **options) -> Figure:
 
 @dataclass
 class Results:
-    """What the analysis computed, everything the report shows: the numbers (value + unit,
-    as results.json holds them), the figures as data to draw, and the configuration."""
+    """What the analysis computed, everything the report shows.
+
+    The numbers (value + unit, as results.json holds them), the figures as data to draw, and
+    the configuration.
+
+    Parameters
+    ----------
+    numbers : dict
+        results.json's content.
+    figures : dict
+        name -> Figure.
+    config : Config
+        The configuration.
+    quick : bool
+        Reduced resolution.
+    profile_file : str, optional
+        The configuration's profile file as an absolute path (None for an embedded profile):
+        render copies it beside inputs.toml.
+    vehicle_file : str, optional
+        The vehicle file of aero.model = "geometry" as an absolute path (None without one):
+        render copies it beside inputs.toml too.
+    """
 
     numbers: dict
     figures: dict  # name -> Figure

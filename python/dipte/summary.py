@@ -9,7 +9,27 @@ from ._export import html_table, number
 
 @dataclass(frozen=True)
 class OrbitSummary:
-    """The orbit's figures, in the units their names give."""
+    """The orbit's figures, in the units their names give.
+
+    Parameters
+    ----------
+    apogee_altitude_km, perigee_altitude_km, semi_major_axis_km : float
+        [km].
+    eccentricity : float
+        [-].
+    period_s : float
+        [s].
+    apogee_speed_m_s, perigee_speed_m_s : float
+        [m/s].
+    apogee_density_kg_m3, perigee_density_kg_m3 : float
+        [kg/m^3].
+    density_ratio_perigee_apogee : float
+        [-].
+    profile_source : str
+        Where the density profile comes from.
+    profile_provenance : tuple
+        The profile's provenance lines.
+    """
 
     apogee_altitude_km: float
     perigee_altitude_km: float

@@ -518,8 +518,26 @@ def rank_correlations(values: np.ndarray, outputs: Mapping) -> dict:
 
 @dataclass
 class UqResult:
-    """A probability run: the inputs, every evaluated point with its result, and the
-    estimates (``summary``, the JSON document)."""
+    """A probability run: the inputs, every evaluated point with its result, and the estimates.
+
+    Parameters
+    ----------
+    names : list of str
+        The uncertain inputs.
+    values : numpy.ndarray
+        (M, d) every evaluated point (block 0: the probability samples A; with indices also
+        block 1: B and block 2 + i: AB_i) [the parameters' units].
+    unit : numpy.ndarray
+        Its unit values (0, 1).
+    block : numpy.ndarray
+        The block of each point.
+    replica : numpy.ndarray
+        The replica of each point.
+    results : dict
+        Engine results per point (FIELDS: phi, rotation_number [half-turns per period], ...).
+    summary : dict
+        The estimates, the JSON document.
+    """
 
     names: list
     #: (M, d) every evaluated point (block 0: the probability samples A; with indices also

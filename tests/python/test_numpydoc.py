@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import importlib
 import inspect
+
 import pytest
 
 numpydoc_validate = pytest.importorskip("numpydoc.validate")
@@ -32,25 +33,28 @@ ENTRY_POINTS = frozenset({
     "dipte.plots.plot_continuation", "dipte.plots.plot_mission", "dipte.plots.plot_attitude_history",
 })
 
-#: Modules whose docstrings are not checked here, and why.
-OUT_OF_SCOPE = {
-    "dipte._core": "the compiled engine: its docstrings come from the C++ bindings "
-                   "(cpp/bindings), whose signatures pybind11 writes; test_docstrings.py checks them "
-                   "through the stubs",
-    "dipte.cli": "not yet converted: the command line's own docstrings (its users read --help, docs/cli.md)",
-    "dipte.floquet": "not yet converted",
+#: The compiled engine is not checked here: its docstrings come from the C++ bindings
+#: (cpp/bindings), whose signatures pybind11 writes, and test_docstrings.py checks them
+#: (through the stubs) for presence and units.
+OUT_OF_SCOPE = {"dipte._core": "the compiled engine: docstrings from the C++ bindings"}
+
+#: Modules not yet converted to numpydoc's layout: walked, and each object an xfail with the
+#: reason (not strict: when a module is converted, its entry here is removed).
+NOT_YET_CONVERTED = {
+    "cli": "dipte.cli not yet converted to numpydoc's layout (the command line; docs/cli.md)",
+    "floquet": "dipte.floquet not yet converted to numpydoc's layout",
 }
 
-#: The library modules walked (private modules, _files, _export, _signals, _pickling, are
-#: implementation and not walked).
+#: The library modules checked (the private modules _files, _export, _signals, _pickling are
+#: implementation, not API, and not walked).
 MODULES = ("aero", "attitude", "chart", "distributed", "fit", "nonlinear", "pitch", "plots", "report", "summary",
            "timeline", "uq")
 
 
-def _names():
-    """Qualified names of every public class and function defined in MODULES, and of the
+def _names(modules):
+    """Qualified names of every public class and function defined in `modules`, and of the
     public methods and properties those classes define."""
-    for module_name in MODULES:
+    for module_name in modules:
         module = importlib.import_module(f"dipte.{module_name}")
         for name, obj in vars(module).items():
             if name.startswith("_") or getattr(obj, "__module__", None) != module.__name__:
@@ -66,16 +70,10 @@ def _names():
                         yield f"{qualified}.{attr}"
 
 
-NAMES = list(_names())
-
-#: Docstrings not yet in numpydoc's layout (their content is there: test_docstrings.py checks
-#: that each has one and that its properties say their units). Each is a strict xfail, so
-#: one that is converted must leave this list; GL08 (no docstring) is checked for them too.
-PENDING = frozenset("""
-dipte.aero.AeroVehicle dipte.aero.AeroDatabase dipte.chart.Chart dipte.chart.RefinedPair
-dipte.distributed.RunStats dipte.distributed.ZarrChart dipte.fit.FitRow dipte.report.Results
-dipte.summary.OrbitSummary dipte.uq.UqResult
-""".split())
+NAMES = list(_names(MODULES))
+NOT_CONVERTED_NAMES = [pytest.param(n, marks=pytest.mark.xfail(reason=NOT_YET_CONVERTED[n.split(".")[1]],
+                                                                strict=False))
+                       for n in _names(NOT_YET_CONVERTED)]
 
 
 def _errors(name: str, codes) -> list:
@@ -86,8 +84,7 @@ def test_the_walk_sees_the_python_layer():
     assert len(NAMES) > 200
     assert ENTRY_POINTS <= set(NAMES), sorted(ENTRY_POINTS - set(NAMES))
     assert not any(n.startswith(tuple(OUT_OF_SCOPE)) for n in NAMES)
-    stale = PENDING - set(NAMES)
-    assert not stale, f"PENDING lists names that no longer exist: {sorted(stale)}"
+    assert not set(MODULES) & set(NOT_YET_CONVERTED)
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -95,13 +92,17 @@ def test_every_public_object_has_a_docstring(name):
     assert not _errors(name, {"GL08"})
 
 
-@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.xfail(reason="not yet converted", strict=True))
-                                  if n in PENDING else n for n in NAMES])
-def test_numpydoc_layout(name):
+def _check_layout(name):
     codes = CODES | {"EX01"} if name in ENTRY_POINTS else CODES
     errors = _errors(name, codes)
     assert not errors, f"{name}: {errors}"
 
 
-def test_entry_points_are_not_pending():
-    assert not (ENTRY_POINTS & PENDING), sorted(ENTRY_POINTS & PENDING)
+@pytest.mark.parametrize("name", NAMES)
+def test_numpydoc_layout(name):
+    _check_layout(name)
+
+
+@pytest.mark.parametrize("name", NOT_CONVERTED_NAMES)
+def test_numpydoc_layout_not_yet_converted(name):
+    _check_layout(name)
