@@ -76,15 +76,16 @@ def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, co
     Parameters
     ----------
     orbit : Orbit, optional
-        The orbit (default the DiPTE orbit).
+        The orbit (default 700 km x 200 km, Orbit.from_altitudes_km(700, 200)).
     profile : DensityProfile, optional
-        The density profile (default the embedded one).
+        The density profile (default DensityProfile.embedded()).
     source : str
         The coefficient source: 'exact' (Kepler + profile) or 'fit' (elliptic-basis series).
     vehicle : Vehicle, optional
-        The vehicle's geometry and inertias (default the DiPTE vehicle).
+        The vehicle's reference area, length and inertias (default Vehicle(), the DiPTE vehicle).
     coefficients : AeroCoefficients, optional
-        C_ma, C_mq, C_madot [-] (default the DiPTE values).
+        C_ma, C_mq, C_madot [-] and the lateral derivatives (default AeroCoefficients(), the
+        DiPTE values).
     forcing : str
         The orbital forcing of the pitch equation ('kepler', 'none', ...).
     rate_coupling : bool
