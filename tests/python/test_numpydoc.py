@@ -5,7 +5,9 @@ undocumented one fails here. What is not checked, and why, is listed below."""
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import inspect
+from pathlib import Path
 
 import pytest
 
@@ -106,3 +108,34 @@ def test_numpydoc_layout(name):
 @pytest.mark.parametrize("name", NOT_CONVERTED_NAMES)
 def test_numpydoc_layout_not_yet_converted(name):
     _check_layout(name)
+
+
+def _docs_hook():
+    """docs/conf.py's autodoc-process-docstring hook (_plain_text)."""
+    pytest.importorskip("sphinx.ext.napoleon")
+    path = Path(__file__).resolve().parents[2] / "docs" / "conf.py"
+    spec = importlib.util.spec_from_file_location("dipte_docs_conf", path)
+    conf = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(conf)
+    return conf._plain_text
+
+
+def test_the_docs_render_numpydoc_sections_and_keep_plain_text():
+    """A function's sections become field lists whose markup survives the escaping of
+    plain-text characters; a doctest is kept literal; a property's "meaning: detail" line
+    is not read as "type: description"."""
+    hook = _docs_hook()
+    lines = ["Stable where |phi| < 1.", "", "Parameters", "----------", "alpha0_deg : float",
+             "    Initial angle [deg] (*args untouched).", "", "Returns", "-------", "Chart",
+             "    The chart.", "", "Examples", "--------", ">>> f(*[1], a_=2)", "3"]
+    hook(None, "function", "f", None, {}, lines)
+    text = "\n".join(lines)
+    assert "Stable where \\|phi\\| < 1." in text
+    assert ":param alpha0_deg: Initial angle [deg] (\\*args untouched)." in text
+    assert ":type alpha0_deg: float" in text
+    assert ":returns: *Chart* -- The chart." in text
+    assert ".. rubric:: Examples" in text
+    assert ">>> f(*[1], a_=2)" in lines and "3" in lines
+    prop = ["The nonlinear model's C_m(alpha) without a geometry: 'linear' or 'plate'"]
+    hook(None, "property", "p", None, {}, prop)
+    assert prop == ["The nonlinear model's C_m(alpha) without a geometry: 'linear' or 'plate'"]
