@@ -38,10 +38,35 @@ DEFAULT_ALPHA_DEG = np.linspace(-180.0, 180.0, 361)
 
 @dataclass
 class AeroVehicle:
-    """A mesh with its mass properties, reference area S [m^2] and length l [m], and the flow
-    and surface its description carries (None: the defaults). open_mesh: the mesh may be open
-    (refused otherwise); center_of_mass_outside: the centre of mass may lie outside the mesh's
-    bounding box (refused otherwise)."""
+    """A mesh with its mass properties, reference area and length, and its flow and surface.
+
+    The flow and surface its description carries (None: the defaults).
+
+    Parameters
+    ----------
+    mesh : TriangleMesh
+        The triangles in body axes [m].
+    mass : MassProperties or None
+        Mass [kg] and inertia [kg m^2]; None: aerodynamics only.
+    center_of_mass : numpy.ndarray
+        [m], body axes.
+    reference_area : float
+        S [m^2].
+    reference_length : float
+        l [m].
+    flow : FlowConditions, optional
+        The description's flow (None: the defaults).
+    surface : GasSurface, optional
+        The description's gas-surface interaction (None: the defaults).
+    source : str
+        The file it was read from.
+    description : dict
+        The description's text (e.g. vehicle_toml), for the reports.
+    open_mesh : bool
+        The mesh may be open (refused otherwise).
+    center_of_mass_outside : bool
+        The centre of mass may lie outside the mesh's bounding box (refused otherwise).
+    """
 
     mesh: _aero.TriangleMesh
     mass: _aero.MassProperties | None
@@ -69,15 +94,38 @@ class AeroVehicle:
         return html_table("AeroVehicle", rows)
 
     def pitch_vehicle(self) -> Vehicle:
-        """The pitch model's Vehicle (S, l, J = I_yy, I_xx, I_zz); needs mass properties."""
+        """The pitch model's Vehicle (S, l, J = I_yy, I_xx, I_zz); needs mass properties.
+
+        Returns
+        -------
+        Vehicle
+            For make_model(vehicle=...).
+        """
         if self.mass is None:
             raise InputError(f"{self.source}: no mass properties (give a mass for the mesh, or inertias)")
         return _aero.vehicle_from(self.mass, self.reference_area, self.reference_length)
 
 
 def load_vehicle(path) -> AeroVehicle:
-    """A vehicle from a TOML description (boxes, plates, rear panels, point masses; see
-    data/vehicle_3u_rear_panels.toml and docs/aero.md)."""
+    """A vehicle from a TOML description (boxes, plates, rear panels, point masses).
+
+    See data/vehicle_3u_rear_panels.toml and docs/aero.md.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The TOML file.
+
+    Returns
+    -------
+    AeroVehicle
+        The mesh with its mass properties, reference area and length, flow and surface.
+
+    Examples
+    --------
+    >>> from dipte import aero
+    >>> v = aero.load_vehicle("data/vehicle_3u_rear_panels.toml")
+    """
     path = str(path)
     v = _aero.load_vehicle(path)
     text = Path(path).read_text(encoding="ascii")
@@ -94,12 +142,38 @@ def mesh_vehicle(path, scale: float = 1.0, center_of_mass=None, mass: float | No
 
     The mesh must be closed and wound consistently, without duplicated triangles, and the
     centre of mass inside its bounding box (docs/aero.md, "Geometry"); open_mesh=True and
-    center_of_mass_outside=True say otherwise on purpose. Mass properties: with `inertia`
-    (principal I_xx, I_yy, I_zz [kg m^2] in body axes) and `mass` [kg] as given, about
-    `center_of_mass` [m]; with `mass` alone, a uniform solid of the closed mesh (its inertia
-    moved to `center_of_mass`, when given, by the parallel-axis theorem); without either, none
-    (aerodynamics only). The centre of mass defaults to the enclosed solid's centroid. An open
-    mesh encloses no solid: it needs `center_of_mass`, and for mass properties all three."""
+    center_of_mass_outside=True say otherwise on purpose. Mass properties: with `inertia` and
+    `mass` as given, about `center_of_mass`; with `mass` alone, a uniform solid of the closed
+    mesh (its inertia moved to `center_of_mass`, when given, by the parallel-axis theorem);
+    without either, none (aerodynamics only). An open mesh encloses no solid: it needs
+    `center_of_mass`, and for mass properties all three.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The OBJ or STL file.
+    scale : float
+        Metres per file unit [m].
+    center_of_mass : array_like, optional
+        The centre of mass [m] in body axes (default the enclosed solid's centroid).
+    mass : float, optional
+        The mass [kg].
+    inertia : array_like, optional
+        Principal I_xx, I_yy, I_zz [kg m^2] in body axes.
+    reference_area : float
+        S [m^2].
+    reference_length : float
+        l [m].
+    open_mesh : bool
+        The mesh may be open (refused otherwise).
+    center_of_mass_outside : bool
+        The centre of mass may lie outside the mesh's bounding box.
+
+    Returns
+    -------
+    AeroVehicle
+        The vehicle.
+    """
     mesh = _aero.read_mesh(str(path), scale)
     com = None if center_of_mass is None else np.asarray(center_of_mass, dtype=float).reshape(3)
     if open_mesh and (com is None or (mass is not None and inertia is None)):
@@ -135,12 +209,35 @@ def _shift_inertia(props, point) -> np.ndarray:
 class AeroDatabase:
     """C_D, C_L, C_m over alpha with derivatives, trims and every input (docs/aero.md).
 
-    Arrays (one value per angle): alpha_deg [deg], drag C_D, lift C_L, moment C_m,
-    moment_slope dC_m/dalpha [1/rad], pitch_damping C_mq, shadowed (panels hidden),
-    force (n, 3) = F / (q S) and moment_vector (n, 3) = M / (q S l) in body axes.
-    lateral: C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] at alpha = 0 (at the perigee
-    trim for a coupling's database) in the three-axis convention (docs/attitude.md); not kept
-    by save_npz and save_csv (empty when loaded)."""
+    Parameters
+    ----------
+    alpha_deg : numpy.ndarray
+        The angles [deg]; the arrays below have one value per angle.
+    drag, lift, moment : numpy.ndarray
+        C_D, C_L, C_m [-].
+    moment_slope : numpy.ndarray
+        dC_m/dalpha [1/rad].
+    pitch_damping : numpy.ndarray
+        C_mq [-].
+    shadowed : numpy.ndarray
+        Panels hidden [-].
+    force : numpy.ndarray
+        (n, 3) = F / (q S) [-] in body axes.
+    moment_vector : numpy.ndarray
+        (n, 3) = M / (q S l) [-] in body axes.
+    trims : list of dict
+        The trims (trim_dict).
+    inputs : dict
+        Every input.
+    seconds : float
+        Wall time [s].
+    lateral : dict
+        C_lbeta, C_nbeta [1/rad], C_lp, C_lr, C_np, C_nr [-] at alpha = 0 (at the perigee trim
+        for a coupling's database) in the three-axis convention (docs/attitude.md); not kept by
+        save_npz and save_csv (empty when loaded).
+    cmadot : float
+        C_madot [-]: 0, free-molecular flow keeps no memory of the angle-of-attack rate.
+    """
 
     alpha_deg: np.ndarray
     drag: np.ndarray
@@ -161,8 +258,11 @@ class AeroDatabase:
 
     @property
     def cma(self) -> float:
-        """C_ma at alpha = 0 [1/rad] (the pitch model's small-angle coefficient), from the
-        trim there if there is one, else from the curve's point at 0; NaN without alpha = 0."""
+        """C_ma at alpha = 0 [1/rad] (the pitch model's small-angle coefficient).
+
+        From the trim there if there is one, else from the curve's point at 0; NaN without
+        alpha = 0.
+        """
         for t in self.trims:
             if abs(t["alpha_deg"]) < 1e-9:
                 return t["cma"]
@@ -211,22 +311,42 @@ class AeroDatabase:
                 "lateral": self.lateral, "seconds": self.seconds}
 
     def to_xarray(self):
-        """The database as an xarray Dataset: dimension `alpha_deg` [deg], variables drag, lift,
-        moment (C_D, C_L, C_m [-]), `moment_slope_per_rad` [1/rad], pitch_damping, shadowed,
-        force and moment_vector over (alpha_deg, body_axis x, y, z); attrs: the inputs, C_ma,
-        C_mq, C_madot, trims and lateral derivatives (JSON text). Needs xarray (pip install
-        'dipte[xarray]')."""
+        """The database as an xarray Dataset.
+
+        Needs xarray (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        xarray.Dataset
+            Dimension `alpha_deg` [deg], variables drag, lift, moment (C_D, C_L, C_m [-]),
+            `moment_slope_per_rad` [1/rad], pitch_damping, shadowed, force and moment_vector over
+            (alpha_deg, body_axis x, y, z); attrs: the inputs, C_ma, C_mq, C_madot, trims and
+            lateral derivatives (JSON text).
+        """
         coords, variables = self._variables()
         return dataset(coords, variables, self._scalars())
 
     def to_dataframe(self):
-        """The database as a pandas DataFrame indexed by `alpha_deg` [deg], the variables of
-        to_xarray as columns (force_x ... moment_vector_z). Needs pandas."""
+        """The database as a pandas DataFrame indexed by `alpha_deg` [deg].
+
+        Needs pandas.
+
+        Returns
+        -------
+        pandas.DataFrame
+            The variables of to_xarray as columns (force_x ... moment_vector_z).
+        """
         coords, variables = self._variables()
         return dataframe(coords, variables, self._scalars())
 
     def as_dict(self) -> dict:
-        """Everything as plain Python (lists), for JSON."""
+        """Everything as plain Python (lists), for JSON.
+
+        Returns
+        -------
+        dict
+            The arrays, trims and inputs.
+        """
         out = {k: np.asarray(getattr(self, k)).tolist() for k in self.ARRAYS}
         out.update(force=self.force.tolist(), moment_vector=self.moment_vector.tolist(), trims=self.trims,
                    cma=self.cma, cmq=self.cmq, cmadot=self.cmadot, lateral=self.lateral, inputs=self.inputs,
@@ -234,24 +354,52 @@ class AeroDatabase:
         return out
 
     def summary(self) -> dict:
-        """The figures a person reads: trims, C_ma, C_mq, the lateral derivatives, drag at
-        alpha = 0, inputs."""
+        """The figures a person reads.
+
+        Returns
+        -------
+        dict
+            Trims, C_ma, C_mq, the lateral derivatives, drag at alpha = 0, inputs.
+        """
         zero = np.flatnonzero(self.alpha_deg == 0)
         return dict(trims=self.trims, cma=self.cma, cmq=self.cmq, cmadot=self.cmadot, lateral=self.lateral,
                     drag_at_zero=float(self.drag[zero[0]]) if zero.size else float("nan"),
                     angles=int(self.alpha_deg.size), seconds=self.seconds, inputs=self.inputs)
 
     def save_npz(self, path) -> Path:
-        """NumPy .npz: every array, trims and inputs as JSON text; written atomically."""
+        """NumPy .npz: every array, trims and inputs as JSON text; written atomically.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file written (atomically).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+        """
         arrays = {k: np.asarray(getattr(self, k)) for k in self.ARRAYS}
         arrays.update(force=self.force, moment_vector=self.moment_vector,
                       trims_json=np.array(json.dumps(self.trims)), inputs_json=np.array(json.dumps(self.inputs)))
         return write_npz(path, arrays)
 
     def save_csv(self, path) -> Path:
-        """CSV: the header row, then the inputs and trims as '# key = JSON' comment lines, then
-        one row per angle (numpy.genfromtxt(names=True) and pandas.read_csv(comment="#") read
-        it as it is, like a chart's CSV)."""
+        """CSV: the header row, the inputs and trims as '# key = JSON' lines, one row per angle.
+
+        numpy.genfromtxt(names=True) and pandas.read_csv(comment="#") read it as it is, like a
+        chart's CSV.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file written (atomically).
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+        """
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
         writer.writerow(["alpha_deg", "C_D", "C_L", "C_m", "C_ma_per_rad", "C_mq", "shadowed_panels",
@@ -267,13 +415,29 @@ class AeroDatabase:
 
     @classmethod
     def load_npz(cls, path) -> "AeroDatabase":
-        """An AeroDatabase read back from the .npz that save_npz wrote (a path or a binary file
-        object); InputError for anything else, naming the file and the array: the archive's
-        decompressed size and every array header are checked before reading (NpzReader), then
-        each array's dtype (float64 coefficients and angles, integer shadow counts), shape
-        (one value per angle; 3 per angle for the force and moment vectors) and values (angles
-        finite and strictly increasing as aero_database requires, coefficients finite, counts
-        >= 0), and the trims and inputs as JSON of bounded depth."""
+        """An AeroDatabase read back from the .npz that save_npz wrote.
+
+        The archive's decompressed size and every array header are checked before reading
+        (NpzReader), then each array's dtype (float64 coefficients and angles, integer shadow
+        counts), shape (one value per angle; 3 per angle for the force and moment vectors) and
+        values (angles finite and strictly increasing as aero_database requires, coefficients
+        finite, counts >= 0), and the trims and inputs as JSON of bounded depth.
+
+        Parameters
+        ----------
+        path : str or os.PathLike or file
+            A path or a binary file object.
+
+        Returns
+        -------
+        AeroDatabase
+            The database.
+
+        Raises
+        ------
+        InputError
+            For anything else, naming the file and the array.
+        """
         with NpzReader(path, "aerodynamic database") as z:
             alpha = z.array("alpha_deg", "f", ndim=1, itemsize=8)
             n = alpha.shape
@@ -313,10 +477,31 @@ class AeroDatabase:
 def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: dict | None = None,
                     center_of_mass=None, ray_cast_shadows: bool = True,
                     back_face_flux: bool = True) -> _aero.PanelAero:
-    """The engine's PanelAero for `vehicle`; `flow` and `surface` entries (the engine's
-    names: speed [m/s], temperature [K], molar_mass [kg/mol]; model, energy_accommodation,
-    normal_accommodation, tangential_accommodation, wall_temperature [K]) override the
-    vehicle's, which override the defaults."""
+    """The engine's PanelAero for `vehicle`.
+
+    `flow` and `surface` entries override the vehicle's, which override the defaults.
+
+    Parameters
+    ----------
+    vehicle : AeroVehicle
+        The vehicle.
+    flow : dict, optional
+        The engine's names: speed [m/s], temperature [K], molar_mass [kg/mol].
+    surface : dict, optional
+        model, energy_accommodation, normal_accommodation, tangential_accommodation,
+        wall_temperature [K].
+    center_of_mass : array_like, optional
+        The centre of mass the moments are about [m] (default the vehicle's).
+    ray_cast_shadows : bool
+        Shadow the panels that other triangles hide from the flow.
+    back_face_flux : bool
+        Panels facing away from the flow receive the thermal molecules that overtake them.
+
+    Returns
+    -------
+    PanelAero
+        dipte._core.aero.PanelAero.
+    """
     flow_values = dict(DEFAULT_FLOW)
     if vehicle.flow is not None:
         flow_values.update(speed=vehicle.flow.speed, temperature=vehicle.flow.temperature,
@@ -341,8 +526,49 @@ def make_panel_aero(vehicle: AeroVehicle, *, flow: dict | None = None, surface: 
 def aero_database(vehicle: AeroVehicle, alpha_deg=None, *, flow: dict | None = None,
                   surface: dict | None = None, center_of_mass=None, ray_cast_shadows: bool = True,
                   back_face_flux: bool = True, threads: int = 0) -> AeroDatabase:
-    """The aerodynamic database of `vehicle` over `alpha_deg` [deg] (default -180..180 in
-    361 steps), in parallel over the angles on `threads` threads (0: all)."""
+    """The aerodynamic database of `vehicle` over `alpha_deg` [deg].
+
+    In parallel over the angles on `threads` threads.
+
+    Parameters
+    ----------
+    vehicle : AeroVehicle
+        The vehicle (load_vehicle, mesh_vehicle).
+    alpha_deg : array_like, optional
+        Strictly increasing finite angles of attack [deg] (default -180..180 in 361 steps).
+    flow : dict, optional
+        Entries that override the vehicle's flow (the engine's names: speed [m/s], temperature
+        [K], molar_mass [kg/mol]).
+    surface : dict, optional
+        Entries that override the vehicle's gas-surface interaction (model,
+        energy_accommodation, normal_accommodation, tangential_accommodation, wall_temperature
+        [K]).
+    center_of_mass : array_like, optional
+        The centre of mass the moments are about [m] (default the vehicle's).
+    ray_cast_shadows : bool
+        Shadow the panels that other triangles hide from the flow (docs/aero.md, "Shadowing").
+    back_face_flux : bool
+        Panels facing away from the flow receive the thermal molecules that overtake them; false:
+        nothing.
+    threads : int
+        Threads [-] (0: all).
+
+    Returns
+    -------
+    AeroDatabase
+        C_D, C_L, C_m over alpha with derivatives, trims and every input.
+
+    Raises
+    ------
+    InputError
+        Where alpha_deg is empty, not finite or not strictly increasing.
+
+    Examples
+    --------
+    >>> from dipte import aero
+    >>> v = aero.load_vehicle("data/vehicle_3u_rear_panels.toml")
+    >>> db = aero.aero_database(v, flow=dict(temperature=900.0), surface=dict(energy_accommodation=0.9))
+    """
     alpha_deg = DEFAULT_ALPHA_DEG if alpha_deg is None else np.asarray(alpha_deg, dtype=float).ravel()
     if alpha_deg.size == 0 or not np.all(np.isfinite(alpha_deg)):
         raise InputError("alpha_deg must be a non-empty array of finite angles [deg]")
@@ -371,15 +597,38 @@ def _database(curve, alpha_deg, trims, inputs, seconds, lateral) -> AeroDatabase
 
 
 def trim_dict(trim) -> dict:
-    """A trim as plain Python: alpha_deg [deg], cma [1/rad], cmq [-], stable."""
+    """A trim as plain Python: alpha_deg [deg], cma [1/rad], cmq [-], stable.
+
+    Parameters
+    ----------
+    trim : Trim
+        The engine's trim.
+
+    Returns
+    -------
+    dict
+        Its fields.
+    """
     return dict(alpha_deg=math.degrees(trim.alpha), cma=trim.moment_slope, cmq=trim.pitch_damping,
                 stable=bool(trim.stable))
 
 
 def coupling_database(coupling: _aero.GeometryCoupling) -> AeroDatabase:
-    """The perigee database of a geometry coupling (a ModelSpec's ``geometry`` with
-    aero.model = "geometry", docs/aero.md): the curve the pitch model's C_ma, C_mq and the
-    nonlinear C_m(alpha) come from, with its inputs (the flow at perigee) recorded."""
+    """The perigee database of a geometry coupling, with its inputs (the flow at perigee).
+
+    A ModelSpec's ``geometry`` with aero.model = "geometry" (docs/aero.md): the curve the pitch
+    model's C_ma, C_mq and the nonlinear C_m(alpha) come from.
+
+    Parameters
+    ----------
+    coupling : GeometryCoupling
+        The coupling.
+
+    Returns
+    -------
+    AeroDatabase
+        The database.
+    """
     alpha_deg = np.degrees(np.asarray(coupling.curve.alpha))
     inputs = dict(dipte_version=__version__, source=coupling.source, triangles=int(coupling.triangles),
                   **_option_inputs(coupling.options, coupling.speed_ratio),
@@ -391,10 +640,20 @@ def coupling_database(coupling: _aero.GeometryCoupling) -> AeroDatabase:
 
 
 def along_orbit(coupling: _aero.GeometryCoupling) -> list:
-    """The coefficients at the coupling's points from perigee to apogee, as plain Python:
-    time_s [s from apogee], altitude_km [km], the flow there (speed_m_s [m/s], temperature_k [K],
-    molar_mass_kg_mol [kg/mol], speed_ratio [-]), the trim followed from perigee (alpha_deg [deg],
-    cma [1/rad], cmq [-], stable) and drag [-], C_D at that trim."""
+    """The coefficients at the coupling's points from perigee to apogee, as plain Python.
+
+    Parameters
+    ----------
+    coupling : GeometryCoupling
+        The coupling (a ModelSpec's ``geometry``).
+
+    Returns
+    -------
+    list of dict
+        time_s [s from apogee], altitude_km [km], the flow there (speed_m_s [m/s],
+        temperature_k [K], molar_mass_kg_mol [kg/mol], speed_ratio [-]), the trim followed from
+        perigee (alpha_deg [deg], cma [1/rad], cmq [-], stable) and drag [-], C_D at that trim.
+    """
     return [dict(time_s=s.time, altitude_km=s.altitude / 1e3, speed_m_s=s.flow.speed,
                  temperature_k=s.flow.temperature, molar_mass_kg_mol=s.flow.molar_mass, speed_ratio=s.speed_ratio,
                  drag=s.drag, **trim_dict(s.trim)) for s in coupling.along_orbit]

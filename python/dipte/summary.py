@@ -9,7 +9,27 @@ from ._export import html_table, number
 
 @dataclass(frozen=True)
 class OrbitSummary:
-    """The orbit's figures, in the units their names give."""
+    """The orbit's figures, in the units their names give.
+
+    Parameters
+    ----------
+    apogee_altitude_km, perigee_altitude_km, semi_major_axis_km : float
+        [km].
+    eccentricity : float
+        [-].
+    period_s : float
+        [s].
+    apogee_speed_m_s, perigee_speed_m_s : float
+        [m/s].
+    apogee_density_kg_m3, perigee_density_kg_m3 : float
+        [kg/m^3].
+    density_ratio_perigee_apogee : float
+        [-].
+    profile_source : str
+        Where the density profile comes from.
+    profile_provenance : tuple
+        The profile's provenance lines.
+    """
 
     apogee_altitude_km: float
     perigee_altitude_km: float
@@ -25,7 +45,13 @@ class OrbitSummary:
     profile_provenance: tuple
 
     def as_dict(self) -> dict:
-        """The summary as a dict (field name -> value, units in the field names)."""
+        """The summary as a dict.
+
+        Returns
+        -------
+        dict
+            Field name -> value, units in the field names.
+        """
         return asdict(self)
 
     def __repr__(self) -> str:
@@ -38,7 +64,13 @@ class OrbitSummary:
         return html_table("OrbitSummary", [(k, number(v)) for k, v in self.as_dict().items() if k != "profile_provenance"])
 
     def format(self) -> str:
-        """The summary as aligned text with units, as `dipte orbit` prints it."""
+        """The summary as aligned text with units, as `dipte orbit` prints it.
+
+        Returns
+        -------
+        str
+            The text.
+        """
         lines = [
             f"orbit               {self.apogee_altitude_km:g} km x {self.perigee_altitude_km:g} km "
             "(apogee x perigee altitude)",
@@ -57,7 +89,20 @@ class OrbitSummary:
 
 
 def orbit_summary(orbit: Orbit, profile: DensityProfile) -> OrbitSummary:
-    """Figures of `orbit` with densities from `profile` (which must cover the orbit)."""
+    """Figures of `orbit` with densities from `profile` (which must cover the orbit).
+
+    Parameters
+    ----------
+    orbit : Orbit
+        The orbit.
+    profile : DensityProfile
+        The density profile.
+
+    Returns
+    -------
+    OrbitSummary
+        The orbit's figures.
+    """
     profile.require_covers(orbit.perigee_altitude, orbit.apogee_altitude,
                            f"the orbit {orbit.apogee_altitude / 1e3:g} km x "
                            f"{orbit.perigee_altitude / 1e3:g} km")
