@@ -66,7 +66,8 @@ TEST(Choice, ConfigurationKeysTakeTheTablesNames) {
       EXPECT_NO_THROW(apply_override(c, key + "=" + name)) << key << " " << name;
     }
     Config c;
-    const std::string e = message_of([&] { apply_override(c, key + "=nonsense"); });
+    const std::string override = key + "=nonsense";  // (a lambda may not capture a structured binding in C++17)
+    const std::string e = message_of([&] { apply_override(c, override); });
     EXPECT_NE(e.find(key.substr(0, dot) + "." + key.substr(dot + 1) + " = 'nonsense' is not one of"), std::string::npos) << e;
   }
 }
