@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "dipte/model_spec.hpp"
 #include "dipte/basis_fit.hpp"
 #include "dipte/coefficient_source.hpp"
 #include "dipte/elliptic.hpp"
@@ -145,7 +146,7 @@ void register_fit(py::module_& m) {
           return sample_orbit(o, p, samples, parse_sampling(sampling), co_rotating);
         },
         "orbit"_a, "profile"_a, "samples"_a = FitSourceOptions{}.samples,
-        "sampling"_a = to_string(FitSourceOptions{}.sampling), "co_rotating"_a = true,
+        "sampling"_a = to_string(FitSourceOptions{}.sampling), "co_rotating"_a = default_co_rotating,
         py::call_guard<Interruptible>(),
         "`samples` [-] samples of the orbit over one period (times [s], density [kg/m^3], speed through the air "
         "[m/s]: |v_rel| with co_rotating, else v); sampling uniform or paper.");
@@ -155,7 +156,7 @@ void register_fit(py::module_& m) {
           Interruptible guard;
           return sample_exact(o, p, t, co_rotating);
         },
-        "orbit"_a, "profile"_a, "times"_a, "co_rotating"_a = true,
+        "orbit"_a, "profile"_a, "times"_a, "co_rotating"_a = default_co_rotating,
         "Density [kg/m^3], speed through the air [m/s] (|v_rel| with co_rotating, else v) and anomalies [rad] of "
         "the orbit at times [s].");
   m.def("held_out_times", &held_out_times, "period"_a, "samples"_a, "Midpoints [s] between `samples` uniform sample times over one period [s].");

@@ -61,7 +61,7 @@ void register_model(py::module_& m) {
                              "Whether the air turns with the Earth (else it is at rest)");
   py::class_<ExactSource, CoefficientSource, std::shared_ptr<ExactSource>>(
       m, "ExactSource", "Kepler's orbit plus the interpolated density profile.")
-      .def(py::init<Orbit, DensityProfile, bool>(), "orbit"_a, "profile"_a, "co_rotating"_a = true)
+      .def(py::init<Orbit, DensityProfile, bool>(), "orbit"_a, "profile"_a, "co_rotating"_a = default_co_rotating)
       .def_property_readonly("profile", &ExactSource::profile, "The interpolated density profile");
 
   py::class_<FittedQuantity>(m, "FittedQuantity", "A fit and its held-out residuals.")
@@ -79,13 +79,52 @@ void register_model(py::module_& m) {
            "orbit"_a, "profile"_a, "samples"_a = FitSourceOptions{}.samples,
            "sampling"_a = to_string(FitSourceOptions{}.sampling), "density"_a = FitSourceOptions{}.density,
            "speed"_a = FitSourceOptions{}.speed,
-           "equation_of_centre"_a = FitSourceOptions{}.equation_of_centre, "co_rotating"_a = true,
+           "equation_of_centre"_a = FitSourceOptions{}.equation_of_centre, "co_rotating"_a = default_co_rotating,
            py::call_guard<Interruptible>())
       .def_property_readonly("density", &FitSource::density, "Fit of rho(t) [kg/m^3]")
       .def_property_readonly("speed", &FitSource::speed, "Fit of the speed through the air |v_rel|(t) [m/s] (v in still air)")
       .def_property_readonly("equation_of_centre", &FitSource::equation_of_centre, "Fit of nu(t) - M(t) [rad]")
       .def_property_readonly("samples", &FitSource::samples, "The samples fitted (times [s], density [kg/m^3], speed [m/s])")
       .def_property_readonly("held_out", &FitSource::held_out, "The held-out midpoint samples (times [s], density [kg/m^3], speed [m/s])");
+
+  m.def(
+      "make_source",
+      [](const Orbit& orbit, const DensityProfile& profile, const std::string& source, int samples,
+         const std::string& sampling, bool co_rotating) {
+        FitSourceOptions fit;
+        fit.samples = samples;
+        fit.sampling = parse_sampling(sampling);
+        return make_source(orbit, profile, source, fit, co_rotating);
+      },
+      "orbit"_a, "profile"_a, "source"_a = source_choices().name(default_source),
+      "samples"_a = FitSourceOptions{}.samples, "sampling"_a = to_string(FitSourceOptions{}.sampling),
+      "co_rotating"_a = default_co_rotating, py::call_guard<Interruptible>(),
+      R"(The coefficient source over an orbit.
+
+Parameters
+----------
+orbit : Orbit
+    The orbit.
+profile : DensityProfile
+    The density profile.
+source : str
+    'exact' (Kepler + profile) or 'fit' (elliptic-basis series of the fit's samples).
+samples : int
+    Samples of the fit [-] (source 'fit' only).
+sampling : str
+    How the fit's samples are placed (source 'fit' only).
+co_rotating : bool
+    The air turns with the Earth (default) or is at rest (docs/model.md).
+
+Returns
+-------
+CoefficientSource
+    The source, for PitchModel.
+
+Raises
+------
+InputError
+    Where `source` or `sampling` is not one of its names.)");
 
   py::class_<Vehicle>(m, "Vehicle",
                       "S_ref [m^2], l_ref [m], J = I_yy [kg m^2] and the inertias I_xx, I_zz [kg m^2] "

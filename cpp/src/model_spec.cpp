@@ -14,11 +14,17 @@ DIPTE_CHOICE_TABLE(SourceKind, source_choices, "source", "coefficient source",
                    {SourceKind::exact, "exact", "Kepler's orbit and the interpolated profile"},
                    {SourceKind::fit, "fit", "elliptic-basis series fitted to samples of them"})
 
-std::shared_ptr<const CoefficientSource> make_source(const ModelSpec& spec) {
-  if (source_choices().parse(spec.source) == SourceKind::exact) {
-    return std::make_shared<ExactSource>(spec_orbit(spec), spec.profile, spec.co_rotating);
+std::shared_ptr<const CoefficientSource> make_source(const Orbit& orbit, const DensityProfile& profile,
+                                                     const std::string& source, const FitSourceOptions& fit,
+                                                     bool co_rotating, const std::string& where) {
+  if (source_choices().parse(source, where) == SourceKind::exact) {
+    return std::make_shared<ExactSource>(orbit, profile, co_rotating);
   }
-  return std::make_shared<FitSource>(spec_orbit(spec), spec.profile, spec.fit, spec.co_rotating);
+  return std::make_shared<FitSource>(orbit, profile, fit, co_rotating);
+}
+
+std::shared_ptr<const CoefficientSource> make_source(const ModelSpec& spec) {
+  return make_source(spec_orbit(spec), spec.profile, spec.source, spec.fit, spec.co_rotating, "");
 }
 
 void validate(const ModelSpec& spec, const std::string& where) {

@@ -109,7 +109,8 @@ from .floquet import ROLL_YAW_CLASSES, RollYawGrid, analyze_point, roll_yaw, rol
 from ._core import stability_margin, stable_bands
 from ._core import RollYawResult, RollYawSpectrum, roll_yaw_spectrum
 from .report import Report, Results, analyze, compute, render
-from .pitch import PitchRun, make_model, make_source, run_pitch
+from .pitch import PitchRun, make_model, run_pitch
+from ._core import make_source
 from ._core import (EnsembleOptions, FiveNumberSummary, MomentCurve, NonlinearAssessment, NonlinearEnsemble,
                     NonlinearLyapunov, NonlinearPitchHistory, Predictability, PredictabilityOptions,
                     five_number_summary, nonlinear_ensemble, nonlinear_lyapunov, nonlinear_predictability)

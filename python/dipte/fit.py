@@ -10,9 +10,12 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ._core import (
-    DensityProfile, InputError, Orbit, PeriodicSpline, fit_basis, held_out_times, residual_stats, sample_exact,
-    sample_orbit,
+    DensityProfile, InputError, ModelSpec, Orbit, PeriodicSpline, fit_basis, held_out_times, residual_stats,
+    sample_exact, sample_orbit,
 )
+
+#: The engine's defaults: the fit's samples and their sampling (docs/model.md).
+_DEFAULT = ModelSpec()
 
 #: The paper's choice: sn basis, k = 0.4405 (m = k^2 = 0.19404), zeta_j = j omega_0 t,
 #: fitted to rho itself (linear target).
@@ -77,8 +80,8 @@ def _row(method, fit, mid_t, mid_rho) -> FitRow:
 
 
 def density_fit_table(orbit: Orbit, profile: DensityProfile,
-                      harmonics=(5, 10, 20), samples: int = 502,
-                      sampling: str = "uniform", progress=None) -> list[FitRow]:
+                      harmonics=(5, 10, 20), samples: int = _DEFAULT.fit_samples,
+                      sampling: str = _DEFAULT.fit_sampling, progress=None) -> list[FitRow]:
     """S_r and held-out errors of every basis family for each H, plus the spline.
 
     For each H and each elliptic family: the paper's setup (m = 0.19404, `paper` scaling,

@@ -11,14 +11,17 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._core import (
-    AeroCoefficients, CoefficientSource, DensityProfile, ExactSource, FitSource, InputError, IntegratorOptions,
-    Orbit, PitchHistory, PitchModel, PitchSummary, Vehicle, orbit_time_grid, simulate_pitch, summarize_pitch,
+    AeroCoefficients, DensityProfile, IntegratorOptions, ModelSpec, Orbit, PitchHistory, PitchModel, PitchSummary,
+    Vehicle, make_source, orbit_time_grid, simulate_pitch, spec_orbit, summarize_pitch,
 )
 from ._export import Variable, dataframe, dataset, html_table, number
 
 #: [deg] where sin(alpha) ~ alpha is off by 0.5 %: the linear model's reach. Beyond it the
 #: CLI and the report say that the linear response has left its range.
 SMALL_ANGLE_DEG = 10.0
+
+#: The engine's defaults (docs/model.md), from which make_model's come.
+_DEFAULT = ModelSpec()
 
 
 def _deprecated_figures(obj) -> dict:
@@ -28,46 +31,11 @@ def _deprecated_figures(obj) -> dict:
     return obj.numbers()
 
 
-def make_source(orbit: Orbit, profile: DensityProfile, source: str = "exact",
-                samples: int = 502, sampling: str = "uniform", co_rotating: bool = True) -> CoefficientSource:
-    """The coefficient source: 'exact' (Kepler + profile) or 'fit' (elliptic-basis series).
-
-    Parameters
-    ----------
-    orbit : Orbit
-        The orbit.
-    profile : DensityProfile
-        The density profile.
-    source : str
-        'exact' or 'fit'.
-    samples : int
-        Samples of the fit [-].
-    sampling : str
-        How the fit's samples are placed.
-    co_rotating : bool
-        The air turns with the Earth (default) or is at rest (docs/model.md).
-
-    Returns
-    -------
-    CoefficientSource
-        The source, for PitchModel.
-
-    Raises
-    ------
-    InputError
-        Where `source` is neither 'exact' nor 'fit'.
-    """
-    if source == "exact":
-        return ExactSource(orbit, profile, co_rotating=co_rotating)
-    if source == "fit":
-        return FitSource(orbit, profile, samples=samples, sampling=sampling, co_rotating=co_rotating)
-    raise InputError(f"coefficient source must be 'exact' or 'fit', got {source!r}")
-
-
-def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, coefficients=None,
-               forcing: str = "kepler", rate_coupling: bool = False, samples: int = 502,
-               sampling: str = "uniform", gravity_gradient: bool = True,
-               density_scale: float = 1.0, co_rotating: bool = True) -> PitchModel:
+def make_model(orbit=None, profile=None, source: str = _DEFAULT.source, vehicle=None, coefficients=None,
+               forcing: str = _DEFAULT.forcing, rate_coupling: bool = _DEFAULT.rate_coupling,
+               samples: int = _DEFAULT.fit_samples, sampling: str = _DEFAULT.fit_sampling,
+               gravity_gradient: bool = _DEFAULT.gravity_gradient, density_scale: float = _DEFAULT.density_scale,
+               co_rotating: bool = _DEFAULT.co_rotating) -> PitchModel:
     """A PitchModel with the DiPTE defaults for anything not given (docs/model.md).
 
     Aerodynamics and, unless gravity_gradient=False (the paper's model), the gravity-gradient
@@ -113,10 +81,10 @@ def make_model(orbit=None, profile=None, source: str = "exact", vehicle=None, co
     >>> model = dipte.make_model()
     >>> paper = dipte.make_model(gravity_gradient=False, forcing="none")
     """
-    orbit = orbit or Orbit.from_altitudes_km(700, 200)
-    profile = profile or DensityProfile.embedded()
+    orbit = orbit or spec_orbit(_DEFAULT)
+    profile = profile or _DEFAULT.profile
     return PitchModel(make_source(orbit, profile, source, samples, sampling, co_rotating),
-                      vehicle or Vehicle(), coefficients or AeroCoefficients(),
+                      vehicle or _DEFAULT.vehicle, coefficients or _DEFAULT.coefficients,
                       forcing, rate_coupling, gravity_gradient, density_scale)
 
 

@@ -24,8 +24,8 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ._core import (
-    DensityProfile, InputError, Orbit, PeriodicSpline, PitchModel, fit_basis, held_out_times, parameter,
-    sample_exact, sample_orbit, uncertain_parameter,
+    DensityProfile, InputError, ModelSpec, Orbit, PeriodicSpline, PitchModel, fit_basis, held_out_times,
+    parameter, sample_exact, sample_orbit, uncertain_parameter,
 )
 from ._files import atomic_target
 from .chart import CLASS_NAMES
@@ -264,7 +264,7 @@ def _power_label(x, _pos=None) -> str:
 
 
 def plot_density_fit(orbit: Orbit, profile: DensityProfile, path=None,
-                     harmonics: int = 20, samples: int = 502, *, ax=None, **kwargs):
+                     harmonics: int = 20, samples: int = ModelSpec().fit_samples, *, ax=None, **kwargs):
     """The paper's density figure, done right, on a log axis.
 
     Samples, periodic spline, the default elliptic fit (sncn, periodic, log, best m) and the

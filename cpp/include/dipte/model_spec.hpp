@@ -60,6 +60,12 @@ ModelSpec with_values(const ModelSpec& spec, const std::vector<std::pair<std::st
 
 /// The orbit of the spec's altitudes and orientation.
 Orbit spec_orbit(const ModelSpec& spec);
+/// The coefficient source named `source` (a name of source_choices(); InputError naming `where`
+/// otherwise) over `orbit` and `profile`; `fit` is used by "fit" only.
+std::shared_ptr<const CoefficientSource> make_source(const Orbit& orbit, const DensityProfile& profile,
+                                                     const std::string& source, const FitSourceOptions& fit = {},
+                                                     bool co_rotating = default_co_rotating,
+                                                     const std::string& where = "coefficient source");
 /// The coefficient source the spec names over its orbit (InputError for an unknown name).
 std::shared_ptr<const CoefficientSource> make_source(const ModelSpec& spec);
 /// The spec's pitch model (with its forcing); make_source and the spec's parameters.

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AttitudeHistory', 'AttitudeInitial', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'RollYawChart', 'RollYawResult', 'RollYawSpectrum', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UntrustedEstimateWarning', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'attitude_torque', 'chart_bytes', 'chart_spec', 'check_choice', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'choices', 'config_choices', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'default_margin_span', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'max_gas_temperature', 'max_molar_mass', 'min_gas_temperature', 'min_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'roll_yaw_chart', 'roll_yaw_floquet', 'roll_yaw_spectrum', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_attitude', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stability_margin_about_motion', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AttitudeHistory', 'AttitudeInitial', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'RollYawChart', 'RollYawResult', 'RollYawSpectrum', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UntrustedEstimateWarning', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'attitude_torque', 'chart_bytes', 'chart_spec', 'check_choice', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'choices', 'config_choices', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'default_margin_span', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'make_source', 'mathieu_fast_options', 'max_gas_temperature', 'max_molar_mass', 'min_gas_temperature', 'min_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'roll_yaw_chart', 'roll_yaw_floquet', 'roll_yaw_spectrum', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_attitude', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stability_margin_about_motion', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -3750,6 +3750,35 @@ def lyapunov_reduction(model: PitchModel, samples: typing.SupportsInt | typing.S
 def make_pitch_model(spec: ModelSpec) -> PitchModel:
     """
     The spec's PitchModel (its source built over its orbit).
+    """
+def make_source(orbit: Orbit, profile: DensityProfile, source: typing.Literal['exact', 'fit'] = 'exact', samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: typing.Literal['uniform', 'paper'] = 'uniform', co_rotating: bool = True) -> CoefficientSource:
+    """
+    The coefficient source over an orbit.
+    
+    Parameters
+    ----------
+    orbit : Orbit
+        The orbit.
+    profile : DensityProfile
+        The density profile.
+    source : str
+        'exact' (Kepler + profile) or 'fit' (elliptic-basis series of the fit's samples).
+    samples : int
+        Samples of the fit [-] (source 'fit' only).
+    sampling : str
+        How the fit's samples are placed (source 'fit' only).
+    co_rotating : bool
+        The air turns with the Earth (default) or is at rest (docs/model.md).
+    
+    Returns
+    -------
+    CoefficientSource
+        The source, for PitchModel.
+    
+    Raises
+    ------
+    InputError
+        Where `source` or `sampling` is not one of its names.
     """
 def mission_options(config: Config, model: ModelSpec) -> MissionOptions:
     """
