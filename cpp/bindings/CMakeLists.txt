@@ -1,3 +1,8 @@
+# No link-time optimisation (pybind11_add_module adds it to Release builds unless this is
+# defined): the engine (libdipte_core.a) is compiled without it, so it would optimise only the
+# binding code, while its link redoes all of that code's generation on every build (about a
+# minute of one core; the compiler cache cannot keep it) in the editable install and the wheel.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_core MODULE
   module.cpp
   register_errors.cpp
