@@ -18,10 +18,45 @@ WIDTH = 100  # [characters] argparse wraps help texts to the terminal's width: f
 HEADER = """# Command-line reference
 
 Generated from the parser by `tools/make_cli_reference.py`; `dipte COMMAND --help` prints the
-same text. Every command that computes takes an optional CONFIG file (TOML, see
-`dipte config`) and `--set KEY=VALUE` overrides; the keys are in
-[parameters.md](parameters.md) and `dipte config --keys`. `dipte_sweep`, the standalone C++
-executable, is described in [charts.md](charts.md).
+same text. `dipte_sweep`, the standalone C++ executable, is described in
+[charts.md](charts.md).
+
+## The convention every subcommand follows
+
+- **Configuration.** Every command takes an optional CONFIG file (TOML, see `dipte config`;
+  without it the embedded defaults) and `--set SECTION.KEY=VALUE` overrides, applied after
+  CONFIG in command-line order; the keys are in [parameters.md](parameters.md) and
+  `dipte config --keys`. An option that stands for a key (`--apogee-km 800`) is the same as
+  its `--set` (`--set orbit.apogee_km=800.0`) and says so in its help.
+- **Threads.** `--threads N` (the key `sweep.threads`, 0 for all cores), with the same help,
+  on every command that runs parallel work (chart cells, samples, orbits, angles, or a
+  geometry's aerodynamic tables with `aero.model = "geometry"`):
+  {threaded}.
+- **Outputs.** An option that writes a file takes its PATH and is named by the format:
+  `--csv PATH`, `--npz PATH`, `--zarr PATH` (a Zarr store), `--plot PATH` (one figure, an
+  image file: .png, .pdf, .svg, .jpg). A command that writes a second file of one format
+  names it by format and content (`--plot-pressure PATH`, `--json-summary PATH`). A command
+  that writes several figures at once takes `--plot-dir DIR`; `dipte analyze` writes its
+  report to `--output-dir DIR`. `--json` (no value) prints JSON on stdout instead of text.
+- **JSON.** `--json` prints standard JSON (null where a figure is not a number) with every
+  number of a result as `{"value": ..., "unit": ...}`, as the report's results.json holds
+  them: `"period": {"value": 5615.19, "unit": "s"}`, not `"period_s": 5615.19`. The unit is
+  `"-"` for a dimensionless number or a count; a figure that does not exist is
+  `{"value": null, "unit": ...}`. Booleans, names and paths are plain. A figure given in two
+  units keeps both full names (`ftle_per_orbit`, `ftle_per_s`). `dipte config --json` prints
+  the configuration itself (its keys say their units, as in the TOML), not a result.
+- **Messages.** `--quiet`: nothing on stderr but errors and warnings. Options are never
+  abbreviated (`--plot` is not `--plot-dir`). A mistyped subcommand, option or choice is
+  answered with the one valid name close to it (`analyse`: did you mean `analyze`?), and
+  with nothing when none is close (difflib's ratio below 0.6, `dipte.cli.SUGGESTION_CUTOFF`);
+  an unknown configuration key or parameter name gets the engine's nearest name.
+
+## Renamed options
+
+Renamed to follow the convention; the old spellings still work in this release, with a
+warning on stderr, and will be removed in the next.
+
+{renamed}
 
 ## Exit codes
 
@@ -29,7 +64,7 @@ executable, is described in [charts.md](charts.md).
 | --- | --- |
 | 0 | done |
 | 1 | an error: bad input (the message names the value, where it came from and what was expected), a solver failure or a failed write |
-| 2 | a usage error: an unknown option, choice, subcommand or key (answered with the nearest valid one) |
+| 2 | a usage error: an unknown option, choice, subcommand or key (answered with a close valid one, if any) |
 | 130 | interrupted (SIGINT, Ctrl-C) |
 | 143 | terminated (SIGTERM, e.g. from `timeout` or a batch scheduler) |
 
@@ -37,6 +72,18 @@ After a signal nothing is written and no staged file is left behind (an interrup
 stays, to be resumed); every long command stops within about half a second
 (`benchmarks/bench_signal_exit.py` measures each, see [getting_started.md](getting_started.md)).
 """
+
+
+def renamed_table() -> str:
+    """The table of renamed spellings, from dipte.cli.RENAMED."""
+    from dipte.cli import RENAMED
+    rows = ["| command | old spelling | new spelling |", "| --- | --- | --- |"]
+    for command, names in RENAMED.items():
+        for old, new in names.items():
+            if old.isupper():  # a positional argument, now an option
+                old, new = f"dipte {command} {old}", f"dipte {command} {new} {old}"
+            rows.append(f"| `dipte {command}` | `{old}` | `{new}` |")
+    return "\n".join(rows)
 
 
 def subcommands(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
@@ -52,8 +99,12 @@ def reference() -> str:
     os.environ["COLUMNS"] = str(WIDTH)
     from dipte.cli import build_parser
     parser = build_parser()
-    parts = [HEADER, "## dipte\n", "```text\n" + parser.format_help().rstrip() + "\n```\n"]
-    for name, sub in subcommands(parser).items():
+    commands = subcommands(parser)
+    threaded = [f"`{name}`" for name, sub in commands.items() if "--threads" in sub._option_string_actions]
+    header = HEADER.replace("{renamed}", renamed_table()).replace(
+        "{threaded}", ", ".join(threaded[:-1]) + " and " + threaded[-1])
+    parts = [header, "## dipte\n", "```text\n" + parser.format_help().rstrip() + "\n```\n"]
+    for name, sub in commands.items():
         parts += [f"## dipte {name}\n", "```text\n" + sub.format_help().rstrip() + "\n```\n"]
     return "\n".join(parts)
 

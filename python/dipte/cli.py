@@ -11,6 +11,7 @@ with `add_config_option`, so that `--apogee-km 800` is `--set orbit.apogee_km=80
 from __future__ import annotations
 
 import argparse
+import difflib
 import json
 import math
 import os
@@ -23,7 +24,7 @@ import numpy as np
 from ._core import (
     chart_spec, check_config, Config, config_choices, config_keys, config_profile, default_config_toml,
     EnsembleOptions, Error, InputError, integrator_options, IntegratorOptions, load_config, make_pitch_model,
-    model_from_config, nearest_name, Orbit, parameter, parameters, require_gas_temperature,
+    model_from_config, Orbit, parameter, parameters, require_gas_temperature,
     require_molar_mass, stability_margin, sweep_dipte, sweep_options, UntrustedEstimateWarning,
     aero as engine_aero, choices as choice_tables,
 )
@@ -37,45 +38,232 @@ from .fit import density_fit_table, format_fit_table
 from .floquet import analyze_point, format_roll_yaw, margin_span, roll_yaw_point
 from .nonlinear import continue_periodic_motion, nonlinear_verdict, stability_margin_about_motion
 from .pitch import SMALL_ANGLE_DEG, run_pitch
-from .report import analyze
+from .report import analyze, q
 from .summary import orbit_summary
 from .timeline import mission
 from .uq import format_summary, from_config
 
 
-def _json(node) -> str:
-    """Standard JSON (RFC 8259 has no NaN): what --json prints."""
+def _json(node, as_quantities: bool = True) -> str:
+    """Standard JSON (RFC 8259 has no NaN): what --json prints, every number a quantity (quantities()).
+
+    as_quantities=False: the node as it is (`dipte config --json`: the configuration, not a result)."""
+    node = quantities(node) if as_quantities else node
     return json.dumps(finite_or_none(node), indent=2, allow_nan=False, default=float)
+
+
+#: The units that end a result's field names (longest first), as `--json` moves them into
+#: {"value": ..., "unit": ...}: 'perigee_speed_m_s': 7.9e3 is 'perigee_speed': {"value": 7.9e3, "unit": "m/s"}.
+SUFFIX_UNITS = (
+    ("_half_turns_per_orbit", "half-turns per orbit"), ("_kg_m3", "kg/m^3"), ("_kg_m2", "kg m^2"),
+    ("_kg_mol", "kg/mol"), ("_deg_s", "deg/s"), ("_m_s", "m/s"), ("_per_orbit", "per orbit"), ("_per_s", "1/s"),
+    ("_km", "km"), ("_m2", "m^2"), ("_deg", "deg"), ("_rad", "rad"), ("_kg", "kg"), ("_k", "K"), ("_m", "m"),
+    ("_s", "s"), ("_days", "days"), ("_day", "days"), ("_years", "years"), ("_orbits", "orbits"),
+)
+
+#: Field names that are a unit without a suffix: name -> (name in the JSON, unit).
+NAMED_UNITS = {"seconds": ("seconds", "s"), "us_per_cell": ("time_per_cell", "us"),
+               "decay_seconds": ("decay_seconds", "s"), "orbits": ("orbits", "orbits"),
+               "points_per_orbit": ("points_per_orbit", "-"), "ballistic_coefficient": ("ballistic_coefficient", "m^2/kg"),
+               "sum_squares": ("sum_squares", "(kg/m^3)^2"), "held_out_rms": ("held_out_rms", "kg/m^3"),
+               "alpha_deg_first": ("alpha_first", "deg"), "alpha_deg_last": ("alpha_last", "deg")}
+
+
+def _parameter_units() -> dict:
+    """Registry parameter name -> unit (docs/parameters.md): the unit of a field named after a parameter."""
+    return {par.name: par.unit for par in parameters()}
+
+
+def _is_number(x) -> bool:
+    return x is None or (isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, (bool, np.bool_)))
+
+
+def _numeric(x) -> bool:
+    """A number, or a (nested) list of numbers with at least one number in it."""
+    if isinstance(x, (list, tuple, np.ndarray)):
+        items = list(x)
+        return bool(items) and all(_numeric(i) or i is None for i in items) and any(_numeric(i) for i in items)
+    return _is_number(x) and x is not None
+
+
+def quantities(node, unit: str | None = None):
+    """A result with every number as {"value": ..., "unit": ...}, as results.json holds them.
+
+    A field whose name ends in a unit (SUFFIX_UNITS, NAMED_UNITS) loses the suffix and gets
+    that unit (two fields that would get one name keep their full names); a field named after
+    a registry parameter ('inertia') gets the parameter's unit; any other number gets unit "-"
+    (dimensionless, or a count). A null field with
+    a unit suffix is a quantity with value null (a figure that does not exist). Booleans,
+    names, paths and nodes that already are quantities are left as they are.
+
+    Parameters
+    ----------
+    node : dict or list or float or int or str or bool or None
+        The result, as the library's as_dict(), summary or numbers() give it.
+    unit : str, optional
+        The unit of `node` itself when it is a number (from its field's name).
+
+    Returns
+    -------
+    dict or list or float or int or str or bool or None
+        The same structure, every number a quantity.
+
+    Examples
+    --------
+    >>> quantities({"period_s": 5615.2, "stable": True, "rho": 0.5})
+    {'period': {'value': 5615.2, 'unit': 's'}, 'stable': True, 'rho': {'value': 0.5, 'unit': '-'}}
+    """
+    if isinstance(node, dict):
+        if set(node) >= {"value", "unit"}:
+            return node
+        fields = {}
+        for key, value in node.items():
+            name, field_unit = str(key), None
+            if name in NAMED_UNITS:
+                name, field_unit = NAMED_UNITS[name]
+            else:
+                for suffix, u in SUFFIX_UNITS:
+                    if name.endswith(suffix) and len(name) > len(suffix):
+                        name, field_unit = name[: -len(suffix)], u
+                        break
+            if field_unit is None and name in _parameter_units():  # 'inertia': the registry's kg m^2
+                field_unit = _parameter_units()[name]
+            if field_unit is not None and not (value is None or _numeric(value)):
+                name, field_unit = str(key), None  # a name or a table under a unit-like field name
+            fields[key] = (name, field_unit)
+        names = [name for name, _ in fields.values()]
+        out = {}
+        for key, value in node.items():
+            name, field_unit = fields[key]
+            if names.count(name) > 1:  # one figure in two units ('ftle_per_orbit', 'ftle_per_s'): both named in full
+                name = str(key)
+            out[name] = (q(value, field_unit) if value is None and field_unit is not None
+                         else quantities(value, field_unit))
+        return out
+    if _numeric(node):
+        return q(node.tolist() if isinstance(node, np.ndarray) else node, unit or "-")
+    if isinstance(node, (list, tuple)):
+        return [quantities(item) for item in node]
+    return node
 
 
 # ---- the convention every subcommand follows -------------------------------------------
 
+#: How alike a mistyped name must be to a valid one to be offered (difflib's ratio, 0..1):
+#: 0.6 offers 'analyze' for 'analyse' and '--apogee-km' for '--apog', not 'config' for 'nosuch'.
+SUGGESTION_CUTOFF = 0.6
+
+
 def _did_you_mean(word: str, valid) -> str:
-    """'; did you mean 'x'?' with the engine's nearest name, or '' when there is nothing to offer."""
+    """'; did you mean 'x'?' for the one close match of `word` among `valid`, or '' when none is close.
+
+    Options are compared without their leading dashes (every option shares them); a word that
+    begins exactly one valid name (an abbreviation, which the parser refuses) is offered that name.
+    """
     valid = sorted(set(valid))
-    return f"; did you mean '{nearest_name(word, valid)}'?" if valid else ""
+    bare = {v.lstrip("-"): v for v in valid}
+    stem = word.lstrip("-")
+    prefixed = [v for b, v in bare.items() if stem and b.startswith(stem)]
+    close = prefixed if len(prefixed) == 1 else [
+        bare[b] for b in difflib.get_close_matches(stem, list(bare), n=1, cutoff=SUGGESTION_CUTOFF)]
+    return f"; did you mean '{close[0]}'?" if close else ""
+
+
+#: Spellings renamed to follow the convention (docs/cli.md, "Renamed options"): still accepted
+#: for one release, with a warning on stderr. subcommand -> {old spelling: new spelling}.
+RENAMED = {
+    "analyze": {"--output": "--output-dir"},
+    "uq": {"--summary": "--json-summary"},
+    "aero": {"VEHICLE": "--vehicle"},  # the positional vehicle file or mesh, before CONFIG
+}
+
+
+class _DeprecatedSpelling(argparse.Action):
+    """An old spelling of an option: warns on stderr, then does what the new spelling does."""
+
+    def __init__(self, option_strings, dest, target, **kwargs):
+        self.target = target
+        super().__init__(option_strings, argparse.SUPPRESS, nargs=target.nargs, type=target.type,
+                         choices=target.choices, metavar=target.metavar, help=argparse.SUPPRESS)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        new = self.target.option_strings[-1]
+        print(f"{parser.prog}: warning: {option_string} is deprecated and will be removed in the next "
+              f"release: use {new}", file=sys.stderr)
+        self.target(parser, namespace, values, new)
+
+
+def add_renamed_options(p: argparse.ArgumentParser, command: str) -> None:
+    """Accept the old spellings of `command`'s renamed options (RENAMED), each with a warning.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The subcommand's parser, its new options already added.
+    command : str
+        The subcommand's name, a key of RENAMED.
+    """
+    for old, new in RENAMED.get(command, {}).items():
+        if old.startswith("--"):
+            p.add_argument(old, action=_DeprecatedSpelling, target=p._option_string_actions[new])
 
 
 class Parser(argparse.ArgumentParser):
-    """argparse with no abbreviated options (allow_abbrev=False: `--plot` never stands for
-    `--plot-dir`), whose usage errors suggest the nearest option or choice."""
+    """argparse without abbreviated options, whose usage errors suggest a close option or choice.
+
+    allow_abbrev=False: `--plot` never stands for `--plot-dir`. The suggestion is offered only
+    for a close match (SUGGESTION_CUTOFF).
+
+    Parameters
+    ----------
+    *args, **kwargs
+        argparse.ArgumentParser's (allow_abbrev is always False).
+    """
 
     def __init__(self, *args, **kwargs):
         kwargs["allow_abbrev"] = False
         super().__init__(*args, **kwargs)
 
     def parse_known_args(self, args=None, namespace=None):
-        # Unknown options are reported by the parser that knows the valid ones (the
-        # subcommand's), not by the top-level parser after it.
+        """Parse, reporting unknown options with a suggestion (usage error, exit 2).
+
+        Unknown options are reported by the parser that knows the valid ones (the
+        subcommand's), not by the top-level parser after it.
+
+        Parameters
+        ----------
+        args : list of str, optional
+            The arguments (default sys.argv[1:]).
+        namespace : argparse.Namespace, optional
+            Where to store them.
+
+        Returns
+        -------
+        tuple
+            (namespace, []): no unknown argument is left over.
+        """
         namespace, extras = super().parse_known_args(args, namespace)
         if extras:
-            options = [o for o in self._option_string_actions if o.startswith("--")]
+            options = [o for o, a in self._option_string_actions.items()
+                       if o.startswith("--") and a.help is not argparse.SUPPRESS]
             first = next((e for e in extras if e.startswith("-")), None)
             hint = _did_you_mean(first.split("=", 1)[0], options) if first else ""
             self.error(f"unrecognized arguments: {' '.join(extras)}{hint}")
         return namespace, extras
 
     def error(self, message):
+        """Print the usage and `message` with a suggestion for an invalid choice, and exit 2.
+
+        Parameters
+        ----------
+        message : str
+            argparse's message.
+
+        Raises
+        ------
+        SystemExit
+            Always, with code 2.
+        """
         # Python quotes the choices in this message up to 3.12.7 and not after: both parse.
         choice = re.search(r"invalid choice: '(.*?)' \(choose from (.*)\)", message)
         if choice:
@@ -112,21 +300,52 @@ def _config_default(key: str):
     for par in parameters():
         if par.config_key == key:
             return par.default
-    return getattr(Config(), key.partition(".")[2])
+    section, _, name = key.partition(".")
+    config = Config()
+    # 'aero.vehicle' is Config.aero_vehicle (Config.vehicle is the [vehicle] section's).
+    return getattr(config, f"{section}_{name}") if hasattr(config, f"{section}_{name}") else getattr(config, name)
 
 
 def choice_names(table: str) -> list[str]:
-    """The names of the engine's choice table `table` ('forcing', 'sweep_path': see
-    dipte._core.choices()), in its order."""
+    """The names of one of the engine's choice tables, in its order.
+
+    Parameters
+    ----------
+    table : str
+        The table: 'forcing', 'sweep_path', ... (see dipte._core.choices()).
+
+    Returns
+    -------
+    list of str
+        Its names.
+    """
     return [name for name, _ in choice_tables()[table]]
 
 
 def add_config_option(p: argparse.ArgumentParser, option: str, key: str, help: str, type=None,
                       flag=None, metavar=None) -> None:
-    """An option that stands for the configuration key `key` ('section.key'): it is appended
-    to the --set overrides in order and its default is the configuration's, shown in the help;
-    a key that takes a name of a choice table (dipte._core.config_choices()) takes its names.
-    flag=True/False: an option without a value that sets the key to that value."""
+    """Add an option that stands for a configuration key, as a --set override in order.
+
+    Its default is the configuration's, shown in the help; a key that takes a name of a choice
+    table (dipte._core.config_choices()) takes its names.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The subcommand's parser.
+    option : str
+        The option, e.g. '--apogee-km'.
+    key : str
+        The configuration key, 'section.key'.
+    help : str
+        What it is, without the default (added here).
+    type : callable, optional
+        The value's type (float, int; default str).
+    flag : bool, optional
+        True or False: an option without a value that sets the key to that value.
+    metavar : str, optional
+        The value's name in the help (default: the option's, upper case).
+    """
     if flag is not None:
         p.add_argument(option, action=_ConfigOverride, key=key, value=flag, nargs=0,
                        help=f"{help} (same as --set {key}={_toml_value(flag)})")
@@ -136,14 +355,20 @@ def add_config_option(p: argparse.ArgumentParser, option: str, key: str, help: s
     choices = choice_names(table) if table else None
     if table:  # each name with its description, from the table
         help = f"{help}: " + "; ".join(f"{name}: {text}" for name, text in choice_tables()[table])
-    shown = f"{default:g}" if isinstance(default, float) else str(default)
+    shown = f"{default:g}" if isinstance(default, float) else str(default) if default != "" else "none"
     metavar = metavar or (None if choices else option.lstrip("-").replace("-", "_").upper())
     p.add_argument(option, action=_ConfigOverride, key=key, type=type, choices=choices, metavar=metavar,
                    help=f"{help} (default {shown}; same as --set {key}=...)")
 
 
 def add_common_options(p: argparse.ArgumentParser) -> None:
-    """[CONFIG], --set, --quiet and --json: what every subcommand takes."""
+    """Add [CONFIG], --set, --quiet and --json: what every subcommand takes.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The subcommand's parser.
+    """
     _add_config_options(p)
     p.add_argument("--json", action="store_true", help="print standard JSON instead of text")
 
@@ -160,17 +385,70 @@ def _add_config_options(p: argparse.ArgumentParser) -> None:
 
 
 def add_command(sub, name: str, func, help: str, description: str) -> argparse.ArgumentParser:
-    """A subcommand that follows the convention: its parser (a Parser) with the common options,
-    running func(args) -> exit code. The configuration is config_from_args(args)."""
+    """Add a subcommand that follows the convention: its parser with the common options.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The `dipte` parser's subcommands.
+    name : str
+        The subcommand.
+    func : callable
+        func(args) -> exit code runs it; its configuration is config_from_args(args).
+    help : str
+        One line for `dipte --help`.
+    description : str
+        The paragraph of `dipte NAME --help`.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The subcommand's parser (a Parser), to add its own options to.
+    """
     p = sub.add_parser(name, help=help, description=description)
     add_common_options(p)
     p.set_defaults(func=func)
     return p
 
 
+def add_threads_option(p: argparse.ArgumentParser) -> None:
+    """--threads N, the same on every subcommand that runs parallel work: sweep.threads.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The subcommand's parser.
+    """
+    add_config_option(p, "--threads", "sweep.threads", type=int, metavar="N",
+                      help="OpenMP threads for the parallel work (chart cells, samples, orbits, angles, a "
+                           "geometry's aerodynamic tables), 0 for all")
+
+
+#: The file types an image option (--plot, --plot-pressure) writes, by extension.
+IMAGE_EXTENSIONS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
+
+
+def _check_image(path: str | None, option: str) -> None:
+    """InputError unless `path` (given to `option`) names an image file, by its extension."""
+    if path and os.path.splitext(path)[1].lower() not in IMAGE_EXTENSIONS:
+        raise InputError(f"{option} '{path}': name an image file (.png, .pdf, .svg, .jpg)")
+
+
 def config_from_args(args: argparse.Namespace):
-    """CONFIG (or the embedded defaults) with every --set override and configuration option
-    applied in command-line order."""
+    """The configuration of a command line: CONFIG (or the defaults) with every override in order.
+
+    The --set overrides and the options that stand for a key apply in command-line order.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (config, set).
+
+    Returns
+    -------
+    dipte.Config
+        The effective configuration.
+    """
     config = load_config(args.config) if args.config else Config()
     for assignment in args.set or []:
         config = config.override(assignment)
@@ -178,7 +456,15 @@ def config_from_args(args: argparse.Namespace):
 
 
 def note(args: argparse.Namespace, message: str) -> None:
-    """A message for people on stderr ("wrote x.png"), unless --quiet."""
+    """Print a message for people on stderr ("wrote x.png"), unless --quiet.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (quiet).
+    message : str
+        The message.
+    """
     if not args.quiet:
         print(message, file=sys.stderr)
 
@@ -201,6 +487,7 @@ def _cmd_orbit(args: argparse.Namespace) -> int:
 def _cmd_fit(args: argparse.Namespace) -> int:
     config = config_from_args(args)
     if args.plot:
+        _check_image(args.plot, "--plot")
         _check_writable(args.plot, "--plot")
     orbit, profile = _orbit_and_profile(config)
     bars: dict[str, _Progress] = {}
@@ -260,12 +547,15 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
                 mg = stability_margin_about_motion(forced, p, span, config.aero_moment_curve)
             else:
                 mg = stability_margin(model, p, span)
-            out[f"margin_{p}"] = {"below": mg.below, "above": mg.above, "distance": mg.distance,
-                                  "searched_span": span, "guaranteed": mg.guaranteed,
-                                  "max_rotation_step": mg.max_rotation_step, "about": mg.about,
+            unit = parameter(p).unit  # the margins are in the parameter's unit
+            out[f"margin_{p}"] = {"below": q(mg.below, unit), "above": q(mg.above, unit),
+                                  "distance": q(mg.distance, unit), "searched_span": q(span, unit),
+                                  "guaranteed": mg.guaranteed,
+                                  "max_rotation_step": q(mg.max_rotation_step, "half-turns"), "about": mg.about,
                                   "about_note": mg.about_note,
-                                  "motion_max_abs_alpha_deg": math.degrees(mg.motion_amplitude),
-                                  "motion_ends_below": mg.motion_ends_below, "motion_ends_above": mg.motion_ends_above}
+                                  "motion_max_abs_alpha": q(math.degrees(mg.motion_amplitude), "deg"),
+                                  "motion_ends_below": q(mg.motion_ends_below, unit),
+                                  "motion_ends_above": q(mg.motion_ends_above, unit)}
     if args.json:
         print(_json(out))
         return 0
@@ -284,11 +574,11 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
     print(format_roll_yaw(out["roll_yaw"]))
     for p in ("cma", "damping_sum", "inertia"):
         if f"margin_{p}" in out:
-            m = out[f"margin_{p}"]
+            m = {k: v["value"] if isinstance(v, dict) else v for k, v in out[f"margin_{p}"].items()}
             side = lambda x: "none" if x is None else f"{x:.8g}"
             how = ("guaranteed: no band skipped" if m["guaranteed"] else
                    f"not guaranteed: stepped, rho changing by <= {m['max_rotation_step']:g} between samples")
-            about = (f"about the periodic motion, max |alpha| {m['motion_max_abs_alpha_deg']:.3g} deg"
+            about = (f"about the periodic motion, max |alpha| {m['motion_max_abs_alpha']:.3g} deg"
                      if m["about"] == "periodic_motion" else "about alpha = 0")
             if m["distance"] is None:
                 print(f"  margin in {p} ({about}): no boundary within +- {m['searched_span']:g} of the design value "
@@ -311,6 +601,9 @@ def _cmd_continuation(args: argparse.Namespace) -> int:
     par = parameter(args.parameter)
     unit = "" if par.unit == "-" else " " + par.unit
     start = spec.get(args.parameter) if args.start is None else args.start
+    _check_image(args.plot, "--plot")
+    if args.plot:
+        _check_writable(args.plot, "--plot")
     note(args, f"continuing the periodic motion in {args.parameter} from {start:g} to {args.stop:g}{unit} ...")
     branch = continue_periodic_motion(spec, args.parameter, start, args.stop, config.aero_moment_curve,
                                       max_points=args.max_points)
@@ -318,7 +611,11 @@ def _cmd_continuation(args: argparse.Namespace) -> int:
         branch.plot(args.plot)
         note(args, f"wrote {args.plot}")
     if args.json:
-        print(_json(branch.to_dict()))
+        out = quantities(branch.to_dict())
+        for node in [*out.get("bifurcations", []), out.get("points", {})]:  # in the parameter's unit
+            if isinstance(node.get("parameter"), dict):
+                node["parameter"]["unit"] = par.unit
+        print(_json(out))
         return 0
     v, amplitude, phi = branch.values, branch.max_abs_alpha_deg, branch.phi
     print(f"Periodic motion continued in {args.parameter} [{par.unit}] ({config.aero_moment_curve} moment curve): "
@@ -343,8 +640,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     if args.plot:
         if len(spec.axes) != 2:
             raise InputError(f"--plot draws a 2-D chart; this one has {len(spec.axes)} axes")
-        if os.path.splitext(args.plot)[1].lower() not in (".png", ".pdf", ".svg", ".jpg", ".jpeg"):
-            raise InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
+    _check_image(args.plot, "--plot")
     for option, path in (("--csv" if args.csv else "output.csv", csv_path),
                          ("--npz" if args.npz else "output.npz", npz_path), ("--plot", args.plot)):
         if path:
@@ -395,12 +691,12 @@ UQ_PLOTS = ("uq_convergence.png", "uq_inputs.png")
 
 def _cmd_uq(args: argparse.Namespace) -> int:
     config = config_from_args(args)
-    npz_path, summary_path = args.npz or config.uq_npz, args.summary or config.uq_summary
+    npz_path, summary_path = args.npz or config.uq_npz, args.json_summary or config.uq_summary
     _distinct_outputs([("--npz" if args.npz else "uq.npz", npz_path),
-                       ("--summary" if args.summary else "uq.summary", summary_path),
+                       ("--json-summary" if args.json_summary else "uq.summary", summary_path),
                        ("--plot-dir", args.plot_dir, UQ_PLOTS), ("--zarr", args.zarr)])
     for option, path in (("--npz" if args.npz else "uq.npz", npz_path),
-                         ("--summary" if args.summary else "uq.summary", summary_path)):
+                         ("--json-summary" if args.json_summary else "uq.summary", summary_path)):
         if path:
             _check_writable(path, option)
     if args.plot_dir:
@@ -428,7 +724,18 @@ def _cmd_uq(args: argparse.Namespace) -> int:
 
 
 def format_mission(m) -> str:
-    """The text `dipte mission` prints: the mission's figures in a few lines."""
+    """The text `dipte mission` prints: the mission's figures in a few lines.
+
+    Parameters
+    ----------
+    m : dipte.timeline.Mission
+        The mission.
+
+    Returns
+    -------
+    str
+        The lines, without a final newline.
+    """
     s = m.summary
     first = m.first_stably_stable_day
     lines = [
@@ -453,8 +760,7 @@ def _cmd_mission(args: argparse.Namespace) -> int:
     config = config_from_args(args)
     named = [("--csv", args.csv), ("--npz", args.npz), ("--plot", args.plot)]
     _distinct_outputs(named)
-    if args.plot and os.path.splitext(args.plot)[1].lower() not in (".png", ".pdf", ".svg", ".jpg", ".jpeg"):
-        raise InputError(f"--plot '{args.plot}': name an image file (.png, .pdf, .svg, .jpg)")
+    _check_image(args.plot, "--plot")
     for option, path in named:
         if path:
             _check_writable(path, option)
@@ -476,8 +782,32 @@ def _cmd_mission(args: argparse.Namespace) -> int:
     return 0
 
 
+def _vehicle_given_as_config(path: str) -> bool:
+    """Whether the CONFIG of `dipte aero` is a vehicle file or mesh (the old spelling
+    `dipte aero VEHICLE`): a mesh, or a TOML file with none of the configuration's sections."""
+    ext = os.path.splitext(path)[1].lower()
+    if ext in (".obj", ".stl"):
+        return True
+    try:
+        import tomllib
+        with open(path, "rb") as f:
+            tables = set(tomllib.load(f))
+    except (ImportError, OSError, ValueError):
+        return False  # load_config reports it
+    sections = {key.partition(".")[0] for key, _ in config_keys()}
+    return ext == ".toml" and not tables & sections
+
+
 def _cmd_aero(args: argparse.Namespace) -> int:
-    vehicle_path = args.vehicle
+    if args.config and _vehicle_given_as_config(args.config):
+        print(f"dipte aero: warning: the vehicle as the positional argument is deprecated and will be removed in "
+              f"the next release: use --vehicle {args.config}", file=sys.stderr)
+        args.set = [f"aero.vehicle={_toml_value(args.config)}"] + list(args.set or [])
+        args.config = None
+    config = config_from_args(args)
+    vehicle_path = config.aero_vehicle
+    if not vehicle_path:
+        raise UsageError("no vehicle: name a vehicle file or mesh with --vehicle PATH (or aero.vehicle in CONFIG)")
     ext = os.path.splitext(vehicle_path)[1].lower()
     mesh_only = [name for name, value in (("--scale", args.scale != 1.0), ("--mass-kg", args.mass_kg is not None),
                                           ("--inertia-kg-m2", args.inertia_kg_m2 is not None),
@@ -509,6 +839,8 @@ def _cmd_aero(args: argparse.Namespace) -> int:
                                                  "--center-of-mass-m")
     _distinct_outputs([("--npz", args.npz), ("--csv", args.csv), ("--plot", args.plot),
                        ("--plot-pressure", args.plot_pressure)])
+    _check_image(args.plot, "--plot")
+    _check_image(args.plot_pressure, "--plot-pressure")
     for option, path in (("--npz", args.npz), ("--csv", args.csv), ("--plot", args.plot),
                          ("--plot-pressure", args.plot_pressure)):
         if path:
@@ -524,10 +856,10 @@ def _cmd_aero(args: argparse.Namespace) -> int:
                    normal_accommodation=args.normal_accommodation,
                    tangential_accommodation=args.tangential_accommodation, wall_temperature=args.wall_temperature_k)
     common = dict(flow=flow, surface=surface, center_of_mass=args.center_of_mass_m if ext == ".toml" else None,
-                  ray_cast_shadows=not args.no_shadows, back_face_flux=not args.no_back_face_flux)
+                  ray_cast_shadows=config.aero_ray_cast_shadows, back_face_flux=config.aero_back_face_flux)
     if not args.quiet:
         print(f"dipte aero: {len(vehicle.mesh)} triangles, {alpha.size} angles", file=sys.stderr)
-    db = aero_database(vehicle, alpha, threads=args.threads, **common)
+    db = aero_database(vehicle, alpha, threads=config.threads, **common)
     if args.npz:
         db.save_npz(args.npz)
     if args.csv:
@@ -588,7 +920,13 @@ def _check_writable(path: str, option: str | None = None) -> None:
 
 
 class UsageError(Exception):
-    """A usage error found after parsing (two options naming one file): exit 2."""
+    """A usage error found after parsing (two options naming one file): exit 2.
+
+    Parameters
+    ----------
+    *args
+        Exception's: the message.
+    """
 
 
 def _distinct_outputs(outputs) -> None:
@@ -622,7 +960,7 @@ def _cmd_config(args: argparse.Namespace) -> int:
     if args.keys:
         keys = config_keys()
         if args.json:
-            print(_json({key: help_text for key, help_text in keys}))
+            print(_json({key: help_text for key, help_text in keys}, as_quantities=False))
         else:
             for key, help_text in keys:
                 print(f"{key:30s} {help_text}")
@@ -645,7 +983,7 @@ def _cmd_config(args: argparse.Namespace) -> int:
             import tomllib
         except ImportError:  # Python < 3.11
             raise OSError("dipte config --json needs Python 3.11 or later (tomllib)") from None
-        print(_json(tomllib.loads(text)))
+        print(_json(tomllib.loads(text), as_quantities=False))
     else:
         print(text, end="")
     return 0
@@ -654,13 +992,13 @@ def _cmd_config(args: argparse.Namespace) -> int:
 def _cmd_analyze(args: argparse.Namespace) -> int:
     config = config_from_args(args)
     with connect(args.scheduler, args.scheduler_timeout, quiet=True):  # the report's charts on the cluster (docs/distributed.md)
-        report = analyze(config, args.output, quick=args.quick, quiet=args.quiet)
+        report = analyze(config, args.output_dir, quick=args.quick, quiet=args.quiet)
     f = report.results["floquet"]
     if args.json:
         print(_json({"report": str(report.html), "outdir": str(report.outdir), "seconds": report.seconds,
                      "figures": {k: str(v) for k, v in report.figure_files.items()},
-                     "hill_class": f["hill_class"], "phi": f["phi"]["value"],
-                     "damped_spectral_radius": f["damped_spectral_radius"]["value"],
+                     "hill_class": f["hill_class"], "phi": f["phi"],
+                     "damped_spectral_radius": f["damped_spectral_radius"],
                      "verdict": report.results["sensitivity"]["verdict"]}))
         return 0
     print(f"wrote {report.html} ({len(report.figure_files)} figures, results.json, inputs.toml) in {report.seconds:.1f} s")
@@ -774,7 +1112,7 @@ def _simulate_attitude(args: argparse.Namespace) -> int:
             raise UsageError(f"--{option.replace('_', '-')} is a pitch option (--axes 1); --axes 3 runs the "
                              "three-axis simulation alone")
     if args.plot_dir:
-        raise UsageError("--plot-dir writes the pitch figures (--axes 1); with --axes 3 use --plot PNG")
+        raise UsageError("--plot-dir writes the pitch figures (--axes 1); with --axes 3 use --plot PATH")
     for option, value in (("--roll0-deg", args.roll0_deg), ("--yaw0-deg", args.yaw0_deg)):
         if not math.isfinite(value):
             raise InputError(f"{option} = {value}: expected a finite angle [deg]")
@@ -783,6 +1121,7 @@ def _simulate_attitude(args: argparse.Namespace) -> int:
                                "angles are singular at 90 deg yaw)")
     config = config_from_args(args)
     if args.plot:
+        _check_image(args.plot, "--plot")
         _check_writable(args.plot, "--plot")
     spec = model_from_config(config)
     options = integrator_options(config)
@@ -906,7 +1245,7 @@ def _add_fit_command(sub) -> None:
                    help="numbers of harmonics H (default 5 10 20)")
     add_config_option(p, "--samples", "model.fit_samples", type=int, help="samples per orbit N")
     add_config_option(p, "--sampling", "model.fit_sampling", help="how the orbit is sampled")
-    p.add_argument("--plot", metavar="PNG", help="also write the density-fit figure to this file")
+    p.add_argument("--plot", metavar="PATH", help="also write the density-fit figure to this image file")
 
 
 def _add_attitude_options(p: argparse.ArgumentParser) -> None:
@@ -916,8 +1255,8 @@ def _add_attitude_options(p: argparse.ArgumentParser) -> None:
                         "gravity gradient, the aerodynamic derivatives with the sideslip; docs/attitude.md)")
     p.add_argument("--roll0-deg", type=float, default=0.0, help="with --axes 3: initial roll [deg]")
     p.add_argument("--yaw0-deg", type=float, default=0.0, help="with --axes 3: initial yaw [deg] (|yaw| < 90)")
-    p.add_argument("--plot", metavar="PNG", default=None,
-                   help="with --axes 3: write the roll, pitch, yaw and body-rate history here")
+    p.add_argument("--plot", metavar="PATH", default=None,
+                   help="with --axes 3: write the roll, pitch, yaw and body-rate history to this image file")
 
 
 def _add_simulate_command(sub) -> None:
@@ -955,6 +1294,7 @@ def _add_simulate_command(sub) -> None:
     p.add_argument("--plot-dir", metavar="DIR",
                    help="write pitch_history.png and phase_plane.png (and nonlinear_pitch.png) here")
     _add_attitude_options(p)
+    add_threads_option(p)
 
 def _add_floquet_command(sub) -> None:
     """`dipte floquet`: Floquet analysis at one design point and the margins."""
@@ -975,6 +1315,7 @@ def _add_floquet_command(sub) -> None:
         default = f"{par.margin_span:g} {par.symbol}" if par.margin_span_relative else f"{par.margin_span:g}"
         p.add_argument(option, type=float, default=None,
                        help=f"margin search range in {par.symbol}{unit} (default +-{default}, as the report's)")
+    add_threads_option(p)
 
 
 def _add_continuation_command(sub) -> None:
@@ -990,7 +1331,9 @@ def _add_continuation_command(sub) -> None:
     p.add_argument("--start", type=float, help="start value [the parameter's unit] (default: the configured one)")
     p.add_argument("--stop", type=float, required=True, help="stop value [the parameter's unit]")
     p.add_argument("--max-points", type=int, default=400, help="most points on the branch (default 400)")
-    p.add_argument("--plot", metavar="PNG", help="write the branch figure (amplitude and phi against the parameter)")
+    p.add_argument("--plot", metavar="PATH",
+                   help="write the branch figure (amplitude and phi against the parameter) to this image file")
+    add_threads_option(p)
 
 
 def _add_sweep_command(sub) -> None:
@@ -1001,9 +1344,11 @@ def _add_sweep_command(sub) -> None:
                     "damped_spectral_radius, error_estimate, "
                     "hill_class (0 stable, 1 unstable, 2 period doubling, 3 boundary) and lyapunov (1: "
                     "Lyapunov's criterion holds); the file formats are in docs/charts.md.")
-    p.add_argument("--csv", help="write the chart as CSV (default: the configuration's output.csv)")
-    p.add_argument("--npz", help="write the chart as NumPy .npz (default: the configuration's output.npz)")
-    p.add_argument("--plot", metavar="PNG", help="write the chart figure (2-D charts)")
+    p.add_argument("--csv", metavar="PATH", help="write the chart as CSV (default: the configuration's output.csv)")
+    p.add_argument("--npz", metavar="PATH",
+                   help="write the chart as NumPy .npz (default: the configuration's output.npz)")
+    p.add_argument("--plot", metavar="PATH", help="write the chart figure (2-D charts) to this image file")
+    add_threads_option(p)
     add_scheduler_option(p)
     add_store_options(p, "chart")
 
@@ -1015,12 +1360,15 @@ def _add_uq_command(sub) -> None:
                     "configuration's [[uq.inputs]] distributions, by scrambled Sobol QMC or plain Monte Carlo "
                     "([uq] method); a convergence record, Sobol indices, rank correlations and the samples "
                     "nearest the boundaries. Needs scipy (pip install 'dipte[uq]').")
-    p.add_argument("--npz", help="write every sample and its result (default: the configuration's uq.npz)")
-    p.add_argument("--summary", metavar="JSON",
-                   help="write the summary as JSON (default: the configuration's uq.summary)")
+    p.add_argument("--npz", metavar="PATH",
+                   help="write every sample and its result as NumPy .npz (default: the configuration's uq.npz)")
+    p.add_argument("--json-summary", metavar="PATH",
+                   help="write the summary as a JSON file (default: the configuration's uq.summary)")
     p.add_argument("--plot-dir", metavar="DIR", help="write uq_convergence.png and uq_inputs.png here")
+    add_threads_option(p)
     add_scheduler_option(p)
     add_store_options(p, "samples and their results")
+    add_renamed_options(p, "uq")
 
 
 def _add_mission_command(sub) -> None:
@@ -1032,9 +1380,10 @@ def _add_mission_command(sub) -> None:
                     "max |lambda_D|) is evaluated at every orbit, with the linear amplification from deployment. "
                     "Prints the lifetime, the stable fraction, the class changes and the first epoch from which it "
                     "stays stable.")
-    p.add_argument("--csv", help="write one row per orbit as CSV")
-    p.add_argument("--npz", help="write the timeline as NumPy .npz")
-    p.add_argument("--plot", metavar="PNG", help="write the timeline figure")
+    p.add_argument("--csv", metavar="PATH", help="write one row per orbit as CSV")
+    p.add_argument("--npz", metavar="PATH", help="write the timeline as NumPy .npz")
+    p.add_argument("--plot", metavar="PATH", help="write the timeline figure to this image file")
+    add_threads_option(p)
 
 
 def _add_analyze_command(sub) -> None:
@@ -1043,10 +1392,12 @@ def _add_analyze_command(sub) -> None:
                     "Orbit, fits, moments, pitch histories, Floquet result with margins, charts, sensitivity "
                     "and the paper-vs-dipte table, written to OUTDIR as report.html (self-contained), PNG "
                     "figures, results.json and inputs.toml.")
-    p.add_argument("-o", "--output", default="dipte-report", metavar="OUTDIR",
-                   help="output folder (default ./dipte-report)")
+    p.add_argument("-o", "--output-dir", default="dipte-report", metavar="DIR",
+                   help="write the report here (default ./dipte-report)")
     p.add_argument("--quick", action="store_true", help="reduced resolution (seconds; for tests)")
+    add_threads_option(p)
     add_scheduler_option(p)
+    add_renamed_options(p, "analyze")
 
 
 def _add_aero_flow_options(p: argparse.ArgumentParser) -> None:
@@ -1068,14 +1419,15 @@ def _add_aero_flow_options(p: argparse.ArgumentParser) -> None:
 
 
 def _add_aero_command(sub) -> None:
-    """`dipte aero`: free-molecular coefficients from a geometry (its own options, no CONFIG)."""
-    p = sub.add_parser("aero", help="free-molecular aerodynamic coefficients from the geometry (docs/aero.md)",
-                       description="C_D, C_L, C_m over alpha = -180..180 deg, trims, C_ma = dC_m/dalpha [1/rad] "
-                                   "and C_mq from a vehicle file (boxes, plates, rear panels: see "
-                                   "data/vehicle_3u_rear_panels.toml) or an OBJ/STL mesh in body axes (x along "
-                                   "the flow at alpha = 0, y the pitch axis). Flow and surface options override "
-                                   "the vehicle file's, which override the defaults.")
-    p.add_argument("vehicle", metavar="VEHICLE", help="vehicle file (.toml) or mesh (.obj, .stl)")
+    """`dipte aero`: free-molecular coefficients from a geometry (the vehicle: --vehicle or aero.vehicle)."""
+    p = add_command(sub, "aero", _cmd_aero, "free-molecular aerodynamic coefficients from the geometry (docs/aero.md)",
+                    "C_D, C_L, C_m over alpha = -180..180 deg, trims, C_ma = dC_m/dalpha [1/rad] "
+                    "and C_mq from a vehicle file (boxes, plates, rear panels: see "
+                    "data/vehicle_3u_rear_panels.toml) or an OBJ/STL mesh in body axes (x along "
+                    "the flow at alpha = 0, y the pitch axis): --vehicle, else the configuration's aero.vehicle. "
+                    "Flow and surface options override the vehicle file's, which override the defaults.")
+    add_config_option(p, "--vehicle", "aero.vehicle", metavar="PATH",
+                      help="vehicle file (.toml) or mesh (.obj, .stl)")
     p.add_argument("--scale", type=float, default=1.0, help="mesh: metres per file unit (default 1; 0.001 for mm)")
     p.add_argument("--center-of-mass-m", type=float, nargs=3, metavar=("X", "Y", "Z"),
                    help="moment reference [m] (default: the vehicle's centre of mass; a mesh's enclosed centroid)")
@@ -1091,19 +1443,16 @@ def _add_aero_command(sub) -> None:
     p.add_argument("--reference-length-m", type=float, help="l [m] (default: the vehicle's, else 0.1)")
     _add_aero_flow_options(p)
     p.add_argument("--alpha-step-deg", type=float, default=1.0, help="angle step [deg] dividing 360 (default 1: 361 angles)")
-    p.add_argument("--no-shadows", action="store_true", help="no ray-cast shadowing")
-    p.add_argument("--no-back-face-flux", action="store_true",
-                   help="panels facing away from the flow receive nothing (default: their thermal flux)")
-    p.add_argument("--threads", type=int, default=0, help="OpenMP threads (default 0: all)")
-    p.add_argument("--npz", help="write the aerodynamic database as NumPy .npz")
-    p.add_argument("--csv", help="write the aerodynamic database as CSV")
-    p.add_argument("--plot", metavar="PNG", help="write the C_m, C_D, C_L figure")
-    p.add_argument("--plot-pressure", metavar="PNG", help="write the panels coloured by pressure")
+    add_config_option(p, "--no-shadows", "aero.ray_cast_shadows", flag=False, help="no ray-cast shadowing")
+    add_config_option(p, "--no-back-face-flux", "aero.back_face_flux", flag=False,
+                      help="panels facing away from the flow receive nothing (default: their thermal flux)")
+    add_threads_option(p)
+    p.add_argument("--npz", metavar="PATH", help="write the aerodynamic database as NumPy .npz")
+    p.add_argument("--csv", metavar="PATH", help="write the aerodynamic database as CSV")
+    p.add_argument("--plot", metavar="PATH", help="write the C_m, C_D, C_L figure to this image file")
+    p.add_argument("--plot-pressure", metavar="PATH", help="write the panels coloured by pressure to this image file")
     p.add_argument("--pressure-alpha-deg", type=float, default=20.0,
                    help="alpha [deg] of --plot-pressure (default 20)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of text")
-    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
-    p.set_defaults(func=_cmd_aero)
 
 
 def _add_config_command(sub) -> None:
@@ -1120,7 +1469,13 @@ def _add_config_command(sub) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The `dipte` parser: each subcommand from its _add_<name>_command."""
+    """The `dipte` parser: each subcommand from its _add_<name>_command.
+
+    Returns
+    -------
+    Parser
+        The parser; tools/make_cli_reference.py writes docs/cli.md from it.
+    """
     parser = Parser(prog="dipte", description="Pitch stability of satellites in low, eccentric Earth orbits.")
     parser.add_argument("--version", action="version", version=f"dipte {__import__('dipte').__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -1132,7 +1487,13 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 class Terminated(BaseException):
-    """SIGTERM, raised where Python checks for signals (also inside the engine's long loops)."""
+    """SIGTERM, raised where Python checks for signals (also inside the engine's long loops).
+
+    Parameters
+    ----------
+    *args
+        BaseException's.
+    """
 
 
 def _on_sigterm(signum, frame):
@@ -1142,8 +1503,25 @@ def _on_sigterm(signum, frame):
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Exit codes: 0 done, 1 error, 2 usage, 130 interrupted (SIGINT), 143 terminated
-    (SIGTERM); on a signal nothing is written and staged files are removed."""
+    """Run `dipte` on a command line.
+
+    On a signal nothing is written and staged files are removed.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after `dipte` (default sys.argv[1:]).
+
+    Returns
+    -------
+    int
+        The exit code: 0 done, 1 error, 2 usage, 130 interrupted (SIGINT), 143 terminated (SIGTERM).
+
+    Raises
+    ------
+    SystemExit
+        With code 2 on a usage error the parser finds, and 0 after --help or --version.
+    """
     import signal
     import threading
     # Signal handlers can only be set from the main thread (main() may run elsewhere, e.g. in tests).
@@ -1192,8 +1570,15 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def entry() -> None:
-    """The console script: main() with a closed pipe (`dipte ... | head`) ending quietly, and a
-    signal ending the process at once."""
+    """Run the console script: main(), then exit with its code.
+
+    A closed pipe (`dipte ... | head`) ends quietly, and a signal ends the process at once.
+
+    Raises
+    ------
+    SystemExit
+        Always, with main()'s exit code (141 on a closed pipe).
+    """
     try:
         code = main()
         sys.stdout.flush()
