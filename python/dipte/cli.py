@@ -1,12 +1,16 @@
 """The `dipte` command line. Exit codes: 0 done, 1 error, 2 usage.
 
-One convention for every subcommand (README, "From the shell"): an optional CONFIG (a TOML
-configuration; without it the embedded defaults), `--set SECTION.KEY=VALUE` overrides applied
-after it in command-line order, `--quiet` (nothing on stderr but errors and warnings), `--json`
-(standard JSON on stdout instead of text), no abbreviated options, and a "did you mean"
-for unknown options, choices, configuration keys and parameter names. A subcommand gets all
-of it from `add_command`; its own options that stand for a configuration key are declared
-with `add_config_option`, so that `--apogee-km 800` is `--set orbit.apogee_km=800.0`.
+One convention for every subcommand (docs/cli.md, "The convention every subcommand follows"):
+an optional CONFIG (a TOML configuration; without it the embedded defaults), `--set
+SECTION.KEY=VALUE` overrides applied after it in command-line order, `--quiet` (nothing on
+stderr but errors and warnings), `--json` (standard JSON on stdout instead of text, every
+number as {"value", "unit"} as in results.json: quantities()), `--threads N` wherever work
+runs in parallel, output options named by their format and taking PATH (`--plot-dir DIR`
+where several figures are written), no abbreviated options, and a "did you mean" for an
+unknown option or choice only when one is close (SUGGESTION_CUTOFF). A subcommand gets the
+common options from `add_command`; its own options that stand for a configuration key are
+declared with `add_config_option`, so that `--apogee-km 800` is `--set orbit.apogee_km=800.0`.
+Renamed spellings (RENAMED) keep working for one release, with a warning on stderr.
 """
 from __future__ import annotations
 
@@ -920,13 +924,7 @@ def _check_writable(path: str, option: str | None = None) -> None:
 
 
 class UsageError(Exception):
-    """A usage error found after parsing (two options naming one file): exit 2.
-
-    Parameters
-    ----------
-    *args
-        Exception's: the message.
-    """
+    """A usage error found after parsing (two options naming one file): exit 2."""
 
 
 def _distinct_outputs(outputs) -> None:
@@ -1487,13 +1485,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 class Terminated(BaseException):
-    """SIGTERM, raised where Python checks for signals (also inside the engine's long loops).
-
-    Parameters
-    ----------
-    *args
-        BaseException's.
-    """
+    """SIGTERM, raised where Python checks for signals (also inside the engine's long loops)."""
 
 
 def _on_sigterm(signum, frame):

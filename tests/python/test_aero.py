@@ -159,34 +159,34 @@ def test_database_files_round_trip(example, tmp_path):
 
 def test_cli_aero(tmp_path, capsys):
     npz, png = tmp_path / "db.npz", tmp_path / "cm.png"
-    assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "5", "--json", "--quiet", "--npz", str(npz),
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--alpha-step-deg", "5", "--json", "--quiet", "--npz", str(npz),
                      "--plot", str(png), "--plot-pressure", str(tmp_path / "cp.png")]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["angles"] == 73 and out["cma"] < 0
-    assert any(t["stable"] and t["alpha_deg"] == 0 for t in out["trims"])
+    assert out["angles"]["value"] == 73 and out["cma"]["value"] < 0
+    assert any(t["stable"] and t["alpha"] == {"value": 0, "unit": "deg"} for t in out["trims"])
     assert npz.exists() and png.stat().st_size > 10000 and (tmp_path / "cp.png").exists()
-    assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "0.3", "--json", "--quiet"]) == 0  # 0.3 is no binary fraction
-    assert json.loads(capsys.readouterr().out)["angles"] == 1201
-    assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "10", "--model", "specular"]) == 0
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--alpha-step-deg", "0.3", "--json", "--quiet"]) == 0  # 0.3 is no binary fraction
+    assert json.loads(capsys.readouterr().out)["angles"]["value"] == 1201
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--alpha-step-deg", "10", "--model", "specular"]) == 0
     text = capsys.readouterr().out
     assert "surface specular" in text and "stable" in text
 
 
 def test_cli_aero_errors(tmp_path, capsys):
-    assert cli.main(["aero", str(EXAMPLE), "--scale", "0.001"]) == 1
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--scale", "0.001"]) == 1
     assert "only for a mesh file" in capsys.readouterr().err
-    assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "7"]) == 1
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--alpha-step-deg", "7"]) == 1
     assert "divides 360" in capsys.readouterr().err
-    assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "0"]) == 1
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--alpha-step-deg", "0"]) == 1
     assert "divides 360" in capsys.readouterr().err
-    assert cli.main(["aero", str(EXAMPLE), "--reference-area-m2", "0", "--quiet"]) == 1  # refused, not ignored
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--reference-area-m2", "0", "--quiet"]) == 1  # refused, not ignored
     capsys.readouterr()
-    assert cli.main(["aero", str(tmp_path / "v.ply")]) == 1
+    assert cli.main(["aero", "--vehicle", str(tmp_path / "v.ply")]) == 1
     assert "expected a vehicle file" in capsys.readouterr().err
     bad = tmp_path / "bad.stl"
     bad.write_bytes(_binary_stl(_cube_triangles())[:-1])
-    assert cli.main(["aero", str(bad), "--quiet"]) == 1
+    assert cli.main(["aero", "--vehicle", str(bad), "--quiet"]) == 1
     assert "truncated" in capsys.readouterr().err
-    assert cli.main(["aero", str(EXAMPLE), "--energy-accommodation", "1.5", "--quiet"]) == 1
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--energy-accommodation", "1.5", "--quiet"]) == 1
     assert "energy accommodation alpha_E must be in [0, 1], got 1.5" in capsys.readouterr().err
     assert not (tmp_path / "db.npz").exists()

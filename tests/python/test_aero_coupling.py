@@ -209,7 +209,7 @@ def test_simulate_nonlinear_on_the_command_line(capsys, tmp_path, spec):
     assert out["nonlinear"]["predictability"]["chaotic"] == verdict.chaotic
     if not verdict.numbers()["beyond_horizon"]:  # beyond it, the single run's figures are not printed
         assert out["nonlinear"]["motion"] == run.history.motion
-        assert out["nonlinear"]["max_abs_alpha_deg"] == math.degrees(run.history.max_abs_alpha)
+        assert out["nonlinear"]["max_abs_alpha"] == {"value": math.degrees(run.history.max_abs_alpha), "unit": "deg"}
     assert out["linear"][0]["label"] == "exact, kepler forcing"
     assert cli.main(["simulate", "--nonlinear", "--orbits", "0.5", "--quiet", "--plot-dir", str(tmp_path)]) == 0
     text = capsys.readouterr().out

@@ -52,7 +52,8 @@ def test_cli_simulate_axes_3(tmp_path, capsys):
     assert cli.main(["simulate", "--axes", "3", "--orbits", "0.5", "--points-per-orbit", "40",
                      "--roll0-deg", "0.05", "--yaw0-deg", "0.05", "--json", "--quiet", "--plot", str(png)]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["inputs"]["roll0_deg"] == pytest.approx(0.05) and out["max_abs_pitch_deg"] > 1
+    assert out["inputs"]["roll0"]["value"] == pytest.approx(0.05) and out["max_abs_pitch"]["value"] > 1
+    assert out["inputs"]["roll0"]["unit"] == out["max_abs_pitch"]["unit"] == "deg"
     assert png.exists()
     assert cli.main(["simulate", "--axes", "3", "--orbits", "0.5", "--points-per-orbit", "40"]) == 0
     assert "max |roll|" in capsys.readouterr().out
@@ -75,7 +76,7 @@ def test_aero_reports_lateral_derivatives(capsys):
     assert d["cnbeta"] == pytest.approx(-db.cma, rel=1e-9) and d["cnbeta"] > 0
     assert d["cnr"] == pytest.approx(db.cmq, rel=1e-9)
     assert db.summary()["lateral"] == d and db.as_dict()["lateral"] == d
-    assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "10", "--json", "--quiet"]) == 0
-    assert json.loads(capsys.readouterr().out)["lateral"]["cnbeta"] == pytest.approx(d["cnbeta"], rel=1e-12)
-    assert cli.main(["aero", str(EXAMPLE), "--alpha-step-deg", "10"]) == 0
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--alpha-step-deg", "10", "--json", "--quiet"]) == 0
+    assert json.loads(capsys.readouterr().out)["lateral"]["cnbeta"]["value"] == pytest.approx(d["cnbeta"], rel=1e-12)
+    assert cli.main(["aero", "--vehicle", str(EXAMPLE), "--alpha-step-deg", "10"]) == 0
     assert "C_nbeta" in capsys.readouterr().out

@@ -40,7 +40,7 @@ def _command(name: str, entry: str, out: Path) -> list[str]:
     if entry == "sweep":
         return ["sweep", *(profile if is_profile else [path]), *csv]
     if entry == "analyze":
-        return ["analyze", *(profile if is_profile else [path]), "--quick", "--output", str(out / "report")]
+        return ["analyze", *(profile if is_profile else [path]), "--quick", "--output-dir", str(out / "report")]
     if entry == "simulate":
         return ["simulate", path, "--plot-dir", str(out / "plots")]
     if entry == "dipte_sweep":
@@ -48,7 +48,7 @@ def _command(name: str, entry: str, out: Path) -> list[str]:
     if entry == "uq":
         return ["uq", *(profile if is_profile else [path]), "--npz", str(out / "u.npz")]
     if entry == "aero":
-        return ["aero", path, "--npz", str(out / "a.npz"), "--csv", str(out / "a.csv")]
+        return ["aero", "--vehicle", path, "--npz", str(out / "a.npz"), "--csv", str(out / "a.csv")]
     raise AssertionError(entry)
 
 

@@ -32,11 +32,11 @@ def _run(capsys, tmp_path, *argv):
 
 
 def test_flow_options_have_the_profile_checks(tmp_path, capsys):
-    code, err = _run(capsys, tmp_path, "aero", str(EXAMPLE), "--molar-mass-kg-mol", "16", "--npz", "a.npz")
+    code, err = _run(capsys, tmp_path, "aero", "--vehicle", str(EXAMPLE), "--molar-mass-kg-mol", "16", "--npz", "a.npz")
     assert code == 1
     assert err == ("dipte aero: error: --molar-mass-kg-mol must be finite and within [0.001, 1) kg/mol, got 16 "
                    "(the option is in kg/mol, not g/mol)\n")
-    code, err = _run(capsys, tmp_path, "aero", str(EXAMPLE), "--temperature-k", "-5", "--npz", "a.npz")
+    code, err = _run(capsys, tmp_path, "aero", "--vehicle", str(EXAMPLE), "--temperature-k", "-5", "--npz", "a.npz")
     assert code == 1 and "--temperature-k must be finite and within [1, 100000] K, got -5" in err
     assert os.listdir(tmp_path) == []
     # The same function in the API, as the profile reader uses it.
@@ -45,13 +45,13 @@ def test_flow_options_have_the_profile_checks(tmp_path, capsys):
 
 
 def test_a_centre_of_mass_off_the_body_is_refused_unless_stated(tmp_path, capsys):
-    code, err = _run(capsys, tmp_path, "aero", str(EXAMPLE), "--center-of-mass-m", "100", "0", "0",
+    code, err = _run(capsys, tmp_path, "aero", "--vehicle", str(EXAMPLE), "--center-of-mass-m", "100", "0", "0",
                      "--npz", "a.npz", "--quiet")
     assert code == 1, err
     assert "--center-of-mass-m (100, 0, 0) m lies outside the bounding box of the mesh (x [" in err
     assert "center_of_mass_outside = true" in err
     assert os.listdir(tmp_path) == []
-    code, err = _run(capsys, tmp_path, "aero", str(EXAMPLE), "--center-of-mass-m", "100", "0", "0",
+    code, err = _run(capsys, tmp_path, "aero", "--vehicle", str(EXAMPLE), "--center-of-mass-m", "100", "0", "0",
                      "--center-of-mass-outside", "--alpha-step-deg", "90", "--quiet", "--json")
     assert code == 0, err
 
@@ -77,7 +77,7 @@ def test_a_mesh_that_is_a_device_is_refused_before_reading(tmp_path, capsys):
     link.symlink_to("/dev/zero")
     _core._signal_at_check(sys.maxsize, signal.SIGINT)  # counting only
     try:
-        code, err = _run(capsys, tmp_path, "aero", str(link), "--quiet")
+        code, err = _run(capsys, tmp_path, "aero", "--vehicle", str(link), "--quiet")
     finally:
         checks = _core._signal_at_check(0, 0)
     assert code == 1
@@ -131,7 +131,7 @@ def test_dipte_aero_stops_at_any_check(tmp_path, capsys, signum, code, word):
     vehicle = _vehicle(tmp_path, 24)
     out = tmp_path / "out"
     out.mkdir()
-    argv = ["aero", str(vehicle), "--alpha-step-deg", "10", "--threads", "1", "--npz", str(out / "a.npz"),
+    argv = ["aero", "--vehicle", str(vehicle), "--alpha-step-deg", "10", "--threads", "1", "--npz", str(out / "a.npz"),
             "--csv", str(out / "a.csv"), "--quiet"]
     total = _checks(capsys, tmp_path, *argv)
     for f in out.iterdir():
@@ -146,9 +146,9 @@ def test_dipte_aero_stops_at_any_check(tmp_path, capsys, signum, code, word):
 def test_loading_a_large_vehicle_checks_in_proportion(tmp_path, capsys):
     # Building, matching the edges and setting up the panels check at least once per 65536
     # triangles of each loop: four times the triangles, at least three times the checks.
-    small = _checks(capsys, tmp_path, "aero", str(_vehicle(tmp_path, 32)), "--alpha-step-deg", "180",
+    small = _checks(capsys, tmp_path, "aero", "--vehicle", str(_vehicle(tmp_path, 32)), "--alpha-step-deg", "180",
                     "--threads", "1", "--quiet")
-    large = _checks(capsys, tmp_path, "aero", str(_vehicle(tmp_path, 128)), "--alpha-step-deg", "180",
+    large = _checks(capsys, tmp_path, "aero", "--vehicle", str(_vehicle(tmp_path, 128)), "--alpha-step-deg", "180",
                     "--threads", "1", "--quiet")
     assert large >= 3 * small, (small, large)
 
@@ -161,7 +161,7 @@ def test_uq_sampling_stops_at_a_check(tmp_path, capsys):
     out.mkdir()
     for n in (1, 3, 6):  # among the first checks: the model's set-up and the sampling
         got, err = _stopped(capsys, tmp_path, n, signal.SIGINT, "uq", str(config), "--npz", str(out / "u.npz"),
-                            "--summary", str(out / "u.json"), "--quiet")
+                            "--json-summary", str(out / "u.json"), "--quiet")
         assert got == 130 and "interrupted" in err and "Traceback" not in err, (n, err)
         assert list(out.iterdir()) == []
 

@@ -107,7 +107,7 @@ def test_uq_stops_in_its_estimates_and_in_its_store(tmp_path, capsys, signum, co
     out = tmp_path / "out"
     out.mkdir()
     one = ["--set", "sweep.threads=1"]  # the same checks in every run (none are timed)
-    for argv in (["uq", str(config), *one, "--npz", str(out / "u.npz"), "--summary", str(out / "u.json")],
+    for argv in (["uq", str(config), *one, "--npz", str(out / "u.npz"), "--json-summary", str(out / "u.json")],
                  ["uq", str(config), *one, "--zarr", str(out / "u.zarr"), "--chunk", "1024"]):
         total = _checks(out, capsys, argv)
         shutil.rmtree(out)

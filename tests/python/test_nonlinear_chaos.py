@@ -90,7 +90,14 @@ def test_regular_libration_against_scipy_and_its_log_t_over_t_decay():
 def _simulate_json(capsys, *extra) -> dict:
     assert cli.main(["simulate", "--nonlinear", "--no-co-rotation", "--orbits", "8", "--points-per-orbit", "100",
                      "--json", *extra]) == 0
-    return json.loads(capsys.readouterr().out)["nonlinear"]
+    return _values(json.loads(capsys.readouterr().out)["nonlinear"])
+
+
+def _values(node):
+    """--json's {"value", "unit"} quantities (docs/cli.md) as their values."""
+    if isinstance(node, dict):
+        return node["value"] if set(node) == {"value", "unit"} else {k: _values(v) for k, v in node.items()}
+    return [_values(v) for v in node] if isinstance(node, list) else node
 
 
 def test_default_run_is_chaotic_and_its_horizon_reproducible_across_tolerances(capsys):
@@ -99,7 +106,7 @@ def test_default_run_is_chaotic_and_its_horizon_reproducible_across_tolerances(c
     a, b = coarse["predictability"], fine["predictability"]
     assert a["chaotic"] and b["chaotic"]
     assert a["horizon_orbits"] == pytest.approx(b["horizon_orbits"], rel=0.1)
-    assert a["uncertainty_rad"] == 1e-10 and a["threshold_rad"] == 1.0 and a["fine_rtol"] == 1e-12
+    assert a["uncertainty"] == 1e-10 and a["threshold"] == 1.0 and a["fine_rtol"] == 1e-12
     assert a["horizon_s"] == pytest.approx(a["horizon_orbits"] * a["ftle_per_orbit"] / a["ftle_per_s"], rel=1e-12)
     # 8 orbits end within the horizon (about 16): the single run's figures are printed, and the
     # ensemble of a chaotic run beside them.

@@ -43,13 +43,12 @@ OUT_OF_SCOPE = {"dipte._core": "the compiled engine: docstrings from the C++ bin
 #: Modules not yet converted to numpydoc's layout: walked, and each object an xfail with the
 #: reason (not strict: when a module is converted, its entry here is removed).
 NOT_YET_CONVERTED = {
-    "cli": "dipte.cli not yet converted to numpydoc's layout (the command line; docs/cli.md)",
     "floquet": "dipte.floquet not yet converted to numpydoc's layout",
 }
 
 #: The library modules checked (the private modules _files, _export, _signals, _pickling are
 #: implementation, not API, and not walked).
-MODULES = ("aero", "attitude", "chart", "distributed", "fit", "nonlinear", "pitch", "plots", "report", "summary",
+MODULES = ("aero", "attitude", "chart", "cli", "distributed", "fit", "nonlinear", "pitch", "plots", "report", "summary",
            "timeline", "uq")
 
 

@@ -138,10 +138,10 @@ def test_uq_and_aero_outputs_naming_one_file_are_a_usage_error(tmp_path, capsys)
         (["uq", "--npz", "X", "--plot-dir", "X"], "--npz 'X' and --plot-dir 'X' are the same file"),
         (["uq", "--npz", "D/uq_inputs.png", "--plot-dir", "D"],
          "--npz 'D/uq_inputs.png' and --plot-dir (uq_inputs.png) 'D/uq_inputs.png'"),
-        (["uq", "--npz", "s.json", "--summary", "./s.json"], "--npz 's.json' and --summary './s.json'"),
+        (["uq", "--npz", "s.json", "--json-summary", "./s.json"], "--npz 's.json' and --json-summary './s.json'"),
         (["uq", "--zarr", "s.zarr", "--plot-dir", "s.zarr"], "--plot-dir 's.zarr' and --zarr 's.zarr'"),
-        (["aero", vehicle, "--npz", "same.out", "--csv", "same.out"], "--npz 'same.out' and --csv 'same.out'"),
-        (["aero", vehicle, "--plot", "X.png", "--plot-pressure", "./X.png"],
+        (["aero", "--vehicle", vehicle, "--npz", "same.out", "--csv", "same.out"], "--npz 'same.out' and --csv 'same.out'"),
+        (["aero", "--vehicle", vehicle, "--plot", "X.png", "--plot-pressure", "./X.png"],
          "--plot 'X.png' and --plot-pressure './X.png'"),
     ]
     for args, message in cases:
@@ -234,7 +234,7 @@ def test_a_killed_analyze_leaves_partials_the_next_run_removes(tmp_path, capsys,
     def seen(*args, **kwargs):
         raise dipte.InputError("stopped after the clean-up")
     monkeypatch.setattr(dipte.report, "compute", seen)
-    code, err = _run_cli(["analyze", "--quick", "--output", str(out), "--quiet"], tmp_path, capsys)
+    code, err = _run_cli(["analyze", "--quick", "--output-dir", str(out), "--quiet"], tmp_path, capsys)
     assert code == 1 and "stopped after the clean-up" in err, err
     assert sorted(p.name for p in out.iterdir()) == [".dipte-partial-link", "report.html"]
     assert (out / "report.html").read_text() == "earlier good report"
@@ -262,7 +262,7 @@ def test_analyze_replaces_no_fifo_in_its_folder(tmp_path, capsys, monkeypatch):
         return _Staged()
     monkeypatch.setattr(dipte.report, "compute", lambda *a, **k: {})
     monkeypatch.setattr(dipte.report, "render", staged)
-    code, err = _run_cli(["analyze", "--quick", "--output", str(out), "--quiet"], tmp_path, capsys)
+    code, err = _run_cli(["analyze", "--quick", "--output-dir", str(out), "--quiet"], tmp_path, capsys)
     assert code == 1 and "results.json' is a FIFO (named pipe), not a regular file" in err, err
     assert sorted(p.name for p in out.iterdir()) == ["results.json"]
     assert stat.S_ISFIFO(os.stat(out / "results.json").st_mode)

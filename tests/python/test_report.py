@@ -370,8 +370,9 @@ def test_json_output_is_standard(capsys):
     assert "NaN" not in text
     out = json_module.loads(text)
     # Period doubling (phi = -128.46): rho is the odd integer 7 of its instability interval.
-    assert out["rotation_number_half_turns_per_orbit"] == 7.0
-    assert out["margin_damping_sum"]["distance"] is None  # no boundary within w +- 50
+    assert out["rotation_number"] == {"value": 7.0, "unit": "half-turns per orbit"}
+    assert out["margin_damping_sum"]["distance"] == {"value": None, "unit": "-"}  # no boundary within w +- 50
+    assert out["margin_inertia"]["searched_span"]["unit"] == "kg m^2"  # the parameter's unit
     # The margins are about the forced periodic motion, which moves with the parameter: never
     # guaranteed (docs/model.md, "Margins about the periodic motion"); about alpha = 0 the C_ma
     # search is (rho is monotone in C_ma there).

@@ -248,7 +248,7 @@ def test_point_output_gives_the_roll_yaw_verdict_beside_pitchs(capsys):
     out = json.loads(capsys.readouterr().out)
     ry = out["roll_yaw"]
     assert ry["reference"] == "periodic motion" and ry["classification"] == "neutral"
-    assert ry["repeated_multiplier"] == 1 and len(ry["multipliers"]) == 4
+    assert ry["repeated_multiplier"] == {"value": 1, "unit": "-"} and len(ry["multipliers"]["value"]) == 4
     assert cli.main(["floquet"]) == 0
     assert "roll-yaw (linear, about the periodic motion" in capsys.readouterr().out
 

@@ -358,12 +358,13 @@ def test_cli_runs_writes_and_reports_errors(tmp_path, capsys):
     cfg = tmp_path / "uq.toml"
     cfg.write_text(UQ_CONFIG)
     npz, summary, plots = tmp_path / "out" / "s.npz", tmp_path / "out" / "s.json", tmp_path / "plots"
-    code = cli.main(["uq", str(cfg), "--quiet", "--npz", str(npz), "--summary", str(summary),
+    code = cli.main(["uq", str(cfg), "--quiet", "--npz", str(npz), "--json-summary", str(summary),
                      "--plot-dir", str(plots), "--json", "--set", "uq.seed=7"])
     out = capsys.readouterr().out
     assert code == 0
     data = json.loads(out)
-    assert data["seed"] == 7 and 0 <= data["probability"]["hill_stable"]["estimate"] <= 1
+    assert data["seed"] == {"value": 7, "unit": "-"}  # --json: every number a quantity (docs/cli.md)
+    assert 0 <= data["probability"]["hill_stable"]["estimate"]["value"] <= 1
     assert npz.exists() and summary.exists()
     assert sorted(p.name for p in plots.iterdir()) == ["uq_convergence.png", "uq_inputs.png"]
     # Errors: exit 1 and a message naming the key, before anything is computed or written.
@@ -375,7 +376,7 @@ def test_cli_runs_writes_and_reports_errors(tmp_path, capsys):
     assert "did you mean 'uniform'" in capsys.readouterr().err
     assert cli.main(["uq", "--quiet"]) == 1  # the defaults have no uncertain inputs
     assert "no uncertain inputs" in capsys.readouterr().err
-    assert cli.main(["uq", str(cfg), "--quiet", "--npz", str(tmp_path / "x"), "--summary", str(tmp_path / "x")]) == 2
+    assert cli.main(["uq", str(cfg), "--quiet", "--npz", str(tmp_path / "x"), "--json-summary", str(tmp_path / "x")]) == 2
     assert "same file" in capsys.readouterr().err
 
 

@@ -73,7 +73,7 @@ def test_chart_of_1e8_cells_to_zarr_in_bounded_memory(tmp_path, store):
     cells = N * N
     assert peak < PEAK_LIMIT, f"peak resident memory {peak / 2**20:.0f} MiB for {cells} cells"
     summary = json.loads((tmp_path / "out.json").read_text())
-    assert summary["cells"] == cells and summary["written"] == [str(store)]
+    assert summary["cells"]["value"] == cells and summary["written"] == [str(store)]
 
     # zarr alone reads the store: shapes, chunks, every chunk recorded complete.
     group = zarr.open_group(str(store), mode="r")
@@ -95,7 +95,7 @@ def test_chart_of_1e8_cells_to_zarr_in_bounded_memory(tmp_path, store):
         counts += np.bincount(group["hill_class"][start:start + 1000].ravel().astype(np.int64), minlength=4)[:4]
     assert counts.sum() == cells
     for k, name in enumerate(CLASS_NAMES):
-        assert summary["fractions"][name] == counts[k] / cells, name
+        assert summary["fractions"][name]["value"] == counts[k] / cells, name
     assert 0 < counts[CLASS_NAMES.index("stable")] < cells  # the counts check something
 
     # Spot checks against one engine call on a small chart of some rows and columns, the axes'
@@ -120,4 +120,4 @@ def test_chart_of_1e8_cells_to_zarr_in_bounded_memory(tmp_path, store):
         np.testing.assert_array_equal(getattr(part, k), small[k], err_msg=k)
     assert part.steps_per_period == small["steps_per_period"]
     print(f"{cells} cells to Zarr: peak resident memory {peak / 2**20:.0f} MiB, CPU "
-          f"{usage.ru_utime + usage.ru_stime:.0f} s, {summary['seconds']:.0f} s in the run")
+          f"{usage.ru_utime + usage.ru_stime:.0f} s, {summary['seconds']['value']:.0f} s in the run")
