@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import functools
 import json
 import math
 import os
@@ -73,6 +74,7 @@ NAMED_UNITS = {"seconds": ("seconds", "s"), "us_per_cell": ("time_per_cell", "us
                "alpha_deg_first": ("alpha_first", "deg"), "alpha_deg_last": ("alpha_last", "deg")}
 
 
+@functools.lru_cache(maxsize=1)
 def _parameter_units() -> dict:
     """Registry parameter name -> unit (docs/parameters.md): the unit of a field named after a parameter."""
     return {par.name: par.unit for par in parameters()}
