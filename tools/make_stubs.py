@@ -41,25 +41,31 @@ CHOICE_PARAMETERS = {
     "model": ("gas_surface_model",),
 }
 # Names that other parameters use for other strings (a file's path, a text's source label): a
-# choice only where the default says so.
+# choice only where the default says so, or where the function is named here (a default None
+# that means "unchanged").
 NEEDS_DEFAULT = {"path", "source", "model", "method"}
+CHOICE_IN = {"with_options": {"source"}}
 PARAMETER = re.compile(r"\b(?P<name>[a-z_]+): str(?P<none> \| None)?(?P<default> = (?:'(?P<value>[^']*)'|None))?(?=[,)])")
 
 
 def literal_choices(text: str, tables: dict[str, list[str]]) -> str:
     """The stub text with every choice parameter's `str` replaced by its Literal type."""
-    def replace(m: re.Match) -> str:
+    def replace(m: re.Match, function: str) -> str:
         name, value = m.group("name"), m.group("value")
         candidates = [k for k in CHOICE_PARAMETERS.get(name, ()) if k in tables]
         if value is not None:
             candidates = [k for k in candidates if value in tables[k]]
-        elif name in NEEDS_DEFAULT:
+        elif name in NEEDS_DEFAULT and name not in CHOICE_IN.get(function, ()):
             candidates = []
         if len(candidates) != 1:
             return m.group(0)
         names = ", ".join(repr(n) for n in tables[candidates[0]])
         return f"{name}: typing.Literal[{names}]{m.group('none') or ''}{m.group('default') or ''}"
-    return PARAMETER.sub(replace, text)
+    lines = []
+    for line in text.splitlines(keepends=True):  # a stub's signature is one line
+        function = re.search(r"\bdef (\w+)\(", line)
+        lines.append(PARAMETER.sub(lambda m: replace(m, function.group(1) if function else ""), line))
+    return "".join(lines)
 
 
 def choice_tables() -> dict[str, list[str]]:

@@ -1174,7 +1174,7 @@ class ModelSpec:
         """
         A registry parameter's value (in its unit: see parameters()).
         """
-    def with_options(self, forcing: typing.Literal['kepler', 'paper', 'none'] | None = None, gravity_gradient: bool | None = None, source: str | None = None, profile: DensityProfile | None = None, fit_sampling: typing.Literal['uniform', 'paper'] | None = None, co_rotating: bool | None = None) -> ModelSpec:
+    def with_options(self, forcing: typing.Literal['kepler', 'paper', 'none'] | None = None, gravity_gradient: bool | None = None, source: typing.Literal['exact', 'fit'] | None = None, profile: DensityProfile | None = None, fit_sampling: typing.Literal['uniform', 'paper'] | None = None, co_rotating: bool | None = None) -> ModelSpec:
         """
         A copy with the forcing ('kepler', 'paper', 'none'), the gravity gradient, the source ('exact', 'fit'), the density profile, the fit's sampling ('uniform', 'paper') or the co-rotating atmosphere changed.
         """
