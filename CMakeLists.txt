@@ -123,6 +123,9 @@ if(DIPTE_SANITIZE OR DIPTE_FUZZ)
   # anywhere else it still stops the program (UBSAN_OPTIONS=halt_on_error=1).
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     target_compile_options(dipte_core PUBLIC -fsanitize-recover=float-cast-overflow)
+    # Eigen's own code without UBSan's checks (ASan keeps them): see the file for why.
+    target_compile_options(dipte_core PUBLIC
+      "-fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/ubsan_ignore.txt")
   endif()
   # libFuzzer's coverage instrumentation, PRIVATE: the core is compiled once for both the
   # sanitizer tests and the fuzz targets (one build folder). A program linked without
