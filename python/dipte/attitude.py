@@ -15,6 +15,8 @@ from ._core import (
     AttitudeHistory, AttitudeInitial, IntegratorOptions, ModelSpec, PitchModel, make_pitch_model,
     simulate_attitude as engine_simulate_attitude,
 )
+
+__all__ = ["attitude_run", "simulate_attitude", "AttitudeRun", "AttitudeHistory", "AttitudeInitial"]
 from ._export import Variable, dataframe, dataset, html_table, number
 from .nonlinear import MOMENT_CURVES, curve_for, moment_curve
 

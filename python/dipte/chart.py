@@ -18,6 +18,7 @@ from ._core import (
     DipteChartSpec, FastOptions, InputError, MathieuChartSpec, MathieuSystem, ModelSpec, SweepAxis, SweepOptions,
     evaluate_points_dipte, evaluate_points_mathieu, hill_class_legend, linear_axis, log_axis, mathieu_fast_options,
     choices, nearest_name, parameter, parameters, stable_bands, sweep_dipte, sweep_mathieu, uncertain_parameter_names,
+    chart_spec, sweep_system,  # re-exported: dipte.chart is their place in the API
 )
 from ._export import Variable, attrs, dataframe, dataset, html_table, number, pandas, span, unit_name
 from ._files import NpzReader, atomic_write_bytes, finite_or_none, write_npz

@@ -10,9 +10,12 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ._core import (
-    DensityProfile, InputError, Orbit, PeriodicSpline, fit_basis, held_out_times, residual_stats, sample_exact,
-    sample_orbit,
+    BasisFit, BasisOptions, BasisSeries, DensityProfile, InputError, Orbit, PeriodicSpline, ResidualStats, ellipj,
+    ellipk, fit_basis, held_out_times, residual_stats, sample_exact, sample_orbit,
 )
+
+__all__ = ["fit_basis", "BasisFit", "BasisOptions", "BasisSeries", "PeriodicSpline", "ResidualStats", "residual_stats",
+           "held_out_times", "ellipj", "ellipk", "density_fit_table", "format_fit_table", "FitRow", "PAPER_CHOICE"]
 
 #: The paper's choice: sn basis, k = 0.4405 (m = k^2 = 0.19404), zeta_j = j omega_0 t,
 #: fitted to rho itself (linear target).

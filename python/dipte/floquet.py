@@ -1,6 +1,16 @@
 """Floquet analysis at one design point (docs/model.md), the stability margin (the ends of the
 band or instability interval holding a design value) and every stable band of a parameter in a
-range, both from the lifted rotation number (docs/model.md, "Stability regions")."""
+range, both from the lifted rotation number (docs/model.md, "Stability regions"), and the
+linear roll-yaw analysis (docs/model.md, "Roll and yaw").
+
+``analyze_point`` is the one Floquet analysis of a model or of any periodic system
+(``MathieuSystem``, ``SeriesSystem``, ``TabulatedSystem``, ``AffineSystem``, a Python
+subclass of ``PeriodicSystem``), on the fast path or the CVODE path; its ``FloquetResult``
+holds both monodromies, the Hill class (``HillSpectrum``; ``hill_spectrum`` from phi alone)
+and every check. ``lyapunov_reduction`` is Lyapunov's criterion and the paper's reduction,
+``stability_margin`` and ``stable_bands`` the margins, ``roll_yaw`` and ``roll_yaw_chart``
+the roll-yaw class at a point and over a grid.
+"""
 from __future__ import annotations
 
 import math
@@ -8,24 +18,70 @@ import math
 import numpy as np
 
 from ._core import (
-    ConvergenceError, FloquetResult, IntegratorOptions, ModelSpec, ModelSystem, PitchModel,
-    RollYawResult, SweepOptions, check_choice, choices, default_margin_span, floquet_cvode, floquet_fast, make_pitch_model, roll_yaw_chart as engine_roll_yaw_chart,
+    AffineSystem, ConvergenceError, FastOptions, FloquetResult, HillSpectrum, IntegratorOptions, LyapunovReduction,
+    MathieuSystem, ModelSpec, ModelSystem, PeriodicSystem, PitchModel, RollYawResult, RollYawSpectrum, SeriesSystem,
+    StabilityMargin, StableBand, StableBands, SweepOptions, TabulatedSystem, fast_path_isa, hill_spectrum,
+    lyapunov_reduction, roll_yaw_spectrum, check_choice, choices, default_margin_span, floquet_cvode, floquet_fast, make_pitch_model, roll_yaw_chart as engine_roll_yaw_chart,
     roll_yaw_floquet, stability_margin as engine_stability_margin, stable_bands as engine_stable_bands,
 )
 from ._export import Variable, dataframe, dataset, html_table, number, span, unit_name
 from .chart import _axis_label, _axis_unit
 from .nonlinear import _to_moment_curve, curve_for
 
+__all__ = ["analyze_point", "FloquetResult", "FastOptions", "HillSpectrum", "hill_spectrum", "fast_path_isa",
+           "PeriodicSystem", "ModelSystem", "MathieuSystem", "SeriesSystem", "TabulatedSystem", "AffineSystem",
+           "lyapunov_reduction", "LyapunovReduction", "stability_margin", "StabilityMargin", "stable_bands",
+           "StableBand", "StableBands", "margin_span", "roll_yaw", "roll_yaw_chart", "RollYawGrid", "RollYawResult",
+           "RollYawSpectrum", "roll_yaw_spectrum", "ROLL_YAW_CLASSES"]
+
 
 _SWEEP = SweepOptions()  # the chart's defaults: one point is computed as a chart's cell
 
 
-def analyze_point(model: PitchModel, path: str = _SWEEP.path, fast=None, cvode=None,
+def analyze_point(model: PitchModel | PeriodicSystem, path: str = _SWEEP.path, fast: FastOptions | None = None,
+                  cvode: IntegratorOptions | None = None,
                   boundary_tolerance: float = _SWEEP.boundary_tolerance) -> FloquetResult:
-    """Both monodromies and every check for the model's coefficients (forcing ignored), on the
-    fast path (fast: FastOptions) or the cvode path (cvode: IntegratorOptions; by default both
-    as a chart's, SweepOptions())."""
-    system = ModelSystem(model)
+    """The Floquet analysis of one periodic system: both monodromies and every check.
+
+    A PitchModel is analysed through its coefficients (its forcing ignored: the homogeneous
+    equation about alpha = 0), as a chart computes one cell; any other periodic system
+    (MathieuSystem, SeriesSystem, TabulatedSystem, AffineSystem, a Python subclass of
+    PeriodicSystem) as it is. The fast path is 6th-order Magnus on a fixed grid with a
+    Richardson error estimate (UntrustedEstimateWarning when the estimate is not trusted), the
+    cvode path integrates both monodromies with CVODE over one period.
+
+    Parameters
+    ----------
+    model : PitchModel or PeriodicSystem
+        The model (make_model) or the periodic system.
+    path : str
+        'fast' or 'cvode' (default the chart's, 'fast').
+    fast : FastOptions, optional
+        The fast path's options (default the chart's, SweepOptions().fast).
+    cvode : IntegratorOptions, optional
+        CVODE's options on the cvode path (default the chart's, SweepOptions().cvode: Adams,
+        rtol 1e-12, atol 1e-14).
+    boundary_tolerance : float
+        |phi| within this of 1 is a stability boundary [-] (default 1e-8).
+
+    Returns
+    -------
+    FloquetResult
+        phi, the Floquet multipliers and exponents, the Hill class, the rotation number, the
+        damped spectral radius and the checks (error estimate, Wronskian).
+
+    Raises
+    ------
+    InputError
+        Where path is neither 'fast' nor 'cvode'.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> r = dipte.analyze_point(dipte.make_model(forcing="none"))
+    >>> m = dipte.analyze_point(dipte.floquet.MathieuSystem(a=1.0, q=0.2), path="cvode")
+    """
+    system = model if isinstance(model, PeriodicSystem) else ModelSystem(model)
     if check_choice("sweep_path", path, "Floquet path") == "fast":
         return floquet_fast(system, fast or _SWEEP.fast, boundary_tolerance)
     return floquet_cvode(system, cvode or _SWEEP.cvode, boundary_tolerance)
@@ -57,22 +113,55 @@ def _given(**options) -> dict:
 def roll_yaw(model: PitchModel, curve=None, reference: str | None = None,
              integrator: IntegratorOptions | None = None,
              boundary_tolerance: float | None = None) -> RollYawResult:
-    """The linear roll-yaw Floquet analysis (docs/model.md, "Roll and yaw") of the model's
-    vehicle, lateral derivatives and orbit on the CVODE path: the 4 x 4 monodromy of
-    (phi, psi, phi', psi'), its multipliers, class ('stable', 'neutral', 'unstable',
-    'asymptotically_stable', 'boundary'), max |lambda|, error estimate, and the reference pitch
-    motion it is linearised about: reference 'periodic_motion' (the forced periodic pitch; the
-    model's forcing must be kepler; curve: C_m(alpha), None for C_ma alpha) or 'alpha_zero' (a
-    labelled comparison, result.reference_label 'alpha = 0'). integrator: CVODE's options
-    (default Adams, rtol 1e-11, atol 1e-13; the error estimate from a second run at 100 times both).
-    None takes the engine's default (periodic_motion, those options, boundary tolerance 1e-8)."""
+    """The linear roll-yaw Floquet analysis of the model (docs/model.md, "Roll and yaw").
+
+    The model's vehicle, lateral derivatives and orbit, on the CVODE path: the 4 x 4 monodromy
+    of (phi, psi, phi', psi'), its multipliers, class ('stable', 'neutral', 'unstable',
+    'asymptotically_stable', 'boundary'), max |lambda|, error estimate, and the reference
+    pitch motion it is linearised about. An argument left None takes the engine's default.
+
+    Parameters
+    ----------
+    model : PitchModel
+        The model (make_model).
+    curve : optional
+        C_m(alpha) of the reference pitch motion (a MomentCurve or what moment_curve takes);
+        None: C_m = C_ma alpha.
+    reference : str, optional
+        'periodic_motion' (the forced periodic pitch; the model's forcing must be kepler; the
+        default) or 'alpha_zero' (a labelled comparison, result.reference_label 'alpha = 0').
+    integrator : IntegratorOptions, optional
+        CVODE's options (default Adams, rtol 1e-11, atol 1e-13; the error estimate from a
+        second run at 100 times both).
+    boundary_tolerance : float, optional
+        A multiplier within this of the unit circle is a boundary [-] (default 1e-8).
+
+    Returns
+    -------
+    RollYawResult
+        The monodromy, multipliers, class, spectral radius [per orbit], error estimate and
+        the reference motion.
+
+    Raises
+    ------
+    ConvergenceError
+        Where no forced periodic pitch motion is found (reference 'periodic_motion').
+
+    Examples
+    --------
+    >>> import dipte
+    >>> r = dipte.floquet.roll_yaw(dipte.make_model(), reference="alpha_zero")
+    """
     return roll_yaw_floquet(model, curve, **_given(reference=reference, integrator=integrator,
                                                    boundary_tolerance=boundary_tolerance))
 
 
 class RollYawGrid(dict):
-    """roll_yaw_chart's answer: a dict ('axes', 'classes', 'class_names', 'spectral_radius',
-    'error_estimate', 'reference') with a short repr and the exports of a chart."""
+    """roll_yaw_chart's answer: a dict with a short repr and the exports of a chart.
+
+    Its keys: 'axes' {name: values}, 'classes', 'class_names', 'spectral_radius',
+    'error_estimate' and 'reference' (see roll_yaw_chart).
+    """
 
     def _shares(self) -> list:
         names, counts = np.unique(np.asarray(self["class_names"], dtype=str), return_counts=True)
@@ -103,16 +192,31 @@ class RollYawGrid(dict):
                                  "the estimate of the error of the spectral radius (nan: no reference)")]
 
     def to_xarray(self):
-        """The chart as an xarray Dataset: one dimension per axis (named with its unit, e.g.
-        `inertia_xx_kg_m2`), `classes` (codes of ROLL_YAW_CLASSES, -1: no periodic reference;
-        CF flag attributes), `spectral_radius` [per orbit], `error_estimate`; attrs: the
-        reference. Needs xarray (pip install 'dipte[xarray]')."""
+        """The chart as an xarray Dataset.
+
+        Needs xarray (pip install 'dipte[xarray]').
+
+        Returns
+        -------
+        xarray.Dataset
+            One dimension per axis (named with its unit, e.g. `inertia_xx_kg_m2`), `classes`
+            (codes of ROLL_YAW_CLASSES, -1: no periodic reference; CF flag attributes),
+            `spectral_radius` [per orbit], `error_estimate` [-]; attrs: the reference.
+        """
         coords, variables = self._variables()
         return dataset(coords, variables, {"reference": self["reference"]})
 
     def to_dataframe(self):
-        """The chart as a pandas DataFrame, one row per cell (a MultiIndex over the axes, C
-        order), columns classes, spectral_radius, error_estimate. Needs pandas."""
+        """The chart as a pandas DataFrame, one row per cell.
+
+        Needs pandas.
+
+        Returns
+        -------
+        pandas.DataFrame
+            A MultiIndex over the axes (C order); columns classes, spectral_radius [per orbit],
+            error_estimate [-].
+        """
         coords, variables = self._variables()
         return dataframe(coords, variables, {"reference": self["reference"]})
 
@@ -120,12 +224,38 @@ class RollYawGrid(dict):
 def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: str | None = None,
                    integrator: IntegratorOptions | None = None,
                    boundary_tolerance: float | None = None) -> RollYawGrid:
-    """The roll-yaw class over a grid of registry axes (a list of dipte.axis / SweepAxis; any
-    registry parameter, e.g. inertia_xx and inertia_zz), on the CVODE path, cell by cell as
-    roll_yaw. Returns a dict: 'axes' {name: values}, 'classes' (an int array shaped by the axes,
-    the codes of ROLL_YAW_CLASSES, -1 where no periodic pitch exists), 'class_names' (the same as
-    strings, 'no_reference' for -1), 'spectral_radius' [-] and 'error_estimate' [-] (NaN where -1),
-    'reference' (a RollYawGrid: that dict, with to_xarray and to_dataframe)."""
+    """The roll-yaw class over a grid of registry axes, cell by cell as roll_yaw.
+
+    On the CVODE path. An argument left None takes the engine's default, as for roll_yaw.
+
+    Parameters
+    ----------
+    axes : list of SweepAxis
+        The axes (dipte.axis; any registry parameter, e.g. inertia_xx and inertia_zz).
+    spec : ModelSpec, optional
+        The model (default ModelSpec(), the DiPTE defaults).
+    curve : optional
+        C_m(alpha) of the reference pitch motion, as roll_yaw takes it.
+    reference : str, optional
+        'periodic_motion' or 'alpha_zero', as roll_yaw takes it.
+    integrator : IntegratorOptions, optional
+        CVODE's options, as roll_yaw takes them.
+    boundary_tolerance : float, optional
+        A multiplier within this of the unit circle is a boundary [-].
+
+    Returns
+    -------
+    RollYawGrid
+        A dict: 'axes' {name: values}, 'classes' (an int array shaped by the axes, the codes
+        of ROLL_YAW_CLASSES, -1 where no periodic pitch exists), 'class_names' (the same as
+        strings, 'no_reference' for -1), 'spectral_radius' [-] and 'error_estimate' [-] (NaN
+        where -1), 'reference'; with to_xarray and to_dataframe.
+
+    Examples
+    --------
+    >>> import dipte
+    >>> grid = dipte.floquet.roll_yaw_chart([dipte.axis("inertia_xx", 0.005, 0.008, 2)])
+    """
     spec = spec if spec is not None else ModelSpec()
     chart = engine_roll_yaw_chart(spec, list(axes), curve, **_given(reference=reference, integrator=integrator,
                                                                     boundary_tolerance=boundary_tolerance))
@@ -140,10 +270,27 @@ def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: s
 
 
 def roll_yaw_point(spec: ModelSpec, moment_curve: str = "linear") -> dict:
-    """The roll-yaw verdict of a design point as plain Python (the point outputs' `roll_yaw`):
-    about the forced periodic pitch when the spec's forcing is kepler (C_m(alpha) as for
-    nonlinear_run), else about alpha = 0 and labelled so. Where no periodic pitch exists the
-    verdict is {'reference': 'periodic motion', 'classification': None, 'error': why}."""
+    """The roll-yaw verdict of a design point as plain Python (the point outputs' `roll_yaw`).
+
+    About the forced periodic pitch when the spec's forcing is kepler (C_m(alpha) as for
+    nonlinear_run), else about alpha = 0 and labelled so.
+
+    Parameters
+    ----------
+    spec : ModelSpec
+        The configured model.
+    moment_curve : str
+        "linear" or "plate", as nonlinear_run takes it (the geometry's curve when the spec has
+        one).
+
+    Returns
+    -------
+    dict
+        reference, classification, multipliers [[re, im]], spectral_radius_per_orbit,
+        error_estimate, invariant_tolerance, repeated_multiplier, det_error and
+        reference_max_abs_alpha_deg; where no periodic pitch exists {'reference': 'periodic
+        motion', 'classification': None, 'error': why}.
+    """
     model = make_pitch_model(spec)
     reference = "periodic_motion" if model.forcing == "kepler" else "alpha_zero"
     curve, _ = curve_for(spec, moment_curve)
@@ -159,7 +306,18 @@ def roll_yaw_point(spec: ModelSpec, moment_curve: str = "linear") -> dict:
 
 
 def format_roll_yaw(v: dict) -> str:
-    """One line of text for roll_yaw_point's verdict."""
+    """One line of text for roll_yaw_point's verdict.
+
+    Parameters
+    ----------
+    v : dict
+        roll_yaw_point's answer.
+
+    Returns
+    -------
+    str
+        The line, indented by two spaces.
+    """
     if v["classification"] is None:
         return f"  roll-yaw (about the {v['reference']}): not computed: {v['error']}"
     repeated = {1: ", multiplier +1 repeated", -1: ", multiplier -1 repeated"}.get(v["repeated_multiplier"], "")

@@ -18,8 +18,19 @@ from ._core import (
     periodic_motion as engine_periodic_motion, plate_moment_curve, simulate_nonlinear as engine_simulate_nonlinear,
     stability_margin_about_motion as engine_stability_margin_about_motion,
 )
+from ._core import (
+    NonlinearEnsemble, NonlinearLyapunov, Predictability, five_number_summary, nonlinear_ensemble, nonlinear_lyapunov,
+    nonlinear_predictability,
+)
 from ._export import Variable, dataframe, dataset, html_table, number, span
 from .pitch import HistoryViews, _deprecated_figures
+
+__all__ = ["simulate_nonlinear", "nonlinear_run", "NonlinearRun", "NonlinearPitchHistory", "MomentCurve", "moment_curve",
+           "MOMENT_CURVES", "curve_for", "periodic_motion", "PeriodicMotion", "continue_periodic_motion", "PeriodicBranch",
+           "stability_margin_about_motion", "assess_nonlinear", "NonlinearAssessment", "nonlinear_verdict",
+           "NonlinearVerdict", "nonlinear_ensemble", "NonlinearEnsemble", "EnsembleOptions", "nonlinear_lyapunov",
+           "NonlinearLyapunov", "nonlinear_predictability", "Predictability", "PredictabilityOptions",
+           "five_number_summary", "FiveNumberSummary"]
 
 
 def periodic_motion(model: PitchModel, curve=None, **options) -> PeriodicMotion:

@@ -12,8 +12,12 @@ import numpy as np
 
 from ._core import (
     AeroCoefficients, CoefficientSource, DensityProfile, ExactSource, FitSource, InputError, IntegratorOptions,
-    Orbit, PitchHistory, PitchModel, PitchSummary, Vehicle, orbit_time_grid, simulate_pitch, summarize_pitch,
+    IntegratorStats, Orbit, PitchHistory, PitchModel, PitchSummary, Vehicle, orbit_time_grid, simulate_linear,
+    simulate_pitch, summarize_pitch,
 )
+
+__all__ = ["run_pitch", "PitchRun", "make_model", "make_source", "PitchHistory", "PitchSummary", "summarize_pitch",
+           "IntegratorOptions", "IntegratorStats", "simulate_linear", "HistoryViews", "SMALL_ANGLE_DEG"]
 from ._export import Variable, dataframe, dataset, html_table, number
 
 #: [deg] where sin(alpha) ~ alpha is off by 0.5 %: the linear model's reach. Beyond it the

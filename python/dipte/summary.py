@@ -6,6 +6,8 @@ from dataclasses import asdict, dataclass
 from ._core import DensityProfile, Orbit
 from ._export import html_table, number
 
+__all__ = ["orbit_summary", "OrbitSummary"]
+
 
 @dataclass(frozen=True)
 class OrbitSummary:

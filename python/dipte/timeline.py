@@ -21,6 +21,8 @@ from ._export import Variable, dataframe, dataset, html_table, number
 from ._files import atomic_write_bytes, finite_or_none, write_npz
 from .chart import CLASS_NAMES, _Progress  # the Hill class names by code, as charts hold them
 
+__all__ = ["mission", "Mission", "MissionOptions", "MissionResult", "options_from_config", "COLUMNS", "SUMMARY"]
+
 #: The per-orbit arrays, in the order of the CSV's columns, with their units.
 COLUMNS = {
     "orbit": "-", "day": "d", "perigee_km": "km", "apogee_km": "km", "semi_major_axis": "m", "eccentricity": "-",

@@ -40,7 +40,8 @@ def _stub_items():
 
 
 #: The Python layer's library modules (the command line, dipte.cli, is documented by --help).
-MODULES = ("aero", "chart", "fit", "floquet", "nonlinear", "pitch", "plots", "report", "summary", "uq")
+MODULES = ("aero", "attitude", "chart", "config", "errors", "fit", "floquet", "model", "nonlinear", "orbit", "pitch",
+           "plots", "report", "summary", "timeline", "uq")
 
 
 def _python_objects():
@@ -84,8 +85,8 @@ ITEMS = list(_stub_items()) + list(_python_items())
 def test_the_walk_sees_the_api():
     names = {n for n, *_ in ITEMS}
     assert len(ITEMS) > 500
-    assert {"_core.FloquetResult.damped_spectral_radius", "_core.aero.AeroCurve.drag", "dipte.Chart.fraction",
-            "dipte.PitchRun.numbers", "dipte.analyze", "dipte.plots.plot_chart", "dipte.uq.UqResult.probability"} <= names
+    assert {"_core.FloquetResult.damped_spectral_radius", "_core.aero.AeroCurve.drag", "dipte.chart.Chart.fraction",
+            "dipte.pitch.PitchRun.numbers", "dipte.analyze", "dipte.plots.plot_chart", "dipte.uq.UqResult.probability"} <= names
 
 
 def test_every_public_object_has_a_docstring():

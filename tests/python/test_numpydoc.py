@@ -22,7 +22,8 @@ CODES = frozenset({"GL08", "PR01", "PR02", "PR10", "RT01", "SS01", "SS03", "SS06
 #: The entry points users meet first: these also need an Examples section (EX01).
 ENTRY_POINTS = frozenset({
     "dipte.chart.stability_chart", "dipte.chart.axis", "dipte.chart.mathieu_chart", "dipte.chart.evaluate_points",
-    "dipte.chart.refine_bands", "dipte.pitch.make_model", "dipte.pitch.run_pitch", "dipte.nonlinear.nonlinear_run",
+    "dipte.chart.refine_bands", "dipte.floquet.analyze_point", "dipte.floquet.roll_yaw",
+    "dipte.floquet.roll_yaw_chart", "dipte.pitch.make_model", "dipte.pitch.run_pitch", "dipte.nonlinear.nonlinear_run",
     "dipte.nonlinear.simulate_nonlinear", "dipte.nonlinear.periodic_motion",
     "dipte.nonlinear.continue_periodic_motion", "dipte.nonlinear.stability_margin_about_motion",
     "dipte.attitude.simulate_attitude", "dipte.attitude.attitude_run", "dipte.timeline.mission",
@@ -44,13 +45,12 @@ OUT_OF_SCOPE = {"dipte._core": "the compiled engine: docstrings from the C++ bin
 #: reason (not strict: when a module is converted, its entry here is removed).
 NOT_YET_CONVERTED = {
     "cli": "dipte.cli not yet converted to numpydoc's layout (the command line; docs/cli.md)",
-    "floquet": "dipte.floquet not yet converted to numpydoc's layout",
 }
 
 #: The library modules checked (the private modules _files, _export, _signals, _pickling are
 #: implementation, not API, and not walked).
-MODULES = ("aero", "attitude", "chart", "distributed", "fit", "nonlinear", "pitch", "plots", "report", "summary",
-           "timeline", "uq")
+MODULES = ("aero", "attitude", "chart", "config", "distributed", "errors", "fit", "floquet", "model", "nonlinear",
+           "orbit", "pitch", "plots", "report", "summary", "timeline", "uq")
 
 
 def _names(modules):
