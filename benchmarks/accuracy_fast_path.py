@@ -28,7 +28,7 @@ CMA, W = (-10.0, 0.0), (-50.0, 0.0)
 
 
 def main():
-    defaults = dipte.FastOptions()
+    defaults = dipte.floquet.FastOptions()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--theta", type=float, default=defaults.theta, help="max phase advance per step [rad]")
     parser.add_argument("--min-steps", type=int, default=defaults.min_steps, help="at least this many steps per orbit")
@@ -40,18 +40,18 @@ def main():
     cells = np.column_stack([rng.uniform(*CMA, args.cells), rng.uniform(*W, args.cells)])
     # The random cells on one chart spanning the full range, so that its step grid (designed
     # for the largest |b| over the chart) is the one a full chart uses.
-    axes = [dipte.SweepAxis("cma", sorted(set(cells[:, 0]) | set(CMA))),
-            dipte.SweepAxis("damping_sum", sorted(set(cells[:, 1]) | set(W)))]
+    axes = [dipte.chart.SweepAxis("cma", sorted(set(cells[:, 0]) | set(CMA))),
+            dipte.chart.SweepAxis("damping_sum", sorted(set(cells[:, 1]) | set(W)))]
     index = [{v: i for i, v in enumerate(ax.values)} for ax in axes]
 
     def on_cells(values):
         return np.array([values[index[0][c], index[1][w]] for c, w in cells])
     for interpolation in ("pchip", "linear"):
-        profile = dipte.DensityProfile.embedded("mean", interpolation)
+        profile = dipte.orbit.DensityProfile.embedded("mean", interpolation)
 
         def chart(theta, min_steps, estimate):
             return dipte.stability_chart(axes, threads=2, profile=profile,
-                                         fast=dipte.FastOptions(theta, min_steps, estimate))
+                                         fast=dipte.floquet.FastOptions(theta, min_steps, estimate))
         ref = on_cells(chart(args.theta / 8, 8 * args.min_steps, False).phi)
         for estimate in (True, False):
             c = chart(args.theta, args.min_steps, estimate)

@@ -109,7 +109,7 @@ def main():
 
     def ours(orbits, rtol=1e-10, atol=1e-12):
         options = dipte._core.IntegratorOptions("adams", rtol, atol, 1000000)
-        return dipte.simulate_attitude(model, orbits, points_per_orbit=points, options=options, **start)
+        return dipte.attitude.simulate_attitude(model, orbits, points_per_orbit=points, options=options, **start)
 
     seconds, run = median_seconds(lambda: ours(args.orbits), args.repeat)
     print(f"dipte (CVODE Adams, rtol 1e-10): {seconds:.3f} s for {args.orbits:g} orbits "

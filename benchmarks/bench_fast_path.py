@@ -202,7 +202,7 @@ def bench_mathieu(repeat):
           f"agrees to {ref_check:.1e}); accuracy bound max |delta phi| <= {MATHIEU_BOUND:g}")
 
     def dipte_chart(theta, estimate):
-        return dipte.mathieu_chart(mathieu_axes(), threads=1, fast=dipte.FastOptions(theta, 16, estimate))
+        return dipte.chart.mathieu_chart(mathieu_axes(), threads=1, fast=dipte.floquet.FastOptions(theta, 16, estimate))
     # Both of dipte's modes: phi_h alone (error_estimate off) and phi extrapolated from the h
     # and 2h grids (on: 1.5 times the work per step, far fewer steps for the same error).
     modes = []
@@ -242,14 +242,14 @@ def bench_mathieu(repeat):
 
 # --- (2) DiPTE cells --------------------------------------------------------------------
 
-DEFAULTS = (dipte.FastOptions().theta, dipte.FastOptions().min_steps)
+DEFAULTS = (dipte.floquet.FastOptions().theta, dipte.floquet.FastOptions().min_steps)
 # The defaults first, then finer settings: (theta, min_steps), loosest first.
 SETTINGS = (DEFAULTS, (0.2, 64), (0.15, 150), (0.1, 300))
 
 
 def dipte_chart(axes, threads, setting=DEFAULTS, estimate=True):
     theta, min_steps = setting
-    return dipte.stability_chart(axes, threads=threads, fast=dipte.FastOptions(theta, min_steps, estimate))
+    return dipte.stability_chart(axes, threads=threads, fast=dipte.floquet.FastOptions(theta, min_steps, estimate))
 
 
 def square_axes(n):
@@ -257,7 +257,7 @@ def square_axes(n):
 
 
 def cell_model(cma, w):
-    return dipte.make_model(coefficients=dipte.AeroCoefficients(cmq=w, cmadot=0.0, cma=cma), forcing="none")
+    return dipte.make_model(coefficients=dipte.model.AeroCoefficients(cmq=w, cmadot=0.0, cma=cma), forcing="none")
 
 
 def bench_dipte_cells(samples, repeat):
@@ -265,16 +265,15 @@ def bench_dipte_cells(samples, repeat):
     cells = np.column_stack([rng.uniform(*CMA, samples), rng.uniform(*W, samples)])
     # The random cells on one chart spanning the full range, so that its step grid (designed
     # for the largest |b| over the chart) is the one a full chart uses.
-    axes = [dipte.SweepAxis("cma", sorted(set(cells[:, 0]) | set(CMA))),
-            dipte.SweepAxis("damping_sum", sorted(set(cells[:, 1]) | set(W)))]
+    axes = [dipte.chart.SweepAxis("cma", sorted(set(cells[:, 0]) | set(CMA))),
+            dipte.chart.SweepAxis("damping_sum", sorted(set(cells[:, 1]) | set(W)))]
     index = [{v: i for i, v in enumerate(ax.values)} for ax in axes]
 
     def on_cells(chart):
         return np.array([chart.phi[index[0][c], index[1][w]] for c, w in cells])
     truth = (DEFAULTS[0] / 8, DEFAULTS[1] * 8)
     ref = on_cells(dipte_chart(axes, 2, truth, False))
-    cvode_check = max(abs(p - dipte.floquet_cvode(dipte.ModelSystem(cell_model(c, w)),
-                                                  dipte.IntegratorOptions(rtol=1e-13, atol=1e-15, max_steps=10**6)).phi)
+    cvode_check = max(abs(p - dipte.analyze_point(dipte.floquet.ModelSystem(cell_model(c, w)), "cvode", cvode=dipte.pitch.IntegratorOptions(rtol=1e-13, atol=1e-15, max_steps=10**6)).phi)
                       / max(1.0, abs(p)) for p, (c, w) in zip(ref[:4], cells[:4]))
 
     def error(setting, estimate=True):
@@ -335,7 +334,7 @@ def main():
     args = ap.parse_args()
     if args.n < 2 or args.repeat < 1 or args.samples < 5:
         ap.error(f"need --n >= 2, --repeat >= 1 and --samples >= 5 (got {args.n}, {args.repeat}, {args.samples})")
-    print(f"dipte kernel {dipte.fast_path_isa()}, heyoka {hy.__version__} (recommended SIMD width "
+    print(f"dipte kernel {dipte.floquet.fast_path_isa()}, heyoka {hy.__version__} (recommended SIMD width "
           f"{hy.recommended_simd_size()}), medians of {args.repeat} timings; the machine is shared: noisy figures")
     bench_mathieu(args.repeat)
     bench_dipte_cells(args.samples, args.repeat)

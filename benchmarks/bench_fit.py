@@ -34,14 +34,14 @@ def main():
     ap.add_argument("--repeat", type=int, default=7)
     args = ap.parse_args()
     orbit = dipte.Orbit.from_altitudes_km(700, 200)
-    s = dipte.sample_orbit(orbit, dipte.DensityProfile.embedded())
+    s = dipte.orbit.sample_orbit(orbit, dipte.orbit.DensityProfile.embedded())
     T = orbit.period
-    fit = dipte.fit_basis(s.time, s.density, T)
+    fit = dipte.fit.fit_basis(s.time, s.density, T)
     Z = fit.series.basis_matrix(s.time)
     g = np.log(s.density)
 
-    search = median_time(lambda: dipte.fit_basis(s.time, s.density, T), args.repeat)
-    fixed = median_time(lambda: dipte.fit_basis(s.time, s.density, T, m=fit.series.m, search_m=False),
+    search = median_time(lambda: dipte.fit.fit_basis(s.time, s.density, T), args.repeat)
+    fixed = median_time(lambda: dipte.fit.fit_basis(s.time, s.density, T, m=fit.series.m, search_m=False),
                         args.repeat)
     lstsq = median_time(lambda: np.linalg.lstsq(Z, g, rcond=None), args.repeat * 5)
     print(f"design matrix {Z.shape[0]} x {Z.shape[1]} (sncn, H = 20, log target), best m = {fit.series.m:.6f}")

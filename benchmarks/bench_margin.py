@@ -90,7 +90,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=7)
     args = ap.parse_args()
     load = open("/proc/loadavg").read().split()[:3]
-    print(f"dipte {_core.__version__}, kernel {dipte.fast_path_isa()}, OMP_NUM_THREADS=1, medians of {args.repeat}; "
+    print(f"dipte {_core.__version__}, kernel {dipte.floquet.fast_path_isa()}, OMP_NUM_THREADS=1, medians of {args.repeat}; "
           f"load average {' '.join(load)}")
 
     # (1) The guaranteed margin.
@@ -101,7 +101,7 @@ def main():
 
     # (2) Every stable band over the report's wide C_ma range.
     lo = CMA0 - 100.0 * max(1.0, abs(CMA0))
-    t_bands, sb = median_time(lambda: dipte.stable_bands(SPEC, "cma", lo, CMA0), args.repeat)
+    t_bands, sb = median_time(lambda: dipte.floquet.stable_bands(SPEC, "cma", lo, CMA0), args.repeat)
     widths = [b.width for b in sb.bands]
     print(f"(2) stable_bands C_ma in [{lo:g}, {CMA0:g}]: {t_bands * 1e3:.1f} ms, {len(sb)} bands "
           f"(narrowest {min(widths):.2e}), {sb.evaluations} evaluations ({t_bands / sb.evaluations * 1e6:.1f} us each), "

@@ -19,7 +19,7 @@ import numpy as np
 
 import dipte
 
-MU, RE = dipte.earth_mu, dipte.earth_radius
+MU, RE = dipte.orbit.earth_mu, dipte.orbit.earth_radius
 
 
 def scipy_decay(model, options, nodes=502):
@@ -73,7 +73,7 @@ def main():
     ap.add_argument("--mass-kg", type=float, default=21.0, help="vehicle mass [kg]: 21 kg gives about 10^4 orbits of the default orbit")
     args = ap.parse_args()
     model = dipte.ModelSpec()
-    options = dipte.MissionOptions(mass_kg=args.mass_kg, threads=args.threads)
+    options = dipte.timeline.MissionOptions(mass_kg=args.mass_kg, threads=args.threads)
     runs = [dipte.mission(model=model, options=options) for _ in range(args.repeat)]
     m = runs[0]
     total = statistics.median(r.seconds for r in runs)

@@ -23,12 +23,12 @@ import time
 
 import dipte
 
-FAST = dipte.FastOptions()  # the margins' default (MarginOptions.fast)
+FAST = dipte.floquet.FastOptions()  # the margins' default (MarginOptions.fast)
 
 
 def cell_time(n, repeat, gravity_gradient, estimate):
     axes = [dipte.axis("cma", -10, 0, n), dipte.axis("damping_sum", -50, 0, n)]
-    fast = dipte.FastOptions(0.05, 1000, estimate)
+    fast = dipte.floquet.FastOptions(0.05, 1000, estimate)
     runs = [dipte.stability_chart(axes, threads=1, fast=fast, gravity_gradient=gravity_gradient)
             for _ in range(repeat)]
     return statistics.median(r.seconds for r in runs) / n**2, runs[0].steps_per_period
@@ -38,7 +38,7 @@ def rebuilt_margin(model, parameter, span, steps, xtol=1e-12):
     """The search as the engine made it before: scan outwards for a sign change of |phi| - 1,
     then bisect, with a new model, step grid and table for every evaluation."""
     value = {"cma": model.coefficients.cma}[parameter]
-    g = lambda x: abs(dipte.floquet_fast(dipte.ModelSystem(dipte.with_parameter(model, parameter, x)), FAST).phi) - 1
+    g = lambda x: abs(dipte.analyze_point(dipte.floquet.ModelSystem(dipte.model.with_parameter(model, parameter, x)), "fast", fast=FAST).phi) - 1
     g0, roots, evaluations = g(value), [], 1
     for direction in (-1, 1):
         prev_x, prev_g = value, g0
@@ -69,7 +69,7 @@ def main():
     args = ap.parse_args()
 
     print(f"(1) DiPTE chart C_ma in [-10, 0] x w in [-50, 0], {args.n} x {args.n}, 1 thread, "
-          f"kernel {dipte.fast_path_isa()}, medians of {args.repeat}")
+          f"kernel {dipte.floquet.fast_path_isa()}, medians of {args.repeat}")
     for estimate in (False, True):
         aero, s_aero = cell_time(args.n, args.repeat, False, estimate)
         gg, s_gg = cell_time(args.n, args.repeat, True, estimate)
@@ -82,13 +82,13 @@ def main():
     # The cost per value: time / evaluations of stable_bands searches, over w (b quadratic in
     # it: a stepped search) and over C_ma (affine: bisection on rho's band).
     def per_value_of(parameter, lo, hi):
-        runs = [_timed_result(lambda: dipte.stable_bands(model, parameter, lo, hi, fast=FAST))
+        runs = [_timed_result(lambda: dipte.floquet.stable_bands(model, parameter, lo, hi, fast=FAST))
                 for _ in range(args.repeat)]
         return statistics.median(t / r.evaluations for t, r in runs), runs[0][1].evaluations
     per_value, w_evaluations = per_value_of("damping_sum", -60.0, 40.0)
     per_value_cma, cma_evaluations = per_value_of("cma", -12.0, -0.3)
-    one_old = statistics.median(_timed(lambda k=k: dipte.floquet_fast(dipte.ModelSystem(
-        dipte.with_parameter(model, "cma", -1.635 + 1e-3 * k)), FAST)) for k in range(4 * args.repeat))
+    one_old = statistics.median(_timed(lambda k=k: dipte.analyze_point(dipte.floquet.ModelSystem(
+        dipte.model.with_parameter(model, "cma", -1.635 + 1e-3 * k)), "fast", fast=FAST)) for k in range(4 * args.repeat))
     # The whole C_ma margin both ways (same FastOptions, same xtol).
     new_time = statistics.median(_timed(lambda: dipte.stability_margin(model, "cma", 1.0, fast=FAST))
                                  for _ in range(args.repeat))

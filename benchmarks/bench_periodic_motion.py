@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The forced periodic motion with its Floquet multipliers (dipte.periodic_motion), one core,
+"""The forced periodic motion with its Floquet multipliers (dipte.nonlinear.periodic_motion), one core,
 at the default point (gravity gradient on, kepler forcing, rate coupling: the nonlinear
 equation's damping) and at C_ma = -80:
 
@@ -90,7 +90,7 @@ def main():
     args = parser.parse_args()
     print(f"load average {os.getloadavg()[0]:.2f} (2-core machine); medians of {args.repeat} runs, one thread")
     spec = _core.ModelSpec(co_rotating=False)
-    t_branch, branch = timed(lambda: dipte.continue_periodic_motion(spec, "cma", -1.84, -1.9), args.repeat, "branch")
+    t_branch, branch = timed(lambda: dipte.nonlinear.continue_periodic_motion(spec, "cma", -1.84, -1.9), args.repeat, "branch")
     print(f"\ncontinuation in C_ma from -1.84 to -1.9 (still air): {t_branch:.3f} s (CPU {CPU['branch']:.3f} s), "
           f"{branch.values.size} points, {[b['kind'] for b in branch.bifurcations]}")
     if args.continuation_only:
@@ -100,10 +100,10 @@ def main():
         if cma is not None:
             spec = spec.with_values(cma=cma)
         model = _core.make_pitch_model(spec)
-        ref = dipte.periodic_motion(model, fast=False,
+        ref = dipte.nonlinear.periodic_motion(model, fast=False,
                                     integrator=_core.IntegratorOptions("adams", 1e-13, 1e-16, 1000000))
-        t_fast, fast = timed(lambda: dipte.periodic_motion(model), args.repeat, "fast")
-        t_cvode, cvode = timed(lambda: dipte.periodic_motion(model, fast=False), max(1, args.repeat // 2))
+        t_fast, fast = timed(lambda: dipte.nonlinear.periodic_motion(model), args.repeat, "fast")
+        t_cvode, cvode = timed(lambda: dipte.nonlinear.periodic_motion(model, fast=False), max(1, args.repeat // 2))
         err_fast = abs(fast.floquet.phi - ref.floquet.phi)
         peer, matched = None, False
         for rtol in (1e-8, 1e-9, 1e-10, 1e-11, 1e-12):

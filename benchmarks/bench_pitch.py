@@ -27,11 +27,11 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
     model = dipte.make_model()
-    times = dipte.orbit_time_grid(model.period, args.orbits, 400)
+    times = dipte.orbit.orbit_time_grid(model.period, args.orbits, 400)
     y0 = [math.radians(2.0), 0.0]
 
     def ours():
-        return dipte.simulate_pitch(model, y0[0], y0[1], times)
+        return dipte._core.simulate_pitch(model, y0[0], y0[1], times)
 
     def rhs(t, y):
         c = model.at_times(np.array([t]))

@@ -39,7 +39,7 @@ def per_cell_with_isa(isa, n, repeat):
     """Per-cell time (1 thread, with the error estimate) of the kernel built for `isa`, in a
     fresh process with DIPTE_SIMD set (the choice is made once per process)."""
     code = (f"import statistics, dipte; from bench_sweep import chart; "
-            f"print(dipte.fast_path_isa(), statistics.median(chart({n}, 1).seconds for _ in range({repeat})) / {n * n})")
+            f"print(dipte.floquet.fast_path_isa(), statistics.median(chart({n}, 1).seconds for _ in range({repeat})) / {n * n})")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env={**os.environ, "DIPTE_SIMD": isa}, cwd=os.path.dirname(os.path.abspath(__file__)))
     if out.returncode != 0:
@@ -69,14 +69,14 @@ def main():
     cells = np.column_stack([rng.uniform(*CMA, args.samples), rng.uniform(*W, args.samples)])
     # The random cells on one chart that also spans the full range (so its step grid is
     # the one the full chart uses).
-    axes = [dipte.SweepAxis("cma", sorted(set(cells[:, 0]) | {CMA[0], CMA[1]})),
-            dipte.SweepAxis("damping_sum", sorted(set(cells[:, 1]) | {W[0], W[1]}))]
+    axes = [dipte.chart.SweepAxis("cma", sorted(set(cells[:, 0]) | {CMA[0], CMA[1]})),
+            dipte.chart.SweepAxis("damping_sum", sorted(set(cells[:, 1]) | {W[0], W[1]}))]
     fast = dipte.stability_chart(axes, threads=2)
     ci = {v: i for i, v in enumerate(axes[0].values)}
     wi = {v: i for i, v in enumerate(axes[1].values)}
     errors, t_cvode = [], []
     for c, w in cells:
-        model = dipte.make_model(coefficients=dipte.AeroCoefficients(cmq=w, cmadot=0.0, cma=c), forcing="none")
+        model = dipte.make_model(coefficients=dipte.model.AeroCoefficients(cmq=w, cmadot=0.0, cma=c), forcing="none")
         t0 = time.perf_counter()
         ref = dipte.analyze_point(model, "cvode").phi
         t_cvode.append(time.perf_counter() - t0)
@@ -87,7 +87,7 @@ def main():
     for rtol in (1e-10, 1e-11, 1e-12):
         t_scipy, err_scipy = [], []
         for c, w in cells[:3]:
-            model = dipte.make_model(coefficients=dipte.AeroCoefficients(cmq=w, cmadot=0.0, cma=c), forcing="none")
+            model = dipte.make_model(coefficients=dipte.model.AeroCoefficients(cmq=w, cmadot=0.0, cma=c), forcing="none")
             ref = dipte.analyze_point(model, "cvode").phi
             t0 = time.perf_counter()
             phi = scipy_phi(model, rtol)
@@ -104,7 +104,7 @@ def main():
         t1s.append(chart(500, 1).seconds)
         t2s.append(chart(500, 2).seconds)
     t1, t2 = statistics.median(t1s), statistics.median(t2s)
-    t1_plain = statistics.median(chart(500, 1, fast=dipte.FastOptions(error_estimate=False)).seconds
+    t1_plain = statistics.median(chart(500, 1, fast=dipte.floquet.FastOptions(error_estimate=False)).seconds
                                  for _ in range(args.repeat))
 
     # (2) the big chart.
@@ -113,16 +113,16 @@ def main():
     per_cell_plain = t1_plain / 500**2
 
     mathieu = statistics.median(
-        dipte.mathieu_chart([dipte.axis("a", 0, 20, 300), dipte.axis("q", 0, 10, 300)], threads=1).seconds
+        dipte.chart.mathieu_chart([dipte.axis("a", 0, 20, 300), dipte.axis("q", 0, 10, 300)], threads=1).seconds
         for _ in range(args.repeat)) / 300**2
-    m_est = np.nanmax(dipte.mathieu_chart([dipte.axis("a", 0, 20, 300), dipte.axis("q", 0, 10, 300)]).error_estimate)
+    m_est = np.nanmax(dipte.chart.mathieu_chart([dipte.axis("a", 0, 20, 300), dipte.axis("q", 0, 10, 300)]).error_estimate)
 
     isas = {isa: per_cell_with_isa(isa, 200, args.repeat) for isa in ("baseline", "avx2", "avx512")}
 
     s_cell = statistics.median(t_scipy)
-    defaults = dipte.FastOptions()
+    defaults = dipte.floquet.FastOptions()
     print(f"DiPTE chart, C_ma in {CMA} x w in {W}, fast path (theta {defaults.theta:g}, >= {defaults.min_steps} steps/orbit, "
-          f"{big.steps_per_period} steps/orbit, with Richardson estimate), kernel {dipte.fast_path_isa()}")
+          f"{big.steps_per_period} steps/orbit, with Richardson estimate), kernel {dipte.floquet.fast_path_isa()}")
     print(f"(1) per cell, 1 thread: dipte {per_cell_plain * 1e6:.1f} us (|dphi| <= {max_err:.1e}; "
           f"{per_cell_1 * 1e6:.1f} us with the error estimate); scipy DOP853 rtol {scipy_rtol:g}: "
           f"{s_cell * 1e3:.0f} ms (|dphi| <= {max(err_scipy):.1e}); CVODE rtol 1e-12: "

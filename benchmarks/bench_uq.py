@@ -138,7 +138,7 @@ def main():
     ap.add_argument("--dask-workers", type=int, default=0, help="with --million: repeat it on N local workers")
     ap.add_argument("--skip-peer", action="store_true", help="with --million: only run (0)")
     args = ap.parse_args()
-    print(f"dipte {dipte.__version__}, fast-path kernel {dipte.fast_path_isa()}, {os.cpu_count()} CPUs, {load()}")
+    print(f"dipte {dipte.__version__}, fast-path kernel {dipte.floquet.fast_path_isa()}, {os.cpu_count()} CPUs, {load()}")
     if args.million:
         million(args.dask_workers)
         if args.skip_peer:

@@ -27,17 +27,17 @@ def headline() -> str:
     import dipte
     from dipte import _core
 
-    spec = dipte.model_from_config(dipte.Config())
+    spec = dipte.config.model_from_config(dipte.Config())
     physical = spec.with_options(forcing="none")                          # the verdict's model
     aero_only = spec.with_options(forcing="none", gravity_gradient=False)  # the paper's model
     r = dipte.analyze_point(_core.make_pitch_model(physical))
     a = dipte.analyze_point(_core.make_pitch_model(aero_only))
-    motion = dipte.periodic_motion(_core.make_pitch_model(spec.with_options(forcing="kepler", source="exact")))
+    motion = dipte.nonlinear.periodic_motion(_core.make_pitch_model(spec.with_options(forcing="kepler", source="exact")))
     f = motion.floquet
     J = spec.vehicle.inertia
     cma = dipte.stability_margin(physical, "cma", 1.0)
-    cma_motion = dipte.stability_margin_about_motion(spec, "cma", 1.0)
-    inertia_motion = dipte.stability_margin_about_motion(spec, "inertia", 0.3 * J)
+    cma_motion = dipte.nonlinear.stability_margin_about_motion(spec, "cma", 1.0)
+    inertia_motion = dipte.nonlinear.stability_margin_about_motion(spec, "inertia", 0.3 * J)
     cma_aero = dipte.stability_margin(aero_only, "cma", 1.0)
     inertia = dipte.stability_margin(physical, "inertia", 0.3 * J)
     apogee = dipte.stability_margin(physical, "apogee_km", 300.0)

@@ -20,11 +20,11 @@ import dipte
 from dipte import plots
 
 orbit = dipte.Orbit.from_altitudes_km(700, 200)
-profile = dipte.DensityProfile.embedded("mean")
+profile = dipte.orbit.DensityProfile.embedded("mean")
 print(f"eccentricity {orbit.eccentricity:.6f}, period {orbit.period:.2f} s")
 print(f"density at 200 km {profile.density(200e3):.4g} kg/m^3, at 700 km {profile.density(700e3):.4g} kg/m^3")
 
-profiles = {name: dipte.DensityProfile.embedded(name) for name in ("low", "mean", "high")}
+profiles = {name: dipte.orbit.DensityProfile.embedded(name) for name in ("low", "mean", "high")}
 fig, ax = plt.subplots(layout="constrained")
 plots.plot_density_profiles(profiles, orbit=orbit, ax=ax)
 plt.show()
@@ -38,7 +38,7 @@ plt.show()
 # ``|phi| < 1``. Without the forcing (``forcing="none"``) the model is the homogeneous equation
 # whose stability the Floquet analysis decides.
 spec = dipte.ModelSpec(forcing="none")
-model = dipte.make_pitch_model(spec)
+model = dipte.model.make_pitch_model(spec)
 r = dipte.analyze_point(model)
 print(f"{r.hill.classification}: phi = {r.phi:.6g}, "
       f"rotation number {r.rotation_number:g} half-turns per orbit")
@@ -71,7 +71,7 @@ plt.show()
 # the default point the motion is unstable, so the linear response soon leaves the linear
 # model's range (about 10 deg): the figure switches to a symlog axis and says so. The
 # nonlinear equation (next examples in the gallery) tells what the vehicle does then.
-run = dipte.run_pitch(dipte.make_pitch_model(dipte.ModelSpec()), alpha0_deg=2.0, orbits=3)
+run = dipte.run_pitch(dipte.model.make_pitch_model(dipte.ModelSpec()), alpha0_deg=2.0, orbits=3)
 print(f"after 3 orbits: alpha = {run.alpha_deg[-1]:.4g} deg")
 fig, axes = plt.subplots(2, 2, figsize=(12, 6.5), sharex="col", layout="constrained")
 plots.plot_pitch_history([run], last_orbits=1, ax=axes)

@@ -15,8 +15,8 @@ from dipte.floquet import format_roll_yaw, roll_yaw_point
 
 spec = dipte.ModelSpec()
 print(format_roll_yaw(roll_yaw_point(spec)).strip())
-model = dipte.make_pitch_model(spec)
-run = dipte.simulate_attitude(model, 3, roll0=1e-3, yaw0=1e-3, label="default vehicle")
+model = dipte.model.make_pitch_model(spec)
+run = dipte.attitude.simulate_attitude(model, 3, roll0=1e-3, yaw0=1e-3, label="default vehicle")
 fig, axes = plt.subplots(2, 1, figsize=(10, 6.5), sharex=True, layout="constrained")
 plots.plot_attitude_history(run, ax=axes)
 plt.show()

@@ -13,8 +13,8 @@ import dipte
 from dipte import plots
 
 orbit = dipte.Orbit.from_altitudes_km(700, 200)
-profile = dipte.DensityProfile.embedded("mean")
-fit = dipte.FitSource(orbit, profile)
+profile = dipte.orbit.DensityProfile.embedded("mean")
+fit = dipte.model.FitSource(orbit, profile)
 print(f"held-out relative error of the default fit: {fit.density.held_out.max_rel:.2g}")
 fig, axes = plt.subplots(2, 1, figsize=(8, 7), sharex=True, layout="constrained")
 plots.plot_density_fit(orbit, profile, ax=axes)

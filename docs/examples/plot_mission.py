@@ -13,7 +13,7 @@ import dipte
 from dipte import plots
 
 m = dipte.mission(model=dipte.ModelSpec(apogee_km=400, perigee_km=200),
-                  options=dipte.MissionOptions(mass_kg=0.2))
+                  options=dipte.timeline.MissionOptions(mass_kg=0.2))
 print(f"{m.orbits} orbits, re-entry after {m.day[-1]:.2f} days")
 fig, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True, layout="constrained")
 plots.plot_mission(m, ax=axes)

@@ -15,10 +15,10 @@ import matplotlib.pyplot as plt
 import dipte
 from dipte import plots
 
-spec = dipte.ModelSpec(coefficients=dipte.AeroCoefficients(cmq=-10, cmadot=0, cma=-3.0),
+spec = dipte.ModelSpec(coefficients=dipte.model.AeroCoefficients(cmq=-10, cmadot=0, cma=-3.0),
                        gravity_gradient=False, co_rotating=False)
-nonlinear = dipte.nonlinear_run(spec, alpha0_deg=2.0, orbits=10)
-linear = dipte.run_pitch(dipte.make_pitch_model(spec), alpha0_deg=2.0, orbits=10)
+nonlinear = dipte.nonlinear.nonlinear_run(spec, alpha0_deg=2.0, orbits=10)
+linear = dipte.run_pitch(dipte.model.make_pitch_model(spec), alpha0_deg=2.0, orbits=10)
 print(nonlinear.describe())
 fig, axes = plt.subplots(2, 1, figsize=(10, 6.5), sharex=True, layout="constrained")
 plots.plot_nonlinear_history(nonlinear, linear=linear, ax=axes)
@@ -26,7 +26,7 @@ plt.show()
 
 # %%
 # The periodic motion along C_ma; each bifurcation is marked where it is found.
-branch = dipte.continue_periodic_motion(dipte.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
+branch = dipte.nonlinear.continue_periodic_motion(dipte.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
 for b in branch.bifurcations:
     print(f"{b['kind']} at C_ma = {b['parameter']:.6f}")
 fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, layout="constrained")

@@ -15,10 +15,10 @@ import matplotlib.pyplot as plt
 import dipte
 from dipte import plots
 
-paper = dipte.ModelSpec(coefficients=dipte.AeroCoefficients(cmq=-10, cmadot=0, cma=-3.0),
+paper = dipte.ModelSpec(coefficients=dipte.model.AeroCoefficients(cmq=-10, cmadot=0, cma=-3.0),
                         gravity_gradient=False, co_rotating=False)
-forced = dipte.make_pitch_model(paper)
-free = dipte.make_pitch_model(paper.with_options(forcing="none"))
+forced = dipte.model.make_pitch_model(paper)
+free = dipte.model.make_pitch_model(paper.with_options(forcing="none"))
 r = dipte.analyze_point(free)
 print(f"{r.hill.classification}: phi = {r.phi:.4f}, rho = {r.rotation_number:.4f} half-turns per orbit")
 

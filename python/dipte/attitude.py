@@ -199,7 +199,7 @@ def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitc
     """Integrates the three-axis attitude of `model`'s vehicle with CVODE from apogee.
 
     Torques: the exact gravity gradient (when the model has it) and the aerodynamic moments of
-    the model's coefficients (C_ma or `curve` for pitch, see dipte.moment_curve; C_mq, C_madot;
+    the model's coefficients (C_ma or `curve` for pitch, see dipte.nonlinear.moment_curve; C_mq, C_madot;
     C_lbeta ... C_nr with the sideslip) in the model's air (still or co-rotating). The model's
     forcing must be 'kepler'.
 
@@ -214,7 +214,7 @@ def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitc
     roll_rate0, pitch_rate0, yaw_rate0 : float
         Their initial rates [rad/s] (pitch_rate0 is alpha', as simulate_nonlinear's alpha_rate0).
     curve : optional
-        C_m(alpha) for pitch (see dipte.moment_curve); None: C_m = C_ma alpha.
+        C_m(alpha) for pitch (see dipte.nonlinear.moment_curve); None: C_m = C_ma alpha.
     points_per_orbit : int
         Samples per orbit [-].
     options : IntegratorOptions, optional
@@ -231,7 +231,7 @@ def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitc
     --------
     >>> import math
     >>> import dipte
-    >>> run = dipte.simulate_attitude(dipte.make_model(), 1.0, pitch0=math.radians(2.0))
+    >>> run = dipte.attitude.simulate_attitude(dipte.make_model(), 1.0, pitch0=math.radians(2.0))
     """
     initial = AttitudeInitial(roll0, pitch0, yaw0, roll_rate0, pitch_rate0, yaw_rate0)
     options = options or IntegratorOptions()
@@ -278,7 +278,7 @@ def attitude_run(spec: ModelSpec, orbits: float = 50.0, roll0_deg: float = 0.0, 
     Examples
     --------
     >>> import dipte
-    >>> run = dipte.attitude_run(dipte.ModelSpec(), orbits=1, roll0_deg=1.0)
+    >>> run = dipte.attitude.attitude_run(dipte.ModelSpec(), orbits=1, roll0_deg=1.0)
     """
     model = make_pitch_model(spec.with_options(forcing="kepler"))
     curve, name = curve_for(spec, moment_curve)

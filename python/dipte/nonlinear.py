@@ -58,7 +58,7 @@ def periodic_motion(model: PitchModel, curve=None, **options) -> PeriodicMotion:
     Examples
     --------
     >>> import dipte
-    >>> motion = dipte.periodic_motion(dipte.make_model())
+    >>> motion = dipte.nonlinear.periodic_motion(dipte.make_model())
     """
     return engine_periodic_motion(model, None if curve is None else moment_curve(curve), **options)
 
@@ -437,7 +437,7 @@ def nonlinear_run(spec: ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: f
     Examples
     --------
     >>> import dipte
-    >>> run = dipte.nonlinear_run(dipte.ModelSpec(), orbits=2, moment_curve="plate")
+    >>> run = dipte.nonlinear.nonlinear_run(dipte.ModelSpec(), orbits=2, moment_curve="plate")
     """
     model = make_pitch_model(spec.with_options(forcing="kepler"))
     options = options or IntegratorOptions()
@@ -456,7 +456,7 @@ def nonlinear_run(spec: ModelSpec, alpha0_deg: float = 2.0, alpha_rate0_deg_s: f
 class PeriodicBranch:
     """A branch of forced periodic motions continued in one model parameter.
 
-    dipte.continue_periodic_motion; docs/model.md, "Continuation of the periodic motion":
+    dipte.nonlinear.continue_periodic_motion; docs/model.md, "Continuation of the periodic motion":
     arrays along the branch, in the order continuation met them (a fold turns the parameter
     back), and the bifurcations located on it.
 
@@ -652,7 +652,7 @@ def continue_periodic_motion(spec: ModelSpec | MathieuSystem, parameter: str, st
     Examples
     --------
     >>> import dipte
-    >>> branch = dipte.continue_periodic_motion(dipte.ModelSpec(), "cma", -1.635, -1.9)
+    >>> branch = dipte.nonlinear.continue_periodic_motion(dipte.ModelSpec(), "cma", -1.635, -1.9)
     """
     if isinstance(spec, MathieuSystem):
         return PeriodicBranch(engine_continue_periodic_motion(spec, parameter, start, stop, **options), "-")
@@ -695,7 +695,7 @@ def stability_margin_about_motion(spec: ModelSpec, parameter: str, span: float, 
     Examples
     --------
     >>> import dipte
-    >>> margin = dipte.stability_margin_about_motion(dipte.ModelSpec(), "cma", 0.5)
+    >>> margin = dipte.nonlinear.stability_margin_about_motion(dipte.ModelSpec(), "cma", 0.5)
     """
     curve, _ = curve_for(spec, moment_curve)
     return engine_stability_margin_about_motion(spec, parameter, span, None if curve is None else _to_moment_curve(curve),

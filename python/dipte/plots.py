@@ -297,7 +297,7 @@ def plot_density_fit(orbit: Orbit, profile: DensityProfile, path=None,
     >>> import dipte
     >>> from dipte import plots
     >>> orbit = dipte.Orbit.from_altitudes_km(700, 200)
-    >>> profile = dipte.DensityProfile.embedded("mean")
+    >>> profile = dipte.orbit.DensityProfile.embedded("mean")
     >>> top, bottom = plots.plot_density_fit(orbit, profile)
     """
     T = orbit.period
@@ -703,8 +703,8 @@ def plot_density_profiles(profiles, path=None, orbit=None, *, ax=None, **kwargs)
     >>> import dipte
     >>> from dipte import plots
     >>> orbit = dipte.Orbit.from_altitudes_km(700, 200)
-    >>> profile = dipte.DensityProfile.embedded("mean")
-    >>> profiles = {name: dipte.DensityProfile.embedded(name) for name in ("low", "mean", "high")}
+    >>> profile = dipte.orbit.DensityProfile.embedded("mean")
+    >>> profiles = {name: dipte.orbit.DensityProfile.embedded(name) for name in ("low", "mean", "high")}
     >>> ax = plots.plot_density_profiles(profiles, orbit=orbit)
     """
     fig, axes = _axes(ax, "plot_density_profiles", figsize=(7, 5))
@@ -1065,7 +1065,7 @@ def plot_nonlinear_history(nonlinear, path=None, *, linear=None, period=None, ax
     Parameters
     ----------
     nonlinear : NonlinearRun or NonlinearPitchHistory
-        A NonlinearRun (dipte.nonlinear_run) or the history dipte.simulate_nonlinear returns.
+        A NonlinearRun (dipte.nonlinear.nonlinear_run) or the history dipte.simulate_nonlinear returns.
     path : str or os.PathLike, optional
         Where the figure is also written, atomically (the format from the extension).
     linear : PitchRun, optional
@@ -1088,7 +1088,7 @@ def plot_nonlinear_history(nonlinear, path=None, *, linear=None, period=None, ax
     --------
     >>> import dipte
     >>> from dipte import plots
-    >>> nonlinear = dipte.nonlinear_run(dipte.ModelSpec(), orbits=5)
+    >>> nonlinear = dipte.nonlinear.nonlinear_run(dipte.ModelSpec(), orbits=5)
     >>> linear = dipte.run_pitch(dipte.make_model(), orbits=5)
     >>> axes = plots.plot_nonlinear_history(nonlinear, linear=linear)
     """
@@ -1140,7 +1140,7 @@ def plot_continuation(branch, path=None, *, ax=None, **kwargs):
     Parameters
     ----------
     branch : PeriodicBranch
-        The branch (dipte.continue_periodic_motion).
+        The branch (dipte.nonlinear.continue_periodic_motion).
     path : str or os.PathLike, optional
         Where the figure is also written, atomically (the format from the extension).
     ax : sequence of matplotlib.axes.Axes, optional
@@ -1157,7 +1157,7 @@ def plot_continuation(branch, path=None, *, ax=None, **kwargs):
     --------
     >>> import dipte
     >>> from dipte import plots
-    >>> branch = dipte.continue_periodic_motion(dipte.ModelSpec(), "cma", -1.635, -1.9)
+    >>> branch = dipte.nonlinear.continue_periodic_motion(dipte.ModelSpec(), "cma", -1.635, -1.9)
     >>> top, bottom = plots.plot_continuation(branch)
     """
     fig, axes = _axes(ax, "plot_continuation", (2, 1), figsize=(8, 6.5), sharex=True)
@@ -1270,7 +1270,7 @@ def plot_attitude_history(run, path=None, *, ax=None, **kwargs):
     Parameters
     ----------
     run : AttitudeRun
-        The run (dipte.attitude_run, dipte.simulate_attitude).
+        The run (dipte.attitude.attitude_run, dipte.attitude.simulate_attitude).
     path : str or os.PathLike, optional
         Where the figure is also written, atomically (the format from the extension).
     ax : sequence of matplotlib.axes.Axes, optional
@@ -1287,7 +1287,7 @@ def plot_attitude_history(run, path=None, *, ax=None, **kwargs):
     --------
     >>> import dipte
     >>> from dipte import plots
-    >>> run = dipte.attitude_run(dipte.ModelSpec(), orbits=2, roll0_deg=1.0)
+    >>> run = dipte.attitude.attitude_run(dipte.ModelSpec(), orbits=2, roll0_deg=1.0)
     >>> angles, rates = plots.plot_attitude_history(run)
     """
     fig, axes = _axes(ax, "plot_attitude_history", (2, 1), figsize=(10, 6.5), sharex=True)

@@ -69,7 +69,7 @@ def distribution(name: str, distribution: str, family: str = "dipte", **fields) 
     Parameters
     ----------
     name : str
-        The parameter (dipte.parameters(); f107, solar activity [sfu]; a or q for the Mathieu
+        The parameter (dipte.model.parameters(); f107, solar activity [sfu]; a or q for the Mathieu
         family).
     distribution : str
         uniform (low, high), normal (mean, std), lognormal (median, log_std: standard deviation
@@ -435,6 +435,7 @@ def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray, replica: n
         V = Var over A and B together,
         S_i = mean(f(B) (f(AB_i) - f(A))) / V              (Saltelli et al. 2010),
         ST_i = mean((f(A) - f(AB_i))^2) / (2 V)            (Jansen 1999).
+
     Intervals: the pooled estimate +- t s / sqrt(R) from the same estimators on each of the R
     replicas. NaN when V = 0 (a constant output has no indices).
 

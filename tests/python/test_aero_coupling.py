@@ -30,7 +30,7 @@ def geometry_config(**overrides):
 
 @pytest.fixture(scope="module")
 def spec():
-    return dipte.model_from_config(geometry_config())
+    return dipte.config.model_from_config(geometry_config())
 
 
 @pytest.fixture(scope="module")
@@ -52,11 +52,11 @@ def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report
     assert R["design_point"]["damping_sum"]["value"] == spec.coefficients.damping_sum == g["damping_sum"]["value"]
     assert R["design_point"]["inertia"]["value"] == spec.vehicle.inertia == g["inertia"]["value"]
     assert g["cmadot"]["value"] == 0.0 and g["trim_alpha"]["value"] == 0.0 and g["trim_stable"] is True
-    fast = dipte.analyze_point(dipte.make_pitch_model(spec.with_options(forcing="none")))
+    fast = dipte.analyze_point(dipte.model.make_pitch_model(spec.with_options(forcing="none")))
     assert R["floquet"]["phi"]["value"] == fast.phi  # the Floquet result is the geometry model's
     assert R["floquet"]["hill_class"] == fast.hill.classification
     # The nonlinear motion is the engine's on the geometry's C_m(alpha), from the configured state.
-    verdict = dipte.nonlinear_verdict(spec, 2.0, 0.0, 5.0, 400)
+    verdict = dipte.nonlinear.nonlinear_verdict(spec, 2.0, 0.0, 5.0, 400)
     run = verdict.run
     n = R["nonlinear"]
     assert n["moment_model"] == "curve" and n["chaotic"] == verdict.chaotic
@@ -83,7 +83,7 @@ def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report
     # The flow along the orbit is the atmosphere's, and the report says so: T and M at each point are
     # the profile's there, C_D at the trim is reported with its change.
     assert g["flow_source"] == "profile" and g["flow_origin"] == "the density profile 'embedded:mean'"
-    profile = dipte.DensityProfile.embedded()
+    profile = dipte.orbit.DensityProfile.embedded()
     for row, sample in zip(samples, spec.geometry.along_orbit):
         assert row["temperature"]["value"] == profile.temperature(sample.altitude) == sample.flow.temperature
         assert row["molar_mass"]["value"] == profile.molar_mass(sample.altitude)
@@ -102,7 +102,7 @@ def test_analyze_reports_the_vehicle_its_verdict_and_its_nonlinear_motion(report
     # inputs.toml reproduces the model from a copy of the vehicle file.
     inputs = dipte.load_config(str(out / "inputs.toml"))
     assert Path(inputs.aero_vehicle) == (out / "vehicle-vehicle_3u_rear_panels.toml").resolve()
-    again = dipte.model_from_config(inputs)
+    again = dipte.config.model_from_config(inputs)
     assert again.coefficients.cma == spec.coefficients.cma and again.vehicle.inertia == spec.vehicle.inertia
 
 
@@ -118,8 +118,8 @@ def test_cma_and_cmq_equal_the_aero_api_at_the_same_flow(spec):
     vis-viva and T, M from the profile's data file at 200 km, gives the coefficients the model
     took; the speed ratio s = V / sqrt(2 R T / M) by hand."""
     # The references take V from vis-viva: the atmosphere at rest.
-    spec = dipte.model_from_config(geometry_config(**{"atmosphere.co_rotating": "false"}))
-    mu, R = dipte.earth_mu, dipte.earth_radius
+    spec = dipte.config.model_from_config(geometry_config(**{"atmosphere.co_rotating": "false"}))
+    mu, R = dipte.orbit.earth_mu, dipte.orbit.earth_radius
     rp, ra = R + 200e3, R + 700e3
     vp = math.sqrt(mu * (2 / rp - 1 / (0.5 * (ra + rp))))
     tp, mp = _profile_row(200.0)
@@ -151,10 +151,10 @@ def test_cma_and_cmq_equal_the_aero_api_at_the_same_flow(spec):
 def test_a_two_column_profile_leaves_the_vehicle_files_flow(tmp_path):
     """Without T and M columns the coupling takes the vehicle file's [flow] (1000 K, 0.016 kg/mol)
     and says so; the coefficients are then the aero API's at the vehicle file's T and M."""
-    p = dipte.DensityProfile.embedded()
+    p = dipte.orbit.DensityProfile.embedded()
     f = tmp_path / "two.txt"
     f.write_text("".join(f"{h / 1e3:.1f} {r!r}\n" for h, r in zip(p.altitudes, p.densities)))
-    g = dipte.model_from_config(geometry_config(**{"atmosphere.profile": json.dumps(str(f))})).geometry
+    g = dipte.config.model_from_config(geometry_config(**{"atmosphere.profile": json.dumps(str(f))})).geometry
     assert g.flow_source == "vehicle" and "has no temperature and molar mass columns" in g.flow_origin
     assert (g.options.flow.temperature, g.options.flow.molar_mass) == (1000.0, 0.016)
     db = aero.aero_database(aero.load_vehicle(EXAMPLE), flow=dict(speed=g.options.flow.speed))
@@ -172,7 +172,7 @@ def test_inertias_equal_the_mass_model(spec):
 
 
 def test_the_cpp_and_python_layers_use_the_same_names():
-    keys = dict(dipte.config_keys())
+    keys = dict(dipte.config.config_keys())
     config = geometry_config(**{"atmosphere.co_rotating": "false"})  # C_ma = -25.40 at the still-air V
     for key in ("aero.model", "aero.vehicle", "aero.ray_cast_shadows", "aero.back_face_flux", "aero.orbit_samples",
                 "aero.moment_curve"):
@@ -180,30 +180,30 @@ def test_the_cpp_and_python_layers_use_the_same_names():
         assert hasattr(config, key.replace(".", "_")), key
     # The keys the geometry supplies are the registry's [vehicle] and [coefficients] keys, and
     # the nonlinear model's moment curve (the vehicle's own).
-    registry = sorted(p.config_key for p in dipte.parameters() if p.config_key.split(".")[0] in ("vehicle", "coefficients"))
+    registry = sorted(p.config_key for p in dipte.model.parameters() if p.config_key.split(".")[0] in ("vehicle", "coefficients"))
     assert sorted(_core.geometry_keys()) == sorted(registry + ["aero.moment_curve"])
-    g = dipte.model_from_config(config).geometry
+    g = dipte.config.model_from_config(config).geometry
     assert isinstance(g, _core.aero.GeometryCoupling) and g.coupling.orbit_samples == config.aero_orbit_samples
-    assert dipte.model_from_config(dipte.Config()).geometry is None
+    assert dipte.config.model_from_config(dipte.Config()).geometry is None
     assert f"coefficients and inertias from the geometry of {EXAMPLE}" in repr(config) and "C_ma=" not in repr(config)
     assert "vehicle_3u_rear_panels.toml" in repr(g) and "C_ma=-25.40" in repr(g)
 
 
 def test_nonlinear_run_is_the_engine_on_the_geometry_curve(spec):
-    run = dipte.nonlinear_run(spec, 2.0, 0.0, 1.0, 200)
-    model = dipte.make_pitch_model(spec.with_options(forcing="kepler"))
+    run = dipte.nonlinear.nonlinear_run(spec, 2.0, 0.0, 1.0, 200)
+    model = dipte.model.make_pitch_model(spec.with_options(forcing="kepler"))
     curve = _core.MomentCurve(spec.geometry.curve.alpha, spec.geometry.curve.moment)
-    direct = _core.simulate_nonlinear(model, math.radians(2.0), 0.0, 1.0, curve, 200, dipte.IntegratorOptions())
+    direct = _core.simulate_nonlinear(model, math.radians(2.0), 0.0, 1.0, curve, 200, dipte.pitch.IntegratorOptions())
     np.testing.assert_array_equal(run.history.alpha, direct.alpha)  # the same bits
     assert run.history.moment_model == "curve"
-    assert dipte.nonlinear_run(dipte.model_from_config(dipte.Config()), 2.0, 0.0, 0.2, 50).history.moment_model \
+    assert dipte.nonlinear.nonlinear_run(dipte.config.model_from_config(dipte.Config()), 2.0, 0.0, 0.2, 50).history.moment_model \
         == "small_angle"
 
 
 def test_simulate_nonlinear_on_the_command_line(capsys, tmp_path, spec):
     assert cli.main(["simulate", "--nonlinear", "--orbits", "1", "--points-per-orbit", "200", "--json", *GEOMETRY]) == 0
     out = json.loads(capsys.readouterr().out)
-    verdict = dipte.nonlinear_verdict(spec, 2.0, 0.0, 1.0, 200)
+    verdict = dipte.nonlinear.nonlinear_verdict(spec, 2.0, 0.0, 1.0, 200)
     run = verdict.run
     assert out["nonlinear"]["moment_model"] == "curve"
     assert out["nonlinear"]["predictability"]["chaotic"] == verdict.chaotic
@@ -235,16 +235,16 @@ def test_a_vehicle_file_error_names_the_key_and_the_line(tmp_path):
     bad.write_text("[[box]]\nsize_m = [0.34, 0.1]\nmass_kg = 1.0\n")
     with pytest.raises(dipte.InputError, match=r"aero.vehicle = '.*bad.toml': .*bad.toml, line 2: \[\[box\]\].size_m "
                                                r"must be an array of 3 finite numbers"):
-        dipte.check_config(dipte.Config().override("aero.model=geometry").override(f"aero.vehicle={json.dumps(str(bad))}"))
+        dipte.config.check_config(dipte.Config().override("aero.model=geometry").override(f"aero.vehicle={json.dumps(str(bad))}"))
 
 
 def test_a_chart_over_geometric_axes_is_the_engines(spec):
     """Chart axes in geometric quantities (docs/aero.md), through the Python API to the engine's
     GeometryFamily: the cell at the vehicle file's own hinge angle (30 deg), alpha_E (1) and no
     offset is the design point, bit for bit (the C++ tests compare other values with single runs)."""
-    design = _core.sweep_dipte(_core.DipteChartSpec(axes=[dipte.SweepAxis("cma", [spec.coefficients.cma])], model=spec))
+    design = _core.sweep_dipte(_core.DipteChartSpec(axes=[dipte.chart.SweepAxis("cma", [spec.coefficients.cma])], model=spec))
     for name, value in (("hinge_angle_deg", 30.0), ("energy_accommodation", 1.0), ("com_offset_x_m", 0.0)):
-        chart = _core.sweep_dipte(_core.DipteChartSpec(axes=[dipte.SweepAxis(name, [value])], model=spec))
+        chart = _core.sweep_dipte(_core.DipteChartSpec(axes=[dipte.chart.SweepAxis(name, [value])], model=spec))
         assert chart["phi"][0] == design["phi"][0], name
     with pytest.raises(dipte.InputError, match="needs aero.model = 'geometry'"):
         _core.chart_spec(dipte.Config().override("sweep.axes=[{name='hinge_angle_deg', start=0, stop=60, num=3}]"))

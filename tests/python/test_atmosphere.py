@@ -7,7 +7,7 @@ import pytest
 from scipy.interpolate import PchipInterpolator
 
 import dipte
-from dipte import DensityProfile
+from dipte.orbit import DensityProfile
 
 
 @pytest.mark.parametrize("key", ["rho_mean_200km", "rho_mean_400km", "rho_mean_700km", "rho_mean_1000km"])
@@ -95,7 +95,7 @@ def test_no_extrapolation_and_orbit_coverage():
     low = DensityProfile([150e3, 1000e3], [1e-9, 1e-15])
     orbit = dipte.Orbit.from_altitudes_km(700, 120)
     with pytest.raises(dipte.InputError, match="spans altitudes 120-700 km, outside the density table 150-1000 km"):
-        dipte.orbit_summary(orbit, low)
+        dipte.summary.orbit_summary(orbit, low)
 
 
 def test_bad_arrays_and_options():

@@ -18,7 +18,7 @@ TIGHT = dipte._core.IntegratorOptions("adams", 1e-12, 1e-14, 1000000)
 
 def test_planar_three_axis_pitch_is_the_nonlinear_pitch():
     model = dipte._core.make_pitch_model(dipte.ModelSpec())
-    run = dipte.simulate_attitude(model, 2, pitch0=math.radians(2), points_per_orbit=100, options=TIGHT)
+    run = dipte.attitude.simulate_attitude(model, 2, pitch0=math.radians(2), points_per_orbit=100, options=TIGHT)
     pitch = dipte.simulate_nonlinear(model, math.radians(2), 0.0, 2, points_per_orbit=100, options=TIGHT)
     np.testing.assert_allclose(run.pitch_deg, np.degrees(pitch.alpha), rtol=0, atol=1e-6)
     assert np.max(np.abs(run.roll_deg)) < 1e-10 and np.max(np.abs(run.yaw_deg)) < 1e-10
@@ -28,7 +28,7 @@ def test_planar_three_axis_pitch_is_the_nonlinear_pitch():
 
 def test_history_as_dict_and_plot(tmp_path):
     model = dipte._core.make_pitch_model(dipte.ModelSpec())
-    run = dipte.simulate_attitude(model, 0.5, roll0=1e-3, yaw0=1e-3, points_per_orbit=40)
+    run = dipte.attitude.simulate_attitude(model, 0.5, roll0=1e-3, yaw0=1e-3, points_per_orbit=40)
     d = run.to_dict()
     assert len(d["time_s"]) == 21 and len(d["quaternion"][0]) == 4 and len(d["rate_deg_s"][0]) == 3
     assert d["roll_deg"][0] == pytest.approx(math.degrees(1e-3), rel=1e-12)
@@ -42,9 +42,9 @@ def test_history_as_dict_and_plot(tmp_path):
 def test_bad_initial_state_names_it():
     model = dipte._core.make_pitch_model(dipte.ModelSpec())
     with pytest.raises(dipte.InputError, match="initial yaw = 2"):
-        dipte.simulate_attitude(model, 1, yaw0=2.0)
+        dipte.attitude.simulate_attitude(model, 1, yaw0=2.0)
     with pytest.raises(dipte.InputError, match="initial roll rate"):
-        dipte.simulate_attitude(model, 1, roll_rate0=float("nan"))
+        dipte.attitude.simulate_attitude(model, 1, roll_rate0=float("nan"))
 
 
 def test_cli_simulate_axes_3(tmp_path, capsys):

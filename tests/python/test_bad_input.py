@@ -20,7 +20,7 @@ def test_unbound_orbit_is_refused():
 
 def test_hill_spectrum_needs_a_positive_period():
     with pytest.raises(dipte.InputError, match="period T must be > 0, got -1"):
-        dipte.hill_spectrum(2.0, period=-1)
+        dipte.floquet.hill_spectrum(2.0, period=-1)
 
 
 def test_chart_bytes_does_not_wrap_around():
@@ -30,13 +30,13 @@ def test_chart_bytes_does_not_wrap_around():
 
 def test_progress_must_be_callable():
     with pytest.raises(dipte.InputError, match="progress must be a callable"):
-        dipte._core.sweep_mathieu(dipte.MathieuChartSpec(axes=[dipte.SweepAxis("a", [1.0]),
-                                                               dipte.SweepAxis("q", [0.0])]), progress=3)
+        dipte._core.sweep_mathieu(dipte.chart.MathieuChartSpec(axes=[dipte.chart.SweepAxis("a", [1.0]),
+                                                               dipte.chart.SweepAxis("q", [0.0])]), progress=3)
 
 
 def test_absurd_step_counts_are_refused_before_any_allocation():
     with pytest.raises(dipte.InputError, match="steps per period"):
-        dipte.floquet_fast(dipte.MathieuSystem(1.0, 0.5), dipte.FastOptions(theta=1e-30))
+        dipte.analyze_point(dipte.floquet.MathieuSystem(1.0, 0.5), "fast", fast=dipte.floquet.FastOptions(theta=1e-30))
 
 
 @pytest.mark.parametrize("path, message", [("/tmp", "is a directory, not a file"),
@@ -52,7 +52,7 @@ def test_nul_bytes_in_paths_and_overrides():
     with pytest.raises(dipte.InputError, match=r"NUL byte"):
         dipte.Config().override("atmosphere.profile=a\0b")
     with pytest.raises(dipte.InputError, match=r"contains a NUL byte"):
-        dipte.DensityProfile.from_file("/etc/hostname\0x")
+        dipte.orbit.DensityProfile.from_file("/etc/hostname\0x")
 
 
 def test_latin1_and_bom_profiles(tmp_path):
@@ -60,22 +60,22 @@ def test_latin1_and_bom_profiles(tmp_path):
     names it, and a UTF-8 byte-order mark before the first row is accepted."""
     good = tmp_path / "latin1.txt"
     good.write_bytes(b"# measured at M\xfcnchen\n200 2.5e-10\n700 6.2e-14\n")
-    p = dipte.DensityProfile.from_file(str(good))
+    p = dipte.orbit.DensityProfile.from_file(str(good))
     assert p.provenance == ["measured at M\\xfcnchen"]
     bad = tmp_path / "bad.txt"
     bad.write_bytes(b"200 2.5e-10\n700 6.2e\xb014\n")
     with pytest.raises(dipte.InputError, match=r"line 2: density '6.2e\\xb014' is not a number"):
-        dipte.DensityProfile.from_file(str(bad))
+        dipte.orbit.DensityProfile.from_file(str(bad))
     bom = tmp_path / "bom.txt"
     bom.write_bytes(b"\xef\xbb\xbf200 2.5e-10\n700 6.2e-14\n")
-    assert dipte.DensityProfile.from_file(str(bom)).min_altitude == 200e3
+    assert dipte.orbit.DensityProfile.from_file(str(bom)).min_altitude == 200e3
 
 
 def test_long_lines_are_cut_in_messages(tmp_path):
     f = tmp_path / "long.txt"
     f.write_text("200 2.5e-10 " + "x" * 1_000_000 + "\n")
     with pytest.raises(dipte.InputError) as info:
-        dipte.DensityProfile.from_file(str(f))
+        dipte.orbit.DensityProfile.from_file(str(f))
     assert len(str(info.value)) < 500 and "bytes)" in str(info.value)
 
 
@@ -89,13 +89,13 @@ def test_memory_limits_hold_before_allocation():
         "c = dipte.Config().override(\"sweep.axes=[{name='cma',start=-1.0,stop=0.0,num=100000000,scale='linear'},"
         "{name='damping_sum',start=-1.0,stop=0.0,num=100000000,scale='linear'}]\")\n"
         "try:\n"
-        "    dipte.chart_spec(c)\n"
+        "    dipte.chart.chart_spec(c)\n"
         "except dipte.InputError as e:\n"
         "    print('refused:', e)\n"
         "c = dipte.Config().override('sweep.max_memory_mb=1').override('sweep.theta=5.2e-7')\n"
         "c = c.override(\"sweep.axes=[{name='cma',start=-1.0,stop=-1.0,num=1,scale='linear'}]\")\n"
         "try:\n"
-        "    dipte._core.sweep_dipte(dipte.chart_spec(c))\n"
+        "    dipte._core.sweep_dipte(dipte.chart.chart_spec(c))\n"
         "except dipte.InputError as e:\n"
         "    print('refused:', e)\n"
         # VmHWM, this process's own peak since its exec: ru_maxrss keeps the peak of the image it
@@ -148,14 +148,14 @@ def test_npz_readers_refuse_what_dipte_did_not_write(tmp_path):
     from dipte import aero, uq
     corpus = Path(__file__).resolve().parents[1] / "fuzz" / "corpus" / "npz"
     chart = (corpus / "chart.npz").read_bytes()
-    assert dipte.Chart.load_npz(io.BytesIO(chart)).phi.shape == (3, 2)  # the seed itself reads
+    assert dipte.chart.Chart.load_npz(io.BytesIO(chart)).phi.shape == (3, 2)  # the seed itself reads
     member = io.BytesIO()
     with zipfile.ZipFile(member, "w") as z:
         z.writestr("axis_names", b"not an array")  # np.load hands such a member back as bytes
     cases = [
-        (dipte.Chart.load_npz, member.getvalue(), "has a member 'axis_names' that is not an array"),
-        (dipte.Chart.load_npz, chart[: len(chart) // 2], "cannot be read as a .npz file"),
-        (dipte.Chart.load_npz, (corpus / "aero.npz").read_bytes(), "has no array 'axis_names'"),
+        (dipte.chart.Chart.load_npz, member.getvalue(), "has a member 'axis_names' that is not an array"),
+        (dipte.chart.Chart.load_npz, chart[: len(chart) // 2], "cannot be read as a .npz file"),
+        (dipte.chart.Chart.load_npz, (corpus / "aero.npz").read_bytes(), "has no array 'axis_names'"),
         (aero.AeroDatabase.load_npz, chart, "aerodynamic database file"),
         (uq.UqResult.load_npz, b"plain text", "cannot be read as a .npz file"),
     ]
@@ -168,7 +168,7 @@ def test_npz_readers_refuse_what_dipte_did_not_write(tmp_path):
     arrays["phi"] = arrays["phi"][:2]
     np.savez(bad_shape, **arrays)
     with pytest.raises(dipte.InputError, match=r"shape.npz' has array 'phi' of shape \(2, 2\), expected \(3, 2\)"):
-        dipte.Chart.load_npz(bad_shape)
+        dipte.chart.Chart.load_npz(bad_shape)
 
 
 def test_probability_runs_too_large_are_refused_before_sampling():
@@ -195,19 +195,19 @@ def test_probability_runs_too_large_are_refused_before_sampling():
 def test_numbers_must_be_real_numbers(value, what):
     """Strings are not parsed and complex input is not cut to its real part (NumPy's forcecast
     would do both, with at most a warning): every array argument says what it got."""
-    profile = dipte.DensityProfile.embedded()
+    profile = dipte.orbit.DensityProfile.embedded()
     orbit = dipte.Orbit.from_altitudes_km(700, 200)
-    series = dipte.fit_basis(np.linspace(0, 5000, 64, endpoint=False), np.ones(64) + 0.1, 5000.0,
+    series = dipte.fit.fit_basis(np.linspace(0, 5000, 64, endpoint=False), np.ones(64) + 0.1, 5000.0,
                              family="fourier", harmonics=3, search_m=False).series
     calls = [lambda v: profile.density(v), lambda v: profile.density_derivative(v),
              lambda v: dipte._core.sample_exact(orbit, profile, v), lambda v: series.values(v),
-             lambda v: dipte.fit_basis(v, [1.0, 2.0], 5000.0), lambda v: dipte._core.residual_stats(v, [1.0]),
+             lambda v: dipte.fit.fit_basis(v, [1.0, 2.0], 5000.0), lambda v: dipte._core.residual_stats(v, [1.0]),
              lambda v: dipte._core.evaluate_points_mathieu(["a"], v), lambda v: dipte._core.ellipk(v),
              lambda v: dipte._core.flight_path_angle(v, 0.0), lambda v: dipte._core.MathieuSystem(1.0, 0.5).hill(v),
              lambda v: dipte._core.PeriodicSpline(v, [1.0, 2.0], 5000.0),
              lambda v: dipte._core.TabulatedSystem(v, [0.0, 0.0], [1.0, 1.0], 2.0),
              lambda v: dipte._core.MomentCurve(v, [0.0, 0.0]),
-             lambda v: dipte.DensityProfile(v, [1e-10, 1e-13]), lambda v: dipte.SweepAxis("cma", v)]
+             lambda v: dipte.orbit.DensityProfile(v, [1e-10, 1e-13]), lambda v: dipte.chart.SweepAxis("cma", v)]
     for call in calls:
         with pytest.raises(dipte.InputError, match=re.escape(f"expected real numbers (floats or integers), got {what}")):
             call(value)

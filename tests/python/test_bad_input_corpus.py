@@ -59,14 +59,14 @@ def test_bad_input_is_refused_everywhere(tmp_path, capsys, name, entry, fragment
     out.mkdir()
     if entry == "load":  # a file dipte reads back (.npz), through its loader
         from dipte import uq
-        load = dipte.Chart.load_npz if name.startswith("chart_") else uq.UqResult.load_npz
+        load = dipte.chart.Chart.load_npz if name.startswith("chart_") else uq.UqResult.load_npz
         with pytest.raises(dipte.InputError) as info:
             load(str(CORPUS / name))
         message = str(info.value)
     elif entry == "api":
         with pytest.raises(dipte.InputError) as info:
             if name.startswith("profile_"):
-                dipte.DensityProfile.from_file(str(CORPUS / name))
+                dipte.orbit.DensityProfile.from_file(str(CORPUS / name))
             else:
                 config = dipte.load_config(str(CORPUS / name))
                 _core.check_config(config)

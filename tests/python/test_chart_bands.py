@@ -74,7 +74,7 @@ def test_dipte_chart_hidden_bands_resolved_by_refinement():
     assert r.guaranteed and r.axis == "cma" and len(r.bands) == 18  # 9 bands, in each column of w
 
     def evaluate(pair, x):
-        p = dipte.evaluate_points(["cma", "damping_sum"], np.array([[x, pair.fixed["damping_sum"]]]), model=model)
+        p = dipte.chart.evaluate_points(["cma", "damping_sum"], np.array([[x, pair.fixed["damping_sum"]]]), model=model)
         return int(p["hill_class"][0]), float(p["rotation_number"][0])
 
     _assert_stable_inside(r, evaluate)
@@ -91,11 +91,11 @@ def test_dipte_chart_hidden_bands_resolved_by_refinement():
 
 def test_mathieu_chart_hidden_bands_are_scipys_bands():
     from scipy.special import mathieu_a, mathieu_b
-    chart = dipte.mathieu_chart([dipte.axis("a", 0, 20, 5), dipte.axis("q", 1, 10, 3)])
+    chart = dipte.chart.mathieu_chart([dipte.axis("a", 0, 20, 5), dipte.axis("q", 1, 10, 3)])
 
     def evaluate(pair, x):
         values = {"a": x, **pair.fixed} if "q" in pair.fixed else {"q": x, **pair.fixed}
-        p = dipte.evaluate_points(["a", "q"], np.array([[values["a"], values["q"]]]), family="mathieu")
+        p = dipte.chart.evaluate_points(["a", "q"], np.array([[values["a"], values["q"]]]), family="mathieu")
         return int(p["hill_class"][0]), float(p["rotation_number"][0])
 
     for axis in ("a", "q"):
@@ -116,7 +116,7 @@ def test_mathieu_chart_hidden_bands_are_scipys_bands():
 def test_files_without_rotation_number_are_refused(tmp_path):
     """A chart or probability file of an older dipte is refused, naming the file and the
     field: no rho is invented for it."""
-    chart = dipte.mathieu_chart([dipte.axis("a", 0, 5, 4), dipte.axis("q", 1, 2, 2)])
+    chart = dipte.chart.mathieu_chart([dipte.axis("a", 0, 5, 4), dipte.axis("q", 1, 2, 2)])
     chart.save_npz(tmp_path / "new.npz")
     chart.save_csv(tmp_path / "new.csv")
     for read in (Chart.load_npz(tmp_path / "new.npz"), Chart.load_csv(tmp_path / "new.csv")):

@@ -11,10 +11,10 @@ import pytest
 import dipte
 from dipte import cli
 
-DEFAULTS = tomllib.loads(dipte.default_config_toml())
-KEYS = [k for k, _ in dipte.config_keys()
+DEFAULTS = tomllib.loads(dipte.config.default_config_toml())
+KEYS = [k for k, _ in dipte.config.config_keys()
         if k not in ("sweep.axes", "uq.inputs", "mission.f107_table")]  # arrays (of tables; of pairs), no default
-HELP = dict(dipte.config_keys())
+HELP = dict(dipte.config.config_keys())
 
 
 def value_of(key):
@@ -52,7 +52,7 @@ def out_of_range(key):
 
 def message(text):
     with pytest.raises(dipte.InputError) as info:
-        dipte.parse_config(text, "c.toml")
+        dipte.config.parse_config(text, "c.toml")
     return str(info.value)
 
 
@@ -85,16 +85,16 @@ def test_misspelt_key_suggests_the_key(key):
 
 def test_checks_that_span_keys():
     with pytest.raises(dipte.InputError, match=r"orbit.apogee_km = 150 is below orbit.perigee_km = 200"):
-        dipte.check_config(dipte.parse_config(toml_text("orbit.apogee_km", "150.0")))
+        dipte.config.check_config(dipte.config.parse_config(toml_text("orbit.apogee_km", "150.0")))
     with pytest.raises(dipte.InputError, match=r"orbit.perigee_km = 50 lies outside the density profile 'mean' "
                                                r"\(altitudes 100 to 1000 km\)"):
-        dipte.check_config(dipte.parse_config(toml_text("orbit.perigee_km", "50.0")))
+        dipte.config.check_config(dipte.config.parse_config(toml_text("orbit.perigee_km", "50.0")))
     with pytest.raises(dipte.InputError, match=r"atmosphere.profile = 'nope.txt' is not an embedded profile "
                                                r"\(mean, low, high\) and not a readable profile file"):
-        dipte.check_config(dipte.parse_config(toml_text("atmosphere.profile", '"nope.txt"')))
+        dipte.config.check_config(dipte.config.parse_config(toml_text("atmosphere.profile", '"nope.txt"')))
     # Overrides are applied one at a time; the cross-key check comes after all of them.
     config = dipte.Config().override("orbit.apogee_km=150").override("orbit.perigee_km=120")
-    dipte.check_config(config)
+    dipte.config.check_config(config)
 
 
 def test_cross_key_errors_stop_analyze_before_any_file(tmp_path, capsys):

@@ -1,4 +1,4 @@
-"""Continuation of the forced periodic motion (dipte.continue_periodic_motion). The period
+"""Continuation of the forced periodic motion (dipte.nonlinear.continue_periodic_motion). The period
 doubling it locates is checked against an independent shooting written here: scipy's root on
 the one-period flow map of simulate_nonlinear with a finite-difference Jacobian (no part of the
 engine's shooting, collocation or continuation), whose phi must be -1 there."""
@@ -21,7 +21,7 @@ from dipte import _core
 @pytest.fixture(scope="module")
 def branch():
     # The atmosphere at rest: the figures of docs/model.md.
-    return dipte.continue_periodic_motion(_core.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
+    return dipte.nonlinear.continue_periodic_motion(_core.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
 
 
 def test_branch_and_its_bifurcations(branch):
@@ -71,9 +71,9 @@ def test_cli_json_and_plot(tmp_path):
 
 def test_bad_input():
     with pytest.raises(dipte.InputError, match="changes the orbit"):
-        dipte.continue_periodic_motion(_core.ModelSpec(), "apogee_km", 700, 650)
+        dipte.nonlinear.continue_periodic_motion(_core.ModelSpec(), "apogee_km", 700, 650)
     with pytest.raises(dipte.InputError, match="must differ"):
-        dipte.continue_periodic_motion(_core.ModelSpec(), "cma", -1.0, -1.0)
+        dipte.nonlinear.continue_periodic_motion(_core.ModelSpec(), "cma", -1.0, -1.0)
     out = subprocess.run([sys.executable, "-m", "dipte.cli", "continuation", "--parameter", "cmx", "--stop", "1"],
                          capture_output=True, text=True)
     assert out.returncode == 1 and "Traceback" not in out.stderr and "cmx" in out.stderr
@@ -102,8 +102,8 @@ def mathieu_branches():
     """Up from a = 0.2 through the first instability tongue (period doublings at its edges), and
     down from a = 5 towards the resonance at a = 4, where the softening pendulum's branch folds."""
     system = _core.MathieuSystem(0.2, Q)
-    return (dipte.continue_periodic_motion(system, "a", 0.2, 3.0, forcing=EPS),
-            dipte.continue_periodic_motion(system, "a", 5.0, 3.0, forcing=EPS))
+    return (dipte.nonlinear.continue_periodic_motion(system, "a", 0.2, 3.0, forcing=EPS),
+            dipte.nonlinear.continue_periodic_motion(system, "a", 5.0, 3.0, forcing=EPS))
 
 
 def reference_crossings(a_values):

@@ -33,12 +33,12 @@ def pitch_run():
 
 @pytest.fixture(scope="module")
 def nonlinear_run():
-    return dipte.nonlinear_run(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
+    return dipte.nonlinear.nonlinear_run(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
 
 
 @pytest.fixture(scope="module")
 def attitude_run():
-    return dipte.attitude_run(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
+    return dipte.attitude.attitude_run(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
 
 
 @pytest.fixture(scope="module")
@@ -66,14 +66,14 @@ def uq_run():
 
 @pytest.fixture(scope="module")
 def branch():
-    return dipte.continue_periodic_motion(dipte.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
+    return dipte.nonlinear.continue_periodic_motion(dipte.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
 
 
 @pytest.fixture(scope="module")
 def roll_yaw():
-    vehicle = dipte.Vehicle(inertia=1.0, inertia_xx=0.8, inertia_zz=0.9)
-    spec = dipte.ModelSpec(apogee_km=400, perigee_km=400, vehicle=vehicle, coefficients=dipte.AeroCoefficients(0, 0, 0))
-    return dipte.roll_yaw_chart([dipte.SweepAxis("inertia_xx", [0.7, 0.8]), dipte.SweepAxis("inertia_zz", [0.9, 1.0, 1.1])],
+    vehicle = dipte.model.Vehicle(inertia=1.0, inertia_xx=0.8, inertia_zz=0.9)
+    spec = dipte.ModelSpec(apogee_km=400, perigee_km=400, vehicle=vehicle, coefficients=dipte.model.AeroCoefficients(0, 0, 0))
+    return dipte.floquet.roll_yaw_chart([dipte.chart.SweepAxis("inertia_xx", [0.7, 0.8]), dipte.chart.SweepAxis("inertia_zz", [0.9, 1.0, 1.1])],
                                 spec, reference="alpha_zero")
 
 
@@ -144,7 +144,7 @@ def test_roll_yaw_chart_exports(roll_yaw):
 
 def test_zarr_chart_exports_the_stored_chart(tmp_path):
     pytest.importorskip("zarr")
-    axes = [dipte.linear_axis("apogee_km", 300.0, 900.0, 3), dipte.linear_axis("cma", -10.0, 0.0, 4)]
+    axes = [dipte.axis("apogee_km", 300.0, 900.0, 3), dipte.axis("cma", -10.0, 0.0, 4)]
     stored = distributed_chart(dipte.Config(), axes=axes, chunk=4, zarr=tmp_path / "c.zarr")
     ds = stored.to_xarray()
     assert same(ds["apogee_km"], axes[0].values) and ds["apogee_km"].attrs["units"] == "km"
@@ -256,11 +256,11 @@ def test_aero_database_to_xarray(database):
 
 def test_reprs_are_short_and_tables_small(chart, pitch_run, nonlinear_run, attitude_run, mission, uq_run, branch,
                                           roll_yaw, database):
-    verdict = dipte.nonlinear_verdict(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
+    verdict = dipte.nonlinear.nonlinear_verdict(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
     objects = [chart, chart.refine_bands("cma", dipte.ModelSpec()), pitch_run, nonlinear_run, verdict, attitude_run,
-               mission, uq_run, branch, roll_yaw, database, aero.load_vehicle(EXAMPLE), dipte.Results({}, {}, None),
-               dipte.Report({}, {}), dipte.orbit_summary(dipte.Orbit.from_altitudes_km(700, 200),
-                                                         dipte.DensityProfile.embedded())]
+               mission, uq_run, branch, roll_yaw, database, aero.load_vehicle(EXAMPLE), dipte.report.Results({}, {}, None),
+               dipte.report.Report({}, {}), dipte.summary.orbit_summary(dipte.Orbit.from_altitudes_km(700, 200),
+                                                         dipte.orbit.DensityProfile.embedded())]
     for obj in objects:
         name, text, page = type(obj).__name__, repr(obj), obj._repr_html_()
         # A line or a few, never an array's values or an address.

@@ -23,14 +23,14 @@ def test_ellipj_and_ellipk_match_scipy(m):
     u_small = np.linspace(-5, 5, 1001)
     u_large = np.linspace(-1e3, 1e3, 4001)
     for u, tol in ((u_small, 1e-14), (u_large, 2e-12)):
-        ours = dipte.ellipj(u, m)
+        ours = dipte.fit.ellipj(u, m)
         ref = scipy_ellipj(u, m)[:3]
         for a, b in zip(ours, ref):
             assert np.max(np.abs(a - b)) <= tol
-    sn, cn, dn = dipte.ellipj(u_large, m)
+    sn, cn, dn = dipte.fit.ellipj(u_large, m)
     np.testing.assert_allclose(sn**2 + cn**2, 1.0, atol=1e-14)
     np.testing.assert_allclose(dn**2 + m * sn**2, 1.0, atol=1e-14)
-    assert dipte.ellipk(m) == pytest.approx(scipy_ellipk(m), rel=2e-15)
+    assert dipte.fit.ellipk(m) == pytest.approx(scipy_ellipk(m), rel=2e-15)
 
 
 @pytest.mark.parametrize("m", M_VALUES)
@@ -39,7 +39,7 @@ def test_ellipj_against_mpmath_at_large_arguments(m):
     import mpmath
     mpmath.mp.dps = 40
     u = np.concatenate([np.linspace(-1e3, 1e3, 41), [0.1, 1.7, -3.3]])
-    sn, cn, dn = dipte.ellipj(u, m)
+    sn, cn, dn = dipte.fit.ellipj(u, m)
     for i, x in enumerate(u):
         tol = 5e-15 + 3 * np.finfo(float).eps * abs(x)
         for name, ours in (("sn", sn[i]), ("cn", cn[i]), ("dn", dn[i])):
@@ -50,9 +50,9 @@ def test_ellipj_against_mpmath_at_large_arguments(m):
 def test_fit_equals_numpy_lstsq_on_the_same_design_matrix(dipte_orbit):
     """Independent least-squares reference: numpy's SVD-based lstsq on the design matrix
     the engine exposes, for the log target at the best m."""
-    p = dipte.DensityProfile.embedded()
-    s = dipte.sample_orbit(dipte_orbit, p)
-    fit = dipte.fit_basis(s.time, s.density, dipte_orbit.period)
+    p = dipte.orbit.DensityProfile.embedded()
+    s = dipte.orbit.sample_orbit(dipte_orbit, p)
+    fit = dipte.fit.fit_basis(s.time, s.density, dipte_orbit.period)
     Z = fit.series.basis_matrix(s.time)
     ref, *_ = np.linalg.lstsq(Z, np.log(s.density), rcond=None)
     np.testing.assert_allclose(fit.series.coefficients, ref, rtol=1e-10, atol=1e-12 * np.abs(ref).max())
@@ -63,8 +63,8 @@ def test_fit_equals_numpy_lstsq_on_the_same_design_matrix(dipte_orbit):
 
 
 def test_golden_fourier_fit_same_as_cpp(dipte_orbit, golden):
-    s = dipte.sample_orbit(dipte_orbit, dipte.DensityProfile.embedded())
-    fit = dipte.fit_basis(s.time, s.density, dipte_orbit.period, family="fourier", harmonics=10,
+    s = dipte.orbit.sample_orbit(dipte_orbit, dipte.orbit.DensityProfile.embedded())
+    fit = dipte.fit.fit_basis(s.time, s.density, dipte_orbit.period, family="fourier", harmonics=10,
                           search_m=False, m=0.0)
     a0, tol = golden("fit_fourier10_log_a0")
     assert abs(fit.series.coefficients[0] - a0) <= tol
@@ -83,7 +83,7 @@ def test_m_zero_series_is_a_fourier_series():
     """Closed form: at m = 0, sn = sin and cn = cos, with the periodic scaling 4K(0) = 2 pi."""
     T = 100.0
     a = np.array([0.5, 0.1, -0.2, 0.3, 0.05])
-    s = dipte.BasisSeries("sncn", "periodic", "linear", 2, 0.0, T, a)
+    s = dipte.fit.BasisSeries("sncn", "periodic", "linear", 2, 0.0, T, a)
     t = np.linspace(0, 2 * T, 77)
     w = 2 * np.pi / T
     ref = a[0] + a[1] * np.sin(w * t) + a[2] * np.cos(w * t) + a[3] * np.sin(2 * w * t) + a[4] * np.cos(2 * w * t)
@@ -97,7 +97,7 @@ def test_m_zero_series_is_a_fourier_series():
 
 
 def test_series_derivatives_against_finite_differences():
-    s = dipte.BasisSeries("sncn", "periodic", "log", 6, 0.6, 300.0, np.linspace(0.2, -0.3, 13))
+    s = dipte.fit.BasisSeries("sncn", "periodic", "log", 6, 0.6, 300.0, np.linspace(0.2, -0.3, 13))
     t = np.linspace(1, 299, 41)
     h = 1e-3
     np.testing.assert_allclose((s.values(t + h) - s.values(t - h)) / (2 * h), s.derivatives(t), rtol=1e-6)
@@ -106,7 +106,7 @@ def test_series_derivatives_against_finite_differences():
 
 
 def test_properties_of_the_comparison_table(dipte_orbit):
-    rows = dipte.density_fit_table(dipte_orbit, dipte.DensityProfile.embedded(), harmonics=(5, 10, 20))
+    rows = dipte.fit.density_fit_table(dipte_orbit, dipte.orbit.DensityProfile.embedded(), harmonics=(5, 10, 20))
     by = {(r.method, r.family, r.harmonics): r for r in rows}
     for H in (5, 10, 20):
         # The paper's sn-only basis cannot represent the even rho(t).
@@ -116,7 +116,7 @@ def test_properties_of_the_comparison_table(dipte_orbit):
         assert by[("best m", "sncn", H)].sum_squares <= by[("fourier", "fourier", H)].sum_squares * (1 + 1e-9)
     assert by[("best m", "sncn", 20)].held_out_max_rel < 1e-4
     assert by[("spline", "spline", 0)].held_out_max_rel < 1e-4
-    text = dipte.format_fit_table(rows)
+    text = dipte.fit.format_fit_table(rows)
     assert "paper choice" in text and "spline" in text
 
 
@@ -125,7 +125,7 @@ def test_spline_matches_scipy_periodic_cubic_spline():
     T = 50.0
     t = np.sort(np.random.default_rng(1).uniform(0, T, 40))
     y = np.exp(np.sin(2 * np.pi * t / T) + 0.3 * np.cos(6 * np.pi * t / T))
-    ours = dipte.PeriodicSpline(t, y, T, "log")
+    ours = dipte.fit.PeriodicSpline(t, y, T, "log")
     ref = CubicSpline(np.append(t, t[0] + T), np.log(np.append(y, y[0])), bc_type="periodic")
     q = np.linspace(t[0], t[0] + T, 999)
     np.testing.assert_allclose(ours.values(q), np.exp(ref(q)), rtol=1e-12)
@@ -133,10 +133,10 @@ def test_spline_matches_scipy_periodic_cubic_spline():
 
 
 def test_paper_scaling_reports_periodicity_defect(dipte_orbit):
-    s = dipte.sample_orbit(dipte_orbit, dipte.DensityProfile.embedded())
-    paper = dipte.fit_basis(s.time, s.density, dipte_orbit.period, harmonics=10, family="sn",
+    s = dipte.orbit.sample_orbit(dipte_orbit, dipte.orbit.DensityProfile.embedded())
+    paper = dipte.fit.fit_basis(s.time, s.density, dipte_orbit.period, harmonics=10, family="sn",
                             scaling="paper", target="linear", m=0.19404, search_m=False)
-    periodic = dipte.fit_basis(s.time, s.density, dipte_orbit.period, harmonics=10)
+    periodic = dipte.fit.fit_basis(s.time, s.density, dipte_orbit.period, harmonics=10)
     assert paper.periodicity_defect > 1e-3 * s.density.min()
     assert periodic.periodicity_defect <= 1e-13 * s.density.max()
 
@@ -156,7 +156,7 @@ def test_paper_scaling_reports_periodicity_defect(dipte_orbit):
 def test_bad_fit_input(kwargs, message):
     t = np.arange(50) * 2.0
     with pytest.raises(dipte.InputError) as info:
-        dipte.fit_basis(t, np.ones(50), 100.0, **kwargs)
+        dipte.fit.fit_basis(t, np.ones(50), 100.0, **kwargs)
     assert message in str(info.value)
 
 
@@ -165,12 +165,12 @@ def test_bad_fit_data():
     y = np.ones(50)
     y[3] = np.nan
     with pytest.raises(dipte.InputError, match="sample 3 is not finite"):
-        dipte.fit_basis(t, y, 100.0)
+        dipte.fit.fit_basis(t, y, 100.0)
     y[3] = 0.0
     with pytest.raises(dipte.InputError, match="a log target needs data > 0, sample 3 is 0"):
-        dipte.fit_basis(t, y, 100.0)
+        dipte.fit.fit_basis(t, y, 100.0)
     with pytest.raises(dipte.InputError, match=r"period T \[s\] must be > 0, got 0"):
-        dipte.fit_basis(t, np.ones(50), 0.0)
+        dipte.fit.fit_basis(t, np.ones(50), 0.0)
 
 
 def test_fit_cli_writes_table_and_plot(tmp_path, capsys):

@@ -14,7 +14,7 @@ import dipte
 
 from spec_reference import Reference, read_profile
 
-REF = dipte.IntegratorOptions("adams", 1e-12, 1e-14)
+REF = dipte.pitch.IntegratorOptions("adams", 1e-12, 1e-14)
 
 
 @pytest.mark.parametrize("q", [0.5, 1.0, 5.0])
@@ -22,9 +22,9 @@ def test_mathieu_boundaries_at_scipy_characteristic_values(q, golden):
     """|phi| = 1 within 1e-7 at a_r(q), b_r(q) (scipy, computed here and in the golden file)."""
     for r, a in [(0, mathieu_a(0, q)), (1, mathieu_a(1, q)), (2, mathieu_a(2, q)),
                  (1, mathieu_b(1, q)), (2, mathieu_b(2, q))]:
-        s = dipte.MathieuSystem(float(a), q)
-        assert abs(abs(dipte.floquet_cvode(s, REF).phi) - 1) < 1e-7
-        assert abs(abs(dipte.floquet_fast(s, dipte.FastOptions(0.003, 200, False)).phi) - 1) < 1e-7
+        s = dipte.floquet.MathieuSystem(float(a), q)
+        assert abs(abs(dipte.analyze_point(s, "cvode", cvode=REF).phi) - 1) < 1e-7
+        assert abs(abs(dipte.analyze_point(s, "fast", fast=dipte.floquet.FastOptions(0.003, 200, False)).phi) - 1) < 1e-7
     value, _ = golden(f"mathieu_a_1_q{q:g}")
     assert value == pytest.approx(float(mathieu_a(1, q)), abs=1e-12)
 
@@ -32,25 +32,25 @@ def test_mathieu_boundaries_at_scipy_characteristic_values(q, golden):
 @pytest.mark.parametrize("a", [-0.7, 0.3, 2.5, 7.1])
 def test_mathieu_q_zero(a):
     phi = math.cos(math.pi * math.sqrt(a)) if a >= 0 else math.cosh(math.pi * math.sqrt(-a))
-    s = dipte.MathieuSystem(a, 0.0)
-    assert dipte.floquet_fast(s).phi == pytest.approx(phi, abs=1e-12)
-    assert dipte.floquet_cvode(s, REF).phi == pytest.approx(phi, abs=1e-9)
+    s = dipte.floquet.MathieuSystem(a, 0.0)
+    assert dipte.analyze_point(s, "fast").phi == pytest.approx(phi, abs=1e-12)
+    assert dipte.analyze_point(s, "cvode", cvode=REF).phi == pytest.approx(phi, abs=1e-9)
 
 
 def test_constant_coefficients_give_exponential_multipliers():
     T, d, k = 10.0, -0.03, -0.5
     t = np.arange(40) * T / 40
-    s = dipte.TabulatedSystem(t, np.full(40, d), np.full(40, k), T)
+    s = dipte.floquet.TabulatedSystem(t, np.full(40, d), np.full(40, k), T)
     roots = np.roots([1, -d, -k])
     expected = np.sort(np.abs(np.exp(T * roots)))
-    for r in (dipte.floquet_fast(s), dipte.floquet_cvode(s, REF)):
+    for r in (dipte.analyze_point(s, "fast"), dipte.analyze_point(s, "cvode", cvode=REF)):
         np.testing.assert_allclose(np.sort(np.abs(r.damped_multipliers)), expected, rtol=1e-9)
         assert r.damping_integral == pytest.approx(d * T, rel=1e-12)
 
 
 def test_liouville_and_paths_agree_on_the_dipte_model():
     for cma, gg in itertools.product((-1.635, -10.0, -0.1), (False, True)):
-        model = dipte.make_model(coefficients=dipte.AeroCoefficients(cma=cma), forcing="none", gravity_gradient=gg)
+        model = dipte.make_model(coefficients=dipte.model.AeroCoefficients(cma=cma), forcing="none", gravity_gradient=gg)
         ref = dipte.analyze_point(model, "cvode")
         fast = dipte.analyze_point(model, "fast")
         assert ref.hill_det_error < 1e-9 and ref.damped_det_error < 1e-9
@@ -79,10 +79,10 @@ def test_series_and_tabulated_systems_reproduce_the_model():
     T = model.period
     t = np.arange(4096) * T / 4096
     c = model.at_times(t)
-    tab = dipte.TabulatedSystem(t, c.damping, c.stiffness, T)
-    assert abs(dipte.floquet_fast(tab).phi - dipte.analyze_point(model).phi) < 1e-4
+    tab = dipte.floquet.TabulatedSystem(t, c.damping, c.stiffness, T)
+    assert abs(dipte.analyze_point(tab, "fast").phi - dipte.analyze_point(model).phi) < 1e-4
     with pytest.raises(dipte.InputError, match="is not periodic"):
-        dipte.TabulatedSystem(t[:2048], c.damping[:2048], c.stiffness[:2048], T / 2 + 1.0)
+        dipte.floquet.TabulatedSystem(t[:2048], c.damping[:2048], c.stiffness[:2048], T / 2 + 1.0)
 
 
 def test_lyapunov_reduction_against_the_formulas():
@@ -96,7 +96,7 @@ def test_lyapunov_reduction_against_the_formulas():
     for the engine's adaptive Simpson (measured 6e-13 apart) and catches any wrong factor; the
     fixed rules on 504 nodes are 3e-8 apart at most (Boole's I_1), hence 1e-6 for them."""
     model = dipte.make_model(gravity_gradient=False)
-    r = dipte.lyapunov_reduction(model)
+    r = dipte.floquet.lyapunov_reduction(model)
     ref = Reference(gravity_gradient=False)
     T, A, l, w, cma = ref.period, ref.area_factor, ref.length_m, -10.0, -1.635
     x, g = roots_legendre(16)
@@ -139,7 +139,7 @@ def test_lyapunov_reduction_against_the_formulas():
     assert not r.admissible and r.cma_low < r.cma_high < 0
     # Inside the interval Lyapunov's lemma says bounded: the independent monodromy agrees.
     mid = 0.5 * (r.cma_low + r.cma_high)
-    inside = dipte.lyapunov_reduction(dipte.make_model(coefficients=dipte.AeroCoefficients(cma=mid), gravity_gradient=False))
+    inside = dipte.floquet.lyapunov_reduction(dipte.make_model(coefficients=dipte.model.AeroCoefficients(cma=mid), gravity_gradient=False))
     assert inside.admissible and inside.lyapunov_stable
     X, err = Reference(gravity_gradient=False, cma=mid).hill_monodromy(1 << 12)
     assert abs(np.trace(X) / 2) + err < 1
@@ -150,10 +150,10 @@ def test_k2_of_a_non_periodic_fit_is_the_jump_of_rho_v():
     (rho v)' dt, computed by quadrature of the fitted derivative, equals (A/2)[rho v]_0^T
     from the fitted values themselves."""
     orbit = dipte.Orbit.from_altitudes_km(700, 200)
-    paper = dipte.BasisOptions(family="sn", scaling="paper", target="linear", harmonics=20, search_m=False)
-    source = dipte.FitSource(orbit, dipte.DensityProfile.embedded(), density=paper)
-    model = dipte.PitchModel(source, forcing="none", gravity_gradient=False)
-    r = dipte.lyapunov_reduction(model, samples=4096)
+    paper = dipte.fit.BasisOptions(family="sn", scaling="paper", target="linear", harmonics=20, search_m=False)
+    source = dipte.model.FitSource(orbit, dipte.orbit.DensityProfile.embedded(), density=paper)
+    model = dipte.model.PitchModel(source, forcing="none", gravity_gradient=False)
+    r = dipte.floquet.lyapunov_reduction(model, samples=4096)
     e0, eT = source.at(0.0), source.at(orbit.period)
     jump = 0.5 * model.area_factor * (eT.density * eT.speed - e0.density * e0.speed)
     assert abs(jump) > 1e-12  # not zero: the fit is not periodic
@@ -173,7 +173,7 @@ def test_stability_margin_roots_are_on_the_boundary():
     # two paths' difference (~5e-9 in phi, over d|phi|/dC_ma ~ 10: ~1e-9 in C_ma) plus xtol.
     from scipy.optimize import brentq
     def g(cma):
-        return abs(dipte.analyze_point(dipte.with_parameter(model, "cma", cma), "cvode").phi) - 1
+        return abs(dipte.analyze_point(dipte.model.with_parameter(model, "cma", cma), "cvode").phi) - 1
     assert brentq(g, m.below - 1e-4, m.below + 1e-4, xtol=1e-13) == pytest.approx(m.below, abs=1e-8)
     # J: the nearest side; w: no boundary within +- 50 at this design point (None, not nan).
     j = dipte.stability_margin(model, "inertia", 0.3 * 0.042)
@@ -191,15 +191,15 @@ def test_bad_floquet_input():
     with pytest.raises(dipte.InputError, match="Floquet path: sweep path must be 'fast' or 'cvode', got 'rk4'"):
         dipte.analyze_point(dipte.make_model(), "rk4")
     with pytest.raises(dipte.InputError, match="Mathieu a must be finite"):
-        dipte.MathieuSystem(float("nan"), 1.0)
+        dipte.floquet.MathieuSystem(float("nan"), 1.0)
     with pytest.raises(dipte.InputError, match="theta"):
-        dipte.floquet_fast(dipte.MathieuSystem(1.0, 1.0), dipte.FastOptions(theta=0.0))
+        dipte.analyze_point(dipte.floquet.MathieuSystem(1.0, 1.0), "fast", fast=dipte.floquet.FastOptions(theta=0.0))
 
 
 def test_python_subclass_of_periodic_system_runs_on_every_path():
     """A PeriodicSystem written in Python (a pybind11 trampoline): the Mathieu equation by
     hand gives the built-in MathieuSystem's phi on both paths and through sweep_system."""
-    class Mathieu(dipte.PeriodicSystem):
+    class Mathieu(dipte.floquet.PeriodicSystem):
         def __init__(self, a, q):
             super().__init__()
             self.a, self.q = a, q
@@ -215,17 +215,17 @@ def test_python_subclass_of_periodic_system_runs_on_every_path():
         def name(self):
             return "Mathieu in Python"
 
-    mine, builtin = Mathieu(1.0, 0.5), dipte.MathieuSystem(1.0, 0.5)
-    ref = dipte.floquet_cvode(builtin, REF).phi
-    assert dipte.floquet_cvode(mine, REF).phi == pytest.approx(ref, abs=1e-9)
+    mine, builtin = Mathieu(1.0, 0.5), dipte.floquet.MathieuSystem(1.0, 0.5)
+    ref = dipte.analyze_point(builtin, "cvode", cvode=REF).phi
+    assert dipte.analyze_point(mine, "cvode", cvode=REF).phi == pytest.approx(ref, abs=1e-9)
     # The fast path sees a general system through the basis {k, d', d^2, d}: same grid rule.
     # Not declared smooth: its estimates come with a warning.
-    with pytest.warns(dipte.UntrustedEstimateWarning):
-        alone = dipte.floquet_fast(mine)
-    assert alone.phi == pytest.approx(dipte.floquet_fast(builtin).phi, abs=1e-6)
-    with pytest.warns(dipte.UntrustedEstimateWarning, match="sweep: the error estimate is not trusted"):
-        chart = dipte.sweep_system(mine, [dipte.SweepAxis("stiffness_scale", [1.0]),
-                                          dipte.SweepAxis("damping_scale", [1.0])])
+    with pytest.warns(dipte.errors.UntrustedEstimateWarning):
+        alone = dipte.analyze_point(mine, "fast")
+    assert alone.phi == pytest.approx(dipte.analyze_point(builtin, "fast").phi, abs=1e-6)
+    with pytest.warns(dipte.errors.UntrustedEstimateWarning, match="sweep: the error estimate is not trusted"):
+        chart = dipte.chart.sweep_system(mine, [dipte.chart.SweepAxis("stiffness_scale", [1.0]),
+                                          dipte.chart.SweepAxis("damping_scale", [1.0])])
     assert chart["phi"][0, 0] == alone.phi and not chart["error_estimate_trusted"]
 
 
@@ -234,13 +234,13 @@ def test_error_estimate_says_when_it_cannot_be_trusted():
     grid nodes (the density interpolated by PCHIP or linearly in log: the profile's node
     crossings): trusted. A system that does not declare itself smooth: not."""
     assert dipte.analyze_point(dipte.make_model(forcing="none")).error_estimate_trusted
-    assert dipte.floquet_fast(dipte.MathieuSystem(1.0, 0.5)).error_estimate_trusted
-    linear = dipte.make_model(profile=dipte.DensityProfile.embedded("mean", "linear"), forcing="none")
-    assert len(dipte.ModelSystem(linear).breakpoints) > 400  # two crossings per 2-km node
+    assert dipte.analyze_point(dipte.floquet.MathieuSystem(1.0, 0.5), "fast").error_estimate_trusted
+    linear = dipte.make_model(profile=dipte.orbit.DensityProfile.embedded("mean", "linear"), forcing="none")
+    assert len(dipte.floquet.ModelSystem(linear).breakpoints) > 400  # two crossings per 2-km node
     assert dipte.analyze_point(linear).error_estimate_trusted
     assert not dipte.analyze_point(linear, "cvode").error_estimate_trusted  # CVODE makes no estimate
 
-    class Meissner(dipte.PeriodicSystem):
+    class Meissner(dipte.floquet.PeriodicSystem):
         """b = 1 on [0, 1), 3 on [1, 2): exact monodromy the product of two rotations."""
         period = property(lambda self: 2.0)
         name = property(lambda self: "Meissner")
@@ -258,18 +258,18 @@ def test_error_estimate_says_when_it_cannot_be_trusted():
 
     exact = 0.5 * np.trace(rotation(3.0, 1.0) @ rotation(1.0, 1.0))
     # The undeclared jump: an estimate far below the error, and a warning saying so.
-    with pytest.warns(dipte.UntrustedEstimateWarning, match="floquet_fast: the error estimate is not trusted"):
-        hidden = dipte.floquet_fast(Meissner())
+    with pytest.warns(dipte.errors.UntrustedEstimateWarning, match="floquet_fast: the error estimate is not trusted"):
+        hidden = dipte.analyze_point(Meissner(), "fast")
     assert not Meissner().smooth and not hidden.error_estimate_trusted
     assert hidden.error_estimate < abs(hidden.phi - exact)
     # No estimate, nothing to warn about (filterwarnings = error would raise here).
-    assert not dipte.floquet_fast(Meissner(), dipte.FastOptions(error_estimate=False)).error_estimate_trusted
-    declared = dipte.floquet_fast(DeclaredMeissner())
+    assert not dipte.analyze_point(Meissner(), "fast", fast=dipte.floquet.FastOptions(error_estimate=False)).error_estimate_trusted
+    declared = dipte.analyze_point(DeclaredMeissner(), "fast")
     assert declared.error_estimate_trusted and DeclaredMeissner().breakpoints == [1.0]
     # With the jump a node, each step has a constant b (one step is the exact exponential):
     # rounding only. Without, the jump falls inside a step: a first-order error.
     assert declared.phi == pytest.approx(exact, abs=1e-12)
     assert abs(hidden.phi - exact) > 1e-9
-    chart = dipte.stability_chart([dipte.SweepAxis("cma", [-1.0])], profile=dipte.DensityProfile.embedded("mean", "linear"))
+    chart = dipte.stability_chart([dipte.chart.SweepAxis("cma", [-1.0])], profile=dipte.orbit.DensityProfile.embedded("mean", "linear"))
     assert chart.error_estimate_trusted
-    assert dipte.stability_chart([dipte.SweepAxis("cma", [-1.0])]).error_estimate_trusted
+    assert dipte.stability_chart([dipte.chart.SweepAxis("cma", [-1.0])]).error_estimate_trusted

@@ -23,7 +23,7 @@ RE = 6378.1363e3     # [m]
 def _no_aero(apogee_km=700.0, perigee_km=200.0, sigma=None):
     # The references below take gamma and phi_v from Kepler: the atmosphere at rest.
     spec = _core.ModelSpec(apogee_km=apogee_km, perigee_km=perigee_km,
-                           coefficients=dipte.AeroCoefficients(0.0, 0.0, 0.0), forcing="none", co_rotating=False)
+                           coefficients=dipte.model.AeroCoefficients(0.0, 0.0, 0.0), forcing="none", co_rotating=False)
     return spec if sigma is None else spec.with_values(sigma=sigma)
 
 
@@ -117,7 +117,7 @@ def test_regression_density_scale_is_honoured_on_every_path():
     config = dipte.Config().override("atmosphere.density_scale=2")
     spec = _core.model_from_config(config)
     point = dipte.analyze_point(_core.make_pitch_model(spec.with_options(forcing="none"))).phi
-    cell = dipte.stability_chart([dipte.SweepAxis("cma", [-1.635]), dipte.SweepAxis("damping_sum", [-10.0])],
+    cell = dipte.stability_chart([dipte.chart.SweepAxis("cma", [-1.635]), dipte.chart.SweepAxis("damping_sum", [-10.0])],
                                  model=spec).phi[0, 0]
     scaled = dipte.analyze_point(dipte.make_model(forcing="none", density_scale=2.0)).phi
     assert point == scaled
@@ -150,7 +150,7 @@ def test_margins_in_sigma_and_apogee_lie_on_the_boundary():
 def test_registry_is_the_one_list():
     names = [p.name for p in dipte._core.parameters()]
     assert {"cma", "damping_sum", "inertia", "sigma", "density_scale", "perigee_km", "apogee_km"} <= set(names)
-    keys = dict(dipte.config_keys())
+    keys = dict(dipte.config.config_keys())
     for p in dipte._core.parameters():
         if p.config_key:
             assert p.config_key in keys and p.range_text in keys[p.config_key], p.name
@@ -188,7 +188,7 @@ def test_gravity_gradient_coefficients_against_kepler():
         assert c.gravity_forcing[i] == pytest.approx(-1.5 * sigma * MU / r**3 * math.sin(2 * gamma),
                                                      rel=1e-9, abs=1e-18)
     # forcing = theta''_kepler + f_g (no aerodynamics: nothing else)
-    theta = dipte.forcing_acceleration("kepler", orbit.eccentricity, orbit.states(t).true_anomaly,
+    theta = dipte.model.forcing_acceleration("kepler", orbit.eccentricity, orbit.states(t).true_anomaly,
                                        orbit.states(t).true_anomaly_rate, orbit.states(t).true_anomaly_accel)
     np.testing.assert_allclose(c.forcing, theta + c.gravity_forcing, rtol=1e-12, atol=1e-24)
 
@@ -201,14 +201,14 @@ def test_forced_pitch_history_against_scipy():
     orbit, sigma, e = model.source.orbit, model.vehicle.sigma, model.source.orbit.eccentricity
     t_end = 0.5 * orbit.period
     times = np.linspace(0, t_end, 11)
-    history = dipte.simulate_pitch(model, math.radians(2), 0.0, times,
-                                   dipte.IntegratorOptions("adams", 1e-12, 1e-15))
+    history = dipte._core.simulate_pitch(model, math.radians(2), 0.0, times,
+                                   dipte.pitch.IntegratorOptions("adams", 1e-12, 1e-15))
 
     def rhs(t, y):
         nu, r = _kepler_state(orbit, t)
         st = orbit.states(np.array([t]))
         gamma = math.atan2(e * math.sin(nu), 1 + e * math.cos(nu))
-        theta = dipte.forcing_acceleration("kepler", e, st.true_anomaly, st.true_anomaly_rate,
+        theta = dipte.model.forcing_acceleration("kepler", e, st.true_anomaly, st.true_anomaly_rate,
                                            st.true_anomaly_accel)[0]
         mu_r3 = MU / r**3
         return [y[1], 3 * sigma * mu_r3 * math.cos(2 * gamma) * y[0] + theta - 1.5 * sigma * mu_r3 * math.sin(2 * gamma)]

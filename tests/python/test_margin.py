@@ -80,7 +80,7 @@ def brute_force_margins(cases):
     scans, meta = [], []
     for point, parameter, m in cases:
         lo, hi, v = m.searched_below, m.searched_above, m.value
-        bands = dipte.stable_bands(SPEC.with_values(cma=point[0], sigma=point[1]), parameter, lo, hi)
+        bands = dipte.floquet.stable_bands(SPEC.with_values(cma=point[0], sigma=point[1]), parameter, lo, hi)
         ends = np.array([lo] + [e for b in bands.bands for e in (b.lower, b.upper)] + [hi])
         widths = np.diff(ends)
         widths = widths[widths > 0]
@@ -252,12 +252,12 @@ def test_report_needs_equal_stable_bands(quick_results):
     for p, (lo, hi) in ranges.items():
         r = F["needs"][p]
         assert [x["value"] for x in r["range"]] == pytest.approx([lo, hi], rel=1e-15), p
-        bands = dipte.stable_bands(SPEC, p, lo, hi, xtol=1e-8)
+        bands = dipte.floquet.stable_bands(SPEC, p, lo, hi, xtol=1e-8)
         assert r["design_value"]["value"] == design[p], p
         assert r["nearest_stable"]["value"] == bands.nearest_stable(design[p]), p
         assert r["bands"] == len(bands) and r["guaranteed"] == bands.guaranteed, p
         assert r["band_ends"] == [[b.lower, b.upper] for b in bands.bands], p
-    stiff = dipte.stable_bands(SPEC, "cma", *ranges["cma"], xtol=1e-8)
+    stiff = dipte.floquet.stable_bands(SPEC, "cma", *ranges["cma"], xtol=1e-8)
     assert F["cma_for_hill_stability"]["value"] == stiff.nearest_stable(CMA0) < CMA0
     # C_ma and sigma are guaranteed (b affine in them, db/dp one-signed at every node).
     assert F["needs"]["cma"]["guaranteed"] and F["needs"]["sigma"]["guaranteed"]
@@ -274,8 +274,8 @@ def test_quick_and_full_tolerance_find_the_same_boundaries():
             if a is not None:
                 assert abs(a - b) <= 1e-8 * max(1.0, abs(b)), (p, a, b)
     stiff_span = 100.0 * max(1.0, abs(CMA0))
-    quick = dipte.stable_bands(SPEC, "cma", CMA0 - stiff_span, CMA0, xtol=1e-8)
-    full = dipte.stable_bands(SPEC, "cma", CMA0 - stiff_span, CMA0, xtol=1e-12)
+    quick = dipte.floquet.stable_bands(SPEC, "cma", CMA0 - stiff_span, CMA0, xtol=1e-8)
+    full = dipte.floquet.stable_bands(SPEC, "cma", CMA0 - stiff_span, CMA0, xtol=1e-12)
     assert len(quick) == len(full) > 10 and quick.guaranteed and full.guaranteed
     for q, f in zip(quick.bands, full.bands):
         assert q.rotation_floor == f.rotation_floor
@@ -286,16 +286,16 @@ def test_quick_and_full_tolerance_find_the_same_boundaries():
 # ---------------------------------------------------------------------------- bad input
 
 @pytest.mark.parametrize("call, words", [
-    (lambda: dipte.stable_bands(SPEC, "cma", -1.0, -2.0), ["lo < hi", "lo = -1", "hi = -2"]),
-    (lambda: dipte.stable_bands(SPEC, "cma", -1.5, -1.5), ["lo < hi", "-1.5"]),
-    (lambda: dipte.stable_bands(_core.MathieuSystem(0.0, 1.0), "a", 2.0, 1.0), ["lo < hi", "lo = 2", "hi = 1"]),
-    (lambda: dipte.stable_bands(SPEC, "bogus", -2.0, -1.0), ["unknown parameter", "bogus"]),
-    (lambda: dipte.stable_bands(_core.MathieuSystem(0.0, 1.0), "cma", 1.0, 2.0), ["unknown parameter", "cma"]),
-    (lambda: dipte.stable_bands(SPEC, "cma", -2.0, -1.0, xtol=0.0), ["xtol", "got 0"]),
-    (lambda: dipte.stable_bands(SPEC, "cma", -2.0, -1.0, xtol=-1e-9), ["xtol", "-1e-09"]),
-    (lambda: dipte.stable_bands(SPEC, "cma", -2.0, -1.0, max_rotation_step=0.0), ["max_rotation_step", "got 0"]),
-    (lambda: dipte.stable_bands(SPEC, "cma", -2.0, -1.0, max_rotation_step=-0.5), ["max_rotation_step", "-0.5"]),
-    (lambda: dipte.stable_bands(SPEC, "sigma", -2.0, 0.5), ["sigma", "-2", "out of range"]),
+    (lambda: dipte.floquet.stable_bands(SPEC, "cma", -1.0, -2.0), ["lo < hi", "lo = -1", "hi = -2"]),
+    (lambda: dipte.floquet.stable_bands(SPEC, "cma", -1.5, -1.5), ["lo < hi", "-1.5"]),
+    (lambda: dipte.floquet.stable_bands(_core.MathieuSystem(0.0, 1.0), "a", 2.0, 1.0), ["lo < hi", "lo = 2", "hi = 1"]),
+    (lambda: dipte.floquet.stable_bands(SPEC, "bogus", -2.0, -1.0), ["unknown parameter", "bogus"]),
+    (lambda: dipte.floquet.stable_bands(_core.MathieuSystem(0.0, 1.0), "cma", 1.0, 2.0), ["unknown parameter", "cma"]),
+    (lambda: dipte.floquet.stable_bands(SPEC, "cma", -2.0, -1.0, xtol=0.0), ["xtol", "got 0"]),
+    (lambda: dipte.floquet.stable_bands(SPEC, "cma", -2.0, -1.0, xtol=-1e-9), ["xtol", "-1e-09"]),
+    (lambda: dipte.floquet.stable_bands(SPEC, "cma", -2.0, -1.0, max_rotation_step=0.0), ["max_rotation_step", "got 0"]),
+    (lambda: dipte.floquet.stable_bands(SPEC, "cma", -2.0, -1.0, max_rotation_step=-0.5), ["max_rotation_step", "-0.5"]),
+    (lambda: dipte.floquet.stable_bands(SPEC, "sigma", -2.0, 0.5), ["sigma", "-2", "out of range"]),
     (lambda: dipte.stability_margin(SPEC, "cma", 0.0), ["span", "got 0"]),
     (lambda: dipte.stability_margin(SPEC, "cma", -1.0), ["span", "-1"]),
     (lambda: dipte.stability_margin(_core.MathieuSystem(1.0, 1.0), "a", -3.0), ["span", "-3"]),

@@ -25,7 +25,7 @@ def rho_exp(h):
 
 def exponential_profile():
     h = np.arange(100e3, 800e3 + 1, 5e3)
-    return dipte.DensityProfile(h, rho_exp(h), source="exponential")
+    return dipte.orbit.DensityProfile(h, rho_exp(h), source="exponential")
 
 
 def test_circular_orbit_decays_as_the_closed_form():
@@ -35,7 +35,7 @@ def test_circular_orbit_decays_as_the_closed_form():
     from scipy.special import dawsn
     # The atmosphere at rest: King-Hele's drag.
     model = dipte.ModelSpec(apogee_km=250, perigee_km=250, profile=exponential_profile(), co_rotating=False)
-    opts = dipte.MissionOptions(mass_kg=0.2, reentry_altitude_km=140)
+    opts = dipte.timeline.MissionOptions(mass_kg=0.2, reentry_altitude_km=140)
     m = dipte.mission(model=model, options=opts)
     assert m.end_reason == "reentry"
     B = 2.2 * 0.01 / 0.2
@@ -103,7 +103,7 @@ def test_eccentric_orbit_changes_per_orbit_as_a_non_averaged_propagation():
     # The engine's whole decay over those orbits: a and e at every orbit's start.
     apogee_km, perigee_km = (a0 * (1 + e0) - RE) / 1e3, (a0 * (1 - e0) - RE) / 1e3
     model = dipte.ModelSpec(apogee_km=apogee_km, perigee_km=perigee_km, profile=profile, co_rotating=False)
-    m = dipte.mission(model=model, options=dipte.MissionOptions(mass_kg=0.4, max_years=orbits * 5600 / 86400 / 365.25))
+    m = dipte.mission(model=model, options=dipte.timeline.MissionOptions(mass_kg=0.4, max_years=orbits * 5600 / 86400 / 365.25))
     n = min(orbits, m.orbits)
     total_a, total_e = el[n - 1, 0] - el[0, 0], el[n - 1, 1] - el[0, 1]
     np.testing.assert_allclose(m.semi_major_axis[:n] - el[0, 0], el[:n, 0] - el[0, 0], atol=1e-4 * abs(total_a))
@@ -127,12 +127,12 @@ def _damped_monodromy(apogee_km, perigee_km, inclination=math.radians(51.6), arg
     spec = dipte.ModelSpec(apogee_km=apogee_km, perigee_km=perigee_km, forcing="none",
                            inclination_deg=math.degrees(inclination), argument_of_perigee_deg=math.degrees(argument_of_perigee),
                            **model)
-    return np.asarray(dipte.floquet_fast(dipte.ModelSystem(dipte.make_pitch_model(spec))).damped_monodromy)
+    return np.asarray(dipte.analyze_point(dipte.floquet.ModelSystem(dipte.model.make_pitch_model(spec)), "fast").damped_monodromy)
 
 
 def test_amplification_is_the_product_of_separately_computed_monodromies():
     model = dipte.ModelSpec(apogee_km=400, perigee_km=200)
-    m = dipte.mission(model=model, options=dipte.MissionOptions(mass_kg=0.2))
+    m = dipte.mission(model=model, options=dipte.timeline.MissionOptions(mass_kg=0.2))
     assert m.reentered and m.orbits > 10
     product = np.eye(2)
     for k in range(m.orbits):
@@ -145,7 +145,7 @@ def test_amplification_is_the_product_of_separately_computed_monodromies():
 def test_without_decay_the_amplification_is_the_frozen_monodromy_to_the_power_n():
     # In still air J2's turn of omega_p leaves the coefficients alone: the orbit stays frozen.
     m = dipte.mission(model=dipte.ModelSpec(co_rotating=False),
-                      options=dipte.MissionOptions(mass_kg=1e30, max_years=0.01))
+                      options=dipte.timeline.MissionOptions(mass_kg=1e30, max_years=0.01))
     assert m.end_reason == "max_years" and not m.reentered
     M = _damped_monodromy(700, 200, co_rotating=False)
     w, V = np.linalg.eig(M)
@@ -158,7 +158,7 @@ def test_default_mission_result_and_outputs(tmp_path):
     m = dipte.mission(config=dipte.Config().override("mission.max_years=0.02"))
     assert m.orbits == len(m.day) == len(m.phi) == m.damped_monodromy.shape[0]
     spec = dipte.ModelSpec(forcing="none")
-    assert m.phi[0] == dipte.floquet_fast(dipte.ModelSystem(dipte.make_pitch_model(spec))).phi  # the deployment orbit's
+    assert m.phi[0] == dipte.analyze_point(dipte.floquet.ModelSystem(dipte.model.make_pitch_model(spec)), "fast").phi  # the deployment orbit's
     csv_path, npz_path, png = m.save_csv(tmp_path / "m.csv"), m.save_npz(tmp_path / "m.npz"), tmp_path / "m.png"
     data = np.genfromtxt(csv_path, delimiter=",", names=True, comments="#")
     np.testing.assert_array_equal(data["phi"], m.phi)
@@ -216,7 +216,7 @@ def test_geometry_vehicle_gives_the_mission_its_mass_and_perigee_drag():
     panels (the panel model's C_D itself is checked against closed forms in test_aero.py)."""
     vehicle = json.dumps(str(Path(__file__).resolve().parents[2] / "data" / "vehicle_3u_rear_panels.toml"))
     config = dipte.Config().override("aero.model=geometry").override(f"aero.vehicle={vehicle}")
-    model = dipte.model_from_config(config)
+    model = dipte.config.model_from_config(config)
     options = _core.mission_options(config, model)
     assert options.mass_kg == pytest.approx(3.6 + 4 * 0.1, rel=1e-12)
     perigee = model.geometry.along_orbit[0]

@@ -13,18 +13,18 @@ from dipte import _core
 
 
 def _circular(sigma: float, **kwargs):
-    vehicle = dipte.Vehicle()
+    vehicle = dipte.model.Vehicle()
     mean = 0.5 * (vehicle.inertia_xx + vehicle.inertia_zz)
-    vehicle = dipte.Vehicle(inertia_xx=mean - 0.5 * sigma * vehicle.inertia, inertia_zz=mean + 0.5 * sigma * vehicle.inertia)
+    vehicle = dipte.model.Vehicle(inertia_xx=mean - 0.5 * sigma * vehicle.inertia, inertia_zz=mean + 0.5 * sigma * vehicle.inertia)
     # The atmosphere at rest: the references assume the circular orbit's constant q and phi_v' = n.
     return dipte.make_model(orbit=dipte.Orbit.from_altitudes_km(400, 400), vehicle=vehicle, co_rotating=False, **kwargs)
 
 
 def test_wrapper_is_the_engine_and_matches_the_libration_period():
     sigma = 0.841269841
-    model = _circular(sigma, coefficients=dipte.AeroCoefficients(cmq=0, cmadot=0, cma=0))
+    model = _circular(sigma, coefficients=dipte.model.AeroCoefficients(cmq=0, cmadot=0, cma=0))
     amplitude = math.radians(40)
-    options = dipte.IntegratorOptions(rtol=1e-12, atol=1e-15, max_steps=1000000)
+    options = dipte.pitch.IntegratorOptions(rtol=1e-12, atol=1e-15, max_steps=1000000)
     h = dipte.simulate_nonlinear(model, math.pi / 2 + amplitude, 0.0, 4, points_per_orbit=4000, options=options)
     direct = _core.simulate_nonlinear(model, math.pi / 2 + amplitude, 0.0, 4, None, 4000, options)
     np.testing.assert_array_equal(h.alpha, direct.alpha)  # a thin wrapper: the same bits
@@ -41,18 +41,18 @@ def test_wrapper_is_the_engine_and_matches_the_libration_period():
 
 
 def test_curve_from_a_database_like_object_and_tumbling():
-    model = _circular(0.0, coefficients=dipte.AeroCoefficients(cmq=0, cmadot=0, cma=-1.635), gravity_gradient=False)
+    model = _circular(0.0, coefficients=dipte.model.AeroCoefficients(cmq=0, cmadot=0, cma=-1.635), gravity_gradient=False)
 
     class Database:  # what dipte.aero.aero_database returns: alpha_deg [deg] and moment [-]
         alpha_deg = np.linspace(-180, 180, 361)
         moment = -1.635 * np.sin(np.radians(alpha_deg))
 
-    curve = dipte.moment_curve(Database())
+    curve = dipte.nonlinear.moment_curve(Database())
     assert curve.value(0.3) == pytest.approx(-1.635 * math.sin(0.3), rel=1e-8)  # spline at 1 deg: 2e-10
     # A rate well above the pendulum's separatrix 2 omega_0: it tumbles forwards.
     ma = model.at_times(np.array([0.0])).alpha_moment[0]  # M_a [1/s^2], constant on a circular orbit
     omega0 = math.sqrt(-ma)
-    options = dipte.IntegratorOptions(rtol=1e-12, atol=1e-15, max_steps=1000000)
+    options = dipte.pitch.IntegratorOptions(rtol=1e-12, atol=1e-15, max_steps=1000000)
     h = dipte.simulate_nonlinear(model, 0.0, 4 * omega0, 2, curve=Database(), options=options)
     assert h.motion == "tumbles" and h.moment_model == "curve" and h.full_turns > 0
     assert h.full_turns == round(h.alpha[-1] / (2 * math.pi))
@@ -66,7 +66,7 @@ def test_curve_from_a_database_like_object_and_tumbling():
 def test_bad_input():
     model = dipte.make_model()
     with pytest.raises(dipte.InputError, match="full circle"):
-        dipte.moment_curve((np.radians(np.linspace(-170, 170, 35)), np.zeros(35)))
+        dipte.nonlinear.moment_curve((np.radians(np.linspace(-170, 170, 35)), np.zeros(35)))
     with pytest.raises(dipte.InputError, match="number of orbits"):
         dipte.simulate_nonlinear(model, 0.01, 0.0, 0)
     with pytest.raises(dipte.InputError, match="kepler"):
@@ -100,5 +100,5 @@ def test_moment_curve_choice():
         _core.check_config(_core.parse_config(
             "[aero]\nmodel = 'geometry'\nvehicle = 'data/vehicle_3u_rear_panels.toml'\nmoment_curve = 'plate'\n"))
     # Small amplitude: the two curves agree (C_m = C_ma alpha to second order).
-    runs = [dipte.nonlinear_run(spec.with_values(cma=-100.0), 0.1, 0.0, 1.0, moment_curve=m) for m in ("linear", "plate")]
+    runs = [dipte.nonlinear.nonlinear_run(spec.with_values(cma=-100.0), 0.1, 0.0, 1.0, moment_curve=m) for m in ("linear", "plate")]
     assert np.max(np.abs(runs[0].history.alpha - runs[1].history.alpha)) < 1e-3 * np.max(np.abs(runs[0].history.alpha))

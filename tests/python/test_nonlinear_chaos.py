@@ -17,7 +17,7 @@ from dipte import _core, cli
 
 # The references below are written for the atmosphere at rest (the flow along the Kepler
 # velocity, gamma its flight-path angle), as are the figures of docs/model.md's "Chaotic motion".
-NO_AERO = dict(coefficients=dipte.AeroCoefficients(cmq=0, cmadot=0, cma=0), co_rotating=False)
+NO_AERO = dict(coefficients=dipte.model.AeroCoefficients(cmq=0, cmadot=0, cma=0), co_rotating=False)
 
 
 def _reference_log_growth(orbit: dipte.Orbit, sigma: float, alpha0: float, orbits: int) -> np.ndarray:
@@ -52,9 +52,9 @@ def test_lyapunov_exponent_against_scipy_on_the_eccentric_gravity_gradient_equat
     model = dipte.make_model(**NO_AERO)  # the default 700 x 200 km orbit and vehicle, no aerodynamics
     orbit = model.source.orbit
     sigma = (model.vehicle.inertia_zz - model.vehicle.inertia_xx) / model.vehicle.inertia
-    options = dipte.IntegratorOptions(rtol=1e-12, atol=1e-14, max_steps=1000000)
+    options = dipte.pitch.IntegratorOptions(rtol=1e-12, atol=1e-14, max_steps=1000000)
     for alpha0, orbits in ((math.radians(2.0), 3), (math.radians(70.0), 4)):
-        engine = dipte.nonlinear_lyapunov(model, alpha0, 0.0, orbits, options=options)
+        engine = dipte.nonlinear.nonlinear_lyapunov(model, alpha0, 0.0, orbits, options=options)
         reference = _reference_log_growth(orbit, sigma, alpha0, orbits)
         print(alpha0, engine.log_growth, reference)
         np.testing.assert_allclose(engine.end_orbits, np.arange(1, orbits + 1))
@@ -67,15 +67,15 @@ def test_regular_libration_against_scipy_and_its_log_t_over_t_decay():
     # Circular orbit, no aerodynamics: alpha'' = (3 sigma n^2 / 2) sin 2 alpha, a pendulum about the
     # radial attitude pi / 2; a 20 deg libration is regular.
     sigma = 0.841269841
-    vehicle = dipte.Vehicle()
+    vehicle = dipte.model.Vehicle()
     mean = 0.5 * (vehicle.inertia_xx + vehicle.inertia_zz)
-    vehicle = dipte.Vehicle(inertia_xx=mean - 0.5 * sigma * vehicle.inertia, inertia_zz=mean + 0.5 * sigma * vehicle.inertia)
+    vehicle = dipte.model.Vehicle(inertia_xx=mean - 0.5 * sigma * vehicle.inertia, inertia_zz=mean + 0.5 * sigma * vehicle.inertia)
     model = dipte.make_model(orbit=dipte.Orbit.from_altitudes_km(400, 400), vehicle=vehicle, **NO_AERO)
     n = model.source.orbit.mean_motion
     k = 3 * sigma * n * n
     alpha0, orbits = math.pi / 2 + math.radians(20), 30
-    options = dipte.IntegratorOptions(rtol=1e-12, atol=1e-14, max_steps=1000000)
-    engine = dipte.nonlinear_lyapunov(model, alpha0, 0.0, orbits, options=options)
+    options = dipte.pitch.IntegratorOptions(rtol=1e-12, atol=1e-14, max_steps=1000000)
+    engine = dipte.nonlinear.nonlinear_lyapunov(model, alpha0, 0.0, orbits, options=options)
     t_end = model.period * np.arange(1, orbits + 1)
     sol = solve_ivp(lambda t, y: [y[1], 0.5 * k * math.sin(2 * y[0]), y[3], k * math.cos(2 * y[0]) * y[2]],
                     (0, t_end[-1]), [alpha0, 0.0, 1.0, 0.0], t_eval=t_end, method="DOP853", rtol=1e-12, atol=1e-14)
@@ -121,9 +121,9 @@ def test_a_run_beyond_its_horizon_prints_the_ensemble_not_its_own_figures(capsys
     assert "tumbles:" not in nonlinear and "librates about the flow" not in nonlinear
     # The same verdict from the API: a larger initial uncertainty (1e-4 rad) puts the horizon of an
     # 8-orbit run inside it.
-    spec = dipte.model_from_config(dipte.Config().override("atmosphere.co_rotating=false"))
-    v = dipte.nonlinear_verdict(spec, 2.0, 0.0, 8.0, 50, predictability=dipte.PredictabilityOptions(uncertainty=1e-4),
-                                ensemble=dipte.EnsembleOptions(perturbations=1, rtols=[1e-9, 1e-10]))
+    spec = dipte.config.model_from_config(dipte.Config().override("atmosphere.co_rotating=false"))
+    v = dipte.nonlinear.nonlinear_verdict(spec, 2.0, 0.0, 8.0, 50, predictability=dipte.nonlinear.PredictabilityOptions(uncertainty=1e-4),
+                                ensemble=dipte.nonlinear.EnsembleOptions(perturbations=1, rtols=[1e-9, 1e-10]))
     f = v.numbers()
     assert f["beyond_horizon"] and f["horizon_orbits"] < 8 and "single_run" not in f
     assert f["ensemble"]["runs"] == 2 and "over 2 nearby runs" in v.describe()
@@ -131,8 +131,8 @@ def test_a_run_beyond_its_horizon_prints_the_ensemble_not_its_own_figures(capsys
 
 def test_verdict_of_a_regular_run_keeps_the_single_run_figures():
     config = dipte.Config()
-    spec = dipte.model_from_config(config)
-    v = dipte.nonlinear_verdict(spec.with_options(gravity_gradient=False), 2.0, 0.0, 3.0, 100)
+    spec = dipte.config.model_from_config(config)
+    v = dipte.nonlinear.nonlinear_verdict(spec.with_options(gravity_gradient=False), 2.0, 0.0, 3.0, 100)
     f = v.numbers()
     assert not v.chaotic and f["ensemble"] is None and f["separation_orbits"] is None
     assert f["single_run"] == v.run.numbers()
@@ -146,16 +146,16 @@ def test_verdict_of_a_regular_run_keeps_the_single_run_figures():
 
 def test_ensemble_repr_and_bad_input():
     model = dipte.make_model()
-    e = dipte.nonlinear_ensemble(model, 0.03, 0.0, 1.0, points_per_orbit=50,
-                                 ensemble=dipte.EnsembleOptions(perturbations=2, rtols=[1e-9, 1e-10]))
+    e = dipte.nonlinear.nonlinear_ensemble(model, 0.03, 0.0, 1.0, points_per_orbit=50,
+                                 ensemble=dipte.nonlinear.EnsembleOptions(perturbations=2, rtols=[1e-9, 1e-10]))
     assert e.alpha0.shape == (4,) and "4 runs" in repr(e) and "EnsembleOptions(perturbations=2" in repr(e.options)
-    assert dipte.five_number_summary(np.array([4.0, 1, 3, 2])).median == 2.5  # numpy's linear quantiles
-    np.testing.assert_allclose([dipte.five_number_summary(e.max_abs_alpha).lower_quartile],
+    assert dipte.nonlinear.five_number_summary(np.array([4.0, 1, 3, 2])).median == 2.5  # numpy's linear quantiles
+    np.testing.assert_allclose([dipte.nonlinear.five_number_summary(e.max_abs_alpha).lower_quartile],
                                [np.quantile(e.max_abs_alpha, 0.25)], rtol=1e-15)
     with pytest.raises(dipte.InputError, match="uncertainty"):
-        dipte.PredictabilityOptions(uncertainty=0.0)
+        dipte.nonlinear.PredictabilityOptions(uncertainty=0.0)
     with pytest.raises(dipte.InputError, match="perturbations"):
-        dipte.EnsembleOptions(perturbations=0)
+        dipte.nonlinear.EnsembleOptions(perturbations=0)
     with pytest.raises(dipte.InputError, match="number of orbits"):
-        dipte.nonlinear_lyapunov(model, 0.03, 0.0, 0.0)
+        dipte.nonlinear.nonlinear_lyapunov(model, 0.03, 0.0, 0.0)
     assert cli.main(["simulate", "--nonlinear", "--orbits", "1", "--ensemble-perturbations", "0"]) == 1

@@ -49,10 +49,10 @@ def test_energy_and_angular_momentum_constant(e):
     t = np.linspace(0, 12 * orbit.period, 5001)
     s = orbit.states(t)
     v2 = s.radius_rate**2 + (s.radius * s.true_anomaly_rate) ** 2
-    energy = 0.5 * v2 - dipte.earth_mu / s.radius
-    np.testing.assert_allclose(energy, -dipte.earth_mu / (2 * orbit.semi_major_axis), rtol=1e-12)
+    energy = 0.5 * v2 - dipte.orbit.earth_mu / s.radius
+    np.testing.assert_allclose(energy, -dipte.orbit.earth_mu / (2 * orbit.semi_major_axis), rtol=1e-12)
     h = s.radius**2 * s.true_anomaly_rate
-    np.testing.assert_allclose(h, math.sqrt(dipte.earth_mu * orbit.semi_latus_rectum), rtol=1e-12)
+    np.testing.assert_allclose(h, math.sqrt(dipte.orbit.earth_mu * orbit.semi_latus_rectum), rtol=1e-12)
     np.testing.assert_allclose(s.speed**2, v2, rtol=1e-12)
 
 
@@ -76,7 +76,7 @@ def test_rates_against_finite_differences(dipte_orbit):
 def test_kepler_solution_full_precision():
     for e in (0.0, 1e-12, 0.0366, 0.5, 0.9, 0.99):
         for M in np.linspace(-40, 40, 801):
-            E = dipte.solve_kepler(M, e)
+            E = dipte.orbit.solve_kepler(M, e)
             assert abs(E - e * math.sin(E) - M) <= 4e-15 * max(1.0, abs(M))
 
 
@@ -100,7 +100,7 @@ def test_states_reads_numpy_without_copy_and_matches_scalar(dipte_orbit):
         (lambda: dipte.Orbit.from_elements(7e6, 1.0), "eccentricity must be in [0, 1), got 1"),
         (lambda: dipte.Orbit.from_elements(0.0, 0.1), "semi-major axis [m] must be > 0, got 0"),
         (lambda: dipte.Orbit.from_altitudes_km(700, 200).state(float("inf")), "time t [s] must be finite"),
-        (lambda: dipte.solve_kepler(1.0, -0.1), "eccentricity must be in [0, 1), got -0.1"),
+        (lambda: dipte.orbit.solve_kepler(1.0, -0.1), "eccentricity must be in [0, 1), got -0.1"),
     ],
 )
 def test_bad_orbit_input(call, message):

@@ -286,7 +286,7 @@ def _npz(arrays: dict, compressed: bool = False) -> io.BytesIO:
 
 def test_chart_npz_values_are_checked(tmp_path):
     good = _chart_arrays()
-    assert dipte.Chart.load_npz(_npz(good)).phi.shape == (3, 2)
+    assert dipte.chart.Chart.load_npz(_npz(good)).phi.shape == (3, 2)
     names = [str(n) for n in good["axis_names"]]
     cases = [
         ("hill_class", good["hill_class"] * 0 + 9, "has array 'hill_class' holding 9, expected one of 0, 1, 2, 3"),
@@ -305,7 +305,7 @@ def test_chart_npz_values_are_checked(tmp_path):
         if key == "axis_names" and value[0] == "cmaa":
             arrays["axis_cmaa"] = arrays[f"axis_{names[0]}"]
         with pytest.raises(dipte.InputError, match="chart file 'bad.npz' " + _re(message)):
-            dipte.Chart.load_npz(_npz(arrays))
+            dipte.chart.Chart.load_npz(_npz(arrays))
 
 
 def _re(text: str) -> str:
@@ -320,7 +320,7 @@ def test_npz_bombs_and_lying_headers_are_refused_before_reading():
     assert len(data.getvalue()) < 1 << 20
     with pytest.raises(dipte.InputError, match=r"would decompress to \d+ bytes from \d+, more than the \d+ allowed "
                                                r"\(64 MiB \+ 16 x its size"):
-        dipte.Chart.load_npz(data)
+        dipte.chart.Chart.load_npz(data)
     # A header that declares 10^12 cells over a member of 48 bytes: refused, nothing allocated.
     member = io.BytesIO()
     np.lib.format.write_array(member, good["phi"])
@@ -337,7 +337,7 @@ def test_npz_bombs_and_lying_headers_are_refused_before_reading():
     out.seek(0)
     with pytest.raises(dipte.InputError, match=r"has array 'phi' whose header declares shape \(1000000, 1000000\) "
                                                r"of float64 \(8000000000000 bytes\) but holds 48 bytes"):
-        dipte.Chart.load_npz(out)
+        dipte.chart.Chart.load_npz(out)
 
 
 def test_uq_npz_names_and_blocks_are_checked(tmp_path):
@@ -404,7 +404,7 @@ def test_a_missing_or_altered_chunk_is_refused_on_load_and_recomputed_on_resume(
         assert "1 of 4 chunks computed, 3 already in the store, 1 damaged in the store and recomputed (chunk (2, 0))" \
             in err, err
         _same(reference, distributed.load_zarr(path))
-        _same(reference, dipte.Chart.load_npz(tmp_path / "c.npz"))
+        _same(reference, dipte.chart.Chart.load_npz(tmp_path / "c.npz"))
 
 
 def test_damaged_store_metadata_is_a_clean_error(tmp_path, capsys):

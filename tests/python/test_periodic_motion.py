@@ -1,4 +1,4 @@
-"""The forced periodic motion (dipte.periodic_motion) against an independent shooting written
+"""The forced periodic motion (dipte.nonlinear.periodic_motion) against an independent shooting written
 here: scipy.optimize.root on the one-period flow map of simulate_nonlinear (no variational
 equation, no part of the engine's Newton iteration), and the monodromy about the motion
 against that flow map's finite-difference Jacobian."""
@@ -20,7 +20,7 @@ from dipte import _core
 @pytest.mark.parametrize("cma", [-100.0, -80.0])
 def test_periodic_motion_against_scipy_shooting(cma, fast):
     model = _core.make_pitch_model(_core.ModelSpec().with_values(cma=cma))  # gravity gradient, kepler forcing
-    motion = dipte.periodic_motion(model, fast=fast)
+    motion = dipte.nonlinear.periodic_motion(model, fast=fast)
     assert motion.converged
     T = model.period
     scale = T / (2 * math.pi)  # alpha' [rad/s] to rad per orbit-radian, as the engine's tolerance
@@ -54,8 +54,8 @@ def test_fast_path_error_estimate_bounds_its_error():
     """The fast path's Richardson estimate against the CVODE path at tight tolerances (a
     regression of one path against another: both integrate the engine's model)."""
     model = _core.make_pitch_model(_core.ModelSpec())
-    fast = dipte.periodic_motion(model)
-    tight = dipte.periodic_motion(model, fast=False, integrator=_core.IntegratorOptions("adams", 1e-13, 1e-16, 1000000))
+    fast = dipte.nonlinear.periodic_motion(model)
+    tight = dipte.nonlinear.periodic_motion(model, fast=False, integrator=_core.IntegratorOptions("adams", 1e-13, 1e-16, 1000000))
     assert fast.steps > 0 and fast.floquet.error_estimate_trusted
     assert abs(fast.floquet.phi - tight.floquet.phi) <= fast.floquet.error_estimate
     assert fast.floquet.rotation_number == tight.floquet.rotation_number
@@ -65,9 +65,9 @@ def test_fast_path_error_estimate_bounds_its_error():
 
 def test_periodic_motion_bad_input():
     with pytest.raises(dipte.InputError, match="kepler forcing"):
-        dipte.periodic_motion(_core.make_pitch_model(_core.ModelSpec(forcing="none")))
+        dipte.nonlinear.periodic_motion(_core.make_pitch_model(_core.ModelSpec(forcing="none")))
     with pytest.raises(dipte.InputError, match="tolerance"):
-        dipte.periodic_motion(_core.make_pitch_model(_core.ModelSpec()), tolerance=0.0)
+        dipte.nonlinear.periodic_motion(_core.make_pitch_model(_core.ModelSpec()), tolerance=0.0)
 
 
 def test_small_forcing_multipliers_tend_to_those_about_alpha_zero():
@@ -80,7 +80,7 @@ def test_small_forcing_multipliers_tend_to_those_about_alpha_zero():
     model = _core.make_pitch_model(spec)
     phi0 = dipte.analyze_point(_core.make_pitch_model(spec.with_options(forcing="none"))).phi
     eps = [0.4, 0.2, 0.1, 0.05]
-    motions = [dipte.periodic_motion(model, forcing_scale=x) for x in eps]
+    motions = [dipte.nonlinear.periodic_motion(model, forcing_scale=x) for x in eps]
     assert all(m.converged for m in motions)
     deviation = np.array([m.floquet.phi - phi0 for m in motions])
     errors = np.array([m.floquet.error_estimate for m in motions])
@@ -95,11 +95,11 @@ def test_small_forcing_multipliers_tend_to_those_about_alpha_zero():
     c = deviation / np.square(eps)
     assert np.max(np.abs(c[1:] / c[-1] - 1)) < 1e-3
     with pytest.raises(dipte.InputError, match="forcing_scale"):
-        dipte.periodic_motion(model, forcing_scale=float("nan"))
+        dipte.nonlinear.periodic_motion(model, forcing_scale=float("nan"))
 
 
 def _phi_about_motion(spec, cma):
-    motion = dipte.periodic_motion(dipte.make_pitch_model(spec.with_values(cma=cma)))
+    motion = dipte.nonlinear.periodic_motion(dipte.model.make_pitch_model(spec.with_values(cma=cma)))
     return motion.floquet.phi, math.degrees(motion.max_abs_alpha)
 
 
@@ -110,14 +110,14 @@ def test_margin_about_the_motion_lies_where_phi_about_it_crosses_one():
     sides; a consistency check of the margin search against the point, not an independent
     reference. Without the forcing there is no motion and the margin is the one about alpha = 0."""
     spec = dipte.ModelSpec()
-    m = dipte.stability_margin_about_motion(spec, "cma", 1.0)
+    m = dipte.nonlinear.stability_margin_about_motion(spec, "cma", 1.0)
     assert m.about == "periodic_motion" and not m.guaranteed
     assert m.below is not None and m.above is not None and m.below < spec.coefficients.cma < m.above
     for x in (m.below, m.above):
         (phi_in, amp_in), (phi_out, amp_out) = (_phi_about_motion(spec, x + s * 1e-6) for s in (1, -1))
         assert (abs(phi_in) - 1) * (abs(phi_out) - 1) < 0, (x, phi_in, phi_out)
         assert amp_in < 30 and abs(amp_in - amp_out) < 0.1, (x, amp_in, amp_out)
-    still = dipte.stability_margin_about_motion(spec.with_options(forcing="none"), "cma", 1.0)
+    still = dipte.nonlinear.stability_margin_about_motion(spec.with_options(forcing="none"), "cma", 1.0)
     alpha_zero = dipte.stability_margin(spec.with_options(forcing="none"), "cma", 1.0)
     assert still.about == "alpha_zero" and still.about_note
     assert (still.below, still.above) == (alpha_zero.below, alpha_zero.above)

@@ -151,7 +151,7 @@ def _profile_rows(path):
 
 
 def _compare(model_spec, reference, start=(0.0, 0.0), curve=None):
-    motion = dipte.periodic_motion(_core.make_pitch_model(model_spec), curve)
+    motion = dipte.nonlinear.periodic_motion(_core.make_pitch_model(model_spec), curve)
     assert motion.converged
     alpha0, rate0, M = reference.periodic_motion(start)
     # The periodic state: both solvers converge to 1e-10 rad; DOP853 at rtol 1e-12.
@@ -182,11 +182,11 @@ def test_default_vehicle_against_the_formulas(cma):
 def test_rear_panel_vehicle_against_the_formulas():
     config = dipte.Config().override("aero.model=geometry").override(f"aero.vehicle={json.dumps(str(EXAMPLE))}")
     config = config.override("atmosphere.co_rotating=false").override(f"atmosphere.profile={json.dumps(str(PROFILE))}")
-    spec = dipte.model_from_config(config)
+    spec = dipte.config.model_from_config(config)
     assert spec.geometry is not None and not spec.co_rotating
     samples = spec.geometry.curve
     alpha, moment = np.asarray(samples.alpha, dtype=float), np.asarray(samples.moment, dtype=float)
     # Periodic: the +pi sample closes the curve (the engine checks it is C_m(-pi)).
     spline = _Piecewise(CubicSpline(alpha, np.append(moment[:-1], moment[0]), bc_type="periodic"))
     reference = Reference(spec.vehicle, spec.coefficients, curve=spline)
-    _compare(spec, reference, curve=dipte.moment_curve(spec.geometry))
+    _compare(spec, reference, curve=dipte.nonlinear.moment_curve(spec.geometry))

@@ -136,7 +136,7 @@ def assessment():
 @functools.lru_cache(maxsize=None)
 def mission():
     return dipte.mission(model=_core.ModelSpec(perigee_km=190.0),
-                         options=dipte.MissionOptions(mass_kg=0.2, max_years=0.002))
+                         options=dipte.timeline.MissionOptions(mass_kg=0.2, max_years=0.002))
 
 
 @functools.lru_cache(maxsize=None)
@@ -182,7 +182,7 @@ EXAMPLES = {
     "dipte._core.Distribution": lambda: dipte.uq.distribution("cma", "truncated_normal", mean=-1.6, std=0.2,
                                                              low=-2.0, high=-1.2),
     "dipte._core.UqOptions": lambda: _core.UqOptions("mc", 40, 4, 9, True, 0.9, 3),
-    "dipte._core.MissionOptions": lambda: dipte.MissionOptions(mass_kg=0.3, max_years=0.5),
+    "dipte._core.MissionOptions": lambda: dipte.timeline.MissionOptions(mass_kg=0.3, max_years=0.5),
     "dipte._core.MissionElements": lambda: _core.MissionElements(6.8e6, 0.03, 0.9, 1.1, 0.2, 50.0),
     "dipte._core.PredictabilityOptions": lambda: _core.PredictabilityOptions(1e-5, 0.2, 20.0, 500.0),
     "dipte._core.EnsembleOptions": lambda: _core.EnsembleOptions(3, 2e-3, [1e-8, 1e-10]),
@@ -234,22 +234,22 @@ EXAMPLES = {
     "dipte._core.StableBands": lambda: _core.stable_bands(model(), "cma", -3.0, 0.0),
     "dipte._core.LyapunovReduction": lambda: _core.lyapunov_reduction(model(), 104),
     "dipte._core.LyapunovCoefficients": lambda: _core.lyapunov_reduction(model(), 104).boole,
-    "dipte._core.MissionResult": lambda: _core.run_mission(_core.ModelSpec(perigee_km=190.0), dipte.MissionOptions(mass_kg=0.2, max_years=0.002)),
+    "dipte._core.MissionResult": lambda: _core.run_mission(_core.ModelSpec(perigee_km=190.0), dipte.timeline.MissionOptions(mass_kg=0.2, max_years=0.002)),
     "dipte._core.ElementRates": lambda: _core.j2_rates_per_orbit(_core.MissionElements(6.8e6, 0.03, 0.9, 1.1, 0.2, 0.0)),
     "dipte._core.NonlinearPitchHistory": lambda: _core.simulate_nonlinear(model(), 0.3, 0.0, 1.0, moment_curve(), 50),
     "dipte._core.PeriodicMotion": lambda: _core.periodic_motion(model(), points=40),
-    "dipte._core.ContinuationPoint": lambda: dipte.continue_periodic_motion(
+    "dipte._core.ContinuationPoint": lambda: dipte.nonlinear.continue_periodic_motion(
         _core.ModelSpec(co_rotating=False), "cma", -1.84, -1.9).continuation.points[1],
-    "dipte._core.Bifurcation": lambda: dipte.continue_periodic_motion(
+    "dipte._core.Bifurcation": lambda: dipte.nonlinear.continue_periodic_motion(
         _core.ModelSpec(co_rotating=False), "cma", -1.84, -1.9).continuation.bifurcations[0],
-    "dipte._core.Continuation": lambda: dipte.continue_periodic_motion(
+    "dipte._core.Continuation": lambda: dipte.nonlinear.continue_periodic_motion(
         _core.ModelSpec(co_rotating=False), "cma", -1.84, -1.9).continuation,
     "dipte._core.NonlinearLyapunov": lambda: assessment().predictability.lyapunov,
     "dipte._core.Predictability": lambda: assessment().predictability,
     "dipte._core.FiveNumberSummary": lambda: assessment().ensemble.max_abs,
     "dipte._core.NonlinearEnsemble": lambda: assessment().ensemble,
     "dipte._core.NonlinearAssessment": assessment,
-    "dipte._core.AttitudeHistory": lambda: dipte.simulate_attitude(model(), 0.2, roll0=1e-3, points_per_orbit=20).history,
+    "dipte._core.AttitudeHistory": lambda: dipte.attitude.simulate_attitude(model(), 0.2, roll0=1e-3, points_per_orbit=20).history,
     "dipte._core.RollYawResult": roll_yaw,
     "dipte._core.RollYawSpectrum": lambda: roll_yaw().spectrum,
     "dipte._core.RollYawChart": lambda: _core.roll_yaw_chart(_core.ModelSpec(), [dipte.axis("cma", -2.0, -1.0, 2)],
@@ -257,19 +257,19 @@ EXAMPLES = {
     # the Python results
     "dipte.pitch.PitchRun": lambda: dipte.run_pitch(model(), orbits=1, points_per_orbit=40),
     "dipte.chart.Chart": chart,
-    "dipte.floquet.RollYawGrid": lambda: dipte.roll_yaw_chart([dipte.axis("cma", -2.0, -1.0, 2)],
+    "dipte.floquet.RollYawGrid": lambda: dipte.floquet.roll_yaw_chart([dipte.axis("cma", -2.0, -1.0, 2)],
                                                               reference="alpha_zero"),
     "dipte.uq.UqResult": uq_result,
     "dipte.timeline.Mission": mission,
-    "dipte.attitude.AttitudeRun": lambda: dipte.simulate_attitude(model(), 0.2, roll0=1e-3, points_per_orbit=20),
-    "dipte.nonlinear.PeriodicBranch": lambda: dipte.continue_periodic_motion(
+    "dipte.attitude.AttitudeRun": lambda: dipte.attitude.simulate_attitude(model(), 0.2, roll0=1e-3, points_per_orbit=20),
+    "dipte.nonlinear.PeriodicBranch": lambda: dipte.nonlinear.continue_periodic_motion(
         _core.ModelSpec(co_rotating=False), "cma", -1.84, -1.9),
-    "dipte.fit.FitRow": lambda: dipte.density_fit_table(dipte.Orbit.from_altitudes_km(700, 200),
+    "dipte.fit.FitRow": lambda: dipte.fit.density_fit_table(dipte.Orbit.from_altitudes_km(700, 200),
                                                         _core.DensityProfile.embedded())[0],
-    "dipte.summary.OrbitSummary": lambda: dipte.orbit_summary(dipte.Orbit.from_altitudes_km(700, 200),
+    "dipte.summary.OrbitSummary": lambda: dipte.summary.orbit_summary(dipte.Orbit.from_altitudes_km(700, 200),
                                                               _core.DensityProfile.embedded()),
-    "dipte.nonlinear.NonlinearRun": lambda: dipte.nonlinear_run(_core.ModelSpec(), 3.0, 0.01, 1.0, 40),
-    "dipte.nonlinear.NonlinearVerdict": lambda: dipte.nonlinear_verdict(
+    "dipte.nonlinear.NonlinearRun": lambda: dipte.nonlinear.nonlinear_run(_core.ModelSpec(), 3.0, 0.01, 1.0, 40),
+    "dipte.nonlinear.NonlinearVerdict": lambda: dipte.nonlinear.nonlinear_verdict(
         _core.ModelSpec(), 3.0, 0.01, 1.0, 40, always_ensemble=True, ensemble=_core.EnsembleOptions(2, 1e-3, [1e-8, 1e-9])),
     "dipte.chart.BandRefinement": lambda: chart().refine_bands("cma", model=_core.ModelSpec(), which="boundaries"),
     "dipte.chart.RefinedPair": lambda: chart().refine_bands("cma", model=_core.ModelSpec(), which="boundaries").pairs[0],

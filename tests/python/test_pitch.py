@@ -13,13 +13,13 @@ from spec_reference import Reference
 
 
 def tight():
-    return dipte.IntegratorOptions("adams", 1e-12, 1e-15)
+    return dipte.pitch.IntegratorOptions("adams", 1e-12, 1e-15)
 
 
 def test_damped_oscillator_closed_form():
     d, k, a0 = -2e-3, -4e-4, 0.035
     t = np.linspace(0, 5000, 201)
-    h = dipte.simulate_linear(lambda _t: (d, k, 0.0), a0, 0.0, t, tight())
+    h = dipte.pitch.simulate_linear(lambda _t: (d, k, 0.0), a0, 0.0, t, tight())
     sigma, omega = d / 2, math.sqrt(-k - d * d / 4)
     ref = np.exp(sigma * t) * (a0 * np.cos(omega * t) - sigma * a0 / omega * np.sin(omega * t))
     # CVODE's global error at rtol 1e-12: measured 6e-11 of the amplitude; allow 2e-9.
@@ -29,7 +29,7 @@ def test_damped_oscillator_closed_form():
 def test_sinusoidally_forced_oscillator_closed_form():
     d, k, F, W, a0, a1 = -1e-3, -3e-4, 2e-7, 2 * math.pi / 5615.19, 0.035, -1e-4
     t = np.linspace(0, 20000, 401)
-    h = dipte.simulate_linear(lambda s: (d, k, F * math.cos(W * s)), a0, a1, t, tight())
+    h = dipte.pitch.simulate_linear(lambda s: (d, k, F * math.cos(W * s)), a0, a1, t, tight())
     X = F / complex(-W * W - k, -W * d)
     p0, p1 = X.real, -W * X.imag
     sigma, omega = d / 2, math.sqrt(-k - d * d / 4)
@@ -91,7 +91,7 @@ def test_pitch_history_against_an_independent_integration():
     ref = Reference()
     model = dipte.make_model()
     t, alpha, rate = ref.pitch(math.radians(2), 0.0, 2 * ref.period, 80, 512)
-    ours = dipte.simulate_pitch(model, math.radians(2), 0.0, t, tight())
+    ours = dipte._core.simulate_pitch(model, math.radians(2), 0.0, t, tight())
     scale = np.max(np.abs(alpha))
     np.testing.assert_allclose(ours.alpha, alpha, rtol=0, atol=1e-8 * scale)
     np.testing.assert_allclose(ours.alpha_rate, rate, rtol=0, atol=1e-8 * np.max(np.abs(rate)))
@@ -105,13 +105,13 @@ def test_forcing_against_finite_differences(dipte_orbit):
     t = np.linspace(50, 3 * o.period, 301)
     grid = np.concatenate([t - 2 * h, t - h, t, t + h, t + 2 * h])
     nu = o.states(grid).true_anomaly
-    phi = dipte.velocity_direction(e, nu).reshape(5, -1)
+    phi = dipte.orbit.velocity_direction(e, nu).reshape(5, -1)
     theta = np.unwrap(np.arctan(-(np.cos(nu) + e * np.cos(2 * nu)) / (np.sin(nu) + e * np.sin(2 * nu))),
                       period=np.pi).reshape(5, -1)
     second = lambda f: (-f[0] + 16 * f[1] - 30 * f[2] + 16 * f[3] - f[4]) / (12 * h * h)
     s = o.states(t)
-    kepler = dipte.forcing_acceleration("kepler", e, s.true_anomaly, s.true_anomaly_rate, s.true_anomaly_accel)
-    paper = dipte.forcing_acceleration("paper", e, s.true_anomaly, s.true_anomaly_rate, s.true_anomaly_accel)
+    kepler = dipte.model.forcing_acceleration("kepler", e, s.true_anomaly, s.true_anomaly_rate, s.true_anomaly_accel)
+    paper = dipte.model.forcing_acceleration("paper", e, s.true_anomaly, s.true_anomaly_rate, s.true_anomaly_accel)
     # Stencil rounding ~ 16 eps |angle| / h^2 ~ 1e-14 rad/s^2 for angles up to 20 rad.
     np.testing.assert_allclose(-second(phi), kepler, atol=3e-14)
     np.testing.assert_allclose(second(theta), paper, atol=3e-14)
@@ -120,11 +120,11 @@ def test_forcing_against_finite_differences(dipte_orbit):
 
 
 def test_moments_follow_the_paper_equations(dipte_orbit):
-    v, c = dipte.Vehicle(0.01, 0.1, 0.042), dipte.AeroCoefficients(-7.0, -3.0, -1.635)
+    v, c = dipte.model.Vehicle(0.01, 0.1, 0.042), dipte.model.AeroCoefficients(-7.0, -3.0, -1.635)
     model = dipte.make_model(dipte_orbit, vehicle=v, coefficients=c)
     t = np.linspace(0, model.period, 101)
     m = model.at_times(t)
-    env = dipte.sample_exact(dipte_orbit, dipte.DensityProfile.embedded(), t)
+    env = dipte.orbit.sample_exact(dipte_orbit, dipte.orbit.DensityProfile.embedded(), t)
     Q = 0.5 * env.density * env.speed**2
     np.testing.assert_allclose(m.pitch_rate_moment, Q * 0.01 * 0.1**2 * -7.0 / (2 * 0.042 * env.speed), rtol=1e-13)
     np.testing.assert_allclose(m.alpha_rate_moment, Q * 0.01 * 0.1**2 * -3.0 / (2 * 0.042 * env.speed), rtol=1e-13)
@@ -170,22 +170,22 @@ def test_fit_source_run_is_close_to_exact():
 
 def test_bad_pitch_input(dipte_orbit):
     with pytest.raises(dipte.InputError, match=r"moment of inertia J \[kg m\^2\] must be > 0, got 0"):
-        dipte.make_model(vehicle=dipte.Vehicle(inertia=0.0))
+        dipte.make_model(vehicle=dipte.model.Vehicle(inertia=0.0))
     with pytest.raises(dipte.InputError, match="C_ma must be finite"):
-        dipte.make_model(coefficients=dipte.AeroCoefficients(cma=float("nan")))
+        dipte.make_model(coefficients=dipte.model.AeroCoefficients(cma=float("nan")))
     model = dipte.make_model()
     with pytest.raises(dipte.InputError, match="strictly increasing"):
-        dipte.simulate_pitch(model, 0.03, 0.0, np.array([0.0, 10.0, 5.0]))
+        dipte._core.simulate_pitch(model, 0.03, 0.0, np.array([0.0, 10.0, 5.0]))
     with pytest.raises(dipte.InputError, match="number of orbits must be > 0"):
         dipte.run_pitch(model, orbits=0)
     with pytest.raises(dipte.InputError, match="relative tolerance rtol must be > 0"):
-        dipte.IntegratorOptions(rtol=0.0)
+        dipte.pitch.IntegratorOptions(rtol=0.0)
     with pytest.raises(dipte.InputError, match="forcing must be 'kepler', 'paper' or 'none'"):
         dipte.make_model(forcing="gravity")
-    with pytest.raises(dipte.SolverError, match="CV_TOO_MUCH_WORK"):
-        dipte.run_pitch(model, orbits=1, points_per_orbit=4, options=dipte.IntegratorOptions(max_steps=10))
-    with pytest.raises(dipte.SolverError):
-        dipte.run_pitch(model, orbits=1, options=dipte.IntegratorOptions(rtol=1e-300, atol=1e-300))
+    with pytest.raises(dipte.errors.SolverError, match="CV_TOO_MUCH_WORK"):
+        dipte.run_pitch(model, orbits=1, points_per_orbit=4, options=dipte.pitch.IntegratorOptions(max_steps=10))
+    with pytest.raises(dipte.errors.SolverError):
+        dipte.run_pitch(model, orbits=1, options=dipte.pitch.IntegratorOptions(rtol=1e-300, atol=1e-300))
 
 
 def test_python_exception_in_coefficients_propagates():
@@ -194,7 +194,7 @@ def test_python_exception_in_coefficients_propagates():
             raise ZeroDivisionError("boom")
         return (0.0, -1e-3, 0.0)
     with pytest.raises(ZeroDivisionError, match="boom"):
-        dipte.simulate_linear(bad, 0.01, 0.0, np.linspace(0, 100, 11))
+        dipte.pitch.simulate_linear(bad, 0.01, 0.0, np.linspace(0, 100, 11))
 
 
 def test_simulate_cli(tmp_path, capsys):

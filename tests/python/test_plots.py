@@ -17,7 +17,7 @@ from dipte import aero, plots, uq
 @pytest.fixture(scope="module")
 def inputs():
     orbit = dipte.Orbit.from_altitudes_km(700, 200)
-    profile = dipte.DensityProfile.embedded("mean")
+    profile = dipte.orbit.DensityProfile.embedded("mean")
     model = dipte.make_model(orbit, profile)
     run = dipte.run_pitch(model, orbits=1, points_per_orbit=50, label="exact")
     chart = dipte.stability_chart([dipte.axis("cma", -3, -1, 4), dipte.axis("damping_sum", -20, -1, 3)])
@@ -129,7 +129,7 @@ def test_content_density_fit(inputs):
     orbit, profile = inputs["plot_density_fit"][1]
     fig, (top, bottom) = _drawn(plots.plot_density_fit, orbit, profile, harmonics=5, samples=101, panels=2)
     assert "[kg/m^3]" in top.get_ylabel() and "[min]" in bottom.get_xlabel() and UNIT.search(bottom.get_ylabel())
-    samples = dipte.sample_orbit(orbit, profile, 101)
+    samples = dipte.orbit.sample_orbit(orbit, profile, 101)
     dots = _lines(top)[0]
     np.testing.assert_array_equal(dots.get_xdata(), samples.time / 60)
     np.testing.assert_array_equal(dots.get_ydata(), samples.density)
@@ -182,7 +182,7 @@ def test_content_phase_plane(inputs):
 
 def test_content_moments(inputs):
     model = inputs["plot_moments"][1][0][0]
-    damped = dipte.make_model(coefficients=dipte.AeroCoefficients(cmq=-8.0, cmadot=-2.0))
+    damped = dipte.make_model(coefficients=dipte.model.AeroCoefficients(cmq=-8.0, cmadot=-2.0))
     t = np.linspace(0, model.period, 101)
     fig = _figure(plots.plot_moments([model], points=101))
     assert [a.get_ylabel() for a in fig.axes] == ["M_q [1/s]", "M_adot [1/s]", "M_alpha [1/s^2]"]
@@ -348,7 +348,7 @@ def test_content_panel_pressure(inputs):
 
 def test_content_nonlinear_history(inputs):
     run = inputs["runs"][0]
-    nonlinear = dipte.nonlinear_run(dipte._core.ModelSpec(), orbits=1, points_per_orbit=50)
+    nonlinear = dipte.nonlinear.nonlinear_run(dipte._core.ModelSpec(), orbits=1, points_per_orbit=50)
     fig = _figure(plots.plot_nonlinear_history(nonlinear, linear=run))
     top, bottom = fig.axes
     for a in (top, bottom):
@@ -367,7 +367,7 @@ def test_content_nonlinear_history(inputs):
 
 def test_content_attitude_history():
     model = dipte._core.make_pitch_model(dipte._core.ModelSpec())
-    run = dipte.simulate_attitude(model, 0.5, roll0=1e-3, yaw0=2e-3, points_per_orbit=40, label="default")
+    run = dipte.attitude.simulate_attitude(model, 0.5, roll0=1e-3, yaw0=2e-3, points_per_orbit=40, label="default")
     fig, (top, bottom) = _drawn(plots.plot_attitude_history, run, panels=2)
     roll, pitch, yaw = _lines(top)
     for line, values in ((roll, run.roll_deg), (pitch, run.pitch_deg), (yaw, run.yaw_deg)):
@@ -381,7 +381,7 @@ def test_content_attitude_history():
 
 
 def test_content_continuation():
-    branch = dipte.continue_periodic_motion(dipte.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
+    branch = dipte.nonlinear.continue_periodic_motion(dipte.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
     fig, (top, bottom) = _drawn(plots.plot_continuation, branch, panels=2)
     curve = top.get_lines()[0]
     np.testing.assert_array_equal(curve.get_xdata(), branch.values)
@@ -396,7 +396,7 @@ def test_content_continuation():
 
 
 def test_content_mission():
-    m = dipte.mission(model=dipte.ModelSpec(apogee_km=400, perigee_km=200), options=dipte.MissionOptions(mass_kg=0.2))
+    m = dipte.mission(model=dipte.ModelSpec(apogee_km=400, perigee_km=200), options=dipte.timeline.MissionOptions(mass_kg=0.2))
     fig, (alt, phi, amp) = _drawn(plots.plot_mission, m, panels=3)
     assert "[km]" in alt.get_ylabel() and "[-]" in phi.get_ylabel() and "[-]" in amp.get_ylabel()
     assert amp.get_xlabel() == "time since deployment [days]"
@@ -517,7 +517,7 @@ def test_the_history_simulate_nonlinear_returns_is_plotted():
 
 def test_plot_methods_and_the_deprecated_names(inputs):
     run = inputs["runs"][0]
-    nonlinear = dipte.nonlinear_run(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
+    nonlinear = dipte.nonlinear.nonlinear_run(dipte.ModelSpec(), orbits=1, points_per_orbit=50)
     top, bottom = nonlinear.plot(linear=run)
     np.testing.assert_array_equal(_lines(top)[0].get_ydata(), nonlinear.alpha_deg)
     assert nonlinear.numbers()["motion"] == nonlinear.history.motion

@@ -75,7 +75,7 @@ def test_results_trace_to_the_engine(quick_report, golden):
     # Lyapunov's interval at the design w equals the engine's and lies inside the exact
     # first stable band (its condition is sufficient, not necessary).
     ly = R["lyapunov"]
-    direct_ly = dipte.lyapunov_reduction(dipte.make_model(gravity_gradient=False))
+    direct_ly = dipte.floquet.lyapunov_reduction(dipte.make_model(gravity_gradient=False))
     assert ly["cma_low"]["value"] == direct_ly.cma_low and ly["cma_high"]["value"] == direct_ly.cma_high
     assert ly["first_stable_band_low"]["value"] < ly["cma_low"]["value"] < ly["cma_high"]["value"] <= 0
     assert ly["lyapunov_number"]["value"] > 4 and not ly["lyapunov_stable"]  # the design point is outside it
@@ -83,7 +83,7 @@ def test_results_trace_to_the_engine(quick_report, golden):
     direct = dipte.run_pitch(dipte.make_model(), orbits=5.0)
     assert R["pitch"]["exact_kepler"]["final_alpha"]["value"] == pytest.approx(direct.alpha_deg[-1], abs=1e-12)
     # The fit table equals the fit module's.
-    rows = dipte.density_fit_table(dipte.Orbit.from_altitudes_km(700, 200), dipte.DensityProfile.embedded(),
+    rows = dipte.fit.density_fit_table(dipte.Orbit.from_altitudes_km(700, 200), dipte.orbit.DensityProfile.embedded(),
                                    harmonics=(5, 10))
     assert [r["held_out_max_rel"]["value"] for r in R["fit_table"]] == [r.held_out_max_rel for r in rows]
     # Every number carries a unit.
@@ -114,8 +114,8 @@ def test_paper_vs_dipte_rows(quick_report):
     orbit = dipte._core.spec_orbit(spec)
     T = orbit.period
     H = max(r["harmonics"] for r in rep.results["fit_table"])
-    samples = dipte.sample_orbit(orbit, spec.profile)
-    sn = dipte.fit_basis(samples.time, samples.density, T, harmonics=H, **PAPER_CHOICE).series
+    samples = dipte.orbit.sample_orbit(orbit, spec.profile)
+    sn = dipte.fit.fit_basis(samples.time, samples.density, T, harmonics=H, **PAPER_CHOICE).series
     A = spec.vehicle.reference_area * spec.vehicle.reference_length**2 / (4 * spec.vehicle.inertia)
     rho_v = [sn.values(np.array([t]))[0] * orbit.state(t).speed for t in (0.0, T)]
     assert rows["k_2"] == pytest.approx(0.5 * A * spec.density_scale * (rho_v[1] - rho_v[0]), rel=1e-9)
@@ -332,10 +332,10 @@ def test_report_honours_the_density_scale_and_fit_samples():
     """At density_scale = 2 the report's design-point phi is the chart cell's (one model), and
     the fit table uses the configured samples."""
     config = dipte.Config().override("atmosphere.density_scale=2").override("model.fit_samples=256")
-    results = dipte.compute(config, quick=True)
+    results = dipte.report.compute(config, quick=True)
     phi = results.numbers["floquet"]["phi"]["value"]
-    spec = dipte.model_from_config(config)
-    cell = dipte.stability_chart([dipte.SweepAxis("cma", [-1.635]), dipte.SweepAxis("damping_sum", [-10.0])],
+    spec = dipte.config.model_from_config(config)
+    cell = dipte.stability_chart([dipte.chart.SweepAxis("cma", [-1.635]), dipte.chart.SweepAxis("damping_sum", [-10.0])],
                                  model=spec).phi[0, 0]
     assert phi == pytest.approx(cell, rel=2e-8)
     # The independent value: Hill's monodromy of the formulas with the density doubled.
@@ -344,7 +344,7 @@ def test_report_honours_the_density_scale_and_fit_samples():
     assert results.numbers["design_point"]["density_scale"]["value"] == 2.0
     unscaled = dipte.analyze_point(dipte.make_model(forcing="none")).phi
     assert abs(phi - unscaled) > 1e-3 * abs(unscaled)
-    rows = dipte.density_fit_table(dipte.Orbit.from_altitudes_km(700, 200), dipte.DensityProfile.embedded(),
+    rows = dipte.fit.density_fit_table(dipte.Orbit.from_altitudes_km(700, 200), dipte.orbit.DensityProfile.embedded(),
                                    harmonics=(5, 10), samples=256)
     assert [r["held_out_max_rel"]["value"] for r in results.numbers["fit_table"]] == [r.held_out_max_rel for r in rows]
 
@@ -402,7 +402,7 @@ def test_inputs_toml_reproduces_a_custom_profile_run_from_another_folder(tmp_pat
     import sys
     here, elsewhere = tmp_path / "here", tmp_path / "elsewhere"
     here.mkdir(), elsewhere.mkdir()
-    profile = dipte.DensityProfile.embedded("high")
+    profile = dipte.orbit.DensityProfile.embedded("high")
     rows = "\n".join(f"{h / 1e3:.1f} {r!r}" for h, r in zip(profile.altitudes, profile.densities))
     (here / "my_profile.txt").write_text("# test profile: the embedded 'high' table\n" + rows + "\n")
     run = lambda cwd, *argv: subprocess.run([sys.executable, "-m", "dipte.cli", "analyze", "--quick", "--quiet",

@@ -14,14 +14,14 @@ def objects():
     model = dipte.make_model(co_rotating=False)  # the numbers below are the atmosphere at rest's
     return {
         "spec": dipte.ModelSpec(),
-        "parameter": dipte.parameter("inertia"),
+        "parameter": dipte.model.parameter("inertia"),
         "orbit": dipte.Orbit.from_altitudes_km(700, 200),
-        "profile": dipte.DensityProfile.embedded("mean"),
-        "vehicle": dipte.Vehicle(),
-        "coefficients": dipte.AeroCoefficients(),
+        "profile": dipte.orbit.DensityProfile.embedded("mean"),
+        "vehicle": dipte.model.Vehicle(),
+        "coefficients": dipte.model.AeroCoefficients(),
         "model": model,
-        "fast": dipte.FastOptions(),
-        "cvode": dipte.IntegratorOptions(),
+        "fast": dipte.floquet.FastOptions(),
+        "cvode": dipte.pitch.IntegratorOptions(),
         "floquet": dipte.analyze_point(model),
         "floquet_aero": dipte.analyze_point(dipte.make_model(gravity_gradient=False, co_rotating=False)),
         "margin": dipte.stability_margin(model, "inertia", 0.01),
@@ -71,10 +71,10 @@ def test_hill_spectrum_repr_by_class(objects):
 
 
 def test_results_and_report_reprs(tmp_path):
-    results = dipte.Results({"floquet": {"hill_class": "stable", "phi": {"value": 0.5, "unit": "-"},
+    results = dipte.report.Results({"floquet": {"hill_class": "stable", "phi": {"value": 0.5, "unit": "-"},
                                          "damped_spectral_radius": {"value": 0.99, "unit": "per orbit"}}}, {}, None)
     assert repr(results) == "Results(stable, phi = 0.5, max |lambda_D| = 0.99 per orbit; 0 figures to draw)"
-    report = dipte.Report(results.numbers, {"a": tmp_path / "a.png"}, tmp_path, tmp_path / "report.html", 1.25)
+    report = dipte.report.Report(results.numbers, {"a": tmp_path / "a.png"}, tmp_path, tmp_path / "report.html", 1.25)
     assert repr(report) == (f"Report({tmp_path / 'report.html'}, stable, phi = 0.5, max |lambda_D| = 0.99 per orbit; "
                             "1 figures, 1.2 s)")
 

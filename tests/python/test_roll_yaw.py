@@ -33,18 +33,18 @@ def debra_delp_stable(k_r, k_y):
 
 def circular_spec(k_r=0.5, k_y=2 / 3):
     ixx, izz = inertias(k_r, k_y)
-    vehicle = dipte.Vehicle(inertia=1.0, inertia_xx=ixx, inertia_zz=izz)
+    vehicle = dipte.model.Vehicle(inertia=1.0, inertia_xx=ixx, inertia_zz=izz)
     return dipte.ModelSpec(apogee_km=400, perigee_km=400, vehicle=vehicle,
-                           coefficients=dipte.AeroCoefficients(0, 0, 0))
+                           coefficients=dipte.model.AeroCoefficients(0, 0, 0))
 
 
 @pytest.mark.parametrize("k_r, k_y", [(0.5, 2 / 3), (-0.05, -0.9), (-0.5, 0.25)])
 def test_circular_orbit_multipliers_are_exp_sT(k_r, k_y):
     spec = circular_spec(k_r, k_y)
-    model = dipte.make_pitch_model(spec)
-    n = dipte.spec_orbit(spec).mean_motion
+    model = dipte.model.make_pitch_model(spec)
+    n = dipte.model.spec_orbit(spec).mean_motion
     expected = list(debra_delp_multipliers(k_r, k_y, n, model.period))
-    r = dipte.roll_yaw(model)
+    r = dipte.floquet.roll_yaw(model)
     for m in r.multipliers:  # greedy matching, relative to max(1, |expected|)
         best = min(expected, key=lambda x: abs(x - m))
         assert abs(best - m) <= 1e-7 * max(1, abs(best)), (m, best)
@@ -60,9 +60,9 @@ def test_chart_over_the_inertias_is_debra_delps_region_cell_for_cell():
     ixx = np.linspace(0.5, 1.4, 6)  # every cell a rigid body's: |I_zz - I_xx| <= 1 <= I_xx + I_zz
     izz = np.linspace(0.6, 1.45, 6)
     spec = circular_spec()
-    chart = dipte.roll_yaw_chart([dipte.SweepAxis("inertia_xx", list(ixx)), dipte.SweepAxis("inertia_zz", list(izz))],
+    chart = dipte.floquet.roll_yaw_chart([dipte.chart.SweepAxis("inertia_xx", list(ixx)), dipte.chart.SweepAxis("inertia_zz", list(izz))],
                                  spec, reference="alpha_zero")
-    n, period = dipte.spec_orbit(spec).mean_motion, dipte.make_pitch_model(spec).period
+    n, period = dipte.model.spec_orbit(spec).mean_motion, dipte.model.make_pitch_model(spec).period
     compared = 0
     for a, x in enumerate(ixx):
         for b, z in enumerate(izz):
@@ -76,11 +76,11 @@ def test_chart_over_the_inertias_is_debra_delps_region_cell_for_cell():
 
 
 def test_default_is_neutral_and_the_knife_edge_unstable():
-    r = dipte.roll_yaw(dipte.make_pitch_model(dipte.ModelSpec()))
+    r = dipte.floquet.roll_yaw(dipte.model.make_pitch_model(dipte.ModelSpec()))
     assert r.classification == "neutral" and r.spectrum.repeated == 1
     edge = dipte.ModelSpec().with_values(inertia_zz=0.042 * 1.0005)
-    assert dipte.roll_yaw(dipte.make_pitch_model(edge)).classification == "unstable"
-    zero = dipte.roll_yaw(dipte.make_pitch_model(dipte.ModelSpec()), reference="alpha_zero")
+    assert dipte.floquet.roll_yaw(dipte.model.make_pitch_model(edge)).classification == "unstable"
+    zero = dipte.floquet.roll_yaw(dipte.model.make_pitch_model(dipte.ModelSpec()), reference="alpha_zero")
     assert zero.reference_label == "alpha = 0" and zero.reference_max_abs_alpha == 0
 
 
@@ -190,14 +190,14 @@ def test_monodromy_against_finite_differences_of_an_independent_rigid_body():
     # exponential atmosphere that the engine's two-node log-linear profile reproduces exactly.
     rho0, h0, H = 2.5e-10, 200e3, 45e3
     alt = np.array([150e3, 750e3])
-    profile = dipte.DensityProfile(alt, rho0 * np.exp(-(alt - h0) / H), "linear")
+    profile = dipte.orbit.DensityProfile(alt, rho0 * np.exp(-(alt - h0) / H), "linear")
     coeffs = dict(cmq=-10.0, cmadot=0.0, cma=-1.635, clbeta=-0.3, cnbeta=1.6, clp=-0.5, clr=0.2, cnp=-0.1, cnr=-8.0)
-    vehicle = dipte.Vehicle(inertia=0.042, inertia_xx=0.0067, inertia_zz=0.040)
-    spec = dipte.ModelSpec(profile=profile, vehicle=vehicle, coefficients=dipte.AeroCoefficients(**coeffs),
+    vehicle = dipte.model.Vehicle(inertia=0.042, inertia_xx=0.0067, inertia_zz=0.040)
+    spec = dipte.ModelSpec(profile=profile, vehicle=vehicle, coefficients=dipte.model.AeroCoefficients(**coeffs),
                            inclination_deg=0.0)
-    model = dipte.make_pitch_model(spec)
-    r = dipte.roll_yaw(model)
-    orbit = dipte.spec_orbit(spec)
+    model = dipte.model.make_pitch_model(spec)
+    r = dipte.floquet.roll_yaw(model)
+    orbit = dipte.model.spec_orbit(spec)
     T = model.period
     body = RigidBody(orbit.semi_major_axis, orbit.eccentricity, [0.0067, 0.042, 0.040], 0.01, 0.1, rho0, h0, H, coeffs)
 
@@ -255,10 +255,10 @@ def test_point_output_gives_the_roll_yaw_verdict_beside_pitchs(capsys):
 
 def test_bad_input_names_key_and_value():
     with pytest.raises(dipte.InputError, match=r"coefficients.cnbeta = nan is out of range"):
-        dipte.parse_config("[coefficients]\ncnbeta = nan\n", "c.toml")
+        dipte.config.parse_config("[coefficients]\ncnbeta = nan\n", "c.toml")
     with pytest.raises(dipte.InputError, match="not those of a rigid body"):
-        dipte.make_pitch_model(dipte.ModelSpec(vehicle=dipte.Vehicle(inertia=0.042, inertia_xx=0.1, inertia_zz=0.042)))
+        dipte.model.make_pitch_model(dipte.ModelSpec(vehicle=dipte.model.Vehicle(inertia=0.042, inertia_xx=0.1, inertia_zz=0.042)))
     with pytest.raises(dipte.InputError, match="kepler forcing"):
-        dipte.roll_yaw(dipte.make_pitch_model(dipte.ModelSpec(forcing="paper")))
+        dipte.floquet.roll_yaw(dipte.model.make_pitch_model(dipte.ModelSpec(forcing="paper")))
     with pytest.raises(dipte.InputError, match="'periodic_motion' or 'alpha_zero'"):
-        dipte.roll_yaw(dipte.make_pitch_model(dipte.ModelSpec()), reference="zero")
+        dipte.floquet.roll_yaw(dipte.model.make_pitch_model(dipte.ModelSpec()), reference="zero")

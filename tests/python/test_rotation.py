@@ -118,7 +118,7 @@ def test_constant_b_single_system_calls():
         assert _core.floquet_cvode(s, CVODE).rotation_number == pytest.approx(math.sqrt(a), abs=1e-9)
     assert _core.floquet_fast(_core.MathieuSystem(-2.0, 0.0)).rotation_number == 0.0
     assert _core.floquet_cvode(_core.MathieuSystem(-2.0, 0.0), CVODE).rotation_number == 0.0
-    assert dipte.floquet_fast(dipte.MathieuSystem(2.0, 0.0)).rotation_number == pytest.approx(math.sqrt(2.0), abs=1e-9)
+    assert dipte.analyze_point(dipte.floquet.MathieuSystem(2.0, 0.0), "fast").rotation_number == pytest.approx(math.sqrt(2.0), abs=1e-9)
 
 
 # ------------------------------------------------------------------------ Mathieu's bands
@@ -259,7 +259,7 @@ def test_stable_bands_mathieu_against_characteristic_values(q):
     R = max(r for r in range(1, R_MAX + 1) if interval_rel_width(r, q) >= BANDS_MIN_REL_WIDTH)
     lo = a_char(0, q) - 5.0
     hi = 0.5 * (a_char(R, q) + b_char(R + 1, q))
-    sb = dipte.stable_bands(_core.MathieuSystem(0.0, q), "a", lo, hi)
+    sb = dipte.floquet.stable_bands(_core.MathieuSystem(0.0, q), "a", lo, hi)
     assert sb.guaranteed
     assert sb.lo == lo and sb.hi == hi
     got = [(b.rotation_floor, b.lower, b.upper) for b in sb.bands]
@@ -306,7 +306,7 @@ def test_stability_margin_mathieu(q):
 
 # ------------------------------------------------------------------- piecewise-constant b
 
-class Meissner(dipte.PeriodicSystem):
+class Meissner(dipte.floquet.PeriodicSystem):
     """b = b1 on [0, t1), b2 on [t1, T): d = 0, k = -b. The jump is a declared breakpoint
     (the fast path puts a node there; smooth between)."""
 

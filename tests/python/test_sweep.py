@@ -38,7 +38,7 @@ def test_every_kernel_instruction_set_gives_the_same_chart():
     """DIPTE_SIMD forces the kernel's instruction set for a process: the chart's bits must
     not depend on it (so they do not depend on the CPU either), and a bad value is an error."""
     code = ("import sys, dipte; c = dipte.stability_chart([dipte.axis('cma', -6, -0.5, 24), "
-            "dipte.axis('damping_sum', -40, -1, 9)]); print(dipte.fast_path_isa()); "
+            "dipte.axis('damping_sum', -40, -1, 9)]); print(dipte.floquet.fast_path_isa()); "
             "sys.stdout.buffer.write(c.phi.tobytes() + c.damped_spectral_radius.tobytes())")
     outputs = {}
     for isa in ("baseline", "avx2", "avx512"):
@@ -62,7 +62,7 @@ def test_fast_path_against_cvode_on_random_cells(co_rotating):
     rng = np.random.default_rng(7)
     cma = np.sort(rng.uniform(-10, 0, 4))
     w = np.sort(rng.uniform(-50, 0, 3))
-    axes = [dipte.SweepAxis("cma", list(cma)), dipte.SweepAxis("damping_sum", list(w))]
+    axes = [dipte.chart.SweepAxis("cma", list(cma)), dipte.chart.SweepAxis("damping_sum", list(w))]
     fast = dipte.stability_chart(axes, co_rotating=co_rotating)
     ref = dipte.stability_chart(axes, path="cvode", co_rotating=co_rotating)
     assert np.max(np.abs(fast.phi - ref.phi) / np.maximum(1, np.abs(ref.phi))) < 1e-7
@@ -81,8 +81,8 @@ def test_mathieu_chart_classes_match_scipy():
     from scipy.special import mathieu_a, mathieu_b
     q = 1.0
     a0, b1, a1 = mathieu_a(0, q), mathieu_b(1, q), mathieu_a(1, q)
-    axes = [dipte.SweepAxis("a", [a0 - 0.05, 0.5 * (a0 + b1), 0.5 * (b1 + a1), a1 + 0.5]), dipte.SweepAxis("q", [q])]
-    chart = dipte.mathieu_chart(axes)
+    axes = [dipte.chart.SweepAxis("a", [a0 - 0.05, 0.5 * (a0 + b1), 0.5 * (b1 + a1), a1 + 0.5]), dipte.chart.SweepAxis("q", [q])]
+    chart = dipte.chart.mathieu_chart(axes)
     # Below a_0 unstable; between a_0 and b_1 stable; between b_1 and a_1 unstable (period
     # doubling: phi < -1); just above a_1 stable again.
     assert [int(c) for c in chart.hill_class.ravel()] == [1, 0, 2, 0]
@@ -98,9 +98,9 @@ def test_files_roundtrip_and_match_dipte_sweep(tmp_path):
     proc = subprocess.run([exe, str(cfg), "--npz", str(tmp_path / "c.npz"), "--csv", str(tmp_path / "c.csv"),
                            "--quiet"], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
-    ours = dipte.Chart.from_result(dipte._core.sweep_dipte(dipte.chart_spec(dipte.load_config(str(cfg)))))
-    theirs = dipte.Chart.load_npz(tmp_path / "c.npz")
-    from_csv = dipte.Chart.load_csv(tmp_path / "c.csv")
+    ours = dipte.chart.Chart.from_result(dipte._core.sweep_dipte(dipte.chart.chart_spec(dipte.load_config(str(cfg)))))
+    theirs = dipte.chart.Chart.load_npz(tmp_path / "c.npz")
+    from_csv = dipte.chart.Chart.load_csv(tmp_path / "c.csv")
     # rho spans several integers and bands here (the check below could fail on a constant).
     assert len(np.unique(np.floor(ours.rotation_number))) > 3 and len(np.unique(ours.bands)) > 3
     for k in FIELDS:  # rotation_number included: the C++ writers' files hold it
@@ -116,11 +116,11 @@ def test_files_roundtrip_and_match_dipte_sweep(tmp_path):
     assert np.array_equal(csv["rotation_number"], ours.rotation_number.ravel())
     # Python's own writers read back to the same arrays.
     ours.save_npz(tmp_path / "p.npz")
-    again = dipte.Chart.load_npz(tmp_path / "p.npz")
+    again = dipte.chart.Chart.load_npz(tmp_path / "p.npz")
     assert again.inputs == ours.inputs
     ours.save_csv(tmp_path / "p.csv")
     assert (tmp_path / "p.csv").read_text().splitlines()[0] == (tmp_path / "c.csv").read_text().splitlines()[0]
-    for read in (again, dipte.Chart.load_csv(tmp_path / "p.csv")):
+    for read in (again, dipte.chart.Chart.load_csv(tmp_path / "p.csv")):
         for k in FIELDS:
             assert np.array_equal(getattr(read, k), getattr(ours, k), equal_nan=True), k
     assert np.array_equal(read_csv(tmp_path / "p.csv")["phi"], ours.phi.ravel())
@@ -174,7 +174,7 @@ def test_progress_and_gil_release():
         seen.append(done.is_set())
 
     axes = [dipte.axis("cma", -10, 0, 200), dipte.axis("damping_sum", -50, 0, 40)]
-    spec = dipte.DipteChartSpec(axes=axes, fast=dipte.FastOptions(0.05, 2000, True), progress_interval=0.0)
+    spec = dipte.chart.DipteChartSpec(axes=axes, fast=dipte.floquet.FastOptions(0.05, 2000, True), progress_interval=0.0)
     th = threading.Thread(target=worker)
     interval = sys.getswitchinterval()
     th.start()
@@ -195,7 +195,7 @@ def test_a_signal_stops_a_sweep_at_the_next_check():
     there (KeyboardInterrupt), making no more than a block per thread of further checks,
     far fewer than the whole chart makes (counted first)."""
     axes = [dipte.axis("cma", -10, 0, 60), dipte.axis("damping_sum", -50, 0, 60)]
-    fast = dipte.FastOptions(0.05, 2000, True)
+    fast = dipte.floquet.FastOptions(0.05, 2000, True)
     signum, exc = signal.SIGINT, KeyboardInterrupt
     dipte._core._signal_at_check(sys.maxsize, signum)  # counting only
     try:
@@ -215,7 +215,7 @@ def test_a_signal_stops_a_sweep_at_the_next_check():
 
 def test_bad_charts():
     with pytest.raises(dipte.InputError, match="axis 'cma' is empty"):
-        dipte.stability_chart([dipte.SweepAxis("cma", []), dipte.axis("damping_sum", -1, 0, 3)])
+        dipte.stability_chart([dipte.chart.SweepAxis("cma", []), dipte.axis("damping_sum", -1, 0, 3)])
     with pytest.raises(dipte.InputError, match="axis 'cma' start must be finite"):
         dipte.axis("cma", float("inf"), 0, 3)
     with pytest.raises(dipte.InputError, match="unknown parameter 'cmx'; did you mean 'cma'"):
@@ -229,7 +229,7 @@ def test_bad_charts():
 def test_config_errors_and_default(tmp_path, capsys):
     assert cli.main(["config"]) == 0
     text = capsys.readouterr().out
-    assert dipte.parse_config(text).to_toml() == dipte.Config().to_toml()
+    assert dipte.config.parse_config(text).to_toml() == dipte.Config().to_toml()
     f = tmp_path / "c.toml"
     for body, message in [
         ("[orbit]\napogee = 700\n", "line 2: unknown key 'orbit.apogee'; did you mean 'orbit.apogee_km'?"),
@@ -298,20 +298,20 @@ def test_error_estimate_against_a_finer_grid():
     at least 99 % of the cells and within twice it in all (measured at most 0.36 DiPTE, 1.18
     Mathieu in 1 of 339 cells), and at least 10x below phi_h's (measured 35x DiPTE, 165x
     Mathieu)."""
-    finer = dipte.FastOptions(0.0125, 4000, False)
+    finer = dipte.floquet.FastOptions(0.0125, 4000, False)
     dipte_axes = [dipte.axis("cma", -10, -0.01, 80), dipte.axis("damping_sum", -50, 0, 2)]
     mathieu_axes = [dipte.axis("a", 0, 20, 30), dipte.axis("q", 0, 10, 30)]
-    for chart_of, axes, defaults in ((dipte.stability_chart, dipte_axes, dipte.FastOptions()),
-                                     (dipte.mathieu_chart, mathieu_axes, dipte.FastOptions(0.2, 16))):
+    for chart_of, axes, defaults in ((dipte.stability_chart, dipte_axes, dipte.floquet.FastOptions()),
+                                     (dipte.chart.mathieu_chart, mathieu_axes, dipte.floquet.FastOptions(0.2, 16))):
         chart, ref = chart_of(axes), chart_of(axes, fast=finer)
-        plain = chart_of(axes, fast=dipte.FastOptions(defaults.theta, defaults.min_steps, False))
+        plain = chart_of(axes, fast=dipte.floquet.FastOptions(defaults.theta, defaults.min_steps, False))
         err, est, plain_err = np.abs(chart.phi - ref.phi), chart.error_estimate, np.abs(plain.phi - ref.phi)
         seen = err > 1e-11  # below this the reference's own error and rounding dominate
         assert seen.sum() > 100
         ratio = err[seen] / est[seen]
         assert ratio.max() <= 2 and np.mean(ratio > 1) <= 0.01
         assert err.max() * 10 <= plain_err.max()
-        if chart_of is dipte.mathieu_chart:
+        if chart_of is dipte.chart.mathieu_chart:
             assert chart.inputs["fast_theta"] == defaults.theta  # the Mathieu chart's own defaults
             plain_ratio = plain_err[plain_err > 1e-11] / est[plain_err > 1e-11]
             assert plain_ratio.max() <= 1 and plain_ratio.min() >= 0.3
@@ -384,7 +384,7 @@ def test_dipte_sweep_version_and_option_forms(tmp_path):
     axes = "sweep.axes=[{name='cma',start=-2.0,stop=-1.0,num=2,scale='linear'}]"
     p = run(f"--set={axes}", "--quiet", f"--csv={tmp_path / 'a.csv'}", "--npz", str(tmp_path / "a.npz"))
     assert p.returncode == 0, p.stderr
-    assert np.array_equal(dipte.Chart.load_npz(tmp_path / "a.npz").axes["cma"], [-2.0, -1.0])
+    assert np.array_equal(dipte.chart.Chart.load_npz(tmp_path / "a.npz").axes["cma"], [-2.0, -1.0])
     assert read_csv(tmp_path / "a.csv")["cma"].tolist() == [-2.0, -1.0]
     for argv, message in [(["--thread", "2"], "--thread; did you mean '--threads'?"), (["--set"], "--set"),
                           (["a.toml", "b.toml"], "b.toml"), (["--quiet=yes"], "quiet"),
@@ -402,7 +402,7 @@ def test_chart_files_as_docs_charts_md_reads_them(tmp_path):
     T = dipte.Orbit.from_altitudes_km(700, 200).period
     codes = {"stable": 0, "unstable": 1, "period_doubling": 2, "boundary": 3}   # as documented
     for phi, code in zip(chart.phi.ravel(), chart.hill_class.ravel()):
-        assert codes[dipte.hill_spectrum(phi, T).classification] == code
+        assert codes[dipte.floquet.hill_spectrum(phi, T).classification] == code
     assert {0, 1, 2} <= set(chart.hill_class.ravel().tolist())  # the chart spans several classes
     exe = shutil.which("dipte_sweep", path=str(Path(sys.executable).parent))
     axes = "sweep.axes=[{name='cma',start=-3.0,stop=-0.5,num=24,scale='linear'},{name='inertia',start=0.02,stop=0.06,num=4,scale='linear'}]"

@@ -56,7 +56,7 @@ def test_mathieu_uniform_a_interval_contains_the_band_edges_answer(method):
     assert r.summary["fixed"] == {"q": 1.0}
     # Every sample kept with its result: the engine's phi at each a is the point evaluation's.
     a = r.values[:, 0]
-    direct = dipte.evaluate_points(["a", "q"], np.column_stack([a, np.ones_like(a)]), family="mathieu")
+    direct = dipte.chart.evaluate_points(["a", "q"], np.column_stack([a, np.ones_like(a)]), family="mathieu")
     np.testing.assert_array_equal(r.results["phi"], direct["phi"])
     np.testing.assert_array_equal(r.results["rotation_number"], direct["rotation_number"])
 
@@ -234,7 +234,7 @@ def test_solar_activity_samples_each_have_their_profile():
     i = 5
     f107, cma = r.samples[i]
     spec = _core.ModelSpec(profile=_core.solar_profile(float(f107)))
-    one = dipte.evaluate_points(["cma"], np.array([cma]), model=spec)
+    one = dipte.chart.evaluate_points(["cma"], np.array([cma]), model=spec)
     assert one["phi"][0] == r.results["phi"][i]
     assert one["rotation_number"][0] == r.results["rotation_number"][i]
 
@@ -278,7 +278,7 @@ def test_bad_runs_through_the_api():
         uq.probability_of_stability(DIPTE_INPUTS, family="mathieu", samples=32)
     # An engine= that returns no rotation number (an older one's results) is refused, not filled in.
     def old_engine(names, values, progress):
-        out = dipte.evaluate_points(names, values)
+        out = dipte.chart.evaluate_points(names, values)
         del out["rotation_number"]
         return out
     with pytest.raises(dipte.InputError, match=r"uq: the engine's result has no 'rotation_number' \(written before"):
@@ -387,13 +387,13 @@ def test_point_evaluation_equals_the_chart_bit_for_bit():
     order = np.random.default_rng(0).permutation(cma.size)
     values = np.column_stack([cma.ravel()[order], sigma.ravel()[order]])
     for threads in (1, 2):
-        p = dipte.evaluate_points(["cma", "sigma"], values, threads=threads)
+        p = dipte.chart.evaluate_points(["cma", "sigma"], values, threads=threads)
         for k in uq.FIELDS:
             np.testing.assert_array_equal(p[k], getattr(chart, k).ravel()[order])
     with pytest.raises(dipte.InputError, match=r"values must be an array of shape \(n, 2\)"):
-        dipte.evaluate_points(["cma", "sigma"], np.zeros((3, 3)))
+        dipte.chart.evaluate_points(["cma", "sigma"], np.zeros((3, 3)))
     with pytest.raises(dipte.InputError, match="point 1 parameter 'sigma': sigma = 2 is out of range"):
-        dipte.evaluate_points(["cma", "sigma"], np.array([[-1.0, 0.0], [-1.0, 2.0]]))
+        dipte.chart.evaluate_points(["cma", "sigma"], np.array([[-1.0, 0.0], [-1.0, 2.0]]))
 
 
 # --- the whole support checked before sampling ---------------------------------------------------
@@ -480,5 +480,5 @@ def test_overflowing_weights_name_the_inputs():
     for key in ("inertia_kg_m2", "inertia_xx_kg_m2", "inertia_zz_kg_m2"):
         config = config.override(f"vehicle.{key}=1e-300")
     with pytest.raises(dipte.InputError, match=r"the aerodynamic weights overflow: .*J = 1e-300 kg m\^2") as info:
-        dipte.evaluate_points(["cma"], np.array([[-2.0]]), _core.model_from_config(config))
+        dipte.chart.evaluate_points(["cma"], np.array([[-2.0]]), _core.model_from_config(config))
     assert "weight 2 of b" not in str(info.value)
