@@ -10,9 +10,12 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ._core import (
-    DensityProfile, InputError, ModelSpec, Orbit, PeriodicSpline, fit_basis, held_out_times, residual_stats,
-    sample_exact, sample_orbit,
+    BasisFit, BasisOptions, BasisSeries, DensityProfile, InputError, ModelSpec, Orbit, PeriodicSpline, ResidualStats,
+    ellipj, ellipk, fit_basis, held_out_times, residual_stats, sample_exact, sample_orbit,
 )
+
+__all__ = ["fit_basis", "BasisFit", "BasisOptions", "BasisSeries", "PeriodicSpline", "ResidualStats", "residual_stats",
+           "held_out_times", "ellipj", "ellipk", "density_fit_table", "format_fit_table", "FitRow", "PAPER_CHOICE"]
 
 #: The engine's defaults: the fit's samples and their sampling (docs/model.md).
 _DEFAULT = ModelSpec()

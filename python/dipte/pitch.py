@@ -11,9 +11,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._core import (
-    AeroCoefficients, DensityProfile, IntegratorOptions, ModelSpec, Orbit, PitchHistory, PitchModel, PitchSummary,
-    Vehicle, make_source, orbit_time_grid, simulate_pitch, spec_orbit, summarize_pitch,
+    AeroCoefficients, DensityProfile, IntegratorOptions, IntegratorStats, ModelSpec, Orbit, PitchHistory, PitchModel,
+    PitchSummary, Vehicle, make_source, orbit_time_grid, simulate_linear, simulate_pitch, spec_orbit, summarize_pitch,
 )
+
+__all__ = ["run_pitch", "PitchRun", "make_model", "make_source", "PitchHistory", "PitchSummary", "summarize_pitch",
+           "IntegratorOptions", "IntegratorStats", "simulate_linear", "HistoryViews", "SMALL_ANGLE_DEG"]
 from ._export import Variable, dataframe, dataset, html_table, number
 
 #: [deg] where sin(alpha) ~ alpha is off by 0.5 %: the linear model's reach. Beyond it the
