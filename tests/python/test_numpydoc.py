@@ -41,11 +41,6 @@ ENTRY_POINTS = frozenset({
 #: (through the stubs) for presence and units.
 OUT_OF_SCOPE = {"dipte._core": "the compiled engine: docstrings from the C++ bindings"}
 
-#: Modules not yet converted to numpydoc's layout: walked, and each object an xfail with the
-#: reason (not strict: when a module is converted, its entry here is removed).
-NOT_YET_CONVERTED = {
-}
-
 #: The library modules checked (the private modules _files, _export, _signals, _pickling are
 #: implementation, not API, and not walked).
 MODULES = ("aero", "attitude", "chart", "cli", "config", "distributed", "errors", "fit", "floquet", "model", "nonlinear",
@@ -72,9 +67,6 @@ def _names(modules):
 
 
 NAMES = list(_names(MODULES))
-NOT_CONVERTED_NAMES = [pytest.param(n, marks=pytest.mark.xfail(reason=NOT_YET_CONVERTED[n.split(".")[1]],
-                                                                strict=False))
-                       for n in _names(NOT_YET_CONVERTED)]
 
 
 def _errors(name: str, codes) -> list:
@@ -85,7 +77,6 @@ def test_the_walk_sees_the_python_layer():
     assert len(NAMES) > 200
     assert ENTRY_POINTS <= set(NAMES), sorted(ENTRY_POINTS - set(NAMES))
     assert not any(n.startswith(tuple(OUT_OF_SCOPE)) for n in NAMES)
-    assert not set(MODULES) & set(NOT_YET_CONVERTED)
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -101,11 +92,6 @@ def _check_layout(name):
 
 @pytest.mark.parametrize("name", NAMES)
 def test_numpydoc_layout(name):
-    _check_layout(name)
-
-
-@pytest.mark.parametrize("name", NOT_CONVERTED_NAMES)
-def test_numpydoc_layout_not_yet_converted(name):
     _check_layout(name)
 
 
