@@ -43,7 +43,7 @@ if [ "${1:-}" = "--repair" ]; then
     exit 1
   fi
   # The main job, from outside the repository, on the installed wheel alone.
-  (cd "$scratch" && "$scratch/venv/bin/dipte" analyze --quick --quiet --output "$scratch/report" &&
+  (cd "$scratch" && "$scratch/venv/bin/dipte" analyze --quick --quiet --output-dir "$scratch/report" &&
    test -s "$scratch/report/report.html" && test -s "$scratch/report/results.json" &&
    "$scratch/venv/bin/dipte_sweep" --quiet --set "sweep.axes=[{name='cma',start=-2.0,stop=-1.0,num=2,scale='linear'}]" \
      --csv "$scratch/c.csv" && tail -n 2 "$scratch/c.csv")
