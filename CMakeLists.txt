@@ -76,6 +76,7 @@ add_library(dipte_core STATIC
   cpp/src/rotation.cpp
   cpp/src/periodic_motion.cpp
   cpp/src/roll_yaw.cpp
+  cpp/src/roll_yaw_fast.cpp
   cpp/src/sweep.cpp
   cpp/src/lyapunov.cpp
   cpp/src/config.cpp

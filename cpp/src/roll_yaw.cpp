@@ -2,11 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
+#include <chrono>
 #include <limits>
+
+#include <omp.h>
 
 #include <Eigen/Eigenvalues>
 
 #include "detail/cvode.hpp"
+#include "detail/error_box.hpp"
+#include "detail/roll_yaw_reference.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/parameters.hpp"
 
@@ -111,10 +117,8 @@ Eigen::Matrix4d roll_yaw_matrix(const RollYawTerms& t, const RollYawState& x) {
   return A;
 }
 
-namespace {
-
 // The characteristic polynomial lambda^4 - c1 lambda^3 + c2 lambda^2 - c3 lambda + c4.
-std::array<double, 4> invariants(const Eigen::Matrix4d& M) {
+std::array<double, 4> roll_yaw_invariants(const Eigen::Matrix4d& M) {
   double c2 = 0, c3 = 0;
   for (int i = 0; i < 4; ++i) {
     for (int j = i + 1; j < 4; ++j) c2 += M(i, i) * M(j, j) - M(i, j) * M(j, i);
@@ -134,8 +138,6 @@ std::array<double, 4> invariants(const Eigen::Matrix4d& M) {
   return {M.trace(), c2, c3, M.determinant()};
 }
 
-}  // namespace
-
 RollYawSpectrum roll_yaw_spectrum(const Eigen::Matrix4d& M, double error_estimate, double boundary_tolerance,
                                   double invariant_error) {
   if (!M.allFinite()) throw SolverError("roll-yaw monodromy is not finite");
@@ -144,7 +146,7 @@ RollYawSpectrum roll_yaw_spectrum(const Eigen::Matrix4d& M, double error_estimat
     throw InputError("roll-yaw error estimate must be finite and >= 0, got " + format_value(error_estimate));
   }
   RollYawSpectrum s;
-  s.invariants = invariants(M);
+  s.invariants = roll_yaw_invariants(M);
   const auto [c1, c2, c3, c4] = s.invariants;
   // An entry error e moves c_k by at most C(4, k) k ||M||^(k-1) (4 e) to first order (||E||_inf <= 4 e);
   // summed over k that is 16 e (1 + ||M||)^3: ten times it is the tolerance.
@@ -265,34 +267,45 @@ Monodromy integrate(RollYawUser& user, double alpha0, double rate0, double perio
 
 }  // namespace
 
-RollYawResult roll_yaw_floquet(const PitchModel& model, const std::optional<MomentCurve>& curve,
-                               const RollYawOptions& o) {
-  validate(o.integrator);
-  require_positive(o.boundary_tolerance, "boundary tolerance");
-  RollYawUser user{&model, curve ? &*curve : nullptr,
-                   roll_yaw_terms(model.vehicle(), model.coefficients(), model.options()),
-                   o.reference == RollYawReference::periodic_motion, model.basis().size(), {}};
+namespace detail {
+
+RollYawResult roll_yaw_reference(const PitchModel& model, const std::optional<MomentCurve>& curve,
+                                 const RollYawOptions& o) {
   RollYawResult r;
   r.reference = o.reference;
   r.period = model.period();
   r.reference_converged = true;
   r.reference_alpha0 = r.reference_alpha_rate0 = r.reference_max_abs_alpha = 0;
-  if (user.periodic) {
-    if (model.forcing() != Forcing::kepler) {
-      throw InputError("roll-yaw about the periodic motion needs the kepler forcing, got forcing '" +
-                       to_string(model.forcing()) + "' (use the reference alpha_zero)");
-    }
-    const PeriodicMotion motion = periodic_motion(model, curve, o.motion);
-    r.reference_converged = motion.converged;
-    if (!motion.converged) {
-      throw ConvergenceError("roll-yaw: no periodic pitch motion found near alpha = 0 (Newton residual " +
-                             format_value(motion.residual) + " rad after " + std::to_string(motion.iterations) +
-                             " iterations): the vehicle does not librate about the flow; the reference "
-                             "alpha_zero is a comparison only");
-    }
-    r.reference_alpha0 = motion.alpha0, r.reference_alpha_rate0 = motion.alpha_rate0;
-    r.reference_max_abs_alpha = motion.max_abs_alpha;
+  if (o.reference != RollYawReference::periodic_motion) return r;
+  if (model.forcing() != Forcing::kepler) {
+    throw InputError("roll-yaw about the periodic motion needs the kepler forcing, got forcing '" +
+                     to_string(model.forcing()) + "' (use the reference alpha_zero)");
   }
+  const PeriodicMotion motion = periodic_motion(model, curve, o.motion);
+  r.reference_converged = motion.converged;
+  if (!motion.converged) {
+    throw ConvergenceError("roll-yaw: no periodic pitch motion found near alpha = 0 (Newton residual " +
+                           format_value(motion.residual) + " rad after " + std::to_string(motion.iterations) +
+                           " iterations): the vehicle does not librate about the flow; the reference "
+                           "alpha_zero is a comparison only");
+  }
+  r.reference_alpha0 = motion.alpha0, r.reference_alpha_rate0 = motion.alpha_rate0;
+  r.reference_max_abs_alpha = motion.max_abs_alpha;
+  return r;
+}
+
+}  // namespace detail
+
+RollYawResult roll_yaw_floquet(const PitchModel& model, const std::optional<MomentCurve>& curve,
+                               const RollYawOptions& o) {
+  if (o.path == SweepPath::fast) return roll_yaw_floquet_fast(model, curve, o);
+  validate(o.integrator);
+  require_positive(o.boundary_tolerance, "boundary tolerance");
+  RollYawUser user{&model, curve ? &*curve : nullptr,
+                   roll_yaw_terms(model.vehicle(), model.coefficients(), model.options()),
+                   o.reference == RollYawReference::periodic_motion, model.basis().size(), {}};
+  RollYawResult r = detail::roll_yaw_reference(model, curve, o);
+  r.path = SweepPath::cvode;
   const Monodromy tight = integrate(user, r.reference_alpha0, r.reference_alpha_rate0, r.period, o.integrator);
   IntegratorOptions loose = o.integrator;
   loose.rtol *= 100, loose.atol *= 100;
@@ -310,7 +323,7 @@ RollYawResult roll_yaw_floquet(const PitchModel& model, const std::optional<Mome
   r.error_estimate = (Ms - scaled(coarse.M)).cwiseAbs().maxCoeff();
   r.det_error = std::abs(tight.M.determinant() / std::exp(tight.trace_integral) - 1);
   const Eigen::Matrix4d Ms_loose = scaled(coarse.M);
-  const auto c = invariants(Ms), c_loose = invariants(Ms_loose);
+  const auto c = roll_yaw_invariants(Ms), c_loose = roll_yaw_invariants(Ms_loose);
   r.invariant_error = 0;
   for (int k = 0; k < 4; ++k) r.invariant_error = std::max(r.invariant_error, std::abs(c[k] - c_loose[k]));
   r.spectrum = roll_yaw_spectrum(Ms, r.error_estimate, o.boundary_tolerance, r.invariant_error);
@@ -318,8 +331,10 @@ RollYawResult roll_yaw_floquet(const PitchModel& model, const std::optional<Mome
 }
 
 RollYawChart roll_yaw_chart(const ModelSpec& spec, const std::vector<SweepAxis>& axes,
-                            const std::optional<MomentCurve>& curve, const RollYawOptions& o) {
+                            const std::optional<MomentCurve>& curve, const RollYawOptions& o, const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
   if (axes.empty()) throw InputError("roll-yaw chart: no axes");
+  if (o.threads < 0) throw InputError("roll-yaw chart: threads must be >= 0 (0: all), got " + std::to_string(o.threads));
   std::vector<const Parameter*> pars;
   std::size_t cells = 1;
   for (const SweepAxis& a : axes) {
@@ -333,30 +348,67 @@ RollYawChart roll_yaw_chart(const ModelSpec& spec, const std::vector<SweepAxis>&
     cells *= a.values.size();
   }
   RollYawChart chart;
-  chart.axes = axes, chart.reference = o.reference;
-  chart.classes.reserve(cells), chart.spectral_radius.reserve(cells), chart.error_estimate.reserve(cells);
+  chart.axes = axes, chart.reference = o.reference, chart.path = o.path;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<std::size_t> index(axes.size(), 0);
-  for (std::size_t cell = 0; cell < cells; ++cell) {
-    ModelSpec s = spec;
-    for (const Parameter& p : model_parameters()) {
-      for (std::size_t k = 0; k < axes.size(); ++k) {
-        if (pars[k] == &p) p.set(s, axes[k].values[index[k]]);
+  chart.classes.assign(cells, -1), chart.spectral_radius.assign(cells, nan), chart.error_estimate.assign(cells, nan);
+  std::vector<long> steps(cells, 0);
+  const int threads = o.threads == 0 ? omp_get_max_threads() : o.threads;
+  detail::ErrorBox box;
+  std::atomic<std::size_t> done{0};
+  bool cancelled = false;
+  auto last = std::chrono::steady_clock::now();
+  bool first = true;  // progress after the first cell, then about every 0.2 s
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    const auto worker_scope = box.stop_others();
+#pragma omp for schedule(dynamic, 1)
+    for (long long cell = 0; cell < static_cast<long long>(cells); ++cell) {
+      if (box.stop.load(std::memory_order_relaxed)) continue;
+      try {
+        check_interrupt("roll-yaw chart");
+        ModelSpec s = spec;
+        // The cell's index on each axis, the last axis the fastest; parameters set in the registry's order.
+        std::vector<std::size_t> index(axes.size());
+        std::size_t rest = static_cast<std::size_t>(cell);
+        for (std::size_t k = axes.size(); k-- > 0;) index[k] = rest % axes[k].values.size(), rest /= axes[k].values.size();
+        for (const Parameter& p : model_parameters()) {
+          for (std::size_t k = 0; k < axes.size(); ++k) {
+            if (pars[k] == &p) p.set(s, axes[k].values[index[k]]);
+          }
+        }
+        try {
+          const RollYawResult r = roll_yaw_floquet(make_pitch_model(s), curve, o);
+          chart.classes[cell] = static_cast<int>(r.spectrum.classification);
+          chart.spectral_radius[cell] = r.spectrum.spectral_radius;
+          chart.error_estimate[cell] = r.error_estimate;
+          steps[cell] = r.steps;
+        } catch (const ConvergenceError&) {
+          // no periodic reference: -1 and NaN, as allocated
+        }
+      } catch (...) {
+        box.capture();
+      }
+      ++done;
+      if (omp_get_thread_num() == 0 && progress) {
+        try {
+          const auto now = std::chrono::steady_clock::now();
+          if (first || now - last >= std::chrono::milliseconds(200)) {
+            last = now, first = false;
+            if (!progress(done.load(), cells)) cancelled = true, box.stop = true;
+          }
+        } catch (...) {
+          box.capture();
+        }
       }
     }
-    try {
-      const RollYawResult r = roll_yaw_floquet(make_pitch_model(s), curve, o);
-      chart.classes.push_back(static_cast<int>(r.spectrum.classification));
-      chart.spectral_radius.push_back(r.spectrum.spectral_radius);
-      chart.error_estimate.push_back(r.error_estimate);
-    } catch (const ConvergenceError&) {
-      chart.classes.push_back(-1), chart.spectral_radius.push_back(nan), chart.error_estimate.push_back(nan);
-    }
-    for (std::size_t k = axes.size(); k-- > 0;) {  // the last axis the fastest
-      if (++index[k] < axes[k].values.size()) break;
-      index[k] = 0;
-    }
   }
+  box.rethrow();
+  if (cancelled) {
+    throw Cancelled("roll-yaw chart cancelled after " + std::to_string(done.load()) + " of " + std::to_string(cells) +
+                    " cells");
+  }
+  for (long n : steps) chart.steps_per_period = std::max(chart.steps_per_period, n);
+  chart.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return chart;
 }
 

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 #include "dipte/model_spec.hpp"
 #include "dipte/roll_yaw.hpp"
 
@@ -67,10 +69,39 @@ double multiplier_mismatch(const std::array<cd, 4>& got, std::vector<cd> expecte
   return worst;
 }
 
-RollYawOptions about(RollYawReference reference) {
+RollYawOptions about(RollYawReference reference, SweepPath path = SweepPath::cvode) {
   RollYawOptions o;
   o.reference = reference;
+  o.path = path;
   return o;
+}
+
+// The monodromy in the units its error estimate is in: rates in rad per T / (2 pi).
+Eigen::Matrix4d scaled(const RollYawResult& r) {
+  const Eigen::Vector4d unit(1, 1, 2 * M_PI / r.period, 2 * M_PI / r.period);
+  return unit.cwiseInverse().asDiagonal() * r.monodromy * unit.asDiagonal();
+}
+
+// Bauer-Fike: a perturbation E of a diagonalisable M = V L V^-1 moves each eigenvalue by at most
+// cond_2(V) ||E||_2, and ||E||_2 <= 4 max |E_ij| for 4 x 4: the multipliers' bound from an
+// entry bound e.
+double multiplier_bound(const Eigen::Matrix4d& M, double e) {
+  Eigen::EigenSolver<Eigen::Matrix4d> eig(M);
+  const Eigen::JacobiSVD<Eigen::Matrix4cd> svd(eig.eigenvectors());
+  const auto sv = svd.singularValues();
+  return sv(0) / sv(3) * 4 * e;
+}
+
+// As multiplier_mismatch, absolute.
+double multiplier_distance(const std::array<cd, 4>& got, std::vector<cd> expected) {
+  double worst = 0;
+  for (const cd& g : got) {
+    auto best = std::min_element(expected.begin(), expected.end(),
+                                 [&](const cd& a, const cd& b) { return std::abs(a - g) < std::abs(b - g); });
+    worst = std::max(worst, std::abs(*best - g));
+    expected.erase(best);
+  }
+  return worst;
 }
 
 }  // namespace
@@ -124,6 +155,170 @@ TEST(RollYaw, CircularOrbitRegionCellForCell) {
     }
   }
   EXPECT_GE(compared, 32);
+}
+
+TEST(RollYawFast, CircularOrbitMultipliersAreDeBraDelps) {
+  // The fast path's multipliers against exp(s T) of the closed form, within the Bauer-Fike bound
+  // of its own error estimate (of the scaled monodromy, whose eigenvalues are the multipliers).
+  const double cases[][2] = {{0.5, 2.0 / 3}, {-0.05, -0.9}, {-0.5, 0.25}, {-0.6, -0.4}, {0.3, -0.5}, {0.9, 0.2}};
+  for (const auto& k : cases) {
+    const PitchModel m = circular(inertias(k[0], k[1]));
+    const double n = m.source().orbit().mean_motion(), T = m.period();
+    for (RollYawReference ref : {RollYawReference::periodic_motion, RollYawReference::alpha_zero}) {
+      const RollYawResult r = roll_yaw_floquet(m, std::nullopt, about(ref, SweepPath::fast));
+      EXPECT_EQ(r.path, SweepPath::fast);
+      EXPECT_GT(r.steps, 0);
+      const auto expected = debra_delp_multipliers(k[0], k[1], n, T);
+      const double bound = multiplier_bound(scaled(r), r.error_estimate);
+      EXPECT_LE(multiplier_distance(r.spectrum.multipliers, expected), bound)
+          << k[0] << " " << k[1] << " estimate " << r.error_estimate;
+      EXPECT_LT(r.error_estimate, 1e-8 * std::max(1.0, r.spectrum.spectral_radius)) << k[0] << " " << k[1];
+      EXPECT_EQ(r.spectrum.classification,
+                debra_delp_stable(k[0], k[1]) ? RollYawClass::stable : RollYawClass::unstable)
+          << k[0] << " " << k[1] << " " << to_string(r.spectrum.classification);
+      EXPECT_NEAR(r.reference_max_abs_alpha, 0, 1e-9);
+    }
+  }
+}
+
+TEST(RollYawFast, AgreesWithCvodeWithinTheEstimates) {
+  // At points of an eccentric orbit with aerodynamics (the default vehicle and orbit, the
+  // inertias, C_m alpha and the perigee varied), about both references, against CVODE at
+  // rtol 1e-13 (its estimate from a run at 1e-11): every entry of the scaled monodromy within the
+  // sum of the two paths' estimates (each meant as a bound), and the same class wherever both
+  // decide one (not boundary). (At the point default, rtol 1e-11, CVODE's tolerance tau is 20
+  // times wider and some of these cells, 1e-8 to 3e-7 off the circle, read stable or boundary
+  // there: the fast path's resolves them as the tight run does.)
+  struct Case { double ixx, izz, cma, perigee; };
+  // (I_xx, I_zz scales: a rigid body's inertias, |I_zz - I_xx| <= J <= I_xx + I_zz, at the default J.)
+  const Case cases[] = {{1.0, 1.0, 0, 0},    {1.5, 1.1, 0, 0},   {1.2, 0.95, -5, 0}, {0.9, 1.05, -2, 220},
+                        {1.1, 1.15, -8, 250}, {2.0, 0.85, -1, 0}, {1.0, 0.9, -3, 240}};
+  int compared = 0;
+  for (const Case& c : cases) {
+    ModelSpec s;
+    s.vehicle.inertia_xx *= c.ixx, s.vehicle.inertia_zz *= c.izz;
+    if (c.cma != 0) s.coefficients.cma = c.cma;
+    if (c.perigee != 0) s.perigee_km = c.perigee;
+    const PitchModel m = make_pitch_model(s);
+    for (RollYawReference ref : {RollYawReference::periodic_motion, RollYawReference::alpha_zero}) {
+      RollYawOptions tight = about(ref);
+      tight.integrator = IntegratorOptions{Method::adams, 1e-13, 1e-15, 1000000};
+      const RollYawResult fast = roll_yaw_floquet(m, std::nullopt, about(ref, SweepPath::fast));
+      const RollYawResult slow = roll_yaw_floquet(m, std::nullopt, tight);
+      const double allowed = fast.error_estimate + slow.error_estimate;
+      EXPECT_LE((scaled(fast) - scaled(slow)).cwiseAbs().maxCoeff(), allowed)
+          << c.ixx << " " << c.izz << " " << c.cma << " " << c.perigee << " " << to_string(ref) << " fast "
+          << fast.error_estimate << " cvode " << slow.error_estimate;
+      if (fast.spectrum.classification != RollYawClass::boundary &&
+          slow.spectrum.classification != RollYawClass::boundary) {
+        EXPECT_EQ(fast.spectrum.classification, slow.spectrum.classification)
+            << c.ixx << " " << c.izz << " " << c.cma << " " << c.perigee << " " << to_string(ref);
+      }
+      // Liouville on the fast path: det M against exp(int tr A), within the estimate's effect on
+      // det (4 e ||M||^3 to first order, the entries' error e).
+      const double norm = scaled(fast).cwiseAbs().rowwise().sum().maxCoeff();
+      EXPECT_LE(fast.det_error, 16 * fast.error_estimate * std::pow(1 + norm, 3) + 1e-13);
+      EXPECT_NEAR(fast.damping_integral, slow.damping_integral, 1e-9 * (1 + std::abs(slow.damping_integral)));
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 14);
+}
+
+TEST(RollYawFast, ChartReproducesDeBraDelpsRegionCellForCell) {
+  // A fast-path chart over the registry's inertia_xx and inertia_zz at I_yy = 1 kg m^2 on the
+  // circular orbit: every cell whose multipliers are not nearly repeated has DeBra-Delp's verdict.
+  ModelSpec s;
+  s.apogee_km = s.perigee_km = 400;
+  s.coefficients = AeroCoefficients{0, 0, 0};
+  s.vehicle = inertias(0.5, 2.0 / 3);
+  std::vector<double> ixx, izz;
+  for (int i = 0; i < 7; ++i) ixx.push_back(0.5 + 0.15 * i), izz.push_back(0.6 + 0.14 * i);
+  RollYawOptions o = roll_yaw_chart_options();
+  o.reference = RollYawReference::alpha_zero;
+  const RollYawChart chart = roll_yaw_chart(s, {{"inertia_xx", ixx}, {"inertia_zz", izz}}, std::nullopt, o);
+  EXPECT_EQ(chart.path, SweepPath::fast);
+  EXPECT_GT(chart.steps_per_period, 0);
+  const PitchModel m = make_pitch_model(s);
+  int compared = 0;
+  for (std::size_t a = 0; a < ixx.size(); ++a) {
+    for (std::size_t b = 0; b < izz.size(); ++b) {
+      const double x = ixx[a], z = izz[b], kR = (1 - z) / x, kY = (1 - x) / z;
+      const auto expected = debra_delp_multipliers(kR, kY, m.source().orbit().mean_motion(), m.period());
+      double gap = 1e300;
+      for (std::size_t i = 0; i < 4; ++i) {
+        for (std::size_t j = i + 1; j < 4; ++j) gap = std::min(gap, std::abs(expected[i] - expected[j]));
+      }
+      if (gap < 1e-3) continue;
+      const int got = chart.classes[a * izz.size() + b];
+      EXPECT_EQ(got == static_cast<int>(RollYawClass::stable), debra_delp_stable(kR, kY)) << x << " " << z << " " << got;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 30);
+}
+
+TEST(RollYawFast, ChartIsTheSameForAnyThreadCountAndCancelsOnACheck) {
+  ModelSpec s;
+  RollYawOptions o = roll_yaw_chart_options();
+  const std::vector<SweepAxis> axes{{"inertia_zz", {0.99 * s.vehicle.inertia_zz, 1.01 * s.vehicle.inertia_zz}},
+                                    {"cma", {-3, -1}}};
+  o.threads = 1;
+  const RollYawChart one = roll_yaw_chart(s, axes, std::nullopt, o);
+  o.threads = 2;
+  const RollYawChart two = roll_yaw_chart(s, axes, std::nullopt, o);
+  EXPECT_EQ(one.classes, two.classes);
+  for (std::size_t i = 0; i < one.classes.size(); ++i) {
+    EXPECT_EQ(one.spectral_radius[i], two.spectral_radius[i]);  // bit for bit
+    EXPECT_EQ(one.error_estimate[i], two.error_estimate[i]);
+  }
+  // Cancelled through the progress callback: a Cancelled error naming the cells done.
+  o.threads = 1;
+  EXPECT_THROW(roll_yaw_chart(s, axes, std::nullopt, o, [](std::size_t, std::size_t) { return false; }), Cancelled);
+  // The fast path without its estimate is refused, naming the option.
+  o.fast.error_estimate = false;
+  try {
+    roll_yaw_floquet(make_pitch_model(s), std::nullopt, o);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("error_estimate"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RollYawFast, StabilityChartHoldsTheVerdictBesidePitchsWhenAsked) {
+  // Off by default: no roll-yaw fields, the inputs as before. On: the verdict of roll_yaw_chart
+  // over the same axes (the same cells, bit for bit), in the chart files too.
+  DipteChartSpec spec;
+  spec.axes = {{"inertia_zz", {0.95 * spec.model.vehicle.inertia_zz, 1.05 * spec.model.vehicle.inertia_zz}},
+               {"cma", {-4, -2, -1}}};
+  spec.options.threads = 1;
+  const ChartResult plain = sweep_dipte(spec);
+  EXPECT_TRUE(plain.roll_yaw_class.empty() && plain.roll_yaw_spectral_radius.empty());
+  spec.roll_yaw = true;
+  const ChartResult both = sweep_dipte(spec);
+  EXPECT_EQ(both.phi, plain.phi);  // pitch's cells unchanged
+  RollYawOptions o = roll_yaw_chart_options();
+  o.threads = 1;
+  const RollYawChart alone = roll_yaw_chart(spec.model, spec.axes, std::nullopt, o);
+  ASSERT_EQ(both.roll_yaw_class.size(), both.cells());
+  for (std::size_t i = 0; i < both.cells(); ++i) {
+    EXPECT_EQ(both.roll_yaw_class[i], alone.classes[i]);
+    // Equal bits, NaN where the cell has no periodic reference (class -1).
+    EXPECT_EQ(std::memcmp(&both.roll_yaw_spectral_radius[i], &alone.spectral_radius[i], sizeof(double)), 0) << i;
+    EXPECT_EQ(std::memcmp(&both.roll_yaw_error_estimate[i], &alone.error_estimate[i], sizeof(double)), 0) << i;
+  }
+  const auto has = [&](const std::string& name) {
+    return std::any_of(both.inputs.begin(), both.inputs.end(), [&](const ChartInput& in) { return in.name == name; });
+  };
+  EXPECT_TRUE(has("roll_yaw") && has("roll_yaw_reference"));
+  // A bad reference is refused before the pitch chart is computed, naming the value.
+  spec.roll_yaw_reference = "alpha_one";
+  try {
+    sweep_dipte(spec);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("alpha_one"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RollYaw, DefaultInertiasAreNeutral) {

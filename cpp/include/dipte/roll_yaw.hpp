@@ -75,6 +75,15 @@ struct RollYawState {
 /// A(t) of x' = A x, x = (phi, psi, phi', psi') (docs/model.md, "Roll and yaw").
 Eigen::Matrix4d roll_yaw_matrix(const RollYawTerms& terms, const RollYawState& state);
 
+/// A(t) of the model (its terms, basis and environment at t [s]) about a reference pitch alpha
+/// [rad], alpha' [rad/s], alpha'' [rad/s^2]: what both paths integrate, for independent checks.
+Eigen::Matrix4d roll_yaw_matrix_at(const PitchModel& model, double t, double alpha = 0, double alpha_rate = 0,
+                                   double alpha_accel = 0);
+
+/// (c1, c2, c3, c4) of det(lambda I - M) = lambda^4 - c1 lambda^3 + c2 lambda^2 - c3 lambda + c4:
+/// the trace, the sums of the principal 2 x 2 and 3 x 3 minors, the determinant.
+std::array<double, 4> roll_yaw_invariants(const Eigen::Matrix4d& M);
+
 /// The classification of a monodromy from its invariants (docs/model.md, "Roll and yaw: classes").
 struct RollYawSpectrum {
   RollYawClass classification;
@@ -93,6 +102,15 @@ RollYawSpectrum roll_yaw_spectrum(const Eigen::Matrix4d& monodromy, double error
 
 struct RollYawOptions {
   RollYawReference reference = RollYawReference::periodic_motion;
+  /// cvode (a point's default): CVODE, the error estimate from a 100x looser run; fast: sixth-
+  /// order Magnus steps for the 4 x 4 system on a fixed grid, the reference pitch integrated on
+  /// the same grid, Richardson's estimate from the 2h grid (docs/model.md, "Roll and yaw: fast path").
+  SweepPath path = SweepPath::cvode;
+  /// The fast path's grid: phase advance theta [rad] per step of the roll-yaw (and the
+  /// reference pitch's variational) equation, at least min_steps a period; error_estimate
+  /// must be true (the class needs the estimate).
+  FastOptions fast{0.1, 64, true};
+  int threads = 0;  ///< a chart's OpenMP threads (0: OpenMP's default); cells are independent
   /// CVODE for the monodromy; a second run at 100 rtol, 100 atol gives the error estimate.
   IntegratorOptions integrator{Method::adams, 1e-11, 1e-13, 100000};
   double boundary_tolerance = 1e-8;  ///< tau's floor (as every Floquet result's)
@@ -115,7 +133,9 @@ struct RollYawResult {
   double reference_alpha_rate0;  ///< alpha'(0) [rad/s]
   double reference_max_abs_alpha;  ///< max |alpha_ref| over the periodic motion's samples [rad]
   double period;             ///< T [s]
-  IntegratorStats stats;     ///< CVODE's, the tight run
+  IntegratorStats stats;     ///< CVODE's, the tight run (zero on the fast path)
+  SweepPath path = SweepPath::cvode;  ///< how the monodromy was computed
+  long steps = 0;            ///< the fast path's steps a period (0 on the CVODE path)
 };
 
 /// The roll-yaw Floquet analysis of a pitch model (its source, vehicle, coefficients, torques).
@@ -125,9 +145,23 @@ struct RollYawResult {
 RollYawResult roll_yaw_floquet(const PitchModel& model, const std::optional<MomentCurve>& curve = std::nullopt,
                                const RollYawOptions& options = {});
 
-/// The roll-yaw class over a grid of registry parameters (the CVODE path), the first axis the
-/// slowest. Each cell's parameters are set in the registry's order, as a pitch chart's are, and
-/// the cell's model built from the spec (an orbit axis re-tabulates).
+/// The fast path of roll_yaw_floquet (whatever options.path says; roll_yaw_floquet calls it for
+/// path fast): the 4 x 4 monodromy by sixth-order Magnus steps (the pitch fast path's scheme,
+/// for a general linear system), extrapolated from the h and 2h grids, error_estimate
+/// Richardson's 2 max |M_h - M_2h| / 63 over the scaled entries, invariant_error the same of
+/// the invariants.
+RollYawResult roll_yaw_floquet_fast(const PitchModel& model, const std::optional<MomentCurve>& curve = std::nullopt,
+                                    const RollYawOptions& options = {});
+
+/// The options of a roll-yaw chart by default: those of a point on the fast path.
+RollYawOptions roll_yaw_chart_options();
+
+/// The roll-yaw class over a grid of registry parameters (options.path: the fast path by
+/// default, or CVODE), the first axis the slowest. Each cell's parameters are set in the
+/// registry's order, as a pitch chart's are, and the cell's model built from the spec (an orbit
+/// axis re-tabulates). Cells are spread over options.threads (OpenMP), each computed alone:
+/// the chart is bit-identical for any thread count. Interrupts (interrupt.hpp) are checked
+/// after every cell; progress (in cells) as a pitch chart's.
 struct RollYawChart {
   std::vector<SweepAxis> axes;
   RollYawReference reference;
@@ -136,8 +170,12 @@ struct RollYawChart {
   std::vector<int> classes;
   std::vector<double> spectral_radius;  ///< max |lambda| [-] (NaN where the class is -1)
   std::vector<double> error_estimate;   ///< the monodromy's (NaN where the class is -1)
+  SweepPath path = SweepPath::fast;     ///< how the cells' monodromies were computed
+  long steps_per_period = 0;            ///< the fast path's largest grid over the cells (0: CVODE)
+  double seconds = 0;                   ///< wall time
 };
 RollYawChart roll_yaw_chart(const ModelSpec& spec, const std::vector<SweepAxis>& axes,
-                            const std::optional<MomentCurve>& curve = std::nullopt, const RollYawOptions& options = {});
+                            const std::optional<MomentCurve>& curve = std::nullopt,
+                            const RollYawOptions& options = roll_yaw_chart_options(), const Progress& progress = {});
 
 }  // namespace dipte
