@@ -175,6 +175,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%sdipte_sweep: %zu cells in %.2f s (%.2f us per cell, %d threads, %ld steps per orbit)\n",
                    tty ? "\r" : "", chart.cells(), chart.seconds, 1e6 * chart.seconds / chart.cells(), chart.threads,
                    chart.steps_per_period);
+      if (!chart.roll_yaw_class.empty()) {  // sweep.roll_yaw = true: the verdict's share of cells
+        std::size_t stable = 0, unstable = 0;
+        for (auto c : chart.roll_yaw_class) stable += c == 0 || c == 3, unstable += c == 2;
+        std::fprintf(stderr, "dipte_sweep: roll-yaw (about the %s): %zu stable or asymptotically stable, %zu unstable of %zu cells\n",
+                     spec.roll_yaw_reference == "alpha_zero" ? "alpha = 0" : "periodic motion", stable, unstable,
+                     chart.cells());
+      }
     }
     if (interrupted != 0) throw dipte::Cancelled("signal after the sweep");  // nothing written
     if (!config.csv.empty()) dipte::write_chart_csv(chart, config.csv);

@@ -188,6 +188,18 @@ std::string json_escape(const std::string& s) {
 
 }  // namespace
 
+bool has_roll_yaw(const ChartResult& r) {
+  if (r.roll_yaw_class.empty()) return false;
+  if (r.roll_yaw_class.size() != r.phi.size() || r.roll_yaw_spectral_radius.size() != r.phi.size() ||
+      r.roll_yaw_error_estimate.size() != r.phi.size()) {
+    throw InputError("chart file: the roll-yaw fields hold " + std::to_string(r.roll_yaw_class.size()) + ", " +
+                     std::to_string(r.roll_yaw_spectral_radius.size()) + " and " +
+                     std::to_string(r.roll_yaw_error_estimate.size()) + " values for " + std::to_string(r.phi.size()) +
+                     " cells (expected one per cell each)");
+  }
+  return true;
+}
+
 void write_chart_npz(const ChartResult& r, const std::string& path) {
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back("phi.npy", npy("<f8", r.shape, r.phi.data(), r.phi.size() * 8));
@@ -196,6 +208,13 @@ void write_chart_npz(const ChartResult& r, const std::string& path) {
   files.emplace_back("error_estimate.npy", npy("<f8", r.shape, r.error_estimate.data(), r.phi.size() * 8));
   files.emplace_back("hill_class.npy", npy("|i1", r.shape, r.hill_class.data(), r.phi.size()));
   files.emplace_back("lyapunov.npy", npy("|u1", r.shape, r.lyapunov.data(), r.phi.size()));
+  if (has_roll_yaw(r)) {
+    files.emplace_back("roll_yaw_class.npy", npy("|i1", r.shape, r.roll_yaw_class.data(), r.phi.size()));
+    files.emplace_back("roll_yaw_spectral_radius.npy",
+                       npy("<f8", r.shape, r.roll_yaw_spectral_radius.data(), r.phi.size() * 8));
+    files.emplace_back("roll_yaw_error_estimate.npy",
+                       npy("<f8", r.shape, r.roll_yaw_error_estimate.data(), r.phi.size() * 8));
+  }
   std::vector<std::string> names;
   for (const auto& a : r.axes) {
     files.emplace_back("axis_" + a.name + ".npy", npy("<f8", {a.values.size()}, a.values.data(), a.values.size() * 8));
@@ -226,8 +245,11 @@ void write_chart_csv(const ChartResult& r, const std::string& path) {
   // its names from the first line, and skips comments after it (as pandas with comment='#').
   std::ostringstream out;
   for (const auto& a : r.axes) out << a.name << ",";
-  out << "phi,rotation_number,damped_spectral_radius,error_estimate,hill_class,lyapunov\n";
+  const bool roll_yaw = has_roll_yaw(r);
+  out << "phi,rotation_number,damped_spectral_radius,error_estimate,hill_class,lyapunov"
+      << (roll_yaw ? ",roll_yaw_class,roll_yaw_spectral_radius,roll_yaw_error_estimate" : "") << "\n";
   out << "# " << kHillClassLegend << "\n";
+  if (roll_yaw) out << "# " << kRollYawClassLegend << "\n";
   for (const auto& in : r.inputs) out << "# " << in.name << " = " << in.text << "\n";
   std::vector<std::size_t> stride(r.shape.size(), 1);
   for (std::size_t k = r.shape.size(); k-- > 1;) stride[k - 1] = stride[k] * r.shape[k];
@@ -241,7 +263,12 @@ void write_chart_csv(const ChartResult& r, const std::string& path) {
   for (std::size_t cell = 0; cell < r.phi.size(); ++cell) {
     for (std::size_t k = 0; k < r.axes.size(); ++k) out << num(r.axes[k].values[(cell / stride[k]) % r.shape[k]]) << ",";
     out << num(r.phi[cell]) << "," << num(r.rotation_number[cell]) << "," << num(r.damped_spectral_radius[cell]) << "," << num(r.error_estimate[cell]) << ","
-        << int(r.hill_class[cell]) << "," << int(r.lyapunov[cell]) << "\n";
+        << int(r.hill_class[cell]) << "," << int(r.lyapunov[cell]);
+    if (roll_yaw) {
+      out << "," << int(r.roll_yaw_class[cell]) << "," << num(r.roll_yaw_spectral_radius[cell]) << ","
+          << num(r.roll_yaw_error_estimate[cell]);
+    }
+    out << "\n";
   }
   write_file_atomically(path, out.str());
 }

@@ -18,6 +18,7 @@
 #include "dipte/errors.hpp"
 #include "dipte/mission.hpp"
 #include "dipte/parameters.hpp"
+#include "dipte/roll_yaw.hpp"
 #include "dipte/solar.hpp"
 
 namespace dipte {
@@ -286,6 +287,8 @@ std::vector<Field> make_fields() {
       real_field("sweep", "boundary_tolerance", "| |phi| - 1 | below this is class boundary, >= 0", [](Config& c) -> double& { return c.boundary_tolerance; }, non_negative),
       real_field("sweep", "max_memory_mb", "refuse charts needing more memory [MiB], > 0", [](Config& c) -> double& { return c.max_memory_mb; }, positive),
       int_field("sweep", "threads", "OpenMP threads, 0 for all", [](Config& c) -> int& { return c.threads; }, 0, 4096),
+      bool_field("sweep", "roll_yaw", "the roll-yaw verdict (4 x 4 monodromy, on the chart's path) beside pitch's at every cell; false: the pitch chart alone", [](Config& c) -> bool& { return c.roll_yaw; }),
+      choice_field("sweep", "roll_yaw_reference", "the pitch motion roll-yaw is linearised about", [](Config& c) -> std::string& { return c.roll_yaw_reference; }, roll_yaw_reference_choices().list()),
       text_field("output", "csv", "chart as CSV (empty: none)", [](Config& c) -> std::string& { return c.csv; }),
       text_field("output", "npz", "chart as NumPy .npz (empty: none)", [](Config& c) -> std::string& { return c.npz; }),
       choice_field("uq", "method", "sampling", [](Config& c) -> std::string& { return c.uq_method; },
@@ -913,6 +916,8 @@ DipteChartSpec chart_spec(const Config& c, const ModelSpec& model) {
   DipteChartSpec s;
   s.model = model;
   s.options = sweep_options(c);
+  s.roll_yaw = c.roll_yaw;
+  s.roll_yaw_reference = c.roll_yaw_reference;
   // The chart's size before its axes exist (two axes of 1e8 values are 1.6 GB themselves).
   long double cells = 1;
   for (const auto& a : c.axes) cells *= a.num;

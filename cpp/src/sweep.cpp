@@ -17,6 +17,8 @@
 #include "detail/fast_grid.hpp"
 #include "detail/magnus.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/parameters.hpp"
+#include "dipte/roll_yaw.hpp"
 #include "dipte/solar.hpp"
 
 namespace dipte {
@@ -550,9 +552,30 @@ PointsResult evaluate_points(const SystemFamily& family, const std::vector<std::
 }
 
 ChartResult sweep_dipte(const DipteChartSpec& spec, const SweepProgress& progress) {
+  // The roll-yaw options checked before the pitch chart is computed.
+  RollYawOptions roll_yaw = roll_yaw_chart_options();
+  if (spec.roll_yaw) {
+    roll_yaw.reference = parse_roll_yaw_reference(spec.roll_yaw_reference);
+    roll_yaw.path = spec.options.path;
+    roll_yaw.threads = spec.options.threads;
+    roll_yaw.boundary_tolerance = spec.options.boundary_tolerance;
+    for (const SweepAxis& a : spec.axes) (void)model_parameter(a.name);  // a registry parameter, or InputError
+  }
   // With a geometry the geometric parameters are axes too (the registry's give the same cells).
-  if (spec.model.geometry) return sweep(GeometryFamily(spec.model), spec.axes, spec.options, progress);
-  return sweep(DipteFamily(spec.model), spec.axes, spec.options, progress);
+  ChartResult r = spec.model.geometry ? sweep(GeometryFamily(spec.model), spec.axes, spec.options, progress)
+                                      : sweep(DipteFamily(spec.model), spec.axes, spec.options, progress);
+  if (!spec.roll_yaw) return r;
+  const RollYawChart c = roll_yaw_chart(spec.model, spec.axes, std::nullopt, roll_yaw, progress);
+  r.roll_yaw_class.assign(c.classes.begin(), c.classes.end());
+  r.roll_yaw_spectral_radius = c.spectral_radius;
+  r.roll_yaw_error_estimate = c.error_estimate;
+  r.inputs.insert(r.inputs.end(), {ChartInput::boolean("roll_yaw", true),
+                                   {"roll_yaw_reference", to_string(roll_yaw.reference)},
+                                   ChartInput::number("roll_yaw_fast_theta", roll_yaw.fast.theta),
+                                   ChartInput::integer("roll_yaw_fast_min_steps", roll_yaw.fast.min_steps),
+                                   ChartInput::integer("roll_yaw_steps_per_period", c.steps_per_period)});
+  r.seconds += c.seconds;
+  return r;
 }
 
 ChartResult sweep_mathieu(const MathieuChartSpec& spec, const SweepProgress& progress) {

@@ -149,3 +149,39 @@ TEST(ChartIo, SameFileByPathAndByInode) {
   fs::current_path(cwd);
   fs::remove_all(dir);
 }
+
+TEST(ChartIo, RollYawFieldsAreWrittenAfterPitchsAndRefusedWhenNotOnePerCell) {
+  // A hand-made 1 x 2 chart with the roll-yaw fields: the CSV's header, legend and rows hold
+  // them (read back here as text); the npz holds their arrays. Without them the files are as before.
+  dipte::ChartResult r;
+  r.axes = {{"cma", {-2, -1}}};
+  r.shape = {2};
+  r.phi = {0.5, 1.5}, r.rotation_number = {0.3, 1}, r.damped_spectral_radius = {0.9, 1.1};
+  r.error_estimate = {1e-9, 2e-9}, r.hill_class = {0, 1}, r.lyapunov = {1, 0};
+  const fs::path dir = scratch("roll_yaw");
+  dipte::write_chart_csv(r, (dir / "plain.csv").string());
+  EXPECT_EQ(read(dir / "plain.csv").find("roll_yaw"), std::string::npos);
+  r.roll_yaw_class = {2, -1}, r.roll_yaw_spectral_radius = {1.25, std::nan("")}, r.roll_yaw_error_estimate = {3e-10, std::nan("")};
+  dipte::write_chart_csv(r, (dir / "chart.csv").string());
+  const std::string text = read(dir / "chart.csv");
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "cma,phi,rotation_number,damped_spectral_radius,error_estimate,hill_class,lyapunov,roll_yaw_class,"
+            "roll_yaw_spectral_radius,roll_yaw_error_estimate");
+  EXPECT_NE(text.find(std::string("# ") + dipte::kRollYawClassLegend), std::string::npos);
+  EXPECT_NE(text.find(",0,1,2,1.25,"), std::string::npos) << text;
+  EXPECT_NE(text.find(",-1,nan,nan\n"), std::string::npos) << text;
+  dipte::write_chart_npz(r, (dir / "chart.npz").string());
+  const std::string zip = read(dir / "chart.npz");
+  for (const char* name : {"roll_yaw_class.npy", "roll_yaw_spectral_radius.npy", "roll_yaw_error_estimate.npy"}) {
+    EXPECT_NE(zip.find(name), std::string::npos) << name;
+  }
+  r.roll_yaw_error_estimate.pop_back();
+  try {
+    dipte::write_chart_npz(r, (dir / "bad.npz").string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("one per cell"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "bad.npz"));
+  fs::remove_all(dir);
+}

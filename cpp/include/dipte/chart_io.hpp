@@ -15,6 +15,16 @@ void write_chart_npz(const ChartResult& chart, const std::string& path);
 /// What the hill_class codes mean (StabilityClass as an integer), as chart files say it.
 inline constexpr const char* kHillClassLegend = "hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary";
 
+/// What the roll_yaw_class codes mean (RollYawClass as an integer), as chart files say it.
+inline constexpr const char* kRollYawClassLegend =
+    "roll_yaw_class: 0 stable, 1 neutral, 2 unstable, 3 asymptotically stable, 4 boundary, -1 no periodic reference";
+
+/// Whether the chart holds the roll-yaw fields (DipteChartSpec::roll_yaw); InputError when they
+/// are not one value per cell. The writers add them after the pitch fields when it does:
+/// roll_yaw_class (int8), roll_yaw_spectral_radius and roll_yaw_error_estimate (float64), and in
+/// the CSV the legend kRollYawClassLegend as a '#' line after kHillClassLegend.
+bool has_roll_yaw(const ChartResult& chart);
+
 /// The header row (the axes' names, then phi, damped_spectral_radius, error_estimate,
 /// hill_class, lyapunov), then '#' comment lines (kHillClassLegend and the inputs as
 /// 'key = value'), then one row per cell. numpy.genfromtxt(path, delimiter=",", names=True)

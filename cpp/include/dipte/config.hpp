@@ -84,6 +84,8 @@ struct Config {
   double boundary_tolerance = SweepOptions{}.boundary_tolerance;
   double max_memory_mb = static_cast<double>(SweepOptions{}.max_memory_bytes >> 20);  ///< [MiB]
   int threads = SweepOptions{}.threads;
+  bool roll_yaw = DipteChartSpec{}.roll_yaw;                       ///< the roll-yaw verdict beside pitch's
+  std::string roll_yaw_reference = DipteChartSpec{}.roll_yaw_reference;  ///< a name of roll_yaw_reference_choices()
   // [output]
   std::string csv, npz;  ///< chart files (empty: not written)
   // [uq] (a probability run, dipte uq; docs/uq.md)

@@ -70,6 +70,12 @@ struct DipteChartSpec {
   ModelSpec model{};
   std::vector<SweepAxis> axes{linear_axis("cma", -10, 0, 101), linear_axis("damping_sum", -50, 0, 101)};
   SweepOptions options{};
+  /// true: the roll-yaw verdict beside pitch's at every cell (roll_yaw.hpp, roll_yaw_chart: the
+  /// axes must be registry parameters), on options.path with options.threads; false (the
+  /// default): the pitch chart alone, at its cost.
+  bool roll_yaw = false;
+  /// The roll-yaw reference: "periodic_motion" (needs the kepler forcing) or "alpha_zero".
+  std::string roll_yaw_reference = "periodic_motion";
 };
 
 /// The Floquet analysis at each evaluated point: a chart's cells or a list of points.
@@ -95,6 +101,13 @@ struct Evaluations {
 struct ChartResult : Evaluations {
   std::vector<SweepAxis> axes;
   std::vector<std::size_t> shape;
+  /// With DipteChartSpec::roll_yaw, per cell (else empty): the roll-yaw class (RollYawClass as
+  /// an integer: 0 stable, 1 neutral, 2 unstable, 3 asymptotically stable, 4 boundary; -1 no
+  /// periodic reference), max |lambda| of the 4 x 4 monodromy [-] and its error estimate [-]
+  /// (NaN where -1).
+  std::vector<std::int8_t> roll_yaw_class;
+  std::vector<double> roll_yaw_spectral_radius;
+  std::vector<double> roll_yaw_error_estimate;
   std::size_t cells() const { return phi.size(); }
 };
 
