@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "dipte/chart_io.hpp"
 #include "dipte/lyapunov.hpp"
 #include "dipte/solar.hpp"
 #include "dipte/sweep.hpp"
@@ -69,6 +70,11 @@ py::dict run(const Spec& spec, const py::object& progress, Fn sweep) {
   const std::vector<std::size_t> shape = r.shape;
   py::dict out = evaluations_dict(std::move(r), shape);
   out["axes"] = axes;
+  if (!r.roll_yaw_class.empty()) {  // the chart's own members: evaluations_dict moved the base's only
+    out["roll_yaw_class"] = to_numpy(std::move(r.roll_yaw_class), shape);
+    out["roll_yaw_spectral_radius"] = to_numpy(std::move(r.roll_yaw_spectral_radius), shape);
+    out["roll_yaw_error_estimate"] = to_numpy(std::move(r.roll_yaw_error_estimate), shape);
+  }
   return out;
 }
 
@@ -152,18 +158,26 @@ void register_sweep(py::module_& m) {
   py::class_<DipteChartSpec>(m, "DipteChartSpec", "A DiPTE stability chart: a ModelSpec, axes and the sweep options.")
       .def(py::init([](std::vector<SweepAxis> axes, std::optional<ModelSpec> model, const std::string& path,
                        const FastOptions& fast, const IntegratorOptions& cvode, double boundary_tolerance,
-                       std::size_t max_memory_bytes, int threads, double progress_interval) {
+                       std::size_t max_memory_bytes, int threads, double progress_interval, bool roll_yaw,
+                       const std::string& roll_yaw_reference) {
              DipteChartSpec s;
              if (model) s.model = *model;
              s.axes = std::move(axes);
              s.options = make_options(path, fast, cvode, boundary_tolerance, max_memory_bytes, threads, progress_interval);
+             s.roll_yaw = roll_yaw;
+             s.roll_yaw_reference = roll_yaw_reference;
              return s;
            }),
            "axes"_a = DipteChartSpec{}.axes, "model"_a = py::none(), "path"_a = to_string(SweepOptions{}.path),
            "fast"_a = SweepOptions{}.fast, "cvode"_a = SweepOptions{}.cvode,
            "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
            "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = SweepOptions{}.threads,
-           "progress_interval"_a = SweepOptions{}.progress_interval)
+           "progress_interval"_a = SweepOptions{}.progress_interval, "roll_yaw"_a = DipteChartSpec{}.roll_yaw,
+           "roll_yaw_reference"_a = DipteChartSpec{}.roll_yaw_reference)
+      .def_readwrite("roll_yaw", &DipteChartSpec::roll_yaw,
+                     "The roll-yaw verdict beside pitch's at every cell (false: the pitch chart alone)")
+      .def_readwrite("roll_yaw_reference", &DipteChartSpec::roll_yaw_reference,
+                     "The roll-yaw reference: 'periodic_motion' or 'alpha_zero'")
       .def_readwrite("axes", &DipteChartSpec::axes, "The chart's axes (SweepAxis list; assigning copies)")
       .def_readwrite("model", &DipteChartSpec::model, "The ModelSpec every cell starts from (assigning copies)")
       .def_readwrite("options", &DipteChartSpec::options, "The SweepOptions (assigning copies)")
@@ -175,6 +189,7 @@ void register_sweep(py::module_& m) {
         "about every spec's progress_interval (0.2 s); Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.");
 
   m.attr("mathieu_fast_options") = MathieuChartSpec{}.options.fast;  // a Mathieu chart's fast-path default
+  m.attr("roll_yaw_class_legend") = kRollYawClassLegend;  // what chart files say the roll-yaw codes mean
   using PointValues = RealArray;
   m.def("evaluate_points_dipte",
         [](const ModelSpec& model, const std::vector<std::string>& names, const PointValues& values,
