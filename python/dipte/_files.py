@@ -257,6 +257,10 @@ class NpzReader:
             raise self.error(f"has array '{key}' whose header declares shape {shape} of {dtype} ({nbytes} bytes) "
                               f"but holds {info.file_size - header} bytes")
 
+    def has(self, key: str) -> bool:
+        """Whether the file holds a member `key` (an optional array)."""
+        return key in self._z.files
+
     def array(self, key: str, kinds: str, ndim: int | None = None, shape: tuple | None = None,
               missing: str | None = None, itemsize: int | None = None):
         """The array `key`, of a dtype kind in `kinds` (NumPy's: 'f' float, 'i' signed,

@@ -17,6 +17,7 @@ import numpy as np
 from ._core import (
     DipteChartSpec, FastOptions, InputError, MathieuChartSpec, MathieuSystem, ModelSpec, SweepAxis, SweepOptions,
     evaluate_points_dipte, evaluate_points_mathieu, hill_class_legend, linear_axis, log_axis, mathieu_fast_options,
+    roll_yaw_class_legend,
     choices, nearest_name, parameter, parameters, stable_bands, sweep_dipte, sweep_mathieu, uncertain_parameter_names,
 )
 from ._export import Variable, attrs, dataframe, dataset, html_table, number, pandas, span, unit_name
@@ -45,6 +46,18 @@ FIELD_UNITS = {"phi": ("-", "tr(Phi_H) / 2 of the Hill monodromy over one period
 FIELD_FLAGS = {"hill_class": {"flag_values": np.arange(len(CLASS_NAMES), dtype=np.int8),
                               "flag_meanings": " ".join(CLASS_NAMES)},
                "lyapunov": {"flag_values": np.array([0, 1], dtype=np.uint8), "flag_meanings": "fails holds"}}
+#: The roll-yaw classes by their integer code in Chart.roll_yaw_class (-1: no periodic reference).
+ROLL_YAW_CLASS_NAMES = tuple(name for name, _ in choices()["roll_yaw_class"])
+#: A chart's roll-yaw arrays (stability_chart(..., roll_yaw=True); None otherwise), after FIELDS in files.
+ROLL_YAW_FIELDS = ("roll_yaw_class", "roll_yaw_spectral_radius", "roll_yaw_error_estimate")
+FIELD_KINDS.update({"roll_yaw_class": "i", "roll_yaw_spectral_radius": "f", "roll_yaw_error_estimate": "f"})
+FIELD_DTYPES.update({"roll_yaw_class": "i1", "roll_yaw_spectral_radius": "f8", "roll_yaw_error_estimate": "f8"})
+FIELD_UNITS.update({
+    "roll_yaw_class": ("-", "the roll-yaw class code (-1: no periodic reference)"),
+    "roll_yaw_spectral_radius": ("per period", "max |lambda| of the 4 x 4 roll-yaw monodromy (nan: no reference)"),
+    "roll_yaw_error_estimate": ("-", "the roll-yaw monodromy's error estimate (nan: no reference)")})
+FIELD_FLAGS["roll_yaw_class"] = {"flag_values": np.arange(-1, len(ROLL_YAW_CLASS_NAMES), dtype=np.int8),
+                                 "flag_meanings": " ".join(("no_reference",) + ROLL_YAW_CLASS_NAMES)}
 #: Why a file or store without rotation_number is refused rather than read (docs/charts.md).
 OLD_FILE_HINT = "written before dipte recorded the rotation number rho, which phi alone cannot give: compute it again"
 
@@ -132,6 +145,13 @@ class Chart:
         False where the coefficients are not known to be smooth between listed breakpoints (a
         Python system without smooth = True): error_estimate may then be far below the actual
         error.
+    roll_yaw_class : numpy.ndarray, optional
+        With roll_yaw=True: the roll-yaw class code per cell (ROLL_YAW_CLASS_NAMES, -1 no
+        periodic reference); None otherwise.
+    roll_yaw_spectral_radius : numpy.ndarray, optional
+        max |lambda| of the 4 x 4 roll-yaw monodromy [per period] (nan where -1).
+    roll_yaw_error_estimate : numpy.ndarray, optional
+        Its monodromy's error estimate [-] (nan where -1).
     """
 
     axes: dict
@@ -149,6 +169,11 @@ class Chart:
     #: False where the coefficients are not known to be smooth between listed breakpoints (a
     #: Python system without smooth = True): error_estimate may then be far below the actual error.
     error_estimate_trusted: bool = False
+    #: With roll_yaw=True (else None): the roll-yaw class code per cell (ROLL_YAW_CLASS_NAMES; -1 no
+    #: periodic reference), max |lambda| of the 4 x 4 monodromy [per period] and its error estimate [-].
+    roll_yaw_class: np.ndarray | None = None
+    roll_yaw_spectral_radius: np.ndarray | None = None
+    roll_yaw_error_estimate: np.ndarray | None = None
 
     @classmethod
     def from_result(cls, result: dict) -> "Chart":
@@ -167,7 +192,38 @@ class Chart:
         return cls(axes={name: np.asarray(values) for name, values in result["axes"]},
                    **{k: result[k] for k in FIELDS}, inputs=dict(result["inputs"]),
                    seconds=result["seconds"], steps_per_period=result["steps_per_period"],
-                   threads=result["threads"], error_estimate_trusted=bool(result["error_estimate_trusted"]))
+                   threads=result["threads"], error_estimate_trusted=bool(result["error_estimate_trusted"]),
+                   **{k: result[k] for k in ROLL_YAW_FIELDS if k in result})
+
+    @property
+    def fields(self) -> tuple:
+        """The chart's arrays' names: FIELDS, then ROLL_YAW_FIELDS when it has them."""
+        return FIELDS + (ROLL_YAW_FIELDS if self.roll_yaw_class is not None else ())
+
+    def roll_yaw_fraction(self, name: str) -> float:
+        """Share of cells in roll-yaw class `name` [-] (0 to 1; 'no_reference' for code -1).
+
+        Parameters
+        ----------
+        name : str
+            A name of ROLL_YAW_CLASS_NAMES, or no_reference.
+
+        Returns
+        -------
+        float
+            The share [-].
+
+        Raises
+        ------
+        InputError
+            Where the chart has no roll-yaw fields or the name is unknown.
+        """
+        if self.roll_yaw_class is None:
+            raise InputError("this chart has no roll-yaw fields (compute it with roll_yaw=True)")
+        names = ("no_reference",) + ROLL_YAW_CLASS_NAMES
+        if name not in names:
+            raise InputError(f"roll-yaw class must be one of {', '.join(names)}, got {name!r}")
+        return float(np.mean(self.roll_yaw_class == names.index(name) - 1))
 
     @property
     def shape(self) -> tuple:
@@ -200,7 +256,7 @@ class Chart:
                   for n, values in self.axes.items()]
         dims = tuple(c.name for c in coords)
         fields = [Variable(k, dims, getattr(self, k), FIELD_UNITS[k][0], FIELD_UNITS[k][1], FIELD_FLAGS.get(k))
-                  for k in FIELDS]
+                  for k in self.fields]
         return coords, fields
 
     def _export_inputs(self) -> dict:
@@ -274,7 +330,7 @@ class Chart:
         pathlib.Path
             The path written.
         """
-        arrays = {k: getattr(self, k) for k in FIELDS}
+        arrays = {k: getattr(self, k) for k in self.fields}
         arrays.update({f"axis_{n}": v for n, v in self.axes.items()})
         arrays["axis_names"] = np.array(list(self.axes))
         # Typed: numbers as JSON numbers (null when not finite), switches as true/false.
@@ -301,12 +357,14 @@ class Chart:
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
         names = list(self.axes)
-        writer.writerow(names + list(FIELDS))
+        writer.writerow(names + list(self.fields))
         text.write(f"# {hill_class_legend}\n")
+        if self.roll_yaw_class is not None:
+            text.write(f"# {roll_yaw_class_legend}\n")
         for k, v in self.inputs.items():
             text.write(f"# {k} = {input_text(v)}\n")
         grids = np.meshgrid(*[self.axes[n] for n in names], indexing="ij")
-        cols = [g.ravel() for g in grids] + [getattr(self, k).ravel() for k in FIELDS]
+        cols = [g.ravel() for g in grids] + [getattr(self, k).ravel() for k in self.fields]
         for row in zip(*cols):
             writer.writerow([repr(float(x)) if isinstance(x, (float, np.floating)) else int(x) for x in row])
         return atomic_write_bytes(path, text.getvalue().encode())
@@ -383,7 +441,7 @@ class Chart:
         if missing:
             hint = f" ({OLD_FILE_HINT})" if missing == ["rotation_number"] else " (not a chart file dipte wrote?)"
             raise error(f"has no column {', '.join(repr(k) for k in missing)}{hint}")
-        names = [h for h in header if h not in FIELDS]
+        names = [h for h in header if h not in FIELDS + ROLL_YAW_FIELDS]
         inputs, rows = {}, []
         for number, line in enumerate(lines[1:], start=2):
             if line.startswith("#"):
@@ -404,7 +462,10 @@ class Chart:
         axes = _grid_axes(error, names, [column[n] for n in names])
         shape = tuple(len(v) for v in axes.values())
         fields = {}
-        for k in FIELDS:
+        present = [k for k in ROLL_YAW_FIELDS if k in header]
+        if present and len(present) != len(ROLL_YAW_FIELDS):
+            raise error(f"has the roll-yaw column(s) {present} without the others of {list(ROLL_YAW_FIELDS)}")
+        for k in FIELDS + tuple(present):
             values = column[k]
             if FIELD_DTYPES[k][0] in "iu" and not np.array_equal(values, np.round(values)):
                 raise error(f"has a column '{k}' that is not integer")
@@ -820,7 +881,8 @@ def _number_or_text(text: str):
 
 #: The values a chart's integer fields may hold (docs/charts.md): the Hill class codes, and
 #: Lyapunov's criterion as 0 or 1.
-FIELD_VALUES = {"hill_class": tuple(range(len(CLASS_NAMES))), "lyapunov": (0, 1)}
+FIELD_VALUES = {"hill_class": tuple(range(len(CLASS_NAMES))), "lyapunov": (0, 1),
+                "roll_yaw_class": tuple(range(-1, len(ROLL_YAW_CLASS_NAMES)))}
 
 
 def read_fields(z, shape) -> dict:
@@ -847,6 +909,16 @@ def read_fields(z, shape) -> dict:
         floating = FIELD_DTYPES[k] == "f8"
         a = z.array(k, FIELD_KINDS[k], shape=shape, missing=OLD_FILE_HINT if k == "rotation_number" else None,
                     itemsize=8 if floating else None)
+        if not floating:
+            z.values(k, a, FIELD_VALUES[k])
+            a = a.astype(FIELD_DTYPES[k])
+        fields[k] = a
+    present = [k for k in ROLL_YAW_FIELDS if z.has(k)]
+    if present and len(present) != len(ROLL_YAW_FIELDS):
+        raise z.error(f"has the roll-yaw array(s) {present} without the others of {list(ROLL_YAW_FIELDS)}")
+    for k in present:
+        floating = FIELD_DTYPES[k] == "f8"
+        a = z.array(k, FIELD_KINDS[k], shape=shape, itemsize=8 if floating else None)
         if not floating:
             z.values(k, a, FIELD_VALUES[k])
             a = a.astype(FIELD_DTYPES[k])
@@ -1053,7 +1125,10 @@ def stability_chart(axes=None, quiet: bool = True, model=None, **options) -> Cha
         The model's keywords (those of ModelSpec: apogee_km, perigee_km, profile, source, vehicle,
         coefficients, gravity_gradient, density_scale, fit_samples, fit_sampling, inclination_deg,
         argument_of_perigee_deg, co_rotating) and the sweep's: path, fast, cvode,
-        boundary_tolerance, max_memory_bytes, threads.
+        boundary_tolerance, max_memory_bytes, threads; roll_yaw=True for the roll-yaw verdict
+        beside pitch's at every cell (Chart.roll_yaw_class and the other ROLL_YAW_FIELDS; on the
+        same path and threads; registry axes only) and roll_yaw_reference ('periodic_motion', the
+        default, or 'alpha_zero').
 
     Returns
     -------

@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from ._core import (
-    ConvergenceError, FloquetResult, IntegratorOptions, ModelSpec, ModelSystem, PitchModel,
+    ConvergenceError, FastOptions, FloquetResult, IntegratorOptions, ModelSpec, ModelSystem, PitchModel,
     RollYawResult, SweepOptions, check_choice, choices, default_margin_span, floquet_cvode, floquet_fast, make_pitch_model, roll_yaw_chart as engine_roll_yaw_chart,
     roll_yaw_floquet, stability_margin as engine_stability_margin, stable_bands as engine_stable_bands,
 )
@@ -56,7 +56,8 @@ def _given(**options) -> dict:
 
 def roll_yaw(model: PitchModel, curve=None, reference: str | None = None,
              integrator: IntegratorOptions | None = None,
-             boundary_tolerance: float | None = None) -> RollYawResult:
+             boundary_tolerance: float | None = None, path: str | None = None,
+             fast: FastOptions | None = None) -> RollYawResult:
     """The linear roll-yaw Floquet analysis (docs/model.md, "Roll and yaw") of the model's
     vehicle, lateral derivatives and orbit on the CVODE path: the 4 x 4 monodromy of
     (phi, psi, phi', psi'), its multipliers, class ('stable', 'neutral', 'unstable',
@@ -65,9 +66,12 @@ def roll_yaw(model: PitchModel, curve=None, reference: str | None = None,
     model's forcing must be kepler; curve: C_m(alpha), None for C_ma alpha) or 'alpha_zero' (a
     labelled comparison, result.reference_label 'alpha = 0'). integrator: CVODE's options
     (default Adams, rtol 1e-11, atol 1e-13; the error estimate from a second run at 100 times both).
-    None takes the engine's default (periodic_motion, those options, boundary tolerance 1e-8)."""
+    path: 'cvode' (the default) or 'fast' (sixth-order Magnus steps for the 4 x 4 system, the
+    reference pitch integrated on the same grid; error estimate Richardson's from the 2h grid;
+    fast: its FastOptions, default theta 0.1, min_steps 64; docs/model.md, "Roll and yaw: fast
+    path"). None takes the engine's default (periodic_motion, those options, boundary tolerance 1e-8)."""
     return roll_yaw_floquet(model, curve, **_given(reference=reference, integrator=integrator,
-                                                   boundary_tolerance=boundary_tolerance))
+                                                   boundary_tolerance=boundary_tolerance, path=path, fast=fast))
 
 
 class RollYawGrid(dict):
@@ -119,16 +123,18 @@ class RollYawGrid(dict):
 
 def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: str | None = None,
                    integrator: IntegratorOptions | None = None,
-                   boundary_tolerance: float | None = None) -> RollYawGrid:
+                   boundary_tolerance: float | None = None, path: str | None = None,
+                   fast: FastOptions | None = None, threads: int | None = None) -> RollYawGrid:
     """The roll-yaw class over a grid of registry axes (a list of dipte.axis / SweepAxis; any
-    registry parameter, e.g. inertia_xx and inertia_zz), on the CVODE path, cell by cell as
-    roll_yaw. Returns a dict: 'axes' {name: values}, 'classes' (an int array shaped by the axes,
+    registry parameter, e.g. inertia_xx and inertia_zz), cell by cell as roll_yaw: path 'fast'
+    (the default) or 'cvode', the cells spread over `threads` (0 or None: all). Returns a dict: 'axes' {name: values}, 'classes' (an int array shaped by the axes,
     the codes of ROLL_YAW_CLASSES, -1 where no periodic pitch exists), 'class_names' (the same as
     strings, 'no_reference' for -1), 'spectral_radius' [-] and 'error_estimate' [-] (NaN where -1),
     'reference' (a RollYawGrid: that dict, with to_xarray and to_dataframe)."""
     spec = spec if spec is not None else ModelSpec()
     chart = engine_roll_yaw_chart(spec, list(axes), curve, **_given(reference=reference, integrator=integrator,
-                                                                    boundary_tolerance=boundary_tolerance))
+                                                                    boundary_tolerance=boundary_tolerance, path=path,
+                                                                    fast=fast, threads=threads))
     shape = tuple(len(a.values) for a in chart.axes)
     classes = np.asarray(chart.classes, dtype=int).reshape(shape)
     names = np.array([ROLL_YAW_CLASSES[c] if c >= 0 else "no_reference" for c in classes.ravel()],
@@ -136,7 +142,8 @@ def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: s
     return RollYawGrid({"axes": {a.name: np.asarray(a.values) for a in chart.axes}, "classes": classes,
                         "class_names": names, "spectral_radius": np.asarray(chart.spectral_radius).reshape(shape),
                         "error_estimate": np.asarray(chart.error_estimate).reshape(shape),
-                        "reference": chart.reference})
+                        "reference": chart.reference, "path": chart.path,
+                        "steps_per_period": chart.steps_per_period, "seconds": chart.seconds})
 
 
 def roll_yaw_point(spec: ModelSpec, moment_curve: str = "linear") -> dict:

@@ -53,15 +53,17 @@ def test_circular_orbit_multipliers_are_exp_sT(k_r, k_y):
     assert r.reference_label == "periodic motion"
 
 
-def test_chart_over_the_inertias_is_debra_delps_region_cell_for_cell():
+@pytest.mark.parametrize("path", ["fast", "cvode"])
+def test_chart_over_the_inertias_is_debra_delps_region_cell_for_cell(path):
     # A chart over the registry's inertia_xx and inertia_zz at I_yy = J = 1 kg m^2: each cell's
     # (k_R, k_Y) decides DeBra-Delp's verdict; cells whose multipliers nearly coincide (a
-    # resonance) are boundaries and are not compared.
+    # resonance) are boundaries and are not compared. On both paths (fast: the default).
     ixx = np.linspace(0.5, 1.4, 6)  # every cell a rigid body's: |I_zz - I_xx| <= 1 <= I_xx + I_zz
     izz = np.linspace(0.6, 1.45, 6)
     spec = circular_spec()
     chart = dipte.roll_yaw_chart([dipte.SweepAxis("inertia_xx", list(ixx)), dipte.SweepAxis("inertia_zz", list(izz))],
-                                 spec, reference="alpha_zero")
+                                 spec, reference="alpha_zero", path=path)
+    assert chart["path"] == path and (chart["steps_per_period"] > 0) == (path == "fast")
     n, period = dipte.spec_orbit(spec).mean_motion, dipte.make_pitch_model(spec).period
     compared = 0
     for a, x in enumerate(ixx):
@@ -73,6 +75,122 @@ def test_chart_over_the_inertias_is_debra_delps_region_cell_for_cell():
             assert (chart["class_names"][a, b] == "stable") == debra_delp_stable(k_r, k_y), (x, z, chart["class_names"][a, b])
             compared += 1
     assert compared >= 20
+
+
+def scaled(monodromy, period):
+    """The monodromy with the rates in rad per T / (2 pi): the matrix the error estimates are of."""
+    w = 2 * math.pi / period
+    d = np.array([1, 1, w, w])
+    return np.asarray(monodromy) / d[:, None] * d[None, :]
+
+
+def bauer_fike(m, e):
+    """A bound on the eigenvalues' error of m from an entry bound e: cond_2(V) ||E||_2 <= cond_2(V) 4 e."""
+    _, v = np.linalg.eig(m)
+    return np.linalg.cond(v) * 4 * e
+
+
+@pytest.mark.parametrize("reference", ["periodic_motion", "alpha_zero"])
+@pytest.mark.parametrize("k_r, k_y", [(0.5, 2 / 3), (-0.05, -0.9), (-0.5, 0.25), (0.3, -0.5)])
+def test_fast_path_circular_orbit_multipliers_are_exp_sT(k_r, k_y, reference):
+    # The fast path against the closed form, within the Bauer-Fike bound of its own estimate.
+    spec = circular_spec(k_r, k_y)
+    model = dipte.make_pitch_model(spec)
+    n = dipte.spec_orbit(spec).mean_motion
+    expected = list(debra_delp_multipliers(k_r, k_y, n, model.period))
+    r = dipte.roll_yaw(model, reference=reference, path="fast")
+    assert r.path == "fast" and r.steps > 0
+    bound = bauer_fike(scaled(r.monodromy, model.period), r.error_estimate)
+    for m in r.multipliers:
+        best = min(expected, key=lambda x: abs(x - m))
+        assert abs(best - m) <= bound, (m, best, bound)
+        expected.remove(best)
+    assert r.classification == ("stable" if debra_delp_stable(k_r, k_y) else "unstable")
+
+
+def test_fast_path_against_scipy_on_the_same_coefficients():
+    # An independent integrator (scipy's DOP853) on x' = A(t) x with the engine's A(t) about
+    # alpha = 0 (roll_yaw_matrix_at), on the eccentric orbit with aerodynamics: every scaled entry
+    # within the fast path's estimate plus scipy's (its change from rtol 1e-11 to 1e-13).
+    from dipte import _core
+    spec = dipte.ModelSpec(vehicle=dipte.Vehicle(inertia_zz=1.03 * dipte.ModelSpec().vehicle.inertia_zz),
+                           coefficients=dipte.AeroCoefficients(cma=-4.0, cnbeta=1.635, cnr=-10.0))
+    model = dipte.make_pitch_model(spec)
+
+    def rhs(t, y):
+        return (_core.roll_yaw_matrix_at(model, t) @ y.reshape(4, 4)).ravel()
+
+    def monodromy(rtol):
+        sol = solve_ivp(rhs, (0, model.period), np.eye(4).ravel(), method="DOP853", rtol=rtol, atol=rtol * 1e-2)
+        return scaled(sol.y[:, -1].reshape(4, 4), model.period)
+
+    tight, loose = monodromy(1e-13), monodromy(1e-11)
+    fast = dipte.roll_yaw(model, reference="alpha_zero", path="fast")
+    allowed = fast.error_estimate + np.abs(tight - loose).max()
+    assert np.abs(scaled(fast.monodromy, model.period) - tight).max() <= allowed
+    # Liouville: int tr A dt, which the yaw damping C_nr makes non-zero, against scipy's quadrature.
+    from scipy.integrate import quad
+    trace = quad(lambda t: np.trace(_core.roll_yaw_matrix_at(model, t)), 0, model.period, limit=400, epsabs=1e-12)[0]
+    assert fast.damping_integral == pytest.approx(trace, rel=1e-8, abs=1e-10)
+
+
+def test_fast_path_agrees_with_cvode_within_the_estimates():
+    # Points of the eccentric orbit about the periodic motion, against CVODE at rtol 1e-13.
+    tight = dipte.IntegratorOptions("adams", 1e-13, 1e-15, 1000000)
+    v = dipte.ModelSpec().vehicle
+    for ixx, izz, cma in [(1.0, 1.0, -1.635), (1.2, 0.95, -5.0), (2.0, 0.85, -1.0)]:
+        spec = dipte.ModelSpec(vehicle=dipte.Vehicle(inertia_xx=ixx * v.inertia_xx, inertia_zz=izz * v.inertia_zz),
+                               coefficients=dipte.AeroCoefficients(cma=cma))
+        model = dipte.make_pitch_model(spec)
+        fast = dipte.roll_yaw(model, path="fast")
+        slow = dipte.roll_yaw(model, integrator=tight)
+        difference = np.abs(scaled(fast.monodromy, model.period) - scaled(slow.monodromy, model.period)).max()
+        assert difference <= fast.error_estimate + slow.error_estimate, (ixx, izz, cma)
+        if "boundary" not in (fast.classification, slow.classification):
+            assert fast.classification == slow.classification, (ixx, izz, cma)
+
+
+def test_stability_chart_holds_the_roll_yaw_verdict_and_its_files_round_trip(tmp_path):
+    axes = [dipte.SweepAxis("inertia_zz", [0.97 * dipte.ModelSpec().vehicle.inertia_zz,
+                                           1.03 * dipte.ModelSpec().vehicle.inertia_zz]),
+            dipte.SweepAxis("cma", [-3.0, -1.0])]
+    plain = dipte.stability_chart(axes, threads=1)
+    assert plain.roll_yaw_class is None and "roll_yaw" not in plain.inputs
+    chart = dipte.stability_chart(axes, threads=1, roll_yaw=True)
+    np.testing.assert_array_equal(chart.phi, plain.phi)
+    alone = dipte.roll_yaw_chart(axes, threads=1)
+    np.testing.assert_array_equal(chart.roll_yaw_class, alone["classes"])
+    np.testing.assert_array_equal(chart.roll_yaw_spectral_radius, alone["spectral_radius"])
+    assert chart.inputs["roll_yaw"] is True and chart.inputs["roll_yaw_reference"] == "periodic_motion"
+    assert 0 <= chart.roll_yaw_fraction("unstable") <= 1
+    for save, load, name in [(chart.save_npz, dipte.Chart.load_npz, "c.npz"),
+                             (chart.save_csv, dipte.Chart.load_csv, "c.csv")]:
+        back = load(save(tmp_path / name))
+        for k in ("roll_yaw_class", "roll_yaw_spectral_radius", "roll_yaw_error_estimate", "phi", "hill_class"):
+            np.testing.assert_array_equal(getattr(back, k), getattr(chart, k), err_msg=f"{name} {k}")
+        assert back.roll_yaw_class.dtype == np.int8
+    # The pitch chart's files stay as they were: no roll-yaw column or array.
+    back = dipte.Chart.load_csv(plain.save_csv(tmp_path / "plain.csv"))
+    assert back.roll_yaw_class is None and "roll_yaw" not in (tmp_path / "plain.csv").read_text()
+    # The engine's writer (dipte_sweep's, sweep.roll_yaw = true) and the Python reader agree.
+    import subprocess
+    import sys
+    from pathlib import Path
+    izz = dipte.ModelSpec().vehicle.inertia_zz
+    axes_toml = (f"sweep.axes=[{{name='inertia_zz',start={0.97 * izz!r},stop={1.03 * izz!r},num=2,scale='linear'}},"
+                 "{name='cma',start=-3.0,stop=-1.0,num=2,scale='linear'}]")
+    run = subprocess.run([str(Path(sys.executable).parent / "dipte_sweep"), "--set", axes_toml, "--set",
+                          "sweep.roll_yaw=true", "--threads", "1", "--npz", "e.npz", "--csv", "e.csv"],
+                         cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0 and "roll-yaw (about the periodic motion)" in run.stderr, run.stderr
+    engine = dipte.stability_chart([dipte.SweepAxis("inertia_zz", [0.97 * izz, 1.03 * izz]),
+                                    dipte.SweepAxis("cma", [-3.0, -1.0])], threads=1, roll_yaw=True)
+    for back in (dipte.Chart.load_npz(tmp_path / "e.npz"), dipte.Chart.load_csv(tmp_path / "e.csv")):
+        np.testing.assert_array_equal(back.roll_yaw_class, engine.roll_yaw_class)
+        np.testing.assert_array_equal(back.roll_yaw_spectral_radius, engine.roll_yaw_spectral_radius)
+        np.testing.assert_array_equal(back.roll_yaw_error_estimate, engine.roll_yaw_error_estimate)
+    with pytest.raises(dipte.InputError, match="alpha_one"):
+        dipte.stability_chart(axes, threads=1, roll_yaw=True, roll_yaw_reference="alpha_one")
 
 
 def test_default_is_neutral_and_the_knife_edge_unstable():
