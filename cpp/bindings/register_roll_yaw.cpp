@@ -74,7 +74,7 @@ void register_roll_yaw(py::module_& m) {
       .def_readonly("stats", &RollYawResult::stats, "CVODE's counters (the tight run; zero on the fast path)")
       .def_property_readonly("path", [](const RollYawResult& r) { return to_string(r.path); },
                              "'cvode' or 'fast': how the monodromy was computed")
-      .def_readonly("steps", &RollYawResult::steps, "the fast path's steps a period (0 on the CVODE path)")
+      .def_readonly("steps", &RollYawResult::steps, "the fast path's steps a period [-] (0 on the CVODE path)")
       .def("__repr__", [](const RollYawResult& r) {
         return "RollYawResult(" + to_string(r.spectrum.classification) + " about " + reference_label(r.reference) +
                ", max |lambda| = " + format_value(r.spectrum.spectral_radius) + ", error estimate " +
@@ -106,7 +106,7 @@ void register_roll_yaw(py::module_& m) {
       .def_readonly("error_estimate", &RollYawChart::error_estimate, "per cell monodromy error estimate [-]")
       .def_property_readonly("path", [](const RollYawChart& c) { return to_string(c.path); }, "'fast' or 'cvode'")
       .def_readonly("steps_per_period", &RollYawChart::steps_per_period,
-                    "the fast path's largest grid over the cells (0 on the CVODE path)")
+                    "the fast path's largest grid over the cells [steps per period] (0 on the CVODE path)")
       .def_readonly("seconds", &RollYawChart::seconds, "wall time [s]");
   m.def("roll_yaw_chart",
         [](const ModelSpec& spec, const std::vector<SweepAxis>& axes, const std::optional<MomentCurve>& curve,

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AttitudeHistory', 'AttitudeInitial', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'RollYawChart', 'RollYawResult', 'RollYawSpectrum', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UntrustedEstimateWarning', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'attitude_torque', 'chart_bytes', 'chart_spec', 'check_choice', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'choices', 'config_choices', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'default_margin_span', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'max_gas_temperature', 'max_molar_mass', 'min_gas_temperature', 'min_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'roll_yaw_chart', 'roll_yaw_floquet', 'roll_yaw_spectrum', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_attitude', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stability_margin_about_motion', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AttitudeHistory', 'AttitudeInitial', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'RollYawChart', 'RollYawResult', 'RollYawSpectrum', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UntrustedEstimateWarning', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'attitude_torque', 'chart_bytes', 'chart_spec', 'check_choice', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'choices', 'config_choices', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'default_margin_span', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'max_gas_temperature', 'max_molar_mass', 'min_gas_temperature', 'min_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'roll_yaw_chart', 'roll_yaw_class_legend', 'roll_yaw_floquet', 'roll_yaw_matrix_at', 'roll_yaw_spectrum', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_attitude', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stability_margin_about_motion', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -1894,7 +1894,7 @@ class DipteChartSpec:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., model: ModelSpec | None = None, path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+    def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., model: ModelSpec | None = None, path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2, roll_yaw: bool = False, roll_yaw_reference: str = 'periodic_motion') -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
@@ -1921,6 +1921,22 @@ class DipteChartSpec:
         """
     @options.setter
     def options(self, arg0: SweepOptions) -> None:
+        ...
+    @property
+    def roll_yaw(self) -> bool:
+        """
+        The roll-yaw verdict beside pitch's at every cell (false: the pitch chart alone)
+        """
+    @roll_yaw.setter
+    def roll_yaw(self, arg0: bool) -> None:
+        ...
+    @property
+    def roll_yaw_reference(self) -> str:
+        """
+        The roll-yaw reference: 'periodic_motion' or 'alpha_zero'
+        """
+    @roll_yaw_reference.setter
+    def roll_yaw_reference(self, arg0: str) -> None:
         ...
     @property
     def threads(self) -> int:
@@ -3502,6 +3518,11 @@ class RollYawResult:
         the four multipliers [-]
         """
     @property
+    def path(self) -> str:
+        """
+        'cvode' or 'fast': how the monodromy was computed
+        """
+    @property
     def period(self) -> float:
         """
         T [s]
@@ -3544,7 +3565,12 @@ class RollYawResult:
     @property
     def stats(self) -> IntegratorStats:
         """
-        CVODE's counters (the tight run)
+        CVODE's counters (the tight run; zero on the fast path)
+        """
+    @property
+    def steps(self) -> int:
+        """
+        the fast path's steps a period [-] (0 on the CVODE path)
         """
 class RollYawChart:
     """
@@ -3570,14 +3596,29 @@ class RollYawChart:
         per cell monodromy error estimate [-]
         """
     @property
+    def path(self) -> str:
+        """
+        'fast' or 'cvode'
+        """
+    @property
     def reference(self) -> str:
         """
         'periodic_motion' or 'alpha_zero'
         """
     @property
+    def seconds(self) -> float:
+        """
+        wall time [s]
+        """
+    @property
     def spectral_radius(self) -> list[float]:
         """
         per cell max |lambda| [-] (NaN where -1)
+        """
+    @property
+    def steps_per_period(self) -> int:
+        """
+        the fast path's largest grid over the cells [steps per period] (0 on the CVODE path)
         """
 def _signal_at_check(n: typing.SupportsInt | typing.SupportsIndex, signum: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
@@ -3819,13 +3860,17 @@ def residual_stats(y: numpy.typing.ArrayLike, f: numpy.typing.ArrayLike) -> Resi
     """
     Residuals of f against y [unit of y].
     """
-def roll_yaw_chart(spec: ModelSpec, axes: collections.abc.Sequence[SweepAxis], curve: MomentCurve | None = None, *, reference: typing.Literal['periodic_motion', 'alpha_zero'] = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> RollYawChart:
+def roll_yaw_chart(spec: ModelSpec, axes: collections.abc.Sequence[SweepAxis], curve: MomentCurve | None = None, *, reference: typing.Literal['periodic_motion', 'alpha_zero'] = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., threads: typing.SupportsInt | typing.SupportsIndex = 0) -> RollYawChart:
     """
-    The roll-yaw class at every cell of a grid over registry axes (SweepAxis list), on the CVODE path.
+    The roll-yaw class at every cell of a grid over registry axes (SweepAxis list): path 'fast' (the default) or 'cvode'; threads 0: OpenMP's default.
     """
-def roll_yaw_floquet(model: PitchModel, curve: MomentCurve | None = None, *, reference: typing.Literal['periodic_motion', 'alpha_zero'] = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> RollYawResult:
+def roll_yaw_floquet(model: PitchModel, curve: MomentCurve | None = None, *, reference: typing.Literal['periodic_motion', 'alpha_zero'] = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, path: typing.Literal['fast', 'cvode'] = 'cvode', fast: FastOptions = ...) -> RollYawResult:
     """
-    Roll-yaw Floquet analysis (CVODE) of the model about the reference pitch motion: 'periodic_motion' (the forced periodic pitch, kepler forcing) or 'alpha_zero' (a comparison only).
+    Roll-yaw Floquet analysis of the model about the reference pitch motion: 'periodic_motion' (the forced periodic pitch, kepler forcing) or 'alpha_zero' (a comparison only); path 'cvode' (the default) or 'fast' (sixth-order Magnus, Richardson's estimate).
+    """
+def roll_yaw_matrix_at(model: PitchModel, t: typing.SupportsFloat | typing.SupportsIndex, alpha: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_accel: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+    """
+    A(t) [1/s^2, 1/s] of x' = A x, x = (phi [rad], psi [rad], phi' [rad/s], psi' [rad/s]), of the model at t [s] about the reference pitch alpha [rad], alpha' [rad/s], alpha'' [rad/s^2]: what both paths integrate.
     """
 def roll_yaw_spectrum(monodromy: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"], error_estimate: typing.SupportsFloat | typing.SupportsIndex, boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, invariant_error: typing.SupportsFloat | typing.SupportsIndex = -1.0) -> RollYawSpectrum:
     """
@@ -3956,3 +4001,4 @@ max_gas_temperature: float = 100000.0
 max_molar_mass: float = 1.0
 min_gas_temperature: float = 1.0
 min_molar_mass: float = 0.001
+roll_yaw_class_legend: str = 'roll_yaw_class: 0 stable, 1 neutral, 2 unstable, 3 asymptotically stable, 4 boundary, -1 no periodic reference'
