@@ -215,7 +215,8 @@ RollYawResult roll_yaw_floquet_fast(const PitchModel& model, const std::optional
   // stiffness row sum plus its largest rate row sum squared (the roll-yaw frequencies squared, in
   // w^2), with the pitch's variational |d alpha'' / d alpha| + (d alpha'' / d alpha')^2 / 4 about
   // alpha = 0 beside it for the reference; sampled as the pitch path's design (design_steps),
-  // a node at every breakpoint of the basis.
+  // a node at every breakpoint of the basis about the periodic motion (about alpha = 0 only
+  // where a function jumps).
   auto scale = [&cell](double t, double* out) {
     const Matrix4 A = cell.scaled_matrix(t, 0, 0);
     double stiff = 0, damp = 0;
@@ -236,7 +237,16 @@ RollYawResult roll_yaw_floquet_fast(const PitchModel& model, const std::optional
     // In units of w^2 per (w t)^2; design_steps wants a rate squared per s^2.
     out[0] = (stiff + damp * damp + pitch) * cell.w * cell.w;
   };
-  const std::vector<double> breakpoints = checked_breakpoints(model.basis().breakpoints(), T, "the roll-yaw basis");
+  // Nodes at the breakpoints about the periodic motion (the reference's collocation is of order
+  // 6 only on smooth steps: measured, a kink of the profile inside a step made Richardson's
+  // estimate 3 to 7 times too small), and about alpha = 0 only where a basis function itself
+  // jumps (continuity < 1), as the pitch path's grid: there a node at every profile node (2 km
+  // apart) would set the step count (about 1000 a period on the DiPTE orbit, against about 200
+  // from theta) and the Magnus steps keep their estimate across a kink (checked against CVODE).
+  const std::vector<double> breakpoints =
+      cell.periodic || model.basis().breakpoint_continuity() < 1
+          ? checked_breakpoints(model.basis().breakpoints(), T, "the roll-yaw basis")
+          : std::vector<double>{};
   const double one = 1;
   const detail::StepGrid grid =
       detail::design_steps(T, 1, scale, &one, detail::StepRule{o.fast.theta, o.fast.min_steps}, 5e7, breakpoints);
