@@ -84,9 +84,8 @@ def main() -> int:
 
     print("(2) scipy DOP853 on the same 4 x 4 system about alpha = 0 (A(t) from the engine), matched accuracy")
     for izz_scale, cma in [(1.0, -1.635), (1.03, -4.0), (0.97, -0.8)]:
-        s = dipte.ModelSpec()
-        s.vehicle = dipte.Vehicle(inertia_zz=izz_scale * s.vehicle.inertia_zz)
-        s.coefficients = dipte.AeroCoefficients(cma=cma)
+        s = dipte.ModelSpec(vehicle=dipte.Vehicle(inertia_zz=izz_scale * spec.vehicle.inertia_zz),
+                            coefficients=dipte.AeroCoefficients(cma=cma))
         model = dipte.make_pitch_model(s)
         reference = dipte.roll_yaw(model, reference="alpha_zero",
                                    integrator=dipte.IntegratorOptions("adams", 1e-13, 1e-15, 1000000))
