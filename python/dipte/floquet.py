@@ -112,10 +112,11 @@ def _given(**options) -> dict:
 
 def roll_yaw(model: PitchModel, curve=None, reference: str | None = None,
              integrator: IntegratorOptions | None = None,
-             boundary_tolerance: float | None = None) -> RollYawResult:
+             boundary_tolerance: float | None = None, path: str | None = None,
+             fast: FastOptions | None = None) -> RollYawResult:
     """The linear roll-yaw Floquet analysis of the model (docs/model.md, "Roll and yaw").
 
-    The model's vehicle, lateral derivatives and orbit, on the CVODE path: the 4 x 4 monodromy
+    The model's vehicle, lateral derivatives and orbit, on the CVODE path (or the fast path): the 4 x 4 monodromy
     of (phi, psi, phi', psi'), its multipliers, class ('stable', 'neutral', 'unstable',
     'asymptotically_stable', 'boundary'), max |lambda|, error estimate, and the reference
     pitch motion it is linearised about. An argument left None takes the engine's default.
@@ -135,6 +136,12 @@ def roll_yaw(model: PitchModel, curve=None, reference: str | None = None,
         second run at 100 times both).
     boundary_tolerance : float, optional
         A multiplier within this of the unit circle is a boundary [-] (default 1e-8).
+    path : str, optional
+        'cvode' (the default) or 'fast': sixth-order Magnus steps for the 4 x 4 system, the
+        reference pitch integrated on the same grid, Richardson's error estimate from the 2h grid
+        (docs/model.md, "Roll and yaw: fast path").
+    fast : FastOptions, optional
+        The fast path's options (default theta 0.1, min_steps 64).
 
     Returns
     -------
@@ -153,7 +160,7 @@ def roll_yaw(model: PitchModel, curve=None, reference: str | None = None,
     >>> r = dipte.floquet.roll_yaw(dipte.make_model(), reference="alpha_zero")
     """
     return roll_yaw_floquet(model, curve, **_given(reference=reference, integrator=integrator,
-                                                   boundary_tolerance=boundary_tolerance))
+                                                   boundary_tolerance=boundary_tolerance, path=path, fast=fast))
 
 
 class RollYawGrid(dict):
@@ -223,10 +230,12 @@ class RollYawGrid(dict):
 
 def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: str | None = None,
                    integrator: IntegratorOptions | None = None,
-                   boundary_tolerance: float | None = None) -> RollYawGrid:
+                   boundary_tolerance: float | None = None, path: str | None = None,
+                   fast: FastOptions | None = None, threads: int | None = None) -> RollYawGrid:
     """The roll-yaw class over a grid of registry axes, cell by cell as roll_yaw.
 
-    On the CVODE path. An argument left None takes the engine's default, as for roll_yaw.
+    On the fast path by default. An argument left None takes the engine's default, as for
+    roll_yaw.
 
     Parameters
     ----------
@@ -242,6 +251,12 @@ def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: s
         CVODE's options, as roll_yaw takes them.
     boundary_tolerance : float, optional
         A multiplier within this of the unit circle is a boundary [-].
+    path : str, optional
+        'fast' (the default) or 'cvode', as roll_yaw takes it.
+    fast : FastOptions, optional
+        The fast path's options, as roll_yaw takes them.
+    threads : int, optional
+        Threads over the cells (0 or None: all) [-].
 
     Returns
     -------
@@ -258,7 +273,8 @@ def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: s
     """
     spec = spec if spec is not None else ModelSpec()
     chart = engine_roll_yaw_chart(spec, list(axes), curve, **_given(reference=reference, integrator=integrator,
-                                                                    boundary_tolerance=boundary_tolerance))
+                                                                    boundary_tolerance=boundary_tolerance, path=path,
+                                                                    fast=fast, threads=threads))
     shape = tuple(len(a.values) for a in chart.axes)
     classes = np.asarray(chart.classes, dtype=int).reshape(shape)
     names = np.array([ROLL_YAW_CLASSES[c] if c >= 0 else "no_reference" for c in classes.ravel()],
@@ -266,7 +282,8 @@ def roll_yaw_chart(axes, spec: ModelSpec | None = None, curve=None, reference: s
     return RollYawGrid({"axes": {a.name: np.asarray(a.values) for a in chart.axes}, "classes": classes,
                         "class_names": names, "spectral_radius": np.asarray(chart.spectral_radius).reshape(shape),
                         "error_estimate": np.asarray(chart.error_estimate).reshape(shape),
-                        "reference": chart.reference})
+                        "reference": chart.reference, "path": chart.path,
+                        "steps_per_period": chart.steps_per_period, "seconds": chart.seconds})
 
 
 def roll_yaw_point(spec: ModelSpec, moment_curve: str = "linear") -> dict:
