@@ -11,6 +11,7 @@
 #include "dipte/aero/vehicle_file.hpp"
 #include "dipte/choice.hpp"
 #include "dipte/model_spec.hpp"
+#include "dipte/pitch.hpp"
 #include "dipte/sweep.hpp"
 #include "dipte/uncertain.hpp"
 
@@ -73,7 +74,7 @@ struct Config {
   bool rate_coupling = ModelOptions{}.rate_coupling;
   // [pitch]
   double alpha0_deg = 2, alpha_rate0_deg_s = 0, orbits = 50, full_cone_deg = 2;
-  int points_per_orbit = 400;
+  int points_per_orbit = default_points_per_orbit;
   std::string method = to_string(IntegratorOptions{}.method);  ///< CVODE method: a name of method_choices()
   double rtol = IntegratorOptions{}.rtol, atol = IntegratorOptions{}.atol;
   // [sweep]

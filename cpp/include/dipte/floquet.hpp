@@ -122,11 +122,15 @@ struct FloquetResult {
   bool error_estimate_trusted;        ///< fast path: the system is smooth (PeriodicSystem::smooth); else false
 };
 
+/// |phi| within this of 1 (a multiplier within it of the unit circle): the class 'boundary' [-].
+/// Every Floquet result's default: points, charts, margins, roll-yaw, the mission.
+inline constexpr double default_boundary_tolerance = 1e-8;
+
 /// Reference path: CVODE integrates Phi_H' = [[0,1],[-b,0]] Phi_H, Phi_D' = [[0,1],[k,d]] Phi_D,
 /// int d and the Prufer angles theta' = cos^2 theta + b sin^2 theta of Phi_H's two columns
 /// (for the rotation number) over one period from the identity (one 11-state system).
 FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOptions& options = {},
-                            double boundary_tolerance = 1e-8);
+                            double boundary_tolerance = default_boundary_tolerance);
 
 /// The Floquet result of alpha'' = d alpha' + k alpha from its damped monodromy Phi_D over one
 /// period T, d(0) [1/s], int_0^T d dt [-] and the zeros of alpha crossed over the period by the
@@ -134,7 +138,7 @@ FloquetResult floquet_cvode(const PeriodicSystem& system, const IntegratorOption
 /// alpha = beta exp((1/2) int d) and Phi_H = exp(-int d / 2) L^-1 Phi_D L, L = [[1, 0], [d(0) / 2, 1]].
 /// For a monodromy integrated by other means (the variational equation about a periodic motion).
 FloquetResult floquet_from_damped(const Eigen::Matrix2d& damped, double damping0, double damping_integral,
-                                  const double zeros[2], double period, double boundary_tolerance = 1e-8);
+                                  const double zeros[2], double period, double boundary_tolerance = default_boundary_tolerance);
 
 /// Fast path options: a fixed step grid for 6th-order Magnus steps (docs/model.md's engine
 /// for charts), with local step h chosen so that h sqrt(|b(t)|) <= theta, and never
@@ -152,7 +156,7 @@ struct FastOptions {
 /// following sqrt(sum_j |w_b[j] f_j(t)|) / theta, as a chart cell's do.
 /// Phi_D follows from Phi_H exactly: Phi_D = exp(int d / 2) L Phi_H L^-1, L = [[1,0],[d(0)/2,1]].
 FloquetResult floquet_fast(const PeriodicSystem& system, const FastOptions& options = {},
-                           double boundary_tolerance = 1e-8);
+                           double boundary_tolerance = default_boundary_tolerance);
 
 /// The instruction set the fast path runs on: "avx512", "avx2" or "baseline", the fastest
 /// this CPU supports unless the environment variable DIPTE_SIMD names another. Every

@@ -80,7 +80,7 @@ struct MissionOptions {
   int quadrature_nodes = 0;                    ///< N of drag_rates_per_orbit; 0: the model's fit_samples
   double max_change_per_orbit = 0.01;          ///< averaging holds while |da/dn| / a <= this [-]
   FastOptions fast{};                          ///< the verdict's fast path
-  double boundary_tolerance = 1e-8;            ///< | |phi| - 1 | below this: class boundary
+  double boundary_tolerance = default_boundary_tolerance;            ///< | |phi| - 1 | below this: class boundary
   int threads = 0;                             ///< OpenMP threads over orbits (0: all)
   /// Where each option came from, for messages ("mission.mass_kg"): set by mission_options.
   std::string where = "mission";

@@ -14,6 +14,7 @@
 #include "dipte/integrator.hpp"
 #include "dipte/model.hpp"
 #include "dipte/periodic_spline.hpp"
+#include "dipte/pitch.hpp"
 
 namespace dipte {
 
@@ -102,7 +103,7 @@ NonlinearAcceleration nonlinear_acceleration_from_basis(const PitchModel& model,
 /// gravity-gradient switch come from the model.
 NonlinearPitchHistory simulate_nonlinear(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
                                          const std::optional<MomentCurve>& curve = std::nullopt,
-                                         int points_per_orbit = 400, const IntegratorOptions& options = {});
+                                         int points_per_orbit = default_points_per_orbit, const IntegratorOptions& options = {});
 
 /// The finite-time Lyapunov exponent (FTLE) of a nonlinear run (docs/model.md, "Chaotic
 /// motion"): the variational equation delta'' = (d alpha''/d alpha) delta + (d alpha''/d alpha')
@@ -162,7 +163,7 @@ struct Predictability {
 /// options and at rtol / ratio, atol / ratio compared on the output grid.
 Predictability nonlinear_predictability(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
                                         const std::optional<MomentCurve>& curve = std::nullopt,
-                                        int points_per_orbit = 400, const IntegratorOptions& options = {},
+                                        int points_per_orbit = default_points_per_orbit, const IntegratorOptions& options = {},
                                         const PredictabilityOptions& predictability = {});
 
 /// The five-number summary of a sample (quartiles interpolated linearly between order
@@ -198,7 +199,7 @@ struct NonlinearEnsemble {
 /// simulate_nonlinear for every member (serially: one run's cost times the member count).
 NonlinearEnsemble nonlinear_ensemble(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
                                      const std::optional<MomentCurve>& curve = std::nullopt,
-                                     int points_per_orbit = 400, const IntegratorOptions& options = {},
+                                     int points_per_orbit = default_points_per_orbit, const IntegratorOptions& options = {},
                                      const EnsembleOptions& ensemble = {});
 
 /// A nonlinear run judged: its predictability, and for a chaotic one the ensemble whose
@@ -211,7 +212,7 @@ struct NonlinearAssessment {
 /// also for a regular run.
 NonlinearAssessment assess_nonlinear(const PitchModel& model, double alpha0, double alpha_rate0, double orbits,
                                      const std::optional<MomentCurve>& curve = std::nullopt,
-                                     int points_per_orbit = 400, const IntegratorOptions& options = {},
+                                     int points_per_orbit = default_points_per_orbit, const IntegratorOptions& options = {},
                                      const PredictabilityOptions& predictability = {},
                                      const EnsembleOptions& ensemble = {}, bool always_ensemble = false);
 

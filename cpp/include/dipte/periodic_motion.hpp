@@ -50,7 +50,7 @@ struct PeriodicMotionOptions {
   double alpha0 = 0;       ///< the iteration's start [rad]
   double alpha_rate0 = 0;  ///< [rad/s]
   int points = 400;        ///< samples of the motion over the period (>= 4)
-  double boundary_tolerance = 1e-8;  ///< as for every Floquet result
+  double boundary_tolerance = default_boundary_tolerance;  ///< as for every Floquet result
   /// The model's equation only (not a PeriodicEquation's): its forcing terms (the kinematic
   /// -phi_v'', the gravity-gradient f_g cos 2 alpha and M_q phi_v') times this factor [-].
   /// 1 is the model; towards 0 the motion shrinks to alpha = 0 and its multipliers tend to

@@ -38,10 +38,14 @@ PitchHistory simulate_pitch(const PitchModel& model, double alpha0, double alpha
 /// their three copies as NumPy arrays, and one for the figures derived from them.
 inline constexpr std::size_t kPitchBytesPerPoint = 8 * sizeof(double);
 
+/// Output points per orbit of a pitch or attitude history (the configuration's
+/// pitch.points_per_orbit and every simulation's default) [-].
+inline constexpr int default_points_per_orbit = 400;
+
 /// The uniform grid of `orbits` periods from t = 0 with `points_per_orbit` intervals
 /// per orbit (orbits > 0, points_per_orbit >= 4). Throws InputError, before allocating, when
 /// a history on it would need more than max_memory_bytes (kPitchBytesPerPoint per point).
-Eigen::ArrayXd orbit_time_grid(double period, double orbits, int points_per_orbit = 400,
+Eigen::ArrayXd orbit_time_grid(double period, double orbits, int points_per_orbit = default_points_per_orbit,
                                std::size_t max_memory_bytes = std::size_t(4) << 30);
 
 /// Figures of a history: per-orbit maxima and the pointing check.

@@ -17,6 +17,7 @@
 #include "dipte/integrator.hpp"
 #include "dipte/model.hpp"
 #include "dipte/model_spec.hpp"
+#include "dipte/floquet.hpp"
 #include "dipte/nonlinear_pitch.hpp"
 #include "dipte/periodic_motion.hpp"
 #include "dipte/sweep.hpp"
@@ -98,7 +99,7 @@ struct RollYawSpectrum {
 /// integration) tau = max(boundary_tolerance, 10 invariant_error); else tau =
 /// max(boundary_tolerance, 160 e (1 + ||M||_inf)^3), ten times the first-order bound from e.
 RollYawSpectrum roll_yaw_spectrum(const Eigen::Matrix4d& monodromy, double error_estimate,
-                                  double boundary_tolerance = 1e-8, double invariant_error = -1);
+                                  double boundary_tolerance = default_boundary_tolerance, double invariant_error = -1);
 
 struct RollYawOptions {
   RollYawReference reference = RollYawReference::periodic_motion;
@@ -113,7 +114,7 @@ struct RollYawOptions {
   int threads = 0;  ///< a chart's OpenMP threads (0: OpenMP's default); cells are independent
   /// CVODE for the monodromy; a second run at 100 rtol, 100 atol gives the error estimate.
   IntegratorOptions integrator{Method::adams, 1e-11, 1e-13, 100000};
-  double boundary_tolerance = 1e-8;  ///< tau's floor (as every Floquet result's)
+  double boundary_tolerance = default_boundary_tolerance;  ///< tau's floor (as every Floquet result's)
   PeriodicMotionOptions motion{};    ///< how the periodic pitch is found
 };
 

@@ -53,7 +53,7 @@ struct SweepOptions {
   SweepPath path = SweepPath::fast;
   FastOptions fast{};
   IntegratorOptions cvode{Method::adams, 1e-12, 1e-14, 1000000};
-  double boundary_tolerance = 1e-8;        ///< | |phi| - 1 | below this: class boundary
+  double boundary_tolerance = default_boundary_tolerance;        ///< | |phi| - 1 | below this: class boundary
   std::size_t max_memory_bytes = std::size_t(4) << 30;  ///< refuse larger charts before allocating
   int threads = 0;                         ///< 0: OpenMP's default
   double progress_interval = 0.2;          ///< [s] between progress calls (0: after every block of cells)
