@@ -80,6 +80,7 @@ add_library(dipte_core STATIC
   cpp/src/lyapunov.cpp
   cpp/src/config.cpp
   cpp/src/mission.cpp
+  cpp/src/describe.cpp
   cpp/src/chart_io.cpp
   cpp/src/aero/mesh.cpp
   cpp/src/aero/shapes.cpp

@@ -22,6 +22,7 @@ class PeriodicSpline {
   Eigen::ArrayXd second_derivatives(const Eigen::Ref<const Eigen::ArrayXd>& t) const;
 
   double period() const { return period_; }
+  std::size_t nodes() const { return static_cast<std::size_t>(t_.size()) - 1; }  ///< the samples given
   FitTarget target() const { return target_; }
 
  private:
