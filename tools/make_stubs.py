@@ -70,11 +70,29 @@ def choice_tables() -> dict[str, list[str]]:
     return json.loads(proc.stdout)
 
 
+# pybind11-stubgen takes a function's signature from inspect.getfullargspec when that works,
+# and from pybind11's docstring ("f(x: float) -> T") only when it does not. The module's
+# functions have text signatures (cpp/bindings/text_signatures.cpp: names and defaults, no
+# types), so the run makes getfullargspec refuse them: the stubs keep the docstring's types.
+STUBGEN = """
+import inspect, sys
+_argspec = inspect.getfullargspec
+def getfullargspec(f):
+    if getattr(f, "__text_signature__", None) is not None:  # a compiled function or method
+        raise TypeError("a compiled function: its typed signature is the docstring's first line")
+    return _argspec(f)
+inspect.getfullargspec = getfullargspec
+from pybind11_stubgen import main
+sys.argv[0] = "pybind11-stubgen"
+main()
+"""
+
+
 def generate() -> dict[str, str]:
     """The stub files pybind11-stubgen makes now from the installed module: {file name: text}."""
     with tempfile.TemporaryDirectory() as out:
         proc = subprocess.run(
-            [sys.executable, "-m", "pybind11_stubgen", "dipte._core", "--output-dir", out, "--exit-code",
+            [sys.executable, "-c", STUBGEN, "dipte._core", "--output-dir", out, "--exit-code",
              "--numpy-array-use-type-var", "--ignore-invalid-expressions", OBJECT_DEFAULTS],
             capture_output=True, text=True)
         if proc.returncode != 0:

@@ -15,7 +15,9 @@ pybind11_add_module(_core MODULE
   register_attitude.cpp
   register_mission.cpp
   register_roll_yaw.cpp
-  register_pickle.cpp)
+  register_pickle.cpp
+  register_reprs.cpp
+  text_signatures.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION dipte)

@@ -19,4 +19,6 @@ PYBIND11_MODULE(_core, m) {
   dipte::bindings::register_mission(m);
   dipte::bindings::register_roll_yaw(m);
   dipte::bindings::register_pickle(m);
+  dipte::bindings::register_reprs(m);
+  dipte::bindings::add_text_signatures(m);  // last: every function exists
 }

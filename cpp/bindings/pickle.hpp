@@ -130,7 +130,7 @@ struct Fields {
 template <class T, class Get, class Set>
 void pickle_with(Get get, Set set) {
   auto cls = pybind11::reinterpret_borrow<pybind11::class_<T>>(pybind11::type::of<T>());
-  cls.def(pybind11::pickle(get, set));
+  cls.def(pybind11::pickle(get, set), pybind11::arg("state"));  // __setstate__(self, state)
 }
 
 // Pickling of the bound struct T through its fields M... (see the top of this file).

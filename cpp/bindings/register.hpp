@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "dipte/describe.hpp"  // with_unit and describe(), for __repr__
 #include "dipte/errors.hpp"
 #include "dipte/interrupt.hpp"
 
@@ -12,11 +13,6 @@ namespace dipte::bindings {
 /// coefficients not known to be smooth between their breakpoints; with the GIL held. A filter
 /// that turns the warning into an error raises it (py::error_already_set).
 void warn_untrusted_estimate(const std::string& what);
-
-/// "0.042 kg m^2" for __repr__: the value as messages show it and its unit ("-" shows none).
-inline std::string with_unit(double value, const std::string& unit) {
-  return format_value(value) + (unit.empty() || unit == "-" ? "" : " " + unit);
-}
 
 /// The call guard of every engine call that may run long: the GIL is released, and the
 /// engine's check_interrupt() (interrupt.hpp) asks Python's signal handlers, so that
@@ -70,5 +66,9 @@ void register_aero(pybind11::module_& m);
 void register_nonlinear(pybind11::module_& m);
 void register_mission(pybind11::module_& m);
 void register_roll_yaw(pybind11::module_& m);
-void register_pickle(pybind11::module_& m);  // last: every class exists
+void register_pickle(pybind11::module_& m);  // last but the two below: every class exists
+void register_reprs(pybind11::module_& m);  // __repr__ of the classes whose register_* gives none
+/// CPython text signatures (inspect.signature) for every function of m, its submodules and
+/// their classes, from the py::arg names and defaults (text_signatures.cpp); called last.
+void add_text_signatures(pybind11::module_& m);
 }  // namespace dipte::bindings

@@ -9,6 +9,7 @@
 #include "dipte/lyapunov.hpp"
 #include "dipte/solar.hpp"
 #include "dipte/sweep.hpp"
+#include "properties.hpp"  // setter(): a property setter named value
 #include "real_array.hpp"
 #include "register.hpp"
 
@@ -164,9 +165,9 @@ void register_sweep(py::module_& m) {
            "boundary_tolerance"_a = SweepOptions{}.boundary_tolerance,
            "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = SweepOptions{}.threads,
            "progress_interval"_a = SweepOptions{}.progress_interval)
-      .def_readwrite("axes", &DipteChartSpec::axes, "The chart's axes (SweepAxis list; assigning copies)")
-      .def_readwrite("model", &DipteChartSpec::model, "The ModelSpec every cell starts from (assigning copies)")
-      .def_readwrite("options", &DipteChartSpec::options, "The SweepOptions (assigning copies)")
+      .def_property("axes", getter(&DipteChartSpec::axes), setter(&DipteChartSpec::axes), "The chart's axes (SweepAxis list; assigning copies)")
+      .def_property("model", getter(&DipteChartSpec::model), setter(&DipteChartSpec::model), "The ModelSpec every cell starts from (assigning copies)")
+      .def_property("options", getter(&DipteChartSpec::options), setter(&DipteChartSpec::options), "The SweepOptions (assigning copies)")
       .def_property_readonly("threads", [](const DipteChartSpec& s) { return s.options.threads; }, "Threads [-] (0: all cores)");
   m.def("sweep_dipte",
         [](const DipteChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_dipte); },

@@ -38,7 +38,9 @@ class OrbitState:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def altitude(self) -> float:
@@ -96,7 +98,9 @@ class OrbitStates:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def altitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -273,7 +277,7 @@ class DensityProfile:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     def density(self, altitude: numpy.typing.ArrayLike) -> typing.Any:
         """
@@ -356,7 +360,7 @@ class Jacobi:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def cn(self) -> float:
@@ -379,7 +383,9 @@ class ResidualStats:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def max_abs(self) -> float:
@@ -413,7 +419,9 @@ class BasisSeries:
         ...
     def __init__(self, family: typing.Literal['sn', 'cn', 'dn', 'sncn', 'fourier'], scaling: typing.Literal['periodic', 'paper'], target: typing.Literal['linear', 'log'], harmonics: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsFloat | typing.SupportsIndex, period: typing.SupportsFloat | typing.SupportsIndex, coefficients: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     def basis_matrix(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
@@ -482,7 +490,9 @@ class BasisFit:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def condition_number(self) -> float:
@@ -534,6 +544,8 @@ class PeriodicSpline:
         """
     def __init__(self, t: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex, target: typing.Literal['linear', 'log'] = 'log') -> None:
         ...
+    def __repr__(self) -> str:
+        ...
     def derivatives(self, t: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         df/dt at times t [s]
@@ -562,7 +574,9 @@ class OrbitSamples:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def density(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -592,7 +606,9 @@ class BasisOptions:
         ...
     def __init__(self, family: typing.Literal['sn', 'cn', 'dn', 'sncn', 'fourier'] = 'sncn', scaling: typing.Literal['periodic', 'paper'] = 'periodic', target: typing.Literal['linear', 'log'] = 'log', harmonics: typing.SupportsInt | typing.SupportsIndex = 20, m: typing.SupportsFloat | typing.SupportsIndex = 0.19404, search_m: bool = True, m_max: typing.SupportsFloat | typing.SupportsIndex = 0.99) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def family(self) -> str:
@@ -635,7 +651,9 @@ class Environment:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def air_turn_rate(self) -> float:
@@ -716,6 +734,8 @@ class CoefficientSource:
     """
     Where rho(t), v(t), nu(t) come from: ExactSource or FitSource.
     """
+    def __repr__(self) -> str:
+        ...
     def at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> Environment:
         """
         Environment at t [s] after apogee
@@ -743,7 +763,7 @@ class ExactSource(CoefficientSource):
         ...
     def __init__(self, orbit: Orbit, profile: DensityProfile, co_rotating: bool = True) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def profile(self) -> DensityProfile:
@@ -756,7 +776,9 @@ class FittedQuantity:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def fit(self) -> BasisFit:
@@ -809,7 +831,7 @@ class Vehicle:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def inertia(self) -> float:
@@ -851,7 +873,7 @@ class AeroCoefficients:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def clbeta(self) -> float:
@@ -909,7 +931,9 @@ class PitchCoefficientArrays:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def alpha_moment(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -971,7 +995,7 @@ class PitchModel:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     def at_times(self, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> PitchCoefficientArrays:
         """
@@ -1032,7 +1056,7 @@ class IntegratorOptions:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def atol(self) -> float:
@@ -1060,7 +1084,9 @@ class IntegratorStats:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def error_test_failures(self) -> int:
@@ -1093,7 +1119,9 @@ class PitchHistory:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1121,7 +1149,9 @@ class PitchSummary:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def max_abs_alpha_at_perigee(self) -> list[float]:
@@ -1168,7 +1198,7 @@ class ModelSpec:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     def get(self, name: str) -> float:
         """
@@ -1270,7 +1300,7 @@ class Parameter:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def config_key(self) -> str:
@@ -1353,6 +1383,8 @@ class PeriodicSystem:
     """
     def __init__(self) -> None:
         ...
+    def __repr__(self) -> str:
+        ...
     def at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, float]:
         """
         (d [1/s], d' [1/s^2], k [1/s^2]) at t
@@ -1402,7 +1434,7 @@ class ModelSystem(AffineSystem):
         ...
     def __init__(self, model: PitchModel) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def model(self) -> PitchModel:
@@ -1417,7 +1449,7 @@ class MathieuSystem(PeriodicSystem):
         ...
     def __init__(self, a: typing.SupportsFloat | typing.SupportsIndex, q: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def a(self) -> float:
@@ -1449,7 +1481,7 @@ class HillSpectrum:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def classification(self) -> str:
@@ -1479,7 +1511,7 @@ class FloquetResult:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def asymptotically_stable(self) -> bool:
@@ -1571,7 +1603,7 @@ class FastOptions:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def error_estimate(self) -> bool:
@@ -1596,7 +1628,7 @@ class StabilityMargin:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def about(self) -> str:
@@ -1696,7 +1728,7 @@ class StableBand:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def lower(self) -> float:
@@ -1738,7 +1770,7 @@ class StableBands:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     def nearest_stable(self, x: typing.SupportsFloat | typing.SupportsIndex) -> float | None:
         """
@@ -1799,7 +1831,7 @@ class SweepAxis:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def name(self) -> str:
@@ -1821,7 +1853,7 @@ class GridBound:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def bound(self) -> typing.Annotated[list[float], "FixedSize(10)"]:
@@ -1841,7 +1873,9 @@ class SweepOptions:
         ...
     def __init__(self, path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2, grid_bounds: collections.abc.Sequence[GridBound] = [], bounds_only: bool = False) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def boundary_tolerance(self) -> float:
@@ -1896,7 +1930,9 @@ class DipteChartSpec:
         ...
     def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., model: ModelSpec | None = None, path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, max_memory_bytes: typing.SupportsInt | typing.SupportsIndex = 4294967296, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress_interval: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def axes(self) -> list[SweepAxis]:
@@ -1904,7 +1940,7 @@ class DipteChartSpec:
         The chart's axes (SweepAxis list; assigning copies)
         """
     @axes.setter
-    def axes(self, arg0: collections.abc.Sequence[SweepAxis]) -> None:
+    def axes(self, value: collections.abc.Sequence[SweepAxis]) -> None:
         ...
     @property
     def model(self) -> ModelSpec:
@@ -1912,7 +1948,7 @@ class DipteChartSpec:
         The ModelSpec every cell starts from (assigning copies)
         """
     @model.setter
-    def model(self, arg0: ModelSpec) -> None:
+    def model(self, value: ModelSpec) -> None:
         ...
     @property
     def options(self) -> SweepOptions:
@@ -1920,7 +1956,7 @@ class DipteChartSpec:
         The SweepOptions (assigning copies)
         """
     @options.setter
-    def options(self, arg0: SweepOptions) -> None:
+    def options(self, value: SweepOptions) -> None:
         ...
     @property
     def threads(self) -> int:
@@ -1935,7 +1971,9 @@ class MathieuChartSpec:
         ...
     def __init__(self, axes: collections.abc.Sequence[SweepAxis] = ..., path: typing.Literal['fast', 'cvode'] = 'fast', fast: FastOptions = ..., cvode: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
 class LyapunovCoefficients:
     """
@@ -1943,7 +1981,9 @@ class LyapunovCoefficients:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def I1(self) -> float:
@@ -1981,7 +2021,9 @@ class LyapunovReduction:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def adaptive(self) -> LyapunovCoefficients:
@@ -2085,7 +2127,7 @@ class Distribution:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def distribution(self) -> str:
@@ -2135,7 +2177,9 @@ class UqOptions:
         ...
     def __init__(self, method: typing.Literal['sobol', 'mc'] = 'sobol', samples: typing.SupportsInt | typing.SupportsIndex = 4096, scramblings: typing.SupportsInt | typing.SupportsIndex = 16, seed: typing.SupportsInt | typing.SupportsIndex = 20261215, indices: bool = True, confidence: typing.SupportsFloat | typing.SupportsIndex = 0.95, nearest: typing.SupportsInt | typing.SupportsIndex = 10) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def confidence(self) -> float:
@@ -2178,7 +2222,9 @@ class AxisConfig:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def name(self) -> str:
@@ -2215,7 +2261,7 @@ class Config:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     def override(self, assignment: str) -> Config:
         """
@@ -2490,7 +2536,7 @@ class MomentCurve:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     def slope(self, alpha: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
@@ -2518,7 +2564,7 @@ class NonlinearPitchHistory:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2573,7 +2619,7 @@ class PeriodicMotion:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2636,7 +2682,9 @@ class ContinuationPoint:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def alpha0(self) -> float:
@@ -2671,7 +2719,7 @@ class Bifurcation:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def after(self) -> int:
@@ -2699,7 +2747,9 @@ class Continuation:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def bifurcations(self) -> list[Bifurcation]:
@@ -2734,7 +2784,7 @@ class NonlinearLyapunov:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def end_orbits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2781,7 +2831,7 @@ class PredictabilityOptions:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def regular_growth(self) -> float:
@@ -2811,7 +2861,7 @@ class Predictability:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def beyond_horizon(self) -> bool:
@@ -2861,7 +2911,7 @@ class FiveNumberSummary:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def lower_quartile(self) -> float:
@@ -2898,7 +2948,7 @@ class EnsembleOptions:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def perturbation_step(self) -> float:
@@ -2923,7 +2973,7 @@ class NonlinearEnsemble:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def alpha0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2988,7 +3038,7 @@ class NonlinearAssessment:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def ensemble(self) -> NonlinearEnsemble | None:
@@ -3010,7 +3060,7 @@ class AttitudeInitial:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def pitch(self) -> float:
@@ -3050,7 +3100,7 @@ class AttitudeHistory:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def moment_model(self) -> str:
@@ -3105,7 +3155,9 @@ class MissionElements:
         ...
     def __init__(self, semi_major_axis: typing.SupportsFloat | typing.SupportsIndex, eccentricity: typing.SupportsFloat | typing.SupportsIndex, inclination: typing.SupportsFloat | typing.SupportsIndex = 0.0, argument_of_perigee: typing.SupportsFloat | typing.SupportsIndex = 0.0, raan: typing.SupportsFloat | typing.SupportsIndex = 0.0, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def argument_of_perigee(self) -> float:
@@ -3143,7 +3195,9 @@ class ElementRates:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def argument_of_perigee(self) -> float:
@@ -3183,7 +3237,9 @@ class MissionOptions:
         ...
     def __init__(self, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, mass_kg: typing.SupportsFloat | typing.SupportsIndex = 4.0, reentry_altitude_km: typing.SupportsFloat | typing.SupportsIndex = 120.0, max_years: typing.SupportsFloat | typing.SupportsIndex = 25.0, f107: typing.SupportsFloat | typing.SupportsIndex = 0.0, f107_days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], f107_values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, quadrature_nodes: typing.SupportsInt | typing.SupportsIndex = 0, max_change_per_orbit: typing.SupportsFloat | typing.SupportsIndex = 0.01, fast: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def drag_coefficient(self) -> float:
@@ -3236,7 +3292,9 @@ class MissionResult:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def amplification_log10_scale(self) -> float:
@@ -3424,7 +3482,9 @@ class RollYawSpectrum:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def classification(self) -> str:
@@ -3464,7 +3524,7 @@ class RollYawResult:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def classification(self) -> str:
@@ -3552,7 +3612,9 @@ class RollYawChart:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def axes(self) -> list[SweepAxis]:

@@ -20,7 +20,9 @@ class TriangleMesh:
         """
     def __len__(self) -> int:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     def area(self) -> float:
         """
@@ -69,7 +71,9 @@ class Box:
         ...
     def __init__(self, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., size: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., divisions: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -94,7 +98,9 @@ class Plate:
         ...
     def __init__(self, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], edge_a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], edge_b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], divisions_a: typing.SupportsInt | typing.SupportsIndex = 1, divisions_b: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -121,7 +127,9 @@ class RearPanels:
         """
         lengths [m], hinge_angle [rad] (0 trails aft, pi/2 across the flow)
         """
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
 class MassProperties:
     """
@@ -131,7 +139,9 @@ class MassProperties:
         ...
     def __init__(self, mass: typing.SupportsFloat | typing.SupportsIndex, center_of_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], inertia: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def center_of_mass(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -154,7 +164,9 @@ class MassPart:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -181,7 +193,9 @@ class FlowConditions:
         """
         speed [m/s], temperature [K], molar_mass [kg/mol]
         """
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def molar_mass(self) -> float:
@@ -218,7 +232,9 @@ class GasSurface:
         """
         model: 'sentman', 'schaaf_chambre' or 'specular'; wall_temperature [K]
         """
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def energy_accommodation(self) -> float:
@@ -253,7 +269,9 @@ class AeroOptions:
         ...
     def __init__(self, reference_area: typing.SupportsFloat | typing.SupportsIndex = 0.01, reference_length: typing.SupportsFloat | typing.SupportsIndex = 0.1, center_of_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., surface: GasSurface = ..., flow: FlowConditions = ..., ray_cast_shadows: bool = True, back_face_flux: bool = True, open_mesh: bool = False, center_of_mass_outside: bool = False) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def back_face_flux(self) -> bool:
@@ -306,7 +324,9 @@ class AeroPoint:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def alpha(self) -> float:
@@ -364,7 +384,9 @@ class AeroCurve:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -417,7 +439,9 @@ class FlowPoint:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -442,7 +466,7 @@ class LateralDerivatives:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     def as_dict(self) -> dict:
         """
@@ -484,7 +508,9 @@ class Trim:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def alpha(self) -> float:
@@ -514,7 +540,9 @@ class PanelAero:
         ...
     def __init__(self, mesh: TriangleMesh, options: AeroOptions) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     def at(self, alpha: typing.SupportsFloat | typing.SupportsIndex, pitch_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, derivatives: bool = True) -> AeroPoint:
         """
@@ -565,7 +593,9 @@ class GeometryVehicle:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def center_of_mass_outside(self) -> bool:
@@ -615,7 +645,9 @@ class CouplingOptions:
         ...
     def __init__(self, ray_cast_shadows: bool = True, back_face_flux: bool = True, orbit_samples: typing.SupportsInt | typing.SupportsIndex = 9, threads: typing.SupportsInt | typing.SupportsIndex = 0, co_rotating: bool = True) -> None:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def back_face_flux(self) -> bool:
@@ -648,7 +680,9 @@ class OrbitAeroSample:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def altitude(self) -> float:
@@ -688,7 +722,7 @@ class GeometryCoupling:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     @property
     def along_orbit(self) -> list[OrbitAeroSample]:
