@@ -31,7 +31,8 @@ add_executable(dipte_tests
   test_chart_io.cpp
   test_mission.cpp
   test_roll_yaw.cpp
-  test_choice.cpp)
+  test_choice.cpp
+  test_describe.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
 # The kernel test reaches the engine's private detail/ headers.
 target_include_directories(dipte_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
