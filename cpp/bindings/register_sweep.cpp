@@ -10,6 +10,7 @@
 #include "dipte/lyapunov.hpp"
 #include "dipte/solar.hpp"
 #include "dipte/sweep.hpp"
+#include "properties.hpp"  // setter(): a property setter named value
 #include "real_array.hpp"
 #include "register.hpp"
 
@@ -174,13 +175,14 @@ void register_sweep(py::module_& m) {
            "max_memory_bytes"_a = SweepOptions{}.max_memory_bytes, "threads"_a = SweepOptions{}.threads,
            "progress_interval"_a = SweepOptions{}.progress_interval, "roll_yaw"_a = DipteChartSpec{}.roll_yaw,
            "roll_yaw_reference"_a = DipteChartSpec{}.roll_yaw_reference)
-      .def_readwrite("roll_yaw", &DipteChartSpec::roll_yaw,
-                     "The roll-yaw verdict beside pitch's at every cell (false: the pitch chart alone)")
-      .def_readwrite("roll_yaw_reference", &DipteChartSpec::roll_yaw_reference,
-                     "The roll-yaw reference: 'periodic_motion' or 'alpha_zero'")
-      .def_readwrite("axes", &DipteChartSpec::axes, "The chart's axes (SweepAxis list; assigning copies)")
-      .def_readwrite("model", &DipteChartSpec::model, "The ModelSpec every cell starts from (assigning copies)")
-      .def_readwrite("options", &DipteChartSpec::options, "The SweepOptions (assigning copies)")
+      .def_property("roll_yaw", getter(&DipteChartSpec::roll_yaw), setter(&DipteChartSpec::roll_yaw),
+                    "The roll-yaw verdict beside pitch's at every cell (false: the pitch chart alone)")
+      .def_property("roll_yaw_reference", getter(&DipteChartSpec::roll_yaw_reference),
+                    setter(&DipteChartSpec::roll_yaw_reference),
+                    "The roll-yaw reference: 'periodic_motion' or 'alpha_zero'")
+      .def_property("axes", getter(&DipteChartSpec::axes), setter(&DipteChartSpec::axes), "The chart's axes (SweepAxis list; assigning copies)")
+      .def_property("model", getter(&DipteChartSpec::model), setter(&DipteChartSpec::model), "The ModelSpec every cell starts from (assigning copies)")
+      .def_property("options", getter(&DipteChartSpec::options), setter(&DipteChartSpec::options), "The SweepOptions (assigning copies)")
       .def_property_readonly("threads", [](const DipteChartSpec& s) { return s.options.threads; }, "Threads [-] (0: all cores)");
   m.def("sweep_dipte",
         [](const DipteChartSpec& spec, const py::object& progress) { return run(spec, progress, &sweep_dipte); },
