@@ -324,6 +324,70 @@ void register_floquet(py::module_& m) {
   def_regions<PitchModel>(m, "model", margin_doc, bands_doc);
   def_regions<ModelSpec>(m, "spec", margin_doc, bands_doc);
   def_regions<MathieuSystem>(m, "system", margin_doc, bands_doc);
+  // The roll-yaw margin (dipte/margin.hpp): classes as their names, as RollYawResult's.
+  auto class_name = [](const std::optional<RollYawClass>& c) -> std::optional<std::string> {
+    return c ? std::optional<std::string>(to_string(*c)) : std::nullopt;
+  };
+  py::class_<RollYawMargin>(m, "RollYawMargin",
+                            "How far a registry parameter moves before the roll-yaw verdict changes between unstable "
+                            "and not unstable (docs/model.md, \"Roll-yaw margins\"); None where no boundary lies "
+                            "within the searched span.")
+      .def_readonly("parameter", &RollYawMargin::parameter, "Name of the parameter searched")
+      .def_readonly("value", &RollYawMargin::value, "The design value [the parameter's unit]")
+      .def_readonly("span", &RollYawMargin::span, "Searched value +- span [the parameter's unit]")
+      .def_readonly("searched_below", &RollYawMargin::searched_below, "Lowest value searched [the parameter's unit]")
+      .def_readonly("searched_above", &RollYawMargin::searched_above, "Highest value searched [the parameter's unit]")
+      .def_property_readonly("design_class", [](const RollYawMargin& r) { return to_string(r.design_class); },
+                             "The roll-yaw class at the design value")
+      .def_property_readonly("reference", [](const RollYawMargin& r) { return to_string(r.reference); },
+                             "The pitch motion linearised about: 'periodic_motion' or 'alpha_zero'")
+      .def_readonly("about_note", &RollYawMargin::about_note, "Why the reference fell back to alpha = 0 ('' otherwise)")
+      .def_readonly("below", &RollYawMargin::below, "Nearest boundary below the value [the parameter's unit] (None: none within the span)")
+      .def_readonly("above", &RollYawMargin::above, "Nearest boundary above the value [the parameter's unit] (None: none within the span)")
+      .def_property_readonly("class_below", [class_name](const RollYawMargin& r) { return class_name(r.class_below); },
+                             "The class just past the boundary below (None: no boundary)")
+      .def_property_readonly("class_above", [class_name](const RollYawMargin& r) { return class_name(r.class_above); },
+                             "The class just past the boundary above (None: no boundary)")
+      .def_readonly("reference_ends_below", &RollYawMargin::reference_ends_below,
+                    "Where the periodic reference is lost below the value before a boundary [the parameter's unit] (None: not lost)")
+      .def_readonly("reference_ends_above", &RollYawMargin::reference_ends_above,
+                    "Where the periodic reference is lost above the value before a boundary [the parameter's unit] (None: not lost)")
+      .def_readonly("guaranteed", &RollYawMargin::guaranteed, "Always False: a stepped search")
+      .def_readonly("max_invariant_step", &RollYawMargin::max_invariant_step,
+                    "The largest change of the invariants c1, c2 between samples [-]")
+      .def_readonly("evaluations", &RollYawMargin::evaluations, "Roll-yaw Floquet analyses the search made [-]")
+      .def_property_readonly("distance", &RollYawMargin::distance,
+                             "Distance to the nearer boundary [the parameter's unit] (None: none found)");
+  {
+    const RollYawMarginOptions d{};
+    const RollYawOptions o{};
+    m.def("roll_yaw_margin",
+          [](const ModelSpec& spec, const std::string& parameter, double span, const std::optional<MomentCurve>& curve,
+             const std::string& reference, const IntegratorOptions& integrator, double boundary_tolerance, double xtol,
+             double max_invariant_step, int min_samples) {
+            RollYawOptions ro;
+            ro.reference = parse_roll_yaw_reference(reference);
+            ro.integrator = integrator, ro.boundary_tolerance = boundary_tolerance;
+            return roll_yaw_margin(spec, parameter, span, curve, ro,
+                                   RollYawMarginOptions{xtol, max_invariant_step, min_samples});
+          },
+          "spec"_a, "parameter"_a, "span"_a, "curve"_a = py::none(), py::kw_only(),
+          "reference"_a = to_string(o.reference), "integrator"_a = o.integrator,
+          "boundary_tolerance"_a = o.boundary_tolerance, "xtol"_a = d.xtol,
+          "max_invariant_step"_a = d.max_invariant_step, "min_samples"_a = d.min_samples,
+          py::call_guard<Interruptible>(),
+          "The roll-yaw margin of the spec's design value of a registry parameter within value +- span [its unit]: "
+          "the nearest value on each side whose roll-yaw class is unstable (for an unstable design: not unstable), "
+          "each sample roll_yaw_floquet of the spec (reference, integrator, boundary_tolerance as there); a stepped "
+          "search (at least min_samples per side, the invariants c1, c2 changing by at most max_invariant_step "
+          "between samples), boundaries bisected to xtol |value| (xtol at 0). curve: C_m(alpha) of the periodic "
+          "reference (None: C_ma alpha).");
+    m.def("roll_yaw_margin_span",
+          [](const std::string& name, const ModelSpec& spec) { return roll_yaw_margin_span(name, spec); }, "name"_a,
+          "spec"_a,
+          "The default roll-yaw margin span of a parameter at a spec [its unit]: the registry's margin span, else "
+          "0.3 of I_xx or I_zz, 1 for a lateral derivative.");
+  }
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
         "forces one). Results are bit-identical for every variant.");

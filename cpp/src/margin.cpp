@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -16,13 +18,20 @@
 
 namespace dipte {
 
-std::optional<double> StabilityMargin::distance() const {
+namespace {
+
+// The distance from `value` to the nearer of two optional boundaries (none when neither is set).
+std::optional<double> nearer(double value, const std::optional<double>& below, const std::optional<double>& above) {
   std::optional<double> d;
   for (const auto& x : {below, above}) {
     if (x) d = d ? std::min(*d, std::abs(*x - value)) : std::abs(*x - value);
   }
   return d;
 }
+
+}  // namespace
+
+std::optional<double> StabilityMargin::distance() const { return nearer(value, below, above); }
 
 std::optional<double> StableBands::nearest_stable(double x) const {
   std::optional<double> best;
@@ -625,6 +634,169 @@ StabilityMargin stability_margin_about_motion(const ModelSpec& spec, const std::
     }
     (side == 0 ? m.searched_below : m.searched_above) = prev.s.x;
   }
+  return m;
+}
+
+std::optional<double> RollYawMargin::distance() const { return nearer(value, below, above); }
+
+double roll_yaw_margin_span(const std::string& parameter, const ModelParameters& m) {
+  const Parameter& p = model_parameter(parameter);
+  if (!std::isnan(p.margin_span)) return default_margin_span(parameter, m);
+  if (parameter == "inertia_xx" || parameter == "inertia_zz") return 0.3 * p.get(m);
+  for (const char* lateral : {"clbeta", "cnbeta", "clp", "clr", "cnp", "cnr"}) {
+    if (parameter == lateral) return 1.0;
+  }
+  return default_margin_span(parameter, m);  // throws, naming the parameters that have a span
+}
+
+namespace {
+
+// The roll-yaw verdict at one value of a parameter.
+struct RollYawSample {
+  enum Status { ok, lost, invalid };
+  Status status = invalid;  // lost: no periodic reference (ConvergenceError); invalid: an InputError
+  double x = 0;
+  RollYawClass c = RollYawClass::boundary;
+  double c1 = 0, c2 = 0;                // the invariants of the scaled monodromy [-]
+  double alpha0 = 0, rate0 = 0;         // the periodic reference's state [rad], [rad/s]
+  bool unstable() const { return c == RollYawClass::unstable; }
+  // The largest change of c1, c2 to `o` [-].
+  double change(const RollYawSample& o) const { return std::max(std::abs(c1 - o.c1), std::abs(c2 - o.c2)); }
+};
+
+class RollYawSearch {
+ public:
+  RollYawSearch(const ModelSpec& spec, const Parameter& par, const std::optional<MomentCurve>& curve,
+                const RollYawOptions& options)
+      : spec_(spec), par_(par), curve_(curve), options_(options) {}
+
+  // Through roll_yaw_floquet, the engine's entry point (whatever path it takes), the periodic
+  // reference's shooting started from `from`'s state.
+  RollYawSample at(double x, const RollYawSample* from) {
+    check_interrupt("roll-yaw margin");
+    RollYawSample out;
+    out.x = x;
+    ModelSpec s = spec_;
+    RollYawOptions o = options_;
+    if (from != nullptr && o.reference == RollYawReference::periodic_motion) {
+      o.motion.alpha0 = from->alpha0, o.motion.alpha_rate0 = from->rate0;
+    }
+    ++evaluations;
+    try {
+      par_.set(s, x);
+      const RollYawResult r = roll_yaw_floquet(make_pitch_model(s), curve_, o);
+      out.status = RollYawSample::ok;
+      out.c = r.spectrum.classification;
+      out.c1 = r.spectrum.invariants[0], out.c2 = r.spectrum.invariants[1];
+      out.alpha0 = r.reference_alpha0, out.rate0 = r.reference_alpha_rate0;
+    } catch (const ConvergenceError&) {
+      out.status = RollYawSample::lost;
+    } catch (const InputError&) {
+      out.status = RollYawSample::invalid;
+    }
+    return out;
+  }
+
+  std::size_t evaluations = 0;
+
+ private:
+  ModelSpec spec_;
+  const Parameter& par_;
+  std::optional<MomentCurve> curve_;
+  RollYawOptions options_;
+};
+
+}  // namespace
+
+RollYawMargin roll_yaw_margin(const ModelSpec& spec, const std::string& parameter, double span,
+                              const std::optional<MomentCurve>& curve, const RollYawOptions& options,
+                              const RollYawMarginOptions& mo) {
+  require_positive(mo.xtol, "roll-yaw margin xtol");
+  require_positive(mo.max_invariant_step, "roll-yaw margin max_invariant_step");
+  if (mo.min_samples < 1) {
+    throw InputError("roll-yaw margin min_samples must be >= 1, got " + std::to_string(mo.min_samples));
+  }
+  const DipteFamily family(spec);
+  const int i = family.index(parameter);
+  const Parameter& par = model_parameter(parameter);
+  MarginOptions range_options;
+  range_options.xtol = mo.xtol;
+  MarginStart start = margin_start(family, i, parameter, span, range_options);
+  RollYawMargin m;
+  m.parameter = parameter, m.value = start.margin.value, m.span = span;
+  m.searched_below = start.end[0], m.searched_above = start.end[1];
+  m.max_invariant_step = mo.max_invariant_step;
+  const double tol = start.tol;
+  RollYawOptions o = options;
+  if (o.reference == RollYawReference::periodic_motion && spec.options.forcing != Forcing::kepler) {
+    o.reference = RollYawReference::alpha_zero;
+    m.about_note = "forcing " + to_string(spec.options.forcing) +
+                   ": no forced periodic motion (the nonlinear equation is written for the kepler forcing)";
+  }
+  std::optional<RollYawSearch> search(std::in_place, spec, par, curve, o);
+  RollYawSample design = search->at(m.value, nullptr);
+  if (design.status == RollYawSample::lost) {
+    o.reference = RollYawReference::alpha_zero;
+    m.about_note = "no periodic pitch motion found at the design value " + parameter + " = " + format_value(m.value) +
+                   " (the vehicle does not librate about the flow)";
+    const std::size_t spent = search->evaluations;
+    search.emplace(spec, par, curve, o);
+    search->evaluations = spent;
+    design = search->at(m.value, nullptr);
+  }
+  if (design.status != RollYawSample::ok) {
+    throw SolverError("roll-yaw margin: no verdict at the design value " + parameter + " = " + format_value(m.value));
+  }
+  m.reference = o.reference;
+  m.design_class = design.c;
+  for (int side = 0; side < 2; ++side) {
+    const double to = start.end[side];
+    if (to == m.value) continue;
+    const double longest = (to - m.value) / mo.min_samples;
+    double h = longest;
+    RollYawSample prev = design;
+    while (prev.x != to) {
+      double x = prev.x + h;
+      if ((to - x) * (to - m.value) <= 0) x = to;
+      const RollYawSample next = search->at(x, &prev);
+      const bool small = !(std::abs(x - prev.x) > tol);
+      if (next.status == RollYawSample::invalid) break;  // the search ends before it
+      if (next.status == RollYawSample::lost) {
+        if (small) {  // lost within tol: no periodic pitch beyond
+          (side == 0 ? m.reference_ends_below : m.reference_ends_above) = prev.x;
+          break;
+        }
+        h /= 2;
+        continue;
+      }
+      // The step bound holds whatever the indicator does: a change of it seen across a larger
+      // change of the invariants could be a farther one, with a nearer band skipped.
+      const double change = next.change(prev);
+      if (change > mo.max_invariant_step && !small) {
+        h /= 2;
+        continue;
+      }
+      if (next.unstable() != design.unstable()) {
+        // Bisection on the indicator, each value's reference shot from the nearer side's state.
+        RollYawSample a = prev, b = next;
+        while (std::abs(b.x - a.x) > tol) {
+          const double mid = 0.5 * (a.x + b.x);
+          if (mid == a.x || mid == b.x) break;  // no progress left in double precision
+          const RollYawSample c = search->at(mid, &a);
+          if (c.status != RollYawSample::ok) break;  // the reference lost between them: the bracket so far
+          (c.unstable() == a.unstable() ? a : b) = c;
+        }
+        (side == 0 ? m.below : m.above) = 0.5 * (a.x + b.x);
+        (side == 0 ? m.class_below : m.class_above) = b.c;
+        prev = b;
+        break;
+      }
+      if (change < mo.max_invariant_step / 4 && std::abs(2 * h) <= std::abs(longest)) h *= 2;
+      prev = next;
+    }
+    (side == 0 ? m.searched_below : m.searched_above) = prev.x;
+  }
+  m.evaluations = search->evaluations;
   return m;
 }
 

@@ -31,6 +31,7 @@ add_executable(dipte_tests
   test_chart_io.cpp
   test_mission.cpp
   test_roll_yaw.cpp
+  test_roll_yaw_margin.cpp
   test_choice.cpp)
 target_link_libraries(dipte_tests PRIVATE dipte::core GTest::gtest_main)
 # The kernel test reaches the engine's private detail/ headers.

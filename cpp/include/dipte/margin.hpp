@@ -24,6 +24,7 @@
 #include "dipte/nonlinear_pitch.hpp"
 #include "dipte/orbit.hpp"
 #include "dipte/periodic_motion.hpp"
+#include "dipte/roll_yaw.hpp"
 
 namespace dipte {
 
@@ -131,5 +132,68 @@ StabilityMargin stability_margin_about_motion(const ModelSpec& spec, const std::
 /// unknown parameter, lo >= hi, a value outside the valid range, or a tolerance <= 0.
 StableBands stable_bands(const SystemFamily& family, const std::string& parameter, double lo, double hi,
                          const MarginOptions& options = {});
+
+/// How a roll-yaw margin is searched (roll_yaw_margin). Each sample is a roll-yaw Floquet
+/// analysis on the CVODE path (roll_yaw_floquet): tens of milliseconds, so the defaults are
+/// coarser than the pitch margin's.
+struct RollYawMarginOptions {
+  /// Boundaries are bracketed to xtol times the larger of |value| and 1e-300 (absolute xtol at 0) [-].
+  double xtol = 1e-6;
+  /// The largest change of the monodromy's invariants c1 (trace) and c2 (sum of principal 2 x 2
+  /// minors, rates in rad per T / (2 pi)) between two samples [-]: the step halves beyond it.
+  /// Instability starts where the multipliers meet (x = lambda + 1/lambda, the roots of
+  /// x^2 - c1 x + c2 - 2, reaching +-2 or each other), so a band of instability hides between two
+  /// samples only where the invariants move by less than this across it and back.
+  double max_invariant_step = 0.1;
+  /// At least this many samples on each side of the design value [-].
+  int min_samples = 16;
+};
+
+/// The roll-yaw margin of a design point in one registry parameter (docs/model.md, "Roll-yaw
+/// margins"). The indicator is "unstable or not": for a design that is not unstable (stable,
+/// neutral, asymptotically stable, boundary) each side's boundary is the nearest value whose
+/// class is unstable; for an unstable design, the nearest value whose class is not. A neutral
+/// design (a repeated +1 or -1: the default's drifting roll, I_yy = I_zz) is a knife edge
+/// between stable and unstable: its margin is the distance to the nearest unstable value on
+/// each side, which is 0 (to xtol) on the side where the body turns unstable at once.
+struct RollYawMargin {
+  std::string parameter;           ///< a registry name (its unit: parameters.hpp)
+  double value = 0;                ///< the design value
+  double span = 0;                 ///< searched: value - span to value + span (as far as the values are valid)
+  double searched_below = 0;       ///< the lowest value searched (where the search ended)
+  double searched_above = 0;       ///< the highest value searched
+  RollYawClass design_class = RollYawClass::boundary;  ///< the class at the design value
+  RollYawReference reference = RollYawReference::periodic_motion;  ///< the pitch motion linearised about
+  std::string about_note;          ///< why the reference fell back to alpha = 0 ("" otherwise)
+  std::optional<double> below;     ///< the boundary below the design value, if one lies within span
+  std::optional<double> above;     ///< the boundary above
+  /// The class just past each boundary (the bracket's far end).
+  std::optional<RollYawClass> class_below, class_above;
+  /// Where the periodic reference is lost before a boundary (no periodic pitch near alpha = 0
+  /// beyond) [the parameter's unit].
+  std::optional<double> reference_ends_below, reference_ends_above;
+  bool guaranteed = false;         ///< always false: a stepped search (no rotation number orders the classes)
+  double max_invariant_step = 0;   ///< the search's RollYawMarginOptions::max_invariant_step [-]
+  std::size_t evaluations = 0;     ///< roll-yaw Floquet analyses made (the search's cost)
+  /// Distance to the nearer boundary found (none when neither side has one within span).
+  std::optional<double> distance() const;
+};
+
+/// The margin of a spec's roll-yaw verdict in `parameter` within value +- span (as far as the
+/// parameter's valid range goes), each sample roll_yaw_floquet of the spec with that value (an
+/// orbit parameter re-tabulates), the periodic reference's Newton shooting started from the
+/// neighbour's state. The reference is options.reference; periodic_motion falls back to
+/// alpha_zero, saying why in about_note, where the spec's forcing is not kepler or no periodic
+/// motion exists at the design value. Throws InputError for an unknown parameter, a span or
+/// tolerance <= 0.
+RollYawMargin roll_yaw_margin(const ModelSpec& spec, const std::string& parameter, double span,
+                              const std::optional<MomentCurve>& curve = std::nullopt,
+                              const RollYawOptions& options = {}, const RollYawMarginOptions& margin = {});
+
+/// The default roll-yaw margin span of a parameter at `m` [its unit]: its registry margin_span
+/// where it has one (default_margin_span), else 0.3 of the value for the inertias I_xx and I_zz
+/// and 1 for a lateral derivative (C_lbeta ... C_nr, default 0). InputError for another parameter
+/// without a registry span.
+double roll_yaw_margin_span(const std::string& parameter, const ModelParameters& m);
 
 }  // namespace dipte
