@@ -5,6 +5,7 @@
 #include <set>
 
 #include "dipte/errors.hpp"
+#include "dipte/interrupt.hpp"
 #include "dipte/model.hpp"
 #include "dipte/solar.hpp"
 
@@ -257,6 +258,60 @@ void check_uq_options(const UqOptions& o, const std::string& where) {
     throw InputError(where + ": confidence = " + format_value(o.confidence) + " must be in (0, 1)");
   }
   if (o.nearest < 0) throw InputError(where + ": nearest = " + std::to_string(o.nearest) + " must be >= 0");
+}
+
+RollYawPoints roll_yaw_points(const ModelSpec& spec, const std::vector<std::string>& names,
+                              const std::vector<double>& values, const std::optional<MomentCurve>& curve,
+                              const RollYawOptions& options, const Progress& progress) {
+  const std::size_t k = names.size();
+  if (k == 0) throw InputError("roll-yaw points: no parameter names");
+  if (values.size() % k != 0) {
+    throw InputError("roll-yaw points: " + std::to_string(values.size()) + " values are not rows of " +
+                     std::to_string(k) + " (one per name)");
+  }
+  const SolarFamily family(spec);
+  std::vector<int> index(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    index[j] = family.index(names[j]);
+    for (std::size_t i = 0; i < j; ++i) {
+      if (names[i] == names[j]) throw InputError("roll-yaw points: '" + names[j] + "' given twice");
+    }
+  }
+  const auto& registry = model_parameters();
+  RollYawPoints out;
+  RollYawOptions o = options;
+  if (o.reference == RollYawReference::periodic_motion && spec.options.forcing != Forcing::kepler) {
+    o.reference = RollYawReference::alpha_zero;
+    out.note = "forcing " + to_string(spec.options.forcing) +
+               ": no forced periodic motion (the nonlinear equation is written for the kepler forcing); about alpha = 0";
+  }
+  out.reference = o.reference;
+  const std::size_t n = values.size() / k;
+  out.classes.reserve(n), out.spectral_radius.reserve(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    check_interrupt("roll-yaw points");
+    if (progress && !progress(p, n)) throw Cancelled("roll-yaw points");
+    ModelSpec s = spec;
+    const std::string where = "roll-yaw point " + std::to_string(p);
+    for (std::size_t j = 0; j < k; ++j) family.check(index[j], values[p * k + j], where + " " + names[j]);
+    for (const Parameter& par : registry) {  // the registry's order, as a chart cell's
+      for (std::size_t j = 0; j < k; ++j) {
+        if (names[j] == par.name) par.set(s, values[p * k + j]);
+      }
+    }
+    for (std::size_t j = 0; j < k; ++j) {
+      if (names[j] == kSolarFluxName) s.profile = solar_profile(values[p * k + j], s.profile.interpolation());
+    }
+    try {
+      const RollYawResult r = roll_yaw_floquet(make_pitch_model(s), curve, o);
+      out.classes.push_back(static_cast<int>(r.spectrum.classification));
+      out.spectral_radius.push_back(r.spectrum.spectral_radius);
+    } catch (const ConvergenceError&) {
+      out.classes.push_back(-1), out.spectral_radius.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+  if (progress) progress(n, n);
+  return out;
 }
 
 }  // namespace dipte

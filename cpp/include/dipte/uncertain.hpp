@@ -6,12 +6,17 @@
 /// [uq] section and the Python API.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "dipte/choice.hpp"
+#include "dipte/interrupt.hpp"
+#include "dipte/model_spec.hpp"
+#include "dipte/nonlinear_pitch.hpp"
 #include "dipte/parameters.hpp"
+#include "dipte/roll_yaw.hpp"
 
 namespace dipte {
 
@@ -103,5 +108,27 @@ struct UqOptions {
 /// Throws InputError naming `where` for counts out of range or Sobol sample counts that
 /// are not scramblings x a power of two.
 void check_uq_options(const UqOptions& options, const std::string& where);
+
+/// The roll-yaw verdict at a list of points of a probability run (docs/uq.md, "Roll and yaw").
+struct RollYawPoints {
+  /// RollYawClass as an int (stable 0, neutral 1, unstable 2, asymptotically_stable 3, boundary 4),
+  /// -1 where the periodic reference does not exist (no periodic pitch near alpha = 0).
+  std::vector<int> classes;
+  std::vector<double> spectral_radius;  ///< max |lambda| [-] per orbit (NaN where the class is -1)
+  RollYawReference reference = RollYawReference::periodic_motion;  ///< the reference used
+  std::string note;                     ///< why the reference is alpha = 0 ("" otherwise)
+};
+
+/// roll_yaw_floquet (the engine's roll-yaw entry point, whatever path it takes) at each point:
+/// `values` holds the points row after row (n x names.size()), each name a registry parameter
+/// or "f107" (the spec's embedded profile replaced by solar_profile(f107), as a probability run's
+/// pitch evaluation does); the registry's parameters are set in the registry's order. The
+/// periodic reference needs the kepler forcing: with another forcing the reference is
+/// alpha_zero, and `note` says so. One point after another (a CVODE run each), the interruption
+/// check and `progress` before each. Throws InputError naming the point for an invalid value.
+RollYawPoints roll_yaw_points(const ModelSpec& spec, const std::vector<std::string>& names,
+                              const std::vector<double>& values,
+                              const std::optional<MomentCurve>& curve = std::nullopt,
+                              const RollYawOptions& options = {}, const Progress& progress = {});
 
 }  // namespace dipte
