@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "dipte/aero/coupling.hpp"
+#include "dipte/aero/panel_aero.hpp"
 #include "dipte/attitude.hpp"
 #include "register.hpp"
 
@@ -11,6 +13,14 @@ namespace py = pybind11;
 using namespace py::literals;
 
 namespace dipte::bindings {
+
+namespace {
+// The panel model of a GeometryCoupling (None: the derivatives).
+std::shared_ptr<const aero::PanelAero> panels_of(const py::object& geometry) {
+  if (geometry.is_none()) return nullptr;
+  return attitude_panels(geometry.cast<const aero::GeometryCoupling&>());
+}
+}  // namespace
 
 void register_attitude(py::module_& m) {
   py::class_<AttitudeInitial>(m, "AttitudeInitial",
@@ -46,8 +56,8 @@ void register_attitude(py::module_& m) {
       .def_readonly("yaw", &AttitudeHistory::yaw, "yaw psi [rad]")
       .def_readonly("rate", &AttitudeHistory::rate, "(samples, 3) body rates omega_x, omega_y, omega_z [rad/s]")
       .def_readonly("sideslip", &AttitudeHistory::sideslip, "beta = asin(v_y / |v_rel|) [rad]")
-      .def_property_readonly("moment_model", [](const AttitudeHistory& h) { return to_string(h.moment_model); },
-                             "'curve' or 'small_angle' (C_m = C_ma alpha)")
+      .def_property_readonly("moment_model", [](const AttitudeHistory& h) { return h.panel_moment ? std::string("panels") : to_string(h.moment_model); },
+                             "'panels' (the geometry's panel model at every step), 'curve' or 'small_angle' (C_m = C_ma alpha)")
       .def_readonly("stats", &AttitudeHistory::stats, "CVODE's counters for the run")
       .def("__repr__", [](const AttitudeHistory& h) {
         const Eigen::Index n = h.time.size();
@@ -59,23 +69,27 @@ void register_attitude(py::module_& m) {
       });
 
   m.def("attitude_torque",
-        [](const PitchModel& model, const std::optional<MomentCurve>& curve, double t, const Eigen::Matrix<double, 7, 1>& y) {
-          const AttitudeTorque m = attitude_torque(model, curve ? &*curve : nullptr, t, y.data());
+        [](const PitchModel& model, const std::optional<MomentCurve>& curve, double t, const Eigen::Matrix<double, 7, 1>& y,
+           const py::object& geometry) {
+          const auto panels = panels_of(geometry);
+          const AttitudeTorque m = attitude_torque(model, curve ? &*curve : nullptr, t, y.data(), panels.get());
           return py::make_tuple(m.gravity, m.aero);
         },
-        "model"_a, "curve"_a, "t"_a, "state"_a,
+        "model"_a, "curve"_a, "t"_a, "state"_a, "geometry"_a = py::none(),
         "(gravity, aero): the body-axis torques [N m] at t [s] for the state (q_w, q_x, q_y, q_z [-], omega_x, "
         "omega_y, omega_z [rad/s]) of simulate_attitude.");
   m.def("simulate_attitude",
         [](const PitchModel& model, const AttitudeInitial& initial, double orbits, const std::optional<MomentCurve>& curve,
-           int points_per_orbit, const IntegratorOptions& options) {
+           int points_per_orbit, const IntegratorOptions& options, const py::object& geometry) {
+          auto panels = panels_of(geometry);
           Interruptible guard;
-          return simulate_attitude(model, initial, orbits, curve, points_per_orbit, options);
+          return simulate_attitude(model, initial, orbits, curve, points_per_orbit, options, std::move(panels));
         },
         "model"_a, "initial"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,
-        "options"_a = IntegratorOptions{},
+        "options"_a = IntegratorOptions{}, "geometry"_a = py::none(),
         "Integrates the rigid body's attitude (quaternion, Euler's equations) with CVODE from apogee over `orbits` "
-        "periods under the exact gravity gradient and the model's aerodynamic derivatives (docs/attitude.md).");
+        "periods under the exact gravity gradient and the model's aerodynamic derivatives, or with geometry (a "
+        "GeometryCoupling) the panel model's moment at every step (docs/attitude.md).");
 }
 
 }  // namespace dipte::bindings

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 
 #include "detail/cvode.hpp"
+#include "dipte/aero/coupling.hpp"
+#include "dipte/aero/panel_aero.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/orbit.hpp"
 #include "dipte/pitch.hpp"
@@ -46,6 +48,7 @@ Vector3d air_rotation(const CoefficientSource& source) {
 struct Rhs {
   const PitchModel& model;
   const MomentCurve* curve;
+  const aero::PanelAero* panels;  // the whole aerodynamic moment from the panels, when set
   Vector3d inertia;  // I_xx, I_yy, I_zz [kg m^2]
   Vector3d air;      // the air's rotation, perifocal [rad/s]
 };
@@ -82,6 +85,14 @@ Torques torques(const Rhs& r, double t, const double* y) {
   const double V = env.speed, l = vehicle.reference_length;
   const double qsl = 0.5 * model.density_scale() * env.density * V * V * vehicle.reference_area * l;
   const double hat = l / (2 * V);  // p^ = omega_x l / (2V) [s]
+  if (r.panels != nullptr) {
+    // The panel model's axes are these turned by 180 deg about x (y' = -y, z' = -z): the flow
+    // direction, the rate and the moment change the signs of their y and z.
+    const Vector3d flip(1, -1, -1);
+    const aero::FlowPoint f = r.panels->at_flow(vb.cwiseProduct(flip), (hat * w_rel).cwiseProduct(flip));
+    out.aero = qsl * f.moment.cwiseProduct(flip);
+    return out;
+  }
   const double cm = r.curve != nullptr ? r.curve->value(alpha) : k.cma * alpha;
   double alpha_rate_term = 0;
   if (k.cmadot != 0) {
@@ -126,6 +137,10 @@ double unwrap(double x, double previous) { return x - 2 * pi * std::round((x - p
 
 }  // namespace
 
+std::shared_ptr<const aero::PanelAero> attitude_panels(const aero::GeometryCoupling& coupling) {
+  return std::make_shared<const aero::PanelAero>(coupling.input.mesh, coupling.options);
+}
+
 void validate(const AttitudeInitial& s) {
   require_finite(s.roll, "initial roll [rad]");
   require_finite(s.pitch, "initial pitch [rad]");
@@ -139,24 +154,32 @@ void validate(const AttitudeInitial& s) {
   }
 }
 
-AttitudeTorque attitude_torque(const PitchModel& model, const MomentCurve* curve, double t, const double* y) {
+AttitudeTorque attitude_torque(const PitchModel& model, const MomentCurve* curve, double t, const double* y,
+                               const aero::PanelAero* panels) {
   require_kepler(model);
+  if (curve != nullptr && panels != nullptr) {
+    throw InputError("attitude torque: give a moment curve or the panel model, not both (the panels give the whole moment)");
+  }
   const Vehicle& v = model.vehicle();
-  const Rhs r{model, curve, Vector3d(v.inertia_xx, v.inertia, v.inertia_zz), air_rotation(model.source())};
+  const Rhs r{model, curve, panels, Vector3d(v.inertia_xx, v.inertia, v.inertia_zz), air_rotation(model.source())};
   const Torques m = torques(r, t, y);
   return AttitudeTorque{m.gravity, m.aero};
 }
 
 AttitudeHistory simulate_attitude(const PitchModel& model, const AttitudeInitial& initial, double orbits,
                                   const std::optional<MomentCurve>& curve, int points_per_orbit,
-                                  const IntegratorOptions& options) {
+                                  const IntegratorOptions& options, std::shared_ptr<const aero::PanelAero> panels) {
   require_kepler(model);
+  if (curve && panels) {
+    throw InputError("simulate_attitude: give a moment curve or the panel model, not both (the panels give the whole "
+                     "aerodynamic moment at every step)");
+  }
   validate(initial);
   validate(options);
   const Eigen::ArrayXd times = orbit_time_grid(model.period(), orbits, points_per_orbit);
   const Vehicle& vehicle = model.vehicle();
   const MomentCurve* c = curve ? &*curve : nullptr;
-  Rhs rhs{model, c, Vector3d(vehicle.inertia_xx, vehicle.inertia, vehicle.inertia_zz), air_rotation(model.source())};
+  Rhs rhs{model, c, panels.get(), Vector3d(vehicle.inertia_xx, vehicle.inertia, vehicle.inertia_zz), air_rotation(model.source())};
   // The initial attitude and body rates from the angles and their rates against the flow
   // frame, which turns at phi_rel' about +h = -y_F.
   const Environment env0 = model.source().at(times[0]);
@@ -176,6 +199,7 @@ AttitudeHistory simulate_attitude(const PitchModel& model, const AttitudeInitial
   h.quaternion.resize(n, 4), h.rate.resize(n, 3);
   h.roll.resize(n), h.pitch.resize(n), h.yaw.resize(n), h.sideslip.resize(n);
   h.moment_model = c ? MomentModel::curve : MomentModel::small_angle;
+  h.panel_moment = panels != nullptr;
   for (Eigen::Index i = 0; i < n; ++i) {
     if (i > 0) cvode.advance(times[i], y);
     const Eigen::Quaterniond q = Eigen::Quaterniond(y[0], y[1], y[2], y[3]).normalized();

@@ -10,6 +10,9 @@
 
 #include <Eigen/Geometry>
 
+#include "dipte/aero/coupling.hpp"
+#include "dipte/aero/panel_aero.hpp"
+#include "dipte/aero/vehicle_file.hpp"
 #include "dipte/attitude.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/model_spec.hpp"
@@ -232,4 +235,106 @@ TEST(Attitude, BadInputNamesTheValue) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("forcing 'paper'"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// The 3U vehicle with rear panels on the default orbit in still air, its coefficients and
+// inertias from the geometry (aero.model = "geometry"), and its panel model.
+struct GeometryCase {
+  ModelSpec spec;
+  std::shared_ptr<const aero::PanelAero> panels;
+  MomentCurve curve;
+};
+
+GeometryCase geometry_case() {
+  ModelSpec s;
+  s.co_rotating = false;
+  aero::CouplingOptions o;
+  o.co_rotating = false;
+  const aero::GeometryVehicle v = aero::load_vehicle(std::string(DIPTE_DATA_DIR) + "/vehicle_3u_rear_panels.toml");
+  auto g = std::make_shared<const aero::GeometryCoupling>(aero::couple_geometry(v, spec_orbit(s), s.profile, o));
+  s.geometry = g;
+  s.vehicle = g->vehicle, s.coefficients = g->coefficients;
+  return {s, attitude_panels(*g), MomentCurve(g->curve.alpha.array(), g->curve.moment.array())};
+}
+
+}  // namespace
+
+// The panel moment at one step is PanelAero::at_flow evaluated here directly: the air-relative
+// velocity (still air: the orbital velocity) and the body rate in body axes, turned into the
+// panel model's axes (y and z reversed), and its moment turned back, times q S l.
+TEST(Attitude, PanelTorqueAtAStepIsThePanelModelDirectly) {
+  const GeometryCase g = geometry_case();
+  const PitchModel model = make_pitch_model(g.spec);
+  const double t = 0.3 * model.period();
+  const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
+  const double y[7] = {q.w(), q.x(), q.y(), q.z(), 2e-3, -1.1e-3, 4e-4};
+  const AttitudeTorque m = attitude_torque(model, nullptr, t, y, g.panels.get());
+  // The reference, from the orbit and the panel model alone.
+  const Environment env = model.source().at(t);
+  const double nu = env.true_anomaly;
+  const Orbit& orbit = model.source().orbit();
+  const double e = orbit.eccentricity(), p = orbit.semi_latus_rectum(), k = std::sqrt(earth_mu / p);
+  const Eigen::Vector3d r_hat(std::cos(nu), std::sin(nu), 0), t_hat(-std::sin(nu), std::cos(nu), 0);
+  const Eigen::Vector3d v = k * e * std::sin(nu) * r_hat + k * (1 + e * std::cos(nu)) * t_hat;
+  const Eigen::Matrix3d C = q.toRotationMatrix();
+  const Eigen::Vector3d vb = C.transpose() * v, omega(y[4], y[5], y[6]), flip(1, -1, -1);
+  const Vehicle& veh = model.vehicle();
+  const double V = v.norm(), l = veh.reference_length;
+  EXPECT_NEAR(env.speed, V, 1e-9 * V);
+  const aero::FlowPoint f = g.panels->at_flow(vb.cwiseProduct(flip), (omega * l / (2 * V)).cwiseProduct(flip));
+  const Eigen::Vector3d expected = 0.5 * env.density * V * V * veh.reference_area * l * f.moment.cwiseProduct(flip);
+  EXPECT_LT((m.aero - expected).norm(), 1e-12 * expected.norm()) << m.aero.transpose() << " vs " << expected.transpose();
+  EXPECT_GT(expected.norm(), 0);
+  EXPECT_THROW(attitude_torque(model, &g.curve, t, y, g.panels.get()), InputError);
+}
+
+// Roll and yaw start at zero on a body symmetric about its pitch plane: the panel moment keeps
+// the motion planar, and its pitch is the nonlinear pitch equation's with the geometry's perigee
+// curve C_m(alpha) (the same panels at the same flow, sampled every degree and splined) and its
+// C_mq (the panels' rate moment is linear in q^ ~ 1e-7 here). One orbit from 2 deg.
+TEST(Attitude, PanelMomentInThePitchPlaneIsTheNonlinearPitchWithTheGeometryCurve) {
+  const GeometryCase g = geometry_case();
+  const PitchModel model = make_pitch_model(g.spec);
+  AttitudeInitial start;
+  start.pitch = 2 * deg;
+  const IntegratorOptions o{Method::adams, 1e-11, 1e-13, 1000000};
+  const AttitudeHistory a = simulate_attitude(model, start, 1, std::nullopt, 100, o, g.panels);
+  const NonlinearPitchHistory n = simulate_nonlinear(model, start.pitch, 0, 1, g.curve, 100, o);
+  EXPECT_TRUE(a.panel_moment);
+  EXPECT_LT(a.roll.abs().maxCoeff(), 1e-9);
+  EXPECT_LT(a.yaw.abs().maxCoeff(), 1e-9);
+  const double scale = n.alpha.abs().maxCoeff();
+  EXPECT_LT((a.pitch - n.alpha).abs().maxCoeff(), 1e-5 * scale) << "max |alpha| " << scale;
+}
+
+// At small angles the panel moment is the derivative model's: the geometry's derivatives
+// (C_ma, C_mq and C_lbeta ... C_nr at the perigee trim) are the panel moment's first-order terms,
+// so the torques differ at second order: halving every angle and rate quarters the difference
+// relative to the torque (a ratio near 1/2 would be a first-order mismatch: a sign or an axis).
+TEST(Attitude, SmallAnglePanelTorqueIsTheDerivativeModelsToSecondOrder) {
+  const GeometryCase g = geometry_case();
+  const PitchModel model = make_pitch_model(g.spec);
+  const double t = 0.5 * model.period();  // perigee, where the derivatives are taken
+  const Environment env = model.source().at(t);
+  auto relative_difference = [&](double scale) {
+    AttitudeInitial s;
+    s.roll = 0.02 * scale, s.pitch = 0.015 * scale, s.yaw = -0.01 * scale;
+    // The attitude: the flow frame turned by the angles (pitch about +h, then yaw, then roll).
+    const double c = std::cos(env.flow_direction), sn = std::sin(env.flow_direction);
+    Eigen::Matrix3d F;
+    F << c, 0, -sn, sn, 0, c, 0, -1, 0;
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(-s.pitch, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(s.roll, Eigen::Vector3d::UnitX())).toRotationMatrix();
+    const Eigen::Quaterniond q(F * R);
+    const double y[7] = {q.w(), q.x(), q.y(), q.z(), 1e-3 * scale, -1.2e-3, -8e-4 * scale};
+    const AttitudeTorque panel = attitude_torque(model, nullptr, t, y, g.panels.get());
+    const AttitudeTorque linear = attitude_torque(model, nullptr, t, y);
+    return (panel.aero - linear.aero).norm() / linear.aero.norm();
+  };
+  const double coarse = relative_difference(1), fine = relative_difference(0.5);
+  EXPECT_LT(coarse, 0.05);
+  EXPECT_LT(fine, 0.35 * coarse) << "coarse " << coarse << ", fine " << fine;
 }
