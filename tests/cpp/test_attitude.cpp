@@ -239,20 +239,28 @@ TEST(Attitude, BadInputNamesTheValue) {
 
 namespace {
 
-// The 3U vehicle with rear panels on the default orbit in still air, its coefficients and
-// inertias from the geometry (aero.model = "geometry"), and its panel model.
+// A vehicle of the geometry model (aero.model = "geometry") on the default orbit in still air,
+// its coefficients and inertias from the geometry, and its panel model: the 3U body with rear
+// panels (data/vehicle_3u_rear_panels.toml), or a plain box with the centre of mass 2 cm forward.
+// The box is symmetric about its pitch plane to rounding (a convex body: nothing shadowed, every
+// face's moment that of its centroid); the 3U vehicle's ray-cast shadows are not: at alpha = 2
+// deg its panels give C_l ~ 3e-5 and C_n ~ 1e-3 at zero sideslip (C_m = -1.03).
 struct GeometryCase {
   ModelSpec spec;
   std::shared_ptr<const aero::PanelAero> panels;
   MomentCurve curve;
 };
 
-GeometryCase geometry_case() {
+GeometryCase geometry_case(bool box = false) {
   ModelSpec s;
   s.co_rotating = false;
   aero::CouplingOptions o;
   o.co_rotating = false;
-  const aero::GeometryVehicle v = aero::load_vehicle(std::string(DIPTE_DATA_DIR) + "/vehicle_3u_rear_panels.toml");
+  const aero::GeometryVehicle v =
+      box ? aero::parse_vehicle("[[box]]\nsize_m = [0.34, 0.1, 0.1]\ndivisions = 4\n[mass]\nmass_kg = 4.0\n"
+                                "center_of_mass_m = [0.02, 0.0, 0.0]\ninertia_kg_m2 = [0.01, 0.05, 0.045]\n",
+                                "box.toml")
+          : aero::load_vehicle(std::string(DIPTE_DATA_DIR) + "/vehicle_3u_rear_panels.toml");
   auto g = std::make_shared<const aero::GeometryCoupling>(aero::couple_geometry(v, spec_orbit(s), s.profile, o));
   s.geometry = g;
   s.vehicle = g->vehicle, s.coefficients = g->coefficients;
@@ -290,12 +298,12 @@ TEST(Attitude, PanelTorqueAtAStepIsThePanelModelDirectly) {
   EXPECT_THROW(attitude_torque(model, &g.curve, t, y, g.panels.get()), InputError);
 }
 
-// Roll and yaw start at zero on a body symmetric about its pitch plane: the panel moment keeps
-// the motion planar, and its pitch is the nonlinear pitch equation's with the geometry's perigee
-// curve C_m(alpha) (the same panels at the same flow, sampled every degree and splined) and its
-// C_mq (the panels' rate moment is linear in q^ ~ 1e-7 here). One orbit from 2 deg.
+// Roll and yaw start at zero on a body symmetric about its pitch plane (the box): the panel
+// moment keeps the motion planar, and its pitch is the nonlinear pitch equation's with the
+// geometry's perigee curve C_m(alpha) (the same panels at the same flow, sampled every degree and
+// splined) and its C_mq (the panels' rate moment is linear in q^ ~ 1e-8 here). One orbit from 2 deg.
 TEST(Attitude, PanelMomentInThePitchPlaneIsTheNonlinearPitchWithTheGeometryCurve) {
-  const GeometryCase g = geometry_case();
+  const GeometryCase g = geometry_case(true);
   const PitchModel model = make_pitch_model(g.spec);
   AttitudeInitial start;
   start.pitch = 2 * deg;
@@ -314,7 +322,7 @@ TEST(Attitude, PanelMomentInThePitchPlaneIsTheNonlinearPitchWithTheGeometryCurve
 // so the torques differ at second order: halving every angle and rate quarters the difference
 // relative to the torque (a ratio near 1/2 would be a first-order mismatch: a sign or an axis).
 TEST(Attitude, SmallAnglePanelTorqueIsTheDerivativeModelsToSecondOrder) {
-  const GeometryCase g = geometry_case();
+  const GeometryCase g = geometry_case(true);
   const PitchModel model = make_pitch_model(g.spec);
   const double t = 0.5 * model.period();  // perigee, where the derivatives are taken
   const Environment env = model.source().at(t);
