@@ -34,7 +34,8 @@ from .attitude import attitude_run
 from .chart import CLASS_NAMES, _Progress, run_sweep
 from .distributed import RunStats, add_scheduler_option, add_store_options, chart as distributed_chart, connect, describe
 from .fit import density_fit_table, format_fit_table
-from .floquet import analyze_point, format_roll_yaw, margin_span, roll_yaw_point
+from .floquet import (analyze_point, format_roll_yaw, format_roll_yaw_margin, margin_span, roll_yaw_margins,
+                      roll_yaw_point)
 from .nonlinear import continue_periodic_motion, nonlinear_verdict, stability_margin_about_motion
 from .pitch import SMALL_ANGLE_DEG, run_pitch
 from .report import analyze
@@ -266,6 +267,7 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
                                   "about_note": mg.about_note,
                                   "motion_max_abs_alpha_deg": math.degrees(mg.motion_amplitude),
                                   "motion_ends_below": mg.motion_ends_below, "motion_ends_above": mg.motion_ends_above}
+        out["roll_yaw_margins"] = roll_yaw_margins(model_from_config(config), config.aero_moment_curve)
     if args.json:
         print(_json(out))
         return 0
@@ -302,6 +304,8 @@ def _cmd_floquet(args: argparse.Namespace) -> int:
                           "(a fold: no motion near alpha = 0 beyond)")
             if m["about_note"]:
                 print(f"    {m['about_note']}")
+    for m in out.get("roll_yaw_margins", {}).values():
+        print(format_roll_yaw_margin(m))
     return 0
 
 
@@ -408,7 +412,8 @@ def _cmd_uq(args: argparse.Namespace) -> int:
             _check_writable(os.path.join(args.plot_dir, name), "--plot-dir")
     stats = RunStats()
     with connect(args.scheduler, args.scheduler_timeout, quiet=True) as client:
-        result = from_config(config, quiet=args.quiet, client=client, zarr=args.zarr, chunk=args.chunk, stats=stats)
+        result = from_config(config, quiet=args.quiet, client=client, zarr=args.zarr, chunk=args.chunk, stats=stats,
+                             roll_yaw=args.roll_yaw)
     if stats.chunks:  # in chunks (docs/distributed.md)
         note(args, describe(stats) + (f"; wrote {args.zarr}" if args.zarr else ""))
     result.save(npz=npz_path or None, json_path=summary_path or None)
@@ -1019,6 +1024,9 @@ def _add_uq_command(sub) -> None:
     p.add_argument("--summary", metavar="JSON",
                    help="write the summary as JSON (default: the configuration's uq.summary)")
     p.add_argument("--plot-dir", metavar="DIR", help="write uq_convergence.png and uq_inputs.png here")
+    p.add_argument("--roll-yaw", action="store_true",
+                   help="also the roll-yaw verdict of every sample and P(roll-yaw stable), P(all axes stable) "
+                        "(a CVODE run per sample, on this machine: tens of ms each)")
     add_scheduler_option(p)
     add_store_options(p, "samples and their results")
 

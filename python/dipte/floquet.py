@@ -9,8 +9,9 @@ import numpy as np
 
 from ._core import (
     ConvergenceError, FloquetResult, IntegratorOptions, ModelSpec, ModelSystem, PitchModel,
-    RollYawResult, SweepOptions, check_choice, choices, default_margin_span, floquet_cvode, floquet_fast, make_pitch_model, roll_yaw_chart as engine_roll_yaw_chart,
-    roll_yaw_floquet, stability_margin as engine_stability_margin, stable_bands as engine_stable_bands,
+    RollYawResult, SweepOptions, check_choice, choices, default_margin_span, floquet_cvode, floquet_fast, make_pitch_model, parameter as registry_parameter, roll_yaw_chart as engine_roll_yaw_chart,
+    roll_yaw_floquet, roll_yaw_margin as engine_roll_yaw_margin, roll_yaw_margin_span, RollYawMargin,
+    stability_margin as engine_stability_margin, stable_bands as engine_stable_bands,
 )
 from ._export import Variable, dataframe, dataset, html_table, number, span, unit_name
 from .chart import _axis_label, _axis_unit
@@ -167,3 +168,128 @@ def format_roll_yaw(v: dict) -> str:
     return (f"  roll-yaw (linear, about {about}, max |alpha_ref| {v['reference_max_abs_alpha_deg']:.3g} deg): "
             f"{v['classification']}{repeated}, max |lambda| = {v['spectral_radius_per_orbit']:.10g} per orbit "
             f"(error estimate {v['error_estimate']:.1e})")
+
+
+# --- roll-yaw margins (docs/model.md, "Roll-yaw margins") ------------------------------------
+
+#: The parameters `dipte floquet --margins` and the report search for the roll-yaw verdict: the
+#: pitch stiffness, the roll axis's inertia (k_R = (I_yy - I_zz) / I_xx changes sign through the
+#: design's I_zz = I_yy) and the yaw stiffness C_nbeta.
+ROLL_YAW_MARGIN_PARAMETERS = ("cma", "inertia_zz", "cnbeta")
+#: The report's quick mode: coarser brackets and fewer initial samples (the same step control: a
+#: larger max_invariant_step skips the narrow band of instability just above C_ma = -1.161 of the
+#: default), over I_zz alone: C_ma's and C_nbeta's searches cross large changes of the invariants
+#: (about 150 and 130 analyses at the defaults, against 17 for I_zz).
+ROLL_YAW_QUICK = {"xtol": 1e-3, "min_samples": 2}
+ROLL_YAW_QUICK_PARAMETERS = ("inertia_zz",)
+
+
+def roll_yaw_margin(spec: ModelSpec, parameter: str, span: float | None = None, moment_curve: str = "linear",
+                    reference: str | None = None, **options) -> RollYawMargin:
+    """How far `parameter` can move from `spec`'s value before the roll-yaw verdict changes.
+
+    The nearest value on each side whose roll-yaw class is unstable (for an unstable design: not
+    unstable), each sample the engine's roll-yaw analysis (dipte._core.roll_yaw_margin; docs/model.md,
+    "Roll-yaw margins"). A neutral design (the default's repeated +1, I_yy = I_zz) is a knife edge:
+    its margin is the distance to the nearest unstable value on each side, 0 to xtol on a side where
+    the body turns unstable at once.
+
+    Parameters
+    ----------
+    spec : ModelSpec
+        The model (its forcing kepler for the periodic reference; else about alpha = 0, said in
+        ``about_note``).
+    parameter : str
+        A registry parameter (cma, inertia_xx, inertia_zz, cnbeta, ...).
+    span : float, optional
+        Searched within value +- span [the parameter's unit]; None: roll_yaw_margin_span.
+    moment_curve : str
+        C_m(alpha) of the periodic reference: "linear" or "plate" (the geometry's when it has one).
+    reference : str, optional
+        "periodic_motion" (default) or "alpha_zero".
+    **options
+        xtol [-], max_invariant_step [-], min_samples [-], integrator, boundary_tolerance.
+
+    Returns
+    -------
+    RollYawMargin
+        below, above, distance [the parameter's unit] (None: no boundary within span), the classes.
+    """
+    span = roll_yaw_margin_span(parameter, spec) if span is None else span
+    curve, _ = curve_for(spec, moment_curve)
+    return engine_roll_yaw_margin(spec, parameter, span, None if curve is None else _to_moment_curve(curve),
+                                  **_given(reference=reference), **options)
+
+
+def roll_yaw_margin_dict(m: RollYawMargin, unit: str) -> dict:
+    """A roll-yaw margin as plain Python: every length a {value, unit} object.
+
+    Parameters
+    ----------
+    m : RollYawMargin
+        The margin.
+    unit : str
+        Its parameter's unit.
+
+    Returns
+    -------
+    dict
+        parameter, design value, below, above, distance, searched range ({value, unit}), the
+        classes, the reference and how it was searched.
+    """
+    def quantity(x):
+        return {"value": x, "unit": unit}
+    return {"parameter": m.parameter, "value": quantity(m.value), "below": quantity(m.below),
+            "above": quantity(m.above), "distance": quantity(m.distance), "span": quantity(m.span),
+            "searched_below": quantity(m.searched_below), "searched_above": quantity(m.searched_above),
+            "design_class": m.design_class, "class_below": m.class_below, "class_above": m.class_above,
+            "reference": m.reference, "about_note": m.about_note,
+            "reference_ends_below": quantity(m.reference_ends_below),
+            "reference_ends_above": quantity(m.reference_ends_above),
+            "guaranteed": m.guaranteed, "max_invariant_step": m.max_invariant_step, "evaluations": m.evaluations}
+
+
+def format_roll_yaw_margin(d: dict) -> str:
+    """One line of text for roll_yaw_margin_dict's margin."""
+    unit = d["value"]["unit"]
+    side = lambda x: "none" if x["value"] is None else f"{x['value']:.8g}"  # noqa: E731
+    about = "about the periodic motion" if d["reference"] == "periodic_motion" else "about alpha = 0"
+    what = "unstable" if d["design_class"] != "unstable" else "not unstable"
+    head = f"  roll-yaw margin in {d['parameter']} ({about}, {d['design_class']} at {d['value']['value']:.8g} {unit})"
+    if d["distance"]["value"] is None:
+        text = f"{head}: no {what} value within +- {d['span']['value']:.4g} {unit}"
+    else:
+        text = (f"{head}: nearest {what} value below at {side(d['below'])}, above at {side(d['above'])} "
+                f"(distance {d['distance']['value']:.4g} {unit}; searched +- {d['span']['value']:.4g})")
+    text += f" (stepped: invariants changing by <= {d['max_invariant_step']:g}, {d['evaluations']} analyses)"
+    for end, where in (("reference_ends_below", "below"), ("reference_ends_above", "above")):
+        if d[end]["value"] is not None:
+            text += f"\n    the periodic pitch is lost {where} the design value at {d[end]['value']:.8g}"
+    if d["about_note"]:
+        text += f"\n    {d['about_note']}"
+    return text
+
+
+def roll_yaw_margins(spec: ModelSpec, moment_curve: str = "linear", parameters=ROLL_YAW_MARGIN_PARAMETERS,
+                     quick: bool = False) -> dict:
+    """The roll-yaw margins of a design point in each of `parameters`, as plain Python.
+
+    Parameters
+    ----------
+    spec : ModelSpec
+        The model, with its forcing (kepler: about the periodic motion).
+    moment_curve : str
+        C_m(alpha) of the periodic reference ("linear" or "plate"; the geometry's when it has one).
+    parameters : sequence of str
+        Registry parameters, each at its roll_yaw_margin_span.
+    quick : bool
+        The report's quick mode (ROLL_YAW_QUICK: coarser brackets, fewer samples).
+
+    Returns
+    -------
+    dict
+        parameter -> roll_yaw_margin_dict.
+    """
+    options = ROLL_YAW_QUICK if quick else {}
+    return {p: roll_yaw_margin_dict(roll_yaw_margin(spec, p, moment_curve=moment_curve, **options),
+                                    registry_parameter(p).unit) for p in parameters}
