@@ -28,16 +28,25 @@ import numpy as np
 
 from ._core import (
     Distribution, InputError, ModelSpec, SweepOptions, UqOptions, chart_bytes, check_distributions, check_interrupt,
-    check_support, mathieu_fast_options, model_from_config, sweep_options, uncertain_parameter,
+    check_support, choices, mathieu_fast_options, model_from_config, roll_yaw_points, sweep_options,
+    uncertain_parameter,
 )
 from ._export import Variable, dataframe, dataset, html_table, number
 from ._files import NpzReader, atomic_write_bytes, finite_or_none
 from .chart import (FIELD_FLAGS, FIELD_UNITS, FIELDS, _Progress, evaluate_points, known_names, missing_fields,
                     read_fields)
 from .distributed import points_engine
+from .nonlinear import _to_moment_curve, curve_for
 
 #: What the probabilities are of, as stored in results and files.
 OUTCOMES = ("hill_stable", "asymptotically_stable")
+#: The roll-yaw outcomes of a run with roll_yaw=True (docs/uq.md, "Roll and yaw"), over the
+#: probability samples A: roll_yaw_stable (class stable or asymptotically_stable),
+#: roll_yaw_not_unstable (no multiplier outside the unit circle: also neutral and boundary) and
+#: all_axes_stable (hill_stable and roll_yaw_stable).
+ROLL_YAW_OUTCOMES = ("roll_yaw_stable", "roll_yaw_not_unstable", "all_axes_stable")
+#: The roll-yaw classes in the order of their codes (-1: no periodic reference).
+ROLL_YAW_CLASS_NAMES = tuple(name for name, _ in choices()["roll_yaw_class"])
 #: Per-point engine arrays kept for every sample.
 #: Fewest base samples for Sobol indices (below: rank correlations only). With fewer than
 #: 256 the index estimates of an indicator scatter by more than about +-0.1.
@@ -549,6 +558,9 @@ class UqResult:
     #: Engine results per point (FIELDS: phi, rotation_number [half-turns per period], ...).
     results: dict
     summary: dict = field(default_factory=dict)
+    #: With roll_yaw=True: per probability sample (block 0) 'classes' (codes of
+    #: ROLL_YAW_CLASS_NAMES, -1: no periodic reference) and 'spectral_radius' [-] per orbit.
+    roll_yaw: dict = field(default_factory=dict)
 
     @property
     def samples(self) -> np.ndarray:
@@ -575,12 +587,29 @@ class UqResult:
         InputError
             For another name.
         """
+        if name in ROLL_YAW_OUTCOMES:
+            return self._roll_yaw_outcome(name, block)
         take = self.block == block
         if name == "hill_stable":
             return self.results["hill_class"][take] == 0
         if name == "asymptotically_stable":
             return self.results["damped_spectral_radius"][take] < 1
-        raise InputError(f"outcome must be one of {OUTCOMES}, got {name!r}")
+        raise InputError(f"outcome must be one of {OUTCOMES + ROLL_YAW_OUTCOMES}, got {name!r}")
+
+    def _roll_yaw_outcome(self, name: str, block: int) -> np.ndarray:
+        """A roll-yaw indicator over the probability samples (the run's roll_yaw=True)."""
+        if not self.roll_yaw:
+            raise InputError(f"outcome {name!r} needs a run with roll_yaw=True (dipte uq --roll-yaw)")
+        if block != 0:
+            raise InputError(f"outcome {name!r} exists for the probability samples (block 0) only, got block {block}")
+        code = {n: i for i, n in enumerate(ROLL_YAW_CLASS_NAMES)}
+        c = np.asarray(self.roll_yaw["classes"])
+        stable = (c == code["stable"]) | (c == code["asymptotically_stable"])
+        if name == "roll_yaw_stable":
+            return stable
+        if name == "roll_yaw_not_unstable":
+            return (c >= 0) & (c != code["unstable"])
+        return stable & self.outcome("hill_stable", 0)
 
     @property
     def probability(self) -> dict:
@@ -705,7 +734,8 @@ class UqResult:
             buffer = io.BytesIO()
             np.savez(buffer, names=np.array(self.names), values=self.values, unit=self.unit, block=self.block,
                      replica=self.replica, summary_json=np.array(text),
-                     **{k: self.results[k] for k in FIELDS})
+                     **{k: self.results[k] for k in FIELDS},
+                     **{f"roll_yaw_{k}": np.asarray(v) for k, v in self.roll_yaw.items()})
             written.append(atomic_write_bytes(npz, buffer.getvalue()))
         if json_path is not None:
             written.append(atomic_write_bytes(json_path, (text + "\n").encode()))
@@ -741,8 +771,13 @@ class UqResult:
             for key, a in (("block", block), ("replica", replica)):
                 if a.size and a.min() < 0:
                     raise z.error(f"has array '{key}' holding {a.min().item()}, expected integers >= 0")
+            samples = int(np.sum(block == 0))
+            roll_yaw = {}
+            if "roll_yaw_classes" in z._z.files:
+                roll_yaw = {"classes": z.array("roll_yaw_classes", "iu", shape=(samples,)),
+                            "spectral_radius": z.array("roll_yaw_spectral_radius", "f", shape=(samples,))}
             return cls(names=names, values=values, unit=unit, block=block, replica=replica,
-                       results=read_fields(z, (m,)), summary=z.json("summary_json"))
+                       results=read_fields(z, (m,)), summary=z.json("summary_json"), roll_yaw=roll_yaw)
 
 
 #: UqOptions fields, accepted as keywords by probability_of_stability.
@@ -751,7 +786,8 @@ UQ_KEYS = ("method", "samples", "scramblings", "seed", "indices", "confidence", 
 
 def probability_of_stability(inputs, model=None, family: str = "dipte", options: UqOptions = None,
                              sweep: SweepOptions = None, fixed: Mapping = None, quiet: bool = True,
-                             progress=None, engine: Callable = None, **settings) -> UqResult:
+                             progress=None, engine: Callable = None, roll_yaw: bool = False,
+                             moment_curve: str = "linear", **settings) -> UqResult:
     """P(Hill stable) and P(asymptotically stable) over uncertain inputs.
 
     Parameters
@@ -781,6 +817,13 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     engine : callable, optional
         engine(names, values, progress): evaluates the points instead of one engine call here
         (dipte.distributed.points_engine: in chunks, on a cluster).
+    roll_yaw : bool
+        Also the roll-yaw verdict of every probability sample (add_roll_yaw: a CVODE run each,
+        about the periodic motion; ROLL_YAW_OUTCOMES beside the pitch outcomes). Off by default:
+        it costs tens of milliseconds per sample against microseconds for pitch.
+    moment_curve : str
+        C_m(alpha) of the roll-yaw periodic reference ("linear" or "plate"; the geometry's when
+        the model has one).
     **settings
         The fields of UqOptions and of SweepOptions, as keywords.
 
@@ -842,6 +885,72 @@ def probability_of_stability(inputs, model=None, family: str = "dipte", options:
     result.summary["fixed"] = {k: float(v) for k, v in fixed.items()}
     result.summary["seconds"] = time.perf_counter() - start
     result.summary["seconds_per_evaluation"] = result.summary["seconds"] / len(result.values)
+    if roll_yaw:
+        if family != "dipte":
+            raise InputError("uq: roll_yaw needs the dipte family (the Mathieu family has no roll and yaw)")
+        add_roll_yaw(result, model if model is not None else ModelSpec(), fixed, moment_curve, quiet=quiet,
+                     progress=progress)
+    return result
+
+
+def add_roll_yaw(result: UqResult, spec: ModelSpec, fixed: Mapping = None, moment_curve: str = "linear",
+                 quiet: bool = True, progress=None) -> UqResult:
+    """The roll-yaw verdict of every probability sample of a run, and its probabilities.
+
+    Each sample (block 0, with the `fixed` values) through the engine's roll-yaw analysis
+    (dipte._core.roll_yaw_points: roll_yaw_floquet per point, about the periodic motion when the
+    spec's forcing is kepler, else about alpha = 0). The Sobol index blocks are not evaluated
+    (no roll-yaw indices). Fills result.roll_yaw and, in the summary, the probabilities of
+    ROLL_YAW_OUTCOMES (beside the pitch outcomes, same interval rules), the counts of each class
+    and 'roll_yaw' (reference, note, seconds).
+
+    Parameters
+    ----------
+    result : UqResult
+        The run (its summary's method, confidence and scramblings are used).
+    spec : ModelSpec
+        Its model.
+    fixed : mapping, optional
+        Parameters held at one value in every sample [their units].
+    moment_curve : str
+        "linear" or "plate" (the geometry's curve when the spec has one).
+    quiet : bool
+        No progress on stderr.
+    progress : callable, optional
+        progress(done, total).
+
+    Returns
+    -------
+    UqResult
+        The same result, filled.
+    """
+    fixed = dict(fixed or {})
+    take = result.block == 0
+    values = result.values[take]
+    names = list(result.names) + list(fixed)
+    if fixed:
+        values = np.column_stack([values, np.broadcast_to(np.array(list(fixed.values()), dtype=float),
+                                                          (len(values), len(fixed)))])
+    curve, _ = curve_for(spec, moment_curve)
+    shown = _Progress("dipte uq roll-yaw", quiet, unit="points")
+    start = time.perf_counter()
+    try:
+        out = roll_yaw_points(spec, names, values, None if curve is None else _to_moment_curve(curve),
+                              progress=progress if progress is not None else shown)
+    finally:
+        shown.close()
+    seconds = time.perf_counter() - start
+    result.roll_yaw = {"classes": np.asarray(out["classes"]), "spectral_radius": np.asarray(out["spectral_radius"])}
+    s = result.summary
+    method, conf = s.get("method", "sobol"), float(s.get("confidence", 0.95))
+    replica = result.replica[take]
+    for k in ROLL_YAW_OUTCOMES:
+        s["probability"][k] = probability(result.outcome(k), replica, method, conf)
+    counts = {n: int(np.sum(result.roll_yaw["classes"] == i)) for i, n in enumerate(ROLL_YAW_CLASS_NAMES)}
+    counts["no_reference"] = int(np.sum(result.roll_yaw["classes"] < 0))
+    s["roll_yaw"] = {"reference": out["reference"], "note": out["note"], "class_counts": counts,
+                     "samples": int(len(values)), "seconds": seconds,
+                     "seconds_per_sample": seconds / max(1, len(values))}
     return result
 
 
@@ -994,7 +1103,7 @@ def run(distributions: Sequence, options: UqOptions, evaluate: Callable,
 
 
 def from_config(config, quiet: bool = True, progress=None, client=None, zarr=None, chunk=None,
-                stats=None) -> UqResult:
+                stats=None, roll_yaw: bool = False) -> UqResult:
     """The probability run a configuration's [uq] section describes.
 
     On its model and its [sweep] engine options (path, theta, min_steps, error_estimate, cvode
@@ -1016,6 +1125,9 @@ def from_config(config, quiet: bool = True, progress=None, client=None, zarr=Non
         Points per task [-].
     stats : RunStats, optional
         A distributed.RunStats to fill.
+    roll_yaw : bool
+        Also the roll-yaw verdict of every probability sample (probability_of_stability's), on
+        this machine, C_m(alpha) of the configuration's aero.moment_curve.
 
     Returns
     -------
@@ -1030,7 +1142,8 @@ def from_config(config, quiet: bool = True, progress=None, client=None, zarr=Non
     if client is not None or zarr is not None or chunk is not None:
         engine = points_engine(config, client=client, zarr=zarr, chunk=chunk, quiet=quiet, stats=stats)
     return probability_of_stability(list(config.uq_inputs), model=model, options=config.uq_options,
-                                    sweep=sweep_options(config), quiet=quiet, progress=progress, engine=engine)
+                                    sweep=sweep_options(config), quiet=quiet, progress=progress, engine=engine,
+                                    roll_yaw=roll_yaw, moment_curve=config.aero_moment_curve)
 
 
 def format_summary(summary: dict) -> str:
@@ -1051,6 +1164,17 @@ def format_summary(summary: dict) -> str:
         p = summary["probability"][k]
         lines.append(f"P({k.replace('_', ' ')}) = {p['estimate']:.4f}, {100 * summary['confidence']:g} % interval "
                      f"[{p['low']:.4f}, {p['high']:.4f}] ({p['interval']})")
+    for k in ROLL_YAW_OUTCOMES:
+        p = summary["probability"].get(k)
+        if p is not None:
+            lines.append(f"P({k.replace('_', ' ')}) = {p['estimate']:.4f}, {100 * summary['confidence']:g} % "
+                         f"interval [{p['low']:.4f}, {p['high']:.4f}] ({p['interval']})")
+    if "roll_yaw" in summary:
+        r = summary["roll_yaw"]
+        counts = ", ".join(f"{n} {c}" for n, c in r["class_counts"].items() if c)
+        lines.append(f"roll-yaw (about {r['reference'].replace('_', ' ')}): {counts}; "
+                     f"{r['seconds']:.2f} s ({1e3 * r['seconds_per_sample']:.1f} ms per sample)"
+                     + (f"; {r['note']}" if r["note"] else ""))
     lines.append(f"{summary['samples']} samples ({summary['method']}, seed {summary['seed']}), "
                  f"{summary['evaluations']} evaluations, {summary['tabulations']} tabulations, "
                  f"{summary.get('seconds', math.nan):.2f} s")
