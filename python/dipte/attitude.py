@@ -193,13 +193,14 @@ class AttitudeRun:
 def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitch0: float = 0.0,
                       yaw0: float = 0.0, roll_rate0: float = 0.0, pitch_rate0: float = 0.0, yaw_rate0: float = 0.0,
                       curve=None, points_per_orbit: int = 400,
-                      options: IntegratorOptions | None = None, label: str = "") -> AttitudeRun:
+                      options: IntegratorOptions | None = None, label: str = "", geometry=None) -> AttitudeRun:
     """Integrates the three-axis attitude of `model`'s vehicle with CVODE from apogee.
 
     Torques: the exact gravity gradient (when the model has it) and the aerodynamic moments of
     the model's coefficients (C_ma or `curve` for pitch, see dipte.moment_curve; C_mq, C_madot;
-    C_lbeta ... C_nr with the sideslip) in the model's air (still or co-rotating). The model's
-    forcing must be 'kepler'.
+    C_lbeta ... C_nr with the sideslip) in the model's air (still or co-rotating); with `geometry`
+    the whole aerodynamic moment from the panel model at the flow direction and body rate of every
+    step instead (docs/attitude.md, "The panel moment"). The model's forcing must be 'kepler'.
 
     Parameters
     ----------
@@ -219,6 +220,9 @@ def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitc
         CVODE's options.
     label : str
         The run's name in plots.
+    geometry : GeometryCoupling, optional
+        A geometry's coupling (ModelSpec.geometry): its panel model at the perigee flow gives the
+        aerodynamic moment at every step (no `curve` then).
 
     Returns
     -------
@@ -234,7 +238,7 @@ def simulate_attitude(model: PitchModel, orbits: float, roll0: float = 0.0, pitc
     initial = AttitudeInitial(roll0, pitch0, yaw0, roll_rate0, pitch_rate0, yaw_rate0)
     options = options or IntegratorOptions()
     history = engine_simulate_attitude(model, initial, orbits, None if curve is None else moment_curve(curve),
-                                       points_per_orbit, options)
+                                       points_per_orbit, options, geometry)
     inputs = dict(roll0_deg=math.degrees(roll0), pitch0_deg=math.degrees(pitch0), yaw0_deg=math.degrees(yaw0),
                   roll_rate0_deg_s=math.degrees(roll_rate0), pitch_rate0_deg_s=math.degrees(pitch_rate0),
                   yaw_rate0_deg_s=math.degrees(yaw_rate0), orbits=orbits, points_per_orbit=points_per_orbit,
@@ -248,8 +252,9 @@ def attitude_run(spec: ModelSpec, orbits: float = 50.0, roll0_deg: float = 0.0, 
                  options: IntegratorOptions | None = None, moment_curve: str = "linear") -> AttitudeRun:
     """`dipte simulate --axes 3`'s run of `spec` (angles in deg).
 
-    Its model with the kepler forcing, the pitch moment from its geometry's perigee curve when
-    it has one, else `moment_curve`.
+    Its model with the kepler forcing; with a geometry (aero.model = "geometry") the aerodynamic
+    moment from its panel model at every step, else the derivatives with the pitch moment of
+    `moment_curve`.
 
     Parameters
     ----------
@@ -280,9 +285,11 @@ def attitude_run(spec: ModelSpec, orbits: float = 50.0, roll0_deg: float = 0.0, 
     """
     model = make_pitch_model(spec.with_options(forcing="kepler"))
     curve, name = curve_for(spec, moment_curve)
-    label = "three-axis, C_m " + ("from the geometry" if name == "geometry" else MOMENT_CURVES[name][4:])
+    panels = name == "geometry"
+    label = "three-axis, " + ("the panel moment at every step" if panels else "C_m " + MOMENT_CURVES[name][4:])
     run = simulate_attitude(model, orbits, math.radians(roll0_deg), math.radians(pitch0_deg), math.radians(yaw0_deg),
-                            pitch_rate0=math.radians(pitch_rate0_deg_s), curve=curve,
-                            points_per_orbit=points_per_orbit, options=options, label=label)
-    run.inputs["moment_curve"] = name
+                            pitch_rate0=math.radians(pitch_rate0_deg_s), curve=None if panels else curve,
+                            points_per_orbit=points_per_orbit, options=options, label=label,
+                            geometry=spec.geometry if panels else None)
+    run.inputs["moment_curve"] = "panels" if panels else name
     return run
