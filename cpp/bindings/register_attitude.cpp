@@ -1,4 +1,5 @@
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <optional>
@@ -7,6 +8,8 @@
 #include "dipte/aero/coupling.hpp"
 #include "dipte/aero/panel_aero.hpp"
 #include "dipte/attitude.hpp"
+#include "dipte/margin.hpp"
+#include "dipte/uncertain.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -90,6 +93,66 @@ void register_attitude(py::module_& m) {
         "Integrates the rigid body's attitude (quaternion, Euler's equations) with CVODE from apogee over `orbits` "
         "periods under the exact gravity gradient and the model's aerodynamic derivatives, or with geometry (a "
         "GeometryCoupling) the panel model's moment at every step (docs/attitude.md).");
+  // The roll-yaw verdict beyond one point (dipte/margin.hpp, dipte/uncertain.hpp): here, after
+  // MomentCurve is registered (register_nonlinear), so that signatures name its Python type.
+  {
+    const RollYawMarginOptions d{};
+    const RollYawOptions o{};
+    m.def("roll_yaw_margin",
+          [](const ModelSpec& spec, const std::string& parameter, double span, const std::optional<MomentCurve>& curve,
+             const std::string& reference, const IntegratorOptions& integrator, double boundary_tolerance, double xtol,
+             double max_invariant_step, int min_samples) {
+            RollYawOptions ro;
+            ro.reference = parse_roll_yaw_reference(reference);
+            ro.integrator = integrator, ro.boundary_tolerance = boundary_tolerance;
+            return roll_yaw_margin(spec, parameter, span, curve, ro,
+                                   RollYawMarginOptions{xtol, max_invariant_step, min_samples});
+          },
+          "spec"_a, "parameter"_a, "span"_a, "curve"_a = py::none(), py::kw_only(),
+          "reference"_a = to_string(o.reference), "integrator"_a = o.integrator,
+          "boundary_tolerance"_a = o.boundary_tolerance, "xtol"_a = d.xtol,
+          "max_invariant_step"_a = d.max_invariant_step, "min_samples"_a = d.min_samples,
+          py::call_guard<Interruptible>(),
+          "The roll-yaw margin of the spec's design value of a registry parameter within value +- span [its unit]: "
+          "the nearest value on each side whose roll-yaw class is unstable (for an unstable design: not unstable), "
+          "each sample roll_yaw_floquet of the spec (reference, integrator, boundary_tolerance as there); a stepped "
+          "search (at least min_samples per side, the invariants c1, c2 changing by at most max_invariant_step "
+          "between samples), boundaries bisected to xtol |value| (xtol at 0). curve: C_m(alpha) of the periodic "
+          "reference (None: C_ma alpha).");
+    m.def("roll_yaw_margin_span",
+          [](const std::string& name, const ModelSpec& spec) { return roll_yaw_margin_span(name, spec); }, "name"_a,
+          "spec"_a,
+          "The default roll-yaw margin span of a parameter at a spec [its unit]: the registry's margin span, else "
+          "0.3 of I_xx or I_zz, 1 for a lateral derivative.");
+  }
+  m.def("roll_yaw_points",
+        [](const ModelSpec& spec, const std::vector<std::string>& names,
+           const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
+           const std::optional<MomentCurve>& curve, const std::string& reference, const py::object& progress) {
+          if (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != names.size()) {
+            throw InputError("roll_yaw_points: values must be an (n, " + std::to_string(names.size()) +
+                             ") array, one column per name");
+          }
+          const std::vector<double> v(values.data(), values.data() + values.size());
+          RollYawOptions o;
+          o.reference = parse_roll_yaw_reference(reference);
+          const RollYawPoints r = with_progress(progress, [&](const Progress& p) {
+            return roll_yaw_points(spec, names, v, curve, o, p);
+          });
+          py::dict out;
+          out["classes"] = py::array_t<int>(static_cast<py::ssize_t>(r.classes.size()), r.classes.data());
+          out["spectral_radius"] =
+              py::array_t<double>(static_cast<py::ssize_t>(r.spectral_radius.size()), r.spectral_radius.data());
+          out["reference"] = to_string(r.reference);
+          out["note"] = r.note;
+          return out;
+        },
+        "spec"_a, "names"_a, "values"_a, "curve"_a = py::none(), py::kw_only(),
+        "reference"_a = to_string(RollYawOptions{}.reference), "progress"_a = py::none(),
+        "The roll-yaw verdict (roll_yaw_floquet) at each row of values (n, len(names)) [the parameters' units; "
+        "names: registry parameters and f107]: a dict of 'classes' (codes of the roll-yaw classes, -1 where no "
+        "periodic reference exists), 'spectral_radius' [-] per orbit (NaN there), 'reference' and 'note' (why "
+        "the reference is alpha_zero, '' otherwise). curve: C_m(alpha) of the periodic reference.");
 }
 
 }  // namespace dipte::bindings

@@ -358,36 +358,6 @@ void register_floquet(py::module_& m) {
       .def_readonly("evaluations", &RollYawMargin::evaluations, "Roll-yaw Floquet analyses the search made [-]")
       .def_property_readonly("distance", &RollYawMargin::distance,
                              "Distance to the nearer boundary [the parameter's unit] (None: none found)");
-  {
-    const RollYawMarginOptions d{};
-    const RollYawOptions o{};
-    m.def("roll_yaw_margin",
-          [](const ModelSpec& spec, const std::string& parameter, double span, const std::optional<MomentCurve>& curve,
-             const std::string& reference, const IntegratorOptions& integrator, double boundary_tolerance, double xtol,
-             double max_invariant_step, int min_samples) {
-            RollYawOptions ro;
-            ro.reference = parse_roll_yaw_reference(reference);
-            ro.integrator = integrator, ro.boundary_tolerance = boundary_tolerance;
-            return roll_yaw_margin(spec, parameter, span, curve, ro,
-                                   RollYawMarginOptions{xtol, max_invariant_step, min_samples});
-          },
-          "spec"_a, "parameter"_a, "span"_a, "curve"_a = py::none(), py::kw_only(),
-          "reference"_a = to_string(o.reference), "integrator"_a = o.integrator,
-          "boundary_tolerance"_a = o.boundary_tolerance, "xtol"_a = d.xtol,
-          "max_invariant_step"_a = d.max_invariant_step, "min_samples"_a = d.min_samples,
-          py::call_guard<Interruptible>(),
-          "The roll-yaw margin of the spec's design value of a registry parameter within value +- span [its unit]: "
-          "the nearest value on each side whose roll-yaw class is unstable (for an unstable design: not unstable), "
-          "each sample roll_yaw_floquet of the spec (reference, integrator, boundary_tolerance as there); a stepped "
-          "search (at least min_samples per side, the invariants c1, c2 changing by at most max_invariant_step "
-          "between samples), boundaries bisected to xtol |value| (xtol at 0). curve: C_m(alpha) of the periodic "
-          "reference (None: C_ma alpha).");
-    m.def("roll_yaw_margin_span",
-          [](const std::string& name, const ModelSpec& spec) { return roll_yaw_margin_span(name, spec); }, "name"_a,
-          "spec"_a,
-          "The default roll-yaw margin span of a parameter at a spec [its unit]: the registry's margin span, else "
-          "0.3 of I_xx or I_zz, 1 for a lateral derivative.");
-  }
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
         "forces one). Results are bit-identical for every variant.");

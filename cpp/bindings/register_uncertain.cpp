@@ -1,4 +1,3 @@
-#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <limits>
@@ -76,34 +75,6 @@ void register_uncertain(py::module_& m) {
       .def_readonly("indices", &UqOptions::indices, "Also compute first-order and total Sobol indices")
       .def_readonly("confidence", &UqOptions::confidence, "Confidence level of the intervals [-]")
       .def_readonly("nearest", &UqOptions::nearest, "Samples nearest the boundary to report [-]");
-  m.def("roll_yaw_points",
-        [](const ModelSpec& spec, const std::vector<std::string>& names,
-           const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
-           const std::optional<MomentCurve>& curve, const std::string& reference, const py::object& progress) {
-          if (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != names.size()) {
-            throw InputError("roll_yaw_points: values must be an (n, " + std::to_string(names.size()) +
-                             ") array, one column per name");
-          }
-          const std::vector<double> v(values.data(), values.data() + values.size());
-          RollYawOptions o;
-          o.reference = parse_roll_yaw_reference(reference);
-          const RollYawPoints r = with_progress(progress, [&](const Progress& p) {
-            return roll_yaw_points(spec, names, v, curve, o, p);
-          });
-          py::dict out;
-          out["classes"] = py::array_t<int>(static_cast<py::ssize_t>(r.classes.size()), r.classes.data());
-          out["spectral_radius"] =
-              py::array_t<double>(static_cast<py::ssize_t>(r.spectral_radius.size()), r.spectral_radius.data());
-          out["reference"] = to_string(r.reference);
-          out["note"] = r.note;
-          return out;
-        },
-        "spec"_a, "names"_a, "values"_a, "curve"_a = py::none(), py::kw_only(),
-        "reference"_a = to_string(RollYawOptions{}.reference), "progress"_a = py::none(),
-        "The roll-yaw verdict (roll_yaw_floquet) at each row of values (n, len(names)) [the parameters' units; "
-        "names: registry parameters and f107]: a dict of 'classes' (codes of the roll-yaw classes, -1 where no "
-        "periodic reference exists), 'spectral_radius' [-] per orbit (NaN there), 'reference' and 'note' (why "
-        "the reference is alpha_zero, '' otherwise). curve: C_m(alpha) of the periodic reference.");
 }
 
 }  // namespace dipte::bindings
