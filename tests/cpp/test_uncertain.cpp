@@ -7,6 +7,7 @@
 
 #include "dipte/config.hpp"
 #include "dipte/errors.hpp"
+#include "dipte/solar.hpp"
 #include "dipte/uncertain.hpp"
 
 using namespace dipte;
@@ -110,4 +111,32 @@ TEST(Config, UqSectionParsesRoundTripsAndNamesLines) {
   ASSERT_EQ(over.uq_inputs.size(), 1u);
   EXPECT_EQ(over.uq_inputs[0].kind, DistributionKind::normal);
   EXPECT_THROW(apply_override(over, "uq.seed=-1"), InputError);
+}
+
+// roll_yaw_points sets each row's parameters as a spec's and gives roll_yaw_floquet's class at
+// it (a regression: the same entry point), -1 nowhere here; f107 replaces the profile; a row
+// of the wrong width or an invalid value is refused naming it.
+TEST(Uncertain, RollYawPointsAreTheEntryPointsClasses) {
+  const ModelSpec spec;
+  const double J = spec.vehicle.inertia;
+  const std::vector<std::string> names = {"inertia_zz", "f107"};
+  const std::vector<double> values = {0.85 * J, 150, 0.875 * J, 70, J, 250};
+  const RollYawPoints r = roll_yaw_points(spec, names, values);
+  ASSERT_EQ(r.classes.size(), 3u);
+  EXPECT_EQ(r.reference, RollYawReference::periodic_motion);
+  for (std::size_t p = 0; p < 3; ++p) {
+    ModelSpec s = spec;
+    s.vehicle.inertia_zz = values[2 * p];
+    s.profile = solar_profile(values[2 * p + 1], s.profile.interpolation());
+    const RollYawResult direct = roll_yaw_floquet(make_pitch_model(s));
+    EXPECT_EQ(r.classes[p], static_cast<int>(direct.spectrum.classification)) << p;
+    EXPECT_EQ(r.spectral_radius[p], direct.spectrum.spectral_radius) << p;
+  }
+  EXPECT_THROW(roll_yaw_points(spec, names, {1.0, 2.0, 3.0}), InputError);
+  try {
+    roll_yaw_points(spec, {"inertia_zz"}, {-1.0});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("roll-yaw point 0"), std::string::npos) << e.what();
+  }
 }
