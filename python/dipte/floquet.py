@@ -234,34 +234,36 @@ def roll_yaw_margin_dict(m: RollYawMargin, unit: str) -> dict:
     Returns
     -------
     dict
-        parameter, design value, below, above, distance, searched range ({value, unit}), the
-        classes, the reference and how it was searched.
+        parameter, design_value, below, above, distance, the searched range, the search's step
+        bound and cost (each a {value, unit}), the classes and the reference.
     """
     def quantity(x):
         return {"value": x, "unit": unit}
-    return {"parameter": m.parameter, "value": quantity(m.value), "below": quantity(m.below),
+    return {"parameter": m.parameter, "design_value": quantity(m.value), "below": quantity(m.below),
             "above": quantity(m.above), "distance": quantity(m.distance), "span": quantity(m.span),
             "searched_below": quantity(m.searched_below), "searched_above": quantity(m.searched_above),
             "design_class": m.design_class, "class_below": m.class_below, "class_above": m.class_above,
             "reference": m.reference, "about_note": m.about_note,
             "reference_ends_below": quantity(m.reference_ends_below),
             "reference_ends_above": quantity(m.reference_ends_above),
-            "guaranteed": m.guaranteed, "max_invariant_step": m.max_invariant_step, "evaluations": m.evaluations}
+            "guaranteed": m.guaranteed, "max_invariant_step": {"value": m.max_invariant_step, "unit": "-"},
+            "evaluations": {"value": m.evaluations, "unit": "analyses"}}
 
 
 def format_roll_yaw_margin(d: dict) -> str:
     """One line of text for roll_yaw_margin_dict's margin."""
-    unit = d["value"]["unit"]
+    unit = d["design_value"]["unit"]
     side = lambda x: "none" if x["value"] is None else f"{x['value']:.8g}"  # noqa: E731
     about = "about the periodic motion" if d["reference"] == "periodic_motion" else "about alpha = 0"
     what = "unstable" if d["design_class"] != "unstable" else "not unstable"
-    head = f"  roll-yaw margin in {d['parameter']} ({about}, {d['design_class']} at {d['value']['value']:.8g} {unit})"
+    head = f"  roll-yaw margin in {d['parameter']} ({about}, {d['design_class']} at {d['design_value']['value']:.8g} {unit})"
     if d["distance"]["value"] is None:
         text = f"{head}: no {what} value within +- {d['span']['value']:.4g} {unit}"
     else:
         text = (f"{head}: nearest {what} value below at {side(d['below'])}, above at {side(d['above'])} "
                 f"(distance {d['distance']['value']:.4g} {unit}; searched +- {d['span']['value']:.4g})")
-    text += f" (stepped: invariants changing by <= {d['max_invariant_step']:g}, {d['evaluations']} analyses)"
+    text += (f" (stepped: invariants changing by <= {d['max_invariant_step']['value']:g}, "
+             f"{d['evaluations']['value']} analyses)")
     for end, where in (("reference_ends_below", "below"), ("reference_ends_above", "above")):
         if d[end]["value"] is not None:
             text += f"\n    the periodic pitch is lost {where} the design value at {d[end]['value']:.8g}"
