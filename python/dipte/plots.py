@@ -1306,3 +1306,74 @@ def plot_attitude_history(run, path=None, *, ax=None, **kwargs):
         a.grid(True, alpha=0.3)
         legend_outside(a)
     return _finish(fig, path, axes)
+
+
+#: The roll-yaw chart's colours by class code (-1: no periodic reference, then ROLL_YAW_CLASSES).
+ROLL_YAW_COLOURS = ("#bdbdbd", "#4daf4a", "#377eb8", "#e41a1c", "#984ea3", "#ff7f00")
+
+
+def plot_roll_yaw_chart(grid, path=None, *, inertia: float, design=None, ax=None, **kwargs):
+    """A roll-yaw chart over I_xx and I_zz drawn in the plane of the inertia ratios (k_R, k_Y).
+
+    k_R = (I_yy - I_zz) / I_xx and k_Y = (I_yy - I_xx) / I_zz (docs/model.md, "Roll and yaw"),
+    each cell of the chart mapped there (its corners midway between the cells' values), coloured
+    by its roll-yaw class.
+
+    Parameters
+    ----------
+    grid : RollYawGrid
+        dipte.roll_yaw_chart over the axes inertia_xx and inertia_zz (either order).
+    path : str or os.PathLike, optional
+        Where the figure is also written, atomically.
+    inertia : float
+        I_yy = J of the chart [kg m^2].
+    design : tuple of float, optional
+        The design point's (k_R, k_Y), marked.
+    ax : matplotlib.axes.Axes, optional
+        The Axes drawn into (default: a new Figure's).
+    **kwargs
+        To pcolormesh.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The Axes drawn into.
+    """
+    axes = grid["axes"]
+    if set(axes) != {"inertia_xx", "inertia_zz"}:
+        raise InputError(f"plot_roll_yaw_chart: the chart's axes must be inertia_xx and inertia_zz, got {list(axes)}")
+    names = list(axes)
+    classes = np.asarray(grid["classes"])
+    if names[0] != "inertia_xx":
+        classes = classes.T
+
+    def corners(v):
+        v = np.asarray(v, dtype=float)
+        if v.size == 1:
+            return np.array([v[0] * 0.99, v[0] * 1.01])
+        mid = 0.5 * (v[1:] + v[:-1])
+        return np.concatenate([[v[0] - (mid[0] - v[0])], mid, [v[-1] + (v[-1] - mid[-1])]])
+
+    ixx, izz = np.meshgrid(corners(axes["inertia_xx"]), corners(axes["inertia_zz"]), indexing="ij")
+    k_roll, k_yaw = (inertia - izz) / ixx, (inertia - ixx) / izz
+    fig, a = _axes(ax, "plot_roll_yaw_chart", figsize=(7.5, 6))
+    a = a[0, 0]
+    cmap = matplotlib.colors.ListedColormap(ROLL_YAW_COLOURS)
+    norm = matplotlib.colors.BoundaryNorm(np.arange(-1.5, len(ROLL_YAW_COLOURS) - 1), cmap.N)
+    a.pcolormesh(k_roll, k_yaw, classes, **{"cmap": cmap, "norm": norm, "shading": "flat", **kwargs})
+    from matplotlib.patches import Patch
+    labels = ("no periodic reference", "stable", "neutral", "unstable", "asymptotically stable", "boundary")
+    present = set(np.unique(classes).tolist())
+    handles = [Patch(color=c, label=label) for code, (c, label) in enumerate(zip(ROLL_YAW_COLOURS, labels), -1)
+               if code in present]
+    if design is not None:
+        handles.append(a.plot(*design, marker="*", ms=14, color="k", mfc="gold", ls="none",
+                              label=f"design point (k_R {design[0]:.3g}, k_Y {design[1]:.3g})")[0])
+    a.axhline(0, color="k", lw=0.5), a.axvline(0, color="k", lw=0.5)
+    a.set_xlim(k_roll.min(), k_roll.max()), a.set_ylim(k_yaw.min(), k_yaw.max())  # the cells, not the lines at 0
+    a.set_xlabel("k_R = (I_yy - I_zz) / I_xx [-]")
+    a.set_ylabel("k_Y = (I_yy - I_xx) / I_zz [-]")
+    a.set_title(f"Roll-yaw class (linear, about {grid['reference'].replace('_', ' ')}), "
+                f"I_yy = {inertia:.4g} kg m^2", fontsize=9)
+    a.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
+    return _finish(fig, path, a)

@@ -29,11 +29,13 @@ from ._core import (
 from ._export import html_table
 from ._files import check_output, finite_or_none, os_reason
 from .aero import along_orbit, coupling_database
+from .attitude import attitude_run
 from .chart import run_sweep
 from .distributed import active_client, chart as distributed_chart
 from .fit import PAPER_CHOICE, density_fit_table
-from .floquet import analyze_point, margin_span
-from .nonlinear import (continue_periodic_motion, curve_for, nonlinear_verdict, periodic_motion,
+from .floquet import (ROLL_YAW_MARGIN_PARAMETERS, ROLL_YAW_QUICK_PARAMETERS, analyze_point, margin_span, roll_yaw_chart, roll_yaw_margins,
+                      roll_yaw_point)
+from .nonlinear import (_to_moment_curve, continue_periodic_motion, curve_for, nonlinear_verdict, periodic_motion,
                         stability_margin_about_motion)
 from .pitch import SMALL_ANGLE_DEG, run_pitch
 from .summary import orbit_summary
@@ -414,7 +416,7 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     >>> results = report.compute(dipte.Config(), quick=True)
     >>> files = report.render(results, "out")
     """
-    stage = _Stages(quiet, 10)
+    stage = _Stages(quiet, 11)
     case = _Case(config, model_from_config(config), quick, quiet)
     spec = case.spec
     R: dict = {"meta": {"dipte_version": __version__, "quick": quick, "fast_path_isa": fast_path_isa()},
@@ -456,6 +458,10 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
 
     # Lyapunov's sufficient condition against the exact first stable band of C_ma below 0.
     R["lyapunov"], lyap, band = _lyapunov_results(case)
+
+    stage("three axes: roll and yaw")  # 5b. (docs/model.md, "Roll and yaw"; docs/attitude.md)
+    R["three_axes"], three_axes_figures = _three_axes_results(case, R["floquet"], orbits, options)
+    figs.update(three_axes_figures)
 
     stage("stability charts")  # 6.
     R["charts"], chart_figures = _chart_results(case, band, lyap)
@@ -1063,6 +1069,138 @@ def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
     return out, Figure("plot_nonlinear_history", (run,), (), {"linear": linear})
 
 
+#: The report's three-axis run starts at the configured alpha0 and alpha'0 with this roll and yaw
+#: [deg] (and no roll or yaw rate): enough to show whether roll and yaw stay bounded.
+ATTITUDE_ROLL0_DEG = 1.0
+ATTITUDE_YAW0_DEG = 1.0
+
+
+def _roll_yaw_chart_axes(vehicle, n: int) -> list:
+    """The report's roll-yaw chart axes: I_xx over 0.5..1.5 of the design's and I_zz over
+    0.85..1.15 of its, each cut to the rigid bodies (I_xx + I_zz >= I_yy, |I_xx - I_zz| <= I_yy)
+    of every I_xx on its axis, n values each [kg m^2]."""
+    J, ixx, izz = vehicle.inertia, vehicle.inertia_xx, vehicle.inertia_zz
+    xx = np.linspace(0.5 * ixx, 1.5 * ixx, n)
+    inside = 1 + 1e-6  # strictly inside the triangle inequalities
+    lo = max(0.85 * izz, (J - xx[0]) * inside, (xx[-1] - J) * inside)
+    hi = min(1.15 * izz, (J + xx[0]) / inside)
+    return [SweepAxis("inertia_xx", list(xx)), SweepAxis("inertia_zz", list(np.linspace(lo, hi, n)))]
+
+
+def _three_axes_results(case: _Case, floquet: dict, orbits: float, options) -> tuple:
+    """Stage 5b: the verdict for all three axes with their margins (pitch's from the Floquet
+    stage, roll-yaw's searched here: floquet.roll_yaw_margins), the roll-yaw chart over the
+    inertia ratios (k_R, k_Y) with the design point, and the nonlinear three-axis run
+    (attitude_run: the panel moment at every step with a geometry) beside the linear pitch
+    and roll-yaw results: results.json's "three_axes" and two figures."""
+    config, spec = case.config, case.spec
+    v = spec.vehicle
+    J, ixx, izz = v.inertia, v.inertia_xx, v.inertia_zz
+    verdict = roll_yaw_point(spec, config.aero_moment_curve)
+    margins = roll_yaw_margins(spec, config.aero_moment_curve,
+                               ROLL_YAW_QUICK_PARAMETERS if case.quick else ROLL_YAW_MARGIN_PARAMETERS, quick=case.quick)
+    n = 4 if case.quick else 15
+    grid = roll_yaw_chart(_roll_yaw_chart_axes(v, n), spec, _roll_yaw_curve(spec, config.aero_moment_curve),
+                          reference="periodic_motion" if spec.forcing == "kepler" else "alpha_zero")
+    k_roll, k_yaw = (J - izz) / ixx, (J - ixx) / izz
+    shares = {name: q(share, "%", "share of the chart's cells") for name, share in grid._shares()}
+    run = attitude_run(spec.with_options(source="exact"), orbits, roll0_deg=ATTITUDE_ROLL0_DEG,
+                       pitch0_deg=config.alpha0_deg, yaw0_deg=ATTITUDE_YAW0_DEG,
+                       pitch_rate0_deg_s=config.alpha_rate0_deg_s, points_per_orbit=config.points_per_orbit,
+                       options=options, moment_curve=config.aero_moment_curve)
+    f = run.numbers()
+    roll_yaw = {"reference": verdict["reference"], "classification": verdict["classification"]}
+    if verdict["classification"] is None:
+        roll_yaw["error"] = verdict["error"]
+    else:
+        roll_yaw.update({
+            "spectral_radius": q(verdict["spectral_radius_per_orbit"], "per orbit", "max |lambda| of the 4 x 4 monodromy"),
+            "error_estimate": q(verdict["error_estimate"], "-", "the monodromy's against a 100x looser run"),
+            "invariant_tolerance": q(verdict["invariant_tolerance"], "-", "tau: the invariants' tolerance"),
+            "repeated_multiplier": verdict["repeated_multiplier"],
+            "multipliers": verdict["multipliers"],
+            "reference_max_abs_alpha": q(verdict["reference_max_abs_alpha_deg"], "deg",
+                                         "the reference pitch motion's amplitude")})
+    out = {
+        "pitch": {"hill_class": floquet["hill_class"], "asymptotically_stable": floquet["asymptotically_stable"],
+                  "phi": floquet["phi"], "damped_spectral_radius": floquet["damped_spectral_radius"],
+                  "margins": {p: {k: floquet["margins"][p][k] for k in ("below", "above", "distance", "about")}
+                              for p in floquet["margins"]}},
+        "roll_yaw": roll_yaw,
+        "roll_yaw_margins": margins,
+        "roll_yaw_margin_meaning": (
+            "the nearest value on each side whose roll-yaw class is unstable (for an unstable design: not unstable); "
+            "a neutral design (a repeated +1, I_yy = I_zz) is a knife edge: 0 (to the bracket) on the side where the "
+            "body turns unstable at once"),
+        "inertia_ratios": {"k_roll": q(k_roll, "-", "k_R = (I_yy - I_zz) / I_xx"),
+                           "k_yaw": q(k_yaw, "-", "k_Y = (I_yy - I_xx) / I_zz")},
+        "roll_yaw_chart": {"inertia_xx": [q(float(x), "kg m^2") for x in (grid["axes"]["inertia_xx"][[0, -1]])],
+                           "inertia_zz": [q(float(x), "kg m^2") for x in (grid["axes"]["inertia_zz"][[0, -1]])],
+                           "cells": q(int(grid["classes"].size), "cells"), "reference": grid["reference"],
+                           "shares": shares},
+        "attitude": {
+            "label": run.label, "moment_model": f["moment_model"], "orbits": q(orbits, "orbits"),
+            "roll0": q(ATTITUDE_ROLL0_DEG, "deg"), "pitch0": q(config.alpha0_deg, "deg"),
+            "yaw0": q(ATTITUDE_YAW0_DEG, "deg"),
+            "max_abs_roll": q(f["max_abs_roll_deg"], "deg"), "max_abs_pitch": q(f["max_abs_pitch_deg"], "deg"),
+            "max_abs_yaw": q(f["max_abs_yaw_deg"], "deg"), "final_roll": q(f["final_roll_deg"], "deg"),
+            "final_pitch": q(f["final_pitch_deg"], "deg"), "final_yaw": q(f["final_yaw_deg"], "deg"),
+            "max_abs_sideslip": q(float(np.max(np.abs(run.sideslip_deg))), "deg"),
+            "cvode_steps": q(f["cvode_steps"], "steps")},
+    }
+    figures = {"roll_yaw_chart": Figure("plot_roll_yaw_chart", (grid,), (),
+                                        {"inertia": J, "design": (k_roll, k_yaw)}),
+               "attitude_history": Figure("plot_attitude_history", (run,), (), {})}
+    return out, figures
+
+
+def _roll_yaw_curve(spec, moment_curve: str):
+    """The engine's C_m(alpha) of the roll-yaw periodic reference (None: C_ma alpha)."""
+    curve, _ = curve_for(spec, moment_curve)
+    return None if curve is None else _to_moment_curve(curve)
+
+
+def _three_axes_html(R: dict, figs: dict) -> str:
+    """The section on all three axes: the verdicts with their margins, the (k_R, k_Y) chart and
+    the nonlinear three-axis run beside the linear results."""
+    e, t = html.escape, R["three_axes"]
+    ry, p, a = t["roll_yaw"], t["pitch"], t["attitude"]
+    rows = [("pitch (Hill)", e(p["hill_class"]) + (", asymptotically stable" if p["asymptotically_stable"] else ""),
+             "; ".join(f"{e(k)}: {_fmt(m['distance'])} (below {_fmt(m['below'])}, above {_fmt(m['above'])})"
+                       for k, m in p["margins"].items() if k in ("cma", "inertia")))]
+    about = "about the periodic motion" if ry["reference"] == "periodic motion" else "about " + ry["reference"]
+    if ry["classification"] is None:
+        rows.append(("roll-yaw", "not computed: " + e(ry["error"]), ""))
+    else:
+        repeated = {1: ", multiplier +1 repeated", -1: ", multiplier -1 repeated"}.get(ry["repeated_multiplier"], "")
+        margins = "; ".join(
+            f"{e(k)}: {_fmt(m['distance']) if m['distance']['value'] is not None else 'none within +- ' + _fmt(m['span'])}"
+            f" (below {_fmt(m['below'])}, above {_fmt(m['above'])})" for k, m in t["roll_yaw_margins"].items())
+        rows.append((f"roll-yaw ({e(about)})", f"<b>{e(ry['classification'])}</b>{repeated}, max |lambda| = "
+                     f"{_fmt(ry['spectral_radius'], near_one=True)}", margins))
+    att = [("moment", e(a["label"])), ("orbits, CVODE steps", f"{_fmt(a['orbits'])}, {_fmt(a['cvode_steps'])}"),
+           ("initial roll, pitch, yaw", f"{_fmt(a['roll0'])}, {_fmt(a['pitch0'])}, {_fmt(a['yaw0'])}"),
+           ("max |roll|, |pitch|, |yaw|", f"{_fmt(a['max_abs_roll'])}, {_fmt(a['max_abs_pitch'])}, {_fmt(a['max_abs_yaw'])}"),
+           ("max |sideslip|", _fmt(a["max_abs_sideslip"])),
+           ("max |alpha|, nonlinear pitch alone", _fmt(R["nonlinear"]["max_abs_alpha"])
+            if "max_abs_alpha" in R["nonlinear"] else "chaotic: see the ensemble"),
+           ("max |alpha|, linear pitch", _fmt(R["nonlinear"]["linear_max_abs_alpha"]))]
+    k = t["inertia_ratios"]
+    shares = ", ".join(f"{e(n)} {_fmt(s)}" for n, s in t["roll_yaw_chart"]["shares"].items())
+    return f"""<section id="three_axes"><h2>Three axes: pitch, roll and yaw</h2>
+<p>Pitch alone decouples from roll and yaw only to first order. The roll-yaw state (phi, psi, phi', psi') has its own
+4 x 4 monodromy (docs/model.md, "Roll and yaw"): its verdict beside pitch's, each with its margins. A roll-yaw margin is
+{e(t['roll_yaw_margin_meaning'])}.</p>
+{_table(rows, ['axes', 'verdict', 'margins (distance to the nearest change)'])}
+<h3>Roll-yaw class over the inertia ratios</h3>
+<p>The design point: k_R = {_fmt(k['k_roll'])}, k_Y = {_fmt(k['k_yaw'])} ({_fmt(t['roll_yaw_chart']['cells'])} over I_xx and
+I_zz, about {e(t['roll_yaw_chart']['reference'].replace('_', ' '))}; {shares}).</p>
+{_img(figs['roll_yaw_chart'], 'Roll-yaw class over the inertia ratios with the design point')}
+<h3>The nonlinear three-axis run beside the linear ones</h3>
+{_table(att, ['quantity', 'value'])}
+{_img(figs['attitude_history'], 'Three-axis attitude history')}</section>"""
+
+
 def _mission_results(config, spec, quick: bool, quiet: bool) -> tuple:
     """The mission (docs/mission.md) of the configuration: results.json's "mission" entry and
     the timeline figure. Quick reports fly at most 0.05 years."""
@@ -1247,12 +1385,13 @@ def render(results: Results, out, inputs_folder=None) -> Report:
     >>> files = report.render(results, "out")
     """
     # matplotlib only when the report is drawn (compute needs none of it).
-    from .plots import (plot_aero_curve, plot_chart, plot_continuation, plot_density_fit, plot_density_profiles,
-                        plot_mission, plot_moments, plot_nonlinear_history, plot_phase_plane, plot_pitch_history,
-                        plot_sensitivity)
-    draw = {f.__name__: f for f in (plot_aero_curve, plot_chart, plot_continuation, plot_density_fit,
-                                    plot_density_profiles, plot_mission, plot_moments, plot_nonlinear_history,
-                                    plot_phase_plane, plot_pitch_history, plot_sensitivity)}
+    from .plots import (plot_aero_curve, plot_attitude_history, plot_chart, plot_continuation, plot_density_fit,
+                        plot_density_profiles, plot_mission, plot_moments, plot_nonlinear_history, plot_phase_plane,
+                        plot_pitch_history, plot_roll_yaw_chart, plot_sensitivity)
+    draw = {f.__name__: f for f in (plot_aero_curve, plot_attitude_history, plot_chart, plot_continuation,
+                                    plot_density_fit, plot_density_profiles, plot_mission, plot_moments,
+                                    plot_nonlinear_history, plot_phase_plane, plot_pitch_history, plot_roll_yaw_chart,
+                                    plot_sensitivity)}
 
     out = Path(out)
     paths = {}
@@ -1638,6 +1777,7 @@ stable band in the range searched (stable_bands; C_ma on the stiffer side only).
 <h3>Lyapunov's sufficient condition (the paper's criterion)</h3>
 {_table(ly_rows, ['quantity', 'value', 'unit', 'what it is'])}</section>""")
     ch = R["charts"]
+    sections.append(_three_axes_html(R, figs))
     sections.append(f"""<section id="charts"><h2>Stability charts</h2>
 <p>C_ma x w: {_fmt(ch['cma_w']['cells'])} in {_fmt(ch['cma_w']['seconds'])}; stable fraction {_fmt(ch['cma_w']['stable_fraction'])};
 Lyapunov region {_fmt(ch['cma_w']['lyapunov_fraction'])} of the chart (at w = {_fmt(R['design_point']['damping_sum'])}

@@ -99,6 +99,31 @@ def test_results_trace_to_the_engine(quick_report, golden):
     walk(R)
 
 
+def test_three_axes_section(quick_report):
+    """The verdict for all three axes with their margins, the (k_R, k_Y) chart with the design
+    point and the three-axis run, every number a {value, unit} object traced to the engine."""
+    rep, out = quick_report
+    R = json.loads((out / "results.json").read_text())
+    t = R["three_axes"]
+    spec = dipte._core.model_from_config(dipte.Config())
+    v = spec.vehicle
+    assert t["roll_yaw"]["classification"] == "neutral" and t["roll_yaw"]["repeated_multiplier"] == 1
+    assert t["roll_yaw"]["spectral_radius"]["unit"] == "per orbit"
+    assert t["pitch"]["hill_class"] == R["floquet"]["hill_class"]
+    assert t["pitch"]["margins"]["cma"]["distance"] == R["floquet"]["margins"]["cma"]["distance"]
+    assert set(t["roll_yaw_margins"]) == {"inertia_zz"}  # quick: the cheapest (floquet.ROLL_YAW_QUICK_PARAMETERS)
+    zz = t["roll_yaw_margins"]["inertia_zz"]
+    assert zz["design_class"] == "neutral" and zz["above"]["unit"] == "kg m^2"
+    assert zz["above"]["value"] - v.inertia_zz <= 2e-3 * v.inertia_zz  # the knife edge
+    assert t["inertia_ratios"]["k_roll"]["value"] == pytest.approx((v.inertia - v.inertia_zz) / v.inertia_xx)
+    assert t["inertia_ratios"]["k_yaw"]["value"] == pytest.approx((v.inertia - v.inertia_xx) / v.inertia_zz)
+    assert t["roll_yaw_chart"]["cells"]["value"] == 16  # quick: 4 x 4
+    assert t["attitude"]["moment_model"] == "small_angle" and t["attitude"]["max_abs_roll"]["unit"] == "deg"
+    assert {"roll_yaw_chart", "attitude_history"} <= set(rep.figure_files)
+    page = (out / "report.html").read_text()
+    assert 'id="three_axes"' in page and "k_R" in page
+
+
 def test_paper_vs_dipte_rows(quick_report):
     rep, _ = quick_report
     rows = {r["item"]: r["number"]["value"] for r in rep.results["paper_vs_dipte"]}
@@ -299,7 +324,7 @@ def test_a_signal_during_a_real_run_leaves_no_report(tmp_path, signum, code, wor
                             stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     # Wait for the pitch stage (figures are already staged by then), then signal.
     seen = ""
-    while "[4/10]" not in seen:
+    while "[4/" not in seen:  # the stage count is the report's (11 with the three axes)
         line = proc.stderr.readline()
         assert line, f"analyze ended before the pitch stage: {seen}"
         seen += line
