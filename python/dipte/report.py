@@ -1073,6 +1073,8 @@ def _nonlinear_results(spec, config, runs, orbits, options) -> tuple:
 #: [deg] (and no roll or yaw rate): enough to show whether roll and yaw stay bounded.
 ATTITUDE_ROLL0_DEG = 1.0
 ATTITUDE_YAW0_DEG = 1.0
+#: Quick mode's three-axis run of a geometry (the panel moment at every step) [orbits].
+ATTITUDE_QUICK_PANEL_ORBITS = 0.25
 
 
 def _roll_yaw_chart_axes(vehicle, n: int) -> list:
@@ -1104,6 +1106,9 @@ def _three_axes_results(case: _Case, floquet: dict, orbits: float, options) -> t
                           reference="periodic_motion" if spec.forcing == "kepler" else "alpha_zero")
     k_roll, k_yaw = (J - izz) / ixx, (J - ixx) / izz
     shares = {name: q(share, "%", "share of the chart's cells") for name, share in grid._shares()}
+    # With a geometry the panel moment is evaluated at every step (ray-cast shadows each time: about
+    # 16 s of CPU an orbit for the 3U example against 5 ms with the derivatives): quick mode runs a quarter orbit.
+    orbits = min(orbits, ATTITUDE_QUICK_PANEL_ORBITS) if case.quick and spec.geometry is not None else orbits
     run = attitude_run(spec.with_options(source="exact"), orbits, roll0_deg=ATTITUDE_ROLL0_DEG,
                        pitch0_deg=config.alpha0_deg, yaw0_deg=ATTITUDE_YAW0_DEG,
                        pitch_rate0_deg_s=config.alpha_rate0_deg_s, points_per_orbit=config.points_per_orbit,
