@@ -1174,22 +1174,25 @@ def _three_axes_html(R: dict, figs: dict) -> str:
              "; ".join(f"{e(k)}: {_fmt(m['distance'])} (below {_fmt(m['below'])}, above {_fmt(m['above'])})"
                        for k, m in p["margins"].items() if k in ("cma", "inertia")))]
     about = "about the periodic motion" if ry["reference"] == "periodic motion" else "about " + ry["reference"]
+    margins = "; ".join(
+        f"{e(k)}: {_fmt(m['distance']) if m['distance']['value'] is not None else 'none within +- ' + _fmt(m['span'])}"
+        f" (below {_fmt(m['below'])}, above {_fmt(m['above'])}; {e(m['design_class'])} about "
+        f"{e(m['reference'].replace('_', ' '))}{': ' + e(m['about_note']) if m['about_note'] else ''})"
+        for k, m in t["roll_yaw_margins"].items())
     if ry["classification"] is None:
-        rows.append(("roll-yaw", "not computed: " + e(ry["error"]), ""))
+        rows.append(("roll-yaw", "not computed: " + e(ry["error"]), margins))
     else:
         repeated = {1: ", multiplier +1 repeated", -1: ", multiplier -1 repeated"}.get(ry["repeated_multiplier"], "")
-        margins = "; ".join(
-            f"{e(k)}: {_fmt(m['distance']) if m['distance']['value'] is not None else 'none within +- ' + _fmt(m['span'])}"
-            f" (below {_fmt(m['below'])}, above {_fmt(m['above'])})" for k, m in t["roll_yaw_margins"].items())
         rows.append((f"roll-yaw ({e(about)})", f"<b>{e(ry['classification'])}</b>{repeated}, max |lambda| = "
                      f"{_fmt(ry['spectral_radius'], near_one=True)}", margins))
     att = [("moment", e(a["label"])), ("orbits, CVODE steps", f"{_fmt(a['orbits'])}, {_fmt(a['cvode_steps'])}"),
            ("initial roll, pitch, yaw", f"{_fmt(a['roll0'])}, {_fmt(a['pitch0'])}, {_fmt(a['yaw0'])}"),
            ("max |roll|, |pitch|, |yaw|", f"{_fmt(a['max_abs_roll'])}, {_fmt(a['max_abs_pitch'])}, {_fmt(a['max_abs_yaw'])}"),
            ("max |sideslip|", _fmt(a["max_abs_sideslip"])),
-           ("max |alpha|, nonlinear pitch alone", _fmt(R["nonlinear"]["max_abs_alpha"])
-            if "max_abs_alpha" in R["nonlinear"] else "chaotic: see the ensemble"),
-           ("max |alpha|, linear pitch", _fmt(R["nonlinear"]["linear_max_abs_alpha"]))]
+           (f"max |alpha|, nonlinear pitch alone (over {_fmt(R['nonlinear']['orbits'])})",
+            _fmt(R["nonlinear"]["max_abs_alpha"]) if "max_abs_alpha" in R["nonlinear"] else "chaotic: see the ensemble"),
+           (f"max |alpha|, linear pitch (over {_fmt(R['nonlinear']['orbits'])})",
+            _fmt(R["nonlinear"]["linear_max_abs_alpha"]))]
     k = t["inertia_ratios"]
     shares = ", ".join(f"{e(n)} {_fmt(s)}" for n, s in t["roll_yaw_chart"]["shares"].items())
     return f"""<section id="three_axes"><h2>Three axes: pitch, roll and yaw</h2>
