@@ -546,6 +546,9 @@ class UqResult:
         Engine results per point (FIELDS: phi, rotation_number [half-turns per period], ...).
     summary : dict
         The estimates, the JSON document.
+    roll_yaw : dict
+        With roll_yaw=True: per probability sample 'classes' (codes of ROLL_YAW_CLASS_NAMES, -1:
+        no periodic reference) and 'spectral_radius' [-] per orbit; empty otherwise.
     """
 
     names: list
