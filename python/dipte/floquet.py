@@ -253,15 +253,16 @@ def roll_yaw_margin_dict(m: RollYawMargin, unit: str) -> dict:
 def format_roll_yaw_margin(d: dict) -> str:
     """One line of text for roll_yaw_margin_dict's margin."""
     unit = d["design_value"]["unit"]
+    unit = "" if unit == "-" else " " + unit  # dimensionless: no unit word
     side = lambda x: "none" if x["value"] is None else f"{x['value']:.8g}"  # noqa: E731
     about = "about the periodic motion" if d["reference"] == "periodic_motion" else "about alpha = 0"
     what = "unstable" if d["design_class"] != "unstable" else "not unstable"
-    head = f"  roll-yaw margin in {d['parameter']} ({about}, {d['design_class']} at {d['design_value']['value']:.8g} {unit})"
+    head = f"  roll-yaw margin in {d['parameter']} ({about}, {d['design_class']} at {d['design_value']['value']:.8g}{unit})"
     if d["distance"]["value"] is None:
-        text = f"{head}: no {what} value within +- {d['span']['value']:.4g} {unit}"
+        text = f"{head}: no {what} value within +- {d['span']['value']:.4g}{unit}"
     else:
         text = (f"{head}: nearest {what} value below at {side(d['below'])}, above at {side(d['above'])} "
-                f"(distance {d['distance']['value']:.4g} {unit}; searched +- {d['span']['value']:.4g})")
+                f"(distance {d['distance']['value']:.4g}{unit}; searched +- {d['span']['value']:.4g})")
     text += (f" (stepped: invariants changing by <= {d['max_invariant_step']['value']:g}, "
              f"{d['evaluations']['value']} analyses)")
     for end, where in (("reference_ends_below", "below"), ("reference_ends_above", "above")):
