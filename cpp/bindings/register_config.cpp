@@ -11,7 +11,7 @@ using namespace py::literals;
 namespace dipte::bindings {
 
 void register_config(py::module_& m) {
-  m.attr("hill_class_legend") = kHillClassLegend;  // what chart files say the codes mean
+  m.attr("hill_class_legend") = hill_class_legend();  // what chart files say the codes mean
   py::class_<AxisConfig>(m, "AxisConfig", "One [[sweep.axes]] entry.")
       .def_readonly("name", &AxisConfig::name, "Registry parameter name")
       .def_readonly("start", &AxisConfig::start, "First value [the parameter's unit]")

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cerrno>
@@ -14,8 +15,34 @@
 #include <sstream>
 
 #include "dipte/errors.hpp"
+#include "dipte/roll_yaw.hpp"
 
 namespace dipte {
+
+namespace {
+
+// "field: 0 name, 1 name, ..." in the table's order, its names with underscores read as spaces.
+template <class E>
+std::string class_legend(const std::string& field, const ChoiceTable<E>& table) {
+  std::string out = field + ":";
+  const char* separator = " ";
+  for (const auto& c : table.entries()) {
+    std::string name = c.name;
+    std::replace(name.begin(), name.end(), '_', ' ');
+    out += separator + std::to_string(static_cast<int>(c.value)) + " " + name;
+    separator = ", ";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string hill_class_legend() { return class_legend("hill_class", stability_class_choices()); }
+
+std::string roll_yaw_class_legend() {
+  return class_legend("roll_yaw_class", roll_yaw_class_choices()) + ", -1 no periodic reference";
+}
+
 
 namespace {
 
@@ -248,8 +275,8 @@ void write_chart_csv(const ChartResult& r, const std::string& path) {
   const bool roll_yaw = has_roll_yaw(r);
   out << "phi,rotation_number,damped_spectral_radius,error_estimate,hill_class,lyapunov"
       << (roll_yaw ? ",roll_yaw_class,roll_yaw_spectral_radius,roll_yaw_error_estimate" : "") << "\n";
-  out << "# " << kHillClassLegend << "\n";
-  if (roll_yaw) out << "# " << kRollYawClassLegend << "\n";
+  out << "# " << hill_class_legend() << "\n";
+  if (roll_yaw) out << "# " << roll_yaw_class_legend() << "\n";
   for (const auto& in : r.inputs) out << "# " << in.name << " = " << in.text << "\n";
   std::vector<std::size_t> stride(r.shape.size(), 1);
   for (std::size_t k = r.shape.size(); k-- > 1;) stride[k - 1] = stride[k] * r.shape[k];

@@ -167,7 +167,7 @@ TEST(ChartIo, RollYawFieldsAreWrittenAfterPitchsAndRefusedWhenNotOnePerCell) {
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "cma,phi,rotation_number,damped_spectral_radius,error_estimate,hill_class,lyapunov,roll_yaw_class,"
             "roll_yaw_spectral_radius,roll_yaw_error_estimate");
-  EXPECT_NE(text.find(std::string("# ") + dipte::kRollYawClassLegend), std::string::npos);
+  EXPECT_NE(text.find(std::string("# ") + dipte::roll_yaw_class_legend()), std::string::npos);
   EXPECT_NE(text.find(",0,1,2,1.25,"), std::string::npos) << text;
   EXPECT_NE(text.find(",-1,nan,nan\n"), std::string::npos) << text;
   dipte::write_chart_npz(r, (dir / "chart.npz").string());
@@ -184,4 +184,13 @@ TEST(ChartIo, RollYawFieldsAreWrittenAfterPitchsAndRefusedWhenNotOnePerCell) {
   }
   EXPECT_FALSE(fs::exists(dir / "bad.npz"));
   fs::remove_all(dir);
+}
+
+// The legends are made from the classes' choice tables; what chart files have always said the
+// codes mean (docs/charts.md) is the check that the tables' order is the enums' values.
+TEST(ChartIo, ClassLegendsComeFromTheChoiceTablesAndSayWhatTheFilesAlwaysSaid) {
+  EXPECT_EQ(dipte::hill_class_legend(), "hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary");
+  EXPECT_EQ(dipte::roll_yaw_class_legend(),
+            "roll_yaw_class: 0 stable, 1 neutral, 2 unstable, 3 asymptotically stable, 4 boundary, "
+            "-1 no periodic reference");
 }

@@ -12,21 +12,22 @@ namespace dipte {
 /// lyapunov (uint8) of the chart's shape; axis_<name> per axis; axis_names; inputs_json.
 void write_chart_npz(const ChartResult& chart, const std::string& path);
 
-/// What the hill_class codes mean (StabilityClass as an integer), as chart files say it.
-inline constexpr const char* kHillClassLegend = "hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary";
+/// What the hill_class codes mean (StabilityClass as an integer), as chart files say it:
+/// "hill_class: 0 stable, 1 unstable, 2 period doubling, 3 boundary", from the class's choice table.
+std::string hill_class_legend();
 
-/// What the roll_yaw_class codes mean (RollYawClass as an integer), as chart files say it.
-inline constexpr const char* kRollYawClassLegend =
-    "roll_yaw_class: 0 stable, 1 neutral, 2 unstable, 3 asymptotically stable, 4 boundary, -1 no periodic reference";
+/// What the roll_yaw_class codes mean (RollYawClass as an integer, and the chart's -1), as chart
+/// files say it, from the class's choice table.
+std::string roll_yaw_class_legend();
 
 /// Whether the chart holds the roll-yaw fields (DipteChartSpec::roll_yaw); InputError when they
 /// are not one value per cell. The writers add them after the pitch fields when it does:
 /// roll_yaw_class (int8), roll_yaw_spectral_radius and roll_yaw_error_estimate (float64), and in
-/// the CSV the legend kRollYawClassLegend as a '#' line after kHillClassLegend.
+/// the CSV the legend roll_yaw_class_legend() as a '#' line after hill_class_legend().
 bool has_roll_yaw(const ChartResult& chart);
 
 /// The header row (the axes' names, then phi, damped_spectral_radius, error_estimate,
-/// hill_class, lyapunov), then '#' comment lines (kHillClassLegend and the inputs as
+/// hill_class, lyapunov), then '#' comment lines (hill_class_legend() and the inputs as
 /// 'key = value'), then one row per cell. numpy.genfromtxt(path, delimiter=",", names=True)
 /// and pandas.read_csv(path, comment="#") read it as it is. Doubles with 17 significant
 /// digits (they read back exactly).
