@@ -88,7 +88,7 @@ void register_attitude(py::module_& m) {
           Interruptible guard;
           return simulate_attitude(model, initial, orbits, curve, points_per_orbit, options, std::move(panels));
         },
-        "model"_a, "initial"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,
+        "model"_a, "initial"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = default_points_per_orbit,
         "options"_a = IntegratorOptions{}, "geometry"_a = py::none(),
         "Integrates the rigid body's attitude (quaternion, Euler's equations) with CVODE from apogee over `orbits` "
         "periods under the exact gravity gradient and the model's aerodynamic derivatives, or with geometry (a "

@@ -287,7 +287,7 @@ InputError
         "times"_a, "options"_a = IntegratorOptions{},
         "alpha'' = d alpha' + k alpha + f for a callable coefficients(t) -> (d, k, f) "
         "(slow from Python: for tests and small studies).");
-  m.def("orbit_time_grid", &orbit_time_grid, "period"_a, "orbits"_a, "points_per_orbit"_a = 400,
+  m.def("orbit_time_grid", &orbit_time_grid, "period"_a, "orbits"_a, "points_per_orbit"_a = default_points_per_orbit,
         "max_memory_bytes"_a = std::size_t(4) << 30,
         "Output times [s]: points_per_orbit per orbit [-] over `orbits` orbits of period [s]; refused before "
         "allocating when the pitch history on them would need more than max_memory_bytes [B].");

@@ -98,7 +98,7 @@ void register_nonlinear(py::module_& m) {
           Interruptible guard;
           return simulate_nonlinear(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options);
         },
-        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,
+        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = default_points_per_orbit,
         "options"_a = IntegratorOptions{},
         "Integrates the nonlinear pitch equation with CVODE from apogee (alpha0 [rad], alpha_rate0 [rad/s]) "
         "over `orbits` periods; without a curve C_m = C_ma alpha.");
@@ -372,7 +372,7 @@ void register_nonlinear(py::module_& m) {
           return nonlinear_predictability(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options,
                                           predictability);
         },
-        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,
+        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = default_points_per_orbit,
         "options"_a = IntegratorOptions{}, "predictability"_a = PredictabilityOptions{},
         "The FTLE, the predictability horizon ln(threshold / uncertainty) / lambda and the separation time of "
         "runs at rtol and rtol / ratio.");
@@ -383,7 +383,7 @@ void register_nonlinear(py::module_& m) {
           Interruptible guard;
           return nonlinear_ensemble(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options, ensemble);
         },
-        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,
+        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = default_points_per_orbit,
         "options"_a = IntegratorOptions{}, "ensemble"_a = EnsembleOptions{},
         "simulate_nonlinear over alpha0 + i step and every rtol of `ensemble` (serially), with the distribution "
         "of net full turns, max |alpha| and final alpha.");
@@ -395,7 +395,7 @@ void register_nonlinear(py::module_& m) {
           return assess_nonlinear(model, alpha0, alpha_rate0, orbits, curve, points_per_orbit, options,
                                   predictability, ensemble, always_ensemble);
         },
-        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = 400,
+        "model"_a, "alpha0"_a, "alpha_rate0"_a, "orbits"_a, "curve"_a = py::none(), "points_per_orbit"_a = default_points_per_orbit,
         "options"_a = IntegratorOptions{}, "predictability"_a = PredictabilityOptions{},
         "ensemble"_a = EnsembleOptions{}, "always_ensemble"_a = false,
         "simulate_nonlinear's run judged: its Predictability and, when chaotic (or always_ensemble), the "

@@ -38,7 +38,7 @@ void register_roll_yaw(py::module_& m) {
                     "(trace, sum of principal 2 x 2 minors, of 3 x 3 minors, det) of the monodromy [-]")
       .def_readonly("tolerance", &RollYawSpectrum::tolerance, "tau, the invariants' tolerance [-]")
       .def_readonly("repeated", &RollYawSpectrum::repeated, "+1 or -1 when that multiplier is repeated, else 0 [-]");
-  m.def("roll_yaw_spectrum", &roll_yaw_spectrum, "monodromy"_a, "error_estimate"_a, "boundary_tolerance"_a = 1e-8,
+  m.def("roll_yaw_spectrum", &roll_yaw_spectrum, "monodromy"_a, "error_estimate"_a, "boundary_tolerance"_a = default_boundary_tolerance,
         "invariant_error"_a = -1.0,
         "The roll-yaw class of a 4 x 4 monodromy whose entries are accurate to error_estimate [-] (and whose "
         "invariants to invariant_error [-], when >= 0: tau is then 10 times it).");

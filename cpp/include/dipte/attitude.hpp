@@ -90,7 +90,7 @@ std::shared_ptr<const aero::PanelAero> attitude_panels(const aero::GeometryCoupl
 /// of the curve and every derivative; InputError when both a curve and panels are given.
 AttitudeHistory simulate_attitude(const PitchModel& model, const AttitudeInitial& initial, double orbits,
                                   const std::optional<MomentCurve>& curve = std::nullopt,
-                                  int points_per_orbit = 400, const IntegratorOptions& options = {},
+                                  int points_per_orbit = default_points_per_orbit, const IntegratorOptions& options = {},
                                   std::shared_ptr<const aero::PanelAero> panels = nullptr);
 
 }  // namespace dipte
