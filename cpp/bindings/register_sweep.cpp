@@ -191,7 +191,7 @@ void register_sweep(py::module_& m) {
         "about every spec's progress_interval (0.2 s); Ctrl-C stops it. Returns a dict of NumPy arrays and inputs.");
 
   m.attr("mathieu_fast_options") = MathieuChartSpec{}.options.fast;  // a Mathieu chart's fast-path default
-  m.attr("roll_yaw_class_legend") = kRollYawClassLegend;  // what chart files say the roll-yaw codes mean
+  m.attr("roll_yaw_class_legend") = roll_yaw_class_legend();  // what chart files say the roll-yaw codes mean
   using PointValues = RealArray;
   m.def("evaluate_points_dipte",
         [](const ModelSpec& model, const std::vector<std::string>& names, const PointValues& values,
