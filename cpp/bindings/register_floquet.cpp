@@ -178,7 +178,7 @@ void register_floquet(py::module_& m) {
         if (s.classification == StabilityClass::stable) return head + "elliptic)";
         return head + "exponent " + format_value(s.exponent) + " per unit of T (1/s for a pitch model))";
       });
-  m.def("hill_spectrum", &hill_spectrum, "phi"_a, "period"_a, "boundary_tolerance"_a = 1e-8, "Multipliers and class of Hill's equation from phi = tr(Phi_H)/2 [-], period [s] and boundary tolerance [-].");
+  m.def("hill_spectrum", &hill_spectrum, "phi"_a, "period"_a, "boundary_tolerance"_a = default_boundary_tolerance, "Multipliers and class of Hill's equation from phi = tr(Phi_H)/2 [-], period [s] and boundary tolerance [-].");
 
   py::class_<FloquetResult>(m, "FloquetResult", "Both monodromies and every check (docs/model.md).")
       .def_readonly("hill_monodromy", &FloquetResult::hill_monodromy, "Phi_H over one period, state (beta [rad], beta' [rad/s]): entries [-], [s]; [1/s], [-]")
@@ -227,7 +227,7 @@ void register_floquet(py::module_& m) {
       });
 
   m.def("floquet_cvode", &floquet_cvode, "system"_a, "options"_a = IntegratorOptions{},
-        "boundary_tolerance"_a = 1e-8, py::call_guard<Interruptible>(),
+        "boundary_tolerance"_a = default_boundary_tolerance, py::call_guard<Interruptible>(),
         "Reference path: CVODE integrates both monodromies over one period.");
   m.def("floquet_fast",
         [](const PeriodicSystem& system, const FastOptions& options, double boundary_tolerance) {
@@ -239,7 +239,7 @@ void register_floquet(py::module_& m) {
           if (options.error_estimate && !r.error_estimate_trusted) warn_untrusted_estimate("floquet_fast");
           return r;
         },
-        "system"_a, "options"_a = FastOptions{}, "boundary_tolerance"_a = 1e-8,
+        "system"_a, "options"_a = FastOptions{}, "boundary_tolerance"_a = default_boundary_tolerance,
         "Fast path: 6th-order Magnus on a fixed grid, with a Richardson error estimate; "
         "UntrustedEstimateWarning when the estimate is not trusted (error_estimate_trusted).");
   py::class_<StabilityMargin>(m, "StabilityMargin",
@@ -357,7 +357,14 @@ void register_floquet(py::module_& m) {
                     "The largest change of the invariants c1, c2 between samples [-]")
       .def_readonly("evaluations", &RollYawMargin::evaluations, "Roll-yaw Floquet analyses the search made [-]")
       .def_property_readonly("distance", &RollYawMargin::distance,
-                             "Distance to the nearer boundary [the parameter's unit] (None: none found)");
+                             "Distance to the nearer boundary [the parameter's unit] (None: none found)")
+      .def("__repr__", [](const RollYawMargin& r) {
+        const std::string unit = parameter_unit(r.parameter);
+        auto text = [&](const std::optional<double>& x) { return x ? with_unit(*x, unit) : std::string("None"); };
+        return "RollYawMargin(" + r.parameter + " = " + with_unit(r.value, unit) + ", " + to_string(r.design_class) +
+               ": below " + text(r.below) + ", above " + text(r.above) + ", within +- " + with_unit(r.span, unit) +
+               ", about " + to_string(r.reference) + ", " + std::to_string(r.evaluations) + " analyses)";
+      });
   m.def("fast_path_isa", &fast_path_isa,
         "The instruction set the fast path runs on (avx512, avx2 or baseline; DIPTE_SIMD "
         "forces one). Results are bit-identical for every variant.");

@@ -428,7 +428,18 @@ def roll_yaw_margin_dict(m: RollYawMargin, unit: str) -> dict:
 
 
 def format_roll_yaw_margin(d: dict) -> str:
-    """One line of text for roll_yaw_margin_dict's margin."""
+    """One line of text (and notes below it) for a roll-yaw margin, as `dipte floquet --margins` prints it.
+
+    Parameters
+    ----------
+    d : dict
+        A margin as roll_yaw_margin_dict gives it (numbers as {value, unit}).
+
+    Returns
+    -------
+    str
+        The text, indented for the CLI's list of margins.
+    """
     unit = d["design_value"]["unit"]
     unit = "" if unit == "-" else " " + unit  # dimensionless: no unit word
     side = lambda x: "none" if x["value"] is None else f"{x['value']:.8g}"  # noqa: E731

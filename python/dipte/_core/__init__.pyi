@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import aero
-__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AttitudeHistory', 'AttitudeInitial', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'RollYawChart', 'RollYawResult', 'RollYawSpectrum', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UntrustedEstimateWarning', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'attitude_torque', 'chart_bytes', 'chart_spec', 'check_choice', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'choices', 'config_choices', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'default_margin_span', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'mathieu_fast_options', 'max_gas_temperature', 'max_molar_mass', 'min_gas_temperature', 'min_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'roll_yaw_chart', 'roll_yaw_class_legend', 'roll_yaw_floquet', 'roll_yaw_matrix_at', 'roll_yaw_spectrum', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_attitude', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stability_margin_about_motion', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
+__all__: list[str] = ['AeroCoefficients', 'AffineSystem', 'AttitudeHistory', 'AttitudeInitial', 'AxisConfig', 'BasisFit', 'BasisOptions', 'BasisSeries', 'Bifurcation', 'Cancelled', 'CoefficientSource', 'Config', 'Continuation', 'ContinuationPoint', 'ConvergenceError', 'DensityProfile', 'DipteChartSpec', 'Distribution', 'ElementRates', 'EnsembleOptions', 'Environment', 'Error', 'ExactSource', 'FastOptions', 'FitSource', 'FittedQuantity', 'FiveNumberSummary', 'FloquetResult', 'GridBound', 'HillSpectrum', 'InputError', 'IntegratorOptions', 'IntegratorStats', 'Jacobi', 'LyapunovCoefficients', 'LyapunovReduction', 'MathieuChartSpec', 'MathieuSystem', 'MissionElements', 'MissionOptions', 'MissionResult', 'ModelSpec', 'ModelSystem', 'MomentCurve', 'NonlinearAssessment', 'NonlinearEnsemble', 'NonlinearLyapunov', 'NonlinearPitchHistory', 'Orbit', 'OrbitSamples', 'OrbitState', 'OrbitStates', 'Parameter', 'PeriodicMotion', 'PeriodicSpline', 'PeriodicSystem', 'PitchCoefficientArrays', 'PitchHistory', 'PitchModel', 'PitchSummary', 'Predictability', 'PredictabilityOptions', 'ResidualStats', 'RollYawChart', 'RollYawMargin', 'RollYawResult', 'RollYawSpectrum', 'SeriesSystem', 'SolverError', 'StabilityMargin', 'StableBand', 'StableBands', 'SweepAxis', 'SweepOptions', 'TabulatedSystem', 'UntrustedEstimateWarning', 'UqOptions', 'Vehicle', 'aero', 'assess_nonlinear', 'attitude_torque', 'chart_bytes', 'chart_spec', 'check_choice', 'check_config', 'check_distributions', 'check_interrupt', 'check_support', 'choices', 'config_choices', 'config_keys', 'config_profile', 'config_vehicle', 'continue_periodic_motion', 'default_config_toml', 'default_margin_span', 'drag_rates_per_orbit', 'earth_j2', 'earth_mu', 'earth_radius', 'earth_rotation_rate', 'ellipj', 'ellipk', 'evaluate_points_dipte', 'evaluate_points_mathieu', 'fast_path_isa', 'fit_basis', 'five_number_summary', 'flight_path_angle', 'floquet_cvode', 'floquet_fast', 'forcing_acceleration', 'geometry_keys', 'held_out_times', 'hill_class_legend', 'hill_spectrum', 'integrator_options', 'j2_rates_per_orbit', 'linear_axis', 'load_config', 'log_axis', 'lyapunov_reduction', 'make_pitch_model', 'make_source', 'mathieu_fast_options', 'max_gas_temperature', 'max_molar_mass', 'min_gas_temperature', 'min_molar_mass', 'mission_options', 'model_from_config', 'nearest_name', 'nonlinear_ensemble', 'nonlinear_lyapunov', 'nonlinear_predictability', 'orbit_time_grid', 'parameter', 'parameters', 'parameters_markdown', 'parse_config', 'periodic_motion', 'plate_moment_curve', 'read_f107_file', 'require_gas_temperature', 'require_molar_mass', 'residual_stats', 'roll_yaw_chart', 'roll_yaw_class_legend', 'roll_yaw_floquet', 'roll_yaw_margin', 'roll_yaw_margin_span', 'roll_yaw_matrix_at', 'roll_yaw_points', 'roll_yaw_spectrum', 'run_mission', 'sample_exact', 'sample_orbit', 'sampled_range', 'simulate_attitude', 'simulate_linear', 'simulate_nonlinear', 'simulate_pitch', 'solar_profile', 'solve_kepler', 'spec_orbit', 'stability_margin', 'stability_margin_about_motion', 'stable_bands', 'summarize_pitch', 'sweep_dipte', 'sweep_mathieu', 'sweep_options', 'sweep_system', 'uncertain_parameter', 'uncertain_parameter_names', 'velocity_direction', 'with_parameter']
 class Error(RuntimeError):
     """
     Base of every dipte error.
@@ -1204,7 +1204,7 @@ class ModelSpec:
         """
         A registry parameter's value (in its unit: see parameters()).
         """
-    def with_options(self, forcing: typing.Literal['kepler', 'paper', 'none'] | None = None, gravity_gradient: bool | None = None, source: str | None = None, profile: DensityProfile | None = None, fit_sampling: typing.Literal['uniform', 'paper'] | None = None, co_rotating: bool | None = None) -> ModelSpec:
+    def with_options(self, forcing: typing.Literal['kepler', 'paper', 'none'] | None = None, gravity_gradient: bool | None = None, source: typing.Literal['exact', 'fit'] | None = None, profile: DensityProfile | None = None, fit_sampling: typing.Literal['uniform', 'paper'] | None = None, co_rotating: bool | None = None) -> ModelSpec:
         """
         A copy with the forcing ('kepler', 'paper', 'none'), the gravity gradient, the source ('exact', 'fit'), the density profile, the fit's sampling ('uniform', 'paper') or the co-rotating atmosphere changed.
         """
@@ -1821,6 +1821,106 @@ class StableBands:
         """
         The design value [the parameter's unit]
         """
+class RollYawMargin:
+    """
+    How far a registry parameter moves before the roll-yaw verdict changes between unstable and not unstable (docs/model.md, "Roll-yaw margins"); None where no boundary lies within the searched span.
+    """
+    def __getstate__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: tuple) -> None:
+        ...
+    @property
+    def about_note(self) -> str:
+        """
+        Why the reference fell back to alpha = 0 ('' otherwise)
+        """
+    @property
+    def above(self) -> float | None:
+        """
+        Nearest boundary above the value [the parameter's unit] (None: none within the span)
+        """
+    @property
+    def below(self) -> float | None:
+        """
+        Nearest boundary below the value [the parameter's unit] (None: none within the span)
+        """
+    @property
+    def class_above(self) -> str | None:
+        """
+        The class just past the boundary above (None: no boundary)
+        """
+    @property
+    def class_below(self) -> str | None:
+        """
+        The class just past the boundary below (None: no boundary)
+        """
+    @property
+    def design_class(self) -> str:
+        """
+        The roll-yaw class at the design value
+        """
+    @property
+    def distance(self) -> float | None:
+        """
+        Distance to the nearer boundary [the parameter's unit] (None: none found)
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Roll-yaw Floquet analyses the search made [-]
+        """
+    @property
+    def guaranteed(self) -> bool:
+        """
+        Always False: a stepped search
+        """
+    @property
+    def max_invariant_step(self) -> float:
+        """
+        The largest change of the invariants c1, c2 between samples [-]
+        """
+    @property
+    def parameter(self) -> str:
+        """
+        Name of the parameter searched
+        """
+    @property
+    def reference(self) -> str:
+        """
+        The pitch motion linearised about: 'periodic_motion' or 'alpha_zero'
+        """
+    @property
+    def reference_ends_above(self) -> float | None:
+        """
+        Where the periodic reference is lost above the value before a boundary [the parameter's unit] (None: not lost)
+        """
+    @property
+    def reference_ends_below(self) -> float | None:
+        """
+        Where the periodic reference is lost below the value before a boundary [the parameter's unit] (None: not lost)
+        """
+    @property
+    def searched_above(self) -> float:
+        """
+        Highest value searched [the parameter's unit]
+        """
+    @property
+    def searched_below(self) -> float:
+        """
+        Lowest value searched [the parameter's unit]
+        """
+    @property
+    def span(self) -> float:
+        """
+        Searched value +- span [the parameter's unit]
+        """
+    @property
+    def value(self) -> float:
+        """
+        The design value [the parameter's unit]
+        """
 class SweepAxis:
     """
     A chart axis: parameter name and values.
@@ -1964,7 +2064,7 @@ class DipteChartSpec:
         The roll-yaw verdict beside pitch's at every cell (false: the pitch chart alone)
         """
     @roll_yaw.setter
-    def roll_yaw(self, arg0: bool) -> None:
+    def roll_yaw(self, value: bool) -> None:
         ...
     @property
     def roll_yaw_reference(self) -> str:
@@ -1972,7 +2072,7 @@ class DipteChartSpec:
         The roll-yaw reference: 'periodic_motion' or 'alpha_zero'
         """
     @roll_yaw_reference.setter
-    def roll_yaw_reference(self, arg0: str) -> None:
+    def roll_yaw_reference(self, value: str) -> None:
         ...
     @property
     def threads(self) -> int:
@@ -3121,7 +3221,7 @@ class AttitudeHistory:
     @property
     def moment_model(self) -> str:
         """
-        'curve' or 'small_angle' (C_m = C_ma alpha)
+        'panels' (the geometry's panel model at every step), 'curve' or 'small_angle' (C_m = C_ma alpha)
         """
     @property
     def pitch(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -3690,7 +3790,7 @@ def assess_nonlinear(model: PitchModel, alpha0: typing.SupportsFloat | typing.Su
     """
     simulate_nonlinear's run judged: its Predictability and, when chaotic (or always_ensemble), the NonlinearEnsemble whose distribution replaces the single run's figures.
     """
-def attitude_torque(model: PitchModel, curve: MomentCurve | None, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+def attitude_torque(model: PitchModel, curve: MomentCurve | None, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], geometry: typing.Any = None) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
     """
     (gravity, aero): the body-axis torques [N m] at t [s] for the state (q_w, q_x, q_y, q_z [-], omega_x, omega_y, omega_z [rad/s]) of simulate_attitude.
     """
@@ -3854,6 +3954,35 @@ def make_pitch_model(spec: ModelSpec) -> PitchModel:
     """
     The spec's PitchModel (its source built over its orbit).
     """
+def make_source(orbit: Orbit, profile: DensityProfile, source: typing.Literal['exact', 'fit'] = 'exact', samples: typing.SupportsInt | typing.SupportsIndex = 502, sampling: typing.Literal['uniform', 'paper'] = 'uniform', co_rotating: bool = True) -> CoefficientSource:
+    """
+    The coefficient source over an orbit.
+    
+    Parameters
+    ----------
+    orbit : Orbit
+        The orbit.
+    profile : DensityProfile
+        The density profile.
+    source : str
+        'exact' (Kepler + profile) or 'fit' (elliptic-basis series of the fit's samples).
+    samples : int
+        Samples of the fit [-] (source 'fit' only).
+    sampling : str
+        How the fit's samples are placed (source 'fit' only).
+    co_rotating : bool
+        The air turns with the Earth (default) or is at rest (docs/model.md).
+    
+    Returns
+    -------
+    CoefficientSource
+        The source, for PitchModel.
+    
+    Raises
+    ------
+    InputError
+        Where `source` or `sampling` is not one of its names.
+    """
 def mission_options(config: Config, model: ModelSpec) -> MissionOptions:
     """
     The MissionOptions of a configuration's [mission] and [orbit] keys (the geometry's C_D and mass with aero.model = 'geometry').
@@ -3930,9 +4059,21 @@ def roll_yaw_floquet(model: PitchModel, curve: MomentCurve | None = None, *, ref
     """
     Roll-yaw Floquet analysis of the model about the reference pitch motion: 'periodic_motion' (the forced periodic pitch, kepler forcing) or 'alpha_zero' (a comparison only); path 'cvode' (the default) or 'fast' (sixth-order Magnus, Richardson's estimate).
     """
+def roll_yaw_margin(spec: ModelSpec, parameter: str, span: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, *, reference: typing.Literal['periodic_motion', 'alpha_zero'] = 'periodic_motion', integrator: IntegratorOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, xtol: typing.SupportsFloat | typing.SupportsIndex = 1e-06, max_invariant_step: typing.SupportsFloat | typing.SupportsIndex = 0.1, min_samples: typing.SupportsInt | typing.SupportsIndex = 16) -> RollYawMargin:
+    """
+    The roll-yaw margin of the spec's design value of a registry parameter within value +- span [its unit]: the nearest value on each side whose roll-yaw class is unstable (for an unstable design: not unstable), each sample roll_yaw_floquet of the spec (reference, integrator, boundary_tolerance as there); a stepped search (at least min_samples per side, the invariants c1, c2 changing by at most max_invariant_step between samples), boundaries bisected to xtol |value| (xtol at 0). curve: C_m(alpha) of the periodic reference (None: C_ma alpha).
+    """
+def roll_yaw_margin_span(name: str, spec: ModelSpec) -> float:
+    """
+    The default roll-yaw margin span of a parameter at a spec [its unit]: the registry's margin span, else 0.3 of I_xx or I_zz, 1 for a lateral derivative.
+    """
 def roll_yaw_matrix_at(model: PitchModel, t: typing.SupportsFloat | typing.SupportsIndex, alpha: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_accel: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
     """
     A(t) [1/s^2, 1/s] of x' = A x, x = (phi [rad], psi [rad], phi' [rad/s], psi' [rad/s]), of the model at t [s] about the reference pitch alpha [rad], alpha' [rad/s], alpha'' [rad/s^2]: what both paths integrate.
+    """
+def roll_yaw_points(spec: ModelSpec, names: collections.abc.Sequence[str], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], curve: MomentCurve | None = None, *, reference: typing.Literal['periodic_motion', 'alpha_zero'] = 'periodic_motion', progress: typing.Any = None) -> dict:
+    """
+    The roll-yaw verdict (roll_yaw_floquet) at each row of values (n, len(names)) [the parameters' units; names: registry parameters and f107]: a dict of 'classes' (codes of the roll-yaw classes, -1 where no periodic reference exists), 'spectral_radius' [-] per orbit (NaN there), 'reference' and 'note' (why the reference is alpha_zero, '' otherwise). curve: C_m(alpha) of the periodic reference.
     """
 def roll_yaw_spectrum(monodromy: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"], error_estimate: typing.SupportsFloat | typing.SupportsIndex, boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, invariant_error: typing.SupportsFloat | typing.SupportsIndex = -1.0) -> RollYawSpectrum:
     """
@@ -3954,9 +4095,9 @@ def sampled_range(d: Distribution) -> tuple[float, float]:
     """
     (lowest, highest) value a sample of d can take [the parameter's unit].
     """
-def simulate_attitude(model: PitchModel, initial: AttitudeInitial, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ...) -> AttitudeHistory:
+def simulate_attitude(model: PitchModel, initial: AttitudeInitial, orbits: typing.SupportsFloat | typing.SupportsIndex, curve: MomentCurve | None = None, points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, options: IntegratorOptions = ..., geometry: typing.Any = None) -> AttitudeHistory:
     """
-    Integrates the rigid body's attitude (quaternion, Euler's equations) with CVODE from apogee over `orbits` periods under the exact gravity gradient and the model's aerodynamic derivatives (docs/attitude.md).
+    Integrates the rigid body's attitude (quaternion, Euler's equations) with CVODE from apogee over `orbits` periods under the exact gravity gradient and the model's aerodynamic derivatives, or with geometry (a GeometryCoupling) the panel model's moment at every step (docs/attitude.md).
     """
 def simulate_linear(coefficients: collections.abc.Callable, alpha0: typing.SupportsFloat | typing.SupportsIndex, alpha_rate0: typing.SupportsFloat | typing.SupportsIndex, times: numpy.typing.ArrayLike, options: IntegratorOptions = ...) -> PitchHistory:
     """
