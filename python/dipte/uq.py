@@ -437,7 +437,7 @@ def convergence(indicators: Mapping, replica: np.ndarray, method: str, confidenc
 
 
 def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray, replica: np.ndarray,
-                  confidence: float) -> dict:
+                  confidence: float) -> list[dict]:
     """First-order and total Sobol indices of an output.
 
     With base samples f(A), f(B) and f(AB_i) (A with column i from B):
@@ -493,7 +493,7 @@ def sobol_indices(f_a: np.ndarray, f_b: np.ndarray, f_ab: np.ndarray, replica: n
     return out
 
 
-def rank_correlations(values: np.ndarray, outputs: Mapping) -> dict:
+def rank_correlations(values: np.ndarray, outputs: Mapping) -> list[dict]:
     """Spearman's rank correlation of each input column with each output.
 
     NaN for a constant column or output.
