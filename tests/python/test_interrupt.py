@@ -130,7 +130,9 @@ def test_dipte_sweep_stops_inside_its_long_loop(tmp_path, signum, code, word):
     # then); it must exit with 130 or 143, say so in one line and leave nothing.
     exe = shutil.which("dipte_sweep", path=str(BIN))
     assert exe, "dipte_sweep is installed beside the interpreter"
-    with subprocess.Popen([exe, "--set", "model.source='fit'", "--set", "model.fit_samples=300000", "--set",
+    # A fit source of the default size: its fit is done before the first progress line (a
+    # 300000-sample fit took 40 CPU s there and tested nothing more).
+    with subprocess.Popen([exe, "--set", "model.source='fit'", "--set",
                            BIG_CHART, "--csv", "c.csv"], cwd=tmp_path, stdout=subprocess.DEVNULL,
                           stderr=subprocess.PIPE, text=True) as proc:
         try:

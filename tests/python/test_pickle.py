@@ -230,8 +230,10 @@ EXAMPLES = {
     "dipte._core.BasisFit": fit,
     "dipte._core.FittedQuantity": lambda: _core.FitSource(_core.spec_orbit(spec()), spec().profile, 202).density,
     "dipte._core.StabilityMargin": lambda: _core.stability_margin(model(), "cma", 1.0),
-    "dipte._core.RollYawMargin": lambda: _core.roll_yaw_margin(spec(), "inertia_zz", 0.004, reference="alpha_zero",
-                                                               min_samples=4),
+    # At the defaults (0.4 s): on spec() the search did not end within a minute (docs/model.md,
+    # "Roll-yaw margins": its cost is not bounded yet).
+    "dipte._core.RollYawMargin": lambda: _core.roll_yaw_margin(_core.ModelSpec(), "inertia_zz", 0.004,
+                                                               reference="alpha_zero", min_samples=4),
     "dipte._core.StableBand": lambda: _core.stable_bands(model(), "cma", -3.0, 0.0).bands[0],
     "dipte._core.StableBands": lambda: _core.stable_bands(model(), "cma", -3.0, 0.0),
     "dipte._core.LyapunovReduction": lambda: _core.lyapunov_reduction(model(), 104),
