@@ -739,7 +739,7 @@ class UqResult:
             np.savez(buffer, names=np.array(self.names), values=self.values, unit=self.unit, block=self.block,
                      replica=self.replica, summary_json=np.array(text),
                      **{k: self.results[k] for k in FIELDS},
-                     **{f"roll_yaw_{k}": np.asarray(v) for k, v in self.roll_yaw.items()})
+                     **{f"roll_yaw_sample_{k}": np.asarray(v) for k, v in self.roll_yaw.items()})
             written.append(atomic_write_bytes(npz, buffer.getvalue()))
         if json_path is not None:
             written.append(atomic_write_bytes(json_path, (text + "\n").encode()))
@@ -777,9 +777,11 @@ class UqResult:
                     raise z.error(f"has array '{key}' holding {a.min().item()}, expected integers >= 0")
             samples = int(np.sum(block == 0))
             roll_yaw = {}
-            if "roll_yaw_classes" in z._z.files:
-                roll_yaw = {"classes": z.array("roll_yaw_classes", "iu", shape=(samples,)),
-                            "spectral_radius": z.array("roll_yaw_spectral_radius", "f", shape=(samples,))}
+            # Named roll_yaw_sample_*: one per probability sample (block 0), not one per result row
+            # as the chart-field names roll_yaw_class ... that read_fields reads.
+            if "roll_yaw_sample_classes" in z._z.files:
+                roll_yaw = {"classes": z.array("roll_yaw_sample_classes", "iu", shape=(samples,)),
+                            "spectral_radius": z.array("roll_yaw_sample_spectral_radius", "f", shape=(samples,))}
             return cls(names=names, values=values, unit=unit, block=block, replica=replica,
                        results=read_fields(z, (m,)), summary=z.json("summary_json"), roll_yaw=roll_yaw)
 

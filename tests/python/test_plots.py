@@ -380,6 +380,25 @@ def test_content_attitude_history():
     assert _legends_off_the_data(fig) == 2
 
 
+def test_content_roll_yaw_chart():
+    spec = dipte.ModelSpec()
+    J = spec.vehicle.inertia
+    grid = dipte.floquet.roll_yaw_chart([dipte.axis("inertia_zz", 0.040, 0.044, 3),
+                                         dipte.axis("inertia_xx", 0.006, 0.008, 2)], spec, reference="alpha_zero")
+    design = ((J - spec.vehicle.inertia_zz) / spec.vehicle.inertia_xx, (J - spec.vehicle.inertia_xx) / spec.vehicle.inertia_zz)
+    fig, (ax,) = _drawn(plots.plot_roll_yaw_chart, grid, panels=1, inertia=J, design=design)
+    # The cells in the (k_R, k_Y) plane, one per chart cell, coloured by its class (inertia_xx first).
+    mesh = ax.collections[0]
+    np.testing.assert_array_equal(np.asarray(mesh.get_array()).ravel(), np.asarray(grid["classes"]).T.ravel())
+    ixx, izz = 0.0065, 0.042  # a point inside the chart: its k_R, k_Y inside the axes' limits
+    lo, hi = ax.get_xlim()
+    assert lo <= (J - izz) / ixx <= hi
+    star = [l for l in ax.get_lines() if l.get_marker() == "*"][0]
+    assert (star.get_xdata()[0], star.get_ydata()[0]) == design
+    assert ax.get_xlabel().startswith("k_R") and ax.get_ylabel().startswith("k_Y")
+    assert _legends_off_the_data(fig) == 1
+
+
 def test_content_continuation():
     branch = dipte.nonlinear.continue_periodic_motion(dipte.ModelSpec(co_rotating=False), "cma", -1.84, -1.9)
     fig, (top, bottom) = _drawn(plots.plot_continuation, branch, panels=2)
