@@ -1,9 +1,19 @@
 """Shared fixtures: golden values read from tests/golden/values.txt (also read by GoogleTest)."""
 from __future__ import annotations
 
+import signal
 from pathlib import Path
 
 import pytest
+
+# A run started as a background job of a non-interactive shell (`bash .ci/run &`) inherits SIGINT
+# ignored (POSIX), and Python then leaves it ignored, so a raised SIGINT does nothing. The
+# interruption tests raise SIGINT and expect what a terminal's Ctrl-C gives (Python's
+# KeyboardInterrupt, and the default disposition in the programs they start), so the tests run
+# with Python's default handler whatever started them. (dipte itself leaves an ignored SIGINT
+# ignored: that is its parent's choice.)
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 ROOT = Path(__file__).resolve().parents[2]
 
