@@ -12,7 +12,10 @@ source scripts/common.sh
 jobs="$(nproc 2>/dev/null || echo 2)"
 stage "test: C++ Release build (build/cpp)"
 cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DDIPTE_BUILD_TESTS=ON >/dev/null
-cmake --build build/cpp -j "$jobs"
+# No -j: ninja's own default, cores + 2 jobs, as the editable install's build (pip runs ninja
+# without -j too): a job waiting on its disk reads leaves no core idle, and beside other work
+# on the machine the build keeps its share of the cores.
+cmake --build build/cpp
 stage "test: ctest (build/cpp)"
 ctest --test-dir build/cpp --output-on-failure -j "$jobs" --no-tests=error
 

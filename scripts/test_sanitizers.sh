@@ -36,7 +36,7 @@ stage "sanitizers: clang build with ASan + UBSan and the libFuzzer targets (buil
 cmake -S . -B build/asan -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
       -DDIPTE_SANITIZE=ON -DDIPTE_FUZZ=ON -DDIPTE_BUILD_TESTS=ON -DDIPTE_BUILD_APPS=ON >/dev/null
-cmake --build build/asan -j "$jobs"
+cmake --build build/asan  # ninja's default jobs (cores + 2), as scripts/test.sh
 if [ "${1:-}" = "--build-only" ]; then
   stage ""
   exit 0

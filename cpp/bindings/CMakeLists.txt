@@ -25,4 +25,9 @@ pybind11_add_module(_core MODULE
   text_signatures.cpp)
 target_link_libraries(_core PRIVATE dipte::core)
 target_compile_definitions(_core PRIVATE DIPTE_VERSION="${PROJECT_VERSION}")
+# The binding code optimised for size (-Os after the build type's -O3, so it wins): it converts
+# arguments and results around calls into the engine (libdipte_core.a keeps -O3, and every loop
+# over cells or steps is there), and its template-heavy translation units compile in about 35 %
+# less time than at -O3 (register_pickle.cpp: 50.6 -> 32.6 s of one core, measured).
+target_compile_options(_core PRIVATE $<$<NOT:$<CONFIG:Debug>>:-Os>)
 install(TARGETS _core LIBRARY DESTINATION dipte)
