@@ -389,6 +389,14 @@ class _Case:
         tightly, with the same search, so it finds the same boundaries to its tolerance."""
         return 1e-8 if self.quick else 1e-12
 
+    @property
+    def stiff_cma_factor(self) -> float:
+        """How far "What Hill stability needs" searches C_ma on the stiffer side, in units of
+        max(1, |C_ma|): 100 (full), 10 (quick). The bands' count, and so the search's cost, grows
+        as the square root of the stiffness: 100 x the default C_ma takes 6 s of the quick
+        report's 14 s of computing, and 35 s with the 3U geometry's C_ma (-25 /rad)."""
+        return 10.0 if self.quick else 100.0
+
 
 def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     """The analysis: every number of the report and the data of every figure, nothing written.
@@ -419,6 +427,9 @@ def compute(config, quick: bool = False, quiet: bool = True) -> Results:
     stage = _Stages(quiet, 11)
     case = _Case(config, model_from_config(config), quick, quiet)
     spec = case.spec
+    # The configured chart (its axes' names, values and size) checked before any stage, as
+    # `dipte config --check` does: a bad axis fails at once, not after the stages before the charts.
+    chart_spec(config, spec)
     R: dict = {"meta": {"dipte_version": __version__, "quick": quick, "fast_path_isa": fast_path_isa()},
                "design_point": _design_point(case)}
     figs: dict = {}
@@ -639,7 +650,7 @@ def _needs(case: _Case) -> tuple:
     physical = case.physical
     cma0, sigma0, J0 = physical.coefficients.cma, physical.vehicle.sigma, physical.vehicle.inertia
     apogee0 = physical.apogee_km
-    ranges = {"cma": (cma0 - 100.0 * max(1.0, abs(cma0)), cma0), "sigma": (-1.0, 1.0),
+    ranges = {"cma": (cma0 - case.stiff_cma_factor * max(1.0, abs(cma0)), cma0), "sigma": (-1.0, 1.0),
               "inertia": (0.5 * J0, 2.0 * J0),
               "apogee_km": (max(physical.perigee_km + 50.0, apogee0 - 300.0), apogee0 + 300.0)}
     design = {"cma": cma0, "sigma": sigma0, "inertia": J0, "apogee_km": apogee0}
@@ -1779,7 +1790,8 @@ otherwise the search stepped so that rho changed by at most the stated amount be
 <h3>What Hill stability needs</h3>
 {_needs_note(R)}
 <p>The stable value nearest the design value of each parameter (the others at their design values), from every
-stable band in the range searched (stable_bands; C_ma on the stiffer side only).</p>
+stable band in the range searched (stable_bands; C_ma on the stiffer side only, to 100 max(1, |C_ma|) from the
+design value, 10 in a quick report).</p>
 {_table(nd_rows, ['parameter', 'unit', 'design value', 'nearest stable value', 'range searched', 'stable bands in it',
                    'guaranteed'])}
 <h3>Lyapunov's sufficient condition (the paper's criterion)</h3>

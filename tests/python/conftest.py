@@ -41,3 +41,25 @@ def golden():
 def dipte_orbit():
     import dipte
     return dipte.Orbit.from_altitudes_km(700, 200)
+
+
+@pytest.fixture(scope="session")
+def default_quick_results():
+    """report.compute(Config(), quick=True): the default quick report's numbers and figure data,
+    computed once per test process (about 15 s of CPU), for the tests that only read them or
+    render them again (an interrupted render). Read-only."""
+    import dipte
+    return dipte.report.compute(dipte.Config(), quick=True)
+
+
+@pytest.fixture(scope="session")
+def default_quick_report(tmp_path_factory, default_quick_results):
+    """(Report, folder) of `dipte.analyze(Config(), quick=True)`, once per test process, for the
+    test files that only read it (test_report.py, test_margin.py). analyze's compute stage is
+    `default_quick_results` (the same call analyze makes, not repeated); its render and publish
+    stages run here. Read-only: a test that changes or reruns a report makes its own."""
+    import dipte
+    out = tmp_path_factory.mktemp("default-quick-report")
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(dipte.report, "compute", lambda config, quick, quiet: default_quick_results)
+        return dipte.analyze(dipte.Config(), out, quick=True), out

@@ -324,15 +324,16 @@ def test_cli_interrupted_zarr_resumes(tmp_path, capsys, sig, code):
     _assert_same(_one_call_chart(), distributed.load_zarr(tmp_path / "c.zarr"))
 
 
-def test_analyze_charts_on_dask_processes(cluster, tmp_path):
+def test_analyze_charts_on_dask_processes(cluster, tmp_path, default_quick_report):
     """`dipte analyze --scheduler`: the report's charts of the configured model on the cluster,
-    the same numbers in results.json as the local report."""
+    the same numbers in results.json as the local report (the shared default quick report of
+    conftest.py, computed in this process)."""
     import json
     address, _ = cluster
-    for name, extra in (("local", []), ("cluster", ["--scheduler", address])):
-        r = _cli("analyze", "--quick", "--quiet", "-o", name, *extra, cwd=tmp_path)
-        assert r.returncode == 0, r.stderr
-    local, remote = (json.loads((tmp_path / n / "results.json").read_text())["charts"] for n in ("local", "cluster"))
+    r = _cli("analyze", "--quick", "--quiet", "-o", "cluster", "--scheduler", address, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    local, remote = (json.loads((folder / "results.json").read_text())["charts"]
+                     for folder in (default_quick_report[1], tmp_path / "cluster"))
     # The class shares and the largest error estimate (a last-bit change shows in it), not the times.
     assert local.pop("configured_axes") == remote.pop("configured_axes")
     for chart in local:

@@ -212,18 +212,18 @@ def test_margin_rotation_number_is_the_design_points(margins_and_scans):
 # ------------------------------------------------------------------------------ the report
 
 @pytest.fixture(scope="module")
-def quick_results(tmp_path_factory):
-    """results.json of one quick report (about half a minute): the same run as test_report.py's
-    fixture, which checks the rest of the report."""
-    out = tmp_path_factory.mktemp("report")
-    dipte.analyze(dipte.Config(), out, quick=True)
+def quick_results(default_quick_report):
+    """results.json of the default quick report (conftest.py: one per test process, shared with
+    test_report.py, which checks the rest of the report)."""
+    _, out = default_quick_report
     return json.loads((out / "results.json").read_text())
 
 
 def report_need_ranges():
-    """The ranges the report lists stable bands over (python/dipte/report.py, `need_ranges`)."""
+    """The ranges a quick report lists stable bands over (python/dipte/report.py, `_needs`: C_ma
+    to 10 max(1, |C_ma|) on the stiffer side, 100 in a full report)."""
     J0, apogee0 = SPEC.get("inertia"), SPEC.get("apogee_km")
-    return {"cma": (CMA0 - 100.0 * max(1.0, abs(CMA0)), CMA0), "sigma": (-1.0, 1.0),
+    return {"cma": (CMA0 - 10.0 * max(1.0, abs(CMA0)), CMA0), "sigma": (-1.0, 1.0),
             "inertia": (0.5 * J0, 2.0 * J0),
             "apogee_km": (max(SPEC.get("perigee_km") + 50.0, apogee0 - 300.0), apogee0 + 300.0)}
 
@@ -244,7 +244,7 @@ def test_report_margins_equal_engine(quick_results):
 
 def test_report_needs_equal_stable_bands(quick_results):
     """results.json's needs are stable_bands over the report's ranges (quick xtol 1e-8), and
-    cma_for_hill_stability is stable_bands(cma0 - 100 max(1, |cma0|), cma0).nearest_stable(cma0)."""
+    cma_for_hill_stability is stable_bands(cma0 - 10 max(1, |cma0|), cma0).nearest_stable(cma0)."""
     F = quick_results["floquet"]
     ranges = report_need_ranges()
     assert set(F["needs"]) == set(ranges)

@@ -21,11 +21,10 @@ from dipte.fit import PAPER_CHOICE
 from spec_reference import Reference
 
 
-@pytest.fixture(scope="module")
-def quick_report(tmp_path_factory):
-    out = tmp_path_factory.mktemp("report")
-    rep = dipte.analyze(dipte.Config(), out, quick=True)
-    return rep, out
+@pytest.fixture
+def quick_report(default_quick_report):
+    """(Report, folder) of the default quick report (conftest.py: one per test process)."""
+    return default_quick_report
 
 
 def test_outputs_exist(quick_report):
@@ -291,24 +290,34 @@ def test_bad_config_names_the_key(tmp_path, capsys):
     assert not (tmp_path / "r" / "report.html").exists()
 
 
-def test_interrupted_run_leaves_no_half_written_report(tmp_path, monkeypatch):
+def test_interrupted_run_leaves_no_half_written_report(tmp_path, monkeypatch, default_quick_results):
+    """Ctrl-C while the report's files are being written (at its third figure, some files already
+    staged): nothing published, and an earlier report in the folder left as it was. The computed
+    results are the shared quick run's (conftest.py), so that only the render is repeated; a
+    signal during the computation is test_a_signal_during_a_real_run_leaves_no_report's."""
+    from dipte import plots
     out = tmp_path / "r"
-    calls = []
+    saved = []
+    save = plots.save_figure
 
-    def interrupt(*args, **kwargs):
-        calls.append(1)
-        raise KeyboardInterrupt
+    def save_until_the_third(fig, path):
+        saved.append(path)
+        if len(saved) % 3 == 0:
+            raise KeyboardInterrupt
+        return save(fig, path)
 
-    monkeypatch.setattr(report_module, "_paper_vs_dipte", interrupt)
+    monkeypatch.setattr(report_module, "compute", lambda config, quick, quiet: default_quick_results)
+    monkeypatch.setattr(plots, "save_figure", save_until_the_third)
     with pytest.raises(KeyboardInterrupt):
         dipte.analyze(dipte.Config(), out, quick=True)
-    assert calls
+    assert len(saved) == 3 and all(".dipte-partial-" in str(p) for p in saved)
     assert not out.exists()  # nothing published, and the folder it made is gone
     # Into a folder that already holds a report: the earlier files stay as they were.
     out.mkdir()
     (out / "report.html").write_text("earlier")
     with pytest.raises(KeyboardInterrupt):
         dipte.analyze(dipte.Config(), out, quick=True)
+    assert len(saved) == 6
     assert [p.name for p in out.iterdir()] == ["report.html"] and (out / "report.html").read_text() == "earlier"
 
 
@@ -387,9 +396,13 @@ def test_a_second_analyze_into_the_same_folder_is_refused(tmp_path, monkeypatch)
     assert [p.name for p in out.iterdir()] == [".dipte-lock"]
 
 
-def test_json_output_is_standard(capsys):
+def test_json_output_is_standard(capsys, monkeypatch):
     """--json prints null where a figure is not a number (RFC 8259 has no NaN)."""
     import json as json_module
+    # The roll-yaw margins' searches (about 30 s of CPU at the defaults) are not this test's: one
+    # parameter at the quick settings (their output: test_roll_yaw_three_axes.py).
+    monkeypatch.setattr(cli, "roll_yaw_margins", lambda spec, curve: dipte.floquet.roll_yaw_margins(
+        spec, curve, ("inertia_zz",), quick=True))
     assert cli.main(["floquet", "--json", "--margins"]) == 0
     text = capsys.readouterr().out
     assert "NaN" not in text
