@@ -26,16 +26,31 @@ use_ccache() {
 use_ccache
 
 # stage NAME: a time-stamped marker on stderr, with the seconds the previous stage of the
-# same script took, so that a CI log tells where its time went.
+# same script took, in wall-clock time and in CPU time (user + system of the programs it ran
+# and waited for: what the stage costs whatever else shares the machine), so that a CI log
+# tells where its time went.
 _stage_name=""
 _stage_start=$SECONDS
+_stage_cpu=0
+# _cpu_seconds: the CPU seconds of this shell's finished children, into _cpu (bash's `times`,
+# run in this shell, not in a $(...) subshell, which would report its own children).
+_cpu_seconds() {
+  local file
+  file="$(mktemp)"
+  times >"$file"
+  _cpu=$(awk 'NR == 2 { s = 0; for (i = 1; i <= 2; i++) { split($i, a, "m"); sub("s", "", a[2]); s += a[1] * 60 + a[2] }
+                        printf "%.0f", s }' "$file")
+  rm -f "$file"
+}
 stage() {
-  local now=$SECONDS
+  local now=$SECONDS _cpu
+  _cpu_seconds
   if [ -n "$_stage_name" ]; then
-    echo "== [$(date -u +%H:%M:%S)] done: $_stage_name ($((now - _stage_start)) s)" >&2
+    echo "== [$(date -u +%H:%M:%S)] done: $_stage_name ($((now - _stage_start)) s, CPU $((_cpu - _stage_cpu)) s)" >&2
   fi
   _stage_name="$*"
   _stage_start=$now
+  _stage_cpu=$_cpu
   if [ -n "$_stage_name" ]; then
     echo "== [$(date -u +%H:%M:%S)] $_stage_name" >&2
   fi
