@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import statistics
 import time
 
@@ -74,6 +75,7 @@ def main():
     args = ap.parse_args()
     model = dipte.ModelSpec()
     options = dipte.timeline.MissionOptions(mass_kg=args.mass_kg, threads=args.threads)
+    load = os.getloadavg()[0]
     runs = [dipte.mission(model=model, options=options) for _ in range(args.repeat)]
     m = runs[0]
     total = statistics.median(r.seconds for r in runs)
@@ -81,7 +83,8 @@ def main():
     print(f"mission: {m.orbits} orbits, {m.lifetime_days:.3f} days ({m.end_reason}), {args.threads} threads, "
           f"median of {args.repeat}: {total:.3f} s in all ({1e6 * total / m.orbits:.1f} us per orbit), "
           f"decay {decay:.4f} s ({m.steps} steps, {m.rate_evaluations} rate evaluations); target <= 5 s: "
-          f"{'met' if total <= 5 else 'NOT met'}")
+          f"{'met' if total <= 5 else 'NOT met'} ({total / 5:.2f} x the target; load average {load:.1f} before, "
+          f"{os.getloadavg()[0]:.1f} after, on {os.cpu_count()} CPUs: a shared machine's times vary)")
     peer = []
     for _ in range(max(1, args.repeat // 2)):
         start = time.perf_counter()

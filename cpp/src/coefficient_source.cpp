@@ -62,9 +62,8 @@ AirFlow air_flow(const Orbit& orbit, double nu, bool co_rotating) {
   const double k = std::sqrt(earth_mu / p), c = std::cos(nu), sn = std::sin(nu);
   const double u = 1 + e * c, es = e * sn, r = p / u;
   // The air's in-plane turn W about h and its out-of-plane speed scale omega_E sin i [rad/s].
-  const double i = orbit.inclination();
-  const double W = co_rotating ? earth_rotation_rate * std::cos(i) : 0.0;
-  const double Ws = co_rotating ? earth_rotation_rate * std::sin(i) : 0.0;
+  const double W = co_rotating ? earth_rotation_rate * orbit.cos_inclination() : 0.0;
+  const double Ws = co_rotating ? earth_rotation_rate * orbit.sin_inclination() : 0.0;
   // Transverse x = r nu' - W r = k u - W p / u and radial y = r' = k e sin nu, with their
   // nu-derivatives (r = p / u, dr/dnu = r e sin nu / u).
   const double Wp_u2 = W * p / (u * u);
@@ -85,6 +84,7 @@ AirFlow air_flow(const Orbit& orbit, double nu, bool co_rotating) {
   f.path_angle_nu = N / D;
   f.path_angle_nunu = (N1 * D - N * D1) / (D * D);
   f.turn_rate = W;
+  f.cos_true_anomaly = c, f.sin_true_anomaly = sn;
   return f;
 }
 
@@ -136,6 +136,7 @@ Environment ExactSource::at(double t) const {
     return env;
   }
   const AirFlow f = air_flow(orbit_, s.true_anomaly, true);
+  env.cos_true_anomaly = f.cos_true_anomaly, env.sin_true_anomaly = f.sin_true_anomaly;
   env.speed = f.speed;
   env.speed_rate = f.speed_nu * s.true_anomaly_rate;
   set_flow(env, f);

@@ -29,7 +29,11 @@ double velocity_direction_rate(double e, double nu, double nu_rate) {
 
 double forcing_acceleration(Forcing forcing, double e, double nu, double nu1, double nu2) {
   if (forcing == Forcing::none) return 0;
-  const double c = std::cos(nu), s = std::sin(nu);
+  return forcing_acceleration_cs(forcing, e, std::cos(nu), std::sin(nu), nu1, nu2);
+}
+
+double forcing_acceleration_cs(Forcing forcing, double e, double c, double s, double nu1, double nu2) {
+  if (forcing == Forcing::none) return 0;
   const double D = 1 + e * e + 2 * e * c;
   if (forcing == Forcing::kepler) {
     const double g = (1 + e * c) / D, g1 = e * (1 - e * e) * s / (D * D);

@@ -35,17 +35,21 @@ void OrbitBasis::evaluate(double t, double* f) const {
   f[Q_squared] = q * q;
   // mu / r^3 with r = p / u, and 2 gamma from tan gamma = v / u (u = 1 + e cos nu,
   // v = e sin nu): cos 2 gamma = (u^2 - v^2) / D, sin 2 gamma = 2 u v / D, D = u^2 + v^2.
-  const double u = 1 + e * std::cos(env.true_anomaly), v = e * std::sin(env.true_anomaly);
+  // cos nu and sin nu once (the source's when it has them: the same bits either way).
+  const bool given = !std::isnan(env.cos_true_anomaly);
+  const double cos_nu = given ? env.cos_true_anomaly : std::cos(env.true_anomaly);
+  const double sin_nu = given ? env.sin_true_anomaly : std::sin(env.true_anomaly);
+  const double u = 1 + e * cos_nu, v = e * sin_nu;
   const double mu_r3 = earth_mu * (u / p) * (u / p) * (u / p);
   f[Q] = q;
-  f[theta_paper] = forcing_acceleration(Forcing::paper, e, env.true_anomaly, env.true_anomaly_rate,
-                                        env.true_anomaly_accel);
+  f[theta_paper] = forcing_acceleration_cs(Forcing::paper, e, cos_nu, sin_nu, env.true_anomaly_rate,
+                                           env.true_anomaly_accel);
   if (!source_->co_rotating()) {  // still air: the formulas in nu, kept for their bits
     const double D = u * u + v * v;
     f[G] = mu_r3 * (u * u - v * v) / D;
     f[H] = mu_r3 * 2 * u * v / D;
-    f[theta_kepler] = forcing_acceleration(Forcing::kepler, e, env.true_anomaly, env.true_anomaly_rate,
-                                           env.true_anomaly_accel);
+    f[theta_kepler] = forcing_acceleration_cs(Forcing::kepler, e, cos_nu, sin_nu, env.true_anomaly_rate,
+                                              env.true_anomaly_accel);
     f[Q_phi_rate] = q * velocity_direction_rate(e, env.true_anomaly, env.true_anomaly_rate);
     return;
   }

@@ -62,7 +62,9 @@ double solve_kepler(double mean_anomaly, double eccentricity) {
 
 Orbit::Orbit(double a, double e)
     : a_(a), e_(e), p_(a * (1 - e * e)), n_(std::sqrt(earth_mu / (a * a * a))),
-      period_(two_pi / n_) {}
+      period_(two_pi / n_), sqrt_1pe_(std::sqrt(1 + e)), sqrt_1me_(std::sqrt(1 - e)),
+      sqrt_mu_p_(std::sqrt(earth_mu / p_)), eta3_(std::pow(1 - e * e, 1.5)), cos_i_(std::cos(inclination_)),
+      sin_i_(std::sin(inclination_)) {}
 
 Orbit Orbit::from_altitudes_km(double apogee_km, double perigee_km) {
   require_finite(apogee_km, "apogee altitude [km]");
@@ -103,6 +105,7 @@ Orbit Orbit::with_orientation(double inclination_deg, double argument_of_perigee
   Orbit o = *this;
   o.inclination_deg_ = inclination_deg, o.argument_of_perigee_deg_ = argument_of_perigee_deg;
   o.inclination_ = inclination_deg * (pi / 180), o.argument_of_perigee_ = argument_of_perigee_deg * (pi / 180);
+  o.cos_i_ = std::cos(o.inclination_), o.sin_i_ = std::sin(o.inclination_);
   return o;
 }
 
@@ -119,17 +122,17 @@ OrbitState Orbit::state(double t) const {
   // nu from E on the branch that keeps nu - M in (-pi, pi).
   const double half = 0.5 * (E_reduced - two_pi);  // in [-pi/2, pi/2)
   const double nu_branch =
-      2 * std::atan2(std::sqrt(1 + e_) * std::sin(half), std::sqrt(1 - e_) * std::cos(half));
+      2 * std::atan2(sqrt_1pe_ * std::sin(half), sqrt_1me_ * std::cos(half));
   s.true_anomaly = nu_branch + two_pi * (turns + 1);
   const double cos_E = std::cos(E_reduced);
   const double cos_nu = std::cos(nu_branch), sin_nu = std::sin(nu_branch);
   s.radius = a_ * (1 - e_ * cos_E);
   s.altitude = s.radius - earth_radius;
   s.speed = std::sqrt(earth_mu * (2 / s.radius - 1 / a_));
-  s.radius_rate = std::sqrt(earth_mu / p_) * e_ * sin_nu;
+  s.radius_rate = sqrt_mu_p_ * e_ * sin_nu;
   s.speed_rate = -earth_mu * s.radius_rate / (s.radius * s.radius * s.speed);
   const double one_e_cos = 1 + e_ * cos_nu;
-  s.true_anomaly_rate = n_ * one_e_cos * one_e_cos / std::pow(1 - e_ * e_, 1.5);
+  s.true_anomaly_rate = n_ * one_e_cos * one_e_cos / eta3_;
   s.true_anomaly_accel =
       -2 * e_ * sin_nu * s.true_anomaly_rate * s.true_anomaly_rate / one_e_cos;
   return s;

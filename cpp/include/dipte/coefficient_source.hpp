@@ -34,6 +34,10 @@ struct Environment {
   double crossflow = 0;             ///< v_rel along the orbit normal h [m/s]: omega_E r sin i cos u
   double sideslip = 0;              ///< atan2(crossflow, in-plane |v_rel|) [rad], for three-axis models
   double air_turn_rate = 0;         ///< the air's in-plane rotation omega_E cos i [rad/s] (0 in still air)
+  /// cos nu and sin nu [-] when the source has them (std::cos and std::sin of true_anomaly: the
+  /// same bits), nan when not: the model's functions take them instead of computing them again.
+  double cos_true_anomaly = std::numeric_limits<double>::quiet_NaN();
+  double sin_true_anomaly = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The air-relative flow at true anomaly nu [rad] as functions of nu (docs/model.md, "The
@@ -51,6 +55,8 @@ struct AirFlow {
   double path_angle_nu;     ///< d gamma_rel / dnu [-]
   double path_angle_nunu;   ///< d^2 gamma_rel / dnu^2 [1/rad]
   double turn_rate;         ///< W [rad/s]
+  double cos_true_anomaly;  ///< cos nu [-], as computed for the above
+  double sin_true_anomaly;  ///< sin nu [-]
 };
 AirFlow air_flow(const Orbit& orbit, double true_anomaly, bool co_rotating);
 /// The environment's flow entries from air_flow and nu' [rad/s], nu'' [rad/s^2]:

@@ -30,5 +30,9 @@ double velocity_direction_rate(double eccentricity, double true_anomaly, double 
 /// g_p' = e (e^2 - 1) sin nu / D^2; none 0. D = 1 + e^2 + 2 e cos nu.
 double forcing_acceleration(Forcing forcing, double eccentricity, double true_anomaly,
                             double true_anomaly_rate, double true_anomaly_accel);
+/// The same from cos nu and sin nu [-] (std::cos and std::sin of nu: the same bits), for a
+/// caller that has them already.
+double forcing_acceleration_cs(Forcing forcing, double eccentricity, double cos_true_anomaly,
+                               double sin_true_anomaly, double true_anomaly_rate, double true_anomaly_accel);
 
 }  // namespace dipte

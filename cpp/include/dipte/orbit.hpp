@@ -67,6 +67,8 @@ class Orbit {
   double perigee_altitude() const { return perigee_radius() - earth_radius; }  ///< [m]
   double inclination() const { return inclination_; }                    ///< i [rad]
   double argument_of_perigee() const { return argument_of_perigee_; }    ///< omega_p [rad]
+  double cos_inclination() const { return cos_i_; }  ///< cos i [-], kept: the air flow takes it at every evaluation
+  double sin_inclination() const { return sin_i_; }  ///< sin i [-]
   double inclination_deg() const { return inclination_deg_; }            ///< i [deg], as given
   double argument_of_perigee_deg() const { return argument_of_perigee_deg_; }  ///< omega_p [deg], as given
 
@@ -78,8 +80,11 @@ class Orbit {
  private:
   Orbit(double a, double e);
   double a_, e_, p_, n_, period_;
+  // Constants of state(t), computed once (the same expressions, the same bits as per call).
+  double sqrt_1pe_, sqrt_1me_, sqrt_mu_p_, eta3_;  // sqrt(1 + e), sqrt(1 - e), sqrt(mu / p), (1 - e^2)^1.5
   double inclination_deg_ = default_inclination_deg, argument_of_perigee_deg_ = default_argument_of_perigee_deg;
   double inclination_ = default_inclination_deg * pi / 180, argument_of_perigee_ = 0;
+  double cos_i_, sin_i_;  // of inclination_
 };
 
 }  // namespace dipte
