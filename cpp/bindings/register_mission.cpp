@@ -4,6 +4,7 @@
 
 #include "dipte/config.hpp"
 #include "dipte/mission.hpp"
+#include "dipte/nonlinear_pitch.hpp"
 #include "register.hpp"
 
 namespace py = pybind11;
@@ -55,7 +56,9 @@ void register_mission(py::module_& m) {
       .def(py::init([](double cd, double mass, double reentry_km,
                        double max_years, double f107, std::vector<double> days, std::vector<double> values,
                        double rtol, int nodes, double max_change, const FastOptions& fast, double tolerance,
-                       int threads) {
+                       int threads, std::vector<double> pitch_days, double pitch_orbits, double alpha0_deg,
+                       double alpha_rate0_deg_s, int pitch_points, const IntegratorOptions& pitch_integrator,
+                       std::optional<MomentCurve> pitch_curve) {
              MissionOptions o;
              o.drag_coefficient = cd, o.mass = mass;
              o.reentry_altitude = reentry_km * 1e3, o.max_years = max_years, o.f107 = f107;
@@ -63,6 +66,10 @@ void register_mission(py::module_& m) {
              o.f107_origin = "f107_days/f107_values";
              o.rtol = rtol, o.quadrature_nodes = nodes, o.max_change_per_orbit = max_change;
              o.fast = fast, o.boundary_tolerance = tolerance, o.threads = threads;
+             o.pitch_epochs_days = std::move(pitch_days), o.pitch_orbits = pitch_orbits;
+             o.pitch_alpha0 = alpha0_deg * (pi / 180), o.pitch_alpha_rate0 = alpha_rate0_deg_s * (pi / 180);
+             o.pitch_points_per_orbit = pitch_points, o.pitch_integrator = pitch_integrator;
+             o.pitch_curve = std::move(pitch_curve);
              o.where = "mission";
              validate(o);
              return o;
@@ -73,7 +80,12 @@ void register_mission(py::module_& m) {
            "f107_values"_a = MissionOptions{}.f107_values, "rtol"_a = MissionOptions{}.rtol,
            "quadrature_nodes"_a = MissionOptions{}.quadrature_nodes,
            "max_change_per_orbit"_a = MissionOptions{}.max_change_per_orbit, "fast"_a = MissionOptions{}.fast,
-           "boundary_tolerance"_a = MissionOptions{}.boundary_tolerance, "threads"_a = MissionOptions{}.threads)
+           "boundary_tolerance"_a = MissionOptions{}.boundary_tolerance, "threads"_a = MissionOptions{}.threads,
+           "pitch_epochs_days"_a = MissionOptions{}.pitch_epochs_days, "pitch_orbits"_a = MissionOptions{}.pitch_orbits,
+           "pitch_alpha0_deg"_a = MissionOptions{}.pitch_alpha0 * (180 / pi),
+           "pitch_alpha_rate0_deg_s"_a = MissionOptions{}.pitch_alpha_rate0 * (180 / pi),
+           "pitch_points_per_orbit"_a = MissionOptions{}.pitch_points_per_orbit,
+           "pitch_integrator"_a = MissionOptions{}.pitch_integrator, "pitch_curve"_a = py::none())
       .def_readonly("drag_coefficient", &MissionOptions::drag_coefficient, "C_D [-]")
       .def_readonly("mass_kg", &MissionOptions::mass, "m [kg]")
       .def_property_readonly("reentry_altitude_km", [](const MissionOptions& o) { return o.reentry_altitude / 1e3; }, "[km]")
@@ -82,7 +94,29 @@ void register_mission(py::module_& m) {
       .def_readonly("f107_days", &MissionOptions::f107_days, "F10.7 table: days [d]")
       .def_readonly("f107_values", &MissionOptions::f107_values, "F10.7 table: values [sfu]")
       .def_readonly("rtol", &MissionOptions::rtol, "Decay relative tolerance [-]")
-      .def_readonly("threads", &MissionOptions::threads, "OpenMP threads [-] (0: all)");
+      .def_readonly("threads", &MissionOptions::threads, "OpenMP threads [-] (0: all)")
+      .def_readonly("pitch_epochs_days", &MissionOptions::pitch_epochs_days,
+                    "Epochs [d since deployment] of the nonlinear pitch runs")
+      .def_readonly("pitch_orbits", &MissionOptions::pitch_orbits, "Orbits of each nonlinear pitch run [-]")
+      .def_property_readonly("pitch_alpha0_deg", [](const MissionOptions& o) { return o.pitch_alpha0 * (180 / pi); },
+                             "alpha(0) of each run [deg]")
+      .def_property_readonly("pitch_alpha_rate0_deg_s",
+                             [](const MissionOptions& o) { return o.pitch_alpha_rate0 * (180 / pi); },
+                             "alpha'(0) of each run [deg/s]")
+      .def_readonly("pitch_points_per_orbit", &MissionOptions::pitch_points_per_orbit, "Samples per orbit of each run [-]")
+      .def_readonly("pitch_curve", &MissionOptions::pitch_curve, "C_m(alpha) of the runs (None: C_ma alpha)")
+      .def(
+          "with_pitch_epochs",
+          [](const MissionOptions& o, std::vector<double> days, std::optional<double> orbits) {
+            MissionOptions out = o;
+            out.pitch_epochs_days = std::move(days);
+            if (orbits) out.pitch_orbits = *orbits;
+            validate(out);
+            return out;
+          },
+          "days"_a, "orbits"_a = py::none(),
+          "The same options with the nonlinear pitch at these epochs [d since deployment] (and, when given, "
+          "this many orbits per run).");
 
   py::class_<MissionResult>(m, "MissionResult", "The engine's mission timeline (see dipte.mission).")
       .def_property_readonly("day", [](const MissionResult& r) { return array_of(r.day); }, "Start of each orbit [d]")
@@ -109,6 +143,14 @@ void register_mission(py::module_& m) {
                              "log10 [-] of the spectral norm of the product of the damped monodromies so far")
       .def_readonly("amplification_matrix", &MissionResult::amplification_matrix, "The product, scaled to Frobenius norm 1 [-]")
       .def_readonly("amplification_log10_scale", &MissionResult::amplification_log10_scale, "log10 of the product's scale [-]")
+      .def_property_readonly("pitch_epoch_days", [](const MissionResult& r) { return array_of(r.pitch_epoch_days); },
+                             "Epochs of the nonlinear pitch runs [d since deployment], as asked")
+      .def_property_readonly("pitch_epoch_orbit", [](const MissionResult& r) { return array_of(r.pitch_epoch_orbit); },
+                             "The orbit [-] whose frozen elements each run took (the last starting at or before the epoch)")
+      .def_property_readonly("pitch_max_abs_alpha_deg",
+                             [](const MissionResult& r) { return array_of(r.pitch_max_abs_alpha_deg); },
+                             "max |alpha| [deg] of each nonlinear pitch run")
+      .def_readonly("pitch_motion", &MissionResult::pitch_motion, "Each run's motion: librates, tumbles or other_attitude")
       .def_readonly("lifetime_days", &MissionResult::lifetime_days, "[d]")
       .def_readonly("orbits_flown", &MissionResult::orbits_flown, "n at the end [-]")
       .def_readonly("end_reason", &MissionResult::end_reason, "reentry, averaging, max_years or f107_table")

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <limits>
@@ -121,6 +122,13 @@ void validate(const MissionOptions& o) {
     bad("max_change_per_orbit", o.max_change_per_orbit, "in (0, 1)");
   }
   if (o.threads < 0) bad("threads", o.threads, ">= 0 (0: all)");
+  for (double day : o.pitch_epochs_days) {
+    if (!(day >= 0) || !std::isfinite(day)) bad("pitch_epochs_days", day, "days since deployment, >= 0");
+  }
+  if (!(o.pitch_orbits > 0) || !std::isfinite(o.pitch_orbits)) bad("pitch_orbits", o.pitch_orbits, "> 0 orbits");
+  if (!std::isfinite(o.pitch_alpha0)) bad("pitch_alpha0_deg", o.pitch_alpha0 * 180 / pi, "finite");
+  if (!std::isfinite(o.pitch_alpha_rate0)) bad("pitch_alpha_rate0_deg_s", o.pitch_alpha_rate0 * 180 / pi, "finite");
+  if (o.pitch_points_per_orbit < 4) bad("pitch_points_per_orbit", o.pitch_points_per_orbit, ">= 4");
   if (o.f107_days.size() != o.f107_values.size()) {
     throw InputError(o.f107_origin + ": " + std::to_string(o.f107_days.size()) + " days but " +
                      std::to_string(o.f107_values.size()) + " F10.7 values");
@@ -240,16 +248,20 @@ double crossing(const Step& step, const std::function<double(const State&)>& g) 
   return hi;
 }
 
-// The DiPTE verdict at one frozen orbit: the charts' fast path at its own elements, the
-// orientation included (with the co-rotating atmosphere the air's velocity in the orbit plane
-// depends on i and omega_p, which J2 turns).
-FloquetResult orbit_verdict(const ModelSpec& model, double apogee_km, double perigee_km, double inclination_deg,
-                            double argument_of_perigee_deg, std::shared_ptr<const DensityProfile> profile,
-                            const MissionOptions& o) {
+// The model on one frozen orbit of the mission: its own elements, the orientation included
+// (with the co-rotating atmosphere the air's velocity in the orbit plane depends on i and
+// omega_p, which J2 turns), and the profile of its epoch.
+ModelSpec frozen_orbit(const ModelSpec& model, double apogee_km, double perigee_km, double inclination_deg,
+                       double argument_of_perigee_deg, const DensityProfile& profile) {
   ModelSpec s = model;
   s.apogee_km = apogee_km, s.perigee_km = perigee_km;
   s.inclination_deg = inclination_deg, s.argument_of_perigee_deg = argument_of_perigee_deg;
-  s.profile = *profile;
+  s.profile = profile;
+  return s;
+}
+
+// The DiPTE verdict at one frozen orbit: the charts' fast path.
+FloquetResult orbit_verdict(const ModelSpec& s, const MissionOptions& o) {
   ModelOptions homogeneous = s.options;
   homogeneous.forcing = Forcing::none;
   const AffineSystem system(std::make_shared<OrbitBasis>(make_source(s)),
@@ -439,6 +451,19 @@ MissionResult run_mission(const ModelSpec& model, const MissionOptions& o, const
     argument_of_perigee_deg[k] = w < 360 ? w : 0;  // fmod's result rounded up to 360
   }
 
+  // ---- the orbit flown at each chosen epoch of the nonlinear pitch (checked before the verdicts) ----
+  for (double day : o.pitch_epochs_days) {
+    if (day > r.lifetime_days || count == 0) {
+      char lasts[32];  // the length to 6 digits: a message, not a value to read back
+      std::snprintf(lasts, sizeof lasts, "%.6g", r.lifetime_days);
+      throw InputError(o.where + ": pitch epoch day = " + format_value(day) + " lies outside the mission, which lasts " +
+                       lasts + " d (from deployment at day 0 to its end: " + r.end_reason + ")");
+    }
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(r.day.begin(), r.day.end(), day) - r.day.begin());
+    r.pitch_epoch_days.push_back(day);
+    r.pitch_epoch_orbit.push_back(k == 0 ? 0 : k - 1);
+  }
+
   // ---- the verdict at every orbit, in parallel: blocks of orbits, interruptible ----
   const int threads = o.threads == 0 ? omp_get_max_threads() : o.threads;
   r.threads = threads;
@@ -460,9 +485,9 @@ MissionResult run_mission(const ModelSpec& model, const MissionOptions& o, const
           // An orbit's verdict is a tabulation and a Floquet solve (5 ms; several times that on
           // a loaded machine): a check before each, not one per block of 16.
           check_interrupt("mission");
-          const FloquetResult v =
-              orbit_verdict(model, r.apogee_km[k], r.perigee_km[k], inclination_deg[k], argument_of_perigee_deg[k],
-                            activity.profile(r.day[k]), o);
+          const FloquetResult v = orbit_verdict(frozen_orbit(model, r.apogee_km[k], r.perigee_km[k], inclination_deg[k],
+                                                             argument_of_perigee_deg[k], *activity.profile(r.day[k])),
+                                                o);
           r.phi[k] = v.phi, r.rotation_number[k] = v.rotation_number;
           r.damped_spectral_radius[k] = v.damped_spectral_radius;
           r.hill_class[k] = static_cast<std::int8_t>(v.hill.classification);
@@ -490,6 +515,19 @@ MissionResult run_mission(const ModelSpec& model, const MissionOptions& o, const
   if (cancelled) {
     throw Cancelled("mission cancelled after " + std::to_string(std::min(done.load(), count)) + " of " +
                     std::to_string(count) + " orbits");
+  }
+
+  // ---- the nonlinear pitch on the frozen orbit of each chosen epoch (a few CVODE runs: serial) ----
+  for (std::size_t k : r.pitch_epoch_orbit) {
+    check_interrupt("mission pitch");
+    ModelSpec s = frozen_orbit(model, r.apogee_km[k], r.perigee_km[k], inclination_deg[k], argument_of_perigee_deg[k],
+                               *activity.profile(r.day[k]));
+    s.options.forcing = Forcing::kepler;  // the nonlinear equation is written in alpha = psi - phi_v (nonlinear_run's)
+    const NonlinearPitchHistory h = simulate_nonlinear(make_pitch_model(s), o.pitch_alpha0, o.pitch_alpha_rate0,
+                                                       o.pitch_orbits, o.pitch_curve, o.pitch_points_per_orbit,
+                                                       o.pitch_integrator);
+    r.pitch_max_abs_alpha_deg.push_back(h.max_abs_alpha * (180 / pi));
+    r.pitch_motion.push_back(to_string(h.motion));
   }
 
   // ---- the amplification, the class changes and the stable share of the time ----
@@ -605,6 +643,17 @@ MissionOptions mission_options(const Config& c, const ModelSpec& model) {
   o.fast = c.fast;
   o.boundary_tolerance = c.boundary_tolerance;
   o.threads = c.threads;
+  // The nonlinear pitch at chosen epochs (the epochs themselves are no configuration key):
+  // [pitch]'s initial state, samples and integrator, and the C_m curve dipte simulate
+  // --nonlinear takes (the geometry's perigee curve, else aero.moment_curve).
+  o.pitch_alpha0 = c.alpha0_deg * (pi / 180), o.pitch_alpha_rate0 = c.alpha_rate0_deg_s * (pi / 180);
+  o.pitch_points_per_orbit = c.points_per_orbit;
+  o.pitch_integrator = integrator_options(c);
+  if (model.geometry) {
+    o.pitch_curve.emplace(model.geometry->curve.alpha.array(), model.geometry->curve.moment.array());
+  } else if (moment_curve_choices().parse(c.aero_moment_curve, "aero.moment_curve") == MomentCurveChoice::plate) {
+    o.pitch_curve = plate_moment_curve(model.coefficients.cma);
+  }
   o.where = "[mission]";
   validate(o);
   return o;

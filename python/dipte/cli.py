@@ -29,6 +29,7 @@ import numpy as np
 from ._core import (
     chart_spec, check_config, Config, config_choices, config_keys, config_profile, default_config_toml,
     EnsembleOptions, Error, InputError, integrator_options, IntegratorOptions, load_config, make_pitch_model,
+    MissionOptions,
     model_from_config, Orbit, parameter, parameters, require_gas_temperature,
     require_molar_mass, stability_margin, sweep_dipte, sweep_options, UntrustedEstimateWarning,
     aero as engine_aero, choices as choice_tables,
@@ -764,7 +765,25 @@ def format_mission(m) -> str:
         f"  {m.steps} decay steps ({m.rejected_steps} rejected, {m.rate_evaluations} rate evaluations) in "
         f"{m.decay_seconds:.3f} s; {m.seconds:.2f} s in all on {m.threads} threads",
     ]
+    for e in s["pitch_epochs"]:
+        lines.append(f"  nonlinear pitch at day {e['day']:g} (orbit {e['orbit']}, {m.perigee_km[e['orbit']]:.2f} x "
+                     f"{m.apogee_km[e['orbit']]:.2f} km): max |alpha| {e['max_abs_alpha_deg']:.4g} deg, {e['motion']}")
     return "\n".join(lines)
+
+
+def _days_list(text: str, option: str) -> list:
+    """The days [d] of a comma-separated list given to `option`; InputError naming the item otherwise."""
+    days = []
+    for item in text.split(","):
+        try:
+            day = float(item)
+        except ValueError:
+            day = math.nan
+        if not math.isfinite(day):
+            raise InputError(f"{option} '{text}': '{item.strip()}' is not a finite number of days (DAYS,... since "
+                             "deployment)")
+        days.append(day)
+    return days
 
 
 def _cmd_mission(args: argparse.Namespace) -> int:
@@ -775,7 +794,8 @@ def _cmd_mission(args: argparse.Namespace) -> int:
     for option, path in named:
         if path:
             _check_writable(path, option)
-    m = mission(config, quiet=args.quiet)
+    epochs = _days_list(args.pitch_epochs, "--pitch-epochs") if args.pitch_epochs is not None else None
+    m = mission(config, quiet=args.quiet, pitch_epochs_days=epochs, pitch_orbits=args.pitch_orbits)
     written = []
     if args.csv:
         written.append(str(m.save_csv(args.csv)))
@@ -1391,6 +1411,11 @@ def _add_mission_command(sub) -> None:
     p.add_argument("--csv", metavar="PATH", help="write one row per orbit as CSV")
     p.add_argument("--npz", metavar="PATH", help="write the timeline as NumPy .npz")
     p.add_argument("--plot", metavar="PATH", help="write the timeline figure to this image file")
+    p.add_argument("--pitch-epochs", metavar="DAYS,...",
+                   help="also simulate the nonlinear pitch (from [pitch]'s alpha0_deg, alpha_rate0_deg_s) on the "
+                        "frozen orbit flown at each of these days since deployment: max |alpha| per epoch")
+    p.add_argument("--pitch-orbits", type=float, metavar="N",
+                   help=f"orbits of each nonlinear pitch run (default {MissionOptions().pitch_orbits:g})")
     add_threads_option(p)
 
 

@@ -49,7 +49,11 @@ class Mission:
     spectral norm of the product of the damped monodromies so far); and the summary:
     ``lifetime_days``, ``end_reason`` (reentry, averaging, max_years or f107_table),
     ``reentered``, ``stable_fraction`` (of the time), ``class_changes`` (orbits),
-    ``first_stably_stable_orbit`` (None when the last orbit is not stable) and its day.
+    ``first_stably_stable_orbit`` (None when the last orbit is not stable) and its day. With
+    pitch epochs (``dipte.mission(..., pitch_epochs_days=[...])``), per epoch
+    ``pitch_epoch_days`` [d], ``pitch_epoch_orbit`` (the orbit whose frozen elements the run
+    took), ``pitch_max_abs_alpha_deg`` (max |alpha| of the nonlinear pitch run [deg]) and
+    ``pitch_motion`` (librates, tumbles or other_attitude); empty without.
 
     Parameters
     ----------
@@ -82,6 +86,10 @@ class Mission:
                      "stable_fraction", "drag_coefficient", "mass_kg", "ballistic_coefficient", "steps",
                      "rejected_steps", "rate_evaluations", "seconds", "decay_seconds", "threads"):
             setattr(self, name, getattr(result, name))
+        self.pitch_epoch_days = result.pitch_epoch_days
+        self.pitch_epoch_orbit = np.asarray(result.pitch_epoch_orbit, dtype=np.int64)
+        self.pitch_max_abs_alpha_deg = result.pitch_max_abs_alpha_deg
+        self.pitch_motion = list(result.pitch_motion)
         self.class_changes = np.asarray(result.class_changes, dtype=np.int64)
         first = result.first_stably_stable_orbit
         self.first_stably_stable_orbit = None if first < 0 else int(first)
@@ -143,6 +151,9 @@ class Mission:
                                   for i, n in enumerate(CLASS_NAMES)}
         out["max_log10_amplification"] = float(np.max(self.log10_amplification)) if self.orbits else 0.0
         out["final_log10_amplification"] = float(self.log10_amplification[-1]) if self.orbits else 0.0
+        out["pitch_epochs"] = [{"day": float(d), "orbit": int(k), "max_abs_alpha_deg": float(a), "motion": m}
+                               for d, k, a, m in zip(self.pitch_epoch_days, self.pitch_epoch_orbit,
+                                                     self.pitch_max_abs_alpha_deg, self.pitch_motion)]
         return out
 
     def __repr__(self) -> str:
@@ -259,6 +270,9 @@ class Mission:
     def save_npz(self, path) -> Path:
         """Every per-orbit array, the damped monodromies, the product and the summary.
 
+        Also the pitch epochs' arrays (``pitch_epoch_days``, ``pitch_epoch_orbit``,
+        ``pitch_max_abs_alpha_deg``; empty without epochs).
+
         The summary as JSON text in `summary`.
 
         Parameters
@@ -275,6 +289,9 @@ class Mission:
         arrays["damped_monodromy"] = self.damped_monodromy
         arrays["amplification_matrix"] = self.amplification_matrix
         arrays["amplification_log10_scale"] = np.float64(self.amplification_log10_scale)
+        arrays["pitch_epoch_days"] = np.asarray(self.pitch_epoch_days, dtype=float)
+        arrays["pitch_epoch_orbit"] = self.pitch_epoch_orbit
+        arrays["pitch_max_abs_alpha_deg"] = np.asarray(self.pitch_max_abs_alpha_deg, dtype=float)
         arrays["summary"] = np.array(json.dumps(finite_or_none(self.summary)))
         arrays["inputs"] = np.array(json.dumps({k: str(v) for k, v in self.inputs.items()}))
         return write_npz(path, arrays)
@@ -319,7 +336,8 @@ def options_from_config(config, model=None) -> "MissionOptions":
     return mission_options(config, model)
 
 
-def mission(config=None, quiet: bool = True, progress=None, model=None, options=None) -> Mission:
+def mission(config=None, quiet: bool = True, progress=None, model=None, options=None,
+            pitch_epochs_days=None, pitch_orbits: float | None = None) -> Mission:
     """The mission of a configuration: its decay from deployment, orbit by orbit.
 
     Until perigee falls below mission.reentry_altitude_km (or mission.max_years pass), with
@@ -337,6 +355,13 @@ def mission(config=None, quiet: bool = True, progress=None, model=None, options=
         Replaces the model the configuration gives.
     options : MissionOptions, optional
         Replace the mission options the configuration gives.
+    pitch_epochs_days : sequence of float, optional
+        Epochs [d since deployment] at which the nonlinear pitch is simulated on the frozen orbit
+        flown then (docs/mission.md, "The nonlinear pitch at chosen epochs"); each within the
+        mission (an InputError naming the day and the mission's length otherwise). Replaces the
+        options' epochs.
+    pitch_orbits : float, optional
+        Orbits of each nonlinear pitch run [-] (default the options', 5).
 
     Returns
     -------
@@ -354,6 +379,9 @@ def mission(config=None, quiet: bool = True, progress=None, model=None, options=
         config = load_config(str(config))
     model = model if model is not None else model_from_config(config)
     options = options if options is not None else mission_options(config, model)
+    if pitch_epochs_days is not None or pitch_orbits is not None:
+        days = options.pitch_epochs_days if pitch_epochs_days is None else [float(d) for d in pitch_epochs_days]
+        options = options.with_pitch_epochs(days, pitch_orbits)
     bar = None
     if progress is None:
         bar = progress = _Progress("dipte mission", quiet, unit="orbits")

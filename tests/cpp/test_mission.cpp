@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <complex>
 #include <vector>
 
@@ -246,6 +247,49 @@ void expect_error(const ModelSpec& spec, const MissionOptions& o, const std::str
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
   }
+}
+
+// A consistency check of the plumbing (the pitch simulation itself is verified in
+// test_nonlinear_pitch.cpp): the nonlinear pitch at a chosen epoch is simulate_nonlinear's on
+// the orbit flown then, rebuilt here from the mission's reported elements.
+TEST(Mission, PitchAtAnEpochIsTheNonlinearRunOnThatOrbit) {
+  ModelSpec spec;
+  spec.apogee_km = 400, spec.perigee_km = 200;
+  MissionOptions o;
+  o.mass = 0.2;  // re-enters within some tens of orbits
+  o.pitch_orbits = 2;
+  o.pitch_epochs_days = {0, 0.5};
+  const MissionResult r = run_mission(spec, o);
+  ASSERT_EQ(r.pitch_max_abs_alpha_deg.size(), 2u);
+  ASSERT_GT(r.lifetime_days, 0.5);
+  EXPECT_EQ(r.pitch_epoch_orbit[0], 0u);
+  const std::size_t k = r.pitch_epoch_orbit[1];
+  EXPECT_LE(r.day[k], 0.5);
+  EXPECT_GT(r.day[k + 1], 0.5);  // the orbit flown at the epoch
+  for (std::size_t j = 0; j < 2; ++j) {
+    const std::size_t orbit = r.pitch_epoch_orbit[j];
+    ModelSpec s = spec;
+    s.apogee_km = r.apogee_km[orbit], s.perigee_km = r.perigee_km[orbit];
+    s.inclination_deg = r.inclination[orbit] * 180 / pi, s.argument_of_perigee_deg = r.argument_of_perigee[orbit] * 180 / pi;
+    const NonlinearPitchHistory h = simulate_nonlinear(make_pitch_model(s), 2 * pi / 180, 0, 2);
+    // The orientation rebuilt from radians differs from the run's own degrees by an ulp or so.
+    EXPECT_NEAR(r.pitch_max_abs_alpha_deg[j], h.max_abs_alpha * 180 / pi, 1e-9) << "epoch " << j;
+    EXPECT_EQ(r.pitch_motion[j], to_string(h.motion));
+  }
+  // An epoch after the end names the day and the mission's length, before any verdict.
+  o.pitch_epochs_days = {1e4};
+  try {
+    (void)run_mission(spec, o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    char lasts[32];
+    std::snprintf(lasts, sizeof lasts, "%.6g", r.lifetime_days);
+    EXPECT_NE(what.find(std::string("pitch epoch day = 10000 lies outside the mission, which lasts ") + lasts + " d"),
+              std::string::npos) << what;
+  }
+  o.pitch_epochs_days = {-1};
+  expect_error(spec, o, "pitch_epochs_days = -1");
 }
 
 TEST(Mission, BadInputIsRefusedNamingTheValue) {

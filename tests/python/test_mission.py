@@ -140,6 +140,10 @@ def test_amplification_is_the_product_of_separately_computed_monodromies():
                                     math.radians(m.argument_of_perigee_deg[k])) @ product
         assert m.log10_amplification[k] == pytest.approx(math.log10(np.linalg.norm(product, 2)), abs=1e-9), k
     assert m.amplification[-1] == pytest.approx(np.linalg.norm(product, 2), rel=1e-8)
+    # The per-orbit verdicts run in parallel over orbits: the same bits on one thread.
+    one = dipte.mission(model=model, options=dipte.timeline.MissionOptions(mass_kg=0.2, threads=1))
+    np.testing.assert_array_equal(one.damped_monodromy, m.damped_monodromy)
+    np.testing.assert_array_equal(one.log10_amplification, m.log10_amplification)
 
 
 def test_without_decay_the_amplification_is_the_frozen_monodromy_to_the_power_n():
@@ -228,3 +232,32 @@ def test_geometry_vehicle_gives_the_mission_its_mass_and_perigee_drag():
     assert 2.0 < options.drag_coefficient * 0.01 / frontal_m2 < 2.6
     with pytest.raises(dipte.InputError, match=r"mission.mass_kg is given \(override 'mission.mass_kg=3'\), but aero.model = 'geometry'"):
         _core.mission_options(config.override("mission.mass_kg=3"), model)
+
+
+def test_pitch_at_chosen_epochs_is_the_nonlinear_run_on_that_orbit(tmp_path, capsys):
+    # A consistency check of the plumbing (the nonlinear pitch simulation itself is verified in
+    # test_nonlinear*.py): the run at an epoch is nonlinear_run's on the orbit flown then, its
+    # model built here from the mission's reported perigee, apogee and orientation.
+    model = dipte.ModelSpec(apogee_km=400, perigee_km=200)
+    options = dipte.timeline.MissionOptions(mass_kg=0.2, pitch_orbits=2)
+    m = dipte.mission(model=model, options=options, pitch_epochs_days=[0.5])
+    assert m.reentered and m.lifetime_days > 0.5
+    k = int(m.pitch_epoch_orbit[0])
+    assert m.day[k] <= 0.5 < m.day[k + 1]
+    spec = dipte.ModelSpec(apogee_km=m.apogee_km[k], perigee_km=m.perigee_km[k], inclination_deg=m.inclination_deg[k],
+                           argument_of_perigee_deg=m.argument_of_perigee_deg[k])
+    run = dipte.nonlinear.nonlinear_run(spec, alpha0_deg=2.0, orbits=2)
+    assert m.pitch_max_abs_alpha_deg[0] == pytest.approx(math.degrees(run.history.max_abs_alpha), abs=1e-9)
+    assert m.summary["pitch_epochs"] == [{"day": 0.5, "orbit": k, "max_abs_alpha_deg": m.pitch_max_abs_alpha_deg[0],
+                                          "motion": "librates"}]
+    out = tmp_path / "m.npz"
+    m.save_npz(out)
+    with np.load(out) as z:
+        np.testing.assert_array_equal(z["pitch_max_abs_alpha_deg"], m.pitch_max_abs_alpha_deg)
+    # An epoch after the end: the day and the mission's length, nothing written.
+    with pytest.raises(dipte.InputError, match=r"pitch epoch day = 1000 lies outside the mission, which lasts "):
+        dipte.mission(model=model, options=options, pitch_epochs_days=[1000])
+    code = main(["mission", "--set", "mission.mass_kg=0.2", "--set", "orbit.apogee_km=400", "--pitch-epochs", "0,x",
+                 "--npz", str(tmp_path / "bad.npz")])
+    assert code == 1 and "--pitch-epochs '0,x': 'x' is not a finite number" in capsys.readouterr().err
+    assert not (tmp_path / "bad.npz").exists()

@@ -10,6 +10,7 @@
 /// days and kilometres only in names that say so.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "dipte/floquet.hpp"
 #include "dipte/interrupt.hpp"
 #include "dipte/model_spec.hpp"
+#include "dipte/nonlinear_pitch.hpp"
 #include "dipte/orbit.hpp"
 
 namespace dipte {
@@ -82,6 +84,19 @@ struct MissionOptions {
   FastOptions fast{};                          ///< the verdict's fast path
   double boundary_tolerance = default_boundary_tolerance;            ///< | |phi| - 1 | below this: class boundary
   int threads = 0;                             ///< OpenMP threads over orbits (0: all)
+  /// The nonlinear pitch at chosen epochs (docs/mission.md): days since deployment [d], each
+  /// >= 0 and within the mission (InputError naming the day and the mission's length once the
+  /// decay has fixed it, before any verdict). At each, simulate_nonlinear on the frozen orbit
+  /// flown then (the last orbit starting at or before the epoch, at its own elements and the
+  /// profile of its epoch, with the kepler forcing as Python's nonlinear_run), for pitch_orbits
+  /// orbits from apogee.
+  std::vector<double> pitch_epochs_days;
+  double pitch_orbits = 5;                        ///< orbits of each nonlinear run [-], > 0
+  double pitch_alpha0 = 2 * pi / 180;             ///< alpha(0) [rad] at apogee (the [pitch] default, 2 deg)
+  double pitch_alpha_rate0 = 0;                   ///< alpha'(0) [rad/s]
+  int pitch_points_per_orbit = default_points_per_orbit;  ///< samples per orbit of each run, >= 4
+  IntegratorOptions pitch_integrator{};           ///< CVODE's options of each run
+  std::optional<MomentCurve> pitch_curve;         ///< C_m(alpha) of the runs; none: C_ma alpha
   /// Where each option came from, for messages ("mission.mass_kg"): set by mission_options.
   std::string where = "mission";
 };
@@ -114,6 +129,12 @@ struct MissionResult {
   /// (the matrix scaled to Frobenius norm 1, so that no product over- or underflows).
   Eigen::Matrix2d amplification_matrix = Eigen::Matrix2d::Identity();
   double amplification_log10_scale = 0;
+
+  // The nonlinear pitch at the chosen epochs (MissionOptions::pitch_epochs_days), in their order.
+  std::vector<double> pitch_epoch_days;          ///< [d] since deployment, as asked
+  std::vector<std::size_t> pitch_epoch_orbit;    ///< the orbit whose frozen elements each run took [-]
+  std::vector<double> pitch_max_abs_alpha_deg;   ///< max |alpha| over the run [deg]
+  std::vector<std::string> pitch_motion;         ///< the run's motion: librates, tumbles or other_attitude
 
   // The mission.
   double lifetime_days = 0;   ///< from deployment to the end [d]

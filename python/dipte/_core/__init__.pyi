@@ -3351,12 +3351,16 @@ class MissionOptions:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __init__(self, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, mass_kg: typing.SupportsFloat | typing.SupportsIndex = 4.0, reentry_altitude_km: typing.SupportsFloat | typing.SupportsIndex = 120.0, max_years: typing.SupportsFloat | typing.SupportsIndex = 25.0, f107: typing.SupportsFloat | typing.SupportsIndex = 0.0, f107_days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], f107_values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, quadrature_nodes: typing.SupportsInt | typing.SupportsIndex = 0, max_change_per_orbit: typing.SupportsFloat | typing.SupportsIndex = 0.01, fast: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, mass_kg: typing.SupportsFloat | typing.SupportsIndex = 4.0, reentry_altitude_km: typing.SupportsFloat | typing.SupportsIndex = 120.0, max_years: typing.SupportsFloat | typing.SupportsIndex = 25.0, f107: typing.SupportsFloat | typing.SupportsIndex = 0.0, f107_days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], f107_values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, quadrature_nodes: typing.SupportsInt | typing.SupportsIndex = 0, max_change_per_orbit: typing.SupportsFloat | typing.SupportsIndex = 0.01, fast: FastOptions = ..., boundary_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-08, threads: typing.SupportsInt | typing.SupportsIndex = 0, pitch_epochs_days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], pitch_orbits: typing.SupportsFloat | typing.SupportsIndex = 5.0, pitch_alpha0_deg: typing.SupportsFloat | typing.SupportsIndex = 2.0, pitch_alpha_rate0_deg_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, pitch_points_per_orbit: typing.SupportsInt | typing.SupportsIndex = 400, pitch_integrator: IntegratorOptions = ..., pitch_curve: MomentCurve | None = None) -> None:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: tuple) -> None:
         ...
+    def with_pitch_epochs(self, days: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], orbits: typing.SupportsFloat | typing.SupportsIndex | None = None) -> MissionOptions:
+        """
+        The same options with the nonlinear pitch at these epochs [d since deployment] (and, when given, this many orbits per run).
+        """
     @property
     def drag_coefficient(self) -> float:
         """
@@ -3386,6 +3390,36 @@ class MissionOptions:
     def max_years(self) -> float:
         """
         [years]
+        """
+    @property
+    def pitch_alpha0_deg(self) -> float:
+        """
+        alpha(0) of each run [deg]
+        """
+    @property
+    def pitch_alpha_rate0_deg_s(self) -> float:
+        """
+        alpha'(0) of each run [deg/s]
+        """
+    @property
+    def pitch_curve(self) -> MomentCurve | None:
+        """
+        C_m(alpha) of the runs (None: C_ma alpha)
+        """
+    @property
+    def pitch_epochs_days(self) -> list[float]:
+        """
+        Epochs [d since deployment] of the nonlinear pitch runs
+        """
+    @property
+    def pitch_orbits(self) -> float:
+        """
+        Orbits of each nonlinear pitch run [-]
+        """
+    @property
+    def pitch_points_per_orbit(self) -> int:
+        """
+        Samples per orbit of each run [-]
         """
     @property
     def reentry_altitude_km(self) -> float:
@@ -3541,6 +3575,26 @@ class MissionResult:
     def phi(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         tr(Phi_H)/2 [-]
+        """
+    @property
+    def pitch_epoch_days(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Epochs of the nonlinear pitch runs [d since deployment], as asked
+        """
+    @property
+    def pitch_epoch_orbit(self) -> numpy.typing.NDArray[numpy.uint64]:
+        """
+        The orbit [-] whose frozen elements each run took (the last starting at or before the epoch)
+        """
+    @property
+    def pitch_max_abs_alpha_deg(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        max |alpha| [deg] of each nonlinear pitch run
+        """
+    @property
+    def pitch_motion(self) -> list[str]:
+        """
+        Each run's motion: librates, tumbles or other_attitude
         """
     @property
     def raan(self) -> numpy.typing.NDArray[numpy.float64]:
