@@ -93,7 +93,8 @@ def main():
     t_peer = statistics.median(peer)
     print(f"peer (scipy solve_ivp DOP853 on the same averaged equations, decay only): {t_peer:.3f} s, "
           f"re-entry after {orbits:.2f} orbits, {days:.4f} days (engine: {m.orbits_flown:.2f} orbits, "
-          f"{m.lifetime_days:.4f} days; relative difference {abs(days - m.lifetime_days) / m.lifetime_days:.2e})")
+          f"{m.lifetime_days:.4f} days; relative difference {abs(days - m.lifetime_days) / m.lifetime_days:.2e}"
+          + (", most of it the engine's co-rotating atmosphere against the peer's at rest)" if model.co_rotating else ")"))
     print(f"ratio peer / engine decay: {t_peer / decay:.1f}x; engine's whole timeline (decay + {m.orbits} Floquet "
           f"evaluations) against the peer's decay alone: {t_peer / total:.2f}x")
 
