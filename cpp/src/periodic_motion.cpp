@@ -13,6 +13,7 @@
 
 #include "detail/cvode.hpp"
 #include "detail/magnus.hpp"
+#include "detail/quintic_hermite.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/interrupt.hpp"
 #include "dipte/orbit.hpp"
@@ -336,17 +337,8 @@ class CollocationShooter final : public Shooter {
       const double t = (*out.times)[p];
       while (i + 1 < h_.size() && t >= start_[i + 1]) ++i;
       const double h = h_[i], u = (t - start_[i]) / h;
-      // Basis polynomials of the quintic Hermite interpolant on [0, 1] and their derivatives.
-      const double u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
-      const double H0 = 1 - 10 * u3 + 15 * u4 - 6 * u5, H1 = u - 6 * u3 + 8 * u4 - 3 * u5,
-                   H2 = 0.5 * (u2 - 3 * u3 + 3 * u4 - u5), H3 = 10 * u3 - 15 * u4 + 6 * u5,
-                   H4 = -4 * u3 + 7 * u4 - 3 * u5, H5 = 0.5 * (u3 - 2 * u4 + u5);
-      const double D0 = -30 * u2 + 60 * u3 - 30 * u4, D1 = 1 - 18 * u2 + 32 * u3 - 15 * u4,
-                   D2 = 0.5 * (2 * u - 9 * u2 + 12 * u3 - 5 * u4), D3 = -D0,
-                   D4 = -12 * u2 + 28 * u3 - 15 * u4, D5 = 0.5 * (3 * u2 - 8 * u3 + 5 * u4);
-      (*out.alpha)[p] = H0 * a[i] + h * H1 * r[i] + h * h * H2 * acc[i] + H3 * a[i + 1] + h * H4 * r[i + 1] +
-                        h * h * H5 * acc[i + 1];
-      (*out.rate)[p] = (D0 * a[i] + D3 * a[i + 1]) / h + D1 * r[i] + D4 * r[i + 1] + h * (D2 * acc[i] + D5 * acc[i + 1]);
+      const detail::HermitePoint x = detail::quintic_hermite(u, h, a[i], r[i], acc[i], a[i + 1], r[i + 1], acc[i + 1]);
+      (*out.alpha)[p] = x.value, (*out.rate)[p] = x.rate;
     }
   }
 

@@ -5,6 +5,8 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
+#include <memory>
+#include <vector>
 
 #include <omp.h>
 
@@ -358,6 +360,34 @@ RollYawChart roll_yaw_chart(const ModelSpec& spec, const std::vector<SweepAxis>&
   bool cancelled = false;
   auto last = std::chrono::steady_clock::now();
   bool first = true;  // progress after the first cell, then about every 0.2 s
+  // The cell's spec: its index on each axis, the last axis the fastest; parameters set in the
+  // registry's order.
+  auto spec_of = [&](std::size_t cell) {
+    ModelSpec s = spec;
+    std::vector<std::size_t> index(axes.size());
+    std::size_t rest = cell;
+    for (std::size_t k = axes.size(); k-- > 0;) index[k] = rest % axes[k].values.size(), rest /= axes[k].values.size();
+    for (const Parameter& p : model_parameters()) {
+      for (std::size_t k = 0; k < axes.size(); ++k) {
+        if (pars[k] == &p) p.set(s, axes[k].values[index[k]]);
+      }
+    }
+    return s;
+  };
+  // On the fast path, where no axis re-tabulates (the cells share the orbit and the
+  // atmosphere), one step grid and one table of the functions of time for the chart, designed
+  // before the cells from a density that bounds each cell's (the pitch chart's rule): the
+  // orbit and atmosphere evaluations were most of a cell's cost. The same grid whatever the
+  // thread count or the cell order.
+  const bool shared = o.path == SweepPath::fast &&
+                      std::none_of(pars.begin(), pars.end(), [](const Parameter* p) { return p->retabulates; });
+  std::vector<PitchModel> models;
+  std::shared_ptr<const detail::RollYawFastGrid> grid;
+  if (shared) {
+    models.reserve(cells);
+    for (std::size_t cell = 0; cell < cells; ++cell) models.push_back(make_pitch_model(spec_of(cell)));
+    grid = detail::roll_yaw_fast_grid(models, curve, o);
+  }
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
     const auto worker_scope = box.stop_others();
@@ -366,18 +396,9 @@ RollYawChart roll_yaw_chart(const ModelSpec& spec, const std::vector<SweepAxis>&
       if (box.stop.load(std::memory_order_relaxed)) continue;
       try {
         check_interrupt("roll-yaw chart");
-        ModelSpec s = spec;
-        // The cell's index on each axis, the last axis the fastest; parameters set in the registry's order.
-        std::vector<std::size_t> index(axes.size());
-        std::size_t rest = static_cast<std::size_t>(cell);
-        for (std::size_t k = axes.size(); k-- > 0;) index[k] = rest % axes[k].values.size(), rest /= axes[k].values.size();
-        for (const Parameter& p : model_parameters()) {
-          for (std::size_t k = 0; k < axes.size(); ++k) {
-            if (pars[k] == &p) p.set(s, axes[k].values[index[k]]);
-          }
-        }
         try {
-          const RollYawResult r = roll_yaw_floquet(make_pitch_model(s), curve, o);
+          const RollYawResult r = grid ? detail::roll_yaw_floquet_fast(*grid, models[cell], curve, o)
+                                       : roll_yaw_floquet(make_pitch_model(spec_of(static_cast<std::size_t>(cell))), curve, o);
           chart.classes[cell] = static_cast<int>(r.spectrum.classification);
           chart.spectral_radius[cell] = r.spectrum.spectral_radius;
           chart.error_estimate[cell] = r.error_estimate;

@@ -6,6 +6,8 @@
 // 2h grid (pairs of steps merged, the reference integrated there too), and the monodromy
 // extrapolated from both, as the pitch path does.
 #include <algorithm>
+#include <functional>
+#include <memory>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -14,6 +16,7 @@
 #include <Eigen/LU>
 
 #include "detail/magnus.hpp"
+#include "detail/quintic_hermite.hpp"
 #include "detail/roll_yaw_reference.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/interrupt.hpp"
@@ -35,6 +38,54 @@ constexpr double kA[3][3] = {{5.0 / 36, 2.0 / 9 - kSqrt15 / 15, 5.0 / 36 - kSqrt
                              {5.0 / 36 + kSqrt15 / 24, 2.0 / 9, 5.0 / 36 - kSqrt15 / 24},
                              {5.0 / 36 + kSqrt15 / 30, 2.0 / 9 + kSqrt15 / 15, 5.0 / 36}};
 
+// The functions of time a roll-yaw step reads at one time: the basis values and the
+// environment's two rates [rad/s]. Tabulated once per grid (the orbit and the atmosphere are
+// most of a cell's cost: a chart's cells that share them share the table).
+struct Node {
+  double f[kMaxBasis];
+  double flow_rate, air_rate;
+};
+
+Node node_at(const PitchModel& model, double t) {
+  Node n{};
+  model.basis().evaluate(t, n.f);
+  const Environment env = model.source().at(t);
+  n.flow_rate = env.flow_direction_rate, n.air_rate = env.air_turn_rate;
+  return n;
+}
+
+// A step grid with its table: the Gauss nodes of every step, and (about the periodic motion)
+// the step ends, at the times propagate() reaches them (t0 the running sum of the steps, the
+// last step ending at the period exactly).
+struct Table {
+  std::vector<double> h;
+  std::vector<Node> nodes;  // 3 a step
+  std::vector<Node> ends;   // steps + 1 (empty about alpha = 0)
+};
+
+Table tabulate(const PitchModel& model, const std::vector<double>& h, double period, bool ends) {
+  Table table{h, {}, {}};
+  table.nodes.reserve(3 * h.size());
+  if (ends) table.ends.reserve(h.size() + 1);
+  double t0 = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const double step = i + 1 == h.size() ? period - t0 : h[i];
+    for (int k = 0; k < 3; ++k) table.nodes.push_back(node_at(model, t0 + kC[k] * step));
+    if (ends) table.ends.push_back(node_at(model, t0));
+    if (ends && i + 1 == h.size()) table.ends.push_back(node_at(model, t0 + step));
+    t0 += step;
+  }
+  return table;
+}
+
+// D^-1 A D / w with D = diag(1, 1, w, w): the time in units of 1 / w as well. The angle-rate
+// block (1 w / w) is unchanged; the rate-angle block is over w^2, the rate-rate over w.
+Matrix4 scaled(Matrix4 A, double w) {
+  A.block<2, 2>(2, 0) /= w * w;
+  A.block<2, 2>(2, 2) /= w;
+  return A;
+}
+
 // One cell's coefficient evaluation: A(t) of the scaled state (phi, psi, phi' / w, psi' / w),
 // w = 2 pi / T, whose entries are dimensionless per unit w t (the matrix the invariants are
 // taken of: a similarity, the same multipliers).
@@ -44,24 +95,16 @@ struct Cell {
   RollYawTerms terms;
   bool periodic;
   double w;
-  double f[kMaxBasis];
 
-  // alpha'' [rad/s^2] of the nonlinear pitch at t (the basis values f already at t).
-  double pitch_acceleration(double alpha, double rate) {
-    return nonlinear_acceleration_from_basis(model, curve, f, alpha, rate).total();
+  // alpha'' [rad/s^2] of the nonlinear pitch at a node.
+  double pitch_acceleration(const Node& n, double alpha, double rate) const {
+    return nonlinear_acceleration_from_basis(model, curve, n.f, alpha, rate).total();
   }
-  // A of the scaled state at t about the reference (alpha, alpha') [rad, rad/s]; basis values at t.
-  Matrix4 scaled_matrix(double t, double alpha, double rate) {
-    model.basis().evaluate(t, f);
-    const Environment env = model.source().at(t);
-    RollYawState x{f, env.flow_direction_rate, env.air_turn_rate, 0, 0, 0};
-    if (periodic) x.alpha = alpha, x.alpha_rate = rate, x.alpha_accel = pitch_acceleration(alpha, rate);
-    Matrix4 A = roll_yaw_matrix(terms, x);
-    // D^-1 A D / w with D = diag(1, 1, w, w): the time in units of 1 / w as well.
-    // The angle-rate block (1 w / w) is unchanged; the rate-angle block is over w^2, the rate-rate over w.
-    A.block<2, 2>(2, 0) /= w * w;
-    A.block<2, 2>(2, 2) /= w;
-    return A;
+  // A of the scaled state at a node about the reference (alpha, alpha') [rad, rad/s].
+  Matrix4 scaled_matrix(const Node& n, double alpha, double rate) const {
+    RollYawState x{n.f, n.flow_rate, n.air_rate, 0, 0, 0};
+    if (periodic) x.alpha = alpha, x.alpha_rate = rate, x.alpha_accel = pitch_acceleration(n, alpha, rate);
+    return scaled(roll_yaw_matrix(terms, x), w);
   }
 };
 
@@ -100,25 +143,25 @@ struct Propagation {
   double trace_integral; // int_0^T tr A dt [-] (tr of the unscaled A: the similarity keeps it up to the w factor)
 };
 
-// The scaled monodromy on the step grid h, the reference integrated on the same grid.
-Propagation propagate(Cell& cell, const std::vector<double>& h, double period, double alpha0, double rate0) {
+// The scaled monodromy on a tabulated grid, the reference integrated on the same grid.
+Propagation propagate(const Cell& cell, const Table& table, double alpha0, double rate0) {
+  const std::vector<double>& h = table.h;
   Matrix4 X = Matrix4::Identity();
-  double alpha = alpha0, rate = rate0, t0 = 0, trace = 0;
+  double alpha = alpha0, rate = rate0, trace = 0;
+  // The same running sum as tabulate(): the last step ends at the period.
+  double t0 = 0;
+  const double period = cell.model.period();
   for (std::size_t i = 0; i < h.size(); ++i) {
     const double step = i + 1 == h.size() ? period - t0 : h[i];
+    const Node* nodes = &table.nodes[3 * i];
     double node_alpha[3] = {0, 0, 0}, node_rate[3] = {0, 0, 0};
     if (cell.periodic) {
       // Collocation stages by fixed-point iteration on the stage accelerations: h times the
       // Lipschitz constant is about theta^2 (the grid's design), so each sweep gains about
       // that factor; to rounding (a relative 1e-15 change) within at most 50 sweeps.
-      // The basis values at the nodes are kept per node: evaluated once, reused by every sweep.
       // The start: Euler from the step's start.
-      double acc[3], stage_rate[3], stage_alpha[3], nodes_f[3][kMaxBasis];
-      for (int k = 0; k < 3; ++k) {
-        cell.model.basis().evaluate(t0 + kC[k] * step, nodes_f[k]);
-        std::copy_n(nodes_f[k], kMaxBasis, cell.f);
-        acc[k] = cell.pitch_acceleration(alpha + kC[k] * step * rate, rate);
-      }
+      double acc[3], stage_rate[3], stage_alpha[3];
+      for (int k = 0; k < 3; ++k) acc[k] = cell.pitch_acceleration(nodes[k], alpha + kC[k] * step * rate, rate);
       for (int sweep = 0; sweep < 50; ++sweep) {
         for (int k = 0; k < 3; ++k) {
           stage_rate[k] = rate + step * (kA[k][0] * acc[0] + kA[k][1] * acc[1] + kA[k][2] * acc[2]);
@@ -128,8 +171,7 @@ Propagation propagate(Cell& cell, const std::vector<double>& h, double period, d
         }
         double change = 0, scale = 0;
         for (int k = 0; k < 3; ++k) {
-          std::copy_n(nodes_f[k], kMaxBasis, cell.f);
-          const double a = cell.pitch_acceleration(stage_alpha[k], stage_rate[k]);
+          const double a = cell.pitch_acceleration(nodes[k], stage_alpha[k], stage_rate[k]);
           change = std::max(change, std::abs(a - acc[k]));
           scale = std::max(scale, std::abs(a));
           acc[k] = a;
@@ -150,27 +192,17 @@ Propagation propagate(Cell& cell, const std::vector<double>& h, double period, d
       // The stages are accurate to O(h^4) only (stage order 3); the step ends to O(h^7) locally.
       // The values at the nodes from the quintic Hermite interpolant of (alpha, alpha', alpha'')
       // at the ends: O(h^6), the scheme's order.
-      cell.model.basis().evaluate(t0, cell.f);
-      const double acc0 = cell.pitch_acceleration(alpha, rate);
-      cell.model.basis().evaluate(t0 + step, cell.f);
-      const double acc1 = cell.pitch_acceleration(alpha1, rate1);
+      const double acc0 = cell.pitch_acceleration(table.ends[i], alpha, rate);
+      const double acc1 = cell.pitch_acceleration(table.ends[i + 1], alpha1, rate1);
       for (int k = 0; k < 3; ++k) {
-        const double u = kC[k], u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
-        const double H0 = 1 - 10 * u3 + 15 * u4 - 6 * u5, H1 = u - 6 * u3 + 8 * u4 - 3 * u5,
-                     H2 = 0.5 * (u2 - 3 * u3 + 3 * u4 - u5), H3 = 10 * u3 - 15 * u4 + 6 * u5,
-                     H4 = -4 * u3 + 7 * u4 - 3 * u5, H5 = 0.5 * (u3 - 2 * u4 + u5);
-        const double D0 = -30 * u2 + 60 * u3 - 30 * u4, D1 = 1 - 18 * u2 + 32 * u3 - 15 * u4,
-                     D2 = 0.5 * (2 * u - 9 * u2 + 12 * u3 - 5 * u4), D3 = -D0,
-                     D4 = -12 * u2 + 28 * u3 - 15 * u4, D5 = 0.5 * (3 * u2 - 8 * u3 + 5 * u4);
-        node_alpha[k] = H0 * alpha + step * H1 * rate + step * step * H2 * acc0 + H3 * alpha1 + step * H4 * rate1 +
-                        step * step * H5 * acc1;
-        node_rate[k] = (D0 * alpha + D3 * alpha1) / step + D1 * rate + D4 * rate1 + step * (D2 * acc0 + D5 * acc1);
+        const detail::HermitePoint x = detail::quintic_hermite(kC[k], step, alpha, rate, acc0, alpha1, rate1, acc1);
+        node_alpha[k] = x.value, node_rate[k] = x.rate;
       }
       alpha = alpha1, rate = rate1;
     }
     Matrix4 A[3];
     for (int k = 0; k < 3; ++k) {
-      A[k] = cell.scaled_matrix(t0 + kC[k] * step, node_alpha[k], node_rate[k]);
+      A[k] = cell.scaled_matrix(nodes[k], node_alpha[k], node_rate[k]);
       trace += step * kB[k] * A[k].trace() * cell.w;  // tr of D^-1 A D / w is tr A / w
     }
     X = magnus_step(A, step * cell.w) * X;
@@ -197,64 +229,132 @@ RollYawOptions roll_yaw_chart_options() {
   return o;
 }
 
-RollYawResult roll_yaw_floquet_fast(const PitchModel& model, const std::optional<MomentCurve>& curve,
-                                    const RollYawOptions& o) {
+namespace {
+
+void check_fast(const RollYawOptions& o) {
   require_positive(o.boundary_tolerance, "boundary tolerance");
   require_positive(o.fast.theta, "roll-yaw fast path theta [rad per step]");
   if (!o.fast.error_estimate) {
     throw InputError("roll-yaw fast path: fast.error_estimate = false (the class is decided from the estimate: "
                      "expected true)");
   }
+}
+
+Cell make_cell(const PitchModel& model, const std::optional<MomentCurve>& curve, const RollYawOptions& o) {
+  return Cell{model, curve ? &*curve : nullptr, roll_yaw_terms(model.vehicle(), model.coefficients(), model.options()),
+              o.reference == RollYawReference::periodic_motion, 2 * pi / model.period()};
+}
+
+// The grid's density [rad^2/s^2] from a scaled A at alpha = 0 and the pitch's variational
+// |d alpha'' / d alpha| + (d alpha'' / d alpha')^2 / 4 there [in w^2] (0 about alpha = 0):
+// the scaled A's largest stiffness row sum plus its largest rate row sum squared (the
+// roll-yaw frequencies squared, in w^2), and the pitch's beside it for the reference.
+double density(const Matrix4& A, double pitch, double w) {
+  double stiff = 0, damp = 0;
+  for (int row = 2; row < 4; ++row) {
+    stiff = std::max(stiff, std::abs(A(row, 0)) + std::abs(A(row, 1)));
+    damp = std::max(damp, std::abs(A(row, 2)) + std::abs(A(row, 3)));
+  }
+  // In units of w^2 per (w t)^2; design_steps wants a rate squared per s^2.
+  return (stiff + damp * damp + pitch) * w * w;
+}
+
+// The grid of `density` (the phase advance per step h sqrt(B(t)) <= theta, sampled as the pitch
+// path's design, design_steps) and its tables on the h and 2h grids.
+// Nodes at the breakpoints about the periodic motion (the reference's collocation is of order
+// 6 only on smooth steps: measured, a kink of the profile inside a step made Richardson's
+// estimate 3 to 7 times too small), and about alpha = 0 only where a basis function itself
+// jumps (continuity < 1), as the pitch path's grid: there a node at every profile node (2 km
+// apart) would set the step count (about 1000 a period on the DiPTE orbit, against about 200
+// from theta) and the Magnus steps keep their estimate across a kink (checked against CVODE).
+std::pair<Table, Table> design(const PitchModel& model, bool periodic, const RollYawOptions& o,
+                               const std::function<double(const Node&)>& density_at) {
   const double T = model.period();
-  Cell cell{model, curve ? &*curve : nullptr, roll_yaw_terms(model.vehicle(), model.coefficients(), model.options()),
-            o.reference == RollYawReference::periodic_motion, 2 * pi / T, {}};
-  RollYawResult r = detail::roll_yaw_reference(model, curve, o);
-  r.path = SweepPath::fast;
-  r.stats = IntegratorStats{};
-  // The grid: the phase advance per step h sqrt(B(t)) <= theta, B the scaled A's largest
-  // stiffness row sum plus its largest rate row sum squared (the roll-yaw frequencies squared, in
-  // w^2), with the pitch's variational |d alpha'' / d alpha| + (d alpha'' / d alpha')^2 / 4 about
-  // alpha = 0 beside it for the reference; sampled as the pitch path's design (design_steps),
-  // a node at every breakpoint of the basis about the periodic motion (about alpha = 0 only
-  // where a function jumps).
-  auto scale = [&cell](double t, double* out) {
-    const Matrix4 A = cell.scaled_matrix(t, 0, 0);
-    double stiff = 0, damp = 0;
-    for (int row = 2; row < 4; ++row) {
-      stiff = std::max(stiff, std::abs(A(row, 0)) + std::abs(A(row, 1)));
-      damp = std::max(damp, std::abs(A(row, 2)) + std::abs(A(row, 3)));
-    }
-    double pitch = 0;
-    if (cell.periodic) {
-      // d alpha'' / d alpha and d alpha'' / d alpha' by central differences about alpha = 0
-      // (a design density only: its accuracy does not enter the result).
-      constexpr double d = 1e-4;
-      const double k = (cell.pitch_acceleration(d, 0) - cell.pitch_acceleration(-d, 0)) / (2 * d);
-      const double c =
-          (cell.pitch_acceleration(0, d * cell.w) - cell.pitch_acceleration(0, -d * cell.w)) / (2 * d * cell.w);
-      pitch = (std::abs(k) + 0.25 * c * c) / (cell.w * cell.w);
-    }
-    // In units of w^2 per (w t)^2; design_steps wants a rate squared per s^2.
-    out[0] = (stiff + damp * damp + pitch) * cell.w * cell.w;
-  };
-  // Nodes at the breakpoints about the periodic motion (the reference's collocation is of order
-  // 6 only on smooth steps: measured, a kink of the profile inside a step made Richardson's
-  // estimate 3 to 7 times too small), and about alpha = 0 only where a basis function itself
-  // jumps (continuity < 1), as the pitch path's grid: there a node at every profile node (2 km
-  // apart) would set the step count (about 1000 a period on the DiPTE orbit, against about 200
-  // from theta) and the Magnus steps keep their estimate across a kink (checked against CVODE).
   const std::vector<double> breakpoints =
-      cell.periodic || model.basis().breakpoint_continuity() < 1
+      periodic || model.basis().breakpoint_continuity() < 1
           ? checked_breakpoints(model.basis().breakpoints(), T, "the roll-yaw basis")
           : std::vector<double>{};
+  auto scale = [&](double t, double* out) { out[0] = density_at(node_at(model, t)); };
   const double one = 1;
   const detail::StepGrid grid =
       detail::design_steps(T, 1, scale, &one, detail::StepRule{o.fast.theta, o.fast.min_steps}, 5e7, breakpoints);
-  const detail::StepGrid coarse = detail::coarsen(grid);
-  r.steps = static_cast<long>(grid.h.size());
   check_interrupt("roll-yaw fast path");
-  const Propagation fine = propagate(cell, grid.h, T, r.reference_alpha0, r.reference_alpha_rate0);
-  const Propagation rough = propagate(cell, coarse.h, T, r.reference_alpha0, r.reference_alpha_rate0);
+  return {tabulate(model, grid.h, T, periodic), tabulate(model, detail::coarsen(grid).h, T, periodic)};
+}
+
+}  // namespace
+
+namespace detail {
+
+struct RollYawFastGrid {
+  Table fine, coarse;
+};
+
+std::shared_ptr<const RollYawFastGrid> roll_yaw_fast_grid(const std::vector<PitchModel>& cells,
+                                                          const std::optional<MomentCurve>& curve,
+                                                          const RollYawOptions& o) {
+  check_fast(o);
+  if (cells.empty()) throw InputError("roll-yaw fast grid: no cells");
+  const bool periodic = o.reference == RollYawReference::periodic_motion;
+  const double w = 2 * pi / cells[0].period();
+  // A is affine in the terms at a fixed reference (roll_yaw_matrix): A = A(0) + sum_j T_j G_j,
+  // G_j = A(e_j) - A(0), so |A_rc| <= |A(0)_rc| + sum_j max over the cells |T_j| |G_j,rc| bounds
+  // every cell's entries (the pitch chart's bound on the weights), at 11 evaluations a sample
+  // whatever the cell count.
+  constexpr double RollYawTerms::*kTerms[] = {&RollYawTerms::k_roll,   &RollYawTerms::k_yaw,
+                                              &RollYawTerms::gravity_roll, &RollYawTerms::gravity_yaw,
+                                              &RollYawTerms::roll_beta, &RollYawTerms::roll_p,
+                                              &RollYawTerms::roll_r,   &RollYawTerms::yaw_beta,
+                                              &RollYawTerms::yaw_p,    &RollYawTerms::yaw_r};
+  RollYawTerms largest{};
+  std::vector<Cell> each;
+  each.reserve(cells.size());
+  for (const PitchModel& m : cells) {
+    each.push_back(make_cell(m, curve, o));
+    for (auto term : kTerms) largest.*term = std::max(largest.*term, std::abs(each.back().terms.*term));
+  }
+  auto bound = [&](const Node& n) {
+    const RollYawState x{n.f, n.flow_rate, n.air_rate, 0, 0, 0};
+    const Matrix4 zero = scaled(roll_yaw_matrix(RollYawTerms{}, x), w);
+    Matrix4 A = zero.cwiseAbs();
+    for (auto term : kTerms) {
+      RollYawTerms unit{};
+      unit.*term = 1;
+      A += largest.*term * (scaled(roll_yaw_matrix(unit, x), w) - zero).cwiseAbs();
+    }
+    // About the periodic motion the pitch's, the largest over the cells (one evaluation a cell
+    // with its slopes), and alpha''(0, 0) in A's theta' entries (2, 1) and (3, 0): A is affine
+    // in it as well.
+    double pitch = 0, accel = 0;
+    if (periodic) {
+      for (const Cell& c : each) {
+        NonlinearSlopes slopes;
+        accel = std::max(accel, std::abs(nonlinear_acceleration_from_basis(c.model, c.curve, n.f, 0, 0, &slopes).total()));
+        pitch = std::max(pitch, std::abs(slopes.alpha) + 0.25 * slopes.rate * slopes.rate);
+      }
+      A(2, 1) += accel / (w * w), A(3, 0) += accel / (w * w);
+    }
+    return density(A, pitch / (w * w), w);
+  };
+  auto [fine, coarse] = design(cells[0], periodic, o, bound);
+  return std::make_shared<const RollYawFastGrid>(RollYawFastGrid{std::move(fine), std::move(coarse)});
+}
+
+RollYawResult roll_yaw_floquet_fast(const RollYawFastGrid& grid, const PitchModel& model,
+                                    const std::optional<MomentCurve>& curve, const RollYawOptions& o) {
+  check_fast(o);
+  return roll_yaw_fast_on(grid, model, curve, o, roll_yaw_reference(model, curve, o));
+}
+
+RollYawResult roll_yaw_fast_on(const RollYawFastGrid& grid, const PitchModel& model,
+                               const std::optional<MomentCurve>& curve, const RollYawOptions& o, RollYawResult r) {
+  const Cell cell = make_cell(model, curve, o);
+  r.path = SweepPath::fast;
+  r.stats = IntegratorStats{};
+  r.steps = static_cast<long>(grid.fine.h.size());
+  const Propagation fine = propagate(cell, grid.fine, r.reference_alpha0, r.reference_alpha_rate0);
+  const Propagation rough = propagate(cell, grid.coarse, r.reference_alpha0, r.reference_alpha_rate0);
+  const std::size_t steps = grid.fine.h.size();
   if (!fine.M.allFinite() || !rough.M.allFinite()) {
     throw SolverError("roll-yaw fast path: the monodromy overflows (max |entry| " +
                       format_value(fine.M.cwiseAbs().maxCoeff()) + "): hugely unstable, no class decided");
@@ -263,7 +363,7 @@ RollYawResult roll_yaw_floquet_fast(const PitchModel& model, const std::optional
   // twice that (the pitch path's margin), plus the rounding of `steps` products of matrices of
   // M's size. The reported monodromy is the extrapolation M_h + (M_h - M_2h) / 63.
   const double largest = fine.M.cwiseAbs().maxCoeff();
-  const double rounding = static_cast<double>(grid.h.size()) * 0x1p-53 * 4 * std::max(1.0, largest);
+  const double rounding = static_cast<double>(steps) * 0x1p-53 * 4 * std::max(1.0, largest);
   const Matrix4 Ms = fine.M + (fine.M - rough.M) / 63;
   r.error_estimate = 2 * (fine.M - rough.M).cwiseAbs().maxCoeff() / 63 + rounding;
   const auto c = roll_yaw_invariants(fine.M), c_rough = roll_yaw_invariants(rough.M);
@@ -273,7 +373,7 @@ RollYawResult roll_yaw_floquet_fast(const PitchModel& model, const std::optional
   // M is large (R = 5e4: tau 1e9, every class neutral).
   double largest_invariant = 1;
   for (int k = 0; k < 4; ++k) largest_invariant = std::max(largest_invariant, std::abs(c[k]));
-  r.invariant_error = static_cast<double>(grid.h.size()) * 0x1p-53 * largest_invariant;
+  r.invariant_error = static_cast<double>(steps) * 0x1p-53 * largest_invariant;
   double change = 0;
   for (int k = 0; k < 4; ++k) change = std::max(change, 2 * std::abs(c[k] - c_rough[k]) / 63);
   r.invariant_error += change;
@@ -284,6 +384,31 @@ RollYawResult roll_yaw_floquet_fast(const PitchModel& model, const std::optional
   r.det_error = std::abs(Ms.determinant() / std::exp(fine.trace_integral) - 1);
   r.spectrum = roll_yaw_spectrum(Ms, r.error_estimate, o.boundary_tolerance, r.invariant_error);
   return r;
+}
+
+}  // namespace detail
+
+RollYawResult roll_yaw_floquet_fast(const PitchModel& model, const std::optional<MomentCurve>& curve,
+                                    const RollYawOptions& o) {
+  check_fast(o);
+  const Cell cell = make_cell(model, curve, o);
+  RollYawResult reference = detail::roll_yaw_reference(model, curve, o);
+  // The point's own grid: its density (the pitch's slopes by central differences about
+  // alpha = 0: a design density only, its accuracy does not enter the result).
+  auto own = [&cell](const Node& n) {
+    double pitch = 0;
+    if (cell.periodic) {
+      constexpr double d = 1e-4;
+      const double k = (cell.pitch_acceleration(n, d, 0) - cell.pitch_acceleration(n, -d, 0)) / (2 * d);
+      const double c = (cell.pitch_acceleration(n, 0, d * cell.w) - cell.pitch_acceleration(n, 0, -d * cell.w)) /
+                       (2 * d * cell.w);
+      pitch = (std::abs(k) + 0.25 * c * c) / (cell.w * cell.w);
+    }
+    return density(cell.scaled_matrix(n, 0, 0), pitch, cell.w);
+  };
+  auto [fine, coarse] = design(model, cell.periodic, o, own);
+  return detail::roll_yaw_fast_on(detail::RollYawFastGrid{std::move(fine), std::move(coarse)}, model, curve, o,
+                                  std::move(reference));
 }
 
 }  // namespace dipte
