@@ -5,6 +5,7 @@
 #include <functional>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -13,6 +14,7 @@
 
 #include "detail/cvode.hpp"
 #include "detail/magnus.hpp"
+#include "detail/periodic_motion_grid.hpp"
 #include "detail/quintic_hermite.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/interrupt.hpp"
@@ -149,23 +151,46 @@ constexpr double kA[3][3] = {{5.0 / 36, 2.0 / 9 - kS15 / 15, 5.0 / 36 - kS15 / 3
 
 bool sign_changed(double before, double after) { return std::signbit(before) != std::signbit(after); }
 
+}  // namespace
+
+
+namespace {
+
+std::shared_ptr<const detail::CollocationTable> collocation_table(const PeriodicEquation& e, std::vector<double> h) {
+  auto table = std::make_shared<detail::CollocationTable>();
+  table->h = std::move(h);
+  table->functions = e.functions;
+  const std::size_t n = table->h.size();
+  const int J = std::max(e.functions, 1);
+  std::vector<double>& start = table->start;
+  start.resize(n + 1);
+  start[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + table->h[i];
+  start[n] = e.period;  // the period exactly, whatever the rounding of the sum
+  table->stages.assign(3 * n * J, 0.0);
+  table->ends.assign((n + 1) * J, 0.0);
+  if (e.functions > 0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) e.basis(start[i] + kC[k] * table->h[i], &table->stages[(3 * i + k) * J]);
+      e.basis(start[i], &table->ends[i * J]);
+    }
+    e.basis(0.0, &table->ends[n * J]);  // T is t = 0 again
+  }
+  return table;
+}
+
 class CollocationShooter final : public Shooter {
  public:
-  CollocationShooter(const PeriodicEquation& e, std::vector<double> h) : e_(e), h_(std::move(h)) {
-    const std::size_t n = h_.size();
-    const int J = std::max(e.functions, 1);
-    start_.resize(n + 1);
-    start_[0] = 0;
-    for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + h_[i];
-    start_[n] = e.period;  // the period exactly, whatever the rounding of the sum
-    stages_.assign(3 * n * J, 0.0);
-    ends_.assign((n + 1) * J, 0.0);
-    if (e.functions > 0) {
-      for (std::size_t i = 0; i < n; ++i) {
-        for (int k = 0; k < 3; ++k) e.basis(start_[i] + kC[k] * h_[i], &stages_[(3 * i + k) * J]);
-        e.basis(start_[i], &ends_[i * J]);
-      }
-      e.basis(0.0, &ends_[n * J]);  // T is t = 0 again
+  CollocationShooter(const PeriodicEquation& e, std::vector<double> h)
+      : CollocationShooter(e, collocation_table(e, std::move(h))) {}
+  // On a table of e's basis (made for another equation of the same functions of time).
+  CollocationShooter(const PeriodicEquation& e, std::shared_ptr<const detail::CollocationTable> table)
+      : e_(e), table_(std::move(table)), h_(table_->h), start_(table_->start), stages_(table_->stages),
+        ends_(table_->ends) {
+    if (table_->functions != e.functions || table_->start.back() != e.period) {
+      throw InputError("periodic motion: a collocation table of " + std::to_string(table_->functions) +
+                       " functions over " + format_value(table_->start.back()) + " s for an equation of " +
+                       std::to_string(e.functions) + " over " + format_value(e.period) + " s");
     }
   }
 
@@ -343,8 +368,9 @@ class CollocationShooter final : public Shooter {
   }
 
   const PeriodicEquation& e_;
-  std::vector<double> h_, start_;
-  std::vector<double> stages_, ends_;  // basis values at the Gauss nodes and the step starts
+  std::shared_ptr<const detail::CollocationTable> table_;
+  const std::vector<double>&h_, &start_;
+  const std::vector<double>&stages_, &ends_;  // basis values at the Gauss nodes and the step starts
   std::vector<double> guess_;          // the last completed shot's stage increments, 6 a step
   ParameterDerivative dfdp_;
 };
@@ -452,7 +478,12 @@ detail::StepGrid collocation_grid(double period, const std::function<double(doub
 
 }  // namespace
 
-PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOptions& o) {
+namespace {
+
+// periodic_motion, on the fast path on `shared`'s tables when given (else its own grid's), and
+// there without the samples when not `sampled`.
+PeriodicMotion motion_of(const PeriodicEquation& e, const PeriodicMotionOptions& o,
+                         const detail::PeriodicMotionGrid* shared, bool sampled = true) {
   require_positive(e.period, "periodic motion: period T [s]");
   if (!e.rhs) throw InputError("periodic motion: the equation has no right-hand side");
   if (e.functions < 0 || (e.functions > 0 && !e.basis)) {
@@ -483,9 +514,17 @@ PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOp
     m.floquet = floquet_of(shot, T, o.boundary_tolerance);
   } else {
     std::vector<double> values;
-    const detail::StepGrid grid = collocation_grid(
-        T, [&](double t) { return variational_scale(e, t, values); }, e.breakpoints, o.fast_options);
-    CollocationShooter fine(e, grid.h);
+    std::shared_ptr<const detail::CollocationTable> fine_table, coarse_table;
+    std::vector<double> coarse_h;  // without a shared grid: the 2h grid's steps, tabulated when needed
+    if (shared != nullptr) {
+      fine_table = shared->fine, coarse_table = shared->coarse;
+    } else {
+      const detail::StepGrid grid = collocation_grid(
+          T, [&](double t) { return variational_scale(e, t, values); }, e.breakpoints, o.fast_options);
+      fine_table = collocation_table(e, grid.h);
+      coarse_h = detail::coarsen(grid).h;
+    }
+    CollocationShooter fine(e, fine_table);
     const Newton n = newton(fine, start, T, o, true);
     keep(n);
     m.steps = static_cast<int>(fine.steps());
@@ -494,7 +533,7 @@ PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOp
     if (n.converged && o.fast_options.error_estimate) {
       // The same on the 2h grid from the h grid's motion (a step or two), then Richardson:
       // the h^6 terms of the periodic state, the monodromy and int d cancel.
-      CollocationShooter coarse(e, detail::coarsen(grid).h);
+      CollocationShooter coarse(e, coarse_table ? coarse_table : collocation_table(e, std::move(coarse_h)));
       const Newton c = newton(coarse, n.x, T, o, false);
       if (c.converged) {
         const FloquetResult f2 = floquet_of(c.shot, T, o.boundary_tolerance);
@@ -510,10 +549,23 @@ PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOp
         m.floquet.error_estimate_trusted = true;
       }
     }
+    if (!sampled) {
+      // No samples (a chart's roll-yaw reference reads the periodic state alone: one shot
+      // less): max |alpha| over the step ends of Newton's last shot.
+      m.time.resize(0), m.alpha.resize(0), m.alpha_rate.resize(0);
+      m.max_abs_alpha = n.shot.max_abs_alpha;
+      return m;
+    }
     fine.shoot(m.alpha0, m.alpha_rate0, &samples);
   }
   m.max_abs_alpha = m.alpha.abs().maxCoeff();
   return m;
+}
+
+}  // namespace
+
+PeriodicMotion periodic_motion(const PeriodicEquation& e, const PeriodicMotionOptions& o) {
+  return motion_of(e, o, nullptr);
 }
 
 namespace {
@@ -553,6 +605,51 @@ PeriodicMotion periodic_motion(const PitchModel& model, const std::optional<Mome
   const PitchModel* current = &model;
   return periodic_motion(model_equation(current, curve ? &*curve : nullptr, options.forcing_scale), options);
 }
+
+namespace detail {
+
+std::shared_ptr<const PeriodicMotionGrid> periodic_motion_grid(const std::vector<PitchModel>& cells,
+                                                               const std::optional<MomentCurve>& curve,
+                                                               const PeriodicMotionOptions& o) {
+  if (cells.empty()) throw InputError("periodic motion grid: no cells");
+  if (!o.fast) throw InputError("periodic motion grid: the fast path's (motion.fast = true)");
+  const MomentCurve* c = curve ? &*curve : nullptr;
+  // Each cell's equation reads its model through a pointer of its own (model_equation).
+  std::vector<const PitchModel*> models;
+  models.reserve(cells.size());
+  for (const PitchModel& m : cells) models.push_back(&m);
+  std::vector<PeriodicEquation> equations;
+  equations.reserve(cells.size());
+  for (const PitchModel*& m : models) equations.push_back(model_equation(m, c, o.forcing_scale));
+  const PeriodicEquation& first = equations[0];
+  // The largest of the cells' |k| + d^2 / 4 about alpha = 0 (the basis values evaluated once a
+  // sample): each cell's steps are then at most its own grid's.
+  std::vector<double> f(std::max(first.functions, 1));
+  auto scale = [&](double t) {
+    if (first.functions > 0) first.basis(t, f.data());
+    double largest = 0;
+    for (const PeriodicEquation& e : equations) {
+      double r[3];
+      e.rhs(t, f.data(), 0, 0, r);
+      largest = std::max(largest, std::abs(r[1]) + 0.25 * r[2] * r[2]);
+    }
+    return largest;
+  };
+  const StepGrid grid = collocation_grid(first.period, scale, first.breakpoints, o.fast_options);
+  auto shared = std::make_shared<PeriodicMotionGrid>();
+  shared->fine = collocation_table(first, grid.h);
+  shared->coarse = collocation_table(first, coarsen(grid).h);
+  return shared;
+}
+
+PeriodicMotion periodic_motion(const PeriodicMotionGrid& grid, const PitchModel& model,
+                               const std::optional<MomentCurve>& curve, const PeriodicMotionOptions& options,
+                               bool sampled) {
+  const PitchModel* current = &model;
+  return motion_of(model_equation(current, curve ? &*curve : nullptr, options.forcing_scale), options, &grid, sampled);
+}
+
+}  // namespace detail
 
 std::string to_string(Bifurcation::Kind kind) {
   switch (kind) {

@@ -14,6 +14,7 @@
 
 #include "detail/cvode.hpp"
 #include "detail/error_box.hpp"
+#include "detail/periodic_motion_grid.hpp"
 #include "detail/roll_yaw_reference.hpp"
 #include "dipte/errors.hpp"
 #include "dipte/parameters.hpp"
@@ -272,7 +273,7 @@ Monodromy integrate(RollYawUser& user, double alpha0, double rate0, double perio
 namespace detail {
 
 RollYawResult roll_yaw_reference(const PitchModel& model, const std::optional<MomentCurve>& curve,
-                                 const RollYawOptions& o) {
+                                 const RollYawOptions& o, const PeriodicMotionGrid* motion_grid) {
   RollYawResult r;
   r.reference = o.reference;
   r.period = model.period();
@@ -283,7 +284,9 @@ RollYawResult roll_yaw_reference(const PitchModel& model, const std::optional<Mo
     throw InputError("roll-yaw about the periodic motion needs the kepler forcing, got forcing '" +
                      to_string(model.forcing()) + "' (use the reference alpha_zero)");
   }
-  const PeriodicMotion motion = periodic_motion(model, curve, o.motion);
+  const PeriodicMotion motion =
+      motion_grid != nullptr ? periodic_motion(*motion_grid, model, curve, o.motion, false)
+                             : periodic_motion(model, curve, o.motion);
   r.reference_converged = motion.converged;
   if (!motion.converged) {
     throw ConvergenceError("roll-yaw: no periodic pitch motion found near alpha = 0 (Newton residual " +

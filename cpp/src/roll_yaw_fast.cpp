@@ -16,6 +16,7 @@
 #include <Eigen/LU>
 
 #include "detail/magnus.hpp"
+#include "detail/periodic_motion_grid.hpp"
 #include "detail/quintic_hermite.hpp"
 #include "detail/roll_yaw_reference.hpp"
 #include "dipte/errors.hpp"
@@ -288,6 +289,7 @@ namespace detail {
 
 struct RollYawFastGrid {
   Table fine, coarse;
+  std::shared_ptr<const PeriodicMotionGrid> motion;  // the periodic reference's (fast motion only)
 };
 
 std::shared_ptr<const RollYawFastGrid> roll_yaw_fast_grid(const std::vector<PitchModel>& cells,
@@ -296,6 +298,8 @@ std::shared_ptr<const RollYawFastGrid> roll_yaw_fast_grid(const std::vector<Pitc
   check_fast(o);
   if (cells.empty()) throw InputError("roll-yaw fast grid: no cells");
   const bool periodic = o.reference == RollYawReference::periodic_motion;
+  // The reference's refusal (the periodic motion without the kepler forcing) before any design.
+  if (periodic && cells[0].forcing() != Forcing::kepler) (void)roll_yaw_reference(cells[0], curve, o);
   const double w = 2 * pi / cells[0].period();
   // A is affine in the terms at a fixed reference (roll_yaw_matrix): A = A(0) + sum_j T_j G_j,
   // G_j = A(e_j) - A(0), so |A_rc| <= |A(0)_rc| + sum_j max over the cells |T_j| |G_j,rc| bounds
@@ -337,13 +341,19 @@ std::shared_ptr<const RollYawFastGrid> roll_yaw_fast_grid(const std::vector<Pitc
     return density(A, pitch / (w * w), w);
   };
   auto [fine, coarse] = design(cells[0], periodic, o, bound);
-  return std::make_shared<const RollYawFastGrid>(RollYawFastGrid{std::move(fine), std::move(coarse)});
+  // The periodic reference's Newton shooting on one grid and basis table too (its design and
+  // tabulation were a quarter of its cost).
+  std::shared_ptr<const PeriodicMotionGrid> motion;
+  if (periodic && o.motion.fast) {
+    motion = periodic_motion_grid(cells, curve, o.motion);
+  }
+  return std::make_shared<const RollYawFastGrid>(RollYawFastGrid{std::move(fine), std::move(coarse), std::move(motion)});
 }
 
 RollYawResult roll_yaw_floquet_fast(const RollYawFastGrid& grid, const PitchModel& model,
                                     const std::optional<MomentCurve>& curve, const RollYawOptions& o) {
   check_fast(o);
-  return roll_yaw_fast_on(grid, model, curve, o, roll_yaw_reference(model, curve, o));
+  return roll_yaw_fast_on(grid, model, curve, o, roll_yaw_reference(model, curve, o, grid.motion.get()));
 }
 
 RollYawResult roll_yaw_fast_on(const RollYawFastGrid& grid, const PitchModel& model,
@@ -407,7 +417,7 @@ RollYawResult roll_yaw_floquet_fast(const PitchModel& model, const std::optional
     return density(cell.scaled_matrix(n, 0, 0), pitch, cell.w);
   };
   auto [fine, coarse] = design(model, cell.periodic, o, own);
-  return detail::roll_yaw_fast_on(detail::RollYawFastGrid{std::move(fine), std::move(coarse)}, model, curve, o,
+  return detail::roll_yaw_fast_on(detail::RollYawFastGrid{std::move(fine), std::move(coarse), nullptr}, model, curve, o,
                                   std::move(reference));
 }
 

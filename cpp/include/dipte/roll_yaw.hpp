@@ -132,7 +132,9 @@ struct RollYawResult {
   bool reference_converged;  ///< the periodic motion converged (true for alpha = 0)
   double reference_alpha0;   ///< alpha(0) of the reference [rad]
   double reference_alpha_rate0;  ///< alpha'(0) [rad/s]
-  double reference_max_abs_alpha;  ///< max |alpha_ref| over the periodic motion's samples [rad]
+  /// max |alpha_ref| over the periodic motion's samples [rad] (in a fast chart's cells, which do
+  /// not report it: over the step ends)
+  double reference_max_abs_alpha;
   double period;             ///< T [s]
   IntegratorStats stats;     ///< CVODE's, the tight run (zero on the fast path)
   SweepPath path = SweepPath::cvode;  ///< how the monodromy was computed

@@ -8,11 +8,15 @@
 
 namespace dipte::detail {
 
+struct PeriodicMotionGrid;
+
 // A result with the reference filled in (reference, period, reference_*): alpha = 0, or the
 // periodic motion (periodic_motion with options.motion). InputError for the periodic reference
 // without the kepler forcing; ConvergenceError when no periodic pitch is found.
+// With `motion_grid`, the periodic motion on that shared grid (periodic_motion_grid.hpp), without
+// its samples (reference_max_abs_alpha over the grid's step ends).
 RollYawResult roll_yaw_reference(const PitchModel& model, const std::optional<MomentCurve>& curve,
-                                 const RollYawOptions& options);
+                                 const RollYawOptions& options, const PeriodicMotionGrid* motion_grid = nullptr);
 
 // The fast path's h and 2h step grids with the functions of time at their nodes (basis values and
 // the environment's rates), for cells that share the orbit and the atmosphere.
