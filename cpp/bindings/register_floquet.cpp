@@ -352,6 +352,10 @@ void register_floquet(py::module_& m) {
                     "Where the periodic reference is lost below the value before a boundary [the parameter's unit] (None: not lost)")
       .def_readonly("reference_ends_above", &RollYawMargin::reference_ends_above,
                     "Where the periodic reference is lost above the value before a boundary [the parameter's unit] (None: not lost)")
+      .def_readonly("unresolved_below", &RollYawMargin::unresolved_below,
+                    "Where the search below ended unresolved: the invariants changed by more than max_invariant_step across the smallest step [the parameter's unit] (None: resolved)")
+      .def_readonly("unresolved_above", &RollYawMargin::unresolved_above,
+                    "Where the search above ended unresolved [the parameter's unit] (None: resolved)")
       .def_readonly("guaranteed", &RollYawMargin::guaranteed, "Always False: a stepped search")
       .def_readonly("max_invariant_step", &RollYawMargin::max_invariant_step,
                     "The largest change of the invariants c1, c2 between samples [-]")

@@ -753,9 +753,22 @@ RollYawMargin roll_yaw_margin(const ModelSpec& spec, const std::string& paramete
     const double to = start.end[side];
     if (to == m.value) continue;
     const double longest = (to - m.value) / mo.min_samples;
+    // The step's floor: twelve halvings of the longest step (the span's scale), at least the
+    // bracket's tolerance. Where the invariants still change by more than max_invariant_step
+    // across it without a change of the indicator, the side's search ends there
+    // (unresolved_below / above): below it the steps would crawl at the tolerance across the
+    // span (span / tol, 1e5 analyses, for a damped vehicle's I_zz search).
+    const double floor = std::max(tol, std::abs(longest) / 4096);
+    // And a budget: 4096 analyses a side (steps accepted just above the floor could still crawl
+    // across the span), the side ending unresolved where it is spent.
+    const std::size_t budget = search->evaluations + 4096;
     double h = longest;
     RollYawSample prev = design;
     while (prev.x != to) {
+      if (search->evaluations >= budget) {
+        (side == 0 ? m.unresolved_below : m.unresolved_above) = prev.x;
+        break;
+      }
       double x = prev.x + h;
       if ((to - x) * (to - m.value) <= 0) x = to;
       const RollYawSample next = search->at(x, &prev);
@@ -773,8 +786,16 @@ RollYawMargin roll_yaw_margin(const ModelSpec& spec, const std::string& paramete
       // change of the invariants could be a farther one, with a nearer band skipped.
       const double change = next.change(prev);
       if (change > mo.max_invariant_step && !small) {
-        h /= 2;
-        continue;
+        if (std::abs(x - prev.x) > floor) {
+          h = std::copysign(std::max(std::abs(h) / 2, floor), h);
+          continue;
+        }
+        // At the floor: a change of the indicator across the step is bisected as any; none
+        // ends the side unresolved.
+        if (next.unstable() == design.unstable()) {
+          (side == 0 ? m.unresolved_below : m.unresolved_above) = prev.x;
+          break;
+        }
       }
       if (next.unstable() != design.unstable()) {
         // Bisection on the indicator, each value's reference shot from the nearer side's state.

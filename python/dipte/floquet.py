@@ -423,6 +423,7 @@ def roll_yaw_margin_dict(m: RollYawMargin, unit: str) -> dict:
             "reference": m.reference, "about_note": m.about_note,
             "reference_ends_below": quantity(m.reference_ends_below),
             "reference_ends_above": quantity(m.reference_ends_above),
+            "unresolved_below": quantity(m.unresolved_below), "unresolved_above": quantity(m.unresolved_above),
             "guaranteed": m.guaranteed, "max_invariant_step": {"value": m.max_invariant_step, "unit": "-"},
             "evaluations": {"value": m.evaluations, "unit": "analyses"}}
 
@@ -456,6 +457,10 @@ def format_roll_yaw_margin(d: dict) -> str:
     for end, where in (("reference_ends_below", "below"), ("reference_ends_above", "above")):
         if d[end]["value"] is not None:
             text += f"\n    the periodic pitch is lost {where} the design value at {d[end]['value']:.8g}"
+    for end, where in (("unresolved_below", "below"), ("unresolved_above", "above")):
+        if d.get(end, {"value": None})["value"] is not None:
+            text += (f"\n    the search {where} the design value ended unresolved at {d[end]['value']:.8g}: the "
+                     f"invariants change by more than {d['max_invariant_step']['value']:g} across the smallest step")
     if d["about_note"]:
         text += f"\n    {d['about_note']}"
     return text

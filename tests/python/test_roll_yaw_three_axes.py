@@ -68,6 +68,33 @@ def test_neutral_default_is_a_knife_edge_in_inertia_zz():
                             ).classification == "unstable"
 
 
+def test_margin_search_on_a_damped_vehicle_ends_at_its_step_floor():
+    # Damped, every lateral derivative non-zero, in still air (tests/python/test_pickle.py's
+    # spec): the monodromy is hugely unstable and its invariants change by more than
+    # max_invariant_step across any small step, where the search used to crawl at the bracket's
+    # tolerance (span / tol analyses: not ended within a minute). It ends where the step
+    # reaches its floor (span / min_samples / 4096), unresolved, in a few analyses; the claim
+    # checked here on the classes and invariants dipte.floquet.roll_yaw gives point by point.
+    spec = dipte.ModelSpec(apogee_km=650.0, perigee_km=230.0, inclination_deg=97.5, argument_of_perigee_deg=33.0,
+                           vehicle=dipte.model.Vehicle(0.011, 0.12, 0.043, 0.0081, 0.0461),
+                           coefficients=dipte.model.AeroCoefficients(cmq=-4.5, cmadot=-5.25, cma=-1.7, clbeta=-0.1,
+                                                                     cnbeta=0.3, clp=-0.2, clr=0.05, cnp=-0.01,
+                                                                     cnr=-0.4),
+                           forcing="kepler", density_scale=1.25, co_rotating=False)
+    span = 0.004
+    m = floquet.roll_yaw_margin(spec, "inertia_zz", span, reference="alpha_zero")
+    assert m.evaluations <= 2 * 14 + 1 and m.below is None and m.above is None
+    floor = max(span / 16 / 4096, 1e-6 * m.value)
+    for side, end, searched in ((-1, m.unresolved_below, m.searched_below), (1, m.unresolved_above, m.searched_above)):
+        assert end == m.value == searched  # the first step's invariants already change too fast
+        here, there = (floquet.roll_yaw(dipte.model.make_pitch_model(spec.with_values(inertia_zz=x)),
+                                        reference="alpha_zero") for x in (end, end + side * floor))
+        assert here.classification == there.classification == m.design_class == "unstable"
+        assert max(abs(a - b) for a, b in zip(here.spectrum.invariants[:2], there.spectrum.invariants[:2])) > m.max_invariant_step
+    text = floquet.format_roll_yaw_margin(floquet.roll_yaw_margin_dict(m, "kg m^2"))
+    assert "ended unresolved" in text, text
+
+
 def test_probability_of_roll_yaw_stability_against_a_monte_carlo_count():
     spec = dipte.ModelSpec()
     J = spec.vehicle.inertia

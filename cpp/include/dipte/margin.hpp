@@ -172,6 +172,12 @@ struct RollYawMargin {
   /// Where the periodic reference is lost before a boundary (no periodic pitch near alpha = 0
   /// beyond) [the parameter's unit].
   std::optional<double> reference_ends_below, reference_ends_above;
+  /// Where a side's search ended unresolved [the parameter's unit]: the invariants changed by
+  /// more than max_invariant_step across the smallest step (1/4096 of span / min_samples, at
+  /// least the bracket's tolerance), or the side spent its 4096 analyses, so a band
+  /// of the other class could hide beyond; no boundary past it was looked for (searched_below /
+  /// above is this value).
+  std::optional<double> unresolved_below, unresolved_above;
   bool guaranteed = false;         ///< always false: a stepped search (no rotation number orders the classes)
   double max_invariant_step = 0;   ///< the search's RollYawMarginOptions::max_invariant_step [-]
   std::size_t evaluations = 0;     ///< roll-yaw Floquet analyses made (the search's cost)

@@ -1917,6 +1917,16 @@ class RollYawMargin:
         Searched value +- span [the parameter's unit]
         """
     @property
+    def unresolved_above(self) -> float | None:
+        """
+        Where the search above ended unresolved [the parameter's unit] (None: resolved)
+        """
+    @property
+    def unresolved_below(self) -> float | None:
+        """
+        Where the search below ended unresolved: the invariants changed by more than max_invariant_step across the smallest step [the parameter's unit] (None: resolved)
+        """
+    @property
     def value(self) -> float:
         """
         The design value [the parameter's unit]
