@@ -17,6 +17,16 @@ fast path against scipy solving the same 4 x 4 variational system at matched acc
 
 The machine may be shared: the figures are noisy, and the medians are the figures to quote.
 
+Measured (--n 12 --repeat 3, one thread, on a 2-core machine shared with other jobs, whose load
+moved the absolute figures by up to 3 times between runs; the ratios are steadier):
+  pitch cell 55 us (lightly loaded) / 170 us (loaded);
+  roll-yaw about alpha = 0: 0.34 ms / 0.77 ms, ratio 6 / 4.5 (before the chart's shared grid and
+  table: 6.3 ms, ratio 111);
+  roll-yaw about the periodic motion: 30 ms / 76 ms, ratio 550 / 450 (before: 58.5 ms, ratio
+  1034), about 90 % of it the per-cell Newton shooting of the periodic motion (perf);
+  (2): the fast path 4.5 ms a point (its own grid; 13 ms loaded), scipy DOP853 at rtol 1e-12
+  1.5 to 1.9 times that.
+
     .venv/bin/python benchmarks/bench_roll_yaw_chart.py [--n 8] [--repeat 5]
 """
 from __future__ import annotations
