@@ -786,7 +786,8 @@ RollYawMargin roll_yaw_margin(const ModelSpec& spec, const std::string& paramete
       // change of the invariants could be a farther one, with a nearer band skipped.
       const double change = next.change(prev);
       if (change > mo.max_invariant_step && !small) {
-        if (std::abs(x - prev.x) > floor) {
+        // The step itself against the floor (x - prev.x rounds: at h = floor it can exceed it).
+        if (std::abs(h) > floor) {
           h = std::copysign(std::max(std::abs(h) / 2, floor), h);
           continue;
         }
