@@ -1069,6 +1069,13 @@ def chart(config, axes=None, client=None, zarr=None, chunk: int | None = None, q
     """
     _check_store_path(zarr)
     spec = chart_spec(config)
+    if spec.roll_yaw:
+        # A roll-yaw chart designs one step grid from all its cells (docs/model.md, "Roll and yaw:
+        # fast path", Charts), which chunks would have to share as they share the pitch fields'
+        # grid bounds (step 1 below); until they do, refused, not stored without the verdict.
+        raise InputError("sweep.roll_yaw = true: a chart in chunks (a Zarr store or a Dask cluster) does not carry "
+                         "the roll-yaw fields yet; compute it in one call (dipte sweep --npz or --csv, without "
+                         "--zarr and --scheduler)")
     axes = [(a.name, np.asarray(a.values, dtype=float)) if isinstance(a, SweepAxis)
             else (a[0], np.asarray(a[1], dtype=float)) for a in (axes if axes is not None else spec.axes)]
     shape = tuple(len(v) for _, v in axes)

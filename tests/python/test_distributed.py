@@ -95,6 +95,20 @@ def test_grid_bounds_checked():
         _core.sweep_dipte(spec)
 
 
+def test_a_roll_yaw_chart_in_chunks_is_refused_before_anything_is_written(tmp_path):
+    """sweep.roll_yaw = true in chunks (Zarr, a cluster): a clear error before any cell or file,
+    not a store without the roll-yaw verdict that was asked for."""
+    config = _core.Config().override("sweep.roll_yaw=true")
+    path = tmp_path / "chart.zarr"
+    with pytest.raises(_core.InputError, match=r"sweep.roll_yaw = true: a chart in chunks .* does not carry "
+                                               r"the roll-yaw fields yet"):
+        distributed.chart(config, axes=AXES, chunk=40, zarr=path)
+    assert not path.exists()
+    r = _cli("sweep", "--set", "sweep.roll_yaw=true", "--zarr", str(path), "--quiet", cwd=tmp_path)
+    assert r.returncode != 0 and "does not carry the roll-yaw fields yet" in r.stderr, r.stderr
+    assert not path.exists()
+
+
 def test_zarr_chart_read_back_and_resumed(tmp_path):
     reference = _one_call_chart()
     path = tmp_path / "chart.zarr"
