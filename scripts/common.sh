@@ -32,15 +32,13 @@ use_ccache
 _stage_name=""
 _stage_start=$SECONDS
 _stage_cpu=0
-# _cpu_seconds: the CPU seconds of this shell's finished children, into _cpu (bash's `times`,
-# run in this shell, not in a $(...) subshell, which would report its own children).
+# _cpu_seconds: the CPU seconds of this shell's finished (waited-for) children, their own
+# children included, into _cpu: fields 16 and 17 of /proc/PID/stat (cutime, cstime, in clock
+# ticks) of this very shell ($BASHPID, not $$, which a subshell inherits).
 _cpu_seconds() {
-  local file
-  file="$(mktemp)"
-  times >"$file"
-  _cpu=$(awk 'NR == 2 { s = 0; for (i = 1; i <= 2; i++) { split($i, a, "m"); sub("s", "", a[2]); s += a[1] * 60 + a[2] }
-                        printf "%.0f", s }' "$file")
-  rm -f "$file"
+  local -a stat
+  read -ra stat </proc/$BASHPID/stat
+  _cpu=$(( (stat[15] + stat[16]) / $(getconf CLK_TCK) ))
 }
 stage() {
   local now=$SECONDS _cpu

@@ -229,7 +229,10 @@ def _chart(config, axes, quiet, label, model, configured=True):
     `model` is the configured one (the workers make it again from the configuration)."""
     client = active_client() if configured else None
     if client is not None:
-        return distributed_chart(config, axes, client=client, quiet=quiet, label=label)
+        # Without the roll-yaw fields, which the report does not read from these charts and a
+        # chart in chunks cannot carry yet (distributed.chart refuses sweep.roll_yaw = true).
+        return distributed_chart(config.override("sweep.roll_yaw=false"), axes, client=client, quiet=quiet,
+                                 label=label)
     spec = chart_spec(config, model)
     spec.axes = axes
     return run_sweep(sweep_dipte, spec, label, quiet)
@@ -393,8 +396,8 @@ class _Case:
     def stiff_cma_factor(self) -> float:
         """How far "What Hill stability needs" searches C_ma on the stiffer side, in units of
         max(1, |C_ma|): 100 (full), 10 (quick). The bands' count, and so the search's cost, grows
-        as the square root of the stiffness: 100 x the default C_ma takes 6 s of the quick
-        report's 14 s of computing, and 35 s with the 3U geometry's C_ma (-25 /rad)."""
+        as the square root of the stiffness: 100 x the default C_ma took 6 s of the quick
+        report's 14 s of computing, and 33 s with the 3U geometry's C_ma (-25 /rad), measured."""
         return 10.0 if self.quick else 100.0
 
 
